@@ -1,0 +1,94 @@
+"""The weather over one point at one time: the value object every reader returns."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from paratrooper.errors import ParameterError
+
+#: The columns of a profile, lowest level first, with their units.
+COLUMNS: tuple[tuple[str, str], ...] = (
+    ("pressure", "Pa"),
+    ("altitude", "m"),
+    ("wind_north", "m/s"),
+    ("wind_east", "m/s"),
+    ("temperature", "K"),
+    ("density", "kg/m³"),
+)
+
+
+@dataclass(frozen=True)
+class Profile:
+    """Weather at the levels of a file, over one point at one time.
+
+    Parameters
+    ----------
+    pressure : tuple of float
+        Pressure of each level [Pa].
+    altitude : tuple of float
+        Geometric altitude above sea level of each level [m], strictly increasing.
+    wind_north, wind_east : tuple of float
+        Wind toward the north and toward the east [m/s] (the direction the air
+        moves toward, as ERA5's ``v`` and ``u``).
+    temperature : tuple of float
+        Air temperature [K].
+    density : tuple of float
+        Air density [kg/m³].
+    source : str
+        The file read (its name, for messages and outputs).
+    lat, lon : float
+        The point [deg], longitude in −180..180.
+    time : str
+        The time interpolated to, ISO 8601 UTC (``"2020-02-22T06:00:00Z"``).
+    member : int or None
+        The ensemble member, or None for a file without members.
+    file_times : tuple of str
+        Every time the file holds, ISO 8601 UTC.
+    grid_spacing : tuple of float or None
+        The file's latitude and longitude spacing [deg]; None for a sounding.
+    notes : tuple of str
+        What the reader had to decide (levels dropped, fields missing), one
+        line each, for the user.
+
+    Raises
+    ------
+    ParameterError
+        ``"weather"`` if the columns differ in length, hold fewer than two
+        levels or non-finite numbers, or the altitudes do not increase.
+    """
+
+    pressure: tuple[float, ...]
+    altitude: tuple[float, ...]
+    wind_north: tuple[float, ...]
+    wind_east: tuple[float, ...]
+    temperature: tuple[float, ...]
+    density: tuple[float, ...]
+    source: str = ""
+    lat: float = math.nan
+    lon: float = math.nan
+    time: str = ""
+    member: int | None = None
+    file_times: tuple[str, ...] = ()
+    grid_spacing: tuple[float, float] | None = None
+    notes: tuple[str, ...] = field(default=())
+
+    def __post_init__(self) -> None:
+        where = f" in {self.source!r}" if self.source else ""
+        sizes = set()
+        for name, _unit in COLUMNS:
+            values = tuple(float(v) for v in getattr(self, name))
+            if not all(math.isfinite(v) for v in values):
+                raise ParameterError("weather", f"{name}{where} must hold finite numbers only")
+            object.__setattr__(self, name, values)
+            sizes.add(len(values))
+        if len(sizes) != 1:
+            raise ParameterError("weather", f"the columns{where} must have the same length")
+        if sizes.pop() < 2:
+            raise ParameterError("weather", f"needs at least two levels{where}")
+        if np.any(np.diff(self.altitude) <= 0):
+            raise ParameterError("weather", f"altitudes{where} must increase from the lowest level up")
+        object.__setattr__(self, "notes", tuple(self.notes))
+        object.__setattr__(self, "file_times", tuple(self.file_times))
