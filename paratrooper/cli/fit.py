@@ -91,20 +91,32 @@ def _estimate(e, unit: str, digits: int) -> str:
 
 
 def fit_table(fit) -> list[str]:
-    """The fit as text."""
+    """The fit as text; its first line says whether the model describes the free fall."""
     k = fit.drag_area_per_mass
-    lines = [
-        f"fitted free fall {fit.segment[0]:.1f} to {fit.segment[1]:.1f} s ({fit.points} fixes)",
-        f"drag area per unit mass C_D·S/m = {_estimate(k, 'm²/kg', 6)}",
-    ]
+    if fit.adequate:
+        lines = [f"the model describes this free fall: the drag and wind below are estimates ({fit.points} fixes)"]
+        needed = ""
+    else:
+        lines = [
+            "NOT ADEQUATE: the model does not describe this free fall; its drag and wind are what the model "
+            "needed, not estimates: " + "; ".join(fit.reasons)
+        ]
+        needed = " (what the model needed)"
+        # a standard error would present them as estimates
+        k = type(k)(k.value)
+    lines.append(f"fitted free fall {fit.segment[0]:.1f} to {fit.segment[1]:.1f} s ({fit.points} fixes)")
+    lines.append(f"drag area per unit mass C_D·S/m = {_estimate(k, 'm²/kg', 6)}{needed}")
     if fit.drag_area is not None:
-        lines.append(f"drag area C_D·S = {_estimate(fit.drag_area, 'm²', 4)} for {fit.mass:g} kg")
+        area = fit.drag_area if fit.adequate else type(fit.drag_area)(fit.drag_area.value)
+        lines.append(f"drag area C_D·S = {_estimate(area, 'm²', 4)} for {fit.mass:g} kg{needed}")
     wn, we = fit.wind_north, fit.wind_east
+    if not fit.adequate:
+        wn, we = type(wn)(wn.value), type(we)(we.value)
     speed = math.hypot(wn.value, we.value)
     origin = math.degrees(math.atan2(-we.value, -wn.value)) % 360.0
     lines.append(
         f"wind toward north {_estimate(wn, 'm/s', 2)}, toward east {_estimate(we, 'm/s', 2)} "
-        f"({speed:.2f} m/s from {origin:.0f}°)"
+        f"({speed:.2f} m/s from {origin:.0f}°){needed}"
     )
     r = fit.rms
     lines.append(
@@ -116,7 +128,8 @@ def fit_table(fit) -> list[str]:
         b = fit.banded
         lines.append(
             f"banded wind ({b.band_height:g}-m bands, C_D·S/m = {_estimate(b.drag_area_per_mass, 'm²/kg', 6)}, "
-            f"altitude RMS {b.rms['altitude']:.2f} m, vertical speed RMS {b.rms['vertical_speed']:.3f} m/s):"
+            f"altitude RMS {b.rms['altitude']:.2f} m, vertical speed RMS {b.rms['vertical_speed']:.3f} m/s)"
+            + (":" if b.adequate else f", a diagnostic, not a wind profile: {'; '.join(b.reasons)}:")
         )
         for h, n, e in zip(b.altitude, b.north, b.east, strict=True):
             lines.append(f"  {h:7.0f} m: toward north {_estimate(n, 'm/s', 2)}, toward east {_estimate(e, 'm/s', 2)}")
@@ -132,7 +145,9 @@ def fit_table(fit) -> list[str]:
         lines.append(
             f"held out {h.t_start:.1f} to {h.t_end:.1f} s ({h.points} fixes), predicted minus log: "
             f"altitude RMS {h.altitude['rms']:.2f} m (max {h.altitude['max']:.2f} m, {h.altitude['end']:+.2f} m at the end), "
-            f"vertical speed RMS {h.vertical_speed['rms']:.3f} m/s (max {h.vertical_speed['max']:.3f} m/s)"
+            f"vertical speed RMS {h.vertical_speed['rms']:.3f} m/s (max {h.vertical_speed['max']:.3f} m/s), "
+            f"position at the end {h.north['end']:+.1f} m north, {h.east['end']:+.1f} m east "
+            f"({h.horizontal['end']:.1f} m away)"
         )
     return lines
 

@@ -53,11 +53,10 @@ the standard errors are finite. Otherwise the status is
 
 Standard errors
 ---------------
-From the residuals and the sensitivities: the Gauss-Newton sandwich
-``A⁻¹ B A⁻¹·n/(n − p)`` with ``A = JᵀJ`` and ``B`` the Newey-West estimate of
-the scores' covariance with lags out to the residuals' correlation time,
-as the free-fall fit does (:mod:`paratrooper.run.fit`): GPS velocity errors
-and gusts are correlated over seconds. The glide ratio's by the delta
+From the residuals and the sensitivities: the Gauss-Newton sandwich with
+the prewhitened Newey-West estimate of the scores' long-run covariance,
+:func:`paratrooper.run.covariance.sandwich`, the one the free-fall fit
+uses: GPS velocity errors and gusts are correlated over seconds. The glide ratio's by the delta
 method, ``E·sqrt((σ_V/V)² + (σ_s/s)²)``, the two coming from different
 channels (horizontal and vertical velocities) taken as independent.
 
@@ -84,6 +83,7 @@ from paratrooper.errors import ParameterError
 from paratrooper.io.tracks import Track
 from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LOW, isa_density
 from paratrooper.physics.glide import SEA_LEVEL_DENSITY, GlideCanopy
+from paratrooper.run.covariance import sandwich, stderrs
 from paratrooper.run.fit import Estimate, FitError, FitResult
 
 #: Shortest canopy flight fitted [s] and fewest fixes.
@@ -209,8 +209,8 @@ class CanopyFlightFit:
     kept: np.ndarray = field(default_factory=lambda: np.empty(0, dtype=bool), repr=False)
 
     stderr_method = (
-        "residuals and sensitivities: Gauss-Newton sandwich with Newey-West lags over the residuals' "
-        "correlation time; glide ratio by the delta method"
+        "residuals and sensitivities: Gauss-Newton sandwich with the prewhitened Newey-West long-run covariance "
+        "of the scores (Andrews-Monahan); glide ratio by the delta method"
     )
 
     @property
@@ -375,7 +375,7 @@ def fit_canopy_flight(
     rms_h = float(np.sqrt(np.mean(r**2)))
     arc = heading_arc(vn[kept] - theta[0], ve[kept] - theta[1])
     cov, lags = _covariance(jac, r)
-    errors = _stderrs(cov, 3)
+    errors = stderrs(cov, 3)
     reason = ""
     if arc < MIN_ARC:
         reason = f"the headings cover {arc:.0f} degrees about the fitted wind, at least {MIN_ARC:g} are needed"
@@ -537,70 +537,12 @@ def _sink(vd: np.ndarray, f: np.ndarray) -> tuple[float, float | None, int]:
     s0 = float(vd @ f / (f @ f))
     r = vd - s0 * f
     cov, lags = _covariance(-f[:, None], r)
-    return s0, _stderrs(cov, 1)[0], lags
+    return s0, stderrs(cov, 1)[0], lags
 
 
 def _covariance(jac: np.ndarray, r: np.ndarray) -> tuple[np.ndarray | None, int]:
-    """Sandwich covariance ``A⁻¹ B A⁻¹·n/(n − p)`` of the least squares, and the Newey-West lags used.
-
-    ``B``, the long-run covariance of the scores ``s_i = r_i J_i``, is the
-    prewhitened Newey-West estimate of Andrews and Monahan [3]_: a VAR(1)
-    ``s_i = Φ s_{i−1} + e_i`` is fitted (its singular values held below 0.97),
-    the Bartlett-kernel estimate of the whitened ``e`` taken with Andrews'
-    automatic bandwidth [4]_ ``1.1447·(α n)^{1/3}``, ``α = 4ρ²/((1−ρ)²(1+ρ)²)``
-    from the whitened residuals' lag-one autocorrelation ``ρ``, and recoloured,
-    ``B = (I − Φ)⁻¹ Ω_e (I − Φ)⁻ᵀ``. Without the prewhitening the Bartlett
-    kernel, truncated where the autocorrelation fades, gave standard errors
-    1.5 times too small for GPS-like noise correlated over 1 s (measured with
-    the synthetic flights of the tests).
-
-    References
-    ----------
-    .. [3] Andrews, D. W. K., & Monahan, J. C. (1992). An improved
-       heteroskedasticity and autocorrelation consistent covariance matrix
-       estimator. *Econometrica*, 60(4), 953-966.
-    .. [4] Andrews, D. W. K. (1991). Heteroskedasticity and autocorrelation
-       consistent covariance matrix estimation. *Econometrica*, 59(3), 817-858.
-    """
-    n, p = jac.shape
-    a = jac.T @ jac
-    if n < p + 3 or np.linalg.cond(a) > 1e12:
-        return None, 0
-    scores = r[:, None] * jac
-    prev, cur = scores[:-1], scores[1:]
-    phi = np.linalg.lstsq(prev, cur, rcond=None)[0].T
-    u, sv, vt = np.linalg.svd(phi)
-    phi = u @ np.diag(np.minimum(sv, 0.97)) @ vt
-    e = cur - prev @ phi.T
-    lags = _bandwidth(e, r)
-    omega = e.T @ e
-    for lag in range(1, lags + 1):
-        weight = 1.0 - lag / (lags + 1.0)
-        s = e[lag:].T @ e[:-lag]
-        omega += weight * (s + s.T)
-    recolour = np.linalg.inv(np.eye(p) - phi)
-    b = recolour @ omega @ recolour.T * n / (n - 1)
-    inverse = np.linalg.inv(a)
-    return inverse @ b @ inverse * n / max(n - p, 1), lags
-
-
-def _bandwidth(e: np.ndarray, r: np.ndarray) -> int:
-    """Andrews' automatic Bartlett bandwidth from the whitened scores' lag-one autocorrelation."""
-    x = e @ np.ones(e.shape[1]) if e.shape[1] > 1 else e[:, 0]
-    x = x - x.mean()
-    var = float(x @ x)
-    if var <= 0 or x.size < 4:
-        return 0
-    rho = float(np.clip(x[1:] @ x[:-1] / var, -0.97, 0.97))
-    alpha = 4.0 * rho**2 / ((1.0 - rho) ** 2 * (1.0 + rho) ** 2)
-    return int(min(math.floor(1.1447 * (alpha * x.size) ** (1.0 / 3.0)), x.size // 4))
-
-
-def _stderrs(covariance: np.ndarray | None, p: int) -> list[float | None]:
-    if covariance is None:
-        return [None] * p
-    diag = np.diag(covariance)
-    return [float(math.sqrt(v)) if v >= 0 and math.isfinite(v) else None for v in diag]
+    """Sandwich covariance of the least squares with residuals `r` and Jacobian `jac` (:func:`~paratrooper.run.covariance.sandwich`), and its lags."""
+    return sandwich(jac.T @ jac, r[:, None] * jac)
 
 
 def _turn_rate(t: np.ndarray, dn: np.ndarray, de: np.ndarray, kept: np.ndarray) -> float | None:
@@ -645,7 +587,7 @@ def _fit_bands(
         if fitted is not None:
             r, jac = _residual(fitted, vn[sel], ve[sel], f[sel], band)
             cov, _ = _covariance(jac, r)
-            errors = _stderrs(cov, fitted.size)
+            errors = stderrs(cov, fitted.size)
             airspeed = Estimate(float(fitted[0]), errors[0])
             for k, b in enumerate(usable):
                 estimates[b] = (

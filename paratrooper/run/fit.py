@@ -9,9 +9,10 @@ at the start of the segment is estimated with them (its variables are free
 at the first time point), since the first fix is as noisy as any other. The
 equations are :func:`paratrooper.model.equations.declare_motion` per unit
 mass with the vector drag law, the drag coefficient ``½·ρ(y)·k`` with the
-ISA density at the fitted altitude: the ICAO troposphere's law itself where
-the free fall stays below 11 km (:func:`troposphere_density`), a GEKKO cubic
-spline through :func:`paratrooper.physics.atmosphere.density_table` above.
+ISA density at the fitted altitude, the package's standard atmosphere
+(:class:`paratrooper.physics.atmosphere.StandardAtmosphere`): the closed form
+of its lowest layer where the free fall stays below 11 km, a GEKKO cubic
+spline above.
 
 Three fits share that model:
 
@@ -61,7 +62,7 @@ import threading
 import time as _time
 from collections.abc import Iterator, Sequence
 from concurrent.futures import Executor, Future, ThreadPoolExecutor
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -71,9 +72,10 @@ from paratrooper.errors import SolveError
 from paratrooper.io.files import json_text, write_output
 from paratrooper.io.tracks import Track
 from paratrooper.jump import Jump
-from paratrooper.model.build import _OPEN, SPLINE_SPACING
+from paratrooper.model.build import _OPEN
 from paratrooper.model.equations import declare_motion
-from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LOW, density_table, isa_density
+from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LOW, StandardAtmosphere, isa_density
+from paratrooper.run.covariance import sandwich, stderrs
 
 #: Shortest free fall that is fitted [s]: the drag shows only once the speed has grown.
 MIN_DURATION = 10.0
@@ -109,6 +111,38 @@ TOLERANCE = 1e-8
 
 #: Threads of a fit by default: this one, the banded wind's, and one for the sensitivities and the holdout.
 WORKERS = 3
+
+#: Relative step of the drag's change between the halves of the free fall in its sensitivity [-].
+SPLIT_STEP = 1e-3
+
+# -- when the model does not describe the free fall (see :func:`adequacy`) ---------------------------
+#: Residual RMS of the altitude or of the vertical speed, each fix's residual over the accuracy the
+#: logger states for it (vAcc; sAcc/√3), above which the model does not describe the fall. A model
+#: that holds leaves residuals of the order of the accuracy (a ratio about 1, more where the receiver is
+#: optimistic or the jumper bobs in the air: 1.6 to 9 measured on belly free falls); ten times is an
+#: order of magnitude beyond the logger, metres-to-tens-of-metres of missing physics.
+MAX_ACCURACY_RATIO = 10.0
+#: Longest correlation time of the standardized residuals [s] (their mean autocorrelation falls below
+#: 1/e): GPS errors decorrelate within seconds (3 to 9 s measured on every shared log), a free fall's
+#: own time constant ``v_t/g`` is 5 to 6 s, so residuals that stay alike for tens of seconds are the
+#: model's, not the logger's.
+MAX_CORRELATION_TIME = 20.0
+#: Largest plausible wind [m/s]: 40 m/s (78 kn) is a jet-stream core's speed; jumps are not made in
+#: it, and a fit that needs it is explaining the jumper's own horizontal flight as wind.
+MAX_WIND = 40.0
+#: Largest change of the drag between the two halves of the free fall, in its standard errors: beyond
+#: three the body position (or the canopy's pilot chute) changed the drag, and one drag is not the jump's.
+MAX_DRAG_CHANGE = 3.0
+#: Largest glide ratio of the free fall relative to the fitted wind [-] (median over the fixes after
+#: two time constants from the exit, when the throw from the aircraft has died away). The model has
+#: drag and no lift: relative to the air a belly or freefly body drifts a few m/s against a fall of 50
+#: (0.03 to 0.07 measured), while a tracking body glides at about 0.5 to 1 and a wingsuit at 2 to 3.
+MAX_GLIDE_RATIO = 0.3
+#: Largest vertical shear of the wind between neighbouring bands of the banded wind [1/s], beyond two
+#: standard errors of the difference: moderate clear-air turbulence is forecast from 6 kn per 1000 ft
+#: (0.01 1/s); twice that over hundreds of metres is rare outside jet-stream fronts, and band values
+#: that jump further are the jumper's own motion read as wind.
+MAX_SHEAR = 0.02
 
 #: Measured channels, with their model variable and the column of a Track.
 CHANNELS: tuple[str, ...] = ("north", "east", "altitude", "vel_north", "vel_east", "vel_down")
@@ -164,6 +198,8 @@ class BandedWind:
     drag_area_per_mass: Estimate
     rms: dict[str, float]
     band_height: float
+    adequate: bool = True
+    reasons: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -183,8 +219,11 @@ class VaryingDrag:
 class Holdout:
     """The fitted model's prediction of the held-out end of the free fall, against the log.
 
-    Errors are predicted minus measured: ``altitude`` [m] and ``vertical_speed`` [m/s]
-    each as ``{"rms", "max", "end"}`` (``max`` the largest magnitude, ``end`` at the last fix).
+    Errors are predicted minus measured: ``altitude`` [m] and ``vertical_speed`` [m/s],
+    the position toward ``north`` and ``east`` [m] and the ``horizontal`` distance
+    between the predicted and the logged position [m], each as ``{"rms", "max", "end"}``
+    (``max`` the largest magnitude, ``end`` at the last fix: for ``horizontal`` the miss
+    of the held-out part's end point).
     """
 
     t_start: float
@@ -194,6 +233,9 @@ class Holdout:
     vertical_speed: dict[str, float]
     predicted: Series
     measured: Series
+    north: dict[str, float] = field(default_factory=dict)
+    east: dict[str, float] = field(default_factory=dict)
+    horizontal: dict[str, float] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -226,6 +268,14 @@ class FitResult:
         The other fits, when asked for.
     elapsed : float
         Wall time of the whole fit [s].
+    adequate : bool
+        Whether the model describes the free fall (:func:`adequacy`). When it
+        does not, the drag and the wind are what the model needed to come
+        close to the log, not estimates of the jumper's drag or of the wind.
+    reasons : tuple of str
+        Why it does not, one sentence each (empty when adequate).
+    checks : dict of str to float or None
+        The measured quantities the adequacy is judged on (see :func:`adequacy`).
     """
 
     segment: tuple[float, float]
@@ -246,11 +296,19 @@ class FitResult:
     varying: VaryingDrag | None = None
     holdout: Holdout | None = None
     elapsed: float = 0.0
+    adequate: bool = True
+    reasons: tuple[str, ...] = ()
+    checks: dict[str, float | None] = field(default_factory=dict)
 
     stderr_method = (
-        "residuals and sensitivities: Gauss-Newton sandwich with Newey-West lags over the residuals' "
-        "correlation time; sensitivities by forward differences of GEKKO simulations"
+        "residuals and sensitivities: Gauss-Newton sandwich with the prewhitened Newey-West long-run covariance "
+        "of the scores (Andrews-Monahan); sensitivities by forward differences of GEKKO simulations"
     )
+
+    @property
+    def meaning(self) -> str:
+        """``"estimates"``, or ``"what the model needed"`` when the model does not describe the fall."""
+        return "estimates" if self.adequate else "what the model needed"
 
     @property
     def residuals(self) -> dict[str, np.ndarray]:
@@ -264,6 +322,10 @@ class FitResult:
             return None if e is None else {"value": e.value, "stderr": e.stderr}
 
         out: dict[str, Any] = {
+            "adequate": self.adequate,
+            "reasons": list(self.reasons),
+            "meaning": self.meaning,
+            "checks": dict(self.checks),
             "segment": {"t_start": self.segment[0], "t_end": self.segment[1]},
             "points": self.points,
             "drag_area_per_mass": est(self.drag_area_per_mass),
@@ -296,6 +358,8 @@ class FitResult:
                 "drag_area_per_mass": est(b.drag_area_per_mass),
                 "rms": dict(b.rms),
                 "band_height": b.band_height,
+                "adequate": b.adequate,
+                "reasons": list(b.reasons),
             }
         )
         v = self.varying
@@ -321,6 +385,9 @@ class FitResult:
                 "points": h.points,
                 "altitude_error": dict(h.altitude),
                 "vertical_speed_error": dict(h.vertical_speed),
+                "north_error": dict(h.north),
+                "east_error": dict(h.east),
+                "horizontal_error": dict(h.horizontal),
             }
         )
         if series:
@@ -341,6 +408,163 @@ class FitResult:
 def segment(exit_t: float, deploy_t: float) -> tuple[float, float]:
     """The fitted free fall: from the exit to :data:`DEPLOY_MARGIN` before the deploy [s]."""
     return exit_t, deploy_t - DEPLOY_MARGIN
+
+
+# -- whether the model describes the free fall --------------------------------------------------------
+
+
+def adequacy(checks: dict[str, float | None]) -> tuple[str, ...]:
+    """Why the model does not describe a free fall, one sentence each; empty when it does.
+
+    Parameters
+    ----------
+    checks : dict of str to float or None
+        :attr:`FitResult.checks`: ``altitude_accuracy_ratio`` and
+        ``vertical_speed_accuracy_ratio`` (RMS of each fix's residual over the
+        logger's stated accuracy) [-], ``correlation_time`` [s], ``wind_speed``
+        [m/s], ``drag_change`` and ``drag_change_stderr`` (the relative change
+        of the drag between the halves of the fall) [-], ``glide_ratio`` [-].
+        A None (not computed) is not judged.
+
+    Returns
+    -------
+    tuple of str
+        One reason per test failed, with its threshold: :data:`MAX_ACCURACY_RATIO`,
+        :data:`MAX_CORRELATION_TIME`, :data:`MAX_WIND`, :data:`MAX_DRAG_CHANGE`,
+        :data:`MAX_GLIDE_RATIO`.
+    """
+    reasons = []
+    for key, what, column in (
+        ("altitude_accuracy_ratio", "altitude", "vAcc"),
+        ("vertical_speed_accuracy_ratio", "vertical speed", "sAcc"),
+    ):
+        ratio = checks.get(key)
+        if ratio is not None and ratio > MAX_ACCURACY_RATIO:
+            reasons.append(
+                f"the {what} residuals are {ratio:.1f} times the accuracy the logger states ({column}), "
+                f"more than {MAX_ACCURACY_RATIO:g}"
+            )
+    corr = checks.get("correlation_time")
+    if corr is not None and corr > MAX_CORRELATION_TIME:
+        reasons.append(
+            f"the residuals stay correlated over {corr:.0f} s, more than {MAX_CORRELATION_TIME:g} s: "
+            "the misfit is the model's, not the logger's"
+        )
+    wind = checks.get("wind_speed")
+    if wind is not None and wind > MAX_WIND:
+        reasons.append(
+            f"the fitted wind is {wind:.1f} m/s, more than {MAX_WIND:g} m/s: the jumper's own horizontal flight read as wind"
+        )
+    change, err = checks.get("drag_change"), checks.get("drag_change_stderr")
+    if change is not None and err is not None and err > 0 and abs(change) > MAX_DRAG_CHANGE * err:
+        reasons.append(
+            f"the drag changes by {100.0 * change:+.1f} ± {100.0 * err:.1f} % between the halves of the free fall, "
+            f"{abs(change) / err:.1f} standard errors (at most {MAX_DRAG_CHANGE:g}): the body position changed"
+        )
+    glide = checks.get("glide_ratio")
+    if glide is not None and glide > MAX_GLIDE_RATIO:
+        reasons.append(
+            f"the free fall glides at {glide:.2f} horizontally for 1 down through the air (at most "
+            f"{MAX_GLIDE_RATIO:g}): a tracking or wingsuit flight, whose lift the model has not got"
+        )
+    return tuple(reasons)
+
+
+def _checks(
+    data: _Data,
+    residual: dict[str, np.ndarray],
+    theta: np.ndarray,
+    jacobian: dict[str, np.ndarray] | None,
+    gravity: float,
+) -> dict[str, float | None]:
+    """The quantities :func:`adequacy` judges, from the constant fit (``theta``, its residuals and sensitivities)."""
+
+    def ratio(channel: str) -> float:
+        return float(np.sqrt(np.mean((residual[channel] / data.accuracy[channel]) ** 2)))
+
+    change, change_err = _drag_change(data, residual, jacobian, theta.size) if jacobian is not None else (None, None)
+    return {
+        "altitude_accuracy_ratio": ratio("altitude"),
+        "vertical_speed_accuracy_ratio": ratio("vel_down"),
+        "correlation_time": _correlation_time(data, residual),
+        "wind_speed": float(math.hypot(theta[1], theta[2])),
+        "drag_change": change,
+        "drag_change_stderr": change_err,
+        "glide_ratio": _glide_ratio(data, float(theta[1]), float(theta[2]), gravity),
+    }
+
+
+def _correlation_time(data: _Data, residual: dict[str, np.ndarray]) -> float:
+    """Lag at which the standardized residuals' mean autocorrelation first falls below 1/e [s]."""
+    e = np.array([residual[c] / data.sigma[c] for c in CHANNELS])
+    e = e - e.mean(axis=1, keepdims=True)
+    var = np.maximum(np.sum(e * e, axis=1), 1e-300)
+    step = float(np.median(np.diff(data.tau)))
+    n = e.shape[1]
+    for lag in range(1, n // 2):
+        if np.mean(np.sum(e[:, lag:] * e[:, :-lag], axis=1) / var) < 1.0 / math.e:
+            return lag * step
+    return (n // 2) * step
+
+
+def _glide_ratio(data: _Data, wind_north: float, wind_east: float, gravity: float) -> float | None:
+    """Median horizontal over vertical speed relative to the wind, after two time constants ``v/g`` from the start."""
+    vd = data.values["vel_down"]
+    settled = data.tau >= 2.0 * float(np.max(vd)) / gravity
+    if np.count_nonzero(settled & (vd > 1.0)) < 5:
+        return None
+    keep = settled & (vd > 1.0)
+    air = np.hypot(data.values["vel_north"][keep] - wind_north, data.values["vel_east"][keep] - wind_east)
+    return float(np.median(air / vd[keep]))
+
+
+def _drag_change(
+    data: _Data, residual: dict[str, np.ndarray], jacobian: dict[str, np.ndarray], p: int
+) -> tuple[float | None, float | None]:
+    """The relative change ``δ`` of the drag from the middle of the fall on, and its standard error.
+
+    One Gauss-Newton step from the constant fit's optimum with the sensitivity
+    to ``δ`` (:func:`_jacobian` with ``split``) as one more column: at the
+    optimum the other parameters' gradient is zero, so the step is the
+    linearised least-squares estimate of ``δ`` with everything else refitted
+    with it. Its standard error is the sandwich of ``δ`` alone with the other
+    parameters partialled out (Frisch-Waugh-Lovell): the efficient score
+    ``s_δ − A_δθ A_θθ⁻¹ s_θ`` of each fix and the Schur complement
+    ``A_δδ − A_δθ A_θθ⁻¹ A_θδ`` into :func:`~paratrooper.run.covariance.sandwich`,
+    the same number as the full sandwich's for any kernel applied alike, but
+    its prewhitening is then of one series, not of ten nearly collinear ones.
+    """
+    a, scores = _normal_terms(jacobian, residual, data.sigma, p + 1)
+    try:
+        projection = np.linalg.solve(a[:p, :p], a[:p, p])
+    except np.linalg.LinAlgError:
+        return None, None
+    efficient = scores[:, p] - scores[:, :p] @ projection
+    schur = float(a[p, p] - a[:p, p] @ projection)
+    if not schur > 0:
+        return None, None
+    covariance, _ = sandwich(np.array([[schur]]), efficient[:, None])
+    return float(-efficient.sum() / schur), stderrs(covariance, 1)[0]
+
+
+def _banded_reasons(knots: Sequence[float], north: Sequence[Estimate], east: Sequence[Estimate]) -> tuple[str, ...]:
+    """Why a banded wind is not a wind profile: a band above :data:`MAX_WIND`, or shear beyond :data:`MAX_SHEAR`."""
+    reasons = []
+    fastest = max(math.hypot(n.value, e.value) for n, e in zip(north, east, strict=True))
+    if fastest > MAX_WIND:
+        reasons.append(f"a band's wind is {fastest:.1f} m/s, more than {MAX_WIND:g} m/s")
+    worst = 0.0
+    for i in range(len(knots) - 1):
+        dz = knots[i + 1] - knots[i]
+        for a, b in ((north[i], north[i + 1]), (east[i], east[i + 1])):
+            err = math.hypot(a.stderr or 0.0, b.stderr or 0.0)
+            worst = max(worst, (abs(b.value - a.value) - 2.0 * err) / dz)
+    if worst > MAX_SHEAR:
+        reasons.append(
+            f"neighbouring bands differ by {worst:.3f} m/s per metre beyond two standard errors, more than the "
+            f"{MAX_SHEAR:g} 1/s winds aloft shear by: the jumper's own motion read as wind"
+        )
+    return tuple(reasons)
 
 
 # -- the fit ------------------------------------------------------------------------------------------
@@ -408,6 +632,7 @@ class _Data:
     values: dict[str, np.ndarray]
     sigma: dict[str, float]
     origin: dict[str, float]
+    accuracy: dict[str, np.ndarray] = field(default_factory=dict)
 
     def series(self, values: dict[str, np.ndarray] | None = None, t: np.ndarray | None = None) -> Series:
         """`values` (default the fixes), positions relative to the segment's first fix, as a Series on the log's axes."""
@@ -513,7 +738,7 @@ def fit_freefall(
                 theta = np.array(
                     [const["k"], const["wind_north"], const["wind_east"], *(const["initial"][c] for c in CHANNELS)]
                 )
-                jacobian_job = pool.submit(_jacobian, data, theta, (), setup) if stderr else None
+                jacobian_job = pool.submit(_jacobian, data, theta, (), setup, True) if stderr else None
                 held_job = (
                     pool.submit(_predict, track, data, theta, const["model"], t_end, setup) if holdout > 0 else None
                 )
@@ -529,10 +754,21 @@ def fit_freefall(
     residual = {c: const["model"][c] - data.values[c] for c in CHANNELS}
     covariance, lags = (None, 0)
     if jacobian is not None:
-        covariance, lags = _covariance(jacobian, residual, data.sigma)
-    errors = _stderrs(covariance, theta.size)
+        covariance, lags = _covariance(jacobian, residual, data.sigma, theta.size)
+    errors = stderrs(covariance, theta.size)
     k = Estimate(float(theta[0]), errors[0])
+    checks = _checks(data, residual, theta, jacobian, gravity)
+    reasons = adequacy(checks)
+    if banded_fit is not None:
+        banded_fit = replace(
+            banded_fit,
+            adequate=not (reasons or banded_fit.reasons),
+            reasons=(("the constant fit does not describe the free fall",) if reasons else ()) + banded_fit.reasons,
+        )
     return FitResult(
+        adequate=not reasons,
+        reasons=reasons,
+        checks=checks,
         segment=(float(data.t0 + data.tau[0]), float(data.t0 + data.tau[-1])),
         points=int(data.tau.size),
         drag_area_per_mass=k,
@@ -590,7 +826,24 @@ def _data(track: Track, t_start: float, t_end: float) -> _Data:
     origin = {"north": float(values["north"][0]), "east": float(values["east"][0])}
     values["north"] = values["north"] - origin["north"]
     values["east"] = values["east"] - origin["east"]
-    return _Data(t0=float(part.t[0]), tau=part.t - part.t[0], values=values, sigma=_sigma(part), origin=origin)
+    sigma = _sigma(part)
+    return _Data(
+        t0=float(part.t[0]),
+        tau=part.t - part.t[0],
+        values=values,
+        sigma=sigma,
+        origin=origin,
+        accuracy={
+            "altitude": _accuracy(part.v_acc, 1.0, sigma["altitude"], 0.3),
+            "vel_down": _accuracy(part.s_acc, math.sqrt(3.0), sigma["vel_down"], 0.05),
+        },
+    )
+
+
+def _accuracy(stated: np.ndarray, share: float, default: float, floor: float) -> np.ndarray:
+    """Each fix's stated accuracy of one axis (`stated` over `share`, at least `floor`), `default` where none is stated."""
+    values = np.asarray(stated, dtype=float) / share
+    return np.where(np.isfinite(values), np.maximum(values, floor), default)
 
 
 def _sigma(part: Track) -> dict[str, float]:
@@ -692,52 +945,15 @@ class _Model:
             raise SolveError(" ".join(f"{what}: {why}".split())[:MESSAGE_LENGTH])
 
 
-def troposphere_density(altitude: Any) -> Any:
-    """ICAO standard density in the troposphere at geometric `altitude` [m] (numbers, arrays or GEKKO expressions) [kg/m³].
-
-    Notes
-    -----
-    With the geopotential height ``H = r₀·h/(r₀ + h)`` and ``T = T₀ − L·H``,
-
-    .. math:: \\rho = \\rho_0\\,(1 - L H / T_0)^{g_0/(R L) - 1},
-
-    ``T₀ = 288.15 K``, ``L = 0.0065 K/m``, ``ρ₀ = p₀/(R·T₀)`` with
-    ``p₀ = 101 325 Pa``, ``g₀ = 9.80665 m/s²``, ``R = 287.05287 J/(kg·K)``,
-    ``r₀ = 6 356 766 m``, valid from −5 km to 11 km geopotential height [1]_.
-    It agrees with the ambiance package's ISA within 3e-7 of the density
-    (measured from −5 km to 11 km).
-
-    References
-    ----------
-    .. [1] ICAO (1993). *Manual of the ICAO Standard Atmosphere*, Doc 7488/3,
-       sections 2 and 3.
-    """
-    height = _EARTH_RADIUS * altitude / (_EARTH_RADIUS + altitude)
-    return _RHO0 * (1.0 - _LAPSE * height / _T0) ** _EXPONENT
-
-
-_EARTH_RADIUS, _T0, _LAPSE, _G0, _R = 6356766.0, 288.15, 0.0065, 9.80665, 287.05287
-_RHO0 = 101325.0 / (_R * _T0)
-_EXPONENT = _G0 / (_R * _LAPSE) - 1.0
-#: Highest geometric altitude of the troposphere, 11 km geopotential [m].
-TROPOPAUSE = _EARTH_RADIUS * 11000.0 / (_EARTH_RADIUS - 11000.0)
-
-
-def _motion(m: Any, states: dict[str, Any], k: Any, wind: tuple[Any, Any], setup: _Setup, guess: Any) -> None:
+def _motion(m: Any, states: dict[str, Any], k: Any, wind: tuple[Any, Any], setup: _Setup) -> None:
     """The package's equations of motion per unit mass, with ``c = ½·ρ(y)·k`` (ISA density at the altitude).
 
-    `guess` is the altitude at each time point, or at the first [m], for the density's starting values.
+    The density is the package's standard atmosphere on the model
+    (:meth:`~paratrooper.physics.atmosphere.StandardAtmosphere.declare`): the
+    closed form of the one ICAO layer a free fall below 11 km stays in, a
+    cubic spline over the fall's altitudes otherwise.
     """
-    if setup.heights[1] <= TROPOPAUSE:
-        # the law itself, an intermediate: the spline's object, read again at every
-        # collocation node, cost APMonitor 0.2 s a solve and the solver a variable per node
-        rho = m.Intermediate(troposphere_density(states["altitude"]))
-    else:
-        altitudes, densities = density_table(setup.heights[0], setup.heights[1], SPLINE_SPACING)
-        # the density starts at the ISA value of the logged altitudes: a constant start put
-        # the spline's equations 0.3 kg/m³ off at the bottom of a free fall
-        rho = m.Var(value=np.interp(np.asarray(guess, dtype=float), altitudes, densities))
-        m.cspline(states["altitude"], rho, altitudes, densities, bound_x=False)
+    rho = StandardAtmosphere().declare(m, states["altitude"], span=setup.heights)
     declare_motion(
         m,
         x=states["north"],
@@ -813,8 +1029,7 @@ class _Estimator:
             step = float(np.median(np.diff(data.tau)))
             self.r.MV_STEP_HOR = max(1, round(MOVE_INTERVAL / step))
             self.wind = [_fv(m, guess["wind_north"]), _fv(m, guess["wind_east"])]
-            altitude = data.values["altitude"]
-            _motion(m, self.states, guess["k"] * self.q * self.r, (self.wind[0], self.wind[1]), setup, altitude)
+            _motion(m, self.states, guess["k"] * self.q * self.r, (self.wind[0], self.wind[1]), setup)
         except BaseException:
             self._model.__exit__()
             raise
@@ -901,7 +1116,7 @@ def _fit_banded(data: _Data, const: dict[str, Any], knots: Sequence[float], setu
         north = [_fv(m, const["wind_north"]) for _ in knots]
         east = [_fv(m, const["wind_east"]) for _ in knots]
         wind = _band_wind(m, _band_weights(data.values["altitude"], knots), north, east)
-        _motion(m, states, const["k"] * q, wind, setup, data.values["altitude"])
+        _motion(m, states, const["k"] * q, wind, setup)
         _Model.solve(m, "fit of constant drag and banded wind", setup)
         model = _model_values(states)
         return {
@@ -923,14 +1138,19 @@ def _banded_result(data: _Data, banded: dict[str, Any], band_height: float, setu
     errors: list[float | None] = [None] * theta.size
     if stderr:
         covariance, _ = _covariance(_jacobian(data, theta, knots, setup), residual, data.sigma)
-        errors = _stderrs(covariance, theta.size)
+        errors = stderrs(covariance, theta.size)
+    north = tuple(Estimate(float(theta[1 + i]), errors[1 + i]) for i in range(n))
+    east = tuple(Estimate(float(theta[1 + n + i]), errors[1 + n + i]) for i in range(n))
+    reasons = _banded_reasons(knots, north, east)
     return BandedWind(
         altitude=tuple(knots),
-        north=tuple(Estimate(float(theta[1 + i]), errors[1 + i]) for i in range(n)),
-        east=tuple(Estimate(float(theta[1 + n + i]), errors[1 + n + i]) for i in range(n)),
+        north=north,
+        east=east,
         drag_area_per_mass=Estimate(float(theta[0]), errors[0]),
         rms=_rms(residual),
         band_height=band_height,
+        adequate=not reasons,
+        reasons=reasons,
     )
 
 
@@ -977,19 +1197,26 @@ def _band_wind(m: Any, weights: np.ndarray, north: Sequence[Any], east: Sequence
 
 
 def _simulate(
-    tau: np.ndarray, thetas: Sequence[np.ndarray], weights: np.ndarray | None, setup: _Setup
+    tau: np.ndarray,
+    thetas: Sequence[np.ndarray],
+    weights: np.ndarray | None,
+    setup: _Setup,
+    factors: Sequence[np.ndarray | None] | None = None,
 ) -> list[dict[str, np.ndarray]]:
     """Simulate each parameter vector (one model, independent copies; IMODE 7) at times `tau`.
 
     A vector is ``[k, wind..., north₀, east₀, altitude₀, vel_north₀, vel_east₀, vel_down₀]``,
     the wind being ``(north, east)`` or, with band `weights` (:func:`_band_weights` at
-    `tau`), the north values then the east values at the band centres.
+    `tau`), the north values then the east values at the band centres. A copy's
+    `factors` entry, if any, multiplies its ``k`` at each time of `tau` (held over the
+    interval that ends there).
     """
     nw = 2 if weights is None else 2 * weights.shape[0]
     with _Model() as m:
         m.time = tau
         copies = []
-        for theta in thetas:
+        for i, theta in enumerate(thetas):
+            factor = None if factors is None else factors[i]
             start = theta[1 + nw :]
             states = {}
             for c, value in zip(CHANNELS, start, strict=True):
@@ -1002,7 +1229,8 @@ def _simulate(
                 )
             else:
                 wind = (float(theta[1]), float(theta[2]))
-            _motion(m, states, float(theta[0]), wind, setup, float(start[2]))
+            k = float(theta[0]) if factor is None else float(theta[0]) * m.Param(value=factor)
+            _motion(m, states, k, wind, setup)
             copies.append(states)
         m.options.IMODE = 7
         m.options.NODES = NODES
@@ -1024,8 +1252,15 @@ def _steps(theta: np.ndarray, nw: int) -> np.ndarray:
     return np.concatenate([[1e-3 * abs(theta[0])], np.full(nw, 1e-2), np.full(3, 1e-2), np.full(3, 1e-3)])
 
 
-def _jacobian(data: _Data, theta: np.ndarray, knots: Sequence[float], setup: _Setup) -> dict[str, np.ndarray]:
+def _jacobian(
+    data: _Data, theta: np.ndarray, knots: Sequence[float], setup: _Setup, split: bool = False
+) -> dict[str, np.ndarray]:
     """d(model channel)/d(theta) at the fixes, by forward differences on a grid of at most 1 s.
+
+    With `split`, one more column: the sensitivity to a relative change ``δ`` of
+    the drag from the grid node at the middle of the segment on (``k·(1 + δ)``
+    in the second half), for :func:`_drag_change`; ``jac["split"]`` is that
+    node's time [s from the segment's start].
 
     Forward differences are within about 0.1 % of central ones here (measured
     on a 60-s free fall), well inside what a standard error needs, for half
@@ -1047,57 +1282,49 @@ def _jacobian(data: _Data, theta: np.ndarray, knots: Sequence[float], setup: _Se
     weights = None
     if knots:
         weights = _band_weights(np.interp(grid, data.tau, data.values["altitude"]), knots)
-    runs = _simulate(grid, thetas, weights, setup)
-    jac = {}
+    factors: list[np.ndarray | None] = [None] * len(thetas)
+    steps = list(h)
+    if split:
+        middle = int(np.searchsorted(grid, 0.5 * grid[-1]))
+        # a Param holds its value over the interval ending at its node: 1 + δ after the middle node
+        factors.append(np.where(np.arange(grid.size) > middle, 1.0 + SPLIT_STEP, 1.0))
+        thetas.append(theta)
+        steps.append(SPLIT_STEP)
+    runs = _simulate(grid, thetas, weights, setup, factors)
+    jac: dict[str, np.ndarray] = {}
     for c in CHANNELS:
-        columns = [(runs[1 + i][c] - runs[0][c]) / h[i] for i in range(theta.size)]
+        columns = [(runs[1 + i][c] - runs[0][c]) / steps[i] for i in range(len(steps))]
         jac[c] = np.column_stack([np.interp(data.tau, grid, col) for col in columns])
+    if split:
+        jac["split"] = np.array(grid[middle])
     return jac
 
 
 def _covariance(
-    jacobian: dict[str, np.ndarray], residual: dict[str, np.ndarray], sigma: dict[str, float]
+    jacobian: dict[str, np.ndarray], residual: dict[str, np.ndarray], sigma: dict[str, float], p: int | None = None
 ) -> tuple[np.ndarray | None, int]:
-    """Sandwich covariance with Newey-West lags over the residuals' correlation time, and the lags."""
-    n, p = jacobian[CHANNELS[0]].shape
+    """The sandwich covariance of the first `p` columns (default all) of `jacobian`, and its lags.
+
+    ``A = Σ_c J_cᵀ J_c/σ_c²`` and the scores ``Σ_c J_c r_c/σ_c²`` over the channels,
+    into :func:`paratrooper.run.covariance.sandwich`.
+    """
+    a, scores = _normal_terms(jacobian, residual, sigma, p)
+    return sandwich(a, scores)
+
+
+def _normal_terms(
+    jacobian: dict[str, np.ndarray], residual: dict[str, np.ndarray], sigma: dict[str, float], p: int | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """``A = Σ_c J_cᵀ J_c/σ_c²`` and the scores of each fix ``Σ_c J_c r_c/σ_c²`` (n, p)."""
+    n, columns = jacobian[CHANNELS[0]].shape
+    p = columns if p is None else p
     a = np.zeros((p, p))
     scores = np.zeros((n, p))
-    standardized = []
     for c in CHANNELS:
-        j, w = jacobian[c], 1.0 / sigma[c] ** 2
+        j, w = jacobian[c][:, :p], 1.0 / sigma[c] ** 2
         a += w * j.T @ j
         scores += (w * residual[c])[:, None] * j
-        standardized.append(residual[c] / sigma[c])
-    lags = _correlation_lags(np.array(standardized))
-    b = scores.T @ scores
-    for lag in range(1, lags + 1):
-        weight = 1.0 - lag / (lags + 1.0)
-        s = scores[lag:].T @ scores[:-lag]
-        b += weight * (s + s.T)
-    try:
-        inverse = np.linalg.inv(a)
-    except np.linalg.LinAlgError:
-        return None, lags
-    return inverse @ b @ inverse * n / max(n - p, 1), lags
-
-
-def _correlation_lags(standardized: np.ndarray) -> int:
-    """Lags until the residuals' mean autocorrelation first falls below 0.1 (at most a quarter of them)."""
-    e = standardized - standardized.mean(axis=1, keepdims=True)
-    n = e.shape[1]
-    var = np.sum(e * e, axis=1)
-    for lag in range(1, n // 4):
-        rho = np.mean(np.sum(e[:, lag:] * e[:, :-lag], axis=1) / var)
-        if rho < 0.1:
-            return lag - 1
-    return n // 4
-
-
-def _stderrs(covariance: np.ndarray | None, p: int) -> list[float | None]:
-    if covariance is None:
-        return [None] * p
-    diag = np.diag(covariance)
-    return [float(math.sqrt(v)) if v >= 0 and math.isfinite(v) else None for v in diag]
+    return a, scores
 
 
 # -- the other fits -----------------------------------------------------------------------------------
@@ -1124,11 +1351,17 @@ def _predict(
     predicted = data.series({c: run[c][1:] for c in CHANNELS}, held.t)
     measured = Series(held.t, *(np.asarray(getattr(held, c), dtype=float) for c in CHANNELS))
 
-    def errors(name: str) -> dict[str, float]:
-        e = predicted.channel(name) - measured.channel(name)
+    def summary(e: np.ndarray) -> dict[str, float]:
         return {"rms": float(np.sqrt(np.mean(e**2))), "max": float(np.max(np.abs(e))), "end": float(e[-1])}
 
+    def errors(name: str) -> dict[str, float]:
+        return summary(predicted.channel(name) - measured.channel(name))
+
+    miss = np.hypot(predicted.north - measured.north, predicted.east - measured.east)
     return Holdout(
+        north=errors("north"),
+        east=errors("east"),
+        horizontal=summary(miss),
         t_start=float(held.t[0]),
         t_end=float(held.t[-1]),
         points=int(held.t.size),
