@@ -10,16 +10,22 @@ from typing import Any, TextIO
 from paratrooper.cli.options import _number
 
 
-def add_log_parser(sub: Any, name: str, help: str, description: str) -> argparse.ArgumentParser:
-    """A subcommand that reads a log: the parser, with the log and how its fixes are read."""
+def add_log_parser(
+    sub: Any, name: str, help: str, description: str, several: bool = False
+) -> argparse.ArgumentParser:
+    """A subcommand that reads a log (or, with `several`, logs and folders of logs): the parser, with how fixes are read."""
     parser = sub.add_parser(name, help=help, description=description)
-    add_log_options(parser)
+    add_log_options(parser, several)
     return parser
 
 
-def add_log_options(parser: argparse.ArgumentParser) -> None:
-    """The log and how its fixes are read."""
-    parser.add_argument("log", type=Path, metavar="LOG", help="FlySight 1 CSV, FlySight 2 TRACK.CSV or plain CSV log")
+def add_log_options(parser: argparse.ArgumentParser, several: bool = False) -> None:
+    """The log (or logs) and how its fixes are read."""
+    what = "FlySight 1 CSV, FlySight 2 TRACK.CSV or plain CSV log"
+    if several:
+        parser.add_argument("log", type=Path, nargs="+", metavar="LOG", help=f"{what}s, or folders of them")
+    else:
+        parser.add_argument("log", type=Path, metavar="LOG", help=what)
     read = parser.add_argument_group("reading the log")
     read.add_argument("--no-sensor", action="store_true", help="do not read a FlySight 2 SENSOR.CSV beside the log")
     read.add_argument(

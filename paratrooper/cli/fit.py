@@ -24,6 +24,7 @@ def add_parser(sub: Any) -> None:
     parser = _logs.add_log_parser(
         sub,
         "fit",
+        several=True,
         help="fit drag area and wind to the free fall of a logged jump (GEKKO estimation)",
         description="Find the free fall of a GPS log and fit the jumper's drag area per unit mass C_D*S/m and the "
         "wind with GEKKO (IMODE 5), the state at exit estimated with them; also a wind per altitude band and a "
@@ -158,11 +159,16 @@ FIGURES = ("fit_altitude", "fit_speed", "fit_residuals", "fit_drag")
 
 def run(args: argparse.Namespace) -> int:
     """Run ``paratrooper fit``: 0 done, 1 no jump, nothing to fit or a failed solve, 2 bad input (ParameterError)."""
-    from paratrooper.run.fit import FitError, fit_freefall, segment
     from paratrooper.validation import check_limited, check_number, check_whole
 
+    logs = _log_files(args.log)
+    inputs = {f"LOG {i + 1}" if len(logs) > 1 else "LOG": path for i, path in enumerate(logs)}
     outputs = {"--json": args.json, "--scenario-out": args.scenario_out}
-    targets = check_output_paths(outputs, {"LOG": args.log}, stdout=("--json", "--scenario-out"))
+    targets = check_output_paths(outputs, inputs, stdout=("--json", "--scenario-out"))
+    several = len(logs) > 1 or any(Path(p).is_dir() for p in args.log)
+    if several and args.figures is not None:
+        raise ParameterError("--figures", "draws the fit of one log: give one LOG")
+    args.log = logs[0]
     _logs.check_figures(args, FIGURES, targets)
     if args.mass is not None:
         check_limited("mass", args.mass)
@@ -173,41 +179,33 @@ def run(args: argparse.Namespace) -> int:
     check_whole("max_iter", args.max_iter)
     check_whole("workers", args.workers)
     stream = _logs.report_stream(targets)
+    if several:
+        return _run_many(args, logs, targets, stream)
     found = _logs.log_phases(args, stream)
     if found is None:
         return EXIT_SOLVE
     track, phases = found
-    t_start, t_end = segment(phases.exit.t, phases.deploy.t)
-    print(
-        f"free fall from exit at t = {phases.exit.t:.1f} s ({phases.exit.altitude:.0f} m) to deploy at "
-        f"t = {phases.deploy.t:.1f} s ({phases.deploy.altitude:.0f} m)",
-        file=stream,
-    )
+    from paratrooper.run.fit import FitError
+
     try:
-        fit = fit_freefall(
-            track,
-            t_start,
-            t_end,
-            mass=args.mass,
-            holdout=args.holdout,
-            band_height=None if args.no_bands else args.band_height,
-            varying=not args.no_varying,
-            gravity=args.gravity,
-            max_time=args.max_time,
-            max_iter=args.max_iter,
-            workers=args.workers,
-        )
+        fit = _fit_one(args, track, phases, stream)
     except FitError as exc:
         print(f"paratrooper: nothing fitted: {exc}", file=sys.stderr)
         return EXIT_SOLVE
     for line in fit_table(fit):
         print(line, file=stream)
-    canopy = _canopy_flight(track, phases, fit, stream) if args.canopy_flight else None
+    canopy_fit, canopy = (None, None)
+    if args.canopy_flight:
+        canopy_fit, canopy = _canopy_flight(track, phases, fit, stream)
+    elif args.scenario_out is not None:
+        canopy_fit, _ = _canopy_flight(track, phases, fit, None)
     # every output is made (and the scenario validated) before any is written
     text = None
     if args.json is not None:
         text = (fit.to_json() if canopy is None else _with_canopy(fit, canopy)) + "\n"
-    scenario = _scenario_text(fit, phases, args) if args.scenario_out is not None else None
+    scenario = None
+    if args.scenario_out is not None:
+        scenario = _scenario_text(fit, phases, track, canopy_fit, args, Path(args.log))
     figures = None
     if args.figures is not None:
         from paratrooper.plotting.tracks import fit_figures
@@ -219,6 +217,120 @@ def run(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _log_files(paths: list[Path] | Path) -> list[Path]:
+    """The logs named, a folder standing for the logs in it (``*.CSV`` at any depth but ``SENSOR.CSV``)."""
+    found: list[Path] = []
+    for path in [paths] if isinstance(paths, Path) else paths:
+        if Path(path).is_dir():
+            inside = sorted(
+                p for p in Path(path).rglob("*") if p.suffix.lower() == ".csv" and p.name.upper() != "SENSOR.CSV"
+            )
+            if not inside:
+                raise ParameterError("LOG", f"the folder {str(path)!r} holds no .CSV log")
+            found += inside
+        else:
+            found.append(Path(path))
+    return found
+
+
+def _fit_one(args: argparse.Namespace, track, phases, stream):
+    """The free fall of one log's phases, fitted as the options say (printing where it is)."""
+    from paratrooper.run.fit import fit_freefall, segment
+
+    t_start, t_end = segment(phases.exit.t, phases.deploy.t)
+    print(
+        f"free fall from exit at t = {phases.exit.t:.1f} s ({phases.exit.altitude:.0f} m) to deploy at "
+        f"t = {phases.deploy.t:.1f} s ({phases.deploy.altitude:.0f} m)",
+        file=stream,
+    )
+    return fit_freefall(
+        track,
+        t_start,
+        t_end,
+        mass=args.mass,
+        holdout=args.holdout,
+        band_height=None if args.no_bands else args.band_height,
+        varying=not args.no_varying,
+        gravity=args.gravity,
+        max_time=args.max_time,
+        max_iter=args.max_iter,
+        workers=args.workers,
+    )
+
+
+def _run_many(args: argparse.Namespace, logs: list[Path], targets: dict[str, Any], stream) -> int:
+    """``fit LOG1 LOG2 ...``: each log's fit, then the jumper's drag from the adequate ones."""
+    from paratrooper.analysis.phases import NoJumpError, find_phases
+    from paratrooper.errors import SolveError
+    from paratrooper.run.fit import FitError
+    from paratrooper.run.jumper import jumper_drag
+
+    fits: list[Any] = []
+    rows: list[dict[str, Any]] = []
+    found: dict[str, tuple[Any, Any]] = {}
+    for path in logs:
+        print(f"== {path}", file=stream)
+        args.log = path
+        track = _logs.read_log(args)
+        for line in _logs.describe_log(track):
+            print(line, file=stream)
+        try:
+            phases = find_phases(track)
+            fit = _fit_one(args, track, phases, stream)
+        except (NoJumpError, FitError, SolveError) as exc:
+            why = f"no jump: {exc}" if isinstance(exc, NoJumpError) else f"not fitted: {exc}"
+            print(f"  {why}", file=stream)
+            fits.append(why)
+            rows.append({"log": str(path), "fit": None, "note": why})
+            continue
+        for line in fit_table(fit):
+            print(line, file=stream)
+        fits.append(fit)
+        found[str(path)] = (track, phases)
+        rows.append({"log": str(path), "fit": fit.to_dict(series=False)})
+    jumper = jumper_drag(fits, [str(p) for p in logs], mass=args.mass)
+    for line in jumper_table(jumper):
+        print(line, file=stream)
+    text = None
+    if args.json is not None:
+        from paratrooper.io.files import json_text
+
+        text = json_text({"logs": rows, "jumper": jumper.to_dict()}) + "\n"
+    scenario = None
+    if args.scenario_out is not None:
+        name = jumper.names[0]
+        fit = fits[[str(p) for p in logs].index(name)]
+        track, phases = found[name]
+        canopy_fit, _ = _canopy_flight(track, phases, fit, None)
+        scenario = _scenario_text(fit, phases, track, canopy_fit, args, Path(name), jumper)
+    _logs.write_text(targets.get("--json"), text, stream)
+    _logs.write_text(targets.get("--scenario-out"), scenario, stream)
+    return EXIT_OK
+
+
+def jumper_table(jumper) -> list[str]:
+    """The jumper's drag over several jumps, and the leave-one-out check, as text."""
+    lines = [
+        f"the jumper's drag from {len(jumper.names)} adequate fits: C_D·S/m = {jumper.mean:.6f} m²/kg, "
+        f"jump-to-jump spread {jumper.spread:.6f} m²/kg ({100.0 * jumper.relative_spread:.1f} %)"
+    ]
+    if jumper.mass is not None:
+        lines.append(
+            f"drag area C_D·S = {jumper.mean * jumper.mass:.4f} ± {jumper.spread * jumper.mass:.4f} m² "
+            f"for {jumper.mass:g} kg (mean ± jump-to-jump standard deviation)"
+        )
+    for name, why in jumper.left_aside:
+        lines.append(f"  left aside: {name}: {why}")
+    for j in jumper.left_out:
+        err = "never reached" if j.freefall_time_error is None else f"{j.freefall_time_error:+.2f} s"
+        lines.append(
+            f"  {j.name} predicted from the others' {j.drag_area_per_mass:.6f} m²/kg: free-fall time {err} "
+            f"of {j.freefall_time:.1f} s, vertical speed RMS {j.vertical_speed_rms:.2f} m/s "
+            f"({j.vertical_speed_end:+.2f} m/s at the end)"
+        )
+    return lines
+
+
 def _with_canopy(fit, canopy: dict[str, Any]) -> str:
     """The fit's JSON with the key ``canopy_flight``."""
     from paratrooper.io.files import json_text
@@ -226,45 +338,86 @@ def _with_canopy(fit, canopy: dict[str, Any]) -> str:
     return json_text({**fit.to_dict(), "canopy_flight": canopy})
 
 
-def _canopy_flight(track, phases, fit, stream) -> dict[str, Any]:
-    """``--canopy-flight``: the canopy fit printed, and its JSON (status ``not_fitted`` when there is too little)."""
+def _canopy_flight(track, phases, fit, stream) -> tuple[Any, dict[str, Any]]:
+    """The canopy flight's fit (None when there is too little) and its JSON (status ``not_fitted`` then).
+
+    Printed on `stream` unless it is None.
+    """
     from paratrooper.run.canopy_fit import canopy_segment, canopy_table, compare_winds, fit_canopy_flight
     from paratrooper.run.fit import FitError
 
     try:
         canopy = fit_canopy_flight(track, *canopy_segment(phases))
     except FitError as exc:
-        print(f"canopy flight not fitted: {exc}", file=stream)
-        return {"status": "not_fitted", "reason": str(exc)}
+        if stream is not None:
+            print(f"canopy flight not fitted: {exc}", file=stream)
+        return None, {"status": "not_fitted", "reason": str(exc)}
     comparison = compare_winds(canopy, fit)
-    for line in canopy_table(canopy, comparison):
-        print(line, file=stream)
-    return {**canopy.to_dict(), "free_fall_comparison": None if comparison is None else comparison.to_dict()}
+    if stream is not None:
+        for line in canopy_table(canopy, comparison):
+            print(line, file=stream)
+    return canopy, {**canopy.to_dict(), "free_fall_comparison": None if comparison is None else comparison.to_dict()}
 
 
-def _scenario_text(fit, phases, args: argparse.Namespace) -> str:
-    """The scenario file of the fit, validated as a jump."""
+def _scenario_text(fit, phases, track, canopy, args: argparse.Namespace, log: Path, jumper=None) -> str:
+    """The scenario of the jump as flown (:func:`paratrooper.run.replay.replay_jump`), validated as a jump.
+
+    With a `jumper` (several logs), the jump is flown with the jumper's mean drag, and an
+    ``[uncertainty]`` table gives its jump-to-jump spread for ``dispersion`` and ``plan``.
+    """
     from paratrooper.io.scenario import to_toml
-    from paratrooper.run.fit import fitted_jump
+    from paratrooper.run.replay import DEFAULT_MASS, replay_jump, track_heading
 
     if phases.ground_elevation is None:
         raise ParameterError(
             "--scenario-out", "the log shows neither a landing nor a take-off at rest: the ground elevation is unknown"
         )
-    jump = fitted_jump(
+    mass = args.mass if args.mass is not None else DEFAULT_MASS
+    jump = replay_jump(
         fit,
-        name=Path(args.log).stem,
-        deploy_altitude=phases.deploy.altitude,
-        ground_elevation=phases.ground_elevation,
-        canopy_descent_rate=phases.canopy_descent_rate,
-        fill_time=phases.opening.duration,
-        banded=not args.no_bands,
+        phases,
+        track,
+        canopy,
+        name=log.stem,
+        mass=mass,
+        drag_area_per_mass=None if jumper is None else jumper.mean,
     )
-    heading = math.degrees(math.atan2(fit.initial["vel_east"].value, fit.initial["vel_north"].value)) % 360.0
+    heading = math.degrees(track_heading(fit)) % 360.0
+    exit_t = fit.segment[0]
+    where = ""
+    if track.has_utc:
+        where = f" at {track.utc_at(exit_t)}"
+    latitude = float(track.latitude[track.t >= exit_t][0]) if track.latitude.size else math.nan
+    longitude = float(track.longitude[track.t >= exit_t][0]) if track.longitude.size else math.nan
     header = [
-        f"# Fitted by paratrooper fit from {str(args.log)!r}, free fall {fit.segment[0]:.1f} to {fit.segment[1]:.1f} s.",
+        f"# The jump of {str(log)!r} as flown, by paratrooper fit: exit{where}, t = {exit_t:.1f} s of the log,",
+        f"# at {latitude:.6f}, {longitude:.6f} (degrees), {fit.initial['altitude'].value:.0f} m, "
+        f"moving {jump.aircraft_speed:.1f} m/s toward {heading:.1f} degrees true.",
         f"# The jump's track (x) heads {heading:.1f} degrees true; z is to its right. Wind components are along them.",
-        "# The canopy is a lumped drag from the log's descent rate; the fill time is the log's opening time.",
-        "",
+        "# Free fall: the fitted drag"
+        + (" (the jumper's mean over several jumps)" if jumper is not None else "")
+        + " and the free fall's wind"
+        + (" (banded)" if fit.banded is not None and fit.banded.adequate else " (constant)")
+        + "; the opening as logged.",
     ]
-    return "\n".join(header) + to_toml(jump)
+    if not fit.adequate:
+        header.append("# The model does not describe this free fall: " + "; ".join(fit.reasons) + ".")
+    if jump.glide_canopy is not None:
+        header.append(
+            "# Canopy: gliding, at the canopy fit's airspeed, flying the log's headings (a heading programme from "
+            "the end of the opening) under the canopy fit's wind."
+        )
+    else:
+        header.append("# Canopy: a lumped drag from the log's descent rate (the log has no canopy flight to fit).")
+    text = "\n".join([*header, ""]) + to_toml(jump)
+    if jumper is not None:
+        entry = jumper.uncertainty(mass)["freefall_drag_area"]
+        text += (
+            "\n# the jumper's drag area over "
+            f"{len(jumper.names)} jumps: mean and jump-to-jump standard deviation [m^2]\n[uncertainty]\n"
+            "freefall_drag_area = { "
+            + ", ".join(f"{k} = {v!r}" if isinstance(v, str) else f"{k} = {float(v)!r}" for k, v in entry.items())
+            .replace("'", '"')
+            + " }\n"
+        )
+    return text

@@ -1372,6 +1372,68 @@ def _predict(
     )
 
 
+def predict_freefall(
+    fit: FitResult,
+    drag_area_per_mass: float,
+    *,
+    extend: float = 0.5,
+    max_time: float = MAX_TIME,
+    max_iter: int = MAX_ITERATIONS,
+) -> Series:
+    """The fitted free fall flown again with another drag, from the fitted state at its start, in its fitted wind.
+
+    Parameters
+    ----------
+    fit : FitResult
+        The fit whose initial state, constant wind and gravity are used.
+    drag_area_per_mass : float
+        ``C_D·S/m`` to fly with [m²/kg].
+    extend : float
+        Simulate this fraction of the segment's duration beyond its end, so that a
+        slower fall still reaches the segment's last altitude [-].
+
+    Returns
+    -------
+    Series
+        At the fit's fixes and then at the same spacing beyond them [s since the log's first valid fix].
+
+    Raises
+    ------
+    SolveError
+        If the simulation fails.
+    """
+    from paratrooper.validation import check_limited
+
+    k = check_limited("drag_area_per_mass", drag_area_per_mass, "m²/kg")
+    t = fit.measured.t
+    step = float(np.median(np.diff(t)))
+    beyond = t[-1] + step * np.arange(1, int(extend * (t[-1] - t[0]) / step) + 1)
+    times = np.concatenate([t, beyond])
+    start = [fit.initial[c].value for c in CHANNELS]
+    origin = {"north": start[0], "east": start[1]}
+    start[0] = start[1] = 0.0  # positions from the start: the solver scales by the starting values
+    top = float(np.max(fit.measured.altitude))
+    # the fall may now reach lower than the log did: the density's span goes down to the ISA's floor if need be
+    low = float(np.min(fit.measured.altitude)) - 0.5 * (top - float(np.min(fit.measured.altitude)))
+    heights = _density_range(np.array([max(low, ISA_LOW + 1000.0), top]))
+    setup = _Setup(gravity=fit.gravity, heights=heights, max_time=max_time, max_iter=max_iter)
+    theta = np.array([k, fit.wind_north.value, fit.wind_east.value, *start])
+    run = _simulate(times - times[0], [theta], None, setup)[0]
+    return Series(times, *(np.asarray(run[c]) + origin.get(c, 0.0) for c in CHANNELS))
+
+
+def time_to_altitude(series: Series, altitude: float) -> float | None:
+    """When `series` first comes down to `altitude` [s], linear between fixes; None if it never does."""
+    below = np.nonzero(series.altitude <= altitude)[0]
+    if below.size == 0:
+        return None
+    i = int(below[0])
+    if i == 0:
+        return float(series.t[0])
+    h0, h1 = series.altitude[i - 1], series.altitude[i]
+    return float(series.t[i - 1] + (series.t[i] - series.t[i - 1]) * (h0 - altitude) / (h0 - h1))
+
+
 def fitted_jump(
     fit: FitResult,
     *,
