@@ -1,12 +1,17 @@
-"""The real-log validation table of docs/validation_tracks.md.
+"""The real-log validation tables of docs/validation_tracks.md.
 
 For every log in a folder (FlySight 1 ``*.CSV`` and FlySight 2 ``TRACK.CSV``),
 find the phases; for each with a free fall long enough, fit it twice: on the
-whole free fall (the estimates and their residuals), and on all of it but
-its last ``--holdout`` seconds (the prediction of those seconds against the
-log). Prints a Markdown table and writes the numbers as JSON.
+whole free fall (the estimates, their residuals and whether the model
+describes the fall), and on all of it but its last ``--holdout`` seconds (the
+prediction of those seconds against the log: altitude, vertical speed and
+the horizontal miss). Then the jump as flown (the replay that ``fit
+--scenario-out`` writes) is simulated and its deploy point and landing
+compared with the log's; and the logs of one jumper (``--jumper``, default
+the FlySight 1 logs J3, J4 and J6) give the jumper's drag and its
+leave-one-out check. Prints Markdown tables and writes the numbers as JSON.
 
-Usage: ``python scripts/validate_tracks.py [FOLDER] [--holdout S] [--json FILE]``
+Usage: ``python scripts/validate_tracks.py [FOLDER] [--holdout S] [--json FILE] [--jumper NAME ...]``
 (default folder ``../shared/data/tracks`` beside the repository).
 """
 
@@ -19,7 +24,10 @@ from pathlib import Path
 from paratrooper.analysis.phases import NoJumpError, find_phases
 from paratrooper.io.files import json_text
 from paratrooper.io.tracks import read_track
+from paratrooper.run.canopy_fit import canopy_segment, fit_canopy_flight
 from paratrooper.run.fit import FitError, fit_freefall, segment
+from paratrooper.run.jumper import jumper_drag
+from paratrooper.run.replay import replay_errors, replay_jump
 
 ROOT = Path(__file__).resolve().parent.parent
 DEFAULT = ROOT.parent / "shared" / "data" / "tracks"
@@ -63,6 +71,16 @@ def one(path: Path, holdout: float) -> dict:
         return row
     row["fit"] = whole.to_dict(series=False)
     row["holdout_fit"] = held.to_dict(series=False)
+    row["_fit"] = whole
+    try:
+        canopy = fit_canopy_flight(track, *canopy_segment(p))
+        row["canopy_status"] = canopy.status
+    except FitError as exc:
+        canopy = None
+        row["canopy_status"] = f"not fitted: {exc}"
+    if p.ground_elevation is not None:
+        jump = replay_jump(whole, p, track, canopy, name=path.stem)
+        row["replay"] = replay_errors(jump, whole, p, track).to_dict()
     return row
 
 
@@ -99,11 +117,91 @@ def table(rows: list[dict], holdout: float) -> str:
     return "\n".join(lines)
 
 
+def adequacy_table(rows: list[dict]) -> str:
+    """Whether the model describes each free fall, with the checks it is judged on."""
+    lines = [
+        "| log | adequate | altitude, vertical speed residual / stated accuracy | correlation time [s] "
+        "| wind [m/s] | drag change between halves | glide ratio | banded wind |",
+        "|" + "---|" * 8,
+    ]
+    for r in rows:
+        f = r.get("fit")
+        if f is None:
+            continue
+        c = f["checks"]
+        change = (
+            "–"
+            if c["drag_change"] is None
+            else f"{100 * c['drag_change']:+.1f} ± {100 * (c['drag_change_stderr'] or 0):.1f} %"
+        )
+        lines.append(
+            f"| {_name(r)} | {'yes' if f['adequate'] else 'no'} | {c['altitude_accuracy_ratio']:.1f}, "
+            f"{c['vertical_speed_accuracy_ratio']:.1f} | {c['correlation_time']:.1f} | {c['wind_speed']:.1f} "
+            f"| {change} | {c['glide_ratio']:.2f} | {'adequate' if f['banded_wind']['adequate'] else 'a diagnostic'} |"
+        )
+    return "\n".join(lines)
+
+
+def replay_table(rows: list[dict], holdout: float) -> str:
+    """The held-out horizontal miss, and the replay's deploy point and landing against the log's."""
+    lines = [
+        f"| log | held-out {holdout:g} s: miss at the end, north, east [m] | distance [m] | canopy fit "
+        "| replay: deploy point off by [m] | landing off by [m] |",
+        "|" + "---|" * 6,
+    ]
+    for r in rows:
+        f, h = r.get("fit"), (r.get("holdout_fit") or {}).get("holdout")
+        if f is None or h is None:
+            continue
+        rep = r.get("replay") or {}
+
+        def dist(key: str, rep: dict = rep) -> str:
+            value = rep.get(key)
+            return "–" if value is None else f"{value:.0f}"
+
+        lines.append(
+            f"| {_name(r)} | {h['north_error']['end']:+.0f}, {h['east_error']['end']:+.0f} "
+            f"| {h['horizontal_error']['end']:.0f} | {r.get('canopy_status', '–')} "
+            f"| {dist('deploy_distance')} | {dist('landing_distance')} |"
+        )
+    return "\n".join(lines)
+
+
+def jumper_rows(rows: list[dict], names: list[str]) -> tuple[str, dict | None]:
+    """The jumper's drag from the logs named `names`, and the leave-one-out check, as a table."""
+    chosen = [r for r in rows if Path(r["log"]).stem in names]
+    fits = [r["_fit"] if r.get("_fit") is not None else r.get("note", "not fitted") for r in chosen]
+    if len(chosen) < 2:
+        return "(fewer than two of the jumper's logs found)", None
+    j = jumper_drag(fits, [Path(r["log"]).stem for r in chosen])
+    lines = [
+        f"Jumper's C_D·S/m from {len(j.names)} adequate fits: {j.mean:.5f} m²/kg, jump-to-jump spread "
+        f"{j.spread:.5f} m²/kg ({100 * j.relative_spread:.1f} %).",
+        "",
+        "| jump left out | its own C_D·S/m [m²/kg] | the others' mean [m²/kg] | free fall [s] "
+        "| predicted minus logged free-fall time [s] | vertical speed RMS [m/s] | at the end [m/s] |",
+        "|" + "---|" * 7,
+    ]
+    for value, lo in zip(j.values, j.left_out, strict=True):
+        err = "–" if lo.freefall_time_error is None else f"{lo.freefall_time_error:+.2f}"
+        lines.append(
+            f"| {lo.name} | {value:.5f} | {lo.drag_area_per_mass:.5f} | {lo.freefall_time:.1f} | {err} "
+            f"| {lo.vertical_speed_rms:.2f} | {lo.vertical_speed_end:+.2f} |"
+        )
+    return "\n".join(lines), j.to_dict()
+
+
+def _name(r: dict) -> str:
+    path = Path(r["log"])
+    return (path.parent.name + "/" if path.name == "TRACK.CSV" else "") + path.name
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("folder", nargs="?", type=Path, default=DEFAULT)
     parser.add_argument("--holdout", type=float, default=10.0, help="seconds held out and predicted (default 10)")
     parser.add_argument("--json", type=Path, help="write the numbers here")
+    parser.add_argument("--jumper", nargs="+", default=["J3", "J4", "J6"], help="the logs of one jumper (stems)")
     args = parser.parse_args()
     rows = []
     for path in logs(args.folder):
@@ -112,8 +210,17 @@ def main() -> None:
         print(f"{path}: {row.get('note', 'fitted')}", flush=True)
     print()
     print(table(rows, args.holdout))
+    print()
+    print(adequacy_table(rows))
+    print()
+    print(replay_table(rows, args.holdout))
+    print()
+    text, jumper = jumper_rows(rows, args.jumper)
+    print(text)
     if args.json is not None:
-        args.json.write_text(json_text(rows) + "\n", encoding="utf-8")
+        for r in rows:
+            r.pop("_fit", None)
+        args.json.write_text(json_text({"logs": rows, "jumper": jumper}) + "\n", encoding="utf-8")
 
 
 if __name__ == "__main__":

@@ -217,3 +217,48 @@ def test_a_fit_that_does_not_converge_raises_and_leaves_nothing(synthetic):
     t0, t1 = segment(phases.exit.t, phases.deploy.t)
     with pytest.raises(SolveError, match="^fit of constant drag and wind: no solution within the iteration limit of 2"):
         fit_freefall(track, t0, t1, max_iter=2)
+
+
+def test_a_fall_the_model_describes_is_adequate(fitted):
+    """The synthetic fall is the model's own: every check passes, and the JSON says so."""
+    assert fitted.adequate
+    assert fitted.reasons == ()
+    assert fitted.meaning == "estimates"
+    data = fitted.to_dict(series=False)
+    assert data["adequate"] is True
+    assert data["reasons"] == []
+    # noise as stated: the residuals over the stated accuracies near 1 (the log states 3 m and 0.3 m/s
+    # per axis; sAcc is the 3-D accuracy, read as sAcc/√3 per axis)
+    assert fitted.checks["altitude_accuracy_ratio"] == pytest.approx(1.0, rel=0.2)
+    # no drag change between the halves: within three of its standard errors
+    assert abs(fitted.checks["drag_change"]) < 3.0 * fitted.checks["drag_change_stderr"]
+
+
+def test_holdout_horizontal_miss_matches_the_integrator(fitted):
+    """North, east and the distance at the held-out end, against DOP853 from the last fitted state."""
+    h = fitted.holdout
+    last = fitted.fitted
+    start = [last.channel(c)[-1] for c in fitting.CHANNELS]
+    t = np.concatenate([[last.t[-1]], h.predicted.t])
+    run = integrate(t, start, fitted.drag_area_per_mass.value, fitted.wind_north.value, fitted.wind_east.value)
+    north = run["north"][-1] - h.measured.north[-1]
+    east = run["east"][-1] - h.measured.east[-1]
+    assert h.north["end"] == pytest.approx(north, abs=0.01)
+    assert h.east["end"] == pytest.approx(east, abs=0.01)
+    assert h.horizontal["end"] == pytest.approx(math.hypot(north, east), abs=0.01)
+    # the model is right: the miss after 10 s is the position noise (1.5 m per axis), not tens of metres
+    assert h.horizontal["end"] < 3.0 * math.sqrt(2.0) * 1.5
+
+
+def test_a_free_fall_flown_again_with_another_drag_is_the_integrators(fitted):
+    """``predict_freefall`` with 5 % more drag, against DOP853 from the same state in the same wind."""
+    k = 1.05 * fitted.drag_area_per_mass.value
+    predicted = fitting.predict_freefall(fitted, k)
+    start = [fitted.initial[c].value for c in fitting.CHANNELS]
+    run = integrate(predicted.t, start, k, fitted.wind_north.value, fitted.wind_east.value)
+    # the collocation's error over a minute (as the fit's, above)
+    assert_allclose(predicted.altitude, run["altitude"], atol=0.02)
+    assert_allclose(predicted.vel_down, run["vel_down"], atol=1e-3)
+    reached = fitting.time_to_altitude(predicted, 2000.0)
+    i = int(np.nonzero(run["altitude"] <= 2000.0)[0][0])
+    assert predicted.t[i - 1] <= reached <= predicted.t[i]

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from paratrooper.physics.atmosphere import ISA_EARTH_RADIUS, StandardAtmosphere, geopotential_height, isa_layer
+from paratrooper.physics.atmosphere import ISA_EARTH_RADIUS, geopotential_height, isa_layer
 
 
 def test_the_fits_layer_law_is_the_standard_atmosphere():

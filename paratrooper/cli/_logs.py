@@ -10,9 +10,7 @@ from typing import Any, TextIO
 from paratrooper.cli.options import _number
 
 
-def add_log_parser(
-    sub: Any, name: str, help: str, description: str, several: bool = False
-) -> argparse.ArgumentParser:
+def add_log_parser(sub: Any, name: str, help: str, description: str, several: bool = False) -> argparse.ArgumentParser:
     """A subcommand that reads a log (or, with `several`, logs and folders of logs): the parser, with how fixes are read."""
     parser = sub.add_parser(name, help=help, description=description)
     add_log_options(parser, several)

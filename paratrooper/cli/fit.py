@@ -162,7 +162,7 @@ def run(args: argparse.Namespace) -> int:
     from paratrooper.validation import check_limited, check_number, check_whole
 
     logs = _log_files(args.log)
-    inputs = {f"LOG {i + 1}" if len(logs) > 1 else "LOG": path for i, path in enumerate(logs)}
+    inputs: dict[str, Path | None] = {f"LOG {i + 1}" if len(logs) > 1 else "LOG": p for i, p in enumerate(logs)}
     outputs = {"--json": args.json, "--scenario-out": args.scenario_out}
     targets = check_output_paths(outputs, inputs, stdout=("--json", "--scenario-out"))
     several = len(logs) > 1 or any(Path(p).is_dir() for p in args.log)
@@ -416,8 +416,9 @@ def _scenario_text(fit, phases, track, canopy, args: argparse.Namespace, log: Pa
             "\n# the jumper's drag area over "
             f"{len(jumper.names)} jumps: mean and jump-to-jump standard deviation [m^2]\n[uncertainty]\n"
             "freefall_drag_area = { "
-            + ", ".join(f"{k} = {v!r}" if isinstance(v, str) else f"{k} = {float(v)!r}" for k, v in entry.items())
-            .replace("'", '"')
+            + ", ".join(
+                f"{k} = {v!r}" if isinstance(v, str) else f"{k} = {float(v)!r}" for k, v in entry.items()
+            ).replace("'", '"')
             + " }\n"
         )
     return text

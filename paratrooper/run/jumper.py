@@ -133,13 +133,20 @@ class JumperDrag:
             "spread": self.spread,
             "relative_spread": self.relative_spread,
             "mass": self.mass,
-            "drag_area": None if self.mass is None else {"mean": self.mean * self.mass, "spread": self.spread * self.mass},
+            "drag_area": None
+            if self.mass is None
+            else {"mean": self.mean * self.mass, "spread": self.spread * self.mass},
             "leave_one_out": [j.to_dict() for j in self.left_out],
             "leave_one_out_rms": {
                 "freefall_time": float(np.sqrt(np.mean(np.square(errors)))) if errors else None,
                 "vertical_speed": float(np.sqrt(np.mean([j.vertical_speed_rms**2 for j in self.left_out]))),
             },
-            "units": {"drag_area_per_mass": "m^2/kg", "drag_area": "m^2", "freefall_time": "s", "vertical_speed": "m/s"},
+            "units": {
+                "drag_area_per_mass": "m^2/kg",
+                "drag_area": "m^2",
+                "freefall_time": "s",
+                "vertical_speed": "m/s",
+            },
         }
 
 
