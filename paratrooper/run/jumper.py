@@ -53,6 +53,8 @@ class LeftOut:
         The others' mean ``C_D·S/m`` [m²/kg].
     freefall_time : float
         The logged time from the fit's first to its last fix [s].
+    end_altitude : float
+        The logged altitude of the fit's last fix, which the prediction must come down to [m].
     freefall_time_error : float or None
         Predicted minus logged time to the altitude of the last fix [s] (None if never reached).
     vertical_speed_rms : float
@@ -64,6 +66,7 @@ class LeftOut:
     name: str
     drag_area_per_mass: float
     freefall_time: float
+    end_altitude: float
     freefall_time_error: float | None
     vertical_speed_rms: float
     vertical_speed_end: float
@@ -218,6 +221,7 @@ def _left_out(name: str, fit: FitResult, others: np.ndarray) -> LeftOut:
         name=name,
         drag_area_per_mass=k,
         freefall_time=logged,
+        end_altitude=float(m.altitude[-1]),
         freefall_time_error=error,
         vertical_speed_rms=float(math.sqrt(float(np.mean(dv**2)))),
         vertical_speed_end=float(dv[-1]),
