@@ -555,7 +555,8 @@ def _still_air(jump: Any, speed: float) -> Any:
     )
 
 
-def _simulate_to_ground(jump: Any) -> Any:
+def simulate_to_ground(jump: Any) -> Any:
+    """`jump` simulated to the ground; refuses a jump that lands before its canopy opens."""
     from paratrooper.run.simulation import simulate
 
     result = simulate(jump)
@@ -684,13 +685,13 @@ def plan_drop(
     if drop_zone is not None and not uncertainty:
         raise ParameterError("vary", "a drop-zone probability needs uncertain inputs: give --vary (and --samples)")
     jump = dataclasses.replace(jump, duration=math.inf)
-    nominal = _simulate_to_ground(jump)
+    nominal = simulate_to_ground(jump)
     land = nominal.landing
     offset = (float(land.x), float(land.z))
     wx, wz = (float(v) for v in wind_vector(jump, jump.altitude))
     air = (jump.aircraft_speed - wx, -wz)
     if jump.has_wind:
-        still = _simulate_to_ground(_still_air(jump, math.hypot(*air)))
+        still = simulate_to_ground(_still_air(jump, math.hypot(*air)))
         throw = still.landing.x
         angle = math.atan2(air[1], air[0])
         forward = (throw * math.cos(angle), throw * math.sin(angle))
@@ -726,7 +727,7 @@ def plan_drop(
             progress=progress,
             fidelity="fast",
         )
-        stick, window = _probabilities(
+        stick, window = stick_probabilities(
             stick, dispersion, target, drop_zone, jump.aircraft_speed, centre, min_probability
         )
 
@@ -809,7 +810,7 @@ def _east_north(target: GeoPoint, lat: Any, lon: Any) -> tuple[np.ndarray, np.nd
     return d * np.sin(a), d * np.cos(a)
 
 
-def _probabilities(
+def stick_probabilities(
     stick: list[Jumper],
     dispersion: DispersionResult,
     target: GeoPoint,

@@ -62,6 +62,20 @@ def add_parser(sub: Any) -> None:
         metavar="M",
         help="exit height above the target's ground [m], instead of --altitude (above sea level)",
     )
+    load = parser.add_argument_group("a load of groups")
+    load.add_argument(
+        "--groups",
+        type=Path,
+        metavar="FILE.toml",
+        help="plan a load of mixed groups on one pass (separation and [[groups]] tables): the jump run (into the "
+        "upper wind unless --heading is given), the exit order, each group's exit delay, opening and landing",
+    )
+    load.add_argument(
+        "--separation",
+        type=_number,
+        metavar="M",
+        help="with --groups: least distance between consecutive groups' openings [m] (default: the file's, or 300)",
+    )
     stick = parser.add_argument_group("stick")
     stick.add_argument("--jumpers", type=int, default=1, metavar="N", help="jumpers in the stick (default 1)")
     stick.add_argument(
@@ -269,6 +283,8 @@ def run(args: argparse.Namespace) -> int:
     from paratrooper.analysis.dispersion import DispersionInterrupted
     from paratrooper.analysis.plan import plan_drop
 
+    if args.groups is not None:
+        return _run_load(args)
     inputs = _checked(args)
     if inputs["uncertainty"]:
         print(
@@ -392,3 +408,76 @@ def plan_text(plan: Any) -> str:
     )
     lines.append(f"{d['go_no_go']['decision']}" + (f": {detail}" if detail else ""))
     return "\n".join(lines)
+
+
+def _checked_load(args: argparse.Namespace) -> dict[str, Any]:
+    """The inputs of :func:`~paratrooper.analysis.load.plan_load` from the options; refuses before any work."""
+    from paratrooper.analysis.load import read_load
+
+    for name in ("reachable_area", "min_probability"):
+        if getattr(args, name) is not None:
+            raise ParameterError(f"--{name.replace('_', '-')}", "does not apply to a load of groups (--groups)")
+    if args.jumpers != 1:
+        raise ParameterError("--jumpers", "a load's groups give their own jumpers: drop --jumpers with --groups")
+    load = read_load(args.groups)
+    if args.separation is not None:
+        if not (math.isfinite(args.separation) and 0 < args.separation <= 10000):
+            raise ParameterError("--separation", f"must be a number > 0 and <= 10000 [m], got {args.separation:g}")
+        load = dataclasses.replace(load, separation=args.separation)
+    given = args.heading is not None
+    if not given:
+        # the jump run goes into the upper wind: the winds must then be on the map (the frame of track 0°)
+        for name in ("wind_x", "wind_z"):
+            if getattr(args, name, None) is not None:
+                raise ParameterError(
+                    f"--{name.replace('_', '-')}",
+                    "is along/across --heading: give --heading (the jump run's true track), or winds on the map "
+                    "(a speed,direction --wind-table)",
+                )
+        args = argparse.Namespace(**{**vars(args), "heading": 0.0})
+    inputs = _checked(args)
+    for key in ("jumpers", "exit_interval", "min_probability", "max_ground_wind", "max_drift", "reachable_area"):
+        inputs.pop(key, None)
+    top = inputs["jump"].altitude - inputs["jump"].ground_elevation
+    for g in load.groups:  # every group's exit and opening, before any solve
+        g.jump(inputs["jump"], top)
+    return {**inputs, "load": load, "jump_run": inputs["heading"] if given else None}
+
+
+def _run_load(args: argparse.Namespace) -> int:
+    from paratrooper.analysis.dispersion import DispersionInterrupted
+    from paratrooper.analysis.load import load_text, plan_load
+
+    inputs = _checked_load(args)
+    bar = None
+    if inputs["uncertainty"]:
+        total = inputs["samples"] * len(inputs["load"].groups)
+        print(
+            f"dispersion: {inputs['samples']} samples a group, seed {inputs['seed']}, "
+            f"varying {', '.join(sorted(inputs['uncertainty']))}"
+        )
+        if not args.quiet and sys.stderr.isatty():
+            from paratrooper.cli.options import progress_bar
+
+            bar = progress_bar(total, "sample", args.quiet)
+    try:
+        plan = plan_load(**inputs, progress=None if bar is None else (lambda done: bar.update(done - bar.n)))
+    except DispersionInterrupted as stop:
+        print(f"paratrooper: interrupted after {stop.finished} of {stop.total} samples", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    finally:
+        if bar is not None:
+            bar.close()
+    print(load_text(plan))
+    if args.json is not None:
+        write_plan_json(plan, args.json)
+        print(f"wrote {args.json}")
+    features = plan.features() if (args.geojson or args.kml or args.map) else []
+    write_geo(features, args, "paratrooper plan --groups")
+    if args.map is not None:
+        from paratrooper.plotting.maps import write_map
+
+        t = plan.target
+        write_map(features, args.map, f"load plan: target {t.lat:.5f}, {t.lon:.5f}, jump run {plan.heading:.0f}°")
+        print(f"wrote {args.map}")
+    return EXIT_OK

@@ -1,0 +1,253 @@
+"""A load of mixed groups on one pass: throws against scipy, the separation rule, the exit order, bad input."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+
+import pytest
+from geographiclib.geodesic import Geodesic
+
+from paratrooper import REPORT_JUMP, Jump, Numerics, ParameterError
+from paratrooper.analysis.load import Group, Load, load_from_table, plan_load
+from paratrooper.cli import main
+from paratrooper.io.geo import GeoPoint
+
+from .reference import freefall_solution, reference_jump
+
+TARGET = GeoPoint(45.0, 7.0)
+
+
+def day(**changes):
+    """The day's jump: ISA, vector drag, a 40 m/s ground speed, exit 4000 m, written from its own numbers."""
+    data = {
+        **REPORT_JUMP.to_dict(),
+        "altitude": 4000.0,
+        "aircraft_speed": 40.0,
+        "deploy_time": None,
+        "deploy_altitude": 1000.0,
+        "duration": math.inf,
+        "drag_law": "vector",
+        "drag_freefall": None,
+        "freefall_drag_area": 0.5,
+        "drag_open": None,
+        "canopy_diameter": 7.0,
+        "canopy_cd": 0.8,
+        "atmosphere": "isa",
+        "wind_x": -8.0,
+        "wind_z": 3.0,
+        "name": "day",
+    }
+    data.update(changes)
+    return Jump.from_dict(data)
+
+
+BELLY = Group("belly", "belly", 8, opening_altitude=1000.0, freefall_drag_area=0.5, mass=85.0)
+FREEFLY = Group("freefly", "freefly", 2, opening_altitude=1000.0, freefall_drag_area=0.25, mass=85.0)
+TANDEM = Group("tandem", "tandem", 1, opening_altitude=1500.0, freefall_drag_area=1.0, mass=180.0)
+
+
+def test_each_throw_is_scipys_exit_to_opening_in_a_uniform_wind():
+    load = Load((BELLY, FREEFLY))
+    still = {"atmosphere": "constant", "air_density": 1.0}  # scipy's ISA (ambiance at each step) is slow
+    plan = plan_load(day(**still, numerics=Numerics(fidelity="fast")), load, TARGET, 30.0, jump_run=30.0)
+    for g in plan.groups:
+        # the group's jump written again from its own numbers, not from the package's composition
+        own = day(
+            freefall_drag_area=g.group.freefall_drag_area,
+            mass=g.group.mass,
+            deploy_altitude=g.group.opening_altitude,
+            **still,
+        )
+        t, state = reference_jump(own)["deploy"]
+        assert g.throw[0] == pytest.approx(state[0], abs=0.05)
+        assert g.throw[1] == pytest.approx(state[2], abs=0.05)
+        assert g.opening_time - g.exit_time == pytest.approx(t, abs=0.01)
+
+
+def test_openings_are_apart_by_ground_speed_times_delay_plus_throws():
+    load = Load((BELLY, FREEFLY, TANDEM), separation=300.0)
+    plan = plan_load(day(numerics=Numerics(fidelity="fast")), load, TARGET, 30.0, jump_run=30.0)
+    geod = Geodesic.WGS84
+    v = plan.ground_speed
+    for a, b in zip(plan.groups, plan.groups[1:]):
+        along = v * (b.exit_time - a.exit_time) + b.throw[0] - a.throw[0]
+        across = b.throw[1] - a.throw[1]
+        on_earth = geod.Inverse(a.opening.lat, a.opening.lon, b.opening.lat, b.opening.lon)["s12"]
+        assert on_earth == pytest.approx(math.hypot(along, across), abs=0.1)
+        assert b.separation_to_previous == pytest.approx(on_earth, abs=1e-3)
+        assert b.separation_to_previous >= 300.0 - 1e-3
+    # every pair, not only consecutive ones, is kept apart
+    for i, a in enumerate(plan.groups):
+        for b in plan.groups[i + 1 :]:
+            assert geod.Inverse(a.opening.lat, a.opening.lon, b.opening.lat, b.opening.lon)["s12"] >= 300.0 - 1e-3
+    assert plan.warnings == ()
+
+
+@pytest.mark.parametrize(("wind", "first"), [(-10.0, "belly"), (10.0, "freefly")])
+def test_exit_order_follows_the_upper_wind(wind, first):
+    # a head wind aloft blows the slow fallers back most: they leave first; a tail wind reverses it
+    jump = day(wind_x=wind, wind_z=0.0, numerics=Numerics(fidelity="fast"))
+    plan = plan_load(jump, Load((FREEFLY, BELLY)), TARGET, 90.0, jump_run=90.0)
+    assert plan.groups[0].group.name == first
+    assert plan.groups[0].exit_time == 0.0
+
+
+def test_jump_run_into_the_upper_wind_turns_the_wind_into_a_head_wind():
+    # a 8 m/s wind toward the track at 30°: into it is 210°, where it blows at -8 m/s along the track
+    still = {"atmosphere": "constant", "air_density": 1.0}  # scipy's ISA (ambiance at each step) is slow
+    fast = Numerics(fidelity="fast")
+    plan = plan_load(day(wind_x=8.0, wind_z=0.0, numerics=fast, **still), Load((BELLY,)), TARGET, 30.0)
+    assert plan.heading == pytest.approx(210.0, abs=1e-9)
+    assert plan.heading_rule == "into the upper wind"
+    t, state = reference_jump(day(wind_x=-8.0, wind_z=0.0, mass=85.0, **still))["deploy"]
+    assert plan.groups[0].throw[0] == pytest.approx(state[0], abs=0.05)
+    assert plan.groups[0].throw[1] == pytest.approx(state[2], abs=0.05)
+
+
+def test_belly_default_drag_area_falls_at_its_reference_speed():
+    # the default drag area of a belly jumper, flown in still sea-level air, reaches the 53.6 m/s it was set from
+    group = Group("b", "belly", 1, opening_altitude=500.0)
+    jump = group.jump(day(atmosphere="constant", air_density=1.225, wind_x=None, wind_z=None, altitude=8000.0), 7500.0)
+    assert jump.freefall_drag_area == pytest.approx(group.drag_area)
+    vx, vy = freefall_solution(jump).sol(120.0)[3:5]
+    speed = math.hypot(vx, vy)
+    assert speed == pytest.approx(53.6, abs=0.05)
+
+
+def test_the_file_layout_reads_into_groups():
+    load = load_from_table(
+        {
+            "separation": 250.0,
+            "groups": [
+                {"name": "belly 8-way", "kind": "belly", "jumpers": 8, "opening_altitude": 1000.0, "mass": 85.0},
+                {"name": "t", "kind": "tandem", "jumpers": 1, "opening_altitude": 1500.0, "canopy_diameter": 9.0},
+            ],
+        }
+    )
+    assert load.separation == 250.0
+    assert [g.name for g in load.groups] == ["belly 8-way", "t"]
+    assert dict(load.groups[1].canopy) == {"canopy_diameter": 9.0}
+
+
+@pytest.mark.parametrize(
+    ("table", "words"),
+    [
+        ({"groups": [{"name": "a", "kind": "swoop", "jumpers": 1, "opening_altitude": 900.0}]}, "kind must be one of"),
+        (
+            {
+                "groups": [
+                    {"name": "a", "kind": "belly", "jumpers": 1, "opening_altitude": 900.0, "exit_altitude": 800.0}
+                ]
+            },
+            "must be below the exit altitude",
+        ),
+        ({"groups": [{"name": "a", "kind": "belly", "jumpers": 0, "opening_altitude": 900.0}]}, "jumpers must be"),
+        ({"groups": [{"name": "a", "kind": "belly", "jumpers": 1}]}, "needs 'opening_altitude'"),
+        (
+            {"groups": [{"name": "a", "kind": "belly", "jumpers": 1, "opening_altitude": 900.0, "colour": "red"}]},
+            "unknown key 'colour'",
+        ),
+        (
+            {
+                "groups": [
+                    {"name": "a", "kind": "belly", "jumpers": 1, "opening_altitude": 900.0},
+                    {"name": "a", "kind": "freefly", "jumpers": 1, "opening_altitude": 900.0},
+                ]
+            },
+            "given twice",
+        ),
+        (
+            {"separation": -1.0, "groups": [{"name": "a", "kind": "belly", "jumpers": 1, "opening_altitude": 9e2}]},
+            "> 0",
+        ),
+        ({"groups": []}, "at least one"),
+        ({"groups": [{"name": "w", "kind": "wingsuit", "jumpers": 1, "opening_altitude": 900.0}]}, "not planned yet"),
+        ({"groups": [{"name": "t", "kind": "tracking", "jumpers": 1, "opening_altitude": 900.0}]}, "no lift"),
+    ],
+)
+def test_bad_groups_are_refused_in_one_line(table, words):
+    with pytest.raises(ParameterError, match=words) as info:
+        load_from_table(table)
+    assert "\n" not in str(info.value)
+
+
+def test_an_opening_above_the_plans_exit_is_refused():
+    with pytest.raises(ParameterError, match="must be below the exit altitude"):
+        plan_load(day(altitude=1200.0), Load((TANDEM,)), TARGET, 30.0)
+
+
+GROUPS_FILE = """\
+separation = 300.0
+[[groups]]
+name = "belly 4-way"
+kind = "belly"
+jumpers = 4
+opening_altitude = 1000.0
+[[groups]]
+name = "freefly 2"
+kind = "freefly"
+jumpers = 2
+opening_altitude = 1000.0
+"""
+
+OPTIONS = [
+    "--target", "45", "7", "--altitude", "4000", "--deploy-altitude", "1000", "--drag-law", "vector",
+    "--freefall-drag-area", "0.5", "--canopy-diameter", "7", "--canopy-cd", "0.8", "--atmosphere", "isa",
+    "--fidelity", "fast",
+]  # fmt: skip
+
+
+def test_plan_groups_on_the_command_line(tmp_path, capsys):
+    groups = tmp_path / "load.toml"
+    groups.write_text(GROUPS_FILE)
+    out = tmp_path / "load.json"
+    status = main(["plan", "--groups", str(groups), "--heading", "90", "--wind-x", "-6", *OPTIONS, "--json", str(out)])
+    assert status == 0
+    text = capsys.readouterr().out
+    assert "jump run: true track 90.0° (given)" in text
+    data = json.loads(out.read_text())
+    assert [g["name"] for g in data["groups"]] == ["belly 4-way", "freefly 2"]
+    assert data["groups"][0]["separation_to_previous"] is None
+    assert data["groups"][1]["separation_to_previous"] >= 300.0 - 1e-3
+    assert set(data["jump_run"]) >= {"start", "heading"}
+    assert set(data["groups"][1]) >= {"name", "kind", "exit", "opening", "landing", "probability"}
+
+
+@pytest.mark.parametrize(
+    ("extra", "option"),
+    [
+        (["--jumpers", "3"], "--jumpers"),
+        (["--separation", "-5"], "--separation"),
+        (["--wind-x", "3"], "--wind-x"),  # along/across a heading that is not given
+    ],
+)
+def test_plan_groups_refuses_bad_options_before_any_work(tmp_path, capsys, extra, option):
+    groups = tmp_path / "load.toml"
+    groups.write_text(GROUPS_FILE)
+    out = tmp_path / "load.json"
+    status = main(["plan", "--groups", str(groups), *OPTIONS, *extra, "--json", str(out)])
+    assert status == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0
+    assert option in err
+    assert not out.exists()
+
+
+def test_a_bad_groups_file_is_named(tmp_path, capsys):
+    groups = tmp_path / "load.toml"
+    groups.write_text(GROUPS_FILE.replace('"freefly"', '"skysurf"'))
+    status = main(["plan", "--groups", str(groups), "--heading", "90", *OPTIONS])
+    assert status == 2
+    err = capsys.readouterr().err
+    assert "skysurf" in err
+
+
+def test_group_jump_keeps_the_days_air_and_wind():
+    jump = BELLY.jump(day(), 4000.0)
+    assert jump.atmosphere == "isa"
+    assert (jump.wind_x, jump.wind_z) == (-8.0, 3.0)
+    assert jump.altitude == 4000.0
+    assert jump.deploy_altitude == 1000.0
+    assert dataclasses.replace(jump, name="x").mass == 85.0
