@@ -14,7 +14,7 @@ from paratrooper.analysis.load import Group, Load, load_from_table, plan_load
 from paratrooper.cli import main
 from paratrooper.io.geo import GeoPoint
 
-from .reference import freefall_solution, reference_jump
+from .reference import freefall_solution
 
 TARGET = GeoPoint(45.0, 7.0)
 
@@ -60,7 +60,8 @@ def test_each_throw_is_scipys_exit_to_opening_in_a_uniform_wind():
             deploy_altitude=g.group.opening_altitude,
             **still,
         )
-        t, state = reference_jump(own)["deploy"]
+        free = freefall_solution(own)  # scipy's free fall, stopped by its own opening-altitude event
+        t, state = free.t[-1], free.y[:, -1]
         assert g.throw[0] == pytest.approx(state[0], abs=0.05)
         assert g.throw[1] == pytest.approx(state[2], abs=0.05)
         assert g.opening_time - g.exit_time == pytest.approx(t, abs=0.01)
@@ -101,7 +102,8 @@ def test_jump_run_into_the_upper_wind_turns_the_wind_into_a_head_wind():
     plan = plan_load(day(wind_x=8.0, wind_z=0.0, numerics=fast, **still), Load((BELLY,)), TARGET, 30.0)
     assert plan.heading == pytest.approx(210.0, abs=1e-9)
     assert plan.heading_rule == "into the upper wind"
-    t, state = reference_jump(day(wind_x=-8.0, wind_z=0.0, mass=85.0, **still))["deploy"]
+    free = freefall_solution(day(wind_x=-8.0, wind_z=0.0, mass=85.0, **still))
+    state = free.y[:, -1]
     assert plan.groups[0].throw[0] == pytest.approx(state[0], abs=0.05)
     assert plan.groups[0].throw[1] == pytest.approx(state[2], abs=0.05)
 
@@ -251,3 +253,20 @@ def test_group_jump_keeps_the_days_air_and_wind():
     assert jump.altitude == 4000.0
     assert jump.deploy_altitude == 1000.0
     assert dataclasses.replace(jump, name="x").mass == 85.0
+
+
+def test_a_scenarios_groups_plan_a_load(tmp_path, capsys):
+    scenario = tmp_path / "day.toml"
+    scenario.write_text('name = "day"\nwind_x = -6.0\ndrag_law = "vector"\n' + GROUPS_FILE)
+    status = main(["plan", "--scenario", str(scenario), "--heading", "90", *OPTIONS])
+    assert status == 0
+    assert "belly 4-way" in capsys.readouterr().out
+
+
+def test_the_groups_file_is_never_overwritten(tmp_path, capsys):
+    groups = tmp_path / "load.toml"
+    groups.write_text(GROUPS_FILE)
+    status = main(["plan", "--groups", str(groups), "--heading", "90", *OPTIONS, "--json", str(groups)])
+    assert status == 2
+    assert "--groups" in capsys.readouterr().err
+    assert groups.read_text() == GROUPS_FILE

@@ -251,6 +251,7 @@ def input_paths(args: argparse.Namespace, jump: Jump | None = None) -> dict[str,
         "--scenario": getattr(args, "scenario", None),
         "--wind-table": getattr(args, "wind_table", None),
         "--dz-polygon": getattr(args, "dz_polygon", None),
+        "--groups": getattr(args, "groups", None),
     }
     programme = getattr(args, "heading_programme", None)  # a number, or a CSV file
     if programme is not None and Path(programme).exists():

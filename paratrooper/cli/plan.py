@@ -67,7 +67,8 @@ def add_parser(sub: Any) -> None:
         "--groups",
         type=Path,
         metavar="FILE.toml",
-        help="plan a load of mixed groups on one pass (separation and [[groups]] tables): the jump run (into the "
+        help="plan a load of mixed groups on one pass (separation and [[groups]] tables, also read from a "
+        "--scenario): the jump run (into the "
         "upper wind unless --heading is given), the exit order, each group's exit delay, opening and landing",
     )
     load.add_argument(
@@ -283,7 +284,7 @@ def run(args: argparse.Namespace) -> int:
     from paratrooper.analysis.dispersion import DispersionInterrupted
     from paratrooper.analysis.plan import plan_drop
 
-    if args.groups is not None:
+    if args.groups is not None or _scenario_groups(args) is not None:
         return _run_load(args)
     inputs = _checked(args)
     if inputs["uncertainty"]:
@@ -419,7 +420,14 @@ def _checked_load(args: argparse.Namespace) -> dict[str, Any]:
             raise ParameterError(f"--{name.replace('_', '-')}", "does not apply to a load of groups (--groups)")
     if args.jumpers != 1:
         raise ParameterError("--jumpers", "a load's groups give their own jumpers: drop --jumpers with --groups")
-    load = read_load(args.groups)
+    if args.groups is not None:
+        load = read_load(args.groups)
+    else:
+        from paratrooper.analysis.load import load_from_table
+
+        table = _scenario_groups(args)
+        assert table is not None
+        load = load_from_table(table, str(args.scenario))
     if args.separation is not None:
         if not (math.isfinite(args.separation) and 0 < args.separation <= 10000):
             raise ParameterError("--separation", f"must be a number > 0 and <= 10000 [m], got {args.separation:g}")
@@ -442,6 +450,18 @@ def _checked_load(args: argparse.Namespace) -> dict[str, Any]:
     for g in load.groups:  # every group's exit and opening, before any solve
         g.jump(inputs["jump"], top)
     return {**inputs, "load": load, "jump_run": inputs["heading"] if given else None}
+
+
+def _scenario_groups(args: argparse.Namespace) -> dict[str, Any] | None:
+    """A scenario's ``separation`` and ``[[groups]]``, if it has groups."""
+    if args.scenario is None:
+        return None
+    from paratrooper.io.scenario import read_scenario
+
+    raw = read_scenario(args.scenario)
+    if "groups" not in raw:
+        return None
+    return {k: raw[k] for k in ("groups", "separation") if k in raw}
 
 
 def _run_load(args: argparse.Namespace) -> int:

@@ -121,6 +121,8 @@ def scenario_data(path: str | Path, heading: float | None = None, *, on_map: boo
     path = Path(path)
     raw = read_scenario(path)
     raw.pop("uncertainty", None)  # the dispersion's table (paratrooper.analysis.uncertainty.from_table), not the jump's
+    for key in ("groups", "separation"):  # a load's groups (paratrooper.analysis.load.load_from_table), not the jump's
+        raw.pop(key, None)
     scenario = resolve_wind_table(raw, path.parent, heading, on_map=on_map)
     for key in OPTIONAL:
         if scenario.get(key) is False:
