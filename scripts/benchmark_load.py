@@ -1,0 +1,89 @@
+#!/usr/bin/env python3
+"""Benchmark: a load of mixed groups against a stick of the same number of samples, side by side.
+
+The load is six groups (belly, freefly, tandem, student, hop-and-pop and a
+second belly group) under the example sounding (``examples/windy.toml``: ISA,
+Knacke's fill, the vector law), each with its own dispersion of ``--samples``
+samples over the wind and the opening height; the peer in the same run is
+``plan_drop``'s stick with one dispersion of six times as many samples, the
+same work a stick planner does for the same number of simulated jumps. The
+runs alternate so that drifts in machine load affect both alike; the wall
+time, the CPU time (this process and the ``apm`` processes it waits for) and
+the machine's load average are printed.
+
+This is a benchmark, not a test: it asserts nothing about the times.
+
+Usage::
+
+    python scripts/benchmark_load.py [--samples 200] [--repeats 1] [--workers W]
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import os
+import resource
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from paratrooper.analysis.load import Group, Load, plan_load  # noqa: E402
+from paratrooper.analysis.plan import DropZone, plan_drop  # noqa: E402
+from paratrooper.analysis.uncertainty import Normal, Uniform  # noqa: E402
+from paratrooper.io.geo import GeoPoint  # noqa: E402
+from paratrooper.io.scenario import load_jump  # noqa: E402
+
+GROUPS = (
+    Group("belly 8-way", "belly", 8, opening_altitude=1000.0),
+    Group("freefly 2-way", "freefly", 2, opening_altitude=1000.0),
+    Group("tandem", "tandem", 1, opening_altitude=1500.0),
+    Group("student", "student", 1, opening_altitude=1500.0),
+    Group("hop and pop", "hop-and-pop", 2, opening_altitude=1200.0, exit_altitude=1500.0),
+    Group("belly 4-way", "belly", 4, opening_altitude=1000.0),
+)
+
+
+def cpu() -> float:
+    """CPU seconds of this process and of the children it has waited for."""
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    kids = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--samples", type=int, default=200, help="samples per group (default 200)")
+    parser.add_argument("--repeats", type=int, default=1)
+    parser.add_argument("--workers", type=int, default=None)
+    args = parser.parse_args()
+
+    jump = load_jump(ROOT / "examples" / "windy.toml", altitude=4000.0)
+    jump = dataclasses.replace(jump, numerics=dataclasses.replace(jump.numerics, fidelity="fast"))
+    target, heading = GeoPoint(45.0, 7.0), 30.0
+    zone = DropZone(radius=400.0)
+    vary = {"wind_scale": Normal(1.0, 0.15), "deploy_altitude": Uniform(950.0, 1050.0)}
+    load = Load(GROUPS)
+    print(f"load average {os.getloadavg()[0]:.2f} at the start; {os.cpu_count()} cores; {args.samples} samples a group")
+    for r in range(args.repeats):
+        for name in ("load", "stick"):
+            t0, c0 = time.perf_counter(), cpu()
+            if name == "load":
+                plan_load(
+                    jump, load, target, heading, jump_run=heading, drop_zone=zone, uncertainty=vary,
+                    samples=args.samples, seed=1, workers=args.workers,
+                )  # fmt: skip
+            else:
+                plan_drop(
+                    jump, target, heading, jumpers=10, drop_zone=zone, uncertainty=vary,
+                    samples=6 * args.samples, seed=1, workers=args.workers,
+                )  # fmt: skip
+            wall, used = time.perf_counter() - t0, cpu() - c0
+            print(f"run {r + 1} {name:>5}: {wall:7.1f} s wall, {used:7.1f} s CPU, load {os.getloadavg()[0]:.2f}")
+
+
+if __name__ == "__main__":
+    main()
