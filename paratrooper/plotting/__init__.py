@@ -361,7 +361,7 @@ def plot_histograms(result: Any, axes: Sequence[Axes] | None = None) -> dict[str
         figure = Figure(figsize=(6.4, 3.2), layout="constrained")
         axes = figure.subplots(1, 2)
     ok = result.ok
-    drawn = {"axes": list(axes)}
+    drawn: dict[str, Any] = {"axes": list(axes)}
     for ax, key, label in zip(
         axes,
         ("landing_speed", "peak_drag_g"),
