@@ -10,11 +10,11 @@ import pytest
 from geographiclib.geodesic import Geodesic
 
 from paratrooper import REPORT_JUMP, Jump, Numerics, ParameterError
-from paratrooper.analysis.load import Group, Load, load_from_table, plan_load
+from paratrooper.analysis.load import WINGSUIT_BUILD, WINGSUIT_START, Group, Load, load_from_table, plan_load
 from paratrooper.cli import main
 from paratrooper.io.geo import GeoPoint
 
-from .reference import freefall_solution
+from .reference import freefall_solution, glide_jump
 
 TARGET = GeoPoint(45.0, 7.0)
 
@@ -165,7 +165,11 @@ def test_the_file_layout_reads_into_groups():
             "> 0",
         ),
         ({"groups": []}, "at least one"),
-        ({"groups": [{"name": "w", "kind": "wingsuit", "jumpers": 1, "opening_altitude": 900.0}]}, "not planned yet"),
+        ({"groups": [{"name": "w", "kind": "wingsuit", "jumpers": 1, "opening_altitude": 900.0}]}, "needs glide_ratio"),
+        (
+            {"groups": [{"name": "b", "kind": "belly", "jumpers": 1, "opening_altitude": 900.0, "glide_ratio": 2.0}]},
+            "for a wingsuit group only",
+        ),
         ({"groups": [{"name": "t", "kind": "tracking", "jumpers": 1, "opening_altitude": 900.0}]}, "no lift"),
     ],
 )
@@ -270,3 +274,48 @@ def test_the_groups_file_is_never_overwritten(tmp_path, capsys):
     assert status == 2
     assert "--groups" in capsys.readouterr().err
     assert groups.read_text() == GROUPS_FILE
+
+
+WINGS = Group(
+    "wings", "wingsuit", 2, opening_altitude=1200.0, freefall_drag_area=0.6, mass=85.0,
+    glide_ratio=2.5, airspeed=40.0, flight_heading=90.0, lateral_offset=800.0,
+)  # fmt: skip
+
+
+@pytest.mark.slow
+def test_a_wingsuits_opening_is_scipys_glide_from_its_own_numbers():
+    # a pattern that never reaches its offset: one heading, 90° right of the jump run, to the opening
+    still = {"atmosphere": "constant", "air_density": 1.1, "numerics": Numerics(fidelity="fast")}
+    straight = dataclasses.replace(WINGS, lateral_offset=9999.0)
+    plan = plan_load(day(**still), Load((straight,)), TARGET, 30.0, jump_run=30.0)
+    (g,) = plan.groups
+    # scipy: the jump's own numbers, a free fall to the wing's start, its lift built over its build time
+    own = day(
+        **{**still, "numerics": Numerics()},
+        freefall_drag_area=0.6,
+        mass=85.0,
+        deploy_altitude=None,
+        deploy_time=WINGSUIT_START,
+        ground_elevation=1200.0,
+    )
+    t, x, z, *_ = glide_jump(own, (40.0, 2.5, 1.225, 85.0), [(0.0, 90.0)], WINGSUIT_BUILD)["landing"]
+    assert g.throw[0] == pytest.approx(x, abs=0.05)
+    assert g.throw[1] == pytest.approx(z, abs=0.05)
+    assert g.opening_time - g.exit_time == pytest.approx(t, abs=0.01)
+
+
+@pytest.mark.slow
+def test_a_wingsuit_leaves_last_and_its_whole_flight_keeps_the_separation():
+    jump = day(wind_x=-6.0, wind_z=2.0, numerics=Numerics(fidelity="fast"))
+    plan = plan_load(jump, Load((WINGS, BELLY, FREEFLY), separation=300.0), TARGET, 90.0, jump_run=90.0)
+    assert [g.group.name for g in plan.groups][-1] == "wings"
+    wing = plan.groups[-1]
+    geod = Geodesic.WGS84
+    lats, lons = wing.flight
+    for other in plan.groups[:-1]:
+        nearest = min(geod.Inverse(la, lo, other.opening.lat, other.opening.lon)["s12"] for la, lo in zip(lats, lons))
+        assert nearest >= 300.0 - 0.01
+    # it flew its pattern: out to the side by its offset, then along the jump run
+    frame_side = [geod.Inverse(wing.exit.lat, wing.exit.lon, la, lo) for la, lo in zip(lats, lons)]
+    across = max(d["s12"] * math.sin(math.radians(d["azi1"] - 90.0)) for d in frame_side)
+    assert across >= 800.0

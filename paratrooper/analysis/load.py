@@ -40,6 +40,14 @@ The separation reported is the horizontal distance between consecutive
 openings; it is at least ``S`` by construction, and the check is made
 again on the placed points.
 
+**Wingsuits.** A wingsuit group's free fall is a glide: a gliding canopy of
+its glide ratio and airspeed (:meth:`Group.wing`), flown on the package's
+own equations from just after the exit, on its ``flight_heading`` until its
+cross-track distance reaches ``lateral_offset``, then turned onto the jump
+run's direction, down to its opening height; its canopy then flies from the
+opening point. It exits after the other groups, at the least delay that
+keeps every sample of its whole flight ``S`` from every earlier opening.
+
 **The pass.** The jump run is placed so that the mean of the groups' nominal
 landing points lies on the target (the first exit is found as the CARP of
 that mean offset, :func:`paratrooper.analysis.plan.find_carp`). A group
@@ -104,7 +112,26 @@ GROUP_KEYS: tuple[str, ...] = (
     "opening_altitude",
     "freefall_drag_area",
     "mass",
+    "glide_ratio",
+    "airspeed",
+    "flight_heading",
+    "lateral_offset",
 )
+#: What a wingsuit group gives, for messages.
+WINGSUIT_KEYS_HELP = (
+    "glide_ratio [-], airspeed [m/s, horizontal, at sea level], flight_heading [degrees from the jump run, "
+    "+ to the right], lateral_offset [m]"
+)
+#: A wingsuit's largest rate of turn [degrees/s], for the turn of its flight pattern onto the jump run's
+#: direction. An assumption: a quarter turn in 6 s; the turn takes a small part of a 60-s flight.
+WINGSUIT_TURN_RATE = 15.0
+#: When a wingsuit's wing starts to fly after the exit [s], and how long it takes to reach its glide [s]:
+#: assumptions (no source measured), a few seconds of the flight.
+WINGSUIT_START = 0.5
+WINGSUIT_BUILD = 5.0
+#: Step of the scan for a wingsuit group's exit delay [s], and the longest delay tried [s].
+DELAY_STEP = 0.1
+MAX_DELAY = 300.0
 #: Jump keys a group may set as in a scenario (its canopy).
 CANOPY_KEYS: tuple[str, ...] = ("canopy_diameter", "canopy_cd", "glide_canopy", "drag_open", "fill_time", "added_mass")
 
@@ -154,6 +181,10 @@ class Group:
     freefall_drag_area: float | None = None
     mass: float | None = None
     canopy: tuple[tuple[str, Any], ...] = ()
+    glide_ratio: float | None = None
+    airspeed: float | None = None
+    flight_heading: float = 90.0
+    lateral_offset: float | None = None
 
     def __post_init__(self) -> None:
         where = f"group {self.name!r}"
@@ -162,9 +193,19 @@ class Group:
         if self.kind not in KINDS:
             raise ParameterError("groups", f"{where}: kind must be one of {', '.join(KINDS)}; got {self.kind!r}")
         if self.kind == "wingsuit":
-            raise ParameterError(
-                "groups", f"{where}: wingsuit groups are not planned yet (their free-fall glide is not modelled)"
-            )
+            for key in ("glide_ratio", "airspeed", "lateral_offset"):
+                if getattr(self, key) is None:
+                    raise ParameterError("groups", f"{where}: a wingsuit group needs {key} (see {WINGSUIT_KEYS_HELP})")
+            h = self.flight_heading
+            if isinstance(h, bool) or not isinstance(h, (int, float)) or not -180.0 <= h <= 180.0:
+                raise ParameterError(
+                    "groups", f"{where}: flight_heading must be from -180 to 180 [degrees from the jump run], got {h!r}"
+                )
+            object.__setattr__(self, "flight_heading", float(h))
+        else:
+            for key in ("glide_ratio", "airspeed", "lateral_offset"):
+                if getattr(self, key) is not None:
+                    raise ParameterError("groups", f"{where}: {key} is for a wingsuit group only")
         if self.kind == "tracking" and self.freefall_drag_area is None:
             raise ParameterError(
                 "groups", f"{where}: a tracking group needs freefall_drag_area [m²] (the model has no lift)"
@@ -177,6 +218,9 @@ class Group:
             ("exit_altitude", 15000.0),
             ("freefall_drag_area", 10.0),
             ("mass", 500.0),
+            ("glide_ratio", 10.0),
+            ("airspeed", 100.0),
+            ("lateral_offset", 10000.0),
         ):
             value = getattr(self, key)
             if value is None:
@@ -233,6 +277,45 @@ class Group:
         }
         try:
             return Jump.from_dict(apply_layer(base.to_dict(), layer))
+        except ParameterError as exc:
+            raise ParameterError("groups", f"group {self.name!r}: {exc}") from None
+
+    def wing(self, jump: Any, programme: Any) -> Any:
+        """A wingsuit's free fall as a jump: its glide flown on `programme` down to its opening, where it "lands".
+
+        The wing is a gliding canopy (:class:`~paratrooper.physics.glide.GlideCanopy`)
+        of the group's glide ratio and airspeed at the jumper's mass, flown
+        from :data:`WINGSUIT_START` after the exit, its lift built over
+        :data:`WINGSUIT_BUILD`; the jump's ground is put at the opening
+        height, so its landing is the opening point.
+        """
+        from paratrooper.io.scenario import apply_layer
+        from paratrooper.jump import Jump
+        from paratrooper.physics.glide import GlideCanopy
+
+        assert self.airspeed is not None
+        assert self.glide_ratio is not None
+        wing = GlideCanopy(
+            airspeed=self.airspeed,
+            glide_ratio=self.glide_ratio,
+            max_turn_rate=WINGSUIT_TURN_RATE,
+            name=f"{self.name} (wing)",
+            reference_mass=self.jumper_mass,
+            heading_programme=programme,
+            fill_time=WINGSUIT_BUILD,
+        )
+        layer = {
+            "glide_canopy": wing,
+            # `fast`'s long elements do not follow a turning glide (measured: 70 s into a quarter
+            # turn, 1.5 km off `accurate`), so the wing is always flown at `accurate`
+            "numerics": {"fidelity": "accurate", "output_step": 1.0},
+            "deploy_time": WINGSUIT_START,
+            "deploy_altitude": None,
+            "ground_elevation": jump.deploy_altitude,
+            "drag_law": "vector",
+        }
+        try:
+            return Jump.from_dict(apply_layer(jump.to_dict(), layer))
         except ParameterError as exc:
             raise ParameterError("groups", f"group {self.name!r}: {exc}") from None
 
@@ -296,6 +379,10 @@ def load_from_table(table: dict[str, Any], source: str = "groups") -> Load:
                 freefall_drag_area=g.get("freefall_drag_area"),
                 mass=g.get("mass"),
                 canopy=tuple((k, v) for k, v in g.items() if k in CANOPY_KEYS),
+                glide_ratio=g.get("glide_ratio"),
+                airspeed=g.get("airspeed"),
+                flight_heading=g.get("flight_heading", 90.0),
+                lateral_offset=g.get("lateral_offset"),
             )
         )
     return Load(tuple(groups), table.get("separation", DEFAULT_SEPARATION))
@@ -337,6 +424,8 @@ class GroupPlan:
         Of landing in the drop zone, from its own dispersion.
     dispersion_mean : tuple of float or None
         The dispersion's mean landing relative to the exit ``(x, z)`` [m], beside the nominal `landing_offset`.
+    flight : (tuple of float, tuple of float) or None
+        A wingsuit's free-fall flight from exit to opening, latitudes and longitudes [degrees], at 1-s samples.
     """
 
     group: Group
@@ -352,6 +441,7 @@ class GroupPlan:
     separation_to_previous: float | None
     probability: Probability | None = None
     dispersion_mean: tuple[float, float] | None = None
+    flight: tuple[tuple[float, ...], tuple[float, ...]] | None = None
 
     def to_dict(self) -> dict[str, Any]:
         """The group's plan as plain values (the JSON layout)."""
@@ -462,6 +552,8 @@ class LoadPlan:
             lat, lon = ring.to_geodetic(self.separation / 2 * np.cos(angles), self.separation / 2 * np.sin(angles))
             out.append(feature("ellipse", "Polygon", lat, lon, f"{name}: half the separation about its opening"))
             out.append(feature("landing", "Point", [g.landing.lat], [g.landing.lon], f"{name}: nominal landing"))
+            if g.flight is not None:
+                out.append(feature("ground_track", "LineString", g.flight[0], g.flight[1], f"{name}: wingsuit flight"))
         return out
 
 
@@ -534,7 +626,7 @@ def plan_load(
     SolveError
         If a group's nominal jump fails to solve.
     """
-    from paratrooper.analysis.plan import find_carp, ground_speed, simulate_to_ground
+    from paratrooper.analysis.plan import find_carp, ground_speed
 
     heading = check_heading("heading", heading)
     ground = jump.ground_elevation
@@ -556,25 +648,40 @@ def plan_load(
         raise ParameterError("aircraft_speed", f"the ground speed on the jump run must be > 0 [m/s], got {speed:g}")
 
     jumps = [g.jump(base, top) for g in load.groups]
-    results = [simulate_to_ground(j) for j in jumps]
-    throws = [(float(r.deploy.x), float(r.deploy.z)) for r in results]
-    lands = [(float(r.landing.x), float(r.landing.z)) for r in results]
+    flights = [_flight(g, j) for g, j in zip(load.groups, jumps, strict=True)]
+    throws = [f.throw for f in flights]
+    lands = [f.landing for f in flights]
 
-    order = sorted(range(len(load.groups)), key=lambda i: (throws[i][0], i))
+    wings = [i for i, g in enumerate(load.groups) if g.kind == "wingsuit"]
+    order = sorted((i for i in range(len(load.groups)) if i not in wings), key=lambda i: (throws[i][0], i)) + wings
     times: list[float] = []
     sep = load.separation
+    warnings: list[str] = []
     for k, i in enumerate(order):
         t = times[-1] if times else 0.0
+        if flights[i].path is not None:  # a wingsuit: its whole flight kept apart from the openings before it
+            t = _path_delay(flights[i].path, [throws[j] for j in order[:k]], times, t, speed, sep)
+            if t is None:
+                warnings.append(
+                    f"{load.groups[i].name!r} cannot be separated on this pass: its flight comes within {sep:g} m "
+                    f"of an earlier group's opening for any exit delay up to {MAX_DELAY:g} s; change its "
+                    "flight_heading or lateral_offset, or fly another pass"
+                )
+                t = times[-1] if times else 0.0
+            times.append(t)
+            continue
         for m, j in enumerate(order[:k]):
             dz = throws[i][1] - throws[j][1]
             ahead = math.sqrt(max(sep * sep - dz * dz, 0.0))
             t = max(t, times[m] + (throws[j][0] - throws[i][0] + ahead) / speed)
         times.append(t)
 
-    # the pass placed so that the groups' mean nominal landing is on the target
+    # the pass placed so that the groups' mean nominal landing is on the target (a wingsuit flies its own
+    # pattern back to the drop zone: it counts only when the load has nothing else)
+    centred = [(k, i) for k, i in enumerate(order) if i not in wings] or list(enumerate(order))
     mean = (
-        float(np.mean([speed * times[k] + lands[i][0] for k, i in enumerate(order)])),
-        float(np.mean([lands[i][1] for i in order])),
+        float(np.mean([speed * times[k] + lands[i][0] for k, i in centred])),
+        float(np.mean([lands[i][1] for _, i in centred])),
     )
     start = find_carp(target, track, mean)
     s = np.asarray(times) * speed
@@ -583,13 +690,14 @@ def plan_load(
     if zone_reach is None and drop_zone is not None:
         zone_reach = drop_zone.extent(target)
     plans: list[GroupPlan] = []
-    warnings: list[str] = []
     previous: GeoPoint | None = None
     for k, i in enumerate(order):
         frame = TrackFrame(GeoPoint(float(lat[k]), float(lon[k])), float(tracks[k]))
         opening = frame.point(*throws[i])
         landing = frame.point(*lands[i])
         gap = None if previous is None else float(inverse(previous, opening.lat, opening.lon)[0])
+        path = flights[i].path
+        flown = None if path is None else tuple(map(tuple, frame.to_geodetic(*path)))
         if gap is not None and gap < sep - 0.1:  # the placement on the ellipsoid moves points by millimetres only
             warnings.append(f"{load.groups[i].name!r} opens {gap:.0f} m from the group before it, under {sep:g} m")
         if zone_reach is not None:
@@ -607,16 +715,19 @@ def plan_load(
                 exit_time=float(times[k]),
                 exit=frame.origin,
                 throw=throws[i],
-                opening_time=float(times[k] + results[i].deploy.t),
+                opening_time=float(times[k] + flights[i].opening_time),
                 opening=opening,
-                opening_height=float(results[i].deploy.y - ground),
+                opening_height=float(flights[i].opening_altitude - ground),
                 landing=landing,
                 landing_offset=lands[i],
                 separation_to_previous=gap,
+                flight=flown,
             )
         )
         previous = opening
     if drop_zone is not None and uncertainty:
+        for i in wings:
+            warnings.append(f"{load.groups[i].name!r}: no probability (a wingsuit's dispersion is not run yet)")
         plans = _with_probabilities(
             plans, jumps, order, target, drop_zone, uncertainty, samples, seed, track, workers, executor, progress
         )
@@ -631,6 +742,94 @@ def plan_load(
         warnings=tuple(warnings),
         order_rule="increasing throw along the jump run (the opening farthest back from its exit leaves first)",
     )
+
+
+@dataclass(frozen=True)
+class _Flight:
+    """A group's flight relative to its exit point, in the jump run's frame [m], [s]."""
+
+    throw: tuple[float, float]
+    landing: tuple[float, float]
+    opening_time: float
+    opening_altitude: float
+    path: tuple[np.ndarray, np.ndarray] | None = None
+
+
+def _flight(group: Group, jump: Any) -> _Flight:
+    """The group's nominal flight: its jump to the ground, or a wingsuit's glide and then its canopy."""
+    from paratrooper.analysis.plan import simulate_to_ground
+
+    if group.kind != "wingsuit":
+        r = simulate_to_ground(jump)
+        return _Flight(
+            (float(r.deploy.x), float(r.deploy.z)),
+            (float(r.landing.x), float(r.landing.z)),
+            float(r.deploy.t),
+            float(r.deploy.y),
+        )
+    from paratrooper.run.simulation import simulate
+
+    psi = group.flight_heading
+    wing = simulate(group.wing(jump, psi))
+    assert group.lateral_offset is not None
+    if wing.landing is None:  # pragma: no cover - a glide to a finite ground always lands
+        raise ParameterError("groups", f"group {group.name!r}: the wing did not reach its opening height")
+    side = np.abs(wing.z)
+    beyond = np.flatnonzero(side >= group.lateral_offset)
+    if beyond.size and psi != 0.0:
+        # turn onto the jump run's direction where the offset is reached
+        k = int(beyond[0])
+        t_turn = float(np.interp(group.lateral_offset, side[k - 1 : k + 1], wing.t[k - 1 : k + 1])) if k else 0.0
+        start = WINGSUIT_START + WINGSUIT_BUILD  # the programme's clock starts when the wing flies
+        t0 = max(t_turn - start, 0.0)
+        turn = abs(psi) / WINGSUIT_TURN_RATE
+        programme = ((0.0, psi), (t0, psi), (t0 + turn, 0.0)) if t0 > 0 else ((0.0, psi), (turn, 0.0))
+        wing = simulate(group.wing(jump, programme))
+        assert wing.landing is not None
+    end = wing.landing
+    beta = math.degrees(math.atan2(end.vz, end.vx))
+    ground_speed = math.hypot(end.vx, end.vz)
+    # the canopy from the opening point, in the frame of the wing's ground track there
+    from paratrooper.io.scenario import apply_layer
+    from paratrooper.jump import Jump
+
+    after = Jump.from_dict(
+        apply_layer(
+            dataclasses.replace(jump, wind=jump.wind.turned(1.0, -beta)).to_dict(),
+            {"altitude": jump.deploy_altitude, "aircraft_speed": ground_speed, "deploy_time": 0.0},
+        )
+    )
+    canopy = simulate_to_ground(after)
+    c, s = math.cos(math.radians(beta)), math.sin(math.radians(beta))
+    lx, lz = float(canopy.landing.x), float(canopy.landing.z)
+    throw = (float(end.x), float(end.z))
+    landing = (throw[0] + c * lx - s * lz, throw[1] + s * lx + c * lz)
+    return _Flight(throw, landing, float(end.t), float(jump.deploy_altitude), (wing.x, wing.z))
+
+
+def _path_delay(
+    path: tuple[np.ndarray, np.ndarray],
+    openings: list[tuple[float, float]],
+    times: list[float],
+    earliest: float,
+    speed: float,
+    sep: float,
+) -> float | None:
+    """The least exit delay from `earliest` [s] keeping a wingsuit's whole `path` `sep` [m] from every opening.
+
+    `openings` are the earlier groups' throws, which left at `times`; all in
+    the jump run's frame from their own exits. None if no delay up to
+    :data:`MAX_DELAY` does.
+    """
+    px, pz = path
+    points = np.array([[speed * t + x, z] for (x, z), t in zip(openings, times, strict=True)])
+    for t in np.arange(earliest, MAX_DELAY + DELAY_STEP / 2, DELAY_STEP):
+        if not points.size:
+            return float(t)
+        d = np.hypot((speed * t + px)[:, None] - points[:, 0], pz[:, None] - points[:, 1])
+        if float(np.min(d)) >= sep:
+            return float(t)
+    return None
 
 
 def _with_probabilities(
@@ -654,6 +853,9 @@ def _with_probabilities(
     out = []
     for k, (plan, i) in enumerate(zip(plans, order, strict=True)):
         done = k * samples
+        if plan.group.kind == "wingsuit":
+            out.append(plan)
+            continue
 
         def step(n: int, done: int = done) -> None:
             if progress is not None:
