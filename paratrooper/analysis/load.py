@@ -659,15 +659,17 @@ def plan_load(
     warnings: list[str] = []
     for k, i in enumerate(order):
         t = times[-1] if times else 0.0
-        if flights[i].path is not None:  # a wingsuit: its whole flight kept apart from the openings before it
-            t = _path_delay(flights[i].path, [throws[j] for j in order[:k]], times, t, speed, sep)
-            if t is None:
+        path = flights[i].path
+        if path is not None:  # a wingsuit: its whole flight kept apart from the openings before it
+            delay = _path_delay(path, [throws[j] for j in order[:k]], times, t, speed, sep)
+            if delay is not None:
+                t = delay
+            else:
                 warnings.append(
                     f"{load.groups[i].name!r} cannot be separated on this pass: its flight comes within {sep:g} m "
                     f"of an earlier group's opening for any exit delay up to {MAX_DELAY:g} s; change its "
                     "flight_heading or lateral_offset, or fly another pass"
                 )
-                t = times[-1] if times else 0.0
             times.append(t)
             continue
         for m, j in enumerate(order[:k]):
@@ -697,7 +699,10 @@ def plan_load(
         landing = frame.point(*lands[i])
         gap = None if previous is None else float(inverse(previous, opening.lat, opening.lon)[0])
         path = flights[i].path
-        flown = None if path is None else tuple(map(tuple, frame.to_geodetic(*path)))
+        flown = None
+        if path is not None:
+            la, lo = frame.to_geodetic(*path)
+            flown = (tuple(float(v) for v in la), tuple(float(v) for v in lo))
         if gap is not None and gap < sep - 0.1:  # the placement on the ellipsoid moves points by millimetres only
             warnings.append(f"{load.groups[i].name!r} opens {gap:.0f} m from the group before it, under {sep:g} m")
         if zone_reach is not None:
@@ -785,8 +790,9 @@ def _flight(group: Group, jump: Any) -> _Flight:
         turn = abs(psi) / WINGSUIT_TURN_RATE
         programme = ((0.0, psi), (t0, psi), (t0 + turn, 0.0)) if t0 > 0 else ((0.0, psi), (turn, 0.0))
         wing = simulate(group.wing(jump, programme))
-        assert wing.landing is not None
     end = wing.landing
+    if end is None:  # pragma: no cover - a glide to a finite ground always lands
+        raise ParameterError("groups", f"group {group.name!r}: the wing did not reach its opening height")
     beta = math.degrees(math.atan2(end.vz, end.vx))
     ground_speed = math.hypot(end.vx, end.vz)
     # the canopy from the opening point, in the frame of the wing's ground track there
