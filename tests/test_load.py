@@ -319,3 +319,16 @@ def test_a_wingsuit_leaves_last_and_its_whole_flight_keeps_the_separation():
     frame_side = [geod.Inverse(wing.exit.lat, wing.exit.lon, la, lo) for la, lo in zip(lats, lons)]
     across = max(d["s12"] * math.sin(math.radians(d["azi1"] - 90.0)) for d in frame_side)
     assert across >= 800.0
+
+
+def test_the_static_line_rule_is_shown_only_for_a_static_line_opening():
+    from paratrooper.analysis.plan import plan_drop
+
+    fast = Numerics(fidelity="fast")
+    free = plan_drop(day(numerics=fast), TARGET, 30.0)
+    assert free.kav["applies"] is False
+    assert free.kav["deploy_time"] == pytest.approx(free.nominal.deploy.t)
+    static = plan_drop(day(numerics=fast, altitude=400.0, deploy_altitude=None, deploy_time=1.0), TARGET, 30.0)
+    assert static.kav["applies"] is True
+    drift = math.hypot(*static.drift)
+    assert static.kav["ratio_to_drift"] == pytest.approx(static.kav["distance"] / drift)

@@ -99,6 +99,9 @@ KNOT = 1852.0 / 3600.0
 FOOT = 0.3048
 #: K of the rule D = K·A·V for personnel parachutes [m per (100 ft · knot)].
 KAV_K_PERSONNEL = 3.0
+#: The rule D = K·A·V is a static-line rule: it is shown for a jump whose canopy deploys within this
+#: time of the exit [s] (a static-line opening is counted as 4 s from the exit for the T-10).
+STATIC_LINE_DEPLOY = 4.0
 #: Height above the ground at which the ground wind is taken [m] (the standard anemometer height).
 SURFACE_WIND_HEIGHT = 10.0
 #: Quantile of the standard normal for the 95 % Wilson interval.
@@ -316,7 +319,10 @@ class DropPlan:
     green_light : tuple of float
         Start and end of the green light [s], relative to the aircraft passing over the CARP.
     kav : dict
-        The rule of thumb ``D = K·A·V`` (:func:`kav`).
+        The rule of thumb ``D = K·A·V`` (:func:`kav`), with ``applies``
+        (the canopy deploys within :data:`STATIC_LINE_DEPLOY` of the exit,
+        the static-line jumps the rule is for), ``deploy_time`` [s] and
+        ``ratio_to_drift`` (the rule's distance over the computed wind drift).
     ground_wind : float
         Wind speed 10 m above the ground [m/s].
     drop_zone : DropZone or None
@@ -780,7 +786,7 @@ def plan_drop(
         exit_interval=exit_interval,
         jumpers=tuple(stick),
         green_light=(-centre, centre),
-        kav=kav(jump, heading),
+        kav=_kav_beside(kav(jump, heading), nominal, drift),
         ground_wind=ground_wind,
         drop_zone=drop_zone,
         dispersion=dispersion,
@@ -790,6 +796,17 @@ def plan_drop(
         reachable_area=area,
         release_region=region,
     )
+
+
+def _kav_beside(rule: dict[str, Any], nominal: Any, drift: tuple[float, float]) -> dict[str, Any]:
+    """The rule of thumb with whether it is for this jump (a static-line opening) and its ratio to the physics."""
+    d = math.hypot(*drift)
+    return {
+        **rule,
+        "applies": bool(nominal.deploy.t <= STATIC_LINE_DEPLOY),
+        "deploy_time": float(nominal.deploy.t),
+        "ratio_to_drift": rule["distance"] / d if d > 0 else None,
+    }
 
 
 def _positive(name: str, value: Any, unit: str, high: float = math.inf) -> float:

@@ -359,10 +359,16 @@ def plan_text(plan: Any) -> str:
         bearing = "" if v["bearing"] is None else f" toward {v['bearing']:.1f}°"
         lines.append(f"  {label}: {v['distance']:.1f} m{bearing} (x {v['x']:.1f} m, z {v['z']:.1f} m)")
     k = d["kav"]
-    lines.append(
-        f"  D = K·A·V (FM 3-21.220, K = {k['K']:g}): {k['distance']:.0f} m "
-        f"(A = {k['A_hundreds_of_feet']:.1f} hundred ft, V = {k['V_knots']:.1f} kn mean wind)"
-    )
+    if k["applies"]:
+        ratio = "" if k["ratio_to_drift"] is None else f"; {k['ratio_to_drift']:.2f} times the wind drift above"
+        lines.append(
+            f"  D = K·A·V (static-line rule, FM 3-21.220, K = {k['K']:g}): {k['distance']:.0f} m "
+            f"(A = {k['A_hundreds_of_feet']:.1f} hundred ft, V = {k['V_knots']:.1f} kn mean wind{ratio})"
+        )
+    else:
+        lines.append(
+            f"  D = K·A·V not shown: a static-line rule, and this canopy deploys {k['deploy_time']:.1f} s after the exit"
+        )
     lines.append(f"  time from exit to landing {d['descent_time']:.1f} s; ground wind {d['ground_wind']:.2f} m/s")
     g = d["green_light"]
     n = len(plan.jumpers)
