@@ -20,7 +20,8 @@ from paratrooper.analysis.phases import find_phases
 from paratrooper.errors import SolveError
 from paratrooper.io.tracks import read_track
 from paratrooper.run import fit as fitting
-from paratrooper.run.fit import fit_freefall, fitted_jump, segment
+from paratrooper.run.fit import fit_freefall, segment
+from paratrooper.run.replay import replay_jump
 from tests.synthetic_tracks import synthetic_log
 
 pytestmark = pytest.mark.slow
@@ -194,19 +195,15 @@ def test_json_is_strict_and_complete(fitted):
 
 
 def test_fitted_jump_is_a_valid_scenario(synthetic, fitted):
+    """The jump as flown (without a canopy fit: the lumped canopy of the log's descent rate)."""
     s, track, phases = synthetic
-    jump = fitted_jump(
-        fitted,
-        name="synthetic",
-        deploy_altitude=phases.deploy.altitude,
-        ground_elevation=phases.ground_elevation,
-        canopy_descent_rate=phases.canopy_descent_rate,
-        fill_time=phases.opening.duration,
-    )
+    jump = replay_jump(fitted, phases, track, None, mass=80.0)
     assert jump.freefall_drag_area == pytest.approx(80.0 * fitted.drag_area_per_mass.value)
     assert jump.altitude == pytest.approx(fitted.initial["altitude"].value)
     assert jump.aircraft_speed == pytest.approx(40.0 - 0.0, abs=0.2)  # the synthetic aircraft flew north at 40 m/s
-    # the jump's track is north: the banded wind's x is its north and z its east
+    # the uniform wind's bands are a wind profile, so the replay flies them; the jump's track is
+    # north: the banded wind's x is its north and z its east
+    assert fitted.banded.adequate, fitted.banded.reasons
     assert jump.wind_table.wind_x[1] == pytest.approx(fitted.banded.north[0].value, abs=0.05)
     assert jump.wind_table.wind_z[1] == pytest.approx(fitted.banded.east[0].value, abs=0.05)
 

@@ -71,7 +71,6 @@ import numpy as np
 from paratrooper.errors import SolveError
 from paratrooper.io.files import json_text, write_output
 from paratrooper.io.tracks import Track
-from paratrooper.jump import Jump
 from paratrooper.model.build import _OPEN
 from paratrooper.model.equations import declare_motion
 from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LOW, StandardAtmosphere, isa_density
@@ -1432,74 +1431,3 @@ def time_to_altitude(series: Series, altitude: float) -> float | None:
         return float(series.t[0])
     h0, h1 = series.altitude[i - 1], series.altitude[i]
     return float(series.t[i - 1] + (series.t[i] - series.t[i - 1]) * (h0 - altitude) / (h0 - h1))
-
-
-def fitted_jump(
-    fit: FitResult,
-    *,
-    name: str,
-    deploy_altitude: float,
-    ground_elevation: float,
-    canopy_descent_rate: float,
-    fill_time: float,
-    banded: bool = True,
-) -> Jump:
-    """A jump for :func:`paratrooper.simulate` from a fit and the log's phases.
-
-    The exit is the fitted state at the segment's start: its altitude, and
-    its horizontal speed as the aircraft speed along the jump's track (its
-    direction, the heading, turns the wind into the jump's axes; the fitted
-    vertical speed at exit is dropped, as a jump leaves a level aircraft).
-    The drag area is ``k·m`` with the fit's mass (the jump's default 80 kg
-    without one: the free fall depends on ``k`` alone). The wind is the
-    banded wind as a wind table held at its end values down to the ground and
-    up to the exit, or the constant wind. The canopy is a lumped drag
-    ``m·g/v_c²`` from the log's canopy descent rate ``v_c``, opening over the
-    log's opening time, deployed at the log's deploy altitude.
-
-    Returns
-    -------
-    Jump
-        Validated: a :class:`~paratrooper.errors.ParameterError` says what of the log does not make a jump.
-    """
-    from paratrooper.jump import Jump as _Jump
-    from paratrooper.physics.wind import WindTable
-
-    mass = fit.mass if fit.mass is not None else _Jump().mass
-    north, east = fit.initial["vel_north"].value, fit.initial["vel_east"].value
-    heading = math.atan2(east, north)
-    c, s = math.cos(heading), math.sin(heading)
-
-    def along(wn: float, we: float) -> tuple[float, float]:
-        return wn * c + we * s, we * c - wn * s
-
-    altitude = fit.initial["altitude"].value
-    wind: dict[str, Any]
-    if banded and fit.banded is not None:
-        b = fit.banded
-        pairs = [along(n.value, e.value) for n, e in zip(b.north, b.east, strict=True)]
-        heights = [ground_elevation, *b.altitude, max(altitude, b.altitude[-1]) + 1.0]
-        xs = [pairs[0][0], *(p[0] for p in pairs), pairs[-1][0]]
-        zs = [pairs[0][1], *(p[1] for p in pairs), pairs[-1][1]]
-        wind = {"wind_table": WindTable(tuple(heights), tuple(xs), tuple(zs))}
-    else:
-        wx, wz = along(fit.wind_north.value, fit.wind_east.value)
-        wind = {"wind_x": wx, "wind_z": wz}
-    return _Jump(
-        name=name,
-        altitude=altitude,
-        aircraft_speed=math.hypot(north, east),
-        mass=mass,
-        gravity=fit.gravity,
-        drag_freefall=None,
-        freefall_drag_area=fit.drag_area_per_mass.value * mass,
-        drag_open=mass * fit.gravity / canopy_descent_rate**2,
-        deploy_time=None,
-        deploy_altitude=deploy_altitude,
-        fill_time=min(max(fill_time, 0.0), 60.0),
-        duration=math.inf,
-        ground_elevation=ground_elevation,
-        atmosphere="isa",
-        drag_law="vector",
-        **wind,
-    )
