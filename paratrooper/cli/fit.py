@@ -1,9 +1,12 @@
-"""``paratrooper fit LOG``: drag area and wind from a logged free fall, and how well they predict it.
+"""``paratrooper fit LOG [LOG ...]``: drag area and wind from logged free falls, and how well they predict them.
 
 Thin over :mod:`paratrooper.run.fit`: read the log, find the free fall,
-fit it with GEKKO (IMODE 5), print the estimates, and write the JSON, the
-scenario and the figures, all made before any is written. Exit status 1 if
-the log holds no jump, a free fall too short to fit, or a fit that fails.
+fit it with GEKKO (IMODE 5), print the estimates (or, when the model does
+not describe the fall, what it needed), and write the JSON, the jump as
+flown (:mod:`paratrooper.run.replay`) and the figures, all made before any
+is written. Several logs give the jumper's drag (:mod:`paratrooper.run.jumper`).
+Exit status 1 if the log holds no jump, a free fall too short to fit, or a
+fit that fails.
 """
 
 from __future__ import annotations
@@ -28,7 +31,9 @@ def add_parser(sub: Any) -> None:
         help="fit drag area and wind to the free fall of a logged jump (GEKKO estimation)",
         description="Find the free fall of a GPS log and fit the jumper's drag area per unit mass C_D*S/m and the "
         "wind with GEKKO (IMODE 5), the state at exit estimated with them; also a wind per altitude band and a "
-        "drag that changes with time. Exit status 1 if there is no free fall long enough to fit, or the fit fails.",
+        "drag that changes with time; each fit says whether the model describes the free fall. Several logs (or a "
+        "folder) give the jumper's drag with its jump-to-jump spread and a leave-one-out check. Exit status 1 if "
+        "there is no free fall long enough to fit, or the fit fails.",
     )
     fit = parser.add_argument_group("fit")
     fit.add_argument("--mass", type=_number, metavar="KG", help="mass of jumper and equipment [kg]: also report C_D*S")
@@ -80,7 +85,11 @@ def add_parser(sub: Any) -> None:
     out = parser.add_argument_group("outputs")
     out.add_argument("--json", type=Path, metavar="FILE", help="write the fit as JSON")
     out.add_argument(
-        "--scenario-out", type=Path, metavar="FILE.toml", help="write a scenario that 'paratrooper simulate' runs"
+        "--scenario-out",
+        type=Path,
+        metavar="FILE.toml",
+        help="write the jump as flown, a scenario that 'paratrooper simulate' runs (with several logs: the "
+        "jumper's drag and its spread as an [uncertainty] table for dispersion and plan)",
     )
     _logs.add_figure_options(out, "the fit's figures")
 
