@@ -6,27 +6,54 @@ locally with IMODE 4 (:func:`simulate`, :func:`solve`), runs landing
 dispersions (:func:`run_dispersion`) and plots the results
 (:mod:`paratrooper.plotting`). Wind is in :mod:`paratrooper.physics.wind`, the
 distributions of uncertain inputs in :mod:`paratrooper.analysis.uncertainty`.
+
+``import paratrooper`` loads nothing but this module: every name below is
+imported on first use, and no import or library call changes the process
+(signal handlers, fork hooks, other modules). :func:`stop_signals` is the
+block in which SIGINT, SIGTERM and SIGHUP stop a run cleanly, as on the
+command line.
 """
 
 from typing import TYPE_CHECKING, Any
 
-from paratrooper.errors import ParameterError, SolveError
-from paratrooper.io.results import Event, JumpResult, SolverInfo
-from paratrooper.jump import REPORT_JUMP, Jump, Numerics
-from paratrooper.model.build import JumpModel, build_model, build_report_model
-from paratrooper.model.settings import Settings
-from paratrooper.model.solve import Solution, solve
-from paratrooper.physics.closed_form import closed_form, jump_closed_form
-from paratrooper.physics.wind import WindTable, read_wind_table
-from paratrooper.run.simulation import simulate
-
 if TYPE_CHECKING:
     from paratrooper.analysis.dispersion import DispersionResult, run_dispersion
+    from paratrooper.errors import ParameterError, SolveError
+    from paratrooper.io.results import Event, JumpResult, SolverInfo
+    from paratrooper.jump import REPORT_JUMP, Jump, Numerics
+    from paratrooper.model.build import JumpModel, build_model, build_report_model
+    from paratrooper.model.interrupts import stop_signals
+    from paratrooper.model.settings import Settings
+    from paratrooper.model.solve import Solution, solve
+    from paratrooper.physics.closed_form import closed_form, jump_closed_form
     from paratrooper.physics.glide import GlideCanopy
+    from paratrooper.physics.wind import WindTable, read_wind_table
     from paratrooper.run.guide import Flight, GuidanceResult, fly, guide, reachable_area
+    from paratrooper.run.simulation import simulate
 
-#: Names imported on first use: a single simulation need not load the dispersion's modules.
+#: Where each public name lives; imported on first use, so ``import paratrooper`` stays light and
+#: a Ctrl-C at the command line's start is caught before the library loads.
 _LAZY = {
+    "ParameterError": "paratrooper.errors",
+    "SolveError": "paratrooper.errors",
+    "Event": "paratrooper.io.results",
+    "JumpResult": "paratrooper.io.results",
+    "SolverInfo": "paratrooper.io.results",
+    "REPORT_JUMP": "paratrooper.jump",
+    "Jump": "paratrooper.jump",
+    "Numerics": "paratrooper.jump",
+    "JumpModel": "paratrooper.model.build",
+    "build_model": "paratrooper.model.build",
+    "build_report_model": "paratrooper.model.build",
+    "stop_signals": "paratrooper.model.interrupts",
+    "Settings": "paratrooper.model.settings",
+    "Solution": "paratrooper.model.solve",
+    "solve": "paratrooper.model.solve",
+    "closed_form": "paratrooper.physics.closed_form",
+    "jump_closed_form": "paratrooper.physics.closed_form",
+    "WindTable": "paratrooper.physics.wind",
+    "read_wind_table": "paratrooper.physics.wind",
+    "simulate": "paratrooper.run.simulation",
     "DispersionResult": "paratrooper.analysis.dispersion",
     "run_dispersion": "paratrooper.analysis.dispersion",
     **{name: "paratrooper.run.guide" for name in ("Flight", "GuidanceResult", "guide", "reachable_area", "fly")},
@@ -38,8 +65,14 @@ def __getattr__(name: str) -> Any:
     if name in _LAZY:
         import importlib
 
-        return getattr(importlib.import_module(_LAZY[name]), name)
+        value = getattr(importlib.import_module(_LAZY[name]), name)
+        globals()[name] = value  # found once
+        return value
     raise AttributeError(f"module 'paratrooper' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *_LAZY})
 
 
 __all__ = [
@@ -70,6 +103,7 @@ __all__ = [
     "run_dispersion",
     "simulate",
     "solve",
+    "stop_signals",
 ]
 
 __version__ = "0.1.0"

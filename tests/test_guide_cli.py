@@ -147,9 +147,9 @@ def test_simulate_a_failed_glide_solve_exits_1_and_writes_nothing(monkeypatch, c
 
     declare = glide.GlideDrag.declare_lift
 
-    def infeasible(self, m, jump, c, time):
+    def infeasible(self, m, jump, c, time, shared):
         m.Equation(m.Var(value=0.0) ** 2 == -1.0)  # no real solution: the glide's solve fails
-        return declare(self, m, jump, c, time)
+        return declare(self, m, jump, c, time, shared)
 
     monkeypatch.setattr(glide.GlideDrag, "declare_lift", infeasible)
     out = tmp_path / "jump.json"

@@ -1,6 +1,7 @@
 """The IMODE 4 runner against the closed form, the report's numbers, and failure handling."""
 
 import dataclasses
+import os
 
 import numpy as np
 import pytest
@@ -239,15 +240,16 @@ def test_inputs_are_not_modified():
     assert REPORT_JUMP.to_dict() == before
 
 
-def test_close_all_removes_models_left_open(gekko_tmp):
-    from paratrooper.model.build import _OPEN, close_all
+def test_a_stopped_run_removes_every_folder_its_process_left_open(gekko_tmp):
+    from paratrooper.model.folders import remove_own
 
     model = build_report_model(REPORT_JUMP)
-    assert model.gekko._path in _OPEN
-    assert len(gk_folders(gekko_tmp)) == 1
-    close_all()
-    assert model.gekko._path not in _OPEN
-    assert gk_folders(gekko_tmp) == []
+    (gekko_tmp / "tmpx_gk_model7").mkdir()  # GEKKO's own name, not this package's: left alone
+    assert len(gk_folders(gekko_tmp)) == 2
+    assert [p.name for p in remove_own()] == [os.path.basename(model.gekko._path)]
+    assert gk_folders(gekko_tmp) == ["tmpx_gk_model7"]
+    model.close()
+    (gekko_tmp / "tmpx_gk_model7").rmdir()
 
 
 def test_an_error_while_declaring_removes_the_folder(gekko_tmp, monkeypatch):

@@ -183,11 +183,9 @@ def run(args: argparse.Namespace) -> int:
             fidelity=None,  # the base jump's, set in _checked
         )
     except DispersionInterrupted as stop:
-        from paratrooper.cli.main import _ignore_signals
-        from paratrooper.model.build import close_all
+        from paratrooper.model.interrupts import ignore_stop_signals
 
-        _ignore_signals()  # a second signal must not interrupt the clean-up
-        close_all()  # the samples have stopped; this catches a folder made just as the signal came
+        ignore_stop_signals()  # a second signal must not interrupt the clean-up (main removes any folder left)
         if bar is not None:
             bar.close()
         kept = f"; they are in {args.csv}" if args.csv is not None else ""

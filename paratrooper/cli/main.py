@@ -1,7 +1,15 @@
-"""Command-line interface: ``paratrooper simulate``.
+"""Command-line interface: the entry point, and ``paratrooper simulate`` and ``size``.
 
 Thin over the library: parse, build the jump, simulate, write files, and map
-errors to exit codes (0 success, 1 failed solve, 2 bad input).
+errors to exit codes (0 success, 1 failed solve, 2 bad input, 128 + the
+signal's number for a run stopped by a signal: 130 Ctrl-C, 143 SIGTERM,
+129 SIGHUP).
+
+:func:`main` installs the stop signals before anything else is imported
+(this module imports only the standard library and
+:mod:`paratrooper.errors` at its top, and ``import paratrooper`` loads
+nothing), so that a Ctrl-C while Python imports the rest prints one line
+too.
 """
 
 from __future__ import annotations
@@ -15,18 +23,6 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from paratrooper.cli.options import (
-    EXIT_INTERRUPTED,
-    EXIT_OK,
-    EXIT_PIPE,
-    EXIT_SOLVE,
-    EXIT_USAGE,
-    _number,
-    _option_name,
-    _Parser,
-    add_jump_options,
-    check_output_paths,
-)
 from paratrooper.errors import ParameterError, SolveError
 
 #: Subcommands in their own modules, each with ``add_parser(subparsers)`` and ``run(args) -> int``.
@@ -34,6 +30,8 @@ SUBCOMMANDS = ("plan", "track", "fit", "guide")
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from paratrooper.cli.options import _number, _Parser, add_jump_options
+
     parser = _Parser(prog="paratrooper", description="Position and velocity of a paratrooper from exit to touchdown.")
     sub = parser.add_subparsers(dest="command", parser_class=_Parser)
     sim = sub.add_parser("simulate", help="simulate one jump (default: the 2021 report's jump)")
@@ -88,7 +86,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def run_size(args: argparse.Namespace) -> int:
-    from paratrooper.cli.options import input_paths
+    from paratrooper.cli.options import EXIT_OK, check_output_paths, input_paths
     from paratrooper.io.files import json_text, write_output
     from paratrooper.physics.canopy import descent_rate, size_canopy
     from paratrooper.validation import check_limited
@@ -178,7 +176,7 @@ def _figure_names(fmt: str) -> tuple[str, ...]:
 
 def run_simulate(args: argparse.Namespace) -> int:
     from paratrooper.cli import guide as cli_guide
-    from paratrooper.cli.options import input_paths, progress_bar
+    from paratrooper.cli.options import EXIT_OK, check_output_paths, input_paths, progress_bar
     from paratrooper.cli.plan import exit_frame
     from paratrooper.io.files import check_folder
     from paratrooper.run.simulation import simulate
@@ -251,68 +249,76 @@ def _figures(result, args: argparse.Namespace, stream: Any) -> None:
         plt.show()
 
 
-#: Signals that stop a run as Ctrl-C does: a kill, a closed terminal or SSH session.
-STOP_SIGNALS = ("SIGTERM", "SIGHUP")
-
-
-def _stop_on_signals() -> None:
-    """Treat SIGTERM and SIGHUP like Ctrl-C, so that a killed run still removes its GEKKO folders.
-
-    The handler (:func:`paratrooper.model.interrupts.stop_signal`) raises
-    ``KeyboardInterrupt``, but never inside a fork, and remembers the stop.
-    """
-    import signal
-    import threading
-
-    from paratrooper.model import interrupts
-
-    if threading.current_thread() is threading.main_thread():
-        for name in ("SIGINT", *STOP_SIGNALS):
-            if hasattr(signal, name):
-                signal.signal(getattr(signal, name), interrupts.stop_signal)
-
-
-def _ignore_signals() -> None:
-    """While a stopped run cleans up, a second Ctrl-C (or signal) must not interrupt the clean-up."""
-    import signal
-    import threading
-
-    if threading.current_thread() is threading.main_thread():
-        for name in ("SIGINT", *STOP_SIGNALS):
-            if hasattr(signal, name):
-                signal.signal(getattr(signal, name), signal.SIG_IGN)
-
-
 def main(argv: list[str] | None = None) -> int:
-    """Run the command line; returns the exit status."""
+    """Run the command line; returns the exit status.
+
+    The stop signals (SIGINT, SIGTERM, SIGHUP) are installed first
+    (:func:`paratrooper.stop_signals`), for the run only: a stop removes
+    every GEKKO folder, kills every ``apm``, prints one line and gives
+    128 + the signal's number. As the process's entry point (`argv` None:
+    the console script and ``python -m paratrooper``), a stopped run ends the
+    process here with that status: CPython would otherwise end it by SIGINT
+    whatever the status, if a ``KeyboardInterrupt`` ever left an ``exec``
+    of a string (some imports do that).
+    """
+    from paratrooper.model import interrupts  # the standard library only
+
+    try:
+        with interrupts.stop_signals():
+            status = _run(argv)
+    except KeyboardInterrupt:  # a stop while the handlers were being put in place or back
+        print("paratrooper: interrupted", file=sys.stderr)
+        status = interrupts.INTERRUPTED
+    if argv is None and status - 128 in interrupts.STOP_SIGNALS:
+        import os
+
+        for stream in (sys.stdout, sys.stderr):
+            with contextlib.suppress(OSError, ValueError):
+                stream.flush()
+        os._exit(status)
+    return status
+
+
+def _run(argv: list[str] | None) -> int:
+    """Parse and dispatch in a :func:`paratrooper.stop_signals` block; a stop ends as :func:`_stopped` says."""
     from paratrooper.model import interrupts
 
-    argv = list(sys.argv[1:] if argv is None else argv)
-    if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help")):
-        argv.insert(0, "simulate")
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    interrupts.reset()
-    _stop_on_signals()
     try:
         try:
-            return _dispatch(parser, args)
+            argv = list(sys.argv[1:] if argv is None else argv)
+            if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help")):
+                argv.insert(0, "simulate")
+            parser = build_parser()  # imports the subcommands, and with them the library
+            args = parser.parse_args(argv)
+            interrupts.check()  # a stop that an import swallowed
+            status = _dispatch(parser, args)
         except Exception as exc:
             if interrupts.requested():  # an error that followed a stop is the stop's doing
                 raise KeyboardInterrupt from None
             return _failed(exc)
     except KeyboardInterrupt:
-        _ignore_signals()
-        from paratrooper.model.build import close_all
-
-        close_all()
         print("paratrooper: interrupted", file=sys.stderr)
-        return EXIT_INTERRUPTED
-    finally:
-        interrupts.reset()
+        return _stopped()
+    from paratrooper.cli.options import EXIT_INTERRUPTED
+
+    if status == EXIT_INTERRUPTED:  # a subcommand that said so itself (a dispersion's partial result)
+        return _stopped()
+    return status
+
+
+def _stopped() -> int:
+    """Clean up after a stop: no second stop, no folder left; returns the status (128 + the signal's number)."""
+    from paratrooper.model import interrupts
+    from paratrooper.model.folders import remove_own
+
+    interrupts.ignore_stop_signals()  # a second Ctrl-C must not interrupt the clean-up
+    remove_own()  # a last guard: a signal can come between GEKKO making a folder and its session knowing it
+    return interrupts.exit_status()
 
 
 def _dispatch(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
+    from paratrooper.cli.options import EXIT_USAGE
+
     if args.command == "simulate":
         return run_simulate(args)
     if args.command == "dispersion":
@@ -329,6 +335,8 @@ def _dispatch(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
 
 def _failed(exc: Exception) -> int:
     """One line for the user about `exc`; returns the exit status."""
+    from paratrooper.cli.options import EXIT_SOLVE, EXIT_USAGE, _option_name
+
     if isinstance(exc, ParameterError):
         print(f"paratrooper: error: {_option_name(exc.parameter)}: {_short(exc.message)}", file=sys.stderr)
         return EXIT_USAGE
@@ -361,6 +369,8 @@ def _short(text: str, limit: int = 400) -> str:
 def _broken_pipe() -> int:
     """The reader of the standard output went away (``paratrooper | head``): stop quietly, as a shell tool does."""
     import os
+
+    from paratrooper.cli.options import EXIT_PIPE
 
     try:
         devnull = os.open(os.devnull, os.O_WRONLY)

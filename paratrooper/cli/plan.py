@@ -282,10 +282,7 @@ def run(args: argparse.Namespace) -> int:
         bar = progress_bar(inputs["samples"], "sample", args.quiet)
     try:
         plan = plan_drop(**inputs, progress=None if bar is None else (lambda done: bar.update(done - bar.n)))
-    except DispersionInterrupted as stop:
-        from paratrooper.model.build import close_all
-
-        close_all()
+    except DispersionInterrupted as stop:  # main removes any folder left
         print(f"paratrooper: interrupted after {stop.finished} of {stop.total} samples", file=sys.stderr)
         return EXIT_INTERRUPTED
     except ParameterError as exc:

@@ -17,7 +17,6 @@ events use the same law as the solve.
 from __future__ import annotations
 
 import math
-import shutil
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -28,7 +27,7 @@ from numpy.typing import ArrayLike
 from paratrooper.errors import ParameterError
 from paratrooper.jump import Jump
 from paratrooper.model.equations import declare_motion
-from paratrooper.model.folders import model_name
+from paratrooper.model.session import GekkoSession
 from paratrooper.model.settings import Settings, settings_for
 from paratrooper.physics.atmosphere import SPLINE_SPACING as SPLINE_SPACING  # where the fit and guide take it
 from paratrooper.physics.atmosphere import jump_density
@@ -36,10 +35,29 @@ from paratrooper.physics.gravity import declare_gravity
 from paratrooper.physics.predict import predict_altitudes
 from paratrooper.state import State
 
-#: Run folders of the models made and not closed yet (see :func:`close_all`).
-_OPEN: set[str] = set()
-
 PHASES: tuple[str, ...] = ("freefall", "inflation", "open")
+
+
+@dataclass
+class Shared:
+    """What the pieces of one model declare once and share, kept here and not on the GEKKO model.
+
+    Attributes
+    ----------
+    time_scale : GEKKO Var or None
+        With a free end, the duration ``T`` [s] (``dt/dτ = T``); None on a model in seconds.
+    density : GEKKO quantity or None
+        The air density [kg/m³], once declared.
+    fraction : GEKKO Intermediate or None
+        The inflation's drag-area fraction, once declared.
+    lift : GEKKO Intermediate or None
+        A gliding canopy's lift coefficient while it inflates [kg/m].
+    """
+
+    time_scale: Any = None
+    density: Any = None
+    fraction: Any = None
+    lift: Any = None
 
 
 class DragLaw(Protocol):
@@ -60,11 +78,11 @@ class DragLaw(Protocol):
         """How long the law applies from its start [s] (``math.inf``: until an event)."""
         ...
 
-    def declare(self, m: GEKKO, jump: Jump, y: Any, start: State, time: np.ndarray) -> Any:
-        """The lumped drag coefficient [kg/m] as a GEKKO quantity on `m`."""
+    def declare(self, m: GEKKO, jump: Jump, y: Any, start: State, time: np.ndarray, shared: Shared) -> Any:
+        """The lumped drag coefficient [kg/m] as a GEKKO quantity on `m` (`shared`: the model's shared pieces)."""
         ...
 
-    def added_mass(self, m: GEKKO, jump: Jump, y: Any, start: State) -> Any:
+    def added_mass(self, m: GEKKO, jump: Jump, y: Any, start: State, shared: Shared) -> Any:
         """The canopy's added air mass [kg] on `m` (0.0 where there is none)."""
         ...
 
@@ -90,12 +108,12 @@ def _terms(jump: Jump, phase: str) -> tuple[float, float]:
     return jump.drag_terms(phase)
 
 
-def _open_added_mass(m: GEKKO, jump: Jump, y: Any, start: State, growth: Any) -> Any:
+def _open_added_mass(m: GEKKO, jump: Jump, y: Any, start: State, growth: Any, shared: Shared) -> Any:
     """The open canopy's added mass ``(A + B·ρ)`` times `growth` on `m` [kg], 0.0 if it has none."""
     a, b = jump.added_mass_terms()
     if a == 0.0 and b == 0.0:
         return 0.0
-    full = a + b * _density(m, jump, y, start) if b else a
+    full = a + b * _density(m, jump, y, start, shared) if b else a
     return m.Intermediate(full * growth)
 
 
@@ -105,19 +123,17 @@ def _open_added_mass_value(jump: Jump, y: float, growth: float) -> float:
     return (a + b * jump_density(jump, y)) * growth if a or b else 0.0
 
 
-def _density(m: GEKKO, jump: Jump, y: Any, start: State) -> Any:
+def _density(m: GEKKO, jump: Jump, y: Any, start: State, shared: Shared) -> Any:
     """Air density [kg/m³] on the model, declared by the jump's atmosphere, once per model.
 
     A number, the closed form of an ICAO layer, or a spline in `y`. The
     jumper never climbs, so the model's altitudes lie between the start and
     the ground (less a margin: a phase is solved past its event).
     """
-    declared = getattr(m, "_paratrooper_density", None)
-    if declared is None:
+    if shared.density is None:
         span = (jump.ground_elevation - 2000.0, start.y + 500.0)
-        declared = jump.air.declare(m, y, span=span, guess=jump_density(jump, start.y))
-        m._paratrooper_density = declared
-    return declared
+        shared.density = jump.air.declare(m, y, span=span, guess=jump_density(jump, start.y))
+    return shared.density
 
 
 @dataclass(frozen=True)
@@ -138,16 +154,16 @@ class SteadyDrag:
         if self.name not in ("freefall", "open"):
             raise ParameterError("phase", f"a steady drag law is 'freefall' or 'open', got {self.name!r}")
 
-    def declare(self, m: GEKKO, jump: Jump, y: Any, start: State, time: np.ndarray) -> Any:
+    def declare(self, m: GEKKO, jump: Jump, y: Any, start: State, time: np.ndarray, shared: Shared) -> Any:
         a, b = _terms(jump, self.name)
         if b == 0.0:
             return m.Const(value=a)
-        return m.Intermediate(a + b * _density(m, jump, y, start))
+        return m.Intermediate(a + b * _density(m, jump, y, start, shared))
 
-    def added_mass(self, m: GEKKO, jump: Jump, y: Any, start: State) -> Any:
+    def added_mass(self, m: GEKKO, jump: Jump, y: Any, start: State, shared: Shared) -> Any:
         if self.name == "freefall":
             return 0.0
-        return _open_added_mass(m, jump, y, start, 1.0)
+        return _open_added_mass(m, jump, y, start, 1.0, shared)
 
     def added_mass_value(self, jump: Jump, t: float, y: float) -> float:
         return 0.0 if self.name == "freefall" else _open_added_mass_value(jump, y, 1.0)
@@ -213,32 +229,31 @@ class InflationDrag:
 
         return ((t - self.deploy) / self.fill) ** INFLATION_EXPONENT
 
-    def _declared_fraction(self, m: GEKKO, start: State) -> Any:
+    def declared_fraction(self, m: GEKKO, start: State, shared: Shared) -> Any:
         """The drag-area fraction on `m`, on a clock declared once per model (scaled with a free end)."""
-        fraction = getattr(m, "_paratrooper_fraction", None)
-        if fraction is None:
+        if shared.fraction is None:
             clock = m.Var(value=start.t)
-            scale = getattr(m, "_paratrooper_time_scale", None)
+            scale = shared.time_scale
             m.Equation(clock.dt() == (1 if scale is None else scale))
-            fraction = m._paratrooper_fraction = m.Intermediate(self._fraction(clock))
-        return fraction
+            shared.fraction = m.Intermediate(self._fraction(clock))
+        return shared.fraction
 
-    def added_mass(self, m: GEKKO, jump: Jump, y: Any, start: State) -> Any:
+    def added_mass(self, m: GEKKO, jump: Jump, y: Any, start: State, shared: Shared) -> Any:
         # a hemisphere's volume grows as the 3/2 power of its area
-        return _open_added_mass(m, jump, y, start, self._declared_fraction(m, start) ** 1.5)
+        return _open_added_mass(m, jump, y, start, self.declared_fraction(m, start, shared) ** 1.5, shared)
 
     def added_mass_value(self, jump: Jump, t: float, y: float) -> float:
         from paratrooper.physics.canopy import inflation_fraction
 
         return _open_added_mass_value(jump, y, float(inflation_fraction(t - self.deploy, self.fill)) ** 1.5)
 
-    def declare(self, m: GEKKO, jump: Jump, y: Any, start: State, time: np.ndarray) -> Any:
+    def declare(self, m: GEKKO, jump: Jump, y: Any, start: State, time: np.ndarray, shared: Shared) -> Any:
         (a0, b0), (a1, b1) = _terms(jump, "freefall"), _terms(jump, "open")
-        fraction = self._declared_fraction(m, start)
+        fraction = self.declared_fraction(m, start, shared)
         a = a0 + (a1 - a0) * fraction
         if b0 == 0.0 and b1 == 0.0:
             return m.Intermediate(a)
-        return m.Intermediate(a + (b0 + (b1 - b0) * fraction) * _density(m, jump, y, start))
+        return m.Intermediate(a + (b0 + (b1 - b0) * fraction) * _density(m, jump, y, start, shared))
 
     def value(self, jump: Jump, t: float, y: float) -> float:
         from paratrooper.physics.canopy import inflation_fraction
@@ -295,10 +310,10 @@ class ScheduledDrag:
     def knots(self) -> tuple[float, ...]:
         return () if self.deploy is None else (self.deploy,)
 
-    def declare(self, m: GEKKO, jump: Jump, y: Any, start: State, time: np.ndarray) -> Any:
+    def declare(self, m: GEKKO, jump: Jump, y: Any, start: State, time: np.ndarray, shared: Shared) -> Any:
         return m.Param(value=np.interp(time, self.time, self.drag))
 
-    def added_mass(self, m: GEKKO, jump: Jump, y: Any, start: State) -> Any:
+    def added_mass(self, m: GEKKO, jump: Jump, y: Any, start: State, shared: Shared) -> Any:
         return 0.0  # the report's lumped canopy has no size
 
     def added_mass_value(self, jump: Jump, t: float, y: float) -> float:
@@ -343,6 +358,8 @@ class JumpModel:
     ----------
     gekko : GEKKO
         The model (always local, ``remote=False``).
+    session : GekkoSession
+        Its session (:mod:`paratrooper.model.session`): the folder, the options, the solve.
     jump : Jump
         The jump it was built from.
     settings : Settings
@@ -376,6 +393,7 @@ class JumpModel:
     """
 
     gekko: GEKKO
+    session: GekkoSession
     jump: Jump
     settings: Settings
     law: Any
@@ -397,7 +415,6 @@ class JumpModel:
     inertia: Any = None
     end_time: Any = None
     start_time: float = 0.0
-    closed: bool = field(default=False, repr=False)
     #: ``(NODES, grid)`` of the first solve: a re-solve must keep them.
     solved_with: tuple[int, tuple[float, ...]] | None = field(default=None, repr=False)
 
@@ -409,11 +426,14 @@ class JumpModel:
             return tau
         return self.start_time + tau * float(np.atleast_1d(np.asarray(self.end_time.value.value, dtype=float))[-1])
 
+    @property
+    def closed(self) -> bool:
+        """Whether the run folder is removed (the model cannot be solved after)."""
+        return self.session.closed
+
     def close(self) -> None:
         """Remove GEKKO's run folder. Safe to call more than once; the model cannot be solved after."""
-        shutil.rmtree(self.gekko._path, ignore_errors=True)
-        _OPEN.discard(self.gekko._path)
-        self.closed = True
+        self.session.close()
 
     def __enter__(self) -> JumpModel:
         return self
@@ -578,32 +598,19 @@ def _new_model(
     end_altitude: float | None = None,
     wind_layers: np.ndarray | None = None,
 ) -> JumpModel:
-    m = GEKKO(remote=False, name=model_name())  # the folder's name says whose it is (model/folders.py)
-    _OPEN.add(m._path)
+    options = settings.gekko_options(jump.numerics.max_time, jump.numerics.max_iter)
+    session = GekkoSession(options, label=f"jump {jump.name!r}")
     try:
-        return _declare(m, jump, time, law, start, settings, output, deploy, end_altitude, wind_layers)
+        return _declare(session, jump, time, law, start, settings, output, deploy, end_altitude, wind_layers)
     except BaseException:
         # GEKKO made its run folder in the constructor: an error (or Ctrl-C) while
         # declaring must not leave it behind
-        shutil.rmtree(m._path, ignore_errors=True)
-        _OPEN.discard(m._path)
+        session.close()
         raise
 
 
-def close_all() -> None:
-    """Remove the run folder of every model of this process not closed yet.
-
-    The command line calls it when it is interrupted, as a last guard: a
-    signal can arrive between two statements, after a model is made and
-    before the ``with`` block that closes it.
-    """
-    for path in list(_OPEN):
-        shutil.rmtree(path, ignore_errors=True)
-        _OPEN.discard(path)
-
-
 def _declare(
-    m: GEKKO,
+    session: GekkoSession,
     jump: Jump,
     time: np.ndarray,
     law: DragLaw,
@@ -614,14 +621,16 @@ def _declare(
     end_altitude: float | None = None,
     wind_layers: np.ndarray | None = None,
 ) -> JumpModel:
-    """The variables and equations of a model on `m`."""
+    """The variables and equations of a model in `session`."""
+    m = session.gekko
     duration = None
+    shared = Shared()
     if end_altitude is not None:
         span = float(time[-1] - time[0])
         m.time = (time - time[0]) / span
         duration = m.Var(value=span, fixed_initial=False)
         m.Equation(duration.dt() == 0)
-        m._paratrooper_time_scale = duration  # the inflation's clock runs at it too
+        shared.time_scale = duration  # the inflation's clock runs at it too
     else:
         m.time = time
     mass = m.Const(value=jump.mass)
@@ -633,7 +642,7 @@ def _declare(
     # jumper off the track, so a 2D jump is exactly the 2D model.
     z = m.Var(value=start.z) if jump.has_cross_range else None
     vz = m.Var(value=start.vz) if jump.has_cross_range else None
-    c = law.declare(m, jump, y, start, time)
+    c = law.declare(m, jump, y, start, time, shared)
     if end_altitude is not None:
         # an algebraic copy of the altitude carries the end condition: fixing the
         # end of a differential state would also fix its derivative there
@@ -641,7 +650,7 @@ def _declare(
         m.Equation(final == y)
         m.fix_final(final, float(end_altitude))
     g = declare_gravity(m, jump.gravity, jump.gravity_model, y)
-    added = law.added_mass(m, jump, y, start)
+    added = law.added_mass(m, jump, y, start, shared)
     inertia = None if isinstance(added, float) and added == 0.0 else m.Intermediate(mass + added)
     wind: tuple[Any, Any] = (0.0, 0.0)
     if jump.has_wind:
@@ -653,7 +662,7 @@ def _declare(
             layers=wind_layers,
         )
     declare_lift = getattr(law, "declare_lift", None)  # a gliding canopy's lift and steering (model/glide.py)
-    lift = None if declare_lift is None else declare_lift(m, jump, c, time)
+    lift = None if declare_lift is None else declare_lift(m, jump, c, time, shared)
     motion = declare_motion(
         m,
         x=x,
@@ -671,17 +680,10 @@ def _declare(
         time_scale=duration,
         lift=lift,
     )
-    m.options.IMODE = 4
-    # a re-solve is the same horizon again, not the next one (GEKKO's default shifts it by one step)
-    m.options.TIME_SHIFT = 0
-    m.options.NODES = settings.nodes
-    m.options.RTOL = settings.tolerance
-    m.options.OTOL = settings.tolerance
-    if settings.solver_options:
-        m.solver_options = list(settings.solver_options)
     out = np.arange(time.size) if output is None else np.asarray(output, dtype=int)
     return JumpModel(
         gekko=m,
+        session=session,
         jump=jump,
         settings=settings,
         law=law,

@@ -8,6 +8,11 @@ GEKKO puts in its folder's name: the process id, its start time and the
 host. The first model a later process makes removes every such folder whose
 process has gone (:func:`remove_stale`). The name is in place from the
 moment GEKKO makes the folder, so no kill can leave an unmarked one.
+
+The command line, once a stop signal has ended its run, removes every
+folder of its own process (:func:`remove_own`): a signal can come between
+GEKKO making a folder and the session that removes it knowing it. The file
+system is the record; there is no registry of open models.
 """
 
 from __future__ import annotations
@@ -68,6 +73,32 @@ def _alive(pid: int, started: int) -> bool:
         return True
     now = _start_time(pid)
     return not (started and now) or now == started
+
+
+def remove_own(folder: str | Path | None = None) -> list[Path]:
+    """Remove every run folder of this process in `folder` (default: the temporary folder).
+
+    For the end of a process's run only (the command line stopped by a
+    signal): a model still open in another thread loses its folder.
+    Returns the folders removed.
+    """
+    root = Path(folder if folder is not None else tempfile.gettempdir())
+    host, me, started = _host(), os.getpid(), _start_time(os.getpid())
+    removed: list[Path] = []
+    try:
+        entries = list(os.scandir(root))
+    except OSError:
+        return removed
+    for entry in entries:
+        match = FOLDER.search(entry.name)
+        if match is None or match.group(3) != host or int(match.group(1)) != me:
+            continue
+        if started and int(match.group(2)) and int(match.group(2)) != started:
+            continue  # an earlier process with this id: remove_stale's to judge
+        if entry.is_dir(follow_symlinks=False):
+            shutil.rmtree(entry.path, ignore_errors=True)
+            removed.append(Path(entry.path))
+    return removed
 
 
 def remove_stale(folder: str | Path | None = None) -> list[Path]:

@@ -48,7 +48,7 @@ from typing import Any
 import numpy as np
 
 from paratrooper.jump import Jump
-from paratrooper.model.build import InflationDrag, SteadyDrag
+from paratrooper.model.build import InflationDrag, Shared, SteadyDrag
 from paratrooper.physics.atmosphere import jump_density
 from paratrooper.physics.glide import GlideCanopy
 from paratrooper.state import State
@@ -92,10 +92,10 @@ class GlideDrag:
         inside = (k >= 0) & (k < rates.size)
         return np.where(inside, rates[np.clip(k, 0, rates.size - 1)], 0.0)
 
-    def declare(self, m: Any, jump: Jump, y: Any, start: State, time: np.ndarray) -> Any:
-        return SteadyDrag("open").declare(m, jump, y, start, time)
+    def declare(self, m: Any, jump: Jump, y: Any, start: State, time: np.ndarray, shared: Shared) -> Any:
+        return SteadyDrag("open").declare(m, jump, y, start, time, shared)
 
-    def added_mass(self, m: Any, jump: Jump, y: Any, start: State) -> Any:
+    def added_mass(self, m: Any, jump: Jump, y: Any, start: State, shared: Shared) -> Any:
         """The quasi-steady glide carries no added air mass [kg]."""
         return 0.0
 
@@ -104,7 +104,7 @@ class GlideDrag:
         return 0.0
 
     def declare_lift(
-        self, m: Any, jump: Jump, c: Any, time: np.ndarray
+        self, m: Any, jump: Jump, c: Any, time: np.ndarray, shared: Shared
     ) -> Callable[[Any, Any, Any, Any], tuple[Any, Any, Any]]:
         """The lift and side force on `m` as a function of the air-relative velocity (see the module notes).
 
@@ -114,10 +114,10 @@ class GlideDrag:
         mid = np.concatenate([[time[0]], 0.5 * (time[1:] + time[:-1])])
         rate = m.Param(value=self.turn_rate(mid))
         psi = m.Var(value=float(self.heading(time[0])))
-        # a model on a scaled time (a free end, dt/dτ = T) says so on the model, as the inflation's clock reads it
-        scale = getattr(m, "_paratrooper_time_scale", None)
+        # a model on a scaled time (a free end, dt/dτ = T) shares its scale, as the inflation's clock reads it
+        scale = shared.time_scale
         m.Equation(psi.dt() == (rate if scale is None else scale * rate))
-        lift = self._declared_lift(m, c)
+        lift = self._declared_lift(m, c, shared)
         cos, sin = m.Intermediate(m.cos(psi)), m.Intermediate(m.sin(psi))
         mass = jump.mass
 
@@ -159,7 +159,7 @@ class GlideDrag:
         c = self._drag(jump, y)
         return c, self.canopy.lift_to_drag * c
 
-    def _declared_lift(self, m: Any, c: Any) -> Any:
+    def _declared_lift(self, m: Any, c: Any, shared: Shared) -> Any:
         """The lift's coefficient ``E c`` on `m` for the drag's `c` [kg/m]."""
         return self.canopy.lift_to_drag * c
 
@@ -215,18 +215,18 @@ class GlideInflation(GlideDrag):
 
         return float(inflation_fraction(t - self.deploy, self.fill))
 
-    def declare(self, m: Any, jump: Jump, y: Any, start: State, time: np.ndarray) -> Any:
+    def declare(self, m: Any, jump: Jump, y: Any, start: State, time: np.ndarray, shared: Shared) -> Any:
         """The drag coefficient ``c_ff + f·(c − c_ff)`` on `m`; the lift's ``f·E c`` is kept for :meth:`declare_lift`."""
         inflation = self._inflation
-        drag = inflation.declare(m, jump, y, start, time)
+        drag = inflation.declare(m, jump, y, start, time, shared)
         # the inflation's own fraction (declared once per model on its clock), times the open canopy's lift
-        fraction = inflation._declared_fraction(m, start)
-        full = SteadyDrag("open").declare(m, jump, y, start, time)
-        m._paratrooper_glide_lift = m.Intermediate(self.canopy.lift_to_drag * full * fraction)
+        fraction = inflation.declared_fraction(m, start, shared)
+        full = SteadyDrag("open").declare(m, jump, y, start, time, shared)
+        shared.lift = m.Intermediate(self.canopy.lift_to_drag * full * fraction)
         return drag
 
-    def _declared_lift(self, m: Any, c: Any) -> Any:
-        return m._paratrooper_glide_lift
+    def _declared_lift(self, m: Any, c: Any, shared: Shared) -> Any:
+        return shared.lift
 
     def _coefficients(self, jump: Jump, t: float, y: float) -> tuple[float, float]:
         f = self._fraction(t)

@@ -1,10 +1,17 @@
 """Stop signals (Ctrl-C, SIGTERM, SIGHUP) that stop a run at once, but never in the middle of a fork.
 
-The command line turns a stop signal into ``KeyboardInterrupt`` so that
-every ``with`` block and ``finally`` clause on the way out removes its GEKKO
-folder and kills its ``apm``. Python runs a signal handler in the main
-thread between any two bytecodes, and two places cannot take an exception
-there:
+Nothing here acts on import, and no library call installs anything: the
+command line's ``main`` does, and so may a library user, with
+:func:`stop_signals`::
+
+    with paratrooper.stop_signals():
+        result = paratrooper.simulate(jump)  # a SIGTERM now removes GEKKO's folders and kills apm
+
+Inside the block a stop signal raises ``KeyboardInterrupt`` so that every
+``with`` block and ``finally`` clause on the way out removes its GEKKO
+folder and kills its ``apm``; on leaving it, the signal handlers are the
+ones it found. Python runs a signal handler in the main thread between
+any two bytecodes, and two places cannot take an exception there:
 
 - **the fork of a child process.** ``subprocess`` runs the
   ``os.register_at_fork`` handlers of ``logging`` and
@@ -18,17 +25,22 @@ there:
   ``KeyboardInterrupt`` or turn it into another error.
 
 So :func:`stop_signal`, the handler, defers the stop while the main thread
-is inside a fork (:func:`holding`) and raises it as soon as the fork is
-over; and it latches: once a stop has come, :func:`check` (called before
-every solve starts) raises again, and :func:`requested` tells the command
-line that an error which followed was the stop's doing.
+is inside a fork (:func:`holding`, and fork hooks) and raises it as soon as
+the fork is over; and it latches: once a stop has come, :func:`check`
+(called before every solve starts) raises again, :func:`requested` tells
+the command line that an error which followed was the stop's doing, and
+:func:`exit_status` gives its status by the convention, 128 + the signal's
+number (130 for SIGINT, 143 for SIGTERM, 129 for SIGHUP).
+
+The fork hooks: ``os.register_at_fork`` cannot be undone. They are
+registered the first time :func:`stop_signals` installs (never on import),
+and do nothing while no :func:`stop_signals` block is active, so a process
+that leaves the block is back to forking as it did.
 """
 
 from __future__ import annotations
 
-import concurrent.futures.thread  # noqa: F401  (their fork handlers are registered before ours: see below)
 import contextlib
-import logging  # noqa: F401
 import os
 import signal
 import threading
@@ -36,15 +48,26 @@ import time
 from collections.abc import Iterator
 from typing import Any
 
+#: The signals that stop a run (Ctrl-C, a kill, a closed terminal or SSH session), by name.
+STOP_SIGNAL_NAMES = ("SIGINT", "SIGTERM", "SIGHUP")
+#: Their numbers on this platform.
+STOP_SIGNALS = frozenset(getattr(signal, name) for name in STOP_SIGNAL_NAMES if hasattr(signal, name))
+#: Exit status of a run stopped without a signal (a ``KeyboardInterrupt`` raised by code): SIGINT's.
+INTERRUPTED = 128 + int(signal.SIGINT)
+
+_active = 0  # how many stop_signals() blocks are open (in the main thread)
+_hooked = False  # whether the fork hooks are registered (once per process, never undone)
 _held = 0  # how deep the main thread is inside forks (only it runs signal handlers)
+_counted = False  # whether the fork under way was counted in _held (a stop_signals() block was active)
 _pending = False  # a stop came while held
-_stopped = False  # a stop signal came in this run
+_signal: int | None = None  # the first stop signal of this run, None if none came
 
 
 def stop_signal(signum: int, frame: Any) -> None:
     """The stop signals' handler: raise ``KeyboardInterrupt``, or at the end of the fork under way."""
-    global _pending, _stopped
-    _stopped = True
+    global _pending, _signal
+    if _signal is None:
+        _signal = signum
     if _held:
         _pending = True
         return
@@ -53,19 +76,25 @@ def stop_signal(signum: int, frame: Any) -> None:
 
 
 def requested() -> bool:
-    """Whether a stop signal has come since :func:`reset`."""
-    return _stopped
+    """Whether a stop signal has come since :func:`reset` (or since the outermost :func:`stop_signals` began)."""
+    return _signal is not None
+
+
+def exit_status() -> int:
+    """The exit status of a stopped run: 128 + the number of the first stop signal (130 if none came)."""
+    return INTERRUPTED if _signal is None else 128 + int(_signal)
 
 
 def reset() -> None:
-    """Forget a stop (at the start and end of a command-line run, which may be one of many in a process)."""
-    global _pending, _stopped
-    _pending = _stopped = False
+    """Forget a stop (a command-line run may be one of many in a process)."""
+    global _pending, _signal
+    _pending = False
+    _signal = None
 
 
 def check() -> None:
     """Raise ``KeyboardInterrupt`` if a stop has come: a stop that something swallowed starts no more solves."""
-    if _stopped:
+    if _signal is not None:
         raise KeyboardInterrupt
 
 
@@ -90,16 +119,69 @@ def holding() -> Iterator[None]:
         raise KeyboardInterrupt
 
 
-def _fork_begins() -> None:
-    global _held
+def _set(handler: Any) -> dict[int, Any]:
+    """Make `handler` the handler of every stop signal; returns the handlers it replaced."""
+    before = {number: signal.getsignal(number) for number in STOP_SIGNALS}
+    for number in STOP_SIGNALS:
+        signal.signal(number, handler)
+    return before
+
+
+@contextlib.contextmanager
+def stop_signals() -> Iterator[None]:
+    """Within the block, SIGINT, SIGTERM and SIGHUP stop the run as Ctrl-C does; on leaving, all is as it was.
+
+    A stop raises ``KeyboardInterrupt`` in the main thread (deferred to the
+    end of a fork under way), so that every GEKKO session on the way out
+    removes its folder and kills its ``apm``. The signal handlers found on
+    entry are put back on exit, and a stop is forgotten when the outermost
+    block ends. Outside the main thread (where Python cannot set signal
+    handlers) the block does nothing.
+
+    The first block of a process registers fork hooks
+    (``os.register_at_fork``, which cannot be undone) that do nothing
+    outside a block.
+    """
+    global _active
+    if not _main():
+        yield
+        return
+    if not _active:
+        reset()
+    before = _set(stop_signal)  # first: a stop from here on is raised, and the handlers put back
+    _active += 1
+    try:
+        _register_fork_hooks()
+        yield
+    finally:
+        _active -= 1
+        for number, handler in before.items():
+            signal.signal(number, handler)
+        if not _active:
+            reset()
+
+
+def ignore_stop_signals() -> None:
+    """Ignore the stop signals (main thread only): a second Ctrl-C must not interrupt a stopped run's clean-up.
+
+    Meant inside a :func:`stop_signals` block, whose end restores the handlers.
+    """
     if _main():
+        _set(signal.SIG_IGN)
+
+
+def _fork_begins() -> None:
+    global _held, _counted
+    _counted = bool(_active) and _main()
+    if _counted:
         _held += 1
 
 
 def _fork_ends() -> None:
-    global _held, _pending
-    if not _main():
+    global _held, _pending, _counted
+    if not (_counted and _main()):
         return
+    _counted = False
     if _held == 1 and _pending:
         # Not raised here: an exception in a fork handler is dropped, and a signal handler would run
         # at once, still inside the fork. Another thread raises it once the main thread is out (and
@@ -113,20 +195,30 @@ def _interrupt_when_out() -> None:
     while _held:
         time.sleep(0.001)
     # A real SIGINT to the main thread, which also wakes it from a blocking call (a wait, a sleep);
-    # its handler is stop_signal on the command line.
+    # its handler is stop_signal inside a stop_signals() block (the first stop's signal is kept).
     main = threading.main_thread().ident
-    if main is not None:
+    if main is not None and _active:
         signal.pthread_kill(main, signal.SIGINT)
 
 
 def _forked() -> None:
     # a child that goes on running Python (a process pool's worker) starts outside any fork
-    global _held, _pending
+    global _held, _pending, _counted
     _held = 0
-    _pending = False
+    _pending = _counted = False
 
 
-# Registered after logging's and concurrent.futures' (imported above): fork handlers run "before"
-# in the reverse order of registration and "after" in the order, so ours come first and last.
-if hasattr(os, "register_at_fork"):
+def _register_fork_hooks() -> None:
+    """Register the fork hooks, once per process, after logging's and concurrent.futures' own.
+
+    Fork handlers run "before" in the reverse order of registration and
+    "after" in the order, so ours come first and last.
+    """
+    global _hooked
+    if _hooked or not hasattr(os, "register_at_fork"):
+        return
+    import concurrent.futures.thread  # noqa: F401  (their fork handlers are registered before ours)
+    import logging  # noqa: F401
+
     os.register_at_fork(before=_fork_begins, after_in_parent=_fork_ends, after_in_child=_forked)
+    _hooked = True

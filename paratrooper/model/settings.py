@@ -1,4 +1,9 @@
-"""Numerical settings of a simulation: one frozen table per fidelity.
+"""Numerical settings: the options of every GEKKO model, and one frozen table per fidelity of a simulation.
+
+:class:`GekkoOptions` is the one settings type of every GEKKO model the
+package solves (the simulation's IMODE 4, the fit's IMODE 5 and 7, the
+guidance's IMODE 6): :class:`paratrooper.model.session.GekkoSession` sets
+them on its model, and nothing else sets GEKKO options.
 
 A :class:`Settings` holds everything the runner and the model builder need
 to know about the discretisation: the collocation nodes and tolerances,
@@ -13,9 +18,65 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Literal
+from typing import Any, Literal
 
 from paratrooper.errors import ParameterError
+
+#: GEKKO's number of the IPOPT solver (``SOLVER``).
+IPOPT = 3
+
+
+@dataclass(frozen=True)
+class GekkoOptions:
+    """The options of one GEKKO model, set once when its session makes it.
+
+    Attributes
+    ----------
+    imode : int
+        GEKKO ``IMODE``: 4 simulation, 5 estimation, 6 control, 7 sequential simulation.
+    nodes : int
+        Collocation nodes per element (``NODES``).
+    tolerance : float
+        Solver tolerances (``RTOL`` and ``OTOL``).
+    max_time : float
+        Longest solve [s] (``MAX_TIME``); the session kills ``apm`` past it.
+    max_iter : int
+        Most solver iterations of one solve (``MAX_ITER``).
+    solver_options : tuple of str
+        IPOPT options (GEKKO ``solver_options``).
+    ev_type : int or None
+        Objective of an estimation (``EV_TYPE``: 1 l1-norm, 2 squared error); None leaves GEKKO's.
+    time_shift : int
+        ``TIME_SHIFT``: 0, a re-solve is the same horizon again, not the next one
+        (GEKKO's default of 1 shifts it by one step).
+    solver : int
+        ``SOLVER`` (:data:`IPOPT`).
+    """
+
+    imode: int
+    nodes: int
+    tolerance: float
+    max_time: float
+    max_iter: int
+    solver_options: tuple[str, ...] = ()
+    ev_type: int | None = None
+    time_shift: int = 0
+    solver: int = IPOPT
+
+    def apply(self, m: Any) -> None:
+        """Set these options on GEKKO model `m`."""
+        o = m.options
+        o.IMODE = self.imode
+        o.NODES = self.nodes
+        o.RTOL = self.tolerance
+        o.OTOL = self.tolerance
+        o.MAX_TIME = self.max_time
+        o.MAX_ITER = self.max_iter
+        o.TIME_SHIFT = self.time_shift
+        o.SOLVER = self.solver
+        if self.ev_type is not None:
+            o.EV_TYPE = self.ev_type
+        m.solver_options = list(self.solver_options)
 
 
 @dataclass(frozen=True)
@@ -194,6 +255,17 @@ class Settings:
     settled_after: float = 2.0
     settled_growth: float = 3.0
     settled_step: float = 100.0
+
+    def gekko_options(self, max_time: float, max_iter: int) -> GekkoOptions:
+        """The options of a simulation's GEKKO model (IMODE 4) with these settings and the solve limits."""
+        return GekkoOptions(
+            imode=4,
+            nodes=self.nodes,
+            tolerance=self.tolerance,
+            max_time=max_time,
+            max_iter=max_iter,
+            solver_options=self.solver_options,
+        )
 
     def elements_for(self, uniform_wind: bool) -> Elements:
         """The elements for a jump whose wind is uniform (or absent) or not."""

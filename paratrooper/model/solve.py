@@ -8,48 +8,28 @@ keep it, see :data:`DEBUG_ENV`).
 
 Every solve is bounded: APMonitor stops at the jump's
 ``numerics.max_time`` seconds and ``numerics.max_iter`` iterations, and
-GEKKO kills it if it runs past the time limit. The ``apm`` process runs
-under control (:func:`controlled_apm`): in a session of its own, so that a
-Ctrl-C in the terminal reaches only Python (which then stops it) and
-``apm`` prints nothing on the terminal; with its output captured, never
-shown; and, on Linux, with a parent-death signal, so that it dies with the
-thread that started it even when Python is killed outright.
+the model's session kills ``apm`` if it runs past the time limit. The
+``apm`` process, its output and its errors are the session's
+(:class:`paratrooper.model.session.GekkoSession`).
 """
 
 from __future__ import annotations
 
-import contextlib
-import os
-import shutil
-import signal
-import subprocess
-import sys
-import tempfile
-import threading
-from collections.abc import Iterator
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
-from paratrooper.errors import ParameterError, SolveError
-from paratrooper.model import interrupts
+from paratrooper.errors import ParameterError
 from paratrooper.model.build import JumpModel
+from paratrooper.model.session import DEBUG_ENV as DEBUG_ENV
+from paratrooper.model.session import MESSAGE_LENGTH as MESSAGE_LENGTH
+from paratrooper.model.session import debug_enabled as debug_enabled
+from paratrooper.model.session import failure_message, failure_reason
 from paratrooper.state import State
 from paratrooper.validation import MAX_GRID_POINTS
 
 #: The arrays :func:`solve` extracts from a :class:`~paratrooper.model.build.JumpModel`.
 STATE_NAMES = ("x", "y", "z", "vx", "vy", "vz", "v", "Fx", "Fy", "Fz")
-#: Environment variable that keeps the run folder of a failed solve (any value but "" or "0"),
-#: with APMonitor's whole output in it (``paratrooper-error.txt``). Every failed solve keeps
-#: one, also those a simulation recovers from by solving a shorter piece.
-DEBUG_ENV = "PARATROOPER_DEBUG"
-#: Longest message of a failed solve [characters]: APMonitor's own text can be a whole model line.
-MESSAGE_LENGTH = 300
-#: Name of the file holding APMonitor's output in a kept run folder.
-ERROR_FILE = "paratrooper-error.txt"
-
-_local = threading.local()  # per thread: whether apm runs under control, its process and its output
 
 
 @dataclass(frozen=True)
@@ -79,11 +59,6 @@ class Solution:
             t=float(self.t[i]),
             **{k: float(s[k][i]) for k in ("x", "y", "z", "vx", "vy", "vz")},
         )
-
-
-def debug_enabled() -> bool:
-    """Whether :data:`DEBUG_ENV` asks to keep the run folders of failed solves."""
-    return os.environ.get(DEBUG_ENV, "") not in ("", "0")
 
 
 def solve(model: JumpModel, keep_failed: bool | None = None) -> Solution:
@@ -136,51 +111,17 @@ def solve(model: JumpModel, keep_failed: bool | None = None) -> Solution:
             f"a solve of {model.time.size} points was asked for, at most {MAX_GRID_POINTS}: "
             "give a longer output step or a shorter duration",
         )
-    numerics = model.jump.numerics
-    keep = debug_enabled() if keep_failed is None else keep_failed
-    m.options.MAX_TIME = numerics.max_time
-    m.options.MAX_ITER = numerics.max_iter
-    run: dict[str, Any] = {}
-    error: str | None = None
     try:
-        with controlled_apm() as run:
-            m.solve(disp=False)
-    except Exception as exc:  # GEKKO raises a bare Exception with APMonitor's text
-        error = str(exc)
-    except BaseException:  # Ctrl-C, SIGTERM: nothing of this model is wanted any more
-        model.close()
-        raise
-    if error is None and m.options.APPSTATUS != 1:
-        error = f"APPSTATUS={m.options.APPSTATUS}"
-    if error is not None:
-        output = run.get("output") or ""
-        kept = _kept(model, keep, error, output)
+        solve_time = model.session.solve(where=_where(model), keep_failed=keep_failed)
+    except BaseException:  # a failed solve, Ctrl-C, SIGTERM: nothing of this model is wanted any more
         model.close()  # a kept folder is a copy, which no `with` block or later run removes
-        raise SolveError(_message(model, error, output, kept))
+        raise
     model.solved_with = discretisation
     states = {name: _values(getattr(model, name), model.time.size) for name in STATE_NAMES}
     # the mass the forces accelerate and the gravity at every point, for the slopes and the loads
     states["inertia"] = _field(model.inertia if model.inertia is not None else model.mass, model.time.size)
     states["g"] = _field(model.gravity, model.time.size)
-    return Solution(t=model.time, states=states, solve_time=float(m.options.SOLVETIME))
-
-
-def _kept(model: JumpModel, keep: bool, error: str, output: str) -> str | None:
-    """When asked, a copy of the failed run folder (GEKKO's model, data and APMonitor's text), or None.
-
-    The copy is named ``paratrooper-failed-*`` in the temporary folder: not a
-    run folder's name, so no later run sweeps it (:mod:`paratrooper.model.folders`).
-    """
-    if not keep:
-        return None
-    try:
-        kept = tempfile.mkdtemp(prefix="paratrooper-failed-")
-        shutil.copytree(model.gekko._path, kept, dirs_exist_ok=True)
-        with open(os.path.join(kept, ERROR_FILE), "w", encoding="utf-8") as f:
-            f.write(error + "\n\n" + output)
-    except OSError:
-        return None
-    return kept
+    return Solution(t=model.time, states=states, solve_time=solve_time)
 
 
 def _where(model: JumpModel) -> str:
@@ -189,33 +130,11 @@ def _where(model: JumpModel) -> str:
     return f"in {phase.get(model.law.name, 'the whole jump')} from t = {t[0]:.6g} s to {t[-1]:.6g} s"
 
 
-def failure_reason(error: str, output: str, max_time: float, max_iter: int) -> str:
-    """Why a solve failed, in words, from GEKKO's error and APMonitor's output; never APMonitor's model text."""
-    text = (error + "\n" + output).lower()
-    if any(f in text for f in ("time limit exceeded", "maximum cpu time exceeded", "maximum wallclock time exceeded")):
-        return f"no solution within the time limit of {max_time:g} s (--max-time)"
-    if "maximum number of iterations exceeded" in text:
-        return f"no solution within the iteration limit of {max_iter} (--max-iter)"
-    if "max equation length" in text:
-        return "an equation is longer than APMonitor's 15000 characters (too many wind table rows?)"
-    if "solution not found" in text or "infeasible" in text:
-        return "the solver found no solution (it did not converge)"
-    if "APPSTATUS" in error:
-        return f"the solver reported failure ({error.strip()})"
-    first = next((line.strip() for line in error.splitlines() if line.strip()), "unknown error")
-    return f"GEKKO solve failed: {first[:120]}"
-
-
 def _message(model: JumpModel, error: str, output: str, kept: str | None) -> str:
     """One short line: the jump, why the solve failed in words, and where; never APMonitor's model text."""
     numerics = model.jump.numerics
     why = failure_reason(error, output, numerics.max_time, numerics.max_iter)
-    message = " ".join(f"jump {model.jump.name!r}: {why}, {_where(model)}".split())
-    suffix = f"; run folder kept: {kept}" if kept else ""
-    limit = MESSAGE_LENGTH - len(suffix)
-    if len(message) > limit:
-        message = message[: limit - 3].rstrip() + "..."
-    return message + suffix
+    return failure_message(model.session.label, why, _where(model), kept)
 
 
 def _field(quantity, size: int) -> np.ndarray:
@@ -230,130 +149,3 @@ def _values(variable, size: int) -> np.ndarray:
     if variable is None:
         return np.zeros(size)
     return np.array(list(variable.value), dtype=float)
-
-
-# --- the apm process ------------------------------------------------------------------------------
-
-_PR_SET_PDEATHSIG = 1  # from <linux/prctl.h>
-#: The signals that stop a run (Ctrl-C, a kill, a closed terminal).
-_STOP_SIGNALS = frozenset(getattr(signal, name) for name in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, name))
-
-
-def _parent_death_signal() -> Any:
-    """A ``preexec_fn`` that makes the child get SIGKILL when the thread that started it ends (Linux), or None."""
-    if not sys.platform.startswith("linux"):
-        return None
-    try:
-        import ctypes
-
-        libc = ctypes.CDLL(None, use_errno=True)
-        prctl = libc.prctl
-        prctl.argtypes = [ctypes.c_int, ctypes.c_ulong, ctypes.c_ulong, ctypes.c_ulong, ctypes.c_ulong]
-        prctl.restype = ctypes.c_int
-    except (OSError, AttributeError):
-        return None
-    parent = os.getpid()
-    kill = int(signal.SIGKILL)
-
-    def die_with_parent() -> None:
-        # Runs in the child between fork and exec (in its own session by now): a few system calls.
-        prctl(_PR_SET_PDEATHSIG, kill, 0, 0, 0)
-        if os.getppid() != parent:  # the parent died before the call above: do not outlive it
-            os._exit(1)
-        _default_stop_signals()
-
-    return die_with_parent
-
-
-def _default_stop_signals() -> None:
-    """In the child: the stop signals back to their default action, and unblocked (see :class:`_Apm`)."""
-    for number in _STOP_SIGNALS:
-        signal.signal(number, signal.SIG_DFL)
-    signal.pthread_sigmask(signal.SIG_UNBLOCK, _STOP_SIGNALS)
-
-
-class _Apm(subprocess.Popen):
-    """``subprocess.Popen`` for GEKKO's ``apm``: own session, output captured, parent-death signal."""
-
-    def __init__(self, args: Any, **kwargs: Any) -> None:
-        kwargs["stdout"] = subprocess.PIPE
-        kwargs["stderr"] = subprocess.STDOUT  # apm's messages (on a signal, say) go to the captured output
-        kwargs["stdin"] = subprocess.DEVNULL
-        interrupts.check()  # a stop that something swallowed starts no more solves
-        if os.name != "posix":
-            super().__init__(args, **kwargs)
-            self._known()
-            return
-        kwargs["start_new_session"] = True
-        kwargs["preexec_fn"] = _PREEXEC or _default_stop_signals
-        # A stop signal during the fork is raised once the process is known, so that it is killed
-        # (see paratrooper.model.interrupts).
-        with interrupts.holding():
-            # The child runs Python (fork handlers, preexec_fn) before it leaves our process group: a
-            # Ctrl-C then would raise KeyboardInterrupt in it. The stop signals are blocked across the
-            # fork, and the child restores them once in its own session.
-            blocked = signal.pthread_sigmask(signal.SIG_BLOCK, _STOP_SIGNALS)
-            try:
-                super().__init__(args, **kwargs)
-            finally:
-                signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
-            self._known()
-
-    def _known(self) -> None:
-        """Make this process the controlled run's, which kills it on leaving."""
-        run = getattr(_local, "run", None)
-        if run is not None:
-            run["process"] = self
-
-    def communicate(self, *args: Any, **kwargs: Any) -> Any:
-        out, err = super().communicate(*args, **kwargs)
-        run = getattr(_local, "run", None)
-        if run is not None:
-            run["output"] = out
-        return out, err
-
-
-_PREEXEC = _parent_death_signal()
-
-
-class _SubprocessForGekko:
-    """Stands in for the ``subprocess`` module inside ``gekko.gekko``: the same, except that in a
-    :func:`controlled_apm` block of the calling thread ``Popen`` is :class:`_Apm`."""
-
-    def __getattr__(self, name: str) -> Any:
-        if name == "Popen" and getattr(_local, "run", None) is not None:
-            return _Apm
-        return getattr(subprocess, name)
-
-
-def _install() -> None:
-    import importlib
-
-    gekko_module = importlib.import_module("gekko.gekko")  # the module (the package's `gekko` is the class)
-
-    if not isinstance(getattr(gekko_module, "subprocess", None), _SubprocessForGekko):
-        gekko_module.subprocess = _SubprocessForGekko()  # type: ignore[attr-defined]
-
-
-@contextlib.contextmanager
-def controlled_apm() -> Iterator[dict[str, Any]]:
-    """Run the ``apm`` of GEKKO solves in this block (this thread only) under control.
-
-    Yields a dict that receives ``process`` (the ``apm`` process) and
-    ``output`` (its captured output). On leaving the block, by an error or
-    Ctrl-C, an ``apm`` still running is killed and reaped, so that its run
-    folder can be removed and nothing is left running.
-    """
-    _install()
-    run: dict[str, Any] = {}
-    outer = getattr(_local, "run", None)
-    _local.run = run
-    try:
-        yield run
-    finally:
-        _local.run = outer
-        process = run.get("process")
-        if process is not None and process.poll() is None:
-            process.kill()
-            with contextlib.suppress(Exception):
-                process.communicate(timeout=5)

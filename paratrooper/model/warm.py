@@ -25,6 +25,8 @@ from typing import Any
 
 import numpy as np
 
+from paratrooper.model.session import folder, model_text, variables
+
 #: APMonitor's restart files of a simulation: the values and the slopes at every node.
 RESTART_FILES = ("sim.t0", "sim.dxdt")
 #: A number with its sign, if any (GEKKO writes ``y-2.0`` or ``y+2.0``, never ``y+-2.0``), not inside a name.
@@ -59,9 +61,7 @@ class WarmStarts:
     @staticmethod
     def key(m: Any) -> str:
         """The structure of GEKKO model `m`: its model text without numbers, and its grid size."""
-        m._build_model()  # writes the model file (GEKKO keeps no copy of the text)
-        with open(os.path.join(m._path, f"{m._model_name}.apm"), encoding="utf-8") as file:
-            text = _DECLARED.sub(r"\1", file.read())
+        text = _DECLARED.sub(r"\1", model_text(m))
         names: dict[str, str] = {}
         # names in the order they first appear, so that two like models read the same
         text = _NAME.sub(lambda found: names.setdefault(found.group(0), f"{found.group(1)}_{len(names)}"), text)
@@ -80,11 +80,11 @@ class WarmStarts:
         guess = self._guesses.get(self.key(m))
         if guess is None:
             return False
-        for variable, values in zip(m._variables, guess.values, strict=True):
+        for variable, values in zip(variables(m), guess.values, strict=True):
             start = np.atleast_1d(np.asarray(variable.value.value, dtype=float))[0]
             variable.value = np.concatenate([[start], values[1:]])
         for name, text in guess.files.items():
-            with open(os.path.join(m._path, name), "w", encoding="utf-8") as file:
+            with open(os.path.join(folder(m), name), "w", encoding="utf-8") as file:
                 file.write(text)
         m.options.TIME_SHIFT = 0  # read the restart files as they are, not shifted by a step
         return True
@@ -96,12 +96,12 @@ class WarmStarts:
         key = self.key(m)
         files = {}
         for name in RESTART_FILES:
-            path = os.path.join(m._path, name)
+            path = os.path.join(folder(m), name)
             if not os.path.exists(path):
                 return
             with open(path, encoding="utf-8") as file:
                 files[name] = file.read()
-        values = [np.atleast_1d(np.asarray(v.value.value, dtype=float)).copy() for v in m._variables]
+        values = [np.atleast_1d(np.asarray(v.value.value, dtype=float)).copy() for v in variables(m)]
         with self._lock:
             self._guesses.setdefault(key, _Guess(files, values))
 

@@ -54,12 +54,9 @@ References
 
 from __future__ import annotations
 
-import contextlib
 import math
-import shutil
-import threading
 import time as _time
-from collections.abc import Iterator, Sequence
+from collections.abc import Sequence
 from concurrent.futures import Executor, Future, ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -67,12 +64,13 @@ from typing import Any
 
 import numpy as np
 
-from paratrooper.errors import SolveError
 from paratrooper.io.files import json_text, write_output
 from paratrooper.io.tracks import Track
 from paratrooper.jump import Jump
-from paratrooper.model.build import _OPEN, SPLINE_SPACING
+from paratrooper.model.build import SPLINE_SPACING
 from paratrooper.model.equations import declare_motion
+from paratrooper.model.session import GekkoSession, SolveGroup
+from paratrooper.model.settings import GekkoOptions
 from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LOW, density_table, isa_density
 
 #: Shortest free fall that is fitted [s]: the drag shows only once the speed has grown.
@@ -106,6 +104,8 @@ JACOBIAN_GRID = 1.0
 #: 54-s free fall (measured; 2e-5 m with six), against GPS errors of metres.
 NODES = 3
 TOLERANCE = 1e-8
+#: Solver tolerance of the sensitivities' simulations.
+SIMULATION_TOLERANCE = 1e-10
 
 #: Threads of a fit by default: this one, the banded wind's, and one for the sensitivities and the holdout.
 WORKERS = 3
@@ -354,49 +354,20 @@ class _Setup:
     heights: tuple[float, float]
     max_time: float
     max_iter: int
-    jobs: _Jobs = field(default_factory=lambda: _Jobs(), compare=False)
+    jobs: SolveGroup = field(default_factory=SolveGroup, compare=False)
 
-
-class _Stopped(Exception):
-    """A solve not started, or killed, because the fit it belongs to stopped."""
-
-
-class _Jobs:
-    """The ``apm`` runs of one fit's threads: a fit that stops in one thread (an error, Ctrl-C) stops them all."""
-
-    def __init__(self) -> None:
-        self.stopped = threading.Event()
-        self._runs: list[dict[str, Any]] = []
-        self._lock = threading.Lock()
-
-    @contextlib.contextmanager
-    def controlled(self) -> Iterator[dict[str, Any]]:
-        """:func:`paratrooper.model.solve.controlled_apm`, the run known to :meth:`stop`; none once stopped."""
-        from paratrooper.model.solve import controlled_apm
-
-        if self.stopped.is_set():
-            raise _Stopped("the fit stopped")
-        with controlled_apm() as run:
-            with self._lock:
-                self._runs.append(run)
-            try:
-                yield run
-            finally:
-                with self._lock:
-                    self._runs.remove(run)
-
-    def stop(self, jobs: Sequence[Future]) -> None:
-        """Start no more solves and kill the running ones until every job of `jobs` has ended."""
-        self.stopped.set()
-        while True:
-            with self._lock:
-                processes = [run.get("process") for run in self._runs]
-            for process in processes:
-                if process is not None and process.poll() is None:
-                    process.kill()
-            if all(job.done() for job in jobs):
-                return
-            _time.sleep(0.02)  # a job may be between two solves, or writing a model before its apm starts
+    def session(self, what: str, imode: int = 5) -> GekkoSession:
+        """A GEKKO session of this fit, in its group: an IMODE 5 estimation (squared error), or an IMODE 7 simulation."""
+        estimate = imode == 5
+        options = GekkoOptions(
+            imode=imode,
+            nodes=NODES,
+            tolerance=TOLERANCE if estimate else SIMULATION_TOLERANCE,
+            max_time=self.max_time,
+            max_iter=self.max_iter,
+            ev_type=2 if estimate else None,
+        )
+        return GekkoSession(options, label=what, group=self.jobs)
 
 
 @dataclass(frozen=True)
@@ -641,57 +612,6 @@ def _guess(data: _Data, gravity: float) -> dict[str, float]:
     }
 
 
-class _Model:
-    """A local GEKKO model whose run folder is removed on leaving its ``with`` block, whatever happened.
-
-    The folder is marked with this process (:func:`paratrooper.model.folders.mark`), so that a
-    later run removes it if this one is killed outright.
-    """
-
-    def __init__(self) -> None:
-        from gekko import GEKKO
-
-        from paratrooper.model.folders import model_name
-
-        self.m = GEKKO(remote=False, name=model_name())  # the folder's name says whose it is
-        _OPEN.add(self.m._path)
-
-    def __enter__(self) -> Any:
-        return self.m
-
-    def __exit__(self, *exc: object) -> None:
-        shutil.rmtree(self.m._path, ignore_errors=True)
-        _OPEN.discard(self.m._path)
-
-    @staticmethod
-    def solve(m: Any, what: str, setup: _Setup) -> None:
-        """Solve `m` with ``apm`` under control (:func:`paratrooper.model.solve.controlled_apm`), within the limits.
-
-        Raises
-        ------
-        SolveError
-            One line: `what`, and why it failed in words.
-        """
-        from paratrooper.model.solve import MESSAGE_LENGTH, failure_reason
-
-        run: dict[str, Any] = {}
-        error = None
-        try:
-            with setup.jobs.controlled() as run:
-                m.solve(disp=False)
-        except _Stopped:
-            raise
-        except Exception as exc:  # GEKKO raises a bare Exception with APMonitor's text
-            error = str(exc)
-        if setup.jobs.stopped.is_set():
-            raise _Stopped("the fit stopped")
-        if error is None and m.options.APPSTATUS != 1:
-            error = f"APPSTATUS={m.options.APPSTATUS}"
-        if error is not None:
-            why = failure_reason(error, run.get("output") or "", m.options.MAX_TIME, m.options.MAX_ITER)
-            raise SolveError(" ".join(f"{what}: {why}".split())[:MESSAGE_LENGTH])
-
-
 def troposphere_density(altitude: Any) -> Any:
     """ICAO standard density in the troposphere at geometric `altitude` [m] (numbers, arrays or GEKKO expressions) [kg/m³].
 
@@ -769,18 +689,6 @@ def _measured_states(m: Any, data: _Data) -> dict[str, Any]:
     return states
 
 
-def _estimation_options(m: Any, data: _Data, setup: _Setup) -> None:
-    m.time = data.tau
-    m.options.IMODE = 5
-    m.options.EV_TYPE = 2
-    m.options.NODES = NODES
-    m.options.SOLVER = 3
-    m.options.RTOL = TOLERANCE
-    m.options.OTOL = TOLERANCE
-    m.options.MAX_ITER = setup.max_iter
-    m.options.MAX_TIME = setup.max_time
-
-
 def _fv(m: Any, value: float, lower: float | None = None, upper: float | None = None) -> Any:
     fv = m.FV(value=value, lb=lower, ub=upper)
     fv.STATUS = 1
@@ -801,10 +709,10 @@ class _Estimator:
 
     def __init__(self, data: _Data, guess: dict[str, float], setup: _Setup):
         self.data, self.guess, self.setup = data, guess, setup
-        self._model = _Model()
-        m = self.m = self._model.m
+        self._session = setup.session("fit of constant drag and wind")
+        m = self.m = self._session.gekko
         try:
-            _estimation_options(m, data, setup)
+            m.time = data.tau
             self.states = _measured_states(m, data)
             self.q = _fv(m, 1.0, *RELATIVE_BOUNDS)
             self.r = m.MV(value=1.0, lb=RELATIVE_BOUNDS[0], ub=RELATIVE_BOUNDS[1])
@@ -816,19 +724,18 @@ class _Estimator:
             altitude = data.values["altitude"]
             _motion(m, self.states, guess["k"] * self.q * self.r, (self.wind[0], self.wind[1]), setup, altitude)
         except BaseException:
-            self._model.__exit__()
+            self._session.close()
             raise
 
     def __enter__(self) -> _Estimator:
         return self
 
     def __exit__(self, *exc: object) -> None:
-        self._model.__exit__()
+        self._session.close()
 
     def _solve(self, what: str) -> dict[str, np.ndarray]:
         _reload(self.states, self.data)
-        _Model.solve(self.m, what, self.setup)
-        self.m.options.TIME_SHIFT = 0
+        self._session.solve(what=what)  # the next solve starts from this one's (TIME_SHIFT = 0)
         return _model_values(self.states)
 
     def constant(self) -> dict[str, Any]:
@@ -894,15 +801,16 @@ def _fit_banded(data: _Data, const: dict[str, Any], knots: Sequence[float], setu
     took 21 to 27 IPOPT iterations, from the guess 28 to 31: less than the
     constant fit's whole time, which it would wait for).
     """
-    with _Model() as m:
-        _estimation_options(m, data, setup)
+    with setup.session("fit of constant drag and banded wind") as session:
+        m = session.gekko
+        m.time = data.tau
         states = _measured_states(m, data)
         q = _fv(m, 1.0, *RELATIVE_BOUNDS)
         north = [_fv(m, const["wind_north"]) for _ in knots]
         east = [_fv(m, const["wind_east"]) for _ in knots]
         wind = _band_wind(m, _band_weights(data.values["altitude"], knots), north, east)
         _motion(m, states, const["k"] * q, wind, setup, data.values["altitude"])
-        _Model.solve(m, "fit of constant drag and banded wind", setup)
+        session.solve()
         model = _model_values(states)
         return {
             "k": const["k"] * float(q.NEWVAL),
@@ -986,7 +894,8 @@ def _simulate(
     `tau`), the north values then the east values at the band centres.
     """
     nw = 2 if weights is None else 2 * weights.shape[0]
-    with _Model() as m:
+    with setup.session("simulation of the fitted free fall", imode=7) as session:
+        m = session.gekko
         m.time = tau
         copies = []
         for theta in thetas:
@@ -1004,13 +913,7 @@ def _simulate(
                 wind = (float(theta[1]), float(theta[2]))
             _motion(m, states, float(theta[0]), wind, setup, float(start[2]))
             copies.append(states)
-        m.options.IMODE = 7
-        m.options.NODES = NODES
-        m.options.MAX_ITER = setup.max_iter
-        m.options.MAX_TIME = setup.max_time
-        m.options.RTOL = 1e-10
-        m.options.OTOL = 1e-10
-        _Model.solve(m, "simulation of the fitted free fall", setup)
+        session.solve()
         out = []
         for states in copies:
             values = {c: np.array(list(states[c].value), dtype=float) for c in states}

@@ -57,7 +57,6 @@ from __future__ import annotations
 
 import math
 import os
-import shutil
 from collections.abc import Sequence
 from concurrent.futures import Executor, ThreadPoolExecutor
 from dataclasses import dataclass, field, replace
@@ -66,7 +65,9 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from paratrooper.errors import ParameterError, SolveError
+from paratrooper.errors import ParameterError
+from paratrooper.model.session import GekkoSession, NotConverged
+from paratrooper.model.settings import GekkoOptions
 from paratrooper.physics.glide import GlideCanopy, heading_table
 from paratrooper.physics.wind import Wind
 from paratrooper.validation import check_limited, check_number, check_whole
@@ -128,8 +129,6 @@ MAX_ITER = 1000
 #: 0.39 m farther along its direction (a better optimum), on 11 % less CPU
 #: over the three.
 SOLVER_OPTIONS = ("linear_solver ma27",)
-#: Longest message of a failed solve [characters].
-MESSAGE_LENGTH = 200
 #: Points of the descent table used for the time under canopy and the drift.
 DESCENT_POINTS = 4001
 
@@ -740,33 +739,25 @@ def _declare_motion(
     return x, z, y
 
 
-def _run_model(
-    m: Any, canopy: GlideCanopy, flight: Flight, plan: _Plan, states: dict[str, Any], tolerance: float = TOLERANCE
-) -> tuple[dict[str, Any], float]:
-    """Solve `m` and return the `states` at the main grid times, with the solver time."""
-    m.options.NODES = NODES
-    m.options.SOLVER = 3
-    m.options.RTOL = tolerance
-    m.options.OTOL = tolerance
-    m.options.MAX_TIME = flight.max_time
-    m.options.MAX_ITER = flight.max_iter
-    m.solver_options = list(SOLVER_OPTIONS)
-    from paratrooper.model.solve import controlled_apm, failure_reason
+def _session(canopy: GlideCanopy, flight: Flight, imode: int, tolerance: float = TOLERANCE) -> GekkoSession:
+    """A GEKKO session of a guidance (IMODE 6) or of a flight of a given programme (IMODE 4)."""
+    options = GekkoOptions(
+        imode=imode,
+        nodes=NODES,
+        tolerance=tolerance,
+        max_time=flight.max_time,
+        max_iter=flight.max_iter,
+        solver_options=SOLVER_OPTIONS,
+    )
+    return GekkoSession(options, label=f"guidance of {canopy.name!r}")
 
-    run: dict[str, Any] = {}
-    try:
-        with controlled_apm() as run:  # apm in its own session, silent, dying with this process
-            m.solve(disp=False)
-    except Exception as exc:  # GEKKO raises a bare Exception with APMonitor's text
-        why = failure_reason(str(exc), run.get("output") or "", flight.max_time, flight.max_iter)
-        if "(--max-" in why:  # a limit the user set: say which (and no retry at a looser tolerance)
-            raise SolveError(f"guidance of {canopy.name!r}: {why}") from None
-        raise SolveError(f"guidance of {canopy.name!r}: GEKKO solve failed: {_short(str(exc))}") from None
-    if m.options.APPSTATUS != 1:
-        raise SolveError(f"guidance of {canopy.name!r}: GEKKO reported APPSTATUS={m.options.APPSTATUS}")
+
+def _run_model(session: GekkoSession, plan: _Plan, states: dict[str, Any]) -> tuple[dict[str, Any], float]:
+    """Solve the session's model and return the `states` at the main grid times, with the solver time."""
+    solve_time = session.solve()  # apm in its own session, silent, dying with this process
     values = {name: np.array(list(v.value), dtype=float)[plan.main] for name, v in states.items()}
     values["t"] = plan.time[plan.main]
-    return values, float(m.options.SOLVETIME)
+    return values, solve_time
 
 
 def _solve(
@@ -780,16 +771,9 @@ def _solve(
     tolerance: float = TOLERANCE,
 ) -> tuple[dict[str, NDArray[np.float64]], float]:
     """One optimisation; the run folder is removed whatever happens."""
-    from gekko import GEKKO
-
-    from paratrooper.model import build
-
     time = plan.time
-    from paratrooper.model.folders import model_name
-
-    m = GEKKO(remote=False, name=model_name())  # a kill leaves a folder the next run sweeps
-    build._OPEN.add(m._path)
-    try:
+    with _session(canopy, flight, 6, tolerance) as session:  # its folder removed whatever happens
+        m = session.gekko
         m.time = time
         rate = canopy.turn_rate
         guess = _guess(plan, canopy, flight, target, theta, mirror)
@@ -829,11 +813,7 @@ def _solve(
         else:
             assert theta is not None  # a farthest flight has a direction
             m.Maximize(last * (x * math.cos(theta) + z * math.sin(theta)) / scale)
-        m.options.IMODE = 6
-        return _run_model(m, canopy, flight, plan, {"x": x, "y": y, "z": z, "psi": psi}, tolerance)
-    finally:
-        shutil.rmtree(m._path, ignore_errors=True)
-        build._OPEN.discard(m._path)
+        return _run_model(session, plan, {"x": x, "y": y, "z": z, "psi": psi})
 
 
 def _optimise(
@@ -851,18 +831,9 @@ def _optimise(
     """
     try:
         return (*_solve(canopy, flight, plan, target=target, theta=theta, mirror=mirror), 1)
-    except SolveError as exc:
-        if "Solution Not Found" not in str(exc):
-            raise
+    except NotConverged:  # not a limit the user set: those fail at once
+        pass
     return (*_solve(canopy, flight, plan, target=target, theta=theta, mirror=mirror, tolerance=RETRY_TOLERANCE), 2)
-
-
-def _short(message: str) -> str:
-    """GEKKO's message on one line, its first sentence, at most :data:`MESSAGE_LENGTH` characters."""
-    text = " ".join(message.split())
-    for marker in ("@error: ", "Exception: "):
-        text = text.replace(marker, "")
-    return text if len(text) <= MESSAGE_LENGTH else text[: MESSAGE_LENGTH - 3] + "..."
 
 
 def _result(
@@ -1015,10 +986,6 @@ def fly(canopy: GlideCanopy, flight: Flight, programme: Any = None, *, step: flo
     """
     import dataclasses
 
-    from gekko import GEKKO
-
-    from paratrooper.model import build
-
     canopy = _check_canopy(canopy)
     table = heading_table(canopy.heading_programme if programme is None else programme, canopy.max_turn_rate)
     step = check_number("step", step, "s", low=0.0, high=60.0)
@@ -1027,21 +994,14 @@ def fly(canopy: GlideCanopy, flight: Flight, programme: Any = None, *, step: flo
     time = plan.time
     heading = np.radians(np.interp(time, table[:, 0], table[:, 1]))
     rates = _rates(time, heading)
-    from paratrooper.model.folders import model_name
-
-    m = GEKKO(remote=False, name=model_name())  # a kill leaves a folder the next run sweeps
-    build._OPEN.add(m._path)
-    try:
+    with _session(canopy, flight, 4) as session:  # its folder removed whatever happens
+        m = session.gekko
         m.time = time
         r = m.MV(value=rates)
         r.STATUS = 0
         psi = m.Var(value=heading)
         x, z, y = _declare_motion(m, canopy, flight, plan, r, psi, heading)
-        m.options.IMODE = 4
-        values, solve_time = _run_model(m, canopy, flight, plan, {"x": x, "y": y, "z": z, "psi": psi})
-    finally:
-        shutil.rmtree(m._path, ignore_errors=True)
-        build._OPEN.discard(m._path)
+        values, solve_time = _run_model(session, plan, {"x": x, "y": y, "z": z, "psi": psi})
     return _result(canopy, flight, plan, values, None, 0.0, solve_time, 1)
 
 
