@@ -47,8 +47,8 @@ class GekkoOptions:
     ev_type : int or None
         Objective of an estimation (``EV_TYPE``: 1 l1-norm, 2 squared error); None leaves GEKKO's.
     time_shift : int
-        ``TIME_SHIFT``: 0, a re-solve is the same horizon again, not the next one
-        (GEKKO's default of 1 shifts it by one step).
+        ``TIME_SHIFT``: GEKKO's default 1 shifts the horizon of a re-solve by
+        one step; with 0 a re-solve is the same horizon again.
     solver : int
         ``SOLVER`` (:data:`IPOPT`).
     """
@@ -60,7 +60,7 @@ class GekkoOptions:
     max_iter: int
     solver_options: tuple[str, ...] = ()
     ev_type: int | None = None
-    time_shift: int = 0
+    time_shift: int = 1
     solver: int = IPOPT
 
     def apply(self, m: Any) -> None:
@@ -265,6 +265,7 @@ class Settings:
             max_time=max_time,
             max_iter=max_iter,
             solver_options=self.solver_options,
+            time_shift=0,  # a re-solve is the same horizon again, not the next one
         )
 
     def elements_for(self, uniform_wind: bool) -> Elements:

@@ -735,7 +735,8 @@ class _Estimator:
 
     def _solve(self, what: str) -> dict[str, np.ndarray]:
         _reload(self.states, self.data)
-        self._session.solve(what=what)  # the next solve starts from this one's (TIME_SHIFT = 0)
+        self._session.solve(what=what)
+        self.m.options.TIME_SHIFT = 0  # the next solve starts from this one's answer, over the same horizon
         return _model_values(self.states)
 
     def constant(self) -> dict[str, Any]:
