@@ -1,4 +1,4 @@
-"""Stop signals are never lost: not inside a fork, not by code that swallows them."""
+"""Stop signals are never lost (not inside a fork, not by code that swallows them), and only where asked for."""
 
 from __future__ import annotations
 
@@ -27,14 +27,17 @@ def stop_during_fork():
 os.register_at_fork(after_in_parent=stop_during_fork)
 """
 HANDLERS = {
-    "plain": "def handler(signum, frame):\n    raise KeyboardInterrupt\n",
-    "package": "from paratrooper.model.interrupts import stop_signal as handler\n",
+    "plain": (
+        "def handler(signum, frame):\n    raise KeyboardInterrupt\n"
+        "signal.signal(signal.SIGHUP, handler)\nsignal.signal(signal.SIGINT, handler)\n"
+    ),
+    # the package's handlers and fork hooks, as the command line installs them
+    "package": "from paratrooper.model.interrupts import stop_signals\nstops = stop_signals()\nstops.__enter__()\n",
 }
-INSTALL = "signal.signal(signal.SIGHUP, handler)\nsignal.signal(signal.SIGINT, handler)\n"
 
 
 def _script(handler: str, body: str) -> str:
-    return FORK + HANDLERS[handler] + INSTALL + textwrap.dedent(body)
+    return FORK + HANDLERS[handler] + textwrap.dedent(body)
 
 
 def _run(script: str, subprocess_env) -> str:
@@ -64,19 +67,27 @@ def test_a_stop_that_comes_during_a_fork_is_raised_after_it(subprocess_env):
     assert _run(_script("package", POPEN), subprocess_env) == "stopped"
 
 
-def test_a_stop_during_the_fork_of_an_apm_is_raised_once_the_apm_is_known_and_killed(subprocess_env):
-    body = """
-    from paratrooper.model import solve
-    solve._install()
-    with_run = {}
+def test_a_stop_during_the_fork_of_an_apm_is_raised_once_the_apm_is_known_and_killed(subprocess_env, tmp_path):
+    fake = tmp_path / "apm"
+    fake.write_text("#!/bin/sh\nexec /bin/sleep 30\n")  # an apm that would run for 30 s
+    fake.chmod(0o755)
+    body = f"""
+    from paratrooper.model import session
+    from paratrooper.model.settings import GekkoOptions
+
+    session.apm_executable = lambda m: {str(fake)!r}
+    started = []
+    known = session.GekkoSession._known
+    session.GekkoSession._known = lambda self, process: (started.append(process), known(self, process))
+    options = GekkoOptions(imode=3, nodes=2, tolerance=1e-6, max_time=60.0, max_iter=100)
     try:
-        with solve.controlled_apm() as run:
-            with_run = run
-            solve._Apm(["sleep", "30"])
+        with session.GekkoSession(options, label="test") as s:
+            x = s.gekko.Var(value=0.0)
+            s.gekko.Equation(x == 1.0)
+            s.solve()
             print("lost")
     except KeyboardInterrupt:
-        process = with_run.get("process")
-        print("stopped", process is not None and process.poll() == -signal.SIGKILL)
+        print("stopped", len(started) == 1 and started[0].returncode == -signal.SIGKILL)
     """
     assert _run(_script("package", body), subprocess_env) == "stopped True"
 
@@ -121,6 +132,20 @@ def test_a_swallowed_stop_starts_no_more_solves(stop_on_usr1):
     interrupts.check()  # forgotten: nothing raised
 
 
+@pytest.mark.parametrize(("name", "status"), [("SIGINT", 130), ("SIGTERM", 143), ("SIGHUP", 129)])
+def test_a_stop_gives_128_plus_its_signal(stop_on_usr1, name, status):
+    with pytest.raises(KeyboardInterrupt):
+        interrupts.stop_signal(getattr(signal, name), None)
+    assert interrupts.exit_status() == status
+
+
+def test_the_first_stop_gives_the_status(stop_on_usr1):
+    for number in (signal.SIGTERM, signal.SIGINT):  # a second stop (the re-raise after a fork is SIGINT)
+        with pytest.raises(KeyboardInterrupt):
+            interrupts.stop_signal(number, None)
+    assert interrupts.exit_status() == 143
+
+
 def test_an_error_that_follows_a_stop_ends_the_run_as_interrupted(monkeypatch, capsys):
     def swallowed_then_failed(args):
         try:
@@ -133,12 +158,69 @@ def test_an_error_that_follows_a_stop_ends_the_run_as_interrupted(monkeypatch, c
     monkeypatch.setattr(cli_main, "run_simulate", swallowed_then_failed)
     try:
         status = cli_main.main(["simulate"])
+        after = {s: signal.getsignal(s) for s in handlers}
     finally:
         for number, handler in handlers.items():
             signal.signal(number, handler)
-    assert status == 130
+    assert status == 129  # 128 + SIGHUP
     assert capsys.readouterr().err == "paratrooper: interrupted\n"
     assert not interrupts.requested()  # the next run in this process starts afresh
+    assert after == handlers  # main puts back the handlers it found
+
+
+def test_stop_signals_puts_back_the_handlers_and_nests(stop_on_usr1):
+    numbers = sorted(interrupts.STOP_SIGNALS)
+    before = [signal.getsignal(n) for n in numbers]
+    with interrupts.stop_signals():
+        assert [signal.getsignal(n) for n in numbers] == [interrupts.stop_signal] * len(numbers)
+        with interrupts.stop_signals():
+            interrupts.ignore_stop_signals()
+            assert signal.getsignal(signal.SIGTERM) == signal.SIG_IGN
+        assert signal.getsignal(signal.SIGTERM) == interrupts.stop_signal
+    assert [signal.getsignal(n) for n in numbers] == before
+
+
+HOOKS = """
+import os, signal
+registered = []
+register = os.register_at_fork
+
+def counted(**hooks):
+    if any((getattr(f, "__module__", None) or "").startswith("paratrooper") for f in hooks.values()):
+        registered.append(hooks)
+    register(**hooks)
+
+os.register_at_fork = counted
+import paratrooper
+before = {n: signal.getsignal(n) for n in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)}
+print(len(registered))
+for _ in range(2):
+    with paratrooper.stop_signals():
+        print(len(registered), signal.getsignal(signal.SIGTERM) is not before[signal.SIGTERM])
+print(len(registered), {n: signal.getsignal(n) for n in before} == before)
+"""
+
+
+def test_the_fork_hooks_are_registered_once_on_the_first_block_and_never_on_import(subprocess_env):
+    assert _run(HOOKS, subprocess_env).split("\n") == ["0", "1 True", "1 True", "1 True"]
+
+
+OUTSIDE = """
+with stop_signals():
+    pass
+try:
+    subprocess.Popen(["true"], preexec_fn=os.getpid).wait()
+    time.sleep(0.5)
+    print("lost")
+except KeyboardInterrupt:
+    print("stopped")
+"""
+
+
+def test_the_fork_hooks_do_nothing_outside_a_block(subprocess_env):
+    # outside the block the plain handler is back and the hooks defer nothing: as without the package
+    script = FORK + HANDLERS["plain"] + "from paratrooper.model.interrupts import stop_signals\n" + OUTSIDE
+    assert _run(script, subprocess_env) == "lost"
 
 
 def test_a_forked_child_that_runs_python_is_not_left_holding(subprocess_env):
@@ -150,11 +232,12 @@ def test_a_forked_child_that_runs_python_is_not_left_holding(subprocess_env):
         queue.put(interrupts._held)
 
     if __name__ == "__main__":
-        context = multiprocessing.get_context("fork")
-        queue = context.Queue()
-        child = context.Process(target=held, args=(queue,))
-        child.start()
-        print(queue.get(timeout=20))
-        child.join()
+        with interrupts.stop_signals():
+            context = multiprocessing.get_context("fork")
+            queue = context.Queue()
+            child = context.Process(target=held, args=(queue,))
+            child.start()
+            print(queue.get(timeout=20))
+            child.join()
     """
     assert _run(textwrap.dedent(body), subprocess_env) == "0"

@@ -883,7 +883,8 @@ def test_gitignore_covers_the_documented_outputs():
 LONG_SIMULATE = ["simulate", "--drag-law", "vector", "--wind-x", "3", "--wind-profile", "log", "--duration", "ground"]
 
 
-def test_sighup_stops_like_sigterm(subprocess_env, tmp_path, gekko_tmp):
+@pytest.mark.parametrize(("name", "status"), [("SIGHUP", 129), ("SIGTERM", 143)])
+def test_sighup_stops_like_sigterm(name, status, subprocess_env, tmp_path, gekko_tmp):
     proc = subprocess.Popen(
         [sys.executable, "-m", "paratrooper", *LONG_SIMULATE, "--json", "o.json"],
         cwd=tmp_path,
@@ -893,9 +894,9 @@ def test_sighup_stops_like_sigterm(subprocess_env, tmp_path, gekko_tmp):
         text=True,
     )
     assert wait_for(lambda: apm_processes(gekko_tmp))  # a solve is under way
-    proc.send_signal(signal.SIGHUP)
+    proc.send_signal(getattr(signal, name))
     _, err = proc.communicate(timeout=60)
-    assert proc.returncode == 130
+    assert proc.returncode == status  # 128 + the signal's number
     assert err == "paratrooper: interrupted\n"
     assert wait_for(lambda: not apm_processes(gekko_tmp), timeout=1.0)
     assert list(tmp_path.iterdir()) == []
@@ -923,7 +924,7 @@ def test_a_fit_or_a_guidance_stopped_by_sighup_leaves_nothing(argv, subprocess_e
     assert wait_for(lambda: apm_processes(gekko_tmp), timeout=60.0)  # a solve is under way
     proc.send_signal(signal.SIGHUP)
     _, err = proc.communicate(timeout=120)
-    assert proc.returncode == 130
+    assert proc.returncode == 129
     assert err == "paratrooper: interrupted\n"
     assert wait_for(lambda: not apm_processes(gekko_tmp), timeout=1.0)
     assert list(tmp_path.iterdir()) == []
@@ -971,22 +972,29 @@ def test_sigkill_leaves_no_apm_and_the_next_run_removes_the_folder(subprocess_en
 
 
 CHILD = """
-import importlib, subprocess, time
-from paratrooper.model.solve import controlled_apm
-gekko_module = importlib.import_module("gekko.gekko")  # the module GEKKO's solve calls Popen from
-with controlled_apm():
-    child = gekko_module.subprocess.Popen(["sleep", "60"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    print(child.pid, flush=True)
-    time.sleep(60)
+import sys, time
+from paratrooper.model import session
+from paratrooper.model.settings import GekkoOptions
+
+session.apm_executable = lambda m: sys.argv[1]  # an apm that never writes
+with session.GekkoSession(GekkoOptions(imode=3, nodes=2, tolerance=1e-6, max_time=60, max_iter=9), label="t") as s:
+    x = s.gekko.Var(value=0.0)
+    s.gekko.Equation(x == 1.0)
+    s.solve()
 """
 
 
-def test_a_silent_apm_dies_with_a_killed_parent(subprocess_env, tmp_path):
-    """What GEKKO starts gets the parent-death signal: even a child that never writes (so no SIGPIPE) dies."""
+def test_a_silent_apm_dies_with_a_killed_parent(subprocess_env, tmp_path, gekko_tmp):
+    """What a session starts gets the parent-death signal: even a child that never writes (so no SIGPIPE) dies."""
     if not sys.platform.startswith("linux"):
         pytest.skip("the parent-death signal is Linux's")
-    parent = subprocess.Popen([sys.executable, "-c", CHILD], env=subprocess_env, stdout=subprocess.PIPE, text=True)
-    pid = int(parent.stdout.readline())
+    pid_file = tmp_path / "pid"
+    fake = tmp_path / "apm"
+    fake.write_text(f"#!/bin/sh\necho $$ > {pid_file}\nexec /bin/sleep 60\n")
+    fake.chmod(0o755)
+    parent = subprocess.Popen([sys.executable, "-c", CHILD, str(fake)], env=subprocess_env)
+    assert wait_for(lambda: pid_file.exists() and pid_file.read_text().strip(), timeout=30)
+    pid = int(pid_file.read_text())
     parent.kill()
     parent.wait(timeout=10)
 
@@ -997,6 +1005,42 @@ def test_a_silent_apm_dies_with_a_killed_parent(subprocess_env, tmp_path):
             return True
 
     assert wait_for(gone, timeout=1.0)
+    assert len(folders.remove_stale(gekko_tmp)) == 1  # the killed parent's folder, which the next run sweeps
+
+
+SLOW_IMPORT = """
+import importlib.abc, sys, time
+
+class Slow(importlib.abc.MetaPathFinder):
+    def find_spec(self, name, path, target=None):
+        if name == "numpy":  # the library's imports are under way
+            print("importing", flush=True)
+            time.sleep(30)
+        return None
+
+sys.meta_path.insert(0, Slow())
+from paratrooper.cli import main  # the console script's entry point
+
+sys.exit(main())
+"""
+
+
+@pytest.mark.parametrize(("name", "status"), [("SIGINT", 130), ("SIGTERM", 143)])
+def test_a_stop_while_python_imports_prints_one_line(name, status, subprocess_env, tmp_path, gekko_tmp):
+    proc = subprocess.Popen(
+        [sys.executable, "-c", SLOW_IMPORT, "simulate"],
+        cwd=tmp_path,
+        env=subprocess_env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    assert proc.stdout.readline() == "importing\n"
+    proc.send_signal(getattr(signal, name))
+    out, err = proc.communicate(timeout=60)
+    assert proc.returncode == status
+    assert err == "paratrooper: interrupted\n"
+    assert out == ""
 
 
 @pytest.mark.slow
@@ -1041,7 +1085,7 @@ def test_an_interrupted_dispersion_marks_its_json_incomplete(subprocess_env, tmp
     assert wait_for(lambda: streamed.exists() and len(streamed.read_text().splitlines()) >= 3, timeout=60)
     proc.send_signal(signal.SIGHUP)
     _, err = proc.communicate(timeout=60)
-    assert proc.returncode == 130, err
+    assert proc.returncode == 129, err
     data = strict_load((tmp_path / "s.json").read_text())
     rows = list(csv.DictReader(streamed.read_text().splitlines()))
     assert data["complete"] is False
