@@ -1,0 +1,239 @@
+"""One GEKKO session: the folder, the options, apm run by the session, the errors; and a library that leaves the process alone."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from gekko import GEKKO
+
+from paratrooper.errors import SolveError
+from paratrooper.model import folders, session
+from paratrooper.model.session import PRIVATE_API, GekkoSession, NotConverged, SolveGroup, Stopped
+from paratrooper.model.settings import GekkoOptions
+
+#: A simulation of dx/dt = -x from x = 1 on 0..2 s: x = exp(-t). On 0.1-s elements the collocation's
+#: error was measured at 9.6e-7 with 4 nodes and 3.1e-9 with 6.
+DECAY = GekkoOptions(imode=4, nodes=6, tolerance=1e-10, max_time=60.0, max_iter=200)
+
+
+#: A steady-state problem (IMODE 3) for the failures.
+STEADY = GekkoOptions(imode=3, nodes=2, tolerance=1e-10, max_time=60.0, max_iter=200)
+
+
+def gk_folders(folder: Path) -> list[str]:
+    return [p.name for p in folder.iterdir() if "gk_model" in p.name]
+
+
+def _decay(m: GEKKO):
+    m.time = np.linspace(0.0, 2.0, 21)
+    x = m.Var(value=1.0)
+    m.Equation(x.dt() == -x)
+    return x
+
+
+def test_every_private_name_the_session_uses_is_on_a_gekko_model(gekko_tmp):
+    # GEKKO has no public call that writes a model's files without solving it: the session uses
+    # these, and a gekko release that renames one fails here rather than in a user's run
+    m = GEKKO(remote=False)
+    try:
+        missing = [name for name in PRIVATE_API if not hasattr(m, name)]
+    finally:
+        m.cleanup()
+    assert missing == []
+
+
+def test_a_session_solves_as_gekko_does_and_as_the_closed_form_says(gekko_tmp):
+    with GekkoSession(DECAY, label="decay") as s:
+        x = _decay(s.gekko)
+        solve_time = s.solve()
+        ours = np.array(list(x.value), dtype=float)
+    assert solve_time >= 0.0
+    m = GEKKO(remote=False)  # GEKKO's own solve of the same model
+    try:
+        DECAY.apply(m)
+        y = _decay(m)
+        m.solve(disp=False)
+        theirs = np.array(list(y.value), dtype=float)
+    finally:
+        m.cleanup()
+    np.testing.assert_array_equal(ours, theirs)
+    np.testing.assert_allclose(ours, np.exp(-np.linspace(0.0, 2.0, 21)), rtol=0, atol=1e-8)
+    assert gk_folders(gekko_tmp) == []
+
+
+def test_the_options_are_set_from_the_one_settings_type(gekko_tmp):
+    options = GekkoOptions(
+        imode=5, nodes=3, tolerance=1e-7, max_time=12.0, max_iter=34, solver_options=("a 1",), ev_type=2, time_shift=0
+    )
+    with GekkoSession(options, label="options") as s:
+        o = s.gekko.options
+        got = (o.IMODE, o.NODES, o.RTOL, o.OTOL, o.MAX_TIME, o.MAX_ITER, o.EV_TYPE, o.TIME_SHIFT, o.SOLVER)
+        assert got == (5, 3, 1e-7, 1e-7, 12.0, 34, 2, 0, 3)
+        assert s.gekko.solver_options == ["a 1"]
+        assert s.gekko._remote is False
+
+
+def test_the_folder_is_named_after_the_process_and_removed_whatever_happens(gekko_tmp):
+    with GekkoSession(DECAY, label="named") as s:
+        match = folders.FOLDER.search(os.path.basename(s.folder))
+        assert match is not None
+        assert int(match.group(1)) == os.getpid()
+    assert not os.path.exists(s.folder)
+    with pytest.raises(KeyboardInterrupt):
+        with GekkoSession(DECAY, label="interrupted") as s:
+            raise KeyboardInterrupt
+    assert gk_folders(gekko_tmp) == []
+
+
+def test_a_failure_is_one_line_with_the_reason_and_leaves_no_folder(gekko_tmp):
+    with GekkoSession(STEADY, label="impossible") as s:
+        x = s.gekko.Var(value=1.0)
+        s.gekko.Equation(x**2 == -1.0)  # no real solution
+        with pytest.raises(NotConverged) as info:
+            s.solve(where="in a test")
+    assert str(info.value) == f"impossible: {session.NOT_CONVERGED}, in a test"
+    assert gk_folders(gekko_tmp) == []
+
+
+def test_a_limit_is_a_solve_error_that_says_which(gekko_tmp):
+    limited = GekkoOptions(imode=3, nodes=2, tolerance=1e-10, max_time=60.0, max_iter=1)
+    with GekkoSession(limited, label="limited") as s:
+        x = s.gekko.Var(value=1.0, lb=0.5)
+        s.gekko.Equation(x**3 + x == 5.0)
+        with pytest.raises(SolveError) as info:
+            s.solve()
+    assert not isinstance(info.value, NotConverged)  # a limit the user set: no retry
+    assert str(info.value) == "limited: no solution within the iteration limit of 1 (--max-iter)"
+
+
+def _fake_apm(folder: Path, seconds: float) -> str:
+    fake = folder / "apm"
+    fake.write_text(f"#!/bin/sh\nexec /bin/sleep {seconds}\n")
+    fake.chmod(0o755)
+    return str(fake)
+
+
+@pytest.mark.skipif(os.name != "posix", reason="a shell script as apm")
+def test_an_apm_past_its_time_limit_is_killed(gekko_tmp, tmp_path, monkeypatch):
+    monkeypatch.setattr(session, "apm_executable", lambda m: _fake_apm(tmp_path, 30))
+    short = GekkoOptions(imode=4, nodes=2, tolerance=1e-6, max_time=0.3, max_iter=10)
+    began = time.monotonic()
+    with GekkoSession(short, label="slow") as s:
+        _decay(s.gekko)
+        with pytest.raises(SolveError, match=r"^slow: no solution within the time limit of 0\.3 s"):
+            s.solve()
+    assert time.monotonic() - began < 10.0
+    assert gk_folders(gekko_tmp) == []
+
+
+@pytest.mark.skipif(os.name != "posix", reason="a shell script as apm")
+def test_a_group_that_stops_kills_its_running_apm(gekko_tmp, tmp_path, monkeypatch):
+    monkeypatch.setattr(session, "apm_executable", lambda m: _fake_apm(tmp_path, 30))
+    group = SolveGroup()
+    outcome: list[BaseException] = []
+
+    def solve() -> None:
+        try:
+            with GekkoSession(DECAY, label="grouped", group=group) as s:
+                _decay(s.gekko)
+                s.solve()
+        except BaseException as exc:
+            outcome.append(exc)
+
+    worker = threading.Thread(target=solve)
+    worker.start()
+    deadline = time.monotonic() + 20
+    while not group._running and time.monotonic() < deadline:
+        time.sleep(0.01)
+    assert group._running  # its apm is under way
+    group.stop()
+    worker.join(timeout=20)
+    assert len(outcome) == 1
+    assert isinstance(outcome[0], Stopped)
+    with pytest.raises(Stopped):  # a stopped group starts no more solves
+        with GekkoSession(DECAY, label="after", group=group) as s:
+            s.solve()
+    assert gk_folders(gekko_tmp) == []
+
+
+ALONE = """
+import json, os, signal, sys
+
+registered = []
+register = os.register_at_fork
+
+def counted(**hooks):
+    registered.append(sorted(str(f) for f in hooks.values()))
+    return register(**hooks)
+
+# what a notebook may have loaded before: the package must leave each as it found it
+import concurrent.futures, logging, subprocess, tempfile, threading, warnings
+import numpy, scipy, gekko, gekko.gekko
+import ambiance  # a dependency whose import sets scipy's own warning filters: theirs, not the package's
+# and used: the standard library's own lazy caches (the temporary folder's name, the thread pool) filled
+tempfile.TemporaryDirectory().cleanup()
+concurrent.futures.ThreadPoolExecutor(1).shutdown()
+os.register_at_fork = counted
+watched = [m for name, m in sorted(sys.modules.items()) if name.split(".")[0] in
+           ("gekko", "numpy", "scipy", "subprocess", "signal", "os", "tempfile", "threading", "logging",
+            "concurrent", "warnings", "multiprocessing", "shutil", "sys")]
+def namespace(module):
+    return {k: id(v) for k, v in vars(module).items() if not isinstance(v, type(os)) and k != "__warningregistry__"}
+before = [namespace(m) for m in watched]
+handlers = {n: signal.getsignal(n) for n in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP, signal.SIGUSR1)}
+numpy_errors, filters = numpy.geterr(), list(warnings.filters)
+
+import paratrooper
+paratrooper.simulate(paratrooper.REPORT_JUMP)
+if "guide" in sys.argv:
+    from paratrooper.physics.glide import MC6
+    paratrooper.guide(MC6, paratrooper.Flight(height=300.0), (100.0, 50.0))
+if "fit" in sys.argv:
+    from paratrooper.analysis.phases import find_phases
+    from paratrooper.io.tracks import read_track
+    from paratrooper.run.fit import fit_freefall, segment
+    track = read_track(sys.argv[-1])
+    phases = find_phases(track)
+    fit_freefall(track, *segment(phases.exit.t, phases.deploy.t), band_height=None, varying=False, stderr=False)
+
+changed = [m.__name__ for m, b in zip(watched, before) if {k: v for k, v in namespace(m).items() if k in b} != b
+           or set(namespace(m)) - set(b)]
+print(json.dumps({
+    "fork hooks": registered,
+    "handlers": {n: signal.getsignal(n) is h for n, h in handlers.items()} == {n: True for n in handlers},
+    "gekko's subprocess": sys.modules["gekko.gekko"].subprocess is subprocess,
+    "changed modules": changed,
+    "numpy errors": numpy.geterr() == numpy_errors,
+    "warnings": list(warnings.filters) == filters,
+    "threads": threading.active_count(),
+}))
+"""
+
+
+@pytest.mark.parametrize(
+    "calls", [("simulate",), pytest.param(("simulate", "guide", "fit"), marks=pytest.mark.slow)], ids="+".join
+)
+def test_the_library_leaves_the_process_as_it_found_it(calls, subprocess_env, gekko_tmp):
+    log = Path(__file__).parent / "data" / "skyderby-loen-jump.CSV"  # a real free fall (tests/data/README.md)
+    done = subprocess.run(
+        [sys.executable, "-c", ALONE, *calls, str(log)], capture_output=True, text=True, env=subprocess_env, timeout=300
+    )
+    assert done.returncode == 0, done.stderr
+    import json
+
+    found = json.loads(done.stdout.splitlines()[-1])
+    assert found["fork hooks"] == []
+    assert found["handlers"] is True
+    assert found["gekko's subprocess"] is True
+    assert found["changed modules"] == []
+    assert found["numpy errors"] is True
+    assert found["warnings"] is True
+    assert found["threads"] == 1
+    assert gk_folders(gekko_tmp) == []
