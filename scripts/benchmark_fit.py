@@ -30,6 +30,7 @@ import resource
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
@@ -51,35 +52,33 @@ def parts(log: Path) -> None:
     """Time every solve of a fit run in series, then the fit as the package runs it."""
     from paratrooper.analysis.phases import find_phases
     from paratrooper.io.tracks import read_track
-    from paratrooper.model.solve import controlled_apm
+    from paratrooper.model.session import GekkoSession
     from paratrooper.run import fit as fitting
 
     rows: list[tuple[str, float, float, str]] = []
+    solve = GekkoSession.solve
 
-    def timed_solve(m, what: str, setup) -> None:
+    def timed_solve(session: GekkoSession, **kwargs: Any) -> float:
         began, (_, apm) = time.perf_counter(), _cpu()
         try:
-            with controlled_apm() as run:
-                m.solve(disp=False)
+            return solve(session, **kwargs)
         finally:
-            iterations = re.findall(r"Number of Iterations\.*:\s*(\d+)", run.get("output") or "")
+            iterations = re.findall(r"Number of Iterations\.*:\s*(\d+)", session.output)
+            what = kwargs.get("what") or session.label
             rows.append((what, time.perf_counter() - began, _cpu()[1] - apm, ",".join(iterations) or "-"))
-        if m.options.APPSTATUS != 1:
-            raise SystemExit(f"{what} failed")
 
     began, (me, apm) = time.perf_counter(), _cpu()
     track = read_track(log)
     phases = find_phases(track)
     t0, t1 = fitting.segment(phases.exit.t, phases.deploy.t)
     print(f"reading and phases: {time.perf_counter() - began:.2f} s wall, {_cpu()[0] - me:.2f} s CPU")
-    solve = fitting._Model.solve
-    fitting._Model.solve = staticmethod(timed_solve)  # type: ignore[method-assign]
+    GekkoSession.solve = timed_solve  # type: ignore[method-assign]  # this script's own process only
     try:
         began, (me, apm) = time.perf_counter(), _cpu()
         fitting.fit_freefall(track, t0, t1, holdout=10.0, workers=1)
         wall, (me2, apm2) = time.perf_counter() - began, _cpu()
     finally:
-        fitting._Model.solve = solve  # type: ignore[method-assign]
+        GekkoSession.solve = solve  # type: ignore[method-assign]
     print(f"\nfit of {log.name} in series (workers=1), load average {_load()}:\n")
     print("| solve | wall [s] | apm CPU [s] | IPOPT iterations |")
     print("|---|---:|---:|---:|")

@@ -46,8 +46,8 @@ sys.path.insert(0, str(ROOT / "scripts"))
 from benchmark_peers import ISA_JUMP, SEED, UNCERTAINTY  # noqa: E402
 
 import paratrooper.analysis.dispersion as dispersion_module  # noqa: E402
+import paratrooper.model.session as session_module  # noqa: E402
 import paratrooper.model.settings as settings_module  # noqa: E402
-import paratrooper.model.solve as solve_module  # noqa: E402
 import paratrooper.physics.atmosphere as atmosphere_module  # noqa: E402
 from paratrooper import run_dispersion  # noqa: E402
 from paratrooper.analysis.dispersion import draw  # noqa: E402
@@ -60,31 +60,28 @@ def cpu() -> tuple[float, float]:
 
 
 class ApmLog:
-    """Every apm run's wall time and output, through a wrapper on the package's apm process."""
+    """Every apm run's wall time and output, through a wrapper on the session's run (this script's process only)."""
 
     def __init__(self) -> None:
         self.runs: list[tuple[float, str]] = []
 
     @contextlib.contextmanager
     def recording(self) -> Iterator[None]:
-        apm = solve_module._Apm
-        init, communicate = apm.__init__, apm.communicate
+        run = session_module.GekkoSession._run
         log = self
 
-        def timed_init(process, *args, **kwargs):
-            process._began = time.perf_counter()
-            init(process, *args, **kwargs)
+        def timed_run(session) -> None:
+            began = time.perf_counter()
+            try:
+                run(session)
+            finally:
+                log.runs.append((time.perf_counter() - began, session.output or ""))
 
-        def logged_communicate(process, *args, **kwargs):
-            out, err = communicate(process, *args, **kwargs)
-            log.runs.append((time.perf_counter() - process._began, out or ""))
-            return out, err
-
-        apm.__init__, apm.communicate = timed_init, logged_communicate
+        session_module.GekkoSession._run = timed_run  # type: ignore[method-assign]
         try:
             yield
         finally:
-            apm.__init__, apm.communicate = init, communicate
+            session_module.GekkoSession._run = run  # type: ignore[method-assign]
 
 
 def _number(pattern: str, text: str) -> float:
