@@ -200,7 +200,7 @@ def test_sigterm_during_a_simulation_removes_its_gekko_folder(subprocess_env, tm
         time.sleep(0.01)  # wait until a solve is under way
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=60)
-    assert proc.returncode == 130, err
+    assert proc.returncode == 143, err  # 128 + SIGTERM
     assert err.strip() == "paratrooper: interrupted"
     assert not (tmp_path / "o.json").exists()
     time.sleep(0.5)  # an apm started just before the signal ends on its own

@@ -385,7 +385,7 @@ def test_interrupt_stops_cleanly_and_keeps_the_finished_samples(subprocess_env, 
     else:
         proc.send_signal(sig)  # only the Python process, as `kill` does
     out, err = proc.communicate(timeout=60)
-    assert proc.returncode == 130, err
+    assert proc.returncode == 128 + sig, err  # 130 for SIGINT, 143 for SIGTERM
     assert "interrupted after" in err
     assert "Traceback" not in err
     rows = read_rows(tmp_path / "s.csv")

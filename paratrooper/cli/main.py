@@ -348,7 +348,7 @@ def _failed(exc: Exception) -> int:
     if isinstance(exc, MemoryError):
         print("paratrooper: error: out of memory", file=sys.stderr)
         return EXIT_SOLVE
-    from paratrooper.model.solve import debug_enabled
+    from paratrooper.model.session import debug_enabled
 
     if debug_enabled():  # a bug: one line for the user, the traceback with PARATROOPER_DEBUG
         raise exc
