@@ -205,16 +205,7 @@ def test_the_fork_hooks_are_registered_once_on_the_first_block_and_never_on_impo
     assert _run(HOOKS, subprocess_env).split("\n") == ["0", "1 True", "1 True", "1 True"]
 
 
-OUTSIDE = """
-with stop_signals():
-    pass
-try:
-    subprocess.Popen(["true"], preexec_fn=os.getpid).wait()
-    time.sleep(0.5)
-    print("lost")
-except KeyboardInterrupt:
-    print("stopped")
-"""
+OUTSIDE = "with stop_signals():\n    pass\n" + POPEN  # in and out of a block, then the fork
 
 
 def test_the_fork_hooks_do_nothing_outside_a_block(subprocess_env):
