@@ -297,21 +297,22 @@ def _run(argv: list[str] | None) -> int:
                 raise KeyboardInterrupt from None
             return _failed(exc)
     except KeyboardInterrupt:
-        print("paratrooper: interrupted", file=sys.stderr)
-        return _stopped()
+        return _stopped(say=True)
     from paratrooper.cli.options import EXIT_INTERRUPTED
 
     if status == EXIT_INTERRUPTED:  # a subcommand that said so itself (a dispersion's partial result)
-        return _stopped()
+        return _stopped(say=False)
     return status
 
 
-def _stopped() -> int:
-    """Clean up after a stop: no second stop, no folder left; returns the status (128 + the signal's number)."""
+def _stopped(say: bool) -> int:
+    """Clean up after a stop (and `say` so): no second stop, no folder left; the status, 128 + the signal's number."""
     from paratrooper.model import interrupts
     from paratrooper.model.folders import remove_own
 
     interrupts.ignore_stop_signals()  # a second Ctrl-C must not interrupt the clean-up
+    if say:
+        print("paratrooper: interrupted", file=sys.stderr)
     remove_own()  # a last guard: a signal can come between GEKKO making a folder and its session knowing it
     return interrupts.exit_status()
 

@@ -14,8 +14,9 @@ from paratrooper.jump import ATMOSPHERES, DRAG_LAWS, FIDELITIES, GRAVITY_MODELS,
 from paratrooper.physics.wind import WIND_PROFILES
 from paratrooper.validation import check_limited
 
-#: Exit statuses: success, a failed solve, bad input; 130 is a run stopped by Ctrl-C, SIGTERM or
-#: SIGHUP (128 + SIGINT, as shells report it), 141 a closed standard output (128 + SIGPIPE).
+#: Exit statuses: success, a failed solve, bad input; 130 a run stopped by a signal (a subcommand
+#: returns it for any stop, and ``main`` gives 128 + the signal's number: 130 Ctrl-C, 143 SIGTERM,
+#: 129 SIGHUP), 141 a closed standard output (128 + SIGPIPE).
 EXIT_OK, EXIT_SOLVE, EXIT_USAGE, EXIT_INTERRUPTED, EXIT_PIPE = 0, 1, 2, 130, 141
 
 #: Jump fields set by numeric options, by option name.
