@@ -180,6 +180,19 @@ def test_stop_signals_puts_back_the_handlers_and_nests(stop_on_usr1):
     assert [signal.getsignal(n) for n in numbers] == before
 
 
+def test_a_signal_ignored_on_entry_stays_ignored(stop_on_usr1):
+    before = signal.signal(signal.SIGHUP, signal.SIG_IGN)  # as nohup starts a process
+    try:
+        with interrupts.stop_signals():
+            inside = signal.getsignal(signal.SIGHUP)
+            assert signal.getsignal(signal.SIGTERM) == interrupts.stop_signal
+        after = signal.getsignal(signal.SIGHUP)
+    finally:
+        signal.signal(signal.SIGHUP, before)
+    assert inside == signal.SIG_IGN
+    assert after == signal.SIG_IGN
+
+
 HOOKS = """
 import os, signal
 registered = []

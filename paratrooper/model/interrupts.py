@@ -120,10 +120,15 @@ def holding() -> Iterator[None]:
 
 
 def _set(handler: Any) -> dict[int, Any]:
-    """Make `handler` the handler of every stop signal; returns the handlers it replaced."""
+    """Make `handler` the handler of every stop signal not ignored; returns the handlers it found.
+
+    A signal ignored on entry stays ignored, as the convention asks: ``nohup``
+    ignores SIGHUP, a shell ignores SIGINT in a background job of a script.
+    """
     before = {number: signal.getsignal(number) for number in STOP_SIGNALS}
-    for number in STOP_SIGNALS:
-        signal.signal(number, handler)
+    for number, found in before.items():
+        if found is not signal.SIG_IGN:
+            signal.signal(number, handler)
     return before
 
 
@@ -132,7 +137,8 @@ def stop_signals() -> Iterator[None]:
     """Within the block, SIGINT, SIGTERM and SIGHUP stop the run as Ctrl-C does; on leaving, all is as it was.
 
     A stop raises ``KeyboardInterrupt`` in the main thread (deferred to the
-    end of a fork under way), so that every GEKKO session on the way out
+    end of a fork under way); a signal ignored on entry (``nohup``'s SIGHUP)
+    stays ignored, so that every GEKKO session on the way out
     removes its folder and kills its ``apm``. The signal handlers found on
     entry are put back on exit, and a stop is forgotten when the outermost
     block ends. Outside the main thread (where Python cannot set signal
