@@ -178,6 +178,7 @@ class GekkoSession:
         self.output = ""
         self.closed = False
         self._folder: str | None = None
+        self._process: subprocess.Popen | None = None  # the apm of the solve under way
         try:
             # a stop that comes while GEKKO makes the folder is raised once the folder is known
             with interrupts.holding():
@@ -269,7 +270,6 @@ class GekkoSession:
         m._write_solver_options()
         m._write_info()
         max_time = min(1e6, float(m.options.MAX_TIME))
-        self._process: subprocess.Popen | None = None
         try:
             _start([apm_executable(m), m._model_name], self.folder, self._known)
             assert self._process is not None  # _start made it known, or raised
@@ -283,7 +283,7 @@ class GekkoSession:
                 if process.poll() is None:  # an error, Ctrl-C, a stop: nothing of this solve is wanted any more
                     process.kill()
                     with contextlib.suppress(Exception):
-                        process.communicate(timeout=_REAP)
+                        self.output = process.communicate(timeout=_REAP)[0] or self.output
                 if self.group is not None:
                     self.group._ended(process)
         if "@error" in self.output:

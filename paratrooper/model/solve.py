@@ -4,7 +4,7 @@
 solves stays open, so that it can be changed and solved again; GEKKO never
 removes its run folders, and the model's :meth:`~paratrooper.JumpModel.close`
 (or a ``with`` block) does. A failed solve closes the model (unless asked to
-keep it, see :data:`DEBUG_ENV`).
+keep it, see :data:`paratrooper.model.session.DEBUG_ENV`).
 
 Every solve is bounded: APMonitor stops at the jump's
 ``numerics.max_time`` seconds and ``numerics.max_iter`` iterations, and
@@ -21,9 +21,7 @@ import numpy as np
 
 from paratrooper.errors import ParameterError
 from paratrooper.model.build import JumpModel
-from paratrooper.model.session import DEBUG_ENV as DEBUG_ENV
 from paratrooper.model.session import MESSAGE_LENGTH as MESSAGE_LENGTH
-from paratrooper.model.session import debug_enabled as debug_enabled
 from paratrooper.model.session import failure_message, failure_reason
 from paratrooper.state import State
 from paratrooper.validation import MAX_GRID_POINTS
@@ -77,7 +75,8 @@ def solve(model: JumpModel, keep_failed: bool | None = None) -> Solution:
         The model (:func:`paratrooper.build_model`).
     keep_failed : bool, optional
         Keep the run folder of a failed solve, with APMonitor's output in
-        it, and name it in the error (default: whether :data:`DEBUG_ENV` is set).
+        it, and name it in the error (default: whether
+        :data:`paratrooper.model.session.DEBUG_ENV` is set).
 
     Returns
     -------
