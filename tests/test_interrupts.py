@@ -140,7 +140,7 @@ def test_a_stop_gives_128_plus_its_signal(stop_on_usr1, name, status):
 
 
 def test_the_first_stop_gives_the_status(stop_on_usr1):
-    for number in (signal.SIGTERM, signal.SIGINT):  # a second stop (the re-raise after a fork is SIGINT)
+    for number in (signal.SIGTERM, signal.SIGINT):  # a Ctrl-C after a SIGTERM: still 143
         with pytest.raises(KeyboardInterrupt):
             interrupts.stop_signal(number, None)
     assert interrupts.exit_status() == 143

@@ -200,11 +200,11 @@ def _fork_ends() -> None:
 def _interrupt_when_out() -> None:
     while _held:
         time.sleep(0.001)
-    # A real SIGINT to the main thread, which also wakes it from a blocking call (a wait, a sleep);
-    # its handler is stop_signal inside a stop_signals() block (the first stop's signal is kept).
+    # The stop's own signal again, to the main thread, which also wakes it from a blocking call (a
+    # wait, a sleep); its handler is stop_signal, since it came there (another signal may be ignored).
     main = threading.main_thread().ident
     if main is not None and _active:
-        signal.pthread_kill(main, signal.SIGINT)
+        signal.pthread_kill(main, signal.SIGINT if _signal is None else _signal)
 
 
 def _forked() -> None:
