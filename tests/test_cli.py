@@ -174,6 +174,9 @@ def test_whole_jump_command(subprocess_env, tmp_path):
 
 def test_size_command(tmp_path, capsys):
     assert main(["size", "--json", str(tmp_path / "s.json")]) == 0
+    said = capsys.readouterr().out
+    assert "air density 1.1256 kg/m³ (the report's)" in said
+    assert "gravity 9.8 m/s² (the report's)" in said
     data = json.loads((tmp_path / "s.json").read_text())
     assert data["diameter"] == pytest.approx(7.0, abs=0.05)
     assert data["descent_rate"] == 8.0

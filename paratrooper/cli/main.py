@@ -100,7 +100,14 @@ def run_size(args: argparse.Namespace) -> int:
     else:
         rate = check_limited("descent_rate", 8.0 if args.descent_rate is None else args.descent_rate)
         diameter = size_canopy(mass, gravity, density, cd, rate)
-    print(f"canopy diameter {diameter:.3f} m, descent rate {rate:.3f} m/s", file=_summary_stream(targets))
+    # the defaults are the report's, not sea level's: say which air and gravity the numbers hold for
+    print(
+        f"canopy diameter {diameter:.3f} m, descent rate {rate:.3f} m/s "
+        f"(air density {density:g} kg/m³{' (the report's)' if args.air_density == 1.1256 else ''}, "
+        f"gravity {gravity:g} m/s²{' (the report's)' if args.gravity == 9.8 else ''}, "
+        f"mass {mass:g} kg, C_D {cd:g})",
+        file=_summary_stream(targets),
+    )
     if args.json is not None:
         text = json_text({"diameter": diameter, "descent_rate": rate, "inputs": inputs})
         write_output(targets["--json"], lambda f: f.write(text + "\n"))
