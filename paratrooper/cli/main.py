@@ -101,11 +101,11 @@ def run_size(args: argparse.Namespace) -> int:
         rate = check_limited("descent_rate", 8.0 if args.descent_rate is None else args.descent_rate)
         diameter = size_canopy(mass, gravity, density, cd, rate)
     # the defaults are the report's, not sea level's: say which air and gravity the numbers hold for
+    report = " (the report's)"
     print(
         f"canopy diameter {diameter:.3f} m, descent rate {rate:.3f} m/s "
-        f"(air density {density:g} kg/m³{' (the report's)' if args.air_density == 1.1256 else ''}, "
-        f"gravity {gravity:g} m/s²{' (the report's)' if args.gravity == 9.8 else ''}, "
-        f"mass {mass:g} kg, C_D {cd:g})",
+        f"(air density {density:g} kg/m³{report if args.air_density == 1.1256 else ''}, "
+        f"gravity {gravity:g} m/s²{report if args.gravity == 9.8 else ''}, mass {mass:g} kg, C_D {cd:g})",
         file=_summary_stream(targets),
     )
     if args.json is not None:
