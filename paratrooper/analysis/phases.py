@@ -1,47 +1,74 @@
-"""The phases of a logged jump: exit, deploy, opening, landing.
+"""The phases of a logged jump: exit, deploy, opening, landing, and what kind of jump it was.
 
-:func:`find_phases` reads them from a :class:`~paratrooper.io.tracks.Track`
-with a few physical tests, each robust to what real logs hold:
+:func:`find_jumps` reads every jump of a :class:`~paratrooper.io.tracks.Track`
+(:func:`find_phases` the first) with a few physical tests, each robust to
+what real logs hold. The thresholds and the logs they were checked on are
+on the documentation's "Real jumps" page.
 
 exit
-    The first moment the jumper falls freely: within :data:`EXIT_WINDOW`
-    the vertical speed grows by at least :data:`EXIT_RISE`, a mean downward
-    acceleration of 0.4 g, and stays that high for :data:`EXIT_HOLD` more.
-    An aircraft, climbing or descending however steeply, is held up by its
-    wing: its vertical speed changes by a few m/s over such a window, and a
-    glitch of the receiver's velocity comes back down. A body leaving an
-    aircraft or a cliff accelerates downward at nearly 1 g for its first
-    seconds. The exit instant is where a straight line through the first
-    seconds of that fall meets the vertical speed before it. Only the first
-    jump of a log is found, so a swoop under the canopy, which can reach the
-    same vertical speeds, is never taken for a free fall.
+    The first moment the jumper falls freely. Three tests, the earliest wins:
+
+    * *fast*: within :data:`EXIT_WINDOW` the vertical speed grows by at least
+      :data:`EXIT_RISE` (a mean downward acceleration of 0.4 g) to at least
+      :data:`EXIT_MIN_DOWN`, and stays that high for :data:`EXIT_HOLD` more.
+      A body leaving an aircraft, a balloon or a cliff accelerates downward at
+      nearly 1 g for its first seconds; an aircraft, climbing or descending,
+      is held up by its wing, and a climb that levels off ends near 0 m/s,
+      not falling.
+    * *slow*: the same rise within :data:`SLOW_EXIT_WINDOW`, with the mean
+      specific force (aerodynamic force over weight) under
+      :data:`SLOW_EXIT_FORCE`: a wingsuit or a jumper leaving a slow aircraft
+      whose vertical speed grows at 1.3-4 m/s² is below its flying speed, so
+      its air carries less than its weight, while an aircraft pushing over
+      into a descent still carries 0.85 g or more.
+    * *across a gap*: the fixes after a recording gap of at least
+      :data:`PHASE_GAP` fall (at least :data:`EXIT_RISE` faster than before it,
+      and holding) while those before it did not: the exit lies in the gap.
+
+    A log whose first fixes already fall faster than
+    :data:`AIRCRAFT_MAX_DESCENT` began after the exit: the exit is reported
+    as before the log, at its first fix. The exit instant is where a straight
+    line through the first seconds of the fall meets the vertical speed
+    before it; in a gap, it is where a fall from the aircraft's altitude and
+    speed before the gap, with the terminal speed seen after it, reaches the
+    altitude after it (:func:`fall_distance`).
 deploy and opening
     Canopy flight is the first time after exit when the speed falls below
-    half its free-fall peak and below :data:`CANOPY_SPEED`, and stays below
-    1.2 times that for :data:`CANOPY_HOLD`. Going back from the opening's peak deceleration,
-    the deploy is where the deceleration first exceeded :data:`DECELERATION`;
-    going forward, the opening ends at the first fix from which the speed
-    falls by less than that over the next second.
+    half its free-fall peak and below :data:`CANOPY_SPEED`, stays below 1.2
+    times that for :data:`CANOPY_HOLD` and descends meanwhile (at least
+    :data:`CANOPY_MIN_DESCENT` on average, never climbing): a wingsuit's
+    flare slows it as much, but climbs, and speeds up again. Going back from
+    the opening's peak deceleration, the deploy is where the deceleration
+    first exceeded :data:`DECELERATION`; going forward, the opening ends at
+    the first fix from which the speed falls by less than that over the next
+    second. When the speed falls across a recording gap, the deploy lies in
+    the gap, at the time that accounts for the altitude lost across it.
 landing
     The first lasting stop after the opening: vertical speed under
     :data:`STOP_VERTICAL` and horizontal speed under :data:`STOP_HORIZONTAL`
     for :data:`STOP_HOLD`; the landing instant is the touchdown before it,
     where the vertical motion stopped (after a swoop the jumper may slide or
     run on for some seconds). A swoop ends in such a stop; a recording that
-    ends in the air has none.
+    ends in the air has none. The next jump of the log is searched for after
+    that stop.
 ground
     The median altitude over the first :data:`STOP_HOLD` after landing or,
     with no landing, over the first stop before the exit (the logger
     switched on at the airfield).
+kind
+    See :func:`classify`.
 
-Derivatives are slopes of straight lines fitted over :data:`SMOOTHING`
-around each fix, on the fixes' own times, so that gaps are not bridged by
-assuming anything about the missing fixes.
+A boundary in a recording gap is reported with ``status = "in_gap"``, the
+gap's bounds (``earliest``, ``latest``) and the estimate between them; it is
+never moved to the gap's end. Derivatives are slopes of straight lines
+fitted over :data:`SMOOTHING` around each fix, on the fixes' own times, so
+that gaps are not bridged by assuming anything about the missing fixes.
 """
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+import math
+from dataclasses import asdict, dataclass, field
 from typing import Any
 
 import numpy as np
@@ -50,6 +77,8 @@ from paratrooper.io.tracks import Track
 
 #: Standard gravity, to express accelerations in g [m/s²].
 G0 = 9.80665
+#: Sea-level density of the standard atmosphere [kg/m³].
+RHO0 = 1.225
 
 #: Half-width of the window of the derivatives' straight-line fits [s].
 SMOOTHING = 0.5
@@ -58,14 +87,34 @@ EXIT_RISE = 10.0
 EXIT_WINDOW = 2.5
 #: ... and stay that high for EXIT_HOLD more [s].
 EXIT_HOLD = 2.5
+#: ... to at least this vertical speed [m/s]: an aircraft levelling off from a climb ends near 0.
+EXIT_MIN_DOWN = 5.0
+#: The slow exit: the same rise within SLOW_EXIT_WINDOW [s], the mean specific force under SLOW_EXIT_FORCE [g].
+SLOW_EXIT_WINDOW = 8.0
+SLOW_EXIT_FORCE = 0.8
+#: A fall found at the end of a gap that is already this much faster [m/s] than the aircraft before the gap
+#: began in the gap (an aircraft's vertical speed wanders by 1-2 m/s over seconds; the fixes' noise is 0.1-0.5).
+EXIT_EVIDENT = 3.0
+#: Faster than this downward [m/s] no aircraft carrying jumpers descends: a log that starts so began after the exit.
+AIRCRAFT_MAX_DESCENT = 25.0
+#: Recording gaps at least this long [s] can hold a phase boundary (shorter ones are within a fix or two).
+PHASE_GAP = 1.0
+#: Gaps longer than this [s] are too long to assume the aircraft kept its vertical speed across them:
+#: the exit in such a gap is placed from the fall's speed after it, not from the altitude lost.
+GAP_ALTITUDE_LIMIT = 30.0
 #: Deceleration that marks the start and end of the opening [m/s²].
 DECELERATION = 2.0
 #: Canopy flight: the speed under half its free-fall peak and under CANOPY_SPEED [m/s] ...
 CANOPY_SPEED = 30.0
-#: ... staying under 1.2 times that for CANOPY_HOLD [s]. A ram-air canopy flies at
-#: 10-20 m/s, a wingsuit at 40-60 m/s: the absolute bound keeps a wingsuit's
-#: flight after a fast dive from looking like a canopy.
+#: ... staying under 1.2 times that for CANOPY_HOLD [s], descending at CANOPY_MIN_DESCENT [m/s] or more
+#: on average and never climbing (1-s means). A ram-air canopy flies at 10-20 m/s and sinks at 2.5-8 m/s,
+#: a wingsuit at 40-60 m/s: the absolute bound keeps a wingsuit's flight after a fast dive from looking
+#: like a canopy, the descent its flare.
 CANOPY_HOLD = 5.0
+CANOPY_MIN_DESCENT = 2.0
+#: Deploy to canopy flight of a ram-air canopy [s] (2-5 s; 1.8-4.8 s in the shared logs), used to place
+#: a deploy inside a recording gap.
+OPENING_TIME = 3.0
 #: A stop: vertical speed [m/s] and horizontal speed [m/s] below these ...
 STOP_VERTICAL = 1.0
 STOP_HORIZONTAL = 3.0
@@ -73,6 +122,28 @@ STOP_HORIZONTAL = 3.0
 #: on a jumper at rest still reads up to 1 m/s at single fixes).
 STOP_HOLD = 10.0
 STOP_SMOOTHING = 1.0
+
+#: Kinds of jump :func:`classify` names.
+KINDS = ("belly", "freefly", "tracking", "wingsuit", "base", "hop-and-pop", "unknown")
+#: A free fall shorter than this [s] never reaches a stable body position: a hop and pop. It is the time
+#: a belly flyer (terminal speed 55 m/s) takes to reach 90 % of it, (v_t/g)·artanh(0.9).
+HOP_TIME = 55.0 / G0 * math.atanh(0.9)
+#: Seconds of stable free fall needed to name its flight [s].
+STABLE_MIN = 3.0
+#: Glide ratios (horizontal over vertical ground speed) at and above which a flight is a wingsuit's
+#: (1.8-3 for wingsuits; trackers reach 0.6-1.1; wind adds ±0.5 at a wingsuit's 20 m/s of descent) ...
+WINGSUIT_GLIDE = 1.5
+#: ... or tracking: a belly flyer drifting with a wind of 25 m/s has 0.45 at 55 m/s of descent.
+TRACKING_GLIDE = 0.5
+#: Sea-level-equivalent vertical speed v·√(ρ/ρ₀) [m/s] at and above which a non-gliding fall is freefly
+#: (head-down, sit): belly flyers fall at 53-58 m/s, freeflyers at 67-80 m/s at 3 km, where ρ = 0.91 kg/m³;
+#: the boundary 62 m/s there is 54 m/s at sea level.
+FREEFLY_SPEED = 54.0
+#: Horizontal speed [m/s] below which the logger was not in flight before the exit (aircraft fly 30-60 m/s;
+#: a jumper runs at up to 8 m/s to a cliff's edge) ...
+AT_REST_SPEED = 10.0
+#: ... over this long before the exit [s].
+AT_REST_TIME = 30.0
 
 
 class NoJumpError(Exception):
@@ -86,7 +157,8 @@ class Moment:
     Attributes
     ----------
     t : float
-        Seconds since the log's first valid fix [s].
+        Seconds since the log's first valid fix [s]: the best estimate when
+        the instant is not observed.
     time : str or None
         UTC time, ISO 8601 (None for a log timed in seconds).
     altitude : float
@@ -97,6 +169,13 @@ class Moment:
         Downward speed [m/s].
     horizontal_speed : float or None
         Horizontal ground speed [m/s] (None without horizontal velocities).
+    status : str
+        ``"observed"`` (between fixes at most :data:`PHASE_GAP` apart),
+        ``"in_gap"`` (inside a recording gap: `earliest` and `latest` are its
+        bounds, `t` the estimate from the physics on either side) or
+        ``"before_log"`` (before the first fix, which `t` is).
+    earliest, latest : float or None
+        Bounds of the instant when it is not observed [s] (None: unbounded).
     """
 
     t: float
@@ -105,6 +184,9 @@ class Moment:
     height: float | None
     vertical_speed: float
     horizontal_speed: float | None
+    status: str = "observed"
+    earliest: float | None = None
+    latest: float | None = None
 
 
 @dataclass(frozen=True)
@@ -141,6 +223,49 @@ class Opening:
 
 
 @dataclass(frozen=True)
+class KindEvidence:
+    """What the kind of a jump was named from (see :func:`classify`).
+
+    Attributes
+    ----------
+    exit_from : str
+        ``"aircraft"`` (flying at :data:`AT_REST_SPEED` or faster before the
+        exit), ``"at rest"`` (slower, the :data:`AT_REST_TIME` before it:
+        a cliff, a building, or a craft at rest over the ground) or
+        ``"unknown"`` (the exit is before the log or after a long gap).
+    speed_before_exit : float or None
+        Median horizontal ground speed over the 5 s before the exit [m/s].
+    freefall_time : float
+        Exit to deploy [s].
+    stable_time : float
+        Seconds of free fall from :data:`HOP_TIME` after the exit to 1 s before
+        the deploy, the fixes the flight is named from [s].
+    vertical_speed, horizontal_speed : float or None
+        Their medians over those fixes [m/s].
+    vertical_speed_sea_level : float or None
+        Median of ``v·√(ρ(h)/ρ₀)``, the vertical speed the same body would
+        have at sea level (ISA density) [m/s].
+    glide_ratio : float or None
+        Median of horizontal over vertical ground speed.
+    fractions : dict
+        Share of those fixes flown as ``belly``, ``freefly``, ``tracking``, ``wingsuit``.
+    reason : str
+        One line: why this kind.
+    """
+
+    exit_from: str
+    speed_before_exit: float | None
+    freefall_time: float
+    stable_time: float
+    vertical_speed: float | None
+    horizontal_speed: float | None
+    vertical_speed_sea_level: float | None
+    glide_ratio: float | None
+    fractions: dict[str, float]
+    reason: str
+
+
+@dataclass(frozen=True)
 class JumpPhases:
     """The phases of one logged jump; times in seconds since the first valid fix.
 
@@ -159,7 +284,7 @@ class JumpPhases:
     ground_source : str or None
         ``"landing"``, ``"take-off"`` or None.
     freefall_time : float
-        Deploy minus exit [s].
+        Deploy minus exit [s] (a lower bound when the exit is before the log).
     peak_vertical_speed : Moment
         The highest vertical speed between exit and deploy.
     canopy_descent_rate : float or None
@@ -167,6 +292,10 @@ class JumpPhases:
         the landing (or the end of the log) [m/s].
     log_end : float
         Time of the last fix [s].
+    kind : str
+        One of :data:`KINDS` (see :func:`classify`).
+    kind_evidence : KindEvidence or None
+        What the kind was named from.
     """
 
     exit: Moment
@@ -179,6 +308,8 @@ class JumpPhases:
     peak_vertical_speed: Moment
     canopy_descent_rate: float | None
     log_end: float
+    kind: str = "unknown"
+    kind_evidence: KindEvidence | None = field(default=None, compare=False)
 
     def to_dict(self) -> dict[str, Any]:
         """The phases as plain values (``None`` for what is not known)."""
@@ -250,6 +381,68 @@ def specific_force(track: Track) -> np.ndarray:
     return np.sqrt(a_north**2 + a_east**2 + vertical**2) / G0
 
 
+def fall_distance(tau: Any, v0: float, vt: float, g: float = G0) -> Any:
+    """Distance fallen [m] in `tau` seconds from downward speed `v0` under quadratic drag of terminal speed `vt`.
+
+    Notes
+    -----
+    With ``dv/dt = g(1 − v²/v_t²)``, ``v(τ) = v_t·tanh(gτ/v_t + α)`` with
+    ``α = artanh(v₀/v_t)``, and the distance is
+    ``(v_t²/g)·[ln cosh(gτ/v_t + α) − ln cosh α]``.
+    """
+    alpha = math.atanh(max(min(v0 / vt, 0.999), -0.999))
+    x = g * np.asarray(tau, dtype=float) / vt + alpha
+
+    def log_cosh(y: Any) -> Any:
+        return np.logaddexp(y, -y) - math.log(2.0)
+
+    return vt * vt / g * (log_cosh(x) - log_cosh(alpha))
+
+
+@dataclass(frozen=True)
+class _Signals:
+    """What every test reads, computed once per log."""
+
+    t: np.ndarray
+    vd: np.ndarray
+    speed: np.ndarray
+    horizontal: np.ndarray | None
+    force: np.ndarray
+    decel: np.ndarray
+    ahead: np.ndarray
+    gap_after: np.ndarray  # True at the last fix before a gap of PHASE_GAP or more
+
+    @classmethod
+    def of(cls, track: Track) -> _Signals:
+        t = track.t
+        speed = track.speed
+        gap_after = np.zeros(t.size, dtype=bool)
+        gap_after[:-1] = np.diff(t) >= PHASE_GAP
+        return cls(
+            t=t,
+            vd=track.vel_down,
+            speed=speed,
+            horizontal=np.hypot(track.vel_north, track.vel_east) if track.has_horizontal else None,
+            force=specific_force(track),
+            decel=-smoothed_derivative(t, speed),
+            ahead=-window_slope(t, speed, 0.0, 2.0 * SMOOTHING),
+            gap_after=gap_after,
+        )
+
+
+@dataclass(frozen=True)
+class _Boundary:
+    """A phase boundary: the first fix on its far side, the instant, and how it is known."""
+
+    index: int
+    t: float
+    status: str = "observed"
+    earliest: float | None = None
+    latest: float | None = None
+    altitude: float | None = None
+    vertical_speed: float | None = None
+
+
 def find_phases(track: Track) -> JumpPhases:
     """Find the exit, deploy, opening and landing of the first jump in `track`.
 
@@ -268,90 +461,218 @@ def find_phases(track: Track) -> JumpPhases:
     NoJumpError
         If the log holds no free fall, or one that never reaches canopy flight.
     """
-    t, vd = track.t, track.vel_down
-    if t.size < 10:
-        raise NoJumpError(f"the log has {t.size} valid fixes: too few for a jump")
-    speed = track.speed
-    force = specific_force(track)
-    i_exit = _exit_index(t, vd)
-    t_exit = _exit_time(t, vd, i_exit)
-    canopy = _canopy_index(t, speed, i_exit)
+    return _jump(track, _Signals.of(track), 0)[0]
+
+
+def find_jumps(track: Track) -> tuple[JumpPhases, ...]:
+    """Every jump in `track`, in order: each one searched for after the previous one's landing.
+
+    Raises
+    ------
+    NoJumpError
+        If the log holds no jump at all (as :func:`find_phases`).
+    """
+    signals = _Signals.of(track)
+    jumps: list[JumpPhases] = []
+    start: int | None = 0
+    while start is not None and start < track.size - 10:
+        try:
+            phases, start = _jump(track, signals, start)
+        except NoJumpError:
+            if not jumps:
+                raise
+            break
+        jumps.append(phases)
+    return tuple(jumps)
+
+
+def _jump(track: Track, s: _Signals, start: int) -> tuple[JumpPhases, int | None]:
+    """The first jump at or after fix `start`, and the fix from which to look for the next (None: no more)."""
+    t, vd = s.t, s.vd
+    if t.size - start < 10:
+        raise NoJumpError(f"the log has {t.size - start} valid fixes: too few for a jump")
+    exit_ = _find_exit(track, s, start)
+    i_exit = exit_.index
+    canopy = _canopy_index(t, s.speed, vd, i_exit)
     if canopy is None:
         raise NoJumpError(
-            f"a free fall starts at t = {t_exit:.1f} s but the log never shows canopy flight after it "
+            f"a free fall starts at t = {exit_.t:.1f} s but the log never shows canopy flight after it "
             "(it ends in free fall, or the speed never drops below half its peak)"
         )
-    decel = -smoothed_derivative(t, speed)
-    ahead = -window_slope(t, speed, 0.0, 2.0 * SMOOTHING)
-    i_peak, i_deploy, i_end = _opening_indices(t, decel, ahead, canopy, i_exit)
-    landing_index, stop = _landing_index(t, track, i_end)
-    ground, source = _ground(t, track, stop, i_exit)
+    deploy, i_peak, i_end = _opening(track, s, canopy, exit_)
+    i_deploy = deploy.index
+    landing, stop = _landing(track, s, i_end)
+    ground, source = _ground(t, track, stop, i_exit, start)
+    if landing is not None and landing.status == "in_gap" and ground is not None:
+        landing = _landing_in_gap(track, landing, ground)
     descent_rate = None
-    last = landing_index if landing_index is not None else t.size - 1
+    last = landing.index if landing is not None else t.size - 1
     under_canopy = (t >= t[i_end]) & (t <= t[last])
     if under_canopy.sum() >= 3:
         descent_rate = float(np.median(vd[under_canopy]))
-    ff = slice(i_exit, i_deploy + 1)
+    ff = slice(i_exit, max(i_deploy, i_exit + 1))
     i_vmax = i_exit + int(np.argmax(vd[ff]))
-    imu_peak, imu_t = _imu_peak(track, t[i_deploy] - 1.0, t[i_end] + 1.0)
+    imu_peak, imu_t = _imu_peak(track, deploy.t - 1.0, t[i_end] + 1.0)
     opening = Opening(
-        t_start=float(t[i_deploy]),
+        t_start=deploy.t,
         t_end=float(t[i_end]),
-        duration=float(t[i_end] - t[i_deploy]),
+        duration=float(t[i_end] - deploy.t),
         t_peak=float(t[i_peak]),
-        peak_drag_g=float(np.max(force[i_deploy : i_end + 1])),
+        peak_drag_g=float(np.max(s.force[i_deploy : i_end + 1])),
         peak_drag_g_imu=imu_peak,
         t_peak_imu=imu_t,
     )
 
-    def moment(i: int, at: float | None = None) -> Moment:
-        when = float(t[i]) if at is None else at
-        altitude = float(np.interp(when, t, track.altitude))
+    def moment(b: _Boundary) -> Moment:
+        when = b.t
+        altitude = float(np.interp(when, t, track.altitude)) if b.altitude is None else b.altitude
         horizontal = None
         if track.has_horizontal:
-            horizontal = float(np.hypot(np.interp(when, t, track.vel_north), np.interp(when, t, track.vel_east)))
+            k = b.index if b.status != "observed" else None
+            north = track.vel_north[k] if k is not None else np.interp(when, t, track.vel_north)
+            east = track.vel_east[k] if k is not None else np.interp(when, t, track.vel_east)
+            horizontal = float(np.hypot(north, east))
+        speed = float(np.interp(when, t, vd)) if b.vertical_speed is None else b.vertical_speed
         return Moment(
             t=when,
             time=track.utc_at(when),
             altitude=altitude,
             height=None if ground is None else altitude - ground,
-            vertical_speed=float(np.interp(when, t, vd)),
+            vertical_speed=speed,
             horizontal_speed=horizontal,
+            status=b.status,
+            earliest=b.earliest,
+            latest=b.latest,
         )
 
-    return JumpPhases(
-        exit=moment(i_exit, t_exit),
-        deploy=moment(i_deploy),
+    exit_moment = moment(exit_)
+    deploy_moment = moment(deploy)
+    phases = JumpPhases(
+        exit=exit_moment,
+        deploy=deploy_moment,
         opening=opening,
-        landing=moment(landing_index) if landing_index is not None else None,
+        landing=moment(landing) if landing is not None else None,
         ground_elevation=ground,
         ground_source=source,
-        freefall_time=float(t[i_deploy] - t_exit),
-        peak_vertical_speed=moment(i_vmax),
+        freefall_time=float(deploy.t - exit_.t),
+        peak_vertical_speed=moment(_Boundary(i_vmax, float(t[i_vmax]))),
         canopy_descent_rate=descent_rate,
         log_end=float(t[-1]),
     )
+    kind, evidence = classify(track, phases, s, start)
+    phases = JumpPhases(**{**{f: getattr(phases, f) for f in _FIELDS}, "kind": kind, "kind_evidence": evidence})
+    return phases, stop
 
 
-def _exit_index(t: np.ndarray, vd: np.ndarray) -> int:
-    """Index of the first fix that starts a free fall (see the module notes)."""
-    later = np.searchsorted(t, t + EXIT_WINDOW, side="right") - 1
-    rise = vd[later] - vd
-    # the window must really span EXIT_WINDOW (a gap does not make a fall) ...
-    spans = (t[later] - t) >= 0.8 * EXIT_WINDOW
-    # ... and the fall must last: a glitch of the receiver's velocity comes back down
-    hold_end = np.searchsorted(t, t + EXIT_WINDOW + EXIT_HOLD, side="right") - 1
-    candidates = np.flatnonzero((rise >= EXIT_RISE) & spans)
-    for i in candidates:
-        if t[hold_end[i]] - t[later[i]] < 0.8 * EXIT_HOLD:
-            continue
-        if np.min(vd[later[i] : hold_end[i] + 1]) >= vd[i] + EXIT_RISE:
-            return int(i)
-    peak = float(np.max(vd))
+_FIELDS = tuple(f for f in JumpPhases.__dataclass_fields__ if f not in ("kind", "kind_evidence"))
+
+
+def _find_exit(track: Track, s: _Signals, start: int) -> _Boundary:
+    """The exit of the first jump at or after `start` (see the module notes)."""
+    t, vd = s.t, s.vd
+    n = t.size
+    if start == 0:
+        first = t <= t[0] + EXIT_HOLD
+        if float(np.median(vd[first])) >= AIRCRAFT_MAX_DESCENT:
+            return _Boundary(0, float(t[0]), "before_log", None, float(t[0]))
+    # gaps of PHASE_GAP or more inside a window: its rise is the gap test's
+    marks = np.concatenate([[0], np.cumsum(s.gap_after)])
+    index = np.arange(n)
+    candidates: list[tuple[int, int]] = []
+    for window, slow in ((EXIT_WINDOW, False), (SLOW_EXIT_WINDOW, True)):
+        later = np.searchsorted(t, t + window, side="right") - 1
+        ok = (index >= start) & (vd[later] - vd >= EXIT_RISE) & (vd[later] >= EXIT_MIN_DOWN)
+        ok &= (t[later] - t) >= 0.8 * window
+        ok &= marks[later] - marks[index] == 0
+        if slow:
+            sums = np.concatenate([[0.0], np.cumsum(s.force)])
+            mean_force = (sums[later + 1] - sums[index]) / (later + 1 - index)
+            ok &= mean_force < SLOW_EXIT_FORCE
+        candidates += [(int(i), int(later[i])) for i in np.flatnonzero(ok)]
+    candidates.sort()
+    observed = None
+    for i, k in candidates:
+        if _holds(t, vd, k, vd[i] + EXIT_RISE):
+            observed = i
+            break
+    in_gap = None
+    for a in np.flatnonzero(s.gap_after[start:]) + start:
+        if observed is not None and a >= observed:
+            break
+        b = a + 1
+        base = _before(t, vd, a)
+        falls = vd[b] - base >= EXIT_RISE and vd[b] >= EXIT_MIN_DOWN and _holds(t, vd, b, base + EXIT_RISE)
+        # or the fall found starts at the gap's end already under way: it began in the gap
+        begun = observed is not None and t[observed] <= t[b] + SMOOTHING and vd[b] - base >= EXIT_EVIDENT
+        if falls or begun:
+            in_gap = int(a)
+            break
+    if in_gap is not None:
+        return _exit_in_gap(track, s, in_gap)
+    if observed is not None:
+        if observed == 0 and vd[0] >= EXIT_MIN_DOWN:
+            return _Boundary(0, float(t[0]), "before_log", None, float(t[0]))
+        return _Boundary(observed, _exit_time(t, vd, observed))
+    peak = float(np.max(vd[start:]))
     raise NoJumpError(
         f"no jump found: the vertical speed never rises by {EXIT_RISE:g} m/s within {EXIT_WINDOW:g} s "
-        f"and stays up for {EXIT_HOLD:g} s more; its peak is {peak:.1f} m/s"
+        f"(or {SLOW_EXIT_WINDOW:g} s below {SLOW_EXIT_FORCE:g} g) and stays up for {EXIT_HOLD:g} s more; "
+        f"its peak is {peak:.1f} m/s"
     )
+
+
+def _holds(t: np.ndarray, vd: np.ndarray, k: int, level: float) -> bool:
+    """Whether the vertical speed stays at `level` or above for EXIT_HOLD from fix `k` (the hold spanning it)."""
+    end = int(np.searchsorted(t, t[k] + EXIT_HOLD, side="right")) - 1
+    return bool(t[end] - t[k] >= 0.8 * EXIT_HOLD and np.min(vd[k : end + 1]) >= level)
+
+
+def _before(t: np.ndarray, vd: np.ndarray, i: int) -> float:
+    """Median vertical speed over the 3 s up to fix `i` (at `i` alone if fewer than 3 fixes)."""
+    before = (t >= t[i] - 3.0) & (t <= t[i])
+    return float(np.median(vd[before])) if before.sum() >= 3 else float(vd[i])
+
+
+def _exit_in_gap(track: Track, s: _Signals, a: int) -> _Boundary:
+    """The exit inside the gap after fix `a`: where a fall from the aircraft's state reaches the state after it.
+
+    The aircraft keeps its altitude rate of fix `a`; from the exit the body
+    falls under quadratic drag with the terminal speed the fixes after the gap
+    show (their largest vertical speed over 10 s, :func:`fall_distance`);
+    the exit is where that fall reaches the altitude of the first fix after
+    the gap. Over a gap longer than :data:`GAP_ALTITUDE_LIMIT` the aircraft's
+    altitude is not known, and the exit is placed from the fall's vertical
+    speed after the gap (an upper bound of the time when the fall is near
+    terminal, so the estimate is then the latest the exit can be).
+    """
+    t, vd, h = s.t, s.vd, track.altitude
+    b = a + 1
+    ta, tb = float(t[a]), float(t[b])
+    after = (t >= tb) & (t <= tb + 10.0)
+    vt = max(float(np.max(vd[after])), float(vd[b])) * 1.01
+    va = float(vd[a])
+    if tb - ta <= GAP_ALTITUDE_LIMIT:
+
+        def miss(te: float) -> float:
+            return float(h[a] - va * (te - ta) - fall_distance(tb - te, va, vt) - h[b])
+
+        lo, hi = ta, tb
+        if miss(lo) >= 0.0:
+            te = lo
+        elif miss(hi) <= 0.0:
+            te = hi
+        else:
+            for _ in range(60):
+                mid = 0.5 * (lo + hi)
+                lo, hi = (mid, hi) if miss(mid) < 0.0 else (lo, mid)
+            te = 0.5 * (lo + hi)
+    else:
+        alpha = math.atanh(max(min(va / vt, 0.99), -0.99))
+        tau = vt / G0 * (math.atanh(min(float(vd[b]) / vt, 0.99)) - alpha)
+        te = min(max(tb - tau, ta), tb)
+        # the aircraft's altitude is not known either: from the fall after the gap
+        return _Boundary(b, te, "in_gap", ta, tb, float(h[b] + fall_distance(tb - te, 0.0, vt)), 0.0)
+    return _Boundary(b, te, "in_gap", ta, tb, float(h[a] - va * (te - ta)), va)
 
 
 def _exit_time(t: np.ndarray, vd: np.ndarray, i: int) -> float:
@@ -375,7 +696,7 @@ def _exit_time(t: np.ndarray, vd: np.ndarray, i: int) -> float:
     return float(np.clip((base - intercept) / slope, t[i], t[j]))
 
 
-def _canopy_index(t: np.ndarray, speed: np.ndarray, i_exit: int) -> int | None:
+def _canopy_index(t: np.ndarray, speed: np.ndarray, vd: np.ndarray, i_exit: int) -> int | None:
     """First fix of canopy flight after the exit, or None."""
     start = int(np.searchsorted(t, t[i_exit] + 2.0))
     if start >= t.size:
@@ -383,35 +704,95 @@ def _canopy_index(t: np.ndarray, speed: np.ndarray, i_exit: int) -> int | None:
     peak = np.maximum.accumulate(speed[i_exit:])[start - i_exit :]
     threshold = np.minimum(0.5 * peak, CANOPY_SPEED)
     low = speed[start:] < threshold
+    sinking = running_mean(t, vd, 0.5)
     for j in np.flatnonzero(low):
         i = start + int(j)
-        hold = (t >= t[i]) & (t <= t[i] + CANOPY_HOLD)
-        if np.all(speed[hold] < 1.2 * threshold[j]) and (t[hold][-1] - t[i] >= 0.8 * CANOPY_HOLD or hold[-1]):
+        end = int(np.searchsorted(t, t[i] + CANOPY_HOLD, side="right"))
+        hold = slice(i, end)
+        if not np.all(speed[hold] < 1.2 * threshold[j]):
+            continue
+        if not (t[end - 1] - t[i] >= 0.8 * CANOPY_HOLD or end == t.size):
+            continue
+        if np.mean(vd[hold]) >= CANOPY_MIN_DESCENT and np.min(sinking[hold]) > -STOP_VERTICAL:
             return i
     return None
 
 
-def _opening_indices(
-    t: np.ndarray, decel: np.ndarray, ahead: np.ndarray, canopy: int, i_exit: int
-) -> tuple[int, int, int]:
-    """Peak deceleration, deploy and end of the opening, around the first fix of canopy flight.
+def _opening(track: Track, s: _Signals, canopy: int, exit_: _Boundary) -> tuple[_Boundary, int, int]:
+    """The deploy, the peak deceleration and the end of the opening, around the first fix of canopy flight.
 
     `decel` is the deceleration over centred windows, `ahead` over the second
     after each fix: the opening ends at the first fix after the peak from which
     the speed no longer falls by more than :data:`DECELERATION` (a centred
-    window would put it half a window late).
+    window would put it half a window late). A deploy never comes before the exit.
     """
-    window = np.flatnonzero((t >= t[canopy] - 10.0) & (t <= t[canopy] + 3.0) & (np.arange(t.size) > i_exit))
+    t, decel, ahead, speed = s.t, s.decel, s.ahead, s.speed
+    first = max(exit_.index, int(np.searchsorted(t, exit_.t, side="right")))
+    gap = _deploy_gap(s, canopy, first)
+    low = first if gap is None else gap + 1
+    window = np.flatnonzero((t >= t[canopy] - 10.0) & (t <= t[canopy] + 3.0) & (np.arange(t.size) >= low))
+    if window.size == 0:
+        window = np.array([canopy])
     i_peak = int(window[np.argmax(decel[window])])
-    i_deploy = i_peak
-    while i_deploy > i_exit + 1 and decel[i_deploy - 1] > DECELERATION:
-        i_deploy -= 1
-    # the fix where the deceleration is first above the threshold is one step after it started
-    i_deploy = max(i_deploy - 1, i_exit + 1)
     i_end = i_peak
     while i_end < t.size - 1 and ahead[i_end] > DECELERATION:
         i_end += 1
-    return i_peak, i_deploy, max(i_end, canopy)
+    i_end = max(i_end, canopy)
+    if gap is not None:
+        return _deploy_in_gap(track, s, gap, canopy), i_peak, i_end
+    i_deploy = i_peak
+    while i_deploy > first + 1 and decel[i_deploy - 1] > DECELERATION and not s.gap_after[i_deploy - 1]:
+        i_deploy -= 1
+    # the fix where the deceleration is first above the threshold is one step after it started
+    i_deploy = max(i_deploy - 1, first)
+    del speed
+    return _Boundary(i_deploy, float(t[i_deploy])), i_peak, i_end
+
+
+def _deploy_gap(s: _Signals, canopy: int, first: int) -> int | None:
+    """The last fix before a recording gap in which the opening began, or None.
+
+    The speed falls across the gap by more than :data:`DECELERATION` per second
+    (and by 5 m/s, beyond the fixes' noise), the fixes before it are not yet
+    slowing down, and the gap ends at most 3 s after canopy flight is reached
+    and at most 10 s before it.
+    """
+    t, speed = s.t, s.speed
+    back = -window_slope(t, speed, 2.0 * SMOOTHING, 0.0)
+    for a in np.flatnonzero(s.gap_after[first : canopy + 1])[::-1] + first:
+        b = a + 1
+        if t[b] < t[canopy] - 10.0:
+            break
+        drop = speed[a] - speed[b]
+        if drop >= 5.0 and drop >= DECELERATION * (t[b] - t[a]) and back[a] < DECELERATION:
+            return int(a)
+    return None
+
+
+def _deploy_in_gap(track: Track, s: _Signals, a: int, canopy: int) -> _Boundary:
+    """The deploy inside the gap after fix `a`, from the altitude lost across the gap.
+
+    Notes
+    -----
+    Falling at the free-fall speed ``v_f`` of fix `a` until the deploy
+    ``t_d``, opening over :data:`OPENING_TIME` ``T`` at the mean of ``v_f``
+    and the canopy's descent rate ``v_c``, then descending at ``v_c``, the
+    altitude lost across the gap ``[t_a, t_b]`` is
+    ``Δh = v_f(t_d − t_a) + v_c(t_b − t_d) + (v_f − v_c)·T/2``, so
+    ``t_d = t_a + (Δh − v_c(t_b − t_a))/(v_f − v_c) − T/2``, kept in the gap.
+    """
+    t, vd, h = s.t, s.vd, track.altitude
+    b = a + 1
+    ta, tb = float(t[a]), float(t[b])
+    vf = float(vd[a])
+    under = (t >= t[canopy]) & (t <= t[canopy] + 5.0)
+    vc = float(np.median(vd[under]))
+    if vf - vc > 1.0:
+        td = ta + (float(h[a] - h[b]) - vc * (tb - ta)) / (vf - vc) - 0.5 * OPENING_TIME
+    else:
+        td = 0.5 * (ta + tb)
+    td = min(max(td, ta), tb)
+    return _Boundary(b, td, "in_gap", ta, tb, float(h[a] - vf * (td - ta)), vf)
 
 
 def running_mean(t: np.ndarray, values: np.ndarray, half_width: float) -> np.ndarray:
@@ -454,18 +835,21 @@ def _first_lasting(t: np.ndarray, still: np.ndarray, start: int, stop: int) -> i
     return None
 
 
-def _landing_index(t: np.ndarray, track: Track, i_end: int) -> tuple[int | None, int | None]:
+def _landing(track: Track, s: _Signals, i_end: int) -> tuple[_Boundary | None, int | None]:
     """Touchdown and the first fix of the first lasting stop after the opening (None, None if none).
 
     The touchdown is where the vertical motion stopped before that stop: after
-    a swoop the jumper may slide or run for some seconds.
+    a swoop the jumper may slide or run for some seconds. When the fix before
+    it is still descending and a recording gap lies between them, the
+    touchdown is in the gap.
     """
+    t = s.t
     vertical, still = _stops(t, track)
     stop = _first_lasting(t, still, i_end, t.size)
     if stop is None:
         return None, None
     touchdown = stop
-    while touchdown > i_end + 1 and vertical[touchdown - 1]:
+    while touchdown > i_end + 1 and vertical[touchdown - 1] and not s.gap_after[touchdown - 1]:
         touchdown -= 1
     # the 1-s means lag the touchdown by up to a second: step back over the fixes
     # that are at rest one by one
@@ -474,17 +858,31 @@ def _landing_index(t: np.ndarray, track: Track, i_end: int) -> tuple[int | None,
         touchdown > i_end + 1
         and abs(track.vel_down[touchdown - 1]) < STOP_VERTICAL
         and t[candidate] - t[touchdown - 1] <= 2.0 * STOP_SMOOTHING
+        and not s.gap_after[touchdown - 1]
     ):
         touchdown -= 1
-    return touchdown, stop
+    a = touchdown - 1
+    if a > i_end and s.gap_after[a] and track.vel_down[a] >= STOP_VERTICAL:
+        return _Boundary(touchdown, float(t[touchdown]), "in_gap", float(t[a]), float(t[touchdown])), stop
+    return _Boundary(touchdown, float(t[touchdown])), stop
 
 
-def _ground(t: np.ndarray, track: Track, stop: int | None, i_exit: int) -> tuple[float | None, str | None]:
+def _landing_in_gap(track: Track, landing: _Boundary, ground: float) -> _Boundary:
+    """The touchdown in the gap before fix ``landing.index``: the descent before it carried on to the ground."""
+    a = landing.index - 1
+    low, high = float(track.t[a]), float(track.t[landing.index])
+    when = low + max(float(track.altitude[a]) - ground, 0.0) / float(track.vel_down[a])
+    return _Boundary(landing.index, min(max(when, low), high), "in_gap", low, high, ground, 0.0)
+
+
+def _ground(
+    t: np.ndarray, track: Track, stop: int | None, i_exit: int, start: int = 0
+) -> tuple[float | None, str | None]:
     """Ground elevation [m] and where it came from."""
     if stop is not None:
         after = (t >= t[stop]) & (t <= t[stop] + STOP_HOLD)
         return float(np.median(track.altitude[after])), "landing"
-    first = _first_lasting(t, _stops(t, track)[1], 0, i_exit)
+    first = _first_lasting(t, _stops(t, track)[1], start, i_exit)
     if first is not None:
         window = (t >= t[first]) & (t <= t[first] + STOP_HOLD)
         return float(np.median(track.altitude[window])), "take-off"
@@ -502,3 +900,88 @@ def _imu_peak(track: Track, t0: float, t1: float) -> tuple[float | None, float |
     force = sensor.specific_force
     k = int(inside[np.argmax(force[inside])])
     return float(force[k]), float(sensor.imu_t[k])
+
+
+def classify(track: Track, phases: JumpPhases, signals: Any = None, start: int = 0) -> tuple[str, KindEvidence]:
+    """Name the kind of a jump (one of :data:`KINDS`) from its exit and free fall, with the evidence.
+
+    The first rule that holds names it:
+
+    1. ``base``: before the exit the logger was not flying (horizontal
+       speed under :data:`AT_REST_SPEED` over the :data:`AT_REST_TIME` before
+       it, vertical under 2 m/s): a cliff, a building, or a balloon or
+       helicopter at rest over the ground, which a log cannot tell apart.
+    2. ``hop-and-pop``: a free fall shorter than :data:`HOP_TIME`.
+    3. ``unknown``: under :data:`STABLE_MIN` of stable free fall to name.
+    4. The flight most of the stable free fall was flown in, fix by fix:
+       ``wingsuit`` at a glide ratio (horizontal over vertical ground speed)
+       of :data:`WINGSUIT_GLIDE` or more, ``tracking`` at
+       :data:`TRACKING_GLIDE` or more, else ``freefly`` at a sea-level-
+       equivalent vertical speed of :data:`FREEFLY_SPEED` or more (a
+       terminal speed scales as ``1/√ρ``), else ``belly`` (a tandem pair
+       under its drogue falls at a belly flyer's speed, and is ``belly``).
+
+    Ground speeds are used, so the wind is in the glide ratio: the bounds
+    leave room for it (see the constants).
+    """
+    from paratrooper.physics.atmosphere import isa_density
+
+    t, vd = track.t, track.vel_down
+    horizontal = np.hypot(track.vel_north, track.vel_east) if track.has_horizontal else None
+    exit_t = phases.exit.t
+    exit_from = "unknown"
+    speed_before = None
+    if phases.exit.status == "observed" or (
+        phases.exit.status == "in_gap"
+        and phases.exit.earliest is not None
+        and exit_t - phases.exit.earliest <= GAP_ALTITUDE_LIMIT
+    ):
+        edge = exit_t if phases.exit.earliest is None else phases.exit.earliest
+        before = (t >= edge - AT_REST_TIME) & (t < edge - 1.0) & (np.arange(t.size) >= start)
+        last = (t >= edge - 6.0) & (t < edge - 1.0) & (np.arange(t.size) >= start)
+        if horizontal is not None and last.sum() >= 3:
+            speed_before = float(np.median(horizontal[last]))
+            smooth = running_mean(t, horizontal, 1.0)
+            spans = before.any() and t[before][-1] - t[before][0] >= 0.8 * (AT_REST_TIME - 1.0)
+            if speed_before >= AT_REST_SPEED:
+                exit_from = "aircraft"
+            elif spans and np.max(smooth[before]) < AT_REST_SPEED and np.max(np.abs(vd[before])) < 2.0:
+                exit_from = "at rest"
+    stable = (t >= exit_t + HOP_TIME) & (t <= phases.deploy.t - 1.0) & (vd > 1.0)
+    stable_time = float(np.count_nonzero(stable) * np.median(np.diff(t))) if t.size > 1 else 0.0
+    fractions = dict.fromkeys(("belly", "freefly", "tracking", "wingsuit"), 0.0)
+    medians: dict[str, float | None] = dict.fromkeys(("vd", "vh", "sea", "glide"), None)
+    if stable.any():
+        v = vd[stable]
+        sea = v * np.sqrt(np.asarray(isa_density(np.clip(track.altitude[stable], -500.0, 80_000.0))) / RHO0)
+        medians["vd"], medians["sea"] = float(np.median(v)), float(np.median(sea))
+        modes = np.where(sea >= FREEFLY_SPEED, "freefly", "belly").astype(object)
+        if horizontal is not None:
+            glide = horizontal[stable] / v
+            medians["vh"], medians["glide"] = float(np.median(horizontal[stable])), float(np.median(glide))
+            modes = np.where(glide >= TRACKING_GLIDE, "tracking", modes)
+            modes = np.where(glide >= WINGSUIT_GLIDE, "wingsuit", modes)
+        for name in fractions:
+            fractions[name] = float(np.mean(modes == name))
+    if exit_from == "at rest":
+        kind, reason = "base", f"not flying before the exit (under {AT_REST_SPEED:g} m/s for {AT_REST_TIME:g} s)"
+    elif phases.freefall_time < HOP_TIME:
+        kind, reason = "hop-and-pop", f"{phases.freefall_time:.1f} s of free fall, under {HOP_TIME:.1f} s"
+    elif stable_time < STABLE_MIN:
+        kind, reason = "unknown", f"{stable_time:.1f} s of stable free fall, under {STABLE_MIN:g} s"
+    else:
+        kind = max(fractions, key=lambda k: fractions[k])
+        reason = f"{kind} for {100 * fractions[kind]:.0f} % of {stable_time:.1f} s of stable free fall"
+    evidence = KindEvidence(
+        exit_from=exit_from,
+        speed_before_exit=speed_before,
+        freefall_time=phases.freefall_time,
+        stable_time=stable_time,
+        vertical_speed=medians["vd"],
+        horizontal_speed=medians["vh"],
+        vertical_speed_sea_level=medians["sea"],
+        glide_ratio=medians["glide"],
+        fractions=fractions,
+        reason=reason,
+    )
+    return kind, evidence

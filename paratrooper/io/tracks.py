@@ -20,7 +20,11 @@ Plain CSV
 
 What is kept
 ------------
-A fix is used when it is a 3D fix (``gpsFix`` 3 or 4, where given), has
+A row that cannot be read (a malformed time such as FlySight 2's
+``10:46:51.-001Z``, a line of the wrong width, an empty or NaN cell) or that
+holds a value no logger can record (:data:`PHYSICAL_LIMITS`) is dropped and
+counted in :attr:`Track.notes`; the log is refused only when fewer than
+:data:`MIN_READABLE` rows are left. A fix is used when it is a 3D fix (``gpsFix`` 3 or 4, where given), has
 enough satellites and its reported accuracies are within the limits
 (:data:`QUALITY`). Duplicated times and times that go backwards are dropped,
 and recording gaps are found; all of it is reported in :attr:`Track.notes`,
@@ -303,8 +307,9 @@ def read_track(
     Raises
     ------
     ParameterError
-        ``"log"`` if the file is missing, empty, of another format, has a
-        malformed row or a cell that is not a number, or has no valid fix.
+        ``"log"`` if the file is missing, empty or of another format, if fewer
+        than :data:`MIN_READABLE` rows can be read (the message says how many
+        were and why the others were not), or if it has no valid fix.
     """
     path = Path(path)
     text = read_text(path, "log", "utf-8-sig")
@@ -314,14 +319,17 @@ def read_track(
         raise ParameterError("log", f"{where} is empty")
     first = next(line for line in lines if line.strip()).strip()
     notes: list[TrackNote] = []
+    dropped = _Dropped()
     if first.startswith("$"):
         kind = "flysight2"
-        columns, rows, numbers, notes = _rows_flysight2(lines, where)
+        columns, rows, numbers, notes = _rows_flysight2(lines, where, dropped)
     else:
         kind, columns, rows, numbers = _rows_csv(lines, where)
-    rows, truncated = _drop_truncated(rows, numbers, len(columns), where)
-    data = _columns(columns, rows, numbers, where)
-    notes += truncated
+    if not rows:
+        raise ParameterError("log", f"{where} has a header but no data rows")
+    table, numbers, truncated = _table(rows, numbers, len(columns), dropped)
+    data = _columns(columns, table, numbers, where, dropped)
+    notes += truncated + _dropped_notes(dropped)
     track = _build(data, kind, str(path), len(rows), notes, min_satellites, max_h_acc, max_v_acc, max_s_acc, where)
     if kind == "flysight2" and sensor:
         sensor_path = path.with_name("SENSOR.CSV") if sensor is True else Path(sensor)
@@ -331,7 +339,21 @@ def read_track(
     return track
 
 
-def _rows_flysight2(lines: list[str], where: str) -> tuple[list[str], list[str], list[int], list[TrackNote]]:
+def _dropped_notes(dropped: _Dropped) -> list[TrackNote]:
+    """One note per reason rows were dropped while reading: ``"impossible"`` values, the rest ``"malformed"``."""
+    return [
+        TrackNote(
+            "impossible" if "no logger" in reason else "malformed",
+            f"{n} {'row' if n == 1 else 'rows'} dropped {reason} (first: {detail})",
+            int(n),
+        )
+        for reason, (n, detail) in dropped.reasons.items()
+    ]
+
+
+def _rows_flysight2(
+    lines: list[str], where: str, dropped: _Dropped
+) -> tuple[list[str], list[str], list[int], list[TrackNote]]:
     """Column names, data lines (without their ``$GNSS,`` tag) and line numbers of a FlySight 2 TRACK.CSV."""
     columns: list[str] | None = None
     rows: list[str] = []
@@ -353,7 +375,8 @@ def _rows_flysight2(lines: list[str], where: str) -> tuple[list[str], list[str],
         elif tag.startswith("$"):
             ignored[tag] = ignored.get(tag, 0) + 1
         else:
-            raise ParameterError("log", f"{where} line {number} is not a FlySight 2 line: {line[:40]!r}")
+            # a line cut or garbled in writing: not a fix, dropped and counted
+            dropped.add("that are not FlySight 2 lines", number, f"line {number} is {line[:40]!r}")
     if columns is None or not rows:
         sensor = any(tag in ("$BARO", "$IMU") for tag in ignored)
         hint = " (this looks like a SENSOR.CSV: give the TRACK.CSV beside it)" if sensor else ""
@@ -384,25 +407,102 @@ def _rows_csv(lines: list[str], where: str) -> tuple[str, list[str], list[str], 
     return ("flysight1" if flysight1 else "csv"), header, [line for _, line in body], [n for n, _ in body]
 
 
-def _drop_truncated(rows: list[str], numbers: list[int], width: int, where: str) -> tuple[list[str], list[TrackNote]]:
-    """Data lines of the header's width; a short last line is dropped with a note, a short line elsewhere is an error."""
+class _Dropped:
+    """Rows dropped while reading, by reason: how many, and the first one's line and what was wrong."""
+
+    def __init__(self) -> None:
+        self.reasons: dict[str, list[Any]] = {}
+
+    def add(self, reason: str, number: int, detail: str) -> None:
+        entry = self.reasons.setdefault(reason, [0, detail])
+        entry[0] += 1
+
+    @property
+    def rows(self) -> int:
+        return sum(int(n) for n, _ in self.reasons.values())
+
+    def summary(self) -> str:
+        return "; ".join(f"{n} {reason} (first: {detail})" for reason, (n, detail) in self.reasons.items())
+
+
+def _table(
+    rows: list[str], numbers: list[int], width: int, dropped: _Dropped
+) -> tuple[list[list[str]], list[int], list[TrackNote]]:
+    """The data lines of the header's width, split into cells.
+
+    A short last line is a recording cut off (kind ``"truncated"``); any other
+    line of another width is dropped as malformed and counted in `dropped`.
+    """
     notes = []
-    cells = [row.count(",") + 1 for row in rows]
-    if rows and cells[-1] < width:
+    table = [row.split(",") for row in rows]
+    if table and len(table[-1]) < width:
         notes.append(
-            TrackNote("truncated", f"the last line (line {numbers[-1]}) is truncated: {cells[-1]} of {width} cells", 1)
+            TrackNote(
+                "truncated", f"the last line (line {numbers[-1]}) is truncated: {len(table[-1])} of {width} cells", 1
+            )
         )
-        rows, cells = rows[:-1], cells[:-1]
-    for count, number in zip(cells, numbers, strict=False):
-        if count != width:
-            raise ParameterError("log", f"{where} line {number} has {count} cells, the header names {width}")
-    return rows, notes
+        table, numbers = table[:-1], numbers[:-1]
+    if any(len(cells) != width for cells in table):
+        kept, kept_numbers = [], []
+        for cells, number in zip(table, numbers, strict=True):
+            if len(cells) == width:
+                kept.append(cells)
+                kept_numbers.append(number)
+            else:
+                dropped.add(
+                    "with the wrong number of cells",
+                    number,
+                    f"line {number} has {len(cells)} cells, the header names {width}",
+                )
+        table, numbers = kept, kept_numbers
+    return table, numbers, notes
 
 
-def _columns(header: list[str], rows: list[str], numbers: list[int], where: str) -> dict[str, Any]:
-    """The known columns as arrays: ``time`` as strings, the rest as floats (absent: None)."""
-    if not rows:
-        raise ParameterError("log", f"{where} has a header but no data rows")
+#: Values no GPS logger can record: a u-blox receiver (FlySight 1 and 2) works up to 50 km and 500 m/s
+#: (its stated operational limits); the lowest land is 430 m below sea level. Rows outside are dropped.
+PHYSICAL_LIMITS: dict[str, tuple[float, float]] = {
+    "lat": (-90.0, 90.0),
+    "lon": (-180.0, 180.0),
+    "altitude": (-500.0, 50_000.0),
+    "vel_north": (-500.0, 500.0),
+    "vel_east": (-500.0, 500.0),
+    "vel_down": (-500.0, 500.0),
+    "h_acc": (0.0, math.inf),
+    "v_acc": (0.0, math.inf),
+    "s_acc": (0.0, math.inf),
+    "satellites": (0.0, 1000.0),
+    "fix": (0.0, 100.0),
+}
+#: Largest speed a logger can record [m/s] (see :data:`PHYSICAL_LIMITS`).
+MAX_SPEED = 500.0
+#: A log is refused when fewer readable rows than this are left after dropping the unreadable ones:
+#: a jump cannot be found in fewer (:func:`paratrooper.analysis.phases.find_phases` needs 10 fixes).
+MIN_READABLE = 10
+
+
+def _floats(cells: list[str]) -> np.ndarray:
+    """The cells as floats, NaN where a cell is not a number."""
+    try:
+        return np.array(cells, dtype=float)
+    except ValueError:
+        out = np.empty(len(cells))
+        for i, cell in enumerate(cells):
+            try:
+                out[i] = float(cell)
+            except ValueError:
+                out[i] = np.nan
+        return out
+
+
+def _columns(
+    header: list[str], table: list[list[str]], numbers: list[int], where: str, dropped: _Dropped
+) -> dict[str, Any]:
+    """The known columns of the readable rows: ``time`` as seconds and UTC, the rest as floats (absent: None).
+
+    A row whose time cannot be read, or whose position, altitude, speed or
+    accuracy is not a finite number or is outside :data:`PHYSICAL_LIMITS`, is
+    dropped and counted in `dropped`; the rest is kept.
+    """
     names = [h.strip().lower() for h in header]
     index: dict[str, int] = {}
     for key, aliases in _ALIASES.items():
@@ -410,73 +510,114 @@ def _columns(header: list[str], rows: list[str], numbers: list[int], where: str)
             if alias in names:
                 index[key] = names.index(alias)
                 break
-    data: dict[str, Any] = {
-        "numbers": numbers,
-        "time": np.char.strip(np.loadtxt(rows, delimiter=",", usecols=[index["time"]], dtype=str, ndmin=1)),
-    }
-    numeric = [key for key in _ALIASES if key != "time" and key in index]
-    columns = [index[key] for key in numeric]
-    values = None
-    if columns:
-        try:
-            values = np.loadtxt(rows, delimiter=",", usecols=columns, dtype=float, ndmin=2)
-        except ValueError:
-            values = None
-        if values is None or not np.all(np.isfinite(values)):
-            _raise_bad_cell(header, rows, numbers, columns, where)
+    n = len(table)
+    ok = np.ones(n, dtype=bool)
+    times = [cells[index["time"]].strip() for cells in table]
+    seconds, utc, bad_time = _times(times)
+    for i in np.flatnonzero(bad_time):
+        what = "a number of seconds" if utc is None else "an ISO 8601 time"
+        dropped.add(
+            "with a time that cannot be read", numbers[i], f"line {numbers[i]}: time {times[i]!r} is not {what}"
+        )
+    ok &= ~bad_time
+    values: dict[str, np.ndarray | None] = {}
     for key in _ALIASES:
-        if key != "time":
-            data[key] = values[:, numeric.index(key)] if values is not None and key in index else None
+        if key == "time":
+            continue
+        if key not in index:
+            values[key] = None
+            continue
+        j = index[key]
+        column = _floats([cells[j] for cells in table])
+        finite = np.isfinite(column)
+        for i in np.flatnonzero(~finite & ok):
+            dropped.add(
+                "with a cell that is not a finite number",
+                numbers[i],
+                f"line {numbers[i]}: {header[j].strip()} {table[i][j].strip()!r} is not a finite number",
+            )
+        ok &= finite
+        low, high = PHYSICAL_LIMITS[key]
+        with np.errstate(invalid="ignore"):
+            outside = finite & ((column < low) | (column > high))
+        for i in np.flatnonzero(outside & ok):
+            dropped.add(
+                "with a value no logger can record",
+                numbers[i],
+                f"line {numbers[i]}: {header[j].strip()} {table[i][j].strip()} is outside [{low:g}, {high:g}]",
+            )
+        ok &= ~outside
+        values[key] = column
+    velocities = [values[k] for k in ("vel_north", "vel_east", "vel_down") if values.get(k) is not None]
+    if velocities:
+        squares = sum(np.where(ok, v, 0.0) ** 2 for v in velocities)  # type: ignore[operator]
+        fast = ok & (squares > MAX_SPEED**2)
+        for i in np.flatnonzero(fast):
+            dropped.add(
+                "with a value no logger can record",
+                numbers[i],
+                f"line {numbers[i]}: a speed of {math.sqrt(squares[i]):.0f} m/s is over {MAX_SPEED:g} m/s",
+            )
+        ok &= ~fast
+    readable = int(ok.sum())
+    if readable == 0 and not dropped.rows:
+        raise ParameterError("log", f"{where} has a header but no data rows")
+    if dropped.rows and readable < MIN_READABLE:
+        total = readable + dropped.rows
+        raise ParameterError(
+            "log",
+            f"{where}: only {readable} of {total} data rows can be read, too few for a log "
+            f"(at least {MIN_READABLE}); {dropped.rows} dropped: {dropped.summary()}",
+        )
+    keep = np.flatnonzero(ok)
+    data: dict[str, Any] = {
+        "numbers": [numbers[i] for i in keep],
+        "seconds": seconds[keep],
+        "utc": None if utc is None else utc[keep],
+    }
+    for key, column in values.items():
+        data[key] = None if column is None else column[keep]
     return data
 
 
-def _raise_bad_cell(header: list[str], rows: list[str], numbers: list[int], columns: list[int], where: str) -> None:
-    """Raise the error naming the first cell of `columns` that is not a finite number."""
-    for row, number in zip(rows, numbers, strict=True):
-        cells = row.split(",")
-        for j in columns:
-            if not _is_number(cells[j]):
-                raise ParameterError(
-                    "log", f"{where} line {number}: {header[j].strip()} {cells[j].strip()!r} is not a finite number"
-                )
-    raise ParameterError("log", f"{where}: a cell is not a number")  # pragma: no cover - loadtxt agreed it was
+def _times(cells: list[str]) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
+    """Seconds (from the first readable cell), UTC times (None for times in seconds) and which cells are unreadable.
 
-
-def _times(cells: np.ndarray, numbers: list[int], where: str) -> tuple[np.ndarray, np.ndarray | None]:
-    """Seconds (relative to the first cell) and UTC times of the ``time`` column."""
-    if _is_number(str(cells[0])):
-        try:
-            seconds = cells.astype(float)
-        except ValueError:
-            seconds = None
-        if seconds is None or not np.all(np.isfinite(seconds)):
-            bad = next(i for i, c in enumerate(cells) if not _is_number(c))
-            raise ParameterError(
-                "log", f"{where} line {numbers[bad]}: time {str(cells[bad])!r} is not a number of seconds"
-            )
-        return seconds, None
+    The column is in seconds when its first cell is a number, else ISO 8601.
+    """
+    if not cells:
+        return np.empty(0), None, np.zeros(0, dtype=bool)
+    if _is_number(cells[0]):
+        seconds = _floats(cells)
+        bad = ~np.isfinite(seconds)
+        first = seconds[np.flatnonzero(~bad)[0]] if (~bad).any() else 0.0
+        return seconds - first, None, bad
     utc = None
-    if bool(np.all(np.char.endswith(cells, "Z"))):
+    column = np.array(cells)
+    if bool(np.all(np.char.endswith(column, "Z"))):
         # the loggers' own form, read at once; anything unusual goes through the checks one by one
-        stripped = np.char.rstrip(cells, "Z")
+        stripped = np.char.rstrip(column, "Z")
         if _ISO.match(str(stripped[0])) and bool(np.all(np.char.find(stripped, "T") == 10)):
             try:
                 utc = stripped.astype("datetime64[ms]")
             except ValueError:
                 utc = None
     if utc is None:
-        utc = _times_one_by_one(cells, numbers, where)
-    if np.any(np.isnat(utc)):
-        bad = int(np.flatnonzero(np.isnat(utc))[0])
-        raise ParameterError("log", f"{where} line {numbers[bad]}: time {str(cells[bad])!r} is not an ISO 8601 time")
-    seconds = (utc - utc[0]).astype("timedelta64[ms]").astype(float) / 1000.0
-    return seconds, utc
+        utc = _times_one_by_one(cells)
+    bad = np.isnat(utc)
+    if bad.all():
+        return np.full(len(cells), np.nan), utc, bad
+    first = utc[np.flatnonzero(~bad)[0]]
+    seconds = (utc - first).astype("timedelta64[ms]").astype(float) / 1000.0
+    seconds[bad] = np.nan
+    return seconds, utc, bad
 
 
-def _times_one_by_one(cells: np.ndarray, numbers: list[int], where: str) -> np.ndarray:
-    """UTC times of ISO 8601 cells with 'Z', an offset or no zone (taken as UTC), checked one by one."""
+def _times_one_by_one(cells: list[str]) -> np.ndarray:
+    """UTC times of ISO 8601 cells with 'Z', an offset or no zone (taken as UTC); NaT where a cell is not one."""
     stamps = []
-    for i, cell in enumerate(cells):
+    offsets = []
+    for cell in cells:
         text = str(cell).strip()
         offset = 0
         if text.endswith(("Z", "z")):
@@ -487,17 +628,21 @@ def _times_one_by_one(cells: np.ndarray, numbers: list[int], where: str) -> np.n
                 sign = 1 if match.group(1) == "+" else -1
                 offset = sign * (int(match.group(2)) * 60 + int(match.group(3)))
                 text = text[: match.start()]
-        if not _ISO.match(text):
-            raise ParameterError(
-                "log", f"{where} line {numbers[i]}: time {str(cell)!r} is not an ISO 8601 time or a number of seconds"
-            )
-        stamps.append((text.replace(" ", "T"), offset))
+        stamps.append(text.replace(" ", "T") if _ISO.match(text) else "NaT")
+        offsets.append(offset)
     try:
-        utc = np.array([s for s, _ in stamps], dtype="datetime64[ms]")
-    except ValueError as exc:
-        raise ParameterError("log", f"{where}: a time is not a valid date: {exc}") from None
-    offsets = np.array([o for _, o in stamps], dtype="timedelta64[m]")
-    return utc - offsets.astype("timedelta64[ms]")
+        utc = np.array(stamps, dtype="datetime64[ms]")
+    except ValueError:
+        # a cell of the right shape but not a date (a 13th month): find it and leave it out
+        utc = np.array([_one_time(s) for s in stamps], dtype="datetime64[ms]")
+    return utc - np.array(offsets, dtype="timedelta64[m]").astype("timedelta64[ms]")
+
+
+def _one_time(stamp: str) -> np.datetime64:
+    try:
+        return np.datetime64(stamp, "ms")
+    except ValueError:
+        return np.datetime64("NaT", "ms")
 
 
 def _is_number(text: str) -> bool:
@@ -520,7 +665,7 @@ def _build(
     where: str,
 ) -> Track:
     """Filter the fixes, order them in time, find gaps and make local coordinates."""
-    seconds, utc = _times(data["time"], data["numbers"], where)
+    seconds, utc = data["seconds"], data["utc"]
     n = seconds.size
     nan = np.full(n, np.nan)
     get = {k: (data[k] if data.get(k) is not None else nan) for k in _ALIASES if k != "time"}
