@@ -95,6 +95,12 @@ SLOW_EXIT_FORCE = 0.8
 #: A fall found at the end of a gap that is already this much faster [m/s] than the aircraft before the gap
 #: began in the gap (an aircraft's vertical speed wanders by 1-2 m/s over seconds; the fixes' noise is 0.1-0.5).
 EXIT_EVIDENT = 3.0
+#: The energy exit: the total-energy sink ``v_d − V·(dV/dt)/g`` (what a glider's compensated variometer
+#: reads: the loss of height and speed energy, over g [m/s]) rising by ENERGY_RISE [m/s] within EXIT_WINDOW
+#: and holding for EXIT_HOLD. Out of the aircraft, without thrust, a body loses (D/W)·V of it: 19 m/s for a
+#: belly flyer at 40 m/s, 40 m/s for a wingsuit at 65 m/s, whose vertical speed rises slowly. An aircraft
+#: changes its own by at most its thrust, (T/W)·V ≈ 0.25·40 = 10 m/s, and by seconds, not at once.
+ENERGY_RISE = 15.0
 #: Faster than this downward [m/s] no aircraft carrying jumpers descends: a log that starts so began after the exit.
 AIRCRAFT_MAX_DESCENT = 25.0
 #: Recording gaps at least this long [s] can hold a phase boundary (shorter ones are within a fix or two).
@@ -142,8 +148,10 @@ FREEFLY_SPEED = 54.0
 #: Horizontal speed [m/s] below which the logger was not in flight before the exit (aircraft fly 30-60 m/s;
 #: a jumper runs at up to 8 m/s to a cliff's edge) ...
 AT_REST_SPEED = 10.0
-#: ... over this long before the exit [s].
+#: ... over this long before the exit [s] ...
 AT_REST_TIME = 30.0
+#: ... and not climbing or descending over this long before that [s] (else a helicopter or a balloon).
+AT_REST_LOOKBACK = 300.0
 
 
 class NoJumpError(Exception):
@@ -229,10 +237,9 @@ class KindEvidence:
     Attributes
     ----------
     exit_from : str
-        ``"aircraft"`` (flying at :data:`AT_REST_SPEED` or faster before the
-        exit), ``"at rest"`` (slower, the :data:`AT_REST_TIME` before it:
-        a cliff, a building, or a craft at rest over the ground) or
-        ``"unknown"`` (the exit is before the log or after a long gap).
+        ``"aircraft"``, ``"hovering"`` (a helicopter or a balloon),
+        ``"ground"`` (a cliff, a building) or ``"unknown"``: see
+        :func:`exit_platform`.
     speed_before_exit : float or None
         Median horizontal ground speed over the 5 s before the exit [m/s].
     freefall_time : float
@@ -411,6 +418,7 @@ class _Signals:
     decel: np.ndarray
     ahead: np.ndarray
     gap_after: np.ndarray  # True at the last fix before a gap of PHASE_GAP or more
+    energy_sink: np.ndarray  # total-energy sink v_d − V·(dV/dt)/g, 1-s means [m/s]
 
     @classmethod
     def of(cls, track: Track) -> _Signals:
@@ -418,15 +426,17 @@ class _Signals:
         speed = track.speed
         gap_after = np.zeros(t.size, dtype=bool)
         gap_after[:-1] = np.diff(t) >= PHASE_GAP
+        decel = -smoothed_derivative(t, speed)
         return cls(
             t=t,
             vd=track.vel_down,
             speed=speed,
             horizontal=np.hypot(track.vel_north, track.vel_east) if track.has_horizontal else None,
             force=specific_force(track),
-            decel=-smoothed_derivative(t, speed),
+            decel=decel,
             ahead=-window_slope(t, speed, 0.0, 2.0 * SMOOTHING),
             gap_after=gap_after,
+            energy_sink=running_mean(t, track.vel_down + speed * decel / G0, SMOOTHING),
         )
 
 
@@ -559,7 +569,7 @@ def _jump(track: Track, s: _Signals, start: int) -> tuple[JumpPhases, int | None
         canopy_descent_rate=descent_rate,
         log_end=float(t[-1]),
     )
-    kind, evidence = classify(track, phases, s, start)
+    kind, evidence = classify(track, phases, start)
     phases = JumpPhases(**{**{f: getattr(phases, f) for f in _FIELDS}, "kind": kind, "kind_evidence": evidence})
     return phases, stop
 
@@ -590,11 +600,15 @@ def _find_exit(track: Track, s: _Signals, start: int) -> _Boundary:
             ok &= mean_force < SLOW_EXIT_FORCE
         candidates += [(int(i), int(later[i])) for i in np.flatnonzero(ok)]
     candidates.sort()
-    observed = None
+    found: list[tuple[float, int]] = []
     for i, k in candidates:
         if _holds(t, vd, k, vd[i] + EXIT_RISE):
-            observed = i
+            found.append((_exit_time(t, vd, i), i))
             break
+    energy = _energy_exit(s, start, marks)
+    if energy is not None:
+        found.append(energy)
+    observed = min(found)[1] if found else None
     in_gap = None
     for a in np.flatnonzero(s.gap_after[start:]) + start:
         if observed is not None and a >= observed:
@@ -609,16 +623,53 @@ def _find_exit(track: Track, s: _Signals, start: int) -> _Boundary:
             break
     if in_gap is not None:
         return _exit_in_gap(track, s, in_gap)
-    if observed is not None:
-        if observed == 0 and vd[0] >= EXIT_MIN_DOWN:
+    if found:
+        when, i = min(found)
+        if i == 0 and vd[0] >= EXIT_MIN_DOWN:
             return _Boundary(0, float(t[0]), "before_log", None, float(t[0]))
-        return _Boundary(observed, _exit_time(t, vd, observed))
+        return _Boundary(max(i, int(np.searchsorted(t, when))), when)
+    if start == 0 and s.speed[0] >= CANOPY_SPEED and vd[0] >= EXIT_MIN_DOWN:
+        # begun in a glide (a wingsuit's) that no aircraft is told apart from, and ending in canopy flight
+        if _canopy_index(t, s.speed, vd, 0) is not None:
+            return _Boundary(0, float(t[0]), "before_log", None, float(t[0]))
     peak = float(np.max(vd[start:]))
     raise NoJumpError(
         f"no jump found: the vertical speed never rises by {EXIT_RISE:g} m/s within {EXIT_WINDOW:g} s "
-        f"(or {SLOW_EXIT_WINDOW:g} s below {SLOW_EXIT_FORCE:g} g) and stays up for {EXIT_HOLD:g} s more; "
-        f"its peak is {peak:.1f} m/s"
+        f"(or {SLOW_EXIT_WINDOW:g} s below {SLOW_EXIT_FORCE:g} g) and stays up for {EXIT_HOLD:g} s more, "
+        f"nor the total-energy sink by {ENERGY_RISE:g} m/s; its peak is {peak:.1f} m/s"
     )
+
+
+def _energy_exit(s: _Signals, start: int, marks: np.ndarray) -> tuple[float, int] | None:
+    """The exit by the total-energy sink (see :data:`ENERGY_RISE`): its instant and first fix, or None.
+
+    The instant is where the sink (1-s means) crosses half-way between its
+    level over the 3 s before and its level over the hold after.
+    """
+    t, te = s.t, s.energy_sink
+    n = t.size
+    index = np.arange(n)
+    later = np.searchsorted(t, t + EXIT_WINDOW, side="right") - 1
+    c = np.concatenate([[0.0], np.cumsum(te)])
+    lo = np.searchsorted(t, t - 3.0, side="left")
+    base = (c[index + 1] - c[lo]) / (index + 1 - lo)
+    ok = (index >= start) & (te[later] - base >= ENERGY_RISE) & ((t[later] - t) >= 0.8 * EXIT_WINDOW)
+    ok &= marks[later] - marks[index] == 0
+    for i in np.flatnonzero(ok):
+        k = int(later[i])
+        end = int(np.searchsorted(t, t[k] + EXIT_HOLD, side="right")) - 1
+        # the mean found the candidates; the median, which one glitch does not move, decides
+        before = float(np.median(te[lo[i] : i + 1]))
+        held = float(np.min(te[k : end + 1]))
+        if t[end] - t[k] < 0.8 * EXIT_HOLD or held < before + ENERGY_RISE or held < ENERGY_RISE:
+            continue
+        level = 0.5 * (before + float(np.median(te[k : end + 1])))
+        j = int(i) + int(np.argmax(te[i:] >= level))
+        if j == 0:
+            return float(t[0]), 0
+        when = float(np.interp(level, [te[j - 1], te[j]], [t[j - 1], t[j]])) if te[j] > te[j - 1] else float(t[j])
+        return when, j
+    return None
 
 
 def _holds(t: np.ndarray, vd: np.ndarray, k: int, level: float) -> bool:
@@ -902,15 +953,13 @@ def _imu_peak(track: Track, t0: float, t1: float) -> tuple[float | None, float |
     return float(force[k]), float(sensor.imu_t[k])
 
 
-def classify(track: Track, phases: JumpPhases, signals: Any = None, start: int = 0) -> tuple[str, KindEvidence]:
+def classify(track: Track, phases: JumpPhases, start: int = 0) -> tuple[str, KindEvidence]:
     """Name the kind of a jump (one of :data:`KINDS`) from its exit and free fall, with the evidence.
 
     The first rule that holds names it:
 
-    1. ``base``: before the exit the logger was not flying (horizontal
-       speed under :data:`AT_REST_SPEED` over the :data:`AT_REST_TIME` before
-       it, vertical under 2 m/s): a cliff, a building, or a balloon or
-       helicopter at rest over the ground, which a log cannot tell apart.
+    1. ``base``: the exit was from the ground (see :func:`exit_platform`): a
+       cliff, a building, a bridge.
     2. ``hop-and-pop``: a free fall shorter than :data:`HOP_TIME`.
     3. ``unknown``: under :data:`STABLE_MIN` of stable free fall to name.
     4. The flight most of the stable free fall was flown in, fix by fix:
@@ -929,24 +978,7 @@ def classify(track: Track, phases: JumpPhases, signals: Any = None, start: int =
     t, vd = track.t, track.vel_down
     horizontal = np.hypot(track.vel_north, track.vel_east) if track.has_horizontal else None
     exit_t = phases.exit.t
-    exit_from = "unknown"
-    speed_before = None
-    if phases.exit.status == "observed" or (
-        phases.exit.status == "in_gap"
-        and phases.exit.earliest is not None
-        and exit_t - phases.exit.earliest <= GAP_ALTITUDE_LIMIT
-    ):
-        edge = exit_t if phases.exit.earliest is None else phases.exit.earliest
-        before = (t >= edge - AT_REST_TIME) & (t < edge - 1.0) & (np.arange(t.size) >= start)
-        last = (t >= edge - 6.0) & (t < edge - 1.0) & (np.arange(t.size) >= start)
-        if horizontal is not None and last.sum() >= 3:
-            speed_before = float(np.median(horizontal[last]))
-            smooth = running_mean(t, horizontal, 1.0)
-            spans = before.any() and t[before][-1] - t[before][0] >= 0.8 * (AT_REST_TIME - 1.0)
-            if speed_before >= AT_REST_SPEED:
-                exit_from = "aircraft"
-            elif spans and np.max(smooth[before]) < AT_REST_SPEED and np.max(np.abs(vd[before])) < 2.0:
-                exit_from = "at rest"
+    exit_from, speed_before = exit_platform(track, phases.exit, start)
     stable = (t >= exit_t + HOP_TIME) & (t <= phases.deploy.t - 1.0) & (vd > 1.0)
     stable_time = float(np.count_nonzero(stable) * np.median(np.diff(t))) if t.size > 1 else 0.0
     fractions = dict.fromkeys(("belly", "freefly", "tracking", "wingsuit"), 0.0)
@@ -963,8 +995,8 @@ def classify(track: Track, phases: JumpPhases, signals: Any = None, start: int =
             modes = np.where(glide >= WINGSUIT_GLIDE, "wingsuit", modes)
         for name in fractions:
             fractions[name] = float(np.mean(modes == name))
-    if exit_from == "at rest":
-        kind, reason = "base", f"not flying before the exit (under {AT_REST_SPEED:g} m/s for {AT_REST_TIME:g} s)"
+    if exit_from == "ground":
+        kind, reason = "base", f"at rest on the ground before the exit ({AT_REST_TIME:g} s under {AT_REST_SPEED:g} m/s)"
     elif phases.freefall_time < HOP_TIME:
         kind, reason = "hop-and-pop", f"{phases.freefall_time:.1f} s of free fall, under {HOP_TIME:.1f} s"
     elif stable_time < STABLE_MIN:
@@ -985,3 +1017,41 @@ def classify(track: Track, phases: JumpPhases, signals: Any = None, start: int =
         reason=reason,
     )
     return kind, evidence
+
+
+def exit_platform(track: Track, exit_: Moment, start: int = 0) -> tuple[str, float | None]:
+    """What the jumper left, and the median horizontal ground speed over the 5 s before [m/s] (None if unknown).
+
+    ``"aircraft"``: moving at :data:`AT_REST_SPEED` or faster over those 5 s.
+    ``"ground"``: slower (1-s means) and vertically under 1.5 m/s for the
+    :data:`AT_REST_TIME` before the exit, without climbing or descending at
+    1.5 m/s or more (5-s means) over the :data:`AT_REST_LOOKBACK` before
+    that: a cliff, a building or a bridge, reached on foot or by road.
+    ``"hovering"``: at rest like that, but after such a climb: a helicopter
+    or a balloon (a cable car ridden up within minutes of the exit looks the
+    same). ``"unknown"``: the exit is before the log, after a gap longer
+    than :data:`GAP_ALTITUDE_LIMIT`, or the log has no horizontal speeds.
+    """
+    t, vd = track.t, track.vel_down
+    if not track.has_horizontal or exit_.status == "before_log":
+        return "unknown", None
+    edge = exit_.t if exit_.earliest is None else exit_.earliest
+    if exit_.earliest is not None and exit_.t - exit_.earliest > GAP_ALTITUDE_LIMIT:
+        return "unknown", None
+    index = np.arange(t.size)
+    last = (t >= edge - 6.0) & (t < edge - 1.0) & (index >= start)
+    if last.sum() < 3:
+        return "unknown", None
+    horizontal = np.hypot(track.vel_north, track.vel_east)
+    speed_before = float(np.median(horizontal[last]))
+    if speed_before >= AT_REST_SPEED:
+        return "aircraft", speed_before
+    before = (t >= edge - AT_REST_TIME) & (t < edge - 1.0) & (index >= start)
+    spans = t[before][-1] - t[before][0] >= 0.8 * (AT_REST_TIME - 1.0)
+    still = np.max(running_mean(t, horizontal, 1.0)[before]) < AT_REST_SPEED
+    still &= np.max(np.abs(running_mean(t, vd, 1.0)[before])) < 1.5
+    if not (spans and still):
+        return "unknown", speed_before
+    earlier = (t >= edge - AT_REST_TIME - AT_REST_LOOKBACK) & (t < edge - AT_REST_TIME) & (index >= start)
+    climbed = earlier.any() and np.max(np.abs(running_mean(t, vd, 2.5)[earlier])) >= 1.5
+    return ("hovering" if climbed else "ground"), speed_before
