@@ -436,10 +436,11 @@ def kind_log(
             start_body = body
 
             def schedule(tau, b=start_body, d=leg.duration):
+                # the drag area grows as the square of the time; the canopy flies (lifts) only once open
                 x = min(tau / d, 1.0) ** 2
                 return (
                     b.drag_area_per_mass + x * (CANOPY.drag_area_per_mass - b.drag_area_per_mass),
-                    b.lift_to_drag + x * (CANOPY.lift_to_drag - b.lift_to_drag),
+                    b.lift_to_drag * (1.0 - x) + CANOPY.lift_to_drag * x**4,
                     0.0,
                 )
 

@@ -100,6 +100,7 @@ EXIT_EVIDENT = 3.0
 #: and holding for EXIT_HOLD. Out of the aircraft, without thrust, a body loses (D/W)·V of it: 19 m/s for a
 #: belly flyer at 40 m/s, 40 m/s for a wingsuit at 65 m/s, whose vertical speed rises slowly. An aircraft
 #: changes its own by at most its thrust, (T/W)·V ≈ 0.25·40 = 10 m/s, and by seconds, not at once.
+#: The speed must stay at CANOPY_SPEED or more meanwhile: a canopy's opening loses as much energy.
 ENERGY_RISE = 15.0
 #: Faster than this downward [m/s] no aircraft carrying jumpers descends: a log that starts so began after the exit.
 AIRCRAFT_MAX_DESCENT = 25.0
@@ -623,15 +624,17 @@ def _find_exit(track: Track, s: _Signals, start: int) -> _Boundary:
             break
     if in_gap is not None:
         return _exit_in_gap(track, s, in_gap)
+    if start == 0 and _begins_gliding(s):
+        # begun in a glide (a wingsuit's) that no aircraft is told apart from: the first canopy flight says
+        # it was one, unless a fall is found well before it (the surges of an opening are no exit)
+        canopy = _canopy_index(t, s.speed, vd, 0)
+        if canopy is not None and (not found or min(found)[0] >= t[canopy] - 10.0):
+            return _Boundary(0, float(t[0]), "before_log", None, float(t[0]))
     if found:
         when, i = min(found)
         if i == 0 and vd[0] >= EXIT_MIN_DOWN:
             return _Boundary(0, float(t[0]), "before_log", None, float(t[0]))
         return _Boundary(max(i, int(np.searchsorted(t, when))), when)
-    if start == 0 and s.speed[0] >= CANOPY_SPEED and vd[0] >= EXIT_MIN_DOWN:
-        # begun in a glide (a wingsuit's) that no aircraft is told apart from, and ending in canopy flight
-        if _canopy_index(t, s.speed, vd, 0) is not None:
-            return _Boundary(0, float(t[0]), "before_log", None, float(t[0]))
     peak = float(np.max(vd[start:]))
     raise NoJumpError(
         f"no jump found: the vertical speed never rises by {EXIT_RISE:g} m/s within {EXIT_WINDOW:g} s "
@@ -663,6 +666,9 @@ def _energy_exit(s: _Signals, start: int, marks: np.ndarray) -> tuple[float, int
         held = float(np.min(te[k : end + 1]))
         if t[end] - t[k] < 0.8 * EXIT_HOLD or held < before + ENERGY_RISE or held < ENERGY_RISE:
             continue
+        # a glider out of an aircraft keeps flying fast; a canopy opening, which loses as much, does not
+        if np.min(s.speed[i : end + 1]) < CANOPY_SPEED:
+            continue
         level = 0.5 * (before + float(np.median(te[k : end + 1])))
         j = int(i) + int(np.argmax(te[i:] >= level))
         if j == 0:
@@ -670,6 +676,12 @@ def _energy_exit(s: _Signals, start: int, marks: np.ndarray) -> tuple[float, int
         when = float(np.interp(level, [te[j - 1], te[j]], [t[j - 1], t[j]])) if te[j] > te[j - 1] else float(t[j])
         return when, j
     return None
+
+
+def _begins_gliding(s: _Signals) -> bool:
+    """Whether the log begins in fast, descending flight: speed at least CANOPY_SPEED, sinking EXIT_MIN_DOWN or more."""
+    first = s.t <= s.t[0] + EXIT_HOLD
+    return bool(np.median(s.speed[first]) >= CANOPY_SPEED and np.median(s.vd[first]) >= EXIT_MIN_DOWN)
 
 
 def _holds(t: np.ndarray, vd: np.ndarray, k: int, level: float) -> bool:
