@@ -63,27 +63,44 @@ CASES = {
     "wingsuit": (skydive("wingsuit", freefall=100.0), "wingsuit"),
     "tandem under its drogue": (skydive("tandem"), "belly"),
     "wingsuit BASE": (
-        [rest(200.0), Leg("motion", 4.0, lambda tau: (3.0 + 0 * tau, 0 * tau, 0 * tau)), fly(25.0, WINGSUIT)]
-        + [open_canopy(), land()],
+        [
+            rest(200.0),
+            Leg("motion", 4.0, lambda tau: (3.0 + 0 * tau, 0 * tau, 0 * tau)),
+            fly(25.0, WINGSUIT),
+            open_canopy(),
+            land(),
+        ],
         "base",
     ),
     "BASE, 4-s delay": ([rest(200.0), fly(4.0, BELLY), open_canopy(), land()], "base"),
     "hop and pop": (skydive("belly", freefall=4.0, exit_altitude=1500.0), "hop-and-pop"),
     "helicopter hovering": (
-        [rest(30.0), aircraft(300.0, speed=30.0, rate=10.0, was=0.0, was_speed=0.0), rest(40.0, drift=(0.5, 0.3))]
-        + [fly(40.0, BELLY), open_canopy(), land()],
+        [
+            rest(30.0),
+            aircraft(300.0, speed=30.0, rate=10.0, was=0.0, was_speed=0.0),
+            rest(40.0, drift=(0.5, 0.3)),
+            fly(40.0, BELLY),
+            open_canopy(),
+            land(),
+        ],
         "belly",
     ),
     "balloon": (
-        [rest(30.0), rest(1400.0, drift=(3.0, 0.0), rate=2.0), rest(60.0, drift=(3.0, 0.0))]
-        + [fly(40.0, BELLY), open_canopy(), land()],
+        [
+            rest(30.0),
+            rest(1400.0, drift=(3.0, 0.0), rate=2.0),
+            rest(60.0, drift=(3.0, 0.0)),
+            fly(40.0, BELLY),
+            open_canopy(),
+            land(),
+        ],
         "belly",
     ),
     "fast aircraft, wingsuit": (
         [*climb(speed=65.0), aircraft(20.0, speed=65.0, was=8.0), fly(90.0, WINGSUIT), open_canopy(), land()],
         "wingsuit",
     ),
-    "slow aircraft": ([*climb(speed=25.0), aircraft(20.0, speed=25.0, was=8.0)] + skydive()[3:], "belly"),
+    "slow aircraft": ([*climb(speed=25.0), aircraft(20.0, speed=25.0, was=8.0), *skydive()[3:]], "belly"),
     "aircraft levels, descends and flies a second pass": (
         [
             *climb(),
@@ -102,13 +119,28 @@ CASES = {
         "belly",
     ),
     "canopy swoop and turns": (
-        [*climb(), aircraft(30.0, was=8.0), fly(50.0, BELLY), open_canopy(), fly(150.0, CANOPY)]
-        + [fly(8.0, CANOPY, bank=hook), fly(30.0, CANOPY, bank=40.0), land()],
+        [
+            *climb(),
+            aircraft(30.0, was=8.0),
+            fly(50.0, BELLY),
+            open_canopy(),
+            fly(150.0, CANOPY),
+            fly(8.0, CANOPY, bank=hook),
+            fly(30.0, CANOPY, bank=40.0),
+            land(),
+        ],
         "belly",
     ),
     "wingsuit flare": (
-        [*climb(), aircraft(30.0, was=8.0), fly(60.0, WINGSUIT), fly(4.0, Body(0.006, 3.5)), fly(20.0, WINGSUIT)]
-        + [open_canopy(), land()],
+        [
+            *climb(),
+            aircraft(30.0, was=8.0),
+            fly(60.0, WINGSUIT),
+            fly(4.0, Body(0.006, 3.5)),
+            fly(20.0, WINGSUIT),
+            open_canopy(),
+            land(),
+        ],
         "wingsuit",
     ),
 }
