@@ -229,3 +229,119 @@ def test_sensor_log_without_gps_time_is_not_used(tmp_path):
     track = read_track(tmp_path / "TRACK.CSV")
     assert track.sensor is None
     assert [n.kind for n in track.notes] == ["sensor"]
+
+
+# -- bad rows: dropped and counted, never a refusal of the whole log ----------------------------------
+
+
+def lines_of(version=1, n=50):
+    text = format_flysight(**fixes(n), version=version)
+    return text.splitlines()
+
+
+def body_start(lines):
+    return next(i for i, line in enumerate(lines) if line.startswith("$GNSS") or line[:2] == "20")
+
+
+def strict_read(path):
+    """Read with every warning an error: no numpy overflow or invalid-value warnings."""
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        return read_track(path)
+
+
+def test_flysight2_negative_milliseconds_are_dropped(tmp_path):
+    """FlySight 2 firmware writes some times as 10:46:51.-001Z: such a row is dropped and counted."""
+    lines = lines_of(2)
+    first = body_start(lines)
+    for k in (first + 10, first + 30):
+        cells = lines[k].split(",")
+        cells[1] = cells[1][:20] + "-001Z"
+        lines[k] = ",".join(cells)
+    assert ".-001Z" in lines[first + 10]
+    track = strict_read(write(tmp_path, "\n".join(lines) + "\n", "TRACK.CSV"))
+    assert track.size == 48
+    notes = [n for n in track.notes if n.kind == "malformed"]
+    assert [n.rows for n in notes] == [2]
+    assert "time" in notes[0].message
+    assert f"line {first + 11}" in notes[0].message
+
+
+@pytest.mark.parametrize(
+    ("column", "value", "kind"),
+    [
+        (6, "", "malformed"),
+        (6, "NaN", "malformed"),
+        (3, "nan", "malformed"),
+        (6, "1e308", "impossible"),
+        (6, "-620.0", "impossible"),
+        (3, "1e6", "impossible"),
+        (1, "91.0", "impossible"),
+        (7, "-2.0", "impossible"),
+    ],
+)
+def test_unreadable_or_impossible_cells_drop_their_row(tmp_path, column, value, kind):
+    lines = lines_of(1)
+    first = body_start(lines)
+    cells = lines[first + 20].split(",")
+    cells[column] = value
+    lines[first + 20] = ",".join(cells)
+    track = strict_read(write(tmp_path, "\n".join(lines) + "\n"))
+    assert track.size == 49
+    assert [n.kind for n in track.notes if n.kind in ("malformed", "impossible")] == [kind]
+    # the row's absence is a gap, not a fix made up
+    assert track.gaps == ((3.8, 4.2),)
+    assert np.all(np.isfinite(track.vel_down))
+    assert np.max(np.abs(track.vel_down)) < 500.0
+
+
+def test_a_speed_no_logger_records_is_dropped(tmp_path):
+    """Each component under 500 m/s, the speed over it (u-blox receivers stop at 500 m/s)."""
+    lines = lines_of(1)
+    first = body_start(lines)
+    cells = lines[first + 5].split(",")
+    cells[4], cells[5], cells[6] = "400.0", "300.0", "20.0"
+    lines[first + 5] = ",".join(cells)
+    track = strict_read(write(tmp_path, "\n".join(lines) + "\n"))
+    assert track.size == 49
+    assert "speed of 500 m/s" in next(n.message for n in track.notes if n.kind == "impossible")
+
+
+@pytest.mark.parametrize("version", [1, 2])
+def test_truncated_and_garbled_lines_inside_a_log_are_dropped(tmp_path, version):
+    lines = lines_of(version)
+    first = body_start(lines)
+    lines[first + 12] = lines[first + 12][:25]  # cut mid-way, as a logger switched off and on
+    lines[first + 13] = lines[first + 13][:40] + lines[first + 14]  # two lines run together
+    track = strict_read(write(tmp_path, "\n".join(lines) + "\n", "TRACK.CSV" if version == 2 else "log.csv"))
+    assert track.size == 48
+    assert sum(n.rows for n in track.notes if n.kind == "malformed") == 2
+
+
+def test_a_flysight2_line_without_its_tag_is_dropped(tmp_path):
+    lines = lines_of(2)
+    first = body_start(lines)
+    lines[first + 3] = lines[first + 3][6:]
+    track = strict_read(write(tmp_path, "\n".join(lines) + "\n", "TRACK.CSV"))
+    assert track.size == 49
+    assert [n.rows for n in track.notes if n.kind == "malformed"] == [1]
+
+
+def test_a_log_with_too_little_left_is_refused_saying_how_much_was_read_and_why(tmp_path):
+    lines = lines_of(1, 15)
+    first = body_start(lines)
+    for k in range(first, first + 8):
+        cells = lines[k].split(",")
+        cells[0] = "2022-06-23T15:16:47.-001Z"
+        lines[k] = ",".join(cells)
+    lines[first + 8] = lines[first + 8][:20]
+    with pytest.raises(ParameterError) as info:
+        read_track(write(tmp_path, "\n".join(lines) + "\n"))
+    message = str(info.value)
+    assert info.value.parameter == "log"
+    assert "only 6 of 15 data rows can be read" in message
+    assert "8 rows with a time that cannot be read" in message
+    assert "1 row with the wrong number of cells" in message
+    assert "\n" not in message

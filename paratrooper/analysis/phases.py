@@ -20,7 +20,8 @@ exit
       :data:`SLOW_EXIT_FORCE`: a wingsuit or a jumper leaving a slow aircraft
       whose vertical speed grows at 1.3-4 m/s² is below its flying speed, so
       its air carries less than its weight, while an aircraft pushing over
-      into a descent still carries 0.85 g or more.
+      into a descent still carries 0.85 g or more (and a rise of 10 m/s in
+      5 s is a push-over of 0.2 g held for 5 s).
     * *across a gap*: the fixes after a recording gap of at least
       :data:`PHASE_GAP` fall (at least :data:`EXIT_RISE` faster than before it,
       and holding) while those before it did not: the exit lies in the gap.
@@ -90,7 +91,7 @@ EXIT_HOLD = 2.5
 #: ... to at least this vertical speed [m/s]: an aircraft levelling off from a climb ends near 0.
 EXIT_MIN_DOWN = 5.0
 #: The slow exit: the same rise within SLOW_EXIT_WINDOW [s], the mean specific force under SLOW_EXIT_FORCE [g].
-SLOW_EXIT_WINDOW = 8.0
+SLOW_EXIT_WINDOW = 5.0
 SLOW_EXIT_FORCE = 0.8
 #: A fall found at the end of a gap that is already this much faster [m/s] than the aircraft before the gap
 #: began in the gap (an aircraft's vertical speed wanders by 1-2 m/s over seconds; the fixes' noise is 0.1-0.5).
@@ -112,11 +113,12 @@ GAP_ALTITUDE_LIMIT = 30.0
 #: Deceleration that marks the start and end of the opening [m/s²].
 DECELERATION = 2.0
 #: Canopy flight: the speed under half its free-fall peak and under CANOPY_SPEED [m/s] ...
-CANOPY_SPEED = 30.0
+CANOPY_SPEED = 25.0
 #: ... staying under 1.2 times that for CANOPY_HOLD [s], descending at CANOPY_MIN_DESCENT [m/s] or more
-#: on average and never climbing (1-s means). A ram-air canopy flies at 10-20 m/s and sinks at 2.5-8 m/s,
-#: a wingsuit at 40-60 m/s: the absolute bound keeps a wingsuit's flight after a fast dive from looking
-#: like a canopy, the descent its flare.
+#: on average and never climbing (1-s means). A ram-air canopy flies at 10-20 m/s and sinks at 2.5-8 m/s
+#: (25-30 m/s only in a diving turn, which comes after its first canopy flight); a wingsuit flies at 30-60
+#: m/s (30-35 m/s low down, where the air is dense, in the labelled logs): the absolute bound keeps a
+#: wingsuit's flight from looking like a canopy, the descent its flare.
 CANOPY_HOLD = 5.0
 CANOPY_MIN_DESCENT = 2.0
 #: Deploy to canopy flight of a ram-air canopy [s] (2-5 s; 1.8-4.8 s in the shared logs), used to place
@@ -383,6 +385,9 @@ def specific_force(track: Track) -> np.ndarray:
     a_down = smoothed_derivative(t, track.vel_down)
     vertical = a_down - G0
     if not track.has_horizontal:
+        if track.ground_speed is not None:
+            # a speed without its direction: the along-track acceleration, turns unseen
+            return np.hypot(smoothed_derivative(t, track.ground_speed), vertical) / G0
         return np.abs(vertical) / G0
     a_north = smoothed_derivative(t, track.vel_north)
     a_east = smoothed_derivative(t, track.vel_east)
@@ -432,7 +437,7 @@ class _Signals:
             t=t,
             vd=track.vel_down,
             speed=speed,
-            horizontal=np.hypot(track.vel_north, track.vel_east) if track.has_horizontal else None,
+            horizontal=track.horizontal_speed,
             force=specific_force(track),
             decel=decel,
             ahead=-window_slope(t, speed, 0.0, 2.0 * SMOOTHING),
@@ -538,11 +543,9 @@ def _jump(track: Track, s: _Signals, start: int) -> tuple[JumpPhases, int | None
         when = b.t
         altitude = float(np.interp(when, t, track.altitude)) if b.altitude is None else b.altitude
         horizontal = None
-        if track.has_horizontal:
+        if s.horizontal is not None:
             k = b.index if b.status != "observed" else None
-            north = track.vel_north[k] if k is not None else np.interp(when, t, track.vel_north)
-            east = track.vel_east[k] if k is not None else np.interp(when, t, track.vel_east)
-            horizontal = float(np.hypot(north, east))
+            horizontal = float(s.horizontal[k] if k is not None else np.interp(when, t, s.horizontal))
         speed = float(np.interp(when, t, vd)) if b.vertical_speed is None else b.vertical_speed
         return Moment(
             t=when,
@@ -617,6 +620,7 @@ def _find_exit(track: Track, s: _Signals, start: int) -> _Boundary:
         b = a + 1
         base = _before(t, vd, a)
         falls = vd[b] - base >= EXIT_RISE and vd[b] >= EXIT_MIN_DOWN and _holds(t, vd, b, base + EXIT_RISE)
+        falls = falls and _fall_fits_gap(track, a)
         # or the fall found starts at the gap's end already under way: it began in the gap
         begun = observed is not None and t[observed] <= t[b] + SMOOTHING and vd[b] - base >= EXIT_EVIDENT
         if falls or begun:
@@ -635,6 +639,9 @@ def _find_exit(track: Track, s: _Signals, start: int) -> _Boundary:
         if i == 0 and vd[0] >= EXIT_MIN_DOWN:
             return _Boundary(0, float(t[0]), "before_log", None, float(t[0]))
         return _Boundary(max(i, int(np.searchsorted(t, when))), when)
+    back = _exit_before_opening(s, start)
+    if back is not None:
+        return back
     peak = float(np.max(vd[start:]))
     raise NoJumpError(
         f"no jump found: the vertical speed never rises by {EXIT_RISE:g} m/s within {EXIT_WINDOW:g} s "
@@ -682,6 +689,63 @@ def _begins_gliding(s: _Signals) -> bool:
     """Whether the log begins in fast, descending flight: speed at least CANOPY_SPEED, sinking EXIT_MIN_DOWN or more."""
     first = s.t <= s.t[0] + EXIT_HOLD
     return bool(np.median(s.speed[first]) >= CANOPY_SPEED and np.median(s.vd[first]) >= EXIT_MIN_DOWN)
+
+
+#: The fallback exit: the end of the last LEVEL_TIME [s] of level flight, climb or rest before a canopy
+#: opening (see :func:`_exit_before_opening`).
+LEVEL_TIME = 10.0
+
+
+def _exit_before_opening(s: _Signals, start: int) -> _Boundary | None:
+    """When no test found an exit, the exit found back from the canopy opening, or None.
+
+    A glider that starts flying as it leaves (a wingsuit off a cliff, or out of
+    a slow aircraft) may show none of the tests' signs. Its opening does show:
+    from the first canopy flight, go back to the last :data:`LEVEL_TIME` of
+    flight or rest that did not descend (2-s means of the vertical speed
+    under :data:`STOP_VERTICAL`; a wingsuit's flare levels off for a second or
+    two, not ten). The exit is at its end, if a fall of at least
+    :data:`EXIT_RISE` follows it before the canopy.
+    """
+    t, vd = s.t, s.vd
+    canopy = _canopy_index(t, s.speed, vd, start)
+    if canopy is None:
+        return None
+    level = running_mean(t, vd, 1.0) < STOP_VERTICAL
+    run_end = None
+    i = canopy
+    while i > start:
+        if level[i]:
+            j = i
+            while j > start and level[j - 1] and not s.gap_after[j - 1]:
+                j -= 1
+            if t[i] - t[j] >= LEVEL_TIME:
+                run_end = i
+                break
+            i = j
+        i -= 1
+    if run_end is None or t[canopy] - t[run_end] < 3.0:
+        return None
+    if np.max(vd[run_end:canopy]) < vd[run_end] + EXIT_RISE:
+        return None
+    return _Boundary(run_end, _exit_time(t, vd, run_end))
+
+
+def _fall_fits_gap(track: Track, a: int) -> bool:
+    """Whether the altitude lost across the gap after fix `a` is one a fall can lose.
+
+    A body that leaves an aircraft and falls freely only speeds up towards its
+    terminal speed: across the gap it descends no faster on average than the
+    faster of the vertical speeds at the gap's two ends, give or take the two
+    fixes' vertical accuracy (10 m each where the log does not say). A log
+    that claims more (a cold start's fixes 3 km off) holds no exit there.
+    """
+    b = a + 1
+    span = float(track.t[b] - track.t[a])
+    accuracy = track.v_acc[[a, b]]
+    slack = float(np.sum(np.where(np.isfinite(accuracy), accuracy, 10.0)))
+    lost = float(track.altitude[a] - track.altitude[b])
+    return lost <= max(float(track.vel_down[a]), float(track.vel_down[b])) * span + slack
 
 
 def _holds(t: np.ndarray, vd: np.ndarray, k: int, level: float) -> bool:
@@ -875,6 +939,8 @@ def _stops(t: np.ndarray, track: Track) -> tuple[np.ndarray, np.ndarray]:
             running_mean(t, track.vel_north, STOP_SMOOTHING), running_mean(t, track.vel_east, STOP_SMOOTHING)
         )
         still &= horizontal < STOP_HORIZONTAL
+    elif track.horizontal_speed is not None:
+        still &= running_mean(t, track.horizontal_speed, STOP_SMOOTHING) < STOP_HORIZONTAL
     return vertical, still
 
 
@@ -988,7 +1054,7 @@ def classify(track: Track, phases: JumpPhases, start: int = 0) -> tuple[str, Kin
     from paratrooper.physics.atmosphere import isa_density
 
     t, vd = track.t, track.vel_down
-    horizontal = np.hypot(track.vel_north, track.vel_east) if track.has_horizontal else None
+    horizontal = track.horizontal_speed
     exit_t = phases.exit.t
     exit_from, speed_before = exit_platform(track, phases.exit, start)
     stable = (t >= exit_t + HOP_TIME) & (t <= phases.deploy.t - 1.0) & (vd > 1.0)
@@ -1045,7 +1111,8 @@ def exit_platform(track: Track, exit_: Moment, start: int = 0) -> tuple[str, flo
     than :data:`GAP_ALTITUDE_LIMIT`, or the log has no horizontal speeds.
     """
     t, vd = track.t, track.vel_down
-    if not track.has_horizontal or exit_.status == "before_log":
+    horizontal = track.horizontal_speed
+    if horizontal is None or exit_.status == "before_log":
         return "unknown", None
     edge = exit_.t if exit_.earliest is None else exit_.earliest
     if exit_.earliest is not None and exit_.t - exit_.earliest > GAP_ALTITUDE_LIMIT:
@@ -1054,7 +1121,6 @@ def exit_platform(track: Track, exit_: Moment, start: int = 0) -> tuple[str, flo
     last = (t >= edge - 6.0) & (t < edge - 1.0) & (index >= start)
     if last.sum() < 3:
         return "unknown", None
-    horizontal = np.hypot(track.vel_north, track.vel_east)
     speed_before = float(np.median(horizontal[last]))
     if speed_before >= AT_REST_SPEED:
         return "aircraft", speed_before

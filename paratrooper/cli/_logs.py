@@ -9,17 +9,23 @@ from typing import Any, TextIO
 
 from paratrooper.cli.options import _number
 
+#: The logs a subcommand reads, as its help names them.
+LOG_HELP = "FlySight 1 CSV, FlySight 2 TRACK.CSV, Skyderby CSV, GPX or plain CSV log"
 
-def add_log_parser(sub: Any, name: str, help: str, description: str) -> argparse.ArgumentParser:
-    """A subcommand that reads a log: the parser, with the log and how its fixes are read."""
+
+def add_log_parser(sub: Any, name: str, help: str, description: str, many: bool = False) -> argparse.ArgumentParser:
+    """A subcommand that reads a log (or, `many`, one or more): the parser, with the log and how its fixes are read."""
     parser = sub.add_parser(name, help=help, description=description)
-    add_log_options(parser)
+    add_log_options(parser, many)
     return parser
 
 
-def add_log_options(parser: argparse.ArgumentParser) -> None:
-    """The log and how its fixes are read."""
-    parser.add_argument("log", type=Path, metavar="LOG", help="FlySight 1 CSV, FlySight 2 TRACK.CSV or plain CSV log")
+def add_log_options(parser: argparse.ArgumentParser, many: bool = False) -> None:
+    """The log (one or more if `many`) and how its fixes are read."""
+    if many:
+        parser.add_argument("log", type=Path, nargs="+", metavar="LOG", help=LOG_HELP + " (one or more)")
+    else:
+        parser.add_argument("log", type=Path, metavar="LOG", help=LOG_HELP)
     read = parser.add_argument_group("reading the log")
     read.add_argument("--no-sensor", action="store_true", help="do not read a FlySight 2 SENSOR.CSV beside the log")
     read.add_argument(
@@ -44,8 +50,14 @@ def add_figure_options(group: Any, what: str) -> None:
     )
 
 
-def read_log(args: argparse.Namespace):
-    """The track the options ask for."""
+def log_inputs(args: argparse.Namespace) -> dict[str, Path]:
+    """The logs given, by the name an error gives them (no output may be one of them)."""
+    logs = args.log if isinstance(args.log, list) else [args.log]
+    return {("LOG" if i == 0 else f"LOG {i + 1}"): path for i, path in enumerate(logs)}
+
+
+def read_log(args: argparse.Namespace, path: Path | None = None):
+    """The track the options ask for (of `path`, one of several logs, if given)."""
     from paratrooper.io.tracks import read_track
     from paratrooper.validation import check_number, check_whole
 
@@ -53,7 +65,7 @@ def read_log(args: argparse.Namespace):
     for name in ("max_h_acc", "max_v_acc", "max_s_acc"):
         check_number(f"--{name.replace('_', '-')}", getattr(args, name), "m/s" if name == "max_s_acc" else "m", low=0.0)
     return read_track(
-        args.log,
+        args.log if path is None else path,
         sensor=not args.no_sensor,
         min_satellites=args.min_satellites,
         max_h_acc=args.max_h_acc,
@@ -68,7 +80,7 @@ def check_figures(args: argparse.Namespace, stems: tuple[str, ...], outputs: dic
         from paratrooper.io.files import check_folder
 
         names = tuple(f"{stem}.{args.figure_format}" for stem in stems)
-        check_folder("--figures", args.figures, names, {"LOG": args.log}, outputs)
+        check_folder("--figures", args.figures, names, log_inputs(args), outputs)
 
 
 def report_stream(targets: dict[str, Any]) -> TextIO:
@@ -92,7 +104,7 @@ def log_phases(args: argparse.Namespace, stream: TextIO) -> tuple[Any, Any] | No
 
 def describe_log(track) -> list[str]:
     """What was read, and what was dropped."""
-    name = {"flysight1": "FlySight 1", "flysight2": "FlySight 2", "csv": "plain CSV"}[track.format]
+    name = {"flysight1": "FlySight 1", "flysight2": "FlySight 2", "csv": "plain CSV"}.get(track.format, track.format)
     lines = [
         f"log {str(track.source)!r} ({name}): {track.size} valid fixes of {track.rows} rows over {track.t[-1]:.1f} s"
         + (f", starting {track.utc_at(0.0)}" if track.has_utc else "")

@@ -50,8 +50,17 @@ import numpy as np
 from paratrooper.errors import ParameterError
 from paratrooper.io.files import read_text, write_output
 
-#: Formats :func:`read_track` recognises.
-TRACK_FORMATS: tuple[str, ...] = ("flysight1", "flysight2", "csv")
+#: Formats :func:`read_track` recognises, and their names.
+FORMAT_NAMES: dict[str, str] = {
+    "flysight1": "FlySight 1",
+    "flysight2": "FlySight 2",
+    "skyderby": "Skyderby CSV",
+    "gpx": "GPX",
+    "csv": "plain CSV",
+}
+TRACK_FORMATS: tuple[str, ...] = tuple(FORMAT_NAMES)
+#: Kilometres per hour in a metre per second: Skyderby's speeds are in km/h.
+KMH = 3.6
 
 #: Default limits on a usable fix: at least 4 satellites, reported horizontal
 #: and vertical accuracy at most 50 m, speed accuracy at most 5 m/s. The
@@ -80,6 +89,8 @@ _ALIASES: dict[str, tuple[str, ...]] = {
     "s_acc": ("sacc",),
     "satellites": ("numsv",),
     "fix": ("gpsfix",),
+    "h_speed": ("h_speed",),
+    "v_speed": ("v_speed",),
 }
 _ISO = re.compile(r"^\d{4}-\d{2}-\d{2}[T ]\d{2}:\d{2}(:\d{2}(\.\d+)?)?$")
 _OFFSET = re.compile(r"([+-])(\d{2}):?(\d{2})$")
@@ -182,6 +193,9 @@ class Track:
         What was dropped or found.
     sensor : SensorLog or None
         The FlySight 2 sensor log, when one was read.
+    ground_speed : ndarray or None
+        Horizontal ground speed [m/s] of a log that gives it without its
+        direction (Skyderby's ``h_speed``); None otherwise.
     """
 
     t: np.ndarray
@@ -204,6 +218,7 @@ class Track:
     rows: int
     notes: tuple[TrackNote, ...] = ()
     sensor: SensorLog | None = field(default=None, repr=False)
+    ground_speed: np.ndarray | None = field(default=None, repr=False)
 
     @property
     def size(self) -> int:
@@ -221,11 +236,19 @@ class Track:
         return bool(self.utc.size) and not bool(np.isnat(self.utc[0]))
 
     @property
+    def horizontal_speed(self) -> np.ndarray | None:
+        """Horizontal ground speed [m/s]: from the velocities, or the log's own column; None if it has neither."""
+        if bool(np.all(np.isfinite(self.vel_north))) and bool(np.all(np.isfinite(self.vel_east))):
+            return np.hypot(self.vel_north, self.vel_east)
+        return self.ground_speed
+
+    @property
     def speed(self) -> np.ndarray:
-        """Speed over the ground in 3D [m/s] (vertical only without horizontal velocities)."""
-        if not self.has_horizontal:
+        """Speed over the ground in 3D [m/s] (vertical only without a horizontal speed)."""
+        horizontal = self.horizontal_speed
+        if horizontal is None:
             return np.abs(self.vel_down)
-        return np.sqrt(self.vel_north**2 + self.vel_east**2 + self.vel_down**2)
+        return np.sqrt(horizontal**2 + self.vel_down**2)
 
     @property
     def gaps(self) -> tuple[tuple[float, float], ...]:
@@ -253,7 +276,8 @@ class Track:
         """The fixes with ``t_start <= t <= t_end`` [s], on the same time axis."""
         keep = (self.t >= t_start) & (self.t <= t_end)
         arrays = {name: getattr(self, name)[keep] for name in _ARRAYS}
-        return replace(self, **arrays)
+        ground = None if self.ground_speed is None else self.ground_speed[keep]
+        return replace(self, **arrays, ground_speed=ground)
 
 
 _ARRAYS = (
@@ -404,7 +428,9 @@ def _rows_csv(lines: list[str], where: str) -> tuple[str, list[str], list[str], 
     if units:
         body = body[1:]
     flysight1 = units and all(c in names for c in ("lat", "lon", "hmsl", "veln", "vele", "veld"))
-    return ("flysight1" if flysight1 else "csv"), header, [line for _, line in body], [n for n, _ in body]
+    skyderby = "h_speed" in names and "v_speed" in names and "veld" not in names
+    kind = "flysight1" if flysight1 else "skyderby" if skyderby else "csv"
+    return kind, header, [line for _, line in body], [n for n, _ in body]
 
 
 class _Dropped:
@@ -422,7 +448,10 @@ class _Dropped:
         return sum(int(n) for n, _ in self.reasons.values())
 
     def summary(self) -> str:
-        return "; ".join(f"{n} {reason} (first: {detail})" for reason, (n, detail) in self.reasons.items())
+        return "; ".join(
+            f"{n} {'row' if n == 1 else 'rows'} {reason} (first: {detail})"
+            for reason, (n, detail) in self.reasons.items()
+        )
 
 
 def _table(
@@ -472,6 +501,8 @@ PHYSICAL_LIMITS: dict[str, tuple[float, float]] = {
     "s_acc": (0.0, math.inf),
     "satellites": (0.0, 1000.0),
     "fix": (0.0, 100.0),
+    "h_speed": (0.0, 500.0 * KMH),
+    "v_speed": (-500.0 * KMH, 500.0 * KMH),
 }
 #: Largest speed a logger can record [m/s] (see :data:`PHYSICAL_LIMITS`).
 MAX_SPEED = 500.0
@@ -597,7 +628,9 @@ def _times(cells: list[str]) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]
     if bool(np.all(np.char.endswith(column, "Z"))):
         # the loggers' own form, read at once; anything unusual goes through the checks one by one
         stripped = np.char.rstrip(column, "Z")
-        if _ISO.match(str(stripped[0])) and bool(np.all(np.char.find(stripped, "T") == 10)):
+        # numpy reads a sign after the time as a time zone (FlySight 2's '.-001' among them): not here
+        plain = bool(np.all(np.char.find(stripped, "-", 11) < 0)) and bool(np.all(np.char.find(stripped, "+") < 0))
+        if plain and _ISO.match(str(stripped[0])) and bool(np.all(np.char.find(stripped, "T") == 10)):
             try:
                 utc = stripped.astype("datetime64[ms]")
             except ValueError:
@@ -735,7 +768,13 @@ def _build(
                 )
             )
     arrays = {k: get[k][keep] for k in get}
-    if data.get("vel_down") is None:
+    ground_speed = None
+    if data.get("vel_down") is None and data.get("v_speed") is not None:
+        # Skyderby: speeds in km/h, the vertical one positive down, the horizontal one without its direction
+        arrays["vel_down"] = arrays["v_speed"] / KMH
+        if data.get("h_speed") is not None:
+            ground_speed = arrays["h_speed"] / KMH
+    elif data.get("vel_down") is None:
         arrays["vel_down"] = -_derivative(t, arrays["altitude"])
         notes.append(TrackNote("derived", "no velD column: vertical speed differentiated from the altitude"))
     lat, lon = arrays["lat"], arrays["lon"]
@@ -769,6 +808,7 @@ def _build(
         source=source,
         rows=rows,
         notes=tuple(notes),
+        ground_speed=ground_speed,
     )
 
 

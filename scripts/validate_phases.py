@@ -1,0 +1,141 @@
+"""Phases of a labelled collection of real logs against its labels: the table of docs/validation_tracks.md.
+
+The collection is Skyderby's "scanner" test logs (github.com/skyderby/skyderby,
+``test/fixtures/files/tracks/scanner/``, commit 4cdb530d, O'Saasy licence):
+21 real logs chosen for what makes exits and openings hard to find (recording
+gaps, climbing and descending aircraft, wingsuits, BASE jumps, swoops), in
+FlySight 1 form and in Skyderby's own ``time,hMSL,h_speed,v_speed`` form. Its
+labels are those of that repository's ``test/models/track/segments_test.rb``
+(the same commit): the exit and deploy as seconds since the file's first row
+(or as a UTC time), each with the tolerance that test allows, and the landing
+where it gives one.
+
+Usage: ``python scripts/validate_phases.py FOLDER [--json FILE]`` with FOLDER
+the ``scanner`` folder of a checkout of that commit.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import numpy as np
+
+from paratrooper.analysis.phases import NoJumpError, find_jumps
+from paratrooper.io.files import json_text
+from paratrooper.io.tracks import read_track
+
+#: file: (exit [s after the first row], its tolerance [s], deploy [s or UTC], tolerance, landing [s] or None)
+LABELS: dict[str, tuple[float, float, float | str, float, float | None]] = {
+    "#7990 15-56-18.CSV": (699, 3, "2016-10-23T21:10:03", 3, None),
+    "#703 14-41-39.CSV": (514, 3, "2014-08-07T14:52:03", 3, None),
+    "#RWL 13-41-49.CSV": (1241, 3, "2017-06-17T10:04:43", 3, None),
+    "Base Big WS labeled.csv": (181, 3, "2018-01-10T09:09:57.4", 3, None),
+    "base_2330_point_of_no_return.csv": (715, 3, 752, 4, None),
+    "skydive_2256_climbing_aircraft.csv": (573, 4, 716, 4, None),
+    "skydive_2573_descending_jump_run.csv": (431, 3, 576, 4, None),
+    "skydive_2522_descending_jump_run.csv": (54, 3, 155, 4, None),
+    "wingsuit_base_2843_low_terminal.csv": (216, 3, 264, 4, None),
+    "skydive_2983_high_then_main.csv": (101, 3, 207, 4, None),
+    "skydive_4560_aircraft_descent_start.csv": (254, 3, 340, 4, None),
+    "wingsuit_3172_fast_canopy.csv": (1433, 3, 1700, 6, 1846),
+    "skydive_3229_canopy_swoop.csv": (454, 3, 506, 3, None),
+    "base_3403_slow_freefall.csv": (91, 3, 156, 3, None),
+    "base_3552_short_jump.csv": (77, 3, 89, 3, None),
+    "base_3407_slow_freefall_plateau.csv": (109, 3, 183, 3, None),
+    "wingsuit_base_3977_low_peak.csv": (153, 3, 223, 3, None),
+    "wingsuit_4743_long_recording.csv": (1001, 3, 1044, 8, None),
+    "skydive_2154_recording_gap.csv": (744, 3, 838, 5, 998),
+}
+#: Logs without a jump, by their labels.
+NO_JUMP = ("flysight_warmup.csv",)
+
+
+def first_row_time(path: Path) -> np.datetime64:
+    """UTC of the file's first row with a date, the labels' time zero."""
+    for line in path.read_text(encoding="utf-8-sig").splitlines():
+        for cell in line.split(","):
+            if cell[:2] == "20" and "T" in cell:
+                return np.datetime64(cell.strip().rstrip("Z"), "ms")
+    raise SystemExit(f"{path}: no time in it")
+
+
+def one(path: Path) -> dict:
+    track = read_track(path)
+    start = first_row_time(path)
+    offset = float((track.utc[0] - start) / np.timedelta64(1, "ms")) / 1000.0 if track.has_utc else 0.0
+    row: dict = {"log": path.name, "format": track.format, "fixes": track.size}
+    try:
+        jumps = find_jumps(track)
+    except NoJumpError as exc:
+        row["jumps"] = 0
+        row["note"] = str(exc)
+        return row
+    p = jumps[0]
+    row.update(
+        jumps=len(jumps),
+        kind=p.kind,
+        exit=p.exit.t + offset,
+        exit_status=p.exit.status,
+        deploy=p.deploy.t + offset,
+        deploy_status=p.deploy.status,
+        canopy=p.opening.t_end + offset,
+        landing=None if p.landing is None else p.landing.t + offset,
+        freefall=p.freefall_time,
+    )
+    return row
+
+
+def label_seconds(value: float | str, path: Path) -> float:
+    if isinstance(value, str):
+        return float((np.datetime64(value, "ms") - first_row_time(path)) / np.timedelta64(1, "ms")) / 1000.0
+    return float(value)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("folder", type=Path, help="the scanner folder of skyderby/skyderby at commit 4cdb530d")
+    parser.add_argument("--json", type=Path, help="write the numbers here")
+    args = parser.parse_args()
+    rows = []
+    print(
+        "| log | kind | exit: label, found [s] | deploy: label, canopy flight found (deploy) [s] | landing: label, found [s] "
+        "| within the labels' tolerances |"
+    )
+    print("|---|---|---|---|---|---|")
+    hits = 0
+    for name in [*LABELS, *NO_JUMP]:
+        path = args.folder / name
+        row = one(path)
+        rows.append(row)
+        if name in NO_JUMP:
+            ok = row["jumps"] == 0
+            print(f"| {name} | – | no jump: {'none found' if ok else 'one found'} | – | – | {'yes' if ok else 'no'} |")
+            hits += ok
+            continue
+        exit_label, exit_tol, deploy_value, deploy_tol, landing_label = LABELS[name]
+        deploy_label = label_seconds(deploy_value, path)
+        if row["jumps"] == 0:
+            print(f"| {name} | – | {exit_label:.0f}, none | {deploy_label:.0f}, none | – | no: {row['note'][:60]} |")
+            continue
+        # the labels' deploy is where the speed has collapsed: the end of the opening here
+        ok = abs(row["exit"] - exit_label) <= exit_tol and abs(row["canopy"] - deploy_label) <= deploy_tol
+        landing = "–"
+        if landing_label is not None:
+            found = row["landing"]
+            landing = f"{landing_label:.0f}, {'none' if found is None else f'{found:.1f}'}"
+            ok = ok and found is not None and abs(found - landing_label) <= 5.0
+        row["within"] = bool(ok)
+        hits += ok
+        status = "" if row["exit_status"] == "observed" else f" ({row['exit_status'].replace('_', ' ')})"
+        print(
+            f"| {name} | {row['kind']} | {exit_label:.0f}, {row['exit']:.1f}{status} | {deploy_label:.0f}, "
+            f"{row['canopy']:.1f} ({row['deploy']:.1f}) | {landing} | {'yes' if ok else 'no'} |"
+        )
+    print(f"\n{hits} of {len(LABELS) + len(NO_JUMP)} logs within the labels' tolerances")
+    if args.json is not None:
+        args.json.write_text(json_text(rows) + "\n", encoding="utf-8")
+
+
+if __name__ == "__main__":
+    main()
