@@ -376,21 +376,31 @@ def window_slope(t: np.ndarray, values: np.ndarray, before: float, after: float)
     return np.where(den > 1e-12, slope, 0.0)
 
 
+def smoothing_of(t: np.ndarray) -> float:
+    """Half-width of the derivatives' windows for fixes at times `t` [s]: :data:`SMOOTHING`, or one median
+    spacing if that is longer (a 1-Hz log's window must hold three fixes for a slope)."""
+    if t.size < 2:
+        return SMOOTHING
+    return max(SMOOTHING, 1.01 * float(np.median(np.diff(t))))
+
+
 def specific_force(track: Track) -> np.ndarray:
     """Magnitude of the acceleration minus gravity at each fix, from the track's velocities [g].
 
-    Without horizontal velocities only the vertical component is used.
+    Without horizontal velocities only the vertical component is used (or,
+    with a horizontal speed but no direction, its rate of change).
     """
     t = track.t
-    a_down = smoothed_derivative(t, track.vel_down)
+    w = smoothing_of(t)
+    a_down = smoothed_derivative(t, track.vel_down, w)
     vertical = a_down - G0
     if not track.has_horizontal:
         if track.ground_speed is not None:
             # a speed without its direction: the along-track acceleration, turns unseen
-            return np.hypot(smoothed_derivative(t, track.ground_speed), vertical) / G0
+            return np.hypot(smoothed_derivative(t, track.ground_speed, w), vertical) / G0
         return np.abs(vertical) / G0
-    a_north = smoothed_derivative(t, track.vel_north)
-    a_east = smoothed_derivative(t, track.vel_east)
+    a_north = smoothed_derivative(t, track.vel_north, w)
+    a_east = smoothed_derivative(t, track.vel_east, w)
     return np.sqrt(a_north**2 + a_east**2 + vertical**2) / G0
 
 
@@ -432,7 +442,8 @@ class _Signals:
         speed = track.speed
         gap_after = np.zeros(t.size, dtype=bool)
         gap_after[:-1] = np.diff(t) >= PHASE_GAP
-        decel = -smoothed_derivative(t, speed)
+        w = smoothing_of(t)
+        decel = -smoothed_derivative(t, speed, w)
         return cls(
             t=t,
             vd=track.vel_down,
@@ -440,9 +451,9 @@ class _Signals:
             horizontal=track.horizontal_speed,
             force=specific_force(track),
             decel=decel,
-            ahead=-window_slope(t, speed, 0.0, 2.0 * SMOOTHING),
+            ahead=-window_slope(t, speed, 0.0, 2.0 * w),
             gap_after=gap_after,
-            energy_sink=running_mean(t, track.vel_down + speed * decel / G0, SMOOTHING),
+            energy_sink=running_mean(t, track.vel_down + speed * decel / G0, w),
         )
 
 
@@ -614,7 +625,8 @@ def _find_exit(track: Track, s: _Signals, start: int) -> _Boundary:
         found.append(energy)
     observed = min(found)[1] if found else None
     in_gap = None
-    for a in np.flatnonzero(s.gap_after[start:]) + start:
+    for gap in np.flatnonzero(s.gap_after[start:]) + start:
+        a = int(gap)
         if observed is not None and a >= observed:
             break
         b = a + 1
@@ -885,7 +897,7 @@ def _deploy_gap(s: _Signals, canopy: int, first: int) -> int | None:
     and at most 10 s before it.
     """
     t, speed = s.t, s.speed
-    back = -window_slope(t, speed, 2.0 * SMOOTHING, 0.0)
+    back = -window_slope(t, speed, 2.0 * smoothing_of(t), 0.0)
     for a in np.flatnonzero(s.gap_after[first : canopy + 1])[::-1] + first:
         b = a + 1
         if t[b] < t[canopy] - 10.0:

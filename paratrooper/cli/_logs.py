@@ -104,7 +104,9 @@ def log_phases(args: argparse.Namespace, stream: TextIO) -> tuple[Any, Any] | No
 
 def describe_log(track) -> list[str]:
     """What was read, and what was dropped."""
-    name = {"flysight1": "FlySight 1", "flysight2": "FlySight 2", "csv": "plain CSV"}.get(track.format, track.format)
+    from paratrooper.io.tracks import FORMAT_NAMES
+
+    name = FORMAT_NAMES.get(track.format, track.format)
     lines = [
         f"log {str(track.source)!r} ({name}): {track.size} valid fixes of {track.rows} rows over {track.t[-1]:.1f} s"
         + (f", starting {track.utc_at(0.0)}" if track.has_utc else "")

@@ -1,18 +1,23 @@
-"""``paratrooper track LOG``: the phases of a logged jump.
+"""``paratrooper track LOG [LOG ...]``: the phases and the kind of every jump in one or more logs.
 
 Thin over :mod:`paratrooper.io.tracks` and :mod:`paratrooper.analysis.phases`:
-read the log, find exit, deploy, opening and landing, print them, and write
-the JSON and the figures. Exit status 1 when the log holds no jump.
+read each log, find its jumps (exit, deploy, opening, landing, kind), print
+them (with one summary table for several logs or jumps), and write the JSON,
+the figures and one map of all the tracks (GeoJSON, KML, an offline HTML
+map), every output made before any is written. Exit status 1 when no log
+holds a jump.
 """
 
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 from typing import Any
 
 from paratrooper.cli import _logs
 from paratrooper.cli.options import EXIT_OK, EXIT_SOLVE, check_output_paths
+from paratrooper.errors import ParameterError
 
 
 def add_parser(sub: Any) -> None:
@@ -20,34 +25,49 @@ def add_parser(sub: Any) -> None:
     parser = _logs.add_log_parser(
         sub,
         "track",
-        help="exit, opening and landing of a logged jump (FlySight 1/2 or CSV)",
-        description="Read a GPS log of a jump and find the exit, the deploy, the canopy opening and the landing, "
-        "with altitudes, heights above the ground, the free-fall time, the peak vertical speed, the opening's "
-        "peak load (drag over weight) and the canopy descent rate. Exit status 1 if the log holds no jump.",
+        help="exit, opening, landing and kind of the jumps in one or more logs (FlySight 1/2, Skyderby, GPX, CSV)",
+        description="Read GPS logs of jumps and find, for every jump in them, the exit, the deploy, the canopy "
+        "opening and the landing, with altitudes, heights above the ground, the free-fall time, the peak vertical "
+        "speed, the opening's peak load (drag over weight), the canopy descent rate, and the kind of jump (belly, "
+        "freefly, tracking, wingsuit, base, hop-and-pop) with its evidence. A boundary inside a recording gap is "
+        "reported as lying in it. Several logs give one summary table and one map. Exit status 1 if no log holds "
+        "a jump.",
+        many=True,
     )
     out = parser.add_argument_group("outputs")
-    out.add_argument("--json", type=Path, metavar="FILE", help="write the phases as JSON")
-    _logs.add_figure_options(out, "altitude, speed and ground-track figures")
+    out.add_argument("--json", type=Path, metavar="FILE", help="write the phases as JSON ('-': standard output)")
+    out.add_argument("--geojson", type=Path, metavar="FILE", help="every track and its phases on the map, as GeoJSON")
+    out.add_argument("--kml", type=Path, metavar="FILE", help="the same for Google Earth (KML)")
+    out.add_argument(
+        "--map", type=Path, metavar="FILE.html", help="an interactive map of every track, works without a network"
+    )
+    _logs.add_figure_options(out, "altitude, speed and ground-track figures (one log)")
+
+
+def _where(m) -> str:
+    """An instant as text: its time, altitude, height, and how it is known."""
+    height = f", {m.height:7.1f} m above the ground" if m.height is not None else ""
+    when = f"  {m.time}" if m.time else ""
+    text = f"t = {m.t:8.1f} s{when}  altitude {m.altitude:7.1f} m{height}"
+    if m.status == "in_gap":
+        text += f"  (in a recording gap, {m.earliest:.1f} to {m.latest:.1f} s: estimated)"
+    elif m.status == "before_log":
+        text += "  (before the log: its first fix)"
+    return text
 
 
 def phase_table(phases) -> list[str]:
-    """The phases as text."""
-
-    def where(m) -> str:
-        height = f", {m.height:7.1f} m above the ground" if m.height is not None else ""
-        when = f"  {m.time}" if m.time else ""
-        return f"t = {m.t:8.1f} s{when}  altitude {m.altitude:7.1f} m{height}"
-
+    """The phases of one jump as text."""
     o = phases.opening
     lines = [
-        f"exit      {where(phases.exit)}",
-        f"deploy    {where(phases.deploy)}",
+        f"exit      {_where(phases.exit)}",
+        f"deploy    {_where(phases.deploy)}",
         f"opening   {o.t_start:.1f} to {o.t_end:.1f} s ({o.duration:.1f} s), peak load (drag over weight) "
         f"{o.peak_drag_g:.2f} g from the track"
         + (f", {o.peak_drag_g_imu:.2f} g from the IMU" if o.peak_drag_g_imu is not None else ""),
     ]
     if phases.landing is not None:
-        lines.append(f"landing   {where(phases.landing)}")
+        lines.append(f"landing   {_where(phases.landing)}")
     else:
         lines.append(f"landing   not recorded (the log ends at t = {phases.log_end:.1f} s)")
     ground = (
@@ -61,13 +81,26 @@ def phase_table(phases) -> list[str]:
     ]
     if phases.canopy_descent_rate is not None:
         lines.append(f"canopy descent rate {phases.canopy_descent_rate:.2f} m/s (median under the open canopy)")
+    lines.append(f"kind      {phases.kind}: {_evidence(phases.kind_evidence)}")
     return lines
 
 
-def phases_dict(track, phases) -> dict[str, Any]:
-    """The JSON of ``track --json``."""
-    data = phases.to_dict()
-    data["log"] = {
+def _evidence(e) -> str:
+    """The kind's evidence in one line."""
+    if e is None:
+        return "no evidence"
+    parts = [e.reason, f"exit from {e.exit_from}"]
+    if e.speed_before_exit is not None:
+        parts[-1] += f" at {e.speed_before_exit:.0f} m/s"
+    if e.vertical_speed is not None:
+        parts.append(f"vertical {e.vertical_speed:.1f} m/s ({e.vertical_speed_sea_level:.1f} at sea level)")
+    if e.horizontal_speed is not None and e.glide_ratio is not None:
+        parts.append(f"horizontal {e.horizontal_speed:.1f} m/s, glide ratio {e.glide_ratio:.2f}")
+    return "; ".join(parts)
+
+
+def _log_block(track) -> dict[str, Any]:
+    return {
         "source": str(track.source),
         "format": track.format,
         "rows": track.rows,
@@ -82,8 +115,68 @@ def phases_dict(track, phases) -> dict[str, Any]:
             for n in track.notes
         ],
     }
+
+
+def phases_dict(track, phases, jumps=None) -> dict[str, Any]:
+    """The JSON of ``track --json`` for one log: its first jump's phases, every jump, and the log."""
+    data = phases.to_dict()
+    data["jumps"] = [p.to_dict() for p in (jumps if jumps is not None else (phases,))]
+    data["log"] = _log_block(track)
     data["units"] = {"t": "s since the log's first valid fix", "altitude": "m above mean sea level", "speeds": "m/s"}
     return data
+
+
+def summary_rows(found: list[tuple[Any, Any, str | None]]) -> list[dict[str, Any]]:
+    """One row per jump (or per log without one): what the summary table prints and the JSON holds."""
+    rows = []
+    for track, jumps, reason in found:
+        if not jumps:
+            rows.append({"log": str(track.source), "jump": None, "no_jump": reason})
+            continue
+        for number, p in enumerate(jumps, 1):
+            rows.append(
+                {
+                    "log": str(track.source),
+                    "jump": number,
+                    "kind": p.kind,
+                    "exit_t": p.exit.t,
+                    "exit_status": p.exit.status,
+                    "exit_altitude": p.exit.altitude,
+                    "exit_height": p.exit.height,
+                    "freefall_time": p.freefall_time,
+                    "deploy_altitude": p.deploy.altitude,
+                    "deploy_height": p.deploy.height,
+                    "landing_t": None if p.landing is None else p.landing.t,
+                }
+            )
+    return rows
+
+
+def summary_table(rows: list[dict[str, Any]]) -> list[str]:
+    """The summary table of several logs or jumps."""
+
+    def number(value: float | None, fmt: str) -> str:
+        return "–" if value is None else format(value, fmt)
+
+    names = [Path(r["log"]).name for r in rows]
+    width = max(12, *(len(n) for n in names))
+    lines = [
+        f"{'log':<{width}}  jump  {'kind':<11}  exit t [s]  exit alt [m]  exit height [m]  free fall [s]  "
+        "deploy alt [m]  deploy height [m]  landing t [s]"
+    ]
+    for name, r in zip(names, rows, strict=True):
+        if r["jump"] is None:
+            lines.append(f"{name:<{width}}     –  no jump: {r['no_jump']}")
+            continue
+        mark = {"observed": " ", "in_gap": "g", "before_log": "<"}[r["exit_status"]]
+        lines.append(
+            f"{name:<{width}}  {r['jump']:>4}  {r['kind']:<11}  {r['exit_t']:9.1f}{mark}  {r['exit_altitude']:12.0f}  "
+            f"{number(r['exit_height'], '15.0f'):>15}  {r['freefall_time']:13.1f}  {r['deploy_altitude']:14.0f}  "
+            f"{number(r['deploy_height'], '17.0f'):>17}  {number(r['landing_t'], '13.1f'):>13}"
+        )
+    if any(r.get("exit_status") in ("in_gap", "before_log") for r in rows):
+        lines.append("(g: exit in a recording gap, estimated; <: exit before the log, its first fix)")
+    return lines
 
 
 #: The figures of ``track --figures``, by file stem (see :func:`paratrooper.plotting.tracks.track_figures`).
@@ -91,25 +184,91 @@ FIGURES = ("track_altitude", "track_speed", "ground_track")
 
 
 def run(args: argparse.Namespace) -> int:
-    """Run ``paratrooper track``: 0 done, 1 no jump in the log, 2 bad input (raised as ParameterError)."""
+    """Run ``paratrooper track``: 0 done, 1 no jump in any log, 2 bad input (raised as ParameterError)."""
+    from paratrooper.analysis.phases import NoJumpError, find_jumps
+    from paratrooper.cli.geo import check_installed, check_map_path
     from paratrooper.io.files import json_text
 
-    targets = check_output_paths({"--json": args.json}, {"LOG": args.log}, stdout=("--json",))
+    logs: list[Path] = list(args.log)
+    outputs = {"--json": args.json, "--geojson": args.geojson, "--kml": args.kml, "--map": args.map}
+    targets = check_output_paths(outputs, _logs.log_inputs(args), stdout=("--json",))
+    check_installed(args)
+    check_map_path(args.map)
+    if args.figures is not None and len(logs) > 1:
+        raise ParameterError("--figures", f"draws one log, got {len(logs)}: give one LOG, or --map for several")
     _logs.check_figures(args, FIGURES, targets)
     stream = _logs.report_stream(targets)
-    found = _logs.log_phases(args, stream)
-    if found is None:
+    found: list[tuple[Any, Any, str | None]] = []
+    for path in logs:
+        track = _logs.read_log(args, path)
+        for line in _logs.describe_log(track):
+            print(line, file=stream)
+        try:
+            found.append((track, find_jumps(track), None))
+        except NoJumpError as exc:
+            found.append((track, (), str(exc)))
+            print(f"paratrooper: no jump in {str(path)!r}: {exc}", file=sys.stderr)
+    if not any(jumps for _, jumps, _ in found):
         return EXIT_SOLVE
-    track, phases = found
-    for line in phase_table(phases):
-        print(line, file=stream)
+    for track, jumps, _ in found:
+        for number, phases in enumerate(jumps, 1):
+            if len(logs) > 1 or len(jumps) > 1:
+                print(f"-- {Path(track.source).name}, jump {number} of {len(jumps)}", file=stream)
+            for line in phase_table(phases):
+                print(line, file=stream)
+    rows = summary_rows(found)
+    if len(rows) > 1:
+        print("", file=stream)
+        for line in summary_table(rows):
+            print(line, file=stream)
     # every output is made before any is written
-    text = json_text(phases_dict(track, phases)) + "\n" if args.json is not None else None
+    text = None
+    if args.json is not None:
+        if len(logs) == 1:
+            track, jumps, _ = found[0]
+            data = phases_dict(track, jumps[0], jumps)
+        else:
+            data = {
+                "logs": [
+                    phases_dict(t, j[0], j) if j else {"log": _log_block(t), "no_jump": reason}
+                    for t, j, reason in found
+                ],
+                "summary": rows,
+            }
+        text = json_text(data) + "\n"
+    features = None
+    if args.geojson is not None or args.kml is not None or args.map is not None:
+        from paratrooper.io.tracks import track_features
+
+        features = [f for track, jumps, _ in found for f in track_features(track, jumps)]
+        if not features:
+            option = next(o for o in ("--geojson", "--kml", "--map") if getattr(args, o[2:]) is not None)
+            raise ParameterError(option, "the logs have no positions (lat, lon): there is nothing to put on a map")
     figures = None
     if args.figures is not None:
         from paratrooper.plotting.tracks import track_figures
 
-        figures = track_figures(track, phases)
+        track, jumps, _ = found[0]
+        figures = track_figures(track, jumps[0])
     _logs.write_text(targets.get("--json"), text, stream)
+    if features is not None:
+        _write_map(features, targets, args, stream, ", ".join(Path(p).name for p in logs))
     _logs.save_figures(figures, args, stream)
     return EXIT_OK
+
+
+def _write_map(features: list[Any], targets: dict[str, Any], args: argparse.Namespace, stream: Any, title: str) -> None:
+    """Write the map outputs asked for, each named on `stream`."""
+    from paratrooper.io.geo import write_geojson, write_kml
+
+    if args.geojson is not None:
+        write_geojson(features, targets["--geojson"].path)
+        print(f"wrote {args.geojson}", file=stream)
+    if args.kml is not None:
+        write_kml(features, targets["--kml"].path, f"paratrooper track: {title}")
+        print(f"wrote {args.kml}", file=stream)
+    if args.map is not None:
+        from paratrooper.plotting.maps import write_map
+
+        write_map(features, targets["--map"].path, f"paratrooper track: {title}")
+        print(f"wrote {args.map}", file=stream)

@@ -344,6 +344,10 @@ def read_track(
     first = next(line for line in lines if line.strip()).strip()
     notes: list[TrackNote] = []
     dropped = _Dropped()
+    if first.startswith(("<?xml", "<gpx")):
+        data, count = _gpx_columns(text, where, dropped)
+        notes += _dropped_notes(dropped)
+        return _build(data, "gpx", str(path), count, notes, min_satellites, max_h_acc, max_v_acc, max_s_acc, where)
     if first.startswith("$"):
         kind = "flysight2"
         columns, rows, numbers, notes = _rows_flysight2(lines, where, dropped)
@@ -361,6 +365,61 @@ def read_track(
             log, note = read_sensor(sensor_path, track)
             track = replace(track, sensor=log, notes=(*track.notes, note) if note else track.notes)
     return track
+
+
+def _gpx_columns(text: str, where: str, dropped: _Dropped) -> tuple[dict[str, Any], int]:
+    """The track points of a GPX file as the columns :func:`_build` takes, and how many points it has.
+
+    Every track and segment, in the file's order; a point without a time or an
+    elevation, or outside :data:`PHYSICAL_LIMITS`, is dropped and counted. GPX
+    has no velocities: they are differentiated from the positions.
+    """
+    try:
+        import gpxpy
+        import gpxpy.gpx
+    except ImportError:
+        raise ParameterError(
+            "log", "GPX logs need the gpxpy package: pip install gpxpy (or paratrooper[gpx])"
+        ) from None
+    try:
+        gpx = gpxpy.parse(text)
+    except gpxpy.gpx.GPXException as exc:
+        raise ParameterError("log", f"{where} is not a readable GPX file: {str(exc).splitlines()[0]}") from None
+    points = [p for track in gpx.tracks for segment in track.segments for p in segment.points]
+    if not points:
+        raise ParameterError("log", f"{where} has no GPX track points")
+    rows: list[tuple[np.datetime64, float, float, float]] = []
+    numbers = []
+    for k, p in enumerate(points, 1):
+        if p.time is None or p.elevation is None:
+            dropped.add("without a time or an elevation", k, f"point {k}")
+            continue
+        values = {"lat": p.latitude, "lon": p.longitude, "altitude": p.elevation}
+        bad = [key for key, v in values.items() if not PHYSICAL_LIMITS[key][0] <= v <= PHYSICAL_LIMITS[key][1]]
+        if bad:
+            dropped.add("with a value no logger can record", k, f"point {k}: {bad[0]} {values[bad[0]]:g}")
+            continue
+        offset = p.time.utcoffset()
+        stamp = (p.time if offset is None else p.time - offset).replace(tzinfo=None)  # UTC, naive
+        rows.append((np.datetime64(stamp, "ms"), p.latitude, p.longitude, p.elevation))
+        numbers.append(k)
+    if len(rows) < MIN_READABLE and dropped.rows:
+        raise ParameterError(
+            "log",
+            f"{where}: only {len(rows)} of {len(points)} track points can be read, too few for a log "
+            f"(at least {MIN_READABLE}); {dropped.rows} dropped: {dropped.summary()}",
+        )
+    utc = np.array([r[0] for r in rows], dtype="datetime64[ms]")
+    data: dict[str, Any] = dict.fromkeys(_ALIASES)
+    data.update(
+        numbers=numbers,
+        utc=utc,
+        seconds=(utc - utc[0]).astype("timedelta64[ms]").astype(float) / 1000.0,
+        lat=np.array([r[1] for r in rows]),
+        lon=np.array([r[2] for r in rows]),
+        altitude=np.array([r[3] for r in rows]),
+    )
+    return data, len(points)
 
 
 def _dropped_notes(dropped: _Dropped) -> list[TrackNote]:
@@ -579,9 +638,11 @@ def _columns(
             )
         ok &= ~outside
         values[key] = column
-    velocities = [values[k] for k in ("vel_north", "vel_east", "vel_down") if values.get(k) is not None]
+    velocities = [v for k in ("vel_north", "vel_east", "vel_down") if (v := values.get(k)) is not None]
     if velocities:
-        squares = sum(np.where(ok, v, 0.0) ** 2 for v in velocities)  # type: ignore[operator]
+        squares = np.zeros(n)
+        for v in velocities:
+            squares += np.where(ok, v, 0.0) ** 2
         fast = ok & (squares > MAX_SPEED**2)
         for i in np.flatnonzero(fast):
             dropped.add(
@@ -606,8 +667,8 @@ def _columns(
         "seconds": seconds[keep],
         "utc": None if utc is None else utc[keep],
     }
-    for key, column in values.items():
-        data[key] = None if column is None else column[keep]
+    for key, values_of in values.items():
+        data[key] = None if values_of is None else values_of[keep]
     return data
 
 
@@ -1018,3 +1079,73 @@ def format_flysight(
 def write_flysight(path: str | Path, text: str) -> None:
     """Write a log's text (from :func:`format_flysight`) atomically: no partial file on failure."""
     write_output(path, lambda f: f.write(text), option="log")
+
+
+# -- on the map --------------------------------------------------------------------------------------------
+
+#: Most vertices of one log's ground track on a map (a 2-hour 5-Hz log has 36,000 fixes).
+MAP_POINTS = 4000
+
+
+def track_features(track: Track, jumps: Any = (), name: str | None = None) -> list[Any]:
+    """A log on the map: its ground track, and the exit, deploy and landing of each of its `jumps`.
+
+    Parameters
+    ----------
+    track : Track
+        The log; one without positions gives no features.
+    jumps : sequence of JumpPhases
+        Its jumps (:func:`paratrooper.analysis.phases.find_jumps`).
+    name : str, optional
+        The log's label (default: its file name).
+
+    Returns
+    -------
+    list of :class:`paratrooper.io.geo.MapFeature`
+        The ground track (every fix, or every k-th to keep at most
+        :data:`MAP_POINTS`), then a point per phase boundary with its time,
+        altitude, height, kind and status (a boundary in a recording gap is
+        drawn where the straight line between the gap's fixes is at its
+        estimated time, and says so).
+    """
+    from paratrooper.io.geo import feature
+
+    if not track.has_horizontal or track.size == 0:
+        return []
+    label = Path(track.source).name if name is None else name
+    step = max(1, -(-track.size // MAP_POINTS))
+    out = [
+        feature(
+            "ground_track",
+            "LineString",
+            track.latitude[::step],
+            track.longitude[::step],
+            label,
+            log=track.source,
+            fixes=track.size,
+        )
+    ]
+    for number, jump in enumerate(jumps, 1):
+        where = f"{label}, jump {number}" if len(jumps) > 1 else label
+        moments = [("exit", jump.exit), ("deploy", jump.deploy)]
+        if jump.landing is not None:
+            moments.append(("landing", jump.landing))
+        for kind, moment in moments:
+            lat = float(np.interp(moment.t, track.t, track.latitude))
+            lon = float(np.interp(moment.t, track.t, track.longitude))
+            out.append(
+                feature(
+                    kind,
+                    "Point",
+                    [lat],
+                    [lon],
+                    f"{kind}: {where}",
+                    t=moment.t,
+                    time=moment.time,
+                    altitude=moment.altitude,
+                    height=moment.height,
+                    status=moment.status,
+                    jump_kind=jump.kind,
+                )
+            )
+    return out
