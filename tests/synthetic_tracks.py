@@ -543,3 +543,18 @@ def skydive(body="belly", freefall=50.0, exit_altitude=4000.0, speed=40.0, climb
         open_canopy(),
         land(),
     ]
+
+
+def skyderby_text(log: KindLog, seed: int = 0, noise: Noise = Noise(0.5, 1.0, 0.1)) -> str:
+    """The truth of `log` as Skyderby's CSV export: time, hMSL and the speeds in km/h (horizontal without direction)."""
+    rng = np.random.default_rng(seed)
+    t = log.truth["t"]
+    n = t.size
+    utc = START + np.round((t - t[0]) * 1000).astype("timedelta64[ms]")
+    stamps = np.datetime_as_string(utc, unit="ms")
+    altitude = log.truth["altitude"] + rng.normal(0.0, noise.altitude, n)
+    horizontal = np.hypot(log.truth["vel_north"], log.truth["vel_east"]) + rng.normal(0.0, noise.velocity, n)
+    down = log.truth["vel_down"] + rng.normal(0.0, noise.velocity, n)
+    lines = ["time,hMSL,h_speed,v_speed"]
+    lines += [f"{stamps[i]}Z,{altitude[i]:.2f},{abs(horizontal[i]) * 3.6:.2f},{down[i] * 3.6:.2f}" for i in range(n)]
+    return "\n".join(lines) + "\n"

@@ -345,3 +345,65 @@ def test_a_log_with_too_little_left_is_refused_saying_how_much_was_read_and_why(
     assert "8 rows with a time that cannot be read" in message
     assert "1 row with the wrong number of cells" in message
     assert "\n" not in message
+
+
+# -- GPX and Skyderby's CSV ----------------------------------------------------------------------------
+
+
+def gpx_text(f, drop_time=(), offset_hours=0):
+    """A GPX file of the fixes `f`, written with gpxpy; the points in `drop_time` have no time."""
+    import datetime
+
+    import gpxpy.gpx
+
+    gpx = gpxpy.gpx.GPX()
+    track = gpxpy.gpx.GPXTrack()
+    segment = gpxpy.gpx.GPXTrackSegment()
+    gpx.tracks.append(track)
+    track.segments.append(segment)
+    zone = datetime.timezone(datetime.timedelta(hours=offset_hours))
+    for i, stamp in enumerate(f["utc"].astype("datetime64[ms]").astype(datetime.datetime)):
+        when = None if i in drop_time else (stamp + datetime.timedelta(hours=offset_hours)).replace(tzinfo=zone)
+        segment.points.append(
+            gpxpy.gpx.GPXTrackPoint(float(f["latitude"][i]), float(f["longitude"][i]), float(f["altitude"][i]), when)
+        )
+    return gpx.to_xml()
+
+
+@pytest.mark.parametrize("offset_hours", [0, 2])
+def test_gpx_track_is_read_with_velocities_from_positions(tmp_path, offset_hours):
+    f = fixes()
+    track = read_track(write(tmp_path, gpx_text(f, offset_hours=offset_hours), "log.gpx"))
+    assert track.format == "gpx"
+    assert track.size == 50
+    assert track.utc_at(0.0) == "2022-06-23T15:16:47.000Z"
+    # the motion is uniform: centred (and one-sided) differences give its velocity exactly, to the
+    # positions' rounding (GPX keeps the coordinates as written, 1e-7 degrees and better)
+    assert_allclose(track.vel_down, 20.0, atol=1e-3)
+    assert_allclose(track.vel_north, 10.0, atol=0.02)
+    assert_allclose(track.vel_east, 5.0, atol=0.02)
+    assert sorted(n.kind for n in track.notes) == ["derived", "derived"]
+
+
+def test_gpx_points_without_a_time_are_dropped_and_counted(tmp_path):
+    track = read_track(write(tmp_path, gpx_text(fixes(), drop_time=(5, 6)), "log.gpx"))
+    assert track.size == 48
+    assert [n.rows for n in track.notes if n.kind == "malformed"] == [2]
+
+
+def test_gpx_without_points_is_refused(tmp_path):
+    text = '<?xml version="1.0"?>\n<gpx version="1.1" creator="x" xmlns="http://www.topografix.com/GPX/1/1"></gpx>\n'
+    with pytest.raises(ParameterError, match="has no GPX track points") as info:
+        read_track(write(tmp_path, text, "log.gpx"))
+    assert info.value.parameter == "log"
+
+
+def test_skyderby_csv_speeds_are_in_km_per_h(tmp_path):
+    """Skyderby's export: time, hMSL and the horizontal and vertical (down) speeds in km/h, no direction."""
+    rows = [f"2015-08-26T07:41:{32 + i}.00Z,{3000 - 20 * i:.2f},{144.0:.2f},{72.0:.2f}" for i in range(12)]
+    track = strict_read(write(tmp_path, "time,hMSL,h_speed,v_speed\n" + "\n".join(rows) + "\n"))
+    assert track.format == "skyderby"
+    assert_allclose(track.vel_down, 20.0)
+    assert_allclose(track.horizontal_speed, 40.0)
+    assert_allclose(track.speed, np.hypot(40.0, 20.0))
+    assert not track.has_horizontal

@@ -187,3 +187,126 @@ def test_fit_that_does_not_converge(tmp_path, capsys):
     )
     assert not (tmp_path / "f.json").exists()
     assert not (tmp_path / "fig").exists()
+
+
+# -- several logs, kinds, gaps and bad rows on the command line -----------------------------------------
+
+
+def with_rows_cut(source: Path, target: Path, t0: float, t1: float) -> Path:
+    """`source` (FlySight 2) without its $GNSS lines from t0 to t1 seconds after its first line: a recording gap."""
+    import numpy as np
+
+    lines = source.read_text(encoding="utf-8").splitlines()
+    stamps = [line.split(",")[1] for line in lines if line.startswith("$GNSS,")]
+    start = np.datetime64(stamps[0].rstrip("Z"))
+    kept = []
+    for line in lines:
+        if line.startswith("$GNSS,"):
+            t = (np.datetime64(line.split(",")[1].rstrip("Z")) - start) / np.timedelta64(1, "s")
+            if t0 < t < t1:
+                continue
+        kept.append(line)
+    target.write_text("\n".join(kept) + "\n", encoding="utf-8")
+    return target
+
+
+def test_an_8_s_gap_at_the_exit_is_reported_in_the_gap_not_at_a_hook_turn(tmp_path, capsys):
+    """The wingsuit excerpt's exit is at t = 17.6 s (3457 m): 8 s cut from 16.6 s on leave the exit in the gap."""
+    path = with_rows_cut(WINGSUIT, tmp_path / "TRACK.CSV", 16.6, 24.6)
+    status, out, err = run(capsys, "track", path, "--json", tmp_path / "p.json")
+    assert status == 0, err
+    data = json.loads((tmp_path / "p.json").read_text())
+    exit_ = data["exit"]
+    assert exit_["status"] == "in_gap"
+    assert exit_["earliest"] == pytest.approx(16.6, abs=0.2)
+    assert exit_["latest"] == pytest.approx(24.6, abs=0.2)
+    assert exit_["earliest"] <= exit_["t"] <= exit_["latest"]
+    # the aircraft's altitude, not that of the fall after the gap, and the deploy as without the gap
+    assert exit_["altitude"] == pytest.approx(3456.9, abs=5.0)
+    assert data["deploy"]["t"] == pytest.approx(141.0, abs=0.5)
+    assert "in a recording gap" in out
+
+
+def test_flysight2_rows_with_negative_milliseconds_do_not_refuse_the_log(tmp_path, capsys):
+    lines = WINGSUIT.read_text(encoding="utf-8").splitlines()
+    rows = [i for i, line in enumerate(lines) if line.startswith("$GNSS,")]
+    for i in (rows[200], rows[900]):
+        cells = lines[i].split(",")
+        cells[1] = cells[1][:20] + "-001Z"
+        lines[i] = ",".join(cells)
+    path = tmp_path / "TRACK.CSV"
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    status, out, err = run(capsys, "track", path, "--json", tmp_path / "p.json")
+    assert status == 0, err
+    notes = json.loads((tmp_path / "p.json").read_text())["log"]["notes"]
+    assert [n["rows"] for n in notes if n["kind"] == "malformed"] == [2]
+    assert "2 rows dropped with a time that cannot be read" in out
+
+
+def test_track_json_has_the_kind_and_its_evidence(tmp_path, capsys):
+    status, out, err = run(capsys, "track", WINGSUIT, "--json", tmp_path / "p.json")
+    assert status == 0, err
+    data = json.loads((tmp_path / "p.json").read_text())
+    assert data["kind"] == "wingsuit"
+    evidence = data["kind_evidence"]
+    assert evidence["exit_from"] == "aircraft"
+    assert evidence["glide_ratio"] > 1.5
+    assert set(evidence) >= {"vertical_speed", "horizontal_speed", "vertical_speed_sea_level", "fractions"}
+    assert [j["kind"] for j in data["jumps"]] == ["wingsuit"]
+    assert "kind      wingsuit:" in out
+
+
+def test_track_of_several_logs_one_summary_and_one_map(tmp_path, capsys):
+    outputs = ["--json", tmp_path / "all.json", "--geojson", tmp_path / "all.geojson", "--kml", tmp_path / "all.kml"]
+    outputs += ["--map", tmp_path / "all.html"]
+    status, out, err = run(capsys, "track", WINGSUIT, BASE, WARMUP, *outputs)
+    assert status == 0, err
+    assert "no jump in" in err
+    data = json.loads((tmp_path / "all.json").read_text())
+    assert [row["kind"] if row["jump"] else None for row in data["summary"]] == ["wingsuit", "base", None]
+    assert len(data["logs"]) == 3
+    assert data["logs"][2]["no_jump"].startswith("no jump found")
+    features = json.loads((tmp_path / "all.geojson").read_text())["features"]
+    kinds = [f["properties"]["kind"] for f in features]
+    # a ground track for each log with positions, and each jump's exit, deploy and landing
+    assert kinds.count("ground_track") == 3
+    assert kinds.count("exit") == 2
+    assert kinds.count("landing") == 2
+    assert (tmp_path / "all.kml").read_text().startswith("<?xml")
+    page = (tmp_path / "all.html").read_text()
+    assert "skyderby-loen-jump.CSV" in page
+    # offline: Leaflet inlined, no script loaded from elsewhere
+    assert "<script src=" not in page
+    lines = out.splitlines()
+    table = lines.index(next(line for line in lines if line.startswith("log ") and "jump" in line))
+    assert "skyderby-warmup-excerpt.CSV" in lines[table + 3]
+
+
+def test_track_of_several_logs_none_with_a_jump(tmp_path, capsys):
+    status, out, err = run(capsys, "track", WARMUP, WARMUP, "--json", tmp_path / "p.json")
+    assert status == 1
+    assert not (tmp_path / "p.json").exists()
+
+
+@pytest.mark.parametrize(
+    ("extra", "parameter"),
+    [
+        (["--figures", "FIG"], "--figures"),
+        (["--map", "map.txt"], "--map"),
+    ],
+)
+def test_track_of_several_logs_bad_outputs(tmp_path, capsys, extra, parameter):
+    extra = [str(tmp_path / e) if e in ("FIG", "map.txt") else e for e in extra]
+    status, out, err = run(capsys, "track", WINGSUIT, BASE, *extra, "--json", tmp_path / "p.json")
+    assert status == 2
+    assert one_line(err).startswith(f"paratrooper: error: {parameter}: ")
+    assert not (tmp_path / "p.json").exists()
+    assert not (tmp_path / "FIG").exists()
+
+
+def test_track_map_of_logs_without_positions(tmp_path, capsys):
+    path = tmp_path / "alt.csv"
+    path.write_text("time,altitude\n" + "".join(f"{i},{1000 - i}\n" for i in range(20)))
+    status, out, err = run(capsys, "track", path, "--geojson", tmp_path / "m.geojson")
+    assert status in (1, 2)
+    assert not (tmp_path / "m.geojson").exists()

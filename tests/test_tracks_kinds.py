@@ -146,7 +146,11 @@ CASES = {
 }
 
 
-@pytest.mark.parametrize("case", list(CASES))
+#: The cases run by default (about a second of CPU each); the others are marked slow.
+DEFAULT = {"belly", "wingsuit", "wingsuit BASE", "hop and pop", "helicopter hovering", "fast aircraft, wingsuit"}
+
+
+@pytest.mark.parametrize("case", [c if c in DEFAULT else pytest.param(c, marks=pytest.mark.slow) for c in CASES])
 def test_phases_and_kind(tmp_path, case):
     legs, kind = CASES[case]
     log = kind_log(
@@ -174,12 +178,14 @@ def test_the_kind_evidence_of_a_wingsuit_flight(tmp_path):
     assert e.fractions["wingsuit"] == pytest.approx(1.0)
 
 
+@pytest.mark.slow
 def test_freefall_speeds_at_sea_level_equivalent(tmp_path):
     """The belly body's terminal speed at sea level is √(2g/(ρ₀·C_D·S/m)) = 47.8 m/s, whatever the altitude."""
     e = find_phases(read(tmp_path, kind_log(CASES["belly"][0]))).kind_evidence
     assert e.vertical_speed_sea_level == pytest.approx(np.sqrt(2 * 9.80665 / (1.225 * 0.0070)), rel=0.02)
 
 
+@pytest.mark.slow
 def test_helicopter_and_balloon_exits_are_not_base(tmp_path):
     for case in ("helicopter hovering", "balloon"):
         folder = tmp_path / case.replace(" ", "_")
@@ -212,6 +218,7 @@ def test_wingsuit_log_begun_in_flight(tmp_path):
     assert p.deploy.t == pytest.approx(log.deploys[0], abs=DEPLOY)
 
 
+@pytest.mark.slow
 def test_log_ended_before_the_landing(tmp_path):
     legs = skydive("belly")
     whole = kind_log(legs)
@@ -239,7 +246,13 @@ def test_two_jumps_in_one_log(tmp_path):
 
 @pytest.mark.parametrize(
     ("body", "before", "after"),
-    [("belly", 1.0, 1.1), ("belly", 2.0, 8.0), ("belly", 3.0, 20.0), ("freefly", 1.0, 5.0), ("wingsuit", 2.0, 8.0)],
+    [
+        pytest.param("belly", 1.0, 1.1, marks=pytest.mark.slow),
+        ("belly", 2.0, 8.0),
+        pytest.param("belly", 3.0, 20.0, marks=pytest.mark.slow),
+        pytest.param("freefly", 1.0, 5.0, marks=pytest.mark.slow),
+        pytest.param("wingsuit", 2.0, 8.0, marks=pytest.mark.slow),
+    ],
 )
 def test_exit_in_a_recording_gap(tmp_path, body, before, after):
     """The exit is reported in the gap, between its fixes, never at its end; the jump is not lost."""
@@ -261,6 +274,7 @@ def test_exit_in_a_recording_gap(tmp_path, body, before, after):
     assert p.deploy.t == pytest.approx(log.deploys[0], abs=DEPLOY)
 
 
+@pytest.mark.slow
 def test_exit_in_a_long_gap_of_the_aircraft(tmp_path):
     """A gap of 110 s in the climb and the exit: the fall after it places the exit, within the gap."""
     legs = skydive("belly")
@@ -272,7 +286,7 @@ def test_exit_in_a_long_gap_of_the_aircraft(tmp_path):
     assert p.kind_evidence.exit_from == "unknown"
 
 
-@pytest.mark.parametrize(("before", "after"), [(1.0, 3.0), (3.0, 8.0)])
+@pytest.mark.parametrize(("before", "after"), [(1.0, 3.0), pytest.param(3.0, 8.0, marks=pytest.mark.slow)])
 def test_deploy_in_a_recording_gap(tmp_path, before, after):
     legs = skydive("belly")
     d = kind_log(legs).deploys[0]
@@ -295,3 +309,28 @@ def test_landing_in_a_recording_gap(tmp_path):
     assert p.landing.earliest <= p.landing.t <= p.landing.latest
     assert p.landing.t == pytest.approx(land_t, abs=LANDING)
     assert p.landing.height == pytest.approx(0.0, abs=1e-9)
+
+
+def test_phases_of_a_skyderby_export(tmp_path):
+    """Skyderby's CSV has no positions and no direction of the horizontal speed: the phases come from the speeds."""
+    from tests.synthetic_tracks import skyderby_text
+
+    log = kind_log(CASES["wingsuit"][0])
+    path = tmp_path / "skyderby.csv"
+    path.write_text(skyderby_text(log), encoding="utf-8")
+    track = read_track(path)
+    assert track.format == "skyderby"
+    p = find_phases(track)
+    assert p.exit.t == pytest.approx(log.exits[0], abs=EXIT)
+    assert p.deploy.t == pytest.approx(log.deploys[0], abs=DEPLOY)
+    assert p.landing.t == pytest.approx(log.landings[0], abs=LANDING)
+    assert p.kind == "wingsuit"
+
+
+def test_standard_density_of_the_kinds_is_the_isa():
+    """The layers' laws the kinds use give the ICAO density that ``ambiance`` tabulates (1e-6 relative)."""
+    from paratrooper.analysis.phases import standard_density
+    from paratrooper.physics.atmosphere import isa_density
+
+    h = np.array([-400.0, 0.0, 1000.0, 3000.0, 10_999.0, 11_001.0, 15_000.0, 30_000.0, 60_000.0])
+    np.testing.assert_allclose(standard_density(h), isa_density(h), rtol=1e-6)

@@ -1063,8 +1063,6 @@ def classify(track: Track, phases: JumpPhases, start: int = 0) -> tuple[str, Kin
     Ground speeds are used, so the wind is in the glide ratio: the bounds
     leave room for it (see the constants).
     """
-    from paratrooper.physics.atmosphere import isa_density
-
     t, vd = track.t, track.vel_down
     horizontal = track.horizontal_speed
     exit_t = phases.exit.t
@@ -1075,7 +1073,7 @@ def classify(track: Track, phases: JumpPhases, start: int = 0) -> tuple[str, Kin
     medians: dict[str, float | None] = dict.fromkeys(("vd", "vh", "sea", "glide"), None)
     if stable.any():
         v = vd[stable]
-        sea = v * np.sqrt(np.asarray(isa_density(np.clip(track.altitude[stable], -500.0, 80_000.0))) / RHO0)
+        sea = v * np.sqrt(standard_density(track.altitude[stable]) / RHO0)
         medians["vd"], medians["sea"] = float(np.median(v)), float(np.median(sea))
         modes = np.where(sea >= FREEFLY_SPEED, "freefly", "belly").astype(object)
         if horizontal is not None:
@@ -1145,3 +1143,23 @@ def exit_platform(track: Track, exit_: Moment, start: int = 0) -> tuple[str, flo
     earlier = (t >= edge - AT_REST_TIME - AT_REST_LOOKBACK) & (t < edge - AT_REST_TIME) & (index >= start)
     climbed = earlier.any() and np.max(np.abs(running_mean(t, vd, 2.5)[earlier])) >= 1.5
     return ("hovering" if climbed else "ground"), speed_before
+
+
+def standard_density(altitude: np.ndarray) -> np.ndarray:
+    """ICAO standard-atmosphere density [kg/m³] at geometric altitudes [m], from its layers' laws.
+
+    :meth:`paratrooper.physics.atmosphere.IsaLayer.density_at` on each fix's
+    layer: the same values as ``isa_density`` without loading ``ambiance``
+    (and scipy with it), which would cost a ``track`` more than its work.
+    """
+    from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LAYERS, ISA_LOW, geopotential_height
+
+    height = np.asarray(geopotential_height(np.clip(np.asarray(altitude, dtype=float), ISA_LOW, ISA_HIGH)))
+    density = np.empty_like(height)
+    lower = -np.inf
+    for k, layer in enumerate(ISA_LAYERS):
+        upper = np.inf if k == len(ISA_LAYERS) - 1 else layer.top
+        inside = (height > lower) & (height <= upper)
+        density[inside] = layer.density_at(height[inside])
+        lower = layer.top
+    return density
