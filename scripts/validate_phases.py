@@ -10,8 +10,14 @@ labels are those of that repository's ``test/models/track/segments_test.rb``
 (or as a UTC time), each with the tolerance that test allows, and the landing
 where it gives one.
 
-Usage: ``python scripts/validate_phases.py FOLDER [--json FILE]`` with FOLDER
-the ``scanner`` folder of a checkout of that commit.
+With ``--gaps TRACKS``, it also cuts recording gaps of 2 to 22 s at the exit
+of real logs (the shared collection's J3 and 24-08-10_07-42-27, and the
+excerpts in tests/data) and prints where the exit is then reported, against
+the exit found in the whole log.
+
+Usage: ``python scripts/validate_phases.py FOLDER [--gaps TRACKS] [--json FILE]``
+with FOLDER the ``scanner`` folder of a checkout of that commit and TRACKS the
+shared folder of logs.
 """
 
 from __future__ import annotations
@@ -92,9 +98,70 @@ def label_seconds(value: float | str, path: Path) -> float:
     return float(value)
 
 
+#: Logs whose exit is cut out, with the gap's start and end relative to the exit found in the whole log [s].
+GAP_LOGS = (
+    "flysight1/J3.CSV",
+    "flysight2/24-08-10_07-42-27/TRACK.CSV",
+    "tests/data/skyderby-loen-jump.CSV",
+    "tests/data/skyderby-fs2-excerpt.CSV",
+)
+GAP_CUTS = ((-1.0, 1.0), (-2.0, 3.0), (-1.0, 5.0), (-1.0, 8.0), (-2.0, 10.0), (-2.0, 20.0))
+
+
+def cut(source: Path, target: Path, t0: float, t1: float) -> Path:
+    """`source` without the fixes from t0 to t1 seconds after its first valid fix."""
+    start = read_track(source, sensor=False).utc[0]
+    kept = []
+    for line in source.read_text(encoding="utf-8").splitlines():
+        cells = line.split(",")
+        stamp = cells[1] if line.startswith("$GNSS,") else cells[0]
+        if stamp[:2] == "20":
+            t = float((np.datetime64(stamp.strip().rstrip("Z"), "ms") - start) / np.timedelta64(1, "ms")) / 1000.0
+            if t0 < t < t1:
+                continue
+        kept.append(line)
+    target.write_text("\n".join(kept) + "\n", encoding="utf-8")
+    return target
+
+
+def gaps(folder: Path) -> list[dict]:
+    """The exit of each of GAP_LOGS with each of GAP_CUTS cut out, against the whole log's."""
+    import tempfile
+
+    from paratrooper.analysis.phases import find_phases
+
+    root = Path(__file__).resolve().parent.parent
+    rows = []
+    print("\n| log | gap around the exit [s] | exit status | exit: found minus whole log's [s] | altitude [m] |")
+    print("|---|---|---|---|---|")
+    with tempfile.TemporaryDirectory() as tmp:
+        for name in GAP_LOGS:
+            source = root / name if name.startswith("tests/") else folder / name
+            whole = find_phases(read_track(source, sensor=False))
+            for k, (a, b) in enumerate(GAP_CUTS):
+                target = Path(tmp) / f"{k}" / "TRACK.CSV"
+                target.parent.mkdir(exist_ok=True)
+                p = find_phases(read_track(cut(source, target, whole.exit.t + a, whole.exit.t + b), sensor=False))
+                row = {
+                    "log": name,
+                    "gap": [a, b],
+                    "status": p.exit.status,
+                    "error": p.exit.t - whole.exit.t,
+                    "altitude_error": p.exit.altitude - whole.exit.altitude,
+                    "deploy_error": p.deploy.t - whole.deploy.t,
+                }
+                rows.append(row)
+                print(
+                    f"| {name} | {a:+.0f} to {b:+.0f} | {row['status'].replace('_', ' ')} | {row['error']:+.2f} "
+                    f"| {row['altitude_error']:+.0f} |"
+                )
+    return rows
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("folder", type=Path, help="the scanner folder of skyderby/skyderby at commit 4cdb530d")
+    parser.add_argument("--gaps", type=Path, metavar="TRACKS", help="also cut gaps at the exits of these logs")
     parser.add_argument("--json", type=Path, help="write the numbers here")
     args = parser.parse_args()
     rows = []
@@ -133,8 +200,9 @@ def main() -> None:
             f"{row['canopy']:.1f} ({row['deploy']:.1f}) | {landing} | {'yes' if ok else 'no'} |"
         )
     print(f"\n{hits} of {len(LABELS) + len(NO_JUMP)} logs within the labels' tolerances")
+    cuts = gaps(args.gaps) if args.gaps is not None else []
     if args.json is not None:
-        args.json.write_text(json_text(rows) + "\n", encoding="utf-8")
+        args.json.write_text(json_text({"labelled": rows, "gaps": cuts}) + "\n", encoding="utf-8")
 
 
 if __name__ == "__main__":

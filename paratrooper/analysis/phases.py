@@ -651,7 +651,7 @@ def _find_exit(track: Track, s: _Signals, start: int) -> _Boundary:
         if i == 0 and vd[0] >= EXIT_MIN_DOWN:
             return _Boundary(0, float(t[0]), "before_log", None, float(t[0]))
         return _Boundary(max(i, int(np.searchsorted(t, when))), when)
-    back = _exit_before_opening(s, start)
+    back = _exit_before_opening(track, s, start)
     if back is not None:
         return back
     peak = float(np.max(vd[start:]))
@@ -708,7 +708,7 @@ def _begins_gliding(s: _Signals) -> bool:
 LEVEL_TIME = 10.0
 
 
-def _exit_before_opening(s: _Signals, start: int) -> _Boundary | None:
+def _exit_before_opening(track: Track, s: _Signals, start: int) -> _Boundary | None:
     """When no test found an exit, the exit found back from the canopy opening, or None.
 
     A glider that starts flying as it leaves (a wingsuit off a cliff, or out of
@@ -740,24 +740,31 @@ def _exit_before_opening(s: _Signals, start: int) -> _Boundary | None:
         return None
     if np.max(vd[run_end:canopy]) < vd[run_end] + EXIT_RISE:
         return None
+    if s.gap_after[run_end]:
+        # the rest ends at a recording gap: the fall began in it
+        return _exit_in_gap(track, s, run_end)
     return _Boundary(run_end, _exit_time(t, vd, run_end))
 
 
 def _fall_fits_gap(track: Track, a: int) -> bool:
     """Whether the altitude lost across the gap after fix `a` is one a fall can lose.
 
-    A body that leaves an aircraft and falls freely only speeds up towards its
-    terminal speed: across the gap it descends no faster on average than the
-    faster of the vertical speeds at the gap's two ends, give or take the two
-    fixes' vertical accuracy (10 m each where the log does not say). A log
-    that claims more (a cold start's fixes 3 km off) holds no exit there.
+    A body that leaves an aircraft and falls freely speeds up towards its
+    terminal speed (a wingsuit may dive faster for a while, then pull out):
+    across the gap it descends no faster on average than the fastest
+    vertical speed at the gap's ends and over the 10 s after it, give or take
+    the two fixes' vertical accuracy (10 m each where the log does not say).
+    A log that claims more (a cold start's fixes 3 km off) holds no exit there.
     """
+    t = track.t
     b = a + 1
-    span = float(track.t[b] - track.t[a])
+    span = float(t[b] - t[a])
     accuracy = track.v_acc[[a, b]]
     slack = float(np.sum(np.where(np.isfinite(accuracy), accuracy, 10.0)))
     lost = float(track.altitude[a] - track.altitude[b])
-    return lost <= max(float(track.vel_down[a]), float(track.vel_down[b])) * span + slack
+    after = (t >= t[b]) & (t <= t[b] + 10.0)
+    fastest = max(float(track.vel_down[a]), float(np.max(track.vel_down[after])))
+    return lost <= fastest * span + slack
 
 
 def _holds(t: np.ndarray, vd: np.ndarray, k: int, level: float) -> bool:
