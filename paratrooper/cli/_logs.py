@@ -50,7 +50,7 @@ def add_figure_options(group: Any, what: str) -> None:
     )
 
 
-def log_inputs(args: argparse.Namespace) -> dict[str, Path]:
+def log_inputs(args: argparse.Namespace) -> dict[str, Path | None]:
     """The logs given, by the name an error gives them (no output may be one of them)."""
     logs = args.log if isinstance(args.log, list) else [args.log]
     return {("LOG" if i == 0 else f"LOG {i + 1}"): path for i, path in enumerate(logs)}

@@ -128,7 +128,7 @@ def phases_dict(track, phases, jumps=None) -> dict[str, Any]:
 
 def summary_rows(found: list[tuple[Any, Any, str | None]]) -> list[dict[str, Any]]:
     """One row per jump (or per log without one): what the summary table prints and the JSON holds."""
-    rows = []
+    rows: list[dict[str, Any]] = []
     for track, jumps, reason in found:
         if not jumps:
             rows.append({"log": str(track.source), "jump": None, "no_jump": reason})
