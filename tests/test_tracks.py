@@ -407,3 +407,19 @@ def test_skyderby_csv_speeds_are_in_km_per_h(tmp_path):
     assert_allclose(track.horizontal_speed, 40.0)
     assert_allclose(track.speed, np.hypot(40.0, 20.0))
     assert not track.has_horizontal
+
+
+def test_sensor_pressure_altitude_is_the_icao_one(tmp_path):
+    """Against the standard formula h = 44330.77·(1 − (p/101325)^0.1902632) [m] (ICAO troposphere, geopotential)."""
+    f = fixes(10)
+    write_flysight(tmp_path / "TRACK.CSV", format_flysight(**f, version=2))
+    utc = f["utc"].astype("datetime64[ms]").astype(np.int64) / 1000.0
+    gps = utc[0] - GPS_EPOCH
+    week = math.floor(gps / SECONDS_PER_WEEK)
+    pressures = np.array([101325.0, 89874.6, 70108.5, 61640.2, 47181.0])
+    lines = ["$FLYS,1", "$DATA", f"$TIME,{utc[0]:.3f},{gps - week * SECONDS_PER_WEEK:.3f},{week}"]
+    lines += [f"$BARO,{utc[0] + i:.3f},{p:.1f},20" for i, p in enumerate(pressures)]
+    write(tmp_path, "\n".join(lines) + "\n", "SENSOR.CSV")
+    sensor = read_track(tmp_path / "TRACK.CSV").sensor
+    expected = 44330.77 * (1.0 - (pressures / 101325.0) ** 0.1902632)
+    assert_allclose(sensor.pressure_altitude, expected, atol=0.5)

@@ -222,6 +222,9 @@ class Opening:
         force) between deploy and canopy flight [g].
     t_peak_imu : float or None
         When the IMU saw it [s].
+    pressure_altitude : float or None
+        ICAO pressure altitude at the deploy from the logger's barometer [m]
+        (FlySight 2's SENSOR.CSV), beside the GPS altitude of the deploy.
     """
 
     t_start: float
@@ -231,6 +234,7 @@ class Opening:
     peak_drag_g: float
     peak_drag_g_imu: float | None
     t_peak_imu: float | None
+    pressure_altitude: float | None = None
 
 
 @dataclass(frozen=True)
@@ -548,6 +552,7 @@ def _jump(track: Track, s: _Signals, start: int) -> tuple[JumpPhases, int | None
         peak_drag_g=float(np.max(s.force[i_deploy : i_end + 1])),
         peak_drag_g_imu=imu_peak,
         t_peak_imu=imu_t,
+        pressure_altitude=_pressure_altitude(track, deploy.t),
     )
 
     def moment(b: _Boundary) -> Moment:
@@ -1035,6 +1040,17 @@ def _ground(
         window = (t >= t[first]) & (t <= t[first] + STOP_HOLD)
         return float(np.median(track.altitude[window])), "take-off"
     return None, None
+
+
+def _pressure_altitude(track: Track, t: float) -> float | None:
+    """The barometer's pressure altitude at time `t` [m], when the log has a barometer sample within a second."""
+    sensor = track.sensor
+    if sensor is None or sensor.baro_t.size == 0:
+        return None
+    k = int(np.argmin(np.abs(sensor.baro_t - t)))
+    if abs(sensor.baro_t[k] - t) > 1.0:
+        return None
+    return float(np.interp(t, sensor.baro_t, sensor.pressure_altitude))
 
 
 def _imu_peak(track: Track, t0: float, t1: float) -> tuple[float | None, float | None]:

@@ -66,6 +66,8 @@ def phase_table(phases) -> list[str]:
         f"{o.peak_drag_g:.2f} g from the track"
         + (f", {o.peak_drag_g_imu:.2f} g from the IMU" if o.peak_drag_g_imu is not None else ""),
     ]
+    if o.pressure_altitude is not None:
+        lines.append(f"          the barometer's pressure altitude at the deploy: {o.pressure_altitude:.1f} m (ICAO)")
     if phases.landing is not None:
         lines.append(f"landing   {_where(phases.landing)}")
     else:

@@ -158,6 +158,26 @@ class SensorLog:
         """Magnitude of the measured specific force at each IMU sample [g]."""
         return np.linalg.norm(self.acceleration, axis=1) if self.acceleration.size else np.empty(0)
 
+    @property
+    def pressure_altitude(self) -> np.ndarray:
+        """ICAO pressure altitude of each barometer sample [m]: the geopotential height of its pressure.
+
+        Notes
+        -----
+        In the troposphere, ``H = (T₀/β)·((p/p₀)^(−βR/g₀) − 1)`` with the ICAO
+        base values (Doc 7488/3, eq. 12 inverted); above 11 km the isothermal
+        layer, ``H = H₁ − (R·T₁/g₀)·ln(p/p₁)``. It differs from the GPS
+        altitude by the day's departure from the standard atmosphere.
+        """
+        from paratrooper.physics.atmosphere import ISA_G0, ISA_LAYERS, ISA_R
+
+        p = np.asarray(self.pressure, dtype=float)
+        low, high = ISA_LAYERS[0], ISA_LAYERS[1]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            tropo = low.temperature / low.lapse * ((p / low.pressure) ** (-low.lapse * ISA_R / ISA_G0) - 1.0)
+            above = high.base - ISA_R * high.temperature / ISA_G0 * np.log(p / high.pressure)
+        return np.where(p >= high.pressure, tropo, above)
+
 
 @dataclass(frozen=True)
 class Track:
