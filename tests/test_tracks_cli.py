@@ -310,3 +310,24 @@ def test_track_map_of_logs_without_positions(tmp_path, capsys):
     status, out, err = run(capsys, "track", path, "--geojson", tmp_path / "m.geojson")
     assert status in (1, 2)
     assert not (tmp_path / "m.geojson").exists()
+
+
+def test_figures_shade_the_gap_an_exit_lies_in(tmp_path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from paratrooper.analysis.phases import find_phases
+    from paratrooper.io.tracks import read_track
+    from paratrooper.plotting.tracks import plot_track_altitude
+
+    from matplotlib.patches import Patch
+
+    track = read_track(with_rows_cut(WINGSUIT, tmp_path / "TRACK.CSV", 16.6, 24.6))
+    phases = find_phases(track)
+    drawn = plot_track_altitude(track, phases)
+    assert len(drawn["phases"]) == 5  # exit, deploy, canopy flight, landing, and the exit's gap
+    span = drawn["phases"][-1]
+    assert isinstance(span, Patch)
+    box = span.get_path().transformed(span.get_patch_transform()).get_extents()
+    assert box.x0 == pytest.approx(phases.exit.earliest)
+    assert box.x1 == pytest.approx(phases.exit.latest)

@@ -30,7 +30,7 @@ def _axes(ax: Axes | None) -> Axes:
 
 
 def _phase_lines(ax: Axes, phases: JumpPhases | None) -> list[Any]:
-    """Vertical lines at the exit, deploy, canopy flight and landing."""
+    """Vertical lines at the exit, deploy, canopy flight and landing, and the gaps those in a gap lie in."""
     if phases is None:
         return []
     marks = [
@@ -40,7 +40,12 @@ def _phase_lines(ax: Axes, phases: JumpPhases | None) -> list[Any]:
     ]
     if phases.landing is not None:
         marks.append((phases.landing.t, "landing", "black", "-."))
-    return [ax.axvline(t, color=c, linestyle=s, linewidth=1, label=label) for t, label, c, s in marks]
+    drawn = [ax.axvline(t, color=c, linestyle=s, linewidth=1, label=label) for t, label, c, s in marks]
+    # a boundary in a recording gap: the gap it lies in, shaded
+    for moment in (phases.exit, phases.deploy, phases.landing):
+        if moment is not None and moment.status == "in_gap":
+            drawn.append(ax.axvspan(moment.earliest, moment.latest, color="grey", alpha=0.25, linewidth=0))
+    return drawn
 
 
 def plot_track_altitude(track: Track, phases: JumpPhases | None = None, ax: Axes | None = None) -> dict[str, Any]:
