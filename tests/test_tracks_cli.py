@@ -313,14 +313,11 @@ def test_track_map_of_logs_without_positions(tmp_path, capsys):
 
 
 def test_figures_shade_the_gap_an_exit_lies_in(tmp_path):
-    import matplotlib
+    from matplotlib.patches import Patch
 
-    matplotlib.use("Agg")
     from paratrooper.analysis.phases import find_phases
     from paratrooper.io.tracks import read_track
     from paratrooper.plotting.tracks import plot_track_altitude
-
-    from matplotlib.patches import Patch
 
     track = read_track(with_rows_cut(WINGSUIT, tmp_path / "TRACK.CSV", 16.6, 24.6))
     phases = find_phases(track)
