@@ -40,10 +40,10 @@ def _phase_lines(ax: Axes, phases: JumpPhases | None) -> list[Any]:
     ]
     if phases.landing is not None:
         marks.append((phases.landing.t, "landing", "black", "-."))
-    drawn = [ax.axvline(t, color=c, linestyle=s, linewidth=1, label=label) for t, label, c, s in marks]
+    drawn: list[Any] = [ax.axvline(t, color=c, linestyle=s, linewidth=1, label=label) for t, label, c, s in marks]
     # a boundary in a recording gap: the gap it lies in, shaded
     for moment in (phases.exit, phases.deploy, phases.landing):
-        if moment is not None and moment.status == "in_gap":
+        if moment is not None and moment.earliest is not None and moment.latest is not None:
             drawn.append(ax.axvspan(moment.earliest, moment.latest, color="grey", alpha=0.25, linewidth=0))
     return drawn
 
