@@ -25,6 +25,17 @@ class ParameterError(ValueError):
         super().__init__(f"{parameter}: {message}")
 
 
+class WeatherError(ParameterError):
+    """A weather file cannot give the profile asked for.
+
+    The file is unreadable or corrupted, has no wind, or does not hold the
+    point, the time or the member asked for; or the optional extra
+    ``paratrooper[weather]`` that reads it is not installed. `parameter` is
+    ``"weather"`` (the file), ``"lat"``, ``"lon"``, ``"time"`` or
+    ``"member"``; the message names the file.
+    """
+
+
 class SolveError(RuntimeError):
     """The GEKKO solve failed; no result is returned.
 

@@ -30,6 +30,7 @@ __all__ = [
     "StandardAtmosphere",
     "declare_isa_density",
     "density_table",
+    "geometric_altitude",
     "geopotential_height",
     "isa_density",
     "isa_layer",
@@ -257,6 +258,16 @@ ISA_LAYERS: tuple[IsaLayer, ...] = _layers()
 def geopotential_height(altitude: Any) -> Any:
     """Geopotential height ``H = r₀·h/(r₀ + h)`` of geometric altitude `altitude` [m] (numbers or GEKKO)."""
     return ISA_EARTH_RADIUS * altitude / (ISA_EARTH_RADIUS + altitude)
+
+
+def geometric_altitude(height: Any) -> Any:
+    """Geometric altitude ``h = r₀·H/(r₀ − H)`` of geopotential height `height` [m], the inverse of :func:`geopotential_height`.
+
+    A weather file's geopotential ``Φ`` [m²/s²] is the geopotential height
+    ``H = Φ/g₀`` times ``g₀`` (:data:`ISA_G0`); ``r₀`` is :data:`ISA_EARTH_RADIUS`
+    (ICAO Doc 7488/3, eq. 8 solved for ``h``). At 5 km, ``h − H = 3.9 m``.
+    """
+    return ISA_EARTH_RADIUS * height / (ISA_EARTH_RADIUS - height)
 
 
 def isa_layer(altitude: float) -> IsaLayer:

@@ -1,0 +1,210 @@
+"""How a weather file's fields become the profile over a point: every interpolation rule, in one place.
+
+Notes
+-----
+A gridded file (NetCDF, GRIB) holds fields on pressure levels, on a grid
+of latitudes and longitudes, at a few times. The profile over the point
+``(φ, λ)`` at time ``t`` is made on the file's own pressure levels:
+
+1. **Horizontal**, bilinear in latitude and longitude between the four grid
+   points around the point (:func:`bracket`): with ``a = (φ − φ₀)/(φ₁ − φ₀)``
+   and ``b = (λ − λ₀)/(λ₁ − λ₀)``,
+   ``f = (1−a)(1−b)·f₀₀ + (1−a)·b·f₀₁ + a·(1−b)·f₁₀ + a·b·f₁₁``, on each
+   pressure level (a constant-pressure surface), for every field.
+2. **Time**, linear between the file's two nearest times ``t₀ ≤ t ≤ t₁``:
+   ``f = (1−w)·f(t₀) + w·f(t₁)`` with ``w = (t − t₀)/(t₁ − t₀)``; a time
+   outside the file's range is refused, never extrapolated.
+3. **Altitude**: the geopotential ``Φ`` [m²/s²] (ECMWF's ``z``) divided by
+   ``g₀ = 9.80665 m/s²`` is the geopotential height ``H`` (NOAA's ``gh`` is
+   ``H`` already), and the geometric altitude above sea level is
+   ``h = r₀·H/(r₀ − H)`` with the ICAO Earth radius ``r₀ = 6 356 766 m``
+   (:func:`paratrooper.physics.atmosphere.geometric_altitude`). ``Φ`` is
+   interpolated (steps 1 and 2) before it is converted.
+4. **Density** of each level, ``ρ = p/(R·T_v)`` with the gas constant of dry
+   air ``R = 287.052 87 J/(kg·K)``, where ``T_v = T·(1 + (1/ε − 1)·q)`` is the
+   virtual temperature of air of specific humidity ``q`` [kg/kg] and
+   ``ε = R/R_v = 0.621 97`` (:func:`density`); ``T_v = T`` when the file holds
+   no humidity.
+5. **Between levels** (:func:`between_levels`): wind and temperature are
+   linear in geometric altitude, the pressure is linear in its logarithm,
+   ``ln p = ln p₀ + (ln p₁ − ln p₀)·(h − h₀)/(h₁ − h₀)``, which is exact for
+   an isothermal layer and within 0.01 % of the hydrostatic pressure for a
+   1-km layer with a lapse of 6.5 K/km.
+
+The same rules hold for every format; a radiosonde sounding is one point
+at one time, so only steps 3 to 5 apply (its ``HGHT`` column is the
+geopotential height).
+
+References
+----------
+.. [1] ICAO (1993). *Manual of the ICAO Standard Atmosphere*, Doc 7488/3,
+   eqs. (8) and (10): geopotential height and the gas constant of air.
+.. [2] Wallace, J. M. & Hobbs, P. V. (2006). *Atmospheric Science: An
+   Introductory Survey*, 2nd ed., Academic Press, §3.1.1 (virtual
+   temperature, ε = 0.622).
+.. [3] ECMWF (2023). *ERA5: data documentation*, "Geopotential" and
+   "Pressure levels": ``z`` is the geopotential, divide by g₀ for height.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from paratrooper.physics.atmosphere import ISA_R
+
+#: Gas constant of water vapour R_v [J/(kg·K)] (Wallace & Hobbs 2006, Table 3.1: 461.51).
+R_VAPOUR: float = 461.51
+#: Ratio ε = R/R_v of the gas constants of dry air and water vapour [-].
+EPSILON: float = ISA_R / R_VAPOUR
+
+
+def bracket(coordinate: Sequence[float] | np.ndarray, value: float, *, period: float | None = None) -> Any:
+    """The grid points around `value` on a one-dimensional `coordinate`, and their linear weights.
+
+    Parameters
+    ----------
+    coordinate : sequence of float
+        The grid's coordinates, increasing or decreasing (latitudes from
+        north to south, longitudes 0..360 or -180..180) [deg].
+    value : float
+        The point's coordinate [deg].
+    period : float, optional
+        360 for a longitude: `value` is compared modulo `period`, and a
+        grid that goes all round the Earth also brackets a point between
+        its last and first longitudes.
+
+    Returns
+    -------
+    indices : tuple of int
+        One or two indices into `coordinate` (empty if `value` is outside).
+    weights : tuple of float
+        Their weights, summing to 1.
+    position : float or None
+        `value` as the grid writes it (``351.0`` for ``-9.0`` on a 0..360
+        grid); None if `value` lies outside the grid.
+    """
+    grid = np.asarray(coordinate, dtype=float)
+    tolerance = 1e-9
+    if period is None:
+        unwrapped, target = grid, float(value)
+    else:  # measured eastward from the grid's first longitude
+        unwrapped = np.mod(grid - grid[0], period)
+        target = float(np.mod(value - grid[0], period))
+        if period - target < tolerance:
+            target = 0.0
+    if grid.size == 1:
+        inside = abs(target - float(unwrapped[0])) <= tolerance
+        return ((0,), (1.0,), float(grid[0])) if inside else ((), (), None)
+    order = [int(i) for i in np.argsort(unwrapped, kind="stable")]
+    knots = unwrapped[order]
+    if np.any(np.diff(knots) <= 0):
+        raise ValueError("coordinate must not repeat a value")
+    if period is not None:
+        spacing = float(np.median(np.diff(knots)))
+        if abs(knots[-1] + spacing - period) < 1e-6 * period:  # all round the Earth: close the ring
+            knots = np.append(knots, period)
+            order.append(order[0])
+    if target < knots[0] - tolerance or target > knots[-1] + tolerance:
+        return ((), (), None)
+    target = min(max(target, float(knots[0])), float(knots[-1]))
+    j = int(np.clip(np.searchsorted(knots, target, side="right") - 1, 0, knots.size - 2))
+    w = (target - knots[j]) / (knots[j + 1] - knots[j])
+    position = target
+    if period is not None:
+        low = -period / 2.0 if float(np.min(grid)) < 0.0 else 0.0
+        position = (float(grid[0]) + target - low) % period + low
+    return ((order[j], order[j + 1]), (float(1.0 - w), float(w)), float(position))
+
+
+def bilinear(values: np.ndarray, lat_weights: Sequence[float], lon_weights: Sequence[float]) -> np.ndarray:
+    """``Σ_ij a_i·b_j·f[..., i, j]``: `values` with latitude and longitude as its last two axes, weighted."""
+    a = np.asarray(lat_weights, dtype=float)
+    b = np.asarray(lon_weights, dtype=float)
+    return np.asarray(np.einsum("...ij,i,j->...", np.asarray(values, dtype=float), a, b))
+
+
+def time_weights(times: np.ndarray, when: np.datetime64) -> tuple[tuple[int, ...], tuple[float, ...]] | None:
+    """The one or two file times around `when` and their weights; None if `when` is outside them.
+
+    `times` are sorted ``datetime64`` values. A time equal to one of them
+    takes that time alone (weight 1); otherwise the two around it, linearly.
+    """
+    stamps = np.asarray(times, dtype="datetime64[ns]").astype(np.int64)
+    t = np.datetime64(when, "ns").astype(np.int64)
+    if stamps.size == 0 or t < stamps[0] or t > stamps[-1]:
+        return None
+    exact = np.nonzero(stamps == t)[0]
+    if exact.size:
+        return ((int(exact[0]),), (1.0,))
+    j = int(np.searchsorted(stamps, t, side="right") - 1)
+    w = float(t - stamps[j]) / float(stamps[j + 1] - stamps[j])
+    return ((j, j + 1), (1.0 - w, w))
+
+
+def density(pressure: Any, temperature: Any, specific_humidity: Any = None) -> Any:
+    """Air density ``ρ = p/(R·T_v)`` [kg/m³] from the pressure [Pa], temperature [K] and humidity [kg/kg].
+
+    ``T_v = T·(1 + (1/ε − 1)·q)`` is the virtual temperature (module Notes,
+    step 4); without `specific_humidity` the air is dry, ``T_v = T``.
+    """
+    virtual = np.asarray(temperature, dtype=float)
+    if specific_humidity is not None:
+        virtual = virtual * (1.0 + (1.0 / EPSILON - 1.0) * np.asarray(specific_humidity, dtype=float))
+    return np.asarray(pressure, dtype=float) / (ISA_R * virtual)
+
+
+def between_levels(altitudes: Sequence[float], values: Sequence[float], altitude: Any, *, log: bool = False) -> Any:
+    """A profile's column at `altitude` [m], inside its levels: linear in altitude, or in ``ln`` of the values.
+
+    Parameters
+    ----------
+    altitudes : sequence of float
+        The levels' geometric altitudes, increasing [m].
+    values : sequence of float
+        The column at the levels (a wind [m/s], a temperature [K], a pressure [Pa]).
+    altitude : float or array_like
+        Where to evaluate [m], from the lowest level to the highest.
+    log : bool
+        Interpolate ``ln(value)`` (the pressure) instead of the value.
+
+    Raises
+    ------
+    ValueError
+        If an `altitude` lies below the lowest level or above the highest
+        (what holds outside the levels is the caller's to say).
+    """
+    h = np.asarray(altitudes, dtype=float)
+    y = np.asarray(values, dtype=float)
+    x = np.asarray(altitude, dtype=float)
+    if np.any(x < h[0]) or np.any(x > h[-1]):
+        raise ValueError(f"altitude outside the profile's levels, {h[0]:.1f} to {h[-1]:.1f} m")
+    out = np.exp(np.interp(x, h, np.log(y))) if log else np.interp(x, h, y)
+    return float(out) if out.ndim == 0 else out
+
+
+def speed_direction(north: Any, east: Any) -> tuple[Any, Any]:
+    """Wind speed [m/s] and the direction it blows from [degrees true, 0 to 360) from its components toward north and east.
+
+    The inverse of :func:`paratrooper.physics.wind.components` with a heading of 0
+    (north along ``x``, east along ``z``): ``θ = atan2(−e, −n)``.
+    """
+    n = np.asarray(north, dtype=float)
+    e = np.asarray(east, dtype=float)
+    speed = np.hypot(n, e)
+    direction = np.mod(np.degrees(np.arctan2(-e, -n)), 360.0)
+    direction = np.where(direction >= 360.0 - 1e-12, 0.0, direction)
+    return speed, direction
+
+
+def iso(time: Any) -> str:
+    """A ``datetime64`` as ISO 8601 UTC to the second, ``2020-02-22T06:00:00Z``."""
+    return str(np.datetime_as_string(np.datetime64(time, "s"), unit="s")) + "Z"
+
+
+def weight_text(weights: Sequence[float]) -> str:
+    """Weights for a note: ``0.25/0.75``."""
+    return "/".join(f"{w:.3g}" if not math.isclose(w, round(w)) else f"{round(w)}" for w in weights)

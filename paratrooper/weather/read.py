@@ -1,0 +1,431 @@
+"""Read the weather over a point from a NetCDF, GRIB or radiosonde-sounding file.
+
+:func:`read_profile` gives the :class:`~paratrooper.weather.profile.Profile`
+over a latitude and longitude at a time; :func:`describe` says what a file
+holds. The format is found from the file's first bytes (NetCDF 3 ``CDF``,
+NetCDF 4 / HDF5, ``GRIB``, or the text of a University of Wyoming
+``TEXT:LIST`` sounding), never from its name.
+
+Notes
+-----
+The interpolation (bilinear in latitude and longitude on the file's
+pressure levels, linear in time between the two nearest times, the
+geopotential converted to geometric altitude, the density of moist air)
+is defined once, in :mod:`paratrooper.weather.interpolate`, and every
+decision the reader makes (the grid points and weights, the times, the
+levels dropped, the member) is one line of the profile's ``notes``.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from paratrooper.errors import WeatherError
+from paratrooper.physics.atmosphere import ISA_G0, geometric_altitude
+from paratrooper.weather import interpolate as interp
+from paratrooper.weather.profile import Profile
+
+#: The formats :func:`read_profile` reads.
+FORMATS: tuple[str, ...] = ("netcdf", "grib", "sounding")
+#: Bytes looked at to tell the format.
+_HEAD = 4096
+
+
+@dataclass(frozen=True)
+class FileInfo:
+    """What a weather file holds (:func:`describe`).
+
+    Attributes
+    ----------
+    source : str
+        The file.
+    format : str
+        ``"netcdf"``, ``"grib"`` or ``"sounding"``.
+    times : tuple of str
+        Its valid times, ISO 8601 UTC, in order.
+    members : tuple of int
+        Its ensemble members; empty for a file without.
+    latitude, longitude : (float, float)
+        The lowest and highest latitude and longitude of the grid [deg] (a
+        sounding: its station, twice), longitudes as the file writes them.
+    spacing : (float, float) or None
+        The grid's latitude and longitude spacing [deg]; None for a sounding.
+    variables : tuple of str
+        The file's variable (or column) names.
+    levels : tuple of float
+        The pressure levels of its wind [Pa], highest pressure first.
+    """
+
+    source: str
+    format: str
+    times: tuple[str, ...]
+    members: tuple[int, ...]
+    latitude: tuple[float, float]
+    longitude: tuple[float, float]
+    spacing: tuple[float, float] | None
+    variables: tuple[str, ...]
+    levels: tuple[float, ...] = ()
+
+
+def file_format(path: str | Path) -> str:
+    """The format of a weather file, from its first bytes: one of :data:`FORMATS`.
+
+    Raises
+    ------
+    WeatherError
+        ``"weather"``: the file is missing, a folder, unreadable, empty, or none of the formats.
+    """
+    path = Path(path)
+    name = repr(str(path))
+    try:
+        with open(path, "rb") as f:
+            head = f.read(_HEAD)
+    except FileNotFoundError:
+        raise WeatherError("weather", f"file {name} does not exist") from None
+    except IsADirectoryError:
+        raise WeatherError("weather", f"{name} is a folder, expected a weather file") from None
+    except OSError as exc:
+        raise WeatherError("weather", f"cannot read {name}: {exc.strerror or exc}") from None
+    if not head:
+        raise WeatherError("weather", f"{name} is empty")
+    if head.startswith((b"CDF\x01", b"CDF\x02", b"CDF\x05", b"\x89HDF\r\n\x1a\n")):
+        return "netcdf"
+    if b"GRIB" in head:
+        return "grib"
+    text = head.decode("utf-8", errors="replace")
+    if "PRES" in text and "HGHT" in text:
+        return "sounding"
+    raise WeatherError("weather", f"{name} is not a NetCDF, GRIB or University of Wyoming TEXT:LIST sounding file")
+
+
+def parse_time(time: str | dt.datetime | np.datetime64) -> np.datetime64:
+    """A time as ``datetime64[ns]`` UTC: an ISO 8601 string (``2020-02-22T06:00Z``), a datetime or a datetime64.
+
+    A time without a zone is UTC; one with a zone is converted to UTC.
+
+    Raises
+    ------
+    WeatherError
+        ``"time"`` if it is not a time.
+    """
+    if isinstance(time, np.datetime64):
+        if np.isnat(time):
+            raise WeatherError("time", "must be a time, got NaT")
+        return np.datetime64(time, "ns")
+    if isinstance(time, str):
+        text = time.strip()
+        try:
+            value = dt.datetime.fromisoformat(text[:-1] + "+00:00" if text[-1:] in "zZ" and text else text)
+        except ValueError:
+            raise WeatherError(
+                "time", f"must be an ISO 8601 time such as 2020-02-22T06:00Z, got {time[:40]!r}"
+            ) from None
+    elif isinstance(time, dt.datetime):
+        value = time
+    else:
+        raise WeatherError("time", f"must be an ISO 8601 time such as 2020-02-22T06:00Z, got {time!r}")
+    if value.tzinfo is not None:
+        value = value.astimezone(dt.timezone.utc).replace(tzinfo=None)
+    return np.datetime64(value, "ns")
+
+
+def _point(lat: Any, lon: Any) -> tuple[float, float]:
+    for name, value, low, high in (("lat", lat, -90.0, 90.0), ("lon", lon, -180.0, 360.0)):
+        if isinstance(value, bool) or not isinstance(value, (int, float, np.number)) or not low <= value <= high:
+            raise WeatherError(name, f"must be a number from {low:g} to {high:g} [deg], got {value!r}")
+    return float(lat), float(lon)
+
+
+def _member(member: Any) -> int | None:
+    if member is None:
+        return None
+    if isinstance(member, bool) or not isinstance(member, (int, np.integer)) or member < 0:
+        raise WeatherError("member", f"must be a whole number >= 0, got {member!r}")
+    return int(member)
+
+
+def describe(path: str | Path) -> FileInfo:
+    """What a weather file holds: format, times, members, grid and variables.
+
+    Raises
+    ------
+    WeatherError
+        As :func:`read_profile` for an unreadable file.
+    """
+    path = Path(path)
+    fmt = file_format(path)
+    if fmt == "sounding":
+        from paratrooper.weather.sounding import read_sounding
+
+        s = read_sounding(path)
+        return FileInfo(
+            str(path), fmt, (interp.iso(s.time),), (), (s.lat, s.lat), (s.lon, s.lon), None, s.columns, s.pressure
+        )
+    from paratrooper.weather.grids import open_grid
+
+    grid = open_grid(path, fmt)
+    try:
+        main = grid.fields.get("u") or grid.fields.get("v") or next(iter(grid.fields.values()), None)
+        if main is None:
+            raise WeatherError("weather", f"{_name(path)} holds no field on pressure levels: {_listed(grid.variables)}")
+        lats = np.asarray(main.array[main.lat].values, dtype=float)
+        lons = np.asarray(main.array[main.lon].values, dtype=float)
+        times = main.times()
+        return FileInfo(
+            str(path),
+            fmt,
+            tuple(interp.iso(t) for t in _sorted_times(times)),
+            _members(grid.fields),
+            (float(lats.min()), float(lats.max())),
+            (float(lons.min()), float(lons.max())),
+            (_spacing(lats), _spacing(lons)),
+            grid.variables,
+            tuple(float(p) for p in sorted(main.pressure, reverse=True)),
+        )
+    finally:
+        grid.close()
+
+
+def _name(path: Path) -> str:
+    return repr(str(path))
+
+
+def _listed(names: Any) -> str:
+    return ", ".join(str(n) for n in names) or "none"
+
+
+def _spacing(values: np.ndarray) -> float:
+    return float(np.median(np.abs(np.diff(values)))) if values.size > 1 else math.nan
+
+
+def _sorted_times(times: np.ndarray) -> np.ndarray:
+    flat = np.asarray(times, dtype="datetime64[ns]").ravel()
+    return np.unique(flat[~np.isnat(flat)])
+
+
+def _members(fields: dict[str, Any]) -> tuple[int, ...]:
+    for f in fields.values():
+        if f.members():
+            return tuple(f.members())
+    return ()
+
+
+def read_profile(
+    path: str | Path, *, lat: float, lon: float, time: str | dt.datetime | np.datetime64, member: int | None = None
+) -> Profile:
+    """The weather over a point at a time, from a NetCDF, GRIB or sounding file.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file: NetCDF (both layouts of the Copernicus Climate Data Store),
+        GRIB 1 or 2 (ECMWF or NOAA GFS), or a University of Wyoming
+        ``TEXT:LIST`` sounding.
+    lat, lon : float
+        The point [deg]: latitude -90 to 90, longitude -180 to 180 (or 0 to
+        360), whatever the file's own convention.
+    time : str, datetime or datetime64
+        The time, ISO 8601 (``"2020-02-22T06:00Z"``); UTC unless it says otherwise.
+    member : int, optional
+        The ensemble member of a file that has several (default: the first, with a note).
+
+    Returns
+    -------
+    Profile
+        Lowest level first, geometric altitudes above sea level, and in
+        ``notes`` every decision made.
+
+    Raises
+    ------
+    WeatherError
+        ``"weather"`` for a file that is missing, unreadable, corrupted, of
+        no known format or without wind, temperature or geopotential, or if
+        the extra ``paratrooper[weather]`` is missing (NetCDF and GRIB);
+        ``"lat"``/``"lon"`` for a point outside the grid; ``"time"`` for a
+        time outside the file's times (the message names them);
+        ``"member"`` for a member the file does not have.
+
+    Notes
+    -----
+    The interpolation is that of :mod:`paratrooper.weather.interpolate`.
+    Only the 2×2 box of grid points around the point, the two times around
+    the time and the one member are read from the file.
+    """
+    path = Path(path)
+    lat, lon = _point(lat, lon)
+    when = parse_time(time)
+    member = _member(member)
+    fmt = file_format(path)
+    if fmt == "sounding":
+        from paratrooper.weather.sounding import sounding_profile
+
+        return sounding_profile(path, lat=lat, lon=lon, time=when, member=member)
+    from paratrooper.weather.grids import open_grid
+
+    grid = open_grid(path, fmt)
+    try:
+        return _grid_profile(grid, lat, lon, when, member)
+    finally:
+        grid.close()
+
+
+def _grid_profile(grid: Any, lat: float, lon: float, when: np.datetime64, member: int | None) -> Profile:
+    from paratrooper.weather.grids import Box, point_values
+
+    path, fields = grid.path, grid.fields
+    name = _name(path)
+    notes = list(grid.notes)
+    held = _listed(grid.variables)
+    missing = [r for r in ("u", "v") if r not in fields]
+    if missing:
+        raise WeatherError(
+            "weather", f"{name} has no wind ({' and '.join(missing)} on pressure levels); it holds {held}"
+        )
+    if "t" not in fields:
+        raise WeatherError("weather", f"{name} has no temperature (t on pressure levels); it holds {held}")
+    height = "z" if "z" in fields else "gh" if "gh" in fields else None
+    if height is None:
+        raise WeatherError(
+            "weather", f"{name} has no geopotential (z) or geopotential height (gh) on pressure levels; it holds {held}"
+        )
+    roles = ["u", "v", "t", height, *(["q"] if "q" in fields else [])]
+    u = fields["u"]
+    # the time
+    times = _sorted_times(u.times())
+    if times.size == 0:
+        raise WeatherError("weather", f"{name} has no time coordinate")
+    found = interp.time_weights(times, when)
+    if found is None:
+        held_times = (
+            f"holds only {interp.iso(times[0])}"
+            if times.size == 1
+            else f"holds {interp.iso(times[0])} to {interp.iso(times[-1])}"
+        )
+        raise WeatherError("time", f"{interp.iso(when)} is outside the times of {name}: it {held_times}")
+    time_index, time_w = found
+    chosen = tuple(times[i] for i in time_index)
+    if len(chosen) == 1:
+        notes.append(f"time: the file's own {interp.iso(chosen[0])}")
+    else:
+        notes.append(
+            f"time: linear between {interp.iso(chosen[0])} and {interp.iso(chosen[1])} "
+            f"(weights {interp.weight_text(time_w)})"
+        )
+    # the member
+    members = u.members()
+    if member is not None and members and member not in members:
+        raise WeatherError("member", f"{name} has members {members[0]} to {members[-1]}, not {member}")
+    if member is not None and not members:
+        scalar = _scalar_member(u)
+        if scalar != member:
+            raise WeatherError("member", f"{name} has no ensemble members; leave out the member")
+        member = None
+    if member is None and len(members) > 1:
+        member = members[0]
+        notes.append(f"member: the file has {len(members)} members ({members[0]} to {members[-1]}); {member} used")
+    elif member is None and len(members) == 1:
+        member = None
+    # the point
+    lats = np.asarray(u.array[u.lat].values, dtype=float)
+    lons = np.asarray(u.array[u.lon].values, dtype=float)
+    lat_index, lat_w, _ = interp.bracket(lats, lat)
+    if not lat_index:
+        raise WeatherError("lat", f"{lat:g} is outside the latitudes of {name}, {lats.min():g} to {lats.max():g}")
+    lon_index, lon_w, lon_file = interp.bracket(lons, lon, period=360.0)
+    if not lon_index:
+        raise WeatherError("lon", f"{lon:g} is outside the longitudes of {name}, {lons.min():g} to {lons.max():g}")
+    if lon_file is not None and not math.isclose(lon_file, lon, abs_tol=1e-9):
+        notes.append(f"longitude: {lon:g} is {lon_file:g} in the file's longitudes")
+    notes.append(
+        "horizontal: bilinear between latitudes "
+        + ", ".join(f"{lats[i]:g}" for i in lat_index)
+        + " and longitudes "
+        + ", ".join(f"{lons[i]:g}" for i in lon_index)
+        + f" (weights {interp.weight_text(lat_w)} and {interp.weight_text(lon_w)})"
+    )
+    # the levels every field has
+    sets = {r: {float(p) for p in fields[r].pressure} for r in roles if r != "q"}
+    common = sorted(set.intersection(*sets.values()), reverse=True)
+    if any(len(s) != len(common) for s in sets.values()):
+        each = ", ".join(f"{fields[r].name} {len(s)}" for r, s in sets.items())
+        notes.append(
+            f"levels: the fields have different levels ({each}); used the {len(common)} they all have: "
+            + ", ".join(f"{p / 100:g}" for p in common)
+            + " hPa"
+        )
+    if len(common) < 2:
+        raise WeatherError("weather", f"{name} has fewer than two pressure levels that u, v, t and {height} all have")
+    box = Box(lat_index, lat_w, lon_index, lon_w, chosen, time_w, member)
+    values: dict[str, np.ndarray] = {}
+    for r in roles:
+        f = fields[r]
+        position = {float(p): i for i, p in enumerate(f.pressure)}
+        wanted = [p for p in common if p in position]
+        raw = point_values(f, box, [position[p] for p in wanted])
+        horizontal = np.stack([interp.bilinear(raw[k], lat_w, lon_w) for k in range(raw.shape[0])])
+        column = np.tensordot(np.asarray(time_w), horizontal, axes=1)
+        full = np.full(len(common), np.nan)
+        full[[common.index(p) for p in wanted]] = column
+        values[r] = full
+    pressure = np.asarray(common)
+    geopotential = values[height] if height == "gh" else values[height] / ISA_G0
+    altitude = np.asarray(geometric_altitude(geopotential), dtype=float)
+    notes.append(
+        ("altitude: geometric, from the geopotential height gh" if height == "gh" else "altitude: geometric, from z/g0")
+        + " with the ICAO Earth radius 6356766 m"
+    )
+    humidity = values.get("q")
+    if humidity is not None:
+        dry = np.isnan(humidity)
+        if dry.any():
+            notes.append(f"density: no humidity at {int(dry.sum())} levels, dry air there")
+        humidity = np.where(dry, 0.0, humidity)
+        notes.append("density: p/(R·Tv) with the virtual temperature from the specific humidity q")
+    else:
+        notes.append("density: p/(R·T) of dry air (the file has no humidity)")
+    rho = interp.density(pressure, values["t"], humidity)
+    columns = np.vstack([pressure, altitude, values["v"], values["u"], values["t"], rho])
+    good = np.all(np.isfinite(columns), axis=0)
+    if not good.all():
+        notes.append(
+            "levels: dropped "
+            + ", ".join(f"{p / 100:g}" for p in pressure[~good])
+            + " hPa, where a field has no value at the point"
+        )
+    columns = columns[:, good]
+    order = np.argsort(columns[1])
+    columns = columns[:, order]
+    if columns.shape[1] < 2:
+        raise WeatherError("weather", f"{name} has fewer than two levels with every field at the point")
+    if np.any(np.diff(columns[1]) <= 0):
+        raise WeatherError("weather", f"{name}: two levels at the point have the same altitude")
+    return Profile(
+        pressure=tuple(columns[0]),
+        altitude=tuple(columns[1]),
+        wind_north=tuple(columns[2]),
+        wind_east=tuple(columns[3]),
+        temperature=tuple(columns[4]),
+        density=tuple(columns[5]),
+        source=str(path),
+        lat=lat,
+        lon=(lon + 180.0) % 360.0 - 180.0,
+        time=interp.iso(when),
+        member=member,
+        file_times=tuple(interp.iso(t) for t in times),
+        grid_spacing=(_spacing(lats), _spacing(lons)),
+        notes=tuple(notes),
+    )
+
+
+def _scalar_member(f: Any) -> int | None:
+    """The ``number`` of a file of one member written as a scalar coordinate (the newer CDS layout: 0)."""
+    for key in ("number", "realization", "member"):
+        if key in f.array.coords and f.array[key].ndim == 0:
+            return int(f.array[key].values)
+    return None

@@ -1,0 +1,255 @@
+"""Radiosonde soundings in the University of Wyoming's ``TEXT:LIST`` layout.
+
+The layout is the page the Wyoming archive serves (and that people save as
+text): an ``<H2>`` title naming the station and the observation time, a
+``<PRE>`` block whose header row names the columns (``PRES HGHT TEMP DWPT
+RELH MIXR DRCT SKNT THTA THTE THTV``), a row of units (hPa, m, °C, °C, %,
+g/kg, degrees, knots, K), dashed rules and one row per level, in fixed
+columns of seven characters, a missing value left blank; then a second
+``<PRE>`` block of station information (``Station latitude: 46.81``,
+``Observation time: 200222/1200``, ``Station elevation: 491.0``).
+
+A sounding is one point at one time: its levels become the profile as they
+are (:func:`sounding_profile`), with ``HGHT``, the geopotential height,
+converted to geometric altitude and the density from ``MIXR`` (the mixing
+ratio) where it is given, by the rules of
+:mod:`paratrooper.weather.interpolate`.
+
+References
+----------
+.. [1] University of Wyoming, Department of Atmospheric Science. *Upper air
+   soundings*, https://weather.uwyo.edu/upperair/sounding.html (the
+   ``TEXT:LIST`` output and its column descriptions).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from paratrooper.errors import WeatherError
+from paratrooper.physics.atmosphere import geometric_altitude
+from paratrooper.physics.glide import KNOT
+from paratrooper.physics.wind import components
+from paratrooper.weather import interpolate as interp
+from paratrooper.weather.profile import Profile
+
+#: The columns a sounding must have: pressure, height, temperature, wind direction and speed.
+REQUIRED = ("PRES", "HGHT", "TEMP", "DRCT", "SKNT")
+_MONTHS = ("Jan", "Feb", "Mar", "Apr", "May", "Jun", "Jul", "Aug", "Sep", "Oct", "Nov", "Dec")
+
+
+@dataclass(frozen=True)
+class Sounding:
+    """A sounding as read: the station, the time and the columns, in the file's units.
+
+    Attributes
+    ----------
+    station : str
+        The station (its number and name, as the title gives them).
+    lat, lon, elevation : float
+        The station's latitude and longitude [deg] and elevation [m]; NaN if the file does not say.
+    time : numpy.datetime64
+        The observation time (UTC).
+    columns : tuple of str
+        The column names, in the file's order.
+    data : dict of str to numpy.ndarray
+        Each column's values in the file's units (NaN where blank).
+    """
+
+    station: str
+    lat: float
+    lon: float
+    elevation: float
+    time: np.datetime64
+    columns: tuple[str, ...]
+    data: dict[str, np.ndarray]
+
+    @property
+    def pressure(self) -> tuple[float, ...]:
+        """The levels' pressures [Pa], as listed."""
+        return tuple(float(p) * 100.0 for p in self.data["PRES"] if math.isfinite(p))
+
+
+def read_sounding(path: str | Path) -> Sounding:
+    """Read a University of Wyoming ``TEXT:LIST`` sounding.
+
+    Raises
+    ------
+    WeatherError
+        ``"weather"`` if the file is unreadable, has no header row with the
+        columns of :data:`REQUIRED`, no level, a cell that is not a number,
+        or no observation time.
+    """
+    from paratrooper.io.files import read_text
+
+    path = Path(path)
+    name = repr(str(path))
+    text = read_text(path, "weather", "utf-8", limit=4 * 2**20)
+    lines = text.splitlines()
+    header = next((i for i, line in enumerate(lines) if "PRES" in line.split() and "HGHT" in line.split()), None)
+    if header is None:
+        raise WeatherError("weather", f"{name} has no sounding header row (PRES HGHT TEMP ...)")
+    columns = tuple(lines[header].split())
+    missing = [c for c in REQUIRED if c not in columns]
+    if missing:
+        raise WeatherError(
+            "weather", f"{name} has no column {', '.join(missing)}: a sounding needs {' '.join(REQUIRED)}"
+        )
+    # each name is right-aligned in its field: a field ends where its name ends
+    ends = [m.end() for m in re.finditer(r"\S+", lines[header])]
+    starts = [0, *ends[:-1]]
+    rows: list[list[float]] = []
+    for number, line in enumerate(lines[header + 1 :], header + 2):
+        stripped = line.strip()
+        if not stripped or set(stripped) <= {"-"}:
+            continue
+        if stripped.startswith("<") or ":" in stripped:
+            if rows:
+                break
+            continue
+        if not re.match(r"^[-\d.\s]+$", line):
+            if rows:
+                break
+            continue  # the units row
+        cells = []
+        for start, end in zip(starts, ends, strict=True):
+            cell = line[start:end].strip()
+            try:
+                cells.append(float(cell) if cell else math.nan)
+            except ValueError:
+                raise WeatherError("weather", f"line {number} of {name}: {cell!r} is not a number") from None
+        rows.append(cells)
+    if not rows:
+        raise WeatherError("weather", f"{name} has no sounding levels under its header row")
+    table = np.array(rows, dtype=float)
+    data = {c: table[:, i] for i, c in enumerate(columns)}
+    info = _station_info(lines)
+    title = next((line for line in lines if "Observations at" in line), "")
+    station = re.sub(r"<[^>]+>", "", title).split(" Observations at")[0].strip() or info.get("Station number", "")
+    when = _observation_time(info.get("Observation time"), title)
+    if when is None:
+        raise WeatherError("weather", f"{name} gives no observation time (its title or 'Observation time:')")
+    return Sounding(
+        station,
+        _number(info.get("Station latitude")),
+        _number(info.get("Station longitude")),
+        _number(info.get("Station elevation")),
+        when,
+        columns,
+        data,
+    )
+
+
+def _station_info(lines: list[str]) -> dict[str, str]:
+    info = {}
+    for line in lines:
+        m = re.match(r"^\s*([A-Za-z][A-Za-z ]*[A-Za-z]):\s*(\S+)\s*$", line)
+        if m:
+            info[m.group(1)] = m.group(2)
+    return info
+
+
+def _number(text: str | None) -> float:
+    try:
+        return float(text) if text is not None else math.nan
+    except ValueError:
+        return math.nan
+
+
+def _observation_time(stamp: str | None, title: str) -> np.datetime64 | None:
+    """``200222/1200`` (YYMMDD/HHMM), or the title's ``12Z 22 Feb 2020``."""
+    if stamp is not None:
+        m = re.match(r"^(\d\d)(\d\d)(\d\d)/(\d\d)(\d\d)$", stamp)
+        if m:
+            yy, mo, dd, hh, mi = (int(g) for g in m.groups())
+            year = 2000 + yy if yy < 70 else 1900 + yy
+            return np.datetime64(f"{year:04d}-{mo:02d}-{dd:02d}T{hh:02d}:{mi:02d}", "ns")
+    m = re.search(r"(\d\d)Z (\d\d) (\w{3}) (\d{4})", title)
+    if m and m.group(3) in _MONTHS:
+        month = _MONTHS.index(m.group(3)) + 1
+        return np.datetime64(f"{m.group(4)}-{month:02d}-{m.group(2)}T{m.group(1)}:00", "ns")
+    return None
+
+
+def sounding_profile(path: str | Path, *, lat: float, lon: float, time: np.datetime64, member: int | None) -> Profile:
+    """The sounding of `path` as a profile, its levels as they are, lowest first.
+
+    Levels without a pressure, height, temperature or wind are dropped, and
+    so is a level at the height of the one below; the notes say how many,
+    and how far the station and its time are from the point and time asked.
+
+    Raises
+    ------
+    WeatherError
+        ``"member"`` if a member is asked for; ``"weather"`` as
+        :func:`read_sounding`, or with fewer than two complete levels.
+    """
+    path = Path(path)
+    name = repr(str(path))
+    if member is not None:
+        raise WeatherError("member", f"{name} is a sounding, it has no ensemble members")
+    s = read_sounding(path)
+    d = s.data
+    complete = np.all([np.isfinite(d[c]) for c in REQUIRED], axis=0)
+    notes = []
+    if not complete.all():
+        notes.append(
+            f"levels: {int((~complete).sum())} of {complete.size} dropped, without a pressure, height, temperature or wind"
+        )
+    pressure = d["PRES"][complete] * 100.0
+    altitude = np.asarray(geometric_altitude(d["HGHT"][complete]), dtype=float)
+    temperature = d["TEMP"][complete] + 273.15
+    north, east = components(d["SKNT"][complete] * KNOT, d["DRCT"][complete], 0.0)
+    humidity = None
+    if "MIXR" in d:
+        mixing = d["MIXR"][complete] / 1000.0
+        dry = ~np.isfinite(mixing)
+        humidity = np.where(dry, 0.0, mixing / (1.0 + mixing))  # q = w/(1 + w)
+        notes.append(
+            "density: p/(R·Tv) with the virtual temperature from MIXR"
+            + (f" (dry air at {int(dry.sum())} levels without it)" if dry.any() else "")
+        )
+    else:
+        notes.append("density: p/(R·T) of dry air (no MIXR column)")
+    rho = interp.density(pressure, temperature, humidity)
+    order = np.argsort(altitude, kind="stable")
+    columns = np.vstack([pressure, altitude, north, east, temperature, rho])[:, order]
+    keep = np.concatenate([[True], np.diff(columns[1]) > 0])
+    if not keep.all():
+        notes.append(f"levels: {int((~keep).sum())} dropped at the height of the level below")
+    columns = columns[:, keep]
+    if columns.shape[1] < 2:
+        raise WeatherError("weather", f"{name} has fewer than two levels with pressure, height, temperature and wind")
+    notes.append("altitude: geometric, from HGHT (geopotential metres) with the ICAO Earth radius 6356766 m")
+    notes.append("wind: SKNT [knots] from DRCT [degrees true]")
+    hours = float((np.datetime64(time, "ns") - s.time) / np.timedelta64(1, "s")) / 3600.0
+    where = f"station {s.station}" if s.station else "the station"
+    if math.isfinite(s.lat) and math.isfinite(s.lon):
+        from paratrooper.io.geo import GeoPoint, inverse
+
+        km = float(inverse(GeoPoint(lat, lon), s.lat, s.lon)[0]) / 1000.0
+        where += f" at {s.lat:g}, {s.lon:g}, {km:.1f} km from the point"
+    notes.append(
+        f"sounding: {where}, observed {interp.iso(s.time)} ({hours:+.1f} h from the time asked); used as it is"
+    )
+    return Profile(
+        pressure=tuple(columns[0]),
+        altitude=tuple(columns[1]),
+        wind_north=tuple(columns[2]),
+        wind_east=tuple(columns[3]),
+        temperature=tuple(columns[4]),
+        density=tuple(columns[5]),
+        source=str(path),
+        lat=lat,
+        lon=(lon + 180.0) % 360.0 - 180.0,
+        time=interp.iso(time),
+        member=None,
+        file_times=(interp.iso(s.time),),
+        grid_spacing=None,
+        notes=tuple(notes),
+    )
