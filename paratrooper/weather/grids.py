@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 
 from paratrooper.errors import WeatherError
+from paratrooper.weather.interpolate import as_ns
 
 #: The fields a profile uses, by role: the names (lower case) and CF standard names that hold them.
 ROLES: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
@@ -261,7 +262,7 @@ def point_values(f: Field, box: Box, levels: list[int]) -> np.ndarray:
     out = []
     for when in box.times:
         if dims:
-            hits = np.argwhere(times == np.datetime64(when, "ns"))
+            hits = np.argwhere(times == as_ns(when))
             if hits.size == 0:
                 raise WeatherError("weather", f"{f.name!r} has no field at {np.datetime_as_string(when, unit='s')}")
             one = sub.isel(dict(zip(dims, (int(i) for i in hits[0]), strict=True)))

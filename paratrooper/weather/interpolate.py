@@ -134,7 +134,7 @@ def time_weights(times: np.ndarray, when: np.datetime64) -> tuple[tuple[int, ...
     takes that time alone (weight 1); otherwise the two around it, linearly.
     """
     stamps = np.asarray(times, dtype="datetime64[ns]").astype(np.int64)
-    t = np.datetime64(when, "ns").astype(np.int64)
+    t = as_ns(when).astype(np.int64)
     if stamps.size == 0 or t < stamps[0] or t > stamps[-1]:
         return None
     exact = np.nonzero(stamps == t)[0]
@@ -202,7 +202,12 @@ def speed_direction(north: Any, east: Any) -> tuple[Any, Any]:
 
 def iso(time: Any) -> str:
     """A ``datetime64`` as ISO 8601 UTC to the second, ``2020-02-22T06:00:00Z``."""
-    return str(np.datetime_as_string(np.datetime64(time, "s"), unit="s")) + "Z"
+    return str(np.datetime_as_string(np.asarray(time, dtype="datetime64[s]"), unit="s")) + "Z"
+
+
+def as_ns(time: Any) -> Any:
+    """A ``datetime64`` (or what numpy reads as one) in nanoseconds, a numpy scalar."""
+    return np.asarray(time, dtype="datetime64[ns]")[()]
 
 
 def weight_text(weights: Sequence[float]) -> str:

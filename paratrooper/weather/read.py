@@ -117,7 +117,7 @@ def parse_time(time: str | dt.datetime | np.datetime64) -> np.datetime64:
     if isinstance(time, np.datetime64):
         if np.isnat(time):
             raise WeatherError("time", "must be a time, got NaT")
-        return np.datetime64(time, "ns")
+        return interp.as_ns(time)
     if isinstance(time, str):
         text = time.strip()
         try:
@@ -132,7 +132,7 @@ def parse_time(time: str | dt.datetime | np.datetime64) -> np.datetime64:
         raise WeatherError("time", f"must be an ISO 8601 time such as 2020-02-22T06:00Z, got {time!r}")
     if value.tzinfo is not None:
         value = value.astimezone(dt.timezone.utc).replace(tzinfo=None)
-    return np.datetime64(value, "ns")
+    return interp.as_ns(np.datetime64(value))
 
 
 def _point(lat: Any, lon: Any) -> tuple[float, float]:

@@ -168,11 +168,11 @@ def _observation_time(stamp: str | None, title: str) -> np.datetime64 | None:
         if m:
             yy, mo, dd, hh, mi = (int(g) for g in m.groups())
             year = 2000 + yy if yy < 70 else 1900 + yy
-            return np.datetime64(f"{year:04d}-{mo:02d}-{dd:02d}T{hh:02d}:{mi:02d}", "ns")
+            return interp.as_ns(f"{year:04d}-{mo:02d}-{dd:02d}T{hh:02d}:{mi:02d}")
     m = re.search(r"(\d\d)Z (\d\d) (\w{3}) (\d{4})", title)
     if m and m.group(3) in _MONTHS:
         month = _MONTHS.index(m.group(3)) + 1
-        return np.datetime64(f"{m.group(4)}-{month:02d}-{m.group(2)}T{m.group(1)}:00", "ns")
+        return interp.as_ns(f"{m.group(4)}-{month:02d}-{m.group(2)}T{m.group(1)}:00")
     return None
 
 
@@ -227,7 +227,7 @@ def sounding_profile(path: str | Path, *, lat: float, lon: float, time: np.datet
         raise WeatherError("weather", f"{name} has fewer than two levels with pressure, height, temperature and wind")
     notes.append("altitude: geometric, from HGHT (geopotential metres) with the ICAO Earth radius 6356766 m")
     notes.append("wind: SKNT [knots] from DRCT [degrees true]")
-    hours = float((np.datetime64(time, "ns") - s.time) / np.timedelta64(1, "s")) / 3600.0
+    hours = float((interp.as_ns(time) - s.time) / np.timedelta64(1, "s")) / 3600.0
     where = f"station {s.station}" if s.station else "the station"
     if math.isfinite(s.lat) and math.isfinite(s.lon):
         from paratrooper.io.geo import GeoPoint, inverse
