@@ -30,7 +30,7 @@ from paratrooper.cli.options import (
 from paratrooper.errors import ParameterError, SolveError
 
 #: Subcommands in their own modules, each with ``add_parser(subparsers)`` and ``run(args) -> int``.
-SUBCOMMANDS = ("plan", "track", "fit", "guide")
+SUBCOMMANDS = ("plan", "track", "fit", "guide", "weather")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -200,6 +200,11 @@ def speed_direction(north: Any, east: Any) -> tuple[Any, Any]:
     return speed, direction
 
 
+def signed_longitude(lon: float) -> float:
+    """A longitude [deg] in -180..180 (a longitude already there is returned as it is)."""
+    return lon if -180.0 <= lon <= 180.0 else (lon + 180.0) % 360.0 - 180.0
+
+
 def iso(time: Any) -> str:
     """A ``datetime64`` as ISO 8601 UTC to the second, ``2020-02-22T06:00:00Z``."""
     return str(np.datetime_as_string(np.asarray(time, dtype="datetime64[s]"), unit="s")) + "Z"

@@ -414,7 +414,7 @@ def _grid_profile(grid: Any, lat: float, lon: float, when: np.datetime64, member
         density=tuple(columns[5]),
         source=str(path),
         lat=lat,
-        lon=(lon + 180.0) % 360.0 - 180.0,
+        lon=interp.signed_longitude(lon),
         time=interp.iso(when),
         member=member,
         file_times=tuple(interp.iso(t) for t in times),

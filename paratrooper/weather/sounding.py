@@ -246,7 +246,7 @@ def sounding_profile(path: str | Path, *, lat: float, lon: float, time: np.datet
         density=tuple(columns[5]),
         source=str(path),
         lat=lat,
-        lon=(lon + 180.0) % 360.0 - 180.0,
+        lon=interp.signed_longitude(lon),
         time=interp.iso(time),
         member=None,
         file_times=(interp.iso(s.time),),

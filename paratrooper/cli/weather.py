@@ -1,0 +1,124 @@
+"""``paratrooper weather FILE --at LAT LON --time ISO``: the weather over a point from a file.
+
+Thin over :mod:`paratrooper.weather`: read the profile (or, without ``--at``
+and ``--time``, say what the file holds), print it, and write the JSON, the
+wind table and the figure, every output checked before the file is read and
+made before any is written.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import Any
+
+from paratrooper.cli.options import EXIT_OK, _number, _whole, check_output_paths
+from paratrooper.errors import ParameterError, WeatherError
+
+#: The options that name what a :class:`~paratrooper.errors.WeatherError` is about, by its parameter.
+OPTIONS = {"time": "--time", "member": "--member", "lat": "--at", "lon": "--at"}
+#: The figure formats, by file suffix.
+FIGURE_SUFFIXES = (".png", ".svg", ".pdf")
+
+
+def add_parser(sub: Any) -> None:
+    """The ``weather`` subcommand."""
+    parser = sub.add_parser(
+        "weather",
+        help="winds, temperature and density aloft over a point, from a NetCDF, GRIB or sounding file",
+        description="Read the weather over a point at a time from an ERA5 or GFS file (NetCDF or GRIB, the extra "
+        "paratrooper[weather]) or a University of Wyoming TEXT:LIST sounding: pressure, geometric altitude, wind, "
+        "temperature and density at each level, lowest first. Without --at and --time, say what the file holds.",
+    )
+    parser.add_argument("file", type=Path, metavar="FILE", help="the weather file (NetCDF, GRIB or sounding text)")
+    point = parser.add_argument_group("the point")
+    point.add_argument(
+        "--at", nargs=2, type=_number, metavar=("LAT", "LON"), help="latitude and longitude of the point [deg]"
+    )
+    point.add_argument("--time", metavar="ISO", help="the time, ISO 8601, UTC unless it says (2020-02-22T06:00Z)")
+    point.add_argument("--member", type=_whole, metavar="N", help="the ensemble member (default: the first)")
+    out = parser.add_argument_group("outputs")
+    out.add_argument("--json", type=Path, metavar="FILE", help="write the profile as JSON ('-': standard output)")
+    out.add_argument(
+        "--csv",
+        type=Path,
+        metavar="FILE",
+        help="write a wind table for --wind-table (altitude,speed,direction, with --heading) ('-': standard output)",
+    )
+    out.add_argument(
+        "--figure", type=Path, metavar="FILE", help="wind and temperature against altitude (png, svg, pdf)"
+    )
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run ``paratrooper weather``: 0 done, 2 bad input (raised as ParameterError)."""
+    try:
+        return _run(args)
+    except WeatherError as exc:  # the library's parameter, as the option the user typed
+        raise ParameterError(OPTIONS.get(exc.parameter, exc.parameter), exc.message) from None
+
+
+def _run(args: argparse.Namespace) -> int:
+    from paratrooper.cli import _logs
+    from paratrooper.io.files import json_text
+    from paratrooper.weather import export
+    from paratrooper.weather.read import describe, read_profile
+
+    if (args.at is None) != (args.time is None):
+        given, missing = ("--at", "--time") if args.time is None else ("--time", "--at")
+        raise ParameterError(missing, f"is needed with {given}: give both, or neither to describe the file")
+    if args.figure is not None and args.figure.suffix.lower() not in FIGURE_SUFFIXES:
+        raise ParameterError("--figure", f"must end in .png, .svg or .pdf, got {args.figure.name[:80]!r}")
+    outputs = {"--json": args.json, "--csv": args.csv, "--figure": args.figure}
+    targets = check_output_paths(outputs, {"FILE": args.file}, stdout=("--json", "--csv"))
+    stream = _logs.report_stream(targets)
+    if args.at is None:
+        if any(v is not None for v in (args.json, args.csv, args.figure, args.member)):
+            raise ParameterError("--at", "and --time are needed for --json, --csv, --figure and --member")
+        for line in info_lines(describe(args.file)):
+            print(line, file=stream)
+        return EXIT_OK
+    profile = read_profile(args.file, lat=args.at[0], lon=args.at[1], time=args.time, member=args.member)
+    for line in export.profile_table(profile):
+        print(line, file=stream)
+    # every output is made before any is written
+    texts = {
+        "--json": json_text(export.profile_dict(profile)) + "\n" if args.json is not None else None,
+        "--csv": export.wind_table_text(profile) if args.csv is not None else None,
+    }
+    figure = None
+    if args.figure is not None:
+        from paratrooper.plotting.weather import plot_profile
+
+        figure = plot_profile(profile)["figure"]
+    for option, text in texts.items():
+        _logs.write_text(targets.get(option), text, stream)
+    if figure is not None:
+        from paratrooper.io.files import write_output
+
+        fmt = args.figure.suffix.lower().lstrip(".")
+        write_output(targets["--figure"], lambda f: figure.savefig(f, format=fmt, dpi=120), binary=True)
+        print(f"wrote {targets['--figure']}", file=stream)
+    return EXIT_OK
+
+
+def info_lines(info: Any) -> list[str]:
+    """What :func:`paratrooper.weather.describe` found, as text."""
+    lines = [f"{info.format} file {info.source!r}"]
+    if info.times:
+        span = info.times[0] if len(info.times) == 1 else f"{info.times[0]} to {info.times[-1]}"
+        lines.append(f"times: {len(info.times)}, {span}")
+    if info.members:
+        lines.append(f"members: {len(info.members)}, {info.members[0]} to {info.members[-1]}")
+    lat, lon = info.latitude, info.longitude
+    if info.spacing is None:
+        lines.append(f"station: {lat[0]:g}, {lon[0]:g}")
+    else:
+        lines.append(
+            f"grid: latitudes {lat[0]:g} to {lat[1]:g}, longitudes {lon[0]:g} to {lon[1]:g}, "
+            f"spacing {info.spacing[0]:g} by {info.spacing[1]:g} deg"
+        )
+    if info.levels:
+        lines.append(f"levels: {len(info.levels)}, {info.levels[0] / 100:g} to {info.levels[-1] / 100:g} hPa")
+    lines.append(f"variables: {', '.join(info.variables)}")
+    return lines

@@ -1,0 +1,80 @@
+"""Figures of a weather profile: wind speed and direction, and temperature, against altitude.
+
+Every function takes the :class:`~paratrooper.weather.profile.Profile` and an
+optional Axes and returns a dict of what it drew (``"ax"`` among them). The
+library never calls ``plt.show()``.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+
+from paratrooper.weather.interpolate import speed_direction
+from paratrooper.weather.profile import Profile
+
+
+def _axes(ax: Axes | None) -> Axes:
+    if ax is not None:
+        return ax
+    return Figure(figsize=(4.0, 5.6), layout="constrained").add_subplot()
+
+
+def plot_wind_speed(profile: Profile, ax: Axes | None = None) -> dict[str, Any]:
+    """Wind speed [m/s] against geometric altitude [m], a marker at each level of the file."""
+    ax = _axes(ax)
+    speed, _ = speed_direction(profile.wind_north, profile.wind_east)
+    line = ax.plot(speed, profile.altitude, "o-", color="tab:blue", markersize=3, linewidth=1)[0]
+    ax.set_xlabel("wind speed [m/s]")
+    ax.set_ylabel("altitude above sea level [m]")
+    ax.grid(True, linewidth=0.5, alpha=0.5)
+    return {"ax": ax, "line": line}
+
+
+def plot_wind_direction(profile: Profile, ax: Axes | None = None) -> dict[str, Any]:
+    """The direction the wind blows from [degrees true] against altitude [m]: points only, as it wraps at 360."""
+    ax = _axes(ax)
+    _, direction = speed_direction(profile.wind_north, profile.wind_east)
+    points = ax.plot(direction, profile.altitude, "o", color="tab:green", markersize=3)[0]
+    ax.set_xlim(0.0, 360.0)
+    ax.set_xticks(np.arange(0.0, 361.0, 90.0))
+    ax.set_xlabel("wind from [deg true]")
+    ax.set_ylabel("altitude above sea level [m]")
+    ax.grid(True, linewidth=0.5, alpha=0.5)
+    return {"ax": ax, "points": points}
+
+
+def plot_temperature(profile: Profile, ax: Axes | None = None) -> dict[str, Any]:
+    """Temperature [K] against altitude [m]."""
+    ax = _axes(ax)
+    line = ax.plot(profile.temperature, profile.altitude, "o-", color="tab:red", markersize=3, linewidth=1)[0]
+    ax.set_xlabel("temperature [K]")
+    ax.set_ylabel("altitude above sea level [m]")
+    ax.grid(True, linewidth=0.5, alpha=0.5)
+    return {"ax": ax, "line": line}
+
+
+def plot_profile(profile: Profile, fig: Figure | None = None) -> dict[str, Any]:
+    """The three panels side by side, sharing the altitude axis; a new figure unless `fig` is given.
+
+    Returns
+    -------
+    dict
+        ``"figure"``, and ``"speed"``, ``"direction"``, ``"temperature"``:
+        what each panel's function drew.
+    """
+    fig = fig if fig is not None else Figure(figsize=(10.0, 5.6), layout="constrained")
+    axes = fig.subplots(1, 3, sharey=True)
+    drawn = {
+        "speed": plot_wind_speed(profile, axes[0]),
+        "direction": plot_wind_direction(profile, axes[1]),
+        "temperature": plot_temperature(profile, axes[2]),
+    }
+    for ax in axes[1:]:
+        ax.set_ylabel("")
+    member = "" if profile.member is None else f", member {profile.member}"
+    fig.suptitle(f"{profile.lat:g}, {profile.lon:g} at {profile.time}{member}", fontsize="medium")
+    return {"figure": fig, **drawn}
