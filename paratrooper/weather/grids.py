@@ -142,7 +142,7 @@ class GridFile:
 
 
 @contextlib.contextmanager
-def _quiet() -> Iterator[None]:
+def quiet() -> Iterator[None]:
     """cfgrib's and xarray's warnings and log lines held back while a file is opened (the state restored after)."""
     logger = logging.getLogger("cfgrib")
     level, propagate = logger.level, logger.propagate
@@ -168,13 +168,18 @@ def open_grid(path: Path, format: str) -> GridFile:
     xr = _import_xarray()
     datasets: list[Any] = []
     try:
-        with _quiet():
+        with quiet():
             if format == "netcdf":
                 datasets = [xr.open_dataset(path, engine="netcdf4", cache=False)]
             else:
                 import cfgrib
 
-                datasets = list(cfgrib.open_datasets(str(path), backend_kwargs={"indexpath": "", "errors": "raise"}))
+                datasets = list(
+                    cfgrib.open_datasets(
+                        str(path),
+                        backend_kwargs={"indexpath": "", "errors": "raise", "values_dtype": np.dtype("float64")},
+                    )
+                )
     except ImportError:
         raise WeatherError(
             "weather", f"reading {_name(path)} needs the optional extra: pip install 'paratrooper[weather]'"
@@ -206,9 +211,10 @@ def open_grid(path: Path, format: str) -> GridFile:
 def _role(array: Any, name: str) -> str | None:
     standard = str(array.attrs.get("standard_name", "")).lower()
     short = str(array.attrs.get("GRIB_shortName", "")).lower()
-    for role, (names, standards) in ROLES.items():
-        if name.lower() in names or short in names or standard in standards:
-            return role
+    for key, column in ((name.lower(), 0), (short, 0), (standard, 1)):  # the name first, then what it says it is
+        for role, names in ROLES.items():
+            if key and key in names[column]:
+                return role
     return None
 
 

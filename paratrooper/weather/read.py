@@ -367,7 +367,7 @@ def _grid_profile(grid: Any, lat: float, lon: float, when: np.datetime64, member
         f = fields[r]
         position = {float(p): i for i, p in enumerate(f.pressure)}
         wanted = [p for p in common if p in position]
-        raw = point_values(f, box, [position[p] for p in wanted])
+        raw = _read(point_values, f, box, [position[p] for p in wanted], name=name)
         horizontal = np.stack([interp.bilinear(raw[k], lat_w, lon_w) for k in range(raw.shape[0])])
         column = np.tensordot(np.asarray(time_w), horizontal, axes=1)
         full = np.full(len(common), np.nan)
@@ -421,6 +421,20 @@ def _grid_profile(grid: Any, lat: float, lon: float, when: np.datetime64, member
         grid_spacing=(_spacing(lats), _spacing(lons)),
         notes=tuple(notes),
     )
+
+
+def _read(read: Any, *args: Any, name: str) -> np.ndarray:
+    """`read(*args)`, its failure on a corrupted message (found only when its values are decoded) one line naming the file."""
+    from paratrooper.weather.grids import quiet
+
+    try:
+        with quiet():
+            return np.asarray(read(*args))
+    except WeatherError:
+        raise
+    except Exception as exc:
+        what = " ".join(str(exc).split())[:160] or type(exc).__name__
+        raise WeatherError("weather", f"cannot read the fields of {name}: {what}") from None
 
 
 def _scalar_member(f: Any) -> int | None:

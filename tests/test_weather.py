@@ -1,0 +1,299 @@
+"""Reading weather files: ERA5 NetCDF in both CDS layouts against an independent reading, the grid's
+conventions, members, humidity, and every error one line naming the file or the parameter."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from paratrooper.errors import ParameterError, WeatherError
+from paratrooper.weather import describe, read_profile
+
+from .conftest import ROOT
+
+xr = pytest.importorskip("xarray")
+
+DATA = Path(__file__).parent / "data"
+#: Excerpts of the shared ERA5 files (tests/data/README.md): the older and the newer CDS layout.
+OLD = DATA / "era5-bella-lui-excerpt.nc"
+NEW = DATA / "era5-euroc-excerpt.nc"
+SHARED = Path("/work/shared/data/weather")
+
+# The independent reading's constants, written here from their sources, not imported.
+G0 = 9.80665  # standard gravity, m/s² (CGPM 1901; ICAO Doc 7488/3)
+R0 = 6356766.0  # ICAO Earth radius of the geopotential height, m
+R_AIR = 287.05287  # gas constant of dry air, J/(kg·K) (ICAO Doc 7488/3)
+
+
+def by_hand(path: Path, lat: float, lon: float, time: str, member: int | None = None) -> dict[str, np.ndarray]:
+    """The profile read with xarray alone, and interpolated here with numpy: the test's own reading.
+
+    Bilinear in latitude and longitude on each pressure level, linear in time
+    between the two nearest times, z/g0 to geometric altitude, ρ = p/(R·T).
+    """
+    with xr.open_dataset(path) as ds:
+        tname = "valid_time" if "valid_time" in ds.dims else "time"
+        lname = "pressure_level" if "pressure_level" in ds.dims else "level"
+        if member is not None:
+            ds = ds.sel(number=member)
+        times = ds[tname].values
+        t = np.datetime64(time.replace("Z", ""), "ns")
+        later = int(np.argmax(times >= t))
+        earlier = later if times[later] == t else later - 1
+        w_t = 0.0 if earlier == later else (t - times[earlier]) / (times[later] - times[earlier])
+        lats = ds.latitude.values.astype(float)
+        lons = ds.longitude.values.astype(float)
+        # the two grid latitudes around lat, whatever their order
+        below = lats[lats <= lat].max()
+        above = lats[lats >= lat].min()
+        west = lons[lons <= lon].max()
+        east = lons[lons >= lon].min()
+        a = 0.0 if above == below else (lat - below) / (above - below)
+        b = 0.0 if east == west else (lon - west) / (east - west)
+        out = {}
+        for var in ("z", "t", "u", "v"):
+            field = ds[var]
+
+            def corner(la, lo, i, f=field):
+                return f.isel({tname: i}).sel(latitude=la, longitude=lo).values.astype(float)
+
+            at = []
+            for i in (earlier, later):
+                at.append(
+                    (1 - a) * (1 - b) * corner(below, west, i)
+                    + (1 - a) * b * corner(below, east, i)
+                    + a * (1 - b) * corner(above, west, i)
+                    + a * b * corner(above, east, i)
+                )
+            out[var] = (1 - w_t) * at[0] + w_t * at[1]
+        pressure = ds[lname].values.astype(float) * 100.0
+    height = out["z"] / G0
+    altitude = R0 * height / (R0 - height)
+    order = np.argsort(altitude)
+    return {
+        "pressure": pressure[order],
+        "altitude": altitude[order],
+        "wind_north": out["v"][order],
+        "wind_east": out["u"][order],
+        "temperature": out["t"][order],
+        "density": (pressure / (R_AIR * out["t"]))[order],
+    }
+
+
+def assert_matches(profile, expected) -> None:
+    """The verification's tolerances: altitude 1 m, wind 0.05 m/s, temperature 0.05 K, density 0.2 %."""
+    np.testing.assert_array_equal(profile.pressure, expected["pressure"])
+    np.testing.assert_allclose(profile.altitude, expected["altitude"], rtol=0, atol=1.0)
+    np.testing.assert_allclose(profile.wind_north, expected["wind_north"], rtol=0, atol=0.05)
+    np.testing.assert_allclose(profile.wind_east, expected["wind_east"], rtol=0, atol=0.05)
+    np.testing.assert_allclose(profile.temperature, expected["temperature"], rtol=0, atol=0.05)
+    np.testing.assert_allclose(profile.density, expected["density"], rtol=2e-3, atol=0)
+
+
+POINTS = [
+    (OLD, 46.6, 8.6, "2020-02-22T09:00Z"),  # between grid points and between times
+    (OLD, 46.5, 8.75, "2020-02-22T12:00Z"),  # on a grid point, at a file time
+    (OLD, 46.3, 8.95, "2020-02-22T12:45Z"),  # near the excerpt's corner, between 12:00 and 13:00
+    (NEW, 39.41, -8.37, "2022-10-14T12:20Z"),
+    (NEW, 39.7, -8.3, "2022-10-14T13:00Z"),
+]
+
+
+@pytest.mark.parametrize(("path", "lat", "lon", "time"), POINTS)
+def test_profile_matches_an_independent_reading(path, lat, lon, time):
+    profile = read_profile(path, lat=lat, lon=lon, time=time)
+    assert_matches(profile, by_hand(path, lat, lon, time))
+
+
+def test_profile_is_lowest_first_and_says_what_it_did():
+    profile = read_profile(OLD, lat=46.6, lon=8.6, time="2020-02-22T09:00Z")
+    assert np.all(np.diff(profile.altitude) > 0)
+    assert profile.pressure[0] == 100000.0
+    assert profile.time == "2020-02-22T09:00:00Z"
+    assert profile.file_times == ("2020-02-22T06:00:00Z", "2020-02-22T12:00:00Z", "2020-02-22T13:00:00Z")
+    assert profile.grid_spacing == (0.25, 0.25)
+    assert profile.member is None
+    notes = "\n".join(profile.notes)
+    assert "linear between 2020-02-22T06:00:00Z and 2020-02-22T12:00:00Z (weights 0.5/0.5)" in notes
+    assert "bilinear between latitudes" in notes
+    assert "dry air" in notes
+
+
+@pytest.mark.skipif(not SHARED.is_dir(), reason="the shared weather files are not here")
+@pytest.mark.parametrize(
+    ("name", "lat", "lon", "time"),
+    [
+        ("bella_lui_weather_data_ERA5.nc", 46.93, 8.21, "2020-02-22T15:30Z"),
+        ("bella_lui_weather_data_ERA5.nc", 47.99, 9.99, "2020-02-22T00:00Z"),
+        ("euroc_2022_all_windows.nc", 39.39, -8.29, "2022-10-13T10:30Z"),
+        ("euroc_2022_all_windows.nc", 39.01, -8.99, "2022-10-17T17:00Z"),
+    ],
+)
+def test_shared_files_match_an_independent_reading(name, lat, lon, time):
+    profile = read_profile(SHARED / name, lat=lat, lon=lon, time=time)
+    assert_matches(profile, by_hand(SHARED / name, lat, lon, time))
+
+
+def _variant(tmp_path: Path, name: str, change) -> Path:
+    with xr.open_dataset(OLD) as ds:
+        out = change(ds.load())
+    path = tmp_path / name
+    out.to_netcdf(path)
+    return path
+
+
+def test_latitude_order_and_longitude_convention_do_not_change_the_profile(tmp_path):
+    base = read_profile(OLD, lat=46.6, lon=8.6, time="2020-02-22T09:00Z")
+    south_first = _variant(tmp_path, "south.nc", lambda ds: ds.isel(latitude=slice(None, None, -1)))
+    east = _variant(tmp_path, "east.nc", lambda ds: ds.assign_coords(longitude=ds.longitude - 360.0))
+    for path in (south_first, east):
+        other = read_profile(path, lat=46.6, lon=8.6, time="2020-02-22T09:00Z")
+        np.testing.assert_allclose(other.altitude, base.altitude, rtol=1e-12)
+        np.testing.assert_allclose(other.wind_east, base.wind_east, rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(other.temperature, base.temperature, rtol=1e-12)
+
+
+def test_a_grid_in_0_360_takes_a_western_longitude(tmp_path):
+    west = _variant(tmp_path, "west.nc", lambda ds: ds.assign_coords(longitude=ds.longitude - 10.0 + 360.0))
+    # the excerpt's 8.5..9.0 E moved to 358.5..359.0: -1.4 E is 358.6 there
+    base = read_profile(OLD, lat=46.6, lon=8.6, time="2020-02-22T09:00Z")
+    other = read_profile(west, lat=46.6, lon=-1.4, time="2020-02-22T09:00Z")
+    np.testing.assert_allclose(other.wind_north, base.wind_north, rtol=1e-9, atol=1e-12)
+    assert other.lon == pytest.approx(-1.4)
+    assert any("-1.4 is 358.6 in the file's longitudes" in n for n in other.notes)
+
+
+def test_expver_as_a_dimension_takes_the_layer_that_has_values(tmp_path):
+    def split(ds):
+        era5 = ds.copy(deep=True)
+        era5t = ds.copy(deep=True)
+        for var in ("z", "t", "u", "v"):  # ERA5 holds the first time, ERA5T the others
+            era5[var][1:] = np.nan
+            era5t[var][:1] = np.nan
+        return xr.concat([era5, era5t], dim=xr.DataArray([1, 5], dims="expver", name="expver"))
+
+    both = _variant(tmp_path, "expver.nc", split)
+    for time in ("2020-02-22T06:00Z", "2020-02-22T12:30Z"):
+        base = read_profile(OLD, lat=46.6, lon=8.6, time=time)
+        other = read_profile(both, lat=46.6, lon=8.6, time=time)
+        np.testing.assert_allclose(other.wind_east, base.wind_east, rtol=1e-12, atol=1e-12)
+
+
+def test_specific_humidity_gives_the_virtual_temperature_density(tmp_path):
+    q = 0.008  # kg/kg, a humid low level
+
+    def humid(ds):
+        return ds.assign(q=(ds.t.dims, np.full(ds.t.shape, q), {"standard_name": "specific_humidity", "units": "1"}))
+
+    moist = _variant(tmp_path, "q.nc", humid)
+    profile = read_profile(moist, lat=46.5, lon=8.75, time="2020-02-22T12:00Z")
+    dry = read_profile(OLD, lat=46.5, lon=8.75, time="2020-02-22T12:00Z")
+    # T_v = T (1 + 0.6078 q), Wallace & Hobbs (2006) eq. 3.60 with ε = 0.622
+    virtual = np.asarray(dry.temperature) * (1.0 + (1.0 / 0.622 - 1.0) * q)
+    np.testing.assert_allclose(profile.density, np.asarray(dry.pressure) / (R_AIR * virtual), rtol=1e-4)
+    assert any("virtual temperature" in n for n in profile.notes)
+
+
+def _members(tmp_path: Path) -> Path:
+    def stack(ds):
+        members = [ds + k for k in range(3)]  # member k: every field shifted by k
+        return xr.concat(members, dim=xr.DataArray([0, 1, 2], dims="number", name="number"))
+
+    return _variant(tmp_path, "members.nc", stack)
+
+
+def test_members_are_listed_chosen_and_checked(tmp_path):
+    path = _members(tmp_path)
+    assert describe(path).members == (0, 1, 2)
+    base = read_profile(OLD, lat=46.5, lon=8.75, time="2020-02-22T12:00Z")
+    second = read_profile(path, lat=46.5, lon=8.75, time="2020-02-22T12:00Z", member=2)
+    np.testing.assert_allclose(second.wind_east, np.asarray(base.wind_east) + 2.0, rtol=0, atol=1e-9)
+    assert second.member == 2
+    first = read_profile(path, lat=46.5, lon=8.75, time="2020-02-22T12:00Z")
+    assert first.member == 0
+    assert any("3 members (0 to 2); 0 used" in n for n in first.notes)
+    with pytest.raises(WeatherError, match=r"^member: .* has members 0 to 2, not 7$"):
+        read_profile(path, lat=46.5, lon=8.75, time="2020-02-22T12:00Z", member=7)
+
+
+def test_describe_says_what_a_file_holds():
+    info = describe(NEW)
+    assert info.format == "netcdf"
+    assert info.times == ("2022-10-14T12:00:00Z", "2022-10-14T13:00:00Z")
+    assert info.members == ()
+    assert info.latitude == (39.25, 39.75)
+    assert info.longitude == (-8.75, -8.25)
+    assert info.spacing == (0.25, 0.25)
+    assert set(info.variables) == {"z", "t", "u", "v"}
+    assert len(info.levels) == 37
+    assert info.levels[0] == 100000.0
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"lat": 47.0}, r"^lat: 47 is outside the latitudes of '.*era5-bella-lui-excerpt.nc', 46.25 to 46.75$"),
+        ({"lon": 8.0}, r"^lon: 8 is outside the longitudes of '.*', 8.5 to 9$"),
+        ({"lat": 91.0}, r"^lat: must be a number from -90 to 90 \[deg\], got 91.0$"),
+        (
+            {"time": "2020-02-22T05:59Z"},
+            r"^time: 2020-02-22T05:59:00Z is outside the times of '.*': "
+            r"it holds 2020-02-22T06:00:00Z to 2020-02-22T13:00:00Z$",
+        ),
+        ({"time": "yesterday"}, r"^time: must be an ISO 8601 time"),
+        ({"member": 1}, r"^member: '.*' has no ensemble members; leave out the member$"),
+        ({"member": -1}, r"^member: must be a whole number >= 0, got -1$"),
+    ],
+)
+def test_bad_point_time_or_member_is_one_line(kwargs, message):
+    args = {"lat": 46.5, "lon": 8.75, "time": "2020-02-22T12:00Z", **kwargs}
+    with pytest.raises(WeatherError, match=message) as caught:
+        read_profile(OLD, **args)
+    assert isinstance(caught.value, ParameterError)
+    assert "\n" not in str(caught.value)
+
+
+def test_a_file_without_wind_is_refused(tmp_path):
+    calm = _variant(tmp_path, "nowind.nc", lambda ds: ds.drop_vars(["u", "v"]))
+    with pytest.raises(WeatherError, match=r"^weather: '.*nowind.nc' has no wind \(u and v on pressure levels\)"):
+        read_profile(calm, lat=46.5, lon=8.75, time="2020-02-22T12:00Z")
+
+
+def test_unreadable_files_are_one_line_naming_them(tmp_path):
+    truncated = tmp_path / "cut.nc"
+    truncated.write_bytes(NEW.read_bytes()[:3000])
+    text = tmp_path / "notes.txt"
+    text.write_text("winds were light\n")
+    cases = [
+        (truncated, r"^weather: cannot read '.*cut.nc' as NETCDF: "),
+        (text, r"^weather: '.*notes.txt' is not a NetCDF, GRIB or University of Wyoming TEXT:LIST sounding file$"),
+        (tmp_path / "missing.nc", r"^weather: file '.*missing.nc' does not exist$"),
+        (tmp_path, r"^weather: '.*' is a folder, expected a weather file$"),
+    ]
+    for path, message in cases:
+        with pytest.raises(WeatherError, match=message) as caught:
+            read_profile(path, lat=46.5, lon=8.75, time="2020-02-22T12:00Z")
+        assert "\n" not in str(caught.value)
+
+
+def test_without_the_extra_the_error_names_it(monkeypatch):
+    monkeypatch.setitem(sys.modules, "xarray", None)  # as if not installed
+    with pytest.raises(WeatherError, match=r"pip install 'paratrooper\[weather\]'"):
+        read_profile(OLD, lat=46.5, lon=8.75, time="2020-02-22T12:00Z")
+
+
+def test_import_paratrooper_loads_no_weather_library():
+    code = (
+        "import json, sys\nimport paratrooper, paratrooper.weather, paratrooper.cli.main\n"
+        "print(json.dumps(sorted({m.split('.')[0] for m in sys.modules})))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True).stdout
+    loaded = set(json.loads(out.splitlines()[-1]))
+    for name in ("xarray", "cfgrib", "netCDF4", "eccodes", "gribapi", "h5py"):
+        assert name not in loaded
+    assert "numpy" in loaded  # the check sees what is imported
