@@ -172,14 +172,7 @@ def open_grid(path: Path, format: str) -> GridFile:
             if format == "netcdf":
                 datasets = [xr.open_dataset(path, engine="netcdf4", cache=False)]
             else:
-                import cfgrib
-
-                datasets = list(
-                    cfgrib.open_datasets(
-                        str(path),
-                        backend_kwargs={"indexpath": "", "errors": "raise", "values_dtype": np.dtype("float64")},
-                    )
-                )
+                datasets = _open_grib(xr, path)
     except ImportError:
         raise WeatherError(
             "weather", f"reading {_name(path)} needs the optional extra: pip install 'paratrooper[weather]'"
@@ -206,6 +199,34 @@ def open_grid(path: Path, format: str) -> GridFile:
             ds.close()
         raise WeatherError("weather", f"{_name(path)} holds no variables")
     return GridFile(path, format, fields, tuple(dict.fromkeys(names)), notes, datasets)
+
+
+def _open_grib(xr: Any, path: Path) -> list[Any]:
+    """The pressure-level fields of a GRIB file as xarray datasets, lazily.
+
+    One dataset when the fields fit one (the file is indexed once); when they
+    do not (u and v on different levels, which cfgrib's single dataset would
+    drop with a log line, or fields on different grids), cfgrib's datasets of
+    the fields that fit together, one each.
+    """
+    import cfgrib
+
+    options = {
+        "indexpath": "",  # no index file beside the user's GRIB
+        "errors": "raise",  # a corrupted message is an error, not a log line
+        "values_dtype": np.dtype("float64"),
+        "filter_by_keys": {"typeOfLevel": "isobaricInhPa"},
+    }
+    try:
+        one = xr.open_dataset(path, engine="cfgrib", backend_kwargs=options, cache=False)
+    except cfgrib.dataset.DatasetBuildError:
+        one = None
+    if one is not None:
+        roles = {_role(one[v], str(v)) for v in one.data_vars}
+        if {"u", "v", "t"} <= roles and roles & {"z", "gh"}:
+            return [one]
+        one.close()
+    return list(cfgrib.open_datasets(str(path), backend_kwargs=options, cache=False))
 
 
 def _role(array: Any, name: str) -> str | None:

@@ -1,0 +1,213 @@
+"""GRIB files written here with eccodes from known fields: read back exactly, the same profile from
+NOAA's layout (``gh``, 0..360 longitudes, forecast steps) as from ECMWF's (``z``, signed longitudes,
+analysis times), u and v on different levels, and corrupted files as one line naming them."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from paratrooper.errors import WeatherError
+from paratrooper.weather import describe, read_profile
+
+eccodes = pytest.importorskip("eccodes")
+pytest.importorskip("cfgrib")
+
+SHARED = Path("/work/shared/data/weather")
+G0 = 9.80665  # m/s², standard gravity
+R0 = 6356766.0  # m, the ICAO Earth radius of the geopotential height
+LEVELS = (1000, 850, 700, 500, 400)  # hPa
+
+
+def field(short: str, level: int, k: int, lat: np.ndarray, lon: np.ndarray) -> np.ndarray:
+    """A known field on the grid (lat, signed lon [deg]) at level [hPa] and time index k."""
+    la, lo = np.meshgrid(lat, (lon + 180.0) % 360.0 - 180.0, indexing="ij")
+    # a standard-atmosphere height of the level, tilted across the grid and rising with time
+    height = 44330.8 * (1.0 - (level / 1013.25) ** 0.190263)
+    if short in ("z", "gh"):
+        h = height + 8.0 * (la - 45.0) - 3.0 * lo + 5.0 * k
+        return h * G0 if short == "z" else h
+    if short == "t":
+        return 288.15 - 0.0065 * height + 0.2 * (la - 45.0) + 0.1 * lo + 0.5 * k
+    if short == "u":
+        return 5.0 + height / 500.0 + 0.3 * lo - 0.2 * la + k
+    if short == "v":
+        return -2.0 + height / 1000.0 + 0.1 * la * lo / 10.0 - k
+    raise ValueError(short)
+
+
+def write_grib(path: Path, edition: int, lat, lon, messages, centre: str = "ecmf") -> None:
+    """Messages ``(short, level, date, hour, step, values)`` on a regular latitude-longitude grid."""
+    lat = np.asarray(lat, dtype=float)
+    lon = np.asarray(lon, dtype=float)
+    with open(path, "wb") as f:
+        for short, level, date, hour, step, values in messages:
+            h = eccodes.codes_grib_new_from_samples(f"regular_ll_pl_grib{edition}")
+            eccodes.codes_set(h, "centre", centre)
+            eccodes.codes_set(h, "Ni", lon.size)
+            eccodes.codes_set(h, "Nj", lat.size)
+            eccodes.codes_set(h, "latitudeOfFirstGridPointInDegrees", lat[0])
+            eccodes.codes_set(h, "latitudeOfLastGridPointInDegrees", lat[-1])
+            eccodes.codes_set(h, "longitudeOfFirstGridPointInDegrees", lon[0])
+            eccodes.codes_set(h, "longitudeOfLastGridPointInDegrees", lon[-1])
+            eccodes.codes_set(h, "iDirectionIncrementInDegrees", abs(lon[1] - lon[0]))
+            eccodes.codes_set(h, "jDirectionIncrementInDegrees", abs(lat[1] - lat[0]))
+            eccodes.codes_set(h, "jScansPositively", int(lat[1] > lat[0]))
+            eccodes.codes_set(h, "dataDate", date)
+            eccodes.codes_set(h, "dataTime", hour * 100)
+            if step:
+                eccodes.codes_set(h, "stepRange", str(step))
+            eccodes.codes_set(h, "typeOfLevel", "isobaricInhPa")
+            eccodes.codes_set(h, "level", level)
+            eccodes.codes_set(h, "shortName", short)
+            if edition == 2:  # IEEE 64-bit values: written and read back bit for bit
+                eccodes.codes_set(h, "packingType", "grid_ieee")
+                eccodes.codes_set(h, "precision", 2)
+            eccodes.codes_set_values(h, np.ascontiguousarray(values, dtype=float).ravel())
+            eccodes.codes_write(h, f)
+            eccodes.codes_release(h)
+
+
+#: ECMWF's layout: latitudes north to south, longitudes -10..10, two analysis times 6 h apart.
+ERA5_LAT = np.arange(50.0, 39.9, -2.5)
+ERA5_LON = np.arange(-10.0, 10.1, 2.5)
+#: NOAA's: latitudes south to north, global longitudes 0..357.5, one run's steps 0 and 6 h.
+GFS_LAT = np.arange(40.0, 50.1, 2.5)
+GFS_LON = np.arange(0.0, 360.0, 2.5)
+
+
+def era5_grib(path: Path, edition: int = 1, levels=None) -> Path:
+    levels = levels or {s: LEVELS for s in ("z", "t", "u", "v")}
+    messages = [
+        (s, p, 20200222, hour, 0, field(s, p, k, ERA5_LAT, ERA5_LON))
+        for k, hour in enumerate((0, 6))
+        for s, ps in levels.items()
+        for p in ps
+    ]
+    write_grib(path, edition, ERA5_LAT, ERA5_LON, messages)
+    return path
+
+
+def gfs_grib(path: Path) -> Path:
+    messages = [
+        (s, p, 20200222, 0, 6 * k, field(s, p, k, GFS_LAT, GFS_LON))
+        for k in (0, 1)
+        for s in ("gh", "t", "u", "v")
+        for p in LEVELS
+    ]
+    write_grib(path, 2, GFS_LAT, GFS_LON, messages, centre="kwbc")
+    return path
+
+
+@pytest.fixture(scope="module")
+def era5(tmp_path_factory) -> Path:
+    return era5_grib(tmp_path_factory.mktemp("grib") / "era5.grib2", edition=2)
+
+
+@pytest.fixture(scope="module")
+def gfs(tmp_path_factory) -> Path:
+    return gfs_grib(tmp_path_factory.mktemp("grib") / "gfs.grib2")
+
+
+def test_grib2_reads_back_exactly_at_a_grid_point(era5):
+    path = era5
+    profile = read_profile(path, lat=45.0, lon=2.5, time="2020-02-22T06:00Z")
+    lat, lon = np.array([45.0]), np.array([2.5])
+    known = {s: np.array([field(s, p, 1, lat, lon)[0, 0] for p in LEVELS]) for s in ("z", "t", "u", "v")}
+    assert profile.pressure == tuple(100.0 * p for p in LEVELS)
+    assert profile.wind_east == tuple(known["u"])
+    assert profile.wind_north == tuple(known["v"])
+    assert profile.temperature == tuple(known["t"])
+    height = known["z"] / G0
+    np.testing.assert_allclose(profile.altitude, R0 * height / (R0 - height), rtol=1e-15)
+
+
+def test_grib1_reads_back_to_its_packing(tmp_path):
+    path = era5_grib(tmp_path / "era5.grib1", edition=1)
+    profile = read_profile(path, lat=45.0, lon=2.5, time="2020-02-22T00:00Z")
+    lat, lon = np.array([45.0]), np.array([2.5])
+    for short, column in (("u", profile.wind_east), ("v", profile.wind_north), ("t", profile.temperature)):
+        for p, value in zip(LEVELS, column):
+            whole = field(short, p, 0, ERA5_LAT, ERA5_LON)
+            step = (whole.max() - whole.min()) / 2**24  # simple packing, 24 bits a value
+            assert abs(value - field(short, p, 0, lat, lon)[0, 0]) <= step
+
+
+def test_gfs_layout_gives_the_profile_of_the_era5_layout(era5, gfs):
+    # -1.3 E lies between GFS's 357.5 and 0 (the ring closes) and between ERA5's -2.5 and 0
+    for lat, lon, time in ((46.1, -1.3, "2020-02-22T02:15Z"), (41.0, 7.4, "2020-02-22T06:00Z")):
+        a = read_profile(era5, lat=lat, lon=lon, time=time)
+        b = read_profile(gfs, lat=lat, lon=lon, time=time)
+        for name in ("pressure", "altitude", "wind_north", "wind_east", "temperature", "density"):
+            np.testing.assert_allclose(getattr(b, name), getattr(a, name), rtol=1e-12, err_msg=name)
+    b = read_profile(gfs, lat=46.1, lon=-1.3, time="2020-02-22T02:15Z")
+    assert any("-1.3 is 358.7 in the file's longitudes" in n for n in b.notes)
+    assert any("geopotential height gh" in n for n in b.notes)
+
+
+def test_profile_between_grid_points_is_bilinear_and_linear_in_time(era5):
+    profile = read_profile(era5, lat=46.0, lon=1.0, time="2020-02-22T01:30Z")
+    # the known fields are bilinear in (lat, lon) and linear in time: the interpolation is exact for them
+    lat, lon = np.array([46.0]), np.array([1.0])
+    expected = [0.75 * field("u", p, 0, lat, lon)[0, 0] + 0.25 * field("u", p, 1, lat, lon)[0, 0] for p in LEVELS]
+    np.testing.assert_allclose(profile.wind_east, expected, rtol=1e-12)
+
+
+def test_u_and_v_on_different_levels_use_the_levels_both_have(tmp_path):
+    levels = {"z": LEVELS, "t": LEVELS, "u": LEVELS, "v": (1000, 700, 500)}
+    path = era5_grib(tmp_path / "uv.grib", edition=2, levels=levels)
+    profile = read_profile(path, lat=45.0, lon=0.0, time="2020-02-22T00:00Z")
+    assert profile.pressure == (100000.0, 70000.0, 50000.0)
+    lat, lon = np.array([45.0]), np.array([0.0])
+    assert profile.wind_east == tuple(field("u", p, 0, lat, lon)[0, 0] for p in (1000, 700, 500))
+    note = next(n for n in profile.notes if n.startswith("levels:"))
+    assert "u 5, v 3" in note
+    assert "used the 3 they all have: 1000, 700, 500 hPa" in note
+
+
+def test_describe_a_grib_forecast(gfs):
+    info = describe(gfs)
+    assert info.format == "grib"
+    assert info.times == ("2020-02-22T00:00:00Z", "2020-02-22T06:00:00Z")
+    assert info.longitude == (0.0, 357.5)
+    assert info.spacing == (2.5, 2.5)
+    assert info.members == ()
+
+
+def test_a_truncated_grib_is_one_line(era5, tmp_path):
+    whole = era5.read_bytes()
+    cut = tmp_path / "cut.grib"
+    cut.write_bytes(whole[: len(whole) - 300])  # the last message loses its end
+    with pytest.raises(WeatherError, match=r"^weather: cannot read '.*cut.grib' as GRIB: ") as caught:
+        read_profile(cut, lat=45.0, lon=0.0, time="2020-02-22T00:00Z")
+    assert "\n" not in str(caught.value)
+
+
+def test_a_grib_with_a_damaged_message_is_one_line(era5, tmp_path):
+    data = bytearray(era5.read_bytes())
+    end = data.find(b"7777")  # the first message's end marker
+    data[end : end + 4] = b"XXXX"
+    bad = tmp_path / "bad.grib"
+    bad.write_bytes(bytes(data))
+    with pytest.raises(WeatherError, match=r"^weather: cannot read .*bad.grib") as caught:
+        read_profile(bad, lat=45.0, lon=0.0, time="2020-02-22T00:00Z")
+    assert "\n" not in str(caught.value)
+
+
+@pytest.mark.slow  # the 2.4-MB file is indexed three times
+@pytest.mark.skipif(not SHARED.is_dir(), reason="the shared weather files are not here")
+def test_shared_ensemble_grib_is_described_and_refused_for_want_of_wind():
+    path = SHARED / "era5-levels-members.grib"
+    info = describe(path)
+    assert info.members == tuple(range(10))
+    assert info.times[0] == "2017-01-01T00:00:00Z"
+    with pytest.raises(WeatherError, match=r"has no wind \(u and v on pressure levels\); it holds z, t$"):
+        read_profile(path, lat=45.0, lon=7.0, time="2017-01-01T06:00Z", member=3)
+
+
+@pytest.mark.skipif(not SHARED.is_dir(), reason="the shared weather files are not here")
+def test_shared_grib_with_u_and_v_on_different_levels_names_what_it_lacks():
+    with pytest.raises(WeatherError, match=r"has no temperature \(t on pressure levels\); it holds u, v$"):
+        read_profile(SHARED / "uv_on_different_levels.grib", lat=45.0, lon=7.0, time="2017-10-18T20:00Z")
