@@ -297,3 +297,19 @@ def test_import_paratrooper_loads_no_weather_library():
     for name in ("xarray", "cfgrib", "netCDF4", "eccodes", "gribapi", "h5py"):
         assert name not in loaded
     assert "numpy" in loaded  # the check sees what is imported
+
+
+def test_between_levels_pressure_is_exact_in_an_isothermal_layer():
+    from paratrooper.weather.interpolate import between_levels
+
+    # hydrostatic and isothermal: p = p0 exp(-g0 (h - h0) / (R T)), a straight line in ln p
+    temperature, p0 = 250.0, 80000.0
+    levels = np.array([1000.0, 3000.0])
+    pressure = p0 * np.exp(-G0 * (levels - 1000.0) / (R_AIR * temperature))
+    h = np.array([1000.0, 1500.0, 2750.0, 3000.0])
+    expected = p0 * np.exp(-G0 * (h - 1000.0) / (R_AIR * temperature))
+    np.testing.assert_allclose(between_levels(levels, pressure, h, log=True), expected, rtol=1e-13)
+    # the wind is linear in altitude
+    assert between_levels(levels, [2.0, 6.0], 1500.0) == pytest.approx(3.0)
+    with pytest.raises(ValueError, match="outside the profile's levels, 1000.0 to 3000.0 m"):
+        between_levels(levels, [2.0, 6.0], 999.0)

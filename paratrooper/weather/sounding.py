@@ -107,14 +107,12 @@ def read_sounding(path: str | Path) -> Sounding:
     for number, line in enumerate(lines[header + 1 :], header + 2):
         stripped = line.strip()
         if not stripped or set(stripped) <= {"-"}:
-            continue
-        if stripped.startswith("<") or ":" in stripped:
-            if rows:
+            if rows and stripped:
                 break
             continue
-        if not re.match(r"^[-\d.\s]+$", line):
-            if rows:
-                break
+        if stripped.startswith("<") or ":" in stripped:  # the end of the block, or the station's lines
+            break
+        if not rows and number == header + 2 and "hPa" in stripped:
             continue  # the units row
         cells = []
         for start, end in zip(starts, ends, strict=True):

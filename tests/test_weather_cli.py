@@ -1,0 +1,183 @@
+"""``paratrooper weather`` on the command line: the table, strict JSON, a wind table that ``simulate``
+reads back, the figure, the file description, and bad input as one line, exit status 2, nothing written."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from paratrooper.cli.main import main
+from paratrooper.physics.wind import read_wind_table
+from paratrooper.weather import read_profile
+
+pytest.importorskip("xarray")
+
+DATA = Path(__file__).parent / "data"
+OLD = DATA / "era5-bella-lui-excerpt.nc"
+SOUNDING = DATA / "wyoming-sounding.txt"
+POINT = ("--at", "46.6", "8.6", "--time", "2020-02-22T09:00Z")
+
+
+def run(capsys, *argv):
+    status = main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    return status, out, err
+
+
+def one_line(err: str) -> str:
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, err
+    assert "Traceback" not in err
+    return lines[0]
+
+
+def test_weather_prints_the_profile_and_writes_json_csv_and_figure(tmp_path, capsys):
+    paths = {k: tmp_path / f"p.{k}" for k in ("json", "csv", "png")}
+    status, out, err = run(
+        capsys, "weather", OLD, *POINT, "--json", paths["json"], "--csv", paths["csv"], "--figure", paths["png"]
+    )
+    assert status == 0, err
+    lines = out.splitlines()
+    assert lines[0].startswith("weather over 46.6, 8.6 at 2020-02-22T09:00:00Z from ")
+    assert lines[1].split()[:3] == ["p", "[hPa]", "altitude"]
+    assert lines[2].split()[0] == "1000.0"  # lowest level first
+    assert any(line.startswith("note: time: linear between") for line in lines)
+    data = json.loads(paths["json"].read_text(), parse_constant=lambda c: pytest.fail(f"not strict JSON: {c}"))
+    profile = read_profile(OLD, lat=46.6, lon=8.6, time="2020-02-22T09:00Z")
+    assert data["file"] == str(OLD)
+    assert (data["lat"], data["lon"], data["time"], data["member"]) == (46.6, 8.6, "2020-02-22T09:00:00Z", None)
+    assert [lv["altitude"] for lv in data["levels"]] == list(profile.altitude)
+    assert set(data["levels"][0]) == {"pressure", "altitude", "wind_north", "wind_east", "temperature", "density"}
+    assert data["times"] == list(profile.file_times)
+    assert data["grid_spacing"] == [0.25, 0.25]
+    assert data["notes"] == list(profile.notes)
+    assert paths["png"].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_the_wind_table_reads_back_as_the_profile(tmp_path, capsys):
+    table = tmp_path / "wind.csv"
+    status, _, err = run(capsys, "weather", OLD, *POINT, "--csv", table)
+    assert status == 0, err
+    profile = read_profile(OLD, lat=46.6, lon=8.6, time="2020-02-22T09:00Z")
+    # a heading of 0 puts x toward the north and z toward the east
+    north = read_wind_table(table, heading=0.0, on_map=True)
+    np.testing.assert_allclose(north.altitude, profile.altitude, atol=1e-3)
+    np.testing.assert_allclose(north.wind_x, profile.wind_north, atol=2e-4)
+    np.testing.assert_allclose(north.wind_z, profile.wind_east, atol=2e-4)
+    # heading east, the east wind is along the track and the north wind blows to its left (-z)
+    east = read_wind_table(table, heading=90.0, on_map=True)
+    np.testing.assert_allclose(east.wind_x, profile.wind_east, atol=2e-4)
+    np.testing.assert_allclose(east.wind_z, -np.asarray(profile.wind_north), atol=2e-4)
+
+
+def test_simulate_takes_the_wind_table_on_the_map(tmp_path, capsys):
+    table = tmp_path / "wind.csv"
+    assert run(capsys, "weather", OLD, *POINT, "--csv", table)[0] == 0
+    status, out, err = run(
+        capsys,
+        "simulate",
+        "--wind-table",
+        table,
+        "--exit",
+        "46.6",
+        "8.6",
+        "--heading",
+        "90",
+        "--drag-law",
+        "vector",
+        "--fidelity",
+        "fast",
+        "--altitude",
+        "3000",
+        "--deploy-altitude",
+        "1200",
+        "--ground-elevation",
+        "500",
+        "--duration",
+        "ground",
+    )
+    assert status == 0, err
+    assert "landing" in out
+
+
+def test_without_a_point_it_describes_the_file(capsys):
+    status, out, err = run(capsys, "weather", OLD)
+    assert status == 0, err
+    assert out.splitlines() == [
+        f"netcdf file {str(OLD)!r}",
+        "times: 3, 2020-02-22T06:00:00Z to 2020-02-22T13:00:00Z",
+        "grid: latitudes 46.25 to 46.75, longitudes 8.5 to 9, spacing 0.25 by 0.25 deg",
+        "levels: 14, 1000 to 600 hPa",
+        "variables: z, t, u, v",
+    ]
+
+
+def test_json_to_standard_output_sends_the_table_to_standard_error(capsys):
+    status, out, err = run(
+        capsys, "weather", SOUNDING, "--at", "46.8", "6.9", "--time", "2020-02-22T12:00Z", "--json", "-"
+    )
+    assert status == 0, err
+    assert json.loads(out)["grid_spacing"] is None
+    assert "weather over 46.8, 6.9" in err
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (("--at", "40", "8.6", "--time", "2020-02-22T09:00Z"), r"--at: 40 is outside the latitudes of"),
+        (("--at", "46.6", "20", "--time", "2020-02-22T09:00Z"), r"--at: 20 is outside the longitudes of"),
+        (
+            ("--at", "46.6", "8.6", "--time", "2020-02-23T00:00Z"),
+            r"--time: 2020-02-23T00:00:00Z is outside the times of .*: it holds 2020-02-22T06:00:00Z to "
+            r"2020-02-22T13:00:00Z",
+        ),
+        (("--at", "46.6", "8.6", "--time", "noon"), r"--time: must be an ISO 8601 time"),
+        ((*POINT, "--member", "4"), r"--member: .* has no ensemble members"),
+        (("--at", "46.6", "8.6"), r"--time: is needed with --at"),
+        ((*POINT, "--figure", "{tmp}/p.jpg"), r"--figure: must end in .png, .svg or .pdf"),
+        (("--json", "{tmp}/p.json"), r"--at: and --time are needed for --json"),
+    ],
+)
+def test_bad_input_is_one_line_exit_2_and_nothing_written(tmp_path, capsys, argv, message):
+    argv = [a.replace("{tmp}", str(tmp_path)) for a in argv]
+    status, out, err = run(capsys, "weather", OLD, *argv, "--csv", tmp_path / "w.csv")
+    assert status == 2
+    assert one_line(err).startswith("paratrooper: error: ")
+    assert __import__("re").search(message, err), err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_file_that_is_not_weather_is_one_line(tmp_path, capsys):
+    text = tmp_path / "notes.txt"
+    text.write_text("light winds\n")
+    status, _, err = run(capsys, "weather", text, *POINT, "--json", tmp_path / "p.json")
+    assert status == 2
+    assert one_line(err) == (
+        f"paratrooper: error: weather: {str(text)!r} is not a NetCDF, GRIB or University of Wyoming "
+        "TEXT:LIST sounding file"
+    )
+    assert not (tmp_path / "p.json").exists()
+
+
+def test_an_output_that_is_the_input_is_refused_before_reading(capsys):
+    status, _, err = run(capsys, "weather", OLD, *POINT, "--json", OLD)
+    assert status == 2
+    assert "is the input FILE" in one_line(err)
+
+
+def test_the_figure_draws_speed_direction_and_temperature():
+    from paratrooper.plotting.weather import plot_profile, plot_wind_direction
+
+    profile = read_profile(OLD, lat=46.6, lon=8.6, time="2020-02-22T09:00Z")
+    drawn = plot_profile(profile)
+    speed = np.hypot(profile.wind_north, profile.wind_east)
+    np.testing.assert_allclose(drawn["speed"]["line"].get_xdata(), speed)
+    np.testing.assert_allclose(drawn["temperature"]["line"].get_ydata(), profile.altitude)
+    direction = plot_wind_direction(profile)["points"].get_xdata()
+    # the direction the wind blows from: the wind toward (n, e) comes from atan2(-e, -n)
+    expected = [math.degrees(math.atan2(-e, -n)) % 360.0 for n, e in zip(profile.wind_north, profile.wind_east)]
+    np.testing.assert_allclose(direction, expected, atol=1e-9)

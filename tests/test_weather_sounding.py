@@ -1,0 +1,108 @@
+"""University of Wyoming TEXT:LIST soundings: levels read as the rows say, by hand, and bad files as one line."""
+
+from __future__ import annotations
+
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from paratrooper.errors import WeatherError
+from paratrooper.weather import describe, read_profile
+
+SOUNDING = Path(__file__).parent / "data" / "wyoming-sounding.txt"
+R0 = 6356766.0  # m, ICAO Earth radius of the geopotential height
+KNOT = 1852.0 / 3600.0  # m/s
+R_AIR = 287.05287  # J/(kg·K)
+
+
+def profile(**kwargs):
+    args = {"lat": 46.81, "lon": 6.94, "time": "2020-02-22T12:00Z", **kwargs}
+    return read_profile(SOUNDING, **args)
+
+
+def test_a_level_is_its_row():
+    # the row " 850.0   1497   -1.9   -7.1     67   2.63    245     21  284.2  291.1  284.6"
+    p = profile()
+    i = p.pressure.index(85000.0)
+    assert p.altitude[i] == pytest.approx(R0 * 1497.0 / (R0 - 1497.0), abs=1e-9)
+    assert p.temperature[i] == pytest.approx(273.15 - 1.9, abs=1e-12)
+    speed, source = 21 * KNOT, math.radians(245.0)  # from 245°: toward 65°, north-east
+    assert p.wind_north[i] == pytest.approx(-speed * math.cos(source), abs=1e-12)
+    assert p.wind_east[i] == pytest.approx(-speed * math.sin(source), abs=1e-12)
+    w = 2.63e-3  # the mixing ratio, kg/kg; q = w/(1 + w), T_v = T(1 + 0.6078 q)
+    virtual = (273.15 - 1.9) * (1.0 + 0.6078 * w / (1.0 + w))
+    assert p.density[i] == pytest.approx(85000.0 / (R_AIR * virtual), rel=1e-5)
+
+
+def test_levels_without_temperature_or_wind_are_dropped_and_said():
+    p = profile()
+    assert len(p.altitude) == 21  # 23 rows: 1000 hPa under the ground has a height only, 762 hPa no wind
+    assert 100000.0 not in p.pressure
+    assert 76200.0 not in p.pressure
+    assert p.altitude[0] == pytest.approx(491.0, abs=0.1)  # the surface row first
+    assert p.pressure[-1] == 30000.0
+    assert "levels: 2 of 23 dropped, without a pressure, height, temperature or wind" in p.notes
+
+
+def test_the_notes_say_how_far_the_station_and_its_time_are():
+    p = profile(lat=46.5, lon=7.5, time="2020-02-22T13:30Z")
+    note = next(n for n in p.notes if n.startswith("sounding:"))
+    assert "station 06610 Payerne at 46.81, 6.94" in note
+    assert "observed 2020-02-22T12:00:00Z (+1.5 h from the time asked)" in note
+    km = float(note.split(", ")[2].split(" km")[0])
+    assert km == pytest.approx(54.9, abs=0.3)  # haversine on the mean radius: 54.96 km
+    assert p.file_times == ("2020-02-22T12:00:00Z",)
+    assert p.grid_spacing is None
+
+
+def test_describe_a_sounding():
+    info = describe(SOUNDING)
+    assert info.format == "sounding"
+    assert info.times == ("2020-02-22T12:00:00Z",)
+    assert info.latitude == (46.81, 46.81)
+    assert info.variables[:8] == ("PRES", "HGHT", "TEMP", "DWPT", "RELH", "MIXR", "DRCT", "SKNT")
+
+
+def test_a_sounding_needs_no_weather_extra(monkeypatch):
+    monkeypatch.setitem(sys.modules, "xarray", None)
+    assert len(profile().altitude) == 21
+
+
+def test_the_title_gives_the_time_without_the_station_block(tmp_path):
+    text = SOUNDING.read_text()
+    short = tmp_path / "short.txt"
+    short.write_text(text.split("</PRE><H3>")[0] + "</PRE>\n")
+    p = read_profile(short, lat=46.81, lon=6.94, time="2020-02-22T12:00Z")
+    assert p.file_times == ("2020-02-22T12:00:00Z",)
+    np.testing.assert_array_equal(p.altitude, profile().altitude)
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (lambda t: t.replace("   TEMP   DWPT", "   TMPC   DWPT"), r"has no column TEMP: a sounding needs"),
+        (
+            lambda t: t.replace("  850.0   1497   -1.9", "  850.0   1497   -x.9"),
+            r"line 17 of .*: '-x.9' is not a number",
+        ),
+        (
+            lambda t: t.replace("Observation time: 200222/1200", "").replace("Observations at 12Z", "Observations"),
+            r"gives no observation time",
+        ),
+    ],
+)
+def test_bad_soundings_are_one_line(tmp_path, change, message):
+    bad = tmp_path / "bad.txt"
+    bad.write_text(change(SOUNDING.read_text()))
+    with pytest.raises(WeatherError, match=message) as caught:
+        read_profile(bad, lat=46.81, lon=6.94, time="2020-02-22T12:00Z")
+    assert caught.value.parameter == "weather"
+    assert "\n" not in str(caught.value)
+
+
+def test_a_sounding_has_no_members():
+    with pytest.raises(WeatherError, match=r"^member: .* is a sounding, it has no ensemble members$"):
+        profile(member=0)
