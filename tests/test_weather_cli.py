@@ -10,9 +10,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from paratrooper.cli.main import main
 from paratrooper.physics.wind import read_wind_table
 from paratrooper.weather import read_profile
+from tests.test_tracks_cli import one_line, run
 
 pytest.importorskip("xarray")
 
@@ -20,19 +20,6 @@ DATA = Path(__file__).parent / "data"
 OLD = DATA / "era5-bella-lui-excerpt.nc"
 SOUNDING = DATA / "wyoming-sounding.txt"
 POINT = ("--at", "46.6", "8.6", "--time", "2020-02-22T09:00Z")
-
-
-def run(capsys, *argv):
-    status = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    return status, out, err
-
-
-def one_line(err: str) -> str:
-    lines = err.strip().splitlines()
-    assert len(lines) == 1, err
-    assert "Traceback" not in err
-    return lines[0]
 
 
 def test_weather_prints_the_profile_and_writes_json_csv_and_figure(tmp_path, capsys):

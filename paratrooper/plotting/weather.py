@@ -23,37 +23,37 @@ def _axes(ax: Axes | None) -> Axes:
     return Figure(figsize=(4.0, 5.6), layout="constrained").add_subplot()
 
 
-def plot_wind_speed(profile: Profile, ax: Axes | None = None) -> dict[str, Any]:
-    """Wind speed [m/s] against geometric altitude [m], a marker at each level of the file."""
+def _against_altitude(
+    ax: Axes | None, x: Any, profile: Profile, style: str, color: str, label: str
+) -> tuple[Axes, Any]:
+    """`x` at each level of `profile` against its altitude, a marker at each level; the axes and the line."""
     ax = _axes(ax)
-    speed, _ = speed_direction(profile.wind_north, profile.wind_east)
-    line = ax.plot(speed, profile.altitude, "o-", color="tab:blue", markersize=3, linewidth=1)[0]
-    ax.set_xlabel("wind speed [m/s]")
+    line = ax.plot(x, profile.altitude, style, color=color, markersize=3, linewidth=1)[0]
+    ax.set_xlabel(label)
     ax.set_ylabel("altitude above sea level [m]")
     ax.grid(True, linewidth=0.5, alpha=0.5)
+    return ax, line
+
+
+def plot_wind_speed(profile: Profile, ax: Axes | None = None) -> dict[str, Any]:
+    """Wind speed [m/s] against geometric altitude [m], a marker at each level of the file."""
+    speed, _ = speed_direction(profile.wind_north, profile.wind_east)
+    ax, line = _against_altitude(ax, speed, profile, "o-", "tab:blue", "wind speed [m/s]")
     return {"ax": ax, "line": line}
 
 
 def plot_wind_direction(profile: Profile, ax: Axes | None = None) -> dict[str, Any]:
     """The direction the wind blows from [degrees true] against altitude [m]: points only, as it wraps at 360."""
-    ax = _axes(ax)
     _, direction = speed_direction(profile.wind_north, profile.wind_east)
-    points = ax.plot(direction, profile.altitude, "o", color="tab:green", markersize=3)[0]
+    ax, points = _against_altitude(ax, direction, profile, "o", "tab:green", "wind from [deg true]")
     ax.set_xlim(0.0, 360.0)
     ax.set_xticks(np.arange(0.0, 361.0, 90.0))
-    ax.set_xlabel("wind from [deg true]")
-    ax.set_ylabel("altitude above sea level [m]")
-    ax.grid(True, linewidth=0.5, alpha=0.5)
     return {"ax": ax, "points": points}
 
 
 def plot_temperature(profile: Profile, ax: Axes | None = None) -> dict[str, Any]:
     """Temperature [K] against altitude [m]."""
-    ax = _axes(ax)
-    line = ax.plot(profile.temperature, profile.altitude, "o-", color="tab:red", markersize=3, linewidth=1)[0]
-    ax.set_xlabel("temperature [K]")
-    ax.set_ylabel("altitude above sea level [m]")
-    ax.grid(True, linewidth=0.5, alpha=0.5)
+    ax, line = _against_altitude(ax, profile.temperature, profile, "o-", "tab:red", "temperature [K]")
     return {"ax": ax, "line": line}
 
 

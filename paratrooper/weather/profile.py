@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -92,3 +93,15 @@ class Profile:
             raise ParameterError("weather", f"altitudes{where} must increase from the lowest level up")
         object.__setattr__(self, "notes", tuple(self.notes))
         object.__setattr__(self, "file_times", tuple(self.file_times))
+
+    @classmethod
+    def from_columns(cls, columns: Any, **meta: Any) -> Profile:
+        """A profile from an array whose rows are the :data:`COLUMNS` in their order, one column per level.
+
+        `meta` are the other fields (``source``, ``lat``, ``notes``, ...).
+        """
+        rows = np.asarray(columns, dtype=float)
+        if rows.ndim != 2 or rows.shape[0] != len(COLUMNS):
+            raise ParameterError("weather", f"needs {len(COLUMNS)} rows of columns, got an array of shape {rows.shape}")
+        values: dict[str, Any] = {name: tuple(row) for (name, _), row in zip(COLUMNS, rows, strict=True)}
+        return cls(**values, **meta)

@@ -405,13 +405,8 @@ def _grid_profile(grid: Any, lat: float, lon: float, when: np.datetime64, member
         raise WeatherError("weather", f"{name} has fewer than two levels with every field at the point")
     if np.any(np.diff(columns[1]) <= 0):
         raise WeatherError("weather", f"{name}: two levels at the point have the same altitude")
-    return Profile(
-        pressure=tuple(columns[0]),
-        altitude=tuple(columns[1]),
-        wind_north=tuple(columns[2]),
-        wind_east=tuple(columns[3]),
-        temperature=tuple(columns[4]),
-        density=tuple(columns[5]),
+    return Profile.from_columns(
+        columns,
         source=str(path),
         lat=lat,
         lon=interp.signed_longitude(lon),

@@ -235,13 +235,8 @@ def sounding_profile(path: str | Path, *, lat: float, lon: float, time: np.datet
     notes.append(
         f"sounding: {where}, observed {interp.iso(s.time)} ({hours:+.1f} h from the time asked); used as it is"
     )
-    return Profile(
-        pressure=tuple(columns[0]),
-        altitude=tuple(columns[1]),
-        wind_north=tuple(columns[2]),
-        wind_east=tuple(columns[3]),
-        temperature=tuple(columns[4]),
-        density=tuple(columns[5]),
+    return Profile.from_columns(
+        columns,
         source=str(path),
         lat=lat,
         lon=interp.signed_longitude(lon),
