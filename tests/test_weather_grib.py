@@ -211,3 +211,22 @@ def test_shared_ensemble_grib_is_described_and_refused_for_want_of_wind():
 def test_shared_grib_with_u_and_v_on_different_levels_names_what_it_lacks():
     with pytest.raises(WeatherError, match=r"has no temperature \(t on pressure levels\); it holds u, v$"):
         read_profile(SHARED / "uv_on_different_levels.grib", lat=45.0, lon=7.0, time="2017-10-18T20:00Z")
+
+
+def test_two_runs_give_the_latest_run_at_a_valid_time_they_share(tmp_path):
+    # runs at 00 and 06 UTC, steps 0 and 6 h: 06 UTC is the first run's forecast and the second's analysis
+    lat, lon = np.array([45.0]), np.array([0.0])
+    messages = []
+    for run, hour in enumerate((0, 6)):
+        for k, step in enumerate((0, 6)):
+            for s in ("z", "t", "u", "v"):
+                for p in (850, 700):
+                    values = field(s, p, run + k, ERA5_LAT, ERA5_LON) + (100.0 * run if s == "u" else 0.0)
+                    messages.append((s, p, 20200222, hour, step, values))
+    path = tmp_path / "runs.grib2"
+    write_grib(path, 2, ERA5_LAT, ERA5_LON, messages)
+    assert describe(path).times == ("2020-02-22T00:00:00Z", "2020-02-22T06:00:00Z", "2020-02-22T12:00:00Z")
+    profile = read_profile(path, lat=45.0, lon=0.0, time="2020-02-22T06:00Z")
+    # the second run's u carries +100 m/s: its analysis, not the first run's forecast
+    assert profile.wind_east == tuple(field("u", p, 1, lat, lon)[0, 0] + 100.0 for p in (850, 700))
+    assert "time: the file holds some valid times from several runs; the latest run's used" in profile.notes

@@ -292,7 +292,8 @@ def point_values(f: Field, box: Box, levels: list[int]) -> np.ndarray:
             hits = np.argwhere(times == as_ns(when))
             if hits.size == 0:
                 raise WeatherError("weather", f"{f.name!r} has no field at {np.datetime_as_string(when, unit='s')}")
-            one = sub.isel(dict(zip(dims, (int(i) for i in hits[0]), strict=True)))
+            # forecasts of several runs hold a valid time more than once: the latest run's (its last index)
+            one = sub.isel(dict(zip(dims, (int(i) for i in hits[-1]), strict=True)))
         else:
             one = sub
         if f.expver:

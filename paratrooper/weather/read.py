@@ -310,6 +310,9 @@ def _grid_profile(grid: Any, lat: float, lon: float, when: np.datetime64, member
         raise WeatherError("time", f"{interp.iso(when)} is outside the times of {name}: it {held_times}")
     time_index, time_w = found
     chosen = tuple(times[i] for i in time_index)
+    every = np.asarray(u.times(), dtype="datetime64[ns]").ravel()
+    if every.size > times.size:
+        notes.append("time: the file holds some valid times from several runs; the latest run's used")
     if len(chosen) == 1:
         notes.append(f"time: the file's own {interp.iso(chosen[0])}")
     else:
