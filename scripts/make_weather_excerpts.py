@@ -3,7 +3,10 @@
 Each excerpt is a 3×3 box of grid points, a few times and every level of
 one shared file, written in the file's own layout and encoding (the older
 CDS file's packed 16-bit integers stay packed with the same scale and
-offset, so the values are the file's own). See tests/data/README.md.
+offset, so the values are the file's own; the ``GRIB_*`` attributes cfgrib
+wrote on each variable are left out), as NetCDF 3: the newer file is
+NetCDF 4 (HDF5), whose overhead alone is 30 kB on a file this small. See
+tests/data/README.md.
 
 Run: ``python scripts/make_weather_excerpts.py [SHARED_FOLDER]`` (default
 ``/work/shared/data/weather``).
@@ -38,6 +41,8 @@ def main(shared: Path) -> None:
     for name, (source, box) in EXCERPTS.items():
         with xr.open_dataset(shared / source) as ds:
             part = ds.isel(box).load()
+            for var in part.variables.values():  # cfgrib's record of the GRIB keys: not read, 6 kB a file
+                var.attrs = {k: a for k, a in var.attrs.items() if not k.startswith("GRIB_")}
             encoding = {
                 v: {k: e for k, e in part[v].encoding.items() if k not in _SOURCE_KEYS + _STORAGE_KEYS}
                 for v in part.variables
@@ -45,12 +50,9 @@ def main(shared: Path) -> None:
             part.attrs["history"] = (
                 f"excerpt of {source} (ERA5, Copernicus Climate Change Service) by {Path(__file__).name}"
             )
-            part.to_netcdf(ROOT / "tests" / "data" / name, encoding=encoding, format=_format(shared / source))
+            # NetCDF 3 whatever the source: HDF5's own overhead would be 30 kB on so small a file
+            part.to_netcdf(ROOT / "tests" / "data" / name, encoding=encoding, format="NETCDF3_64BIT")
         print(f"wrote tests/data/{name}: {(ROOT / 'tests' / 'data' / name).stat().st_size} bytes")
-
-
-def _format(path: Path) -> str:
-    return "NETCDF3_64BIT" if path.read_bytes()[:3] == b"CDF" else "NETCDF4"
 
 
 if __name__ == "__main__":
