@@ -270,7 +270,7 @@ def test_unreadable_files_are_one_line_naming_them(tmp_path):
     text = tmp_path / "notes.txt"
     text.write_text("winds were light\n")
     cases = [
-        (truncated, r"^weather: cannot read '.*cut.nc' as NETCDF: "),
+        (truncated, r"^weather: cannot read '.*cut.nc' as NetCDF, it may be truncated or corrupted: "),
         (text, r"^weather: '.*notes.txt' is not a NetCDF, GRIB or University of Wyoming TEXT:LIST sounding file$"),
         (tmp_path / "missing.nc", r"^weather: file '.*missing.nc' does not exist$"),
         (tmp_path, r"^weather: '.*' is a folder, expected a weather file$"),

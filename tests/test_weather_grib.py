@@ -180,7 +180,9 @@ def test_a_truncated_grib_is_one_line(era5, tmp_path):
     whole = era5.read_bytes()
     cut = tmp_path / "cut.grib"
     cut.write_bytes(whole[: len(whole) - 300])  # the last message loses its end
-    with pytest.raises(WeatherError, match=r"^weather: cannot read '.*cut.grib' as GRIB: ") as caught:
+    with pytest.raises(
+        WeatherError, match=r"^weather: cannot read '.*cut.grib' as GRIB, it may be truncated or corrupted: "
+    ) as caught:
         read_profile(cut, lat=45.0, lon=0.0, time="2020-02-22T00:00Z")
     assert "\n" not in str(caught.value)
 

@@ -179,7 +179,10 @@ def open_grid(path: Path, format: str) -> GridFile:
         ) from None
     except Exception as exc:
         what = " ".join(str(exc).split())[:160] or type(exc).__name__
-        raise WeatherError("weather", f"cannot read {_name(path)} as {format.upper()}: {what}") from None
+        shown = "NetCDF" if format == "netcdf" else "GRIB"
+        raise WeatherError(
+            "weather", f"cannot read {_name(path)} as {shown}, it may be truncated or corrupted: {what}"
+        ) from None
     fields: dict[str, Field] = {}
     notes: list[str] = []
     names: list[str] = []
