@@ -265,12 +265,20 @@ def test_a_file_without_wind_is_refused(tmp_path):
 
 
 def test_unreadable_files_are_one_line_naming_them(tmp_path):
+    # the netCDF library reads a cut classic file's missing data as zeros: its header says how long it is
     truncated = tmp_path / "cut.nc"
     truncated.write_bytes(NEW.read_bytes()[:3000])
+    headless = tmp_path / "head.nc"
+    headless.write_bytes(NEW.read_bytes()[:200])
+    hdf5 = _variant(tmp_path, "whole4.nc", lambda ds: ds)
+    cut4 = tmp_path / "cut4.nc"
+    cut4.write_bytes(hdf5.read_bytes()[:3000])
     text = tmp_path / "notes.txt"
     text.write_text("winds were light\n")
     cases = [
-        (truncated, r"^weather: cannot read '.*cut.nc' as NetCDF, it may be truncated or corrupted: "),
+        (truncated, r"^weather: '.*cut.nc' is truncated: its NetCDF header needs 13712 bytes, the file has 3000$"),
+        (headless, r"^weather: '.*head.nc' is truncated or corrupted: its NetCDF header is incomplete$"),
+        (cut4, r"^weather: cannot read '.*cut4.nc' as NetCDF, it may be truncated or corrupted: "),
         (text, r"^weather: '.*notes.txt' is not a NetCDF, GRIB or University of Wyoming TEXT:LIST sounding file$"),
         (tmp_path / "missing.nc", r"^weather: file '.*missing.nc' does not exist$"),
         (tmp_path, r"^weather: '.*' is a folder, expected a weather file$"),

@@ -166,6 +166,8 @@ def open_grid(path: Path, format: str) -> GridFile:
         corrupted, or it holds no field on pressure levels.
     """
     xr = _import_xarray()
+    if format == "netcdf":
+        _check_classic_length(path)
     datasets: list[Any] = []
     try:
         with quiet():
@@ -202,6 +204,110 @@ def open_grid(path: Path, format: str) -> GridFile:
             ds.close()
         raise WeatherError("weather", f"{_name(path)} holds no variables")
     return GridFile(path, format, fields, tuple(dict.fromkeys(names)), notes, datasets)
+
+
+#: Sizes [bytes] of the classic NetCDF types, by their code (NC_BYTE, NC_CHAR, NC_SHORT, NC_INT,
+#: NC_FLOAT, NC_DOUBLE, and CDF-5's NC_UBYTE, NC_USHORT, NC_UINT, NC_INT64, NC_UINT64).
+_NC_SIZES = {1: 1, 2: 1, 3: 2, 4: 4, 5: 4, 6: 8, 7: 1, 8: 2, 9: 4, 10: 8, 11: 8}
+
+
+def _check_classic_length(path: Path) -> None:
+    """Refuse a classic (NetCDF 3) file shorter than its header says.
+
+    The netCDF library reads the data of a truncated classic file as zeros,
+    without an error; its header gives where each variable's data begins and
+    how long it is, so the length the file must have is known before any
+    value is read. An HDF5 (NetCDF 4) file is checked by its own library.
+
+    References
+    ----------
+    .. [1] Unidata. *The NetCDF Classic and 64-bit Offset Formats*, and
+       *CDF-5 file format specification* (the header grammar).
+    """
+    with open(path, "rb") as f:
+        head = f.read(_HEADER_LIMIT)
+        size = f.seek(0, 2)
+    if head[:3] != b"CDF" or len(head) < 8:
+        return
+    version = head[3]
+    wide = version == 5  # CDF-5: 8-byte counts
+    offset_size = 4 if version == 1 else 8
+    pos = 4
+
+    def number(width: int) -> int:
+        nonlocal pos
+        if pos + width > len(head):
+            raise _Truncated
+        value = int.from_bytes(head[pos : pos + width], "big")
+        pos += width
+        return value
+
+    def count() -> int:
+        return number(8 if wide else 4)
+
+    def skip(length: int) -> None:
+        nonlocal pos
+        pos += (length + 3) // 4 * 4  # padded to 4 bytes
+
+    def name() -> None:
+        skip(count())
+
+    def attributes() -> None:
+        number(4)  # NC_ATTRIBUTE or ABSENT
+        for _ in range(count()):
+            name()
+            kind = number(4)
+            skip(count() * _NC_SIZES.get(kind, 1))
+
+    try:
+        records = count()
+        number(4)  # NC_DIMENSION or ABSENT
+        lengths = []
+        for _ in range(count()):
+            name()
+            lengths.append(count())
+        attributes()
+        number(4)  # NC_VARIABLE or ABSENT
+        ends, record_sizes = [], []
+        for _ in range(count()):
+            name()
+            dims = [count() for _ in range(count())]
+            attributes()
+            number(4)  # the type
+            vsize = count() if wide else number(4)
+            begin = number(offset_size)
+            if dims and lengths[dims[0]] == 0:  # a record variable
+                record_sizes.append(vsize)
+                ends.append((begin, vsize, True))
+            else:
+                ends.append((begin, vsize, False))
+    except (_Truncated, IndexError):
+        raise WeatherError(
+            "weather", f"{_name(path)} is truncated or corrupted: its NetCDF header is incomplete"
+        ) from None
+    record = sum(record_sizes)
+    if records == (1 << (64 if wide else 32)) - 1:  # written as a stream: the record count is not known
+        ends = [e for e in ends if not e[2]]
+    need = (
+        max(
+            (begin + (max(records - 1, 0) * record if is_record else 0) + (vsize if records or not is_record else 0))
+            for begin, vsize, is_record in ends
+        )
+        if ends
+        else 0
+    )
+    if size < need - 3:  # the last variable's padding to 4 bytes may be left out
+        raise WeatherError(
+            "weather", f"{_name(path)} is truncated: its NetCDF header needs {need} bytes, the file has {size}"
+        )
+
+
+#: Most bytes of a classic NetCDF header read to check the file's length.
+_HEADER_LIMIT = 1 << 20
+
+
+class _Truncated(Exception):
+    """The header ends before its grammar does."""
 
 
 def _open_grib(xr: Any, path: Path) -> list[Any]:
