@@ -145,7 +145,7 @@ class GridFile:
 def quiet() -> Iterator[None]:
     """cfgrib's and xarray's warnings and log lines held back while a file is opened (the state restored after)."""
     logger = logging.getLogger("cfgrib")
-    level, propagate = logger.level, logger.propagate
+    level = logger.level
     logger.setLevel(logging.CRITICAL)
     try:
         with warnings.catch_warnings():
@@ -153,7 +153,6 @@ def quiet() -> Iterator[None]:
             yield
     finally:
         logger.setLevel(level)
-        logger.propagate = propagate
 
 
 def open_grid(path: Path, format: str) -> GridFile:
@@ -407,8 +406,12 @@ def point_values(f: Field, box: Box, levels: list[int]) -> np.ndarray:
             one = sub
         if f.expver:
             one = one.load()
-            # ERA5 and ERA5T side by side: at each time one of them holds the values, the other NaN
-            one = one.max("expver", skipna=True)
+            # ERA5 (expver 1) and ERA5T (5) side by side, each NaN where the other holds the values:
+            # the first that has a value, so that the final ERA5 wins where both have one
+            first = one.isel(expver=0)
+            for k in range(1, one.sizes["expver"]):
+                first = first.fillna(one.isel(expver=k))
+            one = first
         extra = [str(d) for d in one.dims if d not in (f.level, f.lat, f.lon)]
         if any(one.sizes[d] > 1 for d in extra):
             raise WeatherError("weather", f"{f.name!r} has dimensions {', '.join(extra)} the reader does not know")
