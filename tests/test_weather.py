@@ -172,16 +172,18 @@ def test_expver_as_a_dimension_takes_the_layer_that_has_values(tmp_path):
     def split(ds):
         era5 = ds.copy(deep=True)
         era5t = ds.copy(deep=True)
-        for var in ("z", "t", "u", "v"):  # ERA5 holds the first time, ERA5T the others
-            era5[var][1:] = np.nan
+        for var in ("z", "t", "u", "v"):  # ERA5 holds the first two times, ERA5T the last two (off by 1)
+            era5[var][2:] = np.nan
+            era5t[var] = era5t[var] + 1.0
             era5t[var][:1] = np.nan
         return xr.concat([era5, era5t], dim=xr.DataArray([1, 5], dims="expver", name="expver"))
 
     both = _variant(tmp_path, "expver.nc", split)
-    for time in ("2020-02-22T06:00Z", "2020-02-22T12:30Z"):
+    # 12:00 is in both: ERA5's is taken; 13:00 only in ERA5T
+    for time, shift in (("2020-02-22T06:00Z", 0.0), ("2020-02-22T12:00Z", 0.0), ("2020-02-22T13:00Z", 1.0)):
         base = read_profile(OLD, lat=46.6, lon=8.6, time=time)
         other = read_profile(both, lat=46.6, lon=8.6, time=time)
-        np.testing.assert_allclose(other.wind_east, base.wind_east, rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(other.wind_east, np.asarray(base.wind_east) + shift, rtol=1e-12, atol=1e-12)
 
 
 def test_specific_humidity_gives_the_virtual_temperature_density(tmp_path):
