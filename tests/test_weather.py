@@ -142,6 +142,8 @@ def test_shared_files_match_an_independent_reading(name, lat, lon, time):
 def _variant(tmp_path: Path, name: str, change) -> Path:
     with xr.open_dataset(OLD) as ds:
         out = change(ds.load())
+    for var in out.data_vars.values():  # as 64-bit floats, not packed again as the excerpt is
+        var.encoding = {}
     path = tmp_path / name
     out.to_netcdf(path)
     return path
