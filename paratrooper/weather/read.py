@@ -368,6 +368,11 @@ def _grid_profile(grid: Any, lat: float, lon: float, when: np.datetime64, member
     values: dict[str, np.ndarray] = {}
     for r in roles:
         f = fields[r]
+        same_grid = np.array_equal(np.asarray(f.array[f.lat].values, dtype=float), lats) and np.array_equal(
+            np.asarray(f.array[f.lon].values, dtype=float), lons
+        )
+        if not same_grid:
+            raise WeatherError("weather", f"{name}: {f.name!r} is on another grid than {u.name!r}, which is not read")
         position = {float(p): i for i, p in enumerate(f.pressure)}
         wanted = [p for p in common if p in position]
         raw = _read(point_values, f, box, [position[p] for p in wanted], name=name)
