@@ -27,7 +27,7 @@ def add_parser(sub: Any) -> None:
     parser = _logs.add_log_parser(
         sub,
         "fit",
-        several=True,
+        many=True,
         help="fit drag area and wind to the free fall of a logged jump (GEKKO estimation)",
         description="Find the free fall of a GPS log and fit the jumper's drag area per unit mass C_D*S/m and the "
         "wind with GEKKO (IMODE 5), the state at exit estimated with them; also a wind per altitude band and a "
