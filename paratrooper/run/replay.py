@@ -41,6 +41,7 @@ from typing import Any
 
 import numpy as np
 
+from paratrooper.errors import ParameterError
 from paratrooper.io.tracks import Track
 from paratrooper.jump import Jump
 from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LOW, isa_density
@@ -194,6 +195,8 @@ def replay_jump(
             "drag_open": None,
         }
     else:
+        if phases.canopy_descent_rate is None:
+            raise ParameterError("--scenario-out", "the log shows no canopy descent to replay: its canopy is not known")
         extra = {
             "drag_open": mass * fit.gravity / phases.canopy_descent_rate**2,
             "fill_time": min(max(float(phases.opening.duration), 0.0), 60.0),
