@@ -26,7 +26,14 @@ from dataclasses import dataclass, field
 from typing import Any, Literal
 
 from paratrooper.errors import ParameterError
-from paratrooper.physics.atmosphere import ATMOSPHERES, ISA_HIGH, Atmosphere, ConstantAtmosphere, StandardAtmosphere
+from paratrooper.physics.atmosphere import (
+    ATMOSPHERES,
+    ISA_HIGH,
+    Atmosphere,
+    ConstantAtmosphere,
+    StandardAtmosphere,
+    TabulatedAtmosphere,
+)
 from paratrooper.physics.canopy import Canopy, LumpedCanopy, RoundCanopy
 from paratrooper.physics.drag import DragArea, Jumper, LumpedDrag
 from paratrooper.physics.glide import GlideCanopy
@@ -149,6 +156,7 @@ FLAT_PARAMETERS: dict[str, Any] = {
     "ground_elevation": 0.0,
     "atmosphere": "constant",
     "air_density": 1.225,
+    "atmosphere_table": None,
     "fill_time": 0.0,
     "added_mass": "auto",
     "drag_law": "component",
@@ -178,6 +186,7 @@ OPTIONAL_PARAMETERS: tuple[str, ...] = (
     "wind_x",
     "wind_z",
     "wind_table",
+    "atmosphere_table",
 )
 #: The fields of :class:`Jump` (its composed values).
 _FIELDS = (
@@ -224,7 +233,9 @@ def _check_flat(d: dict[str, Any]) -> None:
     number("deploy_time", "s", optional=True, low=0.0, low_inclusive=True)
     for name in ("deploy_altitude", "aad_altitude"):
         number(name, "m", optional=True, low=d["ground_elevation"], high=d["altitude"])
-    for name, allowed in {"atmosphere": ATMOSPHERES, "drag_law": DRAG_LAWS, "gravity_model": GRAVITY_MODELS}.items():
+    _check_atmosphere_table(d)
+    atmospheres = (*ATMOSPHERES, TabulatedAtmosphere.kind)
+    for name, allowed in {"atmosphere": atmospheres, "drag_law": DRAG_LAWS, "gravity_model": GRAVITY_MODELS}.items():
         if d[name] not in allowed:
             raise ParameterError(name, f"must be one of {', '.join(allowed)}, got {d[name]!r}")
     if (d["drag_freefall"] is None) == (d["freefall_drag_area"] is None):
@@ -268,6 +279,21 @@ def _check_flat(d: dict[str, Any]) -> None:
             )
 
 
+def _check_atmosphere_table(d: dict[str, Any]) -> None:
+    """An atmosphere table (a :class:`TabulatedAtmosphere` or its fields) makes the atmosphere ``table``."""
+    table = d["atmosphere_table"]
+    if isinstance(table, dict):
+        table = d["atmosphere_table"] = TabulatedAtmosphere(**table)
+    if table is not None and not isinstance(table, TabulatedAtmosphere):
+        raise ParameterError("atmosphere_table", f"must be a TabulatedAtmosphere, got {table!r}")
+    if table is not None and d["atmosphere"] not in ("constant", TabulatedAtmosphere.kind):
+        raise ParameterError("atmosphere_table", f"give either a table or atmosphere {d['atmosphere']!r}, not both")
+    if table is None and d["atmosphere"] == TabulatedAtmosphere.kind:
+        raise ParameterError("atmosphere", "'table' needs an atmosphere_table")
+    if table is not None:
+        d["atmosphere"] = TabulatedAtmosphere.kind
+
+
 def _check_glide(d: dict[str, Any], sized: bool) -> None:
     """A gliding canopy (a preset's name, a table or a :class:`GlideCanopy`) in place of the round one."""
     if d["drag_open"] is not None or sized:
@@ -298,6 +324,8 @@ def _from_flat(d: dict[str, Any]) -> dict[str, Any]:
     else:
         canopy = LumpedCanopy(d["drag_open"], d["fill_time"], d["added_mass"])
     air: Atmosphere = StandardAtmosphere() if d["atmosphere"] == "isa" else ConstantAtmosphere(d["air_density"])
+    if d["atmosphere_table"] is not None:
+        air = d["atmosphere_table"]
     x, z = d["wind_x"] or 0.0, d["wind_z"] or 0.0
     shape = {"reference_height": d["wind_reference_height"], "roughness": d["wind_roughness"]}
     wind: Wind
@@ -364,7 +392,7 @@ class Jump:
     triggers : Trigger, or a sequence or mapping of triggers
         What deploys the canopy (:func:`paratrooper.physics.triggers.normalize_triggers`);
         the first trigger to fire deploys. At least one.
-    air : ConstantAtmosphere or StandardAtmosphere
+    air : ConstantAtmosphere, StandardAtmosphere or TabulatedAtmosphere
         The air density for drag given as areas.
     wind : Wind
         The wind (:mod:`paratrooper.physics.wind`); calm by default.
@@ -392,7 +420,7 @@ class Jump:
         ``aircraft_speed``, ``mass``, ``drag_freefall``, ``drag_open``,
         ``freefall_drag_area``, ``canopy_diameter``, ``canopy_cd``,
         ``deploy_time``, ``deploy_altitude``, ``aad_altitude``,
-        ``glide_canopy``, ``atmosphere``, ``air_density``, ``fill_time``, ``added_mass``, ``wind_x``,
+        ``glide_canopy``, ``atmosphere``, ``air_density``, ``atmosphere_table``, ``fill_time``, ``added_mass``, ``wind_x``,
         ``wind_z``, ``wind_profile``, ``wind_reference_height``,
         ``wind_exponent``, ``wind_roughness``, ``wind_table``, ``wind_scale``,
         ``wind_turn``). They are laid over the flat parameters of the objects
@@ -509,10 +537,10 @@ class Jump:
                 f"must be <= {ISA_HIGH:g} m, the top of the ICAO standard atmosphere, "
                 f"with atmosphere 'isa', got {self.exit.altitude:g} m",
             )
-        if isinstance(self.air, StandardAtmosphere) and not self.uses_density:
+        if not isinstance(self.air, ConstantAtmosphere) and not self.uses_density:
             raise ParameterError(
                 "atmosphere",
-                "'isa' applies to drag given as areas (freefall_drag_area, canopy_diameter); "
+                f"{self.air.kind!r} applies to drag given as areas (freefall_drag_area, canopy_diameter); "
                 "lumped coefficients already include the air density",
             )
         object.__setattr__(self, "wind", self.wind.on_ground(ground))
@@ -653,6 +681,11 @@ class Jump:
         return self.air.kind
 
     @property
+    def atmosphere_table(self) -> TabulatedAtmosphere | None:
+        """The atmosphere table, if the atmosphere is one."""
+        return self.air if isinstance(self.air, TabulatedAtmosphere) else None
+
+    @property
     def air_density(self) -> float:
         """Density of the constant atmosphere [kg/m³] (1.225, the ISA sea-level value, under ISA)."""
         return self.air.air_density if isinstance(self.air, ConstantAtmosphere) else FLAT_PARAMETERS["air_density"]
@@ -769,6 +802,8 @@ class Jump:
         data = _flatten({k: getattr(self, k) for k in _FIELDS})
         if data["wind_table"] is not None:
             data["wind_table"] = dataclasses.asdict(data["wind_table"])
+        if data["atmosphere_table"] is not None:
+            data["atmosphere_table"] = dataclasses.asdict(data["atmosphere_table"])
         if data["glide_canopy"] is not None:
             data["glide_canopy"] = data["glide_canopy"].to_dict()
         data["numerics"] = dataclasses.asdict(self.numerics)
@@ -805,7 +840,7 @@ def _check_types(values: dict[str, Any]) -> None:
         "exit": (Exit,),
         "jumper": (Jumper,),
         "canopy": (Canopy,),
-        "air": (ConstantAtmosphere, StandardAtmosphere),
+        "air": (ConstantAtmosphere, StandardAtmosphere, TabulatedAtmosphere),
         "wind": (Wind,),
         "numerics": (Numerics,),
     }
@@ -838,6 +873,7 @@ def _flatten(values: dict[str, Any]) -> dict[str, Any]:
         aad_altitude=triggers.get("aad"),
         atmosphere=air.kind,
         air_density=air.air_density if isinstance(air, ConstantAtmosphere) else FLAT_PARAMETERS["air_density"],
+        atmosphere_table=air if isinstance(air, TabulatedAtmosphere) else None,
         **_flat_wind(values["wind"]),
         **{k: values[k] for k in _SHARED},
     )

@@ -28,12 +28,14 @@ __all__ = [
     "ConstantAtmosphere",
     "IsaLayer",
     "StandardAtmosphere",
+    "TabulatedAtmosphere",
     "declare_isa_density",
     "density_table",
     "geopotential_height",
     "isa_density",
     "isa_layer",
     "jump_density",
+    "read_atmosphere_table",
     "speed_of_sound",
 ]
 
@@ -439,10 +441,314 @@ class StandardAtmosphere:
         return rho
 
 
-#: An atmosphere: constant density, or the standard atmosphere.
-Atmosphere = ConstantAtmosphere | StandardAtmosphere
-
-
 def jump_density(jump: Any, altitude: float) -> float:
     """Air density the jump's drag sees at `altitude` [m] [kg/m³] (its atmosphere's :meth:`density`)."""
     return float(jump.air.density(altitude))
+
+
+# --- a tabulated atmosphere: a profile's levels, or a CSV table --------------------------------------------
+
+#: The columns of an atmosphere table (a CSV file's header), with their units and the fields that hold them.
+TABLE_COLUMNS: tuple[tuple[str, str, str], ...] = (
+    ("altitude", "m", "altitudes"),
+    ("temperature", "K", "temperatures"),
+    ("pressure", "Pa", "pressures"),
+    ("density", "kg/m³", "densities"),
+)
+#: The temperature gradient by which a table is continued beyond its ends: the standard
+#: atmosphere's troposphere, β = −6.5 K/km in geopotential height [K/m].
+TABLE_LAPSE: float = -0.0065
+#: Largest relative difference between a row's density and ``p/(R·T)`` of dry air: humidity
+#: (virtual temperature) changes the density by about 2 % at most, a pressure in hPa by a factor 100.
+TABLE_DENSITY_CHECK: float = 0.1
+#: A level farther than this outside a GEKKO model's span [m] is folded into the straight line it
+#: is there (its corner, ``SMOOTHING²/(4·d)`` wide at a distance ``d``, is below 1e-8 of a metre).
+TABLE_FOLD: float = 1.0
+#: Width of the smooth corners of the table's interpolation [m] (the wind tables' :func:`~paratrooper.physics.wind.hinge`).
+TABLE_SMOOTHING: float = 1e-4
+
+
+#: The field of :class:`TabulatedAtmosphere` that holds each column.
+_FIELD: dict[str, str] = {name: key for name, _, key in TABLE_COLUMNS}
+
+
+def _corner(u: Any, sqrt: Any) -> Any:
+    """A smooth ``max(u, 0)``, ``(u + sqrt(u² + δ²))/2`` with ``δ =`` :data:`TABLE_SMOOTHING` (numbers or GEKKO)."""
+    return 0.5 * (u + sqrt(u * u + TABLE_SMOOTHING**2))
+
+
+@dataclass(frozen=True)
+class TabulatedAtmosphere:
+    """An atmosphere given as a table of altitude, temperature, pressure and density (a forecast's levels).
+
+    Parameters
+    ----------
+    altitudes : sequence of float
+        Geometric altitudes above sea level [m], strictly increasing; at least two.
+    temperatures : sequence of float
+        Air temperature at each altitude [K], > 0.
+    pressures : sequence of float
+        Pressure at each altitude [Pa], > 0.
+    densities : sequence of float
+        Air density at each altitude [kg/m³], > 0 and within 10 % of
+        ``p/(R·T)`` (:data:`TABLE_DENSITY_CHECK`: humidity may lower it a little).
+    source : str or None
+        Where the table came from (a file name), for messages and outputs.
+
+    Raises
+    ------
+    ParameterError
+        ``"atmosphere_table"`` if a column is not a list of finite numbers,
+        the columns differ in length, hold fewer than two rows or more than
+        :data:`~paratrooper.validation.MAX_WIND_ROWS`, a temperature, pressure
+        or density is not > 0, a density is far from ``p/(R·T)`` (a pressure
+        in hPa), or the altitudes do not increase.
+
+    Notes
+    -----
+    **Between the rows** the temperature is linear in the altitude, and the
+    pressure and the density are log-linear: ``ln ρ`` is the straight line
+    between the rows' ``ln ρ_k``. That is the hydrostatic profile of a layer
+    whose temperature changes little: with ``dp/dh = −ρ·g`` and ``ρ = p/(R·T)``
+    an isothermal layer has ``ln ρ`` exactly linear in the height, and one of
+    lapse rate β has ``ln ρ`` off the chord by at most
+    ``(g/(R·T) + β/T)·β·Δh²/(8·T)``, 2e-5 over the 250 m between two levels
+    of a 25-hPa forecast, while linear interpolation of ``ρ`` itself would be
+    off by ``Δh²/(8·H_ρ²)`` = 1e-4 (``H_ρ ≈ 9 km``, the density's scale height).
+
+    **Beyond the ends** the table is continued as the standard atmosphere's
+    troposphere continues a layer: the temperature on the lapse rate
+    β = :data:`TABLE_LAPSE` in geopotential height ``H``
+    (:func:`geopotential_height`), ``T = T_e + β·(H − H_e)``, the pressure
+    hydrostatic, ``p = p_e·(T/T_e)^(−g₀/(β·R))``, and the density
+    ``ρ = ρ_e·(T/T_e)^(−g₀/(β·R) − 1)`` (ICAO Doc 7488/3, eqs. 12 to 14, from
+    the end row ``e``). :meth:`outside` says when a jump uses it.
+
+    **One formula** gives all three, in numpy and on a GEKKO model
+    (:meth:`declare`): the piecewise-linear interpolant written with the
+    change of slope ``c_k`` at each row, ``Σ c_k·max(h − h_k, 0)``, and the
+    two continuations at ``min(h, h_0)`` and ``max(h, h_n)``, each ``max``
+    smooth over :data:`TABLE_SMOOTHING` (1e-4 m): the smoothing changes
+    ``ln ρ`` by less than 1e-9. On a model, a row farther than
+    :data:`TABLE_FOLD` below the model's span is the straight line it is
+    there, one above it nothing, so that only the rows the jump can cross
+    cost an intermediate.
+
+    References
+    ----------
+    .. [1] ICAO (1993). *Manual of the ICAO Standard Atmosphere (extended
+       to 80 kilometres (262 500 feet))*, Doc 7488/3, 3rd ed.
+    .. [2] Wallace, J. M., & Hobbs, P. V. (2006). *Atmospheric Science: An
+       Introductory Survey*, 2nd ed. Academic Press, §3.2 (the hypsometric
+       equation; virtual temperature).
+    """
+
+    altitudes: tuple[float, ...]
+    temperatures: tuple[float, ...]
+    pressures: tuple[float, ...]
+    densities: tuple[float, ...]
+    source: str | None = None
+
+    #: The ``atmosphere`` parameter's name for this kind.
+    kind: ClassVar[str] = "table"
+
+    def __post_init__(self) -> None:
+        from paratrooper.validation import MAX_WIND_ROWS
+
+        where = f" in {self.source!r}" if self.source else ""
+        sizes = set()
+        for name, _unit, key in TABLE_COLUMNS:
+            values = getattr(self, key)
+            if isinstance(values, (str, bytes)) or not hasattr(values, "__len__"):
+                raise ParameterError("atmosphere_table", f"column {name!r}{where} must be a list of numbers")
+            if len(values) > MAX_WIND_ROWS:
+                raise ParameterError("atmosphere_table", f"has {len(values)} rows{where}, at most {MAX_WIND_ROWS}")
+            try:
+                numbers = tuple(float(v) for v in values)
+            except (TypeError, ValueError):
+                raise ParameterError("atmosphere_table", f"column {name!r}{where} must hold numbers only") from None
+            if not all(math.isfinite(v) for v in numbers):
+                raise ParameterError("atmosphere_table", f"column {name!r}{where} must hold finite numbers only")
+            if name != "altitude" and min(numbers, default=1.0) <= 0.0:
+                raise ParameterError("atmosphere_table", f"{name}{where} must be > 0 at every row")
+            object.__setattr__(self, key, numbers)
+            sizes.add(len(numbers))
+        if len(sizes) != 1:
+            raise ParameterError("atmosphere_table", f"the columns{where} must have the same length")
+        if sizes.pop() < 2:
+            raise ParameterError("atmosphere_table", f"needs at least two rows{where}")
+        h, t, p, rho = (np.asarray(getattr(self, key), dtype=float) for _, _, key in TABLE_COLUMNS)
+        if np.any(np.diff(h) <= 0):
+            raise ParameterError("atmosphere_table", f"altitudes{where} must increase from the first row down")
+        dry = p / (ISA_R * t)
+        off = np.abs(rho / dry - 1.0)
+        if np.any(off > TABLE_DENSITY_CHECK):
+            i = int(np.argmax(off))
+            raise ParameterError(
+                "atmosphere_table",
+                f"the density {rho[i]:g} kg/m³ at {h[i]:g} m{where} is far from p/(R·T) = {dry[i]:.4g} kg/m³: "
+                "give the temperature in K, the pressure in Pa and the density in kg/m³",
+            )
+
+    # --- the one interpolation -------------------------------------------------------------
+
+    def _continued(self, y: Any, column: str, ops: Any, span: tuple[float, float] | None = None) -> Any:
+        """Temperature [K], ``ln p`` or ``ln ρ`` at altitude(s) `y`: the table's interpolant and its continuations.
+
+        `ops` is numpy for numbers (then `y` is an array, and the result
+        one of its shape) or a GEKKO model for expressions (its ``sqrt``,
+        ``log`` and ``Intermediate``); `span` folds the rows outside a
+        model's altitudes (class Notes).
+        """
+        h = np.asarray(self.altitudes, dtype=float)
+        t = np.asarray(self.temperatures, dtype=float)
+        values = t if column == "temperature" else np.log(np.asarray(getattr(self, _FIELD[column]), dtype=float))
+        slopes = np.diff(values) / np.diff(h)
+        change = np.concatenate([[slopes[0]], np.diff(slopes), [-slopes[-1]]])
+        # the exponent of T/T_e: 1 for the temperature itself (as its line), the hydrostatic one for p and ρ
+        power = {"temperature": None, "pressure": -ISA_G0 / (TABLE_LAPSE * ISA_R)}.get(
+            column, -ISA_G0 / (TABLE_LAPSE * ISA_R) - 1.0
+        )
+        gekko = ops is not np
+        wrap = ops.Intermediate if gekko else (lambda e: e)
+        low, high = (-math.inf, math.inf) if span is None else (span[0] - TABLE_FOLD, span[1] + TABLE_FOLD)
+
+        def law(z: Any, i: int) -> Any:
+            """The continuation from row `i` at altitude `z` (equal to the row's value there)."""
+            rise = TABLE_LAPSE * (geopotential_height(z) - geopotential_height(h[i]))
+            if power is None:
+                return t[i] + rise
+            return values[i] + power * ops.log(1.0 + rise / t[i])
+
+        total: Any = values[-1] * 0.0
+        for k in range(h.size):
+            if h[k] <= low:  # below the span: the line it is there
+                total = total + change[k] * (y - h[k])
+            elif h[k] < high:  # above the span it is zero
+                total = total + change[k] * wrap(_corner(y - h[k], ops.sqrt))
+        below = law(wrap(y - _corner(y - h[0], ops.sqrt)), 0) if h[0] > low else values[0]
+        above = law(wrap(h[-1] + _corner(y - h[-1], ops.sqrt)), -1) if h[-1] < high else values[-1]
+        return below + (above - values[-1]) + total if gekko else below + above - values[-1] + total
+
+    def _numbers(self, altitude: Any, column: str) -> float | np.ndarray:
+        """:meth:`_continued` in numpy for a number or an array of altitudes [m]."""
+        heights = _altitudes("altitude", altitude)
+        out = np.asarray(self._continued(heights, column, np), dtype=float)
+        if column != "temperature":
+            out = np.exp(out)
+        if not np.all(np.isfinite(out)):
+            raise ParameterError("altitude", f"is too far above the table{self._where()} to continue it")
+        return float(out) if heights.ndim == 0 else out
+
+    def _where(self) -> str:
+        return f" {self.source!r}" if self.source else ""
+
+    # --- the atmosphere's faces --------------------------------------------------------------
+
+    def density(self, altitude: Any) -> float | np.ndarray:
+        """Density [kg/m³] at geometric `altitude` [m]: a float for a number, an array of its shape otherwise."""
+        return self._numbers(altitude, "density")
+
+    def temperature(self, altitude: Any) -> float | np.ndarray:
+        """Temperature [K] at geometric `altitude` [m]."""
+        return self._numbers(altitude, "temperature")
+
+    def pressure(self, altitude: Any) -> float | np.ndarray:
+        """Pressure [Pa] at geometric `altitude` [m]."""
+        return self._numbers(altitude, "pressure")
+
+    def declare(self, m: Any, y: Any, *, span: tuple[float, float], guess: float | None = None) -> Any:
+        """The density at altitude `y` on the GEKKO model `m`: ``exp`` of the table's ``ln ρ`` (class Notes).
+
+        Parameters
+        ----------
+        m : GEKKO
+            The model.
+        y : GEKKO Var
+            The altitude [m].
+        span : (float, float)
+            Lowest and highest altitude the model's solution may reach [m];
+            rows outside it are folded (exactly, to 1e-8).
+        guess : float, optional
+            Unused: the density is an intermediate, not a variable.
+
+        Returns
+        -------
+        GEKKO Intermediate
+            The density [kg/m³].
+        """
+        return m.Intermediate(m.exp(m.Intermediate(self._continued(y, "density", m, span))))
+
+    def outside(self, low: float, high: float) -> str | None:
+        """A note for the user if altitudes `low` to `high` [m] leave the table; None if they stay inside."""
+        h0, hn = self.altitudes[0], self.altitudes[-1]
+        parts = []
+        if low < h0:
+            parts.append(f"below {h0:.0f} m")
+        if high > hn:
+            parts.append(f"above {hn:.0f} m")
+        if not parts:
+            return None
+        return (
+            f"the atmosphere table{self._where()} covers {h0:.0f} to {hn:.0f} m; "
+            f"{' and '.join(parts)} the temperature follows the standard lapse rate "
+            f"({TABLE_LAPSE * 1000:g} K/km) and the pressure is hydrostatic"
+        )
+
+    def rows(self) -> dict[str, list[float]]:
+        """The table's columns by name (:data:`TABLE_COLUMNS`), as plain lists."""
+        return {name: list(getattr(self, key)) for name, _, key in TABLE_COLUMNS}
+
+
+def read_atmosphere_table(path: Any) -> TabulatedAtmosphere:
+    """Read an atmosphere table from a CSV file.
+
+    Parameters
+    ----------
+    path : str or Path
+        A CSV file with a header row naming ``altitude,temperature,pressure,density``
+        (m above sea level, K, Pa, kg/m³), in any order; other columns (a
+        profile's winds) are ignored, and so are blank lines and lines starting with ``#``.
+
+    Raises
+    ------
+    ParameterError
+        ``"atmosphere_table"`` if the file is missing or unreadable, a column
+        is missing, a cell is not a number, or the table is invalid
+        (:class:`TabulatedAtmosphere`).
+    """
+    import csv
+    from pathlib import Path
+
+    from paratrooper.io.files import read_text
+
+    path = Path(path)
+    where = repr(str(path))
+    text = read_text(path, "atmosphere_table", "utf-8-sig")
+    lines = [(n, s) for n, s in enumerate(text.splitlines(), 1) if s.strip() and not s.lstrip().startswith("#")]
+    if not lines:
+        raise ParameterError("atmosphere_table", f"{where} is empty")
+    rows = list(csv.reader([s for _, s in lines]))
+    header = [c.strip().lower() for c in rows[0]]
+    names = [name for name, _, _ in TABLE_COLUMNS]
+    missing = [name for name in names if name not in header]
+    if missing:
+        raise ParameterError(
+            "atmosphere_table", f"{where} has no column {', '.join(missing)}; its header must name {','.join(names)}"
+        )
+    columns: dict[str, list[float]] = {name: [] for name in names}
+    for (number, _), row in zip(lines[1:], rows[1:], strict=True):
+        for name in names:
+            cell = row[header.index(name)] if header.index(name) < len(row) else ""
+            try:
+                columns[name].append(float(cell))
+            except ValueError:
+                raise ParameterError(
+                    "atmosphere_table", f"row {number} of {where}: {name} {cell.strip()!r} is not a number"
+                ) from None
+    h, t, p, rho = (tuple(columns[name]) for name in names)
+    return TabulatedAtmosphere(h, t, p, rho, source=str(path))
+
+
+#: An atmosphere: constant density, the standard atmosphere, or a table.
+Atmosphere = ConstantAtmosphere | StandardAtmosphere | TabulatedAtmosphere

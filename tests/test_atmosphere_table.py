@@ -1,0 +1,181 @@
+"""The tabulated atmosphere against scipy: a hydrostatic profile integrated here from its own temperatures."""
+
+import math
+import shutil
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+from scipy.interpolate import interp1d
+
+from paratrooper import ParameterError
+from paratrooper.physics.atmosphere import TabulatedAtmosphere, read_atmosphere_table
+
+# The test's own constants (ICAO Doc 7488/3): g0, R of dry air, the Earth radius of the geopotential.
+G0, R, R0 = 9.80665, 287.05287, 6356766.0
+LAPSE = -0.0065  # K/m, in geopotential height
+# A temperature profile with an inversion: (geometric altitude [m], temperature [K]), linear between.
+LEVELS = np.array([150.0, 400.0, 700.0, 1100.0, 1600.0, 2300.0, 3100.0, 4200.0, 5600.0])
+TEMPS = np.array([291.0, 290.2, 292.0, 289.0, 285.5, 281.0, 276.3, 269.0, 259.5])
+P0 = 99500.0  # Pa at the lowest level
+
+
+def temperature(z):
+    return float(np.interp(z, LEVELS, TEMPS))
+
+
+def hydrostatic(z_end, p_start=P0, z_start=LEVELS[0], temp=temperature):
+    """scipy's pressure at z_end from dp/dz = −p·g(z)/(R·T(z)), g = g0·(r0/(r0 + z))²."""
+
+    def rhs(z, p):
+        return [-p[0] * G0 * (R0 / (R0 + z)) ** 2 / (R * temp(z))]
+
+    return solve_ivp(rhs, (z_start, z_end), [p_start], method="DOP853", rtol=1e-12, atol=1e-9).y[0, -1]
+
+
+@pytest.fixture(scope="module")
+def table():
+    pressures = [hydrostatic(z) if z > LEVELS[0] else P0 for z in LEVELS]
+    densities = [p / (R * t) for p, t in zip(pressures, TEMPS, strict=True)]
+    return TabulatedAtmosphere(tuple(LEVELS), tuple(TEMPS), tuple(pressures), tuple(densities), source="test")
+
+
+# The corners are smooth over δ = 1e-4 m: at a row the value moves by at most δ/2 times the change of
+# slope there, below 5e-5 m · 0.02 K/m = 1e-6 K for the temperature, 5e-5 m · 1e-4 /m = 5e-9 for ln ρ.
+CORNER_T, CORNER_LOG = 1e-6, 5e-9
+
+
+def test_the_rows_are_the_tables_own_numbers(table):
+    for h, t, p, rho in zip(table.altitudes, table.temperatures, table.pressures, table.densities, strict=True):
+        assert table.density(h) == pytest.approx(rho, rel=CORNER_LOG)
+        assert table.temperature(h) == pytest.approx(t, rel=0, abs=CORNER_T)
+        assert table.pressure(h) == pytest.approx(p, rel=CORNER_LOG)
+
+
+def test_between_the_rows_density_is_log_linear_as_scipy_interpolates_it(table):
+    # scipy's own linear interpolation of ln ρ and of T: the table's smoothed corners are 1e-4 m wide
+    y = np.linspace(LEVELS[0], LEVELS[-1], 997)
+    log_rho = interp1d(np.asarray(table.altitudes), np.log(table.densities))(y)
+    np.testing.assert_allclose(table.density(y), np.exp(log_rho), rtol=CORNER_LOG)
+    np.testing.assert_allclose(table.temperature(y), interp1d(LEVELS, TEMPS)(y), rtol=0, atol=CORNER_T)
+
+
+def test_between_the_rows_density_is_the_hydrostatic_profile_within_its_chord_error(table):
+    # ln ρ's chord is off the exact profile by at most max|(ln ρ)''|·Δh²/8 on each layer; the exact
+    # profile is scipy's hydrostatic pressure over R·T. The bound comes from the layer's own numbers.
+    for i in range(LEVELS.size - 1):
+        z = np.linspace(LEVELS[i], LEVELS[i + 1], 9)[1:-1]
+        exact = np.array([hydrostatic(zi) / (R * temperature(zi)) for zi in z])
+        dh, beta, t = LEVELS[i + 1] - LEVELS[i], (TEMPS[i + 1] - TEMPS[i]) / (LEVELS[i + 1] - LEVELS[i]), TEMPS[i]
+        curvature = abs((G0 / (R * min(TEMPS[i : i + 2])) + beta / min(TEMPS[i : i + 2])) * beta) / min(
+            TEMPS[i : i + 2]
+        ) + 2 * G0 / R0 / (R * min(TEMPS[i : i + 2]))  # the gravity's fall with height curves ln ρ too
+        bound = curvature * dh**2 / 8.0
+        assert np.max(np.abs(np.log(table.density(z) / exact))) <= bound * 1.01 + 1e-10, (i, t)
+
+
+def test_above_the_table_the_temperature_lapses_and_the_pressure_is_hydrostatic(table):
+    top, t_top, p_top = LEVELS[-1], TEMPS[-1], table.pressures[-1]
+
+    def lapsing(z):  # T_e + β·(H − H_e), H = r0·z/(r0 + z)
+        return t_top + LAPSE * (R0 * z / (R0 + z) - R0 * top / (R0 + top))
+
+    for z in (6000.0, 7500.0, 9000.0):
+        p = hydrostatic(z, p_top, top, lapsing)
+        assert table.temperature(z) == pytest.approx(lapsing(z), rel=1e-10)
+        assert table.pressure(z) == pytest.approx(p, rel=1e-9)
+        # the density continues from the row's own density (which may hold humidity) on the same law
+        assert table.density(z) == pytest.approx(table.densities[-1] * (p / p_top) * (t_top / lapsing(z)), rel=1e-9)
+
+
+def test_below_the_table_the_same_continuation_down_to_the_ground(table):
+    bottom, t0 = LEVELS[0], TEMPS[0]
+
+    def lapsing(z):
+        return t0 + LAPSE * (R0 * z / (R0 + z) - R0 * bottom / (R0 + bottom))
+
+    for z in (0.0, -300.0):
+        p = hydrostatic(z, P0, bottom, lapsing)
+        assert table.pressure(z) == pytest.approx(p, rel=1e-9)
+        assert table.density(z) == pytest.approx(p / (R * lapsing(z)), rel=1e-9)
+
+
+def test_outside_names_the_tables_range_only_when_left(table):
+    assert table.outside(200.0, 5000.0) is None
+    note = table.outside(0.0, 5000.0)
+    assert note is not None
+    assert "below 150 m" in note
+    assert "standard lapse rate" in note
+    assert "above 5600 m" in table.outside(200.0, 6000.0)
+
+
+def test_the_declared_density_is_the_same_formula_on_a_gekko_model(table):
+    from gekko import GEKKO
+
+    m = GEKKO(remote=False)
+    try:
+        m.time = np.linspace(0.0, 100.0, 41)
+        y = m.Var(value=5900.0)
+        m.Equation(y.dt() == -61.3)  # a descent from above the table to below it
+        rho = table.declare(m, y, span=(-2000.0, 6400.0))
+        m.options.IMODE, m.options.NODES = 4, 3
+        m.solve(disp=False)
+        heights = 5900.0 - 61.3 * np.asarray(m.time)
+        np.testing.assert_allclose(np.asarray(rho.value), table.density(heights), rtol=1e-9)
+    finally:
+        shutil.rmtree(m._path, ignore_errors=True)
+
+
+def test_a_csv_table_reads_back_in_any_column_order(tmp_path, table):
+    path = tmp_path / "air.csv"
+    rows = zip(table.densities, table.altitudes, table.pressures, table.temperatures, strict=True)
+    lines = ["# an atmosphere", "density,altitude,wind_east,pressure,temperature"]
+    lines += [f"{d!r},{h!r},3.0,{p!r},{t!r}" for d, h, p, t in rows]
+    path.write_text("\n".join(lines) + "\n")
+    read = read_atmosphere_table(path)
+    assert read.altitudes == table.altitudes
+    assert read.densities == table.densities
+    assert read.source == str(path)
+
+
+@pytest.mark.parametrize(
+    ("text", "match"),
+    [
+        ("altitude,temperature,pressure\n0,288,101325\n", "no column density"),
+        ("altitude,temperature,pressure,density\n0,288,1013.25,1.225\n100,287,1001,1.21\n", "in Pa"),
+        ("altitude,temperature,pressure,density\n100,288,101325,1.225\n0,287,100000,1.21\n", "must increase"),
+        ("altitude,temperature,pressure,density\n0,288,101325,x\n", "is not a number"),
+        ("altitude,temperature,pressure,density\n0,288,101325,1.225\n", "at least two rows"),
+        ("altitude,temperature,pressure,density\n0,-5,101325,1.225\n10,288,101000,1.22\n", "must be > 0"),
+        ("", "is empty"),
+    ],
+)
+def test_bad_tables_are_refused_naming_the_option(tmp_path, text, match):
+    path = tmp_path / "bad.csv"
+    path.write_text(text)
+    with pytest.raises(ParameterError, match=match) as info:
+        read_atmosphere_table(path)
+    assert info.value.parameter == "atmosphere_table"
+
+
+def test_a_jump_reads_the_table_as_its_atmosphere_and_writes_it_back(table):
+    from paratrooper import Jump
+
+    jump = Jump(
+        drag_freefall=None,
+        drag_open=None,
+        freefall_drag_area=0.5,
+        canopy_diameter=7.0,
+        canopy_cd=0.56,
+        altitude=5000.0,
+        atmosphere_table=table,
+        ground_elevation=150.0,
+    )
+    assert jump.atmosphere == "table"
+    assert jump.atmosphere_table is table
+    assert Jump.from_dict(jump.to_dict()) == jump
+    with pytest.raises(ParameterError, match="not both"):
+        jump.with_(atmosphere="isa")
+    with pytest.raises(ParameterError, match="drag given as areas"):
+        Jump(atmosphere_table=table)
+    assert math.isclose(jump.air.density(3000.0), float(table.density(3000.0)))
