@@ -282,6 +282,8 @@ def _check_flat(d: dict[str, Any]) -> None:
 def _check_atmosphere_table(d: dict[str, Any]) -> None:
     """An atmosphere table (a :class:`TabulatedAtmosphere` or its fields) makes the atmosphere ``table``."""
     table = d["atmosphere_table"]
+    if d["atmosphere"] is None:  # cleared by a layer that gives a table (paratrooper.io.scenario.GROUPS)
+        d["atmosphere"] = "constant"
     if isinstance(table, dict):
         table = d["atmosphere_table"] = TabulatedAtmosphere(**table)
     if table is not None and not isinstance(table, TabulatedAtmosphere):
@@ -504,6 +506,8 @@ class Jump:
                 lower.update({k: None for k in ("drag_open", "canopy_diameter", "canopy_cd") if k not in flat})
             elif any(flat.get(k) is not None for k in ("drag_open", "canopy_diameter", "canopy_cd")):
                 lower["glide_canopy"] = None
+            if "atmosphere" in flat and "atmosphere_table" not in flat:  # a kind named replaces a table below
+                lower["atmosphere_table"] = None
             data = {**lower, **flat}
             _check_flat(data)
             values = _from_flat(data)

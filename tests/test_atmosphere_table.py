@@ -174,8 +174,9 @@ def test_a_jump_reads_the_table_as_its_atmosphere_and_writes_it_back(table):
     assert jump.atmosphere == "table"
     assert jump.atmosphere_table is table
     assert Jump.from_dict(jump.to_dict()) == jump
+    assert jump.with_(atmosphere="isa").atmosphere_table is None  # a kind named replaces the table
     with pytest.raises(ParameterError, match="not both"):
-        jump.with_(atmosphere="isa")
+        jump.with_(atmosphere="isa", atmosphere_table=table)
     with pytest.raises(ParameterError, match="drag given as areas"):
         Jump(atmosphere_table=table)
     assert math.isclose(jump.air.density(3000.0), float(table.density(3000.0)))

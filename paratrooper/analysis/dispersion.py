@@ -24,7 +24,7 @@ import os
 import pickle
 import threading
 from collections import deque
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Mapping
 from concurrent.futures import Executor, Future, ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
@@ -32,7 +32,7 @@ from typing import Any
 
 import numpy as np
 
-from paratrooper.analysis.uncertainty import POLAR_WIND, Distribution, check_polar
+from paratrooper.analysis.uncertainty import MEMBER, POLAR_WIND, Choice, Distribution, check_polar
 from paratrooper.errors import ParameterError, SolveError
 from paratrooper.io.files import StreamedCSV, Target, check_outputs
 from paratrooper.jump import Fidelity, Jump
@@ -81,9 +81,19 @@ def draw(uncertainty: dict[str, Distribution], n: int, rng: np.random.Generator)
     return {name: uncertainty[name].sample(rng, n) for name in sorted(uncertainty)}
 
 
-def make_jump(base: Jump, inputs: dict[str, float], heading: float | None = None) -> Jump:
-    """`base` with `inputs` replaced (a wind speed and direction become wind_x, wind_z)."""
-    changes: dict[str, Any] = {k: float(v) for k, v in inputs.items() if k not in POLAR_WIND}
+#: An ensemble: each member's number and the jump parameters it gives (its wind and atmosphere tables).
+Members = Mapping[int, Mapping[str, Any]]
+
+
+def make_jump(
+    base: Jump, inputs: dict[str, float], heading: float | None = None, members: Members | None = None
+) -> Jump:
+    """`base` with `inputs` replaced (a wind speed and direction become wind_x, wind_z; a member its tables)."""
+    changes: dict[str, Any] = {k: float(v) for k, v in inputs.items() if k not in (*POLAR_WIND, MEMBER)}
+    if MEMBER in inputs:
+        if members is None:
+            raise ParameterError("member", "a member is drawn from an ensemble: give the members")
+        changes.update(members[int(inputs[MEMBER])])
     if "wind_speed" in inputs:
         from paratrooper.physics.wind import components
 
@@ -94,7 +104,12 @@ def make_jump(base: Jump, inputs: dict[str, float], heading: float | None = None
 
 
 def samples(
-    base: Jump, uncertainty: dict[str, Distribution], n: int, rng: np.random.Generator, heading: float | None = None
+    base: Jump,
+    uncertainty: dict[str, Distribution],
+    n: int,
+    rng: np.random.Generator,
+    heading: float | None = None,
+    members: Members | None = None,
 ) -> Iterator[Sample]:
     """The samples of a dispersion, in order. Inputs that make an invalid jump give ``jump=None`` and the error."""
     check_polar(uncertainty, heading)
@@ -102,7 +117,7 @@ def samples(
     for i in range(n):
         inputs = {name: float(values[i]) for name, values in draws.items()}
         try:
-            yield Sample(i, inputs, make_jump(base, inputs, heading))
+            yield Sample(i, inputs, make_jump(base, inputs, heading, members))
         except ParameterError as exc:
             yield Sample(i, inputs, None, str(exc), exc.parameter)
 
@@ -242,6 +257,7 @@ def run_dispersion(
     csv_path: str | Path | Target | StreamedCSV | None = None,
     progress: Callable[[int], None] | None = None,
     fidelity: Fidelity | None = None,
+    members: Members | None = None,
 ) -> DispersionResult:
     """Run `n` samples of `base` with `uncertainty` and collect their landings.
 
@@ -278,6 +294,15 @@ def run_dispersion(
         solves start from the first valid sample's solutions (warm starts,
         :func:`paratrooper.run.simulation.warm_starts`), the same whatever
         the workers.
+    members : mapping of int to mapping, optional
+        An ensemble (:data:`Members`): each member's number and the jump
+        parameters it gives (``wind_table``, ``atmosphere_table``). Each
+        sample draws one member with equal probability, as the input
+        ``member`` (:data:`~paratrooper.analysis.uncertainty.MEMBER`), from
+        the same generator as the other inputs and in its sorted place among
+        them, so the draws are the same for any number of workers; the other
+        inputs are laid over the member's. :func:`forecast_share` then says
+        how much of the spread the members make.
 
     Raises
     ------
@@ -293,8 +318,12 @@ def run_dispersion(
     check_whole("samples", n)
     if fidelity is not None:
         base = dataclasses.replace(base, numerics=dataclasses.replace(base.numerics, fidelity=fidelity))
+    if members:
+        if MEMBER in uncertainty:
+            raise ParameterError("vary", f"{MEMBER!r} is drawn from the ensemble's members, not varied")
+        uncertainty = {**uncertainty, MEMBER: Choice(tuple(float(k) for k in members))}
     names = sorted(uncertainty)
-    stream = samples(base, uncertainty, n, generator, heading)
+    stream = samples(base, uncertainty, n, generator, heading, members)
     if settings_for(base.numerics.fidelity).free_end:
         # each sample starts from the first one's solutions, whatever worker runs it
         stream = _with_nominal(stream)
@@ -337,6 +366,60 @@ def run_dispersion(
             pool.shutdown(wait=True, cancel_futures=True)
     writer.close()
     return _result(base, uncertainty, seed, names, rows, errors, n)
+
+
+def forecast_share(result: DispersionResult) -> dict[str, Any] | None:
+    """How much of the landing spread the ensemble's members make; None without members.
+
+    Returns
+    -------
+    dict or None
+        ``share`` [-, 0 to 1]: the between-member part of the landing
+        points' variance over the whole; ``total`` and ``between`` [m²];
+        ``members`` (the members drawn by the landed samples) and ``samples``.
+
+    Notes
+    -----
+    By the law of total variance the landing point's variance
+    ``V = E|p − p̄|²`` (both horizontal axes) is the mean spread within a
+    member plus the spread of the members' means. With ``n_g`` landed
+    samples of member ``g`` (``N`` in all, ``k`` members), the sums of
+    squares ``S_B = Σ n_g·|p̄_g − p̄|²`` and ``S_W = Σ_g Σ_i |p_i − p̄_g|²``,
+    the between-member part is the one-way analysis of variance's
+    estimate, ``B = max(0, S_B − (k − 1)·S_W/(N − k))/N``: ``S_B`` alone
+    would count the within-member scatter of the ``k`` means as forecast
+    spread (its expectation is ``(k − 1)`` within-member variances higher).
+    The share is ``B/V`` with ``V = (S_B + S_W)/N``; 1 when the members are
+    all the spread (no other input varied), near 0 when they hardly move
+    the landing. It is an estimate: with 200 samples over 10 members it is
+    uncertain by a few hundredths.
+
+    References
+    ----------
+    .. [1] Searle, S. R., Casella, G., & McCulloch, C. E. (1992). *Variance
+       Components*. Wiley, §3.5 (the ANOVA estimator of the one-way
+       random model's variance components).
+    """
+    if MEMBER not in result.inputs:
+        return None
+    ok = result.ok
+    member = result.inputs[MEMBER][ok]
+    points = np.column_stack([result.outputs["landing_x"][ok], result.outputs["landing_z"][ok]])
+    groups = np.unique(member)
+    n, k = points.shape[0], groups.size
+    if n == 0:
+        return {"share": None, "total": None, "between": None, "members": 0, "samples": 0}
+    mean = points.mean(axis=0)
+    between = within = 0.0
+    for g in groups:
+        part = points[member == g]
+        centre = part.mean(axis=0)
+        between += part.shape[0] * float(np.sum((centre - mean) ** 2))
+        within += float(np.sum((part - centre) ** 2))
+    total = (between + within) / n
+    estimate = max(0.0, between - (k - 1) * within / (n - k)) / n if n > k else between / n
+    share = None if total == 0.0 else min(1.0, estimate / total)
+    return {"share": share, "total": total, "between": estimate, "members": int(k), "samples": int(n)}
 
 
 def _result(base, uncertainty, seed, names, rows, errors, n) -> DispersionResult:

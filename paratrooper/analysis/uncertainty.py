@@ -55,6 +55,9 @@ VARIABLE: dict[str, str] = {
 }
 #: The pseudo-parameters that stand for (wind_x, wind_z).
 POLAR_WIND = ("wind_speed", "wind_direction")
+#: The pseudo-parameter of an ensemble's member: each sample draws one, with equal probability
+#: (a :class:`Choice` of the member numbers, drawn in its sorted place with the others).
+MEMBER = "member"
 #: A truncated normal is drawn by rejection; a truncation that keeps less
 #: than this share of the distribution is refused rather than looped on.
 MIN_ACCEPTANCE = 1e-3

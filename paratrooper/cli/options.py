@@ -70,6 +70,12 @@ OTHER_OPTIONS = (
     "jumpers",
     "exit-interval",
     "min-satellites",
+    "atmosphere-table",
+    "weather",
+    "time",
+    "member",
+    "members",
+    "at",
 )
 NUMERICS_OPTIONS = {
     "fidelity": "fidelity",
@@ -169,6 +175,13 @@ def add_jump_options(parser: argparse.ArgumentParser) -> None:
         help="aircraft's true track, for a speed,direction wind table or a point on the map [deg]",
     )
     group.add_argument(
+        "--atmosphere-table",
+        type=Path,
+        metavar="FILE.csv",
+        help="the atmosphere as a table: columns altitude,temperature,pressure,density [m, K, Pa, kg/m³]",
+    )
+    add_weather_options(parser)
+    group.add_argument(
         "--airspeed",
         type=_number,
         metavar="M_S",
@@ -187,6 +200,106 @@ def add_jump_options(parser: argparse.ArgumentParser) -> None:
     group.add_argument(
         "--max-iter", type=_whole, metavar="N", help="most solver iterations of one GEKKO solve (default 250)"
     )
+
+
+def add_weather_options(parser: argparse.ArgumentParser) -> None:
+    """``--weather FILE --time ISO [--member N | --members all] [--at LAT LON]``: the wind and air from a file."""
+    group = parser.add_argument_group(
+        "weather from a file (the extra paratrooper[weather]; the point is --exit, --target, --open-at or --at)"
+    )
+    group.add_argument(
+        "--weather",
+        type=Path,
+        metavar="FILE",
+        help="a forecast or reanalysis (NetCDF, GRIB) or a sounding: the jump's wind and atmosphere",
+    )
+    group.add_argument("--time", metavar="ISO", help="the time in the file, ISO 8601 (e.g. 2020-02-22T06:00Z)")
+    members = group.add_mutually_exclusive_group()
+    members.add_argument("--member", type=_whole, metavar="N", help="the ensemble member of a file that has members")
+    members.add_argument(
+        "--members",
+        choices=("all",),
+        help="every member of the ensemble: dispersion and plan draw one for each sample",
+    )
+    group.add_argument(
+        "--at",
+        type=_number,
+        nargs=2,
+        metavar=("LAT", "LON"),
+        help="the point the weather is read over, instead of the jump's own [degrees]",
+    )
+
+
+def weather_point(args: argparse.Namespace) -> tuple[float, float]:
+    """The point the weather is read over: ``--at``, or the jump's ``--exit``, ``--target`` or ``--open-at``."""
+    from paratrooper.io.geo import check_latitude, check_longitude
+
+    for option in ("at", "exit", "target", "open_at", "target_at"):
+        point = getattr(args, option, None)
+        if point is not None:
+            name = "--" + option.replace("_", "-")
+            return check_latitude(f"{name} latitude", point[0]), check_longitude(f"{name} longitude", point[1])
+    raise ParameterError("--weather", "needs the point: give --exit, --target or --open-at (or --at LAT LON)")
+
+
+def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) -> Any:
+    """The weather file the options ask for (:class:`~paratrooper.weather.use.Weather`), checked; None without one.
+
+    The file's times, members and the point are checked before any work:
+    a time outside the file, a member it does not have, ``--member`` with
+    ``--members``. `times` are a sweep's (``plan --times``), checked in the
+    same way; then ``--time`` is not needed.
+    """
+    from paratrooper.weather import use
+
+    path = getattr(args, "weather", None)
+    scenario = _scenario_weather(args)
+    sweep = getattr(args, "times", None)
+    if times is None and sweep is not None:
+        if path is None and scenario is None:
+            raise ParameterError("--times", "sweeps the times of a weather file: give --weather FILE")
+        if args.time is not None:
+            raise ParameterError("--time", "give either --time (one time) or --times START END (a sweep), not both")
+        times = use.sweep_times(sweep[0], sweep[1], getattr(args, "every", None) or "1h")
+    if path is None and scenario is not None:
+        path = scenario["file"]
+    if path is None:
+        for option in ("time", "member", "members", "at"):
+            if getattr(args, option, None) is not None:
+                raise ParameterError(f"--{option}", "applies to a weather file: give --weather FILE")
+        return None
+    for option in ("wind_table", "wind_x", "wind_z", "wind_profile", "atmosphere", "atmosphere_table"):
+        if getattr(args, option, None) is not None:
+            flag = "--" + option.replace("_", "-")
+            raise ParameterError("--weather", f"gives the wind and the atmosphere: leave {flag} out")
+    time = args.time if args.time is not None else (scenario or {}).get("time")
+    member = args.member if args.member is not None else (scenario or {}).get("member")
+    if times is None and time is None:
+        raise ParameterError("--time", "--weather needs the time to read: give --time ISO (e.g. 2020-02-22T06:00Z)")
+    if args.heading is None:
+        raise ParameterError(
+            "--heading", "--weather needs the aircraft's true track, to turn the file's winds into the jump's axes"
+        )
+    lat, lon = weather_point(args)
+    info = use.describe_file(path)
+    wanted = list(times) if times is not None else [use.iso_time(use.parse_time(time, "--time"))]
+    use.check_times(info, wanted, path, "--times" if times is not None else "--time")
+    use.check_member(info, member, path)
+    members: tuple[int, ...] = ()
+    if getattr(args, "members", None) == "all":
+        members = use.file_members(info)
+        if not members:
+            raise ParameterError("--members", f"{Path(path).name} has no ensemble members")
+    return use.Weather(Path(path), wanted[0], lat, lon, member, members)
+
+
+def _scenario_weather(args: argparse.Namespace) -> dict[str, Any] | None:
+    """A scenario's ``[weather]`` table (:func:`paratrooper.io.scenario.scenario_weather`), if it has one."""
+    if getattr(args, "scenario", None) is None:
+        return None
+    from paratrooper.io.scenario import scenario_weather
+
+    return scenario_weather(args.scenario)
 
 
 def _number_or(word: str, value: Any):
@@ -222,7 +335,13 @@ def jump_from_args(args: argparse.Namespace) -> Jump:
         from paratrooper.physics.wind import read_wind_table
 
         layer["wind_table"] = read_wind_table(args.wind_table, args.heading, on_map=geographic)
-    elif args.heading is not None and args.scenario is None and not geographic:
+    if getattr(args, "atmosphere_table", None) is not None:
+        from paratrooper.physics.atmosphere import read_atmosphere_table
+
+        layer.update(atmosphere="table", atmosphere_table=read_atmosphere_table(args.atmosphere_table))
+    elif (
+        args.heading is not None and args.scenario is None and not geographic and getattr(args, "weather", None) is None
+    ):
         raise ParameterError("heading", "applies to a speed,direction wind table or --exit only: give --wind-table")
     if args.heading is not None:
         check_limited("heading", args.heading)
@@ -242,7 +361,68 @@ def jump_from_args(args: argparse.Namespace) -> Jump:
         same = jump.with_(numerics=REPORT_JUMP.numerics) == REPORT_JUMP
         if not same:
             jump = jump.with_(name="custom")
-    return jump
+    return with_weather_args(args, jump)
+
+
+def with_weather_args(args: argparse.Namespace, jump: Jump, weather: Any = None) -> Jump:
+    """`jump` under the weather the options ask for (:func:`weather_from_args`), or as it is without one.
+
+    The profile read (the first member's, for ``--members all``) and the
+    notes about it are kept on `args` (``args.weather_used``), for the
+    outputs' parameters and the summary.
+    """
+    from paratrooper.weather import use
+
+    weather = weather_from_args(args) if weather is None else weather
+    if weather is None:
+        args.weather_used = None
+        return jump
+    profiles = weather.profiles()
+    profile = next(iter(profiles.values()))
+    out = use.weather_jump(jump, profile, args.heading)
+    args.weather_used = {
+        "weather": weather,
+        "profiles": profiles,
+        "notes": use.weather_notes(out, profile),
+        "parameters": weather.parameters(profile),
+    }
+    return out
+
+
+def weather_parameters(args: argparse.Namespace) -> dict[str, Any] | None:
+    """The ``weather`` block of the outputs' parameters (file, time, point, member, notes), or None."""
+    used = getattr(args, "weather_used", None)
+    if not used:
+        return None
+    return {**used["parameters"], "notes": used["notes"]}
+
+
+def print_weather_notes(args: argparse.Namespace, stream: Any = None) -> None:
+    """The weather's notes, one line each (``weather: ...``), on `stream` (default: the standard error)."""
+    block = weather_parameters(args)
+    if block is None:
+        return
+    where = f"{block['lat']:.4f}, {block['lon']:.4f}"
+    member = "" if block["member"] is None else f", member {block['member']}"
+    if block.get("members"):
+        member = f", {len(block['members'])} members"
+    print(f"weather: {block['file']} at {block['time']} over {where}{member}", file=stream or sys.stderr)
+    for note in block["notes"]:
+        print(f"weather: {note}", file=stream or sys.stderr)
+
+
+def json_with_weather(text: str, args: argparse.Namespace) -> str:
+    """A result's JSON (`text`) with the weather block in its ``parameters`` (as it is without weather)."""
+    block = weather_parameters(args)
+    if block is None:
+        return text
+    import json
+
+    from paratrooper.io.geo import strict
+
+    data = json.loads(text)
+    data.setdefault("parameters", {})["weather"] = block
+    return json.dumps(strict(data), indent=2, allow_nan=False)
 
 
 def input_paths(args: argparse.Namespace, jump: Jump | None = None) -> dict[str, Path | None]:
@@ -250,6 +430,8 @@ def input_paths(args: argparse.Namespace, jump: Jump | None = None) -> dict[str,
     inputs: dict[str, Path | None] = {
         "--scenario": getattr(args, "scenario", None),
         "--wind-table": getattr(args, "wind_table", None),
+        "--atmosphere-table": getattr(args, "atmosphere_table", None),
+        "--weather": getattr(args, "weather", None),
         "--dz-polygon": getattr(args, "dz_polygon", None),
     }
     programme = getattr(args, "heading_programme", None)  # a number, or a CSV file

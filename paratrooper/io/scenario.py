@@ -38,6 +38,7 @@ GROUPS: tuple[tuple[tuple[str, ...], ...], ...] = (
     (("drag_freefall",), ("freefall_drag_area",)),
     (("drag_open",), ("canopy_diameter", "canopy_cd"), ("glide_canopy",)),
     (("wind_x", "wind_z"), ("wind_table",)),
+    (("atmosphere",), ("atmosphere_table",)),
 )
 
 
@@ -112,6 +113,56 @@ def resolve_wind_table(
     return data
 
 
+def resolve_atmosphere_table(data: dict[str, Any], folder: Path) -> dict[str, Any]:
+    """Turn a scenario's ``atmosphere_table = "FILE.csv"`` into a :class:`~paratrooper.physics.atmosphere.TabulatedAtmosphere`.
+
+    A relative file name is taken from the scenario's `folder`; a table
+    given inline (``[atmosphere_table]`` with the ``altitudes``,
+    ``temperatures``, ``pressures`` and ``densities`` arrays) is kept as it is.
+    """
+    table = data.get("atmosphere_table")
+    if not isinstance(table, str):
+        return data
+    from paratrooper.physics.atmosphere import read_atmosphere_table
+
+    return {**data, "atmosphere_table": read_atmosphere_table(folder / table)}
+
+
+#: The keys of a scenario's ``[weather]`` table.
+WEATHER_KEYS = ("file", "time", "member")
+
+
+def scenario_weather(path: str | Path) -> dict[str, Any] | None:
+    """A scenario's ``[weather]`` table (``file``, ``time``, ``member``), its file taken from the scenario's folder.
+
+    Returns None if the scenario has none.
+
+    Raises
+    ------
+    ParameterError
+        ``"weather"`` if the table is not a table, has other keys, no
+        ``file``, a ``time`` that is not a string or a ``member`` that is not
+        a whole number.
+    """
+    path = Path(path)
+    table = read_scenario(path).get("weather")
+    if table is None:
+        return None
+    if not isinstance(table, dict):
+        raise ParameterError("weather", f"must be a table with {', '.join(WEATHER_KEYS)}, got {table!r}")
+    unknown = sorted(set(table) - set(WEATHER_KEYS))
+    if unknown:
+        raise ParameterError("weather", f"unknown keys {', '.join(unknown)}; it takes {', '.join(WEATHER_KEYS)}")
+    if not isinstance(table.get("file"), str):
+        raise ParameterError("weather", 'needs file = "FILE" (a NetCDF, GRIB or sounding file)')
+    if "time" in table and not isinstance(table["time"], (str,)):
+        raise ParameterError("weather", f"time must be an ISO 8601 string, got {table['time']!r}")
+    member = table.get("member")
+    if member is not None and (isinstance(member, bool) or not isinstance(member, int)):
+        raise ParameterError("weather", f"member must be a whole number, got {member!r}")
+    return {"file": path.parent / table["file"], "time": table.get("time"), "member": member}
+
+
 def scenario_data(path: str | Path, heading: float | None = None, *, on_map: bool = False) -> dict[str, Any]:
     """The scenario laid over the report's jump, as :meth:`Jump.to_dict`'s layout.
 
@@ -121,7 +172,9 @@ def scenario_data(path: str | Path, heading: float | None = None, *, on_map: boo
     path = Path(path)
     raw = read_scenario(path)
     raw.pop("uncertainty", None)  # the dispersion's table (paratrooper.analysis.uncertainty.from_table), not the jump's
+    raw.pop("weather", None)  # the weather file's (scenario_weather), laid over the jump by the command line
     scenario = resolve_wind_table(raw, path.parent, heading, on_map=on_map)
+    scenario = resolve_atmosphere_table(scenario, path.parent)
     for key in OPTIONAL:
         if scenario.get(key) is False:
             scenario[key] = None

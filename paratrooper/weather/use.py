@@ -1,0 +1,340 @@
+"""A profile as the jump's wind and atmosphere: real weather as the normal input of a jump.
+
+A :class:`~paratrooper.weather.profile.Profile` holds the file's levels
+over one point at one time, with heights above sea level and winds toward
+the north and the east. :func:`weather_jump` makes it the jump's wind and
+atmosphere:
+
+- **the wind** goes through the one path that turns a map-frame table into
+  the jump's frame, :func:`paratrooper.physics.wind.components` (a
+  ``speed,direction`` wind table with ``--heading``): each level's speed and
+  the true direction the wind blows from, with the aircraft's true track.
+  Below the lowest level the wind is held at its value there (a row at the
+  jump's ground), as a wind table holds its end values;
+- **the atmosphere** is a :class:`~paratrooper.physics.atmosphere.TabulatedAtmosphere`
+  of the profile's altitude, temperature, pressure and density, continued
+  on the standard lapse rate beyond its levels.
+
+Heights in the file are above sea level, as the jump's axis is: the jump's
+``ground_elevation`` places its ground in the profile, with no shift.
+The readers of the files are :mod:`paratrooper.weather.read` (the optional
+extra ``weather``), imported only when a file is read.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+from datetime import datetime, timedelta, timezone
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from paratrooper.errors import ParameterError
+from paratrooper.physics.atmosphere import TabulatedAtmosphere
+from paratrooper.physics.wind import WindTable, components
+from paratrooper.weather.profile import Profile
+
+__all__ = [
+    "EXTRA",
+    "Weather",
+    "describe_file",
+    "iso_time",
+    "load_profile",
+    "parse_duration",
+    "parse_time",
+    "profile_atmosphere",
+    "profile_wind",
+    "sweep_times",
+    "weather_jump",
+    "weather_notes",
+]
+
+#: The optional extra that holds the readers' libraries.
+EXTRA = "paratrooper[weather]"
+#: Most times a sweep plans (a week of hourly forecasts).
+MAX_SWEEP_TIMES = 169
+
+
+def direction_from(north: Any, east: Any) -> tuple[np.ndarray, np.ndarray]:
+    """Speed [m/s] and the true direction the wind blows from [degrees, 0 to 360] of a wind toward (north, east)."""
+    n, e = np.asarray(north, dtype=float), np.asarray(east, dtype=float)
+    return np.hypot(n, e), np.degrees(np.arctan2(-e, -n)) % 360.0
+
+
+def profile_wind(profile: Profile, heading: float, ground: float | None = None) -> WindTable:
+    """The profile's wind as a table in the jump's frame, for an aircraft on true track `heading` [degrees].
+
+    Parameters
+    ----------
+    profile : Profile
+        The levels, winds toward the north and the east [m/s].
+    heading : float
+        The aircraft's true track [degrees, 0 to 360]: the jump's +x.
+    ground : float, optional
+        The jump's ground [m above sea level]: below the lowest level the
+        wind is held, written as a row there.
+
+    Notes
+    -----
+    Each level's wind becomes a speed and the direction it blows from
+    (:func:`direction_from`) and then the jump's components by
+    :func:`paratrooper.physics.wind.components`, the function a
+    ``speed,direction`` wind table goes through with ``--heading``:
+    ``w_x = −w·cos(θ − ψ)``, ``w_z = −w·sin(θ − ψ)``.
+    """
+    speed, frm = direction_from(profile.wind_north, profile.wind_east)
+    x, z = components(speed, frm, heading)
+    altitude, wx, wz = list(profile.altitude), [float(v) for v in x], [float(v) for v in z]
+    if ground is not None and ground < altitude[0]:
+        altitude, wx, wz = [ground, *altitude], [wx[0], *wx], [wz[0], *wz]
+    return WindTable(tuple(altitude), tuple(wx), tuple(wz), profile.source or None)
+
+
+def profile_atmosphere(profile: Profile) -> TabulatedAtmosphere:
+    """The profile's altitude, temperature, pressure and density as an atmosphere table."""
+    return TabulatedAtmosphere(
+        profile.altitude, profile.temperature, profile.pressure, profile.density, profile.source or None
+    )
+
+
+def weather_jump(jump: Any, profile: Profile, heading: float) -> Any:
+    """`jump` under the profile's wind and (when its drag has areas) atmosphere.
+
+    Parameters
+    ----------
+    jump : Jump
+        The jump; its ``wind_scale`` and ``wind_turn`` stay, laid over the
+        file's wind (a forecast's error).
+    profile : Profile
+        The weather over the jump's point at its time.
+    heading : float
+        The aircraft's true track [degrees].
+
+    Raises
+    ------
+    ParameterError
+        ``"weather"`` if the profile's highest level is below the exit
+        altitude (both heights named).
+    """
+    top = profile.altitude[-1]
+    if top < jump.altitude:
+        raise ParameterError(
+            "weather",
+            f"the profile of {profile.source or 'the file'} reaches {top:.0f} m, below the exit altitude "
+            f"{jump.altitude:.0f} m: it must reach the exit",
+        )
+    changes: dict[str, Any] = {
+        "wind_table": profile_wind(profile, heading, jump.ground_elevation),
+        "wind_x": None,
+        "wind_z": None,
+        "wind_profile": "uniform",
+    }
+    if jump.uses_density:
+        changes.update(atmosphere=TabulatedAtmosphere.kind, atmosphere_table=profile_atmosphere(profile))
+    return dataclasses.replace(jump, **changes)
+
+
+def weather_notes(jump: Any, profile: Profile) -> list[str]:
+    """What the user should know about the weather of `jump` (the reader's notes, and the ends of the levels used)."""
+    notes = list(profile.notes)
+    if jump.ground_elevation < profile.altitude[0]:
+        notes.append(
+            f"the wind below the lowest level ({profile.altitude[0]:.0f} m) is held at its value there, "
+            f"down to the ground at {jump.ground_elevation:.0f} m"
+        )
+    table = jump.atmosphere_table
+    if table is not None:
+        note = table.outside(jump.ground_elevation, jump.altitude)
+        if note is not None:
+            notes.append(note)
+    elif not jump.uses_density:
+        notes.append("the drag is given as lumped coefficients, which hold their own density: the file's is not used")
+    return notes
+
+
+# --- times ------------------------------------------------------------------------------------------
+
+_DURATION = re.compile(r"^\s*(\d+(?:\.\d*)?|\.\d+)\s*(s|min|m|h|d)?\s*$", re.IGNORECASE)
+_UNITS = {"s": 1.0, "m": 60.0, "min": 60.0, "h": 3600.0, "d": 86400.0}
+
+
+def parse_time(text: Any, name: str = "time") -> datetime:
+    """An ISO 8601 time (``2020-02-22T06:00``, ``...Z`` or ``...+01:00``) as an aware UTC datetime; naive is UTC."""
+    if not isinstance(text, (str, datetime)):
+        raise ParameterError(name, f"must be an ISO 8601 time such as 2020-02-22T06:00Z, got {text!r}")
+    if isinstance(text, datetime):
+        moment = text
+    else:
+        try:
+            moment = datetime.fromisoformat(text.strip().replace("z", "Z").replace("Z", "+00:00"))
+        except ValueError:
+            raise ParameterError(name, f"must be an ISO 8601 time such as 2020-02-22T06:00Z, got {text!r}") from None
+    if moment.tzinfo is None:
+        moment = moment.replace(tzinfo=timezone.utc)
+    return moment.astimezone(timezone.utc)
+
+
+def iso_time(moment: datetime) -> str:
+    """`moment` as ISO 8601 UTC, as a profile writes it (``2020-02-22T06:00:00Z``)."""
+    return moment.astimezone(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+
+
+def parse_duration(text: Any, name: str = "every") -> timedelta:
+    """A positive duration: a number of seconds, or with a unit ``s``, ``min`` (or ``m``), ``h``, ``d`` (``1h``, ``30min``)."""
+    match = _DURATION.match(text) if isinstance(text, str) else None
+    if match is None:
+        raise ParameterError(name, f"must be a positive duration such as 1h, 30min or 900s, got {text!r}")
+    seconds = float(match.group(1)) * _UNITS[(match.group(2) or "s").lower()]
+    if not (math.isfinite(seconds) and seconds > 0):
+        raise ParameterError(name, f"must be a positive duration such as 1h, 30min or 900s, got {text!r}")
+    return timedelta(seconds=seconds)
+
+
+def sweep_times(start: Any, end: Any, every: Any = "1h") -> list[str]:
+    """The times from `start` to `end`, both included, every `every` (ISO 8601 UTC strings).
+
+    Raises
+    ------
+    ParameterError
+        ``"times"`` if `end` is before `start`, or the sweep would plan more
+        than :data:`MAX_SWEEP_TIMES` times; ``"every"`` if it is not a
+        positive duration.
+    """
+    first, last = parse_time(start, "times"), parse_time(end, "times")
+    step = parse_duration(every, "every")
+    if last < first:
+        raise ParameterError("times", f"END ({iso_time(last)}) must not be before START ({iso_time(first)})")
+    count = int((last - first) / step) + 1
+    if count > MAX_SWEEP_TIMES:
+        raise ParameterError("times", f"plans {count} times, at most {MAX_SWEEP_TIMES}: give a longer --every")
+    return [iso_time(first + i * step) for i in range(count)]
+
+
+# --- the file -------------------------------------------------------------------------------------------
+
+
+def _reader() -> Any:
+    """The readers' module, or a ParameterError naming the extra."""
+    try:
+        import importlib
+
+        read = importlib.import_module("paratrooper.weather.read")
+    except ImportError as exc:
+        raise ParameterError(
+            "weather", f"reading weather files needs the extra: pip install '{EXTRA}' ({exc})"
+        ) from None
+    return read
+
+
+def _extra_missing(exc: ImportError) -> ParameterError:
+    missing = getattr(exc, "name", None) or str(exc)
+    return ParameterError("weather", f"reading this file needs the extra: pip install '{EXTRA}' ({missing} is missing)")
+
+
+def describe_file(path: str | Path) -> Any:
+    """The file's times, members and grid (the reader's ``describe``)."""
+    read = _reader()
+    try:
+        return read.describe(path)
+    except ImportError as exc:
+        raise _extra_missing(exc) from None
+
+
+def load_profile(path: str | Path, lat: float, lon: float, time: str, member: int | None = None) -> Profile:
+    """The profile over (`lat`, `lon`) [degrees] at `time` (ISO 8601) of `member` (the reader's ``read_profile``)."""
+    read = _reader()
+    try:
+        return read.read_profile(path, lat=lat, lon=lon, time=time, member=member)
+    except ImportError as exc:
+        raise _extra_missing(exc) from None
+
+
+def file_times(info: Any) -> list[datetime]:
+    """The times a file holds (its ``FileInfo.times``), as UTC datetimes."""
+    return [parse_time(t, "weather") for t in getattr(info, "times", ())]
+
+
+def file_members(info: Any) -> tuple[int, ...]:
+    """The members a file holds (its ``FileInfo.members``); empty for a file without members."""
+    members = getattr(info, "members", None)
+    return tuple(int(m) for m in members) if members else ()
+
+
+def check_times(info: Any, times: Sequence[str], path: Any, option: str = "time") -> None:
+    """Every one of `times` within the file's range, or a ParameterError naming the range."""
+    held = file_times(info)
+    if not held:
+        return
+    first, last = min(held), max(held)
+    for text in times:
+        moment = parse_time(text, option)
+        if not first <= moment <= last:
+            raise ParameterError(
+                option,
+                f"{iso_time(moment)} is outside the times of {Path(path).name}: {iso_time(first)} to {iso_time(last)}",
+            )
+
+
+def check_member(info: Any, member: int | None, path: Any) -> None:
+    """`member` one of the file's members (None for a file without any), or a ParameterError naming them."""
+    members = file_members(info)
+    if member is None:
+        return
+    if not members:
+        raise ParameterError("member", f"{Path(path).name} has no ensemble members; leave --member out")
+    if member not in members:
+        raise ParameterError("member", f"{Path(path).name} has members {members[0]} to {members[-1]}, not {member}")
+
+
+@dataclass(frozen=True)
+class Weather:
+    """A weather file asked for over one point: the file, the time, the point, the member(s).
+
+    Parameters
+    ----------
+    file : Path
+        The file.
+    time : str
+        The time, ISO 8601 UTC.
+    lat, lon : float
+        The point [degrees].
+    member : int or None
+        One member of an ensemble, or None (a file without members, or all of them).
+    members : tuple of int
+        Every member (``--members all``), or empty for one profile.
+    """
+
+    file: Path
+    time: str
+    lat: float
+    lon: float
+    member: int | None = None
+    members: tuple[int, ...] = ()
+
+    def profiles(self) -> dict[int | None, Profile]:
+        """The profile of each member asked for (one, keyed by its member or None)."""
+        if self.members:
+            return {m: load_profile(self.file, self.lat, self.lon, self.time, m) for m in self.members}
+        return {self.member: load_profile(self.file, self.lat, self.lon, self.time, self.member)}
+
+    def at(self, time: str) -> Weather:
+        """The same file, point and member(s) at another time."""
+        return dataclasses.replace(self, time=time)
+
+    def parameters(self, profile: Profile | None = None) -> dict[str, Any]:
+        """The output's ``weather`` parameters: the file, the time, the point and the member(s)."""
+        out: dict[str, Any] = {
+            "file": str(self.file),
+            "time": self.time if profile is None or not profile.time else profile.time,
+            "lat": self.lat,
+            "lon": self.lon,
+            "member": self.member,
+        }
+        if self.members:
+            out["members"] = list(self.members)
+        return out

@@ -1,0 +1,193 @@
+"""A profile as the jump's wind and atmosphere: the same landing as its wind table and atmosphere table, and scipy's."""
+
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from paratrooper import Jump, Numerics, ParameterError, simulate
+from paratrooper.physics.atmosphere import read_atmosphere_table
+from paratrooper.physics.wind import read_wind_table
+from paratrooper.weather.profile import Profile
+from paratrooper.weather.use import profile_wind, sweep_times, weather_jump, weather_notes
+
+HEADING = 75.0  # the aircraft's true track [degrees]
+R_AIR = 287.05287
+
+
+def make_profile(shift=0.0, member=None, top=6500.0):
+    """A hand-made profile: 12 levels from 80 m to `top`, the wind veering and growing with height.
+
+    The temperature falls 6 K/km with an inversion; the pressure is the
+    hydrostatic one of that temperature (trapezoids in ln p), the density
+    p/(R·T) less 0.5 % for humidity. `shift` [m/s] adds to the wind toward the east (another member).
+    """
+    altitude = np.linspace(80.0, top, 12)
+    temperature = 290.0 - 0.006 * (altitude - 80.0) + 2.0 * np.exp(-(((altitude - 900.0) / 300.0) ** 2))
+    log_p = [math.log(101000.0)]
+    for i in range(1, altitude.size):
+        mean_t = 0.5 * (temperature[i] + temperature[i - 1])
+        log_p.append(log_p[-1] - 9.80665 * (altitude[i] - altitude[i - 1]) / (R_AIR * mean_t))
+    pressure = np.exp(log_p)
+    density = pressure / (R_AIR * temperature) * 0.995
+    speed = 4.0 + 2.5e-3 * altitude
+    toward = np.radians(60.0 + 0.01 * altitude)  # the direction the air moves toward, veering
+    return Profile(
+        pressure=tuple(pressure),
+        altitude=tuple(altitude),
+        wind_north=tuple(speed * np.cos(toward)),
+        wind_east=tuple(speed * np.sin(toward) + shift),
+        temperature=tuple(temperature),
+        density=tuple(density),
+        source="hand-made.nc",
+        lat=45.0,
+        lon=7.0,
+        time="2020-02-22T06:00:00Z",
+        member=member,
+    )
+
+
+def base_jump(fidelity="fast", ground=150.0):
+    return Jump(
+        drag_freefall=None,
+        drag_open=None,
+        freefall_drag_area=0.55,
+        canopy_diameter=7.0,
+        canopy_cd=0.56,
+        added_mass=0.0,
+        altitude=4000.0,
+        aircraft_speed=45.0,
+        deploy_time=None,
+        deploy_altitude=1200.0,
+        duration=math.inf,
+        drag_law="vector",
+        ground_elevation=ground,
+        name="weather",
+        numerics=Numerics(fidelity=fidelity),
+    )
+
+
+def write_tables(tmp_path, profile):
+    """The profile as a speed,direction wind table and an atmosphere table, written by the test itself."""
+    wind = tmp_path / "wind.csv"
+    lines = ["altitude,speed,direction"]
+    for h, n, e in zip(profile.altitude, profile.wind_north, profile.wind_east, strict=True):
+        lines.append(f"{h!r},{math.hypot(n, e)!r},{math.degrees(math.atan2(-e, -n)) % 360.0!r}")
+    wind.write_text("\n".join(lines) + "\n")
+    air = tmp_path / "air.csv"
+    rows = zip(profile.altitude, profile.temperature, profile.pressure, profile.density, strict=True)
+    air.write_text(
+        "altitude,temperature,pressure,density\n" + "".join(f"{h!r},{t!r},{p!r},{d!r}\n" for h, t, p, d in rows)
+    )
+    return wind, air
+
+
+def test_the_profiles_wind_is_the_speed_direction_tables_with_the_heading(tmp_path):
+    profile = make_profile()
+    wind, _ = write_tables(tmp_path, profile)
+    table = read_wind_table(wind, HEADING, on_map=True)
+    own = profile_wind(profile, HEADING)
+    np.testing.assert_allclose(own.wind_x, table.wind_x, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(own.wind_z, table.wind_z, rtol=0, atol=1e-12)
+    # and the components are the map's winds turned into the track's axes (x along the track, z to its right)
+    psi = math.radians(HEADING)
+    n, e = np.asarray(profile.wind_north), np.asarray(profile.wind_east)
+    np.testing.assert_allclose(own.wind_x, n * math.cos(psi) + e * math.sin(psi), atol=1e-12)
+    np.testing.assert_allclose(own.wind_z, -n * math.sin(psi) + e * math.cos(psi), atol=1e-12)
+
+
+def test_below_the_lowest_level_the_wind_is_held_down_to_the_ground():
+    profile = make_profile()
+    jump = weather_jump(base_jump(ground=20.0), profile, HEADING)
+    wx, wz = jump.wind.at(np.array([20.0, 50.0, 80.0]))
+    assert wx[0] == wx[2]
+    assert wz[1] == wz[2]
+    notes = weather_notes(jump, profile)
+    assert any("held" in n for n in notes)
+    assert any("below 80 m" in n for n in notes)  # the atmosphere continued down to the ground
+
+
+def test_a_profile_below_the_exit_is_refused_naming_both_heights():
+    with pytest.raises(ParameterError, match="reaches 3000 m, below the exit altitude 4000 m") as info:
+        weather_jump(base_jump(), make_profile(top=3000.0), HEADING)
+    assert info.value.parameter == "weather"
+
+
+def test_the_weather_jump_lands_where_its_wind_and_atmosphere_tables_land(tmp_path):
+    profile = make_profile()
+    wind, air = write_tables(tmp_path, profile)
+    under_weather = weather_jump(base_jump(), profile, HEADING)
+    under_tables = base_jump().with_(
+        wind_table=read_wind_table(wind, HEADING, on_map=True), atmosphere_table=read_atmosphere_table(air)
+    )
+    a, b = simulate(under_weather).landing, simulate(under_tables).landing
+    assert math.hypot(a.x - b.x, a.z - b.z) < 0.01
+
+
+def reference_landing(profile, jump):
+    """scipy's landing of `jump` in the profile's own numbers: winds turned by the heading, ln ρ linear between levels."""
+    h = np.asarray(profile.altitude)
+    psi = math.radians(HEADING)
+    n, e = np.asarray(profile.wind_north), np.asarray(profile.wind_east)
+    wx, wz = n * math.cos(psi) + e * math.sin(psi), -n * math.sin(psi) + e * math.cos(psi)
+    log_rho = np.log(profile.density)
+    area = {"free": 0.55, "open": 0.56 * math.pi * 7.0**2 / 4.0}
+    mass, g = jump.mass, jump.gravity
+
+    def rhs(phase):
+        def f(t, s):
+            rho = math.exp(np.interp(s[1], h, log_rho))
+            ux, uz = s[3] - np.interp(s[1], h, wx), s[5] - np.interp(s[1], h, wz)
+            speed = math.sqrt(ux * ux + s[4] ** 2 + uz * uz)
+            k = 0.5 * rho * area[phase] * speed / mass
+            return [s[3], s[4], s[5], -k * ux, -k * s[4] - g, -k * uz]
+
+        return f
+
+    def level(value):
+        def event(t, s):
+            return s[1] - value
+
+        event.terminal, event.direction = True, -1
+        return event
+
+    opts = dict(method="DOP853", rtol=1e-11, atol=1e-9)
+    s0 = [0.0, jump.altitude, 0.0, jump.aircraft_speed, 0.0, 0.0]
+    free = solve_ivp(rhs("free"), (0.0, 1e4), s0, events=[level(jump.deploy_altitude)], **opts)
+    down = solve_ivp(rhs("open"), (free.t[-1], 1e4), free.y[:, -1], events=[level(jump.ground_elevation)], **opts)
+    return down.y[0, -1], down.y[2, -1]
+
+
+def test_the_weather_jump_lands_where_scipy_lands_with_the_profiles_own_numbers():
+    profile = make_profile()
+    jump = weather_jump(base_jump(), profile, HEADING)
+    land = simulate(jump).landing
+    x, z = reference_landing(profile, jump)
+    assert math.hypot(land.x - x, land.z - z) < 0.05
+
+
+@pytest.mark.parametrize(
+    ("start", "end", "every", "parameter", "match"),
+    [
+        ("2020-02-22T06:00Z", "2020-02-22T05:00Z", "1h", "times", "must not be before START"),
+        ("2020-02-22T06:00Z", "2020-02-22T08:00Z", "0h", "every", "positive duration"),
+        ("2020-02-22T06:00Z", "2020-02-22T08:00Z", "-1h", "every", "positive duration"),
+        ("2020-02-22T06:00Z", "2020-02-22T08:00Z", "soon", "every", "positive duration"),
+        ("yesterday", "2020-02-22T08:00Z", "1h", "times", "ISO 8601"),
+    ],
+)
+def test_bad_sweeps_are_refused(start, end, every, parameter, match):
+    with pytest.raises(ParameterError, match=match) as info:
+        sweep_times(start, end, every)
+    assert info.value.parameter == parameter
+
+
+def test_a_sweep_takes_both_ends_every_step():
+    assert sweep_times("2020-02-22T06:00Z", "2020-02-22T08:00:00+00:00", "30min") == [
+        "2020-02-22T06:00:00Z",
+        "2020-02-22T06:30:00Z",
+        "2020-02-22T07:00:00Z",
+        "2020-02-22T07:30:00Z",
+        "2020-02-22T08:00:00Z",
+    ]
