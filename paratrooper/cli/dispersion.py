@@ -20,7 +20,10 @@ from paratrooper.cli.options import (
     _whole,
     add_jump_options,
     check_output_paths,
+    forecast_line,
     input_paths,
+    json_with_weather,
+    print_weather_notes,
     progress_bar,
 )
 from paratrooper.errors import ParameterError
@@ -75,7 +78,7 @@ def add_parser(sub: Any) -> None:
     add_geo_options(parser)
 
 
-def _uncertainty(args: argparse.Namespace, scenario: dict[str, Any]) -> dict[str, Any]:
+def _uncertainty(args: argparse.Namespace, scenario: dict[str, Any], members: bool = False) -> dict[str, Any]:
     from paratrooper.analysis.uncertainty import from_table, parse_vary
 
     found: dict[str, Any] = {}
@@ -85,8 +88,10 @@ def _uncertainty(args: argparse.Namespace, scenario: dict[str, Any]) -> dict[str
     for text in args.vary:
         name, distribution = parse_vary(text)
         found[name] = distribution
-    if not found:
-        raise ParameterError("vary", "give at least one uncertain parameter (--vary or the scenario's [uncertainty])")
+    if not found and not members:
+        raise ParameterError(
+            "vary", "give at least one uncertain parameter (--vary, the scenario's [uncertainty] or --members all)"
+        )
     return found
 
 
@@ -122,7 +127,10 @@ def _checked(args: argparse.Namespace):
         base = dataclasses.replace(base, duration=math.inf)
     if _fidelity_given(args, scenario) is None:
         base = dataclasses.replace(base, numerics=dataclasses.replace(base.numerics, fidelity="fast"))
-    uncertainty = _uncertainty(args, scenario)
+    from paratrooper.cli.options import weather_members
+
+    members = weather_members(args, base)
+    uncertainty = _uncertainty(args, scenario, members is not None)
     heading = args.heading
     check_polar(uncertainty, heading)
     # The nominal jump (every parameter at its centre) must be valid: an error
@@ -132,7 +140,12 @@ def _checked(args: argparse.Namespace):
     # does, the inputs are wrong, and that is said before any work.
     first = None
     seed = args.seed if args.seed is not None else int(cast(int, np.random.SeedSequence().entropy) % 2**63)
-    for sample in samples(base, uncertainty, args.samples, np.random.default_rng(seed), heading):
+    drawn = dict(uncertainty)
+    if members:
+        from paratrooper.analysis.uncertainty import MEMBER, Choice
+
+        drawn[MEMBER] = Choice(tuple(float(k) for k in members))
+    for sample in samples(base, drawn, args.samples, np.random.default_rng(seed), heading, members):
         if sample.jump is not None:
             break
         first = first or sample
@@ -152,6 +165,7 @@ def _checked(args: argparse.Namespace):
         "--kml": args.kml,
     }
     targets = check_output_paths(outputs, input_paths(args, base), stdout=("--csv", "--json"))
+    args.members_changes = members
     return base, uncertainty, heading, seed, targets
 
 
@@ -164,11 +178,14 @@ def run(args: argparse.Namespace) -> int:
     # the summary goes to the standard error if an output is the standard output
     stream = sys.stderr if any(t.path is None for t in targets.values()) else sys.stdout
     csv = StreamedCSV(targets["--csv"]) if "--csv" in targets else None  # locked now: before any work
+    members = args.members_changes
+    varied = sorted([*uncertainty, *(["member"] if members else [])])
     print(
         f"dispersion of {base.name!r} ({base.numerics.fidelity} fidelity): {args.samples} samples, seed {seed}, "
-        f"varying {', '.join(sorted(uncertainty))}",
+        f"varying {', '.join(varied)}",
         file=stream,
     )
+    print_weather_notes(args, stream)
     bar = progress_bar(args.samples, "sample", args.quiet)
     try:
         result = run_dispersion(
@@ -181,6 +198,7 @@ def run(args: argparse.Namespace) -> int:
             csv_path=csv,
             progress=None if bar is None else lambda done: bar.update(done - bar.n),
             fidelity=None,  # the base jump's, set in _checked
+            members=members,
         )
     except DispersionInterrupted as stop:
         from paratrooper.cli.main import _ignore_signals
@@ -210,19 +228,22 @@ def run(args: argparse.Namespace) -> int:
     target = tuple(args.target) if args.target is not None else None
     stats = result.statistics(target)
     print(footprint_table(stats), file=stream)
+    from paratrooper.analysis.dispersion import forecast_share
+
+    share = forecast_share(result)
+    if share is not None:
+        print(forecast_line(share), file=stream)
     if args.json is not None:
         from paratrooper.analysis.footprint import to_json
+        from paratrooper.cli.plan import with_geographic, write_text
 
         if args.frame is None:
-            to_json(result, targets["--json"], target)
+            write_text(targets["--json"], json_with_weather(to_json(result, None, target), args, share))
         else:
-            from paratrooper.cli.plan import with_geographic, write_text
-
             land = stats.get("landing")
             mean = None if land is None else (land["mean"]["x"], land["mean"]["z"])
-            write_text(
-                targets["--json"], with_geographic(to_json(result), args.frame, {"mean": mean, "target": target})
-            )
+            text = with_geographic(to_json(result), args.frame, {"mean": mean, "target": target})
+            write_text(targets["--json"], json_with_weather(text, args, share))
     if args.figure is not None:
         from paratrooper.io.files import write_output
         from paratrooper.plotting import footprint_figure

@@ -26,6 +26,8 @@ from paratrooper.cli.options import (
     _Parser,
     add_jump_options,
     check_output_paths,
+    json_with_weather,
+    print_weather_notes,
 )
 from paratrooper.errors import ParameterError, SolveError
 
@@ -202,6 +204,7 @@ def run_simulate(args: argparse.Namespace) -> int:
             bar.close()
     stream = _summary_stream(targets)
     print(summary_table(result), file=stream)
+    print_weather_notes(args, stream)
     if args.csv is not None:
         result.to_csv(targets["--csv"])
     if args.json is not None and frame is not None:
@@ -212,9 +215,11 @@ def run_simulate(args: argparse.Namespace) -> int:
             "landing": None if result.landing is None else (result.landing.x, result.landing.z),
             "final": (result.final.x, result.final.z),
         }
-        write_text(targets["--json"], with_geographic(result.to_json(), frame, points))
+        write_text(targets["--json"], json_with_weather(with_geographic(result.to_json(), frame, points), args))
     elif args.json is not None:
-        result.to_json(targets["--json"])
+        from paratrooper.cli.plan import write_text
+
+        write_text(targets["--json"], json_with_weather(result.to_json(), args))
     if frame is not None:
         from paratrooper.cli.plan import write_geo
         from paratrooper.io.geo import jump_features

@@ -234,7 +234,11 @@ def weather_point(args: argparse.Namespace) -> tuple[float, float]:
     """The point the weather is read over: ``--at``, or the jump's ``--exit``, ``--target`` or ``--open-at``."""
     from paratrooper.io.geo import check_latitude, check_longitude
 
-    for option in ("at", "exit", "target", "open_at", "target_at"):
+    # dispersion's --target is a local point in metres, plan's a latitude and longitude
+    options = (
+        ("at", "exit", "target", "open_at") if getattr(args, "command", None) == "plan" else ("at", "exit", "open_at")
+    )
+    for option in options:
         point = getattr(args, option, None)
         if point is not None:
             name = "--" + option.replace("_", "-")
@@ -411,8 +415,13 @@ def print_weather_notes(args: argparse.Namespace, stream: Any = None) -> None:
         print(f"weather: {note}", file=stream or sys.stderr)
 
 
-def json_with_weather(text: str, args: argparse.Namespace) -> str:
-    """A result's JSON (`text`) with the weather block in its ``parameters`` (as it is without weather)."""
+def json_with_weather(text: str, args: argparse.Namespace, forecast: dict[str, Any] | None = None) -> str:
+    """A JSON document (`text`) with the weather block (as it is without weather).
+
+    The block goes into the document's ``parameters`` if it has them, else
+    at its top as ``weather``; `forecast` (an ensemble's share of the spread,
+    :func:`paratrooper.analysis.dispersion.forecast_share`) goes into it.
+    """
     block = weather_parameters(args)
     if block is None:
         return text
@@ -421,8 +430,32 @@ def json_with_weather(text: str, args: argparse.Namespace) -> str:
     from paratrooper.io.geo import strict
 
     data = json.loads(text)
-    data.setdefault("parameters", {})["weather"] = block
+    if forecast is not None:
+        block["forecast_spread"] = forecast
+    (data["parameters"] if isinstance(data.get("parameters"), dict) else data)["weather"] = block
     return json.dumps(strict(data), indent=2, allow_nan=False)
+
+
+def weather_members(args: argparse.Namespace, jump: Jump) -> dict[int, dict[str, Any]] | None:
+    """Each member's wind and atmosphere tables for `jump` (``--members all``), for the dispersion; None without."""
+    used = getattr(args, "weather_used", None)
+    if not used or not used["weather"].members:
+        return None
+    from paratrooper.weather.use import member_changes
+
+    return member_changes(jump, used["profiles"], args.heading)
+
+
+def forecast_line(share: dict[str, Any] | None) -> str | None:
+    """The ensemble's share of the landing spread as one line of the summary; None without members."""
+    if share is None:
+        return None
+    if share["share"] is None:
+        return f"forecast spread: {share['members']} members drawn; no landing spread to divide"
+    return (
+        f"forecast spread: {100 * share['share']:.0f} % of the landing variance comes from the "
+        f"{share['members']} members (between-member variance {share['between']:.1f} of {share['total']:.1f} m²)"
+    )
 
 
 def input_paths(args: argparse.Namespace, jump: Jump | None = None) -> dict[str, Path | None]:

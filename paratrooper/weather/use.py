@@ -40,11 +40,11 @@ from paratrooper.physics.wind import WindTable, components
 from paratrooper.weather.profile import Profile
 
 __all__ = [
-    "EXTRA",
     "Weather",
     "describe_file",
     "iso_time",
     "load_profile",
+    "member_changes",
     "parse_duration",
     "parse_time",
     "profile_atmosphere",
@@ -54,8 +54,6 @@ __all__ = [
     "weather_notes",
 ]
 
-#: The optional extra that holds the readers' libraries.
-EXTRA = "paratrooper[weather]"
 #: Most times a sweep plans (a week of hourly forecasts).
 MAX_SWEEP_TIMES = 169
 
@@ -139,6 +137,24 @@ def weather_jump(jump: Any, profile: Profile, heading: float) -> Any:
     return dataclasses.replace(jump, **changes)
 
 
+def member_changes(jump: Any, profiles: dict[Any, Profile], heading: float) -> dict[int, dict[str, Any]]:
+    """Each member's jump parameters (its wind table and atmosphere table) for `jump`: the ensemble of a dispersion.
+
+    Raises
+    ------
+    ParameterError
+        As :func:`weather_jump`, for a member whose profile stops below the exit.
+    """
+    out: dict[int, dict[str, Any]] = {}
+    for member, profile in profiles.items():
+        made = weather_jump(jump, profile, heading)
+        changes: dict[str, Any] = {"wind_table": made.wind_table}
+        if made.atmosphere_table is not None:
+            changes.update(atmosphere=TabulatedAtmosphere.kind, atmosphere_table=made.atmosphere_table)
+        out[int(member if member is not None else 0)] = changes
+    return out
+
+
 def weather_notes(jump: Any, profile: Profile) -> list[str]:
     """What the user should know about the weather of `jump` (the reader's notes, and the ends of the levels used)."""
     notes = list(profile.notes)
@@ -218,40 +234,18 @@ def sweep_times(start: Any, end: Any, every: Any = "1h") -> list[str]:
 # --- the file -------------------------------------------------------------------------------------------
 
 
-def _reader() -> Any:
-    """The readers' module, or a ParameterError naming the extra."""
-    try:
-        import importlib
-
-        read = importlib.import_module("paratrooper.weather.read")
-    except ImportError as exc:
-        raise ParameterError(
-            "weather", f"reading weather files needs the extra: pip install '{EXTRA}' ({exc})"
-        ) from None
-    return read
-
-
-def _extra_missing(exc: ImportError) -> ParameterError:
-    missing = getattr(exc, "name", None) or str(exc)
-    return ParameterError("weather", f"reading this file needs the extra: pip install '{EXTRA}' ({missing} is missing)")
-
-
 def describe_file(path: str | Path) -> Any:
-    """The file's times, members and grid (the reader's ``describe``)."""
-    read = _reader()
-    try:
-        return read.describe(path)
-    except ImportError as exc:
-        raise _extra_missing(exc) from None
+    """What the file holds: its times, members and grid (:func:`paratrooper.weather.read.describe`)."""
+    from paratrooper.weather.read import describe
+
+    return describe(path)
 
 
 def load_profile(path: str | Path, lat: float, lon: float, time: str, member: int | None = None) -> Profile:
-    """The profile over (`lat`, `lon`) [degrees] at `time` (ISO 8601) of `member` (the reader's ``read_profile``)."""
-    read = _reader()
-    try:
-        return read.read_profile(path, lat=lat, lon=lon, time=time, member=member)
-    except ImportError as exc:
-        raise _extra_missing(exc) from None
+    """The profile over (`lat`, `lon`) [degrees] at `time` (ISO 8601) of `member` (:func:`~paratrooper.weather.read.read_profile`)."""
+    from paratrooper.weather.read import read_profile
+
+    return read_profile(path, lat=lat, lon=lon, time=time, member=member)
 
 
 def file_times(info: Any) -> list[datetime]:
