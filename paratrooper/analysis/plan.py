@@ -71,6 +71,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
 from collections.abc import Callable
 from concurrent.futures import Executor
 from dataclasses import dataclass, field
@@ -103,6 +104,8 @@ KAV_K_PERSONNEL = 3.0
 SURFACE_WIND_HEIGHT = 10.0
 #: Quantile of the standard normal for the 95 % Wilson interval.
 Z95 = 1.959963984540054
+#: Below this [degrees] a release point's azimuth error that stops falling is the geodesic's rounding (find_carp).
+ROUNDED_AZIMUTH = 1e-7
 #: Green-light scan: grid step [s], and the tolerance of the window's edges [s].
 WINDOW_STEP = 0.1
 WINDOW_TOL = 1e-3
@@ -462,7 +465,18 @@ class DropPlan:
                 "interval": "Wilson score, 95 %",
                 "varied": sorted(d.uncertainty),
             }
+            from paratrooper.analysis.dispersion import forecast_share
+
+            share = forecast_share(d)
+            if share is not None:
+                out["dispersion"]["forecast_spread"] = share
         return out
+
+    @property
+    def worst_probability(self) -> float | None:
+        """The lowest of the stick's probabilities of landing in the drop zone, or None without them."""
+        found = [j.probability.estimate for j in self.jumpers if j.probability is not None]
+        return min(found) if found else None
 
     def _deploy(self) -> dict[str, Any] | None:
         """The nominal deploy event (local to its exit at the CARP), with its latitude and longitude."""
@@ -584,13 +598,17 @@ def find_carp(target: GeoPoint, heading: float, offset: tuple[float, float], tol
         return target
     wanted = heading + math.degrees(math.atan2(offset[1], offset[0]))
     back = wanted + 180.0
+    last = math.inf
     for _ in range(50):
         lat, lon = destination(target, distance, back)
         point = GeoPoint(float(lat), float(lon))
         leaves = float(inverse(point, target.lat, target.lon)[1])
         error = (wanted - leaves + 180.0) % 360.0 - 180.0
-        if abs(error) < tol:
+        # a short geodesic's azimuth is rounded to about 1e-9 degrees (measured 7e-10 at 350 m):
+        # there the error stops falling, and the point is as good as the geodesic can say
+        if abs(error) < tol or (abs(error) >= last and abs(error) < ROUNDED_AZIMUTH):
             return point
+        last = abs(error)
         back += error
     # it converges in 3-4 steps, except where a true track means nothing
     raise ParameterError("target", "no release point converged: a target at a pole has no true track")
@@ -615,6 +633,7 @@ def plan_drop(
     max_ground_wind: float | None = None,
     max_drift: float | None = None,
     reachable_area: int | None = None,
+    members: Any = None,
 ) -> DropPlan:
     """Plan a drop on `target`: the release point, the stick, and the drop-zone probabilities.
 
@@ -651,6 +670,9 @@ def plan_drop(
     reachable_area : int, optional
         For a gliding canopy: the directions of its reachable area from the
         nominal deploy, and from it the release region (:class:`DropPlan`).
+    members : mapping of int to mapping, optional
+        An ensemble's members (:data:`paratrooper.analysis.dispersion.Members`):
+        each sample draws one, on top of `uncertainty`.
 
     Raises
     ------
@@ -681,7 +703,7 @@ def plan_drop(
                 f"the exit ({jump.altitude - jump.ground_elevation:g} m above the target's ground) must be above the "
                 f"opening height ({level - jump.ground_elevation:g} m, {name.replace('_', '-')})",
             )
-    if drop_zone is not None and not uncertainty:
+    if drop_zone is not None and not uncertainty and not members:
         raise ParameterError("vary", "a drop-zone probability needs uncertain inputs: give --vary (and --samples)")
     jump = dataclasses.replace(jump, duration=math.inf)
     nominal = _simulate_to_ground(jump)
@@ -714,10 +736,10 @@ def plan_drop(
     ground_wind = float(math.hypot(float(surface[0]), float(surface[1])))
     dispersion = None
     window = None
-    if drop_zone is not None and uncertainty is not None:
+    if drop_zone is not None and (uncertainty or members):
         dispersion = run_dispersion(
             jump,
-            uncertainty,
+            uncertainty or {},
             samples,
             seed,
             heading=heading,
@@ -725,6 +747,7 @@ def plan_drop(
             executor=executor,
             progress=progress,
             fidelity="fast",
+            members=members,
         )
         stick, window = _probabilities(
             stick, dispersion, target, drop_zone, jump.aircraft_speed, centre, min_probability
@@ -917,3 +940,137 @@ def dispersion_features(
         la, lo = frame.to_geodetic(*target)
         out.append(feature("target", "Point", la, lo, "target", x=target[0], z=target[1]))
     return out
+
+
+# --- a plan for every forecast time ------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class PlanSweep:
+    """The drop planned at each of a forecast's times (:func:`plan_sweep`).
+
+    Attributes
+    ----------
+    times : tuple of str
+        The times, ISO 8601 UTC.
+    plans : tuple of DropPlan
+        The plan at each time.
+    seed : int or None
+        The seed every time's dispersion drew from (the same draws at every
+        time: common random numbers, so that a change from hour to hour is
+        the weather's, not the sampling's).
+    """
+
+    times: tuple[str, ...]
+    plans: tuple[DropPlan, ...]
+    seed: int | None = None
+
+    def rows(self) -> list[dict[str, Any]]:
+        """One row per time: the JSON ``sweep`` layout."""
+        out = []
+        for time, plan in zip(self.times, self.plans, strict=True):
+            d = plan.to_dict()
+            out.append(
+                {
+                    "time": time,
+                    "carp": {
+                        "lat": plan.carp.lat,
+                        "lon": plan.carp.lon,
+                        **{k: d["carp"][k] for k in ("distance", "bearing")},
+                    },
+                    "green_light": d["green_light"],
+                    "probability": plan.worst_probability,
+                    "decision": plan.decision,
+                    "descent_time": d["descent_time"],
+                    "drift": d["drift"],
+                    "ground_wind": d["ground_wind"],
+                    "forecast_spread": d.get("dispersion", {}).get("forecast_spread"),
+                }
+            )
+        return out
+
+    def to_dict(self) -> dict[str, Any]:
+        """The sweep as plain values: ``{"seed", "sweep": [...]}`` (:meth:`rows`)."""
+        return {"seed": self.seed, "sweep": self.rows()}
+
+    def features(self) -> list[MapFeature]:
+        """The release points on the map, one per time, and the line through them in time order."""
+        lats = [p.carp.lat for p in self.plans]
+        lons = [p.carp.lon for p in self.plans]
+        out = [
+            feature(
+                "sweep_carp",
+                "Point",
+                [p.carp.lat],
+                [p.carp.lon],
+                f"CARP at {t}",
+                time=t,
+                probability=p.worst_probability,
+            )
+            for t, p in zip(self.times, self.plans, strict=True)
+        ]
+        if len(self.plans) > 1:
+            out.append(feature("sweep_path", "LineString", lats, lons, "CARP over the times"))
+        return out
+
+
+def plan_sweep(
+    times: Any,
+    jump_at: Callable[[str], tuple[Any, Any]],
+    target: GeoPoint,
+    heading: float,
+    *,
+    seed: int | None = None,
+    executor: Executor | None = None,
+    workers: int | None = None,
+    progress: Callable[[int, int], None] | None = None,
+    **options: Any,
+) -> PlanSweep:
+    """Plan the drop on `target` at each of `times`: the release point, the green light, the probabilities.
+
+    Parameters
+    ----------
+    times : sequence of str
+        The times, ISO 8601.
+    jump_at : callable
+        ``jump_at(time) -> (jump, members)``: the jump under that time's
+        weather, and its ensemble's members or None; called once per time,
+        in order, so that only one time's profiles are held at once.
+    target, heading
+        As :func:`plan_drop`.
+    seed : int, optional
+        The seed of every time's dispersion: the same draws at each time.
+    executor, workers
+        Where the samples run; one pool of `workers` threads serves every time when no executor is given.
+    progress : callable, optional
+        Called with (times done, samples done of this time).
+    **options
+        The rest of :func:`plan_drop`'s keywords (the stick, the drop zone, the uncertainty, the limits).
+    """
+    from concurrent.futures import ThreadPoolExecutor
+
+    times = tuple(times)
+    own = executor is None and options.get("drop_zone") is not None
+    pool = ThreadPoolExecutor(max_workers=workers or os.cpu_count() or 1) if own else executor
+    plans = []
+    try:
+        for i, time in enumerate(times):
+            jump, members = jump_at(time)
+            step = None if progress is None else (lambda done, i=i: progress(i, done))
+            plans.append(
+                plan_drop(
+                    jump,
+                    target,
+                    heading,
+                    seed=seed,
+                    executor=pool,
+                    workers=workers,
+                    progress=step,
+                    members=members,
+                    **options,
+                )
+            )
+    finally:
+        if own and pool is not None:
+            pool.shutdown(wait=True, cancel_futures=True)
+    return PlanSweep(times, tuple(plans), seed)

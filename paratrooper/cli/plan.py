@@ -24,6 +24,9 @@ from paratrooper.cli.options import (
     add_jump_options,
     check_output_paths,
     input_paths,
+    json_with_weather,
+    print_weather_notes,
+    weather_members,
 )
 from paratrooper.errors import ParameterError
 
@@ -99,6 +102,25 @@ def add_parser(sub: Any) -> None:
     out.add_argument("--geojson", type=Path, metavar="FILE", help="the plan's points, lines and polygons as GeoJSON")
     out.add_argument("--kml", type=Path, metavar="FILE", help="the same for Google Earth (KML)")
     out.add_argument("--map", type=Path, metavar="FILE.html", help="an interactive map (works without a network)")
+    add_sweep_options(parser)
+
+
+def add_sweep_options(parser: argparse.ArgumentParser) -> None:
+    """``--times START END [--every 1h] [--sweep-figure FILE]``: the drop planned at each of a weather file's times."""
+    sweep = parser.add_argument_group("a plan for every forecast time (with --weather)")
+    sweep.add_argument(
+        "--times",
+        nargs=2,
+        metavar=("START", "END"),
+        help="plan at every time from START to END (ISO 8601, both included) instead of --time",
+    )
+    sweep.add_argument("--every", metavar="DURATION", help="the step of --times: 1h (default), 30min, 900s, 1d")
+    sweep.add_argument(
+        "--sweep-figure",
+        type=Path,
+        metavar="FILE",
+        help="the release point and the stick's worst probability against time (png, svg or pdf)",
+    )
 
 
 def add_geo_options(parser: argparse.ArgumentParser) -> None:
@@ -168,17 +190,23 @@ def _checked(args: argparse.Namespace) -> dict[str, Any]:
         raise ParameterError(
             "--exit-height", "give either --exit-height (above the ground) or --altitude (above sea level), not both"
         )
+    if (args.every is not None or args.sweep_figure is not None) and args.times is None:
+        raise ParameterError("--every" if args.every is not None else "--sweep-figure", "applies to --times START END")
+    if args.sweep_figure is not None and args.sweep_figure.suffix.lower() not in (".png", ".svg", ".pdf"):
+        raise ParameterError("--sweep-figure", f"must end in .png, .svg or .pdf, got {args.sweep_figure.name[:80]!r}")
     zone = None
     if args.dz_radius is not None:
         zone = DropZone(radius=args.dz_radius)
     elif args.dz_polygon is not None:
         zone = DropZone(polygon=read_polygon(args.dz_polygon, "--dz-polygon"))
     uncertainty = _uncertainty(args)
+    if getattr(args, "members", None) == "all" and zone is None:
+        raise ParameterError("--members", "the members give drop-zone probabilities: give --dz-radius or --dz-polygon")
     if zone is None and uncertainty:
         raise ParameterError(
             "--vary", "the Monte Carlo gives drop-zone probabilities: give --dz-radius or --dz-polygon"
         )
-    if zone is not None and not uncertainty:
+    if zone is not None and not uncertainty and getattr(args, "members", None) != "all":
         raise ParameterError("--vary", "a drop-zone probability needs uncertain inputs: give --vary PARAM=DIST:A:B")
     if p is not None and zone is None:
         raise ParameterError("--min-probability", "needs a drop zone (--dz-radius or --dz-polygon) and --vary")
@@ -199,7 +227,14 @@ def _checked(args: argparse.Namespace) -> dict[str, Any]:
 
         check_polar(uncertainty, heading)
         make_jump(jump, {k: d.center for k, d in uncertainty.items()}, heading)
-    check_output_paths(json=args.json, geojson=args.geojson, kml=args.kml, map=args.map, inputs=input_paths(args, jump))
+    check_output_paths(
+        json=args.json,
+        geojson=args.geojson,
+        kml=args.kml,
+        map=args.map,
+        sweep_figure=args.sweep_figure,
+        inputs=input_paths(args, jump),
+    )
     check_installed(args)
     check_map_path(args.map)
     seed = args.seed if args.seed is not None else int(np.random.SeedSequence().entropy) % 2**63  # type: ignore[arg-type]
@@ -219,6 +254,7 @@ def _checked(args: argparse.Namespace) -> dict[str, Any]:
         "max_ground_wind": args.max_ground_wind,
         "max_drift": args.max_drift,
         "reachable_area": args.reachable_area,
+        "members": weather_members(args, jump),
     }
 
 
@@ -270,7 +306,9 @@ def run(args: argparse.Namespace) -> int:
     from paratrooper.analysis.plan import plan_drop
 
     inputs = _checked(args)
-    if inputs["uncertainty"]:
+    if args.times is not None:
+        return _run_sweep(args, inputs)
+    if inputs["uncertainty"] or inputs["members"]:
         print(
             f"dispersion: {inputs['samples']} samples, seed {inputs['seed']}, "
             f"varying {', '.join(sorted(inputs['uncertainty']))}"
@@ -296,8 +334,9 @@ def run(args: argparse.Namespace) -> int:
         if bar is not None:
             bar.close()
     print(plan_text(plan))
+    print_weather_notes(args, sys.stdout)
     if args.json is not None:
-        write_plan_json(plan, args.json)
+        write_plan_json(plan, args.json, args)
         print(f"wrote {args.json}")
     features = plan.features() if (args.geojson or args.kml or args.map) else []
     write_geo(features, args, "paratrooper plan")
@@ -310,15 +349,92 @@ def run(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def write_plan_json(plan: Any, path: Path) -> None:
-    """The plan's :meth:`to_dict` as strict JSON (a missing number is null), atomically."""
+def write_plan_json(plan: Any, path: Path, args: argparse.Namespace | None = None) -> None:
+    """The plan's (or a sweep's) :meth:`to_dict` as strict JSON (a missing number is null), atomically.
+
+    With `args`, the weather's block (:func:`~paratrooper.cli.options.json_with_weather`) is in it.
+    """
     import json
 
     from paratrooper.io.files import atomic_write
     from paratrooper.io.geo import strict
 
     text = json.dumps(strict(plan.to_dict()), indent=2, allow_nan=False)
+    if args is not None:
+        text = json_with_weather(text, args)
     atomic_write(path, lambda f: f.write(text + "\n"))
+
+
+def _run_sweep(args: argparse.Namespace, inputs: dict[str, Any]) -> int:
+    """``plan --weather FILE --times START END``: the plan at every time, a table, the JSON, the figure, the map."""
+    from paratrooper.analysis.dispersion import DispersionInterrupted
+    from paratrooper.analysis.plan import plan_sweep
+    from paratrooper.weather import use
+
+    used = args.weather_used
+    weather, heading = used["weather"], inputs["heading"]
+    times = use.sweep_times(args.times[0], args.times[1], args.every or "1h")
+    base = inputs.pop("jump")
+    inputs.pop("members")
+
+    def jump_at(time: str) -> tuple[Any, Any]:
+        profiles = weather.at(time).profiles()
+        jump = use.weather_jump(base, next(iter(profiles.values())), heading)
+        members = use.member_changes(jump, profiles, heading) if weather.members else None
+        return jump, members
+
+    probabilities = inputs["drop_zone"] is not None
+    print(
+        f"sweep: {len(times)} times from {times[0]} to {times[-1]}"
+        + (f", {inputs['samples']} samples each, seed {inputs['seed']}" if probabilities else "")
+    )
+    print_weather_notes(args, sys.stdout)
+    inputs.pop("progress", None)
+    try:
+        sweep = plan_sweep(times, jump_at, inputs.pop("target"), inputs.pop("heading"), **inputs)
+    except DispersionInterrupted as stop:
+        from paratrooper.model.build import close_all
+
+        close_all()
+        print(f"paratrooper: interrupted after {stop.finished} of {stop.total} samples", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    print(sweep_text(sweep))
+    if args.json is not None:
+        write_plan_json(sweep, args.json, args)
+        print(f"wrote {args.json}")
+    if args.sweep_figure is not None:
+        from paratrooper.io.files import write_output
+        from paratrooper.plotting.sweep import sweep_figure
+
+        figure = sweep_figure(sweep)
+        fmt = args.sweep_figure.suffix.lower().lstrip(".")
+        write_output(args.sweep_figure, lambda f: figure.savefig(f, format=fmt, dpi=120), binary=True)
+        print(f"wrote {args.sweep_figure}")
+    features = [*sweep.plans[0].features(), *sweep.features()] if (args.geojson or args.kml or args.map) else []
+    write_geo(features, args, "paratrooper plan sweep")
+    if args.map is not None:
+        from paratrooper.plotting.maps import write_map
+
+        t = sweep.plans[0].target
+        write_map(features, args.map, f"drop plan from {times[0]} to {times[-1]}: target {t.lat:.5f}, {t.lon:.5f}")
+        print(f"wrote {args.map}")
+    return EXIT_OK
+
+
+def sweep_text(sweep: Any) -> str:
+    """The sweep as a table: one line per time, the release point, the green light, the worst probability."""
+    header = f"{'time':<20}  {'CARP lat':>10}  {'CARP lon':>11}  {'dist [m]':>8}  {'brg':>5}  {'green light [s]':>15}  {'P worst':>7}  decision"
+    lines = [header]
+    for row in sweep.rows():
+        c, g, p = row["carp"], row["green_light"], row["probability"]
+        lines.append(
+            f"{row['time']:<20}  {c['lat']:>10.6f}  {c['lon']:>11.6f}  {c['distance']:>8.1f}  {c['bearing']:>5.1f}  "
+            f"{g['start']:>+7.2f} {g['end']:>+7.2f}  {'-' if p is None else f'{p:.3f}':>7}  {row['decision']}"
+        )
+        spread = row["forecast_spread"]
+        if spread is not None and spread["share"] is not None:
+            lines[-1] += f"  (forecast {100 * spread['share']:.0f} % of the spread)"
+    return "\n".join(lines)
 
 
 def plan_text(plan: Any) -> str:
@@ -368,6 +484,10 @@ def plan_text(plan: Any) -> str:
             f"probabilities from {s['counts']['ok']} landed samples of {s['samples']} (seed {s['seed']}), "
             f"{s['interval']} intervals"
         )
+        if s.get("forecast_spread") is not None:
+            from paratrooper.cli.options import forecast_line
+
+            lines.append(str(forecast_line(s["forecast_spread"])))
     if plan.min_probability is not None:
         w = d["release_window"]
         if w is None:

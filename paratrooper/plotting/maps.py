@@ -40,6 +40,8 @@ STYLE: dict[str, tuple[str, int, str]] = {
     "miss": ("#d00000", 2, "miss to the target"),
     "reachable_area": ("#2e8b57", 2, "reachable area"),
     "no_steering": ("#2e8b57", 2, "landing without steering"),
+    "sweep_carp": ("#a000a0", 2, "release points over the forecast's times"),
+    "sweep_path": ("#a000a0", 1, "release point through the times"),
 }
 #: The plain background shown where tiles do not load.
 BACKGROUND = "#eef0e8"
