@@ -191,3 +191,51 @@ def test_a_sweep_takes_both_ends_every_step():
         "2020-02-22T07:30:00Z",
         "2020-02-22T08:00:00Z",
     ]
+
+
+def fake_dispersion(member, x, z):
+    from paratrooper.analysis.dispersion import OUTPUTS, DispersionResult
+    from paratrooper.analysis.uncertainty import Choice
+
+    n = member.size
+    outputs = {k: np.full(n, np.nan) for k in OUTPUTS}
+    outputs.update(landing_x=x, landing_z=z)
+    return DispersionResult(
+        base=base_jump(),
+        uncertainty={"member": Choice(tuple(float(m) for m in np.unique(member)))},
+        seed=0,
+        inputs={"member": member.astype(float)},
+        status=np.full(n, "ok"),
+        outputs=outputs,
+        errors={},
+    )
+
+
+def test_the_forecasts_share_is_the_between_member_variance_over_the_whole():
+    from paratrooper.analysis.dispersion import forecast_share
+
+    # 10 members whose mean landings are spread by 20 m along x (variance 400 m²), each sample scattered
+    # by 10 m on both axes (variance 200 m²): the forecast's share of the variance is 400/600
+    rng = np.random.default_rng(7)
+    centres = np.linspace(-1.0, 1.0, 10)
+    centres = 20.0 * (centres - centres.mean()) / centres.std()
+    member = rng.integers(0, 10, 40000)
+    x = centres[member] + rng.normal(0.0, 10.0, member.size)
+    z = rng.normal(0.0, 10.0, member.size)
+    share = forecast_share(fake_dispersion(member, x, z))
+    assert share["share"] == pytest.approx(400.0 / 600.0, abs=0.01)
+    assert share["members"] == 10
+    # members that all land alike: the estimate takes out the scatter of their means (near 0, never below)
+    same = forecast_share(fake_dispersion(member, rng.normal(0.0, 10.0, member.size), z))
+    assert 0.0 <= same["share"] < 0.005
+
+
+def test_a_release_point_converges_where_the_geodesics_azimuth_is_rounded():
+    from paratrooper.analysis.plan import find_carp
+    from paratrooper.io.geo import GeoPoint, TrackFrame, inverse
+
+    # an offset whose azimuth error alternates at 7e-10 degrees, above the 1e-10 asked for
+    target, offset = GeoPoint(39.45, -8.3), (324.43495506361427, 121.65390333470387)
+    carp = find_carp(target, 40.0, offset)
+    landed = TrackFrame(carp, 40.0).point(*offset)
+    assert inverse(target, landed.lat, landed.lon)[0] < 1e-6

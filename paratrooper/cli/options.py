@@ -76,6 +76,9 @@ OTHER_OPTIONS = (
     "member",
     "members",
     "at",
+    "times",
+    "every",
+    "sweep-figure",
 )
 NUMERICS_OPTIONS = {
     "fidelity": "fidelity",

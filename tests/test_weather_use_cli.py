@@ -1,0 +1,228 @@
+"""--weather on the command line: the same landing as the profile's own tables, the outputs, the members, bad input."""
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from paratrooper.cli.main import main
+
+DATA = Path(__file__).parent / "data"
+SOUNDING = DATA / "wyoming-sounding.txt"  # Payerne, 2020-02-22 12 UTC, 491 to 9015 m (tests/data/README)
+JUMP = [
+    "--freefall-drag-area", "0.5", "--canopy-diameter", "7", "--canopy-cd", "0.56", "--deploy-altitude", "1500",
+    "--duration", "ground", "--drag-law", "vector", "--fidelity", "fast", "--heading", "60",
+]  # fmt: skip
+# the report's lumped coefficients and pull time cleared, as a scenario writes `key = false`
+SCENARIO = 'drag_freefall = false\ndrag_open = false\ndeploy_time = false\nname = "weather"\n'
+
+
+@pytest.fixture(scope="module")
+def ensemble(tmp_path_factory):
+    """A small ERA5-like NetCDF written here: 3 members, 3 times 3 h apart, 6 levels, a 2×2 grid.
+
+    Heights and temperatures are the ICAO standard atmosphere's at the levels (ambiance);
+    the wind grows with height, each member adds 1.5 m/s toward the east and 1 toward the south,
+    and each time 2 m/s more toward the east.
+    """
+    import pandas as pd
+    import xarray as xr
+    from ambiance import Atmosphere
+    from scipy.optimize import brentq
+
+    levels = np.array([1000.0, 925.0, 850.0, 700.0, 600.0, 500.0])
+    h = np.array([brentq(lambda z, p=p: Atmosphere(z).pressure[0] - 100.0 * p, -1000.0, 9000.0) for p in levels])
+    geopotential = 9.80665 * 6356766.0 * h / (6356766.0 + h)
+    number = np.arange(3)
+    shape = (3, 3, levels.size, 2, 2)
+
+    def field(profile, per_member=0.0, per_time=0.0):
+        values = np.broadcast_to(np.asarray(profile)[None, None, :, None, None], shape).copy()
+        return (
+            values + per_member * number[:, None, None, None, None] + per_time * np.arange(3)[None, :, None, None, None]
+        )
+
+    data = {
+        "z": field(geopotential),
+        "t": field(Atmosphere(h).temperature),
+        "u": field(3.0 + 0.002 * h, 1.5, 2.0),
+        "v": field(1.0 + 0.001 * h, -1.0),
+    }
+    dims = ("number", "time", "level", "latitude", "longitude")
+    ds = xr.Dataset(
+        {k: (dims, v) for k, v in data.items()},
+        coords={
+            "number": number,
+            "time": pd.date_range("2021-06-01T06:00", periods=3, freq="3h"),
+            "level": levels,
+            "latitude": [45.25, 45.0],
+            "longitude": [7.0, 7.25],
+        },
+    )
+    path = tmp_path_factory.mktemp("weather") / "ensemble.nc"
+    ds.to_netcdf(path)
+    return path
+
+
+def run(args, capsys):
+    code = main([str(a) for a in args])
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def landing(path):
+    return json.loads(Path(path).read_text())["landing"]
+
+
+def test_simulate_under_weather_lands_where_its_own_tables_land(tmp_path, capsys, ensemble):
+    from paratrooper.weather.use import load_profile
+
+    out = tmp_path / "weather.json"
+    where = ["--exit", "45.1", "7.1", "--altitude", "4000", "--ground-elevation", "300"]
+    code, text, err = run(
+        ["simulate", *JUMP, *where, "--weather", ensemble, "--time", "2021-06-01T07:30Z", "--member", "1",
+         "--json", out],
+        capsys,
+    )  # fmt: skip
+    assert code == 0, err
+    block = json.loads(out.read_text())["parameters"]["weather"]
+    assert block["file"] == str(ensemble)
+    assert block["time"] == "2021-06-01T07:30:00Z"
+    assert (block["lat"], block["lon"], block["member"]) == (45.1, 7.1, 1)
+    assert "weather:" in text
+    # the same profile, written by the test as a speed,direction wind table and an atmosphere table
+    p = load_profile(ensemble, 45.1, 7.1, "2021-06-01T07:30Z", 1)
+    wind, air = tmp_path / "wind.csv", tmp_path / "air.csv"
+    rows = zip(p.altitude, p.wind_north, p.wind_east, strict=True)
+    wind.write_text(
+        "altitude,speed,direction\n"
+        + "".join(f"{h!r},{math.hypot(n, e)!r},{math.degrees(math.atan2(-e, -n)) % 360!r}\n" for h, n, e in rows)
+    )
+    rows = zip(p.altitude, p.temperature, p.pressure, p.density, strict=True)
+    air.write_text(
+        "altitude,temperature,pressure,density\n" + "".join(f"{a!r},{b!r},{c!r},{d!r}\n" for a, b, c, d in rows)
+    )
+    tables = tmp_path / "tables.json"
+    code, _, err = run(
+        ["simulate", *JUMP, *where, "--wind-table", wind, "--atmosphere-table", air, "--json", tables], capsys
+    )
+    assert code == 0, err
+    a, b = landing(out), landing(tables)
+    assert math.hypot(a["x"] - b["x"], a["z"] - b["z"]) < 0.01
+
+
+def test_a_scenario_names_its_weather(tmp_path, capsys):
+    scenario = tmp_path / "jump.toml"
+    scenario.write_text(SCENARIO + f'[weather]\nfile = "{SOUNDING.resolve()}"\ntime = "2020-02-22T12:00Z"\n')
+    out = tmp_path / "out.json"
+    args = ["simulate", "--scenario", scenario, *JUMP, "--exit", "46.81", "6.94", "--altitude", "3500"]
+    code, text, err = run([*args, "--ground-elevation", "491", "--json", out], capsys)
+    assert code == 0, err
+    block = json.loads(out.read_text())["parameters"]["weather"]
+    assert block["file"] == str(SOUNDING.resolve())
+    assert block["member"] is None
+    assert json.loads(out.read_text())["parameters"]["atmosphere"] == "table"
+
+
+def bad(tmp_path, capsys, args):
+    out = tmp_path / "out.json"
+    code, _, err = run([*args, "--json", out], capsys)
+    assert code == 2
+    assert not out.exists()
+    assert len(err.strip().splitlines()) == 1
+    return err
+
+
+def test_a_sounding_below_the_exit_is_refused_naming_both_heights(tmp_path, capsys):
+    err = bad(
+        tmp_path,
+        capsys,
+        ["simulate", *JUMP, "--exit", "46.81", "6.94", "--altitude", "9500", "--ground-elevation", "491",
+         "--weather", SOUNDING, "--time", "2020-02-22T12:00Z"],
+    )  # fmt: skip
+    assert "reaches 9015 m, below the exit altitude 9500 m" in err
+
+
+@pytest.mark.parametrize(
+    ("extra", "option", "words"),
+    [
+        (["--time", "2021-06-02T06:00Z"], "--time", "2021-06-01T06:00:00Z to 2021-06-01T12:00:00Z"),
+        (["--time", "2021-06-01T07:00Z", "--member", "7"], "--member", "members 0 to 2, not 7"),
+        ([], "--time", "give --time"),
+    ],
+)
+def test_bad_weather_input_is_one_line_and_writes_nothing(tmp_path, capsys, ensemble, extra, option, words):
+    args = ["simulate", *JUMP, "--exit", "45.1", "7.1", "--altitude", "4000", "--weather", ensemble, *extra]
+    err = bad(tmp_path, capsys, args)
+    assert f"error: {option}:" in err
+    assert words in err
+
+
+def test_members_of_a_file_without_them_are_refused(tmp_path, capsys):
+    args = ["dispersion", *JUMP, "--exit", "46.81", "6.94", "--altitude", "3000", "--ground-elevation", "491"]
+    err = bad(tmp_path, capsys, [*args, "--weather", SOUNDING, "--time", "2020-02-22T12:00Z", "--members", "all"])
+    assert "has no ensemble members" in err
+
+
+@pytest.mark.parametrize(
+    ("sweep", "option", "words"),
+    [
+        (["--times", "2021-06-01T09:00Z", "2021-06-01T06:00Z"], "--times", "must not be before START"),
+        (["--times", "2021-06-01T06:00Z", "2021-06-01T09:00Z", "--every", "0h"], "--every", "positive duration"),
+        (["--times", "2021-06-01T06:00Z", "2021-06-01T19:00Z"], "--times", "outside the times"),
+    ],
+)
+def test_bad_sweeps_are_one_line_and_write_nothing(tmp_path, capsys, ensemble, sweep, option, words):
+    args = ["plan", *JUMP, "--target", "45.1", "7.1", "--altitude", "4000", "--weather", ensemble, *sweep]
+    err = bad(tmp_path, capsys, args)
+    assert f"error: {option}:" in err
+    assert words in err
+
+
+def test_weather_without_the_extra_names_it(tmp_path, capsys, ensemble, monkeypatch):
+    import sys
+
+    monkeypatch.setitem(sys.modules, "xarray", None)  # as if paratrooper[weather] were not installed
+    args = ["simulate", *JUMP, "--exit", "45.1", "7.1", "--altitude", "4000", "--weather", ensemble]
+    err = bad(tmp_path, capsys, [*args, "--time", "2021-06-01T07:00Z"])
+    assert "paratrooper[weather]" in err
+
+
+@pytest.mark.slow
+def test_a_dispersion_draws_the_members_the_same_for_any_workers(tmp_path, capsys, ensemble):
+    args = ["dispersion", *JUMP, "--exit", "45.1", "7.1", "--altitude", "2500", "--ground-elevation", "300"]
+    args += ["--weather", ensemble, "--time", "2021-06-01T07:30Z", "--members", "all", "--samples", "6", "--seed", "4"]
+    tables = []
+    for workers in ("1", "2"):
+        csv, out = tmp_path / f"w{workers}.csv", tmp_path / f"w{workers}.json"
+        code, text, err = run([*args, "--workers", workers, "--csv", csv, "--json", out], capsys)
+        assert code == 0, err
+        tables.append(csv.read_text())
+    assert tables[0] == tables[1]
+    header = tables[0].splitlines()[0].split(",")
+    assert "member" in header
+    # only the members vary: all the spread is the forecast's
+    spread = json.loads(out.read_text())["weather"]["forecast_spread"]
+    assert spread["share"] == pytest.approx(1.0, abs=1e-12)
+    assert "forecast spread: 100 %" in text
+
+
+@pytest.mark.slow
+def test_a_sweep_plans_every_time_on_the_map(tmp_path, capsys, ensemble):
+    out, page, figure = tmp_path / "sweep.json", tmp_path / "sweep.html", tmp_path / "sweep.png"
+    args = ["plan", *JUMP, "--target", "45.1", "7.1", "--altitude", "2500", "--ground-elevation", "300"]
+    args += ["--weather", ensemble, "--times", "2021-06-01T06:00Z", "2021-06-01T09:00Z", "--every", "3h"]
+    args += ["--members", "all", "--jumpers", "3", "--dz-radius", "400", "--samples", "4", "--seed", "2"]
+    code, text, err = run([*args, "--json", out, "--map", page, "--sweep-figure", figure], capsys)
+    assert code == 0, err
+    rows = json.loads(out.read_text())["sweep"]
+    assert [r["time"] for r in rows] == ["2021-06-01T06:00:00Z", "2021-06-01T09:00:00Z"]
+    for r in rows:
+        assert set(r["carp"]) >= {"lat", "lon"}
+        assert 0.0 <= r["probability"] <= 1.0
+        assert r["green_light"]["start"] == pytest.approx(-1.0)
+    assert rows[0]["carp"] != rows[1]["carp"]  # the wind changed between the times
+    assert "sweep_carp" in page.read_text() or "release points over" in page.read_text()
+    assert figure.stat().st_size > 0
