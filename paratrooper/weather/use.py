@@ -262,7 +262,9 @@ def file_members(info: Any) -> tuple[int, ...]:
 def check_times(info: Any, times: Sequence[str], path: Any, option: str = "time") -> None:
     """Every one of `times` within the file's range, or a ParameterError naming the range."""
     held = file_times(info)
-    if not held or getattr(info, "format", None) == "sounding":  # a sounding is used as it is (its reader notes the offset)
+    if (
+        not held or getattr(info, "format", None) == "sounding"
+    ):  # a sounding is used as it is (its reader notes the offset)
         return
     first, last = min(held), max(held)
     for text in times:

@@ -1,0 +1,200 @@
+#!/usr/bin/env python3
+"""Benchmark: a dispersion under a weather file's profile, and a plan for every hour of a day.
+
+In one run, on the command line itself (``paratrooper.cli.main.main``, in
+this process, so that the CPU of the process and of its ``apm`` children is
+counted):
+
+1. **Per sample**: the same dispersion (``examples/isa.toml``'s jump, without its spread of the wind, from
+   3500 m over ground at 100 m, wind scaled N(1, 0.15) and veered
+   N(0°, 10°), seed 1) three ways, alternated round by round so that the
+   machine's load falls on all alike:
+   ``--weather FILE --time T`` (the profile read from the file);
+   ``--wind-table wind.csv --atmosphere-table air.csv`` (the same profile
+   written as the two tables, by this script from the reader's numbers);
+   and ``--wind-table wind.csv --atmosphere isa`` (the same wind in the
+   standard atmosphere: what the table atmosphere itself costs).
+   CPU per sample and wall time per sample, the median over the rounds.
+2. **The sweep**: ``plan --weather FILE --times START END --every 1h`` of a
+   stick of 10 with 200 samples a time and a 300-m drop zone: wall time,
+   CPU, and the load average of the machine before and after.
+
+This is a benchmark, not a test: it prints Markdown and asserts nothing.
+The default file is ERA5's ``euroc_2022_all_windows.nc`` (37 pressure
+levels, hourly), read from ``$PARATROOPER_WEATHER_DATA`` or ``../shared/data/weather``.
+
+Usage::
+
+    python scripts/benchmark_weather_sweep.py [--file F] [--samples N] [--rounds R]
+        [--hours H] [--sweep-samples S] [--jumpers J] [--skip-sweep]
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import io
+import json
+import math
+import os
+import platform
+import statistics
+import sys
+import tempfile
+import time
+from datetime import timedelta
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from paratrooper.cli.main import main as cli  # noqa: E402
+from paratrooper.weather.use import iso_time, load_profile, parse_time  # noqa: E402
+
+#: The shared data: $PARATROOPER_WEATHER_DATA, or ../shared/data/weather beside the checkout (or beside its folder).
+DATA = Path(
+    os.environ.get(
+        "PARATROOPER_WEATHER_DATA",
+        next(
+            (p / "shared" / "data" / "weather" for p in (ROOT.parent, ROOT.parent.parent) if (p / "shared").exists()),
+            ROOT.parent / "shared" / "data" / "weather",
+        ),
+    )
+)
+TARGET = ("39.45", "-8.3")  # a point of the file's grid, inland of the Portuguese coast
+#: examples/isa.toml's jump without its [uncertainty] (the wind's spread here is a scale and a veer).
+SCENARIO = """name = "isa"
+mass = 80.0
+drag_freefall = false
+freefall_drag_area = 0.5
+drag_open = false
+canopy_diameter = 7.0
+canopy_cd = 0.56
+deploy_time = false
+deploy_altitude = 1500.0
+duration = inf
+drag_law = "vector"
+"""
+GROUND = 100.0
+JUMP = ["--altitude", "3500", "--ground-elevation", str(GROUND), "--heading", "40"]
+VARY = ["--vary", "wind-scale=normal:1:0.15", "--vary", "wind-turn=normal:0:10"]
+
+
+def cpu() -> float:
+    """CPU seconds of this process and of its waited-for children (the ``apm`` solves)."""
+    t = os.times()
+    return t.user + t.system + t.children_user + t.children_system
+
+
+def measured(args: list[str]) -> tuple[float, float, str]:
+    """CPU [s], wall [s] and the standard output of one command line run in this process."""
+    out = io.StringIO()
+    c, w = cpu(), time.perf_counter()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(io.StringIO()):
+        code = cli([str(a) for a in args])
+    if code != 0:
+        raise SystemExit(f"exit status {code}: {' '.join(map(str, args))}")
+    return cpu() - c, time.perf_counter() - w, out.getvalue()
+
+
+def write_tables(path: Path, time_: str, folder: Path, ground: float = GROUND) -> tuple[Path, Path]:
+    """The profile over the target as a speed,direction wind table and an atmosphere table.
+
+    A wind table must reach the ground: below the lowest level its wind is
+    held, written as a row at the ground (as ``--weather`` does).
+    """
+    p = load_profile(path, float(TARGET[0]), float(TARGET[1]), time_)
+    wind, air = folder / "wind.csv", folder / "air.csv"
+    lines = ["altitude,speed,direction"]
+    levels = list(zip(p.altitude, p.wind_north, p.wind_east, strict=True))
+    if ground < levels[0][0]:
+        levels.insert(0, (ground, *levels[0][1:]))
+    for h, n, e in levels:
+        lines.append(f"{h!r},{math.hypot(n, e)!r},{math.degrees(math.atan2(-e, -n)) % 360.0!r}")
+    wind.write_text("\n".join(lines) + "\n")
+    rows = zip(p.altitude, p.temperature, p.pressure, p.density, strict=True)
+    air.write_text(
+        "altitude,temperature,pressure,density\n" + "".join(f"{a!r},{b!r},{c!r},{d!r}\n" for a, b, c, d in rows)
+    )
+    return wind, air
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--file", type=Path, default=DATA / "euroc_2022_all_windows.nc")
+    parser.add_argument("--time", default="2022-10-14T10:00Z", help="the dispersion's time, and the sweep's start")
+    parser.add_argument("--samples", type=int, default=40, help="samples of each per-sample dispersion")
+    parser.add_argument("--rounds", type=int, default=2)
+    parser.add_argument("--hours", type=int, default=24, help="times in the sweep, one an hour")
+    parser.add_argument("--sweep-samples", type=int, default=200)
+    parser.add_argument("--jumpers", type=int, default=10)
+    parser.add_argument("--workers", type=int, help="the commands' --workers (default: one per core)")
+    parser.add_argument("--skip-sweep", action="store_true")
+    args = parser.parse_args()
+    workers = [] if args.workers is None else ["--workers", str(args.workers)]
+
+    print(
+        f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}"
+    )
+    print(f"load average before: {' '.join(f'{v:.2f}' for v in os.getloadavg())}")
+    print(f"file: {args.file.name}, time {args.time}, target {TARGET[0]}, {TARGET[1]}\n")
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp)
+        wind, air = write_tables(args.file, args.time, folder)
+        scenario = folder / "jump.toml"
+        scenario.write_text(SCENARIO)
+        jump = ["--scenario", scenario, *JUMP]
+        common = ["dispersion", *jump, *VARY, "--samples", args.samples, "--seed", "1", "--quiet", *workers]
+        ways = {
+            "--weather FILE --time T": [*common, "--weather", args.file, "--time", args.time, "--exit", *TARGET],
+            "--wind-table + --atmosphere-table (the same profile)": [
+                *common, "--wind-table", wind, "--atmosphere-table", air, "--exit", *TARGET,
+            ],
+            "--wind-table + --atmosphere isa": [*common, "--wind-table", wind, "--atmosphere", "isa", "--exit", *TARGET],
+        }  # fmt: skip
+        results: dict[str, list[tuple[float, float]]] = {k: [] for k in ways}
+        footprints: dict[str, str] = {}
+        for _ in range(args.rounds):
+            for name, line in ways.items():
+                out = folder / "d.json"
+                c, w, _ = measured([*line, "--json", out])
+                results[name].append((c / args.samples, w / args.samples))
+                stats = json.loads(out.read_text())["statistics"]["landing"]["mean"]
+                footprints[name] = f"{stats['x']:.4f}, {stats['z']:.4f}"
+        print(f"## A dispersion of {args.samples} samples ({args.rounds} rounds, median)\n")
+        print("| the profile given as | CPU a sample [ms] | wall a sample [ms] | mean landing x, z [m] |")
+        print("|---|---:|---:|---|")
+        for name, values in results.items():
+            c = statistics.median(v[0] for v in values)
+            w = statistics.median(v[1] for v in values)
+            print(f"| {name} | {1000 * c:.0f} | {1000 * w:.0f} | {footprints[name]} |")
+        print(f"\nload average after the dispersions: {' '.join(f'{v:.2f}' for v in os.getloadavg())}\n")
+
+        if args.skip_sweep:
+            return 0
+        start = parse_time(args.time)
+        end = iso_time(start + timedelta(hours=args.hours - 1))
+        line = [
+            "plan", *jump, "--target", *TARGET, "--weather", args.file, "--times", iso_time(start), end,
+            "--every", "1h", "--jumpers", args.jumpers, "--dz-radius", "300", *VARY,
+            "--samples", args.sweep_samples, "--seed", "1", "--quiet", *workers, "--json", folder / "sweep.json",
+        ]  # fmt: skip
+        before = os.getloadavg()
+        c, w, _ = measured(line)
+        after = os.getloadavg()
+        rows = json.loads((folder / "sweep.json").read_text())["sweep"]
+        print(f"## A sweep: {len(rows)} times, {args.jumpers} jumpers, {args.sweep_samples} samples a time\n")
+        print("| wall [s] | CPU [s] | CPU a sample [ms] | load average before | after |")
+        print("|---:|---:|---:|---|---|")
+        sims = len(rows) * (args.sweep_samples + 2)  # each time: its samples, the nominal jump and the still-air one
+        print(
+            f"| {w:.0f} | {c:.0f} | {1000 * c / sims:.0f} | {' '.join(f'{v:.2f}' for v in before)} | "
+            f"{' '.join(f'{v:.2f}' for v in after)} |"
+        )
+        worst = [r["probability"] for r in rows]
+        print(f"\nworst jumper's probability over the times: {min(worst):.3f} to {max(worst):.3f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
