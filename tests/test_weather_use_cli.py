@@ -226,3 +226,43 @@ def test_a_sweep_plans_every_time_on_the_map(tmp_path, capsys, ensemble):
     assert rows[0]["carp"] != rows[1]["carp"]  # the wind changed between the times
     assert "sweep_carp" in page.read_text() or "release points over" in page.read_text()
     assert figure.stat().st_size > 0
+
+
+@pytest.mark.slow
+def test_guide_flies_the_canopy_in_the_soundings_wind_and_air(tmp_path, capsys):
+    out = tmp_path / "guide.json"
+    args = ["guide", "--canopy", "mc6", "--open-altitude", "1000", "--open-at", "46.81", "6.94", "--heading", "90"]
+    args += [
+        "--ground-elevation",
+        "491",
+        "--weather",
+        SOUNDING,
+        "--time",
+        "2020-02-22T12:00Z",
+        "--target",
+        "300",
+        "400",
+    ]
+    code, text, err = run([*args, "--json", out], capsys)
+    assert code == 0, err
+    data = json.loads(out.read_text())
+    assert data["weather"]["file"] == str(SOUNDING)
+    assert data["flight"]["atmosphere"] == "table"
+    assert "weather: sounding: station 06610 Payerne" in text
+
+
+def test_guide_refuses_a_profile_below_the_opening(tmp_path, capsys):
+    args = ["guide", "--canopy", "mc6", "--open-altitude", "9000", "--open-at", "46.81", "6.94", "--heading", "90"]
+    args += [
+        "--ground-elevation",
+        "491",
+        "--weather",
+        SOUNDING,
+        "--time",
+        "2020-02-22T12:00Z",
+        "--target",
+        "300",
+        "400",
+    ]
+    err = bad(tmp_path, capsys, args)
+    assert "reaches 9015 m, below the opening at 9491 m" in err

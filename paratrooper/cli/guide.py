@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -171,6 +172,9 @@ def add_parser(subparsers: Any) -> None:
     out.add_argument(
         "--map", type=Path, metavar="FILE.html", help="an interactive map, works without a network (needs --open-at)"
     )
+    from paratrooper.cli.options import add_weather_options
+
+    add_weather_options(p)
 
 
 def _add_canopy_options(parser: argparse.ArgumentParser, default: str | None) -> None:
@@ -344,18 +348,47 @@ def _build(args: argparse.Namespace, frame: Any = None) -> tuple[Any, Any]:
     if args.open_altitude is None:
         raise ParameterError("--open-altitude", "give the height of the opening above the ground, or --scenario FILE")
     canopy = _canopy(args, PRESETS["mc6"])
+    wind, air = _weather(args, frame)
     flight = Flight(
         **_limits(args),
         height=args.open_altitude,
         ground_elevation=_ground(args),
-        wind=_wind(args, _ground(args) + args.open_altitude, frame),
-        atmosphere=args.atmosphere or "constant",
+        wind=wind if air is not None else _wind(args, _ground(args) + args.open_altitude, frame),
+        atmosphere=air if air is not None else (args.atmosphere or "constant"),
         air_density=args.air_density,
         start=tuple(args.start) if args.start is not None else (0.0, 0.0),
         heading=0.0 if args.open_heading is None else args.open_heading,
         final_approach=args.final_approach,
     )
     return canopy, flight
+
+
+def _weather(args: argparse.Namespace, frame: Any) -> tuple[Any, Any]:
+    """The wind and the atmosphere of ``--weather`` over the opening point (None, None without it)."""
+    from paratrooper.cli.options import weather_from_args
+    from paratrooper.weather import use
+
+    weather = weather_from_args(args)
+    if weather is None:
+        args.weather_used = None
+        return None, None
+    if frame is None:
+        raise ParameterError("--weather", "needs the opening point on the map: give --open-at LAT LON and --heading")
+    profile = next(iter(weather.profiles().values()))
+    ground = _ground(args)
+    if profile.altitude[-1] < ground + args.open_altitude:
+        raise ParameterError(
+            "--weather",
+            f"the profile reaches {profile.altitude[-1]:.0f} m, below the opening at {ground + args.open_altitude:.0f} m",
+        )
+    table = use.profile_atmosphere(profile)
+    args.weather_used = {
+        "weather": weather,
+        "profiles": {weather.member: profile},
+        "notes": [*profile.notes, *filter(None, [table.outside(ground, ground + args.open_altitude)])],
+        "parameters": weather.parameters(profile),
+    }
+    return use.profile_wind(profile, frame.heading, ground), table
 
 
 #: What a whole jump's scenario gives, refused beside ``--scenario``.
@@ -386,6 +419,9 @@ def _build_jump(args: argparse.Namespace) -> tuple[Any, Any, str]:
             option = "--" + name.replace("_", "-")
             raise ParameterError(option, "comes from the jump with --scenario: change it in the scenario file")
     jump = Jump.from_dict(scenario_data(args.scenario, args.heading, on_map=args.exit is not None))
+    from paratrooper.cli.options import with_weather_args
+
+    jump = with_weather_args(args, jump)
     if args.canopy is not None:
         canopy = _canopy(args)
     elif isinstance(jump.canopy, GlideCanopy):
@@ -525,6 +561,12 @@ def _run(args: argparse.Namespace) -> int:
     }
     if args.scenario is not None:
         data["flight"]["scenario"] = str(args.scenario)
+    from paratrooper.cli.options import print_weather_notes, weather_parameters
+
+    if weather_parameters(args) is not None:
+        data["weather"] = weather_parameters(args)
+        data["flight"]["atmosphere"] = "table"
+    print_weather_notes(args, sys.stdout)
     if area is not None:
         data["reachable_area"] = area.points()
         data["reachable_area_centre"] = list(area.centre)

@@ -148,8 +148,8 @@ class Flight:
         The wind (:mod:`paratrooper.physics.wind`: uniform, a profile, a
         table, veered; a jump's ``jump.wind``); None is calm air. A profile
         stands on `ground_elevation`.
-    atmosphere : {"constant", "isa"}
-        Constant `air_density`, or the ICAO standard atmosphere.
+    atmosphere : {"constant", "isa"} or TabulatedAtmosphere
+        Constant `air_density`, the ICAO standard atmosphere, or a table (a weather file's profile).
     air_density : float or None
         Density of the constant atmosphere [kg/m³]; None is the canopy's
         reference density.
@@ -170,7 +170,7 @@ class Flight:
     height: float
     ground_elevation: float = 0.0
     wind: Any = None
-    atmosphere: str = "constant"
+    atmosphere: Any = "constant"
     air_density: float | None = None
     start: tuple[float, float] = (0.0, 0.0)
     heading: float = 0.0
@@ -188,8 +188,12 @@ class Flight:
         if isinstance(self.height, (int, float)) and not isinstance(self.height, bool) and self.height <= 0:
             raise ParameterError("open_altitude", f"must be above the ground (a height > 0 [m]), got {self.height!r}")
         object.__setattr__(self, "height", check_number("open_altitude", self.height, "m", low=0.0, high=15000.0))
-        if self.atmosphere not in ("constant", "isa"):
-            raise ParameterError("atmosphere", f"must be one of constant, isa, got {self.atmosphere!r}")
+        from paratrooper.physics.atmosphere import TabulatedAtmosphere
+
+        if not isinstance(self.atmosphere, TabulatedAtmosphere) and self.atmosphere not in ("constant", "isa"):
+            raise ParameterError(
+                "atmosphere", f"must be one of constant, isa or a TabulatedAtmosphere, got {self.atmosphere!r}"
+            )
         if self.air_density is not None:
             object.__setattr__(self, "air_density", check_number("air_density", self.air_density, "kg/m³", low=0.0))
         if self.wind is not None:
@@ -225,8 +229,10 @@ class Flight:
 
     def air(self, canopy: GlideCanopy) -> Any:
         """The atmosphere object (:mod:`paratrooper.physics.atmosphere`); a constant one defaults to the canopy's reference density."""
-        from paratrooper.physics.atmosphere import ConstantAtmosphere, StandardAtmosphere
+        from paratrooper.physics.atmosphere import ConstantAtmosphere, StandardAtmosphere, TabulatedAtmosphere
 
+        if isinstance(self.atmosphere, TabulatedAtmosphere):
+            return self.atmosphere
         if self.atmosphere == "isa":
             return StandardAtmosphere()
         return ConstantAtmosphere(canopy.reference_density if self.air_density is None else self.air_density)
@@ -1203,7 +1209,7 @@ def jump_flight(jump: Any, deploy: Any, parameter: str = "jump", **changes: Any)
         height=float(deploy.y) - jump.ground_elevation,
         ground_elevation=jump.ground_elevation,
         wind=jump.wind if jump.has_wind else None,
-        atmosphere=jump.atmosphere,
+        atmosphere=jump.atmosphere_table or jump.atmosphere,
         air_density=jump.air_density if jump.atmosphere == "constant" else None,
         start=(float(deploy.x), float(deploy.z)),
         heading=float(canopy.heading[0, 1]),
