@@ -142,7 +142,7 @@ class GridFile:
 
 
 @contextlib.contextmanager
-def _quiet() -> Iterator[None]:
+def quiet() -> Iterator[None]:
     """cfgrib's and xarray's warnings and log lines held back while a file is opened (the state restored after)."""
     logger = logging.getLogger("cfgrib")
     level, propagate = logger.level, logger.propagate
@@ -168,13 +168,11 @@ def open_grid(path: Path, format: str) -> GridFile:
     xr = _import_xarray()
     datasets: list[Any] = []
     try:
-        with _quiet():
+        with quiet():
             if format == "netcdf":
                 datasets = [xr.open_dataset(path, engine="netcdf4", cache=False)]
             else:
-                import cfgrib
-
-                datasets = list(cfgrib.open_datasets(str(path), backend_kwargs={"indexpath": "", "errors": "raise"}))
+                datasets = _open_grib(xr, path)
     except ImportError:
         raise WeatherError(
             "weather", f"reading {_name(path)} needs the optional extra: pip install 'paratrooper[weather]'"
@@ -203,12 +201,41 @@ def open_grid(path: Path, format: str) -> GridFile:
     return GridFile(path, format, fields, tuple(dict.fromkeys(names)), notes, datasets)
 
 
+def _open_grib(xr: Any, path: Path) -> list[Any]:
+    """The pressure-level fields of a GRIB file as xarray datasets, lazily.
+
+    One dataset when the fields fit one (the file is indexed once); when they
+    do not (u and v on different levels, which cfgrib's single dataset would
+    drop with a log line, or fields on different grids), cfgrib's datasets of
+    the fields that fit together, one each.
+    """
+    import cfgrib
+
+    options = {
+        "indexpath": "",  # no index file beside the user's GRIB
+        "errors": "raise",  # a corrupted message is an error, not a log line
+        "values_dtype": np.dtype("float64"),
+        "filter_by_keys": {"typeOfLevel": "isobaricInhPa"},
+    }
+    try:
+        one = xr.open_dataset(path, engine="cfgrib", backend_kwargs=options, cache=False)
+    except cfgrib.dataset.DatasetBuildError:
+        one = None
+    if one is not None:
+        roles = {_role(one[v], str(v)) for v in one.data_vars}
+        if {"u", "v", "t"} <= roles and roles & {"z", "gh"}:
+            return [one]
+        one.close()
+    return list(cfgrib.open_datasets(str(path), backend_kwargs=options, cache=False))
+
+
 def _role(array: Any, name: str) -> str | None:
     standard = str(array.attrs.get("standard_name", "")).lower()
     short = str(array.attrs.get("GRIB_shortName", "")).lower()
-    for role, (names, standards) in ROLES.items():
-        if name.lower() in names or short in names or standard in standards:
-            return role
+    for key, column in ((name.lower(), 0), (short, 0), (standard, 1)):  # the name first, then what it says it is
+        for role, names in ROLES.items():
+            if key and key in names[column]:
+                return role
     return None
 
 
@@ -265,7 +292,8 @@ def point_values(f: Field, box: Box, levels: list[int]) -> np.ndarray:
             hits = np.argwhere(times == as_ns(when))
             if hits.size == 0:
                 raise WeatherError("weather", f"{f.name!r} has no field at {np.datetime_as_string(when, unit='s')}")
-            one = sub.isel(dict(zip(dims, (int(i) for i in hits[0]), strict=True)))
+            # forecasts of several runs hold a valid time more than once: the latest run's (its last index)
+            one = sub.isel(dict(zip(dims, (int(i) for i in hits[-1]), strict=True)))
         else:
             one = sub
         if f.expver:

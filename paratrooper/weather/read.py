@@ -310,6 +310,9 @@ def _grid_profile(grid: Any, lat: float, lon: float, when: np.datetime64, member
         raise WeatherError("time", f"{interp.iso(when)} is outside the times of {name}: it {held_times}")
     time_index, time_w = found
     chosen = tuple(times[i] for i in time_index)
+    every = np.asarray(u.times(), dtype="datetime64[ns]").ravel()
+    if every.size > times.size:
+        notes.append("time: the file holds some valid times from several runs; the latest run's used")
     if len(chosen) == 1:
         notes.append(f"time: the file's own {interp.iso(chosen[0])}")
     else:
@@ -367,7 +370,7 @@ def _grid_profile(grid: Any, lat: float, lon: float, when: np.datetime64, member
         f = fields[r]
         position = {float(p): i for i, p in enumerate(f.pressure)}
         wanted = [p for p in common if p in position]
-        raw = point_values(f, box, [position[p] for p in wanted])
+        raw = _read(point_values, f, box, [position[p] for p in wanted], name=name)
         horizontal = np.stack([interp.bilinear(raw[k], lat_w, lon_w) for k in range(raw.shape[0])])
         column = np.tensordot(np.asarray(time_w), horizontal, axes=1)
         full = np.full(len(common), np.nan)
@@ -405,22 +408,31 @@ def _grid_profile(grid: Any, lat: float, lon: float, when: np.datetime64, member
         raise WeatherError("weather", f"{name} has fewer than two levels with every field at the point")
     if np.any(np.diff(columns[1]) <= 0):
         raise WeatherError("weather", f"{name}: two levels at the point have the same altitude")
-    return Profile(
-        pressure=tuple(columns[0]),
-        altitude=tuple(columns[1]),
-        wind_north=tuple(columns[2]),
-        wind_east=tuple(columns[3]),
-        temperature=tuple(columns[4]),
-        density=tuple(columns[5]),
+    return Profile.from_columns(
+        columns,
         source=str(path),
         lat=lat,
-        lon=(lon + 180.0) % 360.0 - 180.0,
+        lon=interp.signed_longitude(lon),
         time=interp.iso(when),
         member=member,
         file_times=tuple(interp.iso(t) for t in times),
         grid_spacing=(_spacing(lats), _spacing(lons)),
         notes=tuple(notes),
     )
+
+
+def _read(read: Any, *args: Any, name: str) -> np.ndarray:
+    """`read(*args)`, its failure on a corrupted message (found only when its values are decoded) one line naming the file."""
+    from paratrooper.weather.grids import quiet
+
+    try:
+        with quiet():
+            return np.asarray(read(*args))
+    except WeatherError:
+        raise
+    except Exception as exc:
+        what = " ".join(str(exc).split())[:160] or type(exc).__name__
+        raise WeatherError("weather", f"cannot read the fields of {name}: {what}") from None
 
 
 def _scalar_member(f: Any) -> int | None:

@@ -107,14 +107,12 @@ def read_sounding(path: str | Path) -> Sounding:
     for number, line in enumerate(lines[header + 1 :], header + 2):
         stripped = line.strip()
         if not stripped or set(stripped) <= {"-"}:
-            continue
-        if stripped.startswith("<") or ":" in stripped:
-            if rows:
+            if rows and stripped:
                 break
             continue
-        if not re.match(r"^[-\d.\s]+$", line):
-            if rows:
-                break
+        if stripped.startswith("<") or ":" in stripped:  # the end of the block, or the station's lines
+            break
+        if not rows and number == header + 2 and "hPa" in stripped:
             continue  # the units row
         cells = []
         for start, end in zip(starts, ends, strict=True):
@@ -237,16 +235,11 @@ def sounding_profile(path: str | Path, *, lat: float, lon: float, time: np.datet
     notes.append(
         f"sounding: {where}, observed {interp.iso(s.time)} ({hours:+.1f} h from the time asked); used as it is"
     )
-    return Profile(
-        pressure=tuple(columns[0]),
-        altitude=tuple(columns[1]),
-        wind_north=tuple(columns[2]),
-        wind_east=tuple(columns[3]),
-        temperature=tuple(columns[4]),
-        density=tuple(columns[5]),
+    return Profile.from_columns(
+        columns,
         source=str(path),
         lat=lat,
-        lon=(lon + 180.0) % 360.0 - 180.0,
+        lon=interp.signed_longitude(lon),
         time=interp.iso(time),
         member=None,
         file_times=(interp.iso(s.time),),
