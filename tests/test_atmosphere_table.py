@@ -126,6 +126,28 @@ def test_the_declared_density_is_the_same_formula_on_a_gekko_model(table):
         shutil.rmtree(m._path, ignore_errors=True)
 
 
+def test_a_long_table_is_declared_in_pieces_gekko_can_read():
+    # 400 rows inside the model's span: one expression of them all would pass GEKKO's 15 000 characters
+    from ambiance import Atmosphere
+    from gekko import GEKKO
+
+    h = np.linspace(0.0, 8000.0, 400)
+    a = Atmosphere(h)
+    long = TabulatedAtmosphere(tuple(h), tuple(a.temperature), tuple(a.pressure), tuple(a.density))
+    m = GEKKO(remote=False)
+    try:
+        m.time = np.linspace(0.0, 100.0, 11)
+        y = m.Var(value=7900.0)
+        m.Equation(y.dt() == -70.0)
+        rho = long.declare(m, y, span=(-2000.0, 8400.0))
+        m.options.IMODE, m.options.NODES = 4, 2
+        m.solve(disp=False)
+        heights = 7900.0 - 70.0 * np.asarray(m.time)
+        np.testing.assert_allclose(np.asarray(rho.value), long.density(heights), rtol=1e-9)
+    finally:
+        shutil.rmtree(m._path, ignore_errors=True)
+
+
 def test_a_csv_table_reads_back_in_any_column_order(tmp_path, table):
     path = tmp_path / "air.csv"
     rows = zip(table.densities, table.altitudes, table.pressures, table.temperatures, strict=True)

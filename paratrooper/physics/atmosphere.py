@@ -475,6 +475,8 @@ TABLE_DENSITY_CHECK: float = 0.1
 #: A level farther than this outside a GEKKO model's span [m] is folded into the straight line it
 #: is there (its corner, ``SMOOTHING²/(4·d)`` wide at a distance ``d``, is below 1e-8 of a metre).
 TABLE_FOLD: float = 1.0
+#: Corners summed in one expression on a GEKKO model (about 80 characters each).
+TABLE_CHUNK: int = 50
 #: Width of the smooth corners of the table's interpolation [m] (the wind tables' :func:`~paratrooper.physics.wind.hinge`).
 TABLE_SMOOTHING: float = 1e-4
 
@@ -543,7 +545,10 @@ class TabulatedAtmosphere:
     ``ln ρ`` by less than 1e-9. On a model, a row farther than
     :data:`TABLE_FOLD` below the model's span is the straight line it is
     there, one above it nothing, so that only the rows the jump can cross
-    cost an intermediate.
+    cost a term; the terms are summed in intermediates of
+    :data:`TABLE_CHUNK`. Measured on ERA5's 37 levels (13 crossed by a
+    jump from 3500 m), a corner per row inside the one intermediate instead
+    of an intermediate per row took a ``fast`` jump from 0.40 to 0.35 s of CPU.
 
     References
     ----------
@@ -631,15 +636,16 @@ class TabulatedAtmosphere:
                 return t[i] + rise
             return values[i] + power * ops.log(1.0 + rise / t[i])
 
-        total: Any = values[-1] * 0.0
-        for k in range(h.size):
-            if h[k] <= low:  # below the span: the line it is there
-                total = total + change[k] * (y - h[k])
-            elif h[k] < high:  # above the span it is zero
-                total = total + change[k] * wrap(_corner(y - h[k], ops.sqrt))
+        # rows below the span are one straight line there; rows above it are zero
+        under = h <= low
+        total: Any = float(np.sum(change[under])) * y - float(np.sum(change[under] * h[under]))
+        for n, k in enumerate(np.flatnonzero(~under & (h < high)), 1):
+            total = total + change[k] * _corner(y - h[k], ops.sqrt)
+            if n % TABLE_CHUNK == 0:  # so that no model line nears GEKKO's 15 000 characters
+                total = wrap(total)
         below = law(wrap(y - _corner(y - h[0], ops.sqrt)), 0) if h[0] > low else values[0]
         above = law(wrap(h[-1] + _corner(y - h[-1], ops.sqrt)), -1) if h[-1] < high else values[-1]
-        return below + (above - values[-1]) + total if gekko else below + above - values[-1] + total
+        return below + (above - values[-1]) + total
 
     def _numbers(self, altitude: Any, column: str) -> float | np.ndarray:
         """:meth:`_continued` in numpy for a number or an array of altitudes [m]."""
@@ -688,7 +694,7 @@ class TabulatedAtmosphere:
         GEKKO Intermediate
             The density [kg/m³].
         """
-        return m.Intermediate(m.exp(m.Intermediate(self._continued(y, "density", m, span))))
+        return m.Intermediate(m.exp(self._continued(y, "density", m, span)))
 
     def outside(self, low: float, high: float) -> str | None:
         """A note for the user if altitudes `low` to `high` [m] leave the table; None if they stay inside."""

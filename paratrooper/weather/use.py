@@ -32,11 +32,10 @@ from datetime import datetime, timedelta, timezone
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from paratrooper.errors import ParameterError
 from paratrooper.physics.atmosphere import TabulatedAtmosphere
 from paratrooper.physics.wind import WindTable, components
+from paratrooper.weather.interpolate import speed_direction
 from paratrooper.weather.profile import Profile
 
 __all__ = [
@@ -58,12 +57,6 @@ __all__ = [
 MAX_SWEEP_TIMES = 169
 
 
-def direction_from(north: Any, east: Any) -> tuple[np.ndarray, np.ndarray]:
-    """Speed [m/s] and the true direction the wind blows from [degrees, 0 to 360] of a wind toward (north, east)."""
-    n, e = np.asarray(north, dtype=float), np.asarray(east, dtype=float)
-    return np.hypot(n, e), np.degrees(np.arctan2(-e, -n)) % 360.0
-
-
 def profile_wind(profile: Profile, heading: float, ground: float | None = None) -> WindTable:
     """The profile's wind as a table in the jump's frame, for an aircraft on true track `heading` [degrees].
 
@@ -80,12 +73,12 @@ def profile_wind(profile: Profile, heading: float, ground: float | None = None) 
     Notes
     -----
     Each level's wind becomes a speed and the direction it blows from
-    (:func:`direction_from`) and then the jump's components by
+    (:func:`paratrooper.weather.interpolate.speed_direction`) and then the jump's components by
     :func:`paratrooper.physics.wind.components`, the function a
     ``speed,direction`` wind table goes through with ``--heading``:
     ``w_x = −w·cos(θ − ψ)``, ``w_z = −w·sin(θ − ψ)``.
     """
-    speed, frm = direction_from(profile.wind_north, profile.wind_east)
+    speed, frm = speed_direction(profile.wind_north, profile.wind_east)
     x, z = components(speed, frm, heading)
     altitude, wx, wz = list(profile.altitude), [float(v) for v in x], [float(v) for v in z]
     if ground is not None and ground < altitude[0]:
