@@ -202,3 +202,34 @@ def test_a_jump_reads_the_table_as_its_atmosphere_and_writes_it_back(table):
     with pytest.raises(ParameterError, match="drag given as areas"):
         Jump(atmosphere_table=table)
     assert math.isclose(jump.air.density(3000.0), float(table.density(3000.0)))
+
+
+def test_a_scenario_names_its_atmosphere_table_beside_it(tmp_path, table):
+    from paratrooper.io.scenario import load_jump
+
+    rows = zip(table.altitudes, table.temperatures, table.pressures, table.densities, strict=True)
+    (tmp_path / "air.csv").write_text(
+        "altitude,temperature,pressure,density\n" + "".join(f"{h!r},{t!r},{p!r},{d!r}\n" for h, t, p, d in rows)
+    )
+    scenario = tmp_path / "jump.toml"
+    scenario.write_text(
+        "drag_freefall = false\nfreefall_drag_area = 0.5\nground_elevation = 150.0\n"
+        'atmosphere = "isa"\natmosphere_table = "air.csv"\n'
+    )
+    with pytest.raises(ParameterError, match="not both"):
+        load_jump(scenario)
+    scenario.write_text(
+        "drag_freefall = false\nfreefall_drag_area = 0.5\nground_elevation = 150.0\n" + 'atmosphere_table = "air.csv"\n'
+    )
+    jump = load_jump(scenario)
+    assert jump.atmosphere == "table"
+    assert jump.atmosphere_table.densities == table.densities
+    assert load_jump(scenario, atmosphere="isa").atmosphere == "isa"  # an option's kind replaces the file's table
+
+
+def test_the_command_line_refuses_a_kind_and_a_table_together(tmp_path, capsys):
+    from paratrooper.cli.main import main
+
+    code = main(["simulate", "--atmosphere", "isa", "--atmosphere-table", str(tmp_path / "air.csv")])
+    assert code == 2
+    assert "--atmosphere-table: give either --atmosphere isa or --atmosphere-table" in capsys.readouterr().err

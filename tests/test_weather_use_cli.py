@@ -266,3 +266,11 @@ def test_guide_refuses_a_profile_below_the_opening(tmp_path, capsys):
     ]
     err = bad(tmp_path, capsys, args)
     assert "reaches 9015 m, below the opening at 9491 m" in err
+
+
+def test_a_varied_wind_beside_the_files_is_refused(tmp_path, capsys):
+    args = ["dispersion", *JUMP, "--exit", "46.81", "6.94", "--altitude", "3000", "--ground-elevation", "491"]
+    err = bad(
+        tmp_path, capsys, [*args, "--weather", SOUNDING, "--time", "2020-02-22T12:00Z", "--vary", "wind-x=normal:0:2"]
+    )
+    assert "--vary: --weather gives the wind: vary wind-scale and wind-turn" in err

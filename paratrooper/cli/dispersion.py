@@ -131,6 +131,9 @@ def _checked(args: argparse.Namespace):
 
     members = weather_members(args, base)
     uncertainty = _uncertainty(args, scenario, members is not None)
+    from paratrooper.cli.options import check_weather_uncertainty
+
+    check_weather_uncertainty(args, uncertainty)
     heading = args.heading
     check_polar(uncertainty, heading)
     # The nominal jump (every parameter at its centre) must be valid: an error

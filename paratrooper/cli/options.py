@@ -345,6 +345,11 @@ def jump_from_args(args: argparse.Namespace) -> Jump:
     if getattr(args, "atmosphere_table", None) is not None:
         from paratrooper.physics.atmosphere import read_atmosphere_table
 
+        if args.atmosphere is not None:
+            raise ParameterError(
+                "--atmosphere-table", f"give either --atmosphere {args.atmosphere} or --atmosphere-table, not both"
+            )
+
         layer.update(atmosphere="table", atmosphere_table=read_atmosphere_table(args.atmosphere_table))
     elif (
         args.heading is not None and args.scenario is None and not geographic and getattr(args, "weather", None) is None
@@ -447,6 +452,20 @@ def weather_members(args: argparse.Namespace, jump: Jump) -> dict[int, dict[str,
     from paratrooper.weather.use import member_changes
 
     return member_changes(jump, used["profiles"], args.heading)
+
+
+def check_weather_uncertainty(args: argparse.Namespace, uncertainty: dict[str, Any]) -> None:
+    """Refuse a varied wind that would replace the weather file's (wind-x, wind-z, wind-speed, ...)."""
+    if not getattr(args, "weather_used", None):
+        return
+    clash = sorted(k for k in uncertainty if k in ("wind_x", "wind_z", "wind_speed", "wind_direction"))
+    if clash:
+        names = ", ".join(k.replace("_", "-") for k in clash)
+        raise ParameterError(
+            "--vary",
+            f"--weather gives the wind: vary wind-scale and wind-turn (the forecast's speed and direction error), "
+            f"not {names} (from --vary or the scenario's [uncertainty])",
+        )
 
 
 def forecast_line(share: dict[str, Any] | None) -> str | None:

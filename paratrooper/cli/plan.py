@@ -221,6 +221,9 @@ def _checked(args: argparse.Namespace) -> dict[str, Any]:
     if args.exit_height is not None:
         jump = _replace(jump, "--exit-height", altitude=jump.ground_elevation + args.exit_height)
     jump = dataclasses.replace(jump, duration=math.inf)
+    from paratrooper.cli.options import check_weather_uncertainty
+
+    check_weather_uncertainty(args, uncertainty)
     if uncertainty:
         from paratrooper.analysis.dispersion import make_jump
         from paratrooper.analysis.uncertainty import check_polar
