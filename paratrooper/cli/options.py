@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import math
 import re
 import sys
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any, NoReturn
 
@@ -71,9 +73,6 @@ OTHER_OPTIONS = (
     "exit-interval",
     "min-satellites",
     "atmosphere-table",
-    "weather",
-    "time",
-    "member",
     "members",
     "at",
     "times",
@@ -233,6 +232,23 @@ def add_weather_options(parser: argparse.ArgumentParser) -> None:
     )
 
 
+#: The options a weather reader's parameters are given by (the point's: :func:`weather_point`).
+WEATHER_OPTIONS = {"weather": "--weather", "time": "--time", "member": "--member"}
+
+
+@contextlib.contextmanager
+def weather_errors(args: argparse.Namespace) -> Iterator[None]:
+    """Name the option the user typed in a reader's error (``weather`` is ``--weather``, ``lat`` the point's option)."""
+    try:
+        yield
+    except ParameterError as exc:
+        point = "--" + next((o for o in ("at", "exit", "target", "open_at") if getattr(args, o, None)), "at")
+        option = {**WEATHER_OPTIONS, "lat": point.replace("_", "-"), "lon": point.replace("_", "-")}.get(exc.parameter)
+        if option is None:
+            raise
+        raise ParameterError(option, exc.message) from None
+
+
 def weather_point(args: argparse.Namespace) -> tuple[float, float]:
     """The point the weather is read over: ``--at``, or the jump's ``--exit``, ``--target`` or ``--open-at``."""
     from paratrooper.io.geo import check_latitude, check_longitude
@@ -288,10 +304,11 @@ def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) 
             "--heading", "--weather needs the aircraft's true track, to turn the file's winds into the jump's axes"
         )
     lat, lon = weather_point(args)
-    info = use.describe_file(path)
-    wanted = list(times) if times is not None else [use.iso_time(use.parse_time(time, "--time"))]
-    use.check_times(info, wanted, path, "--times" if times is not None else "--time")
-    use.check_member(info, member, path)
+    with weather_errors(args):
+        info = use.describe_file(path)
+        wanted = list(times) if times is not None else [use.iso_time(use.parse_time(time, "--time"))]
+        use.check_times(info, wanted, path, "--times" if times is not None else "--time")
+        use.check_member(info, member, path)
     members: tuple[int, ...] = ()
     if getattr(args, "members", None) == "all":
         members = use.file_members(info)
@@ -342,6 +359,10 @@ def jump_from_args(args: argparse.Namespace) -> Jump:
         from paratrooper.physics.wind import read_wind_table
 
         layer["wind_table"] = read_wind_table(args.wind_table, args.heading, on_map=geographic)
+    elif (
+        args.heading is not None and args.scenario is None and not geographic and getattr(args, "weather", None) is None
+    ):
+        raise ParameterError("heading", "applies to a speed,direction wind table or --exit only: give --wind-table")
     if getattr(args, "atmosphere_table", None) is not None:
         from paratrooper.physics.atmosphere import read_atmosphere_table
 
@@ -349,12 +370,7 @@ def jump_from_args(args: argparse.Namespace) -> Jump:
             raise ParameterError(
                 "--atmosphere-table", f"give either --atmosphere {args.atmosphere} or --atmosphere-table, not both"
             )
-
         layer.update(atmosphere="table", atmosphere_table=read_atmosphere_table(args.atmosphere_table))
-    elif (
-        args.heading is not None and args.scenario is None and not geographic and getattr(args, "weather", None) is None
-    ):
-        raise ParameterError("heading", "applies to a speed,direction wind table or --exit only: give --wind-table")
     if args.heading is not None:
         check_limited("heading", args.heading)
     numerics = {name: getattr(args, o.replace("-", "_")) for o, name in NUMERICS_OPTIONS.items()}
@@ -389,9 +405,10 @@ def with_weather_args(args: argparse.Namespace, jump: Jump, weather: Any = None)
     if weather is None:
         args.weather_used = None
         return jump
-    profiles = weather.profiles()
-    profile = next(iter(profiles.values()))
-    out = use.weather_jump(jump, profile, args.heading)
+    with weather_errors(args):
+        profiles = weather.profiles()
+        profile = next(iter(profiles.values()))
+        out = use.weather_jump(jump, profile, args.heading)
     args.weather_used = {
         "weather": weather,
         "profiles": profiles,
@@ -451,7 +468,8 @@ def weather_members(args: argparse.Namespace, jump: Jump) -> dict[int, dict[str,
         return None
     from paratrooper.weather.use import member_changes
 
-    return member_changes(jump, used["profiles"], args.heading)
+    with weather_errors(args):
+        return member_changes(jump, used["profiles"], args.heading)
 
 
 def check_weather_uncertainty(args: argparse.Namespace, uncertainty: dict[str, Any]) -> None:

@@ -26,6 +26,7 @@ from paratrooper.cli.options import (
     input_paths,
     json_with_weather,
     print_weather_notes,
+    weather_errors,
     weather_members,
 )
 from paratrooper.errors import ParameterError
@@ -381,9 +382,10 @@ def _run_sweep(args: argparse.Namespace, inputs: dict[str, Any]) -> int:
     inputs.pop("members")
 
     def jump_at(time: str) -> tuple[Any, Any]:
-        profiles = weather.at(time).profiles()
-        jump = use.weather_jump(base, next(iter(profiles.values())), heading)
-        members = use.member_changes(jump, profiles, heading) if weather.members else None
+        with weather_errors(args):
+            profiles = weather.at(time).profiles()
+            jump = use.weather_jump(base, next(iter(profiles.values())), heading)
+            members = use.member_changes(jump, profiles, heading) if weather.members else None
         return jump, members
 
     probabilities = inputs["drop_zone"] is not None

@@ -275,9 +275,9 @@ def check_member(info: Any, member: int | None, path: Any) -> None:
     if member is None:
         return
     if not members:
-        raise ParameterError("member", f"{Path(path).name} has no ensemble members; leave --member out")
+        raise ParameterError("--member", f"{Path(path).name} has no ensemble members; leave --member out")
     if member not in members:
-        raise ParameterError("member", f"{Path(path).name} has members {members[0]} to {members[-1]}, not {member}")
+        raise ParameterError("--member", f"{Path(path).name} has members {members[0]} to {members[-1]}, not {member}")
 
 
 @dataclass(frozen=True)
