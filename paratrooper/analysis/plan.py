@@ -100,6 +100,9 @@ KNOT = 1852.0 / 3600.0
 FOOT = 0.3048
 #: K of the rule D = K·A·V for personnel parachutes [m per (100 ft · knot)].
 KAV_K_PERSONNEL = 3.0
+#: The rule D = K·A·V is a static-line rule: it is shown for a jump whose canopy deploys within this
+#: time of the exit [s] (a static-line opening is counted as 4 s from the exit for the T-10).
+STATIC_LINE_DEPLOY = 4.0
 #: Height above the ground at which the ground wind is taken [m] (the standard anemometer height).
 SURFACE_WIND_HEIGHT = 10.0
 #: Quantile of the standard normal for the 95 % Wilson interval.
@@ -319,7 +322,10 @@ class DropPlan:
     green_light : tuple of float
         Start and end of the green light [s], relative to the aircraft passing over the CARP.
     kav : dict
-        The rule of thumb ``D = K·A·V`` (:func:`kav`).
+        The rule of thumb ``D = K·A·V`` (:func:`kav`), with ``applies``
+        (the canopy deploys within :data:`STATIC_LINE_DEPLOY` of the exit,
+        the static-line jumps the rule is for), ``deploy_time`` [s] and
+        ``ratio_to_drift`` (the rule's distance over the computed wind drift).
     ground_wind : float
         Wind speed 10 m above the ground [m/s].
     drop_zone : DropZone or None
@@ -569,7 +575,8 @@ def _still_air(jump: Any, speed: float) -> Any:
     )
 
 
-def _simulate_to_ground(jump: Any) -> Any:
+def simulate_to_ground(jump: Any) -> Any:
+    """`jump` simulated to the ground; refuses a jump that lands before its canopy opens."""
     from paratrooper.run.simulation import simulate
 
     result = simulate(jump)
@@ -706,13 +713,13 @@ def plan_drop(
     if drop_zone is not None and not uncertainty and not members:
         raise ParameterError("vary", "a drop-zone probability needs uncertain inputs: give --vary (and --samples)")
     jump = dataclasses.replace(jump, duration=math.inf)
-    nominal = _simulate_to_ground(jump)
+    nominal = simulate_to_ground(jump)
     land = nominal.landing
     offset = (float(land.x), float(land.z))
     wx, wz = (float(v) for v in wind_vector(jump, jump.altitude))
     air = (jump.aircraft_speed - wx, -wz)
     if jump.has_wind:
-        still = _simulate_to_ground(_still_air(jump, math.hypot(*air)))
+        still = simulate_to_ground(_still_air(jump, math.hypot(*air)))
         throw = still.landing.x
         angle = math.atan2(air[1], air[0])
         forward = (throw * math.cos(angle), throw * math.sin(angle))
@@ -749,7 +756,7 @@ def plan_drop(
             fidelity="fast",
             members=members,
         )
-        stick, window = _probabilities(
+        stick, window = stick_probabilities(
             stick, dispersion, target, drop_zone, jump.aircraft_speed, centre, min_probability
         )
 
@@ -802,7 +809,7 @@ def plan_drop(
         exit_interval=exit_interval,
         jumpers=tuple(stick),
         green_light=(-centre, centre),
-        kav=kav(jump, heading),
+        kav=_kav_beside(kav(jump, heading), nominal, drift),
         ground_wind=ground_wind,
         drop_zone=drop_zone,
         dispersion=dispersion,
@@ -812,6 +819,17 @@ def plan_drop(
         reachable_area=area,
         release_region=region,
     )
+
+
+def _kav_beside(rule: dict[str, Any], nominal: Any, drift: tuple[float, float]) -> dict[str, Any]:
+    """The rule of thumb with whether it is for this jump (a static-line opening) and its ratio to the physics."""
+    d = math.hypot(*drift)
+    return {
+        **rule,
+        "applies": bool(nominal.deploy.t <= STATIC_LINE_DEPLOY),
+        "deploy_time": float(nominal.deploy.t),
+        "ratio_to_drift": rule["distance"] / d if d > 0 else None,
+    }
 
 
 def _positive(name: str, value: Any, unit: str, high: float = math.inf) -> float:
@@ -832,7 +850,7 @@ def _east_north(target: GeoPoint, lat: Any, lon: Any) -> tuple[np.ndarray, np.nd
     return d * np.sin(a), d * np.cos(a)
 
 
-def _probabilities(
+def stick_probabilities(
     stick: list[Jumper],
     dispersion: DispersionResult,
     target: GeoPoint,

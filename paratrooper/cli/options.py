@@ -506,6 +506,7 @@ def input_paths(args: argparse.Namespace, jump: Jump | None = None) -> dict[str,
         "--atmosphere-table": getattr(args, "atmosphere_table", None),
         "--weather": getattr(args, "weather", None),
         "--dz-polygon": getattr(args, "dz_polygon", None),
+        "--groups": getattr(args, "groups", None),
     }
     programme = getattr(args, "heading_programme", None)  # a number, or a CSV file
     if programme is not None and Path(programme).exists():
