@@ -142,6 +142,8 @@ def test_shared_files_match_an_independent_reading(name, lat, lon, time):
 def _variant(tmp_path: Path, name: str, change) -> Path:
     with xr.open_dataset(OLD) as ds:
         out = change(ds.load())
+    for var in out.data_vars.values():  # as 64-bit floats, not packed again as the excerpt is
+        var.encoding = {}
     path = tmp_path / name
     out.to_netcdf(path)
     return path
@@ -172,16 +174,18 @@ def test_expver_as_a_dimension_takes_the_layer_that_has_values(tmp_path):
     def split(ds):
         era5 = ds.copy(deep=True)
         era5t = ds.copy(deep=True)
-        for var in ("z", "t", "u", "v"):  # ERA5 holds the first time, ERA5T the others
-            era5[var][1:] = np.nan
+        for var in ("z", "t", "u", "v"):  # ERA5 holds the first two times, ERA5T the last two (off by 1)
+            era5[var][2:] = np.nan
+            era5t[var] = era5t[var] + 1.0
             era5t[var][:1] = np.nan
         return xr.concat([era5, era5t], dim=xr.DataArray([1, 5], dims="expver", name="expver"))
 
     both = _variant(tmp_path, "expver.nc", split)
-    for time in ("2020-02-22T06:00Z", "2020-02-22T12:30Z"):
+    # 12:00 is in both: ERA5's is taken; 13:00 only in ERA5T
+    for time, shift in (("2020-02-22T06:00Z", 0.0), ("2020-02-22T12:00Z", 0.0), ("2020-02-22T13:00Z", 1.0)):
         base = read_profile(OLD, lat=46.6, lon=8.6, time=time)
         other = read_profile(both, lat=46.6, lon=8.6, time=time)
-        np.testing.assert_allclose(other.wind_east, base.wind_east, rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(other.wind_east, np.asarray(base.wind_east) + shift, rtol=1e-12, atol=1e-12)
 
 
 def test_specific_humidity_gives_the_virtual_temperature_density(tmp_path):
@@ -265,12 +269,20 @@ def test_a_file_without_wind_is_refused(tmp_path):
 
 
 def test_unreadable_files_are_one_line_naming_them(tmp_path):
+    # the netCDF library reads a cut classic file's missing data as zeros: its header says how long it is
     truncated = tmp_path / "cut.nc"
     truncated.write_bytes(NEW.read_bytes()[:3000])
+    headless = tmp_path / "head.nc"
+    headless.write_bytes(NEW.read_bytes()[:200])
+    hdf5 = _variant(tmp_path, "whole4.nc", lambda ds: ds)
+    cut4 = tmp_path / "cut4.nc"
+    cut4.write_bytes(hdf5.read_bytes()[:3000])
     text = tmp_path / "notes.txt"
     text.write_text("winds were light\n")
     cases = [
-        (truncated, r"^weather: cannot read '.*cut.nc' as NETCDF: "),
+        (truncated, r"^weather: '.*cut.nc' is truncated: its NetCDF header needs 13712 bytes, the file has 3000$"),
+        (headless, r"^weather: '.*head.nc' is truncated or corrupted: its NetCDF header is incomplete$"),
+        (cut4, r"^weather: cannot read '.*cut4.nc' as NetCDF, it may be truncated or corrupted: "),
         (text, r"^weather: '.*notes.txt' is not a NetCDF, GRIB or University of Wyoming TEXT:LIST sounding file$"),
         (tmp_path / "missing.nc", r"^weather: file '.*missing.nc' does not exist$"),
         (tmp_path, r"^weather: '.*' is a folder, expected a weather file$"),
