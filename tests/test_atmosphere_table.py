@@ -109,43 +109,38 @@ def test_outside_names_the_tables_range_only_when_left(table):
     assert "above 5600 m" in table.outside(200.0, 6000.0)
 
 
-def test_the_declared_density_is_the_same_formula_on_a_gekko_model(table):
+def declared(table, start, rate, span, nodes=3, points=41):
+    """The density a GEKKO model declares along a steady descent from `start` [m] at `rate` [m/s], and its altitudes."""
     from gekko import GEKKO
 
     m = GEKKO(remote=False)
     try:
-        m.time = np.linspace(0.0, 100.0, 41)
-        y = m.Var(value=5900.0)
-        m.Equation(y.dt() == -61.3)  # a descent from above the table to below it
-        rho = table.declare(m, y, span=(-2000.0, 6400.0))
-        m.options.IMODE, m.options.NODES = 4, 3
+        m.time = np.linspace(0.0, 100.0, points)
+        y = m.Var(value=start)
+        m.Equation(y.dt() == -rate)
+        rho = table.declare(m, y, span=span)
+        m.options.IMODE, m.options.NODES = 4, nodes
         m.solve(disp=False)
-        heights = 5900.0 - 61.3 * np.asarray(m.time)
-        np.testing.assert_allclose(np.asarray(rho.value), table.density(heights), rtol=1e-9)
+        return np.asarray(rho.value), start - rate * np.asarray(m.time)
     finally:
         shutil.rmtree(m._path, ignore_errors=True)
+
+
+def test_the_declared_density_is_the_same_formula_on_a_gekko_model(table):
+    # a descent from above the table to below it
+    rho, heights = declared(table, 5900.0, 61.3, (-2000.0, 6400.0))
+    np.testing.assert_allclose(rho, table.density(heights), rtol=1e-9)
 
 
 def test_a_long_table_is_declared_in_pieces_gekko_can_read():
     # 400 rows inside the model's span: one expression of them all would pass GEKKO's 15 000 characters
     from ambiance import Atmosphere
-    from gekko import GEKKO
 
     h = np.linspace(0.0, 8000.0, 400)
     a = Atmosphere(h)
     long = TabulatedAtmosphere(tuple(h), tuple(a.temperature), tuple(a.pressure), tuple(a.density))
-    m = GEKKO(remote=False)
-    try:
-        m.time = np.linspace(0.0, 100.0, 11)
-        y = m.Var(value=7900.0)
-        m.Equation(y.dt() == -70.0)
-        rho = long.declare(m, y, span=(-2000.0, 8400.0))
-        m.options.IMODE, m.options.NODES = 4, 2
-        m.solve(disp=False)
-        heights = 7900.0 - 70.0 * np.asarray(m.time)
-        np.testing.assert_allclose(np.asarray(rho.value), long.density(heights), rtol=1e-9)
-    finally:
-        shutil.rmtree(m._path, ignore_errors=True)
+    rho, heights = declared(long, 7900.0, 70.0, (-2000.0, 8400.0), nodes=2, points=11)
+    np.testing.assert_allclose(rho, long.density(heights), rtol=1e-9)
 
 
 def test_a_csv_table_reads_back_in_any_column_order(tmp_path, table):

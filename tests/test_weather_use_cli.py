@@ -228,22 +228,17 @@ def test_a_sweep_plans_every_time_on_the_map(tmp_path, capsys, ensemble):
     assert figure.stat().st_size > 0
 
 
+def guide_args(height):
+    """A canopy opening `height` [m] above Payerne's ground, heading east, in the sounding's weather."""
+    where = ["--open-at", "46.81", "6.94", "--heading", "90", "--ground-elevation", "491"]
+    weather = ["--weather", SOUNDING, "--time", "2020-02-22T12:00Z"]
+    return ["guide", "--canopy", "mc6", "--open-altitude", height, *where, *weather, "--target", "300", "400"]
+
+
 @pytest.mark.slow
 def test_guide_flies_the_canopy_in_the_soundings_wind_and_air(tmp_path, capsys):
     out = tmp_path / "guide.json"
-    args = ["guide", "--canopy", "mc6", "--open-altitude", "1000", "--open-at", "46.81", "6.94", "--heading", "90"]
-    args += [
-        "--ground-elevation",
-        "491",
-        "--weather",
-        SOUNDING,
-        "--time",
-        "2020-02-22T12:00Z",
-        "--target",
-        "300",
-        "400",
-    ]
-    code, text, err = run([*args, "--json", out], capsys)
+    code, text, err = run([*guide_args("1000"), "--json", out], capsys)
     assert code == 0, err
     data = json.loads(out.read_text())
     assert data["weather"]["file"] == str(SOUNDING)
@@ -252,19 +247,7 @@ def test_guide_flies_the_canopy_in_the_soundings_wind_and_air(tmp_path, capsys):
 
 
 def test_guide_refuses_a_profile_below_the_opening(tmp_path, capsys):
-    args = ["guide", "--canopy", "mc6", "--open-altitude", "9000", "--open-at", "46.81", "6.94", "--heading", "90"]
-    args += [
-        "--ground-elevation",
-        "491",
-        "--weather",
-        SOUNDING,
-        "--time",
-        "2020-02-22T12:00Z",
-        "--target",
-        "300",
-        "400",
-    ]
-    err = bad(tmp_path, capsys, args)
+    err = bad(tmp_path, capsys, guide_args("9000"))
     assert "reaches 9015 m, below the opening at 9491 m" in err
 
 
