@@ -574,9 +574,13 @@ def _checked_load(args: argparse.Namespace) -> dict[str, Any]:
                     "(a speed,direction --wind-table)",
                 )
         args = argparse.Namespace(**{**vars(args), "heading": 0.0})
+    for name in ("times", "members"):
+        if getattr(args, name, None) is not None:
+            raise ParameterError(f"--{name}", "does not apply to a load of groups (--groups) yet: give one --time")
     inputs = _checked(args)
     for key in ("jumpers", "exit_interval", "min_probability", "max_ground_wind", "max_drift", "reachable_area"):
         inputs.pop(key, None)
+    inputs.pop("members", None)
     top = inputs["jump"].altitude - inputs["jump"].ground_elevation
     for g in load.groups:  # every group's exit and opening, before any solve
         g.jump(inputs["jump"], top)
