@@ -229,3 +229,197 @@ def test_sensor_log_without_gps_time_is_not_used(tmp_path):
     track = read_track(tmp_path / "TRACK.CSV")
     assert track.sensor is None
     assert [n.kind for n in track.notes] == ["sensor"]
+
+
+# -- bad rows: dropped and counted, never a refusal of the whole log ----------------------------------
+
+
+def lines_of(version=1, n=50):
+    text = format_flysight(**fixes(n), version=version)
+    return text.splitlines()
+
+
+def body_start(lines):
+    return next(i for i, line in enumerate(lines) if line.startswith("$GNSS") or line[:2] == "20")
+
+
+def strict_read(path):
+    """Read with every warning an error: no numpy overflow or invalid-value warnings."""
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        return read_track(path)
+
+
+def test_flysight2_negative_milliseconds_are_dropped(tmp_path):
+    """FlySight 2 firmware writes some times as 10:46:51.-001Z: such a row is dropped and counted."""
+    lines = lines_of(2)
+    first = body_start(lines)
+    for k in (first + 10, first + 30):
+        cells = lines[k].split(",")
+        cells[1] = cells[1][:20] + "-001Z"
+        lines[k] = ",".join(cells)
+    assert ".-001Z" in lines[first + 10]
+    track = strict_read(write(tmp_path, "\n".join(lines) + "\n", "TRACK.CSV"))
+    assert track.size == 48
+    notes = [n for n in track.notes if n.kind == "malformed"]
+    assert [n.rows for n in notes] == [2]
+    assert "time" in notes[0].message
+    assert f"line {first + 11}" in notes[0].message
+
+
+@pytest.mark.parametrize(
+    ("column", "value", "kind"),
+    [
+        (6, "", "malformed"),
+        (6, "NaN", "malformed"),
+        (3, "nan", "malformed"),
+        (6, "1e308", "impossible"),
+        (6, "-620.0", "impossible"),
+        (3, "1e6", "impossible"),
+        (1, "91.0", "impossible"),
+        (7, "-2.0", "impossible"),
+    ],
+)
+def test_unreadable_or_impossible_cells_drop_their_row(tmp_path, column, value, kind):
+    lines = lines_of(1)
+    first = body_start(lines)
+    cells = lines[first + 20].split(",")
+    cells[column] = value
+    lines[first + 20] = ",".join(cells)
+    track = strict_read(write(tmp_path, "\n".join(lines) + "\n"))
+    assert track.size == 49
+    assert [n.kind for n in track.notes if n.kind in ("malformed", "impossible")] == [kind]
+    # the row's absence is a gap, not a fix made up
+    assert track.gaps == ((3.8, 4.2),)
+    assert np.all(np.isfinite(track.vel_down))
+    assert np.max(np.abs(track.vel_down)) < 500.0
+
+
+def test_a_speed_no_logger_records_is_dropped(tmp_path):
+    """Each component under 500 m/s, the speed over it (u-blox receivers stop at 500 m/s)."""
+    lines = lines_of(1)
+    first = body_start(lines)
+    cells = lines[first + 5].split(",")
+    cells[4], cells[5], cells[6] = "400.0", "300.0", "20.0"
+    lines[first + 5] = ",".join(cells)
+    track = strict_read(write(tmp_path, "\n".join(lines) + "\n"))
+    assert track.size == 49
+    assert "speed of 500 m/s" in next(n.message for n in track.notes if n.kind == "impossible")
+
+
+@pytest.mark.parametrize("version", [1, 2])
+def test_truncated_and_garbled_lines_inside_a_log_are_dropped(tmp_path, version):
+    lines = lines_of(version)
+    first = body_start(lines)
+    lines[first + 12] = lines[first + 12][:25]  # cut mid-way, as a logger switched off and on
+    lines[first + 13] = lines[first + 13][:40] + lines[first + 14]  # two lines run together
+    track = strict_read(write(tmp_path, "\n".join(lines) + "\n", "TRACK.CSV" if version == 2 else "log.csv"))
+    assert track.size == 48
+    assert sum(n.rows for n in track.notes if n.kind == "malformed") == 2
+
+
+def test_a_flysight2_line_without_its_tag_is_dropped(tmp_path):
+    lines = lines_of(2)
+    first = body_start(lines)
+    lines[first + 3] = lines[first + 3][6:]
+    track = strict_read(write(tmp_path, "\n".join(lines) + "\n", "TRACK.CSV"))
+    assert track.size == 49
+    assert [n.rows for n in track.notes if n.kind == "malformed"] == [1]
+
+
+def test_a_log_with_too_little_left_is_refused_saying_how_much_was_read_and_why(tmp_path):
+    lines = lines_of(1, 15)
+    first = body_start(lines)
+    for k in range(first, first + 8):
+        cells = lines[k].split(",")
+        cells[0] = "2022-06-23T15:16:47.-001Z"
+        lines[k] = ",".join(cells)
+    lines[first + 8] = lines[first + 8][:20]
+    with pytest.raises(ParameterError) as info:
+        read_track(write(tmp_path, "\n".join(lines) + "\n"))
+    message = str(info.value)
+    assert info.value.parameter == "log"
+    assert "only 6 of 15 data rows can be read" in message
+    assert "8 rows with a time that cannot be read" in message
+    assert "1 row with the wrong number of cells" in message
+    assert "\n" not in message
+
+
+# -- GPX and Skyderby's CSV ----------------------------------------------------------------------------
+
+
+def gpx_text(f, drop_time=(), offset_hours=0):
+    """A GPX file of the fixes `f`, written with gpxpy; the points in `drop_time` have no time."""
+    import datetime
+
+    import gpxpy.gpx
+
+    gpx = gpxpy.gpx.GPX()
+    track = gpxpy.gpx.GPXTrack()
+    segment = gpxpy.gpx.GPXTrackSegment()
+    gpx.tracks.append(track)
+    track.segments.append(segment)
+    zone = datetime.timezone(datetime.timedelta(hours=offset_hours))
+    for i, stamp in enumerate(f["utc"].astype("datetime64[ms]").astype(datetime.datetime)):
+        when = None if i in drop_time else (stamp + datetime.timedelta(hours=offset_hours)).replace(tzinfo=zone)
+        segment.points.append(
+            gpxpy.gpx.GPXTrackPoint(float(f["latitude"][i]), float(f["longitude"][i]), float(f["altitude"][i]), when)
+        )
+    return gpx.to_xml()
+
+
+@pytest.mark.parametrize("offset_hours", [0, 2])
+def test_gpx_track_is_read_with_velocities_from_positions(tmp_path, offset_hours):
+    f = fixes()
+    track = read_track(write(tmp_path, gpx_text(f, offset_hours=offset_hours), "log.gpx"))
+    assert track.format == "gpx"
+    assert track.size == 50
+    assert track.utc_at(0.0) == "2022-06-23T15:16:47.000Z"
+    # the motion is uniform: centred (and one-sided) differences give its velocity exactly, to the
+    # positions' rounding (GPX keeps the coordinates as written, 1e-7 degrees and better)
+    assert_allclose(track.vel_down, 20.0, atol=1e-3)
+    assert_allclose(track.vel_north, 10.0, atol=0.02)
+    assert_allclose(track.vel_east, 5.0, atol=0.02)
+    assert sorted(n.kind for n in track.notes) == ["derived", "derived"]
+
+
+def test_gpx_points_without_a_time_are_dropped_and_counted(tmp_path):
+    track = read_track(write(tmp_path, gpx_text(fixes(), drop_time=(5, 6)), "log.gpx"))
+    assert track.size == 48
+    assert [n.rows for n in track.notes if n.kind == "malformed"] == [2]
+
+
+def test_gpx_without_points_is_refused(tmp_path):
+    text = '<?xml version="1.0"?>\n<gpx version="1.1" creator="x" xmlns="http://www.topografix.com/GPX/1/1"></gpx>\n'
+    with pytest.raises(ParameterError, match="has no GPX track points") as info:
+        read_track(write(tmp_path, text, "log.gpx"))
+    assert info.value.parameter == "log"
+
+
+def test_skyderby_csv_speeds_are_in_km_per_h(tmp_path):
+    """Skyderby's export: time, hMSL and the horizontal and vertical (down) speeds in km/h, no direction."""
+    rows = [f"2015-08-26T07:41:{32 + i}.00Z,{3000 - 20 * i:.2f},{144.0:.2f},{72.0:.2f}" for i in range(12)]
+    track = strict_read(write(tmp_path, "time,hMSL,h_speed,v_speed\n" + "\n".join(rows) + "\n"))
+    assert track.format == "skyderby"
+    assert_allclose(track.vel_down, 20.0)
+    assert_allclose(track.horizontal_speed, 40.0)
+    assert_allclose(track.speed, np.hypot(40.0, 20.0))
+    assert not track.has_horizontal
+
+
+def test_sensor_pressure_altitude_is_the_icao_one(tmp_path):
+    """Against the standard formula h = 44330.77·(1 − (p/101325)^0.1902632) [m] (ICAO troposphere, geopotential)."""
+    f = fixes(10)
+    write_flysight(tmp_path / "TRACK.CSV", format_flysight(**f, version=2))
+    utc = f["utc"].astype("datetime64[ms]").astype(np.int64) / 1000.0
+    gps = utc[0] - GPS_EPOCH
+    week = math.floor(gps / SECONDS_PER_WEEK)
+    pressures = np.array([101325.0, 89874.6, 70108.5, 61640.2, 47181.0])
+    lines = ["$FLYS,1", "$DATA", f"$TIME,{utc[0]:.3f},{gps - week * SECONDS_PER_WEEK:.3f},{week}"]
+    lines += [f"$BARO,{utc[0] + i:.3f},{p:.1f},20" for i, p in enumerate(pressures)]
+    write(tmp_path, "\n".join(lines) + "\n", "SENSOR.CSV")
+    sensor = read_track(tmp_path / "TRACK.CSV").sensor
+    expected = 44330.77 * (1.0 - (pressures / 101325.0) ** 0.1902632)
+    assert_allclose(sensor.pressure_altitude, expected, atol=0.5)
