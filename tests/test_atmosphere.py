@@ -72,12 +72,12 @@ def test_isa_density_rejects_bad_altitudes(bad):
         isa_density(bad)
 
 
-def test_isa_density_without_ambiance(monkeypatch):
+def test_isa_density_needs_no_ambiance(monkeypatch):
     import sys
 
+    # ambiance is the tests' independent reference, not a dependency of the package
     monkeypatch.setitem(sys.modules, "ambiance", None)  # makes `import ambiance` fail
-    with pytest.raises(ParameterError, match=r"^atmosphere: 'isa' needs the ambiance package: pip install ambiance$"):
-        isa_density(0.0)
+    assert isa_density(0.0) == pytest.approx(1.225, abs=5e-4)
 
 
 def test_density_table_covers_the_range_with_both_ends():

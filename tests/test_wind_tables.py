@@ -118,8 +118,8 @@ def test_predicted_altitudes_follow_the_closed_form():
     )
     deploy = State(t=60.0, x=exact["x"][120], y=exact["y"][120], vx=exact["vx"][120], vy=exact["vy"][120])
     opened = predict_altitudes(REPORT_JUMP, lambda j, t, y: 10.0, deploy, exact["t"][120:])
-    # RK4 steps of at most 0.25 s, and of 0.1·m/(c·|u|) through the opening shock: measured
-    # 1.1e-5 m and 5.9e-5 m; the fit needs the altitudes to a fraction of an element (metres)
+    # scipy's LSODA at rtol 1e-9: measured 5e-7 m and 1e-7 m through the opening shock;
+    # the fit needs the altitudes to a fraction of an element (metres)
     np.testing.assert_allclose(free, exact["y"][:121], rtol=0, atol=1e-4)
     np.testing.assert_allclose(opened, exact["y"][120:], rtol=0, atol=1e-3)
 
@@ -157,7 +157,7 @@ def test_predicted_crossings_follow_the_closed_form():
     start = State(t=0.0, x=0.0, y=5000.0, vx=50.0, vy=0.0)
     # given out of order, and one above the start (reached at once)
     times = predict_crossings(REPORT_JUMP, lambda j, t, y: 0.2, start, [1500.0, 6000.0, *levels[:3]], 200.0)
-    # steps of 1 s (0.5 of the drag's time constant where shorter): measured within 4.5e-5 s
+    # scipy's LSODA at rtol 1e-6, the crossings its events: measured within 1e-6 s
     np.testing.assert_allclose(times[[2, 3, 4, 0]], exact, rtol=0, atol=1e-4)
     assert times[1] == 0.0
     # a level not reached within the horizon

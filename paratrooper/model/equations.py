@@ -7,6 +7,12 @@ quantities are on that model: plain numbers or ``Const`` in a simulation
 a control problem (IMODE 6), or any GEKKO expression (a density spline, an
 inflation law). The simulation runner, the fit to a real log and the
 guidance all declare their motion through it.
+
+:func:`point_mass_rates` is the same right-hand side in numbers, for the
+numpy side (the grid prediction and the opening's peak, integrated by
+scipy's ``solve_ivp``), with the drag of :func:`air_drag`, written once over
+an operations namespace: ``math`` or numpy for numbers, the GEKKO model for
+GEKKO expressions.
 """
 
 from __future__ import annotations
@@ -49,6 +55,105 @@ class Motion:
 def signed_square(m: Any, v: Any) -> Any:
     """``v·|v|`` as a smooth GEKKO expression (see :data:`ABS_EPSILON`)."""
     return v * m.sqrt(v**2 + ABS_EPSILON**2)
+
+
+def air_drag(
+    ops: Any,
+    drag: Any,
+    ux: Any,
+    uy: Any,
+    uz: Any = None,
+    law: str = "vector",
+    keep: Callable[[Any], Any] | None = None,
+) -> tuple[Any, Any, Any, Any]:
+    """The drag force on the air-relative velocity ``u``, and the airspeed, in any operations namespace.
+
+    Parameters
+    ----------
+    ops : module or GEKKO
+        Where ``sqrt`` comes from: ``math`` for floats, ``numpy`` for arrays,
+        the GEKKO model for GEKKO expressions.
+    drag : float, array or GEKKO quantity
+        Lumped drag coefficient ``c`` [kg/m].
+    ux, uy, uz : float, array or GEKKO quantity
+        Air-relative velocity along x, y (up) and z [m/s]; `uz` None for a model without the z axis.
+    law : {"vector", "component"}
+        As for :func:`declare_motion`.
+    keep : callable, optional
+        Applied to the airspeed before it is used (``m.Intermediate`` on a
+        GEKKO model, so that the solver evaluates it once a node); default none.
+
+    Returns
+    -------
+    Dx, Dy, Dz : same kind as the inputs
+        Drag along each axis [N] (`Dz` None without the z axis).
+    airspeed : same kind, or None
+        ``|u|`` regularised by :data:`ABS_EPSILON` [m/s] (vector law; None for the component law).
+
+    Notes
+    -----
+    ``D_i = −c·|u|·u_i`` with ``|u| = √(u_x² + u_y² + u_z² + ε²)`` (vector
+    law), ``D_i = −c·u_i·√(u_i² + ε²)`` (component law), ``ε`` = :data:`ABS_EPSILON`.
+    """
+    if law == "vector":
+        squares = ux**2 + uy**2 + (uz**2 if uz is not None else 0.0)
+        airspeed = ops.sqrt(squares + ABS_EPSILON**2)
+        if keep is not None:
+            airspeed = keep(airspeed)
+        return (
+            -drag * airspeed * ux,
+            -drag * airspeed * uy,
+            (-drag * airspeed * uz if uz is not None else None),
+            airspeed,
+        )
+    if law == "component":
+
+        def signed(u: Any) -> Any:
+            return u * ops.sqrt(u**2 + ABS_EPSILON**2)
+
+        return -drag * signed(ux), -drag * signed(uy), (-drag * signed(uz) if uz is not None else None), None
+    from paratrooper.errors import ParameterError
+
+    raise ParameterError("drag_law", f"must be one of {', '.join(DRAG_LAWS)}, got {law!r}")
+
+
+def point_mass_rates(
+    ops: Any,
+    state: Any,
+    *,
+    mass: Any,
+    gravity: Any,
+    drag: Any,
+    law: str = "vector",
+    wind: tuple[Any, Any] = (0.0, 0.0),
+    inertia: Any = None,
+) -> tuple[Any, Any, Any, Any, Any, Any]:
+    """The time derivative of the point-mass state ``(x, y, z, vx, vy, vz)``, in numbers: the equations of :func:`declare_motion`.
+
+    Parameters
+    ----------
+    ops : module
+        ``math`` for a state of floats, ``numpy`` for a state of arrays (many states at once).
+    state : sequence
+        ``(x, y, z, vx, vy, vz)`` [m], [m/s].
+    mass, gravity, drag, law, wind, inertia
+        As for :func:`declare_motion` [kg], [m/s²], [kg/m], -, [m/s], [kg].
+
+    Returns
+    -------
+    tuple
+        ``(dx/dt, dy/dt, dz/dt, dvx/dt, dvy/dt, dvz/dt)`` [m/s], [m/s²].
+
+    Notes
+    -----
+    ``M·dv/dt = −m·g·ŷ + D(v − w)`` and ``dx/dt = v`` with the drag of
+    :func:`air_drag` and ``M`` the inertia (the mass unless an added mass is given).
+    """
+    _, _, _, vx, vy, vz = state
+    wx, wz = wind
+    dx, dy, dz, _ = air_drag(ops, drag, vx - wx, vy, vz - wz, law)
+    inertia = mass if inertia is None else inertia
+    return vx, vy, vz, dx / inertia, (dy - mass * gravity) / inertia, dz / inertia
 
 
 def declare_motion(

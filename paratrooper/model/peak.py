@@ -3,24 +3,30 @@
 On a grid of a few elements the inflation's solve gives the state at the
 fill's end to a fraction of a millimetre, but the largest drag of its grid
 points misses a peak inside an element. :func:`opening_peak` finds it on
-the fine steps of the fourth-order Runge-Kutta integration of the same
-point-mass equations (:mod:`paratrooper.physics.predict`), from the state
-where the inflation's solve starts: only the peak is taken from it, the
-trajectory stays GEKKO's.
+scipy's integration (``solve_ivp``) of the same point-mass equations
+(:func:`paratrooper.physics.predict.phase_rates`), from the state where the
+inflation's solve starts: only the peak is taken from it, the trajectory
+stays GEKKO's.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
+from scipy.integrate import solve_ivp
 
 from paratrooper.jump import Jump
 from paratrooper.model.build import InflationDrag
 from paratrooper.physics.canopy import INFLATION_EXPONENT
-from paratrooper.physics.predict import _density_table, _Integrator, _lerp
+from paratrooper.physics.predict import METHOD, phase_rates, start_state
 from paratrooper.state import State
+
+#: Relative and absolute tolerances of the fill's integration [-], [m or m/s]: on
+#: ``examples/windy.toml``'s opening the peak force and load within 3e-7 of scipy's at 1e-12.
+RTOL = 1e-7
+ATOL = 1e-6
 
 
 @dataclass(frozen=True)
@@ -43,7 +49,7 @@ class Peak:
 
 
 def opening_peak(jump: Jump, law: InflationDrag, start: State, end: float, steps: int) -> Peak:
-    """The peak drag and load of `law` (an inflation) from `start` to `end` [s], on `steps` Runge-Kutta steps.
+    """The peak drag and load of `law` (an inflation) from `start` to `end` [s], searched on `steps` samples.
 
     Parameters
     ----------
@@ -58,63 +64,97 @@ def opening_peak(jump: Jump, law: InflationDrag, start: State, end: float, steps
     end : float
         The end of the inflation [s]: its fill time's end, or the ground.
     steps : int
-        Equal steps from `start` to `end` (at least 1).
+        Equal intervals from `start` to `end` (at least 1) at whose ends the
+        forces are sampled, to bracket the largest.
 
     Returns
     -------
     Peak
-        The largest drag and load at the steps' ends.
+        The largest drag and load.
 
     Notes
     -----
-    The drag is ``D = I·a + m·g·ŷ`` and the load ``m·|a + g·ŷ|`` at each
-    step's end, with ``a`` the acceleration, ``I`` the jumper's mass plus
-    the canopy's added mass and ``g`` the jump's gravity (its value at sea
-    level: the inverse-square model changes the weight by ``2·y/r_0``,
-    5e-4 at 1500 m, against a drag nine times the weight at the peak).
-    Measured at ``fast`` on ``examples/windy.toml`` under the example
-    sounding (:doc:`/performance`).
+    ``solve_ivp`` (LSODA, :data:`RTOL`, :data:`ATOL`) integrates the fill
+    with its dense output; the drag ``D = I·a + m·g·ŷ`` and the load
+    ``m·|a + g·ŷ|`` are evaluated at the `steps` + 1 sample times, and as
+    many again, on the dense output, between the samples either side of
+    the largest of each: with 200 samples the peak is then found to
+    ``(h/400)²·|F''|/2``, far below the integration's own error; ``a`` is the acceleration, ``I`` the jumper's mass plus the canopy's added
+    mass and ``g`` the jump's gravity (its value at sea level: the
+    inverse-square model changes the weight by ``2·y/r_0``, 5e-4 at
+    1500 m, against a drag nine times the weight at the peak). Measured at
+    ``fast`` on ``examples/windy.toml`` under the example sounding
+    (:doc:`/performance`).
     """
     t0 = float(start.t)
-    h = (end - t0) / max(1, steps)
-    rk = _Integrator(jump, law.value, start, np.array([t0, end]), None, max_step=h, step_share=math.inf)
-    # the law in closed form: the fraction is a power of the time, which the integrator's
+    # the law in closed form: the fraction is a power of the time, which an
     # interpolation in time would need hundreds of the law's slow evaluations to follow
     (a0, b0), (a1, b1) = jump.drag_terms("freefall"), jump.drag_terms("open")
     am, bm = jump.added_mass_terms()
-    heights, densities = _density_table(jump.air, jump.ground_elevation - 2000.0, jump.altitude + 500.0)
     deploy, fill = float(law.deploy), float(law.fill)
 
-    def fraction(t: float) -> float:
-        return min(1.0, max(0.0, (t - deploy) / fill)) ** INFLATION_EXPONENT
+    def fraction(t: Any) -> Any:
+        s = (t - deploy) / fill
+        # the integrator asks for one time at a time, where numpy's clip costs more than the rest
+        clipped = min(1.0, max(0.0, s)) if isinstance(s, float) else np.clip(s, 0.0, 1.0)
+        return clipped**INFLATION_EXPONENT
 
-    def coefficient(t: float, y: float) -> float:
-        f, rho = fraction(t), _lerp(heights, densities, y)
-        return a0 + (a1 - a0) * f + (b0 + (b1 - b0) * f) * rho
+    def drag_terms(t: Any) -> tuple[Any, Any]:
+        f = fraction(t)
+        return a0 + (a1 - a0) * f, b0 + (b1 - b0) * f
 
-    def added_mass(t: float, y: float) -> float:
+    def added_terms(t: Any) -> tuple[Any, Any]:
         # a hemisphere's volume grows as the 3/2 power of its area
-        return (am + bm * _lerp(heights, densities, y)) * fraction(t) ** 1.5
+        f = fraction(t) ** 1.5
+        return am * f, bm * f
 
-    rk.coefficient = coefficient
-    rk.added_mass = added_mass if am or bm else None
+    added = added_terms if am or bm else None
     mass, g = float(jump.mass), float(jump.gravity)
-    times = t0 + h * np.arange(max(1, steps) + 1)
+    if end <= t0:  # nothing to integrate: the forces at the start
+        drag, load = _forces(jump, drag_terms, added, np.array([t0]), start_state(start)[:, None], mass, g)
+        return Peak(force=float(drag[0]), t=t0, load=float(load[0]))
+    solution = solve_ivp(
+        phase_rates(jump, drag_terms, added),
+        (t0, end),
+        start_state(start),
+        method=METHOD,
+        rtol=RTOL,
+        atol=ATOL,
+        dense_output=True,
+    )
 
-    def forces() -> tuple[float, float]:
-        rates, _ = rk.rates(rk.t, rk.state)
-        inertia = mass + (0.0 if rk.added_mass is None else rk.added_mass(rk.t, rk.state[1]))
-        ax, ay, az = rates[3], rates[4] + g, rates[5]
-        drag = math.sqrt((inertia * ax) ** 2 + (inertia * rates[4] + mass * g) ** 2 + (inertia * az) ** 2)
-        return drag, mass * math.sqrt(ax * ax + ay * ay + az * az)
+    def forces(t: Any) -> tuple[np.ndarray, np.ndarray]:
+        times = np.atleast_1d(np.asarray(t, dtype=float))
+        return _forces(jump, drag_terms, added, times, solution.sol(times), mass, g)
 
-    best, load = forces()
-    when = t0
-    for t_next in times[1:].tolist():
-        while rk.t < t_next:
-            rk.step(t_next)
-        drag, pull = forces()
-        if drag > best:
-            best, when = drag, rk.t
-        load = max(load, pull)
-    return Peak(force=best, t=when, load=load)
+    # the samples, then as many again between the neighbours of the largest of each
+    times = np.linspace(t0, end, max(1, steps) + 1)
+    drag, load = forces(times)
+    best = _zoom(lambda t: forces(t)[0], times, drag)
+    most = _zoom(lambda t: forces(t)[1], times, load)
+    return Peak(force=best[1], t=best[0], load=most[1])
+
+
+def _forces(
+    jump: Jump, drag: Any, added: Any, t: np.ndarray, states: np.ndarray, mass: float, g: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """The drag [N] and the load [N] at times `t` [s] in `states` (the state at each time as a column)."""
+    rates = phase_rates(jump, drag, added, ops=np)(t, states)
+    inertia = mass
+    if added is not None:
+        am, bm = added(t)
+        inertia = mass + am + bm * np.asarray(jump.air.density(states[1]))
+    ax, ay, az = rates[3], rates[4], rates[5]
+    drag_force = np.sqrt((inertia * ax) ** 2 + (inertia * ay + mass * g) ** 2 + (inertia * az) ** 2)
+    return drag_force, mass * np.sqrt(ax**2 + (ay + g) ** 2 + az**2)
+
+
+def _zoom(value: Any, times: np.ndarray, samples: np.ndarray) -> tuple[float, float]:
+    """``(t, value)`` at the largest of `samples` at `times`, sampled again as finely between its neighbours."""
+    i = int(np.argmax(samples))
+    if times.size < 3:
+        return float(times[i]), float(samples[i])
+    fine = np.linspace(times[max(i - 1, 0)], times[min(i + 1, times.size - 1)], times.size)
+    values = value(fine)
+    k = int(np.argmax(values))
+    return (float(fine[k]), float(values[k])) if values[k] > samples[i] else (float(times[i]), float(samples[i]))

@@ -2,9 +2,12 @@
 
 Each atmosphere is a small value object that gives its density in numpy
 (:meth:`~ConstantAtmosphere.density`) and declares it on a GEKKO model
-(:meth:`~ConstantAtmosphere.declare`). The standard atmosphere comes from
-the maintained ``ambiance`` package, which is imported only when it is
-needed, so the rest of paratrooper works without it.
+(:meth:`~ConstantAtmosphere.declare`). The standard atmosphere is written
+once, as the law of each of its layers over an operations namespace
+(:func:`layer_density`: numpy or ``math`` for numbers, the GEKKO model for
+GEKKO expressions), from the constants and the layer table of ICAO Doc
+7488/3; the tests check it against the independent ``ambiance`` package
+and the published tables.
 """
 
 from __future__ import annotations
@@ -33,7 +36,9 @@ __all__ = [
     "geopotential_height",
     "isa_density",
     "isa_layer",
+    "isa_temperature",
     "jump_density",
+    "layer_density",
     "speed_of_sound",
 ]
 
@@ -90,16 +95,19 @@ def isa_density(altitude: Any) -> float | np.ndarray:
     ------
     ParameterError
         ``"altitude"`` if a value is not a finite number or lies outside
-        the ICAO range; ``"atmosphere"`` if ``ambiance`` is not installed.
+        the ICAO range.
 
     Notes
     -----
-    ``ambiance`` converts the geometric height ``h`` to the geopotential
-    height ``H = r₀·h/(r₀ + h)`` (``r₀ = 6 356 766 m``), takes the layer's
-    temperature ``T = T_b + β·(H − H_b)`` and pressure (barometric formula,
-    isothermal or with a constant lapse rate ``β``), and returns
-    ``ρ = p/(R·T)`` with ``R = 287.052 87 J/(kg·K)``. At sea level this is
-    ``ρ₀ = 101 325/(287.052 87 × 288.15) = 1.225 kg/m³``.
+    The law of the layer that holds each altitude (:func:`layer_density`):
+    the geometric height ``h`` becomes the geopotential height
+    ``H = r₀·h/(r₀ + h)`` (``r₀ = 6 356 766 m``), the layer's temperature is
+    ``T = T_b + β·(H − H_b)`` and the density follows from the hydrostatic
+    equation with ``ρ = p/(R·T)``, ``R = 287.052 87 J/(kg·K)``. At sea level
+    ``ρ₀ = 101 325/(287.052 87 × 288.15) = 1.225 kg/m³``. It agrees with the
+    ``ambiance`` package [2]_ to 1e-12 above sea level and 5e-7 below it
+    (ambiance bases its lowest layer on the pressure printed for −5 km), and
+    with the ICAO table [1]_ to its printed digits (tested).
 
     References
     ----------
@@ -110,17 +118,19 @@ def isa_density(altitude: Any) -> float | np.ndarray:
        standard atmosphere 1993*. Airinnova AB.
        https://github.com/airinnova/ambiance
     """
-    heights = _altitudes("altitude", altitude)
-    try:
-        from ambiance import Atmosphere
-    except ImportError:
-        raise ParameterError("atmosphere", "'isa' needs the ambiance package: pip install ambiance") from None
-    if heights.size == 0:
-        return np.empty(heights.shape)
-    density = np.asarray(Atmosphere(heights.ravel()).density, dtype=float).reshape(heights.shape)
+    return _by_layer(_altitudes("altitude", altitude), layer_density)
+
+
+def _by_layer(heights: np.ndarray, law: Any) -> float | np.ndarray:
+    """``law(h, layer, np)`` at each of `heights` [m], in the layer that holds it: a float for a 0-d array."""
     if heights.ndim == 0:
-        return float(density)
-    return density
+        return float(law(float(heights), isa_layer(float(heights)), math))
+    out = np.empty(heights.shape)
+    index = np.searchsorted(_TOPS, geopotential_height(heights), side="left").clip(0, len(ISA_LAYERS) - 1)
+    for i in np.unique(index).tolist():
+        inside = index == i
+        out[inside] = law(heights[inside], ISA_LAYERS[i], np)
+    return out
 
 
 def density_table(low: float, high: float, spacing: float = 50.0) -> tuple[np.ndarray, np.ndarray]:
@@ -160,8 +170,6 @@ def density_table(low: float, high: float, spacing: float = 50.0) -> tuple[np.nd
     References
     ----------
     .. [1] ICAO (1993). *Manual of the ICAO Standard Atmosphere*, Doc 7488/3.
-    .. [2] Dettmann, A. *ambiance*. Airinnova AB.
-       https://github.com/airinnova/ambiance
     """
     low = check_number("low", low, "m", low=ISA_LOW, low_inclusive=True, high=ISA_HIGH)
     high = check_number("high", high, "m", low=ISA_LOW, low_inclusive=True, high=ISA_HIGH)
@@ -220,21 +228,30 @@ class IsaLayer:
     pressure: float
     density: float
 
-    def density_at(self, height: Any, exp: Any = np.exp) -> Any:
+    @property
+    def top_altitude(self) -> float:
+        """Geometric altitude of the layer's top [m] (the inverse of :func:`geopotential_height`)."""
+        return ISA_EARTH_RADIUS * self.top / (ISA_EARTH_RADIUS - self.top)
+
+    def temperature_at(self, height: Any) -> Any:
+        """Temperature ``T = T_b + β·(H − H_b)`` at geopotential height(s) `height` [m] in this layer [K]."""
+        return self.temperature + self.lapse * (height - self.base)
+
+    def density_at(self, height: Any, ops: Any = np) -> Any:
         """Density at geopotential height(s) `height` in this layer [kg/m³].
 
-        `height` may be a number, an array or a GEKKO expression; for the
-        latter pass the model's ``m.exp`` as `exp`.
+        `height` may be a number, an array or a GEKKO expression; `ops` is
+        where ``exp`` comes from: numpy (default) or ``math`` for numbers,
+        the GEKKO model for an expression.
 
         Notes
         -----
         ``ρ = ρ_b·(T/T_b)^(−g₀/(β·R) − 1)`` with ``T = T_b + β·(H − H_b)``
-        where β ≠ 0, and ``ρ = ρ_b·exp(−g₀·(H − H_b)/(R·T_b))`` in an
-        isothermal layer: the hydrostatic equation with ``ρ = p/(R·T)``
-        (Doc 7488/3, eqs. 12 to 14).
+        where β ≠ 0, and ``ρ = ρ_b·exp(−g₀·(H − H_b)/(R·T_b))`` in an isothermal layer: the
+        hydrostatic equation with ``ρ = p/(R·T)`` (Doc 7488/3, eqs. 12 to 14).
         """
         if self.lapse == 0.0:
-            return self.density * exp(-ISA_G0 * (height - self.base) / (ISA_R * self.temperature))
+            return self.density * ops.exp(-ISA_G0 * (height - self.base) / (ISA_R * self.temperature))
         ratio = 1.0 + self.lapse * (height - self.base) / self.temperature
         return self.density * ratio ** (-ISA_G0 / (self.lapse * ISA_R) - 1.0)
 
@@ -252,6 +269,8 @@ def _layers() -> tuple[IsaLayer, ...]:
 
 #: The seven layers of the ICAO standard atmosphere up to 80 km geopotential height.
 ISA_LAYERS: tuple[IsaLayer, ...] = _layers()
+#: Their tops [m geopotential], for a search.
+_TOPS = np.array([layer.top for layer in ISA_LAYERS])
 
 
 def geopotential_height(altitude: Any) -> Any:
@@ -267,11 +286,51 @@ def isa_layer(altitude: float) -> IsaLayer:
     ParameterError
         ``"altitude"`` outside -5004 m to 81 020 m.
     """
-    height = geopotential_height(float(_altitudes("altitude", altitude)))
+    if not (isinstance(altitude, float) and ISA_LOW <= altitude <= ISA_HIGH):  # a float in range needs no checks
+        altitude = float(_altitudes("altitude", altitude))
+    height = geopotential_height(altitude)
     for layer in ISA_LAYERS:
         if height <= layer.top:
             return layer
     return ISA_LAYERS[-1]
+
+
+def layer_density(altitude: Any, layer: IsaLayer, ops: Any = np) -> Any:
+    """The ICAO density [kg/m³] at geometric altitude `altitude` [m] by the law of `layer`: numbers or GEKKO.
+
+    The one formula of the standard atmosphere's density, for every side
+    of the package: numbers (`ops` numpy or ``math``), and GEKKO
+    expressions (`ops` the model, `altitude` its variable), where it is
+    exact as long as the model stays in `layer` (below its base the
+    expression continues the layer's law).
+
+    Parameters
+    ----------
+    altitude : float, array or GEKKO expression
+        Geometric altitude above mean sea level [m].
+    layer : IsaLayer
+        The layer (:func:`isa_layer`; the troposphere is ``ISA_LAYERS[0]``,
+        up to its :attr:`~IsaLayer.top_altitude`).
+    ops : module or GEKKO
+        Where ``exp`` comes from.
+
+    Returns
+    -------
+    float, array or GEKKO expression
+        Density [kg/m³].
+
+    Notes
+    -----
+    ``H = r₀·h/(r₀ + h)`` (:func:`geopotential_height`) and the layer's law
+    of :meth:`IsaLayer.density_at`. In the troposphere this is
+    ``ρ = ρ₀·(1 − L·H/T₀)^(g₀/(R·L) − 1)``, ``T₀ = 288.15 K``,
+    ``L = 0.0065 K/m``, ``ρ₀ = 101 325 Pa/(R·T₀)``.
+
+    References
+    ----------
+    .. [1] ICAO (1993). *Manual of the ICAO Standard Atmosphere*, Doc 7488/3, sections 2 and 3.
+    """
+    return layer.density_at(geopotential_height(altitude), ops)
 
 
 def declare_isa_density(m: Any, y: Any, layer: IsaLayer) -> Any:
@@ -295,12 +354,25 @@ def declare_isa_density(m: Any, y: Any, layer: IsaLayer) -> Any:
 
     Notes
     -----
-    ``H = r₀·y/(r₀ + y)`` and the layer's law of :meth:`IsaLayer.density_at`.
-    Measured against a cubic spline through ambiance at 100-m knots on the
-    ISA jump at ``fast`` fidelity: the same landing to 1e-6 m, with one
-    solver variable fewer at every node and no spline to evaluate.
+    :func:`layer_density` with the model as the operations. Measured
+    against a cubic spline through the table at 100-m knots on the ISA
+    jump at ``fast`` fidelity: the same landing to 1e-6 m, with one solver
+    variable fewer at every node and no spline to evaluate.
     """
-    return m.Intermediate(layer.density_at(geopotential_height(y), exp=m.exp))
+    return m.Intermediate(layer_density(y, layer, m))
+
+
+def isa_temperature(altitude: Any) -> float | np.ndarray:
+    """Temperature of the ICAO standard atmosphere at geometric altitude(s) `altitude` [m] [K].
+
+    Raises
+    ------
+    ParameterError
+        ``"altitude"`` as for :func:`isa_density`.
+    """
+    return _by_layer(
+        _altitudes("altitude", altitude), lambda h, layer, ops: layer.temperature_at(geopotential_height(h))
+    )
 
 
 def speed_of_sound(altitude: Any) -> float | np.ndarray:
@@ -319,19 +391,9 @@ def speed_of_sound(altitude: Any) -> float | np.ndarray:
     References
     ----------
     .. [1] ICAO (1993). *Manual of the ICAO Standard Atmosphere*, Doc 7488/3, eq. (27).
-    .. [2] Dettmann, A. *ambiance*. Airinnova AB. https://github.com/airinnova/ambiance
     """
-    heights = _altitudes("altitude", altitude)
-    try:
-        from ambiance import Atmosphere
-    except ImportError:
-        raise ParameterError(
-            "atmosphere", "the speed of sound needs the ambiance package: pip install ambiance"
-        ) from None
-    if heights.size == 0:
-        return np.empty(heights.shape)
-    sound = np.asarray(Atmosphere(heights.ravel()).speed_of_sound, dtype=float).reshape(heights.shape)
-    return float(sound) if heights.ndim == 0 else sound
+    sound = np.sqrt(ISA_KAPPA * ISA_R * np.asarray(isa_temperature(altitude)))
+    return float(sound) if sound.ndim == 0 else sound
 
 
 @dataclass(frozen=True)
@@ -370,12 +432,11 @@ class ConstantAtmosphere:
 
 @dataclass(frozen=True)
 class StandardAtmosphere:
-    """The ICAO standard atmosphere (1993), from ``ambiance``.
+    """The ICAO standard atmosphere (1993).
 
     Notes
     -----
-    In numpy the density is :func:`isa_density` at the altitude (or, for a
-    number, its layer's law, the same). On a GEKKO model it is the closed
+    In numpy the density is :func:`isa_density` at the altitude. On a GEKKO model it is the closed
     form of the layer the model stays in (:func:`declare_isa_density`), or,
     where it may cross layers, a variable tied to the altitude by a cubic
     spline (``m.cspline``) through :func:`density_table` at
@@ -388,21 +449,15 @@ class StandardAtmosphere:
     ----------
     .. [1] ICAO (1993). *Manual of the ICAO Standard Atmosphere (extended
        to 80 kilometres (262 500 feet))*, Doc 7488/3, 3rd ed.
-    .. [2] Dettmann, A. *ambiance: A full implementation of the ICAO
-       standard atmosphere 1993*. https://github.com/airinnova/ambiance
     """
 
     kind: ClassVar[str] = "isa"
 
     def density(self, altitude: Any) -> float | np.ndarray:
-        """The density at `altitude` [m] [kg/m³]: :func:`isa_density`, by its layer's law for a number.
-
-        A scalar call of ambiance costs about 2 ms and the runner makes
-        several a jump; the exact law of the altitude's layer
-        (:meth:`IsaLayer.density_at`) is the same number to 1e-12 (tested).
-        """
-        if np.ndim(altitude) == 0 and not isinstance(altitude, (bool, str, bytes)):
-            return float(isa_layer(altitude).density_at(geopotential_height(float(altitude))))
+        """The density at `altitude` [m] [kg/m³]: :func:`isa_density` (a float for a number)."""
+        if isinstance(altitude, float) and ISA_LOW <= altitude <= ISA_HIGH:
+            # one altitude, as an integrator asks at every step: its layer's law, without the checks of arrays
+            return layer_density(altitude, isa_layer(altitude), math)
         return isa_density(altitude)
 
     def declare(self, m: Any, y: Any, *, span: tuple[float, float], guess: float | None = None) -> Any:

@@ -57,6 +57,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
+from scipy.linalg import solve_banded
 
 from paratrooper.errors import ParameterError
 from paratrooper.validation import LIMITS, MAX_WIND_ROWS, check_limited
@@ -384,22 +385,6 @@ class LogProfile(_Profile):
         return log(self._clamped(height, sqrt) / self.roughness) / math.log(self.reference_height / self.roughness)
 
 
-def _thomas(lower: np.ndarray, diag: np.ndarray, upper: np.ndarray, rhs: np.ndarray) -> np.ndarray:
-    """Solve a tridiagonal system (sub-, main and super-diagonal) by the Thomas algorithm."""
-    n = diag.size
-    c, d = np.empty(n), np.empty(n)
-    c[0], d[0] = (upper[0] / diag[0] if n > 1 else 0.0), rhs[0] / diag[0]
-    for i in range(1, n):
-        denom = diag[i] - lower[i - 1] * c[i - 1]
-        c[i] = upper[i] / denom if i < n - 1 else 0.0
-        d[i] = (rhs[i] - lower[i - 1] * d[i - 1]) / denom
-    x = np.empty(n)
-    x[-1] = d[-1]
-    for i in range(n - 2, -1, -1):
-        x[i] = d[i] - c[i] * x[i + 1]
-    return x
-
-
 def project_quadratic(knots: np.ndarray, altitude: np.ndarray, values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """L2 projection of a table's linear interpolant onto the continuous piecewise quadratics on `knots`.
 
@@ -430,7 +415,7 @@ def project_quadratic(knots: np.ndarray, altitude: np.ndarray, values: np.ndarra
     knots and rows, where the integrand is cubic). On an element of length
     ``L`` the mass matrix is ``L/30·[[4, 2, −1], [2, 16, 2], [−1, 2, 4]]``;
     the mid-point values are eliminated element by element, which leaves a
-    tridiagonal system for the knot values.
+    tridiagonal system for the knot values (``scipy.linalg.solve_banded``).
     """
     inside = altitude[(altitude > knots[0]) & (altitude < knots[-1])]
     points = np.union1d(knots, inside)
@@ -455,7 +440,9 @@ def project_quadratic(knots: np.ndarray, altitude: np.ndarray, values: np.ndarra
     diag = np.zeros(knots.size)
     diag[:-1] += widths / 8.0
     diag[1:] += widths / 8.0
-    ends = _thomas(-widths / 24.0, diag, -widths / 24.0, rhs)
+    # the tridiagonal system in LAPACK's banded form: super-, main and sub-diagonal
+    off = -widths / 24.0
+    ends = solve_banded((1, 1), np.array([np.concatenate([[0.0], off]), diag, np.concatenate([off, [0.0]])]), rhs)
     middles = (30.0 * r_mid / widths - 2.0 * ends[:-1] - 2.0 * ends[1:]) / 16.0
     return ends, middles
 
@@ -549,9 +536,19 @@ class WindTable(Wind):
         """The columns as numpy arrays, made once (not fields: equality and the file layout are the tuples)."""
         return np.asarray(self.altitude), np.asarray(self.wind_x), np.asarray(self.wind_z)
 
+    @functools.cached_property
+    def _complex(self) -> np.ndarray:
+        """The components as ``w_x + i·w_z``, made once."""
+        return self._arrays[1] + 1j * self._arrays[2]
+
     def at(self, altitude: Any) -> tuple[np.ndarray, np.ndarray]:
         """Wind components [m/s] at `altitude` [m], linear between rows, held outside them."""
         h, wx, wz = self._arrays
+        if isinstance(altitude, float):
+            # one altitude, as an integrator asks at every step: both components in one
+            # interpolation of w_x + i·w_z (numpy.interp takes complex values), as numpy scalars
+            w = np.interp(altitude, h, self._complex)
+            return w.real, w.imag
         y = np.asarray(altitude, dtype=float)
         return np.asarray(np.interp(y, h, wx)), np.asarray(np.interp(y, h, wz))
 

@@ -1,4 +1,4 @@
-"""Event location on a solved trajectory: cubic Hermite interpolation and a root search.
+"""Event location on a solved trajectory: scipy's cubic Hermite interpolant and its roots.
 
 A collocation solve gives the states at its grid points and, through the
 equations of motion, their time derivatives there. Between two grid points
@@ -7,9 +7,9 @@ the cubic Hermite interpolant of a value and its slope is accurate to
 event that falls between them (the jumper crossing a pull altitude, or the
 ground) is found on that interpolant rather than at the nearest grid point.
 
-:func:`hermite` evaluates the interpolant, :func:`first_crossing` finds the
-first time it comes down to a level, and :func:`interpolate_state` gives the
-whole state there.
+:func:`hermite` evaluates the interpolant (``scipy.interpolate.CubicHermiteSpline``),
+:func:`first_crossing` finds the first time it comes down to a level (the
+spline's own roots), and :func:`interpolate_state` gives the whole state there.
 """
 
 from __future__ import annotations
@@ -21,9 +21,7 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
-
-#: Bisection steps on the unit interval: 2⁻⁶⁰ is below double precision.
-BISECTIONS = 60
+from scipy.interpolate import CubicHermiteSpline
 
 
 def hermite(t0: float, t1: float, p0: Any, p1: Any, d0: Any, d1: Any, t: ArrayLike) -> Any:
@@ -54,18 +52,17 @@ def hermite(t0: float, t1: float, p0: Any, p1: Any, d0: Any, d1: Any, t: ArrayLi
         p(t) = h_{00}(s)\\,p_0 + h_{10}(s)\\,h\\,d_0 + h_{01}(s)\\,p_1 + h_{11}(s)\\,h\\,d_1,
 
     ``h00 = 2s³ - 3s² + 1``, ``h10 = s³ - 2s² + s``, ``h01 = -2s³ + 3s²``,
-    ``h11 = s³ - s²``. It reproduces any cubic exactly, and for a smooth
-    function ``f`` its error is at most ``h⁴·max|f⁗|/384`` [1]_.
+    ``h11 = s³ - s²`` (``scipy.interpolate.CubicHermiteSpline``). It
+    reproduces any cubic exactly, and for a smooth function ``f`` its error
+    is at most ``h⁴·max|f⁗|/384`` [1]_.
 
     References
     ----------
     .. [1] Burden, R. L., Faires, J. D. (2011). *Numerical Analysis*, 9th ed.,
        Brooks/Cole, section 3.4 (Hermite interpolation), Theorem 3.9.
     """
-    h = t1 - t0
-    s = (np.asarray(t, dtype=float) - t0) / h
-    s2, s3 = s * s, s * s * s
-    value = (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * h * d0 + (-2 * s3 + 3 * s2) * p1 + (s3 - s2) * h * d1
+    spline = CubicHermiteSpline([t0, t1], np.stack([p0, p1]), np.stack([d0, d1]))
+    value = spline(np.asarray(t, dtype=float))
     return float(value) if np.ndim(value) == 0 else value
 
 
@@ -83,42 +80,6 @@ class Crossing:
 
     index: int
     t: float
-
-
-def _cubic(p0: float, p1: float, d0: float, d1: float, h: float) -> tuple[float, float, float, float]:
-    """Coefficients ``(a, b, c, d)`` of the interpolant as ``a s³ + b s² + c s + d`` in ``s`` on [0, 1]."""
-    return (
-        2 * p0 + h * d0 - 2 * p1 + h * d1,
-        -3 * p0 - 2 * h * d0 + 3 * p1 - h * d1,
-        h * d0,
-        p0,
-    )
-
-
-def _first_root(a: float, b: float, c: float, d: float) -> float:
-    """The smallest ``s`` in (0, 1] where the cubic first reaches zero from above (``q(0) > 0 >= q(1)``).
-
-    The cubic's turning points split [0, 1] into pieces where it is monotone;
-    the first piece that ends at or below zero holds the first root, which
-    bisection finds to double precision.
-    """
-
-    def q(s: float) -> float:
-        return ((a * s + b) * s + c) * s + d
-
-    turning = sorted(float(r.real) for r in np.roots([3 * a, 2 * b, c]) if abs(r.imag) < 1e-12 and 0.0 < r.real < 1.0)
-    lo = 0.0
-    for hi in [*turning, 1.0]:
-        if q(hi) <= 0.0:
-            break
-        lo = hi
-    for _ in range(BISECTIONS):
-        mid = 0.5 * (lo + hi)
-        if q(mid) > 0.0:
-            lo = mid
-        else:
-            hi = mid
-    return 0.5 * (lo + hi)
 
 
 def first_crossing(t: ArrayLike, p: ArrayLike, slope: ArrayLike, level: float) -> Crossing | None:
@@ -139,7 +100,8 @@ def first_crossing(t: ArrayLike, p: ArrayLike, slope: ArrayLike, level: float) -
     -------
     Crossing or None
         The first grid index at or below `level` and the time where the
-        interpolant reaches it in the element before; None if no grid value is
+        interpolant first reaches it in the element before (the smallest of
+        its real roots there, ``PPoly.roots``); None if no grid value is
         at or below `level`. A crossing that dips below and comes back between
         two grid points is not seen.
     """
@@ -150,10 +112,10 @@ def first_crossing(t: ArrayLike, p: ArrayLike, slope: ArrayLike, level: float) -
     i = int(below[0])
     if i == 0:
         return Crossing(0, float(t[0]))
-    h = float(t[i] - t[i - 1])
-    a, b, c, d = _cubic(p[i - 1] - level, p[i] - level, slope[i - 1], slope[i], h)
-    s = _first_root(a, b, c, d)
-    return Crossing(i, float(t[i - 1] + s * h))
+    element = CubicHermiteSpline(t[i - 1 : i + 1], p[i - 1 : i + 1] - level, slope[i - 1 : i + 1])
+    # the interpolant is above the level at the element's start and at or below it at its end
+    roots = element.roots(discontinuity=False, extrapolate=False)
+    return Crossing(i, float(roots[0]) if roots.size else float(t[i]))
 
 
 def interpolate_state(
@@ -166,12 +128,12 @@ def interpolate_state(
     """
     if index == 0:
         return {name: float(v[0]) for name, v in values.items()}
-    t0, t1 = float(t[index - 1]), float(t[index])
-    out = {}
-    for name, v in values.items():
-        d = slopes[name]
-        out[name] = hermite(t0, t1, v[index - 1], v[index], d[index - 1], d[index], at)
-    return out
+    names = list(values)
+    ends = slice(index - 1, index + 1)
+    element = CubicHermiteSpline(
+        t[ends], np.stack([values[n][ends] for n in names], axis=1), np.stack([slopes[n][ends] for n in names], axis=1)
+    )
+    return dict(zip(names, element(float(at)).tolist(), strict=True))
 
 
 def steady_error(h: float, acceleration: float) -> float:
