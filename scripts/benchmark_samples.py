@@ -101,7 +101,9 @@ def main() -> int:
     for (checkout, case), values in times.items():
         x, z, peak = landings[(checkout, case)]
         rounds = ", ".join(f"{1e3 * v:.1f}" for v in values)
-        print(f"| {checkout} | {case} | {1e3 * statistics.median(values):.1f} | {rounds} | {x:.3f}, {z:.3f} | {peak:.2f} |")
+        print(
+            f"| {checkout} | {case} | {1e3 * statistics.median(values):.1f} | {rounds} | {x:.3f}, {z:.3f} | {peak:.2f} |"
+        )
     print(f"\nload average after: {' '.join(f'{v:.2f}' for v in os.getloadavg())}")
     return 0
 

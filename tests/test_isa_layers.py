@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import shutil
 
 import numpy as np
@@ -13,9 +14,13 @@ from numpy.testing import assert_allclose
 from paratrooper.errors import ParameterError
 from paratrooper.physics.atmosphere import (
     ISA_LAYERS,
+    StandardAtmosphere,
     declare_isa_density,
     geopotential_height,
+    isa_density,
     isa_layer,
+    isa_temperature,
+    layer_density,
     speed_of_sound,
 )
 
@@ -103,3 +108,35 @@ def test_gekko_expression_equals_ambiance(index):
         assert_allclose(np.array(list(rho.value), dtype=float), Atmosphere(heights).density, rtol=1e-9)
     finally:
         shutil.rmtree(m._path, ignore_errors=True)
+
+
+def test_arrays_across_every_layer_equal_ambiance():
+    # one call over all seven layers (and below sea level): each altitude by its own layer's law
+    heights = np.concatenate([np.linspace(0.0, 81020.0, 2001), [11019.0, 11020.0, 20063.0, 32162.0]])
+    assert_allclose(isa_density(heights), Atmosphere(heights).density, rtol=1e-12)
+    assert_allclose(isa_temperature(heights), Atmosphere(heights).temperature, rtol=1e-12)
+    assert_allclose(isa_density(heights.reshape(-1, 5)), Atmosphere(heights).density.reshape(-1, 5), rtol=1e-12)
+
+
+def test_one_formula_in_every_namespace():
+    # math for a float, numpy for an array: the same numbers in every layer
+    for layer in ISA_LAYERS:
+        h = 0.5 * (layer.base + layer.top) * 6356766.0 / (6356766.0 - 0.5 * (layer.base + layer.top))
+        assert layer_density(h, layer, math) == pytest.approx(float(layer_density(np.array(h), layer, np)), rel=1e-15)
+        assert StandardAtmosphere().density(h) == pytest.approx(float(isa_density(np.array([h]))[0]), rel=1e-15)
+
+
+def test_top_altitude_is_the_geometric_height_of_the_top():
+    # H = r0·h/(r0 + h) at the top's geometric altitude is the top's geopotential height
+    for layer in ISA_LAYERS:
+        assert geopotential_height(layer.top_altitude) == pytest.approx(layer.top, abs=1e-9)
+    assert ISA_LAYERS[0].top_altitude == pytest.approx(11019.068, abs=1e-3)  # 11 000·r0/(r0 − 11 000)
+
+
+def test_the_troposphere_law_in_closed_form():
+    # ICAO Doc 7488/3: ρ = ρ0·(1 − L·H/T0)^(g0/(R·L) − 1), written out here from its constants
+    r0, t0, lapse, g0, r = 6356766.0, 288.15, 0.0065, 9.80665, 287.05287
+    h = np.linspace(-5000.0, 11000.0, 33)
+    height = r0 * h / (r0 + h)
+    expected = 101325.0 / (r * t0) * (1.0 - lapse * height / t0) ** (g0 / (r * lapse) - 1.0)
+    assert_allclose(layer_density(h, ISA_LAYERS[0]), expected, rtol=1e-14)

@@ -125,12 +125,23 @@ def test_kav_by_hand():
     assert k["bearing"] == pytest.approx(180.0)  # toward +z, right of an eastbound track: south
 
 
-@pytest.mark.parametrize(("hits", "n"), [(0, 20), (3, 20), (20, 20), (250, 500), (499, 500)])
-def test_wilson_interval_matches_scipy(hits, n):
-    from scipy.stats import binomtest
+@pytest.mark.parametrize(
+    ("hits", "n", "low", "high"),
+    [(81, 263, 0.2553, 0.3662), (15, 148, 0.0624, 0.1605), (0, 20, 0.0, 0.1611), (1, 29, 0.0061, 0.1718)],
+)
+def test_wilson_interval_matches_the_published_values(hits, n, low, high):
+    # Newcombe, R. G. (1998). Two-sided confidence intervals for the single proportion: comparison
+    # of seven methods. Statistics in Medicine 17, 857-872, Table I, method 3 (Wilson score), 4 decimals
+    np.testing.assert_allclose(wilson_interval(hits, n), (low, high), rtol=0, atol=5e-5)
 
-    ci = binomtest(hits, n).proportion_ci(confidence_level=0.95, method="wilson")
-    np.testing.assert_allclose(wilson_interval(hits, n), (ci.low, ci.high), atol=1e-12)
+
+@pytest.mark.parametrize("n", [1, 20, 500])
+def test_wilson_interval_at_no_hits_and_all_hits_is_the_closed_form(n):
+    # p̂ = 0: (0, z²/(n + z²)); p̂ = 1: (n/(n + z²), 1), z the 97.5 % normal quantile
+    z2 = 1.959963984540054**2
+    np.testing.assert_allclose(wilson_interval(0, n), (0.0, z2 / (n + z2)), rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(wilson_interval(n, n), (n / (n + z2), 1.0), rtol=1e-12)
+    assert np.isnan(wilson_interval(0, 0)).all()
 
 
 def test_probability_is_one_for_a_huge_zone_and_near_zero_for_a_tiny_one():

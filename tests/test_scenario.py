@@ -13,6 +13,18 @@ def test_round_trip(tmp_path):
     assert load_jump(path) == jump
 
 
+@pytest.mark.parametrize(
+    "name", ["two\nlines", "tab\there", "bell\x07", "nul\x00end", "delete\x7f", 'back\\slash "quoted"', "ünïcode ✓"]
+)
+def test_a_name_with_a_newline_or_a_control_character_reads_back(tmp_path, name):
+    # TOML's basic strings may hold no raw control character: each must be escaped
+    jump = dataclasses.replace(REPORT_JUMP, name=name)
+    path = tmp_path / "j.toml"
+    write_jump(jump, path)
+    assert load_jump(path).name == name
+    assert load_jump(path) == jump
+
+
 def test_text_layout():
     text = to_toml(REPORT_JUMP)
     assert "altitude = 5000.0" in text

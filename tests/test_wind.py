@@ -446,3 +446,16 @@ def test_wind_scaled_to_zero_is_no_wind():
     assert not calm.has_cross_range
     with pytest.raises(ParameterError, match="wind_turn"):
         dataclasses.replace(WHOLE, wind_x=1.0, wind_turn=200.0)
+
+
+def test_a_table_gives_one_altitude_as_it_gives_an_array():
+    # the scalar path (one complex interpolation) against the array path, inside, on the rows and outside
+    table = WindTable(altitude=(0.0, 300.0, 1000.0), wind_x=(1.0, -2.0, 4.0), wind_z=(0.5, 3.0, -1.0))
+    heights = [-50.0, 0.0, 120.5, 300.0, 999.9, 1000.0, 2000.0]
+    wx, wz = table.at(np.array(heights))
+    for k, h in enumerate(heights):
+        x, z = table.at(h)
+        assert float(x) == pytest.approx(float(np.interp(h, table.altitude, table.wind_x)), abs=1e-15)
+        assert float(z) == pytest.approx(float(np.interp(h, table.altitude, table.wind_z)), abs=1e-15)
+        assert float(x) == wx[k]
+        assert float(z) == wz[k]

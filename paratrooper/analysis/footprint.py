@@ -23,19 +23,35 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 import numpy as np
 
 from paratrooper.analysis.uncertainty import DISTRIBUTION_NAMES
 
-if TYPE_CHECKING:
-    from paratrooper.analysis.dispersion import DispersionResult
-
 #: The ellipses reported, in standard deviations.
 SIGMAS = (1, 2, 3)
 #: The circular error probable levels reported.
 CEP_LEVELS = (0.5, 0.95)
+
+
+class Landings(Protocol):
+    """What the statistics read of a dispersion's result (a :class:`~paratrooper.analysis.dispersion.DispersionResult`).
+
+    Written here, below the dispersion, so that the statistics need not import it.
+    """
+
+    @property
+    def status(self) -> np.ndarray:
+        """Each sample's status (``ok`` for one that landed)."""
+
+    @property
+    def outputs(self) -> dict[str, np.ndarray]:
+        """Each sample's outputs by name (``landing_x``, ``landing_z``, ...)."""
+
+    @property
+    def ok(self) -> np.ndarray:
+        """Mask of the samples that landed."""
 
 
 def _spread(values: np.ndarray) -> dict[str, float] | None:
@@ -80,7 +96,7 @@ def cep(points: np.ndarray, center: np.ndarray) -> dict[str, float]:
     return {f"cep{round(100 * p)}": float(np.quantile(distance, p)) for p in CEP_LEVELS}
 
 
-def statistics(result: DispersionResult, target: tuple[float, float] | None = None) -> dict[str, Any]:
+def statistics(result: Landings, target: tuple[float, float] | None = None) -> dict[str, Any]:
     """The footprint of `result` as plain values (the JSON layout)."""
     ok = result.ok
     counts = {s: int(np.sum(result.status == s)) for s in ("ok", "invalid", "failed", "not landed")}
@@ -128,8 +144,10 @@ def describe(distribution: Any) -> dict[str, Any]:
     return {"distribution": kind, **values}
 
 
-def to_json(result: DispersionResult, path: str | Path | None = None, target: tuple[float, float] | None = None) -> str:
+def to_json(result: Any, path: str | Path | None = None, target: tuple[float, float] | None = None) -> str:
     """The statistics, the base jump, the distributions and the seed as strict JSON; written to `path` if given.
+
+    `result` is a :class:`~paratrooper.analysis.dispersion.DispersionResult`.
 
     ``complete`` says whether every requested sample ran (false for a run
     stopped by a signal, whose CSV then holds the samples finished).

@@ -108,8 +108,8 @@ class Moment:
 
 
 @dataclass(frozen=True)
-class Opening:
-    """The canopy opening, from deploy to canopy flight.
+class LoggedOpening:
+    """The canopy opening of a logged jump, from deploy to canopy flight (a simulation's is :class:`paratrooper.io.results.Opening`).
 
     Attributes
     ----------
@@ -150,7 +150,7 @@ class JumpPhases:
         Leaving the aircraft (or the object).
     deploy : Moment
         Where the opening begins (what :func:`paratrooper.simulate` calls the deploy).
-    opening : Opening
+    opening : LoggedOpening
         Deploy to canopy flight, and its peak load.
     landing : Moment or None
         The first lasting stop on the ground, None if the log ends before it.
@@ -171,7 +171,7 @@ class JumpPhases:
 
     exit: Moment
     deploy: Moment
-    opening: Opening
+    opening: LoggedOpening
     landing: Moment | None
     ground_elevation: float | None
     ground_source: str | None
@@ -294,7 +294,7 @@ def find_phases(track: Track) -> JumpPhases:
     ff = slice(i_exit, i_deploy + 1)
     i_vmax = i_exit + int(np.argmax(vd[ff]))
     imu_peak, imu_t = _imu_peak(track, t[i_deploy] - 1.0, t[i_end] + 1.0)
-    opening = Opening(
+    opening = LoggedOpening(
         t_start=float(t[i_deploy]),
         t_end=float(t[i_end]),
         duration=float(t[i_end] - t[i_deploy]),

@@ -45,7 +45,7 @@ interval is Wilson's score interval [2]_, [3]_,
     \\frac{z}{1 + z^2/n}\\sqrt{\\frac{\\hat p(1-\\hat p)}{n} + \\frac{z^2}{4n^2}},
     \\qquad z = 1.959964,
 
-which, unlike the normal approximation, stays inside [0, 1] and is not empty
+(``scipy.stats.binomtest``), which, unlike the normal approximation, stays inside [0, 1] and is not empty
 at ``p̂ = 0`` or 1. Every jumper is taken as an independent draw of the same
 uncertain jump; the samples that did not land (invalid or failed) are
 counted and left out. The release window is the range of green-light times
@@ -101,8 +101,8 @@ FOOT = 0.3048
 KAV_K_PERSONNEL = 3.0
 #: Height above the ground at which the ground wind is taken [m] (the standard anemometer height).
 SURFACE_WIND_HEIGHT = 10.0
-#: Quantile of the standard normal for the 95 % Wilson interval.
-Z95 = 1.959963984540054
+#: Confidence level of the drop-zone probabilities' Wilson interval [-].
+CONFIDENCE = 0.95
 #: Green-light scan: grid step [s], and the tolerance of the window's edges [s].
 WINDOW_STEP = 0.1
 WINDOW_TOL = 1e-3
@@ -183,15 +183,17 @@ def kav(jump: Any, heading: float) -> dict[str, Any]:
     }
 
 
-def wilson_interval(hits: int, n: int, z: float = Z95) -> tuple[float, float]:
-    """Wilson's score interval for a binomial proportion, `hits` of `n` (95 % by default)."""
+def wilson_interval(hits: int, n: int, confidence: float = CONFIDENCE) -> tuple[float, float]:
+    """Wilson's score interval for a binomial proportion, `hits` of `n` (95 % by default); NaN for no trials.
+
+    ``scipy.stats.binomtest(hits, n).proportion_ci(confidence, method="wilson")``.
+    """
     if n <= 0:
         return math.nan, math.nan
-    p = hits / n
-    denominator = 1.0 + z * z / n
-    center = (p + z * z / (2 * n)) / denominator
-    half = z / denominator * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
-    return max(0.0, center - half), min(1.0, center + half)
+    from scipy.stats import binomtest
+
+    ci = binomtest(int(hits), int(n)).proportion_ci(confidence_level=confidence, method="wilson")
+    return float(ci.low), float(ci.high)
 
 
 @dataclass(frozen=True)
@@ -274,7 +276,7 @@ class Probability:
 
 
 @dataclass(frozen=True)
-class Jumper:
+class StickJumper:
     """One jumper of the stick: exit time from the first exit [s], exit and landing points, the track at exit [degrees]."""
 
     index: int
@@ -311,7 +313,7 @@ class DropPlan:
         The computed air release point of the nominal jumper.
     carp_residual : float
         Geodesic distance from the nominal landing, placed from the CARP, to the target [m].
-    jumpers : tuple of Jumper
+    jumpers : tuple of StickJumper
         The stick, centred on the target: jumper ``i`` leaves ``i·exit_interval`` after the first.
     green_light : tuple of float
         Start and end of the green light [s], relative to the aircraft passing over the CARP.
@@ -351,7 +353,7 @@ class DropPlan:
     carp: GeoPoint
     carp_residual: float
     exit_interval: float
-    jumpers: tuple[Jumper, ...]
+    jumpers: tuple[StickJumper, ...]
     green_light: tuple[float, float]
     kav: dict[str, Any]
     ground_wind: float
@@ -706,7 +708,7 @@ def plan_drop(
     for i in range(jumpers):
         exit_point = GeoPoint(float(lat[i]), float(lon[i]))
         landing = TrackFrame(exit_point, float(track[i])).point(*offset)
-        stick.append(Jumper(i, float(times[i]), exit_point, float(track[i]), landing))
+        stick.append(StickJumper(i, float(times[i]), exit_point, float(track[i]), landing))
     check = TrackFrame(carp, heading).point(*offset)
     residual = float(inverse(target, check.lat, check.lon)[0])
 
@@ -810,14 +812,14 @@ def _east_north(target: GeoPoint, lat: Any, lon: Any) -> tuple[np.ndarray, np.nd
 
 
 def _probabilities(
-    stick: list[Jumper],
+    stick: list[StickJumper],
     dispersion: DispersionResult,
     target: GeoPoint,
     zone: DropZone,
     speed: float,
     centre: float,
     min_probability: float | None,
-) -> tuple[list[Jumper], tuple[float, float] | None]:
+) -> tuple[list[StickJumper], tuple[float, float] | None]:
     """Each jumper's probability, and the release window, from the dispersion's landing offsets.
 
     Computed in the east-north plane about the target: each exit, the unit

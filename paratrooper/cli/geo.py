@@ -49,14 +49,14 @@ def with_geographic(text: str, frame: Any, points: dict[str, tuple[float, float]
     """
     import json
 
-    from paratrooper.io.geo import strict
+    from paratrooper.io.files import json_text
 
     data = json.loads(text)
     block: dict[str, Any] = {origin: frame.origin.to_dict(), "heading": frame.heading}
     for name, point in points.items():
         block[name] = None if point is None else frame.point(*point).to_dict()
     data["geographic"] = block
-    return json.dumps(strict(data), indent=2, allow_nan=False)
+    return json_text(data)
 
 
 def write_text(path: Any, text: str) -> None:

@@ -312,12 +312,9 @@ def run(args: argparse.Namespace) -> int:
 
 def write_plan_json(plan: Any, path: Path) -> None:
     """The plan's :meth:`to_dict` as strict JSON (a missing number is null), atomically."""
-    import json
+    from paratrooper.io.files import atomic_write, json_text
 
-    from paratrooper.io.files import atomic_write
-    from paratrooper.io.geo import strict
-
-    text = json.dumps(strict(plan.to_dict()), indent=2, allow_nan=False)
+    text = json_text(plan.to_dict())
     atomic_write(path, lambda f: f.write(text + "\n"))
 
 

@@ -22,7 +22,6 @@ other way from the layer below.
 from __future__ import annotations
 
 import dataclasses
-import math
 import sys
 from pathlib import Path
 from typing import Any
@@ -136,39 +135,27 @@ def load_jump(path: str | Path, **overrides: Any) -> Jump:
     return Jump.from_dict(apply_layer(scenario_data(path), overrides))
 
 
-def _toml_value(value: Any) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, (int, float)):
-        if isinstance(value, float) and not math.isfinite(value):
-            return "inf" if value > 0 else "-inf"
-        return repr(value)
-    if isinstance(value, str):
-        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    if isinstance(value, (list, tuple)):
-        return "[" + ", ".join(_toml_value(v) for v in value) + "]"
-    raise TypeError(f"cannot write {type(value).__name__} to TOML")
-
-
 def to_toml(jump: Jump) -> str:
-    """The jump as a scenario file's text; :func:`load_jump` reads it back."""
+    """The jump as a scenario file's text (written by ``tomli-w``); :func:`load_jump` reads it back.
+
+    Every string is escaped as TOML asks (a name may hold a newline, a quote
+    or a control character); an infinite number is ``inf``.
+    """
+    import tomli_w
+
     data = jump.to_dict()
     report = REPORT_JUMP.to_dict()
-    lines: list[str] = []
-    tables: list[tuple[str, dict[str, Any]]] = []
+    top: dict[str, Any] = {}
+    tables: dict[str, Any] = {}
     for key, value in data.items():
         if isinstance(value, dict):
-            tables.append((key, value))
+            tables[key] = {k: v for k, v in value.items() if v is not None}
         elif value is not None:
-            lines.append(f"{key} = {_toml_value(value)}")
+            top[key] = value
         elif report.get(key) is not None:
             # TOML has no null: `false` says "not given" where the report's jump gives a value
-            lines.append(f"{key} = false")
-    for name, table in tables:
-        lines.append("")
-        lines.append(f"[{name}]")
-        lines.extend(f"{k} = {_toml_value(v)}" for k, v in table.items() if v is not None)
-    return "\n".join(lines) + "\n"
+            top[key] = False
+    return tomli_w.dumps({**top, **tables})
 
 
 def write_jump(jump: Jump, path: str | Path) -> None:

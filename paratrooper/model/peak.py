@@ -15,7 +15,6 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from paratrooper.jump import Jump
 from paratrooper.model.build import InflationDrag
@@ -113,6 +112,8 @@ def opening_peak(jump: Jump, law: InflationDrag, start: State, end: float, steps
     if end <= t0:  # nothing to integrate: the forces at the start
         drag, load = _forces(jump, drag_terms, added, np.array([t0]), start_state(start)[:, None], mass, g)
         return Peak(force=float(drag[0]), t=t0, load=float(load[0]))
+    from scipy.integrate import solve_ivp  # scipy loads when used: `import paratrooper` stays light
+
     solution = solve_ivp(
         phase_rates(jump, drag_terms, added),
         (t0, end),

@@ -90,9 +90,9 @@ class Settings:
         Elements per fill time at least during inflation (the first one 5 times
         shorter) [-].
     peak_steps : int
-        The opening's peak drag and load from a Runge-Kutta integration of
-        a round canopy's inflation from its solved start on this many equal
-        steps (:func:`paratrooper.model.peak.opening_peak`), instead of the
+        The opening's peak drag and load from scipy's integration of a
+        round canopy's inflation from its solved start, sampled at this many
+        equal steps (:func:`paratrooper.model.peak.opening_peak`), instead of the
         largest at the solve's grid points, and that inflation solved on
         `peak_elements` equal elements instead of `inflation_elements`
         refined after the deploy; 0: the grid points.
@@ -230,7 +230,7 @@ ACCURATE = Settings(name="accurate")
 #: can end is solved with a free end time (four solves of the ISA jump became
 #: two: 190 to 126 ms of CPU a jump, the same landing to 3e-5 m). The inflation
 #: on six equal elements, its peak drag and load integrated over the fill on
-#: 200 Runge-Kutta steps: on examples/windy.toml under the example sounding 45
+#: 200 samples of scipy's integration: on examples/windy.toml under the example sounding 45
 #: points became 7 and a sample's CPU 250 to 156 ms; the landing moved by 2e-6 m
 #: and the peak drag is 3e-7 from scipy's (4e-5 on the 45 points). On four
 #: elements the landing moved by 2e-5 m, on three by 4.7e-4 m.

@@ -19,7 +19,6 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from paratrooper.model.equations import point_mass_rates
 
@@ -118,7 +117,10 @@ def phase_rates(jump: Any, drag: Terms, added_mass: Terms | None = None, ops: An
         jump.wind,
         jump.air.density,
     )
-    still = None if wind.varies else tuple(float(w) for w in wind.at(float(jump.altitude)))
+    still: tuple[float, float] | None = None
+    if not wind.varies:
+        wx, wz = wind.at(float(jump.altitude))
+        still = (float(wx), float(wz))
     scalar = ops is math
 
     def rates(t: Any, s: Any) -> Any:
@@ -198,6 +200,8 @@ def predict_altitudes(
     if times.size < 2:
         return np.full(times.size, float(start.y))
     rates = _rates_of_law(jump, drag, added_mass, times)
+    from scipy.integrate import solve_ivp  # scipy loads when used: `import paratrooper` stays light
+
     solution = solve_ivp(
         rates,
         (times[0], times[-1]),
@@ -261,6 +265,8 @@ def predict_crossings(
         return crossing
 
     events = [event(float(level)) for level in below]
+    from scipy.integrate import solve_ivp
+
     solution = solve_ivp(
         rates,
         (float(start.t), float(horizon)),

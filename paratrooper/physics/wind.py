@@ -54,18 +54,15 @@ from abc import ABC, abstractmethod
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar, Protocol
 
 import numpy as np
-from scipy.linalg import solve_banded
 
 from paratrooper.errors import ParameterError
 from paratrooper.validation import LIMITS, MAX_WIND_ROWS, check_limited
 
 if TYPE_CHECKING:
     from gekko import GEKKO
-
-    from paratrooper.jump import Jump
 
 __all__ = [
     "MAX_EXACT_KINKS",
@@ -77,6 +74,7 @@ __all__ = [
     "VeeredWind",
     "Wind",
     "WindTable",
+    "Windy",
     "components",
     "declare_wind",
     "hinge",
@@ -442,6 +440,8 @@ def project_quadratic(knots: np.ndarray, altitude: np.ndarray, values: np.ndarra
     diag[1:] += widths / 8.0
     # the tridiagonal system in LAPACK's banded form: super-, main and sub-diagonal
     off = -widths / 24.0
+    from scipy.linalg import solve_banded  # scipy loads when used: `import paratrooper` stays light
+
     ends = solve_banded((1, 1), np.array([np.concatenate([[0.0], off]), diag, np.concatenate([off, [0.0]])]), rhs)
     middles = (30.0 * r_mid / widths - 2.0 * ends[:-1] - 2.0 * ends[1:]) / 16.0
     return ends, middles
@@ -921,11 +921,19 @@ def table_kinks(wind: Wind) -> np.ndarray | None:
     return np.asarray(knots[(dx != 0.0) | (dz != 0.0)], dtype=float)
 
 
-def wind_at(jump: Jump, altitude: Any) -> tuple[np.ndarray, np.ndarray]:
+class Windy(Protocol):
+    """Anything that has a wind: a :class:`~paratrooper.jump.Jump` (written here, so that this module need not import it)."""
+
+    @property
+    def wind(self) -> Wind:
+        """The wind."""
+
+
+def wind_at(jump: Windy, altitude: Any) -> tuple[np.ndarray, np.ndarray]:
     """The jump's wind toward +x and +z [m/s] at `altitude` above sea level [m] (``jump.wind.at``)."""
     return jump.wind.at(altitude)
 
 
-def declare_wind(m: GEKKO, jump: Jump, y: Any, track: Any = None) -> tuple[Any, Any]:
+def declare_wind(m: GEKKO, jump: Windy, y: Any, track: Any = None) -> tuple[Any, Any]:
     """GEKKO expressions of the jump's wind toward +x and +z at altitude `y` (``jump.wind.declare``)."""
     return jump.wind.declare(m, y, track=track)

@@ -29,7 +29,7 @@ MARGINS = SubplotParams(left=0.13, right=0.96, bottom=0.1, top=0.93)
 MARGINS_SECONDARY = SubplotParams(left=0.13, right=0.87, bottom=0.1, top=0.93)
 
 
-def _axes(ax: Axes | None, margins: SubplotParams | None = MARGINS) -> Axes:
+def get_axes(ax: Axes | None, margins: SubplotParams | None = MARGINS) -> Axes:
     """`ax`, or the axes of a new figure with `margins` (None: a constrained layout)."""
     if ax is not None:
         return ax
@@ -60,7 +60,7 @@ def plot_opening(result: JumpResult, ax: Axes | None = None) -> dict[str, Any]:
     """
     if result.deploy is None:
         raise ParameterError("result", "the canopy was never deployed: there is no opening to plot")
-    ax = _axes(ax, MARGINS_SECONDARY)
+    ax = get_axes(ax, MARGINS_SECONDARY)
     from paratrooper.physics.gravity import gravity_at
 
     weight = result.jump.mass * result.jump.gravity
@@ -91,7 +91,7 @@ def plot_opening(result: JumpResult, ax: Axes | None = None) -> dict[str, Any]:
 
 def plot_trajectory(result: JumpResult, ax: Axes | None = None) -> dict[str, Any]:
     """Altitude against horizontal position (the report's Figure 3)."""
-    ax = _axes(ax)
+    ax = get_axes(ax)
     line = ax.plot(result.x, result.y, label="trajectory")[0]
     markers = []
     if result.deploy is not None:
@@ -108,7 +108,7 @@ def plot_trajectory(result: JumpResult, ax: Axes | None = None) -> dict[str, Any
 
 def plot_position(result: JumpResult, ax: Axes | None = None) -> dict[str, Any]:
     """Horizontal position and altitude against time (the report's Figure 4)."""
-    ax = _axes(ax)
+    ax = get_axes(ax)
     lines = [
         ax.plot(result.t, result.x, label="x (horizontal)")[0],
         ax.plot(result.t, result.y, label="y (altitude)")[0],
@@ -123,7 +123,7 @@ def plot_position(result: JumpResult, ax: Axes | None = None) -> dict[str, Any]:
 
 def plot_velocity(result: JumpResult, ax: Axes | None = None) -> dict[str, Any]:
     """Horizontal and vertical velocity against time (the report's Figure 5)."""
-    ax = _axes(ax)
+    ax = get_axes(ax)
     lines = [
         ax.plot(result.t, result.vx, label="vx (horizontal)")[0],
         ax.plot(result.t, result.vy, label="vy (vertical)")[0],
@@ -177,7 +177,7 @@ def plot_ground_track(result: JumpResult, ax: Axes | None = None) -> dict[str, A
     arrows are drawn at the jumper's ground position at the exit, deploy and
     landing altitudes, in the direction the air moves.
     """
-    ax = _axes(ax, None)  # the arrows' labels may reach past the axes
+    ax = get_axes(ax, None)  # the arrows' labels may reach past the axes
     line = ax.plot(result.z, result.x, label="ground track")[0]
     markers = [_mark(ax, 0.0, 0.0, "exit", "s")]
     if result.deploy is not None:
@@ -219,7 +219,7 @@ def plot_trajectory_3d(result: JumpResult, ax: Axes | None = None) -> dict[str, 
 
 def plot_drift(result: JumpResult, ax: Axes | None = None) -> dict[str, Any]:
     """Altitude against horizontal distance from the exit point, and against x and z."""
-    ax = _axes(ax)
+    ax = get_axes(ax)
     lines = [
         ax.plot(np.hypot(result.x, result.z), result.y, label="distance from exit")[0],
         ax.plot(result.x, result.y, "--", label="along track x")[0],
@@ -296,7 +296,7 @@ def plot_footprint(result: Any, ax: Axes | None = None, target: tuple[float, flo
     """
     from matplotlib.patches import Circle, Ellipse
 
-    ax = _axes(ax, None)  # labels of the target and the ellipses may reach past the axes
+    ax = get_axes(ax, None)  # labels of the target and the ellipses may reach past the axes
     stats = result.statistics(target)
     ok = result.ok
     x, z = result.outputs["landing_x"][ok], result.outputs["landing_z"][ok]
@@ -361,7 +361,7 @@ def plot_histograms(result: Any, axes: Sequence[Axes] | None = None) -> dict[str
         figure = Figure(figsize=(6.4, 3.2), layout="constrained")
         axes = figure.subplots(1, 2)
     ok = result.ok
-    drawn = {"axes": list(axes)}
+    drawn: dict[str, Any] = {"axes": list(axes)}
     for ax, key, label in zip(
         axes,
         ("landing_speed", "peak_drag_g"),

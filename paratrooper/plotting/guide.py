@@ -13,7 +13,7 @@ import numpy as np
 from matplotlib.axes import Axes
 
 from paratrooper.errors import ParameterError
-from paratrooper.plotting import FORMATS, _axes
+from paratrooper.plotting import FORMATS, get_axes
 from paratrooper.run.guide import GuidanceResult, ReachableArea
 
 
@@ -26,7 +26,7 @@ def plot_guided_track(
     target, and the reachable area's boundary with its no-steering centre
     (if `area`).
     """
-    ax = _axes(ax)
+    ax = get_axes(ax)
     drawn: dict[str, Any] = {"ax": ax, "track": None, "area": None, "markers": []}
     if area is not None:
         z = np.append(area.z, area.z[0])
@@ -56,7 +56,7 @@ def plot_guided_track(
 
 def plot_heading(result: GuidanceResult, ax: Axes | None = None) -> dict[str, Any]:
     """The heading programme against time, with the turn rate on a second axis."""
-    ax = _axes(ax)
+    ax = get_axes(ax)
     heading = ax.plot(result.t, result.heading, color="tab:blue", label="heading")[0]
     ax.set_xlabel("time since opening t [s]")
     ax.set_ylabel("heading from the track [degrees]")

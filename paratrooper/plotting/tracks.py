@@ -13,20 +13,12 @@ from typing import Any
 
 import numpy as np
 from matplotlib.axes import Axes
-from matplotlib.figure import Figure
 
 from paratrooper.analysis.phases import JumpPhases
 from paratrooper.errors import ParameterError
 from paratrooper.io.tracks import Track
+from paratrooper.plotting import FORMATS, get_axes
 from paratrooper.run.fit import FitResult
-
-FORMATS = ("png", "svg", "pdf")
-
-
-def _axes(ax: Axes | None) -> Axes:
-    if ax is not None:
-        return ax
-    return Figure(figsize=(6.4, 4.8), layout="constrained").add_subplot()
 
 
 def _phase_lines(ax: Axes, phases: JumpPhases | None) -> list[Any]:
@@ -45,7 +37,7 @@ def _phase_lines(ax: Axes, phases: JumpPhases | None) -> list[Any]:
 
 def plot_track_altitude(track: Track, phases: JumpPhases | None = None, ax: Axes | None = None) -> dict[str, Any]:
     """Altitude above sea level against time, with the phases marked."""
-    ax = _axes(ax)
+    ax = get_axes(ax, None)
     line = ax.plot(track.t, track.altitude, color="tab:blue", linewidth=1, label="altitude (hMSL)")[0]
     lines = _phase_lines(ax, phases)
     ground = None
@@ -59,7 +51,7 @@ def plot_track_altitude(track: Track, phases: JumpPhases | None = None, ax: Axes
 
 def plot_track_vertical_speed(track: Track, phases: JumpPhases | None = None, ax: Axes | None = None) -> dict[str, Any]:
     """Vertical speed (down positive) and horizontal speed against time, with the phases marked."""
-    ax = _axes(ax)
+    ax = get_axes(ax, None)
     down = ax.plot(track.t, track.vel_down, color="tab:blue", linewidth=1, label="vertical speed (down)")[0]
     horizontal = None
     if track.has_horizontal:
@@ -74,7 +66,7 @@ def plot_track_vertical_speed(track: Track, phases: JumpPhases | None = None, ax
 
 def plot_ground_track(track: Track, phases: JumpPhases | None = None, ax: Axes | None = None) -> dict[str, Any]:
     """The ground track (north against east about the first fix), with exit, deploy and landing marked."""
-    ax = _axes(ax)
+    ax = get_axes(ax, None)
     if not track.has_horizontal:
         raise ParameterError("track", "the log has no positions (lat, lon): there is no ground track to draw")
     line = ax.plot(track.east, track.north, color="tab:blue", linewidth=1, label="ground track")[0]
@@ -95,7 +87,7 @@ def plot_ground_track(track: Track, phases: JumpPhases | None = None, ax: Axes |
 
 def plot_fit_altitude(fit: FitResult, ax: Axes | None = None) -> dict[str, Any]:
     """Measured and fitted altitude over the free fall (and the held-out prediction)."""
-    ax = _axes(ax)
+    ax = get_axes(ax, None)
     measured = ax.plot(fit.measured.t, fit.measured.altitude, ".", markersize=2, color="grey", label="log")[0]
     fitted = ax.plot(fit.fitted.t, fit.fitted.altitude, color="tab:blue", label="fitted model")[0]
     predicted = None
@@ -111,7 +103,7 @@ def plot_fit_altitude(fit: FitResult, ax: Axes | None = None) -> dict[str, Any]:
 
 def plot_fit_speeds(fit: FitResult, ax: Axes | None = None) -> dict[str, Any]:
     """Measured and fitted vertical and horizontal speed over the free fall."""
-    ax = _axes(ax)
+    ax = get_axes(ax, None)
     m, f = fit.measured, fit.fitted
     drawn: dict[str, Any] = {"ax": ax}
     drawn["vertical_log"] = ax.plot(m.t, m.vel_down, ".", markersize=2, color="tab:blue", label="vertical, log")[0]
@@ -137,7 +129,7 @@ def plot_fit_speeds(fit: FitResult, ax: Axes | None = None) -> dict[str, Any]:
 
 def plot_fit_residuals(fit: FitResult, ax: Axes | None = None) -> dict[str, Any]:
     """Fitted minus measured altitude [m] and vertical speed [m/s] against time."""
-    ax = _axes(ax)
+    ax = get_axes(ax, None)
     r = fit.residuals
     altitude = ax.plot(fit.measured.t, r["altitude"], linewidth=1, color="tab:blue", label="altitude [m]")[0]
     vertical = ax.plot(fit.measured.t, r["vel_down"], linewidth=1, color="tab:orange", label="vertical speed [m/s]")[0]
@@ -150,7 +142,7 @@ def plot_fit_residuals(fit: FitResult, ax: Axes | None = None) -> dict[str, Any]
 
 def plot_fit_drag(fit: FitResult, ax: Axes | None = None) -> dict[str, Any]:
     """The drag area per unit mass against time (the varying fit), with the constant fit and its 2σ band."""
-    ax = _axes(ax)
+    ax = get_axes(ax, None)
     k = fit.drag_area_per_mass
     t0, t1 = fit.segment
     constant = ax.hlines(k.value, t0, t1, color="tab:blue", label="constant fit")

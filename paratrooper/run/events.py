@@ -21,7 +21,6 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy.interpolate import CubicHermiteSpline
 
 
 def hermite(t0: float, t1: float, p0: Any, p1: Any, d0: Any, d1: Any, t: ArrayLike) -> Any:
@@ -61,6 +60,8 @@ def hermite(t0: float, t1: float, p0: Any, p1: Any, d0: Any, d1: Any, t: ArrayLi
     .. [1] Burden, R. L., Faires, J. D. (2011). *Numerical Analysis*, 9th ed.,
        Brooks/Cole, section 3.4 (Hermite interpolation), Theorem 3.9.
     """
+    from scipy.interpolate import CubicHermiteSpline  # scipy loads when used: `import paratrooper` stays light
+
     spline = CubicHermiteSpline([t0, t1], np.stack([p0, p1]), np.stack([d0, d1]))
     value = spline(np.asarray(t, dtype=float))
     return float(value) if np.ndim(value) == 0 else value
@@ -112,6 +113,8 @@ def first_crossing(t: ArrayLike, p: ArrayLike, slope: ArrayLike, level: float) -
     i = int(below[0])
     if i == 0:
         return Crossing(0, float(t[0]))
+    from scipy.interpolate import CubicHermiteSpline
+
     element = CubicHermiteSpline(t[i - 1 : i + 1], p[i - 1 : i + 1] - level, slope[i - 1 : i + 1])
     # the interpolant is above the level at the element's start and at or below it at its end
     roots = element.roots(discontinuity=False, extrapolate=False)
@@ -130,6 +133,8 @@ def interpolate_state(
         return {name: float(v[0]) for name, v in values.items()}
     names = list(values)
     ends = slice(index - 1, index + 1)
+    from scipy.interpolate import CubicHermiteSpline
+
     element = CubicHermiteSpline(
         t[ends], np.stack([values[n][ends] for n in names], axis=1), np.stack([slopes[n][ends] for n in names], axis=1)
     )
