@@ -206,8 +206,7 @@ class JumpResult:
         """Speed of sound of the ICAO standard atmosphere at each output altitude [m/s].
 
         The ISA's, whatever the jump's atmosphere (its ``"constant"``
-        density carries no temperature). Needs ambiance
-        (:func:`paratrooper.physics.atmosphere.speed_of_sound`).
+        density carries no temperature): :func:`paratrooper.physics.atmosphere.speed_of_sound`.
         """
         from paratrooper.physics.atmosphere import speed_of_sound
 
