@@ -12,7 +12,9 @@ dispersion of ``--samples`` samples, one worker, seed 1, of:
 The checkouts alternate within each round, so that a drift in the machine's
 load affects them alike. The measure is CPU time per sample, of the child
 and of its ``apm`` children (``resource.getrusage``): the machine's cores are
-shared, and wall time there measures the neighbours too. Each child also
+shared, and wall time there measures the neighbours too; the share of the
+child itself (Python: the model's declaration, the runner, the numbers'
+side) is shown apart from ``apm``'s. Each child also
 prints the mean landing of its samples, so the two sides can be seen to
 compute the same thing. The load average is printed before and after.
 
@@ -59,9 +61,10 @@ for name, (path, table) in cases.items():
     before = [resource.getrusage(who) for who in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)]
     result = run_dispersion(jump, vary, samples, 1, workers=1)
     after = [resource.getrusage(who) for who in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)]
-    cpu = sum(a.ru_utime + a.ru_stime - b.ru_utime - b.ru_stime for a, b in zip(after, before))
+    own, apm = (a.ru_utime + a.ru_stime - b.ru_utime - b.ru_stime for a, b in zip(after, before))
+    cpu = own + apm
     o = result.outputs
-    out[name] = {"cpu": cpu / samples, "x": float(np.nanmean(o["landing_x"])), "z": float(np.nanmean(o["landing_z"])), "peak": float(np.nanmean(o["peak_force"]))}
+    out[name] = {"cpu": cpu / samples, "own": own / samples, "x": float(np.nanmean(o["landing_x"])), "z": float(np.nanmean(o["landing_z"])), "peak": float(np.nanmean(o["peak_force"]))}
 print(json.dumps(out))
 """
 
@@ -89,20 +92,27 @@ def main() -> int:
     checkouts = [p.resolve() for p in (args.checkout or [ROOT])]
     print(f"load average before: {' '.join(f'{v:.2f}' for v in os.getloadavg())} on {os.cpu_count()} cores\n")
     times: dict[tuple[str, str], list[float]] = {}
+    python: dict[tuple[str, str], list[float]] = {}
     landings: dict[tuple[str, str], tuple[float, float, float]] = {}
     for _ in range(args.rounds):
         for checkout in checkouts:
             for case, value in run(checkout, args.samples).items():
                 times.setdefault((str(checkout), case), []).append(value["cpu"])
+                python.setdefault((str(checkout), case), []).append(value["own"])
                 landings[(str(checkout), case)] = (value["x"], value["z"], value["peak"])
     print(f"CPU time per `fast` sample, median of {args.rounds} rounds of {args.samples} samples, one worker:\n")
-    print("| checkout | case | CPU per sample [ms] | rounds [ms] | mean landing x, z [m] | mean peak force [N] |")
-    print("|---|---|---:|---|---|---:|")
+    print(
+        "| checkout | case | CPU per sample [ms] | of which Python [ms] | rounds [ms] "
+        "| mean landing x, z [m] | mean peak force [N] |"
+    )
+    print("|---|---|---:|---:|---|---|---:|")
     for (checkout, case), values in times.items():
         x, z, peak = landings[(checkout, case)]
         rounds = ", ".join(f"{1e3 * v:.1f}" for v in values)
+        own = 1e3 * statistics.median(python[(checkout, case)])
         print(
-            f"| {checkout} | {case} | {1e3 * statistics.median(values):.1f} | {rounds} | {x:.3f}, {z:.3f} | {peak:.2f} |"
+            f"| {checkout} | {case} | {1e3 * statistics.median(values):.1f} | {own:.1f} | {rounds} "
+            f"| {x:.3f}, {z:.3f} | {peak:.2f} |"
         )
     print(f"\nload average after: {' '.join(f'{v:.2f}' for v in os.getloadavg())}")
     return 0
