@@ -1169,20 +1169,16 @@ def exit_platform(track: Track, exit_: Moment, start: int = 0) -> tuple[str, flo
 
 
 def standard_density(altitude: np.ndarray) -> np.ndarray:
-    """ICAO standard-atmosphere density [kg/m³] at geometric altitudes [m], from its layers' laws.
+    """ICAO standard-atmosphere density [kg/m³] at geometric altitudes [m], held at the ends of its range.
 
-    :meth:`paratrooper.physics.atmosphere.IsaLayer.density_at` on each fix's
-    layer: the same values as ``isa_density`` without loading ``ambiance``
-    (and scipy with it), which would cost a ``track`` more than its work.
+    :func:`paratrooper.physics.atmosphere.isa_density` (each fix by its
+    layer's law) of the altitudes clipped to the ICAO range; NaN where an
+    altitude is missing.
     """
-    from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LAYERS, ISA_LOW, geopotential_height
+    from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LOW, isa_density
 
-    height = np.asarray(geopotential_height(np.clip(np.asarray(altitude, dtype=float), ISA_LOW, ISA_HIGH)))
-    density = np.empty_like(height)
-    lower = -np.inf
-    for k, layer in enumerate(ISA_LAYERS):
-        upper = np.inf if k == len(ISA_LAYERS) - 1 else layer.top
-        inside = (height > lower) & (height <= upper)
-        density[inside] = layer.density_at(height[inside])
-        lower = layer.top
+    heights = np.clip(np.asarray(altitude, dtype=float), ISA_LOW, ISA_HIGH)
+    density = np.full(heights.shape, np.nan)
+    known = np.isfinite(heights)
+    density[known] = isa_density(heights[known])
     return density
