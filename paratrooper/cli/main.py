@@ -183,7 +183,14 @@ def _figure_names(fmt: str) -> tuple[str, ...]:
 
 def run_simulate(args: argparse.Namespace) -> int:
     from paratrooper.cli import guide as cli_guide
-    from paratrooper.cli.options import EXIT_OK, check_output_paths, input_paths, progress_bar
+    from paratrooper.cli.options import (
+        EXIT_OK,
+        check_output_paths,
+        input_paths,
+        json_with_weather,
+        print_weather_notes,
+        progress_bar,
+    )
     from paratrooper.cli.plan import exit_frame
     from paratrooper.io.files import check_folder
     from paratrooper.run.simulation import simulate
@@ -207,6 +214,7 @@ def run_simulate(args: argparse.Namespace) -> int:
             bar.close()
     stream = _summary_stream(targets)
     print(summary_table(result), file=stream)
+    print_weather_notes(args, stream)
     if args.csv is not None:
         result.to_csv(targets["--csv"])
     if args.json is not None and frame is not None:
@@ -217,9 +225,11 @@ def run_simulate(args: argparse.Namespace) -> int:
             "landing": None if result.landing is None else (result.landing.x, result.landing.z),
             "final": (result.final.x, result.final.z),
         }
-        write_text(targets["--json"], with_geographic(result.to_json(), frame, points))
+        write_text(targets["--json"], json_with_weather(with_geographic(result.to_json(), frame, points), args))
     elif args.json is not None:
-        result.to_json(targets["--json"])
+        from paratrooper.cli.plan import write_text
+
+        write_text(targets["--json"], json_with_weather(result.to_json(), args))
     if frame is not None:
         from paratrooper.cli.plan import write_geo
         from paratrooper.io.geo import jump_features
