@@ -30,3 +30,13 @@ class SolveError(RuntimeError):
 
     The message names the jump and carries GEKKO's own message.
     """
+
+
+class OutputError(ParameterError):
+    """An output file could not be written (a full disk, a vanished folder).
+
+    Raised by :mod:`paratrooper.io.files` with the option (or parameter)
+    that names the output and the file. It is a :class:`ParameterError`, so
+    that a library caller catches it as bad input; the command line exits
+    with status 1 for it, as the run had already done its work.
+    """

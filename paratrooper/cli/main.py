@@ -25,9 +25,10 @@ from paratrooper.cli.options import (
     _option_name,
     _Parser,
     add_jump_options,
+    ascii_fallbacks,
     check_output_paths,
 )
-from paratrooper.errors import ParameterError, SolveError
+from paratrooper.errors import OutputError, ParameterError, SolveError
 
 #: Subcommands in their own modules, each with ``add_parser(subparsers)`` and ``run(args) -> int``.
 SUBCOMMANDS = ("plan", "track", "fit", "guide")
@@ -287,6 +288,7 @@ def main(argv: list[str] | None = None) -> int:
     """Run the command line; returns the exit status."""
     from paratrooper.model import interrupts
 
+    ascii_fallbacks()  # before any text, the help included
     argv = list(sys.argv[1:] if argv is None else argv)
     if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help")):
         argv.insert(0, "simulate")
@@ -331,7 +333,7 @@ def _failed(exc: Exception) -> int:
     """One line for the user about `exc`; returns the exit status."""
     if isinstance(exc, ParameterError):
         print(f"paratrooper: error: {_option_name(exc.parameter)}: {_short(exc.message)}", file=sys.stderr)
-        return EXIT_USAGE
+        return EXIT_SOLVE if isinstance(exc, OutputError) else EXIT_USAGE  # a refused write follows the work
     if isinstance(exc, SolveError):
         print(f"paratrooper: solve failed: {_short(str(exc))}", file=sys.stderr)
         return EXIT_SOLVE

@@ -82,6 +82,62 @@ NUMERICS_OPTIONS = {
 NEGATIVE_NUMBER = re.compile(r"^-(\d+\.?\d*(e[-+]?\d+)?|\.\d+(e[-+]?\d+)?|inf(inity)?|nan)$", re.IGNORECASE)
 
 
+#: ASCII spellings of the characters the command line prints, for a standard
+#: output or error whose encoding cannot hold them (``PYTHONIOENCODING=ascii``,
+#: a C locale); any other such character is written as ``?``.
+ASCII_FALLBACKS = {
+    "°": " deg",
+    "²": "2",
+    "³": "3",
+    "·": "*",
+    "×": "x",
+    "−": "-",
+    "–": "-",
+    "—": "-",
+    "σ": "sigma",
+    "ψ": "psi",
+    "Δ": "d",
+    "≤": "<=",
+    "≥": ">=",
+    "≈": "~",
+    "±": "+/-",
+    "µ": "u",
+    "→": "->",
+    "’": "'",
+}
+#: The name of the codec error handler that writes :data:`ASCII_FALLBACKS`.
+FALLBACK_HANDLER = "paratrooper-ascii"
+
+
+def _ascii_fallback(error: UnicodeError) -> tuple[str, int]:
+    if not isinstance(error, UnicodeEncodeError):
+        raise error
+    text = error.object[error.start : error.end]
+    return "".join(ASCII_FALLBACKS.get(c, "?") for c in text), error.end
+
+
+def ascii_fallbacks() -> None:
+    """Let the standard output and error write what their encoding cannot, as :data:`ASCII_FALLBACKS`.
+
+    For the command line's entry point only: it changes the two streams of
+    the process, and registers the error handler once.
+    """
+    import codecs
+
+    try:
+        codecs.lookup_error(FALLBACK_HANDLER)
+    except LookupError:
+        codecs.register_error(FALLBACK_HANDLER, _ascii_fallback)
+    for stream in (sys.stdout, sys.stderr):
+        reconfigure = getattr(stream, "reconfigure", None)
+        encoding = getattr(stream, "encoding", None) or "ascii"
+        try:
+            "".join(ASCII_FALLBACKS).encode(encoding)
+        except (UnicodeEncodeError, LookupError):
+            if reconfigure is not None:
+                reconfigure(errors=FALLBACK_HANDLER)
+
+
 class _Parser(argparse.ArgumentParser):
     """An argument parser whose errors exit with :data:`EXIT_USAGE` and which reads ``-inf`` as a value."""
 

@@ -37,7 +37,7 @@ from typing import IO, Any
 
 import numpy as np
 
-from paratrooper.errors import ParameterError
+from paratrooper.errors import OutputError, ParameterError
 
 #: The path that means the standard output.
 STDOUT = "-"
@@ -359,9 +359,34 @@ def write_output(
     any error (or Ctrl-C) the temporary file is removed and the path is
     untouched. A symlink's target is replaced; a device, a FIFO or the
     standard output is written directly.
+
+    Raises
+    ------
+    OutputError
+        Naming the option and the file, if the system refuses the write (a
+        full disk, a folder removed since the outputs were checked); the
+        path is then as it was.
     """
     if not isinstance(target, Target):
         target = _check_one(option, target)
+    try:
+        _write(target, write, binary)
+    except BrokenPipeError:  # the reader went away: the command line stops quietly
+        raise
+    except OSError as exc:
+        raise write_error(target, exc) from None
+
+
+def write_error(target: Target, exc: OSError) -> OutputError:
+    """The one-line error of a refused write to `target`: the option, the file and the system's reason."""
+    reason = exc.strerror or str(exc)
+    where = "the standard output" if target.path is None else shown(target.path)
+    if isinstance(exc, (FileNotFoundError, NotADirectoryError)) and target.path is not None:
+        reason = f"its folder {shown(target.path.parent)} no longer exists"
+    return OutputError(target.option, f"cannot write {where}: {reason}")
+
+
+def _write(target: Target, write: Callable[[IO[Any]], Any], binary: bool) -> None:
     if target.path is None:
         out = sys.stdout.buffer if binary else sys.stdout
         write(out)
@@ -411,16 +436,19 @@ class StreamedCSV:
     truncated only when the first rows come: a run that fails before them
     leaves a file that was there as it was, and removes one it made
     (:meth:`discard_if_empty`). A device, a FIFO or the standard output is
-    written as it is.
+    written as it is. Rows go to the file unbuffered, so that a refused write
+    (a full disk) leaves only whole rows in a regular file.
     """
 
     written = False
     created = False
+    #: Bytes of whole rows written to a regular file.
+    whole = 0
 
     def __init__(self, target: Target) -> None:
         self.target = target
+        self.fd: int | None = None
         if target.path is None:
-            self.file: IO[str] = sys.stdout
             self.own = False
             return
         self.own = True
@@ -444,33 +472,61 @@ class StreamedCSV:
                 ) from None
             except ImportError:  # pragma: no cover - not POSIX
                 pass
-        self.file = open(fd, "w", encoding="utf-8", newline="")
+        self.fd = fd
+
+    @property
+    def closed(self) -> bool:
+        return self.own and self.fd is None
 
     def _start(self) -> None:
         """Empty a regular file before its first rows (the lock is held)."""
-        if self.own and not self.target.stream and not self.written:
-            os.ftruncate(self.file.fileno(), 0)
+        if self.fd is not None and not self.target.stream and not self.written:
+            os.ftruncate(self.fd, 0)
         self.written = True
 
     def write(self, text: str) -> None:
-        """Write `text` (whole rows) and flush it to the file at once."""
-        if not self.written:
-            self._start()
-        self.file.write(text)
-        self.file.flush()
+        """Write `text` (whole rows) to the file at once.
+
+        Raises
+        ------
+        OutputError
+            If the system refuses the write (a full disk): a regular file is
+            cut back to its last whole row, so that what it holds is complete.
+        """
+        try:
+            if not self.written:
+                self._start()
+            if self.fd is None:
+                sys.stdout.write(text)
+                sys.stdout.flush()
+                return
+            data = memoryview(text.encode("utf-8"))
+            while data:
+                data = data[os.write(self.fd, data) :]
+        except BrokenPipeError:
+            raise
+        except OSError as exc:
+            if self.fd is not None and not self.target.stream:
+                with contextlib.suppress(OSError):
+                    os.ftruncate(self.fd, self.whole)
+            raise write_error(self.target, exc) from None
+        if not self.target.stream:
+            self.whole += len(text.encode("utf-8"))
 
     def close(self) -> None:
-        if self.own and not self.file.closed:
+        if self.fd is not None:
             if not self.written:  # a run that wrote nothing leaves an empty file, as asked
                 self._start()
-            self.file.close()
+            os.close(self.fd)
+            self.fd = None
 
     def discard_if_empty(self) -> None:
         """For a run that failed before its first row: the file as it was (removed if this run made it)."""
-        if not self.own or self.file.closed or self.written:
+        if self.fd is None or self.written:
             self.close()
             return
-        self.file.close()
+        os.close(self.fd)
+        self.fd = None
         if self.created and not self.target.stream and self.target.path is not None:
             with contextlib.suppress(OSError):
                 os.unlink(self.target.path)

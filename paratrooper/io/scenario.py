@@ -85,9 +85,34 @@ def read_scenario(path: str | Path) -> dict[str, Any]:
     path = Path(path)
     text = read_text(path, "scenario", "utf-8-sig")  # a BOM (some Windows editors write one) is dropped
     try:
-        return tomllib.loads(text)
+        data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ParameterError("scenario", f"{str(path)!r} is not valid TOML: {exc}") from None
+    except RecursionError:  # tomllib parses nested arrays and inline tables by recursion
+        data = None
+    if data is None or _depth(data) > MAX_DEPTH:
+        raise ParameterError("scenario", f"{str(path)!r} nests arrays or tables more than {MAX_DEPTH} deep")
+    return data
+
+
+#: Deepest nesting of tables and arrays read from a scenario: a gliding
+#: canopy's heading programme is 4 deep (the file, [glide_canopy], the
+#: programme, its rows); anything far deeper is not a scenario.
+MAX_DEPTH = 32
+
+
+def _depth(value: Any) -> int:
+    """How deep tables and arrays nest in `value` (a plain value is 0), without recursion."""
+    deepest = 0
+    todo = [(value, 1)]
+    while todo:
+        item, level = todo.pop()
+        children = item.values() if isinstance(item, dict) else item if isinstance(item, list) else None
+        if children is None:
+            continue
+        deepest = max(deepest, level)
+        todo.extend((child, level + 1) for child in children if isinstance(child, (dict, list)))
+    return deepest
 
 
 def resolve_wind_table(
@@ -172,5 +197,8 @@ def to_toml(jump: Jump) -> str:
 
 
 def write_jump(jump: Jump, path: str | Path) -> None:
-    """Write `jump` to a scenario file."""
-    Path(path).write_text(to_toml(jump), encoding="utf-8")
+    """Write `jump` to a scenario file, atomically (:func:`paratrooper.io.files.write_output`)."""
+    from paratrooper.io.files import write_output
+
+    text = to_toml(jump)
+    write_output(path, lambda f: f.write(text), option="path")
