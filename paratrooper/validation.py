@@ -142,6 +142,10 @@ MAX_OUTPUT_POINTS = 100_000
 #: 5-row one (docs/wind_tables.md), so the cap bounds the reading and the
 #: fit, not what real soundings need.
 MAX_WIND_ROWS = 100_000
+#: Most rows of a gliding canopy's heading programme: each row is a point of
+#: the glide's solve grid, which has at most :data:`MAX_GRID_POINTS` (measured:
+#: 1000 rows solve in 14 s, 1900 in 31 s).
+MAX_PROGRAMME_ROWS = MAX_GRID_POINTS
 #: Largest seed of a dispersion's random generator (numpy takes any non-negative integer; 63 bits print cleanly).
 MAX_SEED = 2**63 - 1
 

@@ -16,7 +16,7 @@ Every distribution draws from an explicit :class:`numpy.random.Generator`.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import MISSING, dataclass, fields
 from typing import Any
 
 import numpy as np
@@ -151,11 +151,11 @@ _CLASSES = {"normal": Normal, "uniform": Uniform, "choice": Choice}
 DISTRIBUTION_NAMES = {cls: name for name, cls in _CLASSES.items()}
 
 
-def parameter_name(text: str) -> str:
-    """A parameter's name from an option spelling (``wind-x``) or a field name (``wind_x``)."""
+def parameter_name(text: str, where: str = "vary") -> str:
+    """A parameter's name from an option spelling (``wind-x``) or a field name (``wind_x``); `where` names an error."""
     name = text.strip().replace("-", "_")
     if name not in VARIABLE:
-        raise ParameterError("vary", f"{text!r} is not a parameter that can vary; one of: {', '.join(VARIABLE)}")
+        raise ParameterError(where, f"{text!r} is not a parameter that can vary; one of: {', '.join(VARIABLE)}")
     return name
 
 
@@ -194,9 +194,13 @@ def from_table(table: dict[str, Any]) -> dict[str, Distribution]:
     if not isinstance(table, dict):
         raise ParameterError("uncertainty", f"must be a table, got {table!r}")
     out: dict[str, Distribution] = {}
+    keys: dict[str, str] = {}
     for key, spec in table.items():
-        name = parameter_name(key)
         where = f"uncertainty.{key}"
+        name = parameter_name(key, where)
+        if name in keys:
+            raise ParameterError(where, f"is {keys[name]!r} again: give each parameter once")
+        keys[name] = key
         if isinstance(spec, str):
             out[name] = parse_distribution(spec, where)
             continue
@@ -215,7 +219,13 @@ def from_table(table: dict[str, Any]) -> dict[str, Distribution]:
         try:
             out[name] = cls(**args)
         except TypeError:
-            raise ParameterError(where, f"{cls.__name__} needs {', '.join(sorted(allowed))}") from None
+            needed = [f.name for f in fields(cls) if f.default is MISSING and f.default_factory is MISSING]
+            optional = sorted(allowed - set(needed))
+            more = f" (optionally {', '.join(optional)})" if optional else ""
+            missing = [n for n in needed if n not in args]
+            raise ParameterError(
+                where, f"{cls.__name__} needs {', '.join(needed)}{more}; missing {', '.join(missing)}"
+            ) from None
         except ParameterError as exc:
             raise ParameterError(where, f"{exc.parameter} {exc.message}") from None
     return out

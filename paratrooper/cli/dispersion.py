@@ -75,19 +75,36 @@ def add_parser(sub: Any) -> None:
     add_geo_options(parser)
 
 
-def _uncertainty(args: argparse.Namespace, scenario: dict[str, Any]) -> dict[str, Any]:
+def _uncertainty(args: argparse.Namespace, scenario: dict[str, Any]) -> tuple[dict[str, Any], dict[str, str]]:
+    """The distributions by parameter, and where each was given (for messages).
+
+    A ``--vary`` overrides the scenario's ``[uncertainty]``; a parameter given
+    twice to ``--vary`` is refused with both places named.
+    """
     from paratrooper.analysis.uncertainty import from_table, parse_vary
 
     found: dict[str, Any] = {}
+    where: dict[str, str] = {}
     table = scenario.get("uncertainty")
     if table is not None:
-        found.update(from_table(table))
+        try:
+            found.update(from_table(table))
+        except ParameterError as exc:
+            raise ParameterError(f"{exc.parameter} in {args.scenario}", exc.message) from None
+        where.update({name: f"[uncertainty] of {args.scenario}" for name in found})
+    given: dict[str, str] = {}
     for text in args.vary:
         name, distribution = parse_vary(text)
+        if name in given:
+            raise ParameterError(
+                "--vary", f"{name.replace('_', '-')} is given twice: --vary {given[name]} and --vary {text}"
+            )
+        given[name] = text
         found[name] = distribution
+        where[name] = f"--vary {text}"
     if not found:
         raise ParameterError("vary", "give at least one uncertain parameter (--vary or the scenario's [uncertainty])")
-    return found
+    return found, where
 
 
 def _fidelity_given(args: argparse.Namespace, scenario: dict[str, Any]) -> str | None:
@@ -102,7 +119,7 @@ def _checked(args: argparse.Namespace):
     import numpy as np
 
     from paratrooper.analysis.dispersion import make_jump, samples
-    from paratrooper.analysis.uncertainty import check_polar
+    from paratrooper.analysis.uncertainty import POLAR_WIND, check_polar
     from paratrooper.io.scenario import read_scenario
     from paratrooper.validation import MAX_SEED, check_limited, check_whole
 
@@ -116,18 +133,38 @@ def _checked(args: argparse.Namespace):
             check_limited("target", value)
     from paratrooper.cli.guide import jump_with_glide
 
-    base = jump_with_glide(args)
     scenario = read_scenario(args.scenario) if args.scenario is not None else {}
+    polar = any(text.split("=", 1)[0].strip().replace("-", "_") in POLAR_WIND for text in args.vary)
+    if polar and args.exit is None and args.wind_table is None and args.scenario is None:
+        # the heading turns the polar wind into components; the jump itself is off the map
+        base = jump_with_glide(argparse.Namespace(**{**vars(args), "heading": None}))
+    else:
+        base = jump_with_glide(args)
     if args.duration is None:
         base = dataclasses.replace(base, duration=math.inf)
     if _fidelity_given(args, scenario) is None:
         base = dataclasses.replace(base, numerics=dataclasses.replace(base.numerics, fidelity="fast"))
-    uncertainty = _uncertainty(args, scenario)
-    heading = args.heading
+    uncertainty, where = _uncertainty(args, scenario)
+    heading = args.heading if args.heading is not None else _scenario_heading(scenario)
     check_polar(uncertainty, heading)
     # The nominal jump (every parameter at its centre) must be valid: an error
     # there is the user's, not a sample's, and is reported before any work.
-    make_jump(base, {k: d.center for k, d in uncertainty.items()}, heading)
+    winds = [name for name in ("wind_x", "wind_z", *POLAR_WIND) if name in uncertainty]
+    if winds and base.wind_table is not None:
+        raise ParameterError(
+            where[winds[0]],
+            f"{winds[0].replace('_', '-')} replaces the jump's wind table "
+            f"({'the scenario' if args.wind_table is None else '--wind-table'}): vary wind-scale and "
+            "wind-turn for the table's speed and direction error instead",
+        )
+    centres = {k: d.center for k, d in uncertainty.items()}
+    try:
+        make_jump(base, centres, heading)
+    except ParameterError as exc:
+        name = exc.parameter.removeprefix("--").replace("-", "_")
+        if name not in where:
+            raise
+        raise ParameterError(where[name], f"its centre {centres[name]:g} is not allowed: {exc.message}") from None
     # Samples that make an invalid jump are recorded as such; if every one
     # does, the inputs are wrong, and that is said before any work.
     first = None
@@ -153,6 +190,16 @@ def _checked(args: argparse.Namespace):
     }
     targets = check_output_paths(outputs, input_paths(args, base), stdout=("--csv", "--json"))
     return base, uncertainty, heading, seed, targets
+
+
+def _scenario_heading(scenario: dict[str, Any]) -> float | None:
+    """The scenario's ``heading`` (the aircraft's true track), if it gives a number."""
+    heading = scenario.get("heading")
+    if isinstance(heading, bool) or not isinstance(heading, (int, float)):
+        return None
+    from paratrooper.validation import check_limited
+
+    return check_limited("heading", heading)
 
 
 def run(args: argparse.Namespace) -> int:

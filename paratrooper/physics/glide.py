@@ -33,7 +33,7 @@ from numpy.typing import NDArray
 from paratrooper.errors import ParameterError
 from paratrooper.physics.canopy import MAX_FILL_TIME, Canopy, _fill_setting
 from paratrooper.physics.drag import DragArea
-from paratrooper.validation import check_number
+from paratrooper.validation import MAX_PROGRAMME_ROWS, check_number
 
 #: Sea-level density of the ICAO standard atmosphere [kg/m³], the default reference density.
 SEA_LEVEL_DENSITY = 1.225
@@ -73,6 +73,11 @@ def heading_table(programme: Any, max_turn_rate: float | None = None) -> NDArray
         raise ParameterError("heading_programme", f"must be {allowed}, got {programme!r}") from None
     if table.ndim != 2 or table.shape[1] != 2 or table.shape[0] < 1 or not np.all(np.isfinite(table)):
         raise ParameterError("heading_programme", f"must be {allowed}")
+    if table.shape[0] > MAX_PROGRAMME_ROWS:
+        raise ParameterError(
+            "heading_programme",
+            f"has {table.shape[0]} rows, at most {MAX_PROGRAMME_ROWS} (each row is a point of the glide's solve)",
+        )
     if table[0, 0] < 0.0 or np.any(np.diff(table[:, 0]) <= 0.0):
         raise ParameterError("heading_programme", f"must be {allowed}: the times are not increasing from 0")
     if max_turn_rate is not None and table.shape[0] > 1:
