@@ -87,12 +87,16 @@ LIMITS: dict[str, Limit] = {
     "altitude": Limit(0.0, 50_000.0, "m", "the highest jumps were from 39 km and 41 km", low_inclusive=False),
     "ground_elevation": Limit(-5_000.0, 20_000.0, "m", "the Dead Sea shore is at -430 m, Everest at 8849 m"),
     "aircraft_speed": Limit(0.0, 400.0, "m/s", "0: a balloon or a hovering helicopter; 400: above Mach 1"),
+    "aircraft_airspeed": Limit(
+        0.0, 400.0, "m/s", "a helicopter drops at 20 m/s, a C-130 at 65 m/s; 400: above Mach 1", low_inclusive=False
+    ),
     "mass": Limit(0.1, 20_000.0, "kg", "a dropsonde weighs 0.4 kg, the heaviest airdrop platforms about 19 t"),
     "gravity": Limit(0.1, 30.0, "m/s²", "Ceres has 0.28, Mars 3.7, Earth 9.8, Jupiter 24.8"),
     "drag_freefall": Limit(1e-3, 1e4, "kg/m", "a skydiver head down is about 0.1, a wingsuit about 1"),
     "drag_open": Limit(1e-3, 1e4, "kg/m", "a reserve canopy is about 10, a cluster of cargo canopies about 2000"),
     "freefall_drag_area": Limit(1e-3, 100.0, "m²", "a skydiver is about 0.2 to 0.8 m², a wingsuit about 2"),
     "canopy_diameter": Limit(0.1, 100.0, "m", "round canopies range from 0.3 m (drogues) to about 45 m"),
+    "added_mass": Limit(0.0, 50_000.0, "kg", "the air in a 45-m canopy's hemisphere weighs about 29 t"),
     "canopy_cd": Limit(0.05, 3.0, "-", "round and ribbon canopies have 0.3 to 1.3 on their nominal area"),
     "air_density": Limit(1e-3, 2.0, "kg/m³", "0.004 at 39 km, 1.225 at sea level, 1.9 at -5 km"),
     "deploy_altitude": Limit(-5_000.0, 50_000.0, "m", "between the ground and the exit altitude"),
@@ -129,6 +133,8 @@ LIMITS: dict[str, Limit] = {
     "workers": Limit(1.0, 1_024.0, "-", "one per core"),
     "min_satellites": Limit(0.0, 200.0, "-", "GPS, GLONASS, Galileo and BeiDou fly about 120 satellites"),
     "target": Limit(-1e6, 1e6, "m", "a target within 1000 km of the exit point"),
+    "start": Limit(-1e6, 1e6, "m", "an opening point within 1000 km of the local origin"),
+    "reachable_area": Limit(3.0, 720.0, "-", "3 directions make the smallest polygon; 720 are every half degree"),
 }
 #: Longest jump simulated [s], and most points in one solve: beyond them a run
 #: takes hours (measured: a solve of 250 points takes 2.6 s, of 1200 points 42 s).
@@ -150,17 +156,21 @@ MAX_PROGRAMME_ROWS = MAX_GRID_POINTS
 MAX_SEED = 2**63 - 1
 
 
-def check_limited(name: str, value: Any, unit: str | None = None, **narrower: Any) -> float:
-    """`value` checked against :data:`LIMITS` ``[name]`` and any narrower bounds given.
+def check_limited(name: str, value: Any, unit: str | None = None, *, key: str | None = None, **narrower: Any) -> float:
+    """`value` checked against :data:`LIMITS` ``[key or name]`` and any narrower bounds given.
 
     Parameters
     ----------
     name : str
-        A key of :data:`LIMITS` (a parameter name); it names the error.
+        The parameter's name, which names the error; a key of :data:`LIMITS`
+        unless `key` is given.
     value
         The number given.
     unit : str, optional
         The unit [default: the table's].
+    key : str, optional
+        The key of :data:`LIMITS` whose range applies, where the parameter
+        has another name (the aircraft's ``airspeed`` is ``aircraft_airspeed``).
     **narrower
         ``low``, ``low_inclusive``, ``high`` as :func:`check_number` takes
         them; each applies where it is stricter than the table's bound.
@@ -170,7 +180,7 @@ def check_limited(name: str, value: Any, unit: str | None = None, **narrower: An
     ParameterError
         If `value` is not a finite number inside the bounds.
     """
-    limit = LIMITS.get(name)
+    limit = LIMITS.get(key or name)
     if limit is None:  # a number with no range of its own in the table
         return check_number(name, value, unit or "-", **narrower)
     low, low_inclusive = limit.low, limit.low_inclusive

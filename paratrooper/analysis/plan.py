@@ -90,6 +90,7 @@ from paratrooper.io.geo import (
     feature,
     inverse,
 )
+from paratrooper.validation import check_limited
 
 if TYPE_CHECKING:
     from paratrooper.analysis.dispersion import DispersionResult
@@ -133,9 +134,7 @@ def ground_speed(jump: Any, airspeed: float) -> float:
         If the cross wind is at least the airspeed (the track cannot be
         held) or the ground speed would not be positive.
     """
-    tas = float(airspeed)
-    if not (math.isfinite(tas) and tas > 0):
-        raise ParameterError("airspeed", f"must be a finite number > 0 [m/s], got {airspeed!r}")
+    tas = check_limited("airspeed", airspeed, key="aircraft_airspeed")
     wx, wz = (float(v) for v in wind_vector(jump, jump.altitude))
     if abs(wz) >= tas:
         raise ParameterError(

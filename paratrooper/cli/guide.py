@@ -8,6 +8,7 @@ line; a failed solve with status 1; nothing is written in either case.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import math
 from pathlib import Path
 from typing import Any
@@ -344,18 +345,19 @@ def _build(args: argparse.Namespace, frame: Any = None) -> tuple[Any, Any]:
     if args.open_altitude is None:
         raise ParameterError("--open-altitude", "give the height of the opening above the ground, or --scenario FILE")
     canopy = _canopy(args, PRESETS["mc6"])
-    flight = Flight(
+    calm = Flight(
         **_limits(args),
         height=args.open_altitude,
         ground_elevation=_ground(args),
-        wind=_wind(args, _ground(args) + args.open_altitude, frame),
         atmosphere=args.atmosphere or "constant",
         air_density=args.air_density,
         start=tuple(args.start) if args.start is not None else (0.0, 0.0),
         heading=0.0 if args.open_heading is None else args.open_heading,
         final_approach=args.final_approach,
     )
-    return canopy, flight
+    # the wind's jump is built from the flight's numbers once the flight has checked them by guide's limits
+    wind = _wind(args, calm.open_altitude, frame)
+    return canopy, calm if wind is None else dataclasses.replace(calm, wind=wind)
 
 
 #: What a whole jump's scenario gives, refused beside ``--scenario``.
@@ -487,6 +489,7 @@ def _run(args: argparse.Namespace) -> int:
     from paratrooper.cli.geo import check_installed, check_map_path, write_geo
     from paratrooper.io.files import json_text, write_output
     from paratrooper.run.guide import STEP, guide, reachable_area
+    from paratrooper.validation import check_whole
 
     inputs = {"--wind-table": args.wind_table, "--scenario": args.scenario}
     outputs = {"--json": args.json, "--geojson": args.geojson, "--kml": args.kml, "--map": args.map}
@@ -503,6 +506,8 @@ def _run(args: argparse.Namespace) -> int:
         raise ParameterError("--target", "give a target X Z (or --target-at LAT LON), or --reachable-area N, or both")
     if args.workers is not None and args.workers < 1:
         raise ParameterError("--workers", f"must be at least 1, got {args.workers}")
+    if args.reachable_area is not None:  # before any solve: the library checks it after the target's
+        check_whole("reachable_area", args.reachable_area)
     jump = None
     if args.scenario is not None:
         canopy, flight, jump = _build_jump(args)

@@ -192,6 +192,10 @@ def _check_one(option: str, given: str | Path, stdout_ok: bool = True) -> Target
         if not os.access(path, os.W_OK):
             raise ParameterError(option, f"cannot write {name}: the file is read-only")
     if not path.parent.is_dir():
+        if os.path.islink(text):  # written through to its target, whose folder is the one missing
+            raise ParameterError(
+                option, f"{name} is a symlink to {shown(path)}, whose folder {shown(path.parent)} does not exist"
+            )
         raise ParameterError(option, f"folder {shown(Path(text).parent)} does not exist")
     _probe(option, path, name, exists=st is not None)
     return Target(option, path, False)

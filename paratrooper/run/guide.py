@@ -239,7 +239,7 @@ class Flight:
 def _pair(name: str, value: Any, unit: str) -> tuple[float, float]:
     if isinstance(value, (str, bytes)) or not isinstance(value, (Sequence, np.ndarray)) or len(value) != 2:
         raise ParameterError(name, f"must be two numbers (x, z) [{unit}], got {value!r}")
-    return check_number(name, value[0], unit), check_number(name, value[1], unit)
+    return check_limited(name, value[0], unit), check_limited(name, value[1], unit)
 
 
 @dataclass(frozen=True)
@@ -1078,8 +1078,7 @@ def reachable_area(
     ``∫V dt`` about the drifted opening point).
     """
     canopy = _check_canopy(canopy)
-    if isinstance(n, bool) or not isinstance(n, int) or not 3 <= n <= 720:
-        raise ParameterError("reachable_area", f"must be a whole number of directions from 3 to 720, got {n!r}")
+    n = check_whole("reachable_area", n)
     directions = flight.heading + 360.0 * np.arange(n) / n
     directions = (directions + 180.0) % 360.0 - 180.0
     own = executor is None
