@@ -124,7 +124,7 @@ LIMITS: dict[str, Limit] = {
     ),
     "max_time": Limit(0.0, 86_400.0, "s", "a solve takes under a second to a minute", low_inclusive=False),
     "max_iter": Limit(1.0, 100_000.0, "-", "a solve takes tens of iterations"),
-    "heading": Limit(-360.0, 360.0, "degrees", "a direction"),
+    "heading": Limit(0.0, 360.0, "degrees", "the aircraft's true track, clockwise from true north"),
     "descent_rate": Limit(0.1, 100.0, "m/s", "round canopies land at 3 to 8 m/s"),
     "band_height": Limit(10.0, 50_000.0, "m", "a free fall crosses 50 m a second; one band spans any jump"),
     "jumpers": Limit(1.0, 200.0, "-", "a C-17 carries 102 paratroopers; a stick is at most a few tens"),
@@ -199,6 +199,15 @@ def check_limited(name: str, value: Any, unit: str | None = None, *, key: str | 
         allowed, got = exc.message.rsplit(", got ", 1)
         exactly = " or ".join(f"{v:g}" for v in limit.also)
         raise ParameterError(name, f"{allowed} or exactly {exactly}, got {got}") from None
+
+
+def check_heading(name: str, value: Any) -> float:
+    """`value` as a true track [degrees, 0 to 360] (:data:`LIMITS` ``["heading"]``), naming `name`.
+
+    The one rule for every heading that places a jump on the map or turns a
+    speed and direction into components, in every subcommand.
+    """
+    return check_limited(name, value, key="heading")
 
 
 def check_whole(name: str, value: Any) -> int:

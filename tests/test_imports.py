@@ -19,7 +19,7 @@ LAZY = (
     "distributed",
     "pandas",
     "scipy",
-    "pymap3d",
+    "pyproj",
     "geographiclib",
     "folium",
     "simplekml",

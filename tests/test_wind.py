@@ -105,7 +105,7 @@ def test_heading_is_needed_for_a_sounding_and_refused_for_components(tmp_path):
     sounding = write(tmp_path / "s.csv", "altitude,speed,direction\n0,5,270\n5000,8,280\n")
     with pytest.raises(ParameterError, match="heading"):
         read_wind_table(sounding)
-    with pytest.raises(ParameterError, match="angle from 0 to 360"):
+    with pytest.raises(ParameterError, match="<= 360"):
         read_wind_table(sounding, heading=400.0)
     with pytest.raises(ParameterError, match="heading"):
         read_wind_table(write(tmp_path / "c.csv", "altitude,wind_x,wind_z\n0,1,2\n5000,1,2\n"), heading=10.0)

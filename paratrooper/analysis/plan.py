@@ -85,6 +85,7 @@ from paratrooper.io.geo import (
     TrackFrame,
     along_track,
     check_heading,
+    check_track_point,
     destination,
     ellipse_points,
     feature,
@@ -569,14 +570,16 @@ def _simulate_to_ground(jump: Any) -> Any:
     return result
 
 
-def find_carp(target: GeoPoint, heading: float, offset: tuple[float, float], tol: float = 1e-10) -> GeoPoint:
+def find_carp(target: GeoPoint, heading: float, offset: tuple[float, float], tol: float = 1e-8) -> GeoPoint:
     """The release point: where a jumper whose landing offset is `offset` [m] must leave to land on `target`.
 
     `heading` is the aircraft's true track at the release point [degrees].
     The geodesic from the release point of length ``|offset|`` must leave at
     azimuth ``heading + atan2(z, x)``; the azimuth from the target back to it
     is corrected until it does (a few iterations: the correction is the
-    meridians' convergence between the two points).
+    meridians' convergence between the two points), to `tol` [degrees]:
+    1e-8° is 1.7e-5 m across 100 km, and the geodesic's azimuths are
+    computed to about 1e-10° (measured: the correction settles there).
     """
     distance = math.hypot(*offset)
     if distance == 0.0:
@@ -661,7 +664,10 @@ def plan_drop(
     from paratrooper.analysis.dispersion import run_dispersion
 
     heading = check_heading("heading", heading)
-    from paratrooper.validation import check_limited, check_whole
+    if not isinstance(target, GeoPoint):
+        raise ParameterError("target", f"must be a GeoPoint, got {target!r}")
+    check_track_point("target", target.lat, target.lon)
+    from paratrooper.validation import check_whole
 
     jumpers = check_whole("jumpers", jumpers)
     exit_interval = check_limited("exit_interval", exit_interval)

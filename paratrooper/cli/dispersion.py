@@ -197,9 +197,9 @@ def _scenario_heading(scenario: dict[str, Any]) -> float | None:
     heading = scenario.get("heading")
     if isinstance(heading, bool) or not isinstance(heading, (int, float)):
         return None
-    from paratrooper.validation import check_limited
+    from paratrooper.validation import check_heading
 
-    return check_limited("heading", heading)
+    return check_heading("heading", heading)
 
 
 def run(args: argparse.Namespace) -> int:

@@ -415,7 +415,7 @@ def _build_jump(args: argparse.Namespace) -> tuple[Any, Any, str]:
 
 #: Farthest target on the map from the opening point [m]: far beyond any
 #: canopy's glide (15 km up at a glide ratio of 10 with a 50-m/s wind is under
-#: 200 km), and far from the antipode, where the geodesic is ill-conditioned.
+#: 200 km), where the flat local frame still stands for the ground.
 MAX_TARGET_DISTANCE = 1.0e6
 
 
@@ -426,7 +426,7 @@ def _frame(args: argparse.Namespace) -> Any:
     (``--exit`` with ``--scenario``); ``--heading`` is the true direction of
     local x there (for a whole jump, the aircraft's track).
     """
-    from paratrooper.io.geo import GeoPoint, TrackFrame, check_heading, check_latitude, check_longitude
+    from paratrooper.io.geo import TrackFrame, check_heading, check_latitude, check_longitude, check_track_point
 
     jump = args.scenario is not None
     if args.exit is not None and not jump:
@@ -450,18 +450,16 @@ def _frame(args: argparse.Namespace) -> Any:
         return None
     if not jump and args.start is not None:
         raise ParameterError("--start", "give either --start X Z (local metres) or --open-at LAT LON, not both")
-    lat = check_latitude(f"{option} latitude", origin[0])
-    lon = check_longitude(f"{option} longitude", origin[1])
+    point = check_track_point(option, origin[0], origin[1])
     if args.heading is None:
         raise ParameterError("--heading", f"{option} needs {x}: give --heading DEG (0 to 360)")
-    frame = TrackFrame(GeoPoint(lat, lon), check_heading("--heading", args.heading))
+    frame = TrackFrame(point, check_heading("--heading", args.heading))
     if args.target_at is not None:
-        from pymap3d.haversine import anglesep
+        from paratrooper.io.geo import inverse
 
         tlat = check_latitude("--target-at latitude", args.target_at[0])
         tlon = check_longitude("--target-at longitude", args.target_at[1])
-        # on the sphere first: the geodesic's iteration is not asked about points near the antipode
-        distance = math.radians(anglesep(lon, lat, tlon, tlat)) * 6371008.8
+        distance = float(inverse(point, tlat, tlon)[0])  # Karney's solution holds to the antipode
         if distance > MAX_TARGET_DISTANCE:
             raise ParameterError(
                 "--target-at", f"is {distance / 1000:.0f} km from {what}; at most {MAX_TARGET_DISTANCE / 1000:g} km"

@@ -12,7 +12,7 @@ from typing import Any, NoReturn
 from paratrooper.errors import ParameterError
 from paratrooper.jump import ATMOSPHERES, DRAG_LAWS, FIDELITIES, GRAVITY_MODELS, REPORT_JUMP, Jump
 from paratrooper.physics.wind import WIND_PROFILES
-from paratrooper.validation import check_limited
+from paratrooper.validation import check_heading
 
 #: Exit statuses: success, a failed solve, bad input; 130 is a run stopped by Ctrl-C, SIGTERM or
 #: SIGHUP (128 + SIGINT, as shells report it), 141 a closed standard output (128 + SIGPIPE).
@@ -281,7 +281,7 @@ def jump_from_args(args: argparse.Namespace) -> Jump:
     elif args.heading is not None and args.scenario is None and not geographic:
         raise ParameterError("heading", "applies to a speed,direction wind table or --exit only: give --wind-table")
     if args.heading is not None:
-        check_limited("heading", args.heading)
+        check_heading("heading", args.heading)
     numerics = {name: getattr(args, o.replace("-", "_")) for o, name in NUMERICS_OPTIONS.items()}
     layer["numerics"] = {k: v for k, v in numerics.items() if v is not None}
     jump = Jump.from_dict(apply_layer(data, layer))

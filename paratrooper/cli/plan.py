@@ -117,20 +117,19 @@ def add_geo_options(parser: argparse.ArgumentParser) -> None:
 
 def exit_frame(args: argparse.Namespace) -> Any:
     """The track frame of ``--exit`` and ``--heading``, or None; refuses map outputs without them."""
-    from paratrooper.io.geo import GeoPoint, TrackFrame, check_heading, check_latitude, check_longitude
+    from paratrooper.io.geo import TrackFrame, check_heading, check_track_point
 
     wants = args.geojson is not None or args.kml is not None
     if args.exit is None:
         if wants:
             raise ParameterError("--exit", "--geojson and --kml need the exit point: give --exit LAT LON and --heading")
         return None
-    lat = check_latitude("--exit latitude", args.exit[0])
-    lon = check_longitude("--exit longitude", args.exit[1])
+    origin = check_track_point("--exit", args.exit[0], args.exit[1])
     if args.heading is None:
         raise ParameterError("--heading", "--exit needs the aircraft's true track: give --heading DEG (0 to 360)")
     check_output_paths(geojson=args.geojson, kml=args.kml)
     check_installed(args)
-    return TrackFrame(GeoPoint(lat, lon), check_heading("--heading", args.heading))
+    return TrackFrame(origin, check_heading("--heading", args.heading))
 
 
 def _checked(args: argparse.Namespace) -> dict[str, Any]:
@@ -138,11 +137,9 @@ def _checked(args: argparse.Namespace) -> dict[str, Any]:
     import numpy as np
 
     from paratrooper.analysis.plan import DropZone
-    from paratrooper.io.geo import GeoPoint, check_heading, check_latitude, check_longitude, read_polygon
+    from paratrooper.io.geo import check_heading, check_track_point, read_polygon
 
-    target = GeoPoint(
-        check_latitude("--target latitude", args.target[0]), check_longitude("--target longitude", args.target[1])
-    )
+    target = check_track_point("--target", args.target[0], args.target[1])
     if args.heading is None:
         raise ParameterError("--heading", "give the aircraft's true track over the drop: --heading DEG (0 to 360)")
     heading = check_heading("--heading", args.heading)

@@ -19,22 +19,33 @@ Its east and north metres are ``e = d·sin α``, ``n = d·cos α``, so that
 
     e = x \\sin ψ + z \\cos ψ, \\qquad n = x \\cos ψ - z \\sin ψ .
 
-The geodesics are Vincenty's direct and inverse solutions on WGS84 as
-:mod:`pymap3d.vincenty` implements them [1]_. A tangent-plane
-east-north-up frame (:func:`pymap3d.enu2geodetic`) was not used for the
-mapping: its ground distances fall short of the geodesic by
-``d³/(3R²)`` (measured: 8.2 mm at 10 km, 6.6 cm at 20 km), against the 1 cm
-asked of every distance here; Vincenty's solutions agree with
-:mod:`geographiclib` to 2e-7 m in distance at 20 km
-(``scripts/verify_plan.py``, ``tests/test_geo.py``). Heights do not enter: a point is a latitude
-and a longitude, and distances are on the ellipsoid (the ground elevation,
-a few hundred metres, would scale them by under 1e-4).
+The geodesics are solved by :class:`pyproj.Geod` on WGS84, which is
+Karney's algorithm [1]_ (PROJ's port of GeographicLib): exact to a few
+nanometres, vectorised, and well-behaved near the antipode, where
+Vincenty's iteration fails to converge.
+
+**One local frame.** This azimuthal equidistant frame is the package's only
+local map frame: the jump's frames (:class:`TrackFrame`) and a GPS log's east
+and north (:func:`east_north`, used by :mod:`paratrooper.io.tracks`) are both
+it. A tangent-plane east-north-up frame was not chosen: its ground distances
+fall short of the geodesic by ``d³/(3R²)`` (8.2 mm at 10 km, 6.6 cm at
+20 km), against the 1 cm asked of every distance here, while the azimuthal
+equidistant frame keeps every distance and azimuth from its origin exact,
+which is what a flat simulation means on the ellipsoid. Heights do not
+enter: a point is a latitude and a longitude, and distances are on the
+ellipsoid (the ground elevation, a few hundred metres, would scale them by
+under 1e-4).
+
+Longitudes are from -180 to 180 in every output. A line or polygon that
+crosses the 180° meridian is cut there in GeoJSON (RFC 7946, section
+3.1.9: :func:`cut_at_antimeridian`); the HTML map instead draws every
+longitude within 180° of the map's centre (:func:`unwrapped`), so that it
+goes the short way round.
 
 References
 ----------
-.. [1] Vincenty, T. (1975). Direct and inverse solutions of geodesics on
-   the ellipsoid with application of nested equations. Survey Review,
-   23(176), 88-93.
+.. [1] Karney, C. F. F. (2013). Algorithms for geodesics. Journal of
+   Geodesy, 87(1), 43-55. https://doi.org/10.1007/s00190-012-0578-z
 """
 
 from __future__ import annotations
@@ -50,9 +61,17 @@ import numpy as np
 
 from paratrooper.errors import ParameterError
 from paratrooper.io.files import read_text
+from paratrooper.validation import check_heading  # the one heading rule, also taken from here by the CLI
 
 #: Vertices of an ellipse polygon (the last repeats the first).
 ELLIPSE_VERTICES = 73
+#: Farthest latitude of a point that carries a true track (an exit, an opening
+#: point, a drop's target: a :class:`TrackFrame`'s origin) [degrees]. A true
+#: track turns by about ``d/p`` radians over a distance ``d`` flown across the
+#: meridians at ``p`` from a pole, and has no meaning at the pole: at 89° (111 km
+#: from the pole) a 10-km run-in turns by 5°; nearer, the release point's search
+#: fails (measured: no convergence at 89.99° with a 1-km throw).
+MAX_TRACK_LATITUDE = 89.0
 
 
 def check_latitude(name: str, value: Any) -> float:
@@ -65,9 +84,17 @@ def check_longitude(name: str, value: Any) -> float:
     return _check_range(name, value, -180.0, 180.0, "a longitude from -180 to 180 [degrees]")
 
 
-def check_heading(name: str, value: Any) -> float:
-    """`value` as a true track [degrees, 0 to 360], or a :class:`ParameterError` naming `name`."""
-    return _check_range(name, value, 0.0, 360.0, "an angle from 0 to 360 [degrees]")
+def check_track_point(name: str, lat: Any, lon: Any) -> GeoPoint:
+    """A point that carries a true track, as a :class:`GeoPoint`: latitude within ±:data:`MAX_TRACK_LATITUDE`.
+
+    The one pole rule of every subcommand (``--exit``, ``--open-at``,
+    ``plan --target``) and of :func:`paratrooper.plan_drop`'s target; `name`
+    names the error. (The frames made from them, about a release point a
+    little nearer the pole, are not refused.)
+    """
+    allowed = f"a latitude from -{MAX_TRACK_LATITUDE:g} to {MAX_TRACK_LATITUDE:g} [degrees]: a true track has no meaning at a pole"
+    latitude = _check_range(f"{name} latitude", lat, -MAX_TRACK_LATITUDE, MAX_TRACK_LATITUDE, allowed)
+    return GeoPoint(latitude, check_longitude(f"{name} longitude", lon))
 
 
 def _check_range(name: str, value: Any, low: float, high: float, allowed: str) -> float:
@@ -103,49 +130,58 @@ class GeoPoint:
         return {"lat": self.lat, "lon": self.lon}
 
 
+def _geod() -> Any:
+    import pyproj
+
+    return pyproj.Geod(ellps="WGS84")
+
+
 def destination(origin: GeoPoint, distance: Any, azimuth: Any) -> tuple[np.ndarray, np.ndarray]:
     """Latitudes and longitudes [degrees] at `distance` [m] along the geodesic leaving `origin` at `azimuth` [degrees true].
 
-    Vincenty's direct solution; negative distances go the other way.
+    Karney's direct solution; negative distances go the other way.
     """
-    from pymap3d.vincenty import vreckon
+    lat, lon, _ = _forward(origin, distance, azimuth)
+    return lat, lon
 
-    d = np.asarray(distance, dtype=float)
-    a = np.asarray(azimuth, dtype=float)
-    d, a = np.broadcast_arrays(d, a)
-    back = d < 0
-    d, a = np.abs(d), np.where(back, a + 180.0, a) % 360.0
+
+def _forward(origin: GeoPoint, distance: Any, azimuth: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Latitudes, longitudes and back azimuths (at each point, toward `origin`) [degrees] of the direct problem."""
+    d, a = np.broadcast_arrays(np.asarray(distance, dtype=float), np.asarray(azimuth, dtype=float))
     shape = d.shape
     d, a = d.ravel(), a.ravel()
-    lat = np.full(d.shape, origin.lat)
-    lon = np.full(d.shape, origin.lon)
-    moved = d > 0  # vreckon divides by the distance's sine terms; a zero distance is the origin itself
-    if np.any(moved):
-        la, lo = vreckon(origin.lat, origin.lon, d[moved], a[moved])
-        lat[moved], lon[moved] = np.asarray(la, dtype=float).ravel(), np.asarray(lo, dtype=float).ravel()
-        # vreckon may return a longitude beyond 180 (measured: 270 for a target at the pole)
-        lon[moved] = (lon[moved] + 180.0) % 360.0 - 180.0
-    return lat.reshape(shape), lon.reshape(shape)
+    lon, lat, back = _geod().fwd(np.full(d.shape, origin.lon), np.full(d.shape, origin.lat), a, d)
+    lon = (np.asarray(lon, dtype=float) + 180.0) % 360.0 - 180.0  # 180 itself written as -180: one spelling
+    lon = np.where(d == 0.0, origin.lon, lon)
+    lat = np.where(d == 0.0, origin.lat, np.asarray(lat, dtype=float))
+    return lat.reshape(shape), lon.reshape(shape), np.asarray(back, dtype=float).reshape(shape)
 
 
 def inverse(origin: GeoPoint, lat: Any, lon: Any) -> tuple[np.ndarray, np.ndarray]:
     """Geodesic distance [m] and initial azimuth at `origin` [degrees true, 0 to 360] to each point.
 
-    Vincenty's inverse solution. A point at the origin has distance 0 and azimuth 0.
+    Karney's inverse solution. A point at the origin has distance 0 and azimuth 0.
     """
-    from pymap3d.vincenty import vdist
-
     la, lo = np.broadcast_arrays(np.asarray(lat, dtype=float), np.asarray(lon, dtype=float))
     shape = la.shape
     la, lo = la.ravel(), lo.ravel()
-    distance = np.zeros(la.shape)
-    azimuth = np.zeros(la.shape)
-    apart = (la != origin.lat) | (lo != origin.lon)
-    if np.any(apart):
-        d, a = vdist(origin.lat, origin.lon, la[apart], lo[apart])[:2]
-        distance[apart] = np.asarray(d, dtype=float).ravel()
-        azimuth[apart] = np.asarray(a, dtype=float).ravel() % 360.0
+    azimuth, _, distance = _geod().inv(np.full(la.shape, origin.lon), np.full(la.shape, origin.lat), lo, la)
+    distance = np.asarray(distance, dtype=float)
+    azimuth = np.where(distance == 0.0, 0.0, np.asarray(azimuth, dtype=float) % 360.0)
     return distance.reshape(shape), azimuth.reshape(shape)
+
+
+def east_north(origin: GeoPoint, lat: Any, lon: Any) -> tuple[np.ndarray, np.ndarray]:
+    """East and north [m] of points in the local frame about `origin` (azimuthal equidistant: see the module)."""
+    distance, azimuth = inverse(origin, lat, lon)
+    a = np.radians(azimuth)
+    return distance * np.sin(a), distance * np.cos(a)
+
+
+def from_east_north(origin: GeoPoint, east: Any, north: Any) -> tuple[np.ndarray, np.ndarray]:
+    """Latitudes and longitudes [degrees] of east, north [m] about `origin`: the inverse of :func:`east_north`."""
+    e, n = np.broadcast_arrays(np.asarray(east, dtype=float), np.asarray(north, dtype=float))
+    return destination(origin, np.hypot(e, n), np.degrees(np.arctan2(e, n)))
 
 
 @dataclass(frozen=True)
@@ -199,17 +235,10 @@ def along_track(origin: GeoPoint, heading: float, s: Any) -> tuple[np.ndarray, n
         the aircraft's heading there, which turns with the meridians'
         convergence (by ``Δλ·sin φ``, 0.02° over 2.5 km at 45°).
     """
-    from pymap3d.vincenty import vdist
-
     s = np.asarray(s, dtype=float)
-    lat, lon = destination(origin, s, heading)
-    track = np.full(s.shape, float(heading))
-    moved = s != 0
-    if np.any(moved):
-        # the azimuth at each point of the geodesic back to the origin, turned to point forward
-        azimuth = np.asarray(vdist(lat[moved], lon[moved], origin.lat, origin.lon)[1], dtype=float)
-        track[moved] = (azimuth + np.where(s[moved] > 0, 180.0, 0.0)) % 360.0
-    return lat, lon, track
+    lat, lon, back = _forward(origin, s, np.full(s.shape, float(heading)))
+    # pyproj's back azimuth is the geodesic's own azimuth at each point turned by 180°, behind the origin too
+    return lat, lon, np.where(s == 0, float(heading) % 360.0, (back + 180.0) % 360.0)
 
 
 def ellipse_points(center: tuple[float, float], cov: np.ndarray, k: float) -> np.ndarray:

@@ -28,8 +28,8 @@ and nothing is interpolated over. ``t`` is seconds since the log's first
 valid fix, beside the UTC time.
 
 Positions become local east and north coordinates about the first valid fix
-with :func:`pymap3d.geodetic2enu` (WGS 84, on the ellipsoid: see
-:func:`local_east_north`); the altitude stays the logged ``hMSL``, on the
+in the package's one local frame (WGS 84, azimuthal equidistant, on the
+ellipsoid: see :func:`local_east_north`); the altitude stays the logged ``hMSL``, on the
 same vertical axis as the package's jumps.
 """
 
@@ -639,37 +639,26 @@ def local_east_north(
 ) -> tuple[np.ndarray, np.ndarray]:
     """East and north of `reference` (latitude, longitude [deg]) on the WGS 84 ellipsoid [m].
 
-    Uses :func:`pymap3d.geodetic2enu` with the points and the origin on the
-    ellipsoid (height 0): the altitude is kept apart, so that a vertical fall
-    keeps its east and north. Taking each point at its own height instead
-    tilts it by its distance over the Earth's radius: 2.4 km from the origin,
-    a fall of 2.8 km moves 1 m north, and the velocities (in each fix's own
+    The package's one local frame (:func:`paratrooper.io.geo.east_north`,
+    azimuthal equidistant about the reference), with the points on the
+    ellipsoid: the altitude is kept apart, so that a vertical fall keeps its
+    east and north. Taking each point at its own height instead tilts it by
+    its distance over the Earth's radius: 2.4 km from the origin, a fall of
+    2.8 km moves 1 m north, and the velocities (in each fix's own
     north-east-down frame) would no longer be the derivative of the positions.
     """
-    try:
-        import pymap3d
-    except ImportError:
-        raise ParameterError("log", "positions need the pymap3d package: pip install pymap3d") from None
-    zero = np.zeros_like(np.asarray(latitude, dtype=float))
-    east, north, _ = pymap3d.geodetic2enu(latitude, longitude, zero, reference[0], reference[1], 0.0)
-    return np.asarray(east, dtype=float), np.asarray(north, dtype=float)
+    from paratrooper.io.geo import GeoPoint, east_north
+
+    return east_north(GeoPoint(*reference), latitude, longitude)
 
 
 def geodetic_from_local(
     east: np.ndarray, north: np.ndarray, reference: tuple[float, float]
 ) -> tuple[np.ndarray, np.ndarray]:
     """Latitude and longitude [deg] of local east, north [m] about `reference`: the inverse of :func:`local_east_north`."""
-    import pymap3d
+    from paratrooper.io.geo import GeoPoint, from_east_north
 
-    east = np.asarray(east, dtype=float)
-    north = np.asarray(north, dtype=float)
-    # the point is on the ellipsoid, a little below the tangent plane: find its "up"
-    up = np.zeros_like(east)
-    for _ in range(4):
-        _, _, height = pymap3d.enu2geodetic(east, north, up, reference[0], reference[1], 0.0)
-        up = up - np.asarray(height)
-    lat, lon, _ = pymap3d.enu2geodetic(east, north, up, reference[0], reference[1], 0.0)
-    return np.asarray(lat, dtype=float), np.asarray(lon, dtype=float)
+    return from_east_north(GeoPoint(*reference), east, north)
 
 
 def read_sensor(path: str | Path, track: Track) -> tuple[SensorLog | None, TrackNote | None]:

@@ -59,7 +59,7 @@ from typing import TYPE_CHECKING, Any, ClassVar
 import numpy as np
 
 from paratrooper.errors import ParameterError
-from paratrooper.validation import LIMITS, MAX_WIND_ROWS, check_limited
+from paratrooper.validation import LIMITS, MAX_WIND_ROWS, check_heading, check_limited
 
 if TYPE_CHECKING:
     from gekko import GEKKO
@@ -883,7 +883,7 @@ def read_wind_table(path: str | Path, heading: float | None = None, *, on_map: b
         return WindTable(tuple(table["altitude"]), tuple(table["wind_x"]), tuple(table["wind_z"]), str(path))
     if heading is None:
         raise ParameterError("heading", f"is needed to turn the speed,direction table {where} into x and z components")
-    heading = _angle("heading", heading)
+    heading = check_heading("heading", heading)
     speed, direction = np.array(table["speed"]), np.array(table["direction"])
     if np.any(speed < 0) or np.any((direction < 0) | (direction > 360)):
         raise ParameterError("wind_table", f"{where}: speed must be >= 0 [m/s] and direction from 0 to 360 [degrees]")
@@ -896,12 +896,6 @@ def read_wind_table(path: str | Path, heading: float | None = None, *, on_map: b
         )
     wind_x, wind_z = components(speed, direction, heading)
     return WindTable(tuple(table["altitude"]), tuple(wind_x), tuple(wind_z), str(path))
-
-
-def _angle(name: str, value: Any) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0.0 <= value <= 360.0:
-        raise ParameterError(name, f"must be an angle from 0 to 360 [degrees], got {value!r}")
-    return float(value)
 
 
 def components(speed: Any, direction: Any, heading: float) -> tuple[np.ndarray, np.ndarray]:
