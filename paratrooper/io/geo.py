@@ -363,20 +363,100 @@ def feature(kind: str, geometry: str, lat: Any, lon: Any, name: str, **propertie
     return MapFeature(kind, geometry, la, lo, name, properties)
 
 
+def unwrapped(lon: Any, centre: float) -> np.ndarray:
+    """Longitudes [degrees] moved by whole turns to lie within 180° of `centre` (the short way round from it)."""
+    return centre + (np.asarray(lon, dtype=float) - centre + 180.0) % 360.0 - 180.0
+
+
+def _meridian_crossing(lat0: float, lon0: float, lat1: float, lon1: float, edge: float) -> float:
+    """The latitude [degrees] where the geodesic from (lat0, lon0) to (lat1, lon1) meets the meridian `edge`.
+
+    The longitudes are unwrapped (``lon0 < edge < lon1`` or the reverse); the
+    crossing is found by bisection along the geodesic (60 halvings: to the
+    last bit of a segment's length).
+    """
+    start = GeoPoint(lat0, (lon0 + 180.0) % 360.0 - 180.0)
+    (length,), (azimuth,) = inverse(start, [lat1], [(lon1 + 180.0) % 360.0 - 180.0])
+    low, high = 0.0, float(length)
+    for _ in range(60):
+        mid = 0.5 * (low + high)
+        _, lon = destination(start, mid, azimuth)
+        if (float(unwrapped(lon, lon0)) - edge) * (lon1 - edge) < 0.0:  # not yet across
+            low = mid
+        else:
+            high = mid
+    return float(destination(start, 0.5 * (low + high), azimuth)[0])
+
+
+def cut_at_antimeridian(lat: Sequence[float], lon: Sequence[float]) -> list[list[list[float]]]:
+    """A line's vertices as pieces of ``[lon, lat]`` positions, cut where it crosses the 180° meridian.
+
+    RFC 7946, section 3.1.9: a line that crosses the antimeridian is cut
+    there, each piece ending on it (at 180 or -180), so that no piece jumps
+    from +179.99 to -179.99. A segment crosses when its longitudes differ by
+    more than 180° (it goes the short way round); the crossing latitude is
+    the geodesic's. A line that does not cross is one piece.
+    """
+    pieces: list[list[list[float]]] = [[[lon[0], lat[0]]]]
+    for i in range(1, len(lat)):
+        lo0, lo1 = lon[i - 1], float(unwrapped(lon[i], lon[i - 1]))
+        if abs(lon[i] - lon[i - 1]) > 180.0:
+            edge = 180.0 if lo1 > lo0 else -180.0
+            crossing = _meridian_crossing(lat[i - 1], lo0, lat[i], lo1, edge)
+            pieces[-1].append([edge, crossing])
+            pieces.append([[-edge, crossing]])
+        pieces[-1].append([lon[i], lat[i]])
+    return pieces
+
+
+def cut_ring_at_antimeridian(lat: Sequence[float], lon: Sequence[float]) -> list[list[list[float]]]:
+    """A closed ring as one or more closed rings of ``[lon, lat]``, cut along the 180° meridian.
+
+    The ring is unwrapped about its first vertex, split by the meridian it
+    crosses (with shapely), and the part beyond it moved by a whole turn
+    (RFC 7946, section 3.1.9). A ring that does not cross is returned as it is.
+    """
+    lo = np.asarray(lon, dtype=float)
+    continuous = np.concatenate([[lo[0]], lo[0] + np.cumsum((np.diff(lo) + 180.0) % 360.0 - 180.0)])
+    if continuous.min() >= -180.0 and continuous.max() <= 180.0:
+        return [[[a, b] for a, b in zip(lon, lat, strict=True)]]
+    import shapely
+
+    edge = 180.0 if continuous.max() > 180.0 else -180.0
+    shape = shapely.Polygon(np.column_stack([continuous, np.asarray(lat, dtype=float)]))
+    west = shapely.box(edge - 360.0, -90.0, edge, 90.0)
+    east = shapely.box(edge, -90.0, edge + 360.0, 90.0)
+    rings = []
+    for half, shift in ((west, 0.0), (east, -360.0)) if edge > 0 else ((west, 360.0), (east, 0.0)):
+        part = shape.intersection(half)
+        for polygon in getattr(part, "geoms", [part]):
+            if isinstance(polygon, shapely.Polygon) and not polygon.is_empty:
+                xy = np.asarray(polygon.exterior.coords)
+                rings.append([[float(x + shift), float(y)] for x, y in xy])
+    return rings
+
+
 def to_geojson(features: Sequence[MapFeature]) -> dict[str, Any]:
-    """The features as a GeoJSON FeatureCollection (RFC 7946), positions ``[lon, lat]``."""
+    """The features as a GeoJSON FeatureCollection (RFC 7946), positions ``[lon, lat]``.
+
+    A line or polygon that crosses the 180° meridian becomes a
+    MultiLineString or MultiPolygon cut there (:func:`cut_at_antimeridian`).
+    """
     out = []
     for f in features:
+        kind = f.geometry
         if f.geometry == "Point":
             coordinates: Any = f.positions()[0]
         elif f.geometry == "LineString":
-            coordinates = f.positions()
+            pieces = cut_at_antimeridian(f.lat, f.lon)
+            coordinates = pieces[0] if len(pieces) == 1 else pieces
+            kind = "LineString" if len(pieces) == 1 else "MultiLineString"
         else:
-            coordinates = [f.positions()]
+            rings = cut_ring_at_antimeridian(f.lat, f.lon)
+            coordinates = [rings[0]] if len(rings) == 1 else [[ring] for ring in rings]
+            kind = "Polygon" if len(rings) == 1 else "MultiPolygon"
         props = {"kind": f.kind, "name": f.name, **f.properties}
-        out.append(
-            {"type": "Feature", "properties": props, "geometry": {"type": f.geometry, "coordinates": coordinates}}
-        )
+        out.append({"type": "Feature", "properties": props, "geometry": {"type": kind, "coordinates": coordinates}})
     return {"type": "FeatureCollection", "features": out}
 
 
