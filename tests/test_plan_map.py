@@ -8,8 +8,8 @@ import subprocess
 import numpy as np
 import pytest
 
-from paratrooper.io.geo import GeoPoint, TrackFrame, ellipse_points, feature
-from paratrooper.plotting.maps import STYLE, write_map
+from paratrooper.io.geo import STYLE, GeoPoint, TrackFrame, ellipse_points, feature
+from paratrooper.plotting.maps import write_map
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 pytestmark = pytest.mark.skipif(
@@ -75,4 +75,4 @@ def test_map_loads_offline_without_errors_and_draws_every_layer(tmp_path):
     assert errors == []
     assert shapes == len(features) + 1  # every feature is one shape, and the wind arrow has a head
     for f in features:
-        assert STYLE[f.kind][2] in dom  # each layer is listed in the layer control
+        assert STYLE[f.kind].title in dom  # each layer is listed in the layer control

@@ -17,7 +17,7 @@ from paratrooper.errors import ParameterError
 #: What each map output needs installed (module, package to install).
 NEEDS = {
     "kml": [("simplekml", "simplekml")],
-    "map": [("folium", "folium"), ("js_lib_leaflet", "django-js-lib-leaflet")],
+    "map": [("folium", "folium")],
 }
 
 

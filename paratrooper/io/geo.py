@@ -481,25 +481,56 @@ def strict(value: Any) -> Any:
     return value
 
 
-#: KML colours (aabbggrr) and sizes by feature kind.
-KML_STYLE = {
-    "track": ("ff808080", 2),
-    "green_light": ("ff00c000", 5),
-    "carp": ("ff0000ff", 1),
-    "target": ("ff000000", 1),
-    "exit": ("ffff8000", 1),
-    "landing": ("ff00a5ff", 1),
-    "ellipse": ("ff00a5ff", 1),
-    "drop_zone": ("ff00ff00", 2),
-    "wind": ("ffff0000", 3),
-    "ground_track": ("ffff8000", 2),
-    "mean": ("ff0000ff", 1),
-    "opening": ("ffff8000", 1),
-    "guided_track": ("ffff8000", 3),
-    "miss": ("ff0000ff", 2),
-    "reachable_area": ("ff00a000", 2),
-    "no_steering": ("ff00a000", 1),
+@dataclass(frozen=True)
+class Style:
+    """How a kind of feature is drawn, on the HTML map and in KML.
+
+    Attributes
+    ----------
+    colour : str
+        ``#rrggbb``.
+    weight : int
+        Line width [pixels].
+    title : str
+        The layer's name.
+    """
+
+    colour: str
+    weight: int
+    title: str
+
+    @property
+    def kml_colour(self) -> str:
+        """The colour as KML writes it: ``aabbggrr``, opaque."""
+        r, g, b = self.colour[1:3], self.colour[3:5], self.colour[5:7]
+        return f"ff{b}{g}{r}"
+
+
+#: The one style table of every map output (:mod:`paratrooper.plotting.maps`, :func:`write_kml`), by feature kind.
+STYLE: dict[str, Style] = {
+    "track": Style("#555555", 2, "aircraft track"),
+    "green_light": Style("#00a000", 6, "green light"),
+    "carp": Style("#d00000", 2, "release point (CARP)"),
+    "target": Style("#000000", 2, "target"),
+    "drop_zone": Style("#2e8b57", 2, "drop zone"),
+    "exit": Style("#1f5fbf", 2, "exits"),
+    "landing": Style("#ff8c00", 2, "landings"),
+    "ellipse": Style("#ff8c00", 1, "footprint ellipses"),
+    "wind": Style("#1010a0", 3, "mean wind"),
+    "ground_track": Style("#1f5fbf", 3, "ground track"),
+    "deploy": Style("#8000a0", 2, "deploy"),
+    "mean": Style("#d00000", 2, "mean landing point"),
+    "opening": Style("#1f5fbf", 2, "canopy opening"),
+    "guided_track": Style("#1f5fbf", 3, "guided track"),
+    "miss": Style("#d00000", 2, "miss to the target"),
+    "reachable_area": Style("#2e8b57", 2, "reachable area"),
+    "no_steering": Style("#2e8b57", 2, "landing without steering"),
 }
+
+
+def style(kind: str) -> Style:
+    """The :data:`STYLE` of a kind of feature (a plain grey line for a kind it does not list)."""
+    return STYLE.get(kind, Style("#333333", 2, kind.replace("_", " ")))
 
 
 def write_kml(features: Sequence[MapFeature], path: str | Path, name: str = "paratrooper") -> None:
@@ -513,8 +544,9 @@ def write_kml(features: Sequence[MapFeature], path: str | Path, name: str = "par
     for f in features:
         folder = folders.get(f.kind)
         if folder is None:
-            folder = folders[f.kind] = kml.newfolder(name=f.kind.replace("_", " "))
-        colour, width = KML_STYLE.get(f.kind, ("ffffffff", 1))
+            folder = folders[f.kind] = kml.newfolder(name=style(f.kind).title)
+        look = style(f.kind)
+        colour, width = look.kml_colour, look.weight
         description = "\n".join(f"{k}: {_text(v)}" for k, v in f.properties.items())
         coords = list(zip(f.lon, f.lat, strict=True))
         if f.geometry == "Point":

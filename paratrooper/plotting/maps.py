@@ -3,12 +3,17 @@
 :func:`plan_map` draws :class:`paratrooper.io.geo.MapFeature` objects, one
 layer per kind (track, green light, CARP, target, exits, landings, footprint
 ellipses, drop zone, wind; a guided canopy's opening, track and reachable
-area), on an OpenStreetMap background. The HTML file
-carries Leaflet itself (its script and style sheet written into the page,
-from the ``django-js-lib-leaflet`` package, which ships Leaflet 1.9.4 as
-plain files), and the layers use only Leaflet's own vector shapes. So a
-browser without a network still draws every layer, on a plain background
-where the tiles would be; only the tiles need the network.
+area), on an OpenStreetMap background, in the styles of
+:data:`paratrooper.io.geo.STYLE` (the KML's too). The HTML file carries
+Leaflet itself: its script and style sheet, vendored with this package as
+data (``paratrooper/plotting/leaflet``, Leaflet 1.9.4 under its BSD 2-Clause
+licence), are written into the page, and the layers use only Leaflet's own
+vector shapes. So a browser without a network still draws every layer, on a
+plain background where the tiles would be; only the tiles need the network.
+
+Anywhere on Earth: every longitude is drawn within 180° of the map's centre
+(:func:`paratrooper.io.geo.unwrapped`), so that a drop across the 180°
+meridian is framed, and its lines drawn, the short way round.
 """
 
 from __future__ import annotations
@@ -19,28 +24,10 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from paratrooper.io.geo import MapFeature
+from paratrooper.io.geo import MapFeature, style, unwrapped
 
-#: Colour, line weight and layer title of each kind of feature.
-STYLE: dict[str, tuple[str, int, str]] = {
-    "track": ("#555555", 2, "aircraft track"),
-    "green_light": ("#00a000", 6, "green light"),
-    "carp": ("#d00000", 2, "release point (CARP)"),
-    "target": ("#000000", 2, "target"),
-    "drop_zone": ("#2e8b57", 2, "drop zone"),
-    "exit": ("#1f5fbf", 2, "exits"),
-    "landing": ("#ff8c00", 2, "landings"),
-    "ellipse": ("#ff8c00", 1, "footprint ellipses"),
-    "wind": ("#1010a0", 3, "mean wind"),
-    "ground_track": ("#1f5fbf", 3, "ground track"),
-    "deploy": ("#8000a0", 2, "deploy"),
-    "mean": ("#d00000", 2, "mean landing point"),
-    "opening": ("#1f5fbf", 2, "canopy opening"),
-    "guided_track": ("#1f5fbf", 3, "guided track"),
-    "miss": ("#d00000", 2, "miss to the target"),
-    "reachable_area": ("#2e8b57", 2, "reachable area"),
-    "no_steering": ("#2e8b57", 2, "landing without steering"),
-}
+#: The Leaflet release vendored in ``paratrooper/plotting/leaflet``.
+LEAFLET_VERSION = "1.9.4"
 #: The plain background shown where tiles do not load.
 BACKGROUND = "#eef0e8"
 
@@ -64,21 +51,28 @@ def plan_map(features: Sequence[MapFeature], title: str = "paratrooper") -> Any:
     import folium
 
     fmap = folium.Map(tiles=None, control_scale=True, prefer_canvas=False)
+    # folium links Leaflet, jQuery, Bootstrap and Font Awesome from CDNs; the
+    # layers need only Leaflet, which map_html writes into the page instead
+    fmap.default_js = []
+    fmap.default_css = []
     folium.TileLayer("OpenStreetMap", name="OpenStreetMap (needs a network)").add_to(fmap)
     groups: dict[str, Any] = {}
     lats: list[float] = []
     lons: list[float] = []
+    centre = map_centre(features)
     for f in features:
-        colour, weight, layer = STYLE.get(f.kind, ("#333333", 2, f.kind))
+        look = style(f.kind)
         group = groups.get(f.kind)
         if group is None:
-            group = groups[f.kind] = folium.FeatureGroup(name=layer)
+            group = groups[f.kind] = folium.FeatureGroup(name=look.title)
             group.add_to(fmap)
         tip = _tooltip(f)
-        positions = list(zip(f.lat, f.lon, strict=True))
+        lon = [float(v) for v in unwrapped(f.lon, centre)]
+        positions = list(zip(f.lat, lon, strict=True))
         if f.kind != "track":  # the track runs kilometres past the drop; the view is fitted to the rest
             lats.extend(f.lat)
-            lons.extend(f.lon)
+            lons.extend(lon)
+        colour, weight = look.colour, look.weight
         if f.geometry == "Point":
             radius = 7 if f.kind in ("carp", "target", "opening") else 4
             folium.CircleMarker(
@@ -87,19 +81,34 @@ def plan_map(features: Sequence[MapFeature], title: str = "paratrooper") -> Any:
         elif f.geometry == "LineString":
             folium.PolyLine(positions, color=colour, weight=weight, tooltip=tip).add_to(group)
             if f.kind == "wind":
-                folium.Polygon(_arrow_head(positions), color=colour, weight=1, fill=True, fill_opacity=1.0).add_to(
-                    group
-                )
+                folium.Polygon(arrow_head(positions), color=colour, weight=1, fill=True, fill_opacity=1.0).add_to(group)
         else:
             opacity = 0.05 if f.kind == "ellipse" else 0.15
             folium.Polygon(positions, color=colour, weight=weight, fill=True, fill_opacity=opacity, tooltip=tip).add_to(
                 group
             )
     if lats:
-        fmap.fit_bounds([[min(lats), min(lons)], [max(lats), max(lons)]], padding=(20, 20))
+        fmap.fit_bounds(bounds(lats, lons), padding=(20, 20))
     folium.LayerControl(collapsed=False).add_to(fmap)
     fmap.get_root().html.add_child(folium.Element(_title_box(title)))  # type: ignore[attr-defined]
     return fmap
+
+
+def map_centre(features: Sequence[MapFeature]) -> float:
+    """The longitude the map is drawn about [degrees]: the first point that is not the aircraft's track.
+
+    Every feature of a drop lies within a few tens of kilometres of it, so
+    that each longitude moved within 180° of it keeps the features together.
+    """
+    for f in features:
+        if f.kind != "track" and f.lon:
+            return float(f.lon[0])
+    return float(features[0].lon[0]) if features and features[0].lon else 0.0
+
+
+def bounds(lats: Sequence[float], lons: Sequence[float]) -> list[list[float]]:
+    """``[[south, west], [north, east]]`` [degrees] of points whose longitudes are already unwrapped."""
+    return [[min(lats), min(lons)], [max(lats), max(lons)]]
 
 
 def write_map(features: Sequence[MapFeature], path: str | Path, title: str = "paratrooper") -> None:
@@ -114,59 +123,26 @@ def map_html(fmap: Any) -> str:
     """The map as a self-contained page: Leaflet inlined, no other script or style sheet loaded."""
     import folium
 
-    # folium links Leaflet, jQuery, Bootstrap and Font Awesome from CDNs; the
-    # layers here need only Leaflet, which goes into the page instead.
-    for element in [fmap, *fmap._children.values()]:
-        _no_links(element)
-    for element in _descendants(fmap):
-        _no_links(element)
-    script, style = leaflet_sources()
-    head = f"<style>{style}\n.leaflet-container {{ background: {BACKGROUND}; }}</style>\n<script>{script}</script>"
+    script, css = leaflet_sources()
+    head = f"<style>{css}\n.leaflet-container {{ background: {BACKGROUND}; }}</style>\n<script>{script}</script>"
     fmap.get_root().header.add_child(folium.Element(head), name="leaflet_inline", index=0)
     return fmap.get_root().render()
 
 
-def _descendants(element: Any) -> list[Any]:
-    out = []
-    for child in getattr(element, "_children", {}).values():
-        out.append(child)
-        out.extend(_descendants(child))
-    return out
-
-
-def _no_links(element: Any) -> None:
-    if hasattr(element, "default_js"):
-        element.default_js = []
-    if hasattr(element, "default_css"):
-        element.default_css = []
-
-
 def leaflet_sources() -> tuple[str, str]:
-    """Leaflet's script and style sheet, with the style sheet's images as data URIs.
-
-    Raises
-    ------
-    ImportError
-        If the ``django-js-lib-leaflet`` package (Leaflet 1.9.4 as files) is not installed.
-    """
+    """Leaflet's script and style sheet (the vendored copy), with the style sheet's images as data URIs."""
     import base64
     import importlib.resources
 
-    try:
-        root = importlib.resources.files("js_lib_leaflet") / "static" / "js_lib_leaflet"
-    except ModuleNotFoundError:
-        raise ImportError(
-            "an offline map needs Leaflet's files: pip install django-js-lib-leaflet (or paratrooper[maps])"
-        ) from None
+    root = importlib.resources.files("paratrooper.plotting") / "leaflet"
     script = (root / "leaflet.js").read_text(encoding="utf-8")
-    style = (root / "leaflet.css").read_text(encoding="utf-8")
-    images = root / "images"
-    for image in images.iterdir():
+    css = (root / "leaflet.css").read_text(encoding="utf-8")
+    for image in (root / "images").iterdir():
         if image.name.endswith(".png"):
             data = base64.b64encode(image.read_bytes()).decode("ascii")
-            style = style.replace(f"images/{image.name}", f"data:image/png;base64,{data}")
+            css = css.replace(f"images/{image.name}", f"data:image/png;base64,{data}")
     # a closing tag inside the script would end the inline <script> element early
-    return script.replace("</script", "<\\/script"), style
+    return script.replace("</script", "<\\/script"), css
 
 
 def _tooltip(f: MapFeature) -> str:
@@ -179,8 +155,12 @@ def _tooltip(f: MapFeature) -> str:
     return "<br>".join(rows)
 
 
-def _arrow_head(positions: list[tuple[float, float]]) -> list[tuple[float, float]]:
-    """A small triangle at the end of a line, pointing along its last segment (in degrees, locally flat)."""
+def arrow_head(positions: Sequence[tuple[float, float]]) -> list[tuple[float, float]]:
+    """A small triangle at the end of a line, pointing along its last segment (``(lat, lon)`` [degrees], locally flat).
+
+    The longitudes must be unwrapped (no jump of 360° between the last two
+    points): the head then points the way the line goes, the way the wind blows.
+    """
     (la0, lo0), (la1, lo1) = positions[-2], positions[-1]
     k = math.cos(math.radians(la1))
     dx, dy = (lo1 - lo0) * k, la1 - la0
