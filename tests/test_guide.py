@@ -206,14 +206,6 @@ def test_release_region_is_the_target_minus_the_area():
     assert result.miss_distance < 1.0
 
 
-def test_inside_polygon():
-    x = np.array([0.0, 1.0, 1.0, 0.0])
-    z = np.array([0.0, 0.0, 1.0, 1.0])
-    assert guidance._inside(x, z, 0.5, 0.5)
-    assert not guidance._inside(x, z, 1.5, 0.5)
-    assert not guidance._inside(x, z, 0.5, -0.1)
-
-
 def test_result_is_strict_json_with_the_documented_keys():
     result = guide(RAM_AIR, Flight(height=300.0), (400.0, 100.0))
     data = result.to_dict()

@@ -21,6 +21,7 @@ LAZY = (
     "scipy",
     "pyproj",
     "geographiclib",
+    "shapely",
     "folium",
     "simplekml",
 )

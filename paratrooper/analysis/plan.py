@@ -89,6 +89,7 @@ from paratrooper.io.geo import (
     destination,
     ellipse_points,
     feature,
+    inside,
     inverse,
 )
 from paratrooper.validation import check_limited
@@ -234,11 +235,7 @@ class DropZone:
         """Whether points given as east, north metres about `target` lie inside (boundary included for a circle)."""
         if self.radius is not None:
             return np.hypot(east, north) <= self.radius
-        from matplotlib.path import Path
-
-        points = np.column_stack([np.ravel(east), np.ravel(north)])
-        inside = Path(self.local_polygon(target)).contains_points(points)
-        return inside.reshape(np.shape(east))
+        return inside(self.local_polygon(target), east, north)
 
     def extent(self, target: GeoPoint) -> float:
         """The largest distance of the drop zone's boundary from the target [m]."""

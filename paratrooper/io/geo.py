@@ -241,6 +241,33 @@ def along_track(origin: GeoPoint, heading: float, s: Any) -> tuple[np.ndarray, n
     return lat, lon, np.where(s == 0, float(heading) % 360.0, (back + 180.0) % 360.0)
 
 
+def inside(polygon: Any, x: Any, y: Any) -> np.ndarray:
+    """Whether points ``(x, y)`` lie in a polygon of the plane, its boundary included: the package's one rule.
+
+    Parameters
+    ----------
+    polygon : array of shape (n, 2)
+        The vertices, in order (closed or not), in the same flat coordinates
+        as the points (local metres).
+    x, y : array_like
+        The points.
+
+    Returns
+    -------
+    ndarray of bool, the shape of the points.
+
+    Notes
+    -----
+    :func:`shapely.intersects_xy`: inside or on an edge, so that a point on a
+    drop zone's boundary counts as in it, as on a circular zone's.
+    """
+    import shapely
+
+    px, py = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
+    shape = shapely.Polygon(np.asarray(polygon, dtype=float))
+    return np.asarray(shapely.intersects_xy(shape, px, py), dtype=bool)
+
+
 def ellipse_points(center: tuple[float, float], cov: np.ndarray, k: float) -> np.ndarray:
     """The kσ ellipse ``(p − c)ᵀ Σ⁻¹ (p − c) = k²`` as closed local points ``(x, z)`` [m], shape (n, 2)."""
     values, vectors = np.linalg.eigh(np.asarray(cov, dtype=float))

@@ -462,7 +462,9 @@ class ReachableArea:
 
     def contains(self, x: float, z: float) -> bool:
         """Whether the point ``(x, z)`` [m] lies inside the boundary polygon."""
-        return _inside(self.x, self.z, x, z)
+        from paratrooper.io.geo import inside
+
+        return bool(inside(np.column_stack([self.x, self.z]), x, z))
 
     def release_region(self, target: tuple[float, float]) -> NDArray[np.float64]:
         """Opening points from which `target` is reachable, as a polygon ``(n, 2)`` [m].
@@ -501,16 +503,6 @@ class ReachableArea:
         lat, lon = frame.to_geodetic(*self.centre)
         out.append(feature("no_steering", "Point", lat, lon, "landing without steering"))
         return out
-
-
-def _inside(px: NDArray[np.float64], pz: NDArray[np.float64], x: float, z: float) -> bool:
-    """Even-odd rule: a ray toward +x crosses the polygon's edges an odd number of times."""
-    x1, z1 = np.asarray(px), np.asarray(pz)
-    x2, z2 = np.roll(x1, -1), np.roll(z1, -1)
-    crosses = (z1 > z) != (z2 > z)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        at = x1 + (z - z1) * (x2 - x1) / (z2 - z1)
-    return bool(np.count_nonzero(crosses & (x < at)) % 2)
 
 
 # --------------------------------------------------------------------------- the problem
