@@ -19,6 +19,7 @@ from paratrooper.cli.options import (
     _number,
     _whole,
     add_jump_options,
+    announce,
     check_output_paths,
     input_paths,
     progress_bar,
@@ -55,7 +56,9 @@ def add_parser(sub: Any) -> None:
     )
     mc.add_argument("--workers", type=_whole, metavar="W", help="parallel workers (default: one per core)")
     mc.add_argument("--target", type=_number, nargs=2, metavar=("X", "Z"), help="a target point on the ground [m]")
-    mc.add_argument("--quiet", action="store_true", help="no progress bar")
+    mc.add_argument(
+        "--quiet", action="store_true", help="no progress (a bar at a terminal, a line every few seconds elsewhere)"
+    )
     out = parser.add_argument_group("outputs")
     out.add_argument(
         "--csv",
@@ -216,7 +219,7 @@ def run(args: argparse.Namespace) -> int:
         f"varying {', '.join(sorted(uncertainty))}",
         file=stream,
     )
-    bar = progress_bar(args.samples, "sample", args.quiet)
+    bar = progress_bar(args.samples, "sample", args.quiet, "dispersion")
     try:
         result = run_dispersion(
             base,
@@ -257,6 +260,7 @@ def run(args: argparse.Namespace) -> int:
     target = tuple(args.target) if args.target is not None else None
     stats = result.statistics(target)
     print(footprint_table(stats), file=stream)
+    announce(args.csv, stream)
     if args.json is not None:
         from paratrooper.analysis.footprint import to_json
 
@@ -270,6 +274,7 @@ def run(args: argparse.Namespace) -> int:
             write_text(
                 targets["--json"], with_geographic(to_json(result), args.frame, {"mean": mean, "target": target})
             )
+        announce(args.json, stream)
     if args.figure is not None:
         from paratrooper.io.files import write_output
         from paratrooper.plotting import footprint_figure
@@ -277,7 +282,7 @@ def run(args: argparse.Namespace) -> int:
         figure = footprint_figure(result, target)
         fmt = args.figure.suffix.lower().lstrip(".")
         write_output(targets["--figure"], lambda f: figure.savefig(f, format=fmt, dpi=120), binary=True)
-        print(f"wrote {args.figure}", file=stream)
+        announce(args.figure, stream)
     if args.frame is not None:
         from paratrooper.analysis.plan import dispersion_features
         from paratrooper.cli.plan import write_geo

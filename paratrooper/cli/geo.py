@@ -68,11 +68,12 @@ def write_text(path: Any, text: str) -> None:
 
 def write_geo(features: list[Any], args: argparse.Namespace, name: str) -> None:
     """Write `features` to the ``--geojson`` and ``--kml`` files given."""
+    from paratrooper.cli.options import announce
     from paratrooper.io.geo import write_geojson, write_kml
 
     if args.geojson is not None:
         write_geojson(features, args.geojson)
-        print(f"wrote {args.geojson}")
+        announce(args.geojson)
     if args.kml is not None:
         write_kml(features, args.kml, name)
-        print(f"wrote {args.kml}")
+        announce(args.kml)

@@ -13,7 +13,7 @@ import math
 from pathlib import Path
 from typing import Any
 
-from paratrooper.cli.options import EXIT_OK, _number, _whole, check_output_paths
+from paratrooper.cli.options import EXIT_OK, _number, _whole, announce, check_output_paths
 from paratrooper.errors import ParameterError
 
 #: Library parameter names and their options, for the one-line errors.
@@ -113,6 +113,11 @@ def add_parser(subparsers: Any) -> None:
     )
     flight.add_argument("--step", type=_number, metavar="S", help="longest element of the solve's grid [s] (default 3)")
     flight.add_argument("--workers", type=int, metavar="N", help="threads for the reachable area (default: cores)")
+    flight.add_argument(
+        "--quiet",
+        action="store_true",
+        help="no progress of the reachable area (a bar at a terminal, a line every few seconds elsewhere)",
+    )
     flight.add_argument(
         "--max-time", type=_number, metavar="S", help="longest time one GEKKO solve may take [s] (default 120)"
     )
@@ -516,7 +521,21 @@ def _run(args: argparse.Namespace) -> int:
     result = guide(canopy, flight, target, step=step, hit_tolerance=args.hit_tolerance) if target else None
     area = None
     if args.reachable_area is not None:
-        area = reachable_area(canopy, flight, args.reachable_area, step=step, workers=args.workers)
+        from paratrooper.cli.options import progress_bar
+
+        bar = progress_bar(args.reachable_area, "direction", args.quiet, "reachable area")
+        try:
+            area = reachable_area(
+                canopy,
+                flight,
+                args.reachable_area,
+                step=step,
+                workers=args.workers,
+                progress=None if bar is None else (lambda done: bar.update(done - bar.n)),
+            )
+        finally:
+            if bar is not None:
+                bar.close()
     print(_report(canopy, flight, result, area, frame, jump))
     data: dict[str, Any] = result.to_dict() if result is not None else {"canopy": canopy.to_dict()}
     data["flight"] = {
@@ -536,7 +555,7 @@ def _run(args: argparse.Namespace) -> int:
     if args.json is not None:
         text = json_text(data)  # a missing or infinite number is null
         write_output(targets["--json"], lambda f: f.write(text + "\n"))
-        print(f"wrote {args.json}")
+        announce(args.json)
     if frame is not None and (args.geojson or args.kml or args.map):
         features = (result.features(frame) if result is not None else []) + (
             area.features(frame) if area is not None else []
@@ -554,12 +573,12 @@ def _run(args: argparse.Namespace) -> int:
             write_map(
                 features, args.map, f"guided {canopy.name}: opening {flight.height:g} m over {o.lat:.5f}, {o.lon:.5f}"
             )
-            print(f"wrote {args.map}")
+            announce(args.map)
     if args.figures is not None:
         from paratrooper.plotting.guide import save_guidance_figures
 
         for path in save_guidance_figures(result, args.figures, area, fmt=args.figure_format):
-            print(f"wrote {path}")
+            announce(path)
     return EXIT_OK
 
 

@@ -352,10 +352,37 @@ def check_output_paths(
     return check_outputs(named, inputs, stdout)
 
 
-def progress_bar(total: float, unit: str, quiet: bool = False, **kwargs: Any) -> Any:
-    """A tqdm bar on stderr, shown after 2 s, and only when stderr is a terminal; None otherwise."""
-    if quiet or not sys.stderr.isatty():
+#: Seconds between two progress lines on a standard error that is not a terminal.
+PROGRESS_INTERVAL = 5.0
+
+
+def progress_bar(total: float, unit: str, quiet: bool = False, what: str | None = None, **kwargs: Any) -> Any:
+    """Progress on stderr: a tqdm bar at a terminal (shown after 2 s), a line every few seconds elsewhere.
+
+    Parameters
+    ----------
+    total : float
+        The amount of work (samples, directions, percent).
+    unit : str
+        Its unit, as a word.
+    quiet : bool
+        No progress at all (``--quiet``).
+    what : str, optional
+        What runs, for the lines (``"dispersion"``); without it there are
+        no lines off a terminal (a short run: ``simulate``).
+    **kwargs
+        More tqdm options (for the terminal's bar only).
+
+    Returns
+    -------
+    tqdm, ProgressLines or None
+        Something with ``update(k)``, ``n`` and ``close()``; None with `quiet`
+        (or off a terminal without `what`).
+    """
+    if quiet:
         return None
+    if not sys.stderr.isatty():  # a log, a pipe, a batch job: modest plain lines
+        return None if what is None else ProgressLines(total, unit, what)
     import os
 
     from tqdm import tqdm
@@ -377,3 +404,51 @@ def progress_bar(total: float, unit: str, quiet: bool = False, **kwargs: Any) ->
         leave=False,
         **kwargs,
     )
+
+
+class ProgressLines:
+    """Progress as one plain line on stderr every :data:`PROGRESS_INTERVAL` seconds (none for a short run).
+
+    For a standard error that is not a terminal, where a bar's carriage
+    returns would fill a log: ``paratrooper: dispersion: 1200 of 100000
+    samples (1.2 %), 30 s elapsed, about 2470 s left``.
+    """
+
+    def __init__(self, total: float, unit: str, what: str | None = None, interval: float = PROGRESS_INTERVAL) -> None:
+        import time
+
+        self.total, self.unit, self.what, self.interval = total, unit, what, interval
+        self.n = 0.0
+        self.start = self.last = time.monotonic()
+
+    def update(self, k: float) -> None:
+        import time
+
+        self.n += k
+        now = time.monotonic()
+        if now - self.last >= self.interval:
+            self.last = now
+            print(self.line(now - self.start), file=sys.stderr, flush=True)
+
+    def line(self, elapsed: float) -> str:
+        """The progress line after `elapsed` seconds."""
+        share = self.n / self.total if self.total > 0 else 1.0
+        head = "paratrooper: " + (f"{self.what}: " if self.what else "")
+        if self.unit == "%":
+            text = f"{head}{self.n:.0f} %"
+        else:
+            text = f"{head}{self.n:.0f} of {self.total:g} {self.unit}s ({100.0 * share:.1f} %)"
+        text += f", {elapsed:.0f} s elapsed"
+        if 0.0 < share < 1.0:
+            text += f", about {elapsed * (1.0 - share) / share:.0f} s left"
+        return text
+
+    def close(self) -> None:
+        """Nothing to clear: the lines stay in the log."""
+
+
+def announce(path: Any, stream: Any = None) -> None:
+    """Say that an output file was written (``wrote PATH``), unless it went to the standard output."""
+    if path is None or str(path) == "-":
+        return
+    print(f"wrote {path}", file=stream if stream is not None else sys.stdout)

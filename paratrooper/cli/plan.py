@@ -22,6 +22,7 @@ from paratrooper.cli.options import (
     EXIT_OK,
     _number,
     add_jump_options,
+    announce,
     check_output_paths,
     input_paths,
 )
@@ -83,7 +84,9 @@ def add_parser(sub: Any) -> None:
         "--seed", type=int, metavar="K", help="seed of the random generator (default: a fresh one, printed)"
     )
     dz.add_argument("--workers", type=int, metavar="W", help="parallel workers (default: one per core)")
-    dz.add_argument("--quiet", action="store_true", help="no progress bar")
+    dz.add_argument(
+        "--quiet", action="store_true", help="no progress (a bar at a terminal, a line every few seconds elsewhere)"
+    )
     limits = parser.add_argument_group("go/no-go")
     limits.add_argument(
         "--min-probability",
@@ -273,10 +276,10 @@ def run(args: argparse.Namespace) -> int:
             f"varying {', '.join(sorted(inputs['uncertainty']))}"
         )
     bar = None
-    if inputs["uncertainty"] and not args.quiet and sys.stderr.isatty():
+    if inputs["uncertainty"]:
         from paratrooper.cli.options import progress_bar
 
-        bar = progress_bar(inputs["samples"], "sample", args.quiet)
+        bar = progress_bar(inputs["samples"], "sample", args.quiet, "plan")
     try:
         plan = plan_drop(**inputs, progress=None if bar is None else (lambda done: bar.update(done - bar.n)))
     except DispersionInterrupted as stop:
@@ -295,7 +298,7 @@ def run(args: argparse.Namespace) -> int:
     print(plan_text(plan))
     if args.json is not None:
         write_plan_json(plan, args.json)
-        print(f"wrote {args.json}")
+        announce(args.json)
     features = plan.features() if (args.geojson or args.kml or args.map) else []
     write_geo(features, args, "paratrooper plan")
     if args.map is not None:
@@ -303,7 +306,7 @@ def run(args: argparse.Namespace) -> int:
 
         t = plan.target
         write_map(features, args.map, f"drop plan: target {t.lat:.5f}, {t.lon:.5f}, track {plan.heading:g}°")
-        print(f"wrote {args.map}")
+        announce(args.map)
     return EXIT_OK
 
 

@@ -58,8 +58,8 @@ from __future__ import annotations
 import math
 import os
 import shutil
-from collections.abc import Sequence
-from concurrent.futures import Executor, ThreadPoolExecutor
+from collections.abc import Callable, Sequence
+from concurrent.futures import Executor, ThreadPoolExecutor, as_completed
 from dataclasses import dataclass, field, replace
 from typing import Any
 
@@ -1045,6 +1045,7 @@ def reachable_area(
     step: float = STEP,
     executor: Executor | None = None,
     workers: int | None = None,
+    progress: Callable[[int], None] | None = None,
 ) -> ReachableArea:
     """The boundary of the reachable landing points, from `n` farthest flights.
 
@@ -1061,6 +1062,8 @@ def reachable_area(
         thread pool of `workers` (each solve runs in its own ``apm`` process).
     workers : int, optional
         Threads of the default pool (default: the number of cores).
+    progress : callable, optional
+        Called with the number of directions done, as each finishes.
 
     Notes
     -----
@@ -1078,6 +1081,10 @@ def reachable_area(
     assert pool is not None
     try:
         futures = [pool.submit(farthest, canopy, flight, float(d), step=step) for d in directions]
+        for done, finished in enumerate(as_completed(futures), 1):
+            finished.result()  # the first failure stops the area
+            if progress is not None:
+                progress(done)
         flights = tuple(f.result() for f in futures)
     finally:
         if own:
