@@ -519,7 +519,8 @@ def test_a_stick_is_bounded_before_any_work(option, value, allowed, capsys):
 def test_a_target_at_a_pole_is_one_clear_error(capsys, gekko_tmp):
     assert main(["plan", "--target", "90", "180", "--heading", "90", "--fidelity", "fast"]) == 2
     assert one_line(capsys.readouterr().err) == (
-        "paratrooper: error: --target: no release point converged: a target at a pole has no true track"
+        "paratrooper: error: --target latitude: must be a latitude from -89 to 89 [degrees]: "
+        "a true track has no meaning at a pole, got 90.0"
     )
 
 

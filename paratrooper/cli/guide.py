@@ -492,7 +492,7 @@ def _run(args: argparse.Namespace) -> int:
     from paratrooper.cli.geo import check_installed, check_map_path, write_geo
     from paratrooper.io.files import json_text, write_output
     from paratrooper.run.guide import STEP, guide, reachable_area
-    from paratrooper.validation import check_whole
+    from paratrooper.validation import check_limited, check_whole
 
     inputs = {"--wind-table": args.wind_table, "--scenario": args.scenario}
     outputs = {"--json": args.json, "--geojson": args.geojson, "--kml": args.kml, "--map": args.map}
@@ -511,6 +511,8 @@ def _run(args: argparse.Namespace) -> int:
         raise ParameterError("--workers", f"must be at least 1, got {args.workers}")
     if args.reachable_area is not None:  # before any solve: the library checks it after the target's
         check_whole("reachable_area", args.reachable_area)
+    for value in args.target or ():  # the library's own rule, before the jump of --scenario is simulated
+        check_limited("target", value)
     jump = None
     if args.scenario is not None:
         canopy, flight, jump = _build_jump(args)

@@ -414,10 +414,11 @@ class ProgressLines:
     samples (1.2 %), 30 s elapsed, about 2470 s left``.
     """
 
-    def __init__(self, total: float, unit: str, what: str | None = None, interval: float = PROGRESS_INTERVAL) -> None:
+    def __init__(self, total: float, unit: str, what: str | None = None, interval: float | None = None) -> None:
         import time
 
-        self.total, self.unit, self.what, self.interval = total, unit, what, interval
+        self.total, self.unit, self.what = total, unit, what
+        self.interval = PROGRESS_INTERVAL if interval is None else interval
         self.n = 0.0
         self.start = self.last = time.monotonic()
 
