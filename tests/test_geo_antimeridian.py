@@ -1,0 +1,200 @@
+"""Positions, GeoJSON and the HTML map across the 180° meridian and near the poles.
+
+Positions are checked against geographiclib (Karney's own Python code,
+independent of PROJ's C port that the package calls through pyproj); the
+cut of a line at the antimeridian against geographiclib's geodesic line and
+a root search of its own; a cut polygon's area against the uncut one.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+
+import numpy as np
+import pytest
+from geographiclib.geodesic import Geodesic
+from numpy.testing import assert_allclose
+
+from paratrooper.cli.main import main
+from paratrooper.io.geo import (
+    GeoPoint,
+    TrackFrame,
+    cut_at_antimeridian,
+    cut_ring_at_antimeridian,
+    east_north,
+    ellipse_points,
+    feature,
+    from_east_north,
+    inside,
+    to_geojson,
+    unwrapped,
+)
+from paratrooper.plotting.maps import arrow_head, map_centre, plan_map
+
+WGS84 = Geodesic.WGS84
+#: Places where a naive longitude or azimuth goes wrong: both sides of the antimeridian, near both poles.
+ORIGINS = [(45.0, 179.99), (-33.0, -179.995), (0.0, 180.0), (88.9, 10.0), (-88.9, -170.0), (45.0, 7.0)]
+
+
+@pytest.mark.parametrize(("lat", "lon"), ORIGINS)
+def test_frame_positions_agree_with_geographiclib(lat, lon):
+    frame = TrackFrame(GeoPoint(lat, lon), 30.0)
+    x = np.array([0.0, 1500.0, -2500.0, 20000.0, 300.0])
+    z = np.array([0.0, 700.0, 400.0, -5000.0, -9000.0])
+    la, lo = frame.to_geodetic(x, z)
+    for i in range(1, x.size):
+        g = WGS84.Direct(lat, lon, 30.0 + np.degrees(np.arctan2(z[i], x[i])), float(np.hypot(x[i], z[i])))
+        assert la[i] == pytest.approx(g["lat2"], abs=1e-11)
+        # the same longitude, written from -180 to 180
+        assert (lo[i] - g["lon2"] + 180.0) % 360.0 - 180.0 == pytest.approx(0.0, abs=1e-11)
+        assert -180.0 <= lo[i] < 180.0
+    back_x, back_z = frame.from_geodetic(la, lo)
+    assert_allclose(back_x, x, atol=1e-6)  # a micrometre: the geodesic is solved to nanometres
+    assert_allclose(back_z, z, atol=1e-6)
+
+
+@pytest.mark.parametrize(("lat", "lon"), ORIGINS)
+def test_east_north_is_the_azimuthal_equidistant_frame(lat, lon):
+    origin = GeoPoint(lat, lon)
+    g = WGS84.Direct(lat, lon, 250.0, 3000.0)
+    east, north = east_north(origin, g["lat2"], g["lon2"])
+    assert float(np.hypot(east, north)) == pytest.approx(3000.0, abs=1e-6)
+    assert float(np.degrees(np.arctan2(east, north))) % 360.0 == pytest.approx(250.0, abs=1e-9)
+    la, lo = from_east_north(origin, east, north)
+    assert float(la) == pytest.approx(g["lat2"], abs=1e-11)
+    assert (float(lo) - g["lon2"] + 180.0) % 360.0 - 180.0 == pytest.approx(0.0, abs=1e-11)
+
+
+def _crossing_latitude(lat0, lon0, lat1, lon1):
+    """Where geographiclib's geodesic from point 0 to point 1 meets the 180° meridian: bisection on its arc."""
+    line = WGS84.InverseLine(lat0, lon0, lat1, lon1)
+    low, high = 0.0, line.s13
+    for _ in range(80):
+        mid = 0.5 * (low + high)
+        lon = line.Position(mid, Geodesic.LONGITUDE | Geodesic.LATITUDE | Geodesic.LONG_UNROLL)["lon2"]
+        if (lon - 180.0) * (lon0 + ((lon1 - lon0 + 180.0) % 360.0 - 180.0) - 180.0) < 0.0:
+            low = mid
+        else:
+            high = mid
+    return line.Position(0.5 * (low + high))["lat2"]
+
+
+def test_a_line_across_the_antimeridian_is_cut_on_the_geodesic():
+    lat, lon = [45.0, 45.01, 45.03], [179.98, -179.99, -179.95]
+    pieces = cut_at_antimeridian(lat, lon)
+    assert len(pieces) == 2
+    assert pieces[0][0] == [179.98, 45.0]
+    assert pieces[0][-1][0] == 180.0
+    assert pieces[1][0][0] == -180.0
+    assert pieces[1][-1] == [-179.95, 45.03]
+    crossing = _crossing_latitude(45.0, 179.98, 45.01, -179.99)
+    assert pieces[0][-1][1] == pytest.approx(crossing, abs=1e-12)
+    assert pieces[1][0][1] == pieces[0][-1][1]
+
+
+def test_a_line_that_stays_on_one_side_is_one_piece():
+    assert cut_at_antimeridian([1.0, 2.0], [179.0, 179.5]) == [[[179.0, 1.0], [179.5, 2.0]]]
+
+
+def test_a_westward_crossing_is_cut_the_other_way():
+    pieces = cut_at_antimeridian([10.0, 10.0], [-179.99, 179.99])
+    assert [p[-1][0] for p in pieces] == [-180.0, 179.99]
+    assert pieces[1][0][0] == 180.0
+
+
+def test_a_polygon_across_the_antimeridian_becomes_two_that_cover_it():
+    import shapely
+
+    frame = TrackFrame(GeoPoint(-20.0, 179.995), 0.0)
+    ring = ellipse_points((0.0, 0.0), np.diag([600.0**2, 300.0**2]), 2.0)
+    lat, lon = frame.to_geodetic(ring[:, 0], ring[:, 1])
+    rings = cut_ring_at_antimeridian(list(lat), list(lon))
+    assert len(rings) == 2
+    for r in rings:
+        assert r[0] == r[-1]
+        longitudes = [p[0] for p in r]
+        assert max(longitudes) - min(longitudes) < 1.0  # no edge round the globe
+    whole = shapely.Polygon(np.column_stack([unwrapped(lon, 180.0), lat])).area
+    parts = sum(shapely.Polygon([(unwrapped(x, 180.0), y) for x, y in r]).area for r in rings)
+    assert parts == pytest.approx(whole, rel=1e-9)
+
+
+def test_geojson_of_a_crossing_track_is_a_multilinestring_without_a_jump():
+    frame = TrackFrame(GeoPoint(45.0, -179.995), 90.0)
+    lat, lon = frame.to_geodetic(np.linspace(-3000.0, 1000.0, 41), np.zeros(41))
+    data = to_geojson([feature("track", "LineString", lat, lon, "track")])
+    geometry = data["features"][0]["geometry"]
+    assert geometry["type"] == "MultiLineString"
+    for piece in geometry["coordinates"]:
+        steps = np.abs(np.diff([p[0] for p in piece]))
+        assert steps.max() < 0.01
+        assert all(-180.0 <= p[0] <= 180.0 for p in piece)
+
+
+def test_the_one_point_in_polygon_rule_counts_the_boundary_in():
+    square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]
+    got = inside(square, [0.5, 1.5, 0.5, 1.0, 0.0], [0.5, 0.5, -0.1, 0.5, 0.0])
+    assert got.tolist() == [True, False, False, True, True]
+
+
+# --- the HTML map --------------------------------------------------------------------------------
+
+
+def _features_across():
+    frame = TrackFrame(GeoPoint(45.0, -179.995), 90.0)
+    target = frame.to_geodetic(0.0, 0.0)
+    return [
+        feature("track", "LineString", *frame.to_geodetic(np.linspace(-6000, 2000, 9), np.zeros(9)), "track"),
+        feature("carp", "Point", *frame.to_geodetic(-900.0, 0.0), "CARP"),
+        feature("target", "Point", *target, "target"),
+        feature("wind", "LineString", *frame.to_geodetic([-600.0, 0.0], [0.0, 0.0]), "wind"),
+    ]
+
+
+def test_the_map_is_drawn_about_its_drop_the_short_way_round():
+    features = _features_across()
+    centre = map_centre(features)
+    assert centre == pytest.approx(features[1].lon[0])  # the CARP, west of 180
+    for f in features:
+        lon = unwrapped(f.lon, centre)
+        assert np.all(np.abs(lon - centre) < 1.0)
+
+
+def test_the_wind_arrow_points_the_way_the_wind_blows():
+    wind = _features_across()[3]  # blowing east, toward the target, across 180
+    lon = unwrapped(wind.lon, wind.lon[0])
+    tip, left, right = arrow_head(list(zip(wind.lat, lon, strict=True)))
+    assert tip[1] > wind.lon[0]  # east of the arrow's start
+    assert tip[1] > left[1]
+    assert tip[1] > right[1]
+
+
+def test_the_maps_bounds_hold_the_drop_not_the_globe():
+    html = plan_map(_features_across(), "across").get_root().render()
+    south_west, north_east = re.search(r"fitBounds\(\s*(\[\[.*?\]\])", html, re.S).group(1).split("], [")
+    west = float(south_west.split(",")[1])
+    east = float(north_east.split(",")[1].rstrip("]"))
+    assert 0.0 < east - west < 0.05  # a few kilometres, not 360 degrees
+    assert west < 180.0 < east  # across the meridian, as one span
+
+
+@pytest.mark.slow
+def test_a_plan_across_the_antimeridian_writes_cut_lines_and_a_map_of_the_drop(tmp_path, capsys):
+    geojson, page = tmp_path / "p.geojson", tmp_path / "p.html"
+    argv = ["plan", "--target", "45", "-179.995", "--heading", "90", "--wind-x", "10", "--drag-law", "vector"]
+    argv += ["--fidelity", "fast", "--geojson", str(geojson), "--map", str(page)]
+    assert main(argv) == 0
+    features = json.loads(geojson.read_text())["features"]
+    kinds = {f["properties"]["kind"]: f["geometry"]["type"] for f in features}
+    assert kinds["track"] == "MultiLineString"
+    assert kinds["wind"] == "MultiLineString"
+    for f in features:
+        g = f["geometry"]
+        lines = {"LineString": [g["coordinates"]], "MultiLineString": g["coordinates"]}.get(g["type"], [])
+        for line in lines:
+            assert np.abs(np.diff([p[0] for p in line])).max() < 1.0
+    html = page.read_text()
+    box = re.search(r"fitBounds\(\s*\[\[([^\]]*)\], \[([^\]]*)\]\]", html)
+    west, east = float(box.group(1).split(",")[1]), float(box.group(2).split(",")[1])
+    assert 0.0 < east - west < 0.1
