@@ -523,21 +523,12 @@ def _run(args: argparse.Namespace) -> int:
     result = guide(canopy, flight, target, step=step, hit_tolerance=args.hit_tolerance) if target else None
     area = None
     if args.reachable_area is not None:
-        from paratrooper.cli.options import progress_bar
+        from paratrooper.cli.options import progress_of
 
-        bar = progress_bar(args.reachable_area, "direction", args.quiet, "reachable area")
-        try:
+        with progress_of(args.reachable_area, "direction", args.quiet, "reachable area") as progress:
             area = reachable_area(
-                canopy,
-                flight,
-                args.reachable_area,
-                step=step,
-                workers=args.workers,
-                progress=None if bar is None else (lambda done: bar.update(done - bar.n)),
+                canopy, flight, args.reachable_area, step=step, workers=args.workers, progress=progress
             )
-        finally:
-            if bar is not None:
-                bar.close()
     print(_report(canopy, flight, result, area, frame, jump))
     data: dict[str, Any] = result.to_dict() if result is not None else {"canopy": canopy.to_dict()}
     data["flight"] = {

@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import math
 import re
 import sys
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any, NoReturn
 
@@ -446,6 +448,19 @@ class ProgressLines:
 
     def close(self) -> None:
         """Nothing to clear: the lines stay in the log."""
+
+
+@contextlib.contextmanager
+def progress_of(total: float, unit: str, quiet: bool, what: str) -> Iterator[Callable[[float], None] | None]:
+    """A library's ``progress(done)`` callback drawing :func:`progress_bar`, closed on leaving; None if quiet."""
+    bar = progress_bar(total, unit, quiet, what)
+    if bar is None:
+        yield None
+        return
+    try:
+        yield lambda done: bar.update(done - bar.n)
+    finally:
+        bar.close()
 
 
 def announce(path: Any, stream: Any = None) -> None:

@@ -275,13 +275,11 @@ def run(args: argparse.Namespace) -> int:
             f"dispersion: {inputs['samples']} samples, seed {inputs['seed']}, "
             f"varying {', '.join(sorted(inputs['uncertainty']))}"
         )
-    bar = None
-    if inputs["uncertainty"]:
-        from paratrooper.cli.options import progress_bar
+    from paratrooper.cli.options import progress_of
 
-        bar = progress_bar(inputs["samples"], "sample", args.quiet, "plan")
     try:
-        plan = plan_drop(**inputs, progress=None if bar is None else (lambda done: bar.update(done - bar.n)))
+        with progress_of(inputs["samples"], "sample", args.quiet or not inputs["uncertainty"], "plan") as progress:
+            plan = plan_drop(**inputs, progress=progress)
     except DispersionInterrupted as stop:
         from paratrooper.model.build import close_all
 
@@ -292,9 +290,6 @@ def run(args: argparse.Namespace) -> int:
         if exc.parameter == "altitude" and args.exit_height is not None:
             raise ParameterError("--exit-height", exc.message) from None
         raise
-    finally:
-        if bar is not None:
-            bar.close()
     print(plan_text(plan))
     if args.json is not None:
         write_plan_json(plan, args.json)
