@@ -320,7 +320,7 @@ CLI_BAD = [
     (["--vary", "mass=normal:80:5", "--workers", "0"], "--workers", "from 1 to 1024"),
     (["--vary", "mass=normal:80:5", "--seed", "-1"], "--seed", "from 0 to"),
     (["--vary", "mass=normal:80:5", "--samples", "1000000000"], "--samples", "from 1 to 1000000"),
-    (["--vary", "mass=normal:-80:5"], "--mass", ">= 0.1"),
+    (["--vary", "mass=normal:-80:5"], "--vary mass=normal:-80:5: its centre -80", ">= 0.1"),
     (["--vary", "mass=normal:80:5", "--figure", "f.gif"], "--figure", ".png"),
 ]
 
