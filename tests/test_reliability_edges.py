@@ -435,3 +435,14 @@ def test_files_written_to_the_standard_output_are_not_announced(capsys):
     announce(None)
     announce(Path("a.json"))
     assert capsys.readouterr().out == "wrote a.json\n"
+
+
+def test_an_output_folder_whose_parent_vanished_is_named(tmp_path):
+    from paratrooper.io.files import make_folder
+
+    gone = tmp_path / "gone"
+    with pytest.raises(OutputError) as info:
+        make_folder(gone / "figures", "--figures")
+    assert info.value.parameter == "--figures"
+    assert info.value.message.startswith(f"cannot make '{gone / 'figures'}': ")
+    assert not gone.exists()

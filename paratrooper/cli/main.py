@@ -233,10 +233,10 @@ def _save(figure: Any, fmt: str, file: Any) -> None:
 
 def _figures(result, args: argparse.Namespace, stream: Any) -> None:
     from paratrooper import plotting
-    from paratrooper.io.files import write_output
+    from paratrooper.io.files import make_folder, write_output
 
     if args.figures is not None:
-        args.figures.mkdir(exist_ok=True)
+        make_folder(args.figures, "--figures")
         fmt = args.figure_format
         for stem, plot in plotting.figures_for(result).items():
             figure = plot(result)["ax"].figure

@@ -339,6 +339,20 @@ def check_folder(
     return path
 
 
+def make_folder(folder: str | Path, option: str = "folder") -> Path:
+    """Make an output folder (and its parents) if missing; a refusal is an :class:`OutputError` naming `option`.
+
+    The folder was checked before the work (:func:`check_folder`); what can
+    still fail here is the machine (a parent removed since, a full disk).
+    """
+    path = Path(folder)
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise OutputError(option, f"cannot make {shown(path)}: {exc.strerror or exc}") from None
+    return path
+
+
 def _mode() -> int:
     """Permissions of a new file: 0o666 less the umask (read from /proc where it can be, as os.umask sets it)."""
     try:

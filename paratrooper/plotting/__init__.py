@@ -256,13 +256,17 @@ def save_figures(result: JumpResult, folder: str | Path, fmt: str = "png", dpi: 
     """Write the figures of :func:`figures_for` to `folder` (made if missing) and return their paths."""
     if fmt not in FORMATS:
         raise ParameterError("fmt", f"must be one of {', '.join(FORMATS)}, got {fmt!r}")
-    folder = Path(folder)
-    folder.mkdir(parents=True, exist_ok=True)
+    import functools
+
+    from paratrooper.io.files import make_folder, write_output
+
+    folder = make_folder(folder, "folder")
     paths = []
     for stem, plot in figures_for(result).items():
         drawn = plot(result)
         path = folder / f"{stem}.{fmt}"
-        drawn["ax"].figure.savefig(path, dpi=dpi)
+        save = functools.partial(drawn["ax"].figure.savefig, format=fmt, dpi=dpi)
+        write_output(path, save, binary=True, option="folder")
         paths.append(path)
     return paths
 

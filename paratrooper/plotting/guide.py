@@ -81,16 +81,17 @@ def save_guidance_figures(
     """Write the track (with the area) and the heading programme to `folder` (made if missing)."""
     if fmt not in FORMATS:
         raise ParameterError("fmt", f"must be one of {', '.join(FORMATS)}, got {fmt!r}")
-    folder = Path(folder)
-    folder.mkdir(parents=True, exist_ok=True)
-    paths = []
-    drawn = plot_guided_track(result, area)
-    path = folder / f"guided_track.{fmt}"
-    drawn["ax"].figure.savefig(path, dpi=dpi)
-    paths.append(path)
+    import functools
+
+    from paratrooper.io.files import make_folder, write_output
+
+    folder = make_folder(folder, "folder")
+    drawn = {"guided_track": plot_guided_track(result, area)}
     if result is not None:
-        drawn = plot_heading(result)
-        path = folder / f"heading.{fmt}"
-        drawn["ax"].figure.savefig(path, dpi=dpi)
+        drawn["heading"] = plot_heading(result)
+    paths = []
+    for stem, figure in drawn.items():
+        path = folder / f"{stem}.{fmt}"
+        write_output(path, functools.partial(figure["ax"].figure.savefig, format=fmt, dpi=dpi), binary=True)
         paths.append(path)
     return paths

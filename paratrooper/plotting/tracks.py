@@ -193,13 +193,13 @@ def save(
     figures: dict[str, Callable[[], dict[str, Any]]], folder: str | Path, fmt: str = "png", dpi: int = 120
 ) -> list[Path]:
     """Draw `figures` and write them to `folder` (made if missing); each file appears whole or not at all."""
-    from paratrooper.io.files import write_output
+    from paratrooper.io.files import make_folder, write_output
 
     if fmt not in FORMATS:
         raise ParameterError("fmt", f"must be one of {', '.join(FORMATS)}, got {fmt!r}")
     folder = Path(folder)
     drawn = {stem: plot()["ax"].figure for stem, plot in figures.items()}
-    folder.mkdir(parents=True, exist_ok=True)
+    make_folder(folder, "folder")
     paths = []
     for stem, figure in drawn.items():
         path = folder / f"{stem}.{fmt}"
