@@ -437,12 +437,12 @@ def test_files_written_to_the_standard_output_are_not_announced(capsys):
     assert capsys.readouterr().out == "wrote a.json\n"
 
 
-def test_an_output_folder_whose_parent_vanished_is_named(tmp_path):
+def test_an_output_folder_that_cannot_be_made_is_named(tmp_path):
     from paratrooper.io.files import make_folder
 
-    gone = tmp_path / "gone"
+    blocker = tmp_path / "file"  # a file where its parent folder should be
+    blocker.write_text("")
     with pytest.raises(OutputError) as info:
-        make_folder(gone / "figures", "--figures")
+        make_folder(blocker / "figures", "--figures")
     assert info.value.parameter == "--figures"
-    assert info.value.message.startswith(f"cannot make '{gone / 'figures'}': ")
-    assert not gone.exists()
+    assert info.value.message == f"cannot make '{blocker / 'figures'}': Not a directory"
