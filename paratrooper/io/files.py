@@ -14,6 +14,11 @@ to an input is caught too). Then
   pipe) is written to directly and never renamed over;
 - ``-`` is the standard output.
 
+A write the system refuses after the checks (a full disk, a folder removed
+during the run) is an :class:`~paratrooper.errors.OutputError` naming the
+option and the file, with the path left as it was; a streamed CSV keeps its
+whole rows (:class:`StreamedCSV`).
+
 JSON is written strictly (:func:`json_text`): an infinite or missing number
 is ``null``, never ``Infinity`` or ``NaN``, so any JSON parser reads it.
 
