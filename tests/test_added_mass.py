@@ -118,6 +118,6 @@ def test_bad_added_mass_on_the_command_line(subprocess_env, tmp_path):
     )
     assert proc.returncode == 2
     assert proc.stderr.strip().splitlines() == [
-        "paratrooper: error: --added-mass: must be a finite number >= 0 [kg], got -5.0"
+        "paratrooper: error: --added-mass: must be a finite number >= 0 and <= 50000 [kg], got -5.0"
     ]
     assert list(tmp_path.iterdir()) == []

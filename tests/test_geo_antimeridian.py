@@ -198,3 +198,19 @@ def test_a_plan_across_the_antimeridian_writes_cut_lines_and_a_map_of_the_drop(t
     box = re.search(r"fitBounds\(\s*\[\[([^\]]*)\], \[([^\]]*)\]\]", html)
     west, east = float(box.group(1).split(",")[1]), float(box.group(2).split(",")[1])
     assert 0.0 < east - west < 0.1
+
+
+@pytest.mark.slow
+def test_a_map_across_the_antimeridian_loads_offline_and_draws_every_shape(tmp_path):
+    from paratrooper.plotting.maps import write_map
+
+    from .test_plan_map import CHROMIUM, loaded
+
+    if CHROMIUM is None:
+        pytest.skip("needs Debian's chromium (apt-get install -y chromium) to load the map")
+    features = _features_across()
+    page = tmp_path / "across.html"
+    write_map(features, page, "across")
+    errors, shapes, _ = loaded(page.read_text(), tmp_path)
+    assert errors == []
+    assert shapes == len(features) + 1  # the wind arrow has a head

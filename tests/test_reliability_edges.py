@@ -19,7 +19,7 @@ import pytest
 from paratrooper.cli.main import main
 from paratrooper.cli.options import ASCII_FALLBACKS, ProgressLines, ascii_fallbacks
 from paratrooper.errors import OutputError, ParameterError
-from paratrooper.io.files import check_outputs, write_output
+from paratrooper.io.files import check_outputs, shown, write_output
 from paratrooper.validation import LIMITS, MAX_PROGRAMME_ROWS
 
 from .conftest import ROOT
@@ -87,7 +87,7 @@ def test_a_folder_that_vanished_since_the_check_is_named_and_nothing_is_left(tmp
     with pytest.raises(OutputError) as info:
         write_output(target, lambda f: f.write("{}\n"))
     assert info.value.parameter == "--json"
-    assert info.value.message == f"cannot write '{folder / 'a.json'}': its folder '{folder}' no longer exists"
+    assert info.value.message == f"cannot write {shown(folder / 'a.json')}: its folder {shown(folder)} no longer exists"
     assert list(tmp_path.iterdir()) == []
 
 
@@ -235,8 +235,8 @@ def test_a_csv_onto_a_dangling_symlink_names_the_missing_folder(tmp_path, capsys
     monkeypatch.chdir(tmp_path)
     line = refused(["simulate", "--csv", "out.csv"], capsys)
     assert line == (
-        f"paratrooper: error: --csv: 'out.csv' is a symlink to '{tmp_path / 'gone' / 'out.csv'}', "
-        f"whose folder '{tmp_path / 'gone'}' does not exist"
+        f"paratrooper: error: --csv: 'out.csv' is a symlink to {shown(tmp_path / 'gone' / 'out.csv')}, "
+        f"whose folder {shown(tmp_path / 'gone')} does not exist"
     )
 
 
@@ -445,4 +445,4 @@ def test_an_output_folder_that_cannot_be_made_is_named(tmp_path):
     with pytest.raises(OutputError) as info:
         make_folder(blocker / "figures", "--figures")
     assert info.value.parameter == "--figures"
-    assert info.value.message == f"cannot make '{blocker / 'figures'}': Not a directory"
+    assert info.value.message == f"cannot make {shown(blocker / 'figures')}: Not a directory"
