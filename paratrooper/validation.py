@@ -86,6 +86,13 @@ class Limit:
 LIMITS: dict[str, Limit] = {
     "altitude": Limit(0.0, 50_000.0, "m", "the highest jumps were from 39 km and 41 km", low_inclusive=False),
     "ground_elevation": Limit(-5_000.0, 20_000.0, "m", "the Dead Sea shore is at -430 m, Everest at 8849 m"),
+    "open_altitude": Limit(
+        0.0,
+        15_000.0,
+        "m",
+        "a guided canopy's opening height above the ground: HALO canopies open up to about 10 km",
+        low_inclusive=False,
+    ),
     "aircraft_speed": Limit(0.0, 400.0, "m/s", "0: a balloon or a hovering helicopter; 400: above Mach 1"),
     "aircraft_airspeed": Limit(
         0.0, 400.0, "m/s", "a helicopter drops at 20 m/s, a C-130 at 65 m/s; 400: above Mach 1", low_inclusive=False

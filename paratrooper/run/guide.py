@@ -181,13 +181,12 @@ class Flight:
     def __post_init__(self) -> None:
         object.__setattr__(self, "max_time", check_limited("max_time", self.max_time))
         object.__setattr__(self, "max_iter", check_whole("max_iter", self.max_iter))
-        ground = check_number(
-            "ground_elevation", self.ground_elevation, "m", low=-500.0, low_inclusive=True, high=9000.0
-        )
+        # the guide's own bounds, narrower than a jump's (the Dead Sea shore to above Everest)
+        ground = check_limited("ground_elevation", self.ground_elevation, low=-500.0, low_inclusive=True, high=9000.0)
         object.__setattr__(self, "ground_elevation", ground)
         if isinstance(self.height, (int, float)) and not isinstance(self.height, bool) and self.height <= 0:
             raise ParameterError("open_altitude", f"must be above the ground (a height > 0 [m]), got {self.height!r}")
-        object.__setattr__(self, "height", check_number("open_altitude", self.height, "m", low=0.0, high=15000.0))
+        object.__setattr__(self, "height", check_limited("open_altitude", self.height))
         if self.atmosphere not in ("constant", "isa"):
             raise ParameterError("atmosphere", f"must be one of constant, isa, got {self.atmosphere!r}")
         if self.air_density is not None:
