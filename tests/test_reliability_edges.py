@@ -191,6 +191,11 @@ MESSAGES = [
         ["guide", "--open-altitude", "500", "--ground-elevation", "9500", "--target", "10", "0", "--wind-x", "3"],
         "--ground-elevation: must be a finite number >= -500 and <= 9000 [m], got 9500.0",
     ),
+    (
+        ["simulate", "--ground-elevation", "6000"],
+        "--ground-elevation: 6000 leaves the --altitude out of range "
+        "(must be a finite number > 6000 and <= 50000 [m], got 5000.0): give --altitude too",
+    ),
     (["simulate", "--airspeed", "1e308"], "--airspeed: must be a finite number > 0 and <= 400 [m/s], got 1e+308"),
     (["simulate", "--added-mass", "1e308"], "--added-mass: must be a finite number >= 0 and <= 50000 [kg], got 1e+308"),
     (

@@ -286,7 +286,10 @@ def jump_from_args(args: argparse.Namespace) -> Jump:
         check_heading("heading", args.heading)
     numerics = {name: getattr(args, o.replace("-", "_")) for o, name in NUMERICS_OPTIONS.items()}
     layer["numerics"] = {k: v for k, v in numerics.items() if v is not None}
-    jump = Jump.from_dict(apply_layer(data, layer))
+    try:
+        jump = Jump.from_dict(apply_layer(data, layer))
+    except ParameterError as exc:
+        raise _typed_blamed(exc, layer) from None
     airspeed = getattr(args, "airspeed", None)
     if airspeed is not None:
         from paratrooper.analysis.plan import ground_speed
@@ -301,6 +304,30 @@ def jump_from_args(args: argparse.Namespace) -> Jump:
         if not same:
             jump = jump.with_(name="custom")
     return jump
+
+
+#: Parameters whose range depends on others: an error in one the user did not type names the one they did.
+RELATED = {
+    "altitude": ("ground_elevation",),
+    "deploy_altitude": ("altitude", "ground_elevation"),
+    "aad_altitude": ("altitude", "ground_elevation"),
+}
+
+
+def _typed_blamed(exc: ParameterError, layer: dict[str, Any]) -> ParameterError:
+    """`exc` named by the option the user typed, where its parameter came from a default but a related one was typed.
+
+    ``--ground-elevation 6000`` under the report's 5000-m exit is the ground's
+    error, not ``--altitude``'s, which the user never gave.
+    """
+    name = exc.parameter
+    typed = [other for other in RELATED.get(name, ()) if other in layer]
+    if name in layer or not typed:
+        return exc
+    option = "--" + name.replace("_", "-")
+    return ParameterError(
+        typed[0], f"{layer[typed[0]]:g} leaves the {option} out of range ({exc.message}): give {option} too"
+    )
 
 
 def input_paths(args: argparse.Namespace, jump: Jump | None = None) -> dict[str, Path | None]:
