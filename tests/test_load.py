@@ -1,0 +1,334 @@
+"""A load of mixed groups on one pass: throws against scipy, the separation rule, the exit order, bad input."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+
+import pytest
+from geographiclib.geodesic import Geodesic
+
+from paratrooper import REPORT_JUMP, Jump, Numerics, ParameterError
+from paratrooper.analysis.load import WINGSUIT_BUILD, WINGSUIT_START, Group, Load, load_from_table, plan_load
+from paratrooper.cli import main
+from paratrooper.io.geo import GeoPoint
+
+from .reference import freefall_solution, glide_jump
+
+TARGET = GeoPoint(45.0, 7.0)
+
+
+def day(**changes):
+    """The day's jump: ISA, vector drag, a 40 m/s ground speed, exit 4000 m, written from its own numbers."""
+    data = {
+        **REPORT_JUMP.to_dict(),
+        "altitude": 4000.0,
+        "aircraft_speed": 40.0,
+        "deploy_time": None,
+        "deploy_altitude": 1000.0,
+        "duration": math.inf,
+        "drag_law": "vector",
+        "drag_freefall": None,
+        "freefall_drag_area": 0.5,
+        "drag_open": None,
+        "canopy_diameter": 7.0,
+        "canopy_cd": 0.8,
+        "atmosphere": "isa",
+        "wind_x": -8.0,
+        "wind_z": 3.0,
+        "name": "day",
+    }
+    data.update(changes)
+    return Jump.from_dict(data)
+
+
+BELLY = Group("belly", "belly", 8, opening_altitude=1000.0, freefall_drag_area=0.5, mass=85.0)
+FREEFLY = Group("freefly", "freefly", 2, opening_altitude=1000.0, freefall_drag_area=0.25, mass=85.0)
+TANDEM = Group("tandem", "tandem", 1, opening_altitude=1500.0, freefall_drag_area=1.0, mass=180.0)
+
+
+def test_each_throw_is_scipys_exit_to_opening_in_a_uniform_wind():
+    load = Load((BELLY, FREEFLY))
+    still = {"atmosphere": "constant", "air_density": 1.0}  # scipy's ISA (ambiance at each step) is slow
+    plan = plan_load(day(**still, numerics=Numerics(fidelity="fast")), load, TARGET, 30.0, jump_run=30.0)
+    for g in plan.groups:
+        # the group's jump written again from its own numbers, not from the package's composition
+        own = day(
+            freefall_drag_area=g.group.freefall_drag_area,
+            mass=g.group.mass,
+            deploy_altitude=g.group.opening_altitude,
+            **still,
+        )
+        free = freefall_solution(own)  # scipy's free fall, stopped by its own opening-altitude event
+        t, state = free.t[-1], free.y[:, -1]
+        assert g.throw[0] == pytest.approx(state[0], abs=0.05)
+        assert g.throw[1] == pytest.approx(state[2], abs=0.05)
+        assert g.opening_time - g.exit_time == pytest.approx(t, abs=0.01)
+
+
+def test_openings_are_apart_by_ground_speed_times_delay_plus_throws():
+    load = Load((BELLY, FREEFLY, TANDEM), separation=300.0)
+    plan = plan_load(day(numerics=Numerics(fidelity="fast")), load, TARGET, 30.0, jump_run=30.0)
+    geod = Geodesic.WGS84
+    v = plan.ground_speed
+    for a, b in zip(plan.groups, plan.groups[1:]):
+        along = v * (b.exit_time - a.exit_time) + b.throw[0] - a.throw[0]
+        across = b.throw[1] - a.throw[1]
+        on_earth = geod.Inverse(a.opening.lat, a.opening.lon, b.opening.lat, b.opening.lon)["s12"]
+        assert on_earth == pytest.approx(math.hypot(along, across), abs=0.1)
+        assert b.separation_to_previous == pytest.approx(on_earth, abs=1e-3)
+        assert b.separation_to_previous >= 300.0 - 1e-3
+    # every pair, not only consecutive ones, is kept apart
+    for i, a in enumerate(plan.groups):
+        for b in plan.groups[i + 1 :]:
+            assert geod.Inverse(a.opening.lat, a.opening.lon, b.opening.lat, b.opening.lon)["s12"] >= 300.0 - 1e-3
+    assert plan.warnings == ()
+
+
+@pytest.mark.parametrize(("wind", "first"), [(-10.0, "belly"), (10.0, "freefly")])
+def test_exit_order_follows_the_upper_wind(wind, first):
+    # a head wind aloft blows the slow fallers back most: they leave first; a tail wind reverses it
+    jump = day(wind_x=wind, wind_z=0.0, numerics=Numerics(fidelity="fast"))
+    plan = plan_load(jump, Load((FREEFLY, BELLY)), TARGET, 90.0, jump_run=90.0)
+    assert plan.groups[0].group.name == first
+    assert plan.groups[0].exit_time == 0.0
+
+
+def test_jump_run_into_the_upper_wind_turns_the_wind_into_a_head_wind():
+    # a 8 m/s wind toward the track at 30°: into it is 210°, where it blows at -8 m/s along the track
+    still = {"atmosphere": "constant", "air_density": 1.0}  # scipy's ISA (ambiance at each step) is slow
+    fast = Numerics(fidelity="fast")
+    plan = plan_load(day(wind_x=8.0, wind_z=0.0, numerics=fast, **still), Load((BELLY,)), TARGET, 30.0)
+    assert plan.heading == pytest.approx(210.0, abs=1e-9)
+    assert plan.heading_rule == "into the upper wind"
+    free = freefall_solution(day(wind_x=-8.0, wind_z=0.0, mass=85.0, **still))
+    state = free.y[:, -1]
+    assert plan.groups[0].throw[0] == pytest.approx(state[0], abs=0.05)
+    assert plan.groups[0].throw[1] == pytest.approx(state[2], abs=0.05)
+
+
+def test_belly_default_drag_area_falls_at_its_reference_speed():
+    # the default drag area of a belly jumper, flown in still sea-level air, reaches the 53.6 m/s it was set from
+    group = Group("b", "belly", 1, opening_altitude=500.0)
+    jump = group.jump(day(atmosphere="constant", air_density=1.225, wind_x=None, wind_z=None, altitude=8000.0), 7500.0)
+    assert jump.freefall_drag_area == pytest.approx(group.drag_area)
+    vx, vy = freefall_solution(jump).sol(120.0)[3:5]
+    speed = math.hypot(vx, vy)
+    assert speed == pytest.approx(53.6, abs=0.05)
+
+
+def test_the_file_layout_reads_into_groups():
+    load = load_from_table(
+        {
+            "separation": 250.0,
+            "groups": [
+                {"name": "belly 8-way", "kind": "belly", "jumpers": 8, "opening_altitude": 1000.0, "mass": 85.0},
+                {"name": "t", "kind": "tandem", "jumpers": 1, "opening_altitude": 1500.0, "canopy_diameter": 9.0},
+            ],
+        }
+    )
+    assert load.separation == 250.0
+    assert [g.name for g in load.groups] == ["belly 8-way", "t"]
+    assert dict(load.groups[1].canopy) == {"canopy_diameter": 9.0}
+
+
+@pytest.mark.parametrize(
+    ("table", "words"),
+    [
+        ({"groups": [{"name": "a", "kind": "swoop", "jumpers": 1, "opening_altitude": 900.0}]}, "kind must be one of"),
+        (
+            {
+                "groups": [
+                    {"name": "a", "kind": "belly", "jumpers": 1, "opening_altitude": 900.0, "exit_altitude": 800.0}
+                ]
+            },
+            "must be below the exit altitude",
+        ),
+        ({"groups": [{"name": "a", "kind": "belly", "jumpers": 0, "opening_altitude": 900.0}]}, "jumpers must be"),
+        ({"groups": [{"name": "a", "kind": "belly", "jumpers": 1}]}, "needs 'opening_altitude'"),
+        (
+            {"groups": [{"name": "a", "kind": "belly", "jumpers": 1, "opening_altitude": 900.0, "colour": "red"}]},
+            "unknown key 'colour'",
+        ),
+        (
+            {
+                "groups": [
+                    {"name": "a", "kind": "belly", "jumpers": 1, "opening_altitude": 900.0},
+                    {"name": "a", "kind": "freefly", "jumpers": 1, "opening_altitude": 900.0},
+                ]
+            },
+            "given twice",
+        ),
+        (
+            {"separation": -1.0, "groups": [{"name": "a", "kind": "belly", "jumpers": 1, "opening_altitude": 9e2}]},
+            "> 0",
+        ),
+        ({"groups": []}, "at least one"),
+        ({"groups": [{"name": "w", "kind": "wingsuit", "jumpers": 1, "opening_altitude": 900.0}]}, "needs glide_ratio"),
+        (
+            {"groups": [{"name": "b", "kind": "belly", "jumpers": 1, "opening_altitude": 900.0, "glide_ratio": 2.0}]},
+            "for a wingsuit group only",
+        ),
+        ({"groups": [{"name": "t", "kind": "tracking", "jumpers": 1, "opening_altitude": 900.0}]}, "no lift"),
+    ],
+)
+def test_bad_groups_are_refused_in_one_line(table, words):
+    with pytest.raises(ParameterError, match=words) as info:
+        load_from_table(table)
+    assert "\n" not in str(info.value)
+
+
+def test_an_opening_above_the_plans_exit_is_refused():
+    with pytest.raises(ParameterError, match="must be below the exit altitude"):
+        plan_load(day(altitude=1200.0), Load((TANDEM,)), TARGET, 30.0)
+
+
+GROUPS_FILE = """\
+separation = 300.0
+[[groups]]
+name = "belly 4-way"
+kind = "belly"
+jumpers = 4
+opening_altitude = 1000.0
+[[groups]]
+name = "freefly 2"
+kind = "freefly"
+jumpers = 2
+opening_altitude = 1000.0
+"""
+
+OPTIONS = [
+    "--target", "45", "7", "--altitude", "4000", "--deploy-altitude", "1000", "--drag-law", "vector",
+    "--freefall-drag-area", "0.5", "--canopy-diameter", "7", "--canopy-cd", "0.8", "--atmosphere", "isa",
+    "--fidelity", "fast",
+]  # fmt: skip
+
+
+def test_plan_groups_on_the_command_line(tmp_path, capsys):
+    groups = tmp_path / "load.toml"
+    groups.write_text(GROUPS_FILE)
+    out = tmp_path / "load.json"
+    status = main(["plan", "--groups", str(groups), "--heading", "90", "--wind-x", "-6", *OPTIONS, "--json", str(out)])
+    assert status == 0
+    text = capsys.readouterr().out
+    assert "jump run: true track 90.0° (given)" in text
+    data = json.loads(out.read_text())
+    assert [g["name"] for g in data["groups"]] == ["belly 4-way", "freefly 2"]
+    assert data["groups"][0]["separation_to_previous"] is None
+    assert data["groups"][1]["separation_to_previous"] >= 300.0 - 1e-3
+    assert set(data["jump_run"]) >= {"start", "heading"}
+    assert set(data["groups"][1]) >= {"name", "kind", "exit", "opening", "landing", "probability"}
+
+
+@pytest.mark.parametrize(
+    ("extra", "option"),
+    [
+        (["--jumpers", "3"], "--jumpers"),
+        (["--separation", "-5"], "--separation"),
+        (["--wind-x", "3"], "--wind-x"),  # along/across a heading that is not given
+    ],
+)
+def test_plan_groups_refuses_bad_options_before_any_work(tmp_path, capsys, extra, option):
+    groups = tmp_path / "load.toml"
+    groups.write_text(GROUPS_FILE)
+    out = tmp_path / "load.json"
+    status = main(["plan", "--groups", str(groups), *OPTIONS, *extra, "--json", str(out)])
+    assert status == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0
+    assert option in err
+    assert not out.exists()
+
+
+def test_a_bad_groups_file_is_named(tmp_path, capsys):
+    groups = tmp_path / "load.toml"
+    groups.write_text(GROUPS_FILE.replace('"freefly"', '"skysurf"'))
+    status = main(["plan", "--groups", str(groups), "--heading", "90", *OPTIONS])
+    assert status == 2
+    err = capsys.readouterr().err
+    assert "skysurf" in err
+
+
+def test_group_jump_keeps_the_days_air_and_wind():
+    jump = BELLY.jump(day(), 4000.0)
+    assert jump.atmosphere == "isa"
+    assert (jump.wind_x, jump.wind_z) == (-8.0, 3.0)
+    assert jump.altitude == 4000.0
+    assert jump.deploy_altitude == 1000.0
+    assert dataclasses.replace(jump, name="x").mass == 85.0
+
+
+def test_a_scenarios_groups_plan_a_load(tmp_path, capsys):
+    scenario = tmp_path / "day.toml"
+    scenario.write_text('name = "day"\nwind_x = -6.0\ndrag_law = "vector"\n' + GROUPS_FILE)
+    status = main(["plan", "--scenario", str(scenario), "--heading", "90", *OPTIONS])
+    assert status == 0
+    assert "belly 4-way" in capsys.readouterr().out
+
+
+def test_the_groups_file_is_never_overwritten(tmp_path, capsys):
+    groups = tmp_path / "load.toml"
+    groups.write_text(GROUPS_FILE)
+    status = main(["plan", "--groups", str(groups), "--heading", "90", *OPTIONS, "--json", str(groups)])
+    assert status == 2
+    assert "--groups" in capsys.readouterr().err
+    assert groups.read_text() == GROUPS_FILE
+
+
+WINGS = Group(
+    "wings", "wingsuit", 2, opening_altitude=1200.0, freefall_drag_area=0.6, mass=85.0,
+    glide_ratio=2.5, airspeed=40.0, flight_heading=90.0, lateral_offset=800.0,
+)  # fmt: skip
+
+
+@pytest.mark.slow
+def test_a_wingsuits_opening_is_scipys_glide_from_its_own_numbers():
+    # a pattern that never reaches its offset: one heading, 90° right of the jump run, to the opening
+    still = {"atmosphere": "constant", "air_density": 1.1, "numerics": Numerics(fidelity="fast")}
+    straight = dataclasses.replace(WINGS, lateral_offset=9999.0)
+    plan = plan_load(day(**still), Load((straight,)), TARGET, 30.0, jump_run=30.0)
+    (g,) = plan.groups
+    # scipy: the jump's own numbers, a free fall to the wing's start, its lift built over its build time
+    own = day(
+        **{**still, "numerics": Numerics()},
+        freefall_drag_area=0.6,
+        mass=85.0,
+        deploy_altitude=None,
+        deploy_time=WINGSUIT_START,
+        ground_elevation=1200.0,
+    )
+    t, x, z, *_ = glide_jump(own, (40.0, 2.5, 1.225, 85.0), [(0.0, 90.0)], WINGSUIT_BUILD)["landing"]
+    assert g.throw[0] == pytest.approx(x, abs=0.05)
+    assert g.throw[1] == pytest.approx(z, abs=0.05)
+    assert g.opening_time - g.exit_time == pytest.approx(t, abs=0.01)
+
+
+@pytest.mark.slow
+def test_a_wingsuit_leaves_last_and_its_whole_flight_keeps_the_separation():
+    jump = day(wind_x=-6.0, wind_z=2.0, numerics=Numerics(fidelity="fast"))
+    plan = plan_load(jump, Load((WINGS, BELLY, FREEFLY), separation=300.0), TARGET, 90.0, jump_run=90.0)
+    assert [g.group.name for g in plan.groups][-1] == "wings"
+    wing = plan.groups[-1]
+    geod = Geodesic.WGS84
+    lats, lons = wing.flight
+    for other in plan.groups[:-1]:
+        nearest = min(geod.Inverse(la, lo, other.opening.lat, other.opening.lon)["s12"] for la, lo in zip(lats, lons))
+        assert nearest >= 300.0 - 0.01
+    # it flew its pattern: out to the side by its offset, then along the jump run
+    frame_side = [geod.Inverse(wing.exit.lat, wing.exit.lon, la, lo) for la, lo in zip(lats, lons)]
+    across = max(d["s12"] * math.sin(math.radians(d["azi1"] - 90.0)) for d in frame_side)
+    assert across >= 800.0
+
+
+def test_the_static_line_rule_is_shown_only_for_a_static_line_opening():
+    from paratrooper.analysis.plan import plan_drop
+
+    fast = Numerics(fidelity="fast")
+    free = plan_drop(day(numerics=fast), TARGET, 30.0)
+    assert free.kav["applies"] is False
+    assert free.kav["deploy_time"] == pytest.approx(free.nominal.deploy.t)
+    static = plan_drop(day(numerics=fast, altitude=400.0, deploy_altitude=None, deploy_time=1.0), TARGET, 30.0)
+    assert static.kav["applies"] is True
+    drift = math.hypot(*static.drift)
+    assert static.kav["ratio_to_drift"] == pytest.approx(static.kav["distance"] / drift)
