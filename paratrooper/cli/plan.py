@@ -465,31 +465,25 @@ def _scenario_groups(args: argparse.Namespace) -> dict[str, Any] | None:
 def _run_load(args: argparse.Namespace) -> int:
     from paratrooper.analysis.dispersion import DispersionInterrupted
     from paratrooper.analysis.load import load_text, plan_load
+    from paratrooper.cli.options import progress_of
 
     inputs = _checked_load(args)
-    bar = None
+    total = inputs["samples"] * len(inputs["load"].groups)
     if inputs["uncertainty"]:
-        total = inputs["samples"] * len(inputs["load"].groups)
         print(
             f"dispersion: {inputs['samples']} samples a group, seed {inputs['seed']}, "
             f"varying {', '.join(sorted(inputs['uncertainty']))}"
         )
-        if not args.quiet and sys.stderr.isatty():
-            from paratrooper.cli.options import progress_bar
-
-            bar = progress_bar(total, "sample", args.quiet)
     try:
-        plan = plan_load(**inputs, progress=None if bar is None else (lambda done: bar.update(done - bar.n)))
+        with progress_of(total, "sample", args.quiet or not inputs["uncertainty"], "plan") as progress:
+            plan = plan_load(**inputs, progress=progress)
     except DispersionInterrupted as stop:
         print(f"paratrooper: interrupted after {stop.finished} of {stop.total} samples", file=sys.stderr)
         return EXIT_INTERRUPTED
-    finally:
-        if bar is not None:
-            bar.close()
     print(load_text(plan))
     if args.json is not None:
         write_plan_json(plan, args.json)
-        print(f"wrote {args.json}")
+        announce(args.json)
     features = plan.features() if (args.geojson or args.kml or args.map) else []
     write_geo(features, args, "paratrooper plan --groups")
     if args.map is not None:
@@ -497,5 +491,5 @@ def _run_load(args: argparse.Namespace) -> int:
 
         t = plan.target
         write_map(features, args.map, f"load plan: target {t.lat:.5f}, {t.lon:.5f}, jump run {plan.heading:.0f}°")
-        print(f"wrote {args.map}")
+        announce(args.map)
     return EXIT_OK
