@@ -26,7 +26,7 @@ from typing import Any
 from paratrooper.errors import OutputError, ParameterError, SolveError
 
 #: Subcommands in their own modules, each with ``add_parser(subparsers)`` and ``run(args) -> int``.
-SUBCOMMANDS = ("plan", "track", "fit", "guide")
+SUBCOMMANDS = ("plan", "track", "fit", "guide", "weather")
 
 
 def build_parser() -> argparse.ArgumentParser:
