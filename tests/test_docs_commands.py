@@ -72,6 +72,14 @@ SUPPLIED = {
 }
 
 
+#: Files a page names that the test cannot make: such a command parses, and its run is skipped with the reason.
+UNSUPPLIED = {
+    "era5.nc": "the reader's own ERA5 file (the shipped excerpts do not cover the page's point)",
+    "ensemble.grib": "the reader's own ensemble forecast",
+    "wind.csv": "the wind table that the page's weather command writes from the reader's own file",
+}
+
+
 def test_the_pages_have_commands():
     assert len(COMMANDS) >= 20
     assert {argv[0] for _, argv in COMMANDS} >= {"simulate", "dispersion", "plan", "guide", "track", "fit", "size"}
@@ -88,6 +96,9 @@ def test_every_documented_command_parses(where, argv):
 @pytest.mark.slow
 @pytest.mark.parametrize(("where", "argv"), COMMANDS, ids=[w for w, _ in COMMANDS])
 def test_every_documented_command_runs_as_written(where, argv, tmp_path, monkeypatch, capsys, gekko_tmp):
+    missing = [UNSUPPLIED[name] for name in argv if name in UNSUPPLIED]
+    if missing:
+        pytest.skip(f"{where} needs {missing[0]}")
     for folder in ("examples", "tests"):
         (tmp_path / folder).symlink_to(ROOT / folder)
     for name, make in SUPPLIED.items():
