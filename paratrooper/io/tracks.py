@@ -20,7 +20,11 @@ Plain CSV
 
 What is kept
 ------------
-A fix is used when it is a 3D fix (``gpsFix`` 3 or 4, where given), has
+A row that cannot be read (a malformed time such as FlySight 2's
+``10:46:51.-001Z``, a line of the wrong width, an empty or NaN cell) or that
+holds a value no logger can record (:data:`PHYSICAL_LIMITS`) is dropped and
+counted in :attr:`Track.notes`; the log is refused only when fewer than
+:data:`MIN_READABLE` rows are left. A fix is used when it is a 3D fix (``gpsFix`` 3 or 4, where given), has
 enough satellites and its reported accuracies are within the limits
 (:data:`QUALITY`). Duplicated times and times that go backwards are dropped,
 and recording gaps are found; all of it is reported in :attr:`Track.notes`,
@@ -46,8 +50,17 @@ import numpy as np
 from paratrooper.errors import ParameterError
 from paratrooper.io.files import read_text, write_output
 
-#: Formats :func:`read_track` recognises.
-TRACK_FORMATS: tuple[str, ...] = ("flysight1", "flysight2", "csv")
+#: Formats :func:`read_track` recognises, and their names.
+FORMAT_NAMES: dict[str, str] = {
+    "flysight1": "FlySight 1",
+    "flysight2": "FlySight 2",
+    "skyderby": "Skyderby CSV",
+    "gpx": "GPX",
+    "csv": "plain CSV",
+}
+TRACK_FORMATS: tuple[str, ...] = tuple(FORMAT_NAMES)
+#: Kilometres per hour in a metre per second: Skyderby's speeds are in km/h.
+KMH = 3.6
 
 #: Default limits on a usable fix: at least 4 satellites, reported horizontal
 #: and vertical accuracy at most 50 m, speed accuracy at most 5 m/s. The
@@ -76,6 +89,8 @@ _ALIASES: dict[str, tuple[str, ...]] = {
     "s_acc": ("sacc",),
     "satellites": ("numsv",),
     "fix": ("gpsfix",),
+    "h_speed": ("h_speed",),
+    "v_speed": ("v_speed",),
 }
 _ISO = re.compile(r"^\d{4}-\d{2}-\d{2}[T ]\d{2}:\d{2}(:\d{2}(\.\d+)?)?$")
 _OFFSET = re.compile(r"([+-])(\d{2}):?(\d{2})$")
@@ -143,6 +158,26 @@ class SensorLog:
         """Magnitude of the measured specific force at each IMU sample [g]."""
         return np.linalg.norm(self.acceleration, axis=1) if self.acceleration.size else np.empty(0)
 
+    @property
+    def pressure_altitude(self) -> np.ndarray:
+        """ICAO pressure altitude of each barometer sample [m]: the geopotential height of its pressure.
+
+        Notes
+        -----
+        In the troposphere, ``H = (T₀/β)·((p/p₀)^(−βR/g₀) − 1)`` with the ICAO
+        base values (Doc 7488/3, eq. 12 inverted); above 11 km the isothermal
+        layer, ``H = H₁ − (R·T₁/g₀)·ln(p/p₁)``. It differs from the GPS
+        altitude by the day's departure from the standard atmosphere.
+        """
+        from paratrooper.physics.atmosphere import ISA_G0, ISA_LAYERS, ISA_R
+
+        p = np.asarray(self.pressure, dtype=float)
+        low, high = ISA_LAYERS[0], ISA_LAYERS[1]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            tropo = low.temperature / low.lapse * ((p / low.pressure) ** (-low.lapse * ISA_R / ISA_G0) - 1.0)
+            above = high.base - ISA_R * high.temperature / ISA_G0 * np.log(p / high.pressure)
+        return np.where(p >= high.pressure, tropo, above)
+
 
 @dataclass(frozen=True)
 class Track:
@@ -178,6 +213,9 @@ class Track:
         What was dropped or found.
     sensor : SensorLog or None
         The FlySight 2 sensor log, when one was read.
+    ground_speed : ndarray or None
+        Horizontal ground speed [m/s] of a log that gives it without its
+        direction (Skyderby's ``h_speed``); None otherwise.
     """
 
     t: np.ndarray
@@ -200,6 +238,7 @@ class Track:
     rows: int
     notes: tuple[TrackNote, ...] = ()
     sensor: SensorLog | None = field(default=None, repr=False)
+    ground_speed: np.ndarray | None = field(default=None, repr=False)
 
     @property
     def size(self) -> int:
@@ -217,11 +256,19 @@ class Track:
         return bool(self.utc.size) and not bool(np.isnat(self.utc[0]))
 
     @property
+    def horizontal_speed(self) -> np.ndarray | None:
+        """Horizontal ground speed [m/s]: from the velocities, or the log's own column; None if it has neither."""
+        if bool(np.all(np.isfinite(self.vel_north))) and bool(np.all(np.isfinite(self.vel_east))):
+            return np.hypot(self.vel_north, self.vel_east)
+        return self.ground_speed
+
+    @property
     def speed(self) -> np.ndarray:
-        """Speed over the ground in 3D [m/s] (vertical only without horizontal velocities)."""
-        if not self.has_horizontal:
+        """Speed over the ground in 3D [m/s] (vertical only without a horizontal speed)."""
+        horizontal = self.horizontal_speed
+        if horizontal is None:
             return np.abs(self.vel_down)
-        return np.sqrt(self.vel_north**2 + self.vel_east**2 + self.vel_down**2)
+        return np.sqrt(horizontal**2 + self.vel_down**2)
 
     @property
     def gaps(self) -> tuple[tuple[float, float], ...]:
@@ -249,7 +296,8 @@ class Track:
         """The fixes with ``t_start <= t <= t_end`` [s], on the same time axis."""
         keep = (self.t >= t_start) & (self.t <= t_end)
         arrays = {name: getattr(self, name)[keep] for name in _ARRAYS}
-        return replace(self, **arrays)
+        ground = None if self.ground_speed is None else self.ground_speed[keep]
+        return replace(self, **arrays, ground_speed=ground)
 
 
 _ARRAYS = (
@@ -303,8 +351,9 @@ def read_track(
     Raises
     ------
     ParameterError
-        ``"log"`` if the file is missing, empty, of another format, has a
-        malformed row or a cell that is not a number, or has no valid fix.
+        ``"log"`` if the file is missing, empty or of another format, if fewer
+        than :data:`MIN_READABLE` rows can be read (the message says how many
+        were and why the others were not), or if it has no valid fix.
     """
     path = Path(path)
     text = read_text(path, "log", "utf-8-sig")
@@ -314,14 +363,21 @@ def read_track(
         raise ParameterError("log", f"{where} is empty")
     first = next(line for line in lines if line.strip()).strip()
     notes: list[TrackNote] = []
+    dropped = _Dropped()
+    if first.startswith(("<?xml", "<gpx")):
+        data, count = _gpx_columns(text, where, dropped)
+        notes += _dropped_notes(dropped)
+        return _build(data, "gpx", str(path), count, notes, min_satellites, max_h_acc, max_v_acc, max_s_acc, where)
     if first.startswith("$"):
         kind = "flysight2"
-        columns, rows, numbers, notes = _rows_flysight2(lines, where)
+        columns, rows, numbers, notes = _rows_flysight2(lines, where, dropped)
     else:
         kind, columns, rows, numbers = _rows_csv(lines, where)
-    rows, truncated = _drop_truncated(rows, numbers, len(columns), where)
-    data = _columns(columns, rows, numbers, where)
-    notes += truncated
+    if not rows:
+        raise ParameterError("log", f"{where} has a header but no data rows")
+    table, numbers, truncated = _table(rows, numbers, len(columns), dropped)
+    data = _columns(columns, table, numbers, where, dropped)
+    notes += truncated + _dropped_notes(dropped)
     track = _build(data, kind, str(path), len(rows), notes, min_satellites, max_h_acc, max_v_acc, max_s_acc, where)
     if kind == "flysight2" and sensor:
         sensor_path = path.with_name("SENSOR.CSV") if sensor is True else Path(sensor)
@@ -331,7 +387,76 @@ def read_track(
     return track
 
 
-def _rows_flysight2(lines: list[str], where: str) -> tuple[list[str], list[str], list[int], list[TrackNote]]:
+def _gpx_columns(text: str, where: str, dropped: _Dropped) -> tuple[dict[str, Any], int]:
+    """The track points of a GPX file as the columns :func:`_build` takes, and how many points it has.
+
+    Every track and segment, in the file's order; a point without a time or an
+    elevation, or outside :data:`PHYSICAL_LIMITS`, is dropped and counted. GPX
+    has no velocities: they are differentiated from the positions.
+    """
+    try:
+        import gpxpy
+        import gpxpy.gpx
+    except ImportError:
+        raise ParameterError(
+            "log", "GPX logs need the gpxpy package: pip install gpxpy (or paratrooper[gpx])"
+        ) from None
+    try:
+        gpx = gpxpy.parse(text)
+    except gpxpy.gpx.GPXException as exc:
+        raise ParameterError("log", f"{where} is not a readable GPX file: {str(exc).splitlines()[0]}") from None
+    points = [p for track in gpx.tracks for segment in track.segments for p in segment.points]
+    if not points:
+        raise ParameterError("log", f"{where} has no GPX track points")
+    rows: list[tuple[np.datetime64, float, float, float]] = []
+    numbers = []
+    for k, p in enumerate(points, 1):
+        if p.time is None or p.elevation is None:
+            dropped.add("without a time or an elevation", k, f"point {k}")
+            continue
+        values = {"lat": p.latitude, "lon": p.longitude, "altitude": p.elevation}
+        bad = [key for key, v in values.items() if not PHYSICAL_LIMITS[key][0] <= v <= PHYSICAL_LIMITS[key][1]]
+        if bad:
+            dropped.add("with a value no logger can record", k, f"point {k}: {bad[0]} {values[bad[0]]:g}")
+            continue
+        offset = p.time.utcoffset()
+        stamp = (p.time if offset is None else p.time - offset).replace(tzinfo=None)  # UTC, naive
+        rows.append((np.datetime64(stamp, "ms"), p.latitude, p.longitude, p.elevation))
+        numbers.append(k)
+    if len(rows) < MIN_READABLE and dropped.rows:
+        raise ParameterError(
+            "log",
+            f"{where}: only {len(rows)} of {len(points)} track points can be read, too few for a log "
+            f"(at least {MIN_READABLE}); {dropped.rows} dropped: {dropped.summary()}",
+        )
+    utc = np.array([r[0] for r in rows], dtype="datetime64[ms]")
+    data: dict[str, Any] = dict.fromkeys(_ALIASES)
+    data.update(
+        numbers=numbers,
+        utc=utc,
+        seconds=(utc - utc[0]).astype("timedelta64[ms]").astype(float) / 1000.0,
+        lat=np.array([r[1] for r in rows]),
+        lon=np.array([r[2] for r in rows]),
+        altitude=np.array([r[3] for r in rows]),
+    )
+    return data, len(points)
+
+
+def _dropped_notes(dropped: _Dropped) -> list[TrackNote]:
+    """One note per reason rows were dropped while reading: ``"impossible"`` values, the rest ``"malformed"``."""
+    return [
+        TrackNote(
+            "impossible" if "no logger" in reason else "malformed",
+            f"{n} {'row' if n == 1 else 'rows'} dropped {reason} (first: {detail})",
+            int(n),
+        )
+        for reason, (n, detail) in dropped.reasons.items()
+    ]
+
+
+def _rows_flysight2(
+    lines: list[str], where: str, dropped: _Dropped
+) -> tuple[list[str], list[str], list[int], list[TrackNote]]:
     """Column names, data lines (without their ``$GNSS,`` tag) and line numbers of a FlySight 2 TRACK.CSV."""
     columns: list[str] | None = None
     rows: list[str] = []
@@ -353,7 +478,8 @@ def _rows_flysight2(lines: list[str], where: str) -> tuple[list[str], list[str],
         elif tag.startswith("$"):
             ignored[tag] = ignored.get(tag, 0) + 1
         else:
-            raise ParameterError("log", f"{where} line {number} is not a FlySight 2 line: {line[:40]!r}")
+            # a line cut or garbled in writing: not a fix, dropped and counted
+            dropped.add("that are not FlySight 2 lines", number, f"line {number} is {line[:40]!r}")
     if columns is None or not rows:
         sensor = any(tag in ("$BARO", "$IMU") for tag in ignored)
         hint = " (this looks like a SENSOR.CSV: give the TRACK.CSV beside it)" if sensor else ""
@@ -381,28 +507,112 @@ def _rows_csv(lines: list[str], where: str) -> tuple[str, list[str], list[str], 
     if units:
         body = body[1:]
     flysight1 = units and all(c in names for c in ("lat", "lon", "hmsl", "veln", "vele", "veld"))
-    return ("flysight1" if flysight1 else "csv"), header, [line for _, line in body], [n for n, _ in body]
+    skyderby = "h_speed" in names and "v_speed" in names and "veld" not in names
+    kind = "flysight1" if flysight1 else "skyderby" if skyderby else "csv"
+    return kind, header, [line for _, line in body], [n for n, _ in body]
 
 
-def _drop_truncated(rows: list[str], numbers: list[int], width: int, where: str) -> tuple[list[str], list[TrackNote]]:
-    """Data lines of the header's width; a short last line is dropped with a note, a short line elsewhere is an error."""
-    notes = []
-    cells = [row.count(",") + 1 for row in rows]
-    if rows and cells[-1] < width:
-        notes.append(
-            TrackNote("truncated", f"the last line (line {numbers[-1]}) is truncated: {cells[-1]} of {width} cells", 1)
+class _Dropped:
+    """Rows dropped while reading, by reason: how many, and the first one's line and what was wrong."""
+
+    def __init__(self) -> None:
+        self.reasons: dict[str, list[Any]] = {}
+
+    def add(self, reason: str, number: int, detail: str) -> None:
+        entry = self.reasons.setdefault(reason, [0, detail])
+        entry[0] += 1
+
+    @property
+    def rows(self) -> int:
+        return sum(int(n) for n, _ in self.reasons.values())
+
+    def summary(self) -> str:
+        return "; ".join(
+            f"{n} {'row' if n == 1 else 'rows'} {reason} (first: {detail})"
+            for reason, (n, detail) in self.reasons.items()
         )
-        rows, cells = rows[:-1], cells[:-1]
-    for count, number in zip(cells, numbers, strict=False):
-        if count != width:
-            raise ParameterError("log", f"{where} line {number} has {count} cells, the header names {width}")
-    return rows, notes
 
 
-def _columns(header: list[str], rows: list[str], numbers: list[int], where: str) -> dict[str, Any]:
-    """The known columns as arrays: ``time`` as strings, the rest as floats (absent: None)."""
-    if not rows:
-        raise ParameterError("log", f"{where} has a header but no data rows")
+def _table(
+    rows: list[str], numbers: list[int], width: int, dropped: _Dropped
+) -> tuple[list[list[str]], list[int], list[TrackNote]]:
+    """The data lines of the header's width, split into cells.
+
+    A short last line is a recording cut off (kind ``"truncated"``); any other
+    line of another width is dropped as malformed and counted in `dropped`.
+    """
+    notes = []
+    table = [row.split(",") for row in rows]
+    if table and len(table[-1]) < width:
+        notes.append(
+            TrackNote(
+                "truncated", f"the last line (line {numbers[-1]}) is truncated: {len(table[-1])} of {width} cells", 1
+            )
+        )
+        table, numbers = table[:-1], numbers[:-1]
+    if any(len(cells) != width for cells in table):
+        kept, kept_numbers = [], []
+        for cells, number in zip(table, numbers, strict=True):
+            if len(cells) == width:
+                kept.append(cells)
+                kept_numbers.append(number)
+            else:
+                dropped.add(
+                    "with the wrong number of cells",
+                    number,
+                    f"line {number} has {len(cells)} cells, the header names {width}",
+                )
+        table, numbers = kept, kept_numbers
+    return table, numbers, notes
+
+
+#: Values no GPS logger can record: a u-blox receiver (FlySight 1 and 2) works up to 50 km and 500 m/s
+#: (its stated operational limits); the lowest land is 430 m below sea level. Rows outside are dropped.
+PHYSICAL_LIMITS: dict[str, tuple[float, float]] = {
+    "lat": (-90.0, 90.0),
+    "lon": (-180.0, 180.0),
+    "altitude": (-500.0, 50_000.0),
+    "vel_north": (-500.0, 500.0),
+    "vel_east": (-500.0, 500.0),
+    "vel_down": (-500.0, 500.0),
+    "h_acc": (0.0, math.inf),
+    "v_acc": (0.0, math.inf),
+    "s_acc": (0.0, math.inf),
+    "satellites": (0.0, 1000.0),
+    "fix": (0.0, 100.0),
+    "h_speed": (0.0, 500.0 * KMH),
+    "v_speed": (-500.0 * KMH, 500.0 * KMH),
+}
+#: Largest speed a logger can record [m/s] (see :data:`PHYSICAL_LIMITS`).
+MAX_SPEED = 500.0
+#: A log is refused when fewer readable rows than this are left after dropping the unreadable ones:
+#: a jump cannot be found in fewer (:func:`paratrooper.analysis.phases.find_phases` needs 10 fixes).
+MIN_READABLE = 10
+
+
+def _floats(cells: list[str]) -> np.ndarray:
+    """The cells as floats, NaN where a cell is not a number."""
+    try:
+        return np.array(cells, dtype=float)
+    except ValueError:
+        out = np.empty(len(cells))
+        for i, cell in enumerate(cells):
+            try:
+                out[i] = float(cell)
+            except ValueError:
+                out[i] = np.nan
+        return out
+
+
+def _columns(
+    header: list[str], table: list[list[str]], numbers: list[int], where: str, dropped: _Dropped
+) -> dict[str, Any]:
+    """The known columns of the readable rows: ``time`` as seconds and UTC, the rest as floats (absent: None).
+
+    A row whose time cannot be read, or whose position, altitude, speed or
+    accuracy is not a finite number or is outside :data:`PHYSICAL_LIMITS`, is
+    dropped and counted in `dropped`; the rest is kept.
+    """
     names = [h.strip().lower() for h in header]
     index: dict[str, int] = {}
     for key, aliases in _ALIASES.items():
@@ -410,73 +620,118 @@ def _columns(header: list[str], rows: list[str], numbers: list[int], where: str)
             if alias in names:
                 index[key] = names.index(alias)
                 break
-    data: dict[str, Any] = {
-        "numbers": numbers,
-        "time": np.char.strip(np.loadtxt(rows, delimiter=",", usecols=[index["time"]], dtype=str, ndmin=1)),
-    }
-    numeric = [key for key in _ALIASES if key != "time" and key in index]
-    columns = [index[key] for key in numeric]
-    values = None
-    if columns:
-        try:
-            values = np.loadtxt(rows, delimiter=",", usecols=columns, dtype=float, ndmin=2)
-        except ValueError:
-            values = None
-        if values is None or not np.all(np.isfinite(values)):
-            _raise_bad_cell(header, rows, numbers, columns, where)
+    n = len(table)
+    ok = np.ones(n, dtype=bool)
+    times = [cells[index["time"]].strip() for cells in table]
+    seconds, utc, bad_time = _times(times)
+    for i in np.flatnonzero(bad_time):
+        what = "a number of seconds" if utc is None else "an ISO 8601 time"
+        dropped.add(
+            "with a time that cannot be read", numbers[i], f"line {numbers[i]}: time {times[i]!r} is not {what}"
+        )
+    ok &= ~bad_time
+    values: dict[str, np.ndarray | None] = {}
     for key in _ALIASES:
-        if key != "time":
-            data[key] = values[:, numeric.index(key)] if values is not None and key in index else None
+        if key == "time":
+            continue
+        if key not in index:
+            values[key] = None
+            continue
+        j = index[key]
+        column = _floats([cells[j] for cells in table])
+        finite = np.isfinite(column)
+        for i in np.flatnonzero(~finite & ok):
+            dropped.add(
+                "with a cell that is not a finite number",
+                numbers[i],
+                f"line {numbers[i]}: {header[j].strip()} {table[i][j].strip()!r} is not a finite number",
+            )
+        ok &= finite
+        low, high = PHYSICAL_LIMITS[key]
+        with np.errstate(invalid="ignore"):
+            outside = finite & ((column < low) | (column > high))
+        for i in np.flatnonzero(outside & ok):
+            dropped.add(
+                "with a value no logger can record",
+                numbers[i],
+                f"line {numbers[i]}: {header[j].strip()} {table[i][j].strip()} is outside [{low:g}, {high:g}]",
+            )
+        ok &= ~outside
+        values[key] = column
+    velocities = [v for k in ("vel_north", "vel_east", "vel_down") if (v := values.get(k)) is not None]
+    if velocities:
+        squares = np.zeros(n)
+        for v in velocities:
+            squares += np.where(ok, v, 0.0) ** 2
+        fast = ok & (squares > MAX_SPEED**2)
+        for i in np.flatnonzero(fast):
+            dropped.add(
+                "with a value no logger can record",
+                numbers[i],
+                f"line {numbers[i]}: a speed of {math.sqrt(squares[i]):.0f} m/s is over {MAX_SPEED:g} m/s",
+            )
+        ok &= ~fast
+    readable = int(ok.sum())
+    if readable == 0 and not dropped.rows:
+        raise ParameterError("log", f"{where} has a header but no data rows")
+    if dropped.rows and readable < MIN_READABLE:
+        total = readable + dropped.rows
+        raise ParameterError(
+            "log",
+            f"{where}: only {readable} of {total} data rows can be read, too few for a log "
+            f"(at least {MIN_READABLE}); {dropped.rows} dropped: {dropped.summary()}",
+        )
+    keep = np.flatnonzero(ok)
+    data: dict[str, Any] = {
+        "numbers": [numbers[i] for i in keep],
+        "seconds": seconds[keep],
+        "utc": None if utc is None else utc[keep],
+    }
+    for key, values_of in values.items():
+        data[key] = None if values_of is None else values_of[keep]
     return data
 
 
-def _raise_bad_cell(header: list[str], rows: list[str], numbers: list[int], columns: list[int], where: str) -> None:
-    """Raise the error naming the first cell of `columns` that is not a finite number."""
-    for row, number in zip(rows, numbers, strict=True):
-        cells = row.split(",")
-        for j in columns:
-            if not _is_number(cells[j]):
-                raise ParameterError(
-                    "log", f"{where} line {number}: {header[j].strip()} {cells[j].strip()!r} is not a finite number"
-                )
-    raise ParameterError("log", f"{where}: a cell is not a number")  # pragma: no cover - loadtxt agreed it was
+def _times(cells: list[str]) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
+    """Seconds (from the first readable cell), UTC times (None for times in seconds) and which cells are unreadable.
 
-
-def _times(cells: np.ndarray, numbers: list[int], where: str) -> tuple[np.ndarray, np.ndarray | None]:
-    """Seconds (relative to the first cell) and UTC times of the ``time`` column."""
-    if _is_number(str(cells[0])):
-        try:
-            seconds = cells.astype(float)
-        except ValueError:
-            seconds = None
-        if seconds is None or not np.all(np.isfinite(seconds)):
-            bad = next(i for i, c in enumerate(cells) if not _is_number(c))
-            raise ParameterError(
-                "log", f"{where} line {numbers[bad]}: time {str(cells[bad])!r} is not a number of seconds"
-            )
-        return seconds, None
+    The column is in seconds when its first cell is a number, else ISO 8601.
+    """
+    if not cells:
+        return np.empty(0), None, np.zeros(0, dtype=bool)
+    if _is_number(cells[0]):
+        seconds = _floats(cells)
+        bad = ~np.isfinite(seconds)
+        first = seconds[np.flatnonzero(~bad)[0]] if (~bad).any() else 0.0
+        return seconds - first, None, bad
     utc = None
-    if bool(np.all(np.char.endswith(cells, "Z"))):
+    column = np.array(cells)
+    if bool(np.all(np.char.endswith(column, "Z"))):
         # the loggers' own form, read at once; anything unusual goes through the checks one by one
-        stripped = np.char.rstrip(cells, "Z")
-        if _ISO.match(str(stripped[0])) and bool(np.all(np.char.find(stripped, "T") == 10)):
+        stripped = np.char.rstrip(column, "Z")
+        # numpy reads a sign after the time as a time zone (FlySight 2's '.-001' among them): not here
+        plain = bool(np.all(np.char.find(stripped, "-", 11) < 0)) and bool(np.all(np.char.find(stripped, "+") < 0))
+        if plain and _ISO.match(str(stripped[0])) and bool(np.all(np.char.find(stripped, "T") == 10)):
             try:
                 utc = stripped.astype("datetime64[ms]")
             except ValueError:
                 utc = None
     if utc is None:
-        utc = _times_one_by_one(cells, numbers, where)
-    if np.any(np.isnat(utc)):
-        bad = int(np.flatnonzero(np.isnat(utc))[0])
-        raise ParameterError("log", f"{where} line {numbers[bad]}: time {str(cells[bad])!r} is not an ISO 8601 time")
-    seconds = (utc - utc[0]).astype("timedelta64[ms]").astype(float) / 1000.0
-    return seconds, utc
+        utc = _times_one_by_one(cells)
+    bad = np.isnat(utc)
+    if bad.all():
+        return np.full(len(cells), np.nan), utc, bad
+    first = utc[np.flatnonzero(~bad)[0]]
+    seconds = (utc - first).astype("timedelta64[ms]").astype(float) / 1000.0
+    seconds[bad] = np.nan
+    return seconds, utc, bad
 
 
-def _times_one_by_one(cells: np.ndarray, numbers: list[int], where: str) -> np.ndarray:
-    """UTC times of ISO 8601 cells with 'Z', an offset or no zone (taken as UTC), checked one by one."""
+def _times_one_by_one(cells: list[str]) -> np.ndarray:
+    """UTC times of ISO 8601 cells with 'Z', an offset or no zone (taken as UTC); NaT where a cell is not one."""
     stamps = []
-    for i, cell in enumerate(cells):
+    offsets = []
+    for cell in cells:
         text = str(cell).strip()
         offset = 0
         if text.endswith(("Z", "z")):
@@ -487,17 +742,21 @@ def _times_one_by_one(cells: np.ndarray, numbers: list[int], where: str) -> np.n
                 sign = 1 if match.group(1) == "+" else -1
                 offset = sign * (int(match.group(2)) * 60 + int(match.group(3)))
                 text = text[: match.start()]
-        if not _ISO.match(text):
-            raise ParameterError(
-                "log", f"{where} line {numbers[i]}: time {str(cell)!r} is not an ISO 8601 time or a number of seconds"
-            )
-        stamps.append((text.replace(" ", "T"), offset))
+        stamps.append(text.replace(" ", "T") if _ISO.match(text) else "NaT")
+        offsets.append(offset)
     try:
-        utc = np.array([s for s, _ in stamps], dtype="datetime64[ms]")
-    except ValueError as exc:
-        raise ParameterError("log", f"{where}: a time is not a valid date: {exc}") from None
-    offsets = np.array([o for _, o in stamps], dtype="timedelta64[m]")
-    return utc - offsets.astype("timedelta64[ms]")
+        utc = np.array(stamps, dtype="datetime64[ms]")
+    except ValueError:
+        # a cell of the right shape but not a date (a 13th month): find it and leave it out
+        utc = np.array([_one_time(s) for s in stamps], dtype="datetime64[ms]")
+    return utc - np.array(offsets, dtype="timedelta64[m]").astype("timedelta64[ms]")
+
+
+def _one_time(stamp: str) -> np.datetime64:
+    try:
+        return np.datetime64(stamp, "ms")
+    except ValueError:
+        return np.datetime64("NaT", "ms")
 
 
 def _is_number(text: str) -> bool:
@@ -520,7 +779,7 @@ def _build(
     where: str,
 ) -> Track:
     """Filter the fixes, order them in time, find gaps and make local coordinates."""
-    seconds, utc = _times(data["time"], data["numbers"], where)
+    seconds, utc = data["seconds"], data["utc"]
     n = seconds.size
     nan = np.full(n, np.nan)
     get = {k: (data[k] if data.get(k) is not None else nan) for k in _ALIASES if k != "time"}
@@ -590,7 +849,13 @@ def _build(
                 )
             )
     arrays = {k: get[k][keep] for k in get}
-    if data.get("vel_down") is None:
+    ground_speed = None
+    if data.get("vel_down") is None and data.get("v_speed") is not None:
+        # Skyderby: speeds in km/h, the vertical one positive down, the horizontal one without its direction
+        arrays["vel_down"] = arrays["v_speed"] / KMH
+        if data.get("h_speed") is not None:
+            ground_speed = arrays["h_speed"] / KMH
+    elif data.get("vel_down") is None:
         arrays["vel_down"] = -_derivative(t, arrays["altitude"])
         notes.append(TrackNote("derived", "no velD column: vertical speed differentiated from the altitude"))
     lat, lon = arrays["lat"], arrays["lon"]
@@ -624,6 +889,7 @@ def _build(
         source=source,
         rows=rows,
         notes=tuple(notes),
+        ground_speed=ground_speed,
     )
 
 
@@ -822,3 +1088,73 @@ def format_flysight(
 def write_flysight(path: str | Path, text: str) -> None:
     """Write a log's text (from :func:`format_flysight`) atomically: no partial file on failure."""
     write_output(path, lambda f: f.write(text), option="log")
+
+
+# -- on the map --------------------------------------------------------------------------------------------
+
+#: Most vertices of one log's ground track on a map (a 2-hour 5-Hz log has 36,000 fixes).
+MAP_POINTS = 4000
+
+
+def track_features(track: Track, jumps: Any = (), name: str | None = None) -> list[Any]:
+    """A log on the map: its ground track, and the exit, deploy and landing of each of its `jumps`.
+
+    Parameters
+    ----------
+    track : Track
+        The log; one without positions gives no features.
+    jumps : sequence of JumpPhases
+        Its jumps (:func:`paratrooper.analysis.phases.find_jumps`).
+    name : str, optional
+        The log's label (default: its file name).
+
+    Returns
+    -------
+    list of :class:`paratrooper.io.geo.MapFeature`
+        The ground track (every fix, or every k-th to keep at most
+        :data:`MAP_POINTS`), then a point per phase boundary with its time,
+        altitude, height, kind and status (a boundary in a recording gap is
+        drawn where the straight line between the gap's fixes is at its
+        estimated time, and says so).
+    """
+    from paratrooper.io.geo import feature
+
+    if not track.has_horizontal or track.size == 0:
+        return []
+    label = Path(track.source).name if name is None else name
+    step = max(1, -(-track.size // MAP_POINTS))
+    out = [
+        feature(
+            "ground_track",
+            "LineString",
+            track.latitude[::step],
+            track.longitude[::step],
+            label,
+            log=track.source,
+            fixes=track.size,
+        )
+    ]
+    for number, jump in enumerate(jumps, 1):
+        where = f"{label}, jump {number}" if len(jumps) > 1 else label
+        moments = [("exit", jump.exit), ("deploy", jump.deploy)]
+        if jump.landing is not None:
+            moments.append(("landing", jump.landing))
+        for kind, moment in moments:
+            lat = float(np.interp(moment.t, track.t, track.latitude))
+            lon = float(np.interp(moment.t, track.t, track.longitude))
+            out.append(
+                feature(
+                    kind,
+                    "Point",
+                    [lat],
+                    [lon],
+                    f"{kind}: {where}",
+                    t=moment.t,
+                    time=moment.time,
+                    altitude=moment.altitude,
+                    height=moment.height,
+                    status=moment.status,
+                    jump_kind=jump.kind,
+                )
+            )
+    return out
