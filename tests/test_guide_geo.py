@@ -1,7 +1,8 @@
 """``paratrooper guide`` on the map: targets in latitude/longitude, GeoJSON, KML, the HTML map, bad input.
 
-Every expected position is placed with geographiclib's geodesics (Karney's
-algorithm), not with the package's frame (pymap3d's Vincenty solutions):
+Every expected position is placed with geographiclib's own Python geodesics
+(Karney's algorithm), not with the package's frame (PROJ's C port of it,
+through pyproj):
 a local point ``(x, z)`` of an opening ``O`` with true heading ``H`` is
 ``Direct(O, azimuth H + atan2(z, x), distance hypot(x, z))``. The two
 solutions agree to 2e-7 m at 20 km (``tests/test_geo.py``), so 1 cm is a

@@ -68,7 +68,7 @@ def test_flysight_round_trip(tmp_path, version):
 
 
 def test_local_coordinates_agree_with_geographiclib():
-    """East and north from pymap3d against distances and azimuths on the ellipsoid (geographiclib)."""
+    """East and north (the one local frame) against distances and azimuths on the ellipsoid (geographiclib)."""
     from geographiclib.geodesic import Geodesic
 
     lat = np.array([56.19, 56.17, 56.185])
