@@ -552,6 +552,8 @@ STYLE: dict[str, Style] = {
     "miss": Style("#d00000", 2, "miss to the target"),
     "reachable_area": Style("#2e8b57", 2, "reachable area"),
     "no_steering": Style("#2e8b57", 2, "landing without steering"),
+    "sweep_carp": Style("#a000a0", 2, "release points over the forecast's times"),
+    "sweep_path": Style("#a000a0", 1, "release point through the times"),
 }
 
 
