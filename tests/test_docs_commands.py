@@ -74,7 +74,9 @@ SUPPLIED = {
 
 #: Files a page names that the test cannot make: such a command parses, and its run is skipped with the reason.
 UNSUPPLIED = {
-    "era5.nc": "the reader's own ERA5 file (the shipped excerpts do not cover the page's point)",
+    "era5.nc": "the reader's own ERA5 file (the shipped excerpts do not cover the page's point and time)",
+    "air.csv": "the reader's own atmosphere table",
+    "jump.toml": "the reader's own scenario",
     "ensemble.grib": "the reader's own ensemble forecast",
     "wind.csv": "the wind table that the page's weather command writes from the reader's own file",
 }
