@@ -19,6 +19,7 @@ from paratrooper.cli.options import (
     _number,
     _whole,
     add_jump_options,
+    announce,
     check_output_paths,
     forecast_line,
     input_paths,
@@ -58,7 +59,9 @@ def add_parser(sub: Any) -> None:
     )
     mc.add_argument("--workers", type=_whole, metavar="W", help="parallel workers (default: one per core)")
     mc.add_argument("--target", type=_number, nargs=2, metavar=("X", "Z"), help="a target point on the ground [m]")
-    mc.add_argument("--quiet", action="store_true", help="no progress bar")
+    mc.add_argument(
+        "--quiet", action="store_true", help="no progress (a bar at a terminal, a line every few seconds elsewhere)"
+    )
     out = parser.add_argument_group("outputs")
     out.add_argument(
         "--csv",
@@ -78,21 +81,40 @@ def add_parser(sub: Any) -> None:
     add_geo_options(parser)
 
 
-def _uncertainty(args: argparse.Namespace, scenario: dict[str, Any], members: bool = False) -> dict[str, Any]:
+def _uncertainty(
+    args: argparse.Namespace, scenario: dict[str, Any], members: bool = False
+) -> tuple[dict[str, Any], dict[str, str]]:
+    """The distributions by parameter, and where each was given (for messages).
+
+    A ``--vary`` overrides the scenario's ``[uncertainty]``; a parameter given
+    twice to ``--vary`` is refused with both places named.
+    """
     from paratrooper.analysis.uncertainty import from_table, parse_vary
 
     found: dict[str, Any] = {}
+    where: dict[str, str] = {}
     table = scenario.get("uncertainty")
     if table is not None:
-        found.update(from_table(table))
+        try:
+            found.update(from_table(table))
+        except ParameterError as exc:
+            raise ParameterError(f"{exc.parameter} in {args.scenario}", exc.message) from None
+        where.update({name: f"[uncertainty] of {args.scenario}" for name in found})
+    given: dict[str, str] = {}
     for text in args.vary:
         name, distribution = parse_vary(text)
+        if name in given:
+            raise ParameterError(
+                "--vary", f"{name.replace('_', '-')} is given twice: --vary {given[name]} and --vary {text}"
+            )
+        given[name] = text
         found[name] = distribution
+        where[name] = f"--vary {text}"
     if not found and not members:
         raise ParameterError(
             "vary", "give at least one uncertain parameter (--vary, the scenario's [uncertainty] or --members all)"
         )
-    return found
+    return found, where
 
 
 def _fidelity_given(args: argparse.Namespace, scenario: dict[str, Any]) -> str | None:
@@ -107,7 +129,7 @@ def _checked(args: argparse.Namespace):
     import numpy as np
 
     from paratrooper.analysis.dispersion import make_jump, samples
-    from paratrooper.analysis.uncertainty import check_polar
+    from paratrooper.analysis.uncertainty import POLAR_WIND, check_polar
     from paratrooper.io.scenario import read_scenario
     from paratrooper.validation import MAX_SEED, check_limited, check_whole
 
@@ -121,8 +143,13 @@ def _checked(args: argparse.Namespace):
             check_limited("target", value)
     from paratrooper.cli.guide import jump_with_glide
 
-    base = jump_with_glide(args)
     scenario = read_scenario(args.scenario) if args.scenario is not None else {}
+    polar = any(text.split("=", 1)[0].strip().replace("-", "_") in POLAR_WIND for text in args.vary)
+    if polar and args.exit is None and args.wind_table is None and args.scenario is None:
+        # the heading turns the polar wind into components; the jump itself is off the map
+        base = jump_with_glide(argparse.Namespace(**{**vars(args), "heading": None}))
+    else:
+        base = jump_with_glide(args)
     if args.duration is None:
         base = dataclasses.replace(base, duration=math.inf)
     if _fidelity_given(args, scenario) is None:
@@ -130,15 +157,30 @@ def _checked(args: argparse.Namespace):
     from paratrooper.cli.options import weather_members
 
     members = weather_members(args, base)
-    uncertainty = _uncertainty(args, scenario, members is not None)
+    uncertainty, where = _uncertainty(args, scenario, members is not None)
     from paratrooper.cli.options import check_weather_uncertainty
 
     check_weather_uncertainty(args, uncertainty)
-    heading = args.heading
+    heading = args.heading if args.heading is not None else _scenario_heading(scenario)
     check_polar(uncertainty, heading)
     # The nominal jump (every parameter at its centre) must be valid: an error
     # there is the user's, not a sample's, and is reported before any work.
-    make_jump(base, {k: d.center for k, d in uncertainty.items()}, heading)
+    winds = [name for name in ("wind_x", "wind_z", *POLAR_WIND) if name in uncertainty]
+    if winds and base.wind_table is not None:
+        raise ParameterError(
+            where[winds[0]],
+            f"{winds[0].replace('_', '-')} replaces the jump's wind table "
+            f"({'the scenario' if args.wind_table is None else '--wind-table'}): vary wind-scale and "
+            "wind-turn for the table's speed and direction error instead",
+        )
+    centres = {k: d.center for k, d in uncertainty.items()}
+    try:
+        make_jump(base, centres, heading)
+    except ParameterError as exc:
+        name = exc.parameter.removeprefix("--").replace("-", "_")
+        if name not in where:
+            raise
+        raise ParameterError(where[name], f"its centre {centres[name]:g} is not allowed: {exc.message}") from None
     # Samples that make an invalid jump are recorded as such; if every one
     # does, the inputs are wrong, and that is said before any work.
     first = None
@@ -172,6 +214,16 @@ def _checked(args: argparse.Namespace):
     return base, uncertainty, heading, seed, targets
 
 
+def _scenario_heading(scenario: dict[str, Any]) -> float | None:
+    """The scenario's ``heading`` (the aircraft's true track), if it gives a number."""
+    heading = scenario.get("heading")
+    if isinstance(heading, bool) or not isinstance(heading, (int, float)):
+        return None
+    from paratrooper.validation import check_heading
+
+    return check_heading("heading", heading)
+
+
 def run(args: argparse.Namespace) -> int:
     """Run ``paratrooper dispersion``; returns the exit status."""
     from paratrooper.analysis.dispersion import DispersionInterrupted, run_dispersion
@@ -189,7 +241,7 @@ def run(args: argparse.Namespace) -> int:
         file=stream,
     )
     print_weather_notes(args, stream)
-    bar = progress_bar(args.samples, "sample", args.quiet)
+    bar = progress_bar(args.samples, "sample", args.quiet, "dispersion")
     try:
         result = run_dispersion(
             base,
@@ -234,6 +286,7 @@ def run(args: argparse.Namespace) -> int:
     share = forecast_share(result)
     if share is not None:
         print(forecast_line(share), file=stream)
+    announce(args.csv, stream)
     if args.json is not None:
         from paratrooper.analysis.footprint import to_json
         from paratrooper.cli.plan import with_geographic, write_text
@@ -245,6 +298,7 @@ def run(args: argparse.Namespace) -> int:
             mean = None if land is None else (land["mean"]["x"], land["mean"]["z"])
             text = with_geographic(to_json(result), args.frame, {"mean": mean, "target": target})
             write_text(targets["--json"], json_with_weather(text, args, share))
+        announce(args.json, stream)
     if args.figure is not None:
         from paratrooper.io.files import write_output
         from paratrooper.plotting import footprint_figure
@@ -252,7 +306,7 @@ def run(args: argparse.Namespace) -> int:
         figure = footprint_figure(result, target)
         fmt = args.figure.suffix.lower().lstrip(".")
         write_output(targets["--figure"], lambda f: figure.savefig(f, format=fmt, dpi=120), binary=True)
-        print(f"wrote {args.figure}", file=stream)
+        announce(args.figure, stream)
     if args.frame is not None:
         from paratrooper.analysis.plan import dispersion_features
         from paratrooper.cli.plan import write_geo

@@ -23,7 +23,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from paratrooper.errors import ParameterError, SolveError
+from paratrooper.errors import OutputError, ParameterError, SolveError
 
 #: Subcommands in their own modules, each with ``add_parser(subparsers)`` and ``run(args) -> int``.
 SUBCOMMANDS = ("plan", "track", "fit", "guide", "weather")
@@ -247,10 +247,10 @@ def _save(figure: Any, fmt: str, file: Any) -> None:
 
 def _figures(result, args: argparse.Namespace, stream: Any) -> None:
     from paratrooper import plotting
-    from paratrooper.io.files import write_output
+    from paratrooper.io.files import make_folder, write_output
 
     if args.figures is not None:
-        args.figures.mkdir(exist_ok=True)
+        make_folder(args.figures, "--figures")
         fmt = args.figure_format
         for stem, plot in plotting.figures_for(result).items():
             figure = plot(result)["ax"].figure
@@ -302,6 +302,9 @@ def _run(argv: list[str] | None) -> int:
 
     try:
         try:
+            from paratrooper.cli.options import ascii_fallbacks
+
+            ascii_fallbacks()  # before any text, the help included
             argv = list(sys.argv[1:] if argv is None else argv)
             if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help")):
                 argv.insert(0, "simulate")
@@ -357,7 +360,7 @@ def _failed(exc: Exception) -> int:
 
     if isinstance(exc, ParameterError):
         print(f"paratrooper: error: {_option_name(exc.parameter)}: {_short(exc.message)}", file=sys.stderr)
-        return EXIT_USAGE
+        return EXIT_SOLVE if isinstance(exc, OutputError) else EXIT_USAGE  # a refused write follows the work
     if isinstance(exc, SolveError):
         print(f"paratrooper: solve failed: {_short(str(exc))}", file=sys.stderr)
         return EXIT_SOLVE

@@ -22,6 +22,7 @@ from paratrooper.cli.options import (
     EXIT_OK,
     _number,
     add_jump_options,
+    announce,
     check_output_paths,
     input_paths,
     json_with_weather,
@@ -102,7 +103,9 @@ def add_parser(sub: Any) -> None:
         "--seed", type=int, metavar="K", help="seed of the random generator (default: a fresh one, printed)"
     )
     dz.add_argument("--workers", type=int, metavar="W", help="parallel workers (default: one per core)")
-    dz.add_argument("--quiet", action="store_true", help="no progress bar")
+    dz.add_argument(
+        "--quiet", action="store_true", help="no progress (a bar at a terminal, a line every few seconds elsewhere)"
+    )
     limits = parser.add_argument_group("go/no-go")
     limits.add_argument(
         "--min-probability",
@@ -155,20 +158,19 @@ def add_geo_options(parser: argparse.ArgumentParser) -> None:
 
 def exit_frame(args: argparse.Namespace) -> Any:
     """The track frame of ``--exit`` and ``--heading``, or None; refuses map outputs without them."""
-    from paratrooper.io.geo import GeoPoint, TrackFrame, check_heading, check_latitude, check_longitude
+    from paratrooper.io.geo import TrackFrame, check_heading, check_track_point
 
     wants = args.geojson is not None or args.kml is not None
     if args.exit is None:
         if wants:
             raise ParameterError("--exit", "--geojson and --kml need the exit point: give --exit LAT LON and --heading")
         return None
-    lat = check_latitude("--exit latitude", args.exit[0])
-    lon = check_longitude("--exit longitude", args.exit[1])
+    origin = check_track_point("--exit", args.exit[0], args.exit[1])
     if args.heading is None:
         raise ParameterError("--heading", "--exit needs the aircraft's true track: give --heading DEG (0 to 360)")
     check_output_paths(geojson=args.geojson, kml=args.kml)
     check_installed(args)
-    return TrackFrame(GeoPoint(lat, lon), check_heading("--heading", args.heading))
+    return TrackFrame(origin, check_heading("--heading", args.heading))
 
 
 def _checked(args: argparse.Namespace) -> dict[str, Any]:
@@ -176,11 +178,9 @@ def _checked(args: argparse.Namespace) -> dict[str, Any]:
     import numpy as np
 
     from paratrooper.analysis.plan import DropZone
-    from paratrooper.io.geo import GeoPoint, check_heading, check_latitude, check_longitude, read_polygon
+    from paratrooper.io.geo import check_heading, check_track_point, read_polygon
 
-    target = GeoPoint(
-        check_latitude("--target latitude", args.target[0]), check_longitude("--target longitude", args.target[1])
-    )
+    target = check_track_point("--target", args.target[0], args.target[1])
     if args.heading is None:
         raise ParameterError("--heading", "give the aircraft's true track over the drop: --heading DEG (0 to 360)")
     heading = check_heading("--heading", args.heading)
@@ -334,13 +334,11 @@ def run(args: argparse.Namespace) -> int:
             f"dispersion: {inputs['samples']} samples, seed {inputs['seed']}, "
             f"varying {', '.join(sorted(inputs['uncertainty']))}"
         )
-    bar = None
-    if inputs["uncertainty"] and not args.quiet and sys.stderr.isatty():
-        from paratrooper.cli.options import progress_bar
+    from paratrooper.cli.options import progress_of
 
-        bar = progress_bar(inputs["samples"], "sample", args.quiet)
     try:
-        plan = plan_drop(**inputs, progress=None if bar is None else (lambda done: bar.update(done - bar.n)))
+        with progress_of(inputs["samples"], "sample", args.quiet or not inputs["uncertainty"], "plan") as progress:
+            plan = plan_drop(**inputs, progress=progress)
     except DispersionInterrupted as stop:  # main removes any folder left
         print(f"paratrooper: interrupted after {stop.finished} of {stop.total} samples", file=sys.stderr)
         return EXIT_INTERRUPTED
@@ -348,14 +346,11 @@ def run(args: argparse.Namespace) -> int:
         if exc.parameter == "altitude" and args.exit_height is not None:
             raise ParameterError("--exit-height", exc.message) from None
         raise
-    finally:
-        if bar is not None:
-            bar.close()
     print(plan_text(plan))
     print_weather_notes(args, sys.stdout)
     if args.json is not None:
         write_plan_json(plan, args.json, args)
-        print(f"wrote {args.json}")
+        announce(args.json)
     features = plan.features() if (args.geojson or args.kml or args.map) else []
     write_geo(features, args, "paratrooper plan")
     if args.map is not None:
@@ -363,7 +358,7 @@ def run(args: argparse.Namespace) -> int:
 
         t = plan.target
         write_map(features, args.map, f"drop plan: target {t.lat:.5f}, {t.lon:.5f}, track {plan.heading:g}°")
-        print(f"wrote {args.map}")
+        announce(args.map)
     return EXIT_OK
 
 
@@ -596,31 +591,25 @@ def _scenario_groups(args: argparse.Namespace) -> dict[str, Any] | None:
 def _run_load(args: argparse.Namespace) -> int:
     from paratrooper.analysis.dispersion import DispersionInterrupted
     from paratrooper.analysis.load import load_text, plan_load
+    from paratrooper.cli.options import progress_of
 
     inputs = _checked_load(args)
-    bar = None
+    total = inputs["samples"] * len(inputs["load"].groups)
     if inputs["uncertainty"]:
-        total = inputs["samples"] * len(inputs["load"].groups)
         print(
             f"dispersion: {inputs['samples']} samples a group, seed {inputs['seed']}, "
             f"varying {', '.join(sorted(inputs['uncertainty']))}"
         )
-        if not args.quiet and sys.stderr.isatty():
-            from paratrooper.cli.options import progress_bar
-
-            bar = progress_bar(total, "sample", args.quiet)
     try:
-        plan = plan_load(**inputs, progress=None if bar is None else (lambda done: bar.update(done - bar.n)))
+        with progress_of(total, "sample", args.quiet or not inputs["uncertainty"], "plan") as progress:
+            plan = plan_load(**inputs, progress=progress)
     except DispersionInterrupted as stop:
         print(f"paratrooper: interrupted after {stop.finished} of {stop.total} samples", file=sys.stderr)
         return EXIT_INTERRUPTED
-    finally:
-        if bar is not None:
-            bar.close()
     print(load_text(plan))
     if args.json is not None:
         write_plan_json(plan, args.json)
-        print(f"wrote {args.json}")
+        announce(args.json)
     features = plan.features() if (args.geojson or args.kml or args.map) else []
     write_geo(features, args, "paratrooper plan --groups")
     if args.map is not None:
@@ -628,5 +617,5 @@ def _run_load(args: argparse.Namespace) -> int:
 
         t = plan.target
         write_map(features, args.map, f"load plan: target {t.lat:.5f}, {t.lon:.5f}, jump run {plan.heading:.0f}°")
-        print(f"wrote {args.map}")
+        announce(args.map)
     return EXIT_OK

@@ -19,22 +19,33 @@ Its east and north metres are ``e = d·sin α``, ``n = d·cos α``, so that
 
     e = x \\sin ψ + z \\cos ψ, \\qquad n = x \\cos ψ - z \\sin ψ .
 
-The geodesics are Vincenty's direct and inverse solutions on WGS84 as
-:mod:`pymap3d.vincenty` implements them [1]_. A tangent-plane
-east-north-up frame (:func:`pymap3d.enu2geodetic`) was not used for the
-mapping: its ground distances fall short of the geodesic by
-``d³/(3R²)`` (measured: 8.2 mm at 10 km, 6.6 cm at 20 km), against the 1 cm
-asked of every distance here; Vincenty's solutions agree with
-:mod:`geographiclib` to 2e-7 m in distance at 20 km
-(``scripts/verify_plan.py``, ``tests/test_geo.py``). Heights do not enter: a point is a latitude
-and a longitude, and distances are on the ellipsoid (the ground elevation,
-a few hundred metres, would scale them by under 1e-4).
+The geodesics are solved by :class:`pyproj.Geod` on WGS84, which is
+Karney's algorithm [1]_ (PROJ's port of GeographicLib): exact to a few
+nanometres, vectorised, and well-behaved near the antipode, where
+Vincenty's iteration fails to converge.
+
+**One local frame.** This azimuthal equidistant frame is the package's only
+local map frame: the jump's frames (:class:`TrackFrame`) and a GPS log's east
+and north (:func:`east_north`, used by :mod:`paratrooper.io.tracks`) are both
+it. A tangent-plane east-north-up frame was not chosen: its ground distances
+fall short of the geodesic by ``d³/(3R²)`` (8.2 mm at 10 km, 6.6 cm at
+20 km), against the 1 cm asked of every distance here, while the azimuthal
+equidistant frame keeps every distance and azimuth from its origin exact,
+which is what a flat simulation means on the ellipsoid. Heights do not
+enter: a point is a latitude and a longitude, and distances are on the
+ellipsoid (the ground elevation, a few hundred metres, would scale them by
+under 1e-4).
+
+Longitudes are from -180 to 180 in every output. A line or polygon that
+crosses the 180° meridian is cut there in GeoJSON (RFC 7946, section
+3.1.9: :func:`cut_at_antimeridian`); the HTML map instead draws every
+longitude within 180° of the map's centre (:func:`unwrapped`), so that it
+goes the short way round.
 
 References
 ----------
-.. [1] Vincenty, T. (1975). Direct and inverse solutions of geodesics on
-   the ellipsoid with application of nested equations. Survey Review,
-   23(176), 88-93.
+.. [1] Karney, C. F. F. (2013). Algorithms for geodesics. Journal of
+   Geodesy, 87(1), 43-55. https://doi.org/10.1007/s00190-012-0578-z
 """
 
 from __future__ import annotations
@@ -50,9 +61,17 @@ import numpy as np
 
 from paratrooper.errors import ParameterError
 from paratrooper.io.files import read_text
+from paratrooper.validation import check_heading  # the one heading rule, also taken from here by the CLI
 
 #: Vertices of an ellipse polygon (the last repeats the first).
 ELLIPSE_VERTICES = 73
+#: Farthest latitude of a point that carries a true track (an exit, an opening
+#: point, a drop's target: a :class:`TrackFrame`'s origin) [degrees]. A true
+#: track turns by about ``d/p`` radians over a distance ``d`` flown across the
+#: meridians at ``p`` from a pole, and has no meaning at the pole: at 89° (111 km
+#: from the pole) a 10-km run-in turns by 5°; nearer, the release point's search
+#: fails (measured: no convergence at 89.99° with a 1-km throw).
+MAX_TRACK_LATITUDE = 89.0
 
 
 def check_latitude(name: str, value: Any) -> float:
@@ -65,9 +84,17 @@ def check_longitude(name: str, value: Any) -> float:
     return _check_range(name, value, -180.0, 180.0, "a longitude from -180 to 180 [degrees]")
 
 
-def check_heading(name: str, value: Any) -> float:
-    """`value` as a true track [degrees, 0 to 360], or a :class:`ParameterError` naming `name`."""
-    return _check_range(name, value, 0.0, 360.0, "an angle from 0 to 360 [degrees]")
+def check_track_point(name: str, lat: Any, lon: Any) -> GeoPoint:
+    """A point that carries a true track, as a :class:`GeoPoint`: latitude within ±:data:`MAX_TRACK_LATITUDE`.
+
+    The one pole rule of every subcommand (``--exit``, ``--open-at``,
+    ``plan --target``) and of :func:`paratrooper.plan_drop`'s target; `name`
+    names the error. (The frames made from them, about a release point a
+    little nearer the pole, are not refused.)
+    """
+    allowed = f"a latitude from -{MAX_TRACK_LATITUDE:g} to {MAX_TRACK_LATITUDE:g} [degrees]: a true track has no meaning at a pole"
+    latitude = _check_range(f"{name} latitude", lat, -MAX_TRACK_LATITUDE, MAX_TRACK_LATITUDE, allowed)
+    return GeoPoint(latitude, check_longitude(f"{name} longitude", lon))
 
 
 def _check_range(name: str, value: Any, low: float, high: float, allowed: str) -> float:
@@ -103,49 +130,58 @@ class GeoPoint:
         return {"lat": self.lat, "lon": self.lon}
 
 
+def _geod() -> Any:
+    import pyproj
+
+    return pyproj.Geod(ellps="WGS84")
+
+
 def destination(origin: GeoPoint, distance: Any, azimuth: Any) -> tuple[np.ndarray, np.ndarray]:
     """Latitudes and longitudes [degrees] at `distance` [m] along the geodesic leaving `origin` at `azimuth` [degrees true].
 
-    Vincenty's direct solution; negative distances go the other way.
+    Karney's direct solution; negative distances go the other way.
     """
-    from pymap3d.vincenty import vreckon
+    lat, lon, _ = _forward(origin, distance, azimuth)
+    return lat, lon
 
-    d = np.asarray(distance, dtype=float)
-    a = np.asarray(azimuth, dtype=float)
-    d, a = np.broadcast_arrays(d, a)
-    back = d < 0
-    d, a = np.abs(d), np.where(back, a + 180.0, a) % 360.0
+
+def _forward(origin: GeoPoint, distance: Any, azimuth: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Latitudes, longitudes and back azimuths (at each point, toward `origin`) [degrees] of the direct problem."""
+    d, a = np.broadcast_arrays(np.asarray(distance, dtype=float), np.asarray(azimuth, dtype=float))
     shape = d.shape
     d, a = d.ravel(), a.ravel()
-    lat = np.full(d.shape, origin.lat)
-    lon = np.full(d.shape, origin.lon)
-    moved = d > 0  # vreckon divides by the distance's sine terms; a zero distance is the origin itself
-    if np.any(moved):
-        la, lo = vreckon(origin.lat, origin.lon, d[moved], a[moved])
-        lat[moved], lon[moved] = np.asarray(la, dtype=float).ravel(), np.asarray(lo, dtype=float).ravel()
-        # vreckon may return a longitude beyond 180 (measured: 270 for a target at the pole)
-        lon[moved] = (lon[moved] + 180.0) % 360.0 - 180.0
-    return lat.reshape(shape), lon.reshape(shape)
+    lon, lat, back = _geod().fwd(np.full(d.shape, origin.lon), np.full(d.shape, origin.lat), a, d)
+    lon = (np.asarray(lon, dtype=float) + 180.0) % 360.0 - 180.0  # 180 itself written as -180: one spelling
+    lon = np.where(d == 0.0, origin.lon, lon)
+    lat = np.where(d == 0.0, origin.lat, np.asarray(lat, dtype=float))
+    return lat.reshape(shape), lon.reshape(shape), np.asarray(back, dtype=float).reshape(shape)
 
 
 def inverse(origin: GeoPoint, lat: Any, lon: Any) -> tuple[np.ndarray, np.ndarray]:
     """Geodesic distance [m] and initial azimuth at `origin` [degrees true, 0 to 360] to each point.
 
-    Vincenty's inverse solution. A point at the origin has distance 0 and azimuth 0.
+    Karney's inverse solution. A point at the origin has distance 0 and azimuth 0.
     """
-    from pymap3d.vincenty import vdist
-
     la, lo = np.broadcast_arrays(np.asarray(lat, dtype=float), np.asarray(lon, dtype=float))
     shape = la.shape
     la, lo = la.ravel(), lo.ravel()
-    distance = np.zeros(la.shape)
-    azimuth = np.zeros(la.shape)
-    apart = (la != origin.lat) | (lo != origin.lon)
-    if np.any(apart):
-        d, a = vdist(origin.lat, origin.lon, la[apart], lo[apart])[:2]
-        distance[apart] = np.asarray(d, dtype=float).ravel()
-        azimuth[apart] = np.asarray(a, dtype=float).ravel() % 360.0
+    azimuth, _, distance = _geod().inv(np.full(la.shape, origin.lon), np.full(la.shape, origin.lat), lo, la)
+    distance = np.asarray(distance, dtype=float)
+    azimuth = np.where(distance == 0.0, 0.0, np.asarray(azimuth, dtype=float) % 360.0)
     return distance.reshape(shape), azimuth.reshape(shape)
+
+
+def east_north(origin: GeoPoint, lat: Any, lon: Any) -> tuple[np.ndarray, np.ndarray]:
+    """East and north [m] of points in the local frame about `origin` (azimuthal equidistant: see the module)."""
+    distance, azimuth = inverse(origin, lat, lon)
+    a = np.radians(azimuth)
+    return distance * np.sin(a), distance * np.cos(a)
+
+
+def from_east_north(origin: GeoPoint, east: Any, north: Any) -> tuple[np.ndarray, np.ndarray]:
+    """Latitudes and longitudes [degrees] of east, north [m] about `origin`: the inverse of :func:`east_north`."""
+    e, n = np.broadcast_arrays(np.asarray(east, dtype=float), np.asarray(north, dtype=float))
+    return destination(origin, np.hypot(e, n), np.degrees(np.arctan2(e, n)))
 
 
 @dataclass(frozen=True)
@@ -199,17 +235,37 @@ def along_track(origin: GeoPoint, heading: float, s: Any) -> tuple[np.ndarray, n
         the aircraft's heading there, which turns with the meridians'
         convergence (by ``Δλ·sin φ``, 0.02° over 2.5 km at 45°).
     """
-    from pymap3d.vincenty import vdist
-
     s = np.asarray(s, dtype=float)
-    lat, lon = destination(origin, s, heading)
-    track = np.full(s.shape, float(heading))
-    moved = s != 0
-    if np.any(moved):
-        # the azimuth at each point of the geodesic back to the origin, turned to point forward
-        azimuth = np.asarray(vdist(lat[moved], lon[moved], origin.lat, origin.lon)[1], dtype=float)
-        track[moved] = (azimuth + np.where(s[moved] > 0, 180.0, 0.0)) % 360.0
-    return lat, lon, track
+    lat, lon, back = _forward(origin, s, np.full(s.shape, float(heading)))
+    # pyproj's back azimuth is the geodesic's own azimuth at each point turned by 180°, behind the origin too
+    return lat, lon, np.where(s == 0, float(heading) % 360.0, (back + 180.0) % 360.0)
+
+
+def inside(polygon: Any, x: Any, y: Any) -> np.ndarray:
+    """Whether points ``(x, y)`` lie in a polygon of the plane, its boundary included: the package's one rule.
+
+    Parameters
+    ----------
+    polygon : array of shape (n, 2)
+        The vertices, in order (closed or not), in the same flat coordinates
+        as the points (local metres).
+    x, y : array_like
+        The points.
+
+    Returns
+    -------
+    ndarray of bool, the shape of the points.
+
+    Notes
+    -----
+    :func:`shapely.intersects_xy`: inside or on an edge, so that a point on a
+    drop zone's boundary counts as in it, as on a circular zone's.
+    """
+    import shapely
+
+    px, py = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
+    shape = shapely.Polygon(np.asarray(polygon, dtype=float))
+    return np.asarray(shapely.intersects_xy(shape, px, py), dtype=bool)
 
 
 def ellipse_points(center: tuple[float, float], cov: np.ndarray, k: float) -> np.ndarray:
@@ -334,20 +390,100 @@ def feature(kind: str, geometry: str, lat: Any, lon: Any, name: str, **propertie
     return MapFeature(kind, geometry, la, lo, name, properties)
 
 
+def unwrapped(lon: Any, centre: float) -> np.ndarray:
+    """Longitudes [degrees] moved by whole turns to lie within 180° of `centre` (the short way round from it)."""
+    return centre + (np.asarray(lon, dtype=float) - centre + 180.0) % 360.0 - 180.0
+
+
+def _meridian_crossing(lat0: float, lon0: float, lat1: float, lon1: float, edge: float) -> float:
+    """The latitude [degrees] where the geodesic from (lat0, lon0) to (lat1, lon1) meets the meridian `edge`.
+
+    The longitudes are unwrapped (``lon0 < edge < lon1`` or the reverse); the
+    crossing is found by bisection along the geodesic (60 halvings: to the
+    last bit of a segment's length).
+    """
+    start = GeoPoint(lat0, (lon0 + 180.0) % 360.0 - 180.0)
+    (length,), (azimuth,) = inverse(start, [lat1], [(lon1 + 180.0) % 360.0 - 180.0])
+    low, high = 0.0, float(length)
+    for _ in range(60):
+        mid = 0.5 * (low + high)
+        _, lon = destination(start, mid, azimuth)
+        if (float(unwrapped(lon, lon0)) - edge) * (lon1 - edge) < 0.0:  # not yet across
+            low = mid
+        else:
+            high = mid
+    return float(destination(start, 0.5 * (low + high), azimuth)[0])
+
+
+def cut_at_antimeridian(lat: Sequence[float], lon: Sequence[float]) -> list[list[list[float]]]:
+    """A line's vertices as pieces of ``[lon, lat]`` positions, cut where it crosses the 180° meridian.
+
+    RFC 7946, section 3.1.9: a line that crosses the antimeridian is cut
+    there, each piece ending on it (at 180 or -180), so that no piece jumps
+    from +179.99 to -179.99. A segment crosses when its longitudes differ by
+    more than 180° (it goes the short way round); the crossing latitude is
+    the geodesic's. A line that does not cross is one piece.
+    """
+    pieces: list[list[list[float]]] = [[[lon[0], lat[0]]]]
+    for i in range(1, len(lat)):
+        lo0, lo1 = lon[i - 1], float(unwrapped(lon[i], lon[i - 1]))
+        if abs(lon[i] - lon[i - 1]) > 180.0:
+            edge = 180.0 if lo1 > lo0 else -180.0
+            crossing = _meridian_crossing(lat[i - 1], lo0, lat[i], lo1, edge)
+            pieces[-1].append([edge, crossing])
+            pieces.append([[-edge, crossing]])
+        pieces[-1].append([lon[i], lat[i]])
+    return pieces
+
+
+def cut_ring_at_antimeridian(lat: Sequence[float], lon: Sequence[float]) -> list[list[list[float]]]:
+    """A closed ring as one or more closed rings of ``[lon, lat]``, cut along the 180° meridian.
+
+    The ring is unwrapped about its first vertex, split by the meridian it
+    crosses (with shapely), and the part beyond it moved by a whole turn
+    (RFC 7946, section 3.1.9). A ring that does not cross is returned as it is.
+    """
+    lo = np.asarray(lon, dtype=float)
+    continuous = np.concatenate([[lo[0]], lo[0] + np.cumsum((np.diff(lo) + 180.0) % 360.0 - 180.0)])
+    if continuous.min() >= -180.0 and continuous.max() <= 180.0:
+        return [[[a, b] for a, b in zip(lon, lat, strict=True)]]
+    import shapely
+
+    edge = 180.0 if continuous.max() > 180.0 else -180.0
+    shape = shapely.Polygon(np.column_stack([continuous, np.asarray(lat, dtype=float)]))
+    west = shapely.box(edge - 360.0, -90.0, edge, 90.0)
+    east = shapely.box(edge, -90.0, edge + 360.0, 90.0)
+    rings = []
+    for half, shift in ((west, 0.0), (east, -360.0)) if edge > 0 else ((west, 360.0), (east, 0.0)):
+        part = shape.intersection(half)
+        for polygon in getattr(part, "geoms", [part]):
+            if isinstance(polygon, shapely.Polygon) and not polygon.is_empty:
+                xy = np.asarray(polygon.exterior.coords)
+                rings.append([[float(x + shift), float(y)] for x, y in xy])
+    return rings
+
+
 def to_geojson(features: Sequence[MapFeature]) -> dict[str, Any]:
-    """The features as a GeoJSON FeatureCollection (RFC 7946), positions ``[lon, lat]``."""
+    """The features as a GeoJSON FeatureCollection (RFC 7946), positions ``[lon, lat]``.
+
+    A line or polygon that crosses the 180° meridian becomes a
+    MultiLineString or MultiPolygon cut there (:func:`cut_at_antimeridian`).
+    """
     out = []
     for f in features:
+        kind = f.geometry
         if f.geometry == "Point":
             coordinates: Any = f.positions()[0]
         elif f.geometry == "LineString":
-            coordinates = f.positions()
+            pieces = cut_at_antimeridian(f.lat, f.lon)
+            coordinates = pieces[0] if len(pieces) == 1 else pieces
+            kind = "LineString" if len(pieces) == 1 else "MultiLineString"
         else:
-            coordinates = [f.positions()]
+            rings = cut_ring_at_antimeridian(f.lat, f.lon)
+            coordinates = [rings[0]] if len(rings) == 1 else [[ring] for ring in rings]
+            kind = "Polygon" if len(rings) == 1 else "MultiPolygon"
         props = {"kind": f.kind, "name": f.name, **f.properties}
-        out.append(
-            {"type": "Feature", "properties": props, "geometry": {"type": f.geometry, "coordinates": coordinates}}
-        )
+        out.append({"type": "Feature", "properties": props, "geometry": {"type": kind, "coordinates": coordinates}})
     return {"type": "FeatureCollection", "features": out}
 
 
@@ -372,25 +508,58 @@ def strict(value: Any) -> Any:
     return value
 
 
-#: KML colours (aabbggrr) and sizes by feature kind.
-KML_STYLE = {
-    "track": ("ff808080", 2),
-    "green_light": ("ff00c000", 5),
-    "carp": ("ff0000ff", 1),
-    "target": ("ff000000", 1),
-    "exit": ("ffff8000", 1),
-    "landing": ("ff00a5ff", 1),
-    "ellipse": ("ff00a5ff", 1),
-    "drop_zone": ("ff00ff00", 2),
-    "wind": ("ffff0000", 3),
-    "ground_track": ("ffff8000", 2),
-    "mean": ("ff0000ff", 1),
-    "opening": ("ffff8000", 1),
-    "guided_track": ("ffff8000", 3),
-    "miss": ("ff0000ff", 2),
-    "reachable_area": ("ff00a000", 2),
-    "no_steering": ("ff00a000", 1),
+@dataclass(frozen=True)
+class Style:
+    """How a kind of feature is drawn, on the HTML map and in KML.
+
+    Attributes
+    ----------
+    colour : str
+        ``#rrggbb``.
+    weight : int
+        Line width [pixels].
+    title : str
+        The layer's name.
+    """
+
+    colour: str
+    weight: int
+    title: str
+
+    @property
+    def kml_colour(self) -> str:
+        """The colour as KML writes it: ``aabbggrr``, opaque."""
+        r, g, b = self.colour[1:3], self.colour[3:5], self.colour[5:7]
+        return f"ff{b}{g}{r}"
+
+
+#: The one style table of every map output (:mod:`paratrooper.plotting.maps`, :func:`write_kml`), by feature kind.
+STYLE: dict[str, Style] = {
+    "track": Style("#555555", 2, "aircraft track"),
+    "green_light": Style("#00a000", 6, "green light"),
+    "carp": Style("#d00000", 2, "release point (CARP)"),
+    "target": Style("#000000", 2, "target"),
+    "drop_zone": Style("#2e8b57", 2, "drop zone"),
+    "exit": Style("#1f5fbf", 2, "exits"),
+    "landing": Style("#ff8c00", 2, "landings"),
+    "ellipse": Style("#ff8c00", 1, "footprint ellipses"),
+    "wind": Style("#1010a0", 3, "mean wind"),
+    "ground_track": Style("#1f5fbf", 3, "ground track"),
+    "deploy": Style("#8000a0", 2, "deploy"),
+    "mean": Style("#d00000", 2, "mean landing point"),
+    "opening": Style("#1f5fbf", 2, "canopy opening"),
+    "guided_track": Style("#1f5fbf", 3, "guided track"),
+    "miss": Style("#d00000", 2, "miss to the target"),
+    "reachable_area": Style("#2e8b57", 2, "reachable area"),
+    "no_steering": Style("#2e8b57", 2, "landing without steering"),
+    "sweep_carp": Style("#a000a0", 2, "release points over the forecast's times"),
+    "sweep_path": Style("#a000a0", 1, "release point through the times"),
 }
+
+
+def style(kind: str) -> Style:
+    """The :data:`STYLE` of a kind of feature (a plain grey line for a kind it does not list)."""
+    return STYLE.get(kind, Style("#333333", 2, kind.replace("_", " ")))
 
 
 def write_kml(features: Sequence[MapFeature], path: str | Path, name: str = "paratrooper") -> None:
@@ -404,8 +573,9 @@ def write_kml(features: Sequence[MapFeature], path: str | Path, name: str = "par
     for f in features:
         folder = folders.get(f.kind)
         if folder is None:
-            folder = folders[f.kind] = kml.newfolder(name=f.kind.replace("_", " "))
-        colour, width = KML_STYLE.get(f.kind, ("ffffffff", 1))
+            folder = folders[f.kind] = kml.newfolder(name=style(f.kind).title)
+        look = style(f.kind)
+        colour, width = look.kml_colour, look.weight
         description = "\n".join(f"{k}: {_text(v)}" for k, v in f.properties.items())
         coords = list(zip(f.lon, f.lat, strict=True))
         if f.geometry == "Point":

@@ -57,8 +57,8 @@ from __future__ import annotations
 
 import math
 import os
-from collections.abc import Sequence
-from concurrent.futures import Executor, ThreadPoolExecutor
+from collections.abc import Callable, Sequence
+from concurrent.futures import Executor, ThreadPoolExecutor, as_completed
 from dataclasses import dataclass, field, replace
 from typing import Any
 
@@ -180,13 +180,12 @@ class Flight:
     def __post_init__(self) -> None:
         object.__setattr__(self, "max_time", check_limited("max_time", self.max_time))
         object.__setattr__(self, "max_iter", check_whole("max_iter", self.max_iter))
-        ground = check_number(
-            "ground_elevation", self.ground_elevation, "m", low=-500.0, low_inclusive=True, high=9000.0
-        )
+        # the guide's own bounds, narrower than a jump's (the Dead Sea shore to above Everest)
+        ground = check_limited("ground_elevation", self.ground_elevation, low=-500.0, low_inclusive=True, high=9000.0)
         object.__setattr__(self, "ground_elevation", ground)
         if isinstance(self.height, (int, float)) and not isinstance(self.height, bool) and self.height <= 0:
             raise ParameterError("open_altitude", f"must be above the ground (a height > 0 [m]), got {self.height!r}")
-        object.__setattr__(self, "height", check_number("open_altitude", self.height, "m", low=0.0, high=15000.0))
+        object.__setattr__(self, "height", check_limited("open_altitude", self.height))
         from paratrooper.physics.atmosphere import TabulatedAtmosphere
 
         if not isinstance(self.atmosphere, TabulatedAtmosphere) and self.atmosphere not in ("constant", "isa"):
@@ -244,7 +243,7 @@ class Flight:
 def _pair(name: str, value: Any, unit: str) -> tuple[float, float]:
     if isinstance(value, (str, bytes)) or not isinstance(value, (Sequence, np.ndarray)) or len(value) != 2:
         raise ParameterError(name, f"must be two numbers (x, z) [{unit}], got {value!r}")
-    return check_number(name, value[0], unit), check_number(name, value[1], unit)
+    return check_limited(name, value[0], unit), check_limited(name, value[1], unit)
 
 
 @dataclass(frozen=True)
@@ -467,7 +466,9 @@ class ReachableArea:
 
     def contains(self, x: float, z: float) -> bool:
         """Whether the point ``(x, z)`` [m] lies inside the boundary polygon."""
-        return _inside(self.x, self.z, x, z)
+        from paratrooper.io.geo import inside
+
+        return bool(inside(np.column_stack([self.x, self.z]), x, z))
 
     def release_region(self, target: tuple[float, float]) -> NDArray[np.float64]:
         """Opening points from which `target` is reachable, as a polygon ``(n, 2)`` [m].
@@ -506,16 +507,6 @@ class ReachableArea:
         lat, lon = frame.to_geodetic(*self.centre)
         out.append(feature("no_steering", "Point", lat, lon, "landing without steering"))
         return out
-
-
-def _inside(px: NDArray[np.float64], pz: NDArray[np.float64], x: float, z: float) -> bool:
-    """Even-odd rule: a ray toward +x crosses the polygon's edges an odd number of times."""
-    x1, z1 = np.asarray(px), np.asarray(pz)
-    x2, z2 = np.roll(x1, -1), np.roll(z1, -1)
-    crosses = (z1 > z) != (z2 > z)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        at = x1 + (z - z1) * (x2 - x1) / (z2 - z1)
-    return bool(np.count_nonzero(crosses & (x < at)) % 2)
 
 
 # --------------------------------------------------------------------------- the problem
@@ -1019,6 +1010,7 @@ def reachable_area(
     step: float = STEP,
     executor: Executor | None = None,
     workers: int | None = None,
+    progress: Callable[[int], None] | None = None,
 ) -> ReachableArea:
     """The boundary of the reachable landing points, from `n` farthest flights.
 
@@ -1035,6 +1027,8 @@ def reachable_area(
         thread pool of `workers` (each solve runs in its own ``apm`` process).
     workers : int, optional
         Threads of the default pool (default: the number of cores).
+    progress : callable, optional
+        Called with the number of directions done, as each finishes.
 
     Notes
     -----
@@ -1044,8 +1038,7 @@ def reachable_area(
     ``∫V dt`` about the drifted opening point).
     """
     canopy = _check_canopy(canopy)
-    if isinstance(n, bool) or not isinstance(n, int) or not 3 <= n <= 720:
-        raise ParameterError("reachable_area", f"must be a whole number of directions from 3 to 720, got {n!r}")
+    n = check_whole("reachable_area", n)
     directions = flight.heading + 360.0 * np.arange(n) / n
     directions = (directions + 180.0) % 360.0 - 180.0
     own = executor is None
@@ -1053,6 +1046,10 @@ def reachable_area(
     assert pool is not None
     try:
         futures = [pool.submit(farthest, canopy, flight, float(d), step=step) for d in directions]
+        for done, finished in enumerate(as_completed(futures), 1):
+            finished.result()  # the first failure stops the area
+            if progress is not None:
+                progress(done)
         flights = tuple(f.result() for f in futures)
     finally:
         if own:
