@@ -111,12 +111,7 @@ class GlideDrag:
         The heading is a state whose rate is a parameter, constant over each
         element of `time` (the rate of the element ending at each grid point).
         """
-        mid = np.concatenate([[time[0]], 0.5 * (time[1:] + time[:-1])])
-        rate = m.Param(value=self.turn_rate(mid))
-        psi = m.Var(value=float(self.heading(time[0])))
-        # a model on a scaled time (a free end, dt/dτ = T) says so on the model, as the inflation's clock reads it
-        scale = getattr(m, "_paratrooper_time_scale", None)
-        m.Equation(psi.dt() == (rate if scale is None else scale * rate))
+        rate, psi = self.declare_heading(m, time)
         lift = self._declared_lift(m, c)
         cos, sin = m.Intermediate(m.cos(psi)), m.Intermediate(m.sin(psi))
         mass = jump.mass
@@ -132,6 +127,19 @@ class GlideDrag:
             )
 
         return forces
+
+    def declare_heading(self, m: Any, time: np.ndarray) -> tuple[Any, Any]:
+        """The turn rate [rad/s] and the heading state ``ψ`` [rad] on `m`, with ``ψ̇`` the rate.
+
+        Here the rate is the programme's, a parameter constant over each
+        element of `time` (the rate of the element ending at each grid
+        point); the guidance's law makes it its control instead.
+        """
+        mid = np.concatenate([[time[0]], 0.5 * (time[1:] + time[:-1])])
+        rate = m.Param(value=self.turn_rate(mid))
+        psi = m.Var(value=float(self.heading(time[0])))
+        m.Equation(psi.dt() == scaled_rate(m, rate))
+        return rate, psi
 
     def forces(self, jump: Jump, state: State) -> tuple[float, float, float]:
         """Drag, lift and side force [N] in `state` (without gravity), as the model declares them."""
@@ -238,6 +246,13 @@ class GlideInflation(GlideDrag):
         """The free fall's coefficient grown toward the open canopy's vertical-descent one (:meth:`GlideDrag.value`) [kg/m]."""
         free = jump.drag_coefficient("freefall", jump_density(jump, y))
         return free + self._fraction(t) * (super().value(jump, t, y) - free)
+
+
+def scaled_rate(m: Any, rate: Any) -> Any:
+    """`rate` per unit of the model's time: times ``dt/dτ`` on a scaled time (a free end), else as it is."""
+    # a model on a scaled time says so on the model, as the inflation's clock reads it
+    scale = getattr(m, "_paratrooper_time_scale", None)
+    return rate if scale is None else scale * rate
 
 
 def glide_law(jump: Jump, law: Any, deployed: float | None) -> Any:

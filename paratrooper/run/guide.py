@@ -57,7 +57,6 @@ from __future__ import annotations
 
 import math
 import os
-import shutil
 from collections.abc import Sequence
 from concurrent.futures import Executor, ThreadPoolExecutor
 from dataclasses import dataclass, field, replace
@@ -67,8 +66,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from paratrooper.errors import ParameterError, SolveError
-from paratrooper.physics.glide import GlideCanopy, heading_table
+from paratrooper.model.glide import GlideDrag, scaled_rate
+from paratrooper.physics.glide import STANDARD_GRAVITY, GlideCanopy, heading_table
 from paratrooper.physics.wind import Wind
+from paratrooper.state import State
 from paratrooper.validation import check_limited, check_number, check_whole
 
 #: Width of the element in which the turn rate may change [s] (see the module notes).
@@ -130,8 +131,6 @@ MAX_ITER = 1000
 SOLVER_OPTIONS = ("linear_solver ma27",)
 #: Longest message of a failed solve [characters].
 MESSAGE_LENGTH = 200
-#: Points of the descent table used for the time under canopy and the drift.
-DESCENT_POINTS = 4001
 
 
 @dataclass(frozen=True)
@@ -159,6 +158,19 @@ class Flight:
         Heading at opening [degrees from +x toward +z]; the turn rate is zero.
     final_approach : float
         Length of the straight final approach into the wind [s]; 0 for none.
+    velocity : (float, float, float) or None
+        The jumper's velocity over the ground at the opening ``(v_x, v_y,
+        v_z)`` [m/s] (a simulated jump's state where its canopy flies); None
+        is the canopy's steady trim glide along `heading` through the air
+        there (:meth:`start_state`).
+    mass : float or None
+        Suspended mass [kg]; None is the canopy's ``reference_mass``.
+    gravity : float or None
+        Gravitational acceleration [m/s²]; None is standard gravity, with
+        which the canopy's reference mass weighs (so that it flies the speeds
+        it is given).
+    gravity_model : {"constant", "inverse-square"}
+        As for a :class:`~paratrooper.Jump`.
     max_time : float
         Longest wall time of one GEKKO solve [s] (``MAX_TIME``; default
         :data:`MAX_TIME`); a solve that takes longer fails.
@@ -177,6 +189,10 @@ class Flight:
     final_approach: float = 0.0
     max_time: float = MAX_TIME
     max_iter: int = MAX_ITER
+    velocity: tuple[float, float, float] | None = None
+    mass: float | None = None
+    gravity: float | None = None
+    gravity_model: str = "constant"
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "max_time", check_limited("max_time", self.max_time))
@@ -207,6 +223,15 @@ class Flight:
             "final_approach",
             check_number("final_approach", self.final_approach, "s", low=0.0, low_inclusive=True),
         )
+        if self.velocity is not None:
+            v = self.velocity
+            if isinstance(v, (str, bytes)) or not isinstance(v, (Sequence, np.ndarray)) or len(v) != 3:
+                raise ParameterError("velocity", f"must be three numbers (vx, vy, vz) [m/s], got {v!r}")
+            object.__setattr__(self, "velocity", tuple(check_number("velocity", u, "m/s") for u in v))
+        if self.mass is not None:
+            object.__setattr__(self, "mass", check_number("mass", self.mass, "kg", low=0.0, high=1000.0))
+        if self.gravity is not None:
+            object.__setattr__(self, "gravity", check_number("gravity", self.gravity, "m/s²", low=0.0, high=100.0))
 
     @property
     def open_altitude(self) -> float:
@@ -235,6 +260,59 @@ class Flight:
         """Air density [kg/m³] at `altitude` [m]."""
         return self.air(canopy).density(altitude)
 
+    def jump(self, canopy: GlideCanopy) -> Any:
+        """The jump whose open-canopy phase this flight is: the air, wind, ground, mass and gravity the runner flies.
+
+        It exits at the opening altitude and its canopy is open from the
+        exit (no fill); the guidance declares its motion with the runner's
+        own model of that phase (:func:`paratrooper.model.build.build_model`
+        with the canopy's drag law), so that what the runner flies is what
+        the guidance optimised.
+        """
+        from paratrooper.jump import Jump
+        from paratrooper.physics.wind import UniformWind
+
+        air = {"atmosphere": "isa"} if self.atmosphere == "isa" else {"air_density": self.air(canopy).density(0.0)}
+        return Jump(
+            canopy=canopy.with_(fill_time=0.0, heading_programme=self.heading),
+            altitude=self.open_altitude,
+            aircraft_speed=0.0,
+            deploy_time=0.0,
+            duration=math.inf,
+            ground_elevation=self.ground_elevation,
+            wind=self.wind if self.wind is not None else UniformWind(),
+            mass=canopy.reference_mass if self.mass is None else self.mass,
+            gravity=STANDARD_GRAVITY if self.gravity is None else self.gravity,
+            gravity_model=self.gravity_model,
+            drag_law="vector",
+            name=canopy.name,
+            **air,
+        )
+
+    def start_state(self, canopy: GlideCanopy) -> State:
+        """The state at the opening, time 0: `start`, the opening altitude and `velocity`.
+
+        Without a `velocity`, the canopy's steady trim glide along `heading`
+        in the air there: the horizontal airspeed ``V`` and sink ``s`` of
+        :meth:`GlideCanopy.speeds` at the opening's density, times
+        ``sqrt(m g/(m_ref g_0))`` for the flight's weight, plus the wind.
+        """
+        x, z = self.start
+        if self.velocity is not None:
+            vx, vy, vz = self.velocity
+            return State(t=0.0, x=x, y=self.open_altitude, z=z, vx=vx, vy=vy, vz=vz)
+        from paratrooper.physics.gravity import gravity_at
+
+        mass = canopy.reference_mass if self.mass is None else self.mass
+        g = float(gravity_at(STANDARD_GRAVITY if self.gravity is None else self.gravity, self.gravity_model, self.open_altitude))
+        k = math.sqrt(mass * g / (canopy.reference_mass * STANDARD_GRAVITY))
+        v, s = canopy.speeds(self.density(canopy, self.open_altitude))
+        wx, wz = (float(w) for w in self.wind_at(self.open_altitude))
+        psi = math.radians(self.heading)
+        return State(
+            t=0.0, x=x, y=self.open_altitude, z=z, vx=k * v * math.cos(psi) + wx, vy=-k * s, vz=k * v * math.sin(psi) + wz
+        )
+
 
 def _pair(name: str, value: Any, unit: str) -> tuple[float, float]:
     if isinstance(value, (str, bytes)) or not isinstance(value, (Sequence, np.ndarray)) or len(value) != 2:
@@ -244,59 +322,141 @@ def _pair(name: str, value: Any, unit: str) -> tuple[float, float]:
 
 @dataclass(frozen=True)
 class Descent:
-    """The descent under canopy, which does not depend on the heading.
+    """The canopy's flight from the opening to the ground without steering (scipy's, on the runner's equations).
+
+    The guidance's first guess and its summary numbers come from it: the
+    time under canopy hardly depends on the heading (not at all from a trim
+    start in constant air and a uniform wind), so this flight gives the
+    grid, the air distance and the wind's drift.
 
     Attributes
     ----------
-    t, y : ndarray
-        Time since opening [s] and altitude [m], from the opening to the ground.
-    airspeed, sink : ndarray
-        Horizontal airspeed and sink rate at each point [m/s].
-    wind_x, wind_z : ndarray
-        Wind at each point [m/s].
+    duration : float
+        Time from the opening to the ground ``T`` [s].
+    solution : callable
+        Dense output of ``(x, y, z, v_x, v_y, v_z, L, D_x, D_z)`` at a time
+        [s] from 0 to `duration`: the state, the distance flown through the
+        air ``L = ∫|u_h| dt`` and the wind's drift ``D = ∫w dt`` [m].
     """
 
-    t: NDArray[np.float64]
-    y: NDArray[np.float64]
-    airspeed: NDArray[np.float64]
-    sink: NDArray[np.float64]
-    wind_x: NDArray[np.float64]
-    wind_z: NDArray[np.float64]
+    duration: float
+    solution: Any = field(repr=False)
 
-    @property
-    def duration(self) -> float:
-        """Time under canopy ``T`` [s]."""
-        return float(self.t[-1])
+    def air_distance(self, start: float = 0.0) -> float:
+        """``∫|u_h| dt`` from `start` [s] to the ground [m] (``u_h`` the horizontal velocity through the air)."""
+        return float(self.solution(self.duration)[6] - self.solution(start)[6])
 
-    def integral(self, values: NDArray[np.float64], start: float = 0.0) -> float:
-        """``∫ values dt`` from `start` to the ground (trapezoid rule on the table)."""
-        t = self.t
-        keep = t >= start
-        tt = np.concatenate([[start], t[keep]])
-        vv = np.concatenate([[np.interp(start, t, values)], values[keep]])
-        return float(np.trapezoid(vv, tt))
+    def drift(self, start: float = 0.0) -> tuple[float, float]:
+        """``∫w dt`` from `start` [s] to the ground [m]."""
+        end, begin = self.solution(self.duration), self.solution(start)
+        return float(end[7] - begin[7]), float(end[8] - begin[8])
+
+    def altitude(self, t: Any) -> NDArray[np.float64]:
+        """Altitude [m] at the times `t` [s]."""
+        return np.asarray(self.solution(np.asarray(t, dtype=float))[1], dtype=float)
 
 
-def descent(canopy: GlideCanopy, flight: Flight, points: int = DESCENT_POINTS) -> Descent:
-    """The altitude against time under canopy, and the speeds and wind along it.
+#: Tolerances of scipy's flights (``solve_ivp``, DOP853): of the descent,
+#: whose duration, air distance and drift are reported, and of the guess.
+DESCENT_RTOL, DESCENT_ATOL = 1e-10, 1e-8
+GUESS_RTOL, GUESS_ATOL = 1e-7, 1e-6
+
+
+def _flight_rates(jump: Any, law: GlideDrag, extra: bool) -> Any:
+    """The right-hand side of the runner's open-canopy equations in numpy (``law.forces``), for ``solve_ivp``.
+
+    The state is ``(x, y, z, v_x, v_y, v_z)``, and with `extra` also ``L,
+    D_x, D_z`` (:class:`Descent`).
+    """
+    from paratrooper.physics.gravity import gravity_at
+    from paratrooper.physics.wind import wind_at
+
+    mass = jump.mass
+
+    def rates(t: float, s: NDArray[np.float64]) -> list[float]:
+        state = State(t=t, x=s[0], y=s[1], z=s[2], vx=s[3], vy=s[4], vz=s[5])
+        fx, fy, fz = law.forces(jump, state)
+        g = float(gravity_at(jump.gravity, jump.gravity_model, s[1]))
+        out = [s[3], s[4], s[5], fx / mass, fy / mass - g, fz / mass]
+        if extra:
+            wx, wz = (float(w) for w in wind_at(jump, s[1]))
+            out += [math.hypot(s[3] - wx, s[5] - wz), wx, wz]
+        return out
+
+    return rates
+
+
+def _fly_scipy(
+    jump: Any, law: GlideDrag, start: State, knots: Sequence[float], rtol: float, atol: float, extra: bool = False
+) -> tuple[float, Any]:
+    """scipy's flight under `law` from `start` to the ground: the landing time [s] and a dense output.
+
+    Integrated piece by piece between the `knots` (where the turn rate
+    changes), each piece ending at the ground if it reaches it
+    (``solve_ivp``'s terminal event).
+    """
+    from scipy.integrate import solve_ivp
+
+    rates = _flight_rates(jump, law, extra)
+    ground = jump.ground_elevation
+
+    def hit(t: float, s: NDArray[np.float64]) -> float:
+        return float(s[1] - ground)
+
+    hit.terminal = True  # type: ignore[attr-defined]
+    hit.direction = -1  # type: ignore[attr-defined]
+    state = [start.x, start.y, start.z, start.vx, start.vy, start.vz] + ([0.0, 0.0, 0.0] if extra else [])
+    # the longest flight: the height at the slowest sink the canopy can fly, and more
+    vertical = 1.0 / math.sqrt(max(law.value(jump, 0.0, start.y) / (jump.mass * jump.gravity), 1e-12))
+    horizon = 4.0 * (start.y - ground) / vertical + 60.0
+    edges = sorted({float(k) for k in knots if start.t < k < start.t + horizon} | {start.t + horizon})
+    pieces, t0 = [], start.t
+    for t1 in edges:
+        sol = solve_ivp(rates, (t0, t1), state, method="DOP853", rtol=rtol, atol=atol, events=hit, dense_output=True)
+        if sol.status < 0:
+            raise SolveError(f"guidance of {jump.name!r}: scipy's flight failed: {sol.message}")
+        pieces.append((t0, sol.t_events[0][0] if sol.t_events[0].size else t1, sol.sol))
+        if sol.t_events[0].size:
+            return float(sol.t_events[0][0]), _Pieces(tuple(pieces))
+        state, t0 = sol.y[:, -1], t1
+    raise SolveError(f"guidance of {jump.name!r}: the canopy does not reach the ground in {horizon:.0f} s")
+
+
+@dataclass(frozen=True)
+class _Pieces:
+    """Dense outputs of consecutive pieces as one function of time."""
+
+    pieces: tuple[tuple[float, float, Any], ...]
+
+    def __call__(self, t: Any) -> NDArray[np.float64]:
+        tt = np.asarray(t, dtype=float)
+        ends = np.array([p[1] for p in self.pieces])
+        k = np.minimum(np.searchsorted(ends, tt, side="left"), len(self.pieces) - 1)
+        if tt.ndim == 0:
+            return np.asarray(self.pieces[int(k)][2](float(tt)), dtype=float)
+        out = np.empty((self.pieces[0][2](self.pieces[0][0]).size, tt.size))
+        for i in np.unique(k):
+            mask = k == i
+            out[:, mask] = self.pieces[int(i)][2](tt[mask])
+        return out
+
+
+def descent(canopy: GlideCanopy, flight: Flight) -> Descent:
+    """The flight from the opening to the ground without steering, by ``scipy.integrate.solve_ivp``.
 
     Notes
     -----
-    ``t(y) = ∫_y^{y_0} dh/s(h)``, ``s(h) = s_0·sqrt(ρ_0/ρ(h))``, by the
-    trapezoid rule on `points` evenly spaced altitudes; in a constant
-    atmosphere ``s`` is constant and the rule is exact. With ISA the
-    integrand ``sqrt(ρ(h)/ρ_0)/s_0`` is smooth and the error, ``Δh²/12``
-    times its second derivative, is below 1e-9 s for 1000 m.
+    The runner's equations of the open gliding canopy (its drag law's
+    :meth:`~paratrooper.model.glide.GlideDrag.forces` and gravity) from the
+    flight's start state, heading held at the opening heading, integrated
+    by DOP853 at ``rtol`` :data:`DESCENT_RTOL` to the ground (a terminal
+    event), with ``L = ∫|u_h| dt`` and ``D = ∫w dt`` as extra states.
     """
-    y = np.linspace(flight.open_altitude, flight.ground_elevation, points)
-    _, sink = canopy.speeds(flight.density(canopy, y))
-    sink = np.broadcast_to(np.asarray(sink, dtype=float), y.shape)
-    inverse = 1.0 / sink
-    t = np.concatenate([[0.0], np.cumsum(0.5 * (inverse[1:] + inverse[:-1]) * -np.diff(y))])
-    airspeed, _ = canopy.speeds(flight.density(canopy, y))
-    airspeed = np.broadcast_to(np.asarray(airspeed, dtype=float), y.shape)
-    wx, wz = flight.wind_at(y)
-    return Descent(t=t, y=y, airspeed=np.array(airspeed), sink=np.array(sink), wind_x=np.array(wx), wind_z=np.array(wz))
+    jump = flight.jump(canopy)
+    duration, solution = _fly_scipy(
+        jump, GlideDrag(jump.glide_canopy, 0.0), flight.start_state(canopy), (), DESCENT_RTOL, DESCENT_ATOL, extra=True
+    )
+    return Descent(duration=duration, solution=solution)
 
 
 @dataclass(frozen=True)
@@ -520,13 +680,15 @@ def _inside(px: NDArray[np.float64], pz: NDArray[np.float64], x: float, z: float
 class _Plan:
     """The grid and everything known before a solve."""
 
-    time: NDArray[np.float64]  # all grid times, with the switch elements
+    time: NDArray[np.float64]  # all grid times, with the switch elements [s], on the descent's duration
     main: NDArray[np.int64]  # indices of the main grid times in `time`
     gate: int | None  # index in `time` of the start of the final approach
     final_heading: float | None  # [rad]
     descent: Descent
     air_distance: float
     drift: tuple[float, float]  # ∫w dt [m]
+    jump: Any  # the runner's jump of the open canopy (Flight.jump)
+    start: State
 
 
 def _grid(
@@ -590,12 +752,12 @@ def _plan(canopy: GlideCanopy, flight: Flight, step: float, extra: NDArray[np.fl
     gate = int(index[np.searchsorted(main, duration - final)]) if final > 0 else None
     heading = None
     if final > 0:
-        wx = d.integral(d.wind_x, duration - final)
-        wz = d.integral(d.wind_z, duration - final)
+        wx, wz = d.drift(duration - final)
         if wx != 0.0 or wz != 0.0:
             heading = math.atan2(-wz, -wx)
-    drift = (d.integral(d.wind_x), d.integral(d.wind_z))
-    return _Plan(time, index, gate, heading, d, d.integral(d.airspeed), drift)
+    return _Plan(
+        time, index, gate, heading, d, d.air_distance(), d.drift(), flight.jump(canopy), flight.start_state(canopy)
+    )
 
 
 def _wrap(angle: float) -> float:
@@ -620,10 +782,10 @@ def _guess(
     rate = canopy.turn_rate
     d = plan.descent
     gate_t = time[plan.gate] if plan.gate is not None else time[-1]
-    length = d.integral(d.airspeed) - (d.integral(d.airspeed, gate_t) if plan.gate is not None else 0.0)
+    length = d.air_distance() - (d.air_distance(gate_t) if plan.gate is not None else 0.0)
     final_leg = (0.0, 0.0)
     if plan.final_heading is not None:
-        lf = d.integral(d.airspeed, gate_t)
+        lf = d.air_distance(gate_t)
         final_leg = (lf * math.cos(plan.final_heading), lf * math.sin(plan.final_heading))
     if aim is not None:
         qx = aim[0] - flight.start[0] - plan.drift[0] - final_leg[0]
@@ -667,19 +829,6 @@ def _track(
     return psi
 
 
-def _flown(plan: _Plan, heading: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Displacement [m] at the grid times along `heading` [rad], by the trapezoid rule (for a guess)."""
-    time, d = plan.time, plan.descent
-    v = np.interp(time, d.t, d.airspeed)
-    vx = v * np.cos(heading) + np.interp(time, d.t, d.wind_x)
-    vz = v * np.sin(heading) + np.interp(time, d.t, d.wind_z)
-    dt = np.diff(time)
-    return (
-        np.concatenate([[0.0], np.cumsum(0.5 * dt * (vx[1:] + vx[:-1]))]),
-        np.concatenate([[0.0], np.cumsum(0.5 * dt * (vz[1:] + vz[:-1]))]),
-    )
-
-
 def _rates(time: NDArray[np.float64], heading: NDArray[np.float64]) -> NDArray[np.float64]:
     """The turn rate at each grid point for a heading linear over each main element (see :func:`_spans`)."""
     element = np.diff(heading) / np.diff(time)
@@ -703,47 +852,135 @@ def _spans(time: NDArray[np.float64]) -> NDArray[np.float64]:
     return span
 
 
-def _declare_motion(
-    m: Any, canopy: GlideCanopy, flight: Flight, plan: _Plan, r: Any, psi: Any, guess: NDArray[np.float64]
-) -> tuple[Any, Any, Any]:
-    """The states x, z, y and the equations of the glide on the model `m`, for the turn rate `r`."""
+@dataclass(frozen=True)
+class _SteeredDrag(GlideDrag):
+    """The runner's open gliding canopy (:class:`~paratrooper.model.glide.GlideDrag`) with the turn rate a control.
+
+    The heading state and its rate are declared here instead of from a
+    programme: the rate is a GEKKO ``MV`` (free, or fixed at `rates` for
+    :func:`fly`), zero over the final approach, and within
+    ``±min(r_max, TURN_PER_ELEMENT/Δt)``; the drag, lift, side force,
+    density, gravity and wind are the runner's. `handles` receives the MV
+    and the heading.
+    """
+
+    rates: tuple[float, ...] = ()
+    limit: tuple[float, ...] = ()
+    heading_guess: tuple[float, ...] = ()
+    turning: tuple[float, ...] = ()
+    free: bool = True
+    dcost: float = 0.0
+    dmax: float | None = None
+    bounds: tuple[float, float] = (-math.inf, math.inf)
+    handles: dict[str, Any] = field(default_factory=dict, compare=False, repr=False)
+
+    def declare_heading(self, m: Any, time: np.ndarray) -> tuple[Any, Any]:
+        # the control is the rate over its limit, u = r/r_lim in [-1, 1]: the
+        # limit is then a bound of the MV, not an inequality with slack
+        # variables, and the guess can be flown as a square simulation first
+        limit = np.array(self.limit)
+        u = m.MV(value=np.array(self.rates) / limit, lb=-1.0, ub=1.0)
+        u.STATUS = 1 if self.free else 0
+        u.DCOST = self.dcost
+        u.MV_STEP_HOR = 2
+        if self.dmax is not None:
+            u.DMAX = self.dmax / float(np.max(limit))
+        rate = m.Intermediate(m.Param(value=limit * np.array(self.turning)) * u)
+        psi = m.Var(value=np.array(self.heading_guess))  # bounded for the optimisation only (_solve)
+        m.Equation(psi.dt() == scaled_rate(m, rate))
+        self.handles.update(u=u, psi=psi)
+        return rate, psi
+
+
+def _steered(
+    plan: _Plan,
+    canopy: GlideCanopy,
+    heading: NDArray[np.float64],
+    *,
+    free: bool,
+    target: tuple[float, float] | None = None,
+) -> _SteeredDrag:
+    """The steered law of a solve, its MV and heading starting from `heading` [rad] on the grid."""
     time = plan.time
-    # states flown along the guessed heading, so that the solver starts
-    # on a consistent trajectory (measured: from a flat start the farthest
-    # flight behind the canopy ended 257 m short, in a circling local optimum)
-    gx, gz = _flown(plan, guess)
-    x = m.Var(value=flight.start[0] + gx)
-    z = m.Var(value=flight.start[1] + gz)
-    # the altitude does not depend on the heading: the descent table is the exact track
-    track = np.interp(time, plan.descent.t, plan.descent.y)
-    # nothing depends on the altitude in constant air and a wind that does not
-    # vary: then it is the (linear) track itself, a parameter, not a state
-    steady = flight.atmosphere == "constant" and (flight.wind is None or not flight.wind.varies)
-    y = m.Param(value=track) if steady else m.Var(value=track)
-    span = (flight.ground_elevation - 200.0, flight.open_altitude + 200.0)
-    rho = flight.air(canopy).declare(m, y, span=span, guess=float(flight.density(canopy, flight.open_altitude)))
-    speed, sink = canopy.declare(m, rho)
-    equations = [] if steady else [y.dt() == -sink]
-    wx, wz = flight.wind.declare(m, y, track=track) if flight.wind is not None else (0.0, 0.0)
     turning = np.ones(time.size)
     if plan.gate is not None:
         turning[plan.gate + 1 :] = 0.0
-    mask = m.Param(value=turning)
-    m.Equations(
-        [
-            psi.dt() == mask * r,
-            x.dt() == speed * m.cos(psi) + wx,
-            z.dt() == speed * m.sin(psi) + wz,
-            *equations,
-        ]
+    dmax = None
+    if free and canopy.roll_time > 0:
+        dmax = canopy.turn_rate * float(np.max(np.diff(time[plan.main]))) / canopy.roll_time
+    # the heading stays within the guess's range and a margin: no room
+    # for the loops at the full rate that are local optima (measured: the
+    # farthest flight behind an MC-6 flew an extra loop and lost 64 m)
+    bounds = (float(np.min(heading)) - HEADING_MARGIN, float(np.max(heading)) + HEADING_MARGIN)
+    return _SteeredDrag(
+        plan.jump.glide_canopy,
+        0.0,
+        # the turn rate of the guess, so that the solver starts on a consistent
+        # programme (measured: from zero rates, the farthest flight behind the
+        # canopy was solved to flying straight ahead, its worst flight)
+        rates=tuple(_rates(time, heading).tolist()),
+        # at most TURN_PER_ELEMENT of heading per element, so that the
+        # collocation polynomials follow the turn (see TURN_PER_ELEMENT)
+        limit=tuple(np.minimum(canopy.turn_rate, TURN_PER_ELEMENT / _spans(time)).tolist())
+        if free
+        else (canopy.turn_rate,) * time.size,
+        heading_guess=tuple(heading.tolist()),
+        turning=tuple(turning.tolist()),
+        free=free,
+        # the farthest flight is unique (turn at the full rate, then straight): no tie to break
+        dcost=DCOST if target is not None else 0.0,
+        dmax=dmax,
+        bounds=bounds if free else (-math.inf, math.inf),
     )
-    return x, z, y
+
+
+def _programme_law(plan: _Plan, heading: NDArray[np.float64]) -> GlideDrag:
+    """The runner's law flying the piecewise-linear `heading` [rad] at the grid times (for scipy's guess)."""
+    rows = tuple((float(t), float(h)) for t, h in zip(plan.time, np.degrees(heading), strict=True))
+    return GlideDrag(plan.jump.glide_canopy.with_(heading_programme=rows, max_turn_rate=720.0), 0.0)
+
+
+def _build(plan: _Plan, law: _SteeredDrag, heading: NDArray[np.float64], horizon: float | None = None) -> Any:
+    """The runner's model of the open canopy under `law`, started on scipy's flight of `heading`.
+
+    The grid is the plan's, stretched to end at the `horizon` [s] (default:
+    where scipy's flight of `heading` lands). The states start on that
+    flight (measured: from a flat start the farthest flight behind the
+    canopy ended 257 m short, in a circling local optimum).
+    """
+    from paratrooper.model.build import build_model
+    from paratrooper.model.settings import settings_for
+
+    jump = plan.jump
+    landed, flown = _fly_scipy(jump, _programme_law(plan, heading), plan.start, (), GUESS_RTOL, GUESS_ATOL)
+    time = plan.time * ((landed if horizon is None else horizon) / plan.time[-1])
+    settings = replace(settings_for("accurate"), nodes=NODES, tolerance=TOLERANCE, solver_options=SOLVER_OPTIONS)
+    model = build_model(jump, time, phase=law, start=plan.start, settings=settings)
+    try:
+        states = flown(np.minimum(time, landed))
+        for k, name in enumerate(("x", "y", "z", "vx", "vy", "vz")):
+            getattr(model, name).value = states[k]
+    except BaseException:
+        model.close()
+        raise
+    return model
+
+
+def _landing_point(m: Any, model: Any, ground: float) -> tuple[Any, Any]:
+    """GEKKO expressions of the landing point: the end state carried on to the ground along its velocity [m].
+
+    ``x + v_x·h``, ``z + v_z·h`` with ``h = (y − y_g)/(−v_y)`` the time to
+    the ground from the end of the horizon (negative past it).
+    """
+    h = (model.y - ground) / (-model.vy)
+    return model.x + model.vx * h, model.z + model.vz * h
 
 
 def _run_model(
-    m: Any, canopy: GlideCanopy, flight: Flight, plan: _Plan, states: dict[str, Any], tolerance: float = TOLERANCE
+    model: Any, canopy: GlideCanopy, flight: Flight, plan: _Plan, law: _SteeredDrag, tolerance: float = TOLERANCE
 ) -> tuple[dict[str, Any], float]:
-    """Solve `m` and return the `states` at the main grid times, with the solver time."""
+    """Solve `model` and return its states and heading at the main grid times, with the solver time."""
+    m = model.gekko
     m.options.NODES = NODES
     m.options.SOLVER = 3
     m.options.RTOL = tolerance
@@ -764,8 +1001,10 @@ def _run_model(
         raise SolveError(f"guidance of {canopy.name!r}: GEKKO solve failed: {_short(str(exc))}") from None
     if m.options.APPSTATUS != 1:
         raise SolveError(f"guidance of {canopy.name!r}: GEKKO reported APPSTATUS={m.options.APPSTATUS}")
+    states = {name: getattr(model, name) for name in ("x", "y", "z", "vx", "vy", "vz")}
+    states["psi"] = law.handles["psi"]
     values = {name: np.array(list(v.value), dtype=float)[plan.main] for name, v in states.items()}
-    values["t"] = plan.time[plan.main]
+    values["t"] = model.time[plan.main]
     return values, float(m.options.SOLVETIME)
 
 
@@ -779,39 +1018,22 @@ def _solve(
     mirror: bool,
     tolerance: float = TOLERANCE,
 ) -> tuple[dict[str, NDArray[np.float64]], float]:
-    """One optimisation; the run folder is removed whatever happens."""
-    from gekko import GEKKO
+    """One optimisation on the runner's equations; the run folder is removed whatever happens.
 
-    from paratrooper.model import build
-
-    time = plan.time
-    from paratrooper.model.folders import model_name
-
-    m = GEKKO(remote=False, name=model_name())  # a kill leaves a folder the next run sweeps
-    build._OPEN.add(m._path)
-    try:
-        m.time = time
-        rate = canopy.turn_rate
-        guess = _guess(plan, canopy, flight, target, theta, mirror)
-        # the turn rate of the guess, so that the solver starts on a consistent
-        # programme (measured: from zero rates, the farthest flight behind the
-        # canopy was solved to flying straight ahead, its worst flight)
-        r = m.MV(value=_rates(time, guess), lb=-rate, ub=rate)
-        r.STATUS = 1
-        # the farthest flight is unique (turn at the full rate, then straight): no tie to break
-        r.DCOST = DCOST if target is not None else 0.0
-        r.MV_STEP_HOR = 2
-        if canopy.roll_time > 0:
-            r.DMAX = rate * float(np.max(np.diff(time[plan.main]))) / canopy.roll_time
-        # at most TURN_PER_ELEMENT of heading per element, so that the
-        # collocation polynomials follow the turn (see TURN_PER_ELEMENT)
-        lim = m.Param(value=np.minimum(rate, TURN_PER_ELEMENT / _spans(time)))
-        m.Equations([r <= lim, r >= -lim])
-        # the heading stays within the guess's range and a margin: no room
-        # for the loops at the full rate that are local optima (measured: the
-        # farthest flight behind an MC-6 flew an extra loop and lost 64 m)
-        psi = m.Var(value=guess, lb=float(np.min(guess)) - HEADING_MARGIN, ub=float(np.max(guess)) + HEADING_MARGIN)
-        x, z, y = _declare_motion(m, canopy, flight, plan, r, psi, guess)
+    Notes
+    -----
+    The model is the runner's open-canopy phase (:func:`_build`), ending
+    where the altitude meets the ground with its duration free, as the
+    runner ends its last piece; the turn rate is the control. The
+    objective is the miss at the end, scaled by the air distance ``L``
+    (or the reach along ``θ`` for a farthest flight).
+    """
+    guess = _guess(plan, canopy, flight, target, theta, mirror)
+    law = _steered(plan, canopy, guess, free=True, target=target)
+    with _build(plan, law, guess) as model:
+        m = model.gekko
+        psi = law.handles["psi"]
+        psi.LOWER, psi.UPPER = law.bounds
         if plan.gate is not None and plan.final_heading is not None:
             # into the wind at the gate, on the whole turn of the guess, which the
             # heading bounds keep the solver near. Measured: sin(ψ − ψ_f) = 0 with
@@ -820,20 +1042,18 @@ def _solve(
             # flights with a final approach ran out of time
             turns = round((guess[plan.gate] - plan.final_heading) / (2.0 * math.pi))
             m.fix(psi, val=plan.final_heading + 2.0 * math.pi * turns, pos=plan.gate)
-        final = np.zeros(time.size)
+        final = np.zeros(plan.time.size)
         final[-1] = 1.0
         last = m.Param(value=final)
         scale = plan.air_distance
+        lx, lz = _landing_point(m, model, plan.jump.ground_elevation)
         if target is not None:
-            m.Minimize(last * ((x - target[0]) ** 2 + (z - target[1]) ** 2) / scale**2)
+            m.Minimize(last * ((lx - target[0]) ** 2 + (lz - target[1]) ** 2) / scale**2)
         else:
             assert theta is not None  # a farthest flight has a direction
-            m.Maximize(last * (x * math.cos(theta) + z * math.sin(theta)) / scale)
+            m.Maximize(last * (lx * math.cos(theta) + lz * math.sin(theta)) / scale)
         m.options.IMODE = 6
-        return _run_model(m, canopy, flight, plan, {"x": x, "y": y, "z": z, "psi": psi}, tolerance)
-    finally:
-        shutil.rmtree(m._path, ignore_errors=True)
-        build._OPEN.discard(m._path)
+        return _run_model(model, canopy, flight, plan, law, tolerance)
 
 
 def _optimise(
@@ -876,11 +1096,17 @@ def _result(
     solves: int,
 ) -> GuidanceResult:
     t, x, y, z, psi = values["t"], values["x"], values["y"], values["z"], values["psi"]
-    speed, sink = canopy.speeds(flight.density(canopy, flight.ground_elevation))
-    wx, wz = flight.wind_at(flight.ground_elevation)
-    ground = math.hypot(speed * math.cos(psi[-1]) + float(wx), speed * math.sin(psi[-1]) + float(wz))
+    vx, vy, vz = (float(values[k][-1]) for k in ("vx", "vy", "vz"))
+    # the end of the horizon carried on to the ground along its velocity, as the objective does
+    h = (float(y[-1]) - flight.ground_elevation) / -vy
     landing = Landing(
-        float(t[-1]), float(x[-1]), float(y[-1]), float(z[-1]), ground, float(sink), math.degrees(psi[-1])
+        float(t[-1]) + h,
+        float(x[-1]) + vx * h,
+        flight.ground_elevation,
+        float(z[-1]) + vz * h,
+        math.hypot(vx, vz),
+        -vy,
+        math.degrees(psi[-1]),
     )
     miss = math.hypot(x[-1] - target[0], z[-1] - target[1]) if target is not None else math.nan
     final = math.degrees(plan.final_heading) if plan.final_heading is not None else None
@@ -1013,35 +1239,15 @@ def fly(canopy: GlideCanopy, flight: Flight, programme: Any = None, *, step: flo
     ParameterError
         If the programme is malformed or turns faster than the canopy can.
     """
-    import dataclasses
-
-    from gekko import GEKKO
-
-    from paratrooper.model import build
-
     canopy = _check_canopy(canopy)
     table = heading_table(canopy.heading_programme if programme is None else programme, canopy.max_turn_rate)
     step = check_number("step", step, "s", low=0.0, high=60.0)
-    flight = dataclasses.replace(flight, final_approach=0.0, heading=0.0)
+    flight = replace(flight, final_approach=0.0, heading=float(table[0, 1]))
     plan = _plan(canopy, flight, step, extra=table[:, 0])
-    time = plan.time
-    heading = np.radians(np.interp(time, table[:, 0], table[:, 1]))
-    rates = _rates(time, heading)
-    from paratrooper.model.folders import model_name
-
-    m = GEKKO(remote=False, name=model_name())  # a kill leaves a folder the next run sweeps
-    build._OPEN.add(m._path)
-    try:
-        m.time = time
-        r = m.MV(value=rates)
-        r.STATUS = 0
-        psi = m.Var(value=heading)
-        x, z, y = _declare_motion(m, canopy, flight, plan, r, psi, heading)
-        m.options.IMODE = 4
-        values, solve_time = _run_model(m, canopy, flight, plan, {"x": x, "y": y, "z": z, "psi": psi})
-    finally:
-        shutil.rmtree(m._path, ignore_errors=True)
-        build._OPEN.discard(m._path)
+    heading = np.radians(np.interp(plan.time, table[:, 0], table[:, 1]))
+    law = _steered(plan, canopy, heading, free=False)
+    with _build(plan, law, heading) as model:
+        values, solve_time = _run_model(model, canopy, flight, plan, law)
     return _result(canopy, flight, plan, values, None, 0.0, solve_time, 1)
 
 
@@ -1207,6 +1413,10 @@ def jump_flight(jump: Any, deploy: Any, parameter: str = "jump", **changes: Any)
         air_density=jump.air_density if jump.atmosphere == "constant" else None,
         start=(float(deploy.x), float(deploy.z)),
         heading=float(canopy.heading[0, 1]),
+        velocity=(float(deploy.vx), float(deploy.vy), float(deploy.vz)),
+        mass=jump.mass,
+        gravity=jump.gravity,
+        gravity_model=jump.gravity_model,
         **changes,
     )
     return canopy, flight
