@@ -127,32 +127,61 @@ def test_target_out_of_reach_at_an_angle_gives_the_nearest_point():
 
 
 def _reference_landing(result, table: WindTable, ground: float) -> tuple[float, float, float]:
-    """scipy's landing for the result's heading table, with ambiance's ISA and the table read by numpy."""
+    """scipy's landing for the result's heading table, with ambiance's ISA and the table read by numpy.
+
+    The point mass under the canopy, written from MC-6's published numbers:
+    drag ``c = ½ρ C_D S`` along the air-relative velocity ``u``, lift ``E c``
+    across it in the heading's plane, the coordinated turn's side force
+    ``m ψ̇ u_h`` and the weathervane ``−E c |u| u_n``, with ``C_D S`` the trim
+    balance of the reference mass at standard gravity; started at the trim
+    glide along the opening heading, in the air there.
+    """
     from ambiance import Atmosphere
     from scipy.integrate import solve_ivp
 
     programme = np.array(result.programme())
-    v0, s0 = MC6.airspeed, MC6.sink_rate
+    v0, s0, rho0, m, g = MC6.airspeed, MC6.sink_rate, MC6.reference_density, MC6.reference_mass, 9.80665
+    e, u0 = v0 / s0, math.hypot(v0, s0)
+    cds = 2.0 * m * g * s0 / (rho0 * u0**3)
+
+    def wind(y):
+        return np.interp(y, table.altitude, table.wind_x), np.interp(y, table.altitude, table.wind_z)
 
     def rates(t, state):
-        x, z, y = state
-        scale = math.sqrt(MC6.reference_density / float(Atmosphere(y).density[0]))
+        x, y, z, vx, vy, vz = state
+        wx, wz = wind(y)
+        ux, uz = vx - wx, vz - wz
+        u = math.sqrt(ux * ux + vy * vy + uz * uz)
+        c = 0.5 * float(Atmosphere(y).density[0]) * cds
         psi = math.radians(np.interp(t, programme[:, 0], programme[:, 1]))
-        wx = np.interp(y, table.altitude, table.wind_x)
-        wz = np.interp(y, table.altitude, table.wind_z)
-        return [v0 * scale * math.cos(psi) + wx, v0 * scale * math.sin(psi) + wz, -s0 * scale]
+        k = min(max(np.searchsorted(programme[:, 0], t, side="right") - 1, 0), len(programme) - 2)
+        r = math.radians((programme[k + 1, 1] - programme[k, 1]) / (programme[k + 1, 0] - programme[k, 0]))
+        hx, hz = math.cos(psi), math.sin(psi)
+        along, across = ux * hx + uz * hz, uz * hx - ux * hz
+        side = m * r * along - e * c * u * across
+        fx = -c * u * ux - e * c * u * vy * hx - side * hz
+        fy = -c * u * vy + e * c * u * along
+        fz = -c * u * uz - e * c * u * vy * hz + side * hx
+        return [vx, vy, vz, fx / m, fy / m - g, fz / m]
 
     def ground_hit(t, state):
-        return state[2] - ground
+        return state[1] - ground
 
     ground_hit.terminal = True
-    start = [result.flight.start[0], result.flight.start[1], result.flight.open_altitude]
-    solution = solve_ivp(
-        rates, (0.0, 2.0 * result.t[-1]), start, method="DOP853", rtol=1e-11, atol=1e-9, events=ground_hit, max_step=0.2
-    )
-    t_land = float(solution.t_events[0][0])
-    x, z, _ = solution.y_events[0][0]
-    return t_land, float(x), float(z)
+    y0 = result.flight.open_altitude
+    scale = math.sqrt(rho0 / float(Atmosphere(y0).density[0]))
+    wx, wz = wind(y0)
+    state = [result.flight.start[0], y0, result.flight.start[1], v0 * scale + wx, -s0 * scale, wz]
+    # piece by piece between the rows, where the turn rate changes
+    rows = [float(t) for t in programme[1:, 0]] + [2.0 * result.t[-1]]
+    t0 = 0.0
+    for t1 in rows:
+        sol = solve_ivp(rates, (t0, t1), state, method="DOP853", rtol=1e-11, atol=1e-9, events=ground_hit)
+        if sol.t_events[0].size:
+            x, _, z = sol.y_events[0][0][:3]
+            return float(sol.t_events[0][0]), float(x), float(z)
+        state, t0 = sol.y[:, -1], t1
+    raise AssertionError("no landing")
 
 
 @pytest.mark.slow

@@ -8,49 +8,67 @@ a straight final approach into the wind for the last seconds;
 :func:`reachable_area` finds the boundary of the landing points the canopy
 can reach at all.
 
+The model is the simulation's
+-----------------------------
+The guidance optimises on the equations :func:`paratrooper.simulate`
+integrates, declared by the same code: the runner's model of the open
+gliding canopy (:func:`paratrooper.model.build.build_model` with the
+canopy's drag law, :class:`~paratrooper.model.glide.GlideDrag`), the point
+mass of :func:`~paratrooper.model.equations.declare_motion` with the
+canopy's drag, lift and side force, the jump's air density, gravity and
+wind, started from the state where the jump's canopy flies (a whole jump,
+:func:`jump_flight`) or from the canopy's trim glide (an opening at a
+height, :meth:`Flight.start_state`). Only the heading's rate differs: here
+it is the control. So the landing :func:`guide` returns is the one
+``simulate`` gives with the programme it returns (checked within 0.05 m,
+``tests/test_guide_simulate.py``).
+
 The optimal-control problem
 ---------------------------
-States: the position ``x, z`` [m], the altitude ``y`` [m] and the heading
-``ψ`` [rad]. Control (a GEKKO ``MV``): the turn rate ``r = dψ/dt``, bounded
-by ``±r_max``, changed at most by ``DMAX = r_max·Δt/roll_time`` from one
-step to the next when the canopy has a roll time, and with a small
-``DCOST`` on its moves so that, among the many programmes that hit a
-target, the solver keeps one that turns little and seldom:
+States: the position ``x, y, z`` [m], the velocity ``v`` [m/s] and the
+heading ``ψ`` [rad]. Control (a GEKKO ``MV``): the turn rate as a fraction
+``u`` of its limit, ``ψ̇ = r_lim·u`` with ``|u| ≤ 1`` and ``r_lim =
+min(r_max, TURN_PER_ELEMENT/Δt)``, changed at most by ``DMAX`` from one step
+to the next when the canopy has a roll time, and with a small ``DCOST`` on
+its moves so that, among the many programmes that hit a target, the solver
+keeps one that turns little and seldom:
 
 .. math::
 
-    \\dot x = V(y)\\cos ψ + w_x(y), \\quad \\dot z = V(y)\\sin ψ + w_z(y),
-    \\quad \\dot y = -s(y), \\quad \\dot ψ = r, \\quad |r| \\le r_{max},
+    M\,\dot{\mathbf v} = \mathbf D + \mathbf L(ψ, \dot ψ) - m g\,\hat{\mathbf y},
+    \quad \dot{\mathbf x} = \mathbf v, \quad \dot ψ = r_{lim}\,u,
 
-    \\min\\ \\frac{(x(T) - X)^2 + (z(T) - Z)^2}{L^2}
+    \min\ \frac{(x_L - X)^2 + (z_L - Z)^2}{L^2}
 
-with ``L = ∫V dt`` the length of the flight through the air (to scale the
-objective near 1).
+with ``(x_L, z_L)`` the landing point and ``L`` the air distance of the
+descent without steering (to scale the objective near 1).
 
-Free or fixed final time? Without a brake control the sink rate depends
-on the altitude alone (through the air density), never on the heading, so
-the time under canopy is fixed by the altitude before anything is solved:
-``T = ∫ dy/s(y)`` from the opening altitude to the ground (``H/s`` in
-constant air). Solving on ``[0, T]`` is exact, and it avoids the free
-final-time trick (time scaled by an ``FV`` ``t_f``), which would make every
-equation bilinear in ``t_f`` and let the final-approach window move with it.
-The altitude is still a state, so that the density and the wind follow it;
-at ``T`` it meets the ground (checked: :attr:`GuidanceResult.landing`).
+The end at the ground
+---------------------
+The time under canopy hardly depends on the heading (not at all from a
+trim start in constant air and a uniform wind, where the dynamic glide is
+the trim glide exactly), so the horizon is fixed at the landing of scipy's
+flight of the first guess (``solve_ivp`` on the runner's right-hand side,
+:meth:`~paratrooper.model.glide.GlideDrag.forces`), and the landing is the
+end state carried on to the ground along its velocity, ``x + v_x·h`` with
+``h = (y − y_g)/(−v_y)``, a few milliseconds at most: its error is
+``a·h²/2``. A free end time (the runner's, ``end_altitude``) made every
+equation bilinear in the duration, and IPOPT took 83 iterations at several
+times the cost of each (measured).
 
 The grid has elements of at most ``step`` seconds (shorter just after the
 opening, where the first turn is), each preceded by one of
 :data:`SWITCH_WIDTH` where the turn rate may change (the ``MV`` moves
 every second point, ``MV_STEP_HOR = 2``): over the long element the rate
-is then exactly constant, whatever GEKKO does at a changing input inside
-an element, so the heading is exactly linear between the grid times and
-the heading table *is* the programme. Measured against scipy integrating
-that table, the landings agree to better than 1e-4 m (see the tests).
+is then exactly constant, so the heading is exactly linear between the
+grid times and the heading table *is* the programme, as the runner flies it
+(a row and a point :data:`~paratrooper.model.glide.SWITCH_WIDTH` after it).
 
 The final approach is the last ``S`` seconds: the turn rate is forced to
-zero there (``ψ̇ = m·r`` with a mask ``m``), and the heading at its start
-is fixed to the direction into the mean wind over it (free if calm), on
-the whole turn of the first guess: the heading is bounded to the guess's
-range and a margin, so the solver stays on that side anyway.
+zero there, and the heading at its start is fixed to the direction into
+the mean wind over it (free if calm), on the whole turn of the first guess:
+the heading is bounded to the guess's range and a margin, so the solver
+stays on that side anyway.
 """
 
 from __future__ import annotations

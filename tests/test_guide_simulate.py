@@ -1,0 +1,116 @@
+"""The landing ``guide`` promises is the landing ``simulate`` gives with the heading programme it returns.
+
+The guidance optimises on the runner's own model of the open gliding canopy
+(the point mass of :func:`paratrooper.model.equations.declare_motion` with
+the canopy's drag, lift and side force, declared by
+:func:`paratrooper.model.build.build_model`), from the state where the
+simulated jump's canopy flies. Each case guides a canopy to a target and
+then flies the returned programme through the package's public
+:func:`paratrooper.simulate`, with nothing shared but the jump: the two
+landings agree within 0.05 m (the runner's own landings are within 1 mm of
+scipy's, ``tests/test_glide_jump.py``; the guidance's are within 1e-4 m of
+scipy's flight of their programme on its grid).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from paratrooper import simulate
+from paratrooper.jump import Jump
+from paratrooper.physics.glide import MC6, PRESETS, RAM_AIR
+from paratrooper.physics.wind import WindTable
+from paratrooper.run.guide import canopy_flying, guide, jump_flight
+
+from .reference import glide_jump
+
+#: The promise: the guidance's landing is the simulation's within this [m].
+AGREE = 0.05
+TABLE = WindTable(altitude=(0.0, 500.0, 1000.0, 3000.0), wind_x=(1.0, 4.0, 6.0, 8.0), wind_z=(-2.0, 0.0, 3.0, 3.0))
+
+
+def guided_and_flown(jump: Jump, target: tuple[float, float]) -> tuple[object, object]:
+    """The guidance from where `jump`'s canopy flies, and the jump simulated with the programme it returned."""
+    flying = canopy_flying(simulate(jump), jump)
+    canopy, flight = jump_flight(jump, flying)
+    result = guide(canopy, flight, target)
+    flown = simulate(jump.with_(canopy=jump.glide_canopy.with_(heading_programme=result.programme())))
+    return result, flown
+
+
+def _whole(canopy, altitude, deploy_time, **air):
+    return Jump(
+        canopy=canopy, altitude=altitude, deploy_time=deploy_time, duration=math.inf, drag_law="vector", **air
+    )
+
+
+def _opened(canopy, height, speed, **air):
+    """A canopy opened at once at `height` over the ground, moving at `speed` along +x (no free fall, no fill)."""
+    ground = air.pop("ground_elevation", 0.0)
+    return Jump(
+        canopy=canopy.with_(fill_time=0.0),
+        altitude=ground + height,
+        ground_elevation=ground,
+        aircraft_speed=speed,
+        deploy_time=0.0,
+        duration=math.inf,
+        drag_law="vector",
+        **air,
+    )
+
+
+FAST = {
+    "whole jump, MC-6, uniform wind": (_whole(MC6, 1000.0, 5.0, wind_x=3.0, wind_z=-1.0), (300.0, 400.0)),
+    "ram-air opened at 400 m, 4.7 m/s wind": (_opened(RAM_AIR, 400.0, 12.0, wind_x=-4.0, wind_z=2.5), (500.0, 300.0)),
+}
+SLOW = {
+    "whole jump, ram-air, uniform wind": (_whole(RAM_AIR, 1500.0, 6.0, wind_x=-4.0, wind_z=2.5), (-300.0, 900.0)),
+    "whole jump, MC-6, ISA and a wind table over 300 m": (
+        _whole(MC6, 1800.0, 6.0, wind_table=TABLE, atmosphere="isa", ground_elevation=300.0),
+        (600.0, -200.0),
+    ),
+    "ram-air opened at 1200 m, 4.7 m/s wind": (_opened(RAM_AIR, 1200.0, 12.0, wind_x=-4.0, wind_z=2.5), (800.0, -1500.0)),
+    "MC-6 opened at 800 m, a wind table": (_opened(MC6, 800.0, 5.0, wind_table=TABLE), (900.0, 300.0)),
+}
+
+
+def _check(jump, target):
+    result, flown = guided_and_flown(jump, target)
+    assert flown.landing is not None
+    land = result.landing
+    # the landing time too, within 0.01 s (3 to 5 cm of altitude at the sink rates)
+    assert abs(land.t - (flown.landing.t - canopy_flying(simulate(jump), jump).t)) < 0.01
+    assert math.hypot(land.x - flown.landing.x, land.z - flown.landing.z) < AGREE, (land, flown.landing)
+
+
+@pytest.mark.parametrize("case", list(FAST))
+def test_guided_landing_is_the_simulated_landing(case):
+    _check(*FAST[case])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("case", list(SLOW))
+def test_guided_landing_is_the_simulated_landing_more_cases(case):
+    _check(*SLOW[case])
+
+
+def test_every_gliding_preset_is_covered():
+    names = {j.glide_canopy.name for j, _ in (*FAST.values(), *SLOW.values())}
+    assert names == {c.name for c in PRESETS.values()}
+
+
+@pytest.mark.slow
+def test_guided_landing_is_scipys_flight_of_the_programme():
+    """The same promise against scipy's jump (tests/reference.py), written from the canopy's published numbers."""
+    jump = _whole(MC6, 1000.0, 5.0, wind_x=3.0, wind_z=-1.0)
+    flying = canopy_flying(simulate(jump), jump)
+    canopy, flight = jump_flight(jump, flying)
+    result = guide(canopy, flight, (300.0, 400.0))
+    numbers = (MC6.airspeed, MC6.glide_ratio, MC6.reference_density, MC6.reference_mass)
+    t, x, z, *_ = glide_jump(jump, numbers, result.programme(), MC6.fill_time)["landing"]
+    assert abs(result.landing.t - (t - flying.t)) < 0.01
+    assert math.hypot(result.landing.x - x, result.landing.z - z) < AGREE
+    assert np.isfinite(result.miss_distance)
