@@ -62,7 +62,9 @@ def test_longest_glide_in_calm_air_is_height_times_glide_ratio():
     result = farthest(MC6, Flight(height=H), 0.0)
     assert_allclose(result.landing.x, H * MC6.glide_ratio, atol=1e-3)
     assert_allclose(result.landing.z, 0.0, atol=1e-3)
-    assert_allclose(result.landing.t, T, rtol=1e-9)
+    # the landing time is the dynamic model's end carried to the ground (run/guide.py): measured
+    # 1.5e-8 from H/s, the GEKKO solve's own error on the altitude (1.5e-5 m after 199 s)
+    assert_allclose(result.landing.t, T, rtol=1e-7)
     assert_allclose(result.landing.y, 0.0, atol=1e-3)
 
 

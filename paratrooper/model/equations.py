@@ -3,10 +3,14 @@
 :func:`declare_motion` writes the point-mass equations of a jumper on a
 GEKKO model from its state variables and from whatever the physical
 quantities are on that model: plain numbers or ``Const`` in a simulation
-(IMODE 4), ``FV`` with ``STATUS = 1`` in an estimation (IMODE 5), ``MV`` in
-a control problem (IMODE 6), or any GEKKO expression (a density spline, an
-inflation law). The simulation runner, the fit to a real log and the
-guidance all declare their motion through it.
+(IMODE 4), ``FV`` with ``STATUS = 1`` in an estimation (IMODE 5), or any
+GEKKO expression (a density spline, an inflation law, a gliding canopy's
+lift and side force through `lift`). The simulation runner
+(:func:`paratrooper.model.build.build_model`) and the fit to a real log
+declare their motion through it, and so does the guidance of a gliding
+canopy (IMODE 6, :mod:`paratrooper.run.guide`): it builds the runner's own
+model of the open canopy, whose `lift` depends on the heading, and makes
+the heading's rate its ``MV``; the guided landing is then the simulated one.
 """
 
 from __future__ import annotations

@@ -1,0 +1,39 @@
+"""The guidance's promised landing against ``simulate``'s with the programme it returns (docs/validation.md).
+
+For each case of ``tests/test_guide_simulate.py`` (whole jumps and canopies
+opened at a height, uniform and table winds, every gliding preset), guide
+the canopy from where the simulated jump's canopy flies, fly the returned
+heading programme through ``paratrooper.simulate``, and print the distance
+between the two landings and the difference of their times.
+
+Usage: ``python scripts/guide_vs_simulate.py``
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from tests.test_guide_simulate import FAST, SLOW, guided_and_flown  # noqa: E402
+
+from paratrooper import simulate  # noqa: E402
+from paratrooper.run.guide import canopy_flying  # noqa: E402
+
+
+def main() -> None:
+    print("| case | target [m] | miss [m] | landing apart [m] | time apart [s] |")
+    print("|---|---|---|---|---|")
+    for name, (jump, target) in {**FAST, **SLOW}.items():
+        result, flown = guided_and_flown(jump, target)
+        flying = canopy_flying(simulate(jump), jump)
+        land, sim = result.landing, flown.landing
+        apart = math.hypot(land.x - sim.x, land.z - sim.z)
+        dt = land.t - (sim.t - flying.t)
+        print(f"| {name} | {target} | {result.miss_distance:.1e} | {apart:.1e} | {dt:.1e} |")
+
+
+if __name__ == "__main__":
+    main()
