@@ -17,10 +17,9 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from tests.test_guide_simulate import FAST, SLOW, guided_and_flown  # noqa: E402
-
-from paratrooper import simulate  # noqa: E402
-from paratrooper.run.guide import canopy_flying  # noqa: E402
+from paratrooper import simulate
+from paratrooper.run.guide import canopy_flying
+from tests.test_guide_simulate import FAST, SLOW, guided_and_flown
 
 
 def main() -> None:

@@ -42,9 +42,7 @@ def guided_and_flown(jump: Jump, target: tuple[float, float]) -> tuple[object, o
 
 
 def _whole(canopy, altitude, deploy_time, **air):
-    return Jump(
-        canopy=canopy, altitude=altitude, deploy_time=deploy_time, duration=math.inf, drag_law="vector", **air
-    )
+    return Jump(canopy=canopy, altitude=altitude, deploy_time=deploy_time, duration=math.inf, drag_law="vector", **air)
 
 
 def _opened(canopy, height, speed, **air):
@@ -73,7 +71,10 @@ SLOW = {
         _whole(MC6, 1800.0, 6.0, wind_table=TABLE, atmosphere="isa", ground_elevation=300.0),
         (600.0, -200.0),
     ),
-    "ram-air opened at 1200 m, 4.7 m/s wind": (_opened(RAM_AIR, 1200.0, 12.0, wind_x=-4.0, wind_z=2.5), (800.0, -1500.0)),
+    "ram-air opened at 1200 m, 4.7 m/s wind": (
+        _opened(RAM_AIR, 1200.0, 12.0, wind_x=-4.0, wind_z=2.5),
+        (800.0, -1500.0),
+    ),
     "MC-6 opened at 800 m, a wind table": (_opened(MC6, 800.0, 5.0, wind_table=TABLE), (900.0, 300.0)),
 }
 

@@ -35,10 +35,10 @@ keeps one that turns little and seldom:
 
 .. math::
 
-    M\,\dot{\mathbf v} = \mathbf D + \mathbf L(ψ, \dot ψ) - m g\,\hat{\mathbf y},
-    \quad \dot{\mathbf x} = \mathbf v, \quad \dot ψ = r_{lim}\,u,
+    M\\,\\dot{\\mathbf v} = \\mathbf D + \\mathbf L(ψ, \\dot ψ) - m g\\,\\hat{\\mathbf y},
+    \\quad \\dot{\\mathbf x} = \\mathbf v, \\quad \\dot ψ = r_{lim}\\,u,
 
-    \min\ \frac{(x_L - X)^2 + (z_L - Z)^2}{L^2}
+    \\min\\ \\frac{(x_L - X)^2 + (z_L - Z)^2}{L^2}
 
 with ``(x_L, z_L)`` the landing point and ``L`` the air distance of the
 descent without steering (to scale the objective near 1).
@@ -322,13 +322,23 @@ class Flight:
         from paratrooper.physics.gravity import gravity_at
 
         mass = canopy.reference_mass if self.mass is None else self.mass
-        g = float(gravity_at(STANDARD_GRAVITY if self.gravity is None else self.gravity, self.gravity_model, self.open_altitude))
+        g = float(
+            gravity_at(
+                STANDARD_GRAVITY if self.gravity is None else self.gravity, self.gravity_model, self.open_altitude
+            )
+        )
         k = math.sqrt(mass * g / (canopy.reference_mass * STANDARD_GRAVITY))
         v, s = canopy.speeds(self.density(canopy, self.open_altitude))
         wx, wz = (float(w) for w in self.wind_at(self.open_altitude))
         psi = math.radians(self.heading)
         return State(
-            t=0.0, x=x, y=self.open_altitude, z=z, vx=k * v * math.cos(psi) + wx, vy=-k * s, vz=k * v * math.sin(psi) + wz
+            t=0.0,
+            x=x,
+            y=self.open_altitude,
+            z=z,
+            vx=k * v * math.cos(psi) + wx,
+            vy=-k * s,
+            vz=k * v * math.sin(psi) + wz,
         )
 
 
