@@ -10,7 +10,11 @@ beside them the CPU time of this process and of its children (the ``apm``
 solver processes, and the command line's own process), and the load
 average before and after each task.
 
-Usage: ``python scripts/benchmark_guide.py [--repeat N] [--workers N] [--directions N]``
+``--before DIR`` first runs the same benchmark on another copy of the
+package (e.g. ``git worktree add /tmp/before main``), in a subprocess with
+that copy first on the path, so that both sides are measured in one run.
+
+Usage: ``python scripts/benchmark_guide.py [--repeat N] [--workers N] [--directions N] [--before DIR]``
 """
 
 from __future__ import annotations
@@ -69,7 +73,15 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=3, help="solves to time (default 3)")
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="threads for the area")
     parser.add_argument("--directions", type=int, default=24, help="directions of the area (default 24)")
+    parser.add_argument("--before", type=Path, help="first run this benchmark on the package in DIR")
     args = parser.parse_args()
+    if args.before is not None:
+        script = args.before / "scripts" / "benchmark_guide.py"
+        flags = ["--repeat", str(args.repeat), "--workers", str(args.workers), "--directions", str(args.directions)]
+        print(f"--- before: {args.before}", flush=True)
+        env = {**os.environ, "PYTHONPATH": str(args.before)}
+        subprocess.run([sys.executable, str(script), *flags], check=True, env=env, cwd=args.before)
+        print(f"--- after: {ROOT}", flush=True)
 
     flight = Flight(height=1000.0, wind=UniformWind(3.0, -1.0), final_approach=20.0)
     print(f"machine: {os.cpu_count()} cores, load average (1/5/15 min) {_load()}")

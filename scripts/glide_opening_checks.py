@@ -1,4 +1,4 @@
-"""Print the numbers of the gliding canopy's opening in docs/guidance.md.
+"""Print the numbers of the gliding canopy's opening in docs/gliding_jump.md and docs/validation.md.
 
 Usage::
 

@@ -1,4 +1,4 @@
-"""The exact-answer checks of the canopy guidance, with the measured errors (the numbers of docs/guidance.md).
+"""The exact-answer checks of the canopy guidance, with the measured errors (the numbers of docs/validation.md, measured on the former kinematic guidance).
 
 Each check compares the GEKKO answer with something independent of it: a
 closed form worked out here, or scipy integrating the heading programme the

@@ -13,7 +13,7 @@ from paratrooper.cli.main import main
 from paratrooper.io.geo import GeoPoint, TrackFrame, inverse
 from paratrooper.jump import Jump
 from paratrooper.physics.glide import MC6
-from paratrooper.run.guide import Flight, guide
+from paratrooper.run.guide import canopy_flying, guide, jump_flight
 
 TARGET = GeoPoint(51.0, 7.0)
 
@@ -28,10 +28,9 @@ def test_release_region_exits_reach_the_target():
     for (x, z), exit_point in zip(area.points(), region, strict=True):
         landing = TrackFrame(exit_point, 60.0).point(x, z)
         assert inverse(TARGET, landing.lat, landing.lon)[0] < 1e-3
-    # physics: from the nominal deploy, the canopy steered to boundary point 2 lands there
-    deploy = plan.nominal.deploy
-    canopy = MC6.loaded(jump.mass, jump.gravity)
-    flight = Flight(height=deploy.y, wind=jump.wind, start=(deploy.x, deploy.z))
+    # physics: from where the nominal jump's canopy flies (the area's start), the canopy
+    # steered to boundary point 2 lands there
+    canopy, flight = jump_flight(jump, canopy_flying(plan.nominal, jump))
     x, z = area.points()[2]
     hit = guide(canopy, flight, (x, z))
     assert hit.miss_distance < 1.0

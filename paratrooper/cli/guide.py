@@ -113,7 +113,7 @@ def add_parser(subparsers: Any) -> None:
     flight.add_argument("--step", type=_number, metavar="S", help="longest element of the solve's grid [s] (default 3)")
     flight.add_argument("--workers", type=int, metavar="N", help="threads for the reachable area (default: cores)")
     flight.add_argument(
-        "--max-time", type=_number, metavar="S", help="longest time one GEKKO solve may take [s] (default 120)"
+        "--max-time", type=_number, metavar="S", help="longest time one GEKKO solve may take [s] (default 600)"
     )
     flight.add_argument(
         "--max-iter", type=_whole, metavar="N", help="most solver iterations of one GEKKO solve (default 1000)"

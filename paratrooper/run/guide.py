@@ -136,7 +136,10 @@ DCOST = 1e-6
 TOLERANCE = 1e-8
 RETRY_TOLERANCE = 1e-6
 #: Longest wall time of one solve [s] (GEKKO ``MAX_TIME``); a solve that takes longer fails.
-MAX_TIME = 120.0
+#: Measured: the simulation's canopy (seven states) costs some 10 s of CPU for a
+#: 200-s flight, and a 380-s ram-air flight ran out of 120 s of wall time at a
+#: load average of 16 on 2 cores.
+MAX_TIME = 600.0
 #: Largest number of solver iterations of one solve (GEKKO ``MAX_ITER``).
 MAX_ITER = 1000
 #: IPOPT options: MA27 factors these small banded systems faster than the
