@@ -84,7 +84,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from paratrooper.errors import ParameterError, SolveError
-from paratrooper.model.glide import GlideDrag, scaled_rate
+from paratrooper.model.glide import GlideDrag
+from paratrooper.model.session import NotConverged
+from paratrooper.model.settings import GekkoOptions
 from paratrooper.physics.glide import STANDARD_GRAVITY, GlideCanopy, heading_table
 from paratrooper.physics.wind import Wind
 from paratrooper.state import State
@@ -150,8 +152,6 @@ MAX_ITER = 1000
 #: 0.39 m farther along its direction (a better optimum), on 11 % less CPU
 #: over the three.
 SOLVER_OPTIONS = ("linear_solver ma27",)
-#: Longest message of a failed solve [characters].
-MESSAGE_LENGTH = 200
 
 
 @dataclass(frozen=True)
@@ -905,7 +905,7 @@ class _SteeredDrag(GlideDrag):
     bounds: tuple[float, float] = (-math.inf, math.inf)
     handles: dict[str, Any] = field(default_factory=dict, compare=False, repr=False)
 
-    def declare_heading(self, m: Any, time: np.ndarray) -> tuple[Any, Any]:
+    def declare_heading(self, m: Any, time: np.ndarray, shared: Any) -> tuple[Any, Any]:
         # the control is the rate over its limit, u = r/r_lim in [-1, 1]: the
         # limit is then a bound of the MV, not an inequality with slack
         # variables, and the guess can be flown as a square simulation first
@@ -918,7 +918,8 @@ class _SteeredDrag(GlideDrag):
             u.DMAX = self.dmax / float(np.max(limit))
         rate = m.Intermediate(m.Param(value=limit * np.array(self.turning)) * u)
         psi = m.Var(value=np.array(self.heading_guess))  # bounded for the optimisation only (_solve)
-        m.Equation(psi.dt() == scaled_rate(m, rate))
+        scale = shared.time_scale  # None: the guidance's model runs on the time itself
+        m.Equation(psi.dt() == (rate if scale is None else scale * rate))
         self.handles.update(u=u, psi=psi)
         return rate, psi
 
@@ -1007,36 +1008,31 @@ def _landing_point(m: Any, model: Any, ground: float) -> tuple[Any, Any]:
     return model.x + model.vx * h, model.z + model.vz * h
 
 
+def _options(flight: Flight, imode: int, tolerance: float = TOLERANCE) -> GekkoOptions:
+    """The GEKKO options of a guidance (IMODE 6) or of a flight of a given programme (IMODE 4)."""
+    return GekkoOptions(
+        imode=imode,
+        nodes=NODES,
+        tolerance=tolerance,
+        max_time=flight.max_time,
+        max_iter=flight.max_iter,
+        solver_options=SOLVER_OPTIONS,
+        time_shift=0,
+    )
+
+
 def _run_model(
-    model: Any, canopy: GlideCanopy, flight: Flight, plan: _Plan, law: _SteeredDrag, tolerance: float = TOLERANCE
+    model: Any, canopy: GlideCanopy, flight: Flight, plan: _Plan, law: _SteeredDrag, imode: int, tolerance: float
 ) -> tuple[dict[str, Any], float]:
     """Solve `model` and return its states and heading at the main grid times, with the solver time."""
-    m = model.gekko
-    m.options.NODES = NODES
-    m.options.SOLVER = 3
-    m.options.RTOL = tolerance
-    m.options.OTOL = tolerance
-    m.options.MAX_TIME = flight.max_time
-    m.options.MAX_ITER = flight.max_iter
-    m.solver_options = list(SOLVER_OPTIONS)
-    from paratrooper.model.solve import controlled_apm, failure_reason
-
-    run: dict[str, Any] = {}
-    try:
-        with controlled_apm() as run:  # apm in its own session, silent, dying with this process
-            m.solve(disp=False)
-    except Exception as exc:  # GEKKO raises a bare Exception with APMonitor's text
-        why = failure_reason(str(exc), run.get("output") or "", flight.max_time, flight.max_iter)
-        if "(--max-" in why:  # a limit the user set: say which (and no retry at a looser tolerance)
-            raise SolveError(f"guidance of {canopy.name!r}: {why}") from None
-        raise SolveError(f"guidance of {canopy.name!r}: GEKKO solve failed: {_short(str(exc))}") from None
-    if m.options.APPSTATUS != 1:
-        raise SolveError(f"guidance of {canopy.name!r}: GEKKO reported APPSTATUS={m.options.APPSTATUS}")
+    # the runner's model, with the guidance's options in place of the simulation's
+    _options(flight, imode, tolerance).apply(model.gekko)
+    solve_time = model.session.solve(what=f"guidance of {canopy.name!r}")  # apm silent, dying with this process
     states = {name: getattr(model, name) for name in ("x", "y", "z", "vx", "vy", "vz")}
     states["psi"] = law.handles["psi"]
     values = {name: np.array(list(v.value), dtype=float)[plan.main] for name, v in states.items()}
     values["t"] = model.time[plan.main]
-    return values, float(m.options.SOLVETIME)
+    return values, solve_time
 
 
 def _solve(
@@ -1083,8 +1079,7 @@ def _solve(
         else:
             assert theta is not None  # a farthest flight has a direction
             m.Maximize(last * (lx * math.cos(theta) + lz * math.sin(theta)) / scale)
-        m.options.IMODE = 6
-        return _run_model(model, canopy, flight, plan, law, tolerance)
+        return _run_model(model, canopy, flight, plan, law, 6, tolerance)
 
 
 def _optimise(
@@ -1102,18 +1097,9 @@ def _optimise(
     """
     try:
         return (*_solve(canopy, flight, plan, target=target, theta=theta, mirror=mirror), 1)
-    except SolveError as exc:
-        if "Solution Not Found" not in str(exc):
-            raise
+    except NotConverged:  # not a limit the user set: those fail at once
+        pass
     return (*_solve(canopy, flight, plan, target=target, theta=theta, mirror=mirror, tolerance=RETRY_TOLERANCE), 2)
-
-
-def _short(message: str) -> str:
-    """GEKKO's message on one line, its first sentence, at most :data:`MESSAGE_LENGTH` characters."""
-    text = " ".join(message.split())
-    for marker in ("@error: ", "Exception: "):
-        text = text.replace(marker, "")
-    return text if len(text) <= MESSAGE_LENGTH else text[: MESSAGE_LENGTH - 3] + "..."
 
 
 def _result(
@@ -1278,7 +1264,7 @@ def fly(canopy: GlideCanopy, flight: Flight, programme: Any = None, *, step: flo
     heading = np.radians(np.interp(plan.time, table[:, 0], table[:, 1]))
     law = _steered(plan, canopy, heading, free=False)
     with _build(plan, law, heading) as model:
-        values, solve_time = _run_model(model, canopy, flight, plan, law)
+        values, solve_time = _run_model(model, canopy, flight, plan, law, 4, TOLERANCE)
     return _result(canopy, flight, plan, values, None, 0.0, solve_time, 1)
 
 
