@@ -387,6 +387,8 @@ class Descent:
         return np.asarray(self.solution(np.asarray(t, dtype=float))[1], dtype=float)
 
 
+#: Altitudes at which scipy's flights evaluate the air [m] (inside the ISA's range).
+ALTITUDE_RANGE = (-5000.0, 80000.0)
 #: Tolerances of scipy's flights (``solve_ivp``, DOP853): of the descent,
 #: whose duration, air distance and drift are reported, and of the guess.
 DESCENT_RTOL, DESCENT_ATOL = 1e-10, 1e-8
@@ -405,12 +407,16 @@ def _flight_rates(jump: Any, law: GlideDrag, extra: bool) -> Any:
     mass = jump.mass
 
     def rates(t: float, s: NDArray[np.float64]) -> list[float]:
-        state = State(t=t, x=s[0], y=s[1], z=s[2], vx=s[3], vy=s[4], vz=s[5])
+        # a trial stage of a rejected step may land far from the flight: keep its
+        # altitude inside the atmosphere's range (measured: DOP853 probed -8e7 m
+        # at a turn of the guess in ISA, which the ISA refuses)
+        y = min(max(float(s[1]), ALTITUDE_RANGE[0]), ALTITUDE_RANGE[1])
+        state = State(t=t, x=s[0], y=y, z=s[2], vx=s[3], vy=s[4], vz=s[5])
         fx, fy, fz = law.forces(jump, state)
-        g = float(gravity_at(jump.gravity, jump.gravity_model, s[1]))
+        g = float(gravity_at(jump.gravity, jump.gravity_model, y))
         out = [s[3], s[4], s[5], fx / mass, fy / mass - g, fz / mass]
         if extra:
-            wx, wz = (float(w) for w in wind_at(jump, s[1]))
+            wx, wz = (float(w) for w in wind_at(jump, y))
             out += [math.hypot(s[3] - wx, s[5] - wz), wx, wz]
         return out
 
