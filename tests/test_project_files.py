@@ -50,7 +50,7 @@ WHOLE_JUMP = ["--deploy-altitude", "1500", "--canopy-diameter", "7", "--canopy-c
 PRINTED = {
     "README.md": [],
     "docs/simulate.md": [],
-    "docs/guidance.md": ["--canopy", "mc6"],
+    "docs/gliding_jump.md": ["--canopy", "mc6"],
     "docs/whole_jump.md": [*WHOLE_JUMP, "--fill-time", "auto", "--duration", "ground"],
     "docs/wind.md": ["--scenario", str(ROOT / "examples" / "windy.toml")],
 }
