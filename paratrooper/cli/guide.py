@@ -120,7 +120,7 @@ def add_parser(subparsers: Any) -> None:
         help="no progress of the reachable area (a bar at a terminal, a line every few seconds elsewhere)",
     )
     flight.add_argument(
-        "--max-time", type=_number, metavar="S", help="longest time one GEKKO solve may take [s] (default 120)"
+        "--max-time", type=_number, metavar="S", help="longest time one GEKKO solve may take [s] (default 600)"
     )
     flight.add_argument(
         "--max-iter", type=_whole, metavar="N", help="most solver iterations of one GEKKO solve (default 1000)"
