@@ -19,8 +19,9 @@ LAZY = (
     "distributed",
     "pandas",
     "scipy",
-    "pymap3d",
+    "pyproj",
     "geographiclib",
+    "shapely",
     "folium",
     "simplekml",
 )

@@ -86,11 +86,14 @@ from paratrooper.io.geo import (
     TrackFrame,
     along_track,
     check_heading,
+    check_track_point,
     destination,
     ellipse_points,
     feature,
+    inside,
     inverse,
 )
+from paratrooper.validation import check_limited
 
 if TYPE_CHECKING:
     from paratrooper.analysis.dispersion import DispersionResult
@@ -139,9 +142,7 @@ def ground_speed(jump: Any, airspeed: float) -> float:
         If the cross wind is at least the airspeed (the track cannot be
         held) or the ground speed would not be positive.
     """
-    tas = float(airspeed)
-    if not (math.isfinite(tas) and tas > 0):
-        raise ParameterError("airspeed", f"must be a finite number > 0 [m/s], got {airspeed!r}")
+    tas = check_limited("airspeed", airspeed, key="aircraft_airspeed")
     wx, wz = (float(v) for v in wind_vector(jump, jump.altitude))
     if abs(wz) >= tas:
         raise ParameterError(
@@ -242,11 +243,7 @@ class DropZone:
         """Whether points given as east, north metres about `target` lie inside (boundary included for a circle)."""
         if self.radius is not None:
             return np.hypot(east, north) <= self.radius
-        from matplotlib.path import Path
-
-        points = np.column_stack([np.ravel(east), np.ravel(north)])
-        inside = Path(self.local_polygon(target)).contains_points(points)
-        return inside.reshape(np.shape(east))
+        return inside(self.local_polygon(target), east, north)
 
     def extent(self, target: GeoPoint) -> float:
         """The largest distance of the drop zone's boundary from the target [m]."""
@@ -593,14 +590,16 @@ def simulate_to_ground(jump: Any) -> Any:
     return result
 
 
-def find_carp(target: GeoPoint, heading: float, offset: tuple[float, float], tol: float = 1e-10) -> GeoPoint:
+def find_carp(target: GeoPoint, heading: float, offset: tuple[float, float], tol: float = 1e-8) -> GeoPoint:
     """The release point: where a jumper whose landing offset is `offset` [m] must leave to land on `target`.
 
     `heading` is the aircraft's true track at the release point [degrees].
     The geodesic from the release point of length ``|offset|`` must leave at
     azimuth ``heading + atan2(z, x)``; the azimuth from the target back to it
     is corrected until it does (a few iterations: the correction is the
-    meridians' convergence between the two points).
+    meridians' convergence between the two points), to `tol` [degrees]:
+    1e-8° is 1.7e-5 m across 100 km, and the geodesic's azimuths are
+    computed to about 1e-10° (measured: the correction settles there).
     """
     distance = math.hypot(*offset)
     if distance == 0.0:
@@ -693,7 +692,10 @@ def plan_drop(
     from paratrooper.analysis.dispersion import run_dispersion
 
     heading = check_heading("heading", heading)
-    from paratrooper.validation import check_limited, check_whole
+    if not isinstance(target, GeoPoint):
+        raise ParameterError("target", f"must be a GeoPoint, got {target!r}")
+    check_track_point("target", target.lat, target.lon)
+    from paratrooper.validation import check_whole
 
     jumpers = check_whole("jumpers", jumpers)
     exit_interval = check_limited("exit_interval", exit_interval)

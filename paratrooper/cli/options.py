@@ -7,14 +7,14 @@ import contextlib
 import math
 import re
 import sys
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any, NoReturn
 
 from paratrooper.errors import ParameterError
 from paratrooper.jump import ATMOSPHERES, DRAG_LAWS, FIDELITIES, GRAVITY_MODELS, REPORT_JUMP, Jump
 from paratrooper.physics.wind import WIND_PROFILES
-from paratrooper.validation import check_limited
+from paratrooper.validation import check_heading
 
 #: Exit statuses: success, a failed solve, bad input; 130 a run stopped by a signal (a subcommand
 #: returns it for any stop, and ``main`` gives 128 + the signal's number: 130 Ctrl-C, 143 SIGTERM,
@@ -89,6 +89,62 @@ NUMERICS_OPTIONS = {
 #: What argparse takes for a negative number given as an option's value: any
 #: float Python reads (``-5``, ``-1e3``, ``-inf``, ``-nan``), not only ``-5`` and ``-.5``.
 NEGATIVE_NUMBER = re.compile(r"^-(\d+\.?\d*(e[-+]?\d+)?|\.\d+(e[-+]?\d+)?|inf(inity)?|nan)$", re.IGNORECASE)
+
+
+#: ASCII spellings of the characters the command line prints, for a standard
+#: output or error whose encoding cannot hold them (``PYTHONIOENCODING=ascii``,
+#: a C locale); any other such character is written as ``?``.
+ASCII_FALLBACKS = {
+    "°": " deg",
+    "²": "2",
+    "³": "3",
+    "·": "*",
+    "×": "x",
+    "−": "-",
+    "–": "-",
+    "—": "-",
+    "σ": "sigma",
+    "ψ": "psi",
+    "Δ": "d",
+    "≤": "<=",
+    "≥": ">=",
+    "≈": "~",
+    "±": "+/-",
+    "µ": "u",
+    "→": "->",
+    "’": "'",
+}
+#: The name of the codec error handler that writes :data:`ASCII_FALLBACKS`.
+FALLBACK_HANDLER = "paratrooper-ascii"
+
+
+def _ascii_fallback(error: UnicodeError) -> tuple[str, int]:
+    if not isinstance(error, UnicodeEncodeError):
+        raise error
+    text = error.object[error.start : error.end]
+    return "".join(ASCII_FALLBACKS.get(c, "?") for c in text), error.end
+
+
+def ascii_fallbacks() -> None:
+    """Let the standard output and error write what their encoding cannot, as :data:`ASCII_FALLBACKS`.
+
+    For the command line's entry point only: it changes the two streams of
+    the process, and registers the error handler once.
+    """
+    import codecs
+
+    try:
+        codecs.lookup_error(FALLBACK_HANDLER)
+    except LookupError:
+        codecs.register_error(FALLBACK_HANDLER, _ascii_fallback)
+    for stream in (sys.stdout, sys.stderr):
+        reconfigure = getattr(stream, "reconfigure", None)
+        encoding = getattr(stream, "encoding", None) or "ascii"
+        try:
+            "".join(ASCII_FALLBACKS).encode(encoding)
+        except (UnicodeEncodeError, LookupError):
+            if reconfigure is not None:
+                reconfigure(errors=FALLBACK_HANDLER)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -373,10 +429,13 @@ def jump_from_args(args: argparse.Namespace) -> Jump:
             )
         layer.update(atmosphere="table", atmosphere_table=read_atmosphere_table(args.atmosphere_table))
     if args.heading is not None:
-        check_limited("heading", args.heading)
+        check_heading("heading", args.heading)
     numerics = {name: getattr(args, o.replace("-", "_")) for o, name in NUMERICS_OPTIONS.items()}
     layer["numerics"] = {k: v for k, v in numerics.items() if v is not None}
-    jump = Jump.from_dict(apply_layer(data, layer))
+    try:
+        jump = Jump.from_dict(apply_layer(data, layer))
+    except ParameterError as exc:
+        raise _typed_blamed(exc, layer) from None
     airspeed = getattr(args, "airspeed", None)
     if airspeed is not None:
         from paratrooper.analysis.plan import ground_speed
@@ -499,6 +558,30 @@ def forecast_line(share: dict[str, Any] | None) -> str | None:
     )
 
 
+#: Parameters whose range depends on others: an error in one the user did not type names the one they did.
+RELATED = {
+    "altitude": ("ground_elevation",),
+    "deploy_altitude": ("altitude", "ground_elevation"),
+    "aad_altitude": ("altitude", "ground_elevation"),
+}
+
+
+def _typed_blamed(exc: ParameterError, layer: dict[str, Any]) -> ParameterError:
+    """`exc` named by the option the user typed, where its parameter came from a default but a related one was typed.
+
+    ``--ground-elevation 6000`` under the report's 5000-m exit is the ground's
+    error, not ``--altitude``'s, which the user never gave.
+    """
+    name = exc.parameter
+    typed = [other for other in RELATED.get(name, ()) if other in layer]
+    if name in layer or not typed:
+        return exc
+    option = "--" + name.replace("_", "-")
+    return ParameterError(
+        typed[0], f"{layer[typed[0]]:g} leaves the {option} out of range ({exc.message}): give {option} too"
+    )
+
+
 def input_paths(args: argparse.Namespace, jump: Jump | None = None) -> dict[str, Path | None]:
     """The input files named by the options (and the wind table a scenario names), by option."""
     inputs: dict[str, Path | None] = {
@@ -553,10 +636,37 @@ def check_output_paths(
     return check_outputs(named, inputs, stdout)
 
 
-def progress_bar(total: float, unit: str, quiet: bool = False, **kwargs: Any) -> Any:
-    """A tqdm bar on stderr, shown after 2 s, and only when stderr is a terminal; None otherwise."""
-    if quiet or not sys.stderr.isatty():
+#: Seconds between two progress lines on a standard error that is not a terminal.
+PROGRESS_INTERVAL = 5.0
+
+
+def progress_bar(total: float, unit: str, quiet: bool = False, what: str | None = None, **kwargs: Any) -> Any:
+    """Progress on stderr: a tqdm bar at a terminal (shown after 2 s), a line every few seconds elsewhere.
+
+    Parameters
+    ----------
+    total : float
+        The amount of work (samples, directions, percent).
+    unit : str
+        Its unit, as a word.
+    quiet : bool
+        No progress at all (``--quiet``).
+    what : str, optional
+        What runs, for the lines (``"dispersion"``); without it there are
+        no lines off a terminal (a short run: ``simulate``).
+    **kwargs
+        More tqdm options (for the terminal's bar only).
+
+    Returns
+    -------
+    tqdm, ProgressLines or None
+        Something with ``update(k)``, ``n`` and ``close()``; None with `quiet`
+        (or off a terminal without `what`).
+    """
+    if quiet:
         return None
+    if not sys.stderr.isatty():  # a log, a pipe, a batch job: modest plain lines
+        return None if what is None else ProgressLines(total, unit, what)
     import os
 
     from tqdm import tqdm
@@ -578,3 +688,65 @@ def progress_bar(total: float, unit: str, quiet: bool = False, **kwargs: Any) ->
         leave=False,
         **kwargs,
     )
+
+
+class ProgressLines:
+    """Progress as one plain line on stderr every :data:`PROGRESS_INTERVAL` seconds (none for a short run).
+
+    For a standard error that is not a terminal, where a bar's carriage
+    returns would fill a log: ``paratrooper: dispersion: 1200 of 100000
+    samples (1.2 %), 30 s elapsed, about 2470 s left``.
+    """
+
+    def __init__(self, total: float, unit: str, what: str | None = None, interval: float | None = None) -> None:
+        import time
+
+        self.total, self.unit, self.what = total, unit, what
+        self.interval = PROGRESS_INTERVAL if interval is None else interval
+        self.n = 0.0
+        self.start = self.last = time.monotonic()
+
+    def update(self, k: float) -> None:
+        import time
+
+        self.n += k
+        now = time.monotonic()
+        if now - self.last >= self.interval:
+            self.last = now
+            print(self.line(now - self.start), file=sys.stderr, flush=True)
+
+    def line(self, elapsed: float) -> str:
+        """The progress line after `elapsed` seconds."""
+        share = self.n / self.total if self.total > 0 else 1.0
+        head = "paratrooper: " + (f"{self.what}: " if self.what else "")
+        if self.unit == "%":
+            text = f"{head}{self.n:.0f} %"
+        else:
+            text = f"{head}{self.n:.0f} of {self.total:g} {self.unit}s ({100.0 * share:.1f} %)"
+        text += f", {elapsed:.0f} s elapsed"
+        if 0.0 < share < 1.0:
+            text += f", about {elapsed * (1.0 - share) / share:.0f} s left"
+        return text
+
+    def close(self) -> None:
+        """Nothing to clear: the lines stay in the log."""
+
+
+@contextlib.contextmanager
+def progress_of(total: float, unit: str, quiet: bool, what: str) -> Iterator[Callable[[float], None] | None]:
+    """A library's ``progress(done)`` callback drawing :func:`progress_bar`, closed on leaving; None if quiet."""
+    bar = progress_bar(total, unit, quiet, what)
+    if bar is None:
+        yield None
+        return
+    try:
+        yield lambda done: bar.update(done - bar.n)
+    finally:
+        bar.close()
+
+
+def announce(path: Any, stream: Any = None) -> None:
+    """Say that an output file was written (``wrote PATH``), unless it went to the standard output."""
+    if path is None or str(path) == "-":
+        return
+    print(f"wrote {path}", file=stream if stream is not None else sys.stdout)

@@ -14,6 +14,11 @@ to an input is caught too). Then
   pipe) is written to directly and never renamed over;
 - ``-`` is the standard output.
 
+A write the system refuses after the checks (a full disk, a folder removed
+during the run) is an :class:`~paratrooper.errors.OutputError` naming the
+option and the file, with the path left as it was; a streamed CSV keeps its
+whole rows (:class:`StreamedCSV`).
+
 JSON is written strictly (:func:`json_text`): an infinite or missing number
 is ``null``, never ``Infinity`` or ``NaN``, so any JSON parser reads it.
 
@@ -37,7 +42,7 @@ from typing import IO, Any
 
 import numpy as np
 
-from paratrooper.errors import ParameterError
+from paratrooper.errors import OutputError, ParameterError
 
 #: The path that means the standard output.
 STDOUT = "-"
@@ -192,6 +197,10 @@ def _check_one(option: str, given: str | Path, stdout_ok: bool = True) -> Target
         if not os.access(path, os.W_OK):
             raise ParameterError(option, f"cannot write {name}: the file is read-only")
     if not path.parent.is_dir():
+        if os.path.islink(text):  # written through to its target, whose folder is the one missing
+            raise ParameterError(
+                option, f"{name} is a symlink to {shown(path)}, whose folder {shown(path.parent)} does not exist"
+            )
         raise ParameterError(option, f"folder {shown(Path(text).parent)} does not exist")
     _probe(option, path, name, exists=st is not None)
     return Target(option, path, False)
@@ -335,6 +344,20 @@ def check_folder(
     return path
 
 
+def make_folder(folder: str | Path, option: str = "folder") -> Path:
+    """Make an output folder (and its parents) if missing; a refusal is an :class:`OutputError` naming `option`.
+
+    The folder was checked before the work (:func:`check_folder`); what can
+    still fail here is the machine (a parent removed since, a full disk).
+    """
+    path = Path(folder)
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise OutputError(option, f"cannot make {shown(path)}: {exc.strerror or exc}") from None
+    return path
+
+
 def _mode() -> int:
     """Permissions of a new file: 0o666 less the umask (read from /proc where it can be, as os.umask sets it)."""
     try:
@@ -359,9 +382,34 @@ def write_output(
     any error (or Ctrl-C) the temporary file is removed and the path is
     untouched. A symlink's target is replaced; a device, a FIFO or the
     standard output is written directly.
+
+    Raises
+    ------
+    OutputError
+        Naming the option and the file, if the system refuses the write (a
+        full disk, a folder removed since the outputs were checked); the
+        path is then as it was.
     """
     if not isinstance(target, Target):
         target = _check_one(option, target)
+    try:
+        _write(target, write, binary)
+    except BrokenPipeError:  # the reader went away: the command line stops quietly
+        raise
+    except OSError as exc:
+        raise write_error(target, exc) from None
+
+
+def write_error(target: Target, exc: OSError) -> OutputError:
+    """The one-line error of a refused write to `target`: the option, the file and the system's reason."""
+    reason = exc.strerror or str(exc)
+    where = "the standard output" if target.path is None else shown(target.path)
+    if isinstance(exc, (FileNotFoundError, NotADirectoryError)) and target.path is not None:
+        reason = f"its folder {shown(target.path.parent)} no longer exists"
+    return OutputError(target.option, f"cannot write {where}: {reason}")
+
+
+def _write(target: Target, write: Callable[[IO[Any]], Any], binary: bool) -> None:
     if target.path is None:
         out = sys.stdout.buffer if binary else sys.stdout
         write(out)
@@ -411,16 +459,19 @@ class StreamedCSV:
     truncated only when the first rows come: a run that fails before them
     leaves a file that was there as it was, and removes one it made
     (:meth:`discard_if_empty`). A device, a FIFO or the standard output is
-    written as it is.
+    written as it is. Rows go to the file unbuffered, so that a refused write
+    (a full disk) leaves only whole rows in a regular file.
     """
 
     written = False
     created = False
+    #: Bytes of whole rows written to a regular file.
+    whole = 0
 
     def __init__(self, target: Target) -> None:
         self.target = target
+        self.fd: int | None = None
         if target.path is None:
-            self.file: IO[str] = sys.stdout
             self.own = False
             return
         self.own = True
@@ -444,33 +495,61 @@ class StreamedCSV:
                 ) from None
             except ImportError:  # pragma: no cover - not POSIX
                 pass
-        self.file = open(fd, "w", encoding="utf-8", newline="")
+        self.fd = fd
+
+    @property
+    def closed(self) -> bool:
+        return self.own and self.fd is None
 
     def _start(self) -> None:
         """Empty a regular file before its first rows (the lock is held)."""
-        if self.own and not self.target.stream and not self.written:
-            os.ftruncate(self.file.fileno(), 0)
+        if self.fd is not None and not self.target.stream and not self.written:
+            os.ftruncate(self.fd, 0)
         self.written = True
 
     def write(self, text: str) -> None:
-        """Write `text` (whole rows) and flush it to the file at once."""
-        if not self.written:
-            self._start()
-        self.file.write(text)
-        self.file.flush()
+        """Write `text` (whole rows) to the file at once.
+
+        Raises
+        ------
+        OutputError
+            If the system refuses the write (a full disk): a regular file is
+            cut back to its last whole row, so that what it holds is complete.
+        """
+        try:
+            if not self.written:
+                self._start()
+            if self.fd is None:
+                sys.stdout.write(text)
+                sys.stdout.flush()
+                return
+            data = memoryview(text.encode("utf-8"))
+            while data:
+                data = data[os.write(self.fd, data) :]
+        except BrokenPipeError:
+            raise
+        except OSError as exc:
+            if self.fd is not None and not self.target.stream:
+                with contextlib.suppress(OSError):
+                    os.ftruncate(self.fd, self.whole)
+            raise write_error(self.target, exc) from None
+        if not self.target.stream:
+            self.whole += len(text.encode("utf-8"))
 
     def close(self) -> None:
-        if self.own and not self.file.closed:
+        if self.fd is not None:
             if not self.written:  # a run that wrote nothing leaves an empty file, as asked
                 self._start()
-            self.file.close()
+            os.close(self.fd)
+            self.fd = None
 
     def discard_if_empty(self) -> None:
         """For a run that failed before its first row: the file as it was (removed if this run made it)."""
-        if not self.own or self.file.closed or self.written:
+        if self.fd is None or self.written:
             self.close()
             return
-        self.file.close()
+        os.close(self.fd)
+        self.fd = None
         if self.created and not self.target.stream and self.target.path is not None:
             with contextlib.suppress(OSError):
                 os.unlink(self.target.path)

@@ -111,12 +111,7 @@ class GlideDrag:
         The heading is a state whose rate is a parameter, constant over each
         element of `time` (the rate of the element ending at each grid point).
         """
-        mid = np.concatenate([[time[0]], 0.5 * (time[1:] + time[:-1])])
-        rate = m.Param(value=self.turn_rate(mid))
-        psi = m.Var(value=float(self.heading(time[0])))
-        # a model on a scaled time (a free end, dt/dτ = T) shares its scale, as the inflation's clock reads it
-        scale = shared.time_scale
-        m.Equation(psi.dt() == (rate if scale is None else scale * rate))
+        rate, psi = self.declare_heading(m, time, shared)
         lift = self._declared_lift(m, c, shared)
         cos, sin = m.Intermediate(m.cos(psi)), m.Intermediate(m.sin(psi))
         mass = jump.mass
@@ -132,6 +127,21 @@ class GlideDrag:
             )
 
         return forces
+
+    def declare_heading(self, m: Any, time: np.ndarray, shared: Shared) -> tuple[Any, Any]:
+        """The turn rate [rad/s] and the heading state ``ψ`` [rad] on `m`, with ``ψ̇`` the rate.
+
+        Here the rate is the programme's, a parameter constant over each
+        element of `time` (the rate of the element ending at each grid
+        point); the guidance's law makes it its control instead.
+        """
+        mid = np.concatenate([[time[0]], 0.5 * (time[1:] + time[:-1])])
+        rate = m.Param(value=self.turn_rate(mid))
+        psi = m.Var(value=float(self.heading(time[0])))
+        # a model on a scaled time (a free end, dt/dτ = T) shares its scale, as the inflation's clock reads it
+        scale = shared.time_scale
+        m.Equation(psi.dt() == (rate if scale is None else scale * rate))
+        return rate, psi
 
     def forces(self, jump: Jump, state: State) -> tuple[float, float, float]:
         """Drag, lift and side force [N] in `state` (without gravity), as the model declares them."""
