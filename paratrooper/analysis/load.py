@@ -854,7 +854,7 @@ def _with_probabilities(
 ) -> list[GroupPlan]:
     """Each group's probability of landing in `zone`, from a dispersion of its own jump about its exit."""
     from paratrooper.analysis.dispersion import run_dispersion
-    from paratrooper.analysis.plan import Jumper, stick_probabilities
+    from paratrooper.analysis.plan import StickJumper, stick_probabilities
 
     out = []
     for k, (plan, i) in enumerate(zip(plans, order, strict=True)):
@@ -878,7 +878,7 @@ def _with_probabilities(
             progress=step,
             fidelity="fast",
         )
-        jumper = Jumper(0, 0.0, plan.exit, track, plan.landing)
+        jumper = StickJumper(0, 0.0, plan.exit, track, plan.landing)
         probable, _ = stick_probabilities([jumper], result, target, zone, 1.0, 0.0, None)
         ok = result.ok
         mean = (float(np.mean(result.outputs["landing_x"][ok])), float(np.mean(result.outputs["landing_z"][ok])))

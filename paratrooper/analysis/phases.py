@@ -201,8 +201,8 @@ class Moment:
 
 
 @dataclass(frozen=True)
-class Opening:
-    """The canopy opening, from deploy to canopy flight.
+class LoggedOpening:
+    """The canopy opening of a logged jump, from deploy to canopy flight (a simulation's is :class:`paratrooper.io.results.Opening`).
 
     Attributes
     ----------
@@ -289,7 +289,7 @@ class JumpPhases:
         Leaving the aircraft (or the object).
     deploy : Moment
         Where the opening begins (what :func:`paratrooper.simulate` calls the deploy).
-    opening : Opening
+    opening : LoggedOpening
         Deploy to canopy flight, and its peak load.
     landing : Moment or None
         The first lasting stop on the ground, None if the log ends before it.
@@ -314,7 +314,7 @@ class JumpPhases:
 
     exit: Moment
     deploy: Moment
-    opening: Opening
+    opening: LoggedOpening
     landing: Moment | None
     ground_elevation: float | None
     ground_source: str | None
@@ -544,7 +544,7 @@ def _jump(track: Track, s: _Signals, start: int) -> tuple[JumpPhases, int | None
     ff = slice(i_exit, max(i_deploy, i_exit + 1))
     i_vmax = i_exit + int(np.argmax(vd[ff]))
     imu_peak, imu_t = _imu_peak(track, deploy.t - 1.0, t[i_end] + 1.0)
-    opening = Opening(
+    opening = LoggedOpening(
         t_start=deploy.t,
         t_end=float(t[i_end]),
         duration=float(t[i_end] - deploy.t),
@@ -1169,20 +1169,16 @@ def exit_platform(track: Track, exit_: Moment, start: int = 0) -> tuple[str, flo
 
 
 def standard_density(altitude: np.ndarray) -> np.ndarray:
-    """ICAO standard-atmosphere density [kg/m³] at geometric altitudes [m], from its layers' laws.
+    """ICAO standard-atmosphere density [kg/m³] at geometric altitudes [m], held at the ends of its range.
 
-    :meth:`paratrooper.physics.atmosphere.IsaLayer.density_at` on each fix's
-    layer: the same values as ``isa_density`` without loading ``ambiance``
-    (and scipy with it), which would cost a ``track`` more than its work.
+    :func:`paratrooper.physics.atmosphere.isa_density` (each fix by its
+    layer's law) of the altitudes clipped to the ICAO range; NaN where an
+    altitude is missing.
     """
-    from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LAYERS, ISA_LOW, geopotential_height
+    from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LOW, isa_density
 
-    height = np.asarray(geopotential_height(np.clip(np.asarray(altitude, dtype=float), ISA_LOW, ISA_HIGH)))
-    density = np.empty_like(height)
-    lower = -np.inf
-    for k, layer in enumerate(ISA_LAYERS):
-        upper = np.inf if k == len(ISA_LAYERS) - 1 else layer.top
-        inside = (height > lower) & (height <= upper)
-        density[inside] = layer.density_at(height[inside])
-        lower = layer.top
+    heights = np.clip(np.asarray(altitude, dtype=float), ISA_LOW, ISA_HIGH)
+    density = np.full(heights.shape, np.nan)
+    known = np.isfinite(heights)
+    density[known] = isa_density(heights[known])
     return density

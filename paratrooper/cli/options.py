@@ -512,13 +512,13 @@ def json_with_weather(text: str, args: argparse.Namespace, forecast: dict[str, A
         return text
     import json
 
-    from paratrooper.io.geo import strict
+    from paratrooper.io.files import json_text
 
     data = json.loads(text)
     if forecast is not None:
         block["forecast_spread"] = forecast
     (data["parameters"] if isinstance(data.get("parameters"), dict) else data)["weather"] = block
-    return json.dumps(strict(data), indent=2, allow_nan=False)
+    return json_text(data)
 
 
 def weather_members(args: argparse.Namespace, jump: Jump) -> dict[int, dict[str, Any]] | None:

@@ -367,12 +367,9 @@ def write_plan_json(plan: Any, path: Path, args: argparse.Namespace | None = Non
 
     With `args`, the weather's block (:func:`~paratrooper.cli.options.json_with_weather`) is in it.
     """
-    import json
+    from paratrooper.io.files import atomic_write, json_text
 
-    from paratrooper.io.files import atomic_write
-    from paratrooper.io.geo import strict
-
-    text = json.dumps(strict(plan.to_dict()), indent=2, allow_nan=False)
+    text = json_text(plan.to_dict())
     if args is not None:
         text = json_with_weather(text, args)
     atomic_write(path, lambda f: f.write(text + "\n"))
