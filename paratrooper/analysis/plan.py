@@ -45,7 +45,7 @@ interval is Wilson's score interval [2]_, [3]_,
     \\frac{z}{1 + z^2/n}\\sqrt{\\frac{\\hat p(1-\\hat p)}{n} + \\frac{z^2}{4n^2}},
     \\qquad z = 1.959964,
 
-which, unlike the normal approximation, stays inside [0, 1] and is not empty
+(``scipy.stats.binomtest``), which, unlike the normal approximation, stays inside [0, 1] and is not empty
 at ``p̂ = 0`` or 1. Every jumper is taken as an independent draw of the same
 uncertain jump; the samples that did not land (invalid or failed) are
 counted and left out. The release window is the range of green-light times
@@ -86,11 +86,14 @@ from paratrooper.io.geo import (
     TrackFrame,
     along_track,
     check_heading,
+    check_track_point,
     destination,
     ellipse_points,
     feature,
+    inside,
     inverse,
 )
+from paratrooper.validation import check_limited
 
 if TYPE_CHECKING:
     from paratrooper.analysis.dispersion import DispersionResult
@@ -105,8 +108,8 @@ KAV_K_PERSONNEL = 3.0
 STATIC_LINE_DEPLOY = 4.0
 #: Height above the ground at which the ground wind is taken [m] (the standard anemometer height).
 SURFACE_WIND_HEIGHT = 10.0
-#: Quantile of the standard normal for the 95 % Wilson interval.
-Z95 = 1.959963984540054
+#: Confidence level of the drop-zone probabilities' Wilson interval [-].
+CONFIDENCE = 0.95
 #: Below this [degrees] a release point's azimuth error that stops falling is the geodesic's rounding (find_carp).
 ROUNDED_AZIMUTH = 1e-7
 #: Green-light scan: grid step [s], and the tolerance of the window's edges [s].
@@ -139,9 +142,7 @@ def ground_speed(jump: Any, airspeed: float) -> float:
         If the cross wind is at least the airspeed (the track cannot be
         held) or the ground speed would not be positive.
     """
-    tas = float(airspeed)
-    if not (math.isfinite(tas) and tas > 0):
-        raise ParameterError("airspeed", f"must be a finite number > 0 [m/s], got {airspeed!r}")
+    tas = check_limited("airspeed", airspeed, key="aircraft_airspeed")
     wx, wz = (float(v) for v in wind_vector(jump, jump.altitude))
     if abs(wz) >= tas:
         raise ParameterError(
@@ -189,15 +190,17 @@ def kav(jump: Any, heading: float) -> dict[str, Any]:
     }
 
 
-def wilson_interval(hits: int, n: int, z: float = Z95) -> tuple[float, float]:
-    """Wilson's score interval for a binomial proportion, `hits` of `n` (95 % by default)."""
+def wilson_interval(hits: int, n: int, confidence: float = CONFIDENCE) -> tuple[float, float]:
+    """Wilson's score interval for a binomial proportion, `hits` of `n` (95 % by default); NaN for no trials.
+
+    ``scipy.stats.binomtest(hits, n).proportion_ci(confidence, method="wilson")``.
+    """
     if n <= 0:
         return math.nan, math.nan
-    p = hits / n
-    denominator = 1.0 + z * z / n
-    center = (p + z * z / (2 * n)) / denominator
-    half = z / denominator * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
-    return max(0.0, center - half), min(1.0, center + half)
+    from scipy.stats import binomtest
+
+    ci = binomtest(int(hits), int(n)).proportion_ci(confidence_level=confidence, method="wilson")
+    return float(ci.low), float(ci.high)
 
 
 @dataclass(frozen=True)
@@ -240,11 +243,7 @@ class DropZone:
         """Whether points given as east, north metres about `target` lie inside (boundary included for a circle)."""
         if self.radius is not None:
             return np.hypot(east, north) <= self.radius
-        from matplotlib.path import Path
-
-        points = np.column_stack([np.ravel(east), np.ravel(north)])
-        inside = Path(self.local_polygon(target)).contains_points(points)
-        return inside.reshape(np.shape(east))
+        return inside(self.local_polygon(target), east, north)
 
     def extent(self, target: GeoPoint) -> float:
         """The largest distance of the drop zone's boundary from the target [m]."""
@@ -280,7 +279,7 @@ class Probability:
 
 
 @dataclass(frozen=True)
-class Jumper:
+class StickJumper:
     """One jumper of the stick: exit time from the first exit [s], exit and landing points, the track at exit [degrees]."""
 
     index: int
@@ -317,7 +316,7 @@ class DropPlan:
         The computed air release point of the nominal jumper.
     carp_residual : float
         Geodesic distance from the nominal landing, placed from the CARP, to the target [m].
-    jumpers : tuple of Jumper
+    jumpers : tuple of StickJumper
         The stick, centred on the target: jumper ``i`` leaves ``i·exit_interval`` after the first.
     green_light : tuple of float
         Start and end of the green light [s], relative to the aircraft passing over the CARP.
@@ -360,7 +359,7 @@ class DropPlan:
     carp: GeoPoint
     carp_residual: float
     exit_interval: float
-    jumpers: tuple[Jumper, ...]
+    jumpers: tuple[StickJumper, ...]
     green_light: tuple[float, float]
     kav: dict[str, Any]
     ground_wind: float
@@ -591,14 +590,16 @@ def simulate_to_ground(jump: Any) -> Any:
     return result
 
 
-def find_carp(target: GeoPoint, heading: float, offset: tuple[float, float], tol: float = 1e-10) -> GeoPoint:
+def find_carp(target: GeoPoint, heading: float, offset: tuple[float, float], tol: float = 1e-8) -> GeoPoint:
     """The release point: where a jumper whose landing offset is `offset` [m] must leave to land on `target`.
 
     `heading` is the aircraft's true track at the release point [degrees].
     The geodesic from the release point of length ``|offset|`` must leave at
     azimuth ``heading + atan2(z, x)``; the azimuth from the target back to it
     is corrected until it does (a few iterations: the correction is the
-    meridians' convergence between the two points).
+    meridians' convergence between the two points), to `tol` [degrees]:
+    1e-8° is 1.7e-5 m across 100 km, and the geodesic's azimuths are
+    computed to about 1e-10° (measured: the correction settles there).
     """
     distance = math.hypot(*offset)
     if distance == 0.0:
@@ -691,7 +692,10 @@ def plan_drop(
     from paratrooper.analysis.dispersion import run_dispersion
 
     heading = check_heading("heading", heading)
-    from paratrooper.validation import check_limited, check_whole
+    if not isinstance(target, GeoPoint):
+        raise ParameterError("target", f"must be a GeoPoint, got {target!r}")
+    check_track_point("target", target.lat, target.lon)
+    from paratrooper.validation import check_whole
 
     jumpers = check_whole("jumpers", jumpers)
     exit_interval = check_limited("exit_interval", exit_interval)
@@ -735,7 +739,7 @@ def plan_drop(
     for i in range(jumpers):
         exit_point = GeoPoint(float(lat[i]), float(lon[i]))
         landing = TrackFrame(exit_point, float(track[i])).point(*offset)
-        stick.append(Jumper(i, float(times[i]), exit_point, float(track[i]), landing))
+        stick.append(StickJumper(i, float(times[i]), exit_point, float(track[i]), landing))
     check = TrackFrame(carp, heading).point(*offset)
     residual = float(inverse(target, check.lat, check.lon)[0])
 
@@ -851,14 +855,14 @@ def _east_north(target: GeoPoint, lat: Any, lon: Any) -> tuple[np.ndarray, np.nd
 
 
 def stick_probabilities(
-    stick: list[Jumper],
+    stick: list[StickJumper],
     dispersion: DispersionResult,
     target: GeoPoint,
     zone: DropZone,
     speed: float,
     centre: float,
     min_probability: float | None,
-) -> tuple[list[Jumper], tuple[float, float] | None]:
+) -> tuple[list[StickJumper], tuple[float, float] | None]:
     """Each jumper's probability, and the release window, from the dispersion's landing offsets.
 
     Computed in the east-north plane about the target: each exit, the unit

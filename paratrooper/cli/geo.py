@@ -17,7 +17,7 @@ from paratrooper.errors import ParameterError
 #: What each map output needs installed (module, package to install).
 NEEDS = {
     "kml": [("simplekml", "simplekml")],
-    "map": [("folium", "folium"), ("js_lib_leaflet", "django-js-lib-leaflet")],
+    "map": [("folium", "folium")],
 }
 
 
@@ -49,14 +49,14 @@ def with_geographic(text: str, frame: Any, points: dict[str, tuple[float, float]
     """
     import json
 
-    from paratrooper.io.geo import strict
+    from paratrooper.io.files import json_text
 
     data = json.loads(text)
     block: dict[str, Any] = {origin: frame.origin.to_dict(), "heading": frame.heading}
     for name, point in points.items():
         block[name] = None if point is None else frame.point(*point).to_dict()
     data["geographic"] = block
-    return json.dumps(strict(data), indent=2, allow_nan=False)
+    return json_text(data)
 
 
 def write_text(path: Any, text: str) -> None:
@@ -68,11 +68,12 @@ def write_text(path: Any, text: str) -> None:
 
 def write_geo(features: list[Any], args: argparse.Namespace, name: str) -> None:
     """Write `features` to the ``--geojson`` and ``--kml`` files given."""
+    from paratrooper.cli.options import announce
     from paratrooper.io.geo import write_geojson, write_kml
 
     if args.geojson is not None:
         write_geojson(features, args.geojson)
-        print(f"wrote {args.geojson}")
+        announce(args.geojson)
     if args.kml is not None:
         write_kml(features, args.kml, name)
-        print(f"wrote {args.kml}")
+        announce(args.kml)

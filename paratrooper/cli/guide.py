@@ -8,12 +8,13 @@ line; a failed solve with status 1; nothing is written in either case.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import math
 import sys
 from pathlib import Path
 from typing import Any
 
-from paratrooper.cli.options import EXIT_OK, _number, _whole, check_output_paths
+from paratrooper.cli.options import EXIT_OK, _number, _whole, announce, check_output_paths
 from paratrooper.errors import ParameterError
 
 #: Library parameter names and their options, for the one-line errors.
@@ -114,7 +115,12 @@ def add_parser(subparsers: Any) -> None:
     flight.add_argument("--step", type=_number, metavar="S", help="longest element of the solve's grid [s] (default 3)")
     flight.add_argument("--workers", type=int, metavar="N", help="threads for the reachable area (default: cores)")
     flight.add_argument(
-        "--max-time", type=_number, metavar="S", help="longest time one GEKKO solve may take [s] (default 120)"
+        "--quiet",
+        action="store_true",
+        help="no progress of the reachable area (a bar at a terminal, a line every few seconds elsewhere)",
+    )
+    flight.add_argument(
+        "--max-time", type=_number, metavar="S", help="longest time one GEKKO solve may take [s] (default 600)"
     )
     flight.add_argument(
         "--max-iter", type=_whole, metavar="N", help="most solver iterations of one GEKKO solve (default 1000)"
@@ -349,18 +355,19 @@ def _build(args: argparse.Namespace, frame: Any = None) -> tuple[Any, Any]:
         raise ParameterError("--open-altitude", "give the height of the opening above the ground, or --scenario FILE")
     canopy = _canopy(args, PRESETS["mc6"])
     wind, air = _weather(args, frame)
-    flight = Flight(
+    calm = Flight(
         **_limits(args),
         height=args.open_altitude,
         ground_elevation=_ground(args),
-        wind=wind if air is not None else _wind(args, _ground(args) + args.open_altitude, frame),
         atmosphere=air if air is not None else (args.atmosphere or "constant"),
         air_density=args.air_density,
         start=tuple(args.start) if args.start is not None else (0.0, 0.0),
         heading=0.0 if args.open_heading is None else args.open_heading,
         final_approach=args.final_approach,
     )
-    return canopy, flight
+    if air is None:  # the wind's jump is built from the flight's numbers once the flight has checked them
+        wind = _wind(args, calm.open_altitude, frame)
+    return canopy, calm if wind is None else dataclasses.replace(calm, wind=wind)
 
 
 def _weather(args: argparse.Namespace, frame: Any) -> tuple[Any, Any]:
@@ -449,7 +456,7 @@ def _build_jump(args: argparse.Namespace) -> tuple[Any, Any, str]:
 
 #: Farthest target on the map from the opening point [m]: far beyond any
 #: canopy's glide (15 km up at a glide ratio of 10 with a 50-m/s wind is under
-#: 200 km), and far from the antipode, where the geodesic is ill-conditioned.
+#: 200 km), where the flat local frame still stands for the ground.
 MAX_TARGET_DISTANCE = 1.0e6
 
 
@@ -460,7 +467,7 @@ def _frame(args: argparse.Namespace) -> Any:
     (``--exit`` with ``--scenario``); ``--heading`` is the true direction of
     local x there (for a whole jump, the aircraft's track).
     """
-    from paratrooper.io.geo import GeoPoint, TrackFrame, check_heading, check_latitude, check_longitude
+    from paratrooper.io.geo import TrackFrame, check_heading, check_latitude, check_longitude, check_track_point
 
     jump = args.scenario is not None
     if args.exit is not None and not jump:
@@ -484,18 +491,16 @@ def _frame(args: argparse.Namespace) -> Any:
         return None
     if not jump and args.start is not None:
         raise ParameterError("--start", "give either --start X Z (local metres) or --open-at LAT LON, not both")
-    lat = check_latitude(f"{option} latitude", origin[0])
-    lon = check_longitude(f"{option} longitude", origin[1])
+    point = check_track_point(option, origin[0], origin[1])
     if args.heading is None:
         raise ParameterError("--heading", f"{option} needs {x}: give --heading DEG (0 to 360)")
-    frame = TrackFrame(GeoPoint(lat, lon), check_heading("--heading", args.heading))
+    frame = TrackFrame(point, check_heading("--heading", args.heading))
     if args.target_at is not None:
-        from pymap3d.haversine import anglesep
+        from paratrooper.io.geo import inverse
 
         tlat = check_latitude("--target-at latitude", args.target_at[0])
         tlon = check_longitude("--target-at longitude", args.target_at[1])
-        # on the sphere first: the geodesic's iteration is not asked about points near the antipode
-        distance = math.radians(anglesep(lon, lat, tlon, tlat)) * 6371008.8
+        distance = float(inverse(point, tlat, tlon)[0])  # Karney's solution holds to the antipode
         if distance > MAX_TARGET_DISTANCE:
             raise ParameterError(
                 "--target-at", f"is {distance / 1000:.0f} km from {what}; at most {MAX_TARGET_DISTANCE / 1000:g} km"
@@ -523,6 +528,7 @@ def _run(args: argparse.Namespace) -> int:
     from paratrooper.cli.geo import check_installed, check_map_path, write_geo
     from paratrooper.io.files import json_text, write_output
     from paratrooper.run.guide import STEP, guide, reachable_area
+    from paratrooper.validation import check_limited, check_whole
 
     inputs = {"--wind-table": args.wind_table, "--scenario": args.scenario}
     outputs = {"--json": args.json, "--geojson": args.geojson, "--kml": args.kml, "--map": args.map}
@@ -539,6 +545,10 @@ def _run(args: argparse.Namespace) -> int:
         raise ParameterError("--target", "give a target X Z (or --target-at LAT LON), or --reachable-area N, or both")
     if args.workers is not None and args.workers < 1:
         raise ParameterError("--workers", f"must be at least 1, got {args.workers}")
+    if args.reachable_area is not None:  # before any solve: the library checks it after the target's
+        check_whole("reachable_area", args.reachable_area)
+    for value in args.target or ():  # the library's own rule, before the jump of --scenario is simulated
+        check_limited("target", value)
     jump = None
     if args.scenario is not None:
         canopy, flight, jump = _build_jump(args)
@@ -549,7 +559,12 @@ def _run(args: argparse.Namespace) -> int:
     result = guide(canopy, flight, target, step=step, hit_tolerance=args.hit_tolerance) if target else None
     area = None
     if args.reachable_area is not None:
-        area = reachable_area(canopy, flight, args.reachable_area, step=step, workers=args.workers)
+        from paratrooper.cli.options import progress_of
+
+        with progress_of(args.reachable_area, "direction", args.quiet, "reachable area") as progress:
+            area = reachable_area(
+                canopy, flight, args.reachable_area, step=step, workers=args.workers, progress=progress
+            )
     print(_report(canopy, flight, result, area, frame, jump))
     data: dict[str, Any] = result.to_dict() if result is not None else {"canopy": canopy.to_dict()}
     data["flight"] = {
@@ -575,7 +590,7 @@ def _run(args: argparse.Namespace) -> int:
     if args.json is not None:
         text = json_text(data)  # a missing or infinite number is null
         write_output(targets["--json"], lambda f: f.write(text + "\n"))
-        print(f"wrote {args.json}")
+        announce(args.json)
     if frame is not None and (args.geojson or args.kml or args.map):
         features = (result.features(frame) if result is not None else []) + (
             area.features(frame) if area is not None else []
@@ -593,12 +608,12 @@ def _run(args: argparse.Namespace) -> int:
             write_map(
                 features, args.map, f"guided {canopy.name}: opening {flight.height:g} m over {o.lat:.5f}, {o.lon:.5f}"
             )
-            print(f"wrote {args.map}")
+            announce(args.map)
     if args.figures is not None:
         from paratrooper.plotting.guide import save_guidance_figures
 
         for path in save_guidance_figures(result, args.figures, area, fmt=args.figure_format):
-            print(f"wrote {path}")
+            announce(path)
     return EXIT_OK
 
 

@@ -22,7 +22,6 @@ other way from the layer below.
 from __future__ import annotations
 
 import dataclasses
-import math
 import sys
 from pathlib import Path
 from typing import Any
@@ -86,9 +85,34 @@ def read_scenario(path: str | Path) -> dict[str, Any]:
     path = Path(path)
     text = read_text(path, "scenario", "utf-8-sig")  # a BOM (some Windows editors write one) is dropped
     try:
-        return tomllib.loads(text)
+        data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ParameterError("scenario", f"{str(path)!r} is not valid TOML: {exc}") from None
+    except RecursionError:  # tomllib parses nested arrays and inline tables by recursion
+        data = None
+    if data is None or _depth(data) > MAX_DEPTH:
+        raise ParameterError("scenario", f"{str(path)!r} nests arrays or tables more than {MAX_DEPTH} deep")
+    return data
+
+
+#: Deepest nesting of tables and arrays read from a scenario: a gliding
+#: canopy's heading programme is 4 deep (the file, [glide_canopy], the
+#: programme, its rows); anything far deeper is not a scenario.
+MAX_DEPTH = 32
+
+
+def _depth(value: Any) -> int:
+    """How deep tables and arrays nest in `value` (a plain value is 0), without recursion."""
+    deepest = 0
+    todo = [(value, 1)]
+    while todo:
+        item, level = todo.pop()
+        children = item.values() if isinstance(item, dict) else item if isinstance(item, list) else None
+        if children is None:
+            continue
+        deepest = max(deepest, level)
+        todo.extend((child, level + 1) for child in children if isinstance(child, (dict, list)))
+    return deepest
 
 
 def resolve_wind_table(
@@ -191,41 +215,32 @@ def load_jump(path: str | Path, **overrides: Any) -> Jump:
     return Jump.from_dict(apply_layer(scenario_data(path), overrides))
 
 
-def _toml_value(value: Any) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, (int, float)):
-        if isinstance(value, float) and not math.isfinite(value):
-            return "inf" if value > 0 else "-inf"
-        return repr(value)
-    if isinstance(value, str):
-        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    if isinstance(value, (list, tuple)):
-        return "[" + ", ".join(_toml_value(v) for v in value) + "]"
-    raise TypeError(f"cannot write {type(value).__name__} to TOML")
-
-
 def to_toml(jump: Jump) -> str:
-    """The jump as a scenario file's text; :func:`load_jump` reads it back."""
+    """The jump as a scenario file's text (written by ``tomli-w``); :func:`load_jump` reads it back.
+
+    Every string is escaped as TOML asks (a name may hold a newline, a quote
+    or a control character); an infinite number is ``inf``.
+    """
+    import tomli_w
+
     data = jump.to_dict()
     report = REPORT_JUMP.to_dict()
-    lines: list[str] = []
-    tables: list[tuple[str, dict[str, Any]]] = []
+    top: dict[str, Any] = {}
+    tables: dict[str, Any] = {}
     for key, value in data.items():
         if isinstance(value, dict):
-            tables.append((key, value))
+            tables[key] = {k: v for k, v in value.items() if v is not None}
         elif value is not None:
-            lines.append(f"{key} = {_toml_value(value)}")
+            top[key] = value
         elif report.get(key) is not None:
             # TOML has no null: `false` says "not given" where the report's jump gives a value
-            lines.append(f"{key} = false")
-    for name, table in tables:
-        lines.append("")
-        lines.append(f"[{name}]")
-        lines.extend(f"{k} = {_toml_value(v)}" for k, v in table.items() if v is not None)
-    return "\n".join(lines) + "\n"
+            top[key] = False
+    return tomli_w.dumps({**top, **tables})
 
 
 def write_jump(jump: Jump, path: str | Path) -> None:
-    """Write `jump` to a scenario file."""
-    Path(path).write_text(to_toml(jump), encoding="utf-8")
+    """Write `jump` to a scenario file, atomically (:func:`paratrooper.io.files.write_output`)."""
+    from paratrooper.io.files import write_output
+
+    text = to_toml(jump)
+    write_output(path, lambda f: f.write(text), option="path")

@@ -54,17 +54,15 @@ from abc import ABC, abstractmethod
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar, Protocol
 
 import numpy as np
 
 from paratrooper.errors import ParameterError
-from paratrooper.validation import LIMITS, MAX_WIND_ROWS, check_limited
+from paratrooper.validation import LIMITS, MAX_WIND_ROWS, check_heading, check_limited
 
 if TYPE_CHECKING:
     from gekko import GEKKO
-
-    from paratrooper.jump import Jump
 
 __all__ = [
     "MAX_EXACT_KINKS",
@@ -76,6 +74,7 @@ __all__ = [
     "VeeredWind",
     "Wind",
     "WindTable",
+    "Windy",
     "components",
     "declare_wind",
     "hinge",
@@ -384,22 +383,6 @@ class LogProfile(_Profile):
         return log(self._clamped(height, sqrt) / self.roughness) / math.log(self.reference_height / self.roughness)
 
 
-def _thomas(lower: np.ndarray, diag: np.ndarray, upper: np.ndarray, rhs: np.ndarray) -> np.ndarray:
-    """Solve a tridiagonal system (sub-, main and super-diagonal) by the Thomas algorithm."""
-    n = diag.size
-    c, d = np.empty(n), np.empty(n)
-    c[0], d[0] = (upper[0] / diag[0] if n > 1 else 0.0), rhs[0] / diag[0]
-    for i in range(1, n):
-        denom = diag[i] - lower[i - 1] * c[i - 1]
-        c[i] = upper[i] / denom if i < n - 1 else 0.0
-        d[i] = (rhs[i] - lower[i - 1] * d[i - 1]) / denom
-    x = np.empty(n)
-    x[-1] = d[-1]
-    for i in range(n - 2, -1, -1):
-        x[i] = d[i] - c[i] * x[i + 1]
-    return x
-
-
 def project_quadratic(knots: np.ndarray, altitude: np.ndarray, values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """L2 projection of a table's linear interpolant onto the continuous piecewise quadratics on `knots`.
 
@@ -430,7 +413,7 @@ def project_quadratic(knots: np.ndarray, altitude: np.ndarray, values: np.ndarra
     knots and rows, where the integrand is cubic). On an element of length
     ``L`` the mass matrix is ``L/30·[[4, 2, −1], [2, 16, 2], [−1, 2, 4]]``;
     the mid-point values are eliminated element by element, which leaves a
-    tridiagonal system for the knot values.
+    tridiagonal system for the knot values (``scipy.linalg.solve_banded``).
     """
     inside = altitude[(altitude > knots[0]) & (altitude < knots[-1])]
     points = np.union1d(knots, inside)
@@ -455,7 +438,11 @@ def project_quadratic(knots: np.ndarray, altitude: np.ndarray, values: np.ndarra
     diag = np.zeros(knots.size)
     diag[:-1] += widths / 8.0
     diag[1:] += widths / 8.0
-    ends = _thomas(-widths / 24.0, diag, -widths / 24.0, rhs)
+    # the tridiagonal system in LAPACK's banded form: super-, main and sub-diagonal
+    off = -widths / 24.0
+    from scipy.linalg import solve_banded  # scipy loads when used: `import paratrooper` stays light
+
+    ends = solve_banded((1, 1), np.array([np.concatenate([[0.0], off]), diag, np.concatenate([off, [0.0]])]), rhs)
     middles = (30.0 * r_mid / widths - 2.0 * ends[:-1] - 2.0 * ends[1:]) / 16.0
     return ends, middles
 
@@ -549,9 +536,19 @@ class WindTable(Wind):
         """The columns as numpy arrays, made once (not fields: equality and the file layout are the tuples)."""
         return np.asarray(self.altitude), np.asarray(self.wind_x), np.asarray(self.wind_z)
 
+    @functools.cached_property
+    def _complex(self) -> np.ndarray:
+        """The components as ``w_x + i·w_z``, made once."""
+        return self._arrays[1] + 1j * self._arrays[2]
+
     def at(self, altitude: Any) -> tuple[np.ndarray, np.ndarray]:
         """Wind components [m/s] at `altitude` [m], linear between rows, held outside them."""
         h, wx, wz = self._arrays
+        if isinstance(altitude, float):
+            # one altitude, as an integrator asks at every step: both components in one
+            # interpolation of w_x + i·w_z (numpy.interp takes complex values), as numpy scalars
+            w = np.interp(altitude, h, self._complex)
+            return w.real, w.imag
         y = np.asarray(altitude, dtype=float)
         return np.asarray(np.interp(y, h, wx)), np.asarray(np.interp(y, h, wz))
 
@@ -883,7 +880,7 @@ def read_wind_table(path: str | Path, heading: float | None = None, *, on_map: b
         return WindTable(tuple(table["altitude"]), tuple(table["wind_x"]), tuple(table["wind_z"]), str(path))
     if heading is None:
         raise ParameterError("heading", f"is needed to turn the speed,direction table {where} into x and z components")
-    heading = _angle("heading", heading)
+    heading = check_heading("heading", heading)
     speed, direction = np.array(table["speed"]), np.array(table["direction"])
     if np.any(speed < 0) or np.any((direction < 0) | (direction > 360)):
         raise ParameterError("wind_table", f"{where}: speed must be >= 0 [m/s] and direction from 0 to 360 [degrees]")
@@ -896,12 +893,6 @@ def read_wind_table(path: str | Path, heading: float | None = None, *, on_map: b
         )
     wind_x, wind_z = components(speed, direction, heading)
     return WindTable(tuple(table["altitude"]), tuple(wind_x), tuple(wind_z), str(path))
-
-
-def _angle(name: str, value: Any) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0.0 <= value <= 360.0:
-        raise ParameterError(name, f"must be an angle from 0 to 360 [degrees], got {value!r}")
-    return float(value)
 
 
 def components(speed: Any, direction: Any, heading: float) -> tuple[np.ndarray, np.ndarray]:
@@ -924,11 +915,19 @@ def table_kinks(wind: Wind) -> np.ndarray | None:
     return np.asarray(knots[(dx != 0.0) | (dz != 0.0)], dtype=float)
 
 
-def wind_at(jump: Jump, altitude: Any) -> tuple[np.ndarray, np.ndarray]:
+class Windy(Protocol):
+    """Anything that has a wind: a :class:`~paratrooper.jump.Jump` (written here, so that this module need not import it)."""
+
+    @property
+    def wind(self) -> Wind:
+        """The wind."""
+
+
+def wind_at(jump: Windy, altitude: Any) -> tuple[np.ndarray, np.ndarray]:
     """The jump's wind toward +x and +z [m/s] at `altitude` above sea level [m] (``jump.wind.at``)."""
     return jump.wind.at(altitude)
 
 
-def declare_wind(m: GEKKO, jump: Jump, y: Any, track: Any = None) -> tuple[Any, Any]:
+def declare_wind(m: GEKKO, jump: Windy, y: Any, track: Any = None) -> tuple[Any, Any]:
     """GEKKO expressions of the jump's wind toward +x and +z at altitude `y` (``jump.wind.declare``)."""
     return jump.wind.declare(m, y, track=track)

@@ -13,7 +13,7 @@ import numpy as np
 from matplotlib.axes import Axes
 
 from paratrooper.errors import ParameterError
-from paratrooper.plotting import FORMATS, _axes
+from paratrooper.plotting import FORMATS, get_axes
 from paratrooper.run.guide import GuidanceResult, ReachableArea
 
 
@@ -26,7 +26,7 @@ def plot_guided_track(
     target, and the reachable area's boundary with its no-steering centre
     (if `area`).
     """
-    ax = _axes(ax)
+    ax = get_axes(ax)
     drawn: dict[str, Any] = {"ax": ax, "track": None, "area": None, "markers": []}
     if area is not None:
         z = np.append(area.z, area.z[0])
@@ -56,7 +56,7 @@ def plot_guided_track(
 
 def plot_heading(result: GuidanceResult, ax: Axes | None = None) -> dict[str, Any]:
     """The heading programme against time, with the turn rate on a second axis."""
-    ax = _axes(ax)
+    ax = get_axes(ax)
     heading = ax.plot(result.t, result.heading, color="tab:blue", label="heading")[0]
     ax.set_xlabel("time since opening t [s]")
     ax.set_ylabel("heading from the track [degrees]")
@@ -81,16 +81,17 @@ def save_guidance_figures(
     """Write the track (with the area) and the heading programme to `folder` (made if missing)."""
     if fmt not in FORMATS:
         raise ParameterError("fmt", f"must be one of {', '.join(FORMATS)}, got {fmt!r}")
-    folder = Path(folder)
-    folder.mkdir(parents=True, exist_ok=True)
-    paths = []
-    drawn = plot_guided_track(result, area)
-    path = folder / f"guided_track.{fmt}"
-    drawn["ax"].figure.savefig(path, dpi=dpi)
-    paths.append(path)
+    import functools
+
+    from paratrooper.io.files import make_folder, write_output
+
+    folder = make_folder(folder, "folder")
+    drawn = {"guided_track": plot_guided_track(result, area)}
     if result is not None:
-        drawn = plot_heading(result)
-        path = folder / f"heading.{fmt}"
-        drawn["ax"].figure.savefig(path, dpi=dpi)
+        drawn["heading"] = plot_heading(result)
+    paths = []
+    for stem, figure in drawn.items():
+        path = folder / f"{stem}.{fmt}"
+        write_output(path, functools.partial(figure["ax"].figure.savefig, format=fmt, dpi=dpi), binary=True)
         paths.append(path)
     return paths
