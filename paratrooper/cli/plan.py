@@ -348,18 +348,26 @@ def run(args: argparse.Namespace) -> int:
         raise
     print(plan_text(plan))
     print_weather_notes(args, sys.stdout)
+    t = plan.target
+    title = f"drop plan: target {t.lat:.5f}, {t.lon:.5f}, track {plan.heading:g}°"
+    _write_outputs(plan, args, "paratrooper plan", title, weather=args)
+    return EXIT_OK
+
+
+def _write_outputs(
+    plan: Any, args: argparse.Namespace, label: str, title: str, weather: argparse.Namespace | None = None
+) -> None:
+    """A plan's JSON, GeoJSON, KML and map, each announced; `weather` adds the options' weather block to the JSON."""
     if args.json is not None:
-        write_plan_json(plan, args.json, args)
+        write_plan_json(plan, args.json, weather)
         announce(args.json)
     features = plan.features() if (args.geojson or args.kml or args.map) else []
-    write_geo(features, args, "paratrooper plan")
+    write_geo(features, args, label)
     if args.map is not None:
         from paratrooper.plotting.maps import write_map
 
-        t = plan.target
-        write_map(features, args.map, f"drop plan: target {t.lat:.5f}, {t.lon:.5f}, track {plan.heading:g}°")
+        write_map(features, args.map, title)
         announce(args.map)
-    return EXIT_OK
 
 
 def write_plan_json(plan: Any, path: Path, args: argparse.Namespace | None = None) -> None:
@@ -604,15 +612,7 @@ def _run_load(args: argparse.Namespace) -> int:
         print(f"paratrooper: interrupted after {stop.finished} of {stop.total} samples", file=sys.stderr)
         return EXIT_INTERRUPTED
     print(load_text(plan))
-    if args.json is not None:
-        write_plan_json(plan, args.json)
-        announce(args.json)
-    features = plan.features() if (args.geojson or args.kml or args.map) else []
-    write_geo(features, args, "paratrooper plan --groups")
-    if args.map is not None:
-        from paratrooper.plotting.maps import write_map
-
-        t = plan.target
-        write_map(features, args.map, f"load plan: target {t.lat:.5f}, {t.lon:.5f}, jump run {plan.heading:.0f}°")
-        announce(args.map)
+    t = plan.target
+    title = f"load plan: target {t.lat:.5f}, {t.lon:.5f}, jump run {plan.heading:.0f}°"
+    _write_outputs(plan, args, "paratrooper plan --groups", title)
     return EXIT_OK
