@@ -56,11 +56,6 @@ class Motion:
     airspeed: Any
 
 
-def signed_square(m: Any, v: Any) -> Any:
-    """``v·|v|`` as a smooth GEKKO expression (see :data:`ABS_EPSILON`)."""
-    return v * m.sqrt(v**2 + ABS_EPSILON**2)
-
-
 def air_drag(
     ops: Any,
     drag: Any,
@@ -238,19 +233,8 @@ def declare_motion(
     wx, wz = wind
     ux = vx - wx
     uz = vz - wz if vz is not None else None
-    airspeed = None
-    if law == "vector":
-        squares = ux**2 + vy**2 + (uz**2 if uz is not None else 0.0)
-        airspeed = m.Intermediate(m.sqrt(squares + ABS_EPSILON**2))
-        drag_x, drag_y = -drag * airspeed * ux, -drag * airspeed * vy
-        drag_z = -drag * airspeed * uz if uz is not None else None
-    elif law == "component":
-        drag_x, drag_y = -drag * signed_square(m, ux), -drag * signed_square(m, vy)
-        drag_z = -drag * signed_square(m, uz) if uz is not None else None
-    else:
-        from paratrooper.errors import ParameterError
-
-        raise ParameterError("drag_law", f"must be one of {', '.join(DRAG_LAWS)}, got {law!r}")
+    # the drag law written once, for numbers and for GEKKO (|u| kept as one intermediate)
+    drag_x, drag_y, drag_z, airspeed = air_drag(m, drag, ux, vy, uz, law, keep=m.Intermediate)
     if lift is not None:
         if airspeed is None or uz is None:
             from paratrooper.errors import ParameterError
