@@ -147,6 +147,29 @@ def test_the_declared_density_is_the_same_formula_on_a_gekko_model(table):
     np.testing.assert_allclose(rho, table.density(heights), rtol=1e-9)
 
 
+def test_on_a_grid_through_its_rows_each_element_takes_its_own_layers_law(table):
+    # a descent at 61.3 m/s from above the table (5600 m) to below it (150 m), a grid point at every row
+    from gekko import GEKKO
+
+    start, rate = 5900.0, 61.3
+    rows = (start - LEVELS) / rate
+    m = GEKKO(remote=False)
+    try:
+        time = np.union1d(np.linspace(0.0, 100.0, 21), rows)
+        m.time = time
+        y = m.Var(value=start)
+        m.Equation(y.dt() == -rate)
+        ends = start - rate * time
+        layers = 0.5 * (ends + np.append(ends[1:], ends[-1] - 1.0))  # inside each element's layer
+        rho = table.declare(m, y, span=(-2000.0, 6400.0), layers=layers)
+        m.options.IMODE, m.options.NODES = 4, 3
+        m.solve(disp=False)
+        # the layered law has no corners: within their smoothing (5e-9 of ln ρ) of the table's own density
+        np.testing.assert_allclose(np.asarray(rho.value), table.density(ends), rtol=1e-8)
+    finally:
+        shutil.rmtree(m._path, ignore_errors=True)
+
+
 def test_a_long_table_is_declared_in_pieces_gekko_can_read():
     # 400 rows inside the model's span: one expression of them all would pass GEKKO's 15 000 characters
     from ambiance import Atmosphere

@@ -7,12 +7,13 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from paratrooper import Jump, Numerics, ParameterError, simulate
-from paratrooper.physics.atmosphere import read_atmosphere_table
+from paratrooper.physics.atmosphere import TabulatedAtmosphere, read_atmosphere_table
 from paratrooper.physics.wind import read_wind_table
 from paratrooper.weather.profile import Profile
 from paratrooper.weather.use import profile_wind, sweep_times, weather_jump, weather_notes
 
 HEADING = 75.0  # the aircraft's true track [degrees]
+FAST_BAR = 1e-3  # m: the landing error the fast fidelity is held to against scipy (docs/models.md)
 R_AIR = 287.05287
 
 
@@ -164,7 +165,22 @@ def test_the_weather_jump_lands_where_scipy_lands_with_the_profiles_own_numbers(
     jump = weather_jump(base_jump(), profile, HEADING)
     land = simulate(jump).landing
     x, z = reference_landing(profile, jump)
-    assert math.hypot(land.x - x, land.z - z) < 0.05
+    assert math.hypot(land.x - x, land.z - z) < FAST_BAR  # measured 1.8e-4 m
+
+
+def test_at_fast_a_profiles_atmosphere_is_declared_in_the_layers_between_its_levels(monkeypatch):
+    # on a grid with a point at each level the jump crosses, each element's ln ρ is its layer's line
+    declared = []
+    original = TabulatedAtmosphere.declare
+
+    def spy(self, m, y, **options):
+        declared.append(options.get("layers") is not None)
+        return original(self, m, y, **options)
+
+    monkeypatch.setattr(TabulatedAtmosphere, "declare", spy)
+    simulate(weather_jump(base_jump(), make_profile(), HEADING))
+    assert declared, "no atmosphere table was declared"
+    assert all(declared), f"{declared.count(False)} of {len(declared)} models declared the table's corners"
 
 
 @pytest.mark.parametrize(
@@ -284,4 +300,4 @@ def test_a_jump_under_a_real_file_lands_where_scipy_lands_with_an_independent_re
     # the reference: the file read with xarray and interpolated by hand (test_weather.by_hand), integrated by scipy
     hand = by_hand(NEW, where["lat"], where["lon"], where["time"])
     x, z = reference_landing(Profile(**{k: tuple(v) for k, v in hand.items()}), jump)
-    assert math.hypot(land.x - x, land.z - z) < 0.05
+    assert math.hypot(land.x - x, land.z - z) < FAST_BAR  # measured 1.1e-4 m

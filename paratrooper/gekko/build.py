@@ -52,12 +52,17 @@ class Shared:
         The inflation's drag-area fraction, once declared.
     lift : GEKKO Intermediate or None
         A gliding canopy's lift coefficient while it inflates [kg/m].
+    air_layers : numpy.ndarray or None
+        For a grid with a point at every row of the atmosphere table the
+        solution crosses: an altitude inside each element's layer [m]
+        (``build_model``'s `air_layers`).
     """
 
     time_scale: Any = None
     density: Any = None
     fraction: Any = None
     lift: Any = None
+    air_layers: Any = None
 
 
 class DragLaw(Protocol):
@@ -126,13 +131,14 @@ def _open_added_mass_value(jump: Jump, y: float, growth: float) -> float:
 def _density(m: GEKKO, jump: Jump, y: Any, start: State, shared: Shared) -> Any:
     """Air density [kg/m³] on the model, declared by the jump's atmosphere, once per model.
 
-    A number, the closed form of an ICAO layer, or a spline in `y`. The
+    A number, the closed form of an ICAO layer, a spline in `y`, or a table's law in each element's layer. The
     jumper never climbs, so the model's altitudes lie between the start and
     the ground (less a margin: a phase is solved past its event).
     """
     if shared.density is None:
         span = (jump.ground_elevation - 2000.0, start.y + 500.0)
-        shared.density = jump.air.declare(m, y, span=span, guess=jump_density(jump, start.y))
+        guess = jump_density(jump, start.y)
+        shared.density = jump.air.declare(m, y, span=span, guess=guess, layers=shared.air_layers)
     return shared.density
 
 
@@ -453,6 +459,7 @@ def build_model(
     wind_layers: ArrayLike | None = None,
     wind_track: ArrayLike | None = None,
     speed: bool = True,
+    air_layers: ArrayLike | None = None,
 ) -> JumpModel:
     """Declare one phase of `jump` on the grid `time`.
 
@@ -491,6 +498,11 @@ def build_model(
         intermediate at every node). Without it :func:`~paratrooper.solve`
         takes the speed from the solved velocity at the grid points, and
         APMonitor evaluates one expression fewer at every node.
+    air_layers : array_like, optional
+        The same as `wind_layers` for a grid with a point wherever the
+        jumper crosses a row of the atmosphere table: ``ln ρ`` is then each
+        layer's own law, its coefficients GEKKO parameters
+        (:meth:`paratrooper.physics.atmosphere.TabulatedAtmosphere.declare`).
 
     Returns
     -------
@@ -522,7 +534,8 @@ def build_model(
     settings = settings or settings_for(jump.numerics.fidelity)
     layers = None if wind_layers is None else np.asarray(wind_layers, dtype=float)
     track = None if wind_track is None else np.asarray(wind_track, dtype=float)
-    return _new_model(jump, time, law, start, settings, None, None, end_altitude, layers, track, speed)
+    air = None if air_layers is None else np.asarray(air_layers, dtype=float)
+    return _new_model(jump, time, law, start, settings, None, None, end_altitude, layers, track, speed, air)
 
 
 def build_report_model(
@@ -608,6 +621,7 @@ def _new_model(
     wind_layers: np.ndarray | None = None,
     wind_track: np.ndarray | None = None,
     speed: bool = True,
+    air_layers: np.ndarray | None = None,
 ) -> JumpModel:
     """The variables and equations of a model in a new session."""
     options = settings.gekko_options(jump.numerics.max_time, jump.numerics.max_iter)
@@ -615,7 +629,7 @@ def _new_model(
     with session.closed_on_error():
         m = session.gekko
         duration = None
-        shared = Shared()
+        shared = Shared(air_layers=air_layers)
         if end_altitude is not None:
             span = float(time[-1] - time[0])
             m.time = (time - time[0]) / span

@@ -215,7 +215,13 @@ class Settings:
         whole jumps under soundings of 12, 20 and 50 rows to 6 km: 7.9e-5,
         4.0e-5 and 8.2e-5 m in 0.38 to 0.54 s of CPU (on 1-s elements 1.4 to
         1.5 s); with 200 rows to 5 km, 1.3e-3 m in 1.5 s, no better than the
-        1-s elements.
+        1-s elements. An atmosphere table's rows join the wind's where the
+        two stay within this many together, and ``ln ρ`` is then each
+        element's own layer's law too
+        (:meth:`paratrooper.physics.atmosphere.TabulatedAtmosphere.declare`
+        ``layers``): under ERA5's profile of 37 levels (12 crossed from
+        3600 m) a `fast` sample took 237 ms of CPU instead of 314 ms with a
+        corner per level, the mean landing of 20 the same to 5e-10 m.
     table_fit_freefall, table_fit_open, table_fit_rows, table_fit_piece : float
         Under a wind table that bends more than `table_rows` times between
         the exit and the ground (a sounding), solve a phase with a free end

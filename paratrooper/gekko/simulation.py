@@ -44,6 +44,7 @@ from paratrooper.gekko.peak import opening_peak
 from paratrooper.gekko.settings import Settings, settings_for
 from paratrooper.gekko.solve import STATE_NAMES, Solution, solve
 from paratrooper.gekko.warm import WarmStarts
+from paratrooper.physics.atmosphere import TabulatedAtmosphere
 from paratrooper.physics.drag import steady_speed
 from paratrooper.physics.gravity import gravity_at
 from paratrooper.physics.predict import PredictedPath, predict_crossings, predict_path
@@ -487,14 +488,41 @@ def _table_rows(jump: Jump, settings: Settings) -> np.ndarray | None:
     None unless the settings solve with a free end and the wind is a table
     that bends at most ``table_rows`` times between the exit and the ground,
     under a canopy without lift (the prediction that places the rows has none).
+    With an atmosphere table, its rows between the exit and the ground too,
+    where wind and atmosphere together stay within ``table_rows``
+    (:func:`_air_on_rows`).
     """
     if settings.table_rows <= 0 or not _predicted_table(jump, settings):
         return None
     rows = table_kinks(jump.wind)
     if rows is None:
         return None
-    rows = rows[(rows > jump.ground_elevation) & (rows < jump.exit.altitude)]
-    return rows if rows.size <= settings.table_rows else None
+    rows = _between(jump, rows)
+    if rows.size > settings.table_rows:
+        return None
+    if isinstance(jump.air, TabulatedAtmosphere):
+        both = np.union1d(rows, _between(jump, np.asarray(jump.air.altitudes, dtype=float)))
+        rows = both if both.size <= settings.table_rows else rows
+    return rows
+
+
+def _between(jump: Jump, rows: np.ndarray) -> np.ndarray:
+    """The altitudes of `rows` [m] strictly between the jump's ground and its exit."""
+    return rows[(rows > jump.ground_elevation) & (rows < jump.exit.altitude)]
+
+
+def _air_on_rows(jump: Jump, rows: np.ndarray) -> bool:
+    """Whether every row of the jump's atmosphere table between its exit and the ground is one of `rows` [m].
+
+    Then a grid with a point at each of `rows` the solution crosses has
+    each element in one layer of the table, and ``ln ρ`` is declared as
+    that layer's own law (:func:`paratrooper.build_model` ``air_layers``):
+    one straight line where the table's corners cost a square root for
+    each row the jump may cross.
+    """
+    if not isinstance(jump.air, TabulatedAtmosphere):
+        return False
+    return bool(np.all(np.isin(_between(jump, np.asarray(jump.air.altitudes, dtype=float)), rows)))
 
 
 def _settling_times(
@@ -669,7 +697,9 @@ def _solve_to_level(
     pieces that each end at an altitude (:func:`paratrooper.build_model`
     with ``end_altitude``), of at most `most` [s] estimated, the last one on
     the level itself. Under a wind table that bends at `rows`, each piece
-    has a grid point at each row (:func:`_row_grid`); under a long one
+    has a grid point at each row (:func:`_row_grid`), and where they hold
+    the atmosphere table's rows too its density is declared layer by layer
+    (:func:`_air_on_rows`); under a long one
     (`fitted`), the table is fitted along the path predicted once for the
     whole phase (:func:`_fit_grid`). Each solve starts from the recorded
     solution of a like model when the run has warm starts. Returns None,
@@ -684,6 +714,7 @@ def _solve_to_level(
     first = min(longest, first)
     terminal = _terminal(jump, law)
     layers = track = path = None
+    layered_air = rows is not None and _air_on_rows(jump, rows)  # the atmosphere table's rows are grid points too
     if fitted:
         horizon = start.t + 4.0 * _time_to(jump, law, start, target)
         path = predict_path(jump, law.value, start, target, horizon, added_mass=law.added_mass_value)
@@ -714,6 +745,7 @@ def _solve_to_level(
                 settings=settings,
                 end_altitude=level,
                 wind_layers=layers,
+                air_layers=layers if layered_air else None,
                 wind_track=track,
                 speed=False,
             ) as model:

@@ -505,7 +505,15 @@ class ConstantAtmosphere:
             return self.air_density
         return np.full(np.shape(altitude), self.air_density)
 
-    def declare(self, m: Any, y: Any, *, span: tuple[float, float] | None = None, guess: float | None = None) -> float:
+    def declare(
+        self,
+        m: Any,
+        y: Any,
+        *,
+        span: tuple[float, float] | None = None,
+        guess: float | None = None,
+        layers: Any = None,
+    ) -> float:
         """The density on a GEKKO model: the number ``ρ`` (the other arguments are unused)."""
         return self.air_density
 
@@ -540,7 +548,9 @@ class StandardAtmosphere:
             return layer_density(altitude, isa_layer(altitude), math)
         return isa_density(altitude)
 
-    def declare(self, m: Any, y: Any, *, span: tuple[float, float], guess: float | None = None) -> Any:
+    def declare(
+        self, m: Any, y: Any, *, span: tuple[float, float], guess: float | None = None, layers: Any = None
+    ) -> Any:
         """The density at altitude `y` on the GEKKO model `m`: its layer's exact law, or a spline variable.
 
         Where `span` lies in one layer of the atmosphere (any jump below
@@ -559,6 +569,8 @@ class StandardAtmosphere:
             should stay inside (the spline extrapolates outside).
         guess : float, optional
             Initial value of the density variable [kg/m³] (default: at the top of `span`).
+        layers : array_like, optional
+            Unused (a table's layers, :meth:`TabulatedAtmosphere.declare`).
 
         Returns
         -------
@@ -678,6 +690,11 @@ class TabulatedAtmosphere:
     :data:`TABLE_CHUNK`. Measured on ERA5's 37 levels (13 crossed by a
     jump from 3500 m), a corner per row inside the one intermediate instead
     of an intermediate per row took a ``fast`` jump from 0.40 to 0.35 s of CPU.
+    On a grid with a point wherever the solution crosses a row, each
+    element stays in one layer, and the model declares that layer's own law
+    instead (:meth:`_layered`: the same interpolant without the smoothing,
+    its coefficients GEKKO parameters); under the same 37 levels a ``fast``
+    sample of a dispersion took 237 ms instead of 314 ms.
     In numbers the rows' corners are summed at once from coefficients made
     when the table is (``_lines``); one altitude, in floats, takes its
     layer's line by bisection and the smoothing of the rows about it
@@ -756,19 +773,13 @@ class TabulatedAtmosphere:
         """
         # one number in floats (the same IEEE arithmetic as numpy's scalars, without their overhead)
         rows: tuple[Any, ...] = self._floats[column][:4] if ops is math else self._lines[column]
-        h, t, values, change = rows
-        # the exponent of T/T_e: 1 for the temperature itself (as its line), the hydrostatic one for p and ρ
-        power = _TABLE_POWER[column]
+        h, _, values, change = rows
         gekko = ops is not np and ops is not math
         wrap = ops.Intermediate if gekko else (lambda e: e)
         low, high = (-math.inf, math.inf) if span is None else (span[0] - TABLE_FOLD, span[1] + TABLE_FOLD)
 
         def law(z: Any, i: int) -> Any:
-            """The continuation from row `i` at altitude `z` (equal to the row's value there)."""
-            rise = TABLE_LAPSE * (geopotential_height(z) - geopotential_height(h[i]))
-            if power is None:
-                return t[i] + rise
-            return values[i] + power * ops.log(1.0 + rise / t[i])
+            return self._beyond(z, column, i, ops, rows)
 
         if ops is math:  # one number, as an integrator asks at every step
             total: Any = self._one_total(y, column)
@@ -785,6 +796,53 @@ class TabulatedAtmosphere:
         below = law(wrap(y - _corner(y - h[0], ops.sqrt)), 0) if h[0] > low else values[0]
         above = law(wrap(h[-1] + _corner(y - h[-1], ops.sqrt)), -1) if h[-1] < high else values[-1]
         return below + (above - values[-1]) + total
+
+    def _beyond(self, z: Any, column: str, i: int, ops: Any, rows: tuple[Any, ...]) -> Any:
+        """The continuation of `column` beyond end row `i` (0 or -1) at altitude `z`, equal to the row's value there.
+
+        The standard atmosphere's lapse from that row (class Notes): the
+        temperature on its line, ``ln p`` and ``ln ρ`` hydrostatic. `rows` are
+        the column's ``(altitudes, temperatures, values, ...)``, `ops` as in :meth:`_continued`.
+        """
+        h, t, values = rows[0], rows[1], rows[2]
+        rise = TABLE_LAPSE * (geopotential_height(z) - geopotential_height(h[i]))
+        # the exponent of T/T_e: 1 for the temperature itself (as its line), the hydrostatic one for p and ρ
+        power = _TABLE_POWER[column]
+        if power is None:
+            return t[i] + rise
+        return values[i] + power * ops.log(1.0 + rise / t[i])
+
+    def _layered(self, m: Any, y: Any, layers: np.ndarray) -> Any:
+        """``ln ρ`` on a model whose grid has a point at every row the solution crosses: each element's own layer.
+
+        `layers` holds an altitude inside the layer of each element, one
+        per grid point (for the element that starts there). In a layer
+        between two rows ``ln ρ`` is the straight line ``a_i + b_i·y``
+        between them, below the first row or above the last the
+        continuation from that row (:meth:`_beyond`), switched on by a 0 or
+        1 weight; the coefficients and the weights are GEKKO parameters.
+        GEKKO holds a parameter at its value at the start of an element on
+        its interior nodes and takes the next value at the end node, where
+        the solution is at a row and the two layers' laws agree. This is
+        :meth:`_continued`'s interpolant without its corners' smoothing,
+        which changes ``ln ρ`` by less than 1e-9 (class Notes), at the cost
+        of one straight line where the corners cost a square root for each
+        row inside the model's span.
+        """
+        rows = self._lines["density"]
+        h, values = rows[0], rows[2]
+        k = np.searchsorted(h, layers, side="right") - 1
+        below, above = k < 0, k >= h.size - 1
+        inner = np.clip(k, 0, h.size - 2)
+        slope = np.where(below | above, 0.0, np.diff(values)[inner] / np.diff(h)[inner])
+        level = np.where(below, values[0], np.where(above, values[-1], values[inner] - slope * h[inner]))
+        log_rho: Any = m.Param(value=level) + m.Param(value=slope) * y
+        for beyond, end in ((below, 0), (above, -1)):
+            if np.any(beyond):
+                log_rho = log_rho + m.Param(value=beyond.astype(float)) * (
+                    self._beyond(y, "density", end, m, rows) - float(values[end])
+                )
+        return log_rho
 
     def _one_total(self, y: float, column: str) -> float:
         """The rows' corners ``Σ c_k·corner(y − h_k)`` of :meth:`_continued` at one altitude `y` [m], in floats.
@@ -847,7 +905,9 @@ class TabulatedAtmosphere:
         """Pressure [Pa] at geometric `altitude` [m]."""
         return self._numbers(altitude, "pressure")
 
-    def declare(self, m: Any, y: Any, *, span: tuple[float, float], guess: float | None = None) -> Any:
+    def declare(
+        self, m: Any, y: Any, *, span: tuple[float, float], guess: float | None = None, layers: Any = None
+    ) -> Any:
         """The density at altitude `y` on the GEKKO model `m`: ``exp`` of the table's ``ln ρ`` (class Notes).
 
         Parameters
@@ -861,11 +921,19 @@ class TabulatedAtmosphere:
             rows outside it are folded (exactly, to 1e-8).
         guess : float, optional
             Unused: the density is an intermediate, not a variable.
+        layers : array_like, optional
+            For a grid with a point wherever the solution crosses a row of
+            the table: an altitude inside the layer of each element [m], one
+            per grid point (for the element that starts there). ``ln ρ`` is
+            then each element's own layer's law (:meth:`_layered`).
+
         Returns
         -------
         GEKKO Intermediate
             The density [kg/m³].
         """
+        if layers is not None:
+            return m.Intermediate(m.exp(self._layered(m, y, np.asarray(layers, dtype=float))))
         return m.Intermediate(m.exp(self._continued(y, "density", m, span)))
 
     def outside(self, low: float, high: float) -> str | None:
