@@ -220,8 +220,9 @@ class Settings:
         element's own layer's law too
         (:meth:`paratrooper.physics.atmosphere.TabulatedAtmosphere.declare`
         ``layers``): under ERA5's profile of 37 levels (12 crossed from
-        3600 m) a `fast` sample took 237 ms of CPU instead of 314 ms with a
-        corner per level, the mean landing of 20 the same to 5e-10 m.
+        3600 m) a `fast` sample took about 240 ms of CPU instead of 270 ms
+        with a corner per level (``docs/benchmarks.md``), the mean landing
+        of 20 the same to 5e-10 m.
     table_fit_freefall, table_fit_open, table_fit_rows, table_fit_piece : float
         Under a wind table that bends more than `table_rows` times between
         the exit and the ground (a sounding), solve a phase with a free end

@@ -694,7 +694,7 @@ class TabulatedAtmosphere:
     element stays in one layer, and the model declares that layer's own law
     instead (:meth:`_layered`: the same interpolant without the smoothing,
     its coefficients GEKKO parameters); under the same 37 levels a ``fast``
-    sample of a dispersion took 237 ms instead of 314 ms.
+    sample of a dispersion took about 240 ms of CPU instead of 270 ms.
     In numbers the rows' corners are summed at once from coefficients made
     when the table is (``_lines``); one altitude, in floats, takes its
     layer's line by bisection and the smoothing of the rows about it
