@@ -698,12 +698,15 @@ class TabulatedAtmosphere:
     In numbers the rows' corners are summed at once from coefficients made
     when the table is (``_lines``); one altitude, in floats, takes its
     layer's line by bisection and the smoothing of the rows about it
-    (``_one_total``, the same sum to about 1e-15): the predictions of a
-    jump's crossings ask for hundreds of densities, and made from the table
-    at every call they cost a ``fast`` sample under the 37 levels 0.37 s of
-    Python beside its 0.3 s of solves (1.5 ms a call then, 23 µs summed
-    over the rows, 5.5 µs from the layer; measured with
-    ``scripts/benchmark_weather_sweep.py``).
+    (``_one_total``, the same sum to about 1e-15), and folds an end row
+    farther than :data:`TABLE_FOLD` into its continuation's value, as a
+    model's span does (1e-13 of the density from the arrays' sum): the
+    predictions of a jump's crossings ask for hundreds of densities, and
+    made from the table at every call they cost a ``fast`` sample under the
+    37 levels 0.37 s of Python beside its 0.3 s of solves (1.5 ms a call
+    then, 23 µs summed over the rows, 5.5 µs from the layer; measured with
+    ``scripts/benchmark_weather_sweep.py``; with the ends folded, 2.9 µs
+    against 4.6 µs a call of :meth:`density` inside a table of 37 rows).
 
     References
     ----------
@@ -776,6 +779,10 @@ class TabulatedAtmosphere:
         h, _, values, change = rows
         gekko = ops is not np and ops is not math
         wrap = ops.Intermediate if gekko else (lambda e: e)
+        if span is None and ops is math:
+            # one altitude is a span of its own: an end row farther than the fold is its continuation's
+            # value there (its smoothing below 1e-12 of ln ρ), so inside the table no logarithm is taken
+            span = (y, y)
         low, high = (-math.inf, math.inf) if span is None else (span[0] - TABLE_FOLD, span[1] + TABLE_FOLD)
 
         def law(z: Any, i: int) -> Any:
