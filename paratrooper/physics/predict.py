@@ -256,8 +256,9 @@ def predict_crossings(
     The integration of :func:`predict_altitudes` (at :data:`CROSSING_RTOL`,
     :data:`CROSSING_ATOL`), the drag law read at the
     start and at `horizon` (so interpolated linearly in time between them:
-    exact for a steady law), with one ``solve_ivp`` event a level (coming
-    down), located by scipy on the step's dense output; the lowest ends it.
+    exact for a steady law), stepped by scipy's solver itself, with
+    what ``solve_ivp``'s events would do (:func:`_crossings`), the lowest
+    level ending it.
     """
     wanted = np.asarray(levels, dtype=float)
     out = np.full(wanted.size, math.nan)
@@ -266,31 +267,49 @@ def predict_crossings(
     if below.size == 0 or horizon <= start.t:
         return out
     rates = _rates_of_law(jump, drag, added_mass, np.array([float(start.t), float(horizon)]))
-
-    def event(level: float) -> Callable[[float, np.ndarray], float]:
-        def crossing(t: float, s: np.ndarray) -> float:
-            return float(s[1]) - level
-
-        crossing.direction = -1.0  # type: ignore[attr-defined]
-        crossing.terminal = level == below[0]  # type: ignore[attr-defined]
-        return crossing
-
-    events = [event(float(level)) for level in below]
-    from scipy.integrate import solve_ivp
-
-    solution = solve_ivp(
-        rates,
-        (float(start.t), float(horizon)),
-        start_state(start),
-        events=events,
-        method=METHOD,
-        rtol=CROSSING_RTOL,
-        atol=CROSSING_ATOL,
-    )
-    first = {float(level): float(t[0]) for level, t in zip(below, solution.t_events, strict=True) if t.size}
+    first = _crossings(rates, float(start.t), start_state(start), float(horizon), below.tolist())
     for k in np.nonzero(np.isnan(out))[0]:
         out[k] = first.get(float(wanted[k]), math.nan)
     return out
+
+
+def _crossings(
+    rates: Callable[[Any, Any], Any], t0: float, s0: np.ndarray, horizon: float, levels: list[float]
+) -> dict[float, float]:
+    """The first times [s] at which the altitude ``s[1]`` integrated from `t0` comes down to each of `levels` [m].
+
+    What ``solve_ivp(..., events=...)`` gives with an event a level (coming
+    down, the lowest one terminal), without its work at every step of
+    evaluating every level's event: the levels are all below the start, so
+    they are crossed from the highest down, and each step need only compare
+    its end with the next one. A crossing is located as ``solve_ivp`` locates
+    an event: Brent's method on the step's dense output, to 4 ε. The steps
+    are the solver's own (:data:`METHOD`), the same with events or without, so
+    the times are ``solve_ivp``'s. Levels not reached by `horizon` are absent.
+    """
+    from scipy import integrate
+    from scipy.optimize import brentq
+
+    solver = getattr(integrate, METHOD)(rates, t0, s0, horizon, rtol=CROSSING_RTOL, atol=CROSSING_ATOL)
+    pending = sorted(levels, reverse=True)
+    first: dict[float, float] = {}
+    tol = 4.0 * float(np.finfo(float).eps)
+    while pending and solver.status == "running":
+        t_old = solver.t
+        solver.step()
+        if solver.status == "failed":
+            break
+        dense = None
+        while pending and solver.y[1] <= pending[0]:
+            level = pending.pop(0)
+            dense = solver.dense_output() if dense is None else dense
+            first[level] = float(brentq(_above, t_old, solver.t, args=(dense, level), xtol=tol, rtol=tol))
+    return first
+
+
+def _above(t: float, dense: Any, level: float) -> float:
+    """The height [m] above `level` at time `t` on a step's dense output."""
+    return float(dense(t)[1]) - level
 
 
 @dataclasses.dataclass(frozen=True)
