@@ -157,7 +157,7 @@ def test_predicted_crossings_follow_the_closed_form():
     start = State(t=0.0, x=0.0, y=5000.0, vx=50.0, vy=0.0)
     # given out of order, and one above the start (reached at once)
     times = predict_crossings(REPORT_JUMP, lambda j, t, y: 0.2, start, [1500.0, 6000.0, *levels[:3]], 200.0)
-    # scipy's LSODA at rtol 1e-6, the crossings its events: measured within 1e-6 s
+    # scipy's LSODA at rtol 1e-5, the crossings located as its events: measured within 4e-5 s
     np.testing.assert_allclose(times[[2, 3, 4, 0]], exact, rtol=0, atol=1e-4)
     assert times[1] == 0.0
     # a level not reached within the horizon

@@ -47,9 +47,12 @@ METHOD = "LSODA"
 #: table's fits along the path: the report's jump within 5e-7 m of its closed form.
 ALTITUDE_RTOL, ALTITUDE_ATOL = 1e-9, 1e-7
 #: Relative and absolute tolerances [-], [m or m/s] of :func:`predict_crossings`, which places grid
-#: points: the crossings of ``examples/windy.toml``'s rows within 2e-6 s in free fall and 7e-5 s under
-#: the canopy of scipy's at 1e-12 (the density table of 100-m knots that it replaces was 1e-3 s off there).
-CROSSING_RTOL, CROSSING_ATOL = 1e-6, 1e-6
+#: points: the crossings of ``examples/windy.toml``'s rows within 1e-5 s in free fall and 1.5e-3 s (8 mm
+#: of altitude) under the canopy of scipy's at 1e-12. A grid point that far from its row has its element's
+#: straight line of the table go on past the bend by as much, a wind off by the change of slope times 8 mm
+#: for 1.5 ms. At 1e-6 (1.4e-6 s and 6.3e-5 s) the landings of four jumps under tables moved by at most
+#: 3e-5 m against scipy, and a sample under ERA5's profile took 6 ms more of Python.
+CROSSING_RTOL, CROSSING_ATOL = 1e-5, 1e-5
 #: Relative and absolute tolerances [-], [m or m/s] of :func:`predict_path`, which places a long
 #: table's fits along a whole phase: LSODA steps through every row where the table bends, and at
 #: 1e-9 took twice the time; a 2000-row sounding's landing moved by 1e-5 m (2e-4 m at 1e-5, 1e-3).
