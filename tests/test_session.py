@@ -294,3 +294,26 @@ def test_apm_starts_with_its_stop_signals_at_their_defaults(case, launcher, gekk
     assert _signal_bits(f"x:{lines['SigBlk']}") & stops == set()
     assert int((tmp_path / "status.parent").read_text()) == os.getpid()  # apm itself, not a launcher, is the child
     assert gk_folders(gekko_tmp) == []
+
+
+def test_results_with_an_infinity_are_sanitized_as_gekko_does_and_only_they(tmp_path):
+    # GEKKO rewrites APMonitor's Inf as NaN before json reads the file; the session asks it to only when
+    # the letters are there (its regular expressions cost about 1 ms a solve)
+    m = GEKKO(remote=False)
+    try:
+        folder = Path(m._path)
+        (folder / "results.json").write_text('{"time": [0.0, 1.0], "v1": [1.0, Inf], "v2": [+Inf, 2.0]}')
+        assert session._infinite(str(folder))
+        m._sanitize_results_json()
+        values = json.loads((folder / "results.json").read_text())
+        assert np.isnan(values["v1"][1]), values
+        assert np.isnan(values["v2"][0]), values
+        assert not session._infinite(str(folder))
+        (folder / "results.json").write_text('{"time": [0.0, 1.0], "v1": [1.0, 2.0]}')
+        assert not session._infinite(str(folder))
+        (folder / "results.json").unlink()
+        assert not session._infinite(str(folder))  # no results: left to GEKKO's loading, as before
+    finally:
+        import shutil
+
+        shutil.rmtree(m._path, ignore_errors=True)

@@ -298,7 +298,8 @@ class GekkoSession:
                     self.group._ended(process)
         if "@error" in self.output:
             raise _Failed(self.output[self.output.find("@error") :])
-        m._sanitize_results_json()
+        if _infinite(self.folder):
+            m._sanitize_results_json()
         m.load_results()
         m.load_JSON()
 
@@ -322,6 +323,22 @@ class GekkoSession:
         except OSError:
             return None
         return kept
+
+
+def _infinite(path: str) -> bool:
+    """Whether the results of the solve in folder `path` may hold an infinity that ``json`` cannot read.
+
+    GEKKO's ``_sanitize_results_json`` rewrites APMonitor's ``Inf`` tokens
+    as ``NaN`` with two look-behind regular expressions over the whole file,
+    about 1 ms a solve whether or not there is one; a substring search
+    first leaves it to the files that hold the letters. A missing file is
+    left to GEKKO's loading, as before.
+    """
+    try:
+        with open(os.path.join(path, "results.json"), encoding="utf-8") as file:
+            return "Inf" in file.read()
+    except FileNotFoundError:
+        return False
 
 
 def _output(process: subprocess.Popen, max_time: float) -> str:
