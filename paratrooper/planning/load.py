@@ -73,7 +73,6 @@ References
 from __future__ import annotations
 
 import dataclasses
-import hashlib
 import math
 import os
 import pickle
@@ -922,24 +921,6 @@ def _alike(jump: Any) -> bytes:
     return pickle.dumps(dataclasses.replace(jump, name="group"))
 
 
-def _drawn(base: Any, uncertainty: dict[str, Any], n: int, seed: Any, heading: float) -> bytes:
-    """A digest of the samples a dispersion of `base` runs, their jumps' names blanked (:func:`_alike`).
-
-    The samples of :func:`~paratrooper.planning.dispersion.samples` from
-    `seed`'s generator, as :func:`~paratrooper.planning.dispersion.run_dispersion`
-    draws them: two dispersions with the same digest simulate the same jumps
-    from the same first sample (their warm starts' nominal jump), so they
-    give the same rows.
-    """
-    from paratrooper.planning.dispersion import samples
-
-    digest = hashlib.sha256()
-    for sample in samples(base, uncertainty, n, np.random.default_rng(seed), heading):
-        jump = None if sample.jump is None else _alike(sample.jump)
-        digest.update(pickle.dumps((sample.inputs, sample.error, sample.parameter, jump)))
-    return digest.digest()
-
-
 def _flights(groups: tuple[Group, ...], jumps: list[Any], workers: int | None) -> list[_Flight]:
     """Each group's nominal flight (:func:`_flight`), flown once for all the groups whose jumps fly alike.
 
@@ -1087,9 +1068,11 @@ def _with_probabilities(
     `sampling` gives the uncertain inputs and the run (its drop zone is
     `zone`); the progress counts on from the `groups_done` groups' samples.
     With a seed that draws the same samples at every call (not None, not a
-    generator, whose streams are spawned a group each), a dispersion whose
-    samples are those of one already run (:func:`_drawn`: two groups that
-    fly the same jump) is not run again: its result is the one kept in
+    generator, whose streams are spawned a group each), a dispersion of a
+    jump that flies as one already dispersed (:func:`_alike`: two groups of
+    the same jump), on the same uncertainty, samples, seed and heading,
+    draws that one's samples from the same first one (its warm starts'
+    nominal jump) and is not run again: its result is the one kept in
     `dispersions`, the same rows. A wingsuit's canopy takes no
     ``deploy_offset``: it opens where its planned flight ends.
 
@@ -1120,7 +1103,7 @@ def _with_probabilities(
             uncertainty.pop(DEPLOY_OFFSET, None)
         key = None
         if seed is not None and not isinstance(seed, np.random.Generator):
-            key = (heading, _drawn(base, uncertainty, samples, seed, heading))
+            key = (_alike(base), pickle.dumps((heading, uncertainty, samples, seed)))
         if key in dispersions:
             result = dispersions[key]
             step(samples)
