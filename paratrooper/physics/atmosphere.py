@@ -20,6 +20,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from paratrooper.errors import ParameterError
+from paratrooper.physics.tables import layer_lines
 from paratrooper.validation import check_cell, check_column, check_limited, check_number, check_rows, source_where
 
 __all__ = [
@@ -838,13 +839,9 @@ class TabulatedAtmosphere:
         """
         rows = self._lines["density"]
         h, values = rows[0], rows[2]
-        k = np.searchsorted(h, layers, side="right") - 1
-        below, above = k < 0, k >= h.size - 1
-        inner = np.clip(k, 0, h.size - 2)
-        slope = np.where(below | above, 0.0, np.diff(values)[inner] / np.diff(h)[inner])
-        level = np.where(below, values[0], np.where(above, values[-1], values[inner] - slope * h[inner]))
+        level, slope = layer_lines(h, values, layers)
         log_rho: Any = m.Param(value=level) + m.Param(value=slope) * y
-        for beyond, end in ((below, 0), (above, -1)):
+        for beyond, end in ((layers < h[0], 0), (layers >= h[-1], -1)):
             if np.any(beyond):
                 log_rho = log_rho + m.Param(value=beyond.astype(float)) * (
                     self._beyond(y, "density", end, m, rows) - float(values[end])

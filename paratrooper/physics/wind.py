@@ -59,6 +59,7 @@ import numpy as np
 
 from paratrooper.errors import ParameterError
 from paratrooper.lazy import CachedState
+from paratrooper.physics.tables import layer_lines
 from paratrooper.validation import (
     LIMITS,
     MAX_WIND_ROWS,
@@ -664,14 +665,10 @@ class WindTable(Wind):
         size = len(m.time)
         if layers.shape != (size,) or not np.all(np.isfinite(layers)):
             raise ValueError(f"layers must hold one finite altitude per grid point ({size}), got shape {layers.shape}")
-        h = self._arrays[0]
-        # the rows below and above each layer's altitude: the line through them (level beyond the table)
-        k = np.clip(np.searchsorted(h, layers, side="right") - 1, 0, h.size - 2)
-        outside = (layers < h[0]) | (layers >= h[-1])
         out = []
         for values in self._arrays[1:]:
-            slope = np.where(outside, 0.0, (values[k + 1] - values[k]) / (h[k + 1] - h[k]))
-            intercept = np.interp(layers, h, values) - slope * layers
+            # the line through the rows below and above each layer's altitude (level beyond the table)
+            intercept, slope = layer_lines(self._arrays[0], values, layers)
             out.append(m.Param(value=intercept) + m.Param(value=slope) * y)
         return out[0], out[1]
 
