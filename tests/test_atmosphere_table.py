@@ -300,53 +300,17 @@ def test_the_command_line_refuses_a_kind_and_a_table_together(tmp_path, capsys):
 
 def test_a_fast_jump_under_its_own_wind_rows_and_the_tables_lands_where_scipy_lands(table):
     # the wind bends at other altitudes than the atmosphere's rows: the grid has a point at each of both
-    from paratrooper import Jump, Numerics, simulate
+    from paratrooper import simulate
     from paratrooper.physics.wind import WindTable
 
+    from .test_weather_use import base_jump, scipy_landing
+
     wind = WindTable((150.0, 900.0, 2000.0, 3300.0, 5000.0), (2.0, 6.0, 4.5, 9.0, 12.0), (0.0, -3.0, 1.0, 2.5, 0.5))
-    jump = Jump(
-        drag_freefall=None,
-        drag_open=None,
-        freefall_drag_area=0.5,
-        canopy_diameter=7.0,
-        canopy_cd=0.56,
-        added_mass=0.0,
-        altitude=4500.0,
-        aircraft_speed=45.0,
-        deploy_time=None,
-        deploy_altitude=1200.0,
-        duration=math.inf,
-        drag_law="vector",
-        ground_elevation=200.0,  # above the lowest row (150 m), so that scipy's steps past the ground stay inside
-        atmosphere_table=table,
-        wind_table=wind,
-        numerics=Numerics(fidelity="fast"),
-    )
+    # the ground above the lowest row (150 m), so that scipy's steps past the ground stay inside the table
+    jump = base_jump(ground=200.0).with_(atmosphere_table=table, wind_table=wind)
     land = simulate(jump).landing
-
     # scipy, with the test's own interpolation: ln ρ and the wind linear between their own rows
-    log_rho = interp1d(table.altitudes, np.log(table.densities))
-    rows = np.asarray(wind.altitude)
-    areas = {"free": 0.5, "open": 0.56 * math.pi * 7.0**2 / 4.0}
-
-    def rhs(area):
-        def f(t, s):
-            ux = s[3] - np.interp(s[1], rows, wind.wind_x)
-            uz = s[5] - np.interp(s[1], rows, wind.wind_z)
-            k = 0.5 * math.exp(float(log_rho(s[1]))) * area * math.sqrt(ux * ux + s[4] ** 2 + uz * uz) / 80.0
-            return [s[3], s[4], s[5], -k * ux, -k * s[4] - 9.81, -k * uz]
-
-        return f
-
-    def level(value):
-        def event(t, s):
-            return s[1] - value
-
-        event.terminal, event.direction = True, -1
-        return event
-
-    options = {"method": "DOP853", "rtol": 1e-11, "atol": 1e-9}
-    free = solve_ivp(rhs(areas["free"]), (0.0, 1e4), [0, 4500.0, 0, 45.0, 0, 0], events=level(1200.0), **options)
-    down = solve_ivp(rhs(areas["open"]), (free.t[-1], 1e4), free.y[:, -1], events=level(200.0), **options)
-    # fast's bar against scipy is 1 mm (measured 2.6e-4 m; a slope 1 % off in every layer: 6 cm)
-    assert math.hypot(land.x - down.y[0, -1], land.z - down.y[2, -1]) < 1e-3
+    air = (np.asarray(table.altitudes), np.log(table.densities))
+    x, z = scipy_landing(jump, air, (np.asarray(wind.altitude), np.asarray(wind.wind_x), np.asarray(wind.wind_z)))
+    # fast's bar against scipy is 1 mm (measured 1.5e-4 m; the atmosphere's slopes 1 % off, intercepts kept: 2.4 cm)
+    assert math.hypot(land.x - x, land.z - z) < 1e-3

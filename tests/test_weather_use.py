@@ -132,14 +132,19 @@ def reference_landing(profile, jump):
     psi = math.radians(HEADING)
     n, e = np.asarray(profile.wind_north), np.asarray(profile.wind_east)
     wx, wz = n * math.cos(psi) + e * math.sin(psi), -n * math.sin(psi) + e * math.cos(psi)
-    log_rho = np.log(profile.density)
+    return scipy_landing(jump, (h, np.log(profile.density)), (h, wx, wz))
+
+
+def scipy_landing(jump, air, wind):
+    """scipy's landing of a `base_jump` with ln ρ linear between the rows of `air` ``(altitudes, ln ρ)``
+    and the wind between the rows of `wind` ``(altitudes, toward +x, toward +z)``: the test's own numbers."""
     area = {"free": 0.55, "open": 0.56 * math.pi * 7.0**2 / 4.0}
     mass, g = jump.jumper.mass, jump.gravity
 
     def rhs(phase):
         def f(t, s):
-            rho = math.exp(np.interp(s[1], h, log_rho))
-            ux, uz = s[3] - np.interp(s[1], h, wx), s[5] - np.interp(s[1], h, wz)
+            rho = math.exp(np.interp(s[1], *air))
+            ux, uz = s[3] - np.interp(s[1], wind[0], wind[1]), s[5] - np.interp(s[1], wind[0], wind[2])
             speed = math.sqrt(ux * ux + s[4] ** 2 + uz * uz)
             k = 0.5 * rho * area[phase] * speed / mass
             return [s[3], s[4], s[5], -k * ux, -k * s[4] - g, -k * uz]
