@@ -145,7 +145,7 @@ def variant(level: int) -> Iterator[None]:
     standard = atmosphere_module.StandardAtmosphere
     saved = (standard.declare, standard.density, settings_module.SETTINGS["fast"], dispersion_module._with_nominal)
 
-    def spline(self, m, y, *, span, guess=None):
+    def spline(self, m, y, *, span, guess=None, layers=None):
         heights, densities = atmosphere_module.density_table(span[0], span[1], atmosphere_module.SPLINE_SPACING)
         rho = m.Var(value=float(densities[-1]) if guess is None else guess)
         m.cspline(y, rho, heights, densities, bound_x=False)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import subprocess
 import sys
 import threading
@@ -55,9 +56,9 @@ def test_a_session_solves_as_gekko_does_and_as_the_closed_form_says(gekko_tmp):
         x = _decay(s.gekko)
         solve_time = s.solve()
         ours = np.array(list(x.value), dtype=float)
-        # the time apm wrote for this solve: GEKKO's default SOLVETIME (1.0) would pass a bare >= 0
-        written = json.loads((Path(s.gekko._path) / "options.json").read_text())["APM"]["SOLVETIME"]
-    assert solve_time == written
+        # the time apm printed for this solve: GEKKO's default SOLVETIME (1.0) would pass a bare >= 0
+        printed = float(re.search(r"Solution time\s*:\s*(\S+)", s.output).group(1))
+    assert solve_time == printed
     m = GEKKO(remote=False)  # GEKKO's own solve of the same model
     try:
         DECAY.apply(m)
@@ -69,6 +70,27 @@ def test_a_session_solves_as_gekko_does_and_as_the_closed_form_says(gekko_tmp):
     np.testing.assert_array_equal(ours, theirs)
     np.testing.assert_allclose(ours, np.exp(-np.linspace(0.0, 2.0, 21)), rtol=0, atol=1e-8)
     assert gk_folders(gekko_tmp) == []
+
+
+def test_a_model_of_plain_variables_writes_no_options_back_and_one_with_an_fv_reads_them(gekko_tmp):
+    with GekkoSession(DECAY, label="plain") as s:
+        _decay(s.gekko)
+        s.solve()
+        folder = Path(s.gekko._path)
+        assert not (folder / "options.json").exists()  # DBS_WRITE = 0: nothing to read back
+        assert (folder / "results.json").exists()
+        assert s.gekko.options.APPSTATUS == 1
+    with GekkoSession(DECAY, label="with an FV") as s:
+        m = s.gekko
+        m.time = np.linspace(0.0, 2.0, 21)
+        x = m.Var(value=1.0)
+        rate = m.FV(value=0.5)  # dx/dt = -0.5 x: exp(-t/2), and the FV's NEWVAL comes from options.json
+        m.Equation(x.dt() == -rate * x)
+        s.solve()
+        written = json.loads((Path(m._path) / "options.json").read_text())
+        assert written["APM"]["APPSTATUS"] == 1
+        assert float(rate.NEWVAL) == 0.5
+        np.testing.assert_allclose(list(x.value), np.exp(-0.5 * np.linspace(0.0, 2.0, 21)), rtol=0, atol=1e-7)
 
 
 def test_the_options_are_set_from_the_one_settings_type(gekko_tmp):

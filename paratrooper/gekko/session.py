@@ -47,7 +47,12 @@ pieces, and starts ``apm`` itself:
 2. run ``apm <model name>`` in the folder with GEKKO's environment
    (``PATH`` the folder), as ``GEKKO.solve`` does, under the control above;
 3. read the results with GEKKO's public ``load_results`` and ``load_JSON``
-   (after ``_sanitize_results_json``, as ``GEKKO.solve`` does).
+   (after ``_sanitize_results_json``, as ``GEKKO.solve`` does). A model of
+   plain ``Var`` and ``Param`` (every simulation) has nothing in
+   ``options.json`` but the solve's status and time, which APMonitor also
+   prints: it is solved with ``DBS_WRITE = 0``, so that APMonitor writes
+   none of its option files back, and those two are read from its output
+   (:func:`_status_only`).
 
 GEKKO's private API is used only here, in :data:`PRIVATE_API`, and
 ``tests/test_session.py`` checks that every name exists and that a session's
@@ -59,6 +64,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -90,6 +96,7 @@ PRIVATE_API = (
     "_model",
     "_csv_status",
     "_variables",
+    "_parameters",
     "_build_model",
     "_write_csv",
     "_generate_dbs_file",
@@ -97,6 +104,10 @@ PRIVATE_API = (
     "_write_info",
     "_sanitize_results_json",
 )
+#: What APMonitor prints when a solve succeeded (APPSTATUS 1).
+_SUCCESS = "Successful solution"
+#: APMonitor's line of the solve's time [s], which ``options.json`` has as SOLVETIME.
+_SOLVE_TIME = re.compile(r"Solution time\s*:\s*([-+0-9.Ee]+)")
 #: Longest wait for an ``apm`` that was killed [s].
 _REAP = 5.0
 _PR_SET_PDEATHSIG = 1  # from <linux/prctl.h>
@@ -279,6 +290,8 @@ class GekkoSession:
             m._build_model()
         if m._csv_status != "provided":
             m._write_csv()
+        status_only = _status_only(m)
+        m.options.DBS_WRITE = 0 if status_only else 1
         m._generate_dbs_file()
         m._write_solver_options()
         m._write_info()
@@ -301,7 +314,13 @@ class GekkoSession:
         if _infinite(self.folder):
             m._sanitize_results_json()
         m.load_results()
-        m.load_JSON()
+        if status_only:
+            found = _SOLVE_TIME.search(self.output)
+            # output options, which GEKKO's options refuse to set; load_JSON writes them the same way
+            m.options.__dict__["APPSTATUS"] = 1 if _SUCCESS in self.output else 0
+            m.options.__dict__["SOLVETIME"] = float(found.group(1)) if found else 0.0
+        else:
+            m.load_JSON()
 
     def _known(self, process: subprocess.Popen) -> None:
         """Make `process` this session's ``apm``, which leaving :meth:`_run` kills."""
@@ -323,6 +342,20 @@ class GekkoSession:
         except OSError:
             return None
         return kept
+
+
+def _status_only(m: GEKKO) -> bool:
+    """Whether nothing of a solve's ``options.json`` is wanted but its status and solve time.
+
+    GEKKO's ``load_JSON`` reads the global output options and each FV's,
+    MV's, SV's and CV's own (an estimate's ``NEWVAL``, say); a model of
+    plain ``Var`` and ``Param`` has none of the latter, and of the former
+    the session reads only APPSTATUS and SOLVETIME. Without them APMonitor
+    need not write its options back (``DBS_WRITE = 0``: no ``options.json``,
+    no rewritten ``.dbs`` and ``measurements.dbs``), measured 2 to 4 % of its
+    CPU on a jump's solves (:doc:`/benchmarks`).
+    """
+    return all(p.type is None for p in m._parameters) and all(v.type is None for v in m._variables)
 
 
 def _infinite(path: str) -> bool:
