@@ -27,6 +27,7 @@ from numpy.typing import ArrayLike
 from paratrooper.errors import ParameterError
 from paratrooper.gekko.session import GekkoSession
 from paratrooper.gekko.settings import Settings, settings_for
+from paratrooper.physics.algebra import plus, times
 from paratrooper.physics.atmosphere import SPLINE_SPACING as SPLINE_SPACING  # where the fit and guide take it
 from paratrooper.physics.atmosphere import jump_density
 from paratrooper.physics.equations import declare_motion
@@ -118,8 +119,8 @@ def _open_added_mass(m: GEKKO, jump: Jump, y: Any, start: State, growth: Any, sh
     a, b = jump.added_mass_terms()
     if a == 0.0 and b == 0.0:
         return 0.0
-    full = a + b * _density(m, jump, y, start, shared) if b else a
-    return m.Intermediate(full * growth)
+    full = plus(a, b * _density(m, jump, y, start, shared)) if b else a
+    return m.Intermediate(times(full, growth))
 
 
 def _open_added_mass_value(jump: Jump, y: float, growth: float) -> float:
@@ -164,7 +165,7 @@ class SteadyDrag:
         a, b = _terms(jump, self.name)
         if b == 0.0:
             return m.Const(value=a)
-        return m.Intermediate(a + b * _density(m, jump, y, start, shared))
+        return m.Intermediate(plus(a, b * _density(m, jump, y, start, shared)))
 
     def added_mass(self, m: GEKKO, jump: Jump, y: Any, start: State, shared: Shared) -> Any:
         if self.name == "freefall":
@@ -256,10 +257,10 @@ class InflationDrag:
     def declare(self, m: GEKKO, jump: Jump, y: Any, start: State, time: np.ndarray, shared: Shared) -> Any:
         (a0, b0), (a1, b1) = _terms(jump, "freefall"), _terms(jump, "open")
         fraction = self.declared_fraction(m, start, shared)
-        a = a0 + (a1 - a0) * fraction
+        a = plus(a0, (a1 - a0) * fraction)
         if b0 == 0.0 and b1 == 0.0:
             return m.Intermediate(a)
-        return m.Intermediate(a + (b0 + (b1 - b0) * fraction) * _density(m, jump, y, start, shared))
+        return m.Intermediate(plus(a, plus(b0, (b1 - b0) * fraction) * _density(m, jump, y, start, shared)))
 
     def value(self, jump: Jump, t: float, y: float) -> float:
         from paratrooper.physics.canopy import inflation_fraction

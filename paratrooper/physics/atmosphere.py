@@ -20,6 +20,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from paratrooper.errors import ParameterError
+from paratrooper.physics.algebra import minus
 from paratrooper.physics.tables import layer_lines
 from paratrooper.validation import check_cell, check_column, check_limited, check_number, check_rows, source_where
 
@@ -245,7 +246,7 @@ class IsaLayer:
 
     def temperature_at(self, height: Any) -> Any:
         """Temperature ``T = T_b + β·(H − H_b)`` at geopotential height(s) `height` [m] in this layer [K]."""
-        return self.temperature + self.lapse * (height - self.base)
+        return self.temperature + self.lapse * minus(height, self.base)
 
     def density_at(self, height: Any, ops: Any = np) -> Any:
         """Density at geopotential height(s) `height` in this layer [kg/m³].
@@ -261,8 +262,8 @@ class IsaLayer:
         hydrostatic equation with ``ρ = p/(R·T)`` (Doc 7488/3, eqs. 12 to 14).
         """
         if self.lapse == 0.0:
-            return self.density * ops.exp(-ISA_G0 * (height - self.base) / (ISA_R * self.temperature))
-        ratio = 1.0 + self.lapse * (height - self.base) / self.temperature
+            return self.density * ops.exp(-ISA_G0 * minus(height, self.base) / (ISA_R * self.temperature))
+        ratio = 1.0 + self.lapse * minus(height, self.base) / self.temperature
         return self.density * ratio ** (-ISA_G0 / (self.lapse * ISA_R) - 1.0)
 
 

@@ -25,6 +25,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+from paratrooper.physics.algebra import minus
+
 #: Regularisation of ``|v|`` as ``sqrt(v² + ε²)`` [m/s]. It keeps the drag
 #: term ``c·v·|v|`` differentiable at ``v = 0``; it changes the drag force by
 #: at most ``c·ε²``, below 1e-11 N for any jump here.
@@ -95,7 +97,9 @@ def air_drag(
     law), ``D_i = −c·u_i·√(u_i² + ε²)`` (component law), ``ε`` = :data:`ABS_EPSILON`.
     """
     if law == "vector":
-        squares = ux**2 + uy**2 + (uz**2 if uz is not None else 0.0)
+        squares = ux**2 + uy**2
+        if uz is not None:
+            squares = squares + uz**2
         airspeed = ops.sqrt(squares + ABS_EPSILON**2)
         if keep is not None:
             airspeed = keep(airspeed)
@@ -236,8 +240,8 @@ def declare_motion(
        Paratrooper in 2D. Summer training report, ADRDE Agra, Appendix A.
     """
     wx, wz = wind
-    ux = vx - wx
-    uz = vz - wz if vz is not None else None
+    ux = minus(vx, wx)
+    uz = minus(vz, wz) if vz is not None else None
     # the drag law written once, for numbers and for GEKKO (|u| kept as one intermediate)
     drag_x, drag_y, drag_z, airspeed = air_drag(m, drag, ux, vy, uz, law, keep=m.Intermediate)
     if lift is not None:

@@ -59,6 +59,7 @@ import numpy as np
 
 from paratrooper.errors import ParameterError
 from paratrooper.lazy import CachedState
+from paratrooper.physics.algebra import minus, plus
 from paratrooper.physics.tables import layer_lines
 from paratrooper.validation import (
     LIMITS,
@@ -645,10 +646,10 @@ class WindTable(Wind):
         if len(rows) <= MAX_EXACT_KINKS:
             ex, ez = float(wx[0]), float(wz[0])
             for k, sx, sz in rows:
-                u = m.Intermediate(hinge(y - k, m.sqrt))
-                ex, ez = ex + sx * u, ez + sz * u
+                u = m.Intermediate(hinge(minus(y, k), m.sqrt))
+                ex, ez = plus(ex, sx * u), plus(ez, sz * u)
             return ex, ez
-        hinges = [m.Intermediate(hinge(y - k, m.sqrt)) for k, _, _ in rows]
+        hinges = [m.Intermediate(hinge(minus(y, k), m.sqrt)) for k, _, _ in rows]
         return (
             _chunked_sum(m, float(wx[0]), [sx for _, sx, _ in rows], hinges),
             _chunked_sum(m, float(wz[0]), [sz for _, _, sz in rows], hinges),
@@ -711,8 +712,8 @@ def _chunked_sum(m: GEKKO, start: float, weights: list[float], terms: list[Any])
     for i in range(0, len(terms), SUM_CHUNK):
         part: Any = 0.0
         for w, t in zip(weights[i : i + SUM_CHUNK], terms[i : i + SUM_CHUNK], strict=True):
-            part = part + w * t
-        total = total + m.Intermediate(part)
+            part = plus(part, w * t)
+        total = plus(total, m.Intermediate(part))
     return total
 
 
