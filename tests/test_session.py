@@ -58,16 +58,19 @@ def test_a_session_solves_as_gekko_does_and_as_the_closed_form_says(gekko_tmp):
         ours = np.array(list(x.value), dtype=float)
         # the time apm printed for this solve: GEKKO's default SOLVETIME (1.0) would pass a bare >= 0
         printed = float(re.search(r"Solution time\s*:\s*(\S+)", s.output).group(1))
+        read = {name: s.gekko.options.__dict__[name] for name in ("APPSTATUS", "SOLVESTATUS", "OBJFCNVAL")}
     assert solve_time == printed
-    m = GEKKO(remote=False)  # GEKKO's own solve of the same model
+    m = GEKKO(remote=False)  # GEKKO's own solve of the same model, which reads options.json
     try:
         DECAY.apply(m)
         y = _decay(m)
         m.solve(disp=False)
         theirs = np.array(list(y.value), dtype=float)
+        written = {name: m.options.__dict__[name] for name in read}
     finally:
         m.cleanup()
     np.testing.assert_array_equal(ours, theirs)
+    assert read == written
     np.testing.assert_allclose(ours, np.exp(-np.linspace(0.0, 2.0, 21)), rtol=0, atol=1e-8)
     assert gk_folders(gekko_tmp) == []
 

@@ -106,8 +106,12 @@ PRIVATE_API = (
 )
 #: What APMonitor prints when a solve succeeded (APPSTATUS 1).
 _SUCCESS = "Successful solution"
-#: APMonitor's line of the solve's time [s], which ``options.json`` has as SOLVETIME.
-_SOLVE_TIME = re.compile(r"Solution time\s*:\s*([-+0-9.Ee]+)")
+#: The lines of APMonitor's output with what ``options.json`` has as SOLVETIME [s] and OBJFCNVAL. (Its
+#: ITERATIONS is not IPOPT's printed count: 0 where IPOPT printed 1.)
+_PRINTED = {
+    "SOLVETIME": re.compile(r"Solution time\s*:\s*([-+0-9.Ee]+)"),
+    "OBJFCNVAL": re.compile(r"^\s*Objective\s*:\s*([-+0-9.Ee]+)", re.MULTILINE),
+}
 #: Longest wait for an ``apm`` that was killed [s].
 _REAP = 5.0
 _PR_SET_PDEATHSIG = 1  # from <linux/prctl.h>
@@ -315,10 +319,7 @@ class GekkoSession:
             m._sanitize_results_json()
         m.load_results()
         if status_only:
-            found = _SOLVE_TIME.search(self.output)
-            # output options, which GEKKO's options refuse to set; load_JSON writes them the same way
-            m.options.__dict__["APPSTATUS"] = 1 if _SUCCESS in self.output else 0
-            m.options.__dict__["SOLVETIME"] = float(found.group(1)) if found else 0.0
+            _read_printed(m, self.output)
         else:
             m.load_JSON()
 
@@ -349,13 +350,28 @@ def _status_only(m: GEKKO) -> bool:
 
     GEKKO's ``load_JSON`` reads the global output options and each FV's,
     MV's, SV's and CV's own (an estimate's ``NEWVAL``, say); a model of
-    plain ``Var`` and ``Param`` has none of the latter, and of the former
-    the session reads only APPSTATUS and SOLVETIME. Without them APMonitor
+    plain ``Var`` and ``Param`` has none of the latter, and the former that
+    matter APMonitor also prints (:func:`_read_printed`). Then APMonitor
     need not write its options back (``DBS_WRITE = 0``: no ``options.json``,
     no rewritten ``.dbs`` and ``measurements.dbs``), measured 2 to 4 % of its
     CPU on a jump's solves (:doc:`/benchmarks`).
     """
     return all(p.type is None for p in m._parameters) and all(v.type is None for v in m._variables)
+
+
+def _read_printed(m: GEKKO, output: str) -> None:
+    """Set `m`'s APPSTATUS, SOLVESTATUS, SOLVETIME and OBJFCNVAL from APMonitor's `output`.
+
+    What ``load_JSON`` would have read from ``options.json``; a line the
+    output lacks (another solver's) leaves GEKKO's value as it was.
+    """
+    status = 1 if _SUCCESS in output else 0
+    # output options, which GEKKO's options refuse to set; load_JSON writes them the same way
+    m.options.__dict__["APPSTATUS"] = m.options.__dict__["SOLVESTATUS"] = status
+    for name, line in _PRINTED.items():
+        found = line.search(output)
+        if found is not None:
+            m.options.__dict__[name] = float(found.group(1))
 
 
 def _infinite(path: str) -> bool:
