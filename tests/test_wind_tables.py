@@ -426,3 +426,16 @@ def test_2000_row_soundings_at_fast_land_where_scipy_says(top, seed, scale, turn
 @pytest.mark.slow
 def test_a_50_row_sounding_under_the_standard_atmosphere_lands_where_scipy_says():
     _against_scipy(dataclasses.replace(WHOLE, wind_table=sounding(50, 6000.0), atmosphere="isa"))
+
+
+def test_one_altitude_as_a_float_is_numpys_interpolation_to_the_bit():
+    # an integrator asks for one float at a time (its own path in the code): the same numbers as
+    # numpy.interp of each column, at the rows, between them, and held below and above the table
+    rng = np.random.default_rng(7)
+    heights = np.concatenate([[0.0], np.sort(rng.uniform(1.0, 5000.0, 36))])
+    table = WindTable(tuple(heights), tuple(rng.normal(0.0, 6.0, 37)), tuple(rng.normal(0.0, 6.0, 37)))
+    ys = [*heights.tolist(), *rng.uniform(-200.0, 5200.0, 2000).tolist(), -1e-9, float(heights[-1]) + 1e-9]
+    for y in ys:
+        got = table.at(y)
+        assert isinstance(got[0], float)
+        assert got == (np.interp(y, heights, table.wind_x), np.interp(y, heights, table.wind_z))

@@ -880,7 +880,12 @@ class TabulatedAtmosphere:
         """:meth:`_continued` in numpy for a number or an array of altitudes [m]."""
         if isinstance(altitude, float) and ISA_LOW <= altitude <= ISA_HIGH:
             # one altitude, as an integrator asks at every step: in floats, without the checks of arrays
-            value = self._continued(altitude, column, math)
+            h, _, values, _, _ = self._floats[column]
+            if h[0] + TABLE_FOLD <= altitude <= h[-1] - TABLE_FOLD:
+                # inside the table both continuations are folded (see _continued): its rows' corners alone
+                value = values[0] + self._one_total(altitude, column)
+            else:
+                value = self._continued(altitude, column, math)
             value = value if column == "temperature" else math.exp(min(value, 700.0))
             if not math.isfinite(value) or value > 1e300:
                 raise ParameterError("altitude", f"is too far above the table{self._where()} to continue it")

@@ -46,6 +46,7 @@ does not grow with the number of rows.
 
 from __future__ import annotations
 
+import bisect
 import dataclasses
 import functools
 import math
@@ -528,20 +529,37 @@ class WindTable(Wind):
         return np.asarray(self.altitude), np.asarray(self.wind_x), np.asarray(self.wind_z)
 
     @functools.cached_property
-    def _complex(self) -> np.ndarray:
-        """The components as ``w_x + i·w_z``, made once."""
-        return self._arrays[1] + 1j * self._arrays[2]
-
-    def at(self, altitude: Any) -> tuple[np.ndarray, np.ndarray]:
-        """Wind components [m/s] at `altitude` [m], linear between rows, held outside them."""
+    def _floats(self) -> tuple[list[float], list[float], list[float], list[float], list[float]]:
+        """The rows and each layer's slopes of both components as Python floats, made once."""
         h, wx, wz = self._arrays
-        if isinstance(altitude, float):
-            # one altitude, as an integrator asks at every step: both components in one
-            # interpolation of w_x + i·w_z (numpy.interp takes complex values), as numpy scalars
-            w = np.interp(altitude, h, self._complex)
-            return w.real, w.imag
+        return (
+            h.tolist(),
+            wx.tolist(),
+            wz.tolist(),
+            (np.diff(wx) / np.diff(h)).tolist(),
+            (np.diff(wz) / np.diff(h)).tolist(),
+        )
+
+    def at(self, altitude: Any) -> tuple[Any, Any]:
+        """Wind components [m/s] at `altitude` [m], linear between rows, held outside them.
+
+        Floats for a float altitude (as an integrator asks at every step:
+        numpy's interpolation of one number costs four times the same
+        arithmetic in floats, ``w_j + s_j·(y − h_j)``, as ``numpy.interp``
+        does it); arrays of the altitudes' shape otherwise.
+        """
+        if isinstance(altitude, float) and not math.isnan(altitude):
+            h, wx, wz, sx, sz = self._floats
+            j = bisect.bisect_right(h, altitude) - 1
+            if j < 0:
+                return wx[0], wz[0]
+            if j >= len(sx) or altitude == h[j]:
+                return wx[j], wz[j]
+            u = altitude - h[j]
+            return sx[j] * u + wx[j], sz[j] * u + wz[j]
+        heights, along, across = self._arrays
         y = np.asarray(altitude, dtype=float)
-        return np.asarray(np.interp(y, h, wx)), np.asarray(np.interp(y, h, wz))
+        return np.asarray(np.interp(y, heights, along)), np.asarray(np.interp(y, heights, across))
 
     def slopes(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Knots and the change of slope of each component there, zero slope outside.
