@@ -328,12 +328,15 @@ def main() -> int:
                 footprints[name] = f"{stats['x']:.4f}, {stats['z']:.4f}"
         if args.rounds > 0:  # --rounds 0: the sweep alone
             print(f"## A dispersion of {args.samples} samples ({args.rounds} rounds, median)\n")
-            print("| the profile given as | CPU a sample [ms] | wall a sample [ms] | mean landing x, z [m] |")
-            print("|---|---:|---:|---|")
+            print(
+                "| the profile given as | CPU a sample [ms] | wall a sample [ms] | rounds' CPU [ms] | mean landing x, z [m] |"
+            )
+            print("|---|---:|---:|---|---|")
             for name, values in results.items():
                 c = statistics.median(v[0] for v in values)
                 w = statistics.median(v[1] for v in values)
-                print(f"| {name} | {1000 * c:.0f} | {1000 * w:.0f} | {footprints[name]} |")
+                rounds = ", ".join(f"{1000 * v[0]:.0f}" for v in values)
+                print(f"| {name} | {1000 * c:.0f} | {1000 * w:.0f} | {rounds} | {footprints[name]} |")
             print(f"\nload average after the dispersions: {' '.join(f'{v:.2f}' for v in os.getloadavg())}\n")
 
         if args.skip_sweep:
