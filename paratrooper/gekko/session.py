@@ -49,10 +49,11 @@ pieces, and starts ``apm`` itself:
 3. read the results with GEKKO's public ``load_results`` and ``load_JSON``
    (after ``_sanitize_results_json``, as ``GEKKO.solve`` does). A model of
    plain ``Var`` and ``Param`` (every simulation) has nothing in
-   ``options.json`` but the solve's status and time, which APMonitor also
-   prints: it is solved with ``DBS_WRITE = 0``, so that APMonitor writes
-   none of its option files back, and those two are read from its output
-   (:func:`_status_only`).
+   ``options.json`` that the session reads but what APMonitor also prints
+   (the status, the solve time, the objective): it is solved with
+   ``DBS_WRITE = 0``, so that APMonitor writes none of its option files
+   back, and those are read from its output (:func:`_status_only`,
+   :func:`_read_printed`).
 
 GEKKO's private API is used only here, in :data:`PRIVATE_API`, and
 ``tests/test_session.py`` checks that every name exists and that a session's
@@ -346,7 +347,7 @@ class GekkoSession:
 
 
 def _status_only(m: GEKKO) -> bool:
-    """Whether nothing of a solve's ``options.json`` is wanted but its status and solve time.
+    """Whether nothing of a solve's ``options.json`` is wanted but what APMonitor also prints.
 
     GEKKO's ``load_JSON`` reads the global output options and each FV's,
     MV's, SV's and CV's own (an estimate's ``NEWVAL``, say); a model of

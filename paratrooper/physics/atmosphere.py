@@ -21,7 +21,7 @@ import numpy as np
 
 from paratrooper.errors import ParameterError
 from paratrooper.physics.algebra import minus
-from paratrooper.physics.tables import layer_lines
+from paratrooper.physics.tables import layer_lines, line_at
 from paratrooper.validation import check_cell, check_column, check_limited, check_number, check_rows, source_where
 
 __all__ = [
@@ -854,8 +854,8 @@ class TabulatedAtmosphere:
 
         Each corner is ``max(u, 0)`` plus its smoothing ``δ²/(2·(√(u² + δ²) + |u|))``
         (``u = y − h_k``, ``δ`` = :data:`TABLE_SMOOTHING`). The ``max`` terms
-        sum to the straight line of the layer that holds `y` (found by
-        bisection): its row's value and slope. The smoothing is summed over
+        sum to the straight line of the layer that holds `y`
+        (:func:`~paratrooper.physics.tables.line_at`). The smoothing is summed over
         the two rows on each side of `y`; a row farther off adds less than
         ``|c_k|·δ²/(4·|u|)``, 2.5e-13 of ``ln ρ`` for a change of slope of
         1e-4 /m at a row 1 m away (ERA5's rows are 200 m apart and more). A
@@ -863,13 +863,8 @@ class TabulatedAtmosphere:
         every row in arrays (ERA5's 37 levels).
         """
         h, _, values, change, slopes = self._floats[column]
-        k = bisect.bisect_right(h, y) - 1
-        if k < 0:
-            total = 0.0
-        elif k >= len(slopes):
-            total = values[-1] - values[0]
-        else:
-            total = values[k] - values[0] + slopes[k] * (y - h[k])
+        total = line_at(h, values, slopes, y) - values[0]
+        k = bisect.bisect_right(h, y) - 1  # the rows about y, for their smoothing
         square = TABLE_SMOOTHING * TABLE_SMOOTHING
         for j in range(max(k - 1, 0), min(k + 3, len(h))):
             u = y - h[j]

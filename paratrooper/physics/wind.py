@@ -46,7 +46,6 @@ does not grow with the number of rows.
 
 from __future__ import annotations
 
-import bisect
 import dataclasses
 import functools
 import math
@@ -61,7 +60,7 @@ import numpy as np
 from paratrooper.errors import ParameterError
 from paratrooper.lazy import CachedState
 from paratrooper.physics.algebra import minus, plus
-from paratrooper.physics.tables import layer_lines
+from paratrooper.physics.tables import layer_lines, line_at
 from paratrooper.validation import (
     LIMITS,
     MAX_WIND_ROWS,
@@ -543,20 +542,13 @@ class WindTable(Wind):
     def at(self, altitude: Any) -> tuple[Any, Any]:
         """Wind components [m/s] at `altitude` [m], linear between rows, held outside them.
 
-        Floats for a float altitude (as an integrator asks at every step:
-        numpy's interpolation of one number costs four times the same
-        arithmetic in floats, ``w_j + s_j·(y − h_j)``, as ``numpy.interp``
-        does it); arrays of the altitudes' shape otherwise.
+        Floats for a float altitude, as an integrator asks at every step
+        (:func:`~paratrooper.physics.tables.line_at`: numpy's numbers, in
+        floats); arrays of the altitudes' shape otherwise.
         """
         if isinstance(altitude, float) and not math.isnan(altitude):
             h, wx, wz, sx, sz = self._floats
-            j = bisect.bisect_right(h, altitude) - 1
-            if j < 0:
-                return wx[0], wz[0]
-            if j >= len(sx) or altitude == h[j]:
-                return wx[j], wz[j]
-            u = altitude - h[j]
-            return sx[j] * u + wx[j], sz[j] * u + wz[j]
+            return line_at(h, wx, sx, altitude), line_at(h, wz, sz, altitude)
         heights, along, across = self._arrays
         y = np.asarray(altitude, dtype=float)
         return np.asarray(np.interp(y, heights, along)), np.asarray(np.interp(y, heights, across))
