@@ -47,6 +47,9 @@ ROOT = Path(__file__).resolve().parent.parent
 # a child run by --checkout imports the package of the checkout given to it by --package
 PACKAGE = sys.argv[sys.argv.index("--package") + 1] if "--package" in sys.argv else str(ROOT)
 sys.path.insert(0, PACKAGE)
+sys.path.insert(0, str(ROOT / "scripts"))
+
+from machine import conditions  # noqa: E402
 
 from paratrooper.io.geo import GeoPoint  # noqa: E402
 from paratrooper.planning.load import Group, Load, plan_load  # noqa: E402
@@ -73,10 +76,7 @@ def cpu() -> float:
 
 def children(checkouts: list[Path], args: argparse.Namespace) -> None:
     """The load in a child process for each checkout, alternating over the rounds, and a table of the runs."""
-    print(
-        f"load average {os.getloadavg()[0]:.2f} at the start; {os.cpu_count()} cores; {args.samples} samples a "
-        f"group, nominal jumps at {args.fidelity}\n"
-    )
+    print(f"before: {conditions()}; {args.samples} samples a group, nominal jumps at {args.fidelity}\n")
     print("| round | checkout | wall [s] | CPU [s] | of which apm [s] | load average after | plan's JSON (sha256) |")
     print("|---:|---|---:|---:|---:|---:|---|")
     for r in range(args.repeats):
@@ -91,6 +91,7 @@ def children(checkouts: list[Path], args: argparse.Namespace) -> None:
                 f"| {r + 1} | {checkout} | {run['wall']:.1f} | {run['cpu']:.1f} | {run['apm']:.1f} "
                 f"| {os.getloadavg()[0]:.2f} | {run['plan'][:16]} |"
             )
+    print(f"\nafter: {conditions()}")
 
 
 def main() -> None:
@@ -129,7 +130,7 @@ def main() -> None:
         apm = kids.ru_utime + kids.ru_stime - a0
         print(json.dumps({"wall": wall, "cpu": used, "apm": apm, "plan": digest}))
         return
-    print(f"load average {os.getloadavg()[0]:.2f} at the start; {os.cpu_count()} cores; {args.samples} samples a group")
+    print(f"before: {conditions()}; {args.samples} samples a group")
     for r in range(args.repeats):
         for name in ("load", "stick"):
             t0, c0 = time.perf_counter(), cpu()
@@ -145,6 +146,7 @@ def main() -> None:
                 )  # fmt: skip
             wall, used = time.perf_counter() - t0, cpu() - c0
             print(f"run {r + 1} {name:>5}: {wall:7.1f} s wall, {used:7.1f} s CPU, load {os.getloadavg()[0]:.2f}")
+    print(f"after: {conditions()}")
 
 
 if __name__ == "__main__":

@@ -66,6 +66,10 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+sys.path.insert(0, str(ROOT / "scripts"))
+
+from machine import conditions  # noqa: E402
+
 from paratrooper import Jump, Numerics, run_dispersion  # noqa: E402
 from paratrooper.planning.dispersion import draw  # noqa: E402
 from paratrooper.planning.uncertainty import from_table  # noqa: E402
@@ -347,7 +351,7 @@ def main(argv: list[str] | None = None) -> int:
         rows[name]["wall"].append(wall)
         rows[name]["cpu"].append(cpu)
 
-    loads = [os.getloadavg()]
+    machine_before = conditions()
     ours = rocket = None
     for r in range(args.rounds):
         wall, cpu, ours = own_process(args.samples, 1, args.added_mass, args.sounding)
@@ -362,7 +366,7 @@ def main(argv: list[str] | None = None) -> int:
         wall, cpu = command_line(args.samples, 2, args.added_mass, args.sounding)
         record("`paratrooper dispersion --workers 2` (whole process)", wall, cpu)
         print(f"round {r + 1}: paratrooper dispersion command {wall:.1f} s wall, {cpu:.1f} s CPU", file=sys.stderr)
-    loads.append(os.getloadavg())
+    machine_after = conditions()
     assert ours is not None
     assert rocket is not None
     status = np.asarray(ours["status"])
@@ -419,7 +423,7 @@ def main(argv: list[str] | None = None) -> int:
         f"{args.samples} samples under {wind}, {args.rounds} rounds alternating the tools; added mass "
         f"{'on' if args.added_mass else 'off'} in both; Python {platform.python_version()}, GEKKO {gekko.__version__}, "
         f"RocketPy {version('rocketpy')}, {platform.machine()}, {os.cpu_count()} CPUs; "
-        f"load average (1 min) {loads[0][0]:.1f} before the timed rounds, {loads[1][0]:.1f} after\n"
+        f"before the timed rounds: {machine_before}; after: {machine_after}\n"
     )
     print("| tool | median wall time [s] | samples/s (wall) | CPU per sample [ms] | samples/s per core |")
     print("|---|---:|---:|---:|---:|")

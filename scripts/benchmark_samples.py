@@ -36,6 +36,9 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "scripts"))
+
+from machine import conditions  # noqa: E402
 
 CHILD = r"""
 import json, resource, sys, tomllib
@@ -90,7 +93,7 @@ def main() -> int:
     parser.add_argument("--rounds", type=int, default=3)
     args = parser.parse_args()
     checkouts = [p.resolve() for p in (args.checkout or [ROOT])]
-    print(f"load average before: {' '.join(f'{v:.2f}' for v in os.getloadavg())} on {os.cpu_count()} cores\n")
+    print(f"before: {conditions()}\n")
     times: dict[tuple[str, str], list[float]] = {}
     python: dict[tuple[str, str], list[float]] = {}
     landings: dict[tuple[str, str], tuple[float, float, float]] = {}
@@ -114,7 +117,7 @@ def main() -> int:
             f"| {checkout} | {case} | {1e3 * statistics.median(values):.1f} | {own:.1f} | {rounds} "
             f"| {x:.3f}, {z:.3f} | {peak:.2f} |"
         )
-    print(f"\nload average after: {' '.join(f'{v:.2f}' for v in os.getloadavg())}")
+    print(f"\nafter: {conditions()}")
     return 0
 
 

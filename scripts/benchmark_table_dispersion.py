@@ -29,7 +29,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import os
 import resource
 import statistics
 import sys
@@ -41,6 +40,7 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "scripts"))
 
 from benchmark_wind_tables import WINDY, sounding  # noqa: E402
+from machine import conditions  # noqa: E402
 
 from paratrooper import Numerics, run_dispersion  # noqa: E402
 from paratrooper.gekko import simulation  # noqa: E402
@@ -94,7 +94,7 @@ def main() -> None:
         n: dataclasses.replace(WINDY, wind_table=sounding(n, args.top), numerics=Numerics("fast"))
         for n in (5, args.rows)
     }
-    print(f"load average {'/'.join(f'{v:.1f}' for v in os.getloadavg())} before; {os.cpu_count()} cores")
+    print(f"before: {conditions()}")
     run_dispersion(jumps[5], vary, 2, 1, heading=30.0, workers=1)  # warm-up: imports, caches
     per_sample: dict[int, list[float]] = {n: [] for n in jumps}
     parts: dict[int, list[tuple[float, float]]] = {n: [] for n in jumps}
@@ -104,7 +104,7 @@ def main() -> None:
             run_dispersion(jump, vary, args.samples, 1, heading=30.0, workers=1)
             per_sample[n].append((cpu() - c0) / args.samples)
             parts[n].append(((children() - k0) / args.samples, (PREDICTING[0] - p0) / args.samples))
-    print(f"load average {'/'.join(f'{v:.1f}' for v in os.getloadavg())} after")
+    print(f"after: {conditions()}")
     print()
     print("| rows | solves of the nominal | CPU a sample [ms] | rounds [ms] | ratio to 5 rows |")
     print("|---:|---:|---:|---|---:|")

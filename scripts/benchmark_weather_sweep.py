@@ -66,6 +66,9 @@ ROOT = Path(__file__).resolve().parent.parent
 #: The checkout whose package is timed: this one, or a child's of ``--checkout`` (set by the parent).
 CHECKOUT = os.environ.get("BENCHMARK_CHECKOUT", str(ROOT))
 sys.path.insert(0, CHECKOUT)
+sys.path.insert(0, str(ROOT / "scripts"))
+
+from machine import conditions  # noqa: E402
 
 from paratrooper.cli.main import main as cli  # noqa: E402
 from paratrooper.weather.use import iso_time, load_profile, parse_time  # noqa: E402
@@ -233,7 +236,7 @@ def side_by_side(args: argparse.Namespace, workers: list[str]) -> int:
     """Each ``--checkout``'s sweep in a child process, alternated round by round; medians and the answers' differences."""
     checkouts = [str(p.resolve()) for p in args.checkout]
     runs: dict[str, list[dict]] = {c: [] for c in checkouts}
-    before = os.getloadavg()
+    before = conditions()
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "child.json"
         for _ in range(max(args.rounds, 1)):
@@ -245,14 +248,12 @@ def side_by_side(args: argparse.Namespace, workers: list[str]) -> int:
                 env = {**os.environ, "BENCHMARK_CHECKOUT": checkout, "PYTHONPATH": checkout}
                 subprocess.run([str(a) for a in line], env=env, check=True, cwd=checkout)
                 runs[checkout].append(json.loads(out.read_text()))
-    after = os.getloadavg()
+    after = conditions()
     sims = args.hours * (args.sweep_samples + 2)
     print(
         f"## A sweep, side by side: {args.hours} times, {args.jumpers} jumpers, {args.sweep_samples} samples a time\n"
     )
-    print(
-        f"load average before: {' '.join(f'{v:.2f}' for v in before)}, after: {' '.join(f'{v:.2f}' for v in after)}\n"
-    )
+    print(f"before: {before}\n\nafter: {after}\n")
     print(
         "| checkout | wall [s] | CPU [s] | of which Python [s] | apm [s] | CPU a simulation [ms] | rounds' CPU [s] "
         "| rows' largest difference | landings' largest difference [m] |"
@@ -301,7 +302,7 @@ def main() -> int:
     print(
         f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}"
     )
-    print(f"load average before: {' '.join(f'{v:.2f}' for v in os.getloadavg())}")
+    print(f"before: {conditions()}")
     print(f"file: {args.file.name}, time {args.time}, target {TARGET[0]}, {TARGET[1]}\n")
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
@@ -344,23 +345,19 @@ def main() -> int:
         line = sweep_line(args, scenario, folder / "sweep.json", workers)
         if args.log is None:
             line.append("--quiet")
-        before = os.getloadavg()
+        before = conditions()
         own, apm = own_and_apm()
         with open(args.log or os.devnull, "w") as log:
             c, w, _ = measured(line, log if args.log is not None else None)
         own, apm = (b - a for a, b in zip((own, apm), own_and_apm(), strict=True))
-        after = os.getloadavg()
+        after = conditions()
         rows = json.loads((folder / "sweep.json").read_text())["sweep"]
         print(f"## A sweep: {len(rows)} times, {args.jumpers} jumpers, {args.sweep_samples} samples a time\n")
-        print(
-            "| wall [s] | CPU [s] | of which Python [s] | apm [s] | CPU a sample [ms] | load average before | after |"
-        )
-        print("|---:|---:|---:|---:|---:|---|---|")
+        print("| wall [s] | CPU [s] | of which Python [s] | apm [s] | CPU a sample [ms] |")
+        print("|---:|---:|---:|---:|---:|")
         sims = len(rows) * (args.sweep_samples + 2)  # each time: its samples, the nominal jump and the still-air one
-        print(
-            f"| {w:.0f} | {c:.0f} | {own:.0f} | {apm:.0f} | {1000 * c / sims:.0f} | "
-            f"{' '.join(f'{v:.2f}' for v in before)} | {' '.join(f'{v:.2f}' for v in after)} |"
-        )
+        print(f"| {w:.0f} | {c:.0f} | {own:.0f} | {apm:.0f} | {1000 * c / sims:.0f} |")
+        print(f"\nbefore: {before}\n\nafter: {after}")
         worst = [r["probability"] for r in rows]
         print(f"\nworst jumper's probability over the times: {min(worst):.3f} to {max(worst):.3f}")
     return 0
