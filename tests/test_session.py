@@ -321,6 +321,48 @@ def test_apm_starts_with_its_stop_signals_at_their_defaults(case, launcher, gekk
     assert gk_folders(gekko_tmp) == []
 
 
+@pytest.mark.skipif(os.name != "posix", reason="the fake apm is a shell script")
+def test_apm_runs_with_gekkos_path_and_buffered_fortran_output(gekko_tmp, tmp_path, monkeypatch):
+    """apm's environment is GEKKO's (PATH its folder) and FORT_BUFFERED, nothing of this process's."""
+    monkeypatch.setenv("PARATROOPER_TEST_LEAK", "1")
+    seen = tmp_path / "environment"
+    fake = tmp_path / "apm"
+    fake.write_text(f"#!/bin/sh\nexport -p > {seen}\n")  # a shell builtin: apm runs with PATH its folder
+    fake.chmod(0o755)
+    monkeypatch.setattr(session, "apm_executable", lambda m: str(fake))
+    with GekkoSession(STEADY, label="fake") as s:
+        x = s.gekko.Var(value=0.0)
+        s.gekko.Equation(x == 1.0)
+        folder = s.folder
+        with pytest.raises(SolveError):  # the fake writes no results
+            s.solve()
+    exported = dict(re.findall(r"^export (\w+)='?(.*?)'?$", seen.read_text(encoding="utf-8"), flags=re.MULTILINE))
+    assert exported.get("FORT_BUFFERED") == "TRUE", exported
+    assert exported.get("PATH") == folder, exported
+    assert "PARATROOPER_TEST_LEAK" not in exported, exported
+
+
+def test_buffered_fortran_output_changes_no_number_of_a_solve(gekko_tmp, monkeypatch):
+    """The same dynamic model solved with and without FORT_BUFFERED: the same values to the bit."""
+
+    def decay() -> tuple[list[float], list[float]]:
+        with GekkoSession(DECAY, label="decay") as s:
+            m = s.gekko
+            m.time = np.linspace(0.0, 2.0, 21)
+            y = m.Var(value=1.0)
+            z = m.Var(value=0.0)
+            m.Equation(y.dt() == -0.7 * y * (1.0 + z))
+            m.Equation(z.dt() == y)
+            s.solve()
+            return list(y.value), list(z.value)
+
+    buffered = decay()
+    monkeypatch.setattr(session, "APM_ENVIRONMENT", {})
+    plain = decay()
+    assert buffered == plain
+    assert gk_folders(gekko_tmp) == []
+
+
 def test_results_with_an_infinity_are_sanitized_as_gekko_does_and_only_they(tmp_path):
     # GEKKO rewrites APMonitor's Inf as NaN before json reads the file; the session asks it to only when
     # the letters are there (its regular expressions cost about 1 ms a solve)

@@ -45,7 +45,8 @@ pieces, and starts ``apm`` itself:
    ``_write_solver_options``, ``_write_info``: GEKKO has no public call
    that writes the files without solving);
 2. run ``apm <model name>`` in the folder with GEKKO's environment
-   (``PATH`` the folder), as ``GEKKO.solve`` does, under the control above;
+   (``PATH`` the folder), as ``GEKKO.solve`` does, under the control above,
+   and one variable more (:data:`APM_ENVIRONMENT`);
 3. read the results with GEKKO's public ``load_results`` and ``load_JSON``
    (after ``_sanitize_results_json``, as ``GEKKO.solve`` does). A model of
    plain ``Var`` and ``Param`` (every simulation) has nothing in
@@ -589,6 +590,15 @@ def _launcher() -> list[str] | None:
 _LAUNCHERS: tuple[str | None, str | None] | None = None
 
 
+#: What ``apm``'s environment holds besides GEKKO's ``PATH``. ``apm`` is built with Intel's Fortran
+#: run-time library, which writes every record of a formatted file with a ``write`` call of its
+#: own unless ``FORT_BUFFERED`` is set: about 950 calls for one solve of a jump's phase (its
+#: results, restart files and reports), 15 with it. The files are the same to the byte; ``apm``
+#: takes 1.6 ms less of CPU on a solve of some 27 ms (:doc:`/benchmarks`). A killed ``apm``
+#: loses what it had not written, which nothing reads.
+APM_ENVIRONMENT = {"FORT_BUFFERED": "TRUE"}
+
+
 def _start(args: list[str], cwd: str, known: Callable[[subprocess.Popen], None]) -> None:
     """Start ``apm`` in `cwd` and give it to `known` (own session, output captured, stdin closed, parent-death signal).
 
@@ -600,7 +610,7 @@ def _start(args: list[str], cwd: str, known: Callable[[subprocess.Popen], None])
         "stderr": subprocess.STDOUT,  # apm's messages (on a signal, say) go to the captured output
         "stdin": subprocess.DEVNULL,
         "cwd": cwd,
-        "env": {"PATH": cwd},  # as GEKKO.solve runs it
+        "env": {"PATH": cwd, **APM_ENVIRONMENT},  # PATH as GEKKO.solve runs it
         "text": True,
         "bufsize": 4096,
     }
