@@ -322,8 +322,8 @@ def test_apm_starts_with_its_stop_signals_at_their_defaults(case, launcher, gekk
 
 
 @pytest.mark.skipif(os.name != "posix", reason="the fake apm is a shell script")
-def test_apm_runs_with_gekkos_path_and_buffered_fortran_output(gekko_tmp, tmp_path, monkeypatch):
-    """apm's environment is GEKKO's (PATH its folder) and FORT_BUFFERED, nothing of this process's."""
+def test_apm_runs_with_gekkos_path_and_its_run_time_settings(gekko_tmp, tmp_path, monkeypatch):
+    """apm's environment is GEKKO's (PATH its folder) and its run-time libraries' settings, nothing of this process's."""
     monkeypatch.setenv("PARATROOPER_TEST_LEAK", "1")
     seen = tmp_path / "environment"
     fake = tmp_path / "apm"
@@ -338,12 +338,18 @@ def test_apm_runs_with_gekkos_path_and_buffered_fortran_output(gekko_tmp, tmp_pa
             s.solve()
     exported = dict(re.findall(r"^export (\w+)='?(.*?)'?$", seen.read_text(encoding="utf-8"), flags=re.MULTILINE))
     assert exported.get("FORT_BUFFERED") == "TRUE", exported
+    tunables = set(exported.get("GLIBC_TUNABLES", "").split(":"))
+    assert tunables == {
+        "glibc.malloc.hugetlb=1",
+        "glibc.malloc.top_pad=16777216",
+        "glibc.malloc.trim_threshold=268435456",
+    }, exported
     assert exported.get("PATH") == folder, exported
     assert "PARATROOPER_TEST_LEAK" not in exported, exported
 
 
-def test_buffered_fortran_output_changes_no_number_of_a_solve(gekko_tmp, monkeypatch):
-    """The same dynamic model solved with and without FORT_BUFFERED: the same values to the bit."""
+def test_apms_run_time_settings_change_no_number_of_a_solve(gekko_tmp, monkeypatch):
+    """The same dynamic model solved with and without APM_ENVIRONMENT's settings: the same values to the bit."""
 
     def decay() -> tuple[list[float], list[float]]:
         with GekkoSession(DECAY, label="decay") as s:

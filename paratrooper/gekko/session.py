@@ -590,13 +590,23 @@ def _launcher() -> list[str] | None:
 _LAUNCHERS: tuple[str | None, str | None] | None = None
 
 
-#: What ``apm``'s environment holds besides GEKKO's ``PATH``. ``apm`` is built with Intel's Fortran
-#: run-time library, which writes every record of a formatted file with a ``write`` call of its
-#: own unless ``FORT_BUFFERED`` is set: about 950 calls for one solve of a jump's phase (its
-#: results, restart files and reports), 15 with it. The files are the same to the byte; ``apm``
-#: takes 1.6 ms less of CPU on a solve of some 27 ms (:doc:`/benchmarks`). A killed ``apm``
-#: loses what it had not written, which nothing reads.
-APM_ENVIRONMENT = {"FORT_BUFFERED": "TRUE"}
+#: What ``apm``'s environment holds besides GEKKO's ``PATH``: two settings of the run-time
+#: libraries it is built with, neither of which changes a byte of what it writes (tested).
+#:
+#: - ``FORT_BUFFERED``: Intel's Fortran run-time library writes every record of a formatted file
+#:   with a ``write`` call of its own unless it is set: about 950 calls for one solve of a
+#:   jump's phase (its results, restart files and reports), 15 with it.
+#: - ``GLIBC_TUNABLES``: the static C library's ``malloc`` grows its heap 16 MB at a time, keeps
+#:   up to 256 MB of it when it is freed and asks for transparent huge pages where the kernel
+#:   gives them on request, so that a solve takes fewer page faults (about 550 instead of 1,200
+#:   on a jump's phase). Unknown settings are ignored by other C libraries and systems.
+#:
+#: Together about 10 % of ``apm``'s CPU a solve, measured paired on saved run folders
+#: (:doc:`/benchmarks`). A killed ``apm`` loses what it had not yet written, which nothing reads.
+APM_ENVIRONMENT = {
+    "FORT_BUFFERED": "TRUE",
+    "GLIBC_TUNABLES": "glibc.malloc.hugetlb=1:glibc.malloc.top_pad=16777216:glibc.malloc.trim_threshold=268435456",
+}
 
 
 def _start(args: list[str], cwd: str, known: Callable[[subprocess.Popen], None]) -> None:
