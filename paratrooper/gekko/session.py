@@ -46,7 +46,7 @@ pieces, and starts ``apm`` itself:
    that writes the files without solving);
 2. run ``apm <model name>`` in the folder with GEKKO's environment
    (``PATH`` the folder), as ``GEKKO.solve`` does, under the control above,
-   and one variable more (:data:`APM_ENVIRONMENT`);
+   and two settings of its run-time libraries (:data:`APM_ENVIRONMENT`);
 3. read the results with GEKKO's public ``load_results`` and ``load_JSON``
    (after ``_sanitize_results_json``, as ``GEKKO.solve`` does). A model of
    plain ``Var`` and ``Param`` (every simulation) has nothing in
