@@ -68,7 +68,7 @@ CHECKOUT = os.environ.get("BENCHMARK_CHECKOUT", str(ROOT))
 sys.path.insert(0, CHECKOUT)
 sys.path.insert(0, str(ROOT / "scripts"))
 
-from machine import conditions  # noqa: E402
+from machine import conditions, load_average  # noqa: E402
 
 from paratrooper.cli.main import main as cli  # noqa: E402
 from paratrooper.weather.use import iso_time, load_profile, parse_time  # noqa: E402
@@ -338,7 +338,7 @@ def main() -> int:
                 w = statistics.median(v[1] for v in values)
                 rounds = ", ".join(f"{1000 * v[0]:.0f}" for v in values)
                 print(f"| {name} | {1000 * c:.0f} | {1000 * w:.0f} | {rounds} | {footprints[name]} |")
-            print(f"\nload average after the dispersions: {' '.join(f'{v:.2f}' for v in os.getloadavg())}\n")
+            print(f"\nload average after the dispersions: {load_average()}\n")
 
         if args.skip_sweep:
             return 0

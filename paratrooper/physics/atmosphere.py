@@ -863,8 +863,8 @@ class TabulatedAtmosphere:
         every row in arrays (ERA5's 37 levels).
         """
         h, _, values, change, slopes = self._floats[column]
-        total = line_at(h, values, slopes, y) - values[0]
-        k = bisect.bisect_right(h, y) - 1  # the rows about y, for their smoothing
+        k = bisect.bisect_right(h, y) - 1  # the layer of y: its line, and the rows about it for their smoothing
+        total = line_at(h, values, slopes, y, k) - values[0]
         square = TABLE_SMOOTHING * TABLE_SMOOTHING
         for j in range(max(k - 1, 0), min(k + 3, len(h))):
             u = y - h[j]

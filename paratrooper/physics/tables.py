@@ -45,7 +45,9 @@ def layer_lines(altitudes: np.ndarray, values: np.ndarray, at: np.ndarray) -> tu
     return np.interp(at, h, values) - slope * at, slope
 
 
-def line_at(altitudes: Sequence[float], values: Sequence[float], slopes: Sequence[float], y: float) -> float:
+def line_at(
+    altitudes: Sequence[float], values: Sequence[float], slopes: Sequence[float], y: float, layer: int | None = None
+) -> float:
     """The table's value at one altitude `y` [m], linear between the rows and held beyond the end rows.
 
     Parameters
@@ -58,6 +60,9 @@ def line_at(altitudes: Sequence[float], values: Sequence[float], slopes: Sequenc
         The slope of each layer between two rows [the values' unit per m].
     y : float
         The altitude [m] (not NaN).
+    layer : int, optional
+        ``bisect.bisect_right(altitudes, y) - 1``, when the caller has it
+        already (the row at or below `y`, −1 below the table).
 
     Returns
     -------
@@ -71,7 +76,7 @@ def line_at(altitudes: Sequence[float], values: Sequence[float], slopes: Sequenc
     so the same numbers to the bit, in Python floats at a fifth of its cost
     for one number (as an integrator asks at every step).
     """
-    j = bisect.bisect_right(altitudes, y) - 1
+    j = bisect.bisect_right(altitudes, y) - 1 if layer is None else layer
     if j < 0:
         return values[0]
     if j >= len(slopes) or y == altitudes[j]:
