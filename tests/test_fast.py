@@ -32,6 +32,7 @@ from .test_wind import TABLE, VECTOR, WHOLE
 
 #: The fast fidelity's documented agreement with accurate [m] and [s].
 FAST_X_TOL, FAST_T_TOL = 1e-3, 1e-3
+EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 #: The dispersion issue's contract against the independent integrator [m].
 X_TOL = 0.01
 
@@ -250,9 +251,26 @@ def test_warm_starts_reach_like_models_only():
     assert _applied(warm, nominal, dataclasses.replace(FAST, air_frame=False)) == [False, False]
 
 
-# --- a forecast sounding -----------------------------------------------------------------
+@pytest.mark.parametrize("pull", [950.0, 1100.0], ids=["a-point-more", "points-fewer-and-more"])
+def test_a_warm_start_reaches_a_grid_of_another_size(pull):
+    # under the example sounding a pull 50 m lower crosses a row more in the free fall (16 points against the
+    # nominal's 15), and one 100 m higher a row fewer there and more under the canopy: the nominal's solution
+    # laid onto the sample's grid is its guess, and the sample lands where it does from GEKKO's flat guess
+    nominal = fast(load_jump(EXAMPLES / "windy.toml", deploy_altitude=1000.0))
+    sample = dataclasses.replace(nominal, deploy_altitude=pull)
+    warm = warm_starts(nominal)
+    assert simulate(sample).solver.grid_points != simulate(nominal).solver.grid_points
+    assert _applied(warm, sample) == [True, True, True]
+    warmed, cold = simulate(sample, warm=warm), simulate(sample)
+    # each phase solved once: a guess whose free values APMonitor misread would fail and fall back to pieces
+    assert warmed.solver.solves == 3
+    # GEKKO reads the solution back at ten digits: 1e-7 m here
+    assert warmed.landing.t == pytest.approx(cold.landing.t, abs=1e-6)
+    assert math.hypot(warmed.landing.x - cold.landing.x, warmed.landing.z - cold.landing.z) < 1e-6
+    assert warmed.opening.peak_force == pytest.approx(cold.opening.peak_force, rel=1e-9)
 
-EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+
+# --- a forecast sounding -----------------------------------------------------------------
 
 
 def sounding_rows(path, heading):
