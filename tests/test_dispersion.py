@@ -213,6 +213,37 @@ def test_same_seed_same_results_whatever_the_workers(tmp_path):
     assert float(rows[3]["landing_x"]) == pytest.approx(simulate(jump).landing.x, abs=ACCURATE_TOL)
 
 
+def test_a_sample_at_the_ground_before_its_canopy_opens_is_an_impact_not_a_landing():
+    # the report's jump pulls at 60 s; from 1000 m it reaches the ground first when the pull is at 200 s
+    low = dataclasses.replace(BASE, exit=dataclasses.replace(BASE.exit, altitude=1000.0))
+    result = run_dispersion(low, {"deploy_time": Choice((10.0, 200.0))}, 6, 0, workers=1, fidelity="fast")
+    late = result.inputs["deploy_time"] == 200.0
+    assert late.any()
+    assert (~late).any()  # else the checks of the landed samples below check nothing
+    assert list(result.status[late]) == ["no canopy"] * int(late.sum())
+    assert list(result.status[~late]) == ["ok"] * int((~late).sum())
+    # the impact is kept as the free fall's own end, and it is no opening's
+    impact = simulate(fast(dataclasses.replace(low, triggers=(("time", 200.0),)))).landing
+    assert set(result.outputs["landing_speed"][late]) == {impact.speed}
+    assert np.isnan(result.outputs["peak_force"][late]).all()
+    stats = result.statistics()
+    assert stats["counts"]["no canopy"] == int(late.sum())
+    assert stats["counts"]["ok"] == int((~late).sum())
+    # the footprint is of the canopy landings only
+    assert stats["landing_speed"]["max"] < 10.0
+    assert impact.speed > 40.0
+
+
+def test_a_plan_counts_an_impact_as_outside_the_drop_zone(tmp_path, capsys):
+    args = ["plan", "--quiet", "--target", "45", "7", "--heading", "90", "--altitude", "4000", "--drag-law", "vector"]
+    args += ["--vary", "deploy-time=uniform:200:400", "--dz-radius", "5000", "--samples", "3", "--seed", "1"]
+    assert main([*args, "--json", str(tmp_path / "p.json")]) == 0
+    assert "3 samples reached the ground before the canopy opened" in capsys.readouterr().out
+    data = json.loads((tmp_path / "p.json").read_text())
+    assert data["dispersion"]["counts"]["no canopy"] == 3
+    assert data["jumpers"][0]["probability"] == 0.0
+
+
 @pytest.mark.slow  # over 3 s on one core
 def test_zero_variance_gives_the_single_jump_answer():
     fixed = {"wind_z": Normal(3.0, 0.0), "deploy_time": Choice((60.0,))}

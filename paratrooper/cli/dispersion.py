@@ -349,6 +349,11 @@ def footprint_table(stats: dict[str, Any]) -> str:
         f"samples {stats['samples']}: {c['ok']} landed, {c['invalid']} invalid inputs, "
         f"{c['failed']} failed solves, {c['not landed']} not landed"
     ]
+    if c["no canopy"]:
+        lines.append(
+            f"warning: {c['no canopy']} reached the ground before the canopy opened (not in the footprint; "
+            "their impacts are in the CSV)"
+        )
     land = stats.get("landing")
     if land is None:
         lines.append("no sample landed: no footprint")

@@ -559,6 +559,11 @@ def plan_text(plan: Any) -> str:
             f"probabilities from {s['counts']['ok']} landed samples of {s['samples']} (seed {s['seed']}), "
             f"{s['interval']} intervals"
         )
+        if s["counts"]["no canopy"]:
+            lines.append(
+                f"warning: {counted(s['counts']['no canopy'], 'sample')} reached the ground before the canopy"
+                " opened, counted outside the drop zone"
+            )
         if s.get("forecast_spread") is not None:
             from paratrooper.cli.options import forecast_line
 

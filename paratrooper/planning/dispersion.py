@@ -41,12 +41,11 @@ import numpy as np
 from paratrooper.errors import ExecutorError, ParameterError, SolveError
 from paratrooper.gekko.settings import settings_for
 from paratrooper.io.files import StreamedCSV, Target, check_outputs
+from paratrooper.planning.footprint import STATUSES
 from paratrooper.planning.uncertainty import DEPLOY_OFFSET, MEMBER, POLAR_WIND, Choice, Distribution, check_polar
 from paratrooper.scenario.jump import Fidelity, Jump
 from paratrooper.validation import check_whole
 
-#: Statuses of a sample: landed, invalid inputs, solve failed, or not landed within the duration.
-STATUSES = ("ok", "invalid", "failed", "not landed")
 #: Output columns of a sample, after its inputs.
 OUTPUTS = ("landing_t", "landing_x", "landing_z", "landing_speed", "drift", "peak_force", "peak_drag_g")
 
@@ -176,6 +175,18 @@ def run_sample(sample: Sample) -> dict[str, Any]:
     if land is None:
         row.update(status="not landed", error=f"still {result.final.y:.1f} m up at t = {result.final.t:g} s")
         return row
+    if result.deploy is None and sample.jump.triggers:
+        # the ground came before the canopy opened: an impact, kept (where and how fast) but not a landing
+        row.update(
+            status="no canopy",
+            error=f"at the ground at {land.speed:.1f} m/s before the canopy opened",
+            landing_t=land.t,
+            landing_x=land.x,
+            landing_z=land.z,
+            landing_speed=land.speed,
+            drift=land.drift,
+        )
+        return row
     row.update(
         status="ok",
         error=None,
@@ -254,7 +265,8 @@ class DispersionResult:
     inputs : dict of ndarray
         Each varied parameter's value in every sample.
     status : ndarray of str
-        ``ok``, ``invalid``, ``failed`` or ``not landed`` (:data:`STATUSES`).
+        ``ok``, ``invalid``, ``failed``, ``not landed`` or ``no canopy``
+        (:data:`~paratrooper.planning.footprint.STATUSES`).
     outputs : dict of ndarray
         :data:`OUTPUTS` of every sample [s, m, m, m/s, m, N, g]; NaN where a sample has none.
     errors : dict of int to str

@@ -29,6 +29,9 @@ import numpy as np
 
 from paratrooper.planning.uncertainty import DISTRIBUTION_NAMES
 
+#: Statuses of a dispersion's sample: landed under the canopy, invalid inputs, solve failed, not landed
+#: within the duration, or at the ground before the canopy opened (an impact, not a landing).
+STATUSES = ("ok", "invalid", "failed", "not landed", "no canopy")
 #: The ellipses reported, in standard deviations.
 SIGMAS = (1, 2, 3)
 #: The circular error probable levels reported.
@@ -99,7 +102,7 @@ def cep(points: np.ndarray, center: np.ndarray) -> dict[str, float]:
 def statistics(result: Landings, target: tuple[float, float] | None = None) -> dict[str, Any]:
     """The footprint of `result` as plain values (the JSON layout)."""
     ok = result.ok
-    counts = {s: int(np.sum(result.status == s)) for s in ("ok", "invalid", "failed", "not landed")}
+    counts = {s: int(np.sum(result.status == s)) for s in STATUSES}
     out: dict[str, Any] = {"samples": int(result.status.size), "counts": counts}
     x, z = result.outputs["landing_x"][ok], result.outputs["landing_z"][ok]
     if x.size == 0:

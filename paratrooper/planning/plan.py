@@ -96,6 +96,7 @@ from paratrooper.io.geo import (
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY
 from paratrooper.physics.glide import FOOT, KNOT
 from paratrooper.physics.presets import canopy_descent
+from paratrooper.planning.footprint import STATUSES
 from paratrooper.validation import check_limited
 
 if TYPE_CHECKING:
@@ -599,7 +600,7 @@ class DropPlan:
             out["release_region"] = [p.to_dict() for p in self.release_region]
         if self.dispersion is not None:
             d = self.dispersion
-            counts = {s: int(np.sum(d.status == s)) for s in ("ok", "invalid", "failed", "not landed")}
+            counts = {s: int(np.sum(d.status == s)) for s in STATUSES}
             out["dispersion"] = {
                 "samples": int(d.status.size),
                 "seed": d.seed,
@@ -1038,7 +1039,8 @@ def stick_probabilities(
     ok = dispersion.ok
     ox = dispersion.outputs["landing_x"][ok]
     oz = dispersion.outputs["landing_z"][ok]
-    n = int(ox.size)
+    # a sample at the ground before its canopy opened is a miss: the probability is of landing under the canopy
+    n = int(ox.size) + int(np.sum(dispersion.status == "no canopy"))
     if n == 0:
         raise ParameterError("vary", "no sample of the dispersion landed: no probability can be given")
     exits, rotations, directions = [], [], []
@@ -1062,11 +1064,11 @@ def stick_probabilities(
 
     hits = [int(np.sum(inside)) for inside in landings(0.0)]
     stick = [dataclasses.replace(j, probability=Probability(h, n)) for j, h in zip(stick, hits, strict=True)]
-    if min_probability is None:
+    if min_probability is None or ox.size == 0:  # no landing under the canopy: no window either
         return stick, None
 
     def good(shift: float) -> bool:
-        return min(float(np.mean(inside)) for inside in landings(shift)) >= min_probability
+        return min(float(np.sum(inside)) / n for inside in landings(shift)) >= min_probability
 
     spread = float(np.max(np.hypot(ox - ox.mean(), oz - oz.mean())))
     span = (zone.extent(target) + spread + speed * centre + math.hypot(ox.mean(), oz.mean())) / speed + 1.0
