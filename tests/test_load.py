@@ -70,7 +70,8 @@ def test_openings_are_apart_by_ground_speed_times_delay_plus_throws():
     for i, a in enumerate(plan.groups):
         for b in plan.groups[i + 1 :]:
             assert geod.Inverse(a.opening.lat, a.opening.lon, b.opening.lat, b.opening.lon)["s12"] >= 300.0 - 1e-3
-    assert plan.warnings == ()
+    # no separation warning; without a drop zone, the one that says nothing bounds the pass
+    assert [w[:40] for w in plan.warnings] == ["no drop zone or largest landing distance"]
 
 
 @pytest.mark.parametrize(("wind", "first"), [(-10.0, "belly"), (10.0, "freefly")])
@@ -231,6 +232,10 @@ def test_plan_groups_on_the_command_line(tmp_path, capsys):
         (["--jumpers", "3"], "--jumpers"),
         (["--separation", "-5"], "--separation"),
         (["--wind-x", "3"], "--wind-x"),  # along/across a heading that is not given
+        # a stick's limits and spacing, which a load has no way to honour: refused, not ignored
+        (["--heading", "90", "--max-drift", "1"], "--max-drift"),
+        (["--heading", "90", "--max-ground-wind", "1"], "--max-ground-wind"),
+        (["--heading", "90", "--exit-interval", "9"], "--exit-interval"),
     ],
 )
 def test_plan_groups_refuses_bad_options_before_any_work(tmp_path, capsys, extra, option):
@@ -243,6 +248,35 @@ def test_plan_groups_refuses_bad_options_before_any_work(tmp_path, capsys, extra
     assert err.count("\n") == 0
     assert option in err
     assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    ("text", "words"),
+    [
+        (None, "load.toml' does not exist"),  # the message shortens a long path in the middle
+        ("x = = 1", "--groups: '{path}' is not valid TOML"),
+        (GROUPS_FILE.replace("separation = 300.0", "separation = 1e9"), "--groups: {path}: separation: must be"),
+        (
+            GROUPS_FILE + '[[groups]]\nname = "wings"\nkind = "wingsuit"\njumpers = 2\nopening_altitude = 1200.0\n'
+            "glide_ratio = 2.5\nairspeed = 40.0\nlateral_offset = 500.0\n",
+            "--groups: {path}: group 3 ('wings'): freefall_drag_area: a wingsuit group has no default",
+        ),
+    ],
+    ids=["missing", "not-toml", "separation", "wingsuit-drag"],
+)
+def test_a_groups_file_is_named_with_its_group_and_key(tmp_path, capsys, text, words):
+    groups = tmp_path / "load.toml"
+    if text is not None:
+        groups.write_text(text)
+    # the day's own free-fall drag area is the other groups' default, not the wingsuit's
+    options = [o for o in OPTIONS if o not in ("--freefall-drag-area", "0.5")]
+    status = main(["plan", "--groups", str(groups), "--heading", "90", *options])
+    assert status == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0
+    assert err.startswith("paratrooper: error: --groups: ")
+    assert words.format(path=groups) in err
+    assert "--scenario" not in err
 
 
 def test_a_bad_groups_file_is_named(tmp_path, capsys):

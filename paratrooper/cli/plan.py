@@ -97,7 +97,7 @@ def add_parser(sub: Any) -> None:
     stick = parser.add_argument_group("stick")
     stick.add_argument("--jumpers", type=whole_option, default=1, metavar="N", help="jumpers in the stick (default 1)")
     stick.add_argument(
-        "--exit-interval", type=number_option, default=1.0, metavar="S", help="time between two exits [s] (default 1)"
+        "--exit-interval", type=number_option, metavar="S", help="time between two exits [s] (default 1)"
     )
     dz = parser.add_argument_group("drop zone and probabilities")
     zone = dz.add_mutually_exclusive_group()
@@ -202,7 +202,8 @@ def _checked(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, Any]]:
     from paratrooper.validation import check_limited, check_whole
 
     check_whole("jumpers", args.jumpers)
-    check_limited("exit_interval", args.exit_interval)
+    interval = 1.0 if args.exit_interval is None else args.exit_interval
+    check_limited("exit_interval", interval)
     for name in ("dz_radius", "max_ground_wind", "max_drift"):
         if getattr(args, name) is not None:
             check_limited(f"--{name.replace('_', '-')}", getattr(args, name), key=name)
@@ -280,7 +281,7 @@ def _checked(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, Any]]:
         "target": target,
         "heading": heading,
         "jumpers": args.jumpers,
-        "exit_interval": args.exit_interval,
+        "exit_interval": interval,
         "airspeed": getattr(args, "airspeed", None),
         "drop_zone": zone,
         "uncertainty": uncertainty or None,
@@ -596,9 +597,9 @@ def plan_text(plan: Any) -> str:
 
 def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, Any]]:
     """The inputs of :func:`~paratrooper.planning.load.plan_load` and the output targets; refuses before any work."""
-    from paratrooper.planning.load import check_load_uncertainty, read_load
+    from paratrooper.planning.load import check_load_uncertainty, in_group, read_load
 
-    for name in ("reachable_area", "min_probability"):
+    for name in ("reachable_area", "min_probability", "max_drift", "max_ground_wind", "exit_interval"):
         if getattr(args, name) is not None:
             raise ParameterError(f"--{name.replace('_', '-')}", "does not apply to a load of groups (--groups)")
     if args.jumpers != 1:
@@ -634,8 +635,10 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
         inputs.pop(key, None)
     inputs.pop("members", None)
     top = inputs["jump"].exit.altitude - inputs["jump"].ground_elevation
-    for g in load.groups:  # every group's exit and opening, before any solve
-        g.jump(inputs["jump"], top)
+    source = str(args.groups if args.groups is not None else args.scenario)
+    for i, g in enumerate(load.groups):  # every group's exit and opening, before any solve
+        with in_group(source, i, g.name):
+            g.jump(inputs["jump"], top)
     check_load_uncertainty(load, inputs["uncertainty"])
     return {
         **inputs,

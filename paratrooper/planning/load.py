@@ -72,11 +72,12 @@ References
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 import os
 import pickle
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -375,30 +376,48 @@ def load_from_table(table: dict[str, Any], source: str = "groups") -> Load:
         for need in ("name", "kind", "jumpers", "opening_altitude"):
             if need not in g:
                 raise ParameterError("groups", f"{source}: group {i + 1} needs {need!r}")
-        groups.append(
-            Group(
-                name=g["name"],
-                kind=g["kind"],
-                jumpers=g["jumpers"],
-                opening_altitude=g["opening_altitude"],
-                exit_altitude=g.get("exit_altitude"),
-                freefall_drag_area=g.get("freefall_drag_area"),
-                mass=g.get("mass"),
-                canopy=tuple((k, v) for k, v in g.items() if k in CANOPY_KEYS),
-                glide_ratio=g.get("glide_ratio"),
-                airspeed=g.get("airspeed"),
-                flight_heading=g.get("flight_heading", 90.0),
-                lateral_offset=g.get("lateral_offset"),
+        with in_group(source, i, g["name"]):
+            groups.append(
+                Group(
+                    name=g["name"],
+                    kind=g["kind"],
+                    jumpers=g["jumpers"],
+                    opening_altitude=g["opening_altitude"],
+                    exit_altitude=g.get("exit_altitude"),
+                    freefall_drag_area=g.get("freefall_drag_area"),
+                    mass=g.get("mass"),
+                    canopy=tuple((k, v) for k, v in g.items() if k in CANOPY_KEYS),
+                    glide_ratio=g.get("glide_ratio"),
+                    airspeed=g.get("airspeed"),
+                    flight_heading=g.get("flight_heading", 90.0),
+                    lateral_offset=g.get("lateral_offset"),
+                )
             )
-        )
-    return Load(tuple(groups), table.get("separation", DEFAULT_SEPARATION))
+    try:
+        return Load(tuple(groups), table.get("separation", DEFAULT_SEPARATION))
+    except ParameterError as exc:
+        if exc.parameter != "separation":
+            raise
+        raise ParameterError("groups", f"{source}: separation: {exc.message}") from None
+
+
+@contextlib.contextmanager
+def in_group(source: str, index: int, name: Any) -> Iterator[None]:
+    """Errors in the block are a group's of the file `source`: named by the file, the group and the key."""
+    try:
+        yield
+    except ParameterError as exc:
+        if exc.parameter == "groups":
+            raise
+        key = exc.parameter.removeprefix("--").replace("-", "_")
+        raise ParameterError("groups", f"{source}: group {index + 1} ({name!r}): {key}: {exc.message}") from None
 
 
 def read_load(path: str | Path) -> Load:
     """A load from a TOML file of ``separation`` and ``[[groups]]`` tables."""
     from paratrooper.scenario.file import read_scenario
 
-    return load_from_table(read_scenario(path), str(path))
+    return load_from_table(read_scenario(path, "groups"), str(path))
 
 
 @dataclass(frozen=True)
@@ -770,6 +789,13 @@ def plan_load(
         exit_descent_rate=base.exit.descent_rate,
         order_rule="increasing throw along the jump run (the opening farthest back from its exit leaves first)",
     )  # fmt: skip
+    if zone_reach is None:
+        # nothing bounds the pass: say how far it spreads, so that a load too long for one pass is seen
+        farthest = max(float(inverse(target, g.landing.lat, g.landing.lon)[0]) for g in plans)
+        warnings.append(
+            f"no drop zone or largest landing distance given: nothing checks that the load fits one pass "
+            f"(the farthest nominal landing is {farthest:.0f} m from the target); give a drop zone"
+        )
     if later:
         second = LoadPlan(start=start2, groups=tuple(plans2), warnings=tuple(warnings2), **common)
     return LoadPlan(start=start, groups=tuple(plans), warnings=tuple(warnings), second_pass=second, **common)

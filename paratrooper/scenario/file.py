@@ -62,24 +62,25 @@ else:  # pragma: no cover - Python 3.10
     import tomli as tomllib
 
 
-def read_scenario(path: str | Path) -> dict[str, Any]:
-    """The raw tables of a scenario file, as a dict.
+def read_scenario(path: str | Path, option: str = "scenario") -> dict[str, Any]:
+    """The raw tables of a scenario file (or another TOML file of the package's), as a dict.
 
     Raises
     ------
     ParameterError
-        If the file is missing, unreadable or not valid TOML.
+        Named `option` (the file's option, ``--scenario`` or ``--groups``)
+        if the file is missing, unreadable or not valid TOML.
     """
     path = Path(path)
-    text = read_text(path, "scenario", "utf-8-sig")  # a BOM (some Windows editors write one) is dropped
+    text = read_text(path, option, "utf-8-sig")  # a BOM (some Windows editors write one) is dropped
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise ParameterError("scenario", f"{str(path)!r} is not valid TOML: {exc}") from None
+        raise ParameterError(option, f"{str(path)!r} is not valid TOML: {exc}") from None
     except RecursionError:  # tomllib parses nested arrays and inline tables by recursion
         data = None
     if data is None or _depth(data) > MAX_DEPTH:
-        raise ParameterError("scenario", f"{str(path)!r} nests arrays or tables more than {MAX_DEPTH} deep")
+        raise ParameterError(option, f"{str(path)!r} nests arrays or tables more than {MAX_DEPTH} deep")
     return data
 
 
