@@ -70,6 +70,7 @@ def test_distributions_draw_what_they_say():
         ("wind-x=normal:0:fast", "must be numbers"),
         ("wind-x=normal:0:-1", "std"),
         ("wind-x=uniform:3:1", "low <= high"),
+        ("wind-x=uniform:-1e308:1e308", "high - low to be a finite number"),  # numpy's draw would overflow
         ("wind-x=normal:0:1:5:6", "low <= mean <= high"),
         ("wind-x=normal:0:1:8:9", "low <= mean <= high"),
         ("wind-x=choice", "has 0 numbers"),

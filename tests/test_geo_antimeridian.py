@@ -120,6 +120,23 @@ def test_a_polygon_across_the_antimeridian_becomes_two_that_cover_it():
     assert parts == pytest.approx(whole, rel=1e-9)
 
 
+@pytest.mark.parametrize("lon0", [7.0, 179.995], ids=["one-ring", "cut-at-the-antimeridian"])
+@pytest.mark.parametrize("clockwise", [True, False])
+def test_geojson_polygons_wind_counterclockwise(lon0, clockwise):
+    # RFC 7946, section 3.1.6: an exterior ring follows the right-hand rule (shapely says which way it winds)
+    import shapely
+
+    frame = TrackFrame(GeoPoint(-20.0, lon0), 0.0)
+    ring = ellipse_points((0.0, 0.0), np.diag([600.0**2, 300.0**2]), 2.0)
+    lat, lon = frame.to_geodetic(ring[:, 0], ring[:, 1])
+    if clockwise != (not shapely.LinearRing(np.column_stack([unwrapped(lon, 180.0), lat])).is_ccw):
+        lat, lon = lat[::-1], lon[::-1]
+    geometry = to_geojson([feature("area", "Polygon", list(lat), list(lon), "area")])["features"][0]["geometry"]
+    polygons = [geometry["coordinates"]] if geometry["type"] == "Polygon" else geometry["coordinates"]
+    assert len(polygons) == (1 if lon0 == 7.0 else 2)
+    assert [shapely.LinearRing(p[0]).is_ccw for p in polygons] == [True] * len(polygons)
+
+
 def test_geojson_of_a_crossing_track_is_a_multilinestring_without_a_jump():
     frame = TrackFrame(GeoPoint(45.0, -179.995), 90.0)
     lat, lon = frame.to_geodetic(np.linspace(-3000.0, 1000.0, 41), np.zeros(41))

@@ -80,6 +80,19 @@ def test_a_plans_json_on_a_full_disk_names_its_option(capsys):
     assert line == "paratrooper: error: --json: cannot write '/dev/full': No space left on device"
 
 
+@pytest.mark.skipif(not os.path.exists("/dev/full"), reason="needs /dev/full")
+@pytest.mark.parametrize("argv", [["size"], ["simulate", "--fidelity", "fast"]], ids=["size", "simulate"])
+def test_a_full_disk_under_the_standard_output_is_one_line_after_the_work(argv, subprocess_env):
+    # the console script's own process: its output is block-buffered onto /dev/full, so the write fails late
+    with open("/dev/full", "w") as full:
+        done = subprocess.run(
+            [sys.executable, "-m", "paratrooper", *argv], stdout=full, stderr=subprocess.PIPE, text=True,
+            env=subprocess_env, timeout=120,
+        )  # fmt: skip
+    assert done.returncode == 1
+    assert done.stderr == "paratrooper: error: cannot write the standard output: No space left on device\n"
+
+
 # --- the drop zone ------------------------------------------------------------------------------
 
 

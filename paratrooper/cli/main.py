@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import errno
 import importlib
 import math
 import sys
@@ -342,6 +343,7 @@ def _run(argv: list[str] | None) -> int:
             args = parser.parse_args(argv)
             interrupts.check()  # a stop that an import swallowed
             status = _dispatch(parser, args)
+            sys.stdout.flush()  # a full disk under the standard output fails here, in the handler, not at exit
         except Exception as exc:
             if interrupts.requested():  # an error that followed a stop is the stop's doing
                 raise KeyboardInterrupt from None
@@ -399,6 +401,11 @@ def _failed(exc: Exception) -> int:
         return EXIT_SOLVE
     if isinstance(exc, BrokenPipeError):
         return _broken_pipe()
+    if isinstance(exc, OSError) and exc.filename is None and exc.errno in _FULL:
+        # the package names every file it writes; an unnamed write that fails is the standard output's
+        print(f"paratrooper: error: cannot write the standard output: {exc.strerror}", file=sys.stderr)
+        _broken_pipe()  # so that the interpreter's final flush does not fail again
+        return EXIT_SOLVE
     if isinstance(exc, MemoryError):
         print("paratrooper: error: out of memory", file=sys.stderr)
         return EXIT_SOLVE
@@ -412,6 +419,10 @@ def _failed(exc: Exception) -> int:
         file=sys.stderr,
     )
     return EXIT_SOLVE
+
+
+#: The errors of a write that found no room: a full disk, a quota, a file too large, a device's error.
+_FULL = frozenset(getattr(errno, name) for name in ("ENOSPC", "EDQUOT", "EFBIG", "EIO") if hasattr(errno, name))
 
 
 def _short(text: str, limit: int = 400) -> str:

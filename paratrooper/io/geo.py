@@ -486,8 +486,19 @@ def cut_geometry(f: MapFeature) -> tuple[str, Any]:
     if f.geometry == "LineString":
         pieces = cut_at_antimeridian(f.lat, f.lon)
         return ("LineString", pieces[0]) if len(pieces) == 1 else ("MultiLineString", pieces)
-    rings = cut_ring_at_antimeridian(f.lat, f.lon)
+    rings = [_counterclockwise(ring) for ring in cut_ring_at_antimeridian(f.lat, f.lon)]
     return ("Polygon", [rings[0]]) if len(rings) == 1 else ("MultiPolygon", [[ring] for ring in rings])
+
+
+def _counterclockwise(ring: list[list[float]]) -> list[list[float]]:
+    """`ring` (closed, ``[lon, lat]``) wound counter-clockwise: RFC 7946, section 3.1.6's right-hand rule.
+
+    The sign of the shoelace area tells the winding; the ring is reversed if
+    it is clockwise (a ring of no area is left as it is).
+    """
+    x, y = np.asarray(ring, dtype=float).T
+    twice_area = float(np.sum(x[:-1] * y[1:] - x[1:] * y[:-1]))
+    return ring[::-1] if twice_area < 0.0 else ring
 
 
 def to_geojson(features: Sequence[MapFeature]) -> dict[str, Any]:

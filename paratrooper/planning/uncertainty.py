@@ -123,6 +123,10 @@ class Uniform:
         object.__setattr__(self, "high", check_number("high", self.high, "-"))
         if self.high < self.low:
             raise ParameterError("uniform", f"needs low <= high, got {self.low:g} and {self.high:g}")
+        if not math.isfinite(self.high - self.low):  # numpy draws low + (high - low)·u
+            raise ParameterError(
+                "uniform", f"needs high - low to be a finite number, got {self.low:g} to {self.high:g}"
+            )
 
     def sample(self, rng: np.random.Generator, n: int) -> np.ndarray:
         return rng.uniform(self.low, self.high, size=n)
