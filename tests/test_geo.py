@@ -141,6 +141,14 @@ def test_bad_polygons_are_refused(tmp_path, ring, message):
     assert info.value.parameter.startswith("--dz-polygon")
 
 
+def test_a_polygon_with_a_hole_is_refused_not_read_as_its_outer_ring(tmp_path):
+    hole = [[7.002, 45.002], [7.008, 45.002], [7.008, 45.008], [7.002, 45.008], [7.002, 45.002]]
+    path = write(tmp_path / "dz.geojson", {"type": "Polygon", "coordinates": [SQUARE, hole]})
+    with pytest.raises(ParameterError, match="with holes") as info:
+        read_polygon(path, "--dz-polygon")
+    assert info.value.parameter == "--dz-polygon"
+
+
 def test_unreadable_polygon_files(tmp_path):
     with pytest.raises(ParameterError, match="does not exist"):
         read_polygon(tmp_path / "none.geojson")

@@ -293,7 +293,8 @@ def read_polygon(path: str | Path, parameter: str = "dz_polygon") -> tuple[GeoPo
     ------
     ParameterError
         If the file cannot be read or is not JSON, holds no single polygon,
-        or its ring does not close or has fewer than 3 distinct points.
+        the polygon has holes, or its ring does not close or has fewer than
+        3 distinct points.
     """
     path = Path(path)
     where = repr(str(path))
@@ -307,6 +308,10 @@ def read_polygon(path: str | Path, parameter: str = "dz_polygon") -> tuple[GeoPo
     rings = geometry.get("coordinates")
     if not isinstance(rings, list) or not rings or not isinstance(rings[0], list):
         raise ParameterError(parameter, f"{where}: a Polygon's coordinates must be a list of rings")
+    if len(rings) > 1:  # an inner ring would be a hole the zone's probability must leave out: not silently dropped
+        raise ParameterError(
+            parameter, f"{where}: a drop-zone polygon with holes (inner rings) is not taken; give its outer ring only"
+        )
     return polygon_ring(rings[0], parameter, where)
 
 
