@@ -93,6 +93,23 @@ def test_a_full_disk_under_the_standard_output_is_one_line_after_the_work(argv, 
     assert done.stderr == "paratrooper: error: cannot write the standard output: No space left on device\n"
 
 
+@pytest.mark.parametrize(
+    ("typed", "option"),
+    [
+        (["--brakes", "0.5"], "--brakes"),
+        (["--glide-ratio", "3"], "--glide-ratio"),
+        (["--canopy-airspeed", "10"], "--canopy-airspeed"),  # not --airspeed, the aircraft's option
+        (["--heading-programme", "90"], "--heading-programme"),
+    ],
+)
+def test_a_gliding_canopys_option_without_one_names_the_option_typed(typed, option, capsys, no_solve):
+    line = refused(["simulate", *typed], capsys)
+    assert (
+        line
+        == f"paratrooper: error: {option}: is a gliding canopy's option: it needs --canopy glide, mc6, ram-air or sport"
+    )
+
+
 # --- the drop zone ------------------------------------------------------------------------------
 
 

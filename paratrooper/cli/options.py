@@ -653,7 +653,11 @@ def _glide_jump(args: argparse.Namespace, jump: Jump, drag_law: str | None) -> J
     if not given:
         return jump
     if args.canopy is None and not isinstance(jump.canopy, GlideCanopy):
-        raise ParameterError("--canopy", "the gliding canopy's options need --canopy glide, mc6, ram-air or sport")
+        # named by the option typed: that is the one the user looks for in the message
+        typed = next(iter(canopy_changes(args)), None)
+        option = "--heading-programme" if typed is None else f"--{typed.replace('_', '-')}"
+        option = "--canopy-airspeed" if typed == "airspeed" else option  # --airspeed is the aircraft's
+        raise ParameterError(option, "is a gliding canopy's option: it needs --canopy glide, mc6, ram-air or sport")
     more: dict[str, Any] = {}
     if programme is not None:
         more["heading_programme"] = _read_programme(programme)
