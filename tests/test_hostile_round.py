@@ -110,6 +110,15 @@ def test_a_gliding_canopys_option_without_one_names_the_option_typed(typed, opti
     )
 
 
+def test_plan_and_dispersion_refuse_a_bad_centre_with_the_same_words(capsys, no_solve):
+    # one rule for the nominal jump of the uncertain inputs: named by the --vary typed, not by --mass
+    vary = ["--vary", "mass=normal:-5:1", "--samples", "3", "--seed", "1"]
+    planned = refused([*PLAN, *vary, "--dz-radius", "500"], capsys)
+    dispersed = refused(["dispersion", "--drag-law", "vector", *vary], capsys)
+    assert planned == dispersed
+    assert planned.startswith("paratrooper: error: --vary mass=normal:-5:1: its centre -5 is not allowed: ")
+
+
 # --- the drop zone ------------------------------------------------------------------------------
 
 

@@ -18,6 +18,7 @@ from paratrooper.cli.options import (
     EXIT_SOLVE,
     add_jump_options,
     announce,
+    check_centres,
     check_output_paths,
     check_seed,
     forecast_line,
@@ -28,6 +29,7 @@ from paratrooper.cli.options import (
     print_weather_notes,
     progress_bar,
     seed_or_fresh,
+    uncertainty_of,
     whole_option,
 )
 from paratrooper.errors import ParameterError
@@ -90,35 +92,6 @@ def add_parser(sub: Any) -> None:
     add_geo_options(parser)
 
 
-def _uncertainty(
-    args: argparse.Namespace, scenario: dict[str, Any], members: bool = False
-) -> tuple[dict[str, Any], dict[str, str]]:
-    """The distributions by parameter, and where each was given (for messages).
-
-    A ``--vary`` overrides the scenario's ``[uncertainty]``; a parameter given
-    twice to ``--vary`` is refused with both places named.
-    """
-    from paratrooper.planning.uncertainty import from_table, parse_varies
-
-    found: dict[str, Any] = {}
-    where: dict[str, str] = {}
-    table = scenario.get("uncertainty")
-    if table is not None:
-        try:
-            found.update(from_table(table))
-        except ParameterError as exc:
-            raise exc.renamed(f"{exc.parameter} in {args.scenario}") from None
-        where.update({name: f"[uncertainty] of {args.scenario}" for name in found})
-    for name, (distribution, text) in parse_varies(args.vary).items():
-        found[name] = distribution
-        where[name] = f"--vary {text}"
-    if not found and not members:
-        raise ParameterError(
-            "vary", "give at least one uncertain parameter (--vary, the scenario's [uncertainty] or --members all)"
-        )
-    return found, where
-
-
 def _fidelity_given(args: argparse.Namespace, scenario: dict[str, Any]) -> str | None:
     """The fidelity the options or the scenario file set, if any."""
     if args.fidelity is not None:
@@ -130,7 +103,7 @@ def _fidelity_given(args: argparse.Namespace, scenario: dict[str, Any]) -> str |
 def _checked(args: argparse.Namespace):
     import numpy as np
 
-    from paratrooper.planning.dispersion import make_jump, samples
+    from paratrooper.planning.dispersion import samples
     from paratrooper.planning.uncertainty import POLAR_WIND, check_polar
     from paratrooper.scenario.file import read_scenario
     from paratrooper.validation import check_limited, check_whole
@@ -159,7 +132,7 @@ def _checked(args: argparse.Namespace):
     from paratrooper.cli.options import weather_members
 
     members = weather_members(args, base)
-    uncertainty, where = _uncertainty(args, scenario, members is not None)
+    uncertainty, where = uncertainty_of(args, scenario, needed=members is None)
     from paratrooper.cli.options import check_weather_uncertainty
 
     check_weather_uncertainty(args, uncertainty)
@@ -175,14 +148,7 @@ def _checked(args: argparse.Namespace):
             f"({'the scenario' if args.wind_table is None else '--wind-table'}): vary wind-scale and "
             "wind-turn for the table's speed and direction error instead",
         )
-    centres = {k: d.center for k, d in uncertainty.items()}
-    try:
-        make_jump(base, centres, heading)
-    except ParameterError as exc:
-        name = exc.parameter.removeprefix("--").replace("-", "_")
-        if name not in where:
-            raise
-        raise ParameterError(where[name], f"its centre {centres[name]:g} is not allowed: {exc.message}") from None
+    check_centres(base, uncertainty, where, heading)
     # Samples that make an invalid jump are recorded as such; if every one
     # does, the inputs are wrong, and that is said before any work.
     first = None

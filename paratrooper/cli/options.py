@@ -751,6 +751,59 @@ def weather_members(args: argparse.Namespace, jump: Jump) -> dict[int, dict[str,
         return member_changes(jump, used["profiles"], args.heading)
 
 
+def uncertainty_of(
+    args: argparse.Namespace, scenario: dict[str, Any], *, needed: bool = True, table: bool = True
+) -> tuple[dict[str, Any], dict[str, str]]:
+    """The distributions of ``--vary`` and the scenario's ``[uncertainty]`` by parameter, and where each was given.
+
+    A ``--vary`` overrides the scenario's table (read when `table`); a
+    parameter given twice to ``--vary`` is refused with both places named.
+    The places (``--vary TEXT`` or ``[uncertainty] of FILE``) name the
+    parameter in the messages of :func:`check_centres`.
+
+    Raises
+    ------
+    ParameterError
+        If `needed` and nothing is uncertain; a bad distribution, named by where it was given.
+    """
+    from paratrooper.planning.uncertainty import from_table, parse_varies
+
+    found: dict[str, Any] = {}
+    where: dict[str, str] = {}
+    rows = scenario.get("uncertainty") if table else None
+    if rows is not None:
+        try:
+            found.update(from_table(rows))
+        except ParameterError as exc:
+            raise exc.renamed(f"{exc.parameter} in {args.scenario}") from None
+        where.update({name: f"[uncertainty] of {args.scenario}" for name in found})
+    for name, (distribution, text) in parse_varies(args.vary).items():
+        found[name] = distribution
+        where[name] = f"--vary {text}"
+    if not found and needed:
+        raise ParameterError(
+            "vary", "give at least one uncertain parameter (--vary, the scenario's [uncertainty] or --members all)"
+        )
+    return found, where
+
+
+def check_centres(base: Any, uncertainty: dict[str, Any], where: dict[str, str], heading: float | None) -> None:
+    """Refuse uncertain inputs whose centres (the nominal jump) make no valid jump, named where they were given.
+
+    An error there is the user's, not a sample's, and is said before any work.
+    """
+    from paratrooper.planning.dispersion import make_jump
+
+    centres = {k: d.center for k, d in uncertainty.items()}
+    try:
+        make_jump(base, centres, heading)
+    except ParameterError as exc:
+        name = exc.parameter.removeprefix("--").replace("-", "_")
+        if name not in where:
+            raise
+        raise ParameterError(where[name], f"its centre {centres[name]:g} is not allowed: {exc.message}") from None
+
+
 def check_weather_uncertainty(args: argparse.Namespace, uncertainty: dict[str, Any]) -> None:
     """Refuse a varied wind that would replace the weather file's (wind-x, wind-z, wind-speed, ...)."""
     if not getattr(args, "weather_used", None):

@@ -229,7 +229,13 @@ def _checked(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, Any]]:
         zone = DropZone(radius=args.dz_radius)
     elif args.dz_polygon is not None:
         zone = DropZone(polygon=read_polygon(args.dz_polygon, "--dz-polygon"))
-    uncertainty = _uncertainty(args)
+    from paratrooper.cli.options import uncertainty_of
+    from paratrooper.scenario.file import read_scenario
+
+    zoned = args.dz_radius is not None or args.dz_polygon is not None
+    scenario = {} if args.scenario is None else read_scenario(args.scenario)
+    # the scenario's [uncertainty] is for a drop zone's probabilities; without one the plan is the nominal jump's
+    uncertainty, where = uncertainty_of(args, scenario, needed=False, table=zoned)
     if getattr(args, "members", None) == "all" and zone is None:
         raise ParameterError("--members", "the members give drop-zone probabilities: give --dz-radius or --dz-polygon")
     if zone is None and uncertainty:
@@ -260,11 +266,11 @@ def _checked(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, Any]]:
 
     check_weather_uncertainty(args, uncertainty)
     if uncertainty:
-        from paratrooper.planning.dispersion import make_jump
+        from paratrooper.cli.options import check_centres
         from paratrooper.planning.uncertainty import check_polar
 
         check_polar(uncertainty, heading)
-        make_jump(jump, {k: d.center for k, d in uncertainty.items()}, heading)
+        check_centres(jump, uncertainty, where, heading)
     targets = check_output_paths(
         json=args.json,
         geojson=args.geojson,
@@ -321,20 +327,6 @@ def _replace(jump: Any, option: str, **changes: Any) -> Any:
         return dataclasses.replace(jump, **changes)
     except ParameterError as exc:
         raise exc.renamed(option) from None
-
-
-def _uncertainty(args: argparse.Namespace) -> dict[str, Any]:
-    from paratrooper.planning.uncertainty import from_table, parse_varies
-
-    found: dict[str, Any] = {}
-    if args.scenario is not None:
-        from paratrooper.scenario.file import read_scenario
-
-        table = read_scenario(args.scenario).get("uncertainty")
-        if table is not None and (args.dz_radius is not None or args.dz_polygon is not None):
-            found.update(from_table(table))
-    found.update({name: distribution for name, (distribution, _) in parse_varies(args.vary).items()})
-    return found
 
 
 def run(args: argparse.Namespace) -> int:
