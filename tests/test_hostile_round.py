@@ -119,6 +119,20 @@ def test_plan_and_dispersion_refuse_a_bad_centre_with_the_same_words(capsys, no_
     assert planned.startswith("paratrooper: error: --vary mass=normal:-5:1: its centre -5 is not allowed: ")
 
 
+def test_a_scenario_key_missing_beside_one_it_gives_is_the_files_to_mend(tmp_path, capsys, no_solve):
+    scenario = tmp_path / "s.toml"
+    scenario.write_text("canopy_diameter = 7.0\n")
+    line = refused(["simulate", "--scenario", str(scenario)], capsys)
+    assert line == f"paratrooper: error: canopy_cd in {scenario}: canopy_diameter and canopy_cd go together: give both"
+
+
+def test_an_uncertainty_table_whose_every_sample_is_invalid_is_named_by_the_table(tmp_path, capsys, no_solve):
+    scenario = tmp_path / "s.toml"
+    scenario.write_text('[uncertainty]\nmass = { distribution = "normal", mean = 90, std = 1e308 }\n')
+    line = refused(["dispersion", "--samples", "3", "--seed", "1", "--scenario", str(scenario)], capsys)
+    assert line.startswith(f"paratrooper: error: [uncertainty] of {scenario}: every sample is invalid, e.g. sample 0: ")
+
+
 # --- the drop zone ------------------------------------------------------------------------------
 
 

@@ -164,7 +164,11 @@ def _checked(args: argparse.Namespace):
         first = first or sample
     else:
         if first is not None:
-            raise ParameterError(first.parameter or "vary", f"every sample is invalid, e.g. sample 0: {first.error}")
+            # named where the distribution was given (a --vary, the scenario's [uncertainty]), not as an option
+            name = (first.parameter or "vary").removeprefix("--").replace("-", "_")
+            raise ParameterError(
+                where.get(name, first.parameter or "vary"), f"every sample is invalid, e.g. sample 0: {first.error}"
+            )
     if args.figure is not None:
         figure_format("--figure", args.figure)
     from paratrooper.cli.plan import exit_frame

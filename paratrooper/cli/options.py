@@ -878,6 +878,9 @@ def _scenario_blamed(exc: ParameterError, path: Path, typed: set[str]) -> Parame
         return exc.renamed(f"numerics.{name} in {path}")
     if name.split(".")[0] in raw:
         return exc.renamed(f"{name} in {path}")
+    if name in schema.PARAMETERS and any(isinstance(k, str) and k in exc.message for k in raw):
+        # a key the file lacks beside one it gives (canopy_cd without canopy_diameter): the file's to mend
+        return exc.renamed(f"{name} in {path}")
     return exc
 
 
