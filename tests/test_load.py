@@ -236,6 +236,11 @@ def test_plan_groups_on_the_command_line(tmp_path, capsys):
         (["--heading", "90", "--max-drift", "1"], "--max-drift"),
         (["--heading", "90", "--max-ground-wind", "1"], "--max-ground-wind"),
         (["--heading", "90", "--exit-interval", "9"], "--exit-interval"),
+        # what each group sets for itself: refused naming the --vary, before the spread's nominal jump is made
+        (
+            ["--heading", "90", "--dz-radius", "300", "--vary", "freefall-drag-area=normal:0.5:0.05"],
+            "--vary freefall-drag-area=normal:0.5:0.05: freefall_drag_area cannot vary in a load of groups",
+        ),
     ],
 )
 def test_plan_groups_refuses_bad_options_before_any_work(tmp_path, capsys, extra, option):

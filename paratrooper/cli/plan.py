@@ -622,6 +622,18 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
     for name in ("times", "members"):
         if getattr(args, name, None) is not None:
             raise ParameterError(f"--{name}", "does not apply to a load of groups (--groups) yet: give one --time")
+    from paratrooper.cli.options import uncertainty_of
+    from paratrooper.scenario.file import read_scenario
+
+    # what the groups set for themselves cannot vary: said before the nominal jump of the spread is made
+    zoned = args.dz_radius is not None or args.dz_polygon is not None
+    scenario = {} if args.scenario is None else read_scenario(args.scenario)
+    spread, where = uncertainty_of(args, scenario, needed=False, table=zoned)
+    for key, distribution in sorted(spread.items()):  # one at a time, so that the refusal names where it was given
+        try:
+            check_load_uncertainty(load, {key: distribution})
+        except ParameterError as exc:
+            raise exc.renamed(where[key]) from None
     inputs, targets = _checked(args)
     for key in ("jumpers", "exit_interval", "min_probability", "max_ground_wind", "max_drift", "reachable_area"):
         inputs.pop(key, None)

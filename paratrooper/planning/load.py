@@ -608,6 +608,7 @@ class LoadPlan:
 GROUP_SET = {
     "deploy_altitude": "opening height",
     "freefall_drag_area": "free-fall drag area (its kind's by default)",
+    "drag_freefall": "free-fall drag area (its kind's by default), from which its drag follows",
     "mass": "mass (its kind's by default)",
 }
 
