@@ -185,6 +185,24 @@ def test_size_command(tmp_path, capsys):
     assert main(["size", "--mass", "-1"]) == 2
 
 
+@pytest.mark.parametrize(
+    ("args", "warning"),
+    [
+        # the report's eq. 6: v = sqrt(8 m g / (π ρ C_D D²)), 563 m/s for a 0.1-m canopy at 80 kg
+        (["--canopy-diameter", "0.1"], "warning: the computed descent rate is outside what --descent-rate takes"),
+        (["--mass", "20000", "--descent-rate", "0.1"], "warning: the computed canopy diameter is outside"),
+    ],
+)
+def test_size_warns_of_a_result_it_would_refuse_as_an_input(args, warning, capsys):
+    assert main(["size", *args]) == 0
+    assert warning in capsys.readouterr().out
+
+
+def test_size_does_not_warn_of_the_reports_canopy(capsys):
+    assert main(["size"]) == 0
+    assert "warning" not in capsys.readouterr().out
+
+
 def test_sigterm_during_a_simulation_removes_its_gekko_folder(subprocess_env, tmp_path, gekko_tmp):
     import signal
     import time

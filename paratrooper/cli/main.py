@@ -122,6 +122,16 @@ def run_size(args: argparse.Namespace) -> int:
         f"gravity {gravity:g} m/s²{report if args.gravity == 9.8 else ''}, mass {mass:g} kg, C_D {cd:g})",
         file=_summary_stream(targets),
     )
+    # a result the command would refuse as an input is beyond what the sizing rule is for: say so
+    computed = ("descent_rate", rate) if args.canopy_diameter is not None else ("canopy_diameter", diameter)
+    try:
+        check_limited(*computed)
+    except ParameterError as exc:
+        option = f"--{computed[0].replace('_', '-')}"
+        print(
+            f"warning: the computed {computed[0].replace('_', ' ')} is outside what {option} takes: {exc.message}",
+            file=_summary_stream(targets),
+        )
     if args.json is not None:
         text = json_text({"diameter": diameter, "descent_rate": rate, "inputs": inputs})
         write_output(targets["--json"], lambda f: f.write(text + "\n"))
