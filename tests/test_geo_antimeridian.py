@@ -137,6 +137,23 @@ def test_geojson_polygons_wind_counterclockwise(lon0, clockwise):
     assert [shapely.LinearRing(p[0]).is_ccw for p in polygons] == [True] * len(polygons)
 
 
+@pytest.mark.parametrize("lon0", [7.0, 179.995], ids=["one-piece", "cut-at-the-antimeridian"])
+def test_an_ellipse_of_no_area_is_written_as_its_line_not_an_invalid_polygon(lon0):
+    # landings that spread along one line only (one varied wind component): the ellipse's minor axis is 0
+    import shapely
+    from shapely.geometry import shape
+
+    frame = TrackFrame(GeoPoint(-20.0, lon0), 90.0)  # the major axis east-west, across 180° in the second case
+    ring = ellipse_points((0.0, 0.0), np.diag([600.0**2, 0.0]), 2.0)
+    lat, lon = frame.to_geodetic(ring[:, 0], ring[:, 1])
+    geometry = to_geojson([feature("ellipse", "Polygon", list(lat), list(lon), "2-sigma")])["features"][0]["geometry"]
+    assert geometry["type"] == ("LineString" if lon0 == 7.0 else "MultiLineString")
+    assert shapely.is_valid(shape(geometry))
+    pieces = [geometry["coordinates"]] if geometry["type"] == "LineString" else geometry["coordinates"]
+    # every vertex of the ring is kept (a cut adds its crossing points to both pieces)
+    assert sum(len(p) for p in pieces) >= len(ring)
+
+
 def test_geojson_of_a_crossing_track_is_a_multilinestring_without_a_jump():
     frame = TrackFrame(GeoPoint(45.0, -179.995), 90.0)
     lat, lon = frame.to_geodetic(np.linspace(-3000.0, 1000.0, 41), np.zeros(41))

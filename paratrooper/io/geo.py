@@ -491,8 +491,19 @@ def cut_geometry(f: MapFeature) -> tuple[str, Any]:
     if f.geometry == "LineString":
         pieces = cut_at_antimeridian(f.lat, f.lon)
         return ("LineString", pieces[0]) if len(pieces) == 1 else ("MultiLineString", pieces)
-    rings = [_counterclockwise(ring) for ring in cut_ring_at_antimeridian(f.lat, f.lon)]
+    rings = [ring for ring in cut_ring_at_antimeridian(f.lat, f.lon) if _twice_area(ring) != 0.0]
+    if not rings:
+        # a ring of no area (the ellipse of landings that spread along one line) bounds nothing: its line, not lost
+        pieces = cut_at_antimeridian(f.lat, f.lon)
+        return ("LineString", pieces[0]) if len(pieces) == 1 else ("MultiLineString", pieces)
+    rings = [_counterclockwise(ring) for ring in rings]
     return ("Polygon", [rings[0]]) if len(rings) == 1 else ("MultiPolygon", [[ring] for ring in rings])
+
+
+def _twice_area(ring: list[list[float]]) -> float:
+    """Twice the signed (shoelace) area of closed ring ``[lon, lat]``: positive counter-clockwise [degrees²]."""
+    x, y = np.asarray(ring, dtype=float).T
+    return float(np.sum(x[:-1] * y[1:] - x[1:] * y[:-1]))
 
 
 def _counterclockwise(ring: list[list[float]]) -> list[list[float]]:
@@ -501,9 +512,7 @@ def _counterclockwise(ring: list[list[float]]) -> list[list[float]]:
     The sign of the shoelace area tells the winding; the ring is reversed if
     it is clockwise (a ring of no area is left as it is).
     """
-    x, y = np.asarray(ring, dtype=float).T
-    twice_area = float(np.sum(x[:-1] * y[1:] - x[1:] * y[:-1]))
-    return ring[::-1] if twice_area < 0.0 else ring
+    return ring[::-1] if _twice_area(ring) < 0.0 else ring
 
 
 def to_geojson(features: Sequence[MapFeature]) -> dict[str, Any]:
