@@ -91,27 +91,31 @@ def test_geodetic_from_local_inverts_local_east_north():
 
 
 def test_flysight1_without_heading_columns(tmp_path):
+    # 10 rows, the fewest a log may have (MIN_READABLE)
     text = (
         "time,lat,lon,hMSL,velN,velE,velD,hAcc,vAcc,sAcc,gpsFix,numSV\n"
         ",(deg),(deg),(m),(m/s),(m/s),(m/s),(m),(m),(m/s),,\n"
         "2017-06-05T08:02:19.40Z,61.8849391,6.8325482,1001.463,-0.11,0.01,-0.31,3.4,6.5,0.50,3,7\n"
         "2017-06-05T08:02:19.60Z,61.8849425,6.8325602,1001.445,-0.10,-0.01,-0.23,2.5,3.3,0.72,3,7\n"
+    ) + "".join(
+        f"2017-06-05T08:02:{20 + i}.00Z,61.8849425,6.8325602,1001.445,-0.10,-0.01,-0.23,2.5,3.3,0.72,3,7\n"
+        for i in range(8)
     )
     track = read_track(write(tmp_path, text))
     assert track.format == "flysight1"
-    assert_allclose(track.t, [0.0, 0.2])
-    assert_allclose(track.vel_down, [-0.31, -0.23])
+    assert_allclose(track.t[:3], [0.0, 0.2, 0.6])
+    assert_allclose(track.vel_down[:2], [-0.31, -0.23])
 
 
 def test_plain_csv_in_seconds_with_altitude_only(tmp_path):
-    text = "time,altitude\n0,1000\n1,990\n2,970\n3,940\n"
+    text = "time,altitude\n0,1000\n1,990\n2,970\n3,940\n4,900\n5,850\n6,790\n7,720\n8,640\n9,550\n"
     track = read_track(write(tmp_path, text))
     assert track.format == "csv"
     assert not track.has_utc
     assert not track.has_horizontal
     assert track.utc_at(1.0) is None
     # centred differences of the altitude: (970 − 1000)/2 at t = 1, one-sided at the ends
-    assert_allclose(track.vel_down, [10.0, 15.0, 25.0, 30.0])
+    assert_allclose(track.vel_down, [10.0, 15.0, 25.0, 35.0, 45.0, 55.0, 65.0, 75.0, 85.0, 90.0])
     assert [n.kind for n in track.notes] == ["derived"]
 
 
@@ -121,9 +125,9 @@ def test_plain_csv_with_time_zones(tmp_path):
         "2024-01-01T13:00:00+01:00,1000,50.0,3.0,0,0,5\n"
         "2024-01-01T12:00:01Z,995,50.0,3.0,0,0,5\n"
         "2024-01-01T12:00:02,990,50.0,3.0,0,0,5\n"
-    )
+    ) + "".join(f"2024-01-01T12:00:0{i}Z,990,50.0,3.0,0,0,5\n" for i in range(3, 10))
     track = read_track(write(tmp_path, text))
-    assert_allclose(track.t, [0.0, 1.0, 2.0])
+    assert_allclose(track.t[:3], [0.0, 1.0, 2.0])
     assert track.utc_at(2.0) == "2024-01-01T12:00:02.000Z"
 
 
@@ -181,10 +185,10 @@ def test_poor_fixes_duplicates_order_and_gaps_are_reported_not_interpolated(tmp_
 
 
 def test_truncated_last_line_is_dropped_with_a_note(tmp_path):
-    text = format_flysight(**fixes(10))
+    text = format_flysight(**fixes(11))
     text = text[: text.rstrip().rfind(",") - 3]  # the last line cut mid-way
     track = read_track(write(tmp_path, text))
-    assert track.size == 9
+    assert track.size == 10
     assert [n.kind for n in track.notes] == ["truncated"]
 
 
@@ -245,11 +249,11 @@ def test_missing_file(tmp_path):
         read_track(tmp_path / "none.csv")
 
 
-def test_bad_sensor_log(tmp_path):
+def test_a_sensor_log_given_by_its_path_with_nothing_readable_is_refused(tmp_path):
     write_flysight(tmp_path / "TRACK.CSV", format_flysight(**fixes(10), version=2))
-    write(tmp_path, "$FLYS,1\n$DATA\n$TIME,1.0,2.0,3\n$IMU,1.0,0,0,0,x,0,1,20\n", "SENSOR.CSV")
-    with pytest.raises(ParameterError, match="\\$IMU line 1 has a cell that is not a number") as info:
-        read_track(tmp_path / "TRACK.CSV")
+    path = write(tmp_path, "$FLYS,1\n$DATA\n$TIME,1.0,2.0,3\n$IMU,1.0,0,0,0,x,0,1,20\n", "S.CSV")
+    with pytest.raises(ParameterError, match="no \\$BARO or \\$IMU line can be read") as info:
+        read_track(tmp_path / "TRACK.CSV", sensor=path)
     assert info.value.parameter == "sensor"
 
 

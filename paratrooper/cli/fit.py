@@ -290,10 +290,11 @@ def _run_many(args: argparse.Namespace, logs: list[Path], targets: dict[str, Any
     fits: list[Any] = []
     rows: list[dict[str, Any]] = []
     found: dict[str, tuple[Any, Any]] = {}
-    for path in logs:
+    # every log is read before any is fitted: one that cannot be read is refused before minutes of fits
+    tracks = [log_options.read_log(args, path) for path in logs]
+    for path, track in zip(logs, tracks, strict=True):
         print(f"== {path}", file=stream)
         args.log = path
-        track = log_options.read_log(args)
         for line in log_options.describe_log(track):
             print(line, file=stream)
         try:

@@ -9,6 +9,7 @@ from typing import Any, TextIO
 
 from paratrooper.cli.options import announce, number_option, whole_option
 from paratrooper.errors import ParameterError
+from paratrooper.validation import counted
 
 #: The logs a subcommand reads, as its help names them.
 LOG_HELP = "FlySight 1 CSV, FlySight 2 TRACK.CSV, Skyderby CSV, GPX or plain CSV log"
@@ -169,6 +170,7 @@ def log_block(track) -> dict[str, Any]:
 
 def describe_log(track) -> list[str]:
     """What was read, and what was dropped."""
+    from paratrooper.logs.phases import JUMP_GAP
     from paratrooper.logs.tracks import FORMAT_NAMES
 
     name = FORMAT_NAMES.get(track.format, track.format)
@@ -182,7 +184,11 @@ def describe_log(track) -> list[str]:
             lines.append(f"  note: {note.message}")
     if gaps:
         longest = max(gaps, key=lambda n: (n.t_end or 0.0) - (n.t_start or 0.0))
-        lines.append(f"  note: {len(gaps)} recording gaps (longest: {longest.message})")
+        lines.append(f"  note: {counted(len(gaps), 'recording gap')} (longest: {longest.message})")
+    for gap in gaps:
+        if (gap.t_end or 0.0) - (gap.t_start or 0.0) > JUMP_GAP:
+            # no jump lasts so long: the fixes after it are not the fall before it (find_jumps does not span it)
+            lines.append(f"  note: {gap.message}: longer than any jump ({JUMP_GAP:.0f} s), no jump is found across it")
     if track.sensor is not None:
         lines.append(f"  sensor log {str(track.sensor.source)!r}: {track.sensor.imu_t.size} IMU samples")
     return lines

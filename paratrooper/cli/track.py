@@ -183,8 +183,9 @@ def run(args: argparse.Namespace) -> int:
     log_options.check_figures(args, FIGURES, targets)
     stream = log_options.report_stream(targets)
     found: list[tuple[Any, Any, str | None]] = []
-    for path in logs:
-        track = log_options.read_log(args, path)
+    # every log is read before any is reported: one that cannot be read is refused in one line
+    tracks = [log_options.read_log(args, path) for path in logs]
+    for path, track in zip(logs, tracks, strict=True):
         for line in log_options.describe_log(track):
             print(line, file=stream)
         try:

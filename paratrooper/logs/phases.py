@@ -71,13 +71,15 @@ that gaps are not bridged by assuming anything about the missing fixes.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
 import numpy as np
 
-from paratrooper.logs.tracks import Track
+from paratrooper.logs.tracks import PHYSICAL_LIMITS, Track
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
+from paratrooper.validation import counted
 
 #: Half-width of the window of the derivatives' straight-line fits [s].
 SMOOTHING = 0.5
@@ -135,6 +137,12 @@ CANOPY_SPEED = 25.0
 #: wingsuit's flight from looking like a canopy, the descent its flare.
 CANOPY_HOLD = 5.0
 CANOPY_MIN_DESCENT = 2.0
+#: The longest a jump can last [s], and so the longest recording gap that can lie inside one: from the highest
+#: altitude a receiver records to the lowest (:data:`~paratrooper.logs.tracks.PHYSICAL_LIMITS`, 50 km to
+#: -500 m) at the slowest descent of canopy flight (:data:`CANOPY_MIN_DESCENT`), 25,250 s (7 h). Jumps are
+#: looked for on either side of a longer gap, never across it: the fixes after a gap of a day or a year
+#: (a logger's clock set wrong, logs run together) are not the same fall as those before it.
+JUMP_GAP = (PHYSICAL_LIMITS["altitude"][1] - PHYSICAL_LIMITS["altitude"][0]) / CANOPY_MIN_DESCENT
 #: Deploy to canopy flight of a ram-air canopy [s] (2-5 s; 1.8-4.8 s in the shared logs), used to place
 #: a deploy inside a recording gap.
 OPENING_TIME = 3.0
@@ -512,38 +520,71 @@ def find_phases(track: Track) -> JumpPhases:
     Raises
     ------
     NoJumpError
-        If the log holds no free fall, or one that never reaches canopy flight.
+        If the log holds no free fall, or one that never reaches canopy flight, or has too few fixes for one.
     """
-    return _jump(track, _Signals.of(track), 0)[0]
+    return next(_jumps(track))
 
 
 def find_jumps(track: Track) -> tuple[JumpPhases, ...]:
     """Every jump in `track`, in order: each one searched for after the previous one's landing.
+
+    A recording gap longer than :data:`JUMP_GAP` ends the search before it,
+    and it begins again after it: no jump spans such a gap.
 
     Raises
     ------
     NoJumpError
         If the log holds no jump at all (as :func:`find_phases`).
     """
-    signals = _Signals.of(track)
-    jumps: list[JumpPhases] = []
-    start: int | None = 0
-    while start is not None and start < track.size - 10:
-        try:
-            phases, start = _jump(track, signals, start)
-        except NoJumpError:
-            if not jumps:
-                raise
-            break
-        jumps.append(phases)
-    return tuple(jumps)
+    return tuple(_jumps(track))
+
+
+def _jumps(track: Track) -> Iterator[JumpPhases]:
+    """The jumps of `track`, found one after the other (raises NoJumpError at the end if there was none)."""
+    stretches = _stretches(track)
+    first_error: NoJumpError | None = None
+    found = False
+    for stretch in stretches:
+        signals = _Signals.of(stretch)
+        here = 0
+        start: int | None = 0
+        # the first search always runs, so that a stretch without a jump says why
+        while start is not None and (here == 0 or start < stretch.size - 10):
+            try:
+                phases, start = _jump(stretch, signals, start)
+            except NoJumpError as exc:
+                if first_error is None and here == 0:
+                    first_error = exc
+                break
+            here += 1
+            found = True
+            yield phases
+    if not found:
+        assert first_error is not None  # every stretch was searched and said why it holds none
+        if len(stretches) > 1:
+            raise NoJumpError(
+                f"{first_error} (searched on either side of {counted(len(stretches) - 1, 'recording gap')} "
+                f"longer than {JUMP_GAP:.0f} s, which no jump can span)"
+            )
+        raise first_error
+
+
+def _stretches(track: Track) -> list[Track]:
+    """`track` cut at its recording gaps longer than :data:`JUMP_GAP`, each part on the same time axis."""
+    t = track.t
+    cuts = np.flatnonzero(np.diff(t) > JUMP_GAP)
+    if not cuts.size:
+        return [track]
+    starts = np.concatenate([[0], cuts + 1])
+    ends = np.concatenate([cuts, [t.size - 1]])
+    return [track.between(float(t[a]), float(t[b])) for a, b in zip(starts, ends, strict=True)]
 
 
 def _jump(track: Track, s: _Signals, start: int) -> tuple[JumpPhases, int | None]:
     """The first jump at or after fix `start`, and the fix from which to look for the next (None: no more)."""
     t, vd = s.t, s.vd
     if t.size - start < 10:
-        raise NoJumpError(f"the log has {t.size - start} valid fixes: too few for a jump")
+        raise NoJumpError(f"the log has {counted(t.size - start, 'valid fix', 'valid fixes')}: too few for a jump")
     exit_ = _find_exit(track, s, start)
     i_exit = exit_.index
     canopy = _canopy_index(t, s.speed, vd, i_exit)

@@ -24,7 +24,7 @@ A row that cannot be read (a malformed time such as FlySight 2's
 ``10:46:51.-001Z``, a line of the wrong width, an empty or NaN cell) or that
 holds a value no logger can record (:data:`PHYSICAL_LIMITS`) is dropped and
 counted in :attr:`Track.notes`; the log is refused only when fewer than
-:data:`MIN_READABLE` rows are left. A fix is used when it is a 3D fix (``gpsFix`` 3 or 4, where given), has
+:data:`MIN_READABLE` rows are left, or fewer valid fixes. A fix is used when it is a 3D fix (``gpsFix`` 3 or 4, where given), has
 enough satellites and its reported accuracies are within the limits
 (:data:`QUALITY`). Duplicated times and times that go backwards are dropped,
 and recording gaps are found; all of it is reported in :attr:`Track.notes`,
@@ -314,8 +314,9 @@ class Track:
         """ISO 8601 UTC time at `t` seconds since the first valid fix, or None without UTC times."""
         if not self.has_utc:
             return None
+        # from this track's first fix, which is not at t = 0 in a part of a log (:meth:`between`)
         start = self.utc[0].astype("datetime64[us]")
-        moment = start + np.timedelta64(round(t * 1e6), "us")
+        moment = start + np.timedelta64(round((t - float(self.t[0])) * 1e6), "us")
         return str(moment.astype("datetime64[ms]")) + "Z"
 
     def index(self, t: float) -> int:
@@ -370,7 +371,8 @@ def read_track(
         The log (a FlySight 2 ``TRACK.CSV`` for FlySight 2).
     sensor : bool, str or Path, optional
         For FlySight 2: ``True`` (default) reads the ``SENSOR.CSV`` beside the
-        track if there is one, a path reads that file, ``False`` or None reads none.
+        track if there is one (one that cannot be read is left aside, with a
+        note), a path reads that file, ``False`` or None reads none.
     min_satellites : int
         Fewest satellites of a usable fix.
     max_h_acc, max_v_acc : float
@@ -387,8 +389,10 @@ def read_track(
     ------
     ParameterError
         ``"log"`` if the file is missing, empty or of another format, if fewer
-        than :data:`MIN_READABLE` rows can be read (the message says how many
-        were and why the others were not), or if it has no valid fix.
+        than :data:`MIN_READABLE` rows can be read or are valid fixes (the
+        message says how many were and why the others were not), or if it has
+        no valid fix. ``"sensor"`` if a `sensor` file given by its path cannot
+        be read (:func:`read_sensor`).
     """
     path = Path(path)
     text = read_text(path, "log", "utf-8-sig")
@@ -415,10 +419,18 @@ def read_track(
     notes += truncated + _dropped_notes(dropped)
     track = _build(data, kind, str(path), len(rows), notes, min_satellites, max_h_acc, max_v_acc, max_s_acc, where)
     if kind == "flysight2" and sensor:
+        beside = sensor is True
         sensor_path = path.with_name("SENSOR.CSV") if sensor is True else Path(sensor)
-        if sensor is not True or sensor_path.is_file():
-            log, note = read_sensor(sensor_path, track)
-            track = replace(track, sensor=log, notes=(*track.notes, note) if note else track.notes)
+        if not beside or sensor_path.exists():
+            try:
+                log, sensor_notes = read_sensor(sensor_path, track)
+            except ParameterError as exc:
+                if not beside:
+                    raise
+                # the sensor log beside a track is optional (the track is read without one): one that cannot
+                # be read, a folder or an empty file as well as a garbled one, is left aside with a note
+                log, sensor_notes = None, (TrackNote("sensor", f"{exc.message}: the sensor log is not used"),)
+            track = replace(track, sensor=log, notes=(*track.notes, *sensor_notes))
     return track
 
 
@@ -426,7 +438,8 @@ def _gpx_columns(text: str, where: str, dropped: _Dropped) -> tuple[dict[str, An
     """The track points of a GPX file as the columns :func:`_build` takes, and how many points it has.
 
     Every track and segment, in the file's order; a point without a time or an
-    elevation, or outside :data:`PHYSICAL_LIMITS`, is dropped and counted. GPX
+    elevation, with one of them or its position not a number, or outside
+    :data:`PHYSICAL_LIMITS`, is dropped and counted. GPX
     has no velocities: they are differentiated from the positions.
     """
     try:
@@ -439,7 +452,12 @@ def _gpx_columns(text: str, where: str, dropped: _Dropped) -> tuple[dict[str, An
     try:
         gpx = gpxpy.parse(text)
     except gpxpy.gpx.GPXException as exc:
-        raise ParameterError("log", f"{where} is not a readable GPX file: {str(exc).splitlines()[0]}") from None
+        # gpxpy refuses the whole file for one point's elevation or position that is not a number (an
+        # unreadable time it reads as none): those become NaN, and their points are dropped below
+        try:
+            gpx = gpxpy.parse(_GPX_POINT.sub(_gpx_point_numbers, text))
+        except gpxpy.gpx.GPXException:
+            raise ParameterError("log", f"{where} is not a readable GPX file: {str(exc).splitlines()[0]}") from None
     points = [p for track in gpx.tracks for segment in track.segments for p in segment.points]
     if not points:
         raise ParameterError("log", f"{where} has no GPX track points")
@@ -450,6 +468,11 @@ def _gpx_columns(text: str, where: str, dropped: _Dropped) -> tuple[dict[str, An
             dropped.add("without a time or an elevation", k, f"point {k}")
             continue
         values = {"lat": p.latitude, "lon": p.longitude, "altitude": p.elevation}
+        unread = [key for key, v in values.items() if not math.isfinite(v)]
+        if unread:
+            name = {"lat": "lat", "lon": "lon", "altitude": "<ele>"}[unread[0]]
+            dropped.add("with a cell that is not a finite number", k, f"point {k}: {name} is not a finite number")
+            continue
         bad = [key for key, v in values.items() if not PHYSICAL_LIMITS[key][0] <= v <= PHYSICAL_LIMITS[key][1]]
         if bad:
             dropped.add("with a value no logger can record", k, f"point {k}: {bad[0]} {values[bad[0]]:g}")
@@ -459,11 +482,7 @@ def _gpx_columns(text: str, where: str, dropped: _Dropped) -> tuple[dict[str, An
         rows.append((np.datetime64(stamp, "ms"), p.latitude, p.longitude, p.elevation))
         numbers.append(k)
     if len(rows) < MIN_READABLE and dropped.rows:
-        raise ParameterError(
-            "log",
-            f"{where}: only {len(rows)} of {len(points)} track points can be read, too few for a log "
-            f"(at least {MIN_READABLE}); {dropped.rows} dropped: {dropped.summary()}",
-        )
+        raise _too_few(where, len(rows), len(points), "track points can be read", [dropped.summary()])
     utc = np.array([r[0] for r in rows], dtype="datetime64[ms]")
     data: dict[str, Any] = dict.fromkeys(_ALIASES)
     data.update(
@@ -475,6 +494,25 @@ def _gpx_columns(text: str, where: str, dropped: _Dropped) -> tuple[dict[str, An
         altitude=np.array([r[3] for r in rows]),
     )
     return data, len(points)
+
+
+#: A GPX track point (its namespace prefix, if any, in ``ns``), and in it its position and its elevation.
+_GPX_POINT = re.compile(r"<(?P<ns>(?:[\w.-]+:)?)trkpt\b[^>]*?(?:/>|>.*?</(?P=ns)trkpt\s*>)", re.S)
+_GPX_POSITION = re.compile(r"(\b(?:lat|lon)\s*=\s*)([\"'])(.*?)\2", re.S)
+_GPX_ELEVATION = re.compile(r"(<(?P<ns>(?:[\w.-]+:)?)ele\s*>)(.*?)(</(?P=ns)ele\s*>)", re.S)
+
+
+def _gpx_point_numbers(point: re.Match[str]) -> str:
+    """A GPX track point's text with a latitude, longitude or elevation that is not a number made ``NaN``."""
+    text = point.group(0)
+    end = text.index(">") + 1
+    tag = _GPX_POSITION.sub(
+        lambda m: m.group(0) if _is_number(m.group(3)) else f"{m.group(1)}{m.group(2)}NaN{m.group(2)}", text[:end]
+    )
+    body = _GPX_ELEVATION.sub(
+        lambda m: m.group(0) if _is_number(m.group(3)) else f"{m.group(1)}NaN{m.group(4)}", text[end:]
+    )
+    return tag + body
 
 
 def _dropped_notes(dropped: _Dropped) -> list[TrackNote]:
@@ -624,6 +662,26 @@ MAX_SPEED = 500.0
 MIN_READABLE = 10
 
 
+def _too_few(where: str, kept: int, total: int, what: str, why: list[str]) -> ParameterError:
+    """The refusal of a log with fewer than :data:`MIN_READABLE` usable rows: how many of how many, and why.
+
+    Parameters
+    ----------
+    where : str
+        The file, quoted.
+    kept, total : int
+        Rows left, and rows of the file.
+    what : str
+        What the `kept` rows are (``"data rows can be read"``).
+    why : list of str
+        What became of the others (none: every row was kept, the file is that short).
+    """
+    dropped = f"; {total - kept} dropped: {'; '.join(why)}" if why else ""
+    return ParameterError(
+        "log", f"{where}: only {kept} of {total} {what}, too few for a log (at least {MIN_READABLE}){dropped}"
+    )
+
+
 def _floats(cells: list[str]) -> np.ndarray:
     """The cells as floats, NaN where a cell is not a number."""
     try:
@@ -712,12 +770,8 @@ def _columns(
         raise ParameterError("log", f"{where} has a header but no data rows")
     if dropped.rows and readable < MIN_READABLE:
         total = readable + dropped.rows + truncated
-        why = dropped.summary() + ("; the last line truncated" if truncated else "")
-        raise ParameterError(
-            "log",
-            f"{where}: only {readable} of {total} data rows can be read, too few for a log "
-            f"(at least {MIN_READABLE}); {dropped.rows + truncated} dropped: {why}",
-        )
+        why = [dropped.summary()] + (["the last line truncated"] if truncated else [])
+        raise _too_few(where, readable, total, "data rows can be read", why)
     keep = np.flatnonzero(ok)
     data: dict[str, Any] = {
         "numbers": [numbers[i] for i in keep],
@@ -881,6 +935,11 @@ def _build(
                 backwards,
             )
         )
+    if int(keep.sum()) < MIN_READABLE:
+        # a jump cannot be found in fewer fixes: refused here, with what became of the other rows, as a log
+        # with too few readable rows is
+        lost = [note.message for note in notes if note.rows and note.kind != "ignored"]
+        raise _too_few(where, int(keep.sum()), rows, "data rows are valid fixes", lost)
     t = t_all[keep]
     if t.size > 2:
         steps = np.diff(t)
@@ -973,18 +1032,24 @@ def geodetic_from_local(
     return from_east_north(GeoPoint(*reference), east, north)
 
 
-def read_sensor(path: str | Path, track: Track) -> tuple[SensorLog | None, TrackNote | None]:
+def read_sensor(path: str | Path, track: Track) -> tuple[SensorLog | None, tuple[TrackNote, ...]]:
     """Read a FlySight 2 ``SENSOR.CSV`` onto `track`'s time axis.
+
+    A line that cannot be read (not a FlySight 2 line, or a ``$BARO``,
+    ``$IMU`` or ``$TIME`` line with a cell that is not a number) is dropped
+    and counted, as a track's rows are; a truncated last line is dropped.
 
     Returns
     -------
-    (SensorLog or None, TrackNote or None)
-        The log, or None with a note saying why it cannot be used.
+    (SensorLog or None, tuple of TrackNote)
+        The log (None if it cannot be put on the track's clock), and notes on
+        the lines dropped and on why it is not used.
 
     Raises
     ------
     ParameterError
-        ``"sensor"`` if the file is missing, not a FlySight 2 sensor log, or has a cell that is not a number.
+        ``"sensor"`` if the file is missing or is not a FlySight 2 sensor
+        log: no ``$BARO`` or ``$IMU`` line can be read.
 
     Notes
     -----
@@ -999,28 +1064,35 @@ def read_sensor(path: str | Path, track: Track) -> tuple[SensorLog | None, Track
     path = Path(path)
     where = repr(str(path))
     text = read_text(path, "sensor", "utf-8-sig")
-    baro: list[str] = []
-    imu: list[str] = []
-    clock: list[str] = []
+    baro: list[tuple[int, str]] = []
+    imu: list[tuple[int, str]] = []
+    clock: list[tuple[int, str]] = []
     kinds = {"$BARO,": baro, "$IMU,": imu, "$TIME,": clock}
+    dropped = _Dropped()
     for number, line in enumerate(text.splitlines(), 1):
         if not line.startswith("$"):
             if line.strip():
-                raise ParameterError("sensor", f"{where} line {number} is not a FlySight 2 line")
+                # a line cut or garbled in writing, as in a TRACK.CSV: dropped and counted
+                dropped.add(f"from {where}: not a FlySight 2 line", number, f"line {number} is {line[:40]!r}")
             continue
         tag, comma, rest = line.partition(",")
         found = kinds.get(tag + comma)
         if found is not None:
-            found.append(rest.strip())
-    if not (baro or imu):
-        raise ParameterError("sensor", f"{where} has no $BARO or $IMU lines")
-    if not clock:
-        return None, TrackNote("sensor", f"{where} has no $TIME lines (no GPS time): the sensor log is not used")
+            found.append((number, rest.strip()))
+    b = _sensor_table(baro, 3, "$BARO", where, dropped)
+    u = _sensor_table(imu, 8, "$IMU", where, dropped)
+    c = _sensor_table(clock, 3, "$TIME", where, dropped)
+    if not (b.size or u.size):
+        what = "no $BARO or $IMU line can be read" if baro or imu else "has no $BARO or $IMU lines"
+        why = f" ({dropped.summary()})" if dropped.rows else ""
+        raise ParameterError("sensor", f"{where} {what}{why}")
+    notes = tuple(_dropped_notes(dropped))
+    if not c.size:
+        readable = "readable " if clock else ""
+        why = f"{where} has no {readable}$TIME lines (no GPS time): the sensor log is not used"
+        return None, (*notes, TrackNote("sensor", why))
     if not track.has_utc:
-        return None, TrackNote("sensor", "the track has no UTC times: the sensor log is not used")
-    b = _sensor_table(baro, 3, "$BARO", where)
-    u = _sensor_table(imu, 8, "$IMU", where)
-    c = _sensor_table(clock, 3, "$TIME", where)
+        return None, (*notes, TrackNote("sensor", "the track has no UTC times: the sensor log is not used"))
     gps = c[:, 2] * SECONDS_PER_WEEK + c[:, 1] + GPS_EPOCH
     offsets = gps - c[:, 0]
     # The first $TIME line can come before the receiver's time is settled (1 s off in
@@ -1038,23 +1110,34 @@ def read_sensor(path: str | Path, track: Track) -> tuple[SensorLog | None, Track
         clock_offset=offset,
         source=str(path),
     )
-    return log, None
+    return log, notes
 
 
-def _sensor_table(rows: list[str], width: int, tag: str, where: str) -> np.ndarray:
-    """Sensor lines of one kind as a float table; a truncated last line is dropped."""
-    if rows and rows[-1].count(",") + 1 < width:
+def _sensor_table(rows: list[tuple[int, str]], width: int, tag: str, where: str, dropped: _Dropped) -> np.ndarray:
+    """Sensor lines of one kind (line number, cells) as a float table.
+
+    A truncated last line is dropped; a line with fewer than `width` cells or
+    one that is not a finite number among them is dropped and counted in `dropped`.
+    """
+    if rows and rows[-1][1].count(",") + 1 < width:
         rows = rows[:-1]
     if not rows:
         return np.empty((0, width))
     try:
-        return np.loadtxt(rows, delimiter=",", usecols=range(width), dtype=float, ndmin=2)
+        table = np.loadtxt([r for _, r in rows], delimiter=",", usecols=range(width), dtype=float, ndmin=2)
     except ValueError:
-        for i, r in enumerate(rows):
-            cells = r.split(",")
-            if len(cells) < width or not all(_is_number(c) for c in cells[:width]):
-                raise ParameterError("sensor", f"{where}: {tag} line {i + 1} has a cell that is not a number") from None
-        raise
+        table = None
+    if table is not None and bool(np.all(np.isfinite(table))):
+        return table
+    # the whole-table read failed: the lines one by one, to keep the readable ones
+    kept = []
+    for number, row in rows:
+        cells = row.split(",")[:width]
+        if len(cells) == width and all(_is_number(c) for c in cells):
+            kept.append([float(c) for c in cells])
+        else:
+            dropped.add(f"from {where}: a cell that is not a number", number, f"line {number}: {tag},{row[:40]}")
+    return np.array(kept, dtype=float).reshape(-1, width)
 
 
 # -- writing ---------------------------------------------------------------------------------------------

@@ -1,0 +1,262 @@
+"""Logs at their edges: too few fixes, bad sensor and GPX rows dropped, a recording gap no jump can span."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from paratrooper.cli.main import main
+from paratrooper.errors import ParameterError
+from paratrooper.logs.phases import NoJumpError, find_jumps
+from paratrooper.logs.tracks import GPS_EPOCH, SECONDS_PER_WEEK, format_flysight, read_track, write_flysight
+from tests.test_tracks import fixes
+
+DATA = Path(__file__).parent / "data"
+#: A FlySight 1 log of a wingsuit BASE jump: a header, a units row and 865 data rows, the first a poor fix.
+BASE = DATA / "skyderby-loen-jump.CSV"
+
+
+def base_parts() -> tuple[list[str], list[str]]:
+    """The header and units rows of BASE, and its data rows."""
+    lines = BASE.read_text(encoding="utf-8").splitlines()
+    return lines[:2], lines[2:]
+
+
+def written(folder: Path, rows: list[str], name: str = "log.CSV") -> Path:
+    """A FlySight 1 log of BASE's header and units rows and these data rows."""
+    head, _ = base_parts()
+    path = folder / name
+    path.write_text("\n".join(head + rows) + "\n", encoding="utf-8")
+    return path
+
+
+def run(capsys, *argv):
+    status = main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    return status, out, err
+
+
+def one_line(err: str) -> str:
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, err
+    assert "Traceback" not in err
+    return lines[0]
+
+
+# -- too few fixes: refused as a log with too few readable rows is ------------------------------------
+
+
+def test_a_log_of_three_good_fixes_is_refused_as_too_few_for_a_log(tmp_path):
+    _, rows = base_parts()
+    with pytest.raises(ParameterError) as info:
+        read_track(written(tmp_path, rows[10:13]))
+    assert info.value.parameter == "log"
+    assert "only 3 of 3 data rows are valid fixes, too few for a log (at least 10)" in str(info.value)
+
+
+def test_rows_in_reverse_time_order_leave_one_fix_and_are_refused(tmp_path):
+    _, rows = base_parts()
+    with pytest.raises(ParameterError) as info:
+        read_track(written(tmp_path, rows[::-1]))
+    # 865 rows: the one poor fix (the first in time, last in the file), and 863 behind the first row's time
+    assert "only 1 of 865 data rows are valid fixes" in str(info.value)
+    assert "863 rows go back in time" in str(info.value)
+
+
+def test_rows_all_at_one_time_leave_one_fix_and_are_refused(tmp_path):
+    _, rows = base_parts()
+    same = ["2017-06-05T08:03:00.00Z" + row[row.index(",") :] for row in rows]
+    with pytest.raises(ParameterError, match="863 rows repeat the time of the row before"):
+        read_track(written(tmp_path, same))
+
+
+def test_a_part_of_a_log_too_short_for_a_jump_says_so():
+    track = read_track(BASE)
+    part = track.between(float(track.t[0]), float(track.t[4]))
+    with pytest.raises(NoJumpError, match="5 valid fixes: too few for a jump"):
+        find_jumps(part)
+
+
+@pytest.mark.parametrize("command", ["track", "fit"])
+def test_a_log_of_three_fixes_on_the_command_line_is_one_line_and_status_2(tmp_path, capsys, command):
+    _, rows = base_parts()
+    path = written(tmp_path, rows[10:13], "three.CSV")
+    status, out, err = run(capsys, command, path, "--json", tmp_path / "out.json")
+    assert status == 2
+    assert f"{str(path)!r}: only 3 of 3 data rows are valid fixes" in one_line(err)
+    assert out == ""
+    assert not (tmp_path / "out.json").exists()
+
+
+def test_fit_of_a_folder_with_a_log_too_short_refuses_before_fitting_any(tmp_path, capsys):
+    folder = tmp_path / "logs"
+    folder.mkdir()
+    (folder / "a.CSV").write_text(BASE.read_text(encoding="utf-8"), encoding="utf-8")
+    _, rows = base_parts()
+    short = written(folder, rows[10:13], "b.CSV")
+    status, out, err = run(capsys, "fit", folder, "--json", tmp_path / "out.json")
+    assert status == 2
+    assert f"{str(short)!r}: only 3 of 3" in one_line(err)
+    assert "free fall from exit" not in out
+    assert not (tmp_path / "out.json").exists()
+
+
+def test_track_of_several_logs_one_too_short_is_refused_before_any_is_reported(tmp_path, capsys):
+    _, rows = base_parts()
+    short = written(tmp_path, rows[10:13], "three.CSV")
+    status, out, err = run(capsys, "track", BASE, short)
+    assert status == 2
+    assert f"{str(short)!r}: only 3 of 3" in one_line(err)
+    assert out == ""
+
+
+# -- FlySight 2 sensor logs: bad lines dropped and counted; one that cannot be used is a note -----------
+
+
+def sensor_track(folder: Path, sensor: str | None) -> Path:
+    """A FlySight 2 TRACK.CSV of 50 fixes, and beside it a SENSOR.CSV of this text (none: none)."""
+    folder.mkdir(exist_ok=True)
+    write_flysight(folder / "TRACK.CSV", format_flysight(**fixes(50), version=2))
+    if sensor is not None:
+        (folder / "SENSOR.CSV").write_text(sensor, encoding="utf-8")
+    return folder / "TRACK.CSV"
+
+
+def sensor_lines() -> list[str]:
+    """A SENSOR.CSV for `fixes(50)`: 10 $TIME lines, then an $IMU and a $BARO line at each fix's time."""
+    utc = fixes(50)["utc"].astype("datetime64[ms]").astype(np.int64) / 1000.0
+    offset = -1.7e9  # logger seconds minus UTC seconds
+    lines = ["$FLYS,1", "$DATA"]
+    for i in range(0, 50, 5):
+        gps = utc[i] - GPS_EPOCH
+        week = math.floor(gps / SECONDS_PER_WEEK)
+        lines.append(f"$TIME,{utc[i] + offset:.3f},{gps - week * SECONDS_PER_WEEK:.3f},{week}")
+    lines += [f"$IMU,{utc[i] + offset:.3f},0,0,0,0,0,1,20" for i in range(50)]
+    lines += [f"$BARO,{utc[i] + offset:.3f},{60000 + i},20" for i in range(50)]
+    return lines
+
+
+def test_a_baro_line_that_is_not_numbers_is_dropped_and_counted(tmp_path):
+    lines = sensor_lines()
+    lines[-10] = "$BARO,xx,yy"
+    track = read_track(sensor_track(tmp_path, "\n".join(lines) + "\n"))
+    assert track.sensor is not None
+    assert track.sensor.baro_t.size == 49
+    notes = [n for n in track.notes if n.kind == "malformed"]
+    assert [n.rows for n in notes] == [1]
+    assert f"line {len(lines) - 9}: $BARO,xx,yy" in notes[0].message
+
+
+def test_a_time_line_that_is_not_numbers_is_dropped_and_the_clock_tied_by_the_others(tmp_path):
+    lines = sensor_lines()
+    lines[3] = "$TIME,1,zz"
+    track = read_track(sensor_track(tmp_path, "\n".join(lines) + "\n"))
+    assert track.sensor is not None
+    # the IMU lines are at the fixes' own times
+    assert_allclose(track.sensor.imu_t, track.t, atol=1e-6)
+    assert [n.rows for n in track.notes if n.kind == "malformed"] == [1]
+
+
+@pytest.mark.parametrize(
+    ("sensor", "why"),
+    [
+        ("", "has no $BARO or $IMU lines"),
+        ("garbage\nmore garbage\n", "has no $BARO or $IMU lines (2 rows"),
+        ("$FLYS,1\n$DATA\n$TIME,1.0,2.0,3\n$IMU,1.0,0,0,0,x,0,1,20\n", "no $BARO or $IMU line can be read"),
+        (None, "is a folder, expected a file"),
+    ],
+)
+def test_a_sensor_log_beside_the_track_that_cannot_be_used_is_a_note(tmp_path, sensor, why):
+    path = sensor_track(tmp_path, sensor)
+    if sensor is None:
+        (tmp_path / "SENSOR.CSV").mkdir()
+    track = read_track(path)
+    assert track.sensor is None
+    notes = [n.message for n in track.notes if n.kind == "sensor"]
+    assert len(notes) == 1
+    assert why in notes[0]
+    assert notes[0].endswith(": the sensor log is not used")
+
+
+# -- GPX: a point whose elevation or position is not a number is dropped, not the file -------------------
+
+
+def gpx_of(f: dict, bad: dict[int, tuple[str, str]] | None = None) -> str:
+    """A GPX 1.1 file of the fixes `f` as its loggers write it; `bad` replaces a point's text (old, new)."""
+    stamps = np.datetime_as_string(f["utc"].astype("datetime64[ms]"), unit="ms")
+    points = []
+    for i, stamp in enumerate(stamps):
+        point = (
+            f'<trkpt lat="{f["latitude"][i]:.7f}" lon="{f["longitude"][i]:.7f}">'
+            f"<ele>{f['altitude'][i]:.3f}</ele><time>{stamp}Z</time></trkpt>"
+        )
+        if bad and i in bad:
+            point = point.replace(*bad[i])
+        points.append(point)
+    return (
+        '<?xml version="1.0" encoding="UTF-8"?>\n'
+        '<gpx version="1.1" creator="test" xmlns="http://www.topografix.com/GPX/1/1"><trk><trkseg>\n'
+        + "\n".join(points)
+        + "\n</trkseg></trk></gpx>\n"
+    )
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "what"),
+    [("<ele>", "<ele>x", "point 6: <ele>"), ('lat="', 'lat="x', "point 6: lat")],
+)
+def test_a_gpx_point_with_a_cell_that_is_not_a_number_is_dropped_and_counted(tmp_path, old, new, what):
+    path = tmp_path / "log.gpx"
+    path.write_text(gpx_of(fixes(50), {5: (old, new)}), encoding="utf-8")
+    track = read_track(path)
+    assert track.size == 49
+    notes = [n for n in track.notes if n.kind == "malformed"]
+    assert [n.rows for n in notes] == [1]
+    assert what in notes[0].message
+
+
+def test_a_gpx_file_that_is_not_xml_is_still_refused(tmp_path):
+    path = tmp_path / "log.gpx"
+    path.write_text(gpx_of(fixes(50)).replace("</trkseg>", ""), encoding="utf-8")
+    with pytest.raises(ParameterError, match="is not a readable GPX file") as info:
+        read_track(path)
+    assert info.value.parameter == "log"
+
+
+# -- a recording gap longer than any jump: no jump spans it -----------------------------------------------
+
+
+def year_gap_log(folder: Path) -> Path:
+    """BASE with its year moved on from 2017 to 2018 from data row 401: a year-long gap in its free fall."""
+    _, rows = base_parts()
+    return written(folder, rows[:400] + ["2018" + row[4:] for row in rows[400:]], "year.CSV")
+
+
+def test_no_jump_spans_a_gap_of_a_year(tmp_path):
+    track = read_track(year_gap_log(tmp_path))
+    jumps = find_jumps(track)
+    # the one jump is the part after the gap, which begins in free fall: its exit is that part's first fix
+    assert len(jumps) == 1
+    assert jumps[0].exit.time == "2018-06-05T08:03:39.600Z"
+
+
+def test_a_free_fall_is_not_a_year_long(tmp_path):
+    jumps = find_jumps(read_track(year_gap_log(tmp_path)))
+    # the whole free fall of BASE lasts 32 s: the part after the gap is less
+    assert jumps[0].freefall_time < 32.0
+
+
+def test_track_says_no_jump_is_found_across_a_gap_of_a_year(tmp_path, capsys):
+    status, out, err = run(capsys, "track", year_gap_log(tmp_path))
+    assert status == 0, err
+    assert "longer than any jump" in out
+
+
+def test_the_utc_of_a_part_of_a_log_is_that_of_the_whole():
+    track = read_track(BASE)
+    part = track.between(10.0, 20.0)
+    assert part.utc_at(15.0) == track.utc_at(15.0)
