@@ -239,7 +239,12 @@ def test_geojson_reachable_area_is_a_closed_ring_on_the_json_points(reached):
     (ring,) = area["geometry"]["coordinates"]
     assert ring[0] == ring[-1]
     assert len(ring) == len(data["reachable_area"]) + 1
-    for (lon, lat), (x, z) in zip(ring, data["reachable_area"]):
+    # the ring winds counter-clockwise on the map (RFC 7946, 3.1.6). x along the track and z to its right are
+    # (north, east) turned, a mirror of (east, north): points counter-clockwise in (x, z) are reversed on the map
+    points = data["reachable_area"]
+    mirrored = sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(points, points[1:] + points[:1], strict=True)) > 0.0
+    order = [points[0], *points[:0:-1]] if mirrored else points
+    for (lon, lat), (x, z) in zip(ring, order):
         lx, lz = local(lat, lon)
         assert math.hypot(lx - x, lz - z) < CM
 
