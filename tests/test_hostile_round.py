@@ -194,8 +194,28 @@ def test_an_empty_path_is_refused_not_read_as_the_current_folder(argv, capsys, t
     with pytest.raises(SystemExit) as stop:
         main(argv)
     assert stop.value.code == 2
-    assert "must be a file or folder name, got ''" in capsys.readouterr().err
+    assert "must not be empty, got ''" in capsys.readouterr().err
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [["size", "--json", "out/"], ["simulate", "--fidelity", "fast", "--csv", "out/"], [*PLAN, "--geojson", "out/"]],
+    ids=["size-json", "simulate-csv", "plan-geojson"],
+)
+def test_an_output_file_typed_as_a_folder_is_refused_not_written_as_a_file(argv, capsys, tmp_path, monkeypatch):
+    # Path("out/") is Path("out"): without the check, a file named out was written
+    monkeypatch.chdir(tmp_path)
+    line = refused(argv, capsys)
+    assert line.endswith(": 'out/' names a folder: give a file name")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_folder_typed_with_a_slash_is_still_a_folder_for_an_input(capsys, tmp_path, monkeypatch):
+    # the same trailing slash on an option that takes a folder is what the user meant
+    monkeypatch.chdir(tmp_path)
+    assert main(["simulate", "--fidelity", "fast", "--figures", "figs/"]) == 0
+    assert sorted(p.suffix for p in (tmp_path / "figs").iterdir())[:1] == [".png"]
 
 
 @pytest.mark.parametrize(

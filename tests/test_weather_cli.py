@@ -119,8 +119,7 @@ def test_json_to_standard_output_sends_the_table_to_standard_error(capsys):
         (("--at", "46.6", "20", "--time", "2020-02-22T09:00Z"), r"--at: 20 is outside the longitudes of"),
         (
             ("--at", "46.6", "8.6", "--time", "2020-02-23T00:00Z"),
-            r"--time: 2020-02-23T00:00:00Z is outside the times of .*: it holds 2020-02-22T06:00:00Z to "
-            r"2020-02-22T13:00:00Z",
+            r"--time: 2020-02-23T00:00:00Z is outside the times of .*: 2020-02-22T06:00:00Z to 2020-02-22T13:00:00Z",
         ),
         (("--at", "46.6", "8.6", "--time", "noon"), r"--time: must be an ISO 8601 time"),
         ((*POINT, "--member", "4"), r"--member: .* has no ensemble members"),

@@ -289,7 +289,7 @@ def _build(args: argparse.Namespace, frame: Any = None) -> Any:
 
 def _weather(args: argparse.Namespace, frame: Any) -> tuple[Any, Any]:
     """The wind and the atmosphere of ``--weather`` over the opening point (None, None without it)."""
-    from paratrooper.cli.options import weather_from_args
+    from paratrooper.cli.options import weather_errors, weather_from_args
     from paratrooper.weather import use
 
     weather = weather_from_args(args)
@@ -298,7 +298,8 @@ def _weather(args: argparse.Namespace, frame: Any) -> tuple[Any, Any]:
         return None, None
     if frame is None:
         raise ParameterError("--weather", "needs the opening point on the map: give --open-at LAT LON and --heading")
-    profile = next(iter(weather.profiles().values()))
+    with weather_errors(args):  # a reader's error as the option typed (--weather, --open-at)
+        profile = next(iter(weather.profiles().values()))
     ground = _ground(args)
     if profile.altitude[-1] < ground + args.open_altitude:
         raise ParameterError(

@@ -343,9 +343,10 @@ def _run(argv: list[str] | None) -> int:
 
     try:
         try:
-            from paratrooper.cli.options import ascii_fallbacks
+            from paratrooper.cli.options import TYPED_AS_FOLDERS, ascii_fallbacks
 
             ascii_fallbacks()  # before any text, the help included
+            TYPED_AS_FOLDERS.clear()  # this command line's own, not an earlier main()'s
             argv = list(sys.argv[1:] if argv is None else argv)
             if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help")):
                 argv.insert(0, "simulate")

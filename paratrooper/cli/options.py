@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import functools
+import os
 import re
 import sys
 from collections.abc import Callable, Iterable, Iterator
@@ -162,15 +163,26 @@ class Parser(argparse.ArgumentParser):
         self.exit(EXIT_USAGE, f"{self.prog}: error: {' '.join(message.split())[:300]}\n")
 
 
+#: The paths of this command line typed with a trailing separator (``out/``, which ``Path`` drops): folders meant.
+#: Filled by :func:`path_option` as the options are parsed; the command line empties it before it parses.
+TYPED_AS_FOLDERS: set[Path] = set()
+
+
 def path_option(text: str) -> Path:
     """A file or folder named on the command line; an empty name is refused.
 
     ``Path("")`` is ``Path(".")``: without this, ``--figures ''`` wrote
     the figures into the current folder and ``--csv ''`` was "'.' is a folder".
+    A name typed with a trailing separator keeps that it names a folder
+    (``Path("out/")`` is ``Path("out")``), so that an output file given so is
+    refused (:func:`check_output_paths`) instead of written as ``out``.
     """
     if not text:
-        raise argparse.ArgumentTypeError("must be a file or folder name, got ''")
-    return Path(text)
+        raise argparse.ArgumentTypeError("must not be empty, got ''")
+    path = Path(text)
+    if text.endswith(("/", os.sep)):
+        TYPED_AS_FOLDERS.add(path)
+    return path
 
 
 def number_option(text: str) -> float:
@@ -322,7 +334,7 @@ def weather_errors(args: argparse.Namespace) -> Iterator[None]:
     try:
         yield
     except ParameterError as exc:
-        point = "--" + next((o for o in ("at", "exit", "target", "open_at") if getattr(args, o, None)), "at")
+        point = "--" + next((o for o in _point_options(args) if getattr(args, o, None) is not None), "at")
         option = {**WEATHER_OPTIONS, "lat": point.replace("_", "-"), "lon": point.replace("_", "-")}.get(exc.parameter)
         if option is None:
             raise
@@ -333,16 +345,18 @@ def weather_point(args: argparse.Namespace) -> tuple[float, float]:
     """The point the weather is read over: ``--at``, or the jump's ``--exit``, ``--target`` or ``--open-at``."""
     from paratrooper.io.geo import check_latitude, check_longitude
 
-    # dispersion's --target is a local point in metres, plan's a latitude and longitude (target_on_map)
-    options = (
-        ("at", "exit", "target", "open_at") if getattr(args, "target_on_map", False) else ("at", "exit", "open_at")
-    )
-    for option in options:
+    for option in _point_options(args):
         point = getattr(args, option, None)
         if point is not None:
             name = "--" + option.replace("_", "-")
             return check_latitude(f"{name} latitude", point[0]), check_longitude(f"{name} longitude", point[1])
     raise ParameterError("--weather", "needs the point: give --exit, --target or --open-at (or --at LAT LON)")
+
+
+def _point_options(args: argparse.Namespace) -> tuple[str, ...]:
+    """The options that may give the weather's point, in the order they are looked for (:func:`weather_point`, :func:`weather_errors`)."""
+    # dispersion's and guide's --target is a local point in metres, plan's a latitude and longitude (target_on_map)
+    return ("at", "exit", "target", "open_at") if getattr(args, "target_on_map", False) else ("at", "exit", "open_at")
 
 
 def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) -> Any:
@@ -371,7 +385,7 @@ def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) 
             if getattr(args, option, None) is not None:
                 raise ParameterError(f"--{option}", "applies to a weather file: give --weather FILE")
         return None
-    for option in ("wind_table", "wind_x", "wind_z", "wind_profile", "atmosphere", "atmosphere_table"):
+    for option in ("wind_table", "wind_x", "wind_z", "wind_profile", "atmosphere", "atmosphere_table", "air_density"):
         if getattr(args, option, None) is not None:
             flag = "--" + option.replace("_", "-")
             raise ParameterError("--weather", f"gives the wind and the atmosphere: leave {flag} out")
@@ -935,6 +949,9 @@ def check_output_paths(
 
     named = dict(outputs or {})
     named.update({f"--{name.replace('_', '-')}": path for name, path in paths.items()})
+    for option, path in named.items():
+        if path in TYPED_AS_FOLDERS:
+            raise ParameterError(option, f"'{path}{os.sep}' names a folder: give a file name")
     return check_outputs(named, inputs, stdout)
 
 

@@ -2,8 +2,8 @@
 
 Thin over :mod:`paratrooper.weather`: read the profile (or, without ``--at``
 and ``--time``, say what the file holds), print it, and write the JSON, the
-wind table and the figure, every output checked before the file is read and
-made before any is written.
+wind table and the figure, every output checked before the file is read,
+made before any is written, and all of them written or none.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ from typing import Any
 
 from paratrooper.cli.options import EXIT_OK, announce, check_output_paths, number_option, whole_option
 from paratrooper.errors import ParameterError, WeatherError
-from paratrooper.plotting.files import figure_format, write_figure
+from paratrooper.plotting.files import DPI, figure_format
 
 #: The options that name what a :class:`~paratrooper.errors.WeatherError` is about, by its parameter.
 OPTIONS = {"time": "--time", "member": "--member", "lat": "--at", "lon": "--at"}
@@ -59,8 +59,8 @@ def run(args: argparse.Namespace) -> int:
 
 def _run(args: argparse.Namespace) -> int:
     from paratrooper.cli import log_options
-    from paratrooper.io.files import json_text
-    from paratrooper.weather import export
+    from paratrooper.io.files import json_text, write_outputs
+    from paratrooper.weather import export, use
     from paratrooper.weather.read import describe, read_profile
 
     if (args.at is None) != (args.time is None):
@@ -77,24 +77,30 @@ def _run(args: argparse.Namespace) -> int:
         for line in info_lines(describe(args.file)):
             print(line, file=stream)
         return EXIT_OK
+    # the time and the member checked as simulate, plan and guide check theirs, before the profile is read
+    info = describe(args.file)
+    use.check_times(info, [use.iso_time(use.parse_time(args.time, "--time"))], args.file, "--time")
+    use.check_member(info, args.member, args.file)
     profile = read_profile(args.file, lat=args.at[0], lon=args.at[1], time=args.time, member=args.member)
     for line in export.profile_table(profile):
         print(line, file=stream)
-    # every output is made before any is written
-    texts = {
-        "--json": json_text(export.profile_dict(profile)) + "\n" if args.json is not None else None,
-        "--csv": export.wind_table_text(profile) if args.csv is not None else None,
-    }
-    figure = None
+    # every output is made before any is written, and all of them are written or none (write_outputs)
+    writes: list[tuple[Any, Any, bool]] = []
+    if args.json is not None:
+        document = json_text(export.profile_dict(profile)) + "\n"
+        writes.append((targets["--json"], lambda f: f.write(document), False))
+    if args.csv is not None:
+        table = export.wind_table_text(profile)
+        writes.append((targets["--csv"], lambda f: f.write(table), False))
     if args.figure is not None:
         from paratrooper.plotting.weather import plot_profile
 
         figure = plot_profile(profile)["figure"]
-    for option, text in texts.items():
-        log_options.write_text(targets.get(option), text, stream)
-    if figure is not None:
-        write_figure(figure, targets["--figure"], figure_format("--figure", args.figure))
-        announce(args.figure, stream)
+        fmt = figure_format("--figure", args.figure)
+        writes.append((targets["--figure"], lambda f: figure.savefig(f, format=fmt, dpi=DPI), True))
+    write_outputs(writes)
+    for target, _, _ in writes:
+        announce(target, stream)
     return EXIT_OK
 
 

@@ -448,7 +448,19 @@ def _write(target: Target, write: Callable[[IO[Any]], Any], binary: bool) -> Non
         with _open(target.path, binary) as f:
             write(f)
         return
+    tmp = _staged(target, write, binary)
+    try:
+        os.replace(tmp, target.path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+
+
+def _staged(target: Target, write: Callable[[IO[Any]], Any], binary: bool) -> str:
+    """`write` into a new temporary file beside the regular file `target`, on disk with its mode: the temporary's name."""
     path = target.path
+    assert path is not None
     try:
         mode = stat.S_IMODE(os.stat(path).st_mode)
     except OSError:
@@ -460,11 +472,49 @@ def _write(target: Target, write: Callable[[IO[Any]], Any], binary: bool) -> Non
             f.flush()
             os.fchmod(f.fileno(), mode)
             os.fsync(f.fileno())
-        os.replace(tmp, path)
     except BaseException:
         with contextlib.suppress(OSError):
             os.unlink(tmp)
         raise
+    return tmp
+
+
+def write_outputs(outputs: list[tuple[Target, Callable[[IO[Any]], Any], bool]]) -> None:
+    """Write several outputs, each ``(target, write, binary)`` as :func:`write_output` takes them, all or none.
+
+    Every regular file is written into its temporary file first, then the
+    devices and the standard output, and the temporary files are renamed
+    over their paths only when all of them are written: a write refused on
+    the way (a full disk, ``/dev/full``) leaves every file as it was. A
+    device or the standard output written before the refusal keeps what it got.
+
+    Raises
+    ------
+    OutputError
+        As :func:`write_output`, naming the first output refused.
+    """
+    staged: list[tuple[str, Path, Target]] = []
+    try:
+        for target, write, binary in outputs:
+            if target.path is not None and not target.stream:
+                try:
+                    staged.append((_staged(target, write, binary), target.path, target))
+                except OSError as exc:
+                    raise write_error(target, exc) from None
+        for target, write, binary in outputs:
+            if target.path is None or target.stream:
+                write_output(target, write, binary)
+        while staged:
+            tmp, path, target = staged[0]
+            try:
+                os.replace(tmp, path)
+            except OSError as exc:
+                raise write_error(target, exc) from None
+            staged.pop(0)
+    finally:
+        for tmp, _, _ in staged:
+            with contextlib.suppress(OSError):
+                os.unlink(tmp)
 
 
 def _open(file: Path | int, binary: bool) -> IO[Any]:

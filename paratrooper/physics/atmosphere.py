@@ -605,6 +605,9 @@ TABLE_COLUMNS: tuple[tuple[str, str, str], ...] = (
 #: The temperature gradient by which a table is continued beyond its ends: the standard
 #: atmosphere's troposphere, β = −6.5 K/km in geopotential height [K/m].
 TABLE_LAPSE: float = -0.0065
+#: The lowest temperature a table's continuation above its top row reaches [K]: the standard
+#: atmosphere's tropopause (its isothermal layer from 11 km), where its troposphere's lapse stops.
+TABLE_TROPOPAUSE: float = ISA_LAYERS[1].temperature
 #: Largest relative difference between a row's density and ``p/(R·T)`` of dry air: humidity
 #: (virtual temperature) changes the density by about 2 % at most, a pressure in hPa by a factor 100.
 TABLE_DENSITY_CHECK: float = 0.1
@@ -644,7 +647,7 @@ class TabulatedAtmosphere:
     temperatures : sequence of float
         Air temperature at each altitude [K], > 0.
     pressures : sequence of float
-        Pressure at each altitude [Pa], > 0.
+        Pressure at each altitude [Pa], > 0 and falling as the altitude rises.
     densities : sequence of float
         Air density at each altitude [kg/m³], > 0 and within 10 % of
         ``p/(R·T)`` (:data:`TABLE_DENSITY_CHECK`: humidity may lower it a little).
@@ -658,7 +661,8 @@ class TabulatedAtmosphere:
         the columns differ in length, hold fewer than two rows or more than
         :data:`~paratrooper.validation.MAX_WIND_ROWS`, a temperature, pressure
         or density is not > 0, a density is far from ``p/(R·T)`` (a pressure
-        in hPa), or the altitudes do not increase.
+        in hPa), the altitudes do not increase, or the pressure does not fall
+        as they rise.
 
     Notes
     -----
@@ -678,7 +682,14 @@ class TabulatedAtmosphere:
     (:func:`geopotential_height`), ``T = T_e + β·(H − H_e)``, the pressure
     hydrostatic, ``p = p_e·(T/T_e)^(−g₀/(β·R))``, and the density
     ``ρ = ρ_e·(T/T_e)^(−g₀/(β·R) − 1)`` (ICAO Doc 7488/3, eqs. 12 to 14, from
-    the end row ``e``). :meth:`outside` says when a jump uses it.
+    the end row ``e``). Above the top row the lapse stops where the
+    temperature reaches the standard tropopause's, :data:`TABLE_TROPOPAUSE`
+    (216.65 K; the top row's own temperature if it is colder), and the air
+    is isothermal beyond, ``p = p_c·exp(−g₀·(H − H_c)/(R·T_c))``, as the
+    standard atmosphere's stratosphere begins: the line alone would reach
+    0 K some 40 km above a warm top row (and an integrator's trial step may
+    ask that far), where no pressure or density follows.
+    :meth:`outside` says when a jump uses it.
 
     **One formula** gives all three, in numpy and on a GEKKO model
     (:meth:`declare`): the piecewise-linear interpolant written with the
@@ -737,14 +748,28 @@ class TabulatedAtmosphere:
         sizes = []
         for name, _unit, key in TABLE_COLUMNS:
             numbers = check_column("atmosphere_table", name, getattr(self, key), where)
-            if name != "altitude" and min(numbers, default=1.0) <= 0.0:
-                raise ParameterError("atmosphere_table", f"{name}{where} must be > 0 at every row")
             object.__setattr__(self, key, numbers)
             sizes.append(len(numbers))
         check_rows("atmosphere_table", sizes, where)
         h, t, p, rho = (np.asarray(getattr(self, key), dtype=float) for _, _, key in TABLE_COLUMNS)
+        for (name, unit, _), values in zip(TABLE_COLUMNS[1:], (t, p, rho), strict=True):
+            if np.any(values <= 0.0):
+                i = int(np.argmax(values <= 0.0))
+                raise ParameterError(
+                    "atmosphere_table",
+                    f"{name}{where} must be > 0 at every row; at {h[i]:g} m it is {values[i]:g} {unit}",
+                )
         if np.any(np.diff(h) <= 0):
             raise ParameterError("atmosphere_table", f"altitudes{where} must increase from the first row down")
+        # the air's weight holds up the air above it (dp/dh = -rho*g): a pressure that does not fall
+        # as the altitude rises is a column mixed up, or levels in the wrong order
+        if np.any(np.diff(p) >= 0):
+            i = int(np.argmax(np.diff(p) >= 0)) + 1
+            raise ParameterError(
+                "atmosphere_table",
+                f"pressure{where} must fall as the altitude rises; at {h[i]:g} m it is {p[i]:g} Pa, "
+                f"not below the {p[i - 1]:g} Pa at {h[i - 1]:g} m",
+            )
         dry = p / (ISA_R * t)
         off = np.abs(rho / dry - 1.0)
         if np.any(off > TABLE_DENSITY_CHECK):
@@ -814,12 +839,26 @@ class TabulatedAtmosphere:
         the column's ``(altitudes, temperatures, values, ...)``, `ops` as in :meth:`_continued`.
         """
         h, t, values = rows[0], rows[1], rows[2]
-        rise = TABLE_LAPSE * (geopotential_height(z) - geopotential_height(h[i]))
-        # the exponent of T/T_e: 1 for the temperature itself (as its line), the hydrostatic one for p and ρ
+        up = geopotential_height(z) - geopotential_height(h[i])  # [m geopotential] from the row
+        # above the top row the lapse holds down to the tropopause's temperature, isothermal beyond
+        # (class Notes), so that far above a warm top the temperature never reaches 0 K; below the
+        # first row the temperature only rises, and the lapse holds all the way
+        coldest = min(float(t[i]), TABLE_TROPOPAUSE)
+        reach = (float(t[i]) - coldest) / -TABLE_LAPSE  # how far above the row the lapse holds [m geopotential]
+        lapsed: Any = up  # the climb on the lapse, and the climb in isothermal air above it
+        isothermal: Any = None
+        if i != 0 and reach > 0.0:
+            isothermal = _corner(up - reach, ops.sqrt)  # smooth where it starts, as the rows' corners are
+            lapsed = up - isothermal
+        elif i != 0:  # a top row at the tropopause's temperature or colder: isothermal from it
+            lapsed, isothermal = None, up
         power = _TABLE_POWER[column]
+        # the exponent of T/T_e: 1 for the temperature itself (as its line), the hydrostatic one for p and ρ
         if power is None:
-            return t[i] + rise
-        return values[i] + power * ops.log(1.0 + rise / t[i])
+            return t[i] if lapsed is None else t[i] + TABLE_LAPSE * lapsed
+        out = values[i] if lapsed is None else values[i] + power * ops.log(1.0 + TABLE_LAPSE * lapsed / t[i])
+        # isothermal air: p and ρ fall alike, by e over each scale height R·T/g₀
+        return out if isothermal is None else out - ISA_G0 * isothermal / (ISA_R * coldest)
 
     def _layered(self, m: Any, y: Any, layers: np.ndarray) -> Any:
         """``ln ρ`` on a model whose grid has a point at every row the solution crosses: each element's own layer.
@@ -951,10 +990,11 @@ class TabulatedAtmosphere:
             parts.append(f"above {hn:.0f} m")
         if not parts:
             return None
+        floor = f", constant once it is {TABLE_TROPOPAUSE:g} K" if high > hn else ""
         return (
             f"the atmosphere table{self._where()} covers {h0:.0f} to {hn:.0f} m; "
             f"{' and '.join(parts)} the temperature follows the standard lapse rate "
-            f"({TABLE_LAPSE * 1000:g} K/km) and the pressure is hydrostatic"
+            f"({TABLE_LAPSE * 1000:g} K/km{floor}) and the pressure is hydrostatic"
         )
 
     def rows(self) -> dict[str, list[float]]:

@@ -15,6 +15,8 @@ from paratrooper.errors import ParameterError
 
 #: The formats a figure is written in.
 FORMATS = ("png", "svg", "pdf")
+#: The resolution of a raster figure the package writes [dots per inch].
+DPI = 120
 #: The file stems of the report's figures, written for every result, in order.
 REPORT_STEMS = ("trajectory", "position", "velocity")
 #: The file stem of the opening's figure, written when the canopy opened in a phase of its own.
@@ -47,7 +49,7 @@ def figure_format(option: str, path: Path) -> str:
     return fmt
 
 
-def write_figure(figure: Any, target: Any, fmt: str, dpi: int = 120) -> None:
+def write_figure(figure: Any, target: Any, fmt: str, dpi: int = DPI) -> None:
     """Write one matplotlib `figure` in `fmt` to `target` (a path or a checked output target), whole or not at all."""
     from paratrooper.io.files import write_output
 
@@ -58,7 +60,7 @@ def write_figures(
     draws: Mapping[str, Callable[[], Any]],
     folder: str | Path,
     fmt: str = "png",
-    dpi: int = 120,
+    dpi: int = DPI,
     option: str = "folder",
 ) -> list[Path]:
     """Draw each figure of `draws` and write it to ``folder/STEM.FMT``; return the paths, in order.

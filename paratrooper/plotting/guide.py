@@ -15,7 +15,7 @@ from matplotlib.axes import Axes
 
 from paratrooper.gekko.guide import GuidanceResult, ReachableArea
 from paratrooper.plotting.axes import get_axes
-from paratrooper.plotting.files import write_figures
+from paratrooper.plotting.files import DPI, write_figures
 
 
 def plot_guided_track(
@@ -77,7 +77,7 @@ def save_guidance_figures(
     folder: str | Path,
     area: ReachableArea | None = None,
     fmt: str = "png",
-    dpi: int = 120,
+    dpi: int = DPI,
     option: str = "folder",
 ) -> list[Path]:
     """Write the track (with the area) and the heading programme to `folder` (made if missing).

@@ -19,7 +19,7 @@ from matplotlib.figure import Figure
 
 from paratrooper.errors import ParameterError
 from paratrooper.plotting.axes import MARGINS_SECONDARY, get_axes
-from paratrooper.plotting.files import OPENING_STEM, REPORT_STEMS, WIND_STEMS, write_figures
+from paratrooper.plotting.files import DPI, OPENING_STEM, REPORT_STEMS, WIND_STEMS, write_figures
 from paratrooper.scenario.results import JumpResult
 
 
@@ -253,7 +253,7 @@ def figures_for(result: JumpResult) -> dict[str, Any]:
 
 
 def save_figures(
-    result: JumpResult, folder: str | Path, fmt: str = "png", dpi: int = 120, option: str = "folder"
+    result: JumpResult, folder: str | Path, fmt: str = "png", dpi: int = DPI, option: str = "folder"
 ) -> list[Path]:
     """Write the figures of :func:`figures_for` to `folder` (made if missing) and return their paths.
 

@@ -18,7 +18,7 @@ from paratrooper.logs.fit import FitResult
 from paratrooper.logs.phases import JumpPhases
 from paratrooper.logs.tracks import Track
 from paratrooper.plotting.axes import get_axes
-from paratrooper.plotting.files import write_figures
+from paratrooper.plotting.files import DPI, write_figures
 
 
 def _phase_lines(ax: Axes, phases: JumpPhases | None) -> list[Any]:
@@ -190,7 +190,7 @@ def save(
     figures: dict[str, Callable[[], dict[str, Any]]],
     folder: str | Path,
     fmt: str = "png",
-    dpi: int = 120,
+    dpi: int = DPI,
     option: str = "folder",
 ) -> list[Path]:
     """Draw `figures` and write them to `folder` (made if missing); each file appears whole or not at all.

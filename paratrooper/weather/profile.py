@@ -9,7 +9,8 @@ from typing import Any
 import numpy as np
 
 from paratrooper.errors import ParameterError
-from paratrooper.validation import check_rows, source_where
+from paratrooper.physics.atmosphere import TabulatedAtmosphere
+from paratrooper.validation import LIMITS, check_rows, source_where
 
 #: The columns of a profile, lowest level first, with their units.
 COLUMNS: tuple[tuple[str, str], ...] = (
@@ -59,7 +60,12 @@ class Profile:
     ------
     ParameterError
         ``"weather"`` if the columns differ in length, hold fewer than two
-        levels or non-finite numbers, or the altitudes do not increase.
+        levels or non-finite numbers, or the altitudes do not increase; or
+        the levels are what no jump's tables may hold (the limits are
+        theirs): a wind faster than ``wind_x``'s limit (150 m/s), or an
+        atmosphere that :class:`~paratrooper.physics.atmosphere.TabulatedAtmosphere`
+        refuses (a temperature, pressure or density not > 0, a density far
+        from ``p/(R·T)``, a pressure that does not fall with height).
     """
 
     pressure: tuple[float, ...]
@@ -89,6 +95,21 @@ class Profile:
         check_rows("weather", sizes, where, rows="levels")
         if np.any(np.diff(self.altitude) <= 0):
             raise ParameterError("weather", f"altitudes{where} must increase from the lowest level up")
+        # the limits a jump's own tables hold these numbers to, so that a file is refused as the
+        # weather it is, before the wind and atmosphere tables made of it would be (naming options not typed)
+        wind = LIMITS["wind_x"]  # a speed within it gives components within it on any heading
+        speed = np.hypot(self.wind_north, self.wind_east)
+        if np.any(speed > wind.high):
+            i = int(np.argmax(speed > wind.high))
+            raise ParameterError(
+                "weather",
+                f"the wind{where} must be at most {wind.high:g} {wind.unit} at every level ({wind.reason}); "
+                f"at {self.altitude[i]:.0f} m ({self.pressure[i] / 100:g} hPa) it is {speed[i]:.6g} {wind.unit}",
+            )
+        try:
+            TabulatedAtmosphere(self.altitude, self.temperature, self.pressure, self.density, self.source or None)
+        except ParameterError as exc:
+            raise ParameterError("weather", exc.message) from None
         object.__setattr__(self, "notes", tuple(self.notes))
         object.__setattr__(self, "file_times", tuple(self.file_times))
 

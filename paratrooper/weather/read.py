@@ -117,7 +117,7 @@ def parse_time(time: str | dt.datetime | np.datetime64) -> np.datetime64:
     if isinstance(time, np.datetime64):
         if np.isnat(time):
             raise WeatherError("time", "must be a time, got NaT")
-        return interp.as_ns(time)
+        return _nanoseconds(time)
     if isinstance(time, str):
         text = time.strip()
         try:
@@ -132,7 +132,29 @@ def parse_time(time: str | dt.datetime | np.datetime64) -> np.datetime64:
         raise WeatherError("time", f"must be an ISO 8601 time such as 2020-02-22T06:00Z, got {time!r}")
     if value.tzinfo is not None:
         value = value.astimezone(dt.timezone.utc).replace(tzinfo=None)
-    return interp.as_ns(np.datetime64(value))
+    return _nanoseconds(np.datetime64(value))
+
+
+#: The first and last whole second a ``datetime64[ns]`` holds (1677-09-21T00:12:44 and 2262-04-11T23:47:16 UTC).
+_NS_SECONDS = (-((2**63 - 1) // 10**9), (2**63 - 1) // 10**9)
+
+
+def _nanoseconds(moment: np.datetime64) -> np.datetime64:
+    """`moment` in nanoseconds, or a WeatherError ``"time"`` for one they cannot hold.
+
+    numpy's nanoseconds wrap around outside about 1677 to 2262, silently: a
+    time of 2604 would become one of 2020 and be read as if asked for.
+    """
+    first, last = (np.datetime64(s, "s") for s in _NS_SECONDS)
+    # compared in microseconds, which hold any year a weather file could name without wrapping
+    exact = moment.astype("datetime64[us]")
+    if not first <= exact <= last:
+        shown = interp.iso(exact) if exact == exact.astype("datetime64[s]") else f"{exact}Z"
+        raise WeatherError(
+            "time",
+            f"{shown} is outside the times a weather file can be read at, {interp.iso(first)} to {interp.iso(last)}",
+        )
+    return interp.as_ns(moment)
 
 
 def _point(lat: Any, lon: Any) -> tuple[float, float]:
@@ -140,6 +162,14 @@ def _point(lat: Any, lon: Any) -> tuple[float, float]:
         if isinstance(value, bool) or not isinstance(value, (int, float, np.number)) or not low <= value <= high:
             raise WeatherError(name, f"must be a number from {low:g} to {high:g} [deg], got {value!r}")
     return float(lat), float(lon)
+
+
+def _typed(value: float) -> str:
+    """`value` with every digit it needs and no more (``48.0000001``, ``48``), for a message.
+
+    ``:g`` rounds 48.0000001 to 48, which would read as inside the range it is refused from.
+    """
+    return np.format_float_positional(float(value), trim="-")
 
 
 def _member(member: Any) -> int | None:
@@ -374,10 +404,12 @@ def _grid_profile(grid: Any, lat: float, lon: float, when: np.datetime64, member
     lats, lons = u.lats, u.lons
     lat_index, lat_w, _ = interp.bracket(lats, lat)
     if not lat_index:
-        raise WeatherError("lat", f"{lat:g} is outside the latitudes of {name}, {lats.min():g} to {lats.max():g}")
+        raise WeatherError("lat", f"{_typed(lat)} is outside the latitudes of {name}, {lats.min():g} to {lats.max():g}")
     lon_index, lon_w, lon_file = interp.bracket(lons, lon, period=360.0)
     if not lon_index:
-        raise WeatherError("lon", f"{lon:g} is outside the longitudes of {name}, {lons.min():g} to {lons.max():g}")
+        raise WeatherError(
+            "lon", f"{_typed(lon)} is outside the longitudes of {name}, {lons.min():g} to {lons.max():g}"
+        )
     if lon_file is not None and not math.isclose(lon_file, lon, abs_tol=1e-9):
         notes.append(f"longitude: {lon:g} is {lon_file:g} in the file's longitudes")
     notes.append(

@@ -13,7 +13,8 @@ atmosphere:
   jump's ground), as a wind table holds its end values;
 - **the atmosphere** is a :class:`~paratrooper.physics.atmosphere.TabulatedAtmosphere`
   of the profile's altitude, temperature, pressure and density, continued
-  on the standard lapse rate beyond its levels.
+  on the standard lapse rate beyond its levels (above them down to the
+  standard tropopause's 216.65 K, isothermal beyond).
 
 Heights in the file are above sea level, as the jump's axis is: the jump's
 ``ground_elevation`` places its ground in the profile, with no shift.
