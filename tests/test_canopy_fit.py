@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 from pathlib import Path
@@ -252,6 +253,13 @@ def test_comparison_needs_a_separated_wind():
     assert compare_winds(fit(Flight(legs=((100.0, 0.0),)), 1), free_fall(5.0, 1.0)) is None
 
 
+def test_no_comparison_with_a_free_fall_whose_fit_is_not_adequate():
+    # its wind is what the model needed, not the air's: a difference from it is no measurement
+    inadequate = dataclasses.replace(free_fall(5.0, 1.0), adequate=False)
+    assert compare_winds(fit(Flight(), 5), free_fall(5.0, 1.0)) is not None
+    assert compare_winds(fit(Flight(), 5), inadequate) is None
+
+
 # -- real logs (the shipped excerpts; see tests/data/README.md) --------------------------------------
 
 
@@ -299,7 +307,10 @@ def test_cli_writes_canopy_flight(tmp_path, capsys):
     canopy = data["canopy_flight"]
     assert set(canopy) >= {"airspeed", "sink_rate", "glide_ratio", "wind", "rms", "points", "segment"}
     assert set(canopy["wind"]["north"]) == {"value", "stderr"}
-    assert canopy["free_fall_comparison"]["constant"]["difference"]["north"]["value"] is not None
+    # this log's free fall is a tracking jump, which the model does not describe: no wind to compare with
+    assert data["adequate"] is False
+    assert canopy["free_fall_comparison"] is None
+    assert "not compared, the free fall's fit is not adequate" in printed.out
     assert "--canopy glide --airspeed" in canopy["guide_options"]
 
 

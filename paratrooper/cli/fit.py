@@ -379,6 +379,8 @@ def _canopy_flight(track, phases, fit, stream) -> tuple[Any, dict[str, Any]]:
     if stream is not None:
         for line in canopy_table(canopy, comparison):
             print(line, file=stream)
+        if not fit.adequate:
+            print("canopy minus free-fall wind: not compared, the free fall's fit is not adequate", file=stream)
     return canopy, {**canopy.to_dict(), "free_fall_comparison": None if comparison is None else comparison.to_dict()}
 
 

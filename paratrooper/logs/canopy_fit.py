@@ -705,9 +705,11 @@ def _difference(
 def compare_winds(canopy: CanopyFlightFit, free_fall: FitResult) -> WindComparison | None:
     """The canopy's wind against the free fall's, at the heights nearest each other.
 
-    Returns None when the canopy fit did not separate the wind.
+    Returns None when the canopy fit did not separate the wind, or when the
+    free fall's fit is not adequate: its wind is then what the model needed,
+    not the air's, and a difference from it would read as a measurement.
     """
-    if canopy.wind_north is None or canopy.wind_east is None:
+    if canopy.wind_north is None or canopy.wind_east is None or not free_fall.adequate:
         return None
     ff_alt = free_fall.measured.altitude
     ff_range = (float(np.min(ff_alt)), float(np.max(ff_alt)))
