@@ -133,6 +133,28 @@ def test_an_uncertainty_table_whose_every_sample_is_invalid_is_named_by_the_tabl
     assert line.startswith(f"paratrooper: error: [uncertainty] of {scenario}: every sample is invalid, e.g. sample 0: ")
 
 
+@pytest.mark.parametrize(
+    ("text", "option", "named"),
+    [
+        ('[numerics]\nfidelity = "ultra"\n', ["--fidelity", "fast"], "numerics.fidelity in {path}: must be one of"),
+        ("mass = -5.0\n", ["--mass", "80"], "mass in {path}: must be a finite number >= 0.1"),
+    ],
+    ids=["fidelity", "mass"],
+)
+def test_a_scenario_value_an_option_overrides_is_still_checked(text, option, named, tmp_path, capsys, no_solve):
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(text)
+    line = refused(["simulate", "--scenario", str(scenario), *option], capsys)
+    assert line.startswith("paratrooper: error: " + named.format(path=scenario))
+
+
+def test_an_absent_optional_value_an_option_gives_is_no_error(tmp_path, capsys):
+    # TOML's false is "none": --deploy-time then gives the jump one
+    scenario = tmp_path / "s.toml"
+    scenario.write_text("deploy_time = false\ndeploy_altitude = 1000.0\n")
+    assert main(["simulate", "--fidelity", "fast", "--scenario", str(scenario), "--deploy-time", "50"]) == 0
+
+
 # --- the drop zone ------------------------------------------------------------------------------
 
 

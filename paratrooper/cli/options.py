@@ -505,6 +505,8 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
     if args.heading is not None:
         check_heading("--heading", args.heading)
     layer["numerics"] = {k: v for k, v in given.items() if v is not None and k in schema.SETTINGS}
+    if args.scenario is not None:
+        _check_overridden(args.scenario, layer)
     try:
         jump = Jump.from_dict(apply_layer(data, layer))
     except ParameterError as exc:
@@ -871,6 +873,30 @@ def typed_blamed(exc: ParameterError, layer: dict[str, Any]) -> ParameterError:
     return ParameterError(
         typed[0], f"{layer[typed[0]]:g} leaves the {option} out of range ({exc.message}): give {option} too"
     )
+
+
+def _check_overridden(path: Path, layer: dict[str, Any]) -> None:
+    """Refuse a scenario's value that an option overrides if it is invalid on its own, named by its key and file.
+
+    The option's value is the one used, but the file is still wrong, and the
+    next run without the option would refuse it: said now. Only each value's
+    own rule is checked; a bound set by another key is the jump's to check.
+    """
+    from paratrooper.scenario import schema
+    from paratrooper.scenario.file import read_scenario
+
+    raw = schema.from_toml(read_scenario(path))  # TOML's false is an absent optional parameter
+    numerics: dict[str, Any] = raw["numerics"] if isinstance(raw.get("numerics"), dict) else {}
+    checks: tuple[tuple[dict[str, Any], dict[str, Any], dict[str, Any], str], ...] = (
+        (raw, schema.PARAMETERS, layer, ""),
+        (numerics, schema.SETTINGS, layer.get("numerics", {}), "numerics."),
+    )
+    for table, parameters, given, prefix in checks:
+        for name in sorted(set(given) & set(table) & set(parameters)):
+            try:
+                parameters[name].check(table[name])
+            except ParameterError as exc:
+                raise exc.renamed(f"{prefix}{name} in {path}") from None
 
 
 def _scenario_blamed(exc: ParameterError, path: Path, typed: set[str]) -> ParameterError:
