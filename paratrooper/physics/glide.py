@@ -90,6 +90,11 @@ def heading_table(programme: Any, max_turn_rate: float | None = None) -> NDArray
     return table
 
 
+#: The least airspeed of a gliding canopy [m/s]: far below any canopy's (5 to 25 m/s), and above where the
+#: drag area's cube of the airspeed underflows.
+MIN_AIRSPEED = 0.1
+
+
 @dataclass(frozen=True)
 class GlideCanopy(Canopy):
     """A steerable canopy flown at its trim point, with optional brakes.
@@ -226,7 +231,8 @@ class GlideCanopy(Canopy):
         def number(name: str, unit: str, **limits: Any) -> None:
             object.__setattr__(self, name, check_number(name, getattr(self, name), unit, **limits))
 
-        number("airspeed", "m/s", low=0.0, high=100.0)
+        # no canopy flies at under 0.1 m/s, and below it the drag area's u³ underflows to 0 (1e-112 m/s did)
+        number("airspeed", "m/s", low=MIN_AIRSPEED, low_inclusive=True, high=100.0)
         number("glide_ratio", "-", low=0.0, high=100.0)
         number("max_turn_rate", "degrees/s", low=0.0, high=720.0)
         number("reference_density", "kg/m³", low=0.0, high=2.0)
@@ -236,7 +242,7 @@ class GlideCanopy(Canopy):
             missing = "brake_glide_ratio" if self.brake_glide_ratio is None else "brake_airspeed"
             raise ParameterError(missing, "brake_airspeed and brake_glide_ratio go together: give both")
         if self.brake_airspeed is not None:
-            number("brake_airspeed", "m/s", low=0.0, high=100.0)
+            number("brake_airspeed", "m/s", low=MIN_AIRSPEED, low_inclusive=True, high=100.0)
             number("brake_glide_ratio", "-", low=0.0, high=100.0)
         elif self.brakes != 0.0:
             raise ParameterError("brakes", "needs the full-brake point: give brake_airspeed and brake_glide_ratio")
