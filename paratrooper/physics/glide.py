@@ -93,6 +93,9 @@ def heading_table(programme: Any, max_turn_rate: float | None = None) -> NDArray
 #: The least airspeed of a gliding canopy [m/s]: far below any canopy's (5 to 25 m/s), and above where the
 #: drag area's cube of the airspeed underflows.
 MIN_AIRSPEED = 0.1
+#: The least glide ratio of a gliding canopy [-]: far below any steerable canopy's (1 for an MC-6, 2 to 3 for a
+#: ram-air), and above where the sink rate ``V/g`` overflows (a glide ratio of 1e-297 did).
+MIN_GLIDE_RATIO = 0.1
 
 
 @dataclass(frozen=True)
@@ -233,7 +236,7 @@ class GlideCanopy(Canopy):
 
         # no canopy flies at under 0.1 m/s, and below it the drag area's u³ underflows to 0 (1e-112 m/s did)
         number("airspeed", "m/s", low=MIN_AIRSPEED, low_inclusive=True, high=100.0)
-        number("glide_ratio", "-", low=0.0, high=100.0)
+        number("glide_ratio", "-", low=MIN_GLIDE_RATIO, low_inclusive=True, high=100.0)
         number("max_turn_rate", "degrees/s", low=0.0, high=720.0)
         number("reference_density", "kg/m³", low=0.0, high=2.0)
         number("roll_time", "s", low=0.0, low_inclusive=True, high=60.0)
@@ -243,7 +246,7 @@ class GlideCanopy(Canopy):
             raise ParameterError(missing, "brake_airspeed and brake_glide_ratio go together: give both")
         if self.brake_airspeed is not None:
             number("brake_airspeed", "m/s", low=MIN_AIRSPEED, low_inclusive=True, high=100.0)
-            number("brake_glide_ratio", "-", low=0.0, high=100.0)
+            number("brake_glide_ratio", "-", low=MIN_GLIDE_RATIO, low_inclusive=True, high=100.0)
         elif self.brakes != 0.0:
             raise ParameterError("brakes", "needs the full-brake point: give brake_airspeed and brake_glide_ratio")
         if not isinstance(self.name, str) or not self.name:
