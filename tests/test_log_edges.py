@@ -2,18 +2,17 @@
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from paratrooper.cli.main import main
 from paratrooper.errors import ParameterError
 from paratrooper.logs.phases import NoJumpError, find_jumps
-from paratrooper.logs.tracks import GPS_EPOCH, SECONDS_PER_WEEK, format_flysight, read_track, write_flysight
-from tests.test_tracks import fixes
+from paratrooper.logs.tracks import format_flysight, read_track, write_flysight
+from tests.test_tracks import fixes, sensor_lines
+from tests.test_tracks_cli import one_line, run
 
 DATA = Path(__file__).parent / "data"
 #: A FlySight 1 log of a wingsuit BASE jump: a header, a units row and 865 data rows, the first a poor fix.
@@ -32,19 +31,6 @@ def written(folder: Path, rows: list[str], name: str = "log.CSV") -> Path:
     path = folder / name
     path.write_text("\n".join(head + rows) + "\n", encoding="utf-8")
     return path
-
-
-def run(capsys, *argv):
-    status = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    return status, out, err
-
-
-def one_line(err: str) -> str:
-    lines = err.strip().splitlines()
-    assert len(lines) == 1, err
-    assert "Traceback" not in err
-    return lines[0]
 
 
 # -- too few fixes: refused as a log with too few readable rows is ------------------------------------
@@ -126,22 +112,8 @@ def sensor_track(folder: Path, sensor: str | None) -> Path:
     return folder / "TRACK.CSV"
 
 
-def sensor_lines() -> list[str]:
-    """A SENSOR.CSV for `fixes(50)`: 10 $TIME lines, then an $IMU and a $BARO line at each fix's time."""
-    utc = fixes(50)["utc"].astype("datetime64[ms]").astype(np.int64) / 1000.0
-    offset = -1.7e9  # logger seconds minus UTC seconds
-    lines = ["$FLYS,1", "$DATA"]
-    for i in range(0, 50, 5):
-        gps = utc[i] - GPS_EPOCH
-        week = math.floor(gps / SECONDS_PER_WEEK)
-        lines.append(f"$TIME,{utc[i] + offset:.3f},{gps - week * SECONDS_PER_WEEK:.3f},{week}")
-    lines += [f"$IMU,{utc[i] + offset:.3f},0,0,0,0,0,1,20" for i in range(50)]
-    lines += [f"$BARO,{utc[i] + offset:.3f},{60000 + i},20" for i in range(50)]
-    return lines
-
-
 def test_a_baro_line_that_is_not_numbers_is_dropped_and_counted(tmp_path):
-    lines = sensor_lines()
+    lines = sensor_lines(fixes(50))
     lines[-10] = "$BARO,xx,yy"
     track = read_track(sensor_track(tmp_path, "\n".join(lines) + "\n"))
     assert track.sensor is not None
@@ -152,7 +124,7 @@ def test_a_baro_line_that_is_not_numbers_is_dropped_and_counted(tmp_path):
 
 
 def test_a_time_line_that_is_not_numbers_is_dropped_and_the_clock_tied_by_the_others(tmp_path):
-    lines = sensor_lines()
+    lines = sensor_lines(fixes(50))
     lines[3] = "$TIME,1,zz"
     track = read_track(sensor_track(tmp_path, "\n".join(lines) + "\n"))
     assert track.sensor is not None

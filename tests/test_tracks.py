@@ -192,20 +192,27 @@ def test_truncated_last_line_is_dropped_with_a_note(tmp_path):
     assert [n.kind for n in track.notes] == ["truncated"]
 
 
+def sensor_lines(f, imu_delay: float = 0.0, imu=lambda i: "0,0,0,0,0,1") -> list[str]:
+    """A SENSOR.CSV for the fixes `f` (:func:`fixes`): a $TIME line every 5 fixes, then an $IMU (its six
+    readings `imu(i)`, `imu_delay` [s] after fix ``i``) and a $BARO line at each fix."""
+    utc = f["utc"].astype("datetime64[ms]").astype(np.int64) / 1000.0
+    offset = -1.7e9  # logger seconds minus UTC seconds
+    lines = ["$FLYS,1", "$DATA"]
+    for i in range(0, utc.size, 5):
+        gps = utc[i] - GPS_EPOCH
+        week = math.floor(gps / SECONDS_PER_WEEK)
+        lines.append(f"$TIME,{utc[i] + offset:.3f},{gps - week * SECONDS_PER_WEEK:.3f},{week}")
+    lines += [f"$IMU,{utc[i] + offset + imu_delay:.3f},{imu(i)},20" for i in range(utc.size)]
+    lines += [f"$BARO,{utc[i] + offset:.3f},{60000 + i},20" for i in range(utc.size)]
+    return lines
+
+
 def test_sensor_log_is_put_on_the_track_clock(tmp_path):
     f = fixes(50)
     folder = tmp_path / "24-08-03"
     folder.mkdir()
     write_flysight(folder / "TRACK.CSV", format_flysight(**f, version=2))
-    utc = f["utc"].astype("datetime64[ms]").astype(np.int64) / 1000.0
-    offset = -1.7e9  # logger seconds minus UTC seconds
-    lines = ["$FLYS,1", "$DATA"]
-    for i in range(0, 50, 5):
-        gps = utc[i] - GPS_EPOCH
-        week = math.floor(gps / SECONDS_PER_WEEK)
-        lines.append(f"$TIME,{utc[i] + offset:.3f},{gps - week * SECONDS_PER_WEEK:.3f},{week}")
-    lines += [f"$IMU,{utc[i] + offset + 0.05:.3f},0,0,0,0.1,0.2,{0.5 + i / 100:.3f},20" for i in range(50)]
-    lines += [f"$BARO,{utc[i] + offset:.3f},{60000 + i},20" for i in range(50)]
+    lines = sensor_lines(f, 0.05, lambda i: f"0,0,0,0.1,0.2,{0.5 + i / 100:.3f}")
     write(folder, "\n".join(lines) + "\n", "SENSOR.CSV")
     track = read_track(folder / "TRACK.CSV")
     s = track.sensor

@@ -175,18 +175,6 @@ def run_sample(sample: Sample) -> dict[str, Any]:
     if land is None:
         row.update(status="not landed", error=f"still {result.final.y:.1f} m up at t = {result.final.t:g} s")
         return row
-    if result.deploy is None and sample.jump.triggers:
-        # the ground came before the canopy opened: an impact, kept (where and how fast) but not a landing
-        row.update(
-            status="no canopy",
-            error=f"at the ground at {land.speed:.1f} m/s before the canopy opened",
-            landing_t=land.t,
-            landing_x=land.x,
-            landing_z=land.z,
-            landing_speed=land.speed,
-            drift=land.drift,
-        )
-        return row
     row.update(
         status="ok",
         error=None,
@@ -196,6 +184,9 @@ def run_sample(sample: Sample) -> dict[str, Any]:
         landing_speed=land.speed,
         drift=land.drift,
     )
+    if result.deploy is None and sample.jump.triggers:
+        # the ground came before the canopy opened: an impact, kept (where and how fast) but not a landing
+        row.update(status="no canopy", error=f"at the ground at {land.speed:.1f} m/s before the canopy opened")
     return row
 
 
