@@ -312,5 +312,5 @@ def test_a_fast_jump_under_its_own_wind_rows_and_the_tables_lands_where_scipy_la
     # scipy, with the test's own interpolation: ln ρ and the wind linear between their own rows
     air = (np.asarray(table.altitudes), np.log(table.densities))
     x, z = scipy_landing(jump, air, (np.asarray(wind.altitude), np.asarray(wind.wind_x), np.asarray(wind.wind_z)))
-    # fast's bar against scipy is 1 mm (measured 1.5e-4 m; the atmosphere's slopes 1 % off, intercepts kept: 2.4 cm)
+    # fast's bar against scipy is 1 mm (measured 2.6e-4 m; the atmosphere's slopes 1 % off, intercepts kept: 2.4 cm)
     assert math.hypot(land.x - x, land.z - z) < 1e-3

@@ -303,7 +303,7 @@ def test_a_fast_jump_under_the_example_sounding_lands_where_scipy_says(atmospher
     own = dataclasses.replace(jump, wind_table=WindTable(*sounding_rows(EXAMPLES / "sounding.csv", 30.0)))
     ref = reference_jump(own)
     t, s = ref["landing"]
-    # fast's own bar (its agreement with accurate), tighter than the 1-cm contract; measured 1e-4 m
+    # fast's own bar (its agreement with accurate), tighter than the 1-cm contract; measured 1.6e-4 m (veered; scripts/fast_grid_checks.py)
     assert r.landing.t == pytest.approx(t, abs=FAST_T_TOL)
     assert math.hypot(r.landing.x - s[0], r.landing.z - s[2]) < FAST_X_TOL
     assert math.hypot(r.landing.vx - s[3], r.landing.vz - s[5]) < 1e-3

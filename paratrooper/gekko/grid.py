@@ -7,6 +7,7 @@ fidelity stays accurate for jumps other than the report's.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -77,6 +78,54 @@ def refined_times(
         width = min(width * factor, longest)
     points.append(end)
     return np.asarray(points)
+
+
+def with_marks(times: NDArray[np.float64], marks: Sequence[float], stretch: float) -> NDArray[np.float64]:
+    """`times` [s] with a point at each of `marks` [s]: the nearest free point moved there where it may be.
+
+    A point of `times` is moved onto a mark when neither element beside it
+    then becomes longer than ``1 + stretch`` times the element of `times`
+    at its middle; otherwise the mark is a point of its own. The bound is
+    on the grid as laid out, so moves do not compound. Marks are
+    the instants where a wind table bends: the bend needs a grid point, not
+    an extra element, and an extra point splits an element into a short
+    piece and a longer one that the solve pays for as a whole element.
+
+    Parameters
+    ----------
+    times : ndarray
+        Increasing grid times [s] (:func:`refined_times`); the first and the last never move.
+    marks : sequence of float
+        Times strictly inside the grid [s].
+    stretch : float
+        How much longer than laid out a moved point may make an element [-]; 0 only adds the marks.
+    """
+    laid = np.asarray(times, dtype=float)
+    if stretch <= 0.0:
+        return np.union1d(laid, np.asarray(marks, dtype=float))
+    widths = np.diff(laid)
+
+    def allowed(a: float, b: float) -> float:
+        middle = min(max(int(np.searchsorted(laid, 0.5 * (a + b), side="right")) - 1, 0), widths.size - 1)
+        return (1.0 + stretch) * float(widths[middle])
+
+    points = laid.tolist()
+    free = [0 < k < len(points) - 1 for k in range(len(points))]  # a point of `times` not yet moved
+    for mark in sorted(float(m) for m in marks):
+        k = int(np.searchsorted(points, mark))  # points[k - 1] < mark <= points[k]
+        near = [i for i in (k - 1, k) if free[i]]
+        i = min(near, key=lambda j: abs(points[j] - mark)) if near else -1
+        if i >= 0 and (
+            mark - points[i - 1] > allowed(points[i - 1], mark) or points[i + 1] - mark > allowed(mark, points[i + 1])
+        ):
+            i = -1
+        if i >= 0:
+            points[i] = mark
+            free[i] = False
+        else:
+            points.insert(k, mark)
+            free.insert(k, False)
+    return np.unique(np.asarray(points, dtype=float))
 
 
 def transient_time(mass: float, drag: float, speed: float) -> float:

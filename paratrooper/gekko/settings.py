@@ -275,6 +275,12 @@ class Settings:
         points with 1.0 and 8, 3.5e-4 m on 45 points with 0.3 and 3; on
         the sounding's whole jump 1.1e-4 m and 9.9e-5 m; 0.11 m with no
         point at the rows.
+    row_stretch : float
+        Where a phase's elements grow without restarting at the rows (free
+        fall), a row's point takes the place of the nearest grid point when
+        no element beside it becomes more than ``1 + row_stretch`` times as
+        long as it was (:func:`paratrooper.gekko.grid.with_marks`), instead
+        of splitting an element in two [-]. 0 adds a point at every row.
     free_end_first : float
         The first element of such a phase, as a fraction of the start's time
         constant [-]. Measured on the ISA jump's free fall to 1500 m against
@@ -284,8 +290,14 @@ class Settings:
         The vector law's open canopy with a free end: the first element
         `settled_first` of the opening's time constant ``m/(2·c·v)``, growth
         by the open growth through the opening, until `settled_after` times
-        the descent's own time constant ``v_t/g``, then by `settled_growth`
-        once the descent rate has settled, up to `settled_step` [s].
+        the descent's own time constant ``v_t/g`` (more from a start far
+        from the steady descent: :func:`paratrooper.gekko.simulation._settling_times`),
+        then by `settled_growth` once the descent rate has settled, up to
+        `settled_step` [s]. ``fast`` takes 3 and 8 with the open growth 1.7
+        and `row_stretch` 0.35: over the eleven jumps of
+        ``scripts/fast_grid_checks.py`` 285 points instead of 311 (24
+        instead of 28 for the load's belly groups), the largest landing
+        error against scipy 3.1e-4 m as before (``docs/benchmarks.md``).
         Measured on the ISA jump's descent from 1500 m against scipy:
         landing within 4.1e-5 m on 16 points, against 3.4e-5 m on 23 points
         with growth 1.6 throughout (1.3e-4 m on 14 points with 1.8 through
@@ -328,6 +340,7 @@ class Settings:
     table_smooth_error: float = 0.0
     row_first: float = 1.0
     row_growth: float = 8.0
+    row_stretch: float = 0.0
     free_end_first: float = 0.3
     settled_first: float = 0.2
     settled_after: float = 2.0
@@ -389,7 +402,7 @@ ACCURATE = Settings(name="accurate")
 FAST = Settings(
     name="fast",
     tolerance=1e-8,
-    uniform_wind=Elements(longest=20.0, open_growth=1.6, piece=math.inf, freefall_piece=120.0),
+    uniform_wind=Elements(longest=20.0, open_growth=1.7, piece=math.inf, freefall_piece=120.0),
     outputs_on_grid=True,
     free_end=True,
     air_frame=True,
@@ -401,6 +414,9 @@ FAST = Settings(
     integrate_fill=True,
     free_end_first=0.4,
     settled_first=0.4,
+    settled_after=3.0,
+    settled_growth=8.0,
+    row_stretch=0.35,
 )
 
 #: The 2021 report's discretisation: one model on the uniform output grid, the

@@ -43,7 +43,7 @@ from paratrooper.gekko.build import (
 )
 from paratrooper.gekko.events import first_crossing, interpolate_state, reached, steady_error
 from paratrooper.gekko.glide import GlideDrag, glide_law
-from paratrooper.gekko.grid import output_times, refined_times, transient_time
+from paratrooper.gekko.grid import output_times, refined_times, transient_time, with_marks
 from paratrooper.gekko.peak import Peak, integrate_fill, opening_peak
 from paratrooper.gekko.settings import Settings, settings_for
 from paratrooper.gekko.solve import STATE_NAMES, Solution, solve
@@ -563,7 +563,7 @@ def _air_on_rows(jump: Jump, rows: np.ndarray) -> bool:
 
 
 def _settling_times(
-    run: _Run, law: DragLaw, start: float, end: float, first: float, longest: float, growth: float
+    run: _Run, law: DragLaw, start: State, end: float, first: float, longest: float, growth: float
 ) -> np.ndarray:
     """Grid times [s] from `start` to `end` of a descent that settles exponentially (:func:`_settles`).
 
@@ -572,25 +572,41 @@ def _settling_times(
     run : _Run
         The run: its jump and settings.
     law : DragLaw
-        The phase's drag law, whose terminal speed ``v_t`` gives the time constant ``v_t/g``.
-    start, end : float
-        The grid's first and last time [s].
+        The phase's drag law, whose terminal speed ``v_t`` gives the time constant ``τ = v_t/g``.
+    start : State
+        The state the grid starts from: its time [s] and how far its
+        air-relative velocity is from the steady descent.
+    end : float
+        The grid's last time [s].
     first : float
         The first element [s].
     longest : float
         The longest element [s].
     growth : float
-        The growth of the elements [-] until the settings' ``settled_after``
-        time constants after `start`; ``settled_growth`` after them.
+        The growth of the elements [-] until the descent has settled (Notes);
+        the settings' ``settled_growth`` after.
 
     Returns
     -------
     ndarray
         The grid times [s] (:func:`paratrooper.gekko.grid.refined_times`).
+
+    Notes
+    -----
+    The air-relative velocity's distance ``Δ`` from the steady descent
+    ``(0, −v_t, 0)`` decays about as ``Δ·exp(−t/τ)``, so it is below a
+    fraction ``ε`` of ``v_t`` after ``τ·ln(Δ/(ε·v_t))``. The descent counts as
+    settled ``τ·(settled_after + ln(1 + Δ/v_t))`` after `start`: the
+    settings' ``settled_after`` time constants from a start near the steady
+    descent (a round canopy at the end of its fill), more from one far
+    from it (a canopy opened at once at a wingsuit's 45 m/s, level).
     """
-    settings = run.settings
-    settled = settings.settled_after * _terminal(run.jump, law) / run.jump.gravity
-    return refined_times(start, end, first, longest, growth, settled, settings.settled_growth)
+    settings, jump = run.settings, run.jump
+    terminal = _terminal(jump, law)
+    wx, wz = jump.wind.at(start.y)
+    off = math.hypot(start.vx - float(wx), start.vy + terminal, start.vz - float(wz)) / terminal
+    settled = (settings.settled_after + math.log1p(off)) * terminal / jump.gravity
+    return refined_times(start.t, end, first, longest, growth, settled, settings.settled_growth)
 
 
 def _next_piece(start: State, target: float, duration: float, most: float) -> tuple[int, float]:
@@ -665,10 +681,10 @@ def _row_grid(
     if not settles:
         # elements of at most `longest`, growing by `growth`, already follow the free fall's
         # settling (v_t/g of 5 s and more): a point at each row is all the table needs
-        time = np.union1d(refined_times(start.t, end, first, longest, growth), marks)
+        time = with_marks(refined_times(start.t, end, first, longest, growth), marks, settings.row_stretch)
     else:
         bounds = [start.t, *marks, end]
-        parts = [_settling_times(run, law, start.t, bounds[1], first, settings.settled_step, growth)]
+        parts = [_settling_times(run, law, start, bounds[1], first, settings.settled_step, growth)]
         for a, b in itertools.pairwise(bounds[1:]):
             # the air-relative velocity settles to the wind's new slope with the descent's time constant
             parts.append(refined_times(a, b, settings.row_first * settle, settings.settled_step, settings.row_growth))
@@ -707,17 +723,17 @@ def _fit_grid(
     origin = path.time_at(start.y)
     pieces, level = _next_piece(start, target, path.end - origin, most)
     end = start.t + path.time_at(level) - origin
-    time = _fit_times(run, law, start.t, end, first, longest, growth)
+    time = _fit_times(run, law, start, end, first, longest, growth)
     return time, level, pieces, path.altitude(time - start.t + origin)
 
 
 def _fit_times(
-    run: _Run, law: DragLaw, start: float, end: float, first: float, longest: float, growth: float
+    run: _Run, law: DragLaw, start: State, end: float, first: float, longest: float, growth: float
 ) -> np.ndarray:
     """Grid times [s] from `start` to `end` of a phase under a fitted table (:func:`_fit_grid`)."""
     if _settles(run.jump, law):
         return _settling_times(run, law, start, end, first, longest, growth)
-    return refined_times(start, end, first, longest, growth)
+    return refined_times(start.t, end, first, longest, growth)
 
 
 def _smooth_longest(
@@ -761,7 +777,7 @@ def _smooth_longest(
     uniform = settings.elements_for(True)
     candidate = uniform.longest
     while candidate > longest:
-        time = _fit_times(run, law, start.t, start.t + span, min(first, candidate), candidate, growth)
+        time = _fit_times(run, law, start, start.t + span, min(first, candidate), candidate, growth)
         error = jump.wind.track_residual(path.altitude(time - start.t + origin), at)
         if wind_error_effect(dt, error, settle, descent, wind) <= settings.table_smooth_error:
             return candidate, uniform.freefall_piece if law.name == "freefall" else uniform.piece
@@ -826,7 +842,7 @@ def _solve_to_level(
             pieces, level = _next_piece(start, target, estimate, most)
             duration = (start.y - level) / terminal + terminal / jump.gravity
             if settles:
-                time = _settling_times(run, law, start.t, start.t + duration, first, settings.settled_step, growth)
+                time = _settling_times(run, law, start, start.t + duration, first, settings.settled_step, growth)
             else:
                 time = refined_times(start.t, start.t + duration, first, longest, growth)
         try:
