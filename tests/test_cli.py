@@ -62,6 +62,9 @@ BAD = [
     (["--fidelity", "exact"], "argument --fidelity: invalid choice: 'exact'"),
     (["--output-step", "0"], "--output-step: must be a finite number >= 0.05 and <= 3600 [s]"),
     (["--wings"], "unrecognized arguments: --wings"),
+    # an abbreviation is no option: one that works today is ambiguous tomorrow
+    (["--alt", "3000"], "--alt is not an option: options are taken by their whole names, such as --altitude"),
+    (["--mass=90", "--deploy-t", "30"], "--deploy-t is not an option: options are taken by their whole names"),
     (["--scenario", "missing.toml"], "scenario: file 'missing.toml' does not exist"),
     (["--scenario", "broken.toml"], "scenario: 'broken.toml' is not valid TOML"),
     (["--scenario", "unknown.toml"], "colour in unknown.toml: is not a jump parameter"),

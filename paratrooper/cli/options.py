@@ -150,17 +150,44 @@ def ascii_fallbacks() -> None:
 class Parser(argparse.ArgumentParser):
     """An argument parser whose errors exit with :data:`EXIT_USAGE`, which reads ``-inf`` as a value and ``''`` as no path.
 
+    Options are taken by their whole names only (no abbreviations).
+
     Every option of ``type=Path`` is read by :func:`path_option`.
     """
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
+        # an abbreviation that works today (--alt for --altitude) becomes ambiguous, or another
+        # option, when an option is added: every option is taken by its whole name only
+        kwargs.setdefault("allow_abbrev", False)
         super().__init__(*args, **kwargs)
         # argparse's own pattern reads '-1e3' or '-inf' as an unknown option
         self._negative_number_matcher = NEGATIVE_NUMBER
         self.register("type", Path, path_option)
 
     def error(self, message: str) -> NoReturn:
-        self.exit(EXIT_USAGE, f"{self.prog}: error: {' '.join(message.split())[:300]}\n")
+        message = " ".join(message.split())
+        if message.startswith("unrecognized arguments:"):
+            message += _whole_names(self, message.split(":", 1)[1].split())
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {message[:300]}\n")
+
+
+def _whole_names(parser: argparse.ArgumentParser, unknown: list[str]) -> str:
+    """A hint for the first of `unknown` that begins an option of `parser` or of its subcommands, or ''."""
+    names: set[str] = set()
+    parsers = [parser]
+    while parsers:
+        here = parsers.pop()
+        for action in here._actions:
+            names.update(action.option_strings)
+            if isinstance(action, argparse._SubParsersAction):
+                parsers.extend(action.choices.values())
+    for word in unknown:
+        typed = word.split("=", 1)[0]
+        if typed.startswith("--"):
+            whole = sorted(n for n in names if n.startswith(typed) and n != typed)
+            if whole:
+                return f" ({typed} is not an option: options are taken by their whole names, such as {', '.join(whole[:3])})"
+    return ""
 
 
 #: The paths of this command line typed with a trailing separator (``out/``, which ``Path`` drops): folders meant.
