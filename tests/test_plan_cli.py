@@ -63,6 +63,34 @@ def test_plan_writes_json_geojson_kml_and_map(subprocess_env, tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["p.geojson", "p.html", "p.json", "p.kml"]
 
 
+@pytest.mark.parametrize("option", ["--json", "--geojson"])
+def test_plan_writes_one_output_to_the_standard_output_and_its_report_to_the_standard_error(
+    subprocess_env, tmp_path, option
+):
+    # as simulate, dispersion, fit and track do: the standard output carries that output alone
+    proc = run([*BASE, option, "-", "--kml", "p.kml"], subprocess_env, tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    data = json.loads(proc.stdout)
+    if option == "--json":
+        assert set(data["carp"]) >= {"lat", "lon", "distance", "bearing"}
+    else:
+        assert data["type"] == "FeatureCollection"
+    assert re.search(r"^CARP 4\d\.\d+, 6\.\d+: ", proc.stderr, re.M)
+    assert "wrote p.kml" in proc.stderr.splitlines()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["p.kml"]
+
+
+def test_plan_takes_one_output_on_the_standard_output(subprocess_env, tmp_path):
+    proc = run([*BASE, "--json", "-", "--geojson", "-"], subprocess_env, tmp_path)
+    assert proc.returncode == 2
+    assert proc.stderr == "paratrooper: error: --geojson: only one output can be the standard output; --json is\n"
+    assert proc.stdout == ""
+    proc = run([*BASE, "--kml", "-"], subprocess_env, tmp_path)
+    assert proc.returncode == 2
+    assert proc.stderr == "paratrooper: error: --kml: cannot be the standard output '-'\n"
+    assert list(tmp_path.iterdir()) == []
+
+
 def test_plan_without_a_drop_zone(subprocess_env, tmp_path):
     args = [*BASE, "--airspeed", "50", "--max-ground-wind", "2", "--jumpers", "2", "--json", "p.json"]
     proc = run([*args, "--geojson", "p.geojson"], subprocess_env, tmp_path)

@@ -18,7 +18,15 @@ from pathlib import Path
 from typing import Any
 
 from paratrooper.cli import log_options
-from paratrooper.cli.options import EXIT_OK, EXIT_SOLVE, check_output_paths, number_option, option_name, whole_option
+from paratrooper.cli.options import (
+    EXIT_OK,
+    EXIT_SOLVE,
+    check_output_paths,
+    number_option,
+    option_name,
+    report_stream,
+    whole_option,
+)
 from paratrooper.errors import ParameterError
 from paratrooper.validation import counted
 
@@ -197,7 +205,7 @@ def run(args: argparse.Namespace) -> int:
     check_limited("max_time", args.max_time)
     check_whole("max_iter", args.max_iter)
     check_whole("workers", args.workers)
-    stream = log_options.report_stream(targets)
+    stream = report_stream(targets)
     if several:
         return _run_many(args, logs, targets, stream)
     found = log_options.log_phases(args, stream)

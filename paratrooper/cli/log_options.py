@@ -119,11 +119,6 @@ def check_figures(args: argparse.Namespace, stems: tuple[str, ...], outputs: dic
         check_folder("--figures", args.figures, names, log_inputs(args), outputs)
 
 
-def report_stream(targets: dict[str, Any]) -> TextIO:
-    """Where the report goes: standard error when an output goes to standard output (``-``)."""
-    return sys.stderr if any(t.path is None for t in targets.values()) else sys.stdout
-
-
 def log_phases(args: argparse.Namespace, stream: TextIO) -> tuple[Any, Any] | None:
     """Read the log, say what was read, and find its jump; None (and a line on standard error) if it holds none."""
     from paratrooper.logs.phases import NoJumpError

@@ -100,7 +100,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
 
 
 def run_size(args: argparse.Namespace) -> int:
-    from paratrooper.cli.options import EXIT_OK, announce, check_output_paths, input_paths
+    from paratrooper.cli.options import EXIT_OK, announce, check_output_paths, input_paths, report_stream
     from paratrooper.io.files import json_text, write_output
     from paratrooper.physics.canopy import descent_rate, size_canopy
     from paratrooper.validation import check_limited
@@ -120,7 +120,7 @@ def run_size(args: argparse.Namespace) -> int:
         f"canopy diameter {diameter:.3f} m, descent rate {rate:.3f} m/s "
         f"(air density {density:g} kg/m³{report if args.air_density == 1.1256 else ''}, "
         f"gravity {gravity:g} m/s²{report if args.gravity == 9.8 else ''}, mass {mass:g} kg, C_D {cd:g})",
-        file=_summary_stream(targets),
+        file=report_stream(targets),
     )
     # a result the command would refuse as an input is beyond what the sizing rule is for: say so
     computed = ("descent_rate", rate) if args.canopy_diameter is not None else ("canopy_diameter", diameter)
@@ -130,18 +130,13 @@ def run_size(args: argparse.Namespace) -> int:
         option = f"--{computed[0].replace('_', '-')}"
         print(
             f"warning: the computed {computed[0].replace('_', ' ')} is outside what {option} takes: {exc.message}",
-            file=_summary_stream(targets),
+            file=report_stream(targets),
         )
     if args.json is not None:
         text = json_text({"diameter": diameter, "descent_rate": rate, "inputs": inputs})
         write_output(targets["--json"], lambda f: f.write(text + "\n"))
-        announce(targets["--json"], _summary_stream(targets))
+        announce(targets["--json"], report_stream(targets))
     return EXIT_OK
-
-
-def _summary_stream(targets: dict[str, Any]) -> Any:
-    """Where the summary goes: the standard output, or the standard error if an output file is '-'."""
-    return sys.stderr if any(t.path is None for t in targets.values()) else sys.stdout
 
 
 def summary_table(result) -> str:
@@ -240,6 +235,7 @@ def run_simulate(args: argparse.Namespace) -> int:
         jump_from_args,
         print_weather_notes,
         progress_bar,
+        report_stream,
     )
     from paratrooper.cli.plan import exit_frame
     from paratrooper.gekko.simulation import simulate
@@ -265,7 +261,7 @@ def run_simulate(args: argparse.Namespace) -> int:
     finally:
         if bar is not None:
             bar.close()
-    stream = _summary_stream(targets)
+    stream = report_stream(targets)
     print(summary_table(result), file=stream)
     print_weather_notes(args, stream)
     if args.csv is not None:
@@ -290,7 +286,7 @@ def run_simulate(args: argparse.Namespace) -> int:
         write_geo(jump_features(result, frame), args, targets, jump.name, stream)
     if plotting_loaded is not None:
         plotting_loaded()
-        _figures(result, args, _summary_stream(targets))
+        _figures(result, args, report_stream(targets))
     return EXIT_OK
 
 

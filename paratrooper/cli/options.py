@@ -1128,6 +1128,16 @@ def progress_of(total: float, unit: str, quiet: bool, what: str) -> Iterator[Cal
         bar.close()
 
 
+def report_stream(targets: dict[str, Any]) -> Any:
+    """Where a subcommand's report goes: the standard output, or the standard error when an output is ``-``.
+
+    `targets` are the checked outputs (:func:`check_output_paths`): a
+    target with no path is the standard output, which then carries that
+    output alone.
+    """
+    return sys.stderr if any(t.path is None for t in targets.values()) else sys.stdout
+
+
 def announce(path: Any, stream: Any = None) -> None:
     """Say that an output file was written (``wrote PATH``), unless it went to the standard output.
 

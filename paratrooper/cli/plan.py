@@ -29,6 +29,7 @@ from paratrooper.cli.options import (
     jump_from_args,
     number_option,
     print_weather_notes,
+    report_stream,
     seed_or_fresh,
     typed_blamed,
     typed_parameters,
@@ -284,6 +285,7 @@ def _checked(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, Any]]:
         map=args.map,
         sweep_figure=args.sweep_figure,
         inputs=input_paths(args, jump),
+        stdout=("--json", "--geojson"),
     )
     check_installed(args)
     check_map_path(args.map)
@@ -379,10 +381,12 @@ def _run_drop(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[st
     from paratrooper.planning.dispersion import DispersionInterrupted
     from paratrooper.planning.plan import plan_drop
 
+    out = report_stream(targets)
     if inputs["uncertainty"] or inputs["members"]:
         print(
             f"dispersion: {inputs['samples']} samples, seed {inputs['seed']}, "
-            f"varying {', '.join(sorted(inputs['uncertainty']))}"
+            f"varying {', '.join(sorted(inputs['uncertainty']))}",
+            file=out,
         )
     from paratrooper.cli.options import progress_of
 
@@ -396,8 +400,8 @@ def _run_drop(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[st
         if exc.parameter == "altitude" and args.exit_height is not None:
             raise exc.renamed("--exit-height") from None
         raise typed_blamed(exc, typed_parameters(args)) from None
-    print(plan_text(plan))
-    print_weather_notes(args, sys.stdout)
+    print(plan_text(plan), file=out)
+    print_weather_notes(args, out)
     t = plan.target
     title = f"drop plan: target {t.lat:.5f}, {t.lon:.5f}, track {plan.heading:g}°"
     _write_outputs(plan, args, targets, "paratrooper plan", title, weather=args)
@@ -416,11 +420,12 @@ def _write_outputs(
 
     `weather` adds the options' weather block to the JSON.
     """
+    out = report_stream(targets)
     if args.json is not None:
         write_plan_json(plan, targets["--json"], weather)
-        announce(args.json)
+        announce(args.json, out)
     features = plan.features() if (args.geojson or args.kml or args.map) else []
-    write_geo(features, args, targets, label, title=title)
+    write_geo(features, args, targets, label, out, title=title)
 
 
 def write_plan_json(plan: Any, path: Any, args: argparse.Namespace | None = None) -> None:
@@ -428,12 +433,12 @@ def write_plan_json(plan: Any, path: Any, args: argparse.Namespace | None = None
 
     With `args`, the weather's block (:func:`~paratrooper.cli.options.json_with_weather`) is in it.
     """
-    from paratrooper.io.files import atomic_write, json_text
+    from paratrooper.io.files import json_text, write_output
 
     text = json_text(plan.to_dict())
     if args is not None:
         text = json_with_weather(text, args)
-    atomic_write(path, lambda f: f.write(text + "\n"))
+    write_output(path, lambda f: f.write(text + "\n"))
 
 
 def _run_sweep(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[str, Any]) -> int:
@@ -456,11 +461,13 @@ def _run_sweep(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[s
         return jump, members
 
     probabilities = inputs["drop_zone"] is not None
+    out = report_stream(targets)
     print(
         f"sweep: {len(times)} times from {times[0]} to {times[-1]}"
-        + (f", {inputs['samples']} samples each, seed {inputs['seed']}" if probabilities else "")
+        + (f", {inputs['samples']} samples each, seed {inputs['seed']}" if probabilities else ""),
+        file=out,
     )
-    print_weather_notes(args, sys.stdout)
+    print_weather_notes(args, out)
     inputs.pop("progress", None)
     with weather_errors(args):
         source = weather.open()  # once for every time: a GRIB file's headers are read when it is opened
@@ -476,21 +483,21 @@ def _run_sweep(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[s
         return EXIT_INTERRUPTED
     finally:
         source.close()
-    print(sweep_text(sweep))
+    print(sweep_text(sweep), file=out)
     if args.json is not None:
         write_plan_json(sweep, targets["--json"], args)
-        announce(args.json)
+        announce(args.json, out)
     if args.sweep_figure is not None:
         from paratrooper.plotting.sweep import sweep_figure
 
         figure = sweep_figure(sweep)
         fmt = figure_format("--sweep-figure", args.sweep_figure)
         write_figure(figure, targets["--sweep-figure"], fmt)
-        announce(args.sweep_figure)
+        announce(args.sweep_figure, out)
     features = [*sweep.plans[0].features(), *sweep.features()] if (args.geojson or args.kml or args.map) else []
     t = sweep.plans[0].target
     title = f"drop plan from {times[0]} to {times[-1]}: target {t.lat:.5f}, {t.lon:.5f}"
-    write_geo(features, args, targets, "paratrooper plan sweep", title=title)
+    write_geo(features, args, targets, "paratrooper plan sweep", out, title=title)
     return EXIT_OK
 
 
@@ -696,10 +703,12 @@ def _run_load(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[st
     from paratrooper.planning.load import load_text, plan_load
 
     total = inputs["samples"] * len(inputs["load"].groups)
+    out = report_stream(targets)
     if inputs["uncertainty"]:
         print(
             f"dispersion: {inputs['samples']} samples a group, seed {inputs['seed']}, "
-            f"varying {', '.join(sorted(inputs['uncertainty']))}"
+            f"varying {', '.join(sorted(inputs['uncertainty']))}",
+            file=out,
         )
     try:
         with progress_of(total, "sample", args.quiet or not inputs["uncertainty"], "plan") as progress:
@@ -707,7 +716,7 @@ def _run_load(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[st
     except DispersionInterrupted as stop:
         print(f"paratrooper: interrupted after {stop.finished} of {stop.total} samples", file=sys.stderr)
         return EXIT_INTERRUPTED
-    print(load_text(plan))
+    print(load_text(plan), file=out)
     t = plan.target
     title = f"load plan: target {t.lat:.5f}, {t.lon:.5f}, jump run {plan.heading:.0f}°"
     _write_outputs(plan, args, targets, "paratrooper plan --groups", title)

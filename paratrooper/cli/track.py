@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from paratrooper.cli import log_options
-from paratrooper.cli.options import EXIT_OK, EXIT_SOLVE, check_output_paths
+from paratrooper.cli.options import EXIT_OK, EXIT_SOLVE, check_output_paths, report_stream
 from paratrooper.errors import ParameterError
 
 
@@ -181,7 +181,7 @@ def run(args: argparse.Namespace) -> int:
     if args.figures is not None and len(logs) > 1:
         raise ParameterError("--figures", f"draws one log, got {len(logs)}: give one LOG, or --map for several")
     log_options.check_figures(args, FIGURES, targets)
-    stream = log_options.report_stream(targets)
+    stream = report_stream(targets)
     found: list[tuple[Any, Any, str | None]] = []
     # every log is read before any is reported: one that cannot be read is refused in one line
     tracks = [log_options.read_log(args, path) for path in logs]

@@ -17,6 +17,7 @@ from paratrooper.cli.options import (
     announce,
     check_output_paths,
     number_option,
+    report_stream,
     weather_point,
     whole_option,
 )
@@ -65,7 +66,6 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from paratrooper.cli import log_options
     from paratrooper.io.files import json_text, write_outputs
     from paratrooper.weather import export, use
     from paratrooper.weather.read import describe, read_profile
@@ -77,7 +77,7 @@ def _run(args: argparse.Namespace) -> int:
         figure_format("--figure", args.figure)
     outputs = {"--json": args.json, "--csv": args.csv, "--figure": args.figure}
     targets = check_output_paths(outputs, {"FILE": args.file}, stdout=("--json", "--csv"))
-    stream = log_options.report_stream(targets)
+    stream = report_stream(targets)
     if args.at is None:
         if any(v is not None for v in (args.json, args.csv, args.figure, args.member)):
             raise ParameterError("--at", "and --time are needed for --json, --csv, --figure and --member")
