@@ -6,6 +6,7 @@ import json
 import math
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -46,6 +47,8 @@ def _error_line(capsys) -> str:
         (["--open-altitude", "500", "--target", "1", "2", "--roll-time", "-1"], "--roll-time"),
         (["--open-altitude", "500", "--target", "1", "2", "--step", "1e-9"], "--step"),  # past MAX_ELEMENTS
         (["--open-altitude", "500", "--target", "1", "2", "--step", "0"], "--step"),
+        (["--open-altitude", "500", "--target", "1", "2", "--hit-tolerance", "0"], "--hit-tolerance"),
+        (["--open-altitude", "500", "--target", "1", "2", "--hit-tolerance", "1e6"], "--hit-tolerance"),
         (["--open-altitude", "500", "--reachable-area", "3", "--step", "0.1"], "--step"),  # 99 s: at least 0.166
     ],
 )
@@ -227,3 +230,18 @@ def test_guides_workers_are_bounded_in_the_words_of_every_subcommand(workers, ca
     assert main(["dispersion", "--vary", "mass=uniform:70:90", "--samples", "2", "--workers", workers]) == 2
     assert guide == _error_line(capsys)
     assert guide == f"paratrooper: error: --workers: must be a whole number from 1 to 1024, got {workers}"
+
+
+def test_a_hit_tolerance_out_of_range_is_refused_before_the_scenarios_jump_is_simulated(monkeypatch, capsys):
+    from paratrooper.gekko import session
+
+    def no_solve(self, **kwargs):
+        raise AssertionError("a solve ran before the options were checked")
+
+    monkeypatch.setattr(session.GekkoSession, "solve", no_solve)
+    scenario = str(Path(__file__).resolve().parent.parent / "examples" / "windy.toml")
+    status = main(["guide", "--scenario", scenario, "--target", "1", "2", "--hit-tolerance", "1e6"])
+    assert status == 2
+    assert _error_line(capsys) == (
+        "paratrooper: error: --hit-tolerance: must be a finite number > 0 and <= 10000 [m], got 1000000.0"
+    )

@@ -449,6 +449,9 @@ def _run(args: argparse.Namespace) -> int:
         check_whole("workers", args.workers)
     if args.reachable_area is not None:  # before any solve: the library checks it after the target's
         check_whole("reachable_area", args.reachable_area)
+    from paratrooper.gekko.guide import check_hit_tolerance
+
+    check_hit_tolerance(args.hit_tolerance)  # before the jump of --scenario is simulated
     for value in args.target or ():  # the library's own rule, before the jump of --scenario is simulated
         check_limited("target", value)
     from paratrooper.cli.cluster import check_cluster, cluster_executor

@@ -109,6 +109,9 @@ SWITCH_WIDTH = 1e-6
 #: (4.7e-5 m on 2-s elements) and, with ISA and a wind table, 1.2e-3 m
 #: (4.4e-4 m): far below any miss that matters, for the time targets.
 STEP = 3.0
+
+#: The largest miss counted as a hit [m]: a canopy's whole flight seldom covers more.
+MAX_HIT_TOLERANCE = 10_000.0
 #: First element after the opening [s], and the growth of the next ones up to
 #: the step: the turn rate is constant over an element, so short elements
 #: let the first turn end when it should (measured: the farthest flight
@@ -1189,6 +1192,11 @@ def _check_flight(flight: Any) -> Flight:
     return flight
 
 
+def check_hit_tolerance(value: Any) -> float:
+    """`value` as the largest miss counted as a hit [m], from 0 to :data:`MAX_HIT_TOLERANCE`; else ParameterError."""
+    return check_number("hit_tolerance", value, "m", low=0.0, high=MAX_HIT_TOLERANCE)
+
+
 def guide(
     flight: Flight,
     target: tuple[float, float],
@@ -1234,7 +1242,7 @@ def guide(
     canopy = _check_flight(flight).canopy
     aim = FLIGHT["target"].check(target)
     step = check_number("step", step, "s", low=0.0, high=60.0)
-    hit_tolerance = check_number("hit_tolerance", hit_tolerance, "m", low=0.0)
+    hit_tolerance = check_hit_tolerance(hit_tolerance)
     plan = _plan(canopy, flight, step)
     values, solve_time, solves = _optimise(canopy, flight, plan, target=aim, theta=None, mirror=False)
     miss = math.hypot(values["x"][-1] - aim[0], values["z"][-1] - aim[1])
