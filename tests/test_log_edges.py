@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -259,3 +260,43 @@ def test_the_utc_of_a_part_of_a_log_is_that_of_the_whole():
     track = read_track(BASE)
     part = track.between(10.0, 20.0)
     assert part.utc_at(15.0) == track.utc_at(15.0)
+
+
+# --- the positions held against the logged velocity ---------------------------------------------
+
+
+def _swapped(source: Path, target: Path) -> Path:
+    """`source` (a FlySight 1 log) with its lat and lon columns exchanged on every data row."""
+    lines = source.read_text().splitlines()
+    out = lines[:2]
+    for line in lines[2:]:
+        cells = line.split(",")
+        cells[1], cells[2] = cells[2], cells[1]
+        out.append(",".join(cells))
+    target.write_text("\n".join(out) + "\n")
+    return target
+
+
+@pytest.mark.parametrize("name", ["skyderby-loen-jump.CSV", "skyderby-warmup-excerpt.CSV", "skyderby-fs2-excerpt.CSV"])
+def test_a_real_logs_positions_agree_with_its_velocities(name):
+    # the receiver's Doppler velocity against its positions' rates: 0.5 to 1.2 % apart (median, moving)
+    # in the shared logs, far inside the 25 % that marks a mismatch
+    track = read_track(DATA / name)
+    assert [n.kind for n in track.notes if n.kind == "mismatch"] == []
+
+
+def test_latitude_and_longitude_swapped_are_noted_as_swapped(tmp_path):
+    track = read_track(_swapped(DATA / "skyderby-loen-jump.CSV", tmp_path / "swapped.CSV"))
+    (note,) = [n for n in track.notes if n.kind == "mismatch"]
+    # the exchanged columns move the jumper across where the velocities say along: off by most of the
+    # speed; exchanged back, within the receiver's 1 %
+    assert re.match(r"the positions move \d\d % off velN/velE \(median, while moving\)", note.message)
+    assert re.search(r"with lat and lon exchanged they agree \(\d\.\d %\): the two look swapped$", note.message)
+    assert note.rows == 388  # the fixes moving faster than 5 m/s
+
+
+def test_track_prints_the_mismatch_as_a_note(capsys, tmp_path):
+    path = _swapped(DATA / "skyderby-loen-jump.CSV", tmp_path / "swapped.CSV")
+    status, out, _ = run(capsys, "track", path)
+    assert status == 0
+    assert any(line.startswith("  note: the positions move ") for line in out.splitlines())

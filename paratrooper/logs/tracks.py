@@ -106,7 +106,8 @@ class TrackNote:
     ----------
     kind : str
         ``"poor_fix"``, ``"duplicate"``, ``"out_of_order"``, ``"gap"``,
-        ``"truncated"``, ``"derived"``, ``"sensor"`` or ``"ignored"``.
+        ``"truncated"``, ``"derived"``, ``"mismatch"`` (the positions and
+        the logged velocity disagree), ``"sensor"`` or ``"ignored"``.
     message : str
         One line saying what and where.
     rows : int
@@ -975,6 +976,10 @@ def _build(
             notes.append(
                 TrackNote("derived", "no velN/velE columns: horizontal velocity differentiated from positions")
             )
+        else:
+            note = _velocity_mismatch(t, lat, lon, arrays["vel_north"], arrays["vel_east"])
+            if note is not None:
+                notes.append(note)
     return Track(
         t=t,
         utc=utc[keep] if utc is not None else np.full(t.size, np.datetime64("NaT"), dtype="datetime64[ms]"),
@@ -996,6 +1001,56 @@ def _build(
         ground_speed=ground_speed,
         positions=positions,
     )
+
+
+#: Horizontal ground speed [m/s] above which a fix's logged velocity is held against its positions' (:func:`_velocity_mismatch`).
+MOVING = 5.0
+#: Fewest such fixes for the check [-].
+MOVING_FIXES = 20
+#: Median relative misfit [-] above which the positions and the logged velocity disagree; in the nine shared
+#: FlySight logs it is 0.5 to 1.2 % (the receiver's Doppler velocity against its positions' rates).
+MISMATCH = 0.25
+
+
+def _velocity_mismatch(
+    t: np.ndarray, lat: np.ndarray, lon: np.ndarray, vel_north: np.ndarray, vel_east: np.ndarray
+) -> TrackNote | None:
+    """A note if the positions do not move as the logged velocity (velN, velE) says, else None.
+
+    Both measure the same thing. Over the fixes moving faster than
+    :data:`MOVING`, each logged component is fitted as a multiple of its
+    coordinate's rate (``velN ≈ k_N·dlat/dt``, ``velE ≈ k_E·dlon/dt``, by
+    least squares: the metres of a degree, from the log itself, so no
+    geodesy is needed), and the median of the misfit over the speed,
+    ``|v_logged − v_fitted|/|v_logged|``, above :data:`MISMATCH` means the
+    positions or the velocities are not what their columns say. If the
+    coordinates exchanged fit, the note says the two look swapped.
+    """
+    speed = np.hypot(vel_north, vel_east)
+    moving = np.isfinite(speed) & (speed > MOVING)
+    if int(moving.sum()) < MOVING_FIXES:
+        return None
+    rates = (_derivative(t, lat)[moving], _derivative(t, np.unwrap(lon, period=360.0))[moving])
+    logged = (vel_north[moving], vel_east[moving])
+
+    def misfit(north: np.ndarray, east: np.ndarray) -> float:
+        miss = []
+        for rate, velocity in zip((north, east), logged, strict=True):
+            scale = float(rate @ velocity) / float(rate @ rate) if float(rate @ rate) > 0.0 else 0.0
+            miss.append(velocity - scale * rate)
+        return float(np.median(np.hypot(*miss) / speed[moving]))
+
+    off = misfit(*rates)
+    if not off > MISMATCH:
+        return None
+    message = (
+        f"the positions move {100 * off:.0f} % off velN/velE (median, while moving): "
+        "the positions or the velocities are not what their columns say"
+    )
+    swapped = misfit(rates[1], rates[0])
+    if swapped < MISMATCH / 5.0:
+        message += f"; with lat and lon exchanged they agree ({100 * swapped:.1f} %): the two look swapped"
+    return TrackNote("mismatch", message, int(moving.sum()))
 
 
 def _derivative(t: np.ndarray, values: np.ndarray) -> np.ndarray:
