@@ -45,16 +45,16 @@ from paratrooper.planning.dispersion import samples  # noqa: E402
 from paratrooper.planning.uncertainty import Normal, Uniform  # noqa: E402
 from paratrooper.scenario.file import load_jump  # noqa: E402
 
-VARIANTS = {
-    "before": dataclasses.replace(
-        FAST,
-        row_stretch=0.0,
-        settled_after=2.0,
-        settled_growth=3.0,
-        uniform_wind=dataclasses.replace(FAST.uniform_wind, open_growth=1.6),
-    ),
-    "now": FAST,
-}
+#: ``fast`` with its grid laid out as before the rows' points could take a grid point's place
+#: (also ``scripts/fast_grid_checks.py``'s "before").
+BEFORE = dataclasses.replace(
+    FAST,
+    row_stretch=0.0,
+    settled_after=2.0,
+    settled_growth=3.0,
+    uniform_wind=dataclasses.replace(FAST.uniform_wind, open_growth=1.6),
+)
+VARIANTS = {"before": BEFORE, "now": FAST}
 JUMPS = {
     "belly, 1000 m": {"deploy_altitude": 1000.0, "mass": 85.0},
     "tandem, 1500 m": {"deploy_altitude": 1500.0, "mass": 180.0},

@@ -37,6 +37,9 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "scripts"))
+
+from benchmark_fast_grid import BEFORE  # noqa: E402
 
 from paratrooper import Numerics, simulate  # noqa: E402
 from paratrooper.gekko.settings import FAST  # noqa: E402
@@ -50,16 +53,7 @@ from tests.test_weather_use import base_jump, scipy_landing  # noqa: E402
 from tests.test_wind_tables import WHOLE, sounding  # noqa: E402
 
 #: The settings compared.
-VARIANTS = {
-    "fast": FAST,
-    "before": dataclasses.replace(
-        FAST,
-        row_stretch=0.0,
-        settled_after=2.0,
-        settled_growth=3.0,
-        uniform_wind=dataclasses.replace(FAST.uniform_wind, open_growth=1.6),
-    ),
-}
+VARIANTS = {"fast": FAST, "before": BEFORE}
 
 
 def cases() -> dict[str, tuple[object, tuple[float, float]]]:

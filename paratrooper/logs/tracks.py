@@ -1036,7 +1036,8 @@ def _velocity_mismatch(
     def misfit(north: np.ndarray, east: np.ndarray) -> float:
         miss = []
         for rate, velocity in zip((north, east), logged, strict=True):
-            scale = float(rate @ velocity) / float(rate @ rate) if float(rate @ rate) > 0.0 else 0.0
+            norm = float(rate @ rate)
+            scale = float(rate @ velocity) / norm if norm > 0.0 else 0.0
             miss.append(velocity - scale * rate)
         return float(np.median(np.hypot(*miss) / speed[moving]))
 
