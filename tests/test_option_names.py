@@ -391,3 +391,27 @@ def test_a_scenario_written_by_the_package_with_every_key_at_its_default_is_take
     assert "wind_exponent" in path.read_text()
     args = build_parser().parse_args(["simulate", "--scenario", str(path)])
     assert jump_from_args(args).flat["wind_x"] == 3.0
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["simulate", "--figure-format", "svg"],
+        ["simulate", "--figure-format=svg"],
+        ["guide", "--figure-format", "pdf"],
+        ["track", "tests/data/skyderby-loen-jump.CSV", "--figure-format", "svg"],
+        ["fit", "tests/data/skyderby-loen-jump.CSV", "--figure-format", "svg"],
+    ],
+)
+def test_a_figure_format_without_figures_is_refused(argv, capsys, no_solve):  # noqa: F811
+    # the format of files nobody asked for: it wrote nothing and said nothing
+    line = parse_refused(argv, capsys)
+    assert line.endswith(
+        "error: argument --figure-format: is for --figures, which is not given: "
+        "give --figures too, or leave --figure-format out"
+    )
+
+
+def test_a_figure_format_with_figures_writes_in_that_format(tmp_path, capsys):
+    assert main(["simulate", "--fidelity", "report", "--figures", str(tmp_path), "--figure-format", "svg"]) == 0
+    assert {p.suffix for p in tmp_path.iterdir()} == {".svg"}

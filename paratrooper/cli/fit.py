@@ -21,6 +21,7 @@ from paratrooper.cli import log_options
 from paratrooper.cli.options import (
     EXIT_OK,
     EXIT_SOLVE,
+    add_figure_options,
     check_output_paths,
     number_option,
     option_name,
@@ -107,7 +108,7 @@ def add_parser(sub: Any) -> None:
         help="write the jump as flown, a scenario that 'paratrooper simulate' runs (with several logs: the "
         "jumper's drag and its spread as an [uncertainty] table for dispersion and plan)",
     )
-    log_options.add_figure_options(out, "the fit's figures")
+    add_figure_options(out, "the fit's figures")
     out.add_argument("--quiet", action="store_true", help="no progress (a line every few seconds of a long fit)")
 
 

@@ -18,6 +18,7 @@ from paratrooper.cli.options import (
     EXIT_OK,
     GLIDE_OPTION_NAMES,
     add_canopy_options,
+    add_figure_options,
     add_parameter_options,
     announce,
     canopy_from_args,
@@ -151,8 +152,7 @@ def add_parser(subparsers: Any) -> None:
     add_parameter_options(air, (schema.PARAMETERS[name] for name in JUMP_OPTIONS))
     out = p.add_argument_group("outputs")
     out.add_argument("--json", type=Path, metavar="FILE", help="write the result as JSON")
-    out.add_argument("--figures", type=Path, metavar="DIR", help="write the figures to this folder")
-    out.add_argument("--figure-format", choices=("png", "svg", "pdf"), default="png", help="figure format")
+    add_figure_options(out, "the figures")
     out.add_argument("--geojson", type=Path, metavar="FILE", help="the flight on the map as GeoJSON (needs --open-at)")
     out.add_argument("--kml", type=Path, metavar="FILE", help="the same for Google Earth (needs --open-at)")
     out.add_argument(

@@ -60,14 +60,6 @@ def add_log_options(parser: argparse.ArgumentParser, many: bool = False) -> None
     )
 
 
-def add_figure_options(group: Any, what: str) -> None:
-    """``--figures DIR`` (writing `what`) and ``--figure-format``."""
-    group.add_argument("--figures", type=Path, metavar="DIR", help=f"write {what} here")
-    group.add_argument(
-        "--figure-format", choices=("png", "svg", "pdf"), default="png", help="figure format (default png)"
-    )
-
-
 def check_distinct(logs: list[Path]) -> list[Path]:
     """`logs`, each once: a log named twice (or a folder and a log in it) is refused with both places named.
 

@@ -45,7 +45,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     if command in LIGHT_SUBCOMMANDS:
         importlib.import_module(f"paratrooper.cli.{command}").add_parser(sub)
         return parser
-    from paratrooper.cli.options import add_jump_options, number_option
+    from paratrooper.cli.options import add_figure_options, add_jump_options, number_option
 
     sim = sub.add_parser("simulate", help="simulate one jump (default: the 2021 report's jump)")
     add_jump_options(sim)
@@ -57,10 +57,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
         metavar="FILE",
         help="write parameters, events and diagnostics as JSON ('-': standard output; infinite values are null)",
     )
-    out.add_argument("--figures", type=Path, metavar="DIR", help="write the figures to this folder")
-    out.add_argument(
-        "--figure-format", choices=("png", "svg", "pdf"), default="png", help="figure file format (default png)"
-    )
+    add_figure_options(out, "the figures")
     out.add_argument("--show", action="store_true", help="show the figures in a window")
     out.add_argument(
         "--quiet", action="store_true", help="no progress (a bar at a terminal, a line every few seconds elsewhere)"

@@ -172,7 +172,11 @@ class Parser(argparse.ArgumentParser):
         repeated = _given_twice(self, words)
         if repeated:
             self.error(repeated)
-        return super().parse_known_args(words, namespace)
+        namespace, extras = super().parse_known_args(words, namespace)
+        alone = _without_needed(self, words, namespace)
+        if alone:
+            self.error(alone)
+        return namespace, extras
 
     def error(self, message: str) -> NoReturn:
         message = " ".join(message.split())
@@ -206,6 +210,43 @@ def _given_twice(parser: argparse.ArgumentParser, words: list[str]) -> str:
             return f"argument {typed}: given twice ({seen[action]}, then {shown}): give it once"
         seen[action] = shown
     return ""
+
+
+def needs(action: argparse.Action, other: str) -> argparse.Action:
+    """Mark `action` as meaningful only beside the option `other`; the parser refuses it typed alone.
+
+    ``simulate --figure-format svg`` without ``--figures`` wrote nothing and
+    said nothing: the format of files nobody asked for.
+    """
+    action.needs = other  # type: ignore[attr-defined]
+    return action
+
+
+def _without_needed(parser: argparse.ArgumentParser, words: list[str], namespace: argparse.Namespace) -> str:
+    """The error for the first option of `parser` typed in `words` without the option it :func:`needs`, or ''."""
+    typed = {word.partition("=")[0] for word in words[: words.index("--") if "--" in words else len(words)]}
+    for action in parser._actions:
+        other = getattr(action, "needs", None)
+        if other is None:
+            continue
+        name = next((n for n in action.option_strings if n in typed), None)
+        if name is not None and getattr(namespace, parser._option_string_actions[other].dest, None) in (None, False):
+            return f"argument {name}: is for {other}, which is not given: give {other} too, or leave {name} out"
+    return ""
+
+
+def add_figure_options(group: Any, what: str) -> None:
+    """``--figures DIR`` (writing `what`) and ``--figure-format``, which is refused without it."""
+    group.add_argument("--figures", type=Path, metavar="DIR", help=f"write {what} to this folder")
+    needs(
+        group.add_argument(
+            "--figure-format",
+            choices=("png", "svg", "pdf"),
+            default="png",
+            help="the figures' file format (default png; with --figures)",
+        ),
+        "--figures",
+    )
 
 
 def _whole_names(parser: argparse.ArgumentParser, unknown: list[str], words: list[str]) -> str:

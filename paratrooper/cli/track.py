@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from paratrooper.cli import log_options
-from paratrooper.cli.options import EXIT_OK, EXIT_SOLVE, check_output_paths, report_stream
+from paratrooper.cli.options import EXIT_OK, EXIT_SOLVE, add_figure_options, check_output_paths, report_stream
 from paratrooper.errors import ParameterError
 
 
@@ -41,7 +41,7 @@ def add_parser(sub: Any) -> None:
     out.add_argument(
         "--map", type=Path, metavar="FILE.html", help="an interactive map of every track, works without a network"
     )
-    log_options.add_figure_options(out, "altitude, speed and ground-track figures (one log)")
+    add_figure_options(out, "altitude, speed and ground-track figures (one log)")
 
 
 def _where(m) -> str:
