@@ -167,6 +167,7 @@ LIMITS: dict[str, Limit] = {
     "band_height": Limit(10.0, 50_000.0, "m", "a free fall crosses 50 m a second; one band spans any jump"),
     "jumpers": Limit(1.0, 200.0, "-", "a C-17 carries 102 paratroopers; a stick is at most a few tens"),
     "exit_interval": Limit(0.0, 10.0, "s", "jumpers leave 0.5 to 1 s apart", low_inclusive=False),
+    "group_exit_interval": Limit(0.0, 60.0, "s", "groups leave some 5 s apart; a pass lasts a minute or two"),
     "samples": Limit(1.0, 1_000_000.0, "-", "a footprint settles with a few thousand samples"),
     "workers": Limit(1.0, 1_024.0, "-", "one per core"),
     "min_satellites": Limit(0.0, 200.0, "-", "GPS, GLONASS, Galileo and BeiDou fly about 120 satellites"),

@@ -235,7 +235,8 @@ def test_plan_groups_on_the_command_line(tmp_path, capsys):
         # a stick's limits and spacing, which a load has no way to honour: refused, not ignored
         (["--heading", "90", "--max-drift", "1"], "--max-drift"),
         (["--heading", "90", "--max-ground-wind", "1"], "--max-ground-wind"),
-        (["--heading", "90", "--exit-interval", "9"], "--exit-interval"),
+        # a load's least time between groups' exits, from 0 to 60 s
+        (["--heading", "90", "--exit-interval", "61"], "--exit-interval: must be a finite number >= 0 and <= 60 [s]"),
         # what each group sets for itself: refused naming the --vary, before the spread's nominal jump is made
         (
             ["--heading", "90", "--dz-radius", "300", "--vary", "freefall-drag-area=normal:0.5:0.05"],
@@ -793,3 +794,53 @@ def test_a_loads_deploy_offset_is_checked_against_the_groups_not_the_base_pull(t
     argv = ["plan", "--groups", str(groups), *OPTIONS, "--heading", "90", "--dz-radius", "800"]
     with pytest.raises(_Reached):
         main([*argv, "--vary", "deploy-offset=normal:0:50", "--samples", "4", "--seed", "1"])
+
+
+STATIC = Group("static", "static-line", 2, exit_altitude=1000.0, canopy=(("canopy_diameter", 7.3), ("canopy_cd", 0.8)))
+
+
+def test_a_static_line_group_deploys_at_its_exit():
+    # its static line opens the pack as it leaves: a 54-s free fall "opening at 1000 m" was flown before
+    jump = day(numerics=Numerics(fidelity="fast"))
+    plan = plan_load(jump, Load((BELLY, STATIC)), TARGET, 0.0, jump_run=0.0)
+    static = next(g for g in plan.groups if g.group.kind == "static-line")
+    assert static.opening_time == static.exit_time
+    assert static.opening_height == pytest.approx(1000.0, abs=1e-6)
+    assert static.throw == pytest.approx((0.0, 0.0), abs=1e-6)
+
+
+def test_a_static_line_group_with_an_opening_height_is_refused():
+    with pytest.raises(ParameterError, match="a static-line group gives no opening_altitude: its static line"):
+        Group("static", "static-line", 2, opening_altitude=900.0)
+
+
+def test_a_group_that_pulls_needs_its_opening_height():
+    with pytest.raises(ParameterError, match="group 'belly': needs opening_altitude"):
+        Group("belly", "belly", 2)
+
+
+def test_groups_leave_at_least_the_exit_interval_apart():
+    # the static line opens at the exit, behind the belly group's throw: the separation alone asks for a
+    # short delay (none at all in a calmer wind, when two groups left the door at the same instant)
+    jump = day(numerics=Numerics(fidelity="fast"))
+    delays = {}
+    for interval in (0.0, 12.0):
+        plan = plan_load(jump, Load((BELLY, STATIC), exit_interval=interval), TARGET, 0.0, jump_run=0.0)
+        first, second = plan.groups
+        delays[interval] = second.exit_time - first.exit_time
+        assert second.separation_to_previous >= 300.0 - 1e-3
+    assert delays[0.0] < 12.0
+    assert delays[12.0] == pytest.approx(12.0, abs=1e-9)
+
+
+def test_a_wingsuit_leaves_at_least_the_exit_interval_after_the_group_before_it():
+    jump = day(wind_x=-6.0, wind_z=2.0, numerics=Numerics(fidelity="fast"))
+    plan = plan_load(jump, Load((WINGS, BELLY), exit_interval=20.0), TARGET, 90.0, jump_run=90.0)
+    belly, wings = plan.groups
+    assert wings.exit_time - belly.exit_time >= 20.0
+
+
+@pytest.mark.parametrize("value", [-1.0, 61.0, math.nan, "5"])
+def test_an_exit_interval_outside_0_to_60_s_is_refused(value):
+    with pytest.raises(ParameterError, match=r"exit_interval: must be a finite number >= 0 and <= 60 \[s\]"):
+        Load((BELLY,), exit_interval=value)

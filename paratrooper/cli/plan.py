@@ -110,7 +110,11 @@ def add_parser(sub: Any) -> None:
     stick = parser.add_argument_group("stick")
     stick.add_argument("--jumpers", type=whole_option, default=1, metavar="N", help="jumpers in the stick (default 1)")
     stick.add_argument(
-        "--exit-interval", type=number_option, metavar="S", help="time between two exits [s] (default 1)"
+        "--exit-interval",
+        type=number_option,
+        metavar="S",
+        help="time between two exits [s] (default 1; with --groups: the least between two groups' exits, "
+        "default the file's or 5)",
     )
     dz = parser.add_argument_group("drop zone and probabilities")
     zone = dz.add_mutually_exclusive_group()
@@ -203,8 +207,11 @@ def exit_frame(args: argparse.Namespace) -> Any:
     return TrackFrame(origin, check_heading("--heading", heading))
 
 
-def _checked(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, Any]]:
-    """Every option checked: the inputs of :func:`plan_drop` and the output targets; raises ParameterError before any work."""
+def _checked(args: argparse.Namespace, stick: bool = True) -> tuple[dict[str, Any], dict[str, Any]]:
+    """Every option checked: the inputs of :func:`plan_drop` and the output targets; raises ParameterError before any work.
+
+    With `stick` False (a load of groups), ``--exit-interval`` is the load's to check.
+    """
 
     from paratrooper.io.geo import check_heading, check_track_point, read_polygon
     from paratrooper.planning.plan import DropZone
@@ -217,7 +224,7 @@ def _checked(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, Any]]:
     from paratrooper.validation import check_limited, check_whole
 
     check_whole("jumpers", args.jumpers)
-    interval = 1.0 if args.exit_interval is None else args.exit_interval
+    interval = 1.0 if args.exit_interval is None or not stick else args.exit_interval
     check_limited("exit_interval", interval)
     for name in ("dz_radius", "max_ground_wind", "max_drift"):
         if getattr(args, name) is not None:
@@ -406,7 +413,7 @@ def run(args: argparse.Namespace) -> int:
         _former_target(args)
         with cluster_executor(args) as executor:  # a scheduler that cannot be reached is refused before any work
             return _run_load(args, {**inputs, "executor": executor}, targets)
-    for name in ("separation", "second_pass"):
+    for name in ("separation", "exit_interval", "second_pass"):
         if getattr(args, name) not in (None, False):
             raise ParameterError(f"--{name.replace('_', '-')}", "applies to a load of groups: give --groups")
     inputs, targets = _checked(args)
@@ -667,7 +674,7 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
     """The inputs of :func:`~paratrooper.planning.load.plan_load` and the output targets; refuses before any work."""
     from paratrooper.planning.load import check_load_aad, check_load_uncertainty, in_group, read_load
 
-    for name in ("reachable_area", "min_probability", "max_drift", "max_ground_wind", "exit_interval"):
+    for name in ("reachable_area", "min_probability", "max_drift", "max_ground_wind"):
         if getattr(args, name) is not None:
             raise ParameterError(f"--{name.replace('_', '-')}", "does not apply to a load of groups (--groups)")
     if args.jumpers != 1:
@@ -687,10 +694,13 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
         table = _scenario_groups(args)
         assert table is not None
         load = load_from_table(table, str(args.scenario))
-    if args.separation is not None:
-        if not (math.isfinite(args.separation) and 0 < args.separation <= 10000):
-            raise ParameterError("--separation", f"must be a number > 0 and <= 10000 [m], got {args.separation:g}")
-        load = dataclasses.replace(load, separation=args.separation)
+    from paratrooper.planning.load import LOAD_KEYS
+
+    typed = {key: getattr(args, key) for key in LOAD_KEYS if getattr(args, key) is not None}
+    try:  # the load checks its own fields
+        load = dataclasses.replace(load, **typed)
+    except ParameterError as exc:
+        raise ParameterError(option_name(exc.parameter), exc.message) from None
     given = track_heading(args) is not None  # a scenario's heading is the aircraft's track, as --heading is
     if not given:
         # the jump run goes into the upper wind: the winds must then be on the map (the frame of track 0°)
@@ -717,7 +727,7 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
             check_load_uncertainty(load, {key: distribution})
         except ParameterError as exc:
             raise exc.renamed(where[key]) from None
-    inputs, targets = _checked(args)
+    inputs, targets = _checked(args, stick=False)
     for key in ("jumpers", "exit_interval", "min_probability", "max_ground_wind", "max_drift", "reachable_area"):
         inputs.pop(key, None)
     inputs.pop("members", None)
@@ -745,7 +755,9 @@ def _scenario_groups(args: argparse.Namespace) -> dict[str, Any] | None:
     raw = read_scenario(args.scenario)
     if "groups" not in raw:
         return None
-    return {k: raw[k] for k in ("groups", "separation") if k in raw}
+    from paratrooper.planning.load import LOAD_KEYS
+
+    return {k: raw[k] for k in ("groups", *LOAD_KEYS) if k in raw}
 
 
 def _run_load(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[str, Any]) -> int:

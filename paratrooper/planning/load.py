@@ -26,14 +26,15 @@ leave first, the fast-falling ones (freeflyers) after them, which is the
 order the USPA's Skydiver's Information Manual gives for such winds [1]_;
 in a tailwind aloft the rule reverses it, as the physics asks.
 
-**Exit delays.** Group ``i`` leaves at the earliest ``t_i ≥ t_{i−1}`` that
-puts its opening at least ``S`` (the separation) ahead of every earlier
-group's along the jump run, or ``S`` away from it where the cross-track
-offsets ``Δz`` alone keep them apart:
+**Exit delays.** Group ``i`` leaves at the earliest ``t_i ≥ t_{i−1} + Δt``
+(``Δt`` the least exit interval: one group leaves the door after another,
+never with it) that puts its opening at least ``S`` (the separation) ahead
+of every earlier group's along the jump run, or ``S`` away from it where the
+cross-track offsets ``Δz`` alone keep them apart:
 
 .. math::
 
-    t_i = \\max\\Big(t_{i-1},\\; \\max_{j<i}\\; t_j +
+    t_i = \\max\\Big(t_{i-1} + \\Delta t,\\; \\max_{j<i}\\; t_j +
     \\frac{x_{o,j} - x_{o,i} + \\sqrt{\\max(S^2 - \\Delta z_{ij}^2, 0)}}{V}\\Big).
 
 The separation reported is the horizontal distance between consecutive
@@ -68,6 +69,10 @@ References
 .. [1] United States Parachute Association, Skydiver's Information Manual,
    section 5-7 (exit separation): separation by time that depends on the
    upper winds and on the groups' fall rates.
+.. [2] S. Geens, "Exit Separation", Australian Parachute Federation,
+   Instructor A thesis: "5 seconds is fine" as the common answer to how
+   long to wait between exits, which the thesis shows is not a separation
+   by itself (it depends on the ground speed and the groups' falls).
 """
 
 from __future__ import annotations
@@ -89,7 +94,7 @@ from paratrooper.io.geo import GeoPoint, MapFeature, TrackFrame, along_track, ch
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
 from paratrooper.physics.drag import balancing_drag_area
 from paratrooper.physics.glide import MIN_AIRSPEED, MIN_GLIDE_RATIO
-from paratrooper.validation import LIMITS
+from paratrooper.validation import LIMITS, check_limited
 
 if TYPE_CHECKING:
     from paratrooper.planning.dispersion import DispersionResult
@@ -113,6 +118,12 @@ REFERENCE_FALL: dict[str, tuple[float, float]] = {
 }
 #: Default least horizontal distance between consecutive openings [m].
 DEFAULT_SEPARATION = 300.0
+#: Default least time between consecutive groups' exits [s]: the drop zones' common "5 seconds" [2]_,
+#: a floor under the delay the separation asks for (the time a group takes to clear the door), never a
+#: separation by itself.
+DEFAULT_EXIT_INTERVAL = 5.0
+#: Keys of a load's table besides its ``[[groups]]`` (the fields of :class:`Load` a file may give).
+LOAD_KEYS: tuple[str, ...] = ("separation", "exit_interval")
 #: Keys of a group table besides the jump's own canopy and mass keys.
 GROUP_KEYS: tuple[str, ...] = (
     "name",
@@ -144,6 +155,10 @@ DELAY_STEP = 0.1
 MAX_DELAY = 300.0
 #: Time step of a wingsuit's flown path [s], the points at which its separation from the openings is checked.
 PATH_STEP = 1.0
+#: When a static-line group's canopy deploys [s after its exit]: at once, the line opening the pack as
+#: the jumper leaves (the package's static-line jump; :data:`paratrooper.planning.plan.STATIC_LINE_DEPLOY`
+#: bounds it), the canopy's fill time after it. Its opening is the line's, not a height the group picks.
+STATIC_LINE_DEPLOY_TIME = 0.0
 #: Jump keys a group may set as in a scenario (its canopy).
 CANOPY_KEYS: tuple[str, ...] = ("canopy_diameter", "canopy_cd", "glide_canopy", "drag_open", "fill_time", "added_mass")
 
@@ -173,8 +188,9 @@ class Group:
         One of :data:`KINDS`.
     jumpers : int
         How many leave together (a tandem counts one per pair).
-    opening_altitude : float
-        Opening height above the ground [m].
+    opening_altitude : float or None
+        Opening height above the ground [m]; None for a static-line group only, whose static line
+        deploys its canopy at the exit (:data:`STATIC_LINE_DEPLOY_TIME`).
     exit_altitude : float or None
         Exit height above the ground [m]; None: the plan's.
     freefall_drag_area : float or None
@@ -188,7 +204,7 @@ class Group:
     name: str
     kind: str
     jumpers: int
-    opening_altitude: float
+    opening_altitude: float | None = None
     exit_altitude: float | None = None
     freefall_drag_area: float | None = None
     mass: float | None = None
@@ -218,6 +234,15 @@ class Group:
             for key in ("glide_ratio", "airspeed", "lateral_offset"):
                 if getattr(self, key) is not None:
                     raise ParameterError("groups", f"{where}: {key} is for a wingsuit group only")
+        if self.kind == "static-line" and self.opening_altitude is not None:
+            # a 4,000-m exit "opening at 1,000 m" was a 54-s free fall on a static line
+            raise ParameterError(
+                "groups",
+                f"{where}: a static-line group gives no opening_altitude: its static line deploys the canopy "
+                f"at the exit (got {self.opening_altitude!r})",
+            )
+        if self.kind != "static-line" and self.opening_altitude is None:
+            raise ParameterError("groups", f"{where}: needs opening_altitude [m above the ground]")
         if self.kind == "tracking" and self.freefall_drag_area is None:
             raise ParameterError(
                 "groups", f"{where}: a tracking group needs freefall_drag_area [m²] (the model has no lift)"
@@ -247,7 +272,8 @@ class Group:
                     "groups", f"{where}: {key} must be a finite number {above} and <= {high:g} [{unit}], got {value!r}"
                 )
             object.__setattr__(self, key, float(value))
-        if self.exit_altitude is not None and self.exit_altitude <= self.opening_altitude:
+        opening = self.opening_altitude
+        if self.exit_altitude is not None and opening is not None and self.exit_altitude <= opening:
             raise ParameterError(
                 "groups",
                 f"{where}: the opening altitude ({self.opening_altitude:g} m) must be below the exit altitude "
@@ -286,15 +312,21 @@ class Group:
                 check_exit_height("exit_altitude", top, ground)
             except ParameterError as exc:
                 raise ParameterError("groups", f"group {self.name!r}: exit_altitude {exc.message}") from None
-        if top <= self.opening_altitude:
+        if self.opening_altitude is not None and top <= self.opening_altitude:
             raise ParameterError(
                 "groups",
                 f"group {self.name!r}: the opening altitude ({self.opening_altitude:g} m) must be below the exit "
                 f"altitude ({top:g} m above the ground)",
             )
+        # a static line deploys by time, which clears the base's pull altitude (schema.cleared_by)
+        pull = (
+            {"deploy_time": STATIC_LINE_DEPLOY_TIME}
+            if self.opening_altitude is None
+            else {"deploy_altitude": ground + self.opening_altitude}
+        )
         layer = {
             "altitude": ground + top,
-            "deploy_altitude": ground + self.opening_altitude,
+            **pull,
             "freefall_drag_area": self.drag_area,
             "mass": self.jumper_mass,
             "duration": math.inf,
@@ -359,10 +391,13 @@ class Load:
         In the order given (the plan chooses the exit order).
     separation : float
         Least horizontal distance between consecutive groups' openings [m].
+    exit_interval : float
+        Least time between consecutive groups' exits [s] (:data:`DEFAULT_EXIT_INTERVAL`).
     """
 
     groups: tuple[Group, ...]
     separation: float = DEFAULT_SEPARATION
+    exit_interval: float = DEFAULT_EXIT_INTERVAL
 
     def __post_init__(self) -> None:
         if not self.groups:
@@ -375,15 +410,20 @@ class Load:
         if isinstance(s, bool) or not isinstance(s, (int, float)) or not (0 < s <= 10000):
             raise ParameterError("separation", f"must be a number > 0 and <= 10000 [m], got {s!r}")
         object.__setattr__(self, "separation", float(s))
+        object.__setattr__(
+            self, "exit_interval", check_limited("exit_interval", self.exit_interval, key="group_exit_interval")
+        )
 
 
 def load_from_table(table: dict[str, Any], source: str = "groups") -> Load:
-    """A :class:`Load` from a TOML table: ``separation`` and ``[[groups]]`` (module docstring of the file layout)."""
+    """A :class:`Load` from a TOML table: ``separation``, ``exit_interval`` and ``[[groups]]`` (the file layout)."""
     if not isinstance(table, dict):
         raise ParameterError("groups", f"{source}: must be a table")
-    unknown = sorted(set(table) - {"separation", "groups"})
+    unknown = sorted(set(table) - {*LOAD_KEYS, "groups"})
     if unknown:
-        raise ParameterError("groups", f"{source}: unknown key {unknown[0]!r}; allowed: separation, [[groups]]")
+        raise ParameterError(
+            "groups", f"{source}: unknown key {unknown[0]!r}; allowed: {', '.join(LOAD_KEYS)}, [[groups]]"
+        )
     raw = table.get("groups")
     if not isinstance(raw, list) or not all(isinstance(g, dict) for g in raw):
         raise ParameterError("groups", f"{source}: needs [[groups]] tables")
@@ -395,7 +435,9 @@ def load_from_table(table: dict[str, Any], source: str = "groups") -> Load:
                 "groups",
                 f"{source}: group {i + 1}: unknown key {bad[0]!r}; allowed: {', '.join(GROUP_KEYS + CANOPY_KEYS)}",
             )
-        for need in ("name", "kind", "jumpers", "opening_altitude"):
+        # a static line deploys its canopy at the exit: the one kind with no opening height
+        needs = ("name", "kind", "jumpers") + (() if g.get("kind") == "static-line" else ("opening_altitude",))
+        for need in needs:
             if need not in g:
                 raise ParameterError("groups", f"{source}: group {i + 1} needs {need!r}")
         with in_group(source, i, g["name"]):
@@ -404,7 +446,7 @@ def load_from_table(table: dict[str, Any], source: str = "groups") -> Load:
                     name=g["name"],
                     kind=g["kind"],
                     jumpers=g["jumpers"],
-                    opening_altitude=g["opening_altitude"],
+                    opening_altitude=g.get("opening_altitude"),
                     exit_altitude=g.get("exit_altitude"),
                     freefall_drag_area=g.get("freefall_drag_area"),
                     mass=g.get("mass"),
@@ -416,11 +458,11 @@ def load_from_table(table: dict[str, Any], source: str = "groups") -> Load:
                 )
             )
     try:
-        return Load(tuple(groups), table.get("separation", DEFAULT_SEPARATION))
+        return Load(tuple(groups), **{k: table[k] for k in LOAD_KEYS if k in table})
     except ParameterError as exc:
-        if exc.parameter != "separation":
+        if exc.parameter not in LOAD_KEYS:
             raise
-        raise ParameterError("groups", f"{source}: separation: {exc.message}") from None
+        raise ParameterError("groups", f"{source}: {exc.parameter}: {exc.message}") from None
 
 
 @contextlib.contextmanager
@@ -544,6 +586,8 @@ class LoadPlan:
         Where the first group leaves (the green light comes on).
     separation : float
         The separation asked for [m].
+    exit_interval : float
+        The least time between consecutive exits [s].
     groups : tuple of GroupPlan
         In the order of exit.
     warnings : tuple of str
@@ -568,6 +612,7 @@ class LoadPlan:
     order_rule: str
     second_pass: LoadPlan | None = None
     exit_descent_rate: float = 0.0
+    exit_interval: float = DEFAULT_EXIT_INTERVAL
 
     def to_dict(self) -> dict[str, Any]:
         """The plan as plain values (the JSON layout); a second pass's under ``second_pass`` (null if none)."""
@@ -583,6 +628,7 @@ class LoadPlan:
                 "exit_descent_rate": self.exit_descent_rate,
             },
             "separation": self.separation,
+            "exit_interval": self.exit_interval,
             "order_rule": self.order_rule,
             "groups": [g.to_dict() for g in self.groups],
             "warnings": list(self.warnings),
@@ -650,7 +696,7 @@ def check_load_aad(load: Load, jump: Any) -> None:
         return
     height = aad - jump.ground_elevation
     for group in load.groups:
-        if height >= group.opening_altitude:
+        if group.opening_altitude is not None and height >= group.opening_altitude:
             raise ParameterError(
                 "aad_altitude",
                 f"{height:g} m above the ground is at or above the opening altitude of group {group.name!r} "
@@ -848,7 +894,7 @@ def plan_load(
             warnings2 += _left_out(plans2, sampling.samples)
     common: dict[str, Any] = dict(
         target=target, heading=track, heading_rule=rule, ground_speed=speed, separation=load.separation,
-        exit_descent_rate=base.exit.descent_rate,
+        exit_interval=load.exit_interval, exit_descent_rate=base.exit.descent_rate,
         order_rule="increasing throw along the jump run (the opening farthest back from its exit leaves first)",
     )  # fmt: skip
     if zone_reach is None:
@@ -932,7 +978,7 @@ def _place(
     sep = load.separation
     warnings: list[str] = []
     for k, i in enumerate(order):
-        t = times[-1] if times else 0.0
+        t = times[-1] + load.exit_interval if times else 0.0  # one group leaves the door after the other
         path = flights[i].path
         if path is not None:  # a wingsuit: its whole flight kept apart from the openings before it
             delay = _path_delay(path, [throws[j] for j in order[:k]], times, t, speed, sep)
@@ -1181,7 +1227,8 @@ def _with_probabilities(
     draws that one's samples from the same first one (its warm starts'
     nominal jump) and is not run again: its result is the one kept in
     `dispersions`, the same rows. A wingsuit's canopy takes no
-    ``deploy_offset``: it opens where its planned flight ends.
+    ``deploy_offset``: it opens where its planned flight ends; nor does a
+    static-line group's, deployed at the exit.
 
     A wingsuit's is the dispersion of its canopy flight from its planned
     opening point (:func:`_flight`): the pilot flies the pattern to that
@@ -1206,7 +1253,8 @@ def _with_probabilities(
         base = flight.canopy if wing else jumps[plan.index]
         base = dataclasses.replace(base, numerics=dataclasses.replace(base.numerics, fidelity="fast"))
         uncertainty = dict(sampling.uncertainty or {})
-        if wing:  # a wingsuit opens where its planned flight ends; its canopy deploys at once
+        if wing or plan.group.opening_altitude is None:
+            # a wingsuit opens where its planned flight ends, a static line at the exit: no pull height to spread
             uncertainty.pop(DEPLOY_OFFSET, None)
         key = None
         if seed is not None and not isinstance(seed, np.random.Generator):
@@ -1258,7 +1306,8 @@ def load_text(plan: LoadPlan) -> str:
     lines = [
         f"jump run: true track {plan.heading:.1f}° ({plan.heading_rule}), ground speed {plan.ground_speed:.1f} m/s"
         f"{exit_fall(plan.exit_descent_rate)}; green light (first exit) at {s.lat:.6f}, {s.lon:.6f}",
-        f"exit order: {plan.order_rule}; separation at least {plan.separation:g} m between openings",
+        f"exit order: {plan.order_rule}; separation at least {plan.separation:g} m between openings, "
+        f"at least {plan.exit_interval:g} s between exits",
         f"{'group':<16} {'kind':<11} {'n':>3} {'exit t [s]':>10} {'opens [m]':>9} {'open t [s]':>10} "
         f"{'sep [m]':>8} {'canopy [m/s]':>12}  P(in DZ)",
     ]

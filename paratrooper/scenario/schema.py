@@ -360,6 +360,7 @@ SECTIONS: dict[str, str] = {
     "weather": "the weather file (paratrooper.scenario.file.scenario_weather), laid over the jump by the command line",
     "groups": "a load's groups (paratrooper.planning.load.load_from_table)",
     "separation": "a load's separation (paratrooper.planning.load.load_from_table)",
+    "exit_interval": "a load's least time between exits (paratrooper.planning.load.load_from_table)",
 }
 #: The parameters that may be absent (None); a scenario writes ``key = false`` for that.
 OPTIONAL: tuple[str, ...] = tuple(name for name, p in PARAMETERS.items() if p.optional)
