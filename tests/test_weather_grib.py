@@ -175,9 +175,14 @@ def test_describe_a_grib_forecast(gfs):
     assert info.members == ()
 
 
+def first_length(whole: bytes) -> int:
+    """The length of a GRIB file's first message, from its section 0."""
+    return int.from_bytes(whole[8:16], "big") if whole[7] == 2 else int.from_bytes(whole[4:7], "big")
+
+
 def corrupted(whole: bytes) -> dict[str, tuple[bytes, str]]:
     """Damaged copies of a GRIB file's bytes, and the start of what each must be refused with."""
-    first = int.from_bytes(whole[8:16], "big") if whole[7] == 2 else int.from_bytes(whole[4:7], "big")
+    first = first_length(whole)
     low = 16 + 3 if whole[7] == 2 else 8 + 2  # the low byte of section 1's length (4 bytes in edition 2, 3 in 1)
     flipped = bytearray(whole)
     flipped[low] ^= 0xFF
@@ -264,3 +269,157 @@ def test_two_runs_give_the_latest_run_at_a_valid_time_they_share(tmp_path):
     # the second run's u carries +100 m/s: its analysis, not the first run's forecast
     assert profile.wind_east == tuple(field("u", p, 1, lat, lon)[0, 0] + 100.0 for p in (850, 700))
     assert "time: the file holds some valid times from several runs; the latest run's used" in profile.notes
+
+
+# --- bytes outside the messages, and messages repeated ----------------------------------------------
+
+
+#: Bytes that are no GRIB message (an HTML error page a download saved, say), without the word GRIB.
+JUNK = b"<html>Service unavailable</html>\n"
+#: A point and a time of :func:`era5_grib`.
+POINT = {"lat": 45.0, "lon": 0.0, "time": "2020-02-22T00:00Z"}
+
+
+def stray(whole: bytes) -> dict[str, tuple[bytes, str]]:
+    """A GRIB file's bytes with junk before, between and after its messages, and the note each must give."""
+    first, n, end = first_length(whole), len(JUNK), len(whole)
+    skipped = "are not part of any GRIB message; skipped, as ecCodes skips them"
+    return {
+        "before": (JUNK + whole, f"file: {n} bytes at byte 0, before message 1, {skipped}"),
+        "between": (
+            whole[:first] + JUNK + whole[first:],
+            f"file: {n} bytes at byte {first}, between messages 1 and 2, {skipped}",
+        ),
+        "after": (whole + JUNK, f"file: {n} bytes at byte {end}, after message 40, the last, {skipped}"),
+        "everywhere": (
+            JUNK + whole[:first] + JUNK + whole[first:] + JUNK,
+            f"file: {3 * n} bytes in 3 places are not part of any GRIB message (the first: {n} bytes at byte 0, "
+            "before message 1); skipped, as ecCodes skips them",
+        ),
+    }
+
+
+@pytest.mark.parametrize("edition", [1, 2])
+@pytest.mark.parametrize("where", ["before", "between", "after", "everywhere"])
+def test_bytes_outside_the_grib_messages_are_noted(tmp_path, edition, where):
+    whole = era5_grib(tmp_path / "whole.grib", edition=edition)
+    data, note = stray(whole.read_bytes())[where]
+    junk = tmp_path / f"{where}.grib"
+    junk.write_bytes(data)
+    assert note in read_profile(junk, **POINT).notes
+
+
+@pytest.mark.parametrize("where", ["before", "between", "after", "everywhere"])
+def test_bytes_outside_the_grib_messages_leave_the_profile_as_it_was(era5, tmp_path, where):
+    data, _ = stray(era5.read_bytes())[where]
+    junk = tmp_path / f"{where}.grib2"
+    junk.write_bytes(data)
+    assert read_profile(junk, **POINT).wind_east == read_profile(era5, **POINT).wind_east
+
+
+def test_a_clean_grib_has_no_note_of_its_bytes(era5):
+    assert not any(n.startswith("file:") for n in read_profile(era5, **POINT).notes)
+
+
+@pytest.mark.parametrize("junk", [JUNK * 20, b"GRIB? " + JUNK * 20], ids=["no word GRIB", "the word GRIB"])
+def test_a_file_of_junk_alone_is_one_line_naming_it(tmp_path, junk):
+    path = tmp_path / "junk.grib"
+    path.write_bytes(junk)
+    with pytest.raises(WeatherError, match=rf"^weather: '.*{path.name}' is ") as caught:
+        read_profile(path, **POINT)
+    assert "\n" not in str(caught.value)
+
+
+@pytest.mark.parametrize("edition", [1, 2])
+def test_a_concatenation_whose_last_message_is_cut_is_refused(tmp_path, edition):
+    # a second download cut short: the messages before it are whole, the last one is not to be trusted
+    whole = era5_grib(tmp_path / "whole.grib", edition=edition).read_bytes()
+    cut = tmp_path / "cut.grib"
+    cut.write_bytes(whole + whole[: first_length(whole) // 2])
+    with pytest.raises(WeatherError, match=r"^weather: '.*cut.grib' is truncated: its GRIB message 41 at byte"):
+        read_profile(cut, **POINT)
+
+
+@pytest.mark.parametrize("edition", [1, 2])
+def test_a_grib_repeated_whole_gives_the_profile_of_one_copy(tmp_path, edition):
+    whole = era5_grib(tmp_path / "whole.grib", edition=edition)
+    twice = tmp_path / "twice.grib"
+    twice.write_bytes(whole.read_bytes() * 2)
+    assert read_profile(twice, **POINT).wind_east == read_profile(whole, **POINT).wind_east
+
+
+def test_a_grib_repeated_whole_says_so(era5, tmp_path):
+    twice = tmp_path / "twice.grib2"
+    twice.write_bytes(era5.read_bytes() * 2)
+    note = (
+        "file: 40 GRIB messages repeat earlier ones with the same values (the first, message 41, repeats "
+        "message 1: 'z' at 1000 hPa at 2020-02-22T00:00:00Z); each read once"
+    )
+    assert note in read_profile(twice, **POINT).notes
+
+
+def one_message(path: Path, values: np.ndarray, centre: str = "ecmf") -> bytes:
+    """The bytes of one edition-2 message of u at 850 hPa, 00 UTC, with `values` on the ERA5 grid."""
+    write_grib(path, 2, ERA5_LAT, ERA5_LON, [("u", 850, 20200222, 0, 0, values)], centre=centre)
+    return path.read_bytes()
+
+
+#: The number of the message of u at 850 hPa, 00 UTC, in :func:`era5_grib` (z, t, u, v; 5 levels each).
+U850 = 2 * len(LEVELS) + 2
+
+
+def test_a_message_repeated_with_the_same_values_in_other_bytes_is_read_once(era5, tmp_path):
+    # another centre's header, the same field: the values are what matters
+    again = one_message(tmp_path / "again.grib2", field("u", 850, 0, ERA5_LAT, ERA5_LON), centre="kwbc")
+    path = tmp_path / "again-appended.grib2"
+    path.write_bytes(era5.read_bytes() + again)
+    note = f"file: GRIB message 41 repeats message {U850} ('u' at 850 hPa at 2020-02-22T00:00:00Z) with the same values; read once"
+    assert note in read_profile(path, **POINT).notes
+
+
+def test_a_message_repeated_with_other_values_is_one_line_naming_both(era5, tmp_path):
+    other = one_message(tmp_path / "other.grib2", field("u", 850, 0, ERA5_LAT, ERA5_LON) + 1.0)
+    path = tmp_path / "other-appended.grib2"
+    path.write_bytes(era5.read_bytes() + other)
+    with pytest.raises(WeatherError) as caught:
+        read_profile(path, **POINT)
+    assert str(caught.value) == (
+        f"weather: {str(path)!r} holds 'u' at 850 hPa at 2020-02-22T00:00:00Z twice with different values: "
+        f"its GRIB messages {U850} and 41"
+    )
+
+
+def test_a_message_repeated_with_other_values_is_refused_even_where_it_is_not_read(era5, tmp_path):
+    # the point's box does not need to include the differing value: the file cannot be trusted as a whole
+    values = field("u", 850, 0, ERA5_LAT, ERA5_LON)
+    values[0, 0] += 1.0  # 50 N, 10 W, far from the point
+    path = tmp_path / "corner.grib2"
+    path.write_bytes(era5.read_bytes() + one_message(tmp_path / "corner-one.grib2", values))
+    with pytest.raises(WeatherError, match=rf"twice with different values: its GRIB messages {U850} and 41$"):
+        read_profile(path, **POINT)
+
+
+def as_member(data: bytes, number: int) -> bytes:
+    """The edition-2 messages `data`, each made member `number` of a 10-member ensemble."""
+    out = b""
+    while data:
+        h = eccodes.codes_new_from_message(data)
+        length = eccodes.codes_get(h, "totalLength")
+        eccodes.codes_set(h, "productDefinitionTemplateNumber", 1)
+        eccodes.codes_set(h, "numberOfForecastsInEnsemble", 10)
+        eccodes.codes_set(h, "perturbationNumber", number)
+        out += eccodes.codes_get_message(h)
+        eccodes.codes_release(h)
+        data = data[length:]
+    return out
+
+
+def test_a_message_of_a_member_repeated_with_other_values_names_the_member(era5, tmp_path):
+    whole = era5.read_bytes()
+    other = one_message(tmp_path / "other.grib2", field("u", 850, 0, ERA5_LAT, ERA5_LON) + 1.0)
+    path = tmp_path / "members.grib2"
+    path.write_bytes(as_member(whole, 0) + as_member(whole, 1) + as_member(other, 1))
+    with pytest.raises(
+        WeatherError, match=rf"holds 'u' of member 1 at 850 hPa at 2020-02-22T00:00:00Z twice .* {40 + U850} and 81$"
+    ):
+        read_profile(path, **POINT, member=1)

@@ -34,6 +34,15 @@ cfgrib, crashed on some), is never given it. GRIB has no checksum: a changed
 byte inside a section's values is a different value, found only if it makes
 the message undecodable.
 
+Bytes outside the messages (before the first, between two, after the last:
+an error page or padding a download appended) are skipped, as eccodes skips
+them, and said in one note (:func:`stray_bytes`); a word ``GRIB`` among them
+must start a whole message, or the file is refused. Two messages of one
+variable at one level, valid time, run and member (a concatenation that
+repeated a download) are read once, with a note, if their values are the
+same: the file says one thing twice. If their values differ the file
+contradicts itself and is refused, naming both messages (:func:`repeats`).
+
 The readers' libraries are the optional extra ``paratrooper[weather]`` and
 are imported only here, when a file is opened.
 
@@ -623,6 +632,10 @@ class Message:
 def grib_messages(path: Path) -> list[Message]:
     """The messages of a GRIB file, each checked for its structure (module Notes).
 
+    The bytes between them are skipped, as eccodes skips them
+    (:func:`stray_bytes` says how many); a ``GRIB`` among them starts a
+    message, which must be whole.
+
     Raises
     ------
     WeatherError
@@ -745,6 +758,9 @@ def _open_grib(path: Path) -> GridFile:
     runs: dict[str, set[tuple[Any, Any]]] = {}
     grids: dict[str, tuple[Any, ...]] = {}
     first: dict[str, int] = {}
+    # each message of a field by (role, run, key), and the pairs that hold the same one
+    seen: dict[tuple[Any, ...], Message] = {}
+    twice: list[tuple[str, str, tuple[Any, ...], Message, Message]] = []
     handle: Any = None
     try:
         with quiet(), open(path, "rb") as f:
@@ -774,9 +790,14 @@ def _open_grib(path: Path) -> GridFile:
                 valid, run = _grib_time(int(vdate), int(vtime)), _grib_time(int(ddate), int(dtime))
                 key = (valid, int(number or 0), float(level) * GRIB_LEVELS[kind])
                 runs.setdefault(role, set()).add((run, valid))
+                earlier = seen.setdefault((role, run, key), m)
+                if earlier is not m:
+                    twice.append((role, short, key, earlier, m))
                 held = entries.setdefault(role, {}).get(key)
                 if held is None or run >= held[0]:  # the latest run's
                     entries[role][key] = (run, m.offset, m.number)
+            ensembles = {role for role, held in entries.items() if len({k[1] for k in held}) > 1}
+            notes = [stray_bytes(messages, path.stat().st_size), repeats(ec, f, path, twice, ensembles)]
             fields = {
                 role: _grib_field(ec, path, role, entries[role], runs[role], grids[role], messages[first[role]])
                 for role in entries
@@ -789,7 +810,7 @@ def _open_grib(path: Path) -> GridFile:
         if handle is not None:
             with contextlib.suppress(Exception):
                 ec.codes_release(handle)
-    return GridFile(path, "grib", fields, tuple(names), [], [])
+    return GridFile(path, "grib", fields, tuple(names), [note for note in notes if note], [])
 
 
 #: The corners of a grid, so that two grids of the same size are told apart.
@@ -815,6 +836,105 @@ def _check_sizes(ec: Any, h: Any, path: Path, number: int, offset: int) -> None:
             f"{_name(path)} is corrupted: its GRIB message {number} at byte {offset} says {values} values "
             f"and {points} points on a grid of {ni}×{nj}",
         )
+
+
+def _values(ec: Any, f: Any, path: Path, number: int, offset: int, points: list[int] | None = None) -> np.ndarray:
+    """The values of the message `number` at `offset` of the open file `f`: all, or those at `points`; NaN where missing."""
+    f.seek(offset)
+    h = ec.codes_new_from_file(f, ec.CODES_PRODUCT_GRIB)
+    try:
+        _check_sizes(ec, h, path, number, offset)
+        got = ec.codes_get_values(h) if points is None else ec.codes_get_double_elements(h, "values", points)
+        values = np.asarray(got, dtype=float)
+        if ec.codes_get(h, "bitmapPresent"):
+            values[values == ec.codes_get(h, "missingValue")] = np.nan
+    finally:
+        ec.codes_release(h)
+    return values
+
+
+def stray_bytes(messages: list[Message], size: int) -> str | None:
+    """The note on the bytes of a file of `size` bytes that are in none of its `messages` (None if there are none).
+
+    eccodes skips such bytes, and so does :func:`grib_messages`: this says
+    how many there are, and where the first lie, so that a download that
+    saved an error page beside its data is not read without a word.
+    """
+    ends = [0, *(m.offset + m.length for m in messages)]
+    starts = [m.offset for m in messages] + [size]
+    gaps = [(k, end, start - end) for k, (end, start) in enumerate(zip(ends, starts, strict=True)) if start > end]
+    if not gaps:
+        return None
+    k, at, count = gaps[0]
+    where = (
+        "before message 1"
+        if k == 0
+        else f"after message {k}, the last"
+        if k == len(messages)
+        else f"between messages {k} and {k + 1}"
+    )
+    skipped = "skipped, as ecCodes skips them"
+    if len(gaps) == 1:
+        return f"file: {count} bytes at byte {at}, {where}, are not part of any GRIB message; {skipped}"
+    total = sum(g[2] for g in gaps)
+    return (
+        f"file: {total} bytes in {len(gaps)} places are not part of any GRIB message "
+        f"(the first: {count} bytes at byte {at}, {where}); {skipped}"
+    )
+
+
+def repeats(
+    ec: Any, f: Any, path: Path, twice: list[tuple[str, str, tuple[Any, ...], Message, Message]], ensembles: set[str]
+) -> str | None:
+    """The note on messages that repeat an earlier one (None if none do), after refusing any whose values differ.
+
+    `twice` holds ``(role, short name, (valid time, member, pressure [Pa]),
+    earlier, later)`` for each later message of the same variable, level,
+    valid time, run and member as an earlier one, in the open file `f`; the
+    member is named for the roles in `ensembles` (those with several). The
+    same bytes are the same values; other bytes (another header, another
+    packing) are decoded and compared, a missing value equal only to a
+    missing value.
+
+    Raises
+    ------
+    WeatherError
+        ``"weather"``, naming the variable, level, time and both messages, for two whose values differ.
+    """
+    if not twice:
+        return None
+
+    def what(role: str, short: str, key: tuple[Any, ...]) -> str:
+        member = f" of member {key[1]}" if role in ensembles else ""
+        return f"{short!r}{member} at {key[2] / 100.0:g} hPa at {iso(key[0])}"
+
+    for role, short, key, earlier, later in twice:
+        same = _bytes(f, earlier) == _bytes(f, later) or np.array_equal(
+            _values(ec, f, path, earlier.number, earlier.offset),
+            _values(ec, f, path, later.number, later.offset),
+            equal_nan=True,
+        )
+        if not same:
+            raise WeatherError(
+                "weather",
+                f"{_name(path)} holds {what(role, short, key)} twice with different values: "
+                f"its GRIB messages {earlier.number} and {later.number}",
+            )
+    role, short, key, earlier, later = twice[0]
+    if len(twice) == 1:
+        return (
+            f"file: GRIB message {later.number} repeats message {earlier.number} ({what(role, short, key)}) "
+            "with the same values; read once"
+        )
+    return (
+        f"file: {len(twice)} GRIB messages repeat earlier ones with the same values (the first, message "
+        f"{later.number}, repeats message {earlier.number}: {what(role, short, key)}); each read once"
+    )
+
+
+def _bytes(f: Any, message: Message) -> bytes:
+    f.seek(message.offset)
+    return bytes(f.read(message.length))
 
 
 def _grib_field(
@@ -864,15 +984,7 @@ def _grib_field(
                         raise WeatherError(
                             "weather", f"{short!r} has no field at {np.datetime_as_string(when, unit='s')}"
                         )
-                    f.seek(found[1])
-                    h = ec.codes_new_from_file(f, ec.CODES_PRODUCT_GRIB)
-                    try:
-                        _check_sizes(ec, h, path, found[2], found[1])
-                        values = np.asarray(ec.codes_get_double_elements(h, "values", points), dtype=float)
-                        if ec.codes_get(h, "bitmapPresent"):
-                            values[values == ec.codes_get(h, "missingValue")] = np.nan
-                    finally:
-                        ec.codes_release(h)
+                    values = _values(ec, f, path, found[2], found[1], points)
                     out[a, b] = values.reshape(len(box.lat_index), len(box.lon_index))
         return out
 

@@ -283,7 +283,8 @@ def read_profile(
     ------
     WeatherError
         ``"weather"`` for a file that is missing, unreadable, corrupted, of
-        no known format or without wind, temperature or geopotential, or if
+        no known format or without wind, temperature or geopotential, a
+        GRIB file holding one field twice with different values, or if
         the extra ``paratrooper[weather]`` is missing (NetCDF and GRIB);
         ``"weather"`` also for a variable in units the reader does not know,
         or whose values contradict its units
