@@ -79,6 +79,40 @@ def test_the_reader_keeps_the_last_second_nanoseconds_hold():
     assert parse_time("2262-04-11T23:47:16Z") == np.datetime64("2262-04-11T23:47:16", "ns")
 
 
+@pytest.mark.parametrize(
+    ("text", "moment"),
+    [
+        ("2020-02-22T24:00Z", "2020-02-23T00:00"),
+        ("2020-02-22T24:00:00", "2020-02-23T00:00"),
+        ("2020-02-28T24:00:00.000Z", "2020-02-29T00:00"),  # 2020 is a leap year
+        ("2020-12-31T24:00+02:00", "2020-12-31T22:00"),
+    ],
+)
+def test_iso_8601s_end_of_day_is_the_next_days_midnight(text, moment):
+    # ISO 8601 writes the end of a day as 24:00; Python's reader refused it
+    from paratrooper.weather.read import parse_time
+
+    assert parse_time(text) == np.datetime64(moment, "ns")
+
+
+@pytest.mark.parametrize("text", ["2020-02-22T24:01Z", "2020-02-22T24:00:01Z", "2020-02-30T24:00Z"])
+def test_a_time_past_the_end_of_a_day_is_still_refused(text):
+    from paratrooper.weather.read import parse_time
+
+    with pytest.raises(WeatherError, match="must be an ISO 8601 time"):
+        parse_time(text)
+
+
+def test_the_sweeps_times_follow_the_readers_rule():
+    from datetime import datetime, timezone
+
+    from paratrooper.weather.use import parse_time
+
+    assert parse_time("2020-02-22T24:00Z", "--times") == datetime(2020, 2, 23, tzinfo=timezone.utc)
+    with pytest.raises(ParameterError, match="^--times: must be an ISO 8601 time"):
+        parse_time("2020-02-22T25:00Z", "--times")
+
+
 # --- 2. a table continued far above its top ---------------------------------------------------------
 
 

@@ -210,19 +210,18 @@ _UNITS = {"s": 1.0, "m": 60.0, "min": 60.0, "h": 3600.0, "d": 86400.0}
 
 
 def parse_time(text: Any, name: str = "time") -> datetime:
-    """An ISO 8601 time (``2020-02-22T06:00``, ``...Z`` or ``...+01:00``) as an aware UTC datetime; naive is UTC."""
-    if not isinstance(text, (str, datetime)):
-        raise ParameterError(name, f"must be an ISO 8601 time such as 2020-02-22T06:00Z, got {text!r}")
-    if isinstance(text, datetime):
-        moment = text
-    else:
-        try:
-            moment = datetime.fromisoformat(text.strip().replace("z", "Z").replace("Z", "+00:00"))
-        except ValueError:
-            raise ParameterError(name, f"must be an ISO 8601 time such as 2020-02-22T06:00Z, got {text!r}") from None
-    if moment.tzinfo is None:
-        moment = moment.replace(tzinfo=timezone.utc)
-    return moment.astimezone(timezone.utc)
+    """An ISO 8601 time (``2020-02-22T06:00``, ``...Z`` or ``...+01:00``) as an aware UTC datetime; naive is UTC.
+
+    The weather reader's own rule (:func:`paratrooper.weather.read.utc_datetime`), its error naming `name`.
+    """
+    from paratrooper.errors import WeatherError
+    from paratrooper.weather.read import utc_datetime
+
+    try:
+        moment = utc_datetime(text)
+    except WeatherError as exc:
+        raise ParameterError(name, exc.message) from None
+    return moment.replace(tzinfo=timezone.utc)
 
 
 def iso_time(moment: datetime) -> str:
