@@ -32,10 +32,13 @@ counted in :attr:`Track.notes`; the log is refused only when fewer than
 :data:`MIN_READABLE` rows are left, or fewer valid fixes. A fix is used when it is a 3D fix (``gpsFix`` 3 or 4, where given), has
 enough satellites, its reported accuracies are within the limits
 (:data:`QUALITY`) and it is not at latitude and longitude 0, 0 (a receiver
-without a fix). Duplicated times and times that go backwards are dropped,
-and recording gaps are found; a gap across which the altitude hardly changes
-while it descends on both sides is a jump of the logger's clock, taken out
-of the times (:func:`_clock_jumps`). The logged velocity is held against the
+without a fix). A header that names a column twice, or a FlySight 2 record
+type declared twice with other columns, is refused. Duplicated times and
+repeated or out-of-order fixes are dropped; the clock set back for longer
+is taken out of the times while the altitude descends across it, and
+refused otherwise (:func:`_clock_resets`). Recording gaps are found; a gap
+across which the altitude hardly changes while it descends on both sides
+is a jump of the logger's clock, taken out of the times (:func:`_clock_jumps`). The logged velocity is held against the
 positions' and the altitude's rates (:func:`_velocity_mismatch`,
 :func:`_altitude_mismatch`). All of it is reported in :attr:`Track.notes`,
 and nothing is interpolated over. ``t`` is seconds since the log's first
@@ -120,7 +123,7 @@ class TrackNote:
     ----------
     kind : str
         ``"poor_fix"``, ``"duplicate"``, ``"out_of_order"``, ``"gap"``,
-        ``"clock"`` (a jump of the logger's clock, taken out of the times),
+        ``"clock"`` (a jump of the logger's clock, forward or back, taken out of the times),
         ``"truncated"``, ``"derived"``, ``"units"`` (columns converted from
         the units their units row gives), ``"mismatch"`` (the positions or
         the altitude and the logged velocity disagree), ``"sensor"`` or ``"ignored"``.
@@ -676,9 +679,12 @@ def _rows_flysight2(
 ) -> tuple[list[str], list[str], list[int], list[TrackNote], tuple[list[str], str] | None]:
     """Column names, data lines (without their ``$GNSS,`` tag), line numbers, notes and units of a FlySight 2 TRACK.CSV.
 
-    The units are the cells of the ``$UNIT,GNSS`` line and where it is, None without one.
+    The columns are those of the ``$COL,GNSS`` line; the ``$COL`` lines of
+    other record types are accepted (:func:`_column_line`), and their
+    records ignored with a note. The units are the cells of the
+    ``$UNIT,GNSS`` line and where it is, None without one.
     """
-    columns: list[str] | None = None
+    declared: dict[str, tuple[int, list[str]]] = {}
     units: tuple[list[str], str] | None = None
     rows: list[str] = []
     numbers: list[int] = []
@@ -692,17 +698,18 @@ def _rows_flysight2(
         if not line:
             continue
         tag = line.split(",", 1)[0]
-        if tag == "$COL" and line.startswith("$COL,GNSS,"):
-            columns = line.split(",")[2:]
+        if tag == "$COL":
+            _column_line(declared, line, number, where)
         elif tag == "$UNIT" and line.startswith("$UNIT,GNSS,"):
             units = (line.split(",")[2:], f"its $UNIT line, line {number}")
-        elif tag in ("$FLYS", "$VAR", "$COL", "$UNIT", "$DATA"):
+        elif tag in ("$FLYS", "$VAR", "$UNIT", "$DATA"):
             continue
         elif tag.startswith("$"):
             ignored[tag] = ignored.get(tag, 0) + 1
         else:
             # a line cut or garbled in writing: not a fix, dropped and counted
             dropped.add("that are not FlySight 2 lines", number, f"line {number} is {line[:40]!r}")
+    columns = declared["GNSS"][1] if "GNSS" in declared else None
     if columns is None or not rows:
         sensor = any(tag in ("$BARO", "$IMU") for tag in ignored)
         hint = " (this looks like a SENSOR.CSV: give the TRACK.CSV beside it)" if sensor else ""
@@ -732,6 +739,7 @@ def _rows_csv(
             f"{where} is not a FlySight 1, FlySight 2 or plain CSV log: its first line must name the columns, "
             f"with at least 'time' and 'hMSL' (or 'altitude'); it is {numbered[0][1][:60]!r}",
         )
+    _unique_columns(header, where, f"its header (line {numbered[0][0]})")
     body = numbered[1:]
     units = None
     if body:
@@ -743,6 +751,79 @@ def _rows_csv(
     skyderby = "h_speed" in names and "v_speed" in names and "veld" not in names
     kind = "flysight1" if flysight1 else "skyderby" if skyderby else "csv"
     return kind, header, [line for _, line in body], [n for n, _ in body], units
+
+
+def _unique_columns(names: list[str], where: str, what: str, parameter: str = "log") -> None:
+    """Refuse a header that names a column twice.
+
+    Parameters
+    ----------
+    names : list of str
+        The column names, in order (compared as the reader matches them:
+        stripped and in any case; an unnamed column is not read, and may be repeated).
+    where : str
+        The file, quoted.
+    what : str
+        The header, and where it is (``"its header (line 1)"``).
+    parameter : str
+        The parameter the refusal names: ``"log"``, or ``"sensor"`` for a sensor log.
+
+    Raises
+    ------
+    ParameterError
+        Naming the column and its two positions (from 1).
+    """
+    seen: dict[str, int] = {}
+    for position, name in enumerate(names, 1):
+        key = name.strip().lower()
+        if not key:
+            continue
+        if key in seen:
+            # the reader would take one of the two and leave the other unread: which one the file means is a guess
+            raise ParameterError(
+                parameter,
+                f"{where}: {what} names the column {name.strip()!r} twice, as columns {seen[key]} and {position}: "
+                "each column must be named once",
+            )
+        seen[key] = position
+
+
+def _column_line(
+    declared: dict[str, tuple[int, list[str]]], line: str, number: int, where: str, parameter: str = "log"
+) -> None:
+    """Add a FlySight 2 ``$COL,<record type>,<names>`` line to `declared` (record type: its line number and names).
+
+    A file declares one ``$COL`` line per record type (TRACK.CSV ``GNSS``;
+    SENSOR.CSV ``BARO``, ``HUM``, ``MAG``, ``IMU``, ``TIME``, ``VBAT``): a
+    line of another record type is a declaration of its own. The same
+    record type declared again with the same names is accepted, as a header
+    written twice (two recordings joined) says nothing new; with other names
+    it is refused, as its records would be read by one of two layouts at a
+    guess and every value of the other misread. A ``$COL`` line without a
+    record type declares nothing and is left aside.
+
+    Raises
+    ------
+    ParameterError
+        `parameter` (``"log"``, or ``"sensor"`` for a sensor log) if the line
+        names a column twice (:func:`_unique_columns`) or declares its record
+        type again with other columns, naming both lines.
+    """
+    cells = [c.strip() for c in line.split(",")]
+    if len(cells) < 2 or not cells[1]:
+        return
+    kind, names = cells[1], cells[2:]
+    _unique_columns(names, where, f"its $COL,{kind} line (line {number})", parameter)
+    if kind in declared:
+        first, earlier = declared[kind]
+        if [n.lower() for n in earlier] != [n.lower() for n in names]:
+            raise ParameterError(
+                parameter,
+                f"{where}: lines {first} and {number} declare the columns of its ${kind} records differently "
+                f"({','.join(earlier)!r} and {','.join(names)!r}): a file declares a record type once",
+            )
+        return
+    declared[kind] = (number, names)
 
 
 class _Dropped:
@@ -1054,12 +1135,9 @@ def _clock_jumps(
     out = t.copy()
     notes = []
     for i in np.flatnonzero(steps > GAP_FACTOR * median):
-        span = max(CLOCK_SPAN, median)
-        j = int(np.flatnonzero(t[: i + 1] >= t[i] - span)[0])
-        k = int(np.flatnonzero(t[i + 1 :] <= t[i + 1] + span)[-1]) + i + 1
-        if j == i or k == i + 1:
+        rates = _descent_rates(t, altitude, int(i), max(CLOCK_SPAN, median))
+        if rates is None:
             continue  # a gap at an end of the log: no rate on one side
-        rates = ((altitude[j] - altitude[i]) / (t[i] - t[j]), (altitude[i + 1] - altitude[k]) / (t[k] - t[i + 1]))
         lost = float(altitude[i] - altitude[i + 1])
         bound = abs(lost) + stated[i] + stated[i + 1]
         if not (min(rates) > MOVING and bound < CLOCK_FRACTION * min(rates) * steps[i]):
@@ -1077,6 +1155,114 @@ def _clock_jumps(
                 float(out[i + 1]),
             )
         )
+    return out, notes
+
+
+def _descent_rates(t: np.ndarray, altitude: np.ndarray, i: int, span: float) -> tuple[float, float] | None:
+    """The descent rates [m/s] over `span` [s] of fixes up to fix `i`, and from fix ``i + 1`` on.
+
+    None when one side has no fix but its end one (a step at an end of the
+    log), or its times do not increase (no rate can be taken over them).
+    """
+    j = int(np.flatnonzero(t[: i + 1] >= t[i] - span)[0])
+    k = int(np.flatnonzero(t[i + 1 :] <= t[i + 1] + span)[-1]) + i + 1
+    if j == i or k == i + 1 or not (t[i] > t[j] and t[k] > t[i + 1]):
+        return None
+    return (
+        float((altitude[j] - altitude[i]) / (t[i] - t[j])),
+        float((altitude[i + 1] - altitude[k]) / (t[k] - t[i + 1])),
+    )
+
+
+def _clock_resets(
+    t: np.ndarray, altitude: np.ndarray, numbers: list[int], where: str
+) -> tuple[np.ndarray, list[TrackNote]]:
+    """The times with the logger's clock going back taken out, and a note on each (kind ``"clock"``).
+
+    A step back in time after which the log comes back past the time before
+    it within one row or :data:`CLOCK_SPAN` of fixes is a repeated or
+    out-of-order fix: it is left alone here, and :func:`_build` drops its
+    rows with a note. A longer one after which the clock runs on (its next
+    fixes, over :data:`CLOCK_SPAN`, increase) is the clock set back, a
+    reset of the logger's clock or two recordings in one file: dropping the
+    rows behind would drop the rest of the log. When the altitude descends
+    faster than :data:`MOVING` on both sides of it, the time across it is
+    the one the mean of the two rates takes to lose the altitude lost there
+    (at least the median spacing), as :func:`_clock_jumps` takes a forward
+    jump out, and the fixes after it are moved on; else nothing says how
+    much time passed (the logger on the ground, or two recordings), and the
+    log is refused. The UTC times stay as logged.
+
+    Parameters
+    ----------
+    t : ndarray
+        Times of the fixes in the file's order [s].
+    altitude : ndarray
+        Their altitudes [m].
+    numbers : list of int
+        Their line (or point) numbers in the file.
+    where : str
+        The file, quoted.
+
+    Raises
+    ------
+    ParameterError
+        ``"log"`` if the clock goes back for longer than a repeated fix
+        and the altitude does not say how much time passed, naming the line.
+    """
+    out = t.copy()
+    steps = np.diff(t)
+    forward = steps[steps > 0]
+    if out.size < 3 or not forward.size:
+        return out, []
+    median = float(np.median(forward))
+    span = max(CLOCK_SPAN, median)
+    notes = []
+    latest = out[0]
+    i = 1
+    while i < out.size:
+        if out[i] >= latest:
+            latest = out[i]
+            i += 1
+            continue
+        ahead = np.flatnonzero(out[i:] > latest)
+        end = i + int(ahead[0]) if ahead.size else out.size
+        behind = end - i
+        if behind <= 1 or behind * median <= CLOCK_SPAN:
+            i = end  # a repeated or out-of-order fix: dropped by the caller, with a note
+            continue
+        next_rows = out[i : min(end, i + max(2, math.ceil(span / median) + 1))]
+        if not bool(np.all(np.diff(next_rows) > 0)):
+            i = end  # rows in disorder, not a clock that runs on: dropped by the caller, with a note
+            continue
+        # out[i - 1] is the latest time: the rows before a step back further on are passed over above
+        back = float(out[i - 1] - out[i])
+        rates = _descent_rates(out, altitude, i - 1, span)
+        if rates is None or not min(rates) > MOVING:
+            said = "to the end of the log" if end == out.size else f"until line {numbers[end]}"
+            raise ParameterError(
+                "log",
+                f"{where}: the clock goes back by {back:.1f} s at line {numbers[i]} (after line {numbers[i - 1]}) "
+                f"and stays behind {said}, {behind} rows: a reset of the logger's clock or two recordings in one "
+                "file, and the altitude, not descending on both sides, does not say how much time passed; "
+                f"split the file at line {numbers[i]}",
+            )
+        lost = float(altitude[i - 1] - altitude[i])
+        taken = max(median, abs(lost) / (0.5 * (rates[0] + rates[1])))
+        out[i:] += back + taken
+        notes.append(
+            TrackNote(
+                "clock",
+                f"the clock goes back by {back:.1f} s at line {numbers[i]}, after t = {out[i - 1]:.1f} s: across it "
+                f"the altitude changes by {lost:.1f} m, descending at {rates[0]:.1f} and {rates[1]:.1f} m/s on "
+                f"either side, {taken:.1f} s of descent; the times after it are moved on",
+                0,
+                float(out[i - 1]),
+                float(out[i]),
+            )
+        )
+        latest = out[i]
+        i += 1
     return out, notes
 
 
@@ -1122,9 +1308,17 @@ def _build(
     if not good.any():
         why = "; ".join(reasons) if reasons else "no rows"
         raise ParameterError("log", f"{where} has no valid fix ({n} rows: {why})")
+    idx = np.flatnonzero(good)
+    # the clock set back is taken out first (or the log refused), so that the drop below, of a row at or
+    # before the latest kept time, drops repeated and out-of-order fixes and never the rest of the log
+    seconds = seconds.astype(float, copy=True)
+    reset, resets = _clock_resets(
+        seconds[idx] - seconds[idx[0]], get["altitude"][idx], [data["numbers"][i] for i in idx], where
+    )
+    seconds[idx] = reset + seconds[idx[0]]
+    notes += resets
     # Times must increase: a row at or before the latest kept time is dropped.
     order_bad = np.zeros(n, dtype=bool)
-    idx = np.flatnonzero(good)
     latest = np.maximum.accumulate(seconds[idx])
     late = np.zeros(idx.size, dtype=bool)
     late[1:] = seconds[idx[1:]] <= latest[:-1]
@@ -1374,9 +1568,13 @@ def geodetic_from_local(
 def read_sensor(path: str | Path, track: Track) -> tuple[SensorLog | None, tuple[TrackNote, ...]]:
     """Read a FlySight 2 ``SENSOR.CSV`` onto `track`'s time axis.
 
-    A line that cannot be read (not a FlySight 2 line, or a ``$BARO``,
-    ``$IMU`` or ``$TIME`` line with a cell that is not a number) is dropped
-    and counted, as a track's rows are; a truncated last line is dropped.
+    The ``$BARO``, ``$IMU`` and ``$TIME`` records are read by the columns
+    their ``$COL`` lines name (the firmware's own, :data:`SENSOR_COLUMNS`,
+    without one). A line that cannot be read (not a FlySight 2 line, or a
+    ``$BARO``, ``$IMU`` or ``$TIME`` line with a cell that is not a number)
+    or an ``$IMU`` line beyond the sensor's range (:data:`IMU_LIMITS`) is
+    dropped and counted, as a track's rows are; a truncated last line is
+    dropped.
 
     Returns
     -------
@@ -1388,7 +1586,9 @@ def read_sensor(path: str | Path, track: Track) -> tuple[SensorLog | None, tuple
     ------
     ParameterError
         ``"sensor"`` if the file is missing or is not a FlySight 2 sensor
-        log: no ``$BARO`` or ``$IMU`` line can be read.
+        log: no ``$BARO`` or ``$IMU`` line can be read; or if a ``$COL`` line
+        names a column twice, declares a record type again with other
+        columns (:func:`_column_line`), or lacks a column the reader uses.
 
     Notes
     -----
@@ -1407,6 +1607,7 @@ def read_sensor(path: str | Path, track: Track) -> tuple[SensorLog | None, tuple
     imu: list[tuple[int, str]] = []
     clock: list[tuple[int, str]] = []
     kinds = {"$BARO,": baro, "$IMU,": imu, "$TIME,": clock}
+    declared: dict[str, tuple[int, list[str]]] = {}
     dropped = _Dropped()
     for number, line in enumerate(text.splitlines(), 1):
         if not line.startswith("$"):
@@ -1418,9 +1619,11 @@ def read_sensor(path: str | Path, track: Track) -> tuple[SensorLog | None, tuple
         found = kinds.get(tag + comma)
         if found is not None:
             found.append((number, rest.strip()))
-    b = _sensor_table(baro, 3, "$BARO", where, dropped)
-    u = _sensor_table(imu, 8, "$IMU", where, dropped)
-    c = _sensor_table(clock, 3, "$TIME", where, dropped)
+        elif tag == "$COL":
+            _column_line(declared, line.strip(), number, where, "sensor")
+    b = _sensor_table(baro, _sensor_layout("BARO", declared, where), where, dropped)
+    u = _sensor_table(imu, _sensor_layout("IMU", declared, where), where, dropped, _IMU_BOUNDS)
+    c = _sensor_table(clock, _sensor_layout("TIME", declared, where), where, dropped)
     if not (b.size or u.size):
         what = "no $BARO or $IMU line can be read" if baro or imu else "has no $BARO or $IMU lines"
         why = f" ({dropped.summary()})" if dropped.rows else ""
@@ -1460,31 +1663,118 @@ def read_sensor(path: str | Path, track: Track) -> tuple[SensorLog | None, tuple
     return log, notes
 
 
-def _sensor_table(rows: list[tuple[int, str]], width: int, tag: str, where: str, dropped: _Dropped) -> np.ndarray:
-    """Sensor lines of one kind (line number, cells) as a float table.
+#: The columns of the sensor records read, as the FlySight 2 firmware declares them in a SENSOR.CSV
+#: (flysight/flysight-2-firmware, FlySight/log.c, its ``$COL`` lines): the layout of a file without a ``$COL``
+#: line for them.
+SENSOR_COLUMNS: dict[str, tuple[str, ...]] = {
+    "BARO": ("time", "pressure", "temperature"),
+    "IMU": ("time", "wx", "wy", "wz", "ax", "ay", "az", "temperature"),
+    "TIME": ("time", "tow", "week"),
+}
+#: The columns of each record the reader uses, in the order :func:`read_sensor` takes them.
+_SENSOR_READ: dict[str, tuple[str, ...]] = {
+    "BARO": ("time", "pressure", "temperature"),
+    "IMU": ("time", "wx", "wy", "wz", "ax", "ay", "az"),
+    "TIME": ("time", "tow", "week"),
+}
 
-    A truncated last line is dropped; a line with fewer than `width` cells or
-    one that is not a finite number among them is dropped and counted in `dropped`.
+#: The largest angular rate [deg/s] and specific force [g] a FlySight 2's IMU (an ST LSM6DSO) logs, on any axis:
+#: the widest full scales its firmware sets, ``Gyro_FS`` 3 (±2000 deg/s) and ``Accel_FS`` 1 (±16 g), which are
+#: its defaults (``Gyro_FS`` and ``Accel_FS`` in CONFIG.TXT choose ±250, 500, 1000 or 2000 deg/s and ±2, 4, 8 or
+#: 16 g); it writes a sample as its 16-bit reading times the full scale over 32768 (flysight/flysight-2-firmware,
+#: commit 44ab825b, FlySight/imu.c ``FS_IMU_Start`` and FlySight/config.c ``FS_Config_Init``). An ``$IMU`` value
+#: beyond them was not measured: its line is dropped (:func:`read_sensor`). The three shared FlySight 2 logs
+#: reach 422 deg/s and 3.2 g.
+IMU_LIMITS: dict[str, float] = {"rotation": 2000.0, "acceleration": 16.0}
+#: :data:`IMU_LIMITS` by the columns of the ``$IMU`` table read (time, wx, wy, wz, ax, ay, az): name, bound, unit.
+_IMU_BOUNDS: dict[int, tuple[str, float, str]] = {
+    **{j: (name, IMU_LIMITS["rotation"], "deg/s") for j, name in ((1, "wx"), (2, "wy"), (3, "wz"))},
+    **{j: (name, IMU_LIMITS["acceleration"], "g") for j, name in ((4, "ax"), (5, "ay"), (6, "az"))},
+}
+
+
+@dataclass(frozen=True)
+class _Layout:
+    """Where the columns of one sensor record type are: its tag, its width and the cells read, in order."""
+
+    tag: str
+    width: int
+    cells: tuple[int, ...]
+
+
+def _sensor_layout(kind: str, declared: dict[str, tuple[int, list[str]]], where: str) -> _Layout:
+    """The layout of `kind`'s records: by its ``$COL`` line in `declared`, else :data:`SENSOR_COLUMNS`.
+
+    Raises
+    ------
+    ParameterError
+        ``"sensor"`` if its ``$COL`` line lacks a column of :data:`_SENSOR_READ`.
     """
+    if kind not in declared:
+        names, where_declared = list(SENSOR_COLUMNS[kind]), ""
+    else:
+        number, names = declared[kind]
+        where_declared = f" (line {number})"
+    lowered = [n.lower() for n in names]
+    missing = [n for n in _SENSOR_READ[kind] if n not in lowered]
+    if missing:
+        raise ParameterError(
+            "sensor",
+            f"{where}: its $COL,{kind} line{where_declared} names no {missing[0]!r} column: "
+            f"the reader reads {', '.join(_SENSOR_READ[kind])}",
+        )
+    return _Layout(f"${kind}", len(names), tuple(lowered.index(n) for n in _SENSOR_READ[kind]))
+
+
+def _sensor_table(
+    rows: list[tuple[int, str]],
+    layout: _Layout,
+    where: str,
+    dropped: _Dropped,
+    bounds: dict[int, tuple[str, float, str]] | None = None,
+) -> np.ndarray:
+    """Sensor lines of one kind (line number, cells) as a float table of the cells `layout` reads, in its order.
+
+    A truncated last line (fewer cells than the layout's width) is dropped; a
+    line with fewer cells, or one that is not a finite number among those
+    read, is dropped and counted in `dropped`, and so is a line with a value
+    outside `bounds` (the table's column: its name, the largest magnitude a
+    logger records, and its unit).
+    """
+    tag, width = layout.tag, layout.width
     if rows and rows[-1][1].count(",") + 1 < width:
         rows = rows[:-1]
     if not rows:
-        return np.empty((0, width))
+        return np.empty((0, len(layout.cells)))
     try:
-        table = np.loadtxt([r for _, r in rows], delimiter=",", usecols=range(width), dtype=float, ndmin=2)
+        table = np.loadtxt([r for _, r in rows], delimiter=",", usecols=layout.cells, dtype=float, ndmin=2)
     except ValueError:
         table = None
-    if table is not None and bool(np.all(np.isfinite(table))):
+    numbers = [number for number, _ in rows]
+    if table is None or not bool(np.all(np.isfinite(table))):
+        # the whole-table read failed: the lines one by one, to keep the readable ones
+        kept, numbers = [], []
+        for number, row in rows:
+            cells = row.split(",")
+            if len(cells) >= width and all(_is_number(cells[j]) for j in layout.cells):
+                kept.append([float(cells[j]) for j in layout.cells])
+                numbers.append(number)
+            else:
+                dropped.add(f"from {where}: a cell that is not a number", number, f"line {number}: {tag},{row[:40]}")
+        table = np.array(kept, dtype=float).reshape(-1, len(layout.cells))
+    if not bounds:
         return table
-    # the whole-table read failed: the lines one by one, to keep the readable ones
-    kept = []
-    for number, row in rows:
-        cells = row.split(",")[:width]
-        if len(cells) == width and all(_is_number(c) for c in cells):
-            kept.append([float(c) for c in cells])
-        else:
-            dropped.add(f"from {where}: a cell that is not a number", number, f"line {number}: {tag},{row[:40]}")
-    return np.array(kept, dtype=float).reshape(-1, width)
+    columns = list(bounds)
+    beyond = np.abs(table[:, columns]) > np.array([bounds[j][1] for j in columns])
+    for i in np.flatnonzero(beyond.any(axis=1)):
+        j = columns[int(np.argmax(beyond[i]))]
+        name, bound, unit = bounds[j]
+        dropped.add(
+            f"from {where}: a value no logger can record",
+            numbers[i],
+            f"line {numbers[i]}: {tag} {name} {table[i, j]:g} {unit} is beyond ±{bound:g} {unit}",
+        )
+    return table[~beyond.any(axis=1)]
 
 
 # -- writing ---------------------------------------------------------------------------------------------
