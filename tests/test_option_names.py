@@ -415,3 +415,26 @@ def test_a_figure_format_without_figures_is_refused(argv, capsys, no_solve):  # 
 def test_a_figure_format_with_figures_writes_in_that_format(tmp_path, capsys):
     assert main(["simulate", "--fidelity", "report", "--figures", str(tmp_path), "--figure-format", "svg"]) == 0
     assert {p.suffix for p in tmp_path.iterdir()} == {".svg"}
+
+
+@pytest.mark.parametrize(
+    "vary",
+    ["aad-altitude=uniform:300:700", "aad-altitude=normal:500:50:300:700", "aad-altitude=choice:400:1499"],
+)
+def test_a_spread_of_an_aad_that_never_fires_under_a_fixed_pull_is_refused(vary, capsys, no_solve):  # noqa: F811
+    # every draw below the 1500-m pull: the AAD never fired, and 200 samples were the nominal 200 times
+    line = refused(["dispersion", "--deploy-altitude", "1500", "--duration", "ground", "--vary", vary], capsys)
+    assert line == (
+        f"paratrooper: error: --vary {vary}: varies aad_altitude to at most "
+        f"{vary.rsplit(':', 1)[1]} m, below the pull at 1500 m (deploy_altitude): the AAD never fires, "
+        "and the spread changes nothing in this jump"
+    )
+
+
+def test_a_spread_of_an_aad_that_may_fire_first_is_taken(capsys):
+    from paratrooper.cli.options import _check_aad_fires
+    from paratrooper.planning.uncertainty import Uniform
+    from paratrooper.scenario.jump import Jump
+
+    jump = Jump.from_dict({"deploy_time": None, "deploy_altitude": 1500.0, "duration": math.inf})
+    assert _check_aad_fires(jump, {"aad_altitude": Uniform(1000.0, 1700.0)}, {}) is None

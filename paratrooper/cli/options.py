@@ -1043,6 +1043,28 @@ def uncertain_base(args: argparse.Namespace, base: Jump, uncertainty: dict[str, 
     return base.with_(**cleared, **centres)
 
 
+def _check_aad_fires(base: Any, uncertainty: dict[str, Any], where: dict[str, str]) -> None:
+    """Refuse a spread of the AAD's altitude that no draw lets fire: every draw below a fixed pull altitude.
+
+    The AAD is one more trigger, the first to fire deploying: under a pull at
+    a fixed altitude, an AAD drawn below it never fires, and its spread leaves
+    every sample as the nominal. Under a pull timer (or a pull altitude that
+    varies) where the jump is at the pull is known only once it is flown.
+    """
+    aad = uncertainty.get("aad_altitude")
+    pull = base.flat["deploy_altitude"]
+    if aad is None or pull is None or base.flat["deploy_time"] is not None:
+        return
+    if {"deploy_altitude", "deploy_offset"} & set(uncertainty):
+        return
+    if aad.highest < pull:
+        raise ParameterError(
+            where.get("aad_altitude", "aad_altitude"),
+            f"varies aad_altitude to at most {aad.highest:g} m, below the pull at {pull:g} m (deploy_altitude): "
+            "the AAD never fires, and the spread changes nothing in this jump",
+        )
+
+
 def check_centres(base: Any, uncertainty: dict[str, Any], where: dict[str, str], heading: float | None) -> None:
     """Refuse uncertain inputs whose centres (the nominal jump) make no valid jump, named where they were given.
 
@@ -1051,6 +1073,7 @@ def check_centres(base: Any, uncertainty: dict[str, Any], where: dict[str, str],
     from paratrooper.planning.dispersion import make_jump
 
     check_inert(base, {}, varied={k: where.get(k, k) for k in uncertainty})
+    _check_aad_fires(base, uncertainty, where)
     centres = {k: d.center for k, d in uncertainty.items()}
     try:
         make_jump(base, centres, heading)

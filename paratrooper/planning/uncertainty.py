@@ -100,6 +100,11 @@ class Normal:
         return out[:n]
 
     @property
+    def highest(self) -> float:
+        """The largest value a draw can take (inf if untruncated above)."""
+        return self.high
+
+    @property
     def center(self) -> float:
         return self.mean
 
@@ -132,6 +137,11 @@ class Uniform:
         return rng.uniform(self.low, self.high, size=n)
 
     @property
+    def highest(self) -> float:
+        """The largest value a draw can take."""
+        return self.high
+
+    @property
     def center(self) -> float:
         return 0.5 * (self.low + self.high)
 
@@ -156,6 +166,11 @@ class Choice:
     @property
     def center(self) -> float:
         return self.values[0]
+
+    @property
+    def highest(self) -> float:
+        """The largest value a draw can take."""
+        return max(self.values)
 
 
 Distribution = Normal | Uniform | Choice
