@@ -413,7 +413,7 @@ def run(args: argparse.Namespace) -> int:
         _former_target(args)
         with cluster_executor(args) as executor:  # a scheduler that cannot be reached is refused before any work
             return _run_load(args, {**inputs, "executor": executor}, targets)
-    for name in ("separation", "exit_interval", "second_pass"):
+    for name in ("separation", "second_pass"):
         if getattr(args, name) not in (None, False):
             raise ParameterError(f"--{name.replace('_', '-')}", "applies to a load of groups: give --groups")
     inputs, targets = _checked(args)
