@@ -249,12 +249,15 @@ def test_a_plan_counts_an_impact_as_outside_the_drop_zone(tmp_path, capsys):
         "--drag-law",
         "vector",
     ]
-    args += ["--vary", "deploy-time=uniform:200:400", "--dz-radius", "5000", "--samples", "3", "--seed", "1"]
+    # the nominal (the choice's first value) opens; the draws of 400 s reach the ground first
+    args += ["--vary", "deploy-time=choice:60:400", "--dz-radius", "5000", "--samples", "8", "--seed", "1"]
     assert main([*args, "--json", str(tmp_path / "p.json")]) == 0
-    assert "3 samples reached the ground before the canopy opened" in capsys.readouterr().out
     data = json.loads((tmp_path / "p.json").read_text())
-    assert data["dispersion"]["counts"]["no canopy"] == 3
-    assert data["jumpers"][0]["probability"] == 0.0
+    impacts = data["dispersion"]["counts"]["no canopy"]
+    assert impacts >= 1
+    assert f"{impacts} samples reached the ground before the canopy opened" in capsys.readouterr().out
+    # an impact is a landing outside the drop zone, whatever its point
+    assert data["jumpers"][0]["probability"] <= (8 - impacts) / 8
 
 
 @pytest.mark.slow  # over 3 s on one core

@@ -737,7 +737,7 @@ def test_a_groups_probability_of_fewer_samples_than_drawn_is_warned_of():
 
     jump = day(atmosphere="constant", air_density=1.1, numerics=Numerics(fidelity="fast"))
     # three samples: an opening 2000 m under the ground (invalid), 4000 m over the 4000-m exit (invalid), and 0
-    vary = {"deploy_offset": Choice((-2000.0, 4000.0, 0.0))}
+    vary = {"deploy_offset": Choice((0.0, -2000.0, 4000.0))}
     options = dict(drop_zone=DropZone(radius=5000.0), uncertainty=vary, samples=12, seed=1)
     plan = plan_load(jump, Load((BELLY,)), TARGET, 30.0, jump_run=30.0, **options)
     (group,) = plan.groups

@@ -438,3 +438,27 @@ def test_a_spread_of_an_aad_that_may_fire_first_is_taken(capsys):
 
     jump = Jump.from_dict({"deploy_time": None, "deploy_altitude": 1500.0, "duration": math.inf})
     assert _check_aad_fires(jump, {"aad_altitude": Uniform(1000.0, 1700.0)}, {}) is None
+
+
+def test_a_scenario_value_beside_its_own_uncertainty_of_another_centre_is_refused(tmp_path, capsys, no_solve):  # noqa: F811
+    # the samples were centred on 0 while the file (and its JSON's base) said 2
+    scenario = tmp_path / "u.toml"
+    scenario.write_text('drag_law = "vector"\nwind_x = 2\n[uncertainty]\nwind_x = "normal:0:1"\n')
+    line = refused(["dispersion", "--scenario", str(scenario), "--samples", "3"], capsys)
+    assert line == (
+        f"paratrooper: error: wind_x in {scenario}: is 2, and its [uncertainty] wind_x is centred on 0: give one "
+        "(the distribution's centre is the nominal)"
+    )
+
+
+def test_a_scenario_value_at_its_uncertaintys_centre_is_taken(tmp_path):
+    import argparse
+
+    from paratrooper.cli.options import uncertainty_of
+    from paratrooper.scenario.file import read_scenario
+
+    scenario = tmp_path / "u.toml"
+    scenario.write_text('drag_law = "vector"\nwind_x = 2\n[uncertainty]\nwind_x = "normal:2:1"\n')
+    args = argparse.Namespace(scenario=scenario, vary=[])
+    found, where = uncertainty_of(args, read_scenario(scenario))
+    assert found["wind_x"].center == 2.0

@@ -215,3 +215,31 @@ def test_sampling_is_the_keywords_of_plan_drop():
         plan_drop(REPORT_JUMP, TARGET, 0.0, sampling=record, uncertainty=None)
     with pytest.raises(TypeError, match="drop_zones"):
         plan_drop(REPORT_JUMP, TARGET, 0.0, drop_zones=zone)
+
+
+def test_a_plans_nominal_jump_is_the_monte_carlos_centre():
+    # planned on the base's still air beside samples drawn about 2 m/s, the release point was 500 m off
+    # the samples' mean and the probabilities were of jumps it did not plan
+    zone = DropZone(radius=2000.0)
+    drawn = plan_drop(FAST, TARGET, 30.0, drop_zone=zone, uncertainty={"wind_x": Normal(2.0, 0.5)}, samples=3, seed=1)
+    typed = plan_drop(dataclasses.replace(FAST, wind_x=2.0), TARGET, 30.0)
+    np.testing.assert_allclose(drawn.offset, typed.offset, atol=1e-9)
+    assert drawn.jump.flat["wind_x"] == 2.0
+
+
+def test_a_gliding_canopys_cross_track_glide_is_its_throw_not_the_winds_drift():
+    from paratrooper.scenario.jump import Jump
+
+    # a canopy flown back and to the side of the track: in a wind along the track (the air-relative exit
+    # velocity along it too), the ground track is the still-air one plus the wind times the flight's time
+    glide = {"preset": "mc6", "heading_programme": [[0.0, 0.0], [10.0, 180.0], [100.0, 180.0], [105.0, 270.0]]}
+    base = dict(
+        altitude=1500.0, deploy_altitude=1000.0, deploy_time=None, duration=math.inf, drag_law="vector",
+        glide_canopy=glide, numerics=Numerics(fidelity="fast"),
+    )  # fmt: skip
+    wx = 3.0
+    plan = plan_drop(Jump(**base, wind_x=wx, wind_z=0.0), TARGET, 90.0)
+    t = plan.nominal.landing.t
+    # each landing within fast's 1 cm of scipy (docs/validation.md), the drift the difference of two
+    np.testing.assert_allclose(plan.drift, (wx * t, 0.0), atol=2 * X_TOL)
+    assert abs(plan.forward_throw[1]) > 400.0  # the glide to the side is in the throw

@@ -993,6 +993,18 @@ def uncertainty_of(
         except ParameterError as exc:
             raise exc.renamed(f"{exc.parameter} in {args.scenario}") from None
         where.update({name: f"[uncertainty] of {args.scenario}" for name in found})
+    for name, distribution in found.items():
+        given = scenario.get(name)
+        if not isinstance(given, (int, float)) or isinstance(given, bool):
+            continue
+        # the file's own value was dropped for the draws' centre; a file that writes both (fit's jumper:
+        # its mean drag and the spread about it) agrees to the last digits its arithmetic leaves
+        if not math.isclose(given, distribution.center, rel_tol=1e-9, abs_tol=1e-12):
+            raise ParameterError(
+                f"{name} in {args.scenario}",
+                f"is {given:g}, and its [uncertainty] {name} is centred on {distribution.center:g}: give one "
+                "(the distribution's centre is the nominal)",
+            )
     for name, (distribution, text) in parse_varies(args.vary).items():
         found[name] = distribution
         where[name] = f"--vary {text}"
@@ -1070,13 +1082,13 @@ def check_centres(base: Any, uncertainty: dict[str, Any], where: dict[str, str],
 
     An error there is the user's, not a sample's, and is said before any work.
     """
-    from paratrooper.planning.dispersion import make_jump
+    from paratrooper.planning.dispersion import nominal_jump
 
     check_inert(base, {}, varied={k: where.get(k, k) for k in uncertainty})
     _check_aad_fires(base, uncertainty, where)
     centres = {k: d.center for k, d in uncertainty.items()}
     try:
-        make_jump(base, centres, heading)
+        nominal_jump(base, uncertainty, heading)
     except ParameterError as exc:
         name = exc.parameter.removeprefix("--").replace("-", "_")
         if name not in where:

@@ -135,6 +135,21 @@ def make_jump(
     return dataclasses.replace(base, **changes)
 
 
+def nominal_jump(base: Jump, uncertainty: dict[str, Distribution], heading: float | None = None) -> Jump:
+    """The nominal jump of a Monte Carlo over `base`: every uncertain input at its distribution's centre.
+
+    A plan's release point, drift and warnings are this jump's, so that its
+    probabilities are of the jumps it plans: planned on the base's own
+    ``wind_x = 0`` beside samples drawn about 2 m/s, a stick's release point
+    was some 500 m off its samples' mean. A drawn ensemble member stays the
+    base's own (the nominal's weather); a pull offset moves the base's pull
+    by its centre (:func:`make_jump`). The samples are still drawn over
+    `base` itself.
+    """
+    centres = {k: float(d.center) for k, d in uncertainty.items() if k != MEMBER}
+    return make_jump(base, centres, heading) if centres else base
+
+
 def samples(
     base: Jump,
     uncertainty: dict[str, Distribution],

@@ -725,6 +725,13 @@ def check_load_uncertainty(load: Load, uncertainty: Mapping[str, Any] | None) ->
     for group in load.groups:
         for key, _ in group.canopy:
             set_here.setdefault(key, f"{key} (group {group.name!r} sets it)")
+    offset = (uncertainty or {}).get("deploy_offset")
+    if offset is not None and offset.center != 0.0:
+        raise ParameterError(
+            "uncertainty",
+            f"deploy_offset spreads each group's opening around its own height: its centre must be 0 m, got "
+            f"{offset.center:g} (give the groups' opening_altitude at the centre)",
+        )
     for key in sorted(uncertainty or {}):
         if key in set_here:
             instead = "; vary deploy_offset for a spread around each group's own" if key == "deploy_altitude" else ""
@@ -820,6 +827,13 @@ def plan_load(
     sampling = Sampling.given(sampling, keywords)
     check_load_uncertainty(load, sampling.uncertainty)
     check_load_aad(load, jump)
+    if sampling.uncertainty:
+        from paratrooper.planning.dispersion import nominal_jump
+        from paratrooper.planning.uncertainty import DEPLOY_OFFSET
+
+        # the day's nominal at the Monte Carlo's centre (a pull offset, of centre 0, moves each group's own)
+        spread = {k: d for k, d in sampling.uncertainty.items() if k != DEPLOY_OFFSET}
+        jump = nominal_jump(jump, spread, heading)
     drop_zone = sampling.drop_zone
     heading = check_heading("heading", heading)
     target = check_target(target)

@@ -926,6 +926,10 @@ def plan_drop(
     if drop_zone is not None and not uncertainty and not members:
         raise ParameterError("vary", "a drop-zone probability needs uncertain inputs: give --vary (and --samples)")
     jump = dataclasses.replace(jump, duration=math.inf)
+    from paratrooper.planning.dispersion import nominal_jump
+
+    sampled = jump  # the Monte Carlo's base: each sample lays its draws over it
+    jump = nominal_jump(jump, uncertainty or {}, heading)
     nominal = simulate_to_ground(jump)
     land = nominal.landing
     offset = (float(land.x), float(land.z))
@@ -933,9 +937,12 @@ def plan_drop(
     air = (jump.exit.speed - wx, -wz)
     if jump.has_wind:
         still = simulate_to_ground(_still_air(jump, math.hypot(*air)))
-        throw = still.landing.x
+        # the still-air landing turned onto the air-relative exit velocity: its cross-track part too (a
+        # gliding canopy's), which was left out and counted as the wind's drift
+        sx, sz = float(still.landing.x), float(still.landing.z)
         angle = math.atan2(air[1], air[0])
-        forward = (throw * math.cos(angle), throw * math.sin(angle))
+        c, s = math.cos(angle), math.sin(angle)
+        forward = (sx * c - sz * s, sx * s + sz * c)
     else:
         forward = offset
     drift = (offset[0] - forward[0], offset[1] - forward[1])
@@ -958,7 +965,7 @@ def plan_drop(
     window = None
     if drop_zone is not None and (uncertainty or members):
         dispersion = run_dispersion(
-            jump,
+            sampled,
             uncertainty or {},
             sampling.samples,
             sampling.seed,
