@@ -658,3 +658,12 @@ def test_a_dispersion_solves_its_nominal_jump_once_for_the_warm_starts(monkeypat
     result = run_dispersion(_table_jump(), {"wind_scale": Normal(1.0, 0.1)}, 3, 1, workers=1)
     assert list(result.status) == ["ok"] * 3
     assert len(calls) == 1
+
+
+def test_a_dispersion_of_which_no_sample_landed_exits_1_after_its_outputs(tmp_path, capsys):
+    # every solve bounded to one iteration fails: the run did its work, and nothing of it landed
+    out = tmp_path / "d.json"
+    argv = ["dispersion", "--max-iter", "1", "--drag-law", "vector", "--vary", "wind-x=normal:2:1"]
+    assert main([*argv, "--samples", "2", "--seed", "1", "--quiet", "--json", str(out)]) == 1
+    assert capsys.readouterr().err.strip() == "paratrooper: error: no sample of 2 landed: no footprint"
+    assert json.loads(out.read_text())["statistics"]["counts"]["failed"] == 2

@@ -844,3 +844,19 @@ def test_a_wingsuit_leaves_at_least_the_exit_interval_after_the_group_before_it(
 def test_an_exit_interval_outside_0_to_60_s_is_refused(value):
     with pytest.raises(ParameterError, match=r"exit_interval: must be a finite number >= 0 and <= 60 \[s\]"):
         Load((BELLY,), exit_interval=value)
+
+
+def test_groups_beside_a_scenarios_own_load_are_refused(tmp_path, capsys):
+    # the file's groups replaced the scenario's, and the scenario's separation of 500 m with them
+    scenario = tmp_path / "day.toml"
+    scenario.write_text(
+        'separation = 500.0\n[[groups]]\nname = "b"\nkind = "belly"\njumpers = 2\nopening_altitude = 1000.0\n'
+    )
+    groups = tmp_path / "load.toml"
+    groups.write_text(GROUPS_FILE)
+    status = main(["plan", "--groups", str(groups), "--scenario", str(scenario), *OPTIONS])
+    assert status == 2
+    assert capsys.readouterr().err.strip() == (
+        f"paratrooper: error: --groups: the scenario {scenario} has a load of its own ([[groups]], separation): "
+        "give the groups in one of the two"
+    )

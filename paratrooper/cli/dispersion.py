@@ -296,6 +296,9 @@ def _run(
         from paratrooper.planning.plan import dispersion_features
 
         write_geo(dispersion_features(result, args.frame, target), args, targets, f"dispersion of {base.name}", stream)
+    if not stats["counts"]["ok"]:  # the run did its work, and no jump of it landed
+        print(f"paratrooper: error: no sample of {stats['samples']} landed: no footprint", file=sys.stderr)
+        return EXIT_SOLVE
     return 0
 
 
