@@ -11,7 +11,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from paratrooper.errors import WeatherError
+from paratrooper.errors import ParameterError, WeatherError
 from paratrooper.weather import describe, read_profile
 from tests.test_tracks_cli import one_line, run
 
@@ -263,3 +263,29 @@ def test_the_command_line_takes_longitudes_from_minus_180_to_180_as_every_subcom
     assert (
         one_line(err) == "paratrooper: error: --at longitude: must be a longitude from -180 to 180 [degrees], got 357.5"
     )
+
+
+def test_a_sweep_across_a_hole_is_refused_before_any_solve_naming_times(tmp_path, capsys, monkeypatch):
+    # the sweep planned its first hour, then stopped on the hole, naming --time
+    import paratrooper.gekko.simulation as simulation
+
+    def solve(*args, **kwargs):
+        raise AssertionError("a solve ran before the sweep's times were checked")
+
+    monkeypatch.setattr(simulation, "simulate", solve)
+    path = _variant(tmp_path, "day.nc", _daytime)
+    status, _, err = run(
+        capsys, "plan", "--weather", path, "--target-at", "46.6", "8.6", "--heading", "40",
+        "--ground-elevation", "500", "--altitude", "4000", "--times", "2020-02-22T16:00Z", "2020-02-23T11:00Z",
+    )  # fmt: skip
+    assert status == 2
+    assert one_line(err).startswith("paratrooper: error: --times: 2020-02-22T18:00:00Z falls in a hole")
+
+
+def test_a_sweeps_end_off_its_steps_is_refused():
+    from paratrooper.weather.use import sweep_times
+
+    # both ends are planned: 10:00 to 11:00 every 90 min planned 10:00 alone
+    with pytest.raises(ParameterError, match=r"^times: END \(2020-02-22T11:00:00Z\) is not a whole number of"):
+        sweep_times("2020-02-22T10:00Z", "2020-02-22T11:00Z", "90min")
+    assert sweep_times("2020-02-22T10:00Z", "2020-02-22T11:00Z", "30min")[-1] == "2020-02-22T11:00:00Z"

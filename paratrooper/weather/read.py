@@ -383,6 +383,35 @@ class WeatherFile:
         self.close()
 
 
+def held_time(times: np.ndarray, when: np.datetime64, name: str) -> tuple[Any, Any]:
+    """The indices and weights of `when` among a file's sorted `times` (``datetime64[ns]``), the file named `name`.
+
+    Raises
+    ------
+    WeatherError
+        ``"time"`` for a time outside the file's, or in a hole of its times
+        (:func:`paratrooper.weather.interpolate.time_gap`).
+    """
+    found = interp.time_weights(times, when)
+    if found is None:
+        held_times = (
+            f"holds only {interp.iso(times[0])}"
+            if times.size == 1
+            else f"holds {interp.iso(times[0])} to {interp.iso(times[-1])}"
+        )
+        raise WeatherError("time", f"{interp.iso(when)} is outside the times of {name}: it {held_times}")
+    index, weights = found
+    gap = interp.time_gap(times, index)
+    if gap is not None:
+        raise WeatherError(
+            "time",
+            f"{interp.iso(when)} falls in a hole in the times of {name}: between {interp.iso(times[index[0]])} and "
+            f"{interp.iso(times[index[1]])}, {gap[0]:g} h apart, more than {interp.MAX_GAP_STEPS:g} times its usual "
+            f"step of {gap[1]:g} h",
+        )
+    return index, weights
+
+
 def _grid_profile(grid: Any, lat: float, lon: float, when: np.datetime64, member: int | None) -> Profile:
     from paratrooper.weather.grids import Box
 
@@ -408,24 +437,8 @@ def _grid_profile(grid: Any, lat: float, lon: float, when: np.datetime64, member
     times = _sorted_times(u.times())
     if times.size == 0:
         raise WeatherError("weather", f"{name} has no time coordinate")
-    found = interp.time_weights(times, when)
-    if found is None:
-        held_times = (
-            f"holds only {interp.iso(times[0])}"
-            if times.size == 1
-            else f"holds {interp.iso(times[0])} to {interp.iso(times[-1])}"
-        )
-        raise WeatherError("time", f"{interp.iso(when)} is outside the times of {name}: it {held_times}")
-    time_index, time_w = found
+    time_index, time_w = held_time(times, when, name)
     chosen = tuple(times[i] for i in time_index)
-    gap = interp.time_gap(times, time_index)
-    if gap is not None:
-        raise WeatherError(
-            "time",
-            f"{interp.iso(when)} falls in a hole in the times of {name}: between {interp.iso(chosen[0])} and "
-            f"{interp.iso(chosen[1])}, {gap[0]:g} h apart, more than {interp.MAX_GAP_STEPS:g} times its usual "
-            f"step of {gap[1]:g} h",
-        )
     every = np.asarray(u.times(), dtype="datetime64[ns]").ravel()
     if every.size > times.size:
         notes.append("time: the file holds some valid times from several runs; the latest run's used")

@@ -264,6 +264,12 @@ def sweep_times(start: Any, end: Any, every: Any = "1h") -> list[str]:
     count = int((last - first) / step) + 1
     if count > MAX_SWEEP_TIMES:
         raise ParameterError("times", f"plans {count} times, at most {MAX_SWEEP_TIMES}: give a longer --every")
+    if first + (count - 1) * step != last:  # both ends are planned: an END between two steps was dropped
+        raise ParameterError(
+            "times",
+            f"END ({iso_time(last)}) is not a whole number of --every steps after START ({iso_time(first)}): "
+            f"the steps end at {iso_time(first + (count - 1) * step)}; give an END on them or another --every",
+        )
     return [iso_time(first + i * step) for i in range(count)]
 
 
@@ -302,7 +308,14 @@ def check_times(info: Any, times: Sequence[str], path: Any, option: str = "time"
         not held or getattr(info, "format", None) == "sounding"
     ):  # a sounding's one time: its reader refuses a time farther from it than a launch's interval
         return
+    import numpy as np
+
+    from paratrooper.errors import WeatherError
+    from paratrooper.weather.read import held_time
+    from paratrooper.weather.read import parse_time as file_time
+
     first, last = min(held), max(held)
+    stamps = np.sort(np.asarray([file_time(t) for t in info.times], dtype="datetime64[ns]"))
     for text in times:
         moment = parse_time(text, option)
         if not first <= moment <= last:
@@ -310,6 +323,10 @@ def check_times(info: Any, times: Sequence[str], path: Any, option: str = "time"
                 option,
                 f"{iso_time(moment)} is outside the times of {Path(path).name}: {iso_time(first)} to {iso_time(last)}",
             )
+        try:  # a time in a hole of the file's times, found before any solve (a sweep's later hours too)
+            held_time(stamps, file_time(moment.replace(tzinfo=None)), repr(Path(path).name))
+        except WeatherError as exc:
+            raise ParameterError(option, exc.message) from None
 
 
 def check_member(info: Any, member: int | None, path: Any) -> None:
