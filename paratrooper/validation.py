@@ -341,6 +341,8 @@ def check_whole(name: str, value: Any) -> int:
     """`value` as an int inside :data:`LIMITS` ``[name]``, or a :class:`ParameterError` naming `name`."""
     limit = LIMITS[name]
     allowed = f"a whole number from {int(limit.low)} to {int(limit.high)}"
+    if isinstance(value, float) and value.is_integer() and limit.low <= value <= limit.high:
+        value = int(value)  # TOML's 1e3 and 1000.0 are floats; the number is whole
     if isinstance(value, bool) or not isinstance(value, int) or not limit.low <= value <= limit.high:
         raise ParameterError(name, f"must be {allowed}, got {shown(value)}")
     return value

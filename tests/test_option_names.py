@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 from paratrooper.cli.main import build_parser, main
+from paratrooper.errors import ParameterError
 from tests.test_hostile_round import no_solve, refused  # noqa: F401  (a fixture)
 
 
@@ -462,3 +463,35 @@ def test_a_scenario_value_at_its_uncertaintys_centre_is_taken(tmp_path):
     args = argparse.Namespace(scenario=scenario, vary=[])
     found, where = uncertainty_of(args, read_scenario(scenario))
     assert found["wind_x"].center == 2.0
+
+
+@pytest.mark.parametrize("text", ["1e3", "1000.0", "1000"])
+def test_a_whole_number_written_as_a_float_is_taken(text):
+    assert build_parser().parse_args(["simulate", "--max-iter", text]).max_iter == 1000
+
+
+def test_a_scenarios_whole_number_written_as_a_float_is_taken():
+    from paratrooper.validation import check_whole
+
+    # TOML's 1e3 is a float: "must be a whole number from 1 to 100000, got 1000.0" contradicted itself
+    assert check_whole("max_iter", 1e3) == 1000
+    with pytest.raises(ParameterError, match="must be a whole number from 1 to 100000, got 2.5"):
+        check_whole("max_iter", 2.5)
+
+
+def test_a_scenarios_weather_time_may_be_tomls_own_date_time(tmp_path):
+    from paratrooper.scenario.file import scenario_weather
+
+    scenario = tmp_path / "w.toml"
+    scenario.write_text('[weather]\nfile = "f.nc"\ntime = 2022-10-14T12:00:00+02:00\n')
+    assert scenario_weather(scenario)["time"] == "2022-10-14T10:00:00Z"
+    scenario.write_text('[weather]\nfile = "f.nc"\ntime = 2022-10-14T10:00:00\n')  # local: UTC, as a string's
+    assert scenario_weather(scenario)["time"] == "2022-10-14T10:00:00Z"
+
+
+def test_a_scenarios_weather_file_is_named_as_the_scenario_gives_it(tmp_path, capsys, no_solve):  # noqa: F811
+    # it said "--weather: file ... does not exist", an option nobody typed
+    scenario = tmp_path / "w.toml"
+    scenario.write_text('drag_law = "vector"\n[weather]\nfile = "nope.nc"\ntime = "2022-10-14T10:00Z"\n')
+    line = refused(["simulate", "--scenario", str(scenario), "--heading", "30", "--exit", "39.45", "-8.3"], capsys)
+    assert line.startswith(f"paratrooper: error: file in the [weather] of {scenario}: file ")

@@ -325,7 +325,14 @@ def whole_option(text: str) -> int:
     try:
         return int(plain(text))
     except ValueError:
-        raise argparse.ArgumentTypeError(f"must be a whole number, got {text[:40]!r}") from None
+        pass
+    try:  # 1e6 samples, 1000.0 iterations: a whole number written as a float
+        value = float(plain(text))
+    except ValueError:
+        value = math.nan
+    if value.is_integer():  # beyond a limit, the limit says so
+        return int(value)
+    raise argparse.ArgumentTypeError(f"must be a whole number, got {text[:40]!r}")
 
 
 def check_seed(seed: int | None) -> None:
@@ -464,7 +471,13 @@ def weather_errors(args: argparse.Namespace) -> Iterator[None]:
         yield
     except ParameterError as exc:
         point = typed_name(args, next((o for o in _point_options(args) if getattr(args, o, None) is not None), "at"))
-        option = {**WEATHER_OPTIONS, "lat": point, "lon": point}.get(exc.parameter)
+        names = dict(WEATHER_OPTIONS)
+        scenario = getattr(args, "scenario", None)
+        for key in WEATHER_OPTIONS:  # what the scenario's [weather] gave, not an option typed
+            swept = key == "time" and getattr(args, "times", None)
+            if scenario is not None and getattr(args, key, None) is None and not swept:
+                names[key] = f"{'file' if key == 'weather' else key} in the [weather] of {scenario}"
+        option = {**names, "lat": point, "lon": point}.get(exc.parameter)
         if option is None:
             raise
         raise exc.renamed(option) from None
@@ -546,8 +559,8 @@ def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) 
     lat, lon = weather_point(args)
     with weather_errors(args):
         info = use.describe_file(path)
-        wanted = list(times) if times is not None else [use.iso_time(use.parse_time(time, "--time"))]
-        use.check_times(info, wanted, path, "--times" if times is not None else "--time")
+        wanted = list(times) if times is not None else [use.iso_time(use.parse_time(time, "time"))]
+        use.check_times(info, wanted, path, "--times" if times is not None else "time")
         use.check_member(info, member, path)
     members: tuple[int, ...] = ()
     if getattr(args, "members", None) == "all":

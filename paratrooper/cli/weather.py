@@ -88,7 +88,7 @@ def _run(args: argparse.Namespace) -> int:
     lat, lon = weather_point(args)
     info = describe(args.file)
     use.check_times(info, [use.iso_time(use.parse_time(args.time, "--time"))], args.file, "--time")
-    use.check_member(info, args.member, args.file)
+    use.check_member(info, args.member, args.file, "--member")
     profile = read_profile(args.file, lat=lat, lon=lon, time=args.time, member=args.member)
     for line in export.profile_table(profile):
         print(line, file=stream)

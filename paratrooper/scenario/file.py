@@ -22,6 +22,7 @@ other way from the layer below.
 from __future__ import annotations
 
 import dataclasses
+import datetime as dt
 import sys
 from pathlib import Path
 from typing import Any
@@ -194,12 +195,19 @@ def scenario_weather(path: str | Path) -> dict[str, Any] | None:
         raise ParameterError("weather", f"unknown keys {', '.join(unknown)}; it takes {', '.join(WEATHER_KEYS)}")
     if not isinstance(table.get("file"), str):
         raise ParameterError("weather", 'needs file = "FILE" (a NetCDF, GRIB or sounding file)')
-    if "time" in table and not isinstance(table["time"], (str,)):
-        raise ParameterError("weather", f"time must be an ISO 8601 string, got {table['time']!r}")
+    when = table.get("time")
+    if isinstance(when, dt.datetime):  # TOML's own date-time: with an offset, or local (then UTC)
+        from paratrooper.weather.use import iso_time
+
+        when = iso_time(when if when.tzinfo is not None else when.replace(tzinfo=dt.timezone.utc))
+    elif when is not None and not isinstance(when, str):
+        raise ParameterError(
+            f"[weather] of {path}", f"time must be an ISO 8601 time such as 2020-02-22T06:00Z, got {when!s}"
+        )
     member = table.get("member")
     if member is not None and (isinstance(member, bool) or not isinstance(member, int)):
         raise ParameterError("weather", f"member must be a whole number, got {member!r}")
-    return {"file": path.parent / table["file"], "time": table.get("time"), "member": member}
+    return {"file": path.parent / table["file"], "time": when, "member": member}
 
 
 def scenario_data(path: str | Path, heading: float | None = None, *, on_map: bool = False) -> dict[str, Any]:

@@ -329,15 +329,15 @@ def check_times(info: Any, times: Sequence[str], path: Any, option: str = "time"
             raise ParameterError(option, exc.message) from None
 
 
-def check_member(info: Any, member: int | None, path: Any) -> None:
-    """`member` one of the file's members (None for a file without any), or a ParameterError naming them."""
+def check_member(info: Any, member: int | None, path: Any, option: str = "member") -> None:
+    """`member` one of the file's members (None for a file without any), or a ParameterError naming them (and `option`)."""
     members = file_members(info)
     if member is None:
         return
     if not members:
-        raise ParameterError("--member", f"{Path(path).name} has no ensemble members; leave --member out")
+        raise ParameterError(option, f"{Path(path).name} has no ensemble members: give no member")
     if member not in members:
-        raise ParameterError("--member", f"{Path(path).name} has members {members[0]} to {members[-1]}, not {member}")
+        raise ParameterError(option, f"{Path(path).name} has members {members[0]} to {members[-1]}, not {member}")
 
 
 @dataclass(frozen=True)
