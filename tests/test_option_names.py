@@ -495,3 +495,28 @@ def test_a_scenarios_weather_file_is_named_as_the_scenario_gives_it(tmp_path, ca
     scenario.write_text('drag_law = "vector"\n[weather]\nfile = "nope.nc"\ntime = "2022-10-14T10:00Z"\n')
     line = refused(["simulate", "--scenario", str(scenario), "--heading", "30", "--exit", "39.45", "-8.3"], capsys)
     assert line.startswith(f"paratrooper: error: file in the [weather] of {scenario}: file ")
+
+
+def test_an_exit_height_that_leaves_the_pull_out_of_range_is_named_as_typed(capsys, no_solve):  # noqa: F811
+    # it blamed --altitude, which the user did not type, with the altitude it made (1400)
+    argv = ["plan", "--scenario", "examples/windy.toml", "--heading", "30", "--target-at", "45", "7"]
+    line = refused([*argv, "--ground-elevation", "500", "--exit-height", "900"], capsys)
+    assert line.startswith(
+        "paratrooper: error: --exit-height: 900 m above the ground leaves the --deploy-altitude out of range"
+    )
+
+
+def test_an_airspeed_whose_ground_speed_is_out_of_range_is_named_as_typed(capsys, no_solve):  # noqa: F811
+    # it blamed --aircraft-speed with the ground speed computed from it (403.15), over a 400 limit
+    argv = ["plan", "--scenario", "examples/windy.toml", "--heading", "30", "--target-at", "45", "7"]
+    line = refused([*argv, "--ground-elevation", "0", "--airspeed", "400"], capsys)
+    assert line.startswith("paratrooper: error: --airspeed: the tail wind at the exit altitude (3.59 m/s) makes ")
+
+
+def test_a_drawn_canopy_cd_without_a_diameter_is_named_by_its_distribution(capsys, no_solve):  # noqa: F811
+    # it blamed --canopy-diameter, which nobody typed: the draw cleared the report's lumped canopy drag
+    line = refused(["dispersion", "--vary", "canopy-cd=choice:0.5:0.6", "--samples", "3"], capsys)
+    assert line == (
+        "paratrooper: error: --vary canopy-cd=choice:0.5:0.6: varies canopy_cd, which replaces the jump's "
+        "drag_open: canopy_diameter: canopy_diameter and canopy_cd go together: give both"
+    )

@@ -150,7 +150,7 @@ def _checked(args: argparse.Namespace):
             f"({'the scenario' if args.wind_table is None else '--wind-table'}): vary wind-scale and "
             "wind-turn for the table's speed and direction error instead",
         )
-    base = uncertain_base(args, base, uncertainty)
+    base = uncertain_base(args, base, uncertainty, where)
     check_centres(base, uncertainty, where, heading)
     # Samples that make an invalid jump are recorded as such; if every one
     # does, the inputs are wrong, and that is said before any work.

@@ -1040,8 +1040,12 @@ def uncertainty_of(
     return found, where
 
 
-def uncertain_base(args: argparse.Namespace, base: Jump, uncertainty: dict[str, Any]) -> Jump:
+def uncertain_base(
+    args: argparse.Namespace, base: Jump, uncertainty: dict[str, Any], where: dict[str, str] | None = None
+) -> Jump:
     """`base` without the alternatives of its uncertain parameters that the user did not type.
+
+    An error is named by where the distribution that cleared them was given (`where`, :func:`uncertainty_of`).
 
     A distribution is a layer over the report's jump or the scenario, as an
     option is (:func:`paratrooper.scenario.schema.cleared_by`): a drawn pull
@@ -1060,12 +1064,19 @@ def uncertain_base(args: argparse.Namespace, base: Jump, uncertainty: dict[str, 
     if not cleared:
         return base
     # what replaces them, at its centre (the nominal jump's), where the base has none: it keeps a trigger
-    centres = {
-        k: float(d.center)
-        for k, d in uncertainty.items()
-        if set(cleared_by({k})) & set(cleared) and base.flat.get(k) is None
-    }
-    return base.with_(**cleared, **centres)
+    movers = [k for k in uncertainty if set(cleared_by({k})) & set(cleared)]
+    centres = {k: float(uncertainty[k].center) for k in movers if base.flat.get(k) is None}
+    try:
+        return base.with_(**cleared, **centres)
+    except ParameterError as exc:
+        # a drawn canopy_cd cleared the report's lumped canopy drag and left no diameter: the draw's error
+        if not where or not movers:
+            raise
+        raise ParameterError(
+            where.get(movers[0], movers[0]),
+            f"varies {movers[0]}, which replaces the jump's {', '.join(sorted(cleared))}: "
+            f"{exc.parameter.lstrip('-')}: {exc.message}",
+        ) from None
 
 
 def _check_aad_fires(base: Any, uncertainty: dict[str, Any], where: dict[str, str]) -> None:
@@ -1104,9 +1115,16 @@ def check_centres(base: Any, uncertainty: dict[str, Any], where: dict[str, str],
         nominal_jump(base, uncertainty, heading)
     except ParameterError as exc:
         name = exc.parameter.removeprefix("--").replace("-", "_")
-        if name not in where:
+        if name in where:
+            raise ParameterError(where[name], f"its centre {centres[name]:g} is not allowed: {exc.message}") from None
+        places = sorted({where.get(k, k) for k in uncertainty})
+        if len(places) != 1:
             raise
-        raise ParameterError(where[name], f"its centre {centres[name]:g} is not allowed: {exc.message}") from None
+        # a varied parameter that needs another (canopy_cd its canopy_diameter): not an option the user typed
+        raise ParameterError(
+            places[0],
+            f"the jump at the distributions' centres is not valid: {exc.parameter.lstrip('-')}: {exc.message}",
+        ) from None
 
 
 def check_weather_uncertainty(args: argparse.Namespace, uncertainty: dict[str, Any]) -> None:

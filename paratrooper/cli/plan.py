@@ -279,7 +279,15 @@ def _checked(args: argparse.Namespace, stick: bool = True) -> tuple[dict[str, An
         needs="give a drop zone and --vary, or --reachable-area",
     )
     _check_opening(args)
-    jump = jump_from_args(_exit_height_as_altitude(args))
+    try:
+        jump = jump_from_args(_exit_height_as_altitude(args))
+    except ParameterError as exc:
+        if exc.parameter not in ("altitude", "--altitude") or args.exit_height is None:
+            raise
+        # the exit altitude is the one --exit-height gave, over the ground: named as the user typed it
+        _, leaves, rest = exc.message.partition(" leaves ")
+        said = f" leaves {rest}" if leaves else f": {exc.message}"
+        raise ParameterError("--exit-height", f"{args.exit_height:g} m above the ground{said}") from None
     if args.reachable_area is not None and jump.flat["glide_canopy"] is None:
         raise ParameterError("--reachable-area", "needs a gliding canopy: --canopy mc6|ram-air|sport|glide")
     if args.reachable_area is not None and not 3 <= args.reachable_area <= 720:
@@ -298,7 +306,7 @@ def _checked(args: argparse.Namespace, stick: bool = True) -> tuple[dict[str, An
         from paratrooper.planning.uncertainty import check_polar
 
         check_polar(uncertainty, heading)
-        jump = uncertain_base(args, jump, uncertainty)
+        jump = uncertain_base(args, jump, uncertainty, where)
         # in a load the offset moves each group's own opening, not the base jump's pull (which the groups replace)
         load = args.groups is not None or _scenario_groups(args) is not None
         check_centres(

@@ -162,6 +162,13 @@ def ground_speed(jump: Any, airspeed: float) -> float:
             "airspeed",
             f"the head wind at the exit altitude ({-wx:.2f} m/s) stops the aircraft (ground speed {speed:.2f} m/s)",
         )
+    fastest = LIMITS["aircraft_speed"].high
+    if speed > fastest:  # named by the airspeed typed, not by the ground speed computed from it
+        raise ParameterError(
+            "airspeed",
+            f"the tail wind at the exit altitude ({wx:.2f} m/s) makes the ground speed {speed:.2f} m/s, above the "
+            f"{fastest:g} m/s an aircraft's ground speed may be",
+        )
     return speed
 
 
