@@ -1115,16 +1115,9 @@ def check_centres(base: Any, uncertainty: dict[str, Any], where: dict[str, str],
         nominal_jump(base, uncertainty, heading)
     except ParameterError as exc:
         name = exc.parameter.removeprefix("--").replace("-", "_")
-        if name in where:
-            raise ParameterError(where[name], f"its centre {centres[name]:g} is not allowed: {exc.message}") from None
-        places = sorted({where.get(k, k) for k in uncertainty})
-        if len(places) != 1:
+        if name not in where:
             raise
-        # a varied parameter that needs another (canopy_cd its canopy_diameter): not an option the user typed
-        raise ParameterError(
-            places[0],
-            f"the jump at the distributions' centres is not valid: {exc.parameter.lstrip('-')}: {exc.message}",
-        ) from None
+        raise ParameterError(where[name], f"its centre {centres[name]:g} is not allowed: {exc.message}") from None
 
 
 def check_weather_uncertainty(args: argparse.Namespace, uncertainty: dict[str, Any]) -> None:
