@@ -860,3 +860,9 @@ def test_groups_beside_a_scenarios_own_load_are_refused(tmp_path, capsys):
         f"paratrooper: error: --groups: the scenario {scenario} has a load of its own ([[groups]], separation): "
         "give the groups in one of the two"
     )
+
+
+def test_a_jump_run_in_calm_air_does_not_claim_to_fly_into_a_wind():
+    jump = day(wind_x=0.0, wind_z=0.0, numerics=Numerics(fidelity="fast"))
+    plan = plan_load(jump, Load((BELLY,)), TARGET, 30.0)
+    assert plan.heading_rule == "no upper wind to fly into"

@@ -844,7 +844,10 @@ def plan_load(
     tops = [g.exit_altitude if g.exit_altitude is not None else top for g in load.groups]
     if jump_run is None:
         turn = into_the_wind(jump, ground + max(tops))
-        rule = "into the upper wind"
+        from paratrooper.planning.plan import wind_vector
+
+        calm = not any(float(v) for v in wind_vector(jump, ground + max(tops)))
+        rule = "no upper wind to fly into" if calm else "into the upper wind"
     else:
         turn = check_heading("jump_run", jump_run) - heading
         rule = "given"
