@@ -271,3 +271,33 @@ def test_a_forked_child_that_runs_python_is_not_left_holding(subprocess_env):
             child.join()
     """
     assert _run(textwrap.dedent(body), subprocess_env) == "0"
+
+
+def test_a_second_stop_during_a_dispersions_clean_up_keeps_the_first_stops_result(stop_on_usr1, monkeypatch):
+    # `timeout` signals the process and then its group: the second stop came while the pool was shut down,
+    # and lost the partial result and the running solves' folders
+    from paratrooper.planning import dispersion
+    from paratrooper.planning.dispersion import DispersionInterrupted, run_dispersion
+    from paratrooper.planning.uncertainty import Normal
+    from paratrooper.scenario.jump import Jump, Numerics
+
+    taken = []
+    take, cancel = dispersion._take, dispersion._cancel
+
+    def take_then_stop(*args, **kwargs):
+        take(*args, **kwargs)
+        taken.append(1)
+        if len(taken) == 2:
+            signal.raise_signal(signal.SIGUSR1)  # the first stop, after two samples
+
+    def cancel_then_stop(*args, **kwargs):
+        signal.raise_signal(signal.SIGUSR1)  # the second, during the clean-up
+        cancel(*args, **kwargs)
+
+    monkeypatch.setattr(dispersion, "_take", take_then_stop)
+    monkeypatch.setattr(dispersion, "_cancel", cancel_then_stop)
+    jump = Jump(drag_law="vector", numerics=Numerics(fidelity="fast"))
+    with pytest.raises(DispersionInterrupted) as stopped:
+        run_dispersion(jump, {"wind_x": Normal(2.0, 1.0)}, 8, 1, workers=1)
+    assert stopped.value.finished == 2
+    assert len(stopped.value.result.status) == 2  # the two taken before the stop, kept

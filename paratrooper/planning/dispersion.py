@@ -413,9 +413,22 @@ def run_dispersion(
         while pending:
             _take(pending.popleft(), rows, writer, progress)
     except KeyboardInterrupt:
-        _cancel(pending, wait=not own)  # `finally` waits on our own pool
-        writer.close()
-        raise DispersionInterrupted(rows.taken, n, rows.result(base, uncertainty, seed, n)) from None
+        from paratrooper.gekko.interrupts import holding
+
+        partial: DispersionResult | None = None
+        try:
+            # a second stop (a second Ctrl-C; `timeout` signals the process and then its group) must not cut
+            # the clean-up short: it left the running solves' folders and lost the partial result
+            with holding():
+                _cancel(pending, wait=not own)
+                if own:
+                    pool.shutdown(wait=True, cancel_futures=True)
+                writer.close()
+                partial = rows.result(base, uncertainty, seed, n)
+        except KeyboardInterrupt:  # the second stop, raised at the held block's end: the first one's result stands
+            if partial is None:
+                raise
+        raise DispersionInterrupted(rows.taken, n, partial) from None
     except _Lost as lost:
         _cancel(pending, wait=False)  # the executor is broken: waiting on it may never end
         writer.close()
