@@ -511,3 +511,27 @@ def test_a_rough_table_keeps_the_elements_that_follow_its_bends():
     )
     r = simulate(jump)
     assert r.solver.grid_points == simulate(jump, dataclasses.replace(FAST, table_smooth_error=0.0)).solver.grid_points
+
+
+@pytest.mark.parametrize(
+    ("option", "text", "column"),
+    [
+        ("--wind-table", "altitude,wind_x,wind_z,wind_x\n0,3,1,5\n3000,2,0,5\n", "'wind_x' twice, as columns 2 and 4"),
+        (
+            "--atmosphere-table",
+            "altitude,temperature,pressure,density,Altitude\n0,288,101325,1.225,0\n",
+            "'Altitude' twice, as columns 1 and 5",
+        ),
+    ],
+)
+def test_a_tables_header_naming_a_column_twice_is_refused(tmp_path, capsys, option, text, column):
+    # the first was read and the second left unread: which one the file means is a guess
+    from paratrooper.cli.main import main
+
+    table = tmp_path / "t.csv"
+    table.write_text(text)
+    assert main(["simulate", "--drag-law", "vector", option, str(table)]) == 2
+    assert capsys.readouterr().err.strip() == (
+        f"paratrooper: error: {option}: '{table}': its header (line 1) names the column {column}: "
+        "each column must be named once"
+    )

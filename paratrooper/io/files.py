@@ -94,6 +94,41 @@ def table_lines(text: str) -> list[tuple[int, list[str]]]:
     ]
 
 
+def unique_columns(names: list[str], where: str, what: str, parameter: str) -> None:
+    """Refuse a table's header that names a column twice.
+
+    Parameters
+    ----------
+    names : list of str
+        The column names, in order (compared as the readers match them:
+        stripped and in any case; an unnamed column is not read, and may be repeated).
+    where : str
+        The file, quoted.
+    what : str
+        The header, and where it is (``"its header (line 1)"``).
+    parameter : str
+        The parameter the refusal names (``"log"``, ``"wind_table"``, ...).
+
+    Raises
+    ------
+    ParameterError
+        Naming the column and its two positions (from 1).
+    """
+    seen: dict[str, int] = {}
+    for position, name in enumerate(names, 1):
+        key = name.strip().lower()
+        if not key:
+            continue
+        if key in seen:
+            # a reader would take one of the two and leave the other unread: which one the file means is a guess
+            raise ParameterError(
+                parameter,
+                f"{where}: {what} names the column {name.strip()!r} twice, as columns {seen[key]} and {position}: "
+                "each column must be named once",
+            )
+        seen[key] = position
+
+
 def plain(value: Any) -> Any:
     """`value` as a plain JSON value (a ``json.dumps`` default): numpy scalars and arrays, non-finite as None."""
     if isinstance(value, np.generic):

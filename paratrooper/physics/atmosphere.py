@@ -1041,13 +1041,14 @@ def read_atmosphere_table(path: Any) -> TabulatedAtmosphere:
     """
     from pathlib import Path
 
-    from paratrooper.io.files import read_text, table_lines
+    from paratrooper.io.files import read_text, table_lines, unique_columns
 
     path = Path(path)
     where = repr(str(path))
     lines = table_lines(read_text(path, "atmosphere_table", "utf-8-sig"))
     if not lines:
         raise ParameterError("atmosphere_table", f"{where} is empty")
+    unique_columns(lines[0][1], where, f"its header (line {lines[0][0]})", "atmosphere_table")
     header = [c.strip().lower() for c in lines[0][1]]
     names = [name for name, _, _ in TABLE_COLUMNS]
     missing = [name for name in names if name not in header]

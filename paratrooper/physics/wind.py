@@ -884,13 +884,14 @@ def read_wind_table(path: str | Path, heading: float | None = None, *, on_map: b
         :data:`~paratrooper.validation.MAX_WIND_ROWS` rows, or the altitudes
         are not strictly increasing.
     """
-    from paratrooper.io.files import read_text, table_lines
+    from paratrooper.io.files import read_text, table_lines, unique_columns
 
     path = Path(path)
     where = repr(str(path))
     lines = table_lines(read_text(path, "wind_table", "utf-8-sig"))
     if not lines:
         raise ParameterError("wind_table", f"{where} is empty")
+    unique_columns(lines[0][1], where, f"its header (line {lines[0][0]})", "wind_table")
     if len(lines) - 1 > MAX_WIND_ROWS:  # before any cell is read as a number
         raise ParameterError(
             "wind_table", f"{where} has {len(lines) - 1} rows, at most {MAX_WIND_ROWS}: thin the sounding"
