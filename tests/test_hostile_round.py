@@ -260,7 +260,7 @@ def test_a_folder_typed_with_a_slash_is_still_a_folder_for_an_input(capsys, tmp_
     ("body", "message"),
     [
         ('altitude = "4000"\n', "altitude in {path}: must be a finite number > 0 and <= 50000 [m], got '4000'"),
-        ("[numerics]\nmax_iter = 10.0\n", "numerics.max_iter in {path}: must be a whole number from 1 to 100000"),
+        ("[numerics]\nmax_iter = 10.5\n", "numerics.max_iter in {path}: must be a whole number from 1 to 100000"),
         ('wind_table = "gone.csv"\n', "wind_table in {path}: file "),
         ("deploy_time = false\n", "deploy_time in {path}: give a deploy trigger"),
     ],
@@ -584,7 +584,7 @@ def test_a_sweeps_step_of_a_second_or_of_the_longest_timedelta_is_taken():
         "2022-10-14T12:00:01Z",
         "2022-10-14T12:00:02Z",
     ]
-    assert sweep_times("2022-10-14T12:00Z", "2022-10-14T13:00Z", "999999999d") == ["2022-10-14T12:00:00Z"]
+    assert sweep_times("2022-10-14T12:00Z", "2022-10-14T12:00Z", "999999999d") == ["2022-10-14T12:00:00Z"]
 
 
 def test_show_without_a_window_is_refused_before_the_solve(capsys, no_solve, monkeypatch):

@@ -520,3 +520,14 @@ def test_a_drawn_canopy_cd_without_a_diameter_is_named_by_its_distribution(capsy
         "paratrooper: error: --vary canopy-cd=choice:0.5:0.6: varies canopy_cd, which replaces the jump's "
         "drag_open: canopy_diameter: canopy_diameter and canopy_cd go together: give both"
     )
+
+
+def test_a_jump_with_no_trigger_is_not_blamed_on_a_typed_duration(tmp_path, capsys, no_solve):  # noqa: F811
+    # it said "--duration: 50 leaves the --deploy-time out of range": nothing was out of range
+    scenario = tmp_path / "none.toml"
+    scenario.write_text("deploy_time = false\n")
+    line = refused(["simulate", "--scenario", str(scenario), "--duration", "50"], capsys)
+    assert line == (
+        f"paratrooper: error: deploy_time in {scenario}: give a deploy trigger: deploy_time, deploy_altitude "
+        "or aad_altitude"
+    )

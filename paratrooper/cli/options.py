@@ -671,10 +671,12 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
         data = {**data, "duration": math.inf}
     if args.scenario is not None:
         _check_overridden(args.scenario, layer)
+    merged = apply_layer(data, layer)
     try:
-        jump = Jump.from_dict(apply_layer(data, layer))
+        jump = Jump.from_dict(merged)
     except ParameterError as exc:
-        blamed = typed_blamed(exc, layer)
+        # a parameter the jump lacks (no deploy trigger at all) is not out of a typed one's range
+        blamed = exc if merged.get(exc.parameter, 0) is None else typed_blamed(exc, layer)
         setter = SET_BY.get(blamed.parameter)
         if setter is not None and layer.get(setter) is not None:
             blamed = blamed.renamed("--" + setter.replace("_", "-"))
