@@ -257,3 +257,110 @@ def test_a_short_wind_table_is_said_against_the_opening(tmp_path, capsys):
     assert capsys.readouterr().err == (
         "paratrooper: error: --wind-table: must span the ground (0 m) to the opening (600 m); it covers 0 to 300 m\n"
     )
+
+
+def _no_solve(monkeypatch):
+    from paratrooper.gekko import session
+
+    def no_solve(self, **kwargs):
+        raise AssertionError("a solve ran before the options were checked")
+
+    monkeypatch.setattr(session.GekkoSession, "solve", no_solve)
+
+
+def test_members_all_is_refused_for_the_one_flight_guide_flies(monkeypatch, capsys):
+    # it flew member 0 only and said "3 members"
+    _no_solve(monkeypatch)
+    assert main(["guide", "--open-altitude", "1000", "--target", "1", "1", "--members", "all"]) == 2
+    assert _error_line(capsys) == (
+        "paratrooper: error: --members: guide flies one flight, not one for each member: "
+        "give --member N (without it, the file's first)"
+    )
+
+
+def test_workers_without_a_reachable_area_are_refused(monkeypatch, capsys):
+    _no_solve(monkeypatch)
+    with pytest.raises(SystemExit) as caught:
+        main(["guide", "--open-altitude", "1000", "--target", "1", "1", "--workers", "3"])
+    assert caught.value.code == 2
+    assert _error_line(capsys) == (
+        "paratrooper guide: error: argument --workers: is for --reachable-area, which is not given: "
+        "give --reachable-area too, or leave --workers out"
+    )
+
+
+GLIDE = str(Path(__file__).resolve().parent.parent / "examples" / "glide.toml")
+
+
+@pytest.mark.parametrize(
+    "flight",
+    [
+        ["--open-altitude", "1000"],
+        ["--open-altitude", "1000", "--brakes", "0"],
+        ["--scenario", GLIDE],  # its canopy flies with its brakes off: refused before the jump is simulated
+    ],
+)
+def test_a_full_brake_point_is_refused_for_a_canopy_flown_without_brakes(flight, monkeypatch, capsys):
+    _no_solve(monkeypatch)
+    argv = ["guide", *flight, "--target", "1", "1"]
+    assert main([*argv, "--brake-airspeed", "2", "--brake-glide-ratio", "0.5"]) == 2
+    assert _error_line(capsys) == (
+        "paratrooper: error: --brake-airspeed: is the full-brake point, and the canopy flies with its brakes off: "
+        "give --brakes B (above 0, up to 1) too, or leave --brake-airspeed out"
+    )
+
+
+def test_a_straight_flights_headings_are_printed_from_0_to_below_360_and_its_rate_as_0(monkeypatch, capsys):
+    # a straight flight's headings a hair below 0 were printed "0.0 -> 360.0" at a rate of "-0.00"
+    import dataclasses
+
+    import numpy as np
+
+    solve = guidance.guide
+
+    def straight(*args, **kwargs):
+        result = solve(*args, **kwargs)
+        below = -2e-9 * result.t / result.t[-1]  # [degrees]
+        landing = dataclasses.replace(result.landing, heading=-2e-9)
+        return dataclasses.replace(result, heading=np.asarray(below), landing=landing)
+
+    monkeypatch.setattr(guidance, "guide", straight)
+    assert main(["guide", "--open-altitude", "300", "--target", "5000", "0"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    rows = lines[lines.index(next(line for line in lines if line.startswith("heading programme"))) + 2 :]
+    assert [row.split()[2:] for row in rows] == [["0.00", "0.0", "->", "0.0"]]
+    landing = next(line for line in lines if line.startswith("landing"))
+    assert landing.endswith(", heading 0.0 deg")
+
+
+def test_a_final_approach_in_a_calm_below_a_wind_says_the_calm_is_its_own(tmp_path, capsys):
+    # 5 m/s above 300 m, calm below 200 m: the final's 20 s at the MC-6's 5.03 m/s sink are below 101 m
+    table = tmp_path / "w.csv"
+    table.write_text("altitude,wind_x,wind_z\n0,0,0\n200,0,0\n300,5,0\n2000,5,0\n")
+    argv = ["guide", "--open-altitude", "1000", "--target", "1", "1", "--wind-table", str(table)]
+    assert main([*argv, "--final-approach", "20"]) == 2
+    assert _error_line(capsys) == (
+        "paratrooper: error: --final-approach: is flown into the wind, and there is none over its 20 s, "
+        "below 101 m above the ground: leave it at 0"
+    )
+
+
+def test_the_target_and_the_wind_are_on_fixed_axes_whatever_the_opening_heading(tmp_path, capsys):
+    # opening toward +z (90 deg), the target 200 m along x is 200 m along x: --open-heading turns the canopy only
+    out = tmp_path / "g.json"
+    argv = ["guide", "--open-altitude", "300", "--open-heading", "90", "--target", "200", "0", "--json", str(out)]
+    assert main(argv) == 0
+    landing = json.loads(out.read_text())["landing"]
+    assert landing["x"] == pytest.approx(200.0, abs=1.0)
+    assert landing["z"] == pytest.approx(0.0, abs=1.0)
+
+
+def test_the_help_says_the_axes_are_fixed(monkeypatch, capsys):
+    monkeypatch.setenv("COLUMNS", "2000")  # no line broken inside an option's name
+    with pytest.raises(SystemExit):
+        main(["guide", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert "x along the opening heading" not in text
+    assert "(guide: the opening heading" not in text
+    assert "--open-heading degrees from +x toward +z, which turns the canopy and not the axes" in text
+    assert "--wind-x M_S wind toward local +x, whatever the canopy's heading (on the map toward --heading;" in text

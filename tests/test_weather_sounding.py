@@ -205,3 +205,30 @@ def test_a_wind_from_the_north_written_360_is_read(tmp_path):
     north.write_text(SOUNDING.read_text().replace("2.63    245     21", "2.63    360     21"))
     p = read_profile(north, lat=46.81, lon=6.94, time="2020-02-22T12:00Z")
     assert p.wind_north[p.pressure.index(85000.0)] == pytest.approx(-21 * KNOT, abs=1e-12)  # toward the south
+
+
+def test_a_file_of_several_soundings_is_refused_naming_their_times(tmp_path):
+    # the archive's page for a time range: the soundings one after another, the second at 00Z next day
+    text = SOUNDING.read_text()
+    second = text.replace("12Z 22 Feb 2020", "00Z 23 Feb 2020").replace("200222/1200", "200223/0000")
+    second = second.replace("2.63    245     21", "2.63    065     50")
+    both = tmp_path / "both.txt"
+    both.write_text(text + second)
+    expected = (
+        f"weather: {str(both)!r} holds 2 soundings (2020-02-22T12:00:00Z, 2020-02-23T00:00:00Z): "
+        "a sounding file holds one, save each of them in a file of its own"
+    )
+    with pytest.raises(WeatherError) as caught:
+        read_profile(both, lat=46.81, lon=6.94, time="2020-02-23T00:00Z")
+    assert str(caught.value) == expected
+    with pytest.raises(WeatherError) as described:
+        describe(both)
+    assert str(described.value) == expected
+
+
+def test_a_header_row_written_twice_is_still_one_sounding_with_a_bad_row(tmp_path):
+    lines = SOUNDING.read_text().splitlines(keepends=True)
+    twice = tmp_path / "twice.txt"
+    twice.write_text("".join([*lines[:10], lines[7], *lines[10:]]))  # the header row again under itself
+    with pytest.raises(WeatherError, match=r"^weather: line 11 of .*: 'PRES' is not a number$"):
+        describe(twice)

@@ -8,6 +8,7 @@ line; a failed solve with status 1; nothing is written in either case.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import math
 import sys
 from pathlib import Path
@@ -25,6 +26,7 @@ from paratrooper.cli.options import (
     check_inert,
     check_output_paths,
     jump_from_args,
+    needs,
     number_option,
     whole_option,
 )
@@ -51,6 +53,14 @@ JUMP_OPTIONS = (
     "wind_scale",
     "wind_turn",
 )
+#: The guide's words for its wind's axes, in place of the schema's (a jump's, along the aircraft's track):
+#: an opening's x and z are fixed, whatever the canopy's heading (--open-heading turns the canopy, not them);
+#: a whole jump's wind is its scenario's, and these options are refused beside it.
+AXES_HELP = {
+    "wind_x": "wind toward local +x, whatever the canopy's heading (on the map toward --heading; at the "
+    "reference height of a profile)",
+    "wind_z": "wind toward local +z, right of +x (at the reference height of a profile)",
+}
 #: Library parameter names and their options, for the one-line errors.
 OPTION_NAMES = {
     **{name: p.flag for name, p in schema.FLIGHT.items()},
@@ -74,10 +84,12 @@ def add_parser(subparsers: Any) -> None:
         help="fly a steerable canopy from its opening point to a target (GEKKO optimal control)",
         description="The heading programme that lands a steerable canopy closest to a target, whether the "
         "target is reachable, and the reachable area. Locally, the opening point is at the origin (or --start), "
-        "and the target is in metres: x along the opening heading, z to its right. On the map, --open-at LAT LON "
-        "is the opening point and --heading the true direction of x there; the target is then --target-at LAT "
-        "LON (or still --target X Z), and the GeoJSON, KML and HTML map show the flight. Winds along/across "
-        "(--wind-x/z) are relative to the heading; a speed,direction --wind-table gives them from a forecast. "
+        "and the target is in metres on fixed axes, x and z to its right; the canopy opens heading along x, or "
+        "--open-heading degrees from +x toward +z, which turns the canopy and not the axes. On the map, --open-at "
+        "LAT LON is the opening point and --heading the true direction of x there; the target is then --target-at "
+        "LAT LON (or still --target X Z), and the GeoJSON, KML and HTML map show the flight. The winds --wind-x/z "
+        "are along x and z (on the map, along and across --heading); a speed,direction --wind-table gives them "
+        "from a forecast. "
         "With --scenario the flight starts where a whole jump's gliding canopy opens: the exit is the origin "
         "(--exit LAT LON on the map) and x the aircraft's track, as in simulate.",
     )
@@ -106,8 +118,11 @@ def add_parser(subparsers: Any) -> None:
     flight.add_argument(
         "--step", type=number_option, metavar="S", help="longest element of the solve's grid [s] (default 3)"
     )
-    flight.add_argument(
-        "--workers", type=whole_option, metavar="N", help="threads for the reachable area (default: cores)"
+    needs(
+        flight.add_argument(
+            "--workers", type=whole_option, metavar="N", help="threads for the reachable area (default: cores)"
+        ),
+        "--reachable-area",
     )
     flight.add_argument(
         "--quiet",
@@ -149,7 +164,8 @@ def add_parser(subparsers: Any) -> None:
     air = p.add_argument_group(
         "air, wind and weight (a scenario has its own; default the canopy's reference density and mass)"
     )
-    add_parameter_options(air, (schema.PARAMETERS[name] for name in JUMP_OPTIONS))
+    rows = (schema.PARAMETERS[name] for name in JUMP_OPTIONS)
+    add_parameter_options(air, (dataclasses.replace(r, help=AXES_HELP.get(r.name, r.help)) for r in rows))
     out = p.add_argument_group("outputs")
     out.add_argument("--json", type=Path, metavar="FILE", help="write the result as JSON")
     add_figure_options(out, "the figures")
@@ -196,6 +212,16 @@ def _where(frame: Any, x: float, z: float) -> str:
     return f" at {p.lat:.6f}, {p.lon:.6f}"
 
 
+def _shown(value: float, digits: int) -> float:
+    """`value` rounded to `digits` decimals, a negative zero as 0: a straight flight's rate is 0.00, not -0.00."""
+    return round(value, digits) + 0.0
+
+
+def _degrees(heading: float) -> float:
+    """A heading [degrees] to a tenth, from 0 to below 360: 359.97 is printed 0.0, not 360.0."""
+    return _shown(heading % 360.0, 1) % 360.0
+
+
 def _report(canopy: Any, flight: Any, result: Any, area: Any, frame: Any = None, jump: str | None = None) -> str:
     v, s = canopy.trim
     true = 0.0 if frame is None else frame.heading  # headings are printed true on the map
@@ -221,20 +247,23 @@ def _report(canopy: Any, flight: Any, result: Any, area: Any, frame: Any = None,
             else f"target ({tx:g}, {tz:g}) m: {verdict}, miss distance {result.miss_distance:.3f} m"
         )
         lines.append(
-            f"landing t = {land.t:.2f} s{_where(frame, land.x, land.z)}, x = {land.x:.2f} m, z = {land.z:.2f} m, "
-            f"ground speed {land.ground_speed:.2f} m/s, sink {land.sink_rate:.2f} m/s, "
-            f"heading {(true + land.heading) % 360:.1f} {unit}"
+            f"landing t = {land.t:.2f} s{_where(frame, land.x, land.z)}, x = {_shown(land.x, 2):.2f} m, "
+            f"z = {_shown(land.z, 2):.2f} m, ground speed {land.ground_speed:.2f} m/s, "
+            f"sink {land.sink_rate:.2f} m/s, heading {_degrees(true + land.heading):.1f} {unit}"
         )
         if result.final_heading is not None:
             lines.append(
                 f"final approach: the last {flight.final_approach:g} s straight at "
-                f"{(true + result.final_heading) % 360:.1f} {unit}, into the wind"
+                f"{_degrees(true + result.final_heading):.1f} {unit}, into the wind"
             )
         lines.append("heading programme (turn rate constant within 0.5 deg/s over each row):")
         label = "heading [deg]" if frame is None else "heading [deg true]"
         lines.append(f"  {'from [s]':>9} {'to [s]':>8} {'rate [deg/s]':>13} {label:>22}")
         for t0, t1, rate, h0, h1 in _segments(result):
-            lines.append(f"  {t0:9.1f} {t1:8.1f} {rate:13.2f} {(true + h0) % 360:10.1f} -> {(true + h1) % 360:7.1f}")
+            lines.append(
+                f"  {t0:9.1f} {t1:8.1f} {_shown(rate, 2):13.2f} {_degrees(true + h0):10.1f} -> "
+                f"{_degrees(true + h1):7.1f}"
+            )
     if area is not None:
         r = [math.hypot(x - area.centre[0], z - area.centre[1]) for x, z in area.points()]
         cx, cz = area.centre
@@ -265,6 +294,7 @@ def _build(args: argparse.Namespace, frame: Any = None) -> Any:
     if args.open_altitude is None:
         raise ParameterError("--open-altitude", "give the height of the opening above the ground, or --scenario FILE")
     canopy = canopy_from_args(args, PRESETS["mc6"])
+    _check_brake_point(args, canopy)
     scenario = {name: getattr(args, name) for name in JUMP_OPTIONS if name != "wind_table"}
     scenario = {name: value for name, value in scenario.items() if value is not None}
     wind, air = _weather(args, frame)
@@ -283,6 +313,25 @@ def _build(args: argparse.Namespace, frame: Any = None) -> Any:
     )
     check_inert(flight.jump, {name: getattr(args, name) for name in JUMP_OPTIONS})
     return flight
+
+
+def _check_brake_point(args: argparse.Namespace, canopy: Any) -> None:
+    """Refuse a full-brake point typed for a canopy flown with its brakes off: it changes nothing.
+
+    The brakes (``--brakes``, or a scenario's canopy's) interpolate the
+    polar toward the full-brake point; at 0 the canopy flies its trim, and
+    the point given is dropped without a word.
+    """
+    if canopy.brakes != 0.0:
+        return
+    for name in ("brake_airspeed", "brake_glide_ratio"):
+        if getattr(args, f"glide_{name}") is not None:
+            option = GLIDE_OPTION_NAMES[name]
+            raise ParameterError(
+                option,
+                "is the full-brake point, and the canopy flies with its brakes off: "
+                f"give --brakes B (above 0, up to 1) too, or leave {option} out",
+            )
 
 
 def _weather(args: argparse.Namespace, frame: Any) -> tuple[Any, Any]:
@@ -346,6 +395,7 @@ def _build_jump(args: argparse.Namespace) -> tuple[Any, str]:
             "--canopy",
             f"the jump {jump.name!r} has a round canopy: give it a glide_canopy, or --canopy mc6|ram-air|sport|glide",
         )
+    _check_brake_point(args, jump.canopy)  # before the jump is simulated
     jump = jump.with_(drag_law="vector")  # a gliding canopy flies on the vector law
     result = simulate(jump, opening_only=True)  # the guidance flies from the opening: no descent to simulate
     if result.deploy is None:
@@ -437,6 +487,11 @@ def _run(args: argparse.Namespace) -> int:
     from paratrooper.cli.cluster import check_cluster, cluster_executor
 
     check_cluster(args, applies=args.reachable_area is not None, needs="give --reachable-area N")
+    if args.members is not None:  # dispersion and plan draw a member for each sample; a guidance has one flight
+        raise ParameterError(
+            "--members",
+            "guide flies one flight, not one for each member: give --member N (without it, the file's first)",
+        )
     with cluster_executor(args) as executor:  # a scheduler that cannot be reached is refused before any solve
         return _fly(args, targets, frame, executor)
 

@@ -826,7 +826,13 @@ def _plan(canopy: GlideCanopy, flight: Flight, step: float, extra: NDArray[np.fl
     if final > 0:
         wx, wz = d.drift(duration - final)
         if wx == 0.0 and wz == 0.0:  # no wind to land into: the final was dropped without a word
-            raise ParameterError("final_approach", "is flown into the wind, and this flight has none: leave it at 0")
+            # the wind higher up (a table calm near the ground) is not the final's: say where it has none
+            below = float(d.altitude(duration - final)[()]) - flight.ground_elevation
+            raise ParameterError(
+                "final_approach",
+                f"is flown into the wind, and there is none over its {final:g} s, below {below:.0f} m above the "
+                "ground: leave it at 0",
+            )
         heading = math.atan2(-wz, -wx)
     return _Plan(time, index, gate, heading, d, d.air_distance(), d.drift(), flight.flown, flight.start_state())
 

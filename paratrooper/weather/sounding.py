@@ -9,6 +9,8 @@ columns of seven characters, a missing value left blank; then a second
 ``<PRE>`` block of station information (``Station latitude: 46.81``,
 ``Observation time: 200222/1200``, ``Station elevation: 491.0``).
 
+A file holds one sounding: the page of a time range, its soundings one
+after another, is refused naming their times (each is saved on its own).
 A sounding is one point at one time: its levels become the profile as they
 are (:func:`sounding_profile`), with ``HGHT``, the geopotential height,
 converted to geometric altitude and the density from ``MIXR`` (the mixing
@@ -98,7 +100,8 @@ def read_sounding(path: str | Path) -> Sounding:
         direction or speed out of range, a height not above the one before),
         a station latitude outside -90 to 90 or longitude outside -180 to
         360 [deg], or no observation time or one that is no time; each
-        naming its line.
+        naming its line. Also for a file of several soundings (a page
+        asked for a time range), naming their times.
     """
     from paratrooper.io.files import read_text
 
@@ -106,7 +109,7 @@ def read_sounding(path: str | Path) -> Sounding:
     name = repr(str(path))
     text = read_text(path, "weather", "utf-8", limit=4 * 2**20)
     lines = text.splitlines()
-    header = next((i for i, line in enumerate(lines) if "PRES" in line.split() and "HGHT" in line.split()), None)
+    header = next((i for i, line in enumerate(lines) if _is_header(line)), None)
     if header is None:
         raise WeatherError("weather", f"{name} has no sounding header row (PRES HGHT TEMP ...)")
     columns = tuple(lines[header].split())
@@ -120,13 +123,16 @@ def read_sounding(path: str | Path) -> Sounding:
     starts = [0, *ends[:-1]]
     rows: list[list[float]] = []
     numbers: list[int] = []  # each row's line, for the messages
+    end = len(lines)  # the index of the line after the table
     for number, line in enumerate(lines[header + 1 :], header + 2):
         stripped = line.strip()
         if not stripped or set(stripped) <= {"-"}:
             if rows and stripped:
+                end = number - 1
                 break
             continue
         if stripped.startswith("<") or ":" in stripped:  # the end of the block, or the station's lines
+            end = number - 1
             break
         if not rows and number == header + 2 and "hPa" in stripped:
             continue  # the units row
@@ -141,6 +147,16 @@ def read_sounding(path: str | Path) -> Sounding:
         numbers.append(number)
     if not rows:
         raise WeatherError("weather", f"{name} has no sounding levels under its header row")
+    # a page asked for a time range holds its soundings one after another: the levels would be the
+    # first's and the station block's time the last's
+    others = [i for i in range(end, len(lines)) if _is_header(lines[i])]
+    if others:
+        times = ", ".join(_times(lines, [header, *others], name))
+        raise WeatherError(
+            "weather",
+            f"{name} holds {len(others) + 1} soundings ({times}): a sounding file holds one, "
+            "save each of them in a file of its own",
+        )
     table = np.array(rows, dtype=float)
     data = {c: table[:, i] for i, c in enumerate(columns)}
     _check_levels(data, numbers, name)
@@ -160,6 +176,29 @@ def read_sounding(path: str | Path) -> Sounding:
         columns,
         data,
     )
+
+
+def _is_header(line: str) -> bool:
+    """Whether `line` is a sounding's header row (its column names, ``PRES HGHT ...``)."""
+    names = line.split()
+    return "PRES" in names and "HGHT" in names
+
+
+def _times(lines: list[str], headers: list[int], name: str) -> list[str]:
+    """The observation time of each sounding of a file whose header rows are at `headers` (ISO 8601, or "no time").
+
+    A sounding's title is above its header row, after the sounding before it;
+    its station block (with ``Observation time:``) below, before the next header row.
+    """
+    times = []
+    for k, header in enumerate(headers):
+        first = headers[k - 1] + 1 if k else 0
+        last = headers[k + 1] if k + 1 < len(headers) else len(lines)
+        above = [(n, line) for n, line in enumerate(lines[first:header], first + 1) if "Observations at" in line]
+        info = _station_info(lines[header:last], header + 1)
+        when = _observation_time(info.get("Observation time"), above[-1] if above else (0, ""), name)
+        times.append("no time" if when is None else interp.iso(when))
+    return times
 
 
 def _check_levels(data: dict[str, np.ndarray], lines: list[int], name: str) -> None:
@@ -199,10 +238,10 @@ def _check_levels(data: dict[str, np.ndarray], lines: list[int], name: str) -> N
         )
 
 
-def _station_info(lines: list[str]) -> dict[str, tuple[str, int]]:
-    """The station block's ``Key: value`` lines: each value and its line."""
+def _station_info(lines: list[str], first: int = 1) -> dict[str, tuple[str, int]]:
+    """The station block's ``Key: value`` lines: each value and its line (`lines` start at line `first`)."""
     info = {}
-    for number, line in enumerate(lines, 1):
+    for number, line in enumerate(lines, first):
         m = re.match(r"^\s*([A-Za-z][A-Za-z ]*[A-Za-z]):\s*(\S+)\s*$", line)
         if m:
             info[m.group(1)] = (m.group(2), number)
