@@ -1,5 +1,6 @@
-"""Logs whose records a logger cannot have written as read: an IMU value beyond its range, a record type
-declared twice, a column named twice, a clock set back."""
+"""Logs whose records a logger cannot have written as read: an IMU or barometer value beyond its range, an
+altitude no body reaches, a record type's columns or units declared twice, a column named twice, a clock set
+back."""
 
 from __future__ import annotations
 
@@ -27,7 +28,12 @@ def imu_with(i_bad: int, bad: str, good: str = "0,0,0,0,0,1") -> str:
 
 # -- an $IMU value beyond the LSM6DSO's widest full scale: dropped and counted --------------------------
 
-BEYOND = [("0,0,0,0,0,500", "az 500 g is beyond ±16 g"), ("2500,0,0,0,0,1", "wx 2500 deg/s is beyond ±2000 deg/s")]
+BEYOND = [
+    ("0,0,0,0,0,500", "az 500 g is beyond ±16 g"),
+    ("2500,0,0,0,0,1", "wx 2500 deg/s is beyond ±2000 deg/s"),
+    ("0,0,0,0,0,1e308", "az 1e+308 g is beyond ±16 g"),
+    ("0,0,0,-1e30,0,1", "ax -1e+30 g is beyond ±16 g"),
+]
 
 
 @pytest.mark.parametrize(("bad", "said"), BEYOND)
@@ -256,3 +262,156 @@ def test_a_clock_set_back_on_the_ground_is_refused_as_one_line_about_the_log(tmp
     with pytest.raises(ParameterError) as info:
         read_track(shifted(tmp_path, -3600, row=850))
     assert (info.value.parameter, "\n" in str(info.value)) == ("log", False)
+
+
+# -- a fix whose altitude no body can reach: away from both neighbours faster than 500 m/s, dropped -------
+
+
+def spiked(folder: Path, change: dict[int, float]) -> Path:
+    """A FlySight 1 log of fixes(50) (0.2 s apart, 4000 m descending at 20 m/s) with these fixes' altitudes raised [m]."""
+    f = fixes(50)
+    altitude = f["altitude"].copy()
+    for i, rise in change.items():
+        altitude[i] += rise
+    path = folder / "spike.CSV"
+    write_flysight(path, format_flysight(**{**f, "altitude": altitude}))
+    return path
+
+
+@pytest.mark.parametrize("rise", [2000.0, -3000.0, 46000.0])
+def test_a_fix_whose_altitude_jumps_away_and_back_is_dropped(tmp_path, rise):
+    assert read_track(spiked(tmp_path, {20: rise})).size == 49
+
+
+def test_a_fix_whose_altitude_jumps_away_and_back_is_counted_naming_its_line(tmp_path):
+    # fix 20 (line 23) is at 3920 m: 5920 m is 1996 m above fix 19 (3924 m) and 2004 m above fix 21 (3916 m)
+    track = read_track(spiked(tmp_path, {20: 2000.0}))
+    (note,) = [n.message for n in track.notes if n.kind == "impossible"]
+    assert note == (
+        "1 row dropped with a value no logger can record (first: line 23: altitude 5920 m is 1996 m above the fix "
+        "0.2 s before and 2004 m above the one 0.2 s after: faster than 500 m/s both ways)"
+    )
+
+
+def test_a_step_of_the_altitude_is_kept(tmp_path):
+    # from fix 20 on, 2000 m higher: away from one neighbour only, which a real step of the datum can be
+    assert read_track(spiked(tmp_path, {i: 2000.0 for i in range(20, 50)})).size == 50
+
+
+def test_a_fix_away_from_its_neighbours_within_what_a_logger_records_is_kept(tmp_path):
+    # 90 m in 0.2 s is 450 m/s, under the 500 m/s a receiver records
+    assert read_track(spiked(tmp_path, {20: 90.0})).size == 50
+
+
+# -- $UNIT lines: one per record type, as $COL lines ------------------------------------------------------
+
+GNSS_UNITS = "$UNIT,GNSS,,deg,deg,m,m/s,m/s,m/s,m,m,m/s,"
+
+
+def test_a_track_declaring_its_gnss_units_twice_alike_is_read_in_them(tmp_path):
+    track = read_track(track_file(tmp_path, track_lines([GNSS_UNITS], after=4)), sensor=False)
+    assert track.altitude[0] == 4000.0
+
+
+def test_a_track_declaring_its_gnss_units_twice_differently_is_refused_naming_both_lines(tmp_path):
+    feet = GNSS_UNITS.replace(",m,m/s,m/s,m/s,", ",ft,m/s,m/s,m/s,")
+    with pytest.raises(ParameterError) as info:
+        read_track(track_file(tmp_path, track_lines([feet], after=4)), sensor=False)
+    assert "lines 4 and 5 declare the units of its $GNSS records differently" in str(info.value)
+
+
+def test_a_track_declaring_its_gnss_units_twice_differently_is_one_line_about_the_log(tmp_path):
+    feet = GNSS_UNITS.replace(",m,m/s,m/s,m/s,", ",ft,m/s,m/s,m/s,")
+    with pytest.raises(ParameterError) as info:
+        read_track(track_file(tmp_path, track_lines([feet], after=4)), sensor=False)
+    assert (info.value.parameter, "\n" in str(info.value)) == ("log", False)
+
+
+# -- $BARO: the LPS22HH's range (260-1260 hPa, -40 to 85 °C) and the units of its $UNIT line ----------------
+
+#: The $BARO line of fix 20 in sensor_lines(fixes(50)): after the $IMU lines.
+BARO_LINE_20 = SENSOR_HEAD + 50 + 20 + 1
+
+
+def baro_with(i_bad: int, bad: str, head: tuple[str, ...] = ()) -> str:
+    """A SENSOR.CSV for fixes(50) whose $BARO line of fix `i_bad` has `bad` (pressure,temperature), `head` after $FLYS."""
+    lines = sensor_lines(fixes(50))
+    k = next(j for j, line in enumerate(lines) if line.startswith("$BARO,")) + i_bad
+    lines[k] = ",".join(lines[k].split(",")[:2]) + "," + bad
+    return "\n".join(lines[:1] + list(head) + lines[1:]) + "\n"
+
+
+BARO_BEYOND = [
+    ("0,20", "pressure 0 Pa is outside [26000, 126000] Pa"),
+    ("-100000,20", "pressure -100000 Pa is outside [26000, 126000] Pa"),
+    ("1e308,20", "pressure 1e+308 Pa is outside [26000, 126000] Pa"),
+    ("1018.1,20", "pressure 1018.1 Pa is outside [26000, 126000] Pa"),
+    ("60000,120", "temperature 120 °C is outside [-40, 85] °C"),
+]
+
+
+@pytest.mark.parametrize(("bad", "said"), BARO_BEYOND)
+def test_a_baro_line_beyond_the_sensors_range_is_dropped(tmp_path, bad, said):
+    track = read_track(sensor_track(tmp_path, baro_with(20, bad)))
+    assert track.sensor is not None
+    assert track.sensor.baro_t.size == 49
+
+
+@pytest.mark.parametrize(("bad", "said"), BARO_BEYOND)
+def test_a_baro_line_beyond_the_sensors_range_is_counted_naming_its_line(tmp_path, bad, said):
+    track = read_track(sensor_track(tmp_path, baro_with(20, bad)))
+    (note,) = [n for n in track.notes if n.kind == "impossible"]
+    assert note.message.endswith(f"(first: line {BARO_LINE_20}: $BARO {said})")
+
+
+def test_baro_values_at_the_sensors_range_are_kept(tmp_path):
+    text = baro_with(20, "26000,-40")
+    track = read_track(sensor_track(tmp_path, text.replace(",60021,20\n", ",126000,85\n")))
+    assert track.sensor is not None
+    assert track.sensor.baro_t.size == 50
+
+
+def in_hpa(unit: str) -> str:
+    """A SENSOR.CSV for fixes(50) with a $UNIT,BARO line in `unit`, its pressures (60000 + i Pa) written in hPa."""
+    lines = sensor_lines(fixes(50))
+    for k, line in enumerate(lines):
+        if line.startswith("$BARO,"):
+            tag, time, pressure, temperature = line.split(",")
+            lines[k] = f"{tag},{time},{float(pressure) / 100:.2f},{temperature}"
+    return "\n".join([lines[0], f"$UNIT,BARO,s,{unit},deg C", *lines[1:]]) + "\n"
+
+
+@pytest.mark.parametrize("unit", ["hPa", "mbar"])
+def test_baro_pressures_in_hpa_by_their_unit_line_are_read_in_pa(tmp_path, unit):
+    track = read_track(sensor_track(tmp_path, in_hpa(unit)))
+    assert track.sensor is not None
+    np.testing.assert_allclose(track.sensor.pressure, 60000.0 + np.arange(50), rtol=0, atol=1e-6)
+
+
+def test_baro_pressures_in_hpa_by_their_unit_line_are_noted(tmp_path):
+    track = read_track(sensor_track(tmp_path, in_hpa("hPa")))
+    assert [n.message for n in track.notes if n.kind == "units"] == [
+        "pressure in hPa (its $UNIT,BARO line, line 2): converted with 1 hPa = 100 Pa"
+    ]
+
+
+def test_a_sensor_log_with_a_baro_unit_the_reader_does_not_know_is_not_used_and_said_so(tmp_path):
+    track = read_track(sensor_track(tmp_path, in_hpa("psi")))
+    (note,) = [n.message for n in track.notes if n.kind == "sensor"]
+    assert "column 'pressure' is in 'psi' (its $UNIT,BARO line, line 2), a unit the reader does not know" in note
+
+
+def test_a_sensor_log_with_a_baro_unit_the_reader_does_not_know_is_refused_given_by_its_path(tmp_path):
+    write_flysight(tmp_path / "TRACK.CSV", format_flysight(**fixes(50), version=2))
+    sensor = tmp_path / "S.CSV"
+    sensor.write_text(in_hpa("psi"), encoding="utf-8")
+    with pytest.raises(ParameterError) as info:
+        read_track(tmp_path / "TRACK.CSV", sensor=sensor)
+    assert info.value.parameter == "sensor"
+
+
+def test_a_sensor_log_declaring_its_baro_units_twice_differently_is_not_used_and_said_so(tmp_path):
+    text = in_hpa("hPa").replace("$UNIT,BARO,s,hPa,deg C\n", "$UNIT,BARO,s,hPa,deg C\n$UNIT,BARO,s,Pa,deg C\n")
+    track = read_track(sensor_track(tmp_path, text))
+    (note,) = [n.message for n in track.notes if n.kind == "sensor"]
+    assert "lines 2 and 3 declare the units of its $BARO records differently" in note

@@ -227,3 +227,30 @@ def test_smoothed_derivative_of_a_parabola():
     slope = smoothed_derivative(t, 3.0 * t**2 - t, 0.5)
     inside = (t > 0.6) & (t < 9.2)
     np.testing.assert_allclose(slope[inside], 6.0 * t[inside] - 1.0, atol=1e-9)
+
+
+def without(text: str, *spans: tuple[float, float]) -> str:
+    """A log's text (from :func:`profile`) without its rows timed within any of `spans` [s from its start]."""
+    lines = text.splitlines()
+    start = np.datetime64("2024-05-01T09:00:00.000")
+    kept = lines[:2]
+    for line in lines[2:]:
+        t = (np.datetime64(line.split(",", 1)[0].rstrip("Z")) - start) / np.timedelta64(1, "s")
+        if not any(a <= t <= b for a, b in spans):
+            kept.append(line)
+    return "\n".join(kept) + "\n"
+
+
+def test_a_deploy_in_a_gap_followed_by_a_few_canopy_fixes_and_another_gap_is_in_the_first_gap(tmp_path):
+    """A 10-s gap over the deploy, four canopy fixes (0.6 s), then a 17-s gap: the deploy is in the first gap."""
+    before = [*climb_to(4000.0), (30.0, const(0.0), const(40.0))]
+    exit_t = 60.0 + 3970.0 / 5.0 + 30.0
+    text, _ = profile(standard_jump(before))
+    # the deploy at exit_t + 50; the opening, relaxing over 1.2 s, is over when the first gap ends
+    first, second = (exit_t + 46.1, exit_t + 55.9), (exit_t + 56.7, exit_t + 73.9)
+    path = tmp_path / "log.csv"
+    path.write_text(without(text, first, second), encoding="utf-8")
+    deploy = find_phases(read_track(path)).deploy
+    assert deploy.status == "in_gap"
+    assert deploy.earliest == pytest.approx(exit_t + 46.0, abs=1e-6)
+    assert deploy.latest == pytest.approx(exit_t + 56.0, abs=1e-6)

@@ -36,7 +36,8 @@ exit
 deploy and opening
     Canopy flight is the first time after exit when the speed falls below
     half its free-fall peak and below :data:`CANOPY_SPEED`, stays below 1.2
-    times that for :data:`CANOPY_HOLD` and descends meanwhile (at least
+    times that for :data:`CANOPY_HOLD` of recorded time (a recording gap
+    counted as one fix spacing) and descends meanwhile (at least
     :data:`CANOPY_MIN_DESCENT` on average, never climbing): a wingsuit's
     flare slows it as much, but climbs, and speeds up again. Going back from
     the opening's peak deceleration, the deploy is where the deceleration
@@ -77,7 +78,7 @@ from typing import Any
 
 import numpy as np
 
-from paratrooper.logs.tracks import PHYSICAL_LIMITS, Track
+from paratrooper.logs.tracks import GAP_FACTOR, PHYSICAL_LIMITS, Track
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
 from paratrooper.validation import counted
 
@@ -965,7 +966,17 @@ def _exit_time(t: np.ndarray, vd: np.ndarray, i: int) -> float:
 
 
 def _canopy_index(t: np.ndarray, speed: np.ndarray, vd: np.ndarray, i_exit: int) -> int | None:
-    """First fix of canopy flight after the exit, or None."""
+    """First fix of canopy flight after the exit, or None.
+
+    The hold of :data:`CANOPY_HOLD` is counted in recorded time: a recording
+    gap (a spacing over :data:`~paratrooper.logs.tracks.GAP_FACTOR` times the
+    median) counts as one median spacing, and the hold goes on with the
+    fixes after the gap, which must hold as well. A few
+    fixes of canopy flight between two gaps are then its first fixes, as
+    they are: counted in clock time, their hold would end in the second gap,
+    too short, and the opening would be looked for after it, in the canopy
+    flight (the deploy reported 25 s late and 280 m low, as observed).
+    """
     start = int(np.searchsorted(t, t[i_exit] + 2.0))
     if start >= t.size:
         return None
@@ -973,13 +984,17 @@ def _canopy_index(t: np.ndarray, speed: np.ndarray, vd: np.ndarray, i_exit: int)
     threshold = np.minimum(0.5 * peak, CANOPY_SPEED)
     low = speed[start:] < threshold
     sinking = running_mean(t, vd, 0.5)
+    steps = np.diff(t)
+    spacing = float(np.median(steps)) if steps.size else 0.0
+    # a recording gap (as the track finds them) counts as one usual spacing: the time recorded
+    recorded = np.concatenate([[0.0], np.cumsum(np.where(steps > GAP_FACTOR * spacing, spacing, steps))])
     for j in np.flatnonzero(low):
         i = start + int(j)
-        end = int(np.searchsorted(t, t[i] + CANOPY_HOLD, side="right"))
+        end = int(np.searchsorted(recorded, recorded[i] + CANOPY_HOLD, side="right"))
         hold = slice(i, end)
         if not np.all(speed[hold] < 1.2 * threshold[j]):
             continue
-        if not (t[end - 1] - t[i] >= 0.8 * CANOPY_HOLD or end == t.size):
+        if not (recorded[end - 1] - recorded[i] >= 0.8 * CANOPY_HOLD or end == t.size):
             continue
         if np.mean(vd[hold]) >= CANOPY_MIN_DESCENT and np.min(sinking[hold]) > -STOP_VERTICAL:
             return i

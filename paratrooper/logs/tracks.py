@@ -27,7 +27,8 @@ What is kept
 ------------
 A row that cannot be read (a malformed time such as FlySight 2's
 ``10:46:51.-001Z``, a line of the wrong width, an empty or NaN cell) or that
-holds a value no logger can record (:data:`PHYSICAL_LIMITS`) is dropped and
+holds a value no logger can record (:data:`PHYSICAL_LIMITS`), or a fix whose
+altitude no body can have reached (:func:`_altitude_spikes`), is dropped and
 counted in :attr:`Track.notes`; the log is refused only when fewer than
 :data:`MIN_READABLE` rows are left, or fewer valid fixes. A fix is used when it is a 3D fix (``gpsFix`` 3 or 4, where given), has
 enough satellites, its reported accuracies are within the limits
@@ -428,8 +429,9 @@ def read_track(
     dropped = _Dropped()
     if first.startswith(("<?xml", "<gpx")):
         data, count = _gpx_columns(text, where, dropped)
-        notes += _dropped_notes(dropped)
-        return _build(data, "gpx", str(path), count, notes, min_satellites, max_h_acc, max_v_acc, max_s_acc, where)
+        return _build(
+            data, "gpx", str(path), count, notes, dropped, min_satellites, max_h_acc, max_v_acc, max_s_acc, where
+        )
     if first.startswith("$"):
         kind = "flysight2"
         columns, rows, numbers, notes, units = _rows_flysight2(lines, where, dropped)
@@ -442,8 +444,10 @@ def read_track(
         raise ParameterError("log", f"{where} has a header but no data rows")
     table, numbers, truncated = _table(rows, numbers, len(columns), dropped)
     data = _columns(columns, table, numbers, where, dropped, len(truncated), factors)
-    notes += truncated + _dropped_notes(dropped)
-    track = _build(data, kind, str(path), len(rows), notes, min_satellites, max_h_acc, max_v_acc, max_s_acc, where)
+    notes += truncated
+    track = _build(
+        data, kind, str(path), len(rows), notes, dropped, min_satellites, max_h_acc, max_v_acc, max_s_acc, where
+    )
     if kind == "flysight2" and sensor:
         beside = sensor is True
         sensor_path = path.with_name("SENSOR.CSV") if sensor is True else Path(sensor)
@@ -535,8 +539,19 @@ def _column_index(header: list[str]) -> dict[str, int]:
     return index
 
 
+#: How a unit of :data:`UNITS` is converted, as a note says it; a unit of another table (:func:`sensor_units`)
+#: is said as its factor to the unit its quantity is read in (:data:`_READ_IN`).
+_CONVERSIONS = {"ft": f"1 ft = {FOOT:g} m", "ft/s": f"1 ft = {FOOT:g} m"}
+_READ_IN = {"pressure": "Pa"}
+
+
 def _unit_factors(
-    header: list[str], units: tuple[list[str], str] | None, where: str
+    header: list[str],
+    units: tuple[list[str], str] | None,
+    where: str,
+    index: dict[str, int] | None = None,
+    table: dict[str, dict[str, float]] | None = None,
+    parameter: str = "log",
 ) -> tuple[dict[int, float], TrackNote | None]:
     """The factor to the track's unit of each column a units row converts, and a note saying so.
 
@@ -549,36 +564,51 @@ def _unit_factors(
         and where it is (``"its units row, line 2"``); None without one.
     where : str
         The file, quoted.
+    index : dict of str to int, optional
+        The column of each quantity read (default: the track's columns the
+        header names, :func:`_column_index`).
+    table : dict, optional
+        The units each quantity may be in, with their sizes in the unit read
+        (default :data:`UNITS`; :data:`SENSOR_UNITS` for a sensor record).
+    parameter : str
+        The parameter a refusal names: ``"log"``, or ``"sensor"``.
 
     Raises
     ------
     ParameterError
-        ``"log"`` if a column the reader uses is in a unit it does not know
-        (:data:`UNITS`): read as another, every value would be wrong.
+        `parameter` if a column the reader uses is in a unit it does not know
+        (`table`): read as another, every value would be wrong.
     """
     if units is None:
         return {}, None
+    table = UNITS if table is None else table
     cells, source = units
     factors: dict[int, float] = {}
     converted: dict[str, list[str]] = {}
-    for key, j in _column_index(header).items():
-        unit = cells[j].strip().strip("()").strip().lower() if j < len(cells) else ""
-        known = UNITS[key]
+    written_as: dict[str, str] = {}
+    how: dict[str, None] = {}  # the conversions, each once, in order
+    for key, j in (_column_index(header) if index is None else index).items():
+        written = cells[j].strip().strip("()").strip() if j < len(cells) else ""
+        unit = written.lower()
+        known = table[key]
         if unit not in known:
             readable = [repr(u) for u in known if u] + ["none"]
             said = " or ".join([", ".join(readable[:-1]), readable[-1]] if len(readable) > 1 else readable)
             raise ParameterError(
-                "log",
-                f"{where}: column {header[j].strip()!r} is in {unit!r} ({source}), a unit the reader does not know "
-                f"(it reads {said})",
+                parameter,
+                f"{where}: column {header[j].strip()!r} is in {written!r} ({source}), a unit the reader does not "
+                f"know (it reads {said})",
             )
         if known[unit] != 1.0:
             factors[j] = known[unit]
+            if unit not in converted:
+                written_as[unit] = written
+                how.setdefault(_CONVERSIONS.get(unit) or f"1 {written} = {known[unit]:g} {_READ_IN[key]}")
             converted.setdefault(unit, []).append(header[j].strip())
     if not converted:
         return factors, None
-    said = "; ".join(f"{', '.join(names)} in {unit}" for unit, names in converted.items())
-    return factors, TrackNote("units", f"{said} ({source}): converted with 1 ft = {FOOT:g} m")
+    said = "; ".join(f"{', '.join(names)} in {written_as[unit]}" for unit, names in converted.items())
+    return factors, TrackNote("units", f"{said} ({source}): converted with {'; '.join(how)}")
 
 
 def _gpx_columns(text: str, where: str, dropped: _Dropped) -> tuple[dict[str, Any], int]:
@@ -682,10 +712,11 @@ def _rows_flysight2(
     The columns are those of the ``$COL,GNSS`` line; the ``$COL`` lines of
     other record types are accepted (:func:`_column_line`), and their
     records ignored with a note. The units are the cells of the
-    ``$UNIT,GNSS`` line and where it is, None without one.
+    ``$UNIT,GNSS`` line and where it is, None without one; a ``$UNIT`` line
+    is declared once per record type, as a ``$COL`` line is.
     """
     declared: dict[str, tuple[int, list[str]]] = {}
-    units: tuple[list[str], str] | None = None
+    unit_lines: dict[str, tuple[int, list[str]]] = {}
     rows: list[str] = []
     numbers: list[int] = []
     ignored: dict[str, int] = {}
@@ -700,9 +731,9 @@ def _rows_flysight2(
         tag = line.split(",", 1)[0]
         if tag == "$COL":
             _column_line(declared, line, number, where)
-        elif tag == "$UNIT" and line.startswith("$UNIT,GNSS,"):
-            units = (line.split(",")[2:], f"its $UNIT line, line {number}")
-        elif tag in ("$FLYS", "$VAR", "$UNIT", "$DATA"):
+        elif tag == "$UNIT":
+            _column_line(unit_lines, line, number, where, what="units")
+        elif tag in ("$FLYS", "$VAR", "$DATA"):
             continue
         elif tag.startswith("$"):
             ignored[tag] = ignored.get(tag, 0) + 1
@@ -714,6 +745,10 @@ def _rows_flysight2(
         sensor = any(tag in ("$BARO", "$IMU") for tag in ignored)
         hint = " (this looks like a SENSOR.CSV: give the TRACK.CSV beside it)" if sensor else ""
         raise ParameterError("log", f"{where} has no $GNSS fixes{hint}")
+    units = None
+    if "GNSS" in unit_lines:
+        number, cells = unit_lines["GNSS"]
+        units = (cells, f"its $UNIT line, line {number}")
     notes = []
     if ignored:
         kinds = ", ".join(f"{n} {tag}" for tag, n in ignored.items())
@@ -789,7 +824,12 @@ def _unique_columns(names: list[str], where: str, what: str, parameter: str = "l
 
 
 def _column_line(
-    declared: dict[str, tuple[int, list[str]]], line: str, number: int, where: str, parameter: str = "log"
+    declared: dict[str, tuple[int, list[str]]],
+    line: str,
+    number: int,
+    where: str,
+    parameter: str = "log",
+    what: str = "columns",
 ) -> None:
     """Add a FlySight 2 ``$COL,<record type>,<names>`` line to `declared` (record type: its line number and names).
 
@@ -800,26 +840,30 @@ def _column_line(
     written twice (two recordings joined) says nothing new; with other names
     it is refused, as its records would be read by one of two layouts at a
     guess and every value of the other misread. A ``$COL`` line without a
-    record type declares nothing and is left aside.
+    record type declares nothing and is left aside. With `what` ``"units"``
+    the line is a ``$UNIT,<record type>,<units>`` line, declared once in the
+    same way (a second, other one would make every value of the record type
+    read in one of two units at a guess).
 
     Raises
     ------
     ParameterError
-        `parameter` (``"log"``, or ``"sensor"`` for a sensor log) if the line
-        names a column twice (:func:`_unique_columns`) or declares its record
-        type again with other columns, naming both lines.
+        `parameter` (``"log"``, or ``"sensor"`` for a sensor log) if a
+        ``$COL`` line names a column twice (:func:`_unique_columns`) or the
+        line declares its record type's `what` again otherwise, naming both lines.
     """
     cells = [c.strip() for c in line.split(",")]
     if len(cells) < 2 or not cells[1]:
         return
     kind, names = cells[1], cells[2:]
-    _unique_columns(names, where, f"its $COL,{kind} line (line {number})", parameter)
+    if what == "columns":
+        _unique_columns(names, where, f"its $COL,{kind} line (line {number})", parameter)
     if kind in declared:
         first, earlier = declared[kind]
         if [n.lower() for n in earlier] != [n.lower() for n in names]:
             raise ParameterError(
                 parameter,
-                f"{where}: lines {first} and {number} declare the columns of its ${kind} records differently "
+                f"{where}: lines {first} and {number} declare the {what} of its ${kind} records differently "
                 f"({','.join(earlier)!r} and {','.join(names)!r}): a file declares a record type once",
             )
         return
@@ -1266,19 +1310,62 @@ def _clock_resets(
     return out, notes
 
 
+def _altitude_spikes(t: np.ndarray, altitude: np.ndarray, v_acc: np.ndarray, max_v_acc: float) -> np.ndarray:
+    """Which fixes have an altitude no body can have reached: away from both neighbours, faster than :data:`MAX_SPEED`.
+
+    Parameters
+    ----------
+    t : ndarray
+        Times of the fixes, increasing [s].
+    altitude : ndarray
+        Their altitudes [m].
+    v_acc : ndarray
+        Their stated vertical accuracies [m] (NaN: `max_v_acc`).
+    max_v_acc : float
+        The largest vertical accuracy of a usable fix [m].
+
+    Returns
+    -------
+    ndarray of bool
+        True at a fix whose altitude is above both neighbours, or below
+        both, each by more than :data:`MAX_SPEED` times the time between them
+        plus the two fixes' stated accuracies: the fastest a logger records,
+        and its errors, cannot take the altitude there and back (a
+        2000-m spike in a 5-Hz log is 10 km/s). A fix away from one
+        neighbour only is a step, which may be real, and is kept; so are the
+        first and last fixes, which have one neighbour.
+    """
+    out = np.zeros(t.size, dtype=bool)
+    if t.size < 3:
+        return out
+    error = np.where(np.isfinite(v_acc), v_acc, max_v_acc)
+    rise = np.diff(altitude)
+    bound = MAX_SPEED * np.diff(t) + error[:-1] + error[1:]
+    up, down = rise > bound, rise < -bound
+    # the step into the fix and the step out of it, each beyond its bound, in opposite directions
+    out[1:-1] = (up[:-1] & down[1:]) | (down[:-1] & up[1:])
+    return out
+
+
 def _build(
     data: dict[str, Any],
     kind: str,
     source: str,
     rows: int,
     notes: list[TrackNote],
+    dropped: _Dropped,
     min_satellites: int,
     max_h_acc: float,
     max_v_acc: float,
     max_s_acc: float,
     where: str,
 ) -> Track:
-    """Filter the fixes, order them in time, find gaps and make local coordinates."""
+    """Filter the fixes, order them in time, find gaps and make local coordinates.
+
+    `dropped` holds the rows the reading dropped; a fix whose altitude no body
+    can have reached (:func:`_altitude_spikes`) is added to it, and its notes
+    follow `notes`.
+    """
     seconds, utc = data["seconds"], data["utc"]
     n = seconds.size
     nan = np.full(n, np.nan)
@@ -1316,7 +1403,6 @@ def _build(
         seconds[idx] - seconds[idx[0]], get["altitude"][idx], [data["numbers"][i] for i in idx], where
     )
     seconds[idx] = reset + seconds[idx[0]]
-    notes += resets
     # Times must increase: a row at or before the latest kept time is dropped.
     order_bad = np.zeros(n, dtype=bool)
     latest = np.maximum.accumulate(seconds[idx])
@@ -1328,6 +1414,22 @@ def _build(
     duplicates = int((late & same).sum())
     backwards = int((late & ~same).sum())
     keep = good & ~order_bad
+    kept = np.flatnonzero(keep)
+    spikes = kept[_altitude_spikes(seconds[kept], get["altitude"][kept], get["v_acc"][kept], max_v_acc)]
+    for i in spikes:
+        j = int(np.searchsorted(kept, i))
+        h, before, after = get["altitude"], kept[j - 1], kept[j + 1]
+        side = "above" if h[i] > h[before] else "below"
+        dropped.add(
+            "with a value no logger can record",
+            data["numbers"][i],
+            f"{'point' if kind == 'gpx' else 'line'} {data['numbers'][i]}: altitude {h[i]:g} m is "
+            f"{abs(h[i] - h[before]):.0f} m {side} the fix {seconds[i] - seconds[before]:.1f} s before and "
+            f"{abs(h[i] - h[after]):.0f} m {side} the one {seconds[after] - seconds[i]:.1f} s after: "
+            f"faster than {MAX_SPEED:g} m/s both ways",
+        )
+    keep[spikes] = False
+    notes += _dropped_notes(dropped) + resets
     t0 = seconds[np.flatnonzero(keep)[0]]
     t_all = seconds - t0
     poor = int((~good).sum())
@@ -1572,9 +1674,12 @@ def read_sensor(path: str | Path, track: Track) -> tuple[SensorLog | None, tuple
     their ``$COL`` lines name (the firmware's own, :data:`SENSOR_COLUMNS`,
     without one). A line that cannot be read (not a FlySight 2 line, or a
     ``$BARO``, ``$IMU`` or ``$TIME`` line with a cell that is not a number)
-    or an ``$IMU`` line beyond the sensor's range (:data:`IMU_LIMITS`) is
-    dropped and counted, as a track's rows are; a truncated last line is
-    dropped.
+    or an ``$IMU`` or ``$BARO`` line beyond its sensor's range
+    (:data:`IMU_LIMITS`, :data:`BARO_LIMITS`) is dropped and counted, as a
+    track's rows are; a truncated last line is dropped. The barometer's
+    values are read in the units its ``$UNIT,BARO`` line gives
+    (:func:`sensor_units`: hPa or mbar are converted to Pa); a ``$UNIT`` line
+    is declared once per record type, as a ``$COL`` line is.
 
     Returns
     -------
@@ -1587,8 +1692,10 @@ def read_sensor(path: str | Path, track: Track) -> tuple[SensorLog | None, tuple
     ParameterError
         ``"sensor"`` if the file is missing or is not a FlySight 2 sensor
         log: no ``$BARO`` or ``$IMU`` line can be read; or if a ``$COL`` line
-        names a column twice, declares a record type again with other
-        columns (:func:`_column_line`), or lacks a column the reader uses.
+        names a column twice, a ``$COL`` or ``$UNIT`` line declares a record
+        type again otherwise (:func:`_column_line`), a ``$COL`` line lacks a
+        column the reader uses, or the barometer's ``$UNIT`` line gives a
+        column a unit the reader does not know (:func:`sensor_units`).
 
     Notes
     -----
@@ -1608,6 +1715,7 @@ def read_sensor(path: str | Path, track: Track) -> tuple[SensorLog | None, tuple
     clock: list[tuple[int, str]] = []
     kinds = {"$BARO,": baro, "$IMU,": imu, "$TIME,": clock}
     declared: dict[str, tuple[int, list[str]]] = {}
+    unit_lines: dict[str, tuple[int, list[str]]] = {}
     dropped = _Dropped()
     for number, line in enumerate(text.splitlines(), 1):
         if not line.startswith("$"):
@@ -1621,14 +1729,18 @@ def read_sensor(path: str | Path, track: Track) -> tuple[SensorLog | None, tuple
             found.append((number, rest.strip()))
         elif tag == "$COL":
             _column_line(declared, line.strip(), number, where, "sensor")
-    b = _sensor_table(baro, _sensor_layout("BARO", declared, where), where, dropped)
+        elif tag == "$UNIT":
+            _column_line(unit_lines, line.strip(), number, where, "sensor", what="units")
+    layout = _sensor_layout("BARO", declared, where)
+    factors, units_note = _sensor_factors("BARO", layout, declared, unit_lines, where)
+    b = _sensor_table(baro, layout, where, dropped, _BARO_BOUNDS, factors)
     u = _sensor_table(imu, _sensor_layout("IMU", declared, where), where, dropped, _IMU_BOUNDS)
     c = _sensor_table(clock, _sensor_layout("TIME", declared, where), where, dropped)
     if not (b.size or u.size):
         what = "no $BARO or $IMU line can be read" if baro or imu else "has no $BARO or $IMU lines"
         why = f" ({dropped.summary()})" if dropped.rows else ""
         raise ParameterError("sensor", f"{where} {what}{why}")
-    notes = tuple(_dropped_notes(dropped))
+    notes = (*(() if units_note is None else (units_note,)), *_dropped_notes(dropped))
     if not c.size:
         readable = "readable " if clock else ""
         why = f"{where} has no {readable}$TIME lines (no GPS time): the sensor log is not used"
@@ -1686,11 +1798,81 @@ _SENSOR_READ: dict[str, tuple[str, ...]] = {
 #: beyond them was not measured: its line is dropped (:func:`read_sensor`). The three shared FlySight 2 logs
 #: reach 422 deg/s and 3.2 g.
 IMU_LIMITS: dict[str, float] = {"rotation": 2000.0, "acceleration": 16.0}
-#: :data:`IMU_LIMITS` by the columns of the ``$IMU`` table read (time, wx, wy, wz, ax, ay, az): name, bound, unit.
-_IMU_BOUNDS: dict[int, tuple[str, float, str]] = {
-    **{j: (name, IMU_LIMITS["rotation"], "deg/s") for j, name in ((1, "wx"), (2, "wy"), (3, "wz"))},
-    **{j: (name, IMU_LIMITS["acceleration"], "g") for j, name in ((4, "ax"), (5, "ay"), (6, "az"))},
+#: :data:`IMU_LIMITS` by the columns of the ``$IMU`` table read (time, wx, wy, wz, ax, ay, az): name, lowest,
+#: highest, unit.
+_IMU_BOUNDS: dict[int, tuple[str, float, float, str]] = {
+    **{
+        j: (name, -IMU_LIMITS["rotation"], IMU_LIMITS["rotation"], "deg/s")
+        for j, name in ((1, "wx"), (2, "wy"), (3, "wz"))
+    },
+    **{
+        j: (name, -IMU_LIMITS["acceleration"], IMU_LIMITS["acceleration"], "g")
+        for j, name in ((4, "ax"), (5, "ay"), (6, "az"))
+    },
 }
+#: The pressure [Pa] and temperature [°C] a FlySight 2's barometer measures: an ST LPS22HH (the sensor its firmware
+#: talks to at I²C address 0xBA and checks by its WHO_AM_I value 0xB3: flysight/flysight-2-firmware, commit
+#: 4be37d7b, FlySight/baro.c ``FS_Baro_Init``), whose range is 260 to 1260 hPa absolute, over -40 to 85 °C
+#: (STMicroelectronics, LPS22HH datasheet, DocID030890). A ``$BARO`` value outside was not measured: its line is
+#: dropped (:func:`read_sensor`), as a pressure of 0 (an infinite pressure altitude), a negative one (none) or one
+#: in hPa labelled Pa would give a pressure altitude of nothing. The three shared FlySight 2 logs read 598 to
+#: 1018 hPa and 22 to 30 °C.
+BARO_LIMITS: dict[str, tuple[float, float]] = {"pressure": (26_000.0, 126_000.0), "temperature": (-40.0, 85.0)}
+#: :data:`BARO_LIMITS` by the columns of the ``$BARO`` table read (time, pressure, temperature).
+_BARO_BOUNDS: dict[int, tuple[str, float, float, str]] = {
+    1: ("pressure", *BARO_LIMITS["pressure"], "Pa"),
+    2: ("temperature", *BARO_LIMITS["temperature"], "°C"),
+}
+
+
+def sensor_units() -> dict[str, dict[str, dict[str, float]]]:
+    """The units a SENSOR.CSV's ``$UNIT`` line may give each column the reader uses, by record type.
+
+    Each as its size in the unit the reader takes: the barometer's pressure
+    in Pa (the firmware's unit; hPa and mbar, in any of the spellings of
+    :data:`paratrooper.weather.units.PRESSURE_UNITS`, are converted), its
+    temperature in °C, times in seconds. An empty unit is the column's usual
+    one. The IMU's and the clock's ``$UNIT`` lines are not read.
+    """
+    # the package's one table of pressure units, the weather files'; imported here, so that reading a track
+    # loads no weather code until a sensor log is read
+    from paratrooper.weather.units import PRESSURE_UNITS
+
+    return {
+        "BARO": {
+            "time": UNITS["time"],
+            "pressure": {"": 1.0, **PRESSURE_UNITS},
+            "temperature": {"": 1.0, "deg c": 1.0, "°c": 1.0},
+        }
+    }
+
+
+def _sensor_factors(
+    kind: str,
+    layout: _Layout,
+    declared: dict[str, tuple[int, list[str]]],
+    unit_lines: dict[str, tuple[int, list[str]]],
+    where: str,
+) -> tuple[dict[int, float], TrackNote | None]:
+    """The factor to the reader's unit of each column of `kind`'s table (by its place in the table), and a note.
+
+    By the record type's ``$UNIT`` line in `unit_lines` (:func:`_unit_factors`
+    on :func:`sensor_units`); none without one.
+
+    Raises
+    ------
+    ParameterError
+        ``"sensor"`` if a column read is in a unit the reader does not know.
+    """
+    if kind not in unit_lines:
+        return {}, None
+    number, cells = unit_lines[kind]
+    names = list(declared[kind][1]) if kind in declared else list(SENSOR_COLUMNS[kind])
+    read = dict(zip(_SENSOR_READ[kind], layout.cells, strict=True))
+    factors, note = _unit_factors(
+        names, (cells, f"its $UNIT,{kind} line, line {number}"), where, read, sensor_units()[kind], "sensor"
+    )
+    return {k: factors[j] for k, j in enumerate(layout.cells) if j in factors}, note
 
 
 @dataclass(frozen=True)
@@ -1731,15 +1913,17 @@ def _sensor_table(
     layout: _Layout,
     where: str,
     dropped: _Dropped,
-    bounds: dict[int, tuple[str, float, str]] | None = None,
+    bounds: dict[int, tuple[str, float, float, str]] | None = None,
+    factors: dict[int, float] | None = None,
 ) -> np.ndarray:
     """Sensor lines of one kind (line number, cells) as a float table of the cells `layout` reads, in its order.
 
     A truncated last line (fewer cells than the layout's width) is dropped; a
     line with fewer cells, or one that is not a finite number among those
     read, is dropped and counted in `dropped`, and so is a line with a value
-    outside `bounds` (the table's column: its name, the largest magnitude a
-    logger records, and its unit).
+    outside `bounds` (the table's column: its name, the lowest and highest
+    values its sensor records, and its unit), once a column of `factors`
+    (the table's column: its factor to that unit) is converted.
     """
     tag, width = layout.tag, layout.width
     if rows and rows[-1][1].count(",") + 1 < width:
@@ -1762,17 +1946,22 @@ def _sensor_table(
             else:
                 dropped.add(f"from {where}: a cell that is not a number", number, f"line {number}: {tag},{row[:40]}")
         table = np.array(kept, dtype=float).reshape(-1, len(layout.cells))
+    for j, factor in (factors or {}).items():
+        table[:, j] *= factor
     if not bounds:
         return table
     columns = list(bounds)
-    beyond = np.abs(table[:, columns]) > np.array([bounds[j][1] for j in columns])
+    low = table[:, columns] < np.array([bounds[j][1] for j in columns])
+    high = table[:, columns] > np.array([bounds[j][2] for j in columns])
+    beyond = low | high
     for i in np.flatnonzero(beyond.any(axis=1)):
         j = columns[int(np.argmax(beyond[i]))]
-        name, bound, unit = bounds[j]
+        name, lowest, highest, unit = bounds[j]
+        allowed = f"beyond ±{highest:g}" if lowest == -highest else f"outside [{lowest:g}, {highest:g}]"
         dropped.add(
             f"from {where}: a value no logger can record",
             numbers[i],
-            f"line {numbers[i]}: {tag} {name} {table[i, j]:g} {unit} is beyond ±{bound:g} {unit}",
+            f"line {numbers[i]}: {tag} {name} {table[i, j]:g} {unit} is {allowed} {unit}",
         )
     return table[~beyond.any(axis=1)]
 
