@@ -531,3 +531,17 @@ def test_a_jump_with_no_trigger_is_not_blamed_on_a_typed_duration(tmp_path, caps
         f"paratrooper: error: deploy_time in {scenario}: give a deploy trigger: deploy_time, deploy_altitude "
         "or aad_altitude"
     )
+
+
+def test_simulate_refuses_every_member_for_its_one_jump(capsys, no_solve):  # noqa: F811
+    # it flew the first member and said "3 members"
+    line = refused(["simulate", "--members", "all"], capsys)
+    assert line == (
+        "paratrooper: error: --members: simulate flies one jump, not one for each member: give --member N "
+        "(without it, the file's first)"
+    )
+
+
+def test_a_full_brake_point_without_brakes_is_refused_in_simulate_too(capsys, no_solve):  # noqa: F811
+    line = refused(["simulate", "--canopy", "mc6", "--brake-airspeed", "2", "--brake-glide-ratio", "0.5"], capsys)
+    assert line.startswith("paratrooper: error: --brake-airspeed: is the full-brake point, and the canopy flies")

@@ -23,7 +23,9 @@ from paratrooper.cli.options import (
     add_parameter_options,
     announce,
     canopy_from_args,
+    check_brake_point,
     check_inert,
+    check_one_member,
     check_output_paths,
     jump_from_args,
     needs,
@@ -294,7 +296,6 @@ def _build(args: argparse.Namespace, frame: Any = None) -> Any:
     if args.open_altitude is None:
         raise ParameterError("--open-altitude", "give the height of the opening above the ground, or --scenario FILE")
     canopy = canopy_from_args(args, PRESETS["mc6"])
-    _check_brake_point(args, canopy)
     scenario = {name: getattr(args, name) for name in JUMP_OPTIONS if name != "wind_table"}
     scenario = {name: value for name, value in scenario.items() if value is not None}
     wind, air = _weather(args, frame)
@@ -313,25 +314,6 @@ def _build(args: argparse.Namespace, frame: Any = None) -> Any:
     )
     check_inert(flight.jump, {name: getattr(args, name) for name in JUMP_OPTIONS})
     return flight
-
-
-def _check_brake_point(args: argparse.Namespace, canopy: Any) -> None:
-    """Refuse a full-brake point typed for a canopy flown with its brakes off: it changes nothing.
-
-    The brakes (``--brakes``, or a scenario's canopy's) interpolate the
-    polar toward the full-brake point; at 0 the canopy flies its trim, and
-    the point given is dropped without a word.
-    """
-    if canopy.brakes != 0.0:
-        return
-    for name in ("brake_airspeed", "brake_glide_ratio"):
-        if getattr(args, f"glide_{name}") is not None:
-            option = GLIDE_OPTION_NAMES[name]
-            raise ParameterError(
-                option,
-                "is the full-brake point, and the canopy flies with its brakes off: "
-                f"give --brakes B (above 0, up to 1) too, or leave {option} out",
-            )
 
 
 def _weather(args: argparse.Namespace, frame: Any) -> tuple[Any, Any]:
@@ -395,7 +377,7 @@ def _build_jump(args: argparse.Namespace) -> tuple[Any, str]:
             "--canopy",
             f"the jump {jump.name!r} has a round canopy: give it a glide_canopy, or --canopy mc6|ram-air|sport|glide",
         )
-    _check_brake_point(args, jump.canopy)  # before the jump is simulated
+    check_brake_point(args, jump.canopy)  # a scenario's canopy too, before the jump is simulated
     jump = jump.with_(drag_law="vector")  # a gliding canopy flies on the vector law
     result = simulate(jump, opening_only=True)  # the guidance flies from the opening: no descent to simulate
     if result.deploy is None:
@@ -487,11 +469,7 @@ def _run(args: argparse.Namespace) -> int:
     from paratrooper.cli.cluster import check_cluster, cluster_executor
 
     check_cluster(args, applies=args.reachable_area is not None, needs="give --reachable-area N")
-    if args.members is not None:  # dispersion and plan draw a member for each sample; a guidance has one flight
-        raise ParameterError(
-            "--members",
-            "guide flies one flight, not one for each member: give --member N (without it, the file's first)",
-        )
+    check_one_member(args, "guide flies one flight")
     with cluster_executor(args) as executor:  # a scheduler that cannot be reached is refused before any solve
         return _fly(args, targets, frame, executor)
 

@@ -229,6 +229,7 @@ def run_simulate(args: argparse.Namespace) -> int:
     from paratrooper.cli.options import (
         EXIT_OK,
         announce,
+        check_one_member,
         check_output_paths,
         import_meanwhile,
         input_paths,
@@ -242,6 +243,7 @@ def run_simulate(args: argparse.Namespace) -> int:
     from paratrooper.gekko.simulation import simulate
     from paratrooper.io.files import check_folder
 
+    check_one_member(args, "simulate flies one jump")
     jump = jump_from_args(args)
     inputs = input_paths(args, jump)
     frame = exit_frame(args)

@@ -430,6 +430,18 @@ def add_parameter_options(group: Any, parameters: Iterable[Parameter], defaults:
             group.add_argument(p.flag, type=number_option, metavar=p.metavar, help=f"{p.help} [{p.unit}]")
 
 
+def check_one_member(args: argparse.Namespace, flies: str) -> None:
+    """Refuse ``--members all`` in a subcommand that `flies` one flight under one profile (simulate, guide).
+
+    Dispersion and plan draw a member for each sample; a single flight took
+    the first member and said "3 members".
+    """
+    if getattr(args, "members", None) is not None:
+        raise ParameterError(
+            "--members", f"{flies}, not one for each member: give --member N (without it, the file's first)"
+        )
+
+
 def add_weather_options(parser: argparse.ArgumentParser) -> None:
     """``--weather FILE --time ISO [--member N | --members all] [--at LAT LON]``: the wind and air from a file."""
     group = parser.add_argument_group(
@@ -449,7 +461,7 @@ def add_weather_options(parser: argparse.ArgumentParser) -> None:
     members.add_argument(
         "--members",
         choices=("all",),
-        help="every member of the ensemble: dispersion and plan draw one for each sample",
+        help="every member of the ensemble (dispersion and plan: one drawn for each sample)",
     )
     group.add_argument(
         "--at",
@@ -818,8 +830,30 @@ def canopy_from_args(args: argparse.Namespace, base: Any = None, **more: Any) ->
         for name in ("airspeed", "glide_ratio", "max_turn_rate"):
             if name not in changes:
                 raise ParameterError(name, f"is needed with --canopy glide (or use a preset: {', '.join(PRESETS)})")
-        return GlideCanopy(name="glide", **changes)
-    return (PRESETS[args.canopy] if args.canopy is not None else base).with_(**changes)
+        canopy = GlideCanopy(name="glide", **changes)
+    else:
+        canopy = (PRESETS[args.canopy] if args.canopy is not None else base).with_(**changes)
+    check_brake_point(args, canopy)
+    return canopy
+
+
+def check_brake_point(args: argparse.Namespace, canopy: Any) -> None:
+    """Refuse a full-brake point typed for a canopy flown with its brakes off: it changes nothing.
+
+    The brakes (``--brakes``, or a scenario's canopy's) interpolate the
+    polar toward the full-brake point; at 0 the canopy flies its trim, and
+    the point given is dropped without a word.
+    """
+    if canopy.brakes != 0.0:
+        return
+    for name in ("brake_airspeed", "brake_glide_ratio"):
+        if getattr(args, f"glide_{name}") is not None:
+            option = GLIDE_OPTION_NAMES[name]
+            raise ParameterError(
+                option,
+                "is the full-brake point, and the canopy flies with its brakes off: "
+                f"give --brakes B (above 0, up to 1) too, or leave {option} out",
+            )
 
 
 def _read_programme(text: str) -> Any:

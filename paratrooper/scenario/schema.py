@@ -270,7 +270,7 @@ PARAMETERS: dict[str, Parameter] = {
         P(
             "wind_x",
             None,
-            "wind toward +x, along the track (guide: the opening heading; at the reference height of a profile)",
+            "wind toward +x, along the track (at the reference height of a profile)",
             optional=True,
         ),
         P("wind_z", None, "wind toward +z, right of the track (at the reference height of a profile)", optional=True),
