@@ -27,8 +27,8 @@ order the USPA's Skydiver's Information Manual gives for such winds [1]_;
 in a tailwind aloft the rule reverses it, as the physics asks.
 
 **Exit delays.** Group ``i`` leaves at the earliest ``t_i ≥ t_{i−1} + Δt``
-(``Δt`` the least exit interval: one group leaves the door after another,
-never with it) that puts its opening at least ``S`` (the separation) ahead
+(``Δt`` the least exit interval, by default the drop zones' common 5 s [2]_:
+one group leaves the door after another, never with it) that puts its opening at least ``S`` (the separation) ahead
 of every earlier group's along the jump run, or ``S`` away from it where the
 cross-track offsets ``Δz`` alone keep them apart:
 
@@ -118,7 +118,7 @@ REFERENCE_FALL: dict[str, tuple[float, float]] = {
 }
 #: Default least horizontal distance between consecutive openings [m].
 DEFAULT_SEPARATION = 300.0
-#: Default least time between consecutive groups' exits [s]: the drop zones' common "5 seconds" [2]_,
+#: Default least time between consecutive groups' exits [s]: the drop zones' common "5 seconds" (Geens, References),
 #: a floor under the delay the separation asks for (the time a group takes to clear the door), never a
 #: separation by itself.
 DEFAULT_EXIT_INTERVAL = 5.0
