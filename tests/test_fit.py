@@ -172,6 +172,23 @@ def test_banded_wind_holds_the_uniform_truth(synthetic, fitted):
         assert abs(e.value - s.wind_east) < 3.0 * e.stderr
 
 
+def test_the_banded_winds_band_height_is_the_height_fitted(fitted):
+    # the bands are the fitted altitudes split evenly: their centres one band apart, at most the 500 m asked
+    b = fitted.banded
+    spacing = b.altitude[1] - b.altitude[0]
+    assert b.band_height == pytest.approx(spacing, rel=1e-12)
+    assert b.band_height < 500.0
+
+
+def test_the_printed_band_height_is_the_height_fitted(fitted):
+    # "--band-height 2800" printed "(2800-m bands" for bands 1410 m apart
+    from paratrooper.cli.fit import fit_table
+
+    spacing = fitted.banded.altitude[1] - fitted.banded.altitude[0]
+    (line,) = [line for line in fit_table(fitted) if line.startswith("banded wind")]
+    assert line.startswith(f"banded wind ({spacing:.0f}-m bands, ")
+
+
 def test_varying_drag_stays_near_a_constant_truth(synthetic, fitted):
     """With a constant drag, the move penalty keeps the varying drag within a few per cent of it."""
     v = fitted.varying

@@ -1,11 +1,11 @@
-"""Inputs the fit refuses, before any solve: too short a free fall, no horizontal data, bad arguments."""
+"""Inputs the fit refuses, before any solve: too short a free fall, no horizontal data, bad arguments, bad bands."""
 
 from __future__ import annotations
 
 import pytest
 
 from paratrooper.errors import ParameterError
-from paratrooper.logs.fit import FitError, fit_freefall
+from paratrooper.logs.fit import FitError, check_band_height, fit_freefall
 from paratrooper.logs.tracks import format_flysight, read_track
 from tests.test_tracks import fixes
 
@@ -93,3 +93,92 @@ def test_a_stopped_fit_flies_no_more_of_its_numbers():
     stopped.set()
     with pytest.raises(Stopped):
         _simulate(tau, [theta], 9.81, stopped=stopped)
+
+
+def band_log(tmp_path, n: int):
+    """`n` fixes 0.2 s apart falling 20 m/s (:func:`tests.test_tracks.fixes`): 4 m a fix."""
+    path = tmp_path / "log.csv"
+    path.write_text(format_flysight(**fixes(n)), encoding="utf-8")
+    return read_track(path)
+
+
+def test_a_band_height_of_too_few_fixes_a_band_is_refused_with_the_least_allowed(tmp_path):
+    # 301 fixes over 1200 m: at most 15 bands of 20 fixes, each at least 1200/15 = 80 m
+    track = band_log(tmp_path, 301)
+    with pytest.raises(ParameterError) as info:
+        check_band_height(track, 0.0, 60.0, 79.0)
+    assert str(info.value) == (
+        "band_height: must be at least 80 m for this free fall (301 fixes over 1200 m): a band's wind needs "
+        "20 fixes, got 79"
+    )
+
+
+def test_the_least_band_height_allowed_is_allowed(tmp_path):
+    assert check_band_height(band_log(tmp_path, 301), 0.0, 60.0, 80.0) is None
+
+
+def test_the_fit_refuses_a_band_height_of_too_few_fixes_before_solving(tmp_path):
+    # 10-m bands of a 5-Hz log: one fix a band, a banded fit that ran for minutes
+    with pytest.raises(ParameterError, match=r"^band_height: must be at least 80 m for this free fall"):
+        fit_freefall(band_log(tmp_path, 301), 0.0, 60.0, band_height=10.0, varying=False)
+
+
+def test_the_least_band_height_counts_the_fixes_left_by_the_holdout(tmp_path):
+    # 30 s held out of 60 leave 151 fixes over 600 m: at most 7 bands, each at least 600/7 = 85.7 m
+    with pytest.raises(ParameterError) as info:
+        check_band_height(band_log(tmp_path, 301), 0.0, 60.0, 80.0, holdout=30.0)
+    assert str(info.value) == (
+        "band_height: must be at least 86 m for this free fall (151 fixes over 600 m): a band's wind needs "
+        "20 fixes, got 80"
+    )
+
+
+def test_a_band_as_tall_as_the_free_fall_is_refused(tmp_path):
+    # one band is the constant wind: the banded wind was silently left out
+    with pytest.raises(ParameterError) as info:
+        check_band_height(band_log(tmp_path, 301), 0.0, 60.0, 1200.0)
+    assert str(info.value) == (
+        "band_height: must be under the 1200 m the fitted free fall spans (one band is no banded wind), got 1200"
+    )
+
+
+def test_a_band_just_under_the_free_falls_height_makes_two(tmp_path):
+    assert check_band_height(band_log(tmp_path, 301), 0.0, 60.0, 1199.0) is None
+
+
+def test_a_free_fall_of_too_few_fixes_for_two_bands_has_no_band_height(tmp_path):
+    with pytest.raises(ParameterError) as info:
+        check_band_height(band_log(tmp_path, 39), 0.0, 7.6, 50.0)
+    assert str(info.value) == (
+        "band_height: the fitted free fall's 39 fixes over 152 m are too few for a banded wind (two bands of "
+        "20 fixes): fit no banded wind"
+    )
+
+
+def test_the_default_band_height_a_free_fall_cannot_take_is_dropped_with_a_line(tmp_path):
+    # 116 fixes over 460 m (to 1 s before the deploy): the default 500-m bands would be one band
+    from argparse import Namespace
+    from types import SimpleNamespace
+
+    from paratrooper.cli.fit import _bands
+
+    track = band_log(tmp_path, 120)
+    phases = SimpleNamespace(exit=SimpleNamespace(t=0.0), deploy=SimpleNamespace(t=24.0))
+    default = Namespace(no_bands=False, band_height=None, holdout=0.0)
+    assert _bands(default, track, phases) == (
+        None,
+        "no banded wind with the default --band-height 500: must be under the 460 m the fitted free fall spans "
+        "(one band is no banded wind), got 500",
+    )
+
+
+def test_a_typed_band_height_a_free_fall_cannot_take_is_refused(tmp_path):
+    from argparse import Namespace
+    from types import SimpleNamespace
+
+    from paratrooper.cli.fit import _bands
+
+    track = band_log(tmp_path, 120)
+    phases = SimpleNamespace(exit=SimpleNamespace(t=0.0), deploy=SimpleNamespace(t=24.0))
+    with pytest.raises(ParameterError, match=r"^band_height: must be under the 460 m"):
+        _bands(Namespace(no_bands=False, band_height=500.0, holdout=0.0), track, phases)

@@ -33,7 +33,10 @@ def run(tmp_path_factory):
     logs.mkdir()
     for i, area in enumerate(AREAS):
         s = synthetic_log(simulated(TRUTH.with_(freefall_drag_area=area)), seed=40 + i, version=1)
-        (logs / f"jump{i}.CSV").write_text(s.text, encoding="utf-8")
+        # a day apart: jumps at the same UTC time are one jump (check_distinct_jumps)
+        text = s.text.replace("2024-08-03T", f"2024-08-{3 + i:02d}T")
+        assert text.count(f"2024-08-{3 + i:02d}T") == s.text.count("2024-08-03T") > 0
+        (logs / f"jump{i}.CSV").write_text(text, encoding="utf-8")
     out, scenario = folder / "fit.json", folder / "jumper.toml"
     status = main(["fit", str(logs), "--no-bands", "--no-varying", "--json", str(out), "--scenario-out", str(scenario)])
     assert status == 0

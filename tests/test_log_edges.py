@@ -110,8 +110,9 @@ def test_fit_of_a_folder_of_one_log_is_the_fit_of_that_log(tmp_path, capsys):
 def test_fit_of_logs_too_few_of_whose_fits_are_adequate_is_status_1_after_the_work(tmp_path, capsys):
     # the logs were read and fitted: no input was bad, the jumper's drag has too few adequate fits for it
     text = BASE.read_text(encoding="utf-8")
-    for name, rows in (("a.CSV", text), ("b.CSV", text[: text.rstrip("\n").rfind("\n") + 1])):
-        # a wingsuit: NOT ADEQUATE; the second one fix shorter, so that it is not the same jump again
+    later = text[: text.rstrip("\n").rfind("\n") + 1].replace("2017-06-05", "2017-06-06")
+    for name, rows in (("a.CSV", text), ("b.CSV", later)):
+        # a wingsuit: NOT ADEQUATE; the second a day later and one fix shorter, so that it is another jump
         (tmp_path / name).write_text(rows, encoding="utf-8")
     argv = ("fit", tmp_path / "a.CSV", tmp_path / "b.CSV", "--no-bands", "--no-varying", "--workers", "1")
     status, out, err = run(capsys, *argv, "--json", tmp_path / "out.json")

@@ -62,7 +62,8 @@ def add_parser(sub: Any) -> None:
         "--band-height",
         type=number_option,
         metavar="M",
-        help="height of the altitude bands of the banded wind [m] (default 500)",
+        help="height of the altitude bands of the banded wind [m], at most: the free fall is split evenly into "
+        "the fewest bands no taller; one band, or too few fixes a band, is refused (default 500)",
     )
     fit.add_argument("--no-bands", action="store_true", help="fit no banded wind")
     fit.add_argument("--no-varying", action="store_true", help="fit no drag that changes with time")
@@ -155,7 +156,7 @@ def fit_table(fit) -> list[str]:
     if fit.banded is not None:
         b = fit.banded
         lines.append(
-            f"banded wind ({b.band_height:g}-m bands, C_D·S/m = {_estimate(b.drag_area_per_mass, 'm²/kg', 6)}, "
+            f"banded wind ({b.band_height:.0f}-m bands, C_D·S/m = {_estimate(b.drag_area_per_mass, 'm²/kg', 6)}, "
             f"altitude RMS {b.rms['altitude']:.2f} m, vertical speed RMS {b.rms['vertical_speed']:.3f} m/s)"
             + (":" if b.adequate else f", a diagnostic, not a wind profile: {'; '.join(b.reasons)}:")
         )
@@ -203,11 +204,8 @@ def run(args: argparse.Namespace) -> int:
     check_number("--holdout", args.holdout, "s", low=0.0, low_inclusive=True)
     if args.band_height is not None and args.no_bands:  # the bands' height of no bands: dropped without a word
         raise ParameterError("--band-height", "sets the banded wind's bands, which --no-bands leaves out: give one")
-    if args.band_height is None:
-        from paratrooper.logs.fit import BAND_HEIGHT
-
-        args.band_height = BAND_HEIGHT
-    check_limited("band_height", args.band_height)
+    if args.band_height is not None:  # None: the default, which a free fall too short for it goes without
+        check_limited("band_height", args.band_height)
     out = args.scenario_out
     if out is not None and str(out) != "-" and not (out.exists() and not out.is_file()):  # a device takes any name
         from paratrooper.io.files import check_suffix
@@ -224,10 +222,14 @@ def run(args: argparse.Namespace) -> int:
     if found is None:
         return EXIT_SOLVE
     track, phases = found
+    # what the log's phases already refuse is refused before the fit's seconds, not after them
+    if args.scenario_out is not None:
+        check_ground(phases)
+    bands = _bands(args, track, phases)
     from paratrooper.logs.fit import FitError
 
     try:
-        fit = _fit_one(args, track, phases, stream)
+        fit = _fit_one(args, track, phases, stream, bands)
     except FitError as exc:
         print(f"paratrooper: nothing fitted: {exc}", file=sys.stderr)
         return EXIT_SOLVE
@@ -277,16 +279,49 @@ def _log_files(paths: list[Path] | Path) -> list[Path]:
     return found
 
 
-def _fit_one(args: argparse.Namespace, track, phases, stream):
+def check_ground(phases, which: str = "the log shows") -> None:
+    """Refuse ``--scenario-out`` for a jump whose ground elevation is unknown: a scenario needs its ground.
+
+    `which` begins the message (``"the logs show"``: none of several logs).
+    """
+    if phases.ground_elevation is None:
+        raise ParameterError(
+            "--scenario-out", f"{which} neither a landing nor a take-off at rest: the ground elevation is unknown"
+        )
+
+
+def _bands(args: argparse.Namespace, track, phases) -> tuple[float | None, str | None]:
+    """The band height one log's free fall is fitted with (None: no banded wind), and a line if there is none.
+
+    A ``--band-height`` the free fall cannot take is refused
+    (:func:`paratrooper.logs.fit.check_band_height`); the default, not
+    typed, is dropped for a fall too short or too sparse for it, with a line
+    saying why.
+    """
+    from paratrooper.logs.fit import BAND_HEIGHT, check_band_height, segment
+
+    if args.no_bands:
+        return None, None
+    height = BAND_HEIGHT if args.band_height is None else args.band_height
+    try:
+        check_band_height(track, *segment(phases.exit.t, phases.deploy.t), height, args.holdout)
+    except ParameterError as exc:
+        if args.band_height is not None or exc.parameter != "band_height":
+            raise
+        return None, f"no banded wind with the default --band-height {BAND_HEIGHT:g}: {exc.message}"
+    return height, None
+
+
+def _fit_one(args: argparse.Namespace, track, phases, stream, bands: tuple[float | None, str | None]):
     """The fit of one log (:func:`_fitted`), with a line every few seconds that it still runs."""
     from paratrooper.cli.options import heartbeat
 
     with heartbeat(f"fit of {Path(args.log).name}", args.quiet):
-        return _fitted(args, track, phases, stream)
+        return _fitted(args, track, phases, stream, bands)
 
 
-def _fitted(args: argparse.Namespace, track, phases, stream):
-    """The free fall of one log's phases, fitted as the options say (printing where it is)."""
+def _fitted(args: argparse.Namespace, track, phases, stream, bands: tuple[float | None, str | None]):
+    """The free fall of one log's phases, fitted as the options say with the band height `bands` (:func:`_bands`)."""
     from paratrooper.logs.fit import fit_freefall, segment
 
     t_start, t_end = segment(phases.exit.t, phases.deploy.t)
@@ -295,13 +330,16 @@ def _fitted(args: argparse.Namespace, track, phases, stream):
         f"t = {phases.deploy.t:.1f} s ({phases.deploy.altitude:.0f} m)",
         file=stream,
     )
+    band_height, note = bands
+    if note is not None:
+        print(f"  note: {note}", file=stream)
     return fit_freefall(
         track,
         t_start,
         t_end,
         mass=args.mass,
         holdout=args.holdout,
-        band_height=None if args.no_bands else args.band_height,
+        band_height=band_height,
         varying=not args.no_varying,
         gravity=args.gravity,
         max_time=args.max_time,
@@ -315,22 +353,42 @@ def _run_many(args: argparse.Namespace, logs: list[Path], targets: dict[str, Any
     from paratrooper.errors import SolveError
     from paratrooper.logs.fit import FitError
     from paratrooper.logs.jumper import jumper_drag
-    from paratrooper.logs.phases import NoJumpError
+    from paratrooper.logs.phases import NoJumpError, find_jumps
 
     fits: list[Any] = []
     rows: list[dict[str, Any]] = []
     found: dict[str, tuple[Any, Any]] = {}
-    # every log is read before any is fitted: one that cannot be read is refused before minutes of fits
+    # every log is read and its jumps found before any is fitted: a log that cannot be read, the same
+    # jump twice, a band height or a scenario the logs cannot take are refused before minutes of fits
     tracks = [log_options.read_log(args, path) for path in logs]
     log_options.check_distinct_fixes(logs, tracks)
-    for path, track in zip(logs, tracks, strict=True):
+    jumps: list[Any] = []
+    for track in tracks:
+        try:
+            jumps.append(find_jumps(track))
+        except NoJumpError as exc:  # said in its log's turn, and left aside
+            jumps.append(exc)
+    firsts = [None if isinstance(j, NoJumpError) else j[0] for j in jumps]
+    log_options.check_distinct_jumps(logs, tracks, firsts)
+    bands: list[tuple[float | None, str | None]] = []
+    for i, (path, track, phases) in enumerate(zip(logs, tracks, firsts, strict=True)):
+        try:
+            bands.append((None, None) if phases is None else _bands(args, track, phases))
+        except ParameterError as exc:
+            raise ParameterError(exc.parameter, f"LOG {i + 1} ({str(path)!r}): {exc.message}") from None
+    known = [p for p in firsts if p is not None]
+    if args.scenario_out is not None and known and all(p.ground_elevation is None for p in known):
+        check_ground(known[0], "the logs show")
+    for path, track, found_jumps, band in zip(logs, tracks, jumps, bands, strict=True):
         print(f"== {path}", file=stream)
         args.log = path
         for line in log_options.describe_log(track):
             print(line, file=stream)
         try:
-            phases = log_options.first_jump(track, stream)
-            fit = _fit_one(args, track, phases, stream)
+            if isinstance(found_jumps, NoJumpError):
+                raise found_jumps
+            phases = log_options.first_jump(track, stream, found_jumps)
+            fit = _fit_one(args, track, phases, stream, band)
         except (NoJumpError, FitError, SolveError, ParameterError) as exc:
             if isinstance(exc, ParameterError) and exc.parameter != "holdout":
                 raise
@@ -365,7 +423,8 @@ def _run_many(args: argparse.Namespace, logs: list[Path], targets: dict[str, Any
         text = json_text({"logs": rows, "jumper": jumper.to_dict()}) + "\n"
     scenario = None
     if args.scenario_out is not None:
-        name = jumper.names[0]
+        # the first adequate jump whose ground is known: a scenario needs one (_scenario_text)
+        name = next((n for n in jumper.names if found[n][1].ground_elevation is not None), jumper.names[0])
         fit = fits[[str(p) for p in logs].index(name)]
         track, phases = found[name]
         canopy_fit, _ = _canopy_flight(track, phases, fit, None)
@@ -430,10 +489,7 @@ def _scenario_text(fit, phases, track, canopy, args: argparse.Namespace, log: Pa
     from paratrooper.logs.replay import DEFAULT_MASS, exit_point, replay_jump, track_heading
     from paratrooper.scenario.file import to_toml
 
-    if phases.ground_elevation is None:
-        raise ParameterError(
-            "--scenario-out", "the log shows neither a landing nor a take-off at rest: the ground elevation is unknown"
-        )
+    check_ground(phases, "the log shows" if jumper is None else "the adequate logs show")
     mass = args.mass if args.mass is not None else DEFAULT_MASS
     jump = replay_jump(
         fit,

@@ -118,6 +118,34 @@ def check_distinct_fixes(logs: list[Path], tracks: list[Any]) -> None:
             )
 
 
+def check_distinct_jumps(logs: list[Path], tracks: list[Any], jumps: list[Any]) -> None:
+    """Refuse a log whose free fall overlaps another's in UTC time: one jumper is in one free fall at a time.
+
+    :func:`check_distinct_fixes` catches the same fixes; a log thinned, cut,
+    exported as GPX or recorded by a second device on the same jumper has
+    other fixes of the same jump. `jumps` holds each log's fitted jump
+    (:class:`paratrooper.logs.phases.JumpPhases`, None: no jump), whose free
+    fall runs from its exit to its deploy; logs without UTC times (a plain
+    CSV timed in seconds) are not compared.
+    """
+    import numpy as np
+
+    falls: list[tuple[int, np.datetime64, np.datetime64]] = []
+    for i, (track, phases) in enumerate(zip(tracks, jumps, strict=True)):
+        if phases is None or not track.has_utc:
+            continue
+        start, end = (np.datetime64(str(track.utc_at(t)).removesuffix("Z")) for t in (phases.exit.t, phases.deploy.t))
+        for first, other_start, other_end in falls:
+            if start <= other_end and other_start <= end:
+                when = str(max(start, other_start)) + "Z"
+                raise ParameterError(
+                    f"LOG {i + 1}",
+                    f"{str(logs[i])!r} falls at the same UTC time as LOG {first + 1} ({str(logs[first])!r}), from "
+                    f"{when}, the same jump: give each log once",
+                )
+        falls.append((i, start, end))
+
+
 def log_inputs(args: argparse.Namespace) -> dict[str, Path | None]:
     """The logs given, by the name an error gives them (no output may be one of them)."""
     logs = args.log if isinstance(args.log, list) else [args.log]
@@ -165,11 +193,15 @@ def log_phases(args: argparse.Namespace, stream: TextIO) -> tuple[Any, Any] | No
         return None
 
 
-def first_jump(track, stream: TextIO):
-    """The first jump of the log, saying so when the log holds more than one (raises NoJumpError if none)."""
+def first_jump(track, stream: TextIO, jumps: tuple[Any, ...] | None = None):
+    """The first jump of the log (of `jumps`, its jumps if found already), saying so when the log holds more than one.
+
+    Raises NoJumpError if the log holds none.
+    """
     from paratrooper.logs.phases import find_jumps
 
-    jumps = find_jumps(track)
+    if jumps is None:
+        jumps = find_jumps(track)
     if len(jumps) > 1:
         exits = ", ".join(f"{p.exit.t:.1f} s" for p in jumps)
         print(f"  note: the log holds {len(jumps)} jumps (exits at t = {exits}); the first is fitted", file=stream)

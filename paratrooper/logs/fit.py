@@ -92,6 +92,12 @@ MOVE_INTERVAL = 1.0
 MOVE_SCALE = 0.05
 #: Default height of the altitude bands of the banded wind [m].
 BAND_HEIGHT = 500.0
+#: Fewest fixes a band of the banded wind holds on average [-]: a band's wind (2 unknowns) is seen only
+#: through the jumper's velocity lagging behind it, and bands of fewer fixes are not told apart. On the
+#: shared 5-Hz logs, bands of 14 to 15 fixes (150 m) left J4's Gauss-Newton steps unsettled after
+#: :data:`BANDED_MAX_STEPS` and 10 fixes (100 m) all three's; 19 to 21 fixes (200 to 211 m) settled on
+#: all. The cost grows as the bands squared (J3: 5 s at 20 fixes, 39 s at 5, over 200 s at 1).
+MIN_BAND_FIXES = 20
 #: The drag is estimated relative to a starting value, within these factors of it: IPOPT
 #: pushes a starting point away from its bounds by 1 % of its scale, and bounds of
 #: 1e-5 to 1 m²/kg on the drag itself moved its start from 0.007 to 0.01 and slowed
@@ -201,7 +207,9 @@ class BandedWind:
 
     ``north[i]``, ``east[i]`` are the wind toward north and east at
     ``altitude[i]`` (band centres) [m/s], linear between them and held
-    beyond them.
+    beyond them. ``band_height`` is the bands' height as fitted [m]: the
+    fitted altitudes split evenly into the fewest bands no taller than the
+    height asked (:func:`band_count`), so it is at most that.
     """
 
     altitude: tuple[float, ...]
@@ -663,7 +671,10 @@ def fit_freefall(
         must be at least :data:`MIN_DURATION` and :data:`MIN_FIXES` fixes,
         and at least one fix must be held out; 0 holds out none.
     band_height : float or None
-        Height of the altitude bands of the banded wind [m]; None fits no banded wind.
+        Height of the altitude bands of the banded wind [m], at most: the
+        fitted altitudes are split evenly into the fewest bands no taller
+        (:func:`check_band_height` says which heights a free fall takes);
+        None fits no banded wind.
     varying : bool
         Also fit a drag that changes with time.
     gravity : float
@@ -688,7 +699,9 @@ def fit_freefall(
     ------
     ParameterError
         If an argument is invalid, or the holdout leaves too little of a
-        free fall long enough to fit, or holds out no fix (naming ``holdout``).
+        free fall long enough to fit, or holds out no fix (naming ``holdout``),
+        or the band height gives fewer than two bands or bands of fewer than
+        :data:`MIN_BAND_FIXES` fixes (naming ``band_height``).
     FitError
         If the free fall is shorter than :data:`MIN_DURATION` or has fewer
         than :data:`MIN_FIXES` fixes, whatever is held out, or the log has no
@@ -708,6 +721,8 @@ def fit_freefall(
             "the log has no horizontal positions and velocities (lat, lon, velN, velE): the wind cannot be fitted"
         )
     fit_end = _fit_end(track, t_start, t_end, holdout)
+    if band_height is not None:
+        check_band_height(track, t_start, t_end, band_height, holdout)
     data = _data(track, t_start, fit_end)
     heights = _density_range(track.altitude[(track.t >= t_start) & (track.t <= t_end)])
     setup = _Setup(gravity=gravity, heights=heights, max_time=max_time, max_iter=max_iter)
@@ -730,8 +745,8 @@ def fit_freefall(
                     pool.submit(_predict, track, data, theta, const["model"], t_end, setup) if holdout > 0 else None
                 )
                 banded_job = None
-                if len(knots) >= 2 and band_height is not None:
-                    banded_job = pool.submit(_banded_fit, data, theta, knots, band_height, setup, stderr)
+                if len(knots) >= 2:  # as check_band_height asks; their centres are one band apart
+                    banded_job = pool.submit(_banded_fit, data, theta, knots, knots[1] - knots[0], setup, stderr)
                 started += [job for job in (jacobian_job, held_job, banded_job) if job is not None]
                 varying_fit = estimator.varying(const) if varying else None
             jacobian = None if jacobian_job is None else jacobian_job.result()
@@ -1378,11 +1393,60 @@ def _normal_terms(
 
 
 def _knots(altitude: np.ndarray, band_height: float) -> list[float]:
-    """Band centres over the fitted altitudes, from the bottom up."""
+    """Band centres over the fitted altitudes, from the bottom up (:func:`band_count` bands)."""
     low, high = float(np.min(altitude)), float(np.max(altitude))
-    bands = max(1, math.ceil((high - low) / band_height - 1e-9))
-    edges = np.linspace(low, high, bands + 1)
+    edges = np.linspace(low, high, band_count(high - low, band_height) + 1)
     return [float(v) for v in 0.5 * (edges[:-1] + edges[1:])]
+
+
+def band_count(span: float, band_height: float) -> int:
+    """The bands of the banded wind over `span` metres of fitted altitudes: the fewest no taller than `band_height` [m]."""
+    return max(1, math.ceil(span / band_height - 1e-9))
+
+
+def check_band_height(track: Track, t_start: float, t_end: float, band_height: float, holdout: float = 0.0) -> None:
+    """Refuse a band height that the free fall between `t_start` and `t_end` [s] cannot be fitted with, before any solve.
+
+    The fitted fixes (those up to ``t_end - holdout``) must make two bands at
+    least (one band is the constant wind) of at least :data:`MIN_BAND_FIXES`
+    fixes on average: the band height must be under the height they span and
+    at least that height over ``floor(fixes / MIN_BAND_FIXES)`` bands, which
+    grows with the descent rate and falls with the fix rate. A free fall too
+    short to fit at all is left to :func:`fit_freefall`, which says so.
+
+    Raises
+    ------
+    ParameterError
+        Naming ``band_height``, with the heights this free fall allows.
+    """
+    from paratrooper.validation import check_limited, counted
+
+    check_limited("band_height", band_height)
+    altitude = track.altitude[(track.t >= t_start) & (track.t <= t_end - holdout)]
+    if altitude.size < MIN_FIXES:
+        return
+    span = float(np.max(altitude) - np.min(altitude))
+    most = altitude.size // MIN_BAND_FIXES  # bands of MIN_BAND_FIXES fixes on average
+    fixes = f"{counted(altitude.size, 'fix', 'fixes')} over {span:.0f} m"
+    if most < 2:
+        raise ParameterError(
+            "band_height",
+            f"the fitted free fall's {fixes} are too few for a banded wind (two bands of {MIN_BAND_FIXES} fixes): "
+            "fit no banded wind",
+        )
+    bands = band_count(span, band_height)
+    if bands < 2:
+        raise ParameterError(
+            "band_height",
+            f"must be under the {span:.0f} m the fitted free fall spans (one band is no banded wind), "
+            f"got {band_height:g}",
+        )
+    if bands > most:
+        raise ParameterError(
+            "band_height",
+            f"must be at least {math.ceil(span / most):.0f} m for this free fall ({fixes}): a band's wind needs "
+            f"{MIN_BAND_FIXES} fixes, got {band_height:g}",
+        )
 
 
 def _predict(
