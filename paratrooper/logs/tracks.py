@@ -66,7 +66,7 @@ from typing import Any
 import numpy as np
 
 from paratrooper.errors import ParameterError
-from paratrooper.io.files import MAX_INPUT_BYTES, read_text, shown, write_output
+from paratrooper.io.files import MAX_INPUT_BYTES, read_text, shown, unique_columns, write_output
 from paratrooper.physics.glide import FOOT, KM_PER_HOUR
 from paratrooper.validation import counted
 
@@ -774,7 +774,7 @@ def _rows_csv(
             f"{where} is not a FlySight 1, FlySight 2 or plain CSV log: its first line must name the columns, "
             f"with at least 'time' and 'hMSL' (or 'altitude'); it is {numbered[0][1][:60]!r}",
         )
-    _unique_columns(header, where, f"its header (line {numbered[0][0]})")
+    unique_columns(header, where, f"its header (line {numbered[0][0]})", "log")
     body = numbered[1:]
     units = None
     if body:
@@ -786,41 +786,6 @@ def _rows_csv(
     skyderby = "h_speed" in names and "v_speed" in names and "veld" not in names
     kind = "flysight1" if flysight1 else "skyderby" if skyderby else "csv"
     return kind, header, [line for _, line in body], [n for n, _ in body], units
-
-
-def _unique_columns(names: list[str], where: str, what: str, parameter: str = "log") -> None:
-    """Refuse a header that names a column twice.
-
-    Parameters
-    ----------
-    names : list of str
-        The column names, in order (compared as the reader matches them:
-        stripped and in any case; an unnamed column is not read, and may be repeated).
-    where : str
-        The file, quoted.
-    what : str
-        The header, and where it is (``"its header (line 1)"``).
-    parameter : str
-        The parameter the refusal names: ``"log"``, or ``"sensor"`` for a sensor log.
-
-    Raises
-    ------
-    ParameterError
-        Naming the column and its two positions (from 1).
-    """
-    seen: dict[str, int] = {}
-    for position, name in enumerate(names, 1):
-        key = name.strip().lower()
-        if not key:
-            continue
-        if key in seen:
-            # the reader would take one of the two and leave the other unread: which one the file means is a guess
-            raise ParameterError(
-                parameter,
-                f"{where}: {what} names the column {name.strip()!r} twice, as columns {seen[key]} and {position}: "
-                "each column must be named once",
-            )
-        seen[key] = position
 
 
 def _column_line(
@@ -849,7 +814,7 @@ def _column_line(
     ------
     ParameterError
         `parameter` (``"log"``, or ``"sensor"`` for a sensor log) if a
-        ``$COL`` line names a column twice (:func:`_unique_columns`) or the
+        ``$COL`` line names a column twice (:func:`~paratrooper.io.files.unique_columns`) or the
         line declares its record type's `what` again otherwise, naming both lines.
     """
     cells = [c.strip() for c in line.split(",")]
@@ -857,7 +822,7 @@ def _column_line(
         return
     kind, names = cells[1], cells[2:]
     if what == "columns":
-        _unique_columns(names, where, f"its $COL,{kind} line (line {number})", parameter)
+        unique_columns(names, where, f"its $COL,{kind} line (line {number})", parameter)
     if kind in declared:
         first, earlier = declared[kind]
         if [n.lower() for n in earlier] != [n.lower() for n in names]:
