@@ -283,7 +283,8 @@ def test_every_solving_command_honours_the_users_solve_limits(command, option, v
 
 
 def test_a_dispersions_samples_honour_the_time_limit(capsys, gekko_tmp):
-    assert main(["dispersion", "--samples", "2", "--vary", "mass=normal:80:5", "--max-time", "1e-6"]) == 0
+    # every sample failed: the run did its work, and none landed (status 1)
+    assert main(["dispersion", "--samples", "2", "--vary", "mass=normal:80:5", "--max-time", "1e-6"]) == 1
     assert "0 landed, 0 invalid inputs, 2 failed solves" in capsys.readouterr().out
 
 
