@@ -675,7 +675,7 @@ def test_a_wingsuits_wing_keeps_its_own_build_time_under_a_days_auto_fill_time()
     assert wing.canopy.fill_time == WINGSUIT_BUILD
 
 
-@pytest.mark.parametrize(("key", "value", "least"), [("glide_ratio", 0.005, "0.01"), ("airspeed", 0.05, "0.1")])
+@pytest.mark.parametrize(("key", "value", "least"), [("glide_ratio", 0.005, "0.01"), ("airspeed", 0.05, "10")])
 def test_a_wing_too_slow_or_steep_to_fly_is_refused_by_the_gliding_canopys_own_least(key, value, least):
     # the group's check said "> 0" while the wing's canopy needs its own least (a glide ratio of 0.01, an
     # airspeed of 0.1 m/s), and the wing was refused only after the other groups had been solved, without the
@@ -866,3 +866,9 @@ def test_a_jump_run_in_calm_air_does_not_claim_to_fly_into_a_wind():
     jump = day(wind_x=0.0, wind_z=0.0, numerics=Numerics(fidelity="fast"))
     plan = plan_load(jump, Load((BELLY,)), TARGET, 30.0)
     assert plan.heading_rule == "no upper wind to fly into"
+
+
+def test_a_wingsuits_airspeed_under_any_suits_is_refused_before_any_solve():
+    # at 0.5 m/s the plan took minutes and flew a 2-hour "free fall"; at 0.1 m/s it never ended
+    with pytest.raises(ParameterError, match=r"^groups: group 'w': airspeed must be a finite number >= 10 and <= "):
+        Group(name="w", kind="wingsuit", jumpers=1, opening_altitude=1000.0, **{**WING, "airspeed": 0.5})

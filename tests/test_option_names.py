@@ -545,3 +545,29 @@ def test_simulate_refuses_every_member_for_its_one_jump(capsys, no_solve):  # no
 def test_a_full_brake_point_without_brakes_is_refused_in_simulate_too(capsys, no_solve):  # noqa: F811
     line = refused(["simulate", "--canopy", "mc6", "--brake-airspeed", "2", "--brake-glide-ratio", "0.5"], capsys)
     assert line.startswith("paratrooper: error: --brake-airspeed: is the full-brake point, and the canopy flies")
+
+
+def test_a_scenarios_heading_serves_the_weather_as_a_typed_one(tmp_path):
+    # "--heading: --weather needs the aircraft's true track", with the track in the scenario
+    from paratrooper.cli.options import jump_from_args
+
+    scenario = tmp_path / "day.toml"
+    scenario.write_text(
+        'drag_law = "vector"\naltitude = 4000.0\ndeploy_time = false\ndeploy_altitude = 1500.0\nheading = 40.0\n'
+    )
+    argv = ["simulate", "--scenario", str(scenario), "--weather", "tests/data/era5-bella-lui-excerpt.nc"]
+    argv += ["--time", "2020-02-22T12:00Z", "--exit", "46.6", "8.6", "--ground-elevation", "500"]
+    turned = jump_from_args(build_parser().parse_args(argv))
+    typed = jump_from_args(build_parser().parse_args([*argv, "--heading", "40"]))
+    assert turned.flat["wind_table"] == typed.flat["wind_table"]
+
+
+def test_a_loads_key_in_a_scenario_without_groups_is_refused(tmp_path, capsys, no_solve):  # noqa: F811
+    # a stick's plan dropped the file's exit_interval of 7 s without a word
+    scenario = tmp_path / "day.toml"
+    scenario.write_text("exit_interval = 7.0\n")
+    line = refused(["plan", "--scenario", str(scenario), "--target-at", "45", "7", "--heading", "30"], capsys)
+    assert line == (
+        f"paratrooper: error: exit_interval in {scenario}: is a load's, and the file has no [[groups]]: "
+        "give the groups, or leave it out"
+    )

@@ -564,7 +564,7 @@ def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) 
     member = args.member if args.member is not None else (scenario or {}).get("member")
     if times is None and time is None:
         raise ParameterError("--time", "--weather needs the time to read: give --time ISO (e.g. 2020-02-22T06:00Z)")
-    if args.heading is None:
+    if track_heading(args) is None:  # typed, or the scenario's own track
         raise ParameterError(
             "--heading", "--weather needs the aircraft's true track, to turn the file's winds into the jump's axes"
         )
@@ -580,6 +580,13 @@ def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) 
         if not members:
             raise ParameterError("--members", f"{Path(path).name} has no ensemble members")
     return use.Weather(Path(path), wanted[0], lat, lon, member, members)
+
+
+def _weather_heading(args: argparse.Namespace) -> float:
+    """The track the weather's winds are turned onto: typed or the scenario's (:func:`weather_from_args` required one)."""
+    heading = track_heading(args)
+    assert heading is not None, "weather_from_args refuses a weather file without a track"
+    return heading
 
 
 def _scenario_weather(args: argparse.Namespace) -> dict[str, Any] | None:
@@ -952,7 +959,7 @@ def with_weather_args(args: argparse.Namespace, jump: Jump, weather: Any = None)
     with weather_errors(args):
         profiles = weather.profiles()
         profile = next(iter(profiles.values()))
-        out = use.weather_jump(jump, profile, args.heading)
+        out = use.weather_jump(jump, profile, _weather_heading(args))
     args.weather_used = {
         "weather": weather,
         "profiles": profiles,
@@ -1013,7 +1020,7 @@ def weather_members(args: argparse.Namespace, jump: Jump) -> dict[int, dict[str,
     from paratrooper.weather.use import member_changes
 
     with weather_errors(args):
-        return member_changes(jump, used["profiles"], args.heading)
+        return member_changes(jump, used["profiles"], _weather_heading(args))
 
 
 def uncertainty_of(

@@ -93,7 +93,8 @@ from paratrooper.errors import ParameterError
 from paratrooper.io.geo import GeoPoint, MapFeature, TrackFrame, along_track, check_heading, feature, inverse
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
 from paratrooper.physics.drag import balancing_drag_area
-from paratrooper.physics.glide import MIN_AIRSPEED, MIN_GLIDE_RATIO
+from paratrooper.physics.glide import MIN_GLIDE_RATIO
+from paratrooper.scenario.schema import LOAD_KEYS
 from paratrooper.validation import LIMITS, check_limited
 
 if TYPE_CHECKING:
@@ -122,8 +123,6 @@ DEFAULT_SEPARATION = 300.0
 #: a floor under the delay the separation asks for (the time a group takes to clear the door), never a
 #: separation by itself.
 DEFAULT_EXIT_INTERVAL = 5.0
-#: Keys of a load's table besides its ``[[groups]]`` (the fields of :class:`Load` a file may give).
-LOAD_KEYS: tuple[str, ...] = ("separation", "exit_interval")
 #: Keys of a group table besides the jump's own canopy and mass keys.
 GROUP_KEYS: tuple[str, ...] = (
     "name",
@@ -143,6 +142,10 @@ WINGSUIT_KEYS_HELP = (
     "glide_ratio [-], airspeed [m/s, horizontal, at sea level], flight_heading [degrees from the jump run, "
     "+ to the right], lateral_offset [m]"
 )
+#: The least airspeed a wingsuit group may give [m/s, horizontal]: wingsuits glide at some 25 to 50 m/s,
+#: far above a gliding canopy's least (0.1 m/s), at which a wing's "flight" lasted hours and its
+#: planning minutes. A floor well under any suit, not a suit's speed.
+WINGSUIT_MIN_AIRSPEED = 10.0
 #: A wingsuit's largest rate of turn [degrees/s], for the turn of its flight pattern onto the jump run's
 #: direction. An assumption: a quarter turn in 6 s; the turn takes a small part of a 60-s flight.
 WINGSUIT_TURN_RATE = 15.0
@@ -259,7 +262,7 @@ class Group:
             ("freefall_drag_area", None, 10.0, "m²"),
             ("mass", None, 500.0, "kg"),
             ("glide_ratio", MIN_GLIDE_RATIO, 10.0, "-"),
-            ("airspeed", MIN_AIRSPEED, 100.0, "m/s"),
+            ("airspeed", WINGSUIT_MIN_AIRSPEED, 100.0, "m/s"),
             ("lateral_offset", None, 10000.0, "m"),
         ):
             value = getattr(self, key)

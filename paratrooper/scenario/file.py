@@ -218,6 +218,12 @@ def scenario_data(path: str | Path, heading: float | None = None, *, on_map: boo
     """
     path = Path(path)
     raw = read_scenario(path)
+    if "groups" not in raw:
+        for key in schema.LOAD_KEYS:  # read only with the load's groups: a stick's plan dropped it without a word
+            if key in raw:
+                raise ParameterError(
+                    f"{key} in {path}", "is a load's, and the file has no [[groups]]: give the groups, or leave it out"
+                )
     for key in schema.SECTIONS:  # read by others, not the jump's
         raw.pop(key, None)
     scenario = resolve_wind_table(raw, path.parent, heading, on_map=on_map)

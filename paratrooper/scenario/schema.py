@@ -354,6 +354,9 @@ def cleared_by(keys: Any) -> dict[str, None]:
     return cleared
 
 
+#: Keys of a load's table besides its ``[[groups]]`` (the fields of :class:`~paratrooper.planning.load.Load`
+#: a file may give); in a scenario, only beside its ``[[groups]]``.
+LOAD_KEYS: tuple[str, ...] = ("separation", "exit_interval")
 #: A scenario's tables that are not the jump's parameters, and who reads each.
 SECTIONS: dict[str, str] = {
     "uncertainty": "the dispersion's distributions (paratrooper.planning.uncertainty.from_table)",
