@@ -33,17 +33,27 @@ def written(folder: Path, name: str, lines: list[str]) -> Path:
     return path
 
 
+def raised(rows: list[str]) -> list[str]:
+    """`rows` 0.37 m higher: another device's fixes of the same jump, none of them the log's own."""
+    out = []
+    for cells in csv.reader(rows):
+        cells[3] = f"{float(cells[3]) + 0.37:.3f}"
+        out.append(",".join(cells) + "\n")
+    return out
+
+
 def thinned(folder: Path) -> Path:
-    """Every other fix of the log: other fixes, the same jump."""
+    """Every other fix of the log, from another device: other fixes, the same jump."""
     header, rows = base_parts()
-    return written(folder, "thinned.CSV", header + rows[::2])
+    return written(folder, "thinned.CSV", header + raised(rows[::2]))
 
 
 def as_gpx(folder: Path) -> Path:
-    """The log as a GPX track: positions and times, no velocities."""
+    """The log as a GPX track from another device: positions and times, no velocities."""
     _, rows = base_parts()
     points = [
-        f'<trkpt lat="{r[1]}" lon="{r[2]}"><ele>{r[3]}</ele><time>{r[0]}</time></trkpt>\n' for r in csv.reader(rows)
+        f'<trkpt lat="{r[1]}" lon="{r[2]}"><ele>{r[3]}</ele><time>{r[0]}</time></trkpt>\n'
+        for r in csv.reader(raised(rows))
     ]
     path = folder / "loen.gpx"
     path.write_text(
@@ -58,13 +68,13 @@ def as_gpx(folder: Path) -> Path:
 def switched_on_in_free_fall(folder: Path) -> Path:
     """The log from 08:03:25, six seconds after the exit: a second device on the same jumper."""
     header, rows = base_parts()
-    return written(folder, "late.CSV", header + [r for r in rows if r[11:19] >= "08:03:25"])
+    return written(folder, "late.CSV", header + raised([r for r in rows if r[11:19] >= "08:03:25"]))
 
 
 def a_day_later(folder: Path, rows: list[str], name: str = "later.CSV") -> Path:
-    """`rows` of the log a day later, less its first (the same fixes at another time are refused as a copy)."""
+    """`rows` of the log a day later, through other points (its own positions are refused as a copy)."""
     header, _ = base_parts()
-    return written(folder, name, header + [r.replace("2017-06-05", "2017-06-06") for r in rows[1:]])
+    return written(folder, name, header + raised([r.replace("2017-06-05", "2017-06-06") for r in rows]))
 
 
 def cut() -> list[str]:
@@ -175,3 +185,20 @@ def test_a_band_height_one_of_several_logs_cannot_take_names_that_log(tmp_path, 
     assert status == 2
     assert one_line(err).startswith(f"paratrooper: error: --band-height: LOG 1 ({str(BASE)!r}): must be at least ")
     assert out == ""
+
+
+def test_a_copy_of_a_log_in_seconds_without_its_utc_is_refused_by_its_fixes(tmp_path, capsys):
+    # re-saved as time,lat,lon,hMSL in seconds from its first row (no UTC to compare) and thinned: its times
+    # begin elsewhere, its positions are the log's own, and fit counted one jump twice
+    _, rows = base_parts()
+    cells = list(csv.reader(rows))
+    lines = ["time,lat,lon,hMSL\n"] + [f"{0.2 * k:.1f},{c[1]},{c[2]},{c[3]}\n" for k, c in enumerate(cells)][::2]
+    other = written(tmp_path, "seconds.csv", lines)
+    status, out, err = run(capsys, "fit", BASE, other, *QUICK, "--no-bands")
+    assert status == 2
+    assert re.fullmatch(
+        re.escape(f"paratrooper: error: LOG 2: {str(other)!r} shares ")
+        + r"\d+ of its \d+ fixes"
+        + re.escape(f" with LOG 1 ({str(BASE)!r}), the same jump: give each log once"),
+        one_line(err),
+    ), err

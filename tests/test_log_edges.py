@@ -110,9 +110,12 @@ def test_fit_of_a_folder_of_one_log_is_the_fit_of_that_log(tmp_path, capsys):
 def test_fit_of_logs_too_few_of_whose_fits_are_adequate_is_status_1_after_the_work(tmp_path, capsys):
     # the logs were read and fitted: no input was bad, the jumper's drag has too few adequate fits for it
     text = BASE.read_text(encoding="utf-8")
-    later = text[: text.rstrip("\n").rfind("\n") + 1].replace("2017-06-05", "2017-06-06")
+    from tests.test_fit_refusals import raised
+
+    lines = text.replace("2017-06-05", "2017-06-06").splitlines(keepends=True)
+    later = "".join(lines[:2] + raised(lines[2:]))
     for name, rows in (("a.CSV", text), ("b.CSV", later)):
-        # a wingsuit: NOT ADEQUATE; the second a day later and one fix shorter, so that it is another jump
+        # a wingsuit: NOT ADEQUATE; the second a day later through other points, so that it is another jump
         (tmp_path / name).write_text(rows, encoding="utf-8")
     argv = ("fit", tmp_path / "a.CSV", tmp_path / "b.CSV", "--no-bands", "--no-varying", "--workers", "1")
     status, out, err = run(capsys, *argv, "--json", tmp_path / "out.json")

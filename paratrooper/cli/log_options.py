@@ -97,25 +97,35 @@ def check_distinct_fixes(logs: list[Path], tracks: list[Any]) -> None:
     """Refuse a log whose fixes are another's: the same jump, re-saved (CRLF line ends, gzip, another format).
 
     :func:`check_distinct` catches the same file and a byte-for-byte copy;
-    this, once the logs are read, the same fixes under other bytes.
+    this, once the logs are read, the same fixes under other bytes, and a
+    copy that keeps some of them (thinned, cut, or re-saved in seconds
+    without its UTC, whose times then begin elsewhere): two logs of which
+    half the smaller's positions (to 1e-6 degrees and 1 cm) are the other's
+    are one jump. Two jumps never pass through the same points to the
+    centimetre.
     """
-    import hashlib
-
     import numpy as np
 
-    seen: dict[bytes, int] = {}
+    #: How many fixes two logs must share, at the least, to be one jump (a few alike by chance are none).
+    least = 10
+    points: list[set[tuple[float, ...]]] = []
     for i, track in enumerate(tracks):
-        digest = hashlib.sha256()
-        for values in (track.t, track.altitude, track.latitude, track.longitude):
-            if values is not None:
-                digest.update(np.ascontiguousarray(values, dtype=float).tobytes())
-        first = seen.setdefault(digest.digest(), i)
-        if first != i:
-            raise ParameterError(
-                f"LOG {i + 1}",
-                f"{str(logs[i])!r} holds the same fixes as LOG {first + 1} ({str(logs[first])!r}), the same "
-                "jump: give each log once",
-            )
+        axes = [track.latitude, track.longitude] if track.latitude is not None else [track.t]
+        rounded = [np.round(np.asarray(v, dtype=float), 6) for v in axes] + [np.round(track.altitude, 2)]
+        mine = set(zip(*(r.tolist() for r in rounded), strict=True))
+        for j, other in enumerate(points):
+            shared = len(mine & other)
+            if shared >= least and shared >= 0.5 * min(len(mine), len(other)):
+                said = (
+                    f"holds the same fixes as LOG {j + 1}"
+                    if mine == other
+                    else f"shares {shared} of its {len(mine)} fixes with LOG {j + 1}"
+                )
+                raise ParameterError(
+                    f"LOG {i + 1}",
+                    f"{str(logs[i])!r} {said} ({str(logs[j])!r}), the same jump: give each log once",
+                )
+        points.append(mine)
 
 
 def check_distinct_jumps(logs: list[Path], tracks: list[Any], jumps: list[Any]) -> None:
