@@ -192,7 +192,7 @@ def test_a_copy_of_a_log_in_seconds_without_its_utc_is_refused_by_its_fixes(tmp_
     # begin elsewhere, its positions are the log's own, and fit counted one jump twice
     _, rows = base_parts()
     cells = list(csv.reader(rows))
-    lines = ["time,lat,lon,hMSL\n"] + [f"{0.2 * k:.1f},{c[1]},{c[2]},{c[3]}\n" for k, c in enumerate(cells)][::2]
+    lines = ["time,lat,lon,hMSL\n", *[f"{0.2 * k:.1f},{c[1]},{c[2]},{c[3]}\n" for k, c in enumerate(cells)][::2]]
     other = written(tmp_path, "seconds.csv", lines)
     status, out, err = run(capsys, "fit", BASE, other, *QUICK, "--no-bands")
     assert status == 2
