@@ -268,16 +268,6 @@ def _no_solve(monkeypatch):
     monkeypatch.setattr(session.GekkoSession, "solve", no_solve)
 
 
-def test_members_all_is_refused_for_the_one_flight_guide_flies(monkeypatch, capsys):
-    # it flew member 0 only and said "3 members"
-    _no_solve(monkeypatch)
-    assert main(["guide", "--open-altitude", "1000", "--target", "1", "1", "--members", "all"]) == 2
-    assert _error_line(capsys) == (
-        "paratrooper: error: --members: guide flies one flight, not one for each member: "
-        "give --member N (without it, the file's first)"
-    )
-
-
 def test_workers_without_a_reachable_area_are_refused(monkeypatch, capsys):
     _no_solve(monkeypatch)
     with pytest.raises(SystemExit) as caught:

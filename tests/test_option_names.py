@@ -533,13 +533,14 @@ def test_a_jump_with_no_trigger_is_not_blamed_on_a_typed_duration(tmp_path, caps
     )
 
 
-def test_simulate_refuses_every_member_for_its_one_jump(capsys, no_solve):  # noqa: F811
-    # it flew the first member and said "3 members"
-    line = refused(["simulate", "--members", "all"], capsys)
-    assert line == (
-        "paratrooper: error: --members: simulate flies one jump, not one for each member: give --member N "
-        "(without it, the file's first)"
-    )
+@pytest.mark.parametrize("command", ["simulate", "guide"])
+def test_every_member_is_no_option_of_a_single_flight(command, capsys, no_solve):  # noqa: F811
+    # simulate and guide fly one flight under one profile: they flew the first member and said "3 members"
+    line = parse_refused([command, "--members", "all"], capsys)
+    assert line == "paratrooper: error: unrecognized arguments: --members all"
+    with pytest.raises(SystemExit):
+        main([command, "--help"])
+    assert "--members" not in capsys.readouterr().out
 
 
 def test_a_full_brake_point_without_brakes_is_refused_in_simulate_too(capsys, no_solve):  # noqa: F811

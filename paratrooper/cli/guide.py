@@ -25,7 +25,6 @@ from paratrooper.cli.options import (
     canopy_from_args,
     check_brake_point,
     check_inert,
-    check_one_member,
     check_output_paths,
     jump_from_args,
     needs,
@@ -178,7 +177,7 @@ def add_parser(subparsers: Any) -> None:
     )
     from paratrooper.cli.options import add_weather_options
 
-    add_weather_options(p)
+    add_weather_options(p, members=False)  # one flight under one profile
 
 
 def _wind_table(path: Path, heading: float | None, geographic: bool) -> Any:
@@ -469,7 +468,6 @@ def _run(args: argparse.Namespace) -> int:
     from paratrooper.cli.cluster import check_cluster, cluster_executor
 
     check_cluster(args, applies=args.reachable_area is not None, needs="give --reachable-area N")
-    check_one_member(args, "guide flies one flight")
     with cluster_executor(args) as executor:  # a scheduler that cannot be reached is refused before any solve
         return _fly(args, targets, frame, executor)
 

@@ -48,7 +48,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     from paratrooper.cli.options import add_figure_options, add_jump_options, number_option
 
     sim = sub.add_parser("simulate", help="simulate one jump (default: the 2021 report's jump)")
-    add_jump_options(sim)
+    add_jump_options(sim, members=False)  # one jump under one profile
     out = sim.add_argument_group("outputs")
     out.add_argument("--csv", type=Path, metavar="FILE", help="write the time series as CSV ('-': standard output)")
     out.add_argument(
@@ -229,7 +229,6 @@ def run_simulate(args: argparse.Namespace) -> int:
     from paratrooper.cli.options import (
         EXIT_OK,
         announce,
-        check_one_member,
         check_output_paths,
         import_meanwhile,
         input_paths,
@@ -243,7 +242,6 @@ def run_simulate(args: argparse.Namespace) -> int:
     from paratrooper.gekko.simulation import simulate
     from paratrooper.io.files import check_folder
 
-    check_one_member(args, "simulate flies one jump")
     jump = jump_from_args(args)
     inputs = input_paths(args, jump)
     frame = exit_frame(args)

@@ -367,7 +367,7 @@ def option_name(parameter: str) -> str:
     return f"--{name}" if name in OTHER_OPTIONS or name in option_parameters() else parameter
 
 
-def add_jump_options(parser: argparse.ArgumentParser) -> None:
+def add_jump_options(parser: argparse.ArgumentParser, members: bool = True) -> None:
     """The options that describe a jump, shared by every command that simulates one.
 
     One option for each parameter and setting of the scenario schema
@@ -393,7 +393,7 @@ def add_jump_options(parser: argparse.ArgumentParser) -> None:
         metavar="M_S",
         help="aircraft's true airspeed [m/s], instead of --aircraft-speed (its ground speed along the track)",
     )
-    add_weather_options(parser)
+    add_weather_options(parser, members)
     add_glide_options(parser)
 
 
@@ -430,19 +430,7 @@ def add_parameter_options(group: Any, parameters: Iterable[Parameter], defaults:
             group.add_argument(p.flag, type=number_option, metavar=p.metavar, help=f"{p.help} [{p.unit}]")
 
 
-def check_one_member(args: argparse.Namespace, flies: str) -> None:
-    """Refuse ``--members all`` in a subcommand that `flies` one flight under one profile (simulate, guide).
-
-    Dispersion and plan draw a member for each sample; a single flight took
-    the first member and said "3 members".
-    """
-    if getattr(args, "members", None) is not None:
-        raise ParameterError(
-            "--members", f"{flies}, not one for each member: give --member N (without it, the file's first)"
-        )
-
-
-def add_weather_options(parser: argparse.ArgumentParser) -> None:
+def add_weather_options(parser: argparse.ArgumentParser, members: bool = True) -> None:
     """``--weather FILE --time ISO [--member N | --members all] [--at LAT LON]``: the wind and air from a file."""
     group = parser.add_argument_group(
         "weather from a file (the extra paratrooper[weather]; the point is --exit, --open-at, --target-at or --at)"
@@ -454,15 +442,14 @@ def add_weather_options(parser: argparse.ArgumentParser) -> None:
         help="a forecast or reanalysis (NetCDF, GRIB) or a sounding: the jump's wind and atmosphere",
     )
     group.add_argument("--time", metavar="ISO", help="the time in the file, ISO 8601 (e.g. 2020-02-22T06:00Z)")
-    members = group.add_mutually_exclusive_group()
-    members.add_argument(
+    which = group.add_mutually_exclusive_group()
+    which.add_argument(
         "--member", type=whole_option, metavar="N", help="the ensemble member of a file that has members"
     )
-    members.add_argument(
-        "--members",
-        choices=("all",),
-        help="every member of the ensemble (dispersion and plan: one drawn for each sample)",
-    )
+    if members:  # a Monte Carlo draws one for each sample; simulate and guide fly one flight under one profile
+        which.add_argument(
+            "--members", choices=("all",), help="every member of the ensemble, one drawn for each sample"
+        )
     group.add_argument(
         "--at",
         type=number_option,
