@@ -300,7 +300,7 @@ def test_a_full_brake_point_is_refused_for_a_canopy_flown_without_brakes(flight,
     )
 
 
-def test_a_straight_flights_headings_are_printed_from_0_to_below_360_and_its_rate_as_0(monkeypatch, capsys):
+def test_a_straight_flights_headings_are_printed_from_0_to_below_360_and_its_rate_as_0(monkeypatch, capsys, tmp_path):
     # a straight flight's headings a hair below 0 were printed "0.0 -> 360.0" at a rate of "-0.00"
     import dataclasses
 
@@ -315,8 +315,11 @@ def test_a_straight_flights_headings_are_printed_from_0_to_below_360_and_its_rat
         return dataclasses.replace(result, heading=np.asarray(below), landing=landing)
 
     monkeypatch.setattr(guidance, "guide", straight)
-    assert main(["guide", "--open-altitude", "300", "--target", "5000", "0"]) == 0
-    lines = capsys.readouterr().out.splitlines()
+    out = tmp_path / "g.json"
+    assert main(["guide", "--open-altitude", "300", "--target", "5000", "0", "--json", str(out)]) == 0
+    # the JSON's landing heading is a compass heading too (it wrote -93.03 for 266.97)
+    assert json.loads(out.read_text())["landing"]["heading"] == pytest.approx(360.0 - 2e-9, abs=1e-12)
+    lines = [line for line in capsys.readouterr().out.splitlines() if not line.startswith("wrote ")]
     rows = lines[lines.index(next(line for line in lines if line.startswith("heading programme"))) + 2 :]
     assert [row.split()[2:] for row in rows] == [["0.00", "0.0", "->", "0.0"]]
     landing = next(line for line in lines if line.startswith("landing"))

@@ -611,14 +611,18 @@ class GuidanceResult:
 
     def to_dict(self) -> dict[str, Any]:
         """The result as plain values (the JSON layout)."""
+        landing = self.landing.to_dict()
+        if landing.get("heading") is not None:  # a compass heading; the programme keeps its turns unwrapped
+            landing["heading"] = float(landing["heading"]) % 360.0
+        final = self.final_heading
         return {
             "reachable": bool(self.reachable),
             "target": None if self.target is None else list(self.target),
-            "landing": self.landing.to_dict(),
+            "landing": landing,
             "miss_distance": _finite(self.miss_distance),
             "hit_tolerance": self.hit_tolerance,
             "final_approach": self.flight.final_approach,
-            "final_heading": self.final_heading,
+            "final_heading": None if final is None else float(final) % 360.0,
             "heading": self.programme(),
             "trajectory": {"t": self.t.tolist(), "x": self.x.tolist(), "y": self.y.tolist(), "z": self.z.tolist()},
             "canopy": self.canopy.to_dict(),
