@@ -572,3 +572,16 @@ def test_a_loads_key_in_a_scenario_without_groups_is_refused(tmp_path, capsys, n
         f"paratrooper: error: exit_interval in {scenario}: is a load's, and the file has no [[groups]]: "
         "give the groups, or leave it out"
     )
+
+
+@pytest.mark.parametrize(
+    ("table", "said"),
+    [("member = 1.5", "member must be a whole number, got 1.5"), ("members = 3", "unknown keys members; it takes")],
+)
+def test_a_scenarios_weather_table_is_named_with_its_file(tmp_path, table, said):
+    from paratrooper.scenario.file import scenario_weather
+
+    scenario = tmp_path / "w.toml"
+    scenario.write_text(f'[weather]\nfile = "f.nc"\n{table}\n')
+    with pytest.raises(ParameterError, match=rf"^\[weather\] of {re.escape(str(scenario))}: {re.escape(said)}"):
+        scenario_weather(scenario)

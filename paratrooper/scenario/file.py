@@ -180,33 +180,32 @@ def scenario_weather(path: str | Path) -> dict[str, Any] | None:
     Raises
     ------
     ParameterError
-        ``"weather"`` if the table is not a table, has other keys, no
+        Naming ``[weather] of FILE``, if the table is not a table, has other keys, no
         ``file``, a ``time`` that is not a string or a ``member`` that is not
         a whole number.
     """
     path = Path(path)
+    where = f"[weather] of {path}"
     table = read_scenario(path).get("weather")
     if table is None:
         return None
     if not isinstance(table, dict):
-        raise ParameterError("weather", f"must be a table with {', '.join(WEATHER_KEYS)}, got {table!r}")
+        raise ParameterError(where, f"must be a table with {', '.join(WEATHER_KEYS)}, got {table!r}")
     unknown = sorted(set(table) - set(WEATHER_KEYS))
     if unknown:
-        raise ParameterError("weather", f"unknown keys {', '.join(unknown)}; it takes {', '.join(WEATHER_KEYS)}")
+        raise ParameterError(where, f"unknown keys {', '.join(unknown)}; it takes {', '.join(WEATHER_KEYS)}")
     if not isinstance(table.get("file"), str):
-        raise ParameterError("weather", 'needs file = "FILE" (a NetCDF, GRIB or sounding file)')
+        raise ParameterError(where, 'needs file = "FILE" (a NetCDF, GRIB or sounding file)')
     when = table.get("time")
     if isinstance(when, dt.datetime):  # TOML's own date-time: with an offset, or local (then UTC)
         from paratrooper.weather.use import iso_time
 
         when = iso_time(when if when.tzinfo is not None else when.replace(tzinfo=dt.timezone.utc))
     elif when is not None and not isinstance(when, str):
-        raise ParameterError(
-            f"[weather] of {path}", f"time must be an ISO 8601 time such as 2020-02-22T06:00Z, got {when!s}"
-        )
+        raise ParameterError(where, f"time must be an ISO 8601 time such as 2020-02-22T06:00Z, got {when!s}")
     member = table.get("member")
     if member is not None and (isinstance(member, bool) or not isinstance(member, int)):
-        raise ParameterError("weather", f"member must be a whole number, got {member!r}")
+        raise ParameterError(where, f"member must be a whole number, got {member!r}")
     return {"file": path.parent / table["file"], "time": when, "member": member}
 
 
