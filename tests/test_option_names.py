@@ -585,3 +585,17 @@ def test_a_scenarios_weather_table_is_named_with_its_file(tmp_path, table, said)
     scenario.write_text(f'[weather]\nfile = "f.nc"\n{table}\n')
     with pytest.raises(ParameterError, match=rf"^\[weather\] of {re.escape(str(scenario))}: {re.escape(said)}"):
         scenario_weather(scenario)
+
+
+def test_a_scenarios_heading_turns_its_polar_wind_as_a_typed_one(tmp_path):
+    # "heading in pw.toml: applies to a speed,direction wind table file or a jump on the map"
+    polar = '[uncertainty]\nwind_speed = "normal:5:0.5"\nwind_direction = "normal:270:3"\n'
+    own, typed = tmp_path / "own.toml", tmp_path / "typed.toml"
+    own.write_text('drag_law = "vector"\nheading = 90.0\n' + polar)
+    typed.write_text('drag_law = "vector"\n' + polar)
+    runs = []
+    for argv in (["--scenario", str(own)], ["--scenario", str(typed), "--heading", "90"]):
+        out = tmp_path / f"{len(runs)}.json"
+        assert main(["dispersion", *argv, "--samples", "2", "--seed", "1", "--quiet", "--json", str(out)]) == 0
+        runs.append(json.loads(out.read_text())["statistics"]["landing"]["mean"])
+    assert runs[0] == runs[1]

@@ -124,9 +124,11 @@ def _checked(args: argparse.Namespace):
             check_limited("target", value)
     scenario = read_scenario(args.scenario) if args.scenario is not None else {}
     polar = any(text.split("=", 1)[0].strip().replace("-", "_") in POLAR_WIND for text in args.vary)
-    if polar and args.exit is None and args.wind_table is None and args.scenario is None:
-        # the heading turns the polar wind into components; the jump itself is off the map
-        base = jump_from_args(argparse.Namespace(**{**vars(args), "heading": None}))
+    polar = polar or bool(set(scenario.get("uncertainty") or {}) & set(POLAR_WIND))
+    if polar and args.exit is None and args.wind_table is None:
+        # the heading (typed, or the scenario's: the aircraft's track) turns the polar wind into components;
+        # the jump itself is off the map
+        base = jump_from_args(argparse.Namespace(**{**vars(args), "heading": None, "target_on_map": True}))
     else:
         base = jump_from_args(args)
     if _fidelity_given(args, scenario) is None:
