@@ -599,3 +599,14 @@ def test_a_scenarios_heading_turns_its_polar_wind_as_a_typed_one(tmp_path):
         assert main(["dispersion", *argv, "--samples", "2", "--seed", "1", "--quiet", "--json", str(out)]) == 0
         runs.append(json.loads(out.read_text())["statistics"]["landing"]["mean"])
     assert runs[0] == runs[1]
+
+
+def test_a_scenarios_lone_wind_speed_is_named_by_its_uncertainty_table(tmp_path, capsys, no_solve):  # noqa: F811
+    # it said "--vary: wind-speed and wind-direction go together", and no --vary was typed
+    scenario = tmp_path / "u.toml"
+    scenario.write_text('drag_law = "vector"\n[uncertainty]\nwind_speed = "normal:3:1"\n')
+    line = refused(["dispersion", "--scenario", str(scenario), "--samples", "2"], capsys)
+    assert line == (
+        f"paratrooper: error: [uncertainty] of {scenario}: wind-speed and wind-direction go together "
+        "(a fixed one as choice:VALUE)"
+    )

@@ -141,7 +141,7 @@ def _checked(args: argparse.Namespace):
 
     check_weather_uncertainty(args, uncertainty)
     heading = track_heading(args)
-    check_polar(uncertainty, heading)
+    check_polar(uncertainty, heading, where)
     # The nominal jump (every parameter at its centre) must be valid: an error
     # there is the user's, not a sample's, and is reported before any work.
     winds = [name for name in ("wind_x", "wind_z", *POLAR_WIND) if name in uncertainty]

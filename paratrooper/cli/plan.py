@@ -305,7 +305,7 @@ def _checked(args: argparse.Namespace, stick: bool = True) -> tuple[dict[str, An
         from paratrooper.cli.options import check_centres, uncertain_base
         from paratrooper.planning.uncertainty import check_polar
 
-        check_polar(uncertainty, heading)
+        check_polar(uncertainty, heading, where)
         jump = uncertain_base(args, jump, uncertainty, where)
         # in a load the offset moves each group's own opening, not the base jump's pull (which the groups replace)
         load = args.groups is not None or _scenario_groups(args) is not None
@@ -686,7 +686,8 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
         if getattr(args, name) is not None:
             raise ParameterError(f"--{name.replace('_', '-')}", "does not apply to a load of groups (--groups)")
     if args.jumpers != 1:
-        raise ParameterError("--jumpers", "a load's groups give their own jumpers: drop --jumpers with --groups")
+        load = "--groups" if args.groups is not None else f"the [[groups]] of {args.scenario}"
+        raise ParameterError("--jumpers", f"a load's groups give their own jumpers: drop --jumpers with {load}")
     from paratrooper.planning.load import GROUP_SET
 
     for name, what in GROUP_SET.items():

@@ -16,7 +16,7 @@ Every distribution draws from an explicit :class:`numpy.random.Generator`.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import MISSING, dataclass, fields
 from typing import Any
 
@@ -276,12 +276,19 @@ def from_table(table: dict[str, Any]) -> dict[str, Distribution]:
     return out
 
 
-def check_polar(uncertainty: dict[str, Distribution], heading: float | None) -> None:
-    """A wind speed and direction come together, with the track's heading."""
+def check_polar(
+    uncertainty: dict[str, Distribution], heading: float | None, where: Mapping[str, str] | None = None
+) -> None:
+    """A wind speed and direction come together, with the track's heading.
+
+    `where` names each parameter's distribution by where it was given (``--vary TEXT``, a scenario's
+    ``[uncertainty]``); the errors name the first of the wind's there (default ``vary``).
+    """
     given = [name for name in POLAR_WIND if name in uncertainty]
+    named = (where or {}).get(given[0], "vary") if given else "vary"
     if given and len(given) != 2:
-        raise ParameterError("vary", "wind-speed and wind-direction go together (a fixed one as choice:VALUE)")
+        raise ParameterError(named, "wind-speed and wind-direction go together (a fixed one as choice:VALUE)")
     if given and ("wind_x" in uncertainty or "wind_z" in uncertainty):
-        raise ParameterError("vary", "vary the wind as wind-x/wind-z or as wind-speed/wind-direction, not both")
+        raise ParameterError(named, "vary the wind as wind-x/wind-z or as wind-speed/wind-direction, not both")
     if given and heading is None:
         raise ParameterError("heading", "is needed to turn a wind speed and direction into x and z components")
