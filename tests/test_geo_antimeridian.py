@@ -309,3 +309,21 @@ def test_a_map_across_the_antimeridian_loads_offline_and_draws_every_shape(tmp_p
     errors, shapes, _ = loaded(page.read_text(), tmp_path)
     assert errors == []
     assert shapes == len(features) + 1  # the wind arrow has a head
+
+
+def test_a_sliver_of_an_ellipse_across_180_degrees_is_its_whole_line():
+    # 8 landings along one line: an ellipse 1024 m long and a tenth of a millimetre wide, cut as a polygon at
+    # 180°, lost everything but a stub west of the meridian
+    from paratrooper.io.geo import GeoPoint, TrackFrame, cut_geometry, ellipse_points, feature
+
+    frame = TrackFrame(GeoPoint(45.0, 179.99), 90.0)
+    ring = ellipse_points((1000.0, 0.0), np.diag([170.8**2, 1e-4**2]), 3)
+    lat, lon = frame.to_geodetic(ring[:, 0], ring[:, 1])
+    kind, pieces = cut_geometry(feature("ellipse", "Polygon", lat, lon, "3-sigma ellipse"))
+    assert kind == "MultiLineString"
+    east = [p for piece in pieces for p in piece if p[0] > 0]
+    west = [p for piece in pieces for p in piece if p[0] < 0]
+    # the line's two ends, 3 x 170.8 m either side of the mean at 1000 m east of 179.99 (geographiclib by hand:
+    # 1 m of longitude at 45° is 1 / 78846.8 degrees)
+    assert min(p[0] for p in east) == pytest.approx(179.99 + (1000.0 - 512.4) / 78846.8 * 1.0, abs=2e-5)
+    assert max(p[0] for p in west) == pytest.approx(179.99 + (1000.0 + 512.4) / 78846.8 - 360.0, abs=2e-5)

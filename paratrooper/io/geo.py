@@ -495,13 +495,28 @@ def cut_geometry(f: MapFeature) -> tuple[str, Any]:
     if f.geometry == "LineString":
         pieces = cut_at_antimeridian(f.lat, f.lon)
         return ("LineString", pieces[0]) if len(pieces) == 1 else ("MultiLineString", pieces)
-    rings = [ring for ring in cut_ring_at_antimeridian(f.lat, f.lon) if _twice_area(ring) != 0.0]
+    rings = [] if _no_area(f.lat, f.lon) else [r for r in cut_ring_at_antimeridian(f.lat, f.lon) if _twice_area(r)]
     if not rings:
         # a ring of no area (the ellipse of landings that spread along one line) bounds nothing: its line, not lost
         pieces = cut_at_antimeridian(f.lat, f.lon)
         return ("LineString", pieces[0]) if len(pieces) == 1 else ("MultiLineString", pieces)
     rings = [_counterclockwise(ring) for ring in rings]
     return ("Polygon", [rings[0]]) if len(rings) == 1 else ("MultiPolygon", [[ring] for ring in rings])
+
+
+def _no_area(lat: Sequence[float], lon: Sequence[float]) -> bool:
+    """Whether the ring through (`lat`, `lon`) [degrees] encloses no area, judged before any cut at 180°.
+
+    Its longitudes are unwrapped about the first, so a ring across the
+    meridian is one ring; its area is "none" under a millionth of its
+    extent squared: an ellipse some 500 m long and under a millimetre wide
+    is a line on any map (cut at 180°, such a sliver lost most of its
+    length to the cut's rounding).
+    """
+    x = np.degrees(np.unwrap(np.radians(np.asarray(lon, dtype=float))))
+    y = np.asarray(lat, dtype=float)
+    extent = float(np.ptp(x) ** 2 + np.ptp(y) ** 2)
+    return abs(_twice_area(np.column_stack([x, y]).tolist())) <= 1e-6 * extent
 
 
 def _twice_area(ring: list[list[float]]) -> float:
