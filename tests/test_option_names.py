@@ -610,3 +610,21 @@ def test_a_scenarios_lone_wind_speed_is_named_by_its_uncertainty_table(tmp_path,
         f"paratrooper: error: [uncertainty] of {scenario}: wind-speed and wind-direction go together "
         "(a fixed one as choice:VALUE)"
     )
+
+
+@pytest.mark.parametrize(
+    ("extra", "line"),
+    [
+        (["--brakes", "0.5"], "--brakes: needs the full-brake point: give --brake-airspeed and --brake-glide-ratio"),
+        (
+            ["--brakes", "0.5", "--brake-airspeed", "5"],
+            "--brake-glide-ratio: --brake-airspeed and --brake-glide-ratio go together: give both",
+        ),
+    ],
+)
+def test_a_canopy_built_from_options_names_the_options(extra, line, capsys, no_solve):  # noqa: F811
+    # the canopy's own words named its keys (brake_airspeed) to a user who typed options
+    got = refused(
+        ["guide", "--canopy", "ram-air", "--open-altitude", "1000", "--target", "1500", "300", *extra], capsys
+    )
+    assert got == f"paratrooper: error: {line}"

@@ -824,9 +824,18 @@ def canopy_from_args(args: argparse.Namespace, base: Any = None, **more: Any) ->
         for name in ("airspeed", "glide_ratio", "max_turn_rate"):
             if name not in changes:
                 raise ParameterError(name, f"is needed with --canopy glide (or use a preset: {', '.join(PRESETS)})")
-        canopy = GlideCanopy(name="glide", **changes)
-    else:
-        canopy = (PRESETS[args.canopy] if args.canopy is not None else base).with_(**changes)
+    try:
+        if args.canopy == "glide":
+            canopy = GlideCanopy(name="glide", **changes)
+        else:
+            canopy = (PRESETS[args.canopy] if args.canopy is not None else base).with_(**changes)
+    except ParameterError as exc:
+        if not set(changes) & {exc.parameter, *re.findall(r"\b[a-z_]+\b", exc.message)}:
+            raise  # the canopy's own (a scenario's), not an option's
+        # the canopy names its keys; the user typed options: "give brake_airspeed" was "give --brake-airspeed"
+        names = GLIDE_OPTION_NAMES
+        message = re.sub(r"\b[a-z_]+\b", lambda m: names.get(m.group(0), m.group(0)), exc.message)
+        raise ParameterError(names.get(exc.parameter, exc.parameter), message) from None
     check_brake_point(args, canopy)
     return canopy
 

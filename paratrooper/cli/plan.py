@@ -686,8 +686,8 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
         if getattr(args, name) is not None:
             raise ParameterError(f"--{name.replace('_', '-')}", "does not apply to a load of groups (--groups)")
     if args.jumpers != 1:
-        load = "--groups" if args.groups is not None else f"the [[groups]] of {args.scenario}"
-        raise ParameterError("--jumpers", f"a load's groups give their own jumpers: drop --jumpers with {load}")
+        groups_given = "--groups" if args.groups is not None else f"the [[groups]] of {args.scenario}"
+        raise ParameterError("--jumpers", f"a load's groups give their own jumpers: drop --jumpers with {groups_given}")
     from paratrooper.planning.load import GROUP_SET
 
     for name, what in GROUP_SET.items():
