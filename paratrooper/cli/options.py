@@ -833,9 +833,11 @@ def canopy_from_args(args: argparse.Namespace, base: Any = None, **more: Any) ->
         if not set(changes) & {exc.parameter, *re.findall(r"\b[a-z_]+\b", exc.message)}:
             raise  # the canopy's own (a scenario's), not an option's
         # the canopy names its keys; the user typed options: "give brake_airspeed" was "give --brake-airspeed"
-        names = GLIDE_OPTION_NAMES
+        # (the parameter is named by the caller, as its parser spells it: the canopy's airspeed is
+        # --canopy-airspeed beside an aircraft's --airspeed)
+        names = {key: option for key, option in GLIDE_OPTION_NAMES.items() if key != "airspeed"}
         message = re.sub(r"\b[a-z_]+\b", lambda m: names.get(m.group(0), m.group(0)), exc.message)
-        raise ParameterError(names.get(exc.parameter, exc.parameter), message) from None
+        raise ParameterError(exc.parameter, message) from None
     check_brake_point(args, canopy)
     return canopy
 
