@@ -77,10 +77,15 @@ def _sounding_rows(path: Path, rows: int) -> None:
 
 
 def _synthetic_log(path: Path, seed: int) -> None:
-    """A FlySight log of a belly free fall whose drag and wind are known (``synthetic_tracks``), noise from `seed`."""
+    """A FlySight log of a belly free fall whose drag and wind are known (``synthetic_tracks``), noise from `seed`.
+
+    Each seed's jump is on a day of its own: jumps at the same UTC time are one jump (``fit`` refuses them).
+    """
     from .synthetic_tracks import synthetic_log
 
-    path.write_text(synthetic_log(seed=seed).text, encoding="utf-8")
+    text = synthetic_log(seed=seed).text
+    assert "2024-08-03T" in text
+    path.write_text(text.replace("2024-08-03T", f"2024-08-{3 + seed:02d}T"), encoding="utf-8")
 
 
 def _synthetic_gpx(path: Path) -> None:

@@ -75,7 +75,8 @@ def test_a_dispersions_streamed_csv_on_a_full_disk_is_one_line(capsys, tmp_path)
 @pytest.mark.slow
 @pytest.mark.skipif(not os.path.exists("/dev/full"), reason="needs /dev/full")
 def test_the_fits_scenario_on_a_full_disk_is_one_line(capsys):
-    line = refused(["fit", str(LOG), "--mass", "90", "--scenario-out", "/dev/full"], capsys, status=1)
+    # --quiet: on a loaded machine the fit's heartbeat ("still solving, 5 s elapsed") is a line too
+    line = refused(["fit", str(LOG), "--mass", "90", "--scenario-out", "/dev/full", "--quiet"], capsys, status=1)
     assert line == "paratrooper: error: --scenario-out: cannot write '/dev/full': No space left on device"
 
 
