@@ -4,8 +4,8 @@
 The load is six groups (belly, freefly, tandem, student, hop-and-pop and a
 second belly group) under the example sounding (``examples/windy.toml``: ISA,
 Knacke's fill, the vector law), each with its own dispersion of ``--samples``
-samples over the wind and the opening height, on a drop zone of 800 m (in
-one of 400 m the hop-and-pop group lands too far out to be planned), the
+samples over the wind and the opening height, on a drop zone of 1000 m (in
+a smaller one the hop-and-pop group lands too far out to be planned), the
 nominal jumps at ``--fidelity`` (default ``fast``; the command line's
 default is ``accurate``; the samples are ``fast`` either way); the
 peer in the same run is
@@ -110,9 +110,9 @@ def main() -> None:
     jump = load_jump(ROOT / "examples" / "windy.toml", altitude=4000.0)
     jump = dataclasses.replace(jump, numerics=dataclasses.replace(jump.numerics, fidelity=args.fidelity))
     target, heading = GeoPoint(45.0, 7.0), 30.0
-    # 800 m: under this sounding the hop-and-pop group's nominal landing is 756 m from the target, which
-    # a 400-m zone's separation rule refuses on any pass
-    zone = DropZone(radius=800.0)
+    # 1000 m: under this sounding the hop-and-pop group's nominal landing is 963 m from the target with the
+    # groups at least 5 s apart (756 m when they could leave together), which a smaller zone refuses
+    zone = DropZone(radius=1000.0)
     vary = {"wind_scale": Normal(1.0, 0.15), "deploy_offset": Uniform(-50.0, 50.0)}
     load = Load(GROUPS)
     if args.package is not None:  # a child of --checkout: the load once, its times and plan as one JSON line
