@@ -4,6 +4,7 @@ back."""
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -415,3 +416,21 @@ def test_a_sensor_log_declaring_its_baro_units_twice_differently_is_not_used_and
     track = read_track(sensor_track(tmp_path, text))
     (note,) = [n.message for n in track.notes if n.kind == "sensor"]
     assert "lines 2 and 3 declare the units of its $BARO records differently" in note
+
+
+def test_imu_values_in_si_units_by_their_unit_line_are_read_in_g_and_deg_per_s(tmp_path):
+    # rad/s and m/s^2 were read as deg/s and g: a 3.91-g opening showed 22.19 g, and its values were dropped
+    # as beyond +-16 g. Fix 10: 1 rad/s on wx and 9.80665 m/s^2 (1 g, the firmware's g) on az
+    unit = "$UNIT,IMU,s,rad/s,rad/s,rad/s,m/s^2,m/s^2,m/s^2,deg C"
+    text = sensor_with([unit], imu=lambda i: "1,0,0,0,0,9.80665" if i == 10 else "0,0,0,0,0,9.80665")
+    track = read_track(sensor_track(tmp_path, text))
+    assert track.sensor is not None
+    np.testing.assert_allclose(track.sensor.acceleration[10], [0.0, 0.0, 1.0], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(track.sensor.rotation[10], [180.0 / math.pi, 0.0, 0.0], rtol=0, atol=1e-9)
+
+
+def test_an_imu_unit_the_reader_does_not_know_sets_the_sensor_log_aside(tmp_path):
+    text = sensor_with(["$UNIT,IMU,s,rev/min,rev/min,rev/min,g,g,g,deg C"])
+    track = read_track(sensor_track(tmp_path, text))
+    (note,) = [n.message for n in track.notes if n.kind == "sensor"]
+    assert "column 'wx' is in 'rev/min' (its $UNIT,IMU line, line 2), a unit the reader does not know" in note

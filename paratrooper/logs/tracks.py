@@ -67,6 +67,7 @@ import numpy as np
 
 from paratrooper.errors import ParameterError
 from paratrooper.io.files import MAX_INPUT_BYTES, read_text, shown, unique_columns, write_output
+from paratrooper.physics.atmosphere import STANDARD_GRAVITY
 from paratrooper.physics.glide import FOOT, KM_PER_HOUR
 from paratrooper.validation import counted
 
@@ -542,7 +543,7 @@ def _column_index(header: list[str]) -> dict[str, int]:
 #: How a unit of :data:`UNITS` is converted, as a note says it; a unit of another table (:func:`sensor_units`)
 #: is said as its factor to the unit its quantity is read in (:data:`_READ_IN`).
 _CONVERSIONS = {"ft": f"1 ft = {FOOT:g} m", "ft/s": f"1 ft = {FOOT:g} m"}
-_READ_IN = {"pressure": "Pa"}
+_READ_IN = {"pressure": "Pa", **dict.fromkeys(("wx", "wy", "wz"), "deg/s"), **dict.fromkeys(("ax", "ay", "az"), "g")}
 
 
 def _unit_factors(
@@ -1699,13 +1700,15 @@ def read_sensor(path: str | Path, track: Track) -> tuple[SensorLog | None, tuple
     layout = _sensor_layout("BARO", declared, where)
     factors, units_note = _sensor_factors("BARO", layout, declared, unit_lines, where)
     b = _sensor_table(baro, layout, where, dropped, _BARO_BOUNDS, factors)
-    u = _sensor_table(imu, _sensor_layout("IMU", declared, where), where, dropped, _IMU_BOUNDS)
+    imu_layout = _sensor_layout("IMU", declared, where)
+    imu_factors, imu_note = _sensor_factors("IMU", imu_layout, declared, unit_lines, where)
+    u = _sensor_table(imu, imu_layout, where, dropped, _IMU_BOUNDS, imu_factors)
     c = _sensor_table(clock, _sensor_layout("TIME", declared, where), where, dropped)
     if not (b.size or u.size):
         what = "no $BARO or $IMU line can be read" if baro or imu else "has no $BARO or $IMU lines"
         why = f" ({dropped.summary()})" if dropped.rows else ""
         raise ParameterError("sensor", f"{where} {what}{why}")
-    notes = (*(() if units_note is None else (units_note,)), *_dropped_notes(dropped))
+    notes = (*(note for note in (units_note, imu_note) if note is not None), *_dropped_notes(dropped))
     if not c.size:
         readable = "readable " if clock else ""
         why = f"{where} has no {readable}$TIME lines (no GPS time): the sensor log is not used"
@@ -1796,19 +1799,28 @@ def sensor_units() -> dict[str, dict[str, dict[str, float]]]:
     Each as its size in the unit the reader takes: the barometer's pressure
     in Pa (the firmware's unit; hPa and mbar, in any of the spellings of
     :data:`paratrooper.weather.units.PRESSURE_UNITS`, are converted), its
-    temperature in °C, times in seconds. An empty unit is the column's usual
-    one. The IMU's and the clock's ``$UNIT`` lines are not read.
+    temperature in °C; the IMU's rates in deg/s (rad/s converted) and its
+    specific forces in g (m/s² converted by the standard gravity, the
+    firmware's g); times in seconds. An empty unit is the column's usual one.
+    The clock's ``$UNIT`` line is not read.
     """
     # the package's one table of pressure units, the weather files'; imported here, so that reading a track
     # loads no weather code until a sensor log is read
     from paratrooper.weather.units import PRESSURE_UNITS
 
+    rate = {"": 1.0, "deg/s": 1.0, "°/s": 1.0, "dps": 1.0, "rad/s": math.degrees(1.0)}
+    force = {"": 1.0, "g": 1.0, "m/s^2": 1.0 / STANDARD_GRAVITY, "m/s2": 1.0 / STANDARD_GRAVITY}
     return {
         "BARO": {
             "time": UNITS["time"],
             "pressure": {"": 1.0, **PRESSURE_UNITS},
             "temperature": {"": 1.0, "deg c": 1.0, "°c": 1.0},
-        }
+        },
+        "IMU": {
+            "time": UNITS["time"],
+            **dict.fromkeys(("wx", "wy", "wz"), rate),
+            **dict.fromkeys(("ax", "ay", "az"), force),
+        },
     }
 
 
