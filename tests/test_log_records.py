@@ -434,3 +434,27 @@ def test_an_imu_unit_the_reader_does_not_know_sets_the_sensor_log_aside(tmp_path
     track = read_track(sensor_track(tmp_path, text))
     (note,) = [n.message for n in track.notes if n.kind == "sensor"]
     assert "column 'wx' is in 'rev/min' (its $UNIT,IMU line, line 2), a unit the reader does not know" in note
+
+
+def _imu_twice(second: str) -> str:
+    """A SENSOR.CSV for fixes(50) whose 21st $IMU line is followed by one at its time with the readings `second`."""
+    lines = sensor_lines(fixes(50))
+    k = [i for i, line in enumerate(lines) if line.startswith("$IMU,")][20]
+    time = lines[k].split(",")[1]
+    return "\n".join([*lines[: k + 1], f"$IMU,{time},{second},20", *lines[k + 1 :]]) + "\n"
+
+
+def test_an_imu_record_repeated_whole_is_read_once(tmp_path):
+    track = read_track(sensor_track(tmp_path, _imu_twice("0,0,0,0,0,1")))
+    assert track.sensor is not None
+    assert track.sensor.imu_t.size == 50
+
+
+def test_imu_records_at_one_time_that_disagree_are_dropped_and_said(tmp_path):
+    # a file joined from two: both were kept, and an opening's peak load read off either
+    track = read_track(sensor_track(tmp_path, _imu_twice("0,0,0,0,0,6")))
+    assert track.sensor is not None
+    assert track.sensor.imu_t.size == 49
+    (note,) = [n.message for n in track.notes if "disagree" in n.message]
+    assert note.startswith("2 rows dropped from ")
+    assert "records at one time that disagree" in note

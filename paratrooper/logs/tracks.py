@@ -1925,6 +1925,7 @@ def _sensor_table(
         table = np.array(kept, dtype=float).reshape(-1, len(layout.cells))
     for j, factor in (factors or {}).items():
         table[:, j] *= factor
+    table, numbers = _one_record_a_time(table, numbers, tag, where, dropped)
     if not bounds:
         return table
     columns = list(bounds)
@@ -1941,6 +1942,38 @@ def _sensor_table(
             f"line {numbers[i]}: {tag} {name} {table[i, j]:g} {unit} is {allowed} {unit}",
         )
     return table[~beyond.any(axis=1)]
+
+
+def _one_record_a_time(
+    table: np.ndarray, numbers: list[int], tag: str, where: str, dropped: _Dropped
+) -> tuple[np.ndarray, list[int]]:
+    """`table` (time first) with one record at each time: a repeat dropped, records that disagree all dropped.
+
+    A sensor writes one record a sample: two at one time with other values
+    (a file joined from two) cannot both be the sample, and which one is,
+    nothing tells; both were kept, an opening's peak load read off either.
+    """
+    if table.shape[0] < 2:
+        return table, numbers
+    times, counts = np.unique(table[:, 0], return_counts=True)
+    if not bool(np.any(counts > 1)):
+        return table, numbers
+    keep = np.ones(table.shape[0], dtype=bool)
+    for t in times[counts > 1]:
+        rows = np.flatnonzero(table[:, 0] == t)
+        if bool(np.all(table[rows] == table[rows[0]])):
+            keep[rows[1:]] = False
+            for i in rows[1:]:
+                dropped.add(f"from {where}: a record that repeats one before", numbers[i], f"line {numbers[i]}")
+        else:
+            keep[rows] = False
+            for i in rows:
+                dropped.add(
+                    f"from {where}: records at one time that disagree",
+                    numbers[i],
+                    f"lines {', '.join(str(numbers[k]) for k in rows)}: {tag} at {t:.3f} s",
+                )
+    return table[keep], [n for n, k in zip(numbers, keep, strict=True) if k]
 
 
 # -- writing ---------------------------------------------------------------------------------------------
