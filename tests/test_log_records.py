@@ -458,3 +458,14 @@ def test_imu_records_at_one_time_that_disagree_are_dropped_and_said(tmp_path):
     (note,) = [n.message for n in track.notes if "disagree" in n.message]
     assert note.startswith("2 rows dropped from ")
     assert "records at one time that disagree" in note
+
+
+def test_a_header_naming_one_column_more_than_its_rows_is_not_called_a_truncated_line(tmp_path):
+    # every row one cell short of the header: "...; the last line truncated", of a last line like the others
+    (names, units), rows = base_parts()
+    log = tmp_path / "extra.CSV"
+    log.write_text("\n".join([names + ",extra", units, *rows]) + "\n", encoding="utf-8")
+    with pytest.raises(ParameterError) as info:
+        read_track(log)
+    assert "truncated" not in str(info.value)
+    assert f"{len(rows)} rows with the wrong number of cells" in str(info.value)

@@ -866,7 +866,8 @@ def _table(
     """
     notes = []
     table = [row.split(",") for row in rows]
-    if table and len(table[-1]) < width:
+    # short beside the line before it: a row cut off; as short as the lines before, the header is wrong
+    if table and len(table[-1]) < width and (len(table) == 1 or len(table[-2]) == width):
         notes.append(
             TrackNote(
                 "truncated", f"the last line (line {numbers[-1]}) is truncated: {len(table[-1])} of {width} cells", 1
