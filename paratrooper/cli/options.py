@@ -1151,14 +1151,14 @@ def check_centres(base: Any, uncertainty: dict[str, Any], where: dict[str, str],
 
     check_inert(base, {}, varied={k: where.get(k, k) for k in uncertainty})
     _check_aad_fires(base, uncertainty, where)
-    centres = {k: d.center for k, d in uncertainty.items()}
     try:
         nominal_jump(base, uncertainty, heading)
     except ParameterError as exc:
         name = exc.parameter.removeprefix("--").replace("-", "_")
-        if name not in where:
+        if name not in where or name not in uncertainty:
             raise
-        raise ParameterError(where[name], f"its centre {centres[name]:g} is not allowed: {exc.message}") from None
+        centre = uncertainty[name].center
+        raise ParameterError(where[name], f"its centre {centre:g} is not allowed: {exc.message}") from None
 
 
 def check_weather_uncertainty(args: argparse.Namespace, uncertainty: dict[str, Any]) -> None:

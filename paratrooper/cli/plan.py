@@ -696,12 +696,14 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
                 option_name(name), f"each group of a load has its own {what}: give it in the groups' file"
             )
     if args.groups is not None:
-        beside = [] if args.scenario is None else _scenario_load_keys(args)
-        if beside:  # the file's groups replaced the scenario's, and its separation with them, without a word
+        beside = _scenario_groups(args)
+        if (
+            beside is not None
+        ):  # the file's groups replaced the scenario's, and its separation with them, without a word
+            keys = ", ".join("[[groups]]" if k == "groups" else k for k in beside)
             raise ParameterError(
                 "--groups",
-                f"the scenario {args.scenario} has a load of its own ({', '.join(beside)}): "
-                "give the groups in one of the two",
+                f"the scenario {args.scenario} has a load of its own ({keys}): give the groups in one of the two",
             )
         load = read_load(args.groups)
     else:
@@ -760,15 +762,6 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
         "jump_run": inputs["heading"] if given else None,
         "second_pass": bool(getattr(args, "second_pass", False)),
     }, targets
-
-
-def _scenario_load_keys(args: argparse.Namespace) -> list[str]:
-    """The keys of a load (``[[groups]]``, ``separation``, ...) that the scenario file gives."""
-    from paratrooper.planning.load import LOAD_KEYS
-    from paratrooper.scenario.file import read_scenario
-
-    raw = read_scenario(args.scenario)
-    return [k if k != "groups" else "[[groups]]" for k in ("groups", *LOAD_KEYS) if k in raw]
 
 
 def _scenario_groups(args: argparse.Namespace) -> dict[str, Any] | None:

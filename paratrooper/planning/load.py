@@ -745,13 +745,13 @@ def check_load_uncertainty(load: Load, uncertainty: Mapping[str, Any] | None) ->
             )
 
 
-def into_the_wind(jump: Any, altitude: float) -> float:
-    """The track [degrees, relative to the jump's own +x] that flies into the wind at `altitude` [m]."""
+def into_the_wind(jump: Any, altitude: float) -> float | None:
+    """The track [degrees, relative to the jump's own +x] that flies into the wind at `altitude` [m]; None in calm air."""
     from paratrooper.planning.plan import wind_vector
 
     wx, wz = (float(v) for v in wind_vector(jump, altitude))
     if math.hypot(wx, wz) == 0.0:
-        return 0.0
+        return None
     return math.degrees(math.atan2(wz, wx)) + 180.0
 
 
@@ -830,6 +830,8 @@ def plan_load(
     sampling = Sampling.given(sampling, keywords)
     check_load_uncertainty(load, sampling.uncertainty)
     check_load_aad(load, jump)
+    drop_zone = sampling.drop_zone
+    heading = check_heading("heading", heading)
     if sampling.uncertainty:
         from paratrooper.planning.dispersion import nominal_jump
         from paratrooper.planning.uncertainty import DEPLOY_OFFSET
@@ -837,8 +839,6 @@ def plan_load(
         # the day's nominal at the Monte Carlo's centre (a pull offset, of centre 0, moves each group's own)
         spread = {k: d for k, d in sampling.uncertainty.items() if k != DEPLOY_OFFSET}
         jump = nominal_jump(jump, spread, heading)
-    drop_zone = sampling.drop_zone
-    heading = check_heading("heading", heading)
     target = check_target(target)
     if drop_zone is not None:
         drop_zone.check_holds(target)
@@ -846,11 +846,9 @@ def plan_load(
     top = exit_height if exit_height is not None else jump.exit.altitude - ground
     tops = [g.exit_altitude if g.exit_altitude is not None else top for g in load.groups]
     if jump_run is None:
-        turn = into_the_wind(jump, ground + max(tops))
-        from paratrooper.planning.plan import wind_vector
-
-        calm = not any(float(v) for v in wind_vector(jump, ground + max(tops)))
-        rule = "no upper wind to fly into" if calm else "into the upper wind"
+        into = into_the_wind(jump, ground + max(tops))
+        turn = 0.0 if into is None else into
+        rule = "no upper wind to fly into" if into is None else "into the upper wind"
     else:
         turn = check_heading("jump_run", jump_run) - heading
         rule = "given"

@@ -315,7 +315,7 @@ def check_times(info: Any, times: Sequence[str], path: Any, option: str = "time"
     from paratrooper.weather.read import parse_time as file_time
 
     first, last = min(held), max(held)
-    stamps = np.sort(np.asarray([file_time(t) for t in info.times], dtype="datetime64[ns]"))
+    stamps = np.sort(np.asarray([file_time(t) for t in held], dtype="datetime64[ns]"))
     for text in times:
         moment = parse_time(text, option)
         if not first <= moment <= last:
@@ -324,7 +324,7 @@ def check_times(info: Any, times: Sequence[str], path: Any, option: str = "time"
                 f"{iso_time(moment)} is outside the times of {Path(path).name}: {iso_time(first)} to {iso_time(last)}",
             )
         try:  # a time in a hole of the file's times, found before any solve (a sweep's later hours too)
-            held_time(stamps, file_time(moment.replace(tzinfo=None)), repr(Path(path).name))
+            held_time(stamps, file_time(moment), repr(Path(path).name))
         except WeatherError as exc:
             raise ParameterError(option, exc.message) from None
 
