@@ -29,27 +29,6 @@ def imu_with(i_bad: int, bad: str, good: str = "0,0,0,0,0,1") -> str:
 
 # -- an $IMU value beyond the LSM6DSO's widest full scale: dropped and counted --------------------------
 
-BEYOND = [
-    ("0,0,0,0,0,500", "az 500 g is beyond ±16 g"),
-    ("2500,0,0,0,0,1", "wx 2500 deg/s is beyond ±2000 deg/s"),
-    ("0,0,0,0,0,1e308", "az 1e+308 g is beyond ±16 g"),
-    ("0,0,0,-1e30,0,1", "ax -1e+30 g is beyond ±16 g"),
-]
-
-
-@pytest.mark.parametrize(("bad", "said"), BEYOND)
-def test_an_imu_line_beyond_the_sensors_range_is_dropped(tmp_path, bad, said):
-    track = read_track(sensor_track(tmp_path, imu_with(20, bad)))
-    assert track.sensor is not None
-    assert track.sensor.imu_t.size == 49
-
-
-@pytest.mark.parametrize(("bad", "said"), BEYOND)
-def test_an_imu_line_beyond_the_sensors_range_is_counted_naming_its_line(tmp_path, bad, said):
-    track = read_track(sensor_track(tmp_path, imu_with(20, bad)))
-    (note,) = [n for n in track.notes if n.kind == "impossible"]
-    assert note.message.endswith(f"(first: line {IMU_LINE_20}: $IMU {said})")
-
 
 def test_imu_lines_beyond_the_sensors_range_are_counted_together(tmp_path):
     lines = sensor_lines(fixes(50), imu=lambda i: "0,0,0,0,-40,1" if i in (20, 30) else "0,0,0,0,0,1")
@@ -342,27 +321,39 @@ def baro_with(i_bad: int, bad: str, head: tuple[str, ...] = ()) -> str:
     return "\n".join(lines[:1] + list(head) + lines[1:]) + "\n"
 
 
-BARO_BEYOND = [
-    ("0,20", "pressure 0 Pa is outside [26000, 126000] Pa"),
-    ("-100000,20", "pressure -100000 Pa is outside [26000, 126000] Pa"),
-    ("1e308,20", "pressure 1e+308 Pa is outside [26000, 126000] Pa"),
-    ("1018.1,20", "pressure 1018.1 Pa is outside [26000, 126000] Pa"),
-    ("60000,120", "temperature 120 °C is outside [-40, 85] °C"),
+#: Each record type's SENSOR.CSV with the readings `bad` at fix 20, that line's number, and its times' field.
+RECORDS = {
+    "IMU": (lambda bad: imu_with(20, bad), IMU_LINE_20, "imu_t"),
+    "BARO": (lambda bad: baro_with(20, bad), BARO_LINE_20, "baro_t"),
+}
+#: Readings beyond the LSM6DSO's widest full scale and the LPS22HH's range, and what the note says of each.
+BEYOND = [
+    ("IMU", "0,0,0,0,0,500", "az 500 g is beyond ±16 g"),
+    ("IMU", "2500,0,0,0,0,1", "wx 2500 deg/s is beyond ±2000 deg/s"),
+    ("IMU", "0,0,0,0,0,1e308", "az 1e+308 g is beyond ±16 g"),
+    ("IMU", "0,0,0,-1e30,0,1", "ax -1e+30 g is beyond ±16 g"),
+    ("BARO", "0,20", "pressure 0 Pa is outside [26000, 126000] Pa"),
+    ("BARO", "-100000,20", "pressure -100000 Pa is outside [26000, 126000] Pa"),
+    ("BARO", "1e308,20", "pressure 1e+308 Pa is outside [26000, 126000] Pa"),
+    ("BARO", "1018.1,20", "pressure 1018.1 Pa is outside [26000, 126000] Pa"),
+    ("BARO", "60000,120", "temperature 120 °C is outside [-40, 85] °C"),
 ]
 
 
-@pytest.mark.parametrize(("bad", "said"), BARO_BEYOND)
-def test_a_baro_line_beyond_the_sensors_range_is_dropped(tmp_path, bad, said):
-    track = read_track(sensor_track(tmp_path, baro_with(20, bad)))
+@pytest.mark.parametrize(("kind", "bad", "said"), BEYOND)
+def test_a_sensor_line_beyond_the_sensors_range_is_dropped(tmp_path, kind, bad, said):
+    text, _, times = RECORDS[kind]
+    track = read_track(sensor_track(tmp_path, text(bad)))
     assert track.sensor is not None
-    assert track.sensor.baro_t.size == 49
+    assert getattr(track.sensor, times).size == 49
 
 
-@pytest.mark.parametrize(("bad", "said"), BARO_BEYOND)
-def test_a_baro_line_beyond_the_sensors_range_is_counted_naming_its_line(tmp_path, bad, said):
-    track = read_track(sensor_track(tmp_path, baro_with(20, bad)))
+@pytest.mark.parametrize(("kind", "bad", "said"), BEYOND)
+def test_a_sensor_line_beyond_the_sensors_range_is_counted_naming_its_line(tmp_path, kind, bad, said):
+    text, line, _ = RECORDS[kind]
+    track = read_track(sensor_track(tmp_path, text(bad)))
     (note,) = [n for n in track.notes if n.kind == "impossible"]
-    assert note.message.endswith(f"(first: line {BARO_LINE_20}: $BARO {said})")
+    assert note.message.endswith(f"(first: line {line}: ${kind} {said})")
 
 
 def test_baro_values_at_the_sensors_range_are_kept(tmp_path):
