@@ -36,6 +36,19 @@ def plain(text: str) -> str:
     return text
 
 
+def beside(value: float, limit: float, decimals: int = 1) -> str:
+    """`value` with `decimals` decimals, or as many more as it takes not to read as `limit`.
+
+    A value refused for passing a limit must not print as the limit itself:
+    12.02 h beside a 12-h limit reads ``12.02``, not ``12.0``.
+    """
+    for places in range(decimals, 17):
+        text = f"{value:.{places}f}"
+        if float(text) != limit:
+            return text
+    return repr(value)
+
+
 def counted(n: int, one: str, many: str | None = None) -> str:
     """`n` and the word or phrase for that many, for a message: ``1 row``, ``2 rows``, ``0 rows``.
 

@@ -423,3 +423,18 @@ def test_a_message_of_a_member_repeated_with_other_values_names_the_member(era5,
         WeatherError, match=rf"holds 'u' of member 1 at 850 hPa at 2020-02-22T00:00:00Z twice .* {40 + U850} and 81$"
     ):
         read_profile(path, **POINT, member=1)
+
+
+def test_a_field_missing_at_one_level_and_time_is_named_by_both(tmp_path):
+    # the file holds u at 850 hPa at 00 UTC but not at 06 UTC: the message names the level missing, not only the time
+    messages = [
+        (s, p, 20200222, hour, 0, field(s, p, k, ERA5_LAT, ERA5_LON))
+        for k, hour in enumerate((0, 6))
+        for s in ("z", "t", "u", "v")
+        for p in LEVELS
+        if (s, p, hour) != ("u", 850, 6)
+    ]
+    path = tmp_path / "hole.grib2"
+    write_grib(path, 2, ERA5_LAT, ERA5_LON, messages)
+    with pytest.raises(WeatherError, match=r"^weather: 'u' has no field at 850 hPa at 2020-02-22T06:00:00$"):
+        read_profile(path, lat=45.0, lon=0.0, time="2020-02-22T06:00Z")

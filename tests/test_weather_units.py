@@ -204,9 +204,10 @@ def test_a_sounding_within_the_distance_is_read():
 
 @pytest.mark.parametrize(("time", "side"), [("2020-02-23T00:01Z", "before"), ("2020-02-21T23:59Z", "after")])
 def test_a_sounding_more_than_12_h_from_the_time_is_refused(time, side):
+    # 12 h 1 min: shown with the decimals that tell it from the limit, not as "12.0 h"
     with pytest.raises(
         WeatherError,
-        match=rf"^time: the sounding of .* was observed 2020-02-22T12:00:00Z, 12\.0 h {side} .*within 12 h",
+        match=rf"^time: the sounding of .* was observed 2020-02-22T12:00:00Z, 12\.02 h {side} .*within 12 h",
     ):
         read_profile(SOUNDING, lat=46.81, lon=6.94, time=time)
 

@@ -981,8 +981,12 @@ def _grib_field(
                 for b, k in enumerate(wanted):
                     found = entries.get((as_ns(when), member, float(pressure[k])))
                     if found is None:
+                        # the file holds this time at other levels (or members): the message missing is this one
+                        of = f" of member {member}" if len(members) > 1 else ""
                         raise WeatherError(
-                            "weather", f"{short!r} has no field at {np.datetime_as_string(when, unit='s')}"
+                            "weather",
+                            f"{short!r}{of} has no field at {pressure[k] / 100.0:g} hPa at "
+                            f"{np.datetime_as_string(when, unit='s')}",
                         )
                     values = _values(ec, f, path, found[2], found[1], points)
                     out[a, b] = values.reshape(len(box.lat_index), len(box.lon_index))

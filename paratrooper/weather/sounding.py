@@ -41,6 +41,7 @@ from paratrooper.physics.wind import components
 from paratrooper.weather import interpolate as interp
 from paratrooper.weather.profile import Profile
 from paratrooper.weather.units import ZERO_CELSIUS, check_temperature
+from paratrooper.validation import beside
 
 #: The farthest a sounding's station may be from the point asked [km]. The radiosonde stations of the
 #: densest networks (Europe, North America) are 300 to 500 km apart, so a point among them is within
@@ -374,7 +375,7 @@ def sounding_profile(path: str | Path, *, lat: float, lon: float, time: np.datet
         if km > MAX_DISTANCE_KM:
             raise WeatherError(
                 "lat",
-                f"the point {lat:g}, {lon:g} is {km:.1f} km from {station} of {name}, "
+                f"the point {lat:g}, {lon:g} is {beside(km, MAX_DISTANCE_KM)} km from {station} of {name}, "
                 f"at {s.lat:g}, {s.lon:g}: a sounding is used within {MAX_DISTANCE_KM:g} km of its station",
             )
     else:
@@ -382,7 +383,7 @@ def sounding_profile(path: str | Path, *, lat: float, lon: float, time: np.datet
     if abs(hours) > MAX_HOURS:
         raise WeatherError(
             "time",
-            f"the sounding of {name} was observed {interp.iso(s.time)}, {abs(hours):.1f} h "
+            f"the sounding of {name} was observed {interp.iso(s.time)}, {beside(abs(hours), MAX_HOURS)} h "
             f"{'before' if hours > 0 else 'after'} {interp.iso(time)}: a sounding is used within {MAX_HOURS:g} h "
             "of its launch",
         )
