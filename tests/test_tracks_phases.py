@@ -254,3 +254,42 @@ def test_a_deploy_in_a_gap_followed_by_a_few_canopy_fixes_and_another_gap_is_in_
     assert deploy.status == "in_gap"
     assert deploy.earliest == pytest.approx(exit_t + 46.0, abs=1e-6)
     assert deploy.latest == pytest.approx(exit_t + 56.0, abs=1e-6)
+
+
+def test_a_deploy_in_a_long_gap_with_the_opening_under_way_after_it_is_in_the_gap(tmp_path):
+    """A slow opening (3-s time constant) begun 1.5 s before the end of a 10.5-s gap.
+
+    Averaged over the gap the speed falls by less than the deceleration threshold per second (19 m/s over
+    10.5 s), but the fixes after it are still slowing at 10 m/s²: the opening began in the gap, and no fix
+    saw its first 1.5 s, where its peak is.
+    """
+    before = [*climb_to(4000.0), (30.0, const(0.0), const(40.0))]
+    exit_t = 60.0 + 3970.0 / 5.0 + 30.0
+    ff = freefall()
+    v_deploy = float(ff(np.array(50.0)))
+    pieces = [
+        *before,
+        (50.0, ff, decaying(40.0, 5.0, 3.0)),
+        (15.0, opening(v_deploy, time_constant=3.0), const(10.0)),
+        (400.0, const(6.0), const(10.0)),
+        (30.0, const(0.0), const(0.0)),
+    ]
+    text, _ = profile(pieces)
+    path = tmp_path / "log.csv"
+    path.write_text(without(text, (exit_t + 41.1, exit_t + 51.3)), encoding="utf-8")
+    p = find_phases(read_track(path))
+    assert p.deploy.status == "in_gap"
+    assert p.deploy.earliest == pytest.approx(exit_t + 41.0, abs=1e-6)
+    assert p.deploy.latest == pytest.approx(exit_t + 51.4, abs=1e-6)
+    assert p.opening.unseen == pytest.approx(p.deploy.latest - p.deploy.t, abs=1e-6)
+    from paratrooper.cli.track import phase_table
+
+    line = next(x for x in phase_table(p) if x.startswith("opening"))
+    assert f", {p.opening.unseen:.1f} s of it in recording gaps), peak load (drag over weight) at least " in line
+    assert line.endswith(" g from the track (the fixes seen)")
+
+
+def test_an_opening_all_seen_has_no_unseen_time(tmp_path):
+    before = [*climb_to(4000.0), (30.0, const(0.0), const(40.0))]
+    track, _ = log_of(tmp_path, standard_jump(before))
+    assert find_phases(track).opening.unseen == 0.0

@@ -62,8 +62,12 @@ def phase_table(phases) -> list[str]:
     lines = [
         f"exit      {_where(phases.exit)}",
         f"deploy    {_where(phases.deploy)}",
-        f"opening   {o.t_start:.1f} to {o.t_end:.1f} s ({o.duration:.1f} s), peak load (drag over weight) "
-        f"{o.peak_drag_g:.2f} g from the track"
+        f"opening   {o.t_start:.1f} to {o.t_end:.1f} s ({o.duration:.1f} s"
+        + (f", {o.unseen:.1f} s of it in recording gaps" if o.unseen > 0 else "")
+        + "), peak load (drag over weight) "
+        + ("at least " if o.unseen > 0 else "")
+        + f"{o.peak_drag_g:.2f} g from the track"
+        + (" (the fixes seen)" if o.unseen > 0 else "")
         + (f", {o.peak_drag_g_imu:.2f} g from the IMU" if o.peak_drag_g_imu is not None else ""),
     ]
     if o.pressure_altitude is not None:

@@ -253,6 +253,11 @@ class LoggedOpening:
     pressure_altitude : float or None
         ICAO pressure altitude at the deploy from the logger's barometer [m]
         (FlySight 2's SENSOR.CSV), beside the GPS altitude of the deploy.
+    unseen : float
+        The time from `t_start` to `t_end` in recording gaps of
+        :data:`PHASE_GAP` or more [s]: no fix saw that part of the opening,
+        so ``peak_drag_g`` is the most the fixes saw (the peak may be in
+        a gap) and `t_start`, when the deploy is in a gap, an estimate.
     """
 
     t_start: float
@@ -264,6 +269,7 @@ class LoggedOpening:
     t_peak_imu: float | None
     pressure_altitude: float | None = None
     t_settled: float | None = None
+    unseen: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -619,6 +625,7 @@ def _jump(track: Track, s: _Signals, start: int) -> tuple[JumpPhases, int | None
         t_peak_imu=imu_t,
         pressure_altitude=_pressure_altitude(track, deploy.t),
         t_settled=float(t[i_settled]),
+        unseen=_unseen(t, s.gap_after, deploy.t, float(t[i_end])),
     )
 
     def moment(b: _Boundary) -> Moment:
@@ -1052,7 +1059,8 @@ def _deploy_gap(s: _Signals, canopy: int, first: int) -> int | None:
     the fixes before it are not yet slowing down, the gap ends at most 3 s
     after canopy flight is reached and at most 10 s before it, and either the
     speed falls across it by more than :data:`DECELERATION` per second (a gap
-    within the opening) or the first fix after it is already the first of
+    within the opening), or the speed still falls by more than that after it
+    (the opening under way at its end), or the first fix after it is already the first of
     canopy flight: from free fall before the gap to canopy flight after it,
     the whole opening is in the gap, however long (a 20-s gap over a ram-air
     opening loses 32 m/s, 1.6 m/s², and the opening must not be replaced by
@@ -1067,7 +1075,9 @@ def _deploy_gap(s: _Signals, canopy: int, first: int) -> int | None:
         drop = speed[a] - speed[b]
         if drop < 5.0 or back[a] >= DECELERATION:
             continue
-        if drop >= DECELERATION * (t[b] - t[a]) or b == canopy:
+        # the opening under way at the gap's end: it began in the gap, however long (an average over a
+        # 10-s gap of a 3-s opening is below the threshold)
+        if drop >= DECELERATION * (t[b] - t[a]) or b == canopy or s.ahead[b] > DECELERATION:
             return int(a)
     return None
 
@@ -1096,6 +1106,13 @@ def _deploy_in_gap(track: Track, s: _Signals, a: int, canopy: int) -> _Boundary:
         td = 0.5 * (ta + tb)
     td = min(max(td, ta), tb)
     return _Boundary(b, td, "in_gap", ta, tb, float(h[a] - vf * (td - ta)), vf)
+
+
+def _unseen(t: np.ndarray, gap_after: np.ndarray, start: float, end: float) -> float:
+    """The time from `start` to `end` [s] inside the recording gaps that `gap_after` marks."""
+    a = np.flatnonzero(gap_after)
+    lo, hi = np.maximum(t[a], start), np.minimum(t[a + 1], end)
+    return float(np.sum(np.clip(hi - lo, 0.0, None)))
 
 
 def running_mean(t: np.ndarray, values: np.ndarray, half_width: float) -> np.ndarray:
