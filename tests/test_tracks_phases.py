@@ -293,3 +293,35 @@ def test_an_opening_all_seen_has_no_unseen_time(tmp_path):
     before = [*climb_to(4000.0), (30.0, const(0.0), const(40.0))]
     track, _ = log_of(tmp_path, standard_jump(before))
     assert find_phases(track).opening.unseen == 0.0
+
+
+def swoop(tau):
+    """A turn to land: the sink from a canopy's 6 m/s to 22 m/s over 3 s, held 4 s, back to 6 m/s over 2 s."""
+    return np.interp(tau, [0.0, 3.0, 7.0, 9.0], [6.0, 22.0, 22.0, 6.0])
+
+
+def canopy_start(then=()):
+    """A log switched on under an open canopy 400 m up: canopy flight, a swoop, the landing, then `then`."""
+    pieces = [
+        (50.0, const(6.0), const(10.0)),
+        (9.0, swoop, lambda tau: np.interp(tau, [0.0, 3.0, 7.0, 9.0], [10.0, 21.0, 21.0, 10.0])),
+        (4.0, const(6.0), const(8.0)),
+        (30.0, const(0.0), const(0.0)),
+    ]
+    drop = 50.0 * 6.0 + sum(float(swoop(np.array(x))) * STEP for x in np.arange(0, 9.0 - 1e-9, STEP)) + 4.0 * 6.0
+    return [*pieces, *then], 30.0 + drop
+
+
+def test_a_log_begun_under_an_open_canopy_holds_no_jump(tmp_path):
+    pieces, top = canopy_start()
+    track, _ = log_of(tmp_path, pieces, start_altitude=top)
+    with pytest.raises(NoJumpError, match=r"^the log begins under an open canopy .*: its exit and opening are before"):
+        find_phases(track)
+
+
+def test_a_jump_after_a_log_begun_under_an_open_canopy_is_found(tmp_path):
+    before = [*climb_to(4000.0), (30.0, const(0.0), const(40.0))]
+    pieces, top = canopy_start(standard_jump(before))
+    track, _ = log_of(tmp_path, pieces, start_altitude=top)
+    exit_t = 50.0 + 9.0 + 4.0 + 30.0 + 60.0 + 3970.0 / 5.0 + 30.0
+    assert find_phases(track).exit.t == pytest.approx(exit_t, abs=0.5)

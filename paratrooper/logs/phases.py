@@ -682,6 +682,8 @@ def _find_exit(track: Track, s: _Signals, start: int) -> _Boundary:
     """The exit of the first jump at or after `start` (see the module notes)."""
     t, vd = s.t, s.vd
     n = t.size
+    if start == 0 and _begins_under_canopy(s):
+        return _exit_after_canopy_start(track, s)
     if start == 0:
         first = t <= t[0] + EXIT_HOLD
         if float(np.median(vd[first])) >= AIRCRAFT_MAX_DESCENT:
@@ -796,6 +798,41 @@ def _begins_gliding(s: _Signals) -> bool:
     """Whether the log begins in fast, descending flight: speed at least CANOPY_SPEED, sinking EXIT_MIN_DOWN or more."""
     first = s.t <= s.t[0] + EXIT_HOLD
     return bool(np.median(s.speed[first]) >= CANOPY_SPEED and np.median(s.vd[first]) >= EXIT_MIN_DOWN)
+
+
+def _begins_under_canopy(s: _Signals) -> bool:
+    """Whether the log begins in canopy flight: for CANOPY_HOLD, slower than CANOPY_SPEED, sinking CANOPY_MIN_DESCENT or more.
+
+    No aircraft carrying jumpers flies so slowly while it descends (a
+    Cessna 182 stalls near 25 m/s): the logger was switched on under an open
+    canopy, after the exit and the opening.
+    """
+    first = s.t <= s.t[0] + CANOPY_HOLD
+    if s.t[first][-1] - s.t[0] < 0.8 * CANOPY_HOLD:
+        return False
+    return bool(np.all(s.speed[first] < CANOPY_SPEED) and np.median(s.vd[first]) >= CANOPY_MIN_DESCENT)
+
+
+def _exit_after_canopy_start(track: Track, s: _Signals) -> _Boundary:
+    """The exit of the first jump after the landing of a log begun under an open canopy.
+
+    The canopy flight it begins with is no jump's: its exit and opening are
+    before the log, and a swoop or a spiral in it is no free fall (it was
+    taken for a wingsuit's, "deployed" 3 m above the ground).
+    """
+    t = s.t
+    _, still = _stops(t, track)
+    stop = _first_lasting(t, still, 0, t.size)
+    begun = (
+        f"the log begins under an open canopy (slower than {CANOPY_SPEED:g} m/s, sinking "
+        f"{float(np.median(s.vd[t <= t[0] + CANOPY_HOLD])):.1f} m/s): its exit and opening are before its first fix"
+    )
+    if stop is None:
+        raise NoJumpError(f"{begun}, and it never lands")
+    try:
+        return _find_exit(track, s, stop)
+    except NoJumpError as exc:
+        raise NoJumpError(f"{begun}; after its landing at t = {t[stop]:.1f} s, {exc}") from None
 
 
 #: The fallback exit: the end of the last LEVEL_TIME [s] of level flight, climb or rest before a canopy
