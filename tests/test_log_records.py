@@ -460,3 +460,30 @@ def test_a_header_naming_one_column_more_than_its_rows_is_not_called_a_truncated
         read_track(log)
     assert "truncated" not in str(info.value)
     assert f"{len(rows)} rows with the wrong number of cells" in str(info.value)
+
+
+@pytest.mark.parametrize("run", [2, 3, 8])
+def test_a_run_of_fixes_whose_altitude_jumps_away_and_back_is_dropped(tmp_path, run):
+    track = read_track(spiked(tmp_path, {i: 2000.0 for i in range(20, 20 + run)}))
+    assert track.size == 50 - run
+
+
+def test_a_run_of_fixes_away_and_back_is_named_by_the_fixes_on_its_two_sides(tmp_path):
+    # fixes 20-22 (lines 23-25) 2000 m up: the first, 5920 m, is 1996 m above fix 19 and 2012 m above fix 23
+    track = read_track(spiked(tmp_path, {i: 2000.0 for i in range(20, 23)}))
+    (note,) = [n.message for n in track.notes if n.kind == "impossible"]
+    assert note.startswith(
+        "3 rows dropped with a value no logger can record (first: line 23: altitude 5920 m is 1996 m above the fix "
+        "0.2 s before and 2012 m above the one 0.6 s after: faster than 500 m/s both ways)"
+    )
+
+
+def test_a_run_longer_than_the_log_on_one_side_is_kept(tmp_path):
+    # fixes 3-46 away from the rest: the three fixes on each side are too few to say the run is the wrong one
+    assert read_track(spiked(tmp_path, {i: 2000.0 for i in range(3, 47)})).size == 50
+
+
+def test_a_run_whose_two_sides_disagree_is_kept(tmp_path):
+    # up 2000 m at fix 20, down 4000 m at fix 23: two steps, not a run away and back
+    change = {**{i: 2000.0 for i in range(20, 23)}, **{i: -2000.0 for i in range(23, 50)}}
+    assert read_track(spiked(tmp_path, change)).size == 50

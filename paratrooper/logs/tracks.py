@@ -1278,7 +1278,7 @@ def _clock_resets(
 
 
 def _altitude_spikes(t: np.ndarray, altitude: np.ndarray, v_acc: np.ndarray, max_v_acc: float) -> np.ndarray:
-    """Which fixes have an altitude no body can have reached: away from both neighbours, faster than :data:`MAX_SPEED`.
+    """Which fixes have an altitude no body can have reached: a run away from the fixes on both sides, faster than :data:`MAX_SPEED`.
 
     Parameters
     ----------
@@ -1294,23 +1294,40 @@ def _altitude_spikes(t: np.ndarray, altitude: np.ndarray, v_acc: np.ndarray, max
     Returns
     -------
     ndarray of bool
-        True at a fix whose altitude is above both neighbours, or below
-        both, each by more than :data:`MAX_SPEED` times the time between them
-        plus the two fixes' stated accuracies: the fastest a logger records,
-        and its errors, cannot take the altitude there and back (a
-        2000-m spike in a 5-Hz log is 10 km/s). A fix away from one
-        neighbour only is a step, which may be real, and is kept; so are the
-        first and last fixes, which have one neighbour.
+        True at the fixes of a run (one fix or more) that the step into it
+        and the step out of it leave in opposite directions, each by more
+        than :data:`MAX_SPEED` times the time between them plus the two
+        fixes' stated accuracies (the fastest a logger records, and its
+        errors, cannot take the altitude there and back: a 2000-m spike in a
+        5-Hz log is 10 km/s), while the fixes on its two sides agree within
+        the same bound, and which holds no more fixes than the stretches of
+        the log on either side of it: the larger body of fixes is taken for
+        the true altitude. A fix away from one side only is a step, which may
+        be real, and is kept; so is a run at the log's first or last fix,
+        which has one side.
     """
     out = np.zeros(t.size, dtype=bool)
     if t.size < 3:
         return out
     error = np.where(np.isfinite(v_acc), v_acc, max_v_acc)
-    rise = np.diff(altitude)
+
+    def beyond(a: int, b: int) -> int:
+        """+1 if fix `b` is above fix `a` faster than a logger records, -1 if below, else 0."""
+        bound = MAX_SPEED * (t[b] - t[a]) + error[a] + error[b]
+        rise = altitude[b] - altitude[a]
+        return 1 if rise > bound else -1 if rise < -bound else 0
+
+    # the steps between neighbours that no body makes, at the fix before each
     bound = MAX_SPEED * np.diff(t) + error[:-1] + error[1:]
-    up, down = rise > bound, rise < -bound
-    # the step into the fix and the step out of it, each beyond its bound, in opposite directions
-    out[1:-1] = (up[:-1] & down[1:]) | (down[:-1] & up[1:])
+    steps = np.flatnonzero(np.abs(np.diff(altitude)) > bound).tolist()
+    edges = [-1, *steps, t.size - 1]  # each stretch runs from one step's far fix to the next step's near one
+    for n in range(1, len(edges) - 2):
+        k, m = edges[n], edges[n + 1]  # the run k+1..m between two impossible steps
+        if beyond(k, k + 1) != -beyond(m, m + 1) or beyond(k, m + 1):
+            continue
+        run, before, after = m - k, k - edges[n - 1], edges[n + 2] - m
+        if run <= min(before, after):
+            out[k + 1 : m + 1] = True
     return out
 
 
@@ -1383,9 +1400,11 @@ def _build(
     keep = good & ~order_bad
     kept = np.flatnonzero(keep)
     spikes = kept[_altitude_spikes(seconds[kept], get["altitude"][kept], get["v_acc"][kept], max_v_acc)]
+    outside = np.setdiff1d(kept, spikes)
     for i in spikes:
-        j = int(np.searchsorted(kept, i))
-        h, before, after = get["altitude"], kept[j - 1], kept[j + 1]
+        # the fixes on either side of the run the fix is in
+        j = int(np.searchsorted(outside, i))
+        h, before, after = get["altitude"], outside[j - 1], outside[j]
         side = "above" if h[i] > h[before] else "below"
         dropped.add(
             "with a value no logger can record",
