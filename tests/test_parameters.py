@@ -284,7 +284,13 @@ def test_a_jump_pickles_and_hashes():
 
 @pytest.mark.parametrize(
     ("value", "limit", "text"),
-    [(12.0167, 12.0, "12.02"), (11.5, 12.0, "11.5"), (12.0, 12.0, "12.0"), (200.04, 200.0, "200.04"), (3.0, 12.0, "3.0")],
+    [
+        (12.0167, 12.0, "12.02"),
+        (11.5, 12.0, "11.5"),
+        (12.0, 12.0, "12.0"),
+        (200.04, 200.0, "200.04"),
+        (3.0, 12.0, "3.0"),
+    ],
 )
 def test_a_value_beside_its_limit_does_not_read_as_the_limit(value, limit, text):
     from paratrooper.validation import beside

@@ -38,10 +38,10 @@ from paratrooper.errors import WeatherError
 from paratrooper.physics.atmosphere import geometric_altitude
 from paratrooper.physics.glide import KNOT
 from paratrooper.physics.wind import components
+from paratrooper.validation import beside
 from paratrooper.weather import interpolate as interp
 from paratrooper.weather.profile import Profile
 from paratrooper.weather.units import ZERO_CELSIUS, check_temperature
-from paratrooper.validation import beside
 
 #: The farthest a sounding's station may be from the point asked [km]. The radiosonde stations of the
 #: densest networks (Europe, North America) are 300 to 500 km apart, so a point among them is within
