@@ -231,6 +231,14 @@ def test_a_clock_set_back_in_flight_is_not_counted_in_the_free_fall(tmp_path, se
     assert jump.freefall_time == pytest.approx(whole.freefall_time, abs=0.01)
 
 
+@pytest.mark.parametrize("seconds", [-30, -3600])
+def test_a_clock_set_back_in_flight_moves_the_utc_times_after_it_on(tmp_path, seconds):
+    # the landing's UTC time is the unshifted log's: behind the exit's, as logged, it would be no time of day
+    whole = find_jumps(read_track(BASE))[0]
+    (jump,) = find_jumps(read_track(shifted(tmp_path, seconds)))
+    assert jump.landing.time == whole.landing.time
+
+
 def test_a_clock_set_back_on_the_ground_is_refused_naming_its_line(tmp_path):
     # after the landing (BASE's data row 850 on, lines 853 on): nothing says how much time passed
     with pytest.raises(ParameterError) as info:

@@ -1202,7 +1202,8 @@ def _clock_resets(
     (at least the median spacing), as :func:`_clock_jumps` takes a forward
     jump out, and the fixes after it are moved on; else nothing says how
     much time passed (the logger on the ground, or two recordings), and the
-    log is refused. The UTC times stay as logged.
+    log is refused. The UTC times after it are moved on with the fixes'
+    times: behind those before it, they are not the time of day.
 
     Parameters
     ----------
@@ -1266,7 +1267,7 @@ def _clock_resets(
                 "clock",
                 f"the clock goes back by {back:.1f} s at line {numbers[i]}, after t = {out[i - 1]:.1f} s: across it "
                 f"the altitude changes by {lost:.1f} m, descending at {rates[0]:.1f} and {rates[1]:.1f} m/s on "
-                f"either side, {taken:.1f} s of descent; the times after it are moved on",
+                f"either side, {taken:.1f} s of descent; the times after it, and their UTC, are moved on",
                 0,
                 float(out[i - 1]),
                 float(out[i]),
@@ -1386,6 +1387,11 @@ def _build(
     reset, resets = _clock_resets(
         seconds[idx] - seconds[idx[0]], get["altitude"][idx], [data["numbers"][i] for i in idx], where
     )
+    if resets and utc is not None:
+        # time does not go back: the UTC times after the step, behind those before it, are moved on with `t`
+        moved = np.round((reset + seconds[idx[0]] - seconds[idx]) * 1000.0).astype("timedelta64[ms]")
+        utc = utc.copy()
+        utc[idx] = utc[idx] + moved
     seconds[idx] = reset + seconds[idx[0]]
     # Times must increase: a row at or before the latest kept time is dropped.
     order_bad = np.zeros(n, dtype=bool)
