@@ -314,6 +314,30 @@ def test_a_log_given_twice_is_refused_with_both_places(command, capsys, tmp_path
 
 
 @pytest.mark.parametrize("command", ["track", "fit"])
+def test_a_folder_and_a_log_in_it_are_refused_naming_the_folder_typed(command, capsys, tmp_path):
+    folder = tmp_path / "24-08-04"
+    folder.mkdir()
+    log = folder / "TRACK.CSV"
+    log.write_text("time,hMSL\n")  # refused before it is read
+    line = refused([command, str(folder), str(log)], capsys)
+    assert line == (
+        f"paratrooper: error: LOG 2: {str(log)!r} is LOG 1 again ({str(log)!r}, in the folder {str(folder)!r}): "
+        "give each log once"
+    )
+
+
+def test_track_reads_the_logs_in_a_folder_as_fit_does(capsys, tmp_path):
+    folder = tmp_path / "logs"
+    (folder / "a").mkdir(parents=True)
+    (folder / "a" / "TRACK.CSV").write_text("time,hMSL\n")
+    (folder / "a" / "SENSOR.CSV").write_text("")
+    # the one log in the folder is read (and refused for want of fixes): the folder is not refused as a folder
+    line = refused(["track", str(folder)], capsys)
+    assert str(folder / "a" / "TRACK.CSV") in line
+    assert "is a folder" not in line
+
+
+@pytest.mark.parametrize("command", ["track", "fit"])
 def test_a_copy_of_a_log_under_another_name_is_refused(command, capsys, tmp_path):
     # fit counted the copy as a second jump: a drag spread of 0.0 % from one jump
     log, copy = tmp_path / "J3.CSV", tmp_path / "J3copy.CSV"

@@ -189,7 +189,7 @@ def run(args: argparse.Namespace) -> int:
     """Run ``paratrooper fit``: 0 done, 1 no jump, nothing to fit or a failed solve, 2 bad input (ParameterError)."""
     from paratrooper.validation import check_limited, check_number, check_whole
 
-    logs = log_options.check_distinct(_log_files(args.log))
+    logs = log_options.check_distinct(*log_options.log_files(args.log))
     inputs: dict[str, Path | None] = {f"LOG {i + 1}" if len(logs) > 1 else "LOG": p for i, p in enumerate(logs)}
     outputs = {"--json": args.json, "--scenario-out": args.scenario_out}
     targets = check_output_paths(outputs, inputs, stdout=("--json", "--scenario-out"))
@@ -261,22 +261,6 @@ def run(args: argparse.Namespace) -> int:
     log_options.write_text(targets.get("--scenario-out"), scenario, stream)
     log_options.save_figures(figures, args, stream)
     return EXIT_OK
-
-
-def _log_files(paths: list[Path] | Path) -> list[Path]:
-    """The logs named, a folder standing for the logs in it (``*.CSV`` at any depth but ``SENSOR.CSV``)."""
-    found: list[Path] = []
-    for path in [paths] if isinstance(paths, Path) else paths:
-        if Path(path).is_dir():
-            inside = sorted(
-                p for p in Path(path).rglob("*") if p.suffix.lower() == ".csv" and p.name.upper() != "SENSOR.CSV"
-            )
-            if not inside:
-                raise ParameterError("LOG", f"the folder {str(path)!r} holds no .CSV log")
-            found += inside
-        else:
-            found.append(Path(path))
-    return found
 
 
 def check_ground(phases, which: str = "the log shows") -> None:

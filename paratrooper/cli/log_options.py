@@ -25,7 +25,13 @@ def add_log_parser(sub: Any, name: str, help: str, description: str, many: bool 
 def add_log_options(parser: argparse.ArgumentParser, many: bool = False) -> None:
     """The log (one or more if `many`) and how its fixes are read."""
     if many:
-        parser.add_argument("log", type=Path, nargs="+", metavar="LOG", help=LOG_HELP + " (one or more)")
+        parser.add_argument(
+            "log",
+            type=Path,
+            nargs="+",
+            metavar="LOG",
+            help=LOG_HELP + " (one or more; a folder stands for the .CSV logs in it)",
+        )
     else:
         parser.add_argument("log", type=Path, metavar="LOG", help=LOG_HELP)
     read = parser.add_argument_group("reading the log")
@@ -60,14 +66,42 @@ def add_log_options(parser: argparse.ArgumentParser, many: bool = False) -> None
     )
 
 
-def check_distinct(logs: list[Path]) -> list[Path]:
+def log_files(paths: list[Path] | Path) -> tuple[list[Path], list[Path | None]]:
+    """The logs named, a folder standing for the logs in it (``*.CSV`` at any depth but ``SENSOR.CSV``).
+
+    Returns the files, and for each the folder it was found in (None: named itself).
+    """
+    found: list[Path] = []
+    folders: list[Path | None] = []
+    for path in [paths] if isinstance(paths, Path) else paths:
+        if Path(path).is_dir():
+            inside = sorted(
+                p for p in Path(path).rglob("*") if p.suffix.lower() == ".csv" and p.name.upper() != "SENSOR.CSV"
+            )
+            if not inside:
+                raise ParameterError("LOG", f"the folder {str(path)!r} holds no .CSV log")
+            found += inside
+            folders += [Path(path)] * len(inside)
+        else:
+            found.append(Path(path))
+            folders.append(None)
+    return found, folders
+
+
+def check_distinct(logs: list[Path], folders: list[Path | None] | None = None) -> list[Path]:
     """`logs`, each once: a log named twice (or a folder and a log in it) is refused with both places named.
 
     The same jump counted twice would make a jumper's drag spread look
-    smaller than it is, and a table list one jump as two.
+    smaller than it is, and a table list one jump as two. `folders` gives
+    the folder a log was found in (:func:`log_files`), which the message
+    names: the user typed the folder, not the file.
     """
     import hashlib
     import os
+
+    def named(i: int) -> str:
+        folder = folders[i] if folders else None
+        return repr(str(logs[i])) + ("" if folder is None else f", in the folder {str(folder)!r},")
 
     seen: dict[str, int] = {}
     contents: dict[bytes, int] = {}
@@ -75,7 +109,7 @@ def check_distinct(logs: list[Path]) -> list[Path]:
         first = seen.setdefault(os.path.realpath(path), i)
         if first != i:
             raise ParameterError(
-                f"LOG {i + 1}", f"{str(path)!r} is LOG {first + 1} again ({str(logs[first])!r}): give each log once"
+                f"LOG {i + 1}", f"{named(i)} is LOG {first + 1} again ({named(first).rstrip(',')}): give each log once"
             )
         if os.path.isfile(path):  # a copy under another name is the same jump too
             try:
@@ -87,7 +121,7 @@ def check_distinct(logs: list[Path]) -> list[Path]:
             if first != i:
                 raise ParameterError(
                     f"LOG {i + 1}",
-                    f"{str(path)!r} holds the same bytes as LOG {first + 1} ({str(logs[first])!r}), a copy of the "
+                    f"{named(i)} holds the same bytes as LOG {first + 1} ({named(first).rstrip(',')}), a copy of the "
                     "same jump: give each log once",
                 )
     return logs

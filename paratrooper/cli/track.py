@@ -177,7 +177,7 @@ def run(args: argparse.Namespace) -> int:
     from paratrooper.io.files import json_text
     from paratrooper.logs.phases import NoJumpError, find_jumps
 
-    logs: list[Path] = log_options.check_distinct(list(args.log))
+    logs: list[Path] = log_options.check_distinct(*log_options.log_files(args.log))
     outputs = {"--json": args.json, "--geojson": args.geojson, "--kml": args.kml, "--map": args.map}
     targets = check_output_paths(outputs, log_options.log_inputs(args), stdout=("--json",))
     check_installed(args)
