@@ -255,7 +255,8 @@ def test_a_short_wind_table_is_said_against_the_opening(tmp_path, capsys):
     table.write_text("altitude,wind_x,wind_z\n0,1,0\n300,2,0\n")
     assert main(["guide", "--open-altitude", "600", "--target", "10", "0", "--wind-table", str(table)]) == 2
     assert capsys.readouterr().err == (
-        "paratrooper: error: --wind-table: must span the ground (0 m) to the opening (600 m); it covers 0 to 300 m\n"
+        "paratrooper: error: --wind-table: must span the ground (0 m) to the opening (600 m), its lowest row at most "
+        "250 m above the ground; it covers 0 to 300 m\n"
     )
 
 

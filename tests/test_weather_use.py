@@ -8,9 +8,9 @@ from scipy.integrate import solve_ivp
 
 from paratrooper import Jump, Numerics, ParameterError, simulate
 from paratrooper.physics.atmosphere import TabulatedAtmosphere, read_atmosphere_table
-from paratrooper.physics.wind import read_wind_table
+from paratrooper.physics.wind import MAX_HELD_BELOW, read_wind_table
 from paratrooper.weather.profile import Profile
-from paratrooper.weather.use import MAX_HELD_BELOW, profile_wind, sweep_times, weather_jump, weather_notes
+from paratrooper.weather.use import profile_wind, sweep_times, weather_jump, weather_notes
 
 HEADING = 75.0  # the aircraft's true track [degrees]
 FAST_BAR = 1e-3  # m: the landing error the fast fidelity is held to against scipy (docs/models.md)

@@ -158,7 +158,7 @@ def test_a_soundings_speed_outside_its_range_is_refused_by_its_line(tmp_path, ro
         (dict(drag_law="component", wind_x=3.0), "drag_law"),
         (dict(wind_table=TABLE, wind_x=1.0), "wind_table"),
         (dict(wind_table=TABLE, wind_profile="log"), "wind_table"),
-        (dict(wind_table=dataclasses.replace(TABLE, altitude=(50.0, 300.0, 1000.0, 2000.0, 5000.0))), "wind_table"),
+        (dict(wind_table=dataclasses.replace(TABLE, altitude=(260.0, 300.0, 1000.0, 2000.0, 5000.0))), "wind_table"),
         (dict(wind_table=dataclasses.replace(TABLE, altitude=(0.0, 300.0, 1000.0, 2000.0, 4000.0))), "wind_table"),
         (dict(wind_reference_height=-10.0), "wind_reference_height"),
         (dict(wind_roughness=20.0), "wind_roughness"),
@@ -317,7 +317,7 @@ def test_cli_bad_wind_input(tmp_path, monkeypatch, capsys, args, option, message
     write(tmp_path / "cols.csv", "altitude,wind\n0,1\n6000,2\n")
     write(tmp_path / "text.csv", "altitude,wind_x,wind_z\n0,1,calm\n6000,3,4\n")
     write(tmp_path / "unsorted.csv", "altitude,wind_x,wind_z\n0,1,2\n6000,3,4\n3000,1,1\n")
-    write(tmp_path / "high.csv", "altitude,wind_x,wind_z\n100,1,2\n6000,3,4\n")
+    write(tmp_path / "high.csv", "altitude,wind_x,wind_z\n300,1,2\n6000,3,4\n")
     write(tmp_path / "sounding.csv", "altitude,speed,direction\n0,5,270\n6000,8,280\n")
     before = sorted(p.name for p in tmp_path.iterdir())
     status = main(["--drag-law", "vector", *args, "--json", "o.json", "--csv", "o.csv", "--figures", "figs"])
@@ -469,3 +469,16 @@ def test_a_table_gives_one_altitude_as_it_gives_an_array():
         assert float(z) == pytest.approx(float(np.interp(h, table.altitude, table.wind_z)), abs=1e-15)
         assert float(x) == wx[k]
         assert float(z) == wz[k]
+
+
+def test_simulate_says_the_wind_is_held_below_the_tables_lowest_row(tmp_path, capsys, monkeypatch):
+    from paratrooper.cli.main import main
+
+    write(tmp_path / "w.csv", "altitude,wind_x,wind_z\n491.038,1,2\n6000,3,4\n")
+    argv = ["simulate", "--wind-table", str(tmp_path / "w.csv"), "--ground-elevation", "491", "--drag-law", "vector"]
+    assert main([*argv, "--fidelity", "fast", "--quiet"]) == 0
+    notes = [line for line in capsys.readouterr().out.splitlines() if line.startswith("note: ")]
+    assert notes == [
+        "note: the wind below the wind table's lowest row (491.038 m) is held at its value there, down to the "
+        "ground at 491 m"
+    ]

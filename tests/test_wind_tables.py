@@ -535,3 +535,27 @@ def test_a_tables_header_naming_a_column_twice_is_refused(tmp_path, capsys, opti
         f"paratrooper: error: {option}: '{table}': its header (line 1) names the column {column}: "
         "each column must be named once"
     )
+
+
+def test_a_table_whose_lowest_row_is_just_above_the_ground_holds_its_wind_down_to_it():
+    # a sounding's lowest level, 491 geopotential metres, is 491.038 m: the ground at 491 m is 3.8 cm below it
+    table = WindTable((491.038, 6000.0), (2.0, 5.0), (1.0, 1.0))
+    jump = dataclasses.replace(WHOLE, wind_table=table, ground_elevation=491.0)
+    assert jump.notes == (
+        "the wind below the wind table's lowest row (491.038 m) is held at its value there, down to the ground at "
+        "491 m",
+    )
+    assert jump.wind.at(491.0)[0] == 2.0
+
+
+def test_a_table_whose_lowest_row_is_farther_above_the_ground_than_a_level_spacing_is_refused():
+    from paratrooper.physics.wind import MAX_HELD_BELOW
+
+    table = WindTable((MAX_HELD_BELOW + 0.01, 6000.0), (2.0, 5.0), (1.0, 1.0))
+    with pytest.raises(ParameterError, match=r"^wind_table: must span the ground \(0 m\) .* at most 250 m above"):
+        dataclasses.replace(WHOLE, wind_table=table, ground_elevation=0.0)
+
+
+def test_a_table_spanning_the_ground_has_no_note():
+    table = WindTable((0.0, 6000.0), (2.0, 5.0), (1.0, 1.0))
+    assert dataclasses.replace(WHOLE, wind_table=table, ground_elevation=0.0).notes == ()

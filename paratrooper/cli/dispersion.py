@@ -230,7 +230,7 @@ def _run(
         f"varying {', '.join(varied)}",
         file=stream,
     )
-    print_weather_notes(args, stream)
+    print_weather_notes(args, stream, base)
     bar = progress_bar(args.samples, "sample", args.quiet, "dispersion")
     try:
         result = run_dispersion(

@@ -264,7 +264,7 @@ def run_simulate(args: argparse.Namespace) -> int:
             bar.close()
     stream = report_stream(targets)
     print(summary_table(result), file=stream)
-    print_weather_notes(args, stream)
+    print_weather_notes(args, stream, jump)
     if args.csv is not None:
         result.to_csv(targets["--csv"])
         announce(targets["--csv"], stream)

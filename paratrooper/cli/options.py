@@ -975,8 +975,13 @@ def weather_parameters(args: argparse.Namespace) -> dict[str, Any] | None:
     return {**used["parameters"], "notes": used["notes"]}
 
 
-def print_weather_notes(args: argparse.Namespace, stream: Any = None) -> None:
-    """The weather's notes, one line each (``weather: ...``), on `stream` (default: the standard error)."""
+def print_weather_notes(args: argparse.Namespace, stream: Any = None, jump: Jump | None = None) -> None:
+    """The weather's notes, one line each (``weather: ...``), on `stream` (default: the standard error).
+
+    With `jump`, its own notes first (``note: ...``: a wind table held below its lowest row).
+    """
+    for note in () if jump is None else jump.notes:
+        print(f"note: {note}", file=stream or sys.stderr)
     block = weather_parameters(args)
     if block is None:
         return

@@ -458,7 +458,7 @@ def _run_drop(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[st
             raise exc.renamed("--exit-height") from None
         raise typed_blamed(exc, typed_parameters(args)) from None
     print(plan_text(plan), file=out)
-    print_weather_notes(args, out)
+    print_weather_notes(args, out, plan.jump)
     t = plan.target
     title = f"drop plan: target {t.lat:.5f}, {t.lon:.5f}, track {plan.heading:g}°"
     _write_outputs(plan, args, targets, "paratrooper plan", title, weather=args)

@@ -118,6 +118,24 @@ MAX_EXACT_KINKS = 8
 SUM_CHUNK = 100
 #: Predicted altitudes closer than this are one knot of the fitted wind [m].
 MIN_KNOT_GAP = 1e-3
+#: How far below a wind table's lowest row the ground may be [m], the wind held at that row's down to it
+#: (as the table holds its end values), with a note. A pressure-level file's levels near the ground are
+#: 25 hPa apart, 200 to 250 m: held over at most that, the wind is taken no farther from a row than such a
+#: file's rows are from each other (and its lowest level, 1000 hPa, lies within 250 m of the sea under a
+#: sea-level pressure up to 1030 hPa). Farther down the wind is no table's: a sounding's lowest level is its
+#: station's ground, and a ground hundreds of metres below it is most often a ground elevation not given.
+MAX_HELD_BELOW: float = 250.0
+
+
+def held_below(lowest: float, ground: float, what: str) -> str | None:
+    """The note that the wind below `what` (its lowest row or level, at `lowest` [m]) is held down to `ground` [m].
+
+    None if the ground is not below it. The ground is at most
+    :data:`MAX_HELD_BELOW` below it: the callers refuse a lower one.
+    """
+    if ground >= lowest:
+        return None
+    return f"the wind below {what} ({lowest:.6g} m) is held at its value there, down to the ground at {ground:.6g} m"
 
 
 def hinge(u: Any, sqrt: Callable[[Any], Any] = np.sqrt) -> Any:

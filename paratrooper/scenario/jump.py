@@ -572,13 +572,31 @@ class Jump(CachedState):
         check_run_length(drop, slowest, self.duration, self.numerics.output_step, one_grid, drag, outputs)
 
     def _check_wind_table(self) -> None:
+        from paratrooper.physics.wind import MAX_HELD_BELOW
+
         table = self.flat["wind_table"]
-        if table is not None and (table.altitude[0] > self.ground_elevation or table.altitude[-1] < self.exit.altitude):
+        if table is None:
+            return
+        # below its lowest row the table holds that row's wind, down to a ground at most MAX_HELD_BELOW below it
+        if table.altitude[0] - MAX_HELD_BELOW > self.ground_elevation or table.altitude[-1] < self.exit.altitude:
             raise ParameterError(
                 "wind_table",
-                f"must span the ground ({self.ground_elevation:g} m) to the exit altitude ({self.exit.altitude:g} m); "
+                f"must span the ground ({self.ground_elevation:g} m) to the exit altitude ({self.exit.altitude:g} m), "
+                f"its lowest row at most {MAX_HELD_BELOW:g} m above the ground; "
                 f"it covers {table.altitude[0]:g} to {table.altitude[-1]:g} m",
             )
+
+    @property
+    def notes(self) -> tuple[str, ...]:
+        """What the user should know of how the jump's inputs are taken: its wind table's wind held below its lowest row."""
+        from paratrooper.physics.wind import held_below
+
+        table = self.flat["wind_table"]
+        if table is None:
+            return ()
+        return tuple(
+            filter(None, [held_below(table.altitude[0], self.ground_elevation, "the wind table's lowest row")])
+        )
 
     # --- the flat parameters, read from the objects -------------------------------------
 

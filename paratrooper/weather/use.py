@@ -11,7 +11,7 @@ atmosphere:
   the true direction the wind blows from, with the aircraft's true track.
   Below the lowest level the wind is held at its value there (a row at the
   jump's ground), as a wind table holds its end values, down to at most
-  :data:`MAX_HELD_BELOW` below it: a ground lower than that is refused
+  :data:`~paratrooper.physics.wind.MAX_HELD_BELOW` below it: a ground lower than that is refused
   (:func:`check_ground`);
 - **the atmosphere** is a :class:`~paratrooper.physics.atmosphere.TabulatedAtmosphere`
   of the profile's altitude, temperature, pressure and density, continued
@@ -37,12 +37,11 @@ from typing import Any
 
 from paratrooper.errors import ParameterError
 from paratrooper.physics.atmosphere import TabulatedAtmosphere
-from paratrooper.physics.wind import WindTable, components
+from paratrooper.physics.wind import MAX_HELD_BELOW, WindTable, components, held_below
 from paratrooper.weather.interpolate import speed_direction
 from paratrooper.weather.profile import Profile
 
 __all__ = [
-    "MAX_HELD_BELOW",
     "Weather",
     "check_ground",
     "describe_file",
@@ -61,13 +60,6 @@ __all__ = [
 
 #: Most times a sweep plans (a week of hourly forecasts).
 MAX_SWEEP_TIMES = 169
-#: How far below a profile's lowest level the ground may be [m], the wind held at the lowest level's down to
-#: it. A pressure-level file's levels near the ground are 25 hPa apart, 200 to 250 m: held over at most that,
-#: the wind is taken no farther from a level of the file than the file's own levels are from each other
-#: (and its lowest level, 1000 hPa, lies within 250 m of the sea under a sea-level pressure up to 1030 hPa).
-#: Farther down the wind is no file's: a sounding's lowest level is its station's ground, and a ground
-#: hundreds of metres below it is most often a ground elevation not given (0 m, the sea's).
-MAX_HELD_BELOW: float = 250.0
 
 
 def profile_wind(profile: Profile, heading: float, ground: float | None = None) -> WindTable:
@@ -100,7 +92,7 @@ def profile_wind(profile: Profile, heading: float, ground: float | None = None) 
 
 
 def check_ground(profile: Profile, ground: float) -> None:
-    """Refuse a ground [m above sea level] more than :data:`MAX_HELD_BELOW` below the profile's lowest level.
+    """Refuse a ground [m above sea level] more than :data:`~paratrooper.physics.wind.MAX_HELD_BELOW` below the profile's lowest level.
 
     Raises
     ------
@@ -120,10 +112,7 @@ def check_ground(profile: Profile, ground: float) -> None:
 
 def ground_note(profile: Profile, ground: float) -> str | None:
     """The note that the wind is held below the profile's lowest level down to the `ground` [m], or None if it is not."""
-    lowest = profile.altitude[0]
-    if ground >= lowest:
-        return None
-    return f"the wind below the lowest level ({lowest:.0f} m) is held at its value there, down to the ground at {ground:.0f} m"
+    return held_below(profile.altitude[0], ground, "the lowest level")
 
 
 def profile_atmosphere(profile: Profile) -> TabulatedAtmosphere:
@@ -151,7 +140,7 @@ def weather_jump(jump: Any, profile: Profile, heading: float) -> Any:
     ParameterError
         ``"weather"`` if the profile's highest level is below the exit
         altitude (both heights named), or the jump's ground is more than
-        :data:`MAX_HELD_BELOW` below its lowest level (:func:`check_ground`).
+        :data:`~paratrooper.physics.wind.MAX_HELD_BELOW` below its lowest level (:func:`check_ground`).
     """
     check_ground(profile, jump.ground_elevation)
     top = profile.altitude[-1]
