@@ -519,7 +519,7 @@ def _fly(args: argparse.Namespace, targets: dict[str, Any], frame: Any, executor
     if weather_parameters(args) is not None:
         data["weather"] = weather_parameters(args)
         data["flight"]["atmosphere"] = "table"
-    print_weather_notes(args, sys.stdout, jump)
+    print_weather_notes(args, sys.stdout, flight.jump)
     if area is not None:
         data["reachable_area"] = area.points()
         data["reachable_area_centre"] = list(area.centre)
