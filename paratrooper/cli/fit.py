@@ -29,6 +29,7 @@ from paratrooper.cli.options import (
     whole_option,
 )
 from paratrooper.errors import ParameterError
+from paratrooper.physics.angles import compass
 from paratrooper.validation import counted
 
 
@@ -142,7 +143,7 @@ def fit_table(fit) -> list[str]:
     if not fit.adequate:
         wn, we = type(wn)(wn.value), type(we)(we.value)
     speed = math.hypot(wn.value, we.value)
-    origin = math.degrees(math.atan2(-we.value, -wn.value)) % 360.0
+    origin = compass(math.degrees(math.atan2(-we.value, -wn.value)))
     lines.append(
         f"wind toward north {_estimate(wn, 'm/s', 2)}, toward east {_estimate(we, 'm/s', 2)} "
         f"({speed:.2f} m/s from {origin:.0f}°){needed}"
@@ -484,7 +485,7 @@ def _scenario_text(fit, phases, track, canopy, args: argparse.Namespace, log: Pa
         mass=mass,
         drag_area_per_mass=None if jumper is None else jumper.mean,
     )
-    heading = math.degrees(track_heading(fit)) % 360.0
+    heading = compass(math.degrees(track_heading(fit)))
     exit_t = fit.segment[0]
     where = ""
     if track.has_utc:

@@ -32,6 +32,7 @@ from paratrooper.cli.options import (
     whole_option,
 )
 from paratrooper.errors import ParameterError
+from paratrooper.physics.angles import compass
 from paratrooper.scenario import schema
 
 #: The jump's parameters that are the guide's options for the flight's air, wind, mass and gravity
@@ -220,7 +221,7 @@ def _shown(value: float, digits: int) -> float:
 
 def _degrees(heading: float) -> float:
     """A heading [degrees] to a tenth, from 0 to below 360: 359.97 is printed 0.0, not 360.0."""
-    return _shown(heading % 360.0, 1) % 360.0
+    return compass(_shown(compass(heading), 1))
 
 
 def _report(canopy: Any, flight: Any, result: Any, area: Any, frame: Any = None, jump: str | None = None) -> str:
@@ -234,7 +235,7 @@ def _report(canopy: Any, flight: Any, result: Any, area: Any, frame: Any = None,
         f"canopy {canopy.name}: airspeed {v:.2f} m/s, sink {s:.2f} m/s (glide ratio {v / s:.2f}) "
         f"at {canopy.reference_density:g} kg/m³, turn rate up to {canopy.max_turn_rate:g} deg/s",
         f"opening {flight.height:g} m above the ground at {where}, "
-        f"heading {flight.heading if frame is None else (true + flight.heading) % 360:g} {unit}"
+        f"heading {flight.heading if frame is None else compass(true + flight.heading):g} {unit}"
         + ("" if frame is None else f"; local x toward {frame.heading:g} deg true, z to its right"),
     ]
     if result is not None:
@@ -585,7 +586,7 @@ def _geographic(frame: Any, result: Any, area: Any, start: Any = (0.0, 0.0), jum
         land = result.landing
         block["target"] = frame.point(*result.target).to_dict()
         block["landing"] = frame.point(land.x, land.z).to_dict()
-        block["true_heading"] = [[t, (frame.heading + h) % 360.0] for t, h in result.programme()]
+        block["true_heading"] = [[t, compass(frame.heading + h)] for t, h in result.programme()]
     if area is not None:
         lat, lon = frame.to_geodetic(area.x, area.z)
         block["reachable_area"] = [{"lat": float(a), "lon": float(b)} for a, b in zip(lat, lon, strict=True)]

@@ -89,6 +89,7 @@ from paratrooper.gekko.glide import GlideDrag
 from paratrooper.gekko.session import NotConverged
 from paratrooper.gekko.settings import GekkoOptions
 from paratrooper.lazy import CachedState
+from paratrooper.physics.angles import compass, signed
 from paratrooper.physics.atmosphere import STANDARD_GRAVITY
 from paratrooper.physics.drag import steady_speed
 from paratrooper.physics.glide import GlideCanopy, heading_table
@@ -613,7 +614,7 @@ class GuidanceResult:
         """The result as plain values (the JSON layout)."""
         landing = self.landing.to_dict()
         if landing.get("heading") is not None:  # a compass heading; the programme keeps its turns unwrapped
-            landing["heading"] = float(landing["heading"]) % 360.0
+            landing["heading"] = compass(landing["heading"])
         final = self.final_heading
         return {
             "reachable": bool(self.reachable),
@@ -622,7 +623,7 @@ class GuidanceResult:
             "miss_distance": _finite(self.miss_distance),
             "hit_tolerance": self.hit_tolerance,
             "final_approach": self.flight.final_approach,
-            "final_heading": None if final is None else float(final) % 360.0,
+            "final_heading": None if final is None else compass(final),
             "heading": self.programme(),
             "trajectory": {"t": self.t.tolist(), "x": self.x.tolist(), "y": self.y.tolist(), "z": self.z.tolist()},
             "canopy": self.canopy.to_dict(),
@@ -657,7 +658,7 @@ class GuidanceResult:
             out.append(feature("target", "Point", lat, lon, "target", reachable=self.reachable))
         name = "landing" if self.reachable or self.target is None else "landing: nearest reachable point"
         lat, lon = frame.to_geodetic(land.x, land.z)
-        true_heading = (frame.heading + land.heading) % 360.0
+        true_heading = compass(frame.heading + land.heading)
         miss = _finite(self.miss_distance)
         props = {"t": land.t, "ground_speed": land.ground_speed, "heading": true_heading, "miss_distance": miss}
         out.append(feature("landing", "Point", lat, lon, name, **props))
@@ -1415,7 +1416,7 @@ def reachable_area(
     canopy = _check_flight(flight).canopy
     n = check_whole("reachable_area", options.n)
     directions = flight.heading + 360.0 * np.arange(n) / n
-    directions = (directions + 180.0) % 360.0 - 180.0
+    directions = signed(directions)
     own = executor is None
     pool = ThreadPoolExecutor(max_workers=workers or os.cpu_count() or 1) if own else executor
     assert pool is not None

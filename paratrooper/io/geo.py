@@ -61,6 +61,7 @@ import numpy as np
 
 from paratrooper.errors import ParameterError
 from paratrooper.io.files import Target, read_text
+from paratrooper.physics.angles import compass, signed
 from paratrooper.validation import check_heading  # the one heading rule, also taken from here by the CLI
 
 #: Vertices of an ellipse polygon (the last repeats the first).
@@ -151,7 +152,7 @@ def _forward(origin: GeoPoint, distance: Any, azimuth: Any) -> tuple[np.ndarray,
     shape = d.shape
     d, a = d.ravel(), a.ravel()
     lon, lat, back = _geod().fwd(np.full(d.shape, origin.lon), np.full(d.shape, origin.lat), a, d)
-    lon = (np.asarray(lon, dtype=float) + 180.0) % 360.0 - 180.0  # 180 itself written as -180: one spelling
+    lon = signed(np.asarray(lon, dtype=float))  # 180 itself written as -180: one spelling
     lon = np.where(d == 0.0, origin.lon, lon)
     lat = np.where(d == 0.0, origin.lat, np.asarray(lat, dtype=float))
     return lat.reshape(shape), lon.reshape(shape), np.asarray(back, dtype=float).reshape(shape)
@@ -167,7 +168,7 @@ def inverse(origin: GeoPoint, lat: Any, lon: Any) -> tuple[np.ndarray, np.ndarra
     la, lo = la.ravel(), lo.ravel()
     azimuth, _, distance = _geod().inv(np.full(la.shape, origin.lon), np.full(la.shape, origin.lat), lo, la)
     distance = np.asarray(distance, dtype=float)
-    azimuth = np.where(distance == 0.0, 0.0, np.asarray(azimuth, dtype=float) % 360.0)
+    azimuth = np.where(distance == 0.0, 0.0, compass(np.asarray(azimuth, dtype=float)))
     return distance.reshape(shape), azimuth.reshape(shape)
 
 
@@ -238,7 +239,7 @@ def along_track(origin: GeoPoint, heading: float, s: Any) -> tuple[np.ndarray, n
     s = np.asarray(s, dtype=float)
     lat, lon, back = _forward(origin, s, np.full(s.shape, float(heading)))
     # pyproj's back azimuth is the geodesic's own azimuth at each point turned by 180°, behind the origin too
-    return lat, lon, np.where(s == 0, float(heading) % 360.0, (back + 180.0) % 360.0)
+    return lat, lon, np.where(s == 0, compass(heading), compass(np.asarray(back, dtype=float) + 180.0))
 
 
 def inside(polygon: Any, x: Any, y: Any) -> np.ndarray:
@@ -339,7 +340,7 @@ def polygon_ring(
 
     # longitudes about the first point's, so that a zone across the 180th meridian is one piece
     lon0 = points[0][0]
-    flat = [(lon0 + (lon - lon0 + 180.0) % 360.0 - 180.0, lat) for lon, lat in points]
+    flat = [(lon0 + signed(lon - lon0), lat) for lon, lat in points]
     if not shapely.LinearRing(flat).is_simple:  # a ring that crosses itself has no inside to land in
         raise ParameterError(
             parameter, f"{where}: the ring crosses itself; give a drop-zone polygon whose edges do not cross"
@@ -410,7 +411,7 @@ def feature(kind: str, geometry: str, lat: Any, lon: Any, name: str, **propertie
 
 def unwrapped(lon: Any, centre: float) -> np.ndarray:
     """Longitudes [degrees] moved by whole turns to lie within 180° of `centre` (the short way round from it)."""
-    return centre + (np.asarray(lon, dtype=float) - centre + 180.0) % 360.0 - 180.0
+    return centre + signed(np.asarray(lon, dtype=float) - centre)
 
 
 def _meridian_crossing(lat0: float, lon0: float, lat1: float, lon1: float, edge: float) -> float:
@@ -420,8 +421,8 @@ def _meridian_crossing(lat0: float, lon0: float, lat1: float, lon1: float, edge:
     crossing is found by bisection along the geodesic (60 halvings: to the
     last bit of a segment's length).
     """
-    start = GeoPoint(lat0, (lon0 + 180.0) % 360.0 - 180.0)
-    (length,), (azimuth,) = inverse(start, [lat1], [(lon1 + 180.0) % 360.0 - 180.0])
+    start = GeoPoint(lat0, signed(lon0))
+    (length,), (azimuth,) = inverse(start, [lat1], [signed(lon1)])
     low, high = 0.0, float(length)
     for _ in range(60):
         mid = 0.5 * (low + high)
@@ -462,7 +463,7 @@ def cut_ring_at_antimeridian(lat: Sequence[float], lon: Sequence[float]) -> list
     (RFC 7946, section 3.1.9). A ring that does not cross is returned as it is.
     """
     lo = np.asarray(lon, dtype=float)
-    continuous = np.concatenate([[lo[0]], lo[0] + np.cumsum((np.diff(lo) + 180.0) % 360.0 - 180.0)])
+    continuous = np.concatenate([[lo[0]], lo[0] + np.cumsum(signed(np.diff(lo)))])
     if continuous.min() >= -180.0 and continuous.max() <= 180.0:
         return [[[a, b] for a, b in zip(lon, lat, strict=True)]]
     import shapely

@@ -83,6 +83,7 @@ from paratrooper.errors import ParameterError
 from paratrooper.logs.covariance import sandwich, stderrs
 from paratrooper.logs.fit import Estimate, FitError, FitResult
 from paratrooper.logs.tracks import Track
+from paratrooper.physics.angles import compass
 from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LOW, SEA_LEVEL_DENSITY, isa_density
 from paratrooper.physics.glide import GlideCanopy
 
@@ -435,7 +436,7 @@ def heading_arc(dn: np.ndarray, de: np.ndarray) -> float:
     """Arc covered by the directions of the vectors ``(dn, de)``: 360° less the largest gap between them [degrees]."""
     if dn.size < 2:
         return 0.0
-    psi = np.sort(np.degrees(np.arctan2(de, dn)) % 360.0)
+    psi = np.sort(compass(np.degrees(np.arctan2(de, dn))))
     gaps = np.diff(np.concatenate([psi, [psi[0] + 360.0]]))
     return float(360.0 - np.max(gaps))
 

@@ -67,6 +67,7 @@ import numpy as np
 
 from paratrooper.errors import ParameterError
 from paratrooper.io.files import MAX_INPUT_BYTES, read_text, shown, unique_columns, write_output
+from paratrooper.physics.angles import compass
 from paratrooper.physics.atmosphere import STANDARD_GRAVITY
 from paratrooper.physics.glide import FOOT, KM_PER_HOUR
 from paratrooper.validation import counted
@@ -2049,7 +2050,7 @@ def format_flysight(
     if version not in (1, 2):
         raise ParameterError("version", f"must be 1 or 2, got {version!r}")
     stamps = np.datetime_as_string(np.asarray(utc).astype("datetime64[ms]"), unit="ms")
-    heading = np.degrees(np.arctan2(vel_east, vel_north)) % 360.0
+    heading = compass(np.degrees(np.arctan2(vel_east, vel_north)))
     out = []
     if version == 1:
         out += [_FS1_COLUMNS, _FS1_UNITS]

@@ -91,6 +91,7 @@ import numpy as np
 
 from paratrooper.errors import ParameterError
 from paratrooper.io.geo import GeoPoint, MapFeature, TrackFrame, along_track, check_heading, feature, inverse
+from paratrooper.physics.angles import compass
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
 from paratrooper.physics.drag import balancing_drag_area
 from paratrooper.physics.glide import MIN_GLIDE_RATIO
@@ -852,7 +853,7 @@ def plan_load(
     else:
         turn = check_heading("jump_run", jump_run) - heading
         rule = "given"
-    track = (heading + turn) % 360.0
+    track = compass(heading + turn)
     # the day's wind, given against `heading`, in the jump run's frame
     base = dataclasses.replace(jump, wind=jump.wind.turned(1.0, -turn)) if turn else jump
     if airspeed is not None:

@@ -93,6 +93,7 @@ from paratrooper.io.geo import (
     inside,
     inverse,
 )
+from paratrooper.physics.angles import compass, signed
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY
 from paratrooper.physics.glide import FOOT, KNOT
 from paratrooper.physics.presets import canopy_descent
@@ -208,7 +209,7 @@ def kav(jump: Any, heading: float) -> dict[str, Any]:
     speed = math.hypot(wx, wz)
     a = (jump.exit.altitude - jump.ground_elevation) / (100.0 * FOOT)
     v = speed / KNOT
-    toward = (heading + math.degrees(math.atan2(wz, wx))) % 360.0 if speed > 0 else None
+    toward = compass(heading + math.degrees(math.atan2(wz, wx))) if speed > 0 else None
     return {
         "distance": KAV_K_PERSONNEL * a * v,
         "bearing": toward,
@@ -280,7 +281,7 @@ def harp_rule(jump: Any, heading: float, opening: float, method: str) -> dict[st
     return {
         "method": method,
         "distance": distance,
-        "bearing": (heading + math.degrees(math.atan2(dz, dx))) % 360.0 if distance > 0 else None,
+        "bearing": compass(heading + math.degrees(math.atan2(dz, dx))) if distance > 0 else None,
         "K_freefall": K_FREEFALL if method == "HALO" else None,
         "K_open": k_canopy,
         "layers": terms,
@@ -764,7 +765,7 @@ class DropPlan:
 def _vector(v: tuple[float, float], heading: float) -> dict[str, float | None]:
     """A local horizontal vector as its components, length and bearing [degrees true]."""
     length = math.hypot(*v)
-    bearing = (heading + math.degrees(math.atan2(v[1], v[0]))) % 360.0 if length > 0 else None
+    bearing = compass(heading + math.degrees(math.atan2(v[1], v[0]))) if length > 0 else None
     return {"x": v[0], "z": v[1], "distance": length, "bearing": bearing}
 
 
@@ -812,7 +813,7 @@ def find_carp(target: GeoPoint, heading: float, offset: tuple[float, float], tol
         lat, lon = destination(target, distance, back)
         point = GeoPoint(float(lat), float(lon))
         leaves = float(inverse(point, target.lat, target.lon)[1])
-        error = (wanted - leaves + 180.0) % 360.0 - 180.0
+        error = signed(wanted - leaves)
         # a short geodesic's azimuth is rounded to about 1e-9 degrees (measured 7e-10 at 350 m):
         # there the error stops falling, and the point is as good as the geodesic can say
         if abs(error) < tol or (abs(error) >= last and abs(error) < ROUNDED_AZIMUTH):

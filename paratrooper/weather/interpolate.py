@@ -75,6 +75,7 @@ from typing import Any
 
 import numpy as np
 
+from paratrooper.physics.angles import compass, signed
 from paratrooper.physics.atmosphere import ISA_R
 
 #: The latitudes [deg] a point or a station may have.
@@ -271,14 +272,14 @@ def longitude_span(lons: Sequence[float] | np.ndarray) -> tuple[float, float]:
     """
     grid = np.asarray(lons, dtype=float)
     low, high = float(np.min(grid)), float(np.max(grid))
-    ring = np.sort(np.mod(grid, 360.0))
+    ring = np.sort(compass(grid))
     gaps = np.diff(np.append(ring, ring[0] + 360.0))
     widest = int(np.argmax(gaps))
     if gaps[widest] <= 1.5 * float(np.median(gaps)):  # all round the Earth: no edge
         return low, high
     west, east = ring[(widest + 1) % ring.size], ring[widest]
     # back to the file's own values: the grid point at each edge
-    at = np.mod(grid, 360.0)
+    at = compass(grid)
     return float(grid[int(np.argmin(np.abs(at - west)))]), float(grid[int(np.argmin(np.abs(at - east)))])
 
 
@@ -332,14 +333,15 @@ def speed_direction(north: Any, east: Any) -> tuple[Any, Any]:
     n = np.asarray(north, dtype=float)
     e = np.asarray(east, dtype=float)
     speed = np.hypot(n, e)
-    direction = np.mod(np.degrees(np.arctan2(-e, -n)), 360.0)
+    direction = compass(np.degrees(np.arctan2(-e, -n)))
+    # a wind from a hair west of north is from 0°, not printed "from 360"
     direction = np.where(direction >= 360.0 - 1e-12, 0.0, direction)
     return speed, direction
 
 
 def signed_longitude(lon: float) -> float:
     """A longitude [deg] in -180..180 (a longitude already there is returned as it is)."""
-    return lon if -180.0 <= lon <= 180.0 else (lon + 180.0) % 360.0 - 180.0
+    return lon if -180.0 <= lon <= 180.0 else signed(lon)
 
 
 def iso(time: Any) -> str:

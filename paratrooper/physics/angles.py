@@ -1,0 +1,30 @@
+"""Angles on the compass: the one rule that brings a direction into its range.
+
+A true track, a bearing, a wind's direction and a heading of the canopy are
+given in ``[0, 360)`` degrees; a difference of two of them, a turn, and a
+longitude in ``[-180, 180)``. Python's ``x % 360.0`` alone gives 360.0 for
+a tiny negative ``x`` (``-1e-17 % 360.0 == 360.0``), a direction printed
+as 360° and refused as a heading: these functions never do.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+__all__ = ["compass", "signed"]
+
+
+def compass(degrees: Any) -> Any:
+    """`degrees` in ``[0, 360)`` [deg]: a float for a number, an array for an array."""
+    if np.ndim(degrees) == 0:
+        out = float(degrees) % 360.0
+        return 0.0 if out == 360.0 else out
+    out = np.asarray(degrees, dtype=float) % 360.0
+    return np.where(out == 360.0, 0.0, out)
+
+
+def signed(degrees: Any) -> Any:
+    """`degrees` in ``[-180, 180)`` [deg]: a turn, a difference of directions, a longitude."""
+    return compass(np.asarray(degrees, dtype=float) + 180.0 if np.ndim(degrees) else float(degrees) + 180.0) - 180.0
