@@ -209,6 +209,15 @@ def test_a_dispersion_draws_the_members_the_same_for_any_workers(tmp_path, capsy
     assert "forecast spread: 100 %" in text
 
 
+def test_a_plan_whose_members_alone_vary_is_a_dispersion_of_the_members(tmp_path, capsys, ensemble):
+    # with no --vary, the members are all that varies: "varying" joined the uncertainty, None, and crashed
+    args = ["plan", *JUMP, "--target-at", "45.1", "7.1", "--altitude", "1800", "--ground-elevation", "300"]
+    args += ["--weather", ensemble, "--time", "2021-06-01T07:30Z", "--members", "all", "--dz-radius", "400"]
+    code, text, err = run([*args, "--samples", "3", "--seed", "2", "--quiet"], capsys)
+    assert code == 0, err
+    assert text.splitlines()[0] == "dispersion: 3 samples, seed 2, varying member"
+
+
 @pytest.mark.slow
 def test_a_sweep_plans_every_time_on_the_map(tmp_path, capsys, ensemble):
     out, page, figure = tmp_path / "sweep.json", tmp_path / "sweep.html", tmp_path / "sweep.png"

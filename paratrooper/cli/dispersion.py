@@ -32,6 +32,7 @@ from paratrooper.cli.options import (
     track_heading,
     uncertain_base,
     uncertainty_of,
+    varied,
     whole_option,
 )
 from paratrooper.errors import ParameterError
@@ -224,10 +225,10 @@ def _run(
     stream = sys.stderr if any(t.path is None for t in targets.values()) else sys.stdout
     csv = StreamedCSV(targets["--csv"]) if "--csv" in targets else None  # locked now: before any work
     members = args.members_changes
-    varied = sorted([*uncertainty, *(["member"] if members else [])])
+    varying = varied(uncertainty, members)
     print(
         f"dispersion of {base.name!r} ({base.numerics.fidelity} fidelity): {args.samples} samples, seed {seed}, "
-        f"varying {', '.join(varied)}",
+        f"varying {', '.join(varying)}",
         file=stream,
     )
     print_weather_notes(args, stream, base)

@@ -1431,6 +1431,11 @@ class ProgressLines:
         """Nothing to clear: the lines stay in the log."""
 
 
+def varied(uncertainty: dict[str, Any] | None, members: Any = None) -> list[str]:
+    """What a Monte Carlo varies, for its first line: the uncertain parameters, and ``member`` for an ensemble."""
+    return sorted([*(uncertainty or {}), *(["member"] if members else [])])
+
+
 @contextlib.contextmanager
 def progress_of(total: float, unit: str, quiet: bool, what: str) -> Iterator[Callable[[float], None] | None]:
     """A library's ``progress(done)`` callback drawing :func:`progress_bar`, closed on leaving; None if quiet."""

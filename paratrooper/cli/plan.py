@@ -435,20 +435,16 @@ def run(args: argparse.Namespace) -> int:
 
 def _run_drop(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[str, Any]) -> int:
     """One drop planned: the plan, its table and its outputs."""
+    from paratrooper.cli.options import progress_of, varied
     from paratrooper.planning.dispersion import DispersionInterrupted
     from paratrooper.planning.plan import plan_drop
 
     out = report_stream(targets)
-    if inputs["uncertainty"] or inputs["members"]:
-        print(
-            f"dispersion: {inputs['samples']} samples, seed {inputs['seed']}, "
-            f"varying {', '.join(sorted(inputs['uncertainty']))}",
-            file=out,
-        )
-    from paratrooper.cli.options import progress_of
-
+    varying = varied(inputs["uncertainty"], inputs["members"])
+    if varying:
+        print(f"dispersion: {inputs['samples']} samples, seed {inputs['seed']}, varying {', '.join(varying)}", file=out)
     try:
-        with progress_of(inputs["samples"], "sample", args.quiet or not inputs["uncertainty"], "plan") as progress:
+        with progress_of(inputs["samples"], "sample", args.quiet or not varying, "plan") as progress:
             plan = plan_drop(**inputs, progress=progress)
     except DispersionInterrupted as stop:  # main removes any folder left
         print(f"paratrooper: interrupted after {stop.finished} of {stop.total} samples", file=sys.stderr)
@@ -779,20 +775,20 @@ def _scenario_groups(args: argparse.Namespace) -> dict[str, Any] | None:
 
 
 def _run_load(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[str, Any]) -> int:
-    from paratrooper.cli.options import progress_of
+    from paratrooper.cli.options import progress_of, varied
     from paratrooper.planning.dispersion import DispersionInterrupted
     from paratrooper.planning.load import load_text, plan_load
 
     total = inputs["samples"] * len(inputs["load"].groups)
     out = report_stream(targets)
-    if inputs["uncertainty"]:
+    varying = varied(inputs["uncertainty"], inputs.get("members"))
+    if varying:
         print(
-            f"dispersion: {inputs['samples']} samples a group, seed {inputs['seed']}, "
-            f"varying {', '.join(sorted(inputs['uncertainty']))}",
+            f"dispersion: {inputs['samples']} samples a group, seed {inputs['seed']}, varying {', '.join(varying)}",
             file=out,
         )
     try:
-        with progress_of(total, "sample", args.quiet or not inputs["uncertainty"], "plan") as progress:
+        with progress_of(total, "sample", args.quiet or not varying, "plan") as progress:
             plan = plan_load(**inputs, progress=progress)
     except DispersionInterrupted as stop:
         print(f"paratrooper: interrupted after {stop.finished} of {stop.total} samples", file=sys.stderr)
