@@ -379,3 +379,32 @@ def test_pressure_altitude_is_the_published_standard_atmosphere():
     assert pressure_altitude(P0) == pytest.approx(0.0, abs=1e-9)
     with pytest.raises(ParameterError, match=r"^pressure: must be from "):
         pressure_altitude(0.1)
+
+
+def test_members_that_do_not_run_on_are_named_each(tmp_path):
+    # members 5, 7 and 9: "5 to 9" named a range that holds 6, the member refused
+    def stack(ds):
+        members = [ds + k for k in range(3)]
+        return xr.concat(members, dim=xr.DataArray([5, 7, 9], dims="number", name="number"))
+
+    path = _variant(tmp_path, "odd.nc", stack)
+    with pytest.raises(WeatherError, match=r"^member: .* has members 5, 7, 9, not 6$"):
+        read_profile(path, lat=46.5, lon=8.75, time="2020-02-22T12:00Z", member=6)
+    first = read_profile(path, lat=46.5, lon=8.75, time="2020-02-22T12:00Z")
+    assert any("3 members (5, 7, 9); 5 used" in n for n in first.notes), first.notes
+
+
+@pytest.mark.parametrize(
+    ("members", "text"),
+    [
+        ((0, 1, 2), "0 to 2"),
+        ((5, 7, 9), "5, 7, 9"),
+        ((3, 4), "3, 4"),
+        ((1,), "1"),
+        (tuple(range(0, 40, 2)), "20 between 0 and 38, not all of them"),
+    ],
+)
+def test_members_text(members, text):
+    from paratrooper.weather.interpolate import members_text
+
+    assert members_text(members) == text

@@ -114,12 +114,14 @@ def _run(args: argparse.Namespace) -> int:
 
 def info_lines(info: Any) -> list[str]:
     """What :func:`paratrooper.weather.describe` found, as text."""
+    from paratrooper.weather.interpolate import members_text
+
     lines = [f"{info.format} file {info.source!r}"]
     if info.times:
         span = info.times[0] if len(info.times) == 1 else f"{info.times[0]} to {info.times[-1]}"
         lines.append(f"times: {len(info.times)}, {span}")
     if info.members:
-        lines.append(f"members: {len(info.members)}, {info.members[0]} to {info.members[-1]}")
+        lines.append(f"members: {len(info.members)}, {members_text(info.members)}")
     lat, lon = info.latitude, info.longitude
     if info.spacing is None:
         lines.append(f"station: {lat[0]:g}, {lon[0]:g}")

@@ -357,3 +357,13 @@ def as_ns(time: Any) -> Any:
 def weight_text(weights: Sequence[float]) -> str:
     """Weights for a note: ``0.25/0.75``."""
     return "/".join(f"{w:.3g}" if not math.isclose(w, round(w)) else f"{round(w)}" for w in weights)
+
+
+def members_text(members: Sequence[int]) -> str:
+    """A file's ensemble members as a message names them: ``0 to 9`` when they run on, else each (``5, 7, 9``)."""
+    numbers = sorted(int(m) for m in members)
+    if len(numbers) > 2 and numbers == list(range(numbers[0], numbers[-1] + 1)):
+        return f"{numbers[0]} to {numbers[-1]}"
+    if len(numbers) > 12:  # a long list with holes: its ends, and how many
+        return f"{len(numbers)} between {numbers[0]} and {numbers[-1]}, not all of them"
+    return ", ".join(str(n) for n in numbers)

@@ -452,7 +452,7 @@ def _grid_profile(grid: Any, lat: float, lon: float, when: np.datetime64, member
     # the member
     members = u.members
     if member is not None and members and member not in members:
-        raise WeatherError("member", f"{name} has members {members[0]} to {members[-1]}, not {member}")
+        raise WeatherError("member", f"{name} has members {interp.members_text(members)}, not {member}")
     if member is not None and not members:
         scalar = u.scalar_member
         if scalar != member:
@@ -460,7 +460,7 @@ def _grid_profile(grid: Any, lat: float, lon: float, when: np.datetime64, member
         member = None
     if member is None and len(members) > 1:
         member = members[0]
-        notes.append(f"member: the file has {len(members)} members ({members[0]} to {members[-1]}); {member} used")
+        notes.append(f"member: the file has {len(members)} members ({interp.members_text(members)}); {member} used")
     elif member is None and len(members) == 1:
         member = None
     # the point

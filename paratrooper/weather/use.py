@@ -38,7 +38,7 @@ from typing import Any
 from paratrooper.errors import ParameterError
 from paratrooper.physics.atmosphere import TabulatedAtmosphere
 from paratrooper.physics.wind import MAX_HELD_BELOW, WindTable, components, held_below
-from paratrooper.weather.interpolate import speed_direction
+from paratrooper.weather.interpolate import members_text, speed_direction
 from paratrooper.weather.profile import Profile
 
 __all__ = [
@@ -326,7 +326,7 @@ def check_member(info: Any, member: int | None, path: Any, option: str = "member
     if not members:
         raise ParameterError(option, f"{Path(path).name} has no ensemble members: give no member")
     if member not in members:
-        raise ParameterError(option, f"{Path(path).name} has members {members[0]} to {members[-1]}, not {member}")
+        raise ParameterError(option, f"{Path(path).name} has members {members_text(members)}, not {member}")
 
 
 @dataclass(frozen=True)
