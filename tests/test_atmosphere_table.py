@@ -207,7 +207,12 @@ def test_a_csv_table_reads_back_in_any_column_order(tmp_path, table):
         ),
         (
             'altitude,temperature,pressure,density\n0,288,101325,1.225\n"10\n",287,101000,1.21\n',
-            "line 3 of .*temperature '' is not",
+            "line 3 of .* has 1 cells, expected 4$",
+        ),
+        # a decimal comma: five cells under four columns, which were read shifted
+        (
+            "altitude,temperature,pressure,density\n0,288,101325,1.225\n2000,275,79495,1,0066\n",
+            "line 3 of .* has 5 cells, expected 4 as its header names: write decimals with a point",
         ),
         ("altitude,temperature,pressure,density\n0,288,101325,1.225\n", "at least two rows"),
         ("altitude,temperature,pressure,density\n0,-5,101325,1.225\n10,288,101000,1.22\n", "must be > 0"),

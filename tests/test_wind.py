@@ -92,6 +92,9 @@ def test_profiles_match_their_formulas(profile):
         ("altitude,wind_x,wind_z\n0,1,2\n0,1,2\n5000,1,2\n", r"0 m \(row 2 of the table\) is duplicated"),
         ("altitude,wind_x,wind_z\n0,1,2\n", r"^wind_table: needs at least two rows in '.*w\.csv'$"),
         ("altitude,wind_x,wind_z\n0,1,2\n5000,1\n", "line 3 of .* has 2 cells"),
+        # decimal commas: 0, 2.5, 1.0 written 0,2,5,1,0 was read as 0, 2, 5 without a word
+        ("altitude,wind_x,wind_z\n0,2,5,1,0\n5000,1,2\n", "line 2 of .* has 5 cells, expected 3 as its header"),
+        ("altitude,wind_x,wind_z\n0,1,2\n2500,1,2,3\n5000,1,2\n", "line 3 of .* has 4 cells, expected 3"),
         ("altitude,wind_x,wind_z\n0,nan,2\n5000,1,2\n", "line 2 of .*must be finite"),
         # a quote left open ends with its line: it joined the next lines, and the rows parted from the lines
         ('altitude,wind_x,wind_z\n0,1,2\n"5000\n",1,2\n6000,1,2\n', "line 3 of .* has 1 cells"),
@@ -482,3 +485,9 @@ def test_simulate_says_the_wind_is_held_below_the_tables_lowest_row(tmp_path, ca
         "note: the wind below the wind table's lowest row (491.038 m) is held at its value there, down to the "
         "ground at 491 m"
     ]
+
+
+def test_a_trailing_comma_is_no_cell(tmp_path):
+    # a spreadsheet's export ends each row with a comma: an empty cell beyond the header's
+    path = write(tmp_path / "w.csv", "altitude,wind_x,wind_z,\n0,1,2,\n5000,3,4,\n")
+    assert read_wind_table(path).wind_x == (1.0, 3.0)

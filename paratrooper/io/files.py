@@ -94,6 +94,24 @@ def table_lines(text: str) -> list[tuple[int, list[str]]]:
     ]
 
 
+def check_row_width(row: list[str], width: int, number: int, where: str, parameter: str) -> None:
+    """Refuse a table's row without one cell for each of its header's `width` columns, naming its line.
+
+    Cells beyond the header's are let pass only empty (a trailing comma, as
+    spreadsheets write one): a number there is a row the header does not
+    describe, most often written with decimal commas (``0,2,5,1,0`` for
+    0, 2.5, 1.0), whose cells would be read shifted.
+    """
+    if len(row) < width:
+        raise ParameterError(parameter, f"line {number} of {where} has {len(row)} cells, expected {width}")
+    if any(cell.strip() for cell in row[width:]):
+        raise ParameterError(
+            parameter,
+            f"line {number} of {where} has {len(row)} cells, expected {width} as its header names: "
+            "write decimals with a point, not a comma",
+        )
+
+
 def unique_columns(names: list[str], where: str, what: str, parameter: str) -> None:
     """Refuse a table's header that names a column twice.
 

@@ -1041,7 +1041,7 @@ def read_atmosphere_table(path: Any) -> TabulatedAtmosphere:
     """
     from pathlib import Path
 
-    from paratrooper.io.files import read_text, table_lines, unique_columns
+    from paratrooper.io.files import check_row_width, read_text, table_lines, unique_columns
 
     path = Path(path)
     where = repr(str(path))
@@ -1058,8 +1058,9 @@ def read_atmosphere_table(path: Any) -> TabulatedAtmosphere:
         )
     columns: dict[str, list[float]] = {name: [] for name in names}
     for number, row in lines[1:]:
+        check_row_width(row, len(header), number, where, "atmosphere_table")
         for name in names:
-            cell = row[header.index(name)] if header.index(name) < len(row) else ""
+            cell = row[header.index(name)]
             columns[name].append(check_cell("atmosphere_table", cell, name, number, where))
     h, t, p, rho = (tuple(columns[name]) for name in names)
     return TabulatedAtmosphere(h, t, p, rho, source=str(path))

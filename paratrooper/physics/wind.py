@@ -902,7 +902,7 @@ def read_wind_table(path: str | Path, heading: float | None = None, *, on_map: b
         :data:`~paratrooper.validation.MAX_WIND_ROWS` rows, or the altitudes
         are not strictly increasing.
     """
-    from paratrooper.io.files import read_text, table_lines, unique_columns
+    from paratrooper.io.files import check_row_width, read_text, table_lines, unique_columns
 
     path = Path(path)
     where = repr(str(path))
@@ -927,8 +927,7 @@ def read_wind_table(path: str | Path, heading: float | None = None, *, on_map: b
     index = [header.index(c) for c in names]
     table: dict[str, list[float]] = {c: [] for c in names}
     for number, row in lines[1:]:
-        if len(row) < len(header):
-            raise ParameterError("wind_table", f"line {number} of {where} has {len(row)} cells, expected {len(header)}")
+        check_row_width(row, len(header), number, where, "wind_table")
         for name, i in zip(names, index, strict=True):
             table[name].append(check_cell("wind_table", row[i], name, number, where))
     if has_components:
