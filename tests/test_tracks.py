@@ -513,3 +513,24 @@ def test_a_refusal_counts_a_truncated_last_line_with_the_other_rows(tmp_path):
     assert "only 3 of 12 data rows can be read" in message
     assert "9 dropped: 8 rows with a time that cannot be read" in message
     assert message.endswith("; the last line truncated")
+
+
+@pytest.mark.parametrize(
+    ("limits", "said"),
+    [
+        ({"min_satellites": 30}, "fewer than 30 satellites"),
+        ({"max_h_acc": 1.0, "max_s_acc": 0.01}, "hAcc over 1 m or sAcc over 0.01 m/s"),
+    ],
+)
+def test_a_quality_limit_the_log_does_not_record_is_said_not_applied(tmp_path, limits, said):
+    path = tmp_path / "alt.csv"
+    path.write_text("time,altitude\n0,1000\n1,990\n2,970\n3,940\n4,900\n5,850\n6,790\n7,720\n8,640\n9,550\n")
+    track = read_track(path, **limits)
+    notes = [n.message for n in track.notes if n.kind == "ignored"]
+    assert notes == [f"no fix is dropped for {said}: the log does not record it"]
+
+
+def test_the_default_limits_on_a_log_without_accuracies_are_not_said(tmp_path):
+    path = tmp_path / "alt.csv"
+    path.write_text("time,altitude\n0,1000\n1,990\n2,970\n3,940\n4,900\n5,850\n6,790\n7,720\n8,640\n9,550\n")
+    assert [n for n in read_track(path).notes if n.kind == "ignored"] == []

@@ -1365,6 +1365,14 @@ def _build(
         ("v_acc", lambda v: v <= max_v_acc, f"vAcc over {max_v_acc:g} m"),
         ("s_acc", lambda v: v <= max_s_acc, f"sAcc over {max_s_acc:g} m/s"),
     )
+    limits = {"satellites": min_satellites, "h_acc": max_h_acc, "v_acc": max_v_acc, "s_acc": max_s_acc}
+    defaults = {key: QUALITY[("min_" if key == "satellites" else "max_") + key] for key in limits}
+    unchecked = [reason for key, _, reason in checks[1:] if data.get(key) is None and limits[key] != defaults[key]]
+    if unchecked:
+        # a limit asked for that the log gives nothing to apply to: said, not dropped without a word
+        notes.append(
+            TrackNote("ignored", f"no fix is dropped for {' or '.join(unchecked)}: the log does not record it")
+        )
     for key, test, reason in checks:
         if data.get(key) is None:
             continue
