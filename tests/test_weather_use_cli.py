@@ -346,3 +346,24 @@ def test_an_exit_outside_the_files_grid_is_one_line_naming_the_option(tmp_path, 
     err = bad(tmp_path, capsys, [*args, "--time", "2021-06-01T07:00Z"])
     assert "error: --exit: 50 is outside the latitudes of" in err
     assert "45 to 45.25" in err
+
+
+@pytest.mark.parametrize(
+    "key", ["wind_x = 3.0", 'wind_profile = "power"', 'atmosphere = "constant"', "air_density = 0.5", "wind_z = 1.0"]
+)
+@pytest.mark.parametrize("where", ["[weather]", "--weather"])
+def test_a_scenarios_own_wind_or_atmosphere_beside_a_weather_file_is_refused(tmp_path, capsys, key, where):
+    # the file's wind and atmosphere replaced it without a word: exit 0, the landing of the file alone
+    scenario = tmp_path / "s.toml"
+    text = SCENARIO + key + "\n"
+    weather = ["--time", "2020-02-22T12:00Z"]
+    if where == "[weather]":
+        text += f'[weather]\nfile = "{SOUNDING.resolve()}"\ntime = "2020-02-22T12:00Z"\n'
+        weather = []
+    else:
+        weather = ["--weather", str(SOUNDING), *weather]
+    scenario.write_text(text)
+    args = ["simulate", "--scenario", str(scenario), *JUMP, "--exit", "46.81", "6.94", "--altitude", "4000"]
+    err = bad(tmp_path, capsys, [*args, "--ground-elevation", "491", *weather])
+    name = key.split(" ")[0]
+    assert err == f"paratrooper: error: {name} in {scenario}: {where} gives the wind and the atmosphere: leave it out\n"

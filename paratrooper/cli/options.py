@@ -543,10 +543,15 @@ def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) 
             if getattr(args, option, None) is not None:
                 raise ParameterError(f"--{option}", "applies to a weather file: give --weather FILE")
         return None
-    for option in ("wind_table", "wind_x", "wind_z", "wind_profile", "atmosphere", "atmosphere_table", "air_density"):
+    from paratrooper.scenario.file import WEATHER_GIVES, check_weather_gives
+
+    for option in WEATHER_GIVES:
         if getattr(args, option, None) is not None:
             flag = "--" + option.replace("_", "-")
             raise ParameterError("--weather", f"gives the wind and the atmosphere: leave {flag} out")
+    if getattr(args, "scenario", None) is not None:
+        # the scenario's own wind or atmosphere, which the file's would replace without a word
+        check_weather_gives(args.scenario, "--weather" if getattr(args, "weather", None) is not None else "[weather]")
     time = args.time if args.time is not None else (scenario or {}).get("time")
     member = args.member if args.member is not None else (scenario or {}).get("member")
     if times is None and time is None:

@@ -170,6 +170,25 @@ def resolve_atmosphere_table(data: dict[str, Any], folder: Path) -> dict[str, An
 
 #: The keys of a scenario's ``[weather]`` table.
 WEATHER_KEYS = ("file", "time", "member")
+#: The parameters a weather file gives the jump: a scenario or an option giving one beside it is refused,
+#: as the file's wind and atmosphere replace them.
+WEATHER_GIVES = ("wind_table", "wind_x", "wind_z", "wind_profile", "atmosphere", "atmosphere_table", "air_density")
+
+
+def check_weather_gives(path: str | Path, weather: str) -> None:
+    """Refuse a scenario that gives what a weather file gives (:data:`WEATHER_GIVES`): the file would replace it.
+
+    `weather` names where the file comes from (``--weather``, or the scenario's ``[weather]``).
+
+    Raises
+    ------
+    ParameterError
+        Naming the key and the scenario file.
+    """
+    data = read_scenario(path)
+    for key in WEATHER_GIVES:
+        if key in data:
+            raise ParameterError(f"{key} in {path}", f"{weather} gives the wind and the atmosphere: leave it out")
 
 
 def scenario_weather(path: str | Path) -> dict[str, Any] | None:
