@@ -189,6 +189,14 @@ def _fast_wind(speed: float):
     return change
 
 
+def _corner(variable: str, value: float):
+    def change(ds):
+        ds[variable][dict(time=1, level=5, latitude=0, longitude=0)] = value
+        return ds
+
+    return change
+
+
 def _pressure_rising(ds):
     ds["z"].values = ds["z"].values[:, ::-1]  # the heights of the levels in the opposite order
     return ds
@@ -197,8 +205,19 @@ def _pressure_rising(ds):
 BAD = {
     # a temperature no air has is refused as the file's before the table would refuse it
     "cold": (_negative_temperature, "'{path}': 't' (units 'K') is -5.00 K at "),
-    "fast": (_fast_wind(500.0), "the wind in '{path}' must be at most 150 m/s at every level"),
-    "1e308": (_fast_wind(1e308), "the wind in '{path}' must be at most 150 m/s at every level"),
+    # a grid point's wind no air has, named before it is blended with its neighbours
+    "fast": (_fast_wind(500.0), "'{path}': 'u' is 500 m/s at 800 hPa at 2020-02-22T12:00:00Z at the grid point "),
+    "1e308": (_fast_wind(1e308), "'{path}': 'u' is 1e+308 m/s at 800 hPa at 2020-02-22T12:00:00Z at the grid point "),
+    # one grid point of the four around the point, at one level and time: blended with its neighbours, 0 K read
+    # as a temperature that passed and 300 m/s as 85 m/s
+    "corner-cold": (
+        _corner("t", 0.0),
+        "'{path}': 't' is 0 K at 800 hPa at 2020-02-22T12:00:00Z at the grid point 46.75, 8.5, outside the air's",
+    ),
+    "corner-fast": (
+        _corner("u", 300.0),
+        "'{path}': 'u' is 300 m/s at 800 hPa at 2020-02-22T12:00:00Z at the grid point 46.75, 8.5, outside the 150",
+    ),
     # heights in the opposite order put 1000 hPa kilometres up: refused as the geopotential's
     "upside-down": (_pressure_rising, "'{path}': 'z' (units 'm**2 s**-2') puts 1000 hPa at "),
 }

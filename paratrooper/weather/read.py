@@ -505,6 +505,7 @@ def _grid_profile(grid: Any, lat: float, lon: float, when: np.datetime64, member
         position = {float(p): i for i, p in enumerate(f.pressure)}
         wanted = [p for p in common if p in position]
         raw = _read(f.read, box, [position[p] for p in wanted], name=name)
+        _check_grid_values(r, f.name, raw, box, wanted, lats, lons, name)
         horizontal = np.stack([interp.bilinear(raw[k], lat_w, lon_w) for k in range(raw.shape[0])])
         column = np.tensordot(np.asarray(time_w), horizontal, axes=1)
         full = np.full(len(common), np.nan)
@@ -599,6 +600,49 @@ def _heights(
         "so the density is the standard atmosphere's at the level's pressure"
     )
     return altitude, np.asarray(isa_temperature(standard), dtype=float)
+
+
+def _check_grid_values(
+    role: str,
+    variable: str,
+    raw: np.ndarray,
+    box: Any,
+    pressures: list[float],
+    lats: np.ndarray,
+    lons: np.ndarray,
+    name: str,
+) -> None:
+    """Refuse a grid point's temperature or wind that no air has, before it is blended with its neighbours.
+
+    Interpolated, one corner at 0 K read 201 K and one at 300 m/s read 85 m/s: values that pass the
+    profile's own limits, a wrong jump without a word. `raw` is ``(time, level, lat, lon)`` in SI units.
+
+    Raises
+    ------
+    WeatherError
+        ``"weather"``, naming the variable, its value, the level, the time and the grid point.
+    """
+    from paratrooper.validation import LIMITS
+
+    if role == "t":
+        low, high = unit.TEMPERATURES
+        bad = np.isfinite(raw) & ((raw < low) | (raw > high))
+        allowed, units = f"the air's {low:g} to {high:g} K", "K"
+    elif role in ("u", "v"):
+        fastest = LIMITS["wind_x"].high
+        bad = np.isfinite(raw) & (np.abs(raw) > fastest)
+        allowed, units = f"the {fastest:g} m/s a jump's wind may have ({LIMITS['wind_x'].reason})", "m/s"
+    else:
+        return
+    if not bad.any() or bad[np.isfinite(raw)].all():
+        return  # none, or all: the file's units, which the profile's checks name with their remedy
+    k, level, j, i = (int(n) for n in np.argwhere(bad)[0])
+    raise WeatherError(
+        "weather",
+        f"{name}: {variable!r} is {raw[k, level, j, i]:.6g} {units} at {pressures[level] / 100:g} hPa at "
+        f"{interp.iso(box.times[k])} at the grid point {lats[box.lat_index[j]]:g}, {lons[box.lon_index[i]]:g}, "
+        f"outside {allowed}",
+    )
 
 
 def _read(read: Any, *args: Any, name: str) -> np.ndarray:
