@@ -150,7 +150,6 @@ def test_a_plain_altitude_in_feet_whose_deploy_is_above_its_exit_is_no_jump(tmp_
     rows = [line.split(",") for line in log.text.splitlines()[2:]]
     path = tmp_path / "feet.csv"
     path.write_text("time,alt\n" + "".join(f"{r[0]},{float(r[3]) / FOOT_IN_METRES:.3f}\n" for r in rows))
-    # speeds differentiated from feet are 3.28 times too fast: a climbing aircraft's wobbles pass the exit tests,
-    # and the "deploy" after it is higher up
-    with pytest.raises(NoJumpError, match=r"climbs from an altitude of \d+ to \d+, which no fall does"):
+    # speeds differentiated from feet are 3.28 times too fast: the canopy descends at 18 m/s, which no canopy does
+    with pytest.raises(NoJumpError, match=r"descends at 1\d\.\d m/s \(median\), faster than any canopy"):
         find_jumps(read_track(path))

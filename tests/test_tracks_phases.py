@@ -325,3 +325,30 @@ def test_a_jump_after_a_log_begun_under_an_open_canopy_is_found(tmp_path):
     track, _ = log_of(tmp_path, pieces, start_altitude=top)
     exit_t = 50.0 + 9.0 + 4.0 + 30.0 + 60.0 + 3970.0 / 5.0 + 30.0
     assert find_phases(track).exit.t == pytest.approx(exit_t, abs=0.5)
+
+
+def altitude_only(text: str) -> str:
+    """A log's text (from :func:`profile`) as a plain ``time,alt`` CSV: no velocities, as a GPX export has none."""
+    rows = [line.split(",") for line in text.splitlines()[2:]]
+    return "time,alt\n" + "".join(f"{r[0]},{r[3]}\n" for r in rows)
+
+
+def test_a_fall_in_a_climb_that_climbs_on_is_no_jump_and_the_jump_after_it_is_found(tmp_path):
+    """A 4-s dip at 10 m/s in the climb (a glitch of the altitude, as J6's at 1650 m), then 2 km more of climb.
+
+    Read from the altitude alone, the dip passes the exit tests, and its "free fall" ran to the real deploy
+    1000 s later, below it: an exit found 1100 s early. A fall never climbs above its exit by more than its
+    speed there can carry it.
+    """
+    climb = [
+        (60.0, const(0.0), const(0.0)),
+        (1970.0 / 5.0, const(-5.0), const(45.0)),
+        (4.0, const(10.0), const(45.0)),
+        (2040.0 / 5.0, const(-5.0), const(45.0)),
+        (30.0, const(0.0), const(40.0)),
+    ]
+    exit_t = 60.0 + 1970.0 / 5.0 + 4.0 + 2040.0 / 5.0 + 30.0
+    text, _ = profile(standard_jump(climb))
+    path = tmp_path / "alt.csv"
+    path.write_text(altitude_only(text), encoding="utf-8")
+    assert find_phases(read_track(path)).exit.t == pytest.approx(exit_t, abs=1.0)

@@ -78,12 +78,15 @@ from typing import Any
 
 import numpy as np
 
+from paratrooper.logs.signals import SMOOTHING, running_mean, smoothed_derivative, smoothing_of, window_slope
 from paratrooper.logs.tracks import GAP_FACTOR, PHYSICAL_LIMITS, Track
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
 from paratrooper.validation import counted
 
-#: Half-width of the window of the derivatives' straight-line fits [s].
-SMOOTHING = 0.5
+#: The GNSS altitude's noise [m] allowed beyond the height a body's speed at its exit can climb
+#: (``v²/2g``) before a "free fall" that rises above its exit is no fall: the receivers' vAcc in free fall
+#: is 1-25 m in the shipped logs.
+CLIMB_NOISE = 25.0
 #: Exit test: a rise of the vertical speed of at least EXIT_RISE [m/s] within EXIT_WINDOW [s] ...
 EXIT_RISE = 10.0
 EXIT_WINDOW = 2.5
@@ -138,6 +141,11 @@ CANOPY_SPEED = 25.0
 #: wingsuit's flight from looking like a canopy, the descent its flare.
 CANOPY_HOLD = 5.0
 CANOPY_MIN_DESCENT = 2.0
+#: The fastest median descent [m/s] of the canopy flight of a jump: a reserve canopy is certified to
+#: descend at most 24 ft/s (7.3 m/s) at sea level at its rated weight (FAA TSO-C23f, by SAE AS8015B), 9 m/s
+#: at 4 km up; a canopy flight whose median is faster is no canopy's (an altitude in feet descends at
+#: 3.28 times its rate, 16-20 m/s).
+MAX_CANOPY_DESCENT = 12.0
 #: The longest a jump can last [s], and so the longest recording gap that can lie inside one: from the highest
 #: altitude a receiver records to the lowest (:data:`~paratrooper.logs.tracks.PHYSICAL_LIMITS`, 50 km to
 #: -500 m) at the slowest descent of canopy flight (:data:`CANOPY_MIN_DESCENT`), 25,250 s (7 h). Jumps are
@@ -365,64 +373,6 @@ class JumpPhases:
         return asdict(self)
 
 
-def smoothed_derivative(t: np.ndarray, values: np.ndarray, half_width: float = SMOOTHING) -> np.ndarray:
-    """Slope of the straight line fitted to `values` over ``[t_i − w, t_i + w]`` at each `t_i`.
-
-    Parameters
-    ----------
-    t : ndarray
-        Increasing times [s].
-    values : ndarray
-        Samples at those times.
-    half_width : float
-        Half-width ``w`` of the window [s].
-
-    Returns
-    -------
-    ndarray
-        The slopes [unit of `values` per second]; 0 where a window holds one sample.
-
-    Notes
-    -----
-    Least squares on each window: ``s = (nΣtv − ΣtΣv)/(nΣt² − (Σt)²)``, from
-    running sums (times taken from the first one, which keeps the sums well
-    conditioned for logs of hours).
-    """
-    return window_slope(t, values, half_width, half_width)
-
-
-def window_slope(t: np.ndarray, values: np.ndarray, before: float, after: float) -> np.ndarray:
-    """Slope of the straight line fitted to `values` over ``[t_i − before, t_i + after]`` at each `t_i`.
-
-    A one-sided window (``before = 0``) sees what follows a fix only, so that
-    it tells where a change ends without the half-width's delay of a centred one.
-    """
-    t = np.asarray(t, dtype=float)
-    v = np.asarray(values, dtype=float)
-    tc = t - t[0]
-    lo = np.searchsorted(t, t - before, side="left")
-    hi = np.searchsorted(t, t + after, side="right")
-
-    def window_sum(x: np.ndarray) -> np.ndarray:
-        c = np.concatenate([[0.0], np.cumsum(x)])
-        return c[hi] - c[lo]
-
-    n = (hi - lo).astype(float)
-    st, sv, stt, stv = window_sum(tc), window_sum(v), window_sum(tc * tc), window_sum(tc * v)
-    den = n * stt - st * st
-    with np.errstate(invalid="ignore", divide="ignore"):
-        slope = (n * stv - st * sv) / den
-    return np.where(den > 1e-12, slope, 0.0)
-
-
-def smoothing_of(t: np.ndarray) -> float:
-    """Half-width of the derivatives' windows for fixes at times `t` [s]: :data:`SMOOTHING`, or one median
-    spacing if that is longer (a 1-Hz log's window must hold three fixes for a slope)."""
-    if t.size < 2:
-        return SMOOTHING
-    return max(SMOOTHING, 1.01 * float(np.median(np.diff(t))))
-
-
 def specific_force(track: Track) -> np.ndarray:
     """Magnitude of the acceleration minus gravity at each fix, from the track's velocities [g].
 
@@ -560,6 +510,13 @@ def _jumps(track: Track) -> Iterator[JumpPhases]:
         while start is not None and (here == 0 or start < stretch.size - 10):
             try:
                 phases, start = _jump(stretch, signals, start)
+            except _NoFall as exc:
+                # a glitch of the altitude in a climb (a log without velD differentiates it) is no jump: the
+                # search goes on after it, and says why it found none if it finds none
+                if first_error is None and here == 0:
+                    first_error = exc
+                start = exc.resume
+                continue
             except NoJumpError as exc:
                 if first_error is None and here == 0:
                     first_error = exc
@@ -575,6 +532,14 @@ def _jumps(track: Track) -> Iterator[JumpPhases]:
                 f"longer than {JUMP_GAP:.0f} s, which no jump can span)"
             )
         raise first_error
+
+
+class _NoFall(NoJumpError):
+    """A "free fall" that climbs to its deploy: no jump, and the search resumes at fix `resume`."""
+
+    def __init__(self, message: str, resume: int) -> None:
+        super().__init__(message)
+        self.resume = resume
 
 
 def _stretches(track: Track) -> list[Track]:
@@ -612,6 +577,12 @@ def _jump(track: Track, s: _Signals, start: int) -> tuple[JumpPhases, int | None
     under_canopy = (t >= t[i_end]) & (t <= t[last])
     if under_canopy.sum() >= 3:
         descent_rate = float(np.median(vd[under_canopy]))
+        if descent_rate > MAX_CANOPY_DESCENT:
+            raise NoJumpError(
+                f"the canopy flight found from t = {t[i_end]:.1f} s descends at {descent_rate:.1f} m/s (median), "
+                f"faster than any canopy a jumper lands under ({MAX_CANOPY_DESCENT:g} m/s): is the altitude in "
+                "metres, and its vertical speed that of a body?"
+            )
     ff = slice(i_exit, max(i_deploy, i_exit + 1))
     i_vmax = i_exit + int(np.argmax(vd[ff]))
     imu_peak, imu_t = _imu_peak(track, deploy.t - 1.0, t[i_end] + 1.0)
@@ -650,13 +621,20 @@ def _jump(track: Track, s: _Signals, start: int) -> tuple[JumpPhases, int | None
 
     exit_moment = moment(exit_)
     deploy_moment = moment(deploy)
-    if deploy_moment.altitude >= exit_moment.altitude:
+    between = (t > exit_.t) & (t < deploy.t)
+    exit_speed = math.hypot(exit_moment.vertical_speed, exit_moment.horizontal_speed or 0.0)
+    # the most a body can climb above its exit: all its speed there turned into height, and the fixes' noise
+    can_climb = exit_speed**2 / (2.0 * STANDARD_GRAVITY) + CLIMB_NOISE
+    climbed = float(np.max(track.altitude[between]) - exit_moment.altitude) if between.any() else -math.inf
+    if deploy_moment.altitude >= exit_moment.altitude or climbed > can_climb:
         # no body falls upward: the exit tests fired on the wobbles of a climb or a rest, as they do on speeds
-        # differentiated from an altitude in feet (3.28 times too fast) or a noisy one; the "jump" is nonsense
-        raise NoJumpError(
+        # differentiated from an altitude in feet (3.28 times too fast) or a noisy one (a glitch of 30 m in a
+        # climb, the aircraft climbing 2 km more before the real exit); the "jump" is nonsense
+        raise _NoFall(
             f"the free fall found from t = {exit_.t:.1f} s to the deploy at t = {deploy.t:.1f} s climbs from an "
             f"altitude of {exit_moment.altitude:.0f} to {deploy_moment.altitude:.0f}, which no fall does: the exit "
-            "found is no exit (is the altitude in metres, and its vertical speed that of a body?)"
+            "found is no exit (is the altitude in metres, and its vertical speed that of a body?)",
+            exit_.index + 1,
         )
     phases = JumpPhases(
         exit=exit_moment,
@@ -1150,14 +1128,6 @@ def _unseen(t: np.ndarray, gap_after: np.ndarray, start: float, end: float) -> f
     a = np.flatnonzero(gap_after)
     lo, hi = np.maximum(t[a], start), np.minimum(t[a + 1], end)
     return float(np.sum(np.clip(hi - lo, 0.0, None)))
-
-
-def running_mean(t: np.ndarray, values: np.ndarray, half_width: float) -> np.ndarray:
-    """Mean of `values` over ``[t_i − w, t_i + w]`` at each `t_i`, on the fixes' own times."""
-    lo = np.searchsorted(t, t - half_width, side="left")
-    hi = np.searchsorted(t, t + half_width, side="right")
-    c = np.concatenate([[0.0], np.cumsum(values)])
-    return (c[hi] - c[lo]) / (hi - lo)
 
 
 def _stops(t: np.ndarray, track: Track) -> tuple[np.ndarray, np.ndarray]:

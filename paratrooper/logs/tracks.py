@@ -1635,10 +1635,19 @@ def _altitude_mismatch(t: np.ndarray, altitude: np.ndarray, vel_down: np.ndarray
 
 
 def _derivative(t: np.ndarray, values: np.ndarray) -> np.ndarray:
-    """Centred differences on the fixes' own times (one-sided at the ends)."""
+    """The rate of `values` at each fix: the slope of a straight line over ``±`` :func:`~paratrooper.logs.signals.smoothing_of` [s].
+
+    Centred differences over one 0.2-s spacing turned the GNSS altitude's
+    metre of noise into 5 m/s of vertical speed: a glitch of 30 m in a
+    climb read as a fall at 12 m/s, an exit 1100 s early. Over ±0.5 s the
+    slope averages five fixes; on a 1-Hz log its window holds three, the
+    centred difference.
+    """
+    from paratrooper.logs.signals import smoothed_derivative, smoothing_of
+
     if t.size < 2:
         return np.zeros_like(values)
-    return np.gradient(values, t)
+    return smoothed_derivative(t, values, smoothing_of(t))
 
 
 def local_east_north(

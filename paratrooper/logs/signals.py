@@ -1,0 +1,85 @@
+"""Slopes and means of a log's samples over windows of time, on the samples' own times.
+
+The derivatives of a log (the phases' decelerations, a velocity
+differentiated from positions or an altitude where the log records none)
+are slopes of straight lines fitted over a window of time around each
+sample: unbiased on a straight ramp, with the noise of a differenced GNSS
+altitude averaged over the window's fixes instead of amplified by one
+spacing (a 1-m altitude noise is 5 m/s of vertical speed differenced over
+0.2 s).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["SMOOTHING", "running_mean", "smoothed_derivative", "smoothing_of", "window_slope"]
+
+#: Half-width of the window of the derivatives' straight-line fits [s].
+SMOOTHING = 0.5
+
+
+def smoothed_derivative(t: np.ndarray, values: np.ndarray, half_width: float = SMOOTHING) -> np.ndarray:
+    """Slope of the straight line fitted to `values` over ``[t_i − w, t_i + w]`` at each `t_i`.
+
+    Parameters
+    ----------
+    t : ndarray
+        Increasing times [s].
+    values : ndarray
+        Samples at those times.
+    half_width : float
+        Half-width ``w`` of the window [s].
+
+    Returns
+    -------
+    ndarray
+        The slopes [unit of `values` per second]; 0 where a window holds one sample.
+
+    Notes
+    -----
+    Least squares on each window: ``s = (nΣtv − ΣtΣv)/(nΣt² − (Σt)²)``, from
+    running sums (times taken from the first one, which keeps the sums well
+    conditioned for logs of hours).
+    """
+    return window_slope(t, values, half_width, half_width)
+
+
+def window_slope(t: np.ndarray, values: np.ndarray, before: float, after: float) -> np.ndarray:
+    """Slope of the straight line fitted to `values` over ``[t_i − before, t_i + after]`` at each `t_i`.
+
+    A one-sided window (``before = 0``) sees what follows a fix only, so that
+    it tells where a change ends without the half-width's delay of a centred one.
+    """
+    t = np.asarray(t, dtype=float)
+    v = np.asarray(values, dtype=float)
+    tc = t - t[0]
+    lo = np.searchsorted(t, t - before, side="left")
+    hi = np.searchsorted(t, t + after, side="right")
+
+    def window_sum(x: np.ndarray) -> np.ndarray:
+        c = np.concatenate([[0.0], np.cumsum(x)])
+        return c[hi] - c[lo]
+
+    n = (hi - lo).astype(float)
+    st, sv, stt, stv = window_sum(tc), window_sum(v), window_sum(tc * tc), window_sum(tc * v)
+    den = n * stt - st * st
+    with np.errstate(invalid="ignore", divide="ignore"):
+        slope = (n * stv - st * sv) / den
+    return np.where(den > 1e-12, slope, 0.0)
+
+
+def smoothing_of(t: np.ndarray) -> float:
+    """Half-width of the derivatives' windows for fixes at times `t` [s]: :data:`SMOOTHING`, or one median
+    spacing if that is longer (a 1-Hz log's window must hold three fixes for a slope)."""
+    if t.size < 2:
+        return SMOOTHING
+    return max(SMOOTHING, 1.01 * float(np.median(np.diff(t))))
+
+
+def running_mean(t: np.ndarray, values: np.ndarray, half_width: float) -> np.ndarray:
+    """Mean of `values` over ``[t_i − w, t_i + w]`` at each `t_i`, on the fixes' own times."""
+    lo = np.searchsorted(t, t - half_width, side="left")
+    hi = np.searchsorted(t, t + half_width, side="right")
+    c = np.concatenate([[0.0], np.cumsum(values)])
+    return (c[hi] - c[lo]) / (hi - lo)
