@@ -619,3 +619,21 @@ def test_show_without_a_window_is_refused_before_the_solve(capsys, no_solve, mon
         "paratrooper: error: --show: matplotlib has no window to show the figures in (its backend is 'agg': no "
         "display); write them with --figures DIR, or set MPLBACKEND to an interactive backend"
     )
+
+
+def test_a_plan_without_a_drop_zone_is_planned_at_the_centre_of_its_scenarios_uncertainty(tmp_path, capsys):
+    # planned on the scenario's base wind (0 m/s) its release point was 487 m from the one a drop zone gave
+    import json
+
+    common = 'drag_law = "vector"\nduration = inf\n'
+    uncertain, centred = tmp_path / "u.toml", tmp_path / "c.toml"
+    uncertain.write_text(common + '[uncertainty]\nwind_x = "normal:2:1"\nwind_z = "normal:0:2"\n')
+    centred.write_text(common + "wind_x = 2.0\nwind_z = 0.0\n")
+    plan = ["plan", "--fidelity", "fast", "--quiet", "--target-at", "45", "7", "--heading", "0"]
+    carps = []
+    for scenario in (uncertain, centred):
+        out = tmp_path / f"{scenario.stem}.json"
+        assert main([*plan, "--scenario", str(scenario), "--json", str(out)]) == 0
+        carps.append(json.loads(out.read_text())["carp"])
+    capsys.readouterr()
+    assert carps[0] == carps[1]

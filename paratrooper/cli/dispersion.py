@@ -125,7 +125,9 @@ def _checked(args: argparse.Namespace):
             check_limited("target", value)
     scenario = read_scenario(args.scenario) if args.scenario is not None else {}
     polar = any(text.split("=", 1)[0].strip().replace("-", "_") in POLAR_WIND for text in args.vary)
-    polar = polar or bool(set(scenario.get("uncertainty") or {}) & set(POLAR_WIND))
+    # a table, or what the scenario's uncertainty rule refuses below, naming the file
+    table = scenario.get("uncertainty")
+    polar = polar or (isinstance(table, dict) and bool(set(table) & set(POLAR_WIND)))
     if polar and args.exit is None and args.wind_table is None:
         # the heading (typed, or the scenario's: the aircraft's track) turns the polar wind into components;
         # the jump itself is off the map

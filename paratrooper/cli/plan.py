@@ -257,13 +257,14 @@ def _checked(args: argparse.Namespace, stick: bool = True) -> tuple[dict[str, An
     from paratrooper.cli.options import uncertainty_of
     from paratrooper.scenario.file import read_scenario
 
-    zoned = args.dz_radius is not None or args.dz_polygon is not None
     scenario = {} if args.scenario is None else read_scenario(args.scenario)
-    # the scenario's [uncertainty] is for a drop zone's probabilities; without one the plan is the nominal jump's
-    uncertainty, where = uncertainty_of(args, scenario, needed=False, table=zoned)
+    # the scenario's [uncertainty] is sampled for a drop zone's probabilities; without one the plan is its
+    # centre's, as it is with one (planned on the scenario's base, the release point moved 487 m when a drop
+    # zone was added)
+    uncertainty, where = uncertainty_of(args, scenario, needed=False)
     if getattr(args, "members", None) == "all" and zone is None:
         raise ParameterError("--members", "the members give drop-zone probabilities: give --dz-radius or --dz-polygon")
-    if zone is None and uncertainty:
+    if zone is None and args.vary:
         raise ParameterError(
             "--vary", "the Monte Carlo gives drop-zone probabilities: give --dz-radius or --dz-polygon"
         )
@@ -312,6 +313,10 @@ def _checked(args: argparse.Namespace, stick: bool = True) -> tuple[dict[str, An
         check_centres(
             jump, {k: v for k, v in uncertainty.items() if not (load and k == "deploy_offset")}, where, heading
         )
+        if zone is None:  # nothing to sample for: the nominal jump, at the centres
+            from paratrooper.planning.dispersion import nominal_jump
+
+            jump, uncertainty = nominal_jump(jump, uncertainty, heading), {}
     targets = check_output_paths(
         json=args.json,
         geojson=args.geojson,
@@ -733,9 +738,8 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
     from paratrooper.scenario.file import read_scenario
 
     # what the groups set for themselves cannot vary: said before the nominal jump of the spread is made
-    zoned = args.dz_radius is not None or args.dz_polygon is not None
     scenario = {} if args.scenario is None else read_scenario(args.scenario)
-    spread, where = uncertainty_of(args, scenario, needed=False, table=zoned)
+    spread, where = uncertainty_of(args, scenario, needed=False)
     for key, distribution in sorted(spread.items()):  # one at a time, so that the refusal names where it was given
         try:
             check_load_uncertainty(load, {key: distribution})
