@@ -203,7 +203,7 @@ def test_kml_has_a_placemark_per_feature(tmp_path):
     ("degrees", "expected"), [(-1e-17, 0.0), (360.0, 0.0), (370.0, 10.0), (-10.0, 350.0), (719.5, 359.5)]
 )
 def test_a_direction_is_brought_into_0_to_360_and_never_reads_360(degrees, expected):
-    from paratrooper.physics.angles import compass
+    from paratrooper.angles import compass
 
     # Python's own -1e-17 % 360.0 is 360.0
     assert compass(degrees) == expected
@@ -212,6 +212,6 @@ def test_a_direction_is_brought_into_0_to_360_and_never_reads_360(degrees, expec
 
 @pytest.mark.parametrize(("degrees", "expected"), [(180.0, -180.0), (190.0, -170.0), (-190.0, 170.0), (-1e-17, 0.0)])
 def test_a_turn_is_brought_into_minus_180_to_180(degrees, expected):
-    from paratrooper.physics.angles import signed
+    from paratrooper.angles import signed
 
     assert signed(degrees) == expected

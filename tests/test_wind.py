@@ -491,3 +491,28 @@ def test_a_trailing_comma_is_no_cell(tmp_path):
     # a spreadsheet's export ends each row with a comma: an empty cell beyond the header's
     path = write(tmp_path / "w.csv", "altitude,wind_x,wind_z,\n0,1,2,\n5000,3,4,\n")
     assert read_wind_table(path).wind_x == (1.0, 3.0)
+
+
+def test_a_scenarios_heading_turns_a_typed_speed_direction_table(tmp_path, capsys):
+    # the scenario's heading was dropped for the typed --wind-table: "--heading: is needed"
+    from paratrooper.cli.main import main
+
+    write(tmp_path / "s.csv", "altitude,speed,direction\n0,5,270\n6000,8,280\n")
+    write(tmp_path / "h.toml", 'heading = 30.0\ndrag_law = "vector"\n')
+    lines = []
+    for extra in (["--scenario", str(tmp_path / "h.toml")], ["--heading", "30", "--drag-law", "vector"]):
+        assert main(["simulate", "--wind-table", str(tmp_path / "s.csv"), "--fidelity", "fast", "--quiet", *extra]) == 0
+        lines.append([line for line in capsys.readouterr().out.splitlines() if line.startswith("deploy")])
+    assert lines[0] == lines[1]
+
+
+def test_a_scenarios_heading_beside_a_typed_component_table_is_named_in_its_file(tmp_path, capsys):
+    from paratrooper.cli.main import main
+
+    write(tmp_path / "c.csv", "altitude,wind_x,wind_z\n0,1,1\n6000,2,2\n")
+    write(tmp_path / "h.toml", 'heading = 30.0\ndrag_law = "vector"\n')
+    assert main(["simulate", "--wind-table", str(tmp_path / "c.csv"), "--scenario", str(tmp_path / "h.toml")]) == 2
+    assert capsys.readouterr().err == (
+        f"paratrooper: error: heading in {tmp_path / 'h.toml'}: applies to a speed,direction wind table only; "
+        "this table has components\n"
+    )

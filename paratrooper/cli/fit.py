@@ -17,6 +17,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from paratrooper.angles import compass
 from paratrooper.cli import log_options
 from paratrooper.cli.options import (
     EXIT_OK,
@@ -29,7 +30,6 @@ from paratrooper.cli.options import (
     whole_option,
 )
 from paratrooper.errors import ParameterError
-from paratrooper.physics.angles import compass
 from paratrooper.validation import counted
 
 

@@ -14,6 +14,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from paratrooper.angles import compass
 from paratrooper.cli.geo import add_target_at, check_one_target, check_target_at, local_target
 from paratrooper.cli.options import (
     EXIT_OK,
@@ -32,7 +33,6 @@ from paratrooper.cli.options import (
     whole_option,
 )
 from paratrooper.errors import ParameterError
-from paratrooper.physics.angles import compass
 from paratrooper.scenario import schema
 
 #: The jump's parameters that are the guide's options for the flight's air, wind, mass and gravity

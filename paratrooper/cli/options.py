@@ -648,9 +648,11 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
 
     # a heading also places the jump on the map (plan, --exit), where a component table needs none
     geographic = getattr(args, "target_on_map", False) or getattr(args, "exit", None) is not None
+    # a typed --wind-table takes the scenario's heading as it takes a typed one
+    takes_heading = geographic or _given(args, "wind_table") is not None
     if args.scenario is not None:
         try:
-            data = scenario_data(args.scenario, args.heading, on_map=geographic)
+            data = scenario_data(args.scenario, args.heading, on_map=takes_heading)
         except ParameterError as exc:
             raise _scenario_blamed(exc, args.scenario, {"heading"} if args.heading is not None else set()) from None
     else:
@@ -661,7 +663,13 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
     if _given(args, "wind_table") is not None:
         from paratrooper.physics.wind import read_wind_table
 
-        layer["wind_table"] = read_wind_table(args.wind_table, args.heading, on_map=geographic)
+        heading = track_heading(args)
+        try:
+            layer["wind_table"] = read_wind_table(args.wind_table, heading, on_map=geographic)
+        except ParameterError as exc:
+            if exc.parameter != "heading" or args.heading is not None or heading is None:
+                raise
+            raise exc.renamed(f"heading in {args.scenario}") from None
     elif (
         args.heading is not None and args.scenario is None and not geographic and getattr(args, "weather", None) is None
     ):

@@ -84,12 +84,12 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from paratrooper.angles import compass, signed
 from paratrooper.errors import ParameterError, SolveError
 from paratrooper.gekko.glide import GlideDrag
 from paratrooper.gekko.session import NotConverged
 from paratrooper.gekko.settings import GekkoOptions
 from paratrooper.lazy import CachedState
-from paratrooper.physics.angles import compass, signed
 from paratrooper.physics.atmosphere import STANDARD_GRAVITY
 from paratrooper.physics.drag import steady_speed
 from paratrooper.physics.glide import GlideCanopy, heading_table

@@ -59,9 +59,9 @@ from typing import Any
 
 import numpy as np
 
+from paratrooper.angles import compass, signed
 from paratrooper.errors import ParameterError
 from paratrooper.io.files import Target, read_text
-from paratrooper.physics.angles import compass, signed
 from paratrooper.validation import check_heading  # the one heading rule, also taken from here by the CLI
 
 #: Vertices of an ellipse polygon (the last repeats the first).

@@ -79,11 +79,11 @@ from typing import Any
 
 import numpy as np
 
+from paratrooper.angles import compass
 from paratrooper.errors import ParameterError
 from paratrooper.logs.covariance import sandwich, stderrs
 from paratrooper.logs.fit import Estimate, FitError, FitResult
 from paratrooper.logs.tracks import Track
-from paratrooper.physics.angles import compass
 from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LOW, SEA_LEVEL_DENSITY, isa_density
 from paratrooper.physics.glide import GlideCanopy
 

@@ -65,9 +65,9 @@ from typing import Any
 
 import numpy as np
 
+from paratrooper.angles import compass
 from paratrooper.errors import ParameterError
 from paratrooper.io.files import MAX_INPUT_BYTES, read_text, shown, unique_columns, write_output
-from paratrooper.physics.angles import compass
 from paratrooper.physics.atmosphere import STANDARD_GRAVITY
 from paratrooper.physics.glide import FOOT, KM_PER_HOUR
 from paratrooper.validation import counted

@@ -89,9 +89,9 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from paratrooper.angles import compass
 from paratrooper.errors import ParameterError
 from paratrooper.io.geo import GeoPoint, MapFeature, TrackFrame, along_track, check_heading, feature, inverse
-from paratrooper.physics.angles import compass
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
 from paratrooper.physics.drag import balancing_drag_area
 from paratrooper.physics.glide import MIN_GLIDE_RATIO

@@ -79,6 +79,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from paratrooper.angles import compass, signed
 from paratrooper.errors import ParameterError
 from paratrooper.io.geo import (
     GeoPoint,
@@ -93,7 +94,6 @@ from paratrooper.io.geo import (
     inside,
     inverse,
 )
-from paratrooper.physics.angles import compass, signed
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY
 from paratrooper.physics.glide import FOOT, KNOT
 from paratrooper.physics.presets import canopy_descent

@@ -75,7 +75,7 @@ from typing import Any
 
 import numpy as np
 
-from paratrooper.physics.angles import compass, signed
+from paratrooper.angles import compass, signed
 from paratrooper.physics.atmosphere import ISA_R
 
 #: The latitudes [deg] a point or a station may have.
