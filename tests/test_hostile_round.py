@@ -637,3 +637,27 @@ def test_a_plan_without_a_drop_zone_is_planned_at_the_centre_of_its_scenarios_un
         carps.append(json.loads(out.read_text())["carp"])
     capsys.readouterr()
     assert carps[0] == carps[1]
+
+
+@pytest.mark.parametrize(
+    ("argv", "atmosphere"),
+    [(["--atmosphere", "isa"], "isa"), (["--atmosphere-table", "atm.csv"], "table")],
+)
+def test_a_constant_density_under_another_atmosphere_is_refused(argv, atmosphere, tmp_path, capsys, monkeypatch):
+    # exit 0 with the numbers of no --air-density at all
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "atm.csv").write_text(
+        "altitude,temperature,pressure,density\n0,288.15,101325,1.225\n6000,249.15,47181,0.6597\n"
+    )
+    line = refused(["simulate", "--freefall-drag-area", "0.5", "--air-density", "1.0", *argv], capsys)
+    assert line == (
+        f"paratrooper: error: --air-density: is the constant atmosphere's, and the jump's is {atmosphere!r}: "
+        "it changes nothing in this jump"
+    )
+
+
+def test_a_scenarios_constant_density_under_the_standard_atmosphere_is_refused(tmp_path, capsys):
+    path = tmp_path / "s.toml"
+    path.write_text('atmosphere = "isa"\nair_density = 1.0\nfreefall_drag_area = 0.5\ndrag_freefall = false\n')
+    line = refused(["simulate", "--scenario", str(path)], capsys)
+    assert line.startswith(f"paratrooper: error: air_density in {path}: is the constant atmosphere's")

@@ -159,6 +159,11 @@ def test_the_file_layout_reads_into_groups():
             {"groups": [{"name": "b", "kind": "belly", "jumpers": 1, "opening_altitude": 900.0, "glide_ratio": 2.0}]},
             "for a wingsuit group only",
         ),
+        # a belly group's flight_heading was dropped without a word
+        (
+            {"groups": [{"name": "b", "kind": "belly", "jumpers": 1, "opening_altitude": 900.0, "flight_heading": 30}]},
+            "group 'b': flight_heading is for a wingsuit group only",
+        ),
         ({"groups": [{"name": "t", "kind": "tracking", "jumpers": 1, "opening_altitude": 900.0}]}, "no lift"),
     ],
 )

@@ -215,7 +215,7 @@ class Group:
     canopy: tuple[tuple[str, Any], ...] = ()
     glide_ratio: float | None = None
     airspeed: float | None = None
-    flight_heading: float = 90.0
+    flight_heading: float | None = None
     lateral_offset: float | None = None
 
     def __post_init__(self) -> None:
@@ -228,14 +228,14 @@ class Group:
             for key in ("glide_ratio", "airspeed", "lateral_offset"):
                 if getattr(self, key) is None:
                     raise ParameterError("groups", f"{where}: a wingsuit group needs {key} (see {WINGSUIT_KEYS_HELP})")
-            h = self.flight_heading
+            h = 90.0 if self.flight_heading is None else self.flight_heading  # across the jump run, to the right
             if isinstance(h, bool) or not isinstance(h, (int, float)) or not -180.0 <= h <= 180.0:
                 raise ParameterError(
                     "groups", f"{where}: flight_heading must be from -180 to 180 [degrees from the jump run], got {h!r}"
                 )
             object.__setattr__(self, "flight_heading", float(h))
         else:
-            for key in ("glide_ratio", "airspeed", "lateral_offset"):
+            for key in ("glide_ratio", "airspeed", "flight_heading", "lateral_offset"):
                 if getattr(self, key) is not None:
                     raise ParameterError("groups", f"{where}: {key} is for a wingsuit group only")
         if self.kind == "static-line" and self.opening_altitude is not None:
@@ -341,7 +341,7 @@ class Group:
             jump = Jump.from_dict(apply_layer(base.to_dict(), layer))
         except ParameterError as exc:
             raise ParameterError("groups", f"group {self.name!r}: {exc}") from None
-        if self.kind == "wingsuit":  # its wing too, before any solve: the wing is flown only after the others
+        if self.kind == "wingsuit" and self.flight_heading is not None:  # its wing too, before any solve
             self.wing(jump, self.flight_heading)
         return jump
 
@@ -457,7 +457,7 @@ def load_from_table(table: dict[str, Any], source: str = "groups") -> Load:
                     canopy=tuple((k, v) for k, v in g.items() if k in CANOPY_KEYS),
                     glide_ratio=g.get("glide_ratio"),
                     airspeed=g.get("airspeed"),
-                    flight_heading=g.get("flight_heading", 90.0),
+                    flight_heading=g.get("flight_heading"),
                     lateral_offset=g.get("lateral_offset"),
                 )
             )
@@ -1133,8 +1133,10 @@ def _flight(group: Group, jump: Any) -> _Flight:
     from paratrooper.gekko.simulation import simulate
 
     psi = group.flight_heading
-    wing = simulate(group.wing(jump, psi))
+    # a wingsuit group's, set in its __post_init__
+    assert psi is not None
     assert group.lateral_offset is not None
+    wing = simulate(group.wing(jump, psi))
     if wing.landing is None:  # pragma: no cover - a glide to a finite ground always lands
         raise ParameterError("groups", f"group {group.name!r}: the wing did not reach its opening height")
     t, _, z = _flown_path(wing)

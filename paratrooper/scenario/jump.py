@@ -321,11 +321,12 @@ def _from_flat(d: dict[str, Any]) -> dict[str, Any]:
 
 
 def inert_parameters(flat: dict[str, Any]) -> dict[str, str]:
-    """The wind parameters that change nothing in the jump of `flat` (:attr:`Jump.flat`), each with what it applies to.
+    """The parameters that change nothing in the jump of `flat` (:attr:`Jump.flat`), each with what it applies to.
 
-    A profile's shape under another profile, and a scale or veer of a wind
-    that is not there: given or varied, they leave every number as it was,
-    which a user who gave them did not mean.
+    A profile's shape under another profile, a scale or veer of a wind
+    that is not there, and a constant density under another atmosphere:
+    given or varied, they leave every number as it was, which a user who
+    gave them did not mean.
     """
     profile = flat["wind_profile"]
     inert = {}
@@ -338,6 +339,8 @@ def inert_parameters(flat: dict[str, Any]) -> dict[str, str]:
     if flat["wind_table"] is None and not (flat["wind_x"] or flat["wind_z"]):
         for name in ("wind_scale", "wind_turn"):
             inert[name] = "acts on the wind, and the jump has none"
+    if flat["atmosphere"] != "constant":
+        inert["air_density"] = f"is the constant atmosphere's, and the jump's is {flat['atmosphere']!r}"
     return inert
 
 
