@@ -105,6 +105,17 @@ def test_invalid_samples_are_recorded_not_kept():
     assert [(s.jump.jumper.mass, s.inputs["mass"]) for s in good if s.jump.jumper.mass != s.inputs["mass"]] == []
 
 
+def test_a_negative_wind_speed_drawn_is_an_invalid_sample_not_the_wind_reversed():
+    # wind_speed -2.9 from 0° was a wind from 180°, the sample "ok"
+    uncertainty = {"wind_speed": Normal(1.0, 3.0), "wind_direction": Choice((0.0,))}
+    drawn = list(samples(BASE, uncertainty, 40, np.random.default_rng(3), heading=30.0))
+    bad = [s for s in drawn if s.jump is None]
+    assert [s.inputs["wind_speed"] for s in bad if s.inputs["wind_speed"] >= 0] == []
+    assert [s.inputs["wind_speed"] for s in drawn if s.jump is not None and s.inputs["wind_speed"] < 0] == []
+    assert bad  # else the checks above check nothing
+    assert {s.error.split(":")[0] for s in bad} == {"wind_speed"}
+
+
 def test_polar_wind_needs_both_and_a_heading():
     rng = np.random.default_rng(0)
     with pytest.raises(ParameterError, match="go together"):

@@ -44,7 +44,7 @@ from paratrooper.io.files import StreamedCSV, Target, check_outputs
 from paratrooper.planning.footprint import STATUSES
 from paratrooper.planning.uncertainty import DEPLOY_OFFSET, MEMBER, POLAR_WIND, Choice, Distribution, check_polar
 from paratrooper.scenario.jump import Fidelity, Jump
-from paratrooper.validation import check_whole
+from paratrooper.validation import check_limited, check_whole
 
 #: Output columns of a sample, after its inputs.
 OUTPUTS = ("landing_t", "landing_x", "landing_z", "landing_speed", "drift", "peak_force", "peak_drag_g")
@@ -130,7 +130,9 @@ def make_jump(
         from paratrooper.physics.wind import components
 
         assert heading is not None, "check_polar requires a heading with a wind speed and direction"
-        wx, wz = components(inputs["wind_speed"], inputs["wind_direction"], heading)
+        # a negative speed drawn is no wind's (it reversed the wind): an invalid sample, as a negative mass is
+        speed = check_limited("wind_speed", inputs["wind_speed"])
+        wx, wz = components(speed, inputs["wind_direction"], heading)
         changes.update(wind_x=float(wx), wind_z=float(wz))
     return dataclasses.replace(base, **changes)
 
