@@ -661,3 +661,14 @@ def test_a_scenarios_constant_density_under_the_standard_atmosphere_is_refused(t
     path.write_text('atmosphere = "isa"\nair_density = 1.0\nfreefall_drag_area = 0.5\ndrag_freefall = false\n')
     line = refused(["simulate", "--scenario", str(path)], capsys)
     assert line.startswith(f"paratrooper: error: air_density in {path}: is the constant atmosphere's")
+
+
+def test_a_scenarios_ground_under_the_default_exit_is_the_grounds_error_in_its_file(tmp_path, capsys):
+    # "--altitude: must be ... > 5000", an option never typed
+    path = tmp_path / "s.toml"
+    path.write_text("ground_elevation = 5000.0\n")
+    line = refused(["simulate", "--scenario", str(path)], capsys)
+    assert line == (
+        f"paratrooper: error: ground_elevation in {path}: 5000 leaves the altitude out of range (must be a finite "
+        "number > 5000 and <= 50000 [m], got 5000.0): give altitude too"
+    )

@@ -1288,6 +1288,15 @@ def _scenario_blamed(exc: ParameterError, path: Path, typed: set[str]) -> Parame
     if name in schema.PARAMETERS and any(isinstance(k, str) and k in exc.message for k in raw):
         # a key the file lacks beside one it gives (canopy_cd without canopy_diameter): the file's to mend
         return exc.renamed(f"{name} in {path}")
+    row = schema.PARAMETERS.get(name)
+    related = () if row is None else tuple(o for o in (row.below, row.above, *row.tied) if o is not None)
+    given = [other for other in related if other in raw and other not in typed]
+    if given and isinstance(raw[given[0]], (int, float)) and not isinstance(raw[given[0]], bool):
+        # the file's ground under the default exit: the ground's error, as --ground-elevation's is (typed_blamed)
+        return ParameterError(
+            f"{given[0]} in {path}",
+            f"{raw[given[0]]:g} leaves the {name} out of range ({exc.message}): give {name} too",
+        )
     return exc
 
 
