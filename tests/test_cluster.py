@@ -132,6 +132,76 @@ def test_an_unreachable_scheduler_is_one_line_and_no_file(tmp_path, monkeypatch,
     assert list(tmp_path.iterdir()) == []
 
 
+class _Server:
+    """A local TCP server that takes connections and either never answers or answers as an HTTP proxy does."""
+
+    def __init__(self, answer: bytes | None) -> None:
+        import socket
+        import threading
+
+        self.socket = socket.socket()
+        self.socket.bind(("127.0.0.1", 0))
+        self.socket.listen(5)
+        self.port = self.socket.getsockname()[1]
+        self.answer = answer
+        self.held: list = []
+        threading.Thread(target=self._serve, daemon=True).start()
+
+    def _serve(self) -> None:
+        while True:
+            try:
+                connection, _ = self.socket.accept()
+            except OSError:  # closed
+                return
+            if self.answer is None:
+                self.held.append(connection)  # open, silent
+                continue
+            try:
+                connection.recv(4096)
+                connection.sendall(self.answer)
+            except OSError:
+                pass
+            connection.close()
+
+    def close(self) -> None:
+        for connection in self.held:
+            connection.close()
+        self.socket.close()
+
+
+@pytest.mark.parametrize(
+    ("answer", "said"),
+    [
+        # it held the run for minutes without a word
+        (None, "no Dask scheduler answered at 'tcp://127.0.0.1:{port}' within 0.5 s"),
+        # its reply was decoded as a 3-EiB message: "MemoryError: Unable to allocate 3.07 EiB"
+        (
+            b"HTTP/1.1 400 Bad Request\r\nContent-Length: 0\r\n\r\n",
+            "the server at 'tcp://127.0.0.1:{port}' answered, but not as a Dask scheduler",
+        ),
+    ],
+)
+def test_a_server_that_is_no_dask_scheduler_is_one_line_in_time(answer, said, tmp_path, monkeypatch, capsys):
+    from paratrooper.cli import cluster
+
+    monkeypatch.setattr(cluster, "CONNECT_TIMEOUT", 0.5)
+    monkeypatch.chdir(tmp_path)
+    server = _Server(answer)
+    try:
+        start = time.monotonic()
+        argv = [*DISPERSION, "--samples", "3", "--csv", "s.csv", "--dask-scheduler", f"tcp://127.0.0.1:{server.port}"]
+        status = main(argv)
+        took = time.monotonic() - start
+    finally:
+        server.close()
+    err = capsys.readouterr().err.strip().splitlines()
+    assert status == 2
+    assert len(err) == 1
+    assert err[0].startswith("paratrooper: error: --dask-scheduler: " + said.format(port=server.port))
+    assert took < 10.0  # the timeout and its 2-s grace, with room for a loaded machine
+    assert list(tmp_path.iterdir()) == []
+
+
 # --- real clusters of processes (slow) -------------------------------------------------------------
 
 

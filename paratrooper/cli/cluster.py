@@ -163,12 +163,7 @@ def cluster_executor(args: argparse.Namespace) -> Iterator[Executor | None]:
             stack.callback(_quietly, cluster.close, timeout=CLOSE_TIMEOUT)
             client = distributed.Client(cluster)
         else:
-            try:
-                client = distributed.Client(args.dask_scheduler, timeout=CONNECT_TIMEOUT)
-            except Exception as exc:  # an address it cannot parse, a refused or silent connection
-                raise ParameterError(
-                    option, f"cannot reach a Dask scheduler at {args.dask_scheduler[:80]!r}: {_reason(exc)}"
-                ) from None
+            client = _connect(distributed, option, args.dask_scheduler)
         stack.callback(_quietly, client.close, timeout=CLOSE_TIMEOUT)
         try:
             yield client.get_executor()
@@ -212,6 +207,42 @@ def _from_cluster(exc: Exception, client: Any, distributed: Any) -> bool:
     from distributed.comm.core import CommClosedError
 
     return isinstance(exc, (CancelledError, CommClosedError, distributed.KilledWorker, TimeoutError))
+
+
+def _connect(distributed: Any, option: str, address: str) -> Any:
+    """A client of the scheduler at `address`, or a ParameterError naming `option` within :data:`CONNECT_TIMEOUT`.
+
+    Dask's own timeout bounds the TCP connection only: a server that takes
+    it and never answers (a port kept open by something else) held the run
+    for minutes without a word, and one that answers in another protocol
+    (an HTTP proxy's 400) was decoded as a message of 3 EiB, a MemoryError.
+    The client is made in a daemon thread waited for a little longer than
+    Dask's timeout; one still waiting is left to the process's exit.
+    """
+    import threading
+
+    shown = repr(address[:80])
+    made: dict[str, Any] = {}
+
+    def connect() -> None:
+        try:
+            made["client"] = distributed.Client(address, timeout=CONNECT_TIMEOUT)
+        except BaseException as exc:  # reported by the caller's thread
+            made["error"] = exc
+
+    thread = threading.Thread(target=connect, name="paratrooper-dask-connect", daemon=True)
+    thread.start()
+    thread.join(CONNECT_TIMEOUT + 2.0)
+    if thread.is_alive():
+        raise ParameterError(option, f"no Dask scheduler answered at {shown} within {CONNECT_TIMEOUT:g} s")
+    error = made.get("error")
+    if error is None:
+        return made["client"]
+    if isinstance(error, (OSError, TimeoutError, ValueError, TypeError)):  # refused, unreachable, no address
+        raise ParameterError(option, f"cannot reach a Dask scheduler at {shown}: {_reason(error)}")
+    raise ParameterError(
+        option, f"the server at {shown} answered, but not as a Dask scheduler ({type(error).__name__})"
+    )
 
 
 def _reason(exc: BaseException) -> str:
