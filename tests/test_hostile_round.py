@@ -672,3 +672,23 @@ def test_a_scenarios_ground_under_the_default_exit_is_the_grounds_error_in_its_f
         f"paratrooper: error: ground_elevation in {path}: 5000 leaves the altitude out of range (must be a finite "
         "number > 5000 and <= 50000 [m], got 5000.0): give altitude too"
     )
+
+
+@pytest.mark.parametrize(
+    ("argv", "line"),
+    [
+        # "--altitude: ... below the opening height of the deploy trigger": for a time trigger, typed
+        (
+            ["--deploy-time", "100"],
+            "--deploy-time: the canopy did not open before landing: the pull at 100 s comes after the landing, ",
+        ),
+        # an instant opening at the ground was planned, with a warning of a 62.6-m/s landing
+        (
+            ["--deploy-altitude", "1e-300"],
+            "--deploy-altitude: the canopy opens too low to land under: landed at 62.6 m/s downward",
+        ),
+    ],
+)
+def test_a_plan_whose_canopy_does_not_open_in_time_names_the_trigger(argv, line, capsys):
+    got = refused(["plan", "--fidelity", "fast", "--quiet", "--target-at", "45", "7", "--heading", "0", *argv], capsys)
+    assert got.startswith("paratrooper: error: " + line), got

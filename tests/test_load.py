@@ -877,3 +877,10 @@ def test_a_wingsuits_airspeed_under_any_suits_is_refused_before_any_solve():
     # at 0.5 m/s the plan took minutes and flew a 2-hour "free fall"; at 0.1 m/s it never ended
     with pytest.raises(ParameterError, match=r"^groups: group 'w': airspeed must be a finite number >= 10 and <= "):
         Group(name="w", kind="wingsuit", jumpers=1, opening_altitude=1000.0, **{**WING, "airspeed": 0.5})
+
+
+def test_a_group_whose_canopy_opens_too_low_to_land_under_is_named():
+    # a group opening 1 m up was planned, with a warning of its 50-m/s impact
+    low = Group("low", "belly", 1, opening_altitude=1.0, freefall_drag_area=0.5, mass=85.0)
+    with pytest.raises(ParameterError, match=r"^groups: group 'low': the canopy opens too low to land under"):
+        plan_load(day(), Load((low,)), TARGET, 30.0)

@@ -185,9 +185,13 @@ def test_release_window_by_hand():
 def test_bad_inputs():
     with pytest.raises(ParameterError, match="must be above the opening height"):
         plan_drop(dataclasses.replace(BASE, altitude=1700.0), TARGET, 0.0)
-    with pytest.raises(ParameterError, match="did not open before landing") as info:
+    # the report's 60-s pull from 300 m: the trigger named, with when the landing came
+    with pytest.raises(ParameterError, match=r"did not open before landing: the pull at 60 s comes after the landing"):
         plan_drop(dataclasses.replace(REPORT_JUMP, altitude=300.0), TARGET, 0.0)
-    assert info.value.parameter == "altitude"
+    # an instant opening at the ground lands at the free fall's speed: no plan for it
+    low = dataclasses.replace(BASE, deploy_altitude=200.001)
+    with pytest.raises(ParameterError, match=r"^deploy_altitude: the canopy opens too low to land under: landed at"):
+        plan_drop(low, TARGET, 0.0)
     with pytest.raises(ParameterError, match="heading"):
         plan_drop(BASE, TARGET, 361.0)
     with pytest.raises(ParameterError, match="jumpers"):

@@ -455,9 +455,13 @@ def _run_drop(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[st
         print(f"paratrooper: interrupted after {stop.finished} of {stop.total} samples", file=sys.stderr)
         return EXIT_INTERRUPTED
     except ParameterError as exc:
+        typed = typed_parameters(args)
+        if exc.parameter in ("deploy_time", "deploy_altitude", "aad_altitude") and typed.get(exc.parameter) is None:
+            # the default trigger (the report's 60-s pull) under a typed exit or ground: the exit's to mend
+            exc = exc.renamed("altitude")
         if exc.parameter == "altitude" and args.exit_height is not None:
             raise exc.renamed("--exit-height") from None
-        raise typed_blamed(exc, typed_parameters(args)) from None
+        raise typed_blamed(exc, typed) from None
     print(plan_text(plan), file=out)
     print_weather_notes(args, out, plan.jump)
     t = plan.target

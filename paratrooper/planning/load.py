@@ -1121,7 +1121,10 @@ def _flight(group: Group, jump: Any) -> _Flight:
     from paratrooper.planning.plan import simulate_to_ground
 
     if group.kind != "wingsuit":
-        r = simulate_to_ground(jump)
+        try:
+            r = simulate_to_ground(jump)
+        except ParameterError as exc:  # the group's opening, not an option's
+            raise ParameterError("groups", f"group {group.name!r}: {exc.message}") from None
         return _Flight(
             (float(r.deploy.x), float(r.deploy.z)),
             (float(r.landing.x), float(r.landing.z)),
@@ -1167,7 +1170,10 @@ def _flight(group: Group, jump: Any) -> _Flight:
             dataclasses.replace(jump, wind=jump.wind.turned(1.0, -beta)).to_dict(), {**opening, "deploy_time": 0.0}
         )
     )
-    canopy = simulate_to_ground(after)
+    try:
+        canopy = simulate_to_ground(after)
+    except ParameterError as exc:  # the group's opening, not an option's
+        raise ParameterError("groups", f"group {group.name!r}: {exc.message}") from None
     c, s = math.cos(math.radians(beta)), math.sin(math.radians(beta))
     lx, lz = float(canopy.landing.x), float(canopy.landing.z)
     throw = (float(end.x), float(end.z))

@@ -783,13 +783,33 @@ def simulate_to_ground(jump: Any) -> Any:
     result = simulate(jump)
     if result.landing is None:  # pragma: no cover - duration is infinite, so only a solver bound stops it
         raise ParameterError("altitude", f"the jump did not reach the ground (still {result.final.y:.1f} m up)")
-    if result.deploy is None:
-        raise ParameterError(
-            "altitude",
-            f"the canopy did not open before landing: the exit, {jump.exit.altitude - jump.ground_elevation:g} m above the "
-            "target's ground, is below the opening height of the deploy trigger",
-        )
+    if result.deploy is None or result.impact is not None or result.hard_landing is not None:
+        raise _unopened(jump, result)
     return result
+
+
+def _unopened(jump: Any, result: Any) -> ParameterError:
+    """The error of a planned jump that meets the ground before its canopy is open, naming its trigger.
+
+    No plan is made for it: a landing before the canopy has filled is an
+    impact, not a landing (the dispersion counts such a sample apart), and
+    its release point would put a jumper on the target at free-fall speed.
+    """
+    flat, landed = jump.flat, result.landing.t
+    if result.deploy is not None:  # opened, but not filled before the ground, or too low to slow the jumper
+        name = {"time": "deploy_time", "aad": "aad_altitude"}.get(result.deploy.trigger or "", "deploy_altitude")
+        return ParameterError(name, f"the canopy opens too low to land under: {result.impact or result.hard_landing}")
+    ground = jump.ground_elevation
+    reasons: list[tuple[str, str]] = []
+    if flat["deploy_time"] is not None:
+        reasons.append(
+            ("deploy_time", f"the pull at {flat['deploy_time']:g} s comes after the landing, {landed:.1f} s")
+        )
+    for name, what in (("deploy_altitude", "the pull altitude"), ("aad_altitude", "the AAD's firing altitude")):
+        if flat[name] is not None:
+            reasons.append((name, f"{what}, {flat[name]:g} m, is not passed before the ground at {ground:g} m"))
+    name = reasons[0][0] if reasons else "deploy_time"
+    return ParameterError(name, "the canopy did not open before landing: " + "; ".join(text for _, text in reasons))
 
 
 def find_carp(target: GeoPoint, heading: float, offset: tuple[float, float], tol: float = 1e-8) -> GeoPoint:

@@ -253,7 +253,6 @@ class JumpResult:
            less than 150 knots (KEAS); the standard of FAA TSO-C23f.
         """
         from paratrooper.physics.atmosphere import equivalent_airspeed, speed_of_sound
-        from paratrooper.physics.presets import canopy_descent
 
         found = [] if self.impact is None else [self.impact]
         j, d = self.jump, self.deploy
@@ -271,15 +270,30 @@ class JumpResult:
                 found.append(
                     f"the canopy opened faster than sound (Mach {mach:.2f}), which no personnel parachute is made for"
                 )
-        if self.landing is not None and self.impact is None and d is not None:
-            steady = canopy_descent(j)["rate"]
-            down = -float(self.vy[-1])
-            if down > LANDING_SPEED_RATIO * steady:
-                found.append(
-                    f"landed at {down:.1f} m/s downward, {down / steady:.1f} times the canopy's steady descent of "
-                    f"{steady:.1f} m/s: it opened too low to slow the jumper to it"
-                )
+        if self.hard_landing is not None:
+            found.append(self.hard_landing)
         return tuple(found)
+
+    @property
+    def hard_landing(self) -> str | None:
+        """A landing under an open canopy faster downward than :data:`LANDING_SPEED_RATIO` times its steady descent, as a sentence; else None.
+
+        The canopy opened (and filled) so low that it could not slow the
+        jumper to its descent: an instant opening at the ground lands at
+        almost the free fall's speed.
+        """
+        from paratrooper.physics.presets import canopy_descent
+
+        if self.landing is None or self.impact is not None or self.deploy is None:
+            return None
+        steady = canopy_descent(self.jump)["rate"]
+        down = -float(self.vy[-1])
+        if down <= LANDING_SPEED_RATIO * steady:
+            return None
+        return (
+            f"landed at {down:.1f} m/s downward, {down / steady:.1f} times the canopy's steady descent of "
+            f"{steady:.1f} m/s: it opened too low to slow the jumper to it"
+        )
 
     @property
     def airspeed(self) -> NDArray[np.float64]:
