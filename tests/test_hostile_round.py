@@ -692,3 +692,19 @@ def test_a_scenarios_ground_under_the_default_exit_is_the_grounds_error_in_its_f
 def test_a_plan_whose_canopy_does_not_open_in_time_names_the_trigger(argv, line, capsys):
     got = refused(["plan", "--fidelity", "fast", "--quiet", "--target-at", "45", "7", "--heading", "0", *argv], capsys)
     assert got.startswith("paratrooper: error: " + line), got
+
+
+@pytest.mark.parametrize(
+    ("lat", "said"),
+    [
+        # accepted at 89.19°, where --exit 89.19 is refused
+        ("88.0", "the release point, at latitude 89.1890, is nearer the pole than 89°"),
+        # "--target: ... a target at a pole" for a target at 88.9°, typed as --target-at
+        ("88.9", "no release point converged: it would lie at or past the pole"),
+    ],
+)
+def test_a_release_point_nearer_the_pole_than_an_exit_may_be_is_refused(lat, said, capsys):
+    argv = ["plan", "--fidelity", "fast", "--quiet", "--drag-law", "vector", "--wind-x", "-60", "--heading", "0"]
+    argv += ["--target-at", lat, "0", "--canopy-diameter", "10", "--canopy-cd", "0.8", "--deploy-time", "1"]
+    line = refused([*argv, "--altitude", "10000"], capsys)
+    assert line.startswith("paratrooper: error: --target-at: " + said), line

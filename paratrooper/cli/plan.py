@@ -438,6 +438,19 @@ def run(args: argparse.Namespace) -> int:
         return _run_drop(args, inputs, targets)
 
 
+def _planning_blamed(exc: ParameterError, args: argparse.Namespace) -> ParameterError:
+    """An error of the planning itself named by what the user typed (a drop's, a sweep's or a load's)."""
+    typed = typed_parameters(args)
+    if exc.parameter in ("deploy_time", "deploy_altitude", "aad_altitude") and typed.get(exc.parameter) is None:
+        # the default trigger (the report's 60-s pull) under a typed exit or ground: the exit's to mend
+        exc = exc.renamed("altitude")
+    if exc.parameter == "altitude" and args.exit_height is not None:
+        return exc.renamed("--exit-height")
+    if exc.parameter == "target":  # the release point found from the target (past the pole)
+        return exc.renamed(typed_name(args, "target_at"))
+    return typed_blamed(exc, typed)
+
+
 def _run_drop(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[str, Any]) -> int:
     """One drop planned: the plan, its table and its outputs."""
     from paratrooper.cli.options import progress_of, varied
@@ -455,13 +468,7 @@ def _run_drop(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[st
         print(f"paratrooper: interrupted after {stop.finished} of {stop.total} samples", file=sys.stderr)
         return EXIT_INTERRUPTED
     except ParameterError as exc:
-        typed = typed_parameters(args)
-        if exc.parameter in ("deploy_time", "deploy_altitude", "aad_altitude") and typed.get(exc.parameter) is None:
-            # the default trigger (the report's 60-s pull) under a typed exit or ground: the exit's to mend
-            exc = exc.renamed("altitude")
-        if exc.parameter == "altitude" and args.exit_height is not None:
-            raise exc.renamed("--exit-height") from None
-        raise typed_blamed(exc, typed) from None
+        raise _planning_blamed(exc, args) from None
     print(plan_text(plan), file=out)
     print_weather_notes(args, out, plan.jump)
     t = plan.target
@@ -543,6 +550,8 @@ def _run_sweep(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[s
     except DispersionInterrupted as stop:  # main removes any folder left
         print(f"paratrooper: interrupted after {stop.finished} of {stop.total} samples", file=sys.stderr)
         return EXIT_INTERRUPTED
+    except ParameterError as exc:
+        raise _planning_blamed(exc, args) from None
     finally:
         source.close()
     print(sweep_text(sweep), file=out)
@@ -801,6 +810,8 @@ def _run_load(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[st
     except DispersionInterrupted as stop:
         print(f"paratrooper: interrupted after {stop.finished} of {stop.total} samples", file=sys.stderr)
         return EXIT_INTERRUPTED
+    except ParameterError as exc:
+        raise _planning_blamed(exc, args) from None
     print(load_text(plan), file=out)
     t = plan.target
     title = f"load plan: target {t.lat:.5f}, {t.lon:.5f}, jump run {plan.heading:.0f}°"

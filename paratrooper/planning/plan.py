@@ -82,6 +82,7 @@ import numpy as np
 from paratrooper.angles import compass, signed
 from paratrooper.errors import ParameterError
 from paratrooper.io.geo import (
+    MAX_TRACK_LATITUDE,
     GeoPoint,
     MapFeature,
     TrackFrame,
@@ -837,11 +838,22 @@ def find_carp(target: GeoPoint, heading: float, offset: tuple[float, float], tol
         # a short geodesic's azimuth is rounded to about 1e-9 degrees (measured 7e-10 at 350 m):
         # there the error stops falling, and the point is as good as the geodesic can say
         if abs(error) < tol or (abs(error) >= last and abs(error) < ROUNDED_AZIMUTH):
+            if abs(point.lat) > MAX_TRACK_LATITUDE:
+                # the exit a true track is flown to: the pole rule of --exit, for the point found
+                raise ParameterError(
+                    "target",
+                    f"the release point, at latitude {point.lat:.4f}, is nearer the pole than {MAX_TRACK_LATITUDE:g}°, "
+                    f"{distance:.0f} m from the target: a true track has no meaning there",
+                )
             return point
         last = abs(error)
         back += error
     # it converges in 3-4 steps, except where a true track means nothing
-    raise ParameterError("target", "no release point converged: a target at a pole has no true track")
+    raise ParameterError(
+        "target",
+        f"no release point converged: it would lie at or past the pole, {distance:.0f} m from the target, where a "
+        "true track has no meaning",
+    )
 
 
 def check_target(target: Any) -> GeoPoint:
