@@ -349,7 +349,8 @@ def check_heading(name: str, value: Any) -> float:
     The one rule for every heading that places a jump on the map or turns a
     speed and direction into components, in every subcommand.
     """
-    return check_limited(name, value, key="heading")
+    # -0.0 is 0.0: a track printed "-0°" and written -0.0 is the same track
+    return check_limited(name, value, key="heading") + 0.0
 
 
 def check_whole(name: str, value: Any) -> int:

@@ -708,3 +708,41 @@ def test_a_release_point_nearer_the_pole_than_an_exit_may_be_is_refused(lat, sai
     argv += ["--target-at", lat, "0", "--canopy-diameter", "10", "--canopy-cd", "0.8", "--deploy-time", "1"]
     line = refused([*argv, "--altitude", "10000"], capsys)
     assert line.startswith("paratrooper: error: --target-at: " + said), line
+
+
+def test_a_figures_folder_of_dash_is_refused_not_made(tmp_path, capsys, monkeypatch):
+    # everywhere else '-' is the standard output; --figures - made a folder named '-'
+    monkeypatch.chdir(tmp_path)
+    line = refused(["simulate", "--figures", "-"], capsys)
+    assert (
+        line == "paratrooper: error: --figures: is a folder for the files; '-' (the standard output) cannot hold them"
+    )
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_map_named_by_its_suffix_alone_asks_for_a_name(capsys):
+    line = refused([*PLAN, "--map", ".html"], capsys)
+    assert line == "paratrooper: error: --map: needs a file name before .html, got '.html'"
+
+
+def test_a_scenarios_groups_that_are_no_tables_are_named_in_the_file(tmp_path, capsys):
+    path = tmp_path / "u.toml"
+    path.write_text("groups = 3\n")
+    line = refused(["plan", "--scenario", str(path), "--target-at", "45", "7", "--heading", "0"], capsys)
+    assert line == f"paratrooper: error: groups in {path}: needs [[groups]] tables"
+
+
+@pytest.mark.parametrize(
+    ("argv", "name"), [(["--duration", "-1"], "--duration"), (["--scenario", "d.toml"], "duration in d.toml")]
+)
+def test_the_durations_range_names_its_word(argv, name, tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "d.toml").write_text('duration = "ground"\n')
+    line = refused(["simulate", *argv], capsys)
+    assert line.startswith(f"paratrooper: error: {name}: must be a finite number > 0 and <= 20000 [s], or 'ground' on")
+
+
+def test_a_heading_of_minus_zero_is_north():
+    from paratrooper.validation import check_heading
+
+    assert str(check_heading("heading", -0.0)) == "0.0"

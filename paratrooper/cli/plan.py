@@ -580,7 +580,7 @@ def sweep_text(sweep: Any) -> str:
         c, g, p = row["carp"], row["green_light"], row["probability"]
         lines.append(
             f"{row['time']:<20}  {c['lat']:>10.6f}  {c['lon']:>11.6f}  {c['distance']:>8.1f}  {c['bearing']:>5.1f}  "
-            f"{g['start']:>+7.2f} {g['end']:>+7.2f}  {'-' if p is None else f'{p:.3f}':>7}  {row['decision']}"
+            f"{_signed(g['start']):>7} {_signed(g['end']):>7}  {'-' if p is None else f'{p:.3f}':>7}  {row['decision']}"
         )
         spread = row["forecast_spread"]
         if spread is not None and spread["share"] is not None:
@@ -725,7 +725,11 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
 
         table = _scenario_groups(args)
         assert table is not None
-        load = load_from_table(table, str(args.scenario))
+        try:
+            load = load_from_table(table, str(args.scenario))
+        except ParameterError as exc:  # the scenario's own [[groups]]: --groups was not typed
+            message = exc.message.removeprefix(f"{args.scenario}: ")
+            raise ParameterError(f"groups in {args.scenario}", message) from None
     from paratrooper.planning.load import LOAD_KEYS
 
     typed = {key: getattr(args, key) for key in LOAD_KEYS if getattr(args, key) is not None}

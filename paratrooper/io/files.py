@@ -228,10 +228,11 @@ def check_suffix(option: str, path: str | Path, allowed: tuple[str, ...]) -> str
         device's ``/dev/full`` has no such suffix either).
     """
     suffix = Path(path).suffix.lower().lstrip(".")
+    words = ", ".join(f".{a}" for a in allowed[:-1]) + f" or .{allowed[-1]}" if len(allowed) > 1 else f".{allowed[0]}"
     if suffix not in allowed:
-        words = (
-            ", ".join(f".{a}" for a in allowed[:-1]) + f" or .{allowed[-1]}" if len(allowed) > 1 else f".{allowed[0]}"
-        )
+        stem = Path(path).name.lower().lstrip(".")
+        if stem in allowed:  # ".html": the suffix alone, which Python reads as a hidden file's name
+            raise ParameterError(option, f"needs a file name before {words}, got {shown(path)}")
         raise ParameterError(option, f"must end in {words}, got {shown(path)}")
     return suffix
 
@@ -406,6 +407,8 @@ def check_folder(
         If `folder` is a file, cannot be written or made, is another output,
         or a file in `names` would be an input or another output.
     """
+    if str(folder) == STDOUT:  # everywhere else "-" is the standard output, which holds no folder of figures
+        raise ParameterError(option, "is a folder for the files; '-' (the standard output) cannot hold them")
     path = Path(folder)
     name = shown(folder)
     taken: dict[str, str] = {}

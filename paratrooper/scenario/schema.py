@@ -159,7 +159,17 @@ class Parameter:
             bounds["low"] = values[self.above]
         if self.below is not None and values is not None:
             bounds["high"] = values[self.below]
-        return check_limited(self.name, value, self.unit, **bounds)
+        try:
+            return check_limited(self.name, value, self.unit, **bounds)
+        except ParameterError as exc:
+            if self.word is None:
+                raise
+            # the word's value too (the duration's inf: 'ground' on the command line, inf in a file)
+            rule, got = exc.message.rsplit(", got ", 1)
+            word, stands = self.word
+            raise ParameterError(
+                self.name, f"{rule}, or {word!r} on the command line ({stands} in a file), got {got}"
+            ) from None
 
     def _check_point(self, value: Any) -> tuple[float, ...]:
         """`value` as a point ``(x, z)``: two numbers, each in this parameter's range."""
