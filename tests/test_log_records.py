@@ -495,3 +495,33 @@ def test_a_run_whose_two_sides_disagree_is_kept(tmp_path):
     # up 2000 m at fix 20, down 4000 m at fix 23: two steps, not a run away and back
     change = {**{i: 2000.0 for i in range(20, 23)}, **{i: -2000.0 for i in range(23, 50)}}
     assert read_track(spiked(tmp_path, change)).size == 50
+
+
+def leaped(folder: Path, row: int = 400) -> Path:
+    """BASE retimed so that its data rows from `row` on are the leap second 2016-12-31T23:59:60 and after it.
+
+    The fixes are BASE's, 0.2 s apart: row `row` is 23:59:60.000, five rows later 2017-01-01T00:00:00.000.
+    """
+    _, rows = base_parts()
+    out = []
+    for k, line in enumerate(rows):
+        _, rest = line.split(",", 1)
+        ms = (k - row) * 200  # from the leap second's start
+        if 0 <= ms < 1000:
+            stamp = f"2016-12-31T23:59:60.{ms:03d}Z"
+        else:
+            moment = np.datetime64("2017-01-01T00:00:00.000") + np.timedelta64(ms - 1000 if ms >= 1000 else ms, "ms")
+            stamp = np.datetime_as_string(moment, unit="ms") + "Z"
+        out.append(f"{stamp},{rest}")
+    return written(folder, out, "leap.CSV")
+
+
+def test_a_leap_second_keeps_its_rows_and_the_second_it_lasted(tmp_path):
+    # read as times that cannot be read, its five rows were dropped and the free fall lost a second
+    whole = find_jumps(read_track(BASE))[0]
+    track = read_track(leaped(tmp_path))
+    assert track.size == read_track(BASE).size
+    (jump,) = find_jumps(track)
+    assert jump.freefall_time == pytest.approx(whole.freefall_time, abs=1e-9)
+    (note,) = [n.message for n in track.notes if n.kind == "clock"]
+    assert note == "5 rows in a leap second (23:59:60): counted in the elapsed time, its UTC written 23:59:59"

@@ -972,7 +972,7 @@ def _columns(
     n = len(table)
     ok = np.ones(n, dtype=bool)
     times = [cells[index["time"]].strip() for cells in table]
-    seconds, utc, bad_time = _times(times)
+    seconds, utc, bad_time, leaps = _times(times)
     for i in np.flatnonzero(bad_time):
         what = "a number of seconds" if utc is None else "an ISO 8601 time"
         dropped.add(
@@ -1034,24 +1034,48 @@ def _columns(
         "numbers": [numbers[i] for i in keep],
         "seconds": seconds[keep],
         "utc": None if utc is None else utc[keep],
+        "leap_rows": leaps,
     }
     for key, values_of in values.items():
         data[key] = None if values_of is None else values_of[keep]
     return data
 
 
-def _times(cells: list[str]) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
-    """Seconds (from the first readable cell), UTC times (None for times in seconds) and which cells are unreadable.
+def _times(cells: list[str]) -> tuple[np.ndarray, np.ndarray | None, np.ndarray, int]:
+    """Seconds (from the first readable cell), UTC times (None for times in seconds), which cells are unreadable, and leap-second rows.
 
     The column is in seconds when its first cell is a number, else ISO 8601.
+    A leap second, ``23:59:60.x`` (UTC inserts one at the end of a June or a
+    December; GNSS receivers report it so), is the 61st second of its
+    minute: its rows are kept, their UTC written ``23:59:59.x`` (numpy has
+    no 60th second), and the elapsed time counts it, for them and for every
+    row after it (read as a time that cannot be read, the second it lasted
+    was lost: 63 m of fall over an apparent 0.2 s).
     """
     if not cells:
-        return np.empty(0), None, np.zeros(0, dtype=bool)
+        return np.empty(0), None, np.zeros(0, dtype=bool), 0
     if _is_number(cells[0]):
         seconds = _floats(cells)
         bad = ~np.isfinite(seconds)
         first = seconds[np.flatnonzero(~bad)[0]] if (~bad).any() else 0.0
-        return seconds - first, None, bad
+        return seconds - first, None, bad, 0
+    leap = np.array(["T23:59:60" in c for c in cells], dtype=bool)
+    if leap.any():
+        cells = [
+            c.replace("T23:59:60", "T23:59:59", 1) if is_leap else c for c, is_leap in zip(cells, leap, strict=True)
+        ]
+    seconds, utc, bad = _iso_seconds(cells)
+    if leap.any() and utc is not None and not bad.all():
+        shift = np.zeros(len(cells))
+        shift[leap] += 1.0
+        for midnight in np.unique(utc[leap & ~bad].astype("datetime64[D]") + np.timedelta64(1, "D")):
+            shift[~bad & (utc >= midnight)] += 1.0
+        seconds = seconds + shift - shift[np.flatnonzero(~bad)[0]]
+    return seconds, utc, bad, int((leap & ~bad).sum())
+
+
+def _iso_seconds(cells: list[str]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Seconds from the first readable cell, UTC times and which cells are unreadable, of ISO 8601 cells."""
     utc = None
     column = np.array(cells)
     if bool(np.all(np.char.endswith(column, "Z"))):
@@ -1353,6 +1377,15 @@ def _build(
     follow `notes`.
     """
     seconds, utc = data["seconds"], data["utc"]
+    if data.get("leap_rows"):
+        notes.append(
+            TrackNote(
+                "clock",
+                f"{counted(data['leap_rows'], 'row')} in a leap second (23:59:60): counted in the elapsed time, "
+                "its UTC written 23:59:59",
+                int(data["leap_rows"]),
+            )
+        )
     n = seconds.size
     nan = np.full(n, np.nan)
     get = {k: (data[k] if data.get(k) is not None else nan) for k in _ALIASES if k != "time"}
