@@ -525,3 +525,31 @@ def test_a_leap_second_keeps_its_rows_and_the_second_it_lasted(tmp_path):
     assert jump.freefall_time == pytest.approx(whole.freefall_time, abs=1e-9)
     (note,) = [n.message for n in track.notes if n.kind == "clock"]
     assert note == "5 rows in a leap second (23:59:60): counted in the elapsed time, its UTC written 23:59:59"
+
+
+def stepped_back(folder: Path, row: int = 400, ms: int = 200) -> Path:
+    """BASE with every data row from `row` on stamped `ms` earlier: one 0.2-s spacing, row `row` at row-1's time."""
+    _, rows = base_parts()
+    later = []
+    for line in rows[row:]:
+        stamp, rest = line.split(",", 1)
+        moved = np.datetime64(stamp.rstrip("Z")) - np.timedelta64(ms, "ms")
+        later.append(f"{np.datetime_as_string(moved, unit='ms')}Z,{rest}")
+    return written(folder, rows[:row] + later, "back.CSV")
+
+
+def test_a_clock_set_back_by_one_spacing_in_flight_keeps_the_fix_at_the_repeated_time(tmp_path):
+    # the fix stamped with its predecessor's time was dropped as a repeated one
+    whole = read_track(BASE)
+    track = read_track(stepped_back(tmp_path))
+    assert track.size == whole.size
+    np.testing.assert_allclose(track.t, whole.t, rtol=0, atol=1e-9)
+    (note,) = [n.message for n in track.notes if n.kind == "clock"]
+    assert note.startswith("the clock goes back by one spacing (0.2 s) at line 403, after t = 79.8 s")
+
+
+def test_a_fix_repeated_whole_at_its_predecessors_time_is_still_dropped(tmp_path):
+    _, rows = base_parts()
+    track = read_track(written(tmp_path, [*rows[:400], rows[399], *rows[400:]]))
+    assert track.size == read_track(BASE).size
+    assert [n.kind for n in track.notes if n.kind == "clock"] == []

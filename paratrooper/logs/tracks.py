@@ -1210,6 +1210,27 @@ def _descent_rates(t: np.ndarray, altitude: np.ndarray, i: int, span: float) -> 
     )
 
 
+def _one_sample_back(t: np.ndarray, altitude: np.ndarray, i: int, spacing: float, span: float) -> bool:
+    """Whether fix `i`, stamped with fix ``i − 1``'s time, is the next fix of a clock set back by one `spacing`.
+
+    The fixes after it run on from it at the usual spacing, the log
+    descends faster than :data:`MOVING` on both sides, and the altitude lost
+    from fix ``i − 1`` to it is one spacing's descent (within half of it): a
+    repeated fix, or a second receiver's at the same time, loses none.
+    """
+    if i + 1 >= t.size or not math.isclose(t[i + 1] - t[i], spacing, rel_tol=0.1):
+        return False
+    before = t[:i] >= t[i - 1] - span
+    if before.sum() < 2:
+        return False
+    ahead = np.concatenate([[t[i - 1] + spacing], t[i + 1 : i + 1 + max(2, int(span / spacing))] + spacing])
+    heights = np.concatenate([altitude[:i][before], altitude[i : i + ahead.size]])
+    times = np.concatenate([t[:i][before], ahead])
+    rate = -float(np.polyfit(times, heights, 1)[0])
+    lost = float(altitude[i - 1] - altitude[i])
+    return rate > MOVING and abs(lost - rate * spacing) < 0.5 * rate * spacing
+
+
 def _clock_resets(
     t: np.ndarray, altitude: np.ndarray, numbers: list[int], where: str
 ) -> tuple[np.ndarray, list[TrackNote]]:
@@ -1258,6 +1279,22 @@ def _clock_resets(
     latest = out[0]
     i = 1
     while i < out.size:
+        if out[i] == latest and _one_sample_back(out, altitude, i, median, span):
+            # the clock set back by one spacing: the fix at the repeated time is the next one, and so on
+            out[i:] += median
+            notes.append(
+                TrackNote(
+                    "clock",
+                    f"the clock goes back by one spacing ({median:.1f} s) at line {numbers[i]}, after t = "
+                    f"{out[i - 1]:.1f} s: the altitude there is the next fix's; the times after it are moved on",
+                    0,
+                    float(out[i - 1]),
+                    float(out[i]),
+                )
+            )
+            latest = out[i]
+            i += 1
+            continue
         if out[i] >= latest:
             latest = out[i]
             i += 1
