@@ -61,13 +61,38 @@ else:  # pragma: no cover - Python 3.10
 def read_scenario(path: str | Path, option: str = "scenario") -> dict[str, Any]:
     """The raw tables of a scenario file (or another TOML file of the package's), as a dict.
 
+    A run asks for its scenario's keys in many places (its heading, its
+    weather, its uncertainty, the messages naming its keys): the file is
+    read and parsed once while it is unchanged (its path, size and
+    modification time), and each caller gets its own copy.
+
     Raises
     ------
     ParameterError
         Named `option` (the file's option, ``--scenario`` or ``--groups``)
         if the file is missing, unreadable or not valid TOML.
     """
-    path = Path(path)
+    import copy
+    import os
+
+    try:
+        st = os.stat(path)
+    except (OSError, ValueError):  # the reader names what is wrong
+        return _parsed(Path(path), option)
+    key = (os.path.realpath(path), st.st_ino, st.st_size, st.st_mtime_ns)
+    if key not in _PARSED:
+        if len(_PARSED) >= 8:
+            _PARSED.pop(next(iter(_PARSED)))
+        _PARSED[key] = _parsed(Path(path), option)
+    return copy.deepcopy(_PARSED[key])
+
+
+#: The scenarios parsed, by file and its state (:func:`read_scenario`): a few files a run.
+_PARSED: dict[tuple[Any, ...], dict[str, Any]] = {}
+
+
+def _parsed(path: Path, option: str) -> dict[str, Any]:
+    """The scenario file at `path` read and parsed (:func:`read_scenario`'s checks)."""
     text = read_text(path, option, "utf-8-sig")  # a BOM (some Windows editors write one) is dropped
     try:
         data = tomllib.loads(text)
