@@ -1277,20 +1277,21 @@ def _clock_resets(
     span = max(CLOCK_SPAN, median)
     notes = []
     latest = out[0]
+
+    def move_on(i: int, shift: float, said: str) -> None:
+        """The times from fix `i` on moved on by `shift` [s], with a note ending in `said`."""
+        out[i:] += shift
+        notes.append(TrackNote("clock", f"the clock goes back by {said}", 0, float(out[i - 1]), float(out[i])))
+
     i = 1
     while i < out.size:
         if out[i] == latest and _one_sample_back(out, altitude, i, median, span):
             # the clock set back by one spacing: the fix at the repeated time is the next one, and so on
-            out[i:] += median
-            notes.append(
-                TrackNote(
-                    "clock",
-                    f"the clock goes back by one spacing ({median:.1f} s) at line {numbers[i]}, after t = "
-                    f"{out[i - 1]:.1f} s: the altitude there is the next fix's; the times after it are moved on",
-                    0,
-                    float(out[i - 1]),
-                    float(out[i]),
-                )
+            move_on(
+                i,
+                median,
+                f"one spacing ({median:.1f} s) at line {numbers[i]}, after t = {out[i - 1]:.1f} s: the altitude "
+                "there is the next fix's; the times after it are moved on",
             )
             latest = out[i]
             i += 1
@@ -1323,17 +1324,12 @@ def _clock_resets(
             )
         lost = float(altitude[i - 1] - altitude[i])
         taken = max(median, abs(lost) / (0.5 * (rates[0] + rates[1])))
-        out[i:] += back + taken
-        notes.append(
-            TrackNote(
-                "clock",
-                f"the clock goes back by {back:.1f} s at line {numbers[i]}, after t = {out[i - 1]:.1f} s: across it "
-                f"the altitude changes by {lost:.1f} m, descending at {rates[0]:.1f} and {rates[1]:.1f} m/s on "
-                f"either side, {taken:.1f} s of descent; the times after it, and their UTC, are moved on",
-                0,
-                float(out[i - 1]),
-                float(out[i]),
-            )
+        move_on(
+            i,
+            back + taken,
+            f"{back:.1f} s at line {numbers[i]}, after t = {out[i - 1]:.1f} s: across it the altitude changes by "
+            f"{lost:.1f} m, descending at {rates[0]:.1f} and {rates[1]:.1f} m/s on either side, {taken:.1f} s of "
+            "descent; the times after it, and their UTC, are moved on",
         )
         latest = out[i]
         i += 1
