@@ -352,3 +352,17 @@ def test_a_fall_in_a_climb_that_climbs_on_is_no_jump_and_the_jump_after_it_is_fo
     path = tmp_path / "alt.csv"
     path.write_text(altitude_only(text), encoding="utf-8")
     assert find_phases(read_track(path)).exit.t == pytest.approx(exit_t, abs=1.0)
+
+
+def test_a_1_hz_logs_spacing_is_no_recording_gap(tmp_path):
+    # every 1-s step counted as a gap: each boundary "in a recording gap", the landing 7.4 s late on J3
+    before = [*climb_to(4000.0), (30.0, const(0.0), const(40.0))]
+    exit_t = 60.0 + 3970.0 / 5.0 + 30.0
+    text, _ = profile(standard_jump(before))
+    lines = text.splitlines()
+    path = tmp_path / "1hz.csv"
+    path.write_text("\n".join(lines[:2] + lines[2::5]) + "\n", encoding="utf-8")
+    p = find_phases(read_track(path))
+    assert (p.exit.status, p.deploy.status, p.opening.unseen) == ("observed", "observed", 0.0)
+    # one fix's spacing from the truth
+    assert p.deploy.t == pytest.approx(exit_t + 50.0, abs=1.0)

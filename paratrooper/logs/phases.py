@@ -109,7 +109,8 @@ EXIT_EVIDENT = 3.0
 ENERGY_RISE = 15.0
 #: Faster than this downward [m/s] no aircraft carrying jumpers descends: a log that starts so began after the exit.
 AIRCRAFT_MAX_DESCENT = 25.0
-#: Recording gaps at least this long [s] can hold a phase boundary (shorter ones are within a fix or two).
+#: Recording gaps at least this long [s] can hold a phase boundary (shorter ones are within a fix or two),
+#: if they are gaps at all: longer than GAP_FACTOR times the usual spacing (a 1-Hz log's 1 s is none).
 PHASE_GAP = 1.0
 #: Gaps longer than this [s] are too long to assume the aircraft kept its vertical speed across them:
 #: the exit in such a gap is placed from the fall's speed after it, not from the altitude lost, when
@@ -431,7 +432,10 @@ class _Signals:
         t = track.t
         speed = track.speed
         gap_after = np.zeros(t.size, dtype=bool)
-        gap_after[:-1] = np.diff(t) >= PHASE_GAP
+        steps = np.diff(t)
+        # a gap as the track notes them, and PHASE_GAP or more: a 1-Hz log's spacing is no gap
+        usual = GAP_FACTOR * float(np.median(steps)) if steps.size else 0.0
+        gap_after[:-1] = (steps >= PHASE_GAP) & (steps > usual)
         w = smoothing_of(t)
         decel = -smoothed_derivative(t, speed, w)
         return cls(
