@@ -351,19 +351,25 @@ def test_an_exit_outside_the_files_grid_is_one_line_naming_the_option(tmp_path, 
 @pytest.mark.parametrize(
     "key", ["wind_x = 3.0", 'wind_profile = "power"', 'atmosphere = "constant"', "air_density = 0.5", "wind_z = 1.0"]
 )
-@pytest.mark.parametrize("where", ["[weather]", "--weather"])
-def test_a_scenarios_own_wind_or_atmosphere_beside_a_weather_file_is_refused(tmp_path, capsys, key, where):
+def test_a_scenarios_own_wind_or_atmosphere_beside_its_own_weather_is_refused(tmp_path, capsys, key):
     # the file's wind and atmosphere replaced it without a word: exit 0, the landing of the file alone
     scenario = tmp_path / "s.toml"
-    text = SCENARIO + key + "\n"
-    weather = ["--time", "2020-02-22T12:00Z"]
-    if where == "[weather]":
-        text += f'[weather]\nfile = "{SOUNDING.resolve()}"\ntime = "2020-02-22T12:00Z"\n'
-        weather = []
-    else:
-        weather = ["--weather", str(SOUNDING), *weather]
+    text = SCENARIO + key + f'\n[weather]\nfile = "{SOUNDING.resolve()}"\ntime = "2020-02-22T12:00Z"\n'
     scenario.write_text(text)
     args = ["simulate", "--scenario", str(scenario), *JUMP, "--exit", "46.81", "6.94", "--altitude", "4000"]
-    err = bad(tmp_path, capsys, [*args, "--ground-elevation", "491", *weather])
+    err = bad(tmp_path, capsys, [*args, "--ground-elevation", "491"])
     name = key.split(" ")[0]
-    assert err == f"paratrooper: error: {name} in {scenario}: {where} gives the wind and the atmosphere: leave it out\n"
+    assert (
+        err == f"paratrooper: error: {name} in {scenario}: [weather] gives the wind and the atmosphere: leave it out\n"
+    )
+
+
+def test_a_typed_weather_file_wins_over_a_scenarios_wind_and_atmosphere(tmp_path, capsys):
+    # as every option wins over its key: a scenario of a jump in the standard atmosphere, flown in a file's weather
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(SCENARIO + 'atmosphere = "isa"\nwind_x = 3.0\n')
+    args = ["simulate", "--scenario", str(scenario), *JUMP, "--exit", "46.81", "6.94", "--altitude", "4000"]
+    code, _, err = run(
+        [*args, "--ground-elevation", "491", "--weather", str(SOUNDING), "--time", "2020-02-22T12:00Z"], capsys
+    )
+    assert code == 0, err

@@ -549,9 +549,10 @@ def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) 
         if getattr(args, option, None) is not None:
             flag = "--" + option.replace("_", "-")
             raise ParameterError("--weather", f"gives the wind and the atmosphere: leave {flag} out")
-    if getattr(args, "scenario", None) is not None:
-        # the scenario's own wind or atmosphere, which the file's would replace without a word
-        check_weather_gives(args.scenario, "--weather" if getattr(args, "weather", None) is not None else "[weather]")
+    if getattr(args, "scenario", None) is not None and getattr(args, "weather", None) is None:
+        # the scenario's own wind or atmosphere beside its own [weather]: the file contradicts itself (a typed
+        # --weather wins over the scenario's wind and atmosphere, as every option wins over its key)
+        check_weather_gives(args.scenario, "[weather]")
     time = args.time if args.time is not None else (scenario or {}).get("time")
     member = args.member if args.member is not None else (scenario or {}).get("member")
     if times is None and time is None:
