@@ -366,3 +366,21 @@ def test_a_1_hz_logs_spacing_is_no_recording_gap(tmp_path):
     assert (p.exit.status, p.deploy.status, p.opening.unseen) == ("observed", "observed", 0.0)
     # one fix's spacing from the truth
     assert p.deploy.t == pytest.approx(exit_t + 50.0, abs=1.0)
+
+
+def test_a_recording_gap_soon_after_touchdown_leaves_the_landing_before_it(tmp_path):
+    """Touchdown, 5 s of walking off (1.5 m/s), a 400-s pause of the log, then rest: the landing is the touchdown.
+
+    The walk is no lasting stop, and the first one was after the gap: the landing 400 s late, 17 m high on J3.
+    """
+    before = [*climb_to(4000.0), (30.0, const(0.0), const(40.0))]
+    pieces = standard_jump(before)
+    *flight, _rest = pieces
+    touchdown = sum(np.arange(0.0, p[0] - 1e-9, STEP).size * STEP for p in flight)  # as profile lays them
+    pieces = [*flight, (5.0, const(0.0), const(1.5)), (500.0, const(0.0), const(0.0))]
+    text, _ = profile(pieces)
+    path = tmp_path / "log.csv"
+    path.write_text(without(text, (touchdown + 5.1, touchdown + 405.0)), encoding="utf-8")
+    p = find_phases(read_track(path))
+    assert p.landing.t == pytest.approx(touchdown, abs=0.5)
+    assert p.landing.status == "observed"

@@ -1151,10 +1151,15 @@ def _stops(t: np.ndarray, track: Track) -> tuple[np.ndarray, np.ndarray]:
 def _first_lasting(t: np.ndarray, still: np.ndarray, start: int, stop: int) -> int | None:
     """First index in ``[start, stop)`` that begins STOP_HOLD seconds at rest, or None.
 
-    A stop that lasts to the last fix of the log counts when it is at least a
-    third of STOP_HOLD long: a recording switched off soon after landing.
+    A stop that lasts to the last fix of the log, or to a recording gap,
+    counts when it is at least a third of STOP_HOLD long: a recording
+    switched off (or paused, or another recording after it in the file) soon
+    after landing. Passed over, the landing was the first fix after the gap,
+    416 s late and 17 m high, as if observed.
     """
     moving = np.flatnonzero(~still)
+    steps = np.diff(t)
+    usual = GAP_FACTOR * float(np.median(steps)) if steps.size else 0.0
     for i in np.flatnonzero(still[start:stop]) + start:
         end = np.searchsorted(t, t[i] + STOP_HOLD, side="right")
         k = np.searchsorted(moving, i)
@@ -1164,6 +1169,9 @@ def _first_lasting(t: np.ndarray, still: np.ndarray, start: int, stop: int) -> i
         if t[end - 1] - t[i] >= 0.8 * STOP_HOLD:
             return int(i)
         if end == t.size and stop == t.size and t[-1] - t[i] >= STOP_HOLD / 3:
+            return int(i)
+        gap = end < t.size and t[end] - t[end - 1] >= PHASE_GAP and t[end] - t[end - 1] > usual
+        if gap and t[end - 1] - t[i] >= STOP_HOLD / 3:
             return int(i)
     return None
 
@@ -1179,6 +1187,11 @@ def _landing(track: Track, s: _Signals, i_end: int) -> tuple[_Boundary | None, i
     t = s.t
     vertical, still = _stops(t, track)
     stop = _first_lasting(t, still, i_end, t.size)
+    # at rest vertically up to a recording gap (walking off the landing before the log paused): the
+    # landing is before the gap, not at the first stop after it
+    settled = _first_lasting(t, vertical, i_end, t.size)
+    if settled is not None and (stop is None or settled < stop) and s.gap_after[settled : stop or t.size].any():
+        stop = settled
     if stop is None:
         return None, None
     touchdown = stop
