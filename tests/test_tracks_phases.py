@@ -384,3 +384,42 @@ def test_a_recording_gap_soon_after_touchdown_leaves_the_landing_before_it(tmp_p
     p = find_phases(read_track(path))
     assert p.landing.t == pytest.approx(touchdown, abs=0.5)
     assert p.landing.status == "observed"
+
+
+def hop_and_pop():
+    """A hop and pop from 1800 m: 4 s of fall, an opening, a 12-s spiral under the canopy 50 s later, the landing."""
+    ff = freefall()
+    v_deploy = float(ff(np.array(4.0)))
+    spiral = lambda tau: np.interp(tau, [0.0, 3.0, 9.0, 12.0], [6.0, 25.0, 25.0, 6.0])  # noqa: E731
+    pieces = [
+        *climb_to(1800.0),
+        (30.0, const(0.0), const(40.0)),
+        (4.0, ff, decaying(40.0, 5.0, 3.0)),
+        (8.0, opening(v_deploy), const(10.0)),
+        (50.0, const(6.0), const(10.0)),
+        (12.0, spiral, const(20.0)),
+        (150.0, const(6.0), const(10.0)),
+        (30.0, const(0.0), const(0.0)),
+    ]
+    return pieces, 60.0 + 1770.0 / 5.0 + 30.0
+
+
+def test_a_hop_and_pop_with_a_gap_over_its_opening_is_found_from_its_fall_before_the_gap(tmp_path):
+    # the fall could not hold its rise for EXIT_HOLD before the gap, and the spiral 50 s later was the "exit"
+    pieces, exit_t = hop_and_pop()
+    text, _ = profile(pieces, start_altitude=None)
+    path = tmp_path / "log.csv"
+    path.write_text(without(text, (exit_t + 2.1, exit_t + 6.3)), encoding="utf-8")
+    p = find_phases(read_track(path))
+    assert p.exit.t == pytest.approx(exit_t, abs=0.5)
+    assert p.deploy.status == "in_gap"
+
+
+def test_a_spiral_under_the_canopy_is_no_exit(tmp_path):
+    # the hop and pop's exit and opening both in one 10-s gap: no jump is seen, and none is made of the spiral
+    pieces, exit_t = hop_and_pop()
+    text, _ = profile(pieces)
+    path = tmp_path / "log.csv"
+    path.write_text(without(text, (exit_t - 1.9, exit_t + 8.1)), encoding="utf-8")
+    with pytest.raises(NoJumpError, match="^no jump found"):
+        find_phases(read_track(path))

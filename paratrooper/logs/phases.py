@@ -692,11 +692,11 @@ def _find_exit(track: Track, s: _Signals, start: int) -> _Boundary:
     candidates.sort()
     found: list[tuple[float, int]] = []
     for i, k in candidates:
-        if _holds(t, vd, k, vd[i] + EXIT_RISE):
+        if _holds(t, vd, k, vd[i] + EXIT_RISE) and not _under_canopy_before(s, i):
             found.append((_exit_time(t, vd, i), i))
             break
     energy = _energy_exit(s, start, marks)
-    if energy is not None:
+    if energy is not None and not _under_canopy_before(s, energy[1]):
         found.append(energy)
     observed = min(found)[1] if found else None
     in_gap = None
@@ -710,7 +710,11 @@ def _find_exit(track: Track, s: _Signals, start: int) -> _Boundary:
         falls = falls and _fall_fits_gap(track, a)
         # or the fall found starts at the gap's end already under way: it began in the gap
         begun = observed is not None and t[observed] <= t[b] + SMOOTHING and vd[b] - base >= EXIT_EVIDENT
-        if falls or begun:
+        # or the fall is under way before the gap and the canopy after it (a hop and pop opening in the gap):
+        # the fixes before it cannot hold the rise for EXIT_HOLD, and a spiral under the canopy 50 s later
+        # was taken for the exit
+        cut = _fall_before_gap(t, vd, a) is not None and vd[b] < vd[a]
+        if falls or begun or cut:
             in_gap = int(a)
             break
     if in_gap is not None:
@@ -780,6 +784,21 @@ def _begins_gliding(s: _Signals) -> bool:
     """Whether the log begins in fast, descending flight: speed at least CANOPY_SPEED, sinking EXIT_MIN_DOWN or more."""
     first = s.t <= s.t[0] + EXIT_HOLD
     return bool(np.median(s.speed[first]) >= CANOPY_SPEED and np.median(s.vd[first]) >= EXIT_MIN_DOWN)
+
+
+def _under_canopy_before(s: _Signals, i: int) -> bool:
+    """Whether the CANOPY_HOLD before a fall found at fix `i` is canopy flight: slower than CANOPY_SPEED, sinking CANOPY_MIN_DESCENT or more.
+
+    A fall that starts from canopy flight is a spiral or a swoop under the
+    canopy, no exit (a hop and pop whose exit and opening were both in a
+    recording gap had its spiral 50 s later taken for a tracking jump).
+    """
+    # ending EXIT_WINDOW before the fix: a rise is found up to that much after it began
+    end = s.t[i] - EXIT_WINDOW
+    before = (s.t >= end - CANOPY_HOLD) & (s.t <= end)
+    if not before.any() or s.t[before][-1] - s.t[before][0] < 0.8 * CANOPY_HOLD:
+        return False
+    return bool(np.all(s.speed[before] < CANOPY_SPEED) and np.median(s.vd[before]) >= CANOPY_MIN_DESCENT)
 
 
 def _begins_under_canopy(s: _Signals) -> bool:
