@@ -143,6 +143,16 @@ def test_a_sounding_has_no_members():
             lambda t: t.replace("  850.0   1497", "  850.0   1247"),
             r"line 17 of '.*': HGHT 1247 m is not above line 16's 1247 m",
         ),
+        # 877 to 850 hPa 2 m thick: a height typed wrong, used as it was
+        (
+            lambda t: t.replace("  850.0   1497", "  850.0   1249"),
+            r"line 17 of '.*': HGHT 1249 m is 2 m above line 16's, where 877 to 850 hPa at .* K are 2\d\d m thick",
+        ),
+        # heights in feet under a units row that says so: read as metres, 300 hPa at 30 km
+        (
+            lambda t: t.replace("    hPa     m      C", "    hPa    ft      C"),
+            r"line 9 of '.*': HGHT is in 'ft'; a sounding's HGHT is read in 'm'",
+        ),
     ],
 )
 def test_a_level_out_of_range_is_refused_naming_its_line(tmp_path, change, message):
@@ -232,3 +242,14 @@ def test_a_header_row_written_twice_is_still_one_sounding_with_a_bad_row(tmp_pat
     twice.write_text("".join([*lines[:10], lines[7], *lines[10:]]))  # the header row again under itself
     with pytest.raises(WeatherError, match=r"^weather: line 11 of .*: 'PRES' is not a number$"):
         describe(twice)
+
+
+def test_a_negative_mixing_ratio_is_dry_air(tmp_path):
+    # -5 g/kg raised the level's density (a negative humidity): no air holds less than none
+    wet = tmp_path / "wet.txt"
+    wet.write_text(SOUNDING.read_text().replace("67   2.63    245", "67  -5.00    245"))
+    dry = read_profile(wet, lat=46.81, lon=6.94, time="2020-02-22T12:00Z")
+    assert any("dry air at 1 levels without it" in n for n in dry.notes)
+    i = int(np.argmin(np.abs(np.asarray(dry.pressure) - 85000.0)))
+    # p/(R·T) of dry air, by hand: 85000 Pa at -1.9 °C
+    assert dry.density[i] == pytest.approx(85000.0 / (287.05287 * (273.15 - 1.9)), rel=1e-9)

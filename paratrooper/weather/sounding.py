@@ -41,7 +41,7 @@ from paratrooper.physics.wind import components
 from paratrooper.validation import beside
 from paratrooper.weather import interpolate as interp
 from paratrooper.weather.profile import Profile
-from paratrooper.weather.units import ZERO_CELSIUS, check_temperature
+from paratrooper.weather.units import ZERO_CELSIUS, check_geopotential, check_temperature
 
 #: The farthest a sounding's station may be from the point asked [km]. The radiosonde stations of the
 #: densest networks (Europe, North America) are 300 to 500 km apart, so a point among them is within
@@ -87,6 +87,27 @@ class Sounding:
     def pressure(self) -> tuple[float, ...]:
         """The levels' pressures [Pa], as listed."""
         return tuple(float(p) * 100.0 for p in self.data["PRES"] if math.isfinite(p))
+
+
+#: The units of the columns read, as the archive's units row writes them.
+UNITS = {"PRES": "hPa", "HGHT": "m", "TEMP": "C", "DWPT": "C", "MIXR": "g/kg", "DRCT": "deg", "SKNT": "knot"}
+
+
+def _check_units(columns: tuple[str, ...], units: list[str], number: int, name: str) -> None:
+    """Refuse a units row that gives a column the reader reads in other units than :data:`UNITS` (``HGHT ft``).
+
+    The row has one unit for each column (RELH's ``%`` and the potential
+    temperatures' ``K`` among them); a row that does not is not checked.
+    """
+    if len(units) != len(columns):
+        return
+    for column, unit in zip(columns, units, strict=True):
+        wanted = UNITS.get(column)
+        if wanted is not None and unit != wanted:
+            raise WeatherError(
+                "weather",
+                f"line {number} of {name}: {column} is in {unit!r}; a sounding's {column} is read in {wanted!r}",
+            )
 
 
 def read_sounding(path: str | Path) -> Sounding:
@@ -136,6 +157,7 @@ def read_sounding(path: str | Path) -> Sounding:
             end = number - 1
             break
         if not rows and number == header + 2 and "hPa" in stripped:
+            _check_units(columns, stripped.split(), number, name)
             continue  # the units row
         cells = []
         for start, end in zip(starts, ends, strict=True):
@@ -237,6 +259,42 @@ def _check_levels(data: dict[str, np.ndarray], lines: list[int], name: str) -> N
             f"line {lines[above]} of {name}: HGHT {data['HGHT'][above]:g} m is not above line {lines[below]}'s "
             f"{data['HGHT'][below]:g} m: a sounding lists its levels from the lowest up",
         )
+    _check_thickness(data, lines, name)
+
+
+#: How far a layer's thickness may be from the hypsometric one of its pressures and temperatures: a share and
+#: metres. The archive computes HGHT from them (with the moisture, at most 1 % more), and rounds it to the metre.
+THICKNESS_SLACK = (0.1, 2.0)
+
+
+def _check_thickness(data: dict[str, np.ndarray], lines: list[int], name: str) -> None:
+    """Refuse a layer whose thickness is not the one its pressures and temperatures give.
+
+    Between two levels with pressure, height and temperature,
+    ``Δz = (R·T̄/g₀)·ln(p₁/p₂)`` (the hypsometric equation, ``T̄`` the mean of
+    the two temperatures) within :data:`THICKNESS_SLACK`: a height typed
+    wrong (a 23-hPa layer 2 m thick) or in other units is caught where it is.
+    """
+    from paratrooper.physics.atmosphere import ISA_G0, ISA_R
+
+    ok = np.flatnonzero(np.isfinite(data["PRES"]) & np.isfinite(data["HGHT"]) & np.isfinite(data["TEMP"]))
+    if ok.size < 2:
+        return
+    p, z, temperature = data["PRES"][ok], data["HGHT"][ok], data["TEMP"][ok] + ZERO_CELSIUS
+    mean = 0.5 * (temperature[1:] + temperature[:-1])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        expected = ISA_R * mean / ISA_G0 * np.log(p[:-1] / p[1:])
+    share, metres = THICKNESS_SLACK
+    thickness = np.diff(z)
+    bad = np.flatnonzero(np.abs(thickness - expected) > share * np.abs(expected) + metres)
+    if bad.size:
+        k = int(bad[0])
+        raise WeatherError(
+            "weather",
+            f"line {lines[ok[k + 1]]} of {name}: HGHT {z[k + 1]:g} m is {thickness[k]:.0f} m above line "
+            f"{lines[ok[k]]}'s, where {p[k]:g} to {p[k + 1]:g} hPa at {mean[k]:.1f} K are {expected[k]:.0f} m thick "
+            f"(the hypsometric equation, within {share:.0%} + {metres:g} m): a height typed wrong, or not in metres",
+        )
 
 
 def _station_info(lines: list[str], first: int = 1) -> dict[str, tuple[str, int]]:
@@ -336,12 +394,15 @@ def sounding_profile(path: str | Path, *, lat: float, lon: float, time: np.datet
             f"levels: {int((~complete).sum())} of {complete.size} dropped, without a pressure, height, temperature or wind"
         )
     pressure = d["PRES"][complete] * 100.0
+    # the heights against the pressures, as a grid's geopotential is held (heights in feet put 300 hPa at 30 km)
+    check_geopotential(d["HGHT"][complete], pressure, "HGHT", "m", name)
     altitude = np.asarray(geometric_altitude(d["HGHT"][complete]), dtype=float)
     temperature = d["TEMP"][complete] + ZERO_CELSIUS
     north, east = components(d["SKNT"][complete] * KNOT, d["DRCT"][complete], 0.0)
     humidity = None
     if "MIXR" in d:
         mixing = d["MIXR"][complete] / 1000.0
+        mixing = np.where(mixing >= 0.0, mixing, np.nan)  # a negative mixing ratio is none: dry air there
         dry = ~np.isfinite(mixing)
         humidity = np.where(dry, 0.0, mixing / (1.0 + mixing))  # q = w/(1 + w)
         notes.append(
