@@ -408,3 +408,22 @@ def test_members_text(members, text):
     from paratrooper.weather.interpolate import members_text
 
     assert members_text(members) == text
+
+
+@pytest.mark.parametrize(
+    ("numbers", "said"),
+    [
+        # the second 1 was never drawn, though the file was said to hold 3 members
+        ([1, 1, 2], r"'number' gives the member number 1 more than once: number each once$"),
+        # read as 0, 1 and 2
+        ([0.5, 1.5, 2.5], r"'number' numbers its members 0\.5, 1\.5, 2\.5: whole numbers only$"),
+    ],
+)
+def test_member_numbers_are_whole_and_each_given_once(tmp_path, numbers, said):
+    def stack(ds):
+        members = [ds + k for k in range(3)]
+        return xr.concat(members, dim=xr.DataArray(numbers, dims="number", name="number"))
+
+    path = _variant(tmp_path, "bad.nc", stack)
+    with pytest.raises(WeatherError, match=said):
+        describe(path)

@@ -266,6 +266,30 @@ def quiet() -> Iterator[None]:
                         os.write(2, others)
 
 
+def _member_numbers(values: np.ndarray, name: str, path: Path) -> tuple[int, ...]:
+    """A file's ensemble member numbers, each a whole number given once; else a WeatherError naming the variable.
+
+    A number given twice left one of its members never drawn (the file said 3 members, 2 were used), and
+    0.5, 1.5, 2.5 were read as 0, 1, 2.
+    """
+    if not np.all(np.isfinite(values)) or not np.all(values == np.round(values)):
+        raise WeatherError(
+            "weather", f"{_name(path)}: {name!r} numbers its members {_list(values)}: whole numbers only"
+        )
+    numbers = tuple(int(v) for v in values)
+    twice = sorted({n for n in numbers if numbers.count(n) > 1})
+    if twice:
+        raise WeatherError(
+            "weather", f"{_name(path)}: {name!r} gives the member number {twice[0]} more than once: number each once"
+        )
+    return numbers
+
+
+def _list(values: np.ndarray) -> str:
+    shown = ", ".join(f"{v:g}" for v in values[:6])
+    return shown + (", ..." if values.size > 6 else "")
+
+
 def open_grid(path: Path, format: str) -> GridFile:
     """Open a NetCDF (`format` ``"netcdf"``) or GRIB (``"grib"``) file: its headers, not its data.
 
@@ -550,7 +574,7 @@ def _netcdf_field(ds: Any, var: Any, name: str, path: Path, notes: list[str]) ->
     members: tuple[int, ...] = ()
     if member is not None:
         members = (
-            tuple(int(m) for m in np.atleast_1d(_numbers(variables[member][:])))
+            _member_numbers(np.atleast_1d(_numbers(variables[member][:])), member, path)
             if member in variables
             else tuple(range(ds.dimensions[member].size))
         )
