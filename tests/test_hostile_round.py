@@ -746,3 +746,16 @@ def test_a_heading_of_minus_zero_is_north():
     from paratrooper.validation import check_heading
 
     assert str(check_heading("heading", -0.0)) == "0.0"
+
+
+def test_logs_of_one_name_are_told_apart_by_their_folders():
+    from paratrooper.io.files import distinct_names
+
+    paths = ["a/24-08-03/TRACK.CSV", "a/24-08-04/TRACK.CSV", "a/skyderby.CSV", "b/x/J3.CSV", "c/x/J3.CSV"]
+    assert distinct_names(paths) == [
+        "24-08-03/TRACK.CSV",
+        "24-08-04/TRACK.CSV",
+        "skyderby.CSV",
+        "b/x/J3.CSV",
+        "c/x/J3.CSV",
+    ]

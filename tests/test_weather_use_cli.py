@@ -296,7 +296,27 @@ def test_a_varied_wind_beside_the_files_is_refused(tmp_path, capsys):
     err = bad(
         tmp_path, capsys, [*args, "--weather", SOUNDING, "--time", "2020-02-22T12:00Z", "--vary", "wind-x=normal:0:2"]
     )
-    assert "--vary: --weather gives the wind: vary wind-scale and wind-turn" in err
+    assert "--vary wind-x=normal:0:2: the weather file gives the wind: vary wind-scale and wind-turn" in err
+
+
+def test_a_scenarios_varied_wind_beside_the_files_is_named_in_the_file(tmp_path, capsys):
+    # "--vary: ..." for an [uncertainty] table, no --vary typed
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(SCENARIO + '[uncertainty]\nwind_x = "normal:0:2"\n')
+    args = ["dispersion", "--scenario", str(scenario), *JUMP, "--exit", "46.81", "6.94", "--altitude", "3000"]
+    err = bad(
+        tmp_path, capsys, [*args, "--ground-elevation", "491", "--weather", SOUNDING, "--time", "2020-02-22T12:00Z"]
+    )
+    assert err.startswith(f"paratrooper: error: [uncertainty] of {scenario}: the weather file gives the wind")
+
+
+def test_a_scenarios_weather_without_its_time_is_named_in_the_file(tmp_path, capsys):
+    # "--time: --weather needs the time to read", neither typed
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(SCENARIO + f'[weather]\nfile = "{SOUNDING.resolve()}"\n')
+    args = ["simulate", "--scenario", str(scenario), *JUMP, "--exit", "46.81", "6.94", "--altitude", "3000"]
+    err = bad(tmp_path, capsys, [*args, "--ground-elevation", "491"])
+    assert err.startswith(f"paratrooper: error: [weather] of {scenario}: needs the time to read: give time = ")
 
 
 def damaged_files(folder: Path, ensemble: Path) -> dict[str, tuple[Path, str, str]]:

@@ -142,7 +142,7 @@ def _checked(args: argparse.Namespace):
     uncertainty, where = uncertainty_of(args, scenario, needed=members is None)
     from paratrooper.cli.options import check_weather_uncertainty
 
-    check_weather_uncertainty(args, uncertainty)
+    check_weather_uncertainty(args, uncertainty, where)
     heading = track_heading(args)
     check_polar(uncertainty, heading, where)
     # The nominal jump (every parameter at its centre) must be valid: an error

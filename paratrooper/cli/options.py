@@ -556,6 +556,11 @@ def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) 
     time = args.time if args.time is not None else (scenario or {}).get("time")
     member = args.member if args.member is not None else (scenario or {}).get("member")
     if times is None and time is None:
+        if getattr(args, "weather", None) is None:  # the scenario's own [weather], no option typed
+            raise ParameterError(
+                f"[weather] of {args.scenario}",
+                'needs the time to read: give time = "ISO" (e.g. "2020-02-22T06:00Z") in it, or --time',
+            )
         raise ParameterError("--time", "--weather needs the time to read: give --time ISO (e.g. 2020-02-22T06:00Z)")
     if track_heading(args) is None:  # typed, or the scenario's own track
         raise ParameterError(
@@ -1180,17 +1185,22 @@ def check_centres(base: Any, uncertainty: dict[str, Any], where: dict[str, str],
         raise ParameterError(where[name], f"its centre {centre:g} is not allowed: {exc.message}") from None
 
 
-def check_weather_uncertainty(args: argparse.Namespace, uncertainty: dict[str, Any]) -> None:
-    """Refuse a varied wind that would replace the weather file's (wind-x, wind-z, wind-speed, ...)."""
+def check_weather_uncertainty(
+    args: argparse.Namespace, uncertainty: dict[str, Any], where: dict[str, str] | None = None
+) -> None:
+    """Refuse a varied wind that would replace the weather file's (wind-x, wind-z, wind-speed, ...).
+
+    Named where the first such distribution was given (`where`, :func:`uncertainty_of`).
+    """
     if not getattr(args, "weather_used", None):
         return
     clash = sorted(k for k in uncertainty if k in ("wind_x", "wind_z", "wind_speed", "wind_direction"))
     if clash:
         names = ", ".join(k.replace("_", "-") for k in clash)
         raise ParameterError(
-            "--vary",
-            f"--weather gives the wind: vary wind-scale and wind-turn (the forecast's speed and direction error), "
-            f"not {names} (from --vary or the scenario's [uncertainty])",
+            (where or {}).get(clash[0], "--vary"),
+            f"the weather file gives the wind: vary wind-scale and wind-turn (the forecast's speed and direction "
+            f"error), not {names}",
         )
 
 

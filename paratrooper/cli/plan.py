@@ -301,7 +301,7 @@ def _checked(args: argparse.Namespace, stick: bool = True) -> tuple[dict[str, An
     jump = dataclasses.replace(jump, duration=math.inf)
     from paratrooper.cli.options import check_weather_uncertainty
 
-    check_weather_uncertainty(args, uncertainty)
+    check_weather_uncertainty(args, uncertainty, where)
     if uncertainty:
         from paratrooper.cli.options import check_centres, uncertain_base
         from paratrooper.planning.uncertainty import check_polar

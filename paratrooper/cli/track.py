@@ -146,7 +146,9 @@ def summary_table(rows: list[dict[str, Any]]) -> list[str]:
     def number(value: float | None, fmt: str) -> str:
         return "–" if value is None else format(value, fmt)
 
-    names = [Path(r["log"]).name for r in rows]
+    from paratrooper.io.files import distinct_names
+
+    names = distinct_names([r["log"] for r in rows])
     width = max(12, *(len(n) for n in names))
     lines = [
         f"{'log':<{width}}  jump  {'kind':<11}  exit t [s]  exit alt [m]  exit height [m]  free fall [s]  "
@@ -199,10 +201,13 @@ def run(args: argparse.Namespace) -> int:
             print(f"paratrooper: no jump in {str(path)!r}: {exc}", file=sys.stderr)
     if not any(jumps for _, jumps, _ in found):
         return EXIT_SOLVE
-    for track, jumps, _ in found:
+    from paratrooper.io.files import distinct_names
+
+    labels = distinct_names([str(track.source) for track, _, _ in found])
+    for label, (_, jumps, _) in zip(labels, found, strict=True):
         for number, phases in enumerate(jumps, 1):
             if len(logs) > 1 or len(jumps) > 1:
-                print(f"-- {Path(track.source).name}, jump {number} of {len(jumps)}", file=stream)
+                print(f"-- {label}, jump {number} of {len(jumps)}", file=stream)
             for line in phase_table(phases):
                 print(line, file=stream)
     rows = summary_rows(found)

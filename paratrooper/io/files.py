@@ -210,6 +210,23 @@ class Target:
         return "standard output" if self.path is None else str(self.path)
 
 
+def distinct_names(paths: list[str | Path]) -> list[str]:
+    """Each path by its name, with as many of its folders before it as tell it from the others.
+
+    FlySight 2 names every log ``TRACK.CSV``: three jumps' folders, each
+    ``24-08-03_10-47-41/TRACK.CSV`` and so on, are told apart by the folder.
+    """
+    parts = [Path(p).parts for p in paths]
+    depth = [1] * len(parts)
+    while True:
+        names = ["/".join(q[-d:]) for q, d in zip(parts, depth, strict=True)]
+        repeated = [i for i, n in enumerate(names) if names.count(n) > 1 and depth[i] < len(parts[i])]
+        if not repeated:
+            return names
+        for i in repeated:
+            depth[i] += 1
+
+
 def shown(path: str | Path, longest: int = 80) -> str:
     """`path` quoted for a message, its middle cut out if it is long."""
     text = str(path)
