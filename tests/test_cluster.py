@@ -88,6 +88,9 @@ def test_a_cluster_option_without_dask_names_the_extra(tmp_path, monkeypatch, ca
         ([*DISPERSION, "--dask-scheduler", "tcp://256.1.1.1:1"], "--dask-scheduler: must be a scheduler's address"),
         ([*DISPERSION, "--dask-scheduler", "tcp://10.0.0.1:70000"], "--dask-scheduler: must be a scheduler's address"),
         ([*DISPERSION, "--dask-scheduler", "10.0.0.1:0"], "--dask-scheduler: must be a scheduler's address"),
+        # an internal error: urlsplit's ValueError of a bracket left open, and an IPv6 address that is none
+        ([*DISPERSION, "--dask-scheduler", "tcp://[::1"], "--dask-scheduler: must be a scheduler's address"),
+        ([*DISPERSION, "--dask-scheduler", "tcp://[zz]:8786"], "--dask-scheduler: must be a scheduler's address"),
         (
             ["plan", "--target-at", "45", "7", "--heading", "90", "--dask-local", "2"],
             "no Monte Carlo or reachable area",

@@ -101,16 +101,21 @@ def _check_address(option: str, address: str) -> None:
     import ipaddress
     from urllib.parse import urlsplit
 
-    parts = urlsplit(address if "://" in address else f"tcp://{address}")
     try:
+        parts = urlsplit(address if "://" in address else f"tcp://{address}")
         port = parts.port
-    except ValueError:
-        port = -1
-    host = parts.hostname or ""
+        host = parts.hostname or ""
+    except ValueError:  # a bracket left open ('tcp://[::1'), a port that is no number
+        parts, port, host = None, -1, ""
     wrong = port is not None and not 1 <= port <= 65535
     if not wrong and host.replace(".", "").isdigit():
         try:
             ipaddress.IPv4Address(host)
+        except ValueError:
+            wrong = True
+    if not wrong and parts is not None and "[" in parts.netloc:  # an IPv6 address in brackets must be one
+        try:
+            ipaddress.IPv6Address(host)
         except ValueError:
             wrong = True
     if wrong:
