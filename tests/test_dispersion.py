@@ -678,3 +678,13 @@ def test_a_dispersion_of_which_no_sample_landed_exits_1_after_its_outputs(tmp_pa
     assert main([*argv, "--samples", "2", "--seed", "1", "--quiet", "--json", str(out)]) == 1
     assert capsys.readouterr().err.strip() == "paratrooper: error: no sample of 2 landed: no footprint"
     assert json.loads(out.read_text())["statistics"]["counts"]["failed"] == 2
+
+
+def test_a_wind_direction_drawn_beyond_a_turn_either_side_is_an_invalid_sample():
+    # -5.7e307° was counted "ok", and inf leaked numpy's warnings of cos and sin
+    uncertainty = {"wind_speed": Choice((5.0,)), "wind_direction": Normal(90.0, 1e308)}
+    drawn = list(samples(BASE, uncertainty, 12, np.random.default_rng(3), heading=0.0))
+    assert [
+        s.inputs["wind_direction"] for s in drawn if s.jump is not None and abs(s.inputs["wind_direction"]) > 720
+    ] == []
+    assert {s.error.split(":")[0] for s in drawn if s.jump is None} == {"wind_direction"}

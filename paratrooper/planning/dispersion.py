@@ -132,7 +132,8 @@ def make_jump(
         assert heading is not None, "check_polar requires a heading with a wind speed and direction"
         # a negative speed drawn is no wind's (it reversed the wind): an invalid sample, as a negative mass is
         speed = check_limited("wind_speed", inputs["wind_speed"])
-        wx, wz = components(speed, inputs["wind_direction"], heading)
+        direction = check_limited("wind_direction", inputs["wind_direction"])  # -5.7e307° was a sample "ok"
+        wx, wz = components(speed, direction, heading)
         changes.update(wind_x=float(wx), wind_z=float(wz))
     return dataclasses.replace(base, **changes)
 
