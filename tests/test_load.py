@@ -159,6 +159,10 @@ def test_the_file_layout_reads_into_groups():
             {"groups": [{"name": "b", "kind": "belly", "jumpers": 1, "opening_altitude": 900.0, "glide_ratio": 2.0}]},
             "for a wingsuit group only",
         ),
+        (
+            {"groups": [{"name": "b", "kind": "belly", "jumpers": 1.5, "opening_altitude": 900.0}]},
+            "group 'b': jumpers must be a whole number from 1 to 200, got 1.5",
+        ),
         # a belly group's flight_heading was dropped without a word
         (
             {"groups": [{"name": "b", "kind": "belly", "jumpers": 1, "opening_altitude": 900.0, "flight_heading": 30}]},
@@ -884,3 +888,9 @@ def test_a_group_whose_canopy_opens_too_low_to_land_under_is_named():
     low = Group("low", "belly", 1, opening_altitude=1.0, freefall_drag_area=0.5, mass=85.0)
     with pytest.raises(ParameterError, match=r"^groups: group 'low': the canopy opens too low to land under"):
         plan_load(day(), Load((low,)), TARGET, 30.0)
+
+
+def test_a_groups_whole_number_of_jumpers_written_as_a_float_is_taken():
+    # "jumpers must be a whole number ..., got 1.0", where --jumpers 2.0 is taken
+    load = load_from_table({"groups": [{"name": "b", "kind": "belly", "jumpers": 4.0, "opening_altitude": 900.0}]})
+    assert (load.groups[0].jumpers, type(load.groups[0].jumpers)) == (4, int)

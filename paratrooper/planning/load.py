@@ -252,6 +252,9 @@ class Group:
                 "groups", f"{where}: a tracking group needs freefall_drag_area [m²] (the model has no lift)"
             )
         n = self.jumpers
+        if isinstance(n, float) and n.is_integer():  # TOML's 1.0 is a float; the number is whole, as --jumpers 2.0
+            n = int(n)
+            object.__setattr__(self, "jumpers", n)
         if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= 200:
             raise ParameterError("groups", f"{where}: jumpers must be a whole number from 1 to 200, got {n!r}")
         # heights above the ground to the jump's own highest exit, as the plan's --exit-height; a wing's glide
