@@ -19,8 +19,13 @@ from paratrooper.errors import ParameterError
 
 
 def shown(value: Any, limit: int = 40) -> str:
-    """`value` as an error message shows it: its repr, cut to `limit` characters (a 400-digit number stays one short line)."""
-    text = repr(value)
+    """`value` as an error message shows it: its repr, cut to `limit` characters (a 400-digit number stays one short line).
+
+    A TOML date or time is shown as the file writes it (``1979-05-27``), not as Python's ``datetime.date(...)``.
+    """
+    import datetime as dt
+
+    text = value.isoformat() if isinstance(value, (dt.date, dt.time)) else repr(value)
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 

@@ -759,3 +759,10 @@ def test_logs_of_one_name_are_told_apart_by_their_folders():
         "b/x/J3.CSV",
         "c/x/J3.CSV",
     ]
+
+
+def test_a_toml_date_for_a_number_is_shown_as_the_file_writes_it(tmp_path, capsys):
+    path = tmp_path / "s.toml"
+    path.write_text("mass = 1979-05-27\n")
+    line = refused(["simulate", "--scenario", str(path)], capsys)
+    assert line.endswith(", got 1979-05-27")
