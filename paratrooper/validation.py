@@ -172,7 +172,11 @@ LIMITS: dict[str, Limit] = {
     # a speed, and the direction it blows from: a negative one would be the wind from the other side
     "wind_speed": Limit(0.0, 150.0, "m/s", "the strongest jet streams blow at about 110 m/s", low_inclusive=True),
     "wind_direction": Limit(
-        -360.0, 720.0, "degrees", "the direction it blows from; a spread about north crosses 0 and 360", low_inclusive=True
+        -360.0,
+        720.0,
+        "degrees",
+        "the direction it blows from; a spread about north crosses 0 and 360",
+        low_inclusive=True,
     ),
     "table_altitude": Limit(-5_000.0, 100_000.0, "m", "radiosondes reach 35 km, rocketsondes about 90 km"),
     "wind_reference_height": Limit(0.0, 1_000.0, "m", "anemometers are at 10 m", low_inclusive=False),

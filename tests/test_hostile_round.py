@@ -766,3 +766,18 @@ def test_a_toml_date_for_a_number_is_shown_as_the_file_writes_it(tmp_path, capsy
     path.write_text("mass = 1979-05-27\n")
     line = refused(["simulate", "--scenario", str(path)], capsys)
     assert line.endswith(", got 1979-05-27")
+
+
+@pytest.mark.parametrize(
+    "vary",
+    [["--vary", "wind-x=normal:0:3"], ["--vary", "wind-speed=normal:5:1", "--vary", "wind-direction=normal:270:10"]],
+)
+def test_a_plans_varied_wind_over_its_scenarios_table_is_refused(vary, capsys):
+    # the sounding's 4-20 m/s winds were dropped from the nominal and the samples: a drift of 0.0 m
+    windy = Path(__file__).resolve().parents[1] / "examples" / "windy.toml"
+    argv = ["plan", "--fidelity", "fast", "--target-at", "45", "7", "--scenario", str(windy), *vary]
+    line = refused([*argv, "--dz-radius", "500", "--samples", "4"], capsys)
+    name = vary[1].split("=")[0]
+    assert line.startswith(
+        f"paratrooper: error: --vary {vary[1]}: {name} replaces the jump's wind table (the scenario)"
+    )

@@ -21,6 +21,7 @@ from paratrooper.cli.options import (
     check_centres,
     check_output_paths,
     check_seed,
+    check_table_uncertainty,
     forecast_line,
     input_paths,
     json_with_weather,
@@ -147,14 +148,7 @@ def _checked(args: argparse.Namespace):
     check_polar(uncertainty, heading, where)
     # The nominal jump (every parameter at its centre) must be valid: an error
     # there is the user's, not a sample's, and is reported before any work.
-    winds = [name for name in ("wind_x", "wind_z", *POLAR_WIND) if name in uncertainty]
-    if winds and base.flat["wind_table"] is not None:
-        raise ParameterError(
-            where[winds[0]],
-            f"{winds[0].replace('_', '-')} replaces the jump's wind table "
-            f"({'the scenario' if args.wind_table is None else '--wind-table'}): vary wind-scale and "
-            "wind-turn for the table's speed and direction error instead",
-        )
+    check_table_uncertainty(args, base, uncertainty, where)
     base = uncertain_base(args, base, uncertainty, where)
     check_centres(base, uncertainty, where, heading)
     # Samples that make an invalid jump are recorded as such; if every one

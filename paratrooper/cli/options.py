@@ -1185,6 +1185,25 @@ def check_centres(base: Any, uncertainty: dict[str, Any], where: dict[str, str],
         raise ParameterError(where[name], f"its centre {centre:g} is not allowed: {exc.message}") from None
 
 
+def check_table_uncertainty(
+    args: argparse.Namespace, base: Jump, uncertainty: dict[str, Any], where: dict[str, str]
+) -> None:
+    """Refuse a varied wind (wind-x, wind-z, a speed and direction) over the jump's wind table, which it would replace.
+
+    Named where the first was given. The table's own speed and direction error is wind-scale's and wind-turn's.
+    """
+    from paratrooper.planning.uncertainty import POLAR_WIND
+
+    winds = [name for name in ("wind_x", "wind_z", *POLAR_WIND) if name in uncertainty]
+    if winds and base.flat["wind_table"] is not None:
+        raise ParameterError(
+            where[winds[0]],
+            f"{winds[0].replace('_', '-')} replaces the jump's wind table "
+            f"({'the scenario' if getattr(args, 'wind_table', None) is None else '--wind-table'}): vary "
+            "wind-scale and wind-turn for the table's speed and direction error instead",
+        )
+
+
 def check_weather_uncertainty(
     args: argparse.Namespace, uncertainty: dict[str, Any], where: dict[str, str] | None = None
 ) -> None:

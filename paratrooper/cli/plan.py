@@ -302,6 +302,9 @@ def _checked(args: argparse.Namespace, stick: bool = True) -> tuple[dict[str, An
     from paratrooper.cli.options import check_weather_uncertainty
 
     check_weather_uncertainty(args, uncertainty, where)
+    from paratrooper.cli.options import check_table_uncertainty
+
+    check_table_uncertainty(args, jump, uncertainty, where)
     if uncertainty:
         from paratrooper.cli.options import check_centres, uncertain_base
         from paratrooper.planning.uncertainty import check_polar

@@ -251,7 +251,7 @@ class Group:
             raise ParameterError(
                 "groups", f"{where}: a tracking group needs freefall_drag_area [m²] (the model has no lift)"
             )
-        n = self.jumpers
+        n: Any = self.jumpers
         if isinstance(n, float) and n.is_integer():  # TOML's 1.0 is a float; the number is whole, as --jumpers 2.0
             n = int(n)
             object.__setattr__(self, "jumpers", n)
