@@ -781,3 +781,16 @@ def test_a_plans_varied_wind_over_its_scenarios_table_is_refused(vary, capsys):
     assert line.startswith(
         f"paratrooper: error: --vary {vary[1]}: {name} replaces the jump's wind table (the scenario)"
     )
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["simulate", "--fidelity", "fast", "--output-step", "0.1"],
+        # a dispersion's default fidelity is fast: its CSV was byte for byte the one without
+        ["dispersion", "--drag-law", "vector", "--vary", "wind-x=normal:0:1", "--samples", "2", "--output-step", "0.1"],
+    ],
+)
+def test_an_output_step_under_the_fast_fidelity_is_refused_as_changing_nothing(argv, capsys):
+    line = refused(argv, capsys)
+    assert line.startswith("paratrooper: error: --output-step: spaces the output samples, and the 'fast' fidelity")

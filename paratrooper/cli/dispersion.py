@@ -20,6 +20,7 @@ from paratrooper.cli.options import (
     announce,
     check_centres,
     check_output_paths,
+    check_output_step,
     check_seed,
     check_table_uncertainty,
     forecast_line,
@@ -137,6 +138,7 @@ def _checked(args: argparse.Namespace):
         base = jump_from_args(args)
     if _fidelity_given(args, scenario) is None:
         base = dataclasses.replace(base, numerics=dataclasses.replace(base.numerics, fidelity="fast"))
+    check_output_step(args, base)
     from paratrooper.cli.options import weather_members
 
     members = weather_members(args, base)

@@ -243,6 +243,9 @@ def run_simulate(args: argparse.Namespace) -> int:
     from paratrooper.io.files import check_folder
 
     jump = jump_from_args(args)
+    from paratrooper.cli.options import check_output_step
+
+    check_output_step(args, jump)
     inputs = input_paths(args, jump)
     frame = exit_frame(args)
     outputs = {"--csv": args.csv, "--json": args.json, "--geojson": args.geojson, "--kml": args.kml}

@@ -1185,6 +1185,16 @@ def check_centres(base: Any, uncertainty: dict[str, Any], where: dict[str, str],
         raise ParameterError(where[name], f"its centre {centre:g} is not allowed: {exc.message}") from None
 
 
+def check_output_step(args: argparse.Namespace, jump: Jump) -> None:
+    """Refuse a typed ``--output-step`` under the ``fast`` fidelity, which keeps samples of its own: it changes nothing."""
+    if _given(args, "output_step") is not None and jump.numerics.fidelity == "fast":
+        raise ParameterError(
+            "--output-step",
+            "spaces the output samples, and the 'fast' fidelity keeps its own (its grid's): it changes nothing in "
+            "this run; give --fidelity accurate for samples at every output step",
+        )
+
+
 def check_table_uncertainty(
     args: argparse.Namespace, base: Jump, uncertainty: dict[str, Any], where: dict[str, str]
 ) -> None:
