@@ -358,3 +358,12 @@ def test_the_help_says_the_axes_are_fixed(monkeypatch, capsys):
     assert "(guide: the opening heading" not in text
     assert "--open-heading degrees from +x toward +z, which turns the canopy and not the axes" in text
     assert "--wind-x M_S wind toward local +x, whatever the canopy's heading (on the map toward --heading;" in text
+
+
+def test_a_target_on_the_landing_of_a_solution_ending_above_the_ground_is_reachable(capsys):
+    # the miss was measured at the horizon's end, 2 m up: "NOT reachable, miss 3.318 m" beside a landing on the target
+    sounding = Path(__file__).resolve().parents[1] / "examples" / "sounding.csv"
+    argv = ["guide", "--canopy", "mc6", "--open-altitude", "1000", "--heading", "90", "--wind-table", str(sounding)]
+    assert main([*argv, "--target", "1558.47", "-1e-6", "--quiet"]) == 0
+    line = next(x for x in capsys.readouterr().out.splitlines() if x.startswith("target"))
+    assert ": reachable, miss distance " in line

@@ -1153,6 +1153,25 @@ def _optimise(
     return (*_solve(canopy, flight, plan, target=target, theta=theta, mirror=mirror, tolerance=RETRY_TOLERANCE), 2)
 
 
+def _landed(values: dict[str, NDArray[np.float64]], ground: float) -> tuple[float, float, float]:
+    """The landing ``(t, x, z)`` [s, m, m]: the end of the horizon carried on to the ground along its velocity, as the objective does."""
+    vx, vy, vz = (float(values[k][-1]) for k in ("vx", "vy", "vz"))
+    h = (float(values["y"][-1]) - ground) / -vy
+    return float(values["t"][-1]) + h, float(values["x"][-1]) + vx * h, float(values["z"][-1]) + vz * h
+
+
+def _miss(values: dict[str, NDArray[np.float64]], aim: tuple[float, float], ground: float) -> float:
+    """The landing's distance from `aim` [m].
+
+    From the landing (:func:`_landed`), as the objective measures it: the
+    horizon's end can be a few metres above the ground (a solution on
+    another path ended 2 m up, "NOT reachable, miss 3.318 m" beside a
+    landing on the target).
+    """
+    _, x, z = _landed(values, ground)
+    return math.hypot(x - aim[0], z - aim[1])
+
+
 def _result(
     canopy: GlideCanopy,
     flight: Flight,
@@ -1165,18 +1184,9 @@ def _result(
 ) -> GuidanceResult:
     t, x, y, z, psi = values["t"], values["x"], values["y"], values["z"], values["psi"]
     vx, vy, vz = (float(values[k][-1]) for k in ("vx", "vy", "vz"))
-    # the end of the horizon carried on to the ground along its velocity, as the objective does
-    h = (float(y[-1]) - flight.ground_elevation) / -vy
-    landing = CanopyLanding(
-        float(t[-1]) + h,
-        float(x[-1]) + vx * h,
-        flight.ground_elevation,
-        float(z[-1]) + vz * h,
-        math.hypot(vx, vz),
-        -vy,
-        math.degrees(psi[-1]),
-    )
-    miss = math.hypot(x[-1] - target[0], z[-1] - target[1]) if target is not None else math.nan
+    when, lx, lz = _landed(values, flight.ground_elevation)
+    landing = CanopyLanding(when, lx, flight.ground_elevation, lz, math.hypot(vx, vz), -vy, math.degrees(psi[-1]))
+    miss = _miss(values, target, flight.ground_elevation) if target is not None else math.nan
     final = math.degrees(plan.final_heading) if plan.final_heading is not None else None
     return GuidanceResult(
         canopy=canopy,
@@ -1262,11 +1272,11 @@ def guide(
     hit_tolerance = check_hit_tolerance(hit_tolerance)
     plan = _plan(canopy, flight, step)
     values, solve_time, solves = _optimise(canopy, flight, plan, target=aim, theta=None, mirror=False)
-    miss = math.hypot(values["x"][-1] - aim[0], values["z"][-1] - aim[1])
+    miss = _miss(values, aim, flight.ground_elevation)
     if miss > hit_tolerance and _behind(plan, flight, aim):
         other, more, again = _optimise(canopy, flight, plan, target=aim, theta=None, mirror=True)
         solves, solve_time = solves + again, solve_time + more
-        if math.hypot(other["x"][-1] - aim[0], other["z"][-1] - aim[1]) < miss:
+        if _miss(other, aim, flight.ground_elevation) < miss:
             values = other
     return _result(canopy, flight, plan, values, aim, hit_tolerance, solve_time, solves)
 
