@@ -794,3 +794,11 @@ def test_a_plans_varied_wind_over_its_scenarios_table_is_refused(vary, capsys):
 def test_an_output_step_under_the_fast_fidelity_is_refused_as_changing_nothing(argv, capsys):
     line = refused(argv, capsys)
     assert line.startswith("paratrooper: error: --output-step: spaces the output samples, and the 'fast' fidelity")
+
+
+def test_a_stick_whose_exits_reach_nearer_the_pole_than_an_exit_may_be_is_refused(capsys):
+    # 200 jumpers 10 s apart at 150 m/s from 89°: the exits crossed the pole, the last landing upwind
+    argv = ["plan", "--fidelity", "fast", "--quiet", "--target-at", "89", "0", "--heading", "0", "--drag-law", "vector"]
+    line = refused([*argv, "--jumpers", "200", "--exit-interval", "10", "--aircraft-speed", "150"], capsys)
+    assert line.startswith("paratrooper: error: --jumpers: jumper ")
+    assert "is nearer the pole than 89°, where a true track has no meaning" in line

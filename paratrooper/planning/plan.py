@@ -991,6 +991,16 @@ def plan_drop(
     centre = (jumpers - 1) * exit_interval / 2.0
     times = np.arange(jumpers) * exit_interval
     lat, lon, track = along_track(carp, heading, (times - centre) * jump.exit.speed)
+    beyond = np.flatnonzero(np.abs(lat) > MAX_TRACK_LATITUDE)
+    if beyond.size:
+        nearest = int(beyond[0])
+        # the pole rule of the release point, for every exit of the stick (one crossed the pole, its landing
+        # turned upwind by the reversed track)
+        raise ParameterError(
+            "jumpers",
+            f"jumper {nearest + 1}'s exit, at latitude {float(lat[nearest]):.4f}, is nearer the pole than "
+            f"{MAX_TRACK_LATITUDE:g}°, where a true track has no meaning: give fewer jumpers or a shorter exit interval",
+        )
     stick = []
     for i in range(jumpers):
         exit_point = GeoPoint(float(lat[i]), float(lon[i]))
