@@ -163,6 +163,23 @@ def test_the_file_layout_reads_into_groups():
             {"groups": [{"name": "b", "kind": "belly", "jumpers": 1.5, "opening_altitude": 900.0}]},
             "group 'b': jumpers must be a whole number from 1 to 200, got 1.5",
         ),
+        # a 4000-m/s sink: the wing fell faster than with no drag at all
+        (
+            {
+                "groups": [
+                    {
+                        "name": "w",
+                        "kind": "wingsuit",
+                        "jumpers": 1,
+                        "opening_altitude": 900.0,
+                        "glide_ratio": 0.01,
+                        "airspeed": 40.0,
+                        "lateral_offset": 500.0,
+                    }
+                ]
+            },
+            "group 'w': airspeed 40 m/s over glide_ratio 0.01 is a sink of 4000 m/s, faster than a belly flyer",
+        ),
         # a belly group's flight_heading was dropped without a word
         (
             {"groups": [{"name": "b", "kind": "belly", "jumpers": 1, "opening_altitude": 900.0, "flight_heading": 30}]},

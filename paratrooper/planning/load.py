@@ -147,6 +147,9 @@ WINGSUIT_KEYS_HELP = (
 #: far above a gliding canopy's least (0.1 m/s), at which a wing's "flight" lasted hours and its
 #: planning minutes. A floor well under any suit, not a suit's speed.
 WINGSUIT_MIN_AIRSPEED = 10.0
+#: The fastest sink [m/s] a wingsuit group's airspeed over its glide ratio may give: a belly flyer's free
+#: fall at sea level (about 55 m/s); a wing that sinks faster is no wing (wingsuits sink at 10 to 25 m/s).
+WINGSUIT_MAX_SINK = 60.0
 #: A wingsuit's largest rate of turn [degrees/s], for the turn of its flight pattern onto the jump run's
 #: direction. An assumption: a quarter turn in 6 s; the turn takes a small part of a 60-s flight.
 WINGSUIT_TURN_RATE = 15.0
@@ -279,6 +282,15 @@ class Group:
                     "groups", f"{where}: {key} must be a finite number {above} and <= {high:g} [{unit}], got {value!r}"
                 )
             object.__setattr__(self, key, float(value))
+        if self.kind == "wingsuit":
+            sink = float(self.airspeed) / float(self.glide_ratio)  # type: ignore[arg-type]
+            if sink > WINGSUIT_MAX_SINK:
+                # glide_ratio 0.01 at 40 m/s: a 4000-m/s sink, a fall faster than with no drag at all
+                raise ParameterError(
+                    "groups",
+                    f"{where}: airspeed {self.airspeed:g} m/s over glide_ratio {self.glide_ratio:g} is a sink of "
+                    f"{sink:.0f} m/s, faster than a belly flyer falls ({WINGSUIT_MAX_SINK:g} m/s): no wing flies so",
+                )
         opening = self.opening_altitude
         if self.exit_altitude is not None and opening is not None and self.exit_altitude <= opening:
             raise ParameterError(
