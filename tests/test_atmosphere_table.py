@@ -212,7 +212,7 @@ def test_a_csv_table_reads_back_in_any_column_order(tmp_path, table):
         # a decimal comma: five cells under four columns, which were read shifted
         (
             "altitude,temperature,pressure,density\n0,288,101325,1.225\n2000,275,79495,1,0066\n",
-            "line 3 of .* has 5 cells, expected 4 as its header names: write decimals with a point",
+            r"line 3 of .* has 5 cells, expected 4 as its header names \(a decimal written with a comma is two cells",
         ),
         ("altitude,temperature,pressure,density\n0,288,101325,1.225\n", "at least two rows"),
         ("altitude,temperature,pressure,density\n0,-5,101325,1.225\n10,288,101000,1.22\n", "must be > 0"),

@@ -516,3 +516,10 @@ def test_a_scenarios_heading_beside_a_typed_component_table_is_named_in_its_file
         f"paratrooper: error: heading in {tmp_path / 'h.toml'}: applies to a speed,direction wind table only; "
         "this table has components\n"
     )
+
+
+def test_a_table_that_is_not_utf8_names_its_line_and_byte(tmp_path):
+    path = tmp_path / "w.csv"
+    path.write_bytes("altitude,wind_x,wind_z\n0,1,2\n# vent d'ouest à 5000 m\n5000,3,4\n".encode("latin-1"))
+    with pytest.raises(ParameterError, match=r"is text that is not UTF-8: line 3 has the byte 0xe0 .*save it as UTF-8"):
+        read_wind_table(path)

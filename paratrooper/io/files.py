@@ -70,10 +70,23 @@ def read_text(path: str | Path, parameter: str, encoding: str = "utf-8", limit: 
         raise ParameterError(parameter, f"cannot read {shown(path)}: {exc.strerror or exc}") from None
     if len(data) > limit:
         raise ParameterError(parameter, f"{shown(path)} is larger than {limit // 2**20} MiB")
+    return decoded(data, path, parameter, encoding)
+
+
+def decoded(data: bytes, path: str | Path, parameter: str, encoding: str = "utf-8-sig", what: str = "") -> str:
+    """`data` decoded, or a ParameterError naming `parameter`, the line and the byte that is not UTF-8.
+
+    `what` says what the bytes are, before "text" (``"gzip-compressed "``: the byte is counted decompressed).
+    """
     try:
         return data.decode(encoding)
     except UnicodeDecodeError as exc:
-        raise ParameterError(parameter, f"{shown(path)} is not {encoding} text (byte {exc.start})") from None
+        line = data.count(b"\n", 0, exc.start) + 1
+        raise ParameterError(
+            parameter,
+            f"{shown(path)} is {what}text that is not UTF-8: line {line} has the byte 0x{data[exc.start]:02x} "
+            f"(byte {exc.start} of the file{', decompressed' if what else ''}); save it as UTF-8",
+        ) from None
 
 
 def table_lines(text: str) -> list[tuple[int, list[str]]]:
@@ -107,8 +120,8 @@ def check_row_width(row: list[str], width: int, number: int, where: str, paramet
     if any(cell.strip() for cell in row[width:]):
         raise ParameterError(
             parameter,
-            f"line {number} of {where} has {len(row)} cells, expected {width} as its header names: "
-            "write decimals with a point, not a comma",
+            f"line {number} of {where} has {len(row)} cells, expected {width} as its header names "
+            "(a decimal written with a comma is two cells: write decimals with a point)",
         )
 
 

@@ -67,7 +67,7 @@ import numpy as np
 
 from paratrooper.angles import compass
 from paratrooper.errors import ParameterError
-from paratrooper.io.files import MAX_INPUT_BYTES, read_text, shown, unique_columns, write_output
+from paratrooper.io.files import MAX_INPUT_BYTES, decoded, read_text, shown, unique_columns, write_output
 from paratrooper.physics.atmosphere import STANDARD_GRAVITY
 from paratrooper.physics.glide import FOOT, KM_PER_HOUR
 from paratrooper.validation import counted
@@ -494,15 +494,7 @@ def _log_text(path: Path, parameter: str) -> str:
             raise ParameterError(
                 parameter, f"{shown(path)} is larger than {MAX_INPUT_BYTES // 2**20} MiB when decompressed (gzip)"
             )
-    try:
-        return data.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        line = data.count(b"\n", 0, exc.start) + 1
-        raise ParameterError(
-            parameter,
-            f"{shown(path)} is {what}text that is not UTF-8: line {line} has the byte 0x{data[exc.start]:02x} "
-            f"(byte {exc.start} of the file{', decompressed' if what else ''}); save it as UTF-8",
-        ) from None
+    return decoded(data, path, parameter, "utf-8-sig", what)
 
 
 #: Units a log's units row (FlySight 1, plain CSV) or ``$UNIT,GNSS`` line (FlySight 2) may give a column the
