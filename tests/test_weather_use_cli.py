@@ -286,7 +286,7 @@ def test_guide_says_the_wind_is_held_down_to_a_ground_below_the_lowest_level(tmp
     code, text, err = run(["guide", *where, *weather], capsys)
     assert code == 0, err
     assert (
-        "weather: the wind below the lowest level (491 m) is held at its value there, down to the ground at 400 m"
+        "weather: the wind below the lowest level (491.038 m) is held at its value there, down to the ground at 400 m"
         in text
     )
 
