@@ -73,3 +73,25 @@ def test_a_figure_file_of_another_format_is_refused_in_one_rule(command, option,
     err = capsys.readouterr().err.strip()
     assert err == f"paratrooper: error: {option}: must end in .png, .svg or .pdf, got 'f.jpg'", err
     assert not (tmp_path / "f.jpg").exists()
+
+
+def test_figures_stopped_while_being_written_leave_none_behind(tmp_path):
+    # a Ctrl-C among the files left five figures that no line announced
+    import matplotlib.pyplot as plt
+
+    from paratrooper.plotting.files import write_figures
+
+    written = []
+
+    def draw(i):
+        fig, ax = plt.subplots()
+        if i == 2:
+            fig.savefig = lambda *a, **k: (_ for _ in ()).throw(KeyboardInterrupt())
+        written.append(i)
+        return {"ax": ax}
+
+    folder = tmp_path / "figs"
+    with pytest.raises(KeyboardInterrupt):
+        write_figures({f"f{i}": (lambda i=i: draw(i)) for i in range(4)}, folder)
+    plt.close("all")
+    assert not folder.exists()

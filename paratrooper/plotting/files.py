@@ -6,6 +6,7 @@ names before a solve, and loads matplotlib only to draw them.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 from collections.abc import Callable, Mapping
 from pathlib import Path
@@ -88,10 +89,21 @@ def write_figures(
 
     check_format(fmt)
     drawn = {stem: draw()["ax"].figure for stem, draw in draws.items()}
+    new = not Path(folder).exists()
     folder = make_folder(folder, option)
-    paths = []
-    for stem, figure in drawn.items():
-        path = folder / f"{stem}.{fmt}"
-        write_output(path, functools.partial(figure.savefig, format=fmt, dpi=dpi), binary=True, option=option)
-        paths.append(path)
+    paths: list[Path] = []
+    try:
+        for stem, figure in drawn.items():
+            path = folder / f"{stem}.{fmt}"
+            write_output(path, functools.partial(figure.savefig, format=fmt, dpi=dpi), binary=True, option=option)
+            paths.append(path)
+    except BaseException:
+        # stopped (a Ctrl-C) or failed among the files: the figures written are none of a set the caller
+        # announces, so they go, and the folder with them if this call made it
+        for path in paths:
+            path.unlink(missing_ok=True)
+        if new:
+            with contextlib.suppress(OSError):
+                folder.rmdir()
+        raise
     return paths
