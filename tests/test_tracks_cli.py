@@ -463,3 +463,20 @@ def test_a_holdout_that_leaves_too_little_of_the_free_fall_is_bad_input(tmp_path
         f"(157 fixes) to fit, got {float(holdout):g} s, which leaves {left}"
     ]
     assert not (tmp_path / "f.json").exists()
+
+
+def test_a_sensor_log_ending_before_the_opening_is_said():
+    # its IMU load and barometer line were gone without a word
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from paratrooper.cli.track import sensor_short
+
+    opening = SimpleNamespace(peak_drag_g_imu=None, t_start=1147.0)
+    short = SimpleNamespace(sensor=SimpleNamespace(imu_t=np.array([0.0, 1140.8])))
+    assert sensor_short(short, SimpleNamespace(opening=opening)) == (
+        "the sensor log ends at t = 1140.8 s, before the opening at 1147.0 s: no IMU load or barometer there"
+    )
+    whole = SimpleNamespace(sensor=SimpleNamespace(imu_t=np.array([0.0, 1300.0])))
+    assert sensor_short(whole, SimpleNamespace(opening=opening)) is None

@@ -56,6 +56,20 @@ def _where(m) -> str:
     return text
 
 
+def sensor_short(track, phases) -> str | None:
+    """Why a jump's opening has no IMU load when the log has a sensor log: it ends before the opening; else None."""
+    sensor = track.sensor
+    if sensor is None or phases.opening.peak_drag_g_imu is not None or not sensor.imu_t.size:
+        return None
+    end = float(sensor.imu_t[-1])
+    if end >= phases.opening.t_start:
+        return None
+    return (
+        f"the sensor log ends at t = {end:.1f} s, before the opening at {phases.opening.t_start:.1f} s: "
+        "no IMU load or barometer there"
+    )
+
+
 def phase_table(phases) -> list[str]:
     """The phases of one jump as text."""
     o = phases.opening
@@ -204,12 +218,15 @@ def run(args: argparse.Namespace) -> int:
     from paratrooper.io.files import distinct_names
 
     labels = distinct_names([str(track.source) for track, _, _ in found])
-    for label, (_, jumps, _) in zip(labels, found, strict=True):
+    for label, (track, jumps, _) in zip(labels, found, strict=True):
         for number, phases in enumerate(jumps, 1):
             if len(logs) > 1 or len(jumps) > 1:
                 print(f"-- {label}, jump {number} of {len(jumps)}", file=stream)
             for line in phase_table(phases):
                 print(line, file=stream)
+            note = sensor_short(track, phases)
+            if note is not None:
+                print(f"          note: {note}", file=stream)
     rows = summary_rows(found)
     if len(rows) > 1:
         print("", file=stream)
