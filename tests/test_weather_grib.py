@@ -438,3 +438,16 @@ def test_a_field_missing_at_one_level_and_time_is_named_by_both(tmp_path):
     write_grib(path, 2, ERA5_LAT, ERA5_LON, messages)
     with pytest.raises(WeatherError, match=r"^weather: 'u' has no field at 850 hPa at 2020-02-22T06:00:00$"):
         read_profile(path, lat=45.0, lon=0.0, time="2020-02-22T06:00Z")
+
+
+@pytest.mark.parametrize("edition", [1, 2])
+@pytest.mark.parametrize("before", [True, False])
+def test_an_error_page_that_names_grib_is_stray_bytes_not_a_message(tmp_path, edition, before):
+    # "is corrupted: its GRIB message 17 at byte 23057 has edition 113": ecCodes reads the file's 16 messages
+    whole = era5_grib(tmp_path / "whole.grib", edition=edition).read_bytes()
+    page = b"<html><body>Your GRIB request failed: try again</body></html>\n"
+    path = tmp_path / "page.grib"
+    path.write_bytes(page + whole if before else whole + page)
+    profile = read_profile(path, **POINT)
+    assert any(f"file: {len(page)} bytes at byte " in n for n in profile.notes)
+    assert profile.wind_east == read_profile(tmp_path / "whole.grib", **POINT).wind_east

@@ -686,16 +686,21 @@ def grib_messages(path: Path) -> list[Message]:
             head = f.read(16)
             k = len(out) + 1
             where = f"its GRIB message {k} at byte {pos}"
+            edition = head[7] if len(head) >= 8 else None
+            if edition not in (1, 2) and len(head) >= 8:
+                # "GRIB" in an error page's text ('Your GRIB request failed'), no message: stray bytes, which
+                # stray_bytes notes, as ecCodes skips them
+                pos += 4
+                continue
             if len(head) < 8 or (head[7] == 2 and len(head) < 16):
                 raise WeatherError("weather", f"{name} is truncated: {where} ends in its first section")
-            edition = head[7]
             if edition == 1:
                 length = int.from_bytes(head[4:7], "big")
                 sections = _grib1_sections(f, pos, length)
             elif edition == 2:
                 length = int.from_bytes(head[8:16], "big")
                 sections = _grib2_sections(f, pos, length, size)
-            else:
+            else:  # pragma: no cover - a head of 8 bytes or more has an edition 1 or 2 here
                 raise WeatherError("weather", f"{name} is corrupted: {where} has edition {edition}, not 1 or 2")
             if pos + length > size:
                 raise WeatherError(
