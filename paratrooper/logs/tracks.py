@@ -766,7 +766,8 @@ def _rows_csv(
         raise ParameterError(
             "log",
             f"{where} is not a FlySight 1, FlySight 2 or plain CSV log: its first line must name the columns, "
-            f"with at least 'time' and 'hMSL' (or 'altitude'); it is {numbered[0][1][:60]!r}",
+            "with at least 'time' and 'hMSL' (or 'altitude' or 'alt'), separated by commas; it is "
+            f"{numbered[0][1][:60]!r}",
         )
     unique_columns(header, where, f"its header (line {numbered[0][0]})", "log")
     body = numbered[1:]
