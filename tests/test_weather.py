@@ -257,7 +257,9 @@ def test_describe_says_what_a_file_holds():
         ),
         ({"time": "yesterday"}, r"^time: must be an ISO 8601 time"),
         ({"member": 1}, r"^member: '.*' has no ensemble members; leave out the member$"),
-        ({"member": -1}, r"^member: must be a whole number >= 0, got -1$"),
+        # a file numbers its members as it will: -1 is refused as the member it does not have
+        ({"member": -1}, r"^member: '.*' has no ensemble members; leave out the member$"),
+        ({"member": 1.5}, r"^member: must be a whole number, got 1.5$"),
     ],
 )
 def test_bad_point_time_or_member_is_one_line(kwargs, message):
@@ -427,3 +429,13 @@ def test_member_numbers_are_whole_and_each_given_once(tmp_path, numbers, said):
     path = _variant(tmp_path, "bad.nc", stack)
     with pytest.raises(WeatherError, match=said):
         describe(path)
+
+
+def test_a_files_negative_member_number_can_be_asked_for(tmp_path):
+    # members -3, 1, 2: the file's first was used, but --member -3 was "must be a whole number >= 0"
+    def stack(ds):
+        members = [ds + k for k in range(3)]
+        return xr.concat(members, dim=xr.DataArray([-3, 1, 2], dims="number", name="number"))
+
+    path = _variant(tmp_path, "neg.nc", stack)
+    assert read_profile(path, lat=46.5, lon=8.75, time="2020-02-22T12:00Z", member=-3).member == -3

@@ -202,8 +202,10 @@ def _typed(value: float) -> str:
 def _member(member: Any) -> int | None:
     if member is None:
         return None
-    if isinstance(member, bool) or not isinstance(member, (int, np.integer)) or member < 0:
-        raise WeatherError("member", f"must be a whole number >= 0, got {member!r}")
+    # any whole number: a file numbers its members as it will (-3, 1, 2 among them), and the file's own
+    # members are checked against it (check_member), naming them
+    if isinstance(member, bool) or not isinstance(member, (int, np.integer)):
+        raise WeatherError("member", f"must be a whole number, got {member!r}")
     return int(member)
 
 
