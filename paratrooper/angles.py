@@ -27,4 +27,4 @@ def compass(degrees: Any) -> Any:
 
 def signed(degrees: Any) -> Any:
     """`degrees` in ``[-180, 180)`` [deg]: a turn, a difference of directions, a longitude."""
-    return compass(np.asarray(degrees, dtype=float) + 180.0 if np.ndim(degrees) else float(degrees) + 180.0) - 180.0
+    return compass(np.asarray(degrees, dtype=float) + 180.0) - 180.0

@@ -1202,9 +1202,9 @@ def check_table_uncertainty(
 
     Named where the first was given. The table's own speed and direction error is wind-scale's and wind-turn's.
     """
-    from paratrooper.planning.uncertainty import POLAR_WIND
+    from paratrooper.planning.uncertainty import VARIED_WINDS
 
-    winds = [name for name in ("wind_x", "wind_z", *POLAR_WIND) if name in uncertainty]
+    winds = [name for name in VARIED_WINDS if name in uncertainty]
     if winds and base.flat["wind_table"] is not None:
         raise ParameterError(
             where[winds[0]],
@@ -1223,7 +1223,9 @@ def check_weather_uncertainty(
     """
     if not getattr(args, "weather_used", None):
         return
-    clash = sorted(k for k in uncertainty if k in ("wind_x", "wind_z", "wind_speed", "wind_direction"))
+    from paratrooper.planning.uncertainty import VARIED_WINDS
+
+    clash = sorted(k for k in uncertainty if k in VARIED_WINDS)
     if clash:
         names = ", ".join(k.replace("_", "-") for k in clash)
         raise ParameterError(
@@ -1264,7 +1266,7 @@ def typed_blamed(exc: ParameterError, layer: dict[str, Any]) -> ParameterError:
     layer = {k: v for k, v in layer.items() if v is not None}
     # the parameters whose values bound this one (the schema's): the ground, the exit, the run's end
     row = PARAMETERS.get(name)
-    related = () if row is None else tuple(o for o in (row.below, row.above, *row.tied) if o is not None)
+    related = () if row is None else row.bounded_by
     typed = [other for other in related if other in layer]
     if name in layer or not typed:
         return exc
@@ -1329,7 +1331,7 @@ def _scenario_blamed(exc: ParameterError, path: Path, typed: set[str]) -> Parame
         # a key the file lacks beside one it gives (canopy_cd without canopy_diameter): the file's to mend
         return exc.renamed(f"{name} in {path}")
     row = schema.PARAMETERS.get(name)
-    related = () if row is None else tuple(o for o in (row.below, row.above, *row.tied) if o is not None)
+    related = () if row is None else row.bounded_by
     given = [other for other in related if other in raw and other not in typed]
     if given and isinstance(raw[given[0]], (int, float)) and not isinstance(raw[given[0]], bool):
         # the file's ground under the default exit: the ground's error, as --ground-elevation's is (typed_blamed)

@@ -714,9 +714,8 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
             )
     if args.groups is not None:
         beside = _scenario_groups(args)
-        if (
-            beside is not None
-        ):  # the file's groups replaced the scenario's, and its separation with them, without a word
+        # the file's groups replaced the scenario's, and its separation with them, without a word
+        if beside is not None:
             keys = ", ".join("[[groups]]" if k == "groups" else k for k in beside)
             raise ParameterError(
                 "--groups",

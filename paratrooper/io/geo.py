@@ -414,6 +414,12 @@ def unwrapped(lon: Any, centre: float) -> np.ndarray:
     return centre + signed(np.asarray(lon, dtype=float) - centre)
 
 
+def _continuous(lon: Sequence[float]) -> np.ndarray:
+    """Longitudes [degrees] of a path, each step taken the short way round: no jump of 360° across 180°."""
+    lo = np.asarray(lon, dtype=float)
+    return np.concatenate([[lo[0]], lo[0] + np.cumsum(signed(np.diff(lo)))])
+
+
 def _meridian_crossing(lat0: float, lon0: float, lat1: float, lon1: float, edge: float) -> float:
     """The latitude [degrees] where the geodesic from (lat0, lon0) to (lat1, lon1) meets the meridian `edge`.
 
@@ -462,8 +468,7 @@ def cut_ring_at_antimeridian(lat: Sequence[float], lon: Sequence[float]) -> list
     crosses (with shapely), and the part beyond it moved by a whole turn
     (RFC 7946, section 3.1.9). A ring that does not cross is returned as it is.
     """
-    lo = np.asarray(lon, dtype=float)
-    continuous = np.concatenate([[lo[0]], lo[0] + np.cumsum(signed(np.diff(lo)))])
+    continuous = _continuous(lon)
     if continuous.min() >= -180.0 and continuous.max() <= 180.0:
         return [[[a, b] for a, b in zip(lon, lat, strict=True)]]
     import shapely
@@ -514,7 +519,7 @@ def _no_area(lat: Sequence[float], lon: Sequence[float]) -> bool:
     is a line on any map (cut at 180°, such a sliver lost most of its
     length to the cut's rounding).
     """
-    x = np.degrees(np.unwrap(np.radians(np.asarray(lon, dtype=float))))
+    x = _continuous(lon)
     y = np.asarray(lat, dtype=float)
     extent = float(np.ptp(x) ** 2 + np.ptp(y) ** 2)
     return abs(_twice_area(np.column_stack([x, y]).tolist())) <= 1e-6 * extent

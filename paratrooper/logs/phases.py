@@ -431,11 +431,7 @@ class _Signals:
     def of(cls, track: Track) -> _Signals:
         t = track.t
         speed = track.speed
-        gap_after = np.zeros(t.size, dtype=bool)
-        steps = np.diff(t)
-        # a gap as the track notes them, and PHASE_GAP or more: a 1-Hz log's spacing is no gap
-        usual = GAP_FACTOR * float(np.median(steps)) if steps.size else 0.0
-        gap_after[:-1] = (steps >= PHASE_GAP) & (steps > usual)
+        gap_after = _gap_after(t)
         w = smoothing_of(t)
         decel = -smoothed_derivative(t, speed, w)
         return cls(
@@ -450,6 +446,19 @@ class _Signals:
             gap_after=gap_after,
             energy_sink=running_mean(t, track.vel_down + speed * decel / STANDARD_GRAVITY, w),
         )
+
+
+def _gap_after(t: np.ndarray) -> np.ndarray:
+    """True at the last fix before a recording gap that can hold a phase boundary.
+
+    A gap as the track notes them (over GAP_FACTOR times the usual spacing)
+    and :data:`PHASE_GAP` or more: a 1-Hz log's spacing is no gap.
+    """
+    out = np.zeros(t.size, dtype=bool)
+    steps = np.diff(t)
+    usual = GAP_FACTOR * float(np.median(steps)) if steps.size else 0.0
+    out[:-1] = (steps >= PHASE_GAP) & (steps > usual)
+    return out
 
 
 @dataclass(frozen=True)
@@ -794,11 +803,19 @@ def _under_canopy_before(s: _Signals, i: int) -> bool:
     recording gap had its spiral 50 s later taken for a tracking jump).
     """
     # ending EXIT_WINDOW before the fix: a rise is found up to that much after it began
-    end = s.t[i] - EXIT_WINDOW
-    before = (s.t >= end - CANOPY_HOLD) & (s.t <= end)
-    if not before.any() or s.t[before][-1] - s.t[before][0] < 0.8 * CANOPY_HOLD:
+    end = float(s.t[i]) - EXIT_WINDOW
+    return _canopy_between(s, end - CANOPY_HOLD, end)
+
+
+def _canopy_between(s: _Signals, start: float, end: float) -> bool:
+    """Whether the fixes from `start` to `end` [s] fly as under a canopy: slower than CANOPY_SPEED, sinking CANOPY_MIN_DESCENT or more.
+
+    The fixes must cover 0.8 of the span at least (the rule of a hold).
+    """
+    inside = (s.t >= start) & (s.t <= end)
+    if not inside.any() or s.t[inside][-1] - s.t[inside][0] < 0.8 * (end - start):
         return False
-    return bool(np.all(s.speed[before] < CANOPY_SPEED) and np.median(s.vd[before]) >= CANOPY_MIN_DESCENT)
+    return bool(np.all(s.speed[inside] < CANOPY_SPEED) and np.median(s.vd[inside]) >= CANOPY_MIN_DESCENT)
 
 
 def _begins_under_canopy(s: _Signals) -> bool:
@@ -808,10 +825,7 @@ def _begins_under_canopy(s: _Signals) -> bool:
     Cessna 182 stalls near 25 m/s): the logger was switched on under an open
     canopy, after the exit and the opening.
     """
-    first = s.t <= s.t[0] + CANOPY_HOLD
-    if s.t[first][-1] - s.t[0] < 0.8 * CANOPY_HOLD:
-        return False
-    return bool(np.all(s.speed[first] < CANOPY_SPEED) and np.median(s.vd[first]) >= CANOPY_MIN_DESCENT)
+    return _canopy_between(s, float(s.t[0]), float(s.t[0]) + CANOPY_HOLD)
 
 
 def _exit_after_canopy_start(track: Track, s: _Signals) -> _Boundary:
@@ -1177,8 +1191,7 @@ def _first_lasting(t: np.ndarray, still: np.ndarray, start: int, stop: int) -> i
     416 s late and 17 m high, as if observed.
     """
     moving = np.flatnonzero(~still)
-    steps = np.diff(t)
-    usual = GAP_FACTOR * float(np.median(steps)) if steps.size else 0.0
+    gap_after = _gap_after(t)
     for i in np.flatnonzero(still[start:stop]) + start:
         end = np.searchsorted(t, t[i] + STOP_HOLD, side="right")
         k = np.searchsorted(moving, i)
@@ -1189,8 +1202,7 @@ def _first_lasting(t: np.ndarray, still: np.ndarray, start: int, stop: int) -> i
             return int(i)
         if end == t.size and stop == t.size and t[-1] - t[i] >= STOP_HOLD / 3:
             return int(i)
-        gap = end < t.size and t[end] - t[end - 1] >= PHASE_GAP and t[end] - t[end - 1] > usual
-        if gap and t[end - 1] - t[i] >= STOP_HOLD / 3:
+        if end < t.size and gap_after[end - 1] and t[end - 1] - t[i] >= STOP_HOLD / 3:
             return int(i)
     return None
 

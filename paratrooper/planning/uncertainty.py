@@ -59,6 +59,8 @@ VARIABLE: dict[str, str] = {
 }
 #: The pseudo-parameters that stand for (wind_x, wind_z).
 POLAR_WIND = ("wind_speed", "wind_direction")
+#: The uncertain parameters that are a wind of their own: a wind table or a weather file's wind they would replace.
+VARIED_WINDS = ("wind_x", "wind_z", *POLAR_WIND)
 #: The pseudo-parameter added to the jump's own pull altitude [m].
 DEPLOY_OFFSET = "deploy_offset"
 #: The pseudo-parameter of an ensemble's member: each sample draws one, with equal probability

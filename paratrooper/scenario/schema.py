@@ -126,6 +126,11 @@ class Parameter:
         return "--" + self.name.replace("_", "-")
 
     @property
+    def bounded_by(self) -> tuple[str, ...]:
+        """The parameters whose values bound this one (:attr:`below`, :attr:`above`, :attr:`tied`)."""
+        return tuple(o for o in (self.below, self.above, *self.tied) if o is not None)
+
+    @property
     def metavar(self) -> str:
         """The option's placeholder: the unit in capitals (``M_S``), with the word (``S|ground``)."""
         shown = self.unit.upper().replace("/", "_").replace("²", "2").replace("³", "3")
