@@ -1213,15 +1213,13 @@ def _one_sample_back(t: np.ndarray, altitude: np.ndarray, i: int, spacing: float
     """
     if i + 1 >= t.size or not math.isclose(t[i + 1] - t[i], spacing, rel_tol=0.1):
         return False
-    before = t[:i] >= t[i - 1] - span
-    if before.sum() < 2:
+    # the rates on either side, as a clock set back further is taken out (the fixes from `i` on run on)
+    rates = _descent_rates(t, altitude, i - 1, span)
+    if rates is None:
         return False
-    ahead = np.concatenate([[t[i - 1] + spacing], t[i + 1 : i + 1 + max(2, int(span / spacing))] + spacing])
-    heights = np.concatenate([altitude[:i][before], altitude[i : i + ahead.size]])
-    times = np.concatenate([t[:i][before], ahead])
-    rate = -float(np.polyfit(times, heights, 1)[0])
+    rate = 0.5 * (rates[0] + rates[1])
     lost = float(altitude[i - 1] - altitude[i])
-    return rate > MOVING and abs(lost - rate * spacing) < 0.5 * rate * spacing
+    return min(rates) > MOVING and abs(lost - rate * spacing) < 0.5 * rate * spacing
 
 
 def _clock_resets(
@@ -1363,19 +1361,18 @@ def _altitude_spikes(t: np.ndarray, altitude: np.ndarray, v_acc: np.ndarray, max
         return out
     error = np.where(np.isfinite(v_acc), v_acc, max_v_acc)
 
-    def beyond(a: int, b: int) -> int:
-        """+1 if fix `b` is above fix `a` faster than a logger records, -1 if below, else 0."""
+    def beyond(a: Any, b: Any) -> Any:
+        """+1 where fix `b` is above fix `a` faster than a logger records, -1 where below, else 0 (fixes or arrays)."""
         bound = MAX_SPEED * (t[b] - t[a]) + error[a] + error[b]
         rise = altitude[b] - altitude[a]
-        return 1 if rise > bound else -1 if rise < -bound else 0
+        return np.sign(rise) * (np.abs(rise) > bound)
 
     # the steps between neighbours that no body makes, at the fix before each
-    bound = MAX_SPEED * np.diff(t) + error[:-1] + error[1:]
-    steps = np.flatnonzero(np.abs(np.diff(altitude)) > bound).tolist()
-    edges = [-1, *steps, t.size - 1]  # each stretch runs from one step's far fix to the next step's near one
+    step = beyond(np.arange(t.size - 1), np.arange(1, t.size))
+    edges = [-1, *np.flatnonzero(step).tolist(), t.size - 1]  # each stretch: one step's far fix to the next's near
     for n in range(1, len(edges) - 2):
         k, m = edges[n], edges[n + 1]  # the run k+1..m between two impossible steps
-        if beyond(k, k + 1) != -beyond(m, m + 1) or beyond(k, m + 1):
+        if step[k] != -step[m] or beyond(k, m + 1):
             continue
         run, before, after = m - k, k - edges[n - 1], edges[n + 2] - m
         if run <= min(before, after):
