@@ -938,7 +938,7 @@ def read_wind_table(path: str | Path, heading: float | None = None, *, on_map: b
         raise ParameterError("heading", f"is needed to turn the speed,direction table {where} into x and z components")
     heading = check_heading("heading", heading)
     speed, direction = np.array(table["speed"]), np.array(table["direction"])
-    fastest = LIMITS["wind_x"].high  # a component's limit bounds the speed too, and is named as the file has it
+    fastest = LIMITS["wind_speed"].high  # named as the file has it
     for name, values, high, unit in (("speed", speed, fastest, "m/s"), ("direction", direction, 360.0, "degrees")):
         first = _first_outside(values, 0.0, high)
         if first is not None:

@@ -96,7 +96,7 @@ from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
 from paratrooper.physics.drag import balancing_drag_area
 from paratrooper.physics.glide import MIN_GLIDE_RATIO
 from paratrooper.scenario.schema import LOAD_KEYS
-from paratrooper.validation import LIMITS, check_limited
+from paratrooper.validation import LIMITS, check_limited, check_whole
 
 if TYPE_CHECKING:
     from paratrooper.planning.dispersion import DispersionResult
@@ -254,12 +254,10 @@ class Group:
             raise ParameterError(
                 "groups", f"{where}: a tracking group needs freefall_drag_area [m²] (the model has no lift)"
             )
-        n: Any = self.jumpers
-        if isinstance(n, float) and n.is_integer():  # TOML's 1.0 is a float; the number is whole, as --jumpers 2.0
-            n = int(n)
-            object.__setattr__(self, "jumpers", n)
-        if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= 200:
-            raise ParameterError("groups", f"{where}: jumpers must be a whole number from 1 to 200, got {n!r}")
+        try:  # the one rule of --jumpers: TOML's 1.0 is a float, and the number is whole
+            object.__setattr__(self, "jumpers", check_whole("jumpers", self.jumpers))
+        except ParameterError as exc:
+            raise ParameterError("groups", f"{where}: jumpers {exc.message}") from None
         # heights above the ground to the jump's own highest exit, as the plan's --exit-height; a wing's glide
         # ratio and airspeed from the least a gliding canopy flies with, since the wing is one
         top = LIMITS["altitude"].high

@@ -97,7 +97,7 @@ class Profile:
             raise ParameterError("weather", f"altitudes{where} must increase from the lowest level up")
         # the limits a jump's own tables hold these numbers to, so that a file is refused as the
         # weather it is, before the wind and atmosphere tables made of it would be (naming options not typed)
-        wind = LIMITS["wind_x"]  # a speed within it gives components within it on any heading
+        wind = LIMITS["wind_speed"]  # a speed within it gives components within wind_x's on any heading
         speed = np.hypot(self.wind_north, self.wind_east)
         if np.any(speed > wind.high):
             i = int(np.argmax(speed > wind.high))
