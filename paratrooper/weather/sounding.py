@@ -160,8 +160,8 @@ def read_sounding(path: str | Path) -> Sounding:
             _check_units(columns, stripped.split(), number, name)
             continue  # the units row
         cells = []
-        for start, end in zip(starts, ends, strict=True):
-            cell = line[start:end].strip()
+        for first, last in zip(starts, ends, strict=True):  # not `end`, the table's end
+            cell = line[first:last].strip()
             try:
                 cells.append(float(cell) if cell else math.nan)
             except ValueError:
