@@ -197,3 +197,17 @@ def test_every_option_a_page_gives_a_subcommand_is_that_subcommands():
         if option not in options[match.group(1)]
     ]
     assert wrong == []
+
+
+def test_the_version_is_the_distributions_and_the_command_lines(capsys):
+    # one version, written in paratrooper/__init__.py: the distribution's metadata and --version read it
+    from importlib.metadata import version
+
+    import paratrooper
+    from paratrooper.cli.main import main
+
+    assert version("paratrooper") == paratrooper.__version__
+    with pytest.raises(SystemExit) as stop:
+        main(["--version"])
+    assert stop.value.code == 0
+    assert capsys.readouterr().out == f"paratrooper {paratrooper.__version__}\n"

@@ -40,7 +40,10 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     """The command line's parser: every subcommand, or only `command` if it is one of :data:`LIGHT_SUBCOMMANDS`."""
     from paratrooper.cli.options import Parser
 
+    from paratrooper import __version__
+
     parser = Parser(prog="paratrooper", description="Position and velocity of a paratrooper from exit to touchdown.")
+    parser.add_argument("--version", action="version", version=f"paratrooper {__version__}")
     sub = parser.add_subparsers(dest="command", parser_class=Parser)
     if command in LIGHT_SUBCOMMANDS:
         importlib.import_module(f"paratrooper.cli.{command}").add_parser(sub)
@@ -376,7 +379,7 @@ def _run(argv: list[str] | None) -> int:
             _check_current_folder()
             TYPED_AS_FOLDERS.clear()  # this command line's own, not an earlier main()'s
             argv = list(sys.argv[1:] if argv is None else argv)
-            if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help")):
+            if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help", "--version")):
                 argv.insert(0, "simulate")
             parser = build_parser(argv[0])  # imports the subcommands, and with them the library
             args = parser.parse_args(argv)
