@@ -350,6 +350,27 @@ def test_a_copy_of_a_log_under_another_name_is_refused(command, capsys, tmp_path
     )
 
 
+def test_logs_of_other_sizes_are_not_read_to_be_compared(tmp_path, monkeypatch):
+    # the copy check read every log's bytes, and the reader read them again: only logs of one size can be copies
+    import builtins
+
+    from paratrooper.cli.log_options import check_distinct
+
+    logs = [tmp_path / "A.CSV", tmp_path / "B.CSV", tmp_path / "C.CSV"]
+    for log, text in zip(logs, ["time,hMSL\n1,2\n", "time,hMSL\n1,20\n", "time,hMSL\n1,30\n"], strict=True):
+        log.write_text(text)
+    opened: list[str] = []
+    real_open = builtins.open
+
+    def counting_open(file, *args, **kwargs):
+        opened.append(str(file))
+        return real_open(file, *args, **kwargs)
+
+    monkeypatch.setattr(builtins, "open", counting_open)
+    assert check_distinct(logs) == logs
+    assert opened == [str(logs[1]), str(logs[2])]
+
+
 def test_a_log_re_saved_with_other_bytes_is_the_same_jump_to_fit(capsys, tmp_path):
     # CRLF line ends: other bytes, the same fixes; fit counted them as two jumps, with a drag spread of 0 %
     log = Path(__file__).parent / "data" / "skyderby-loen-jump.CSV"

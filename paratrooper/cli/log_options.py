@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import sys
 from pathlib import Path
 from typing import Any, TextIO
@@ -104,26 +105,33 @@ def check_distinct(logs: list[Path], folders: list[Path | None] | None = None) -
         return repr(str(logs[i])) + ("" if folder is None else f", in the folder {str(folder)!r},")
 
     seen: dict[str, int] = {}
-    contents: dict[bytes, int] = {}
     for i, path in enumerate(logs):
         first = seen.setdefault(os.path.realpath(path), i)
         if first != i:
             raise ParameterError(
                 f"LOG {i + 1}", f"{named(i)} is LOG {first + 1} again ({named(first).rstrip(',')}): give each log once"
             )
-        if os.path.isfile(path):  # a copy under another name is the same jump too
-            try:
-                with open(path, "rb") as f:
-                    digest = hashlib.sha256(f.read()).digest()
-            except OSError:
-                continue  # the reader names what is wrong with it
-            first = contents.setdefault(digest, i)
-            if first != i:
-                raise ParameterError(
-                    f"LOG {i + 1}",
-                    f"{named(i)} holds the same bytes as LOG {first + 1} ({named(first).rstrip(',')}), a copy of the "
-                    "same jump: give each log once",
-                )
+    # A copy under another name is the same jump too. Only logs of one size can be copies, so only
+    # those are read here: the reader reads every log anyway, and a folder of logs is not read twice.
+    sizes: dict[int, list[int]] = {}
+    for i, path in enumerate(logs):
+        with contextlib.suppress(OSError):  # the reader names what is wrong with it
+            if os.path.isfile(path):
+                sizes.setdefault(os.path.getsize(path), []).append(i)
+    contents: dict[bytes, int] = {}
+    for i in sorted(i for alike in sizes.values() if len(alike) > 1 for i in alike):
+        try:
+            with open(logs[i], "rb") as f:
+                digest = hashlib.sha256(f.read()).digest()
+        except OSError:
+            continue
+        first = contents.setdefault(digest, i)
+        if first != i:
+            raise ParameterError(
+                f"LOG {i + 1}",
+                f"{named(i)} holds the same bytes as LOG {first + 1} ({named(first).rstrip(',')}), a copy of the "
+                "same jump: give each log once",
+            )
     return logs
 
 

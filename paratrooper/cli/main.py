@@ -38,9 +38,8 @@ LIGHT_SUBCOMMANDS = ("track", "fit")
 
 def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     """The command line's parser: every subcommand, or only `command` if it is one of :data:`LIGHT_SUBCOMMANDS`."""
-    from paratrooper.cli.options import Parser
-
     from paratrooper import __version__
+    from paratrooper.cli.options import Parser
 
     parser = Parser(prog="paratrooper", description="Position and velocity of a paratrooper from exit to touchdown.")
     parser.add_argument("--version", action="version", version=f"paratrooper {__version__}")
