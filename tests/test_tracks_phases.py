@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from paratrooper.logs.phases import NoJumpError, find_phases, smoothed_derivative
+from paratrooper.logs.phases import NoJumpError, find_jumps, find_phases, smoothed_derivative
 from paratrooper.logs.tracks import format_flysight, geodetic_from_local, read_track
 
 STEP = 0.2
@@ -421,5 +421,27 @@ def test_a_spiral_under_the_canopy_is_no_exit(tmp_path):
     text, _ = profile(pieces)
     path = tmp_path / "log.csv"
     path.write_text(without(text, (exit_t - 1.9, exit_t + 8.1)), encoding="utf-8")
-    with pytest.raises(NoJumpError, match="^no jump found"):
+    with pytest.raises(NoJumpError, match="^the recording gap from t = .* holds a whole free fall") as found:
         find_phases(read_track(path))
+    assert "spiral" not in str(found.value)
+
+
+def test_a_gap_over_a_whole_free_fall_is_named_and_a_later_jump_still_found(tmp_path):
+    # the whole free fall of a real log in a 72-s gap was "a free fall at t = 1562.8 s" (the landing's swoop)
+    # that "never shows canopy flight"; the gap is now named, and the log's next jump is found after its landing
+    pieces, exit_t = hop_and_pop()
+    landed = sum(np.arange(0.0, p[0] - 1e-9, STEP).size * STEP for p in pieces)  # as profile lays them
+    second = standard_jump([*climb_to(4000.0), (30.0, const(0.0), const(40.0))])
+    second_exit = landed + 60.0 + 3970.0 / 5.0 + 30.0
+    text, _ = profile([*pieces, *second])
+    path = tmp_path / "log.csv"
+    path.write_text(without(text, (exit_t - 1.9, exit_t + 8.1)), encoding="utf-8")
+    track = read_track(path)
+    jumps = find_jumps(track)
+    assert len(jumps) == 1
+    assert jumps[0].exit.t == pytest.approx(second_exit, abs=0.5)
+    alone = tmp_path / "alone.csv"
+    alone.write_text(without(profile(pieces)[0], (exit_t - 1.9, exit_t + 8.1)), encoding="utf-8")
+    with pytest.raises(NoJumpError) as found:
+        find_phases(read_track(alone))
+    assert str(found.value).startswith(f"the recording gap from t = {exit_t - 2.0:.1f} s to ")

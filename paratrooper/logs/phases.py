@@ -726,6 +726,17 @@ def _find_exit(track: Track, s: _Signals, start: int) -> _Boundary:
         if falls or begun or cut:
             in_gap = int(a)
             break
+        if _fall_unseen(track, s, a):
+            lost = float(track.altitude[a] - track.altitude[b])
+            _, still = _stops(t, track)
+            landed = _first_lasting(t, still, b, n)
+            raise _NoFall(
+                f"the recording gap from t = {t[a]:.1f} s to {t[b]:.1f} s holds a whole free fall, its exit and its "
+                f"opening: {lost:.0f} m lost in {t[b] - t[a]:.1f} s, faster than a canopy descends "
+                f"({MAX_CANOPY_DESCENT:g} m/s), from an aircraft's flight to a canopy's; the log has no fix "
+                "of it",
+                n if landed is None else landed + 1,
+            )
     if in_gap is not None:
         rise = _fall_before_gap(t, vd, in_gap)
         if rise is not None:
@@ -893,6 +904,14 @@ def _exit_before_opening(track: Track, s: _Signals, start: int) -> _Boundary | N
     return _Boundary(run_end, _exit_time(t, vd, run_end))
 
 
+def _across_gap(track: Track, a: int) -> tuple[float, float, float]:
+    """The altitude lost [m] across the gap after fix `a`, the gap's length [s], and the two fixes' vertical accuracy [m] (10 m each where the log does not say)."""
+    b = a + 1
+    accuracy = track.v_acc[[a, b]]
+    slack = float(np.sum(np.where(np.isfinite(accuracy), accuracy, 10.0)))
+    return float(track.altitude[a] - track.altitude[b]), float(track.t[b] - track.t[a]), slack
+
+
 def _fall_fits_gap(track: Track, a: int) -> bool:
     """Whether the altitude lost across the gap after fix `a` is one a fall can lose.
 
@@ -900,18 +919,37 @@ def _fall_fits_gap(track: Track, a: int) -> bool:
     terminal speed (a wingsuit may dive faster for a while, then pull out):
     across the gap it descends no faster on average than the fastest
     vertical speed at the gap's ends and over the 10 s after it, give or take
-    the two fixes' vertical accuracy (10 m each where the log does not say).
+    the two fixes' vertical accuracy (:func:`_across_gap`).
     A log that claims more (a cold start's fixes 3 km off) holds no exit there.
     """
     t = track.t
     b = a + 1
-    span = float(t[b] - t[a])
-    accuracy = track.v_acc[[a, b]]
-    slack = float(np.sum(np.where(np.isfinite(accuracy), accuracy, 10.0)))
-    lost = float(track.altitude[a] - track.altitude[b])
+    lost, span, slack = _across_gap(track, a)
     after = (t >= t[b]) & (t <= t[b] + 10.0)
     fastest = max(float(track.vel_down[a]), float(np.max(track.vel_down[after])))
     return lost <= fastest * span + slack
+
+
+def _fall_unseen(track: Track, s: _Signals, a: int) -> bool:
+    """Whether the gap after fix `a` holds a whole free fall: from an aircraft's flight to a canopy's, losing more than a canopy can.
+
+    A canopy descends at most :data:`MAX_CANOPY_DESCENT`; across the gap the
+    altitude falls faster than that, give or take the two fixes' vertical
+    accuracy, and the flight before it descends slower than
+    :data:`EXIT_MIN_DOWN` (an aircraft's, not a spiral's under the canopy)
+    while the flight after it is a canopy's: the exit and the
+    opening are both in the gap (a hop and pop whose GPS lost its fix from
+    the door to the open canopy), and no fix shows the fall
+    (:func:`_across_gap`).
+    """
+    t = s.t
+    b = a + 1
+    lost, span, slack = _across_gap(track, a)
+    if lost <= MAX_CANOPY_DESCENT * span + slack:
+        return False
+    ta, tb = float(t[a]), float(t[b])
+    before = (t >= ta - CANOPY_HOLD) & (t <= ta)
+    return float(np.median(s.vd[before])) < EXIT_MIN_DOWN and _canopy_between(s, tb, tb + CANOPY_HOLD)
 
 
 def _holds(t: np.ndarray, vd: np.ndarray, k: int, level: float) -> bool:
