@@ -3,7 +3,7 @@ import math
 
 import pytest
 
-from paratrooper import REPORT_JUMP, Jump, Numerics, ParameterError
+from paratrooper import REPORT_JUMP, Jump, Numerics, ParameterError, simulate
 
 POSITIVE = ["altitude", "mass", "gravity", "drag_freefall", "drag_open", "air_density"]
 NON_NEGATIVE = ["aircraft_speed", "deploy_time"]
@@ -46,9 +46,9 @@ PHYSICAL = dict(drag_open=None, canopy_diameter=7.0, canopy_cd=0.56)
 @pytest.mark.parametrize(
     ("changes", "match"),
     [
-        (dict(canopy_diameter=7.0, canopy_cd=0.56), "^drag_open: give exactly one of drag_open"),
+        (dict(drag_open=10.0, canopy_diameter=7.0, canopy_cd=0.56), "^drag_open: give exactly one of drag_open"),
         (dict(drag_open=None), "^drag_open: give exactly one of drag_open"),
-        (dict(freefall_drag_area=0.5), "^drag_freefall: give exactly one of"),
+        (dict(drag_freefall=0.2, freefall_drag_area=0.5), "^drag_freefall: give exactly one of"),
         (dict(drag_open=None, canopy_diameter=7.0), "^canopy_cd: canopy_diameter and canopy_cd go together"),
         ({**PHYSICAL, "canopy_diameter": -7.0}, "^canopy_diameter: must be a finite number >= 0.1"),
         ({**PHYSICAL, "canopy_cd": 0.0}, "^canopy_cd: must be a finite number >= 0.05"),
@@ -257,6 +257,30 @@ def test_flat_keywords_are_laid_over_the_objects_given():
     assert jump.triggers == (Trigger.at_time(50.0),)
 
 
+@pytest.mark.parametrize(
+    ("flat", "composed", "expected"),
+    [
+        # a scenario's deploy_altitude replaces the report's 60-s pull; in Python it was laid beside it, and the
+        # pull at 60 s fired 518 m above the altitude asked for
+        (dict(deploy_altitude=1000.0), "triggers", (Trigger.at_altitude(1000.0),)),
+        (dict(freefall_drag_area=0.5), "jumper", Jumper(80.0, DragArea(0.5))),
+        (dict(canopy_diameter=7.0, canopy_cd=0.56), "canopy", RoundCanopy(7.0, 0.56)),
+        # an AAD is a second trigger beside the pull, as in a scenario
+        (dict(aad_altitude=300.0), "triggers", (Trigger.at_time(60.0), Trigger.aad(300.0))),
+    ],
+)
+def test_a_flat_keyword_replaces_the_default_it_gives_another_way(flat, composed, expected):
+    assert getattr(Jump(**flat), composed) == expected
+    assert getattr(dataclasses.replace(REPORT_JUMP, **flat), composed) == expected
+
+
+def test_the_flat_deploy_altitude_deploys_there():
+    # against the report's terminal speed: 1000 m is reached after the fall at sqrt(m g / c)
+    result = simulate(Jump(deploy_altitude=1000.0, numerics=Numerics("fast")))
+    assert result.deploy.trigger == "altitude"
+    assert result.deploy.y == pytest.approx(1000.0, abs=0.01)
+
+
 def test_unknown_keywords_and_wrong_objects_are_refused():
     with pytest.raises(TypeError, match="unexpected keyword argument 'weight'"):
         Jump(weight=80.0)
@@ -296,3 +320,11 @@ def test_a_value_beside_its_limit_does_not_read_as_the_limit(value, limit, text)
     from paratrooper.validation import beside
 
     assert beside(value, limit) == text
+
+
+def test_a_jumps_flat_view_cannot_be_written():
+    # REPORT_JUMP.flat["mass"] = 1.0 was taken, and every later result's JSON said 1 kg for a run at 80 kg
+    jump = Jump()
+    with pytest.raises(TypeError):
+        jump.flat["mass"] = 1.0  # type: ignore[index]
+    assert REPORT_JUMP.flat["mass"] == 80.0

@@ -27,7 +27,9 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
+import types
 import warnings
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Literal, TypeVar
 
@@ -320,7 +322,7 @@ def _from_flat(d: dict[str, Any]) -> dict[str, Any]:
     }
 
 
-def inert_parameters(flat: dict[str, Any]) -> dict[str, str]:
+def inert_parameters(flat: Mapping[str, Any]) -> dict[str, str]:
     """The parameters that change nothing in the jump of `flat` (:attr:`Jump.flat`), each with what it applies to.
 
     A profile's shape under another profile, a scale or veer of a wind
@@ -492,13 +494,9 @@ class Jump(CachedState):
         values["triggers"] = normalize_triggers(values["triggers"])
         if flat:
             lower = _flatten(values)
-            # a canopy given one way replaces the one given another way below it
-            if flat.get("glide_canopy") is not None:
-                lower.update({k: None for k in ("drag_open", "canopy_diameter", "canopy_cd") if k not in flat})
-            elif any(flat.get(k) is not None for k in ("drag_open", "canopy_diameter", "canopy_cd")):
-                lower["glide_canopy"] = None
-            if "atmosphere" in flat and "atmosphere_table" not in flat:  # a kind named replaces a table below
-                lower["atmosphere_table"] = None
+            # a quantity given one way replaces the one given another way below it, as a scenario's key
+            # replaces the report's (deploy_altitude the 60-s pull, a drag area the lumped drag)
+            lower.update(schema.cleared_by(k for k, v in flat.items() if v is not None))
             data = {**lower, **flat}
             _check_flat(data)
             values = _from_flat(data)
@@ -604,16 +602,17 @@ class Jump(CachedState):
     # --- the flat parameters, read from the objects -------------------------------------
 
     @functools.cached_property
-    def flat(self) -> dict[str, Any]:
-        """The flat parameters of the objects (:data:`FLAT_PARAMETERS`), read once.
+    def flat(self) -> Mapping[str, Any]:
+        """The flat parameters of the objects (:data:`FLAT_PARAMETERS`), read once, read-only.
 
-        Not to be changed: a variant is made with :meth:`with_`.
+        A variant is made with :meth:`with_` (a view that could be written
+        would change what every later result says of its jump).
 
         A parameter that does not apply to the objects (the exponent of a
         uniform wind, the constant density under the standard atmosphere)
         reads as its default.
         """
-        return _flatten({k: getattr(self, k) for k in _FIELDS})
+        return types.MappingProxyType(_flatten({k: getattr(self, k) for k in _FIELDS}))
 
     def added_mass_terms(self) -> tuple[float, float]:
         """``(A, B)`` with the open canopy's added mass ``m_a = A + B·ρ`` [kg], [m³]: none for a lumped canopy."""
