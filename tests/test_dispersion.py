@@ -151,10 +151,10 @@ def test_dispersion_refuses_a_deploy_offset_of_a_jump_pulled_by_time_before_any_
 # --- statistics against known distributions ----------------------------------------------
 
 
-def synthetic(points, extra=None):
+def synthetic(points, **given):
     n = len(points)
     outputs = {k: np.full(n, np.nan) for k in ("landing_t", "landing_speed", "drift", "peak_force")}
-    outputs.update(landing_x=points[:, 0], landing_z=points[:, 1], peak_drag_g=np.full(n, np.nan))
+    outputs.update({"landing_x": points[:, 0], "landing_z": points[:, 1], "peak_drag_g": np.full(n, np.nan), **given})
     return DispersionResult(BASE, {}, None, {}, np.array(["ok"] * n), outputs, {})
 
 
@@ -542,9 +542,9 @@ def test_histogram_of_a_quantity_without_spread_is_one_bar():
     from paratrooper.plotting import plot_histograms
 
     rng = np.random.default_rng(3)
-    result = synthetic(rng.normal(0.0, 10.0, size=(50, 2)))
-    result.outputs["landing_speed"][:] = rng.normal(9.0, 0.3, 50)
-    result.outputs["peak_drag_g"][:] = 50.0 + rng.normal(0.0, 1e-6, 50)  # solver noise
+    points = rng.normal(0.0, 10.0, size=(50, 2))
+    speeds = rng.normal(9.0, 0.3, 50)
+    result = synthetic(points, landing_speed=speeds, peak_drag_g=50.0 + rng.normal(0.0, 1e-6, 50))  # solver noise
     drawn = plot_histograms(result)
     counts, edges, _ = drawn["peak_drag_g"]
     assert list(counts) == [50.0]

@@ -16,7 +16,7 @@ PACKAGE = Path(__file__).resolve().parents[1] / "paratrooper"
 
 #: Lowest first; the README's map of the layout says the same.
 LAYERS: tuple[tuple[str, ...], ...] = (
-    ("errors", "validation", "lazy", "angles"),
+    ("errors", "validation", "lazy", "angles", "records"),
     ("io",),
     ("physics",),
     ("scenario", "weather"),

@@ -44,3 +44,44 @@ def test_dataframe(result):
 def test_result_is_frozen(result):
     with pytest.raises(dataclasses.FrozenInstanceError, match="cannot assign to field 't'"):
         result.t = None
+
+
+def test_a_results_arrays_cannot_be_written(result):
+    # r.t[0] = 123 was taken, and the CSV, the data frame and the statistics then exported the edit
+    with pytest.raises(ValueError, match="read-only"):
+        result.y[0] = -7.0
+    assert result.y[0] == 5000.0
+    assert result.drag_trace is not None
+    with pytest.raises(ValueError, match="read-only"):
+        result.drag_trace[1][0] = 0.0
+
+
+def test_a_results_arrays_are_views_the_callers_own_stay_writable():
+    from paratrooper.records import read_only
+
+    mine = np.arange(3.0)
+    view = read_only(mine)
+    mine[0] = 5.0  # the caller's array is the caller's
+    assert view[0] == 5.0
+    assert not view.flags.writeable
+
+
+def test_a_solutions_and_a_dispersions_mappings_cannot_be_written():
+    import pickle
+
+    from paratrooper import build_report_model, solve
+    from paratrooper.planning.dispersion import DispersionResult
+
+    with build_report_model(REPORT_JUMP) as model:
+        solution = solve(model)
+    with pytest.raises(TypeError, match="read-only"):
+        solution.states["y"] = None
+    with pytest.raises(ValueError, match="read-only"):
+        solution.states["y"][0] = 0.0
+    d = DispersionResult(REPORT_JUMP, {}, None, {}, np.array(["ok"]), {"landing_x": np.zeros(1)}, {})
+    with pytest.raises(ValueError, match="read-only"):
+        d.status[0] = "failed"
+    with pytest.raises(TypeError, match="read-only"):
+        d.errors[0] = "x"
+    again = pickle.loads(pickle.dumps(d))
+    np.testing.assert_array_equal(again.outputs["landing_x"], np.zeros(1))

@@ -38,11 +38,12 @@ LIGHT_SUBCOMMANDS = ("track", "fit")
 
 def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     """The command line's parser: every subcommand, or only `command` if it is one of :data:`LIGHT_SUBCOMMANDS`."""
-    from paratrooper import __version__
+    from importlib.metadata import version
+
     from paratrooper.cli.options import Parser
 
     parser = Parser(prog="paratrooper", description="Position and velocity of a paratrooper from exit to touchdown.")
-    parser.add_argument("--version", action="version", version=f"paratrooper {__version__}")
+    parser.add_argument("--version", action="version", version=f"paratrooper {version('paratrooper')}")
     sub = parser.add_subparsers(dest="command", parser_class=Parser)
     if command in LIGHT_SUBCOMMANDS:
         importlib.import_module(f"paratrooper.cli.{command}").add_parser(sub)

@@ -95,6 +95,7 @@ from paratrooper.physics.drag import steady_speed
 from paratrooper.physics.glide import GlideCanopy, heading_table
 from paratrooper.physics.state import State
 from paratrooper.physics.triggers import Trigger
+from paratrooper.records import freeze
 from paratrooper.scenario.jump import Jump, Numerics
 from paratrooper.scenario.schema import FLIGHT, PARAMETERS
 from paratrooper.validation import LIMITS, check_number, check_whole
@@ -600,6 +601,9 @@ class GuidanceResult:
     final_heading: float | None
     solve_time: float
     solves: int
+
+    def __post_init__(self) -> None:
+        freeze(self)
 
     @property
     def turn_rate(self) -> NDArray[np.float64]:

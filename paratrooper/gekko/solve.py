@@ -24,6 +24,7 @@ from paratrooper.gekko.build import JumpModel
 from paratrooper.gekko.session import MESSAGE_LENGTH as MESSAGE_LENGTH
 from paratrooper.gekko.session import failure_message, failure_reason
 from paratrooper.physics.state import State
+from paratrooper.records import freeze
 from paratrooper.validation import MAX_GRID_POINTS
 
 #: The arrays :func:`solve` extracts from a :class:`~paratrooper.gekko.build.JumpModel`.
@@ -49,6 +50,9 @@ class Solution:
     t: np.ndarray
     states: dict[str, np.ndarray]
     solve_time: float
+
+    def __post_init__(self) -> None:
+        freeze(self)
 
     def state(self, i: int) -> State:
         """The state at grid index `i`."""

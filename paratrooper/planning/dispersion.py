@@ -43,6 +43,7 @@ from paratrooper.gekko.settings import settings_for
 from paratrooper.io.files import StreamedCSV, Target, check_outputs
 from paratrooper.planning.footprint import STATUSES
 from paratrooper.planning.uncertainty import DEPLOY_OFFSET, MEMBER, POLAR_WIND, Choice, Distribution, check_polar
+from paratrooper.records import freeze
 from paratrooper.scenario.jump import Fidelity, Jump
 from paratrooper.validation import check_limited, check_whole
 
@@ -296,6 +297,9 @@ class DispersionResult:
     outputs: dict[str, np.ndarray]
     errors: dict[int, str]
     requested: int | None = None
+
+    def __post_init__(self) -> None:
+        freeze(self)
 
     @property
     def complete(self) -> bool:

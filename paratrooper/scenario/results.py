@@ -11,6 +11,7 @@ from numpy.typing import NDArray
 
 from paratrooper.io.files import Target, json_text, write_output
 from paratrooper.physics.glide import KNOT
+from paratrooper.records import freeze
 from paratrooper.scenario.jump import Jump
 
 if TYPE_CHECKING:
@@ -209,6 +210,9 @@ class JumpResult:
     opening: Opening | None
     solver: SolverInfo
     drag_trace: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None
+
+    def __post_init__(self) -> None:
+        freeze(self)
 
     @property
     def impact(self) -> str | None:
