@@ -677,6 +677,27 @@ def test_a_constant_density_under_another_atmosphere_is_refused(argv, atmosphere
     )
 
 
+LUMPED_DENSITY = (
+    "applies to drag given as areas (freefall_drag_area, canopy_diameter), and the jump's lumped coefficients "
+    "already include the air density"
+)
+
+
+def test_a_density_varied_beside_lumped_drag_is_refused(capsys):
+    # every sample's row was the same, CEP 0.0 m: c = ½ρC_D·S holds its density already
+    argv = ["dispersion", "--samples", "3", "--seed", "2", "--quiet", "--drag-law", "vector"]
+    line = refused([*argv, "--vary", "air-density=normal:1.2:0.1"], capsys)
+    assert line == (
+        f"paratrooper: error: --vary air-density=normal:1.2:0.1: varies air_density, which {LUMPED_DENSITY}: "
+        "it changes nothing in this jump"
+    )
+
+
+def test_a_density_typed_beside_lumped_drag_is_refused(capsys):
+    line = refused(["simulate", "--air-density", "1.1"], capsys)
+    assert line == f"paratrooper: error: --air-density: {LUMPED_DENSITY}: it changes nothing in this jump"
+
+
 def test_a_scenarios_constant_density_under_the_standard_atmosphere_is_refused(tmp_path, capsys):
     path = tmp_path / "s.toml"
     path.write_text('atmosphere = "isa"\nair_density = 1.0\nfreefall_drag_area = 0.5\ndrag_freefall = false\n')

@@ -326,8 +326,8 @@ def inert_parameters(flat: Mapping[str, Any]) -> dict[str, str]:
     """The parameters that change nothing in the jump of `flat` (:attr:`Jump.flat`), each with what it applies to.
 
     A profile's shape under another profile, a scale or veer of a wind
-    that is not there, and a constant density under another atmosphere:
-    given or varied, they leave every number as it was, which a user who
+    that is not there, and a constant density under another atmosphere or
+    beside lumped drag coefficients: given or varied, they leave every number as it was, which a user who
     gave them did not mean.
     """
     profile = flat["wind_profile"]
@@ -343,6 +343,12 @@ def inert_parameters(flat: Mapping[str, Any]) -> dict[str, str]:
             inert[name] = "acts on the wind, and the jump has none"
     if flat["atmosphere"] != "constant":
         inert["air_density"] = f"is the constant atmosphere's, and the jump's is {flat['atmosphere']!r}"
+    elif flat["drag_freefall"] is not None and flat["drag_open"] is not None:
+        # lumped coefficients c = ½ρC_D·S hold their density already, and a lumped canopy has no added mass
+        inert["air_density"] = (
+            "applies to drag given as areas (freefall_drag_area, canopy_diameter), and the jump's lumped "
+            "coefficients already include the air density"
+        )
     return inert
 
 
