@@ -299,6 +299,18 @@ def test_a_varied_wind_beside_the_files_is_refused(tmp_path, capsys):
     assert "--vary wind-x=normal:0:2: the weather file gives the wind: vary wind-scale and wind-turn" in err
 
 
+def test_a_varied_polar_wind_beside_the_files_is_refused_as_every_varied_wind(tmp_path, capsys):
+    # it blamed --heading, which was given: the polar wind's jump was built without the track the file needs
+    args = ["dispersion", *JUMP, "--altitude", "3000", "--ground-elevation", "491"]  # --heading 60 in JUMP
+    weather = ["--weather", SOUNDING, "--time", "2020-02-22T12:00Z", "--at", "46.81", "6.94"]
+    polar = ["--vary", "wind-speed=normal:5:1", "--vary", "wind-direction=uniform:0:360"]
+    err = bad(tmp_path, capsys, [*args, *weather, *polar])
+    assert err.strip() == (
+        "paratrooper: error: --vary wind-direction=uniform:0:360: the weather file gives the wind: vary wind-scale "
+        "and wind-turn (the forecast's speed and direction error), not wind-direction, wind-speed"
+    )
+
+
 def test_a_scenarios_varied_wind_beside_the_files_is_named_in_the_file(tmp_path, capsys):
     # "--vary: ..." for an [uncertainty] table, no --vary typed
     scenario = tmp_path / "s.toml"

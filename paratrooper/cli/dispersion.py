@@ -130,9 +130,11 @@ def _checked(args: argparse.Namespace):
     # a table, or what the scenario's uncertainty rule refuses below, naming the file
     table = scenario.get("uncertainty")
     polar = polar or (isinstance(table, dict) and bool(set(table) & set(POLAR_WIND)))
-    if polar and args.exit is None and args.wind_table is None:
+    weather = getattr(args, "weather", None) is not None or "weather" in scenario
+    if polar and args.exit is None and args.wind_table is None and not weather:
         # the heading (typed, or the scenario's: the aircraft's track) turns the polar wind into components;
-        # the jump itself is off the map
+        # the jump itself is off the map (under a weather file, whose wind needs the track, the polar wind is
+        # refused below, by the rule of every varied wind there)
         base = jump_from_args(argparse.Namespace(**{**vars(args), "heading": None, "target_on_map": True}))
     else:
         base = jump_from_args(args)
