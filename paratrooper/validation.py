@@ -197,6 +197,7 @@ LIMITS: dict[str, Limit] = {
     "group_exit_interval": Limit(0.0, 60.0, "s", "groups leave some 5 s apart; a pass lasts a minute or two"),
     "samples": Limit(1.0, 1_000_000.0, "-", "a footprint settles with a few thousand samples"),
     "workers": Limit(1.0, 1_024.0, "-", "one per core"),
+    "dpi": Limit(10.0, 2_400.0, "dots per inch", "screens show 72 to 220, printers print up to 2400"),
     "min_satellites": Limit(0.0, 200.0, "-", "GPS, GLONASS, Galileo and BeiDou fly about 120 satellites"),
     "target": Limit(-1e6, 1e6, "m", "a target within 1000 km of the exit point"),
     "start": Limit(-1e6, 1e6, "m", "an opening point within 1000 km of the local origin"),

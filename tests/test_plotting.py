@@ -95,3 +95,32 @@ def test_figures_stopped_while_being_written_leave_none_behind(tmp_path):
         write_figures({f"f{i}": (lambda i=i: draw(i)) for i in range(4)}, folder)
     plt.close("all")
     assert not folder.exists()
+
+
+@pytest.mark.parametrize(
+    ("changes", "line"),
+    [
+        # matplotlib's "dpi must be positive", and at 10**6 a MemoryError from the renderer
+        ({"dpi": 0}, "dpi: must be a whole number from 10 to 2400, got 0"),
+        ({"dpi": 10**6}, "dpi: must be a whole number from 10 to 2400, got 1000000"),
+        ({"dpi": float("nan")}, "dpi: must be a whole number from 10 to 2400, got nan"),
+        ({"folder": None}, "folder: must be a folder's name (a str or a path), got NoneType"),
+    ],
+)
+def test_save_figures_refuses_a_resolution_or_folder_it_cannot_write(result, tmp_path, changes, line):
+    given = {"folder": tmp_path / "figs", **changes}
+    with pytest.raises(ParameterError) as refused:
+        save_figures(result, **given)
+    assert str(refused.value) == line
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_save_figures_does_not_make_a_missing_parent(result, tmp_path, monkeypatch):
+    # a parent removed during a run was made again, without a word
+    from paratrooper.errors import OutputError
+
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(OutputError) as refused:
+        save_figures(result, "gone/figs")
+    assert str(refused.value) == "folder: cannot make 'gone/figs': its folder 'gone' does not exist"
+    assert list(tmp_path.iterdir()) == []

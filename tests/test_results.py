@@ -85,3 +85,14 @@ def test_a_solutions_and_a_dispersions_mappings_cannot_be_written():
         d.errors[0] = "x"
     again = pickle.loads(pickle.dumps(d))
     np.testing.assert_array_equal(again.outputs["landing_x"], np.zeros(1))
+
+
+@pytest.mark.parametrize("path", [None, 3])
+def test_an_export_to_what_is_no_file_name_is_refused(result, path, tmp_path, monkeypatch):
+    # to_csv(None) wrote ./None, to_json(3) ./3
+    from paratrooper import ParameterError
+
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(ParameterError, match=r"^path: must be a file name \(a str or a path\), got "):
+        result.to_csv(path)
+    assert list(tmp_path.iterdir()) == []

@@ -290,7 +290,14 @@ def _open_descriptor(text: str, path: Path) -> bool:
     return str(path).startswith("/proc/") or text.startswith(("/dev/std", "/dev/fd/", "/proc/"))
 
 
+def check_name(option: str, given: Any, what: str) -> None:
+    """Refuse a path that is neither a str nor a path object: ``str(None)`` is a name too, and ``./None`` was written."""
+    if not isinstance(given, (str, os.PathLike)):
+        raise ParameterError(option, f"must be {what} (a str or a path), got {type(given).__name__}")
+
+
 def _check_one(option: str, given: str | Path, stdout_ok: bool = True) -> Target:
+    check_name(option, given, "a file name")
     text = str(given)
     if text == STDOUT:
         return Target(option, None, True)
@@ -439,6 +446,7 @@ def check_folder(
     """
     if str(folder) == STDOUT:  # everywhere else "-" is the standard output, which holds no folder of figures
         raise ParameterError(option, "is a folder for the files; '-' (the standard output) cannot hold them")
+    check_name(option, folder, "a folder's name")
     path = Path(folder)
     name = shown(folder)
     taken: dict[str, str] = {}
@@ -478,14 +486,20 @@ def check_folder(
 
 
 def make_folder(folder: str | Path, option: str = "folder") -> Path:
-    """Make an output folder (and its parents) if missing; a refusal is an :class:`OutputError` naming `option`.
+    """Make an output folder if missing, in its existing parent; a refusal is an :class:`OutputError` naming `option`.
 
-    The folder was checked before the work (:func:`check_folder`); what can
-    still fail here is the machine (a parent removed since, a full disk).
+    The folder was checked before the work (:func:`check_folder`), its
+    parent there then; what can still fail here is the machine (a full disk,
+    the parent removed since, which is not made again: the user removed it).
     """
+    check_name(option, folder, "a folder's name")
     path = Path(folder)
     try:
-        path.mkdir(parents=True, exist_ok=True)
+        path.mkdir(exist_ok=True)
+    except FileNotFoundError:
+        raise OutputError(
+            option, f"cannot make {shown(path)}: its folder {shown(path.parent)} does not exist"
+        ) from None
     except OSError as exc:
         raise OutputError(option, f"cannot make {shown(path)}: {exc.strerror or exc}") from None
     return path

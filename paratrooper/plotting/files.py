@@ -48,10 +48,18 @@ def figure_format(option: str, path: Path) -> str:
     return check_suffix(option, path, FORMATS)
 
 
+def check_dpi(dpi: Any) -> int:
+    """`dpi` if it is a resolution a figure can be written at (:data:`~paratrooper.validation.LIMITS`), else a ParameterError."""
+    from paratrooper.validation import check_whole
+
+    return check_whole("dpi", dpi)
+
+
 def write_figure(figure: Any, target: Any, fmt: str, dpi: int = DPI) -> None:
     """Write one matplotlib `figure` in `fmt` to `target` (a path or a checked output target), whole or not at all."""
     from paratrooper.io.files import write_output
 
+    check_dpi(dpi)
     write_output(target, functools.partial(figure.savefig, format=fmt, dpi=dpi), binary=True)
 
 
@@ -71,7 +79,7 @@ def write_figures(
         and returns what a plot function of the package returns (a dict
         whose ``"ax"`` is the figure's Axes).
     folder : str or Path
-        Made if missing.
+        Made if missing, in its parent, which must exist.
     fmt : str
         One of :data:`FORMATS`.
     dpi : int
@@ -85,9 +93,11 @@ def write_figures(
     written, so that a figure that cannot be drawn leaves nothing behind; each
     file appears whole or not at all (:func:`paratrooper.io.files.write_output`).
     """
-    from paratrooper.io.files import make_folder, write_output
+    from paratrooper.io.files import check_name, make_folder, write_output
 
     check_format(fmt)
+    check_dpi(dpi)
+    check_name(option, folder, "a folder's name")
     drawn = {stem: draw()["ax"].figure for stem, draw in draws.items()}
     new = not Path(folder).exists()
     folder = make_folder(folder, option)
