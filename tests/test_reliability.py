@@ -1293,6 +1293,30 @@ def test_a_run_from_a_removed_folder_is_one_line(subprocess_env, tmp_path):
     )
 
 
+def test_a_fit_of_many_logs_says_it_still_runs_across_its_logs(capsys, monkeypatch):
+    # each log's fit had a heartbeat of its own: three fits of 4 s each ran 11 s without a line
+    import argparse
+    import time
+
+    from paratrooper.cli import fit, options
+
+    monkeypatch.setattr(options, "PROGRESS_INTERVAL", 0.05)
+    seen: list[str] = []
+
+    def fits_of_little_time(args, logs, targets, stream):
+        for _ in logs:
+            time.sleep(0.04)  # each shorter than the interval
+            seen.append(capsys.readouterr().err)
+        return 0
+
+    monkeypatch.setattr(fit, "_fit_many", fits_of_little_time)
+    assert fit._run_many(argparse.Namespace(quiet=False), ["a", "b", "c", "d"], {}, None) == 0
+    lines = "".join([*seen, capsys.readouterr().err]).splitlines()
+    assert lines, "no line"
+    for line in lines:
+        assert re.fullmatch(r"paratrooper: fit of 4 logs: still solving, \d+ s elapsed", line), line
+
+
 def test_a_long_solve_says_every_few_seconds_that_it_still_runs(capsys, monkeypatch):
     import time
 

@@ -334,7 +334,19 @@ def _fitted(args: argparse.Namespace, track, phases, stream, bands: tuple[float 
 
 
 def _run_many(args: argparse.Namespace, logs: list[Path], targets: dict[str, Any], stream) -> int:
-    """``fit LOG1 LOG2 ...``: each log's fit, then the jumper's drag from the adequate ones."""
+    """``fit LOG1 LOG2 ...``: each log's fit, then the jumper's drag from the adequate ones.
+
+    One heartbeat spans them all: fits of a few seconds each, each with its
+    own, said nothing in a run of many.
+    """
+    from paratrooper.cli.options import heartbeat
+
+    with heartbeat(f"fit of {len(logs)} logs", args.quiet):
+        return _fit_many(args, logs, targets, stream)
+
+
+def _fit_many(args: argparse.Namespace, logs: list[Path], targets: dict[str, Any], stream) -> int:
+    """The work of :func:`_run_many`."""
     from paratrooper.errors import SolveError
     from paratrooper.logs.fit import FitError
     from paratrooper.logs.jumper import jumper_drag
@@ -373,7 +385,7 @@ def _run_many(args: argparse.Namespace, logs: list[Path], targets: dict[str, Any
             if isinstance(found_jumps, NoJumpError):
                 raise found_jumps
             phases = log_options.first_jump(track, stream, found_jumps)
-            fit = _fit_one(args, track, phases, stream, band)
+            fit = _fitted(args, track, phases, stream, band)
         except (NoJumpError, FitError, SolveError, ParameterError) as exc:
             if isinstance(exc, ParameterError) and exc.parameter != "holdout":
                 raise
