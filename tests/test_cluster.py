@@ -317,15 +317,18 @@ def test_a_scheduler_that_goes_away_leaves_the_samples_done_marked_incomplete(tm
 
 
 @pytest.mark.slow
-def test_ctrl_c_on_a_local_cluster_stops_in_one_line_and_leaves_no_process(tmp_path):
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM, signal.SIGHUP], ids=["ctrl-c", "sigterm", "sighup"])
+def test_a_stop_of_a_local_cluster_stops_in_one_line_and_leaves_no_process(tmp_path, sig):
+    # SIGTERM and SIGHUP to the group (timeout, a hang-up) killed the workers mid-solve: their GEKKO folders were
+    # left, and the resource tracker killed by SIGHUP printed a traceback for every semaphore
     import psutil
 
     proc = _paratrooper([*DISPERSION, "--samples", "400", "--csv", "s.csv", "--dask-local", "2"], tmp_path)
     _wait_rows(tmp_path / "s.csv", 5, proc)
     family = [proc.pid, *(c.pid for c in psutil.Process(proc.pid).children(recursive=True))]
-    os.killpg(proc.pid, signal.SIGINT)  # as a terminal's Ctrl-C: to the run and its workers
+    os.killpg(proc.pid, sig)  # as a terminal's Ctrl-C or hang-up, or timeout's kill: to the run and its workers
     out, err = proc.communicate(timeout=120)
-    assert proc.returncode == 130, err
+    assert proc.returncode == 128 + sig, err
     assert err.strip().splitlines()[-1].startswith("paratrooper: interrupted after")
     assert len(err.strip().splitlines()) == 1, err
     assert _rows(tmp_path / "s.csv") >= 5

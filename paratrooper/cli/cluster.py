@@ -130,9 +130,9 @@ def cluster_executor(args: argparse.Namespace) -> Iterator[Executor | None]:
     messages would break the one-line rule); an exception that comes from
     the cluster (a scheduler gone, a worker lost on every retry) becomes an
     :class:`~paratrooper.errors.ExecutorError`. The worker processes of
-    ``--dask-local`` ignore SIGINT: a terminal's Ctrl-C reaches them too,
-    and it is this process that stops them (after the samples running
-    finish). Call :func:`check_cluster` first.
+    ``--dask-local`` ignore the stop signals (SIGINT, SIGTERM, SIGHUP): a
+    terminal's Ctrl-C reaches them too, and it is this process that stops
+    them (after the samples running finish). Call :func:`check_cluster` first.
     """
     option = wanted(args)
     if option is None:
@@ -153,7 +153,7 @@ def cluster_executor(args: argparse.Namespace) -> Iterator[Executor | None]:
                 tempfile.TemporaryDirectory(prefix="paratrooper-dask-", ignore_cleanup_errors=True)
             )
             stack.enter_context(dask.config.set({"temporary-directory": scratch}))
-            cluster = _deaf_to_ctrl_c(
+            cluster = _deaf_to_stops(
                 lambda: distributed.LocalCluster(
                     n_workers=args.dask_local,
                     threads_per_worker=1,
@@ -180,29 +180,41 @@ def cluster_executor(args: argparse.Namespace) -> Iterator[Executor | None]:
             raise ExecutorError(f"the Dask cluster failed: {_reason(exc)}") from exc
 
 
-def _deaf_to_ctrl_c(start: Callable[[], Any]) -> Any:
-    """``start()`` with SIGINT ignored, so that the processes it starts ignore it; one that comes meanwhile is held.
+def _deaf_to_stops(start: Callable[[], Any]) -> Any:
+    """``start()`` with the stop signals ignored, so that the processes it starts ignore them; one that comes meanwhile is held.
 
-    A process started with SIGINT ignored keeps it ignored (Python installs
-    its handler only over the default). SIGINT is blocked in this thread
-    meanwhile, and a blocked signal is held even while ignored: a Ctrl-C
-    during the start is taken as soon as the handler is back.
+    A process started with a signal ignored keeps it ignored (Python
+    installs its SIGINT handler only over the default, and none for SIGTERM
+    or SIGHUP). A terminal's Ctrl-C or hang-up, and ``timeout`` or a job
+    control's kill, reach the whole process group: a worker they killed
+    mid-solve left its GEKKO folder behind, and multiprocessing's resource
+    tracker, killed by a hang-up, printed a traceback for every semaphore.
+    This process stops them instead, once their samples running finish. The
+    signals are blocked in this thread meanwhile, and a blocked signal is
+    held even while ignored: a stop during the start is taken as soon as the
+    handlers are back.
     """
+    from paratrooper.gekko.interrupts import STOP_SIGNALS
+
     if threading.current_thread() is not threading.main_thread():
         return start()
-    held = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
-    handler = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    held = signal.pthread_sigmask(signal.SIG_BLOCK, STOP_SIGNALS)
+    handlers = {signum: signal.signal(signum, signal.SIG_IGN) for signum in STOP_SIGNALS}
     try:
         return start()
     finally:
-        signal.signal(signal.SIGINT, signal.default_int_handler if handler is None else handler)
+        for signum, handler in handlers.items():
+            signal.signal(signum, signal.SIG_DFL if handler is None else handler)
         signal.pthread_sigmask(signal.SIG_SETMASK, held)
 
 
 def dask_setup(worker: Any) -> None:
-    """Dask's preload hook, run in each worker process of ``--dask-local``: SIGINT ignored (see above)."""
+    """Dask's preload hook, run in each worker process of ``--dask-local``: the stop signals ignored (see above)."""
+    from paratrooper.gekko.interrupts import STOP_SIGNALS
+
     if threading.current_thread() is threading.main_thread():
-        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        for signum in STOP_SIGNALS:
+            signal.signal(signum, signal.SIG_IGN)
 
 
 def _from_cluster(exc: Exception, client: Any, distributed: Any) -> bool:
