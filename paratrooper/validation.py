@@ -34,7 +34,8 @@ def plain(text: str) -> str:
 
     Python reads ``1_0`` as 10 and Arabic-Indic or full-width digits as
     numbers: a typo or a pasted value would be taken as a number nobody typed.
-    Every number typed (an option, a distribution) is read through it.
+    Every number typed (an option, a distribution) or written by hand (a
+    table's cell, a sounding's) is read through it.
     """
     if not text.isascii() or "_" in text:
         raise ValueError(text)
@@ -272,7 +273,7 @@ def check_cell(parameter: str, text: str, column: str, line: int, where: str) ->
     and `where` the file (such as ``"'w.csv'"``).
     """
     try:
-        value = float(text)
+        value = float(plain(text))
     except ValueError:
         raise ParameterError(parameter, f"line {line} of {where}: {column} {text.strip()!r} is not a number") from None
     if not math.isfinite(value):

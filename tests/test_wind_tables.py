@@ -327,6 +327,17 @@ def test_a_wind_table_value_beyond_its_range_is_refused(columns, message):
         WindTable(*columns)
 
 
+@pytest.mark.parametrize("cell", ["1_0", "\u0661"])  # Python's float() reads both: 10, and Arabic-Indic 1
+def test_a_wind_table_cell_written_as_no_number_is_typed_is_refused(tmp_path, cell):
+    from paratrooper import read_wind_table
+
+    path = tmp_path / "w.csv"
+    path.write_text(f"altitude,wind_x,wind_z\n0,{cell},2\n1000,3,4\n", encoding="utf-8")
+    with pytest.raises(ParameterError) as refused:
+        read_wind_table(path)
+    assert str(refused.value) == f"wind_table: line 2 of {str(path)!r}: wind_x {cell!r} is not a number"
+
+
 def test_a_wind_table_file_beyond_the_row_cap_exits_2_in_one_line(tmp_path, capsys):
     from paratrooper.cli.main import main
     from paratrooper.validation import MAX_WIND_ROWS

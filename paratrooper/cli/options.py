@@ -601,7 +601,7 @@ def _number_or(word: str, value: Any):
         if text == word:
             return value
         try:
-            return float(text)
+            return float(plain(text))
         except ValueError:
             raise argparse.ArgumentTypeError(f"must be a number or '{word}', got {text[:40]!r}") from None
 
@@ -887,7 +887,7 @@ def _read_programme(text: str) -> Any:
     from paratrooper.io.files import read_text
 
     try:
-        return float(text)
+        return float(plain(text))
     except ValueError:
         pass
     if not text:  # Path('') is the current folder
@@ -899,7 +899,7 @@ def _read_programme(text: str) -> Any:
     if header[:2] != ["t", "heading"]:
         raise ParameterError("--heading-programme", f"{text!r} must start with a header row t,heading")
     try:
-        return [[float(r[0]), float(r[1])] for r in rows[1:]]
+        return [[float(plain(r[0])), float(plain(r[1]))] for r in rows[1:]]
     except (ValueError, IndexError):
         raise ParameterError("--heading-programme", f"{text!r} has a row that is not two numbers") from None
 

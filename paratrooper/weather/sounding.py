@@ -38,7 +38,7 @@ from paratrooper.errors import WeatherError
 from paratrooper.physics.atmosphere import geometric_altitude
 from paratrooper.physics.glide import KNOT
 from paratrooper.physics.wind import components
-from paratrooper.validation import beside
+from paratrooper.validation import beside, plain
 from paratrooper.weather import interpolate as interp
 from paratrooper.weather.profile import Profile
 from paratrooper.weather.units import ZERO_CELSIUS, check_geopotential, check_temperature
@@ -163,7 +163,7 @@ def read_sounding(path: str | Path) -> Sounding:
         for first, last in zip(starts, ends, strict=True):  # not `end`, the table's end
             cell = line[first:last].strip()
             try:
-                cells.append(float(cell) if cell else math.nan)
+                cells.append(float(plain(cell)) if cell else math.nan)
             except ValueError:
                 raise WeatherError("weather", f"line {number} of {name}: {cell!r} is not a number") from None
         rows.append(cells)
@@ -327,7 +327,7 @@ def _position(info: dict[str, tuple[str, int]], key: str, allowed: tuple[float, 
 
 def _number(text: str | None) -> float:
     try:
-        return float(text) if text is not None else math.nan
+        return float(plain(text)) if text is not None else math.nan
     except ValueError:
         return math.nan
 
