@@ -844,3 +844,55 @@ def test_a_stick_whose_exits_reach_nearer_the_pole_than_an_exit_may_be_is_refuse
     line = refused([*argv, "--jumpers", "200", "--exit-interval", "10", "--aircraft-speed", "150"], capsys)
     assert line.startswith("paratrooper: error: --jumpers: jumper ")
     assert "is nearer the pole than 89°, where a true track has no meaning" in line
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["simulate", "--canopy", "mc6", "--added-mass", "500", "--duration", "ground"],
+        ["plan", "--target-at", "45", "7", "--heading", "0", "--canopy", "mc6", "--added-mass", "500"],
+    ],
+)
+def test_an_added_mass_for_a_gliding_canopy_is_refused(argv, capsys):
+    # it was dropped: the landing to the centimetre that of no --added-mass, and the JSON said 0.0
+    line = refused(argv, capsys)
+    assert line == (
+        "paratrooper: error: --added-mass: a gliding canopy takes none (its polar is measured with it): got 500.0"
+    )
+
+
+def test_a_scenarios_added_mass_beside_its_gliding_canopy_is_refused(tmp_path, capsys):
+    scenario = tmp_path / "g.toml"
+    scenario.write_text('drag_law = "vector"\ndrag_open = false\nadded_mass = 5.0\n[glide_canopy]\npreset = "mc6"\n')
+    line = refused(["simulate", "--scenario", str(scenario)], capsys)
+    assert line == (
+        f"paratrooper: error: added_mass in {scenario}: a gliding canopy takes none (its polar is measured with it): "
+        "got 5.0"
+    )
+
+
+def test_a_fill_time_given_twice_in_one_scenario_is_refused(tmp_path, capsys):
+    # the table's 2.0 was dropped, and the canopy filled in 5 s
+    scenario = tmp_path / "g.toml"
+    scenario.write_text(
+        'drag_law = "vector"\ndrag_open = false\nfill_time = 5.0\n[glide_canopy]\npreset = "mc6"\nfill_time = 2.0\n'
+    )
+    line = refused(["simulate", "--scenario", str(scenario)], capsys)
+    assert line == (
+        f"paratrooper: error: fill_time in {scenario}: is given twice, as fill_time = 5.0 and "
+        "glide_canopy.fill_time = 2.0: give one"
+    )
+
+
+@pytest.mark.parametrize("added", ["0", "5"])
+def test_a_round_presets_added_mass_is_the_one_typed(added, capsys):
+    # --canopy t10 --added-mass 0 flew the preset's 'auto' added mass, without a word
+    import json
+
+    base = ["simulate", "--canopy", "t10", "--duration", "ground", "--json", "-"]
+    assert main([*base, "--added-mass", added]) == 0
+    typed = json.loads(capsys.readouterr().out)
+    assert main(base) == 0
+    auto = json.loads(capsys.readouterr().out)
+    assert typed["parameters"]["added_mass"] == float(added)
+    assert typed["opening"]["peak_force"] != auto["opening"]["peak_force"]

@@ -935,7 +935,7 @@ def _glide_jump(args: argparse.Namespace, jump: Jump, drag_law: str | None) -> J
             )
         if jump.flat["glide_canopy"] is not None:
             raise ParameterError("--canopy", f"{args.canopy} is a round canopy, and the scenario gives a glide_canopy")
-        return jump.with_(canopy=round_preset(args.canopy, fill))
+        return jump.with_(canopy=round_preset(args.canopy, fill, _given(args, "added_mass")))
     given = args.canopy is not None or canopy_changes(args) or programme is not None
     # a scenario's gliding canopy takes --fill-time as its own (0 too: it opens at once)
     given = given or (fill is not None and isinstance(jump.canopy, GlideCanopy))
@@ -947,6 +947,11 @@ def _glide_jump(args: argparse.Namespace, jump: Jump, drag_law: str | None) -> J
         option = "--heading-programme" if typed is None else f"--{typed.replace('_', '-')}"
         option = "--canopy-airspeed" if typed == "airspeed" else option  # --airspeed is the aircraft's
         raise ParameterError(option, "is a gliding canopy's option: it needs --canopy glide, mc6, ram-air or sport")
+    from paratrooper.scenario.jump import check_no_added_mass
+
+    added = _given(args, "added_mass")
+    if added is not None:
+        check_no_added_mass("--added-mass", added)
     more: dict[str, Any] = {}
     if programme is not None:
         more["heading_programme"] = _read_programme(programme)

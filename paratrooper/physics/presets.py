@@ -166,12 +166,19 @@ def preset_name(canopy: Canopy) -> str | None:
     return None
 
 
-def round_preset(name: str, fill_time: float | str | None = None) -> RoundCanopy:
-    """A round preset by name (:data:`ROUND_PRESETS`), with its own fill time unless `fill_time` is given."""
+def round_preset(name: str, fill_time: float | str | None = None, added_mass: float | str | None = None) -> RoundCanopy:
+    """A round preset by name (:data:`ROUND_PRESETS`), with its own fill time and added mass unless given."""
     if name not in ROUND_PRESETS:
         raise ParameterError("canopy", f"must be one of {', '.join(ROUND_PRESETS)}, got {name!r}")
     preset = ROUND_PRESETS[name]
-    return preset if fill_time is None else RoundCanopy(preset.diameter, preset.cd, fill_time, preset.added_mass)
+    if fill_time is None and added_mass is None:
+        return preset
+    return RoundCanopy(
+        preset.diameter,
+        preset.cd,
+        preset.fill_time if fill_time is None else fill_time,
+        preset.added_mass if added_mass is None else added_mass,
+    )
 
 
 def canopy_descent(jump: Any) -> dict[str, Any]:

@@ -265,11 +265,29 @@ def _check_atmosphere_table(d: dict[str, Any]) -> None:
         d["atmosphere"] = TabulatedAtmosphere.kind
 
 
+def check_no_added_mass(name: str, value: Any) -> None:
+    """Refuse an added mass given for a gliding canopy (``'auto'`` and 0 are none), naming `name`.
+
+    A gliding canopy's airspeed and glide ratio are measured with the air it
+    carries, so it takes none; one given was dropped without a word.
+    """
+    if value not in ("auto", 0.0) or isinstance(value, bool):
+        raise ParameterError(name, f"a gliding canopy takes none (its polar is measured with it): got {value!r}")
+
+
 def _check_glide(d: dict[str, Any], sized: bool) -> None:
     """A gliding canopy (a preset's name, a table or a :class:`GlideCanopy`) in place of the round one."""
     if d["drag_open"] is not None or sized:
         raise ParameterError(
             "glide_canopy", "give either a gliding canopy or drag_open / canopy_diameter with canopy_cd, not both"
+        )
+    check_no_added_mass("added_mass", d["added_mass"])
+    table = d["glide_canopy"]
+    if isinstance(table, dict) and "fill_time" in table and d["fill_time"] not in (0.0, table["fill_time"]):
+        raise ParameterError(
+            "fill_time",
+            f"is given twice, as fill_time = {d['fill_time']!r} and glide_canopy.fill_time = "
+            f"{table['fill_time']!r}: give one",
         )
     try:
         d["glide_canopy"] = GlideCanopy.from_value(d["glide_canopy"])
