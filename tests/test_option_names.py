@@ -281,6 +281,17 @@ def test_plan_flies_a_scenarios_heading(tmp_path, capsys, gekko_tmp):
             "paratrooper: error: --vary wind-roughness=uniform:0.01:0.1: varies wind_roughness, which applies to "
             "the log-law wind profile (wind_profile log): it changes nothing in this jump",
         ),
+        # a profile of no wind: it was taken, and the jump flew in still air
+        (
+            ["simulate", "--wind-profile", "log", "--drag-law", "vector"],
+            "paratrooper: error: --wind-profile: shapes the wind with height, and the jump has none: it changes "
+            "nothing in this jump",
+        ),
+        (
+            ["guide", "--canopy", "mc6", "--open-altitude", "1000", "--target", "300", "400", "--wind-profile", "log"],
+            "paratrooper: error: --wind-profile: shapes the wind with height, and the jump has none: it changes "
+            "nothing in this jump",
+        ),
         (
             ["dispersion", "--vary", "wind-scale=normal:1:0.1"],
             "paratrooper: error: --vary wind-scale=normal:1:0.1: varies wind_scale, which acts on the wind, and the "
@@ -628,3 +639,15 @@ def test_a_canopy_built_from_options_names_the_options(extra, line, capsys, no_s
         ["guide", "--canopy", "ram-air", "--open-altitude", "1000", "--target", "1500", "300", *extra], capsys
     )
     assert got == f"paratrooper: error: {line}"
+
+
+def test_a_profile_is_taken_beside_a_wind_drawn_for_each_sample(capsys):
+    # each sample has a wind of its own for the profile to shape
+    argv = ["dispersion", "--drag-law", "vector", "--wind-profile", "power", "--vary", "wind-x=normal:3:1"]
+    assert main([*argv, "--samples", "2", "--seed", "1", "--quiet", "--deploy-altitude", "1000"]) == 0
+
+
+def test_a_wind_scale_is_taken_beside_a_wind_drawn_for_each_sample(capsys):
+    # --wind-scale 2 --vary wind-x=... was refused: "acts on the wind, and the jump has none"
+    argv = ["dispersion", "--drag-law", "vector", "--wind-scale", "2", "--vary", "wind-x=normal:3:1"]
+    assert main([*argv, "--samples", "2", "--seed", "1", "--quiet", "--deploy-altitude", "1000"]) == 0

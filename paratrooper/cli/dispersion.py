@@ -35,6 +35,7 @@ from paratrooper.cli.options import (
     uncertain_base,
     uncertainty_of,
     varied,
+    varied_names,
     whole_option,
 )
 from paratrooper.errors import ParameterError
@@ -126,10 +127,8 @@ def _checked(args: argparse.Namespace):
         for value in args.target:
             check_limited("target", value)
     scenario = read_scenario(args.scenario) if args.scenario is not None else {}
-    polar = any(text.split("=", 1)[0].strip().replace("-", "_") in POLAR_WIND for text in args.vary)
-    # a table, or what the scenario's uncertainty rule refuses below, naming the file
-    table = scenario.get("uncertainty")
-    polar = polar or (isinstance(table, dict) and bool(set(table) & set(POLAR_WIND)))
+    # a --vary, the scenario's table, or what the scenario's uncertainty rule refuses below, naming the file
+    polar = bool(varied_names(args) & set(POLAR_WIND))
     weather = getattr(args, "weather", None) is not None or "weather" in scenario
     if polar and args.exit is None and args.wind_table is None and not weather:
         # the heading (typed, or the scenario's: the aircraft's track) turns the polar wind into components;

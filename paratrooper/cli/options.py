@@ -697,6 +697,7 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
     if args.scenario is not None:
         _check_overridden(args.scenario, layer)
     merged = apply_layer(data, layer)
+    drawn = varied_names(args)
     try:
         jump = Jump.from_dict(merged)
     except ParameterError as exc:
@@ -722,12 +723,32 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
         if not same:
             jump = jump.with_(name="custom")
     jump = with_weather_args(args, jump)
-    check_inert(jump, layer, args.scenario)
+    # a parameter varied is checked with the distributions (check_centres); one that a drawn wind
+    # makes active is no more inert here
+    check_inert(jump, layer, args.scenario, drawn=drawn)
     return jump
 
 
+def varied_names(args: argparse.Namespace) -> set[str]:
+    """The parameters a Monte Carlo draws: ``--vary``'s names and the scenario's ``[uncertainty]`` keys."""
+    names = {text.split("=", 1)[0].strip().replace("-", "_") for text in getattr(args, "vary", None) or ()}
+    if getattr(args, "scenario", None) is not None:
+        from paratrooper.scenario.file import read_scenario
+
+        table = read_scenario(args.scenario).get("uncertainty")
+        if isinstance(table, dict):
+            names |= set(table)
+    if getattr(args, "members", None) is not None:
+        names.add("member")
+    return names
+
+
 def check_inert(
-    jump: Jump, typed: dict[str, Any], scenario: Path | None = None, varied: dict[str, str] | None = None
+    jump: Jump,
+    typed: dict[str, Any],
+    scenario: Path | None = None,
+    varied: dict[str, str] | None = None,
+    drawn: set[str] | None = None,
 ) -> None:
     """Refuse a wind parameter, typed, in the `scenario` file or varied, that changes nothing in `jump`.
 
@@ -741,13 +762,13 @@ def check_inert(
     ParameterError
         Named by the option, by the key and the file, or by where the distribution was given.
     """
-    from paratrooper.scenario.jump import inert_parameters
+    from paratrooper.scenario.jump import WIND_ACTED_ON, inert_parameters
     from paratrooper.scenario.schema import PARAMETERS
 
     varied = varied or {}
     inert = inert_parameters(jump.flat)
-    if set(varied) & {"wind_x", "wind_z", "wind_speed", "member"}:  # each sample has a wind of its own
-        inert = {k: v for k, v in inert.items() if k not in ("wind_scale", "wind_turn")}
+    if {*varied, *(drawn or ())} & {"wind_x", "wind_z", "wind_speed", "member"}:  # each sample has a wind of its own
+        inert = {k: v for k, v in inert.items() if k not in WIND_ACTED_ON}
     file_keys: set[str] = set()
     if scenario is not None and inert:
         from paratrooper.scenario.file import read_scenario

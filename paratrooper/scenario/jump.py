@@ -340,6 +340,22 @@ def _from_flat(d: dict[str, Any]) -> dict[str, Any]:
     }
 
 
+#: The parameters that shape each wind profile, besides its name.
+WIND_SHAPES: dict[str, tuple[str, ...]] = {
+    "power": ("wind_exponent", "wind_reference_height"),
+    "log": ("wind_roughness", "wind_reference_height"),
+}
+#: The parameters inert without a wind, that a drawn wind makes active (:func:`inert_parameters`).
+WIND_ACTED_ON: tuple[str, ...] = (
+    "wind_scale",
+    "wind_turn",
+    "wind_profile",
+    "wind_exponent",
+    "wind_roughness",
+    "wind_reference_height",
+)
+
+
 def inert_parameters(flat: Mapping[str, Any]) -> dict[str, str]:
     """The parameters that change nothing in the jump of `flat` (:attr:`Jump.flat`), each with what it applies to.
 
@@ -359,6 +375,9 @@ def inert_parameters(flat: Mapping[str, Any]) -> dict[str, str]:
     if flat["wind_table"] is None and not (flat["wind_x"] or flat["wind_z"]):
         for name in ("wind_scale", "wind_turn"):
             inert[name] = "acts on the wind, and the jump has none"
+        if profile != "uniform":  # a profile shapes a wind with height: of no wind, none
+            for name in ("wind_profile", *WIND_SHAPES[profile]):
+                inert[name] = "shapes the wind with height, and the jump has none"
     if flat["atmosphere"] != "constant":
         inert["air_density"] = f"is the constant atmosphere's, and the jump's is {flat['atmosphere']!r}"
     elif flat["drag_freefall"] is not None and flat["drag_open"] is not None:
