@@ -896,3 +896,12 @@ def test_a_round_presets_added_mass_is_the_one_typed(added, capsys):
     auto = json.loads(capsys.readouterr().out)
     assert typed["parameters"]["added_mass"] == float(added)
     assert typed["opening"]["peak_force"] != auto["opening"]["peak_force"]
+
+
+@pytest.mark.parametrize("option", ["--json", "--figures"])
+def test_an_output_inside_a_file_is_said_to_be_inside_no_folder(option, tmp_path, capsys, monkeypatch):
+    # "folder 'afile' does not exist", of a file that exists
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "afile").write_text("")
+    line = refused(["simulate", option, "afile/out"], capsys)
+    assert line == f"paratrooper: error: {option}: 'afile' is not a folder"

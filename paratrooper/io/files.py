@@ -332,9 +332,16 @@ def _check_one(option: str, given: str | Path, stdout_ok: bool = True) -> Target
             raise ParameterError(
                 option, f"{name} is a symlink to {shown(path)}, whose folder {shown(path.parent)} does not exist"
             )
-        raise ParameterError(option, f"folder {shown(Path(text).parent)} does not exist")
+        raise ParameterError(option, _no_folder(Path(text).parent))
     _probe(option, path, name, exists=st is not None)
     return Target(option, path, False, text)
+
+
+def _no_folder(folder: Path) -> str:
+    """Why `folder`, an output's, cannot hold it: it does not exist, or it is something else (a file)."""
+    if os.path.lexists(folder):
+        return f"{shown(folder)} is not a folder"
+    return f"folder {shown(folder)} does not exist"
 
 
 def _probe(option: str, path: Path, name: str, exists: bool) -> None:
@@ -470,7 +477,7 @@ def check_folder(
         raise ParameterError(option, f"{name} exists and is not a folder")
     if st is None:
         if not path.parent.is_dir():
-            raise ParameterError(option, f"folder {shown(path.parent)} does not exist")
+            raise ParameterError(option, _no_folder(path.parent))
         if not os.access(path.parent, os.W_OK | os.X_OK):
             raise ParameterError(option, f"cannot make {name}: permission denied")
         try:  # access() grants root everything, and /proc refuses every new folder: try it, leave nothing
