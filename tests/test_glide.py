@@ -63,6 +63,8 @@ def test_turn_rate_in_radians():
         ({"brakes": 0.5}, "brakes"),
         ({"brake_airspeed": 4.0}, "brake_glide_ratio"),
         ({"brakes": 1.5, "brake_airspeed": 4.0, "brake_glide_ratio": 1.0}, "brakes"),
+        # brakes slow a canopy: a full-brake point faster than the trim flew an MC-6 4.8 km for 1.3
+        ({"brakes": 1.0, "brake_airspeed": 20.0, "brake_glide_ratio": 5.0}, "brake_airspeed"),
         ({"airspeed": "fast"}, "airspeed"),
         ({"name": ""}, "name"),
     ],

@@ -250,6 +250,14 @@ class GlideCanopy(Canopy):
         if self.brake_airspeed is not None:
             number("brake_airspeed", "m/s", low=MIN_AIRSPEED, low_inclusive=True, high=100.0)
             number("brake_glide_ratio", "-", low=MIN_GLIDE_RATIO, low_inclusive=True, high=100.0)
+            if self.brake_airspeed > self.airspeed:
+                # brakes pull the trailing edge down: more drag, a slower flight (a faster full-brake point
+                # flew an MC-6 4.8 km where it glides 1.3 km)
+                raise ParameterError(
+                    "brake_airspeed",
+                    f"must be at most the trim airspeed ({self.airspeed:g} m/s): brakes slow a canopy, got "
+                    f"{self.brake_airspeed:g} m/s",
+                )
         elif self.brakes != 0.0:
             raise ParameterError("brakes", "needs the full-brake point: give brake_airspeed and brake_glide_ratio")
         if not isinstance(self.name, str) or not self.name:
