@@ -911,3 +911,13 @@ def test_a_groups_whole_number_of_jumpers_written_as_a_float_is_taken():
     # "jumpers must be a whole number ..., got 1.0", where --jumpers 2.0 is taken
     load = load_from_table({"groups": [{"name": "b", "kind": "belly", "jumpers": 4.0, "opening_altitude": 900.0}]})
     assert (load.groups[0].jumpers, type(load.groups[0].jumpers)) == (4, int)
+
+
+def test_a_gliding_group_opens_its_own_canopy_over_a_round_canopys_settings():
+    # the load's fill_time 'auto' (Knacke's, of its round canopy) and its component law were blamed on the
+    # group: "group 'b': fill_time: ... got 'auto'", "group 'b': drag_law: ..."
+    base = day_jump(fill_time="auto", drag_law="component", wind_x=None, wind_z=None)
+    group = Group("b", "belly", 1, opening_altitude=1000.0, canopy=(("glide_canopy", "ram-air"),))
+    jump = group.jump(base, 4000.0)
+    assert jump.drag_law == "vector"
+    assert jump.canopy.fill_time == jump.canopy.from_value("ram-air").fill_time

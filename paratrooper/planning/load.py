@@ -341,6 +341,12 @@ class Group:
             if self.opening_altitude is None
             else {"deploy_altitude": ground + self.opening_altitude}
         )
+        canopy = dict(self.canopy)
+        if canopy.get("glide_canopy") is not None:
+            # the load's fill time and added mass are its own canopy's ('auto', Knacke's estimate for a round
+            # one, was blamed on the group): the group's gliding canopy opens as it does, unless the group says
+            canopy.setdefault("fill_time", 0.0)
+            canopy.setdefault("added_mass", "auto")
         layer = {
             "altitude": ground + top,
             **pull,
@@ -348,8 +354,10 @@ class Group:
             "mass": self.jumper_mass,
             "duration": math.inf,
             "name": self.name,
-            **dict(self.canopy),
+            **canopy,
         }
+        if canopy.get("glide_canopy") is not None and base.drag_law == "component":
+            layer["drag_law"] = "vector"  # a gliding canopy flies on the vector law, as with --canopy
         try:
             jump = Jump.from_dict(apply_layer(base.to_dict(), layer))
         except ParameterError as exc:
