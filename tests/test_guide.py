@@ -292,7 +292,7 @@ def test_failed_solve_raises_a_short_error_and_leaves_no_folder():
     message = str(info.value)
     assert "\n" not in message
     assert len(message) < 300
-    assert "iteration limit of 1 (--max-iter)" in message
+    assert "iteration limit of 1 (max_iter)" in message  # the library's setting, not the option
 
 
 def test_area_options_are_the_keywords_of_reachable_area():

@@ -234,7 +234,7 @@ def test_a_solve_past_its_time_limit_fails_in_one_short_line(gekko_tmp):
     with pytest.raises(SolveError) as info:
         simulate(jump)
     message = str(info.value)
-    assert message.startswith("jump 'report': no solution within the time limit of 1e-06 s (--max-time), ")
+    assert message.startswith("jump 'report': no solution within the time limit of 1e-06 s (max_time), ")
     # A limit of 1 us leaves no machine time for one iteration; a limit of 0.01 s once let a
     # fast machine solve the first pieces.  The message must name the phase and its span.
     assert re.search(r", in the free fall from t = [0-9.]+ s to [0-9.]+ s$", message)
@@ -244,9 +244,7 @@ def test_a_solve_past_its_time_limit_fails_in_one_short_line(gekko_tmp):
 
 def test_a_solve_past_its_iteration_limit_says_so(gekko_tmp):
     jump = dataclasses.replace(REPORT_JUMP, numerics=Numerics(max_iter=1))
-    with pytest.raises(
-        SolveError, match=r"^jump 'report': no solution within the iteration limit of 1 \(--max-iter\), "
-    ):
+    with pytest.raises(SolveError, match=r"^jump 'report': no solution within the iteration limit of 1 \(max_iter\), "):
         simulate(jump)
 
 

@@ -138,7 +138,7 @@ def test_a_limit_is_a_solve_error_that_says_which(gekko_tmp):
         with pytest.raises(SolveError) as info:
             s.solve()
     assert not isinstance(info.value, NotConverged)  # a limit the user set: no retry
-    assert str(info.value) == "limited: no solution within the iteration limit of 1 (--max-iter)"
+    assert str(info.value) == "limited: no solution within the iteration limit of 1 (max_iter)"
 
 
 def _fake_apm(folder: Path, seconds: float) -> str:

@@ -27,6 +27,7 @@ from paratrooper.cli.options import (
     number_option,
     option_name,
     report_stream,
+    solve_failure,
     whole_option,
 )
 from paratrooper.errors import ParameterError
@@ -390,7 +391,7 @@ def _fit_many(args: argparse.Namespace, logs: list[Path], targets: dict[str, Any
             if isinstance(exc, ParameterError) and exc.parameter != "holdout":
                 raise
             # a log too short for the holdout is left aside, as one too short to fit
-            why = f"no jump: {exc}" if isinstance(exc, NoJumpError) else f"not fitted: {exc}"
+            why = f"no jump: {exc}" if isinstance(exc, NoJumpError) else f"not fitted: {solve_failure(exc)}"
             if isinstance(exc, ParameterError):
                 why = f"not fitted: {option_name(exc.parameter)}: {exc.message}"
             print(f"  {why}", file=stream)

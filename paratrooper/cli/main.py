@@ -470,7 +470,9 @@ def _failed(exc: Exception) -> int:
         print(f"paratrooper: error: {option_name(exc.parameter)}: {_short(exc.message)}", file=sys.stderr)
         return EXIT_SOLVE if isinstance(exc, OutputError) else EXIT_USAGE  # a refused write follows the work
     if isinstance(exc, SolveError):
-        print(f"paratrooper: solve failed: {_short(str(exc))}", file=sys.stderr)
+        from paratrooper.cli.options import solve_failure
+
+        print(f"paratrooper: solve failed: {_short(solve_failure(exc))}", file=sys.stderr)
         return EXIT_SOLVE
     if isinstance(exc, ExecutorError):  # a cluster that failed under the run: the environment's, not the input's
         print(f"paratrooper: error: {_short(str(exc))}", file=sys.stderr)

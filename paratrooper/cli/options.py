@@ -361,6 +361,16 @@ def seed_or_fresh(seed: int | None) -> int:
     return int(np.random.SeedSequence().entropy) % 2**63  # type: ignore[arg-type]  # an int when not given
 
 
+def solve_failure(exc: BaseException) -> str:
+    """A failed solve's message with the solve limit it names as the option typed (``--max-iter``), not the setting."""
+    from paratrooper.gekko.session import SOLVE_LIMITS
+
+    said = str(exc)
+    for name in SOLVE_LIMITS:
+        said = said.replace(f"({name})", f"({option_name(name)})")
+    return said
+
+
 def option_name(parameter: str) -> str:
     """The command-line spelling of a parameter named in a ParameterError."""
     name = parameter.removeprefix("numerics.").replace("_", "-")

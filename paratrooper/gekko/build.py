@@ -26,7 +26,7 @@ from numpy.typing import ArrayLike
 
 from paratrooper.errors import ParameterError
 from paratrooper.gekko.session import GekkoSession
-from paratrooper.gekko.settings import Settings, settings_for
+from paratrooper.gekko.settings import Settings, chosen_settings
 from paratrooper.physics.algebra import plus, times
 from paratrooper.physics.atmosphere import SPLINE_SPACING as SPLINE_SPACING  # where the fit and guide take it
 from paratrooper.physics.atmosphere import jump_density
@@ -35,6 +35,7 @@ from paratrooper.physics.gravity import declare_gravity
 from paratrooper.physics.predict import predict_altitudes
 from paratrooper.physics.state import State
 from paratrooper.scenario.jump import Jump
+from paratrooper.validation import check_limited, check_number, check_rows, shown
 
 PHASES: tuple[str, ...] = ("freefall", "inflation", "open")
 
@@ -469,7 +470,8 @@ def build_model(
     jump : Jump
         The jump.
     time : array_like
-        Grid times [s], increasing; ``time[0]`` is the start.
+        Grid times [s]: finite, strictly increasing, at least two;
+        ``time[0]`` is the start (``start.t`` when `start` is given).
     phase : {"freefall", "inflation", "open"} or DragLaw
         The phase whose drag law to use. ``"inflation"`` starts the canopy's
         inflation at `start` (its deploy), with the jump's fill time. A drag
@@ -480,9 +482,9 @@ def build_model(
     settings : Settings, optional
         Numerical settings (default: those of the jump's fidelity).
     end_altitude : float, optional
-        End the model where the jumper reaches this altitude [m]: its
-        duration is then solved for, and `time` gives only the grid's
-        shape, scaled to the estimated duration ``time[-1] − time[0]``.
+        End the model where the jumper reaches this altitude [m], below the
+        start's: its duration is then solved for, and `time` gives only the
+        grid's shape, scaled to the estimated duration ``time[-1] − time[0]``.
     wind_layers : array_like, optional
         For a grid with a point wherever the jumper crosses a row of the
         wind table: an altitude inside the table's layer of each element [m]
@@ -510,6 +512,19 @@ def build_model(
     JumpModel
         The unsolved model. Close it (or use it in a ``with`` block).
 
+    Raises
+    ------
+    ParameterError
+        Before anything is declared, naming the argument: a grid that is not
+        finite, one-dimensional, strictly increasing, of at least two points
+        and starting at ``start.t``; an `end_altitude` that is not a finite
+        number below the start; layers or a track that do not hold one
+        finite altitude per grid point; `settings` that are not a
+        :class:`~paratrooper.gekko.settings.Settings`.
+    TypeError
+        If `jump` is not a :class:`~paratrooper.Jump` or `start` not a
+        :class:`~paratrooper.physics.state.State`.
+
     Notes
     -----
     With `end_altitude`, GEKKO's time is ``τ = (t − t₀)/T`` from 0 to 1, the
@@ -529,13 +544,23 @@ def build_model(
     (simultaneous dynamic simulation) with the nodes and tolerances of the
     settings.
     """
-    time = np.asarray(time, dtype=float)
+    check_jump(jump)
+    if start is not None and not isinstance(start, State):
+        raise TypeError(f"start must be a paratrooper State, got {shown(start)}")
+    where = "" if start is None else f"start.t = {start.t!r} s"
+    time = check_grid(time, None if start is None else start.t, where)
     start = jump.exit.state(float(time[0])) if start is None else start
+    settings = chosen_settings(settings, jump.numerics.fidelity)
+    if end_altitude is not None:
+        end_altitude = check_number("end_altitude", end_altitude, "m")
+        if end_altitude >= start.y:
+            raise ParameterError(
+                "end_altitude", f"must be below the start, at {start.y:g} m, got {shown(end_altitude)} m"
+            )
+    layers = _per_point("wind_layers", wind_layers, time)
+    track = _per_point("wind_track", wind_track, time)
+    air = _per_point("air_layers", air_layers, time)
     law = phase_law(jump, phase, start) if isinstance(phase, str) else phase
-    settings = settings or settings_for(jump.numerics.fidelity)
-    layers = None if wind_layers is None else np.asarray(wind_layers, dtype=float)
-    track = None if wind_track is None else np.asarray(wind_track, dtype=float)
-    air = None if air_layers is None else np.asarray(air_layers, dtype=float)
     return _new_model(jump, time, law, start, settings, None, None, end_altitude, layers, track, speed, air)
 
 
@@ -554,12 +579,15 @@ def build_report_model(
         The jump: lumped drag coefficients and a deploy by time, unless
         `time` and `drag` are given.
     time : array_like, optional
-        Grid times [s] (default: the grid of the settings,
+        Grid times [s] from 0, the exit: finite, strictly increasing, at
+        least two (default: the grid of the settings,
         :func:`paratrooper.gekko.grid.time_grid`).
-    drag : array_like, optional
-        Lumped drag coefficient at each grid time [kg/m] (default: the
-        report's step, ``drag_freefall`` up to and including ``deploy_time``
-        and ``drag_open`` after it).
+    drag : float or array_like, optional
+        Lumped drag coefficient at each grid time [kg/m], one value per
+        grid time (a number: the same at every time), each in the jump's
+        range for a lumped drag (``drag_open``'s) (default: the report's
+        step, ``drag_freefall`` up to and including ``deploy_time`` and
+        ``drag_open`` after it).
     settings : Settings, optional
         Numerical settings (default: those of the jump's fidelity).
 
@@ -567,6 +595,18 @@ def build_report_model(
     -------
     JumpModel
         The unsolved model, starting at the exit. Close it (or use it in a ``with`` block).
+
+    Raises
+    ------
+    ParameterError
+        Before anything is declared, naming the argument: no `time` for a
+        jump that is not the report's model; a grid that is not finite,
+        one-dimensional, strictly increasing, of at least two points and
+        starting at 0; a `drag` that does not hold one value in range per
+        grid time; `settings` that are not a
+        :class:`~paratrooper.gekko.settings.Settings`.
+    TypeError
+        If `jump` is not a :class:`~paratrooper.Jump`.
 
     Notes
     -----
@@ -590,7 +630,8 @@ def build_report_model(
     .. [1] Sharma, M. (2021). Prediction of Position and Velocity of a
        Paratrooper in 2D. Summer training report, ADRDE Agra, Appendix A.
     """
-    settings = settings or settings_for(jump.numerics.fidelity)
+    check_jump(jump)
+    settings = chosen_settings(settings, jump.numerics.fidelity)
     output = deploy = None
     if time is None:
         if not jump.is_report_model:
@@ -599,15 +640,110 @@ def build_report_model(
 
         grid = time_grid(jump, settings, deploy_speed=_deploy_speed_estimate(jump))
         time, output, deploy = grid.time, grid.output, grid.deploy
-    time = np.asarray(time, dtype=float)
+    time = check_grid(time, 0.0, "0, the exit")
     if drag is None:
         law = ScheduledDrag.report_step(jump, time)
     else:
-        values = np.broadcast_to(np.asarray(drag, dtype=float), time.shape)
+        values = _schedule(drag, time)
         law = ScheduledDrag(tuple(time.tolist()), tuple(values.tolist()), jump.flat["deploy_time"])
     if deploy is None and law.deploy is not None and time[0] <= law.deploy <= time[-1]:
         deploy = int(np.searchsorted(time, law.deploy))
     return _new_model(jump, time, law, jump.exit.state(float(time[0])), settings, output, deploy)
+
+
+def check_grid(time: ArrayLike, start: float | None, start_is: str = "") -> np.ndarray:
+    """`time` as a model's grid, or a :class:`ParameterError` naming ``time``.
+
+    Parameters
+    ----------
+    time : array_like
+        The grid times [s].
+    start : float or None
+        The time the grid must start at [s] (None: any).
+    start_is : str
+        Where the grid must start, for the message (``"0, the exit"``).
+
+    Returns
+    -------
+    ndarray
+        The grid: finite, one-dimensional, strictly increasing, at least two
+        points, from `start`.
+    """
+    grid = _numbers(time)
+    if grid is None:
+        raise ParameterError("time", f"must be a 1-D array of grid times [s], got {shown(time)}")
+    if grid.ndim != 1:
+        raise ParameterError("time", f"must be a 1-D array of grid times [s], got an array of shape {grid.shape}")
+    check_rows("time", [grid.size], rows="grid times")
+    finite = np.isfinite(grid)
+    if not finite.all():
+        check_number("time", float(grid[~finite][0]), "s")  # raises, by the one rule for a number
+    steps = np.diff(grid)
+    if np.any(steps <= 0.0):
+        i = int(np.argmax(steps <= 0.0)) + 1
+        what = "repeats" if steps[i - 1] == 0.0 else "comes before"
+        raise ParameterError(
+            "time",
+            f"must be strictly increasing; time[{i}] = {float(grid[i])!r} s {what} time[{i - 1}] = {float(grid[i - 1])!r} s",
+        )
+    if start is not None and grid[0] != start:
+        raise ParameterError("time", f"must start at {start_is}, got time[0] = {float(grid[0])!r} s")
+    return grid
+
+
+def _numbers(values: Any) -> np.ndarray | None:
+    """`values` as an array of floats if they are numbers (ints or floats, not text, booleans or objects), else None.
+
+    numpy would read ``"0.2"`` as a number and ``[True, False]`` as 1 and 0.
+    """
+    try:
+        raw = np.asarray(values)
+    except (TypeError, ValueError):  # a ragged nesting
+        return None
+    return raw.astype(float) if raw.dtype.kind in "iuf" else None
+
+
+def check_jump(jump: Any) -> None:
+    """Refuse a `jump` that is not a :class:`paratrooper.Jump` (a TypeError naming ``jump``)."""
+    if not isinstance(jump, Jump):
+        raise TypeError(f"jump must be a paratrooper.Jump, got {shown(jump)}")
+
+
+def _per_point(name: str, values: ArrayLike | None, time: np.ndarray) -> np.ndarray | None:
+    """`values` as one finite altitude per grid time [m] (None stays None), or a :class:`ParameterError` naming `name`."""
+    if values is None:
+        return None
+    array = _numbers(values)
+    if array is None:
+        raise ParameterError(name, f"must hold one altitude [m] per grid time, got {shown(values)}")
+    if array.shape != time.shape:
+        raise ParameterError(
+            name, f"must hold one altitude [m] per grid time ({time.size}), got an array of shape {array.shape}"
+        )
+    finite = np.isfinite(array)
+    if not finite.all():
+        check_number(name, float(array[~finite][0]), "m")  # raises
+    return array
+
+
+def _schedule(drag: ArrayLike, time: np.ndarray) -> np.ndarray:
+    """`drag` as a lumped coefficient at each grid time [kg/m], each in the jump's range (``drag_open``'s)."""
+    values = _numbers(drag)
+    if values is None:
+        raise ParameterError("drag", f"must be a number or one per grid time [kg/m], got {shown(drag)}")
+    if values.ndim == 0:
+        values = np.full(time.shape, float(values))
+    if values.shape != time.shape:
+        raise ParameterError(
+            "drag", f"must hold one value per grid time ({time.size}), got an array of shape {values.shape}"
+        )
+    _, first = np.unique(values, return_index=True)  # each value once (a schedule has a few), nan included
+    for i in sorted(first.tolist()):
+        try:
+            check_limited("drag", float(values[i]), key="drag_open")
+        except ParameterError as exc:
+            raise ParameterError("drag", f"{exc.message} at time[{i}] = {float(time[i])!r} s") from None
+    return values
 
 
 def _new_model(
@@ -722,7 +858,13 @@ def drag_force(law: str, c: float, ux: float, uy: float, uz: float = 0.0) -> tup
 
 
 def _deploy_speed_estimate(jump: Jump) -> float:
-    """Speed at the deploy instant from the closed form [m/s], to size the grid."""
-    from paratrooper.physics.closed_form import jump_closed_form
+    """Speed at the deploy instant from the closed form of the free fall [m/s], to size the grid.
 
-    return float(jump_closed_form(jump, [float(jump.flat["deploy_time"] or 0.0)])["v"][0])
+    An estimate: under constant gravity, with no ground (a report's jump may
+    land before its deploy time, or fall under inverse-square gravity).
+    """
+    from paratrooper.physics.closed_form import phase
+
+    deploy = float(jump.flat["deploy_time"] or 0.0)
+    fall = phase([deploy], jump.exit.state(), jump.flat["drag_freefall"], jump.jumper.mass, jump.gravity)
+    return float(fall["v"][0])

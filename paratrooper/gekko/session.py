@@ -422,13 +422,23 @@ class _Failed(Exception):
     """``apm`` reported an error, or ran past the time limit: its text."""
 
 
+#: The solve limits a failure names, as ``(name)`` in its message (:func:`failure_reason`).
+SOLVE_LIMITS: tuple[str, ...] = ("max_time", "max_iter")
+
+
 def failure_reason(error: str, output: str, max_time: float, max_iter: int) -> str:
-    """Why a solve failed, in words, from the error and APMonitor's output; never APMonitor's model text."""
+    """Why a solve failed, in words, from the error and APMonitor's output; never APMonitor's model text.
+
+    A limit is named by the setting a library user gives (``max_time``,
+    ``max_iter`` of :class:`~paratrooper.Numerics`, a scenario's
+    ``[numerics]``); the command line names its option instead
+    (:data:`SOLVE_LIMITS`).
+    """
     text = (error + "\n" + output).lower()
     if any(f in text for f in ("time limit exceeded", "maximum cpu time exceeded", "maximum wallclock time exceeded")):
-        return f"no solution within the time limit of {max_time:g} s (--max-time)"
+        return f"no solution within the time limit of {max_time:g} s (max_time)"
     if "maximum number of iterations exceeded" in text:
-        return f"no solution within the iteration limit of {max_iter} (--max-iter)"
+        return f"no solution within the iteration limit of {max_iter} (max_iter)"
     if "max equation length" in text:
         return "an equation is longer than APMonitor's 15000 characters (too many wind table rows?)"
     if "solution not found" in text or "infeasible" in text:

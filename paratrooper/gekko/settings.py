@@ -17,13 +17,52 @@ variant is made with :func:`dataclasses.replace` and passed to
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass
 from typing import Any, Literal
 
 from paratrooper.errors import ParameterError
+from paratrooper.validation import check_number, shown
 
 #: GEKKO's number of the IPOPT solver (``SOLVER``).
 IPOPT = 3
+#: The collocation nodes per element GEKKO takes (``NODES``): 2 (the element's ends alone, GEKKO's
+#: default) to 6 (GEKKO's documentation of ``MV_TYPE``: nodes "between 3 and 6", none between
+#: the ends at 2). APMonitor runs a smaller number as 2 and a larger one as 6 (measured: NODES 1
+#: and 2 give the same solution, and so do 6, 7 and 100), so any other would be reported but not run.
+NODES_RANGE: tuple[int, int] = (2, 6)
+#: The plans of a :class:`Settings`.
+PLANS: tuple[str, ...] = ("phases", "report")
+
+
+def check_nodes(value: Any) -> int:
+    """`value` as GEKKO's ``NODES`` (:data:`NODES_RANGE`), or a :class:`ParameterError` naming ``nodes``."""
+    low, high = NODES_RANGE
+    whole = int(value) if isinstance(value, numbers.Integral) and not isinstance(value, bool) else None
+    if whole is None or not low <= whole <= high:
+        raise ParameterError(
+            "nodes", f"must be a whole number from {low} to {high} (GEKKO's NODES per element), got {shown(value)}"
+        )
+    return whole
+
+
+def check_tolerance(value: Any) -> float:
+    """`value` as the solver's tolerance (GEKKO ``RTOL`` and ``OTOL``), in ``(0, 1]``, naming ``tolerance``."""
+    return check_number("tolerance", value, "-", low=0.0, high=1.0)
+
+
+def check_solver_options(value: Any) -> tuple[str, ...]:
+    """`value` as IPOPT's options, a tuple of strings, or a :class:`ParameterError` naming ``solver_options``."""
+    if (
+        isinstance(value, (str, bytes))
+        or not isinstance(value, (tuple, list))
+        or not all(isinstance(option, str) for option in value)
+    ):
+        raise ParameterError(
+            "solver_options",
+            f"must be a tuple of IPOPT options such as ('linear_solver ma27',), got {shown(value)}",
+        )
+    return tuple(value)
 
 
 @dataclass(frozen=True)
@@ -70,6 +109,12 @@ class GekkoOptions:
     time_shift: int = 1
     solver: int = IPOPT
     check_measurements: bool = True
+
+    def __post_init__(self) -> None:
+        """Refuse what GEKKO cannot run: the nodes, tolerance and solver options, by the rules of :class:`Settings`."""
+        object.__setattr__(self, "nodes", check_nodes(self.nodes))
+        check_tolerance(self.tolerance)
+        object.__setattr__(self, "solver_options", check_solver_options(self.solver_options))
 
     def apply(self, m: Any) -> None:
         """Set these options on GEKKO model `m`."""
@@ -132,9 +177,9 @@ class Settings:
         solution. ``"report"``: the report's single model, a drag array that
         steps after the deploy instant, on the uniform output grid.
     nodes : int
-        Collocation nodes per element (GEKKO ``NODES``).
+        Collocation nodes per element (GEKKO ``NODES``), 2 to 6 (:data:`NODES_RANGE`).
     tolerance : float
-        Solver tolerances (GEKKO ``RTOL`` and ``OTOL``).
+        Solver tolerances (GEKKO ``RTOL`` and ``OTOL``), in ``(0, 1]``.
     solver_options : tuple of str
         IPOPT options (GEKKO ``solver_options``). A simulation is a square
         system of equations (no objective, no degrees of freedom), so IPOPT's
@@ -156,7 +201,7 @@ class Settings:
         ignored), instead of every ``output_step`` added to the grid.
     first_fraction : float
         The first element after an event, as a fraction of the time constant
-        ``m/(2·c·v)`` of the new drag law [-].
+        ``m/(2·c·v)`` of the new drag law, in ``(0, 1]`` [-].
     inflation_elements : float
         Elements per fill time at least during inflation (the first one 5 times
         shorter) [-].
@@ -308,6 +353,14 @@ class Settings:
         9.0e-5 m on 36 → 33 points; under the tests' five-row table 2.2e-4
         → 2.3e-4 m on 43 → 40; ``examples/windy.toml`` under its sounding
         1.0e-4 → 1.4e-4 m on 43 → 42 (``docs/benchmarks.md``).
+
+    Raises
+    ------
+    ParameterError
+        Naming the field, for a `plan`, `nodes`, `tolerance`,
+        `solver_options` or `first_fraction` that GEKKO or the runner cannot
+        run (a number of nodes GEKKO would run as another, say), when the
+        settings are made (also by :func:`dataclasses.replace`).
     """
 
     name: str
@@ -346,6 +399,16 @@ class Settings:
     settled_after: float = 2.0
     settled_growth: float = 3.0
     settled_step: float = 100.0
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.name, str):
+            raise ParameterError("name", f"must be a string, got {shown(self.name)}")
+        if self.plan not in PLANS:
+            raise ParameterError("plan", f"must be one of {', '.join(PLANS)}, got {shown(self.plan)}")
+        object.__setattr__(self, "nodes", check_nodes(self.nodes))
+        check_tolerance(self.tolerance)
+        object.__setattr__(self, "solver_options", check_solver_options(self.solver_options))
+        check_number("first_fraction", self.first_fraction, "-", low=0.0, high=1.0)
 
     def gekko_options(self, max_time: float, max_iter: int) -> GekkoOptions:
         """The options of a simulation's GEKKO model (IMODE 4) with these settings and the solve limits."""
@@ -435,6 +498,28 @@ REPORT = Settings(
 
 #: The settings of each fidelity by name.
 SETTINGS: dict[str, Settings] = {s.name: s for s in (ACCURATE, FAST, REPORT)}
+
+
+def chosen_settings(settings: Any, fidelity: str) -> Settings:
+    """`settings`, or those of `fidelity` (:func:`settings_for`) where it is None.
+
+    The one rule of every function that takes a ``settings`` argument.
+
+    Raises
+    ------
+    ParameterError
+        Naming ``settings``, for anything but a :class:`Settings` or None
+        (a fidelity's name included: it is the jump's ``numerics.fidelity``).
+    """
+    if settings is None:
+        return settings_for(fidelity)
+    if not isinstance(settings, Settings):
+        raise ParameterError(
+            "settings",
+            "must be a Settings (ACCURATE, FAST or REPORT of paratrooper.gekko.settings, or a dataclasses.replace "
+            f"of one) or None; a fidelity by name is the jump's numerics.fidelity, got {shown(settings)}",
+        )
+    return settings
 
 
 def settings_for(fidelity: str) -> Settings:

@@ -37,6 +37,7 @@ from paratrooper.gekko.build import (
     InflationDrag,
     ScheduledDrag,
     build_model,
+    check_jump,
     drag_force,
     fill_time_at,
     phase_law,
@@ -45,7 +46,7 @@ from paratrooper.gekko.events import first_crossing, interpolate_state, reached,
 from paratrooper.gekko.glide import GlideDrag, glide_law
 from paratrooper.gekko.grid import output_times, refined_times, transient_time, with_marks
 from paratrooper.gekko.peak import Peak, integrate_fill, opening_peak
-from paratrooper.gekko.settings import Settings, settings_for
+from paratrooper.gekko.settings import Settings, chosen_settings
 from paratrooper.gekko.solve import STATE_NAMES, Solution, solve
 from paratrooper.gekko.warm import WarmStarts
 from paratrooper.physics.atmosphere import TabulatedAtmosphere
@@ -930,8 +931,9 @@ def simulate(
     At an instant where two phases meet, the table keeps the ending phase's
     row, with its drag law.
     """
+    check_jump(jump)
     began = _time.perf_counter()
-    settings = settings or settings_for(jump.numerics.fidelity)
+    settings = chosen_settings(settings, jump.numerics.fidelity)
     frame = air_frame(jump, settings)
     if frame is not None:
         relative, turn = frame

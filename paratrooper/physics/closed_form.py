@@ -32,7 +32,9 @@ with ``b = arctan(v_{y0}/u_t)`` the climb lasts until ``τ = b``,
     y = y_0 + \\frac{u_t^2}{g}\\ln\\frac{\\cos(b - τ)}{\\cos b},
 
 and the fall from that apex is the fall from rest. The tests use this module
-as the oracle; users can use it as a check of a simulation.
+as the oracle; users can use it as a check of a simulation. Like a
+simulation, the jump stops at the ground: past the landing, the values at
+the landing.
 
 References
 ----------
@@ -44,11 +46,14 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from paratrooper.errors import ParameterError
 from paratrooper.physics.state import State
+from paratrooper.validation import check_limited, check_number, shown
 
 _LOG2 = math.log(2.0)
 
@@ -148,6 +153,38 @@ def fall_time(distance: float, start: State, drag: float, mass: float, gravity: 
     return (total - a) * ut / gravity
 
 
+#: What the closed form models, for the message that refuses a jump it does not.
+MODELLED = (
+    "only the report's jump (lumped drag_freefall and drag_open, a deploy by deploy_time alone, "
+    "an instant opening, the 'component' drag law, no wind, constant gravity)"
+)
+
+
+def _times(t: ArrayLike) -> NDArray[np.float64]:
+    """`t` as an array of finite times from the exit [s], or a :class:`ParameterError` naming ``t``."""
+    try:
+        raw = np.asarray(t)
+    except (TypeError, ValueError):  # a ragged nesting
+        raw = np.asarray(None)
+    if raw.dtype.kind not in "iuf":  # numpy would read "90" as a time, and True as 1 s
+        raise ParameterError("t", f"must be a time or an array of times [s], got {shown(t)}")
+    times = raw.astype(float)
+    bad = ~np.isfinite(times) | (times < 0.0)
+    if np.any(bad):
+        check_number("t", float(times[bad].flat[0]), "s", low=0.0, low_inclusive=True)  # raises, by the one rule
+    return times
+
+
+def _landing(
+    exit_state: State, ground: float, mass: float, gravity: float, drag: tuple[float, float], deploy: float
+) -> float:
+    """Time of the landing on the ground at altitude `ground` [s], from the exit, the `drag` before and after `deploy`."""
+    pull = state_at(deploy, exit_state, drag[0], mass, gravity)
+    if pull.y <= ground:  # a landing in free fall
+        return fall_time(exit_state.y - ground, exit_state, drag[0], mass, gravity)
+    return deploy + fall_time(pull.y - ground, pull, drag[1], mass, gravity)
+
+
 def closed_form(
     t: ArrayLike,
     *,
@@ -159,22 +196,112 @@ def closed_form(
     drag_open: float,
     deploy_time: float,
     exit_descent_rate: float = 0.0,
+    ground_elevation: float = 0.0,
 ) -> dict[str, NDArray]:
     """Exact report-law trajectory at times `t` [s] for a drag step at `deploy_time`.
 
-    Parameters are those of :class:`paratrooper.Jump` (SI units). Returns a
-    dict of arrays ``t, x, y, vx, vy, v``.
+    Parameters
+    ----------
+    t : float or array_like
+        Times after the exit [s], from 0.
+    altitude, aircraft_speed, mass, gravity, drag_freefall, drag_open, deploy_time, exit_descent_rate : float
+        Those of :class:`paratrooper.Jump` (SI units), each checked by the
+        jump's own rule (:data:`paratrooper.validation.LIMITS`): the exit
+        altitude [m], the aircraft's speed [m/s], the mass [kg], the
+        gravitational acceleration [m/s²], the lumped drag coefficients
+        before and after the deploy [kg/m], the deploy time [s] and the
+        jumper's speed downward at exit [m/s].
+    ground_elevation : float, optional
+        Altitude of the ground [m] (default 0, the jump's); the exit is above it.
+
+    Returns
+    -------
+    dict of str to ndarray
+        ``t, x, y, vx, vy, v`` at the times `t`. The jump stops at the
+        ground, as a simulation does: at a time after the landing every
+        array holds its value at the landing (the point on the ground, the
+        velocity of the impact), never an altitude below the ground.
+
+    Raises
+    ------
+    ParameterError
+        Naming the parameter, for a value outside its rule (the jump's:
+        :data:`paratrooper.validation.LIMITS`, the exit above the ground)
+        or a time that is not a finite number from 0.
+
+    Notes
+    -----
+    The landing is the root of the altitude on the ground: the fall time
+    (:func:`fall_time`) from the exit, or from the deploy if it comes first.
     """
-    t = np.asarray(t, dtype=float)
-    exit_state = State(t=0.0, x=0.0, y=altitude, vx=aircraft_speed, vy=0.0 - exit_descent_rate)
-    deploy = state_at(deploy_time, exit_state, drag_freefall, mass, gravity)
-    before = phase(t, exit_state, drag_freefall, mass, gravity)
-    after = phase(np.maximum(t, deploy_time), deploy, drag_open, mass, gravity)
-    return {key: np.where(t <= deploy_time, before[key], after[key]) for key in before}
+    ground = check_limited("ground_elevation", ground_elevation)
+    altitude = check_limited("altitude", altitude, low=ground)
+    numbers = {
+        name: check_limited(name, value)
+        for name, value in (
+            ("aircraft_speed", aircraft_speed),
+            ("exit_descent_rate", exit_descent_rate),
+            ("mass", mass),
+            ("gravity", gravity),
+            ("drag_freefall", drag_freefall),
+            ("drag_open", drag_open),
+            ("deploy_time", deploy_time),
+        )
+    }
+    mass, gravity, deploy_time = numbers["mass"], numbers["gravity"], numbers["deploy_time"]
+    drag = (numbers["drag_freefall"], numbers["drag_open"])
+    t = _times(t)
+    exit_state = State(t=0.0, x=0.0, y=altitude, vx=numbers["aircraft_speed"], vy=0.0 - numbers["exit_descent_rate"])
+    deploy = state_at(deploy_time, exit_state, drag[0], mass, gravity)
+    before = phase(t, exit_state, drag[0], mass, gravity)
+    after = phase(np.maximum(t, deploy_time), deploy, drag[1], mass, gravity)
+    result = {key: np.where(t <= deploy_time, before[key], after[key]) for key in before}
+    landed = result["y"] < ground
+    if np.any(landed):  # the jump stops at the ground: past the landing, the landing's values
+        at = _landing(exit_state, ground, mass, gravity, drag, deploy_time)
+        opened = at > deploy_time
+        landing = phase([at], deploy if opened else exit_state, drag[1] if opened else drag[0], mass, gravity)
+        landing["y"][0] = ground
+        landed |= t > at
+        for key in ("x", "y", "vx", "vy", "v"):
+            result[key] = np.where(landed, landing[key][0], result[key])
+    return result
 
 
-def jump_closed_form(jump, t: ArrayLike) -> dict[str, NDArray]:
-    """:func:`closed_form` for a :class:`paratrooper.Jump` at times `t` [s]."""
+def jump_closed_form(jump: Any, t: ArrayLike) -> dict[str, NDArray]:
+    """:func:`closed_form` for a :class:`paratrooper.Jump` at times `t` [s].
+
+    Parameters
+    ----------
+    jump : Jump
+        A jump of the report's model (:attr:`paratrooper.Jump.is_report_model`)
+        under constant gravity.
+    t : float or array_like
+        Times after the exit [s], from 0; past the landing on the jump's
+        ground, the landing's values (:func:`closed_form`).
+
+    Returns
+    -------
+    dict of str to ndarray
+        ``t, x, y, vx, vy, v`` at the times `t`.
+
+    Raises
+    ------
+    ParameterError
+        Naming what the closed form does not model (drag given as areas or
+        a gliding canopy, a deploy by altitude, a fill time, wind, the
+        ``"vector"`` law, inverse-square gravity), or a time that is not a
+        finite number from 0 (:func:`closed_form`).
+    TypeError
+        If `jump` is not a :class:`paratrooper.Jump`.
+    """
+    try:
+        modelled = jump.is_report_model and jump.gravity_model == "constant"
+    except AttributeError:
+        raise TypeError(f"jump must be a paratrooper.Jump, got {shown(jump)}") from None
+    if not modelled:
+        name, has = _unmodelled(jump)
+        raise ParameterError(name, f"the closed form models {MODELLED}; this jump has {has}")
     return closed_form(
         t,
         altitude=jump.exit.altitude,
@@ -185,4 +312,32 @@ def jump_closed_form(jump, t: ArrayLike) -> dict[str, NDArray]:
         drag_open=jump.flat["drag_open"],
         deploy_time=jump.flat["deploy_time"],
         exit_descent_rate=jump.exit.descent_rate,
+        ground_elevation=jump.ground_elevation,
     )
+
+
+def _unmodelled(jump: Any) -> tuple[str, str]:
+    """The first parameter of `jump` that the closed form does not model, and all it has that it does not model."""
+    flat = jump.flat
+    canopy = (
+        ("glide_canopy", "a gliding canopy")
+        if flat["glide_canopy"] is not None
+        else ("canopy_diameter", "a canopy given by its size")
+    )
+    found = [
+        (name, what)
+        for name, what, applies in (
+            ("freefall_drag_area", "a free-fall drag area", flat["drag_freefall"] is None),
+            (*canopy, flat["drag_open"] is None),
+            ("deploy_altitude", "a deploy by altitude", flat["deploy_altitude"] is not None),
+            ("aad_altitude", "an automatic activation device", flat["aad_altitude"] is not None),
+            ("fill_time", f"a fill time of {jump.canopy.fill_time!r}", jump.canopy.fill_time != 0.0),
+            ("wind", "wind", jump.has_wind),
+            ("drag_law", f"the {jump.drag_law!r} drag law", jump.drag_law != "component"),
+            ("gravity_model", f"{jump.gravity_model!r} gravity", jump.gravity_model != "constant"),
+        )
+        if applies
+    ]
+    if not found:  # a rule of Jump.is_report_model that this list does not know yet
+        return "jump", "a model other than the report's"
+    return found[0][0], " and ".join(what for _, what in found)

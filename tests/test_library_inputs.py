@@ -1,0 +1,274 @@
+"""A notebook user's inputs to the library's functions: each refused with one line naming it, before any solve."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from paratrooper import REPORT_JUMP, Jump, build_model, build_report_model, closed_form, jump_closed_form
+from paratrooper.errors import ParameterError
+from paratrooper.gekko.settings import ACCURATE, GekkoOptions, Settings
+from paratrooper.physics.closed_form import fall_time, state_at
+from paratrooper.physics.state import State
+
+#: The report's jump as closed_form's keywords.
+REPORT = dict(
+    altitude=5000.0, aircraft_speed=50.0, mass=80.0, gravity=9.81, drag_freefall=0.2, drag_open=10.0, deploy_time=60.0
+)
+GRID = np.linspace(0.0, 90.0, 91)
+
+
+# --- the closed form of a jump ---------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("changes", "parameter"),
+    [
+        (dict(drag_law="vector"), "drag_law"),
+        (dict(drag_law="vector", wind_x=5.0, wind_z=3.0), "wind"),
+        (dict(fill_time=3.0), "fill_time"),
+        (dict(gravity_model="inverse-square"), "gravity_model"),
+        (dict(deploy_altitude=1000.0), "deploy_altitude"),
+        (dict(freefall_drag_area=0.5), "freefall_drag_area"),
+        (dict(canopy_diameter=7.0, canopy_cd=0.56), "canopy_diameter"),
+    ],
+)
+def test_the_closed_form_names_what_of_a_jump_it_does_not_model(changes, parameter):
+    # measured before: the calm, component-law, instant-opening answer (487 m off for the vector law),
+    # or a TypeError from inside for an altitude trigger and drag areas
+    with pytest.raises(ParameterError, match="the closed form models only the report's jump") as info:
+        jump_closed_form(REPORT_JUMP.with_(**changes), [0.0, 90.0])
+    assert info.value.parameter == parameter
+
+
+def test_the_closed_form_of_a_jump_refuses_what_is_not_a_jump():
+    with pytest.raises(TypeError, match="^jump must be a paratrooper.Jump"):
+        jump_closed_form({"altitude": 5000.0}, [0.0])
+
+
+def _landing(jump):
+    """Time [s] and state of the report's jump on its ground, from the closed form's own fall times."""
+    exit_state = State(t=0.0, x=0.0, y=jump.exit.altitude, vx=jump.exit.speed, vy=0.0)
+    pull = state_at(60.0, exit_state, 0.2, 80.0, 9.81)
+    at = 60.0 + fall_time(pull.y - jump.ground_elevation, pull, 10.0, 80.0, 9.81)
+    return at, state_at(at, pull, 10.0, 80.0, 9.81)
+
+
+def test_past_the_landing_the_closed_form_holds_the_landing_on_the_ground():
+    # measured before: -6819.8 m at 1000 s, -8.9e9 m at 1e9 s
+    at, landed = _landing(REPORT_JUMP)
+    exact = jump_closed_form(REPORT_JUMP, [at - 1.0, 1000.0, 1e9])
+    assert exact["y"][0] > 0.0
+    assert exact["y"][1] == 0.0
+    assert exact["y"][2] == 0.0
+    assert exact["x"][1] == pytest.approx(landed.x, abs=1e-9)
+    assert exact["x"][2] == exact["x"][1]
+    assert exact["vy"][1] == pytest.approx(landed.vy, abs=1e-9)
+    assert exact["t"][1] == 1000.0
+
+
+def test_the_closed_form_lands_on_the_jumps_own_ground():
+    jump = REPORT_JUMP.with_(ground_elevation=1300.0)
+    at, landed = _landing(jump)
+    exact = jump_closed_form(jump, [at + 1.0])
+    assert exact["y"][0] == 1300.0
+    assert exact["x"][0] == pytest.approx(landed.x, abs=1e-9)
+
+
+# --- the closed form from numbers ------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("name", "value"),
+    [
+        ("mass", 0),
+        ("mass", -1.0),
+        ("mass", math.nan),
+        ("mass", "80"),
+        ("gravity", math.inf),
+        ("drag_freefall", math.nan),
+        ("drag_open", 0.0),
+        ("deploy_time", -5.0),
+        ("aircraft_speed", -1.0),
+        ("altitude", -10.0),
+    ],
+)
+def test_the_closed_form_refuses_a_number_as_a_jump_does(name, value):
+    # measured before: a ZeroDivisionError, a math domain error, NaN results, a deploy at -5 s accepted
+    with pytest.raises(ParameterError) as jump_error:
+        Jump(**{name: value})
+    with pytest.raises(ParameterError) as info:
+        closed_form(GRID, **{**REPORT, name: value})
+    assert str(info.value) == str(jump_error.value)
+
+
+def test_the_closed_form_needs_each_number():
+    with pytest.raises(ParameterError, match="^drag_open: must be a finite number") as info:
+        closed_form(GRID, **{**REPORT, "drag_open": None})
+    assert info.value.parameter == "drag_open"
+
+
+@pytest.mark.parametrize("t", [[-1.0, 0.0], [0.0, math.nan], "abc", "90", [True], [0.0, math.inf]])
+def test_the_closed_form_refuses_a_time_that_is_not_one_from_the_exit(t):
+    with pytest.raises(ParameterError) as info:
+        closed_form(t, **REPORT)
+    assert info.value.parameter == "t"
+
+
+def test_the_closed_form_from_numbers_stops_at_the_ground():
+    assert closed_form(1e9, **REPORT)["y"] == 0.0
+
+
+# --- the model builders ----------------------------------------------------------------------
+
+
+BAD_GRIDS = {
+    "one point": [0.0],
+    "nan": [0.0, math.nan, 2.0],
+    "decreasing": [0.0, 2.0, 1.0],
+    "duplicated": [0.0, 1.0, 1.0, 2.0],
+    "infinite": [0.0, 1.0, math.inf],
+    "empty": [],
+    "two-dimensional": [[0.0, 1.0]],
+    "text": ["0", "1", "2"],
+    "booleans": [False, True],
+}
+
+
+@pytest.mark.parametrize("time", BAD_GRIDS.values(), ids=BAD_GRIDS.keys())
+def test_the_report_model_refuses_a_grid_it_cannot_solve(time):
+    # measured before: built, then APMonitor's "@error: Time Sequence" in the solve, an IndexError
+    # or numpy's ambiguity error
+    with pytest.raises(ParameterError) as info:
+        build_report_model(REPORT_JUMP, time=time, drag=0.2)
+    assert info.value.parameter == "time"
+
+
+@pytest.mark.parametrize("time", BAD_GRIDS.values(), ids=BAD_GRIDS.keys())
+def test_a_phase_model_refuses_a_grid_it_cannot_solve(time):
+    with pytest.raises(ParameterError) as info:
+        build_model(REPORT_JUMP, time)
+    assert info.value.parameter == "time"
+
+
+def test_the_report_model_starts_at_the_exit():
+    # measured before: the exit put at 5 s and the deploy at 60 s, y(90) = 1512.18 m against 1241.82 m
+    with pytest.raises(ParameterError, match=r"^time: must start at 0, the exit, got time\[0\] = 5.0 s$"):
+        build_report_model(REPORT_JUMP, time=np.linspace(5.0, 90.0, 86))
+
+
+def test_a_phase_model_starts_at_its_start_state():
+    with pytest.raises(ParameterError, match=r"^time: must start at start.t = 3.0 s, got time\[0\] = 0.0 s$"):
+        build_model(REPORT_JUMP, GRID, start=REPORT_JUMP.exit.state(3.0))
+
+
+@pytest.mark.parametrize(
+    "drag",
+    [np.zeros(91), np.full(91, -1.0), np.r_[np.full(90, 0.2), math.nan], np.ones(5), "0.2"],
+    ids=["zero", "negative", "nan", "wrong length", "text"],
+)
+def test_the_report_model_refuses_a_drag_it_cannot_solve(drag):
+    # measured before: zero drag "solved" 35 km underground; NaN and negative drag failed in the solve
+    with pytest.raises(ParameterError) as info:
+        build_report_model(REPORT_JUMP, time=GRID, drag=drag)
+    assert info.value.parameter == "drag"
+
+
+def test_a_drag_out_of_range_is_refused_by_the_jumps_rule_with_its_time():
+    drag = np.where(GRID <= 60.0, 0.2, 0.0)
+    with pytest.raises(ParameterError) as info:
+        build_report_model(REPORT_JUMP, time=GRID, drag=drag)
+    assert str(info.value) == "drag: must be a finite number >= 0.001 and <= 10000 [kg/m], got 0.0 at time[61] = 61.0 s"
+
+
+@pytest.mark.parametrize("end", [math.nan, 6000.0, 5000.0, "1500"])
+def test_a_free_end_is_a_finite_altitude_below_the_start(end):
+    with pytest.raises(ParameterError) as info:
+        build_model(REPORT_JUMP, GRID, end_altitude=end)
+    assert info.value.parameter == "end_altitude"
+
+
+@pytest.mark.parametrize("name", ["air_layers", "wind_layers", "wind_track"])
+@pytest.mark.parametrize(
+    "values", [[math.nan], np.full(91, math.nan), np.full(90, 3000.0)], ids=["one", "nan", "short"]
+)
+def test_layers_and_tracks_hold_one_finite_altitude_per_grid_point(name, values):
+    # measured before: air_layers=[nan] accepted and ignored
+    with pytest.raises(ParameterError) as info:
+        build_model(REPORT_JUMP, GRID, **{name: values})
+    assert info.value.parameter == name
+
+
+@pytest.mark.parametrize("build", [build_report_model, lambda jump, **kw: build_model(jump, GRID, **kw)])
+def test_the_builders_refuse_settings_that_are_not_settings(build):
+    # measured before: an AttributeError from inside ('str' object has no attribute 'gekko_options')
+    with pytest.raises(ParameterError, match="^settings: must be a Settings") as info:
+        build(REPORT_JUMP, settings="fast")
+    assert info.value.parameter == "settings"
+
+
+@pytest.mark.parametrize("build", [build_report_model, lambda jump: build_model(jump, GRID)])
+def test_the_builders_refuse_what_is_not_a_jump(build):
+    with pytest.raises(TypeError, match="^jump must be a paratrooper.Jump"):
+        build({"altitude": 5000.0})
+
+
+def test_a_phase_model_refuses_a_start_that_is_not_a_state():
+    with pytest.raises(TypeError, match="^start must be a paratrooper State"):
+        build_model(REPORT_JUMP, GRID, start=(0.0, 5000.0))
+
+
+# --- the numerical settings ------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("nodes", [0, 1, 7, 100, 2.0, True])
+def test_settings_refuse_nodes_gekko_would_run_as_others(nodes):
+    # measured before: nodes 0 or 1 ran at GEKKO's 2 (7.2 m off) and 100 at its 6, each reported as given
+    with pytest.raises(ParameterError, match="^nodes: must be a whole number from 2 to 6") as info:
+        dataclasses.replace(ACCURATE, nodes=nodes)
+    assert info.value.parameter == "nodes"
+
+
+@pytest.mark.parametrize(
+    ("field", "value"),
+    [
+        ("plan", "bogus"),
+        ("first_fraction", 2.0),
+        ("first_fraction", 0.0),
+        ("tolerance", -1.0),
+        ("tolerance", math.nan),
+        ("tolerance", 0.0),
+        ("solver_options", "linear_solver ma27"),
+        ("solver_options", (1, 2)),
+        ("name", None),
+    ],
+)
+def test_settings_refuse_what_cannot_run_naming_the_field(field, value):
+    # measured before: each accepted, and a wrong tolerance or solver options failed only in the solve
+    with pytest.raises(ParameterError) as info:
+        Settings(**{"name": "mine", field: value})
+    assert info.value.parameter == field
+
+
+def test_gekko_options_refuse_nodes_by_the_same_rule():
+    with pytest.raises(ParameterError, match="^nodes: must be a whole number from 2 to 6"):
+        GekkoOptions(imode=4, nodes=0, tolerance=1e-8, max_time=10.0, max_iter=100)
+
+
+@pytest.mark.parametrize("jump", [None, "report", {"mass": 80.0}])
+def test_simulate_refuses_what_is_not_a_jump(jump):
+    # an AttributeError from inside: 'NoneType' object has no attribute 'numerics'
+    from paratrooper import simulate
+
+    with pytest.raises(TypeError, match="^jump must be a paratrooper.Jump, got "):
+        simulate(jump)
+
+
+def test_simulate_refuses_settings_that_are_not_settings():
+    from paratrooper import simulate
+
+    with pytest.raises(ParameterError, match="^settings: must be a Settings"):
+        simulate(REPORT_JUMP, settings="fast")
