@@ -32,9 +32,36 @@ def test_trajectory_marks_deploy(result):
     assert tuple(marker.get_ydata()) == (result.deploy.y,)
 
 
-def test_plots_without_axes_do_not_touch_pyplot(result):
+def test_a_plot_without_axes_is_pyplots_when_the_caller_uses_pyplot(result):
+    # a bare figure: plot_trajectory(result) in a notebook showed nothing, and plt.show() nothing either
+    drawn = plot_velocity(result)
+    assert drawn["ax"].figure.number in plt.get_fignums()
+    plt.close(drawn["ax"].figure)
+
+
+def test_plots_without_pyplot_loaded_do_not_load_it(tmp_path):
+    # the command line writes its figures: pyplot, which keeps every figure it is given, is not loaded
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, paratrooper as pt\n"
+        "from paratrooper.plotting import plot_trajectory\n"
+        "plot_trajectory(pt.simulate(pt.Jump(numerics=pt.Numerics('fast'))))\n"
+        "print('matplotlib.pyplot' in sys.modules)\n"
+    )
+    import os
+
+    env = dict(os.environ, TMPDIR=str(tmp_path), MPLBACKEND="Agg")
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=120, cwd=tmp_path, check=True, env=env
+    )
+    assert out.stdout == "False\n"
+
+
+def test_figures_written_are_not_left_for_pyplot_to_show(result, tmp_path):
     before = plt.get_fignums()
-    plot_velocity(result)
+    save_figures(result, tmp_path / "figs")
     assert plt.get_fignums() == before
 
 

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import sys
+from typing import Any
+
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure, SubplotParams
 
@@ -14,10 +17,33 @@ MARGINS = SubplotParams(left=0.13, right=0.96, bottom=0.1, top=0.93)
 MARGINS_SECONDARY = SubplotParams(left=0.13, right=0.87, bottom=0.1, top=0.93)
 
 
+def new_figure(**kwargs: Any) -> Figure:
+    """A new figure (`kwargs` as :class:`~matplotlib.figure.Figure` takes them): pyplot's if the caller uses pyplot.
+
+    In a notebook or a script that imported :mod:`matplotlib.pyplot`, the
+    figure is pyplot's, so that the notebook shows it and ``plt.show()``
+    does (a bare figure is shown by neither: ``plot_trajectory(result)``
+    showed nothing). Otherwise (the command line, which writes its figures)
+    it is a bare figure, and pyplot is never loaded nor given a figure to
+    keep.
+    """
+    pyplot = sys.modules.get("matplotlib.pyplot")
+    if pyplot is not None:
+        return pyplot.figure(**kwargs)
+    return Figure(**kwargs)
+
+
+def forget(figure: Figure) -> None:
+    """Take `figure` from pyplot, if pyplot holds it: a figure written to a file is not one to show."""
+    pyplot = sys.modules.get("matplotlib.pyplot")
+    if pyplot is not None:
+        pyplot.close(figure)
+
+
 def get_axes(ax: Axes | None, margins: SubplotParams | None = MARGINS) -> Axes:
-    """`ax`, or the axes of a new figure with `margins` (None: a constrained layout)."""
+    """`ax`, or the axes of a new figure (:func:`new_figure`) with `margins` (None: a constrained layout)."""
     if ax is not None:
         return ax
     if margins is None:
-        return Figure(figsize=(6.4, 4.8), layout="constrained").add_subplot()
-    return Figure(figsize=(6.4, 4.8), subplotpars=margins).add_subplot()
+        return new_figure(figsize=(6.4, 4.8), layout="constrained").add_subplot()
+    return new_figure(figsize=(6.4, 4.8), subplotpars=margins).add_subplot()

@@ -10,12 +10,12 @@ from typing import Any
 
 import numpy as np
 from matplotlib.axes import Axes
-from matplotlib.figure import Figure
 from matplotlib.patches import Circle
 
 from paratrooper.logs.canopy_fit import CanopyFlightFit
 from paratrooper.logs.tracks import Track
 from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LOW, isa_density
+from paratrooper.plotting.axes import new_figure
 
 
 def plot_wind_circle(fit: CanopyFlightFit, track: Track, ax: Axes | None = None) -> dict[str, Any]:
@@ -45,7 +45,7 @@ def plot_wind_circle(fit: CanopyFlightFit, track: Track, ax: Axes | None = None)
     altitudes lie on circles a few per cent larger or smaller.
     """
     if ax is None:
-        ax = Figure(figsize=(5.6, 5.6), layout="constrained").add_subplot()
+        ax = new_figure(figsize=(5.6, 5.6), layout="constrained").add_subplot()
     part = track.between(*fit.segment)
     kept = fit.kept if fit.kept.size == part.size else np.ones(part.size, dtype=bool)
     used = ax.scatter(part.vel_east[kept], part.vel_north[kept], s=6, color="tab:blue", label="fixes used")

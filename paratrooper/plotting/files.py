@@ -116,4 +116,9 @@ def write_figures(
             with contextlib.suppress(OSError):
                 folder.rmdir()
         raise
+    finally:
+        from paratrooper.plotting.axes import forget
+
+        for figure in drawn.values():  # written, not to be shown (a notebook shows pyplot's figures)
+            forget(figure)
     return paths

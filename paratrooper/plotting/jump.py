@@ -18,7 +18,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from paratrooper.errors import ParameterError
-from paratrooper.plotting.axes import MARGINS_SECONDARY, get_axes
+from paratrooper.plotting.axes import MARGINS_SECONDARY, get_axes, new_figure
 from paratrooper.plotting.files import DPI, OPENING_STEM, REPORT_STEMS, WIND_STEMS, write_figures
 from paratrooper.scenario.results import JumpResult
 
@@ -198,7 +198,7 @@ def plot_ground_track(result: JumpResult, ax: Axes | None = None) -> dict[str, A
 def plot_trajectory_3d(result: JumpResult, ax: Axes | None = None) -> dict[str, Any]:
     """The trajectory in 3D: cross-range z, along-track x and altitude y. `ax` must be a 3D Axes."""
     if ax is None:
-        ax = Figure(figsize=(6.4, 4.8), layout="constrained").add_subplot(projection="3d")
+        ax = new_figure(figsize=(6.4, 4.8), layout="constrained").add_subplot(projection="3d")
     if not hasattr(ax, "zaxis"):
         raise ParameterError("ax", "must be a 3D Axes (add_subplot(projection='3d'))")
     line = ax.plot(result.z, result.x, result.y, label="trajectory")[0]
@@ -354,7 +354,7 @@ NO_SPREAD = 1e-6
 def plot_histograms(result: Any, axes: Sequence[Axes] | None = None) -> dict[str, Any]:
     """Histograms of the landing speed and the opening peak (in g) of the samples that landed."""
     if axes is None:
-        figure = Figure(figsize=(6.4, 3.2), layout="constrained")
+        figure = new_figure(figsize=(6.4, 3.2), layout="constrained")
         axes = figure.subplots(1, 2)
     ok = result.ok
     drawn: dict[str, Any] = {"axes": list(axes)}
@@ -382,7 +382,7 @@ def plot_histograms(result: Any, axes: Sequence[Axes] | None = None) -> dict[str
 
 def footprint_figure(result: Any, target: tuple[float, float] | None = None) -> Figure:
     """The footprint with the two histograms under it, as one figure."""
-    figure = Figure(figsize=(7.5, 9.0), layout="constrained")
+    figure = new_figure(figsize=(7.5, 9.0), layout="constrained")
     grid = figure.add_gridspec(3, 2)
     plot_footprint(result, figure.add_subplot(grid[:2, :]), target)
     plot_histograms(result, [figure.add_subplot(grid[2, 0]), figure.add_subplot(grid[2, 1])])

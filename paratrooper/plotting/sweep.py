@@ -24,10 +24,11 @@ def plot_sweep(sweep: Any, axes: Any = None) -> dict[str, Any]:
         (the lines drawn; ``probability`` None without probabilities).
     """
     import matplotlib.dates as mdates
-    import matplotlib.pyplot as plt
+
+    from paratrooper.plotting.axes import new_figure
 
     if axes is None:
-        _, axes = plt.subplots(2, 1, sharex=True, figsize=(8.0, 6.0), layout="constrained")
+        axes = new_figure(figsize=(8.0, 6.0), layout="constrained").subplots(2, 1, sharex=True)
     top, bottom = axes
     rows = sweep.rows()
     times = [datetime.fromisoformat(r["time"].replace("Z", "+00:00")) for r in rows]

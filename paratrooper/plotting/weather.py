@@ -13,6 +13,7 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
+from paratrooper.plotting.axes import new_figure
 from paratrooper.weather.interpolate import speed_direction
 from paratrooper.weather.profile import Profile
 
@@ -20,7 +21,7 @@ from paratrooper.weather.profile import Profile
 def _axes(ax: Axes | None) -> Axes:
     if ax is not None:
         return ax
-    return Figure(figsize=(4.0, 5.6), layout="constrained").add_subplot()
+    return new_figure(figsize=(4.0, 5.6), layout="constrained").add_subplot()
 
 
 def _against_altitude(
@@ -66,7 +67,7 @@ def plot_profile(profile: Profile, fig: Figure | None = None) -> dict[str, Any]:
         ``"figure"``, and ``"speed"``, ``"direction"``, ``"temperature"``:
         what each panel's function drew.
     """
-    fig = fig if fig is not None else Figure(figsize=(10.0, 5.6), layout="constrained")
+    fig = fig if fig is not None else new_figure(figsize=(10.0, 5.6), layout="constrained")
     axes = fig.subplots(1, 3, sharey=True)
     drawn = {
         "speed": plot_wind_speed(profile, axes[0]),
