@@ -272,3 +272,41 @@ def test_simulate_refuses_settings_that_are_not_settings():
 
     with pytest.raises(ParameterError, match="^settings: must be a Settings"):
         simulate(REPORT_JUMP, settings="fast")
+
+
+WINDY = dataclasses.replace(REPORT_JUMP, drag_law="vector", wind_x=2.0, duration=math.inf)
+
+
+def _dispersion_refusal(**changes):
+    from paratrooper import run_dispersion
+    from paratrooper.planning.uncertainty import Normal
+
+    given = {"base": WINDY, "uncertainty": {"wind_z": Normal(0.0, 1.0)}, "n": 2, "rng": 1, **changes}
+    with pytest.raises(ParameterError) as refused:
+        run_dispersion(**given)
+    return str(refused.value)
+
+
+@pytest.mark.parametrize(
+    ("changes", "start"),
+    [
+        # every sample was "invalid", blamed on wind_x, after the run
+        ({"heading": math.nan}, "heading: must be a finite number >= 0 and <= 360 [degrees], got nan"),
+        ({"uncertainty": {"bogus": 1.0}}, "uncertainty: 'bogus' is not a parameter that can vary; one of: altitude"),
+        ({"uncertainty": {"wind_z": 3.0}}, "uncertainty 'wind_z': must be a Normal, Uniform or Choice distribution"),
+        ({"uncertainty": None}, "uncertainty: must be a mapping of parameter names to distributions, got None"),
+        ({"rng": -1}, "rng: must be a numpy Generator, None or a seed from 0 to "),
+        ({"members": "x"}, "members: must be a mapping of member numbers to jump parameters, got 'x'"),
+        # a property of the base and the names, known before any sample: 100 % invalid samples
+        ({"base": REPORT_JUMP}, "drag_law: wind needs the 'vector' law"),
+    ],
+)
+def test_a_dispersion_no_sample_can_be_made_of_is_refused_before_any(changes, start):
+    assert _dispersion_refusal(**changes).startswith(start)
+
+
+def test_a_dispersion_of_what_is_not_a_jump_is_refused():
+    from paratrooper import run_dispersion
+
+    with pytest.raises(TypeError, match="^jump must be a paratrooper.Jump, got None"):
+        run_dispersion(None, {}, 2, 1)

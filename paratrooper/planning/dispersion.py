@@ -42,7 +42,16 @@ from paratrooper.errors import ExecutorError, ParameterError, SolveError
 from paratrooper.gekko.settings import settings_for
 from paratrooper.io.files import StreamedCSV, Target, check_outputs
 from paratrooper.planning.footprint import STATUSES
-from paratrooper.planning.uncertainty import DEPLOY_OFFSET, MEMBER, POLAR_WIND, Choice, Distribution, check_polar
+from paratrooper.planning.uncertainty import (
+    DEPLOY_OFFSET,
+    MEMBER,
+    POLAR_WIND,
+    Choice,
+    Distribution,
+    Normal,
+    Uniform,
+    check_polar,
+)
 from paratrooper.records import freeze
 from paratrooper.scenario.jump import Fidelity, Jump
 from paratrooper.validation import check_limited, check_whole
@@ -171,6 +180,59 @@ def samples(
             yield Sample(i, inputs, make_jump(base, inputs, heading, members))
         except ParameterError as exc:
             yield Sample(i, inputs, None, str(exc), exc.parameter)
+
+
+def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = None, members: Any = None) -> None:
+    """Refuse, before any sample, a dispersion no sample can be made of.
+
+    `base` must be a :class:`~paratrooper.Jump`; `uncertainty` a mapping of
+    :data:`~paratrooper.planning.uncertainty.VARIABLE` names to
+    distributions; `heading` a true track (0 to 360°) or None; `rng` a
+    generator, None or a seed from 0 to
+    :data:`~paratrooper.validation.MAX_SEED`; `members` a mapping or None.
+    And the nominal jump, every input at its distribution's centre
+    (:func:`nominal_jump`), must be a jump: a wind varied under the report's
+    component law, or a NaN heading, made every sample invalid, blamed on
+    ``wind_x``, after the run.
+
+    Raises
+    ------
+    TypeError
+        For a `base` that is no Jump.
+    ParameterError
+        Naming the argument or the parameter.
+    """
+    from paratrooper.gekko.build import check_jump
+    from paratrooper.planning.uncertainty import parameter_name
+    from paratrooper.validation import MAX_SEED, check_heading, shown
+
+    check_jump(base)
+    if not isinstance(uncertainty, Mapping):
+        raise ParameterError(
+            "uncertainty", f"must be a mapping of parameter names to distributions, got {shown(uncertainty)}"
+        )
+    for name, distribution in uncertainty.items():
+        if name != MEMBER and (not isinstance(name, str) or parameter_name(name, "uncertainty") != name):
+            raise ParameterError(
+                "uncertainty",
+                f"{name!r} is not a parameter that can vary: give it as {parameter_name(name, 'uncertainty')!r}",
+            )
+
+        if not isinstance(distribution, (Normal, Uniform, Choice)):
+            raise ParameterError(
+                f"uncertainty {name!r}", f"must be a Normal, Uniform or Choice distribution, got {shown(distribution)}"
+            )
+    if heading is not None:
+        check_heading("heading", heading)
+    if not (rng is None or isinstance(rng, np.random.Generator)):
+        if isinstance(rng, bool) or not isinstance(rng, int) or not 0 <= rng <= MAX_SEED:
+            raise ParameterError(
+                "rng", f"must be a numpy Generator, None or a seed from 0 to {MAX_SEED}, got {shown(rng)}"
+            )
+    if members is not None and not isinstance(members, Mapping):
+        raise ParameterError("members", f"must be a mapping of member numbers to jump parameters, got {shown(members)}")
+    check_polar(dict(uncertainty), heading)
+    nominal_jump(base, {k: d for k, d in uncertainty.items() if k != MEMBER}, heading)
 
 
 def run_sample(sample: Sample) -> dict[str, Any]:
@@ -389,6 +451,7 @@ def run_dispersion(
         are cancelled, and the CSV and the exception's ``result`` keep every
         sample taken so far.
     """
+    check_inputs(base, uncertainty, heading, rng, members)
     seed = rng if isinstance(rng, int) and not isinstance(rng, bool) else None
     generator = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
     if workers is not None:
