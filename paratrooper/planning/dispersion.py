@@ -46,6 +46,7 @@ from paratrooper.planning.uncertainty import (
     DEPLOY_OFFSET,
     MEMBER,
     POLAR_WIND,
+    VARIED_WINDS,
     Choice,
     Distribution,
     Normal,
@@ -53,7 +54,7 @@ from paratrooper.planning.uncertainty import (
     check_polar,
 )
 from paratrooper.records import freeze
-from paratrooper.scenario.jump import Fidelity, Jump
+from paratrooper.scenario.jump import WIND_NEEDS_VECTOR, Fidelity, Jump
 from paratrooper.validation import check_limited, check_whole
 
 #: Output columns of a sample, after its inputs.
@@ -232,6 +233,9 @@ def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = No
     if members is not None and not isinstance(members, Mapping):
         raise ParameterError("members", f"must be a mapping of member numbers to jump parameters, got {shown(members)}")
     check_polar(dict(uncertainty), heading)
+    drawn = sorted(set(uncertainty) & set(VARIED_WINDS))
+    if drawn and base.drag_law != "vector":  # the centre may be calm, and every sample not
+        raise ParameterError("drag_law", f"varies {', '.join(drawn)}: {WIND_NEEDS_VECTOR}")
     nominal_jump(base, {k: d for k, d in uncertainty.items() if k != MEMBER}, heading)
 
 

@@ -340,6 +340,11 @@ def _from_flat(d: dict[str, Any]) -> dict[str, Any]:
     }
 
 
+#: Why a wind refuses the report's drag law (a jump's, and a dispersion's that varies a wind).
+WIND_NEEDS_VECTOR = (
+    "wind needs the 'vector' law (drag along the velocity relative to the air); "
+    "the report's 'component' law depends on the axes, so it has no relative-wind form"
+)
 #: The parameters that shape each wind profile, besides its name.
 WIND_SHAPES: dict[str, tuple[str, ...]] = {
     "power": ("wind_exponent", "wind_reference_height"),
@@ -580,11 +585,7 @@ class Jump(CachedState):
                 "drag_law", "a gliding canopy needs the 'vector' law (drag and lift relative to the air)"
             )
         if self.has_wind and self.drag_law != "vector":
-            raise ParameterError(
-                "drag_law",
-                "wind needs the 'vector' law (drag along the velocity relative to the air); "
-                "the report's 'component' law depends on the axes, so it has no relative-wind form",
-            )
+            raise ParameterError("drag_law", WIND_NEEDS_VECTOR)
         if not self.triggers:
             raise ParameterError("deploy_time", "give a deploy trigger: deploy_time, deploy_altitude or aad_altitude")
         if self.flat["deploy_time"] is not None and self.flat["deploy_time"] >= self.duration:
