@@ -30,9 +30,11 @@ exit
     :data:`AIRCRAFT_MAX_DESCENT` began after the exit: the exit is reported
     as before the log, at its first fix. The exit instant is where a straight
     line through the first seconds of the fall meets the vertical speed
-    before it; in a gap, it is where a fall from the aircraft's altitude and
-    speed before the gap, with the terminal speed seen after it, reaches the
-    altitude after it (:func:`fall_distance`).
+    before it (in a 1-Hz log, the line through the fall's first two fixes,
+    and never before the last fix at the aircraft's speed); in a gap, it is
+    where a fall from the aircraft's altitude and speed before the gap, with
+    the terminal speed seen after it, reaches the altitude after it
+    (:func:`fall_distance`).
 deploy and opening
     Canopy flight is the first time after exit when the speed falls below
     half its free-fall peak and below :data:`CANOPY_SPEED`, stays below 1.2
@@ -65,8 +67,12 @@ kind
 A boundary in a recording gap is reported with ``status = "in_gap"``, the
 gap's bounds (``earliest``, ``latest``) and the estimate between them; it is
 never moved to the gap's end. Derivatives are slopes of straight lines
-fitted over :data:`SMOOTHING` around each fix, on the fixes' own times, so
-that gaps are not bridged by assuming anything about the missing fixes.
+fitted over :data:`SMOOTHING` around each fix (over one fix spacing where
+that is longer, so that a window holds three fixes), on the fixes' own
+times, so that gaps are not bridged by assuming anything about the missing
+fixes. A log whose fixes are more than :data:`MAX_SPACING` apart (their
+median) is refused: the exit's windows cannot hold the two spacings they
+need.
 """
 
 from __future__ import annotations
@@ -159,10 +165,21 @@ OPENING_TIME = 3.0
 #: A stop: vertical speed [m/s] and horizontal speed [m/s] below these ...
 STOP_VERTICAL = 1.0
 STOP_HORIZONTAL = 3.0
-#: ... for this long [s], the speeds averaged over ±STOP_SMOOTHING [s] (a logger
-#: on a jumper at rest still reads up to 1 m/s at single fixes).
+#: ... for this long [s], the speeds averaged over ±STOP_SMOOTHING [s], or ± one fix spacing where that is
+#: longer, so that a mean holds three fixes (a logger on a jumper at rest still reads up to 1 m/s at single
+#: fixes: 1.3 m/s on J3 thinned to one fix every 1.2 s, whose landing a lone fix put 7.8 s late).
 STOP_HOLD = 10.0
 STOP_SMOOTHING = 1.0
+
+#: The sparsest usual spacing of a log's fixes [s] (their median) whose jumps are found: the exit's rise
+#: within EXIT_WINDOW, seen over 0.8 of it, needs two spacings in the window. Measured on the shared logs
+#: thinned to every 5th and 6th fix (1 and 1.2 s): exits within 1.3 s, deploys 1.8 s, landings 1.2 s of the
+#: whole logs'; at 1.4 s, one spacing in the window, no fast exit is seen and exits came up to 206 s
+#: early; at 2 s a wingsuit's 1.8-s opening is lost in the derivatives' 4-s window (its deploy 8.6 s early,
+#: at its flare) and J6's exit came 7.8 s early (docs: "Logs of one fix a second, and sparser").
+MAX_SPACING = 0.5 * EXIT_WINDOW
+#: The resolution of a log's times [s]: FlySight writes milliseconds, so a 1.25-s spacing may read 1.251.
+TIME_RESOLUTION = 0.001
 
 #: Kinds of jump :func:`classify` names.
 KINDS = ("belly", "freefly", "tracking", "wingsuit", "base", "hop-and-pop", "unknown")
@@ -426,6 +443,7 @@ class _Signals:
     sink_ahead: np.ndarray  # the vertical speed's fall over the second after each fix [m/s²]
     gap_after: np.ndarray  # True at the last fix before a gap of PHASE_GAP or more
     energy_sink: np.ndarray  # total-energy sink v_d − V·(dV/dt)/g, 1-s means [m/s]
+    spacing: float  # the usual spacing of the fixes: their median [s]
 
     @classmethod
     def of(cls, track: Track) -> _Signals:
@@ -445,7 +463,13 @@ class _Signals:
             sink_ahead=-window_slope(t, track.vel_down, 0.0, 2.0 * w),
             gap_after=gap_after,
             energy_sink=running_mean(t, track.vel_down + speed * decel / STANDARD_GRAVITY, w),
+            spacing=_spacing(t),
         )
+
+
+def _spacing(t: np.ndarray) -> float:
+    """The usual spacing of fixes at times `t` [s]: their median step (0 for a single fix), which gaps do not move."""
+    return float(np.median(np.diff(t))) if t.size > 1 else 0.0
 
 
 def _gap_after(t: np.ndarray) -> np.ndarray:
@@ -571,6 +595,12 @@ def _jump(track: Track, s: _Signals, start: int) -> tuple[JumpPhases, int | None
     t, vd = s.t, s.vd
     if t.size - start < 10:
         raise NoJumpError(f"the log has {counted(t.size - start, 'valid fix', 'valid fixes')}: too few for a jump")
+    # fixes 5 s apart gave J4 an exit 59 s early, where the aircraft levelled off, and a deploy 420 m high
+    if s.spacing > MAX_SPACING + TIME_RESOLUTION:
+        raise NoJumpError(
+            f"the log's fixes are {s.spacing:.3g} s apart (the median spacing): too sparse to place a jump's exit, "
+            f"deploy and landing, which the rules do at spacings up to {MAX_SPACING:g} s"
+        )
     exit_ = _find_exit(track, s, start)
     i_exit = exit_.index
     canopy = _canopy_index(t, s.speed, vd, i_exit)
@@ -722,7 +752,11 @@ def _find_exit(track: Track, s: _Signals, start: int) -> _Boundary:
         # or the fall is under way before the gap and the canopy after it (a hop and pop opening in the gap):
         # the fixes before it cannot hold the rise for EXIT_HOLD, and a spiral under the canopy 50 s later
         # was taken for the exit
+        # and the fixes after it are slower than a canopy's speed or still slowing down, as an opening's: a
+        # receiver's glitch before a gap (J6 at 1 Hz: 3 to 10 m/s in the second before a 2-s gap, 6 m/s after
+        # it at 52 m/s, level) looks like a fall's start, and the exit was put 8 to 10 s early
         cut = _fall_before_gap(t, vd, a) is not None and vd[b] < vd[a]
+        cut = cut and (s.speed[b] < CANOPY_SPEED or s.ahead[b] > DECELERATION)
         if falls or begun or cut:
             in_gap = int(a)
             break
@@ -769,7 +803,12 @@ def _energy_exit(s: _Signals, start: int, marks: np.ndarray) -> tuple[float, int
     """The exit by the total-energy sink (see :data:`ENERGY_RISE`): its instant and first fix, or None.
 
     The instant is where the sink (1-s means) crosses half-way between its
-    level over the 3 s before and its level over the hold after.
+    level over the 3 s before and its level over the hold after. The hold
+    has no recording gap in it (what no fix saw did not hold), and it lasts
+    :data:`EXIT_HOLD`, or more than one fix reaches in a sparse log: the
+    sink at a fix is a mean over ±w of slopes over ±w (``w`` from
+    :func:`~paratrooper.logs.signals.smoothing_of`), so one glitch moves it
+    for ``4w``, 2 s at 5 Hz but 4 s at 1 Hz, longer than EXIT_HOLD.
     """
     t, te = s.t, s.energy_sink
     n = t.size
@@ -780,13 +819,16 @@ def _energy_exit(s: _Signals, start: int, marks: np.ndarray) -> tuple[float, int
     base = (c[index + 1] - c[lo]) / (index + 1 - lo)
     ok = (index >= start) & (te[later] - base >= ENERGY_RISE) & ((t[later] - t) >= 0.8 * EXIT_WINDOW)
     ok &= marks[later] - marks[index] == 0
+    # a fix beyond a glitch's reach (J6 at 1.2 s: a glitch of its speed after a gap held the sink for 2.5 s,
+    # and the exit was put 7 s early in the aircraft; held across the gap at 1 Hz, 10 s early)
+    hold = max(EXIT_HOLD, 4.0 * smoothing_of(t) + s.spacing)
     for i in np.flatnonzero(ok):
         k = int(later[i])
-        end = int(np.searchsorted(t, t[k] + EXIT_HOLD, side="right")) - 1
+        end = int(np.searchsorted(t, t[k] + hold, side="right")) - 1
         # the mean found the candidates; the median, which one glitch does not move, decides
         before = float(np.median(te[lo[i] : i + 1]))
         held = float(np.min(te[k : end + 1]))
-        if t[end] - t[k] < 0.8 * EXIT_HOLD or held < before + ENERGY_RISE or held < ENERGY_RISE:
+        if marks[end] != marks[k] or t[end] - t[k] < 0.8 * hold or held < before + ENERGY_RISE or held < ENERGY_RISE:
             continue
         # a glider out of an aircraft keeps flying fast; a canopy opening, which loses as much, does not
         if np.min(s.speed[i : end + 1]) < CANOPY_SPEED:
@@ -1048,18 +1090,48 @@ def _exit_time(t: np.ndarray, vd: np.ndarray, i: int) -> float:
     is half-way up its first :data:`EXIT_RISE`, through the fixes between 2 m/s
     and 12 m/s above the speed before the rise; it is where the fall runs at
     nearly 1 g, and clear of the noise of the last seconds in the aircraft.
+    Where fewer than three fixes lie there (a 1-Hz log crosses those 10 m/s
+    in one or two fixes), see :func:`_sparse_exit_time`.
     """
     before = (t >= t[i] - 3.0) & (t < t[i])
     base = float(np.median(vd[before])) if before.sum() >= 3 else float(vd[i])
     j = i + int(np.argmax(vd[i:] >= base + 0.5 * EXIT_RISE))
     window = (t >= t[j] - 1.0) & (t <= t[j] + 1.0) & (vd >= base + 2.0) & (vd <= base + 12.0)
     if window.sum() < 3:
-        return float(t[i])
+        # the fall's start at `i` was the first fix of a window up to SLOW_EXIT_WINDOW long: at 1 Hz it was
+        # reported there, 1.5 to 3.6 s early, where the jumper still stood or sat in the aircraft
+        return _sparse_exit_time(t, vd, i, j, base)
     slope, intercept = np.polyfit(t[window], vd[window], 1)
     if slope <= 0:
         return float(t[i])
     # the meeting point is kept within the fixes around the rise
     return float(np.clip((base - intercept) / slope, t[i], t[j]))
+
+
+def _sparse_exit_time(t: np.ndarray, vd: np.ndarray, i: int, j: int, base: float) -> float:
+    """The exit instant from the first two fixes of the fall, for fixes too sparse for :func:`_exit_time`'s line.
+
+    The last fix before the half-way fix `j` under 2 m/s above `base` (the
+    aircraft's or the ground's vertical speed before the rise) is the last
+    one before the fall, ``a``: at nearly 1 g the fall passes 2 m/s within
+    0.2 s. The straight line through the next two fixes, both in the fall's
+    first :data:`EXIT_WINDOW` (a belly exit's vertical speed grows at a
+    steady 7-9 m/s² up to 25 m/s in the shared logs), meets `base` at the
+    exit, which is kept between ``a`` and the fix after it: never where the
+    fixes still show the aircraft's speed (a receiver's error of 3-5 m/s at
+    one fix of the fall, as J6's, would put the line's meeting seconds
+    early). Without such fixes, the start of the rise, fix `i`.
+    """
+    below = np.flatnonzero(vd[i:j] < base + 2.0)
+    if below.size == 0:
+        return float(t[i])
+    a = i + int(below[-1])
+    if a + 2 >= t.size or t[a + 2] - t[a] > EXIT_WINDOW + 2.0 * TIME_RESOLUTION:
+        return float(t[i])
+    slope = float(vd[a + 2] - vd[a + 1]) / float(t[a + 2] - t[a + 1])
+    if slope <= 0.0:
+        return float(t[i])
+    return float(np.clip(t[a + 1] - (vd[a + 1] - base) / slope, t[a], t[a + 1]))
 
 
 def _canopy_index(t: np.ndarray, speed: np.ndarray, vd: np.ndarray, i_exit: int) -> int | None:
@@ -1207,16 +1279,20 @@ def _unseen(t: np.ndarray, gap_after: np.ndarray, start: float, end: float) -> f
 
 def _stops(t: np.ndarray, track: Track) -> tuple[np.ndarray, np.ndarray]:
     """Whether each fix is at rest vertically, and at rest altogether (1-s means of the speeds)."""
-    vertical = np.abs(running_mean(t, track.vel_down, STOP_SMOOTHING)) < STOP_VERTICAL
+    w = _stop_smoothing(t)
+    vertical = np.abs(running_mean(t, track.vel_down, w)) < STOP_VERTICAL
     still = vertical.copy()
     if track.has_horizontal:
-        horizontal = np.hypot(
-            running_mean(t, track.vel_north, STOP_SMOOTHING), running_mean(t, track.vel_east, STOP_SMOOTHING)
-        )
+        horizontal = np.hypot(running_mean(t, track.vel_north, w), running_mean(t, track.vel_east, w))
         still &= horizontal < STOP_HORIZONTAL
     elif track.horizontal_speed is not None:
-        still &= running_mean(t, track.horizontal_speed, STOP_SMOOTHING) < STOP_HORIZONTAL
+        still &= running_mean(t, track.horizontal_speed, w) < STOP_HORIZONTAL
     return vertical, still
+
+
+def _stop_smoothing(t: np.ndarray) -> float:
+    """Half-width of the stops' means [s]: :data:`STOP_SMOOTHING`, or one fix spacing where that is longer (three fixes a mean)."""
+    return max(STOP_SMOOTHING, smoothing_of(t))
 
 
 def _first_lasting(t: np.ndarray, still: np.ndarray, start: int, stop: int) -> int | None:
@@ -1272,7 +1348,7 @@ def _landing(track: Track, s: _Signals, i_end: int) -> tuple[_Boundary | None, i
     while (
         touchdown > i_end + 1
         and abs(track.vel_down[touchdown - 1]) < STOP_VERTICAL
-        and t[candidate] - t[touchdown - 1] <= 2.0 * STOP_SMOOTHING
+        and t[candidate] - t[touchdown - 1] <= 2.0 * _stop_smoothing(t)
         and not s.gap_after[touchdown - 1]
     ):
         touchdown -= 1
