@@ -166,15 +166,17 @@ def test_inflation_is_pflanzs_law():
     [
         (lambda c: c.RoundCanopy(-7.0, 0.56), r"^canopy_diameter: must be a finite number >= 0.1 and <= 100 \[m\]"),
         (lambda c: c.RoundCanopy(7.0, math.nan), r"^canopy_cd: must be a finite number >= 0.05 and <= 3 \[-\]"),
+        # a round canopy takes 'auto' too, which the message left out
         (
             lambda c: c.RoundCanopy(7.0, 0.56, fill_time=-1.0),
-            r"^fill_time: must be a finite number >= 0.1 and <= 60 \[s\] or exactly 0",
+            r"^fill_time: must be 'auto' or a finite number >= 0.1 and <= 60 \[s\] or exactly 0",
         ),
         (
             lambda c: c.RoundCanopy(7.0, 0.56, fill_time=61.0),
-            r"^fill_time: must be a finite number >= 0.1 and <= 60 \[s\] or exactly 0",
+            r"^fill_time: must be 'auto' or a finite number >= 0.1 and <= 60 \[s\] or exactly 0",
         ),
-        (lambda c: c.RoundCanopy(7.0, 0.56, fill_time="fast"), r"^fill_time: must be a finite number >= 0"),
+        (lambda c: c.RoundCanopy(7.0, 0.56, fill_time="fast"), r"^fill_time: must be 'auto' or a finite number >= 0"),
+        (lambda c: c.LumpedCanopy(10.0, -1.0), r"^fill_time: must be a finite number >= 0.1 and <= 60 \[s\] or"),
         (lambda c: c.LumpedCanopy(0.0), r"^drag_open: must be a finite number >= 0.001 and <= 10000 \[kg/m\]"),
         (lambda c: c.LumpedCanopy(10.0, "auto"), r"^fill_time: 'auto' needs the canopy size"),
     ],

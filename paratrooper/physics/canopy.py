@@ -333,7 +333,12 @@ def fill_setting(value: Any, *, auto: bool) -> float | str:
         if not auto:
             raise ParameterError("fill_time", "'auto' needs the canopy size: give canopy_diameter and canopy_cd")
         return "auto"
-    number = check_limited("fill_time", value, "s", low=0.0, low_inclusive=True)
+    try:
+        number = check_limited("fill_time", value, "s", low=0.0, low_inclusive=True)
+    except ParameterError as exc:
+        if not auto:
+            raise
+        raise ParameterError("fill_time", f"must be 'auto' or {exc.message.removeprefix('must be ')}") from None
     if number > MAX_FILL_TIME:
         raise ParameterError(
             "fill_time", f"must be 'auto' or a number of seconds from 0 to {MAX_FILL_TIME:g} [s], got {value!r}"
