@@ -96,3 +96,11 @@ def test_an_export_to_what_is_no_file_name_is_refused(result, path, tmp_path, mo
     with pytest.raises(ParameterError, match=r"^path: must be a file name \(a str or a path\), got "):
         result.to_csv(path)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_the_csv_writes_no_negative_zero(result, tmp_path):
+    # the report jump's Fz at t = 0 was written "-0"
+    path = tmp_path / "out.csv"
+    result.to_csv(path)
+    cells = [cell for line in path.read_text().splitlines()[1:] for cell in line.split(",")]
+    assert [c for c in cells if c in ("-0", "-0.0")] == []

@@ -186,6 +186,11 @@ def strict(value: Any) -> Any:
     return value
 
 
+def csv_number(value: float) -> str:
+    """A number as a CSV cell: 10 significant digits, empty for NaN, and never ``-0`` (a zero's sign is no datum)."""
+    return "" if math.isnan(value) else f"{value + 0.0:.10g}"
+
+
 def json_text(data: Any, indent: int | None = 2) -> str:
     """`data` as strict JSON: infinite and missing (NaN) numbers are ``null``.
 

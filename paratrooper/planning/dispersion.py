@@ -40,7 +40,7 @@ import numpy as np
 
 from paratrooper.errors import ExecutorError, ParameterError, SolveError
 from paratrooper.gekko.settings import settings_for
-from paratrooper.io.files import StreamedCSV, Target, check_outputs
+from paratrooper.io.files import StreamedCSV, Target, check_outputs, csv_number
 from paratrooper.planning.footprint import STATUSES
 from paratrooper.planning.uncertainty import (
     DEPLOY_OFFSET,
@@ -708,5 +708,5 @@ def _cell(value: Any) -> Any:
     if value is None:
         return ""
     if isinstance(value, float):
-        return "" if math.isnan(value) else f"{value:.10g}"
+        return csv_number(value)
     return value

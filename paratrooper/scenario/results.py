@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from paratrooper.io.files import Target, json_text, write_output
+from paratrooper.io.files import Target, csv_number, json_text, write_output
 from paratrooper.physics.glide import KNOT
 from paratrooper.records import freeze
 from paratrooper.scenario.jump import Jump
@@ -336,12 +336,13 @@ class JumpResult:
         The file is written atomically (:func:`paratrooper.io.files.write_output`);
         ``"-"`` is the standard output.
         """
-        table = np.column_stack(list(self.columns().values()))
-        write_output(
-            path,
-            lambda f: np.savetxt(f, table, delimiter=",", header=",".join(COLUMNS), comments="", fmt="%.10g"),
-            option="path",
-        )
+        table = np.column_stack(list(self.columns().values())).tolist()
+
+        def write(f: Any) -> None:
+            f.write(",".join(COLUMNS) + "\n")
+            f.writelines(",".join(map(csv_number, row)) + "\n" for row in table)
+
+        write_output(path, write, option="path")
 
     def summary(self) -> dict[str, Any]:
         """Parameters, events and diagnostics as plain values (the JSON layout)."""
