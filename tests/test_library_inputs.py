@@ -310,3 +310,22 @@ def test_a_dispersion_of_what_is_not_a_jump_is_refused():
 
     with pytest.raises(TypeError, match="^jump must be a paratrooper.Jump, got None"):
         run_dispersion(None, {}, 2, 1)
+
+
+def test_a_models_mass_set_by_hand_is_checked_before_its_solve_and_the_model_stays_open():
+    # a NaN mass was APMonitor's "@error: Model Expression", and the failed solve closed the model
+    from paratrooper import solve
+
+    with build_report_model(REPORT_JUMP) as model:
+        model.mass.value = math.nan
+        with pytest.raises(ParameterError, match=r"^mass: must be a finite number >= 0.1 and <= 20000 \[kg\], got nan"):
+            solve(model)
+        model.mass.value = 80.0
+        assert solve(model).states["y"][-1] == pytest.approx(1241.8206, abs=1e-3)  # the report's y(90)
+
+
+def test_solve_refuses_what_is_not_a_model():
+    from paratrooper import solve
+
+    with pytest.raises(TypeError, match="^model must be a paratrooper.JumpModel"):
+        solve(None)

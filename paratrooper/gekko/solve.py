@@ -25,7 +25,7 @@ from paratrooper.gekko.session import MESSAGE_LENGTH as MESSAGE_LENGTH
 from paratrooper.gekko.session import failure_message, failure_reason
 from paratrooper.physics.state import State
 from paratrooper.records import freeze
-from paratrooper.validation import MAX_GRID_POINTS
+from paratrooper.validation import MAX_GRID_POINTS, check_limited, shown
 
 #: The arrays :func:`solve` extracts from a :class:`~paratrooper.gekko.build.JumpModel`.
 STATE_NAMES = ("x", "y", "z", "vx", "vy", "vz", "v", "Fx", "Fy", "Fz")
@@ -96,11 +96,25 @@ def solve(model: JumpModel, keep_failed: bool | None = None) -> Solution:
         span, and what failed. No arrays of a failed solve are returned.
     ParameterError
         If the model was closed, its ``NODES`` or grid changed since it was
-        solved, or the grid has more than
-        :data:`paratrooper.validation.MAX_GRID_POINTS` points.
+        solved, the grid has more than
+        :data:`paratrooper.validation.MAX_GRID_POINTS` points, or its mass or
+        gravity was set to a value a jump refuses (the model stays open).
+    TypeError
+        If `model` is not a :class:`paratrooper.JumpModel`.
     """
+    if not isinstance(model, JumpModel):
+        raise TypeError(f"model must be a paratrooper.JumpModel (build_model, build_report_model), got {shown(model)}")
     if model.closed:
         raise ParameterError("model", "is closed (its run folder is removed); build it again to solve it")
+    for name in ("mass", "gravity"):  # changed by hand: a NaN was APMonitor's "@error: Model Expression"
+        value = getattr(model, name).value
+        raw = getattr(value, "value", value)  # GEKKO's GK_Value holds the number
+        try:
+            values = [float(v) for v in np.unique(np.asarray(raw, dtype=float).ravel())]
+        except (TypeError, ValueError):
+            values = [raw]
+        for each in values:
+            check_limited(name, each)
     m = model.gekko
     discretisation = (int(m.options.NODES), tuple(float(t) for t in m.time))
     if model.solved_with not in (None, discretisation):
