@@ -151,3 +151,21 @@ def test_save_figures_does_not_make_a_missing_parent(result, tmp_path, monkeypat
         save_figures(result, "gone/figs")
     assert str(refused.value) == "folder: cannot make 'gone/figs': its folder 'gone' does not exist"
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize(
+    ("call", "line"),
+    [
+        # AttributeErrors from inside: 'DispersionResult' object has no attribute 'x', 'str' object has no 'plot'
+        (lambda r: plot_trajectory(None), "result must be a JumpResult, got NoneType"),
+        (lambda r: plot_velocity(r, ax="x"), "ax must be a matplotlib Axes or None, got str"),
+        (
+            lambda r: __import__("paratrooper.plotting", fromlist=["x"]).plot_footprint(r),
+            "result must be a DispersionResult, got JumpResult",
+        ),
+    ],
+)
+def test_a_plot_of_what_it_does_not_draw_is_refused_by_name(result, call, line):
+    with pytest.raises(TypeError) as refused:
+        call(result)
+    assert str(refused.value) == line

@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import functools
+import inspect
 import sys
-from typing import Any
+from collections.abc import Callable
+from typing import Any, TypeVar
 
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure, SubplotParams
@@ -47,3 +50,35 @@ def get_axes(ax: Axes | None, margins: SubplotParams | None = MARGINS) -> Axes:
     if margins is None:
         return new_figure(figsize=(6.4, 4.8), layout="constrained").add_subplot()
     return new_figure(figsize=(6.4, 4.8), subplotpars=margins).add_subplot()
+
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+
+def draws(*kinds: type) -> Callable[[F], F]:
+    """A plot function's checks: its first argument one of `kinds`, and an ``ax`` given an Axes.
+
+    Handed another result (a dispersion's to :func:`plot_trajectory`, None,
+    a string), a plot failed deep inside with an AttributeError; it is a
+    TypeError naming the argument.
+    """
+
+    def decorate(function: F) -> F:
+        signature = inspect.signature(function)
+        first = next(iter(signature.parameters))
+        wanted = " or ".join(kind.__name__ for kind in kinds)
+
+        @functools.wraps(function)
+        def checked(*args: Any, **kwargs: Any) -> Any:
+            bound = signature.bind(*args, **kwargs)
+            value = bound.arguments.get(first)
+            if not isinstance(value, kinds):
+                raise TypeError(f"{first} must be a {wanted}, got {type(value).__name__}")
+            ax = bound.arguments.get("ax")
+            if ax is not None and not isinstance(ax, Axes):
+                raise TypeError(f"ax must be a matplotlib Axes or None, got {type(ax).__name__}")
+            return function(*args, **kwargs)
+
+        return checked  # type: ignore[return-value]
+
+    return decorate

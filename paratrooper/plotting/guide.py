@@ -14,7 +14,7 @@ import numpy as np
 from matplotlib.axes import Axes
 
 from paratrooper.gekko.guide import GuidanceResult, ReachableArea
-from paratrooper.plotting.axes import get_axes
+from paratrooper.plotting.axes import draws, get_axes
 from paratrooper.plotting.files import DPI, write_figures
 
 
@@ -55,6 +55,7 @@ def plot_guided_track(
     return drawn
 
 
+@draws(GuidanceResult)
 def plot_heading(result: GuidanceResult, ax: Axes | None = None) -> dict[str, Any]:
     """The heading programme against time, with the turn rate on a second axis."""
     ax = get_axes(ax)

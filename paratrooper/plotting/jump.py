@@ -18,7 +18,8 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from paratrooper.errors import ParameterError
-from paratrooper.plotting.axes import MARGINS_SECONDARY, get_axes, new_figure
+from paratrooper.planning.dispersion import DispersionResult
+from paratrooper.plotting.axes import MARGINS_SECONDARY, draws, get_axes, new_figure
 from paratrooper.plotting.files import DPI, OPENING_STEM, REPORT_STEMS, WIND_STEMS, write_figures
 from paratrooper.scenario.results import JumpResult
 
@@ -36,6 +37,7 @@ def _event_lines(ax: Axes, result: JumpResult) -> list[Any]:
     return lines
 
 
+@draws(JumpResult)
 def plot_opening(result: JumpResult, ax: Axes | None = None) -> dict[str, Any]:
     """Drag force and drag over weight (in g) over the opening, from 1 s before deploy to 3 fill times or 3 s after.
 
@@ -74,6 +76,7 @@ def plot_opening(result: JumpResult, ax: Axes | None = None) -> dict[str, Any]:
     return {"ax": ax, "lines": [line], "markers": markers, "secondary": g_axis}
 
 
+@draws(JumpResult)
 def plot_trajectory(result: JumpResult, ax: Axes | None = None) -> dict[str, Any]:
     """Altitude against horizontal position (the report's Figure 3)."""
     ax = get_axes(ax)
@@ -124,12 +127,14 @@ def _against_time(
     return {"ax": ax, "lines": lines, "markers": vline}
 
 
+@draws(JumpResult)
 def plot_position(result: JumpResult, ax: Axes | None = None) -> dict[str, Any]:
     """Horizontal position and altitude against time (the report's Figure 4)."""
     series = {"x (horizontal)": result.x, "y (altitude)": result.y}
     return _against_time(result, ax, series, "position [m]", "Position")
 
 
+@draws(JumpResult)
 def plot_velocity(result: JumpResult, ax: Axes | None = None) -> dict[str, Any]:
     """Horizontal and vertical velocity against time (the report's Figure 5)."""
     series = {"vx (horizontal)": result.vx, "vy (vertical)": result.vy}
@@ -169,6 +174,7 @@ def _wind_arrows(ax: Axes, result: JumpResult) -> Any:
     return arrows
 
 
+@draws(JumpResult)
 def plot_ground_track(result: JumpResult, ax: Axes | None = None) -> dict[str, Any]:
     """Top view: along-track x against cross-range z, with exit, deploy, landing and the wind.
 
@@ -195,6 +201,7 @@ def plot_ground_track(result: JumpResult, ax: Axes | None = None) -> dict[str, A
     return {"ax": ax, "lines": [line], "markers": markers, "wind": arrows}
 
 
+@draws(JumpResult)
 def plot_trajectory_3d(result: JumpResult, ax: Axes | None = None) -> dict[str, Any]:
     """The trajectory in 3D: cross-range z, along-track x and altitude y. `ax` must be a 3D Axes."""
     if ax is None:
@@ -217,6 +224,7 @@ def plot_trajectory_3d(result: JumpResult, ax: Axes | None = None) -> dict[str, 
     return {"ax": ax, "lines": [line], "markers": markers}
 
 
+@draws(JumpResult)
 def plot_drift(result: JumpResult, ax: Axes | None = None) -> dict[str, Any]:
     """Altitude against horizontal distance from the exit point, and against x and z."""
     ax = get_axes(ax)
@@ -241,6 +249,7 @@ FIGURES = dict(zip(REPORT_STEMS, (plot_trajectory, plot_position, plot_velocity)
 WIND_FIGURES = dict(zip(WIND_STEMS, (plot_ground_track, plot_trajectory_3d, plot_drift), strict=True))
 
 
+@draws(JumpResult)
 def figures_for(result: JumpResult) -> dict[str, Any]:
     """The figures that apply to `result`, by file stem."""
     plots = dict(FIGURES)
@@ -252,6 +261,7 @@ def figures_for(result: JumpResult) -> dict[str, Any]:
     return plots
 
 
+@draws(JumpResult)
 def save_figures(
     result: JumpResult, folder: str | Path, fmt: str = "png", dpi: int = DPI, option: str = "folder"
 ) -> list[Path]:
@@ -283,6 +293,7 @@ def _nominal_wind(result: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray] | No
     return heights, wx, wz
 
 
+@draws(DispersionResult)
 def plot_footprint(result: Any, ax: Axes | None = None, target: tuple[float, float] | None = None) -> dict[str, Any]:
     """The landing points on the ground (top view, as :func:`plot_ground_track`) with their statistics.
 
@@ -351,6 +362,7 @@ def plot_footprint(result: Any, ax: Axes | None = None, target: tuple[float, flo
 NO_SPREAD = 1e-6
 
 
+@draws(DispersionResult)
 def plot_histograms(result: Any, axes: Sequence[Axes] | None = None) -> dict[str, Any]:
     """Histograms of the landing speed and the opening peak (in g) of the samples that landed."""
     if axes is None:
@@ -380,6 +392,7 @@ def plot_histograms(result: Any, axes: Sequence[Axes] | None = None) -> dict[str
     return drawn
 
 
+@draws(DispersionResult)
 def footprint_figure(result: Any, target: tuple[float, float] | None = None) -> Figure:
     """The footprint with the two histograms under it, as one figure."""
     figure = new_figure(figsize=(7.5, 9.0), layout="constrained")

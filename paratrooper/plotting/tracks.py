@@ -17,7 +17,7 @@ from paratrooper.errors import ParameterError
 from paratrooper.logs.fit import FitResult
 from paratrooper.logs.phases import JumpPhases
 from paratrooper.logs.tracks import Track
-from paratrooper.plotting.axes import get_axes
+from paratrooper.plotting.axes import draws, get_axes
 from paratrooper.plotting.files import DPI, write_figures
 
 
@@ -40,6 +40,7 @@ def _phase_lines(ax: Axes, phases: JumpPhases | None) -> list[Any]:
     return drawn
 
 
+@draws(Track)
 def plot_track_altitude(track: Track, phases: JumpPhases | None = None, ax: Axes | None = None) -> dict[str, Any]:
     """Altitude above sea level against time, with the phases marked."""
     ax = get_axes(ax, None)
@@ -54,6 +55,7 @@ def plot_track_altitude(track: Track, phases: JumpPhases | None = None, ax: Axes
     return {"ax": ax, "line": line, "phases": lines, "ground": ground}
 
 
+@draws(Track)
 def plot_track_vertical_speed(track: Track, phases: JumpPhases | None = None, ax: Axes | None = None) -> dict[str, Any]:
     """Vertical speed (down positive) and horizontal speed against time, with the phases marked."""
     ax = get_axes(ax, None)
@@ -69,6 +71,7 @@ def plot_track_vertical_speed(track: Track, phases: JumpPhases | None = None, ax
     return {"ax": ax, "vertical": down, "horizontal": horizontal, "phases": lines}
 
 
+@draws(Track)
 def plot_ground_track(track: Track, phases: JumpPhases | None = None, ax: Axes | None = None) -> dict[str, Any]:
     """The ground track (north against east about the first fix), with exit, deploy and landing marked."""
     ax = get_axes(ax, None)
@@ -90,6 +93,7 @@ def plot_ground_track(track: Track, phases: JumpPhases | None = None, ax: Axes |
     return {"ax": ax, "line": line, "points": points}
 
 
+@draws(FitResult)
 def plot_fit_altitude(fit: FitResult, ax: Axes | None = None) -> dict[str, Any]:
     """Measured and fitted altitude over the free fall (and the held-out prediction)."""
     ax = get_axes(ax, None)
@@ -106,6 +110,7 @@ def plot_fit_altitude(fit: FitResult, ax: Axes | None = None) -> dict[str, Any]:
     return {"ax": ax, "measured": measured, "fitted": fitted, "predicted": predicted}
 
 
+@draws(FitResult)
 def plot_fit_speeds(fit: FitResult, ax: Axes | None = None) -> dict[str, Any]:
     """Measured and fitted vertical and horizontal speed over the free fall."""
     ax = get_axes(ax, None)
@@ -132,6 +137,7 @@ def plot_fit_speeds(fit: FitResult, ax: Axes | None = None) -> dict[str, Any]:
     return drawn
 
 
+@draws(FitResult)
 def plot_fit_residuals(fit: FitResult, ax: Axes | None = None) -> dict[str, Any]:
     """Fitted minus measured altitude [m] and vertical speed [m/s] against time."""
     ax = get_axes(ax, None)
@@ -145,6 +151,7 @@ def plot_fit_residuals(fit: FitResult, ax: Axes | None = None) -> dict[str, Any]
     return {"ax": ax, "altitude": altitude, "vertical_speed": vertical}
 
 
+@draws(FitResult)
 def plot_fit_drag(fit: FitResult, ax: Axes | None = None) -> dict[str, Any]:
     """The drag area per unit mass against time (the varying fit), with the constant fit and its 2σ band."""
     ax = get_axes(ax, None)

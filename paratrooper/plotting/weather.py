@@ -13,7 +13,7 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
-from paratrooper.plotting.axes import new_figure
+from paratrooper.plotting.axes import draws, new_figure
 from paratrooper.weather.interpolate import speed_direction
 from paratrooper.weather.profile import Profile
 
@@ -36,6 +36,7 @@ def _against_altitude(
     return ax, line
 
 
+@draws(Profile)
 def plot_wind_speed(profile: Profile, ax: Axes | None = None) -> dict[str, Any]:
     """Wind speed [m/s] against geometric altitude [m], a marker at each level of the file."""
     speed, _ = speed_direction(profile.wind_north, profile.wind_east)
@@ -43,6 +44,7 @@ def plot_wind_speed(profile: Profile, ax: Axes | None = None) -> dict[str, Any]:
     return {"ax": ax, "line": line}
 
 
+@draws(Profile)
 def plot_wind_direction(profile: Profile, ax: Axes | None = None) -> dict[str, Any]:
     """The direction the wind blows from [degrees true] against altitude [m]: points only, as it wraps at 360."""
     _, direction = speed_direction(profile.wind_north, profile.wind_east)
@@ -52,12 +54,14 @@ def plot_wind_direction(profile: Profile, ax: Axes | None = None) -> dict[str, A
     return {"ax": ax, "points": points}
 
 
+@draws(Profile)
 def plot_temperature(profile: Profile, ax: Axes | None = None) -> dict[str, Any]:
     """Temperature [K] against altitude [m]."""
     ax, line = _against_altitude(ax, profile.temperature, profile, "o-", "tab:red", "temperature [K]")
     return {"ax": ax, "line": line}
 
 
+@draws(Profile)
 def plot_profile(profile: Profile, fig: Figure | None = None) -> dict[str, Any]:
     """The three panels side by side, sharing the altitude axis; a new figure unless `fig` is given.
 
