@@ -97,8 +97,8 @@ def solve(model: JumpModel, keep_failed: bool | None = None) -> Solution:
     ParameterError
         If the model was closed, its ``NODES`` or grid changed since it was
         solved, the grid has more than
-        :data:`paratrooper.validation.MAX_GRID_POINTS` points, or its mass or
-        gravity was set to a value a jump refuses (the model stays open).
+        :data:`paratrooper.validation.MAX_GRID_POINTS` points, or its mass
+        was set to a value a jump refuses (the model stays open).
     TypeError
         If `model` is not a :class:`paratrooper.JumpModel`.
     """
@@ -106,15 +106,15 @@ def solve(model: JumpModel, keep_failed: bool | None = None) -> Solution:
         raise TypeError(f"model must be a paratrooper.JumpModel (build_model, build_report_model), got {shown(model)}")
     if model.closed:
         raise ParameterError("model", "is closed (its run folder is removed); build it again to solve it")
-    for name in ("mass", "gravity"):  # changed by hand: a NaN was APMonitor's "@error: Model Expression"
-        value = getattr(model, name).value
-        raw = getattr(value, "value", value)  # GEKKO's GK_Value holds the number
-        try:
-            values = [float(v) for v in np.unique(np.asarray(raw, dtype=float).ravel())]
-        except (TypeError, ValueError):
-            values = [raw]
-        for each in values:
-            check_limited(name, each)
+    # changed by hand: a NaN mass was APMonitor's "@error: Model Expression" (the gravity constant is not
+    # checked: under inverse-square gravity the model holds 0 there and weighs the jumper by altitude)
+    raw = getattr(model.mass.value, "value", model.mass.value)  # GEKKO's GK_Value holds the number
+    try:
+        masses = [float(v) for v in np.unique(np.asarray(raw, dtype=float).ravel())]
+    except (TypeError, ValueError):
+        masses = [raw]
+    for mass in masses:
+        check_limited("mass", mass)
     m = model.gekko
     discretisation = (int(m.options.NODES), tuple(float(t) for t in m.time))
     if model.solved_with not in (None, discretisation):
