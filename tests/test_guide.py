@@ -304,3 +304,16 @@ def test_area_options_are_the_keywords_of_reachable_area():
     # a name that is not an option is refused before any solve, as a call's unknown keyword is
     with pytest.raises(TypeError, match="directions"):
         reachable_area(Flight.opening(MC6, 300.0), directions=8)
+
+
+@pytest.mark.parametrize("key", ["altitude", "deploy_time"])
+def test_a_flight_refuses_a_jumps_exit_and_trigger_by_name(key):
+    # a TypeError from inside: "Jump() got multiple values for keyword argument 'altitude'"
+    with pytest.raises(ParameterError, match=f"^{key}: is no flight's: a flight begins at its opening"):
+        Flight.opening(MC6, 1000.0, **{key: 3000.0})
+
+
+def test_a_reachable_area_refuses_no_workers():
+    # 0 was taken for one per core, which run_dispersion refuses
+    with pytest.raises(ParameterError, match="^workers: must be a whole number from 1 to 1024, got 0"):
+        reachable_area(Flight.opening(MC6, 300.0), 4, workers=0)

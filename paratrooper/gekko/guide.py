@@ -282,6 +282,14 @@ class Flight(CachedState):
         unknown = sorted(set(scenario) - set(PARAMETERS) - {"wind", "air"})
         if unknown:
             raise TypeError(f"Flight.opening() got an unexpected keyword argument {unknown[0]!r}")
+        # a flight begins at its opening: its altitude is the height, and no trigger deploys it (a TypeError
+        # "got multiple values for keyword argument 'altitude'" came from inside)
+        taken = sorted(set(scenario) & {"altitude", "deploy_time", "deploy_altitude", "aad_altitude", "aircraft_speed"})
+        if taken:
+            raise ParameterError(
+                taken[0],
+                "is no flight's: a flight begins at its opening, its height the open_altitude (the height argument)",
+            )
         own = {"mass": canopy.reference_mass, "gravity": STANDARD_GRAVITY}
         if "air" not in scenario:  # a constant atmosphere at the canopy's own reference density
             own["air_density"] = canopy.reference_density
@@ -1429,6 +1437,8 @@ def reachable_area(
     step, executor, workers, progress = options.step, options.executor, options.workers, options.progress
     canopy = _check_flight(flight).canopy
     n = check_whole("reachable_area", options.n)
+    if workers is not None:
+        check_whole("workers", workers)  # 0 was taken for "one per core", which run_dispersion refuses
     directions = flight.heading + 360.0 * np.arange(n) / n
     directions = signed(directions)
     own = executor is None
