@@ -688,3 +688,11 @@ def test_a_wind_direction_drawn_beyond_a_turn_either_side_is_an_invalid_sample()
         s.inputs["wind_direction"] for s in drawn if s.jump is not None and abs(s.inputs["wind_direction"]) > 720
     ] == []
     assert {s.error.split(":")[0] for s in drawn if s.jump is None} == {"wind_direction"}
+
+
+@pytest.mark.parametrize("target", [(math.nan, 0.0), (1.0, 2.0, 3.0), "x"])
+def test_a_footprints_target_is_checked(target):
+    # a NaN target was taken (NaN distances), three numbers gave numpy's broadcast error
+    result = synthetic(np.zeros((3, 2)))
+    with pytest.raises(ParameterError, match="^target: "):
+        result.statistics(target)

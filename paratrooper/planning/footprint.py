@@ -27,6 +27,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from paratrooper.errors import ParameterError
 from paratrooper.planning.uncertainty import DISTRIBUTION_NAMES
 
 #: Statuses of a dispersion's sample: landed under the canopy, invalid inputs, solve failed, not landed
@@ -99,6 +100,15 @@ def cep(points: np.ndarray, center: np.ndarray) -> dict[str, float]:
     return {f"cep{round(100 * p)}": float(np.quantile(distance, p)) for p in CEP_LEVELS}
 
 
+def check_target(target: Any) -> np.ndarray:
+    """A footprint's target ``(x, z)`` [m] as an array, or a ParameterError naming ``target`` (LIMITS' range)."""
+    from paratrooper.validation import check_limited, shown
+
+    if isinstance(target, (str, bytes)) or not hasattr(target, "__len__") or len(target) != 2:
+        raise ParameterError("target", f"must be two numbers (x, z) [m], got {shown(target)}")
+    return np.array([check_limited("target", value) for value in target])
+
+
 def statistics(result: Landings, target: tuple[float, float] | None = None) -> dict[str, Any]:
     """The footprint of `result` as plain values (the JSON layout)."""
     ok = result.ok
@@ -129,7 +139,7 @@ def statistics(result: Landings, target: tuple[float, float] | None = None) -> d
     ):
         out[name] = _spread(result.outputs[key][ok])
     if target is not None:
-        center = np.asarray(target, dtype=float)
+        center = check_target(target)
         out["target"] = {
             "x": float(center[0]),
             "z": float(center[1]),
