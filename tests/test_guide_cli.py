@@ -360,6 +360,7 @@ def test_the_help_says_the_axes_are_fixed(monkeypatch, capsys):
     assert "--wind-x M_S wind toward local +x, whatever the canopy's heading (on the map toward --heading;" in text
 
 
+@pytest.mark.slow  # 30 s: two guidance solves of a long flight
 def test_a_target_on_the_landing_of_a_solution_ending_above_the_ground_is_reachable(capsys):
     # the miss was measured at the horizon's end, 2 m up: "NOT reachable, miss 3.318 m" beside a landing on the target
     sounding = Path(__file__).resolve().parents[1] / "examples" / "sounding.csv"
