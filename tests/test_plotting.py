@@ -169,3 +169,14 @@ def test_a_plot_of_what_it_does_not_draw_is_refused_by_name(result, call, line):
     with pytest.raises(TypeError) as refused:
         call(result)
     assert str(refused.value) == line
+
+
+def test_histograms_need_two_axes():
+    from paratrooper.planning.dispersion import DispersionResult
+    from paratrooper.plotting import plot_histograms
+
+    empty = DispersionResult(REPORT_JUMP, {}, None, {}, __import__("numpy").array([]), {}, {})
+    figure, ax = plt.subplots()
+    with pytest.raises(TypeError, match=r"^axes must be two matplotlib Axes \(landing speed, opening peak\) or None"):
+        plot_histograms(empty, axes=[ax])
+    plt.close(figure)
