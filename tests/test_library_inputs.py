@@ -329,3 +329,11 @@ def test_solve_refuses_what_is_not_a_model():
 
     with pytest.raises(TypeError, match="^model must be a paratrooper.JumpModel"):
         solve(None)
+
+
+@pytest.mark.parametrize(("keyword", "value"), [("opening_only", "yes"), ("warm", "x")])
+def test_simulate_refuses_a_keyword_of_the_wrong_type(keyword, value):
+    from paratrooper import simulate
+
+    with pytest.raises(TypeError, match=f"^{keyword} must be "):
+        simulate(REPORT_JUMP, **{keyword: value})

@@ -932,6 +932,10 @@ def simulate(
     row, with its drag law.
     """
     check_jump(jump)
+    if not isinstance(opening_only, bool):  # "yes" was taken as True
+        raise TypeError(f"opening_only must be True or False, got {opening_only!r}")
+    if warm is not None and not isinstance(warm, WarmStarts):
+        raise TypeError(f"warm must be a WarmStarts (warm_starts) or None, got {type(warm).__name__}")
     began = _time.perf_counter()
     settings = chosen_settings(settings, jump.numerics.fidelity)
     frame = air_frame(jump, settings)
