@@ -445,3 +445,19 @@ def test_a_gap_over_a_whole_free_fall_is_named_and_a_later_jump_still_found(tmp_
     with pytest.raises(NoJumpError) as found:
         find_phases(read_track(alone))
     assert str(found.value).startswith(f"the recording gap from t = {exit_t - 2.0:.1f} s to ")
+
+
+def test_an_exit_in_a_long_gap_over_which_the_aircraft_climbed_is_at_the_altitude_after_it(tmp_path):
+    # Skyderby's labelled log 2154: the aircraft's 7.8 m/s descent before a 685-s gap, held across it, put the
+    # exit at -2763 m, after the aircraft had climbed to 6199 m; the "fall" then climbed, and no jump was found
+    before = [*climb_to(2600.0), (5.0, const(7.8), const(40.0)), (680.0, const(-5.3), const(40.0))]
+    exit_t = sum(np.arange(0.0, p[0] - 1e-9, STEP).size * STEP for p in before)
+    exit_altitude = 2600.0 - 7.8 * 5.0 + 5.3 * 680.0
+    text, _ = profile(standard_jump(before, exit_altitude=exit_altitude))
+    path = tmp_path / "log.csv"
+    # the gap ends 20 s into the fall, near its terminal speed, which then bounds the exit but does not time it
+    path.write_text(without(text, (exit_t - 680.0, exit_t + 20.0)), encoding="utf-8")
+    p = find_phases(read_track(path))
+    assert p.exit.status == "in_gap"
+    # no higher than the exit, no lower than 20 s of fall at 1 g below it
+    assert exit_altitude - 0.5 * 9.81 * 20.0**2 <= p.exit.altitude <= exit_altitude + 10.0

@@ -1041,10 +1041,11 @@ def _exit_in_gap(track: Track, s: _Signals, a: int) -> _Boundary:
     the gap. Over a gap longer than :data:`GAP_ALTITUDE_LIMIT` the aircraft's
     altitude is not known, and the exit is placed from the fall's vertical
     speed after the gap, as long as that speed tells the time fallen
-    (:data:`SPEED_TIMES_EXIT`); a fall already at its terminal speed after the
-    gap only bounds it (the latest the exit can be: 15 s late, 830 m low, for
-    a 30-s gap from a second before a belly exit), and the exit is placed from
-    the altitude lost, as over a shorter gap.
+    (:data:`SPEED_TIMES_EXIT`). A fall already at its terminal speed after the
+    gap is placed from the altitude lost, as over a shorter gap, if a fall
+    from the aircraft's rate can lose it; if not (the aircraft climbed 3.6 km
+    in labelled log 2154's 685-s gap), the speed only bounds it, and the exit
+    is the latest it can be (its ``latest``).
     """
     t, vd, h = s.t, s.vd, track.altitude
     b = a + 1
@@ -1059,12 +1060,15 @@ def _exit_in_gap(track: Track, s: _Signals, a: int) -> _Boundary:
         expected = vt * math.tanh(STANDARD_GRAVITY * SPEED_GAIN_TIME / vt + math.atanh(ratio)) - float(vd[b])
         gained = float(np.polyfit(t[soon], vd[soon], 1)[0]) * SPEED_GAIN_TIME
         timed = gained >= SPEED_GAIN_SHARE * expected
-    if tb - ta <= GAP_ALTITUDE_LIMIT or not timed:
 
-        def miss(te: float) -> float:
-            return float(h[a] - va * (te - ta) - fall_distance(tb - te, va, vt) - h[b])
+    def miss(te: float) -> float:
+        return float(h[a] - va * (te - ta) - fall_distance(tb - te, va, vt) - h[b])
 
-        lo, hi = ta, tb
+    lo, hi = ta, tb
+    inside = miss(lo) < 0.0 < miss(hi)
+    # over a long gap the altitude lost places the exit only if a fall from the aircraft's rate can lose it:
+    # the rate before 2154's 685-s gap, held across it, put the exit at -2763 m after a climb to 6199 m
+    if tb - ta <= GAP_ALTITUDE_LIMIT or (not timed and inside):
         if miss(lo) >= 0.0:
             te = lo
         elif miss(hi) <= 0.0:
@@ -1075,11 +1079,14 @@ def _exit_in_gap(track: Track, s: _Signals, a: int) -> _Boundary:
                 lo, hi = (mid, hi) if miss(mid) < 0.0 else (lo, mid)
             te = 0.5 * (lo + hi)
     else:
+        # the fall's time from the aircraft's speed to the speed after the gap: its time if the speed is still
+        # growing there (timed), else the least it took, and the exit the latest it can be
         alpha = math.atanh(max(min(va / vt, 0.99), -0.99))
         tau = vt / STANDARD_GRAVITY * (math.atanh(min(float(vd[b]) / vt, 0.99)) - alpha)
         te = min(max(tb - tau, ta), tb)
-        # the aircraft's altitude is not known either: from the fall after the gap
-        return _Boundary(b, te, "in_gap", ta, tb, float(h[b] + fall_distance(tb - te, 0.0, vt)), 0.0)
+        # the aircraft's altitude is not known either: from the fall after the gap; untimed, te is the latest
+        latest = tb if timed else te
+        return _Boundary(b, te, "in_gap", ta, latest, float(h[b] + fall_distance(tb - te, 0.0, vt)), 0.0)
     return _Boundary(b, te, "in_gap", ta, tb, float(h[a] - va * (te - ta)), va)
 
 
