@@ -45,6 +45,23 @@ def read_only(value: Any) -> Any:
     return value
 
 
+class ReadOnly:
+    """A frozen dataclass's base whose fields are made read-only when it is made, and when it is unpickled or copied.
+
+    Unpickling and :func:`copy.deepcopy` do not call ``__post_init__``: a
+    result saved and loaded again (pickle, joblib, a process pool's or
+    Dask's transfer) came back writable.
+    """
+
+    def __post_init__(self) -> None:
+        freeze(self)
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        for name, value in state.items():
+            object.__setattr__(self, name, value)
+        freeze(self)
+
+
 def freeze(record: Any) -> None:
     """Make the fields of the frozen dataclass `record` read-only in place (:func:`read_only`)."""
     for f in dataclasses.fields(record):

@@ -337,3 +337,32 @@ def test_simulate_refuses_a_keyword_of_the_wrong_type(keyword, value):
 
     with pytest.raises(TypeError, match=f"^{keyword} must be "):
         simulate(REPORT_JUMP, **{keyword: value})
+
+
+@pytest.mark.parametrize("imode", [6, 7])
+def test_a_model_set_to_another_imode_by_hand_is_refused(imode):
+    # IMODE 7 returned the starting guess as a success: 5000 m for 90 s
+    from paratrooper import solve
+
+    with build_report_model(REPORT_JUMP) as model:
+        model.gekko.options.IMODE = imode
+        with pytest.raises(
+            ParameterError, match=f"^model: IMODE {imode}: a jump's model is a simulation, solved at IMODE 4"
+        ):
+            solve(model)
+
+
+def test_a_lumped_canopys_added_mass_is_no_report_model():
+    # the closed form and the report's fidelity left the added mass out: 7 m and 2.6 m/s off the simulation
+    jump = REPORT_JUMP.with_(added_mass=50.0)
+    assert not jump.is_report_model
+    with pytest.raises(ParameterError, match="^added_mass: the closed form models only the report's jump"):
+        jump_closed_form(jump, [1.0])
+
+
+def test_a_solutions_times_are_its_own():
+    from paratrooper import solve
+
+    with build_report_model(REPORT_JUMP) as model:
+        solution = solve(model)
+        assert not np.shares_memory(solution.t, model.time)

@@ -104,3 +104,14 @@ def test_the_csv_writes_no_negative_zero(result, tmp_path):
     result.to_csv(path)
     cells = [cell for line in path.read_text().splitlines()[1:] for cell in line.split(",")]
     assert [c for c in cells if c in ("-0", "-0.0")] == []
+
+
+def test_a_result_stays_read_only_when_unpickled_or_copied(result):
+    # unpickling and deepcopy skip __post_init__: the result came back writable
+    import copy
+    import pickle
+
+    for again in (pickle.loads(pickle.dumps(result)), copy.deepcopy(result)):
+        with pytest.raises(ValueError, match="read-only"):
+            again.t[0] = 99.0
+        assert again.final == result.final

@@ -95,7 +95,7 @@ from paratrooper.physics.drag import steady_speed
 from paratrooper.physics.glide import GlideCanopy, heading_table
 from paratrooper.physics.state import State
 from paratrooper.physics.triggers import Trigger
-from paratrooper.records import freeze
+from paratrooper.records import ReadOnly
 from paratrooper.scenario.jump import Jump, Numerics
 from paratrooper.scenario.schema import FLIGHT, PARAMETERS
 from paratrooper.validation import LIMITS, check_number, check_whole
@@ -565,7 +565,7 @@ class CanopyLanding:
 
 
 @dataclass(frozen=True)
-class GuidanceResult:
+class GuidanceResult(ReadOnly):
     """An optimised canopy flight.
 
     Attributes
@@ -609,9 +609,6 @@ class GuidanceResult:
     final_heading: float | None
     solve_time: float
     solves: int
-
-    def __post_init__(self) -> None:
-        freeze(self)
 
     @property
     def turn_rate(self) -> NDArray[np.float64]:

@@ -31,6 +31,8 @@ IPOPT = 3
 #: the ends at 2). APMonitor runs a smaller number as 2 and a larger one as 6 (measured: NODES 1
 #: and 2 give the same solution, and so do 6, 7 and 100), so any other would be reported but not run.
 NODES_RANGE: tuple[int, int] = (2, 6)
+#: GEKKO's mode of a jump's simulation model: dynamic simulation, simultaneous (``IMODE``).
+SIMULATION_IMODE = 4
 #: The plans of a :class:`Settings`.
 PLANS: tuple[str, ...] = ("phases", "report")
 
@@ -413,7 +415,7 @@ class Settings:
     def gekko_options(self, max_time: float, max_iter: int) -> GekkoOptions:
         """The options of a simulation's GEKKO model (IMODE 4) with these settings and the solve limits."""
         return GekkoOptions(
-            imode=4,
+            imode=SIMULATION_IMODE,
             nodes=self.nodes,
             tolerance=self.tolerance,
             max_time=max_time,

@@ -23,8 +23,9 @@ from paratrooper.errors import ParameterError
 from paratrooper.gekko.build import JumpModel
 from paratrooper.gekko.session import MESSAGE_LENGTH as MESSAGE_LENGTH
 from paratrooper.gekko.session import failure_message, failure_reason
+from paratrooper.gekko.settings import SIMULATION_IMODE
 from paratrooper.physics.state import State
-from paratrooper.records import freeze
+from paratrooper.records import ReadOnly
 from paratrooper.validation import MAX_GRID_POINTS, check_limited, shown
 
 #: The arrays :func:`solve` extracts from a :class:`~paratrooper.gekko.build.JumpModel`.
@@ -32,7 +33,7 @@ STATE_NAMES = ("x", "y", "z", "vx", "vy", "vz", "v", "Fx", "Fy", "Fz")
 
 
 @dataclass(frozen=True)
-class Solution:
+class Solution(ReadOnly):
     """Raw arrays of one successful solve at every grid point, with diagnostics.
 
     Attributes
@@ -50,9 +51,6 @@ class Solution:
     t: np.ndarray
     states: dict[str, np.ndarray]
     solve_time: float
-
-    def __post_init__(self) -> None:
-        freeze(self)
 
     def state(self, i: int) -> State:
         """The state at grid index `i`."""
@@ -116,6 +114,13 @@ def solve(model: JumpModel, keep_failed: bool | None = None) -> Solution:
     for mass in masses:
         check_limited("mass", mass)
     m = model.gekko
+    if int(m.options.IMODE) != SIMULATION_IMODE:
+        # IMODE 7 returned the starting guess as a success, 5000 m for 90 s; IMODE 6 after a solve, -2462 m
+        raise ParameterError(
+            "model",
+            f"IMODE {m.options.IMODE}: a jump's model is a simulation, solved at IMODE {SIMULATION_IMODE} "
+            "(the fit and the guidance build models of their own)",
+        )
     discretisation = (int(m.options.NODES), tuple(float(t) for t in m.time))
     if model.solved_with not in (None, discretisation):
         # measured: a re-solve after NODES changed from 6 to 3 reported success with
@@ -140,7 +145,8 @@ def solve(model: JumpModel, keep_failed: bool | None = None) -> Solution:
     # the mass the forces accelerate and the gravity at every point, for the slopes and the loads
     states["inertia"] = _field(model.inertia if model.inertia is not None else model.mass, model.time.size)
     states["g"] = _field(model.gravity, model.time.size)
-    return Solution(t=model.time, states=states, solve_time=solve_time)
+    # a copy: the model's own grid stays the model's, and may be changed by hand
+    return Solution(t=np.array(model.time, dtype=float), states=states, solve_time=solve_time)
 
 
 def _where(model: JumpModel) -> str:

@@ -74,7 +74,7 @@ from paratrooper.logs.covariance import sandwich, stderrs
 from paratrooper.logs.tracks import Track
 from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LAYERS, ISA_LOW, StandardAtmosphere, isa_density, layer_density
 from paratrooper.physics.equations import declare_motion, point_mass_rates
-from paratrooper.records import freeze
+from paratrooper.records import ReadOnly
 
 #: Shortest free fall that is fitted [s]: the drag shows only once the speed has grown.
 MIN_DURATION = 10.0
@@ -182,7 +182,7 @@ class Estimate:
 
 
 @dataclass(frozen=True)
-class Series:
+class Series(ReadOnly):
     """Positions [m] and velocities [m/s] at times ``t`` [s since the log's first fix]."""
 
     t: np.ndarray
@@ -192,9 +192,6 @@ class Series:
     vel_north: np.ndarray
     vel_east: np.ndarray
     vel_down: np.ndarray
-
-    def __post_init__(self) -> None:
-        freeze(self)
 
     def channel(self, name: str) -> np.ndarray:
         """The array of one of :data:`CHANNELS`."""

@@ -156,7 +156,7 @@ def fall_time(distance: float, start: State, drag: float, mass: float, gravity: 
 #: What the closed form models, for the message that refuses a jump it does not.
 MODELLED = (
     "only the report's jump (lumped drag_freefall and drag_open, a deploy by deploy_time alone, "
-    "an instant opening, the 'component' drag law, no wind, constant gravity)"
+    "an instant opening with no added mass, the 'component' drag law, no wind, constant gravity)"
 )
 
 
@@ -332,6 +332,7 @@ def _unmodelled(jump: Any) -> tuple[str, str]:
             ("deploy_altitude", "a deploy by altitude", flat["deploy_altitude"] is not None),
             ("aad_altitude", "an automatic activation device", flat["aad_altitude"] is not None),
             ("fill_time", f"a fill time of {jump.canopy.fill_time!r}", jump.canopy.fill_time != 0.0),
+            ("added_mass", f"an added mass of {jump.canopy.added_mass!r}", jump.canopy.added_mass_terms != (0.0, 0.0)),
             ("wind", "wind", jump.has_wind),
             ("drag_law", f"the {jump.drag_law!r} drag law", jump.drag_law != "component"),
             ("gravity_model", f"{jump.gravity_model!r} gravity", jump.gravity_model != "constant"),

@@ -53,7 +53,7 @@ from paratrooper.planning.uncertainty import (
     Uniform,
     check_polar,
 )
-from paratrooper.records import freeze
+from paratrooper.records import ReadOnly
 from paratrooper.scenario.jump import WIND_NEEDS_VECTOR, Fidelity, Jump
 from paratrooper.validation import check_limited, check_whole
 
@@ -331,7 +331,7 @@ def _with_nominal(stream: Iterator[Sample]) -> Iterator[Sample]:
 
 
 @dataclass(frozen=True)
-class DispersionResult:
+class DispersionResult(ReadOnly):
     """The rows of a dispersion as arrays, and the base jump and distributions behind them.
 
     Attributes
@@ -363,9 +363,6 @@ class DispersionResult:
     outputs: dict[str, np.ndarray]
     errors: dict[int, str]
     requested: int | None = None
-
-    def __post_init__(self) -> None:
-        freeze(self)
 
     @property
     def complete(self) -> bool:

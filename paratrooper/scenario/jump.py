@@ -695,6 +695,7 @@ class Jump(CachedState):
             and self.flat["deploy_altitude"] is None
             and self.flat["aad_altitude"] is None
             and self.canopy.fill_time == 0.0
+            and self.canopy.added_mass_terms == (0.0, 0.0)  # the report's canopy carries no air
             and self.drag_law == "component"
             and not self.has_wind
         )

@@ -11,7 +11,7 @@ from numpy.typing import NDArray
 
 from paratrooper.io.files import Target, csv_number, json_text, write_output
 from paratrooper.physics.glide import KNOT
-from paratrooper.records import freeze
+from paratrooper.records import ReadOnly
 from paratrooper.scenario.jump import Jump
 
 if TYPE_CHECKING:
@@ -164,7 +164,7 @@ def _airspeed(jump: Jump, vx: Any, vy: Any, vz: Any, y: Any) -> Any:
 
 
 @dataclass(frozen=True)
-class JumpResult:
+class JumpResult(ReadOnly):
     """The simulated jump at its output times.
 
     Attributes
@@ -210,9 +210,6 @@ class JumpResult:
     opening: Opening | None
     solver: SolverInfo
     drag_trace: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None
-
-    def __post_init__(self) -> None:
-        freeze(self)
 
     @property
     def impact(self) -> str | None:
