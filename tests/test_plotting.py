@@ -180,3 +180,18 @@ def test_histograms_need_two_axes():
     with pytest.raises(TypeError, match=r"^axes must be two matplotlib Axes \(landing speed, opening peak\) or None"):
         plot_histograms(empty, axes=[ax])
     plt.close(figure)
+
+
+def test_save_figures_into_a_refused_folder_leaves_no_figure_for_pyplot(result, tmp_path):
+    # the four figures drawn before the refusal stayed open, and a notebook showed them all
+    from paratrooper.errors import OutputError
+
+    before = plt.get_fignums()
+    with pytest.raises((OutputError, ParameterError)):
+        save_figures(result, tmp_path / "gone" / "figs")
+    assert plt.get_fignums() == before
+
+
+def test_save_figures_refuses_an_empty_folder_name(result):
+    with pytest.raises(ParameterError, match="^folder: must be a folder's name, got ''"):
+        save_figures(result, "")

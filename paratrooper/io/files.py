@@ -299,6 +299,8 @@ def check_name(option: str, given: Any, what: str) -> None:
     """Refuse a path that is neither a str nor a path object: ``str(None)`` is a name too, and ``./None`` was written."""
     if not isinstance(given, (str, os.PathLike)):
         raise ParameterError(option, f"must be {what} (a str or a path), got {type(given).__name__}")
+    if given == "":  # '' wrote the figures into the current folder, where the command line refuses it
+        raise ParameterError(option, f"must be {what}, got ''")
 
 
 def _check_one(option: str, given: str | Path, stdout_ok: bool = True) -> Target:

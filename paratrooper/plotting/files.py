@@ -93,12 +93,27 @@ def write_figures(
     written, so that a figure that cannot be drawn leaves nothing behind; each
     file appears whole or not at all (:func:`paratrooper.io.files.write_output`).
     """
-    from paratrooper.io.files import check_name, make_folder, write_output
+    from paratrooper.io.files import check_name
 
     check_format(fmt)
     check_dpi(dpi)
     check_name(option, folder, "a folder's name")
-    drawn = {stem: draw()["ax"].figure for stem, draw in draws.items()}
+    drawn: dict[str, Any] = {}
+    try:
+        for stem, draw in draws.items():
+            drawn[stem] = draw()["ax"].figure
+        return _written(drawn, folder, fmt, dpi, option)
+    finally:
+        from paratrooper.plotting.axes import forget
+
+        for figure in drawn.values():  # written or refused, not to be shown (a notebook shows pyplot's figures)
+            forget(figure)
+
+
+def _written(drawn: dict[str, Any], folder: str | Path, fmt: str, dpi: int, option: str) -> list[Path]:
+    """Write the figures `drawn` into `folder` (made if missing), all or none (:func:`write_figures`)."""
+    from paratrooper.io.files import make_folder, write_output
+
     new = not Path(folder).exists()
     folder = make_folder(folder, option)
     paths: list[Path] = []
@@ -116,9 +131,4 @@ def write_figures(
             with contextlib.suppress(OSError):
                 folder.rmdir()
         raise
-    finally:
-        from paratrooper.plotting.axes import forget
-
-        for figure in drawn.values():  # written, not to be shown (a notebook shows pyplot's figures)
-            forget(figure)
     return paths
