@@ -366,3 +366,13 @@ def test_a_solutions_times_are_its_own():
     with build_report_model(REPORT_JUMP) as model:
         solution = solve(model)
         assert not np.shares_memory(solution.t, model.time)
+
+
+@pytest.mark.parametrize("name", ["wind_scale", "air_density"])
+def test_a_dispersion_of_a_parameter_that_changes_nothing_is_refused(name):
+    # every landing the same, as the command line's rule refuses it
+    from paratrooper import run_dispersion
+    from paratrooper.planning.uncertainty import Normal
+
+    with pytest.raises(ParameterError, match=f"^uncertainty '{name}': varies {name}, which .*: it changes nothing"):
+        run_dispersion(REPORT_JUMP.with_(duration=math.inf), {name: Normal(1.0, 0.05)}, 2, 1)

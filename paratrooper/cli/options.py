@@ -772,13 +772,11 @@ def check_inert(
     ParameterError
         Named by the option, by the key and the file, or by where the distribution was given.
     """
-    from paratrooper.scenario.jump import WIND_ACTED_ON, inert_parameters
+    from paratrooper.scenario.jump import inert_beside, varies_nothing
     from paratrooper.scenario.schema import PARAMETERS
 
     varied = varied or {}
-    inert = inert_parameters(jump.flat)
-    if {*varied, *(drawn or ())} & {"wind_x", "wind_z", "wind_speed", "member"}:  # each sample has a wind of its own
-        inert = {k: v for k, v in inert.items() if k not in WIND_ACTED_ON}
+    inert = inert_beside(jump.flat, {*varied, *(drawn or ())})
     file_keys: set[str] = set()
     if scenario is not None and inert:
         from paratrooper.scenario.file import read_scenario
@@ -792,7 +790,7 @@ def check_inert(
         if name in file_keys:
             raise ParameterError(f"{name} in {scenario}", f"{reason}: it changes nothing in this jump")
         if name in varied:
-            raise ParameterError(varied[name], f"varies {name}, which {reason}: it changes nothing in this jump")
+            raise ParameterError(varied[name], varies_nothing(name, reason))
 
 
 #: The gliding canopy's numbers as options: (help, unit), by option name.

@@ -54,7 +54,7 @@ from paratrooper.planning.uncertainty import (
     check_polar,
 )
 from paratrooper.records import ReadOnly
-from paratrooper.scenario.jump import WIND_NEEDS_VECTOR, Fidelity, Jump
+from paratrooper.scenario.jump import WIND_NEEDS_VECTOR, Fidelity, Jump, inert_beside, varies_nothing
 from paratrooper.validation import check_limited, check_whole
 
 #: Output columns of a sample, after its inputs.
@@ -236,6 +236,9 @@ def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = No
     drawn = sorted(set(uncertainty) & set(VARIED_WINDS))
     if drawn and base.drag_law != "vector":  # the centre may be calm, and every sample not
         raise ParameterError("drag_law", f"varies {', '.join(drawn)}: {WIND_NEEDS_VECTOR}")
+    inert = inert_beside(base.flat, uncertainty)  # the command line refused them; the library ran them
+    for name in sorted(set(uncertainty) & set(inert)):
+        raise ParameterError(f"uncertainty {name!r}", varies_nothing(name, inert[name]))
     nominal_jump(base, {k: d for k, d in uncertainty.items() if k != MEMBER}, heading)
 
 

@@ -361,6 +361,19 @@ WIND_ACTED_ON: tuple[str, ...] = (
 )
 
 
+def inert_beside(flat: Mapping[str, Any], drawn: Any = ()) -> dict[str, str]:
+    """:func:`inert_parameters` of `flat`, less those a wind drawn for each sample (`drawn` holds the names drawn) makes act."""
+    inert = inert_parameters(flat)
+    if set(drawn) & {"wind_x", "wind_z", "wind_speed", "member"}:  # each sample has a wind of its own
+        inert = {k: v for k, v in inert.items() if k not in WIND_ACTED_ON}
+    return inert
+
+
+def varies_nothing(name: str, reason: str) -> str:
+    """The message of a parameter varied that changes nothing in the jump (:func:`inert_beside`)."""
+    return f"varies {name}, which {reason}: it changes nothing in this jump"
+
+
 def inert_parameters(flat: Mapping[str, Any]) -> dict[str, str]:
     """The parameters that change nothing in the jump of `flat` (:attr:`Jump.flat`), each with what it applies to.
 
