@@ -905,3 +905,17 @@ def test_an_output_inside_a_file_is_said_to_be_inside_no_folder(option, tmp_path
     (tmp_path / "afile").write_text("")
     line = refused(["simulate", option, "afile/out"], capsys)
     assert line == f"paratrooper: error: {option}: 'afile' is not a folder"
+
+
+def test_a_typed_fill_time_overrides_the_scenarios_gliding_canopys(tmp_path, capsys):
+    # refused as "given twice": an option overrides its scenario's key, the canopy's table included
+    import json
+
+    scenario = tmp_path / "g.toml"
+    scenario.write_text(
+        'drag_law = "vector"\ndrag_open = false\ndeploy_time = false\ndeploy_altitude = 1000.0\n'
+        '[glide_canopy]\npreset = "ram-air"\nfill_time = 3.0\n'
+    )
+    argv = ["simulate", "--scenario", str(scenario), "--fill-time", "2.5", "--fidelity", "fast", "--json", "-"]
+    assert main(argv) == 0
+    assert json.loads(capsys.readouterr().out)["opening"]["fill_time"] == 2.5

@@ -267,6 +267,18 @@ def scenario_data(path: str | Path, heading: float | None = None, *, on_map: boo
                 raise ParameterError(
                     f"{key} in {path}", "is a load's, and the file has no [[groups]]: give the groups, or leave it out"
                 )
+    table = raw.get("glide_canopy")
+    if (
+        isinstance(table, dict)
+        and "fill_time" in table
+        and raw.get("fill_time", table["fill_time"]) != table["fill_time"]
+    ):
+        # one file giving both: the table's was dropped (an option over the file's table replaces it, as ever)
+        raise ParameterError(
+            f"fill_time in {path}",
+            f"is given twice, as fill_time = {raw['fill_time']!r} and glide_canopy.fill_time = "
+            f"{table['fill_time']!r}: give one",
+        )
     for key in schema.SECTIONS:  # read by others, not the jump's
         raw.pop(key, None)
     scenario = resolve_wind_table(raw, path.parent, heading, on_map=on_map)

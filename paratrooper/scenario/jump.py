@@ -282,13 +282,6 @@ def _check_glide(d: dict[str, Any], sized: bool) -> None:
             "glide_canopy", "give either a gliding canopy or drag_open / canopy_diameter with canopy_cd, not both"
         )
     check_no_added_mass("added_mass", d["added_mass"])
-    table = d["glide_canopy"]
-    if isinstance(table, dict) and "fill_time" in table and d["fill_time"] not in (0.0, table["fill_time"]):
-        raise ParameterError(
-            "fill_time",
-            f"is given twice, as fill_time = {d['fill_time']!r} and glide_canopy.fill_time = "
-            f"{table['fill_time']!r}: give one",
-        )
     try:
         d["glide_canopy"] = GlideCanopy.from_value(d["glide_canopy"])
     except ParameterError as exc:
