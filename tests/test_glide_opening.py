@@ -140,3 +140,27 @@ def test_command_line_fill_time_replaces_the_preset_s(capsys):
 
     assert main(["simulate", "--canopy", "mc6", "--fill-time", "0", "--duration", "61"]) == 0
     assert "opening: fill time 0.000 s" in capsys.readouterr().out
+
+
+def test_a_turn_long_after_the_opening_is_not_its_peak(tmp_path):
+    # hard turns 60 s after full inflation (3.45 g) were reported as the opening's peak (2.60 g)
+    import dataclasses
+
+    from paratrooper import Jump, Numerics, simulate
+    from paratrooper.physics.glide import SPORT
+
+    calm = Jump(
+        canopy=dataclasses.replace(SPORT, fill_time=12.0, max_turn_rate=126.0),
+        deploy_time=None,
+        deploy_altitude=1000.0,
+        altitude=5000.0,
+        drag_law="vector",
+        duration=float("inf"),
+        numerics=Numerics("fast"),
+    )
+    turning = calm.with_(
+        canopy=calm.canopy.with_(heading_programme=((0, 0), (60, 0), (61, 125), (62, 0), (63, 125), (64, 0)))
+    )
+    plain, turned = simulate(calm).opening, simulate(turning).opening
+    assert turned.t_peak == pytest.approx(plain.t_peak, abs=1e-6)
+    assert turned.peak_force == pytest.approx(plain.peak_force, rel=1e-6)

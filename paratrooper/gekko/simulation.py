@@ -197,6 +197,13 @@ class _Run:
         if _integrated(self.settings, law):
             return  # the inflation's peak is integrated over the fill (:meth:`integrate_peak`)
         out = law.canopy_out(t)
+        if self.deploy is not None:
+            # the opening's peak is the fill's, from the deploy to full inflation: a turn of the canopy 60 s
+            # later (3.45 g against the opening's 2.60) was reported as the opening's
+            full = self.deploy[0].t + fill_time_at(self.jump, self.deploy[0])
+            out = out & (t <= full + 1e-9)
+        if not out.any():
+            return
         drag = np.where(out, drag, -np.inf)
         i = int(np.argmax(drag))
         if drag[i] > self.peak[0]:
