@@ -919,3 +919,20 @@ def test_a_typed_fill_time_overrides_the_scenarios_gliding_canopys(tmp_path, cap
     argv = ["simulate", "--scenario", str(scenario), "--fill-time", "2.5", "--fidelity", "fast", "--json", "-"]
     assert main(argv) == 0
     assert json.loads(capsys.readouterr().out)["opening"]["fill_time"] == 2.5
+
+
+def test_a_round_presets_own_auto_fill_time_may_be_typed(capsys):
+    # "--fill-time: 'auto' needs the canopy size", of a preset that has one: its own default
+    import json
+
+    assert main(["simulate", "--canopy", "t10", "--fill-time", "auto", "--duration", "ground", "--json", "-"]) == 0
+    typed = json.loads(capsys.readouterr().out)
+    assert main(["simulate", "--canopy", "t10", "--duration", "ground", "--json", "-"]) == 0
+    assert typed["opening"] == json.loads(capsys.readouterr().out)["opening"]
+
+
+@pytest.mark.parametrize("option", ["--canopy-diameter", "--canopy-cd"])
+def test_one_size_option_beside_a_preset_is_refused_as_both_are(option, capsys):
+    # "--canopy-cd: ... go together: give both", and both were then refused
+    line = refused(["simulate", "--canopy", "t10", option, "0.6"], capsys)
+    assert line == f"paratrooper: error: {option}: gives the canopy's drag, which --canopy t10 sets: give one of them"

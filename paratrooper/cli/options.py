@@ -638,6 +638,13 @@ def jump_from_args(args: argparse.Namespace) -> Jump:
     """
     from paratrooper.physics.presets import ROUND_PRESETS
 
+    # before the jump is made: its own checks of a lone size said "give both", both being refused here
+    drag = [k for k in ("drag_open", "canopy_diameter", "canopy_cd") if _given(args, k) is not None]
+    if args.canopy is not None and drag:
+        # the preset replaced the canopy the drag options describe, and they were dropped without a word
+        raise ParameterError(
+            option_name(drag[0]), f"gives the canopy's drag, which --canopy {args.canopy} sets: give one of them"
+        )
     gliding = args.canopy is not None and args.canopy not in ROUND_PRESETS
     if gliding and _given(args, "fill_time") == "auto":
         raise ParameterError(
@@ -676,6 +683,15 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
     given = typed_parameters(args)
     given["drag_law"] = drag_law
     layer = {k: v for k, v in given.items() if v is not None and k not in schema.SETTINGS}
+    from paratrooper.physics.presets import ROUND_PRESETS
+
+    drag = ("drag_open", "canopy_diameter", "canopy_cd")
+    if getattr(args, "canopy", None) in ROUND_PRESETS and all(layer.get(k) is None for k in drag):
+        # the preset's size under the options typed: its 'auto' fill time and added mass apply to it (over
+        # the report's lumped canopy, --fill-time auto "needed the canopy size"); _glide_jump puts it in place,
+        # and refuses a drag option typed beside it
+        preset = ROUND_PRESETS[args.canopy]
+        layer = {"canopy_diameter": preset.diameter, "canopy_cd": preset.cd, **layer}
     if _given(args, "wind_table") is not None:
         from paratrooper.physics.wind import read_wind_table
 
@@ -951,12 +967,6 @@ def _glide_jump(args: argparse.Namespace, jump: Jump, drag_law: str | None) -> J
     from paratrooper.physics.presets import ROUND_PRESETS, round_preset
 
     programme, fill = _given(args, "heading_programme"), _given(args, "fill_time")
-    drag = [k for k in ("drag_open", "canopy_diameter", "canopy_cd") if _given(args, k) is not None]
-    if args.canopy is not None and drag:
-        # the preset replaced the canopy the drag options describe, and they were dropped without a word
-        raise ParameterError(
-            option_name(drag[0]), f"gives the canopy's drag, which --canopy {args.canopy} sets: give one of them"
-        )
     if args.canopy in ROUND_PRESETS:
         if canopy_changes(args) or programme is not None:
             raise ParameterError(
