@@ -921,3 +921,19 @@ def test_a_gliding_group_opens_its_own_canopy_over_a_round_canopys_settings():
     jump = group.jump(base, 4000.0)
     assert jump.drag_law == "vector"
     assert jump.canopy.fill_time == jump.canopy.from_value("ram-air").fill_time
+
+
+@pytest.mark.parametrize(("option", "value"), [("--canopy", "t10"), ("--added-mass", "5"), ("--fill-time", "2")])
+def test_the_loads_canopy_options_are_refused_when_every_group_flies_its_own(option, value, tmp_path, capsys):
+    # the plan was the same, to the metre, with or without them
+    groups = tmp_path / "g.toml"
+    groups.write_text(
+        '[[groups]]\nname = "sport"\nkind = "freefly"\njumpers = 2\nopening_altitude = 900.0\n'
+        'glide_canopy = { preset = "sport" }\n'
+    )
+    argv = ["plan", "--groups", str(groups), "--target-at", "45", "7", "--heading", "30", "--quiet"]
+    assert main([*argv, option, value]) == 2
+    assert capsys.readouterr().err == (
+        f"paratrooper: error: {option}: is the load's canopy, and every group flies its own: it changes nothing "
+        "in this jump\n"
+    )

@@ -695,6 +695,24 @@ def plan_text(plan: Any) -> str:
     return "\n".join(lines)
 
 
+#: The options of the load's own canopy, which a group with a canopy of its own replaces.
+LOAD_CANOPY_OPTIONS = ("canopy", "drag_open", "canopy_diameter", "canopy_cd", "fill_time", "added_mass")
+#: The keys by which a group gives a canopy of its own.
+OWN_CANOPY_KEYS = ("glide_canopy", "drag_open", "canopy_diameter")
+
+
+def _check_canopy_options(args: argparse.Namespace, load: Any) -> None:
+    """Refuse the load's canopy options when every group flies a canopy of its own: they change nothing."""
+    if not all(any(dict(group.canopy).get(k) is not None for k in OWN_CANOPY_KEYS) for group in load.groups):
+        return
+    for name in LOAD_CANOPY_OPTIONS:
+        if getattr(args, name, None) is not None:  # the plan was the same, to the metre, without a word
+            raise ParameterError(
+                "--" + name.replace("_", "-"),
+                "is the load's canopy, and every group flies its own: it changes nothing in this jump",
+            )
+
+
 def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, Any]]:
     """The inputs of :func:`~paratrooper.planning.load.plan_load` and the output targets; refuses before any work."""
     from paratrooper.planning.load import check_load_aad, check_load_uncertainty, in_group, read_load
@@ -732,6 +750,7 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
         except ParameterError as exc:  # the scenario's own [[groups]]: --groups was not typed
             message = exc.message.removeprefix(f"{args.scenario}: ")
             raise ParameterError(f"groups in {args.scenario}", message) from None
+    _check_canopy_options(args, load)
     from paratrooper.planning.load import LOAD_KEYS
 
     typed = {key: getattr(args, key) for key in LOAD_KEYS if getattr(args, key) is not None}
