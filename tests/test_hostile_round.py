@@ -936,3 +936,13 @@ def test_one_size_option_beside_a_preset_is_refused_as_both_are(option, capsys):
     # "--canopy-cd: ... go together: give both", and both were then refused
     line = refused(["simulate", "--canopy", "t10", option, "0.6"], capsys)
     assert line == f"paratrooper: error: {option}: gives the canopy's drag, which --canopy t10 sets: give one of them"
+
+
+def test_a_scenarios_gliding_canopy_flies_the_vector_law_as_canopy_does(tmp_path, capsys):
+    # refused as "--drag-law: a gliding canopy needs the 'vector' law", of a --drag-law nobody typed
+    import json
+
+    scenario = tmp_path / "g.toml"
+    scenario.write_text('deploy_time = false\ndeploy_altitude = 1000.0\n[glide_canopy]\npreset = "ram-air"\n')
+    assert main(["simulate", "--scenario", str(scenario), "--fidelity", "fast", "--json", "-"]) == 0
+    assert json.loads(capsys.readouterr().out)["parameters"]["drag_law"] == "vector"

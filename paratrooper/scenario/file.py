@@ -279,6 +279,10 @@ def scenario_data(path: str | Path, heading: float | None = None, *, on_map: boo
             f"is given twice, as fill_time = {raw['fill_time']!r} and glide_canopy.fill_time = "
             f"{table['fill_time']!r}: give one",
         )
+    if raw.get("glide_canopy") not in (None, False) and "drag_law" not in raw:
+        # a gliding canopy flies on the vector law, as with --canopy: the report's component law under it was
+        # refused and blamed on --drag-law, which nobody typed
+        raw["drag_law"] = "vector"
     for key in schema.SECTIONS:  # read by others, not the jump's
         raw.pop(key, None)
     scenario = resolve_wind_table(raw, path.parent, heading, on_map=on_map)
