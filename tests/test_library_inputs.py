@@ -376,3 +376,21 @@ def test_a_dispersion_of_a_parameter_that_changes_nothing_is_refused(name):
 
     with pytest.raises(ParameterError, match=f"^uncertainty '{name}': varies {name}, which .*: it changes nothing"):
         run_dispersion(REPORT_JUMP.with_(duration=math.inf), {name: Normal(1.0, 0.05)}, 2, 1)
+
+
+@pytest.mark.parametrize(
+    ("make", "start"),
+    [
+        # a longest element of 0 or a growth under 1 laid the grid out for ever
+        (lambda: __import__("paratrooper.gekko.settings", fromlist=["x"]).Elements(longest=0.0), "longest: "),
+        (lambda: __import__("paratrooper.gekko.settings", fromlist=["x"]).Elements(growth=0.5), "growth: "),
+        (lambda: dataclasses.replace(ACCURATE, inflation_elements=0.0), "inflation_elements: "),  # ZeroDivisionError
+        (lambda: dataclasses.replace(ACCURATE, peak_elements=0), "peak_elements: "),
+        (lambda: dataclasses.replace(ACCURATE, elements=None), "elements: must be an Elements, got None"),
+        (lambda: dataclasses.replace(ACCURATE, approach_step=0.0), "approach_step: "),
+    ],
+)
+def test_settings_refuse_a_layout_the_runner_cannot_lay_out(make, start):
+    with pytest.raises(ParameterError) as refused:
+        make()
+    assert str(refused.value).startswith(start)

@@ -164,6 +164,16 @@ class Elements:
     piece: float = 20.0
     freefall_piece: float = 20.0
 
+    def __post_init__(self) -> None:
+        # a longest element of 0 or a growth under 1 laid the grid out for ever (refined_times never ended)
+        check_number("longest", self.longest, "s", low=0.0, high=1e4)
+        for name in ("piece", "freefall_piece"):
+            value = getattr(self, name)
+            if value != math.inf:  # one piece
+                check_number(name, value, "s", low=0.0, high=1e6)
+        for name in ("growth", "open_growth"):
+            check_number(name, getattr(self, name), "-", low=1.0, low_inclusive=True, high=100.0)
+
 
 @dataclass(frozen=True)
 class Settings:
@@ -411,6 +421,22 @@ class Settings:
         check_tolerance(self.tolerance)
         object.__setattr__(self, "solver_options", check_solver_options(self.solver_options))
         check_number("first_fraction", self.first_fraction, "-", low=0.0, high=1.0)
+        for name in ("elements", "uniform_wind"):
+            value = getattr(self, name)
+            if not isinstance(value, Elements) and not (name == "uniform_wind" and value is None):
+                raise ParameterError(name, f"must be an Elements, got {shown(value)}")
+        if not isinstance(self.refine, bool):
+            raise ParameterError("refine", f"must be True or False, got {shown(self.refine)}")
+        # 0 divided by in the layout of the inflation and of its peak; -1 laid it out for ever
+        check_number("inflation_elements", self.inflation_elements, "-", low=0.0, high=1e4)
+        for name in ("peak_elements", "crossing_points"):
+            value = getattr(self, name)
+            low = 1 if name == "peak_elements" else 0
+            if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= 1000:
+                raise ParameterError(name, f"must be a whole number from {low} to 1000, got {shown(value)}")
+        check_number("approach_step", self.approach_step, "s", low=0.0, high=100.0)
+        check_number("approach_height", self.approach_height, "m", low=0.0, low_inclusive=True, high=1e4)
+        check_number("steady_tol", self.steady_tol, "-", high=1.0)  # negative: every crossing re-solved
 
     def gekko_options(self, max_time: float, max_iter: int) -> GekkoOptions:
         """The options of a simulation's GEKKO model (IMODE 4) with these settings and the solve limits."""
