@@ -496,6 +496,7 @@ def test_a_wind_error_held_over_a_phase_moves_its_end_as_the_lag_says():
     assert got == pytest.approx(expected, abs=2 * dt * dw)
 
 
+@pytest.mark.slow  # 6 to 11 s: a 600-row table solved beside scipy
 def test_a_smooth_table_of_many_rows_is_solved_on_long_elements_where_scipy_says():
     # 600 rows sampled from a smooth jet, one every 10 m, far more than fifty bends: the fit along the path, on
     # the uniform wind's long elements where what it smooths away moves the landing by under 1e-4 m
