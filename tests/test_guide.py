@@ -306,6 +306,13 @@ def test_area_options_are_the_keywords_of_reachable_area():
         reachable_area(Flight.opening(MC6, 300.0), directions=8)
 
 
+@pytest.mark.parametrize(("key", "value"), [("drag_law", "component"), ("duration", 10.0)])
+def test_a_flight_refuses_a_law_and_a_duration_it_does_not_choose(key, value):
+    # a TypeError from inside: "Jump() got multiple values for keyword argument 'drag_law'"
+    with pytest.raises(ParameterError, match=f"^{key}: is no flight's to choose: "):
+        Flight.opening(MC6, 1000.0, **{key: value})
+
+
 @pytest.mark.parametrize("key", ["altitude", "deploy_time"])
 def test_a_flight_refuses_a_jumps_exit_and_trigger_by_name(key):
     # a TypeError from inside: "Jump() got multiple values for keyword argument 'altitude'"
