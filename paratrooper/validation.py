@@ -42,6 +42,22 @@ def plain(text: str) -> str:
     return text
 
 
+def number_array(values: Any) -> Any:
+    """`values` as a float array if they are numbers (ints or floats, not text, booleans or objects), else None.
+
+    numpy would read ``"0.2"`` as a number and ``[True, False]`` as 1 and 0;
+    a ragged nesting is no array. The one reading of a caller's array of
+    numbers (a grid, a drag schedule, times).
+    """
+    import numpy as np
+
+    try:
+        raw = np.asarray(values)
+    except (TypeError, ValueError):  # a ragged nesting
+        return None
+    return raw.astype(float) if raw.dtype.kind in "iuf" else None
+
+
 def beside(value: float, limit: float, decimals: int = 1) -> str:
     """`value` with `decimals` decimals, or as many more as it takes not to read as `limit`.
 

@@ -685,11 +685,10 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
     layer = {k: v for k, v in given.items() if v is not None and k not in schema.SETTINGS}
     from paratrooper.physics.presets import ROUND_PRESETS
 
-    drag = ("drag_open", "canopy_diameter", "canopy_cd")
-    if getattr(args, "canopy", None) in ROUND_PRESETS and all(layer.get(k) is None for k in drag):
-        # the preset's size under the options typed: its 'auto' fill time and added mass apply to it (over
-        # the report's lumped canopy, --fill-time auto "needed the canopy size"); _glide_jump puts it in place,
-        # and refuses a drag option typed beside it
+    if getattr(args, "canopy", None) in ROUND_PRESETS:
+        # the preset's size under the options typed (jump_from_args refused a drag option beside it): its
+        # 'auto' fill time and added mass apply to it (over the report's lumped canopy, --fill-time auto
+        # "needed the canopy size"); _glide_jump puts the preset in place
         preset = ROUND_PRESETS[args.canopy]
         layer = {"canopy_diameter": preset.diameter, "canopy_cd": preset.cd, **layer}
     if _given(args, "wind_table") is not None:
@@ -723,7 +722,6 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
     if args.scenario is not None:
         _check_overridden(args.scenario, layer)
     merged = apply_layer(data, layer)
-    drawn = varied_names(args)
     try:
         jump = Jump.from_dict(merged)
     except ParameterError as exc:
@@ -751,7 +749,7 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
     jump = with_weather_args(args, jump)
     # a parameter varied is checked with the distributions (check_centres); one that a drawn wind
     # makes active is no more inert here
-    check_inert(jump, layer, args.scenario, drawn=drawn)
+    check_inert(jump, layer, args.scenario, drawn=varied_names(args))
     return jump
 
 

@@ -35,7 +35,7 @@ from paratrooper.physics.gravity import declare_gravity
 from paratrooper.physics.predict import predict_altitudes
 from paratrooper.physics.state import State
 from paratrooper.scenario.jump import Jump
-from paratrooper.validation import check_limited, check_number, check_rows, shown
+from paratrooper.validation import check_limited, check_number, check_rows, number_array, shown
 
 PHASES: tuple[str, ...] = ("freefall", "inflation", "open")
 
@@ -669,7 +669,7 @@ def check_grid(time: ArrayLike, start: float | None, start_is: str = "") -> np.n
         The grid: finite, one-dimensional, strictly increasing, at least two
         points, from `start`.
     """
-    grid = _numbers(time)
+    grid = number_array(time)
     if grid is None:
         raise ParameterError("time", f"must be a 1-D array of grid times [s], got {shown(time)}")
     if grid.ndim != 1:
@@ -691,18 +691,6 @@ def check_grid(time: ArrayLike, start: float | None, start_is: str = "") -> np.n
     return grid
 
 
-def _numbers(values: Any) -> np.ndarray | None:
-    """`values` as an array of floats if they are numbers (ints or floats, not text, booleans or objects), else None.
-
-    numpy would read ``"0.2"`` as a number and ``[True, False]`` as 1 and 0.
-    """
-    try:
-        raw = np.asarray(values)
-    except (TypeError, ValueError):  # a ragged nesting
-        return None
-    return raw.astype(float) if raw.dtype.kind in "iuf" else None
-
-
 def check_jump(jump: Any) -> None:
     """Refuse a `jump` that is not a :class:`paratrooper.Jump` (a TypeError naming ``jump``)."""
     if not isinstance(jump, Jump):
@@ -713,7 +701,7 @@ def _per_point(name: str, values: ArrayLike | None, time: np.ndarray) -> np.ndar
     """`values` as one finite altitude per grid time [m] (None stays None), or a :class:`ParameterError` naming `name`."""
     if values is None:
         return None
-    array = _numbers(values)
+    array = number_array(values)
     if array is None:
         raise ParameterError(name, f"must hold one altitude [m] per grid time, got {shown(values)}")
     if array.shape != time.shape:
@@ -728,7 +716,7 @@ def _per_point(name: str, values: ArrayLike | None, time: np.ndarray) -> np.ndar
 
 def _schedule(drag: ArrayLike, time: np.ndarray) -> np.ndarray:
     """`drag` as a lumped coefficient at each grid time [kg/m], each in the jump's range (``drag_open``'s)."""
-    values = _numbers(drag)
+    values = number_array(drag)
     if values is None:
         raise ParameterError("drag", f"must be a number or one per grid time [kg/m], got {shown(drag)}")
     if values.ndim == 0:

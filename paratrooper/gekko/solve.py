@@ -16,6 +16,7 @@ the model's session kills ``apm`` if it runs past the time limit. The
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -106,7 +107,7 @@ def solve(model: JumpModel, keep_failed: bool | None = None) -> Solution:
         raise ParameterError("model", "is closed (its run folder is removed); build it again to solve it")
     # changed by hand: a NaN mass was APMonitor's "@error: Model Expression" (the gravity constant is not
     # checked: under inverse-square gravity the model holds 0 there and weighs the jumper by altitude)
-    raw = getattr(model.mass.value, "value", model.mass.value)  # GEKKO's GK_Value holds the number
+    raw = _raw(model.mass)
     try:
         masses = [float(v) for v in np.unique(np.asarray(raw, dtype=float).ravel())]
     except (TypeError, ValueError):
@@ -162,10 +163,14 @@ def _message(model: JumpModel, error: str, output: str, kept: str | None) -> str
     return failure_message(model.session.label, why, _where(model), kept)
 
 
+def _raw(quantity) -> Any:
+    """A GEKKO quantity's value as given: a constant's ``GK_Value`` holds the number in its own ``value``."""
+    return quantity.value.value if hasattr(quantity.value, "value") else quantity.value
+
+
 def _field(quantity, size: int) -> np.ndarray:
     """A GEKKO constant's value at every point, or an intermediate's solved values."""
-    value = quantity.value.value if hasattr(quantity.value, "value") else quantity.value
-    values = np.atleast_1d(np.asarray(value, dtype=float))
+    values = np.atleast_1d(np.asarray(_raw(quantity), dtype=float))
     return np.full(size, float(values[0])) if values.size == 1 else values
 
 

@@ -480,8 +480,7 @@ def _gap_after(t: np.ndarray) -> np.ndarray:
     """
     out = np.zeros(t.size, dtype=bool)
     steps = np.diff(t)
-    usual = GAP_FACTOR * float(np.median(steps)) if steps.size else 0.0
-    out[:-1] = (steps >= PHASE_GAP) & (steps > usual)
+    out[:-1] = (steps >= PHASE_GAP) & (steps > GAP_FACTOR * _spacing(t))
     return out
 
 
@@ -761,7 +760,7 @@ def _find_exit(track: Track, s: _Signals, start: int) -> _Boundary:
             in_gap = int(a)
             break
         if _fall_unseen(track, s, a):
-            lost = float(track.altitude[a] - track.altitude[b])
+            lost, _, _ = _across_gap(track, a)
             _, still = _stops(t, track)
             landed = _first_lasting(t, still, b, n)
             raise _NoFall(

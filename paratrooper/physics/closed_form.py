@@ -53,7 +53,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from paratrooper.errors import ParameterError
 from paratrooper.physics.state import State
-from paratrooper.validation import check_limited, check_number, shown
+from paratrooper.validation import check_limited, check_number, number_array, shown
 
 _LOG2 = math.log(2.0)
 
@@ -162,13 +162,9 @@ MODELLED = (
 
 def _times(t: ArrayLike) -> NDArray[np.float64]:
     """`t` as an array of finite times from the exit [s], or a :class:`ParameterError` naming ``t``."""
-    try:
-        raw = np.asarray(t)
-    except (TypeError, ValueError):  # a ragged nesting
-        raw = np.asarray(None)
-    if raw.dtype.kind not in "iuf":  # numpy would read "90" as a time, and True as 1 s
+    times = number_array(t)  # numpy would read "90" as a time, and True as 1 s
+    if times is None:
         raise ParameterError("t", f"must be a time or an array of times [s], got {shown(t)}")
-    times = raw.astype(float)
     bad = ~np.isfinite(times) | (times < 0.0)
     if np.any(bad):
         check_number("t", float(times[bad].flat[0]), "s", low=0.0, low_inclusive=True)  # raises, by the one rule

@@ -49,8 +49,6 @@ from paratrooper.planning.uncertainty import (
     VARIED_WINDS,
     Choice,
     Distribution,
-    Normal,
-    Uniform,
     check_polar,
 )
 from paratrooper.records import ReadOnly
@@ -219,7 +217,7 @@ def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = No
                 f"{name!r} is not a parameter that can vary: give it as {parameter_name(name, 'uncertainty')!r}",
             )
 
-        if not isinstance(distribution, (Normal, Uniform, Choice)):
+        if not isinstance(distribution, Distribution):
             raise ParameterError(
                 f"uncertainty {name!r}", f"must be a Normal, Uniform or Choice distribution, got {shown(distribution)}"
             )
@@ -237,7 +235,9 @@ def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = No
     if drawn and base.drag_law != "vector":  # the centre may be calm, and every sample not
         raise ParameterError("drag_law", f"varies {', '.join(drawn)}: {WIND_NEEDS_VECTOR}")
     inert = inert_beside(base.flat, uncertainty)  # the command line refused them; the library ran them
-    for name in sorted(set(uncertainty) & set(inert)):
+    changes_nothing = sorted(set(uncertainty) & set(inert))
+    if changes_nothing:
+        name = changes_nothing[0]
         raise ParameterError(f"uncertainty {name!r}", varies_nothing(name, inert[name]))
     nominal_jump(base, {k: d for k, d in uncertainty.items() if k != MEMBER}, heading)
 

@@ -271,7 +271,8 @@ def scenario_data(path: str | Path, heading: float | None = None, *, on_map: boo
     if (
         isinstance(table, dict)
         and "fill_time" in table
-        and raw.get("fill_time", table["fill_time"]) != table["fill_time"]
+        and "fill_time" in raw
+        and raw["fill_time"] != table["fill_time"]
     ):
         # one file giving both: the table's was dropped (an option over the file's table replaces it, as ever)
         raise ParameterError(
