@@ -34,6 +34,13 @@ def refused(argv: list[str], capsys, status: int = 2) -> str:
     return lines[0]
 
 
+def scenario_refused(tmp_path: Path, capsys, text: str, *options: str) -> tuple[Path, str]:
+    """Write the scenario `text` and run ``simulate --scenario`` on it with `options`: the file and the one line refused."""
+    path = tmp_path / "s.toml"
+    path.write_text(text)
+    return path, refused(["simulate", "--scenario", str(path), *options], capsys)
+
+
 @pytest.fixture
 def no_solve(monkeypatch):
     """Any GEKKO solve fails the test: the case must be refused before one."""
@@ -121,9 +128,7 @@ def test_plan_and_dispersion_refuse_a_bad_centre_with_the_same_words(capsys, no_
 
 
 def test_a_scenario_key_missing_beside_one_it_gives_is_the_files_to_mend(tmp_path, capsys, no_solve):
-    scenario = tmp_path / "s.toml"
-    scenario.write_text("canopy_diameter = 7.0\n")
-    line = refused(["simulate", "--scenario", str(scenario)], capsys)
+    scenario, line = scenario_refused(tmp_path, capsys, "canopy_diameter = 7.0\n")
     assert line == f"paratrooper: error: canopy_cd in {scenario}: canopy_diameter and canopy_cd go together: give both"
 
 
@@ -143,9 +148,7 @@ def test_an_uncertainty_table_whose_every_sample_is_invalid_is_named_by_the_tabl
     ids=["fidelity", "mass"],
 )
 def test_a_scenario_value_an_option_overrides_is_still_checked(text, option, named, tmp_path, capsys, no_solve):
-    scenario = tmp_path / "s.toml"
-    scenario.write_text(text)
-    line = refused(["simulate", "--scenario", str(scenario), *option], capsys)
+    scenario, line = scenario_refused(tmp_path, capsys, text, *option)
     assert line.startswith("paratrooper: error: " + named.format(path=scenario))
 
 
@@ -267,16 +270,12 @@ def test_a_folder_typed_with_a_slash_is_still_a_folder_for_an_input(capsys, tmp_
     ids=["altitude", "numerics", "wind-table", "trigger"],
 )
 def test_a_scenarios_bad_value_is_named_by_its_key_and_file(body, message, tmp_path, capsys, no_solve):
-    path = tmp_path / "s.toml"
-    path.write_text(body)
-    line = refused(["simulate", "--scenario", str(path)], capsys)
+    path, line = scenario_refused(tmp_path, capsys, body)
     assert line.startswith("paratrooper: error: " + message.format(path=path))
 
 
 def test_a_typed_option_over_a_scenarios_value_is_named_by_the_option(tmp_path, capsys, no_solve):
-    path = tmp_path / "s.toml"
-    path.write_text("altitude = 4000.0\n")
-    line = refused(["simulate", "--scenario", str(path), "--altitude", "-1"], capsys)
+    path, line = scenario_refused(tmp_path, capsys, "altitude = 4000.0\n", "--altitude", "-1")
     assert line.startswith("paratrooper: error: --altitude: must be a finite number > 0")
 
 
@@ -298,9 +297,9 @@ def test_a_plans_high_ground_is_the_grounds_error_not_the_default_exits(capsys):
 )
 def test_an_inline_tables_cell_must_be_a_number_as_any_key(column, cells, shown, tmp_path, capsys, no_solve):
     columns = {"altitude": "0, 6000", "wind_x": "1, 2", "wind_z": "0, 0", column: cells}
-    path = tmp_path / "s.toml"
-    path.write_text('drag_law = "vector"\n[wind_table]\n' + "".join(f"{k} = [{v}]\n" for k, v in columns.items()))
-    line = refused(["simulate", "--scenario", str(path)], capsys)
+    path, line = scenario_refused(
+        tmp_path, capsys, 'drag_law = "vector"\n[wind_table]\n' + "".join(f"{k} = [{v}]\n" for k, v in columns.items())
+    )
     assert line == f"paratrooper: error: wind_table in {path}: column {column!r} must hold numbers only, got {shown}"
 
 
@@ -575,9 +574,7 @@ def test_an_atmosphere_table_under_lumped_drag_names_the_table_typed(tmp_path, c
 
 def test_a_scenarios_atmosphere_table_under_lumped_drag_names_its_key_and_file(tmp_path, capsys, no_solve):
     (tmp_path / "a.csv").write_text(TABLE)
-    path = tmp_path / "s.toml"
-    path.write_text('atmosphere_table = "a.csv"\n')
-    line = refused(["simulate", "--scenario", str(path)], capsys)
+    path, line = scenario_refused(tmp_path, capsys, 'atmosphere_table = "a.csv"\n')
     assert line.startswith(f"paratrooper: error: atmosphere_table in {path}: {LUMPED}")
 
 
@@ -699,17 +696,15 @@ def test_a_density_typed_beside_lumped_drag_is_refused(capsys):
 
 
 def test_a_scenarios_constant_density_under_the_standard_atmosphere_is_refused(tmp_path, capsys):
-    path = tmp_path / "s.toml"
-    path.write_text('atmosphere = "isa"\nair_density = 1.0\nfreefall_drag_area = 0.5\ndrag_freefall = false\n')
-    line = refused(["simulate", "--scenario", str(path)], capsys)
+    path, line = scenario_refused(
+        tmp_path, capsys, 'atmosphere = "isa"\nair_density = 1.0\nfreefall_drag_area = 0.5\ndrag_freefall = false\n'
+    )
     assert line.startswith(f"paratrooper: error: air_density in {path}: is the constant atmosphere's")
 
 
 def test_a_scenarios_ground_under_the_default_exit_is_the_grounds_error_in_its_file(tmp_path, capsys):
     # "--altitude: must be ... > 5000", an option never typed
-    path = tmp_path / "s.toml"
-    path.write_text("ground_elevation = 5000.0\n")
-    line = refused(["simulate", "--scenario", str(path)], capsys)
+    path, line = scenario_refused(tmp_path, capsys, "ground_elevation = 5000.0\n")
     assert line == (
         f"paratrooper: error: ground_elevation in {path}: 5000 leaves the altitude out of range (must be a finite "
         "number > 5000 and <= 50000 [m], got 5000.0): give altitude too"
@@ -804,9 +799,7 @@ def test_logs_of_one_name_are_told_apart_by_their_folders():
 
 
 def test_a_toml_date_for_a_number_is_shown_as_the_file_writes_it(tmp_path, capsys):
-    path = tmp_path / "s.toml"
-    path.write_text("mass = 1979-05-27\n")
-    line = refused(["simulate", "--scenario", str(path)], capsys)
+    path, line = scenario_refused(tmp_path, capsys, "mass = 1979-05-27\n")
     assert line.endswith(", got 1979-05-27")
 
 
@@ -862,9 +855,9 @@ def test_an_added_mass_for_a_gliding_canopy_is_refused(argv, capsys):
 
 
 def test_a_scenarios_added_mass_beside_its_gliding_canopy_is_refused(tmp_path, capsys):
-    scenario = tmp_path / "g.toml"
-    scenario.write_text('drag_law = "vector"\ndrag_open = false\nadded_mass = 5.0\n[glide_canopy]\npreset = "mc6"\n')
-    line = refused(["simulate", "--scenario", str(scenario)], capsys)
+    scenario, line = scenario_refused(
+        tmp_path, capsys, 'drag_law = "vector"\ndrag_open = false\nadded_mass = 5.0\n[glide_canopy]\npreset = "mc6"\n'
+    )
     assert line == (
         f"paratrooper: error: added_mass in {scenario}: a gliding canopy takes none (its polar is measured with it): "
         "got 5.0"
