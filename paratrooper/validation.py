@@ -11,11 +11,27 @@ bounds what the ranges alone do not).
 from __future__ import annotations
 
 import math
+import numbers
 from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any
 
 from paratrooper.errors import ParameterError
+
+
+def is_real(value: Any) -> bool:
+    """Whether `value` is a real number: an int or a float, numpy's scalars of them included, not a bool.
+
+    A notebook's numbers are often numpy's (``np.int64(80)``, ``arr.mean()``,
+    ``np.float32``): they are the same numbers. A bool is not a number a user
+    means (``True`` is 1 to Python).
+    """
+    return isinstance(value, numbers.Real) and not isinstance(value, bool)
+
+
+def is_whole(value: Any) -> bool:
+    """Whether `value` is an integer (Python's or numpy's), not a bool."""
+    return isinstance(value, numbers.Integral) and not isinstance(value, bool)
 
 
 def shown(value: Any, limit: int = 40) -> str:
@@ -102,7 +118,7 @@ def check_number(
     if high != math.inf:
         allowed += f" and <= {high:g}"
     allowed += f" [{unit}]"
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
+    if not is_real(value):
         raise ParameterError(name, f"must be {allowed}, got {shown(value)}")
     number = float(value)
     too_low = number < low if low_inclusive else number <= low
@@ -361,7 +377,7 @@ def check_limited(name: str, value: Any, unit: str | None = None, *, key: str | 
     if given_low > low or (given_low == low and not given_inclusive):
         low, low_inclusive = given_low, given_inclusive
     high = min(limit.high, narrower.get("high", math.inf))
-    if limit.also and not isinstance(value, bool) and isinstance(value, (int, float)) and value in limit.also:
+    if limit.also and is_real(value) and value in limit.also:
         return float(value)
     try:
         return check_number(name, value, unit or limit.unit, low=low, low_inclusive=low_inclusive, high=high)
@@ -387,11 +403,11 @@ def check_whole(name: str, value: Any) -> int:
     """`value` as an int inside :data:`LIMITS` ``[name]``, or a :class:`ParameterError` naming `name`."""
     limit = LIMITS[name]
     allowed = f"a whole number from {int(limit.low)} to {int(limit.high)}"
-    if isinstance(value, float) and value.is_integer() and limit.low <= value <= limit.high:
+    if is_real(value) and not is_whole(value) and float(value).is_integer() and limit.low <= value <= limit.high:
         value = int(value)  # TOML's 1e3 and 1000.0 are floats; the number is whole
-    if isinstance(value, bool) or not isinstance(value, int) or not limit.low <= value <= limit.high:
+    if not is_whole(value) or not limit.low <= value <= limit.high:
         raise ParameterError(name, f"must be {allowed}, got {shown(value)}")
-    return value
+    return int(value)
 
 
 def check_run_length(

@@ -394,3 +394,27 @@ def test_settings_refuse_a_layout_the_runner_cannot_lay_out(make, start):
     with pytest.raises(ParameterError) as refused:
         make()
     assert str(refused.value).startswith(start)
+
+
+# --- numpy's scalars are numbers -------------------------------------------------------------
+
+
+@pytest.mark.parametrize("kind", [np.int64, np.int32, np.float32, np.float64, np.uint16])
+def test_numpy_scalars_are_taken_as_the_numbers_they_are(kind):
+    # measured before: np.int64(80) and np.float32(80) were refused as "not a finite number"
+    jump = Jump(mass=kind(80), altitude=kind(5000))
+    assert jump.flat["mass"] == 80.0
+    assert type(jump.flat["mass"]) is float
+
+
+def test_a_numpy_whole_number_is_a_seed_and_a_node_count():
+    from paratrooper.planning.dispersion import check_inputs
+    from paratrooper.planning.uncertainty import Uniform
+
+    check_inputs(REPORT_JUMP, {"mass": Uniform(70.0, 90.0)}, None, np.int64(7), None)
+    assert dataclasses.replace(ACCURATE, nodes=np.int64(3), peak_elements=np.int64(4)).peak_elements == 4
+
+
+def test_a_numpy_bool_is_not_a_number():
+    with pytest.raises(ParameterError, match="^mass: must be a finite number"):
+        Jump(mass=np.bool_(True))

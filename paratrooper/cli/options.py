@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn
 
 from paratrooper.errors import ParameterError
-from paratrooper.validation import plain
+from paratrooper.validation import is_real, plain
 
 if TYPE_CHECKING:
     from paratrooper.scenario.jump import Jump
@@ -504,7 +504,7 @@ def track_heading(args: argparse.Namespace) -> float | None:
     from paratrooper.validation import check_heading
 
     heading = read_scenario(args.scenario).get("heading")
-    if isinstance(heading, bool) or not isinstance(heading, (int, float)):
+    if not is_real(heading):
         return None
     return check_heading(f"heading in {args.scenario}", heading)
 
@@ -1115,7 +1115,7 @@ def uncertainty_of(
         where.update({name: f"[uncertainty] of {args.scenario}" for name in found})
     for name, distribution in found.items():
         given = scenario.get(name)
-        if not isinstance(given, (int, float)) or isinstance(given, bool):
+        if not is_real(given):
             continue
         # the file's own value was dropped for the draws' centre; a file that writes both (fit's jumper:
         # its mean drag and the spread about it) agrees to the last digits its arithmetic leaves

@@ -43,7 +43,7 @@ from paratrooper.cli.options import (
 )
 from paratrooper.errors import ParameterError
 from paratrooper.plotting.files import figure_format, write_figure
-from paratrooper.validation import counted
+from paratrooper.validation import counted, is_real
 
 __all__ = ["add_geo_options", "add_parser", "exit_frame", "run", "with_geographic", "write_geo", "write_text"]
 
@@ -365,7 +365,7 @@ def _exit_height_as_altitude(args: argparse.Namespace) -> argparse.Namespace:
         from paratrooper.scenario.file import read_scenario
 
         ground = read_scenario(args.scenario).get("ground_elevation")
-    if isinstance(ground, bool) or not isinstance(ground, (int, float)):  # a bad one is the scenario's error
+    if not is_real(ground):  # a bad one is the scenario's error
         ground = REPORT_JUMP.ground_elevation
     from paratrooper.planning.plan import check_exit_height
 

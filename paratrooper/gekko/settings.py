@@ -22,7 +22,7 @@ from dataclasses import dataclass
 from typing import Any, Literal
 
 from paratrooper.errors import ParameterError
-from paratrooper.validation import check_number, shown
+from paratrooper.validation import check_number, is_whole, shown
 
 #: GEKKO's number of the IPOPT solver (``SOLVER``).
 IPOPT = 3
@@ -432,7 +432,7 @@ class Settings:
         for name in ("peak_elements", "crossing_points"):
             value = getattr(self, name)
             low = 1 if name == "peak_elements" else 0
-            if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= 1000:
+            if not is_whole(value) or not low <= value <= 1000:
                 raise ParameterError(name, f"must be a whole number from {low} to 1000, got {shown(value)}")
         check_number("approach_step", self.approach_step, "s", low=0.0, high=100.0)
         check_number("approach_height", self.approach_height, "m", low=0.0, low_inclusive=True, high=1e4)

@@ -18,13 +18,15 @@ from typing import Any
 
 import numpy as np
 
+from paratrooper.validation import is_real
+
 __all__ = ["minus", "plus", "times"]
 
 
 def _exactly(value: Any, number: float) -> bool:
     """Whether `value` is a plain number (not an array, not a GEKKO expression) equal to `number`."""
     # a GEKKO expression's == builds an equation, which is truthy: test the type first
-    return isinstance(value, (int, float)) and not isinstance(value, bool) and value == number
+    return is_real(value) and value == number
 
 
 def _keeps(value: Any) -> bool:

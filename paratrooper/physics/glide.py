@@ -34,7 +34,7 @@ from paratrooper.errors import ParameterError
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
 from paratrooper.physics.canopy import MAX_FILL_TIME, Canopy, fill_setting
 from paratrooper.physics.drag import DragArea
-from paratrooper.validation import MAX_PROGRAMME_ROWS, check_number
+from paratrooper.validation import MAX_PROGRAMME_ROWS, check_number, is_real
 
 #: One knot [m/s] and one foot [m], for the cited numbers of the presets.
 KNOT = 1852.0 / 3600.0
@@ -64,7 +64,7 @@ def heading_table(programme: Any, max_turn_rate: float | None = None) -> NDArray
         Naming ``heading_programme``, if the programme is malformed or turns
         faster than `max_turn_rate`.
     """
-    if isinstance(programme, (int, float)) and not isinstance(programme, bool):
+    if is_real(programme):
         return np.array([[0.0, check_number("heading_programme", programme, "degrees", low=-3600.0, high=3600.0)]])
     allowed = "a heading [degrees] or rows [t, degrees] with times increasing from 0 [s]"
     try:
@@ -360,7 +360,7 @@ class GlideCanopy(Canopy):
     def declare(self, m: Any, density: Any) -> tuple[Any, Any]:
         """GEKKO expressions of the airspeed and sink rate for a `density` expression (or a number)."""
         v, s = self.trim
-        if isinstance(density, (int, float)):
+        if is_real(density):
             return self.speeds(float(density))
         scale = m.Intermediate(m.sqrt(self.reference_density / density))
         return v * scale, s * scale

@@ -53,7 +53,7 @@ from paratrooper.planning.uncertainty import (
 )
 from paratrooper.records import ReadOnly
 from paratrooper.scenario.jump import WIND_NEEDS_VECTOR, Fidelity, Jump, inert_beside, varies_nothing
-from paratrooper.validation import check_limited, check_whole
+from paratrooper.validation import check_limited, check_whole, is_whole
 
 #: Output columns of a sample, after its inputs.
 OUTPUTS = ("landing_t", "landing_x", "landing_z", "landing_speed", "drift", "peak_force", "peak_drag_g")
@@ -224,7 +224,7 @@ def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = No
     if heading is not None:
         check_heading("heading", heading)
     if not (rng is None or isinstance(rng, np.random.Generator)):
-        if isinstance(rng, bool) or not isinstance(rng, int) or not 0 <= rng <= MAX_SEED:
+        if not is_whole(rng) or not 0 <= rng <= MAX_SEED:
             raise ParameterError(
                 "rng", f"must be a numpy Generator, None or a seed from 0 to {MAX_SEED}, got {shown(rng)}"
             )
@@ -456,7 +456,7 @@ def run_dispersion(
         sample taken so far.
     """
     check_inputs(base, uncertainty, heading, rng, members)
-    seed = rng if isinstance(rng, int) and not isinstance(rng, bool) else None
+    seed = int(rng) if is_whole(rng) else None
     generator = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
     if workers is not None:
         check_whole("workers", workers)

@@ -96,7 +96,7 @@ from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
 from paratrooper.physics.drag import balancing_drag_area
 from paratrooper.physics.glide import MIN_GLIDE_RATIO
 from paratrooper.scenario.schema import LOAD_KEYS
-from paratrooper.validation import LIMITS, check_limited, check_whole
+from paratrooper.validation import LIMITS, check_limited, check_whole, is_real
 
 if TYPE_CHECKING:
     from paratrooper.planning.dispersion import DispersionResult
@@ -232,7 +232,7 @@ class Group:
                 if getattr(self, key) is None:
                     raise ParameterError("groups", f"{where}: a wingsuit group needs {key} (see {WINGSUIT_KEYS_HELP})")
             h = 90.0 if self.flight_heading is None else self.flight_heading  # across the jump run, to the right
-            if isinstance(h, bool) or not isinstance(h, (int, float)) or not -180.0 <= h <= 180.0:
+            if not is_real(h) or not -180.0 <= h <= 180.0:
                 raise ParameterError(
                     "groups", f"{where}: flight_heading must be from -180 to 180 [degrees from the jump run], got {h!r}"
                 )
@@ -273,7 +273,7 @@ class Group:
             value = getattr(self, key)
             if value is None:
                 continue
-            number = not isinstance(value, bool) and isinstance(value, (int, float))
+            number = is_real(value)
             if not number or not ((0 < value) if low is None else (low <= value)) or not value <= high:
                 above = "> 0" if low is None else f">= {low:g}"
                 raise ParameterError(
@@ -432,7 +432,7 @@ class Load:
         if twice:
             raise ParameterError("groups", f"group names must differ; {', '.join(map(repr, twice))} is given twice")
         s = self.separation
-        if isinstance(s, bool) or not isinstance(s, (int, float)) or not (0 < s <= 10000):
+        if not is_real(s) or not (0 < s <= 10000):
             raise ParameterError("separation", f"must be a number > 0 and <= 10000 [m], got {s!r}")
         object.__setattr__(self, "separation", float(s))
         object.__setattr__(

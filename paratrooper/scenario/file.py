@@ -31,6 +31,7 @@ from paratrooper.errors import ParameterError
 from paratrooper.io.files import read_text
 from paratrooper.scenario import schema
 from paratrooper.scenario.jump import REPORT_JUMP, Jump, Numerics
+from paratrooper.validation import is_whole
 
 
 def apply_layer(data: dict[str, Any], layer: dict[str, Any]) -> dict[str, Any]:
@@ -125,7 +126,7 @@ def _too_big(value: Any, where: str = "") -> str | None:
             todo.extend((v, f"{at}.{k}" if at else str(k)) for k, v in item.items())
         elif isinstance(item, list):
             todo.extend((v, f"{at}[{i}]") for i, v in enumerate(item))
-        elif isinstance(item, int) and not isinstance(item, bool):
+        elif is_whole(item):
             if not TOML_INTEGERS[0] <= item <= TOML_INTEGERS[1]:
                 return at
     return None
@@ -248,7 +249,7 @@ def scenario_weather(path: str | Path) -> dict[str, Any] | None:
     elif when is not None and not isinstance(when, str):
         raise ParameterError(where, f"time must be an ISO 8601 time such as 2020-02-22T06:00Z, got {when!s}")
     member = table.get("member")
-    if member is not None and (isinstance(member, bool) or not isinstance(member, int)):
+    if member is not None and not is_whole(member):
         raise ParameterError(where, f"member must be a whole number, got {member!r}")
     return {"file": path.parent / table["file"], "time": when, "member": member}
 
