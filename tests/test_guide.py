@@ -24,7 +24,7 @@ from numpy.testing import assert_allclose
 
 from paratrooper.errors import ParameterError, SolveError
 from paratrooper.gekko import guide as guidance
-from paratrooper.gekko.guide import AreaOptions, Flight, farthest, guide, reachable_area
+from paratrooper.gekko.guide import AreaOptions, Flight, farthest, fly, guide, reachable_area
 from paratrooper.physics.glide import MC6, RAM_AIR
 from paratrooper.physics.wind import UniformWind, WindTable
 from paratrooper.scenario.jump import Jump
@@ -66,6 +66,16 @@ def test_longest_glide_in_calm_air_is_height_times_glide_ratio():
     # 1.5e-8 from H/s, the GEKKO solve's own error on the altitude (1.5e-5 m after 199 s)
     assert_allclose(result.landing.t, T, rtol=1e-7)
     assert_allclose(result.landing.y, 0.0, atol=1e-3)
+
+
+@pytest.mark.parametrize("programme", [400.0, [[0.0, -320.0], [5.0, -320.0]]])
+def test_a_straight_flight_in_calm_air_lands_height_times_glide_ratio_along_its_heading(programme):
+    # measured before: a programme starting past 360 degrees was refused as the flight's open_heading
+    height = 300.0
+    result = fly(Flight.opening(MC6, height), programme)
+    theta = math.radians(40.0)
+    assert_allclose(result.landing.x, height * MC6.glide_ratio * math.cos(theta), atol=1e-3)
+    assert_allclose(result.landing.z, height * MC6.glide_ratio * math.sin(theta), atol=1e-3)
 
 
 @pytest.mark.slow

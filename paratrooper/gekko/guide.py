@@ -1360,7 +1360,8 @@ def fly(flight: Flight, programme: Any = None, *, step: float = STEP) -> Guidanc
     canopy = _check_flight(flight).canopy
     table = heading_table(canopy.heading_programme if programme is None else programme, canopy.max_turn_rate)
     step = check_number("step", step, "s", low=0.0, high=60.0)
-    flight = replace(flight, final_approach=0.0, heading=float(table[0, 1]))
+    # a programme's headings may wind past a turn (0 to 720 is two turns); the flight starts along the first
+    flight = replace(flight, final_approach=0.0, heading=math.remainder(float(table[0, 1]), 360.0))
     plan = _plan(canopy, flight, step, extra=table[:, 0])
     heading = np.radians(np.interp(plan.time, table[:, 0], table[:, 1]))
     law = _steered(plan, canopy, heading, free=False)
