@@ -135,6 +135,7 @@ BAD_GRIDS = {
     "two-dimensional": [[0.0, 1.0]],
     "text": ["0", "1", "2"],
     "booleans": [False, True],
+    "too many points": np.linspace(0.0, 100.0, 200_001),
 }
 
 
@@ -219,6 +220,30 @@ def test_the_builders_refuse_what_is_not_a_jump(build):
 def test_a_phase_model_refuses_a_start_that_is_not_a_state():
     with pytest.raises(TypeError, match="^start must be a paratrooper State"):
         build_model(REPORT_JUMP, GRID, start=(0.0, 5000.0))
+
+
+@pytest.mark.parametrize(
+    ("start", "parameter"),
+    [
+        (State(t=0.0, x=0.0, y=math.nan, vx=50.0, vy=0.0), "start.y"),
+        (State(t=0.0, x=0.0, y=5000.0, vx=math.inf, vy=0.0), "start.vx"),
+        (State(t=0.0, x=0.0, y=5000.0, vx=50.0, vy=0.0, vz="1"), "start.vz"),
+        (State(t=0.0, x=0.0, y=-100.0, vx=50.0, vy=0.0), "start.y"),
+    ],
+    ids=["nan", "inf", "text", "underground"],
+)
+def test_a_phase_model_starts_from_finite_numbers_above_the_ground(start, parameter):
+    # measured before: a NaN start failed in APMonitor ("@error: Model Expression"); one 100 m
+    # underground solved
+    with pytest.raises(ParameterError) as info:
+        build_model(REPORT_JUMP, GRID, start=start)
+    assert info.value.parameter == parameter
+
+
+def test_a_phase_is_named_or_a_drag_law():
+    # measured before: AttributeError 'int' object has no attribute 'declare'
+    with pytest.raises(TypeError, match="^phase must be one of freefall, inflation, open or a drag law, got 3$"):
+        build_model(REPORT_JUMP, GRID, phase=3)
 
 
 # --- the numerical settings ------------------------------------------------------------------

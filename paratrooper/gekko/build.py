@@ -17,7 +17,7 @@ events use the same law as the solve.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from typing import Any, Protocol
 
 import numpy as np
@@ -35,7 +35,7 @@ from paratrooper.physics.gravity import declare_gravity
 from paratrooper.physics.predict import predict_altitudes
 from paratrooper.physics.state import State
 from paratrooper.scenario.jump import Jump
-from paratrooper.validation import check_limited, check_number, check_rows, number_array, shown
+from paratrooper.validation import MAX_GRID_POINTS, check_limited, check_number, check_rows, number_array, shown
 
 PHASES: tuple[str, ...] = ("freefall", "inflation", "open")
 
@@ -545,8 +545,8 @@ def build_model(
     settings.
     """
     check_jump(jump)
-    if start is not None and not isinstance(start, State):
-        raise TypeError(f"start must be a paratrooper State, got {shown(start)}")
+    if start is not None:
+        _check_start(start, jump)
     where = "" if start is None else f"start.t = {start.t!r} s"
     time = check_grid(time, None if start is None else start.t, where)
     start = jump.exit.state(float(time[0])) if start is None else start
@@ -560,6 +560,8 @@ def build_model(
     layers = _per_point("wind_layers", wind_layers, time)
     track = _per_point("wind_track", wind_track, time)
     air = _per_point("air_layers", air_layers, time)
+    if not isinstance(phase, str) and not callable(getattr(phase, "declare", None)):
+        raise TypeError(f"phase must be one of {', '.join(PHASES)} or a drag law, got {shown(phase)}")
     law = phase_law(jump, phase, start) if isinstance(phase, str) else phase
     return _new_model(jump, time, law, start, settings, None, None, end_altitude, layers, track, speed, air)
 
@@ -675,6 +677,12 @@ def check_grid(time: ArrayLike, start: float | None, start_is: str = "") -> np.n
     if grid.ndim != 1:
         raise ParameterError("time", f"must be a 1-D array of grid times [s], got an array of shape {grid.shape}")
     check_rows("time", [grid.size], rows="grid times")
+    if grid.size > MAX_GRID_POINTS:
+        raise ParameterError(
+            "time",
+            f"has {grid.size} grid times, at most {MAX_GRID_POINTS} in one solve "
+            "(a solve's cost grows as its points squared: 1200 points take 42 s)",
+        )
     finite = np.isfinite(grid)
     if not finite.all():
         check_number("time", float(grid[~finite][0]), "s")  # raises, by the one rule for a number
@@ -689,6 +697,20 @@ def check_grid(time: ArrayLike, start: float | None, start_is: str = "") -> np.n
     if start is not None and grid[0] != start:
         raise ParameterError("time", f"must start at {start_is}, got time[0] = {float(grid[0])!r} s")
     return grid
+
+
+def _check_start(start: Any, jump: Jump) -> None:
+    """Refuse a start that is not a :class:`State` of finite numbers at or above the jump's ground."""
+    if not isinstance(start, State):
+        raise TypeError(f"start must be a paratrooper State, got {shown(start)}")
+    for name in (f.name for f in fields(start)):
+        unit = "s" if name == "t" else "m/s" if name.startswith("v") else "m"
+        check_number(f"start.{name}", getattr(start, name), unit)
+    if start.y < jump.ground_elevation:
+        raise ParameterError(
+            "start.y",
+            f"must be at or above the ground, at ground_elevation = {jump.ground_elevation:g} m, got {start.y:g} m",
+        )
 
 
 def check_jump(jump: Any) -> None:

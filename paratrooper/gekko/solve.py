@@ -129,11 +129,7 @@ def solve(model: JumpModel, keep_failed: bool | None = None) -> Solution:
         raise ParameterError("model", "NODES or the grid changed since it was solved; build a new model to change them")
     if model.time.size > MAX_GRID_POINTS:
         model.close()
-        raise ParameterError(
-            "output_step",
-            f"a solve of {model.time.size} points was asked for, at most {MAX_GRID_POINTS}: "
-            "give a longer output step or a shorter duration",
-        )
+        raise ParameterError("model", f"has {model.time.size} grid times, at most {MAX_GRID_POINTS} in one solve")
     try:
         solve_time = model.session.solve(where=_where(model), keep_failed=keep_failed)
     except BaseException:  # a failed solve, Ctrl-C, SIGTERM: nothing of this model is wanted any more
