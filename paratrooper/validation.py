@@ -399,15 +399,37 @@ def check_heading(name: str, value: Any) -> float:
     return check_limited(name, value, key="heading") + 0.0
 
 
-def check_whole(name: str, value: Any) -> int:
-    """`value` as an int inside :data:`LIMITS` ``[name]``, or a :class:`ParameterError` naming `name`."""
-    limit = LIMITS[name]
+def check_whole(name: str, value: Any, *, key: str | None = None) -> int:
+    """`value` as an int inside :data:`LIMITS` ``[key or name]``, or a :class:`ParameterError` naming `name`."""
+    limit = LIMITS[key or name]
     allowed = f"a whole number from {int(limit.low)} to {int(limit.high)}"
     if is_real(value) and not is_whole(value) and float(value).is_integer() and limit.low <= value <= limit.high:
         value = int(value)  # TOML's 1e3 and 1000.0 are floats; the number is whole
     if not is_whole(value) or not limit.low <= value <= limit.high:
         raise ParameterError(name, f"must be {allowed}, got {shown(value)}")
     return int(value)
+
+
+def check_runner(executor: Any = None, **callbacks: Any) -> None:
+    """Refuse, before a run starts, an `executor` with no ``submit`` or `callbacks` (``progress=...``) that cannot be called.
+
+    Both are only used once samples or solves are under way: ``progress=5``
+    ended a dispersion with "'int' object is not callable" after its first
+    sample, and ``executor="pool"`` with "'str' object has no attribute 'submit'".
+
+    Raises
+    ------
+    TypeError
+        Naming the argument and what it must be.
+    """
+    if executor is not None and not callable(getattr(executor, "submit", None)):
+        raise TypeError(
+            "executor must be a concurrent.futures.Executor (a thread or process pool, a Dask "
+            f"Client.get_executor()) or None, got {shown(executor)}"
+        )
+    for name, callback in callbacks.items():
+        if callback is not None and not callable(callback):
+            raise TypeError(f"{name} must be a callable or None, got {shown(callback)}")
 
 
 def check_run_length(

@@ -443,3 +443,68 @@ def test_a_numpy_whole_number_is_a_seed_and_a_node_count():
 def test_a_numpy_bool_is_not_a_number():
     with pytest.raises(ParameterError, match="^mass: must be a finite number"):
         Jump(mass=np.bool_(True))
+
+
+# --- a dispersion's ensemble and its run ------------------------------------------------------
+
+
+def _table():
+    from paratrooper.physics.wind import WindTable
+
+    return WindTable(altitude=(0.0, 5000.0), wind_x=(1.0, 5.0), wind_z=(0.0, 0.0))
+
+
+@pytest.mark.parametrize(
+    ("members", "parameter", "says"),
+    [
+        (lambda: {0: {"wind_table": _table()}}, "members[0] drag_law", "wind needs the 'vector' law"),
+        (lambda: {"a": {}}, "members", "member numbers must be whole numbers, got 'a'"),
+        (lambda: {1.5: {}}, "members", "member numbers must be whole numbers, got 1.5"),
+        (lambda: {0: 5}, "members[0]", "must be a mapping of jump parameters"),
+        (lambda: {0: {"bogus": 1}}, "members[0]", "is an unexpected jump parameter 'bogus'"),
+        (lambda: {0: {"mass": "x"}}, "members[0] mass", "must be a finite number"),
+    ],
+    ids=["component law", "text number", "fractional number", "not a mapping", "unknown", "bad value"],
+)
+def test_every_member_of_an_ensemble_is_a_jump_before_any_sample(members, parameter, says):
+    # measured before: a wind table under the component law made every sample invalid after the run;
+    # 'a' and 5 ended in ValueError and TypeError from inside
+    from paratrooper.planning.dispersion import check_inputs
+    from paratrooper.planning.uncertainty import Uniform
+
+    with pytest.raises(ParameterError) as info:
+        check_inputs(REPORT_JUMP, {"mass": Uniform(70.0, 90.0)}, None, 1, members())
+    assert info.value.parameter == parameter
+    assert says in info.value.message
+
+
+@pytest.mark.parametrize(
+    ("keywords", "said"),
+    [
+        (dict(progress=5), "^progress must be a callable or None, got 5$"),
+        (dict(executor="pool"), "^executor must be a concurrent.futures.Executor"),
+    ],
+)
+def test_a_dispersion_refuses_hooks_it_cannot_call_before_any_sample(keywords, said):
+    # measured before: "'int' object is not callable" after the first sample; "'str' object has no
+    # attribute 'submit'"
+    from paratrooper.planning.dispersion import run_dispersion
+    from paratrooper.planning.uncertainty import Uniform
+
+    with pytest.raises(TypeError, match=said):
+        run_dispersion(REPORT_JUMP, {"mass": Uniform(70.0, 90.0)}, 2, 1, **keywords)
+
+
+def test_a_dispersions_count_is_named_as_its_argument():
+    from paratrooper.planning.dispersion import run_dispersion
+    from paratrooper.planning.uncertainty import Uniform
+
+    with pytest.raises(ParameterError, match="^n: must be a whole number from 1 to 1000000, got 0$"):
+        run_dispersion(REPORT_JUMP, {"mass": Uniform(70.0, 90.0)}, 0, 1)
+
+
+def test_simulate_refuses_a_progress_it_cannot_call():
+    from paratrooper import simulate
+
+    with pytest.raises(TypeError, match="^progress must be a callable or None, got 'x'$"):
+        simulate(REPORT_JUMP, progress="x")

@@ -98,7 +98,7 @@ from paratrooper.physics.triggers import Trigger
 from paratrooper.records import ReadOnly
 from paratrooper.scenario.jump import Jump, Numerics
 from paratrooper.scenario.schema import FLIGHT, PARAMETERS
-from paratrooper.validation import LIMITS, check_number, check_whole
+from paratrooper.validation import LIMITS, check_number, check_runner, check_whole
 
 #: Width of the element in which the turn rate may change [s] (see the module notes).
 SWITCH_WIDTH = 1e-6
@@ -1438,6 +1438,7 @@ def reachable_area(
     step, executor, workers, progress = options.step, options.executor, options.workers, options.progress
     canopy = _check_flight(flight).canopy
     n = check_whole("reachable_area", options.n)
+    check_runner(executor, progress=progress)
     if workers is not None:
         check_whole("workers", workers)  # 0 was taken for "one per core", which run_dispersion refuses
     directions = flight.heading + 360.0 * np.arange(n) / n

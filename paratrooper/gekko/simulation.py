@@ -57,6 +57,7 @@ from paratrooper.physics.state import State
 from paratrooper.physics.wind import table_kinks, wind_at
 from paratrooper.scenario.jump import Jump
 from paratrooper.scenario.results import COLUMNS, Event, JumpResult, Landing, Opening, SolverInfo
+from paratrooper.validation import check_runner
 
 #: Events that end the whole run; any other event ends its phase only.
 STOPS = ("ground",)
@@ -943,6 +944,7 @@ def simulate(
         raise TypeError(f"opening_only must be True or False, got {opening_only!r}")
     if warm is not None and not isinstance(warm, WarmStarts):
         raise TypeError(f"warm must be a WarmStarts (warm_starts) or None, got {type(warm).__name__}")
+    check_runner(progress=progress)
     began = _time.perf_counter()
     settings = chosen_settings(settings, jump.numerics.fidelity)
     frame = air_frame(jump, settings)

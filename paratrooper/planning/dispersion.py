@@ -53,7 +53,7 @@ from paratrooper.planning.uncertainty import (
 )
 from paratrooper.records import ReadOnly
 from paratrooper.scenario.jump import WIND_NEEDS_VECTOR, Fidelity, Jump, inert_beside, varies_nothing
-from paratrooper.validation import check_limited, check_whole, is_whole
+from paratrooper.validation import check_limited, check_runner, check_whole, is_whole
 
 #: Output columns of a sample, after its inputs.
 OUTPUTS = ("landing_t", "landing_x", "landing_z", "landing_speed", "drift", "peak_force", "peak_drag_g")
@@ -228,8 +228,8 @@ def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = No
             raise ParameterError(
                 "rng", f"must be a numpy Generator, None or a seed from 0 to {MAX_SEED}, got {shown(rng)}"
             )
-    if members is not None and not isinstance(members, Mapping):
-        raise ParameterError("members", f"must be a mapping of member numbers to jump parameters, got {shown(members)}")
+    if members is not None:
+        _check_members(base, members)
     check_polar(dict(uncertainty), heading)
     drawn = sorted(set(uncertainty) & set(VARIED_WINDS))
     if drawn and base.drag_law != "vector":  # the centre may be calm, and every sample not
@@ -240,6 +240,33 @@ def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = No
         name = changes_nothing[0]
         raise ParameterError(f"uncertainty {name!r}", varies_nothing(name, inert[name]))
     nominal_jump(base, {k: d for k, d in uncertainty.items() if k != MEMBER}, heading)
+
+
+def _check_members(base: Jump, members: Any) -> None:
+    """Refuse an ensemble whose members are not whole numbers each giving a jump of `base`'s parameters.
+
+    Every member is drawn by some sample: a member that makes no jump (a
+    wind table under the report's component law, a parameter the jump does
+    not have) made every sample that drew it invalid, after the run.
+    """
+    from paratrooper.validation import shown
+
+    if not isinstance(members, Mapping):
+        raise ParameterError("members", f"must be a mapping of member numbers to jump parameters, got {shown(members)}")
+    for number, given in members.items():
+        if not is_whole(number):  # a file may number its members from -3 (tests/test_weather.py)
+            raise ParameterError("members", f"member numbers must be whole numbers, got {shown(number)}")
+        where = f"members[{number}]"
+        if not isinstance(given, Mapping) or not all(isinstance(k, str) for k in given):
+            raise ParameterError(where, f"must be a mapping of jump parameters (wind_table, ...), got {shown(given)}")
+        try:
+            dataclasses.replace(base, **given)
+        except ParameterError as exc:
+            raise ParameterError(f"{where} {exc.parameter}", exc.message) from None
+        except TypeError as exc:  # a keyword the jump does not have
+            raise ParameterError(
+                where, str(exc).replace("Jump() got an", "is an").replace("keyword argument", "jump parameter")
+            ) from None
 
 
 def run_sample(sample: Sample) -> dict[str, Any]:
@@ -460,7 +487,8 @@ def run_dispersion(
     generator = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
     if workers is not None:
         check_whole("workers", workers)
-    check_whole("samples", n)
+    check_whole("n", n, key="samples")
+    check_runner(executor, progress=progress)
     if fidelity is not None:
         base = dataclasses.replace(base, numerics=dataclasses.replace(base.numerics, fidelity=fidelity))
     if members:

@@ -99,7 +99,7 @@ from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY
 from paratrooper.physics.glide import FOOT, KNOT
 from paratrooper.physics.presets import canopy_descent
 from paratrooper.planning.footprint import STATUSES
-from paratrooper.validation import LIMITS, check_limited
+from paratrooper.validation import LIMITS, check_limited, check_runner, check_whole
 
 if TYPE_CHECKING:
     from paratrooper.planning.dispersion import DispersionResult
@@ -428,6 +428,12 @@ class Sampling:
     workers: int | None = None
     executor: Executor | None = None
     progress: Callable[[int], None] | None = None
+
+    def __post_init__(self) -> None:
+        check_whole("samples", self.samples)
+        if self.workers is not None:
+            check_whole("workers", self.workers)
+        check_runner(self.executor, progress=self.progress)
 
     @classmethod
     def given(cls, sampling: Sampling | None, keywords: dict[str, Any]) -> Sampling:
@@ -944,7 +950,6 @@ def plan_drop(
     target = check_target(target)
     if drop_zone is not None:
         drop_zone.check_holds(target)
-    from paratrooper.validation import check_whole
 
     jumpers = check_whole("jumpers", jumpers)
     exit_interval = check_limited("exit_interval", exit_interval)
@@ -1376,6 +1381,7 @@ def plan_sweep(
 
     from paratrooper.planning.dispersion import DispersionInterrupted
 
+    check_runner(executor, progress=progress, planned=planned)
     times = tuple(times)
     own = executor is None and options.get("drop_zone") is not None
     pool = ThreadPoolExecutor(max_workers=workers or os.cpu_count() or 1) if own else executor
