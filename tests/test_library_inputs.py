@@ -349,6 +349,27 @@ def test_a_models_mass_set_by_hand_is_checked_before_its_solve_and_the_model_sta
         assert solve(model).states["y"][-1] == pytest.approx(1241.8206, abs=1e-3)  # the report's y(90)
 
 
+@pytest.mark.parametrize(
+    ("name", "value", "said"),
+    [
+        ("mass", True, r"^mass: must be one number \[kg\], got True$"),
+        ("mass", [80.0, 90.0], r"^mass: must be one number \[kg\], got \[80.0, 90.0\]$"),
+        ("gravity", 0.0, r"^gravity: must be a finite number >= 0.1 and <= 30 \[m/s²\], got 0.0$"),
+        ("gravity", math.nan, r"^gravity: must be a finite number >= 0.1"),
+        ("drag", "zeros", r"^drag: must be a finite number >= 0.001 and <= 10000 \[kg/m\], got 0.0 at time\[0\]"),
+    ],
+)
+def test_a_models_constants_set_by_hand_are_checked_by_the_jumps_rules(name, value, said):
+    # measured before: True solved as a 1-kg jumper, [80, 90] as 80 kg, gravity 0 and a zero drag "solved"
+    from paratrooper import solve
+
+    with build_report_model(REPORT_JUMP) as model:
+        quantity = getattr(model, name)
+        quantity.value = np.zeros(model.time.size) if value == "zeros" else value
+        with pytest.raises(ParameterError, match=said):
+            solve(model)
+
+
 def test_solve_refuses_what_is_not_a_model():
     from paratrooper import solve
 

@@ -646,7 +646,7 @@ def build_report_model(
     if drag is None:
         law = ScheduledDrag.report_step(jump, time)
     else:
-        values = _schedule(drag, time)
+        values = check_schedule(drag, time)
         law = ScheduledDrag(tuple(time.tolist()), tuple(values.tolist()), jump.flat["deploy_time"])
     if deploy is None and law.deploy is not None and time[0] <= law.deploy <= time[-1]:
         deploy = int(np.searchsorted(time, law.deploy))
@@ -736,7 +736,7 @@ def _per_point(name: str, values: ArrayLike | None, time: np.ndarray) -> np.ndar
     return array
 
 
-def _schedule(drag: ArrayLike, time: np.ndarray) -> np.ndarray:
+def check_schedule(drag: ArrayLike, time: np.ndarray) -> np.ndarray:
     """`drag` as a lumped coefficient at each grid time [kg/m], each in the jump's range (``drag_open``'s)."""
     values = number_array(drag)
     if values is None:

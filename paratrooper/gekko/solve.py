@@ -21,13 +21,13 @@ from typing import Any
 import numpy as np
 
 from paratrooper.errors import ParameterError
-from paratrooper.gekko.build import JumpModel
+from paratrooper.gekko.build import JumpModel, check_schedule
 from paratrooper.gekko.session import MESSAGE_LENGTH as MESSAGE_LENGTH
 from paratrooper.gekko.session import failure_message, failure_reason
 from paratrooper.gekko.settings import SIMULATION_IMODE
 from paratrooper.physics.state import State
 from paratrooper.records import ReadOnly
-from paratrooper.validation import MAX_GRID_POINTS, check_limited, shown
+from paratrooper.validation import LIMITS, MAX_GRID_POINTS, check_limited, is_real, shown
 
 #: The arrays :func:`solve` extracts from a :class:`~paratrooper.gekko.build.JumpModel`.
 STATE_NAMES = ("x", "y", "z", "vx", "vy", "vz", "v", "Fx", "Fy", "Fz")
@@ -96,8 +96,9 @@ def solve(model: JumpModel, keep_failed: bool | None = None) -> Solution:
     ParameterError
         If the model was closed, its ``NODES`` or grid changed since it was
         solved, the grid has more than
-        :data:`paratrooper.validation.MAX_GRID_POINTS` points, or its mass
-        was set to a value a jump refuses (the model stays open).
+        :data:`paratrooper.validation.MAX_GRID_POINTS` points, or its mass,
+        its gravity (constant gravity) or its drag (the report's model) was
+        set to a value a jump refuses (the model stays open).
     TypeError
         If `model` is not a :class:`paratrooper.JumpModel`.
     """
@@ -105,15 +106,7 @@ def solve(model: JumpModel, keep_failed: bool | None = None) -> Solution:
         raise TypeError(f"model must be a paratrooper.JumpModel (build_model, build_report_model), got {shown(model)}")
     if model.closed:
         raise ParameterError("model", "is closed (its run folder is removed); build it again to solve it")
-    # changed by hand: a NaN mass was APMonitor's "@error: Model Expression" (the gravity constant is not
-    # checked: under inverse-square gravity the model holds 0 there and weighs the jumper by altitude)
-    raw = _raw(model.mass)
-    try:
-        masses = [float(v) for v in np.unique(np.asarray(raw, dtype=float).ravel())]
-    except (TypeError, ValueError):
-        masses = [raw]
-    for mass in masses:
-        check_limited("mass", mass)
+    _check_by_hand(model)
     m = model.gekko
     if int(m.options.IMODE) != SIMULATION_IMODE:
         # IMODE 7 returned the starting guess as a success, 5000 m for 90 s; IMODE 6 after a solve, -2462 m
@@ -157,6 +150,27 @@ def _message(model: JumpModel, error: str, output: str, kept: str | None) -> str
     numerics = model.jump.numerics
     why = failure_reason(error, output, numerics.max_time, numerics.max_iter)
     return failure_message(model.session.label, why, _where(model), kept)
+
+
+def _check_by_hand(model: JumpModel) -> None:
+    """The values a user may set by hand (``model.mass.value = 90``), checked by the jump's rules before APMonitor reads them.
+
+    A NaN mass was APMonitor's "@error: Model Expression"; ``True`` was a
+    1-kg jumper and ``[80, 90]`` a mass GEKKO wrote as its first item; a
+    report model's drag of 0 fell 35 km underground.
+    """
+    from gekko.gk_parameter import GKParameter
+
+    quantities = {"mass": model.mass}
+    if model.jump.gravity_model == "constant":  # under inverse-square gravity the model weighs by altitude
+        quantities["gravity"] = model.gravity
+    for name, quantity in quantities.items():
+        raw = _raw(quantity)
+        if not is_real(raw):
+            raise ParameterError(name, f"must be one number [{LIMITS[name].unit}], got {shown(raw)}")
+        check_limited(name, raw)
+    if isinstance(model.drag, GKParameter):  # the report's drag at each grid time; otherwise an expression
+        check_schedule(_raw(model.drag), model.time)
 
 
 def _raw(quantity) -> Any:
