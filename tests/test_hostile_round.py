@@ -939,3 +939,19 @@ def test_a_scenarios_gliding_canopy_flies_the_vector_law_as_canopy_does(tmp_path
     scenario.write_text('deploy_time = false\ndeploy_altitude = 1000.0\n[glide_canopy]\npreset = "ram-air"\n')
     assert main(["simulate", "--scenario", str(scenario), "--fidelity", "fast", "--json", "-"]) == 0
     assert json.loads(capsys.readouterr().out)["parameters"]["drag_law"] == "vector"
+
+
+@pytest.mark.parametrize(
+    "command",
+    [["simulate"], ["dispersion", "--samples", "2"], ["guide", "--target", "0", "0"]],
+    ids=["simulate", "dispersion", "guide"],
+)
+def test_a_scenarios_load_is_refused_where_one_jump_is_flown(tmp_path, capsys, no_solve, command):
+    # measured before: simulate flew the file's base jump, none of the load's groups, with status 0
+    path = tmp_path / "load.toml"
+    path.write_text('altitude = 3000.0\n[[groups]]\nname = "a"\nkind = "belly"\njumpers = 2\n')
+    line = refused([*command, "--scenario", str(path)], capsys)
+    assert line == (
+        f"paratrooper: error: [[groups]] in {path}: is a load of groups, which `paratrooper plan` flies; "
+        f"{command[0]} takes one jump"
+    )

@@ -665,7 +665,7 @@ def _given(args: argparse.Namespace, name: str) -> Any:
 def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
     """The jump of the scenario and the options, under the weather, before its gliding canopy."""
     from paratrooper.scenario import schema
-    from paratrooper.scenario.file import apply_layer, scenario_data
+    from paratrooper.scenario.file import apply_layer, read_scenario, scenario_data
     from paratrooper.scenario.jump import REPORT_JUMP, Jump
     from paratrooper.validation import check_heading
 
@@ -674,6 +674,12 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
     # a typed --wind-table takes the scenario's heading as it takes a typed one
     takes_heading = geographic or _given(args, "wind_table") is not None
     if args.scenario is not None:
+        if not getattr(args, "flies_loads", False) and "groups" in read_scenario(args.scenario):
+            # the base jump was flown, which is none of the load's groups, without a word
+            raise ParameterError(
+                f"[[groups]] in {args.scenario}",
+                f"is a load of groups, which `paratrooper plan` flies; {args.command} takes one jump",
+            )
         try:
             data = scenario_data(args.scenario, args.heading, on_map=takes_heading)
         except ParameterError as exc:

@@ -61,7 +61,7 @@ def add_parser(sub: Any) -> None:
     )
     add_jump_options(parser)
     # the target is a latitude and longitude, so the jump is on the map; every jump runs to the ground
-    parser.set_defaults(target_on_map=True, to_the_ground=True)
+    parser.set_defaults(target_on_map=True, to_the_ground=True, flies_loads=True)
     parser.add_argument(
         "--reachable-area",
         type=whole_option,
