@@ -953,5 +953,5 @@ def test_a_scenarios_load_is_refused_where_one_jump_is_flown(tmp_path, capsys, n
     line = refused([*command, "--scenario", str(path)], capsys)
     assert line == (
         f"paratrooper: error: [[groups]] in {path}: is a load of groups, which `paratrooper plan` flies; "
-        f"{command[0]} takes one jump"
+        "this subcommand takes one jump"
     )

@@ -529,3 +529,59 @@ def test_simulate_refuses_a_progress_it_cannot_call():
 
     with pytest.raises(TypeError, match="^progress must be a callable or None, got 'x'$"):
         simulate(REPORT_JUMP, progress="x")
+
+
+# --- a jump's objects and keywords by the flat parameters' rules -------------------------------
+
+
+@pytest.mark.parametrize(
+    ("drag", "parameter"),
+    [("area", "freefall_drag_area"), ("lumped", "drag_freefall")],
+)
+def test_a_jumpers_drag_object_is_checked_by_its_flat_parameters_range(drag, parameter):
+    # measured before: a 10 000 m² jumper was simulated; a LumpedDrag(1e6) was refused only by simulate
+    from paratrooper.physics import DragArea, Jumper, LumpedDrag, RoundCanopy, StandardAtmosphere
+
+    if drag == "area":
+        build = lambda: Jump(  # noqa: E731
+            jumper=Jumper(mass=80.0, drag=DragArea(1e4)), air=StandardAtmosphere(), canopy=RoundCanopy(7.0, 0.5)
+        )
+    else:
+        build = lambda: Jump(jumper=Jumper(mass=80.0, drag=LumpedDrag(1e6)))  # noqa: E731
+    with pytest.raises(ParameterError) as info:
+        build()
+    assert info.value.parameter == parameter
+
+
+@pytest.mark.parametrize(
+    ("changes", "parameter"),
+    [
+        (dict(drag_law="vector", wind_x=3.0, wind_exponent=0.3), "wind_exponent"),
+        (dict(drag_law="vector", wind_x=3.0, wind_reference_height=50.0), "wind_reference_height"),
+        (dict(drag_law="vector", wind_x=3.0, wind_profile="log", wind_exponent=0.3), "wind_exponent"),
+        (dict(wind_scale=1.5), "wind_scale"),
+        (dict(air_density=1.1), "air_density"),
+    ],
+)
+def test_a_keyword_that_changes_nothing_in_the_jump_is_refused_by_the_command_lines_rule(changes, parameter):
+    # measured before: the uniform wind kept and the exponent dropped without a word
+    with pytest.raises(ParameterError, match="it changes nothing in this jump$") as info:
+        REPORT_JUMP.with_(**changes)
+    assert info.value.parameter == parameter
+
+
+def test_a_jump_of_objects_with_an_inert_density_reads_back_from_its_layout():
+    from paratrooper.physics import ConstantAtmosphere
+
+    jump = dataclasses.replace(REPORT_JUMP, air=ConstantAtmosphere(1.1))
+    assert Jump.from_dict(jump.to_dict()) == jump
+
+
+def test_a_dispersions_heading_without_a_wind_speed_and_direction_is_refused():
+    # measured before: the heading was dropped without a word
+    from paratrooper.planning.dispersion import check_inputs
+    from paratrooper.planning.uncertainty import Normal
+
+    with pytest.raises(ParameterError, match="^heading: turns a varied wind speed and direction") as info:
+        check_inputs(REPORT_JUMP.with_(drag_law="vector"), {"wind_z": Normal(3.0, 1.0)}, 90.0, 1, None)
+    assert info.value.parameter == "heading"

@@ -131,6 +131,7 @@ def test_terminal_speeds():
 
 from paratrooper.errors import FlatParameterWarning  # noqa: E402
 from paratrooper.physics import (  # noqa: E402
+    ConstantAtmosphere,
     DragArea,
     Jumper,
     LogProfile,
@@ -215,7 +216,8 @@ def test_the_profile_stands_on_the_jumps_ground():
         dataclasses.replace(COMPOSED, wind=TABLE, numerics=Numerics("fast", 0.5)),
         dataclasses.replace(COMPOSED, wind=VeeredWind(TABLE, 0.0, -30.0), drag_law="component"),
         dataclasses.replace(COMPOSED, wind=LogProfile(-3.0, 5.0, roughness=0.1)),
-        dataclasses.replace(REPORT_JUMP, deploy_time=None, aad_altitude=700.0, air_density=1.1),
+        # a constant density beside lumped drag changes nothing, but a jump of objects may hold one
+        dataclasses.replace(REPORT_JUMP, deploy_time=None, aad_altitude=700.0, air=ConstantAtmosphere(1.1)),
         dataclasses.replace(REPORT_JUMP, wind_z=2.5, drag_law="vector"),
     ],
     ids=["report", "composed", "table", "table-calm", "log", "aad", "uniform"],

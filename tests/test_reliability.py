@@ -342,10 +342,12 @@ def test_a_failed_folder_is_kept_only_when_debugging(gekko_tmp, monkeypatch):
     assert list(gekko_tmp.iterdir()) == []
 
 
-def test_a_grid_beyond_the_cap_is_refused_before_solving(gekko_tmp):
-    with build_model(REPORT_JUMP, np.linspace(0.0, 10.0, MAX_GRID_POINTS + 1), phase="freefall") as model:
-        with pytest.raises(ParameterError, match=f"^output_step: a solve of {MAX_GRID_POINTS + 1} points"):
-            solve(model)
+def test_a_grid_beyond_the_cap_is_refused_before_it_is_built(gekko_tmp):
+    # it was refused in the solve and blamed on output_step, which a caller of build_model has not
+    with pytest.raises(
+        ParameterError, match=f"^time: has {MAX_GRID_POINTS + 1} grid times, at most {MAX_GRID_POINTS} in one solve"
+    ):
+        build_model(REPORT_JUMP, np.linspace(0.0, 10.0, MAX_GRID_POINTS + 1), phase="freefall")
 
 
 def test_a_deploy_at_the_exit_runs_and_matches_the_closed_form():

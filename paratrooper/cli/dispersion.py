@@ -219,6 +219,7 @@ def _run(
 ) -> int:
     from paratrooper.io.files import StreamedCSV
     from paratrooper.planning.dispersion import DispersionIncomplete, DispersionInterrupted, run_dispersion
+    from paratrooper.planning.uncertainty import polar_heading
 
     # the summary goes to the standard error if an output is the standard output
     stream = sys.stderr if any(t.path is None for t in targets.values()) else sys.stdout
@@ -238,7 +239,7 @@ def _run(
             uncertainty,
             args.samples,
             seed,
-            heading=heading,
+            heading=polar_heading(uncertainty, heading),
             executor=executor,
             workers=args.workers,
             csv_path=csv,

@@ -678,7 +678,7 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
             # the base jump was flown, which is none of the load's groups, without a word
             raise ParameterError(
                 f"[[groups]] in {args.scenario}",
-                f"is a load of groups, which `paratrooper plan` flies; {args.command} takes one jump",
+                "is a load of groups, which `paratrooper plan` flies; this subcommand takes one jump",
             )
         try:
             data = scenario_data(args.scenario, args.heading, on_map=takes_heading)
@@ -792,7 +792,7 @@ def check_inert(
     ParameterError
         Named by the option, by the key and the file, or by where the distribution was given.
     """
-    from paratrooper.scenario.jump import inert_beside, varies_nothing
+    from paratrooper.scenario.jump import changes_nothing, inert_beside, varies_nothing
     from paratrooper.scenario.schema import PARAMETERS
 
     varied = varied or {}
@@ -806,9 +806,9 @@ def check_inert(
         file_keys = {k for k in inert if k in given and given[k] != PARAMETERS[k].default}
     for name, reason in inert.items():
         if typed.get(name) is not None:
-            raise ParameterError(option_name(name), f"{reason}: it changes nothing in this jump")
+            raise ParameterError(option_name(name), changes_nothing(reason))
         if name in file_keys:
-            raise ParameterError(f"{name} in {scenario}", f"{reason}: it changes nothing in this jump")
+            raise ParameterError(f"{name} in {scenario}", changes_nothing(reason))
         if name in varied:
             raise ParameterError(varied[name], varies_nothing(name, reason))
 

@@ -202,7 +202,7 @@ def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = No
         Naming the argument or the parameter.
     """
     from paratrooper.gekko.build import check_jump
-    from paratrooper.planning.uncertainty import parameter_name
+    from paratrooper.planning.uncertainty import parameter_name, polar_heading
     from paratrooper.validation import MAX_SEED, check_heading, shown
 
     check_jump(base)
@@ -223,6 +223,11 @@ def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = No
             )
     if heading is not None:
         check_heading("heading", heading)
+        if polar_heading(uncertainty, heading) is None:  # it was dropped without a word
+            raise ParameterError(
+                "heading",
+                "turns a varied wind speed and direction into components, and neither is varied: leave it out",
+            )
     if not (rng is None or isinstance(rng, np.random.Generator)):
         if not is_whole(rng) or not 0 <= rng <= MAX_SEED:
             raise ParameterError(

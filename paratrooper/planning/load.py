@@ -1284,7 +1284,7 @@ def _with_probabilities(
     """
     from paratrooper.planning.dispersion import run_dispersion
     from paratrooper.planning.plan import StickJumper, stick_probabilities
-    from paratrooper.planning.uncertainty import DEPLOY_OFFSET
+    from paratrooper.planning.uncertainty import DEPLOY_OFFSET, polar_heading
 
     out = []
     samples, seed, progress = sampling.samples, sampling.seed, sampling.progress
@@ -1316,7 +1316,7 @@ def _with_probabilities(
                 uncertainty,
                 samples,
                 seed if not isinstance(seed, np.random.Generator) else seed.spawn(1)[0],
-                heading=heading,
+                heading=polar_heading(uncertainty, heading),
                 workers=sampling.workers,
                 executor=sampling.executor,
                 progress=step,

@@ -938,6 +938,7 @@ def plan_drop(
         If the nominal jump's solve fails.
     """
     from paratrooper.planning.dispersion import run_dispersion
+    from paratrooper.planning.uncertainty import polar_heading
 
     sampling = Sampling.given(sampling, keywords)
     drop_zone, uncertainty, executor, workers = (
@@ -1024,7 +1025,7 @@ def plan_drop(
             uncertainty or {},
             sampling.samples,
             sampling.seed,
-            heading=heading,
+            heading=polar_heading(uncertainty or {}, heading),
             workers=workers,
             executor=executor,
             progress=sampling.progress,

@@ -278,6 +278,14 @@ def from_table(table: dict[str, Any]) -> dict[str, Distribution]:
     return out
 
 
+def polar_heading(uncertainty: Mapping[str, Any], heading: float | None) -> float | None:
+    """`heading` if `uncertainty` varies a wind speed and direction, which it turns into components; else None.
+
+    A plan always has the aircraft's track; a dispersion takes it only where it acts.
+    """
+    return heading if any(name in uncertainty for name in POLAR_WIND) else None
+
+
 def check_polar(
     uncertainty: dict[str, Distribution], heading: float | None, where: Mapping[str, str] | None = None
 ) -> None:

@@ -24,6 +24,7 @@ attribute to read (``jump.jumper.mass``). All quantities are SI. A variant of a 
 
 from __future__ import annotations
 
+import contextvars
 import dataclasses
 import functools
 import math
@@ -367,6 +368,29 @@ def varies_nothing(name: str, reason: str) -> str:
     return f"varies {name}, which {reason}: it changes nothing in this jump"
 
 
+def changes_nothing(reason: str) -> str:
+    """The message of a parameter given that changes nothing in the jump (:func:`inert_parameters`)."""
+    return f"{reason}: it changes nothing in this jump"
+
+
+#: Set while :meth:`Jump.from_dict` reads a whole layout, whose keys are all given (:func:`_refuse_inert`).
+_LAYOUT: contextvars.ContextVar[bool] = contextvars.ContextVar("paratrooper_jump_layout", default=False)
+
+
+def _refuse_inert(flat: Mapping[str, Any], lower: Mapping[str, Any], data: Mapping[str, Any]) -> None:
+    """Refuse a flat keyword given that changes nothing in the jump of `data` (the command line's rule).
+
+    ``Jump(wind_x=3, wind_exponent=0.3)`` kept a uniform wind and dropped the
+    exponent without a word, where the command line refuses it. A value the
+    jump had already (`lower`) or the report's default is no choice: a
+    jump's own :meth:`Jump.to_dict` gives every key back.
+    """
+    inert = inert_parameters(data)
+    for name, value in flat.items():
+        if name in inert and value is not None and value != lower.get(name) and value != PARAMETERS[name].default:
+            raise ParameterError(name, changes_nothing(inert[name]))
+
+
 def inert_parameters(flat: Mapping[str, Any]) -> dict[str, str]:
     """The parameters that change nothing in the jump of `flat` (:attr:`Jump.flat`), each with what it applies to.
 
@@ -553,6 +577,8 @@ class Jump(CachedState):
             lower.update(schema.cleared_by(k for k, v in flat.items() if v is not None))
             data = {**lower, **flat}
             _check_flat(data)
+            if not _LAYOUT.get():
+                _refuse_inert(flat, lower, data)
             values = _from_flat(data)
         for key in _FIELDS:
             object.__setattr__(self, key, values[key])
@@ -571,6 +597,10 @@ class Jump(CachedState):
                 PARAMETERS[trigger.parameter].check(trigger.value, bounds)
         for name in ("drag_law", "gravity_model"):
             PARAMETERS[name].check(getattr(self, name))
+        for name in ("drag_freefall", "freefall_drag_area"):
+            # a LumpedDrag or DragArea made by hand checks only that it is > 0: a 10 000 m² jumper was simulated
+            if self.flat[name] is not None:
+                PARAMETERS[name].check(self.flat[name])
         if isinstance(self.air, StandardAtmosphere) and self.exit.altitude > ISA_HIGH:
             raise ParameterError(
                 "altitude",
@@ -782,7 +812,13 @@ class Jump(CachedState):
             raise ParameterError("numerics", f"must be a table, got {numerics!r}")
         flat = {k: v for k, v in data.items() if k not in _SHARED}
         shared = {k: v for k, v in data.items() if k in _SHARED}
-        return cls(**shared, numerics=numerics_obj, **flat)
+        # every key of the layout is there, the inert ones too (a jump of objects may hold a constant
+        # density beside lumped drag): the jump written is the jump read, as the command line checks its own
+        token = _LAYOUT.set(True)
+        try:
+            return cls(**shared, numerics=numerics_obj, **flat)
+        finally:
+            _LAYOUT.reset(token)
 
 
 def _check_types(values: dict[str, Any]) -> None:
