@@ -269,6 +269,15 @@ def test_settings_refuse_nodes_gekko_would_run_as_others(nodes):
         ("solver_options", "linear_solver ma27"),
         ("solver_options", (1, 2)),
         ("name", None),
+        # measured before: each of these accepted, and simulate ran with them
+        ("name", ""),
+        ("min_piece", -1.0),
+        ("min_piece", 0.0),
+        ("min_piece", math.inf),
+        ("peak_steps", -3),
+        ("air_frame", "yes"),
+        ("row_growth", 0.5),
+        ("table_rows", 1.5),
     ],
 )
 def test_settings_refuse_what_cannot_run_naming_the_field(field, value):

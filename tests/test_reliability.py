@@ -363,9 +363,11 @@ def test_a_deploy_at_the_exit_runs_and_matches_the_closed_form():
     assert result.deploy.trigger == "time"
 
 
-def test_progress_is_reported_and_reaches_the_end():
+@pytest.mark.parametrize("duration", [70.0, math.inf], ids=["to its duration", "to the ground"])
+def test_progress_is_reported_and_reaches_the_end(duration):
+    # measured before: a jump to the ground ended its progress at 0.99968
     seen: list[float] = []
-    simulate(dataclasses.replace(REPORT_JUMP, duration=70.0), progress=seen.append)
+    simulate(dataclasses.replace(REPORT_JUMP, duration=duration), progress=seen.append)
     assert len(seen) >= 3
     assert [(a, b) for a, b in zip(seen, seen[1:]) if b < a] == []  # never backwards
     assert seen[-1] == 1.0

@@ -175,6 +175,21 @@ class Elements:
             check_number(name, getattr(self, name), "-", low=1.0, low_inclusive=True, high=100.0)
 
 
+#: The settings' switches, and their numbers that must be > 0 or >= 0 (each checked when the settings are made).
+_SWITCHES = ("refine", "outputs_on_grid", "integrate_fill", "free_end", "air_frame")
+_POSITIVE = (
+    "phugoid_elements",
+    "min_piece",
+    "table_fit_rows",
+    "table_fit_piece",
+    "row_first",
+    "free_end_first",
+    "settled_first",
+    "settled_step",
+)
+_NON_NEGATIVE = ("table_fit_freefall", "table_fit_open", "table_smooth_error", "row_stretch", "settled_after")
+
+
 @dataclass(frozen=True)
 class Settings:
     """The numerical settings of one fidelity.
@@ -369,10 +384,10 @@ class Settings:
     Raises
     ------
     ParameterError
-        Naming the field, for a `plan`, `nodes`, `tolerance`,
-        `solver_options` or `first_fraction` that GEKKO or the runner cannot
-        run (a number of nodes GEKKO would run as another, say), when the
-        settings are made (also by :func:`dataclasses.replace`).
+        Naming the field, for any field that GEKKO or the runner cannot run
+        (a number of nodes GEKKO would run as another, a piece of 0 s, a
+        switch that is not a bool), when the settings are made (also by
+        :func:`dataclasses.replace`).
     """
 
     name: str
@@ -413,8 +428,8 @@ class Settings:
     settled_step: float = 100.0
 
     def __post_init__(self) -> None:
-        if not isinstance(self.name, str):
-            raise ParameterError("name", f"must be a string, got {shown(self.name)}")
+        if not isinstance(self.name, str) or not self.name:
+            raise ParameterError("name", f"must be a non-empty string, got {shown(self.name)}")
         if self.plan not in PLANS:
             raise ParameterError("plan", f"must be one of {', '.join(PLANS)}, got {shown(self.plan)}")
         object.__setattr__(self, "nodes", check_nodes(self.nodes))
@@ -425,8 +440,6 @@ class Settings:
             value = getattr(self, name)
             if not isinstance(value, Elements) and not (name == "uniform_wind" and value is None):
                 raise ParameterError(name, f"must be an Elements, got {shown(value)}")
-        if not isinstance(self.refine, bool):
-            raise ParameterError("refine", f"must be True or False, got {shown(self.refine)}")
         # 0 divided by in the layout of the inflation and of its peak; -1 laid it out for ever
         check_number("inflation_elements", self.inflation_elements, "-", low=0.0, high=1e4)
         for name in ("peak_elements", "crossing_points"):
@@ -437,6 +450,20 @@ class Settings:
         check_number("approach_step", self.approach_step, "s", low=0.0, high=100.0)
         check_number("approach_height", self.approach_height, "m", low=0.0, low_inclusive=True, high=1e4)
         check_number("steady_tol", self.steady_tol, "-", high=1.0)  # negative: every crossing re-solved
+        for name in _SWITCHES:
+            if not isinstance(getattr(self, name), bool):  # "yes" was taken as True, "" as False
+                raise ParameterError(name, f"must be True or False, got {shown(getattr(self, name))}")
+        for name, high in (("peak_steps", 100_000), ("table_rows", 100_000)):
+            value = getattr(self, name)
+            if not is_whole(value) or not 0 <= value <= high:
+                raise ParameterError(name, f"must be a whole number from 0 to {high} (0: none), got {shown(value)}")
+        # a piece, step or share of 0 or below laid a grid out for ever or of nothing; infinity, the same
+        for name in _POSITIVE:
+            check_number(name, getattr(self, name), "-", low=0.0, high=1e6)
+        for name in _NON_NEGATIVE:  # 0 turns the refinement off
+            check_number(name, getattr(self, name), "-", low=0.0, low_inclusive=True, high=1e6)
+        for name in ("row_growth", "settled_growth"):  # under 1 the elements shrink for ever, as Elements' growth
+            check_number(name, getattr(self, name), "-", low=1.0, low_inclusive=True, high=100.0)
 
     def gekko_options(self, max_time: float, max_iter: int) -> GekkoOptions:
         """The options of a simulation's GEKKO model (IMODE 4) with these settings and the solve limits."""

@@ -911,7 +911,8 @@ def simulate(
         ``replace(ACCURATE, crossing_points=17)``.
     progress : callable, optional
         Called after each solve with the fraction of the jump done so far
-        [0 to 1]: of the height to the ground or of the duration, whichever is more.
+        [0 to 1]: of the height to the ground or of the duration, whichever
+        is more; and with 1 when the run is done.
     warm : WarmStarts, optional
         The phases solved with a free end time start from these recorded
         solutions of a like jump, or record theirs into it (:func:`warm_starts`).
@@ -1007,6 +1008,8 @@ def _simulate(
         plan=settings.plan,
     )
     columns = dict(zip(COLUMNS, run.table().T, strict=True))
+    if progress is not None:  # a landing's last row is carried to the ground between solves: 0.9997 was the end
+        progress(1.0)
     return JumpResult(
         jump=jump,
         **columns,
