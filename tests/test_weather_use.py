@@ -84,6 +84,15 @@ def write_tables(tmp_path, profile):
     return wind, air
 
 
+@pytest.mark.parametrize("heading", [math.nan, 450.0, -90.0, "90"])
+def test_the_profiles_wind_takes_a_true_track_by_the_one_rule(heading):
+    # measured before: NaN was blamed on the file's wind_x column; 450 and -90 were wrapped without a word
+    from paratrooper.errors import ParameterError
+
+    with pytest.raises(ParameterError, match="^heading: must be a finite number >= 0 and <= 360"):
+        profile_wind(make_profile(), heading)
+
+
 def test_the_profiles_wind_is_the_speed_direction_tables_with_the_heading(tmp_path):
     profile = make_profile()
     wind, _ = write_tables(tmp_path, profile)

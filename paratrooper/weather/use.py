@@ -38,6 +38,7 @@ from typing import Any
 from paratrooper.errors import ParameterError
 from paratrooper.physics.atmosphere import TabulatedAtmosphere
 from paratrooper.physics.wind import MAX_HELD_BELOW, WindTable, components, held_below
+from paratrooper.validation import check_heading, check_limited
 from paratrooper.weather.interpolate import members_text, speed_direction
 from paratrooper.weather.profile import Profile
 
@@ -83,6 +84,9 @@ def profile_wind(profile: Profile, heading: float, ground: float | None = None) 
     ``speed,direction`` wind table goes through with ``--heading``:
     ``w_x = −w·cos(θ − ψ)``, ``w_z = −w·sin(θ − ψ)``.
     """
+    heading = check_heading("heading", heading)  # a NaN heading was blamed on the file's wind_x column
+    if ground is not None:
+        ground = check_limited("ground_elevation", ground)
     speed, frm = speed_direction(profile.wind_north, profile.wind_east)
     x, z = components(speed, frm, heading)
     altitude, wx, wz = list(profile.altitude), [float(v) for v in x], [float(v) for v in z]
