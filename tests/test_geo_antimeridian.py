@@ -17,6 +17,7 @@ from geographiclib.geodesic import Geodesic
 from numpy.testing import assert_allclose
 
 from paratrooper.cli.main import main
+from paratrooper.errors import ParameterError
 from paratrooper.io.geo import (
     GeoPoint,
     TrackFrame,
@@ -118,6 +119,35 @@ def test_a_polygon_across_the_antimeridian_becomes_two_that_cover_it():
     whole = shapely.Polygon(np.column_stack([unwrapped(lon, 180.0), lat])).area
     parts = sum(shapely.Polygon([(unwrapped(x, 180.0), y) for x, y in r]).area for r in rings)
     assert parts == pytest.approx(whole, rel=1e-9)
+
+
+@pytest.mark.parametrize(("lat", "pole"), [(80.0, 90.0), (-80.0, -90.0)])
+def test_a_ring_round_a_pole_bounds_the_cap_beyond_it(lat, pole):
+    # measured before: the ring round the pole vanished ([]) without a word
+    import shapely
+
+    rings = cut_ring_at_antimeridian([lat] * 5, [10.0, 100.0, -170.0, -80.0, 10.0])
+    cap = shapely.union_all([shapely.Polygon(r) for r in rings])
+    # the cap between the ring's latitude and the pole, over every longitude: 360° × 10° on the map
+    assert cap.area == pytest.approx(3600.0, rel=1e-12)
+    assert cap.contains(shapely.Point(0.0, (lat + pole) / 2))
+    assert not cap.contains(shapely.Point(0.0, lat - np.sign(lat) * 5.0))
+
+
+@pytest.mark.parametrize("cut", [cut_at_antimeridian, cut_ring_at_antimeridian])
+@pytest.mark.parametrize(
+    ("lat", "lon", "said"),
+    [
+        ([0.0, np.nan], [179.0, -179.0], r"^lat: must be finite and from -90 to 90 \[degrees\], got lat\[1\] = nan$"),
+        ([0.0, 0.0], [179.0, 540.0], r"^lon: must be finite and from -180 to 180 \[degrees\], got lon\[1\] = 540.0$"),
+        ([0.0, 0.0], [179.0], r"^lon: must hold one longitude per latitude \(2\), got 1$"),
+    ],
+    ids=["nan", "beyond 180", "lengths"],
+)
+def test_the_cuts_refuse_positions_that_are_not_on_the_earth(cut, lat, lon, said):
+    # measured before: NaN written as null inside a position, a longitude of 540 written as it was
+    with pytest.raises(ParameterError, match=said):
+        cut(lat, lon)
 
 
 def test_a_ring_that_crosses_itself_across_the_antimeridian_is_cut_not_an_internal_error():

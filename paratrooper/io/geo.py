@@ -62,7 +62,11 @@ import numpy as np
 from paratrooper.angles import compass, signed
 from paratrooper.errors import ParameterError
 from paratrooper.io.files import Target, read_text
-from paratrooper.validation import check_heading  # the one heading rule, also taken from here by the CLI
+from paratrooper.validation import (
+    check_heading,
+    number_array,
+    shown,
+)  # the one heading rule, also taken from here by the CLI
 
 #: Vertices of an ellipse polygon (the last repeats the first).
 ELLIPSE_VERTICES = 73
@@ -414,6 +418,27 @@ def unwrapped(lon: Any, centre: float) -> np.ndarray:
     return centre + signed(np.asarray(lon, dtype=float) - centre)
 
 
+def _check_positions(lat: Sequence[float], lon: Sequence[float]) -> None:
+    """Refuse vertices that are not one finite latitude [-90, 90] and longitude [-180, 180] each [degrees].
+
+    A NaN was written as ``null`` inside a position, a longitude of 540 outside RFC 7946's range.
+    """
+    la, lo = number_array(lat), number_array(lon)
+    for name, values, bound in (("lat", la, 90.0), ("lon", lo, 180.0)):
+        if values is None or values.ndim != 1 or values.size == 0:
+            raise ParameterError(
+                name, f"must be a sequence of numbers [degrees], got {shown(lat if name == 'lat' else lon)}"
+            )
+        bad = ~(np.isfinite(values) & (np.abs(values) <= bound))
+        if bad.any():
+            i = int(np.argmax(bad))
+            raise ParameterError(
+                name, f"must be finite and from -{bound:g} to {bound:g} [degrees], got {name}[{i}] = {float(values[i])!r}"
+            )
+    if la is not None and lo is not None and la.size != lo.size:
+        raise ParameterError("lon", f"must hold one longitude per latitude ({la.size}), got {lo.size}")
+
+
 def _continuous(lon: Sequence[float]) -> np.ndarray:
     """Longitudes [degrees] of a path, each step taken the short way round: no jump of 360° across 180°."""
     lo = np.asarray(lon, dtype=float)
@@ -448,7 +473,14 @@ def cut_at_antimeridian(lat: Sequence[float], lon: Sequence[float]) -> list[list
     from +179.99 to -179.99. A segment crosses when its longitudes differ by
     more than 180° (it goes the short way round); the crossing latitude is
     the geodesic's. A line that does not cross is one piece.
+
+    Raises
+    ------
+    ParameterError
+        For positions that are not finite latitudes [-90, 90] and
+        longitudes [-180, 180] [degrees], one of each per vertex.
     """
+    _check_positions(lat, lon)
     pieces: list[list[list[float]]] = [[[lon[0], lat[0]]]]
     for i in range(1, len(lat)):
         lo0, lo1 = lon[i - 1], float(unwrapped(lon[i], lon[i - 1]))
@@ -467,14 +499,28 @@ def cut_ring_at_antimeridian(lat: Sequence[float], lon: Sequence[float]) -> list
     The ring is unwrapped about its first vertex, split by the meridian it
     crosses (with shapely), and the part beyond it moved by a whole turn
     (RFC 7946, section 3.1.9). A ring that does not cross is returned as it is.
+    A ring that winds once round a pole (its longitudes turn by 360°) bounds
+    the cap beyond it: it is closed along the pole's latitude before the cut.
+
+    Raises
+    ------
+    ParameterError
+        As :func:`cut_at_antimeridian`.
     """
+    _check_positions(lat, lon)
     continuous = _continuous(lon)
-    if continuous.min() >= -180.0 and continuous.max() <= 180.0:
+    ys = np.asarray(lat, dtype=float)
+    if abs(continuous[-1] - continuous[0]) > 180.0:
+        # a closed ring whose longitudes turn by a whole turn encloses a pole: it vanished in the cut
+        pole = 90.0 if ys.mean() > 0.0 else -90.0
+        continuous = np.concatenate([continuous, [continuous[-1], continuous[0]]])
+        ys = np.concatenate([ys, [pole, pole]])
+    elif continuous.min() >= -180.0 and continuous.max() <= 180.0:
         return [[[a, b] for a, b in zip(lon, lat, strict=True)]]
     import shapely
 
     edge = 180.0 if continuous.max() > 180.0 else -180.0
-    shape = shapely.Polygon(np.column_stack([continuous, np.asarray(lat, dtype=float)]))
+    shape = shapely.Polygon(np.column_stack([continuous, ys]))
     if not shape.is_valid:  # a ring that crosses itself: GEOS cannot intersect it, its valid parts can be
         shape = shapely.make_valid(shape)
     west = shapely.box(edge - 360.0, -90.0, edge, 90.0)
