@@ -42,6 +42,7 @@ def shown(value: Any, limit: int = 40) -> str:
     import datetime as dt
 
     text = value.isoformat() if isinstance(value, (dt.date, dt.time)) else repr(value)
+    text = " ".join(text.split())  # an array's repr spans lines: the message is one
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
@@ -59,7 +60,7 @@ def plain(text: str) -> str:
 
 
 def number_array(values: Any) -> Any:
-    """`values` as a float array if they are numbers (ints or floats, not text, booleans or objects), else None.
+    """`values` as a float array if they are numbers (ints or floats, not text, booleans, objects or masked), else None.
 
     numpy would read ``"0.2"`` as a number and ``[True, False]`` as 1 and 0;
     a ragged nesting is no array. The one reading of a caller's array of
@@ -67,6 +68,8 @@ def number_array(values: Any) -> Any:
     """
     import numpy as np
 
+    if np.ma.is_masked(values):  # asarray drops the mask: a masked time was computed as if it were given
+        return None
     try:
         raw = np.asarray(values)
     except (TypeError, ValueError):  # a ragged nesting

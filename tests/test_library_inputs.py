@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 import pytest
+from numpy.testing import assert_allclose
 
 from paratrooper import REPORT_JUMP, Jump, build_model, build_report_model, closed_form, jump_closed_form
 from paratrooper.errors import ParameterError
@@ -594,3 +595,18 @@ def test_a_dispersions_heading_without_a_wind_speed_and_direction_is_refused():
     with pytest.raises(ParameterError, match="^heading: turns a varied wind speed and direction") as info:
         check_inputs(REPORT_JUMP.with_(drag_law="vector"), {"wind_z": Normal(3.0, 1.0)}, 90.0, 1, None)
     assert info.value.parameter == "heading"
+
+
+def test_a_masked_time_is_refused_not_computed_as_if_given():
+    # measured before: the masked time computed as if it were valid, and the mask lost
+    times = np.ma.masked_array([1.0, 2.0], [False, True])
+    with pytest.raises(
+        ParameterError, match=r"^t: must be a time or an array of times \[s\], got masked_array"
+    ) as info:
+        closed_form(times, **REPORT)
+    assert "\n" not in str(info.value)
+
+
+def test_a_masked_array_with_nothing_masked_is_its_numbers():
+    times = np.ma.masked_array([1.0, 2.0], [False, False])
+    assert_allclose(closed_form(times, **REPORT)["y"], closed_form(np.array([1.0, 2.0]), **REPORT)["y"], rtol=0)
