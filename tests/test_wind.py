@@ -9,7 +9,15 @@ import pytest
 
 from paratrooper import REPORT_JUMP, ParameterError, simulate
 from paratrooper.cli.main import main
-from paratrooper.physics.wind import SMOOTHING, WindTable, components, read_wind_table, wind_at
+from paratrooper.physics.wind import (
+    SMOOTHING,
+    PowerProfile,
+    UniformWind,
+    WindTable,
+    components,
+    read_wind_table,
+    wind_at,
+)
 
 from .reference import reference_jump, wind
 
@@ -523,3 +531,19 @@ def test_a_table_that_is_not_utf8_names_its_line_and_byte(tmp_path):
     path.write_bytes("altitude,wind_x,wind_z\n0,1,2\n# vent d'ouest à 5000 m\n5000,3,4\n".encode("latin-1"))
     with pytest.raises(ParameterError, match=r"is text that is not UTF-8: line 3 has the byte 0xe0 .*save it as UTF-8"):
         read_wind_table(path)
+
+
+@pytest.mark.parametrize("altitude", ["100", None, [1.0, "2"]])
+@pytest.mark.parametrize(
+    "wind",
+    [
+        UniformWind(3.0, 1.0),
+        PowerProfile(3.0, 0.0),
+        WindTable(altitude=(0.0, 1000.0), wind_x=(1.0, 5.0), wind_z=(0.0, 2.0)),
+    ],
+    ids=["uniform", "power", "table"],
+)
+def test_a_wind_is_asked_at_a_height_not_at_text(wind, altitude):
+    # measured before: "100" was read as 100 m and None as NaN
+    with pytest.raises(TypeError, match="^altitude must be a number or an array of numbers"):
+        wind.at(altitude)

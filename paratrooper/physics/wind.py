@@ -69,6 +69,8 @@ from paratrooper.validation import (
     check_heading,
     check_limited,
     check_rows,
+    number_array,
+    shown,
     source_where,
 )
 
@@ -136,6 +138,18 @@ def held_below(lowest: float, ground: float, what: str) -> str | None:
     if ground >= lowest:
         return None
     return f"the wind below {what} ({lowest:.6g} m) is held at its value there, down to the ground at {ground:.6g} m"
+
+
+def heights(altitude: Any) -> np.ndarray:
+    """`altitude` [m] as a float array, for a wind's :meth:`Wind.at`; a TypeError for what is not numbers.
+
+    numpy reads ``"100"`` as 100 m and None as NaN: a wind asked at either
+    answered as if a height were given.
+    """
+    h = number_array(altitude)
+    if h is None:
+        raise TypeError(f"altitude must be a number or an array of numbers [m], got {shown(altitude)}")
+    return h
 
 
 def hinge(u: Any, sqrt: Callable[[Any], Any] = np.sqrt) -> Any:
@@ -255,7 +269,7 @@ class UniformWind(_Components):
         self._check_components()
 
     def at(self, altitude: Any) -> tuple[np.ndarray, np.ndarray]:
-        h = np.asarray(altitude, dtype=float)
+        h = heights(altitude)
         return np.full_like(h, self.x), np.full_like(h, self.z)
 
     def declare(self, m: GEKKO, y: Any, *, track: Any = None, layers: Any = None) -> tuple[Any, Any]:
@@ -299,7 +313,7 @@ class _Profile(_Components):
         return self.roughness + hinge(height - self.roughness, sqrt)
 
     def at(self, altitude: Any) -> tuple[np.ndarray, np.ndarray]:
-        shape = self.shape(np.asarray(altitude, dtype=float) - self._ground)
+        shape = self.shape(heights(altitude) - self._ground)
         return self.x * shape, self.z * shape
 
     def declare(self, m: GEKKO, y: Any, *, track: Any = None, layers: Any = None) -> tuple[Any, Any]:
@@ -575,9 +589,9 @@ class WindTable(Wind):
         if isinstance(altitude, float) and not math.isnan(altitude):
             h, wx, wz, sx, sz = self._floats
             return line_at(h, wx, sx, altitude), line_at(h, wz, sz, altitude)
-        heights, along, across = self._arrays
-        y = np.asarray(altitude, dtype=float)
-        return np.asarray(np.interp(y, heights, along)), np.asarray(np.interp(y, heights, across))
+        rows, along, across = self._arrays
+        y = heights(altitude)
+        return np.asarray(np.interp(y, rows, along)), np.asarray(np.interp(y, rows, across))
 
     def slopes(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Knots and the change of slope of each component there, zero slope outside.
