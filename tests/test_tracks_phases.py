@@ -407,7 +407,7 @@ def hop_and_pop():
 def test_a_hop_and_pop_with_a_gap_over_its_opening_is_found_from_its_fall_before_the_gap(tmp_path):
     # the fall could not hold its rise for EXIT_HOLD before the gap, and the spiral 50 s later was the "exit"
     pieces, exit_t = hop_and_pop()
-    text, _ = profile(pieces, start_altitude=None)
+    text, _ = profile(pieces)
     path = tmp_path / "log.csv"
     path.write_text(without(text, (exit_t + 2.1, exit_t + 6.3)), encoding="utf-8")
     p = find_phases(read_track(path))
@@ -445,6 +445,33 @@ def test_a_gap_over_a_whole_free_fall_is_named_and_a_later_jump_still_found(tmp_
     with pytest.raises(NoJumpError) as found:
         find_phases(read_track(alone))
     assert str(found.value).startswith(f"the recording gap from t = {exit_t - 2.0:.1f} s to ")
+
+
+def test_an_exit_in_a_long_gap_that_ends_just_before_the_deploy_is_placed_by_the_altitude_lost(tmp_path):
+    # measured before (J3 cut from 1 s before its exit to 0.4 s before its deploy, a 57.8-s gap): the exit at
+    # 1430.1 s and 1795 m, from the speed after the gap, instead of about 1387 s at 4100 m; a fall from the
+    # gap's start lost 8 m less than the log, its terminal speed read from the last 0.4 s before the deploy
+    before = [*climb_to(4000.0), (30.0, const(0.0), const(40.0))]
+    exit_t = 60.0 + 3970.0 / 5.0 + 30.0
+
+    def thinning(tau):  # the terminal speed falls as the air thickens, 62 m/s high up to 53 m/s at the deploy
+        return 62.0 * np.tanh(9.81 * tau / 62.0) * (1.0 - 0.003 * tau)
+
+    pieces = [
+        *before,
+        (50.0, thinning, const(40.0)),
+        (8.0, opening(float(thinning(np.array(50.0)))), const(10.0)),
+        (200.0, const(6.0), const(10.0)),
+        (30.0, const(0.0), const(0.0)),
+    ]
+    text, _ = profile(pieces)
+    path = tmp_path / "log.csv"
+    path.write_text(without(text, (exit_t - 1.0, exit_t + 49.6)), encoding="utf-8")
+    p = find_phases(read_track(path))
+    assert p.exit.status == "in_gap"
+    # the fall from the gap's start at the speed after the gap loses less than the log: the exit is placed
+    # there, 1 s before the true one (the gap starts 1 s before it), not 36 s after it
+    assert p.exit.t == pytest.approx(exit_t, abs=1.5)
 
 
 def test_an_exit_in_a_long_gap_over_which_the_aircraft_climbed_is_at_the_altitude_after_it(tmp_path):

@@ -1064,10 +1064,13 @@ def _exit_in_gap(track: Track, s: _Signals, a: int) -> _Boundary:
         return float(h[a] - va * (te - ta) - fall_distance(tb - te, va, vt) - h[b])
 
     lo, hi = ta, tb
-    inside = miss(lo) < 0.0 < miss(hi)
-    # over a long gap the altitude lost places the exit only if a fall from the aircraft's rate can lose it:
-    # the rate before 2154's 685-s gap, held across it, put the exit at -2763 m after a climb to 6199 m
-    if tb - ta <= GAP_ALTITUDE_LIMIT or (not timed and inside):
+    # over a long gap the altitude lost places the exit only if the aircraft's rate, held across it, does not
+    # lose it all (a fall must have): the rate before 2154's 685-s gap, held across it, put the exit at -2763 m
+    # after a climb to 6199 m. A fall from the gap's start losing a little less than the log (8 m of 2856 over
+    # 58 s, its terminal speed read from 0.4 s of fall before the deploy) puts it there, not where the speed
+    # after the gap bounds it: that was 43 s later and 2300 m lower
+    fell = miss(hi) > 0.0
+    if tb - ta <= GAP_ALTITUDE_LIMIT or (not timed and fell):
         if miss(lo) >= 0.0:
             te = lo
         elif miss(hi) <= 0.0:
