@@ -3,6 +3,7 @@
 import dataclasses
 import json
 import math
+import re
 
 import numpy as np
 import pytest
@@ -547,3 +548,34 @@ def test_a_wind_is_asked_at_a_height_not_at_text(wind, altitude):
     # measured before: "100" was read as 100 m and None as NaN
     with pytest.raises(TypeError, match="^altitude must be a number or an array of numbers"):
         wind.at(altitude)
+
+
+@pytest.mark.parametrize(
+    ("changes", "parameter", "peak"),
+    [
+        # the log law of a 10-m roughness, 20 m/s at 10.5 m: 20·ln(5000/10)/ln(10.5/10) at the exit
+        (
+            dict(wind_x=20.0, wind_profile="log", wind_roughness=10.0, wind_reference_height=10.5),
+            "wind_profile",
+            20.0 * math.log(500.0) / math.log(1.05),
+        ),
+        # a power law of exponent 1 grows as the height: 5 m/s at 10 m is 2500 m/s at 5000 m
+        (dict(wind_x=5.0, wind_profile="power", wind_exponent=1.0), "wind_profile", 2500.0),
+        (dict(wind_x=150.0, wind_scale=10.0), "wind_scale", 1500.0),
+    ],
+    ids=["log", "power", "scaled"],
+)
+def test_a_wind_beyond_the_components_limit_aloft_is_refused_by_what_made_it(changes, parameter, peak):
+    # measured before: the log law's 2546 m/s ran, deploying at vx = 2206 m/s and drifting 546 km; the scaled
+    # uniform wind was refused only when first used, blamed on wind_x with 1500
+    with pytest.raises(ParameterError) as info:
+        REPORT_JUMP.with_(drag_law="vector", **changes)
+    assert info.value.parameter == parameter
+    said = float(re.search(r"(?:blows|to) ([0-9.e+]+) m/s", info.value.message).group(1))
+    assert said == pytest.approx(peak, rel=1e-3)
+
+
+def test_a_profile_within_the_limit_at_the_exit_runs():
+    # 20 m/s at 10 m under the 1/7 power law is 20·500^(1/7) = 48.9 m/s at 5000 m
+    jump = REPORT_JUMP.with_(drag_law="vector", wind_x=20.0, wind_profile="power")
+    assert jump.wind.at(5000.0)[0] == pytest.approx(20.0 * 500.0 ** (1.0 / 7.0), rel=1e-12)

@@ -152,6 +152,27 @@ def heights(altitude: Any) -> np.ndarray:
     return h
 
 
+def strongest(wind: Wind, low: float, high: float) -> tuple[float, float]:
+    """The largest wind component [m/s] between altitudes `low` and `high` [m], and the altitude where it blows.
+
+    A profile grows with height without bound (a log law with a 10-m
+    roughness blew 2546 m/s at 5000 m), a table's largest is at a row, and a
+    scale multiplies either: each is checked where the jump flies, against
+    the components' own limit (:data:`~paratrooper.validation.LIMITS` ``["wind_x"]``).
+    """
+    base = wind.wind if isinstance(wind, VeeredWind) else wind
+    h = np.linspace(low, high, 65)
+    if isinstance(base, WindTable):
+        rows = np.asarray(base.altitude, dtype=float)
+        h = np.union1d(h, rows[(rows > low) & (rows < high)])
+    x, z = base.at(h)
+    if isinstance(wind, VeeredWind):  # turned here: the scaled wind itself is refused when it is made
+        x, z = _rotate(wind.scale, wind.turn, x, z)
+    component = np.maximum(np.abs(x), np.abs(z))
+    i = int(np.argmax(component))
+    return float(component[i]), float(h[i])
+
+
 def hinge(u: Any, sqrt: Callable[[Any], Any] = np.sqrt) -> Any:
     """A smooth ``max(u, 0)``: ``(u + sqrt(u² + δ²))/2`` with ``δ = SMOOTHING``.
 

@@ -53,7 +53,7 @@ from paratrooper.physics.triggers import Trigger, normalize_triggers
 from paratrooper.physics.wind import LogProfile, PowerProfile, UniformWind, VeeredWind, Wind, WindTable
 from paratrooper.scenario import schema
 from paratrooper.scenario.schema import DRAG_LAWS, FIDELITIES, PARAMETERS, SETTINGS
-from paratrooper.validation import check_run_length
+from paratrooper.validation import LIMITS, check_run_length
 
 __all__ = [
     "ATMOSPHERES",
@@ -616,6 +616,7 @@ class Jump(CachedState):
         object.__setattr__(self, "wind", self.wind.on_ground(ground))
         self.__dict__.pop("flat", None)  # read again from the wind on the ground
         self._check_wind_table()
+        self._check_wind_aloft()
         if isinstance(self.canopy, GlideCanopy) and self.drag_law != "vector":
             raise ParameterError(
                 "drag_law", "a gliding canopy needs the 'vector' law (drag and lift relative to the air)"
@@ -651,6 +652,37 @@ class Jump(CachedState):
         drag = "drag_open" if self.flat["drag_open"] is not None else "canopy_diameter"
         outputs = self.numerics.fidelity != "fast"  # which ignores the output step
         check_run_length(drop, slowest, self.duration, self.numerics.output_step, one_grid, drag, outputs)
+
+    def _check_wind_aloft(self) -> None:
+        """Refuse a wind that blows beyond the components' limit anywhere from the ground to the exit.
+
+        Each component is checked where it is given, but a profile grows with
+        height and a scale multiplies: a 20 m/s log-law wind blew 2546 m/s at
+        5000 m, and the jump ran; a 150 m/s wind scaled by 10 was refused only
+        when the wind was first used, blamed on wind_x.
+        """
+        from paratrooper.physics.wind import strongest
+
+        if not self.has_wind:
+            return
+        limit = LIMITS["wind_x"]
+        peak, height = strongest(self.wind, self.ground_elevation, self.exit.altitude)
+        if peak <= limit.high:
+            return
+        beyond = f"beyond {limit.high:g} m/s ({limit.reason})"
+        if isinstance(self.wind, VeeredWind) and self.wind.scale != 1.0:
+            unscaled, _ = strongest(self.wind.wind, self.ground_elevation, self.exit.altitude)
+            if unscaled <= limit.high:
+                raise ParameterError(
+                    "wind_scale",
+                    f"scales the wind to {peak:.4g} m/s at {height:.0f} m, {beyond}; got {self.wind.scale:g}",
+                )
+        profile = self.flat["wind_profile"]
+        raise ParameterError(
+            "wind_profile",
+            f"the {profile}-law profile blows {peak:.4g} m/s at {height:.0f} m, {beyond}: it grows with height "
+            "without bound; give a smaller wind, exponent or roughness, or a wind table",
+        )
 
     def _check_wind_table(self) -> None:
         from paratrooper.physics.wind import MAX_HELD_BELOW
