@@ -610,3 +610,30 @@ def test_a_masked_time_is_refused_not_computed_as_if_given():
 def test_a_masked_array_with_nothing_masked_is_its_numbers():
     times = np.ma.masked_array([1.0, 2.0], [False, False])
     assert_allclose(closed_form(times, **REPORT)["y"], closed_form(np.array([1.0, 2.0]), **REPORT)["y"], rtol=0)
+
+
+@pytest.mark.parametrize(
+    ("distribution", "value"),
+    [("choice", -5.0), ("uniform", -10.0), ("normal", -1.0)],
+)
+def test_a_distributions_bounds_are_jumps_before_any_sample(distribution, value):
+    # measured before: choice:80:-5 ran, half its samples invalid and the statistics the other half's
+    from paratrooper.planning.dispersion import check_inputs
+    from paratrooper.planning.uncertainty import Choice, Normal, Uniform
+
+    made = {
+        "choice": Choice((80.0, -5.0)),
+        "uniform": Uniform(-10.0, 100.0),
+        "normal": Normal(80.0, 5.0, low=-1.0, high=100.0),
+    }[distribution]
+    with pytest.raises(ParameterError) as info:
+        check_inputs(REPORT_JUMP, {"mass": made}, None, 1, None)
+    assert info.value.parameter == "uncertainty 'mass'"
+    assert info.value.message.startswith(f"draws {value:g}, which makes no jump: mass: must be a finite number")
+
+
+def test_a_normals_unbounded_tails_are_no_bound():
+    from paratrooper.planning.dispersion import check_inputs
+    from paratrooper.planning.uncertainty import Normal
+
+    check_inputs(REPORT_JUMP, {"mass": Normal(80.0, 50.0)}, None, 1, None)

@@ -759,11 +759,12 @@ def test_a_groups_number_out_of_range_says_its_unit(key, unit):
 def test_a_groups_probability_of_fewer_samples_than_drawn_is_warned_of():
     # a spread of the opening that puts samples under the ground left them out: P 1.000 of 1 sample said nothing
     from paratrooper.planning.plan import DropZone
-    from paratrooper.planning.uncertainty import Choice
+    from paratrooper.planning.uncertainty import Normal
 
     jump = day(atmosphere="constant", air_density=1.1, numerics=Numerics(fidelity="fast"))
-    # three samples: an opening 2000 m under the ground (invalid), 4000 m over the 4000-m exit (invalid), and 0
-    vary = {"deploy_offset": Choice((0.0, -2000.0, 4000.0))}
+    # a normal's tails are unbounded: a spread of 3000 m about the opening puts some under the ground or over
+    # the 4000-m exit (invalid samples); a choice of such values is refused before any sample
+    vary = {"deploy_offset": Normal(0.0, 3000.0)}
     options = dict(drop_zone=DropZone(radius=5000.0), uncertainty=vary, samples=12, seed=1)
     plan = plan_load(jump, Load((BELLY,)), TARGET, 30.0, jump_run=30.0, **options)
     (group,) = plan.groups

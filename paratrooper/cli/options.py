@@ -1219,7 +1219,7 @@ def check_centres(base: Any, uncertainty: dict[str, Any], where: dict[str, str],
 
     An error there is the user's, not a sample's, and is said before any work.
     """
-    from paratrooper.planning.dispersion import nominal_jump
+    from paratrooper.planning.dispersion import check_ends, nominal_jump
 
     check_inert(base, {}, varied={k: where.get(k, k) for k in uncertainty})
     _check_aad_fires(base, uncertainty, where)
@@ -1231,6 +1231,7 @@ def check_centres(base: Any, uncertainty: dict[str, Any], where: dict[str, str],
             raise
         centre = uncertainty[name].center
         raise ParameterError(where[name], f"its centre {centre:g} is not allowed: {exc.message}") from None
+    check_ends(base, uncertainty, heading, where)
 
 
 def check_output_step(args: argparse.Namespace, jump: Jump) -> None:

@@ -245,6 +245,37 @@ def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = No
         name = changes_nothing[0]
         raise ParameterError(f"uncertainty {name!r}", varies_nothing(name, inert[name]))
     nominal_jump(base, {k: d for k, d in uncertainty.items() if k != MEMBER}, heading)
+    check_ends(base, uncertainty, heading)
+
+
+def check_ends(
+    base: Jump, uncertainty: Mapping[str, Distribution], heading: float | None, named: Mapping[str, str] | None = None
+) -> None:
+    """Refuse a distribution whose bounds (a choice's every value) make no jump, the other inputs at their centres.
+
+    ``choice:80:-5`` for the mass made half the samples invalid, and the
+    statistics were those of the other half; ``uniform:-10:100`` the same
+    for a share. A normal's tails are unbounded: a draw beyond the range is
+    an invalid sample, counted as such. `named` names each distribution where
+    it was given (``--vary TEXT``; default ``uncertainty 'NAME'``).
+
+    Raises
+    ------
+    ParameterError
+        Naming the distribution, the value and why it makes no jump.
+    """
+    centres = {k: float(d.center) for k, d in uncertainty.items() if k != MEMBER}
+    for name, distribution in uncertainty.items():
+        if name == MEMBER:
+            continue
+        for value in dict.fromkeys(distribution.ends):  # each once
+            if value == distribution.center:
+                continue  # the nominal jump's, checked already
+            try:
+                make_jump(base, {**centres, name: value}, heading)
+            except ParameterError as exc:
+                where = (named or {}).get(name, f"uncertainty {name!r}")
+                raise ParameterError(where, f"draws {value:g}, which makes no jump: {exc}") from None
 
 
 def _check_members(base: Jump, members: Any) -> None:

@@ -110,6 +110,11 @@ class Normal:
     def center(self) -> float:
         return self.mean
 
+    @property
+    def ends(self) -> tuple[float, ...]:
+        """The draws' bounds, where it is truncated (a normal's tails have none)."""
+        return tuple(v for v in (self.low, self.high) if math.isfinite(v))
+
 
 def _normal_share(d: Normal) -> float:
     def cdf(x: float) -> float:
@@ -147,6 +152,11 @@ class Uniform:
     def center(self) -> float:
         return 0.5 * (self.low + self.high)
 
+    @property
+    def ends(self) -> tuple[float, ...]:
+        """The draws' bounds."""
+        return (self.low, self.high)
+
 
 @dataclass(frozen=True)
 class Choice:
@@ -168,6 +178,11 @@ class Choice:
     @property
     def center(self) -> float:
         return self.values[0]
+
+    @property
+    def ends(self) -> tuple[float, ...]:
+        """Every value a draw can take."""
+        return self.values
 
     @property
     def highest(self) -> float:
