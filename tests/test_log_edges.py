@@ -150,13 +150,13 @@ def sensor_track(folder: Path, sensor: str | None) -> Path:
 
 def test_a_baro_line_that_is_not_numbers_is_dropped_and_counted(tmp_path):
     lines = sensor_lines(fixes(50))
-    lines[-10] = "$BARO,xx,yy"
+    lines[-10] = "$BARO,xx,yy,20"
     track = read_track(sensor_track(tmp_path, "\n".join(lines) + "\n"))
     assert track.sensor is not None
     assert track.sensor.baro_t.size == 49
     notes = [n for n in track.notes if n.kind == "malformed"]
     assert [n.rows for n in notes] == [1]
-    assert f"line {len(lines) - 9}: $BARO,xx,yy" in notes[0].message
+    assert f"line {len(lines) - 9}: $BARO,xx,yy,20" in notes[0].message
 
 
 def test_a_time_line_that_is_not_numbers_is_dropped_and_the_clock_tied_by_the_others(tmp_path):

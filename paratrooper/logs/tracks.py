@@ -152,13 +152,13 @@ class SensorLog:
     Attributes
     ----------
     baro_t : ndarray
-        Times of the barometer samples, seconds since the track's first valid fix [s].
+        Times of the barometer samples, seconds since the track's first valid fix [s], in increasing order.
     pressure : ndarray
         Static pressure [Pa].
     temperature : ndarray
         Barometer temperature [°C].
     imu_t : ndarray
-        Times of the IMU samples [s].
+        Times of the IMU samples [s], in increasing order.
     acceleration : ndarray, shape (n, 3)
         Specific force along the logger's axes [g] (about 1 g at rest).
     rotation : ndarray, shape (n, 3)
@@ -851,20 +851,53 @@ class _Dropped:
 
 
 def _table(
-    rows: list[str], numbers: list[int], width: int, dropped: _Dropped
+    rows: list[str],
+    numbers: list[int],
+    width: int,
+    dropped: _Dropped,
+    *,
+    header: str = "the header",
+    where: str | None = None,
+    last: int | None = None,
 ) -> tuple[list[list[str]], list[int], list[TrackNote]]:
     """The data lines of the header's width, split into cells.
 
     A short last line is a recording cut off (kind ``"truncated"``); any other
     line of another width is dropped as malformed and counted in `dropped`.
+
+    Parameters
+    ----------
+    rows, numbers : list
+        The data lines (without a record tag such as ``$GNSS,``) and their line numbers.
+    width : int
+        The number of columns `header` names.
+    dropped : _Dropped
+        Where the lines of another width are counted.
+    header : str
+        What names the columns, as a message says it (``"its $COL,IMU line (line 11)"``).
+    where : str, optional
+        The file, quoted, for a file read beside the log (a sensor log): its
+        notes name it.
+    last : int, optional
+        The number of the file's last line, where `rows` are one record type of
+        several: a short last row is cut off only when it is that line, and
+        another width anywhere else.
     """
     notes = []
     table = [row.split(",") for row in rows]
     # short beside the line before it: a row cut off; as short as the lines before, the header is wrong
-    if table and len(table[-1]) < width and (len(table) == 1 or len(table[-2]) == width):
+    if (
+        table
+        and len(table[-1]) < width
+        and (len(table) == 1 or len(table[-2]) == width)
+        and (last is None or numbers[-1] == last)
+    ):
+        of = f" of {where}" if where else ""
         notes.append(
             TrackNote(
-                "truncated", f"the last line (line {numbers[-1]}) is truncated: {len(table[-1])} of {width} cells", 1
+                "truncated",
+                f"the last line{of} (line {numbers[-1]}) is truncated: {len(table[-1])} of {width} cells",
+                1,
             )
         )
         table, numbers = table[:-1], numbers[:-1]
@@ -876,9 +909,9 @@ def _table(
                 kept_numbers.append(number)
             else:
                 dropped.add(
-                    "with the wrong number of cells",
+                    f"from {where} with the wrong number of cells" if where else "with the wrong number of cells",
                     number,
-                    f"line {number} has {len(cells)} cells, the header names {width}",
+                    f"line {number} has {len(cells)} cells, {header} names {width}",
                 )
         table, numbers = kept, kept_numbers
     return table, numbers, notes
@@ -1738,14 +1771,26 @@ def read_sensor(path: str | Path, track: Track) -> tuple[SensorLog | None, tuple
 
     The ``$BARO``, ``$IMU`` and ``$TIME`` records are read by the columns
     their ``$COL`` lines name (the firmware's own, :data:`SENSOR_COLUMNS`,
-    without one). A line that cannot be read (not a FlySight 2 line, or a
-    ``$BARO``, ``$IMU`` or ``$TIME`` line with a cell that is not a number)
-    or an ``$IMU`` or ``$BARO`` line beyond its sensor's range
-    (:data:`IMU_LIMITS`, :data:`BARO_LIMITS`) is dropped and counted, as a
-    track's rows are; a truncated last line is dropped. The barometer's
-    values are read in the units its ``$UNIT,BARO`` line gives
+    without one). A line that cannot be read (not a FlySight 2 line, a
+    ``$BARO``, ``$IMU`` or ``$TIME`` line with more or fewer cells than its
+    ``$COL`` line names, or with a cell that is not a number) or an ``$IMU``
+    or ``$BARO`` line beyond its sensor's range (:data:`IMU_LIMITS`,
+    :data:`BARO_LIMITS`) is dropped and counted, as a track's rows are; a
+    last line cut short is dropped with a note, as a track's is
+    (:func:`_table`). The samples are put in the order of their times. The
+    barometer's values are read in the units its ``$UNIT,BARO`` line gives
     (:func:`sensor_units`: hPa or mbar are converted to Pa); a ``$UNIT`` line
     is declared once per record type, as a ``$COL`` line is.
+
+    The log is not used, with a note, when its samples are all outside the
+    track's times, or when its barometer follows the GPS altitude more than
+    :data:`BARO_LAG_LIMIT` from where its ``$TIME`` lines put it and fits it
+    at least twice as well there (:func:`_barometer_lag`): its clock is then
+    not the track's, and the IMU's opening and the barometer's altitude
+    would be read at another moment of the jump. The factor two keeps a lag
+    that nothing fixes from counting: over a steady descent alone a shift of
+    the barometer is an offset, and every lag fits alike. A log without a
+    barometer is not checked.
 
     Returns
     -------
@@ -1783,7 +1828,10 @@ def read_sensor(path: str | Path, track: Track) -> tuple[SensorLog | None, tuple
     declared: dict[str, tuple[int, list[str]]] = {}
     unit_lines: dict[str, tuple[int, list[str]]] = {}
     dropped = _Dropped()
+    last = 0  # the file's last line that is not blank: a line cut off in writing is there
     for number, line in enumerate(text.splitlines(), 1):
+        if line.strip():
+            last = number
         if not line.startswith("$"):
             if line.strip():
                 # a line cut or garbled in writing, as in a TRACK.CSV: dropped and counted
@@ -1799,16 +1847,22 @@ def read_sensor(path: str | Path, track: Track) -> tuple[SensorLog | None, tuple
             _column_line(unit_lines, line.strip(), number, where, "sensor", what="units")
     layout = _sensor_layout("BARO", declared, where)
     factors, units_note = _sensor_factors("BARO", layout, declared, unit_lines, where)
-    b = _sensor_table(baro, layout, where, dropped, _BARO_BOUNDS, factors)
+    b, cut = _sensor_table(baro, layout, where, dropped, last, _BARO_BOUNDS, factors)
     imu_layout = _sensor_layout("IMU", declared, where)
     imu_factors, imu_note = _sensor_factors("IMU", imu_layout, declared, unit_lines, where)
-    u = _sensor_table(imu, imu_layout, where, dropped, _IMU_BOUNDS, imu_factors)
-    c = _sensor_table(clock, _sensor_layout("TIME", declared, where), where, dropped)
+    u, imu_cut = _sensor_table(imu, imu_layout, where, dropped, last, _IMU_BOUNDS, imu_factors)
+    c, clock_cut = _sensor_table(clock, _sensor_layout("TIME", declared, where), where, dropped, last)
     if not (b.size or u.size):
         what = "no $BARO or $IMU line can be read" if baro or imu else "has no $BARO or $IMU lines"
         why = f" ({dropped.summary()})" if dropped.rows else ""
         raise ParameterError("sensor", f"{where} {what}{why}")
-    notes = (*(note for note in (units_note, imu_note) if note is not None), *_dropped_notes(dropped))
+    notes = (
+        *(note for note in (units_note, imu_note) if note is not None),
+        *_dropped_notes(dropped),
+        *cut,
+        *imu_cut,
+        *clock_cut,
+    )
     if not c.size:
         readable = "readable " if clock else ""
         why = f"{where} has no {readable}$TIME lines (no GPS time): the sensor log is not used"
@@ -1840,7 +1894,110 @@ def read_sensor(path: str | Path, track: Track) -> tuple[SensorLog | None, tuple
             f"from {track.t[0]:.0f} to {track.t[-1]:.0f} s: its $TIME lines do not match the track, and it is not used"
         )
         return None, (*notes, TrackNote("sensor", why))
+    lag = _barometer_lag(track, log)
+    if lag is not None and abs(lag.lag) > BARO_LAG_LIMIT and lag.misfit_as_put > 2.0 * lag.misfit:
+        # a shifted clock would put the IMU's opening and the barometer's altitude at another moment of the
+        # jump, without a word; which shift is right, nothing but this fit says, so none is applied
+        why = (
+            f"the barometer of {where} fits the GPS altitude best moved {lag.lag:+.1f} s from where its $TIME lines "
+            f"put it: {lag.misfit_as_put:.0f} m rms from it as put, {lag.misfit:.0f} m moved (the day's offset and "
+            f"scale fitted), and up to {lag.offset:.0f} m from it as put; its clock is not the track's, and it is "
+            "not used"
+        )
+        return None, (*notes, TrackNote("sensor", why))
     return log, notes
+
+
+#: The largest lag [s] of a FlySight 2's barometer behind the GPS altitude that a sensor log on the track's clock
+#: shows (:func:`_barometer_lag`). The day's atmosphere does not move the barometer in time: its sea-level pressure
+#: (a few hundred metres of pressure altitude at most) and its temperature against the standard's (the pressure
+#: altitude's scale, within about ±15 %) are fitted. What does is the air reaching the sensor through the logger's
+#: case, and the airflow's pressure in free fall: at most the dynamic pressure, v²/2g of altitude (154 m at 55 m/s),
+#: which builds up with the speed over the free fall's first seconds and so looks like a lag of up to v/2g, 2.8 s
+#: at a belly's 55 m/s and 4.1 s at a head-down 80 m/s. The three FlySight 2 logs of the package's validation lag
+#: 1.1 to 1.7 s. A clock off by the GPS−UTC leap seconds (18 s) or more is far beyond.
+BARO_LAG_LIMIT = 5.0
+
+
+@dataclass(frozen=True)
+class _Lag:
+    """How the barometer's altitude follows the GPS altitude (:func:`_barometer_lag`).
+
+    Attributes
+    ----------
+    lag : float
+        The time by which the barometer follows the GPS altitude [s] (positive: later).
+    misfit, misfit_as_put : float
+        The rms of the GPS altitude about its fit by the pressure altitude (an
+        offset and a scale) at `lag`, and at no lag [m].
+    offset : float
+        The largest difference of the pressure altitude from the GPS altitude at no lag [m].
+    """
+
+    lag: float
+    misfit: float
+    misfit_as_put: float
+    offset: float
+
+
+def _barometer_lag(track: Track, log: SensorLog) -> _Lag | None:
+    """The lag of the barometer's pressure altitude behind `track`'s GPS altitude, and how well each fits.
+
+    The lag is the one at which the two altitudes correlate best, among
+    lags of up to half the time the two logs overlap; its misfit is that of
+    the best straight line, ``h = a + b·H_p(t + lag)``, whose offset `a` and
+    scale `b` take the day's departure from the standard atmosphere. The
+    lags are searched on a grid of 200 steps, on fixes about a second apart
+    (the altitude's profile over a jump changes over seconds), and the grid
+    is refined about the best until a step is at most 0.1 s.
+
+    Returns
+    -------
+    _Lag or None
+        None when the two overlap by fewer than :data:`MIN_READABLE` fixes or
+        either altitude is constant over them (no lag can be seen).
+    """
+    t_baro, h_baro = log.baro_t, log.pressure_altitude
+    if t_baro.size < 2 or track.size < 2:
+        return None
+
+    def fits(lags: np.ndarray, every: int = 1) -> tuple[np.ndarray, np.ndarray]:
+        """The correlation of the two altitudes at each lag (NaN where none), and the rms of the line's residuals [m]."""
+        t, h = track.t[::every], track.altitude[::every]
+        moved = t + lags[:, None]
+        inside = ((moved >= t_baro[0]) & (moved <= t_baro[-1])).astype(float)
+        n = inside.sum(axis=1)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            x = np.interp(moved, t_baro, h_baro)
+            dx = x - (x * inside).sum(axis=1, keepdims=True) / n[:, None]
+            dy = h - (h * inside).sum(axis=1, keepdims=True) / n[:, None]
+            vx, vy = (dx * dx * inside).sum(axis=1) / n, (dy * dy * inside).sum(axis=1) / n
+            r = (dx * dy * inside).sum(axis=1) / n / np.sqrt(vx * vy)
+        r = np.where((n >= MIN_READABLE) & (vx > 0.0) & (vy > 0.0), r, np.nan)
+        return r, np.sqrt(vy * np.clip(1.0 - r * r, 0.0, None))
+
+    r0, misfit0 = fits(np.zeros(1))
+    if np.isnan(r0[0]):
+        return None
+    t = track.t
+    every = max(1, round(1.0 / float(np.median(np.diff(t)))))
+    half = 0.5 * (min(t[-1], t_baro[-1]) - max(t[0], t_baro[0]))
+    low, high, best = -half, half, 0.0
+    while True:
+        lags = np.linspace(low, high, 201)
+        r, _ = fits(lags, every)
+        if not np.all(np.isnan(r)):
+            best = float(lags[np.nanargmax(r)])
+        step = (high - low) / 200.0
+        if step <= 0.1:
+            break
+        low, high = best - step, best + step
+    r, misfit = fits(np.array([best]))
+    if np.isnan(r[0]):
+        return None
+    inside = (t >= t_baro[0]) & (t <= t_baro[-1])
+    offset = float(np.max(np.abs(np.interp(t[inside], t_baro, h_baro) - track.altitude[inside])))
+    return _Lag(best, float(misfit[0]), float(misfit0[0]), offset)
 
 
 #: The columns of the sensor records read, as the FlySight 2 firmware declares them in a SENSOR.CSV
@@ -1954,11 +2111,12 @@ def _sensor_factors(
 
 @dataclass(frozen=True)
 class _Layout:
-    """Where the columns of one sensor record type are: its tag, its width and the cells read, in order."""
+    """Where the columns of one sensor record type are: its tag, its width, the cells read, in order, and what declares them."""
 
     tag: str
     width: int
     cells: tuple[int, ...]
+    header: str
 
 
 def _sensor_layout(kind: str, declared: dict[str, tuple[int, list[str]]], where: str) -> _Layout:
@@ -1971,9 +2129,11 @@ def _sensor_layout(kind: str, declared: dict[str, tuple[int, list[str]]], where:
     """
     if kind not in declared:
         names, where_declared = list(SENSOR_COLUMNS[kind]), ""
+        header = f"the firmware's $COL,{kind} line"
     else:
         number, names = declared[kind]
         where_declared = f" (line {number})"
+        header = f"its $COL,{kind} line{where_declared}"
     lowered = [n.lower() for n in names]
     missing = [n for n in _SENSOR_READ[kind] if n not in lowered]
     if missing:
@@ -1982,7 +2142,7 @@ def _sensor_layout(kind: str, declared: dict[str, tuple[int, list[str]]], where:
             f"{where}: its $COL,{kind} line{where_declared} names no {missing[0]!r} column: "
             f"the reader reads {', '.join(_SENSOR_READ[kind])}",
         )
-    return _Layout(f"${kind}", len(names), tuple(lowered.index(n) for n in _SENSOR_READ[kind]))
+    return _Layout(f"${kind}", len(names), tuple(lowered.index(n) for n in _SENSOR_READ[kind]), header)
 
 
 def _sensor_table(
@@ -1990,58 +2150,66 @@ def _sensor_table(
     layout: _Layout,
     where: str,
     dropped: _Dropped,
+    last: int,
     bounds: dict[int, tuple[str, float, float, str]] | None = None,
     factors: dict[int, float] | None = None,
-) -> np.ndarray:
-    """Sensor lines of one kind (line number, cells) as a float table of the cells `layout` reads, in its order.
+) -> tuple[np.ndarray, list[TrackNote]]:
+    """Sensor lines of one kind (line number, cells) as a float table of the cells `layout` reads, in time order.
 
-    A truncated last line (fewer cells than the layout's width) is dropped; a
-    line with fewer cells, or one that is not a finite number among those
-    read, is dropped and counted in `dropped`, and so is a line with a value
-    outside `bounds` (the table's column: its name, the lowest and highest
-    values its sensor records, and its unit), once a column of `factors`
-    (the table's column: its factor to that unit) is converted.
+    The lines are held to the width of their ``$COL`` line as a track's rows
+    are to its header's (:func:`_table`): a short last line of the file
+    (line `last`) is cut off, and noted; a line of another width anywhere
+    else is dropped and counted in `dropped`. So is a line with a cell read
+    that is not a finite number, and a line with a value outside `bounds`
+    (the table's column: its name, the lowest and highest values its sensor
+    records, and its unit), once a column of `factors` (the table's column:
+    its factor to that unit) is converted.
+
+    Returns
+    -------
+    (ndarray, list of TrackNote)
+        The table, its rows in the order of their times (the first column),
+        and the note on a cut-off last line.
     """
-    tag, width = layout.tag, layout.width
-    if rows and rows[-1][1].count(",") + 1 < width:
-        rows = rows[:-1]
-    if not rows:
-        return np.empty((0, len(layout.cells)))
-    try:
-        table = np.loadtxt([r for _, r in rows], delimiter=",", usecols=layout.cells, dtype=float, ndmin=2)
-    except ValueError:
-        table = None
-    numbers = [number for number, _ in rows]
-    if table is None or not bool(np.all(np.isfinite(table))):
-        # the whole-table read failed: the lines one by one, to keep the readable ones
-        kept, numbers = [], []
-        for number, row in rows:
-            cells = row.split(",")
-            if len(cells) >= width and all(_is_number(cells[j]) for j in layout.cells):
-                kept.append([float(cells[j]) for j in layout.cells])
-                numbers.append(number)
-            else:
-                dropped.add(f"from {where}: a cell that is not a number", number, f"line {number}: {tag},{row[:40]}")
-        table = np.array(kept, dtype=float).reshape(-1, len(layout.cells))
+    tag, read = layout.tag, len(layout.cells)
+    cells, numbers, notes = _table(
+        [row for _, row in rows],
+        [number for number, _ in rows],
+        layout.width,
+        dropped,
+        header=layout.header,
+        where=where,
+        last=last,
+    )
+    if not cells:
+        return np.empty((0, read)), notes
+    table = _floats([row[j] for row in cells for j in layout.cells]).reshape(-1, read)
+    finite = np.isfinite(table).all(axis=1)
+    for i in np.flatnonzero(~finite):
+        line = ",".join(cells[i])
+        dropped.add(f"from {where}: a cell that is not a number", numbers[i], f"line {numbers[i]}: {tag},{line[:40]}")
+    table, numbers = table[finite], [n for n, ok in zip(numbers, finite, strict=True) if ok]
     for j, factor in (factors or {}).items():
         table[:, j] *= factor
     table, numbers = _one_record_a_time(table, numbers, tag, where, dropped)
-    if not bounds:
-        return table
-    columns = list(bounds)
-    low = table[:, columns] < np.array([bounds[j][1] for j in columns])
-    high = table[:, columns] > np.array([bounds[j][2] for j in columns])
-    beyond = low | high
-    for i in np.flatnonzero(beyond.any(axis=1)):
-        j = columns[int(np.argmax(beyond[i]))]
-        name, lowest, highest, unit = bounds[j]
-        allowed = f"beyond ±{highest:g}" if lowest == -highest else f"outside [{lowest:g}, {highest:g}]"
-        dropped.add(
-            f"from {where}: a value no logger can record",
-            numbers[i],
-            f"line {numbers[i]}: {tag} {name} {table[i, j]:g} {unit} is {allowed} {unit}",
-        )
-    return table[~beyond.any(axis=1)]
+    if bounds:
+        columns = list(bounds)
+        low = table[:, columns] < np.array([bounds[j][1] for j in columns])
+        high = table[:, columns] > np.array([bounds[j][2] for j in columns])
+        beyond = (low | high).any(axis=1)
+        for i in np.flatnonzero(beyond):
+            j = columns[int(np.argmax((low | high)[i]))]
+            name, lowest, highest, unit = bounds[j]
+            allowed = f"beyond ±{highest:g}" if lowest == -highest else f"outside [{lowest:g}, {highest:g}]"
+            dropped.add(
+                f"from {where}: a value no logger can record",
+                numbers[i],
+                f"line {numbers[i]}: {tag} {name} {table[i, j]:g} {unit} is {allowed} {unit}",
+            )
+        table = table[~beyond]
+    # a line's time is its sample's, wherever the line is: lines appended out of order are put in their place,
+    # so that the log ends at its latest sample and its barometer can be interpolated
+    return table[np.argsort(table[:, 0], kind="stable")], notes
 
 
 def _one_record_a_time(

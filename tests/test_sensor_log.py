@@ -1,0 +1,238 @@
+"""FlySight 2 SENSOR.CSV: its lines held to their $COL widths, its cut last line, its time order, its clock."""
+
+from __future__ import annotations
+
+import math
+import re
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from paratrooper.logs.tracks import GPS_EPOCH, SECONDS_PER_WEEK, format_flysight, read_track, write_flysight
+from tests.test_log_edges import sensor_track
+from tests.test_tracks import fixes, sensor_lines
+
+#: The firmware's $COL line of the IMU records (flysight/flysight-2-firmware, FlySight/log.c): 8 columns.
+IMU_COLUMNS = "$COL,IMU,time,wx,wy,wz,ax,ay,az,temperature"
+#: Index in sensor_lines(fixes(50)) of the $IMU line of fix 20: after $FLYS, $DATA and ten $TIME lines.
+IMU_20 = 12 + 20
+
+
+def with_imu_columns(lines: list[str]) -> list[str]:
+    """`lines` of a SENSOR.CSV with the firmware's $COL,IMU line after the $FLYS line (line 2)."""
+    return [lines[0], IMU_COLUMNS, *lines[1:]]
+
+
+def logger_time(line: str) -> float:
+    """The logger time of a sensor line [s]."""
+    return float(line.split(",")[1])
+
+
+def text_of(lines: list[str]) -> str:
+    return "\n".join(lines) + "\n"
+
+
+# -- lines held to the width of their $COL line, as a track's rows are to its header ---------------------
+
+
+def test_an_imu_line_with_more_cells_than_its_col_line_is_dropped(tmp_path):
+    # a 15-g reading with two cells too many, 1 ms after the sample of fix 20: its values were read and the
+    # opening's IMU peak load was this 15 g
+    lines = with_imu_columns(sensor_lines(fixes(50)))
+    after = IMU_20 + 1
+    lines.insert(after + 1, f"$IMU,{logger_time(lines[after]) + 0.001:.3f},0,0,0,15.0,0,0,25.0,99,98")
+    track = read_track(sensor_track(tmp_path, text_of(lines)))
+    assert track.sensor is not None
+    assert_allclose(track.sensor.specific_force, 1.0)
+
+
+def test_an_imu_line_with_more_cells_is_counted_with_its_line_and_width(tmp_path):
+    lines = with_imu_columns(sensor_lines(fixes(50)))
+    after = IMU_20 + 1
+    lines.insert(after + 1, f"$IMU,{logger_time(lines[after]) + 0.001:.3f},0,0,0,15.0,0,0,25.0,99,98")
+    track = read_track(sensor_track(tmp_path, text_of(lines)))
+    (note,) = [n for n in track.notes if n.kind == "malformed"]
+    assert note.rows == 1
+    assert f"line {after + 2} has 10 cells, its $COL,IMU line (line 2) names 8" in note.message
+
+
+def test_an_imu_line_with_too_few_cells_is_counted_as_the_wrong_number_of_cells(tmp_path):
+    lines = sensor_lines(fixes(50))
+    lines.insert(IMU_20 + 1, f"$IMU,{logger_time(lines[IMU_20]) + 0.001:.3f},0,0,0,15.5")
+    track = read_track(sensor_track(tmp_path, text_of(lines)))
+    (note,) = [n.message for n in track.notes if n.kind == "malformed"]
+    assert f"line {IMU_20 + 2} has 5 cells, the firmware's $COL,IMU line names 8" in note
+
+
+def test_an_imu_line_with_too_few_cells_is_not_called_one_that_is_not_a_number(tmp_path):
+    lines = sensor_lines(fixes(50))
+    lines.insert(IMU_20 + 1, f"$IMU,{logger_time(lines[IMU_20]) + 0.001:.3f},0,0,0,15.5")
+    track = read_track(sensor_track(tmp_path, text_of(lines)))
+    assert not [n for n in track.notes if "not a number" in n.message]
+
+
+# -- a cut last line: noted as a track's is ---------------------------------------------------------------
+
+
+def test_a_sensor_log_cut_in_its_last_line_says_so_as_a_track_does(tmp_path):
+    lines = sensor_lines(fixes(50))
+    track = read_track(sensor_track(tmp_path, text_of(lines) + "$IMU,"))
+    (note,) = [n for n in track.notes if n.kind == "truncated"]
+    assert note.message.endswith(f"SENSOR.CSV' (line {len(lines) + 1}) is truncated: 1 of 8 cells")
+
+
+def test_a_sensor_log_cut_in_its_last_line_keeps_the_lines_before(tmp_path):
+    track = read_track(sensor_track(tmp_path, text_of(sensor_lines(fixes(50))) + "$IMU,"))
+    assert track.sensor is not None
+    assert track.sensor.imu_t.size == 50
+
+
+def test_a_short_imu_line_that_is_not_the_files_last_is_counted_not_cut(tmp_path):
+    # the last $IMU line, but $BARO lines follow it: no recording was cut there
+    lines = sensor_lines(fixes(50))
+    lines[IMU_20 + 29] = lines[IMU_20 + 29].rsplit(",", 4)[0]
+    track = read_track(sensor_track(tmp_path, text_of(lines)))
+    kinds = [(n.kind, n.rows) for n in track.notes if n.kind in ("truncated", "malformed")]
+    assert kinds == [("malformed", 1)]
+
+
+# -- the samples in the order of their times --------------------------------------------------------------
+
+
+def appended_late(f: dict) -> list[str]:
+    """A SENSOR.CSV for the fixes `f` with two $IMU lines of fixes 5 and 6 (0.1 s after them) appended at its end."""
+    lines = sensor_lines(f)
+    return lines + [f"$IMU,{logger_time(lines[12 + i]) + 0.1:.3f},0,0,0,0,0,1,20" for i in (5, 6)]
+
+
+def test_a_sensor_log_ends_at_its_latest_sample_not_its_last_line(tmp_path):
+    track = read_track(sensor_track(tmp_path, text_of(appended_late(fixes(50)))))
+    assert track.sensor is not None
+    assert track.sensor.imu_t[-1] == pytest.approx(track.t[-1], abs=1e-6)
+
+
+def test_sensor_samples_appended_out_of_order_are_put_in_their_place(tmp_path):
+    track = read_track(sensor_track(tmp_path, text_of(appended_late(fixes(50)))))
+    assert track.sensor is not None
+    assert track.sensor.imu_t.size == 52
+    np.testing.assert_array_less(0.0, np.diff(track.sensor.imu_t))
+
+
+# -- a clock that is not the track's: the barometer against the GPS altitude -----------------------------
+
+#: The ICAO troposphere's p = 101325·(1 − H/44330.77)^(1/0.1902632) [Pa] at a geopotential pressure altitude H [m].
+ICAO_BASE, ICAO_SCALE, ICAO_EXPONENT = 101325.0, 44330.77, 1.0 / 0.1902632
+G = 9.80665
+
+
+def jump_profile(step: float = 0.2) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Times [s], altitudes [m] and downward speeds [m/s] of a jump: a climb at 8 m/s to 4000 m, a minute level,
+    a belly free fall to 1100 m (terminal speed 55 m/s), an opening to 5 m/s in 4 s, the canopy to the ground at
+    100 m, and half a minute there."""
+    t = np.arange(0.0, 1200.0, step)
+    climb_end = (4000.0 - 1500.0) / 8.0
+    exit_t = climb_end + 60.0
+    w = np.where(t < climb_end, -8.0, 0.0)
+    fall = t >= exit_t
+    w[fall] = 55.0 * np.tanh(G * (t[fall] - exit_t) / 55.0)
+    h = 1500.0 - np.concatenate([[0.0], np.cumsum(0.5 * (w[1:] + w[:-1]) * step)])
+    deploy = int(np.argmax(fall & (h < 1100.0)))
+    opening = (t >= t[deploy]) & (t < t[deploy] + 4.0)
+    w[opening] = 5.0 + (w[deploy] - 5.0) * (1.0 - (t[opening] - t[deploy]) / 4.0)
+    w[t >= t[deploy] + 4.0] = 5.0
+    h = 1500.0 - np.concatenate([[0.0], np.cumsum(0.5 * (w[1:] + w[:-1]) * step)])
+    landed = h <= 100.0
+    h[landed], w[landed] = 100.0, 0.0
+    keep = t <= t[int(np.argmax(landed))] + 30.0
+    return t[keep], h[keep], w[keep]
+
+
+def jump_logs(folder, t, h, w, shift: float = 0.0, baro=None) -> None:
+    """A FlySight 2 TRACK.CSV of the profile (t, h, w), and beside it a SENSOR.CSV of $BARO lines at its fixes, with
+    pressures of the pressure altitudes `baro` (default `h`) and $TIME lines a second apart whose GPS times are
+    `shift` [s] later than their logger times say."""
+    n = t.size
+    utc = np.datetime64("2024-08-10T07:00:00.000") + np.round(t * 1000).astype("timedelta64[ms]")
+    write_flysight(
+        folder / "TRACK.CSV",
+        format_flysight(
+            utc,
+            np.full(n, 50.85),
+            np.full(n, 3.15),
+            h,
+            np.zeros(n),
+            np.zeros(n),
+            w,
+            np.full(n, 2.0),
+            np.full(n, 3.0),
+            np.full(n, 0.5),
+            np.full(n, 12),
+            version=2,
+        ),
+    )
+    seconds = utc.astype("datetime64[ms]").astype(np.int64) / 1000.0
+    logger = seconds - 1.7e9
+    pressure = ICAO_BASE * (1.0 - (h if baro is None else baro) / ICAO_SCALE) ** ICAO_EXPONENT
+    lines = ["$FLYS,1", "$DATA"]
+    for i in range(n):
+        if i % 5 == 0:
+            gps = seconds[i] + shift - GPS_EPOCH
+            week = math.floor(gps / SECONDS_PER_WEEK)
+            lines.append(f"$TIME,{logger[i]:.3f},{gps - week * SECONDS_PER_WEEK:.3f},{week}")
+        lines.append(f"$BARO,{logger[i]:.3f},{pressure[i]:.2f},20.0")
+    (folder / "SENSOR.CSV").write_text(text_of(lines), encoding="utf-8")
+
+
+def sensor_notes(track) -> list[str]:
+    return [n.message for n in track.notes if n.kind == "sensor"]
+
+
+@pytest.mark.parametrize("shift", [18.0, -18.0, 60.0])
+def test_a_sensor_log_whose_clock_is_off_by_seconds_is_not_used(tmp_path, shift):
+    # the GPS-UTC leap seconds (18 s) in its $TIME lines: the barometer read 900 m from the GPS at the deploy
+    t, h, w = jump_profile()
+    jump_logs(tmp_path, t, h, w, shift)
+    track = read_track(tmp_path / "TRACK.CSV")
+    assert track.sensor is None
+
+
+@pytest.mark.parametrize("shift", [18.0, -18.0, 60.0])
+def test_a_sensor_log_whose_clock_is_off_says_by_how_much(tmp_path, shift):
+    t, h, w = jump_profile()
+    jump_logs(tmp_path, t, h, w, shift)
+    (note,) = sensor_notes(read_track(tmp_path / "TRACK.CSV"))
+    lag = float(re.search(r"fits the GPS altitude best moved ([-+][0-9.]+) s from where its \$TIME lines", note)[1])
+    # the search's last grid step is at most 0.1 s, on fixes 0.2 s apart
+    assert lag == pytest.approx(shift, abs=0.2)
+
+
+def day_barometer(t: np.ndarray, h: np.ndarray, w: np.ndarray, lag: float) -> np.ndarray:
+    """The pressure altitude [m] a barometer on the track's clock reads on a warm day of high pressure: 150 m below
+    the GPS altitude at sea level, 8 % less change of it (air 8 % warmer than the standard's), `lag` [s] behind, and
+    in free fall below it by the whole dynamic pressure, v²/2g (its worst case)."""
+    return (np.interp(t - lag, t, h) - 150.0) / 1.08 - np.where(w > 10.0, w**2 / (2.0 * G), 0.0)
+
+
+def test_a_sensor_log_on_the_tracks_clock_is_used_on_a_days_atmosphere(tmp_path):
+    t, h, w = jump_profile()
+    jump_logs(tmp_path, t, h, w, baro=day_barometer(t, h, w, 1.5))
+    track = read_track(tmp_path / "TRACK.CSV")
+    assert track.sensor is not None
+
+
+def test_a_sensor_log_on_the_tracks_clock_is_used_without_a_note(tmp_path):
+    t, h, w = jump_profile()
+    jump_logs(tmp_path, t, h, w, baro=day_barometer(t, h, w, 1.5))
+    assert sensor_notes(read_track(tmp_path / "TRACK.CSV")) == []
+
+
+def test_a_steady_descent_whose_lag_nothing_fixes_is_used(tmp_path):
+    # the canopy flight alone, at a steady 5 m/s: a shift of the barometer is an offset there, and every lag
+    # fits alike, the noise choosing one of them
+    t = np.arange(0.0, 120.0, 0.2)
+    h = 1000.0 - 5.0 * t
+    noise = np.random.default_rng(1).normal(0.0, 0.5, t.size)
+    jump_logs(tmp_path, t, h, np.full(t.size, 5.0), baro=h - 80.0 + noise)
+    track = read_track(tmp_path / "TRACK.CSV")
+    assert track.sensor is not None
