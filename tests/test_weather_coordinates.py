@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 from paratrooper.errors import WeatherError
-from paratrooper.weather import read_profile
+from paratrooper.weather import describe, read_profile
 from paratrooper.weather.interpolate import coordinate_fault
 
 xr = pytest.importorskip("xarray")
@@ -201,3 +201,59 @@ def test_a_ring_of_longitudes_that_goes_round_twice_repeats_a_value():
 
 def test_a_ring_of_longitudes_once_round_is_a_coordinate():
     assert coordinate_fault([-180.0, -60.0, 60.0], period=360.0) is None
+
+
+def _renamed(axis: str, new: str, attrs: dict[str, str]):
+    """The excerpt with the coordinate `axis` (its variable and its dimension) renamed `new`, its attributes `attrs`."""
+
+    def rewrite(ds):
+        out = ds.rename({axis: new})
+        out[new].attrs = attrs
+        return out
+
+    return rewrite
+
+
+@pytest.mark.parametrize(
+    ("axis", "new", "attrs"),
+    [
+        # the tester's file: "holds no field on pressure levels", its fields on pressure levels
+        ("latitude", "la", {"standard_name": "latitude", "units": "degrees_north"}),
+        ("latitude", "y", {"standard_name": "latitude"}),
+        ("latitude", "y", {"units": "degree_N"}),
+        ("longitude", "lo", {"standard_name": "longitude", "units": "degrees_east"}),
+        ("longitude", "x", {"units": "degreesE"}),
+        ("level", "p", {"standard_name": "air_pressure", "units": "hPa"}),
+    ],
+)
+def test_a_coordinate_of_any_name_is_found_by_its_standard_name_or_units(tmp_path, axis, new, attrs):
+    path = _variant(tmp_path, "renamed.nc", _renamed(axis, new, attrs))
+    np.testing.assert_array_equal(read_profile(path, **POINT).wind_east, read_profile(OLD, **POINT).wind_east)
+
+
+def test_a_coordinate_that_says_nothing_of_itself_is_named_as_missing(tmp_path):
+    path = _variant(tmp_path, "y.nc", _renamed("latitude", "y", {}))
+    with pytest.raises(WeatherError) as caught:
+        describe(path)
+    assert str(caught.value) == (
+        f"weather: '{path}' holds no field on pressure levels: z, t, u, v; "
+        "'z' is on (time, level, y, longitude), none of them a latitude coordinate"
+    )
+
+
+def test_a_rotated_grids_latitude_is_not_a_latitude(tmp_path):
+    # CF's grid_latitude is in the rotated pole's frame: read as a latitude, every point would be elsewhere
+    path = _variant(tmp_path, "rotated.nc", _renamed("latitude", "rlat", {"standard_name": "grid_latitude"}))
+    with pytest.raises(WeatherError, match=r"none of them a latitude coordinate$"):
+        read_profile(path, **POINT)
+
+
+def test_a_level_dimension_without_its_coordinate_is_named_as_missing(tmp_path):
+    path = _variant(tmp_path, "nolevel.nc", lambda ds: ds.drop_vars("level"))
+    with pytest.raises(WeatherError) as caught:
+        read_profile(path, **POINT)
+    assert str(caught.value) == (
+        f"weather: '{path}' has no wind (u and v on pressure levels); it holds z, t, u, v; "
+        "'z' is on (time, level, latitude, longitude), and its pressure-level dimension 'level' has no coordinate "
+        "variable"
+    )

@@ -4,6 +4,7 @@ may fly in, options that the file replaces, a point just outside the grid, and o
 from __future__ import annotations
 
 import os
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -11,6 +12,7 @@ import pytest
 
 from paratrooper.errors import OutputError, ParameterError, WeatherError
 from paratrooper.physics.atmosphere import TabulatedAtmosphere
+from paratrooper.weather import describe, read_profile
 from tests.test_atmosphere_table import LAPSE, R0, R, hydrostatic
 from tests.test_tracks_cli import one_line, run
 from tests.test_weather_use_cli import JUMP
@@ -111,6 +113,59 @@ def test_the_sweeps_times_follow_the_readers_rule():
     assert parse_time("2020-02-22T24:00Z", "--times") == datetime(2020, 2, 23, tzinfo=timezone.utc)
     with pytest.raises(ParameterError, match="^--times: must be an ISO 8601 time"):
         parse_time("2020-02-22T25:00Z", "--times")
+
+
+def _time_units(tmp_path, units: str, shift: int = 0) -> Path:
+    """The excerpt with its time coordinate's units made `units` and `shift` added to its values, nothing else changed."""
+    netCDF4 = pytest.importorskip("netCDF4")
+    path = tmp_path / "times.nc"
+    shutil.copyfile(OLD, path)
+    with netCDF4.Dataset(path, "a") as ds:
+        ds["time"].setncattr("units", units)
+        ds["time"][:] = ds["time"][:] + shift
+    return path
+
+
+#: The excerpt's first time, 1053150, read as days since 1900-01-01 (its hours are 2020-02-22T06:00).
+IN_DAYS = np.datetime_as_string(np.datetime64("1900-01-01", "D") + np.timedelta64(1053150, "D")) + "T00:00:00Z"
+#: The times a weather file can be read at: those ``datetime64[ns]`` holds, to the whole second.
+READABLE = "1677-09-21T00:12:44Z to 2262-04-11T23:47:16Z"
+
+
+def test_a_file_whose_times_are_past_nanoseconds_is_refused_naming_its_time_coordinate(tmp_path):
+    # its times wrapped round to NaT, and the file was said to have no time coordinate
+    path = _time_units(tmp_path, "days since 1900-01-01")
+    with pytest.raises(WeatherError) as caught:
+        read_profile(path, lat=46.6, lon=8.6, time=TIME)
+    assert str(caught.value) == (
+        f"weather: '{path}': 'time': its times in 'days since 1900-01-01' are outside the times a weather file "
+        f"can be read at, {READABLE}: its 1053150 at index 0 is {IN_DAYS}"
+    )
+
+
+def test_describe_refuses_a_file_whose_times_are_past_nanoseconds(tmp_path):
+    # it described the file without its times line, silently
+    path = _time_units(tmp_path, "days since 1900-01-01")
+    with pytest.raises(WeatherError, match=r"'time': its times in 'days since 1900-01-01' are outside the times"):
+        describe(path)
+
+
+@pytest.mark.parametrize("point", [(), (*AT, "--time", TIME)], ids=["describe", "profile"])
+def test_the_command_line_refuses_a_file_whose_times_are_past_nanoseconds(tmp_path, capsys, point):
+    path = _time_units(tmp_path, "days since 1900-01-01")
+    status, _, err = run(capsys, "weather", path, *point)
+    assert status == 2
+    assert one_line(err) == (
+        f"paratrooper: error: weather: '{path}': 'time': its times in 'days since 1900-01-01' are outside the times "
+        f"a weather file can be read at, {READABLE}: its 1053150 at index 0 is {IN_DAYS}"
+    )
+
+
+def test_a_time_coordinate_counted_from_year_1_gives_the_times_of_the_excerpt(tmp_path):
+    # the reference date was made nanoseconds first, and year 1 wrapped round to 1754
+    hours = int((np.datetime64("1900-01-01", "h") - np.datetime64("0001-01-01", "h")) / np.timedelta64(1, "h"))
+    path = _time_units(tmp_path, "hours since 1-1-1 00:00:0.0", shift=hours)
+    assert describe(path).times == describe(OLD).times
 
 
 # --- 2. a table continued far above its top ---------------------------------------------------------

@@ -271,6 +271,21 @@ def test_two_runs_give_the_latest_run_at_a_valid_time_they_share(tmp_path):
     assert "time: the file holds some valid times from several runs; the latest run's used" in profile.notes
 
 
+def test_a_grib_valid_past_nanoseconds_is_refused_naming_its_message(tmp_path):
+    # 2300 was read as 1715 (numpy's nanoseconds wrap round): a file of one year described as of another
+    messages = [
+        (s, p, 23000222, 0, 0, field(s, p, 0, ERA5_LAT, ERA5_LON)) for s in ("z", "t", "u", "v") for p in LEVELS
+    ]
+    path = tmp_path / "2300.grib2"
+    write_grib(path, 2, ERA5_LAT, ERA5_LON, messages)
+    with pytest.raises(WeatherError) as caught:
+        describe(path)
+    assert str(caught.value) == (
+        f"weather: '{path}': its GRIB message 1 at byte 0 is valid at 2300-02-22T00:00:00Z, outside the times a "
+        "weather file can be read at, 1677-09-21T00:12:44Z to 2262-04-11T23:47:16Z"
+    )
+
+
 # --- bytes outside the messages, and messages repeated ----------------------------------------------
 
 

@@ -10,9 +10,10 @@ the one member and the levels the point needs are read from its data
 the Copernicus Climate Data Store (``time``/``level`` and
 ``valid_time``/``pressure_level``, with ``expver`` and ``number``) and of
 files written by cfgrib (``isobaricInhPa``, ``time``/``step``/``valid_time``)
-are recognised (:data:`LEVELS`, :data:`TIMES`, :data:`MEMBERS`); a GRIB
-file's messages on the isobaric levels ``isobaricInhPa`` and
-``isobaricInPa`` of a regular grid are its fields.
+are recognised (:data:`LEVELS`, :data:`TIMES`, :data:`MEMBERS`), and a
+level, latitude or longitude of any name by its CF ``standard_name`` or
+``units`` (:data:`AXES`); a GRIB file's messages on the isobaric levels
+``isobaricInhPa`` and ``isobaricInPa`` of a regular grid are its fields.
 
 Notes
 -----
@@ -21,7 +22,8 @@ when it is installed) costs a fresh process over a second of CPU, more than
 reading the point (``scripts/benchmark_weather.py``). The CF conventions the
 reader needs are few and are applied here: ``scale_factor``, ``add_offset``
 and ``_FillValue`` (by netCDF4 itself), a time coordinate's ``"<unit> since
-<date>"`` in the Gregorian calendar (:func:`cf_times`), a level's pressure
+<date>"`` in the Gregorian calendar (:func:`cf_times`, the times within
+:data:`READABLE_TIMES`), a level's pressure
 units (:data:`paratrooper.weather.units.PRESSURE_UNITS`), and each field's ``units``, converted to the
 profile's or refused (:mod:`paratrooper.weather.units`).
 
@@ -87,6 +89,21 @@ LEVELS = ("pressure_level", "level", "isobaricinhpa", "isobaricinpa", "plev", "l
 #: Names of the latitude and longitude coordinates.
 LATITUDES = ("latitude", "lat")
 LONGITUDES = ("longitude", "lon")
+#: The coordinates of a field, by kind, as :data:`ROLES` finds the fields: their names (lower case), and the
+#: CF standard names and units (lower case) that say what a coordinate of any name is ([1]_ §4.1 to §4.3).
+AXES: dict[str, tuple[tuple[str, ...], tuple[str, ...], tuple[str, ...]]] = {
+    "pressure-level": (LEVELS, ("air_pressure",), ()),
+    "latitude": (
+        LATITUDES,
+        ("latitude",),
+        ("degrees_north", "degree_north", "degree_n", "degrees_n", "degreen", "degreesn"),
+    ),
+    "longitude": (
+        LONGITUDES,
+        ("longitude",),
+        ("degrees_east", "degree_east", "degree_e", "degrees_e", "degreee", "degreese"),
+    ),
+}
 #: Names of the time coordinate, the valid time first (a forecast's ``time`` is its start).
 TIMES = ("valid_time", "time")
 #: Names of an ensemble-member coordinate.
@@ -95,13 +112,23 @@ MEMBERS = ("number", "member", "realization", "ensemble")
 GRIB_LEVELS = {"isobaricInhPa": 100.0, "isobaricInPa": 1.0}
 #: GRIB grids read: regular in latitude and longitude (``regular_ll``) or on Gaussian latitudes.
 GRIB_GRIDS = ("regular_ll", "regular_gg")
-#: CF time units, in nanoseconds.
+#: CF time units, in microseconds.
 _TIME_UNITS = {
-    **dict.fromkeys(("days", "day", "d"), 86400 * 10**9),
-    **dict.fromkeys(("hours", "hour", "hrs", "hr", "h"), 3600 * 10**9),
-    **dict.fromkeys(("minutes", "minute", "mins", "min"), 60 * 10**9),
-    **dict.fromkeys(("seconds", "second", "secs", "sec", "s"), 10**9),
+    **dict.fromkeys(("days", "day", "d"), 86400 * 10**6),
+    **dict.fromkeys(("hours", "hour", "hrs", "hr", "h"), 3600 * 10**6),
+    **dict.fromkeys(("minutes", "minute", "mins", "min"), 60 * 10**6),
+    **dict.fromkeys(("seconds", "second", "secs", "sec", "s"), 10**6),
 }
+#: The first and last whole second a ``datetime64[ns]`` holds, 1677-09-21T00:12:44 and 2262-04-11T23:47:16 UTC:
+#: the times a weather file can be read at, since the reader's times are nanoseconds.
+READABLE_TIMES: tuple[np.datetime64, np.datetime64] = (
+    np.datetime64(-((2**63 - 1) // 10**9), "s"),
+    np.datetime64((2**63 - 1) // 10**9, "s"),
+)
+#: What a message says of a time outside :data:`READABLE_TIMES`.
+OUTSIDE_READABLE = (
+    f"outside the times a weather file can be read at, {iso(READABLE_TIMES[0])} to {iso(READABLE_TIMES[1])}"
+)
 #: A CF time unit: ``<unit> since <date>[ <clock>][ <zone>]``.
 _SINCE = re.compile(
     r"^\s*(?P<unit>\w+)\s+since\s+(?P<date>-?\d{1,4}-\d{1,2}-\d{1,2})"
@@ -212,7 +239,12 @@ class Field:
 
 @dataclass
 class GridFile:
-    """An open gridded file: its fields by role, and what the reader noticed."""
+    """An open gridded file: its fields by role, and what the reader noticed.
+
+    `unread` says, for each variable of a role that is not a field, why:
+    the coordinate its dimensions lack (for a message of a file whose
+    fields are missing).
+    """
 
     path: Path
     format: str
@@ -220,6 +252,7 @@ class GridFile:
     variables: tuple[str, ...]
     notes: list[str]
     closers: list[Callable[[], None]]
+    unread: tuple[str, ...] = ()
 
     def close(self) -> None:
         for close in self.closers:
@@ -313,12 +346,13 @@ def _unreadable(path: Path, shown: str, exc: BaseException) -> WeatherError:
 
 
 def cf_times(values: Any, units: str, calendar: str = "") -> np.ndarray:
-    """CF time values (``hours since 1900-01-01 00:00:00.0``) as ``datetime64[ns]``.
+    """CF time values (``hours since 1900-01-01 00:00:00.0``) as ``datetime64[ns]``, NaT where a value is not finite.
 
     Raises
     ------
     ValueError
-        For units that are not ``<unit> since <date>``, or a calendar other than the Gregorian.
+        For units that are not ``<unit> since <date>``, a calendar other
+        than the Gregorian, or a time outside :data:`READABLE_TIMES`.
     """
     if str(calendar).strip().lower() not in _CALENDARS:
         raise ValueError(f"its times are in the {calendar!r} calendar; only the Gregorian is read")
@@ -327,8 +361,9 @@ def cf_times(values: Any, units: str, calendar: str = "") -> np.ndarray:
         raise ValueError(f"its time units {units!r} are not '<days|hours|minutes|seconds> since <date>'")
     year, month, day = (int(v) for v in match.group("date").split("-"))
     hour, minute, second = [*(match.group("clock") or "0:0").split(":"), "0"][:3]
-    reference = np.datetime64(f"{year:04d}-{month:02d}-{day:02d}T{int(hour):02d}:{int(minute):02d}", "ns")
-    reference = reference + np.timedelta64(round(float(second) * 1e9), "ns")
+    # in microseconds, which hold any date a unit can name: a reference date of year 1 in nanoseconds wraps round
+    reference = np.datetime64(f"{year:04d}-{month:02d}-{day:02d}T{int(hour):02d}:{int(minute):02d}", "us")
+    reference = reference + np.timedelta64(round(float(second) * 1e6), "us")
     zone = match.group("zone") or ""
     if zone[:1] in "+-" and zone:
         sign = 1 if zone[0] == "+" else -1
@@ -336,7 +371,25 @@ def cf_times(values: Any, units: str, calendar: str = "") -> np.ndarray:
         reference = reference - sign * np.timedelta64(int(digits[:2]) * 60 + int(digits[2:4] or 0), "m")
     step = _TIME_UNITS[match.group("unit").lower()]
     numbers = np.asarray(values, dtype=float)
-    return reference + np.round(numbers * step).astype(np.int64).astype("timedelta64[ns]")
+    finite = np.isfinite(numbers)
+    # each time in seconds as a float, to find a time nanoseconds cannot hold before the cast, which would
+    # wrap it round to another year or to NaT without a word
+    seconds = reference.astype(np.int64) / 1e6 + numbers * (step / 1e6)
+    first, last = (t.astype(np.int64) for t in READABLE_TIMES)
+    outside = np.flatnonzero(finite & ((seconds < first) | (seconds > last)))
+    if outside.size:
+        k = int(outside[0])
+        index = str(tuple(int(i) for i in np.unravel_index(k, numbers.shape))) if numbers.ndim > 1 else str(k)
+        # a date numpy's seconds can write (any year to about 290 billion), else only the value
+        when = iso(np.datetime64(round(float(seconds.flat[k])), "s")) if abs(seconds.flat[k]) < 2**62 else None
+        raise ValueError(
+            f"its times in {units!r} are {OUTSIDE_READABLE}: its {numbers.flat[k]:.10g} at index {index} is "
+            + (when or "beyond any date")
+        )
+    offsets = np.round(np.where(finite, numbers, 0.0) * step).astype(np.int64).astype("timedelta64[us]")
+    moments = (reference + offsets).astype("datetime64[ns]")
+    moments[~finite] = np.datetime64("NaT")
+    return moments
 
 
 def _check_classic_length(path: Path) -> None:
@@ -463,7 +516,7 @@ def _open_netcdf(path: Path) -> GridFile:
         raise _unreadable(path, "NetCDF", exc) from None
     try:
         with quiet():
-            fields, notes, names = _netcdf_fields(ds, path)
+            fields, notes, names, unread = _netcdf_fields(ds, path)
     except WeatherError:
         ds.close()
         raise
@@ -473,18 +526,19 @@ def _open_netcdf(path: Path) -> GridFile:
     if not names:
         ds.close()
         raise WeatherError("weather", f"{_name(path)} holds no variables")
-    return GridFile(path, "netcdf", fields, tuple(names), notes, [ds.close])
+    return GridFile(path, "netcdf", fields, tuple(names), notes, [ds.close], tuple(unread))
 
 
-def _netcdf_fields(ds: Any, path: Path) -> tuple[dict[str, Field], list[str], list[str]]:
+def _netcdf_fields(ds: Any, path: Path) -> tuple[dict[str, Field], list[str], list[str], list[str]]:
     variables = ds.variables
     coordinates = {name for name in variables if variables[name].dimensions == (name,)}
     names = [str(n) for n in variables if n not in coordinates and n not in ("expver", "number")]
     names = [n for n in names if variables[n].ndim > 0]
     fields: dict[str, Field] = {}
     notes: list[str] = []
+    unread: list[str] = []
     for name in names:
-        f = _netcdf_field(ds, variables[name], name, path, notes)
+        f = _netcdf_field(ds, variables[name], name, path, notes, unread)
         if f is None:
             continue
         if f.role in fields:
@@ -493,7 +547,7 @@ def _netcdf_fields(ds: Any, path: Path) -> tuple[dict[str, Field], list[str], li
                 continue
             notes.append(f"{fields[f.role].role}: a second variable {fields[f.role].name!r} ignored, {f.name!r} used")
         fields[f.role] = f
-    return fields, notes, names
+    return fields, notes, names, unread
 
 
 def _check_runs(stamps: np.ndarray, name: str, dims: tuple[str, ...], path: Path) -> None:
@@ -527,15 +581,44 @@ def _check_runs(stamps: np.ndarray, name: str, dims: tuple[str, ...], path: Path
         )
 
 
-def _netcdf_field(ds: Any, var: Any, name: str, path: Path, notes: list[str]) -> Field | None:
+def _axis(variables: Any, dims: list[str], kind: str) -> str | None:
+    """The dimension among `dims` that is the field's coordinate of `kind` (a key of :data:`AXES`), or None.
+
+    A dimension is found by its name, else by its coordinate variable's
+    ``standard_name`` or ``units``, as CF says a coordinate of any name is
+    found; `variables` are the file's.
+    """
+    names, standard, units = AXES[kind]
+    found = _find(dims, names)
+    if found is not None:
+        return found
+    for d in dims:
+        if d in variables and (
+            _attr(variables[d], "standard_name").strip().lower() in standard
+            or _attr(variables[d], "units").strip().lower() in units
+        ):
+            return d
+    return None
+
+
+def _netcdf_field(ds: Any, var: Any, name: str, path: Path, notes: list[str], unread: list[str]) -> Field | None:
     role = role_of(name, _attr(var, "GRIB_shortName"), _attr(var, "standard_name"))
     if role is None:
         return None
     dims = [str(d) for d in var.dimensions]
-    level, lat, lon = _find(dims, LEVELS), _find(dims, LATITUDES), _find(dims, LONGITUDES)
-    if level is None or lat is None or lon is None or any(d not in ds.variables for d in (level, lat, lon)):
-        return None
     variables = ds.variables
+    axes = {kind: _axis(variables, dims, kind) for kind in AXES}
+    lacking = next((kind for kind, d in axes.items() if d is None or d not in variables), None)
+    if lacking is not None:
+        d = axes[lacking]
+        on = f"{name!r} is on ({', '.join(dims)})"
+        unread.append(
+            f"{on}, none of them a {lacking} coordinate"
+            if d is None
+            else f"{on}, and its {lacking} dimension {d!r} has no coordinate variable"
+        )
+        return None
+    level, lat, lon = (str(axes[kind]) for kind in AXES)  # each found, just checked
     lats = _numbers(variables[lat][:])
     lons = _numbers(variables[lon][:])
     levels = _numbers(variables[level][:])
@@ -772,10 +855,21 @@ def _key(ec: Any, handle: Any, key: str) -> Any:
         return None
 
 
-def _grib_time(date: int, time: int) -> np.datetime64:
-    return np.datetime64(
-        f"{date // 10000:04d}-{date // 100 % 100:02d}-{date % 100:02d}T{time // 100:02d}:{time % 100:02d}", "ns"
+def _grib_time(date: int, time: int, what: str) -> np.datetime64:
+    """A GRIB date (``YYYYMMDD``) and time (``HHMM``) as ``datetime64[ns]``.
+
+    Raises
+    ------
+    WeatherError
+        ``"weather"`` for a time outside :data:`READABLE_TIMES`, the message saying `what` has it.
+    """
+    moment = np.datetime64(
+        f"{date // 10000:04d}-{date // 100 % 100:02d}-{date % 100:02d}T{time // 100:02d}:{time % 100:02d}", "s"
     )
+    # checked in seconds: nanoseconds would wrap a year past 2262 round to another year without a word
+    if not READABLE_TIMES[0] <= moment <= READABLE_TIMES[1]:
+        raise WeatherError("weather", f"{what} {iso(moment)}, {OUTSIDE_READABLE}")
+    return as_ns(moment)
 
 
 def _open_grib(path: Path) -> GridFile:
@@ -816,7 +910,9 @@ def _open_grib(path: Path) -> GridFile:
                     raise WeatherError("weather", f"{name}: {short!r} is on more than one grid, which is not read")
                 grids.setdefault(role, grid)
                 first.setdefault(role, m.number - 1)
-                valid, run = _grib_time(int(vdate), int(vtime)), _grib_time(int(ddate), int(dtime))
+                where = f"{name}: its GRIB message {m.number} at byte {m.offset}"
+                valid = _grib_time(int(vdate), int(vtime), f"{where} is valid at")
+                run = _grib_time(int(ddate), int(dtime), f"{where} is of the run of")
                 key = (valid, int(number or 0), float(level) * GRIB_LEVELS[kind])
                 runs.setdefault(role, set()).add((run, valid))
                 earlier = seen.setdefault((role, run, key), m)

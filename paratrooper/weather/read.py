@@ -31,6 +31,7 @@ from paratrooper.errors import WeatherError
 from paratrooper.physics.atmosphere import ISA_G0, geometric_altitude
 from paratrooper.weather import interpolate as interp
 from paratrooper.weather import units as unit
+from paratrooper.weather.grids import OUTSIDE_READABLE, READABLE_TIMES
 from paratrooper.weather.profile import Profile
 
 #: The formats :func:`read_profile` reads.
@@ -162,25 +163,18 @@ def utc_datetime(time: str | dt.datetime) -> dt.datetime:
     return value
 
 
-#: The first and last whole second a ``datetime64[ns]`` holds (1677-09-21T00:12:44 and 2262-04-11T23:47:16 UTC).
-_NS_SECONDS = (-((2**63 - 1) // 10**9), (2**63 - 1) // 10**9)
-
-
 def _nanoseconds(moment: np.datetime64) -> np.datetime64:
     """`moment` in nanoseconds, or a WeatherError ``"time"`` for one they cannot hold.
 
     numpy's nanoseconds wrap around outside about 1677 to 2262, silently: a
     time of 2604 would become one of 2020 and be read as if asked for.
     """
-    first, last = (np.datetime64(s, "s") for s in _NS_SECONDS)
+    first, last = READABLE_TIMES
     # compared in microseconds, which hold any year a weather file could name without wrapping
     exact = moment.astype("datetime64[us]")
     if not first <= exact <= last:
         shown = interp.iso(exact) if exact == exact.astype("datetime64[s]") else f"{exact}Z"
-        raise WeatherError(
-            "time",
-            f"{shown} is outside the times a weather file can be read at, {interp.iso(first)} to {interp.iso(last)}",
-        )
+        raise WeatherError("time", f"{shown} is {OUTSIDE_READABLE}")
     return interp.as_ns(moment)
 
 
@@ -232,7 +226,9 @@ def describe(path: str | Path) -> FileInfo:
     try:
         main = grid.fields.get("u") or grid.fields.get("v") or next(iter(grid.fields.values()), None)
         if main is None:
-            raise WeatherError("weather", f"{_name(path)} holds no field on pressure levels: {_listed(grid.variables)}")
+            raise WeatherError(
+                "weather", f"{_name(path)} holds no field on pressure levels: {_listed(grid.variables)}{_unread(grid)}"
+            )
         lats, lons = main.lats, main.lons
         times = main.times()
         return FileInfo(
@@ -256,6 +252,14 @@ def _name(path: Path) -> str:
 
 def _listed(names: Any) -> str:
     return ", ".join(str(n) for n in names) or "none"
+
+
+def _unread(grid: Any) -> str:
+    """Why the file's first variable of a role is not a field (``"; 'u' is on ..."``), for a message of the fields missing.
+
+    The first only: the others are nearly always on the same dimensions, and the message is one line.
+    """
+    return f"; {grid.unread[0]}" if grid.unread else ""
 
 
 def _longitudes(lons: np.ndarray) -> str:
@@ -310,7 +314,8 @@ def read_profile(
     ------
     WeatherError
         ``"weather"`` for a file that is missing, unreadable, corrupted, of
-        no known format or without wind, temperature or geopotential, a
+        no known format or without wind, temperature or geopotential, whose
+        times are outside :data:`~paratrooper.weather.grids.READABLE_TIMES`, a
         GRIB file holding one field twice with different values, or if
         the extra ``paratrooper[weather]`` is missing (NetCDF and GRIB);
         ``"weather"`` also for a variable in units the reader does not know,
@@ -420,7 +425,7 @@ def _grid_profile(grid: Any, lat: float, lon: float, when: np.datetime64, member
     path, fields = grid.path, grid.fields
     name = _name(path)
     notes = list(grid.notes)
-    held = _listed(grid.variables)
+    held = _listed(grid.variables) + _unread(grid)
     missing = [r for r in ("u", "v") if r not in fields]
     if missing:
         raise WeatherError(
