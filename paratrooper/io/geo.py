@@ -433,7 +433,8 @@ def _check_positions(lat: Sequence[float], lon: Sequence[float]) -> None:
         if bad.any():
             i = int(np.argmax(bad))
             raise ParameterError(
-                name, f"must be finite and from -{bound:g} to {bound:g} [degrees], got {name}[{i}] = {float(values[i])!r}"
+                name,
+                f"must be finite and from -{bound:g} to {bound:g} [degrees], got {name}[{i}] = {float(values[i])!r}",
             )
     if la is not None and lo is not None and la.size != lo.size:
         raise ParameterError("lon", f"must hold one longitude per latitude ({la.size}), got {lo.size}")
