@@ -955,3 +955,30 @@ def test_a_scenarios_load_is_refused_where_one_jump_is_flown(tmp_path, capsys, n
         f"paratrooper: error: [[groups]] in {path}: is a load of groups, which `paratrooper plan` flies; "
         "this subcommand takes one jump"
     )
+
+
+@pytest.mark.parametrize(
+    ("typed", "varied", "centre"),
+    [
+        (["--canopy-diameter", "7"], "canopy-cd=normal:0.56:0.02", ("canopy_cd", 0.56)),
+        (["--canopy-cd", "0.56"], "canopy-diameter=normal:7:0.2", ("canopy_diameter", 7.0)),
+    ],
+    ids=["cd varied", "diameter varied"],
+)
+def test_one_of_a_canopys_size_varied_beside_the_other_typed_is_a_whole_canopy(typed, varied, centre):
+    # measured before: "--canopy-cd: canopy_diameter and canopy_cd go together: give both", and the
+    # --canopy-cd asked for was then refused beside the varied one
+    from paratrooper.cli.main import build_parser
+    from paratrooper.cli.options import jump_from_args
+
+    args = build_parser().parse_args(["dispersion", *typed, "--vary", varied])
+    jump = jump_from_args(args)
+    assert jump.flat[centre[0]] == centre[1]
+
+
+def test_a_varied_partners_centre_out_of_range_is_named_where_it_was_given(capsys, no_solve):
+    line = refused(["dispersion", "--canopy-diameter", "7", "--vary", "canopy-cd=normal:5:0.02"], capsys)
+    assert line == (
+        "paratrooper: error: --vary canopy-cd=normal:5:0.02: its centre 5 is not allowed: "
+        "must be a finite number >= 0.05 and <= 3 [-], got 5.0"
+    )

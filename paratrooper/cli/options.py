@@ -657,6 +657,33 @@ def jump_from_args(args: argparse.Namespace) -> Jump:
     return _glide_jump(args, _flat_jump(args, drag_law), drag_law)
 
 
+#: The parameters that go together: a canopy's size is its diameter and its drag coefficient.
+PAIRED = (("canopy_diameter", "canopy_cd"), ("canopy_cd", "canopy_diameter"))
+
+
+def _varied_partner(
+    args: argparse.Namespace, layer: dict[str, Any], data: dict[str, Any]
+) -> tuple[dict[str, Any], dict[str, str]]:
+    """The centre of a varied parameter whose partner is typed (``--canopy-diameter 7 --vary canopy-cd=...``), and where it was given.
+
+    The base jump needs the pair whole: ``--canopy-diameter 7`` alone was
+    refused as needing ``--canopy-cd``, and the ``--canopy-cd`` asked for was
+    then refused beside the varied one. The draws replace the centre in each sample.
+    """
+    if not hasattr(args, "vary"):  # a subcommand that draws nothing
+        return {}, {}
+    from paratrooper.scenario.file import read_scenario
+
+    scenario = read_scenario(args.scenario) if args.scenario is not None else {}
+    uncertainty, where = uncertainty_of(args, scenario, needed=False)
+    partner = {
+        b: float(uncertainty[b].center)
+        for a, b in PAIRED
+        if layer.get(a) is not None and layer.get(b) is None and data.get(b) is None and b in uncertainty
+    }
+    return partner, {k: where[k] for k in partner}
+
+
 def _given(args: argparse.Namespace, name: str) -> Any:
     """An option's value, None if not given or if the subcommand has no such option."""
     return getattr(args, name, None)
@@ -727,10 +754,15 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
         data = {**data, "duration": math.inf}
     if args.scenario is not None:
         _check_overridden(args.scenario, layer)
-    merged = apply_layer(data, layer)
+    partner, partner_where = _varied_partner(args, layer, data)
+    merged = apply_layer(apply_layer(data, partner) if partner else data, layer)
     try:
         jump = Jump.from_dict(merged)
     except ParameterError as exc:
+        if exc.parameter in partner:
+            raise ParameterError(
+                partner_where[exc.parameter], f"its centre {partner[exc.parameter]:g} is not allowed: {exc.message}"
+            ) from None
         # a parameter the jump lacks (no deploy trigger at all) is not out of a typed one's range
         blamed = exc if merged.get(exc.parameter, 0) is None else typed_blamed(exc, layer)
         setter = SET_BY.get(blamed.parameter)
