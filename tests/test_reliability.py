@@ -442,7 +442,19 @@ def test_a_scenarios_own_wind_table_is_an_input_too(tmp_path, capsys):
     (tmp_path / "s.toml").write_text('drag_law = "vector"\nwind_table = "winds.csv"\n')
     status = main(["simulate", "--scenario", str(tmp_path / "s.toml"), "--csv", str(tmp_path / "winds.csv")])
     assert status == 2
-    assert "is the input the scenario's wind table" in capsys.readouterr().err
+    assert f"is the input the wind table of {tmp_path / 's.toml'}: give another file" in capsys.readouterr().err
+
+
+def test_a_typed_wind_table_is_named_by_its_option_as_an_input(tmp_path, capsys):
+    # measured before: "'wq.csv' is the input the scenario's wind table", with no scenario
+    table = tmp_path / "winds.csv"
+    table.write_text("altitude,wind_x,wind_z\n0,1,0\n6000,5,0\n")
+    status = main(["simulate", "--drag-law", "vector", "--wind-table", str(table), "--json", str(table)])
+    assert status == 2
+    assert (
+        capsys.readouterr().err
+        == f"paratrooper: error: --json: {str(table)!r} is the input --wind-table: give another file\n"
+    )
 
 
 def test_a_gliding_canopys_outputs_never_go_over_an_input(tmp_path, capsys, monkeypatch):

@@ -1437,8 +1437,9 @@ def input_paths(args: argparse.Namespace, jump: Jump | None = None) -> dict[str,
     if programme is not None and Path(programme).exists():
         inputs["--heading-programme"] = Path(programme)
     table = None if jump is None else jump.flat["wind_table"]
-    if table is not None and table.source and Path(table.source).exists():
-        inputs["the scenario's wind table"] = Path(table.source)
+    if table is not None and table.source and Path(table.source).exists() and inputs["--wind-table"] is None:
+        # a typed --wind-table is its own input, named by its option (it was named as the scenario's)
+        inputs[f"the wind table of {args.scenario}"] = Path(table.source)
     return inputs
 
 
