@@ -74,3 +74,18 @@ def test_bad_canopies_name_the_parameter(changes, parameter):
         MC6.with_(**changes)
     assert info.value.parameter == parameter
     assert "\n" not in str(info.value)
+
+
+@pytest.mark.parametrize(
+    ("rows", "said"),
+    [
+        ([[-1.0, 0.0], [2.0, 3.0]], "its first time is -1 s"),
+        ([[0.0, 0.0], [2.0, 3.0], [2.0, 5.0]], "row 3's time 2 s does not follow row 2's, 2 s"),
+    ],
+)
+def test_a_heading_programmes_times_are_named_where_they_go_wrong(rows, said):
+    # the message said "from 0" while a programme may start later (its first heading held until then)
+    from paratrooper.physics.glide import heading_table
+
+    with pytest.raises(ParameterError, match="none before 0 \\[s\\]: " + said + "$"):
+        heading_table(rows)

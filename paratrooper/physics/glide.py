@@ -47,7 +47,7 @@ POUND = 0.45359237
 
 
 def heading_table(programme: Any, max_turn_rate: float | None = None) -> NDArray[np.float64]:
-    """A heading programme as rows ``[t, degrees]``, times increasing from 0 [s].
+    """A heading programme as rows ``[t, degrees]``, times increasing, none before 0 [s] (the first heading is held until the first row).
 
     Parameters
     ----------
@@ -66,7 +66,7 @@ def heading_table(programme: Any, max_turn_rate: float | None = None) -> NDArray
     """
     if is_real(programme):
         return np.array([[0.0, check_number("heading_programme", programme, "degrees", low=-3600.0, high=3600.0)]])
-    allowed = "a heading [degrees] or rows [t, degrees] with times increasing from 0 [s]"
+    allowed = "a heading [degrees] or rows [t, degrees] with times increasing, none before 0 [s]"
     try:
         table = np.asarray(programme, dtype=float)
     except (TypeError, ValueError):
@@ -78,8 +78,14 @@ def heading_table(programme: Any, max_turn_rate: float | None = None) -> NDArray
             "heading_programme",
             f"has {table.shape[0]} rows, at most {MAX_PROGRAMME_ROWS} (each row is a point of the glide's solve)",
         )
-    if table[0, 0] < 0.0 or np.any(np.diff(table[:, 0]) <= 0.0):
-        raise ParameterError("heading_programme", f"must be {allowed}: the times are not increasing from 0")
+    if table[0, 0] < 0.0:
+        raise ParameterError("heading_programme", f"must be {allowed}: its first time is {table[0, 0]:g} s")
+    if np.any(np.diff(table[:, 0]) <= 0.0):
+        k = int(np.argmax(np.diff(table[:, 0]) <= 0.0)) + 1
+        raise ParameterError(
+            "heading_programme",
+            f"must be {allowed}: row {k + 1}'s time {table[k, 0]:g} s does not follow row {k}'s, {table[k - 1, 0]:g} s",
+        )
     if max_turn_rate is not None and table.shape[0] > 1:
         rates = np.abs(np.diff(table[:, 1]) / np.diff(table[:, 0]))
         if np.max(rates) > max_turn_rate * (1.0 + 1e-9):
