@@ -109,7 +109,7 @@ def test_a_band_height_of_too_few_fixes_a_band_is_refused_with_the_least_allowed
         check_band_height(track, 0.0, 60.0, 79.0)
     assert str(info.value) == (
         "band_height: must be at least 80 m for this free fall (301 fixes over 1200 m): a band's wind needs "
-        "20 fixes, got 79"
+        "20 fixes, got 79 m"
     )
 
 
@@ -129,7 +129,7 @@ def test_the_least_band_height_counts_the_fixes_left_by_the_holdout(tmp_path):
         check_band_height(band_log(tmp_path, 301), 0.0, 60.0, 80.0, holdout=30.0)
     assert str(info.value) == (
         "band_height: must be at least 86 m for this free fall (151 fixes over 600 m): a band's wind needs "
-        "20 fixes, got 80"
+        "20 fixes, got 80 m"
     )
 
 
@@ -138,7 +138,7 @@ def test_a_band_as_tall_as_the_free_fall_is_refused(tmp_path):
     with pytest.raises(ParameterError) as info:
         check_band_height(band_log(tmp_path, 301), 0.0, 60.0, 1200.0)
     assert str(info.value) == (
-        "band_height: must be under the 1200 m the fitted free fall spans (one band is no banded wind), got 1200"
+        "band_height: must be under the 1200 m the fitted free fall spans (one band is no banded wind), got 1200 m"
     )
 
 
@@ -168,7 +168,7 @@ def test_the_default_band_height_a_free_fall_cannot_take_is_dropped_with_a_line(
     assert _bands(default, track, phases) == (
         None,
         "no banded wind with the default --band-height 500: must be under the 460 m the fitted free fall spans "
-        "(one band is no banded wind), got 500",
+        "(one band is no banded wind), got 500 m",
     )
 
 

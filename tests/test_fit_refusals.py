@@ -162,7 +162,7 @@ def test_a_band_height_of_too_few_fixes_is_refused_before_the_fit(tmp_path, caps
     line = one_line(err)
     assert re.fullmatch(
         r"paratrooper: error: --band-height: must be at least \d+ m for this free fall \(\d+ fixes over \d+ m\): "
-        r"a band's wind needs 20 fixes, got 10",
+        r"a band's wind needs 20 fixes, got 10 m",
         line,
     ), line
     assert "free fall from exit" not in out
@@ -174,7 +174,7 @@ def test_a_band_taller_than_the_free_fall_is_refused(tmp_path, capsys):
     assert status == 2
     assert re.fullmatch(
         r"paratrooper: error: --band-height: must be under the \d+ m the fitted free fall spans "
-        r"\(one band is no banded wind\), got 3000",
+        r"\(one band is no banded wind\), got 3000 m",
         one_line(err),
     ), err
 

@@ -1440,13 +1440,13 @@ def check_band_height(track: Track, t_start: float, t_end: float, band_height: f
         raise ParameterError(
             "band_height",
             f"must be under the {span:.0f} m the fitted free fall spans (one band is no banded wind), "
-            f"got {band_height:g}",
+            f"got {band_height:g} m",
         )
     if bands > most:
         raise ParameterError(
             "band_height",
             f"must be at least {math.ceil(span / most):.0f} m for this free fall ({fixes}): a band's wind needs "
-            f"{MIN_BAND_FIXES} fixes, got {band_height:g}",
+            f"{MIN_BAND_FIXES} fixes, got {band_height:g} m",
         )
 
 
