@@ -164,3 +164,27 @@ def test_a_turn_long_after_the_opening_is_not_its_peak(tmp_path):
     plain, turned = simulate(calm).opening, simulate(turning).opening
     assert turned.t_peak == pytest.approx(plain.t_peak, abs=1e-6)
     assert turned.peak_force == pytest.approx(plain.peak_force, rel=1e-6)
+
+
+@pytest.mark.parametrize(
+    ("preset", "fill"),
+    [
+        ("sport", 0.5),
+        pytest.param("ram-air", 0.5, marks=pytest.mark.slow),
+        pytest.param("mc6", 1.0, marks=pytest.mark.slow),
+    ],
+)
+def test_a_fast_fill_at_accurate_is_recovered_and_agrees_with_scipy(preset, fill):
+    # measured before: "the solver found no solution (it did not converge), in the inflation" for every
+    # piece of a 0.5 to 1 s fill at accurate's 1e-10; at 1e-8, 2.1e-4 m from scipy at the landing at most
+    from paratrooper.physics.glide import PRESETS
+
+    canopy = PRESETS[preset].with_(fill_time=fill)
+    jump = Jump(canopy=canopy, altitude=5000.0, deploy_time=60.0, duration=math.inf, drag_law="vector")
+    result, ref, states = _compare(jump, canopy)
+    assert result.solver.status == "recovered"
+    for name in ("x", "y", "z"):
+        assert_allclose(getattr(result, name), states[name], atol=1e-3, err_msg=name)
+    assert_allclose(result.landing.t, ref["landing"][0], atol=1e-4)
+    assert_allclose(result.landing.x, ref["landing"][1], atol=1e-3)
+    assert_allclose(result.opening.peak_force, ref["peak_force"], rtol=2e-3)

@@ -365,6 +365,11 @@ def _refine_crossing(run: _Run, law: DragLaw, solution: Solution, index: int, le
     return None if hit is None else hit[2]
 
 
+#: The tolerance a fill's pieces are solved to when they do not converge to the settings' own (RTOL, OTOL),
+#: the ``fast`` fidelity's: see :func:`_solve_phase`.
+FILL_TOLERANCE = 1e-8
+
+
 def _solve_phase(run: _Run, phase: Phase, law: DragLaw, start: State, end: float) -> tuple[State, str | None]:
     """Solve `phase` under `law` from `start` until `end` [s] or the first of its levels.
 
@@ -376,6 +381,8 @@ def _solve_phase(run: _Run, phase: Phase, law: DragLaw, start: State, end: float
     grow by the settings' growth. Keeps the phase's rows: its start, the
     outputs, and its end, with its own drag law. Returns the state where
     the phase stopped and the name of the event (None when it ran to `end`).
+    A fill whose piece does not converge is solved on to
+    :data:`FILL_TOLERANCE` (a retry: the run is then ``recovered``).
     """
     jump, settings = run.jump, run.settings
     run.row(law, start)
@@ -409,6 +416,7 @@ def _solve_phase(run: _Run, phase: Phase, law: DragLaw, start: State, end: float
     lowest = min(phase.levels.values())
     horizon = most
     fresh = True  # the first piece starts at an event, where the dynamics change
+    solving = settings  # a fill's pieces may be solved to a looser tolerance (below)
     while True:
         stop = min(end, start.t + min(horizon, _time_to(jump, law, start, lowest)))
         first = longest
@@ -418,13 +426,19 @@ def _solve_phase(run: _Run, phase: Phase, law: DragLaw, start: State, end: float
                 first = min(first, law.length / (5.0 * settings.inflation_elements))
         time, is_output = _segment_grid(run, law, start, stop, first, longest, growth)
         try:
-            with build_model(jump, time, phase=law, start=start, settings=settings, speed=False) as model:
+            with build_model(jump, time, phase=law, start=start, settings=solving, speed=False) as model:
                 if run.warm is not None:
                     run.warm.apply(model.gekko)
                 solution = solve(model)
                 if run.warm is not None:
                     run.warm.capture(model.gekko)
         except SolveError:
+            if math.isfinite(law.length) and solving.tolerance < FILL_TOLERANCE:
+                # a gliding canopy's fill of 0.5 to 1 s pulls 20 g: its residuals at 1e-10 are the rounding of
+                # forces of 1e4 N, and no piece of it converged; at 1e-8 it lands within 0.3 mm of scipy's
+                solving = dataclasses.replace(settings, tolerance=FILL_TOLERANCE)
+                run.retries += 1
+                continue
             # A shorter piece starts nearer its flat initial guess; give up only when short.
             if stop - start.t <= settings.min_piece:
                 raise
