@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from paratrooper.cli.main import main
 from paratrooper.errors import ParameterError
 from paratrooper.logs.phases import NoJumpError, find_jumps
 from paratrooper.logs.tracks import format_flysight, read_track
@@ -113,6 +114,118 @@ def test_a_velD_of_the_opposite_sign_is_noted(tmp_path):
     track = read_track(base_with(tmp_path, 6, -1.0, "(m/s)"))
     (message,) = mismatches(track)
     assert message.endswith("; -1 within 5 %: velD looks of the opposite sign")
+
+
+def labelled(
+    folder: Path,
+    altitude_unit: str | None = "(m)",
+    speed_unit: str = "(m/s)",
+    in_feet: tuple[str, ...] = (),
+    version: int = 1,
+) -> Path:
+    """A synthetic FlySight log falling at 20 m/s, its hMSL and velocities written in feet where `in_feet` says.
+
+    `in_feet` holds ``"altitude"`` (hMSL written in ft) and ``"speed"`` (velN, velE, velD in ft/s); the units
+    row gives hMSL `altitude_unit` and the velocities `speed_unit` (None: no units row, FlySight 1 only).
+    """
+    f = fixes()
+    if "altitude" in in_feet:
+        f["altitude"] = f["altitude"] / FOOT_IN_METRES
+    if "speed" in in_feet:
+        for key in ("vel_north", "vel_east", "vel_down"):
+            f[key] = f[key] / FOOT_IN_METRES
+    lines = format_flysight(**f, version=version).splitlines()
+    if version == 2:
+        (row,) = [i for i, line in enumerate(lines) if line.startswith("$UNIT,GNSS,")]
+        cells = lines[row].split(",")
+        cells[5], cells[6:9] = (altitude_unit or "").strip("()"), [speed_unit.strip("()")] * 3
+        lines[row] = ",".join(cells)
+    elif altitude_unit is None:
+        del lines[1]
+    else:
+        cells = lines[1].split(",")
+        cells[3], cells[4:7] = altitude_unit, [speed_unit] * 3
+        lines[1] = ",".join(cells)
+    path = folder / ("TRACK.CSV" if version == 2 else "log.CSV")
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return path
+
+
+def refusal(path: Path) -> ParameterError:
+    with pytest.raises(ParameterError) as info:
+        read_track(path, sensor=False)
+    return info.value
+
+
+def test_speeds_in_m_per_s_labelled_ft_per_s_are_refused_naming_velD(tmp_path):
+    # read in ft/s, velD is 0.3048 times the altitude's rate: velD's units row, not the altitude, is wrong
+    error = refusal(labelled(tmp_path, speed_unit="(ft/s)"))
+    assert "column 'velD' is in 'ft/s' (its units row, line 2), but its values look in m/s" in error.message
+
+
+def test_speeds_in_m_per_s_labelled_ft_per_s_give_the_scale_and_both_units(tmp_path):
+    error = refusal(labelled(tmp_path, speed_unit="(ft/s)"))
+    assert error.message.endswith(
+        "as read, hMSL (in m) changes 3.281 times as fast as velD (in ft/s) says, within 5 % of 3.281 (1 ft = 0.3048 m)"
+    )
+
+
+def test_an_altitude_in_metres_labelled_ft_is_refused_naming_hmsl(tmp_path):
+    error = refusal(labelled(tmp_path, altitude_unit="(ft)"))
+    assert "column 'hMSL' is in 'ft' (its units row, line 2), but its values look in metres" in error.message
+
+
+def test_an_altitude_in_metres_labelled_ft_gives_the_foot_as_the_scale(tmp_path):
+    error = refusal(labelled(tmp_path, altitude_unit="(ft)"))
+    assert "hMSL (in ft) changes 0.305 times as fast as velD (in m/s) says, within 5 % of 0.3048" in error.message
+
+
+def test_a_flysight2_altitude_in_metres_whose_unit_line_says_ft_is_refused_naming_the_line(tmp_path):
+    error = refusal(labelled(tmp_path, altitude_unit="ft", speed_unit="m/s", version=2))
+    assert "column 'hMSL' is in 'ft' (its $UNIT line, line 4), but its values look in metres" in error.message
+
+
+def test_an_altitude_in_feet_labelled_m_is_refused_naming_hmsl(tmp_path):
+    error = refusal(labelled(tmp_path, in_feet=("altitude",)))
+    assert "column 'hMSL' is in 'm' (its units row, line 2), but its values look in feet" in error.message
+
+
+def test_speeds_in_ft_per_s_labelled_m_per_s_are_refused_naming_velD(tmp_path):
+    error = refusal(labelled(tmp_path, in_feet=("speed",)))
+    assert "column 'velD' is in 'm/s' (its units row, line 2), but its values look in ft/s" in error.message
+
+
+def test_a_units_row_the_values_contradict_is_one_line_about_the_log(tmp_path):
+    error = refusal(labelled(tmp_path, speed_unit="(ft/s)"))
+    assert (error.parameter, "\n" in str(error)) == ("log", False)
+
+
+def test_speeds_in_ft_per_s_labelled_so_agree_with_the_altitude(tmp_path):
+    track = read_track(labelled(tmp_path, speed_unit="(ft/s)", in_feet=("speed",)))
+    assert mismatches(track) == []
+
+
+def test_speeds_in_ft_per_s_labelled_so_are_read_in_m_per_s(tmp_path):
+    track = read_track(labelled(tmp_path, speed_unit="(ft/s)", in_feet=("speed",)))
+    # 20 m/s written as 65.62 ft/s (two decimals): within half a hundredth of a foot per second
+    assert np.max(np.abs(track.vel_down - 20.0)) < 0.005 * FOOT_IN_METRES
+
+
+def test_speeds_in_ft_per_s_without_a_units_row_look_in_ft_per_s(tmp_path):
+    (message,) = mismatches(read_track(labelled(tmp_path, altitude_unit=None, in_feet=("speed",))))
+    assert message.endswith("; 0.3048 within 5 %: velD looks in ft/s")
+
+
+def test_track_refuses_a_units_row_the_values_contradict_with_status_2(capsys, tmp_path):
+    status = main(["track", str(labelled(tmp_path, altitude_unit="(ft)"))])
+    assert status == 2
+
+
+def test_track_refuses_a_units_row_the_values_contradict_in_one_line(capsys, tmp_path):
+    main(["track", str(labelled(tmp_path, altitude_unit="(ft)"))])
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 1
+    assert "column 'hMSL' is in 'ft'" in lines[0]
 
 
 def skyderby(folder: Path, per_metre_per_second: float) -> Path:

@@ -9,7 +9,16 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from paratrooper.logs.tracks import GPS_EPOCH, SECONDS_PER_WEEK, format_flysight, read_track, write_flysight
+from paratrooper.errors import ParameterError
+from paratrooper.logs.tracks import (
+    BARO_LIMITS,
+    GPS_EPOCH,
+    SECONDS_PER_WEEK,
+    SensorLog,
+    format_flysight,
+    read_track,
+    write_flysight,
+)
 from tests.test_log_edges import sensor_track
 from tests.test_tracks import fixes, sensor_lines
 
@@ -236,3 +245,39 @@ def test_a_steady_descent_whose_lag_nothing_fixes_is_used(tmp_path):
     jump_logs(tmp_path, t, h, np.full(t.size, 5.0), baro=h - 80.0 + noise)
     track = read_track(tmp_path / "TRACK.CSV")
     assert track.sensor is not None
+
+
+# -- the pressure altitude: the standard atmosphere's, over the barometer's range ---------------------------
+
+
+def barometer(pressures) -> SensorLog:
+    """A sensor log of barometer samples a second apart at `pressures` [Pa], without IMU samples."""
+    pressure = np.asarray(pressures, dtype=float)
+    n = pressure.size
+    return SensorLog(
+        baro_t=np.arange(float(n)),
+        pressure=pressure,
+        temperature=np.full(n, 20.0),
+        imu_t=np.empty(0),
+        acceleration=np.empty((0, 3)),
+        rotation=np.empty((0, 3)),
+        clock_offset=0.0,
+        source="SENSOR.CSV",
+    )
+
+
+def test_every_pressure_the_reader_keeps_has_a_pressure_altitude():
+    # the barometer's range, 260 to 1260 hPa (BARO_LIMITS), is -1.9 to 10.1 km in the standard atmosphere
+    # (-5 to 81 km): no pressure of a log read has none
+    assert np.all(np.isfinite(barometer(BARO_LIMITS["pressure"]).pressure_altitude))
+
+
+def test_a_pressure_no_atmosphere_has_is_refused_not_an_altitude_of_nothing():
+    # a pressure of 0 was an infinite pressure altitude, a negative one NaN, without a word
+    with pytest.raises(ParameterError) as info:
+        _ = barometer([101325.0, 0.0]).pressure_altitude
+    assert info.value.parameter == "pressure"
+
+
+def test_a_sensor_log_without_a_barometer_has_no_pressure_altitudes():
+    assert barometer([]).pressure_altitude.shape == (0,)

@@ -474,7 +474,7 @@ def test_skyderby_csv_speeds_are_in_km_per_h(tmp_path):
 
 
 def test_sensor_pressure_altitude_is_the_icao_one(tmp_path):
-    """Against the standard formula h = 44330.77·(1 − (p/101325)^0.1902632) [m] (ICAO troposphere, geopotential)."""
+    """Against the ICAO table (Doc 7488/3): the pressures at 0, 1, 3, 4 and 6 km geopotential, as geometric altitudes."""
     f = fixes(10)
     write_flysight(tmp_path / "TRACK.CSV", format_flysight(**f, version=2))
     utc = f["utc"].astype("datetime64[ms]").astype(np.int64) / 1000.0
@@ -485,8 +485,12 @@ def test_sensor_pressure_altitude_is_the_icao_one(tmp_path):
     lines += [f"$BARO,{utc[0] + i:.3f},{p:.1f},20" for i, p in enumerate(pressures)]
     write(tmp_path, "\n".join(lines) + "\n", "SENSOR.CSV")
     sensor = read_track(tmp_path / "TRACK.CSV").sensor
-    expected = 44330.77 * (1.0 - (pressures / 101325.0) ** 0.1902632)
-    assert_allclose(sensor.pressure_altitude, expected, atol=0.5)
+    # geometric h = r₀·H/(r₀ − H), r₀ = 6356766 m (Doc 7488/3, eq. 8): 1000.157 m for 1000 m geopotential, and
+    # 5.7 m above it at 6 km, the GPS altitude's kind of height
+    geopotential = np.array([0.0, 1000.0, 3000.0, 4000.0, 6000.0])
+    expected = 6356766.0 * geopotential / (6356766.0 - geopotential)
+    # the table's pressures are rounded to 0.1 Pa: 0.05 Pa is 0.005 m of altitude at 1 km (dh/dp = −R·T/(g₀·p))
+    assert_allclose(sensor.pressure_altitude, expected, rtol=0.0, atol=0.01)
 
 
 def test_positions_of_a_part_are_those_of_the_whole_however_they_were_computed():

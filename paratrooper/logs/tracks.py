@@ -20,8 +20,9 @@ Plain CSV
 
 A units row (its cells empty or in parentheses) or a FlySight 2
 ``$UNIT,GNSS`` line is read: ``ft`` and ``ft/s`` are converted to metres
-(:data:`UNITS`), a unit not known there is refused. A file is UTF-8 or
-gzip-compressed UTF-8.
+(:data:`UNITS`); a unit not known there is refused, and so is one the
+values contradict (the altitude's rate against velD, :func:`_altitude_mismatch`).
+A file is UTF-8 or gzip-compressed UTF-8.
 
 What is kept
 ------------
@@ -185,23 +186,27 @@ class SensorLog:
 
     @property
     def pressure_altitude(self) -> np.ndarray:
-        """ICAO pressure altitude of each barometer sample [m]: the geopotential height of its pressure.
+        """ICAO pressure altitude of each barometer sample [m]: the geometric altitude of its pressure.
 
-        Notes
-        -----
-        In the troposphere, ``H = (T₀/β)·((p/p₀)^(−βR/g₀) − 1)`` with the ICAO
-        base values (Doc 7488/3, eq. 12 inverted); above 11 km the isothermal
-        layer, ``H = H₁ − (R·T₁/g₀)·ln(p/p₁)``. It differs from the GPS
-        altitude by the day's departure from the standard atmosphere.
+        The standard atmosphere's own inversion
+        (:func:`paratrooper.physics.atmosphere.pressure_altitude`). Geometric,
+        not geopotential, as the GPS altitude it is held against
+        (:func:`_barometer_lag`) and printed beside is: the two differ by
+        ``h − H = h²/(r₀ + h)``, 0.16 m at 1 km and 2.5 m at 4 km. The
+        reader keeps only pressures the sensor can measure
+        (:data:`BARO_LIMITS`, 26 to 126 kPa: -1.9 to 10.1 km), all inside the
+        standard atmosphere's range. It differs from the GPS altitude by the
+        day's departure from the standard atmosphere.
+
+        Raises
+        ------
+        ParameterError
+            ``"pressure"`` for a pressure outside the standard atmosphere's
+            (only in a log not made by :func:`read_sensor`).
         """
-        from paratrooper.physics.atmosphere import ISA_G0, ISA_LAYERS, ISA_R
+        from paratrooper.physics.atmosphere import pressure_altitude
 
-        p = np.asarray(self.pressure, dtype=float)
-        low, high = ISA_LAYERS[0], ISA_LAYERS[1]
-        with np.errstate(invalid="ignore", divide="ignore"):
-            tropo = low.temperature / low.lapse * ((p / low.pressure) ** (-low.lapse * ISA_R / ISA_G0) - 1.0)
-            above = high.base - ISA_R * high.temperature / ISA_G0 * np.log(p / high.pressure)
-        return np.where(p >= high.pressure, tropo, above)
+        return np.asarray(pressure_altitude(self.pressure), dtype=float)
 
 
 @dataclass(frozen=True)
@@ -416,9 +421,11 @@ def read_track(
     ParameterError
         ``"log"`` if the file is missing, empty or of another format, if fewer
         than :data:`MIN_READABLE` rows can be read or are valid fixes (the
-        message says how many were and why the others were not), or if it has
-        no valid fix. ``"sensor"`` if a `sensor` file given by its path cannot
-        be read (:func:`read_sensor`).
+        message says how many were and why the others were not), if it has
+        no valid fix, or if a column's unit is one the reader does not know
+        (:func:`_unit_factors`) or one its values contradict
+        (:func:`_altitude_mismatch`). ``"sensor"`` if a `sensor` file given
+        by its path cannot be read (:func:`read_sensor`).
     """
     path = Path(path)
     text = _log_text(path, "log")
@@ -446,6 +453,7 @@ def read_track(
         raise ParameterError("log", f"{where} has a header but no data rows")
     table, numbers, truncated = _table(rows, numbers, len(columns), dropped)
     data = _columns(columns, table, numbers, where, dropped, len(truncated), factors)
+    data["written_units"] = _written_units(columns, units)
     notes += truncated
     track = _build(
         data, kind, str(path), len(rows), notes, dropped, min_satellites, max_h_acc, max_v_acc, max_s_acc, where
@@ -582,7 +590,7 @@ def _unit_factors(
     written_as: dict[str, str] = {}
     how: dict[str, None] = {}  # the conversions, each once, in order
     for key, j in (_column_index(header) if index is None else index).items():
-        written = cells[j].strip().strip("()").strip() if j < len(cells) else ""
+        written = _written_unit(cells, j)
         unit = written.lower()
         known = table[key]
         if unit not in known:
@@ -603,6 +611,29 @@ def _unit_factors(
         return factors, None
     said = "; ".join(f"{', '.join(names)} in {written_as[unit]}" for unit, names in converted.items())
     return factors, TrackNote("units", f"{said} ({source}): converted with {'; '.join(how)}")
+
+
+#: A log's units row as :func:`_written_units` gives it: the column name and the unit as written of each
+#: quantity (:data:`_ALIASES`), and where the row is (``"its units row, line 2"``).
+_Written = tuple[dict[str, tuple[str, str]], str]
+
+
+def _written_unit(cells: list[str], j: int) -> str:
+    """The unit a units row's `cells` give column `j`, as written without its parentheses ("" for none)."""
+    return cells[j].strip().strip("()").strip() if j < len(cells) else ""
+
+
+def _written_units(header: list[str], units: tuple[list[str], str] | None) -> _Written | None:
+    """The name and the written unit of each quantity's column (:func:`_written_unit`), and where the units row is.
+
+    What :func:`_altitude_mismatch` needs to name a units row that the
+    values contradict; None without a units row.
+    """
+    if units is None:
+        return None
+    cells, source = units
+    columns = {key: (header[j].strip(), _written_unit(cells, j)) for key, j in _column_index(header).items()}
+    return columns, source
 
 
 def _gpx_columns(text: str, where: str, dropped: _Dropped) -> tuple[dict[str, Any], int]:
@@ -1582,7 +1613,14 @@ def _build(
         notes.append(TrackNote("derived", "no velD column: vertical speed differentiated from the altitude"))
     if data.get("vel_down") is not None or data.get("v_speed") is not None:
         # a logged vertical speed: held against the altitude's own rate (a derived one is that rate)
-        note = _altitude_mismatch(t, arrays["altitude"], arrays["vel_down"], kmh=data.get("vel_down") is None)
+        note = _altitude_mismatch(
+            t,
+            arrays["altitude"],
+            arrays["vel_down"],
+            kmh=data.get("vel_down") is None,
+            units=data.get("written_units"),
+            where=where,
+        )
         if note is not None:
             notes.append(note)
     lat, lon = arrays["lat"], arrays["lon"]
@@ -1687,7 +1725,14 @@ def _velocity_mismatch(
     return TrackNote("mismatch", message, int(moving.sum()))
 
 
-def _altitude_mismatch(t: np.ndarray, altitude: np.ndarray, vel_down: np.ndarray, kmh: bool) -> TrackNote | None:
+def _altitude_mismatch(
+    t: np.ndarray,
+    altitude: np.ndarray,
+    vel_down: np.ndarray,
+    kmh: bool,
+    units: _Written | None = None,
+    where: str = "the log",
+) -> TrackNote | None:
     """A note if the altitude does not change as the logged vertical speed (velD, positive down) says, else None.
 
     The check of :func:`_velocity_mismatch`, on the vertical: over the fixes
@@ -1695,13 +1740,45 @@ def _altitude_mismatch(t: np.ndarray, altitude: np.ndarray, vel_down: np.ndarray
     against velD. Here the scale is known, 1 (metres and metres per second):
     the least-squares scale ``c`` of the rate on velD (:func:`_scale`) more
     than :data:`MISMATCH` from 1 is a mismatch, and within :data:`EXPLAINED`
-    of an explanation's scale the note names it: ``1/FOOT`` (the altitude in
-    feet, :data:`~paratrooper.physics.glide.FOOT`), −1 (velD of the opposite
-    sign), and for `kmh` (Skyderby's speeds, read as km/h) :data:`KMH` (the
-    speeds in m/s). The scale, not the median misfit of each fix, is judged:
-    the rate of an altitude with white noise of 1 m at 5 Hz scatters by
-    3.5 m/s, half a climbing aircraft's 8 m/s, which that median would count
-    and the scale averages out (velD, the regressor, scatters by 0.1-0.3 m/s).
+    of an explanation's scale the note names it. The scale tells which
+    column is off and by what factor: the altitude read at ``a`` times its
+    true value gives ``c = a``, velD read at ``b`` times its own gives
+    ``c = 1/b``. So ``1/FOOT`` (3.281, :data:`~paratrooper.physics.glide.FOOT`)
+    is an altitude in feet read as metres, or a velD in m/s read as ft/s
+    (its units row says ft/s); ``FOOT`` (0.3048) an altitude in metres read
+    as feet (its units row says ft), or a velD in ft/s read as m/s; −1 a
+    velD of the opposite sign; and for `kmh` (Skyderby's speeds, read as
+    km/h) :data:`KMH`, the speeds in m/s. Where both columns could be the
+    one, the column a units row converted is named: undoing the reader's
+    own conversion puts the scale back at 1.
+
+    The scale, not the median misfit of each fix, is judged: the rate of an
+    altitude with white noise of 1 m at 5 Hz scatters by 3.5 m/s, half a
+    climbing aircraft's 8 m/s, which that median would count and the scale
+    averages out (velD, the regressor, scatters by 0.1-0.3 m/s).
+
+    Parameters
+    ----------
+    t : ndarray
+        Times of the fixes [s].
+    altitude : ndarray
+        Altitude as read [m].
+    vel_down : ndarray
+        Vertical speed as read, positive down [m/s].
+    kmh : bool
+        Whether `vel_down` is Skyderby's ``v_speed``, read as km/h.
+    units : tuple, optional
+        The log's units row (:func:`_written_units`); None without one.
+    where : str
+        The file, quoted, for a refusal.
+
+    Raises
+    ------
+    ParameterError
+        ``"log"`` if the explanation is a unit a column's units row
+        contradicts (it gives the column a unit, and the values look in
+        another), naming the column, what its units row says and what the
+        values look like.
     """
     moving = np.isfinite(vel_down) & (np.abs(vel_down) > MOVING)
     if int(moving.sum()) < MOVING_FIXES:
@@ -1710,16 +1787,51 @@ def _altitude_mismatch(t: np.ndarray, altitude: np.ndarray, vel_down: np.ndarray
     scale = _scale(vel_down[moving], rate)
     if not abs(scale - 1.0) > MISMATCH:
         return None
+    written, source = units if units is not None else ({}, "")
+    speed = "v_speed" if kmh else "vel_down"
+    altitude_unit, speed_unit = (written.get(key, ("", ""))[1].lower() for key in ("altitude", speed))
+    # Each explanation as (its scale, the column it blames, the unit that column's values then look in). First
+    # a conversion the reader made by a units row: undone, it puts the scale back at 1, so it is named before
+    # the other column read as written (a velD row saying ft/s and a scale of 3.281: velD's values in m/s, not an
+    # altitude in feet).
+    converted: list[tuple[float, str, str | None]] = [(FOOT, "altitude", "metres")] if altitude_unit == "ft" else []
+    if speed_unit == "ft/s":
+        converted.append((1.0 / FOOT, speed, "m/s"))
+    # Then a column read as written whose values are in another unit (None: of the opposite sign), with the
+    # note's words.
+    as_written: list[tuple[float, str, str | None, str]] = []
+    if altitude_unit != "ft":
+        as_written.append((1.0 / FOOT, "altitude", "feet", "the altitude looks in feet"))
+    if kmh:
+        as_written.append((KMH, speed, "m/s", "the speeds look in m/s, not km/h"))
+    elif speed_unit != "ft/s":
+        as_written.append((FOOT, speed, "ft/s", "velD looks in ft/s"))
+    as_written.append((-1.0, speed, None, "velD looks of the opposite sign"))
+    found = [e for e in as_written if abs(scale / e[0] - 1.0) < EXPLAINED]
+    contradicted = [e for e in converted if abs(scale / e[0] - 1.0) < EXPLAINED]
+    contradicted += [e[:3] for e in found[:1] if e[2] is not None and written.get(e[1], ("", ""))[1]]
+    if contradicted:
+        # A units row the values contradict is refused, as a unit the reader does not know and a second $UNIT
+        # line that says otherwise are: the reader would put the wrong factor on every value of the column (an
+        # exit at 1249 m for 4097 m, a belly fall at 16 m/s). A mismatch no units row speaks for (a column
+        # without a unit, a sign) stays a note: the reader changed nothing, and the note says which column to
+        # mistrust.
+        expected, key, looks = contradicted[0]
+        name, unit = written[key]
+        how = "1 m/s = 3.6 km/h" if key == "v_speed" else f"1 ft = {FOOT:g} m"
+        said = {k: f"{written[k][0]} (in {written[k][1] or 'no unit'})" for k in ("altitude", speed) if k in written}
+        raise ParameterError(
+            "log",
+            f"{where}: column {name!r} is in {unit!r} ({source}), but its values look in {looks}: as read, "
+            f"{said.get('altitude', 'the altitude')} changes {scale:.3f} times as fast as "
+            f"{said.get(speed, 'velD')} says, within {100 * EXPLAINED:.0f} % of {expected:.4g} ({how})",
+        )
     message = (
         f"the altitude changes {scale:.3f} times as fast as velD says (least squares, while moving), not 1: "
         "the altitude or the vertical speed is not what its column says"
     )
-    explanations = [(1.0 / FOOT, "the altitude looks in feet"), (-1.0, "velD looks of the opposite sign")]
-    if kmh:
-        explanations.append((KMH, "the speeds look in m/s, not km/h"))
-    for expected, why in explanations:
-        if abs(scale / expected - 1.0) < EXPLAINED:
-            message += f"; {expected:.4g} within {100 * EXPLAINED:.0f} %: {why}"
+    for expected, _, _, why in found:
+        message += f"; {expected:.4g} within {100 * EXPLAINED:.0f} %: {why}"
     return TrackNote("mismatch", message, int(moving.sum()))
 
 
