@@ -982,3 +982,20 @@ def test_a_varied_partners_centre_out_of_range_is_named_where_it_was_given(capsy
         "paratrooper: error: --vary canopy-cd=normal:5:0.02: its centre 5 is not allowed: "
         "must be a finite number >= 0.05 and <= 3 [-], got 5.0"
     )
+
+
+def test_a_scenarios_gliding_canopy_is_checked_with_the_options_that_change_it(tmp_path):
+    # measured before: the file's brake point (12 m/s) refused against the file's trim (10 m/s), although
+    # --canopy-airspeed 14 made the trim the faster
+    from paratrooper.cli.main import build_parser
+    from paratrooper.cli.options import jump_from_args
+
+    path = tmp_path / "gc.toml"
+    path.write_text(
+        "[glide_canopy]\nairspeed = 10.0\nglide_ratio = 2.5\nmax_turn_rate = 20.0\nbrakes = 0.5\n"
+        "brake_airspeed = 12.0\nbrake_glide_ratio = 2.0\n"
+    )
+    args = build_parser().parse_args(["simulate", "--scenario", str(path), "--canopy-airspeed", "14"])
+    canopy = jump_from_args(args).canopy
+    assert canopy.airspeed == 14.0
+    assert canopy.brake_airspeed == 12.0

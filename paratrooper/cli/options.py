@@ -755,6 +755,12 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
     if args.scenario is not None:
         _check_overridden(args.scenario, layer)
     partner, partner_where = _varied_partner(args, layer, data)
+    table = data.get("glide_canopy")
+    changes = canopy_changes(args) if getattr(args, "canopy", None) is None else {}
+    if isinstance(table, dict) and changes:
+        # the options change the scenario's gliding canopy (_glide_jump): checked as the file gave it, a brake
+        # point faster than the file's trim was refused although --canopy-airspeed made it the slower
+        data = {**data, "glide_canopy": {**table, **changes}}
     merged = apply_layer(apply_layer(data, partner) if partner else data, layer)
     try:
         jump = Jump.from_dict(merged)
