@@ -696,3 +696,14 @@ def test_a_footprints_target_is_checked(target):
     result = synthetic(np.zeros((3, 2)))
     with pytest.raises(ParameterError, match="^target: "):
         result.statistics(target)
+
+
+@pytest.mark.parametrize(
+    ("text", "unit"), [("mass=normal:80:-5", "kg"), ("wind-x=normal:1:-2", "m/s"), ("deploy-offset=normal:0:-1", "m")]
+)
+def test_a_distributions_number_is_said_in_its_parameters_unit(text, unit):
+    # measured before: "std must be a finite number >= 0 [-]" for a mass's spread
+    from paratrooper.planning.uncertainty import parse_vary
+
+    with pytest.raises(ParameterError, match=rf"std must be a finite number >= 0 \[{unit}\]"):
+        parse_vary(text)

@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 
 from paratrooper.errors import ParameterError
-from paratrooper.validation import check_number, plain
+from paratrooper.validation import LIMITS, check_number, plain
 
 DISTRIBUTIONS = ("normal", "uniform", "choice")
 #: Numeric jump parameters that may be varied, with their units.
@@ -204,8 +204,19 @@ def parameter_name(text: str, where: str = "vary") -> str:
     return name
 
 
-def parse_distribution(text: str, where: str = "vary") -> Distribution:
-    """``normal:MEAN:STD[:LOW:HIGH]``, ``uniform:LOW:HIGH`` or ``choice:V1[:V2...]``."""
+def unit_of(name: str) -> str:
+    """The unit of the parameter `name` (:data:`~paratrooper.validation.LIMITS`), for its distribution's messages."""
+    limit = LIMITS.get("deploy_altitude" if name == DEPLOY_OFFSET else name)
+    return "-" if limit is None else limit.unit
+
+
+def _in_unit(exc: ParameterError, unit: str) -> str:
+    """`exc`'s message with a distribution's number in `unit` (a distribution alone knows none: ``[-]``)."""
+    return exc.message.replace("[-]", f"[{unit}]")
+
+
+def parse_distribution(text: str, where: str = "vary", unit: str = "-") -> Distribution:
+    """``normal:MEAN:STD[:LOW:HIGH]``, ``uniform:LOW:HIGH`` or ``choice:V1[:V2...]``, its numbers in `unit`."""
     kind, *numbers = text.strip().split(":")
     kind = kind.strip().lower()
     usage = "normal:MEAN:STD (optionally :LOW:HIGH), uniform:LOW:HIGH or choice:V1:V2:..."
@@ -223,7 +234,7 @@ def parse_distribution(text: str, where: str = "vary") -> Distribution:
             return Choice(tuple(values))
         return _CLASSES[kind](*values)
     except ParameterError as exc:
-        raise ParameterError(where, f"{text!r}: {exc.parameter} {exc.message}") from None
+        raise ParameterError(where, f"{text!r}: {exc.parameter} {_in_unit(exc, unit)}") from None
 
 
 def parse_vary(text: str) -> tuple[str, Distribution]:
@@ -231,7 +242,8 @@ def parse_vary(text: str) -> tuple[str, Distribution]:
     if "=" not in text:
         raise ParameterError("vary", f"{text!r} must be PARAM=DIST:A:B, e.g. wind-x=normal:0:2")
     name, spec = text.split("=", 1)
-    return parameter_name(name), parse_distribution(spec)
+    parameter = parameter_name(name)
+    return parameter, parse_distribution(spec, unit=unit_of(parameter))
 
 
 def parse_varies(texts: Sequence[str]) -> dict[str, tuple[Distribution, str]]:
@@ -264,7 +276,7 @@ def from_table(table: dict[str, Any]) -> dict[str, Distribution]:
             raise ParameterError(where, f"is {keys[name]!r} again: give each parameter once")
         keys[name] = key
         if isinstance(spec, str):
-            out[name] = parse_distribution(spec, where)
+            out[name] = parse_distribution(spec, where, unit_of(name))
             continue
         if not isinstance(spec, dict) or spec.get("distribution") not in _CLASSES:
             raise ParameterError(
@@ -289,7 +301,7 @@ def from_table(table: dict[str, Any]) -> dict[str, Distribution]:
                 where, f"{cls.__name__} needs {', '.join(needed)}{more}; missing {', '.join(missing)}"
             ) from None
         except ParameterError as exc:
-            raise ParameterError(where, f"{exc.parameter} {exc.message}") from None
+            raise ParameterError(where, f"{exc.parameter} {_in_unit(exc, unit_of(name))}") from None
     return out
 
 
