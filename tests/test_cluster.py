@@ -8,6 +8,8 @@ of a 2,000-sample dispersion and take the scheduler away under a run.
 
 from __future__ import annotations
 
+import contextlib
+import csv
 import json
 import os
 import signal
@@ -91,6 +93,9 @@ def test_a_cluster_option_without_dask_names_the_extra(tmp_path, monkeypatch, ca
         # an internal error: urlsplit's ValueError of a bracket left open, and an IPv6 address that is none
         ([*DISPERSION, "--dask-scheduler", "tcp://[::1"], "--dask-scheduler: must be a scheduler's address"),
         ([*DISPERSION, "--dask-scheduler", "tcp://[zz]:8786"], "--dask-scheduler: must be a scheduler's address"),
+        # Dask's "ValueError: missing port number", and "not enough values to unpack" for an in-process address
+        ([*DISPERSION, "--dask-scheduler", "notaurl"], "--dask-scheduler: needs the scheduler's port too"),
+        ([*DISPERSION, "--dask-scheduler", "inproc://x"], "--dask-scheduler: needs the scheduler's port too"),
         (
             ["plan", "--target-at", "45", "7", "--heading", "90", "--dask-local", "2"],
             "no Monte Carlo or reachable area",
@@ -122,17 +127,61 @@ def test_dispersion_on_a_scheduler_gives_the_files_of_one_machine(tmp_path, caps
     assert "wrote" in capsys.readouterr().out
 
 
-def test_an_unreachable_scheduler_is_one_line_and_no_file(tmp_path, monkeypatch, capsys):
+def test_a_refused_scheduler_is_one_line_at_once_and_no_file(tmp_path, monkeypatch, capsys):
+    # Dask retries a refused connection: "OSError: Timed out trying to connect ... after 10 s"
     from paratrooper.cli import cluster
 
-    monkeypatch.setattr(cluster, "CONNECT_TIMEOUT", 0.5)
+    monkeypatch.setattr(cluster, "CONNECT_TIMEOUT", 3.0)
     monkeypatch.chdir(tmp_path)
+    start = time.monotonic()
     status = main([*DISPERSION, "--samples", "3", "--csv", "s.csv", "--dask-scheduler", "tcp://127.0.0.1:1"])
+    took = time.monotonic() - start
     err = capsys.readouterr().err.strip().splitlines()
     assert status == 2
-    assert len(err) == 1
-    assert "--dask-scheduler: cannot reach a Dask scheduler at 'tcp://127.0.0.1:1'" in err[0]
+    assert err == [
+        "paratrooper: error: --dask-scheduler: no Dask scheduler answered at 'tcp://127.0.0.1:1': connection refused"
+    ]
+    assert took < 2.0
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_host_that_is_not_known_is_said_in_words(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    address = "tcp://scheduler.invalid:8786"  # a name no resolver knows (RFC 6761)
+    assert main([*DISPERSION, "--samples", "3", "--dask-scheduler", address]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [
+        f"paratrooper: error: --dask-scheduler: cannot reach a Dask scheduler at {address!r}: "
+        "no host is known as 'scheduler.invalid'"
+    ]
+
+
+def test_dasks_errors_are_said_without_their_class_names(capsys):
+    assert main([*DISPERSION, "--samples", "3", "--dask-scheduler", "foo://host:1"]) == 2
+    err = capsys.readouterr().err
+    assert "unknown address scheme 'foo'" in err
+    assert "Error" not in err  # "ValueError: unknown address scheme"
+
+
+def test_a_failure_in_words_is_the_systems_reason_of_its_cause():
+    from paratrooper.cli.cluster import _in_words
+
+    try:
+        try:
+            raise ConnectionRefusedError(111, "Connection refused")
+        except ConnectionRefusedError as refused:
+            raise OSError("Timed out trying to connect to tcp://127.0.0.1:1 after 10 s") from refused
+    except OSError as dasks:
+        said = _in_words(dasks)
+    assert said == "connection refused"
+
+
+def test_a_failure_with_no_text_is_said_by_its_kind():
+    from concurrent.futures import CancelledError
+
+    from paratrooper.cli.cluster import _in_words
+
+    assert _in_words(CancelledError()) == "its work was cancelled"
 
 
 class _Server:
@@ -203,6 +252,41 @@ def test_a_server_that_is_no_dask_scheduler_is_one_line_in_time(answer, said, tm
     assert err[0].startswith("paratrooper: error: --dask-scheduler: " + said.format(port=server.port))
     assert took < 10.0  # the timeout and its 2-s grace, with room for a loaded machine
     assert list(tmp_path.iterdir()) == []
+
+
+def _blocked_stop_signals() -> list[str]:
+    """In a worker: the stop signals blocked in the thread that runs a sample."""
+    from paratrooper.gekko.interrupts import STOP_SIGNALS
+
+    return sorted(signal.Signals(n).name for n in signal.pthread_sigmask(signal.SIG_BLOCK, ()) & STOP_SIGNALS)
+
+
+def _print_stray() -> None:
+    print("stray line of a worker", flush=True)
+
+
+def _local(workers: int):
+    import argparse
+
+    from paratrooper.cli.cluster import cluster_executor
+
+    return cluster_executor(argparse.Namespace(dask_local=workers, dask_scheduler=None))
+
+
+def test_a_local_worker_runs_its_samples_with_no_stop_signal_blocked(tmp_path, monkeypatch):
+    # a blocked stop is held while ignored: one that came between the fork of an apm and its new session killed it
+    monkeypatch.setenv("TMPDIR", str(tmp_path))
+    with _local(1) as executor:
+        blocked = executor.submit(_blocked_stop_signals).result()
+    assert blocked == []
+
+
+def test_what_a_local_worker_prints_is_not_the_commands_output(tmp_path, monkeypatch, capfd):
+    # GEKKO prints "Error: 'results.json' not found" for a failed solve: a worker's print reached the command's stdout
+    monkeypatch.setenv("TMPDIR", str(tmp_path))
+    with _local(1) as executor:
+        executor.submit(_print_stray).result()
+    assert "stray" not in capfd.readouterr().out
 
 
 # --- real clusters of processes (slow) -------------------------------------------------------------
@@ -336,3 +420,25 @@ def test_a_stop_of_a_local_cluster_stops_in_one_line_and_leaves_no_process(tmp_p
     alive = [p for p in family if psutil.pid_exists(p) and psutil.Process(p).status() != psutil.STATUS_ZOMBIE]
     assert alive == []
     assert sorted(p.name for p in tmp_path.iterdir()) == ["s.csv"]
+
+
+def _ignore_hangups() -> None:
+    signal.signal(signal.SIGHUP, signal.SIG_IGN)  # as nohup runs a command
+
+
+@pytest.mark.slow
+def test_stops_sent_to_the_group_all_along_kill_no_solve_of_a_worker(tmp_path):
+    # a SIGHUP to the group that came between the fork of a worker's apm and its new session killed the apm:
+    # every sample failed and GEKKO printed "Error: 'results.json' not found" on stdout for each
+    argv = [*DISPERSION, "--samples", "20", "--csv", "s.csv", "--dask-local", "2"]
+    proc = _paratrooper(argv, tmp_path, preexec_fn=_ignore_hangups)  # the run itself goes on
+    while proc.poll() is None:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(proc.pid, signal.SIGHUP)
+        time.sleep(0.002)
+    out, err = proc.communicate(timeout=120)
+    with open(tmp_path / "s.csv", newline="") as file:
+        statuses = [row["status"] for row in csv.DictReader(file)]
+    assert proc.returncode == 0, err
+    assert "results.json" not in out
+    assert statuses == ["ok"] * 20

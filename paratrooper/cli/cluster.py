@@ -19,7 +19,9 @@ import argparse
 import contextlib
 import importlib.util
 import logging
+import os
 import signal
+import sys
 import tempfile
 import threading
 import warnings
@@ -94,32 +96,42 @@ def check_cluster(args: argparse.Namespace, applies: bool = True, needs: str = "
 
 
 def _check_address(option: str, address: str) -> None:
-    """Refuse an address no scheduler can have (a port outside 1 to 65535, a dotted IPv4 that is none), before connecting.
+    """Refuse an address no scheduler can have (no port, a port outside 1 to 65535, a dotted IPv4 that is none).
 
-    Dask would try it for its whole connect timeout (10 s) before saying so.
+    Dask would try some for its whole connect timeout (10 s) before saying so,
+    and say others with its own exception's text ("not enough values to
+    unpack" for ``inproc://x``, an in-process address).
     """
     import ipaddress
-    from urllib.parse import urlsplit
 
-    try:
-        parts = urlsplit(address if "://" in address else f"tcp://{address}")
-        port = parts.port
-        host = parts.hostname or ""
-    except ValueError:  # a bracket left open ('tcp://[::1'), a port that is no number
-        parts, port, host = None, -1, ""
-    wrong = port is not None and not 1 <= port <= 65535
+    parts = _parts(address)
+    if parts is not None and parts[2] is None:
+        raise ParameterError(option, f"needs the scheduler's port too, as in tcp://HOST:8786, got {address[:80]!r}")
+    wrong = parts is None or not 1 <= (parts[2] or 0) <= 65535
+    host = "" if parts is None else parts[1]
     if not wrong and host.replace(".", "").isdigit():
         try:
             ipaddress.IPv4Address(host)
         except ValueError:
             wrong = True
-    if not wrong and parts is not None and "[" in parts.netloc:  # an IPv6 address in brackets must be one
+    if not wrong and "[" in address:  # an IPv6 address in brackets must be one
         try:
             ipaddress.IPv6Address(host)
         except ValueError:
             wrong = True
     if wrong:
         raise ParameterError(option, f"must be a scheduler's address such as tcp://HOST:8786, got {address[:80]!r}")
+
+
+def _parts(address: str) -> tuple[str, str, int | None] | None:
+    """The scheme (``tcp`` when none is given, as Dask reads it), host and port of `address`; None if it is none."""
+    from urllib.parse import urlsplit
+
+    try:
+        parts = urlsplit(address if "://" in address else f"tcp://{address}")
+        return parts.scheme, parts.hostname or "", parts.port
+    except ValueError:  # a bracket left open ('tcp://[::1'), a port that is no number
+        return None
 
 
 @contextlib.contextmanager
@@ -132,7 +144,9 @@ def cluster_executor(args: argparse.Namespace) -> Iterator[Executor | None]:
     :class:`~paratrooper.errors.ExecutorError`. The worker processes of
     ``--dask-local`` ignore the stop signals (SIGINT, SIGTERM, SIGHUP): a
     terminal's Ctrl-C reaches them too, and it is this process that stops
-    them (after the samples running finish). Call :func:`check_cluster` first.
+    them (after the samples running finish); and they print nothing on this
+    process's standard output (:func:`dask_setup`). Call
+    :func:`check_cluster` first.
     """
     option = wanted(args)
     if option is None:
@@ -177,7 +191,7 @@ def cluster_executor(args: argparse.Namespace) -> Iterator[Executor | None]:
         except Exception as exc:
             if not _from_cluster(exc, client, distributed):
                 raise
-            raise ExecutorError(f"the Dask cluster failed: {_reason(exc)}") from exc
+            raise ExecutorError(f"the Dask cluster failed: {_in_words(exc)}") from exc
 
 
 def _deaf_to_stops(start: Callable[[], Any]) -> Any:
@@ -209,12 +223,43 @@ def _deaf_to_stops(start: Callable[[], Any]) -> Any:
 
 
 def dask_setup(worker: Any) -> None:
-    """Dask's preload hook, run in each worker process of ``--dask-local``: the stop signals ignored (see above)."""
+    """Dask's preload hook, run in each worker process of ``--dask-local``: deaf to the stops, and mute.
+
+    The stop signals are ignored (see above) and unblocked. A worker starts
+    with the signal mask of the thread that started the cluster, in which
+    :func:`_deaf_to_stops` blocks them (multiprocessing's resource tracker
+    unblocks SIGINT and SIGTERM on its way, SIGHUP stays blocked), and a
+    blocked signal is held even while ignored: a stop that reached the
+    process group between the fork of an ``apm`` and its new session would
+    be held in the child and kill it as soon as it gives the signals their
+    default action. The sample's solve would fail, and GEKKO print
+    "results.json not found" for it. Unblocked and ignored, such a signal is
+    dropped. The threads started from here on (the ones that run the
+    samples) take this mask.
+
+    The worker's standard output is the null device: its file descriptor is
+    the command's own, inherited, and nothing a worker prints (GEKKO prints
+    for a solve that failed) is the command's to say. A sample's result
+    and its errors come back through Dask.
+    """
     from paratrooper.gekko.interrupts import STOP_SIGNALS
 
     if threading.current_thread() is threading.main_thread():
         for signum in STOP_SIGNALS:
             signal.signal(signum, signal.SIG_IGN)
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, STOP_SIGNALS)
+    _mute_stdout()
+
+
+def _mute_stdout() -> None:
+    """Point this process's standard output (file descriptor 1, and so ``print``) at the null device."""
+    if sys.stdout is not None:
+        sys.stdout.flush()
+    null = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(null, 1)
+    finally:
+        os.close(null)
 
 
 def _from_cluster(exc: Exception, client: Any, distributed: Any) -> bool:
@@ -229,20 +274,26 @@ def _from_cluster(exc: Exception, client: Any, distributed: Any) -> bool:
 def _connect(distributed: Any, option: str, address: str) -> Any:
     """A client of the scheduler at `address`, or a ParameterError naming `option` within :data:`CONNECT_TIMEOUT`.
 
-    Dask's own timeout bounds the TCP connection only: a server that takes
-    it and never answers (a port kept open by something else) held the run
-    for minutes without a word, and one that answers in another protocol
-    (an HTTP proxy's 400) was decoded as a message of 3 EiB, a MemoryError.
-    The client is made in a daemon thread waited for a little longer than
-    Dask's timeout; one still waiting is left to the process's exit.
+    The address is first connected to as a plain TCP connection
+    (:func:`_reachable`): Dask retries a refused connection until its
+    timeout, and a host that refuses (no scheduler at that port) or is not
+    known should be said at once; only a silent address waits for the
+    timeout. Dask's own timeout bounds the TCP connection only: a server
+    that takes it and never answers (a port kept open by something else)
+    held the run for minutes without a word, and one that answers in
+    another protocol (an HTTP proxy's 400) was decoded as a message of
+    3 EiB, a MemoryError. So both are made in a daemon thread waited for a
+    little longer than Dask's timeout; one still waiting is left to the
+    process's exit.
     """
-    import threading
+    import socket
 
     shown = repr(address[:80])
     made: dict[str, Any] = {}
 
     def connect() -> None:
         try:
+            _reachable(address)
             made["client"] = distributed.Client(address, timeout=CONNECT_TIMEOUT)
         except BaseException as exc:  # reported by the caller's thread
             made["error"] = exc
@@ -250,21 +301,64 @@ def _connect(distributed: Any, option: str, address: str) -> Any:
     thread = threading.Thread(target=connect, name="paratrooper-dask-connect", daemon=True)
     thread.start()
     thread.join(CONNECT_TIMEOUT + 2.0)
-    if thread.is_alive():
-        raise ParameterError(option, f"no Dask scheduler answered at {shown} within {CONNECT_TIMEOUT:g} s")
     error = made.get("error")
+    if thread.is_alive() or isinstance(error, TimeoutError):  # TimeoutError: the probe's connection, silent
+        raise ParameterError(option, f"no Dask scheduler answered at {shown} within {CONNECT_TIMEOUT:g} s")
     if error is None:
         return made["client"]
-    if isinstance(error, (OSError, TimeoutError, ValueError, TypeError)):  # refused, unreachable, no address
-        raise ParameterError(option, f"cannot reach a Dask scheduler at {shown}: {_reason(error)}")
-    raise ParameterError(
-        option, f"the server at {shown} answered, but not as a Dask scheduler ({type(error).__name__})"
-    )
+    if isinstance(error, socket.gaierror):
+        host = (_parts(address) or ("", "", None))[1]
+        raise ParameterError(option, f"cannot reach a Dask scheduler at {shown}: no host is known as {host!r}")
+    if isinstance(error, OSError) and error.errno is not None:  # refused, unreachable
+        raise ParameterError(option, f"no Dask scheduler answered at {shown}: {_in_words(error)}")
+    if isinstance(error, (OSError, ValueError, TypeError)):  # Dask's: a scheme it does not know, TLS not set up
+        raise ParameterError(option, f"cannot reach a Dask scheduler at {shown}: {_in_words(error)}")
+    raise ParameterError(option, f"the server at {shown} answered, but not as a Dask scheduler")
 
 
-def _reason(exc: BaseException) -> str:
+#: Dask's address schemes whose connection is a TCP connection to the address's host and port.
+_OVER_TCP = frozenset({"tcp", "tls", "ws", "wss"})
+
+
+def _reachable(address: str) -> None:
+    """Open and close a TCP connection to `address`'s host and port (a scheme over TCP only); the OSError if none.
+
+    ``TimeoutError`` after :data:`CONNECT_TIMEOUT` for a silent address,
+    ``ConnectionRefusedError`` at once for a refused one, ``socket.gaierror``
+    for a host name that is not known. A scheduler takes the connection
+    and sees it close before Dask's handshake, which it logs at most as
+    information.
+    """
+    import socket
+
+    parts = _parts(address)
+    if parts is None or parts[0] not in _OVER_TCP or parts[2] is None:
+        return
+    socket.create_connection((parts[1], parts[2]), timeout=CONNECT_TIMEOUT).close()
+
+
+def _in_words(exc: BaseException) -> str:
+    """What `exc` says went wrong, in words and never its class's name.
+
+    The operating system's reason for a failed connection (``connection
+    refused``, ``network is unreachable``) where the exception or one it
+    came from has one, else the exception's text, else what its kind means.
+    """
+    cause: BaseException | None = exc
+    seen: set[int] = set()
+    while cause is not None and id(cause) not in seen:  # a chain can loop back on itself
+        if isinstance(cause, OSError) and cause.errno is not None and cause.strerror:
+            return cause.strerror[:1].lower() + cause.strerror[1:]
+        seen.add(id(cause))
+        cause = cause.__cause__ or cause.__context__
     text = " ".join(str(exc).split())
-    return f"{type(exc).__name__}: {text}" if text else type(exc).__name__
+    if text:
+        return text
+    if isinstance(exc, CancelledError):
+        return "its work was cancelled"
+    if isinstance(exc, TimeoutError):
+        return "it did not answer in time"
+    return "it gave no reason"
 
 
 def _quietly(close: Any, **kwargs: Any) -> None:
