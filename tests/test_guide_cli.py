@@ -14,6 +14,8 @@ from paratrooper.cli.main import main
 from paratrooper.gekko import guide as guidance
 from paratrooper.physics.glide import RAM_AIR
 
+from .conftest import ROOT
+
 
 def _error_line(capsys) -> str:
     err = capsys.readouterr().err.strip().splitlines()
@@ -368,3 +370,75 @@ def test_a_target_on_the_landing_of_a_solution_ending_above_the_ground_is_reacha
     assert main([*argv, "--target", "1558.47", "-1e-6", "--quiet"]) == 0
     line = next(x for x in capsys.readouterr().out.splitlines() if x.startswith("target"))
     assert ": reachable, miss distance " in line
+
+
+class _Timed:
+    """A standard error that notes when each line was written."""
+
+    def __init__(self) -> None:
+        self.lines: list[tuple[float, str]] = []
+
+    def write(self, text: str) -> int:
+        import time
+
+        self.lines.extend((time.monotonic(), line) for line in text.splitlines() if line.strip())
+        return len(text)
+
+    def flush(self) -> None:
+        pass
+
+    def isatty(self) -> bool:
+        return False
+
+
+def test_the_first_progress_line_comes_one_interval_after_the_guidance_starts(monkeypatch):
+    # a progress of each phase, started with it: a guidance just shorter than the interval, then the area, ran
+    # almost two intervals without a line
+    import time
+
+    from paratrooper.cli import options
+    from paratrooper.errors import ParameterError
+
+    interval = 0.5
+    monkeypatch.setattr(options, "PROGRESS_INTERVAL", interval)
+    started: list[float] = []
+
+    def guidance_of_little_time(*args, **kwargs):
+        started.append(time.monotonic())
+        time.sleep(0.7 * interval)
+
+    def area_of_three_directions(*args, progress=None, **kwargs):
+        for done in (1, 2, 3):
+            time.sleep(0.7 * interval)
+            progress(done)
+        raise ParameterError("reachable_area", "stands in for the area")  # nothing more to see
+
+    monkeypatch.setattr(guidance, "guide", guidance_of_little_time)
+    monkeypatch.setattr(guidance, "reachable_area", area_of_three_directions)
+    err = _Timed()
+    monkeypatch.setattr(sys, "stderr", err)
+    main(["guide", "--open-altitude", "500", "--target", "100", "0", "--reachable-area", "3"])
+    first = next(t for t, line in err.lines if not line.startswith("paratrooper: error:"))
+    assert first - started[0] < 1.6 * interval
+
+
+WEATHER = ["--weather", str(ROOT / "tests" / "data" / "era5-euroc-excerpt.nc"), "--time", "2022-10-14T12:00Z"]
+
+
+def test_a_weather_without_the_opening_on_the_map_asks_for_open_at_and_the_direction_of_x(capsys):
+    # guide's --heading is the direction of local +x at the opening, not an aircraft's track
+    argv = ["guide", "--open-altitude", "1000", "--target", "100", "0", *WEATHER]
+    assert main(argv) == 2
+    assert _error_line(capsys) == (
+        "paratrooper: error: --weather: needs the opening point on the map: give --open-at LAT LON and --heading DEG "
+        "(the true direction of local +x at the opening)"
+    )
+
+
+def test_a_weather_at_the_opening_without_heading_asks_for_the_direction_of_x(capsys):
+    argv = ["guide", "--open-altitude", "1000", "--target", "100", "0", "--open-at", "39.45", "-8.3", *WEATHER]
+    assert main(argv) == 2
+    assert _error_line(capsys) == (
+        "paratrooper: error: --heading: --open-at and --weather need the true direction of local +x at the opening: "
+        "give --heading DEG (0 to 360)"
+    )

@@ -8,9 +8,12 @@ line; a failed solve with status 1; nothing is written in either case.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
 import math
 import sys
+import threading
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -129,7 +132,7 @@ def add_parser(subparsers: Any) -> None:
     flight.add_argument(
         "--quiet",
         action="store_true",
-        help="no progress (the reachable area's bar at a terminal, a line every few seconds elsewhere)",
+        help="no progress (a bar at a terminal with --reachable-area, a line every few seconds elsewhere)",
     )
     from paratrooper.cli.cluster import add_cluster_options
 
@@ -325,9 +328,7 @@ def _weather(args: argparse.Namespace, frame: Any) -> tuple[Any, Any]:
     if weather is None:
         args.weather_used = None
         return None, None
-    if frame is None:
-        raise ParameterError("--weather", "needs the opening point on the map: give --open-at LAT LON and --heading")
-    ground = _ground(args)
+    ground = _ground(args)  # _frame refused --weather without the opening point on the map
     with weather_errors(args):  # a reader's error as the option typed (--weather, --open-at)
         profile = next(iter(weather.profiles().values()))
         use.check_ground(profile, ground)  # the canopy lands on it: the wind down to it must be the file's
@@ -399,7 +400,9 @@ def _frame(args: argparse.Namespace) -> Any:
 
     Its origin is the opening point (``--open-at``), or a whole jump's exit
     (``--exit`` with ``--scenario``); ``--heading`` is the true direction of
-    local x there (for a whole jump, the aircraft's track).
+    local +x there (for a whole jump, the aircraft's track). ``--weather``
+    is read over the opening point and turned onto these axes, so it needs
+    the frame too (a whole jump's is read as ``simulate`` reads it).
     """
     from paratrooper.io.geo import TrackFrame, check_heading, check_track_point
 
@@ -411,14 +414,15 @@ def _frame(args: argparse.Namespace) -> Any:
     option, origin, what, x = (
         ("--exit", args.exit, "the exit", "the aircraft's true track")
         if jump
-        else ("--open-at", args.open_at, "the opening point", "the true direction of local x")
+        else ("--open-at", args.open_at, "the opening point", "the true direction of local +x at the opening")
     )
     wants = [f"--{o}" for o in ("geojson", "kml", "map") if getattr(args, o) is not None]
+    weather = not jump and getattr(args, "weather", None) is not None
     check_one_target(args)
     if origin is None:
-        needs = "--target-at" if args.target_at is not None else (wants[0] if wants else None)
-        if needs is not None:
-            raise ParameterError(needs, f"needs {what} on the map: give {option} LAT LON and --heading")
+        asked = [*(["--target-at"] if args.target_at is not None else []), *wants, *(["--weather"] if weather else [])]
+        if asked:
+            raise ParameterError(asked[0], f"needs {what} on the map: give {option} LAT LON and --heading DEG ({x})")
         if not jump and args.heading is not None and args.wind_table is None:
             raise ParameterError("--heading", "applies to --open-at or a speed,direction --wind-table only")
         return None
@@ -426,7 +430,8 @@ def _frame(args: argparse.Namespace) -> Any:
         raise ParameterError("--start", "give either --start X Z (local metres) or --open-at LAT LON, not both")
     point = check_track_point(option, origin[0], origin[1])
     if args.heading is None:
-        raise ParameterError("--heading", f"{option} needs {x}: give --heading DEG (0 to 360)")
+        users = f"{option} and --weather need" if weather else f"{option} needs"
+        raise ParameterError("--heading", f"{users} {x}: give --heading DEG (0 to 360)")
     frame = TrackFrame(point, check_heading("--heading", args.heading))
     check_target_at(args, point, what)
     return frame
@@ -487,22 +492,20 @@ def _fly(args: argparse.Namespace, targets: dict[str, Any], frame: Any, executor
     canopy = flight.canopy
     target = local_target(args, frame)
     step = STEP if args.step is None else _step(args.step, flight)
-    from paratrooper.cli.options import heartbeat
-
-    with heartbeat("guide", args.quiet):
-        result = guide(flight, target, step=step, hit_tolerance=args.hit_tolerance) if target else None
-    area = None
-    if args.reachable_area is not None:
-        from paratrooper.cli.options import progress_of
-
-        with progress_of(args.reachable_area, "direction", args.quiet, "reachable area") as progress:
+    result = area = None
+    with _progress(args, guided=bool(target)) as flown:
+        if target:
+            result = guide(flight, target, step=step, hit_tolerance=args.hit_tolerance)
+            flown(1)
+        if args.reachable_area is not None:
+            before = 1 if target else 0
             area = reachable_area(
                 flight,
                 args.reachable_area,
                 step=step,
                 executor=executor,
                 workers=args.workers,
-                progress=progress,
+                progress=lambda done: flown(before + done),
             )
     print(_report(canopy, flight, result, area, frame, jump))
     data: dict[str, Any] = result.to_dict() if result is not None else {"canopy": canopy.to_dict()}
@@ -548,6 +551,55 @@ def _fly(args: argparse.Namespace, targets: dict[str, Any], frame: Any, executor
         for path in save_guidance_figures(result, args.figures, area, fmt=args.figure_format, option="--figures"):
             announce(path)
     return EXIT_OK
+
+
+@contextlib.contextmanager
+def _progress(args: argparse.Namespace, guided: bool) -> Iterator[Callable[[int], None]]:
+    """One progress for the whole run, from its start: yields ``flown(done)``, the flights done so far.
+
+    Without ``--reachable-area``, the one guidance solve's heartbeat (its
+    share done cannot be known). With it, one :func:`progress_bar` counts
+    the flights: the target's guidance (if `guided`) and the farthest
+    flight in each direction. A progress of each phase would start its
+    interval again with the phase: a guidance just shorter than the
+    interval, then the area, would run almost two intervals without a line.
+    A long solve gives no update, so a thread shows the progress again five
+    times an interval meanwhile: off a terminal a line comes every
+    :data:`~paratrooper.cli.options.PROGRESS_INTERVAL` seconds from the
+    start, and a terminal's bar shows its elapsed time running. Nothing
+    with ``--quiet``.
+    """
+    from paratrooper.cli import options
+
+    if args.reachable_area is None:
+        with options.heartbeat("guide", args.quiet):
+            yield lambda done: None
+        return
+    bar = options.progress_bar(args.reachable_area + int(guided), "flight", args.quiet, "guide")
+    if bar is None:
+        yield lambda done: None
+        return
+    lock = threading.Lock()  # the thread's and the caller's updates, one at a time
+
+    def flown(done: int) -> None:
+        with lock:
+            bar.update(done - bar.n)
+
+    stop = threading.Event()
+
+    def show() -> None:
+        while not stop.wait(options.PROGRESS_INTERVAL / 5.0):
+            with lock:
+                bar.update(0)
+
+    thread = threading.Thread(target=show, name="paratrooper-guide-progress", daemon=True)
+    thread.start()
+    try:
+        yield flown
+    finally:
+        stop.set()
+        thread.join()
+        bar.close()
 
 
 def _step(step: float, flight: Any) -> float:
