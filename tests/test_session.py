@@ -162,6 +162,21 @@ def test_an_apm_past_its_time_limit_is_killed(gekko_tmp, tmp_path, monkeypatch):
 
 
 @pytest.mark.skipif(os.name != "posix", reason="a shell script as apm")
+def test_an_apm_killed_from_outside_is_a_solve_error_and_prints_nothing(gekko_tmp, tmp_path, monkeypatch, capfd):
+    # measured before: GEKKO's load_results printed "Error: 'results.json' not found" onto stdout
+    fake = tmp_path / "apm"
+    fake.write_text("#!/bin/sh\nkill -KILL $$\n")  # the out-of-memory killer's way
+    fake.chmod(0o755)
+    monkeypatch.setattr(session, "apm_executable", lambda m: str(fake))
+    with GekkoSession(DECAY, label="killed") as s:
+        _decay(s.gekko)
+        with pytest.raises(SolveError, match="^killed: "):
+            s.solve()
+    assert capfd.readouterr().out == ""
+    assert gk_folders(gekko_tmp) == []
+
+
+@pytest.mark.skipif(os.name != "posix", reason="a shell script as apm")
 def test_a_group_that_stops_kills_its_running_apm(gekko_tmp, tmp_path, monkeypatch):
     monkeypatch.setattr(session, "apm_executable", lambda m: _fake_apm(tmp_path, 30))
     group = SolveGroup()

@@ -317,6 +317,10 @@ class GekkoSession:
                     self.group._ended(process)
         if "@error" in self.output:
             raise _Failed(self.output[self.output.find("@error") :])
+        if process is not None and process.returncode is not None and process.returncode < 0:
+            # apm killed by a signal (from outside: the out-of-memory killer, a stop sent to the group) wrote no
+            # results; GEKKO's load_results would print "Error: 'results.json' not found" onto the caller's stdout
+            raise _Failed(f"apm was killed by signal {-process.returncode}")
         if _infinite(self.folder):
             m._sanitize_results_json()
         m.load_results()
