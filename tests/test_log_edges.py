@@ -117,7 +117,8 @@ def test_fit_of_logs_too_few_of_whose_fits_are_adequate_is_status_1_after_the_wo
     for name, rows in (("a.CSV", text), ("b.CSV", later)):
         # a wingsuit: NOT ADEQUATE; the second a day later through other points, so that it is another jump
         (tmp_path / name).write_text(rows, encoding="utf-8")
-    argv = ("fit", tmp_path / "a.CSV", tmp_path / "b.CSV", "--no-bands", "--no-varying", "--workers", "1")
+    argv = ("fit", tmp_path / "a.CSV", tmp_path / "b.CSV", "--no-bands", "--no-varying", "--workers", "1", "--quiet")
+    # --quiet: a loaded machine took over 5 s, and the heartbeat line came before the error
     status, out, err = run(capsys, *argv, "--json", tmp_path / "out.json")
     assert status == 1
     assert one_line(err).startswith(
