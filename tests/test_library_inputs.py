@@ -637,3 +637,18 @@ def test_a_normals_unbounded_tails_are_no_bound():
     from paratrooper.planning.uncertainty import Normal
 
     check_inputs(REPORT_JUMP, {"mass": Normal(80.0, 50.0)}, None, 1, None)
+
+
+def test_a_trigger_the_jump_was_given_stays_beside_a_new_one():
+    # measured before: Jump(deploy_time=30).with_(deploy_altitude=900) dropped the 30-s pull, and a dispersion
+    # drawing the pull altitude over it deployed every sample at the altitude
+    from paratrooper.physics import Trigger
+
+    jump = Jump(deploy_time=30.0).with_(deploy_altitude=900.0)
+    assert jump.triggers == (Trigger.at_time(30.0), Trigger.at_altitude(900.0))
+
+
+def test_a_pull_altitude_replaces_the_reports_default_pull():
+    from paratrooper.physics import Trigger
+
+    assert REPORT_JUMP.with_(deploy_altitude=900.0).triggers == (Trigger.at_altitude(900.0),)

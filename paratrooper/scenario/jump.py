@@ -574,7 +574,12 @@ class Jump(CachedState):
             lower = _flatten(values)
             # a quantity given one way replaces the one given another way below it, as a scenario's key
             # replaces the report's (deploy_altitude the 60-s pull, a drag area the lumped drag)
-            lower.update(schema.cleared_by(k for k, v in flat.items() if v is not None))
+            cleared = schema.cleared_by(k for k, v in flat.items() if v is not None)
+            # a trigger the jump was given stays beside the new one: a dispersion drawing the pull altitude
+            # over Jump(deploy_time=30) dropped the 30-s pull, and every sample deployed at the altitude
+            lower.update(
+                {k: v for k, v in cleared.items() if k not in schema.COMBINED or lower[k] == PARAMETERS[k].default}
+            )
             data = {**lower, **flat}
             _check_flat(data)
             if not _LAYOUT.get():

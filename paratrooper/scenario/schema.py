@@ -356,6 +356,12 @@ ALTERNATIVES: tuple[tuple[tuple[str, ...], ...], ...] = (
 )
 
 
+#: The alternatives that also work together: a pull timer and a pull altitude are both triggers, the first
+#: to fire deploying. A jump changed by keyword clears the other only where it is the report's default
+#: (``Jump(deploy_altitude=1000)`` replaces the 60-s pull); one the user set stays (:class:`~paratrooper.Jump`).
+COMBINED: frozenset[str] = frozenset({"deploy_time", "deploy_altitude"})
+
+
 def cleared_by(keys: Any) -> dict[str, None]:
     """The parameters a layer giving `keys` clears: the other alternatives of each it gives (:data:`ALTERNATIVES`)."""
     keys = set(keys)
