@@ -652,3 +652,23 @@ def test_a_pull_altitude_replaces_the_reports_default_pull():
     from paratrooper.physics import Trigger
 
     assert REPORT_JUMP.with_(deploy_altitude=900.0).triggers == (Trigger.at_altitude(900.0),)
+
+
+@pytest.mark.parametrize(
+    "jump",
+    [
+        Jump(aad_altitude=2000.0, duration=200.0),
+        Jump(deploy_altitude=1000.0, duration=200.0),
+        Jump(duration=math.inf),
+        Jump(gravity_model="inverse-square"),
+    ],
+    ids=["aad", "pull altitude", "to the ground", "inverse-square"],
+)
+def test_the_reports_settings_refuse_a_jump_that_is_not_the_reports_model(jump):
+    # measured before: the AAD and inverse-square gravity dropped (the report's 251.27 m every time), a pull
+    # altitude a TypeError and a duration to the ground an OverflowError
+    from paratrooper import simulate
+    from paratrooper.gekko.settings import REPORT
+
+    with pytest.raises(ParameterError, match="^settings: 'report' solves the report's own model only: "):
+        simulate(jump, settings=REPORT)

@@ -962,6 +962,13 @@ def simulate(
     check_runner(progress=progress)
     began = _time.perf_counter()
     settings = chosen_settings(settings, jump.numerics.fidelity)
+    if settings.plan == "report" and jump.numerics.fidelity != "report":
+        # the report's plan solves its one model: an AAD, a fill, an added mass or inverse-square gravity were
+        # dropped without a word, and a duration to the ground overflowed; the jump's own rule for it says why
+        try:
+            dataclasses.replace(jump, numerics=dataclasses.replace(jump.numerics, fidelity="report"))
+        except ParameterError as exc:
+            raise ParameterError("settings", f"{settings.name!r} solves the report's own model only: {exc}") from None
     frame = air_frame(jump, settings)
     if frame is not None:
         relative, turn = frame

@@ -642,7 +642,7 @@ class Jump(CachedState):
             raise ParameterError(
                 "fidelity",
                 "'report' reproduces the report's own model only: lumped drag, deploy by time, "
-                "instant opening, component drag law; use 'accurate' for this jump",
+                "instant opening, component drag law, constant gravity; use 'accurate' for this jump",
             )
         self._check_run_length()
 
@@ -770,6 +770,7 @@ class Jump(CachedState):
             and self.canopy.fill_time == 0.0
             and self.canopy.added_mass_terms == (0.0, 0.0)  # the report's canopy carries no air
             and self.drag_law == "component"
+            and self.gravity_model == "constant"
             and not self.has_wind
         )
 
