@@ -672,3 +672,11 @@ def test_the_reports_settings_refuse_a_jump_that_is_not_the_reports_model(jump):
 
     with pytest.raises(ParameterError, match="^settings: 'report' solves the report's own model only: "):
         simulate(jump, settings=REPORT)
+
+
+def test_a_gliding_canopys_fill_time_of_zero_given_by_keyword_opens_it_at_once():
+    # measured before: the preset's 3 s kept, the 0 dropped (a flat fill time replaced it only if not 0)
+    jump = Jump(glide_canopy="mc6", drag_law="vector")
+    assert jump.canopy.fill_time == 3.0
+    assert jump.with_(fill_time=0.0).canopy.fill_time == 0.0
+    assert Jump(glide_canopy="mc6", drag_law="vector", fill_time=0.0).canopy.fill_time == 0.0

@@ -187,7 +187,7 @@ def _instead(name: str) -> str:
     return f"jump.{composed}" if composed is not None else f"jump.flat[{name!r}]"
 
 
-def _check_flat(d: dict[str, Any]) -> None:
+def _check_flat(d: dict[str, Any], given: Any = ()) -> None:
     """The checks of the flat parameters, with the messages a user of files and options sees.
 
     Each parameter is checked by its rule in the schema
@@ -206,7 +206,7 @@ def _check_flat(d: dict[str, Any]) -> None:
         missing = "canopy_cd" if sized[0] else "canopy_diameter"
         raise ParameterError(missing, "canopy_diameter and canopy_cd go together: give both")
     if d["glide_canopy"] is not None:
-        _check_glide(d, sized[0])
+        _check_glide(d, sized[0], "fill_time" in given)
     elif (d["drag_open"] is None) == (not sized[0]):
         raise ParameterError(
             "drag_open",
@@ -276,8 +276,11 @@ def check_no_added_mass(name: str, value: Any) -> None:
         raise ParameterError(name, f"a gliding canopy takes none (its polar is measured with it): got {value!r}")
 
 
-def _check_glide(d: dict[str, Any], sized: bool) -> None:
-    """A gliding canopy (a preset's name, a table or a :class:`GlideCanopy`) in place of the round one."""
+def _check_glide(d: dict[str, Any], sized: bool, fill_given: bool = False) -> None:
+    """A gliding canopy (a preset's name, a table or a :class:`GlideCanopy`) in place of the round one.
+
+    `fill_given`: the flat ``fill_time`` was given by keyword, and replaces the canopy's whatever it is.
+    """
     if d["drag_open"] is not None or sized:
         raise ParameterError(
             "glide_canopy", "give either a gliding canopy or drag_open / canopy_diameter with canopy_cd, not both"
@@ -288,8 +291,9 @@ def _check_glide(d: dict[str, Any], sized: bool) -> None:
     except ParameterError as exc:
         name = exc.parameter if exc.parameter.startswith("glide_canopy") else f"glide_canopy.{exc.parameter}"
         raise exc.renamed(name) from None
-    # the gliding canopy holds its own fill time; a flat one other than the default 0 replaces it
-    if d["fill_time"] != 0.0:
+    # the gliding canopy holds its own fill time; a flat one other than the default 0 replaces it, and one
+    # given by keyword does even if 0 (opening at once: Jump(glide_canopy="mc6", fill_time=0) kept mc6's 3 s)
+    if d["fill_time"] != 0.0 or fill_given:
         d["glide_canopy"] = d["glide_canopy"].with_(fill_time=d["fill_time"])
 
 
@@ -581,7 +585,7 @@ class Jump(CachedState):
                 {k: v for k, v in cleared.items() if k not in schema.COMBINED or lower[k] == PARAMETERS[k].default}
             )
             data = {**lower, **flat}
-            _check_flat(data)
+            _check_flat(data, () if _LAYOUT.get() else flat)
             if not _LAYOUT.get():
                 _refuse_inert(flat, lower, data)
             values = _from_flat(data)
