@@ -680,3 +680,50 @@ def test_a_gliding_canopys_fill_time_of_zero_given_by_keyword_opens_it_at_once()
     assert jump.canopy.fill_time == 3.0
     assert jump.with_(fill_time=0.0).canopy.fill_time == 0.0
     assert Jump(glide_canopy="mc6", drag_law="vector", fill_time=0.0).canopy.fill_time == 0.0
+
+
+def _members():
+    from paratrooper.physics.wind import WindTable
+
+    one = WindTable(altitude=(0.0, 6000.0), wind_x=(2.0, 10.0), wind_z=(0.0, 3.0))
+    two = WindTable(altitude=(0.0, 6000.0), wind_x=(1.0, 5.0), wind_z=(0.0, 1.0))
+    return {1: {"wind_table": one}, 2: {"wind_table": two}}
+
+
+@pytest.mark.parametrize(
+    ("base", "uncertainty", "members", "parameter", "says"),
+    [
+        ({}, {"wind_x": ("normal", 0.0, 1.0)}, True, "members[1]", "give either a wind table or wind_x/wind_z"),
+        ({}, {"member": ("choice", 1.0)}, False, "uncertainty 'member'", "give the members"),
+        ({"wind_x": 5.0}, {"mass": ("normal", 80.0, 1.0)}, True, "members[1]", "replaces the base jump's wind_x (5.0)"),
+    ],
+    ids=["varied wind beside a member's table", "a member without members", "the base's wind replaced"],
+)
+def test_an_ensembles_members_are_checked_with_the_inputs_before_any_sample(
+    base, uncertainty, members, parameter, says
+):
+    # measured before: every sample invalid after the run (the first two), the base's wind_x dropped (the third)
+    from paratrooper.planning.dispersion import check_inputs
+    from paratrooper.planning.uncertainty import Choice, Normal
+
+    made = {k: Normal(*v[1:]) if v[0] == "normal" else Choice(v[1:]) for k, v in uncertainty.items()}
+    jump = REPORT_JUMP.with_(drag_law="vector", duration=math.inf, **base)
+    with pytest.raises(ParameterError) as info:
+        check_inputs(jump, made, None, 1, _members() if members else None)
+    assert info.value.parameter == parameter
+    assert says in info.value.message
+
+
+def test_a_scale_of_the_members_wind_acts_and_the_draws_do_not_hang_on_the_mappings_order():
+    # measured before: wind_scale refused as acting on no wind; {2: .., 1: ..} drew other members than {1: .., 2: ..}
+    from paratrooper.planning.dispersion import check_inputs, run_dispersion
+    from paratrooper.planning.uncertainty import MEMBER, Uniform
+
+    jump = REPORT_JUMP.with_(drag_law="vector", duration=math.inf)
+    members = _members()
+    check_inputs(jump, {"wind_scale": Uniform(0.9, 1.1)}, None, 1, members)
+    drawn = [
+        run_dispersion(jump, {"mass": Uniform(70.0, 90.0)}, 4, 3, fidelity="fast", members=order).inputs[MEMBER]
+        for order in (members, dict(reversed(list(members.items()))))
+    ]
+    assert drawn[0].tolist() == drawn[1].tolist()

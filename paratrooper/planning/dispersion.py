@@ -52,7 +52,9 @@ from paratrooper.planning.uncertainty import (
     check_polar,
 )
 from paratrooper.records import ReadOnly
+from paratrooper.scenario import schema
 from paratrooper.scenario.jump import WIND_NEEDS_VECTOR, Fidelity, Jump, inert_beside, varies_nothing
+from paratrooper.scenario.schema import PARAMETERS
 from paratrooper.validation import check_limited, check_runner, check_whole, is_whole
 
 #: Output columns of a sample, after its inputs.
@@ -239,17 +241,33 @@ def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = No
     drawn = sorted(set(uncertainty) & set(VARIED_WINDS))
     if drawn and base.drag_law != "vector":  # the centre may be calm, and every sample not
         raise ParameterError("drag_law", f"varies {', '.join(drawn)}: {WIND_NEEDS_VECTOR}")
-    inert = inert_beside(base.flat, uncertainty)  # the command line refused them; the library ran them
+    # the command line refused them; the library ran them. An ensemble's members each give a wind of their own
+    inert = inert_beside(base.flat, {*uncertainty, *([MEMBER] if members else [])})
     changes_nothing = sorted(set(uncertainty) & set(inert))
     if changes_nothing:
         name = changes_nothing[0]
         raise ParameterError(f"uncertainty {name!r}", varies_nothing(name, inert[name]))
     nominal_jump(base, {k: d for k, d in uncertainty.items() if k != MEMBER}, heading)
-    check_ends(base, uncertainty, heading)
+    check_ends(base, uncertainty, heading, members=members)
+    if MEMBER in uncertainty and not members:
+        raise ParameterError(f"uncertainty {MEMBER!r}", "is drawn from an ensemble's members: give the members")
+    if members:
+        centres = {k: float(d.center) for k, d in uncertainty.items() if k != MEMBER}
+        for number in sorted(members):
+            # a member beside the inputs at their centres: a varied wind_x beside a member's wind table made
+            # every sample invalid, after the run
+            try:
+                make_jump(base, {**centres, MEMBER: float(number)}, heading, members)
+            except ParameterError as exc:
+                raise ParameterError(f"members[{number}]", f"with the inputs at their centres: {exc}") from None
 
 
 def check_ends(
-    base: Jump, uncertainty: Mapping[str, Distribution], heading: float | None, named: Mapping[str, str] | None = None
+    base: Jump,
+    uncertainty: Mapping[str, Distribution],
+    heading: float | None,
+    named: Mapping[str, str] | None = None,
+    members: Members | None = None,
 ) -> None:
     """Refuse a distribution whose bounds (a choice's every value) make no jump, the other inputs at their centres.
 
@@ -257,7 +275,9 @@ def check_ends(
     statistics were those of the other half; ``uniform:-10:100`` the same
     for a share. A normal's tails are unbounded: a draw beyond the range is
     an invalid sample, counted as such. `named` names each distribution where
-    it was given (``--vary TEXT``; default ``uncertainty 'NAME'``).
+    it was given (``--vary TEXT``; default ``uncertainty 'NAME'``). With
+    `members`, each end is checked under the first member (whose wind a
+    scale acts on).
 
     Raises
     ------
@@ -265,6 +285,8 @@ def check_ends(
         Naming the distribution, the value and why it makes no jump.
     """
     centres = {k: float(d.center) for k, d in uncertainty.items() if k != MEMBER}
+    if members:
+        centres[MEMBER] = float(min(members))
     for name, distribution in uncertainty.items():
         if name == MEMBER:
             continue
@@ -272,7 +294,7 @@ def check_ends(
             if value == distribution.center:
                 continue  # the nominal jump's, checked already
             try:
-                make_jump(base, {**centres, name: value}, heading)
+                make_jump(base, {**centres, name: value}, heading, members)
             except ParameterError as exc:
                 where = (named or {}).get(name, f"uncertainty {name!r}")
                 raise ParameterError(where, f"draws {value:g}, which makes no jump: {exc}") from None
@@ -295,6 +317,14 @@ def _check_members(base: Jump, members: Any) -> None:
         where = f"members[{number}]"
         if not isinstance(given, Mapping) or not all(isinstance(k, str) for k in given):
             raise ParameterError(where, f"must be a mapping of jump parameters (wind_table, ...), got {shown(given)}")
+        replaced = [k for k in schema.cleared_by(given) if base.flat.get(k) not in (None, PARAMETERS[k].default)]
+        if replaced:
+            # the base's own wind_x was dropped for the member's table without a word
+            raise ParameterError(
+                where,
+                f"gives {', '.join(sorted(given))}, which replaces the base jump's {replaced[0]} "
+                f"({base.flat[replaced[0]]!r}): give the base without it",
+            )
         try:
             dataclasses.replace(base, **given)
         except ParameterError as exc:
@@ -530,7 +560,8 @@ def run_dispersion(
     if members:
         if MEMBER in uncertainty:
             raise ParameterError("vary", f"{MEMBER!r} is drawn from the ensemble's members, not varied")
-        uncertainty = {**uncertainty, MEMBER: Choice(tuple(float(k) for k in members))}
+        # in the members' order of numbers: the draws were those of the mapping's order
+        uncertainty = {**uncertainty, MEMBER: Choice(tuple(float(k) for k in sorted(members)))}
     names = sorted(uncertainty)
     stream = samples(base, uncertainty, n, generator, heading, members)
     if settings_for(base.numerics.fidelity).free_end:
