@@ -614,29 +614,29 @@ def test_a_masked_array_with_nothing_masked_is_its_numbers():
 
 @pytest.mark.parametrize(
     ("distribution", "value"),
-    [("choice", -5.0), ("uniform", -10.0), ("normal", -1.0)],
+    [("choice", -5.0), ("uniform", -10.0)],
 )
 def test_a_distributions_bounds_are_jumps_before_any_sample(distribution, value):
     # measured before: choice:80:-5 ran, half its samples invalid and the statistics the other half's
     from paratrooper.planning.dispersion import check_inputs
-    from paratrooper.planning.uncertainty import Choice, Normal, Uniform
+    from paratrooper.planning.uncertainty import Choice, Uniform
 
-    made = {
-        "choice": Choice((80.0, -5.0)),
-        "uniform": Uniform(-10.0, 100.0),
-        "normal": Normal(80.0, 5.0, low=-1.0, high=100.0),
-    }[distribution]
+    made = {"choice": Choice((80.0, -5.0)), "uniform": Uniform(-10.0, 100.0)}[distribution]
     with pytest.raises(ParameterError) as info:
         check_inputs(REPORT_JUMP, {"mass": made}, None, 1, None)
     assert info.value.parameter == "uncertainty 'mass'"
     assert info.value.message.startswith(f"draws {value:g}, which makes no jump: mass: must be a finite number")
 
 
-def test_a_normals_unbounded_tails_are_no_bound():
+@pytest.mark.parametrize("low", [-math.inf, 0.0], ids=["untruncated", "truncated where no draw goes"])
+def test_a_normals_bounds_are_no_ends_a_draw_reaches(low):
+    # measured before: fit's drag area, truncated at 0 m² 28 standard deviations below its mean, was refused
+    # as drawing 0 (fit --scenario-out, then plan and dispersion on its file)
     from paratrooper.planning.dispersion import check_inputs
     from paratrooper.planning.uncertainty import Normal
 
-    check_inputs(REPORT_JUMP, {"mass": Normal(80.0, 50.0)}, None, 1, None)
+    drag = REPORT_JUMP.with_(freefall_drag_area=0.61, atmosphere="isa")
+    check_inputs(drag, {"freefall_drag_area": Normal(0.613, 0.0218, low=low, high=0.83)}, None, 1, None)
 
 
 def test_a_trigger_the_jump_was_given_stays_beside_a_new_one():

@@ -273,8 +273,9 @@ def check_ends(
 
     ``choice:80:-5`` for the mass made half the samples invalid, and the
     statistics were those of the other half; ``uniform:-10:100`` the same
-    for a share. A normal's tails are unbounded: a draw beyond the range is
-    an invalid sample, counted as such. `named` names each distribution where
+    for a share. A normal's draws reach its bounds only in its tails
+    (:attr:`Normal.ends`): a draw beyond the range is an invalid sample,
+    counted as such. `named` names each distribution where
     it was given (``--vary TEXT``; default ``uncertainty 'NAME'``). With
     `members`, each end is checked under the first member (whose wind a
     scale acts on).

@@ -112,8 +112,10 @@ class Normal:
 
     @property
     def ends(self) -> tuple[float, ...]:
-        """The draws' bounds, where it is truncated (a normal's tails have none)."""
-        return tuple(v for v in (self.low, self.high) if math.isfinite(v))
+        """None: a normal's draws come near a bound only in its tails, and a truncation often lies where
+        no draw goes (``fit``'s drag area, truncated at 0, 28 standard deviations below its mean); a draw
+        beyond the parameter's range is an invalid sample, counted as such."""
+        return ()
 
 
 def _normal_share(d: Normal) -> float:
