@@ -247,3 +247,19 @@ def test_a_gliding_canopys_cross_track_glide_is_its_throw_not_the_winds_drift():
     # each landing within fast's 1 cm of scipy (docs/validation.md), the drift the difference of two
     np.testing.assert_allclose(plan.drift, (wx * t, 0.0), atol=2 * X_TOL)
     assert abs(plan.forward_throw[1]) > 400.0  # the glide to the side is in the throw
+
+
+def test_a_gliding_canopys_drift_in_a_cross_wind_is_the_wind_times_the_time():
+    from paratrooper.scenario.jump import Jump
+
+    # measured before: a wind across the track made the aircraft crab 9.2°, and the still-air twin's canopy
+    # flew that much turned: 2281 m of drift where the wind times the time was 2123 m
+    glide = {"preset": "mc6", "heading_programme": [[0.0, 0.0], [10.0, 60.0], [100.0, 60.0]]}
+    base = dict(
+        altitude=1500.0, deploy_altitude=1000.0, deploy_time=None, duration=math.inf, drag_law="vector",
+        glide_canopy=glide, numerics=Numerics(fidelity="fast"),
+    )  # fmt: skip
+    wx, wz = 3.0, -8.0
+    plan = plan_drop(Jump(**base, wind_x=wx, wind_z=wz), TARGET, 90.0)
+    t = plan.nominal.landing.t
+    np.testing.assert_allclose(plan.drift, (wx * t, wz * t), atol=2 * X_TOL)

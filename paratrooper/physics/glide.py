@@ -289,6 +289,18 @@ class GlideCanopy(Canopy):
         """The heading programme as rows ``[t, degrees]`` (one row for a constant heading)."""
         return heading_table(self.heading_programme)
 
+    def turned(self, degrees: float) -> GlideCanopy:
+        """The canopy with every heading of its programme turned by `degrees` (from +x toward +z).
+
+        The same flight seen in axes turned by ``-degrees``: a plan's still-air
+        twin leaves along the air-relative exit velocity, and its canopy must
+        fly the headings the windy jump's flies, not theirs turned by the crab.
+        """
+        programme = self.heading_programme
+        if isinstance(programme, tuple):
+            return self.with_(heading_programme=tuple((t, h + degrees) for t, h in programme))
+        return self.with_(heading_programme=float(programme) + degrees)
+
     @property
     def drag(self) -> DragArea:
         """Drag area ``C_D·S`` of the canopy and jumper [m²] (see the Notes)."""

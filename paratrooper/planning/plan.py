@@ -776,11 +776,21 @@ def _vector(v: tuple[float, float], heading: float) -> dict[str, float | None]:
     return {"x": v[0], "z": v[1], "distance": length, "bearing": bearing}
 
 
-def _still_air(jump: Any, speed: float) -> Any:
-    """The jump with no wind, leaving at `speed` [m/s] (the still-air reference of the forward throw)."""
-    return dataclasses.replace(
+def _still_air(jump: Any, speed: float, angle: float = 0.0) -> Any:
+    """The jump with no wind, leaving at `speed` [m/s] along axes turned by `angle` [degrees] (the forward throw's).
+
+    A gliding canopy flies the windy jump's headings: turned by ``-angle`` in
+    these axes (a plan's drift in a cross wind took the aircraft's crab as the
+    canopy's turn: 2281 m where the wind times the time was 2123 m).
+    """
+    from paratrooper.physics.glide import GlideCanopy
+
+    still = dataclasses.replace(
         jump, wind_x=None, wind_z=None, wind_table=None, wind_profile="uniform", aircraft_speed=speed, name="still air"
     )
+    if isinstance(still.canopy, GlideCanopy) and angle != 0.0:
+        still = dataclasses.replace(still, canopy=still.canopy.turned(-angle))
+    return still
 
 
 def simulate_to_ground(jump: Any) -> Any:
@@ -982,11 +992,11 @@ def plan_drop(
     wx, wz = (float(v) for v in wind_vector(jump, jump.exit.altitude))
     air = (jump.exit.speed - wx, -wz)
     if jump.has_wind:
-        still = simulate_to_ground(_still_air(jump, math.hypot(*air)))
+        angle = math.atan2(air[1], air[0])
+        still = simulate_to_ground(_still_air(jump, math.hypot(*air), math.degrees(angle)))
         # the still-air landing turned onto the air-relative exit velocity: its cross-track part too (a
         # gliding canopy's), which was left out and counted as the wind's drift
         sx, sz = float(still.landing.x), float(still.landing.z)
-        angle = math.atan2(air[1], air[0])
         c, s = math.cos(angle), math.sin(angle)
         forward = (sx * c - sz * s, sx * s + sz * c)
     else:
