@@ -316,7 +316,9 @@ def test_area_options_are_the_keywords_of_reachable_area():
         reachable_area(Flight.opening(MC6, 300.0), directions=8)
 
 
-@pytest.mark.parametrize(("key", "value"), [("drag_law", "component"), ("duration", 10.0)])
+@pytest.mark.parametrize(
+    ("key", "value"), [("drag_law", "component"), ("duration", 10.0), ("name", "zzz"), ("numerics", "x")]
+)
 def test_a_flight_refuses_a_law_and_a_duration_it_does_not_choose(key, value):
     # a TypeError from inside: "Jump() got multiple values for keyword argument 'drag_law'"
     with pytest.raises(ParameterError, match=f"^{key}: is no flight's to choose: "):

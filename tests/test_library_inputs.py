@@ -727,3 +727,23 @@ def test_a_scale_of_the_members_wind_acts_and_the_draws_do_not_hang_on_the_mappi
         for order in (members, dict(reversed(list(members.items()))))
     ]
     assert drawn[0].tolist() == drawn[1].tolist()
+
+
+@pytest.mark.parametrize("nodes", [1, 7])
+def test_a_models_nodes_set_by_hand_are_checked_by_the_settings_rule(nodes):
+    # measured before: NODES = 1 solved as 2 (16.9 m off the closed form) and 7 as 6, without a word
+    from paratrooper import solve
+
+    with build_report_model(REPORT_JUMP) as model:
+        model.gekko.options.NODES = nodes
+        with pytest.raises(ParameterError, match="^model.gekko.options.NODES: must be a whole number from 2 to 6"):
+            solve(model)
+
+
+def test_a_dispersions_count_of_a_whole_float_is_taken():
+    # measured before: n=2.0 passed the check and failed inside numpy ("expected a sequence of integers")
+    from paratrooper.planning.dispersion import run_dispersion
+    from paratrooper.planning.uncertainty import Normal
+
+    result = run_dispersion(REPORT_JUMP.with_(duration=math.inf), {"mass": Normal(80.0, 1.0)}, 2.0, 1, fidelity="fast")
+    assert result.requested == 2

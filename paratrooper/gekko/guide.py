@@ -290,7 +290,12 @@ class Flight(CachedState):
                 taken[0],
                 "is no flight's: a flight begins at its opening, its height the open_altitude (the height argument)",
             )
-        fixed = {"drag_law": "a gliding canopy flies the vector law", "duration": "a flight flies to the ground"}
+        fixed = {
+            "drag_law": "a gliding canopy flies the vector law",
+            "duration": "a flight flies to the ground",
+            "name": "a flight is named after its canopy",
+            "numerics": "the solver's limits are max_time and max_iter",
+        }
         for name in sorted(set(scenario) & set(fixed)):  # "Jump() got multiple values for keyword argument"
             raise ParameterError(name, f"is no flight's to choose: {fixed[name]}")
         own = {"mass": canopy.reference_mass, "gravity": STANDARD_GRAVITY}

@@ -17,7 +17,6 @@ variant is made with :func:`dataclasses.replace` and passed to
 from __future__ import annotations
 
 import math
-import numbers
 from dataclasses import dataclass
 from typing import Any, Literal
 
@@ -40,7 +39,7 @@ PLANS: tuple[str, ...] = ("phases", "report")
 def check_nodes(value: Any) -> int:
     """`value` as GEKKO's ``NODES`` (:data:`NODES_RANGE`), or a :class:`ParameterError` naming ``nodes``."""
     low, high = NODES_RANGE
-    whole = int(value) if isinstance(value, numbers.Integral) and not isinstance(value, bool) else None
+    whole = int(value) if is_whole(value) else None
     if whole is None or not low <= whole <= high:
         raise ParameterError(
             "nodes", f"must be a whole number from {low} to {high} (GEKKO's NODES per element), got {shown(value)}"

@@ -24,7 +24,7 @@ from paratrooper.errors import ParameterError
 from paratrooper.gekko.build import JumpModel, check_schedule
 from paratrooper.gekko.session import MESSAGE_LENGTH as MESSAGE_LENGTH
 from paratrooper.gekko.session import failure_message, failure_reason
-from paratrooper.gekko.settings import SIMULATION_IMODE
+from paratrooper.gekko.settings import SIMULATION_IMODE, check_nodes
 from paratrooper.physics.state import State
 from paratrooper.records import ReadOnly
 from paratrooper.validation import LIMITS, MAX_GRID_POINTS, check_limited, is_real, shown
@@ -115,6 +115,10 @@ def solve(model: JumpModel, keep_failed: bool | None = None) -> Solution:
             f"IMODE {m.options.IMODE}: a jump's model is a simulation, solved at IMODE {SIMULATION_IMODE} "
             "(the fit and the guidance build models of their own)",
         )
+    try:  # set by hand: 1 was solved as 2, and 20 as 6, without a word
+        check_nodes(m.options.NODES)
+    except ParameterError as exc:
+        raise exc.renamed("model.gekko.options.NODES") from None
     discretisation = (int(m.options.NODES), tuple(float(t) for t in m.time))
     if model.solved_with not in (None, discretisation):
         # measured: a re-solve after NODES changed from 6 to 3 reported success with

@@ -554,7 +554,7 @@ def run_dispersion(
     generator = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
     if workers is not None:
         check_whole("workers", workers)
-    check_whole("n", n, key="samples")
+    n = check_whole("n", n, key="samples")
     check_runner(executor, progress=progress)
     if fidelity is not None:
         base = dataclasses.replace(base, numerics=dataclasses.replace(base.numerics, fidelity=fidelity))
