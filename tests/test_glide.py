@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
@@ -89,3 +90,17 @@ def test_a_heading_programmes_times_are_named_where_they_go_wrong(rows, said):
 
     with pytest.raises(ParameterError, match="none before 0 \\[s\\]: " + said + "$"):
         heading_table(rows)
+
+
+@pytest.mark.parametrize(
+    "rows",
+    [[[0.0, 1e9], [10.0, 1e9]], [["0", "9_0"]], np.ma.masked_array([[0.0, 0.0], [10.0, 90.0]], [[0, 0], [0, 1]])],
+    ids=["beyond 3600 degrees", "text", "masked"],
+)
+def test_a_heading_programmes_rows_are_numbers_in_the_headings_range(rows):
+    # measured before: 1e9 degrees failed after the solve; "9_0" was flown as 90°; the masked 90° was flown
+    from paratrooper.physics.glide import heading_table
+
+    with pytest.raises(ParameterError) as info:
+        heading_table(rows)
+    assert info.value.parameter == "heading_programme"

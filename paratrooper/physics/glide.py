@@ -34,7 +34,7 @@ from paratrooper.errors import ParameterError
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
 from paratrooper.physics.canopy import MAX_FILL_TIME, Canopy, fill_setting
 from paratrooper.physics.drag import DragArea
-from paratrooper.validation import MAX_PROGRAMME_ROWS, check_number, is_real
+from paratrooper.validation import MAX_PROGRAMME_ROWS, check_number, is_real, number_array, shown
 
 #: One knot [m/s] and one foot [m], for the cited numbers of the presets.
 KNOT = 1852.0 / 3600.0
@@ -67,12 +67,16 @@ def heading_table(programme: Any, max_turn_rate: float | None = None) -> NDArray
     if is_real(programme):
         return np.array([[0.0, check_number("heading_programme", programme, "degrees", low=-3600.0, high=3600.0)]])
     allowed = "a heading [degrees] or rows [t, degrees] with times increasing, none before 0 [s]"
-    try:
-        table = np.asarray(programme, dtype=float)
-    except (TypeError, ValueError):
-        raise ParameterError("heading_programme", f"must be {allowed}, got {programme!r}") from None
+    table = number_array(programme)  # not text ("9_0" was flown as 90°), booleans or a masked row
+    if table is None:
+        raise ParameterError("heading_programme", f"must be {allowed}, got {shown(programme)}")
     if table.ndim != 2 or table.shape[1] != 2 or table.shape[0] < 1 or not np.all(np.isfinite(table)):
         raise ParameterError("heading_programme", f"must be {allowed}")
+    if np.any(np.abs(table[:, 1]) > 3600.0):  # a constant heading's bound: 1e9 degrees failed after the solve
+        k = int(np.argmax(np.abs(table[:, 1]) > 3600.0))
+        raise ParameterError(
+            "heading_programme", f"headings must be from -3600 to 3600 [degrees], got {table[k, 1]:g} in row {k + 1}"
+        )
     if table.shape[0] > MAX_PROGRAMME_ROWS:
         raise ParameterError(
             "heading_programme",
