@@ -329,3 +329,13 @@ def test_a_jump_under_a_real_file_lands_where_scipy_lands_with_an_independent_re
     hand = by_hand(NEW, where["lat"], where["lon"], where["time"])
     x, z = reference_landing(Profile(**{k: tuple(v) for k, v in hand.items()}), jump)
     assert math.hypot(land.x - x, land.z - z) < FAST_BAR  # measured 1.1e-4 m
+
+
+def test_the_profiles_wind_is_held_below_its_lowest_level_no_farther_than_a_wind_tables():
+    # measured before: a ground 5 km below the lowest level got that level's wind all the way down
+    from paratrooper.errors import ParameterError
+
+    profile = make_profile()
+    with pytest.raises(ParameterError) as info:
+        profile_wind(profile, HEADING, ground=profile.altitude[0] - 5000.0)
+    assert info.value.parameter == "weather"

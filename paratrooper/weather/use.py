@@ -87,6 +87,7 @@ def profile_wind(profile: Profile, heading: float, ground: float | None = None) 
     heading = check_heading("heading", heading)  # a NaN heading was blamed on the file's wind_x column
     if ground is not None:
         ground = check_limited("ground_elevation", ground)
+        check_ground(profile, ground)  # a ground 5 km below the lowest level held its wind all the way down
     speed, frm = speed_direction(profile.wind_north, profile.wind_east)
     x, z = components(speed, frm, heading)
     altitude, wx, wz = list(profile.altitude), [float(v) for v in x], [float(v) for v in z]
