@@ -186,7 +186,7 @@ def test_a_drag_out_of_range_is_refused_by_the_jumps_rule_with_its_time():
     assert str(info.value) == "drag: must be a finite number >= 0.001 and <= 10000 [kg/m], got 0.0 at time[61] = 61.0 s"
 
 
-@pytest.mark.parametrize("end", [math.nan, 6000.0, 5000.0, "1500"])
+@pytest.mark.parametrize("end", [math.nan, 6000.0, 5000.0, "1500", -100.0])
 def test_a_free_end_is_a_finite_altitude_below_the_start(end):
     with pytest.raises(ParameterError) as info:
         build_model(REPORT_JUMP, GRID, end_altitude=end)

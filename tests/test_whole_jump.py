@@ -18,7 +18,10 @@ CANOPY = dict(drag_open=None, canopy_diameter=7.0, canopy_cd=0.56)
 
 
 def exact_landing(jump, deploy_t):
-    d = jump_closed_form(dataclasses.replace(jump, deploy_time=deploy_t), [deploy_t])
+    # the pull at the crossing time alone: a pull altitude the jump has stays beside a pull time given
+    d = jump_closed_form(
+        dataclasses.replace(jump, deploy_time=deploy_t, deploy_altitude=None, aad_altitude=None), [deploy_t]
+    )
     start = State(t=deploy_t, x=d["x"][0], y=d["y"][0], vx=d["vx"][0], vy=d["vy"][0])
     c = jump.drag_coefficient("open")
     t = deploy_t + fall_time(start.y - jump.ground_elevation, start, c, jump.jumper.mass, jump.gravity)

@@ -557,6 +557,12 @@ def build_model(
             raise ParameterError(
                 "end_altitude", f"must be below the start, at {start.y:g} m, got {shown(end_altitude)} m"
             )
+        if end_altitude < jump.ground_elevation:  # it solved to 100 m underground, as a start there was refused
+            raise ParameterError(
+                "end_altitude",
+                f"must be at or above the ground, at ground_elevation = {jump.ground_elevation:g} m, "
+                f"got {end_altitude:g} m",
+            )
     layers = _per_point("wind_layers", wind_layers, time)
     track = _per_point("wind_track", wind_track, time)
     air = _per_point("air_layers", air_layers, time)
