@@ -999,3 +999,33 @@ def test_a_scenarios_gliding_canopy_is_checked_with_the_options_that_change_it(t
     canopy = jump_from_args(args).canopy
     assert canopy.airspeed == 14.0
     assert canopy.brake_airspeed == 12.0
+
+
+@pytest.mark.parametrize(
+    ("typed", "varied", "replaced"),
+    [
+        (["--canopy", "mc6"], "drag-open=normal:10:1", "glide_canopy"),
+        (["--canopy-diameter", "7", "--canopy-cd", "0.56"], "drag-open=normal:20:1", "canopy_diameter = 7"),
+        (["--freefall-drag-area", "0.5"], "drag-freefall=normal:0.2:0.01", "freefall_drag_area = 0.5"),
+    ],
+    ids=["a gliding canopy", "a canopy size", "a drag area"],
+)
+def test_a_varied_drag_that_replaces_the_drag_given_another_way_is_refused(capsys, no_solve, typed, varied, replaced):
+    # measured before: the MC-6 flown as a round canopy of drag_open 10, the typed size and area dropped, exit 0
+    line = refused(["dispersion", *typed, "--vary", varied, "--samples", "2"], capsys)
+    name = varied.split("=")[0].replace("-", "_")
+    assert line == (
+        f"paratrooper: error: --vary {varied}: varies {name}, which replaces the jump's {replaced}: give one of them"
+    )
+
+
+def test_the_library_refuses_a_varied_drag_that_replaces_the_jumps_own():
+    from paratrooper.planning.dispersion import check_inputs
+    from paratrooper.planning.uncertainty import Normal
+    from paratrooper.scenario.jump import Jump
+
+    jump = Jump(glide_canopy="mc6", drag_law="vector")
+    with pytest.raises(
+        ParameterError, match="^uncertainty 'drag_open': varies drag_open, which replaces the jump's glide_canopy"
+    ):
+        check_inputs(jump, {"drag_open": Normal(10.0, 1.0)}, None, 1, None)

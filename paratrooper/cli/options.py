@@ -1204,8 +1204,10 @@ def uncertain_base(
     every draw below 1518 m), while a typed ``--deploy-time`` beside it
     stays, the first trigger to fire deploying.
     """
+    from paratrooper.planning.dispersion import check_replaced
     from paratrooper.scenario.schema import cleared_by
 
+    check_replaced(base, uncertainty, where)  # a typed or the scenario's alternative is not replaced unsaid
     typed = {k for k, v in typed_parameters(args).items() if v is not None}
     cleared: dict[str, Any] = {
         k: None

@@ -247,6 +247,7 @@ def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = No
     if changes_nothing:
         name = changes_nothing[0]
         raise ParameterError(f"uncertainty {name!r}", varies_nothing(name, inert[name]))
+    check_replaced(base, uncertainty)
     nominal_jump(base, {k: d for k, d in uncertainty.items() if k != MEMBER}, heading)
     check_ends(base, uncertainty, heading, members=members)
     if MEMBER in uncertainty and not members:
@@ -260,6 +261,32 @@ def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = No
                 make_jump(base, {**centres, MEMBER: float(number)}, heading, members)
             except ParameterError as exc:
                 raise ParameterError(f"members[{number}]", f"with the inputs at their centres: {exc}") from None
+
+
+def check_replaced(base: Jump, uncertainty: Mapping[str, Any], named: Mapping[str, str] | None = None) -> None:
+    """Refuse a varied input that replaces another way of giving the same thing, which the jump was given.
+
+    A drawn ``drag_open`` replaced an MC-6 by a round canopy, a drawn lumped
+    free-fall drag a typed drag area, without a word (:data:`~paratrooper.scenario.schema.ALTERNATIVES`).
+    The report's own defaults are replaced, as a layer replaces them, and a
+    pull timer and a pull altitude work together (``COMBINED``). `named`
+    names each distribution where it was given (default ``uncertainty 'NAME'``).
+
+    Raises
+    ------
+    ParameterError
+        Naming the distribution and what it would replace.
+    """
+    for name in uncertainty:
+        if name == MEMBER:
+            continue
+        for key in schema.cleared_by({name}):
+            value = base.flat.get(key)
+            if key in schema.COMBINED or key in uncertainty or value is None or value == PARAMETERS[key].default:
+                continue
+            given = f"{key} = {value:g}" if isinstance(value, (int, float)) else key
+            where = (named or {}).get(name, f"uncertainty {name!r}")
+            raise ParameterError(where, f"varies {name}, which replaces the jump's {given}: give one of them")
 
 
 def check_ends(
