@@ -442,7 +442,7 @@ def test_a_scenarios_own_wind_table_is_an_input_too(tmp_path, capsys):
     (tmp_path / "s.toml").write_text('drag_law = "vector"\nwind_table = "winds.csv"\n')
     status = main(["simulate", "--scenario", str(tmp_path / "s.toml"), "--csv", str(tmp_path / "winds.csv")])
     assert status == 2
-    assert f"is the input the wind table of {tmp_path / 's.toml'}: give another file" in capsys.readouterr().err
+    assert f"is the input wind table of {tmp_path / 's.toml'}: give another file" in capsys.readouterr().err
 
 
 def test_a_typed_wind_table_is_named_by_its_option_as_an_input(tmp_path, capsys):

@@ -480,3 +480,18 @@ def test_a_sensor_log_ending_before_the_opening_is_said():
     )
     whole = SimpleNamespace(sensor=SimpleNamespace(imu_t=np.array([0.0, 1300.0])))
     assert sensor_short(whole, SimpleNamespace(opening=opening)) is None
+
+
+def test_an_output_onto_the_sensor_log_beside_a_track_is_refused(tmp_path, capsys):
+    # measured before: track read SENSOR.CSV, then wrote its JSON over it (exit 0)
+    from paratrooper.cli.main import main
+
+    (tmp_path / "TRACK.CSV").write_text("$FLYS,1\n")
+    sensor = tmp_path / "SENSOR.CSV"
+    sensor.write_text("$FLYS,1\n")
+    for command in ("track", "fit"):
+        assert main([command, str(tmp_path / "TRACK.CSV"), "--json", str(sensor)]) == 2
+        err = capsys.readouterr().err
+        assert err.startswith("paratrooper: error: --json: ")
+        assert err.endswith("is the input sensor log beside LOG: give another file\n")
+    assert sensor.read_text() == "$FLYS,1\n"

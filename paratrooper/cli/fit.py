@@ -192,7 +192,8 @@ def run(args: argparse.Namespace) -> int:
     from paratrooper.validation import check_limited, check_number, check_whole
 
     logs = log_options.check_distinct(*log_options.log_files(args.log))
-    inputs: dict[str, Path | None] = {f"LOG {i + 1}" if len(logs) > 1 else "LOG": p for i, p in enumerate(logs)}
+    named: dict[str, Path | None] = {f"LOG {i + 1}" if len(logs) > 1 else "LOG": p for i, p in enumerate(logs)}
+    inputs = log_options.with_sensors(args, named)
     outputs = {"--json": args.json, "--scenario-out": args.scenario_out}
     targets = check_output_paths(outputs, inputs, stdout=("--json", "--scenario-out"))
     # a folder of one log (a FlySight 2 jump's own folder) is that log: one jump has no jump-to-jump spread

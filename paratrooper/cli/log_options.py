@@ -199,9 +199,26 @@ def check_distinct_jumps(logs: list[Path], tracks: list[Any], jumps: list[Any]) 
 
 
 def log_inputs(args: argparse.Namespace) -> dict[str, Path | None]:
-    """The logs given, by the name an error gives them (no output may be one of them)."""
+    """The logs given, by the name an error gives them (no output may be one of them), and their sensor logs."""
     logs = args.log if isinstance(args.log, list) else [args.log]
-    return {("LOG" if i == 0 else f"LOG {i + 1}"): path for i, path in enumerate(logs)}
+    return with_sensors(args, {("LOG" if i == 0 else f"LOG {i + 1}"): path for i, path in enumerate(logs)})
+
+
+def with_sensors(args: argparse.Namespace, inputs: dict[str, Path | None]) -> dict[str, Path | None]:
+    """`inputs` (logs by name) with the FlySight 2 ``SENSOR.CSV`` read beside each: an input too.
+
+    ``track LOG --json SENSOR.CSV`` read the sensor log and then wrote the JSON over it.
+    """
+    if getattr(args, "no_sensor", False):
+        return inputs
+    sensors = {}
+    for name, path in inputs.items():
+        if path is None or Path(path).name.upper() == "SENSOR.CSV":
+            continue
+        beside = Path(path).with_name("SENSOR.CSV")
+        if beside.is_file():
+            sensors[f"sensor log beside {name}"] = beside
+    return {**inputs, **sensors}
 
 
 def read_log(args: argparse.Namespace, path: Path | None = None):

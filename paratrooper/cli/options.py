@@ -1447,7 +1447,7 @@ def input_paths(args: argparse.Namespace, jump: Jump | None = None) -> dict[str,
     table = None if jump is None else jump.flat["wind_table"]
     if table is not None and table.source and Path(table.source).exists() and inputs["--wind-table"] is None:
         # a typed --wind-table is its own input, named by its option (it was named as the scenario's)
-        inputs[f"the wind table of {args.scenario}"] = Path(table.source)
+        inputs[f"wind table of {args.scenario}"] = Path(table.source)
     return inputs
 
 
