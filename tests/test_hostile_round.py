@@ -1029,3 +1029,15 @@ def test_the_library_refuses_a_varied_drag_that_replaces_the_jumps_own():
         ParameterError, match="^uncertainty 'drag_open': varies drag_open, which replaces the jump's glide_canopy"
     ):
         check_inputs(jump, {"drag_open": Normal(10.0, 1.0)}, None, 1, None)
+
+
+def test_a_scenarios_canopy_size_beside_its_varied_partner_is_a_whole_canopy(tmp_path):
+    # measured before: "canopy_cd in s3.toml: canopy_diameter and canopy_cd go together: give both", while the
+    # same with --canopy-diameter typed was taken
+    from paratrooper.cli.main import build_parser
+    from paratrooper.cli.options import jump_from_args
+
+    path = tmp_path / "s3.toml"
+    path.write_text('canopy_diameter = 7.0\nduration = inf\n[uncertainty]\ncanopy_cd = "normal:0.56:0.02"\n')
+    jump = jump_from_args(build_parser().parse_args(["dispersion", "--scenario", str(path)]))
+    assert jump.flat["canopy_cd"] == 0.56

@@ -664,7 +664,7 @@ PAIRED = (("canopy_diameter", "canopy_cd"), ("canopy_cd", "canopy_diameter"))
 def _varied_partner(
     args: argparse.Namespace, layer: dict[str, Any], data: dict[str, Any]
 ) -> tuple[dict[str, Any], dict[str, str]]:
-    """The centre of a varied parameter whose partner is typed (``--canopy-diameter 7 --vary canopy-cd=...``), and where it was given.
+    """The centre of a varied parameter whose partner is given (``--canopy-diameter 7 --vary canopy-cd=...``, or in the scenario), and where it was given.
 
     The base jump needs the pair whole: ``--canopy-diameter 7`` alone was
     refused as needing ``--canopy-cd``, and the ``--canopy-cd`` asked for was
@@ -679,7 +679,10 @@ def _varied_partner(
     partner = {
         b: float(uncertainty[b].center)
         for a, b in PAIRED
-        if layer.get(a) is not None and layer.get(b) is None and data.get(b) is None and b in uncertainty
+        if (layer.get(a) is not None or data.get(a) is not None)
+        and layer.get(b) is None
+        and data.get(b) is None
+        and b in uncertainty
     }
     return partner, {k: where[k] for k in partner}
 
