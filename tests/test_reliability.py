@@ -1396,3 +1396,12 @@ def test_a_library_that_cannot_be_mapped_is_out_of_memory(capsys):
     error = ImportError("libscipy_openblas.so: failed to map segment from shared object")
     assert _failed(error) == 1
     assert capsys.readouterr().err == "paratrooper: error: out of memory\n"
+
+
+def test_a_deploy_a_subnormal_time_after_the_exit_is_a_deploy_at_the_exit():
+    # measured before: "GEKKO solve failed: @error: Time Sequence" for a free fall of 1e-320 s
+    from paratrooper import jump_closed_form
+
+    result = simulate(dataclasses.replace(REPORT_JUMP, deploy_time=1e-320))
+    exact = jump_closed_form(dataclasses.replace(REPORT_JUMP, deploy_time=0.0), result.t)
+    np.testing.assert_allclose(result.y, exact["y"], atol=1e-3)

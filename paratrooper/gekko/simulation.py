@@ -365,6 +365,8 @@ def _refine_crossing(run: _Run, law: DragLaw, solution: Solution, index: int, le
     return None if hit is None else hit[2]
 
 
+#: A phase this short [s] is none: a pull 1e-320 s after the exit made a grid APMonitor refused ("Time Sequence").
+SHORTEST_PHASE = 1e-9
 #: The tolerance a fill's pieces are solved to when they do not converge to the settings' own (RTOL, OTOL),
 #: the ``fast`` fidelity's: see :func:`_solve_phase`.
 FILL_TOLERANCE = 1e-8
@@ -389,7 +391,7 @@ def _solve_phase(run: _Run, phase: Phase, law: DragLaw, start: State, end: float
     already = [name for name, level in phase.levels.items() if reached(start.y, start.vy, level)]
     if already:
         return start, next((n for n in already if n in STOPS), already[0])
-    if end <= start.t:  # a phase of no length (a deploy at the exit: a static line): nothing to solve
+    if end - start.t <= SHORTEST_PHASE:  # a phase of no length (a deploy at the exit: a static line): nothing to solve
         return start, None
     if _fill_integrated(settings, law):
         assert isinstance(law, InflationDrag)  # what _fill_integrated says
