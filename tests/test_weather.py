@@ -439,3 +439,20 @@ def test_a_files_negative_member_number_can_be_asked_for(tmp_path):
 
     path = _variant(tmp_path, "neg.nc", stack)
     assert read_profile(path, lat=46.5, lon=8.75, time="2020-02-22T12:00Z", member=-3).member == -3
+
+
+def test_a_level_of_infinite_geopotential_is_dropped_without_numpys_warning(tmp_path):
+    # measured before: "RuntimeWarning: invalid value encountered in divide" on stderr beside the note
+    import warnings
+
+    def ninf(ds):
+        z = ds.z.copy()
+        z[:, 5, :, :] = -np.inf
+        return ds.assign(z=z)
+
+    path = _variant(tmp_path, "ninf.nc", ninf)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", RuntimeWarning)
+        profile = read_profile(path, lat=46.6, lon=8.6, time="2020-02-22T12:00Z")
+    assert np.all(np.isfinite(profile.altitude))
+    assert len(profile.altitude) == 13

@@ -590,7 +590,8 @@ def _heights(
         )
     else:
         geopotential = values[height] if height == "gh" else values[height] / ISA_G0
-        altitude = np.asarray(geometric_altitude(geopotential), dtype=float)
+        with np.errstate(invalid="ignore", divide="ignore"):  # a level of no finite height is dropped, said below
+            altitude = np.asarray(geometric_altitude(geopotential), dtype=float)
         notes.append(
             (
                 "altitude: geometric, from the geopotential height gh"
