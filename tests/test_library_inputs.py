@@ -747,3 +747,12 @@ def test_a_dispersions_count_of_a_whole_float_is_taken():
 
     result = run_dispersion(REPORT_JUMP.with_(duration=math.inf), {"mass": Normal(80.0, 1.0)}, 2.0, 1, fidelity="fast")
     assert result.requested == 2
+
+
+def test_numpys_infinity_is_the_word_inf_and_no_bound():
+    # measured before: np.float64("inf") as a duration, and np.float32's as a normal's bound, were refused
+    from paratrooper.planning.uncertainty import Normal
+
+    assert Jump(duration=np.float64("inf")).duration == math.inf
+    assert type(Jump(duration=np.float32("inf")).duration) is float
+    assert Normal(0.0, 1.0, low=np.float32("-inf"), high=np.float32("inf")).low == -math.inf

@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 
 from paratrooper.errors import ParameterError
-from paratrooper.validation import LIMITS, check_number, plain
+from paratrooper.validation import LIMITS, check_number, is_real, plain
 
 DISTRIBUTIONS = ("normal", "uniform", "choice")
 #: Numeric jump parameters that may be varied, with their units.
@@ -85,8 +85,9 @@ class Normal:
         object.__setattr__(self, "std", check_number("std", self.std, "-", low=0.0, low_inclusive=True))
         for name in ("low", "high"):
             value = getattr(self, name)
-            if not (isinstance(value, float) and math.isinf(value)):
-                object.__setattr__(self, name, check_number(name, value, "-"))
+            # an infinite bound is no truncation, numpy's infinity too (np.float32's was "not a finite number")
+            infinite = is_real(value) and math.isinf(value)
+            object.__setattr__(self, name, float(value) if infinite else check_number(name, value, "-"))
         if not self.low <= self.mean <= self.high:
             raise ParameterError("normal", f"needs low <= mean <= high, got {self.low:g}, {self.mean:g}, {self.high:g}")
         if self.std > 0 and _normal_share(self) < MIN_ACCEPTANCE:

@@ -28,7 +28,7 @@ from paratrooper.errors import ParameterError
 from paratrooper.physics.atmosphere import ATMOSPHERES, TabulatedAtmosphere
 from paratrooper.physics.gravity import GRAVITY_MODELS
 from paratrooper.physics.wind import WIND_PROFILES
-from paratrooper.validation import LIMITS, check_limited, check_whole
+from paratrooper.validation import LIMITS, check_limited, check_whole, is_real
 
 __all__ = [
     "ALTERNATIVES",
@@ -146,8 +146,12 @@ class Parameter:
         """
         if value is None and self.optional:
             return None
-        if self.word is not None and value == self.word[1] and type(value) is type(self.word[1]):
-            return value
+        if self.word is not None:
+            word = self.word[1]
+            # numpy's infinity is the word's number too (np.float64("inf") was "not a finite number"); True is not 1
+            same = is_real(value) if is_real(word) else type(value) is type(word)
+            if same and value == word:
+                return float(value) if is_real(value) else value
         if self.kind == "choice":
             allowed = (*self.choices, *self.also)
             if value not in allowed:
