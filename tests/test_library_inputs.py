@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -756,3 +757,28 @@ def test_numpys_infinity_is_the_word_inf_and_no_bound():
     assert Jump(duration=np.float64("inf")).duration == math.inf
     assert type(Jump(duration=np.float32("inf")).duration) is float
     assert Normal(0.0, 1.0, low=np.float32("-inf"), high=np.float32("inf")).low == -math.inf
+
+
+@pytest.mark.parametrize(
+    ("keywords", "error", "said"),
+    [
+        (dict(sensor=1), TypeError, "^sensor must be True, False, None or a SENSOR.CSV's path, got 1$"),
+        (dict(max_h_acc=math.nan), ParameterError, "^max_h_acc: must be a finite number > 0"),
+        (dict(min_satellites=-1), ParameterError, "^min_satellites: must be a whole number from 0 to 200"),
+        (dict(min_satellites=True), ParameterError, "^min_satellites: must be a whole number from 0 to 200"),
+    ],
+)
+def test_a_logs_reading_limits_are_checked_before_it_is_read(keywords, error, said):
+    # measured before: sensor=1 a TypeError from inside, a NaN accuracy dropped every fix and blamed the log,
+    # -1 and True satellites taken
+    from paratrooper.logs.tracks import read_track
+
+    with pytest.raises(error, match=said):
+        read_track(Path(__file__).parent / "data" / "skyderby-loen-jump.CSV", **keywords)
+
+
+def test_the_phases_are_found_in_a_track_not_a_path():
+    from paratrooper.logs.phases import find_phases
+
+    with pytest.raises(TypeError, match="^track must be a paratrooper Track"):
+        find_phases(str(Path(__file__).parent / "data" / "skyderby-loen-jump.CSV"))

@@ -223,12 +223,11 @@ def with_sensors(args: argparse.Namespace, inputs: dict[str, Path | None]) -> di
 
 def read_log(args: argparse.Namespace, path: Path | None = None):
     """The track the options ask for (of `path`, one of several logs, if given)."""
-    from paratrooper.logs.tracks import read_track
-    from paratrooper.validation import check_number, check_whole
+    from paratrooper.logs.tracks import check_quality, read_track
 
-    check_whole("min_satellites", args.min_satellites)
-    for name in ("max_h_acc", "max_v_acc", "max_s_acc"):
-        check_number(f"--{name.replace('_', '-')}", getattr(args, name), "m/s" if name == "max_s_acc" else "m", low=0.0)
+    limits = ("min_satellites", "max_h_acc", "max_v_acc", "max_s_acc")
+    given = [getattr(args, n) for n in limits]
+    check_quality(given[0], given[1], given[2], given[3], names={n: f"--{n.replace('_', '-')}" for n in limits})
     return read_track(
         args.log if path is None else path,
         sensor=not args.no_sensor,

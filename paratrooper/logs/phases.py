@@ -535,6 +535,8 @@ def find_jumps(track: Track) -> tuple[JumpPhases, ...]:
 
 def _jumps(track: Track) -> Iterator[JumpPhases]:
     """The jumps of `track`, found one after the other (raises NoJumpError at the end if there was none)."""
+    if not isinstance(track, Track):  # a path was an AttributeError from inside ('str' object has no attribute 't')
+        raise TypeError(f"track must be a paratrooper Track (read_track), got {track!r}")
     stretches = _stretches(track)
     first_error: NoJumpError | None = None
     found = False

@@ -57,8 +57,10 @@ from __future__ import annotations
 import gzip
 import io
 import math
+import os
 import re
 import zlib
+from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from functools import cached_property
 from pathlib import Path
@@ -71,7 +73,7 @@ from paratrooper.errors import ParameterError
 from paratrooper.io.files import MAX_INPUT_BYTES, decoded, read_text, shown, unique_columns, write_output
 from paratrooper.physics.atmosphere import STANDARD_GRAVITY
 from paratrooper.physics.glide import FOOT, KM_PER_HOUR
-from paratrooper.validation import counted
+from paratrooper.validation import check_number, check_whole, counted
 
 #: Formats :func:`read_track` recognises, and their names.
 FORMAT_NAMES: dict[str, str] = {
@@ -385,6 +387,31 @@ _ARRAYS = (
 )
 
 
+def check_quality(
+    min_satellites: Any, max_h_acc: Any, max_v_acc: Any, max_s_acc: Any, names: Mapping[str, str] | None = None
+) -> tuple[int, float, float, float]:
+    """The fix-quality limits of :func:`read_track`, checked: a whole count of satellites and accuracies >= 0.
+
+    A NaN accuracy limit dropped every fix and blamed the log; -1 or True satellites were taken. `names`
+    names each limit as its caller spells it (the command line's ``--max-h-acc``).
+    """
+    named = names or {}
+    count = check_whole(named.get("min_satellites", "min_satellites"), min_satellites, key="min_satellites")
+    limits = []
+    for name, value in (("max_h_acc", max_h_acc), ("max_v_acc", max_v_acc), ("max_s_acc", max_s_acc)):
+        limits.append(check_number(named.get(name, name), value, "m/s" if name == "max_s_acc" else "m", low=0.0))
+    return count, limits[0], limits[1], limits[2]
+
+
+def _sensor_argument(sensor: Any) -> str | Path | bool | None:
+    """`sensor` as :func:`read_track` takes it: a bool (numpy's too) or a path; 1 was read as a file's name."""
+    if isinstance(sensor, (bool, np.bool_)):
+        return bool(sensor)
+    if sensor is None or isinstance(sensor, (str, os.PathLike)):
+        return None if sensor is None else Path(sensor)
+    raise TypeError(f"sensor must be True, False, None or a SENSOR.CSV's path, got {sensor!r}")
+
+
 def read_track(
     path: str | Path,
     *,
@@ -427,6 +454,8 @@ def read_track(
         (:func:`_altitude_mismatch`). ``"sensor"`` if a `sensor` file given
         by its path cannot be read (:func:`read_sensor`).
     """
+    sensor = _sensor_argument(sensor)
+    min_satellites, max_h_acc, max_v_acc, max_s_acc = check_quality(min_satellites, max_h_acc, max_v_acc, max_s_acc)
     path = Path(path)
     text = _log_text(path, "log")
     where = repr(str(path))
