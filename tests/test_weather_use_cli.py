@@ -405,3 +405,17 @@ def test_a_typed_weather_file_wins_over_a_scenarios_wind_and_atmosphere(tmp_path
         [*args, "--ground-elevation", "491", "--weather", str(SOUNDING), "--time", "2020-02-22T12:00Z"], capsys
     )
     assert code == 0, err
+
+
+def test_a_sweep_reports_its_samples_as_they_are_taken(tmp_path, capsys, ensemble, monkeypatch):
+    # measured before: nothing on stderr until the first time was planned, a minute into the docs' sweep
+    import paratrooper.cli.options as options
+
+    monkeypatch.setattr(options, "PROGRESS_INTERVAL", 0.01)
+    args = ["plan", *JUMP, "--target-at", "45.1", "7.1", "--altitude", "2500", "--ground-elevation", "300"]
+    args += ["--weather", ensemble, "--times", "2021-06-01T06:00Z", "2021-06-01T09:00Z", "--every", "3h"]
+    args += ["--members", "all", "--dz-radius", "400", "--samples", "4", "--seed", "2"]
+    code, _, err = run(args, capsys)
+    assert code == 0, err
+    assert "paratrooper: sweep: " in err
+    assert " of 8 samples" in err

@@ -548,8 +548,30 @@ def _run_sweep(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[s
         if not args.quiet:
             print(f"sweep: {times[i]} planned ({i + 1} of {len(times)})", file=sys.stderr, flush=True)
 
+    from paratrooper.cli.options import heartbeat, progress_of
+
+    # one reporter for the whole sweep: its samples, every time's, or a heartbeat where no sample is drawn (the
+    # sweep said nothing until its first time was planned, a minute in)
+    total = len(times) * inputs["samples"] if probabilities else 0
+    done = [0] * len(times)
+    reporter = progress_of(total, "sample", args.quiet, "sweep") if total else heartbeat("sweep", args.quiet)
     try:
-        sweep = plan_sweep(times, jump_at, inputs.pop("target"), inputs.pop("heading"), planned=planned, **inputs)
+        with reporter as bar:
+
+            def counted(i: int, count: int) -> None:
+                done[i] = count
+                if bar is not None:
+                    bar(sum(done))
+
+            sweep = plan_sweep(
+                times,
+                jump_at,
+                inputs.pop("target"),
+                inputs.pop("heading"),
+                planned=planned,
+                progress=counted if total else None,
+                **inputs,
+            )
     except DispersionInterrupted as stop:  # main removes any folder left
         print(f"paratrooper: interrupted after {stop.finished} of {stop.total} samples", file=sys.stderr)
         return EXIT_INTERRUPTED
