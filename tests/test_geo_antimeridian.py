@@ -357,3 +357,37 @@ def test_a_sliver_of_an_ellipse_across_180_degrees_is_its_whole_line():
     # 1 m of longitude at 45° is 1 / 78846.8 degrees)
     assert min(p[0] for p in east) == pytest.approx(179.99 + (1000.0 - 512.4) / 78846.8 * 1.0, abs=2e-5)
     assert max(p[0] for p in west) == pytest.approx(179.99 + (1000.0 + 512.4) / 78846.8 - 360.0, abs=2e-5)
+
+
+def test_a_drop_zone_cut_at_the_antimeridian_reads_back_as_one_zone(tmp_path):
+    # measured before: the package's own MultiPolygon drop zone refused as "--dz-polygon: must hold exactly
+    # one Polygon feature, found 0"
+    import shapely
+
+    from paratrooper.io.geo import read_polygon
+
+    lon = [179.9, -179.9, -179.9, 179.9, 179.9]
+    lat = [-20.1, -20.1, -19.9, -19.9, -20.1]
+    parts = cut_ring_at_antimeridian(lat, lon)
+    assert len(parts) == 2
+    path = tmp_path / "dz.geojson"
+    feature = {
+        "type": "Feature",
+        "properties": {},
+        "geometry": {"type": "MultiPolygon", "coordinates": [[p] for p in parts]},
+    }
+    path.write_text(json.dumps({"type": "FeatureCollection", "features": [feature]}))
+    zone = read_polygon(path)
+    joined = shapely.Polygon([(unwrapped(p.lon, 180.0), p.lat) for p in zone])
+    whole = shapely.Polygon(np.column_stack([unwrapped(lon, 180.0), lat]))
+    assert joined.symmetric_difference(whole).area == pytest.approx(0.0, abs=1e-12)
+
+
+def test_a_multipolygon_of_zones_apart_is_no_drop_zone(tmp_path):
+    from paratrooper.io.geo import read_polygon
+
+    square = lambda x: [[x, 0.0], [x + 0.1, 0.0], [x + 0.1, 0.1], [x, 0.1], [x, 0.0]]  # noqa: E731
+    path = tmp_path / "dz.geojson"
+    path.write_text(json.dumps({"type": "MultiPolygon", "coordinates": [[square(7.0)], [square(8.0)]]}))
+    with pytest.raises(ParameterError, match="its parts are not one"):
+        read_polygon(path)

@@ -358,17 +358,59 @@ def _one_polygon(data: Any, where: str, parameter: str) -> dict[str, Any]:
     kind = data.get("type")
     if kind == "Polygon":
         return data
+    if kind == "MultiPolygon":  # a zone across the 180th meridian, cut there as RFC 7946 asks (the package's own)
+        return _joined(data, where, parameter)
     if kind == "Feature":
         return _one_polygon(data.get("geometry"), where, parameter)
     if kind == "FeatureCollection":
         features = data.get("features")
         polygons = [
-            f for f in features or [] if isinstance(f, dict) and (f.get("geometry") or {}).get("type") == "Polygon"
+            f
+            for f in features or []
+            if isinstance(f, dict) and (f.get("geometry") or {}).get("type") in ("Polygon", "MultiPolygon")
         ]
         if len(polygons) != 1:
             raise ParameterError(parameter, f"{where} must hold exactly one Polygon feature, found {len(polygons)}")
-        return polygons[0]["geometry"]
-    raise ParameterError(parameter, f"{where} must hold a GeoJSON Polygon, Feature or FeatureCollection, got {kind!r}")
+        return _one_polygon(polygons[0]["geometry"], where, parameter)
+    raise ParameterError(
+        parameter, f"{where} must hold a GeoJSON Polygon, MultiPolygon, Feature or FeatureCollection, got {kind!r}"
+    )
+
+
+def _joined(data: dict[str, Any], where: str, parameter: str) -> dict[str, Any]:
+    """A MultiPolygon's parts joined into one Polygon across the 180th meridian, or a ParameterError.
+
+    Each part is moved by a whole turn to lie beside the first; their union must be one polygon without holes
+    (two zones apart are no drop zone).
+    """
+    import shapely
+
+    parts = data.get("coordinates")
+    if not isinstance(parts, list) or not parts:
+        raise ParameterError(parameter, f"{where}: a MultiPolygon's coordinates must be a list of polygons")
+    shapes = []
+    lon0: float | None = None
+    for part in parts:
+        if not isinstance(part, list) or not part or not isinstance(part[0], list):
+            raise ParameterError(parameter, f"{where}: a MultiPolygon's polygons must be lists of rings")
+        if len(part) > 1:
+            raise ParameterError(
+                parameter,
+                f"{where}: a drop-zone polygon with holes (inner rings) is not taken; give its outer ring only",
+            )
+        points = polygon_ring(part[0], parameter, where)
+        lons = np.array([p.lon for p in points])
+        lon0 = float(lons[0]) if lon0 is None else lon0
+        shift = 360.0 * round((float(np.mean(lons)) - lon0) / 360.0)
+        shapes.append(shapely.Polygon(np.column_stack([lons - shift, [p.lat for p in points]])))
+    union = shapely.union_all(shapes)
+    if not isinstance(union, shapely.Polygon) or len(union.interiors) > 0:
+        raise ParameterError(
+            parameter,
+            f"{where}: a MultiPolygon is taken as one drop zone cut at the 180th meridian; its parts are not one",
+        )
+    ring = [[float(signed(x)), float(y)] for x, y in shapely.Polygon(union.exterior).exterior.coords]
+    return {"type": "Polygon", "coordinates": [ring]}
 
 
 # --- GeoJSON and KML -----------------------------------------------------------------------
