@@ -121,6 +121,15 @@ def test_a_polygon_across_the_antimeridian_becomes_two_that_cover_it():
     assert parts == pytest.approx(whole, rel=1e-9)
 
 
+def test_a_cap_is_one_valid_polygon_wherever_its_ring_begins():
+    # measured before: a ring begun at -135° gave two parts sharing the meridian -135 (shapely: self-intersection)
+    import shapely
+
+    rings = cut_ring_at_antimeridian([80.0] * 5, [-135.0, -45.0, 45.0, 135.0, -135.0])
+    assert len(rings) == 1
+    assert shapely.Polygon(rings[0]).is_valid
+
+
 @pytest.mark.parametrize(("lat", "pole"), [(80.0, 90.0), (-80.0, -90.0)])
 def test_a_ring_round_a_pole_bounds_the_cap_beyond_it(lat, pole):
     # measured before: the ring round the pole vanished ([]) without a word

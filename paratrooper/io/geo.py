@@ -553,7 +553,8 @@ def cut_ring_at_antimeridian(lat: Sequence[float], lon: Sequence[float]) -> list
     _check_positions(lat, lon)
     continuous = _continuous(lon)
     ys = np.asarray(lat, dtype=float)
-    if abs(continuous[-1] - continuous[0]) > 180.0:
+    winds = abs(continuous[-1] - continuous[0]) > 180.0
+    if winds:
         # a closed ring whose longitudes turn by a whole turn encloses a pole: it vanished in the cut
         pole = 90.0 if ys.mean() > 0.0 else -90.0
         continuous = np.concatenate([continuous, [continuous[-1], continuous[0]]])
@@ -575,6 +576,12 @@ def cut_ring_at_antimeridian(lat: Sequence[float], lon: Sequence[float]) -> list
             if isinstance(polygon, shapely.Polygon) and not polygon.is_empty:
                 xy = np.asarray(polygon.exterior.coords)
                 rings.append([[float(x + shift), float(y)] for x, y in xy])
+    if winds and len(rings) > 1:
+        # a cap's two parts, moved back, meet along the meridian where the ring began: two polygons sharing an
+        # edge are no valid MultiPolygon (shapely: self-intersection); joined, they are one cap from -180 to 180
+        joined = shapely.union_all([shapely.Polygon(r) for r in rings])
+        if isinstance(joined, shapely.Polygon):
+            return [[[float(x), float(y)] for x, y in joined.exterior.coords]]
     return rings
 
 
