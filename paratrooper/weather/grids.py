@@ -90,7 +90,7 @@ LEVELS = ("pressure_level", "level", "isobaricinhpa", "isobaricinpa", "plev", "l
 LATITUDES = ("latitude", "lat")
 LONGITUDES = ("longitude", "lon")
 #: The coordinates of a field, by kind, as :data:`ROLES` finds the fields: their names (lower case), and the
-#: CF standard names and units (lower case) that say what a coordinate of any name is ([1]_ §4.1 to §4.3).
+#: CF standard names and units (lower case) that say what a coordinate of any name is (the CF conventions 1.11, §4.1 to §4.3).
 AXES: dict[str, tuple[tuple[str, ...], tuple[str, ...], tuple[str, ...]]] = {
     "pressure-level": (LEVELS, ("air_pressure",), ()),
     "latitude": (
