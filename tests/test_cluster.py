@@ -21,6 +21,7 @@ from pathlib import Path
 import pytest
 
 from paratrooper.cli.main import main
+from paratrooper.errors import ParameterError
 
 from .conftest import ROOT
 
@@ -252,6 +253,27 @@ def test_a_server_that_is_no_dask_scheduler_is_one_line_in_time(answer, said, tm
     assert err[0].startswith("paratrooper: error: --dask-scheduler: " + said.format(port=server.port))
     assert took < 10.0  # the timeout and its 2-s grace, with room for a loaded machine
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_client_the_command_line_makes_is_not_the_processs_default(monkeypatch):
+    # measured before: a client left connecting to a silent address set Dask's scheduler to "dask.distributed"
+    # for the whole process, and every later xarray computation failed ("no Client active")
+    import distributed
+
+    from paratrooper.cli import cluster
+
+    made = []
+
+    class Recorded:
+        def __init__(self, *args, **kwargs):
+            made.append(kwargs)
+            raise OSError(111, "Connection refused")
+
+    monkeypatch.setattr(distributed, "Client", Recorded)
+    monkeypatch.setattr(cluster, "_reachable", lambda address: None)
+    with pytest.raises(ParameterError):
+        cluster._connect(distributed, "--dask-scheduler", "tcp://127.0.0.1:1")
+    assert made == [{"timeout": cluster.CONNECT_TIMEOUT, "set_as_default": False}]
 
 
 def _blocked_stop_signals() -> list[str]:

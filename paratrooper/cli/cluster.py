@@ -180,7 +180,9 @@ def cluster_executor(args: argparse.Namespace) -> Iterator[Executor | None]:
                 )
             )
             stack.callback(_quietly, cluster.close, timeout=CLOSE_TIMEOUT)
-            client = distributed.Client(cluster)
+            # not the process's default client: Dask's global scheduler setting stays as it was (a client left
+            # connecting in its thread to a silent address set it for every later computation of the process)
+            client = distributed.Client(cluster, set_as_default=False)
         else:
             client = _connect(distributed, option, args.dask_scheduler)
         stack.callback(_quietly, client.close, timeout=CLOSE_TIMEOUT)
@@ -294,7 +296,7 @@ def _connect(distributed: Any, option: str, address: str) -> Any:
     def connect() -> None:
         try:
             _reachable(address)
-            made["client"] = distributed.Client(address, timeout=CONNECT_TIMEOUT)
+            made["client"] = distributed.Client(address, timeout=CONNECT_TIMEOUT, set_as_default=False)
         except BaseException as exc:  # reported by the caller's thread
             made["error"] = exc
 
