@@ -68,7 +68,7 @@ def test_longest_glide_in_calm_air_is_height_times_glide_ratio():
     assert_allclose(result.landing.y, 0.0, atol=1e-3)
 
 
-@pytest.mark.parametrize("programme", [400.0, [[0.0, -320.0], [5.0, -320.0]]])
+@pytest.mark.parametrize("programme", [400.0, pytest.param([[0.0, -320.0], [5.0, -320.0]], marks=pytest.mark.slow)])
 def test_a_straight_flight_in_calm_air_lands_height_times_glide_ratio_along_its_heading(programme):
     # measured before: a programme starting past 360 degrees was refused as the flight's open_heading
     height = 300.0

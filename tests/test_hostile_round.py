@@ -877,7 +877,7 @@ def test_a_fill_time_given_twice_in_one_scenario_is_refused(tmp_path, capsys):
     )
 
 
-@pytest.mark.parametrize("added", ["0", "5"])
+@pytest.mark.parametrize("added", ["0", pytest.param("5", marks=pytest.mark.slow)])
 def test_a_round_presets_added_mass_is_the_one_typed(added, capsys):
     # --canopy t10 --added-mass 0 flew the preset's 'auto' added mass, without a word
     import json

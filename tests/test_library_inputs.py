@@ -715,6 +715,7 @@ def test_an_ensembles_members_are_checked_with_the_inputs_before_any_sample(
     assert says in info.value.message
 
 
+@pytest.mark.slow
 def test_a_scale_of_the_members_wind_acts_and_the_draws_do_not_hang_on_the_mappings_order():
     # measured before: wind_scale refused as acting on no wind; {2: .., 1: ..} drew other members than {1: .., 2: ..}
     from paratrooper.planning.dispersion import check_inputs, run_dispersion
