@@ -783,3 +783,12 @@ def test_the_phases_are_found_in_a_track_not_a_path():
 
     with pytest.raises(TypeError, match="^track must be a paratrooper Track"):
         find_phases(str(Path(__file__).parent / "data" / "skyderby-loen-jump.CSV"))
+
+
+def test_a_scale_of_the_members_wind_acts():
+    # measured before: "varies wind_scale, which acts on the wind, and the jump has none", beside members' winds
+    from paratrooper.planning.dispersion import check_inputs
+    from paratrooper.planning.uncertainty import Uniform
+
+    jump = REPORT_JUMP.with_(drag_law="vector", duration=math.inf)
+    check_inputs(jump, {"wind_scale": Uniform(0.9, 1.1)}, None, 1, _members())
