@@ -1041,3 +1041,21 @@ def test_a_scenarios_canopy_size_beside_its_varied_partner_is_a_whole_canopy(tmp
     path.write_text('canopy_diameter = 7.0\nduration = inf\n[uncertainty]\ncanopy_cd = "normal:0.56:0.02"\n')
     jump = jump_from_args(build_parser().parse_args(["dispersion", "--scenario", str(path)]))
     assert jump.flat["canopy_cd"] == 0.56
+
+
+@pytest.mark.parametrize(
+    ("text", "said"),
+    [
+        ("t,heading,extra\n0,0,1\n", "must start with a header row t,heading (two columns)"),
+        ("t,heading\n0,0\n10,90,3\n", "line 3 of 'p.csv' has 3 cells, not t,heading"),
+        ("t,heading\n0,nan\n", "line 2 of 'p.csv': heading must be finite, got 'nan'"),
+    ],
+    ids=["a third column", "a row of three cells", "a NaN"],
+)
+def test_a_heading_programme_file_is_two_columns_of_numbers(tmp_path, capsys, no_solve, monkeypatch, text, said):
+    # measured before: a third column dropped without a word; a NaN row refused without its line
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "p.csv").write_text(text)
+    line = refused(["simulate", "--canopy", "mc6", "--heading-programme", "p.csv"], capsys)
+    assert line.startswith("paratrooper: error: --heading-programme: ")
+    assert line.endswith(said)

@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn
 
 from paratrooper.errors import ParameterError
-from paratrooper.validation import is_real, plain
+from paratrooper.validation import check_cell, is_real, plain
 
 if TYPE_CHECKING:
     from paratrooper.scenario.jump import Jump
@@ -984,14 +984,17 @@ def _read_programme(text: str) -> Any:
         raise ParameterError("--heading-programme", "must be a heading [degrees] or a CSV file's name, got ''")
     # a BOM (some Windows editors write one) is dropped, as a wind table's is
     text_read = read_text(Path(text), "--heading-programme", "utf-8-sig")
-    rows = [r for r in csv.reader(text_read.splitlines()) if r and r[0].strip()]
-    header = [h.strip().lower() for h in rows[0]] if rows else []
-    if header[:2] != ["t", "heading"]:
-        raise ParameterError("--heading-programme", f"{text!r} must start with a header row t,heading")
-    try:
-        return [[float(plain(r[0])), float(plain(r[1]))] for r in rows[1:]]
-    except (ValueError, IndexError):
-        raise ParameterError("--heading-programme", f"{text!r} has a row that is not two numbers") from None
+    lines = [(i, r) for i, r in enumerate(csv.reader(text_read.splitlines()), 1) if r and r[0].strip()]
+    header = [h.strip().lower() for h in lines[0][1]] if lines else []
+    if header != ["t", "heading"]:  # a third column was dropped without a word
+        raise ParameterError("--heading-programme", f"{text!r} must start with a header row t,heading (two columns)")
+    where = repr(text)
+    rows = []
+    for number, row in lines[1:]:
+        if len(row) != 2:
+            raise ParameterError("--heading-programme", f"line {number} of {where} has {len(row)} cells, not t,heading")
+        rows.append([check_cell("--heading-programme", row[k], name, number, where) for k, name in enumerate(header)])
+    return rows
 
 
 #: The options of a jump's gliding canopy, by the parameter its errors name (the airspeed's: its parser's).
