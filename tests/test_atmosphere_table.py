@@ -319,3 +319,18 @@ def test_a_fast_jump_under_its_own_wind_rows_and_the_tables_lands_where_scipy_la
     x, z = scipy_landing(jump, air, (np.asarray(wind.altitude), np.asarray(wind.wind_x), np.asarray(wind.wind_z)))
     # fast's bar against scipy is 1 mm (measured 2.6e-4 m; the atmosphere's slopes 1 % off, intercepts kept: 2.4 cm)
     assert math.hypot(land.x - x, land.z - z) < 1e-3
+
+
+def test_a_jump_beyond_its_atmosphere_table_is_said_without_a_weather_file(tmp_path, capsys):
+    # measured before: the note was printed only under --weather; a jump from 5000 m over a table of 1000 to
+    # 3000 m said nothing
+    from paratrooper.cli.main import main
+
+    table = tmp_path / "atm.csv"
+    table.write_text("altitude,temperature,pressure,density\n1000,281.65,89874.6,1.1116\n3000,268.65,70108.5,0.9091\n")
+    argv = ["simulate", "--atmosphere-table", str(table), "--freefall-drag-area", "0.5", "--canopy-diameter", "7"]
+    assert main([*argv, "--canopy-cd", "0.56", "--duration", "ground", "--fidelity", "fast", "--quiet"]) == 0
+    out = capsys.readouterr()
+    notes = [line for line in (out.out + out.err).splitlines() if line.startswith("note: ")]
+    assert len(notes) == 1
+    assert "covers 1000 to 3000 m" in notes[0]

@@ -1091,9 +1091,11 @@ def print_weather_notes(args: argparse.Namespace, stream: Any = None, jump: Jump
 
     With `jump`, its own notes first (``note: ...``: a wind table held below its lowest row).
     """
-    for note in () if jump is None else jump.notes:
-        print(f"note: {note}", file=stream or sys.stderr)
     block = weather_parameters(args)
+    said = set() if block is None else set(block["notes"])
+    for note in () if jump is None else jump.notes:
+        if note not in said:  # a jump beyond the weather's levels is the weather's note too
+            print(f"note: {note}", file=stream or sys.stderr)
     if block is None:
         return
     where = f"{block['lat']:.4f}, {block['lon']:.4f}"

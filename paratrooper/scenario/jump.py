@@ -710,15 +710,16 @@ class Jump(CachedState):
 
     @property
     def notes(self) -> tuple[str, ...]:
-        """What the user should know of how the jump's inputs are taken: its wind table's wind held below its lowest row."""
+        """What the user should know of how the jump's inputs are taken: a wind table held below its rows, an atmosphere table left."""
         from paratrooper.physics.wind import held_below
 
-        table = self.flat["wind_table"]
-        if table is None:
-            return ()
-        return tuple(
-            filter(None, [held_below(table.altitude[0], self.ground_elevation, "the wind table's lowest row")])
-        )
+        table, air = self.flat["wind_table"], self.flat["atmosphere_table"]
+        notes = []
+        if table is not None:
+            notes.append(held_below(table.altitude[0], self.ground_elevation, "the wind table's lowest row"))
+        if air is not None:  # a jump beyond its atmosphere table's rows was said only under a weather file
+            notes.append(air.outside(self.ground_elevation, self.exit.altitude))
+        return tuple(filter(None, notes))
 
     # --- the flat parameters, read from the objects -------------------------------------
 
