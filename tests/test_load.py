@@ -777,6 +777,7 @@ def test_a_groups_probability_of_fewer_samples_than_drawn_is_warned_of():
     assert plan.to_dict()["groups"][0]["probability_samples"] == n
 
 
+@pytest.mark.slow
 def test_a_group_leaving_below_the_pass_is_warned_of(gekko_tmp):
     # an aircraft flies a pass level: a group that leaves 1000 m lower cannot be on it
     low = dataclasses.replace(FREEFLY, name="low freefly", exit_altitude=3000.0)
@@ -790,6 +791,7 @@ def test_a_group_leaving_below_the_pass_is_warned_of(gekko_tmp):
     assert level.warnings == ()
 
 
+@pytest.mark.slow
 def test_a_stick_without_a_drop_zone_says_nothing_checks_where_it_lands(gekko_tmp):
     from paratrooper.planning.plan import DropZone, plan_drop
 

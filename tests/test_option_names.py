@@ -641,6 +641,7 @@ def test_a_canopy_built_from_options_names_the_options(extra, line, capsys, no_s
     assert got == f"paratrooper: error: {line}"
 
 
+@pytest.mark.slow
 def test_a_profile_is_taken_beside_a_wind_drawn_for_each_sample(capsys):
     # each sample has a wind of its own for the profile to shape
     argv = ["dispersion", "--drag-law", "vector", "--wind-profile", "power", "--vary", "wind-x=normal:3:1"]

@@ -81,6 +81,7 @@ def test_a_supersonic_opening_is_said(gekko_tmp):
     )
 
 
+@pytest.mark.slow
 def test_the_warnings_are_in_the_json_and_in_a_plans(gekko_tmp):
     import json
 

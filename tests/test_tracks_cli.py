@@ -402,6 +402,7 @@ def test_fit_json_counts_the_rows_it_dropped(tmp_path, capsys):
     assert "line 41: velD 'NaN' is not a finite number" in dropped[0]["message"]
 
 
+@pytest.mark.slow
 def test_the_replay_of_a_log_begun_in_free_fall_starts_falling(tmp_path, capsys):
     """A log begun 5 s after the exit: the scenario's header says the replay starts from the first fix, falling."""
     from paratrooper.logs.phases import find_phases
