@@ -95,7 +95,7 @@ def test_a_heading_programmes_times_are_named_where_they_go_wrong(rows, said):
 @pytest.mark.parametrize(
     "rows",
     [[[0.0, 1e9], [10.0, 1e9]], [["0", "9_0"]], np.ma.masked_array([[0.0, 0.0], [10.0, 90.0]], [[0, 0], [0, 1]])],
-    ids=["beyond 3600 degrees", "text", "masked"],
+    ids=["beyond a thousand turns", "text", "masked"],
 )
 def test_a_heading_programmes_rows_are_numbers_in_the_headings_range(rows):
     # measured before: 1e9 degrees failed after the solve; "9_0" was flown as 90°; the masked 90° was flown
@@ -104,3 +104,10 @@ def test_a_heading_programmes_rows_are_numbers_in_the_headings_range(rows):
     with pytest.raises(ParameterError) as info:
         heading_table(rows)
     assert info.value.parameter == "heading_programme"
+
+
+def test_a_programme_winds_on_through_a_spiral():
+    # measured before: a fitted canopy flight's programme (-3693 degrees in row 111) was refused beyond 3600
+    from paratrooper.physics.glide import heading_table
+
+    assert heading_table([[0.0, 0.0], [100.0, -3692.67]])[1, 1] == -3692.67

@@ -46,6 +46,11 @@ KM_PER_HOUR = 1000.0 / 3600.0
 POUND = 0.45359237
 
 
+#: The largest heading of a programme's row [degrees]: a thousand turns. A heading winds on through a spiral
+#: (a fitted canopy flight's reached -3693° in 111 rows); 1e9 degrees failed in the solve.
+MAX_PROGRAMME_HEADING = 360_000.0
+
+
 def heading_table(programme: Any, max_turn_rate: float | None = None) -> NDArray[np.float64]:
     """A heading programme as rows ``[t, degrees]``, times increasing, none before 0 [s] (the first heading is held until the first row).
 
@@ -72,10 +77,12 @@ def heading_table(programme: Any, max_turn_rate: float | None = None) -> NDArray
         raise ParameterError("heading_programme", f"must be {allowed}, got {shown(programme)}")
     if table.ndim != 2 or table.shape[1] != 2 or table.shape[0] < 1 or not np.all(np.isfinite(table)):
         raise ParameterError("heading_programme", f"must be {allowed}")
-    if np.any(np.abs(table[:, 1]) > 3600.0):  # a constant heading's bound: 1e9 degrees failed after the solve
-        k = int(np.argmax(np.abs(table[:, 1]) > 3600.0))
+    if np.any(np.abs(table[:, 1]) > MAX_PROGRAMME_HEADING):  # 1e9 degrees failed after the solve
+        k = int(np.argmax(np.abs(table[:, 1]) > MAX_PROGRAMME_HEADING))
         raise ParameterError(
-            "heading_programme", f"headings must be from -3600 to 3600 [degrees], got {table[k, 1]:g} in row {k + 1}"
+            "heading_programme",
+            f"headings must be from -{MAX_PROGRAMME_HEADING:g} to {MAX_PROGRAMME_HEADING:g} [degrees], "
+            f"got {table[k, 1]:g} in row {k + 1}",
         )
     if table.shape[0] > MAX_PROGRAMME_ROWS:
         raise ParameterError(
