@@ -92,6 +92,7 @@ def _wing_jump(fidelity):
     )
 
 
+@pytest.mark.slow
 def test_fast_follows_a_turning_glide_as_scipy_does():
     fast = simulate(_wing_jump("fast"))
     # scipy from the wing's own numbers, the same programme and build time

@@ -914,6 +914,7 @@ def test_a_typed_fill_time_overrides_the_scenarios_gliding_canopys(tmp_path, cap
     assert json.loads(capsys.readouterr().out)["opening"]["fill_time"] == 2.5
 
 
+@pytest.mark.slow
 def test_a_round_presets_own_auto_fill_time_may_be_typed(capsys):
     # "--fill-time: 'auto' needs the canopy size", of a preset that has one: its own default
     import json

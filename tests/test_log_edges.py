@@ -94,6 +94,7 @@ def test_fit_of_a_folder_with_a_log_too_short_refuses_before_fitting_any(tmp_pat
     assert not (tmp_path / "out.json").exists()
 
 
+@pytest.mark.slow
 def test_fit_of_a_folder_of_one_log_is_the_fit_of_that_log(tmp_path, capsys):
     # a FlySight 2 jump's own folder: it was fitted as a jumper's logs and refused (status 2) after the fit
     folder = tmp_path / "24-08-03_10-47-41"
@@ -107,6 +108,7 @@ def test_fit_of_a_folder_of_one_log_is_the_fit_of_that_log(tmp_path, capsys):
     assert out == alone + f"wrote {tmp_path / 'fit.json'}\n"
 
 
+@pytest.mark.slow
 def test_fit_of_logs_too_few_of_whose_fits_are_adequate_is_status_1_after_the_work(tmp_path, capsys):
     # the logs were read and fitted: no input was bad, the jumper's drag has too few adequate fits for it
     text = BASE.read_text(encoding="utf-8")

@@ -231,6 +231,7 @@ def test_a_plans_nominal_jump_is_the_monte_carlos_centre():
     assert drawn.jump.flat["wind_x"] == 2.0
 
 
+@pytest.mark.slow
 def test_a_gliding_canopys_cross_track_glide_is_its_throw_not_the_winds_drift():
     from paratrooper.scenario.jump import Jump
 

@@ -468,6 +468,7 @@ def test_a_gliding_canopys_outputs_never_go_over_an_input(tmp_path, capsys, monk
     assert scenario.read_text() == "mass = 85.0\n"
 
 
+@pytest.mark.slow
 def test_a_gliding_canopy_writes_the_figures_a_round_one_does(tmp_path):
     # it flies through the same runner, so it has the same outputs
     argv = ["simulate", "--canopy", "mc6", "--deploy-altitude", "1000", "--duration", "ground"]

@@ -49,6 +49,7 @@ def test_a_canopy_opened_at_the_ground_is_said_to_land_too_fast(gekko_tmp):
     )
 
 
+@pytest.mark.slow
 def test_an_opening_beyond_150_knots_equivalent_airspeed_is_said(gekko_tmp):
     # a slick free fall (c = 0.02 kg/m) reaches sqrt(m g / c) = 198 m/s
     jump = Jump(**{**BASE, "drag_freefall": 0.02, "deploy_altitude": 300.0}, numerics=FAST)
