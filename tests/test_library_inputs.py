@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -12,9 +13,11 @@ from numpy.testing import assert_allclose
 
 from paratrooper import REPORT_JUMP, Jump, build_model, build_report_model, closed_form, jump_closed_form
 from paratrooper.errors import ParameterError
-from paratrooper.gekko.settings import ACCURATE, GekkoOptions, Settings
+from paratrooper.gekko.settings import ACCURATE, FAST, GekkoOptions, Settings
 from paratrooper.physics.closed_form import fall_time, state_at
 from paratrooper.physics.state import State
+
+from .conftest import ROOT
 
 #: The report's jump as closed_form's keywords.
 REPORT = dict(
@@ -287,6 +290,57 @@ def test_settings_refuse_what_cannot_run_naming_the_field(field, value):
     with pytest.raises(ParameterError) as info:
         Settings(**{"name": "mine", field: value})
     assert info.value.parameter == field
+
+
+@pytest.mark.parametrize(
+    ("option", "message"),
+    [
+        ("bogus_option 3", "'bogus_option' is not an option of IPOPT 3.14.20, GEKKO's solver"),
+        ("Tol 1e-8", "'Tol' is not an option of IPOPT 3.14.20"),
+        ("max_iter abc", "IPOPT's max_iter must be a whole number of 0 or more"),
+        ("max_iter 2.5", "IPOPT's max_iter must be a whole number of 0 or more"),
+        ("tol -1", "IPOPT's tol must be a number above 0"),
+        ("tol nan", "IPOPT's tol must be a number above 0"),
+        ("tol 1_0", "IPOPT's tol must be a number above 0"),
+        ("print_level 13", "IPOPT's print_level must be a whole number from 0 to 12"),
+        ("bound_frac 0.6", "IPOPT's bound_frac must be a number above 0 and to 0.5"),
+        ("linear_solver mumps", "IPOPT's linear_solver must be one of custom, ma27, ma57"),
+        ("tol 1e-9 1e-8", "each option must be a name and a value such as 'max_iter 500'"),
+        ("tol", "each option must be a name and a value"),
+    ],
+)
+def test_settings_refuse_solver_options_ipopt_refuses(option, message):
+    # measured before: each accepted, and simulate ended "the solver found no solution (it did not
+    # converge)" after building the model: IPOPT had refused the option (its error -12)
+    with pytest.raises(ParameterError, match="^solver_options: " + re.escape(message)) as info:
+        dataclasses.replace(FAST, solver_options=(option,))
+    assert info.value.parameter == "solver_options"
+
+
+@pytest.mark.parametrize("option", ["max_iter 1e3", "tol .5", "mu_strategy Adaptive", "obj_scaling_factor -1"])
+def test_settings_take_solver_options_as_ipopt_reads_them(option):
+    # IPOPT 3.14.20 ran each of these (measured with its own apm)
+    assert dataclasses.replace(FAST, solver_options=(option,)).solver_options == (option,)
+
+
+def test_the_table_of_ipopt_options_is_the_bundled_solvers(tmp_path, monkeypatch):
+    # the table is IPOPT's own documentation of its options, read again from GEKKO's apm: a
+    # GEKKO bundling another IPOPT would otherwise be held to an old list
+    import importlib.util
+
+    from paratrooper.gekko.settings import ipopt_options
+
+    monkeypatch.setenv("TMPDIR", str(tmp_path))
+    spec = importlib.util.spec_from_file_location("ipopt_options", ROOT / "scripts" / "ipopt_options.py")
+    assert spec is not None
+    assert spec.loader is not None
+    script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(script)
+    fresh = script.table()
+    version, options = ipopt_options()
+    assert fresh["ipopt"] == version
+    assert fresh["options"] == options
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_gekko_options_refuse_nodes_by_the_same_rule():

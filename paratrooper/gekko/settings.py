@@ -16,12 +16,15 @@ variant is made with :func:`dataclasses.replace` and passed to
 
 from __future__ import annotations
 
+import functools
+import importlib.resources
+import json
 import math
 from dataclasses import dataclass
 from typing import Any, Literal
 
 from paratrooper.errors import ParameterError
-from paratrooper.validation import check_number, is_whole, shown
+from paratrooper.validation import check_number, is_whole, plain, shown
 
 #: GEKKO's number of the IPOPT solver (``SOLVER``).
 IPOPT = 3
@@ -52,8 +55,65 @@ def check_tolerance(value: Any) -> float:
     return check_number("tolerance", value, "-", low=0.0, high=1.0)
 
 
+@functools.cache
+def ipopt_options() -> tuple[str, dict[str, dict[str, Any]]]:
+    """The version of IPOPT that GEKKO bundles and its options: each one's kind, range and possible values.
+
+    The table is written by ``scripts/ipopt_options.py`` from IPOPT's own
+    ``print_options_documentation``, so it is the solver's list, not ours.
+    """
+    text = importlib.resources.files("paratrooper.gekko").joinpath("ipopt_options.json").read_text()
+    table = json.loads(text)
+    return table["ipopt"], table["options"]
+
+
+def _check_ipopt_value(name: str, value: str, option: dict[str, Any], given: str) -> None:
+    """Refuse `value` of IPOPT's option `name` unless IPOPT reads it, naming ``solver_options``."""
+    if option["kind"] == "string":
+        allowed = option["values"]
+        if allowed is not None and value.lower() not in allowed:  # IPOPT reads its words in any case
+            raise ParameterError(
+                "solver_options", f"IPOPT's {name} must be one of {', '.join(allowed)}, got {shown(given)}"
+            )
+        return
+    low, high = option["low"], option["high"]
+    low_word = "from" if option["low_inclusive"] else "above"
+    high_word = ("to" if low is not None else "of at most") if option["high_inclusive"] else "below"
+    limits = " ".join(
+        part
+        for part in (
+            (f"{low_word} {low:g}" if high is not None or low_word == "above" else f"of {low:g} or more")
+            if low is not None
+            else "",
+            "and" if low is not None and high is not None and low_word == "above" else "",
+            f"{high_word} {high:g}" if high is not None else "",
+        )
+        if part
+    )
+    kind = "a whole number" if option["kind"] == "integer" else "a number"
+    try:
+        number = float(plain(value))  # IPOPT reads 1e3 as a whole number too
+    except ValueError:
+        number = math.nan
+    if (
+        not math.isfinite(number)
+        or (option["kind"] == "integer" and not number.is_integer())
+        or (low is not None and not (number >= low if option["low_inclusive"] else number > low))
+        or (high is not None and not (number <= high if option["high_inclusive"] else number < high))
+    ):
+        raise ParameterError(
+            "solver_options", " ".join(("IPOPT's", name, "must be", kind, limits)).rstrip() + f", got {shown(given)}"
+        )
+
+
 def check_solver_options(value: Any) -> tuple[str, ...]:
-    """`value` as IPOPT's options, a tuple of strings, or a :class:`ParameterError` naming ``solver_options``."""
+    """`value` as IPOPT's options, or a :class:`ParameterError` naming ``solver_options``.
+
+    Each option is ``"name value"``, one of the options of the IPOPT that
+    GEKKO bundles (:func:`ipopt_options`) with a value in its range: IPOPT
+    refuses any other when the solve starts, which GEKKO reports as a solve
+    that found no solution.
+    """
     if (
         isinstance(value, (str, bytes))
         or not isinstance(value, (tuple, list))
@@ -63,6 +123,20 @@ def check_solver_options(value: Any) -> tuple[str, ...]:
             "solver_options",
             f"must be a tuple of IPOPT options such as ('linear_solver ma27',), got {shown(value)}",
         )
+    version, options = ipopt_options()
+    for given in value:
+        words = given.split()
+        if len(words) != 2:
+            raise ParameterError(
+                "solver_options", f"each option must be a name and a value such as 'max_iter 500', got {shown(given)}"
+            )
+        name, setting = words
+        if name not in options:
+            raise ParameterError(
+                "solver_options",
+                f"{shown(name)} is not an option of IPOPT {version}, GEKKO's solver, got {shown(given)}",
+            )
+        _check_ipopt_value(name, setting, options[name], given)
     return tuple(value)
 
 
@@ -83,7 +157,8 @@ class GekkoOptions:
     max_iter : int
         Most solver iterations of one solve (``MAX_ITER``).
     solver_options : tuple of str
-        IPOPT options (GEKKO ``solver_options``).
+        IPOPT options (GEKKO ``solver_options``), each ``"name value"`` and
+        held to the bundled IPOPT's own list (:func:`check_solver_options`).
     ev_type : int or None
         Objective of an estimation (``EV_TYPE``: 1 l1-norm, 2 squared error); None leaves GEKKO's.
     time_shift : int
