@@ -400,3 +400,49 @@ def test_a_multipolygon_of_zones_apart_is_no_drop_zone(tmp_path):
     path.write_text(json.dumps({"type": "MultiPolygon", "coordinates": [[square(7.0)], [square(8.0)]]}))
     with pytest.raises(ParameterError, match="its parts are not one"):
         read_polygon(path)
+
+
+def test_a_ring_across_the_antimeridian_leaves_no_sliver_of_no_area():
+    # a reachable area's boundary about an opening at (10, 179.999) with an east wind of 2 m/s (its 8
+    # farthest flights): measured before, a third polygon of 1e-28 degrees² beside the two halves,
+    # left where the unwrapped ring was not quite closed again
+    import shapely
+
+    lat = [10.00385305442857, 10.003045862088111, 10.001116387117571, 9.999205945795271, 9.998420531420086]
+    lat += [9.999205945795271, 10.001116387117571, 10.003045862088024, 10.00385305442857]
+    lon = [179.99900000000002, -179.99903044650648, -179.99822252026038, -179.9990185117332, 179.99892421764326]
+    lon += [179.9970185117332, 179.9962225202604, 179.99703044650647, 179.99900000000002]
+    rings = cut_ring_at_antimeridian(lat, lon)
+    assert len(rings) == 2
+    whole = shapely.Polygon(np.column_stack([unwrapped(lon, 180.0), lat])).area
+    parts = sum(shapely.Polygon([(unwrapped(x, 180.0), y) for x, y in r]).area for r in rings)
+    assert parts == pytest.approx(whole, rel=1e-9)
+
+
+@pytest.mark.parametrize(
+    ("lat", "lon", "pieces"),
+    [
+        ([10.0, 10.0], [180.0, -179.0], [[[-180.0, 10.0], [-179.0, 10.0]]]),
+        ([10.0, 10.0], [179.0, -180.0], [[[179.0, 10.0], [180.0, 10.0]]]),
+        ([10.0, 10.0, 10.0], [179.0, -180.0, 179.5], [[[179.0, 10.0], [180.0, 10.0], [179.5, 10.0]]]),
+        ([10.0, 11.0], [180.0, -180.0], [[[180.0, 10.0], [180.0, 11.0]]]),
+    ],
+    ids=["from the meridian", "to the meridian", "touching it", "along it"],
+)
+def test_a_line_with_a_vertex_on_the_meridian_has_no_piece_of_one_point(lat, lon, pieces):
+    # measured before: [[180, 10], [180, 10]] (a piece of no length) and, along the meridian, two
+    # pieces jumping 360 degrees
+    assert cut_at_antimeridian(lat, lon) == pieces
+
+
+def test_the_cut_writes_python_floats_that_json_can_write():
+    # measured before: np.float32 positions passed through, and json.dumps could not write them
+    pieces = cut_at_antimeridian(np.float32([10.0, 10.0]), np.float32([179.0, -179.0]))
+    json.dumps(pieces)
+    assert {type(v) for piece in pieces for position in piece for v in position} == {float}
+
+
+def test_a_ring_of_two_points_is_refused_naming_it():
+    # measured before: shapely's ValueError "A linearring requires at least 4 coordinates"
+    with pytest.raises(ParameterError, match="^lat: a ring must have at least 3 distinct vertices, got 2 positions$"):
+        cut_ring_at_antimeridian([0.0, 0.0], [179.0, -179.0])

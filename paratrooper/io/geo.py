@@ -524,16 +524,23 @@ def cut_at_antimeridian(lat: Sequence[float], lon: Sequence[float]) -> list[list
         longitudes [-180, 180] [degrees], one of each per vertex.
     """
     _check_positions(lat, lon)
+    lat, lon = [float(v) for v in lat], [float(v) for v in lon]  # np.float32 is no JSON number
     pieces: list[list[list[float]]] = [[[lon[0], lat[0]]]]
     for i in range(1, len(lat)):
-        lo0, lo1 = lon[i - 1], float(unwrapped(lon[i], lon[i - 1]))
-        if abs(lon[i] - lon[i - 1]) > 180.0:
-            edge = 180.0 if lo1 > lo0 else -180.0
-            crossing = _meridian_crossing(lat[i - 1], lo0, lat[i], lo1, edge)
-            pieces[-1].append([edge, crossing])
-            pieces.append([[-edge, crossing]])
-        pieces[-1].append([lon[i], lat[i]])
-    return pieces
+        lo0, la0 = pieces[-1][-1]  # a vertex on the meridian is written on the side its piece is on
+        lo1 = float(unwrapped(lon[i], lo0))
+        if abs(lo1) > 180.0:
+            edge = math.copysign(180.0, lo1)
+            # a segment from a vertex on the meridian crosses it there
+            crossing = la0 if abs(lo0) == 180.0 else _meridian_crossing(la0, lo0, lat[i], lo1, edge)
+            if [edge, crossing] != pieces[-1][-1]:
+                pieces[-1].append([edge, crossing])
+            pieces.append([[-edge, crossing], [lon[i], lat[i]]])
+        else:
+            pieces[-1].append([math.copysign(180.0, lo1) if abs(lon[i]) == 180.0 else lon[i], lat[i]])
+    # a line from a vertex on the meridian to one across it began with a piece of that one point
+    kept = [piece for piece in pieces if any(position != piece[0] for position in piece)]
+    return kept or pieces[:1]
 
 
 def cut_ring_at_antimeridian(lat: Sequence[float], lon: Sequence[float]) -> list[list[list[float]]]:
@@ -551,8 +558,13 @@ def cut_ring_at_antimeridian(lat: Sequence[float], lon: Sequence[float]) -> list
         As :func:`cut_at_antimeridian`.
     """
     _check_positions(lat, lon)
+    if len({(float(a), float(b)) for a, b in zip(lat, lon, strict=True)}) < 3:
+        raise ParameterError("lat", f"a ring must have at least 3 distinct vertices, got {len(lat)} positions")
     continuous = _continuous(lon)
     ys = np.asarray(lat, dtype=float)
+    if lat[0] == lat[-1] and lon[0] == lon[-1]:
+        # the steps' sum misses a whole number of turns by its rounding: a ring not quite closed again
+        continuous[-1] = continuous[0] + 360.0 * round((continuous[-1] - continuous[0]) / 360.0)
     winds = abs(continuous[-1] - continuous[0]) > 180.0
     if winds:
         # a closed ring whose longitudes turn by a whole turn encloses a pole: it vanished in the cut
@@ -573,7 +585,8 @@ def cut_ring_at_antimeridian(lat: Sequence[float], lon: Sequence[float]) -> list
     for half, shift in ((west, 0.0), (east, -360.0)) if edge > 0 else ((west, 360.0), (east, 0.0)):
         part = shape.intersection(half)
         for polygon in getattr(part, "geoms", [part]):
-            if isinstance(polygon, shapely.Polygon) and not polygon.is_empty:
+            # the cut's rounding leaves slivers of no area beside the parts (1e-28 degrees² of 3e-5)
+            if isinstance(polygon, shapely.Polygon) and polygon.area > 1e-9 * shape.area:
                 xy = np.asarray(polygon.exterior.coords)
                 rings.append([[float(x + shift), float(y)] for x, y in xy])
     if winds and len(rings) > 1:
