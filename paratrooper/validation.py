@@ -179,6 +179,13 @@ LIMITS: dict[str, Limit] = {
         "0: from a level aircraft; a log begun in free fall starts at its first fix's fall (a speed skydive's "
         "is under 150 m/s); below 0: an aircraft climbing",
     ),
+    "velocity": Limit(
+        -400.0,
+        400.0,
+        "m/s",
+        "a canopy's flight begins at its glide, some 5 to 20 m/s; a simulated jump's state where its canopy flies "
+        "is slower than the free fall before it (the fastest reached 377 m/s); 400: above Mach 1",
+    ),
     "aircraft_airspeed": Limit(
         0.0, 400.0, "m/s", "a helicopter drops at 20 m/s, a C-130 at 65 m/s; 400: above Mach 1", low_inclusive=False
     ),

@@ -332,6 +332,13 @@ def test_a_flight_refuses_a_jumps_exit_and_trigger_by_name(key):
         Flight.opening(MC6, 1000.0, **{key: 3000.0})
 
 
+@pytest.mark.parametrize("velocity", [(1e9, -5.0, 0.0), (5.0, -401.0, 0.0), (0.0, 0.0, math.inf)])
+def test_a_flight_refuses_an_opening_velocity_beyond_any_jumps(velocity):
+    # measured before: (1e9, -5, 0) was taken, and fly ended "no solution within the iteration limit"
+    with pytest.raises(ParameterError, match=r"^velocity: must be a finite number >= -400 and <= 400 \[m/s\]"):
+        Flight.opening(MC6, 300.0, velocity=velocity)
+
+
 def test_a_reachable_area_refuses_no_workers():
     # 0 was taken for one per core, which run_dispersion refuses
     with pytest.raises(ParameterError, match="^workers: must be a whole number from 1 to 1024, got 0"):

@@ -98,7 +98,7 @@ from paratrooper.physics.triggers import Trigger
 from paratrooper.records import ReadOnly
 from paratrooper.scenario.jump import Jump, Numerics
 from paratrooper.scenario.schema import FLIGHT, PARAMETERS
-from paratrooper.validation import LIMITS, check_number, check_runner, check_whole
+from paratrooper.validation import LIMITS, check_limited, check_number, check_runner, check_whole
 
 #: Width of the element in which the turn rate may change [s] (see the module notes).
 SWITCH_WIDTH = 1e-6
@@ -229,7 +229,7 @@ class Flight(CachedState):
             v = self.velocity
             if isinstance(v, (str, bytes)) or not isinstance(v, (Sequence, np.ndarray)) or len(v) != 3:
                 raise ParameterError("velocity", f"must be three numbers (vx, vy, vz) [m/s], got {v!r}")
-            object.__setattr__(self, "velocity", tuple(check_number("velocity", u, "m/s") for u in v))
+            object.__setattr__(self, "velocity", tuple(check_limited("velocity", u) for u in v))
 
     @classmethod
     def opening(
