@@ -116,6 +116,34 @@ def test_fast_and_accurate_fly_a_turning_glide_alike():
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("fill", [0.5, 3.0])
+def test_fast_lands_a_glide_after_its_fill_where_accurate_and_scipy_do(fill):
+    # a ram-air canopy deployed 20 s after a 2000-m exit, no wind: measured before, fast landed 10.0 mm
+    # (0.5-s fill) and 1.3 mm (3 s) short of accurate, on elements growing by a round canopy's 1.7 after the fill
+    canopy = RAM_AIR.with_(fill_time=fill)
+    jumps = {
+        fidelity: Jump(
+            canopy=canopy,
+            altitude=2000.0,
+            deploy_time=20.0,
+            duration=math.inf,
+            drag_law="vector",
+            numerics=Numerics(fidelity=fidelity),
+        )
+        for fidelity in ("fast", "accurate")
+    }
+    fast, accurate = simulate(jumps["fast"]), simulate(jumps["accurate"])
+    assert fast.landing is not None
+    assert accurate.landing is not None
+    t, x, *_ = reference_glide(jumps["fast"], _numbers(RAM_AIR), ((0.0, 0.0),), fill)
+    # fast's contract: 1 mm of accurate and 1 cm of scipy (the Validation page)
+    assert abs(fast.landing.x - accurate.landing.x) < 1e-3
+    assert abs(fast.landing.t - accurate.landing.t) < 1e-3
+    assert abs(fast.landing.x - x) < 1e-2
+    assert abs(fast.landing.t - t) < 1e-2
+
+
+@pytest.mark.slow
 def test_jump_in_isa_and_a_wind_table_agrees_with_scipy():
     table = WindTable(altitude=(0.0, 800.0, 1500.0, 3000.0), wind_x=(1.0, 4.0, 6.0, 8.0), wind_z=(-2.0, 0.0, 3.0, 3.0))
     canopy = RAM_AIR.with_(heading_programme=((0.0, 30.0), (20.0, 30.0), (24.0, 210.0)))
