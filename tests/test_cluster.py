@@ -464,3 +464,84 @@ def test_stops_sent_to_the_group_all_along_kill_no_solve_of_a_worker(tmp_path):
     assert proc.returncode == 0, err
     assert "results.json" not in out
     assert statuses == ["ok"] * 20
+
+
+class _Client:
+    """A stand-in for a Dask client: only its status, which the watch reads."""
+
+    status = "running"
+
+
+def test_a_watched_executor_gives_dask_futures_outcomes_as_they_come():
+    from concurrent.futures import ThreadPoolExecutor
+
+    from paratrooper.cli.cluster import _Watched
+
+    with ThreadPoolExecutor(2) as pool:
+        watched = _Watched(_Client(), pool, grace=0.2)
+        try:
+            assert watched.submit(pow, 2, 10).result(timeout=10) == 1024
+            with pytest.raises(ZeroDivisionError):
+                watched.submit(divmod, 1, 0).result(timeout=10)
+        finally:
+            watched.stop()
+
+
+def test_a_sample_never_resolved_after_the_scheduler_went_away_is_cancelled():
+    # measured before: 2 runs in 9 under load waited for ever on a sample's result once the scheduler was
+    # killed, the client reconnecting and that one future never resolved
+    import threading
+    from concurrent.futures import CancelledError, ThreadPoolExecutor
+
+    from paratrooper.cli.cluster import _Watched
+
+    never = threading.Event()
+    client = _Client()
+    with ThreadPoolExecutor(1) as pool:
+        watched = _Watched(client, pool, grace=0.5)
+        try:
+            stuck = watched.submit(never.wait)
+            client.status = "connecting"
+            started = time.monotonic()
+            with pytest.raises(CancelledError):
+                stuck.result(timeout=30)
+            assert time.monotonic() - started < 10.0
+        finally:
+            never.set()
+            watched.stop()
+
+
+def test_a_client_that_reconnects_in_time_loses_no_sample():
+    import threading
+    from concurrent.futures import ThreadPoolExecutor
+
+    from paratrooper.cli.cluster import _Watched
+
+    release = threading.Event()
+    client = _Client()
+    with ThreadPoolExecutor(1) as pool:
+        watched = _Watched(client, pool, grace=5.0)
+        try:
+            slow = watched.submit(lambda: release.wait(30) and 42)
+            client.status = "connecting"
+            time.sleep(1.0)  # two looks of the watch, within its grace
+            client.status = "running"
+            release.set()
+            assert slow.result(timeout=30) == 42
+        finally:
+            release.set()
+            watched.stop()
+
+
+def test_a_future_cancelled_twice_is_no_error_of_the_watch():
+    # measured before: the watch's thread died with "RuntimeError: Future in unexpected state" (a traceback
+    # on stderr) cancelling a future that Dask's outcome had cancelled already
+    from concurrent.futures import CancelledError, Future
+
+    from paratrooper.cli.cluster import _Watched
+
+    future: Future = Future()
+    _Watched._cancel(future)
+    _Watched._cancel(future)
+    with pytest.raises(CancelledError):
+        future.result(timeout=1)
