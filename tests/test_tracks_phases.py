@@ -285,8 +285,12 @@ def test_a_deploy_in_a_long_gap_with_the_opening_under_way_after_it_is_in_the_ga
     from paratrooper.cli.track import phase_table
 
     line = next(x for x in phase_table(p) if x.startswith("opening"))
-    assert f", {p.opening.unseen:.1f} s of it in recording gaps), peak load (drag over weight) at least " in line
-    assert line.endswith(" g from the track (the fixes seen)")
+    # not "at least": measured, J3 with a 15-s gap over its deploy said "at least 2.91 g", the whole log 2.57 g
+    assert (
+        f", {p.opening.unseen:.1f} s of it in recording gaps), peak load (drag over weight) {p.opening.peak_drag_g:.2f} g from"
+        in line
+    )
+    assert line.endswith(" g from the track (the fixes seen; the peak may be in a gap)")
 
 
 def test_an_opening_all_seen_has_no_unseen_time(tmp_path):

@@ -79,9 +79,9 @@ def phase_table(phases) -> list[str]:
         f"opening   {o.t_start:.1f} to {o.t_end:.1f} s ({o.duration:.1f} s"
         + (f", {o.unseen:.1f} s of it in recording gaps" if o.unseen > 0 else "")
         + "), peak load (drag over weight) "
-        + ("at least " if o.unseen > 0 else "")
         + f"{o.peak_drag_g:.2f} g from the track"
-        + (" (the fixes seen)" if o.unseen > 0 else "")
+        # no bound: the fixes seen are smoothed one-sided at a gap's edges (2.91 g where the whole log says 2.57)
+        + (" (the fixes seen; the peak may be in a gap)" if o.unseen > 0 else "")
         + (f", {o.peak_drag_g_imu:.2f} g from the IMU" if o.peak_drag_g_imu is not None else ""),
     ]
     if o.pressure_altitude is not None:

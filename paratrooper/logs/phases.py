@@ -283,7 +283,9 @@ class LoggedOpening:
         The time from `t_start` to `t_end` in recording gaps of
         :data:`PHASE_GAP` or more [s]: no fix saw that part of the opening,
         so ``peak_drag_g`` is the most the fixes saw (the peak may be in
-        a gap) and `t_start`, when the deploy is in a gap, an estimate.
+        a gap; smoothed one-sided at the gap's edges, it is no bound on the
+        whole log's either way) and `t_start`, when the deploy is in a gap,
+        an estimate.
     """
 
     t_start: float
