@@ -208,6 +208,46 @@ def test_the_profile_stands_on_the_jumps_ground():
         dataclasses.replace(COMPOSED, wind=LogProfile(3.0, 1.0, ground=0.0))
 
 
+def test_a_profile_put_on_the_jumps_ground_moves_with_it():
+    # measured before: a jump's ground changed (with_, a varied ground_elevation) was refused, "the wind profile
+    # stands on ground at 100 m ... give the profile ground=None", though the profile was given none
+    moved = COMPOSED.with_(ground_elevation=300.0)
+    assert moved.wind.wind.ground == 300.0
+    assert moved.wind.at(310.0)[0] == pytest.approx(COMPOSED.wind.at(110.0)[0], rel=1e-12)
+
+
+def test_a_profile_given_its_own_ground_stays_on_it():
+    jump = dataclasses.replace(COMPOSED, wind=LogProfile(3.0, 1.0, ground=100.0))
+    with pytest.raises(ParameterError, match="^ground_elevation: the wind profile stands on ground at 100 m"):
+        jump.with_(ground_elevation=300.0)
+
+
+@pytest.mark.parametrize(
+    ("keywords", "message"),
+    [
+        # measured before: "wind_roughness: must be below ...", the roughness the user had not given (its default)
+        (
+            {"wind_profile": "power", "wind_reference_height": 0.01},
+            r"^wind_reference_height: must be above wind_roughness \(0.03 m, the height below which",
+        ),
+        (
+            {"wind_profile": "log", "wind_roughness": 9.0, "wind_reference_height": 5.0},
+            "^wind_roughness: must be below",
+        ),
+    ],
+    ids=["reference height given", "roughness given"],
+)
+def test_a_roughness_above_the_reference_height_names_the_one_given(keywords, message):
+    for make in (
+        lambda: Jump(drag_law="vector", wind_x=5.0, **keywords),
+        lambda: PowerProfile(
+            5.0, 0.0, reference_height=keywords["wind_reference_height"], roughness=keywords.get("wind_roughness", 0.03)
+        ),
+    ):
+        with pytest.raises(ParameterError, match=message):
+            make()
+
+
 @pytest.mark.parametrize(
     "jump",
     [

@@ -301,23 +301,46 @@ class UniformWind(_Components):
         return UniformWind(x, z)
 
 
+#: The reference height and roughness a profile has unless given others [m].
+_PROFILE_DEFAULTS: dict[str, float] = {"reference_height": 10.0, "roughness": 0.03}
+
+
+def check_profile_heights(reference_height: float, roughness: float) -> None:
+    """Refuse a profile's roughness at or above its reference height, naming the one of the two that was given.
+
+    A power law's reference height of 0.01 m was blamed on the roughness,
+    which the user had not given (its default, 0.03 m, is the height below
+    which the profile is held): the one left at its default is not named.
+    """
+    if roughness < reference_height:
+        return
+    if roughness == _PROFILE_DEFAULTS["roughness"] and reference_height != _PROFILE_DEFAULTS["reference_height"]:
+        raise ParameterError(
+            "wind_reference_height",
+            f"must be above wind_roughness ({roughness:g} m, the height below which the profile is held), "
+            f"got {reference_height:g} m",
+        )
+    raise ParameterError(
+        "wind_roughness", f"must be below wind_reference_height ({reference_height:g} m), got {roughness:g} m"
+    )
+
+
 @dataclass(frozen=True)
 class _Profile(_Components):
     """A boundary-layer profile: the reference wind times a shape of the height above the ground."""
 
-    reference_height: float = field(default=10.0, kw_only=True)
-    roughness: float = field(default=0.03, kw_only=True)
+    reference_height: float = field(default=_PROFILE_DEFAULTS["reference_height"], kw_only=True)
+    roughness: float = field(default=_PROFILE_DEFAULTS["roughness"], kw_only=True)
     ground: float | None = field(default=None, kw_only=True)
+    #: Whether the ground was the jump's (:meth:`on_ground` of a profile given none): it moves with the jump's.
+    follows_ground: bool = field(default=False, kw_only=True, repr=False, compare=False)
 
     def _check(self) -> None:
         self._check_components()
         ref = check_limited("wind_reference_height", self.reference_height, "m", low=0.0)
         object.__setattr__(self, "reference_height", ref)
         object.__setattr__(self, "roughness", check_limited("wind_roughness", self.roughness, "m", low=0.0))
-        if self.roughness >= ref:
-            raise ParameterError(
-                "wind_roughness", f"must be below wind_reference_height ({ref:g} m), got {self.roughness:g} m"
-            )
+        check_profile_heights(ref, self.roughness)
         if self.ground is not None:
             object.__setattr__(self, "ground", check_limited("ground_elevation", self.ground, "m"))
 
@@ -346,8 +369,10 @@ class _Profile(_Components):
         return dataclasses.replace(self, x=x, z=z)
 
     def on_ground(self, elevation: float) -> _Profile:
-        if self.ground is None:
-            return dataclasses.replace(self, ground=elevation)
+        if self.ground == elevation:
+            return self
+        if self.ground is None or self.follows_ground:  # a jump's ground changed (varied, with_) moves it along
+            return dataclasses.replace(self, ground=elevation, follows_ground=True)
         if self.ground != elevation:
             raise ParameterError(
                 "ground_elevation",

@@ -50,7 +50,15 @@ from paratrooper.physics.glide import GlideCanopy
 from paratrooper.physics.gravity import GRAVITY_MODELS
 from paratrooper.physics.state import State
 from paratrooper.physics.triggers import Trigger, normalize_triggers
-from paratrooper.physics.wind import LogProfile, PowerProfile, UniformWind, VeeredWind, Wind, WindTable
+from paratrooper.physics.wind import (
+    LogProfile,
+    PowerProfile,
+    UniformWind,
+    VeeredWind,
+    Wind,
+    WindTable,
+    check_profile_heights,
+)
 from paratrooper.scenario import schema
 from paratrooper.scenario.schema import DRAG_LAWS, FIDELITIES, PARAMETERS, SETTINGS
 from paratrooper.validation import LIMITS, check_run_length
@@ -212,11 +220,7 @@ def _check_flat(d: dict[str, Any], given: Any = ()) -> None:
             "drag_open",
             "give exactly one of drag_open (lumped c [kg/m]), canopy_diameter with canopy_cd, and glide_canopy",
         )
-    if d["wind_roughness"] >= d["wind_reference_height"]:
-        raise ParameterError(
-            "wind_roughness",
-            f"must be below wind_reference_height ({d['wind_reference_height']:g} m), got {d['wind_roughness']:g} m",
-        )
+    check_profile_heights(d["wind_reference_height"], d["wind_roughness"])
     table = d["wind_table"]
     if isinstance(table, dict):
         table = d["wind_table"] = _from_table(WindTable, "wind_table", table)
