@@ -212,8 +212,14 @@ MESSAGES = [
     ),
     (
         ["dispersion", "--vary", "mass=uniform:1e-300:1e308"],
-        "--vary mass=uniform:1e-300:1e308: its centre 5e+307 is not allowed: "
-        "must be a finite number >= 0.1 and <= 20000 [kg], got 5e+307",
+        # the bound typed, not the centre it makes (measured before: "its centre 5e+307 is not allowed")
+        "--vary mass=uniform:1e-300:1e308: draws 1e-300, which makes no jump: "
+        "mass: must be a finite number >= 0.1 and <= 20000 [kg], got 1e-300",
+    ),
+    (
+        ["dispersion", "--vary", "deploy-time=uniform:58:1e9"],
+        "--vary deploy-time=uniform:58:1e9: draws 1e+09, which makes no jump: "
+        "deploy_time: must be a finite number >= 0 and <= 20000 [s], got 1000000000.0",
     ),
     (
         ["dispersion", "--vary", "mass=uniform:80:90", "--vary", "mass=uniform:70:80"],

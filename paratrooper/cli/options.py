@@ -1277,6 +1277,8 @@ def check_centres(base: Any, uncertainty: dict[str, Any], where: dict[str, str],
         name = exc.parameter.removeprefix("--").replace("-", "_")
         if name not in where or name not in uncertainty:
             raise
+        # a bound the centre lies beside is the one typed too far (uniform:58:1e9 for a deploy time): named so
+        check_ends(base, {k: d for k, d in uncertainty.items() if k == name}, heading, where)
         centre = uncertainty[name].center
         raise ParameterError(where[name], f"its centre {centre:g} is not allowed: {exc.message}") from None
     check_ends(base, uncertainty, heading, where)
