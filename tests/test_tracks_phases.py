@@ -492,3 +492,35 @@ def test_an_exit_in_a_long_gap_over_which_the_aircraft_climbed_is_at_the_altitud
     assert p.exit.status == "in_gap"
     # no higher than the exit, no lower than 20 s of fall at 1 g below it
     assert exit_altitude - 0.5 * 9.81 * 20.0**2 <= p.exit.altitude <= exit_altitude + 10.0
+
+
+@pytest.mark.parametrize(
+    ("first", "second"),
+    [((1.7, 6.7), (6.9, 11.9)), ((1.7, 4.7), (4.9, 7.9)), ((0.1, 3.1), (3.3, 6.3)), ((0.1, 5.1), (5.3, 10.3))],
+    ids=["5-s gaps from 1.7 s", "3-s gaps from 1.7 s", "3-s gaps from the exit", "5-s gaps from the exit"],
+)
+def test_one_fix_between_two_gaps_after_the_exit_keeps_the_exit_seen(tmp_path, first, second):
+    # two receiver dropouts just after the exit and one fix between them (J3 so cut): measured before, no jump
+    # found, or the exit put in the second gap 5 s late and 109 m low; the fix alone held nothing for 2.5 s
+    before = [*climb_to(4000.0), (30.0, const(0.0), const(40.0))]
+    exit_t = 60.0 + 3970.0 / 5.0 + 30.0
+    text, _ = profile(standard_jump(before))
+    path = tmp_path / "log.csv"
+    spans = [(exit_t + a, exit_t + b) for a, b in (first, second)]
+    path.write_text(without(text, *spans), encoding="utf-8")
+    p = find_phases(read_track(path))
+    # the exit is seen (or begins the first gap): within the first gap's start of the truth
+    assert p.exit.t == pytest.approx(exit_t, abs=0.5)
+    assert p.deploy.t == pytest.approx(exit_t + 50.0, abs=0.5)
+
+
+def test_a_window_of_one_fix_has_no_slope(tmp_path):
+    # measured before: a fix alone between two 5-s gaps had a latitude rate of 0.0765 deg/s (8490 m/s) from the
+    # running sums' round-off, and a false "positions ... not what their columns say" note followed
+    from paratrooper.logs.signals import window_slope
+
+    t = np.array([1380.0, 1380.2, 1380.4, 1392.8, 1398.0, 1398.2, 1398.4])
+    lat = 47.123456 + 1e-5 * (t - t[0])
+    slope = window_slope(t, lat, 0.5, 0.5)
+    assert slope[3] == 0.0
+    np.testing.assert_allclose(slope[[0, 1, 2, 4, 5, 6]], 1e-5, rtol=1e-6)

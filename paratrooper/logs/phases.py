@@ -118,6 +118,9 @@ AIRCRAFT_MAX_DESCENT = 25.0
 #: Recording gaps at least this long [s] can hold a phase boundary (shorter ones are within a fix or two),
 #: if they are gaps at all: longer than GAP_FACTOR times the usual spacing (a 1-Hz log's 1 s is none).
 PHASE_GAP = 1.0
+#: Longest recording gap [s] after an exit's hold that the first fix after it may span (:func:`_holds`): a fall
+#: goes on for tens of seconds, and a fix 10 s on still falls; longer, it may be the canopy's.
+HOLD_ACROSS = 10.0
 #: Gaps longer than this [s] are too long to assume the aircraft kept its vertical speed across them:
 #: the exit in such a gap is placed from the fall's speed after it, not from the altitude lost, when
 #: that speed says when the fall began (:data:`SPEED_TIMES_EXIT`).
@@ -998,8 +1001,15 @@ def _fall_unseen(track: Track, s: _Signals, a: int) -> bool:
 
 
 def _holds(t: np.ndarray, vd: np.ndarray, k: int, level: float) -> bool:
-    """Whether the vertical speed stays at `level` or above for EXIT_HOLD from fix `k` (the hold spanning it)."""
+    """Whether the vertical speed stays at `level` or above for EXIT_HOLD from fix `k` (the hold spanning it).
+
+    A recording gap inside the hold is spanned by the first fix after it, within :data:`HOLD_ACROSS` of the
+    hold's end: a fix alone between two 3-s gaps after the exit held nothing, and the exit was put in the second
+    gap, 5 s late (or, with 5-s gaps, no jump was found).
+    """
     end = int(np.searchsorted(t, t[k] + EXIT_HOLD, side="right")) - 1
+    if t[end] - t[k] < 0.8 * EXIT_HOLD and end + 1 < t.size and t[end + 1] <= t[k] + EXIT_HOLD + HOLD_ACROSS:
+        end += 1
     return bool(t[end] - t[k] >= 0.8 * EXIT_HOLD and np.min(vd[k : end + 1]) >= level)
 
 

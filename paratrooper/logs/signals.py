@@ -53,7 +53,12 @@ def window_slope(t: np.ndarray, values: np.ndarray, before: float, after: float)
     """
     t = np.asarray(t, dtype=float)
     v = np.asarray(values, dtype=float)
+    if t.size == 0:
+        return np.zeros(0)
+    # the running sums are differenced: taken about the first fix, a latitude's 47° and a log's 1400 s do not
+    # swamp the window's own spread (a window of one fix had a slope of 8490 m/s from their round-off)
     tc = t - t[0]
+    vc = v - v[0] if np.isfinite(v[0]) else v
     lo = np.searchsorted(t, t - before, side="left")
     hi = np.searchsorted(t, t + after, side="right")
 
@@ -62,11 +67,11 @@ def window_slope(t: np.ndarray, values: np.ndarray, before: float, after: float)
         return c[hi] - c[lo]
 
     n = (hi - lo).astype(float)
-    st, sv, stt, stv = window_sum(tc), window_sum(v), window_sum(tc * tc), window_sum(tc * v)
+    st, sv, stt, stv = window_sum(tc), window_sum(vc), window_sum(tc * tc), window_sum(tc * vc)
     den = n * stt - st * st
     with np.errstate(invalid="ignore", divide="ignore"):
         slope = (n * stv - st * sv) / den
-    return np.where(den > 1e-12, slope, 0.0)
+    return np.where((n >= 2) & (den > 1e-12), slope, 0.0)
 
 
 def smoothing_of(t: np.ndarray) -> float:
