@@ -123,7 +123,10 @@ def check_number(
     allowed += f" [{unit}]"
     if not is_real(value):
         raise ParameterError(name, f"must be {allowed}, got {shown(value)}")
-    number = float(value)
+    try:
+        number = float(value)
+    except OverflowError:  # an int beyond any float (10**400): beyond every range
+        number = math.inf
     too_low = number < low if low_inclusive else number <= low
     if not math.isfinite(number) or too_low or number > high:
         raise ParameterError(name, f"must be {allowed}, got {shown(value)}")
@@ -295,14 +298,15 @@ def check_column(parameter: str, name: str, values: Any, where: str = "", *, too
         raise ParameterError(parameter, f"column {name!r}{where} must be a list of numbers")
     if len(values) > MAX_WIND_ROWS:
         raise ParameterError(parameter, f"has {len(values)} rows{where}, at most {MAX_WIND_ROWS}{too_many}")
-    # a scenario's inline table holds TOML values: a string or a boolean is not a number, as for any other key
-    wrong = next((v for v in values if isinstance(v, (bool, str, bytes))), None)
+    # a scenario's inline table holds TOML values: a string or a boolean is not a number, as for any other key;
+    # nor numpy's booleans (read as 1 and 0 m/s) or complex numbers (their imaginary part dropped)
+    wrong = next((v for v in values if not is_real(v)), None)
     if wrong is not None:
         raise ParameterError(parameter, f"column {name!r}{where} must hold numbers only, got {shown(wrong)}")
     try:
         numbers = tuple(float(v) for v in values)
-    except (TypeError, ValueError):
-        raise ParameterError(parameter, f"column {name!r}{where} must hold numbers only") from None
+    except OverflowError:  # an int beyond any float
+        raise ParameterError(parameter, f"column {name!r}{where} must hold finite numbers only") from None
     if not all(math.isfinite(v) for v in numbers):
         raise ParameterError(parameter, f"column {name!r}{where} must hold finite numbers only")
     return numbers
@@ -413,7 +417,8 @@ def check_whole(name: str, value: Any, *, key: str | None = None) -> int:
     """`value` as an int inside :data:`LIMITS` ``[key or name]``, or a :class:`ParameterError` naming `name`."""
     limit = LIMITS[key or name]
     allowed = f"a whole number from {int(limit.low)} to {int(limit.high)}"
-    if is_real(value) and not is_whole(value) and float(value).is_integer() and limit.low <= value <= limit.high:
+    # compared as floats: a float16 compared with 100000 overflowed its own type (a RuntimeWarning)
+    if is_real(value) and not is_whole(value) and float(value).is_integer() and limit.low <= float(value) <= limit.high:
         value = int(value)  # TOML's 1e3 and 1000.0 are floats; the number is whole
     if not is_whole(value) or not limit.low <= value <= limit.high:
         raise ParameterError(name, f"must be {allowed}, got {shown(value)}")

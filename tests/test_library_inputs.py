@@ -14,8 +14,11 @@ from numpy.testing import assert_allclose
 from paratrooper import REPORT_JUMP, Jump, build_model, build_report_model, closed_form, jump_closed_form
 from paratrooper.errors import ParameterError
 from paratrooper.gekko.settings import ACCURATE, FAST, GekkoOptions, Settings
+from paratrooper.physics import DragArea, RoundCanopy, Trigger, UniformWind
 from paratrooper.physics.closed_form import fall_time, state_at
 from paratrooper.physics.state import State
+from paratrooper.physics.wind import WindTable
+from paratrooper.scenario.jump import Exit, Numerics
 
 from .conftest import ROOT
 
@@ -846,3 +849,43 @@ def test_a_scale_of_the_members_wind_acts():
 
     jump = REPORT_JUMP.with_(drag_law="vector", duration=math.inf)
     check_inputs(jump, {"wind_scale": Uniform(0.9, 1.1)}, None, 1, _members())
+
+
+@pytest.mark.parametrize(
+    ("make", "parameter"),
+    [
+        (lambda: Jump(mass=10**400), "mass"),
+        (lambda: Jump.from_dict({"mass": 10**400}), "mass"),
+        (lambda: Exit(altitude=10**400), "altitude"),
+        (lambda: DragArea(10**400), "drag_area"),
+        (lambda: RoundCanopy(10**400, 0.56), "canopy_diameter"),
+        (lambda: Trigger.at_altitude(10**400), "deploy_altitude"),
+        (lambda: UniformWind(10**400), "wind_x"),
+        (lambda: Numerics(output_step=10**400), "output_step"),
+        (lambda: WindTable([0.0, 1000.0, 6000.0], [10**400, 2.0, 3.0], [0.0, 0.0, 0.0]), "wind_table"),
+    ],
+    ids=["Jump", "from_dict", "Exit", "DragArea", "RoundCanopy", "Trigger", "UniformWind", "Numerics", "WindTable"],
+)
+def test_an_int_beyond_any_float_is_refused_naming_its_parameter(make, parameter):
+    # measured before: "OverflowError: int too large to convert to float", no ValueError and no name
+    with pytest.raises(ParameterError) as info:
+        make()
+    assert info.value.parameter == parameter
+
+
+def test_a_whole_float16_is_checked_without_a_warning():
+    # measured before: "RuntimeWarning: overflow encountered in cast" (100000 compared as a float16)
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert Numerics(max_iter=np.float16(80)).max_iter == 80
+
+
+@pytest.mark.parametrize(
+    "column", [np.array([True, False, True]), np.array([1 + 1j, 2.0, 3.0])], ids=["numpy booleans", "complex"]
+)
+def test_a_wind_table_refuses_numpy_booleans_and_complex_winds(column):
+    # measured before: np.bool_ read as 1 and 0 m/s, and a complex wind's imaginary part dropped with a warning
+    with pytest.raises(ParameterError, match="^wind_table: column 'wind_x' must hold numbers only, got np"):
+        WindTable([0.0, 1000.0, 6000.0], column, [0.0, 0.0, 0.0])
