@@ -740,6 +740,19 @@ def test_a_gliding_canopys_fill_time_of_zero_given_by_keyword_opens_it_at_once()
     assert Jump(glide_canopy="mc6", drag_law="vector", fill_time=0.0).canopy.fill_time == 0.0
 
 
+@pytest.mark.parametrize("fill", [1.0, 0.0])
+def test_a_new_gliding_canopy_brings_its_own_fill_time(fill):
+    # measured before: with_(glide_canopy=...) and dataclasses.replace kept the old canopy's 3 s
+    from paratrooper.physics.glide import MC6
+
+    jump = Jump(glide_canopy="mc6", drag_law="vector")
+    new = MC6.with_(fill_time=fill, airspeed=6.0)
+    assert jump.with_(glide_canopy=new).canopy.fill_time == fill
+    assert dataclasses.replace(jump, glide_canopy=new).canopy.fill_time == fill
+    # a fill time given beside it still replaces the canopy's
+    assert jump.with_(glide_canopy=new, fill_time=2.0).canopy.fill_time == 2.0
+
+
 def _members():
     from paratrooper.physics.wind import WindTable
 

@@ -589,6 +589,9 @@ class Jump(CachedState):
                 {k: v for k, v in cleared.items() if k not in schema.COMBINED or lower[k] == PARAMETERS[k].default}
             )
             data = {**lower, **flat}
+            if flat.get("glide_canopy") is not None and "fill_time" not in flat:
+                # the fill time below was the old canopy's: a new gliding canopy brings its own (with_ kept 3 s)
+                data["fill_time"] = PARAMETERS["fill_time"].default
             _check_flat(data, () if _LAYOUT.get() else flat)
             if not _LAYOUT.get():
                 _refuse_inert(flat, lower, data)
