@@ -902,3 +902,15 @@ def test_a_wind_table_refuses_numpy_booleans_and_complex_winds(column):
     # measured before: np.bool_ read as 1 and 0 m/s, and a complex wind's imaginary part dropped with a warning
     with pytest.raises(ParameterError, match="^wind_table: column 'wind_x' must hold numbers only, got np"):
         WindTable([0.0, 1000.0, 6000.0], column, [0.0, 0.0, 0.0])
+
+
+def test_a_results_json_parameters_read_back_as_its_jump_to_the_ground():
+    # measured before: duration inf written as null, and Jump.from_dict refused None
+    import json
+
+    from paratrooper import simulate
+
+    result = simulate(REPORT_JUMP.with_(duration=math.inf, numerics=Numerics("fast")))
+    parameters = json.loads(result.to_json())["parameters"]
+    assert parameters["duration"] == "ground"
+    assert Jump.from_dict(parameters) == result.jump

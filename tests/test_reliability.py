@@ -800,7 +800,7 @@ def test_every_json_the_cli_writes_is_strict(tmp_path, capsys):
     for path in paths.values():
         strict_load(path.read_text())
         node_parses(path)
-    assert strict_load(paths["simulate"].read_text())["parameters"]["duration"] is None  # math.inf
+    assert strict_load(paths["simulate"].read_text())["parameters"]["duration"] == "ground"  # math.inf, worded
     assert strict_load(paths["dispersion"].read_text())["complete"] is True
 
 

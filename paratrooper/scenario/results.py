@@ -13,6 +13,7 @@ from paratrooper.io.files import Target, csv_number, json_text, write_output
 from paratrooper.physics.glide import KNOT
 from paratrooper.records import ReadOnly
 from paratrooper.scenario.jump import Jump
+from paratrooper.scenario.schema import worded
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -344,7 +345,7 @@ class JumpResult(ReadOnly):
     def summary(self) -> dict[str, Any]:
         """Parameters, events and diagnostics as plain values (the JSON layout)."""
         return {
-            "parameters": self.jump.to_dict(),
+            "parameters": worded(self.jump.to_dict()),
             "deploy": None if self.deploy is None else self.deploy.to_dict(),
             "final": self.final.to_dict(),
             "landing": None if self.landing is None else asdict(self.landing),
@@ -356,10 +357,11 @@ class JumpResult(ReadOnly):
     def to_json(self, path: str | Path | Target | None = None) -> str:
         """The :meth:`summary` as strict JSON; written to `path` if given (``"-"``: the standard output).
 
-        An infinite value (a ``duration`` of ``math.inf``, to the ground) and a
-        missing one are written as ``null``: standard JSON has neither
-        ``Infinity`` nor ``NaN``, and strict parsers (JavaScript's
-        ``JSON.parse``, databases) reject them.
+        A jump to the ground's ``duration`` is written as its word,
+        ``"ground"``, which :meth:`Jump.from_dict` reads back; any other
+        infinite value and a missing one are written as ``null``: standard
+        JSON has neither ``Infinity`` nor ``NaN``, and strict parsers
+        (JavaScript's ``JSON.parse``, databases) reject them.
         """
         text = json_text(self.summary())
         if path is not None:

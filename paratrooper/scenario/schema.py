@@ -146,6 +146,8 @@ class Parameter:
         """
         if value is None and self.optional:
             return None
+        if self.word is not None and isinstance(value, str) and value == self.word[0]:
+            return self.word[1]  # the word itself, in a file too: a JSON summary cannot write inf, and says "ground"
         if self.word is not None:
             word = self.word[1]
             # numpy's infinity is the word's number too (np.float64("inf") was "not a finite number"); True is not 1
@@ -173,18 +175,30 @@ class Parameter:
         except ParameterError as exc:
             if self.word is None:
                 raise
-            # the word's value too (the duration's inf: 'ground' on the command line, inf in a file)
+            # the word's value too (the duration's inf: 'ground', or inf in a TOML file)
             rule, got = exc.message.rsplit(", got ", 1)
             word, stands = self.word
-            raise ParameterError(
-                self.name, f"{rule}, or {word!r} on the command line ({stands} in a file), got {got}"
-            ) from None
+            raise ParameterError(self.name, f"{rule}, or {word!r} (in a TOML file also {stands}), got {got}") from None
 
     def _check_point(self, value: Any) -> tuple[float, ...]:
         """`value` as a point ``(x, z)``: two numbers, each in this parameter's range."""
         if isinstance(value, (str, bytes)) or not hasattr(value, "__len__") or len(value) != self.count:
             raise ParameterError(self.name, f"must be two numbers (x, z) [{self.unit}], got {value!r}")
         return tuple(check_limited(self.name, value[i], self.unit) for i in range(self.count))
+
+
+def worded(values: dict[str, Any]) -> dict[str, Any]:
+    """`values` (flat parameters) with each value a word stands for written as the word (the duration's inf as ``ground``).
+
+    JSON has no infinity: a jump to the ground's duration was written ``null``, which no jump reads back.
+    """
+    out = dict(values)
+    for name, value in values.items():
+        parameter = PARAMETERS.get(name)
+        word = None if parameter is None else parameter.word
+        if word is not None and is_real(word[1]) and is_real(value) and value == word[1]:
+            out[name] = word[0]
+    return out
 
 
 P = Parameter
