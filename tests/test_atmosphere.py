@@ -7,7 +7,15 @@ import numpy as np
 import pytest
 
 from paratrooper import ParameterError
-from paratrooper.physics.atmosphere import ATMOSPHERES, ISA_HIGH, ISA_LOW, density_table, isa_density
+from paratrooper.physics.atmosphere import (
+    ATMOSPHERES,
+    ISA_HIGH,
+    ISA_LOW,
+    ConstantAtmosphere,
+    StandardAtmosphere,
+    density_table,
+    isa_density,
+)
 
 # ICAO Doc 7488/3 (1993), Manual of the ICAO Standard Atmosphere, density at
 # geometric altitude [m] -> [kg/m³], to the digits written here.
@@ -181,3 +189,21 @@ def test_the_declared_standard_atmosphere_follows_ambiance_between_its_knots():
         np.testing.assert_allclose(np.asarray(rho.value)[1:], expected[1:], rtol=1e-8)
     finally:
         shutil.rmtree(m._path, ignore_errors=True)
+
+
+@pytest.mark.parametrize(
+    ("atmosphere", "altitude"),
+    [
+        (StandardAtmosphere(), np.ma.array([0.0, 1.0], mask=[0, 1])),
+        (StandardAtmosphere(), ["100"]),
+        (ConstantAtmosphere(1.1), "x"),
+        (ConstantAtmosphere(1.1), float("nan")),
+        (ConstantAtmosphere(1.1), np.ma.array([0.0, 1.0], mask=[0, 1])),
+    ],
+    ids=["isa masked", "isa text", "constant text", "constant nan", "constant masked"],
+)
+def test_an_atmosphere_refuses_altitudes_that_are_not_numbers(atmosphere, altitude):
+    # measured before: the masked altitude computed as if given, "100" read as 100 m, and the constant
+    # atmosphere's density returned for "x" and NaN
+    with pytest.raises(ParameterError, match="^altitude: must be a finite number or array of numbers"):
+        atmosphere.density(altitude)

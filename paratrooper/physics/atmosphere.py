@@ -22,7 +22,16 @@ import numpy as np
 from paratrooper.errors import ParameterError
 from paratrooper.physics.algebra import minus
 from paratrooper.physics.tables import layer_lines, line_at
-from paratrooper.validation import check_cell, check_column, check_limited, check_number, check_rows, source_where
+from paratrooper.validation import (
+    check_cell,
+    check_column,
+    check_limited,
+    check_number,
+    check_rows,
+    number_array,
+    shown,
+    source_where,
+)
 
 __all__ = [
     "ATMOSPHERES",
@@ -65,20 +74,23 @@ ISA_LOW: float = -5004.0
 ISA_HIGH: float = 81020.0
 
 
-def _altitudes(name: str, altitude: Any) -> np.ndarray:
-    """`altitude` as a float array inside the ISA range, or a :class:`ParameterError` naming `name`."""
-    allowed = f"a finite number or array of numbers from {ISA_LOW:g} to {ISA_HIGH:g} [m]"
-    if isinstance(altitude, (bool, np.bool_, str, bytes)):
-        raise ParameterError(name, f"must be {allowed}, got {altitude!r}")
-    try:
-        heights = np.asarray(altitude, dtype=float)
-    except (TypeError, ValueError):
-        raise ParameterError(name, f"must be {allowed}, got {altitude!r}") from None
-    if np.asarray(altitude).dtype == np.bool_:
-        raise ParameterError(name, f"must be {allowed}, got {altitude!r}")
+def _altitudes(name: str, altitude: Any, bounded: bool = True) -> np.ndarray:
+    """`altitude` as a float array inside the ISA range (`bounded`), or a :class:`ParameterError` naming `name`.
+
+    Read by :func:`~paratrooper.validation.number_array`: numpy took ``"100"``
+    for 100 m and computed a masked altitude as if it were given.
+    """
+    allowed = (
+        f"a finite number or array of numbers from {ISA_LOW:g} to {ISA_HIGH:g} [m]"
+        if bounded
+        else "a finite number or array of numbers [m]"
+    )
+    heights = number_array(altitude)
+    if heights is None:
+        raise ParameterError(name, f"must be {allowed}, got {shown(altitude)}")
     if heights.size and not np.all(np.isfinite(heights)):
         raise ParameterError(name, f"must be {allowed}, got a value that is not finite")
-    if heights.size and (heights.min() < ISA_LOW or heights.max() > ISA_HIGH):
+    if bounded and heights.size and (heights.min() < ISA_LOW or heights.max() > ISA_HIGH):
         bad = heights.min() if heights.min() < ISA_LOW else heights.max()
         raise ParameterError(name, f"must be {allowed}, got {bad:g} m")
     return heights
@@ -523,9 +535,12 @@ class ConstantAtmosphere:
 
     def density(self, altitude: Any) -> float | np.ndarray:
         """Density [kg/m³] at `altitude` [m]: a float for a number, an array of its shape otherwise."""
-        if np.ndim(altitude) == 0:
+        if isinstance(altitude, float) and math.isfinite(altitude):  # an integrator's every step
             return self.air_density
-        return np.full(np.shape(altitude), self.air_density)
+        heights = _altitudes("altitude", altitude, bounded=False)  # "x" and NaN had the density too
+        if heights.ndim == 0:
+            return self.air_density
+        return np.full(heights.shape, self.air_density)
 
     def declare(
         self,
