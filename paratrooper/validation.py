@@ -162,7 +162,14 @@ class Limit:
 #: The allowed range of every number a user gives, by parameter name.
 #: Each range spans the real cases with a wide margin; see each ``reason``.
 LIMITS: dict[str, Limit] = {
-    "altitude": Limit(0.0, 50_000.0, "m", "the highest jumps were from 39 km and 41 km", low_inclusive=False),
+    "altitude": Limit(
+        -5_000.0,
+        50_000.0,
+        "m",
+        "above the jump's ground (as low as the ground's range: a Dead Sea exit is below sea level); "
+        "the highest jumps were from 39 km and 41 km",
+        low_inclusive=False,
+    ),
     "ground_elevation": Limit(-5_000.0, 20_000.0, "m", "the Dead Sea shore is at -430 m, Everest at 8849 m"),
     "open_altitude": Limit(
         0.0,

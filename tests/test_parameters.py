@@ -370,3 +370,30 @@ def test_a_jumps_flat_view_cannot_be_written():
     with pytest.raises(TypeError):
         jump.flat["mass"] = 1.0  # type: ignore[index]
     assert REPORT_JUMP.flat["mass"] == 80.0
+
+
+def test_an_exit_below_sea_level_over_a_ground_lower_still_is_a_jump():
+    # measured before: "altitude: must be a finite number > 0" for a 330-m jump at the Dead Sea (ground -430 m)
+    jump = Jump(
+        ground_elevation=-430.0,
+        altitude=-100.0,
+        deploy_time=None,
+        deploy_altitude=-300.0,
+        duration=math.inf,
+        atmosphere="isa",
+        canopy_diameter=7.0,
+        canopy_cd=0.8,
+        drag_open=None,
+        drag_law="vector",
+    )
+    result = simulate(jump)
+    assert result.landing is not None
+    # the steady descent in the ISA's air at -430 m: sqrt(2 m g / (rho Cd S)), rho from the ICAO table's law
+    rho = 1.225 * (1 + 0.0065 * 430.0 / 288.15) ** (9.80665 / (287.05287 * 0.0065) - 1)
+    steady = math.sqrt(2 * 80.0 * 9.81 / (rho * 0.8 * math.pi * 3.5**2))
+    assert result.landing.speed == pytest.approx(steady, rel=1e-3)
+
+
+def test_an_exit_at_or_below_the_ground_is_still_refused():
+    with pytest.raises(ParameterError, match="^altitude: must be a finite number > -430"):
+        Jump(ground_elevation=-430.0, altitude=-500.0, deploy_time=None, deploy_altitude=-450.0)
