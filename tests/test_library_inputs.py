@@ -914,3 +914,12 @@ def test_a_results_json_parameters_read_back_as_its_jump_to_the_ground():
     parameters = json.loads(result.to_json())["parameters"]
     assert parameters["duration"] == "ground"
     assert Jump.from_dict(parameters) == result.jump
+
+
+@pytest.mark.parametrize("values", [{70.0: 1, 90.0: 2}, {70.0, 90.0}], ids=["mapping", "set"])
+def test_a_choice_refuses_a_mapping_or_a_set_of_values(values):
+    # measured before: Choice({70: 1, 90: 2}) took the keys as the values and dropped the weights
+    from paratrooper.planning.uncertainty import Choice
+
+    with pytest.raises(ParameterError, match=r"^choice: needs a list of numbers \(equally likely\), got "):
+        Choice(values)

@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 
 from paratrooper.errors import ParameterError
-from paratrooper.validation import LIMITS, check_number, is_real, plain
+from paratrooper.validation import LIMITS, check_number, is_real, plain, shown
 
 DISTRIBUTIONS = ("normal", "uniform", "choice")
 #: Numeric jump parameters that may be varied, with their units.
@@ -168,8 +168,9 @@ class Choice:
     values: tuple[float, ...]
 
     def __post_init__(self) -> None:
-        if isinstance(self.values, (str, bytes)) or not hasattr(self.values, "__iter__"):
-            raise ParameterError("choice", f"needs a list of numbers, got {self.values!r}")
+        # a mapping's keys were taken as the values, its weights dropped: a choice's values are equally likely
+        if isinstance(self.values, (str, bytes, Mapping, set, frozenset)) or not hasattr(self.values, "__iter__"):
+            raise ParameterError("choice", f"needs a list of numbers (equally likely), got {shown(self.values)}")
         values = tuple(check_number("choice", v, "-") for v in self.values)
         if not values:
             raise ParameterError("choice", "needs at least one value")
