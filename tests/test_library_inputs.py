@@ -923,3 +923,11 @@ def test_a_choice_refuses_a_mapping_or_a_set_of_values(values):
 
     with pytest.raises(ParameterError, match=r"^choice: needs a list of numbers \(equally likely\), got "):
         Choice(values)
+
+
+def test_a_uniforms_centre_of_the_largest_floats_is_finite():
+    # measured before: 0.5 * (1e308 + 1e308) = inf, and the command line said "its centre inf ... got inf"
+    from paratrooper.planning.uncertainty import Uniform
+
+    assert Uniform(1e308, 1e308).center == 1e308
+    assert Uniform(-1e308, 1e308).center == 0.0

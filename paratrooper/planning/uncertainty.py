@@ -153,7 +153,7 @@ class Uniform:
 
     @property
     def center(self) -> float:
-        return 0.5 * (self.low + self.high)
+        return 0.5 * self.low + 0.5 * self.high  # the sum of 1e308 and 1e308 overflowed to inf
 
     @property
     def ends(self) -> tuple[float, ...]:
