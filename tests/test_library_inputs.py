@@ -930,4 +930,4 @@ def test_a_uniforms_centre_of_the_largest_floats_is_finite():
     from paratrooper.planning.uncertainty import Uniform
 
     assert Uniform(1e308, 1e308).center == 1e308
-    assert Uniform(-1e308, 1e308).center == 0.0
+    assert Uniform(1e308, 1.5e308).center == 1.25e308
