@@ -217,6 +217,13 @@ MESSAGES = [
         "mass: must be a finite number >= 0.1 and <= 20000 [kg], got 1e-300",
     ),
     (
+        # measured before: "... replaces the jump's drag_open: canopy_diameter: canopy_diameter and canopy_cd go
+        # together: give both", naming no option to give
+        ["dispersion", "--vary", "canopy-cd=uniform:0.5:0.6"],
+        "--vary canopy-cd=uniform:0.5:0.6: varies canopy_cd, which replaces the jump's drag_open: "
+        "give --canopy-diameter too (canopy_diameter and canopy_cd go together)",
+    ),
+    (
         ["dispersion", "--vary", "deploy-time=uniform:58:1e9"],
         "--vary deploy-time=uniform:58:1e9: draws 1e+09, which makes no jump: "
         "deploy_time: must be a finite number >= 0 and <= 20000 [s], got 1000000000.0",

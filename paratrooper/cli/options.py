@@ -1233,10 +1233,15 @@ def uncertain_base(
         # a drawn canopy_cd cleared the report's lumped canopy drag and left no diameter: the draw's error
         if not where or not movers:
             raise
+        partner = dict(PAIRED).get(movers[0])
+        if exc.parameter.lstrip("-").replace("-", "_") == partner:
+            # the fix is the partner's option, which the pair's own message did not name
+            fix = f"give --{partner.replace('_', '-')} too ({partner} and {movers[0]} go together)"
+        else:
+            fix = f"{exc.parameter.lstrip('-')}: {exc.message}"
         raise ParameterError(
             where.get(movers[0], movers[0]),
-            f"varies {movers[0]}, which replaces the jump's {', '.join(sorted(cleared))}: "
-            f"{exc.parameter.lstrip('-')}: {exc.message}",
+            f"varies {movers[0]}, which replaces the jump's {', '.join(sorted(cleared))}: {fix}",
         ) from None
 
 
