@@ -182,3 +182,50 @@ def test_a_typed_band_height_a_free_fall_cannot_take_is_refused(tmp_path):
     phases = SimpleNamespace(exit=SimpleNamespace(t=0.0), deploy=SimpleNamespace(t=24.0))
     with pytest.raises(ParameterError, match=r"^band_height: must be under the 460 m"):
         _bands(Namespace(no_bands=False, band_height=500.0, holdout=0.0), track, phases)
+
+
+def test_the_phases_of_a_jump_are_not_a_track_to_fit(tmp_path):
+    # measured before: AttributeError: 'JumpPhases' object has no attribute 'has_horizontal'
+    from paratrooper.logs.phases import find_phases
+    from tests.test_tracks_phases import const, log_of, standard_jump
+
+    pieces = standard_jump([(30.0, const(0.0), const(40.0))], exit_altitude=1500.0, freefall_time=20.0, after=5.0)
+    track, _ = log_of(tmp_path, pieces, start_altitude=1500.0)
+    phases = find_phases(track)
+    with pytest.raises(TypeError, match=r"^track must be a paratrooper Track \(read_track\), got JumpPhases\("):
+        fit_freefall(phases, phases.exit.t, phases.deploy.t)
+
+
+def test_the_band_check_refuses_what_is_not_a_track():
+    # measured before: AttributeError: 'str' object has no attribute 'altitude'
+    with pytest.raises(TypeError, match=r"^track must be a paratrooper Track \(read_track\), got 'log.csv'$"):
+        check_band_height("log.csv", 0.0, 60.0, 100.0)
+
+
+@pytest.mark.parametrize(
+    ("t_start", "t_end", "said"),
+    [
+        (1e7, 1e7 + 30.0, "t_start: must be before the log's last fix: {span}, got 1e+07 s"),
+        (19.8, 40.0, "t_start: must be before the log's last fix: {span}, got 19.8 s"),
+        (-100.0, -50.0, "t_end: must be after the log's first fix: {span}, got -50 s"),
+    ],
+)
+def test_a_free_fall_outside_the_log_is_refused_naming_its_time_and_the_logs(tmp_path, t_start, t_end, said):
+    # measured before: FitError "the free fall has 0 valid fixes: at least 20 are needed" (1 valid fix at 19.8 s),
+    # which is no ValueError and names neither time
+    path = tmp_path / "log.csv"
+    path.write_text(format_flysight(**fixes(100)), encoding="utf-8")
+    with pytest.raises(ParameterError) as info:
+        fit_freefall(read_track(path), t_start, t_end)
+    assert str(info.value) == said.format(span="the log's fixes run from t = 0.0 to 19.8 s")
+
+
+@pytest.mark.parametrize(("name", "value"), [("varying", "no"), ("stderr", 0), ("varying", None)])
+def test_the_fits_switches_must_be_true_or_false(tmp_path, name, value):
+    # measured before: taken by their truth, "no" fitted a varying drag, 0 left the standard errors out and None
+    # fitted no varying drag, each without a word
+    path = tmp_path / "log.csv"
+    path.write_text(format_flysight(**fixes(100)), encoding="utf-8")
+    with pytest.raises(ParameterError) as info:
+        fit_freefall(read_track(path), 0.0, 19.0, band_height=None, **{name: value})
+    assert str(info.value) == f"{name}: must be True or False, got {value!r}"

@@ -161,6 +161,48 @@ def test_unreadable_polygon_files(tmp_path):
         read_polygon(two)
 
 
+NO_GEOMETRY = {"type": "Feature", "properties": {}, "geometry": None}
+
+
+def test_a_feature_without_a_geometry_is_said_to_have_none(tmp_path):
+    # measured before: "'…/feat_nogeom.geojson' must hold a GeoJSON object", as if the file were not GeoJSON
+    path = write(tmp_path / "feat_nogeom.geojson", NO_GEOMETRY)
+    with pytest.raises(ParameterError) as info:
+        read_polygon(path, "--dz-polygon")
+    assert str(info.value) == (
+        f"--dz-polygon: {str(path)!r} holds a Feature with no geometry (null): a drop zone needs a Polygon or "
+        "MultiPolygon geometry"
+    )
+
+
+def test_a_feature_of_another_geometry_names_it(tmp_path):
+    # measured before: "must hold a GeoJSON Polygon, MultiPolygon, Feature or FeatureCollection, got 'Point'",
+    # of a file that holds a Feature
+    point = {"type": "Feature", "properties": {}, "geometry": {"type": "Point", "coordinates": [7.0, 45.0]}}
+    with pytest.raises(
+        ParameterError, match="holds a Feature whose geometry is not a Polygon or MultiPolygon, got 'Point'$"
+    ):
+        read_polygon(write(tmp_path / "point.geojson", point))
+
+
+def test_a_collection_of_features_without_geometries_says_so(tmp_path):
+    # measured before: "must hold exactly one Polygon feature, found 0", not saying why none was found
+    path = write(tmp_path / "fc.geojson", {"type": "FeatureCollection", "features": [NO_GEOMETRY, NO_GEOMETRY]})
+    with pytest.raises(
+        ParameterError, match=r"exactly one Polygon or MultiPolygon feature, found 0 \(2 features have no geometry\)$"
+    ):
+        read_polygon(path)
+
+
+@pytest.mark.parametrize("features", [[{"type": "Feature", "geometry": [1]}], 5])
+def test_a_collection_of_features_that_are_not_geojson_objects_is_refused(tmp_path, features):
+    # measured before: AttributeError "'list' object has no attribute 'get'", TypeError "'float' object is not
+    # iterable"
+    path = write(tmp_path / "fc.geojson", {"type": "FeatureCollection", "features": features})
+    with pytest.raises(ParameterError, match="must hold exactly one Polygon or MultiPolygon feature, found 0$"):
+        read_polygon(path)
+
+
 def test_geojson_is_strict_and_lon_lat(tmp_path):
     features = [
         feature("carp", "Point", [45.0], [7.0], "CARP", distance=math.nan),

@@ -538,3 +538,53 @@ def test_the_default_limits_on_a_log_without_accuracies_are_not_said(tmp_path):
     path = tmp_path / "alt.csv"
     path.write_text("time,altitude\n0,1000\n1,990\n2,970\n3,940\n4,900\n5,850\n6,790\n7,720\n8,640\n9,550\n")
     assert [n for n in read_track(path).notes if n.kind == "ignored"] == []
+
+
+# -- a sensor log given by its path beside a log of any format, and the log's path -------------------
+
+
+def log_without_sensor(tmp_path, fmt: str, f=None):
+    """A log of the fixes `f` (:func:`fixes`) that no sensor log comes with: FlySight 1, GPX or plain CSV."""
+    f = fixes(50) if f is None else f
+    if fmt == "flysight1":
+        return write(tmp_path, format_flysight(**f, version=1), "J3.CSV")
+    if fmt == "gpx":
+        return write(tmp_path, gpx_text(f), "log.gpx")
+    # a plain CSV in seconds: no UTC time to put a sensor log's clock on
+    rows = "".join(f"{0.2 * i:.1f},{a:.2f}\n" for i, a in enumerate(f["altitude"]))
+    return write(tmp_path, "time,hMSL\n" + rows, "alt.csv")
+
+
+@pytest.mark.parametrize("fmt", ["flysight1", "gpx", "csv"])
+def test_a_missing_sensor_log_given_by_its_path_is_refused_whatever_the_logs_format(tmp_path, fmt):
+    # measured before: a FlySight 1 log (a GPX, a plain CSV) read with sensor="nope.csv" gave no error, no
+    # sensor log and no note; a FlySight 2 track refused it
+    with pytest.raises(ParameterError, match=r"^sensor: file '.*nope\.csv' does not exist$"):
+        read_track(log_without_sensor(tmp_path, fmt), sensor=tmp_path / "nope.csv")
+
+
+def test_a_sensor_log_given_by_its_path_beside_a_flysight1_log_is_read_onto_its_clock(tmp_path):
+    # measured before: the SENSOR.CSV was not read (track.sensor None, no note)
+    f = fixes(50)
+    sensor = write(tmp_path, "\n".join(sensor_lines(f, 0.05)) + "\n", "SENSOR.CSV")
+    track = read_track(log_without_sensor(tmp_path, "flysight1", f), sensor=sensor)
+    assert track.sensor is not None
+    assert_allclose(track.sensor.imu_t, track.t + 0.05, atol=1e-6)
+
+
+def test_a_sensor_log_given_by_its_path_beside_a_log_in_seconds_is_not_used_and_said_so(tmp_path):
+    # measured before: no note (the file was never read); a log without UTC times cannot be paired with it
+    f = fixes(50)
+    sensor = write(tmp_path, "\n".join(sensor_lines(f)) + "\n", "SENSOR.CSV")
+    track = read_track(log_without_sensor(tmp_path, "csv", f), sensor=sensor)
+    assert track.sensor is None
+    assert [n.message for n in track.notes if n.kind == "sensor"] == [
+        "the track has no UTC times: the sensor log is not used"
+    ]
+
+
+@pytest.mark.parametrize(("path", "kind"), [(b"log.csv", "bytes"), (None, "NoneType"), (1, "int")])
+def test_a_log_path_that_is_not_a_file_name_is_refused_naming_it(path, kind):
+    # measured before: pathlib's "TypeError: argument should be a str or an os.PathLike object ..., not 'bytes'"
+    with pytest.raises(ParameterError, match=f"^path: must be a file name \\(a str or a path\\), got {kind}$"):
+        read_track(path)

@@ -314,6 +314,26 @@ def test_track_map_of_logs_without_positions(tmp_path, capsys):
     assert not (tmp_path / "m.geojson").exists()
 
 
+@pytest.mark.parametrize("option", ["--geojson", "--kml", "--map"])
+def test_a_map_of_a_jump_logged_without_positions_is_refused_before_any_output(tmp_path, capsys, option):
+    # measured before: the 10-line analysis on the standard output, then "--kml: the logs have no positions
+    # (lat, lon): there is nothing to put on a map" and exit status 2
+    from tests.test_tracks_phases import altitude_only, profile
+
+    text, _ = profile(standard_jump(climb_to(1500.0), freefall_time=20.0, exit_altitude=1500.0, after=5.0))
+    log = tmp_path / "alt.csv"
+    log.write_text(altitude_only(text), encoding="utf-8")
+    target = tmp_path / ("m.html" if option == "--map" else "m.out")
+    status, out, err = run(capsys, "track", log, "--json", tmp_path / "p.json", option, target)
+    assert one_line(err) == (
+        f"paratrooper: error: {option}: the logs have no positions (lat, lon): there is nothing to put on a map"
+    )
+    assert status == 2
+    assert out == ""
+    assert not (tmp_path / "p.json").exists()
+    assert not target.exists()
+
+
 def test_figures_shade_the_gap_an_exit_lies_in(tmp_path):
     from matplotlib.patches import Patch
 

@@ -187,6 +187,25 @@ def summary_table(rows: list[dict[str, Any]]) -> list[str]:
 FIGURES = ("track_altitude", "track_speed", "ground_track")
 
 
+#: The options of ``track`` that put the logs on a map.
+MAP_OPTIONS = ("--geojson", "--kml", "--map")
+
+
+def _check_map(args: argparse.Namespace, tracks: list[Any]) -> None:
+    """Refuse a map of logs that have no positions, once they are read and before anything is printed.
+
+    Asked for once the logs had been reported, it printed the whole analysis
+    and then exited with status 2. A log's jumps are drawn on its ground
+    track, so the logs' ground tracks alone (:func:`paratrooper.logs.tracks.track_features` without
+    jumps) say whether there is a map.
+    """
+    from paratrooper.logs.tracks import track_features
+
+    option = next((o for o in MAP_OPTIONS if getattr(args, o[2:]) is not None), None)
+    if option is not None and not any(track_features(track) for track in tracks):
+        raise ParameterError(option, "the logs have no positions (lat, lon): there is nothing to put on a map")
+
+
 def run(args: argparse.Namespace) -> int:
     """Run ``paratrooper track``: 0 done, 1 no jump in any log, 2 bad input (raised as ParameterError)."""
     from paratrooper.cli.geo import check_installed, check_map_path, write_geo
@@ -205,6 +224,7 @@ def run(args: argparse.Namespace) -> int:
     found: list[tuple[Any, Any, str | None]] = []
     # every log is read before any is reported: one that cannot be read is refused in one line
     tracks = [log_options.read_log(args, path) for path in logs]
+    _check_map(args, tracks)
     for path, track in zip(logs, tracks, strict=True):
         for line in log_options.describe_log(track):
             print(line, file=stream)
@@ -248,13 +268,10 @@ def run(args: argparse.Namespace) -> int:
             }
         text = json_text(data) + "\n"
     features = None
-    if args.geojson is not None or args.kml is not None or args.map is not None:
+    if any(getattr(args, o[2:]) is not None for o in MAP_OPTIONS):
         from paratrooper.logs.tracks import track_features
 
         features = [f for track, jumps, _ in found for f in track_features(track, jumps)]
-        if not features:
-            option = next(o for o in ("--geojson", "--kml", "--map") if getattr(args, o[2:]) is not None)
-            raise ParameterError(option, "the logs have no positions (lat, lon): there is nothing to put on a map")
     figures = None
     if args.figures is not None:
         from paratrooper.plotting.tracks import track_figures

@@ -64,6 +64,7 @@ from paratrooper.errors import ParameterError
 from paratrooper.io.files import Target, read_text
 from paratrooper.validation import (
     check_heading,
+    counted,
     number_array,
     shown,
 )  # the one heading rule, also taken from here by the CLI
@@ -352,6 +353,10 @@ def polygon_ring(
     return tuple(GeoPoint(lat, lon) for lon, lat in points[:-1])
 
 
+#: The GeoJSON geometries a drop zone is read from.
+_POLYGONS = ("Polygon", "MultiPolygon")
+
+
 def _one_polygon(data: Any, where: str, parameter: str) -> dict[str, Any]:
     if not isinstance(data, dict):
         raise ParameterError(parameter, f"{where} must hold a GeoJSON object")
@@ -361,16 +366,34 @@ def _one_polygon(data: Any, where: str, parameter: str) -> dict[str, Any]:
     if kind == "MultiPolygon":  # a zone across the 180th meridian, cut there as RFC 7946 asks (the package's own)
         return _joined(data, where, parameter)
     if kind == "Feature":
-        return _one_polygon(data.get("geometry"), where, parameter)
+        geometry = data.get("geometry")
+        # RFC 7946 (section 3.2) lets a Feature be "unlocated", its geometry null: it was "must hold a GeoJSON
+        # object", as if the file were not GeoJSON
+        if geometry is None:
+            raise ParameterError(
+                parameter,
+                f"{where} holds a Feature with no geometry (null): a drop zone needs a Polygon or MultiPolygon geometry",
+            )
+        if not isinstance(geometry, dict) or geometry.get("type") not in _POLYGONS:
+            got = geometry.get("type") if isinstance(geometry, dict) else geometry
+            raise ParameterError(
+                parameter, f"{where} holds a Feature whose geometry is not a Polygon or MultiPolygon, got {shown(got)}"
+            )
+        return _one_polygon(geometry, where, parameter)
     if kind == "FeatureCollection":
-        features = data.get("features")
+        given = data.get("features")
+        features = [f for f in given if isinstance(f, dict)] if isinstance(given, list) else []
+        # a geometry that is no object (a list, a number) is no polygon: it was an AttributeError
         polygons = [
-            f
-            for f in features or []
-            if isinstance(f, dict) and (f.get("geometry") or {}).get("type") in ("Polygon", "MultiPolygon")
+            f for f in features if isinstance(f.get("geometry"), dict) and f["geometry"].get("type") in _POLYGONS
         ]
         if len(polygons) != 1:
-            raise ParameterError(parameter, f"{where} must hold exactly one Polygon feature, found {len(polygons)}")
+            unlocated = sum(f.get("geometry") is None for f in features)
+            why = f" ({counted(unlocated, 'feature has', 'features have')} no geometry)" if unlocated else ""
+            raise ParameterError(
+                parameter,
+                f"{where} must hold exactly one Polygon or MultiPolygon feature, found {len(polygons)}{why}",
+            )
         return _one_polygon(polygons[0]["geometry"], where, parameter)
     raise ParameterError(
         parameter, f"{where} must hold a GeoJSON Polygon, MultiPolygon, Feature or FeatureCollection, got {kind!r}"

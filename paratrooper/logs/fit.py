@@ -71,7 +71,7 @@ from paratrooper.gekko.session import GekkoSession, SolveGroup
 from paratrooper.gekko.settings import GekkoOptions
 from paratrooper.io.files import json_text, write_output
 from paratrooper.logs.covariance import sandwich, stderrs
-from paratrooper.logs.tracks import Track
+from paratrooper.logs.tracks import Track, check_track
 from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LAYERS, ISA_LOW, StandardAtmosphere, isa_density, layer_density
 from paratrooper.physics.equations import declare_motion, point_mass_rates
 from paratrooper.records import ReadOnly
@@ -677,11 +677,12 @@ def fit_freefall(
         (:func:`check_band_height` says which heights a free fall takes);
         None fits no banded wind.
     varying : bool
-        Also fit a drag that changes with time.
+        Also fit a drag that changes with time (True or False).
     gravity : float
         Gravitational acceleration [m/s²].
     stderr : bool
-        Compute the standard errors (the sensitivities take a second or so).
+        Compute the standard errors (True or False; the sensitivities take a
+        second or so).
     max_time : float
         Longest time one GEKKO solve may take [s].
     max_iter : int
@@ -698,11 +699,16 @@ def fit_freefall(
 
     Raises
     ------
+    TypeError
+        If `track` is not a :class:`~paratrooper.logs.tracks.Track` (a
+        :class:`~paratrooper.logs.phases.JumpPhases` is not one:
+        :func:`segment` gives the times from it).
     ParameterError
-        If an argument is invalid, or the holdout leaves too little of a
-        free fall long enough to fit, or holds out no fix (naming ``holdout``),
-        or the band height gives fewer than two bands or bands of fewer than
-        :data:`MIN_BAND_FIXES` fixes (naming ``band_height``).
+        If an argument is invalid, or the free fall lies outside the log (naming
+        ``t_start`` or ``t_end``, with the log's times), or the holdout leaves
+        too little of a free fall long enough to fit, or holds out no fix
+        (naming ``holdout``), or the band height gives fewer than two bands or
+        bands of fewer than :data:`MIN_BAND_FIXES` fixes (naming ``band_height``).
     FitError
         If the free fall is shorter than :data:`MIN_DURATION` or has fewer
         than :data:`MIN_FIXES` fixes, whatever is held out, or the log has no
@@ -711,12 +717,15 @@ def fit_freefall(
         If a GEKKO solve fails; nothing is returned and no run folder is left.
     """
     began = _time.perf_counter()
+    check_track(track)
     _check(t_start, t_end, mass, holdout, band_height, gravity)
     from paratrooper.validation import check_limited, check_whole
 
     check_limited("max_time", max_time)
     check_whole("max_iter", max_iter)
     check_whole("workers", workers)
+    varying, stderr = _switch("varying", varying), _switch("stderr", stderr)
+    _check_within(track, t_start, t_end)
     if not track.has_horizontal:
         raise FitError(
             "the log has no horizontal positions and velocities (lat, lon, velN, velE): the wind cannot be fitted"
@@ -873,6 +882,35 @@ def _check(t_start: float, t_end: float, mass: float | None, holdout: float, ban
     if band_height is not None:
         check_limited("band_height", band_height)
     check_limited("gravity", gravity)
+
+
+def _switch(name: str, value: Any) -> bool:
+    """`value` as a bool, if it is one (numpy's too), or a :class:`ParameterError` naming `name`.
+
+    Taken by its truth, ``"no"`` fitted a varying drag and ``0`` or ``""``
+    left the standard errors out without a word; the rule of
+    :class:`~paratrooper.gekko.settings.Settings`' switches.
+    """
+    from paratrooper.validation import shown
+
+    if not isinstance(value, (bool, np.bool_)):
+        raise ParameterError(name, f"must be True or False, got {shown(value)}")
+    return bool(value)
+
+
+def _check_within(track: Track, t_start: float, t_end: float) -> None:
+    """Refuse a free fall from `t_start` to `t_end` [s] that misses the log's fixes altogether.
+
+    Times beyond the log are a caller's mistake, not a free fall the log is
+    too poor to fit: they were a :class:`FitError` saying "the free fall has
+    0 valid fixes", which is no ValueError and names no argument.
+    """
+    first, last = float(track.t[0]), float(track.t[-1])
+    span = f"the log's fixes run from t = {first:.1f} to {last:.1f} s"
+    if t_start >= last:
+        raise ParameterError("t_start", f"must be before the log's last fix: {span}, got {t_start:g} s")
+    if t_end <= first:
+        raise ParameterError("t_end", f"must be after the log's first fix: {span}, got {t_end:g} s")
 
 
 def _data(track: Track, t_start: float, t_end: float) -> _Data:
@@ -1417,11 +1455,14 @@ def check_band_height(track: Track, t_start: float, t_end: float, band_height: f
 
     Raises
     ------
+    TypeError
+        If `track` is not a :class:`~paratrooper.logs.tracks.Track`.
     ParameterError
         Naming ``band_height``, with the heights this free fall allows.
     """
     from paratrooper.validation import check_limited, counted
 
+    check_track(track)
     check_limited("band_height", band_height)
     altitude = track.altitude[(track.t >= t_start) & (track.t <= t_end - holdout)]
     if altitude.size < MIN_FIXES:

@@ -70,10 +70,19 @@ import numpy as np
 
 from paratrooper.angles import compass
 from paratrooper.errors import ParameterError
-from paratrooper.io.files import MAX_INPUT_BYTES, decoded, read_text, shown, unique_columns, write_output
+from paratrooper.io.files import (
+    MAX_INPUT_BYTES,
+    check_name,
+    decoded,
+    read_text,
+    shown,
+    unique_columns,
+    write_output,
+)
 from paratrooper.physics.atmosphere import STANDARD_GRAVITY
 from paratrooper.physics.glide import FOOT, KM_PER_HOUR
 from paratrooper.validation import check_number, check_whole, counted
+from paratrooper.validation import shown as value_shown
 
 #: Formats :func:`read_track` recognises, and their names.
 FORMAT_NAMES: dict[str, str] = {
@@ -387,6 +396,19 @@ _ARRAYS = (
 )
 
 
+def check_track(track: Any, name: str = "track") -> Track:
+    """`track` if it is a :class:`Track`, else a TypeError naming `name`.
+
+    The one rule of every function that takes a log: a path, or the
+    :class:`~paratrooper.logs.phases.JumpPhases` found in a log, was an
+    AttributeError from inside (``'JumpPhases' object has no attribute
+    'has_horizontal'``).
+    """
+    if not isinstance(track, Track):
+        raise TypeError(f"{name} must be a paratrooper Track (read_track), got {value_shown(track)}")
+    return track
+
+
 def check_quality(
     min_satellites: Any, max_h_acc: Any, max_v_acc: Any, max_s_acc: Any, names: Mapping[str, str] | None = None
 ) -> tuple[int, float, float, float]:
@@ -428,9 +450,13 @@ def read_track(
     path : str or Path
         The log (a FlySight 2 ``TRACK.CSV`` for FlySight 2).
     sensor : bool, str or Path, optional
-        For FlySight 2: ``True`` (default) reads the ``SENSOR.CSV`` beside the
-        track if there is one (one that cannot be read is left aside, with a
-        note), a path reads that file, ``False`` or None reads none.
+        A FlySight 2 sensor log. ``True`` (default) reads the ``SENSOR.CSV``
+        beside a FlySight 2 track if there is one (one that cannot be read is
+        left aside, with a note); a path reads that file, beside a log of any
+        format: its ``$TIME`` lines put it on the log's UTC clock
+        (:func:`read_sensor`), and a log without UTC times, or one whose times
+        the file's clock misses, does not use it, with a note. ``False`` or
+        None reads none.
     min_satellites : int
         Fewest satellites of a usable fix.
     max_h_acc, max_v_acc : float
@@ -452,8 +478,10 @@ def read_track(
         no valid fix, or if a column's unit is one the reader does not know
         (:func:`_unit_factors`) or one its values contradict
         (:func:`_altitude_mismatch`). ``"sensor"`` if a `sensor` file given
-        by its path cannot be read (:func:`read_sensor`).
+        by its path cannot be read (:func:`read_sensor`), whatever the log's
+        format. ``"path"`` if `path` is not a str or a path object.
     """
+    check_name("path", path, "a file name")  # bytes, None or 1 were pathlib's TypeError, naming nothing
     sensor = _sensor_argument(sensor)
     min_satellites, max_h_acc, max_v_acc, max_s_acc = check_quality(min_satellites, max_h_acc, max_v_acc, max_s_acc)
     path = Path(path)
@@ -467,9 +495,10 @@ def read_track(
     dropped = _Dropped()
     if first.startswith(("<?xml", "<gpx")):
         data, count = _gpx_columns(text, where, dropped)
-        return _build(
+        track = _build(
             data, "gpx", str(path), count, notes, dropped, min_satellites, max_h_acc, max_v_acc, max_s_acc, where
         )
+        return _with_sensor(track, path, sensor)
     if first.startswith("$"):
         kind = "flysight2"
         columns, rows, numbers, notes, units = _rows_flysight2(lines, where, dropped)
@@ -487,20 +516,34 @@ def read_track(
     track = _build(
         data, kind, str(path), len(rows), notes, dropped, min_satellites, max_h_acc, max_v_acc, max_s_acc, where
     )
-    if kind == "flysight2" and sensor:
-        beside = sensor is True
-        sensor_path = path.with_name("SENSOR.CSV") if sensor is True else Path(sensor)
-        if not beside or sensor_path.exists():
-            try:
-                log, sensor_notes = read_sensor(sensor_path, track)
-            except ParameterError as exc:
-                if not beside:
-                    raise
-                # the sensor log beside a track is optional (the track is read without one): one that cannot
-                # be read, a folder or an empty file as well as a garbled one, is left aside with a note
-                log, sensor_notes = None, (TrackNote("sensor", f"{exc.message}: the sensor log is not used"),)
-            track = replace(track, sensor=log, notes=(*track.notes, *sensor_notes))
-    return track
+    return _with_sensor(track, path, sensor)
+
+
+def _with_sensor(track: Track, path: Path, sensor: str | Path | bool | None) -> Track:
+    """`track` (read from `path`) with the sensor log `sensor` asks for (:func:`read_track`'s argument, checked).
+
+    ``True`` looks for the ``SENSOR.CSV`` beside a FlySight 2 track only: no
+    other logger writes one. A path is read beside a log of any format, as
+    the user asked for it: a FlySight 1 log given one had it ignored without
+    a word, a missing file too. :func:`read_sensor` pairs it by UTC time,
+    which every format but a plain CSV in seconds has, and says so where it
+    cannot.
+    """
+    if not sensor or (sensor is True and track.format != "flysight2"):
+        return track
+    beside = sensor is True
+    sensor_path = path.with_name("SENSOR.CSV") if sensor is True else Path(sensor)
+    if beside and not sensor_path.exists():
+        return track
+    try:
+        log, sensor_notes = read_sensor(sensor_path, track)
+    except ParameterError as exc:
+        if not beside:
+            raise
+        # the sensor log beside a track is optional (the track is read without one): one that cannot
+        # be read, a folder or an empty file as well as a garbled one, is left aside with a note
+        log, sensor_notes = None, (TrackNote("sensor", f"{exc.message}: the sensor log is not used"),)
+    return replace(track, sensor=log, notes=(*track.notes, *sensor_notes))
 
 
 #: The first two bytes of a gzip file (RFC 1952, section 2.3.1).
