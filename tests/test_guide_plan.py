@@ -21,9 +21,12 @@ TARGET = GeoPoint(51.0, 7.0)
 @pytest.mark.slow
 def test_release_region_exits_reach_the_target():
     jump = Jump(canopy=MC6, drag_law="vector", altitude=1200.0, deploy_altitude=900.0, wind_x=3.0, wind_z=-1.0)
-    plan = plan_drop(jump, TARGET, 60.0, reachable_area=8, workers=2)
+    seen: list[int] = []
+    plan = plan_drop(jump, TARGET, 60.0, reachable_area=8, workers=2, progress=seen.append)
     area, region = plan.reachable_area, plan.release_region
     assert len(region) == 8
+    # each flight counted (measured before: none, and the command line said nothing for minutes)
+    assert seen == list(range(1, 9))
     # geometry: from region vertex k, boundary point k of the area (relative to the exit) is the target
     for (x, z), exit_point in zip(area.points(), region, strict=True):
         landing = TrackFrame(exit_point, 60.0).point(x, z)

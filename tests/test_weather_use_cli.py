@@ -126,6 +126,18 @@ def test_a_scenario_names_its_weather(tmp_path, capsys):
     assert json.loads(out.read_text())["parameters"]["atmosphere"] == "table"
 
 
+def test_a_typed_weather_says_which_of_the_scenarios_keys_it_replaces(tmp_path, capsys):
+    # measured before: the scenario's wind_x = 3 was dropped without a word (a typed --weather wins over its keys)
+    scenario = tmp_path / "jump.toml"
+    scenario.write_text(SCENARIO + "wind_x = 3.0\n")
+    args = ["simulate", "--scenario", scenario, *JUMP, "--exit", "46.81", "6.94", "--altitude", "3500"]
+    code, text, err = run(
+        [*args, "--ground-elevation", "491", "--weather", SOUNDING, "--time", "2020-02-22T12:00Z"], capsys
+    )
+    assert code == 0, err
+    assert f"weather: --weather gives the wind and the atmosphere in place of wind_x of {scenario}" in text
+
+
 def bad(tmp_path, capsys, args):
     out = tmp_path / "out.json"
     code, _, err = run([*args, "--json", out], capsys)

@@ -1072,10 +1072,26 @@ def with_weather_args(args: argparse.Namespace, jump: Jump, weather: Any = None)
     args.weather_used = {
         "weather": weather,
         "profiles": profiles,
-        "notes": use.weather_notes(out, profile),
+        "notes": [*_replaced_by_weather(args), *use.weather_notes(out, profile)],
         "parameters": weather.parameters(profile),
     }
     return out
+
+
+def _replaced_by_weather(args: argparse.Namespace) -> list[str]:
+    """A note naming the scenario's wind and atmosphere keys that a typed ``--weather`` replaces, if any.
+
+    A typed ``--weather`` wins over the scenario's keys as every option wins
+    over its key, but a scenario's ``wind_x = 3`` was dropped without a word.
+    """
+    from paratrooper.scenario.file import WEATHER_GIVES, read_scenario
+
+    if getattr(args, "scenario", None) is None or getattr(args, "weather", None) is None:
+        return []
+    keys = [key for key in WEATHER_GIVES if key in read_scenario(args.scenario)]
+    if not keys:
+        return []
+    return [f"--weather gives the wind and the atmosphere in place of {', '.join(keys)} of {args.scenario}"]
 
 
 def weather_parameters(args: argparse.Namespace) -> dict[str, Any] | None:

@@ -464,8 +464,11 @@ def _run_drop(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[st
     varying = varied(inputs["uncertainty"], inputs["members"])
     if varying:
         print(f"dispersion: {inputs['samples']} samples, seed {inputs['seed']}, varying {', '.join(varying)}", file=out)
+    # the samples, then the reachable area's flights: each a solve, counted on one bar
+    total = (inputs["samples"] if varying else 0) + (inputs["reachable_area"] or 0)
+    unit = "sample" if not inputs["reachable_area"] else "solve"
     try:
-        with progress_of(inputs["samples"], "sample", args.quiet or not varying, "plan") as progress:
+        with progress_of(total, unit, args.quiet or not total, "plan") as progress:
             plan = plan_drop(**inputs, progress=progress)
     except DispersionInterrupted as stop:  # main removes any folder left
         print(f"paratrooper: interrupted after {stop.finished} of {stop.total} samples", file=sys.stderr)

@@ -418,7 +418,8 @@ class Sampling:
     executor : concurrent.futures.Executor, optional
         Runs the samples (e.g. a Dask ``Client.get_executor()``).
     progress : callable, optional
-        Called with the number of samples done.
+        Called with the number of solves done: the samples, then the
+        reachable area's flights counted on after them.
     """
 
     drop_zone: DropZone | None = None
@@ -1075,8 +1076,16 @@ def plan_drop(
     if reachable_area is not None:
         from paratrooper.gekko.guide import canopy_flying, jump_reachable_area
 
+        # its flights counted on after the samples: a plan of the area alone said nothing for minutes
+        report = sampling.progress
+        sampled_before = sampling.samples if dispersion is not None else 0
         area = jump_reachable_area(
-            jump, canopy_flying(nominal, jump) or nominal.final, reachable_area, executor=executor, workers=workers
+            jump,
+            canopy_flying(nominal, jump) or nominal.final,
+            reachable_area,
+            executor=executor,
+            workers=workers,
+            progress=None if report is None else (lambda done: report(sampled_before + done)),
         )
         # the target is reachable from exit P when T − P is in the area: P on T − A (find_carp per boundary point)
         region = tuple(find_carp(target, heading, (float(x), float(z))) for x, z in area.points())
