@@ -466,3 +466,15 @@ def test_an_error_page_that_names_grib_is_stray_bytes_not_a_message(tmp_path, ed
     profile = read_profile(path, **POINT)
     assert any(f"file: {len(page)} bytes at byte " in n for n in profile.notes)
     assert profile.wind_east == read_profile(tmp_path / "whole.grib", **POINT).wind_east
+
+
+@pytest.mark.parametrize("text", ["notes about a GRIB file\n", "a sounding\nGRIB\n"], ids=["notes", "word alone"])
+def test_a_text_that_says_grib_is_no_grib_file(tmp_path, text):
+    # measured before: "is not a GRIB file: it holds no GRIB message" and "is truncated: its GRIB message 1 at
+    # byte 11 ends in its first section", for text files that merely hold the word
+    from paratrooper.weather.read import file_format
+
+    path = tmp_path / "notes.txt"
+    path.write_text(text)
+    with pytest.raises(WeatherError, match=r"is not a NetCDF, GRIB or University of Wyoming TEXT:LIST sounding file$"):
+        file_format(path)

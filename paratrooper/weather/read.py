@@ -77,6 +77,20 @@ class FileInfo:
     levels: tuple[float, ...] = ()
 
 
+def _grib_message_in(head: bytes) -> bool:
+    """Whether `head` holds the start of a GRIB message: ``GRIB`` and, 7 bytes on, edition 1 or 2 (WMO FM 92).
+
+    A message may follow a bulletin's header; a text that merely says
+    "GRIB" (a README, notes) was taken for a GRIB file and said to be truncated.
+    """
+    start = head.find(b"GRIB")
+    while start >= 0:
+        if start + 7 < len(head) and head[start + 7] in (1, 2):
+            return True
+        start = head.find(b"GRIB", start + 1)
+    return False
+
+
 def file_format(path: str | Path) -> str:
     """The format of a weather file, from its first bytes: one of :data:`FORMATS`.
 
@@ -100,7 +114,7 @@ def file_format(path: str | Path) -> str:
         raise WeatherError("weather", f"{name} is empty")
     if head.startswith((b"CDF\x01", b"CDF\x02", b"CDF\x05", b"\x89HDF\r\n\x1a\n")):
         return "netcdf"
-    if b"GRIB" in head:
+    if _grib_message_in(head):
         return "grib"
     text = head.decode("utf-8", errors="replace")
     if "PRES" in text and "HGHT" in text:
