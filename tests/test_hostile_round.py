@@ -773,10 +773,13 @@ def test_a_scenarios_groups_that_are_no_tables_are_named_in_the_file(tmp_path, c
     ("argv", "name"), [(["--duration", "-1"], "--duration"), (["--scenario", "d.toml"], "duration in d.toml")]
 )
 def test_the_durations_range_names_its_word(argv, name, tmp_path, capsys, monkeypatch):
+    # the word is taken in a file too (a result's JSON writes it), and inf in a TOML file
     monkeypatch.chdir(tmp_path)
-    (tmp_path / "d.toml").write_text('duration = "ground"\n')
+    (tmp_path / "d.toml").write_text("duration = -1\n")
     line = refused(["simulate", *argv], capsys)
-    assert line.startswith(f"paratrooper: error: {name}: must be a finite number > 0 and <= 20000 [s], or 'ground' on")
+    assert line.startswith(
+        f"paratrooper: error: {name}: must be a finite number > 0 and <= 20000 [s], or 'ground' (in a TOML file also inf)"
+    )
 
 
 def test_a_heading_of_minus_zero_is_north():

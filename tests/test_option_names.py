@@ -529,7 +529,7 @@ def test_a_drawn_canopy_cd_without_a_diameter_is_named_by_its_distribution(capsy
     line = refused(["dispersion", "--vary", "canopy-cd=choice:0.5:0.6", "--samples", "3"], capsys)
     assert line == (
         "paratrooper: error: --vary canopy-cd=choice:0.5:0.6: varies canopy_cd, which replaces the jump's "
-        "drag_open: canopy_diameter: canopy_diameter and canopy_cd go together: give both"
+        "drag_open: give --canopy-diameter too (canopy_diameter and canopy_cd go together)"
     )
 
 

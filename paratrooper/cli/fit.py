@@ -192,8 +192,7 @@ def run(args: argparse.Namespace) -> int:
     from paratrooper.validation import check_limited, check_number, check_whole
 
     logs = log_options.check_distinct(*log_options.log_files(args.log))
-    named: dict[str, Path | None] = {f"LOG {i + 1}" if len(logs) > 1 else "LOG": p for i, p in enumerate(logs)}
-    inputs = log_options.with_sensors(args, named)
+    inputs = log_options.log_inputs(args)  # the logs found in a folder and their sensor logs too
     outputs = {"--json": args.json, "--scenario-out": args.scenario_out}
     targets = check_output_paths(outputs, inputs, stdout=("--json", "--scenario-out"))
     # a folder of one log (a FlySight 2 jump's own folder) is that log: one jump has no jump-to-jump spread
@@ -201,7 +200,7 @@ def run(args: argparse.Namespace) -> int:
     if several and args.figures is not None:
         raise ParameterError("--figures", "draws the fit of one log: give one LOG")
     args.log = logs[0]
-    log_options.check_figures(args, FIGURES, targets)
+    log_options.check_figures(args, FIGURES, targets, inputs)
     if args.mass is not None:
         check_limited("mass", args.mass)
     check_number("--holdout", args.holdout, "s", low=0.0, low_inclusive=True)

@@ -199,9 +199,19 @@ def check_distinct_jumps(logs: list[Path], tracks: list[Any], jumps: list[Any]) 
 
 
 def log_inputs(args: argparse.Namespace) -> dict[str, Path | None]:
-    """The logs given, by the name an error gives them (no output may be one of them), and their sensor logs."""
-    logs = args.log if isinstance(args.log, list) else [args.log]
-    return with_sensors(args, {("LOG" if i == 0 else f"LOG {i + 1}"): path for i, path in enumerate(logs)})
+    """The logs read, by the name an error gives them (no output may be one of them), and their sensor logs.
+
+    A folder stands for the logs found in it (:func:`log_files`), each an
+    input named with the folder: ``track FOLDER --json FOLDER/log.CSV`` wrote
+    the JSON over the log, and ``--json FOLDER/SENSOR.CSV`` over the sensor
+    log it had just read. One log is ``LOG``, several ``LOG 1``, ``LOG 2``...
+    """
+    logs, folders = log_files(args.log)
+    named: dict[str, Path | None] = {}
+    for i, (path, folder) in enumerate(zip(logs, folders, strict=True)):
+        name = "LOG" if len(logs) == 1 else f"LOG {i + 1}"
+        named[name if folder is None else f"{name} (found in the folder {str(folder)!r})"] = path
+    return with_sensors(args, named)
 
 
 def with_sensors(args: argparse.Namespace, inputs: dict[str, Path | None]) -> dict[str, Path | None]:
@@ -238,13 +248,21 @@ def read_log(args: argparse.Namespace, path: Path | None = None):
     )
 
 
-def check_figures(args: argparse.Namespace, stems: tuple[str, ...], outputs: dict[str, Any] | None = None) -> None:
-    """Refuse a ``--figures`` folder that cannot take the figures (or is one of the `outputs`), before any work."""
+def check_figures(
+    args: argparse.Namespace,
+    stems: tuple[str, ...],
+    outputs: dict[str, Any] | None = None,
+    inputs: dict[str, Path | None] | None = None,
+) -> None:
+    """Refuse a ``--figures`` folder that cannot take the figures (or is one of the `outputs`), before any work.
+
+    No figure may be one of the `inputs` (:func:`log_inputs` of `args` if not given).
+    """
     if args.figures is not None:
         from paratrooper.io.files import check_folder
 
         names = tuple(f"{stem}.{args.figure_format}" for stem in stems)
-        check_folder("--figures", args.figures, names, log_inputs(args), outputs)
+        check_folder("--figures", args.figures, names, log_inputs(args) if inputs is None else inputs, outputs)
 
 
 def log_phases(args: argparse.Namespace, stream: TextIO) -> tuple[Any, Any] | None:

@@ -214,12 +214,14 @@ def run(args: argparse.Namespace) -> int:
 
     logs: list[Path] = log_options.check_distinct(*log_options.log_files(args.log))
     outputs = {"--json": args.json, "--geojson": args.geojson, "--kml": args.kml, "--map": args.map}
-    targets = check_output_paths(outputs, log_options.log_inputs(args), stdout=("--json",))
+    # the logs found in a folder, and the sensor logs beside them, are inputs too: no output may be one
+    inputs = log_options.log_inputs(args)
+    targets = check_output_paths(outputs, inputs, stdout=("--json",))
     check_installed(args)
     check_map_path(args.map)
     if args.figures is not None and len(logs) > 1:
         raise ParameterError("--figures", f"draws one log, got {len(logs)}: give one LOG, or --map for several")
-    log_options.check_figures(args, FIGURES, targets)
+    log_options.check_figures(args, FIGURES, targets, inputs)
     stream = report_stream(targets)
     found: list[tuple[Any, Any, str | None]] = []
     # every log is read before any is reported: one that cannot be read is refused in one line

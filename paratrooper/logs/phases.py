@@ -85,7 +85,7 @@ from typing import Any
 import numpy as np
 
 from paratrooper.logs.signals import SMOOTHING, running_mean, smoothed_derivative, smoothing_of, window_slope
-from paratrooper.logs.tracks import GAP_FACTOR, PHYSICAL_LIMITS, Track
+from paratrooper.logs.tracks import GAP_FACTOR, PHYSICAL_LIMITS, Track, check_track
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
 from paratrooper.validation import counted
 
@@ -540,8 +540,7 @@ def find_jumps(track: Track) -> tuple[JumpPhases, ...]:
 
 def _jumps(track: Track) -> Iterator[JumpPhases]:
     """The jumps of `track`, found one after the other (raises NoJumpError at the end if there was none)."""
-    if not isinstance(track, Track):  # a path was an AttributeError from inside ('str' object has no attribute 't')
-        raise TypeError(f"track must be a paratrooper Track (read_track), got {track!r}")
+    check_track(track)  # a path was an AttributeError from inside ('str' object has no attribute 't')
     stretches = _stretches(track)
     first_error: NoJumpError | None = None
     found = False
