@@ -478,3 +478,23 @@ def test_a_text_that_says_grib_is_no_grib_file(tmp_path, text):
     path.write_text(text)
     with pytest.raises(WeatherError, match=r"is not a NetCDF, GRIB or University of Wyoming TEXT:LIST sounding file$"):
         file_format(path)
+
+
+@pytest.mark.parametrize(
+    ("data", "least"),
+    [
+        (b"GRIB\x00\x00\x00\x01", 12),
+        (b"GRIB\x00\x00\x02\x01", 12),
+        (b"GRIB\x00\x00\x00\x02\x00\x00\x00\x00\x00\x00\x00\x00", 20),
+    ],
+    ids=["edition 1, length 0", "edition 1, length 2", "edition 2, length 0"],
+)
+def test_a_grib_message_shorter_than_its_own_frame_is_corrupted(tmp_path, data, least):
+    # measured before: "internal error: OSError: [Errno 22] Invalid argument", a seek to before the message
+    path = tmp_path / "short.grib"
+    path.write_bytes(data)
+    with pytest.raises(
+        WeatherError,
+        match=rf"is corrupted: its GRIB message 1 at byte 0 says it is \d bytes long, less than its indicator and its end \({least} bytes\)$",
+    ):
+        read_profile(path, lat=45.0, lon=0.0, time="2020-02-22T00:00Z")

@@ -779,9 +779,20 @@ def grib_messages(path: Path) -> list[Message]:
                 raise WeatherError("weather", f"{name} is truncated: {where} ends in its first section")
             if edition == 1:
                 length = int.from_bytes(head[4:7], "big")
-                sections = _grib1_sections(f, pos, length)
             elif edition == 2:
                 length = int.from_bytes(head[8:16], "big")
+            # a message holds at least its indicator (8 or 16 bytes) and its end, 7777: a length of 0 to 3 was
+            # read back from before the message's start (an OSError of a negative seek)
+            least = (8 if edition == 1 else 16) + 4
+            if length < least:
+                raise WeatherError(
+                    "weather",
+                    f"{name} is corrupted: {where} says it is {length} bytes long, less than its indicator "
+                    f"and its end ({least} bytes)",
+                )
+            if edition == 1:
+                sections = _grib1_sections(f, pos, length)
+            elif edition == 2:
                 sections = _grib2_sections(f, pos, length, size)
             else:  # pragma: no cover - a head of 8 bytes or more has an edition 1 or 2 here
                 raise WeatherError("weather", f"{name} is corrupted: {where} has edition {edition}, not 1 or 2")
