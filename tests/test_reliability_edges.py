@@ -224,6 +224,12 @@ MESSAGES = [
         "give --canopy-diameter too (canopy_diameter and canopy_cd go together)",
     ),
     (
+        # measured before: taken, and the T-10's 10.668 m replaced by the draws (a 7-m canopy flown, 7.80 m/s)
+        ["dispersion", "--canopy", "t10", "--vary", "canopy-diameter=normal:7:0.01"],
+        "--vary canopy-diameter=normal:7:0.01: varies canopy_diameter, which --canopy t10 gives too: give one "
+        "(the distribution's centre is the nominal)",
+    ),
+    (
         ["dispersion", "--vary", "deploy-time=uniform:58:1e9"],
         "--vary deploy-time=uniform:58:1e9: draws 1e+09, which makes no jump: "
         "deploy_time: must be a finite number >= 0 and <= 20000 [s], got 1000000000.0",

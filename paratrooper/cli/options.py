@@ -1197,6 +1197,16 @@ def uncertainty_of(
         found[name] = distribution
         where[name] = f"--vary {text}"
     typed = {k: v for k, v in typed_parameters(args).items() if v is not None}
+    # a round preset gives its canopy's size: a varied diameter or C_D replaced the T-10's (a 7-m canopy flown)
+    preset = getattr(args, "canopy", None)
+    from paratrooper.physics.presets import ROUND_PRESETS
+
+    sized = [n for n in ("canopy_diameter", "canopy_cd") if n in found] if preset in ROUND_PRESETS else []
+    if sized:
+        raise ParameterError(
+            where[sized[0]],
+            f"varies {sized[0]}, which --canopy {preset} gives too: give one (the distribution's centre is the nominal)",
+        )
     for name in sorted(found):
         component = next((k for k in ("wind_x", "wind_z") if k in typed), None)
         if name in ("wind_speed", "wind_direction") and component is not None:
