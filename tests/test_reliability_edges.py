@@ -230,6 +230,12 @@ MESSAGES = [
         "(the distribution's centre is the nominal)",
     ),
     (
+        # measured before: "--deploy-altitude: must be ... <= 1000 [m], got 1500.0", no --vary named
+        ["dispersion", "--vary", "altitude=choice:1000:5000", "--deploy-altitude", "1500"],
+        "--vary altitude=choice:1000:5000: its centre 1000 makes no jump: deploy_altitude: "
+        "must be a finite number > 0 and <= 1000 [m], got 1500.0",
+    ),
+    (
         ["dispersion", "--vary", "deploy-time=uniform:58:1e9"],
         "--vary deploy-time=uniform:58:1e9: draws 1e+09, which makes no jump: "
         "deploy_time: must be a finite number >= 0 and <= 20000 [s], got 1000000000.0",

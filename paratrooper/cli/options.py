@@ -1307,6 +1307,21 @@ def check_centres(base: Any, uncertainty: dict[str, Any], where: dict[str, str],
     except ParameterError as exc:
         name = exc.parameter.removeprefix("--").replace("-", "_")
         if name not in where or name not in uncertainty:
+            # the base jump is one: a centre made the error of another parameter (a varied ground below a wind
+            # table's rows blamed --wind-table, with no --vary named), and the first that does alone is named
+            for varied_name, distribution in uncertainty.items():
+                if varied_name not in where:
+                    continue
+                try:
+                    nominal_jump(base, {varied_name: distribution}, heading)
+                except ParameterError as alone:
+                    if varied_name in alone.message:  # it names the draw already ("is needed to vary deploy_offset")
+                        raise exc from None
+                    raise ParameterError(
+                        where[varied_name],
+                        f"its centre {distribution.center:g} makes no jump: {alone.parameter.lstrip('-')}: "
+                        f"{alone.message}",
+                    ) from None
             raise
         # a bound the centre lies beside is the one typed too far (uniform:58:1e9 for a deploy time): named so
         check_ends(base, {k: d for k, d in uncertainty.items() if k == name}, heading, where)
