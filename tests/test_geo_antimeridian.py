@@ -446,3 +446,14 @@ def test_a_ring_of_two_points_is_refused_naming_it():
     # measured before: shapely's ValueError "A linearring requires at least 4 coordinates"
     with pytest.raises(ParameterError, match="^lat: a ring must have at least 3 distinct vertices, got 2 positions$"):
         cut_ring_at_antimeridian([0.0, 0.0], [179.0, -179.0])
+
+
+@pytest.mark.parametrize(
+    ("lon", "side"), [([170.0, -180.0, -180.0, 170.0], 180.0), ([-170.0, 180.0, 180.0, -170.0], -180.0)]
+)
+def test_a_ring_with_vertices_on_the_meridian_writes_them_on_its_side(lon, side):
+    # measured before: the box from 170 to -180 was written [[170, 0], [170, 10], [-180, 10], [-180, 0]],
+    # 350 degrees wide on any RFC 7946 map
+    rings = cut_ring_at_antimeridian([0.0, 0.0, 10.0, 10.0], lon)
+    assert len(rings) == 1
+    assert sorted({x for x, _ in rings[0]}) == sorted({lon[0], side})

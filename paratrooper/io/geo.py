@@ -595,7 +595,13 @@ def cut_ring_at_antimeridian(lat: Sequence[float], lon: Sequence[float]) -> list
         continuous = np.concatenate([continuous, [continuous[-1], continuous[0]]])
         ys = np.concatenate([ys, [pole, pole]])
     elif continuous.min() >= -180.0 and continuous.max() <= 180.0:
-        return [[[a, b] for a, b in zip(lon, lat, strict=True)]]
+        # a vertex on the meridian is written on its ring's side: a box from 170 to -180 was written 350° wide
+        return [
+            [
+                [math.copysign(180.0, float(c)) if abs(float(a)) == 180.0 else float(a), float(b)]
+                for a, b, c in zip(lon, lat, continuous, strict=True)
+            ]
+        ]
     import shapely
 
     edge = 180.0 if continuous.max() > 180.0 else -180.0
