@@ -38,7 +38,7 @@ def read_only(value: Any) -> Any:
         view = value.view()
         view.flags.writeable = False
         return view
-    if isinstance(value, Mapping) and not isinstance(value, FrozenDict):
+    if isinstance(value, Mapping):  # a FrozenDict too: unpickled, its arrays come back writable
         return FrozenDict({k: read_only(v) for k, v in value.items()})
     if type(value) is tuple:  # a named tuple keeps its own type
         return tuple(read_only(v) for v in value)

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from paratrooper import REPORT_JUMP, simulate
+from paratrooper.records import ReadOnly
 
 
 @pytest.fixture(scope="module")
@@ -115,3 +116,23 @@ def test_a_result_stays_read_only_when_unpickled_or_copied(result):
         with pytest.raises(ValueError, match="read-only"):
             again.t[0] = 99.0
         assert again.final == result.final
+
+
+@dataclasses.dataclass(frozen=True)
+class _Outputs(ReadOnly):
+    """A record of a mapping of arrays, as a dispersion's result holds its outputs (picklable at module level)."""
+
+    outputs: dict
+
+
+@pytest.mark.parametrize("copy_of", ["pickle", "deepcopy"])
+def test_a_records_mapping_of_arrays_stays_read_only_when_copied(copy_of):
+    # measured before: a dispersion's outputs["landing_x"] came back writable from pickle and deepcopy (the
+    # mapping was a FrozenDict already, and its arrays were left as unpickled)
+    import copy
+    import pickle
+
+    record = _Outputs({"landing_x": np.array([1.0, 2.0])})
+    again = pickle.loads(pickle.dumps(record)) if copy_of == "pickle" else copy.deepcopy(record)
+    with pytest.raises(ValueError, match="read-only"):
+        again.outputs["landing_x"][0] = -1.0
