@@ -431,3 +431,14 @@ def test_a_sweep_reports_its_samples_as_they_are_taken(tmp_path, capsys, ensembl
     assert code == 0, err
     assert "paratrooper: sweep: " in err
     assert " of 8 samples" in err
+
+
+def test_an_airspeed_is_turned_into_a_ground_speed_in_the_weathers_wind(tmp_path, capsys):
+    # measured before: the ground speed was worked out in the jump's wind before --weather replaced it (none
+    # here: 45 m/s over the ground), and the jumper left at another speed through the air
+    args = ["plan", "--target-at", "46.81", "6.94", *JUMP, "--altitude", "3500", "--ground-elevation", "491"]
+    code, text, err = run([*args, "--weather", SOUNDING, "--time", "2020-02-22T12:00Z", "--airspeed", "45"], capsys)
+    assert code == 0, err
+    line = next(x for x in text.splitlines() if x.startswith("aircraft: "))
+    assert "the jumper leaves at 45.00 m/s through the air" in line
+    assert "ground speed 45.00 m/s" not in line

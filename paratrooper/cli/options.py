@@ -780,6 +780,11 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
         if args.scenario is not None:
             blamed = _scenario_blamed(blamed, args.scenario, {*layer, *layer["numerics"]})
         raise blamed from None
+    if args.scenario is None and jump.name == REPORT_JUMP.name:
+        same = jump.with_(numerics=REPORT_JUMP.numerics) == REPORT_JUMP
+        if not same:
+            jump = jump.with_(name="custom")
+    jump = with_weather_args(args, jump)
     airspeed = getattr(args, "airspeed", None)
     if airspeed is not None:
         from paratrooper.planning.plan import ground_speed
@@ -788,12 +793,8 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
             raise ParameterError(
                 "airspeed", "give either --airspeed (true airspeed) or --aircraft-speed (ground speed), not both"
             )
+        # in the wind the jump flies: the weather's, which replaced the scenario's (its table gave 32.67 m/s)
         jump = jump.with_(aircraft_speed=ground_speed(jump, airspeed))
-    if args.scenario is None and jump.name == REPORT_JUMP.name:
-        same = jump.with_(numerics=REPORT_JUMP.numerics) == REPORT_JUMP
-        if not same:
-            jump = jump.with_(name="custom")
-    jump = with_weather_args(args, jump)
     # a parameter varied is checked with the distributions (check_centres); one that a drawn wind
     # makes active is no more inert here
     check_inert(jump, layer, args.scenario, drawn=varied_names(args))
