@@ -707,3 +707,16 @@ def test_a_distributions_number_is_said_in_its_parameters_unit(text, unit):
 
     with pytest.raises(ParameterError, match=rf"std must be a finite number >= 0 \[{unit}\]"):
         parse_vary(text)
+
+
+def test_a_scenarios_duration_bounds_a_dispersion_as_a_typed_one_does(tmp_path, monkeypatch, capsys):
+    # measured before: the scenario's duration = 100 was dropped, and both samples ran to the ground (~222 s)
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "d.toml").write_text("duration = 100.0\n")
+    runs = {}
+    for name, extra in (("scenario", ["--scenario", "d.toml"]), ("typed", ["--duration", "100"])):
+        argv = ["dispersion", "--samples", "2", "--seed", "1", "--vary", "mass=normal:80:1", "--quiet", *extra]
+        runs[name] = (main([*argv, "--fidelity", "fast"]), capsys.readouterr().out)
+    for name in ("scenario", "typed"):
+        assert runs[name][0] == 1
+        assert "samples 2: 0 landed, 0 invalid inputs, 0 failed solves, 2 not landed" in runs[name][1]

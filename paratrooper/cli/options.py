@@ -752,8 +752,10 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
     if args.heading is not None:
         check_heading("--heading", args.heading)
     layer["numerics"] = {k: v for k, v in given.items() if v is not None and k in schema.SETTINGS}
-    if getattr(args, "to_the_ground", False) and "duration" not in layer:
+    scenario_duration = args.scenario is not None and "duration" in read_scenario(args.scenario)
+    if getattr(args, "to_the_ground", False) and "duration" not in layer and not scenario_duration:
         # plan and dispersion run every jump to the ground: the report's 60-s simulate is not theirs to bound by
+        # (a scenario's own duration is its, as a typed one: it was dropped without a word)
         data = {**data, "duration": math.inf}
     if args.scenario is not None:
         _check_overridden(args.scenario, layer)
