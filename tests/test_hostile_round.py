@@ -1063,3 +1063,11 @@ def test_a_heading_programme_file_is_two_columns_of_numbers(tmp_path, capsys, no
     line = refused(["simulate", "--canopy", "mc6", "--heading-programme", "p.csv"], capsys)
     assert line.startswith("paratrooper: error: --heading-programme: ")
     assert line.endswith(said)
+
+
+def test_an_unknown_scenario_key_lists_every_known_one(tmp_path, capsys):
+    # measured before: the list was cut at 400 characters, "..., wind_reference_heig...", hiding wind_x and wind_z
+    path = tmp_path / "wz.toml"
+    path.write_text("windz = 1.0\n")
+    line = refused(["simulate", "--scenario", str(path)], capsys)
+    assert line.endswith("wind_x, wind_z")
