@@ -236,6 +236,11 @@ MESSAGES = [
         "must be a finite number > 0 and <= 1000 [m], got 1500.0",
     ),
     (
+        # measured before: "--canopy: t10 is a round canopy: the gliding canopy's options are not for it"
+        ["simulate", "--canopy", "t10", "--glide-ratio", "3"],
+        "--glide-ratio: is a gliding canopy's option, and --canopy t10 is a round canopy",
+    ),
+    (
         ["dispersion", "--vary", "deploy-time=uniform:58:1e9"],
         "--vary deploy-time=uniform:58:1e9: draws 1e+09, which makes no jump: "
         "deploy_time: must be a finite number >= 0 and <= 20000 [s], got 1000000000.0",

@@ -1019,10 +1019,12 @@ def _glide_jump(args: argparse.Namespace, jump: Jump, drag_law: str | None) -> J
 
     programme, fill = _given(args, "heading_programme"), _given(args, "fill_time")
     if args.canopy in ROUND_PRESETS:
-        if canopy_changes(args) or programme is not None:
-            raise ParameterError(
-                "--canopy", f"{args.canopy} is a round canopy: the gliding canopy's options are not for it"
-            )
+        typed = [*canopy_changes(args), *(["heading_programme"] if programme is not None else [])]
+        if typed:
+            # named by the option typed, as without --canopy: "--canopy: t10 is a round canopy" named none
+            option = GLIDE_OPTION_NAMES[typed[0]]
+            option = "--canopy-airspeed" if typed[0] == "airspeed" else option  # --airspeed is the aircraft's
+            raise ParameterError(option, f"is a gliding canopy's option, and --canopy {args.canopy} is a round canopy")
         if jump.flat["glide_canopy"] is not None:
             raise ParameterError("--canopy", f"{args.canopy} is a round canopy, and the scenario gives a glide_canopy")
         return jump.with_(canopy=round_preset(args.canopy, fill, _given(args, "added_mass")))
