@@ -257,3 +257,13 @@ def test_a_turn_is_brought_into_minus_180_to_180(degrees, expected):
     from paratrooper.angles import signed
 
     assert signed(degrees) == expected
+
+
+def test_a_position_given_as_text_is_said_to_be_no_number():
+    # measured before: "must be a longitude from -180 to 180 [degrees], got '6.99'", a value in that range
+    from paratrooper.io.geo import check_longitude
+
+    with pytest.raises(
+        ParameterError, match=r"^lon: must be a number, a longitude from -180 to 180 \[degrees\], got '6.99'$"
+    ):
+        check_longitude("lon", "6.99")

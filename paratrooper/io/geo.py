@@ -65,6 +65,7 @@ from paratrooper.io.files import Target, read_text
 from paratrooper.validation import (
     check_heading,
     counted,
+    is_real,
     number_array,
     shown,
 )  # the one heading rule, also taken from here by the CLI
@@ -104,11 +105,14 @@ def check_track_point(name: str, lat: Any, lon: Any) -> GeoPoint:
 
 
 def _check_range(name: str, value: Any, low: float, high: float, allowed: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-        raise ParameterError(name, f"must be {allowed}, got {value!r}")
-    number = float(value)
+    if not is_real(value):  # a text "6.99" was said to be out of the range it is in
+        raise ParameterError(name, f"must be a number, {allowed}, got {shown(value)}")
+    try:
+        number = float(value)
+    except OverflowError:  # an int beyond any float is beyond the range too
+        number = math.inf
     if not (math.isfinite(number) and low <= number <= high):
-        raise ParameterError(name, f"must be {allowed}, got {value!r}")
+        raise ParameterError(name, f"must be {allowed}, got {shown(value)}")
     return number
 
 
