@@ -320,7 +320,7 @@ def test_settings_refuse_solver_options_ipopt_refuses(option, message):
     assert info.value.parameter == "solver_options"
 
 
-@pytest.mark.parametrize("option", ["max_iter 1e3", "tol .5", "mu_strategy Adaptive", "obj_scaling_factor -1"])
+@pytest.mark.parametrize("option", ["max_iter +500", "tol .5", "mu_strategy Adaptive", "obj_scaling_factor -1"])
 def test_settings_take_solver_options_as_ipopt_reads_them(option):
     # IPOPT 3.14.20 ran each of these (measured with its own apm)
     assert dataclasses.replace(FAST, solver_options=(option,)).solver_options == (option,)
@@ -931,3 +931,18 @@ def test_a_uniforms_centre_of_the_largest_floats_is_finite():
 
     assert Uniform(1e308, 1e308).center == 1e308
     assert Uniform(1e308, 1.5e308).center == 1.25e308
+
+
+@pytest.mark.parametrize("data", [[1, 2], None], ids=["list", "None"])
+def test_a_jumps_layout_must_be_a_mapping(data):
+    # measured before: "cannot convert dictionary update sequence element #0" and "'NoneType' object is not iterable"
+    with pytest.raises(ParameterError, match=r"^data: must be a mapping of jump parameters \(to_dict's layout\)"):
+        Jump.from_dict(data)
+
+
+def test_a_choice_of_a_zero_dimensional_array_is_refused():
+    # measured before: "TypeError: iteration over a 0-d array"
+    from paratrooper.planning.uncertainty import Choice
+
+    with pytest.raises(ParameterError, match=r"^choice: needs a list of numbers \(equally likely\), got array\(5\.\)$"):
+        Choice(np.array(5.0))

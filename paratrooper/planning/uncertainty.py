@@ -169,7 +169,12 @@ class Choice:
 
     def __post_init__(self) -> None:
         # a mapping's keys were taken as the values, its weights dropped: a choice's values are equally likely
-        if isinstance(self.values, (str, bytes, Mapping, set, frozenset)) or not hasattr(self.values, "__iter__"):
+        scalar = np.ndim(self.values) == 0 and hasattr(self.values, "__array__")  # a 0-d array cannot be iterated
+        if (
+            isinstance(self.values, (str, bytes, Mapping, set, frozenset))
+            or not hasattr(self.values, "__iter__")
+            or scalar
+        ):
             raise ParameterError("choice", f"needs a list of numbers (equally likely), got {shown(self.values)}")
         values = tuple(check_number("choice", v, "-") for v in self.values)
         if not values:

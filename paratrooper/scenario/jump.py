@@ -61,7 +61,7 @@ from paratrooper.physics.wind import (
 )
 from paratrooper.scenario import schema
 from paratrooper.scenario.schema import DRAG_LAWS, FIDELITIES, PARAMETERS, SETTINGS
-from paratrooper.validation import LIMITS, check_run_length
+from paratrooper.validation import LIMITS, check_run_length, shown
 
 __all__ = [
     "ATMOSPHERES",
@@ -842,6 +842,8 @@ class Jump(CachedState):
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> Jump:
         """Make a jump from :meth:`to_dict`'s layout; unknown keys are an error."""
+        if not isinstance(data, Mapping):  # a list was "cannot convert dictionary update sequence element"
+            raise ParameterError("data", f"must be a mapping of jump parameters (to_dict's layout), got {shown(data)}")
         data = dict(data)
         numerics = data.pop("numerics", {})
         known = set(FLAT_PARAMETERS)
