@@ -90,6 +90,21 @@ def beside(value: float, limit: float, decimals: int = 1) -> str:
     return repr(value)
 
 
+def known_names(given: str, known: Any) -> str:
+    """The names a message lists for an unknown `given`: the closest first (``did you mean wind_z?``), then all.
+
+    A message is cut at a few hundred characters (the command line's one
+    short line): the ~60 keys of a scenario, listed alone, hid ``wind_x`` and
+    ``wind_z`` from a user who typed ``windz``.
+    """
+    import difflib
+
+    names = sorted(known)
+    close = difflib.get_close_matches(str(given), names, n=3, cutoff=0.6)
+    mean = f"did you mean {' or '.join(close)}? " if close else ""
+    return f"{mean}known: {', '.join(names)}"
+
+
 def counted(n: int, one: str, many: str | None = None) -> str:
     """`n` and the word or phrase for that many, for a message: ``1 row``, ``2 rows``, ``0 rows``.
 

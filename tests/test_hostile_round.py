@@ -1065,9 +1065,9 @@ def test_a_heading_programme_file_is_two_columns_of_numbers(tmp_path, capsys, no
     assert line.endswith(said)
 
 
-def test_an_unknown_scenario_key_lists_every_known_one(tmp_path, capsys):
+def test_an_unknown_scenario_key_names_the_closest_known_ones_first(tmp_path, capsys):
     # measured before: the list was cut at 400 characters, "..., wind_reference_heig...", hiding wind_x and wind_z
     path = tmp_path / "wz.toml"
     path.write_text("windz = 1.0\n")
     line = refused(["simulate", "--scenario", str(path)], capsys)
-    assert line.endswith("wind_x, wind_z")
+    assert f"windz in {path}: is not a jump parameter; did you mean wind_z or wind_x? known: aad_altitude," in line

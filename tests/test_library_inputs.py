@@ -385,7 +385,7 @@ def _dispersion_refusal(**changes):
     [
         # every sample was "invalid", blamed on wind_x, after the run
         ({"heading": math.nan}, "heading: must be a finite number >= 0 and <= 360 [degrees], got nan"),
-        ({"uncertainty": {"bogus": 1.0}}, "uncertainty: 'bogus' is not a parameter that can vary; one of: altitude"),
+        ({"uncertainty": {"bogus": 1.0}}, "uncertainty: 'bogus' is not a parameter that can vary; known: aad_altitude"),
         ({"uncertainty": {"wind_z": 3.0}}, "uncertainty 'wind_z': must be a Normal, Uniform or Choice distribution"),
         ({"uncertainty": None}, "uncertainty: must be a mapping of parameter names to distributions, got None"),
         ({"rng": -1}, "rng: must be a numpy Generator, None or a seed from 0 to "),

@@ -316,7 +316,7 @@ def test_a_scenarios_long_heading_programme_is_named_by_its_key(tmp_path, capsys
         ),
         (
             'bogus = "normal:0:1"',
-            "uncertainty.bogus in {path}: 'bogus' is not a parameter that can vary; one of: ",
+            "uncertainty.bogus in {path}: 'bogus' is not a parameter that can vary; known: ",
         ),
         ('wind_x = "normal:0:1"\nwind-x = "normal:0:2"', "uncertainty.wind-x in {path}: is 'wind_x' again"),
     ],

@@ -504,13 +504,9 @@ def _failed(exc: Exception) -> int:
 _FULL = frozenset(getattr(errno, name) for name in ("ENOSPC", "EDQUOT", "EFBIG", "EIO") if hasattr(errno, name))
 
 
-def _short(text: str, limit: int = 2000) -> str:
-    """`text` on one line, at most `limit` characters.
-
-    A user's values are shown cut already (:func:`~paratrooper.validation.shown`); the limit bounds the
-    rest, and leaves whole the lists of what is allowed (the ~60 names of a scenario's keys were cut at
-    400 characters, hiding wind_x and wind_z from a user who typed windz).
-    """
+def _short(text: str, limit: int = 400) -> str:
+    """`text` on one line, at most `limit` characters (a list of what is allowed names the closest first:
+    :func:`~paratrooper.validation.known_names`)."""
     line = " ".join(text.split())
     return line if len(line) <= limit else line[: limit - 3] + "..."
 

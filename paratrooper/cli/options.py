@@ -1019,11 +1019,11 @@ def _glide_jump(args: argparse.Namespace, jump: Jump, drag_law: str | None) -> J
 
     programme, fill = _given(args, "heading_programme"), _given(args, "fill_time")
     if args.canopy in ROUND_PRESETS:
-        typed = [*canopy_changes(args), *(["heading_programme"] if programme is not None else [])]
-        if typed:
+        gliding_options = [*canopy_changes(args), *(["heading_programme"] if programme is not None else [])]
+        if gliding_options:
             # named by the option typed, as without --canopy: "--canopy: t10 is a round canopy" named none
-            option = GLIDE_OPTION_NAMES[typed[0]]
-            option = "--canopy-airspeed" if typed[0] == "airspeed" else option  # --airspeed is the aircraft's
+            first = gliding_options[0]
+            option = "--canopy-airspeed" if first == "airspeed" else GLIDE_OPTION_NAMES[first]
             raise ParameterError(option, f"is a gliding canopy's option, and --canopy {args.canopy} is a round canopy")
         if jump.flat["glide_canopy"] is not None:
             raise ParameterError("--canopy", f"{args.canopy} is a round canopy, and the scenario gives a glide_canopy")

@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 
 from paratrooper.errors import ParameterError
-from paratrooper.validation import LIMITS, check_number, is_real, plain, shown
+from paratrooper.validation import LIMITS, check_number, is_real, known_names, plain, shown
 
 DISTRIBUTIONS = ("normal", "uniform", "choice")
 #: Numeric jump parameters that may be varied, with their units.
@@ -209,7 +209,7 @@ def parameter_name(text: str, where: str = "vary") -> str:
     """A parameter's name from an option spelling (``wind-x``) or a field name (``wind_x``); `where` names an error."""
     name = text.strip().replace("-", "_")
     if name not in VARIABLE:
-        raise ParameterError(where, f"{text!r} is not a parameter that can vary; one of: {', '.join(VARIABLE)}")
+        raise ParameterError(where, f"{text!r} is not a parameter that can vary; {known_names(text, VARIABLE)}")
     return name
 
 

@@ -61,7 +61,7 @@ from paratrooper.physics.wind import (
 )
 from paratrooper.scenario import schema
 from paratrooper.scenario.schema import DRAG_LAWS, FIDELITIES, PARAMETERS, SETTINGS
-from paratrooper.validation import LIMITS, check_run_length, shown
+from paratrooper.validation import LIMITS, check_run_length, known_names, shown
 
 __all__ = [
     "ATMOSPHERES",
@@ -849,16 +849,14 @@ class Jump(CachedState):
         known = set(FLAT_PARAMETERS)
         for key in data:
             if key not in known:
-                raise ParameterError(key, f"is not a jump parameter; known: {', '.join(sorted(known - {'numerics'}))}")
+                raise ParameterError(key, f"is not a jump parameter; {known_names(key, known - {'numerics'})}")
         if isinstance(numerics, Numerics):
             numerics_obj = numerics
         elif isinstance(numerics, dict):
             nknown = {f.name for f in dataclasses.fields(Numerics)}
             for key in numerics:
                 if key not in nknown:
-                    raise ParameterError(
-                        f"numerics.{key}", f"is not a numerical setting; known: {', '.join(sorted(nknown))}"
-                    )
+                    raise ParameterError(f"numerics.{key}", f"is not a numerical setting; {known_names(key, nknown)}")
             numerics_obj = Numerics(**numerics)
         else:
             raise ParameterError("numerics", f"must be a table, got {numerics!r}")
