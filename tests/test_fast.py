@@ -58,7 +58,8 @@ SLOW_CASES = ("whole-isa", "whole-table-isa", "whole-log")
 
 
 #: Cases where accurate is not the closer answer: its 1-s elements span the table's bends
-#: (2.9e-3 m from scipy, docs/wind_tables.md), where fast has a grid point at each (2.9e-4 m).
+#: (2.9e-3 m from scipy before its sharp bends were fitted, 1.2e-4 m now: docs/wind_tables.md), where fast has a
+#: grid point at each (2.9e-4 m).
 #: There fast's landing point is held to its 1-mm bar against scipy instead.
 SCIPY_ONLY = ("whole-table-isa",)
 

@@ -116,6 +116,15 @@ def test_bad_tables(tmp_path, text, message):
     assert info.value.parameter == "wind_table"
 
 
+def test_a_header_of_thousands_of_characters_is_shown_cut(tmp_path, monkeypatch):
+    # before: the message showed the whole 5000-character header (the fuzz test's bound is 500)
+    monkeypatch.chdir(tmp_path)
+    write(tmp_path / "w.csv", "a" * 5000 + "\naltitude,wind_x,wind_z\n0,1,2\n5000,1,2\n")
+    with pytest.raises(ParameterError, match=r"^wind_table: 'w\.csv' has columns a{117}\.\.\.; its header") as info:
+        read_wind_table("w.csv")
+    assert len(str(info.value)) < 300
+
+
 def test_heading_is_needed_for_a_sounding_and_refused_for_components(tmp_path):
     sounding = write(tmp_path / "s.csv", "altitude,speed,direction\n0,5,270\n5000,8,280\n")
     with pytest.raises(ParameterError, match="heading"):

@@ -277,7 +277,8 @@ def test_the_model_of_a_long_table_is_no_bigger_than_that_of_a_short_one():
 
     short, long = size(zigzag(5)), size(zigzag(2000))
     assert long <= short + 11
-    assert size(zigzag(100_000)) == long
+    # the row cap over 20 km, as the benchmarks' soundings (over 5 km its rows were 5 cm apart, below MIN_ROW_SPACING)
+    assert size(zigzag(100_000, top=20_000.0)) == long
 
 
 def test_a_track_of_the_wrong_length_is_refused():

@@ -35,13 +35,16 @@ speed and direction error), which :class:`VeeredWind` records.
 - :class:`VeeredWind`: any of them scaled and veered.
 
 The model of the wind is continuous in altitude. A profile, and a table of
-a few rows, are written in GEKKO with :func:`hinge`, a smooth ``max(u, 0)``,
+a few gentle bends, are written in GEKKO with :func:`hinge`, a smooth ``max(u, 0)``,
 so that the equations stay differentiable: the smoothing changes the wind by
-at most ``SMOOTHING/2`` times the change of slope at a table row, below
-1e-6 m/s for any table here. A table of many rows (a real sounding) is
-written along the jump's predicted path instead, as one linear function of
-the altitude per grid element (:meth:`WindTable.declare`), so that its cost
-does not grow with the number of rows.
+at most ``SMOOTHING/2`` times the change of slope at a table row, which for
+rows at least :data:`MIN_ROW_SPACING` apart is at most ``SMOOTHING/(2·MIN_ROW_SPACING)``
+(5e-4) of the change of the wind across the thinnest layer. A table of many
+rows (a real sounding), or one that bends more sharply than a model's
+elements can follow (:data:`MAX_EXACT_BEND`), is written along the jump's
+predicted path instead, as one quadratic of the altitude per grid element
+(:meth:`WindTable.declare`), so that its cost does not grow with the number
+of rows and the collocation is handed a wind it can follow.
 """
 
 from __future__ import annotations
@@ -78,7 +81,9 @@ if TYPE_CHECKING:
     from gekko import GEKKO
 
 __all__ = [
+    "MAX_EXACT_BEND",
     "MAX_EXACT_KINKS",
+    "MIN_ROW_SPACING",
     "SMOOTHING",
     "WIND_PROFILES",
     "LogProfile",
@@ -113,13 +118,57 @@ SOUNDING_COLUMNS = ("altitude", "speed", "direction")
 #: landed 0.5 to 1 mm off with 8 rows, 5 to 12 mm with 20, 2 to 5 cm with 50
 #: to 200; the fit 2e-5 m with 8 to 20 rows and within 4 mm with 50 to 2000,
 #: at no more cost. Every table of the examples and tests has at most 7
-#: rows, and keeps its numbers.
+#: rows; those whose bends are gentle for the elements (:data:`MAX_EXACT_BEND`)
+#: keep their numbers.
 MAX_EXACT_KINKS = 8
+#: A short table is declared with one hinge per row only while its bends are
+#: gentle for the model's elements: ``Σ_i |Δs|_i·L_i·τ_i`` at most this [m],
+#: ``|Δs|_i`` the change of slope of the wind [(m/s)/m] at the rows inside
+#: element ``i`` of the predicted path, ``L_i`` its drop [m] and ``τ_i`` its
+#: duration [s] (:meth:`WindTable.bend`); otherwise it is fitted along the path
+#: as a long one. A bend inside an element departs from the element's straight
+#: line by up to ``|Δs|·L``, which the collocation polynomials follow only in
+#: part. Measured against scipy (whole jumps on 1-s elements, 6 nodes, one bend
+#: moved through an element in steps of 1 m, in free fall at 62 m/s and under a
+#: canopy at 9 m/s), the hinges' landing moved by up to 1.4 % of this sum (2.4 cm
+#: for 1.77 m under the canopy, 1.5 cm for 1.25 m in free fall), so 0.3 m keeps
+#: them within 4 mm. The tests' 5-row table sums 0.81 m over its free fall (with
+#: its row at 2000 m moved to 2035 m its hinges landed 9.2 mm off) and is fitted
+#: there: 1.2e-4 m off scipy instead of 2.9e-3 m, at the same CPU. The example
+#: sounding's pieces sum at most 0.1 m, two 8-row soundings' 0.13 and 0.23 m: they
+#: keep their hinges and their numbers. A layer of 4 m/s between rows 10 m apart
+#: sums 50 m on a free fall's element, and its hinges landed 0.31 m off, fitted
+#: 1.6e-4 m. The sum needs the predicted path of every solve of a short table
+#: (about 4 ms, of solves of 100 ms and more).
+MAX_EXACT_BEND = 0.3
+#: The least spacing of a wind table's rows between which the wind changes [m].
+#: Across a thinner layer the wind is not what the model can follow: the hinges'
+#: smoothing (:data:`SMOOTHING`) moves the wind at a row by ``SMOOTHING/(2·g)``
+#: of the change across a layer ``g`` thick, 5e-4 of it at 0.1 m but 5 % at 1 mm
+#: and all of it below 0.1 mm, and the layer's slope, its change over ``g``,
+#: scales the model's equations (rows 5e-324 m apart made the slopes overflow).
+#: Measured with 4 m/s across the layer, whole jumps at both fidelities, the
+#: layer in free fall or under the canopy: rows 0.1 m apart converged in every
+#: case and, in free fall, landed as rows 1 cm apart did, within 2e-6 m (a
+#: layer this thin is a step to the elements); rows 1 cm apart took 20 solves and 18 s at
+#: ``accurate`` instead of 13 and 3 s, and did not converge where the layer was
+#: below the free fall (hinges of 400 (m/s)/m); before the layer was fitted, rows
+#: 1 mm apart did not converge at ``accurate``, 0.1 mm apart not at ``fast``.
+#: A sounding's levels are metres to hundreds of metres apart (a 1-s radiosonde
+#: climbs about 5 m a second, a pressure-level file's levels are 25 to 50 hPa
+#: apart) and their heights are given to the metre or the decimetre, so a change
+#: of the wind across less than 0.1 m is a typing error or a step, which rows
+#: 0.1 m apart give as well. Rows closer than this with the same wind (a layer
+#: of no shear, such as a ground row held at the lowest level's wind) bend
+#: nothing and are taken.
+MIN_ROW_SPACING = 0.1
 #: Terms summed in one GEKKO intermediate when a long table is declared
 #: exactly, so that no model line nears GEKKO's 15 000-character limit.
 SUM_CHUNK = 100
 #: Predicted altitudes closer than this are one knot of the fitted wind [m].
 MIN_KNOT_GAP = 1e-3
+#: The most characters of a table file's header that a message about its columns shows.
+MAX_SHOWN_HEADER = 120
 #: How far below a wind table's lowest row the ground may be [m], the wind held at that row's down to it
 #: (as the table holds its end values), with a note. A pressure-level file's levels near the ground are
 #: 25 hPa apart, 200 to 250 m: held over at most that, the wind is taken no farther from a row than such a
@@ -206,7 +255,8 @@ class Wind(CachedState, ABC):
         """Wind toward +x and +z on the GEKKO model `m` at altitude `y` (numbers or expressions).
 
         `track` is the predicted altitude at each of ``m.time`` (an array, or
-        a callable returning one); only a long table uses it. `layers`, for a
+        a callable returning one); only a table uses it, a long one or one that
+        bends sharply for the elements (:data:`MAX_EXACT_BEND`). `layers`, for a
         grid with a point wherever the solution crosses a table's row: an
         altitude inside the table's layer of each element (one per grid
         point, for the element that starts there), where a table is one
@@ -549,6 +599,8 @@ class WindTable(Wind):
     ----------
     altitude : sequence of float
         Altitudes above sea level [m], strictly increasing; at least two.
+        Consecutive rows between which the wind changes at least
+        :data:`MIN_ROW_SPACING` (0.1 m) apart.
     wind_x, wind_z : sequence of float
         Wind toward ``+x`` (along the track) and ``+z`` (right of it) at each
         altitude [m/s].
@@ -562,7 +614,9 @@ class WindTable(Wind):
         columns differ in length, there are fewer than two rows or more than
         :data:`~paratrooper.validation.MAX_WIND_ROWS`, a value is outside its
         range in :data:`~paratrooper.validation.LIMITS` (``table_altitude``,
-        ``wind_x``, ``wind_z``), or the altitudes are not strictly increasing.
+        ``wind_x``, ``wind_z``), the altitudes are not strictly increasing,
+        or two consecutive rows between which the wind changes are less than
+        :data:`MIN_ROW_SPACING` apart.
 
     Notes
     -----
@@ -571,8 +625,16 @@ class WindTable(Wind):
     row ``h_k`` (zero slope beyond the ends). :meth:`at` evaluates it in
     numpy (``numpy.interp``); :meth:`declare` writes it on a GEKKO model:
     exactly, with :func:`hinge` for each row, if at most
-    :data:`MAX_EXACT_KINKS` rows change the slope, otherwise along the
+    :data:`MAX_EXACT_KINKS` rows change the slope and its bends are gentle
+    for the model's elements (:data:`MAX_EXACT_BEND`), otherwise along the
     predicted path.
+
+    Rows closer than :data:`MIN_ROW_SPACING` between which the wind changes
+    are refused: across a thinner layer the hinges' smoothing, and the slope
+    of the layer's line, are more than the model can follow (the constant's
+    comment has the measurements). A step of the wind is two rows at least
+    that far apart. Closer rows with the same wind are a layer of no shear,
+    which bends nothing, and are taken.
     """
 
     altitude: tuple[float, ...]
@@ -606,6 +668,20 @@ class WindTable(Wind):
             raise ParameterError(
                 "wind_table",
                 f"altitudes{where} must be strictly increasing; {self.altitude[i + 1]:g} m (row {i + 2} of the table) is {what}",
+            )
+        # rows written 0.1 m apart differ by a little less in floats (3000.1 - 3000 = 0.09999999999990905);
+        # rows closer with the same wind are a layer of no shear, no bend for the model (a weather
+        # file's ground row, held at its lowest level's wind, 4 cm below that level)
+        change = np.hypot(np.diff(columns["wind_x"]), np.diff(columns["wind_z"]))
+        close = np.nonzero((steps < MIN_ROW_SPACING * (1.0 - 1e-9)) & (change > 0.0))[0]
+        if close.size:
+            i = int(close[0])
+            raise ParameterError(
+                "wind_table",
+                f"altitudes{where} must be at least {MIN_ROW_SPACING:g} m apart where the wind changes; "
+                f"{self.altitude[i + 1]:.10g} m (row {i + 2} of the table) is {steps[i]:.3g} m above "
+                f"{self.altitude[i]:.10g} m (row {i + 1}), the wind changing by {change[i]:.3g} m/s: the model "
+                f"cannot follow it across so thin a layer; write a step as rows {MIN_ROW_SPACING:g} m apart",
             )
 
     @functools.cached_property
@@ -657,6 +733,52 @@ class WindTable(Wind):
         _, dx, dz = self.slopes()
         return int(np.count_nonzero((dx != 0.0) | (dz != 0.0)))
 
+    def bend(self, track: np.ndarray, time: np.ndarray) -> float:
+        """How sharply the table bends for the elements of a path: ``Σ_i |Δs|_i·L_i·τ_i`` [m].
+
+        Parameters
+        ----------
+        track : numpy.ndarray
+            The altitude at each grid point [m] (a phase's predicted path).
+        time : numpy.ndarray
+            The grid's times [s], one per point of `track`.
+
+        Returns
+        -------
+        float
+            Over the elements, the change of slope of the wind (both
+            components, ``hypot(Δs_x, Δs_z)``) at the rows strictly inside
+            each [(m/s)/m], times its drop ``L_i`` [m] and its duration
+            ``τ_i`` [s]. A bend departs from the element's straight line by up
+            to ``|Δs|·L``, over the element's time: this is the wind's
+            departure that the collocation must follow, integrated over the
+            path (:data:`MAX_EXACT_BEND`). A row at a grid point bends
+            between elements and counts nothing.
+        """
+        knots, dx, dz = self.slopes()
+        total = np.concatenate([[0.0], np.cumsum(np.hypot(dx, dz))])
+        low, high = np.minimum(track[:-1], track[1:]), np.maximum(track[:-1], track[1:])
+        # the rows strictly between an element's ends: those above `low` and below `high`
+        inside = total[np.searchsorted(knots, high, side="left")] - total[np.searchsorted(knots, low, side="right")]
+        return float(np.sum(np.maximum(inside, 0.0) * (high - low) * np.diff(time)))
+
+    def _sharp_track(self, m: GEKKO, track: Any) -> np.ndarray | None:
+        """The predicted path if this short table bends too sharply for `m`'s elements along it; None otherwise.
+
+        None too where the path is not one finite altitude per grid point
+        (the hinges then stand, as for a table declared without a track).
+        The elements' durations are ``m.time``'s: on a model with a free end
+        time that clock runs from 0 to 1, so the sum is the piece's over its
+        duration, too small; a short table is solved there on a grid with a
+        point at each of its rows (`layers`) unless the settings say otherwise
+        (``table_rows``).
+        """
+        path = np.asarray(track() if callable(track) else track, dtype=float)
+        time = np.asarray(m.time, dtype=float)
+        if path.shape != time.shape or path.size < 2 or not np.all(np.isfinite(path)):
+            return None
+        return path if self.bend(path, time) > MAX_EXACT_BEND else None
+
     @property
     def needs_track(self) -> bool:
         return self.kinks > MAX_EXACT_KINKS
@@ -696,7 +818,8 @@ class WindTable(Wind):
         track : array_like or callable, optional
             The predicted altitude at each point of ``m.time`` [m] (or a
             function returning it), used when the table is long
-            (:attr:`needs_track`).
+            (:attr:`needs_track`) or bends more sharply than the elements can
+            follow (:data:`MAX_EXACT_BEND`).
         layers : array_like, optional
             For a grid with a point wherever the solution crosses a row: an
             altitude inside the table's layer of each element [m], one per
@@ -712,9 +835,16 @@ class WindTable(Wind):
 
         Notes
         -----
-        A table of at most :data:`MAX_EXACT_KINKS` slope changes (or any
-        table without a `track`) is ``w_0 + Σ_k Δs_k·hinge(y − h_k)``, one
-        intermediate per row, summed :data:`SUM_CHUNK` rows at a time.
+        A table of at most :data:`MAX_EXACT_KINKS` slope changes whose bends
+        along the `track` are gentle for the elements (:meth:`bend` at most
+        :data:`MAX_EXACT_BEND`), or any table without a `track`, is
+        ``w_0 + Σ_k Δs_k·hinge(y − h_k)``, one intermediate per row, summed
+        :data:`SUM_CHUNK` rows at a time. A short table that bends more
+        sharply (a thin layer across which the wind changes by metres a
+        second: to the elements a step) is fitted along the track as a long
+        one: its hinges are exact in the model, but a bend inside an element
+        is more than the collocation polynomials can follow, and a layer of
+        4 m/s between rows 10 m apart crossed in free fall landed 0.3 m off.
 
         A longer table is fitted along the track. The predicted altitudes
         ``Y_i`` at the grid times are the knots of a continuous piecewise
@@ -740,6 +870,10 @@ class WindTable(Wind):
             return self._declare_layers(m, y, np.asarray(layers, dtype=float))
         if track is not None and self.needs_track:
             return self._declare_along(m, y, np.asarray(track() if callable(track) else track, dtype=float))
+        if track is not None:
+            sharp = self._sharp_track(m, track)
+            if sharp is not None:
+                return self._declare_along(m, y, sharp)
         knots, dx, dz = self.slopes()
         _, wx, wz = self._arrays
         rows = [
@@ -978,7 +1112,10 @@ def read_wind_table(path: str | Path, heading: float | None = None, *, on_map: b
     has_components = all(c in header for c in COMPONENT_COLUMNS)
     has_sounding = all(c in header for c in SOUNDING_COLUMNS)
     if has_components == has_sounding:
-        problem = "has both layouts" if has_components else f"has columns {', '.join(header) or 'none'}"
+        listed = ", ".join(header) or "none"
+        if len(listed) > MAX_SHOWN_HEADER:  # a header of 5000 characters made a message of as many
+            listed = listed[: MAX_SHOWN_HEADER - 3] + "..."
+        problem = "has both layouts" if has_components else f"has columns {listed}"
         raise ParameterError(
             "wind_table",
             f"{where} {problem}; its header must name altitude,wind_x,wind_z or altitude,speed,direction",
