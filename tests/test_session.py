@@ -98,13 +98,20 @@ def test_a_model_of_plain_variables_writes_no_options_back_and_one_with_an_fv_re
 
 def test_the_options_are_set_from_the_one_settings_type(gekko_tmp):
     options = GekkoOptions(
-        imode=5, nodes=3, tolerance=1e-7, max_time=12.0, max_iter=34, solver_options=("a 1",), ev_type=2, time_shift=0
+        imode=5,
+        nodes=3,
+        tolerance=1e-7,
+        max_time=12.0,
+        max_iter=34,
+        solver_options=("max_iter 1",),
+        ev_type=2,
+        time_shift=0,
     )
     with GekkoSession(options, label="options") as s:
         o = s.gekko.options
         got = (o.IMODE, o.NODES, o.RTOL, o.OTOL, o.MAX_TIME, o.MAX_ITER, o.EV_TYPE, o.TIME_SHIFT, o.SOLVER)
         assert got == (5, 3, 1e-7, 1e-7, 12.0, 34, 2, 0, 3)
-        assert s.gekko.solver_options == ["a 1"]
+        assert s.gekko.solver_options == ["max_iter 1"]
         assert s.gekko._remote is False
 
 

@@ -55,6 +55,14 @@ def output_times(jump: Jump) -> NDArray[np.float64]:
 SNAP = 1e-9
 
 
+class GridTooFine(ParameterError):
+    """A grid that :func:`refined_times` would lay out with more points than it was allowed (``most``).
+
+    Raised before the grid is made; a caller names the setting that made it
+    so fine (:func:`paratrooper.gekko.simulation.simulate` does).
+    """
+
+
 def refined_times(
     start: float,
     end: float,
@@ -63,19 +71,47 @@ def refined_times(
     growth: float,
     settled: float = math.inf,
     later_growth: float | None = None,
+    most: int | None = None,
 ) -> NDArray[np.float64]:
     """Points from `start` to `end` [s] with widths growing geometrically from `first` by `growth`, up to `longest`.
 
     After `start` + `settled` [s] the widths grow by `later_growth` instead
     (default `growth`): for motion that has settled after a transient.
+
+    An element narrower than the spacing of floating-point times where it
+    starts adds no point (``60 + 1e-301`` is 60): the grid is its distinct
+    points.
+
+    Raises
+    ------
+    GridTooFine
+        If `most` is given and the grid would have more points than `most`
+        (they are counted as they are laid out, so no more than `most` are
+        ever made: elements of 1e-9 s over 6 s took 23 GB), or if its
+        elements stay narrower than the spacing of the times where they
+        are, and so would never reach `end`.
     """
     points = [start]
     width = first
     # a remainder of rounding (six equal elements summed 7e-15 s short of their end) is no element
     while points[-1] + width < end - SNAP * width:
-        points.append(points[-1] + width)
+        point = points[-1] + width
+        distinct = point > points[-1]
+        if distinct:
+            if most is not None and len(points) + 2 > most:  # this point and the end
+                raise GridTooFine(
+                    "time",
+                    f"would have more than {most} grid points from {start:.6g} s to {end:.6g} s "
+                    f"(elements from {first:.3g} s, growing by {growth:g} up to {longest:.3g} s)",
+                )
+            points.append(point)
         factor = growth if later_growth is None or points[-1] < start + settled else later_growth
-        width = min(width * factor, longest)
+        wider = min(width * factor, longest)
+        if not distinct and wider <= width:  # the same point for ever (repeated until memory ran out)
+            raise GridTooFine(
+                "time", f"has elements of {width:.3g} s, below the spacing of the times near {points[-1]:.6g} s"
+            )
+        width = wider
     points.append(end)
     return np.asarray(points)
 

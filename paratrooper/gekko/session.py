@@ -280,7 +280,9 @@ class GekkoSession:
         if error is not None:
             keep = debug_enabled() if keep_failed is None else keep_failed
             kept = self._keep(error) if keep else None
-            why = failure_reason(error, self.output, float(m.options.MAX_TIME), int(m.options.MAX_ITER))
+            why = failure_reason(
+                error, self.output, float(m.options.MAX_TIME), int(m.options.MAX_ITER), m.solver_options or ()
+            )
             kind = NotConverged if why == NOT_CONVERGED else SolveError
             raise kind(failure_message(self.label if what is None else what, why, where, kept))
         return float(m.options.SOLVETIME)
@@ -430,15 +432,50 @@ class _Failed(Exception):
 SOLVE_LIMITS: tuple[str, ...] = ("max_time", "max_iter")
 
 
-def failure_reason(error: str, output: str, max_time: float, max_iter: int) -> str:
+#: IPOPT's limits on a solve, by the words of its exit when one stops it: what the limit is, and its unit.
+IPOPT_LIMITS: dict[str, tuple[str, str, str]] = {
+    "max_iter": ("maximum number of iterations exceeded", "iteration limit", ""),
+    "max_cpu_time": ("maximum cpu time exceeded", "CPU time limit", " s"),
+    "max_wall_time": ("maximum wallclock time exceeded", "wall-clock time limit", " s"),
+}
+
+
+def given_limits(solver_options: Sequence[str]) -> dict[str, str]:
+    """IPOPT's limits (:data:`IPOPT_LIMITS`) that `solver_options` set, each to its first value, as written.
+
+    IPOPT keeps an option's first value in its options file and warns of
+    the others ("The setting will remain as: max_iter 1"), and an option
+    there overrides APMonitor's own (``MAX_ITER``; measured: with
+    ``max_iter 1000`` a solve under ``MAX_ITER`` 1 converged, and with
+    ``max_iter 3`` one under ``MAX_ITER`` 5 stopped at 3).
+    """
+    given: dict[str, str] = {}
+    for option in solver_options:
+        words = str(option).split()
+        if len(words) == 2 and words[0] in IPOPT_LIMITS:
+            given.setdefault(words[0], words[1])
+    return given
+
+
+def failure_reason(error: str, output: str, max_time: float, max_iter: int, solver_options: Sequence[str] = ()) -> str:
     """Why a solve failed, in words, from the error and APMonitor's output; never APMonitor's model text.
 
     A limit is named by the setting a library user gives (``max_time``,
     ``max_iter`` of :class:`~paratrooper.Numerics`, a scenario's
     ``[numerics]``); the command line names its option instead
-    (:data:`SOLVE_LIMITS`).
+    (:data:`SOLVE_LIMITS`). Where the model's `solver_options` set IPOPT's
+    own limit that stopped it (:func:`given_limits`), that limit is named:
+    ``max_iter 1`` was reported as "the iteration limit of 250 (max_iter)".
     """
     text = (error + "\n" + output).lower()
+    for name, value in given_limits(solver_options).items():
+        words, limit, unit = IPOPT_LIMITS[name]
+        if words in text:
+            try:  # as IPOPT read it: "1e3" iterations are 1000
+                value = f"{float(value):g}" if unit else str(int(float(value)))
+            except (ValueError, OverflowError):
+                pass
+            return f"no solution within the {limit} of {value}{unit} (IPOPT's {name} in solver_options)"
     if any(f in text for f in ("time limit exceeded", "maximum cpu time exceeded", "maximum wallclock time exceeded")):
         return f"no solution within the time limit of {max_time:g} s (max_time)"
     if "maximum number of iterations exceeded" in text:

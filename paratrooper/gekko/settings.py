@@ -20,6 +20,7 @@ import functools
 import importlib.resources
 import json
 import math
+import re
 from dataclasses import dataclass
 from typing import Any, Literal
 
@@ -67,6 +68,10 @@ def ipopt_options() -> tuple[str, dict[str, dict[str, Any]]]:
     return table["ipopt"], table["options"]
 
 
+#: How IPOPT reads a whole number (an integer option's value): digits, with a sign or none.
+_DIGITS = re.compile(r"[+-]?[0-9]+")
+
+
 def _check_ipopt_value(name: str, value: str, option: dict[str, Any], given: str) -> None:
     """Refuse `value` of IPOPT's option `name` unless IPOPT reads it, naming ``solver_options``."""
     if option["kind"] == "string":
@@ -92,18 +97,23 @@ def _check_ipopt_value(name: str, value: str, option: dict[str, Any], given: str
     )
     kind = "a whole number" if option["kind"] == "integer" else "a number"
     try:
-        number = float(plain(value))  # IPOPT reads 1e3 as a whole number too
+        number = float(plain(value))
     except ValueError:
         number = math.nan
+    # IPOPT reads a whole number in digits alone: "1e3" and "5.0" were its error -12 ('Integer value expected, but
+    # non-integer option value "1e3" found'), reported as a solve that did not converge; "+500" and "0500" it reads
+    digits = _DIGITS.fullmatch(value) is not None
+    written = ""
+    if option["kind"] == "integer" and math.isfinite(number) and number.is_integer() and not digits:
+        written = ", written in digits (IPOPT reads no exponent or decimal point)"
     if (
         not math.isfinite(number)
-        or (option["kind"] == "integer" and not number.is_integer())
+        or (option["kind"] == "integer" and not digits)
         or (low is not None and not (number >= low if option["low_inclusive"] else number > low))
         or (high is not None and not (number <= high if option["high_inclusive"] else number < high))
     ):
-        raise ParameterError(
-            "solver_options", " ".join(("IPOPT's", name, "must be", kind, limits)).rstrip() + f", got {shown(given)}"
-        )
+        said = " ".join(("IPOPT's", name, "must be", kind, limits)).rstrip()
+        raise ParameterError("solver_options", f"{said}{written}, got {shown(given)}")
 
 
 def check_solver_options(value: Any) -> tuple[str, ...]:

@@ -23,6 +23,7 @@ of the fidelity, passed to :func:`simulate`.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import itertools
 import math
 import time as _time
@@ -44,7 +45,7 @@ from paratrooper.gekko.build import (
 )
 from paratrooper.gekko.events import first_crossing, interpolate_state, reached, steady_error
 from paratrooper.gekko.glide import GlideDrag, glide_law
-from paratrooper.gekko.grid import output_times, refined_times, transient_time, with_marks
+from paratrooper.gekko.grid import GridTooFine, output_times, refined_times, transient_time, with_marks
 from paratrooper.gekko.peak import Peak, integrate_fill, opening_peak
 from paratrooper.gekko.settings import Settings, chosen_settings
 from paratrooper.gekko.solve import STATE_NAMES, Solution, solve
@@ -57,7 +58,7 @@ from paratrooper.physics.state import State
 from paratrooper.physics.wind import table_kinks, wind_at
 from paratrooper.scenario.jump import Jump
 from paratrooper.scenario.results import COLUMNS, Event, JumpResult, Landing, Opening, SolverInfo
-from paratrooper.validation import check_runner
+from paratrooper.validation import MAX_GRID_POINTS, check_runner, shown
 
 #: Events that end the whole run; any other event ends its phase only.
 STOPS = ("ground",)
@@ -219,6 +220,23 @@ class _Run:
         assert isinstance(law, InflationDrag)  # what _integrated says
         self.keep_peak(opening_peak(self.jump, law, start, end, self.settings.peak_steps))
 
+    def open_at_once(self, deployed: State) -> None:
+        """Keep the opening's peak of the report's drag step, which opens the canopy at once at `deployed`.
+
+        The report's drag is ``c_freefall`` up to the deploy and ``c_open``
+        after it: the drag jumps there to ``c_open``'s at the deploy's
+        velocity, its largest (the grid's next point is an output step
+        later, the jumper slowed). With no added mass the load on the
+        jumper is that drag. A run that kept only its grid points after the
+        deploy had no peak at all: 0 N at t = 0 s.
+        """
+        jump = self.jump
+        wx, wz = (float(w) for w in wind_at(jump, deployed.y))
+        c = jump.flat["drag_open"]
+        fx, fy, fz = drag_force(jump.drag_law, c, deployed.vx - wx, deployed.vy, deployed.vz - wz)
+        force = math.sqrt(fx * fx + fy * fy + fz * fz)
+        self.keep_peak(Peak(force=force, t=deployed.t, load=force))
+
     def keep_peak(self, peak: Peak) -> None:
         """Keep `peak` if it is the largest drag, and its load if the largest load, so far."""
         if peak.force > self.peak[0]:
@@ -290,11 +308,24 @@ def _transient(jump: Jump, law: DragLaw, start: State) -> float:
 
 
 def _segment_grid(
-    run: _Run, law: DragLaw, start: State, end: float, first: float, longest: float, growth: float
+    run: _Run,
+    law: DragLaw,
+    start: State,
+    end: float,
+    first: float,
+    longest: float,
+    growth: float,
+    most: int | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Grid from `start.t` to `end`, and which of its points are outputs."""
+    """Grid from `start.t` to `end`, and which of its points are outputs.
+
+    `most`: its elements are laid out to at most this many points
+    (:func:`~paratrooper.gekko.grid.refined_times`, which raises ``GridTooFine`` beyond).
+    """
     settings = run.settings
-    fine = refined_times(start.t, end, first, longest, growth) if settings.refine else np.array([start.t, end])
+    fine = (
+        refined_times(start.t, end, first, longest, growth, most=most) if settings.refine else np.array([start.t, end])
+    )
     knots = np.array([k for k in law.knots if start.t < k <= end])
     if settings.outputs_on_grid:
         time = np.unique(np.concatenate([fine, knots]))
@@ -396,15 +427,8 @@ def _solve_phase(run: _Run, phase: Phase, law: DragLaw, start: State, end: float
     if _fill_integrated(settings, law):
         assert isinstance(law, InflationDrag)  # what _fill_integrated says
         return _integrate_fill(run, phase, law, start, end)
-    rows = _table_rows(jump, settings)
-    fitted = rows is None and _fits_table(jump, settings)
-    steered = any(k > start.t for k in law.knots)  # a heading programme's rows ahead (a gliding canopy)
-    free = settings.free_end and math.isinf(end) and phase.deploy_at is None and not steered
-    # a climbing start (out of a climbing aircraft) is below a level near it twice in a free end's
-    # time, once backwards: the solve found that root (a pull 1 m below the exit at -0.02 s, 300 m
-    # off on the ground). Fixed-time pieces march forward over the apex.
-    free = free and start.vy <= 0.0
-    if free and (_uniform_wind(jump) or rows is not None or fitted):
+    free, rows, fitted = _free_end(run, phase, law, start, end)
+    if free:
         # nothing but an altitude can end the phase: solve straight to it. Not under a heading programme
         # still to come: with a free end the grid's times are the solve's unknowns, and the programme's
         # rows must be grid points (measured: 20-s elements missed a quarter turn, 1.5 km off 70 s on)
@@ -421,12 +445,8 @@ def _solve_phase(run: _Run, phase: Phase, law: DragLaw, start: State, end: float
     solving = settings  # a fill's pieces may be solved to a looser tolerance (below)
     while True:
         stop = min(end, start.t + min(horizon, _time_to(jump, law, start, lowest)))
-        first = longest
-        if fresh and not _integrated(settings, law):
-            first = min(longest, settings.first_fraction * _transient(jump, law, start))
-            if math.isfinite(law.length):
-                first = min(first, law.length / (5.0 * settings.inflation_elements))
-        time, is_output = _segment_grid(run, law, start, stop, first, longest, growth)
+        first = _first_element(settings, jump, law, start, longest) if fresh else longest
+        time, is_output = _piece_grid(run, phase, law, start, stop, fresh, (first, longest, growth))
         try:
             with build_model(jump, time, phase=law, start=start, settings=solving, speed=False) as model:
                 if run.warm is not None:
@@ -452,8 +472,10 @@ def _solve_phase(run: _Run, phase: Phase, law: DragLaw, start: State, end: float
         after = solution.t > start.t
         hit = _first_event(solution, phase.levels, jump.jumper.mass)
         last = stop if hit is None else hit[2].t
-        if phase.deploy_at is not None and start.t < phase.deploy_at < last:
+        # a deploy at the piece's start is the piece's (a pull at the exit, as accurate has it: t = 0 was none)
+        if phase.deploy_at is not None and start.t <= phase.deploy_at < last and run.deploy is None:
             run.deploy = (solution.state(int(np.searchsorted(solution.t, phase.deploy_at))), "time")
+            run.open_at_once(run.deploy[0])
         if hit is not None:
             name, index, state = hit
             if index > 0:
@@ -469,6 +491,241 @@ def _solve_phase(run: _Run, phase: Phase, law: DragLaw, start: State, end: float
         if stop >= end:
             run.row(law, start)
             return start, None
+
+
+def _free_end(run: _Run, phase: Phase, law: DragLaw, start: State, end: float) -> tuple[bool, np.ndarray | None, bool]:
+    """Whether :func:`_solve_phase` solves `phase` from `start` to `end` [s] with a free end first.
+
+    With the wind table's rows it is then solved on (:func:`_table_rows`)
+    and whether a long table is fitted (:func:`_fits_table`). The
+    fixed-time pieces solve what a free end does not.
+    """
+    jump, settings = run.jump, run.settings
+    rows = _table_rows(jump, settings)
+    fitted = rows is None and _fits_table(jump, settings)
+    steered = any(k > start.t for k in law.knots)  # a heading programme's rows ahead (a gliding canopy)
+    free = settings.free_end and math.isinf(end) and phase.deploy_at is None and not steered
+    # a climbing start (out of a climbing aircraft) is below a level near it twice in a free end's
+    # time, once backwards: the solve found that root (a pull 1 m below the exit at -0.02 s, 300 m
+    # off on the ground). Fixed-time pieces march forward over the apex.
+    free = free and start.vy <= 0.0
+    return free and (_uniform_wind(jump) or rows is not None or fitted), rows, fitted
+
+
+def _first_element(settings: Settings, jump: Jump, law: DragLaw, start: State, longest: float) -> float:
+    """The first element [s] of a phase's first fixed-time piece under `law` from `start` (at most `longest`).
+
+    A fraction ``first_fraction`` of the start's time constant, and of an
+    inflation's length; `longest` where the inflation's peak is integrated.
+    """
+    if _integrated(settings, law):
+        return longest
+    first = min(longest, settings.first_fraction * _transient(jump, law, start))
+    if math.isfinite(law.length):
+        first = min(first, law.length / (5.0 * settings.inflation_elements))
+    return first
+
+
+#: The phases by name, as the message of a grid too fine names them.
+_PHASE_WORDS = {
+    "freefall": "the free fall",
+    "inflation": "the inflation",
+    "open": "the open-canopy descent",
+    "approach": "the approach",
+    "report": "the report's model",
+}
+
+
+def _piece_grid(
+    run: _Run,
+    phase: Phase,
+    law: DragLaw,
+    start: State,
+    stop: float,
+    fresh: bool,
+    layout: tuple[float, float, float] | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """The grid of a fixed-time piece of `phase` from `start` to `stop` [s] and its outputs (:func:`_segment_grid`).
+
+    `fresh`: the phase's first piece, refined after its start. `layout` is
+    the first and longest elements [s] and their growth [-] if known
+    (default: the settings', :func:`_elements`).
+
+    Raises
+    ------
+    ParameterError
+        If the grid would have more than :data:`MAX_GRID_POINTS` points:
+        naming the setting that made it so fine and the value it needs
+        (:func:`_too_fine`), before the grid is made.
+    """
+    if layout is None:
+        longest, _, growth = _elements(run, phase, law, _uniform_wind(run.jump))
+        first = _first_element(run.settings, run.jump, law, start, longest) if fresh else longest
+        layout = (first, longest, growth)
+    try:
+        time, is_output = _segment_grid(run, law, start, stop, *layout, most=MAX_GRID_POINTS)
+    except GridTooFine:
+        time = None
+    if time is None or time.size > MAX_GRID_POINTS:
+        raise _too_fine(run, phase, law, start, stop, fresh, layout)
+    return time, is_output
+
+
+def _fits(run: _Run, phase: Phase, law: DragLaw, start: State, stop: float, fresh: bool) -> bool:
+    """Whether the piece's grid (:func:`_piece_grid`) under the run's settings has at most :data:`MAX_GRID_POINTS` points."""
+    longest, _, growth = _elements(run, phase, law, _uniform_wind(run.jump))
+    first = _first_element(run.settings, run.jump, law, start, longest) if fresh else longest
+    try:
+        time, _ = _segment_grid(run, law, start, stop, first, longest, growth, most=MAX_GRID_POINTS)
+    except GridTooFine:
+        return False
+    return time.size <= MAX_GRID_POINTS
+
+
+def _least(fits: Callable[[float], bool], low: float, high: float) -> float:
+    """The least value above `low` for which `fits` (false at `low`, true at `high`, monotone), rounded up to 3 digits."""
+    while high > low * (1.0 + 1e-4):
+        # a geometric search, in logarithms: a first_fraction of 1e-300 is 300 decades from 1, and 1e-300² is 0
+        middle = math.exp(0.5 * (math.log(low) + math.log(high)))
+        if not low < middle < high:
+            break
+        low, high = (low, middle) if fits(middle) else (middle, high)
+    return _rounded_up(high)
+
+
+def _rounded_up(value: float) -> float:
+    """`value` to 3 significant digits, not below it."""
+    text = f"{value:.2e}"
+    rounded = float(text)
+    if rounded < value:  # the next number of 3 digits up: 0.0029141 is 0.00292
+        mantissa, exponent = text.split("e")
+        rounded = float(f"{float(mantissa) + 0.01:.2f}e{exponent}")
+    return rounded
+
+
+#: The settings a grid too fine is blamed on (:func:`_too_fine`), in this order: the largest value each may take
+#: (:class:`~paratrooper.gekko.settings.Settings`), and its unit.
+_GRID_SETTINGS = {"approach_step": (100.0, " s"), "first_fraction": (1.0, "")}
+
+
+def _too_fine(
+    run: _Run, phase: Phase, law: DragLaw, start: State, stop: float, fresh: bool, layout: tuple[float, float, float]
+) -> ParameterError:
+    """The error for a piece whose grid has more than :data:`MAX_GRID_POINTS` points, naming the setting that made it.
+
+    The approach's step (``approach_step``), then the first element's
+    fraction of the start's time constant (``first_fraction``): the first
+    whose largest value alone brings the piece within the bound, with the
+    least value that does; otherwise the phase's
+    :class:`~paratrooper.gekko.settings.Elements` (``elements`` or
+    ``uniform_wind``), with the layout.
+    """
+    settings, where = run.settings, _PHASE_WORDS.get(phase.name, f"the phase {phase.name!r}")
+    span = f"{where} from t = {start.t:.6g} s to {stop:.6g} s"
+    first, longest, growth = layout
+    what = {}
+    if phase.step is not None:  # the approach's step is the settings' (:func:`plan`)
+        what["approach_step"] = f"its elements of at most {settings.approach_step:.3g} s"
+    if fresh and not _integrated(settings, law):
+        tau = _transient(run.jump, law, start)
+        what["first_fraction"] = (
+            f"its first element of {first:.3g} s (first_fraction of the start's time constant, {tau:.3g} s)"
+        )
+
+    def fits(name: str, value: float) -> bool:
+        changed = dataclasses.replace(settings, **{name: value})  # type: ignore[arg-type]  # a float field
+        step = dataclasses.replace(phase, step=changed.approach_step) if phase.step is not None else phase
+        return _fits(dataclasses.replace(run, settings=changed), step, law, start, stop, fresh)
+
+    for name, (largest, unit) in _GRID_SETTINGS.items():
+        given = getattr(settings, name)
+        if name not in what or given >= largest or not fits(name, largest):
+            continue  # this setting alone does not bring the piece within the bound
+        least = _least(functools.partial(fits, name), given, largest)
+        return ParameterError(
+            name,
+            f"must be at least {least:.3g}{unit} for {span}, got {shown(given)}: {what[name]} would "
+            f"lay out more than {MAX_GRID_POINTS} grid points there, at most {MAX_GRID_POINTS} in one solve",
+        )
+    uniform = _uniform_wind(run.jump) and settings.uniform_wind is not None  # whose elements (:meth:`elements_for`)
+    return ParameterError(
+        "uniform_wind" if uniform else "elements",
+        f"{settings.name!r} lays out more than {MAX_GRID_POINTS} grid points in {span} (elements from {first:.3g} s, "
+        f"growing by {growth:g} up to {longest:.3g} s), at most {MAX_GRID_POINTS} in one solve: give longer elements",
+    )
+
+
+def _check_grids(run: _Run) -> None:
+    """Refuse, before any solve, settings that lay out a piece of more than :data:`MAX_GRID_POINTS` points.
+
+    The pieces whose grid the jump alone gives: the first phase's first
+    piece from the exit, exactly as it will be laid out (:func:`_piece_grid`),
+    and for a jump to the ground the approach's pieces
+    (:func:`_check_approach`). A phase solved with a free end first is
+    left to its own grids. The other phases start where the solves take
+    them: their pieces are refused as they are laid out, as these are,
+    naming the setting.
+
+    Measured before: an ``approach_step`` of 1e-9 s took 23 GB (killed by
+    the system), 1e-6 s was refused after 9.8 s of solves as the model's
+    "time" (5837958 grid times); a ``first_fraction`` of 1e-300, "time" too.
+    """
+    jump, settings = run.jump, run.settings
+    phases = plan(jump, settings)
+    phase, start = phases[0], jump.exit.state()
+    law = phase.law(jump, start)
+    if law is not None:
+        law = glide_law(jump, law, None)
+        end = min(jump.duration, phase.until, start.t + law.length)
+        if _fixed_pieces(run, phase, law, start, end):
+            _, most, _ = _elements(run, phase, law, _uniform_wind(jump))
+            stop = min(end, start.t + min(most, _time_to(jump, law, start, min(phase.levels.values()))))
+            _piece_grid(run, phase, law, start, stop, True)
+    if phases[-1].name == "approach" and math.isinf(jump.duration):
+        _check_approach(run, phases[-1], phases[-2].levels["approach"])
+
+
+def _fixed_pieces(run: _Run, phase: Phase, law: DragLaw, start: State, end: float) -> bool:
+    """Whether :func:`_solve_phase` lays `phase` out in fixed-time pieces from `start` at once (:func:`_free_end`)."""
+    if any(reached(start.y, start.vy, level) for level in phase.levels.values()):
+        return False  # ended where it starts
+    if end - start.t <= SHORTEST_PHASE or _fill_integrated(run.settings, law):
+        return False
+    return not _free_end(run, phase, law, start, end)[0]
+
+
+def _check_approach(run: _Run, phase: Phase, level: float) -> None:
+    """Refuse an ``approach_step`` that lays the approach of a jump to the ground out on too many points.
+
+    The approach starts at its height `level` [m], at a time and speed the
+    solves give, and its first piece lasts ``min(piece, 1.3·h/v_t + v_t/g +
+    2 s)`` (:func:`_time_to`, at the canopy's steady speed ``v_t``), ``P``
+    whatever they are. Its elements are at most ``s = approach_step``
+    wide, after first elements growing by ``g`` up to it, which span at
+    most ``s·g/(g - 1)``: the piece has at least ``(P - s·g/(g - 1))/s + 1``
+    points, at most :data:`MAX_GRID_POINTS` in one solve, so
+    ``s ≥ P/(MAX_GRID_POINTS - 1 + g/(g - 1))``. A step that passes may
+    still lay out more with its outputs and its first elements: the piece
+    is refused when it is laid out (:func:`_piece_grid`).
+    """
+    jump, settings = run.jump, run.settings
+    start = State(t=0.0, x=0.0, y=level, vx=0.0, vy=0.0)
+    law = glide_law(jump, phase.law(jump, start), 0.0)
+    if law is None or not _fixed_pieces(run, phase, law, start, math.inf):
+        return
+    longest, most, growth = _elements(run, phase, law, _uniform_wind(jump))
+    if longest != settings.approach_step:
+        return  # the output step or a glide's phugoid is shorter: the approach's step does not lay it out
+    piece = min(most, _time_to(jump, law, start, min(phase.levels.values())))
+    ramp = growth / (growth - 1.0) if growth > 1.0 else 0.0  # the first elements' span, in steps
+    if (piece / longest - ramp) + 1.0 <= MAX_GRID_POINTS:
+        return
+    least = _rounded_up(piece / (MAX_GRID_POINTS - 1 + ramp))
+    raise ParameterError(
+        "approach_step",
+        f"must be at least {least:.3g} s for the approach's pieces of {piece:.3g} s, got {shown(longest)}: its "
+        f"elements would lay out more than {MAX_GRID_POINTS} grid points there, at most {MAX_GRID_POINTS} in one solve",
+    )
 
 
 def _elements(run: _Run, phase: Phase, law: DragLaw, uniform: bool) -> tuple[float, float, float]:
@@ -990,6 +1247,7 @@ def _simulate(
 ) -> JumpResult:
     """:func:`simulate` in the frame it is given."""
     run = _Run(jump, settings, progress=progress, warm=warm)
+    _check_grids(run)
     state = jump.exit.state()
     event: str | None = None
     for phase in plan(jump, settings):

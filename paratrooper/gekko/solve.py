@@ -152,7 +152,7 @@ def _where(model: JumpModel) -> str:
 def _message(model: JumpModel, error: str, output: str, kept: str | None) -> str:
     """One short line: the jump, why the solve failed in words, and where; never APMonitor's model text."""
     numerics = model.jump.numerics
-    why = failure_reason(error, output, numerics.max_time, numerics.max_iter)
+    why = failure_reason(error, output, numerics.max_time, numerics.max_iter, model.gekko.solver_options or ())
     return failure_message(model.session.label, why, _where(model), kept)
 
 
