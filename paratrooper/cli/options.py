@@ -1007,6 +1007,12 @@ GLIDE_OPTION_NAMES = {
 }
 
 
+def _glide_option(name: str) -> str:
+    """The option a jump's gliding-canopy parameter `name` is typed as (its airspeed is ``--canopy-airspeed``:
+    a jump's ``--airspeed`` is the aircraft's)."""
+    return "--canopy-airspeed" if name == "airspeed" else GLIDE_OPTION_NAMES[name]
+
+
 def _glide_jump(args: argparse.Namespace, jump: Jump, drag_law: str | None) -> Jump:
     """`jump` with the gliding canopy of the options, if any.
 
@@ -1023,7 +1029,7 @@ def _glide_jump(args: argparse.Namespace, jump: Jump, drag_law: str | None) -> J
         if gliding_options:
             # named by the option typed, as without --canopy: "--canopy: t10 is a round canopy" named none
             first = gliding_options[0]
-            option = "--canopy-airspeed" if first == "airspeed" else GLIDE_OPTION_NAMES[first]
+            option = _glide_option(first)
             raise ParameterError(option, f"is a gliding canopy's option, and --canopy {args.canopy} is a round canopy")
         if jump.flat["glide_canopy"] is not None:
             raise ParameterError("--canopy", f"{args.canopy} is a round canopy, and the scenario gives a glide_canopy")
@@ -1036,8 +1042,7 @@ def _glide_jump(args: argparse.Namespace, jump: Jump, drag_law: str | None) -> J
     if args.canopy is None and not isinstance(jump.canopy, GlideCanopy):
         # named by the option typed: that is the one the user looks for in the message
         typed = next(iter(canopy_changes(args)), None)
-        option = "--heading-programme" if typed is None else f"--{typed.replace('_', '-')}"
-        option = "--canopy-airspeed" if typed == "airspeed" else option  # --airspeed is the aircraft's
+        option = _glide_option("heading_programme" if typed is None else typed)
         raise ParameterError(option, "is a gliding canopy's option: it needs --canopy glide, mc6, ram-air or sport")
     from paratrooper.scenario.jump import check_no_added_mass
 
