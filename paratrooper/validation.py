@@ -174,6 +174,11 @@ class Limit:
     also: tuple[float, ...] = ()
 
 
+#: The lowest and highest land on Earth [m above mean sea level]. A ground elevation a user gives may lie beyond
+#: them (``LIMITS["ground_elevation"]``, a wide margin); the ground a GPS log lands on may not
+#: (:func:`paratrooper.cli.log_options.ground_note`).
+EARTH_LAND = Limit(-430.0, 8_849.0, "m", "the Dead Sea shore is at -430 m, Everest at 8849 m")
+
 #: The allowed range of every number a user gives, by parameter name.
 #: Each range spans the real cases with a wide margin; see each ``reason``.
 LIMITS: dict[str, Limit] = {
@@ -185,7 +190,7 @@ LIMITS: dict[str, Limit] = {
         "the highest jumps were from 39 km and 41 km",
         low_inclusive=False,
     ),
-    "ground_elevation": Limit(-5_000.0, 20_000.0, "m", "the Dead Sea shore is at -430 m, Everest at 8849 m"),
+    "ground_elevation": Limit(-5_000.0, 20_000.0, "m", EARTH_LAND.reason),
     "open_altitude": Limit(
         0.0,
         50_000.0,

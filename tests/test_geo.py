@@ -18,6 +18,7 @@ from paratrooper.io.geo import (
     check_longitude,
     feature,
     inverse,
+    metres_per_degree,
     read_polygon,
     to_geojson,
     write_geojson,
@@ -80,6 +81,16 @@ def test_inverse_matches_geographiclib():
         g = WGS84.Inverse(a.lat, a.lon, la, lo)
         assert di == pytest.approx(g["s12"], abs=TOL)
         assert ai == pytest.approx(g["azi1"] % 360, abs=1e-7)
+
+
+@pytest.mark.parametrize("lat", [-89.0, -33.9, 0.0, 45.0, 61.9, 89.0])
+@pytest.mark.parametrize("axis", [0, 1])
+def test_the_metres_of_a_degree_are_geographiclibs_over_a_small_step(lat, axis):
+    # a microdegree's geodesic, against the closed form of the meridian and the parallel's radii
+    step = 1e-6
+    to = (lat + step, 10.0) if axis == 0 else (lat, 10.0 + step)
+    expected = WGS84.Inverse(lat, 10.0, *to)["s12"] / step
+    assert metres_per_degree(np.array([lat]))[axis][0] == pytest.approx(expected, rel=1e-6)
 
 
 def test_along_track_follows_the_geodesic_and_turns_with_it():

@@ -391,16 +391,32 @@ def test_the_utc_of_a_part_of_a_log_is_that_of_the_whole():
 # --- the positions held against the logged velocity ---------------------------------------------
 
 
-def _swapped(source: Path, target: Path) -> Path:
-    """`source` (a FlySight 1 log) with its lat and lon columns exchanged on every data row."""
+def _swapped(source: Path, target: Path, columns: tuple[int, int] = (1, 2)) -> Path:
+    """`source` (a FlySight 1 log) with two `columns` exchanged on every data row (default lat and lon)."""
     lines = source.read_text().splitlines()
     out = lines[:2]
+    a, b = columns
     for line in lines[2:]:
         cells = line.split(",")
-        cells[1], cells[2] = cells[2], cells[1]
+        cells[a], cells[b] = cells[b], cells[a]
         out.append(",".join(cells))
     target.write_text("\n".join(out) + "\n")
     return target
+
+
+def _columns_swapped(target: Path, pair: str) -> Path:
+    """``skyderby-fs2-excerpt.CSV`` with the `pair` of names (``"lat,lon"``) exchanged in its ``$COL,GNSS`` line."""
+    text = (DATA / "skyderby-fs2-excerpt.CSV").read_text()
+    first, second = pair.split(",")
+    header = "$COL,GNSS,time,lat,lon,hMSL,velN,velE,velD,hAcc,vAcc,sAcc,numSV"
+    assert header in text
+    target.write_text(text.replace(header, header.replace(pair, f"{second},{first}")))
+    return target
+
+
+def _mismatch(track) -> str:
+    (note,) = [n for n in track.notes if n.kind == "mismatch"]
+    return note.message
 
 
 @pytest.mark.parametrize("name", ["skyderby-loen-jump.CSV", "skyderby-warmup-excerpt.CSV", "skyderby-fs2-excerpt.CSV"])
@@ -417,8 +433,25 @@ def test_latitude_and_longitude_swapped_are_noted_as_swapped(tmp_path):
     # the exchanged columns move the jumper across where the velocities say along: off by most of the
     # speed; exchanged back, within the receiver's 1 %
     assert re.match(r"the positions move \d\d % off velN/velE \(median, while moving\)", note.message)
-    assert re.search(r"with lat and lon exchanged they agree \(\d\.\d %\): the two look swapped$", note.message)
+    assert re.search(r"with lat and lon exchanged they agree \(\d\.\d %\): lat and lon look swapped$", note.message)
     assert note.rows == 388  # the fixes moving faster than 5 m/s
+
+
+def test_velocities_swapped_are_noted_as_the_velocities_swapped(tmp_path):
+    # the positions are right: velN and velE exchanged back agree with them at the ellipsoid's metres of a
+    # degree, which lat and lon exchanged do not (a degree of longitude is 47 % of one of latitude at 62 N)
+    message = _mismatch(read_track(_swapped(BASE, tmp_path / "swapped.CSV", columns=(4, 5))))
+    assert re.search(r"with velN and velE exchanged they agree \(\d\.\d %\): velN and velE look swapped$", message)
+
+
+def test_a_flysight2_col_line_swapping_velN_and_velE_is_noted_as_the_velocities_swapped(tmp_path):
+    message = _mismatch(read_track(_columns_swapped(tmp_path / "TRACK.CSV", "velN,velE")))
+    assert re.search(r"with velN and velE exchanged they agree \(\d\.\d %\): velN and velE look swapped$", message)
+
+
+def test_a_flysight2_col_line_swapping_lat_and_lon_is_noted_as_the_positions_swapped(tmp_path):
+    message = _mismatch(read_track(_columns_swapped(tmp_path / "TRACK.CSV", "lat,lon")))
+    assert re.search(r"with lat and lon exchanged they agree \(\d\.\d %\): lat and lon look swapped$", message)
 
 
 def test_track_prints_the_mismatch_as_a_note(capsys, tmp_path):

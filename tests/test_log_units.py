@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -212,8 +213,16 @@ def test_speeds_in_ft_per_s_labelled_so_are_read_in_m_per_s(tmp_path):
 
 
 def test_speeds_in_ft_per_s_without_a_units_row_look_in_ft_per_s(tmp_path):
-    (message,) = mismatches(read_track(labelled(tmp_path, altitude_unit=None, in_feet=("speed",))))
+    notes = mismatches(read_track(labelled(tmp_path, altitude_unit=None, in_feet=("speed",))))
+    # velN and velE, in ft/s too, are noted against the positions (the check below)
+    (message,) = [m for m in notes if m.startswith("the altitude ")]
     assert message.endswith("; 0.3048 within 5 %: velD looks in ft/s")
+
+
+def test_speeds_all_in_ft_per_s_without_a_units_row_note_velN_and_velE_too(tmp_path):
+    notes = mismatches(read_track(labelled(tmp_path, altitude_unit=None, in_feet=("speed",))))
+    (message,) = [m for m in notes if m.startswith("the positions ")]
+    assert message.endswith("; 0.3048 within 5 %: velN/velE look in ft/s")
 
 
 def test_track_refuses_a_units_row_the_values_contradict_with_status_2(capsys, tmp_path):
@@ -226,6 +235,99 @@ def test_track_refuses_a_units_row_the_values_contradict_in_one_line(capsys, tmp
     lines = capsys.readouterr().err.strip().splitlines()
     assert len(lines) == 1
     assert "column 'hMSL' is in 'ft'" in lines[0]
+
+
+# -- the positions held against the logged horizontal velocity (velN, velE) -----------------------------
+
+
+def base_horizontal(folder: Path, factor: float, unit: str | None, version: int = 1) -> Path:
+    """A real log with velN and velE multiplied by `factor`, its units row giving them `unit` (None: no units row).
+
+    FlySight 1: BASE (its velD left in m/s). FlySight 2: ``skyderby-fs2-excerpt.CSV``, its ``$UNIT,GNSS``
+    line giving velN, velE `unit`.
+    """
+    if version == 1:
+        header, units, rows = base_rows()
+        cells = units.split(",")
+        if unit is not None:
+            cells[4] = cells[5] = f"({unit})"
+        out = [header] + ([",".join(cells)] if unit is not None else [])
+        first = 0
+    else:
+        lines = (DATA / "skyderby-fs2-excerpt.CSV").read_text(encoding="utf-8").splitlines()
+        body = lines.index("$DATA") + 1
+        out, rows = lines[:body], [line.split(",") for line in lines[body:]]
+        (row,) = [i for i, line in enumerate(out) if line.startswith("$UNIT,GNSS,")]
+        cells = out[row].split(",")
+        cells[6] = cells[7] = unit or ""
+        out[row] = ",".join(cells)
+        first = 1  # the $GNSS tag shifts every column by one
+    for row in rows:
+        row = list(row)
+        for j in (4 + first, 5 + first):
+            row[j] = f"{float(row[j]) * factor:.6f}"
+        out.append(",".join(row))
+    path = folder / ("TRACK.CSV" if version == 2 else "log.CSV")
+    path.write_text("\n".join(out) + "\n", encoding="utf-8")
+    return path
+
+
+def test_horizontal_speeds_in_m_per_s_labelled_ft_per_s_are_refused_naming_velN_and_velE(tmp_path):
+    # converted by the foot, the velocities are 0.3048 times the positions' rate: the units row is wrong
+    error = refusal(base_horizontal(tmp_path, 1.0, "ft/s"))
+    assert "columns 'velN', 'velE' are in 'ft/s' (its units row, line 2), but their values look in m/s" in (
+        error.message
+    )
+
+
+def test_horizontal_speeds_in_m_per_s_labelled_ft_per_s_give_the_scale(tmp_path):
+    error = refusal(base_horizontal(tmp_path, 1.0, "ft/s"))
+    assert re.search(
+        r"the positions \(lat, lon\) move 3\.2\d\d times as fast as velN, velE \(in ft/s\) say, within 5 % of "
+        r"3\.281 \(1 ft = 0\.3048 m\)$",
+        error.message,
+    )
+
+
+def test_a_flysight2_unit_line_giving_velN_velE_in_ft_per_s_over_m_per_s_is_refused(tmp_path):
+    error = refusal(base_horizontal(tmp_path, 1.0, "ft/s", version=2))
+    assert "columns 'velN', 'velE' are in 'ft/s' (its $UNIT line, line 6), but their values look in m/s" in (
+        error.message
+    )
+
+
+def test_horizontal_speeds_in_ft_per_s_labelled_so_are_read(tmp_path):
+    track = read_track(base_horizontal(tmp_path, 1.0 / FOOT_IN_METRES, "ft/s"))
+    assert mismatches(track) == []
+
+
+def test_horizontal_speeds_in_ft_per_s_labelled_so_are_converted_to_m_per_s(tmp_path):
+    track = read_track(base_horizontal(tmp_path, 1.0 / FOOT_IN_METRES, "ft/s"))
+    logged = read_track(BASE)
+    # written with 6 decimals in ft/s: within a millionth of a foot per second of the log's own m/s
+    assert np.max(np.abs(track.vel_east - logged.vel_east)) < 1e-6
+
+
+def test_a_flysight2_log_in_ft_per_s_labelled_so_is_read(tmp_path):
+    track = read_track(base_horizontal(tmp_path, 1.0 / FOOT_IN_METRES, "ft/s", version=2))
+    assert mismatches(track) == []
+
+
+def test_horizontal_speeds_in_ft_per_s_labelled_m_per_s_are_refused_naming_velN_and_velE(tmp_path):
+    error = refusal(base_horizontal(tmp_path, 1.0 / FOOT_IN_METRES, "m/s"))
+    assert "columns 'velN', 'velE' are in 'm/s' (its units row, line 2), but their values look in ft/s" in (
+        error.message
+    )
+
+
+def test_horizontal_speeds_in_ft_per_s_without_a_units_row_look_in_ft_per_s(tmp_path):
+    (message,) = mismatches(read_track(base_horizontal(tmp_path, 1.0 / FOOT_IN_METRES, None)))
+    assert message.endswith("; 0.3048 within 5 %: velN/velE look in ft/s")
+
+
+def test_horizontal_speeds_of_the_opposite_sign_are_noted(tmp_path):
+    (message,) = mismatches(read_track(base_horizontal(tmp_path, -1.0, "m/s")))
+    assert message.endswith("; -1 within 5 %: velN/velE look of the opposite sign")
 
 
 def skyderby(folder: Path, per_metre_per_second: float) -> Path:

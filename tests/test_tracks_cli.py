@@ -516,3 +516,48 @@ def test_an_output_onto_the_sensor_log_beside_a_track_is_refused(tmp_path, capsy
         assert err.startswith("paratrooper: error: --json: ")
         assert err.endswith("is the input sensor log beside LOG: give another file\n")
     assert sensor.read_text() == "$FLYS,1\n"
+
+
+# -- a ground higher than any land ------------------------------------------------------------------------
+
+
+def raised(folder: Path, metres: float) -> Path:
+    """BASE with every hMSL raised by `metres`: the same jump, its ground `metres` higher (about 7 m in BASE)."""
+    lines = BASE.read_text(encoding="utf-8").splitlines()
+    out = lines[:2]
+    for line in lines[2:]:
+        cells = line.split(",")
+        cells[3] = f"{float(cells[3]) + metres:.3f}"
+        out.append(",".join(cells))
+    path = folder / "raised.CSV"
+    path.write_text("\n".join(out) + "\n", encoding="utf-8")
+    return path
+
+
+GROUND_NOTE = (
+    "          note: the ground elevation, 10006.9 m (landing), is higher than any land on Earth (8849 m, Everest): "
+    "is the altitude above mean sea level?"
+)
+
+
+def test_track_notes_a_ground_higher_than_any_land(tmp_path, capsys):
+    status, out, err = run(capsys, "track", raised(tmp_path, 10_000.0))
+    assert status == 0, err
+    assert GROUND_NOTE in out.splitlines()
+
+
+def test_track_does_not_note_a_ground_on_earths_land(tmp_path, capsys):
+    # raised by 8000 m, BASE lands at 8007 m: as high as land goes
+    _, out, _ = run(capsys, "track", raised(tmp_path, 8_000.0))
+    assert "higher than any land" not in out
+
+
+def test_fit_notes_a_ground_higher_than_any_land_with_the_jump_it_fits(tmp_path):
+    import io
+
+    from paratrooper.cli.log_options import first_jump
+    from paratrooper.logs.tracks import read_track
+
+    stream = io.StringIO()
+    first_jump(read_track(raised(tmp_path, 10_000.0)), stream)
+    assert stream.getvalue().splitlines() == [GROUND_NOTE.replace("          note:", "  note:")]

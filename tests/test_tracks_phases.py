@@ -524,3 +524,102 @@ def test_a_window_of_one_fix_has_no_slope(tmp_path):
     slope = window_slope(t, lat, 0.5, 0.5)
     assert slope[3] == 0.0
     np.testing.assert_allclose(slope[[0, 1, 2, 4, 5, 6]], 1e-5, rtol=1e-6)
+
+
+def jump_log(tmp_path, *spans, pieces=None):
+    """The standard jump's log (its exit at `EXIT_T`, deploy 50 s later) with the rows in `spans` cut out."""
+    before = [*climb_to(4000.0), (30.0, const(0.0), const(40.0))]
+    text, _ = profile(standard_jump(before) if pieces is None else pieces)
+    path = tmp_path / "log.csv"
+    path.write_text(without(text, *spans), encoding="utf-8")
+    return find_phases(read_track(path))
+
+
+EXIT_T = 60.0 + 3970.0 / 5.0 + 30.0
+DEPLOY_T = EXIT_T + 50.0
+
+
+@pytest.mark.parametrize("length", [5.0, 13.0, 34.0])
+def test_an_opening_seen_up_to_a_long_gap_has_its_deploy_seen(tmp_path, length):
+    # the fixes slow down for 1 s before a gap, canopy flight after it: measured before, the "deploy" was a
+    # fix under the canopy after the gap, 21-39 s late as observed (J3, 24-08-10, J6 and a hop and pop so cut)
+    p = jump_log(tmp_path, (DEPLOY_T + 1.1, DEPLOY_T + 1.1 + length))
+    assert p.deploy.status == "observed"
+    assert p.deploy.t == pytest.approx(DEPLOY_T, abs=0.5)
+
+
+def test_a_fix_under_the_canopy_between_two_gaps_puts_the_deploy_in_the_first(tmp_path):
+    # 24-08-10 cut so: the fix between the gaps at 15 m/s down (45 in the free fall); measured before, the deploy
+    # was put in the second gap, 8 s late and 215 m low, its bounds not holding the truth
+    before = [*climb_to(4000.0), (30.0, const(0.0), const(40.0))]
+    ff = freefall()
+    slow = [
+        *before,
+        (50.0, ff, decaying(40.0, 5.0, 3.0)),
+        (15.0, opening(float(ff(np.array(50.0))), time_constant=3.0), decaying(10.0, 3.0, 6.0)),
+        (400.0, const(6.0), const(6.0)),
+        (30.0, const(0.0), const(0.0)),
+    ]
+    # the fix between the gaps at 22 m/s down, 24 m/s in all, and the speed falling by 9 m/s more across the
+    # second gap, at 2.8 m/s²: the canopy pitching to its trim, as 24-08-10's fell from 25 to 14 m/s
+    first, second = (DEPLOY_T + 0.1, DEPLOY_T + 3.3), (DEPLOY_T + 3.5, DEPLOY_T + 6.5)
+    p = jump_log(tmp_path, first, second, pieces=slow)
+    assert p.deploy.status == "in_gap"
+    assert p.deploy.earliest == pytest.approx(DEPLOY_T, abs=1e-6)
+    assert p.deploy.latest == pytest.approx(DEPLOY_T + 3.4, abs=1e-6)
+
+
+@pytest.mark.parametrize(("before", "after"), [(2.0, 0.4), (0.6, 0.8), (1.8, 1.2)])
+def test_a_deploy_in_a_short_gap_is_in_it_not_observed_at_its_start(tmp_path, before, after):
+    # J3 with 2.4 s cut from 2 s before its deploy: measured before, the deploy was put at the gap's start,
+    # 2 s early and 105 m high, as observed
+    p = jump_log(tmp_path, (DEPLOY_T - before + 0.1, DEPLOY_T + after - 0.1))
+    assert p.deploy.status == "in_gap"
+    assert p.deploy.earliest == pytest.approx(DEPLOY_T - before, abs=1e-6)
+    assert p.deploy.latest == pytest.approx(DEPLOY_T + after, abs=1e-6)
+    # the altitude lost across the gap places it. The rule's opening is a linear fall of the speed over 3 s, which
+    # loses (v_f - v_c)·T/2 less than the free fall would; the log's relaxes over τ = 1.2 s and loses (v_f - v_c)·τ
+    # less: the deploy found is T/2 - τ = 0.3 s early for an opening that ends in the gap, up to 0.36 s measured for
+    # one that goes on after it, never late
+    assert p.deploy.t >= DEPLOY_T - 0.4
+    assert p.deploy.t <= DEPLOY_T
+
+
+@pytest.mark.parametrize("length", [2.2, 13.0, 34.0])
+def test_a_gap_from_touchdown_leaves_the_landing_before_it(tmp_path, length):
+    # J3 with its rows from touchdown cut out: measured before, the landing was the first fix after the gap,
+    # 2.6-35 s late, as observed
+    before = [*climb_to(4000.0), (30.0, const(0.0), const(40.0))]
+    pieces = standard_jump(before, after=60.0)
+    touchdown = sum(np.arange(0.0, p[0] - 1e-9, STEP).size * STEP for p in pieces[:-1])
+    p = jump_log(tmp_path, (touchdown + 0.1, touchdown + length), pieces=pieces)
+    assert p.landing.status == "observed"
+    assert p.landing.t == pytest.approx(touchdown, abs=0.5)
+
+
+@pytest.mark.parametrize("length", [4.0, 13.0, 21.0])
+def test_a_hop_and_pops_deploy_in_a_gap_from_2_s_after_its_exit_is_inside_it(tmp_path, length):
+    # the 18 m/s of 2 s into the fall held across the gap lost too little before any deploy: measured before,
+    # the deploy was put at the gap's end (832.0 s on the hop and pop so cut), 8 s late over a 13-s gap
+    pieces, exit_t = hop_and_pop()
+    text, _ = profile(pieces)
+    path = tmp_path / "log.csv"
+    path.write_text(without(text, (exit_t + 2.1, exit_t + 2.1 + length)), encoding="utf-8")
+    p = find_phases(read_track(path))
+    assert p.deploy.status == "in_gap"
+    assert p.deploy.latest - p.deploy.t > 0.5
+    # the fall toward a belly flyer's 55 m/s, as the log's; the opening's shape puts it T/2 - τ = 0.3 s early
+    # (test_a_deploy_in_a_short_gap_is_in_it_not_observed_at_its_start)
+    assert p.deploy.t >= exit_t + 4.0 - 0.4
+    assert p.deploy.t <= exit_t + 4.0
+
+
+def test_a_log_ended_while_sliding_out_of_a_swoop_has_its_landing(tmp_path):
+    # touchdown at 14 m/s over the ground, the log switched off 6 s later, 3 s still: measured before, "landing not
+    # recorded" (J4 thinned to 1 Hz, at rest vertically for its last 7 s)
+    before = [*climb_to(4000.0), (30.0, const(0.0), const(40.0))]
+    *flight, _rest = standard_jump(before)
+    touchdown = sum(np.arange(0.0, p[0] - 1e-9, STEP).size * STEP for p in flight)
+    p = jump_log(tmp_path, pieces=[*flight, (6.0, const(0.0), decaying(14.0, 1.5, 0.5))])
+    assert p.landing is not None
+    assert p.landing.t == pytest.approx(touchdown, abs=0.5)

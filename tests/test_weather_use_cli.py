@@ -183,6 +183,12 @@ def test_members_of_a_file_without_them_are_refused(tmp_path, capsys):
     [
         (["--times", "2021-06-01T09:00Z", "2021-06-01T06:00Z"], "--times", "must not be before START"),
         (["--times", "2021-06-01T06:00Z", "2021-06-01T09:00Z", "--every", "0h"], "--every", "positive duration"),
+        # a negative step looks like an option to argparse, which said "expected one argument"
+        (
+            ["--times", "2021-06-01T06:00Z", "2021-06-01T09:00Z", "--every", "-1h"],
+            "--every",
+            "must be a positive duration such as 1h, 30min or 900s, got '-1h'",
+        ),
         (["--times", "2021-06-01T06:00Z", "2021-06-01T19:00Z"], "--times", "outside the times"),
     ],
 )
@@ -191,6 +197,13 @@ def test_bad_sweeps_are_one_line_and_write_nothing(tmp_path, capsys, ensemble, s
     err = bad(tmp_path, capsys, args)
     assert f"error: {option}:" in err
     assert words in err
+
+
+def test_members_without_a_weather_file_ask_for_the_file_first(tmp_path, capsys):
+    # with no drop zone either, the drop zone was asked for first: given, the file was asked for next
+    args = ["plan", *JUMP, "--target-at", "45.1", "7.1", "--altitude", "4000", "--members", "all"]
+    err = bad(tmp_path, capsys, args)
+    assert "error: --members: applies to a weather file: give --weather FILE" in err
 
 
 def test_weather_without_the_extra_names_it(tmp_path, capsys, ensemble, monkeypatch):

@@ -291,7 +291,31 @@ def first_jump(track, stream: TextIO, jumps: tuple[Any, ...] | None = None):
     if len(jumps) > 1:
         exits = ", ".join(f"{p.exit.t:.1f} s" for p in jumps)
         print(f"  note: the log holds {len(jumps)} jumps (exits at t = {exits}); the first is fitted", file=stream)
+    note = ground_note(jumps[0])
+    if note is not None:
+        print(f"  note: {note}", file=stream)
     return jumps[0]
+
+
+def ground_note(phases) -> str | None:
+    """A note on a jump whose ground is higher than any land (:data:`~paratrooper.validation.EARTH_LAND`), else None.
+
+    The fixes below the lowest land are dropped as values no logger records
+    (:data:`paratrooper.logs.tracks.PHYSICAL_LIMITS`); a ground above the
+    highest is said, not refused: each fix is one an aircraft can record,
+    and the heights above the ground are right, but every altitude, and the
+    air a fit takes from it, is off (a log's hMSL raised by 10 km was taken
+    with its ground at 10025 m without a word).
+    """
+    from paratrooper.validation import EARTH_LAND
+
+    ground = phases.ground_elevation
+    if ground is None or ground <= EARTH_LAND.high:
+        return None
+    return (
+        f"the ground elevation, {ground:.1f} m ({phases.ground_source}), is higher than any land on Earth "
+        f"({EARTH_LAND.high:g} m, Everest): is the altitude above mean sea level?"
+    )
 
 
 def log_block(track) -> dict[str, Any]:

@@ -88,9 +88,11 @@ OTHER_OPTIONS = (
     "every",
     "sweep-figure",
 )
-#: What argparse takes for a negative number given as an option's value: any
-#: float Python reads (``-5``, ``-1e3``, ``-inf``, ``-nan``), not only ``-5`` and ``-.5``.
-NEGATIVE_NUMBER = re.compile(r"^-(\d+\.?\d*(e[-+]?\d+)?|\.\d+(e[-+]?\d+)?|inf(inity)?|nan)$", re.IGNORECASE)
+#: What argparse takes for an option's value, not an option, though it begins with a minus: any float Python
+#: reads (``-5``, ``-1e3``, ``-inf``, ``-nan``), not only ``-5`` and ``-.5``, and any word a minus and a digit
+#: begin (``-1h``, ``-30min``), as no option's name does. The option then says what it allows (``--every``: a
+#: positive duration), where argparse said "expected one argument".
+NEGATIVE_VALUE = re.compile(r"^-(\d|\.\d|(inf(inity)?|nan)$)", re.IGNORECASE)
 
 
 #: ASCII spellings of the characters the command line prints, for a standard
@@ -162,8 +164,8 @@ class Parser(argparse.ArgumentParser):
         # option, when an option is added: every option is taken by its whole name only
         kwargs.setdefault("allow_abbrev", False)
         super().__init__(*args, **kwargs)
-        # argparse's own pattern reads '-1e3' or '-inf' as an unknown option
-        self._negative_number_matcher = NEGATIVE_NUMBER
+        # argparse's own pattern reads '-1e3' or '-inf' as an unknown option, and '-1h' as a missing value
+        self._negative_number_matcher = NEGATIVE_VALUE
         self.register("type", Path, path_option)
 
     def parse_known_args(self, args: Any = None, namespace: Any = None) -> Any:
@@ -527,6 +529,20 @@ def _point_options(args: argparse.Namespace) -> tuple[str, ...]:
     return ("at", "exit", "open_at", "target_at")
 
 
+def check_weather_given(args: argparse.Namespace) -> None:
+    """Refuse an option of a weather file (``--time``, ``--member``, ``--members``, ``--at``) given without one.
+
+    Called by :func:`weather_from_args`, and before a subcommand's checks
+    that would ask for something else first: ``plan --members all`` asked
+    for a drop zone, then, given one, for the file the members are in.
+    """
+    if getattr(args, "weather", None) is not None or _scenario_weather(args) is not None:
+        return
+    for option in ("time", "member", "members", "at"):
+        if getattr(args, option, None) is not None:
+            raise ParameterError(f"--{option}", "applies to a weather file: give --weather FILE")
+
+
 def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) -> Any:
     """The weather file the options ask for (:class:`~paratrooper.weather.use.Weather`), checked; None without one.
 
@@ -549,9 +565,7 @@ def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) 
     if path is None and scenario is not None:
         path = scenario["file"]
     if path is None:
-        for option in ("time", "member", "members", "at"):
-            if getattr(args, option, None) is not None:
-                raise ParameterError(f"--{option}", "applies to a weather file: give --weather FILE")
+        check_weather_given(args)
         return None
     from paratrooper.scenario.file import WEATHER_GIVES, check_weather_gives
 

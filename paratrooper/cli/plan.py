@@ -25,6 +25,7 @@ from paratrooper.cli.options import (
     announce,
     check_output_paths,
     check_seed,
+    check_weather_given,
     input_paths,
     json_with_weather,
     jump_from_args,
@@ -262,6 +263,7 @@ def _checked(args: argparse.Namespace, stick: bool = True) -> tuple[dict[str, An
     # centre's, as it is with one (planned on the scenario's base, the release point moved 487 m when a drop
     # zone was added)
     uncertainty, where = uncertainty_of(args, scenario, needed=False)
+    check_weather_given(args)  # the file the members are in is named before the drop zone they are for
     if getattr(args, "members", None) == "all" and zone is None:
         raise ParameterError("--members", "the members give drop-zone probabilities: give --dz-radius or --dz-polygon")
     if zone is None and args.vary:

@@ -94,8 +94,11 @@ def phase_table(phases) -> list[str]:
         "unknown" if phases.ground_elevation is None else f"{phases.ground_elevation:.1f} m ({phases.ground_source})"
     )
     peak = phases.peak_vertical_speed
+    lines.append(f"ground elevation {ground}")
+    note = log_options.ground_note(phases)
+    if note is not None:
+        lines.append(f"          note: {note}")  # under the ground it is about
     lines += [
-        f"ground elevation {ground}",
         f"free fall {phases.freefall_time:.1f} s, peak vertical speed {peak.vertical_speed:.1f} m/s "
         f"at t = {peak.t:.1f} s, {peak.altitude:.0f} m",
     ]

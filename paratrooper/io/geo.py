@@ -140,10 +140,17 @@ class GeoPoint:
         return {"lat": self.lat, "lon": self.lon}
 
 
+#: The WGS84 ellipsoid's equatorial radius [m] and flattening [-]: the geodesics' (:func:`_geod`) and the metres
+#: of a degree's (:func:`metres_per_degree`).
+WGS84_RADIUS = 6_378_137.0
+WGS84_FLATTENING = 1.0 / 298.257223563
+
+
 def _geod() -> Any:
     import pyproj
 
-    return pyproj.Geod(ellps="WGS84")
+    # the ellipsoid by its two numbers, not pyproj's name for it: metres_per_degree, without pyproj, uses the same
+    return pyproj.Geod(a=WGS84_RADIUS, f=WGS84_FLATTENING)
 
 
 def destination(origin: GeoPoint, distance: Any, azimuth: Any) -> tuple[np.ndarray, np.ndarray]:
@@ -192,6 +199,23 @@ def from_east_north(origin: GeoPoint, east: Any, north: Any) -> tuple[np.ndarray
     """Latitudes and longitudes [degrees] of east, north [m] about `origin`: the inverse of :func:`east_north`."""
     e, n = np.broadcast_arrays(np.asarray(east, dtype=float), np.asarray(north, dtype=float))
     return destination(origin, np.hypot(e, n), np.degrees(np.arctan2(e, n)))
+
+
+def metres_per_degree(latitude: Any) -> tuple[np.ndarray, np.ndarray]:
+    """The metres of a degree of latitude (north) and of longitude (east) at each `latitude` [degrees] on WGS84.
+
+    The ellipsoid's meridian radius ``M = a(1 − e²)/W³`` and the parallel's
+    ``N·cos φ = a·cos φ/W``, with ``W = √(1 − e² sin² φ)``, over a radian:
+    the scale of the local frame at a point, in closed form. A log's
+    velocities are held against its positions' rates with it
+    (:func:`paratrooper.logs.tracks._velocity_mismatch`) without pyproj,
+    which reading a log does not load.
+    """
+    phi = np.radians(np.asarray(latitude, dtype=float))
+    e2 = WGS84_FLATTENING * (2.0 - WGS84_FLATTENING)
+    w = np.sqrt(1.0 - e2 * np.sin(phi) ** 2)
+    per_radian = math.pi / 180.0
+    return per_radian * WGS84_RADIUS * (1.0 - e2) / w**3, per_radian * WGS84_RADIUS * np.cos(phi) / w
 
 
 @dataclass(frozen=True)

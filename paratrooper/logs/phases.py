@@ -78,7 +78,7 @@ need.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
@@ -173,6 +173,9 @@ STOP_HORIZONTAL = 3.0
 #: fixes: 1.3 m/s on J3 thinned to one fix every 1.2 s, whose landing a lone fix put 7.8 s late).
 STOP_HOLD = 10.0
 STOP_SMOOTHING = 1.0
+#: A fix at rest vertically within this height [m] of the ground is on it: the last metre of a flare and a
+#: receiver's vertical error (FlySight's vAcc, 2-5 m); a canopy sinks at 2.5 m/s or more anywhere higher.
+LANDED_HEIGHT = 5.0
 
 #: The sparsest usual spacing of a log's fixes [s] (their median) whose jumps are found: the exit's rise
 #: within EXIT_WINDOW, seen over 0.8 of it, needs two spacings in the window. Measured on the shared logs
@@ -186,9 +189,11 @@ TIME_RESOLUTION = 0.001
 
 #: Kinds of jump :func:`classify` names.
 KINDS = ("belly", "freefly", "tracking", "wingsuit", "base", "hop-and-pop", "unknown")
+#: A belly flyer's terminal speed [m/s]: 53-58 m/s (the freefly rule below).
+BELLY_TERMINAL = 55.0
 #: A free fall shorter than this [s] never reaches a stable body position: a hop and pop. It is the time
-#: a belly flyer (terminal speed 55 m/s) takes to reach 90 % of it, (v_t/g)·artanh(0.9).
-HOP_TIME = 55.0 / STANDARD_GRAVITY * math.atanh(0.9)
+#: a belly flyer takes to reach 90 % of its terminal speed, (v_t/g)·artanh(0.9).
+HOP_TIME = BELLY_TERMINAL / STANDARD_GRAVITY * math.atanh(0.9)
 #: Seconds of stable free fall needed to name its flight [s].
 STABLE_MIN = 3.0
 #: Glide ratios (horizontal over vertical ground speed) at and above which a flight is a wingsuit's
@@ -445,6 +450,7 @@ class _Signals:
     force: np.ndarray
     decel: np.ndarray
     ahead: np.ndarray
+    behind: np.ndarray  # the speed's fall over the second before each fix, its own side of a gap [m/s²]
     sink_ahead: np.ndarray  # the vertical speed's fall over the second after each fix [m/s²]
     gap_after: np.ndarray  # True at the last fix before a gap of PHASE_GAP or more
     energy_sink: np.ndarray  # total-energy sink v_d − V·(dV/dt)/g, 1-s means [m/s]
@@ -465,6 +471,7 @@ class _Signals:
             force=specific_force(track),
             decel=decel,
             ahead=-window_slope(t, speed, 0.0, 2.0 * w),
+            behind=-window_slope(t, speed, 2.0 * w, 0.0),
             sink_ahead=-window_slope(t, track.vel_down, 0.0, 2.0 * w),
             gap_after=gap_after,
             energy_sink=running_mean(t, track.vel_down + speed * decel / STANDARD_GRAVITY, w),
@@ -1084,15 +1091,7 @@ def _exit_in_gap(track: Track, s: _Signals, a: int) -> _Boundary:
     # after the gap bounds it: that was 43 s later and 2300 m lower
     fell = miss(hi) > 0.0
     if tb - ta <= GAP_ALTITUDE_LIMIT or (not timed and fell):
-        if miss(lo) >= 0.0:
-            te = lo
-        elif miss(hi) <= 0.0:
-            te = hi
-        else:
-            for _ in range(60):
-                mid = 0.5 * (lo + hi)
-                lo, hi = (mid, hi) if miss(mid) < 0.0 else (lo, mid)
-            te = 0.5 * (lo + hi)
+        te = _root(miss, lo, hi)
     else:
         # the fall's time from the aircraft's speed to the speed after the gap: its time if the speed is still
         # growing there (timed), else the least it took, and the exit the latest it can be
@@ -1156,6 +1155,19 @@ def _sparse_exit_time(t: np.ndarray, vd: np.ndarray, i: int, j: int, base: float
     return float(np.clip(t[a + 1] - (vd[a + 1] - base) / slope, t[a], t[a + 1]))
 
 
+def _recorded(t: np.ndarray) -> np.ndarray:
+    """The time recorded up to each fix [s]: the clock's, with each recording gap counted as one usual spacing.
+
+    A gap as the track notes them (over
+    :data:`~paratrooper.logs.tracks.GAP_FACTOR` times the median spacing).
+    The windows of the opening are measured on it, so that a gap inside one
+    does not push the fixes on its far side out of it.
+    """
+    steps = np.diff(t)
+    spacing = _spacing(t)
+    return np.concatenate([[0.0], np.cumsum(np.where(steps > GAP_FACTOR * spacing, spacing, steps))])
+
+
 def _canopy_index(t: np.ndarray, speed: np.ndarray, vd: np.ndarray, i_exit: int) -> int | None:
     """First fix of canopy flight after the exit, or None.
 
@@ -1175,10 +1187,7 @@ def _canopy_index(t: np.ndarray, speed: np.ndarray, vd: np.ndarray, i_exit: int)
     threshold = np.minimum(0.5 * peak, CANOPY_SPEED)
     low = speed[start:] < threshold
     sinking = running_mean(t, vd, 0.5)
-    steps = np.diff(t)
-    spacing = float(np.median(steps)) if steps.size else 0.0
-    # a recording gap (as the track finds them) counts as one usual spacing: the time recorded
-    recorded = np.concatenate([[0.0], np.cumsum(np.where(steps > GAP_FACTOR * spacing, spacing, steps))])
+    recorded = _recorded(t)
     for j in np.flatnonzero(low):
         i = start + int(j)
         end = int(np.searchsorted(recorded, recorded[i] + CANOPY_HOLD, side="right"))
@@ -1205,17 +1214,26 @@ def _opening(track: Track, s: _Signals, canopy: int, exit_: _Boundary) -> tuple[
     the sink still falls by 3-5 m/s² (#RWL of the labelled logs: 12 to 4 m/s
     over 4 s after the speed has settled), and the labels put its flight
     after that. The peak is looked for from 10 s before the first fix of
-    canopy flight to 3 s after its hold: a slow glider (a tracking suit at
-    23 m/s, base_3407) passes the canopy test before it opens, and its
-    opening's deceleration follows within seconds. A deploy never comes
-    before the exit.
+    canopy flight to 3 s after its hold, in recorded time (:func:`_recorded`):
+    a slow glider (a tracking suit at 23 m/s, base_3407) passes the canopy
+    test before it opens, and its opening's deceleration follows within
+    seconds; an opening seen up to a long recording gap, canopy flight after
+    it, is within reach (counted on the clock, J3 with 13 s cut from 1 s after
+    its deploy had its "deploy" put at a turn under the canopy 21 s later).
+    A deploy never comes before the exit.
+
+    Back from the peak, the deploy is the fix before the deceleration first
+    exceeded the threshold. A recording gap met on the way back holds the
+    deploy when the fix before it is not slowing down yet; when it is, the
+    opening began before the gap, and the walk goes on there.
     """
     t, decel, ahead = s.t, s.decel, s.ahead
     first = max(exit_.index, int(np.searchsorted(t, exit_.t, side="right")))
     gap = _deploy_gap(s, canopy, first)
     low = first if gap is None else gap + 1
-    late = t[canopy] + CANOPY_HOLD + 3.0
-    window = np.flatnonzero((t >= t[canopy] - 10.0) & (t <= late) & (np.arange(t.size) >= low))
+    recorded = _recorded(t)
+    late = recorded[canopy] + CANOPY_HOLD + 3.0
+    window = np.flatnonzero((recorded >= recorded[canopy] - 10.0) & (recorded <= late) & (np.arange(t.size) >= low))
     if window.size == 0:
         window = np.array([canopy])
     i_peak = int(window[np.argmax(decel[window])])
@@ -1227,10 +1245,20 @@ def _opening(track: Track, s: _Signals, canopy: int, exit_: _Boundary) -> tuple[
     while i_settled < t.size - 1 and (ahead[i_settled] > DECELERATION or s.sink_ahead[i_settled] > DECELERATION):
         i_settled += 1
     if gap is not None:
-        return _deploy_in_gap(track, s, gap, canopy), i_peak, i_end, i_settled
+        return _deploy_in_gap(track, s, gap, canopy, exit_.t), i_peak, i_end, i_settled
     i_deploy = i_peak
-    while i_deploy > first + 1 and decel[i_deploy - 1] > DECELERATION and not s.gap_after[i_deploy - 1]:
-        i_deploy -= 1
+    while i_deploy > first + 1:
+        k = i_deploy - 1
+        # at the last fix before a gap, the fall of the speed over the second before it: faster than the
+        # threshold, the opening was under way before the gap (a centred window there holds one side only,
+        # and its slope the noise of its last fixes: 2.9 m/s² on J6 2 s before its deploy, 1.0 in the whole log)
+        if (s.behind[k] if s.gap_after[k] else decel[k]) <= DECELERATION:
+            break
+        i_deploy = k
+    if i_deploy - 1 >= first and s.gap_after[i_deploy - 1]:
+        # slowing after the gap and not before it: the opening began in it (one step back put the deploy at
+        # the gap's start as observed, 2 s early on J3 with 2.4 s cut from 2 s before it)
+        return _deploy_in_gap(track, s, i_deploy - 1, canopy, exit_.t), i_peak, i_end, i_settled
     # the fix where the deceleration is first above the threshold is one step after it started
     i_deploy = max(i_deploy - 1, first)
     return _Boundary(i_deploy, float(t[i_deploy])), i_peak, i_end, i_settled
@@ -1239,22 +1267,28 @@ def _opening(track: Track, s: _Signals, canopy: int, exit_: _Boundary) -> tuple[
 def _deploy_gap(s: _Signals, canopy: int, first: int) -> int | None:
     """The last fix before a recording gap in which the opening began, or None.
 
-    The speed falls across the gap by 5 m/s or more (beyond the fixes' noise),
-    the fixes before it are not yet slowing down, the gap ends at most 3 s
-    after canopy flight is reached and at most 10 s before it, and either the
-    speed falls across it by more than :data:`DECELERATION` per second (a gap
-    within the opening), or the speed still falls by more than that after it
-    (the opening under way at its end), or the first fix after it is already the first of
-    canopy flight: from free fall before the gap to canopy flight after it,
-    the whole opening is in the gap, however long (a 20-s gap over a ram-air
-    opening loses 32 m/s, 1.6 m/s², and the opening must not be replaced by
-    a turn under the canopy after it).
+    A candidate gap: the speed falls across it by 5 m/s or more (beyond the
+    fixes' noise), the fixes before it are not yet slowing down, it ends at
+    most 3 s after canopy flight is reached and at most 10 s of recorded time
+    before it, and either the speed falls across it by more than
+    :data:`DECELERATION` per second (a gap within the opening), or the speed
+    still falls by more than that after it (the opening under way at its end),
+    or the first fix after it is already the first of canopy flight: from
+    free fall before the gap to canopy flight after it, the whole opening is
+    in the gap, however long (a 20-s gap over a ram-air opening loses 32 m/s,
+    1.6 m/s², and the opening must not be replaced by a turn under the canopy
+    after it). Of the candidates, the opening is in the one across which the
+    speed falls most: an opening loses 30-45 m/s, a canopy pitching to its
+    trim after it or a jumper slowing before the pull 10 or so (a fix under
+    the canopy between two gaps of 24-08-10, 15 m/s down against 45 in the
+    free fall, had its deploy put in the second gap, 8 s late and 215 m low).
     """
-    t, speed = s.t, s.speed
-    back = -window_slope(t, speed, 2.0 * smoothing_of(t), 0.0)
+    t, speed, back = s.t, s.speed, s.behind
+    recorded = _recorded(t)
+    best: int | None = None
     for a in np.flatnonzero(s.gap_after[first : canopy + 1])[::-1] + first:
         b = a + 1
-        if t[b] < t[canopy] - 10.0:
+        if recorded[b] < recorded[canopy] - 10.0:
             break
         drop = speed[a] - speed[b]
         if drop < 5.0 or back[a] >= DECELERATION:
@@ -1262,34 +1296,66 @@ def _deploy_gap(s: _Signals, canopy: int, first: int) -> int | None:
         # the opening under way at the gap's end: it began in the gap, however long (an average over a
         # 10-s gap of a 3-s opening is below the threshold)
         if drop >= DECELERATION * (t[b] - t[a]) or b == canopy or s.ahead[b] > DECELERATION:
-            return int(a)
-    return None
+            if best is None or drop > speed[best] - speed[best + 1]:
+                best = int(a)
+    return best
 
 
-def _deploy_in_gap(track: Track, s: _Signals, a: int, canopy: int) -> _Boundary:
-    """The deploy inside the gap after fix `a`, from the altitude lost across the gap.
+def _deploy_in_gap(track: Track, s: _Signals, a: int, canopy: int, exit_t: float) -> _Boundary:
+    """The deploy inside the gap after fix `a`, from the altitude lost across the gap (the exit at `exit_t` [s]).
 
     Notes
     -----
-    Falling at the free-fall speed ``v_f`` of fix `a` until the deploy
-    ``t_d``, opening over :data:`OPENING_TIME` ``T`` at the mean of ``v_f``
-    and the canopy's descent rate ``v_c``, then descending at ``v_c``, the
-    altitude lost across the gap ``[t_a, t_b]`` is
-    ``Δh = v_f(t_d − t_a) + v_c(t_b − t_d) + (v_f − v_c)·T/2``, so
-    ``t_d = t_a + (Δh − v_c(t_b − t_a))/(v_f − v_c) − T/2``, kept in the gap.
+    From fix `a` the body falls under quadratic drag from its vertical speed
+    there, ``v_a``, toward the terminal speed ``v_t`` (:func:`fall_distance`)
+    until the deploy ``t_d``; its vertical speed then falls linearly over
+    :data:`OPENING_TIME` ``T`` to the canopy's descent rate ``v_c``, which it
+    keeps. The deploy is the ``t_d`` at which the altitude so lost by the
+    gap's end ``t_b`` is the altitude lost across the gap; the later the
+    deploy, the more is lost, so there is one. ``v_t`` is the free fall's
+    fastest vertical speed, or a belly flyer's :data:`BELLY_TERMINAL` after a
+    free fall shorter than :data:`HOP_TIME`, which has not reached it yet:
+    held at ``v_a``, the 18 m/s of a hop and pop 2 s after its exit, a gap
+    from there lost too little before any deploy, which was put at the gap's
+    end.
     """
     t, vd, h = s.t, s.vd, track.altitude
     b = a + 1
     ta, tb = float(t[a]), float(t[b])
-    vf = float(vd[a])
+    va = float(vd[a])
     under = (t >= t[canopy]) & (t <= t[canopy] + 5.0)
     vc = float(np.median(vd[under]))
-    if vf - vc > 1.0:
-        td = ta + (float(h[a] - h[b]) - vc * (tb - ta)) / (vf - vc) - 0.5 * OPENING_TIME
+    fell = (t >= exit_t) & (t <= t[a])
+    fastest = float(np.max(vd[fell])) if fell.any() else va
+    vt = max(fastest if t[a] - exit_t >= HOP_TIME else BELLY_TERMINAL, va) * (1.0 + TERMINAL_MARGIN)
+    lost = float(h[a] - h[b])
+    alpha = math.atanh(min(max(va / vt, -0.99), 0.99))
+
+    def miss(td: float) -> float:
+        tau = td - ta
+        v_deploy = vt * math.tanh(STANDARD_GRAVITY * tau / vt + alpha)
+        opening = min(OPENING_TIME, tb - td)
+        opened = v_deploy * opening - (v_deploy - vc) * opening**2 / (2.0 * OPENING_TIME)
+        return float(fall_distance(tau, va, vt)) + opened + vc * max(tb - td - OPENING_TIME, 0.0) - lost
+
+    if va - vc > 1.0:
+        td = _root(miss, ta, tb)
     else:
         td = 0.5 * (ta + tb)
-    td = min(max(td, ta), tb)
-    return _Boundary(b, td, "in_gap", ta, tb, float(h[a] - vf * (td - ta)), vf)
+    v_deploy = vt * math.tanh(STANDARD_GRAVITY * (td - ta) / vt + alpha)
+    return _Boundary(b, td, "in_gap", ta, tb, float(h[a] - fall_distance(td - ta, va, vt)), v_deploy)
+
+
+def _root(f: Callable[[float], float], lo: float, hi: float) -> float:
+    """The root of `f`, rising from `lo` to `hi`, by bisection; `lo` or `hi` when `f` has no sign change there."""
+    if f(lo) >= 0.0:
+        return lo
+    if f(hi) <= 0.0:
+        return hi
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if f(mid) < 0.0 else (lo, mid)
+    return 0.5 * (lo + hi)
 
 
 def _unseen(t: np.ndarray, gap_after: np.ndarray, start: float, end: float) -> float:
@@ -1355,27 +1421,39 @@ def _landing(track: Track, s: _Signals, i_end: int) -> tuple[_Boundary | None, i
     vertical, still = _stops(t, track)
     stop = _first_lasting(t, still, i_end, t.size)
     # at rest vertically up to a recording gap (walking off the landing before the log paused): the
-    # landing is before the gap, not at the first stop after it
+    # landing is before the gap, not at the first stop after it; or up to the log's end, with no stop
+    # at all (sliding out of a swoop when the log was switched off: J4 at 1 Hz was at rest vertically for
+    # its last 7 s, still for 3, and its landing "not recorded")
     settled = _first_lasting(t, vertical, i_end, t.size)
-    if settled is not None and (stop is None or settled < stop) and s.gap_after[settled : stop or t.size].any():
+    if settled is not None and (stop is None or (settled < stop and s.gap_after[settled:stop].any())):
         stop = settled
     if stop is None:
         return None, None
-    touchdown = stop
-    while touchdown > i_end + 1 and vertical[touchdown - 1] and not s.gap_after[touchdown - 1]:
-        touchdown -= 1
-    # the 1-s means lag the touchdown by up to a second: step back over the fixes
-    # that are at rest one by one
-    candidate = touchdown
-    while (
-        touchdown > i_end + 1
-        and abs(track.vel_down[touchdown - 1]) < STOP_VERTICAL
-        and t[candidate] - t[touchdown - 1] <= 2.0 * _stop_smoothing(t)
-        and not s.gap_after[touchdown - 1]
-    ):
-        touchdown -= 1
+
+    def stopped_at(k: int) -> int:
+        """Back from fix `k` at rest to where the vertical motion stopped, never across a gap."""
+        while k > i_end + 1 and vertical[k - 1] and not s.gap_after[k - 1]:
+            k -= 1
+        # the 1-s means lag the touchdown by up to a second: step back over the fixes that are at rest one
+        # by one
+        candidate = k
+        while (
+            k > i_end + 1
+            and abs(track.vel_down[k - 1]) < STOP_VERTICAL
+            and t[candidate] - t[k - 1] <= 2.0 * _stop_smoothing(t)
+            and not s.gap_after[k - 1]
+        ):
+            k -= 1
+        return k
+
+    touchdown = stopped_at(stop)
     a = touchdown - 1
-    if a > i_end and s.gap_after[a] and track.vel_down[a] >= STOP_VERTICAL:
+    if a > i_end and s.gap_after[a]:
+        ground = float(np.median(track.altitude[(t >= t[stop]) & (t <= t[stop] + STOP_HOLD)]))
+        if track.vel_down[a] < STOP_VERTICAL and abs(float(track.altitude[a]) - ground) <= LANDED_HEIGHT:
+            # down before the gap, sliding or walking on: the touchdown is before it (put at the gap's end,
+            # J3's with 13 s cut from its touchdown was 13 s late, as observed)
+            return _Boundary(stopped_at(a), float(t[stopped_at(a)])), stop
         return _Boundary(touchdown, float(t[touchdown]), "in_gap", float(t[a]), float(t[touchdown])), stop
     return _Boundary(touchdown, float(t[touchdown])), stop
 
@@ -1384,7 +1462,9 @@ def _landing_in_gap(track: Track, landing: _Boundary, ground: float) -> _Boundar
     """The touchdown in the gap before fix ``landing.index``: the descent before it carried on to the ground."""
     a = landing.index - 1
     low, high = float(track.t[a]), float(track.t[landing.index])
-    when = low + max(float(track.altitude[a]) - ground, 0.0) / float(track.vel_down[a])
+    # a fix before the gap that no longer descends (a flare) would carry on to the ground at no rate at all
+    rate = max(float(track.vel_down[a]), CANOPY_MIN_DESCENT)
+    when = low + max(float(track.altitude[a]) - ground, 0.0) / rate
     return _Boundary(landing.index, min(max(when, low), high), "in_gap", low, high, ground, 0.0)
 
 

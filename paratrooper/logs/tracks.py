@@ -21,7 +21,8 @@ Plain CSV
 A units row (its cells empty or in parentheses) or a FlySight 2
 ``$UNIT,GNSS`` line is read: ``ft`` and ``ft/s`` are converted to metres
 (:data:`UNITS`); a unit not known there is refused, and so is one the
-values contradict (the altitude's rate against velD, :func:`_altitude_mismatch`).
+values contradict (the altitude's rate against velD, :func:`_altitude_mismatch`;
+the positions' rates against velN and velE, :func:`_velocity_mismatch`).
 A file is UTF-8 or gzip-compressed UTF-8.
 
 What is kept
@@ -698,8 +699,8 @@ def _written_unit(cells: list[str], j: int) -> str:
 def _written_units(header: list[str], units: tuple[list[str], str] | None) -> _Written | None:
     """The name and the written unit of each quantity's column (:func:`_written_unit`), and where the units row is.
 
-    What :func:`_altitude_mismatch` needs to name a units row that the
-    values contradict; None without a units row.
+    What :func:`_altitude_mismatch` and :func:`_velocity_mismatch` need to
+    name a units row that the values contradict; None without a units row.
     """
     if units is None:
         return None
@@ -1021,7 +1022,8 @@ def _table(
 
 
 #: Values no GPS logger can record: a u-blox receiver (FlySight 1 and 2) works up to 50 km and 500 m/s
-#: (its stated operational limits); the lowest land is 430 m below sea level. Rows outside are dropped.
+#: (its stated operational limits); the lowest land is 430 m below sea level (:data:`paratrooper.validation.EARTH_LAND`,
+#: whose highest bounds a log's ground instead: an aircraft flies higher). Rows outside are dropped.
 PHYSICAL_LIMITS: dict[str, tuple[float, float]] = {
     "lat": (-90.0, 90.0),
     "lon": (-180.0, 180.0),
@@ -1707,7 +1709,9 @@ def _build(
                 TrackNote("derived", "no velN/velE columns: horizontal velocity differentiated from positions")
             )
         else:
-            note = _velocity_mismatch(t, lat, lon, arrays["vel_north"], arrays["vel_east"])
+            note = _velocity_mismatch(
+                t, lat, lon, arrays["vel_north"], arrays["vel_east"], units=data.get("written_units"), where=where
+            )
             if note is not None:
                 notes.append(note)
     return Track(
@@ -1764,20 +1768,135 @@ def _misfit(rates: tuple[np.ndarray, ...], logged: tuple[np.ndarray, ...]) -> fl
     return float(np.median(np.sqrt(sum(m**2 for m in miss)) / size))
 
 
+def _known_misfit(rates: tuple[np.ndarray, ...], logged: tuple[np.ndarray, ...]) -> float:
+    """Median over the fixes of ``|v_logged − rate|/|v_logged|`` [-]: :func:`_misfit` with the rates' scale known."""
+    miss = [velocity - rate for rate, velocity in zip(rates, logged, strict=True)]
+    size = np.sqrt(sum(v**2 for v in logged))
+    return float(np.median(np.sqrt(sum(m**2 for m in miss)) / size))
+
+
+#: An explanation of a mismatch's scale (:func:`_explained`): the scale it gives, the columns it blames (keys of
+#: :data:`_ALIASES`), the unit their values then look in (None: of the opposite sign), and a note's words for it.
+_Explanation = tuple[float, tuple[str, ...], str | None, str]
+
+
+def _explained(
+    scale: float, converted: list[_Explanation], as_written: list[_Explanation], written: dict[str, tuple[str, str]]
+) -> tuple[list[_Explanation], _Explanation | None]:
+    """The explanations of a mismatch's `scale` that hold, and the first one a units row contradicts (None: none).
+
+    The one rule of a units row the values contradict, for the altitude
+    against velD (:func:`_altitude_mismatch`) and the positions against
+    velN and velE (:func:`_velocity_mismatch`). An explanation holds within
+    :data:`EXPLAINED` of its scale. `converted` are the conversions the
+    reader made by a units row: undone, one puts the scale back at 1, so it
+    is named before a column read as written (a velD row saying ft/s and a
+    scale of 3.281: velD's values in m/s, not an altitude in feet).
+    `as_written` are the columns read as written whose values would be in
+    another unit or of the other sign; the first that holds contradicts a
+    units row if the row gives its columns a unit (a sign is no unit).
+
+    Parameters
+    ----------
+    scale : float
+        The least-squares scale of the positions' or the altitude's rate on
+        the logged velocity [-].
+    converted, as_written : list of tuple
+        The explanations (:data:`_Explanation`) of each kind.
+    written : dict
+        The units row's column name and unit of each quantity
+        (:func:`_written_units`).
+
+    Returns
+    -------
+    found : list of tuple
+        The explanations of `as_written` that hold, for a note.
+    contradicted : tuple or None
+        The explanation that makes the units row wrong.
+    """
+
+    def holds(e: _Explanation) -> bool:
+        return abs(scale / e[0] - 1.0) < EXPLAINED
+
+    found = [e for e in as_written if holds(e)]
+    contradicted = [e for e in converted if holds(e)]
+    contradicted += [e for e in found[:1] if e[2] is not None and any(written.get(k, ("", ""))[1] for k in e[1])]
+    return found, (contradicted[0] if contradicted else None)
+
+
+def _contradiction(where: str, keys: tuple[str, ...], units: _Written, looks: str | None, said: str) -> ParameterError:
+    """The refusal of a units row the values contradict (:func:`_explained`): the columns, their unit, the evidence.
+
+    A units row the values contradict is refused, as a unit the reader does
+    not know and a second ``$UNIT`` line that says otherwise are: the reader
+    would put the wrong factor on every value of the column (an exit at
+    1249 m for 4097 m, a belly fall at 16 m/s, a horizontal speed 3.28 times
+    too slow). A mismatch no units row speaks for (a column without a unit,
+    a sign) stays a note: the reader changed nothing, and the note says
+    which column to mistrust. `said` is what the values show (the rates
+    compared, the scale, the explanation's).
+    """
+    written, source = units
+    names = ", ".join(repr(written[k][0]) for k in keys)
+    unit = written[keys[0]][1]
+    column = f"column {names} is" if len(keys) == 1 else f"columns {names} are"
+    its = "its" if len(keys) == 1 else "their"
+    return ParameterError(
+        "log", f"{where}: {column} in {unit!r} ({source}), but {its} values look in {looks}: as read, {said}"
+    )
+
+
 def _velocity_mismatch(
-    t: np.ndarray, lat: np.ndarray, lon: np.ndarray, vel_north: np.ndarray, vel_east: np.ndarray
+    t: np.ndarray,
+    lat: np.ndarray,
+    lon: np.ndarray,
+    vel_north: np.ndarray,
+    vel_east: np.ndarray,
+    units: _Written | None = None,
+    where: str = "the log",
 ) -> TrackNote | None:
     """A note if the positions do not move as the logged velocity (velN, velE) says, else None.
 
     Both measure the same thing. Over the fixes moving faster than
-    :data:`MOVING`, each logged component is fitted as a multiple of its
-    coordinate's rate (``velN ≈ k_N·dlat/dt``, ``velE ≈ k_E·dlon/dt``, by
-    least squares: the metres of a degree, from the log itself, so no
-    geodesy is needed), and the median of the misfit over the speed,
-    ``|v_logged − v_fitted|/|v_logged|`` (:func:`_misfit`), above :data:`MISMATCH` means the
-    positions or the velocities are not what their columns say. If the
-    coordinates exchanged fit within :data:`EXPLAINED`, the note says the two look swapped.
+    :data:`MOVING`, the path's shape first: each logged component is fitted
+    as a multiple of its coordinate's rate (``velN ≈ k_N·dlat/dt``,
+    ``velE ≈ k_E·dlon/dt``, by least squares), and the median of the misfit
+    over the speed, ``|v_logged − v_fitted|/|v_logged|`` (:func:`_misfit`),
+    above :data:`MISMATCH` means the positions or the velocities are not
+    what their columns say. If the coordinates exchanged fit within
+    :data:`EXPLAINED`, the note says which pair looks swapped
+    (:func:`_swapped_pair`). Then, the shape being right, the speed's
+    scale: the positions' rates in metres per second (the ellipsoid's
+    metres of a degree at each fix, :func:`paratrooper.io.geo.metres_per_degree`)
+    against the logged velocity, as :func:`_altitude_mismatch` holds the
+    altitude against velD: its least-squares scale more than
+    :data:`MISMATCH` from 1 is a mismatch, named within :data:`EXPLAINED`
+    of an explanation (1/``FOOT``, 3.281: velocities in m/s converted from a
+    units row's ft/s; ``FOOT``: in ft/s read as m/s; −1: of the opposite
+    sign). A units row the values contradict is refused (:func:`_explained`).
+
+    Parameters
+    ----------
+    t : ndarray
+        Times of the fixes [s].
+    lat, lon : ndarray
+        Latitudes and longitudes as read [degrees].
+    vel_north, vel_east : ndarray
+        The logged velocity as read [m/s].
+    units : tuple, optional
+        The log's units row (:func:`_written_units`); None without one.
+    where : str
+        The file, quoted, for a refusal.
+
+    Raises
+    ------
+    ParameterError
+        ``"log"`` if velN and velE's units row is one their values
+        contradict, naming the columns, what the row says and what the
+        values look like.
     """
+    from paratrooper.io.geo import metres_per_degree
+
     speed = np.hypot(vel_north, vel_east)
     moving = np.isfinite(speed) & (speed > MOVING)
     if int(moving.sum()) < MOVING_FIXES:
@@ -1785,16 +1904,87 @@ def _velocity_mismatch(
     rates = (_derivative(t, lat)[moving], _derivative(t, np.unwrap(lon, period=360.0))[moving])
     logged = (vel_north[moving], vel_east[moving])
     off = _misfit(rates, logged)
-    if not off > MISMATCH:
+    if off > MISMATCH:
+        message = (
+            f"the positions move {100 * off:.0f} % off velN/velE (median, while moving): "
+            "the positions or the velocities are not what their columns say"
+        )
+        swapped = _misfit(rates[::-1], logged)
+        if swapped < EXPLAINED:
+            message += "; " + _swapped_pair(lat[moving], lon[moving], rates, logged, swapped)
+        return TrackNote("mismatch", message, int(moving.sum()))
+    # The fitted metres of a degree take any common factor of the two components: a units row's ft/s over
+    # values in m/s moved the exit 5 s late and slowed the horizontal speed 3.28 times, the path's shape intact.
+    north, east = metres_per_degree(lat[moving])
+    scale = _scale(np.concatenate(logged), np.concatenate((north * rates[0], east * rates[1])))
+    if not abs(scale - 1.0) > MISMATCH:
         return None
+    written, source = units if units is not None else ({}, "")
+    pair = ("vel_north", "vel_east")
+    given = {written.get(k, ("", ""))[1].lower() for k in pair}
+    # one unit for the two, or none of the explanations by a unit: a factor on one component is no scale of both
+    unit = given.pop() if len(given) == 1 else None
+    converted: list[_Explanation] = [(1.0 / FOOT, pair, "m/s", "")] if unit == "ft/s" else []
+    as_written: list[_Explanation] = []
+    if unit is not None and unit != "ft/s":
+        as_written.append((FOOT, pair, "ft/s", "velN/velE look in ft/s"))
+    as_written.append((-1.0, pair, None, "velN/velE look of the opposite sign"))
+    found, contradicted = _explained(scale, converted, as_written, written)
+    if contradicted is not None:
+        expected, keys, looks, _ = contradicted
+        positions = ", ".join(written.get(k, (k, ""))[0] for k in ("lat", "lon"))
+        velocities = ", ".join(written[k][0] for k in keys)
+        raise _contradiction(
+            where,
+            keys,
+            (written, source),
+            looks,
+            f"the positions ({positions}) move {scale:.3f} times as fast as {velocities} (in {written[keys[0]][1]}) "
+            f"say, within {100 * EXPLAINED:.0f} % of {expected:.4g} (1 ft = {FOOT:g} m)",
+        )
     message = (
-        f"the positions move {100 * off:.0f} % off velN/velE (median, while moving): "
+        f"the positions move {scale:.3f} times as fast as velN/velE say (least squares, while moving), not 1: "
         "the positions or the velocities are not what their columns say"
     )
-    swapped = _misfit(rates[::-1], logged)
-    if swapped < EXPLAINED:
-        message += f"; with lat and lon exchanged they agree ({100 * swapped:.1f} %): the two look swapped"
+    for expected, _, _, why in found:
+        message += f"; {expected:.4g} within {100 * EXPLAINED:.0f} %: {why}"
     return TrackNote("mismatch", message, int(moving.sum()))
+
+
+def _swapped_pair(
+    lat: np.ndarray,
+    lon: np.ndarray,
+    rates: tuple[np.ndarray, np.ndarray],
+    logged: tuple[np.ndarray, np.ndarray],
+    swapped: float,
+) -> str:
+    """Which pair of columns looks swapped, lat and lon or velN and velE, for the note of :func:`_velocity_mismatch`.
+
+    The fitted metres of a degree (:func:`_misfit`) cannot tell the two
+    apart: exchanged, either pair pairs velN with the longitude's rate. The
+    ellipsoid's metres of a degree can (:func:`paratrooper.io.geo.metres_per_degree`):
+    with lat and lon exchanged the latitude is the ``lon`` column's and the
+    ``lat`` column's rate is eastward; with velN and velE exchanged the
+    latitude is the ``lat`` column's. The pair whose exchange fits within
+    :data:`EXPLAINED` (:func:`_known_misfit`) is named; where both fit (near
+    the equator a degree of longitude is one of latitude) or neither does
+    (the speeds in another unit too), the note names both pairs with the
+    fitted misfit `swapped`.
+    """
+    from paratrooper.io.geo import metres_per_degree
+
+    north, east = metres_per_degree(lon)  # the lon column holds the latitudes: lat and lon exchanged
+    positions = _known_misfit((north * rates[1], east * rates[0]), logged)
+    north, east = metres_per_degree(lat)  # the lat column holds them: velN and velE exchanged
+    velocities = _known_misfit((north * rates[0], east * rates[1]), logged[::-1])
+    if positions < EXPLAINED <= velocities:
+        return f"with lat and lon exchanged they agree ({100 * positions:.1f} %): lat and lon look swapped"
+    if velocities < EXPLAINED <= positions:
+        return f"with velN and velE exchanged they agree ({100 * velocities:.1f} %): velN and velE look swapped"
+    return (
+        f"with lat and lon, or velN and velE, exchanged they agree ({100 * swapped:.1f} %): "
+        "one of the pairs looks swapped"
+    )
 
 
 def _altitude_mismatch(
@@ -1807,12 +1997,12 @@ def _altitude_mismatch(
 ) -> TrackNote | None:
     """A note if the altitude does not change as the logged vertical speed (velD, positive down) says, else None.
 
-    The check of :func:`_velocity_mismatch`, on the vertical: over the fixes
-    whose ``|velD|`` is above :data:`MOVING`, the altitude's rate ``−dh/dt``
-    against velD. Here the scale is known, 1 (metres and metres per second):
-    the least-squares scale ``c`` of the rate on velD (:func:`_scale`) more
-    than :data:`MISMATCH` from 1 is a mismatch, and within :data:`EXPLAINED`
-    of an explanation's scale the note names it. The scale tells which
+    The scale check of :func:`_velocity_mismatch`, on the vertical: over the
+    fixes whose ``|velD|`` is above :data:`MOVING`, the altitude's rate
+    ``−dh/dt`` against velD. The scale is known, 1 (metres and metres per
+    second): the least-squares scale ``c`` of the rate on velD
+    (:func:`_scale`) more than :data:`MISMATCH` from 1 is a mismatch, and
+    within :data:`EXPLAINED` of an explanation's scale the note names it. The scale tells which
     column is off and by what factor: the altitude read at ``a`` times its
     true value gives ``c = a``, velD read at ``b`` times its own gives
     ``c = 1/b``. So ``1/FOOT`` (3.281, :data:`~paratrooper.physics.glide.FOOT`)
@@ -1821,8 +2011,7 @@ def _altitude_mismatch(
     as feet (its units row says ft), or a velD in ft/s read as m/s; −1 a
     velD of the opposite sign; and for `kmh` (Skyderby's speeds, read as
     km/h) :data:`KMH`, the speeds in m/s. Where both columns could be the
-    one, the column a units row converted is named: undoing the reader's
-    own conversion puts the scale back at 1.
+    one, the column a units row converted is named (:func:`_explained`).
 
     The scale, not the median misfit of each fix, is judged: the rate of an
     altitude with white noise of 1 m at 5 Hz scatters by 3.5 m/s, half a
@@ -1862,39 +2051,27 @@ def _altitude_mismatch(
     written, source = units if units is not None else ({}, "")
     speed = "v_speed" if kmh else "vel_down"
     altitude_unit, speed_unit = (written.get(key, ("", ""))[1].lower() for key in ("altitude", speed))
-    # Each explanation as (its scale, the column it blames, the unit that column's values then look in). First
-    # a conversion the reader made by a units row: undone, it puts the scale back at 1, so it is named before
-    # the other column read as written (a velD row saying ft/s and a scale of 3.281: velD's values in m/s, not an
-    # altitude in feet).
-    converted: list[tuple[float, str, str | None]] = [(FOOT, "altitude", "metres")] if altitude_unit == "ft" else []
+    converted: list[_Explanation] = [(FOOT, ("altitude",), "metres", "")] if altitude_unit == "ft" else []
     if speed_unit == "ft/s":
-        converted.append((1.0 / FOOT, speed, "m/s"))
-    # Then a column read as written whose values are in another unit (None: of the opposite sign), with the
-    # note's words.
-    as_written: list[tuple[float, str, str | None, str]] = []
+        converted.append((1.0 / FOOT, (speed,), "m/s", ""))
+    as_written: list[_Explanation] = []
     if altitude_unit != "ft":
-        as_written.append((1.0 / FOOT, "altitude", "feet", "the altitude looks in feet"))
+        as_written.append((1.0 / FOOT, ("altitude",), "feet", "the altitude looks in feet"))
     if kmh:
-        as_written.append((KMH, speed, "m/s", "the speeds look in m/s, not km/h"))
+        as_written.append((KMH, (speed,), "m/s", "the speeds look in m/s, not km/h"))
     elif speed_unit != "ft/s":
-        as_written.append((FOOT, speed, "ft/s", "velD looks in ft/s"))
-    as_written.append((-1.0, speed, None, "velD looks of the opposite sign"))
-    found = [e for e in as_written if abs(scale / e[0] - 1.0) < EXPLAINED]
-    contradicted = [e for e in converted if abs(scale / e[0] - 1.0) < EXPLAINED]
-    contradicted += [e[:3] for e in found[:1] if e[2] is not None and written.get(e[1], ("", ""))[1]]
-    if contradicted:
-        # A units row the values contradict is refused, as a unit the reader does not know and a second $UNIT
-        # line that says otherwise are: the reader would put the wrong factor on every value of the column (an
-        # exit at 1249 m for 4097 m, a belly fall at 16 m/s). A mismatch no units row speaks for (a column
-        # without a unit, a sign) stays a note: the reader changed nothing, and the note says which column to
-        # mistrust.
-        expected, key, looks = contradicted[0]
-        name, unit = written[key]
-        how = "1 m/s = 3.6 km/h" if key == "v_speed" else f"1 ft = {FOOT:g} m"
+        as_written.append((FOOT, (speed,), "ft/s", "velD looks in ft/s"))
+    as_written.append((-1.0, (speed,), None, "velD looks of the opposite sign"))
+    found, contradicted = _explained(scale, converted, as_written, written)
+    if contradicted is not None:
+        expected, keys, looks, _ = contradicted
+        how = "1 m/s = 3.6 km/h" if keys == ("v_speed",) else f"1 ft = {FOOT:g} m"
         said = {k: f"{written[k][0]} (in {written[k][1] or 'no unit'})" for k in ("altitude", speed) if k in written}
-        raise ParameterError(
-            "log",
-            f"{where}: column {name!r} is in {unit!r} ({source}), but its values look in {looks}: as read, "
+        raise _contradiction(
+            where,
+            keys,
+            (written, source),
+            looks,
             f"{said.get('altitude', 'the altitude')} changes {scale:.3f} times as fast as "
             f"{said.get(speed, 'velD')} says, within {100 * EXPLAINED:.0f} % of {expected:.4g} ({how})",
         )
