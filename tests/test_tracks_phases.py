@@ -548,22 +548,34 @@ def test_an_opening_seen_up_to_a_long_gap_has_its_deploy_seen(tmp_path, length):
     assert p.deploy.t == pytest.approx(DEPLOY_T, abs=0.5)
 
 
-def test_a_fix_under_the_canopy_between_two_gaps_puts_the_deploy_in_the_first(tmp_path):
-    # 24-08-10 cut so: the fix between the gaps at 15 m/s down (45 in the free fall); measured before, the deploy
-    # was put in the second gap, 8 s late and 215 m low, its bounds not holding the truth
+def slow_opening():
+    """The standard jump with an opening that relaxes over 3 s, its horizontal speed from 10 to 6 m/s."""
     before = [*climb_to(4000.0), (30.0, const(0.0), const(40.0))]
     ff = freefall()
-    slow = [
+    return [
         *before,
         (50.0, ff, decaying(40.0, 5.0, 3.0)),
         (15.0, opening(float(ff(np.array(50.0))), time_constant=3.0), decaying(10.0, 3.0, 6.0)),
         (400.0, const(6.0), const(6.0)),
         (30.0, const(0.0), const(0.0)),
     ]
+
+
+def test_an_opening_seen_then_one_fix_between_two_gaps_has_its_deploy_seen(tmp_path):
+    # 24-08-10 with its first 1.7 s of opening seen, a 2-s gap, one fix, a 3-s gap: measured before, the fix alone had
+    # no slope of its own, was taken as not yet slowing, and the deploy was put in the second gap, 4-8 s late
+    p = jump_log(tmp_path, (DEPLOY_T + 1.1, DEPLOY_T + 2.9), (DEPLOY_T + 3.1, DEPLOY_T + 6.1), pieces=slow_opening())
+    assert p.deploy.status == "observed"
+    assert p.deploy.t == pytest.approx(DEPLOY_T, abs=0.5)
+
+
+def test_a_fix_under_the_canopy_between_two_gaps_puts_the_deploy_in_the_first(tmp_path):
+    # 24-08-10 cut so: the fix between the gaps at 15 m/s down (45 in the free fall); measured before, the deploy
+    # was put in the second gap, 8 s late and 215 m low, its bounds not holding the truth
     # the fix between the gaps at 22 m/s down, 24 m/s in all, and the speed falling by 9 m/s more across the
     # second gap, at 2.8 m/s²: the canopy pitching to its trim, as 24-08-10's fell from 25 to 14 m/s
     first, second = (DEPLOY_T + 0.1, DEPLOY_T + 3.3), (DEPLOY_T + 3.5, DEPLOY_T + 6.5)
-    p = jump_log(tmp_path, first, second, pieces=slow)
+    p = jump_log(tmp_path, first, second, pieces=slow_opening())
     assert p.deploy.status == "in_gap"
     assert p.deploy.earliest == pytest.approx(DEPLOY_T, abs=1e-6)
     assert p.deploy.latest == pytest.approx(DEPLOY_T + 3.4, abs=1e-6)

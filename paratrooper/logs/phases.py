@@ -471,12 +471,27 @@ class _Signals:
             force=specific_force(track),
             decel=decel,
             ahead=-window_slope(t, speed, 0.0, 2.0 * w),
-            behind=-window_slope(t, speed, 2.0 * w, 0.0),
+            behind=_behind(t, speed, 2.0 * w),
             sink_ahead=-window_slope(t, track.vel_down, 0.0, 2.0 * w),
             gap_after=gap_after,
             energy_sink=running_mean(t, track.vel_down + speed * decel / STANDARD_GRAVITY, w),
             spacing=_spacing(t),
         )
+
+
+def _behind(t: np.ndarray, speed: np.ndarray, window: float) -> np.ndarray:
+    """The speed's fall rate over the `window` [s] before each fix [m/s²]: the slope of its fixes there, or, for a
+    fix alone in it after a recording gap, the secant from the fix before the gap.
+
+    A fix between two gaps has no slope of its own; from the secant it is
+    seen slowing when the speed fell across the gap before it (a fix under
+    the canopy between two gaps, 15 m/s down against 45 in the free fall,
+    was taken as not yet slowing, and the deploy put in the gap after it).
+    """
+    behind = -window_slope(t, speed, window, 0.0)
+    lone = np.flatnonzero(np.diff(t) > window) + 1
+    behind[lone] = (speed[lone - 1] - speed[lone]) / (t[lone] - t[lone - 1])
+    return behind
 
 
 def _spacing(t: np.ndarray) -> float:
