@@ -720,3 +720,22 @@ def test_a_scenarios_duration_bounds_a_dispersion_as_a_typed_one_does(tmp_path, 
     for name in ("scenario", "typed"):
         assert runs[name][0] == 1
         assert "samples 2: 0 landed, 0 invalid inputs, 0 failed solves, 2 not landed" in runs[name][1]
+
+
+def test_one_sample_of_nothing_varied_repeated_is_that_sample_n_times():
+    # what a load's group that varies nothing is given (planning/load.py) in place of n solves of one jump
+    from paratrooper.planning.dispersion import repeated
+
+    jump = REPORT_JUMP.with_(duration=math.inf, numerics=dataclasses.replace(REPORT_JUMP.numerics, fidelity="fast"))
+    once = run_dispersion(jump, {}, 1, 1, workers=1)
+    many = repeated(once, 3)
+    assert many.outputs["landing_x"].tolist() == [once.outputs["landing_x"][0]] * 3
+
+
+def test_a_repeated_dispersion_counts_its_samples_as_requested():
+    from paratrooper.planning.dispersion import repeated
+
+    jump = REPORT_JUMP.with_(duration=math.inf, numerics=dataclasses.replace(REPORT_JUMP.numerics, fidelity="fast"))
+    many = repeated(run_dispersion(jump, {}, 1, 1, workers=1), 3)
+    assert many.status.tolist() == ["ok"] * 3
+    assert many.requested == 3

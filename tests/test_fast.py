@@ -114,9 +114,11 @@ def test_fast_still_outputs_every_event():
 
 
 def test_fast_ignores_the_output_step():
+    # Numerics("fast", output_step=0.1) is refused as changing nothing (tests/test_parameters.py); fast's
+    # settings given to a jump of another fidelity still sample on their grid alone
     jump = CASES["report-component"]
     a = simulate(fast(jump))
-    b = simulate(dataclasses.replace(jump, numerics=Numerics("fast", output_step=0.1)))
+    b = simulate(dataclasses.replace(jump, numerics=Numerics(output_step=0.1)), FAST)
     np.testing.assert_array_equal(a.t, b.t)
 
 

@@ -111,3 +111,35 @@ def test_a_programme_winds_on_through_a_spiral():
     from paratrooper.physics.glide import heading_table
 
     assert heading_table([[0.0, 0.0], [100.0, -3692.67]])[1, 1] == -3692.67
+
+
+@pytest.mark.parametrize("heading", [3601.0, -3600.0, 360_000.0, -360_000.0])
+def test_a_constant_heading_takes_the_rows_range(heading):
+    # measured before: a constant was refused beyond (-3600, 3600] (-3600 refused, +3600 taken), a row to
+    # ±360000 taken
+    from paratrooper.physics.glide import heading_table
+
+    assert heading_table(heading)[0, 1] == heading
+
+
+@pytest.mark.parametrize("heading", [360_000.0, -360_000.0])
+def test_a_rows_heading_may_be_the_limit_itself(heading):
+    from paratrooper.physics.glide import heading_table
+
+    assert heading_table([[0.0, heading]])[0, 1] == heading
+
+
+@pytest.mark.parametrize("programme", [360_001.0, -360_001.0])
+def test_a_constant_heading_beyond_a_thousand_turns_is_refused_with_the_limit(programme):
+    from paratrooper.physics.glide import heading_table
+
+    with pytest.raises(ParameterError, match=r"^heading_programme: .*-360000 .*360000 \[degrees\]"):
+        heading_table(programme)
+
+
+@pytest.mark.parametrize("heading", [360_001.0, -360_001.0])
+def test_a_rows_heading_beyond_a_thousand_turns_is_refused_with_the_limit(heading):
+    from paratrooper.physics.glide import heading_table
+
+    with pytest.raises(ParameterError, match=r"^heading_programme: .*-360000 .*360000 \[degrees\]"):
+        heading_table([[0.0, 0.0], [1e4, heading]])

@@ -301,3 +301,64 @@ def test_a_second_stop_during_a_dispersions_clean_up_keeps_the_first_stops_resul
         run_dispersion(jump, {"wind_x": Normal(2.0, 1.0)}, 8, 1, workers=1)
     assert stopped.value.finished == 2
     assert len(stopped.value.result.status) == 2  # the two taken before the stop, kept
+
+
+#: The tester's script: a SIGTERM after argv[1] seconds, inside stop_signals(), during three simulations.
+SIGTERM_DURING_SIMULATE = """
+import math, os, signal, sys, threading
+import paratrooper as pt
+jump = pt.Jump(drag_law="vector", wind_x=2.0, duration=math.inf)
+threading.Timer(float(sys.argv[1]), lambda: os.kill(os.getpid(), signal.SIGTERM)).start()
+try:
+    with pt.stop_signals():
+        for _ in range(3):
+            pt.simulate(jump)
+    print("no stop")
+except BaseException as e:
+    print("stopped by", type(e).__name__)
+"""
+
+
+@pytest.mark.slow
+def test_a_sigterm_inside_stop_signals_at_any_moment_leaves_no_folder(subprocess_env, tmp_path):
+    # measured before: 1 run of 40 (the tester: 2 of 75) left a folder, the stop raised inside shutil.rmtree
+    # as a model closed; 30 runs at delays from 0.3 to 4 s, each with a temporary folder of its own
+    import random
+
+    draw = random.Random(28)
+    left = []
+    for k in range(30):
+        folder = tmp_path / f"run{k}"
+        folder.mkdir()
+        delay = draw.uniform(0.3, 4.0)
+        subprocess.run(
+            [sys.executable, "-c", SIGTERM_DURING_SIMULATE, f"{delay:.3f}"],
+            capture_output=True,
+            env={**subprocess_env, "TMPDIR": str(folder)},
+            timeout=300,
+        )
+        left += [f"{delay:.3f} s: {p.name}" for p in folder.iterdir()]
+    assert left == []
+
+
+def test_a_stop_while_a_sessions_folder_is_removed_is_raised_once_it_is_gone(stop_on_usr1, gekko_tmp, monkeypatch):
+    # measured before: a SIGTERM inside stop_signals() that came while shutil.rmtree removed a closing
+    # session's folder cut the removal short, and the folder (whole, or what apm had written) stayed
+    import os
+    import shutil
+
+    from paratrooper.gekko import folders
+    from paratrooper.gekko.session import GekkoSession
+    from paratrooper.gekko.settings import GekkoOptions
+
+    rmtree = shutil.rmtree
+
+    def stopped_rmtree(*args, **kwargs):
+        signal.raise_signal(signal.SIGUSR1)  # the stop, as the removal begins
+        rmtree(*args, **kwargs)
+
+    session = GekkoSession(GekkoOptions(imode=3, nodes=2, tolerance=1e-6, max_time=60.0, max_iter=100), label="test")
+    monkeypatch.setattr(folders.shutil, "rmtree", stopped_rmtree)
+    with pytest.raises(KeyboardInterrupt):
+        session.close()
+    assert not os.path.exists(session.folder)

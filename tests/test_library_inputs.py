@@ -295,6 +295,23 @@ def test_settings_refuse_what_cannot_run_naming_the_field(field, value):
     assert info.value.parameter == field
 
 
+@pytest.mark.parametrize("tolerance", [1e-13, 1e-300, 5e-324])
+def test_settings_refuse_a_tolerance_ipopt_cannot_meet(tolerance):
+    # measured before: 1e-300 was accepted, and every solve then ended "the solver found no solution"
+    with pytest.raises(ParameterError, match=r"^tolerance: must be a finite number >= 1e-12 and <= 1 \[-\]"):
+        dataclasses.replace(FAST, tolerance=tolerance)
+
+
+def test_gekko_options_refuse_a_tolerance_ipopt_cannot_meet():
+    # the fit's and the guidance's models take the same rule as a simulation's settings
+    with pytest.raises(ParameterError, match=r"^tolerance: must be a finite number >= 1e-12"):
+        GekkoOptions(imode=4, nodes=3, tolerance=1e-300, max_time=10.0, max_iter=100)
+
+
+def test_settings_take_the_least_tolerance_allowed():
+    assert dataclasses.replace(FAST, tolerance=1e-12).tolerance == 1e-12
+
+
 @pytest.mark.parametrize(
     ("option", "message"),
     [
@@ -398,11 +415,29 @@ def test_a_dispersion_no_sample_can_be_made_of_is_refused_before_any(changes, st
     assert _dispersion_refusal(**changes).startswith(start)
 
 
-def test_a_dispersion_of_what_is_not_a_jump_is_refused():
+def test_a_dispersion_of_what_is_not_a_jump_is_refused_naming_its_argument():
+    # measured before: "jump must be a paratrooper.Jump", and run_dispersion's argument is `base`
+    from paratrooper import run_dispersion
+    from paratrooper.planning.uncertainty import Normal
+
+    with pytest.raises(TypeError, match=r"^base must be a paratrooper.Jump, got \{'a': 1\}"):
+        run_dispersion({"a": 1}, {"mass": Normal(80.0, 1.0)}, 2, 1)
+
+
+def test_a_dispersion_of_nothing_varied_is_refused():
+    # measured before: its 5 samples were the one jump solved 5 times, with a spread of 0
     from paratrooper import run_dispersion
 
-    with pytest.raises(TypeError, match="^jump must be a paratrooper.Jump, got None"):
-        run_dispersion(None, {}, 2, 1)
+    with pytest.raises(ParameterError, match=r"^uncertainty: is empty: nothing to vary"):
+        run_dispersion(REPORT_JUMP.with_(duration=math.inf), {}, 5, 1)
+
+
+def test_a_dispersion_of_nothing_varied_may_be_the_jump_once():
+    # a plan's group that varies nothing (planning/load.py) runs its jump as one sample
+    from paratrooper import run_dispersion
+
+    jump = REPORT_JUMP.with_(duration=math.inf, numerics=Numerics(fidelity="fast"))
+    assert run_dispersion(jump, {}, 1, 1, workers=1).status.tolist() == ["ok"]
 
 
 def test_a_models_mass_set_by_hand_is_checked_before_its_solve_and_the_model_stays_open():

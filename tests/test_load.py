@@ -940,3 +940,19 @@ def test_the_loads_canopy_options_are_refused_when_every_group_flies_its_own(opt
         f"paratrooper: error: {option}: is the load's canopy, and every group flies its own: it changes nothing "
         "in this jump\n"
     )
+
+
+def test_a_group_with_nothing_to_vary_runs_its_jump_once(monkeypatch):
+    # a static line takes no deploy_offset, the only input drawn: its 3 samples were its one jump solved 3 times
+    from paratrooper.planning import dispersion
+    from paratrooper.planning.plan import DropZone
+    from paratrooper.planning.uncertainty import Uniform
+
+    given = []
+    run = dispersion.run_dispersion
+    monkeypatch.setattr(dispersion, "run_dispersion", lambda *a, **k: given.append(a[1:3]) or run(*a, **k))
+    plan_load(
+        day(numerics=Numerics(fidelity="fast")), Load((BELLY, STATIC)), TARGET, 0.0, jump_run=0.0,
+        drop_zone=DropZone(radius=6000.0), uncertainty={"deploy_offset": Uniform(-50.0, 50.0)}, samples=3, seed=1,
+    )  # fmt: skip
+    assert sorted((len(uncertainty), n) for uncertainty, n in given) == [(0, 1), (1, 3)]

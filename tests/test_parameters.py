@@ -104,6 +104,31 @@ def test_numerics_validation():
         Jump(numerics={"fidelity": "report"})
 
 
+def test_an_output_step_under_the_fast_fidelity_is_refused_as_changing_nothing():
+    # measured before: accepted, and the step was ignored without a word (the command line refuses it)
+    with pytest.raises(ParameterError, match=r"^output_step: spaces the output samples, and the 'fast' fidelity"):
+        Numerics(fidelity="fast", output_step=0.5)
+
+
+def test_the_refusal_of_an_output_step_under_fast_names_the_fidelity_that_uses_it():
+    with pytest.raises(ParameterError, match=r"give the fidelity 'accurate' for samples at every output step$"):
+        Numerics(fidelity="fast", output_step=0.5)
+
+
+def test_the_fast_fidelity_takes_the_default_output_step():
+    # a jump's own to_dict() gives every key back, the output step's default included
+    assert Numerics(fidelity="fast", output_step=1.0) == Numerics(fidelity="fast")
+
+
+def test_numerics_at_another_fidelity_drop_an_output_step_that_fidelity_ignores():
+    # a dispersion's samples run at fast: the base jump's own output step is no choice of theirs
+    assert Numerics(output_step=0.5, max_iter=100).at("fast") == Numerics(fidelity="fast", max_iter=100)
+
+
+def test_numerics_at_a_fidelity_that_samples_keep_the_output_step():
+    assert Numerics(output_step=0.5).at("report").output_step == 0.5
+
+
 def test_name_must_be_text():
     with pytest.raises(ParameterError, match="^name:"):
         Jump(name="")
@@ -253,7 +278,7 @@ def test_a_roughness_above_the_reference_height_names_the_one_given(keywords, me
     [
         REPORT_JUMP,
         COMPOSED,
-        dataclasses.replace(COMPOSED, wind=TABLE, numerics=Numerics("fast", 0.5)),
+        dataclasses.replace(COMPOSED, wind=TABLE, numerics=Numerics("fast", max_iter=100)),
         dataclasses.replace(COMPOSED, wind=VeeredWind(TABLE, 0.0, -30.0), drag_law="component"),
         dataclasses.replace(COMPOSED, wind=LogProfile(-3.0, 5.0, roughness=0.1)),
         # a constant density beside lumped drag changes nothing, but a jump of objects may hold one

@@ -412,3 +412,78 @@ def test_results_with_an_infinity_are_sanitized_as_gekko_does_and_only_they(tmp_
         import shutil
 
         shutil.rmtree(m._path, ignore_errors=True)
+
+
+#: A model built and solved, and never closed: the count of this process's run folders while it lives.
+UNCLOSED = """
+import os, tempfile
+import paratrooper as pt
+model = pt.build_report_model(pt.REPORT_JUMP)
+pt.solve(model)
+print(len([name for name in os.listdir(tempfile.gettempdir()) if "gk_model" in name]))
+"""
+
+
+def test_a_model_never_closed_leaves_no_folder_once_the_interpreter_exits(subprocess_env, gekko_tmp):
+    # measured before: the folder of a model held in a variable (a notebook's) stayed in TMPDIR for good
+    done = subprocess.run(
+        [sys.executable, "-c", UNCLOSED], capture_output=True, text=True, env=subprocess_env, timeout=120
+    )
+    assert done.stdout.split() == ["1"]  # the folder was there while the model lived
+    assert sorted(p.name for p in gekko_tmp.iterdir()) == []
+
+
+def test_a_model_dropped_unclosed_has_its_folder_removed(gekko_tmp):
+    # measured before: after `del model` and gc.collect() the folder was still there
+    import gc
+
+    from paratrooper import REPORT_JUMP, build_report_model
+
+    model = build_report_model(REPORT_JUMP)
+    path = model.session.folder
+    del model
+    gc.collect()
+    assert not os.path.exists(path)
+
+
+def test_a_stop_as_a_models_block_begins_leaves_no_folder(gekko_tmp, monkeypatch):
+    # a stop signal is raised between bytecodes: one that came after build_model returned but before the
+    # caller's `with` block took the model (on entering JumpModel.__enter__) left its folder
+    import gc
+
+    from paratrooper import REPORT_JUMP, simulate
+    from paratrooper.gekko.build import JumpModel
+
+    def stopped(self):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(JumpModel, "__enter__", stopped)
+    try:
+        simulate(REPORT_JUMP)
+    except KeyboardInterrupt:
+        pass
+    gc.collect()
+    assert gk_folders(gekko_tmp) == []
+
+
+#: A model's process forks a child that exits through the interpreter's end (its atexit handlers run).
+FORKED = """
+import os, sys
+import paratrooper as pt
+model = pt.build_report_model(pt.REPORT_JUMP)
+child = os.fork()
+if child == 0:
+    sys.exit(0)
+os.waitpid(child, 0)
+print(os.path.exists(model.session.folder))
+model.close()
+"""
+
+
+@pytest.mark.skipif(not hasattr(os, "fork"), reason="os.fork is POSIX's")
+def test_a_forked_child_leaves_its_parents_folders_alone(subprocess_env, gekko_tmp):
+    # the child holds copies of the parent's models: their removal at its exit is not its to make
+    done = subprocess.run(
+        [sys.executable, "-c", FORKED], capture_output=True, text=True, env=subprocess_env, timeout=120
+    )
+    assert done.stdout.split() == ["True"]

@@ -572,3 +572,13 @@ def test_a_table_whose_lowest_row_is_farther_above_the_ground_than_a_level_spaci
 def test_a_table_spanning_the_ground_has_no_note():
     table = WindTable((0.0, 6000.0), (2.0, 5.0), (1.0, 1.0))
     assert dataclasses.replace(WHOLE, wind_table=table, ground_elevation=0.0).notes == ()
+
+
+@pytest.mark.parametrize("path", [None, b"/path/w.csv", 3], ids=["None", "bytes", "int"])
+def test_a_wind_tables_path_that_is_no_file_name_is_refused_naming_it(path):
+    # measured before: pathlib's TypeError ("expected str, bytes or os.PathLike object, not NoneType"), naming
+    # nothing; read_track refuses the same by the same rule
+    from paratrooper.physics.wind import read_wind_table
+
+    with pytest.raises(ParameterError, match=r"^path: must be a file name \(a str or a path\), got "):
+        read_wind_table(path)

@@ -138,7 +138,7 @@ def _checked(args: argparse.Namespace):
     else:
         base = jump_from_args(args)
     if _fidelity_given(args, scenario) is None:
-        base = dataclasses.replace(base, numerics=dataclasses.replace(base.numerics, fidelity="fast"))
+        base = dataclasses.replace(base, numerics=base.numerics.at("fast"))
     check_output_step(args, base)
     from paratrooper.cli.options import weather_members
 

@@ -710,7 +710,7 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
     """The jump of the scenario and the options, under the weather, before its gliding canopy."""
     from paratrooper.scenario import schema
     from paratrooper.scenario.file import apply_layer, read_scenario, scenario_data
-    from paratrooper.scenario.jump import REPORT_JUMP, Jump
+    from paratrooper.scenario.jump import REPORT_JUMP, UNUSED_INSTEAD, Jump, output_step_unused
     from paratrooper.validation import check_heading
 
     # a heading also places the jump on the map (plan, --exit), where a component table needs none
@@ -788,6 +788,9 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
             raise ParameterError(
                 partner_where[exc.parameter], f"its centre {partner[exc.parameter]:g} is not allowed: {exc.message}"
             ) from None
+        if exc.parameter == "output_step" and exc.message == output_step_unused("fast", UNUSED_INSTEAD):
+            # the library's rule, in the command line's words
+            check_output_step(args, jump_fidelity="fast")
         # a parameter the jump lacks (no deploy trigger at all) is not out of a typed one's range
         blamed = exc if merged.get(exc.parameter, 0) is None else typed_blamed(exc, layer)
         setter = SET_BY.get(blamed.parameter)
@@ -1354,14 +1357,14 @@ def check_centres(base: Any, uncertainty: dict[str, Any], where: dict[str, str],
     check_ends(base, uncertainty, heading, where)
 
 
-def check_output_step(args: argparse.Namespace, jump: Jump) -> None:
-    """Refuse a typed ``--output-step`` under the ``fast`` fidelity, which keeps samples of its own: it changes nothing."""
-    if _given(args, "output_step") is not None and jump.numerics.fidelity == "fast":
-        raise ParameterError(
-            "--output-step",
-            "spaces the output samples, and the 'fast' fidelity keeps its own (its grid's): it changes nothing in "
-            "this run; give --fidelity accurate for samples at every output step",
-        )
+def check_output_step(args: argparse.Namespace, jump: Jump | None = None, *, jump_fidelity: str | None = None) -> None:
+    """Refuse a typed ``--output-step`` under the ``fast`` fidelity (`jump`'s, or `jump_fidelity`), which keeps
+    samples of its own: it changes nothing (the library's rule, :func:`~paratrooper.scenario.jump.output_step_unused`)."""
+    from paratrooper.scenario.jump import output_step_unused
+
+    fidelity = jump.numerics.fidelity if jump is not None else jump_fidelity
+    if _given(args, "output_step") is not None and fidelity == "fast":
+        raise ParameterError("--output-step", output_step_unused("fast", "--fidelity accurate"))
 
 
 def check_table_uncertainty(

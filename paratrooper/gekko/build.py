@@ -360,7 +360,9 @@ class JumpModel:
     horizon. The discretisation (``NODES``, the grid) is fixed by the first
     solve; to change it, build a new model. GEKKO keeps a run folder for the
     model from when it is made and never removes it: :meth:`close` does, and
-    so does leaving a ``with`` block.
+    so does leaving a ``with`` block; a model never closed has it removed when
+    its GEKKO object is collected, or at the latest when the interpreter exits
+    (:class:`~paratrooper.gekko.session.GekkoSession`).
 
     Attributes
     ----------
@@ -719,10 +721,23 @@ def _check_start(start: Any, jump: Jump) -> None:
         )
 
 
-def check_jump(jump: Any) -> None:
-    """Refuse a `jump` that is not a :class:`paratrooper.Jump` (a TypeError naming ``jump``)."""
+def check_jump(jump: Any, name: str = "jump") -> None:
+    """Refuse a `jump` that is not a :class:`paratrooper.Jump`.
+
+    Parameters
+    ----------
+    jump
+        What was given.
+    name : str
+        The argument that took it, which the error names (a dispersion's ``base``).
+
+    Raises
+    ------
+    TypeError
+        ``"<name> must be a paratrooper.Jump, got ..."``.
+    """
     if not isinstance(jump, Jump):
-        raise TypeError(f"jump must be a paratrooper.Jump, got {shown(jump)}")
+        raise TypeError(f"{name} must be a paratrooper.Jump, got {shown(jump)}")
 
 
 def _per_point(name: str, values: ArrayLike | None, time: np.ndarray) -> np.ndarray | None:

@@ -12,7 +12,10 @@ moment GEKKO makes the folder, so no kill can leave an unmarked one.
 The command line, once a stop signal has ended its run, removes every
 folder of its own process (:func:`remove_own`): a signal can come between
 GEKKO making a folder and the session that removes it knowing it. The file
-system is the record; there is no registry of open models.
+system is the record; there is no registry of open models. A model that is
+never closed has its folder removed (:func:`remove`) when it is collected, or
+at the latest when the interpreter exits (its session's ``weakref.finalize``,
+:class:`paratrooper.gekko.session.GekkoSession`).
 """
 
 from __future__ import annotations
@@ -64,6 +67,22 @@ def model_name() -> str:
     return f"gk_model{next(_ids)}_{pid}_{_start_time(pid)}_{_host()}"
 
 
+def remove(folder: str | Path, owner: int | None = None) -> None:
+    """Remove the run folder `folder` and all it holds; nothing if it is gone already.
+
+    Parameters
+    ----------
+    folder : str or Path
+        The run folder.
+    owner : int, optional
+        The id of the process that made it: another process (one forked
+        from it, a pool's worker, which holds copies of its models) leaves
+        it alone. None removes it whatever the process.
+    """
+    if owner is None or owner == os.getpid():
+        shutil.rmtree(folder, ignore_errors=True)
+
+
 def _alive(pid: int, started: int) -> bool:
     try:
         os.kill(pid, 0)
@@ -96,7 +115,7 @@ def remove_own(folder: str | Path | None = None) -> list[Path]:
         if started and int(match.group(2)) and int(match.group(2)) != started:
             continue  # an earlier process with this id: remove_stale's to judge
         if entry.is_dir(follow_symlinks=False):
-            shutil.rmtree(entry.path, ignore_errors=True)
+            remove(entry.path)
             removed.append(Path(entry.path))
     return removed
 
@@ -134,6 +153,6 @@ def remove_stale(folder: str | Path | None = None) -> list[Path]:
                 continue  # this process's own folder (an earlier process with the same id is swept)
         elif _alive(pid, started):
             continue
-        shutil.rmtree(entry.path, ignore_errors=True)
+        remove(entry.path)
         removed.append(Path(entry.path))
     return removed

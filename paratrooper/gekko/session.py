@@ -15,7 +15,9 @@ The session
   removes it if this one is killed outright), and removes the folder when
   it is closed or its ``with`` block ends, whatever happened (success, a
   failed solve, an exception, ``KeyboardInterrupt`` or a stop signal under
-  :func:`paratrooper.stop_signals`);
+  :func:`paratrooper.stop_signals`); a session never closed has its folder
+  removed when its GEKKO model is collected, or at the interpreter's exit
+  (``weakref.finalize``);
 - sets GEKKO's options from one settings type,
   :class:`~paratrooper.gekko.settings.GekkoOptions`;
 - runs ``apm`` itself, in a session of its own (a Ctrl-C in the terminal
@@ -74,6 +76,7 @@ import sys
 import tempfile
 import threading
 import time
+import weakref
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import Future
 from typing import Any
@@ -82,7 +85,7 @@ from gekko import GEKKO
 
 from paratrooper.errors import ParameterError, SolveError, debug_enabled
 from paratrooper.gekko import interrupts
-from paratrooper.gekko.folders import model_name
+from paratrooper.gekko.folders import model_name, remove
 from paratrooper.gekko.settings import GekkoOptions
 
 #: Longest message of a failed solve [characters]: APMonitor's own text can be a whole model line.
@@ -189,12 +192,19 @@ class GekkoSession:
         self.output = ""
         self.closed = False
         self._folder: str | None = None
+        self._removal: weakref.finalize | None = None
         self._process: subprocess.Popen | None = None  # the apm of the solve under way
         try:
-            # a stop that comes while GEKKO makes the folder is raised once the folder is known
+            # a stop that comes while GEKKO makes the folder is raised once the folder is known, and its removal
             with interrupts.holding():
                 m = GEKKO(remote=False, name=model_name())  # the folder's name says whose it is
                 self._folder = folder(m)
+                # The folder goes with the model if the session is never closed: a model held in a notebook's
+                # variable kept it for good, and so would a stop that comes after this constructor but before
+                # the caller's `with` block holds the session (build_model's return, JumpModel.__enter__). The
+                # finalizer holds the path, not the model; it runs when GEKKO's object is collected, or at the
+                # interpreter's exit (atexit: no signal handler, no fork hook), in the process that made it only.
+                self._removal = weakref.finalize(m, _remove_unclosed, self._folder, os.getpid())
             options.apply(m)
         except BaseException:
             self.close()
@@ -208,10 +218,19 @@ class GekkoSession:
         return self._folder
 
     def close(self) -> None:
-        """Remove the run folder. Safe to call more than once."""
-        if self._folder is not None:
-            shutil.rmtree(self._folder, ignore_errors=True)
-        self.closed = True
+        """Remove the run folder. Safe to call more than once.
+
+        A stop signal that comes while the folder is removed is raised once
+        it is gone (:func:`paratrooper.gekko.interrupts.holding`).
+        """
+        # shutil.rmtree is Python between its unlinks: a SIGTERM inside stop_signals() raised in it cut the removal
+        # short, and the folder (whole, or the files apm had written last) stayed (the tester's 2 runs of 75)
+        with interrupts.holding():
+            if self._removal is not None:
+                self._removal.detach()  # removed now: nothing is left for the model's collection to do
+            if self._folder is not None:
+                remove(self._folder)
+            self.closed = True
 
     def __enter__(self) -> GekkoSession:
         return self
@@ -351,6 +370,18 @@ class GekkoSession:
         except OSError:
             return None
         return kept
+
+
+def _remove_unclosed(folder: str, owner: int) -> None:
+    """The finalizer of a session never closed: remove its `folder` if this process is its `owner`.
+
+    A stop signal that comes meanwhile is raised once the folder is gone, as
+    in :meth:`GekkoSession.close` (from a finalizer Python reports it and
+    goes on; the stop stays latched, and :func:`paratrooper.gekko.interrupts.check`
+    starts no more solves).
+    """
+    with interrupts.holding():
+        remove(folder, owner)
 
 
 def _status_only(m: GEKKO) -> bool:

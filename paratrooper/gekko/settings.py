@@ -51,9 +51,33 @@ def check_nodes(value: Any) -> int:
     return whole
 
 
+#: The least solver tolerance (GEKKO ``RTOL`` and ``OTOL``) a :class:`Settings` or :class:`GekkoOptions` takes [-].
+#: Below it IPOPT cannot meet the tolerance in double precision, and every solve ended "the solver found no
+#: solution". Measured on the report's jump (:data:`paratrooper.REPORT_JUMP`) with the bundled IPOPT: at
+#: ``fast`` 1.5e-13 still converged and 1e-13 did not; at ``accurate`` 2e-13 converged and 1e-13 did not.
+#: 1e-12 leaves a margin of about 7 over the least that converged.
+MIN_TOLERANCE = 1e-12
+
+
 def check_tolerance(value: Any) -> float:
-    """`value` as the solver's tolerance (GEKKO ``RTOL`` and ``OTOL``), in ``(0, 1]``, naming ``tolerance``."""
-    return check_number("tolerance", value, "-", low=0.0, high=1.0)
+    """`value` as the solver's tolerance (GEKKO ``RTOL`` and ``OTOL``), naming ``tolerance``.
+
+    Parameters
+    ----------
+    value
+        The tolerance given [-].
+
+    Returns
+    -------
+    float
+        `value`, in ``[MIN_TOLERANCE, 1]`` (:data:`MIN_TOLERANCE`).
+
+    Raises
+    ------
+    ParameterError
+        Naming ``tolerance``, for anything else (1e-300 was taken, and every solve then failed).
+    """
+    return check_number("tolerance", value, "-", low=MIN_TOLERANCE, low_inclusive=True, high=1.0)
 
 
 @functools.cache
@@ -161,7 +185,7 @@ class GekkoOptions:
     nodes : int
         Collocation nodes per element (``NODES``).
     tolerance : float
-        Solver tolerances (``RTOL`` and ``OTOL``).
+        Solver tolerances (``RTOL`` and ``OTOL``), from :data:`MIN_TOLERANCE` (1e-12) to 1.
     max_time : float
         Longest solve [s] (``MAX_TIME``); the session kills ``apm`` past it.
     max_iter : int
@@ -290,7 +314,7 @@ class Settings:
     nodes : int
         Collocation nodes per element (GEKKO ``NODES``), 2 to 6 (:data:`NODES_RANGE`).
     tolerance : float
-        Solver tolerances (GEKKO ``RTOL`` and ``OTOL``), in ``(0, 1]``.
+        Solver tolerances (GEKKO ``RTOL`` and ``OTOL``), from :data:`MIN_TOLERANCE` (1e-12) to 1.
     solver_options : tuple of str
         IPOPT options (GEKKO ``solver_options``). A simulation is a square
         system of equations (no objective, no degrees of freedom), so IPOPT's

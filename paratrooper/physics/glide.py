@@ -46,8 +46,10 @@ KM_PER_HOUR = 1000.0 / 3600.0
 POUND = 0.45359237
 
 
-#: The largest heading of a programme's row [degrees]: a thousand turns. A heading winds on through a spiral
-#: (a fitted canopy flight's reached -3693° in 111 rows); 1e9 degrees failed in the solve.
+#: The largest heading of a programme, a constant or a row's, either way round [degrees]: a thousand turns,
+#: the limit itself allowed. A heading winds on through a spiral (a fitted canopy flight's reached -3693° in
+#: 111 rows); 1e9 degrees failed in the solve. One limit for both: a constant was held to (-3600, 3600], and
+#: the same heading given as a row was taken.
 MAX_PROGRAMME_HEADING = 360_000.0
 
 
@@ -59,7 +61,9 @@ def heading_table(programme: Any, max_turn_rate: float | None = None) -> NDArray
     programme : float or sequence of [t, degrees]
         A constant heading [degrees from +x toward +z], or rows of the time
         since opening [s] and the heading [degrees], linear between rows and
-        held before the first and after the last.
+        held before the first and after the last. Each heading is from
+        ``-MAX_PROGRAMME_HEADING`` to ``MAX_PROGRAMME_HEADING``
+        (:data:`MAX_PROGRAMME_HEADING`, a thousand turns either way).
     max_turn_rate : float, optional
         Largest rate of turn [degrees/s] the programme may ask for.
 
@@ -70,7 +74,9 @@ def heading_table(programme: Any, max_turn_rate: float | None = None) -> NDArray
         faster than `max_turn_rate`.
     """
     if is_real(programme):
-        return np.array([[0.0, check_number("heading_programme", programme, "degrees", low=-3600.0, high=3600.0)]])
+        most = MAX_PROGRAMME_HEADING
+        heading = check_number("heading_programme", programme, "degrees", low=-most, low_inclusive=True, high=most)
+        return np.array([[0.0, heading]])
     allowed = "a heading [degrees] or rows [t, degrees] with times increasing, none before 0 [s]"
     table = number_array(programme)  # not text ("9_0" was flown as 90°), booleans or a masked row
     if table is None:

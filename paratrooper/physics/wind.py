@@ -1090,14 +1090,17 @@ def read_wind_table(path: str | Path, heading: float | None = None, *, on_map: b
     Raises
     ------
     ParameterError
-        If the file is missing, unreadable or larger than
+        Naming ``path`` if it is not a str or a path object. Naming
+        ``wind_table``, if the file is missing, unreadable or larger than
         :data:`~paratrooper.io.files.MAX_INPUT_BYTES`, a column is missing, a
         cell is not a number, the table has more than
         :data:`~paratrooper.validation.MAX_WIND_ROWS` rows, or the altitudes
         are not strictly increasing.
     """
-    from paratrooper.io.files import check_row_width, read_text, table_lines, unique_columns
+    from paratrooper.io.files import check_name, check_row_width, read_text, table_lines, unique_columns
 
+    # None and bytes were pathlib's TypeError, naming nothing: read_track's rule
+    check_name("path", path, "a file name")
     path = Path(path)
     where = repr(str(path))
     lines = table_lines(read_text(path, "wind_table", "utf-8-sig"))

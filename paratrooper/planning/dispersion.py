@@ -199,7 +199,7 @@ def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = No
     Raises
     ------
     TypeError
-        For a `base` that is no Jump.
+        For a `base` that is no Jump, naming ``base``.
     ParameterError
         Naming the argument or the parameter.
     """
@@ -207,7 +207,7 @@ def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = No
     from paratrooper.planning.uncertainty import parameter_name, polar_heading
     from paratrooper.validation import MAX_SEED, check_heading, shown
 
-    check_jump(base)
+    check_jump(base, "base")  # the argument's name: "jump must be a paratrooper.Jump" named none of run_dispersion's
     if not isinstance(uncertainty, Mapping):
         raise ParameterError(
             "uncertainty", f"must be a mapping of parameter names to distributions, got {shown(uncertainty)}"
@@ -528,6 +528,9 @@ def run_dispersion(
         ``duration`` is recorded as ``not landed``; give ``duration=math.inf``.
     uncertainty : dict of str to distribution
         Distributions by parameter name (:data:`paratrooper.planning.uncertainty.VARIABLE`).
+        Empty only with `members` (which vary the weather) or with ``n = 1``
+        (the base jump once, as one sample: :func:`repeated` makes that the
+        `n` samples of a group that varies nothing).
     n : int
         Number of samples.
     rng : numpy.random.Generator or int, optional
@@ -553,7 +556,8 @@ def run_dispersion(
         (``scripts/benchmark_dispersion.py``). At ``fast`` every sample's
         solves start from the first valid sample's solutions (warm starts,
         :func:`paratrooper.gekko.simulation.warm_starts`), the same whatever
-        the workers.
+        the workers. The base's output step is kept where the fidelity
+        samples by it (:meth:`paratrooper.Numerics.at`).
     members : mapping of int to mapping, optional
         An ensemble (:data:`Members`): each member's number and the jump
         parameters it gives (``wind_table``, ``atmosphere_table``). Each
@@ -566,6 +570,12 @@ def run_dispersion(
 
     Raises
     ------
+    TypeError
+        If `base` is not a :class:`~paratrooper.Jump`.
+    ParameterError
+        Naming the argument or the parameter that makes no dispersion
+        (:func:`check_inputs`), before any sample: an empty `uncertainty`
+        without `members` for more than one sample among them.
     DispersionInterrupted
         On Ctrl-C: running samples are let finish (their GEKKO folders are
         removed), the rest are cancelled, and the CSV keeps every sample
@@ -582,9 +592,17 @@ def run_dispersion(
     if workers is not None:
         check_whole("workers", workers)
     n = check_whole("n", n, key="samples")
+    if not uncertainty and not members and n > 1:
+        # every sample would be the base jump itself: n solves of one jump, and a spread of 0 reported as a result
+        raise ParameterError(
+            "uncertainty",
+            f"is empty: nothing to vary, and the {n} samples would be the one jump {n} times; give a distribution "
+            "(or n = 1 for the jump once)",
+        )
     check_runner(executor, progress=progress)
     if fidelity is not None:
-        base = dataclasses.replace(base, numerics=dataclasses.replace(base.numerics, fidelity=fidelity))
+        # the base's own output step is no choice about samples run at fast, which would refuse it
+        base = dataclasses.replace(base, numerics=base.numerics.at(fidelity))
     if members:
         if MEMBER in uncertainty:
             raise ParameterError("vary", f"{MEMBER!r} is drawn from the ensemble's members, not varied")
@@ -639,6 +657,43 @@ def run_dispersion(
             pool.shutdown(wait=True, cancel_futures=True)
     writer.close()
     return rows.result(base, uncertainty, seed, n)
+
+
+def repeated(result: DispersionResult, n: int) -> DispersionResult:
+    """A dispersion of one sample of nothing varied, as the `n` samples it stands for.
+
+    With nothing drawn, every sample of a dispersion is its base jump, and
+    the solve of one is the solve of each (the same inputs give the same
+    row, whatever runs it): a plan's group that varies nothing
+    (:mod:`paratrooper.planning.load`) runs its jump once,
+    ``run_dispersion(base, {}, 1, ...)``, and counts it as its `n` samples,
+    so that its probabilities are of as many samples as the other groups'.
+
+    Parameters
+    ----------
+    result : DispersionResult
+        A complete dispersion of one sample.
+    n : int
+        The samples it stands for.
+
+    Returns
+    -------
+    DispersionResult
+        Its sample's row `n` times, each with its error (if any); ``requested`` is `n`.
+    """
+    if result.status.size != 1 or not result.complete:
+        raise ParameterError("result", f"must be a complete dispersion of one sample, got {result.status.size}")
+    error = result.errors.get(0)
+    return DispersionResult(
+        base=result.base,
+        uncertainty=dict(result.uncertainty),
+        seed=result.seed,
+        inputs={k: np.repeat(v, n) for k, v in result.inputs.items()},
+        status=np.repeat(result.status, n),
+        outputs={k: np.repeat(v, n) for k, v in result.outputs.items()},
+        errors={} if error is None else dict.fromkeys(range(n), error),
+        requested=n,
+    )
 
 
 class _Lost(Exception):

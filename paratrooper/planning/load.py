@@ -1282,7 +1282,7 @@ def _with_probabilities(
     opening point (:func:`_flight`): the pilot flies the pattern to that
     point, so the wing's flight is not a drift to be dispersed.
     """
-    from paratrooper.planning.dispersion import run_dispersion
+    from paratrooper.planning.dispersion import repeated, run_dispersion
     from paratrooper.planning.plan import StickJumper, stick_probabilities
     from paratrooper.planning.uncertainty import DEPLOY_OFFSET, polar_heading
 
@@ -1299,7 +1299,7 @@ def _with_probabilities(
         wing = flight.canopy is not None
         heading = track + flight.turn
         base = flight.canopy if wing else jumps[plan.index]
-        base = dataclasses.replace(base, numerics=dataclasses.replace(base.numerics, fidelity="fast"))
+        base = dataclasses.replace(base, numerics=base.numerics.at("fast"))  # a jump's output step is not fast's
         uncertainty = dict(sampling.uncertainty or {})
         if wing or plan.group.opening_altitude is None:
             # a wingsuit opens where its planned flight ends, a static line at the exit: no pull height to spread
@@ -1311,16 +1311,24 @@ def _with_probabilities(
             result = dispersions[key]
             step(samples)
         else:
+            rng = seed if not isinstance(seed, np.random.Generator) else seed.spawn(1)[0]
+            # nothing drawn for this group (a static line's or a wing's, when only the pull height is spread):
+            # its samples are its jump, each the same row, and run_dispersion refuses to solve it `samples`
+            # times; solved once and counted as each, its probability is of as many samples as before
+            once = not uncertainty
             result = run_dispersion(
                 base,
                 uncertainty,
-                samples,
-                seed if not isinstance(seed, np.random.Generator) else seed.spawn(1)[0],
+                1 if once else samples,
+                rng,
                 heading=polar_heading(uncertainty, heading),
                 workers=sampling.workers,
                 executor=sampling.executor,
-                progress=step,
+                progress=None if once else step,
             )
+            if once:
+                result = repeated(result, samples)
+                step(samples)
             if key is not None:
                 dispersions[key] = result
         jumper = StickJumper(0, 0.0, plan.opening if wing else plan.exit, heading, plan.landing)

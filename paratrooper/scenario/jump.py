@@ -76,6 +76,7 @@ __all__ = [
     "Jump",
     "Numerics",
     "inert_parameters",
+    "output_step_unused",
 ]
 
 Fidelity = Literal["accurate", "fast", "report"]
@@ -101,7 +102,9 @@ class Numerics:
         inside an interval, 2 nodes) and therefore its printed numbers.
     output_step : float
         Spacing of the output samples [s]. The deploy instant and the end
-        are always output as well. ``"fast"`` ignores it.
+        are always output as well. ``"fast"`` keeps its grid's samples and
+        takes none (:attr:`uses_output_step`): another than the default is
+        refused there.
     max_time : float
         Longest time one GEKKO solve may take [s] (APMonitor's ``MAX_TIME``);
         a solve that takes longer fails. A jump is a few solves of under a
@@ -109,6 +112,13 @@ class Numerics:
     max_iter : int
         Most solver iterations of one solve (APMonitor's ``MAX_ITER``, whose
         default 250 this keeps).
+
+    Raises
+    ------
+    ParameterError
+        Naming the field: a value outside its range, or an `output_step`
+        other than the default under a fidelity that takes none
+        (:func:`output_step_unused`).
 
     Notes
     -----
@@ -123,6 +133,71 @@ class Numerics:
     def __post_init__(self) -> None:
         for name, setting in SETTINGS.items():
             object.__setattr__(self, name, setting.check(getattr(self, name)))
+        # the library's rule of a keyword that changes nothing, as the command line refuses --output-step under
+        # fast: Numerics("fast", output_step=0.5) ran on fast's own samples without a word. The default is no
+        # choice (a dataclass cannot tell it from one given), so a jump's to_dict() reads back
+        if not self.uses_output_step and self.output_step != SETTINGS["output_step"].default:
+            raise ParameterError("output_step", output_step_unused(self.fidelity, UNUSED_INSTEAD))
+
+    @property
+    def uses_output_step(self) -> bool:
+        """Whether the run outputs a sample every `output_step`: every fidelity but ``fast``, whose samples are its grid's."""
+        return self.fidelity not in OWN_SAMPLES
+
+    def at(self, fidelity: Fidelity) -> Numerics:
+        """These numerics at `fidelity`, the output step back at its default if that fidelity takes none.
+
+        Parameters
+        ----------
+        fidelity : {"accurate", "fast", "report"}
+            The fidelity of the copy.
+
+        Returns
+        -------
+        Numerics
+            A copy with `fidelity`; its `max_time` and `max_iter` are these.
+
+        Notes
+        -----
+        For a run that chooses the fidelity itself (a dispersion's samples
+        at ``fast``): the jump's own output step is then no choice of the
+        user's about that run, and :class:`Numerics` would refuse it there.
+        """
+        step = SETTINGS["output_step"].default if fidelity in OWN_SAMPLES else self.output_step
+        return dataclasses.replace(self, fidelity=fidelity, output_step=step)
+
+
+#: The fidelities whose output samples are their grid's own, so that an output step changes nothing there.
+OWN_SAMPLES: tuple[str, ...] = ("fast",)
+
+
+#: How the library's refusal of an unused output step (:func:`output_step_unused`) asks for the fidelity that uses it.
+UNUSED_INSTEAD = "the fidelity 'accurate'"
+
+
+def output_step_unused(fidelity: str, instead: str) -> str:
+    """The message refusing an output step under `fidelity`, which keeps samples of its own (:data:`OWN_SAMPLES`).
+
+    The one wording of the rule, for the library (:class:`Numerics`) and the
+    command line (``--output-step``).
+
+    Parameters
+    ----------
+    fidelity : str
+        The fidelity that takes no output step (``"fast"``).
+    instead : str
+        How to ask for the fidelity that does: ``"the fidelity 'accurate'"``,
+        or the option ``"--fidelity accurate"``.
+
+    Returns
+    -------
+    str
+        The message, without the parameter's name.
+    """
+    return (
+        f"spaces the output samples, and the {fidelity!r} fidelity keeps its own (its grid's): it changes nothing "
+        f"in this run; give {instead} for samples at every output step"
+    )
 
 
 @dataclass(frozen=True)
@@ -666,7 +741,7 @@ class Jump(CachedState):
         )
         drop, one_grid = self.exit.altitude - self.ground_elevation, self.numerics.fidelity == "report"
         drag = "drag_open" if self.flat["drag_open"] is not None else "canopy_diameter"
-        outputs = self.numerics.fidelity != "fast"  # which ignores the output step
+        outputs = self.numerics.uses_output_step
         check_run_length(drop, slowest, self.duration, self.numerics.output_step, one_grid, drag, outputs)
 
     def _check_wind_aloft(self) -> None:
