@@ -162,6 +162,10 @@ MAX_CANOPY_DESCENT = 12.0
 #: looked for on either side of a longer gap, never across it: the fixes after a gap of a day or a year
 #: (a logger's clock set wrong, logs run together) are not the same fall as those before it.
 JUMP_GAP = (PHYSICAL_LIMITS["altitude"][1] - PHYSICAL_LIMITS["altitude"][0]) / CANOPY_MIN_DESCENT
+#: The most of gravity a fall's acceleration is taken to be [-] when a terminal speed is read from it
+#: (:func:`_deploy_in_gap`): at 0.99 the terminal speed is ten times the vertical speed, a fall's 5 m/s
+#: half a second after its exit going to 50 m/s.
+MAX_FALL_SHARE = 0.99
 #: Deploy to canopy flight of a ram-air canopy [s] (2-5 s; 1.8-4.8 s in the shared logs), used to place
 #: a deploy inside a recording gap.
 OPENING_TIME = 3.0
@@ -481,7 +485,7 @@ class _Signals:
 
 def _behind(t: np.ndarray, speed: np.ndarray, window: float) -> np.ndarray:
     """The speed's fall rate over the `window` [s] before each fix [m/s²]: the slope of its fixes there, or, for a
-    fix alone in it after a recording gap, the secant from the fix before the gap.
+    fix alone in it after a recording gap, the secant from the fix before the gap (any other speed, the vertical's).
 
     A fix between two gaps has no slope of its own; from the secant it is
     seen slowing when the speed fell across the gap before it (a fix under
@@ -1327,12 +1331,15 @@ def _deploy_in_gap(track: Track, s: _Signals, a: int, canopy: int, exit_t: float
     :data:`OPENING_TIME` ``T`` to the canopy's descent rate ``v_c``, which it
     keeps. The deploy is the ``t_d`` at which the altitude so lost by the
     gap's end ``t_b`` is the altitude lost across the gap; the later the
-    deploy, the more is lost, so there is one. ``v_t`` is the free fall's
-    fastest vertical speed, or a belly flyer's :data:`BELLY_TERMINAL` after a
-    free fall shorter than :data:`HOP_TIME`, which has not reached it yet:
-    held at ``v_a``, the 18 m/s of a hop and pop 2 s after its exit, a gap
-    from there lost too little before any deploy, which was put at the gap's
-    end.
+    deploy, the more is lost, so there is one. ``v_t`` is the one whose drag
+    gives the vertical acceleration ``a`` over the second before the gap,
+    ``v_t = v_a/√(1 − a/g)`` (``a/g`` in 0 to :data:`MAX_FALL_SHARE`): a fall
+    at its terminal speed, or a wingsuit's steady glide, keeps ``v_a``; a hop
+    and pop 2 s after its exit, at 18 m/s and 8.7 m/s², speeds up toward
+    55 m/s (held at 18 m/s, a gap from there lost too little before any
+    deploy, which was put at the gap's end; toward the free fall's fastest
+    speed, a wingsuit BASE jump's glide at 12 m/s sped up toward its dive's,
+    and its deploy came 3 s early).
     """
     t, vd, h = s.t, s.vd, track.altitude
     b = a + 1
@@ -1340,9 +1347,10 @@ def _deploy_in_gap(track: Track, s: _Signals, a: int, canopy: int, exit_t: float
     va = float(vd[a])
     under = (t >= t[canopy]) & (t <= t[canopy] + 5.0)
     vc = float(np.median(vd[under]))
-    fell = (t >= exit_t) & (t <= t[a])
-    fastest = float(np.max(vd[fell])) if fell.any() else va
-    vt = max(fastest if t[a] - exit_t >= HOP_TIME else BELLY_TERMINAL, va) * (1.0 + TERMINAL_MARGIN)
+    # the terminal speed whose drag gives the fall's acceleration before the gap, dv/dt = g(1 − v²/v_t²)
+    rising = float(-_behind(t, vd, 2.0 * smoothing_of(t))[a]) if t[a] > exit_t else 0.0
+    share = min(max(rising / STANDARD_GRAVITY, 0.0), MAX_FALL_SHARE)
+    vt = max(va, 1.0) / math.sqrt(1.0 - share) * (1.0 + TERMINAL_MARGIN)
     lost = float(h[a] - h[b])
     alpha = math.atanh(min(max(va / vt, -0.99), 0.99))
 
