@@ -635,3 +635,61 @@ def test_a_log_ended_while_sliding_out_of_a_swoop_has_its_landing(tmp_path):
     p = jump_log(tmp_path, pieces=[*flight, (6.0, const(0.0), decaying(14.0, 1.5, 0.5))])
     assert p.landing is not None
     assert p.landing.t == pytest.approx(touchdown, abs=0.5)
+
+
+def test_two_free_fall_fixes_between_two_gaps_leave_the_deploy_in_the_second(tmp_path):
+    # 24-08-10 cut so: the two fixes between the gaps 0.5 m/s apart, their slope 2.4 m/s² of noise; measured before,
+    # taken as an opening under way, and the deploy put at a canopy fix after the second gap, 6 s late, as observed.
+    # Here the two differ by 0.8 m/s (a receiver's speed noise is 0.3-0.5 m/s a fix): a slope of 4 m/s²
+    ff = freefall()
+    wobble = lambda tau: 55.0 - 4.0 * tau  # noqa: E731
+    before = [*climb_to(4000.0), (30.0, const(0.0), const(40.0))]
+    pieces = [
+        *before,
+        (49.2, ff, decaying(40.0, 5.0, 3.0)),
+        (0.8, wobble, const(3.0)),
+        (8.0, opening(51.8), const(10.0)),
+        (600.0, const(6.0), const(10.0)),
+        (30.0, const(0.0), const(0.0)),
+    ]
+    p = jump_log(tmp_path, (DEPLOY_T - 8.9, DEPLOY_T - 0.9), (DEPLOY_T - 0.5, DEPLOY_T + 7.5), pieces=pieces)
+    assert p.deploy.status == "in_gap"
+    assert p.deploy.earliest == pytest.approx(DEPLOY_T - 0.6, abs=1e-6)
+    assert p.deploy.latest == pytest.approx(DEPLOY_T + 7.6, abs=1e-6)
+
+
+def test_a_hop_and_pops_deploy_in_a_gap_from_just_after_its_exit_is_in_it(tmp_path):
+    # the hop and pop with a gap from 0.6 s after its exit: measured before, the speed falling as the drag took the
+    # aircraft's away was taken for an opening under way, and the deploy put 0.2 s after the exit, as observed
+    pieces, exit_t = hop_and_pop()
+    text, _ = profile(pieces)
+    path = tmp_path / "log.csv"
+    path.write_text(without(text, (exit_t + 0.7, exit_t + 4.9)), encoding="utf-8")
+    p = find_phases(read_track(path))
+    assert p.deploy.status == "in_gap"
+    assert p.deploy.earliest == pytest.approx(exit_t + 0.6, abs=1e-6)
+    assert p.deploy.latest == pytest.approx(exit_t + 5.0, abs=1e-6)
+
+
+def test_an_exit_across_a_gap_before_two_falling_fixes_and_another_gap_is_in_the_first(tmp_path):
+    # 24-08-10 cut so: the two fixes between the gaps fall at 14-15 m/s; measured before, the exit was the aircraft's
+    # last fix before the first gap, 3 s early, as observed
+    # (here at 9.7 and 11.6 m/s: the first gap alone rises by less than the exit's 10 m/s)
+    p = jump_log(tmp_path, (EXIT_T - 2.9, EXIT_T + 0.9), (EXIT_T + 1.3, EXIT_T + 5.5))
+    assert p.exit.status == "in_gap"
+    assert p.exit.earliest == pytest.approx(EXIT_T - 3.0, abs=1e-6)
+    assert p.exit.latest == pytest.approx(EXIT_T + 1.0, abs=1e-6)
+
+
+def test_a_gap_over_a_hop_and_pops_exit_and_opening_under_way_holds_no_jump(tmp_path):
+    # the opening still slowing after the gap (27 to 17 m/s on the hop and pop so cut): measured before, the exit was
+    # put at the end of the aircraft's level flight 4 s before the gap, as observed, and the deploy in the gap
+    pieces, exit_t = hop_and_pop()
+    # the canopy flying at 20 m/s: 26 m/s in all 1 s into the opening, when the gap ends, and slowing at 6 m/s²
+    v_deploy = float(freefall()(np.array(4.0)))
+    pieces[4] = (8.0, opening(v_deploy), const(20.0))
+    text, _ = profile(pieces)
+    path = tmp_path / "log.csv"
+    path.write_text(without(text, (exit_t - 1.9, exit_t + 5.0)), encoding="utf-8")
+    with pytest.raises(NoJumpError, match="holds a whole free fall, its exit and its opening"):
+        find_phases(read_track(path))

@@ -454,7 +454,8 @@ class _Signals:
     force: np.ndarray
     decel: np.ndarray
     ahead: np.ndarray
-    behind: np.ndarray  # the speed's fall over the second before each fix, its own side of a gap [m/s²]
+    slowing: np.ndarray  # an opening under way over the second before each fix, its own side of a gap (_slowing)
+    rise: np.ndarray  # the vertical speed's rise over the second before each fix, its own side of a gap [m/s²]
     sink_ahead: np.ndarray  # the vertical speed's fall over the second after each fix [m/s²]
     gap_after: np.ndarray  # True at the last fix before a gap of PHASE_GAP or more
     energy_sink: np.ndarray  # total-energy sink v_d − V·(dV/dt)/g, 1-s means [m/s]
@@ -475,7 +476,8 @@ class _Signals:
             force=specific_force(track),
             decel=decel,
             ahead=-window_slope(t, speed, 0.0, 2.0 * w),
-            behind=_behind(t, speed, 2.0 * w),
+            slowing=_slowing(t, speed, track.vel_down, 2.0 * w),
+            rise=-_behind(t, track.vel_down, 2.0 * w),
             sink_ahead=-window_slope(t, track.vel_down, 0.0, 2.0 * w),
             gap_after=gap_after,
             energy_sink=running_mean(t, track.vel_down + speed * decel / STANDARD_GRAVITY, w),
@@ -485,17 +487,35 @@ class _Signals:
 
 def _behind(t: np.ndarray, speed: np.ndarray, window: float) -> np.ndarray:
     """The speed's fall rate over the `window` [s] before each fix [m/s²]: the slope of its fixes there, or, for a
-    fix alone in it after a recording gap, the secant from the fix before the gap (any other speed, the vertical's).
+    fix with fewer than three in it (one or two after a recording gap), the secant from the last fix before them.
 
-    A fix between two gaps has no slope of its own; from the secant it is
-    seen slowing when the speed fell across the gap before it (a fix under
-    the canopy between two gaps, 15 m/s down against 45 in the free fall,
-    was taken as not yet slowing, and the deploy put in the gap after it).
+    One fix has no slope, and two 0.2 s apart one of their noise; from the
+    secant across the gap they are seen slowing when the speed fell across
+    it (a fix under the canopy between two gaps, 15 m/s down against 45 in
+    the free fall, was taken as not yet slowing, and the deploy put in the
+    gap after it; two free-fall fixes between two gaps, 0.5 m/s apart, were
+    taken as slowing at 2.4 m/s², and the deploy in the gap after them was
+    missed). Any speed: the vertical's gives its rise.
     """
     behind = -window_slope(t, speed, window, 0.0)
-    lone = np.flatnonzero(np.diff(t) > window) + 1
-    behind[lone] = (speed[lone - 1] - speed[lone]) / (t[lone] - t[lone - 1])
+    held = np.arange(t.size) - np.searchsorted(t, t - window, side="left") + 1
+    few = np.flatnonzero((held < 3) & (np.arange(t.size) >= held))
+    before = few - held[few]
+    behind[few] = (speed[before] - speed[few]) / (t[few] - t[before])
     return behind
+
+
+def _slowing(t: np.ndarray, speed: np.ndarray, vd: np.ndarray, window: float) -> np.ndarray:
+    """Whether an opening is under way over the `window` [s] before each fix (:func:`_behind`'s rates).
+
+    The speed falls by more than :data:`DECELERATION` per second, and the
+    vertical speed does not rise as fast: after an exit the speed falls as
+    the drag takes the aircraft's away, the fall speeding up at nearly 1 g
+    (a hop and pop with a gap from 0.6 s after its exit had its opening
+    taken as under way before the gap, and its deploy put 0.2 s after the
+    exit, as observed).
+    """
+    return (_behind(t, speed, window) > DECELERATION) & (-_behind(t, vd, window) < DECELERATION)
 
 
 def _spacing(t: np.ndarray) -> float:
@@ -786,7 +806,9 @@ def _find_exit(track: Track, s: _Signals, start: int) -> _Boundary:
         # and the fixes after it are slower than a canopy's speed or still slowing down, as an opening's: a
         # receiver's glitch before a gap (J6 at 1 Hz: 3 to 10 m/s in the second before a 2-s gap, 6 m/s after
         # it at 52 m/s, level) looks like a fall's start, and the exit was put 8 to 10 s early
-        cut = _fall_before_gap(t, vd, a) is not None and vd[b] < vd[a]
+        # (slower after the gap, or an opening still under way there: a hop and pop 0.6 s out, at 6 m/s, is
+        # past 20 m/s while its canopy opens after a 4-s gap)
+        cut = _fall_before_gap(t, vd, a) is not None and (vd[b] < vd[a] or s.ahead[b] > DECELERATION)
         cut = cut and (s.speed[b] < CANOPY_SPEED or s.ahead[b] > DECELERATION)
         if falls or begun or cut:
             in_gap = int(a)
@@ -804,6 +826,11 @@ def _find_exit(track: Track, s: _Signals, start: int) -> _Boundary:
             )
     if in_gap is not None:
         rise = _fall_before_gap(t, vd, in_gap)
+        if rise is not None and s.gap_after[rise:in_gap].any():
+            # the fall's start is across an earlier gap: its fixes do not show when, and the exit is in that gap
+            # (24-08-10 with two fixes falling at 15 m/s between two 4-s gaps had it at the aircraft's last fix,
+            # 3 s early, as observed)
+            return _exit_in_gap(track, s, rise + int(np.argmax(s.gap_after[rise:in_gap])))
         if rise is not None:
             when = _exit_time(t, vd, rise)
             return _Boundary(max(rise, int(np.searchsorted(t, when))), when)
@@ -1010,7 +1037,8 @@ def _fall_unseen(track: Track, s: _Signals, a: int) -> bool:
     altitude falls faster than that, give or take the two fixes' vertical
     accuracy, and the flight before it descends slower than
     :data:`EXIT_MIN_DOWN` (an aircraft's, not a spiral's under the canopy)
-    while the flight after it is a canopy's: the exit and the
+    while the flight after it is a canopy's (or an opening's, canopy flight
+    within :data:`OPENING_TIME`): the exit and the
     opening are both in the gap (a hop and pop whose GPS lost its fix from
     the door to the open canopy), and no fix shows the fall
     (:func:`_across_gap`).
@@ -1022,7 +1050,14 @@ def _fall_unseen(track: Track, s: _Signals, a: int) -> bool:
         return False
     ta, tb = float(t[a]), float(t[b])
     before = (t >= ta - CANOPY_HOLD) & (t <= ta)
-    return float(np.median(s.vd[before])) < EXIT_MIN_DOWN and _canopy_between(s, tb, tb + CANOPY_HOLD)
+    # canopy flight after the gap, or an opening still under way at its end and canopy flight after it (the hop
+    # and pop with 12 s cut from 6 s before its exit, slowing from 27 to 17 m/s after the gap, had its exit put in
+    # the aircraft 4 s before the gap, as observed)
+    opened = _canopy_between(s, tb, tb + CANOPY_HOLD) or (
+        s.ahead[b] > DECELERATION and _canopy_between(s, tb + OPENING_TIME, tb + OPENING_TIME + CANOPY_HOLD)
+    )
+    seen = _fall_before_gap(t, s.vd, a) is not None  # the fall's start is in the fixes before the gap
+    return float(np.median(s.vd[before])) < EXIT_MIN_DOWN and opened and not seen
 
 
 def _holds(t: np.ndarray, vd: np.ndarray, k: int, level: float) -> bool:
@@ -1271,7 +1306,7 @@ def _opening(track: Track, s: _Signals, canopy: int, exit_: _Boundary) -> tuple[
         # at the last fix before a gap, the fall of the speed over the second before it: faster than the
         # threshold, the opening was under way before the gap (a centred window there holds one side only,
         # and its slope the noise of its last fixes: 2.9 m/s² on J6 2 s before its deploy, 1.0 in the whole log)
-        if (s.behind[k] if s.gap_after[k] else decel[k]) <= DECELERATION:
+        if (not s.slowing[k]) if s.gap_after[k] else (decel[k] <= DECELERATION):
             break
         i_deploy = k
     if i_deploy - 1 >= first and s.gap_after[i_deploy - 1]:
@@ -1302,7 +1337,7 @@ def _deploy_gap(s: _Signals, canopy: int, first: int) -> int | None:
     the canopy between two gaps of 24-08-10, 15 m/s down against 45 in the
     free fall, had its deploy put in the second gap, 8 s late and 215 m low).
     """
-    t, speed, back = s.t, s.speed, s.behind
+    t, speed = s.t, s.speed
     recorded = _recorded(t)
     best: int | None = None
     for a in np.flatnonzero(s.gap_after[first : canopy + 1])[::-1] + first:
@@ -1310,7 +1345,7 @@ def _deploy_gap(s: _Signals, canopy: int, first: int) -> int | None:
         if recorded[b] < recorded[canopy] - 10.0:
             break
         drop = speed[a] - speed[b]
-        if drop < 5.0 or back[a] >= DECELERATION:
+        if drop < 5.0 or s.slowing[a]:
             continue
         # the opening under way at the gap's end: it began in the gap, however long (an average over a
         # 10-s gap of a 3-s opening is below the threshold)
@@ -1348,7 +1383,7 @@ def _deploy_in_gap(track: Track, s: _Signals, a: int, canopy: int, exit_t: float
     under = (t >= t[canopy]) & (t <= t[canopy] + 5.0)
     vc = float(np.median(vd[under]))
     # the terminal speed whose drag gives the fall's acceleration before the gap, dv/dt = g(1 − v²/v_t²)
-    rising = float(-_behind(t, vd, 2.0 * smoothing_of(t))[a]) if t[a] > exit_t else 0.0
+    rising = float(s.rise[a]) if t[a] > exit_t else 0.0
     share = min(max(rising / STANDARD_GRAVITY, 0.0), MAX_FALL_SHARE)
     vt = max(va, 1.0) / math.sqrt(1.0 - share) * (1.0 + TERMINAL_MARGIN)
     lost = float(h[a] - h[b])
