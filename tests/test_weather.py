@@ -441,8 +441,9 @@ def test_a_files_negative_member_number_can_be_asked_for(tmp_path):
     assert read_profile(path, lat=46.5, lon=8.75, time="2020-02-22T12:00Z", member=-3).member == -3
 
 
-def test_a_level_of_infinite_geopotential_is_dropped_without_numpys_warning(tmp_path):
-    # measured before: "RuntimeWarning: invalid value encountered in divide" on stderr beside the note
+def test_a_level_of_infinite_geopotential_is_refused_without_numpys_warning(tmp_path):
+    # measured before: "RuntimeWarning: invalid value encountered in divide" on stderr beside the note; then the
+    # level was dropped as one with no value, but an infinite value is a damaged one, refused as 9999 m/s is
     import warnings
 
     def ninf(ds):
@@ -453,6 +454,6 @@ def test_a_level_of_infinite_geopotential_is_dropped_without_numpys_warning(tmp_
     path = _variant(tmp_path, "ninf.nc", ninf)
     with warnings.catch_warnings():
         warnings.simplefilter("error", RuntimeWarning)
-        profile = read_profile(path, lat=46.6, lon=8.6, time="2020-02-22T12:00Z")
-    assert np.all(np.isfinite(profile.altitude))
-    assert len(profile.altitude) == 13
+        with pytest.raises(WeatherError) as caught:
+            read_profile(path, lat=46.6, lon=8.6, time="2020-02-22T12:00Z")
+    assert str(caught.value).startswith(f"weather: '{path}': 'z' is -inf m²/s² at 800 hPa at 2020-02-22T12:00:00Z")

@@ -4,6 +4,8 @@ to west or across 0° read as the excerpt; the valid times of several runs read 
 
 from __future__ import annotations
 
+import shutil
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -123,6 +125,52 @@ def test_a_repeated_time_of_one_run_is_refused_naming_it(tmp_path):
         f"weather: '{path}': its time coordinate 'time' repeats 2020-02-22T12:00:00Z at indices 1 and 2: "
         "a time is held once in the file (it is not several runs of a forecast)"
     )
+
+
+def _time_missing(tmp_path, index: int):
+    """The excerpt (times 06, 12 and 13 UTC, ``int32`` hours, no ``_FillValue``) with the time at `index` missing.
+
+    netCDF4 writes a masked value as the type's default fill, -2147483647, and masks it when read: what a
+    writer that lost the time leaves.
+    """
+    netCDF4 = pytest.importorskip("netCDF4")
+    path = tmp_path / "time_missing.nc"
+    shutil.copyfile(OLD, path)
+    with netCDF4.Dataset(path, "a") as ds:
+        ds["time"][index] = np.ma.masked
+    return path
+
+
+@pytest.mark.parametrize("index", [0, 1, 2])
+def test_a_time_coordinate_holding_a_missing_value_is_refused_naming_it(tmp_path, index):
+    # the missing 12 UTC was dropped without a word, with the note "valid times from several runs"
+    path = _time_missing(tmp_path, index)
+    assert str(_refused(path)) == (
+        f"weather: '{path}': its time coordinate 'time' holds its missing value -2147483647 at index {index}: "
+        "its values must all be given"
+    )
+
+
+def test_a_level_coordinate_holding_a_missing_value_names_it_as_the_time_does(tmp_path):
+    # the excerpt's level is int32 without a _FillValue: a masked level is its default fill, read as NaN and
+    # named "nan", a value the file does not hold
+    netCDF4 = pytest.importorskip("netCDF4")
+    path = tmp_path / "level_missing.nc"
+    shutil.copyfile(OLD, path)
+    with netCDF4.Dataset(path, "a") as ds:
+        ds["level"][3] = np.ma.masked
+    assert str(_refused(path)) == (
+        f"weather: '{path}': its level coordinate 'level' holds its missing value -2147483647 at index 3: "
+        "its values must all be given"
+    )
+
+
+def test_describe_refuses_a_time_coordinate_holding_a_missing_value(tmp_path):
+    path = _time_missing(tmp_path, 1)
+    with pytest.raises(
+        WeatherError, match=r"its time coordinate 'time' holds its missing value -2147483647 at index 1"
+    ):
+        describe(path)
 
 
 def _runs(tmp_path, valid):

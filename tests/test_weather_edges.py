@@ -273,6 +273,11 @@ BAD = {
         _corner("u", 300.0),
         "'{path}': 'u' is 300 m/s at 800 hPa at 2020-02-22T12:00:00Z at the grid point 46.75, 8.5, outside the 150",
     ),
+    # an infinite wind was taken as no value and its level dropped, while 9999 m/s was refused
+    "corner-inf": (
+        _corner("u", np.inf),
+        "'{path}': 'u' is inf m/s at 800 hPa at 2020-02-22T12:00:00Z at the grid point 46.75, 8.5, outside the 150",
+    ),
     # heights in the opposite order put 1000 hPa kilometres up: refused as the geopotential's
     "upside-down": (_pressure_rising, "'{path}': 'z' (units 'm**2 s**-2') puts 1000 hPa at "),
 }
@@ -312,6 +317,62 @@ def test_the_reader_refuses_a_negative_temperature_as_the_weathers():
 def test_an_atmosphere_table_whose_pressure_rises_is_refused():
     with pytest.raises(ParameterError, match=r"^atmosphere_table: pressure must fall as the altitude rises; at 1000"):
         TabulatedAtmosphere((0.0, 1000.0), (288.0, 281.5), (90000.0, 95000.0), (1.09, 1.18))
+
+
+def _unfilled(tmp_path, name: str, change) -> Path:
+    """The excerpt changed by `change`, written as 64-bit floats with no ``_FillValue`` (xarray writes NaN's otherwise)."""
+    with xr.open_dataset(OLD) as ds:
+        out = change(ds.load())
+    for var in out.data_vars.values():
+        var.encoding = {"_FillValue": None}
+    path = tmp_path / name
+    out.to_netcdf(path)
+    return path
+
+
+def _fill_value(path: Path, variable: str):
+    netCDF4 = pytest.importorskip("netCDF4")
+    with netCDF4.Dataset(path) as ds:
+        return getattr(ds[variable], "_FillValue", None)
+
+
+@pytest.mark.parametrize(
+    ("variable", "value", "said"),
+    [
+        ("u", np.inf, "'u' is inf m/s"),
+        ("v", -np.inf, "'v' is -inf m/s"),
+        ("t", np.inf, "'t' is inf K"),
+        ("z", -np.inf, "'z' is -inf m²/s²"),
+    ],
+)
+def test_an_infinite_value_at_a_grid_point_is_refused_naming_where(tmp_path, variable, value, said):
+    # inf is a damaged value, not a missing one: 9999 m/s there was refused, inf was a level dropped
+    path = _unfilled(tmp_path, "inf.nc", _corner(variable, value))
+    assert _fill_value(path, variable) is None
+    with pytest.raises(WeatherError) as caught:
+        read_profile(path, lat=46.6, lon=8.6, time=TIME)
+    assert str(caught.value).startswith(
+        f"weather: '{path}': {said} at 800 hPa at 2020-02-22T12:00:00Z at the grid point 46.75, 8.5, outside the "
+    )
+
+
+def test_a_nan_without_a_fill_value_is_no_value_and_its_level_is_dropped_naming_the_field(tmp_path):
+    # NaN is the fill of floats that many writers use without saying so: the level is dropped, as for a
+    # _FillValue, and the note names the field that has no value there
+    path = _unfilled(tmp_path, "nan.nc", _corner("u", np.nan))
+    assert _fill_value(path, "u") is None
+    profile = read_profile(path, lat=46.6, lon=8.6, time=TIME)
+    assert (
+        "levels: dropped 800 hPa, where u has no value (missing or NaN) at a grid point around the point"
+        in profile.notes
+    )
+
+
+def test_a_nan_without_a_fill_value_drops_only_its_level(tmp_path):
+    path = _unfilled(tmp_path, "nan.nc", _corner("u", np.nan))
+    profile = read_profile(path, lat=46.6, lon=8.6, time=TIME)
+    assert 80000.0 not in profile.pressure
+    assert len(profile.pressure) == 13
 
 
 # --- 4, 6. options named as typed ----------------------------------------------------------------

@@ -498,3 +498,83 @@ def test_a_grib_message_shorter_than_its_own_frame_is_corrupted(tmp_path, data, 
         match=rf"is corrupted: its GRIB message 1 at byte 0 says it is \d bytes long, less than its indicator and its end \({least} bytes\)$",
     ):
         read_profile(path, lat=45.0, lon=0.0, time="2020-02-22T00:00Z")
+
+
+# --- Gaussian grids ---------------------------------------------------------------------------------
+
+
+def gaussian_grib(path: Path, sample: str) -> Path:
+    """z, t, u and v at :data:`LEVELS` on the grid of eccodes' `sample`, each linear in latitude and longitude.
+
+    A field linear in each is what bilinear interpolation gives back exactly between any four grid points,
+    however unevenly the latitudes are spaced (a Gaussian grid's are).
+    """
+    with open(path, "wb") as f:
+        for s in ("z", "t", "u", "v"):
+            for p in LEVELS:
+                h = eccodes.codes_grib_new_from_samples(sample)
+                eccodes.codes_set(h, "dataDate", 20200222)
+                eccodes.codes_set(h, "dataTime", 0)
+                eccodes.codes_set(h, "typeOfLevel", "isobaricInhPa")
+                eccodes.codes_set(h, "level", p)
+                eccodes.codes_set(h, "shortName", s)
+                eccodes.codes_set(h, "packingType", "grid_ieee")  # the values bit for bit
+                eccodes.codes_set(h, "precision", 2)
+                lat = np.asarray(eccodes.codes_get_array(h, "latitudes"), dtype=float)
+                lon = np.asarray(eccodes.codes_get_array(h, "longitudes"), dtype=float)
+                eccodes.codes_set_values(h, gaussian_field(s, p, lat, lon))
+                eccodes.codes_write(h, f)
+                eccodes.codes_release(h)
+    return path
+
+
+def gaussian_field(short: str, level: int, lat, lon):
+    """A known field at level [hPa], linear in latitude and in longitude [deg, 0..360]."""
+    height = 44330.8 * (1.0 - (level / 1013.25) ** 0.190263)
+    return {
+        "z": (height + 8.0 * (lat - 45.0)) * G0,
+        "t": 288.15 - 0.0065 * height + 0.2 * (lat - 45.0),
+        "u": 5.0 + height / 500.0 + 0.01 * lon,
+        "v": -2.0 + 0.1 * lat,
+    }[short]
+
+
+def test_a_regular_gaussian_grid_is_read(tmp_path):
+    # eccodes' N32 sample: 64 Gaussian latitudes, 128 longitudes, 2.8125° apart
+    path = gaussian_grib(tmp_path / "gg.grib2", "regular_gg_pl_grib2")
+    profile = read_profile(path, lat=45.3, lon=7.1, time="2020-02-22T00:00Z")
+    np.testing.assert_allclose(profile.wind_north, [-2.0 + 0.1 * 45.3] * len(LEVELS), rtol=0, atol=1e-9)
+
+
+def test_a_regular_gaussian_grids_latitudes_are_its_own(tmp_path):
+    path = gaussian_grib(tmp_path / "gg.grib2", "regular_gg_pl_grib2")
+    profile = read_profile(path, lat=45.3, lon=7.1, time="2020-02-22T00:00Z")
+    # N32's Gaussian latitudes around 45.3 N (eccodes' own): not the 2.8125° of an even grid
+    assert "horizontal: bilinear between latitudes 43.2542, 46.0447" in "\n".join(profile.notes)
+
+
+@pytest.mark.parametrize(
+    ("sample", "grid"), [("reduced_gg_pl_grib2", "reduced_gg"), ("rotated_ll_pl_grib2", "rotated_ll")]
+)
+def test_a_grid_that_is_not_read_is_refused_naming_it(tmp_path, sample, grid):
+    # it was "holds no field on pressure levels: z, t, u, v", as if its fields were on no pressure level
+    path = gaussian_grib(tmp_path / "other.grib2", sample)
+    with pytest.raises(WeatherError) as caught:
+        read_profile(path, lat=45.3, lon=7.1, time="2020-02-22T00:00Z")
+    assert str(caught.value) == (
+        f"weather: '{path}' has no wind (u and v on pressure levels); it holds z, t, u, v; 'z' is on a {grid} "
+        "grid, which is not read: the reader takes regular latitude-longitude (regular_ll) and regular Gaussian "
+        "(regular_gg) grids"
+    )
+
+
+def test_describe_refuses_a_reduced_gaussian_grid_in_one_line(tmp_path, capsys):
+    from paratrooper.cli.main import main
+
+    path = gaussian_grib(tmp_path / "rgg.grib2", "reduced_gg_pl_grib2")
+    assert main(["weather", str(path)]) == 2
+    assert capsys.readouterr().err.strip().splitlines() == [
+        f"paratrooper: error: weather: '{path}' holds no field on pressure levels: z, t, u, v; 'z' is on a "
+        "reduced_gg grid, which is not read: the reader takes regular latitude-longitude (regular_ll) and regular "
+        "Gaussian (regular_gg) grids"
+    ]

@@ -87,6 +87,47 @@ def test_a_temperature_in_celsius_labelled_kelvin_or_unlabelled_is_refused(tmp_p
         read_profile(path, **POINT)
 
 
+def test_a_temperature_in_kelvin_labelled_celsius_says_its_values_look_like_kelvin(tmp_path):
+    # the message advised "a temperature in °C needs its units 'degC'", the units the file already had
+    path = _variant(tmp_path, "degc.nc", _with("t", 1.0, 0.0, "degC"))
+    with pytest.raises(WeatherError) as caught:
+        read_profile(path, **POINT)
+    assert str(caught.value).endswith(
+        "outside the air's 100 to 350 K: its values look like kelvin, while its units say 'degC'; "
+        "a temperature in K needs its units 'K'"
+    )
+
+
+def test_a_temperature_in_kelvin_labelled_celsius_names_the_files_own_number(tmp_path):
+    path = _variant(tmp_path, "degc.nc", _with("t", 1.0, 0.0, "degC"))
+    with pytest.raises(
+        WeatherError,
+        match=r"^weather: '.*degc.nc': 't' \(units 'degC'\) is 5\d\d\.\d\d K \(2\d\d\.\d\d in the file\) at \d+ hPa, ",
+    ):
+        read_profile(path, **POINT)
+
+
+@pytest.mark.parametrize(
+    ("units", "said"),
+    [("K", "while its units say 'K'"), ("", "while the file states no units (read as K)")],
+)
+def test_a_temperature_in_celsius_labelled_kelvin_says_its_values_look_like_celsius(tmp_path, units, said):
+    path = _variant(tmp_path, "k.nc", _with("t", 1.0, 20.0 - ZERO_CELSIUS, units))
+    with pytest.raises(WeatherError) as caught:
+        read_profile(path, **POINT)
+    assert str(caught.value).endswith(
+        f"outside the air's 100 to 350 K: its values look like °C, {said}; a temperature in °C needs its units 'degC'"
+    )
+
+
+def test_a_temperature_neither_kelvin_nor_celsius_advises_no_units(tmp_path):
+    # a thousand times too warm is no unit's mistake the reader can name
+    path = _variant(tmp_path, "mk.nc", _with("t", 1000.0, 0.0, "K"))
+    with pytest.raises(WeatherError) as caught:
+        read_profile(path, **POINT)
+    assert str(caught.value).endswith("outside the air's 100 to 350 K: its values are neither kelvin nor °C")
+
+
 def test_pressure_levels_in_pascals_give_the_profile_of_hectopascals(tmp_path, expected):
     def pascals(ds):
         return ds.assign_coords(level=("level", ds.level.values * 100.0, {"units": "Pa"}))

@@ -13,7 +13,8 @@ files written by cfgrib (``isobaricInhPa``, ``time``/``step``/``valid_time``)
 are recognised (:data:`LEVELS`, :data:`TIMES`, :data:`MEMBERS`), and a
 level, latitude or longitude of any name by its CF ``standard_name`` or
 ``units`` (:data:`AXES`); a GRIB file's messages on the isobaric levels
-``isobaricInhPa`` and ``isobaricInPa`` of a regular grid are its fields.
+``isobaricInhPa`` and ``isobaricInPa`` of a regular latitude-longitude or
+regular Gaussian grid (:data:`GRIB_GRIDS`) are its fields.
 
 Notes
 -----
@@ -73,7 +74,7 @@ import numpy as np
 
 from paratrooper.errors import WeatherError
 from paratrooper.weather import units as unit
-from paratrooper.weather.interpolate import as_ns, coordinate_fault, iso
+from paratrooper.weather.interpolate import as_ns, coordinate_fault, iso, missing_fault
 
 #: The fields a profile uses, by role: the names (lower case) and CF standard names that hold them.
 ROLES: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
@@ -110,7 +111,9 @@ TIMES = ("valid_time", "time")
 MEMBERS = ("number", "member", "realization", "ensemble")
 #: GRIB level types that are pressure levels, with the factor of their ``level`` to Pa.
 GRIB_LEVELS = {"isobaricInhPa": 100.0, "isobaricInPa": 1.0}
-#: GRIB grids read: regular in latitude and longitude (``regular_ll``) or on Gaussian latitudes.
+#: GRIB grids read: regular in latitude and longitude (``regular_ll``) or on Gaussian latitudes with every row
+#: of the same longitudes (``regular_gg``); a reduced Gaussian grid (``reduced_gg``, rows of fewer points
+#: toward the poles) and a rotated one are not, and are named when a file's fields are on one.
 GRIB_GRIDS = ("regular_ll", "regular_gg")
 #: CF time units, in microseconds.
 _TIME_UNITS = {
@@ -242,8 +245,8 @@ class GridFile:
     """An open gridded file: its fields by role, and what the reader noticed.
 
     `unread` says, for each variable of a role that is not a field, why:
-    the coordinate its dimensions lack (for a message of a file whose
-    fields are missing).
+    the coordinate its dimensions lack, or the GRIB grid that is not read
+    (for a message of a file whose fields are missing).
     """
 
     path: Path
@@ -619,17 +622,13 @@ def _netcdf_field(ds: Any, var: Any, name: str, path: Path, notes: list[str], un
         )
         return None
     level, lat, lon = (str(axes[kind]) for kind in AXES)  # each found, just checked
-    lats = _numbers(variables[lat][:])
-    lons = _numbers(variables[lon][:])
-    levels = _numbers(variables[level][:])
-    for kind, coordinate, values, period in (
-        ("level", level, levels, None),
-        ("latitude", lat, lats, None),
-        ("longitude", lon, lons, 360.0),
-    ):
-        fault = coordinate_fault(values, period=period)
+    # checked as read, masked where missing, so that a missing value is named as the file holds it
+    read = {kind: variables[d][:] for kind, d in (("level", level), ("latitude", lat), ("longitude", lon))}
+    for kind, coordinate, period in (("level", level, None), ("latitude", lat, None), ("longitude", lon, 360.0)):
+        fault = coordinate_fault(read[kind], period=period)
         if fault is not None:
             raise WeatherError("weather", f"{_name(path)}: its {kind} coordinate {coordinate!r} {fault}")
+    levels, lats, lons = (_numbers(read[kind]) for kind in ("level", "latitude", "longitude"))
     factor = unit.pressure_factor(level, levels, _attr(variables[level], "units"), _name(path))
     stated = _attr(var, "units")
     scale, offset, note = unit.field_units(role, stated, name, _name(path))
@@ -646,8 +645,13 @@ def _netcdf_field(ds: Any, var: Any, name: str, path: Path, notes: list[str], un
         stamps = valid.reshape(())
     else:
         tvar = variables[time_name]
+        held = tvar[:]
+        # a missing time is refused as a missing level is: dropped, it was read as "times of several runs"
+        fault = missing_fault(held)
+        if fault is not None:
+            raise WeatherError("weather", f"{_name(path)}: its time coordinate {time_name!r} {fault}")
         try:
-            stamps = cf_times(_numbers(tvar[:]), _attr(tvar, "units"), _attr(tvar, "calendar"))
+            stamps = cf_times(_numbers(held), _attr(tvar, "units"), _attr(tvar, "calendar"))
         except ValueError as exc:
             raise WeatherError("weather", f"{_name(path)}: {time_name!r}: {exc}") from None
         time_dims = tuple(str(d) for d in tvar.dimensions)
@@ -895,6 +899,8 @@ def _open_grib(path: Path) -> GridFile:
     # each message of a field by (role, run, key), and the pairs that hold the same one
     seen: dict[tuple[Any, ...], Message] = {}
     twice: list[tuple[str, str, tuple[Any, ...], Message, Message]] = []
+    # why a role's messages are no field, by role: their grid
+    unread: dict[str, str] = {}
     handle: Any = None
     try:
         with quiet(), open(path, "rb") as f:
@@ -915,6 +921,13 @@ def _open_grib(path: Path) -> GridFile:
                 if short not in names:
                     names.append(short)
                 role = role_of(short)
+                if role is not None and grid[0] not in GRIB_GRIDS:
+                    # said in the refusal, else "holds no field on pressure levels" of a file of such fields
+                    unread.setdefault(
+                        role,
+                        f"{short!r} is on a {grid[0]} grid, which is not read: the reader takes regular "
+                        "latitude-longitude (regular_ll) and regular Gaussian (regular_gg) grids",
+                    )
                 if role is None or grid[0] not in GRIB_GRIDS:
                     continue
                 if role in grids and grids[role] != grid:
@@ -946,7 +959,8 @@ def _open_grib(path: Path) -> GridFile:
         if handle is not None:
             with contextlib.suppress(Exception):
                 ec.codes_release(handle)
-    return GridFile(path, "grib", fields, tuple(names), [note for note in notes if note], [])
+    reasons = tuple(reason for role, reason in unread.items() if role not in fields)
+    return GridFile(path, "grib", fields, tuple(names), [note for note in notes if note], [], reasons)
 
 
 #: The corners of a grid, so that two grids of the same size are told apart.

@@ -150,6 +150,50 @@ def bracket(coordinate: Sequence[float] | np.ndarray, value: float, *, period: f
     return ((order[j], order[j + 1]), (float(1.0 - w), float(w)), float(position))
 
 
+def missing_fault(coordinate: Any) -> str | None:
+    """What value of a coordinate is missing or not a finite number, or None if none is.
+
+    A coordinate names where (or when) each of its fields' values is: a
+    value it lacks leaves the field there at no place or time, and the CF
+    conventions allow no missing value in a coordinate variable ([1]_
+    §2.5.1). The level, latitude and longitude (:func:`coordinate_fault`)
+    and the time coordinates are refused by this one rule.
+
+    Parameters
+    ----------
+    coordinate : array_like or numpy.ma.MaskedArray
+        The values as netCDF4 reads them, masked where they are the
+        variable's ``_FillValue`` or ``missing_value`` (or, without either,
+        its type's default fill); of any number of dimensions.
+
+    Returns
+    -------
+    str or None
+        The fault, to follow the coordinate's name in a message
+        (``"holds nan at index 1: ..."``, ``"holds its missing value
+        -2147483647 at index (0, 2): ..."``).
+
+    References
+    ----------
+    .. [1] Eaton, B. et al. (2023). *NetCDF Climate and Forecast (CF) Metadata
+       Conventions*, version 1.11, §2.5.1 (missing data).
+    """
+    masked = np.ma.getmaskarray(coordinate)
+    # the file's own numbers under the mask: a fill value is named as the file holds it, not as the NaN read
+    raw = np.asarray(np.ma.getdata(coordinate))
+    numbers = raw.astype(float)
+    bad = masked | ~np.isfinite(numbers)
+    if not bad.any():
+        return None
+    k = int(np.argmax(bad.ravel()))
+    at = tuple(int(i) for i in np.unravel_index(k, bad.shape))
+    index = str(at[0]) if len(at) == 1 else str(at)
+    value = numbers.ravel()[k]
+    if masked.ravel()[k] and np.isfinite(value):
+        return f"holds its missing value {value:.10g} at index {index}: its values must all be given"
+    return f"holds {value} at index {index}: its values must be finite numbers"
+
+
 def coordinate_fault(coordinate: Sequence[float] | np.ndarray, *, period: float | None = None) -> str | None:
     """What makes a grid's coordinate one that :func:`bracket` cannot take, or None if nothing.
 
@@ -163,7 +207,8 @@ def coordinate_fault(coordinate: Sequence[float] | np.ndarray, *, period: float 
     Parameters
     ----------
     coordinate : sequence of float
-        The values, in the file's order (a level [any pressure unit], a latitude or a longitude [deg]).
+        The values, in the file's order (a level [any pressure unit], a latitude or a longitude [deg]),
+        masked where the file holds its missing value (:func:`missing_fault`).
     period : float, optional
         360 for a longitude: its steps are taken modulo `period`, so that a
         grid across 0° or 180° (350 ... 359, 0 ... 10; 179.5, -179.5) goes one
@@ -180,11 +225,10 @@ def coordinate_fault(coordinate: Sequence[float] | np.ndarray, *, period: float 
     .. [1] Eaton, B. et al. (2023). *NetCDF Climate and Forecast (CF) Metadata
        Conventions*, version 1.11, §1.3 (coordinate variable) and §5.
     """
+    missing = missing_fault(coordinate)
+    if missing is not None:
+        return missing
     grid = np.asarray(coordinate, dtype=float).ravel()
-    bad = ~np.isfinite(grid)
-    if bad.any():
-        i = int(np.argmax(bad))
-        return f"holds {grid[i]} at index {i}: its values must be finite numbers"
     if grid.size < 2:
         return None
     steps = np.diff(grid)

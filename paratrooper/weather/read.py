@@ -551,11 +551,7 @@ def _grid_profile(grid: Any, lat: float, lon: float, when: np.datetime64, member
     columns = np.vstack([pressure, altitude, values["v"], values["u"], temperature, rho])
     good = np.all(np.isfinite(columns), axis=0)
     if not good.all():
-        notes.append(
-            "levels: dropped "
-            + ", ".join(f"{p / 100:g}" for p in pressure[~good])
-            + " hPa, where a field has no value at the point"
-        )
+        notes.append(_dropped_note(pressure, good, {fields[r].name: values[r] for r in roles if r != "q"}))
     columns = columns[:, good]
     order = np.argsort(columns[1])
     columns = columns[:, order]
@@ -573,6 +569,35 @@ def _grid_profile(grid: Any, lat: float, lon: float, when: np.datetime64, member
         file_times=tuple(interp.iso(t) for t in times),
         grid_spacing=(_spacing(lats), _spacing(lons)),
         notes=tuple(notes),
+    )
+
+
+def _dropped_note(pressure: np.ndarray, good: np.ndarray, columns: dict[str, np.ndarray]) -> str:
+    """The note on the levels dropped (where `good` is False), naming the fields that have no value there.
+
+    Parameters
+    ----------
+    pressure : numpy.ndarray
+        The levels' pressures [Pa].
+    good : numpy.ndarray
+        Whether each level has every value.
+    columns : dict of str to numpy.ndarray
+        Each field's values at the levels, by its name in the file (NaN where it has none).
+
+    Returns
+    -------
+    str
+        ``"levels: dropped 800 hPa, where u has no value (missing or NaN) at a grid point around the point"``.
+    """
+    # a value missing at one grid point of the four is missing at the point: said so, so that a level the
+    # file's writer left empty is not taken for one the reader lost
+    empty = [name for name, column in columns.items() if np.isnan(column[~good]).any()]
+    which = " and ".join(empty) if empty else "a field"
+    has = "have" if len(empty) > 1 else "has"
+    return (
+        "levels: dropped "
+        + ", ".join(f"{p / 100:g}" for p in pressure[~good])
+        + f" hPa, where {which} {has} no value (missing or NaN) at a grid point around the point"
     )
 
 
@@ -634,10 +659,13 @@ def _check_grid_values(
     lons: np.ndarray,
     name: str,
 ) -> None:
-    """Refuse a grid point's temperature or wind that no air has, before it is blended with its neighbours.
+    """Refuse a grid point's value that no air has, before it is blended with its neighbours.
 
     Interpolated, one corner at 0 K read 201 K and one at 300 m/s read 85 m/s: values that pass the
-    profile's own limits, a wrong jump without a word. `raw` is ``(time, level, lat, lon)`` in SI units.
+    profile's own limits, a wrong jump without a word. An infinite value, of any field, is a damaged
+    one: blended, it made the level's value NaN, and the level was dropped as one with no value. NaN
+    is no value (the file's ``_FillValue``, or the NaN that many writers fill floats with without
+    saying so), and its level is dropped with a note. `raw` is ``(time, level, lat, lon)`` in SI units.
 
     Raises
     ------
@@ -646,19 +674,25 @@ def _check_grid_values(
     """
     from paratrooper.validation import LIMITS
 
+    given = ~np.isnan(raw)
+    infinite = np.isinf(raw)
+    units = unit.ROLE_UNITS[role]
     if role == "t":
         low, high = unit.TEMPERATURES
-        bad = np.isfinite(raw) & ((raw < low) | (raw > high))
-        allowed, units = f"the air's {low:g} to {high:g} K", "K"
+        bad = given & ((raw < low) | (raw > high))
+        allowed = f"the air's {low:g} to {high:g} K"
     elif role in ("u", "v"):
         fastest = LIMITS["wind_x"].high
-        bad = np.isfinite(raw) & (np.abs(raw) > fastest)
-        allowed, units = f"the {fastest:g} m/s a jump's wind may have ({LIMITS['wind_x'].reason})", "m/s"
+        bad = given & (np.abs(raw) > fastest)
+        allowed = f"the {fastest:g} m/s a jump's wind may have ({LIMITS['wind_x'].reason})"
     else:
+        bad = infinite
+        allowed = "the finite numbers a field may hold"
+    if not bad.any():
         return
-    if not bad.any() or bad[np.isfinite(raw)].all():
-        return  # none, or all: the file's units, which the profile's checks name with their remedy
-    k, level, j, i = (int(n) for n in np.argwhere(bad)[0])
+    if bad[given].all() and not infinite.any():
+        return  # all: the file's units, which the profile's checks name with their remedy; no unit makes inf
+    k, level, j, i = (int(n) for n in np.argwhere(infinite if infinite.any() else bad)[0])
     raise WeatherError(
         "weather",
         f"{name}: {variable!r} is {raw[k, level, j, i]:.6g} {units} at {pressures[level] / 100:g} hPa at "

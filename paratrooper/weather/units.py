@@ -217,22 +217,54 @@ def check_temperature(
     Raises
     ------
     WeatherError
-        ``"weather"``, naming the variable, its stated units, the level (or line) and the range.
+        ``"weather"``, naming the variable, its stated units, the level (or
+        line) and the range; for a file's field, what its values look like
+        beside what its units say (kelvin labelled °C, or °C labelled K).
     """
     low, high = TEMPERATURES
     bad = np.isfinite(temperature) & ((temperature < low) | (temperature > high))
     if bad.any():
         i = int(np.argmax(bad))
         level = f" at {pressure[i] / 100:g} hPa" if np.isfinite(pressure[i]) else ""
-        found = (
-            f"{variable!r} ({_stated(units)}) is {temperature[i]:.2f} K{level}, outside the air's {low:g} to {high:g} K"
-        )
+        if lines is not None:  # the layout fixes the units: nothing to relabel
+            found = f"{variable!r} ({_stated(units)}) is {temperature[i]:.2f} K{level}"
+            raise WeatherError(
+                "weather", f"line {lines[i]} of {where}: {found}, outside the air's {low:g} to {high:g} K"
+            )
+        offset = _celsius_offset(units)
+        # the file's own number beside the kelvin it was read as, when the two differ
+        own = f" ({temperature[i] - offset:.2f} in the file)" if offset else ""
+        found = f"{variable!r} ({_stated(units)}) is {temperature[i]:.2f} K{own}{level}"
         raise WeatherError(
             "weather",
-            f"{where}: {found} (a temperature in °C needs its units 'degC')"
-            if lines is None
-            else f"line {lines[i]} of {where}: {found}",
+            f"{where}: {found}, outside the air's {low:g} to {high:g} K: {_temperature_remedy(temperature, units)}",
         )
+
+
+def _celsius_offset(units: str) -> float:
+    """What the file's temperature numbers in `units` have added to be kelvin: 273.15 for °C, 0 for K or none."""
+    return UNITS["t"].get(unit_key(units), (1.0, 0.0))[1]
+
+
+def _temperature_remedy(temperature: np.ndarray, units: str) -> str:
+    """What the stated `units` of temperatures [K, as read] outside :data:`TEMPERATURES` got wrong, for a message.
+
+    The file's numbers are read the other way, as kelvin when its units say
+    °C and as °C when they say K (or nothing): if every level is then air,
+    the values are in the other unit, and the message says what they look
+    like beside what the units say, and the units they need.
+    """
+    low, high = TEMPERATURES
+    given = temperature[np.isfinite(temperature)]
+    offset = _celsius_offset(units)
+    # the file's numbers (temperature - offset) read in the other unit
+    other = given - offset if offset else given + ZERO_CELSIUS
+    if not np.all((other >= low) & (other <= high)):
+        return "its values are neither kelvin nor °C"
+    stated = f"its units say {str(units).strip()!r}" if str(units).strip() else "the file states no units (read as K)"
+    if offset:
+        return f"its values look like kelvin, while {stated}; a temperature in K needs its units 'K'"
+    return f"its values look like °C, while {stated}; a temperature in °C needs its units 'degC'"
 
 
 #: How far a level's geopotential height may be from its pressure altitude [-, m]: the layers' thickness
