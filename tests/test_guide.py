@@ -325,6 +325,21 @@ def test_a_flight_refuses_a_law_and_a_duration_it_does_not_choose(key, value):
         Flight.opening(MC6, 1000.0, **{key: value})
 
 
+@pytest.mark.parametrize(
+    ("key", "given"),
+    [
+        ("glide_canopy", {"glide_canopy": "ram-air"}),
+        ("canopy_cd", {"canopy_diameter": 7.0, "canopy_cd": 0.8}),
+        ("drag_open", {"drag_open": 5.0}),
+    ],
+)
+def test_a_flight_refuses_a_second_canopy(key, given):
+    # measured before: glide_canopy='mc6' over a 10-m/s GlideCanopy flew the MC-6 without a word; a round canopy
+    # failed "jump: must be a Jump with a GlideCanopy, got Jump(...)"
+    with pytest.raises(ParameterError, match=f"^{key}: is the canopy argument's to give"):
+        Flight.opening(MC6, 1000.0, **given)
+
+
 @pytest.mark.parametrize("key", ["altitude", "deploy_time"])
 def test_a_flight_refuses_a_jumps_exit_and_trigger_by_name(key):
     # a TypeError from inside: "Jump() got multiple values for keyword argument 'altitude'"

@@ -97,7 +97,7 @@ from paratrooper.physics.state import State
 from paratrooper.physics.triggers import Trigger
 from paratrooper.records import ReadOnly
 from paratrooper.scenario.jump import Jump, Numerics
-from paratrooper.scenario.schema import FLIGHT, PARAMETERS
+from paratrooper.scenario.schema import CANOPY_CHOICES, FLIGHT, PARAMETERS
 from paratrooper.validation import LIMITS, check_limited, check_number, check_runner, check_whole
 
 #: Width of the element in which the turn rate may change [s] (see the module notes).
@@ -298,6 +298,13 @@ class Flight(CachedState):
         }
         for name in sorted(set(scenario) & set(fixed)):  # "Jump() got multiple values for keyword argument"
             raise ParameterError(name, f"is no flight's to choose: {fixed[name]}")
+        # the canopy is the first argument: another given beside it was flown in its place (glide_canopy='mc6'
+        # over a GlideCanopy of 10 m/s flew the MC-6 without a word), and a round one failed naming the jump
+        canopies = sorted(set(scenario) & {"canopy", *(k for group in CANOPY_CHOICES for k in group)})
+        if canopies:
+            raise ParameterError(
+                canopies[0], "is the canopy argument's to give: a flight flies the canopy it is given, and no other"
+            )
         own = {"mass": canopy.reference_mass, "gravity": STANDARD_GRAVITY}
         if "air" not in scenario:  # a constant atmosphere at the canopy's own reference density
             own["air_density"] = canopy.reference_density

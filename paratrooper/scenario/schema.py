@@ -365,10 +365,12 @@ del P
 #: Alternative ways of giving the same thing: a layer (a scenario over the
 #: report's jump, the options over the scenario) that sets a key of one
 #: alternative clears what the layer below said for the other alternatives.
+#: The ways of giving the jump's canopy: a lumped drag, a round canopy's size, a gliding canopy.
+CANOPY_CHOICES: tuple[tuple[str, ...], ...] = (("drag_open",), ("canopy_diameter", "canopy_cd"), ("glide_canopy",))
 ALTERNATIVES: tuple[tuple[tuple[str, ...], ...], ...] = (
     (("deploy_time",), ("deploy_altitude",)),
     (("drag_freefall",), ("freefall_drag_area",)),
-    (("drag_open",), ("canopy_diameter", "canopy_cd"), ("glide_canopy",)),
+    CANOPY_CHOICES,
     (("wind_x", "wind_z"), ("wind_table",)),
     (("atmosphere",), ("atmosphere_table",)),
 )
