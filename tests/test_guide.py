@@ -358,3 +358,14 @@ def test_a_reachable_area_refuses_no_workers():
     # 0 was taken for one per core, which run_dispersion refuses
     with pytest.raises(ParameterError, match="^workers: must be a whole number from 1 to 1024, got 0"):
         reachable_area(Flight.opening(MC6, 300.0), 4, workers=0)
+
+
+def test_a_flight_of_a_round_canopy_jump_asks_for_the_library_keyword():
+    # measured before: "jump: needs a gliding canopy (glide_canopy, or --canopy mc6|ram-air|sport|glide)", a
+    # command-line option told to a notebook user
+    from paratrooper.gekko.guide import jump_flight
+    from paratrooper.scenario.jump import REPORT_JUMP
+
+    # the canopy is checked before the deploy point is read
+    with pytest.raises(ParameterError, match=r"^jump: needs a gliding canopy: give the jump a glide_canopy \(mc6,"):
+        jump_flight(REPORT_JUMP, None)

@@ -1575,7 +1575,10 @@ def jump_flight(jump: Any, deploy: Any, parameter: str = "jump", **changes: Any)
     """
     glide = jump.canopy if isinstance(getattr(jump, "canopy", None), GlideCanopy) else None
     if glide is None:
-        raise ParameterError(parameter, "needs a gliding canopy (glide_canopy, or --canopy mc6|ram-air|sport|glide)")
+        raise ParameterError(
+            parameter,
+            "needs a gliding canopy: give the jump a glide_canopy (mc6, ram-air, sport, glide or a GlideCanopy)",
+        )
     mass = jump.jumper.mass
     canopy = glide.loaded(mass, jump.gravity)
     limits = {"max_time": changes.pop("max_time", MAX_TIME), "max_iter": changes.pop("max_iter", MAX_ITER)}
