@@ -18,8 +18,10 @@ from paratrooper.errors import OutputError, ParameterError, WeatherError
 from paratrooper.io.geo import read_polygon
 from paratrooper.planning.plan import DropZone
 
-PLAN = ["plan", "--fidelity", "fast", "--quiet", "--seed", "1", "--workers", "1", "--target-at", "45", "7"]
+PLAN = ["plan", "--fidelity", "fast", "--quiet", "--target-at", "45", "7"]
 PLAN += ["--heading", "30", "--drag-law", "vector", "--wind-x", "3"]
+#: A plan's Monte Carlo settings, beside a drop zone and --vary (a plan without one refuses them)
+SEEDED = ["--seed", "1", "--workers", "1"]
 VARY = ["--vary", "mass=normal:80:5", "--samples", "4"]
 SQUARE = '{"type":"Polygon","coordinates":[[[7,45],[7.01,45],[7.01,45.01],[7,45.01],[7,45]]]}'
 
@@ -121,7 +123,7 @@ def test_a_gliding_canopys_option_without_one_names_the_option_typed(typed, opti
 def test_plan_and_dispersion_refuse_a_bad_centre_with_the_same_words(capsys, no_solve):
     # one rule for the nominal jump of the uncertain inputs: named by the --vary typed, not by --mass
     vary = ["--vary", "mass=normal:-5:1", "--samples", "3"]
-    planned = refused([*PLAN, *vary, "--dz-radius", "500"], capsys)  # PLAN has its --seed
+    planned = refused([*PLAN, *SEEDED, *vary, "--dz-radius", "500"], capsys)
     dispersed = refused(["dispersion", "--drag-law", "vector", *vary, "--seed", "1"], capsys)
     assert planned == dispersed
     assert planned.startswith("paratrooper: error: --vary mass=normal:-5:1: its centre -5 is not allowed: ")
@@ -188,7 +190,7 @@ def test_a_canopy_too_slow_or_too_steep_to_fly_is_refused_not_divided_by(option,
 def test_a_plans_limits_are_checked_before_any_solve(option, value, limit, capsys, no_solve, tmp_path):
     out = tmp_path / "o.json"
     zone = [] if option == "--dz-radius" else ["--dz-radius", "300"]
-    line = refused([*PLAN, *VARY, *zone, option, value, "--json", str(out)], capsys)
+    line = refused([*PLAN, *SEEDED, *VARY, *zone, option, value, "--json", str(out)], capsys)
     assert line.startswith(f"paratrooper: error: {option}: must be a finite number > 0 and <= {limit}, got ")
     assert not out.exists()
 
@@ -513,7 +515,7 @@ def test_a_drop_zone_polygon_written_lat_lon_is_refused_with_its_distance(tmp_pa
 
     path = tmp_path / "p.geojson"
     path.write_text('{"type":"Polygon","coordinates":[[[45,7],[45.01,7],[45.01,7.01],[45,7.01],[45,7]]]}')
-    line = refused([*PLAN, *VARY, "--dz-polygon", str(path)], capsys)
+    line = refused([*PLAN, *SEEDED, *VARY, "--dz-polygon", str(path)], capsys)
     head = "paratrooper: error: --dz-polygon: the target 45, 7 is outside the drop zone ("
     assert line.startswith(head)
     assert line.endswith(
@@ -531,7 +533,7 @@ def test_a_drop_zone_polygon_beside_the_target_is_refused_in_metres(tmp_path, ca
     path.write_text(
         '{"type":"Polygon","coordinates":[[[7.001,45.001],[7.01,45.001],[7.01,45.01],[7.001,45.01],[7.001,45.001]]]}'
     )
-    line = refused([*PLAN, *VARY, "--dz-polygon", str(path)], capsys)
+    line = refused([*PLAN, *SEEDED, *VARY, "--dz-polygon", str(path)], capsys)
     assert line.startswith("paratrooper: error: --dz-polygon: the target 45, 7 is outside the drop zone (136 m from ")
 
 

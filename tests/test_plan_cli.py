@@ -266,3 +266,13 @@ def test_each_output_is_checked_once_before_the_work_and_written_to_that_target(
     assert main([*args, *given]) == 0, capsys.readouterr().err
     assert sorted(checked) == sorted(outputs)
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted(outputs.values())
+
+
+@pytest.mark.parametrize(("option", "value"), [("--samples", "7"), ("--seed", "5"), ("--workers", "3")])
+def test_a_plan_without_a_monte_carlo_refuses_its_settings(option, value, capsys):
+    # measured before: exit 0 and a plain plan, the samples, seed and workers dropped without a word
+    from paratrooper.cli.main import main
+
+    status = main(["plan", "--target-at", "45", "7", "--heading", "30", option, value, "--quiet"])
+    assert status == 2
+    assert capsys.readouterr().err.startswith(f"paratrooper: error: {option}: is for ")

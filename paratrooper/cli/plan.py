@@ -49,6 +49,10 @@ from paratrooper.validation import counted, is_real
 __all__ = ["add_geo_options", "add_parser", "exit_frame", "run", "with_geographic", "write_geo", "write_text"]
 
 
+#: Monte Carlo samples of a drop zone's probabilities when --samples is not given.
+SAMPLES = 200
+
+
 def add_parser(sub: Any) -> None:
     """The ``plan`` subcommand: the jump options of ``simulate``, the target, the stick, the drop zone, the outputs."""
     parser = sub.add_parser(
@@ -128,7 +132,7 @@ def add_parser(sub: Any) -> None:
         metavar="PARAM=DIST:A:B",
         help="an uncertain parameter, as for dispersion (repeatable)",
     )
-    dz.add_argument("--samples", type=whole_option, default=200, metavar="N", help="Monte Carlo samples (default 200)")
+    dz.add_argument("--samples", type=whole_option, metavar="N", help=f"Monte Carlo samples (default {SAMPLES})")
     dz.add_argument(
         "--seed", type=whole_option, metavar="K", help="seed of the random generator (default: a fresh one, printed)"
     )
@@ -237,7 +241,8 @@ def _checked(args: argparse.Namespace, stick: bool = True) -> tuple[dict[str, An
     p = args.min_probability
     if p is not None and not (0.0 < p <= 1.0):
         raise ParameterError("--min-probability", f"must be a probability > 0 and <= 1, got {p:g}")
-    check_whole("samples", args.samples)
+    if args.samples is not None:
+        check_whole("samples", args.samples)
     if args.workers is not None:
         check_whole("workers", args.workers)
     check_seed(args.seed)
@@ -274,6 +279,17 @@ def _checked(args: argparse.Namespace, stick: bool = True) -> tuple[dict[str, An
         raise ParameterError("--vary", "a drop-zone probability needs uncertain inputs: give --vary PARAM=DIST:A:B")
     if p is not None and zone is None:
         raise ParameterError("--min-probability", "needs a drop zone (--dz-radius or --dz-polygon) and --vary")
+    # a plan without a Monte Carlo drew nothing: its samples and seed were dropped without a word
+    for option, value in (("--samples", args.samples), ("--seed", args.seed)):
+        if value is not None and not (zone is not None and uncertainty):
+            raise ParameterError(
+                option,
+                "is for the Monte Carlo of a drop zone's probabilities: give a drop zone and --vary, or leave it out",
+            )
+    if args.workers is not None and zone is None and args.reachable_area is None:
+        raise ParameterError(
+            "--workers", "is for a drop zone's Monte Carlo or --reachable-area: give one of them, or leave it out"
+        )
     from paratrooper.cli.cluster import check_cluster
 
     check_cluster(
@@ -343,7 +359,7 @@ def _checked(args: argparse.Namespace, stick: bool = True) -> tuple[dict[str, An
         "airspeed": getattr(args, "airspeed", None),
         "drop_zone": zone,
         "uncertainty": uncertainty or None,
-        "samples": args.samples,
+        "samples": SAMPLES if args.samples is None else args.samples,
         "seed": seed,
         "workers": args.workers,
         "min_probability": p,
