@@ -321,7 +321,8 @@ def check_column(parameter: str, name: str, values: Any, where: str = "", *, too
     work. `where` says where the table comes from (such as ``" in 'FILE'"``);
     `too_many` is added to the message of a table that is too long (what to do).
     """
-    if isinstance(values, (str, bytes)) or not hasattr(values, "__len__") or isinstance(values, (dict, set)):
+    # a 0-d array has __len__ but no length: len() was a TypeError naming nothing
+    if isinstance(values, (str, bytes, dict, set)) or not hasattr(values, "__len__") or getattr(values, "ndim", 1) == 0:
         raise ParameterError(parameter, f"column {name!r}{where} must be a list of numbers")
     if len(values) > MAX_WIND_ROWS:
         raise ParameterError(parameter, f"has {len(values)} rows{where}, at most {MAX_WIND_ROWS}{too_many}")

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from paratrooper.errors import ParameterError
-from paratrooper.logs.fit import FitError, check_band_height, fit_freefall
+from paratrooper.logs.fit import FitError, check_band_height, fit_freefall, segment
 from paratrooper.logs.tracks import format_flysight, read_track
 from tests.test_tracks import fixes
 
@@ -18,6 +18,21 @@ def test_too_short_a_free_fall_is_not_fitted(tmp_path):
         fit_freefall(track, 0.0, 8.0)
     with pytest.raises(FitError, match="too short to fit: 8.0 s of free fall, at least 10 s"):
         fit_freefall(track, 0.0, 8.0, holdout=1.0)  # too short whatever is held out: the log's, not the holdout's
+
+
+def test_a_deploy_0_2_s_after_the_exit_leaves_a_free_fall_too_short_to_fit():
+    # a hop and pop whose deploy was found 0.2 s after its exit (a recording gap after it) gave the window
+    # 822.4 to 821.6 s, which the fit refused as a bad argument: "t_end: must be a finite number > 822.4 [s]"
+    with pytest.raises(
+        FitError,
+        match=r"^the free fall is too short to fit: 0\.0 s of free fall to fit \(0\.2 s from the exit to the "
+        r"deploy, less the 1 s before it\), at least 10 s are needed$",
+    ):
+        segment(822.4, 822.6)
+
+
+def test_a_free_fall_of_10_s_to_fit_is_the_window_from_the_exit_to_1_s_before_the_deploy():
+    assert segment(100.0, 111.0) == (100.0, 110.0)
 
 
 def test_a_holdout_that_leaves_under_10_s_is_refused_naming_it(tmp_path):
@@ -158,14 +173,13 @@ def test_a_free_fall_of_too_few_fixes_for_two_bands_has_no_band_height(tmp_path)
 def test_the_default_band_height_a_free_fall_cannot_take_is_dropped_with_a_line(tmp_path):
     # 116 fixes over 460 m (to 1 s before the deploy): the default 500-m bands would be one band
     from argparse import Namespace
-    from types import SimpleNamespace
 
     from paratrooper.cli.fit import _bands
 
     track = band_log(tmp_path, 120)
-    phases = SimpleNamespace(exit=SimpleNamespace(t=0.0), deploy=SimpleNamespace(t=24.0))
+    window = segment(0.0, 24.0)  # an exit at 0 s and a deploy at 24 s
     default = Namespace(no_bands=False, band_height=None, holdout=0.0)
-    assert _bands(default, track, phases) == (
+    assert _bands(default, track, window) == (
         None,
         "no banded wind with the default --band-height 500: must be under the 460 m the fitted free fall spans "
         "(one band is no banded wind), got 500 m",
@@ -174,14 +188,13 @@ def test_the_default_band_height_a_free_fall_cannot_take_is_dropped_with_a_line(
 
 def test_a_typed_band_height_a_free_fall_cannot_take_is_refused(tmp_path):
     from argparse import Namespace
-    from types import SimpleNamespace
 
     from paratrooper.cli.fit import _bands
 
     track = band_log(tmp_path, 120)
-    phases = SimpleNamespace(exit=SimpleNamespace(t=0.0), deploy=SimpleNamespace(t=24.0))
+    window = segment(0.0, 24.0)  # an exit at 0 s and a deploy at 24 s
     with pytest.raises(ParameterError, match=r"^band_height: must be under the 460 m"):
-        _bands(Namespace(no_bands=False, band_height=500.0, holdout=0.0), track, phases)
+        _bands(Namespace(no_bands=False, band_height=500.0, holdout=0.0), track, window)
 
 
 def test_the_phases_of_a_jump_are_not_a_track_to_fit(tmp_path):

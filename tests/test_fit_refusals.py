@@ -12,10 +12,11 @@ from pathlib import Path
 
 import pytest
 
-from paratrooper.cli.log_options import check_distinct_jumps
+from paratrooper.cli.log_options import check_distinct_fixes, check_distinct_jumps
+from paratrooper.errors import ParameterError
 from paratrooper.logs.phases import find_jumps
 from paratrooper.logs.tracks import read_track
-from tests.test_tracks_cli import BASE, one_line, run
+from tests.test_tracks_cli import BASE, WARMUP, one_line, run
 
 #: The options of a quick fit: no fit runs in these tests, which all refuse before it.
 QUICK = ("--no-varying", "--workers", "1")
@@ -34,12 +35,55 @@ def written(folder: Path, name: str, lines: list[str]) -> Path:
 
 
 def raised(rows: list[str]) -> list[str]:
-    """`rows` 0.37 m higher: another device's fixes of the same jump, none of them the log's own."""
+    """`rows` 0.37 m higher and 0.37 m north: another device's fixes of the same jump, none of them the log's own.
+
+    Its positions are other than the log's: a copy's, the same positions and velocities under another
+    altitude, is refused as the same fixes (:func:`test_a_copy_under_another_clock_and_altitude_is_refused`).
+    """
     out = []
     for cells in csv.reader(rows):
+        cells[1] = f"{float(cells[1]) + 3.3e-6:.7f}"  # 0.37 m of latitude
         cells[3] = f"{float(cells[3]) + 0.37:.3f}"
         out.append(",".join(cells) + "\n")
     return out
+
+
+def moved(rows: list[str], day: str, hour: str, metres: float) -> list[str]:
+    """`rows` on another `day` and `hour` (still written as UTC) with their hMSL `metres` higher: the log's own fixes.
+
+    What a copy of the jump keeps: its positions and velocities, fix for fix, under another clock (local time
+    written as UTC) and another altitude (heights above the landing ground).
+    """
+    out = []
+    for cells in csv.reader(rows):
+        assert cells[0].startswith("2017-06-05T08:")
+        cells[0] = cells[0].replace("2017-06-05T08:", f"{day}T{hour}:")
+        cells[3] = f"{float(cells[3]) + metres:.3f}"
+        out.append(",".join(cells) + "\n")
+    return out
+
+
+def deployed_after_the_exit(monkeypatch, name: str) -> None:
+    """The log `name`'s jump found with its deploy 0.2 s after its exit, as a recording gap after a hop's exit gave it.
+
+    Made by hand, whatever the phases find in it: the fit must refuse the window such a deploy leaves,
+    however the phases come to it.
+    """
+    import dataclasses
+
+    from paratrooper.logs import phases as module
+
+    real = module.find_jumps
+
+    def found(track):
+        jumps = real(track)
+        if Path(track.source).name != name:
+            return jumps
+        first = jumps[0]
+        early = dataclasses.replace(first, deploy=dataclasses.replace(first.deploy, t=first.exit.t + 0.2))
+        return (early, *jumps[1:])
+
+    monkeypatch.setattr(module, "find_jumps", found)
 
 
 def thinned(folder: Path) -> Path:
@@ -202,3 +246,72 @@ def test_a_copy_of_a_log_in_seconds_without_its_utc_is_refused_by_its_fixes(tmp_
         + re.escape(f" with LOG 1 ({str(BASE)!r}), the same jump: give each log once"),
         one_line(err),
     ), err
+
+
+#: The refusal of a free fall whose deploy is 0.2 s after its exit (:func:`deployed_after_the_exit`).
+TOO_SHORT = (
+    "the free fall is too short to fit: 0.0 s of free fall to fit (0.2 s from the exit to the deploy, less the 1 s "
+    "before it), at least 10 s are needed"
+)
+
+
+def test_a_deploy_0_2_s_after_the_exit_fits_nothing(tmp_path, capsys, monkeypatch):
+    # measured before: exit 2, "paratrooper: error: t_end: must be a finite number > 822.4 [s], got 821.6"
+    deployed_after_the_exit(monkeypatch, BASE.name)
+    status, out, err = run(capsys, "fit", BASE, *QUICK, "--no-bands")
+    assert status == 1
+
+
+def test_a_deploy_0_2_s_after_the_exit_is_refused_as_a_free_fall_too_short(tmp_path, capsys, monkeypatch):
+    deployed_after_the_exit(monkeypatch, BASE.name)
+    status, out, err = run(capsys, "fit", BASE, *QUICK, "--no-bands")
+    assert one_line(err) == f"paratrooper: nothing fitted: {TOO_SHORT}"
+
+
+def test_a_deploy_0_2_s_after_the_exit_among_several_logs_is_left_aside(tmp_path, capsys, monkeypatch):
+    # measured before: the whole run ended on "t_end: must be a finite number > ...", the other logs' fits lost
+    deployed_after_the_exit(monkeypatch, BASE.name)
+    status, out, err = run(capsys, "fit", BASE, WARMUP, *QUICK, "--no-bands")
+    assert f"  not fitted: {TOO_SHORT}" in out.splitlines()
+
+
+def test_several_logs_of_which_none_can_be_fitted_give_no_jumpers_drag(tmp_path, capsys, monkeypatch):
+    deployed_after_the_exit(monkeypatch, BASE.name)
+    status, out, err = run(capsys, "fit", BASE, WARMUP, *QUICK, "--no-bands")
+    assert status == 1
+
+
+@pytest.mark.slow
+def test_the_other_logs_are_fitted_beside_a_deploy_0_2_s_after_the_exit(tmp_path, capsys, monkeypatch):
+    later = a_day_later(tmp_path, base_parts()[1])
+    deployed_after_the_exit(monkeypatch, BASE.name)
+    status, out, err = run(capsys, "fit", BASE, later, *QUICK, "--no-bands")
+    assert [line for line in out.splitlines() if line.startswith("fitted free fall ")] != []
+
+
+@pytest.mark.parametrize(
+    ("day", "hour", "metres"),
+    [("2017-06-05", "10", -44.661), ("2017-06-06", "08", 0.01)],
+    ids=["two_hours_later_above_the_ground", "a_day_later_1_cm_higher"],
+)
+def test_a_copy_under_another_clock_and_altitude_is_refused(tmp_path, day, hour, metres):
+    # measured before: J3 with every time 2 h later and its hMSL 44.661 m lower (above its landing ground) passed
+    # as a second jump, the jumper's drag from 2 fits with a spread of 0.3 %; a day later and 1 cm higher too
+    header, rows = base_parts()
+    copy = written(tmp_path, "copy.CSV", header + moved(rows, day, hour, metres))
+    tracks = [read_track(BASE), read_track(copy)]
+    with pytest.raises(
+        ParameterError,
+        match=re.escape(f"LOG 2: {str(copy)!r} holds the same fixes as LOG 1 ({str(BASE)!r}), the same jump"),
+    ):
+        check_distinct_fixes([BASE, copy], tracks)
+
+
+def test_fit_refuses_a_copy_under_another_clock_and_altitude_before_any_fit(tmp_path, capsys):
+    header, rows = base_parts()
+    copy = written(tmp_path, "copy.CSV", header + moved(rows, "2017-06-05", "10", -44.661))
+    status, out, err = run(capsys, "fit", BASE, copy, *QUICK, "--no-bands")
+    assert one_line(err) == (
+        f"paratrooper: error: LOG 2: {str(copy)!r} holds the same fixes as LOG 1 ({str(BASE)!r}), the same jump: "
+        "give each log once"
+    )

@@ -294,3 +294,35 @@ def test_the_example_scenario_is_a_gliding_jump():
     assert isinstance(jump.canopy, GlideCanopy)
     assert jump.canopy.heading_programme[1] == (10.0, 180.0)
     assert jump.flat["deploy_altitude"] == 1000.0
+
+
+@pytest.mark.parametrize(
+    ("canopy", "mass"),
+    [("ram-air", 999.9), ("ram-air", 1000.0), (GlideCanopy(10.0, 2.5, 20.0, reference_mass=0.01), 120.0)],
+    ids=["ram-air at 999.9 kg", "ram-air at 1000 kg", "a 0.01 kg reference mass at 120 kg"],
+)
+def test_a_canopy_loaded_past_its_limits_is_refused_when_the_jump_is_made(canopy, mass):
+    # measured before: the jump was simulated, then summary() and to_json() raised reference_mass or airspeed
+    with pytest.raises(ParameterError) as info:
+        Jump(glide_canopy=canopy, drag_law="vector", deploy_altitude=1000.0, deploy_time=None, mass=mass)
+    assert info.value.parameter == "mass"
+
+
+def test_a_loaded_canopys_refusal_says_the_masses_the_canopy_flies():
+    # measured before: "reference_mass: ... <= 1000 [kg], got 1000.24", a key the user never typed, g-scaled
+    with pytest.raises(ParameterError) as info:
+        Jump(glide_canopy="ram-air", drag_law="vector", deploy_altitude=1000.0, deploy_time=None, mass=999.9)
+    assert "to 999.6 kg for the glide canopy 'ram-air'" in info.value.message
+
+
+def test_the_results_steady_descent_refuses_the_mass_as_the_jump_does():
+    # the export's check (steady_descent) and the Jump's are the one loaded(): they cannot disagree
+    with pytest.raises(ParameterError) as info:
+        RAM_AIR.steady_descent(999.9, 9.81, 1.225)
+    assert info.value.parameter == "mass"
+
+
+def test_a_canopy_loaded_to_its_limit_is_a_jump():
+    # the bound said is one the jump takes
+    jump = Jump(glide_canopy="ram-air", drag_law="vector", deploy_altitude=1000.0, deploy_time=None, mass=999.6)
+    assert jump.jumper.mass == 999.6

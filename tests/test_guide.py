@@ -369,3 +369,30 @@ def test_a_flight_of_a_round_canopy_jump_asks_for_the_library_keyword():
     # the canopy is checked before the deploy point is read
     with pytest.raises(ParameterError, match=r"^jump: needs a gliding canopy: give the jump a glide_canopy \(mc6,"):
         jump_flight(REPORT_JUMP, None)
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda flight: guide(flight, (100.0, 0.0), step=1e-9),
+        lambda flight: fly(flight, 0.0, step=0.1),
+        lambda flight: farthest(flight, 0.0, step=0.1),
+    ],
+    ids=["guide", "fly", "farthest"],
+)
+def test_a_step_finer_than_the_grid_allows_is_refused_before_any_solve(call):
+    # measured before: step=1e-9 was lengthened to 125 s/600 without a word, after 342 s of solves
+    from paratrooper.physics.glide import GlideCanopy
+
+    with pytest.raises(ParameterError) as info:
+        call(Flight.opening(GlideCanopy(10.0, 2.5, 20.0), 500.0))
+    assert info.value.parameter == "step"
+
+
+def test_a_too_fine_step_says_the_least_step_for_the_flight():
+    from paratrooper.physics.glide import GlideCanopy
+
+    with pytest.raises(ParameterError) as info:
+        fly(Flight.opening(GlideCanopy(10.0, 2.5, 20.0), 500.0), 0.0, step=0.1)
+    # 500 m at 4 m/s: 125 s in at most 600 elements
+    assert info.value.message.startswith("must be at least 0.209 s for the 125 s under canopy")

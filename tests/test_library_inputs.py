@@ -799,7 +799,13 @@ def _members():
 @pytest.mark.parametrize(
     ("base", "uncertainty", "members", "parameter", "says"),
     [
-        ({}, {"wind_x": ("normal", 0.0, 1.0)}, True, "members[1]", "give either a wind table or wind_x/wind_z"),
+        (
+            {},
+            {"wind_x": ("normal", 0.0, 1.0)},
+            True,
+            "uncertainty 'wind_x'",
+            "varied by uncertainty and replaced by member 1's wind_table",
+        ),
         ({}, {"member": ("choice", 1.0)}, False, "uncertainty 'member'", "give the members"),
         ({"wind_x": 5.0}, {"mass": ("normal", 80.0, 1.0)}, True, "members[1]", "replaces the base jump's wind_x (5.0)"),
     ],
@@ -818,6 +824,30 @@ def test_an_ensembles_members_are_checked_with_the_inputs_before_any_sample(
         check_inputs(jump, made, None, 1, _members() if members else None)
     assert info.value.parameter == parameter
     assert says in info.value.message
+
+
+@pytest.mark.parametrize(
+    ("uncertainty", "member", "parameter"),
+    [
+        ({"wind_z": (3.0, 1.0)}, {"wind_z": -10.0}, "uncertainty 'wind_z'"),
+        ({"mass": (80.0, 1.0)}, {"mass": 200.0}, "uncertainty 'mass'"),
+        ({"wind_speed": (3.0, 1.0), "wind_direction": (90.0, 5.0)}, {"wind_z": -10.0}, "uncertainty 'wind_direction'"),
+        ({"deploy_offset": (0.0, 50.0)}, {"deploy_altitude": 900.0}, "uncertainty 'deploy_offset'"),
+    ],
+    ids=["wind_z", "mass", "a polar wind's component", "a pull offset's altitude"],
+)
+def test_a_parameter_varied_and_set_by_a_member_is_refused_before_any_sample(uncertainty, member, parameter):
+    # measured before: the member's value was flown by every sample, and the draws recorded as the inputs
+    from paratrooper.planning.dispersion import run_dispersion
+    from paratrooper.planning.uncertainty import Normal
+
+    jump = REPORT_JUMP.with_(drag_law="vector", wind_x=2.0, wind_z=3.0, duration=math.inf, deploy_altitude=1000.0)
+    made = {k: Normal(*v) for k, v in uncertainty.items()}
+    heading = 0.0 if "wind_speed" in uncertainty else None
+    with pytest.raises(ParameterError) as info:
+        run_dispersion(jump, made, 3, 1, heading=heading, fidelity="fast", members={1: member})
+    assert info.value.parameter == parameter
+    assert "varied by uncertainty and set by member 1" in info.value.message
 
 
 @pytest.mark.slow

@@ -258,6 +258,18 @@ def test_no_jump_spans_a_gap_of_a_year(tmp_path):
     assert jumps[0].exit.time == "2018-06-05T08:03:39.600Z"
 
 
+def test_a_slope_after_a_gap_of_a_year_is_the_rate_of_its_own_fixes():
+    # the running sums were taken about the log's first fix: a year later, t² of 1e15 s² swamped a window's
+    # spread of 0.1 s², and a fall at 20 m/s had a slope of a few m/s (velD refused as not the altitude's rate)
+    from paratrooper.logs.signals import smoothed_derivative
+
+    since = np.arange(0.0, 40.0, 0.2)
+    t = np.concatenate([since, 31_536_080.0 + since])
+    altitude = np.concatenate([1000.0 - 20.0 * since, 4000.0 - 20.0 * since])
+    # the times themselves hold 4e-9 s of round-off a year on: a micrometre per second of slope
+    assert_allclose(smoothed_derivative(t, altitude)[200:], -20.0, rtol=0, atol=1e-6)
+
+
 def test_a_free_fall_is_not_a_year_long(tmp_path):
     jumps = find_jumps(read_track(year_gap_log(tmp_path)))
     # the whole free fall of BASE lasts 32 s: the part after the gap is less
@@ -452,6 +464,121 @@ def test_a_flysight2_col_line_swapping_velN_and_velE_is_noted_as_the_velocities_
 def test_a_flysight2_col_line_swapping_lat_and_lon_is_noted_as_the_positions_swapped(tmp_path):
     message = _mismatch(read_track(_columns_swapped(tmp_path / "TRACK.CSV", "lat,lon")))
     assert re.search(r"with lat and lon exchanged they agree \(\d\.\d %\): lat and lon look swapped$", message)
+
+
+def _col_line(target: Path, columns: str) -> Path:
+    """``skyderby-fs2-excerpt.CSV`` with its ``$COL,GNSS`` line naming `columns` (``"velN,velD,velE"``) after hMSL."""
+    text = (DATA / "skyderby-fs2-excerpt.CSV").read_text()
+    header = "$COL,GNSS,time,lat,lon,hMSL,velN,velE,velD,hAcc,vAcc,sAcc,numSV"
+    assert header in text
+    target.write_text(text.replace(header, header.replace("velN,velE,velD", columns)))
+    return target
+
+
+def _without_column(source: Path, target: Path, name: str) -> Path:
+    """The FlySight 2 log `source` without its column `name` (from its ``$COL``, ``$UNIT`` and ``$GNSS`` lines)."""
+    lines = source.read_text().splitlines()
+    (col,) = [line for line in lines if line.startswith("$COL,GNSS,")]
+    j = col.split(",").index(name)
+    out = []
+    for line in lines:
+        cells = line.split(",")
+        if cells[0] in ("$COL", "$UNIT"):
+            del cells[j]
+        elif cells[0] == "$GNSS":
+            del cells[j - 1]  # a record has no "GNSS" cell after its "$GNSS"
+        out.append(",".join(cells))
+    target.write_text("\n".join(out) + "\n")
+    return target
+
+
+def _scaled(source: Path, target: Path, column: int, factor: float) -> Path:
+    """`source` (a FlySight 1 log) with the values of its `column` times `factor` on every data row."""
+    lines = source.read_text().splitlines()
+    out = lines[:2]
+    for line in lines[2:]:
+        cells = line.split(",")
+        cells[column] = f"{float(cells[column]) * factor:.2f}"
+        out.append(",".join(cells))
+    target.write_text("\n".join(out) + "\n")
+    return target
+
+
+def test_a_col_line_swapping_velE_and_velD_is_refused_naming_velD_and_the_altitudes_rate(tmp_path):
+    # measured before: read with the note "the altitude changes 0.018 times as fast as velD says", and tracked
+    # with exit 0 into a canopy descending at -7.44 m/s and a belly jump called a wingsuit (24-08-10_07-42-27)
+    with pytest.raises(
+        ParameterError,
+        match=r"^log: '.*TRACK\.CSV': velD is not the vertical speed the altitude shows: hMSL changes 0\.3\d\d times "
+        r"as fast as velD says \(0\.98 to 1\.01 in real logs\)",
+    ):
+        read_track(_columns_swapped(tmp_path / "TRACK.CSV", "velE,velD"))
+
+
+def test_a_col_line_swapping_velN_and_velD_is_refused_naming_velD(tmp_path):
+    # measured before: a hop and pop of 0.1 s with a peak vertical speed of -5.7 m/s, exit 0 (24-08-10_07-42-27)
+    with pytest.raises(ParameterError, match=r"^log: '.*': velD is not the vertical speed the altitude shows: "):
+        read_track(_col_line(tmp_path / "TRACK.CSV", "velD,velE,velN"))
+
+
+def test_velD_and_velE_exchanged_are_named_as_exchanged(tmp_path):
+    with pytest.raises(
+        ParameterError,
+        match=r", and \d\.\d{3} times as fast as velE: velD and velE look exchanged; name them as they are, "
+        r"or remove both to have the velocity taken from the positions and the altitude$",
+    ):
+        read_track(_columns_swapped(tmp_path / "TRACK.CSV", "velE,velD"))
+
+
+def test_a_velD_that_no_column_explains_is_refused_saying_the_altitude_can_give_it(tmp_path):
+    # velD 4 times too fast: no unit, sign or exchanged column the reader knows
+    path = _scaled(BASE, tmp_path / "fast.CSV", 6, 4.0)
+    with pytest.raises(
+        ParameterError, match=r": remove the velD column to have the vertical speed taken from the altitude$"
+    ):
+        read_track(path)
+
+
+def test_a_log_whose_velD_column_is_removed_takes_its_vertical_speed_from_the_altitude(tmp_path):
+    # what the refusal says to do: the reader then differentiates the altitude
+    path = _without_column(DATA / "skyderby-fs2-excerpt.CSV", tmp_path / "TRACK.CSV", "velD")
+    notes = [n.message for n in read_track(path).notes if n.kind == "derived"]
+    assert notes == ["no velD column: vertical speed differentiated from the altitude"]
+
+
+def test_a_velD_a_third_too_slow_is_a_note_not_a_refusal(tmp_path):
+    # a mild mismatch (the altitude changes 1.4 times as fast as velD says) is said, and the log read
+    message = _mismatch(read_track(_scaled(BASE, tmp_path / "slow.CSV", 6, 1.0 / 1.4)))
+    assert message.startswith("the altitude changes 1.4")
+
+
+def test_a_velN_of_the_opposite_sign_is_refused_naming_velN_and_velE(tmp_path):
+    # velN negated alone: the path's shape holds (each component takes its own factor), its scale does not
+    with pytest.raises(
+        ParameterError,
+        match=r"^log: '.*': velN/velE are not the velocity the positions show: the positions move -?\d\.\d{3} "
+        r"times as fast as velN/velE say \(0\.995 to 1\.005 in real logs\), which no unit or sign explains: remove "
+        r"the velN and velE columns to have the horizontal velocity taken from the positions$",
+    ):
+        read_track(_scaled(BASE, tmp_path / "south.CSV", 4, -1.0))
+
+
+def test_velocities_of_other_fixes_are_refused_as_not_the_positions_velocity(tmp_path):
+    # velN and velE 20 s (100 rows) behind their positions: the path's shape is not theirs, and no exchanged
+    # pair makes it so
+    lines = BASE.read_text().splitlines()
+    rows = [line.split(",") for line in lines[2:]]
+    for row, other in zip(rows, rows[100:] + rows[:100], strict=True):
+        row[4], row[5] = other[4], other[5]
+    path = tmp_path / "late.CSV"
+    path.write_text("\n".join(lines[:2] + [",".join(r) for r in rows]) + "\n")
+    with pytest.raises(
+        ParameterError,
+        match=r"^log: '.*': velN/velE are not the velocity the positions show: the positions move \d+ % off velN/velE "
+        r"\(median, while moving; under 3 % in real logs\), which no exchange of columns explains: remove the velN "
+        r"and velE columns to have the horizontal velocity taken from the positions$",
+    ):
+        read_track(path)
 
 
 def test_track_prints_the_mismatch_as_a_note(capsys, tmp_path):

@@ -182,6 +182,16 @@ def test_histograms_need_two_axes():
     plt.close(figure)
 
 
+def test_histograms_refuse_axes_that_are_no_sequence_naming_them():
+    # measured before: "TypeError: object of type 'int' has no len()", naming nothing
+    from paratrooper.planning.dispersion import DispersionResult
+    from paratrooper.plotting import plot_histograms
+
+    empty = DispersionResult(REPORT_JUMP, {}, None, {}, __import__("numpy").array([]), {}, {})
+    with pytest.raises(TypeError, match=r"^axes must be two matplotlib Axes \(landing speed, opening peak\) or None"):
+        plot_histograms(empty, axes=3)
+
+
 def test_save_figures_into_a_refused_folder_leaves_no_figure_for_pyplot(result, tmp_path):
     # the four figures drawn before the refusal stayed open, and a notebook showed them all
     from paratrooper.errors import OutputError

@@ -499,3 +499,38 @@ def test_an_output_folder_that_cannot_be_made_is_named(tmp_path):
         make_folder(blocker / "figures", "--figures")
     assert info.value.parameter == "--figures"
     assert info.value.message == f"cannot make {shown(blocker / 'figures')}: Not a directory"
+
+
+def _proc_refuses_a_folder_as_missing() -> bool:
+    """Whether making a folder in /proc fails as if /proc did not exist (Linux, as root: access() says yes)."""
+    try:
+        os.mkdir("/proc/paratrooper-probe")
+    except FileNotFoundError:
+        return Path("/proc").is_dir() and os.access("/proc", os.W_OK | os.X_OK)
+    except OSError:
+        return False
+    os.rmdir("/proc/paratrooper-probe")
+    return False
+
+
+PROC_REFUSES = pytest.mark.skipif(not _proc_refuses_a_folder_as_missing(), reason="needs /proc refusing as root")
+
+
+@PROC_REFUSES
+def test_an_output_folder_whose_existing_parent_refuses_it_is_not_said_to_be_missing():
+    # measured before: "its folder '/proc' does not exist", though /proc exists: it holds no new folder
+    from paratrooper.io.files import make_folder
+
+    with pytest.raises(OutputError) as info:
+        make_folder("/proc/paratrooper-figures", "folder")
+    assert info.value.message == "cannot make '/proc/paratrooper-figures': its folder '/proc' cannot hold a new folder"
+
+
+@PROC_REFUSES
+def test_a_checked_output_folder_whose_existing_parent_refuses_it_says_so():
+    # measured before: "No such file or directory", the system's word for what is there
+    from paratrooper.io.files import check_folder
+
+    with pytest.raises(ParameterError) as info:
+        check_folder("--figures", "/proc/paratrooper-figures", (), {})
+    assert info.value.message == "cannot make '/proc/paratrooper-figures': its folder '/proc' cannot hold a new folder"

@@ -253,3 +253,29 @@ def test_a_negative_mixing_ratio_is_dry_air(tmp_path):
     i = int(np.argmin(np.abs(np.asarray(dry.pressure) - 85000.0)))
     # p/(R·T) of dry air, by hand: 85000 Pa at -1.9 °C
     assert dry.density[i] == pytest.approx(85000.0 / (287.05287 * (273.15 - 1.9)), rel=1e-9)
+
+
+NOT_PATHS = pytest.mark.parametrize("path", [None, b"w.txt", 3], ids=["None", "bytes", "int"])
+NO_FILE_NAME = r"^path: must be a file name \(a str or a path\), got "
+
+
+@NOT_PATHS
+def test_read_profile_refuses_a_path_that_is_no_file_name_naming_it(path):
+    # measured before: pathlib's TypeError ("expected str, bytes or os.PathLike object, not NoneType"),
+    # naming nothing; read_track and read_wind_table refuse the same by the same rule
+    with pytest.raises(WeatherError, match=NO_FILE_NAME):
+        read_profile(path, lat=46.81, lon=6.94, time="2020-02-22T12:00Z")
+
+
+@NOT_PATHS
+def test_a_weather_file_refuses_a_path_that_is_no_file_name_naming_it(path):
+    from paratrooper.weather import WeatherFile
+
+    with pytest.raises(WeatherError, match=NO_FILE_NAME):
+        WeatherFile(path)
+
+
+@NOT_PATHS
+def test_describe_refuses_a_path_that_is_no_file_name_naming_it(path):
+    with pytest.raises(WeatherError, match=NO_FILE_NAME):
+        describe(path)

@@ -582,3 +582,11 @@ def test_a_wind_tables_path_that_is_no_file_name_is_refused_naming_it(path):
 
     with pytest.raises(ParameterError, match=r"^path: must be a file name \(a str or a path\), got "):
         read_wind_table(path)
+
+
+@pytest.mark.parametrize("column", ["altitude", "wind_x", "wind_z"])
+def test_a_wind_tables_column_given_as_a_0d_array_is_refused_naming_it(column):
+    # measured before: "TypeError: len() of unsized object", naming nothing; a 0-d array has __len__
+    columns = {"altitude": (0.0, 1000.0), "wind_x": (1.0, 2.0), "wind_z": (0.0, 0.0), column: np.array(5.0)}
+    with pytest.raises(ParameterError, match=f"^wind_table: column '{column}' must be a list of numbers$"):
+        WindTable(**columns)

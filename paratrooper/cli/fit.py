@@ -227,11 +227,13 @@ def run(args: argparse.Namespace) -> int:
     # what the log's phases already refuse is refused before the fit's seconds, not after them
     if args.scenario_out is not None:
         check_ground(phases)
-    bands = _bands(args, track, phases)
-    from paratrooper.logs.fit import FitError
+    from paratrooper.logs.fit import FitError, segment
 
     try:
-        fit = _fit_one(args, track, phases, stream, bands)
+        # a free fall too short, however the phases came to it, is refused as one before the bands and the model
+        window = segment(phases.exit.t, phases.deploy.t)
+        bands = _bands(args, track, window)
+        fit = _fit_one(args, track, phases, window, stream, bands)
     except FitError as exc:
         print(f"paratrooper: nothing fitted: {exc}", file=sys.stderr)
         return EXIT_SOLVE
@@ -276,21 +278,23 @@ def check_ground(phases, which: str = "the log shows") -> None:
         )
 
 
-def _bands(args: argparse.Namespace, track, phases) -> tuple[float | None, str | None]:
+def _bands(args: argparse.Namespace, track, window: tuple[float, float]) -> tuple[float | None, str | None]:
     """The band height one log's free fall is fitted with (None: no banded wind), and a line if there is none.
+
+    `window` is the free fall to fit (:func:`paratrooper.logs.fit.segment`).
 
     A ``--band-height`` the free fall cannot take is refused
     (:func:`paratrooper.logs.fit.check_band_height`); the default, not
     typed, is dropped for a fall too short or too sparse for it, with a line
     saying why.
     """
-    from paratrooper.logs.fit import BAND_HEIGHT, check_band_height, segment
+    from paratrooper.logs.fit import BAND_HEIGHT, check_band_height
 
     if args.no_bands:
         return None, None
     height = BAND_HEIGHT if args.band_height is None else args.band_height
     try:
-        check_band_height(track, *segment(phases.exit.t, phases.deploy.t), height, args.holdout)
+        check_band_height(track, *window, height, args.holdout)
     except ParameterError as exc:
         if args.band_height is not None or exc.parameter != "band_height":
             raise
@@ -298,19 +302,26 @@ def _bands(args: argparse.Namespace, track, phases) -> tuple[float | None, str |
     return height, None
 
 
-def _fit_one(args: argparse.Namespace, track, phases, stream, bands: tuple[float | None, str | None]):
+def _fit_one(
+    args: argparse.Namespace, track, phases, window: tuple[float, float], stream, bands: tuple[float | None, str | None]
+):
     """The fit of one log (:func:`_fitted`), with a line every few seconds that it still runs."""
     from paratrooper.cli.options import heartbeat
 
     with heartbeat(f"fit of {Path(args.log).name}", args.quiet):
-        return _fitted(args, track, phases, stream, bands)
+        return _fitted(args, track, phases, window, stream, bands)
 
 
-def _fitted(args: argparse.Namespace, track, phases, stream, bands: tuple[float | None, str | None]):
-    """The free fall of one log's phases, fitted as the options say with the band height `bands` (:func:`_bands`)."""
-    from paratrooper.logs.fit import fit_freefall, segment
+def _fitted(
+    args: argparse.Namespace, track, phases, window: tuple[float, float], stream, bands: tuple[float | None, str | None]
+):
+    """The free fall `window` of one log's phases (:func:`paratrooper.logs.fit.segment`), fitted as the options say.
 
-    t_start, t_end = segment(phases.exit.t, phases.deploy.t)
+    With the band height `bands` (:func:`_bands`).
+    """
+    from paratrooper.logs.fit import fit_freefall
+
+    t_start, t_end = window
     print(
         f"free fall from exit at t = {phases.exit.t:.1f} s ({phases.exit.altitude:.0f} m) to deploy at "
         f"t = {phases.deploy.t:.1f} s ({phases.deploy.altitude:.0f} m)",
@@ -349,7 +360,7 @@ def _run_many(args: argparse.Namespace, logs: list[Path], targets: dict[str, Any
 def _fit_many(args: argparse.Namespace, logs: list[Path], targets: dict[str, Any], stream) -> int:
     """The work of :func:`_run_many`."""
     from paratrooper.errors import SolveError
-    from paratrooper.logs.fit import FitError
+    from paratrooper.logs.fit import FitError, segment
     from paratrooper.logs.jumper import jumper_drag
     from paratrooper.logs.phases import NoJumpError, find_jumps
 
@@ -368,16 +379,22 @@ def _fit_many(args: argparse.Namespace, logs: list[Path], targets: dict[str, Any
             jumps.append(exc)
     firsts = [None if isinstance(j, NoJumpError) else j[0] for j in jumps]
     log_options.check_distinct_jumps(logs, tracks, firsts)
-    bands: list[tuple[float | None, str | None]] = []
-    for i, (path, track, phases) in enumerate(zip(logs, tracks, firsts, strict=True)):
+    windows: list[Any] = []
+    for phases in firsts:
         try:
-            bands.append((None, None) if phases is None else _bands(args, track, phases))
+            windows.append(None if phases is None else segment(phases.exit.t, phases.deploy.t))
+        except FitError as exc:  # a free fall too short: said in its log's turn, and left aside, as no jump is
+            windows.append(exc)
+    bands: list[tuple[float | None, str | None]] = []
+    for i, (path, track, window) in enumerate(zip(logs, tracks, windows, strict=True)):
+        try:
+            bands.append(_bands(args, track, window) if isinstance(window, tuple) else (None, None))
         except ParameterError as exc:
             raise ParameterError(exc.parameter, f"LOG {i + 1} ({str(path)!r}): {exc.message}") from None
     known = [p for p in firsts if p is not None]
     if args.scenario_out is not None and known and all(p.ground_elevation is None for p in known):
         check_ground(known[0], "the logs show")
-    for path, track, found_jumps, band in zip(logs, tracks, jumps, bands, strict=True):
+    for path, track, found_jumps, window, band in zip(logs, tracks, jumps, windows, bands, strict=True):
         print(f"== {path}", file=stream)
         args.log = path
         for line in log_options.describe_log(track):
@@ -386,7 +403,9 @@ def _fit_many(args: argparse.Namespace, logs: list[Path], targets: dict[str, Any
             if isinstance(found_jumps, NoJumpError):
                 raise found_jumps
             phases = log_options.first_jump(track, stream, found_jumps)
-            fit = _fitted(args, track, phases, stream, band)
+            if isinstance(window, FitError):
+                raise window
+            fit = _fitted(args, track, phases, window, stream, band)
         except (NoJumpError, FitError, SolveError, ParameterError) as exc:
             if isinstance(exc, ParameterError) and exc.parameter != "holdout":
                 raise

@@ -142,20 +142,48 @@ def check_distinct_fixes(logs: list[Path], tracks: list[Any]) -> None:
     this, once the logs are read, the same fixes under other bytes, and a
     copy that keeps some of them (thinned, cut, or re-saved in seconds
     without its UTC, whose times then begin elsewhere): two logs of which
-    half the smaller's positions (to 1e-6 degrees and 1 cm) are the other's
-    are one jump. Two jumps never pass through the same points to the
-    centimetre.
+    half the smaller's fixes are the other's are one jump. A fix is told by
+    what a copy keeps of it: its position (to 1e-6 degrees) and the
+    velocities both logs give (velN, velE, velD to 1 cm/s; not those the
+    reader differentiated, which thinning changes), not its clock nor its
+    altitude. A copy with local time written as UTC, or its altitudes
+    above the ground, passed as a second jump and halved the jumper's drag
+    spread. Two jumps never pass through the same points at the same
+    velocities. A log without positions is told by its times since its
+    first fix and its logged velD, or its altitude if it has no velD.
     """
     import numpy as np
 
     #: How many fixes two logs must share, at the least, to be one jump (a few alike by chance are none).
     least = 10
-    points: list[set[tuple[float, ...]]] = []
+    velocities = ("vel_north", "vel_east", "vel_down")
+    logged = [
+        {v for v in velocities if v not in track.derived and bool(np.all(np.isfinite(getattr(track, v))))}
+        for track in tracks
+    ]
+    cache: dict[tuple[int, tuple[str, ...]], set[tuple[float, ...]]] = {}
+
+    def fixes(i: int, columns: tuple[str, ...]) -> set[tuple[float, ...]]:
+        if (i, columns) not in cache:
+            track = tracks[i]
+            values = {"lat": track.latitude, "lon": track.longitude}
+            # degrees to 1e-6 (0.1 m), seconds, metres and metres per second to 0.01
+            rounded = [
+                np.round(np.asarray(values.get(c, getattr(track, c, None)), dtype=float), 6 if c in values else 2)
+                for c in columns
+            ]
+            cache[i, columns] = set(zip(*(r.tolist() for r in rounded), strict=True))
+        return cache[i, columns]
+
     for i, track in enumerate(tracks):
-        axes = [track.latitude, track.longitude] if track.latitude is not None else [track.t]
-        rounded = [np.round(np.asarray(v, dtype=float), 6) for v in axes] + [np.round(track.altitude, 2)]
-        mine = set(zip(*(r.tolist() for r in rounded), strict=True))
-        for j, other in enumerate(points):
+        for j in range(i):
+            both = tuple(v for v in velocities if v in logged[i] & logged[j])
+            if track.reference is not None and tracks[j].reference is not None:  # every fix has its lat and lon
+                columns: tuple[str, ...] = ("lat", "lon", *both)
+            else:
+                # no positions to tell a fix by: its time since the first fix, and what else a copy keeps
+                columns = ("t", *both) if both else ("t", "altitude")
+            mine, other = fixes(i, columns), fixes(j, columns)
             shared = len(mine & other)
             if shared >= least and shared >= 0.5 * min(len(mine), len(other)):
                 said = (
@@ -167,7 +195,6 @@ def check_distinct_fixes(logs: list[Path], tracks: list[Any]) -> None:
                     f"LOG {i + 1}",
                     f"{str(logs[i])!r} {said} ({str(logs[j])!r}), the same jump: give each log once",
                 )
-        points.append(mine)
 
 
 def check_distinct_jumps(logs: list[Path], tracks: list[Any], jumps: list[Any]) -> None:

@@ -280,8 +280,9 @@ def _checked(args: argparse.Namespace, stick: bool = True) -> tuple[dict[str, An
     if p is not None and zone is None:
         raise ParameterError("--min-probability", "needs a drop zone (--dz-radius or --dz-polygon) and --vary")
     # a plan without a Monte Carlo drew nothing: its samples and seed were dropped without a word
+    drawn = uncertainty or getattr(args, "members", None) == "all"  # the members are drawn as samples too
     for option, value in (("--samples", args.samples), ("--seed", args.seed)):
-        if value is not None and not (zone is not None and uncertainty):
+        if value is not None and not (zone is not None and drawn):
             raise ParameterError(
                 option,
                 "is for the Monte Carlo of a drop zone's probabilities: give a drop zone and --vary, or leave it out",

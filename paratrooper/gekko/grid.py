@@ -63,6 +63,40 @@ class GridTooFine(ParameterError):
     """
 
 
+def rounded_up(value: float) -> float:
+    """`value` to 3 significant digits, not below it."""
+    text = f"{value:.2e}"
+    rounded = float(text)
+    if rounded < value:  # the next number of 3 digits up: 0.0029141 is 0.00292
+        mantissa, exponent = text.split("e")
+        rounded = float(f"{float(mantissa) + 0.01:.2f}e{exponent}")
+    return rounded
+
+
+def check_step(name: str, step: float, span: float, most: int, where: str) -> None:
+    """Refuse a `step` [s] that lays `span` [s] out in more than `most` elements, naming `name` and the least step.
+
+    The rule of the simulation's ``approach_step`` (a step is refused, with
+    the least that fits, rather than lengthened): the guidance's ``step``
+    was lengthened to ``span/most`` without a word, and a step of 1e-9 s
+    solved that grid for 342 s. `where` says what `span` is.
+
+    Raises
+    ------
+    GridTooFine
+        Naming `name`, the least step to three digits (rounded up, so it
+        fits) and the bound.
+    """
+    if span / step <= most:
+        return
+    least = rounded_up(span / most)
+    raise GridTooFine(
+        name,
+        f"must be at least {least:.3g} s for {where}, got {step:.3g} s: its elements would lay out more than "
+        f"{most} elements there, at most {most} in one solve",
+    )
+
+
 def refined_times(
     start: float,
     end: float,

@@ -87,6 +87,7 @@ from numpy.typing import NDArray
 from paratrooper.angles import compass, signed
 from paratrooper.errors import ParameterError, SolveError
 from paratrooper.gekko.glide import GlideDrag
+from paratrooper.gekko.grid import check_step
 from paratrooper.gekko.session import NotConverged
 from paratrooper.gekko.settings import GekkoOptions
 from paratrooper.lazy import CachedState
@@ -807,6 +808,8 @@ def _grid(
     time, whose ``DMAX`` is per element) all elements are about `step` long.
     """
     if duration / step > MAX_ELEMENTS:
+        # the default step is lengthened for a long flight (its elements are its grid's, not a choice);
+        # a step given shorter is refused before this (_plan)
         step = duration / MAX_ELEMENTS
     gate = duration - final
     widths: list[float] = []
@@ -843,6 +846,9 @@ def _plan(canopy: GlideCanopy, flight: Flight, step: float, extra: NDArray[np.fl
         raise ParameterError(
             "final_approach", f"must be shorter than the time under canopy, {duration:.1f} s from this height"
         )
+    if step < STEP:
+        # a step finer than the default that the element cap would lengthen: refused, as approach_step is
+        check_step("step", step, duration, MAX_ELEMENTS, f"the {duration:.3g} s under canopy from this height")
     main, time = _grid(duration, final, step, refine=canopy.roll_time == 0.0, turn=canopy.turn_rate)
     if extra is not None:
         inside = np.asarray(extra, dtype=float)
@@ -1264,7 +1270,10 @@ def guide(
     target : (float, float)
         The target ``(x, z)`` on the ground [m].
     step : float
-        Longest element of the grid [s] (see :data:`STEP`).
+        Longest element of the grid [s] (see :data:`STEP`). A flight of
+        more than :data:`MAX_ELEMENTS` steps gets longer elements at the
+        default; a shorter step is refused there (``GridTooFine``, naming
+        ``step`` and the least it may be).
     hit_tolerance : float
         Largest miss counted as a hit [m].
 
@@ -1362,7 +1371,7 @@ def fly(flight: Flight, programme: Any = None, *, step: float = STEP) -> Guidanc
         (:func:`~paratrooper.physics.glide.heading_table`); default the
         canopy's own ``heading_programme``.
     step : float
-        Longest element of the grid [s].
+        Longest element of the grid [s]; as :func:`guide`'s.
 
     Raises
     ------

@@ -45,7 +45,7 @@ from paratrooper.gekko.build import (
 )
 from paratrooper.gekko.events import first_crossing, interpolate_state, reached, steady_error
 from paratrooper.gekko.glide import GlideDrag, glide_law
-from paratrooper.gekko.grid import GridTooFine, output_times, refined_times, transient_time, with_marks
+from paratrooper.gekko.grid import GridTooFine, output_times, refined_times, rounded_up, transient_time, with_marks
 from paratrooper.gekko.peak import Peak, integrate_fill, opening_peak
 from paratrooper.gekko.settings import Settings, chosen_settings
 from paratrooper.gekko.solve import STATE_NAMES, Solution, solve
@@ -590,17 +590,7 @@ def _least(fits: Callable[[float], bool], low: float, high: float) -> float:
         if not low < middle < high:
             break
         low, high = (low, middle) if fits(middle) else (middle, high)
-    return _rounded_up(high)
-
-
-def _rounded_up(value: float) -> float:
-    """`value` to 3 significant digits, not below it."""
-    text = f"{value:.2e}"
-    rounded = float(text)
-    if rounded < value:  # the next number of 3 digits up: 0.0029141 is 0.00292
-        mantissa, exponent = text.split("e")
-        rounded = float(f"{float(mantissa) + 0.01:.2f}e{exponent}")
-    return rounded
+    return rounded_up(high)
 
 
 #: The settings a grid too fine is blamed on (:func:`_too_fine`), in this order: the largest value each may take
@@ -720,7 +710,7 @@ def _check_approach(run: _Run, phase: Phase, level: float) -> None:
     ramp = growth / (growth - 1.0) if growth > 1.0 else 0.0  # the first elements' span, in steps
     if (piece / longest - ramp) + 1.0 <= MAX_GRID_POINTS:
         return
-    least = _rounded_up(piece / (MAX_GRID_POINTS - 1 + ramp))
+    least = rounded_up(piece / (MAX_GRID_POINTS - 1 + ramp))
     raise ParameterError(
         "approach_step",
         f"must be at least {least:.3g} s for the approach's pieces of {piece:.3g} s, got {shown(longest)}: its "

@@ -344,6 +344,20 @@ def _check_one(option: str, given: str | Path, stdout_ok: bool = True) -> Target
     return Target(option, path, False, text)
 
 
+def _unmade(path: Path, exc: OSError) -> str:
+    """Why the folder `path` could not be made, from the refusal `exc` of ``mkdir``.
+
+    /proc refuses a new folder as if it did not exist (ENOENT, to root as
+    well): the system's "No such file or directory", or a missing parent,
+    would name a folder that is there.
+    """
+    if isinstance(exc, FileNotFoundError):
+        if path.parent.is_dir():
+            return f"its folder {shown(path.parent)} cannot hold a new folder"
+        return f"its folder {shown(path.parent)} does not exist"
+    return exc.strerror or str(exc)
+
+
 def _no_folder(folder: Path) -> str:
     """Why `folder`, an output's, cannot hold it: it does not exist, or it is something else (a file)."""
     if os.path.lexists(folder):
@@ -491,7 +505,7 @@ def check_folder(
             os.mkdir(path)
             os.rmdir(path)
         except OSError as exc:
-            raise ParameterError(option, f"cannot make {name}: {exc.strerror or exc}") from None
+            raise ParameterError(option, f"cannot make {name}: {_unmade(path, exc)}") from None
         return path
     if not os.access(path, os.W_OK | os.X_OK):
         raise ParameterError(option, f"cannot write in {name}: permission denied")
@@ -510,12 +524,8 @@ def make_folder(folder: str | Path, option: str = "folder") -> Path:
     path = Path(folder)
     try:
         path.mkdir(exist_ok=True)
-    except FileNotFoundError:
-        raise OutputError(
-            option, f"cannot make {shown(path)}: its folder {shown(path.parent)} does not exist"
-        ) from None
     except OSError as exc:
-        raise OutputError(option, f"cannot make {shown(path)}: {exc.strerror or exc}") from None
+        raise OutputError(option, f"cannot make {shown(path)}: {_unmade(path, exc)}") from None
     return path
 
 

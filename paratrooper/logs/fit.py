@@ -427,8 +427,30 @@ class FitResult:
 
 
 def segment(exit_t: float, deploy_t: float) -> tuple[float, float]:
-    """The fitted free fall: from the exit to :data:`DEPLOY_MARGIN` before the deploy [s]."""
-    return exit_t, deploy_t - DEPLOY_MARGIN
+    """The fitted free fall: from the exit to :data:`DEPLOY_MARGIN` before the deploy [s].
+
+    Parameters
+    ----------
+    exit_t, deploy_t : float
+        The jump's exit and deploy [s since the log's first valid fix].
+
+    Returns
+    -------
+    (float, float)
+        The start and the end of the free fall to fit [s].
+
+    Raises
+    ------
+    FitError
+        If that leaves less than :data:`MIN_DURATION` to fit, as
+        :func:`fit_freefall` refuses a free fall too short: a deploy less
+        than :data:`DEPLOY_MARGIN` after the exit (a hop and pop whose
+        opening a recording gap hides) left a window ending before it began,
+        refused as a bad ``t_end`` argument, not as the log's free fall.
+    """
+    t_end = deploy_t - DEPLOY_MARGIN
+    _check_duration(exit_t, t_end, deploy_t)
+    return exit_t, t_end
 
 
 # -- whether the model describes the free fall --------------------------------------------------------
@@ -845,11 +867,7 @@ def _fit_end(track: Track, t_start: float, t_end: float, holdout: float) -> floa
     from paratrooper.validation import counted
 
     fixes = track.t[(track.t >= t_start) & (track.t <= t_end)]
-    if t_end - t_start < MIN_DURATION:
-        raise FitError(
-            f"the free fall is too short to fit: {t_end - t_start:.1f} s of free fall, "
-            f"at least {MIN_DURATION:g} s are needed"
-        )
+    _check_duration(t_start, t_end)
     if fixes.size < MIN_FIXES:
         raise FitError(
             f"the free fall has {counted(fixes.size, 'valid fix', 'valid fixes')}: at least {MIN_FIXES} are needed"
@@ -869,6 +887,29 @@ def _fit_end(track: Track, t_start: float, t_end: float, holdout: float) -> floa
             f"holds out no fix: the free fall's last fix is {t_end - fixes[-1]:.2f} s before its end, got {holdout:g} s",
         )
     return fit_end
+
+
+def _check_duration(t_start: float, t_end: float, deploy_t: float | None = None) -> None:
+    """Refuse a free fall from `t_start` to `t_end` [s] shorter than :data:`MIN_DURATION`: the one rule of a fall too short.
+
+    `deploy_t` [s], when the window was made from a jump's deploy
+    (:func:`segment`), is said too: the window leaves out the
+    :data:`DEPLOY_MARGIN` before it, and a deploy closer than that to the
+    exit leaves nothing to fit.
+
+    Raises
+    ------
+    FitError
+        If the free fall is too short to fit.
+    """
+    if t_end - t_start >= MIN_DURATION:
+        return
+    fitted = f"{max(t_end - t_start, 0.0):.1f} s of free fall"
+    if deploy_t is not None:
+        fitted += (
+            f" to fit ({deploy_t - t_start:.1f} s from the exit to the deploy, less the {DEPLOY_MARGIN:g} s before it)"
+        )
+    raise FitError(f"the free fall is too short to fit: {fitted}, at least {MIN_DURATION:g} s are needed")
 
 
 def _check(t_start: float, t_end: float, mass: float | None, holdout: float, band_height, gravity: float) -> None:

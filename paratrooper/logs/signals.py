@@ -39,8 +39,9 @@ def smoothed_derivative(t: np.ndarray, values: np.ndarray, half_width: float = S
     Notes
     -----
     Least squares on each window: ``s = (nΣtv − ΣtΣv)/(nΣt² − (Σt)²)``, from
-    running sums (times taken from the first one, which keeps the sums well
-    conditioned for logs of hours).
+    running sums (times taken from the first one, and again from the first
+    after a step longer than any window, which keeps the sums well
+    conditioned for logs of hours and across gaps of a year).
     """
     return window_slope(t, values, half_width, half_width)
 
@@ -56,8 +57,12 @@ def window_slope(t: np.ndarray, values: np.ndarray, before: float, after: float)
     if t.size == 0:
         return np.zeros(0)
     # the running sums are differenced: taken about the first fix, a latitude's 47° and a log's 1400 s do not
-    # swamp the window's own spread (a window of one fix had a slope of 8490 m/s from their round-off)
-    tc = t - t[0]
+    # swamp the window's own spread (a window of one fix had a slope of 8490 m/s from their round-off). After
+    # a step no window spans, the times start again from the fix after it: a year-long recording gap's t² of
+    # 1e15 s² swamped a window's 0.1 s², and a fall at 20 m/s had a slope of 0 to 5 m/s.
+    starts = np.concatenate([[0], np.flatnonzero(np.diff(t) > before + after) + 1])
+    origin = np.repeat(t[starts], np.diff(np.concatenate([starts, [t.size]])))
+    tc = t - origin
     vc = v - v[0] if np.isfinite(v[0]) else v
     lo = np.searchsorted(t, t - before, side="left")
     hi = np.searchsorted(t, t + after, side="right")

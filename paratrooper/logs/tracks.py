@@ -268,6 +268,11 @@ class Track:
         :attr:`east` and :attr:`north` come from the latitudes and
         longitudes, computed when first read, so that a reader that needs no
         positions (``paratrooper track``) needs no geodesics.
+    derived : frozenset of str
+        The velocities the reader differentiated, not the log's own:
+        ``"vel_down"`` (no velD column) and ``"vel_north"``, ``"vel_east"``
+        (no velN/velE columns), each said by a TrackNote ``"derived"``;
+        empty when the log gives them all.
     """
 
     t: np.ndarray
@@ -290,6 +295,7 @@ class Track:
     sensor: SensorLog | None = field(default=None, repr=False)
     ground_speed: np.ndarray | None = field(default=None, repr=False)
     positions: tuple[np.ndarray, np.ndarray] | None = field(default=None, repr=False, compare=False)
+    derived: frozenset[str] = field(default=frozenset(), repr=False)
 
     @cached_property
     def _local(self) -> tuple[np.ndarray, np.ndarray]:
@@ -1676,6 +1682,7 @@ def _build(
                 )
             )
     arrays = {k: get[k][keep] for k in get}
+    derived: set[str] = set()
     ground_speed = None
     if data.get("vel_down") is None and data.get("v_speed") is not None:
         # Skyderby: speeds in km/h, the vertical one positive down, the horizontal one without its direction
@@ -1684,9 +1691,11 @@ def _build(
             ground_speed = arrays["h_speed"] / KMH
     elif data.get("vel_down") is None:
         arrays["vel_down"] = -_derivative(t, arrays["altitude"])
+        derived.add("vel_down")
         notes.append(TrackNote("derived", "no velD column: vertical speed differentiated from the altitude"))
     if data.get("vel_down") is not None or data.get("v_speed") is not None:
         # a logged vertical speed: held against the altitude's own rate (a derived one is that rate)
+        logged = data.get("vel_north") is not None and data.get("vel_east") is not None
         note = _altitude_mismatch(
             t,
             arrays["altitude"],
@@ -1694,6 +1703,7 @@ def _build(
             kmh=data.get("vel_down") is None,
             units=data.get("written_units"),
             where=where,
+            horizontal=(arrays["vel_north"], arrays["vel_east"]) if logged else None,
         )
         if note is not None:
             notes.append(note)
@@ -1705,6 +1715,7 @@ def _build(
         if data.get("vel_north") is None or data.get("vel_east") is None:
             east, north = positions = local_east_north(lat, lon, reference)
             arrays["vel_north"], arrays["vel_east"] = _derivative(t, north), _derivative(t, east)
+            derived.update(("vel_north", "vel_east"))
             notes.append(
                 TrackNote("derived", "no velN/velE columns: horizontal velocity differentiated from positions")
             )
@@ -1734,6 +1745,7 @@ def _build(
         notes=tuple(notes),
         ground_speed=ground_speed,
         positions=positions,
+        derived=frozenset(derived),
     )
 
 
@@ -1750,12 +1762,42 @@ MISMATCH = 0.25
 #: An explanation of a mismatch (exchanged columns, another unit, another sign) holds when it fits within this
 #: fraction [-]: a fifth of :data:`MISMATCH`.
 EXPLAINED = MISMATCH / 5.0
+#: A mismatch that no explanation holds for and that is off by more than this [-] refuses the log: the logged
+#: velocity is not the one its positions or its altitude show, and every speed read from it would be wrong (a
+#: canopy "descending" at -7.44 m/s, a belly jump called a wingsuit, exit 0). Measured on the nine shared logs:
+#: the scale of the altitude's rate on velD is 0.982 to 1.006 (J6 the farthest, 1.8 %), the horizontal misfit
+#: 0.5 to 1.2 % (2.5 % on the Skyderby excerpt in tests/data) and the horizontal scale within 0.4 % of 1. The
+#: same logs with velD exchanged for velE or velN: a scale of -0.02 to 0.08 on the seven others that descend
+#: (92 % off and more), on the Loen BASE jump -0.48 for velN (148 % off) and 0.71 for velE (29 % off: its
+#: wingsuit's eastward speed follows its descent, a note only), on the Skyderby excerpt 0.33 and -0.11. Twice
+#: :data:`MISMATCH`, 27 times the farthest real log's: between the two, a note. A scale must be so off at its
+#: median fix too (:func:`_gross`): a step of the altitude moves the least-squares scale alone.
+GROSS = 2.0 * MISMATCH
 
 
 def _scale(x: np.ndarray, y: np.ndarray) -> float:
     """The least-squares scale of `y` on `x` [-]: the ``k`` of ``y ≈ k·x`` (0 if `x` is all 0)."""
     norm = float(x @ x)
     return float(x @ y) / norm if norm > 0.0 else 0.0
+
+
+def _gross(scale: float, logged: tuple[np.ndarray, ...], rates: tuple[np.ndarray, ...]) -> bool:
+    """Whether a mismatch's least-squares `scale` [-] and its median fix's are both more than :data:`GROSS` from 1.
+
+    The least-squares scale takes its size from the fixes with the largest
+    rates: the few beside a step of the altitude (a datum's 2000 m, velD
+    right) gave a scale of -9. The median over the moving fixes of each
+    one's own scale (``Σ v·r / Σ v²`` over the components of its logged
+    velocity `logged` and the positions' or altitude's `rates`) is not moved
+    by them. On the nine shared logs (and the Skyderby excerpt of
+    tests/data) it is 0.989 to 1.025 for the altitude against velD and
+    0.999 to 1.001 for the positions against velN/velE; -0.51 to 0.69
+    with velD exchanged for velE or velN.
+    """
+    if not abs(scale - 1.0) > GROSS:
+        return False
+    each = sum(v * r for v, r in zip(logged, rates, strict=True)) / sum(v * v for v in logged)
+    return abs(float(np.median(each)) - 1.0) > GROSS
 
 
 def _misfit(rates: tuple[np.ndarray, ...], logged: tuple[np.ndarray, ...]) -> float:
@@ -1873,7 +1915,9 @@ def _velocity_mismatch(
     :data:`MISMATCH` from 1 is a mismatch, named within :data:`EXPLAINED`
     of an explanation (1/``FOOT``, 3.281: velocities in m/s converted from a
     units row's ft/s; ``FOOT``: in ft/s read as m/s; −1: of the opposite
-    sign). A units row the values contradict is refused (:func:`_explained`).
+    sign). A units row the values contradict is refused (:func:`_explained`),
+    and so is a misfit or a scale (:func:`_gross`) more than :data:`GROSS`
+    off that nothing explains (:func:`_not_horizontal`).
 
     Parameters
     ----------
@@ -1893,7 +1937,8 @@ def _velocity_mismatch(
     ParameterError
         ``"log"`` if velN and velE's units row is one their values
         contradict, naming the columns, what the row says and what the
-        values look like.
+        values look like; or if they are more than :data:`GROSS` off the
+        positions and nothing explains it.
     """
     from paratrooper.io.geo import metres_per_degree
 
@@ -1912,11 +1957,18 @@ def _velocity_mismatch(
         swapped = _misfit(rates[::-1], logged)
         if swapped < EXPLAINED:
             message += "; " + _swapped_pair(lat[moving], lon[moving], rates, logged, swapped)
+        elif off > GROSS:
+            raise _not_horizontal(
+                where,
+                f"{100 * off:.0f} % off velN/velE (median, while moving; under 3 % in real logs), which no "
+                "exchange of columns explains",
+            )
         return TrackNote("mismatch", message, int(moving.sum()))
     # The fitted metres of a degree take any common factor of the two components: a units row's ft/s over
     # values in m/s moved the exit 5 s late and slowed the horizontal speed 3.28 times, the path's shape intact.
     north, east = metres_per_degree(lat[moving])
-    scale = _scale(np.concatenate(logged), np.concatenate((north * rates[0], east * rates[1])))
+    metres = (north * rates[0], east * rates[1])
+    scale = _scale(np.concatenate(logged), np.concatenate(metres))
     if not abs(scale - 1.0) > MISMATCH:
         return None
     written, source = units if units is not None else ({}, "")
@@ -1942,6 +1994,11 @@ def _velocity_mismatch(
             f"the positions ({positions}) move {scale:.3f} times as fast as {velocities} (in {written[keys[0]][1]}) "
             f"say, within {100 * EXPLAINED:.0f} % of {expected:.4g} (1 ft = {FOOT:g} m)",
         )
+    if not found and _gross(scale, logged, metres):
+        raise _not_horizontal(
+            where,
+            f"{scale:.3f} times as fast as velN/velE say (0.995 to 1.005 in real logs), which no unit or sign explains",
+        )
     message = (
         f"the positions move {scale:.3f} times as fast as velN/velE say (least squares, while moving), not 1: "
         "the positions or the velocities are not what their columns say"
@@ -1949,6 +2006,22 @@ def _velocity_mismatch(
     for expected, _, _, why in found:
         message += f"; {expected:.4g} within {100 * EXPLAINED:.0f} %: {why}"
     return TrackNote("mismatch", message, int(moving.sum()))
+
+
+def _not_horizontal(where: str, said: str) -> ParameterError:
+    """The refusal of a velN/velE the positions grossly contradict (:func:`_velocity_mismatch`): how they move.
+
+    The horizontal counterpart of :func:`_not_vertical`: a mismatch more
+    than :data:`GROSS` that no exchanged pair, unit or sign explains. `said`
+    is how the positions move against the velocities. Without velN and
+    velE columns the reader takes the horizontal velocity from the
+    positions, which the refusal says.
+    """
+    return ParameterError(
+        "log",
+        f"{where}: velN/velE are not the velocity the positions show: the positions move {said}: remove the velN "
+        "and velE columns to have the horizontal velocity taken from the positions",
+    )
 
 
 def _swapped_pair(
@@ -1994,6 +2067,7 @@ def _altitude_mismatch(
     kmh: bool,
     units: _Written | None = None,
     where: str = "the log",
+    horizontal: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> TrackNote | None:
     """A note if the altitude does not change as the logged vertical speed (velD, positive down) says, else None.
 
@@ -2018,6 +2092,14 @@ def _altitude_mismatch(
     climbing aircraft's 8 m/s, which that median would count and the scale
     averages out (velD, the regressor, scatters by 0.1-0.3 m/s).
 
+    A scale more than :data:`GROSS` from 1 that no explanation holds for,
+    the median fix's too (:func:`_gross`), refuses the log: velD is not the
+    vertical speed (a ``$COL`` line naming velE velD gave a scale of 0.018,
+    and a canopy descending at -7.44 m/s).
+    The refusal says what the altitude shows, names velN or velE when the
+    altitude changes as that column says (within :data:`EXPLAINED`), and
+    says that without a velD column the vertical speed is the altitude's rate.
+
     Parameters
     ----------
     t : ndarray
@@ -2032,6 +2114,9 @@ def _altitude_mismatch(
         The log's units row (:func:`_written_units`); None without one.
     where : str
         The file, quoted, for a refusal.
+    horizontal : (ndarray, ndarray), optional
+        The logged velN and velE [m/s], to name one of them exchanged with
+        velD; None without them.
 
     Raises
     ------
@@ -2039,7 +2124,8 @@ def _altitude_mismatch(
         ``"log"`` if the explanation is a unit a column's units row
         contradicts (it gives the column a unit, and the values look in
         another), naming the column, what its units row says and what the
-        values look like.
+        values look like; or if the scale is more than :data:`GROSS` from 1
+        and nothing explains it, naming velD and what the altitude shows.
     """
     moving = np.isfinite(vel_down) & (np.abs(vel_down) > MOVING)
     if int(moving.sum()) < MOVING_FIXES:
@@ -2075,6 +2161,8 @@ def _altitude_mismatch(
             f"{said.get('altitude', 'the altitude')} changes {scale:.3f} times as fast as "
             f"{said.get(speed, 'velD')} says, within {100 * EXPLAINED:.0f} % of {expected:.4g} ({how})",
         )
+    if not found and _gross(scale, (vel_down[moving],), (rate,)):
+        raise _not_vertical(where, t, altitude, scale, written, speed, horizontal)
     message = (
         f"the altitude changes {scale:.3f} times as fast as velD says (least squares, while moving), not 1: "
         "the altitude or the vertical speed is not what its column says"
@@ -2082,6 +2170,48 @@ def _altitude_mismatch(
     for expected, _, _, why in found:
         message += f"; {expected:.4g} within {100 * EXPLAINED:.0f} %: {why}"
     return TrackNote("mismatch", message, int(moving.sum()))
+
+
+def _not_vertical(
+    where: str,
+    t: np.ndarray,
+    altitude: np.ndarray,
+    scale: float,
+    written: dict[str, tuple[str, str]],
+    speed: str,
+    horizontal: tuple[np.ndarray, np.ndarray] | None,
+) -> ParameterError:
+    """The refusal of a velD the altitude grossly contradicts (:func:`_altitude_mismatch`): what the altitude shows.
+
+    Nothing is read on from such a log: its vertical speed gives the exit,
+    the deploy, the canopy's descent rate and the kind of jump. The reader
+    takes the vertical speed from the altitude when the log has no velD
+    column, which the refusal says; a velN or velE that the altitude
+    changes as (within :data:`EXPLAINED`) is named as exchanged with velD,
+    which removing velD alone would leave in the horizontal velocity.
+    """
+    column = written.get(speed, ({"v_speed": "v_speed"}.get(speed, "velD"), ""))[0]
+    height = written.get("altitude", ("the altitude", ""))[0]
+    rate = -_derivative(t, altitude)
+    said = (
+        f"{where}: {column} is not the vertical speed the altitude shows: {height} changes {scale:.3f} times as fast "
+        f"as {column} says (0.98 to 1.01 in real logs)"
+    )
+    for key, values in zip(("vel_north", "vel_east"), horizontal or (), strict=False):
+        other = written.get(key, ({"vel_north": "velN"}.get(key, "velE"), ""))[0]
+        along = np.isfinite(values) & (np.abs(values) > MOVING)
+        if int(along.sum()) < MOVING_FIXES:
+            continue
+        exchanged = _scale(values[along], rate[along])
+        if abs(exchanged - 1.0) < EXPLAINED:
+            return ParameterError(
+                "log",
+                f"{said}, and {exchanged:.3f} times as fast as {other}: {column} and {other} look exchanged; name "
+                "them as they are, or remove both to have the velocity taken from the positions and the altitude",
+            )
+    return ParameterError(
+        "log", f"{said}: remove the {column} column to have the vertical speed taken from the altitude"
+    )
 
 
 def _derivative(t: np.ndarray, values: np.ndarray) -> np.ndarray:

@@ -51,6 +51,16 @@ POUND = 0.45359237
 #: 111 rows); 1e9 degrees failed in the solve. One limit for both: a constant was held to (-3600, 3600], and
 #: the same heading given as a row was taken.
 MAX_PROGRAMME_HEADING = 360_000.0
+#: The fastest airspeed a gliding canopy is taken at, trim or full brakes [m/s], as given or as a jump's mass flies it.
+MAX_AIRSPEED = 100.0
+#: The heaviest reference mass of a gliding canopy [kg], as given or as a jump's weight loads it (:meth:`GlideCanopy.loaded`).
+MAX_REFERENCE_MASS = 1000.0
+
+
+def _said(value: float, up: bool) -> float:
+    """`value` to four significant digits, rounded up (a lower bound) or down (an upper one), so the bound said holds."""
+    step = 10.0 ** (math.floor(math.log10(value)) - 3)
+    return (math.ceil(value / step) if up else math.floor(value / step)) * step
 
 
 def heading_table(programme: Any, max_turn_rate: float | None = None) -> NDArray[np.float64]:
@@ -261,7 +271,7 @@ class GlideCanopy(Canopy):
             object.__setattr__(self, name, check_number(name, getattr(self, name), unit, **limits))
 
         # no canopy flies at under 0.1 m/s, and below it the drag area's u³ underflows to 0 (1e-112 m/s did)
-        number("airspeed", "m/s", low=MIN_AIRSPEED, low_inclusive=True, high=100.0)
+        number("airspeed", "m/s", low=MIN_AIRSPEED, low_inclusive=True, high=MAX_AIRSPEED)
         number("glide_ratio", "-", low=MIN_GLIDE_RATIO, low_inclusive=True, high=100.0)
         number("max_turn_rate", "degrees/s", low=0.0, high=720.0)
         number("reference_density", "kg/m³", low=0.0, high=2.0)
@@ -271,7 +281,7 @@ class GlideCanopy(Canopy):
             missing = "brake_glide_ratio" if self.brake_glide_ratio is None else "brake_airspeed"
             raise ParameterError(missing, "brake_airspeed and brake_glide_ratio go together: give both")
         if self.brake_airspeed is not None:
-            number("brake_airspeed", "m/s", low=MIN_AIRSPEED, low_inclusive=True, high=100.0)
+            number("brake_airspeed", "m/s", low=MIN_AIRSPEED, low_inclusive=True, high=MAX_AIRSPEED)
             number("brake_glide_ratio", "-", low=MIN_GLIDE_RATIO, low_inclusive=True, high=100.0)
             if self.brake_airspeed > self.airspeed:
                 # brakes pull the trailing edge down: more drag, a slower flight (a faster full-brake point
@@ -285,7 +295,7 @@ class GlideCanopy(Canopy):
             raise ParameterError("brakes", "needs the full-brake point: give brake_airspeed and brake_glide_ratio")
         if not isinstance(self.name, str) or not self.name:
             raise ParameterError("name", f"must be a non-empty string, got {self.name!r}")
-        number("reference_mass", "kg", low=0.0, high=1000.0)
+        number("reference_mass", "kg", low=0.0, high=MAX_REFERENCE_MASS)
         table = heading_table(self.heading_programme, self.max_turn_rate)
         constant = table.shape[0] == 1 and table[0, 0] == 0.0 and not isinstance(self.heading_programme, (list, tuple))
         programme = float(table[0, 1]) if constant else tuple((float(t), float(h)) for t, h in table)
@@ -404,10 +414,44 @@ class GlideCanopy(Canopy):
         """The canopy as a jumper of `mass` [kg] flies it under `gravity` [m/s²]: speeds ``sqrt(m·g/(m_ref·g_0))`` times.
 
         The same drag area and lift (:attr:`drag`), so the same canopy in a
-        jump; its speeds are those the guidance then flies.
+        jump; its speeds are those the guidance then flies. The speeds are
+        rated for `reference_mass` under standard gravity ``g_0``
+        (:data:`~paratrooper.physics.atmosphere.STANDARD_GRAVITY`, as a
+        canopy's rating is), while a jump flies under its own `gravity` (the
+        report's 9.81 m/s² by default): the loaded canopy's reference mass is
+        the jump's weight over ``g_0``, ``m·g/g_0``. The jump (its
+        ``__post_init__``) and a result's steady descent both load the canopy
+        here, so they refuse the same masses.
+
+        Raises
+        ------
+        ParameterError
+            Naming ``mass``, with the masses this canopy flies under
+            `gravity`, for a loaded canopy faster than :data:`MAX_AIRSPEED`,
+            slower than :data:`MIN_AIRSPEED` or heavier than
+            :data:`MAX_REFERENCE_MASS`.
         """
-        weight = check_number("mass", mass, "kg", low=0.0) * check_number("gravity", gravity, "m/s²", low=0.0)
-        k = math.sqrt(weight / (self.reference_mass * STANDARD_GRAVITY))
+        mass = check_number("mass", mass, "kg", low=0.0)
+        weight = mass * check_number("gravity", gravity, "m/s²", low=0.0)
+        rated = self.reference_mass * STANDARD_GRAVITY
+        k = math.sqrt(weight / rated)
+        slowest = self.airspeed if self.brake_airspeed is None else self.brake_airspeed
+        if not (
+            MIN_AIRSPEED <= k * slowest
+            and k * self.airspeed <= MAX_AIRSPEED
+            and weight <= MAX_REFERENCE_MASS * STANDARD_GRAVITY
+        ):
+            # the loaded canopy's own checks named reference_mass (a key never typed, g-scaled) or airspeed,
+            # after the solve; the bounds are the jump's mass, which the speeds scale as sqrt(m)
+            low = (MIN_AIRSPEED / slowest) ** 2 * rated / gravity
+            high = min((MAX_AIRSPEED / self.airspeed) ** 2 * rated, MAX_REFERENCE_MASS * STANDARD_GRAVITY) / gravity
+            raise ParameterError(
+                "mass",
+                f"must be from {_said(low, up=True):g} to {_said(high, up=False):g} kg for the glide canopy "
+                f"{self.name!r}, got {mass:g} kg: its speeds ({self.airspeed:g} m/s at reference_mass "
+                f"{self.reference_mass:g} kg) scale as sqrt(mass/reference_mass), to at most {MAX_AIRSPEED:g} m/s, "
+                f"and it carries at most {MAX_REFERENCE_MASS:g} kg",
+            )
         brake = None if self.brake_airspeed is None else k * self.brake_airspeed
         return self.with_(airspeed=k * self.airspeed, brake_airspeed=brake, reference_mass=weight / STANDARD_GRAVITY)
 

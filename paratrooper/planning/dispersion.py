@@ -149,6 +149,55 @@ def make_jump(
     return dataclasses.replace(base, **changes)
 
 
+def _sets(name: str) -> tuple[str, ...]:
+    """The jump parameters a varied input `name` sets in :func:`make_jump` (a polar wind its components, an offset the pull)."""
+    if name in POLAR_WIND:
+        return ("wind_x", "wind_z")
+    if name == DEPLOY_OFFSET:
+        return ("deploy_altitude",)
+    return (name,)
+
+
+def check_member_clash(
+    uncertainty: Mapping[str, Any], members: Members, named: Mapping[str, str] | None = None
+) -> None:
+    """Refuse an input that both `uncertainty` varies and a member of `members` sets or replaces.
+
+    A member's parameters replace the jump's (:func:`make_jump`): a varied
+    ``wind_z`` beside a member's own ``wind_z`` was recorded as drawn while
+    every sample flew the member's value. A varied wind beside a member's
+    wind table (a weather file's ensemble) is the command line's rule for a
+    weather file (:func:`paratrooper.cli.options.check_weather_uncertainty`)
+    and is refused here for the library too. `named` names each distribution
+    where it was given (default ``uncertainty 'NAME'``).
+
+    Raises
+    ------
+    ParameterError
+        Naming the distribution, the member and the parameter it sets.
+    """
+    for name in sorted(uncertainty):
+        if name == MEMBER:
+            continue
+        sets = _sets(name)
+        for number in sorted(members):
+            given = members[number]
+            where = (named or {}).get(name, f"uncertainty {name!r}")
+            both = [key for key in sets if key in given]
+            if both:
+                raise ParameterError(
+                    where, f"{both[0]} is varied by uncertainty and set by member {number}: give it in one of them"
+                )
+            # the member's wind table replaces a varied wind_x: the Jump refused the pair after the draws
+            # a pull timer and a pull altitude work together (schema.COMBINED), as in check_replaced
+            replaced = [key for key in schema.cleared_by(sets) if key in given and key not in schema.COMBINED]
+            if replaced:
+                hint = ": vary wind_scale and wind_turn for its error" if name in VARIED_WINDS else ""
+                raise ParameterError(
+                    where, f"{name} is varied by uncertainty and replaced by member {number}'s {replaced[0]}{hint}"
+                )
+
+
 def nominal_jump(base: Jump, uncertainty: dict[str, Distribution], heading: float | None = None) -> Jump:
     """The nominal jump of a Monte Carlo over `base`: every uncertain input at its distribution's centre.
 
@@ -237,6 +286,7 @@ def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = No
             )
     if members is not None:
         _check_members(base, members)
+        check_member_clash(uncertainty, members)
     check_polar(dict(uncertainty), heading)
     drawn = sorted(set(uncertainty) & set(VARIED_WINDS))
     if drawn and base.drag_law != "vector":  # the centre may be calm, and every sample not
@@ -564,8 +614,9 @@ def run_dispersion(
         sample draws one member with equal probability, as the input
         ``member`` (:data:`~paratrooper.planning.uncertainty.MEMBER`), from
         the same generator as the other inputs and in its sorted place among
-        them, so the draws are the same for any number of workers; the other
-        inputs are laid over the member's. :func:`forecast_share` then says
+        them, so the draws are the same for any number of workers. An input
+        both varied and set (or replaced) by a member is refused
+        (:func:`check_member_clash`). :func:`forecast_share` then says
         how much of the spread the members make.
 
     Raises

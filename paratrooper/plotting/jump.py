@@ -368,8 +368,13 @@ def plot_histograms(result: Any, axes: Sequence[Axes] | None = None) -> dict[str
     if axes is None:
         figure = new_figure(figsize=(6.4, 3.2), layout="constrained")
         axes = figure.subplots(1, 2)
-    elif isinstance(axes, Axes) or len(axes) != 2 or not all(isinstance(ax, Axes) for ax in axes):
-        # one Axes gave "zip() argument 2 is longer than argument 1"
+    elif (
+        isinstance(axes, Axes)
+        or not hasattr(axes, "__len__")
+        or len(axes) != 2
+        or not all(isinstance(ax, Axes) for ax in axes)
+    ):
+        # one Axes gave "zip() argument 2 is longer than argument 1", and an int "object of type 'int' has no len()"
         raise TypeError(f"axes must be two matplotlib Axes (landing speed, opening peak) or None, got {axes!r}")
     ok = result.ok
     drawn: dict[str, Any] = {"axes": list(axes)}

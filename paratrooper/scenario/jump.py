@@ -712,6 +712,9 @@ class Jump(CachedState):
             raise ParameterError(
                 "drag_law", "a gliding canopy needs the 'vector' law (drag and lift relative to the air)"
             )
+        if isinstance(self.canopy, GlideCanopy):
+            # the canopy as this jump's weight flies it: a result's summary loaded it first, after the solves
+            self.canopy.loaded(self.jumper.mass, self.gravity)
         if self.has_wind and self.drag_law != "vector":
             raise ParameterError("drag_law", WIND_NEEDS_VECTOR)
         if not self.triggers:

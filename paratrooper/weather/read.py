@@ -27,7 +27,8 @@ from typing import Any
 
 import numpy as np
 
-from paratrooper.errors import WeatherError
+from paratrooper.errors import ParameterError, WeatherError
+from paratrooper.io.files import check_name
 from paratrooper.physics.atmosphere import ISA_G0, geometric_altitude
 from paratrooper.weather import interpolate as interp
 from paratrooper.weather import units as unit
@@ -91,15 +92,32 @@ def _grib_message_in(head: bytes) -> bool:
     return False
 
 
+def _path(path: Any) -> Path:
+    """`path` as a Path, if it is a file name (:func:`~paratrooper.io.files.check_name`, read_track's rule).
+
+    Raises
+    ------
+    WeatherError
+        ``"path"``: neither a str nor a path object (None, bytes, a number),
+        which pathlib refused with a TypeError naming nothing.
+    """
+    try:
+        check_name("path", path, "a file name")
+    except ParameterError as exc:  # a weather error still, as every refusal of the weather file is
+        raise WeatherError(exc.parameter, exc.message) from None
+    return Path(path)
+
+
 def file_format(path: str | Path) -> str:
     """The format of a weather file, from its first bytes: one of :data:`FORMATS`.
 
     Raises
     ------
     WeatherError
-        ``"weather"``: the file is missing, a folder, unreadable, empty, or none of the formats.
+        ``"weather"``: the file is missing, a folder, unreadable, empty, or
+        none of the formats; ``"path"``: not a file name (:func:`_path`).
     """
-    path = Path(path)
+    path = _path(path)
     name = repr(str(path))
     try:
         with open(path, "rb") as f:
@@ -223,9 +241,9 @@ def describe(path: str | Path) -> FileInfo:
     Raises
     ------
     WeatherError
-        As :func:`read_profile` for an unreadable file.
+        As :func:`read_profile` for an unreadable file, or one given by no file name.
     """
-    path = Path(path)
+    path = _path(path)
     fmt = file_format(path)
     if fmt == "sounding":
         from paratrooper.weather.sounding import read_sounding
@@ -341,7 +359,8 @@ def read_profile(
         them), in a hole of its times (between two more than twice its
         usual step apart), or farther from a sounding's launch than
         :data:`~paratrooper.weather.sounding.MAX_HOURS`;
-        ``"member"`` for a member the file does not have.
+        ``"member"`` for a member the file does not have; ``"path"`` for a
+        path that is neither a str nor a path object.
 
     Notes
     -----
@@ -367,11 +386,11 @@ class WeatherFile:
     Raises
     ------
     WeatherError
-        As :func:`read_profile`, for a file that cannot be opened.
+        As :func:`read_profile`, for a file that cannot be opened or is given by no file name.
     """
 
     def __init__(self, path: str | Path) -> None:
-        self.path = Path(path)
+        self.path = _path(path)
         self.format = file_format(self.path)
         self._grid: Any = None
         if self.format != "sounding":
