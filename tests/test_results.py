@@ -136,3 +136,29 @@ def test_a_records_mapping_of_arrays_stays_read_only_when_copied(copy_of):
     again = pickle.loads(pickle.dumps(record)) if copy_of == "pickle" else copy.deepcopy(record)
     with pytest.raises(ValueError, match="read-only"):
         again.outputs["landing_x"][0] = -1.0
+
+
+def test_a_logs_arrays_and_its_jumps_evidence_are_read_only():
+    # measured before: reversing a track's altitudes in place changed what find_jumps returned for it, and a jump's
+    # kind evidence took a new fraction
+    from pathlib import Path
+
+    from paratrooper.logs.phases import find_jumps
+    from paratrooper.logs.tracks import read_track
+
+    track = read_track(Path(__file__).parent / "data" / "skyderby-loen-jump.CSV")
+    with pytest.raises(ValueError, match="read-only"):
+        track.altitude[0] = 0.0
+    evidence = find_jumps(track)[0].kind_evidence
+    with pytest.raises(TypeError, match="read-only"):
+        evidence.fractions["belly"] = 1.0
+
+
+def test_a_drop_plans_tables_are_read_only():
+    # measured before: DropPlan.kav and .harp took new keys, and to_dict() wrote them
+    from paratrooper.planning.plan import GeoPoint, plan_drop
+
+    plan = plan_drop(REPORT_JUMP, GeoPoint(50.0, 5.0), 90.0)
+    for table in (plan.kav, plan.harp):
+        with pytest.raises(TypeError, match="read-only"):
+            table["x"] = 1.0

@@ -698,7 +698,7 @@ def _finite(value: float) -> float | None:
 
 
 @dataclass(frozen=True)
-class ReachableArea:
+class ReachableArea(ReadOnly):
     """The boundary of the landing points a canopy can reach from its opening point.
 
     Attributes

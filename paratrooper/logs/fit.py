@@ -260,7 +260,7 @@ class Holdout:
 
 
 @dataclass(frozen=True)
-class FitResult:
+class FitResult(ReadOnly):
     """A fitted free fall.
 
     Attributes

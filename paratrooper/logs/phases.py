@@ -87,6 +87,7 @@ import numpy as np
 from paratrooper.logs.signals import SMOOTHING, running_mean, smoothed_derivative, smoothing_of, window_slope
 from paratrooper.logs.tracks import GAP_FACTOR, PHYSICAL_LIMITS, Track, check_track
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
+from paratrooper.records import ReadOnly
 from paratrooper.validation import counted
 
 #: The GNSS altitude's noise [m] allowed beyond the height a body's speed at its exit can climb
@@ -313,7 +314,7 @@ class LoggedOpening:
 
 
 @dataclass(frozen=True)
-class KindEvidence:
+class KindEvidence(ReadOnly):
     """What the kind of a jump was named from (see :func:`classify`).
 
     Attributes

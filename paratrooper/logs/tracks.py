@@ -82,6 +82,7 @@ from paratrooper.io.files import (
 )
 from paratrooper.physics.atmosphere import STANDARD_GRAVITY
 from paratrooper.physics.glide import FOOT, KM_PER_HOUR
+from paratrooper.records import ReadOnly
 from paratrooper.validation import check_number, check_whole, counted
 from paratrooper.validation import shown as value_shown
 
@@ -222,7 +223,7 @@ class SensorLog:
 
 
 @dataclass(frozen=True)
-class Track:
+class Track(ReadOnly):
     """The valid fixes of one GPS log, on one time axis.
 
     Attributes

@@ -99,6 +99,7 @@ from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY
 from paratrooper.physics.glide import FOOT, KNOT
 from paratrooper.physics.presets import canopy_descent
 from paratrooper.planning.footprint import STATUSES
+from paratrooper.records import ReadOnly
 from paratrooper.validation import LIMITS, check_limited, check_runner, check_whole
 
 if TYPE_CHECKING:
@@ -475,7 +476,7 @@ class StickJumper:
 
 
 @dataclass(frozen=True)
-class DropPlan:
+class DropPlan(ReadOnly):
     """A planned drop: the release point, its parts, the stick, and the drop-zone probabilities.
 
     Attributes
