@@ -201,6 +201,13 @@ def test_size_warns_of_a_result_it_would_refuse_as_an_input(args, warning, capsy
     assert warning in capsys.readouterr().out
 
 
+def test_size_writes_its_warning_in_its_json(capsys):
+    # measured before: the JSON of a 999109-m/s descent held no word of it, the warning on the report stream only
+    assert main(["size", "--canopy-diameter", "0.1", "--json", "-"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["warnings"][0].startswith("the computed descent rate is outside what --descent-rate takes")
+
+
 def test_size_does_not_warn_of_the_reports_canopy(capsys):
     assert main(["size"]) == 0
     assert "warning" not in capsys.readouterr().out

@@ -1011,3 +1011,13 @@ def test_a_choice_of_a_zero_dimensional_array_is_refused():
 
     with pytest.raises(ParameterError, match=r"^choice: needs a list of numbers \(equally likely\), got array\(5\.\)$"):
         Choice(np.array(5.0))
+
+
+def test_a_huge_whole_name_is_shown_short():
+    # measured before: the refusal printed all 401 digits of the name
+    import paratrooper as pt
+
+    with pytest.raises(ValueError, match=r"^name: must be a non-empty string, got 1000+\.\.\.$"):
+        pt.Jump(name=10**400)
+    with pytest.raises(ValueError, match=r"^name: must be a non-empty string, got 1000+\.\.\.$"):
+        pt.GlideCanopy(10.0, 2.5, 20.0, name=10**400)

@@ -693,3 +693,11 @@ def test_a_gap_over_a_hop_and_pops_exit_and_opening_under_way_holds_no_jump(tmp_
     path.write_text(without(text, (exit_t - 1.9, exit_t + 5.0)), encoding="utf-8")
     with pytest.raises(NoJumpError, match="holds a whole free fall, its exit and its opening"):
         find_phases(read_track(path))
+
+
+def test_no_jump_and_a_fit_refused_are_value_errors():
+    # measured before: plain Exceptions, which a caller catching ValueError (every other refusal of an input) missed
+    from paratrooper.logs.fit import FitError
+
+    assert issubclass(NoJumpError, ValueError)
+    assert issubclass(FitError, ValueError)

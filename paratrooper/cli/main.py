@@ -98,7 +98,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
         "--json",
         type=Path,
         metavar="FILE",
-        help="write inputs, diameter and descent rate as JSON ('-': standard output)",
+        help="write inputs, diameter, descent rate and warnings as JSON ('-': standard output)",
     )
     return parser
 
@@ -128,16 +128,16 @@ def run_size(args: argparse.Namespace) -> int:
     )
     # a result the command would refuse as an input is beyond what the sizing rule is for: say so
     computed = ("descent_rate", rate) if args.canopy_diameter is not None else ("canopy_diameter", diameter)
+    warnings = []
     try:
         check_limited(*computed)
     except ParameterError as exc:
         option = f"--{computed[0].replace('_', '-')}"
-        print(
-            f"warning: the computed {computed[0].replace('_', ' ')} is outside what {option} takes: {exc.message}",
-            file=report_stream(targets),
-        )
+        warnings.append(f"the computed {computed[0].replace('_', ' ')} is outside what {option} takes: {exc.message}")
+        print(f"warning: {warnings[-1]}", file=report_stream(targets))
     if args.json is not None:
-        text = json_text({"diameter": diameter, "descent_rate": rate, "inputs": inputs})
+        # the warning goes with the numbers: a script reading the JSON never saw it
+        text = json_text({"diameter": diameter, "descent_rate": rate, "inputs": inputs, "warnings": warnings})
         write_output(targets["--json"], lambda f: f.write(text + "\n"))
         announce(targets["--json"], report_stream(targets))
     return EXIT_OK

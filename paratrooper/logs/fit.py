@@ -169,8 +169,11 @@ CHANNELS: tuple[str, ...] = ("north", "east", "altitude", "vel_north", "vel_east
 DEFAULT_SIGMA = {"position": 3.0, "velocity": 0.5}
 
 
-class FitError(Exception):
-    """The log cannot be fitted as asked (a free fall too short, no horizontal data)."""
+class FitError(ValueError):
+    """The log cannot be fitted as asked (a free fall too short, no horizontal data).
+
+    A ValueError, as every refusal of an input is: the log is one the fit cannot take.
+    """
 
 
 @dataclass(frozen=True)

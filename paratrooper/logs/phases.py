@@ -219,8 +219,11 @@ AT_REST_TIME = 30.0
 AT_REST_LOOKBACK = 300.0
 
 
-class NoJumpError(Exception):
-    """The log holds no jump (no exit, or no free fall after it)."""
+class NoJumpError(ValueError):
+    """The log holds no jump (no exit, or no free fall after it).
+
+    A ValueError, as every refusal of an input is: a caller catching ValueError catches it.
+    """
 
 
 @dataclass(frozen=True)

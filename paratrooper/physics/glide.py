@@ -294,7 +294,7 @@ class GlideCanopy(Canopy):
         elif self.brakes != 0.0:
             raise ParameterError("brakes", "needs the full-brake point: give brake_airspeed and brake_glide_ratio")
         if not isinstance(self.name, str) or not self.name:
-            raise ParameterError("name", f"must be a non-empty string, got {self.name!r}")
+            raise ParameterError("name", f"must be a non-empty string, got {shown(self.name)}")
         number("reference_mass", "kg", low=0.0, high=MAX_REFERENCE_MASS)
         table = heading_table(self.heading_programme, self.max_turn_rate)
         constant = table.shape[0] == 1 and table[0, 0] == 0.0 and not isinstance(self.heading_programme, (list, tuple))

@@ -726,7 +726,7 @@ class Jump(CachedState):
                 f"got {self.flat['deploy_time']:g} s",
             )
         if not isinstance(self.name, str) or not self.name:
-            raise ParameterError("name", f"must be a non-empty string, got {self.name!r}")
+            raise ParameterError("name", f"must be a non-empty string, got {shown(self.name)}")
         if self.numerics.fidelity == "report" and not self.is_report_model:
             raise ParameterError(
                 "fidelity",
@@ -937,7 +937,7 @@ class Jump(CachedState):
                     raise ParameterError(f"numerics.{key}", f"is not a numerical setting; {known_names(key, nknown)}")
             numerics_obj = Numerics(**numerics)
         else:
-            raise ParameterError("numerics", f"must be a table, got {numerics!r}")
+            raise ParameterError("numerics", f"must be a table, got {shown(numerics)}")
         flat = {k: v for k, v in data.items() if k not in _SHARED}
         shared = {k: v for k, v in data.items() if k in _SHARED}
         # every key of the layout is there, the inert ones too (a jump of objects may hold a constant
