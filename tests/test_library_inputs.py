@@ -1021,3 +1021,14 @@ def test_a_huge_whole_name_is_shown_short():
         pt.Jump(name=10**400)
     with pytest.raises(ValueError, match=r"^name: must be a non-empty string, got 1000+\.\.\.$"):
         pt.GlideCanopy(10.0, 2.5, 20.0, name=10**400)
+
+
+def test_a_drop_zone_plan_without_uncertain_inputs_asks_for_the_library_keywords():
+    # measured before: "vary: ... give --vary (and --samples)", a command-line option told to a notebook user
+    from paratrooper.planning.plan import DropZone, GeoPoint, plan_drop
+    from paratrooper.scenario.jump import REPORT_JUMP
+
+    with pytest.raises(
+        ValueError, match=r"^uncertainty: a drop-zone probability needs uncertain inputs: give uncertainty"
+    ):
+        plan_drop(REPORT_JUMP, GeoPoint(50.0, 5.0), 90.0, drop_zone=DropZone(radius=200.0))

@@ -212,10 +212,10 @@ def test_sampling_is_the_keywords_of_plan_drop():
     assert Sampling.given(record, {"samples": 20}) == Sampling(drop_zone=zone, uncertainty=vary, samples=20)
     assert Sampling.given(None, {}) == Sampling()
     # the record's drop zone reaches plan_drop: without uncertain inputs it is refused before any solve
-    with pytest.raises(ParameterError, match="--vary"):
+    with pytest.raises(ParameterError, match="^uncertainty: a drop-zone probability needs uncertain inputs"):
         plan_drop(REPORT_JUMP, TARGET, 0.0, sampling=Sampling(drop_zone=zone))
     # and a keyword given beside the record wins over its field
-    with pytest.raises(ParameterError, match="--vary"):
+    with pytest.raises(ParameterError, match="^uncertainty: a drop-zone probability needs uncertain inputs"):
         plan_drop(REPORT_JUMP, TARGET, 0.0, sampling=record, uncertainty=None)
     with pytest.raises(TypeError, match="drop_zones"):
         plan_drop(REPORT_JUMP, TARGET, 0.0, drop_zones=zone)

@@ -982,7 +982,10 @@ def plan_drop(
                 f"opening height ({level - jump.ground_elevation:g} m, {name.replace('_', '-')})",
             )
     if drop_zone is not None and not uncertainty and not members:
-        raise ParameterError("vary", "a drop-zone probability needs uncertain inputs: give --vary (and --samples)")
+        # the command line says it in its options' words before it comes here (cli/plan.py)
+        raise ParameterError(
+            "uncertainty", "a drop-zone probability needs uncertain inputs: give uncertainty (and samples), or members"
+        )
     jump = dataclasses.replace(jump, duration=math.inf)
     from paratrooper.planning.dispersion import nominal_jump
 
