@@ -23,6 +23,21 @@ def pytest_configure(config):
 ROOT = Path(__file__).resolve().parent.parent
 
 
+def _hangup_default() -> None:
+    signal.signal(signal.SIGHUP, signal.SIG_DFL)
+
+
+@pytest.fixture
+def hangup_delivered():
+    """A ``preexec_fn`` giving a process the tests start SIGHUP's default disposition.
+
+    A suite run under ``nohup`` starts every process with SIGHUP ignored,
+    and the command line keeps an ignored hang-up ignored, as it should: the
+    tests of a hang-up need it delivered, as a terminal's is.
+    """
+    return _hangup_default
+
+
 @pytest.fixture(autouse=True)
 def gekko_tmp(tmp_path_factory, monkeypatch):
     """Give every test its own temp folder and fail it if a GEKKO run folder is left there.

@@ -424,12 +424,15 @@ def test_a_scheduler_that_goes_away_leaves_the_samples_done_marked_incomplete(tm
 
 @pytest.mark.slow
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM, signal.SIGHUP], ids=["ctrl-c", "sigterm", "sighup"])
-def test_a_stop_of_a_local_cluster_stops_in_one_line_and_leaves_no_process(tmp_path, sig):
+def test_a_stop_of_a_local_cluster_stops_in_one_line_and_leaves_no_process(tmp_path, sig, hangup_delivered):
     # SIGTERM and SIGHUP to the group (timeout, a hang-up) killed the workers mid-solve: their GEKKO folders were
     # left, and the resource tracker killed by SIGHUP printed a traceback for every semaphore
     import psutil
 
-    proc = _paratrooper([*DISPERSION, "--samples", "400", "--csv", "s.csv", "--dask-local", "2"], tmp_path)
+    # under nohup a hang-up would be ignored, as it should be
+    proc = _paratrooper(
+        [*DISPERSION, "--samples", "400", "--csv", "s.csv", "--dask-local", "2"], tmp_path, preexec_fn=hangup_delivered
+    )
     _wait_rows(tmp_path / "s.csv", 5, proc)
     family = [proc.pid, *(c.pid for c in psutil.Process(proc.pid).children(recursive=True))]
     os.killpg(proc.pid, sig)  # as a terminal's Ctrl-C or hang-up, or timeout's kill: to the run and its workers

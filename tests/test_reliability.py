@@ -959,7 +959,9 @@ def test_sighup_stops_like_sigterm(name, status, subprocess_env, tmp_path, gekko
     ],
     ids=["fit", "guide"],
 )
-def test_a_fit_or_a_guidance_stopped_by_sighup_leaves_nothing(argv, subprocess_env, tmp_path, gekko_tmp):
+def test_a_fit_or_a_guidance_stopped_by_sighup_leaves_nothing(
+    argv, subprocess_env, tmp_path, gekko_tmp, hangup_delivered
+):
     proc = subprocess.Popen(
         [sys.executable, "-m", "paratrooper", *argv, "--json", "o.json"],
         cwd=tmp_path,
@@ -967,6 +969,7 @@ def test_a_fit_or_a_guidance_stopped_by_sighup_leaves_nothing(argv, subprocess_e
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
+        preexec_fn=hangup_delivered,  # under nohup the hang-up would be ignored, as it should be
     )
     assert wait_for(lambda: apm_processes(gekko_tmp), timeout=60.0)  # a solve is under way
     proc.send_signal(signal.SIGHUP)
