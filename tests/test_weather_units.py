@@ -328,6 +328,6 @@ def test_a_sweeps_end_off_its_steps_is_refused():
     from paratrooper.weather.use import sweep_times
 
     # both ends are planned: 10:00 to 11:00 every 90 min planned 10:00 alone
-    with pytest.raises(ParameterError, match=r"^times: END \(2020-02-22T11:00:00Z\) is not a whole number of"):
+    with pytest.raises(ParameterError, match=r"^end: end \(2020-02-22T11:00:00Z\) is not a whole number of every"):
         sweep_times("2020-02-22T10:00Z", "2020-02-22T11:00Z", "90min")
     assert sweep_times("2020-02-22T10:00Z", "2020-02-22T11:00Z", "30min")[-1] == "2020-02-22T11:00:00Z"

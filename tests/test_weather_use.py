@@ -214,17 +214,34 @@ def test_at_fast_a_profiles_atmosphere_is_declared_in_the_layers_between_its_lev
 @pytest.mark.parametrize(
     ("start", "end", "every", "parameter", "match"),
     [
-        ("2020-02-22T06:00Z", "2020-02-22T05:00Z", "1h", "times", "must not be before START"),
+        ("2020-02-22T06:00Z", "2020-02-22T05:00Z", "1h", "end", "^end: end .* must not be before start "),
         ("2020-02-22T06:00Z", "2020-02-22T08:00Z", "0h", "every", "positive duration"),
         ("2020-02-22T06:00Z", "2020-02-22T08:00Z", "-1h", "every", "positive duration"),
         ("2020-02-22T06:00Z", "2020-02-22T08:00Z", "soon", "every", "positive duration"),
-        ("yesterday", "2020-02-22T08:00Z", "1h", "times", "ISO 8601"),
+        ("yesterday", "2020-02-22T08:00Z", "1h", "start", "ISO 8601"),
     ],
 )
 def test_bad_sweeps_are_refused(start, end, every, parameter, match):
+    # named by the keywords (a notebook user was told of --every and of a parameter 'times' it does not have)
     with pytest.raises(ParameterError, match=match) as info:
         sweep_times(start, end, every)
     assert info.value.parameter == parameter
+
+
+def test_a_sweep_of_too_many_times_asks_for_a_longer_step_by_its_keyword():
+    # measured before: "times: plans 525601 times, at most 169: give a longer --every"
+    with pytest.raises(ParameterError, match=r"^every: plans 525601 times, at most 169: give a longer every$"):
+        sweep_times("2020-01-01T00:00Z", "2020-12-31T00:00Z", "1min")
+
+
+def test_the_command_lines_sweep_is_named_by_its_options():
+    from paratrooper.weather.use import SWEEP_OPTIONS
+
+    with pytest.raises(
+        ParameterError, match=r"^--times: END \(2020-02-22T05:00:00Z\) must not be before START"
+    ) as info:
+        sweep_times("2020-02-22T06:00Z", "2020-02-22T05:00Z", "1h", names=SWEEP_OPTIONS)
+    assert info.value.parameter == "--times"
 
 
 def test_a_sweep_takes_both_ends_every_step():

@@ -561,7 +561,7 @@ def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) 
             raise ParameterError("--times", "sweeps the times of a weather file: give --weather FILE")
         if args.time is not None:
             raise ParameterError("--time", "give either --time (one time) or --times START END (a sweep), not both")
-        times = use.sweep_times(sweep[0], sweep[1], getattr(args, "every", None) or "1h")
+        times = use.sweep_times(sweep[0], sweep[1], getattr(args, "every", None) or "1h", names=use.SWEEP_OPTIONS)
     if path is None and scenario is not None:
         path = scenario["file"]
     if path is None:

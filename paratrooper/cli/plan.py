@@ -543,7 +543,7 @@ def _run_sweep(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[s
 
     used = args.weather_used
     weather, heading = used["weather"], inputs["heading"]
-    times = use.sweep_times(args.times[0], args.times[1], args.every or "1h")
+    times = use.sweep_times(args.times[0], args.times[1], args.every or "1h", names=use.SWEEP_OPTIONS)
     base = inputs.pop("jump")
     inputs.pop("members")
 

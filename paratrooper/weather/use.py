@@ -241,30 +241,54 @@ def parse_duration(text: Any, name: str = "every") -> timedelta:
     return timedelta(seconds=seconds)
 
 
-def sweep_times(start: Any, end: Any, every: Any = "1h") -> list[str]:
+def sweep_times(
+    start: Any, end: Any, every: Any = "1h", *, names: dict[str, tuple[str, str]] | None = None
+) -> list[str]:
     """The times from `start` to `end`, both included, every `every` (ISO 8601 UTC strings).
+
+    Parameters
+    ----------
+    start, end : str or datetime-like
+        The first and the last time planned (UTC).
+    every : str
+        The step, a positive duration such as ``"1h"`` or ``"30min"``.
+    names : dict, optional
+        How the caller names ``start``, ``end`` and ``every`` in its
+        refusals: each a (parameter, word) pair. By default the keywords
+        themselves; the command line's are ``--times`` (START, END) and
+        ``--every``.
 
     Raises
     ------
     ParameterError
-        ``"times"`` if `end` is before `start`, or the sweep would plan more
-        than :data:`MAX_SWEEP_TIMES` times; ``"every"`` if it is not a
-        positive duration.
+        Named `end` if it is before `start`, or not a whole number of steps
+        after it; `every` if it is not a positive duration, or the sweep would
+        plan more than :data:`MAX_SWEEP_TIMES` times; `start` or `end` if it
+        is no time.
     """
-    first, last = parse_time(start, "times"), parse_time(end, "times")
-    step = parse_duration(every, "every")
+    n = {"start": ("start", "start"), "end": ("end", "end"), "every": ("every", "every"), **(names or {})}
+    (start_name, start_word), (end_name, end_word), (every_name, every_word) = n["start"], n["end"], n["every"]
+    first, last = parse_time(start, start_name), parse_time(end, end_name)
+    step = parse_duration(every, every_name)
     if last < first:
-        raise ParameterError("times", f"END ({iso_time(last)}) must not be before START ({iso_time(first)})")
+        raise ParameterError(
+            end_name, f"{end_word} ({iso_time(last)}) must not be before {start_word} ({iso_time(first)})"
+        )
     count = int((last - first) / step) + 1
     if count > MAX_SWEEP_TIMES:
-        raise ParameterError("times", f"plans {count} times, at most {MAX_SWEEP_TIMES}: give a longer --every")
+        raise ParameterError(every_name, f"plans {count} times, at most {MAX_SWEEP_TIMES}: give a longer {every_word}")
     if first + (count - 1) * step != last:  # both ends are planned: an END between two steps was dropped
         raise ParameterError(
-            "times",
-            f"END ({iso_time(last)}) is not a whole number of --every steps after START ({iso_time(first)}): "
-            f"the steps end at {iso_time(first + (count - 1) * step)}; give an END on them or another --every",
+            end_name,
+            f"{end_word} ({iso_time(last)}) is not a whole number of {every_word} steps after {start_word} "
+            f"({iso_time(first)}): the steps end at {iso_time(first + (count - 1) * step)}; give an {end_word} on "
+            f"them or another {every_word}",
         )
     return [iso_time(first + i * step) for i in range(count)]
+
+
+#: How the command line names a sweep's times in its refusals (:func:`sweep_times`).
+SWEEP_OPTIONS = {"start": ("--times", "START"), "end": ("--times", "END"), "every": ("--every", "--every")}
 
 
 # --- the file -------------------------------------------------------------------------------------------
