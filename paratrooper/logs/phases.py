@@ -462,6 +462,7 @@ class _Signals:
     rise: np.ndarray  # the vertical speed's rise over the second before each fix, its own side of a gap [m/s²]
     sink_ahead: np.ndarray  # the vertical speed's fall over the second after each fix [m/s²]
     gap_after: np.ndarray  # True at the last fix before a gap of PHASE_GAP or more
+    recorded: np.ndarray  # the time recorded up to each fix, a gap counted as one spacing (_recorded) [s]
     energy_sink: np.ndarray  # total-energy sink v_d − V·(dV/dt)/g, 1-s means [m/s]
     spacing: float  # the usual spacing of the fixes: their median [s]
 
@@ -472,6 +473,7 @@ class _Signals:
         gap_after = _gap_after(t)
         w = smoothing_of(t)
         decel = -smoothed_derivative(t, speed, w)
+        rise = -_behind(t, track.vel_down, 2.0 * w)
         return cls(
             t=t,
             vd=track.vel_down,
@@ -480,10 +482,11 @@ class _Signals:
             force=specific_force(track),
             decel=decel,
             ahead=-window_slope(t, speed, 0.0, 2.0 * w),
-            slowing=_slowing(t, speed, track.vel_down, 2.0 * w),
-            rise=-_behind(t, track.vel_down, 2.0 * w),
+            slowing=_slowing(_behind(t, speed, 2.0 * w), rise),
+            rise=rise,
             sink_ahead=-window_slope(t, track.vel_down, 0.0, 2.0 * w),
             gap_after=gap_after,
+            recorded=_recorded(t),
             energy_sink=running_mean(t, track.vel_down + speed * decel / STANDARD_GRAVITY, w),
             spacing=_spacing(t),
         )
@@ -509,8 +512,9 @@ def _behind(t: np.ndarray, speed: np.ndarray, window: float) -> np.ndarray:
     return behind
 
 
-def _slowing(t: np.ndarray, speed: np.ndarray, vd: np.ndarray, window: float) -> np.ndarray:
-    """Whether an opening is under way over the `window` [s] before each fix (:func:`_behind`'s rates).
+def _slowing(falling: np.ndarray, rise: np.ndarray) -> np.ndarray:
+    """Whether an opening is under way over the second before each fix, from the speed's fall and the vertical
+    speed's rise there [m/s²] (:func:`_behind`'s rates).
 
     The speed falls by more than :data:`DECELERATION` per second, and the
     vertical speed does not rise as fast: after an exit the speed falls as
@@ -519,7 +523,7 @@ def _slowing(t: np.ndarray, speed: np.ndarray, vd: np.ndarray, window: float) ->
     taken as under way before the gap, and its deploy put 0.2 s after the
     exit, as observed).
     """
-    return (_behind(t, speed, window) > DECELERATION) & (-_behind(t, vd, window) < DECELERATION)
+    return (falling > DECELERATION) & (rise < DECELERATION)
 
 
 def _spacing(t: np.ndarray) -> float:
@@ -812,12 +816,13 @@ def _find_exit(track: Track, s: _Signals, start: int) -> _Boundary:
         # it at 52 m/s, level) looks like a fall's start, and the exit was put 8 to 10 s early
         # (slower after the gap, or an opening still under way there: a hop and pop 0.6 s out, at 6 m/s, is
         # past 20 m/s while its canopy opens after a 4-s gap)
-        cut = _fall_before_gap(t, vd, a) is not None and (vd[b] < vd[a] or s.ahead[b] > DECELERATION)
+        rise = _fall_before_gap(t, vd, a)
+        cut = rise is not None and (vd[b] < vd[a] or s.ahead[b] > DECELERATION)
         cut = cut and (s.speed[b] < CANOPY_SPEED or s.ahead[b] > DECELERATION)
         if falls or begun or cut:
             in_gap = int(a)
             break
-        if _fall_unseen(track, s, a):
+        if rise is None and _fall_unseen(track, s, a):  # a fall seen before the gap is not unseen
             lost, _, _ = _across_gap(track, a)
             _, still = _stops(t, track)
             landed = _first_lasting(t, still, b, n)
@@ -829,7 +834,7 @@ def _find_exit(track: Track, s: _Signals, start: int) -> _Boundary:
                 n if landed is None else landed + 1,
             )
     if in_gap is not None:
-        rise = _fall_before_gap(t, vd, in_gap)
+        # `rise` is the fall before this gap, as the loop found it
         if rise is not None and s.gap_after[rise:in_gap].any():
             # the fall's start is across an earlier gap: its fixes do not show when, and the exit is in that gap
             # (24-08-10 with two fixes falling at 15 m/s between two 4-s gaps had it at the aircraft's last fix,
@@ -1045,7 +1050,8 @@ def _fall_unseen(track: Track, s: _Signals, a: int) -> bool:
     within :data:`OPENING_TIME`): the exit and the
     opening are both in the gap (a hop and pop whose GPS lost its fix from
     the door to the open canopy), and no fix shows the fall
-    (:func:`_across_gap`).
+    (:func:`_across_gap`; the caller asks only where :func:`_fall_before_gap`
+    finds no fall begun before the gap).
     """
     t = s.t
     b = a + 1
@@ -1060,8 +1066,7 @@ def _fall_unseen(track: Track, s: _Signals, a: int) -> bool:
     opened = _canopy_between(s, tb, tb + CANOPY_HOLD) or (
         s.ahead[b] > DECELERATION and _canopy_between(s, tb + OPENING_TIME, tb + OPENING_TIME + CANOPY_HOLD)
     )
-    seen = _fall_before_gap(t, s.vd, a) is not None  # the fall's start is in the fixes before the gap
-    return float(np.median(s.vd[before])) < EXIT_MIN_DOWN and opened and not seen
+    return float(np.median(s.vd[before])) < EXIT_MIN_DOWN and opened
 
 
 def _holds(t: np.ndarray, vd: np.ndarray, k: int, level: float) -> bool:
@@ -1289,7 +1294,7 @@ def _opening(track: Track, s: _Signals, canopy: int, exit_: _Boundary) -> tuple[
     first = max(exit_.index, int(np.searchsorted(t, exit_.t, side="right")))
     gap = _deploy_gap(s, canopy, first)
     low = first if gap is None else gap + 1
-    recorded = _recorded(t)
+    recorded = s.recorded
     late = recorded[canopy] + CANOPY_HOLD + 3.0
     window = np.flatnonzero((recorded >= recorded[canopy] - 10.0) & (recorded <= late) & (np.arange(t.size) >= low))
     if window.size == 0:
@@ -1341,8 +1346,7 @@ def _deploy_gap(s: _Signals, canopy: int, first: int) -> int | None:
     the canopy between two gaps of 24-08-10, 15 m/s down against 45 in the
     free fall, had its deploy put in the second gap, 8 s late and 215 m low).
     """
-    t, speed = s.t, s.speed
-    recorded = _recorded(t)
+    t, speed, recorded = s.t, s.speed, s.recorded
     best: int | None = None
     for a in np.flatnonzero(s.gap_after[first : canopy + 1])[::-1] + first:
         b = a + 1
@@ -1511,7 +1515,7 @@ def _landing(track: Track, s: _Signals, i_end: int) -> tuple[_Boundary | None, i
     touchdown = stopped_at(stop)
     a = touchdown - 1
     if a > i_end and s.gap_after[a]:
-        ground = float(np.median(track.altitude[(t >= t[stop]) & (t <= t[stop] + STOP_HOLD)]))
+        ground = _rest_altitude(t, track, stop)
         if track.vel_down[a] < STOP_VERTICAL and abs(float(track.altitude[a]) - ground) <= LANDED_HEIGHT:
             # down before the gap, sliding or walking on: the touchdown is before it (put at the gap's end,
             # J3's with 13 s cut from its touchdown was 13 s late, as observed)
@@ -1535,13 +1539,16 @@ def _ground(
 ) -> tuple[float | None, str | None]:
     """Ground elevation [m] and where it came from."""
     if stop is not None:
-        after = (t >= t[stop]) & (t <= t[stop] + STOP_HOLD)
-        return float(np.median(track.altitude[after])), "landing"
+        return _rest_altitude(t, track, stop), "landing"
     first = _first_lasting(t, _stops(t, track)[1], start, i_exit)
     if first is not None:
-        window = (t >= t[first]) & (t <= t[first] + STOP_HOLD)
-        return float(np.median(track.altitude[window])), "take-off"
+        return _rest_altitude(t, track, first), "take-off"
     return None, None
+
+
+def _rest_altitude(t: np.ndarray, track: Track, i: int) -> float:
+    """The altitude of a rest that begins at fix `i` [m]: the median over its :data:`STOP_HOLD`."""
+    return float(np.median(track.altitude[(t >= t[i]) & (t <= t[i] + STOP_HOLD)]))
 
 
 def _pressure_altitude(track: Track, t: float) -> float | None:
