@@ -1804,11 +1804,11 @@ def _gross(scale: float, logged: tuple[np.ndarray, ...], rates: tuple[np.ndarray
 def _misfit(rates: tuple[np.ndarray, ...], logged: tuple[np.ndarray, ...]) -> float:
     """Median over the fixes of ``|v_logged − v_fitted|/|v_logged|`` [-], the velocity's components taken together.
 
-    Each logged component is fitted as a multiple of its rate (:func:`_scale`).
+    Each logged component is fitted as a multiple of its rate (:func:`_scale`), then held to it
+    (:func:`_known_misfit`).
     """
-    miss = [velocity - _scale(rate, velocity) * rate for rate, velocity in zip(rates, logged, strict=True)]
-    size = np.sqrt(sum(v**2 for v in logged))
-    return float(np.median(np.sqrt(sum(m**2 for m in miss)) / size))
+    fitted = tuple(_scale(rate, velocity) * rate for rate, velocity in zip(rates, logged, strict=True))
+    return _known_misfit(fitted, logged)
 
 
 def _known_misfit(rates: tuple[np.ndarray, ...], logged: tuple[np.ndarray, ...]) -> float:
