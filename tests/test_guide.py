@@ -78,6 +78,14 @@ def test_a_straight_flight_in_calm_air_lands_height_times_glide_ratio_along_its_
     assert_allclose(result.landing.z, height * MC6.glide_ratio * math.sin(theta), atol=1e-3)
 
 
+@pytest.mark.parametrize("heading", [math.nan, 400.0])
+def test_a_bad_opening_heading_is_named_by_its_keyword(heading):
+    # measured before: "open_heading: must be ...", the scenario schema's name, which no keyword here has
+    with pytest.raises(ParameterError) as info:
+        Flight.opening(MC6, 1000.0, heading=heading)
+    assert info.value.parameter == "heading"
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("degrees", [30.0, 90.0, 180.0])
 def test_farthest_flight_against_turn_then_straight(degrees):

@@ -305,15 +305,20 @@ def _build(args: argparse.Namespace, frame: Any = None) -> Any:
         scenario.update(wind=wind, atmosphere=air.kind, atmosphere_table=air)
     elif args.wind_table is not None:
         scenario["wind_table"] = _wind_table(args.wind_table, args.heading, frame is not None)
-    flight = Flight.opening(
-        canopy,
-        args.open_altitude,
-        start=(0.0, 0.0) if args.start is None else tuple(args.start),
-        heading=0.0 if args.open_heading is None else args.open_heading,
-        final_approach=_final_approach(args),
-        **_limits(args),
-        **scenario,
-    )
+    try:
+        flight = Flight.opening(
+            canopy,
+            args.open_altitude,
+            start=(0.0, 0.0) if args.start is None else tuple(args.start),
+            heading=0.0 if args.open_heading is None else args.open_heading,
+            final_approach=_final_approach(args),
+            **_limits(args),
+            **scenario,
+        )
+    except ParameterError as exc:
+        if exc.parameter != "heading":  # the library's keyword: here --heading is the track's on the map
+            raise
+        raise exc.renamed("--open-heading") from None
     check_inert(flight.jump, {name: getattr(args, name) for name in JUMP_OPTIONS})
     return flight
 

@@ -63,8 +63,10 @@ of the programme on from the last grid time 20 m above the ground
 (:func:`_touchdown`): where the programme lands.
 
 The grid has elements of at most ``step`` seconds (shorter just after the
-opening, where the first turn is, and under a power or log wind profile
-toward the ground, :data:`GROUND_STEP`), each preceded by one of
+opening, where the first turn is, while a start far from the canopy's trim
+settles, :data:`SETTLING_STEP`, and under a power or log wind profile
+toward the ground, :data:`GROUND_STEP`; :func:`fly` turns at most
+:data:`TURN_PER_ELEMENT` over an element), each preceded by one of
 :data:`SWITCH_WIDTH` where the turn rate may change (the ``MV`` moves
 every second point, ``MV_STEP_HOR = 2``): over the long element the rate
 is then exactly constant, so the heading is exactly linear between the
@@ -128,6 +130,28 @@ MAX_HIT_TOLERANCE = 10_000.0
 #: behind an MC-6 came 0.17 m short of the exact answer on 1-s elements).
 FIRST_STEP = 0.05
 GROWTH = 1.5
+#: A start far from the canopy's trim (a whole jump's canopy at the end of its
+#: fill, climbing at up to 18 m/s) settles to it in a damped swing of a few
+#: seconds' period, which 3-s elements do not follow; the elements after the
+#: opening are at most :data:`SETTLING_STEP` [s] until the jerk of the
+#: unsteered flight first falls below :data:`SETTLED` [m/s³]
+#: (:meth:`Descent.settling`), and grow by :data:`GROWTH` from there. The
+#: jerk, not the acceleration: the air's own changes (the density, a wind's
+#: shear) change the acceleration over tens of seconds, which the elements
+#: follow (an MC-6 opened at its trim glide 40 km up settles at once, its
+#: acceleration growing to 0.7 m/s² in 10 s). Measured on a ram-air jump from
+#: 1500 m opened at 1000 m under the ISA in a wind of (3, -1) m/s, flown
+#: straight by :func:`fly` from its fill: 0.185 m off ``simulate``'s landing
+#: on the 3-s elements; settled at 7.8 s, 2.7e-4 m on elements of 0.5 s to
+#: then (10 more elements), 9.7e-4 m on 0.75 s, 2.0e-2 m on 1 s; 1.8e-4 m
+#: settled below 0.3 m/s³ (at 10.2 s), 1.0e-3 m below 3 m/s³ (at 5.2 s). Over
+#: six guidances of whole jumps (ram-air, sport, MC-6; one problem's count
+#: changes erratically with its grid), IPOPT took 713 iterations on the 3-s
+#: elements, 563 settled below 1 m/s³ and 561 below 0.3 m/s³. A canopy opened
+#: at its trim glide has nothing to settle; an MC-6 at the end of its fill
+#: settles in 1.4 s, where its elements are refined for its first turn anyway.
+SETTLING_STEP = 0.5
+SETTLED = 1.0
 #: Under a power or log wind profile, whose slope grows as ``1/h`` toward the
 #: ground, the elements shrink by :data:`GROWTH` toward the landing down to
 #: this [s]: polynomials over a 3-s element do not follow the wind there, and
@@ -230,7 +254,7 @@ class Flight(CachedState):
     ------
     ParameterError
         ``"jump"`` for a jump without a gliding canopy; ``"start"``,
-        ``"open_heading"``, ``"final_approach"`` or ``"velocity"``.
+        ``"heading"``, ``"final_approach"`` or ``"velocity"``.
     """
 
     jump: Jump
@@ -243,7 +267,10 @@ class Flight(CachedState):
         if not isinstance(self.jump, Jump) or not isinstance(self.jump.canopy, GlideCanopy):
             raise ParameterError("jump", f"must be a Jump with a GlideCanopy, got {self.jump!r}")
         object.__setattr__(self, "start", FLIGHT["start"].check(self.start))
-        object.__setattr__(self, "heading", FLIGHT["open_heading"].check(self.heading))
+        try:
+            object.__setattr__(self, "heading", FLIGHT["open_heading"].check(self.heading))
+        except ParameterError as exc:  # the schema's name is the scenario's; here the keyword is `heading`
+            raise exc.renamed("heading") from None
         object.__setattr__(self, "final_approach", FLIGHT["final_approach"].check(self.final_approach))
         if self.velocity is not None:
             v = self.velocity
@@ -468,6 +495,19 @@ class Descent:
         end, begin = self.solution(self.duration), self.solution(start)
         return float(end[7] - begin[7]), float(end[8] - begin[8])
 
+    def settling(self) -> float:
+        """The time [s] the flight takes to settle toward the canopy's trim: its jerk first below :data:`SETTLED`.
+
+        The jerk is the change of the acceleration over :data:`FIRST_STEP`,
+        the shortest element, each the change of the velocity over it; 0 for
+        a flight that starts settled.
+        """
+        t = np.arange(0.0, self.duration, FIRST_STEP)
+        acceleration = np.diff(self.solution(t)[3:6], axis=1) / FIRST_STEP
+        jerk = np.linalg.norm(np.diff(acceleration, axis=1), axis=0) / FIRST_STEP
+        below = np.flatnonzero(jerk < SETTLED)
+        return float(t[below[0]]) if below.size else self.duration
+
     def altitude(self, t: Any) -> NDArray[np.float64]:
         """Altitude [m] at the times `t` [s]."""
         return np.asarray(self.solution(np.asarray(t, dtype=float))[1], dtype=float)
@@ -642,7 +682,7 @@ class GuidanceResult(ReadOnly):
     reachable: bool
     hit_tolerance: float
     final_heading: float | None
-    solve_time: float
+    solve_time: float = field(compare=False)  # how long the solves took is no part of what they found
     solves: int
 
     @property
@@ -812,6 +852,35 @@ class _Plan:
     start: State
 
 
+def _refined(span: float, step: float, turn: float, settle: float = 0.0) -> list[float]:
+    """Widths [s] of the refined elements from an end of the flight (the opening, or the gate back from it).
+
+    They grow from :data:`FIRST_STEP` by :data:`GROWTH` up to `step`, over
+    at most `span` [s]. For the time of a half turn at the full rate `turn`
+    [rad/s] they are also short enough for the full rate (at most
+    ``TURN_PER_ELEMENT/turn``), and those that end before the `settle` [s]
+    a start far from the canopy's trim takes to settle
+    (:meth:`Descent.settling`) at most :data:`SETTLING_STEP`, the next ones
+    growing again from there.
+    """
+    widths: list[float] = []
+    width, covered = min(FIRST_STEP, step), 0.0
+    half_turn, short = math.pi / turn, TURN_PER_ELEMENT / turn
+    while covered < span:
+        # an element that would end after the settling keeps its width: a whole jump's MC-6, its elements
+        # refined for its first turn, settles in 1.4 s, and its grid is that of a start at its trim
+        settling = covered + SETTLING_STEP < settle
+        w = min(width, step, short) if covered < half_turn else min(width, step)
+        if settling:
+            w = min(w, SETTLING_STEP)
+        if w >= step and covered >= half_turn and not settling:
+            break
+        widths.append(w)
+        covered += w
+        width = GROWTH * (min(width, SETTLING_STEP) if settling else width)
+    return widths
+
+
 def _grid(
     duration: float,
     final: float,
@@ -819,6 +888,7 @@ def _grid(
     refine: bool = True,
     turn: float = math.inf,
     ground: float | None = None,
+    settle: float = 0.0,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Main grid times and all times with the switch elements.
 
@@ -828,7 +898,9 @@ def _grid(
     are at most `step` long in between and over the final approach. For the
     time of a half turn at the full rate `turn` [rad/s] these refined
     elements are also short enough for the full rate (at most
-    ``TURN_PER_ELEMENT/turn``). With a `ground` step [s] (under a wind
+    ``TURN_PER_ELEMENT/turn``), and after the opening, for the `settle` [s]
+    of a start far from the canopy's trim, at most :data:`SETTLING_STEP`
+    (:func:`_refined`). With a `ground` step [s] (under a wind
     profile) they shrink toward the landing too, down to `ground`
     (:func:`_toward_ground`). Without `refine` (a canopy with a roll
     time, whose ``DMAX`` is per element) all elements are about `step` long.
@@ -838,18 +910,12 @@ def _grid(
         # a step given shorter is refused before this (_plan)
         step = duration / MAX_ELEMENTS
     gate = duration - final
-    widths: list[float] = []
-    width, covered = min(FIRST_STEP, step), 0.0
-    half_turn, short = math.pi / turn, TURN_PER_ELEMENT / turn
-    while refine and covered < 0.25 * gate:
-        w = min(width, step, short) if covered < half_turn else min(width, step)
-        if w >= step and covered >= half_turn:
-            break
-        widths.append(w)
-        covered += w
-        width *= GROWTH
+    span = 0.25 * gate if refine else 0.0
+    widths = _refined(span, step, turn, settle)
     head = np.concatenate([[0.0], np.cumsum(widths)])
-    tail = gate - np.cumsum(widths)[::-1] if final > 0 else np.array([])
+    # the turn onto the final approach flies from the trim: no settling before the gate
+    turning = _refined(span, step, turn)
+    tail = gate - np.cumsum(turning)[::-1] if final > 0 else np.array([])
     tail = tail[tail > head[-1]]
     start, end = head[-1], tail[0] if tail.size else gate
     middle = np.linspace(start, end, max(1, math.ceil((end - start) / step - 1e-9)) + 1)
@@ -906,7 +972,7 @@ def _plan(
     # a roll time's DMAX holds per move of the turn rate, whatever the element: no short ones where it may move
     refine = canopy.roll_time == 0.0 or not steered
     ground = _ground_step(flight.jump) if refine else None
-    main, time = _grid(duration, final, step, refine=refine, turn=canopy.turn_rate, ground=ground)
+    main, time = _grid(duration, final, step, refine=refine, turn=canopy.turn_rate, ground=ground, settle=d.settling())
     if extra is not None:
         inside = np.asarray(extra, dtype=float)
         main = np.unique(np.concatenate([main, inside[(inside > 0.0) & (inside < duration)]]))
@@ -1487,12 +1553,27 @@ def fly(flight: Flight, programme: Any = None, *, step: float = STEP) -> Guidanc
     # turns too long (measured: 0.17 m off at the landing of a 293-s flight whose grid was stretched by 2e-4)
     flown = GlideDrag(flight.flown_canopy.with_(heading_programme=table.tolist()), 0.0)
     landed, _ = _fly_scipy(flight.flown, flown, flight.start_state(), flown.knots, GUESS_RTOL, GUESS_ATOL)
-    plan = _plan(canopy, flight, step, extra=table[:, 0], duration=landed, steered=False)
+    plan = _plan(canopy, flight, step, extra=_turning_times(table), duration=landed, steered=False)
     heading = np.radians(np.interp(plan.time, table[:, 0], table[:, 1]))
     law = _steered(plan, canopy, heading, free=False)
     with _build(plan, law, heading, horizon=landed) as model:
         values, solve_time = _run_model(model, canopy, flight, plan, law, 4, TOLERANCE)
     return _result(canopy, flight, plan, values, None, 0.0, solve_time, 1)
+
+
+def _turning_times(table: NDArray[np.float64]) -> NDArray[np.float64]:
+    """A heading table's times [s], and times between its rows for at most :data:`TURN_PER_ELEMENT` per element.
+
+    `table` holds rows of time [s] and heading [degrees]; the guidance's own
+    turns keep to the same limit (:func:`_steered`). Measured on a whole
+    jump's ram-air turning 90 degrees in 5 s from the end of its fill and 135
+    degrees in 5 s 40 s later: 1.5e-2 m off ``simulate``'s landing with
+    elements of up to 3 s (1.4 rad) over the second turn, 0.9 mm on elements
+    of at most 1 rad (3 more).
+    """
+    pieces = np.maximum(1, np.ceil(np.abs(np.radians(np.diff(table[:, 1]))) / TURN_PER_ELEMENT)).astype(int)
+    rows = zip(table[:-1, 0], table[1:, 0], pieces, strict=True)
+    return np.concatenate([table[:1, 0], *(np.linspace(t0, t1, n + 1)[1:] for t0, t1, n in rows)])
 
 
 @dataclass(frozen=True)
