@@ -1820,6 +1820,8 @@ def _build(
     forwards = int(ahead.sum())
     keep = good & ~order_bad
     kept = np.flatnonzero(keep)
+    # before any fix is dropped as away from its neighbours: each of two recordings' fixes is away from the other's
+    _refuse_interleaved(seconds[kept], get["lat"][kept], get["lon"][kept], get["h_acc"][kept], max_h_acc, where)
     spikes = kept[_altitude_spikes(seconds[kept], get["altitude"][kept], get["v_acc"][kept], max_v_acc)]
     outside = np.setdiff1d(kept, spikes)
     for i in spikes:
@@ -1836,6 +1838,20 @@ def _build(
             f"faster than {MAX_SPEED:g} m/s both ways",
         )
     keep[spikes] = False
+    kept = np.flatnonzero(keep)
+    lat, lon = get["lat"][kept], get["lon"][kept]
+    east, north = _east_north(lat, lon)
+    for i in kept[_position_spikes(seconds[kept], east, north, get["h_acc"][kept], max_h_acc)]:
+        j = int(np.searchsorted(kept, i))
+        sides = [np.hypot(east[j] - east[k], north[j] - north[k]) / 1000.0 for k in (j - 1, j + 1)]
+        dropped.add(
+            "with a value no logger can record",
+            data["numbers"][i],
+            f"{'point' if kind == 'gpx' else 'line'} {data['numbers'][i]}: position {sides[0]:.3g} km from the fix "
+            f"{seconds[i] - seconds[kept[j - 1]]:.1f} s before and {sides[1]:.3g} km from the one "
+            f"{seconds[kept[j + 1]] - seconds[i]:.1f} s after: faster than {MAX_SPEED:g} m/s both ways",
+        )
+        keep[i] = False
     keep[_drop_velocity_spikes(data, get, seconds, keep, max_s_acc, kind, dropped)] = False
     notes += _dropped_notes(dropped) + resets
     t0 = seconds[np.flatnonzero(keep)[0]]
@@ -1955,6 +1971,94 @@ def _build(
         positions=positions,
         derived=frozenset(derived),
     )
+
+
+#: The share of a log's fixes that, each away from both its neighbours where they agree, make it two
+#: recordings interleaved (:func:`_refuse_interleaved`) [-]: none in the shared real logs is away; a receiver's glitch is a fix or two.
+INTERLEAVED = 0.01
+
+
+def _east_north(lat: np.ndarray, lon: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """East and north [m] of fixes from the first with a position (:func:`local_east_north`); NaN without one."""
+    usable = np.flatnonzero(np.isfinite(lat) & np.isfinite(lon))
+    east, north = np.full(lat.size, math.nan), np.full(lat.size, math.nan)
+    if usable.size:
+        east[usable], north[usable] = local_east_north(
+            lat[usable], lon[usable], (float(lat[usable[0]]), float(lon[usable[0]]))
+        )
+    return east, north
+
+
+def _away(t: np.ndarray, east: np.ndarray, north: np.ndarray, error: np.ndarray) -> np.ndarray:
+    """Which fixes (but the first and last) are further from each neighbour, which agree, than a body flies.
+
+    Further than :data:`MAX_SPEED` times the time between them plus the
+    two fixes' `error` [m]: no body flies there and back, and the fixes on
+    either side agree within the same bound. NaN positions are never away.
+    """
+
+    def apart(a: slice, b: slice) -> np.ndarray:
+        distance = np.hypot(east[b] - east[a], north[b] - north[a])
+        return np.asarray(distance - (MAX_SPEED * (t[b] - t[a]) + error[a] + error[b]))
+
+    before, across, after = slice(None, -2), slice(1, -1), slice(2, None)
+    away = np.zeros(t.size, dtype=bool)
+    if t.size >= 3:
+        away[1:-1] = (apart(before, across) > 0.0) & (apart(across, after) > 0.0) & (apart(before, after) <= 0.0)
+    return away
+
+
+def _refuse_interleaved(
+    t: np.ndarray, lat: np.ndarray, lon: np.ndarray, h_acc: np.ndarray, max_h_acc: float, where: str
+) -> None:
+    """Refuse a log whose fixes jump back and forth between two places: two recordings interleaved into one file.
+
+    A fix is away (:func:`_away`) when it is further from each of its two
+    neighbours than :data:`MAX_SPEED` times the time between them plus
+    their stated horizontal accuracies (`max_h_acc` [m] where they state
+    none), while the two neighbours agree. More than :data:`INTERLEAVED` of
+    the fixes, and at least :data:`MIN_READABLE`, away is two logs' rows
+    merged by time, which no column of either explains: a receiver's glitch
+    is a fix or two (:func:`_position_spikes` drops it). Left to the later
+    checks, each recording's fixes would be dropped as spikes off the
+    other's, or velN/velE found to disagree with the positions.
+    """
+    east, north = _east_north(lat, lon)
+    away = _away(t, east, north, np.where(np.isfinite(h_acc), h_acc, max_h_acc))
+    count = int(away.sum())
+    if count >= MIN_READABLE and count > INTERLEAVED * t.size:
+        after = np.hypot(east[2:] - east[1:-1], north[2:] - north[1:-1])[away[1:-1]]
+        raise ParameterError(
+            "log",
+            f"{where}: the positions jump back and forth between two places: {count} of {t.size} fixes are "
+            f"{float(np.median(after)) / 1000.0:.3g} km (median) from the fixes on both sides of them, which "
+            f"agree, faster than {MAX_SPEED:g} m/s both ways: two recordings interleaved into one file; give each "
+            "its own file",
+        )
+
+
+def _position_spikes(
+    t: np.ndarray, east: np.ndarray, north: np.ndarray, h_acc: np.ndarray, max_h_acc: float
+) -> np.ndarray:
+    """Which fixes have a position no body can have reached: away from both neighbours (:func:`_away`).
+
+    The horizontal counterpart of :func:`_altitude_spikes`, for one fix at
+    a time: a glitch of the receiver. Between two glitches the one good
+    fix is away from both too (its neighbours, the glitches, agree): of a
+    run of fixes away of odd length, the first, the third and so on are the
+    glitches, and the ones between them lie on the track of the fixes
+    around the run. A run of even length begins on one track and ends on
+    the other, which says nothing of which is the glitch: it is kept. Many
+    such fixes are two recordings interleaved, refused before this
+    (:func:`_refuse_interleaved`).
+    """
+    away = _away(t, east, north, np.where(np.isfinite(h_acc), h_acc, max_h_acc))
+    out = np.zeros(t.size, dtype=bool)
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], away.astype(np.int8), [0]])))
+    for first, end in zip(edges[::2], edges[1::2], strict=True):
+        if (end - first) % 2:
+            out[first:end:2] = True
+    return out
 
 
 def _drop_velocity_spikes(
