@@ -21,3 +21,13 @@ def test_solver_records_that_differ_in_their_times_alone_are_equal():
 
 def test_solver_records_that_differ_in_what_was_solved_are_not():
     assert dataclasses.replace(INFO, grid_points=121) != INFO
+
+
+def test_guidance_results_that_differ_in_their_solve_time_alone_are_equal():
+    from paratrooper.gekko.guide import Flight, fly
+    from paratrooper.physics.glide import MC6
+
+    result = fly(Flight.opening(MC6, 100.0), 30.0)
+    # measured before: unequal, the solve time taking part in ==
+    assert dataclasses.replace(result, solve_time=result.solve_time + 1.0) == result
+    assert dataclasses.replace(result, solves=result.solves + 1) != result
