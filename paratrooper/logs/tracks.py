@@ -1816,6 +1816,7 @@ def _build(
     same = np.zeros(rest.size, dtype=bool)
     same[1:] = seconds[rest[1:]] == latest[:-1]
     duplicates = int((late & same).sum())
+    _refuse_same_clock(seconds[rest], late & same, {k: get[k][rest] for k in _PLACE}, max_h_acc, max_v_acc, where)
     backwards = int((late & ~same).sum())
     forwards = int(ahead.sum())
     keep = good & ~order_bad
@@ -1841,15 +1842,22 @@ def _build(
     kept = np.flatnonzero(keep)
     lat, lon = get["lat"][kept], get["lon"][kept]
     east, north = _east_north(lat, lon)
-    for i in kept[_position_spikes(seconds[kept], east, north, get["h_acc"][kept], max_h_acc)]:
-        j = int(np.searchsorted(kept, i))
-        sides = [np.hypot(east[j] - east[k], north[j] - north[k]) / 1000.0 for k in (j - 1, j + 1)]
+    far = _position_spikes(seconds[kept], east, north, get["h_acc"][kept], max_h_acc)
+    around = np.flatnonzero(~far)  # a spike is away from the fixes on both sides of its run, or on one at an end
+    for j in np.flatnonzero(far):
+        k = int(np.searchsorted(around, j))
+        i = kept[j]
+        sides = []
+        for m, way in ((k - 1, "before"), (k, "after")):
+            if 0 <= m < around.size:
+                other = around[m]
+                km = np.hypot(east[j] - east[other], north[j] - north[other]) / 1000.0
+                sides.append(f"{km:.3g} km from the fix {abs(seconds[i] - seconds[kept[other]]):.1f} s {way}")
         dropped.add(
             "with a value no logger can record",
             data["numbers"][i],
-            f"{'point' if kind == 'gpx' else 'line'} {data['numbers'][i]}: position {sides[0]:.3g} km from the fix "
-            f"{seconds[i] - seconds[kept[j - 1]]:.1f} s before and {sides[1]:.3g} km from the one "
-            f"{seconds[kept[j + 1]] - seconds[i]:.1f} s after: faster than {MAX_SPEED:g} m/s both ways",
+            f"{'point' if kind == 'gpx' else 'line'} {data['numbers'][i]}: position {' and '.join(sides)}: faster "
+            f"than {MAX_SPEED:g} m/s {'both ways' if len(sides) == 2 else 'from it'}",
         )
         keep[i] = False
     keep[_drop_velocity_spikes(data, get, seconds, keep, max_s_acc, kind, dropped)] = False
@@ -1989,22 +1997,30 @@ def _east_north(lat: np.ndarray, lon: np.ndarray) -> tuple[np.ndarray, np.ndarra
     return east, north
 
 
-def _away(t: np.ndarray, east: np.ndarray, north: np.ndarray, error: np.ndarray) -> np.ndarray:
-    """Which fixes (but the first and last) are further from each neighbour, which agree, than a body flies.
+def _away(t: np.ndarray, east: np.ndarray, north: np.ndarray, error: np.ndarray, run: int = 1) -> np.ndarray:
+    """Which fixes are in a run of `run` further from the fixes on both sides of it, which agree, than a body flies.
 
-    Further than :data:`MAX_SPEED` times the time between them plus the
+    Each fix of the run is further from the fix before the run and from the
+    one after it than :data:`MAX_SPEED` times the time between them plus the
     two fixes' `error` [m]: no body flies there and back, and the fixes on
-    either side agree within the same bound. NaN positions are never away.
+    either side agree within the same bound. The first and last fixes have
+    one side, and NaN positions are never away.
     """
 
-    def apart(a: slice, b: slice) -> np.ndarray:
+    def apart(a: np.ndarray, b: np.ndarray) -> np.ndarray:
         distance = np.hypot(east[b] - east[a], north[b] - north[a])
         return np.asarray(distance - (MAX_SPEED * (t[b] - t[a]) + error[a] + error[b]))
 
-    before, across, after = slice(None, -2), slice(1, -1), slice(2, None)
     away = np.zeros(t.size, dtype=bool)
-    if t.size >= 3:
-        away[1:-1] = (apart(before, across) > 0.0) & (apart(across, after) > 0.0) & (apart(before, after) <= 0.0)
+    first = np.arange(1, t.size - run)  # each run's first fix; the fixes before and after it are in the log
+    if first.size == 0:
+        return away
+    before, after = first - 1, first + run
+    found = apart(before, after) <= 0.0
+    for j in range(run):
+        found &= (apart(before, first + j) > 0.0) & (apart(first + j, after) > 0.0)
+    for j in range(run):
+        away[first[found] + j] = True
     return away
 
 
@@ -2037,27 +2053,112 @@ def _refuse_interleaved(
         )
 
 
+#: The columns of a fix's place, for :func:`_refuse_same_clock`.
+_PLACE = ("lat", "lon", "altitude", "h_acc", "v_acc")
+
+
+def _refuse_same_clock(
+    t: np.ndarray,
+    repeats: np.ndarray,
+    place: dict[str, np.ndarray],
+    max_h_acc: float,
+    max_v_acc: float,
+    where: str,
+) -> None:
+    """Refuse a log whose rows repeat a time at another place: two recordings on one clock merged into one file.
+
+    `t` are the rows' times [s] in the file's order, `repeats` marks the
+    rows that repeat the time of the latest row before them, `place` their
+    positions, altitudes and stated accuracies (NaN: `max_h_acc`,
+    `max_v_acc`). A repeated time at another place, further from the row it
+    repeats, horizontally or in altitude, than their accuracies and what
+    :data:`MAX_SPEED` covers in the log's median time step (two fixes
+    rounded to one time are a step apart), is no repeat: a logger writes a
+    fix again as it was. Such repeats of :data:`MIN_READABLE` times, and of
+    more than :data:`INTERLEAVED` of the rows, are a second recording, whose rows
+    would be dropped as repeats and the jump made of both recordings'
+    fixes, whichever came first at each time.
+    """
+    if int(repeats.sum()) < MIN_READABLE:
+        return
+    steps = np.diff(np.unique(t))
+    reach = MAX_SPEED * float(np.median(steps)) if steps.size else 0.0
+    # the row each repeat repeats: the latest row before it that is no repeat (times only grow over those)
+    kept = np.flatnonzero(~repeats)
+    rows = np.flatnonzero(repeats)
+    of = kept[np.searchsorted(kept, rows) - 1]
+    east, north = _east_north(place["lat"], place["lon"])
+    h_acc = np.where(np.isfinite(place["h_acc"]), place["h_acc"], max_h_acc)
+    v_acc = np.where(np.isfinite(place["v_acc"]), place["v_acc"], max_v_acc)
+    apart = np.hypot(east[rows] - east[of], north[rows] - north[of])
+    climb = np.abs(place["altitude"][rows] - place["altitude"][of])
+    elsewhere = (apart > reach + h_acc[rows] + h_acc[of]) | (climb > reach + v_acc[rows] + v_acc[of])
+    # times repeated elsewhere: rows all at one time (a clock that does not run) repeat one row, refused as such
+    count = int(elsewhere.sum())
+    times = np.unique(of[elsewhere]).size
+    if times >= MIN_READABLE and times > INTERLEAVED * t.size:
+        distance = np.hypot(apart[elsewhere], climb[elsewhere])
+        raise ParameterError(
+            "log",
+            f"{where}: {count} of {t.size} rows repeat the time of the row before at another place, "
+            f"{float(np.median(distance)) / 1000.0:.3g} km from it (median), which no logger writes: two "
+            "recordings on one clock merged into one file; give each its own file",
+        )
+
+
 def _position_spikes(
     t: np.ndarray, east: np.ndarray, north: np.ndarray, h_acc: np.ndarray, max_h_acc: float
 ) -> np.ndarray:
-    """Which fixes have a position no body can have reached: away from both neighbours (:func:`_away`).
+    """Which fixes have a position no body can have reached: glitches of the receiver.
 
-    The horizontal counterpart of :func:`_altitude_spikes`, for one fix at
-    a time: a glitch of the receiver. Between two glitches the one good
-    fix is away from both too (its neighbours, the glitches, agree): of a
-    run of fixes away of odd length, the first, the third and so on are the
-    glitches, and the ones between them lie on the track of the fixes
-    around the run. A run of even length begins on one track and ends on
-    the other, which says nothing of which is the glitch: it is kept. Many
-    such fixes are two recordings interleaved, refused before this
-    (:func:`_refuse_interleaved`).
+    The horizontal counterpart of :func:`_altitude_spikes`. A fix away from
+    both its neighbours (:func:`_away`) is one. Between two glitches the one
+    good fix is away from both too (its neighbours, the glitches, agree): of
+    a run of fixes away of odd length, the first, the third and so on are
+    the glitches, and the ones between them lie on the track of the fixes
+    around the run; a run of even length begins on one track and ends on the
+    other, which says nothing of which is the glitch, and is kept. A run of
+    several fixes that the step into it and the step out of it leave by more
+    than a body flies, while the fixes on its two sides agree, is one too,
+    when it holds no more fixes than the stretches of the log on either side
+    of it (the larger body of fixes is the track). So are up to
+    :data:`VELOCITY_RUN` fixes at an end of the log that a step no body
+    flies leaves the fixes before them, at least :data:`MIN_READABLE`, for.
+    Many single ones are two recordings interleaved, refused before this
+    (:func:`_refuse_interleaved`). Bounds: :data:`MAX_SPEED` times the time
+    between two fixes plus their stated accuracies (`max_h_acc` [m] where
+    they state none).
     """
-    away = _away(t, east, north, np.where(np.isfinite(h_acc), h_acc, max_h_acc))
+    error = np.where(np.isfinite(h_acc), h_acc, max_h_acc)
+    away = _away(t, east, north, error)
     out = np.zeros(t.size, dtype=bool)
     edges = np.flatnonzero(np.diff(np.concatenate([[0], away.astype(np.int8), [0]])))
     for first, end in zip(edges[::2], edges[1::2], strict=True):
         if (end - first) % 2:
             out[first:end:2] = True
+    if t.size < 3:
+        return out
+
+    def far(a: Any, b: Any) -> Any:
+        distance = np.hypot(east[b] - east[a], north[b] - north[a])
+        return distance > MAX_SPEED * np.abs(t[b] - t[a]) + error[a] + error[b]
+
+    # NaN positions make no step: a fix without one is neither track
+    steps = np.flatnonzero(far(np.arange(t.size - 1), np.arange(1, t.size)))
+    cuts = [-1, *steps.tolist(), t.size - 1]  # each stretch: one far step's far fix to the next's near one
+    for n in range(1, len(cuts) - 2):
+        k, m = cuts[n], cuts[n + 1]  # the run k+1..m between two far steps
+        run, before, after = m - k, k - cuts[n - 1], cuts[n + 2] - m
+        if run >= 2 and not far(k, m + 1) and run <= min(before, after):
+            out[k + 1 : m + 1] = True
+    if steps.size:
+        head, tail = int(steps[0]) + 1, t.size - 1 - int(steps[-1])  # fixes before the first far step, after the last
+        # the stretch beside an end's run: to the next far step, or the other end
+        inner = [int(b - a) for a, b in zip(steps[:-1], steps[1:], strict=True)]
+        if head <= VELOCITY_RUN and (inner[0] if inner else t.size - head) >= MIN_READABLE:
+            out[:head] = True
+        if tail <= VELOCITY_RUN and (inner[-1] if inner else t.size - tail) >= MIN_READABLE:
+            out[t.size - tail :] = True
     return out
 
 
