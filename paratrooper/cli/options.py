@@ -828,6 +828,14 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
         # the options change the scenario's gliding canopy (_glide_jump): checked as the file gave it, a brake
         # point faster than the file's trim was refused although --canopy-airspeed made it the slower
         data = {**data, "glide_canopy": {**table, **changes}}
+    from paratrooper.physics.glide import PRESETS
+
+    if getattr(args, "canopy", None) in PRESETS:
+        # the preset in place (_glide_jump sets it) while the jump is checked: its airspeed follows the density,
+        # so --atmosphere isa applies to it ("lumped coefficients already include the air density" was said of
+        # the lumped round canopy it replaces, where a scenario's glide_canopy of the same preset ran)
+        data = {k: v for k, v in data.items() if k not in ("drag_open", "canopy_diameter", "canopy_cd")}
+        data["glide_canopy"] = {"preset": args.canopy}
     merged = apply_layer(apply_layer(data, partner) if partner else data, layer)
     try:
         jump = Jump.from_dict(merged)
