@@ -1844,22 +1844,22 @@ def _build(
     east, north = _east_north(lat, lon)
     far = _position_spikes(seconds[kept], east, north, get["h_acc"][kept], max_h_acc)
     around = np.flatnonzero(~far)  # a spike is away from the fixes on both sides of its run, or on one at an end
-    for j in np.flatnonzero(far):
+    for j in np.flatnonzero(far).tolist():
         k = int(np.searchsorted(around, j))
-        i = kept[j]
+        row = int(kept[j])
         sides = []
         for m, way in ((k - 1, "before"), (k, "after")):
             if 0 <= m < around.size:
                 other = around[m]
                 km = np.hypot(east[j] - east[other], north[j] - north[other]) / 1000.0
-                sides.append(f"{km:.3g} km from the fix {abs(seconds[i] - seconds[kept[other]]):.1f} s {way}")
+                sides.append(f"{km:.3g} km from the fix {abs(seconds[row] - seconds[kept[other]]):.1f} s {way}")
         dropped.add(
             "with a value no logger can record",
-            data["numbers"][i],
-            f"{'point' if kind == 'gpx' else 'line'} {data['numbers'][i]}: position {' and '.join(sides)}: faster "
+            data["numbers"][row],
+            f"{'point' if kind == 'gpx' else 'line'} {data['numbers'][row]}: position {' and '.join(sides)}: faster "
             f"than {MAX_SPEED:g} m/s {'both ways' if len(sides) == 2 else 'from it'}",
         )
-        keep[i] = False
+        keep[row] = False
     keep[_drop_velocity_spikes(data, get, seconds, keep, max_s_acc, kind, dropped)] = False
     notes += _dropped_notes(dropped) + resets
     t0 = seconds[np.flatnonzero(keep)[0]]
@@ -2154,7 +2154,7 @@ def _position_spikes(
     if steps.size:
         head, tail = int(steps[0]) + 1, t.size - 1 - int(steps[-1])  # fixes before the first far step, after the last
         # the stretch beside an end's run: to the next far step, or the other end
-        inner = [int(b - a) for a, b in zip(steps[:-1], steps[1:], strict=True)]
+        inner = np.diff(steps).tolist()
         if head <= VELOCITY_RUN and (inner[0] if inner else t.size - head) >= MIN_READABLE:
             out[:head] = True
         if tail <= VELOCITY_RUN and (inner[-1] if inner else t.size - tail) >= MIN_READABLE:
