@@ -10,6 +10,7 @@ its own deploy state and the speed relative to the air there.
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -214,19 +215,13 @@ G0 = 9.80665
 
 
 def _glide_air(jump):
-    """The wind ``(w_x, w_z)`` and the density as functions of the altitude, read once from the jump's parameters."""
-    table, wx, wz = jump.flat["wind_table"], jump.flat["wind_x"] or 0.0, jump.flat["wind_z"] or 0.0
-    isa, rho = jump.air.kind == "isa", jump.flat["air_density"]
+    """The wind ``(w_x, w_z)`` and the density as functions of the altitude, from the published formulas.
 
-    def wind(y):
-        if table is not None:
-            return float(np.interp(y, table.altitude, table.wind_x)), float(np.interp(y, table.altitude, table.wind_z))
-        return wx, wz
-
-    def density(y):
-        return float(Atmosphere(y).density[0]) if isa else rho
-
-    return wind, density
+    :func:`wind` (a table, a uniform wind, a power or log profile, veered)
+    and :func:`_density` (the ICAO atmosphere by ambiance, or the jump's
+    constant density).
+    """
+    return functools.partial(wind, jump), functools.partial(_density, jump)
 
 
 def glide_jump(jump, canopy_numbers, programme, fill=0.0, samples=20001, start=None):

@@ -86,6 +86,19 @@ def test_a_bad_opening_heading_is_named_by_its_keyword(heading):
     assert info.value.parameter == "heading"
 
 
+@pytest.mark.parametrize("programme", [math.nan, [[0.0, 0.0], [0.1, 90.0]], []])
+def test_a_bad_programme_to_fly_is_named_by_its_keyword(programme):
+    # measured before: "heading_programme: ...", the canopy's field, which fly's keyword is not
+    with pytest.raises(ParameterError) as info:
+        fly(Flight.opening(MC6, 300.0), programme)
+    assert info.value.parameter == "programme"
+
+
+def test_a_malformed_programme_is_refused_with_what_was_given():
+    with pytest.raises(ParameterError, match=r", got \[\]$"):
+        fly(Flight.opening(MC6, 300.0), [])
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("degrees", [30.0, 90.0, 180.0])
 def test_farthest_flight_against_turn_then_straight(degrees):

@@ -73,18 +73,12 @@ def scipy_landing(jump, programme):
     tests/reference.py's gliding jump (:func:`~tests.reference.glide_jump`,
     the canopy's forces written out from its trim point), started at the
     exit, in the profile's wind and the jump's density of its own formulas
-    (:func:`~tests.reference.wind`): its glide reads a uniform wind or a table.
+    (:func:`~tests.reference.wind`).
     """
     canopy = jump.flat["glide_canopy"]
     numbers = (canopy.airspeed, canopy.glide_ratio, canopy.reference_density, canopy.reference_mass)
     start = [0.0, jump.exit.altitude, 0.0, jump.exit.speed, -jump.exit.descent_rate, 0.0]
-    with pytest.MonkeyPatch.context() as patch:
-        patch.setattr(
-            reference,
-            "_glide_air",
-            lambda j: (functools.partial(reference.wind, j), functools.partial(reference._density, j)),
-        )
-        t, x, z, *_ = reference.glide_jump(jump, numbers, programme, start=start, samples=2)["landing"]
+    t, x, z, *_ = reference.glide_jump(jump, numbers, programme, start=start, samples=2)["landing"]
     return t, x, z
 
 

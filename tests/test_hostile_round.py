@@ -737,7 +737,7 @@ def test_a_plan_whose_canopy_does_not_open_in_time_names_the_trigger(argv, line,
     ("lat", "said"),
     [
         # accepted at 89.19°, where --exit 89.19 is refused
-        ("88.0", "the release point, at latitude 89.1890, is nearer the pole than 89°"),
+        ("88.0", "the release point, at latitude 89.189002, is nearer the pole than 89°"),
         # "--target: ... a target at a pole" for a target at 88.9°, typed as --target-at
         ("88.9", "no release point converged: it would lie at or past the pole"),
     ],
@@ -747,6 +747,15 @@ def test_a_release_point_nearer_the_pole_than_an_exit_may_be_is_refused(lat, sai
     argv += ["--target-at", lat, "0", "--canopy-diameter", "10", "--canopy-cd", "0.8", "--deploy-time", "1"]
     line = refused([*argv, "--altitude", "10000"], capsys)
     assert line.startswith("paratrooper: error: --target-at: " + said), line
+
+
+def test_a_release_point_just_past_the_limit_is_printed_past_it(capsys):
+    # measured before: "at latitude -89.0000, is nearer the pole than 89°", the limit itself at four decimals
+    argv = ["plan", "--fidelity", "fast", "--quiet", "--heading", "90", "--altitude", "1500"]
+    argv += ["--deploy-altitude", "800", "--drag-law", "vector", "--wind-x", "3", "--target-at", "-89", "180"]
+    line = refused(argv, capsys)
+    latitude = float(line.split("at latitude ")[1].split(",")[0])
+    assert abs(latitude) > 89.0, line
 
 
 def test_a_figures_folder_of_dash_is_refused_not_made(tmp_path, capsys, monkeypatch):

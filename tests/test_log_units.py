@@ -346,9 +346,11 @@ def test_skyderby_speeds_in_km_per_h_agree_with_the_altitude(tmp_path):
     assert mismatches(read_track(skyderby(tmp_path, 3.6))) == []
 
 
-def test_skyderby_speeds_in_m_per_s_are_noted(tmp_path):
-    (message,) = mismatches(read_track(skyderby(tmp_path, 1.0)))
-    assert message.endswith("; 3.6 within 5 %: the speeds look in m/s, not km/h")
+def test_skyderby_speeds_in_m_per_s_are_refused_naming_the_column(tmp_path):
+    # measured before: only a note, then read as km/h, 3.6 times too slow: "no jump found", exit 1
+    with pytest.raises(ParameterError) as info:
+        read_track(skyderby(tmp_path, 1.0))
+    assert "v_speed looks in m/s, not the km/h of a Skyderby log: the altitude changes 3.626 times" in str(info.value)
 
 
 def test_a_real_logs_altitude_agrees_with_its_velD():

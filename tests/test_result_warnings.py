@@ -95,3 +95,31 @@ def test_the_warnings_are_in_the_json_and_in_a_plans(gekko_tmp):
     plan = plan_drop(jump, GeoPoint(45.0, 7.0), 30.0)
     assert plan.warnings == tuple(f"the nominal jump: {w}" for w in plan.nominal.warnings)
     assert plan.nominal.warnings[0].startswith("the canopy opened at ")
+
+
+def test_a_canopy_that_sped_up_near_the_ground_is_not_said_to_have_opened_too_low(gekko_tmp):
+    # an MC-6 opened some 160 m up, flying into a 6-m/s wind that falls off as a log profile toward the ground:
+    # measured before, "it opened too low to slow the jumper to it" after half a minute at its steady descent
+    from paratrooper.physics.glide import MC6
+
+    from .reference import glide_jump
+
+    jump = Jump(
+        canopy=MC6, altitude=200.0, deploy_time=3.0, duration=math.inf,
+        drag_law="vector", wind_x=-6.0, wind_profile="log", numerics=FAST,
+    )  # fmt: skip
+    reference = glide_jump(jump, (MC6.airspeed, MC6.glide_ratio, MC6.reference_density, MC6.reference_mass),
+                           [[0.0, 0.0]], MC6.fill_time)  # fmt: skip
+    # the published trim sink, airspeed over glide ratio, at the jump's weight (m_ref weighs m_ref*g0) and air
+    weight = jump.jumper.mass * jump.gravity / (MC6.reference_mass * 9.80665)
+    steady = MC6.airspeed / MC6.glide_ratio * math.sqrt(weight * MC6.reference_density / jump.flat["air_density"])
+    landed = reference["landing"][0]
+    down = -reference["landing"][4]
+    assert down > 1.1 * steady  # the case is one: scipy lands it faster than its steady descent
+    assert -reference["state"](landed - 20.0)[4] < 1.1 * steady  # and had it slowed to it 20 s before
+    (line,) = simulate(jump).warnings
+    assert line == (
+        f"landed at {down:.1f} m/s downward, {down / steady:.1f} times the canopy's steady descent of "
+        f"{steady:.1f} m/s: it had slowed to it, and sped up on the way down (a wind changing with height, near "
+        "the ground)"
+    )

@@ -993,7 +993,7 @@ def add_glide_options(parser: argparse.ArgumentParser) -> None:
         "--heading-programme",
         metavar="DEG|FILE.csv",
         help="gliding canopy's heading from the opening: a constant [degrees from +x toward +z], "
-        "or a CSV file of t,heading rows (time since opening [s], degrees; linear between rows)",
+        "or a CSV file of t,heading rows (time since full inflation, the end of the fill [s], degrees; linear between rows)",
     )
 
 

@@ -1412,7 +1412,10 @@ def _check_flight(flight: Any) -> Flight:
 
 
 def check_hit_tolerance(value: Any) -> float:
-    """`value` as the largest miss counted as a hit [m], from 0 to :data:`MAX_HIT_TOLERANCE`; else ParameterError."""
+    """`value` as the largest miss counted as a hit [m], over 0 and up to :data:`MAX_HIT_TOLERANCE`; else ParameterError.
+
+    0 is refused: a solve's landing is exact only to its tolerance, and no miss is 0.
+    """
     return check_number("hit_tolerance", value, "m", low=0.0, high=MAX_HIT_TOLERANCE)
 
 
@@ -1541,7 +1544,12 @@ def fly(flight: Flight, programme: Any = None, *, step: float = STEP) -> Guidanc
         If the programme is malformed or turns faster than the canopy can.
     """
     canopy = _check_flight(flight).canopy
-    table = heading_table(canopy.heading_programme if programme is None else programme, canopy.max_turn_rate)
+    try:
+        table = heading_table(canopy.heading_programme if programme is None else programme, canopy.max_turn_rate)
+    except ParameterError as exc:
+        if programme is None:  # the canopy's own
+            raise
+        raise exc.renamed("programme") from None
     step = check_number("step", step, "s", low=0.0, high=60.0)
     # a programme's headings may wind past a turn (0 to 720 is two turns); the flight starts along the first,
     # and the whole programme is flown the whole turns nearer (a heading of 100000 degrees, the flight at

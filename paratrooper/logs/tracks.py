@@ -2667,6 +2667,15 @@ def _altitude_mismatch(
             f"{column} says (0.98 to 1.01 in real logs); give it positive down, or remove the column to have the "
             "vertical speed taken from the altitude",
         )
+    if kmh and any(keys == (speed,) and expected == KMH for expected, keys, *_ in found):
+        # read on as km/h, speeds in m/s are 3.6 times too slow: no exit, no deploy ("no jump found", exit 1),
+        # where a FlySight velD in km/h is refused
+        raise ParameterError(
+            "log",
+            f"{where}: {column} looks in m/s, not the km/h of a Skyderby log: the altitude changes {scale:.3f} "
+            f"times as fast as {column} says (0.98 to 1.01 in real logs; 1 m/s = 3.6 km/h); give the speeds in "
+            "km/h, or remove the column to have the vertical speed taken from the altitude",
+        )
     message = (
         f"the altitude changes {scale:.3f} times as fast as {column} says (least squares, while moving), not 1: "
         "the altitude or the vertical speed is not what its column says"

@@ -70,8 +70,9 @@ def heading_table(programme: Any, max_turn_rate: float | None = None) -> NDArray
     ----------
     programme : float or sequence of [t, degrees]
         A constant heading [degrees from +x toward +z], or rows of the time
-        since opening [s] and the heading [degrees], linear between rows and
-        held before the first and after the last. Each heading is from
+        [s] (a jump's since full inflation, the end of its fill; a guidance
+        flight's since its start) and the heading [degrees], linear between
+        rows and held before the first and after the last. Each heading is from
         ``-MAX_PROGRAMME_HEADING`` to ``MAX_PROGRAMME_HEADING``
         (:data:`MAX_PROGRAMME_HEADING`, a thousand turns either way).
     max_turn_rate : float, optional
@@ -92,7 +93,7 @@ def heading_table(programme: Any, max_turn_rate: float | None = None) -> NDArray
     if table is None:
         raise ParameterError("heading_programme", f"must be {allowed}, got {shown(programme)}")
     if table.ndim != 2 or table.shape[1] != 2 or table.shape[0] < 1 or not np.all(np.isfinite(table)):
-        raise ParameterError("heading_programme", f"must be {allowed}")
+        raise ParameterError("heading_programme", f"must be {allowed}, got {shown(programme)}")
     if np.any(np.abs(table[:, 1]) > MAX_PROGRAMME_HEADING):  # 1e9 degrees failed after the solve
         k = int(np.argmax(np.abs(table[:, 1]) > MAX_PROGRAMME_HEADING))
         raise ParameterError(
@@ -180,8 +181,8 @@ class GlideCanopy(Canopy):
         Only a jump uses it (:attr:`drag`); the guidance flies the speeds as given.
     heading_programme : float or tuple of (t, degrees)
         What the jumper flies in a simulated jump: a constant heading
-        [degrees from +x toward +z], or rows of the time since opening [s]
-        and the heading [degrees], linear between rows
+        [degrees from +x toward +z], or rows of the time since full
+        inflation (the end of the fill) [s] and the heading [degrees], linear between rows
         (:func:`heading_table`); at most `max_turn_rate`. The guidance finds
         its own programme and does not use it.
     fill_time : float

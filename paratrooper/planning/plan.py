@@ -860,7 +860,7 @@ def find_carp(target: GeoPoint, heading: float, offset: tuple[float, float], tol
                 # the exit a true track is flown to: the pole rule of --exit, for the point found
                 raise ParameterError(
                     "target",
-                    f"the release point, at latitude {point.lat:.4f}, is nearer the pole than {MAX_TRACK_LATITUDE:g}°, "
+                    f"the release point, at latitude {point.lat:.6f}, is nearer the pole than {MAX_TRACK_LATITUDE:g}°, "
                     f"{distance:.0f} m from the target: a true track has no meaning there",
                 )
             return point
@@ -1019,7 +1019,7 @@ def plan_drop(
         # turned upwind by the reversed track)
         raise ParameterError(
             "jumpers",
-            f"jumper {nearest + 1}'s exit, at latitude {float(lat[nearest]):.4f}, is nearer the pole than "
+            f"jumper {nearest + 1}'s exit, at latitude {float(lat[nearest]):.6f}, is nearer the pole than "
             f"{MAX_TRACK_LATITUDE:g}°, where a true track has no meaning: give fewer jumpers or a shorter exit interval",
         )
     stick = []

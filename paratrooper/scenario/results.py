@@ -281,9 +281,13 @@ class JumpResult(ReadOnly):
     def hard_landing(self) -> str | None:
         """A landing under an open canopy faster downward than :data:`LANDING_SPEED_RATIO` times its steady descent, as a sentence; else None.
 
-        The canopy opened (and filled) so low that it could not slow the
-        jumper to its descent: an instant opening at the ground lands at
-        almost the free fall's speed.
+        Either the canopy opened (and filled) so low that it could not slow
+        the jumper to its descent (an instant opening at the ground lands at
+        almost the free fall's speed), or it had slowed to it and sped up
+        again on the way down: a gliding canopy flying into a wind that
+        changes with height near the ground (a log profile's, toward its
+        calm at the roughness length) sinks faster while its airspeed
+        recovers.
         """
         from paratrooper.physics.presets import canopy_descent
 
@@ -293,9 +297,16 @@ class JumpResult(ReadOnly):
         down = -float(self.vy[-1])
         if down <= LANDING_SPEED_RATIO * steady:
             return None
+        opened = np.asarray(self.t) >= self.deploy.t
+        slowed = bool(np.any(-np.asarray(self.vy)[opened] <= LANDING_SPEED_RATIO * steady))
+        why = (
+            "it had slowed to it, and sped up on the way down (a wind changing with height, near the ground)"
+            if slowed
+            else "it opened too low to slow the jumper to it"
+        )
         return (
             f"landed at {down:.1f} m/s downward, {down / steady:.1f} times the canopy's steady descent of "
-            f"{steady:.1f} m/s: it opened too low to slow the jumper to it"
+            f"{steady:.1f} m/s: {why}"
         )
 
     @property
