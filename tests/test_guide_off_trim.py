@@ -161,3 +161,19 @@ def test_the_elements_stay_short_until_the_flight_has_settled():
     # on 3-s elements from the opening the first element ended at 3 s
     assert max(widths) <= guidance.SETTLING_STEP + 1e-12
     assert sum(widths) >= settle - guidance.SETTLING_STEP
+
+
+@pytest.mark.slow
+def test_a_canopy_with_a_roll_time_started_far_from_its_trim_lands_where_its_programme_does():
+    # a roll time keeps the elements of about the step: measured before, the promised landing 5.6 m from
+    # where the programme lands (the solve's 3-s elements do not follow the climb's settling)
+    canopy = RAM_AIR.with_(roll_time=1.0)
+    flight = Flight.opening(canopy, 700.0, wind_x=3.0, velocity=(6.67, 16.86, -1.0))
+    result = guide(flight, (500.0, 200.0))
+    s = flight.start_state()
+    numbers = (canopy.airspeed, canopy.glide_ratio, canopy.reference_density, canopy.reference_mass)
+    _, x, z, *_ = glide_jump(
+        flight.jump, numbers, result.programme(), samples=2, start=[s.x, s.y, s.z, s.vx, s.vy, s.vz]
+    )["landing"]
+    assert _apart((result.landing.x, result.landing.z), (x, z)) < AGREE
+    assert result.miss_distance < 1.0

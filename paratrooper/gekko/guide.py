@@ -850,6 +850,7 @@ class _Plan:
     drift: tuple[float, float]  # ∫w dt [m]
     jump: Any  # the runner's jump of the open canopy (Flight.jump)
     start: State
+    refined: bool = True  # whether the elements after the opening are short (not with a roll time's turn rate)
 
 
 def _refined(span: float, step: float, turn: float, settle: float = 0.0) -> list[float]:
@@ -992,7 +993,7 @@ def _plan(
                 "ground: leave it at 0",
             )
         heading = math.atan2(-wz, -wx)
-    return _Plan(time, index, gate, heading, d, d.air_distance(), d.drift(), flight.flown, flight.start_state())
+    return _Plan(time, index, gate, heading, d, d.air_distance(), d.drift(), flight.flown, flight.start_state(), refine)
 
 
 def _ground_step(jump: Jump) -> float | None:
@@ -1316,7 +1317,7 @@ def _optimise(
     return (*_solve(canopy, flight, plan, target=target, theta=theta, mirror=mirror, tolerance=RETRY_TOLERANCE), 2)
 
 
-def _touchdown(plan: _Plan, values: dict[str, NDArray[np.float64]]) -> NDArray[np.float64]:
+def _touchdown(plan: _Plan, values: dict[str, NDArray[np.float64]], start: int | None = None) -> NDArray[np.float64]:
     """The landing ``(t, x, z, v_x, v_y, v_z, ψ)`` [s, m, m/s, rad] of a solve's flight, by scipy.
 
     The flight is carried on to the ground on the runner's equations
@@ -1332,18 +1333,19 @@ def _touchdown(plan: _Plan, values: dict[str, NDArray[np.float64]]) -> NDArray[n
     landing was 5 mm off from an end 0.26 m above the ground; carried on by
     scipy from the last grid time above the ground, 0.10 m off on a
     roll-time canopy's 3-s elements (none shorter toward the ground); from
-    20 m up, 2e-4 m.
+    20 m up, 2e-4 m. From the grid point `start` where given (0: the
+    opening, the programme's whole flight by scipy).
     """
     from paratrooper.gekko.settings import settings_for
 
     level = plan.jump.ground_elevation + settings_for("accurate").approach_height
     above = np.flatnonzero(values["y"] >= level)
-    k = int(above[-1]) if above.size else 0
+    k = (int(above[-1]) if above.size else 0) if start is None else start
     law = _programme_law(plan, values["psi"], values["t"])
-    start = State(
+    state = State(
         t=float(values["t"][k]), **{name: float(values[name][k]) for name in ("x", "y", "z", "vx", "vy", "vz")}
     )
-    landed, flown = _fly_scipy(plan.jump, law, start, law.knots, DESCENT_RTOL, DESCENT_ATOL)
+    landed, flown = _fly_scipy(plan.jump, law, state, law.knots, DESCENT_RTOL, DESCENT_ATOL)
     x, _, z, vx, vy, vz = (float(v) for v in flown(landed)[:6])
     return np.array([landed, x, z, vx, vy, vz, float(law.heading(landed))])
 
@@ -1470,13 +1472,58 @@ def guide(
     hit_tolerance = check_hit_tolerance(hit_tolerance)
     plan = _plan(canopy, flight, step)
     values, solve_time, solves = _optimise(canopy, flight, plan, target=aim, theta=None, mirror=False)
-    miss = _miss(values, aim)
+    miss, mirror = _miss(values, aim), False
     if miss > hit_tolerance and _behind(plan, flight, aim):
         other, more, again = _optimise(canopy, flight, plan, target=aim, theta=None, mirror=True)
         solves, solve_time = solves + again, solve_time + more
         if _miss(other, aim) < miss:
-            values = other
+            values, mirror = other, True
+    if not plan.refined:
+        values, more, again = _aimed(canopy, flight, plan, values, aim, mirror)
+        solves, solve_time = solves + again, solve_time + more
     return _result(canopy, flight, plan, values, aim, hit_tolerance, solve_time, solves)
+
+
+#: How far [m] the landing of a programme found on a grid without refined elements (a canopy with a roll
+#: time) may be from where its flight by scipy lands before the target is moved by the difference and the
+#: programme solved again (:func:`_aimed`), and how many times at most.
+AIM_TOLERANCE = 0.01
+AIMS = 3
+
+
+def _aimed(
+    canopy: GlideCanopy,
+    flight: Flight,
+    plan: _Plan,
+    values: dict[str, NDArray[np.float64]],
+    aim: tuple[float, float],
+    mirror: bool,
+) -> tuple[dict[str, NDArray[np.float64]], float, int]:
+    """`values` whose landing is where scipy flies their programme from the opening, the target moved to get it there.
+
+    A canopy with a roll time keeps elements of about the step (:func:`_plan`):
+    from a start far from its trim (a whole jump's canopy at the end of its
+    fill) their polynomials do not follow its settling, and the solve's
+    flight ends metres from where its programme lands (measured: 5.6 m for
+    a ram-air with a roll time of 1 s opened at 700 m climbing at 17 m/s,
+    5.9 m for a whole jump's). The programme's own landing, by scipy on the
+    runner's equations from the opening (:func:`_touchdown`), is then the
+    landing; while it is more than :data:`AIM_TOLERANCE` from the solve's,
+    the solve aims at the target moved by what remains between the two, at
+    most :data:`AIMS` more times. Returns the values, the solver time and
+    the number of solves added.
+    """
+    spent, count, goal = 0.0, 0, aim
+    while True:
+        flown = _touchdown(plan, values, start=0)
+        off = (flown[1] - values["landing"][1], flown[2] - values["landing"][2])
+        values = {**values, "landing": flown}
+        if math.hypot(*off) <= AIM_TOLERANCE or count >= AIMS:
+            return values, spent, count
+        # the solve lands where it aims, its programme `off` from there: aim the programme at the target
+        goal = (goal[0] + aim[0] - float(flown[1]), goal[1] + aim[1] - float(flown[2]))
+        values, more, again = _optimise(canopy, flight, plan, target=goal, theta=None, mirror=mirror)
+        spent, count = spent + more, count + again
 
 
 def _behind(plan: _Plan, flight: Flight, aim: tuple[float, float]) -> bool:

@@ -80,7 +80,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterator
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -600,6 +600,22 @@ class _Boundary:
     vertical_speed: float | None = None
 
 
+def _inside_gap(t: np.ndarray, gap_after: np.ndarray, b: _Boundary) -> _Boundary:
+    """`b`, in the recording gap its instant lies inside, bounded by the gap's ends, if an observed one does.
+
+    An instant found from the fixes on one side (the line through a fall's
+    first fixes, back to where it starts) can lie inside a gap before them:
+    no fix saw it (a hop and pop's exit 1.1 s into a 2.2-s gap was
+    "observed" at 820.9 s, with no bounds).
+    """
+    if b.status != "observed":
+        return b
+    i = int(np.searchsorted(t, b.t))  # the first fix at or after the instant
+    if 0 < i < t.size and gap_after[i - 1] and t[i - 1] < b.t < t[i]:
+        return replace(b, status="in_gap", earliest=float(t[i - 1]), latest=float(t[i]))
+    return b
+
+
 def find_phases(track: Track) -> JumpPhases:
     """Find the exit, deploy, opening and landing of the first jump in `track`.
 
@@ -704,7 +720,7 @@ def _jump(track: Track, s: _Signals, start: int) -> tuple[JumpPhases, int | None
             f"the log's fixes are {s.spacing:.3g} s apart (the median spacing): too sparse to place a jump's exit, "
             f"deploy and landing, which the rules do at spacings up to {MAX_SPACING:g} s"
         )
-    exit_ = _find_exit(track, s, start)
+    exit_ = _inside_gap(t, s.gap_after, _find_exit(track, s, start))
     i_exit = exit_.index
     canopy = _canopy_index(t, s.speed, vd, i_exit)
     if canopy is None:
@@ -713,6 +729,7 @@ def _jump(track: Track, s: _Signals, start: int) -> tuple[JumpPhases, int | None
             "(it ends in free fall, or the speed never drops below half its peak)"
         )
     deploy, i_peak, i_end, i_settled = _opening(track, s, canopy, exit_)
+    deploy = _inside_gap(t, s.gap_after, deploy)
     i_deploy = deploy.index
     landing, stop = _landing(track, s, i_end)
     ground, source = _ground(t, track, stop, i_exit, start)
