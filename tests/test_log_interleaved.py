@@ -126,3 +126,29 @@ def interleaved_at(folder: Path, seconds: float) -> Path:
     _, rows = base_parts()
     merged = sorted(rows + [moved(row, seconds, NORTH) for row in rows], key=lambda r: r.split(",", 1)[0])
     return written(folder, merged)
+
+
+def raised(folder: Path, rows: range, metres: float) -> Path:
+    """BASE with the altitude (hMSL) of its data rows `rows` `metres` higher."""
+    _, lines = base_parts()
+    out = []
+    for i, row in enumerate(lines):
+        if i in rows:
+            parts = row.split(",")
+            parts[3] = f"{float(parts[3]) + metres:.3f}"
+            row = ",".join(parts)
+        out.append(row)
+    return written(folder, out)
+
+
+@pytest.mark.parametrize("metres", [800.0, -300.0])
+def test_an_altitude_glitch_on_the_last_fix_is_dropped(tmp_path, metres):
+    # measured before: kept, 800 m above the fix 0.2 s before it, with no note
+    track = read_track(raised(tmp_path, range(864, 865), metres))
+    np.testing.assert_array_equal(track.t, read_track(without(tmp_path, range(864, 865))).t)
+
+
+def test_an_altitude_glitch_on_the_last_fix_is_noted_by_its_one_side(tmp_path):
+    track = read_track(raised(tmp_path, range(864, 865), 800.0))
+    (note,) = [n for n in track.notes if "no logger can record" in n.message]
+    assert "m is 800 m above the fix 0.2 s before: faster than 500 m/s from it" in note.message

@@ -277,7 +277,7 @@ def test_a_fix_whose_altitude_jumps_away_and_back_is_counted_naming_its_line(tmp
     (note,) = [n.message for n in track.notes if n.kind == "impossible"]
     assert note == (
         "1 row dropped with a value no logger can record (first: line 23: altitude 5920 m is 1996 m above the fix "
-        "0.2 s before and 2004 m above the one 0.2 s after: faster than 500 m/s both ways)"
+        "0.2 s before and 2004 m above the fix 0.2 s after: faster than 500 m/s both ways)"
     )
 
 
@@ -482,7 +482,7 @@ def test_a_run_of_fixes_away_and_back_is_named_by_the_fixes_on_its_two_sides(tmp
     (note,) = [n.message for n in track.notes if n.kind == "impossible"]
     assert note.startswith(
         "3 rows dropped with a value no logger can record (first: line 23: altitude 5920 m is 1996 m above the fix "
-        "0.2 s before and 2012 m above the one 0.6 s after: faster than 500 m/s both ways)"
+        "0.2 s before and 2012 m above the fix 0.6 s after: faster than 500 m/s both ways)"
     )
 
 

@@ -1617,10 +1617,16 @@ def _altitude_spikes(t: np.ndarray, altitude: np.ndarray, v_acc: np.ndarray, max
         the same bound, and which holds no more fixes than the stretches of
         the log on either side of it: the larger body of fixes is taken for
         the true altitude (:func:`_runs_away`). A fix away from one side
-        only is a step, which may be real, and is kept; so is a run at the
-        log's first or last fix, which has one side.
+        only is a step, which may be real, and is kept, but for up to
+        :data:`VELOCITY_RUN` fixes at an end of the log after such a step,
+        beside a longer stretch (:func:`_ends_away`): no fix after them
+        says the step was real.
     """
-    return _runs_away(t, altitude, np.where(np.isfinite(v_acc), v_acc, max_v_acc), MAX_SPEED)
+    error = np.where(np.isfinite(v_acc), v_acc, max_v_acc)
+    if t.size < 3:
+        return np.zeros(t.size, dtype=bool)
+    jumps = np.abs(np.diff(altitude)) > MAX_SPEED * np.diff(t) + error[:-1] + error[1:]
+    return _runs_away(t, altitude, error, MAX_SPEED) | _ends_away(np.flatnonzero(jumps), t.size)
 
 
 def _runs_away(t: np.ndarray, values: np.ndarray, error: np.ndarray, rate: float, longest: int = 0) -> np.ndarray:
@@ -1826,17 +1832,19 @@ def _build(
     spikes = kept[_altitude_spikes(seconds[kept], get["altitude"][kept], get["v_acc"][kept], max_v_acc)]
     outside = np.setdiff1d(kept, spikes)
     for i in spikes:
-        # the fixes on either side of the run the fix is in
+        # the fixes on either side of the run the fix is in (one side at an end of the log)
         j = int(np.searchsorted(outside, i))
-        h, before, after = get["altitude"], outside[j - 1], outside[j]
-        side = "above" if h[i] > h[before] else "below"
+        h = get["altitude"]
+        near = [(outside[m], way) for m, way in ((j - 1, "before"), (j, "after")) if 0 <= m < outside.size]
+        side = "above" if h[i] > h[near[0][0]] else "below"
+        said = [
+            f"{abs(h[i] - h[k]):.0f} m {side} the fix {abs(seconds[i] - seconds[k]):.1f} s {way}" for k, way in near
+        ]
         dropped.add(
             "with a value no logger can record",
             data["numbers"][i],
             f"{'point' if kind == 'gpx' else 'line'} {data['numbers'][i]}: altitude {h[i]:g} m is "
-            f"{abs(h[i] - h[before]):.0f} m {side} the fix {seconds[i] - seconds[before]:.1f} s before and "
-            f"{abs(h[i] - h[after]):.0f} m {side} the one {seconds[after] - seconds[i]:.1f} s after: "
-            f"faster than {MAX_SPEED:g} m/s both ways",
+            f"{' and '.join(said)}: {_faster(len(said))}",
         )
     keep[spikes] = False
     kept = np.flatnonzero(keep)
@@ -1856,8 +1864,8 @@ def _build(
         dropped.add(
             "with a value no logger can record",
             data["numbers"][row],
-            f"{'point' if kind == 'gpx' else 'line'} {data['numbers'][row]}: position {' and '.join(sides)}: faster "
-            f"than {MAX_SPEED:g} m/s {'both ways' if len(sides) == 2 else 'from it'}",
+            f"{'point' if kind == 'gpx' else 'line'} {data['numbers'][row]}: position {' and '.join(sides)}: "
+            f"{_faster(len(sides))}",
         )
         keep[row] = False
     keep[_drop_velocity_spikes(data, get, seconds, keep, max_s_acc, kind, dropped)] = False
@@ -1984,6 +1992,11 @@ def _build(
 #: The share of a log's fixes that, each away from both its neighbours where they agree, make it two
 #: recordings interleaved (:func:`_refuse_interleaved`) [-]: none in the shared real logs is away; a receiver's glitch is a fix or two.
 INTERLEAVED = 0.01
+
+
+def _faster(sides: int) -> str:
+    """How a fix no body reaches is away from its neighbours, in a note (:func:`_build`): both `sides`, or one."""
+    return f"faster than {MAX_SPEED:g} m/s {'both ways' if sides == 2 else 'from it'}"
 
 
 def _east_north(lat: np.ndarray, lon: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -2151,14 +2164,26 @@ def _position_spikes(
         run, before, after = m - k, k - cuts[n - 1], cuts[n + 2] - m
         if run >= 2 and not far(k, m + 1) and run <= min(before, after):
             out[k + 1 : m + 1] = True
+    return out | _ends_away(steps, t.size)
+
+
+def _ends_away(steps: np.ndarray, size: int) -> np.ndarray:
+    """Which of `size` fixes are up to :data:`VELOCITY_RUN` at an end of the log beyond a step no body makes.
+
+    `steps` are the fixes (increasing) after which the next is further than
+    a body reaches (:func:`_position_spikes`, :func:`_altitude_spikes`). A
+    run at an end has one side: it is taken for a glitch when the stretch
+    beside it, to the next such step or the other end, holds at least
+    :data:`MIN_READABLE` fixes (the larger body of fixes is the log).
+    """
+    out = np.zeros(size, dtype=bool)
     if steps.size:
-        head, tail = int(steps[0]) + 1, t.size - 1 - int(steps[-1])  # fixes before the first far step, after the last
-        # the stretch beside an end's run: to the next far step, or the other end
+        head, tail = int(steps[0]) + 1, size - 1 - int(steps[-1])  # fixes before the first step, after the last
         inner = np.diff(steps).tolist()
-        if head <= VELOCITY_RUN and (inner[0] if inner else t.size - head) >= MIN_READABLE:
+        if head <= VELOCITY_RUN and (inner[0] if inner else size - head) >= MIN_READABLE:
             out[:head] = True
-        if tail <= VELOCITY_RUN and (inner[-1] if inner else t.size - tail) >= MIN_READABLE:
-            out[t.size - tail :] = True
+        if tail <= VELOCITY_RUN and (inner[-1] if inner else size - tail) >= MIN_READABLE:
+            out[size - tail :] = True
     return out
 
 
