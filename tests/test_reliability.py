@@ -958,8 +958,9 @@ def test_sighup_stops_like_sigterm(name, status, subprocess_env, tmp_path, gekko
 @pytest.mark.parametrize(
     "argv",
     [
-        ["fit", str(LOG)],
-        ["guide", "--open-altitude", "800", "--reachable-area", "12"],  # solves in threads
+        # --quiet: under load the stop can come after a progress line, which is no part of what is checked
+        ["fit", str(LOG), "--quiet"],
+        ["guide", "--open-altitude", "800", "--reachable-area", "12", "--quiet"],  # solves in threads
     ],
     ids=["fit", "guide"],
 )
