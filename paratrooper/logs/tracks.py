@@ -1831,21 +1831,14 @@ def _build(
     _refuse_interleaved(seconds[kept], get["lat"][kept], get["lon"][kept], get["h_acc"][kept], max_h_acc, where)
     spikes = kept[_altitude_spikes(seconds[kept], get["altitude"][kept], get["v_acc"][kept], max_v_acc)]
     outside = np.setdiff1d(kept, spikes)
+    h = get["altitude"]
     for i in spikes:
-        # the fixes on either side of the run the fix is in (one side at an end of the log)
-        j = int(np.searchsorted(outside, i))
-        h = get["altitude"]
-        near = [(outside[m], way) for m, way in ((j - 1, "before"), (j, "after")) if 0 <= m < outside.size]
+        near = _neighbours(outside, i)  # the fixes on either side of the run the fix is in
         side = "above" if h[i] > h[near[0][0]] else "below"
         said = [
             f"{abs(h[i] - h[k]):.0f} m {side} the fix {abs(seconds[i] - seconds[k]):.1f} s {way}" for k, way in near
         ]
-        dropped.add(
-            "with a value no logger can record",
-            data["numbers"][i],
-            f"{'point' if kind == 'gpx' else 'line'} {data['numbers'][i]}: altitude {h[i]:g} m is "
-            f"{' and '.join(said)}: {_faster(len(said))}",
-        )
+        _note_away(dropped, data, kind, i, f"altitude {h[i]:g} m is", said)
     keep[spikes] = False
     kept = np.flatnonzero(keep)
     lat, lon = get["lat"][kept], get["lon"][kept]
@@ -1853,20 +1846,13 @@ def _build(
     far = _position_spikes(seconds[kept], east, north, get["h_acc"][kept], max_h_acc)
     around = np.flatnonzero(~far)  # a spike is away from the fixes on both sides of its run, or on one at an end
     for j in np.flatnonzero(far).tolist():
-        k = int(np.searchsorted(around, j))
         row = int(kept[j])
-        sides = []
-        for m, way in ((k - 1, "before"), (k, "after")):
-            if 0 <= m < around.size:
-                other = around[m]
-                km = np.hypot(east[j] - east[other], north[j] - north[other]) / 1000.0
-                sides.append(f"{km:.3g} km from the fix {abs(seconds[row] - seconds[kept[other]]):.1f} s {way}")
-        dropped.add(
-            "with a value no logger can record",
-            data["numbers"][row],
-            f"{'point' if kind == 'gpx' else 'line'} {data['numbers'][row]}: position {' and '.join(sides)}: "
-            f"{_faster(len(sides))}",
-        )
+        said = [
+            f"{np.hypot(east[j] - east[k], north[j] - north[k]) / 1000.0:.3g} km from the fix "
+            f"{abs(seconds[row] - seconds[kept[k]]):.1f} s {way}"
+            for k, way in _neighbours(around, j)
+        ]
+        _note_away(dropped, data, kind, row, "position", said)
         keep[row] = False
     keep[_drop_velocity_spikes(data, get, seconds, keep, max_s_acc, kind, dropped)] = False
     notes += _dropped_notes(dropped) + resets
@@ -1994,9 +1980,18 @@ def _build(
 INTERLEAVED = 0.01
 
 
-def _faster(sides: int) -> str:
-    """How a fix no body reaches is away from its neighbours, in a note (:func:`_build`): both `sides`, or one."""
-    return f"faster than {MAX_SPEED:g} m/s {'both ways' if sides == 2 else 'from it'}"
+def _neighbours(outside: np.ndarray, i: int) -> list[tuple[int, str]]:
+    """The fixes of `outside` (increasing) either side of fix `i`, each with ``"before"`` or ``"after"`` (one at an end)."""
+    j = int(np.searchsorted(outside, i))
+    return [(int(outside[m]), way) for m, way in ((j - 1, "before"), (j, "after")) if 0 <= m < outside.size]
+
+
+def _note_away(dropped: _Dropped, data: dict[str, Any], kind: str, row: int, what: str, said: list[str]) -> None:
+    """Add the row `row` to `dropped` as a fix no body reaches: `what` it holds, and `said`, how far from each neighbour."""
+    line = data["numbers"][row]
+    away = f"faster than {MAX_SPEED:g} m/s {'both ways' if len(said) == 2 else 'from it'}"
+    where = "point" if kind == "gpx" else "line"
+    dropped.add("with a value no logger can record", line, f"{where} {line}: {what} {' and '.join(said)}: {away}")
 
 
 def _east_north(lat: np.ndarray, lon: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
