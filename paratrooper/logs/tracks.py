@@ -1995,13 +1995,23 @@ def _note_away(dropped: _Dropped, data: dict[str, Any], kind: str, row: int, wha
 
 
 def _east_north(lat: np.ndarray, lon: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """East and north [m] of fixes from the first with a position (:func:`local_east_north`); NaN without one."""
+    """East and north [m] of fixes from the first with a position, NaN without one: a glitch's scale, not a map's.
+
+    The metres of a degree at the first fix (:func:`paratrooper.io.geo.metres_per_degree`,
+    without pyproj, which reading a log does not load), the longitude's
+    difference across the 180° meridian the short way: over a log's tens of
+    kilometres a fraction of a percent off the ellipsoid's distances, where
+    a glitch is hundreds of metres beyond what a body flies.
+    """
+    from paratrooper.io.geo import metres_per_degree
+
     usable = np.flatnonzero(np.isfinite(lat) & np.isfinite(lon))
     east, north = np.full(lat.size, math.nan), np.full(lat.size, math.nan)
     if usable.size:
-        east[usable], north[usable] = local_east_north(
-            lat[usable], lon[usable], (float(lat[usable[0]]), float(lon[usable[0]]))
-        )
+        lat0, lon0 = float(lat[usable[0]]), float(lon[usable[0]])
+        per_north, per_east = metres_per_degree(lat0)
+        north[usable] = (lat[usable] - lat0) * float(per_north)
+        east[usable] = ((lon[usable] - lon0 + 180.0) % 360.0 - 180.0) * float(per_east)
     return east, north
 
 
