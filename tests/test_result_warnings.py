@@ -98,18 +98,23 @@ def test_the_warnings_are_in_the_json_and_in_a_plans(gekko_tmp):
 
 
 def test_a_canopy_that_sped_up_near_the_ground_is_not_said_to_have_opened_too_low(gekko_tmp):
-    # an MC-6 opened some 160 m up, flying into a 6-m/s wind that falls off as a log profile toward the ground:
-    # measured before, "it opened too low to slow the jumper to it" after half a minute at its steady descent
+    # an MC-6 opened some 160 m up, flying into a 6-m/s wind that falls to calm over the last 15 m: measured
+    # before (under a log profile), "it opened too low to slow the jumper to it" after half a minute at its
+    # steady descent
+    import numpy as np
+
     from paratrooper.physics.glide import MC6
+    from paratrooper.physics.wind import WindTable
 
     from .reference import glide_jump
 
+    shear = WindTable(altitude=np.array([0.0, 15.0, 1000.0]), wind_x=np.array([0.0, -6.0, -6.0]), wind_z=np.zeros(3))
     jump = Jump(
-        canopy=MC6, altitude=200.0, deploy_time=3.0, duration=math.inf,
-        drag_law="vector", wind_x=-6.0, wind_profile="log", numerics=FAST,
+        canopy=MC6, altitude=200.0, deploy_time=3.0, duration=math.inf, drag_law="vector", wind_table=shear,
+        numerics=FAST,
     )  # fmt: skip
     reference = glide_jump(jump, (MC6.airspeed, MC6.glide_ratio, MC6.reference_density, MC6.reference_mass),
-                           [[0.0, 0.0]], MC6.fill_time)  # fmt: skip
+                           [[0.0, 0.0]], MC6.fill_time, samples=2)  # fmt: skip
     # the published trim sink, airspeed over glide ratio, at the jump's weight (m_ref weighs m_ref*g0) and air
     weight = jump.jumper.mass * jump.gravity / (MC6.reference_mass * 9.80665)
     steady = MC6.airspeed / MC6.glide_ratio * math.sqrt(weight * MC6.reference_density / jump.flat["air_density"])
