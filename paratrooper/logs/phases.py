@@ -145,6 +145,12 @@ SPEED_GAIN_TIME = 3.0
 SPEED_GAIN_SHARE = 0.5
 #: Deceleration that marks the start and end of the opening [m/s²].
 DECELERATION = 2.0
+#: An opening begun before a recording gap: the slowing up to the gap's edge has taken the sink rate under
+#: LEVELLED times its rate where the slowing began [-]. A wingsuit BASE jump's opening levels the fall, its sink
+#: from 18.2 m/s to 0.3 m/s (0.02) within 3.2 s, and under 0.25 of it from 1.6 s on; a wingsuit's flare before
+#: its pull keeps 0.33 or more (a skyderby log's, 25.6 to 8.5 m/s; a synthetic one 20 to 8, 0.4), a freeflyer's
+#: change of position 0.88 (65 to 57 m/s).
+LEVELLED = 0.25
 #: Canopy flight: the speed under half its free-fall peak and under CANOPY_SPEED [m/s] ...
 CANOPY_SPEED = 25.0
 #: ... staying under 1.2 times that for CANOPY_HOLD [s], descending at CANOPY_MIN_DESCENT [m/s] or more
@@ -664,14 +670,16 @@ def _jumps(track: Track) -> Iterator[JumpPhases]:
         start: int | None = 0
         # the first search always runs, so that a stretch without a jump says why
         while start is not None and (here == 0 or start < stretch.size - 10):
+            began = start
             try:
-                phases, start = _jump(stretch, signals, start)
+                phases, start = _jump(stretch, signals, began)
             except _NoFall as exc:
                 # a glitch of the altitude in a climb (a log without velD differentiates it) is no jump: the
                 # search goes on after it, and says why it found none if it finds none
                 if first_error is None and here == 0:
                     first_error = exc
-                start = exc.resume
+                # on past where this search began, whatever the error says: a resume at or before it looped
+                start = max(exc.resume, began + 1)
                 continue
             except NoJumpError as exc:
                 if first_error is None and here == 0:
@@ -904,7 +912,14 @@ def _find_exit(track: Track, s: _Signals, start: int) -> _Boundary:
         if rise is not None:
             when = _exit_time(t, vd, rise)
             return _Boundary(max(rise, int(np.searchsorted(t, when))), when)
-        return _exit_in_gap(track, s, in_gap)
+        exit_ = _exit_in_gap(track, s, in_gap)
+        left = _left_level(t, vd, in_gap)
+        if left is not None and exit_.earliest is not None and t[left] < exit_.earliest:
+            # the fixes before the gap already fall faster than the aircraft, too slowly for the fast exit's rate
+            # (a wingsuit's, 1.6 to 5.1 m/s over the second before a 2-s gap): the fall may have begun at the
+            # last of them at its speed, before the gap (bounded by the gap, the exit was 0.9 s before them)
+            exit_ = replace(exit_, earliest=float(t[left]))
+        return exit_
     if start == 0 and _begins_gliding(s):
         # begun in a glide (a wingsuit's) that no aircraft is told apart from: the first canopy flight says
         # it was one, unless a fall is found well before it (the surges of an opening are no exit)
@@ -1105,8 +1120,10 @@ def _fall_unseen(track: Track, s: _Signals, a: int) -> bool:
 
     A canopy descends at most :data:`MAX_CANOPY_DESCENT`; across the gap the
     altitude falls faster than that, give or take the two fixes' vertical
-    accuracy, and the flight before it descends slower than
-    :data:`EXIT_MIN_DOWN` (an aircraft's, not a spiral's under the canopy)
+    accuracy, and the flight before it is an aircraft's, not a spiral's
+    under the canopy: it descends slower than :data:`EXIT_MIN_DOWN`, or
+    flies faster than :data:`CANOPY_SPEED` and descends slower than
+    :data:`MAX_CANOPY_DESCENT` (an aircraft letting down at 5-6 m/s),
     while the flight after it is a canopy's (or an opening's, canopy flight
     within :data:`OPENING_TIME`): the exit and the
     opening are both in the gap (a hop and pop whose GPS lost its fix from
@@ -1127,7 +1144,11 @@ def _fall_unseen(track: Track, s: _Signals, a: int) -> bool:
     opened = _canopy_between(s, tb, tb + CANOPY_HOLD) or (
         s.ahead[b] > DECELERATION and _canopy_between(s, tb + OPENING_TIME, tb + OPENING_TIME + CANOPY_HOLD)
     )
-    return float(np.median(s.vd[before])) < EXIT_MIN_DOWN and opened
+    # taken for no aircraft's, an aircraft letting down at 5-6 m/s left a hop and pop with 6 s cut over its exit
+    # to the fallback (the end of its level flight, 10 s before the gap, as observed)
+    sink, speed = float(np.median(s.vd[before])), float(np.median(s.speed[before]))
+    aircraft = sink < EXIT_MIN_DOWN or (speed > CANOPY_SPEED and sink < MAX_CANOPY_DESCENT)
+    return aircraft and opened
 
 
 def _holds(t: np.ndarray, vd: np.ndarray, k: int, level: float) -> bool:
@@ -1149,6 +1170,22 @@ def _before(t: np.ndarray, vd: np.ndarray, i: int) -> float:
     return float(np.median(vd[before])) if before.sum() >= 3 else float(vd[i])
 
 
+def _left_level(t: np.ndarray, vd: np.ndarray, a: int) -> int | None:
+    """The last fix at the aircraft's speed before fixes up to `a` already :data:`EXIT_EVIDENT` faster, or None.
+
+    The aircraft's speed is its slowest over the :data:`EXIT_WINDOW` twice
+    over up to `a`; the fixes at it are those within :data:`STOP_VERTICAL`
+    of it, and fix `a` descends at :data:`EXIT_MIN_DOWN` or more.
+    """
+    before = np.flatnonzero((t >= t[a] - 2.0 * EXIT_WINDOW) & (t <= t[a]))
+    slowest = int(before[np.argmin(vd[before])])
+    level = float(vd[slowest])
+    if vd[a] - level < EXIT_EVIDENT or vd[a] < EXIT_MIN_DOWN:
+        return None
+    at_level = np.flatnonzero(vd[slowest : a + 1] - level <= STOP_VERTICAL) + slowest
+    return int(at_level[-1])
+
+
 def _fall_before_gap(t: np.ndarray, vd: np.ndarray, a: int) -> int | None:
     """The last fix at the aircraft's speed before a fall that the fixes before the gap after `a` show, or None.
 
@@ -1163,13 +1200,9 @@ def _fall_before_gap(t: np.ndarray, vd: np.ndarray, a: int) -> int | None:
     climb ends near 0 (J6 pushing over from a 7.5-m/s climb at 0.5 g, level
     at the last fix before a 31-s gap, had its exit put there, 26 s early).
     """
-    before = np.flatnonzero((t >= t[a] - 2.0 * EXIT_WINDOW) & (t <= t[a]))
-    slowest = int(before[np.argmin(vd[before])])
-    level = float(vd[slowest])
-    if vd[a] - level < EXIT_EVIDENT or vd[a] < EXIT_MIN_DOWN:
+    i = _left_level(t, vd, a)
+    if i is None:
         return None
-    at_level = np.flatnonzero(vd[slowest : a + 1] - level <= STOP_VERTICAL) + slowest
-    i = int(at_level[-1])
     # the rate over the last second before the gap, or since the fall began if later
     j = max(i, int(np.searchsorted(t, t[a] - 1.0)))
     if j >= a or (vd[a] - vd[j]) / (t[a] - t[j]) < EXIT_RISE / EXIT_WINDOW:
@@ -1351,8 +1384,8 @@ def _opening(track: Track, s: _Signals, canopy: int, exit_: _Boundary) -> tuple[
 
     Back from the peak, the deploy is the fix before the deceleration first
     exceeded the threshold. A recording gap met on the way back holds the
-    deploy unless an opening is under way at the fix before it
-    (:func:`_opening_under_way`): then it began before the gap, and the walk
+    deploy unless the fixes before it show an opening begun
+    (:func:`_opening_begun`): then it began before the gap, and the walk
     goes on there. A slowing there that is no canopy's (a freeflyer's change
     of position, a wingsuit's flare) leaves the deploy in the gap.
     """
@@ -1378,11 +1411,9 @@ def _opening(track: Track, s: _Signals, canopy: int, exit_: _Boundary) -> tuple[
     i_deploy = i_peak
     while i_deploy > first + 1:
         k = i_deploy - 1
-        # at the last fix before a gap, the fall of the speed over the second before it: faster than the
-        # threshold, with a canopy's drag, the opening was under way before the gap (a centred window there holds
-        # one side only, and its slope the noise of its last fixes: 2.9 m/s² on J6 2 s before its deploy, 1.0 in
-        # the whole log)
-        if (not s.opening[k]) if s.gap_after[k] else (decel[k] <= DECELERATION):
+        # at the last fix before a gap, an opening begun there (a centred window there holds one side only, and
+        # its slope the noise of its last fixes: 2.9 m/s² on J6 2 s before its deploy, 1.0 in the whole log)
+        if (not _opening_begun(s, k)) if s.gap_after[k] else (decel[k] <= DECELERATION):
             break
         i_deploy = k
     if i_deploy - 1 >= first and s.gap_after[i_deploy - 1]:
@@ -1397,12 +1428,46 @@ def _opening(track: Track, s: _Signals, canopy: int, exit_: _Boundary) -> tuple[
     return _Boundary(i_deploy, float(t[i_deploy])), i_peak, i_end, i_settled
 
 
+def _opening_begun(s: _Signals, a: int) -> bool:
+    """Whether the fixes up to `a`, the last before a recording gap, show an opening begun before the gap.
+
+    An opening is under way at `a` (:func:`_opening_under_way`), or the
+    speed still falls by more than :data:`DECELERATION` there, at the end
+    of a slowing that has either taken the speed under :data:`CANOPY_SPEED`
+    with a drag over the weight (:func:`_drag_ratio`), the sink rising as
+    the canopy pitches the jumper under it (a wingsuit from 35 to 25 m/s
+    over 1.4 s, its sink from 7 to 17 m/s, which the test for an exit's
+    slowing leaves out), or has levelled the fall, its sink brought under
+    :data:`LEVELLED` times its rate where the slowing began (a wingsuit BASE
+    jump's opening, 18 to 0.3 m/s): no flare before a pull, no change of a
+    freeflyer's position, slows either so much. The slowing's run is the
+    fixes before `a` slowing so, on its side of any other gap. Taken for
+    no opening, a slow opening with a gap 2-5 s after its start had its
+    deploy put in the gap, 3.6-6.6 s late, bounded from the gap's start.
+    """
+    vd, speed, decel = s.vd, s.speed, s.decel
+    if s.opening[a]:
+        return True
+    if decel[a] <= DECELERATION:
+        return False
+    begin = a
+    while begin > 0 and not s.gap_after[begin - 1] and decel[begin - 1] > DECELERATION:
+        begin -= 1
+    if begin == a:
+        return False
+    drag = _drag_ratio(vd[a : a + 1], speed[a : a + 1], decel[a : a + 1])[0]
+    under_canopy = speed[a] < CANOPY_SPEED and drag > 1.0
+    # a fall's sink, not an aircraft's: out of a level aircraft the speed falls as the drag takes its away
+    levelled = vd[begin] >= EXIT_MIN_DOWN and np.min(vd[begin : a + 1]) < LEVELLED * vd[begin]
+    return bool(under_canopy or levelled)
+
+
 def _deploy_gap(s: _Signals, canopy: int, first: int) -> int | None:
     """The last fix before a recording gap in which the opening began, or None.
 
     A candidate gap: the speed falls across it by 5 m/s or more (beyond the
-    fixes' noise), no opening is under way at the fix before it
-    (:func:`_opening_under_way`) and, if the speed falls there all the same
+    fixes' noise), the fixes before it show no opening begun
+    (:func:`_opening_begun`) and, if the speed falls there all the same
     (a freeflyer's change of position, a wingsuit's flare), the fixes after
     it fly at a canopy's speed (under :data:`CANOPY_SPEED`: across a shorter
     gap the slowing may go on, and the opening come after it, as after a gap
@@ -1428,7 +1493,7 @@ def _deploy_gap(s: _Signals, canopy: int, first: int) -> int | None:
         if recorded[b] < recorded[canopy] - 10.0:
             break
         drop = speed[a] - speed[b]
-        if drop < 5.0 or s.opening[a] or (s.slowing[a] and speed[b] >= CANOPY_SPEED):
+        if drop < 5.0 or _opening_begun(s, int(a)) or (s.slowing[a] and speed[b] >= CANOPY_SPEED):
             continue
         # the opening under way at the gap's end: it began in the gap, however long (an average over a
         # 10-s gap of a 3-s opening is below the threshold)
