@@ -22,7 +22,7 @@ def _end(path):
     return run["deploy"], run["final"]
 
 
-@pytest.mark.parametrize("preset", ["ram-air", "mc6"])
+@pytest.mark.parametrize("preset", ["ram-air", pytest.param("mc6", marks=pytest.mark.slow)])
 def test_a_preset_under_the_isa_flies_as_the_scenarios_preset_does(cli, tmp_path, preset):
     (tmp_path / "s.toml").write_text(SCENARIO.format(preset=preset), encoding="utf-8")
     typed = cli(["simulate", "--canopy", preset, "--atmosphere", "isa", "--duration", "70", "--json", "a.json"])

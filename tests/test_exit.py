@@ -52,7 +52,7 @@ def test_a_climbing_exit_rises_then_falls_as_the_closed_form_does():
     assert np.max(r.y) > 5000.0
 
 
-@pytest.mark.parametrize("fidelity", ["accurate", "fast"])
+@pytest.mark.parametrize("fidelity", [pytest.param("accurate", marks=pytest.mark.slow), "fast"])
 def test_a_whole_jump_falling_at_exit_lands_where_scipy_does(fidelity):
     jump = dataclasses.replace(
         REPORT_JUMP,
@@ -110,7 +110,8 @@ def _climbing(rate, **trigger):
 @pytest.mark.parametrize(
     ("fidelity", "trigger"),
     [
-        ("accurate", "deploy_altitude"),
+        # the trigger's rule is the runner's whatever the grid: the quicker fast grid checks it in the default suite
+        pytest.param("accurate", "deploy_altitude", marks=pytest.mark.slow),
         pytest.param("accurate", "aad_altitude", marks=pytest.mark.slow),
         ("fast", "deploy_altitude"),
         ("fast", "aad_altitude"),

@@ -129,6 +129,7 @@ def test_the_guided_landing_is_where_scipy_flies_the_programme():
     assert _apart(landing, _scipy("uniform wind", programme)) < AGREE
 
 
+@pytest.mark.slow  # 3-4 s; the rule's grid is checked quickly below
 def test_the_flight_settles_when_the_jerk_of_scipys_flight_falls_below_the_threshold():
     # the reference's flight of the opening heading, its velocity sampled as often as the first element
     flight = _flight("uniform wind")
