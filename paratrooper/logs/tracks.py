@@ -2015,14 +2015,14 @@ def _east_north(lat: np.ndarray, lon: np.ndarray) -> tuple[np.ndarray, np.ndarra
     return east, north
 
 
-def _away(t: np.ndarray, east: np.ndarray, north: np.ndarray, error: np.ndarray, run: int = 1) -> np.ndarray:
-    """Which fixes are in a run of `run` further from the fixes on both sides of it, which agree, than a body flies.
+def _away(t: np.ndarray, east: np.ndarray, north: np.ndarray, error: np.ndarray) -> np.ndarray:
+    """Which fixes are further from both their neighbours, which agree, than a body flies.
 
-    Each fix of the run is further from the fix before the run and from the
-    one after it than :data:`MAX_SPEED` times the time between them plus the
-    two fixes' `error` [m]: no body flies there and back, and the fixes on
+    Further than :data:`MAX_SPEED` times the time between them plus the two
+    fixes' `error` [m]: no body flies there and back, and the fixes on
     either side agree within the same bound. The first and last fixes have
-    one side, and NaN positions are never away.
+    one side, and NaN positions are never away (runs of several:
+    :func:`_position_spikes`).
     """
 
     def apart(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -2030,15 +2030,9 @@ def _away(t: np.ndarray, east: np.ndarray, north: np.ndarray, error: np.ndarray,
         return np.asarray(distance - (MAX_SPEED * (t[b] - t[a]) + error[a] + error[b]))
 
     away = np.zeros(t.size, dtype=bool)
-    first = np.arange(1, t.size - run)  # each run's first fix; the fixes before and after it are in the log
-    if first.size == 0:
-        return away
-    before, after = first - 1, first + run
-    found = apart(before, after) <= 0.0
-    for j in range(run):
-        found &= (apart(before, first + j) > 0.0) & (apart(first + j, after) > 0.0)
-    for j in range(run):
-        away[first[found] + j] = True
+    fix = np.arange(1, t.size - 1)
+    if fix.size:
+        away[fix] = (apart(fix - 1, fix) > 0.0) & (apart(fix, fix + 1) > 0.0) & (apart(fix - 1, fix + 1) <= 0.0)
     return away
 
 
