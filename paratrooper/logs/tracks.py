@@ -64,7 +64,7 @@ import math
 import os
 import re
 import zlib
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 from functools import cached_property
 from pathlib import Path
@@ -1639,9 +1639,8 @@ def _runs_away(t: np.ndarray, values: np.ndarray, error: np.ndarray, rate: float
     holds no more fixes than the stretches of the log on either side of it
     (nor than `longest`, where given). `t` is increasing [s].
     """
-    out = np.zeros(t.size, dtype=bool)
     if t.size < 3:
-        return out
+        return np.zeros(t.size, dtype=bool)
 
     def beyond(a: Any, b: Any) -> Any:
         """+1 where fix `b` is above fix `a` by more than the bound, -1 where below, else 0 (fixes or arrays)."""
@@ -1651,13 +1650,31 @@ def _runs_away(t: np.ndarray, values: np.ndarray, error: np.ndarray, rate: float
 
     # the steps between neighbours beyond the bound, at the fix before each
     step = beyond(np.arange(t.size - 1), np.arange(1, t.size))
-    edges = [-1, *np.flatnonzero(step).tolist(), t.size - 1]  # each stretch: one step's far fix to the next's near
-    for n in range(1, len(edges) - 2):
-        k, m = edges[n], edges[n + 1]  # the run k+1..m between two such steps
-        if step[k] != -step[m] or beyond(k, m + 1):
-            continue
-        run, before, after = m - k, k - edges[n - 1], edges[n + 2] - m
-        if run <= min(before, after) and (not longest or run <= longest):
+    return _between_steps(
+        np.flatnonzero(step), t.size, lambda k, m: step[k] == -step[m] and not beyond(k, m + 1), longest=longest
+    )
+
+
+def _between_steps(
+    steps: np.ndarray, size: int, back: Callable[[int, int], bool], shortest: int = 1, longest: int = 0
+) -> np.ndarray:
+    """Which of `size` fixes are in a run between two of `steps` that the log comes back from.
+
+    `steps` are the fixes (increasing) after which the next is further than
+    a body reaches. The fixes ``k+1..m`` between two consecutive ones ``k``
+    and ``m`` are a run when ``back(k, m)`` says the fixes on its two sides
+    agree (and, where it matters, that the steps go out and back), and it
+    holds at least `shortest` fixes and no more than the stretches of the
+    log on either side of it, nor than `longest` where given: the larger
+    body of fixes is taken for the log (:func:`_runs_away`,
+    :func:`_position_spikes`).
+    """
+    out = np.zeros(size, dtype=bool)
+    cuts = [-1, *steps.tolist(), size - 1]  # each stretch: one step's far fix to the next's near one
+    for n in range(1, len(cuts) - 2):
+        k, m = cuts[n], cuts[n + 1]
+        run, before, after = m - k, k - cuts[n - 1], cuts[n + 2] - m
+        if shortest <= run <= min(before, after) and (not longest or run <= longest) and back(k, m):
             out[k + 1 : m + 1] = True
     return out
 
@@ -1828,7 +1845,9 @@ def _build(
     keep = good & ~order_bad
     kept = np.flatnonzero(keep)
     # before any fix is dropped as away from its neighbours: each of two recordings' fixes is away from the other's
-    _refuse_interleaved(seconds[kept], get["lat"][kept], get["lon"][kept], get["h_acc"][kept], max_h_acc, where)
+    # one local frame for the reading's checks of positions: its scale is the first such fix's
+    east_of, north_of = _east_north(get["lat"][kept], get["lon"][kept])
+    _refuse_interleaved(seconds[kept], east_of, north_of, get["h_acc"][kept], max_h_acc, where)
     spikes = kept[_altitude_spikes(seconds[kept], get["altitude"][kept], get["v_acc"][kept], max_v_acc)]
     outside = np.setdiff1d(kept, spikes)
     h = get["altitude"]
@@ -1840,9 +1859,9 @@ def _build(
         ]
         _note_away(dropped, data, kind, i, f"altitude {h[i]:g} m is", said)
     keep[spikes] = False
+    still = keep[kept]
     kept = np.flatnonzero(keep)
-    lat, lon = get["lat"][kept], get["lon"][kept]
-    east, north = _east_north(lat, lon)
+    east, north = east_of[still], north_of[still]
     far = _position_spikes(seconds[kept], east, north, get["h_acc"][kept], max_h_acc)
     around = np.flatnonzero(~far)  # a spike is away from the fixes on both sides of its run, or on one at an end
     for j in np.flatnonzero(far).tolist():
@@ -2037,7 +2056,7 @@ def _away(t: np.ndarray, east: np.ndarray, north: np.ndarray, error: np.ndarray)
 
 
 def _refuse_interleaved(
-    t: np.ndarray, lat: np.ndarray, lon: np.ndarray, h_acc: np.ndarray, max_h_acc: float, where: str
+    t: np.ndarray, east: np.ndarray, north: np.ndarray, h_acc: np.ndarray, max_h_acc: float, where: str
 ) -> None:
     """Refuse a log whose fixes jump back and forth between two places: two recordings interleaved into one file.
 
@@ -2049,9 +2068,9 @@ def _refuse_interleaved(
     merged by time, which no column of either explains: a receiver's glitch
     is a fix or two (:func:`_position_spikes` drops it). Left to the later
     checks, each recording's fixes would be dropped as spikes off the
-    other's, or velN/velE found to disagree with the positions.
+    other's, or velN/velE found to disagree with the positions. `east` and
+    `north` [m] are the fixes' (:func:`_east_north`).
     """
-    east, north = _east_north(lat, lon)
     away = _away(t, east, north, np.where(np.isfinite(h_acc), h_acc, max_h_acc))
     count = int(away.sum())
     if count >= MIN_READABLE and count > INTERLEAVED * t.size:
@@ -2157,13 +2176,9 @@ def _position_spikes(
 
     # NaN positions make no step: a fix without one is neither track
     steps = np.flatnonzero(far(np.arange(t.size - 1), np.arange(1, t.size)))
-    cuts = [-1, *steps.tolist(), t.size - 1]  # each stretch: one far step's far fix to the next's near one
-    for n in range(1, len(cuts) - 2):
-        k, m = cuts[n], cuts[n + 1]  # the run k+1..m between two far steps
-        run, before, after = m - k, k - cuts[n - 1], cuts[n + 2] - m
-        if run >= 2 and not far(k, m + 1) and run <= min(before, after):
-            out[k + 1 : m + 1] = True
-    return out | _ends_away(steps, t.size)
+    # single fixes away are the odd-run rule's above
+    runs = _between_steps(steps, t.size, lambda k, m: not far(k, m + 1), shortest=2)
+    return out | runs | _ends_away(steps, t.size)
 
 
 def _ends_away(steps: np.ndarray, size: int) -> np.ndarray:
