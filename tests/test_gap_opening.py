@@ -59,6 +59,26 @@ def test_a_gap_inside_a_slow_opening_leaves_the_deploy_where_the_rows_show_it(cu
     assert cut_opening.deploy.t == pytest.approx(BASE_DEPLOY, abs=0.5)
 
 
+#: Gaps that start 0.4-1.6 s past the deploy [s]: too little of the opening before them to tell it from a flare
+#: (the sink brought down by a fifth or less), so the deploy is put in the gap.
+EARLY = [0.4, 1.0, 1.6]
+
+
+@pytest.fixture(scope="module", params=EARLY)
+def early_cut(request, tmp_path_factory):
+    return base_cut(tmp_path_factory.mktemp("early"), request.param)
+
+
+def test_a_gap_early_in_a_slow_opening_puts_the_deploy_in_it(early_cut):
+    assert early_cut.deploy.status == "in_gap"
+
+
+def test_a_gap_early_in_a_slow_opening_has_bounds_from_the_slowing_before_it(early_cut):
+    # the fixes before the gap slow already: the earliest bound is the fix before that slowing, where the deploy
+    # is when observed (it was the gap's start, 0.4-1.6 s after the deploy, and the bounds missed it)
+    assert early_cut.deploy.earliest <= BASE_DEPLOY + 1e-6
+
+
 #: The wingsuit's exit from its aircraft, read from its rows: the vertical speed leaves the aircraft's 0.8-1.6 m/s
 #: at 13:51:44.0, t = 17.6 s (tests/test_tracks_real.py), and rises slowly, to 5.1 m/s at 13:51:45.0.
 WINGSUIT_EXIT = 17.6

@@ -1450,9 +1450,7 @@ def _opening_begun(s: _Signals, a: int) -> bool:
         return True
     if decel[a] <= DECELERATION:
         return False
-    begin = a
-    while begin > 0 and not s.gap_after[begin - 1] and decel[begin - 1] > DECELERATION:
-        begin -= 1
+    begin = _slowing_start(s, a)
     if begin == a:
         return False
     drag = _drag_ratio(vd[a : a + 1], speed[a : a + 1], decel[a : a + 1])[0]
@@ -1460,6 +1458,14 @@ def _opening_begun(s: _Signals, a: int) -> bool:
     # a fall's sink, not an aircraft's: out of a level aircraft the speed falls as the drag takes its away
     levelled = vd[begin] >= EXIT_MIN_DOWN and np.min(vd[begin : a + 1]) < LEVELLED * vd[begin]
     return bool(under_canopy or levelled)
+
+
+def _slowing_start(s: _Signals, a: int) -> int:
+    """The first of the fixes up to `a` whose speed falls by more than :data:`DECELERATION`, on `a`'s side of any gap (`a` when none before it does)."""
+    begin = a
+    while begin > 0 and not s.gap_after[begin - 1] and s.decel[begin - 1] > DECELERATION:
+        begin -= 1
+    return begin
 
 
 def _deploy_gap(s: _Signals, canopy: int, first: int) -> int | None:
@@ -1514,7 +1520,8 @@ def _deploy_in_gap(track: Track, s: _Signals, a: int, canopy: int, exit_t: float
     :data:`OPENING_TIME` ``T`` to the canopy's descent rate ``v_c``, which it
     keeps. The deploy is the ``t_d`` at which the altitude so lost by the
     gap's end ``t_b`` is the altitude lost across the gap; the later the
-    deploy, the more is lost, so there is one. ``v_t`` is the one whose drag
+    deploy, the more is lost, so there is one (the gap's start when the
+    altitude lost is no more than a deploy there loses). ``v_t`` is the one whose drag
     gives the vertical acceleration ``a`` over the second before the gap,
     ``v_t = v_a/√(1 − a/g)`` (``a/g`` in 0 to :data:`MAX_FALL_SHARE`): a fall
     at its terminal speed, or a wingsuit's steady glide, keeps ``v_a``; a hop
@@ -1549,7 +1556,13 @@ def _deploy_in_gap(track: Track, s: _Signals, a: int, canopy: int, exit_t: float
     else:
         td = 0.5 * (ta + tb)
     speed, fallen = vertical_fall(td - ta, va, vt, STANDARD_GRAVITY)
-    return _Boundary(b, td, "in_gap", ta, tb, float(h[a] - fallen), float(speed))
+    earliest = ta
+    if s.decel[a] > DECELERATION:
+        # the fixes before the gap slow already, as no fall does but not enough to be taken for an opening begun
+        # (_opening_begun): the opening may have begun with that slowing, at the fix before it as when observed
+        # (the Loen wingsuit's, with a gap from 0.2-1.6 s after its deploy, had bounds from the gap's start)
+        earliest = float(t[max(_slowing_start(s, a) - 1, int(np.searchsorted(t, exit_t)))])
+    return _Boundary(b, td, "in_gap", earliest, tb, float(h[a] - fallen), float(speed))
 
 
 def _root(f: Callable[[float], float], lo: float, hi: float) -> float:
