@@ -151,6 +151,12 @@ DECELERATION = 2.0
 #: its pull keeps 0.33 or more (a skyderby log's, 25.6 to 8.5 m/s; a synthetic one 20 to 8, 0.4), a freeflyer's
 #: change of position 0.88 (65 to 57 m/s).
 LEVELLED = 0.25
+#: How fast a slowing's deceleration grows [m/s³] at the start of an opening: the canopy's drag grows as it
+#: fills, the deceleration from 2 m/s² to its peak of 7-30 within 1-3 s (the Loen wingsuit BASE opening, the
+#: slowest of the logs, 2.5-4.5 m/s³ over its first 0.2-1.4 s); a freeflyer's slow-down holds its deceleration
+#: (under 0.4 m/s³) and a wingsuit's flare lets it fall. Such a slowing before a gap bounds a deploy in the gap
+#: from its start (:func:`_deploy_in_gap`).
+OPENING_ONSET = 1.0
 #: Canopy flight: the speed under half its free-fall peak and under CANOPY_SPEED [m/s] ...
 CANOPY_SPEED = 25.0
 #: ... staying under 1.2 times that for CANOPY_HOLD [s], descending at CANOPY_MIN_DESCENT [m/s] or more
@@ -1557,11 +1563,14 @@ def _deploy_in_gap(track: Track, s: _Signals, a: int, canopy: int, exit_t: float
         td = 0.5 * (ta + tb)
     speed, fallen = vertical_fall(td - ta, va, vt, STANDARD_GRAVITY)
     earliest = ta
-    if s.decel[a] > DECELERATION:
-        # the fixes before the gap slow already, as no fall does but not enough to be taken for an opening begun
+    begin = _slowing_start(s, a) if s.decel[a] > DECELERATION else a
+    growing = begin < a and s.decel[a] - s.decel[begin] > OPENING_ONSET * (t[a] - t[begin])
+    # a fall's, not the aircraft's speed that the drag takes after the exit (as in _opening_begun)
+    if growing and vd[begin] >= EXIT_MIN_DOWN:
+        # the fixes before the gap slow harder and harder, too little yet to be taken for an opening begun
         # (_opening_begun): the opening may have begun with that slowing, at the fix before it as when observed
-        # (the Loen wingsuit's, with a gap from 0.2-1.6 s after its deploy, had bounds from the gap's start)
-        earliest = float(t[max(_slowing_start(s, a) - 1, int(np.searchsorted(t, exit_t)))])
+        # (the Loen wingsuit's, with a gap from 0.4-1.6 s after its deploy, had bounds from the gap's start)
+        earliest = float(t[max(begin - 1, int(np.searchsorted(t, exit_t)))])
     return _Boundary(b, td, "in_gap", earliest, tb, float(h[a] - fallen), float(speed))
 
 
