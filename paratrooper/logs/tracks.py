@@ -1367,13 +1367,13 @@ def _clock_jumps(
         bound = abs(lost) + stated[i] + stated[i + 1]
         if not (min(rates) > MOVING and bound < CLOCK_FRACTION * min(rates) * steps[i]):
             continue
-        taken = max(median, abs(lost) / (0.5 * (rates[0] + rates[1])))
+        taken = _descent_time(lost, rates, median)
         out[i + 1 :] -= steps[i] - taken
         notes.append(
             TrackNote(
                 "clock",
                 f"the clock jumps by {steps[i] - taken:.1f} s after t = {out[i]:.1f} s: across its "
-                f"{steps[i]:.1f}-s gap the altitude changes by {lost:.1f} m, descending at {rates[0]:.1f} and "
+                f"{steps[i]:.1f}-s gap the altitude changes by {-lost:+.1f} m, descending at {rates[0]:.1f} and "
                 f"{rates[1]:.1f} m/s on either side, {taken:.1f} s of descent; the times after it, and their UTC, "
                 "are moved back",
                 0,
@@ -1382,6 +1382,15 @@ def _clock_jumps(
             )
         )
     return out, notes
+
+
+def _descent_time(lost: float, rates: tuple[float, float], spacing: float) -> float:
+    """The time [s] the mean of two descent `rates` [m/s] takes to lose `lost` [m], at least `spacing` [s].
+
+    An altitude gained (`lost` negative), against the descent on both
+    sides, is no time of descent: one `spacing`.
+    """
+    return max(spacing, lost / (0.5 * (rates[0] + rates[1])))
 
 
 def _descent_rates(t: np.ndarray, altitude: np.ndarray, i: int, span: float) -> tuple[float, float] | None:
@@ -1443,8 +1452,31 @@ def _run_ahead(t: np.ndarray, i: int, spacing: float, dropped: np.ndarray) -> in
     return before + 1
 
 
+#: The columns of what a fix measures (:func:`_written_again`): a row written again as it was repeats them all.
+_MEASURED = ("lat", "lon", "altitude", "vel_north", "vel_east", "vel_down", "h_speed", "v_speed")
+
+
+def _written_again(t: np.ndarray, fixes: np.ndarray) -> np.ndarray:
+    """Which rows repeat an earlier row as it was: its time `t` [s] and every value of its row of `fixes`.
+
+    `fixes` holds the rows' :data:`_MEASURED` columns, NaN in a column the
+    log does not have.
+    """
+    # no value within PHYSICAL_LIMITS is infinite: a column the log does not have compares equal to itself so
+    table = np.column_stack([t, np.where(np.isnan(fixes), np.inf, fixes)])
+    _, first = np.unique(table, axis=0, return_index=True)
+    again = np.ones(t.size, dtype=bool)
+    again[first] = False
+    return again
+
+
 def _clock_resets(
-    t: np.ndarray, altitude: np.ndarray, numbers: list[int], where: str
+    t: np.ndarray,
+    altitude: np.ndarray,
+    error: np.ndarray,
+    again: np.ndarray,
+    numbers: list[int],
+    where: str,
 ) -> tuple[np.ndarray, list[TrackNote], np.ndarray]:
     """The times with the logger's clock going back taken out, a note on each (kind ``"clock"``), and the rows ahead.
 
@@ -1457,7 +1489,11 @@ def _clock_resets(
     (:func:`_run_ahead`): rows dated wrong, not a clock that goes back (the
     rows of a clock set back are behind many rows before the step). Left in
     the times they would put every later row behind them; they are
-    returned, and :func:`_build` drops them. More of them, where the
+    returned, and :func:`_build` drops them. Rows behind the step that each
+    repeat a row before it as it was (`again`: its time and what it
+    measured), however many, are the log written again, not a clock set
+    back: left alone too, and dropped as repeated fixes; no time is moved.
+    More rows dated ahead, where the
     altitude does not say when they were recorded (below), are refused,
     naming them. A longer step back after which the clock runs on (its next
     fixes, over :data:`CLOCK_SPAN`, increase) is the clock set back, a
@@ -1468,8 +1504,11 @@ def _clock_resets(
     (at least the median spacing), as :func:`_clock_jumps` takes a forward
     jump out, and the fixes after it are moved on; else nothing says how
     much time passed (the logger on the ground, or two recordings), and the
-    log is refused. The UTC times after it are moved on with the fixes'
-    times: behind those before it, they are not the time of day.
+    log is refused. So it is when the altitude rises across the step by
+    more than the two fixes' vertical accuracies while it descends on both
+    sides: no time of descent takes it there (rows of an earlier moment
+    again, or a later jump). The UTC times after it are moved on with the
+    fixes' times: behind those before it, they are not the time of day.
 
     Parameters
     ----------
@@ -1477,6 +1516,10 @@ def _clock_resets(
         Times of the fixes in the file's order [s].
     altitude : ndarray
         Their altitudes [m].
+    error : ndarray
+        Their vertical accuracies [m], the largest of a usable fix where they state none.
+    again : ndarray of bool
+        The rows that repeat an earlier row as it was (:func:`_written_again`).
     numbers : list of int
         Their line (or point) numbers in the file.
     where : str
@@ -1494,9 +1537,10 @@ def _clock_resets(
     Raises
     ------
     ParameterError
-        ``"log"`` if the clock goes back for longer than a repeated fix
-        and the altitude does not say how much time passed, naming the line
-        (or the rows dated ahead, more than are dropped).
+        ``"log"`` if the clock goes back for longer than a repeated fix,
+        its rows are not rows written again, and the altitude does not say
+        how much time passed, naming the line (or the rows dated ahead, more
+        than are dropped).
     """
     out = t.copy()
     lone = np.zeros(t.size, dtype=bool)
@@ -1540,8 +1584,9 @@ def _clock_resets(
         # rows before the step far ahead of the log on either side, not a fix out of order behind them: with a
         # second such row dated later still (two rows apart), the row between was taken for the one out of order
         far = first is not None and i - first <= most and out[i - 1] - out[i] > GAP_FACTOR * median * (i - first + 1)
-        if behind <= most and not far:
-            i = end  # a repeated or out-of-order fix: dropped by the caller, with a note
+        if (behind <= most and not far) or bool(np.all(again[i:end])):
+            # a repeated or out-of-order fix, or rows written again as they were: dropped by the caller, with a note
+            i = end
             continue
         if first is not None and i - first <= most:
             # the rows just before the step are ahead, the rows on either side of them continuous: dropped by the
@@ -1557,7 +1602,13 @@ def _clock_resets(
         # out[i - 1] is the latest time: the rows before a step back further on are passed over above
         back = float(out[i - 1] - out[i])
         rates = _descent_rates(out, altitude, i - 1, span)
-        if rates is None or not min(rates) > MOVING:
+        lost = float(altitude[i - 1] - altitude[i])
+        # an altitude gained across the step beyond the fixes' errors, against the descent on both sides
+        rising = rates is not None and min(rates) > MOVING and -lost > error[i - 1] + error[i]
+        if rates is None or not min(rates) > MOVING or rising:
+            why = "not descending on both sides"
+            if rising:
+                why = f"rising {-lost:.1f} m across the step while descending on both sides"
             if first is not None and i - first < behind:
                 # the rows after the step run on from the row before a shorter stretch dated ahead: the larger
                 # body of rows is taken for the clock's, that stretch for the one dated wrong
@@ -1566,24 +1617,23 @@ def _clock_resets(
                     f"{where}: lines {numbers[first]} to {numbers[i - 1]} ({i - first} rows) jump "
                     f"{out[first] - out[first - 1]:.1f} s ahead of line {numbers[first - 1]}, and line {numbers[i]} "
                     f"after them runs on from it: more rows dated ahead than the {counted(most, 'row')} "
-                    f"({CLOCK_SPAN:g} s of fixes) dropped as dated wrong, and the altitude, not descending on both "
-                    "sides, does not say when they were recorded; correct their times or delete them",
+                    f"({CLOCK_SPAN:g} s of fixes) dropped as dated wrong, and the altitude, {why}, does not say "
+                    "when they were recorded; correct their times or delete them",
                 )
             said = "to the end of the log" if end == out.size else f"until line {numbers[end]}"
             raise ParameterError(
                 "log",
                 f"{where}: the clock goes back by {back:.1f} s at line {numbers[i]} (after line {numbers[i - 1]}) "
                 f"and stays behind {said}, {behind} rows: a reset of the logger's clock or two recordings in one "
-                "file, and the altitude, not descending on both sides, does not say how much time passed; "
-                f"split the file at line {numbers[i]}",
+                f"file, and the altitude, {why}, does not say how much time passed; split the file at line "
+                f"{numbers[i]}",
             )
-        lost = float(altitude[i - 1] - altitude[i])
-        taken = max(median, abs(lost) / (0.5 * (rates[0] + rates[1])))
+        taken = _descent_time(lost, rates, median)
         move_on(
             i,
             back + taken,
             f"{back:.1f} s at line {numbers[i]}, after t = {out[i - 1]:.1f} s: across it the altitude changes by "
-            f"{lost:.1f} m, descending at {rates[0]:.1f} and {rates[1]:.1f} m/s on either side, {taken:.1f} s of "
+            f"{-lost:+.1f} m, descending at {rates[0]:.1f} and {rates[1]:.1f} m/s on either side, {taken:.1f} s of "
             "descent; the times after it, and their UTC, are moved on",
         )
         latest = out[i]
@@ -1824,8 +1874,10 @@ def _build(
     # the clock set back is taken out first (or the log refused), so that the drop below, of a row at or
     # before the latest kept time, drops repeated and out-of-order fixes and never the rest of the log
     seconds = seconds.astype(float, copy=True)
+    vertical = np.where(np.isfinite(get["v_acc"][idx]), get["v_acc"][idx], max_v_acc)
+    again = _written_again(seconds[idx], np.column_stack([get[k][idx] for k in _MEASURED]))
     reset, resets, ahead = _clock_resets(
-        seconds[idx] - seconds[idx[0]], get["altitude"][idx], [data["numbers"][i] for i in idx], where
+        seconds[idx] - seconds[idx[0]], get["altitude"][idx], vertical, again, [data["numbers"][i] for i in idx], where
     )
     seconds[idx] = reset + seconds[idx[0]]
     # Times must increase: rows dated ahead of their neighbours are dropped, then a row at or before the latest time
@@ -1863,15 +1915,27 @@ def _build(
     kept = np.flatnonzero(keep)
     east, north = east_of[still], north_of[still]
     far = _position_spikes(seconds[kept], east, north, get["h_acc"][kept], max_h_acc)
+    reach = _Reach(seconds[kept], east, north, np.where(np.isfinite(get["h_acc"][kept]), get["h_acc"][kept], max_h_acc))
     around = np.flatnonzero(~far)  # a spike is away from the fixes on both sides of its run, or on one at an end
     for j in np.flatnonzero(far).tolist():
         row = int(kept[j])
+        near = _neighbours(around, j)
         said = [
             f"{np.hypot(east[j] - east[k], north[j] - north[k]) / 1000.0:.3g} km from the fix "
             f"{abs(seconds[row] - seconds[kept[k]]):.1f} s {way}"
-            for k, way in _neighbours(around, j)
+            for k, way in near
         ]
-        _note_away(dropped, data, kind, row, "position", said)
+        beyond = [way for k, way in near if reach.apart(j, k) > 0.0]
+        away = None
+        if len(near) == 2 and len(beyond) == 1:
+            # within a body's reach of the fix across a recording gap, not of the other, which agrees with it
+            (k, _), (m, _) = near
+            other = "before" if beyond == ["after"] else "after"
+            away = (
+                f"faster than {MAX_SPEED:g} m/s from the one {beyond[0]}, which is "
+                f"{np.hypot(east[k] - east[m], north[k] - north[m]) / 1000.0:.3g} km from the one {other}"
+            )
+        _note_away(dropped, data, kind, row, "position", said, away)
         keep[row] = False
     keep[_drop_velocity_spikes(data, get, seconds, keep, max_s_acc, kind, dropped)] = False
     notes += _dropped_notes(dropped) + resets
@@ -2005,10 +2069,17 @@ def _neighbours(outside: np.ndarray, i: int) -> list[tuple[int, str]]:
     return [(int(outside[m]), way) for m, way in ((j - 1, "before"), (j, "after")) if 0 <= m < outside.size]
 
 
-def _note_away(dropped: _Dropped, data: dict[str, Any], kind: str, row: int, what: str, said: list[str]) -> None:
-    """Add the row `row` to `dropped` as a fix no body reaches: `what` it holds, and `said`, how far from each neighbour."""
+def _note_away(
+    dropped: _Dropped, data: dict[str, Any], kind: str, row: int, what: str, said: list[str], away: str | None = None
+) -> None:
+    """Add the row `row` to `dropped` as a fix no body reaches: `what` it holds, `said`, how far from each neighbour.
+
+    `away` says why that is no body's path; by default faster than
+    :data:`MAX_SPEED` from each neighbour.
+    """
     line = data["numbers"][row]
-    away = f"faster than {MAX_SPEED:g} m/s {'both ways' if len(said) == 2 else 'from it'}"
+    if away is None:
+        away = f"faster than {MAX_SPEED:g} m/s {'both ways' if len(said) == 2 else 'from it'}"
     where = "point" if kind == "gpx" else "line"
     dropped.add("with a value no logger can record", line, f"{where} {line}: {what} {' and '.join(said)}: {away}")
 
@@ -2034,24 +2105,67 @@ def _east_north(lat: np.ndarray, lon: np.ndarray) -> tuple[np.ndarray, np.ndarra
     return east, north
 
 
+@dataclass(frozen=True)
+class _Reach:
+    """Fixes' times `t` [s], east and north [m] (:func:`_east_north`) and horizontal `error` [m], to hold against a body's reach."""
+
+    t: np.ndarray
+    east: np.ndarray
+    north: np.ndarray
+    error: np.ndarray
+
+    def apart(self, a: Any, b: Any) -> Any:
+        """How much further fixes `a` and `b` (indices or arrays) are apart than a body flies between them [m].
+
+        :data:`MAX_SPEED` times the time between them plus their two
+        errors; NaN where one has no position (neither track).
+        """
+        distance = np.hypot(self.east[b] - self.east[a], self.north[b] - self.north[a])
+        return distance - (MAX_SPEED * np.abs(self.t[b] - self.t[a]) + self.error[a] + self.error[b])
+
+    def off(self, a: Any, j: Any, b: Any) -> Any:
+        """How much further fix `j` is from fix `a` than fix `b` is, beyond what a body flies between `j` and `b` [m].
+
+        Positive: `j` and `b` cannot both be right, and it is `j` that is
+        away from `a` (across a recording gap `j` may be within a body's
+        reach of `a`, a glitch 5 km off after a 12-s gap at 460 m/s, while
+        `b`, a step after it, is not within reach of `j`).
+        """
+        from_a = np.hypot(self.east[j] - self.east[a], self.north[j] - self.north[a])
+        other = np.hypot(self.east[b] - self.east[a], self.north[b] - self.north[a])
+        return from_a - other - (MAX_SPEED * np.abs(self.t[b] - self.t[j]) + self.error[j] + self.error[b])
+
+    def leaves(self, a: Any, j: Any, b: Any) -> Any:
+        """Whether the step from fix `a` to fix `j` is one no body makes, fix `b` on `j`'s other side.
+
+        `j` is further from `a` than a body flies (:meth:`apart`), or from
+        `a` further than `b` is by more than a body flies from `j` to `b`
+        (:meth:`off`): across a gap before `j`, the step out of a glitch
+        after it tells.
+        """
+        return (self.apart(a, j) > 0.0) | (self.off(a, j, b) > 0.0)
+
+
 def _away(t: np.ndarray, east: np.ndarray, north: np.ndarray, error: np.ndarray) -> np.ndarray:
     """Which fixes are further from both their neighbours, which agree, than a body flies.
 
-    Further than :data:`MAX_SPEED` times the time between them plus the two
-    fixes' `error` [m]: no body flies there and back, and the fixes on
-    either side agree within the same bound. The first and last fixes have
-    one side, and NaN positions are never away (runs of several:
+    Each step to the fix, from its neighbour before and from its neighbour
+    after, is one no body makes (:meth:`_Reach.leaves`: further than
+    :data:`MAX_SPEED` times the time between them plus the two fixes'
+    `error` [m], or, across a recording gap, further from the fix across it
+    than the other neighbour is by more than that), and the fixes on either
+    side agree within a body's reach. The first and last fixes have one
+    side, and NaN positions are never away (runs of several:
     :func:`_position_spikes`).
     """
-
-    def apart(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        distance = np.hypot(east[b] - east[a], north[b] - north[a])
-        return np.asarray(distance - (MAX_SPEED * (t[b] - t[a]) + error[a] + error[b]))
-
+    reach = _Reach(t, east, north, error)
     away = np.zeros(t.size, dtype=bool)
     fix = np.arange(1, t.size - 1)
     if fix.size:
-        away[fix] = (apart(fix - 1, fix) > 0.0) & (apart(fix, fix + 1) > 0.0) & (apart(fix - 1, fix + 1) <= 0.0)
+        before, after = fix - 1, fix + 1
+        away[fix] = (
+            reach.leaves(before, fix, after) & reach.leaves(after, fix, before) & (reach.apart(before, after) <= 0.0)
+        )
     return away
 
 
@@ -2158,7 +2272,12 @@ def _position_spikes(
     Many single ones are two recordings interleaved, refused before this
     (:func:`_refuse_interleaved`). Bounds: :data:`MAX_SPEED` times the time
     between two fixes plus their stated accuracies (`max_h_acc` [m] where
-    they state none).
+    they state none). Across a recording gap a glitch can be within that
+    of the fix before the gap (5 km off after a 12-s gap is 460 m/s): a
+    step into a run across a gap is one no body makes when the run's first
+    fix is further from the fix before the gap than the fix after the run
+    is, by more than a body flies between those two (:meth:`_Reach.off`),
+    and so is a step out of a run across a gap after it.
     """
     error = np.where(np.isfinite(h_acc), h_acc, max_h_acc)
     away = _away(t, east, north, error)
@@ -2169,16 +2288,24 @@ def _position_spikes(
             out[first:end:2] = True
     if t.size < 3:
         return out
-
-    def far(a: Any, b: Any) -> Any:
-        distance = np.hypot(east[b] - east[a], north[b] - north[a])
-        return distance > MAX_SPEED * np.abs(t[b] - t[a]) + error[a] + error[b]
-
+    reach = _Reach(t, east, north, error)
     # NaN positions make no step: a fix without one is neither track
-    steps = np.flatnonzero(far(np.arange(t.size - 1), np.arange(1, t.size)))
+    fixes = np.arange(t.size - 1)
+    far = np.flatnonzero(reach.apart(fixes, fixes + 1) > 0.0)
+    steps = far
+    if far.size:
+        # a step across a gap into a run before the next step no body makes, or out of one after the last
+        into = fixes[fixes < far[-1]]
+        out_of = fixes[fixes > far[0]]
+        next_far = far[np.searchsorted(far, into + 1)]
+        last_far = far[np.searchsorted(far, out_of) - 1]
+        gap_steps = np.concatenate(
+            [into[reach.off(into, into + 1, next_far + 1) > 0.0], out_of[reach.off(out_of + 1, out_of, last_far) > 0.0]]
+        )
+        steps = np.union1d(far, gap_steps)
     # single fixes away are the odd-run rule's above
-    runs = _between_steps(steps, t.size, lambda k, m: not far(k, m + 1), shortest=2)
-    return out | runs | _ends_away(steps, t.size)
+    runs = _between_steps(steps, t.size, lambda k, m: not reach.apart(k, m + 1) > 0.0, shortest=2)
+    return out | runs | _ends_away(far, t.size)
 
 
 def _ends_away(steps: np.ndarray, size: int) -> np.ndarray:
