@@ -306,7 +306,7 @@ def test_result_is_strict_json_with_the_documented_keys():
         (lambda: guide(Flight.opening("MC-6", 100.0), (0.0, 0.0)), "canopy"),
         (lambda: guide(100.0, (0.0, 0.0)), "flight"),
         (lambda: guide(Flight.opening(MC6, 100.0), (0.0, 0.0), step=0.0), "step"),
-        (lambda: reachable_area(Flight.opening(MC6, 100.0), 2), "reachable_area"),
+        (lambda: reachable_area(Flight.opening(MC6, 100.0), 2), "n"),
         (lambda: farthest(Flight.opening(MC6, 100.0), float("nan")), "direction"),
     ],
 )

@@ -164,17 +164,48 @@ def test_the_elements_stay_short_until_the_flight_has_settled():
     assert sum(widths) >= settle - guidance.SETTLING_STEP
 
 
-@pytest.mark.slow
-def test_a_canopy_with_a_roll_time_started_far_from_its_trim_lands_where_its_programme_does():
-    # a roll time keeps the elements of about the step: measured before, the promised landing 5.6 m from
-    # where the programme lands (the solve's 3-s elements do not follow the climb's settling)
+@pytest.fixture(scope="module")
+def roll_guided():
+    """A ram-air with a roll time of 1 s opened climbing at 17 m/s, guided to a target, and scipy's flight of its programme."""
     canopy = RAM_AIR.with_(roll_time=1.0)
     flight = Flight.opening(canopy, 700.0, wind_x=3.0, velocity=(6.67, 16.86, -1.0))
     result = guide(flight, (500.0, 200.0))
     s = flight.start_state()
     numbers = (canopy.airspeed, canopy.glide_ratio, canopy.reference_density, canopy.reference_mass)
-    _, x, z, *_ = glide_jump(
-        flight.jump, numbers, result.programme(), samples=2, start=[s.x, s.y, s.z, s.vx, s.vy, s.vz]
-    )["landing"]
+    flown = glide_jump(flight.jump, numbers, result.programme(), samples=2, start=[s.x, s.y, s.z, s.vx, s.vy, s.vz])
+    return result, flown
+
+
+@pytest.mark.slow
+def test_a_canopy_with_a_roll_time_started_far_from_its_trim_lands_where_its_programme_does(roll_guided):
+    # a roll time keeps the elements of about the step: measured before, the promised landing 5.6 m from
+    # where the programme lands (the solve's 3-s elements do not follow the climb's settling)
+    result, flown = roll_guided
+    _, x, z, *_ = flown["landing"]
     assert _apart((result.landing.x, result.landing.z), (x, z)) < AGREE
+
+
+@pytest.mark.slow
+def test_a_canopy_with_a_roll_time_started_far_from_its_trim_hits_its_target(roll_guided):
+    result, _ = roll_guided
     assert result.miss_distance < 1.0
+
+
+def _at(solutions, t):
+    """The state (x, y, z) [m] of the reference's dense `solutions` at time `t` [s]."""
+    for sol in solutions:
+        if sol.t[0] <= t <= sol.t[-1]:
+            return sol.sol(t)[:3]
+    raise AssertionError(f"no piece holds t = {t}")
+
+
+@pytest.mark.slow
+def test_a_canopy_with_a_roll_time_started_far_from_its_trim_reports_its_programmes_flight(roll_guided):
+    # measured before: the trajectory was the last solve's, up to 5.9 m from the programme's flight and ending
+    # 4 m underground; now scipy's flight of the programme (the reference's within its tolerances)
+    result, flown = roll_guided
+    worst = max(
+        math.dist(_at(flown["solutions"], float(t)), (x, y, z))
+        for t, x, y, z in zip(result.t, result.x, result.y, result.z, strict=True)
+    )
+    assert worst < AGREE

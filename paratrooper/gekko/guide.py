@@ -108,7 +108,7 @@ from paratrooper.physics.triggers import Trigger
 from paratrooper.records import ReadOnly
 from paratrooper.scenario.jump import Jump, Numerics
 from paratrooper.scenario.schema import CANOPY_CHOICES, FLIGHT, PARAMETERS
-from paratrooper.validation import LIMITS, check_limited, check_number, check_runner, check_whole
+from paratrooper.validation import LIMITS, check_limited, check_number, check_runner, check_whole, shown
 
 #: Width of the element in which the turn rate may change [s] (see the module notes).
 SWITCH_WIDTH = 1e-6
@@ -509,8 +509,26 @@ class Descent:
         return float(t[below[0]]) if below.size else self.duration
 
     def altitude(self, t: Any) -> NDArray[np.float64]:
-        """Altitude [m] at the times `t` [s]."""
-        return np.asarray(self.solution(np.asarray(t, dtype=float))[1], dtype=float)
+        """Altitude [m] at the times `t` [s], from the opening (0) to the ground (`duration`).
+
+        Raises
+        ------
+        ParameterError
+            If a time is not a number within the flight: past the ground the
+            dense output extrapolates its last step's polynomial (-1e34 m).
+        """
+        try:
+            times = np.asarray(t, dtype=float)
+        except (TypeError, ValueError):
+            raise ParameterError("t", f"must be times [s] from 0 to {self.duration:.6g}, got {shown(t)}") from None
+        outside = ~((times >= 0.0) & (times <= self.duration))  # NaN is outside
+        if np.any(outside):
+            bad = times[outside] if times.ndim else times
+            raise ParameterError(
+                "t",
+                f"must be within the flight, from 0 to {self.duration:.6g} s (the ground), got {float(np.ravel(bad)[0]):g}",
+            )
+        return np.asarray(self.solution(times)[1], dtype=float)
 
 
 #: Altitudes at which scipy's flights evaluate the air [m] (inside the ISA's range).
@@ -1341,13 +1359,34 @@ def _touchdown(plan: _Plan, values: dict[str, NDArray[np.float64]], start: int |
     level = plan.jump.ground_elevation + settings_for("accurate").approach_height
     above = np.flatnonzero(values["y"] >= level)
     k = (int(above[-1]) if above.size else 0) if start is None else start
+    return _carried(plan, values, k)[0]
+
+
+def _carried(plan: _Plan, values: dict[str, NDArray[np.float64]], k: int) -> tuple[NDArray[np.float64], Any, GlideDrag]:
+    """The landing of :func:`_touchdown` from grid point `k`, scipy's flight from there, and its heading law."""
     law = _programme_law(plan, values["psi"], values["t"])
     state = State(
         t=float(values["t"][k]), **{name: float(values[name][k]) for name in ("x", "y", "z", "vx", "vy", "vz")}
     )
     landed, flown = _fly_scipy(plan.jump, law, state, law.knots, DESCENT_RTOL, DESCENT_ATOL)
     x, _, z, vx, vy, vz = (float(v) for v in flown(landed)[:6])
-    return np.array([landed, x, z, vx, vy, vz, float(law.heading(landed))])
+    return np.array([landed, x, z, vx, vy, vz, float(law.heading(landed))]), flown, law
+
+
+def _programme_flight(plan: _Plan, values: dict[str, NDArray[np.float64]]) -> dict[str, NDArray[np.float64]]:
+    """`values` with their flight replaced by scipy's flight of their programme from the opening, to its landing.
+
+    The grid times before the landing, then the landing; the heading is the
+    programme's (:func:`_carried` from the first grid point).
+    """
+    landing, flown, law = _carried(plan, values, 0)
+    landed = float(landing[0])
+    t = np.append(values["t"][values["t"] < landed], landed)
+    states = np.asarray(flown(t))
+    flight = {name: states[i] for i, name in enumerate(("x", "y", "z", "vx", "vy", "vz"))}
+    flight["y"][-1] = plan.jump.ground_elevation  # the event's root, to the integrator's tolerance
+    psi = np.array([float(law.heading(float(when))) for when in t])
+    return {**values, **flight, "t": t, "psi": psi, "landing": landing}
 
 
 def _landed(values: dict[str, NDArray[np.float64]]) -> tuple[float, float, float]:
@@ -1510,14 +1549,17 @@ def _aimed(
     runner's equations from the opening (:func:`_touchdown`), is then the
     landing; while it is more than :data:`AIM_TOLERANCE` from the solve's,
     the solve aims at the target moved by what remains between the two, at
-    most :data:`AIMS` more times. Returns the values, the solver time and
-    the number of solves added.
+    most :data:`AIMS` more times. The flight returned is that of the
+    programme too (:func:`_programme_flight`): the solve's was metres from
+    it along the way, and ended underground. Returns the values, the solver
+    time and the number of solves added.
     """
     spent, count, goal = 0.0, 0, aim
     while True:
-        flown = _touchdown(plan, values, start=0)
-        off = (flown[1] - values["landing"][1], flown[2] - values["landing"][2])
-        values = {**values, "landing": flown}
+        solved = values["landing"]
+        values = _programme_flight(plan, values)
+        flown = values["landing"]
+        off = (flown[1] - solved[1], flown[2] - solved[2])
         if math.hypot(*off) <= AIM_TOLERANCE or count >= AIMS:
             return values, spent, count
         # the solve lands where it aims, its programme `off` from there: aim the programme at the target
@@ -1698,7 +1740,10 @@ def reachable_area(
     options = AreaOptions.given(options, n, keywords)
     step, executor, workers, progress = options.step, options.executor, options.workers, options.progress
     canopy = _check_flight(flight).canopy
-    n = check_whole("reachable_area", options.n)
+    try:
+        n = check_whole("reachable_area", options.n)
+    except ParameterError as exc:  # the command line's --reachable-area checks it itself, before any solve
+        raise exc.renamed("n") from None
     check_runner(executor, progress=progress)
     if workers is not None:
         check_whole("workers", workers)  # 0 was taken for "one per core", which run_dispersion refuses

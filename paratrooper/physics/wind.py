@@ -1001,8 +1001,8 @@ class VeeredWind(Wind):
     Raises
     ------
     ParameterError
-        ``"wind_scale"`` or ``"wind_turn"`` if out of range; ``"wind"`` if
-        `wind` is not a wind.
+        ``"scale"`` or ``"turn"`` if out of range; ``"wind"`` if `wind` is
+        not a wind.
 
     Notes
     -----
@@ -1020,8 +1020,9 @@ class VeeredWind(Wind):
     def __post_init__(self) -> None:
         if not isinstance(self.wind, Wind) or isinstance(self.wind, VeeredWind):
             raise ParameterError("wind", f"must be a uniform wind, a profile or a table, got {self.wind!r}")
-        object.__setattr__(self, "scale", check_limited("wind_scale", self.scale, "-", low=0.0, low_inclusive=True))
-        angle = check_limited("wind_turn", self.turn, "degrees", low=-180.0, low_inclusive=True, high=180.0)
+        # its own fields' names: a jump's flat wind_scale and wind_turn are checked, and named so, before it
+        object.__setattr__(self, "scale", check_limited("scale", self.scale, "-", low=0.0, low_inclusive=True))
+        angle = check_limited("turn", self.turn, "degrees", low=-180.0, low_inclusive=True, high=180.0)
         object.__setattr__(self, "turn", angle)
 
     @functools.cached_property

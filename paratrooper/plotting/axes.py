@@ -11,6 +11,8 @@ from typing import Any, TypeVar
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure, SubplotParams
 
+from paratrooper.errors import ParameterError
+
 #: Margins of the single-axes figures, as fractions of the figure: fixed rather
 #: than a layout engine's, which draws each figure twice to measure its labels
 #: (measured: 0.06 s of CPU per figure, a third of writing one). They fit the
@@ -55,12 +57,14 @@ def get_axes(ax: Axes | None, margins: SubplotParams | None = MARGINS) -> Axes:
 F = TypeVar("F", bound=Callable[..., Any])
 
 
-def draws(*kinds: type) -> Callable[[F], F]:
-    """A plot function's checks: its first argument one of `kinds`, and an ``ax`` given an Axes.
+def draws(*kinds: type, three_d: bool = False) -> Callable[[F], F]:
+    """A plot function's checks: its first argument one of `kinds`, and an ``ax`` given an Axes of its kind.
 
     Handed another result (a dispersion's to :func:`plot_trajectory`, None,
     a string), a plot failed deep inside with an AttributeError; it is a
-    TypeError naming the argument.
+    TypeError naming the argument. A 2D plot given a 3D Axes (or the
+    reverse, `three_d`) failed inside matplotlib (``Axes3D.quiver()``
+    missing arguments): a ParameterError naming ``ax``.
     """
 
     def decorate(function: F) -> F:
@@ -77,6 +81,13 @@ def draws(*kinds: type) -> Callable[[F], F]:
             ax = bound.arguments.get("ax")
             if ax is not None and not isinstance(ax, Axes):
                 raise TypeError(f"ax must be a matplotlib Axes or None, got {type(ax).__name__}")
+            if ax is not None and hasattr(ax, "zaxis") != three_d:
+                raise ParameterError(
+                    "ax",
+                    "must be a 3D Axes (add_subplot(projection='3d'))"
+                    if three_d
+                    else "must be a 2D Axes, got a 3D one (plot_trajectory_3d draws in 3D)",
+                )
             return function(*args, **kwargs)
 
         return checked  # type: ignore[return-value]

@@ -201,13 +201,11 @@ def plot_ground_track(result: JumpResult, ax: Axes | None = None) -> dict[str, A
     return {"ax": ax, "lines": [line], "markers": markers, "wind": arrows}
 
 
-@draws(JumpResult)
+@draws(JumpResult, three_d=True)
 def plot_trajectory_3d(result: JumpResult, ax: Axes | None = None) -> dict[str, Any]:
     """The trajectory in 3D: cross-range z, along-track x and altitude y. `ax` must be a 3D Axes."""
     if ax is None:
         ax = new_figure(figsize=(6.4, 4.8), layout="constrained").add_subplot(projection="3d")
-    if not hasattr(ax, "zaxis"):
-        raise ParameterError("ax", "must be a 3D Axes (add_subplot(projection='3d'))")
     line = ax.plot(result.z, result.x, result.y, label="trajectory")[0]
     markers = [ax.plot([0.0], [0.0], [result.y[0]], "s", color="black", label="exit")[0]]
     if result.deploy is not None:

@@ -1,0 +1,69 @@
+"""Library refusals name the library's own argument, and plots refuse an Axes of the other kind.
+
+The command line checks its options itself, before any solve, and names
+them (``--reachable-area``, ``--wind-turn``); a library call is named by
+the argument it was given.
+"""
+
+from __future__ import annotations
+
+import pytest
+from matplotlib.figure import Figure
+
+from paratrooper import simulate
+from paratrooper.errors import ParameterError
+from paratrooper.gekko.guide import Flight, descent, reachable_area
+from paratrooper.physics.glide import MC6
+from paratrooper.physics.wind import UniformWind, VeeredWind
+from paratrooper.plotting.jump import plot_ground_track, plot_trajectory_3d
+from paratrooper.scenario.jump import Jump, Numerics
+
+
+def test_a_reachable_area_of_too_few_directions_names_n():
+    # it named the command line's reachable_area
+    with pytest.raises(ParameterError, match=r"^n: must be a whole number from 3 to 720, got 0$"):
+        reachable_area(Flight.opening(MC6, 300.0), 0)
+
+
+def test_a_veer_out_of_range_names_turn():
+    with pytest.raises(ParameterError, match=r"^turn: "):
+        VeeredWind(UniformWind(3.0, 0.0), turn=360.0)
+
+
+def test_a_scale_out_of_range_names_scale():
+    with pytest.raises(ParameterError, match=r"^scale: "):
+        VeeredWind(UniformWind(3.0, 0.0), scale=-1.0)
+
+
+def test_a_jumps_veer_out_of_range_still_names_wind_turn():
+    with pytest.raises(ParameterError, match=r"^wind_turn: "):
+        Jump(wind_x=3.0, wind_turn=360.0)
+
+
+@pytest.fixture(scope="module")
+def result():
+    return simulate(Jump(numerics=Numerics("fast")))
+
+
+def test_a_2d_plot_given_a_3d_axes_names_ax(result):
+    # it failed inside matplotlib: Axes3D.quiver() missing 2 required positional arguments
+    ax = Figure().add_subplot(projection="3d")
+    with pytest.raises(ParameterError, match=r"^ax: must be a 2D Axes"):
+        plot_ground_track(result, ax=ax)
+
+
+def test_a_3d_plot_given_a_2d_axes_names_ax(result):
+    with pytest.raises(ParameterError, match=r"^ax: must be a 3D Axes"):
+        plot_trajectory_3d(result, ax=Figure().add_subplot())
+
+
+def test_a_descents_altitude_past_the_ground_is_refused():
+    # it extrapolated the dense output's last step: -1.01e34 m
+    d = descent(Flight.opening(MC6, 300.0))
+    with pytest.raises(ParameterError, match=r"^t: must be within the flight, from 0 to "):
+        d.altitude(d.duration + 100.0)
+
+
+def test_a_descents_altitude_at_the_ground_is_the_ground():
+    d = descent(Flight.opening(MC6, 300.0))
+    assert float(d.altitude(d.duration)) == pytest.approx(0.0, abs=1e-6)
