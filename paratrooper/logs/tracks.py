@@ -1666,7 +1666,12 @@ def _altitude_spikes(t: np.ndarray, altitude: np.ndarray, v_acc: np.ndarray, max
         5-Hz log is 10 km/s), while the fixes on its two sides agree within
         the same bound, and which holds no more fixes than the stretches of
         the log on either side of it: the larger body of fixes is taken for
-        the true altitude (:func:`_runs_away`). A fix away from one side
+        the true altitude (:func:`_runs_away`). Across a recording gap a
+        glitch can be within that bound of the fix across it (3000 m above
+        it after 12.2 s is 246 m/s): the step there is one no body makes
+        when the glitch is further from that fix than the fix on the run's
+        other side is, by more than the bound between those two
+        (:meth:`_Reach.steps`). A fix away from one side
         only is a step, which may be real, and is kept, but for up to
         :data:`VELOCITY_RUN` fixes at an end of the log after such a step,
         beside a longer stretch (:func:`_ends_away`): no fix after them
@@ -1676,32 +1681,31 @@ def _altitude_spikes(t: np.ndarray, altitude: np.ndarray, v_acc: np.ndarray, max
     if t.size < 3:
         return np.zeros(t.size, dtype=bool)
     jumps = np.abs(np.diff(altitude)) > MAX_SPEED * np.diff(t) + error[:-1] + error[1:]
-    return _runs_away(t, altitude, error, MAX_SPEED) | _ends_away(np.flatnonzero(jumps), t.size)
+    return _runs_away(_Reach(t, (altitude,), error)) | _ends_away(np.flatnonzero(jumps), t.size)
 
 
-def _runs_away(t: np.ndarray, values: np.ndarray, error: np.ndarray, rate: float, longest: int = 0) -> np.ndarray:
-    """Which fixes are in a run that `values` leave and come back to faster than `rate` [their unit per s].
+def _runs_away(reach: _Reach, longest: int = 0) -> np.ndarray:
+    """Which fixes are in a run that one coordinate (`reach`'s one axis) leaves and comes back to faster than a body.
 
     A run is a stretch of fixes that the step into it and the step out of it
-    leave in opposite directions, each by more than `rate` times the time
-    between its two fixes plus their `error` (in the unit of `values`),
-    while the fixes on its two sides agree within the same bound, and that
-    holds no more fixes than the stretches of the log on either side of it
-    (nor than `longest`, where given). `t` is increasing [s].
+    leave in opposite directions, each a step no body makes
+    (:meth:`_Reach.steps`: further than `reach`'s rate times the time
+    between its two fixes plus their errors, or, across a recording gap,
+    further from the fix across it than the fix on the run's other side
+    is, by more than that between those two), while the fixes on its two
+    sides agree within the same bound, and that holds no more fixes than
+    the stretches of the log on either side of it (nor than `longest`,
+    where given).
     """
-    if t.size < 3:
-        return np.zeros(t.size, dtype=bool)
-
-    def beyond(a: Any, b: Any) -> Any:
-        """+1 where fix `b` is above fix `a` by more than the bound, -1 where below, else 0 (fixes or arrays)."""
-        bound = rate * (t[b] - t[a]) + error[a] + error[b]
-        rise = values[b] - values[a]
-        return np.sign(rise) * (np.abs(rise) > bound)
-
-    # the steps between neighbours beyond the bound, at the fix before each
-    step = beyond(np.arange(t.size - 1), np.arange(1, t.size))
+    if reach.t.size < 3:
+        return np.zeros(reach.t.size, dtype=bool)
+    (values,) = reach.axes
+    way = np.sign(np.diff(values))
     return _between_steps(
-        np.flatnonzero(step), t.size, lambda k, m: step[k] == -step[m] and not beyond(k, m + 1), longest=longest
+        reach.steps(),
+        reach.t.size,
+        lambda k, m: way[k] == -way[m] and not reach.apart(k, m + 1) > 0.0,
+        longest=longest,
     )
 
 
@@ -1746,8 +1750,9 @@ class _Spike:
     """A run of fixes whose velocity component no body reaches between its neighbours (:func:`_velocity_spikes`).
 
     ``first`` to ``last`` are the run's fixes, ``before`` and ``after`` its
-    neighbours, `rate` the component's coordinate's rate from ``before`` to
-    ``after`` [m/s].
+    neighbours, `rate` the component's coordinate's rate from ``start`` to
+    ``end`` [m/s]: ``before`` and ``after``, or, for a neighbour across a
+    recording gap, the run's own fix on that side.
     """
 
     first: int
@@ -1755,6 +1760,8 @@ class _Spike:
     before: int
     after: int
     rate: float
+    start: int
+    end: int
 
 
 def _velocity_spikes(t: np.ndarray, velocity: np.ndarray, s_acc: np.ndarray, rate: Any) -> list[_Spike]:
@@ -1786,21 +1793,35 @@ def _velocity_spikes(t: np.ndarray, velocity: np.ndarray, s_acc: np.ndarray, rat
         one after, than a body at that speed at its fix could have made it
         (:data:`MAX_ACCELERATION` over half that time) with the reading's
         accuracy and the rate's own error, as far as the mean of the two
-        neighbours is from it. A run the path follows, or without a
-        coordinate to tell, is kept.
+        neighbours is from it. A neighbour across a recording gap, within
+        11 g of the run (a step into or out of it that only the fix on its
+        other side tells, :meth:`_Reach.steps`), says nothing of the rate at
+        the run: the run's own fix on that side stands in for it, and the
+        other neighbour alone measures the rate's error (the rate over a
+        12-s gap may be 650 m/s off a reading at its end, over the 0.2 s
+        from it to the fix after it 11 m/s). A run the path follows, or
+        without a coordinate to tell, is kept.
     """
-    away = _runs_away(t, velocity, s_acc, MAX_ACCELERATION, longest=VELOCITY_RUN)
+    reach = _Reach(t, (velocity,), s_acc, MAX_ACCELERATION)
+    away = _runs_away(reach, longest=VELOCITY_RUN)
     out = []
     for first in np.flatnonzero(away & ~np.roll(away, 1)):
         last = int(first)
         while last + 1 < t.size and away[last + 1]:
             last += 1
         before, after = int(first) - 1, last + 1
-        moved = float(rate(before, after))
-        error = abs(0.5 * (velocity[before] + velocity[after]) - moved)
-        reach = 0.5 * MAX_ACCELERATION * (t[after] - t[before]) + s_acc[first : last + 1] + error
-        if math.isfinite(moved) and bool(np.all(np.abs(velocity[first : last + 1] - moved) > reach)):
-            out.append(_Spike(int(first), last, before, after, moved))
+        # a neighbour within a body's reach of the run is across a recording gap (Reach.steps), and says nothing
+        # of the rate at the run: the run's own fix on that side, its position no glitch, stands in for it
+        start = before if reach.apart(before, first) > 0.0 else int(first)
+        end = after if reach.apart(last, after) > 0.0 else last
+        outer = [k for k in (start, end) if k in (before, after)]
+        if not outer:
+            continue  # both neighbours across gaps: no rate at the run to hold the readings against
+        moved = float(rate(start, end))
+        error = abs(float(np.mean(velocity[outer])) - moved)
+        bound = 0.5 * MAX_ACCELERATION * (t[end] - t[start]) + s_acc[first : last + 1] + error
+        if math.isfinite(moved) and bool(np.all(np.abs(velocity[first : last + 1] - moved) > bound)):
+            out.append(_Spike(int(first), last, before, after, moved, start, end))
     return out
 
 
@@ -1903,39 +1924,35 @@ def _build(
     spikes = kept[_altitude_spikes(seconds[kept], get["altitude"][kept], get["v_acc"][kept], max_v_acc)]
     outside = np.setdiff1d(kept, spikes)
     h = get["altitude"]
+    height = _Reach(seconds, (h,), np.where(np.isfinite(get["v_acc"]), get["v_acc"], max_v_acc))
     for i in spikes:
         near = _neighbours(outside, i)  # the fixes on either side of the run the fix is in
         side = "above" if h[i] > h[near[0][0]] else "below"
         said = [
             f"{abs(h[i] - h[k]):.0f} m {side} the fix {abs(seconds[i] - seconds[k]):.1f} s {way}" for k, way in near
         ]
-        _note_away(dropped, data, kind, i, f"altitude {h[i]:g} m is", said)
+        way = _one_side(height, i, near)
+        across = None if way is None else (way, f"{height.distance(near[0][0], near[1][0]):.0f} m")
+        _note_away(dropped, data, kind, i, f"altitude {h[i]:g} m is", said, across)
     keep[spikes] = False
     still = keep[kept]
     kept = np.flatnonzero(keep)
     east, north = east_of[still], north_of[still]
     far = _position_spikes(seconds[kept], east, north, get["h_acc"][kept], max_h_acc)
-    reach = _Reach(seconds[kept], east, north, np.where(np.isfinite(get["h_acc"][kept]), get["h_acc"][kept], max_h_acc))
+    reach = _Reach(
+        seconds[kept], (east, north), np.where(np.isfinite(get["h_acc"][kept]), get["h_acc"][kept], max_h_acc)
+    )
     around = np.flatnonzero(~far)  # a spike is away from the fixes on both sides of its run, or on one at an end
     for j in np.flatnonzero(far).tolist():
         row = int(kept[j])
         near = _neighbours(around, j)
         said = [
-            f"{np.hypot(east[j] - east[k], north[j] - north[k]) / 1000.0:.3g} km from the fix "
-            f"{abs(seconds[row] - seconds[kept[k]]):.1f} s {way}"
+            f"{reach.distance(j, k) / 1000.0:.3g} km from the fix {abs(seconds[row] - seconds[kept[k]]):.1f} s {way}"
             for k, way in near
         ]
-        beyond = [way for k, way in near if reach.apart(j, k) > 0.0]
-        away = None
-        if len(near) == 2 and len(beyond) == 1:
-            # within a body's reach of the fix across a recording gap, not of the other, which agrees with it
-            (k, _), (m, _) = near
-            other = "before" if beyond == ["after"] else "after"
-            away = (
-                f"faster than {MAX_SPEED:g} m/s from the one {beyond[0]}, which is "
-                f"{np.hypot(east[k] - east[m], north[k] - north[m]) / 1000.0:.3g} km from the one {other}"
-            )
-        _note_away(dropped, data, kind, row, "position", said, away)
+        way = _one_side(reach, j, near)
+        across = None if way is None else (way, f"{reach.distance(near[0][0], near[1][0]) / 1000.0:.3g} km")
+        _note_away(dropped, data, kind, row, "position", said, across)
         keep[row] = False
     keep[_drop_velocity_spikes(data, get, seconds, keep, max_s_acc, kind, dropped)] = False
     notes += _dropped_notes(dropped) + resets
@@ -2069,17 +2086,40 @@ def _neighbours(outside: np.ndarray, i: int) -> list[tuple[int, str]]:
     return [(int(outside[m]), way) for m, way in ((j - 1, "before"), (j, "after")) if 0 <= m < outside.size]
 
 
+def _one_side(reach: _Reach, j: int, near: list[tuple[int, str]]) -> str | None:
+    """The side, ``"before"`` or ``"after"``, of the one of fix `j`'s neighbours `near` that no body reaches it from.
+
+    None unless just one of two is beyond a body's reach of `j`
+    (:meth:`_Reach.apart`): `j` is within reach of the other, across a
+    recording gap, and only the one on its other side tells it
+    (:meth:`_Reach.steps`).
+    """
+    beyond = [way for k, way in near if reach.apart(j, k) > 0.0]
+    return beyond[0] if len(near) == 2 and len(beyond) == 1 else None
+
+
 def _note_away(
-    dropped: _Dropped, data: dict[str, Any], kind: str, row: int, what: str, said: list[str], away: str | None = None
+    dropped: _Dropped,
+    data: dict[str, Any],
+    kind: str,
+    row: int,
+    what: str,
+    said: list[str],
+    across: tuple[str, str] | None = None,
 ) -> None:
     """Add the row `row` to `dropped` as a fix no body reaches: `what` it holds, `said`, how far from each neighbour.
 
-    `away` says why that is no body's path; by default faster than
-    :data:`MAX_SPEED` from each neighbour.
+    Faster than :data:`MAX_SPEED` from each neighbour; with `across`, from
+    the one on its side (:func:`_one_side`) only, which is as far from the
+    other as its second item says.
     """
     line = data["numbers"][row]
-    if away is None:
+    if across is None:
         away = f"faster than {MAX_SPEED:g} m/s {'both ways' if len(said) == 2 else 'from it'}"
+    else:
+        way, apart = across
+        other = "before" if way == "after" else "after"
+        away = f"faster than {MAX_SPEED:g} m/s from the one {way}, which is {apart} from the one {other}"
     where = "point" if kind == "gpx" else "line"
     dropped.add("with a value no logger can record", line, f"{where} {line}: {what} {' and '.join(said)}: {away}")
 
@@ -2107,43 +2147,82 @@ def _east_north(lat: np.ndarray, lon: np.ndarray) -> tuple[np.ndarray, np.ndarra
 
 @dataclass(frozen=True)
 class _Reach:
-    """Fixes' times `t` [s], east and north [m] (:func:`_east_north`) and horizontal `error` [m], to hold against a body's reach."""
+    """Fixes' times `t` [s], coordinates `axes` and `error`, to hold against how far a body gets at `rate` [per s].
+
+    `axes` are the fixes' east and north [m] (:func:`_east_north`), or their
+    altitude [m], with `rate` :data:`MAX_SPEED` [m/s]; or one component of
+    their velocity [m/s], with `rate` :data:`MAX_ACCELERATION` [m/s²].
+    `error` is each fix's, in the unit of `axes`.
+    """
 
     t: np.ndarray
-    east: np.ndarray
-    north: np.ndarray
+    axes: tuple[np.ndarray, ...]
     error: np.ndarray
+    rate: float = MAX_SPEED
+
+    def distance(self, a: Any, b: Any) -> Any:
+        """How far apart fixes `a` and `b` (indices or arrays) are, over all the axes [their unit]."""
+        out = np.abs(self.axes[0][b] - self.axes[0][a])
+        for axis in self.axes[1:]:
+            out = np.hypot(out, axis[b] - axis[a])
+        return out
 
     def apart(self, a: Any, b: Any) -> Any:
-        """How much further fixes `a` and `b` (indices or arrays) are apart than a body flies between them [m].
+        """How much further fixes `a` and `b` (indices or arrays) are apart than a body gets between them.
 
-        :data:`MAX_SPEED` times the time between them plus their two
-        errors; NaN where one has no position (neither track).
+        `rate` times the time between them plus their two errors; NaN
+        where one has no coordinate (neither track).
         """
-        distance = np.hypot(self.east[b] - self.east[a], self.north[b] - self.north[a])
-        return distance - (MAX_SPEED * np.abs(self.t[b] - self.t[a]) + self.error[a] + self.error[b])
+        return self.distance(a, b) - (self.rate * np.abs(self.t[b] - self.t[a]) + self.error[a] + self.error[b])
 
     def off(self, a: Any, j: Any, b: Any) -> Any:
-        """How much further fix `j` is from fix `a` than fix `b` is, beyond what a body flies between `j` and `b` [m].
+        """How much further fix `j` is from fix `a` than fix `b` is, beyond what a body gets between `j` and `b`.
 
         Positive: `j` and `b` cannot both be right, and it is `j` that is
         away from `a` (across a recording gap `j` may be within a body's
         reach of `a`, a glitch 5 km off after a 12-s gap at 460 m/s, while
         `b`, a step after it, is not within reach of `j`).
         """
-        from_a = np.hypot(self.east[j] - self.east[a], self.north[j] - self.north[a])
-        other = np.hypot(self.east[b] - self.east[a], self.north[b] - self.north[a])
-        return from_a - other - (MAX_SPEED * np.abs(self.t[b] - self.t[j]) + self.error[j] + self.error[b])
+        return (
+            self.distance(a, j)
+            - self.distance(a, b)
+            - (self.rate * np.abs(self.t[b] - self.t[j]) + self.error[j] + self.error[b])
+        )
 
     def leaves(self, a: Any, j: Any, b: Any) -> Any:
         """Whether the step from fix `a` to fix `j` is one no body makes, fix `b` on `j`'s other side.
 
-        `j` is further from `a` than a body flies (:meth:`apart`), or from
-        `a` further than `b` is by more than a body flies from `j` to `b`
+        `j` is further from `a` than a body gets (:meth:`apart`), or from
+        `a` further than `b` is by more than a body gets from `j` to `b`
         (:meth:`off`): across a gap before `j`, the step out of a glitch
         after it tells.
         """
         return (self.apart(a, j) > 0.0) | (self.off(a, j, b) > 0.0)
+
+    def steps(self) -> np.ndarray:
+        """The steps between neighbours that no body makes: the fix before each (increasing).
+
+        Each is further than a body gets (:meth:`apart`), or, within that
+        across a recording gap, a step into a run of fixes before the next
+        such step or out of one after the last, that the run's fix on the
+        step's far side is further from the fix across the step than the
+        fix on the run's other side is, by more than a body gets between
+        those two (:meth:`off`: a glitch 5 km off after a 12-s gap, or
+        raised 3000 m, is within 500 m/s of the fix before the gap). NaN
+        coordinates make no step.
+        """
+        fixes = np.arange(self.t.size - 1)
+        far = np.flatnonzero(self.apart(fixes, fixes + 1) > 0.0)
+        if not far.size:
+            return far
+        into = fixes[fixes < far[-1]]
+        out_of = fixes[fixes > far[0]]
+        next_far = far[np.searchsorted(far, into + 1)]
+        last_far = far[np.searchsorted(far, out_of) - 1]
+        gaps = np.concatenate(
+            [into[self.off(into, into + 1, next_far + 1) > 0.0], out_of[self.off(out_of + 1, out_of, last_far) > 0.0]]
+        )
+        return np.union1d(far, gaps)
 
 
 def _away(t: np.ndarray, east: np.ndarray, north: np.ndarray, error: np.ndarray) -> np.ndarray:
@@ -2158,7 +2237,7 @@ def _away(t: np.ndarray, east: np.ndarray, north: np.ndarray, error: np.ndarray)
     side, and NaN positions are never away (runs of several:
     :func:`_position_spikes`).
     """
-    reach = _Reach(t, east, north, error)
+    reach = _Reach(t, (east, north), error)
     away = np.zeros(t.size, dtype=bool)
     fix = np.arange(1, t.size - 1)
     if fix.size:
@@ -2276,8 +2355,8 @@ def _position_spikes(
     of the fix before the gap (5 km off after a 12-s gap is 460 m/s): a
     step into a run across a gap is one no body makes when the run's first
     fix is further from the fix before the gap than the fix after the run
-    is, by more than a body flies between those two (:meth:`_Reach.off`),
-    and so is a step out of a run across a gap after it.
+    is, by more than a body flies between those two, and so is a step out
+    of a run across a gap after it (:meth:`_Reach.steps`).
     """
     error = np.where(np.isfinite(h_acc), h_acc, max_h_acc)
     away = _away(t, east, north, error)
@@ -2288,23 +2367,12 @@ def _position_spikes(
             out[first:end:2] = True
     if t.size < 3:
         return out
-    reach = _Reach(t, east, north, error)
+    reach = _Reach(t, (east, north), error)
     # NaN positions make no step: a fix without one is neither track
     fixes = np.arange(t.size - 1)
     far = np.flatnonzero(reach.apart(fixes, fixes + 1) > 0.0)
-    steps = far
-    if far.size:
-        # a step across a gap into a run before the next step no body makes, or out of one after the last
-        into = fixes[fixes < far[-1]]
-        out_of = fixes[fixes > far[0]]
-        next_far = far[np.searchsorted(far, into + 1)]
-        last_far = far[np.searchsorted(far, out_of) - 1]
-        gap_steps = np.concatenate(
-            [into[reach.off(into, into + 1, next_far + 1) > 0.0], out_of[reach.off(out_of + 1, out_of, last_far) > 0.0]]
-        )
-        steps = np.union1d(far, gap_steps)
     # single fixes away are the odd-run rule's above
-    runs = _between_steps(steps, t.size, lambda k, m: not reach.apart(k, m + 1) > 0.0, shortest=2)
+    runs = _between_steps(reach.steps(), t.size, lambda k, m: not reach.apart(k, m + 1) > 0.0, shortest=2)
     return out | runs | _ends_away(far, t.size)
 
 
@@ -2366,21 +2434,31 @@ def _drop_velocity_spikes(
     down = "vel_down" if data.get("vel_down") is not None or data.get("v_speed") is None else "v_speed"
     components = {"vel_north": (along(1), "north"), "vel_east": (along(0), "east"), down: (descent, "down")}
     written = data["written_units"][0] if data.get("written_units") is not None else {}
+    where = "point" if kind == "gpx" else "line"
     found: dict[int, str] = {}
     for key, (rate, way) in components.items():
         velocity = get[key][kept] / (KMH if key == "v_speed" else 1.0)
         for spike in _velocity_spikes(t, velocity, s_acc, rate):
             a, b = spike.before, spike.after
+            times, span = "those times", "across them"
+            if (spike.start, spike.end) != (a, b):
+                # the neighbour across a recording gap is within 11 g of the run: the other one tells
+                near, other = ("after", "before") if spike.start != a else ("before", "after")
+                times = (
+                    f"the time from the one {near}, which is {abs(velocity[b] - velocity[a]):.1f} m/s off the one "
+                    f"{other}"
+                )
+                span = f"from {where} {data['numbers'][kept[spike.start]]} to {data['numbers'][kept[spike.end]]}"
             for i in range(spike.first, spike.last + 1):
                 path = "altitude's descent" if way == "down" else f"positions' rate {way}"
                 found.setdefault(
                     i,
-                    f"{'point' if kind == 'gpx' else 'line'} {data['numbers'][kept[i]]}: "
+                    f"{where} {data['numbers'][kept[i]]}: "
                     f"{_column_name(written, key)} {velocity[i]:.1f} m/s is "
                     f"{abs(velocity[i] - velocity[a]):.1f} m/s off the fix {t[i] - t[a]:.1f} s before and "
                     f"{abs(velocity[b] - velocity[i]):.1f} m/s off the one {t[b] - t[i]:.1f} s after, more than "
-                    f"{MAX_ACCELERATION / STANDARD_GRAVITY:g} g changes a velocity in those times, and the {path} "
-                    f"across them is {spike.rate:.1f} m/s",
+                    f"{MAX_ACCELERATION / STANDARD_GRAVITY:g} g changes a velocity in {times}, and the {path} "
+                    f"{span} is {spike.rate:.1f} m/s",
                 )
     for i, detail in sorted(found.items()):
         dropped.add("with a velocity no body reaches between its neighbours", data["numbers"][kept[i]], detail)
