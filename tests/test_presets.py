@@ -139,3 +139,14 @@ def test_a_canopy_diameter_in_its_range_is_not_refused_by_the_area_it_makes(caps
     area = math.pi / 4 * 0.2**2 * 0.5
     rate = math.sqrt(2 * 90 * 9.8 / (1.2 * area))
     assert f"warning: the canopy descends no slower than the jumper falls without it ({rate:.2f} against" in out
+
+
+def test_a_mass_inside_the_presets_range_in_thin_air_is_said_as_the_mass_it_descends_as():
+    # a T-10 at 140 kg (its source: 137-163 kg at sea level) over ground at 2000 m in the standard atmosphere:
+    # measured before, "this jump's mass is outside the masses the preset is set for" beside 137-163 kg
+    from paratrooper.physics.presets import T10, descent_text
+
+    jump = Jump(canopy=T10, mass=140.0, atmosphere="isa", altitude=2400.0, ground_elevation=2000.0, deploy_time=1.0)
+    density = 1.225 * (1.0 - 2000.0 / 44330.8) ** 4.2559  # the ISA troposphere, independent of the package's
+    text = descent_text(canopy_descent(jump))
+    assert f"descends as {140.0 * 1.225 / density:.0f} kg would in 1.225 kg/m³" in text

@@ -128,3 +128,17 @@ def test_a_canopy_that_sped_up_near_the_ground_is_not_said_to_have_opened_too_lo
         f"{steady:.1f} m/s: it had slowed to it, and sped up on the way down (a wind changing with height, near "
         "the ground)"
     )
+
+
+def test_an_opening_out_of_a_level_aircraft_at_the_ground_opened_too_low(gekko_tmp):
+    # a T-10 deployed at once from 10 m, no wind: the sink grows from the aircraft's 0 to about 8 m/s while the
+    # canopy fills, and falls to 6.4 m/s at the ground, never to its steady descent (5.1 m/s). Measured before:
+    # "it had slowed to it", the deploy's own sample (0 m/s down) taken for the canopy's slowing
+    from paratrooper.physics.presets import T10, canopy_descent
+
+    jump = Jump(altitude=10.0, deploy_time=0.0, canopy=T10, duration=math.inf, numerics=FAST)
+    result = simulate(jump)
+    steady = canopy_descent(jump)["rate"]
+    assert max(-result.vy) > 1.2 * steady  # the case is one: never slowed to its descent after its fastest
+    (line,) = result.warnings
+    assert line.endswith("it opened too low to slow the jumper to it")

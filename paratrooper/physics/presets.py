@@ -237,7 +237,15 @@ def descent_text(descent: dict[str, Any]) -> str:
             f" ({source['citation']})"
         )
         if not descent["inside"]:
-            text += "; this jump's mass is outside the masses the preset is set for"
+            # the test is on the mass that falls as this one does in the source's air, not the mass itself
+            equivalent = descent["mass"] * source["density"] / descent["density"]
+            if math.isclose(descent["density"], source["density"], rel_tol=1e-9):
+                text += "; this jump's mass is outside the masses the preset is set for"
+            else:
+                text += (
+                    f"; in this air the jump descends as {equivalent:.0f} kg would in {source['density']:g} kg/m³, "
+                    "outside the masses the preset is set for"
+                )
     warning = descent_warning(descent)
     return text if warning is None else f"{text}\nwarning: {warning}"
 

@@ -297,8 +297,12 @@ class JumpResult(ReadOnly):
         down = -float(self.vy[-1])
         if down <= LANDING_SPEED_RATIO * steady:
             return None
-        opened = np.asarray(self.t) >= self.deploy.t
-        slowed = bool(np.any(-np.asarray(self.vy)[opened] <= LANDING_SPEED_RATIO * steady))
+        sink = -np.asarray(self.vy)
+        opened = np.flatnonzero(np.asarray(self.t) >= self.deploy.t)
+        # slowed from its fastest under the canopy: a jumper who leaves a level aircraft at the ground starts at 0
+        # (measured: an opening at 10 m was said to have slowed, its deploy's sample at 0 m/s down)
+        after = opened[int(np.argmax(sink[opened])) :]
+        slowed = bool(np.any(sink[after] <= LANDING_SPEED_RATIO * steady))
         why = (
             "it had slowed to it, and sped up on the way down (a wind changing with height, near the ground)"
             if slowed
