@@ -22,6 +22,7 @@ from __future__ import annotations
 import functools
 import math
 
+import numpy as np
 import pytest
 
 from paratrooper import simulate
@@ -209,3 +210,29 @@ def test_a_canopy_with_a_roll_time_started_far_from_its_trim_reports_its_program
         for t, x, y, z in zip(result.t, result.x, result.y, result.z, strict=True)
     )
     assert worst < AGREE
+
+
+def test_a_reaim_that_does_not_settle_returns_the_programme_that_lands_nearest(monkeypatch):
+    # measured before: a ram-air rolling in 2 s, opened at 50 m/s, whose solves' flights were 15-24 m from their
+    # programmes', landed 0.4 m from the target on its third aim and 30 m on its fourth, which was returned:
+    # "NOT reachable". The solves and flights here are stand-ins with those landings (no solve is run)
+    aim = (500.0, 300.0)
+    flown = iter([(484.5, 284.8), (491.5, 328.9), (500.38, 300.19), (507.99, 270.93)])
+    solved = iter([(515.3, 315.1), (523.8, 286.2), (523.4, 286.1)])
+
+    def landing(x, z):
+        return np.array([200.0, x, z, 0.0, -3.0, 0.0, 0.0])
+
+    def programme_flight(plan, values):
+        return {**values, "landing": landing(*next(flown)), "which": np.array([values["which"][0] + 1.0])}
+
+    def optimise(canopy, flight, plan, *, target, theta, mirror):
+        return {"landing": landing(*next(solved)), "which": np.array([0.0])}, 1.0, 1
+
+    monkeypatch.setattr(guidance, "_programme_flight", programme_flight)
+    monkeypatch.setattr(guidance, "_optimise", optimise)
+    first = {"landing": landing(499.8, 299.97), "which": np.array([0.0])}
+    values, _, count = guidance._aimed(RAM_AIR, None, None, first, aim, False)
+    assert math.hypot(values["landing"][1] - aim[0], values["landing"][2] - aim[1]) == pytest.approx(
+        math.hypot(0.38, 0.19)
+    )

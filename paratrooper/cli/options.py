@@ -852,6 +852,11 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
         setter = SET_BY.get(blamed.parameter)
         if setter is not None and layer.get(setter) is not None:
             blamed = blamed.renamed("--" + setter.replace("_", "-"))
+        key = blamed.parameter.removeprefix("glide_canopy.")
+        if key != blamed.parameter and key in changes:
+            # a canopy option typed over the scenario's canopy is the option's ("glide_canopy.max_turn_rate in
+            # FILE" was said of --max-turn-rate 1000)
+            blamed = blamed.renamed(_glide_option(key))
         if args.scenario is not None:
             blamed = _scenario_blamed(blamed, args.scenario, {*layer, *layer["numerics"]})
         raise blamed from None
@@ -971,8 +976,8 @@ def add_canopy_options(parser: argparse.ArgumentParser, default: str | None) -> 
         else "fly a preset canopy after the free fall: a gliding one, or the round t10 or t11"
     )
     group.add_argument("--canopy", choices=choices, default=default, help=text)
-    # a jump's --airspeed is the aircraft's: there the canopy's is --canopy-airspeed only
-    parser.set_defaults(canopy_airspeed_option="--airspeed" if guide else "--canopy-airspeed")
+    # a jump's --airspeed is the aircraft's: there the canopy's is --canopy-airspeed only; guide steers it
+    parser.set_defaults(canopy_airspeed_option="--airspeed" if guide else "--canopy-airspeed", steers=guide)
     for option, (text, unit) in CANOPY_OPTIONS.items():
         names = [f"--{option}"]
         if option == "airspeed":
@@ -1124,6 +1129,13 @@ def _glide_jump(args: argparse.Namespace, jump: Jump, drag_law: str | None) -> J
         raise ParameterError(option, "is a gliding canopy's option: it needs --canopy glide, mc6, ram-air or sport")
     from paratrooper.scenario.jump import check_no_added_mass
 
+    if args.glide_roll_time is not None and not args.steers:
+        # a jump flies its programme's turn rates as given: the roll time bounds how fast guide changes them
+        raise ParameterError(
+            "--roll-time",
+            "bounds how fast the guidance changes the turn rate (paratrooper guide); a jump flies its heading "
+            "programme's turn rates as given: leave --roll-time out",
+        )
     added = _given(args, "added_mass")
     if added is not None:
         check_no_added_mass("--added-mass", added)

@@ -1555,13 +1555,20 @@ def _aimed(
     time and the number of solves added.
     """
     spent, count, goal = 0.0, 0, aim
+    best: dict[str, NDArray[np.float64]] | None = None
     while True:
         solved = values["landing"]
         values = _programme_flight(plan, values)
         flown = values["landing"]
+        if best is None or _miss(values, aim) < _miss(best, aim):
+            best = values
         off = (flown[1] - solved[1], flown[2] - solved[2])
-        if math.hypot(*off) <= AIM_TOLERANCE or count >= AIMS:
-            return values, spent, count
+        # the solve's flight where its programme's is (its optimum is the programme's), or on the target
+        if math.hypot(*off) <= AIM_TOLERANCE or _miss(best, aim) <= AIM_TOLERANCE or count >= AIMS:
+            # the programme that lands nearest (measured: a ram-air rolling in 2 s, opened at 50 m/s, whose
+            # solves' flights were 15-24 m from their programmes', landed 0.4 m from the target on the third
+            # aim and 30 m on the fourth, which was the one returned: "NOT reachable")
+            return best, spent, count
         # the solve lands where it aims, its programme `off` from there: aim the programme at the target
         goal = (goal[0] + aim[0] - float(flown[1]), goal[1] + aim[1] - float(flown[2]))
         values, more, again = _optimise(canopy, flight, plan, target=goal, theta=None, mirror=mirror)

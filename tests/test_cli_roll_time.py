@@ -1,0 +1,40 @@
+"""``--roll-time`` is the guidance's: a jump's subcommands refuse it, ``guide`` of a whole jump takes it.
+
+A jump flies its heading programme's turn rates as given; the roll time
+bounds how fast ``guide`` changes them. Measured before: ``simulate
+--roll-time 60`` of a programme turning at 45 degrees/s either way landed
+where ``--roll-time 0`` does, the option dropped without a word.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from paratrooper.cli.main import main
+
+from .conftest import ROOT
+
+
+@pytest.mark.parametrize("command", ["simulate", "dispersion", "plan"])
+def test_a_jumps_subcommand_refuses_a_roll_time_in_one_line(command, capsys):
+    where = ["--target-at", "45", "7", "--heading", "90"] if command == "plan" else []
+    assert main([command, "--canopy", "ram-air", "--roll-time", "60", *where]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [
+        "paratrooper: error: --roll-time: bounds how fast the guidance changes the turn rate (paratrooper guide); "
+        "a jump flies its heading programme's turn rates as given: leave --roll-time out"
+    ]
+
+
+def test_guide_of_a_whole_jump_takes_a_roll_time(capsys):
+    # out of its range, so that nothing is solved: the option reaches the canopy (0 to 60 s)
+    scenario = str(ROOT / "examples" / "glide.toml")
+    assert main(["guide", "--scenario", scenario, "--target", "100", "100", "--roll-time", "100"]) == 2
+    assert capsys.readouterr().err.startswith("paratrooper: error: --roll-time: must be a finite number")
+
+
+def test_a_canopy_option_over_a_scenarios_canopy_is_named_as_typed(capsys):
+    # measured before: "glide_canopy.max_turn_rate in examples/glide.toml", a key the file gives as 30
+    scenario = str(ROOT / "examples" / "glide.toml")
+    assert main(["simulate", "--scenario", scenario, "--max-turn-rate", "1000"]) == 2
+    assert capsys.readouterr().err.startswith("paratrooper: error: --max-turn-rate: must be a finite number")
