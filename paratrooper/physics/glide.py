@@ -164,7 +164,10 @@ class GlideCanopy(Canopy):
         Air density at which `airspeed` (and `brake_airspeed`) are given [kg/m³].
     roll_time : float
         Time the canopy takes from straight flight to its full turn rate [s];
-        0 (the default) lets the turn rate change at once.
+        0 (the default) lets the turn rate change at once. A limit of the
+        guidance (:func:`paratrooper.guide`), which changes the turn rate
+        no faster; :func:`paratrooper.simulate` flies a heading programme's
+        turn rates as given (the command line refuses ``--roll-time`` there).
     brakes : float
         Brake setting from 0 (off) to 1 (full brakes) [-].
     brake_airspeed : float or None
