@@ -31,10 +31,13 @@ A row that cannot be read (a malformed time such as FlySight 2's
 ``10:46:51.-001Z``, a line of the wrong width, an empty or NaN cell) or that
 holds a value no logger can record (:data:`PHYSICAL_LIMITS`), or a fix whose
 vertical speed no body falls at (:func:`fastest_fall`), whose
-altitude no body can have reached (:func:`_altitude_spikes`) or whose velocity
+altitude or position no body can have reached (:func:`_altitude_spikes`,
+:func:`_position_spikes`: a glitch, up to :data:`GLITCH_RUN` fixes in a row) or whose velocity
 no body reaches between its neighbours (:func:`_velocity_spikes`), is dropped and
-counted in :attr:`Track.notes`; the log is refused only when fewer than
-:data:`MIN_READABLE` rows are left, or fewer valid fixes. A fix is used when it is a 3D fix (``gpsFix`` 3 or 4, where given), has
+counted in :attr:`Track.notes`; the log is refused when fewer than
+:data:`MIN_READABLE` rows are left, or fewer valid fixes, and when its fixes
+jump back and forth between two places or levels as no glitches do: two
+recordings in one file (:func:`_refuse_interleaved`). A fix is used when it is a 3D fix (``gpsFix`` 3 or 4, where given), has
 enough satellites, its reported accuracies are within the limits
 (:data:`QUALITY`) and it is not at latitude and longitude 0, 0 (a receiver
 without a fix). A header that names a column twice, or a FlySight 2 record
@@ -1641,6 +1644,15 @@ def _clock_resets(
     return out, notes, lone
 
 
+#: The most fixes of a glitch of the receiver's positions or altitude [-]: a run of them that the log leaves and
+#: comes back to faster than a body (:func:`_runs_away`, :func:`_position_spikes`), or that such a step cuts off at
+#: an end of the log (:func:`_ends_away`), is dropped. 4 s of a 5-Hz FlySight's fixes: a receiver's glitch is a fix
+#: or a few, and none of the shared real logs or of Skyderby's 21 scanner logs has a step no body makes at all. A
+#: longer run is no glitch: two logs interleaved in 5-s blocks are runs of 25 fixes, refused as two recordings
+#: (:func:`_refuse_interleaved`), not half their fixes dropped.
+GLITCH_RUN = 20
+
+
 def _altitude_spikes(t: np.ndarray, altitude: np.ndarray, v_acc: np.ndarray, max_v_acc: float) -> np.ndarray:
     """Which fixes have an altitude no body can have reached: a run away from the fixes on both sides, faster than :data:`MAX_SPEED`.
 
@@ -1671,65 +1683,84 @@ def _altitude_spikes(t: np.ndarray, altitude: np.ndarray, v_acc: np.ndarray, max
         it after 12.2 s is 246 m/s): the step there is one no body makes
         when the glitch is further from that fix than the fix on the run's
         other side is, by more than the bound between those two
-        (:meth:`_Reach.steps`). A fix away from one side
-        only is a step, which may be real, and is kept, but for up to
-        :data:`VELOCITY_RUN` fixes at an end of the log after such a step,
-        beside a longer stretch (:func:`_ends_away`): no fix after them
-        says the step was real.
+        (:meth:`_Reach.steps`). A run of more than :data:`GLITCH_RUN` fixes
+        is no glitch, and is left to :func:`_refuse_interleaved`. A fix away
+        from one side only is a step, which may be real, and is kept, but for
+        a glitch's run at an end of the log after such a step, beside a far
+        longer stretch (:func:`_ends_away`): no fix after them says the step
+        was real.
     """
     error = np.where(np.isfinite(v_acc), v_acc, max_v_acc)
     if t.size < 3:
         return np.zeros(t.size, dtype=bool)
-    jumps = np.abs(np.diff(altitude)) > MAX_SPEED * np.diff(t) + error[:-1] + error[1:]
-    return _runs_away(_Reach(t, (altitude,), error)) | _ends_away(np.flatnonzero(jumps), t.size)
+    reach = _Reach(t, (altitude,), error)
+    return _runs_away(reach) | _ends_away(reach.far(), t.size)
 
 
-def _runs_away(reach: _Reach, longest: int = 0) -> np.ndarray:
-    """Which fixes are in a run that one coordinate (`reach`'s one axis) leaves and comes back to faster than a body.
+def _runs_away(reach: _Reach, longest: int = GLITCH_RUN) -> np.ndarray:
+    """Which fixes are in a glitch's run that `reach`'s one coordinate leaves and comes back to faster than a body.
 
-    A run is a stretch of fixes that the step into it and the step out of it
-    leave in opposite directions, each a step no body makes
-    (:meth:`_Reach.steps`: further than `reach`'s rate times the time
-    between its two fixes plus their errors, or, across a recording gap,
-    further from the fix across it than the fix on the run's other side
-    is, by more than that between those two), while the fixes on its two
-    sides agree within the same bound, and that holds no more fixes than
-    the stretches of the log on either side of it (nor than `longest`,
-    where given).
+    A run of :func:`_out_and_back`'s of at most `longest` fixes, and no more
+    than the stretches of the log on either side of it
+    (:func:`_excursions`): the larger body of fixes is taken for the true
+    coordinate.
     """
     if reach.t.size < 3:
         return np.zeros(reach.t.size, dtype=bool)
+    return _between_steps(reach.steps(), reach.t.size, _out_and_back(reach), longest=longest)
+
+
+def _out_and_back(reach: _Reach) -> Callable[[int, int], bool]:
+    """Whether the run between two of `reach`'s steps is one its one coordinate leaves and comes back to.
+
+    ``back(k, m)`` for the run of fixes ``k+1..m`` (:func:`_excursions`):
+    the step into it and the step out of it leave it in opposite
+    directions, each a step no body makes (:meth:`_Reach.steps`: further
+    than `reach`'s rate times the time between its two fixes plus their
+    errors, or, across a recording gap, further from the fix across it
+    than the fix on the run's other side is, by more than that between
+    those two), while the fixes on its two sides agree within the same
+    bound.
+    """
     (values,) = reach.axes
     way = np.sign(np.diff(values))
-    return _between_steps(
-        reach.steps(),
-        reach.t.size,
-        lambda k, m: way[k] == -way[m] and not reach.apart(k, m + 1) > 0.0,
-        longest=longest,
-    )
+    return lambda k, m: bool(way[k] == -way[m]) and not reach.apart(k, m + 1) > 0.0
 
 
-def _between_steps(
-    steps: np.ndarray, size: int, back: Callable[[int, int], bool], shortest: int = 1, longest: int = 0
-) -> np.ndarray:
-    """Which of `size` fixes are in a run between two of `steps` that the log comes back from.
+def _excursions(
+    steps: np.ndarray, size: int, back: Callable[[int, int], bool], shortest: int = 1
+) -> list[tuple[int, int]]:
+    """The runs between two of `steps` that the log comes back from, each as its first fix and the one after its last.
 
     `steps` are the fixes (increasing) after which the next is further than
     a body reaches. The fixes ``k+1..m`` between two consecutive ones ``k``
     and ``m`` are a run when ``back(k, m)`` says the fixes on its two sides
     agree (and, where it matters, that the steps go out and back), and it
     holds at least `shortest` fixes and no more than the stretches of the
-    log on either side of it, nor than `longest` where given: the larger
-    body of fixes is taken for the log (:func:`_runs_away`,
-    :func:`_position_spikes`).
+    log on either side of it: the larger body of fixes is taken for the log.
     """
-    out = np.zeros(size, dtype=bool)
+    out = []
     cuts = [-1, *steps.tolist(), size - 1]  # each stretch: one step's far fix to the next's near one
     for n in range(1, len(cuts) - 2):
         k, m = cuts[n], cuts[n + 1]
         run, before, after = m - k, k - cuts[n - 1], cuts[n + 2] - m
-        if shortest <= run <= min(before, after) and (not longest or run <= longest) and back(k, m):
-            out[k + 1 : m + 1] = True
+        if shortest <= run <= min(before, after) and back(k, m):
+            out.append((k + 1, m + 1))
+    return out
+
+
+def _between_steps(
+    steps: np.ndarray, size: int, back: Callable[[int, int], bool], shortest: int = 1, longest: int = GLITCH_RUN
+) -> np.ndarray:
+    """Which of `size` fixes are in a glitch: a run of :func:`_excursions`'s of at most `longest` fixes.
+
+    A longer run is no glitch of the receiver (:data:`GLITCH_RUN`), and is
+    kept here: :func:`_refuse_interleaved` refuses the log it is in.
+    """
+    out = np.zeros(size, dtype=bool)
+    for first, end in _excursions(steps, size, back, shortest):
+        if end - first <= longest:
+            out[first:end] = True
     return out
 
 
@@ -1920,7 +1951,11 @@ def _build(
     # before any fix is dropped as away from its neighbours: each of two recordings' fixes is away from the other's
     # one local frame for the reading's checks of positions: its scale is the first such fix's
     east_of, north_of = _east_north(get["lat"][kept], get["lon"][kept])
-    _refuse_interleaved(seconds[kept], east_of, north_of, get["h_acc"][kept], max_h_acc, where)
+    accuracy = (
+        np.where(np.isfinite(get["h_acc"][kept]), get["h_acc"][kept], max_h_acc),
+        np.where(np.isfinite(get["v_acc"][kept]), get["v_acc"][kept], max_v_acc),
+    )
+    _refuse_interleaved(seconds[kept], east_of, north_of, get["altitude"][kept], accuracy, where)
     spikes = kept[_altitude_spikes(seconds[kept], get["altitude"][kept], get["v_acc"][kept], max_v_acc)]
     outside = np.setdiff1d(kept, spikes)
     h = get["altitude"]
@@ -2189,6 +2224,26 @@ class _Reach:
             - (self.rate * np.abs(self.t[b] - self.t[j]) + self.error[j] + self.error[b])
         )
 
+    def bends(self, a: Any, j: Any, b: Any) -> Any:
+        """How far a body's path between fixes `a` and `b` can be off the straight line between them at fix `j`.
+
+        With `rate` the most a body accelerates [m/s²]
+        (:data:`MAX_ACCELERATION`): a path whose second derivative is at most
+        `rate` is within ``rate·(t_j − t_a)·(t_b − t_j)/2`` of the line
+        through its ends at `j`'s time (the error bound of linear
+        interpolation), 0.54 m between fixes 0.1 s either side at 11 g; on
+        top, `j`'s error and the line's, the errors of `a` and `b` weighted
+        as the line weighs them. `a` < `j` < `b`.
+        """
+        share = (self.t[j] - self.t[a]) / (self.t[b] - self.t[a])
+        bends = 0.5 * self.rate * (self.t[j] - self.t[a]) * (self.t[b] - self.t[j])
+        return bends + self.error[j] + (1.0 - share) * self.error[a] + share * self.error[b]
+
+    def far(self) -> np.ndarray:
+        """The neighbours further apart than a body gets (:meth:`apart`): the fix before each (increasing)."""
+        fixes = np.arange(self.t.size - 1)
+        return np.flatnonzero(self.apart(fixes, fixes + 1) > 0.0)
+
     def leaves(self, a: Any, j: Any, b: Any) -> Any:
         """Whether the step from fix `a` to fix `j` is one no body makes, fix `b` on `j`'s other side.
 
@@ -2212,7 +2267,7 @@ class _Reach:
         coordinates make no step.
         """
         fixes = np.arange(self.t.size - 1)
-        far = np.flatnonzero(self.apart(fixes, fixes + 1) > 0.0)
+        far = self.far()
         if not far.size:
             return far
         into = fixes[fixes < far[-1]]
@@ -2249,32 +2304,151 @@ def _away(t: np.ndarray, east: np.ndarray, north: np.ndarray, error: np.ndarray)
 
 
 def _refuse_interleaved(
-    t: np.ndarray, east: np.ndarray, north: np.ndarray, h_acc: np.ndarray, max_h_acc: float, where: str
+    t: np.ndarray,
+    east: np.ndarray,
+    north: np.ndarray,
+    altitude: np.ndarray,
+    accuracy: tuple[np.ndarray, np.ndarray],
+    where: str,
 ) -> None:
-    """Refuse a log whose fixes jump back and forth between two places: two recordings interleaved into one file.
+    """Refuse a log whose fixes jump back and forth between two places or levels: two recordings in one file.
 
-    A fix is away (:func:`_away`) when it is further from each of its two
-    neighbours than :data:`MAX_SPEED` times the time between them plus
-    their stated horizontal accuracies (`max_h_acc` [m] where they state
-    none), while the two neighbours agree. More than :data:`INTERLEAVED` of
-    the fixes, and at least :data:`MIN_READABLE`, away is two logs' rows
-    merged by time, which no column of either explains: a receiver's glitch
-    is a fix or two (:func:`_position_spikes` drops it). Left to the later
-    checks, each recording's fixes would be dropped as spikes off the
-    other's, or velN/velE found to disagree with the positions. `east` and
-    `north` [m] are the fixes' (:func:`_east_north`).
+    Parameters
+    ----------
+    t : ndarray
+        Times of the fixes, increasing [s].
+    east, north : ndarray
+        Their positions [m] (:func:`_east_north`).
+    altitude : ndarray
+        Their altitudes [m].
+    accuracy : (ndarray, ndarray)
+        Their horizontal and vertical accuracies [m], a usable fix's largest
+        where they state none.
+    where : str
+        The file, quoted.
+
+    Raises
+    ------
+    ParameterError
+        ``"log"``, when the fixes jump back and forth as no glitches of a
+        receiver do, which is two logs' rows merged by time and no column of
+        either explains (left to the later checks, each recording's fixes
+        would be dropped as glitches off the other's, or velN/velE found to
+        disagree with the positions):
+
+        - more of the fixes than :func:`_too_many` allows (a log's worth,
+          and :data:`INTERLEAVED` of it) are away: further from each of their
+          two neighbours than :data:`MAX_SPEED` times the time between them
+          plus their horizontal accuracies, while the two neighbours agree
+          (:func:`_away`); or, in altitude, above both or below both, further
+          from each than :data:`MAX_ACCELERATION` bends a path off the line
+          between them in that time, plus their vertical accuracies
+          (:func:`_bent_away`: a copy of a log 30 m higher and 0.1 s later is
+          300 m/s from it, within :data:`MAX_SPEED`, but 30 m off the line
+          where 11 g bends a path 0.54 m);
+        - the positions or the altitude leave and come back to a run of
+          fixes longer than a glitch (:data:`GLITCH_RUN`), or to more runs
+          than :func:`_too_many` allows, each no longer than the stretches of
+          the log either side of it (:func:`_refuse_runs`: two logs
+          interleaved in blocks of time).
+
+        A receiver's glitch is a fix or a few (:func:`_position_spikes` and
+        :func:`_altitude_spikes` drop it).
     """
-    away = _away(t, east, north, np.where(np.isfinite(h_acc), h_acc, max_h_acc))
+    places = _Reach(t, (east, north), accuracy[0])
+    away = _away(t, east, north, places.error)
     count = int(away.sum())
-    if count >= MIN_READABLE and count > INTERLEAVED * t.size:
+    if _too_many(count, t.size):
         after = np.hypot(east[2:] - east[1:-1], north[2:] - north[1:-1])[away[1:-1]]
-        raise ParameterError(
-            "log",
-            f"{where}: the positions jump back and forth between two places: {count} of {t.size} fixes are "
-            f"{float(np.median(after)) / 1000.0:.3g} km (median) from the fixes on both sides of them, which "
-            f"agree, faster than {MAX_SPEED:g} m/s both ways: two recordings interleaved into one file; give each "
-            "its own file",
+        raise _interleaved(
+            where,
+            _PLACES,
+            f"{count} of {t.size} fixes are {float(np.median(after)) / 1000.0:.3g} km (median) from the fixes on "
+            f"both sides of them, which agree, faster than {MAX_SPEED:g} m/s both ways",
         )
+    bent = _bent_away(_Reach(t, (altitude,), accuracy[1], MAX_ACCELERATION))
+    count = int(bent.sum())
+    if _too_many(count, t.size):
+        j = np.flatnonzero(bent)
+        apart = np.minimum(np.abs(altitude[j] - altitude[j - 1]), np.abs(altitude[j] - altitude[j + 1]))
+        raise _interleaved(
+            where,
+            _LEVELS,
+            f"{count} of {t.size} fixes are {float(np.median(apart)):.3g} m (median) above or below both fixes "
+            f"beside them, further than {MAX_ACCELERATION / STANDARD_GRAVITY:g} g bends a path off the line "
+            "between those in that time",
+        )
+    height = _Reach(t, (altitude,), accuracy[1])
+    _refuse_runs(places, _sides_agree(places), _PLACES, (1000.0, "km"), where)
+    _refuse_runs(height, _out_and_back(height), _LEVELS, (1.0, "m"), where)
+
+
+#: What two recordings' positions and altitudes interleaved do (:func:`_refuse_interleaved`).
+_PLACES = "positions jump back and forth between two places"
+_LEVELS = "altitude jumps back and forth between two levels"
+
+
+def _too_many(count: int, size: int) -> bool:
+    """Whether `count` of a log's `size` fixes or rows are too many for glitches: two recordings.
+
+    At least :data:`MIN_READABLE` (a log's worth) and more than
+    :data:`INTERLEAVED` of them.
+    """
+    return count >= MIN_READABLE and count > INTERLEAVED * size
+
+
+def _interleaved(where: str, what: str, said: str) -> ParameterError:
+    """The refusal of a log that is two recordings interleaved: `what` its fixes do, `said` how many and how far."""
+    return ParameterError(
+        "log", f"{where}: the {what}: {said}: two recordings interleaved into one file; give each its own file"
+    )
+
+
+def _bent_away(reach: _Reach) -> np.ndarray:
+    """Which fixes of `reach`'s one axis are above both neighbours or below both, further than a body's path bends.
+
+    Further from each neighbour than the path, `reach`'s rate an
+    acceleration, can be off the line between them (:meth:`_Reach.bends`):
+    the line is between the two, so the fix is at least that far off it.
+    The first and last fixes have one side, and are never away.
+    """
+    (values,) = reach.axes
+    away = np.zeros(reach.t.size, dtype=bool)
+    fix = np.arange(1, reach.t.size - 1)
+    if fix.size:
+        up, down = values[fix] - values[fix - 1], values[fix] - values[fix + 1]
+        beyond = np.where(up * down > 0.0, np.minimum(np.abs(up), np.abs(down)), 0.0)
+        away[fix] = beyond > reach.bends(fix - 1, fix, fix + 1)
+    return away
+
+
+def _refuse_runs(
+    reach: _Reach, back: Callable[[int, int], bool], what: str, unit: tuple[float, str], where: str
+) -> None:
+    """Refuse a log whose coordinate (`reach`'s) leaves and comes back to runs that are no glitches: two recordings.
+
+    The runs are :func:`_excursions`'s, out and back as `back` says; one
+    longer than :data:`GLITCH_RUN`, or more of them than :func:`_too_many`
+    allows, and the log is refused as :func:`_interleaved` says, `what` its
+    fixes do, how far in `unit` (metres in one, its name).
+    """
+    if reach.t.size < 3:
+        return
+    runs = _excursions(reach.steps(), reach.t.size, back)
+    lengths = [end - first for first, end in runs]
+    if not (lengths and max(lengths) > GLITCH_RUN) and not _too_many(len(runs), reach.t.size):
+        return
+    jumps = [float(reach.distance(k - 1, k)) for first, end in runs for k in (first, end)]
+    sizes = f"{min(lengths)} to {max(lengths)}" if min(lengths) < max(lengths) else f"{lengths[0]}"
+    glitch = f" (a receiver's glitch is at most {GLITCH_RUN})" if max(lengths) > GLITCH_RUN else ""
+    scale, name = unit
+    raise _interleaved(
+        where,
+        what,
+        f"{sum(lengths)} of {reach.t.size} fixes, in {counted(len(runs), 'run')} of {sizes} fixes{glitch}, are "
+        f"{float(np.median(jumps)) / scale:.3g} {name} (median) from the fixes on both sides of their runs, which "
+        f"agree, faster than {MAX_SPEED:g} m/s both ways",
+    )
 
 
 #: The columns of a fix's place, for :func:`_refuse_same_clock`.
@@ -2320,7 +2494,7 @@ def _refuse_same_clock(
     # times repeated elsewhere: rows all at one time (a clock that does not run) repeat one row, refused as such
     count = int(elsewhere.sum())
     times = np.unique(of[elsewhere]).size
-    if times >= MIN_READABLE and times > INTERLEAVED * t.size:
+    if _too_many(times, t.size):
         distance = np.hypot(apart[elsewhere], climb[elsewhere])
         raise ParameterError(
             "log",
@@ -2345,13 +2519,13 @@ def _position_spikes(
     several fixes that the step into it and the step out of it leave by more
     than a body flies, while the fixes on its two sides agree, is one too,
     when it holds no more fixes than the stretches of the log on either side
-    of it (the larger body of fixes is the track). So are up to
-    :data:`VELOCITY_RUN` fixes at an end of the log that a step no body
-    flies leaves the fixes before them, at least :data:`MIN_READABLE`, for.
-    Many single ones are two recordings interleaved, refused before this
-    (:func:`_refuse_interleaved`). Bounds: :data:`MAX_SPEED` times the time
-    between two fixes plus their stated accuracies (`max_h_acc` [m] where
-    they state none). Across a recording gap a glitch can be within that
+    of it (the larger body of fixes is the track) and no more than
+    :data:`GLITCH_RUN`. So is a glitch's run at an end of the log that a
+    step no body flies cuts off from a far longer stretch of fixes
+    (:func:`_ends_away`). Many glitches, and longer runs, are two
+    recordings interleaved, refused before this (:func:`_refuse_interleaved`).
+    Bounds: :data:`MAX_SPEED` times the time between two fixes plus their
+    stated accuracies (`max_h_acc` [m] where they state none). Across a recording gap a glitch can be within that
     of the fix before the gap (5 km off after a 12-s gap is 460 m/s): a
     step into a run across a gap is one no body makes when the run's first
     fix is further from the fix before the gap than the fix after the run
@@ -2368,30 +2542,45 @@ def _position_spikes(
     if t.size < 3:
         return out
     reach = _Reach(t, (east, north), error)
-    # NaN positions make no step: a fix without one is neither track
-    fixes = np.arange(t.size - 1)
-    far = np.flatnonzero(reach.apart(fixes, fixes + 1) > 0.0)
-    # single fixes away are the odd-run rule's above
-    runs = _between_steps(reach.steps(), t.size, lambda k, m: not reach.apart(k, m + 1) > 0.0, shortest=2)
-    return out | runs | _ends_away(far, t.size)
+    # single fixes away are the odd-run rule's above; NaN positions make no step: a fix without one is neither track
+    runs = _between_steps(reach.steps(), t.size, _sides_agree(reach), shortest=2)
+    return out | runs | _ends_away(reach.far(), t.size)
+
+
+def _sides_agree(reach: _Reach) -> Callable[[int, int], bool]:
+    """Whether the fixes either side of a run between two of `reach`'s steps agree: :func:`_excursions`' ``back``.
+
+    The positions' out and back (:func:`_position_spikes`): fixes ``k`` and
+    ``m + 1`` within a body's reach of each other (:meth:`_Reach.apart`).
+    """
+    return lambda k, m: not reach.apart(k, m + 1) > 0.0
+
+
+#: How many times as many fixes as a run at an end of the log the stretch beside it must hold for the run to be a
+#: glitch (:func:`_ends_away`) [-]. A run inside the log is held by its two sides, which agree, each at least as long
+#: as it (:func:`_excursions`); a run at an end has one side, which must outweigh it far more: one fix needs 20
+#: beside it (4 s of a 5-Hz log, twice :data:`MIN_READABLE`), a glitch's longest run (:data:`GLITCH_RUN`) 400. Three
+#: fixes at each end of a 50-fix log whose fixes 3 to 46 are 2000 m up do not say which side is wrong.
+END_BODY = 20
 
 
 def _ends_away(steps: np.ndarray, size: int) -> np.ndarray:
-    """Which of `size` fixes are up to :data:`VELOCITY_RUN` at an end of the log beyond a step no body makes.
+    """Which of `size` fixes are a glitch's run at an end of the log, beyond a step no body makes.
 
     `steps` are the fixes (increasing) after which the next is further than
-    a body reaches (:func:`_position_spikes`, :func:`_altitude_spikes`). A
-    run at an end has one side: it is taken for a glitch when the stretch
-    beside it, to the next such step or the other end, holds at least
-    :data:`MIN_READABLE` fixes (the larger body of fixes is the log).
+    a body reaches (:meth:`_Reach.far`: :func:`_position_spikes`,
+    :func:`_altitude_spikes`). A run at an end has one side: it is taken for
+    a glitch when it holds at most :data:`GLITCH_RUN` fixes, and the
+    stretch beside it, to the next such step or the other end, at least
+    :data:`END_BODY` times as many (the larger body of fixes is the log).
     """
     out = np.zeros(size, dtype=bool)
     if steps.size:
         head, tail = int(steps[0]) + 1, size - 1 - int(steps[-1])  # fixes before the first step, after the last
         inner = np.diff(steps).tolist()
-        if head <= VELOCITY_RUN and (inner[0] if inner else size - head) >= MIN_READABLE:
+        if head <= GLITCH_RUN and (inner[0] if inner else size - head) >= END_BODY * head:
             out[:head] = True
-        if tail <= VELOCITY_RUN and (inner[-1] if inner else size - tail) >= MIN_READABLE:
+        if tail <= GLITCH_RUN and (inner[-1] if inner else size - tail) >= END_BODY * tail:
             out[size - tail :] = True
     return out
 
