@@ -2110,8 +2110,13 @@ def _build(
     )
 
 
-#: The share of a log's fixes that, each away from both its neighbours where they agree, make it two
-#: recordings interleaved (:func:`_refuse_interleaved`) [-]: none in the shared real logs is away; a receiver's glitch is a fix or two.
+#: How many of a fix's stated accuracies (each one standard deviation) bound its noise [-], where fixes off the
+#: line between their neighbours say two recordings interleaved (:meth:`_Reach.bends`): white noise as stated
+#: (the synthetic logs, tests/synthetic_tracks.py, 41 seeds: 123,410 fixes of both checks) is off it at none.
+ACCURACY_SIGMAS = 3.0
+#: The share of a log's fixes that, each away from the line between its neighbours where they agree, make it
+#: two recordings interleaved (:func:`_refuse_interleaved`) [-]: none in the shared real logs is away; a receiver's
+#: glitch is a fix or two.
 INTERLEAVED = 0.01
 
 
@@ -2185,8 +2190,10 @@ class _Reach:
     """Fixes' times `t` [s], coordinates `axes` and `error`, to hold against how far a body gets at `rate` [per s].
 
     `axes` are the fixes' east and north [m] (:func:`_east_north`), or their
-    altitude [m], with `rate` :data:`MAX_SPEED` [m/s]; or one component of
-    their velocity [m/s], with `rate` :data:`MAX_ACCELERATION` [m/s²].
+    altitude [m], with `rate` :data:`MAX_SPEED` [m/s], or with `rate`
+    :data:`MAX_ACCELERATION` [m/s²] for how far a path bends
+    (:meth:`bends`); or one component of their velocity [m/s], with `rate`
+    :data:`MAX_ACCELERATION`.
     `error` is each fix's, in the unit of `axes`.
     """
 
@@ -2224,6 +2231,21 @@ class _Reach:
             - (self.rate * np.abs(self.t[b] - self.t[j]) + self.error[j] + self.error[b])
         )
 
+    def beside(self, a: Any, j: Any, b: Any) -> Any:
+        """How far fix `j` is from the straight segment between fixes `a` and `b`, over all the axes [their unit].
+
+        The segment as a set of places, whatever their times: on one axis,
+        0 between the two, else the distance to the nearer; NaN where one
+        has no coordinate.
+        """
+        ends = [axis[b] - axis[a] for axis in self.axes]
+        offsets = [axis[j] - axis[a] for axis in self.axes]
+        length = sum(end * end for end in ends)
+        along = sum(end * offset for end, offset in zip(ends, offsets, strict=True))
+        # a segment of no length is its one end
+        share = np.clip(np.divide(along, length, out=np.zeros_like(along), where=length > 0.0), 0.0, 1.0)
+        return np.sqrt(sum((offset - share * end) ** 2 for end, offset in zip(ends, offsets, strict=True)))
+
     def bends(self, a: Any, j: Any, b: Any) -> Any:
         """How far a body's path between fixes `a` and `b` can be off the straight line between them at fix `j`.
 
@@ -2232,12 +2254,15 @@ class _Reach:
         `rate` is within ``rate·(t_j − t_a)·(t_b − t_j)/2`` of the line
         through its ends at `j`'s time (the error bound of linear
         interpolation), 0.54 m between fixes 0.1 s either side at 11 g; on
-        top, `j`'s error and the line's, the errors of `a` and `b` weighted
-        as the line weighs them. `a` < `j` < `b`.
+        top, :data:`ACCURACY_SIGMAS` times `j`'s error and the line's, the
+        errors of `a` and `b` weighted as the line weighs them. `a` < `j` < `b`.
         """
         share = (self.t[j] - self.t[a]) / (self.t[b] - self.t[a])
         bends = 0.5 * self.rate * (self.t[j] - self.t[a]) * (self.t[b] - self.t[j])
-        return bends + self.error[j] + (1.0 - share) * self.error[a] + share * self.error[b]
+        # a stated accuracy is one standard deviation: at one, white noise of it was off the line at 1-2 % of the
+        # fixes of the synthetic logs (their noise as stated), and they were refused as two recordings
+        errors = self.error[j] + (1.0 - share) * self.error[a] + share * self.error[b]
+        return bends + ACCURACY_SIGMAS * errors
 
     def far(self) -> np.ndarray:
         """The neighbours further apart than a body gets (:meth:`apart`): the fix before each (increasing)."""
@@ -2336,16 +2361,16 @@ def _refuse_interleaved(
         would be dropped as glitches off the other's, or velN/velE found to
         disagree with the positions):
 
-        - more of the fixes than :func:`_too_many` allows (a log's worth,
-          and :data:`INTERLEAVED` of it) are away: further from each of their
-          two neighbours than :data:`MAX_SPEED` times the time between them
-          plus their horizontal accuracies, while the two neighbours agree
-          (:func:`_away`); or, in altitude, above both or below both, further
-          from each than :data:`MAX_ACCELERATION` bends a path off the line
-          between them in that time, plus their vertical accuracies
-          (:func:`_bent_away`: a copy of a log 30 m higher and 0.1 s later is
-          300 m/s from it, within :data:`MAX_SPEED`, but 30 m off the line
-          where 11 g bends a path 0.54 m);
+        - more of the positions, or of the altitudes, than :func:`_too_many`
+          allows (a log's worth, and :data:`INTERLEAVED` of it) are away:
+          further from the segment between their two neighbours, which agree,
+          than :data:`MAX_ACCELERATION` bends a path off the line between
+          them in that time, plus their horizontal (vertical) accuracies
+          (:func:`_bent_away`: a copy of a log 30 m east or higher and 0.1 s
+          later is 300 m/s from it, within :data:`MAX_SPEED`, but 30 m off
+          the line where 11 g bends a path 0.54 m; no fix of the shared or
+          Skyderby logs is off it by more than 0.14 of that bound, nor by
+          more than 0.2 of it in those logs thinned to 1 Hz);
         - the positions or the altitude leave and come back to a run of
           fixes longer than a glitch (:data:`GLITCH_RUN`), or to more runs
           than :func:`_too_many` allows, each no longer than the stretches of
@@ -2355,29 +2380,21 @@ def _refuse_interleaved(
         A receiver's glitch is a fix or a few (:func:`_position_spikes` and
         :func:`_altitude_spikes` drop it).
     """
+    for axes, error, what, (scale, unit), off in (
+        ((east, north), accuracy[0], _PLACES, (1000.0, "km"), "from the fixes on both sides of them"),
+        ((altitude,), accuracy[1], _LEVELS, (1.0, "m"), "above or below both fixes beside them"),
+    ):
+        bent = _Reach(t, axes, error, MAX_ACCELERATION)
+        away = np.flatnonzero(_bent_away(bent))
+        if _too_many(away.size, t.size):
+            apart = float(np.median(bent.beside(away - 1, away, away + 1))) / scale
+            raise _interleaved(
+                where,
+                what,
+                f"{away.size} of {t.size} fixes are {apart:.3g} {unit} (median) {off}, further than "
+                f"{MAX_ACCELERATION / STANDARD_GRAVITY:g} g bends a path off the line between those in that time",
+            )
     places = _Reach(t, (east, north), accuracy[0])
-    away = _away(t, east, north, places.error)
-    count = int(away.sum())
-    if _too_many(count, t.size):
-        after = np.hypot(east[2:] - east[1:-1], north[2:] - north[1:-1])[away[1:-1]]
-        raise _interleaved(
-            where,
-            _PLACES,
-            f"{count} of {t.size} fixes are {float(np.median(after)) / 1000.0:.3g} km (median) from the fixes on "
-            f"both sides of them, which agree, faster than {MAX_SPEED:g} m/s both ways",
-        )
-    bent = _bent_away(_Reach(t, (altitude,), accuracy[1], MAX_ACCELERATION))
-    count = int(bent.sum())
-    if _too_many(count, t.size):
-        j = np.flatnonzero(bent)
-        apart = np.minimum(np.abs(altitude[j] - altitude[j - 1]), np.abs(altitude[j] - altitude[j + 1]))
-        raise _interleaved(
-            where,
-            _LEVELS,
-            f"{count} of {t.size} fixes are {float(np.median(apart)):.3g} m (median) above or below both fixes "
-            f"beside them, further than {MAX_ACCELERATION / STANDARD_GRAVITY:g} g bends a path off the line "
-            "between those in that time",
-        )
     height = _Reach(t, (altitude,), accuracy[1])
     _refuse_runs(places, _sides_agree(places), _PLACES, (1000.0, "km"), where)
     _refuse_runs(height, _out_and_back(height), _LEVELS, (1.0, "m"), where)
@@ -2405,20 +2422,25 @@ def _interleaved(where: str, what: str, said: str) -> ParameterError:
 
 
 def _bent_away(reach: _Reach) -> np.ndarray:
-    """Which fixes of `reach`'s one axis are above both neighbours or below both, further than a body's path bends.
+    """Which fixes of `reach` are off the line between their two neighbours further than a body's path bends.
 
-    Further from each neighbour than the path, `reach`'s rate an
-    acceleration, can be off the line between them (:meth:`_Reach.bends`):
-    the line is between the two, so the fix is at least that far off it.
-    The first and last fixes have one side, and are never away.
+    Further from the segment between the neighbours (:meth:`_Reach.beside`)
+    than the path, `reach`'s rate an acceleration, can be off the line
+    between them at the fix's time (:meth:`_Reach.bends`): the line's point
+    then is on the segment, so the fix is at least that far off it. On one
+    axis, above both neighbours or below both, further than that from each.
+    Only where the neighbours agree, within what a body gets between them
+    at :data:`MAX_SPEED` (:meth:`_Reach.apart`): between two that disagree,
+    at the edge of a block of another recording's fixes, no path runs, and
+    a fix beside the one it follows is off the line to the other. The first
+    and last fixes have one side, and are never away; nor are fixes without
+    a coordinate.
     """
-    (values,) = reach.axes
     away = np.zeros(reach.t.size, dtype=bool)
     fix = np.arange(1, reach.t.size - 1)
     if fix.size:
-        up, down = values[fix] - values[fix - 1], values[fix] - values[fix + 1]
-        beyond = np.where(up * down > 0.0, np.minimum(np.abs(up), np.abs(down)), 0.0)
-        away[fix] = beyond > reach.bends(fix - 1, fix, fix + 1)
+        agree = replace(reach, rate=MAX_SPEED).apart(fix - 1, fix + 1) <= 0.0
+        away[fix] = agree & (reach.beside(fix - 1, fix, fix + 1) > reach.bends(fix - 1, fix, fix + 1))
     return away
 
 
