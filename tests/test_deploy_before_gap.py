@@ -135,10 +135,18 @@ def test_a_deploy_in_a_gap_after_a_slowing_that_is_no_opening_is_in_the_gap(gaps
     assert deploy.status == "in_gap"
 
 
+#: The most of an opening that a gap can follow with the deploy left in it [s]: 2 s after its deploy the slowest
+#: of the logs' openings (the Loen wingsuit's) is told from any other slowing (tests/test_gap_opening.py).
+OPENING_SEEN = 2.0
+
+
 @pytest.mark.parametrize("name", BOUNDS)
-def test_a_deploy_in_a_gap_after_a_slowing_that_is_no_opening_is_after_the_gaps_start(gaps, name):
+def test_a_deploy_in_a_gap_after_a_slowing_is_bounded_from_its_last_two_seconds(gaps, name):
+    # the slowings (2.6 s and 3 s) go on to the gap: an opening's first seconds look the same, so the deploy may be
+    # in their last OPENING_SEEN, from the fix before (the observed deploy's convention). Bounded from the gap's
+    # start before, as are 24-08-10's and J3's deploys with a gap from 0.4 s after them, 0.2-0.4 s late
     deploy, _ = gaps[name]
-    assert deploy.earliest == pytest.approx(BOUNDS[name][0], abs=1e-6)
+    assert deploy.earliest == pytest.approx(BOUNDS[name][0] - OPENING_SEEN - STEP, abs=1e-6)
 
 
 @pytest.mark.parametrize("name", BOUNDS)

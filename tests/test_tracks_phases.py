@@ -607,7 +607,6 @@ def test_a_deploy_in_a_short_gap_is_in_it_not_observed_at_its_start(tmp_path, be
     # 2 s early and 105 m high, as observed
     p = jump_log(tmp_path, (DEPLOY_T - before + 0.1, DEPLOY_T + after - 0.1))
     assert p.deploy.status == "in_gap"
-    assert p.deploy.earliest == pytest.approx(DEPLOY_T - before, abs=1e-6)
     assert p.deploy.latest == pytest.approx(DEPLOY_T + after, abs=1e-6)
     # the altitude lost across the gap places it. The rule's opening is a linear fall of the speed over 3 s, which
     # loses (v_f - v_c)·T/2 less than the free fall would; the log's relaxes over τ = 1.2 s and loses (v_f - v_c)·τ
@@ -615,6 +614,14 @@ def test_a_deploy_in_a_short_gap_is_in_it_not_observed_at_its_start(tmp_path, be
     # one that goes on after it, never late
     assert p.deploy.t >= DEPLOY_T - 0.4
     assert p.deploy.t <= DEPLOY_T
+
+
+@pytest.mark.parametrize(("before", "after"), [(2.0, 0.4), (0.6, 0.8), (1.8, 1.2)])
+def test_a_deploy_in_a_short_gap_is_bounded_from_the_gaps_start_or_the_slowing_before_it(tmp_path, before, after):
+    # the speed's noise (0.1 m/s a fix) falls across a fix or two before the gap: the deploy may be in a slowing
+    # that ends at the gap, from the fix before it (tests/test_deploy_before_gap.py), never more than 2 s back
+    p = jump_log(tmp_path, (DEPLOY_T - before + 0.1, DEPLOY_T + after - 0.1))
+    assert DEPLOY_T - before - 2.0 - STEP - 1e-6 <= p.deploy.earliest <= DEPLOY_T - before + 1e-6
 
 
 @pytest.mark.parametrize("length", [2.2, 13.0, 34.0])
@@ -674,7 +681,8 @@ def test_two_free_fall_fixes_between_two_gaps_leave_the_deploy_in_the_second(tmp
     ]
     p = jump_log(tmp_path, (DEPLOY_T - 8.9, DEPLOY_T - 0.9), (DEPLOY_T - 0.5, DEPLOY_T + 7.5), pieces=pieces)
     assert p.deploy.status == "in_gap"
-    assert p.deploy.earliest == pytest.approx(DEPLOY_T - 0.6, abs=1e-6)
+    # from the first of the two fixes: the speed falls from it to the second (tests/test_deploy_before_gap.py)
+    assert p.deploy.earliest == pytest.approx(DEPLOY_T - 0.8, abs=1e-6)
     assert p.deploy.latest == pytest.approx(DEPLOY_T + 7.6, abs=1e-6)
 
 

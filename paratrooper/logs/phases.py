@@ -24,7 +24,10 @@ exit
       5 s is a push-over of 0.2 g held for 5 s).
     * *across a gap*: the fixes after a recording gap of at least
       :data:`PHASE_GAP` fall (at least :data:`EXIT_RISE` faster than before it,
-      and holding) while those before it did not: the exit lies in the gap.
+      and holding), or lose energy as a body out of the aircraft does (the
+      total-energy sink of :data:`ENERGY_RISE`; a wingsuit's fall grows
+      slowly: :func:`_sinks_across`), while those before it did not: the exit
+      lies in the gap.
 
     A log whose first fixes already fall faster than
     :data:`AIRCRAFT_MAX_DESCENT` began after the exit: the exit is reported
@@ -113,9 +116,12 @@ EXIT_EVIDENT = 3.0
 #: reads: the loss of height and speed energy, over g [m/s]) rising by ENERGY_RISE [m/s] within EXIT_WINDOW
 #: and holding for EXIT_HOLD. Out of the aircraft, without thrust, a body loses (D/W)·V of it: 19 m/s for a
 #: belly flyer at 40 m/s, 40 m/s for a wingsuit at 65 m/s, whose vertical speed rises slowly. An aircraft
-#: changes its own by at most its thrust, (T/W)·V ≈ 0.25·40 = 10 m/s, and by seconds, not at once.
+#: changes its own by at most :data:`AIRCRAFT_SINK_CHANGE`, and by seconds, not at once.
 #: The speed must stay at CANOPY_SPEED or more meanwhile: a canopy's opening loses as much energy.
 ENERGY_RISE = 15.0
+#: The most an aircraft changes its total-energy sink by [m/s]: its thrust's power over its weight, (T/W)·V ≈
+#: 0.25·40 m/s.
+AIRCRAFT_SINK_CHANGE = 10.0
 #: Faster than this downward [m/s] no aircraft carrying jumpers descends: a log that starts so began after the exit.
 AIRCRAFT_MAX_DESCENT = 25.0
 #: Recording gaps at least this long [s] can hold a phase boundary (shorter ones are within a fix or two),
@@ -151,12 +157,11 @@ DECELERATION = 2.0
 #: its pull keeps 0.33 or more (a skyderby log's, 25.6 to 8.5 m/s; a synthetic one 20 to 8, 0.4), a freeflyer's
 #: change of position 0.88 (65 to 57 m/s).
 LEVELLED = 0.25
-#: How fast a slowing's deceleration grows [m/s³] at the start of an opening: the canopy's drag grows as it
-#: fills, the deceleration from 2 m/s² to its peak of 7-30 within 1-3 s (the Loen wingsuit BASE opening, the
-#: slowest of the logs, 2.5-4.5 m/s³ over its first 0.2-1.4 s); a freeflyer's slow-down holds its deceleration
-#: (under 0.4 m/s³) and a wingsuit's flare lets it fall. Such a slowing before a gap bounds a deploy in the gap
-#: from its start (:func:`_deploy_in_gap`).
-OPENING_ONSET = 1.0
+#: The most of an opening [s] that a recording gap can follow and the deploy still be left in the gap: the fixes
+#: before it show no opening begun (:func:`_opening_begun`), and a slowing there, of an opening or not, bounds the
+#: deploy from its start (:func:`_slowing_onset`). The Loen wingsuit BASE opening, the slowest of the logs, is
+#: told apart 2 s after its deploy, and not 1.6 s after it; a ram-air's, 2.4 to 4.4 s long, sooner.
+OPENING_SEEN = 2.0
 #: Canopy flight: the speed under half its free-fall peak and under CANOPY_SPEED [m/s] ...
 CANOPY_SPEED = 25.0
 #: ... staying under 1.2 times that for CANOPY_HOLD [s], descending at CANOPY_MIN_DESCENT [m/s] or more
@@ -881,6 +886,9 @@ def _find_exit(track: Track, s: _Signals, start: int) -> _Boundary:
         base = _before(t, vd, a)
         falls = vd[b] - base >= EXIT_RISE and vd[b] >= EXIT_MIN_DOWN and _holds(t, vd, b, base + EXIT_RISE)
         falls = falls and _fall_fits_gap(track, a)
+        # or they lose energy as a body out of the aircraft, their vertical speed still growing slowly (a wingsuit's:
+        # 3.9 m/s down after a 2-s gap over the exit, from 1.0 before it, had its exit put at the deploy, 125 s late)
+        falls = falls or _sinks_across(track, s, a)
         # or the fall found starts at the gap's end already under way: it began in the gap
         begun = observed is not None and t[observed] <= t[b] + SMOOTHING and vd[b] - base >= EXIT_EVIDENT
         # or the fall is under way before the gap and the canopy after it (a hop and pop opening in the gap):
@@ -951,13 +959,11 @@ def _find_exit(track: Track, s: _Signals, start: int) -> _Boundary:
 def _energy_exit(s: _Signals, start: int, marks: np.ndarray) -> tuple[float, int] | None:
     """The exit by the total-energy sink (see :data:`ENERGY_RISE`): its instant and first fix, or None.
 
-    The instant is where the sink (1-s means) crosses half-way between its
-    level over the 3 s before and its level over the hold after. The hold
-    has no recording gap in it (what no fix saw did not hold), and it lasts
-    :data:`EXIT_HOLD`, or more than one fix reaches in a sparse log: the
-    sink at a fix is a mean over ±w of slopes over ±w (``w`` from
-    :func:`~paratrooper.logs.signals.smoothing_of`), so one glitch moves it
-    for ``4w``, 2 s at 5 Hz but 4 s at 1 Hz, longer than EXIT_HOLD.
+    The hold (:func:`_sink_hold_end`) starts at the end of the window of the
+    rise, or, for a window starting at a recording gap's end, where the sink
+    first reached the rise in it. The instant is where the sink (1-s means)
+    crosses half-way between its level over the 3 s before
+    (:func:`_sink_before`) and its level over the hold.
     """
     t, te = s.t, s.energy_sink
     n = t.size
@@ -968,16 +974,20 @@ def _energy_exit(s: _Signals, start: int, marks: np.ndarray) -> tuple[float, int
     base = (c[index + 1] - c[lo]) / (index + 1 - lo)
     ok = (index >= start) & (te[later] - base >= ENERGY_RISE) & ((t[later] - t) >= 0.8 * EXIT_WINDOW)
     ok &= marks[later] - marks[index] == 0
-    # a fix beyond a glitch's reach (J6 at 1.2 s: a glitch of its speed after a gap held the sink for 2.5 s,
-    # and the exit was put 7 s early in the aircraft; held across the gap at 1 Hz, 10 s early)
-    hold = max(EXIT_HOLD, 4.0 * smoothing_of(t) + s.spacing)
     for i in np.flatnonzero(ok):
         k = int(later[i])
-        end = int(np.searchsorted(t, t[k] + hold, side="right")) - 1
+        if i > 0 and s.gap_after[i - 1]:
+            # the window starts at the gap's end, not where the rise began, and its end may be past the sink's
+            # peak, where a wingsuit slowed to its glide loses less: the hold starts where the rise reached
+            # ENERGY_RISE (#RWL with 1.2 s cut ending 0.3-0.7 s before its exit had its exit put at the deploy)
+            k = int(i) + int(np.argmax(te[i : k + 1] - base[i] >= ENERGY_RISE))
+        end = _sink_hold_end(s, k)
+        if end is None:
+            continue
         # the mean found the candidates; the median, which one glitch does not move, decides
-        before = float(np.median(te[lo[i] : i + 1]))
+        before = _sink_before(s, int(i))
         held = float(np.min(te[k : end + 1]))
-        if marks[end] != marks[k] or t[end] - t[k] < 0.8 * hold or held < before + ENERGY_RISE or held < ENERGY_RISE:
+        if held < before + ENERGY_RISE or held < ENERGY_RISE:
             continue
         # a glider out of an aircraft keeps flying fast; a canopy opening, which loses as much, does not
         if np.min(s.speed[i : end + 1]) < CANOPY_SPEED:
@@ -989,6 +999,62 @@ def _energy_exit(s: _Signals, start: int, marks: np.ndarray) -> tuple[float, int
         when = float(np.interp(level, [te[j - 1], te[j]], [t[j - 1], t[j]])) if te[j] > te[j - 1] else float(t[j])
         return when, j
     return None
+
+
+def _sink_before(s: _Signals, i: int) -> float:
+    """The total-energy sink before fix `i` [m/s]: its median over the 3 s up to it, which one glitch does not move."""
+    return float(np.median(s.energy_sink[(s.t >= s.t[i] - 3.0) & (s.t <= s.t[i])]))
+
+
+def _sink_hold_end(s: _Signals, k: int) -> int | None:
+    """The last fix of the total-energy sink's hold from fix `k` (see :data:`ENERGY_RISE`), or None if it cannot hold.
+
+    The hold lasts :data:`EXIT_HOLD`, or more than one fix reaches in a
+    sparse log: the sink at a fix is a mean over ±w of slopes over ±w
+    (``w`` from :func:`~paratrooper.logs.signals.smoothing_of`), so one
+    glitch moves it for ``4w``, 2 s at 5 Hz but 4 s at 1 Hz, longer than
+    EXIT_HOLD (J6 at 1.2 s: a glitch of its speed after a gap held the sink
+    for 2.5 s, and the exit was put 7 s early in the aircraft; held across
+    the gap at 1 Hz, 10 s early). It has no recording gap in it (what no fix
+    saw did not hold), and its fixes span 0.8 of it at least.
+    """
+    t = s.t
+    hold = max(EXIT_HOLD, 4.0 * smoothing_of(t) + s.spacing)
+    end = int(np.searchsorted(t, t[k] + hold, side="right")) - 1
+    if s.gap_after[k:end].any() or t[end] - t[k] < 0.8 * hold:
+        return None
+    return end
+
+
+def _sinks_across(track: Track, s: _Signals, a: int) -> bool:
+    """Whether the fixes after the gap after fix `a` lose energy as a body out of the aircraft does, those before it not.
+
+    Over the hold from the first fix after the gap (:func:`_sink_hold_end`),
+    flying at :data:`CANOPY_SPEED` or more, the total-energy sink is
+    :data:`ENERGY_RISE` above its level before the gap (:func:`_sink_before`)
+    on the whole (its median), and never within :data:`AIRCRAFT_SINK_CHANGE`
+    of it; the altitude lost across the gap is one a fall can lose
+    (:func:`_fall_fits_gap`).
+
+    The energy test's own hold begins as its rise reaches the threshold,
+    near the sink's peak, and all of it must stay ENERGY_RISE up. Across a
+    gap the hold begins at the gap's end, up to seconds after the exit,
+    where a wingsuit slowed to its glide loses less (labelled log #RWL 3.5 s
+    out of a 62-m/s aircraft: 13.5 m/s more than the aircraft, #703 5 s out
+    of a 52-m/s one: 13.8), while its vertical speed has grown by a few m/s
+    only. The hold's least sink still keeps out a receiver's glitch: a speed
+    reading 10 m/s fast for the first 0.8 s after a gap raises the sink for
+    most of the hold's fixes, not for its last ones.
+    """
+    b = a + 1
+    end = _sink_hold_end(s, b)
+    if end is None or np.min(s.speed[b : end + 1]) < CANOPY_SPEED:
+        return False
+    before = _sink_before(s, a)
+    held = s.energy_sink[b : end + 1]
+    level = float(np.median(held))
+    risen = level >= before + ENERGY_RISE and level >= ENERGY_RISE
+    return risen and float(np.min(held)) >= before + AIRCRAFT_SINK_CHANGE and _fall_fits_gap(track, a)
 
 
 def _begins_gliding(s: _Signals) -> bool:
@@ -1474,6 +1540,27 @@ def _slowing_start(s: _Signals, a: int) -> int:
     return begin
 
 
+def _slowing_onset(s: _Signals, a: int) -> int:
+    """The first fix of the slowing that fix `a` ends, at most :data:`OPENING_SEEN` before it (`a` without one).
+
+    The fixes up to `a` whose speed falls from each to the next, falling at
+    :data:`EXIT_MIN_DOWN` or more (a fall's, not an aircraft's speed that
+    the drag takes after the exit), on `a`'s side of any gap: the first is
+    the fastest, the last before the slowing.
+    """
+    t, speed = s.t, s.speed
+    k = a
+    while (
+        k > 0
+        and not s.gap_after[k - 1]
+        and speed[k - 1] > speed[k]
+        and s.vd[k - 1] >= EXIT_MIN_DOWN
+        and t[a] - t[k - 1] <= OPENING_SEEN
+    ):
+        k -= 1
+    return k
+
+
 def _deploy_gap(s: _Signals, canopy: int, first: int) -> int | None:
     """The last fix before a recording gap in which the opening began, or None.
 
@@ -1562,15 +1649,13 @@ def _deploy_in_gap(track: Track, s: _Signals, a: int, canopy: int, exit_t: float
     else:
         td = 0.5 * (ta + tb)
     speed, fallen = vertical_fall(td - ta, va, vt, STANDARD_GRAVITY)
-    earliest = ta
-    begin = _slowing_start(s, a) if s.decel[a] > DECELERATION else a
-    growing = begin < a and s.decel[a] - s.decel[begin] > OPENING_ONSET * (t[a] - t[begin])
-    # a fall's, not the aircraft's speed that the drag takes after the exit (as in _opening_begun)
-    if growing and vd[begin] >= EXIT_MIN_DOWN:
-        # the fixes before the gap slow harder and harder, too little yet to be taken for an opening begun
-        # (_opening_begun): the opening may have begun with that slowing, at the fix before it as when observed
-        # (the Loen wingsuit's, with a gap from 0.4-1.6 s after its deploy, had bounds from the gap's start)
-        earliest = float(t[max(begin - 1, int(np.searchsorted(t, exit_t)))])
+    # the fixes before the gap may slow already, too little to be taken for an opening begun (_opening_begun):
+    # the opening may have begun with that slowing (bounded from the gap's start, the deploys of J3, J4, J6,
+    # 24-08-10 and the Loen wingsuit with a gap from 0.4-1.6 s after them were left out by 0.2-1.6 s)
+    onset = _slowing_onset(s, a)
+    # from the fix before the slowing's first, as an observed deploy is put (_opening: the centred window)
+    onset = onset - 1 if onset < a and not s.gap_after[onset - 1] else onset
+    earliest = float(t[max(onset, int(np.searchsorted(t, exit_t)))])
     return _Boundary(b, td, "in_gap", earliest, tb, float(h[a] - fallen), float(speed))
 
 
