@@ -42,41 +42,41 @@ def base_cut(folder: Path, after: float):
 AFTER = [2.0, 3.0, 5.0]
 
 
-@pytest.fixture(scope="module", params=AFTER)
-def cut_opening(request, tmp_path_factory):
-    return base_cut(tmp_path_factory.mktemp("opening"), request.param)
-
-
-def test_a_gap_inside_a_slow_opening_leaves_the_deploy_observed(cut_opening):
-    # the opening under way before the gap, seen for 1.8 s or more: the deploy is among the fixes before it (it was
-    # put in the gap, 3.6-6.6 s late, its earliest bound at the gap's start)
-    assert cut_opening.deploy.status == "observed"
-
-
-def test_a_gap_inside_a_slow_opening_leaves_the_deploy_where_the_rows_show_it(cut_opening):
-    # the deploy is the fix before the deceleration passed 2 m/s², which the centred window (±0.5 s) sees up to its
-    # half-width early or late
-    assert cut_opening.deploy.t == pytest.approx(BASE_DEPLOY, abs=0.5)
-
-
 #: Gaps that start 0.4-1.6 s past the deploy [s]: too little of the opening before them to tell it from a flare
 #: (the sink brought down by a fifth or less), so the deploy is put in the gap.
 EARLY = [0.4, 1.0, 1.6]
 
 
-@pytest.fixture(scope="module", params=EARLY)
-def early_cut(request, tmp_path_factory):
-    return base_cut(tmp_path_factory.mktemp("early"), request.param)
+@pytest.fixture(scope="module")
+def cuts(tmp_path_factory):
+    """The phases of the jump cut at each of AFTER and EARLY, by the cut's start past the deploy."""
+    return {after: base_cut(tmp_path_factory.mktemp("opening"), after) for after in AFTER + EARLY}
 
 
-def test_a_gap_early_in_a_slow_opening_puts_the_deploy_in_it(early_cut):
-    assert early_cut.deploy.status == "in_gap"
+@pytest.mark.parametrize("after", AFTER)
+def test_a_gap_inside_a_slow_opening_leaves_the_deploy_observed(cuts, after):
+    # the opening under way before the gap, seen for 1.8 s or more: the deploy is among the fixes before it (it was
+    # put in the gap, 3.6-6.6 s late, its earliest bound at the gap's start)
+    assert cuts[after].deploy.status == "observed"
 
 
-def test_a_gap_early_in_a_slow_opening_has_bounds_from_the_slowing_before_it(early_cut):
+@pytest.mark.parametrize("after", AFTER)
+def test_a_gap_inside_a_slow_opening_leaves_the_deploy_where_the_rows_show_it(cuts, after):
+    # the deploy is the fix before the deceleration passed 2 m/s², which the centred window (±0.5 s) sees up to its
+    # half-width early or late
+    assert cuts[after].deploy.t == pytest.approx(BASE_DEPLOY, abs=0.5)
+
+
+@pytest.mark.parametrize("after", EARLY)
+def test_a_gap_early_in_a_slow_opening_puts_the_deploy_in_it(cuts, after):
+    assert cuts[after].deploy.status == "in_gap"
+
+
+@pytest.mark.parametrize("after", EARLY)
+def test_a_gap_early_in_a_slow_opening_has_bounds_from_the_slowing_before_it(cuts, after):
     # the fixes before the gap slow already: the earliest bound is the fix before that slowing, where the deploy
     # is when observed (it was the gap's start, 0.4-1.6 s after the deploy, and the bounds missed it)
-    assert early_cut.deploy.earliest <= BASE_DEPLOY + 1e-6
+    assert cuts[after].deploy.earliest <= BASE_DEPLOY + 1e-6
 
 
 #: The wingsuit's exit from its aircraft, read from its rows: the vertical speed leaves the aircraft's 0.8-1.6 m/s

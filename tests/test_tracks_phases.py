@@ -729,3 +729,12 @@ def test_no_jump_and_a_fit_refused_are_value_errors():
 
     assert issubclass(NoJumpError, ValueError)
     assert issubclass(FitError, ValueError)
+
+
+@pytest.mark.parametrize("after", [0.2, 0.4])
+def test_an_exit_just_before_a_gap_has_bounds_that_hold_it(tmp_path, after):
+    # J3, 24-08-10, 4976 and #RWL with a gap from 0.1-1.0 s after their exit: measured before, the exit was put in
+    # the gap with bounds from its start, though the fixes before it fell faster and faster
+    p = jump_log(tmp_path, (EXIT_T + after + 0.1, EXIT_T + after + 2.1))
+    assert p.exit.status == "in_gap"
+    assert p.exit.earliest <= EXIT_T + 1e-6

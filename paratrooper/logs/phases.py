@@ -159,7 +159,7 @@ DECELERATION = 2.0
 LEVELLED = 0.25
 #: The most of an opening [s] that a recording gap can follow and the deploy still be left in the gap: the fixes
 #: before it show no opening begun (:func:`_opening_begun`), and a slowing there, of an opening or not, bounds the
-#: deploy from its start (:func:`_slowing_onset`). The Loen wingsuit BASE opening, the slowest of the logs, is
+#: deploy from its start (:func:`_run_into`). The Loen wingsuit BASE opening, the slowest of the logs, is
 #: told apart 2 s after its deploy, and not 1.6 s after it; a ram-air's, 2.4 to 4.4 s long, sooner.
 OPENING_SEEN = 2.0
 #: Canopy flight: the speed under half its free-fall peak and under CANOPY_SPEED [m/s] ...
@@ -1333,7 +1333,14 @@ def _exit_in_gap(track: Track, s: _Signals, a: int) -> _Boundary:
         return _Boundary(
             b, te, "in_gap", ta, latest, float(h[b] + vertical_fall(tb - te, 0.0, vt, STANDARD_GRAVITY)[1]), 0.0
         )
-    return _Boundary(b, te, "in_gap", ta, tb, float(h[a] - va * (te - ta)), va)
+    # the fixes before the gap may fall faster and faster already, the exit up to EXIT_WINDOW before it, where the
+    # fast exit would be seen (bounded from the gap's start, J3's, 24-08-10's, 4976's and #RWL's exits with a gap
+    # from 0.1-1.0 s after them were left out by 0.2-1.0 s)
+    onset = _run_into(s, a, vd, rising=True, span=EXIT_WINDOW)
+    # beyond the fixes' noise (0.1-0.5 m/s): an aircraft's wandering sink widened the bounds of exits in its gap
+    onset = onset if vd[a] - vd[onset] > STOP_VERTICAL else a
+    earliest = _onset_bound(s, a, onset, 0)
+    return _Boundary(b, te, "in_gap", min(earliest, ta), tb, float(h[a] - va * (te - ta)), va)
 
 
 def _exit_time(t: np.ndarray, vd: np.ndarray, i: int) -> float:
@@ -1540,25 +1547,34 @@ def _slowing_start(s: _Signals, a: int) -> int:
     return begin
 
 
-def _slowing_onset(s: _Signals, a: int) -> int:
-    """The first fix of the slowing that fix `a` ends, at most :data:`OPENING_SEEN` before it (`a` without one).
+def _run_into(s: _Signals, a: int, values: np.ndarray, rising: bool, span: float, falling_only: bool = False) -> int:
+    """The first fix of the run of fixes up to `a` over which `values` rise (or fall) from each to the next.
 
-    The fixes up to `a` whose speed falls from each to the next, falling at
-    :data:`EXIT_MIN_DOWN` or more (a fall's, not an aircraft's speed that
-    the drag takes after the exit), on `a`'s side of any gap: the first is
-    the fastest, the last before the slowing.
+    At most `span` [s] before `a`, on `a`'s side of any gap, and, with
+    `falling_only`, over fixes falling at :data:`EXIT_MIN_DOWN` or more; `a`
+    without such a run. The first fix is where the change began, the last
+    before it.
     """
-    t, speed = s.t, s.speed
+    t = s.t
     k = a
-    while (
-        k > 0
-        and not s.gap_after[k - 1]
-        and speed[k - 1] > speed[k]
-        and s.vd[k - 1] >= EXIT_MIN_DOWN
-        and t[a] - t[k - 1] <= OPENING_SEEN
-    ):
+    while k > 0 and not s.gap_after[k - 1] and t[a] - t[k - 1] <= span:
+        step = values[k] - values[k - 1]
+        if (step <= 0.0 if rising else step >= 0.0) or (falling_only and s.vd[k - 1] < EXIT_MIN_DOWN):
+            break
         k -= 1
     return k
+
+
+def _onset_bound(s: _Signals, a: int, onset: int, first: int) -> float:
+    """The earliest an instant in the gap after fix `a` can be, a change having begun at fix `onset` before it.
+
+    From the fix before `onset`, as an observed instant is put (the
+    centred window's step back), but not across a gap nor before fix
+    `first`; the gap's start without a change before it.
+    """
+    if onset < a and onset > 0 and not s.gap_after[onset - 1]:
+        onset -= 1
+    return float(s.t[max(onset, first)])
 
 
 def _deploy_gap(s: _Signals, canopy: int, first: int) -> int | None:
@@ -1652,10 +1668,9 @@ def _deploy_in_gap(track: Track, s: _Signals, a: int, canopy: int, exit_t: float
     # the fixes before the gap may slow already, too little to be taken for an opening begun (_opening_begun):
     # the opening may have begun with that slowing (bounded from the gap's start, the deploys of J3, J4, J6,
     # 24-08-10 and the Loen wingsuit with a gap from 0.4-1.6 s after them were left out by 0.2-1.6 s)
-    onset = _slowing_onset(s, a)
-    # from the fix before the slowing's first, as an observed deploy is put (_opening: the centred window)
-    onset = onset - 1 if onset < a and not s.gap_after[onset - 1] else onset
-    earliest = float(t[max(onset, int(np.searchsorted(t, exit_t)))])
+    # a fall's slowing (the speed falling, falling at EXIT_MIN_DOWN or more), up to OPENING_SEEN before the gap
+    onset = _run_into(s, a, s.speed, rising=False, span=OPENING_SEEN, falling_only=True)
+    earliest = _onset_bound(s, a, onset, int(np.searchsorted(t, exit_t)))
     return _Boundary(b, td, "in_gap", earliest, tb, float(h[a] - fallen), float(speed))
 
 
