@@ -21,8 +21,8 @@ def test_a_jumps_subcommand_refuses_a_roll_time_in_one_line(command, capsys):
     assert main([command, "--canopy", "ram-air", "--roll-time", "60", *where]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert err == [
-        "paratrooper: error: --roll-time: bounds how fast the guidance changes the turn rate (paratrooper guide); "
-        "a jump flies its heading programme's turn rates as given: leave --roll-time out"
+        "paratrooper: error: --roll-time: bounds how fast the guidance changes the turn rate (paratrooper guide, "
+        "plan --reachable-area); a jump flies its heading programme's turn rates as given: leave --roll-time out"
     ]
 
 
@@ -38,3 +38,10 @@ def test_a_canopy_option_over_a_scenarios_canopy_is_named_as_typed(capsys):
     scenario = str(ROOT / "examples" / "glide.toml")
     assert main(["simulate", "--scenario", scenario, "--max-turn-rate", "1000"]) == 2
     assert capsys.readouterr().err.startswith("paratrooper: error: --max-turn-rate: must be a finite number")
+
+
+def test_plans_reachable_area_takes_a_roll_time(capsys):
+    # its farthest flights are the guidance's: out of its range, so that nothing is solved
+    argv = ["plan", "--canopy", "ram-air", "--target-at", "45", "7", "--heading", "90", "--reachable-area", "8"]
+    assert main([*argv, "--roll-time", "100"]) == 2
+    assert capsys.readouterr().err.startswith("paratrooper: error: --roll-time: must be a finite number")

@@ -1129,12 +1129,14 @@ def _glide_jump(args: argparse.Namespace, jump: Jump, drag_law: str | None) -> J
         raise ParameterError(option, "is a gliding canopy's option: it needs --canopy glide, mc6, ram-air or sport")
     from paratrooper.scenario.jump import check_no_added_mass
 
-    if args.glide_roll_time is not None and not args.steers:
+    # guide steers the canopy, and so does plan's reachable area (its farthest flights)
+    steered = args.steers or getattr(args, "reachable_area", None) is not None
+    if args.glide_roll_time is not None and not steered:
         # a jump flies its programme's turn rates as given: the roll time bounds how fast guide changes them
         raise ParameterError(
             "--roll-time",
-            "bounds how fast the guidance changes the turn rate (paratrooper guide); a jump flies its heading "
-            "programme's turn rates as given: leave --roll-time out",
+            "bounds how fast the guidance changes the turn rate (paratrooper guide, plan --reachable-area); a jump "
+            "flies its heading programme's turn rates as given: leave --roll-time out",
         )
     added = _given(args, "added_mass")
     if added is not None:
