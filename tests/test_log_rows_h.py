@@ -182,10 +182,11 @@ def test_a_skyderby_v_speed_no_body_reaches_is_dropped(tmp_path):
     assert read_track(path).size == read_track(skyderby(tmp_path / "b", 3.6)).size - 1
 
 
-def test_three_fixes_of_an_odd_velocity_are_kept(tmp_path):
-    # longer than a receiver's glitch: the log's to say, and the altitude's mismatch to note
+def test_three_fixes_of_an_odd_velocity_the_altitude_does_not_follow_are_dropped(tmp_path):
+    # a glitch is up to GLITCH_RUN fixes: measured before, three fixes of velD 150 m/s in a fall at 19 m/s, the
+    # altitude unmoved, were kept as longer than a receiver's glitch (2), and the peak vertical speed was 150 m/s
     values = {i: ("velD", 150.0) for i in range(400, 403)}
-    assert read_track(with_velocity(tmp_path, values)).size == read_track(BASE).size
+    assert read_track(with_velocity(tmp_path, values)).size == read_track(BASE).size - 3
 
 
 def test_a_velocity_away_from_its_neighbours_within_what_a_body_reaches_is_kept(tmp_path):

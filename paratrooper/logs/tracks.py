@@ -1771,9 +1771,6 @@ OPENING_LOAD = 10.0
 #: The fastest a body's velocity changes in a jump [m/s²]: :data:`OPENING_LOAD` of drag, and the weight on top
 #: of it (``|dv/dt| <= |drag|/m + g``), 11 g.
 MAX_ACCELERATION = (OPENING_LOAD + 1.0) * STANDARD_GRAVITY
-#: The most fixes of a velocity reading that no body reaches between its neighbours [-]: a glitch of the
-#: receiver (:func:`_velocity_spikes`); longer, it may be the log's, and is kept.
-VELOCITY_RUN = 2
 
 
 @dataclass(frozen=True)
@@ -1814,7 +1811,7 @@ def _velocity_spikes(t: np.ndarray, velocity: np.ndarray, s_acc: np.ndarray, rat
     Returns
     -------
     list of _Spike
-        The runs of at most :data:`VELOCITY_RUN` fixes that the velocity
+        The runs of at most :data:`GLITCH_RUN` fixes that the velocity
         leaves and comes back to faster than :data:`MAX_ACCELERATION` plus
         the fixes' stated accuracies (:func:`_runs_away`: 150 m/s between two
         fixes at 58 m/s 0.2 s either side is 460 m/s² both ways, over 4 times
@@ -1834,7 +1831,8 @@ def _velocity_spikes(t: np.ndarray, velocity: np.ndarray, s_acc: np.ndarray, rat
         without a coordinate to tell, is kept.
     """
     reach = _Reach(t, (velocity,), s_acc, MAX_ACCELERATION)
-    away = _runs_away(reach, longest=VELOCITY_RUN)
+    # a run of any glitch's length: the path's check below tells a glitch from a velocity the body had
+    away = _runs_away(reach)
     out = []
     for first in np.flatnonzero(away & ~np.roll(away, 1)):
         last = int(first)
@@ -1955,7 +1953,8 @@ def _build(
         np.where(np.isfinite(get["h_acc"][kept]), get["h_acc"][kept], max_h_acc),
         np.where(np.isfinite(get["v_acc"][kept]), get["v_acc"][kept], max_v_acc),
     )
-    _refuse_interleaved(seconds[kept], east_of, north_of, get["altitude"][kept], accuracy, where)
+    lines = [data["numbers"][i] for i in kept]
+    _refuse_interleaved(seconds[kept], east_of, north_of, get["altitude"][kept], accuracy, where, lines)
     spikes = kept[_altitude_spikes(seconds[kept], get["altitude"][kept], get["v_acc"][kept], max_v_acc)]
     outside = np.setdiff1d(kept, spikes)
     h = get["altitude"]
@@ -2299,9 +2298,18 @@ class _Reach:
         out_of = fixes[fixes > far[0]]
         next_far = far[np.searchsorted(far, into + 1)]
         last_far = far[np.searchsorted(far, out_of) - 1]
-        gaps = np.concatenate(
-            [into[self.off(into, into + 1, next_far + 1) > 0.0], out_of[self.off(out_of + 1, out_of, last_far) > 0.0]]
+        # the run's fix beside the fix on its other side tells too, where the step's far fix is nearer that run fix
+        # than the fix across the step: a velocity glitch 40 m/s off on 2 fixes is within 11 g of the fix on the
+        # run's other side over the run's 0.4 s, not over the 0.2 s from its last fix
+        into_off = (self.off(into, into + 1, next_far + 1) > 0.0) | (
+            (self.off(into, next_far, next_far + 1) > 0.0)
+            & (self.distance(into + 1, next_far) < self.distance(into, into + 1))
         )
+        out_off = (self.off(out_of + 1, out_of, last_far) > 0.0) | (
+            (self.off(out_of + 1, last_far + 1, last_far) > 0.0)
+            & (self.distance(out_of, last_far + 1) < self.distance(out_of, out_of + 1))
+        )
+        gaps = np.concatenate([into[into_off], out_of[out_off]])
         return np.union1d(far, gaps)
 
 
@@ -2335,6 +2343,7 @@ def _refuse_interleaved(
     altitude: np.ndarray,
     accuracy: tuple[np.ndarray, np.ndarray],
     where: str,
+    lines: list[Any],
 ) -> None:
     """Refuse a log whose fixes jump back and forth between two places or levels: two recordings in one file.
 
@@ -2351,6 +2360,8 @@ def _refuse_interleaved(
         where they state none.
     where : str
         The file, quoted.
+    lines : list
+        The fixes' line (or GPX point) numbers in the file.
 
     Raises
     ------
@@ -2398,6 +2409,32 @@ def _refuse_interleaved(
     height = _Reach(t, (altitude,), accuracy[1])
     _refuse_runs(places, _sides_agree(places), _PLACES, (1000.0, "km"), where)
     _refuse_runs(height, _out_and_back(height), _LEVELS, (1.0, "m"), where)
+    _refuse_ends(places, _PLACES, (1000.0, "km"), where, lines)
+    _refuse_ends(height, _LEVELS, (1.0, "m"), where, lines)
+
+
+def _refuse_ends(reach: _Reach, what: str, unit: tuple[float, str], where: str, lines: list[Any]) -> None:
+    """Refuse a log whose end, beyond a step no body makes, is longer than a glitch: two recordings.
+
+    A run at an end of the log beyond such a step (:meth:`_Reach.far`),
+    beside a far longer stretch (:func:`_end_runs`), that holds more than
+    :data:`GLITCH_RUN` fixes, is no receiver's glitch (:func:`_ends_away`
+    drops the shorter), nor any body's path; the refusal names the line of
+    the fix after the step, `lines` the fixes' line numbers, and how far it
+    is from the fix before it in `unit` (:func:`_refuse_runs`).
+    """
+    for first, end, before in _end_runs(reach.far(), reach.t.size):
+        if end - first <= GLITCH_RUN:
+            continue
+        side = "first" if first == 0 else "last"
+        scale, name = unit
+        raise _interleaved(
+            where,
+            what,
+            f"the {side} {end - first} fixes of {reach.t.size} (a receiver's glitch is at most {GLITCH_RUN}) are cut "
+            f"off by a step of {float(reach.distance(before, before + 1)) / scale:.3g} {name} from line "
+            f"{lines[before]} to line {lines[before + 1]}, faster than {MAX_SPEED:g} m/s",
+        )
 
 
 #: What two recordings' positions and altitudes interleaved do (:func:`_refuse_interleaved`).
@@ -2597,13 +2634,28 @@ def _ends_away(steps: np.ndarray, size: int) -> np.ndarray:
     :data:`END_BODY` times as many (the larger body of fixes is the log).
     """
     out = np.zeros(size, dtype=bool)
-    if steps.size:
-        head, tail = int(steps[0]) + 1, size - 1 - int(steps[-1])  # fixes before the first step, after the last
-        inner = np.diff(steps).tolist()
-        if head <= GLITCH_RUN and (inner[0] if inner else size - head) >= END_BODY * head:
-            out[:head] = True
-        if tail <= GLITCH_RUN and (inner[-1] if inner else size - tail) >= END_BODY * tail:
-            out[size - tail :] = True
+    for first, end, _ in _end_runs(steps, size):
+        if end - first <= GLITCH_RUN:
+            out[first:end] = True
+    return out
+
+
+def _end_runs(steps: np.ndarray, size: int) -> list[tuple[int, int, int]]:
+    """The runs at the ends of `size` fixes beyond one of `steps`, beside :data:`END_BODY` times as many fixes.
+
+    `steps` as :func:`_ends_away` has them. Each run as its first fix, the
+    one after its last, and the fix before the step that cuts it off; the
+    stretch beside it runs to the next step or the other end.
+    """
+    if not steps.size:
+        return []
+    head, tail = int(steps[0]) + 1, size - 1 - int(steps[-1])  # fixes before the first step, after the last
+    inner = np.diff(steps).tolist()
+    out = []
+    if (inner[0] if inner else size - head) >= END_BODY * head:
+        out.append((0, head, head - 1))
+    if (inner[-1] if inner else size - tail) >= END_BODY * tail:
+        out.append((size - tail, size, size - tail - 1))
     return out
 
 
