@@ -1385,7 +1385,7 @@ def _programme_flight(plan: _Plan, values: dict[str, NDArray[np.float64]]) -> di
     states = np.asarray(flown(t))
     flight = {name: states[i] for i, name in enumerate(("x", "y", "z", "vx", "vy", "vz"))}
     flight["y"][-1] = plan.jump.ground_elevation  # the event's root, to the integrator's tolerance
-    psi = np.array([float(law.heading(float(when))) for when in t])
+    psi = np.asarray(law.heading(t), dtype=float)
     return {**values, **flight, "t": t, "psi": psi, "landing": landing}
 
 

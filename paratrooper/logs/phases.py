@@ -1665,10 +1665,10 @@ def _deploy_in_gap(track: Track, s: _Signals, a: int, canopy: int, exit_t: float
     else:
         td = 0.5 * (ta + tb)
     speed, fallen = vertical_fall(td - ta, va, vt, STANDARD_GRAVITY)
-    # the fixes before the gap may slow already, too little to be taken for an opening begun (_opening_begun):
-    # the opening may have begun with that slowing (bounded from the gap's start, the deploys of J3, J4, J6,
-    # 24-08-10 and the Loen wingsuit with a gap from 0.4-1.6 s after them were left out by 0.2-1.6 s)
-    # a fall's slowing (the speed falling, falling at EXIT_MIN_DOWN or more), up to OPENING_SEEN before the gap
+    # the fixes before the gap may slow already (a fall's speed falling), too little to be taken for an opening
+    # begun (_opening_begun): the opening may have begun with that slowing, up to OPENING_SEEN before the gap
+    # (bounded from the gap's start, the deploys of J3, J4, J6, 24-08-10 and the Loen wingsuit with a gap from
+    # 0.4-1.6 s after them were left out by 0.2-1.6 s)
     onset = _run_into(s, a, s.speed, rising=False, span=OPENING_SEEN, falling_only=True)
     earliest = _onset_bound(s, a, onset, int(np.searchsorted(t, exit_t)))
     return _Boundary(b, td, "in_gap", earliest, tb, float(h[a] - fallen), float(speed))

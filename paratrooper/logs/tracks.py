@@ -1653,7 +1653,7 @@ def _clock_resets(
 GLITCH_RUN = 20
 
 
-def _altitude_spikes(t: np.ndarray, altitude: np.ndarray, v_acc: np.ndarray, max_v_acc: float) -> np.ndarray:
+def _altitude_spikes(t: np.ndarray, altitude: np.ndarray, error: np.ndarray) -> np.ndarray:
     """Which fixes have an altitude no body can have reached: a run away from the fixes on both sides, faster than :data:`MAX_SPEED`.
 
     Parameters
@@ -1662,10 +1662,9 @@ def _altitude_spikes(t: np.ndarray, altitude: np.ndarray, v_acc: np.ndarray, max
         Times of the fixes, increasing [s].
     altitude : ndarray
         Their altitudes [m].
-    v_acc : ndarray
-        Their stated vertical accuracies [m] (NaN: `max_v_acc`).
-    max_v_acc : float
-        The largest vertical accuracy of a usable fix [m].
+    error : ndarray
+        Their stated vertical accuracies [m], a usable fix's largest where
+        they state none.
 
     Returns
     -------
@@ -1690,7 +1689,6 @@ def _altitude_spikes(t: np.ndarray, altitude: np.ndarray, v_acc: np.ndarray, max
         longer stretch (:func:`_ends_away`): no fix after them says the step
         was real.
     """
-    error = np.where(np.isfinite(v_acc), v_acc, max_v_acc)
     if t.size < 3:
         return np.zeros(t.size, dtype=bool)
     reach = _Reach(t, (altitude,), error)
@@ -1924,10 +1922,17 @@ def _build(
     # the clock set back is taken out first (or the log refused), so that the drop below, of a row at or
     # before the latest kept time, drops repeated and out-of-order fixes and never the rest of the log
     seconds = seconds.astype(float, copy=True)
-    vertical = np.where(np.isfinite(get["v_acc"][idx]), get["v_acc"][idx], max_v_acc)
+    # each fix's stated accuracies [m], a usable fix's largest where it states none
+    h_error = np.where(np.isfinite(get["h_acc"]), get["h_acc"], max_h_acc)
+    v_error = np.where(np.isfinite(get["v_acc"]), get["v_acc"], max_v_acc)
     again = _written_again(seconds[idx], np.column_stack([get[k][idx] for k in _MEASURED]))
     reset, resets, ahead = _clock_resets(
-        seconds[idx] - seconds[idx[0]], get["altitude"][idx], vertical, again, [data["numbers"][i] for i in idx], where
+        seconds[idx] - seconds[idx[0]],
+        get["altitude"][idx],
+        v_error[idx],
+        again,
+        [data["numbers"][i] for i in idx],
+        where,
     )
     seconds[idx] = reset + seconds[idx[0]]
     # Times must increase: rows dated ahead of their neighbours are dropped, then a row at or before the latest time
@@ -1949,16 +1954,13 @@ def _build(
     # before any fix is dropped as away from its neighbours: each of two recordings' fixes is away from the other's
     # one local frame for the reading's checks of positions: its scale is the first such fix's
     east_of, north_of = _east_north(get["lat"][kept], get["lon"][kept])
-    accuracy = (
-        np.where(np.isfinite(get["h_acc"][kept]), get["h_acc"][kept], max_h_acc),
-        np.where(np.isfinite(get["v_acc"][kept]), get["v_acc"][kept], max_v_acc),
-    )
     lines = [data["numbers"][i] for i in kept]
+    accuracy = (h_error[kept], v_error[kept])
     _refuse_interleaved(seconds[kept], east_of, north_of, get["altitude"][kept], accuracy, where, lines)
-    spikes = kept[_altitude_spikes(seconds[kept], get["altitude"][kept], get["v_acc"][kept], max_v_acc)]
+    spikes = kept[_altitude_spikes(seconds[kept], get["altitude"][kept], v_error[kept])]
     outside = np.setdiff1d(kept, spikes)
     h = get["altitude"]
-    height = _Reach(seconds, (h,), np.where(np.isfinite(get["v_acc"]), get["v_acc"], max_v_acc))
+    height = _Reach(seconds, (h,), v_error)
     for i in spikes:
         near = _neighbours(outside, i)  # the fixes on either side of the run the fix is in
         side = "above" if h[i] > h[near[0][0]] else "below"
@@ -1972,10 +1974,8 @@ def _build(
     still = keep[kept]
     kept = np.flatnonzero(keep)
     east, north = east_of[still], north_of[still]
-    far = _position_spikes(seconds[kept], east, north, get["h_acc"][kept], max_h_acc)
-    reach = _Reach(
-        seconds[kept], (east, north), np.where(np.isfinite(get["h_acc"][kept]), get["h_acc"][kept], max_h_acc)
-    )
+    far = _position_spikes(seconds[kept], east, north, h_error[kept])
+    reach = _Reach(seconds[kept], (east, north), h_error[kept])
     around = np.flatnonzero(~far)  # a spike is away from the fixes on both sides of its run, or on one at an end
     for j in np.flatnonzero(far).tolist():
         row = int(kept[j])
@@ -2391,10 +2391,11 @@ def _refuse_interleaved(
         A receiver's glitch is a fix or a few (:func:`_position_spikes` and
         :func:`_altitude_spikes` drop it).
     """
-    for axes, error, what, (scale, unit), off in (
-        ((east, north), accuracy[0], _PLACES, (1000.0, "km"), "from the fixes on both sides of them"),
-        ((altitude,), accuracy[1], _LEVELS, (1.0, "m"), "above or below both fixes beside them"),
-    ):
+    kinds = (
+        ((east, north), accuracy[0], _PLACES, (1000.0, "km"), "from the fixes on both sides of them", _sides_agree),
+        ((altitude,), accuracy[1], _LEVELS, (1.0, "m"), "above or below both fixes beside them", _out_and_back),
+    )
+    for axes, error, what, (scale, name), off, _ in kinds:
         bent = _Reach(t, axes, error, MAX_ACCELERATION)
         away = np.flatnonzero(_bent_away(bent))
         if _too_many(away.size, t.size):
@@ -2402,15 +2403,14 @@ def _refuse_interleaved(
             raise _interleaved(
                 where,
                 what,
-                f"{away.size} of {t.size} fixes are {apart:.3g} {unit} (median) {off}, further than "
+                f"{away.size} of {t.size} fixes are {apart:.3g} {name} (median) {off}, further than "
                 f"{MAX_ACCELERATION / STANDARD_GRAVITY:g} g bends a path off the line between those in that time",
             )
-    places = _Reach(t, (east, north), accuracy[0])
-    height = _Reach(t, (altitude,), accuracy[1])
-    _refuse_runs(places, _sides_agree(places), _PLACES, (1000.0, "km"), where)
-    _refuse_runs(height, _out_and_back(height), _LEVELS, (1.0, "m"), where)
-    _refuse_ends(places, _PLACES, (1000.0, "km"), where, lines)
-    _refuse_ends(height, _LEVELS, (1.0, "m"), where, lines)
+    reaches = [(_Reach(t, axes, error), what, unit, back) for axes, error, what, unit, _, back in kinds]
+    for reach, what, unit, back in reaches:
+        _refuse_runs(reach, back(reach), what, unit, where)
+    for reach, what, unit, _ in reaches:
+        _refuse_ends(reach, what, unit, where, lines)
 
 
 def _refuse_ends(reach: _Reach, what: str, unit: tuple[float, str], where: str, lines: list[Any]) -> None:
@@ -2563,9 +2563,7 @@ def _refuse_same_clock(
         )
 
 
-def _position_spikes(
-    t: np.ndarray, east: np.ndarray, north: np.ndarray, h_acc: np.ndarray, max_h_acc: float
-) -> np.ndarray:
+def _position_spikes(t: np.ndarray, east: np.ndarray, north: np.ndarray, error: np.ndarray) -> np.ndarray:
     """Which fixes have a position no body can have reached: glitches of the receiver.
 
     The horizontal counterpart of :func:`_altitude_spikes`. A fix away from
@@ -2584,14 +2582,14 @@ def _position_spikes(
     (:func:`_ends_away`). Many glitches, and longer runs, are two
     recordings interleaved, refused before this (:func:`_refuse_interleaved`).
     Bounds: :data:`MAX_SPEED` times the time between two fixes plus their
-    stated accuracies (`max_h_acc` [m] where they state none). Across a recording gap a glitch can be within that
+    stated horizontal accuracies (`error` [m], a usable fix's largest where
+    they state none). Across a recording gap a glitch can be within that
     of the fix before the gap (5 km off after a 12-s gap is 460 m/s): a
     step into a run across a gap is one no body makes when the run's first
     fix is further from the fix before the gap than the fix after the run
     is, by more than a body flies between those two, and so is a step out
     of a run across a gap after it (:meth:`_Reach.steps`).
     """
-    error = np.where(np.isfinite(h_acc), h_acc, max_h_acc)
     away = _away(t, east, north, error)
     out = np.zeros(t.size, dtype=bool)
     edges = np.flatnonzero(np.diff(np.concatenate([[0], away.astype(np.int8), [0]])))

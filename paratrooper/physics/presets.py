@@ -212,12 +212,20 @@ def canopy_descent(jump: Any) -> dict[str, Any]:
     }
     if name is not None:
         source = SOURCES[name]
-        # at another density the same descent is that of the mass scaled by the density ratio
-        equivalent = jump.jumper.mass * source.density / density
+        equivalent = _equivalent_mass(jump.jumper.mass, density, source.density)
         low, high = source.masses
         out["source"] = dataclasses.asdict(source)
         out["inside"] = bool(low * (1 - 1e-9) <= equivalent <= high * (1 + 1e-9))
     return out
+
+
+def _equivalent_mass(mass: float, density: float, source_density: float) -> float:
+    """The mass [kg] that descends in `source_density` [kg/m³] as `mass` [kg] does in `density` [kg/m³].
+
+    A steady descent holds ``m·g = ½ρ·C_D·S·v²``: at another density the same
+    descent is that of the mass scaled by the density ratio.
+    """
+    return mass * source_density / density
 
 
 def descent_text(descent: dict[str, Any]) -> str:
@@ -238,7 +246,7 @@ def descent_text(descent: dict[str, Any]) -> str:
         )
         if not descent["inside"]:
             # the test is on the mass that falls as this one does in the source's air, not the mass itself
-            equivalent = descent["mass"] * source["density"] / descent["density"]
+            equivalent = _equivalent_mass(descent["mass"], descent["density"], source["density"])
             if math.isclose(descent["density"], source["density"], rel_tol=1e-9):
                 text += "; this jump's mass is outside the masses the preset is set for"
             else:
