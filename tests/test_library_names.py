@@ -52,6 +52,21 @@ def test_a_2d_plot_given_a_3d_axes_names_ax(result):
         plot_ground_track(result, ax=ax)
 
 
+@pytest.mark.parametrize("projection", ["polar", "aitoff"])
+def test_a_2d_plot_given_a_curved_axes_names_ax_and_draws_nothing(result, projection):
+    # a polar Axes took x's metres for radians, and plot_ground_track drew 3 lines before matplotlib's own error
+    ax = Figure().add_subplot(projection=projection)
+    with pytest.raises(ParameterError, match=rf"^ax: must be a 2D Axes \(rectilinear\), got a '{projection}' one"):
+        plot_ground_track(result, ax=ax)
+    assert len(ax.lines) == 0
+
+
+def test_a_2d_plot_takes_a_plain_axes(result):
+    ax = Figure().add_subplot()
+    plot_ground_track(result, ax=ax)
+    assert len(ax.lines) > 0
+
+
 def test_a_3d_plot_given_a_2d_axes_names_ax(result):
     with pytest.raises(ParameterError, match=r"^ax: must be a 3D Axes"):
         plot_trajectory_3d(result, ax=Figure().add_subplot())

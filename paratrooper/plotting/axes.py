@@ -62,10 +62,13 @@ def draws(*kinds: type, three_d: bool = False) -> Callable[[F], F]:
 
     Handed another result (a dispersion's to :func:`plot_trajectory`, None,
     a string), a plot failed deep inside with an AttributeError; it is a
-    TypeError naming the argument. A 2D plot given a 3D Axes (or the
-    reverse, `three_d`) failed inside matplotlib (``Axes3D.quiver()``
-    missing arguments): a ParameterError naming ``ax``.
+    TypeError naming the argument. A 2D plot given any Axes but a
+    rectilinear one (a 3D, a polar, a map projection's) or a 3D plot given
+    a 2D one (`three_d`) is a ParameterError naming ``ax``, before anything
+    is drawn: a polar Axes took the metres of x for radians, a 3D one failed
+    inside matplotlib (``Axes3D.quiver()`` missing arguments).
     """
+    wanted_axes = "3d" if three_d else "rectilinear"
 
     def decorate(function: F) -> F:
         signature = inspect.signature(function)
@@ -81,12 +84,14 @@ def draws(*kinds: type, three_d: bool = False) -> Callable[[F], F]:
             ax = bound.arguments.get("ax")
             if ax is not None and not isinstance(ax, Axes):
                 raise TypeError(f"ax must be a matplotlib Axes or None, got {type(ax).__name__}")
-            if ax is not None and hasattr(ax, "zaxis") != three_d:
+            # an Axes' name is its projection's: "rectilinear" for plain 2D axes, "3d", "polar", "aitoff", ...
+            if ax is not None and getattr(ax, "name", None) != wanted_axes:
                 raise ParameterError(
                     "ax",
-                    "must be a 3D Axes (add_subplot(projection='3d'))"
+                    f"must be a 3D Axes (add_subplot(projection='3d')), got a {ax.name!r} one"
                     if three_d
-                    else "must be a 2D Axes, got a 3D one (plot_trajectory_3d draws in 3D)",
+                    else f"must be a 2D Axes (rectilinear), got a {ax.name!r} one"
+                    + (" (plot_trajectory_3d draws in 3D)" if ax.name == "3d" else ""),
                 )
             return function(*args, **kwargs)
 
