@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 from paratrooper.cli.main import main
-from paratrooper.cli.options import ASCII_FALLBACKS, ProgressLines, ascii_fallbacks
+from paratrooper.cli.options import ASCII_FALLBACKS, ProgressLines, announce, ascii_fallbacks
 from paratrooper.errors import OutputError, ParameterError
 from paratrooper.io.files import check_outputs, shown, write_output
 from paratrooper.validation import LIMITS, MAX_PROGRAMME_ROWS
@@ -159,6 +159,22 @@ def test_a_stream_that_can_write_a_degree_is_left_as_it_is(monkeypatch):
     monkeypatch.setattr(sys, "stdout", stream)
     ascii_fallbacks()
     assert stream.errors == "strict"
+
+
+def test_a_file_name_the_stream_cannot_write_is_announced_by_its_escapes(monkeypatch):
+    # the stream's ASCII spellings are the units': "wrote ? deg.json" named a file that does not exist
+    raw = io.BytesIO()
+    monkeypatch.setattr(sys, "stdout", io.TextIOWrapper(raw, encoding="ascii", write_through=True))
+    ascii_fallbacks()
+    announce("\u00e9\u00b0.json")
+    assert raw.getvalue().decode("ascii") == "wrote '\\xe9\\xb0.json'\n"
+
+
+def test_a_file_name_the_stream_can_write_is_announced_as_it_is(monkeypatch):
+    raw = io.BytesIO()
+    monkeypatch.setattr(sys, "stdout", io.TextIOWrapper(raw, encoding="utf-8", write_through=True))
+    announce("\u00e9\u00b0.json")
+    assert raw.getvalue().decode("utf-8") == "wrote \u00e9\u00b0.json\n"
 
 
 def test_every_fallback_is_ascii():

@@ -1864,13 +1864,22 @@ def announce(path: Any, stream: Any = None) -> None:
 
     `path` is the path the user gave, or a checked :class:`~paratrooper.io.files.Target`
     (the path as the user gave it; nothing for the standard output). The one ``wrote``
-    line of every subcommand.
+    line of every subcommand. A name the stream's encoding cannot write is
+    quoted with Python's escapes, which name the file written.
     """
     if path is not None and hasattr(path, "stream"):  # a Target
         path = None if path.path is None else (path.given or path.path)
     if path is None or str(path) == "-":
         return
-    print(f"wrote {path}", file=stream if stream is not None else sys.stdout)
+    stream = stream if stream is not None else sys.stdout
+    text = str(path)
+    try:
+        text.encode(getattr(stream, "encoding", None) or "ascii")
+    except (UnicodeEncodeError, LookupError):
+        # the stream's ASCII spellings are for the package's units: '°' in a file's name written " deg" named a
+        # file that does not exist; Python's escapes name the one written ('\xe9\xb0.json'), as bash's $'...' reads it
+        text = ascii(text)
+    print(f"wrote {text}", file=stream)
 
 
 def import_meanwhile(module: str) -> Callable[[], None]:
