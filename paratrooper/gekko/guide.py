@@ -567,6 +567,11 @@ def _flight_rates(jump: Any, law: GlideDrag, extra: bool) -> Any:
     return rates
 
 
+#: The longest step of scipy's flight of a canopy, in the drag's time constants (its steady sink over g) [-]: a
+#: ram-air's 90-degree turn took trial steps of 10 or more to overflow; at 2 to 6 its landing moves by under 1e-8 m.
+MAX_STEP_TIMES = 4.0
+
+
 def _fly_scipy(
     jump: Any, law: GlideDrag, start: State, knots: Sequence[float], rtol: float, atol: float, extra: bool = False
 ) -> tuple[float, Any]:
@@ -594,9 +599,23 @@ def _fly_scipy(
     vertical = steady_speed(jump.jumper.mass, jump.gravity, drag)
     horizon = 4.0 * (start.y - ground) / vertical + 60.0
     edges = sorted({float(k) for k in knots if start.t < k < start.t + horizon} | {start.t + horizon})
+    # steps within a few of the drag's time constants: DOP853's own, grown to seconds over a ram-air's steady
+    # glide, took a trial stage to 1e280 m/s (rejected, but with numpy's overflow warnings in the user's session)
+    first = vertical / jump.gravity
     pieces, t0 = [], start.t
     for t1 in edges:
-        sol = solve_ivp(rates, (t0, t1), state, method="DOP853", rtol=rtol, atol=atol, events=hit, dense_output=True)
+        sol = solve_ivp(
+            rates,
+            (t0, t1),
+            state,
+            method="DOP853",
+            rtol=rtol,
+            atol=atol,
+            events=hit,
+            dense_output=True,
+            first_step=min(first, t1 - t0),
+            max_step=MAX_STEP_TIMES * first,
+        )
         if sol.status < 0:
             raise SolveError(f"guidance of {jump.name!r}: scipy's flight failed: {sol.message}")
         pieces.append((t0, sol.t_events[0][0] if sol.t_events[0].size else t1, sol.sol))
