@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 import numbers
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any, TypeGuard
 
@@ -432,6 +432,32 @@ def check_limited(name: str, value: Any, unit: str | None = None, *, key: str | 
         allowed, got = exc.message.rsplit(", got ", 1)
         exactly = " or ".join(f"{v:g}" for v in limit.also)
         raise ParameterError(name, f"{allowed} or exactly {exactly}, got {got}") from None
+
+
+def check_point(name: str, value: Any, unit: str | None = None, *, key: str | None = None) -> tuple[float, float]:
+    """`value` as a point ``(x, z)`` on the ground: two numbers, each checked by :func:`check_limited`.
+
+    The one rule for every such point (a target, a start); a sequence or an
+    array of two, not a mapping, a set or a string.
+
+    Raises
+    ------
+    ParameterError
+        Naming `name`, if `value` is not two numbers each within the range
+        of :data:`LIMITS` ``[key or name]``.
+    """
+    import numpy as np
+
+    if isinstance(value, (str, bytes)) or not isinstance(value, (Sequence, np.ndarray)) or len(value) != 2:
+        text = shown(value)
+        raise ParameterError(name, f"must be two numbers (x, z) [{unit or _unit(name, key)}], got {text}")
+    x, z = (check_limited(name, value[i], unit, key=key) for i in range(2))
+    return x, z
+
+
+def _unit(name: str, key: str | None) -> str:
+    limit = LIMITS.get(key or name)
+    return "m" if limit is None else limit.unit
 
 
 def check_heading(name: str, value: Any) -> float:

@@ -12,9 +12,12 @@ from matplotlib.figure import Figure
 
 from paratrooper import simulate
 from paratrooper.errors import ParameterError
-from paratrooper.gekko.guide import Flight, descent, reachable_area
+from paratrooper.gekko.guide import Flight, descent, guide, reachable_area
+from paratrooper.io.geo import GeoPoint
 from paratrooper.physics.glide import MC6
 from paratrooper.physics.wind import UniformWind, VeeredWind
+from paratrooper.planning.plan import Sampling, plan_drop
+from paratrooper.planning.uncertainty import Normal
 from paratrooper.plotting.jump import plot_ground_track, plot_trajectory_3d
 from paratrooper.scenario.jump import Jump, Numerics
 
@@ -38,6 +41,31 @@ def test_a_scale_out_of_range_names_scale():
 def test_a_jumps_veer_out_of_range_still_names_wind_turn():
     with pytest.raises(ParameterError, match=r"^wind_turn: "):
         Jump(wind_x=3.0, wind_turn=360.0)
+
+
+@pytest.mark.parametrize("target", [{"x": 1.0, "z": 2.0}, {1.0, 2.0}, "12", (1.0,), (1.0, 2.0, 3.0)])
+def test_a_target_that_is_not_two_numbers_names_target(target):
+    # a mapping failed inside the guidance with a bare KeyError: 0
+    with pytest.raises(ParameterError, match=r"^target: must be two numbers \(x, z\) \[m\], got "):
+        guide(Flight.opening(MC6, 300.0), target)
+
+
+@pytest.mark.parametrize("zone", [300.0, "dz"])
+def test_a_drop_zone_that_is_no_drop_zone_names_drop_zone(zone):
+    # a radius alone, as --dz-radius takes it, failed on the float's missing check_holds
+    with pytest.raises(ParameterError, match=r"^drop_zone: must be a DropZone"):
+        plan_drop(Jump(), GeoPoint(45.0, 7.0), 30.0, drop_zone=zone, uncertainty={"wind_z": Normal(0.0, 1.0)})
+
+
+@pytest.mark.parametrize("uncertainty", [5, [("wind_z", Normal(0.0, 1.0))]])
+def test_an_uncertainty_that_is_no_mapping_names_uncertainty(uncertainty):
+    with pytest.raises(ParameterError, match=r"^uncertainty: must be a mapping of parameter names to distributions"):
+        Sampling(uncertainty=uncertainty)
+
+
+def test_a_sampling_that_is_no_sampling_names_sampling():
+    with pytest.raises(ParameterError, match=r"^sampling: must be a Sampling or None, got 5$"):
+        plan_drop(Jump(), GeoPoint(45.0, 7.0), 30.0, sampling=5)
 
 
 @pytest.fixture(scope="module")

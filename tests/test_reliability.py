@@ -87,8 +87,12 @@ def wait_for(condition, timeout=30.0):
     return False
 
 
+#: A long solve's heartbeat (``heartbeat``), every few seconds on a loaded machine: progress, not the error's line.
+HEARTBEAT = re.compile(r"^paratrooper: [\w -]+: still solving, \d+ s elapsed$")
+
+
 def one_line(stderr: str) -> str:
-    lines = stderr.strip().splitlines()
+    lines = [line for line in stderr.strip().splitlines() if not HEARTBEAT.match(line)]
     assert len(lines) == 1, stderr
     assert "Traceback" not in stderr
     return lines[0]

@@ -284,25 +284,11 @@ def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = No
         Naming the argument or the parameter.
     """
     from paratrooper.gekko.build import check_jump
-    from paratrooper.planning.uncertainty import parameter_name, polar_heading
+    from paratrooper.planning.uncertainty import check_uncertainty, polar_heading
     from paratrooper.validation import MAX_SEED, check_heading, shown
 
     check_jump(base, "base")  # the argument's name: "jump must be a paratrooper.Jump" named none of run_dispersion's
-    if not isinstance(uncertainty, Mapping):
-        raise ParameterError(
-            "uncertainty", f"must be a mapping of parameter names to distributions, got {shown(uncertainty)}"
-        )
-    for name, distribution in uncertainty.items():
-        if name != MEMBER and (not isinstance(name, str) or parameter_name(name, "uncertainty") != name):
-            raise ParameterError(
-                "uncertainty",
-                f"{name!r} is not a parameter that can vary: give it as {parameter_name(name, 'uncertainty')!r}",
-            )
-
-        if not isinstance(distribution, Distribution):
-            raise ParameterError(
-                f"uncertainty {name!r}", f"must be a Normal, Uniform or Choice distribution, got {shown(distribution)}"
-            )
+    check_uncertainty(uncertainty)
     if heading is not None:
         check_heading("heading", heading)
         if polar_heading(uncertainty, heading) is None:  # it was dropped without a word

@@ -27,7 +27,6 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from paratrooper.errors import ParameterError
 from paratrooper.planning.uncertainty import DISTRIBUTION_NAMES
 
 #: Statuses of a dispersion's sample: landed under the canopy, invalid inputs, solve failed, not landed
@@ -102,11 +101,9 @@ def cep(points: np.ndarray, center: np.ndarray) -> dict[str, float]:
 
 def check_target(target: Any) -> np.ndarray:
     """A footprint's target ``(x, z)`` [m] as an array, or a ParameterError naming ``target`` (LIMITS' range)."""
-    from paratrooper.validation import check_limited, shown
+    from paratrooper.validation import check_point
 
-    if isinstance(target, (str, bytes)) or not hasattr(target, "__len__") or len(target) != 2:
-        raise ParameterError("target", f"must be two numbers (x, z) [m], got {shown(target)}")
-    return np.array([check_limited("target", value) for value in target])
+    return np.array(check_point("target", target))
 
 
 def statistics(result: Landings, target: tuple[float, float] | None = None) -> dict[str, Any]:

@@ -100,7 +100,7 @@ from paratrooper.physics.glide import FOOT, KNOT
 from paratrooper.physics.presets import canopy_descent
 from paratrooper.planning.footprint import STATUSES
 from paratrooper.records import ReadOnly
-from paratrooper.validation import LIMITS, check_limited, check_runner, check_whole
+from paratrooper.validation import LIMITS, check_limited, check_runner, check_whole, shown
 
 if TYPE_CHECKING:
     from paratrooper.planning.dispersion import DispersionResult
@@ -432,6 +432,16 @@ class Sampling:
     progress: Callable[[int], None] | None = None
 
     def __post_init__(self) -> None:
+        from paratrooper.planning.uncertainty import check_uncertainty
+
+        if self.drop_zone is not None and not isinstance(self.drop_zone, DropZone):
+            # a radius alone, as --dz-radius takes it, failed on a float's missing check_holds
+            raise ParameterError(
+                "drop_zone",
+                f"must be a DropZone (DropZone(radius=...) or a polygon) or None, got {shown(self.drop_zone)}",
+            )
+        if self.uncertainty is not None:
+            check_uncertainty(self.uncertainty)
         check_whole("samples", self.samples)
         if self.workers is not None:
             check_whole("workers", self.workers)
@@ -440,6 +450,8 @@ class Sampling:
     @classmethod
     def given(cls, sampling: Sampling | None, keywords: dict[str, Any]) -> Sampling:
         """`sampling` (default: none) with `keywords` replacing its fields; another name is a TypeError, as in a call."""
+        if sampling is not None and not isinstance(sampling, Sampling):
+            raise ParameterError("sampling", f"must be a Sampling or None, got {shown(sampling)}")
         return dataclasses.replace(sampling if sampling is not None else cls(), **keywords)
 
 

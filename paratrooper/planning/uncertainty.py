@@ -205,6 +205,32 @@ _CLASSES = {"normal": Normal, "uniform": Uniform, "choice": Choice}
 DISTRIBUTION_NAMES = {cls: name for name, cls in _CLASSES.items()}
 
 
+def check_uncertainty(uncertainty: Any) -> None:
+    """Refuse `uncertainty` unless it maps names of parameters that can vary (or :data:`MEMBER`) to distributions.
+
+    The one check of a dispersion's and a plan's `uncertainty` argument.
+
+    Raises
+    ------
+    ParameterError
+        Naming ``uncertainty`` (or the entry) and what it must be.
+    """
+    if not isinstance(uncertainty, Mapping):
+        raise ParameterError(
+            "uncertainty", f"must be a mapping of parameter names to distributions, got {shown(uncertainty)}"
+        )
+    for name, distribution in uncertainty.items():
+        if name != MEMBER and (not isinstance(name, str) or parameter_name(name, "uncertainty") != name):
+            raise ParameterError(
+                "uncertainty",
+                f"{name!r} is not a parameter that can vary: give it as {parameter_name(name, 'uncertainty')!r}",
+            )
+        if not isinstance(distribution, Distribution):
+            raise ParameterError(
+                f"uncertainty {name!r}", f"must be a Normal, Uniform or Choice distribution, got {shown(distribution)}"
+            )
+
+
 def parameter_name(text: str, where: str = "vary") -> str:
     """A parameter's name from an option spelling (``wind-x``) or a field name (``wind_x``); `where` names an error."""
     name = text.strip().replace("-", "_")

@@ -28,7 +28,7 @@ from paratrooper.errors import ParameterError
 from paratrooper.physics.atmosphere import ATMOSPHERES, TabulatedAtmosphere
 from paratrooper.physics.gravity import GRAVITY_MODELS
 from paratrooper.physics.wind import WIND_PROFILES
-from paratrooper.validation import LIMITS, check_limited, check_whole, is_real
+from paratrooper.validation import LIMITS, check_limited, check_point, check_whole, is_real
 
 __all__ = [
     "ALTERNATIVES",
@@ -160,7 +160,7 @@ class Parameter:
                 raise ParameterError(self.name, f"must be one of {', '.join(allowed)}, got {value!r}")
             return value
         if self.count > 1:
-            return self._check_point(value)
+            return check_point(self.name, value, self.unit)
         if self.kind == "whole":
             return check_whole(self.name, value)
         if self.kind != "number" or self.own_check:
@@ -179,12 +179,6 @@ class Parameter:
             rule, got = exc.message.rsplit(", got ", 1)
             word, stands = self.word
             raise ParameterError(self.name, f"{rule}, or {word!r} (in a TOML file also {stands}), got {got}") from None
-
-    def _check_point(self, value: Any) -> tuple[float, ...]:
-        """`value` as a point ``(x, z)``: two numbers, each in this parameter's range."""
-        if isinstance(value, (str, bytes)) or not hasattr(value, "__len__") or len(value) != self.count:
-            raise ParameterError(self.name, f"must be two numbers (x, z) [{self.unit}], got {value!r}")
-        return tuple(check_limited(self.name, value[i], self.unit) for i in range(self.count))
 
 
 def worded(values: dict[str, Any]) -> dict[str, Any]:
