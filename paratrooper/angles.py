@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["compass", "signed"]
+__all__ = ["compass", "side_of_track", "signed"]
 
 
 def compass(degrees: Any) -> Any:
@@ -28,3 +28,16 @@ def compass(degrees: Any) -> Any:
 def signed(degrees: Any) -> Any:
     """`degrees` in ``[-180, 180)`` [deg]: a turn, a difference of directions, a longitude."""
     return compass(np.asarray(degrees, dtype=float) + 180.0) - 180.0
+
+
+def side_of_track(degrees: float) -> str:
+    """A direction from the track [deg, +z (right) positive] in words: ``"at 59.9 deg left of track"``.
+
+    A direction left of the track was printed as ``-59.9 deg right of track``.
+    """
+    turn = float(signed(degrees))
+    if abs(turn) < 0.05:
+        return "along the track"
+    if abs(turn) > 179.95:
+        return "back along the track"
+    return f"at {abs(turn):.1f} deg {'right' if turn > 0 else 'left'} of track"

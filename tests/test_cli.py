@@ -53,11 +53,11 @@ BAD = [
     (["--mass", "0"], "--mass: must be a finite number >= 0.1 and <= 20000 [kg]"),
     (["--altitude", "inf"], "--altitude: must be a finite number > 0 and <= 50000 [m]"),
     (["--drag-open", "nan"], "--drag-open: must be a finite number >= 0.001 and <= 10000 [kg/m]"),
-    (["--gravity", "heavy"], "argument --gravity: must be a number, got 'heavy'"),
+    (["--gravity", "heavy"], "--gravity: must be a number, got 'heavy'"),
     (["--deploy-time", "95"], "--deploy-time: must be before the end of the simulation"),
     (["--deploy-time", "-1"], "--deploy-time: must be a finite number >= 0 and <= 20000 [s]"),
     (["--duration", "0"], "--duration: must be a finite number > 0 and <= 20000 [s]"),
-    (["--fidelity", "exact"], "argument --fidelity: invalid choice: 'exact'"),
+    (["--fidelity", "exact"], "--fidelity: invalid choice: 'exact'"),
     (["--output-step", "0"], "--output-step: must be a finite number >= 0.05 and <= 3600 [s]"),
     (["--wings"], "unrecognized arguments: --wings"),
     # an abbreviation is no option: one that works today is ambiguous tomorrow
@@ -80,10 +80,13 @@ WHOLE_BAD = [
     ),
     (["--canopy-diameter", "7"], "--canopy-cd: canopy_diameter and canopy_cd go together"),
     (["--canopy-diameter", "7", "--canopy-cd", "0.56", "--drag-open", "10"], "--drag-open: give exactly one of"),
-    (["--atmosphere", "mars"], "argument --atmosphere: invalid choice"),
+    (["--atmosphere", "mars"], "--atmosphere: invalid choice"),
     (["--atmosphere", "isa"], "--atmosphere: 'isa' applies to drag given as areas"),
     (["--fill-time", "auto"], "--fill-time: 'auto' needs the canopy size"),
-    (["--duration", "forever"], "argument --duration: must be a number or 'ground'"),
+    (["--duration", "forever"], "--duration: must be a number or 'ground'"),
+    # 1e400, a typo for 1e4, ran to the ground: the command line's word for it is 'ground'
+    (["--duration", "1e400"], "--duration: must be a finite number or 'ground', got '1e400'"),
+    (["--duration", "inf"], "--duration: must be a finite number or 'ground', got 'inf'"),
 ]
 
 
@@ -283,4 +286,4 @@ def test_every_integer_option_refuses_a_non_number_with_one_message(command, opt
         main([command, option, "2.5"])
     assert stop.value.code == 2
     err = capsys.readouterr().err.strip()
-    assert err.endswith(f"argument {option}: must be a whole number, got '2.5'"), err
+    assert err.endswith(f"{option}: must be a whole number, got '2.5'"), err

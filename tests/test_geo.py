@@ -278,3 +278,20 @@ def test_a_position_given_as_text_is_said_to_be_no_number():
         ParameterError, match=r"^lon: must be a number, a longitude from -180 to 180 \[degrees\], got '6.99'$"
     ):
         check_longitude("lon", "6.99")
+
+
+@pytest.mark.parametrize(
+    ("degrees", "said"),
+    [
+        (-59.9, "at 59.9 deg left of track"),  # it was "-59.9 deg right of track"
+        (59.9, "at 59.9 deg right of track"),
+        (300.1, "at 59.9 deg left of track"),
+        (0.0, "along the track"),
+        (180.0, "back along the track"),
+        (-179.9, "at 179.9 deg left of track"),
+    ],
+)
+def test_a_direction_from_the_track_says_left_or_right(degrees, said):
+    from paratrooper.angles import side_of_track
+
+    assert side_of_track(degrees) == said

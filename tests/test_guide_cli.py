@@ -277,7 +277,7 @@ def test_workers_without_a_reachable_area_are_refused(monkeypatch, capsys):
         main(["guide", "--open-altitude", "1000", "--target", "1", "1", "--workers", "3"])
     assert caught.value.code == 2
     assert _error_line(capsys) == (
-        "paratrooper guide: error: argument --workers: is for --reachable-area, which is not given: "
+        "paratrooper: error: --workers: is for --reachable-area, which is not given: "
         "give --reachable-area too, or leave --workers out"
     )
 

@@ -36,21 +36,19 @@ def parse_refused(argv: list[str], capsys) -> str:
     [
         (
             ["size", "--mass", "80", "--mass", "90"],
-            "paratrooper size: error: argument --mass: given twice (--mass 80, then --mass 90): give it once",
+            "paratrooper: error: --mass: given twice (--mass 80, then --mass 90): give it once",
         ),
         (
             ["size", "--mass=80", "--mass", "90"],
-            "paratrooper size: error: argument --mass: given twice (--mass 80, then --mass 90): give it once",
+            "paratrooper: error: --mass: given twice (--mass 80, then --mass 90): give it once",
         ),
         (
             ["simulate", "--wind-x", "3", "--heading", "10", "--heading", "20"],
-            "paratrooper simulate: error: argument --heading: given twice (--heading 10, then --heading 20): "
-            "give it once",
+            "paratrooper: error: --heading: given twice (--heading 10, then --heading 20): give it once",
         ),
         (
             ["plan", "--target", "45", "7", "--target-at", "46", "7", "--heading", "3"],
-            "paratrooper plan: error: argument --target-at: given twice (--target 45 7, then --target-at 46 7): "
-            "give it once",
+            "paratrooper: error: --target-at: given twice (--target 45 7, then --target-at 46 7): give it once",
         ),
     ],
 )
@@ -335,7 +333,7 @@ def test_a_scale_of_a_varied_wind_is_taken():
 def test_a_number_is_typed_in_plain_digits(typed, capsys):
     # Python's float() reads these as numbers nobody typed: 10, 80, 80
     line = parse_refused(["size", "--mass", typed], capsys)
-    assert line == f"paratrooper size: error: argument --mass: must be a number, got {typed!r}"
+    assert line == f"paratrooper: error: --mass: must be a number, got {typed!r}"
 
 
 LOEN = str(Path(__file__).resolve().parent / "data" / "skyderby-loen-jump.CSV")
@@ -419,8 +417,7 @@ def test_a_figure_format_without_figures_is_refused(argv, capsys, no_solve):  # 
     # the format of files nobody asked for: it wrote nothing and said nothing
     line = parse_refused(argv, capsys)
     assert line.endswith(
-        "error: argument --figure-format: is for --figures, which is not given: "
-        "give --figures too, or leave --figure-format out"
+        "error: --figure-format: is for --figures, which is not given: give --figures too, or leave --figure-format out"
     )
 
 

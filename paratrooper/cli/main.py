@@ -150,6 +150,8 @@ def summary_table(result) -> str:
     Every column is as wide as its widest cell, with two spaces between
     columns, so that large values never run together.
     """
+    from paratrooper.angles import side_of_track
+
     j = result.jump
     axes = ("x", "y", "z") if j.has_cross_range else ("x", "y")
     speeds = ("vx", "vy", "vz") if j.has_cross_range else ("vx", "vy")
@@ -171,7 +173,7 @@ def summary_table(result) -> str:
         land = result.landing
         note = f"drift {land.drift:.2f} m"
         if j.has_cross_range:
-            note += f" at {math.degrees(math.atan2(land.z, land.x)):.1f} deg right of track"
+            note += f" {side_of_track(math.degrees(math.atan2(land.z, land.x)))}"
         row("landing", _state(result, -1), f"{note}, speed {land.speed:.3f} m/s")
     else:
         row("end", result.final, "(not landed)")
@@ -472,10 +474,10 @@ def _dispatch(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
 
 def _failed(exc: Exception) -> int:
     """One line for the user about `exc`; returns the exit status."""
-    from paratrooper.cli.options import EXIT_SOLVE, EXIT_USAGE, option_name
+    from paratrooper.cli.options import EXIT_SOLVE, EXIT_USAGE, error_line, option_name
 
     if isinstance(exc, ParameterError):
-        print(f"paratrooper: error: {option_name(exc.parameter)}: {_short(exc.message)}", file=sys.stderr)
+        print(error_line(option_name(exc.parameter), _short(exc.message)), file=sys.stderr)
         return EXIT_SOLVE if isinstance(exc, OutputError) else EXIT_USAGE  # a refused write follows the work
     if isinstance(exc, SolveError):
         from paratrooper.cli.options import solve_failure

@@ -151,6 +151,20 @@ def ascii_fallbacks() -> None:
                 reconfigure(errors=FALLBACK_HANDLER)
 
 
+#: How every refusal of the command line begins.
+ERROR_PREFIX = "paratrooper: error: "
+
+
+def error_line(option: str | None, message: str) -> str:
+    """The one line of a refusal: ``paratrooper: error: OPTION: MESSAGE`` (without an option, the message alone).
+
+    The parser's own refusals (a word where a number goes, an option given
+    twice) and the package's (a number out of its range, a file that does
+    not exist) alike.
+    """
+    return f"{ERROR_PREFIX}{option}: {message}" if option else f"{ERROR_PREFIX}{message}"
+
+
 class Parser(argparse.ArgumentParser):
     """An argument parser whose errors exit with :data:`EXIT_USAGE`, which reads ``-inf`` as a value and ``''`` as no path.
 
@@ -184,7 +198,14 @@ class Parser(argparse.ArgumentParser):
         message = " ".join(message.split())
         if message.startswith("unrecognized arguments:"):
             message += _whole_names(self, message.split(":", 1)[1].split(), getattr(self, "_words", []))
-        self.exit(EXIT_USAGE, f"{self.prog}: error: {message[:300]}\n")
+        # argparse's "argument --mass: ..." in the one form of every refusal (error_line), so that a script
+        # finds "paratrooper: error: --mass:" whether the word or its range was refused
+        option, said = message.removeprefix("argument ").partition(": ")[::2]
+        if message.startswith("argument ") and said:
+            message = error_line(option, said)
+        else:
+            message = error_line(None, message)
+        self.exit(EXIT_USAGE, message[: 300 + len(ERROR_PREFIX)] + "\n")
 
 
 #: The actions an option may be given more than once to: each use adds to the last (``--vary``, ``--file``).
@@ -665,9 +686,13 @@ def _number_or(word: str, value: Any):
         if text == word:
             return value
         try:
-            return float(plain(text))
+            number = float(plain(text))
         except ValueError:
             raise argparse.ArgumentTypeError(f"must be a number or '{word}', got {text[:40]!r}") from None
+        if not math.isfinite(number):
+            # the word is what the command line takes for its value: 1e400, a typo for 1e4, ran to the ground
+            raise argparse.ArgumentTypeError(f"must be a finite number or '{word}', got {text[:40]!r}")
+        return number
 
     return parse
 
