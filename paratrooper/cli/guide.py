@@ -231,13 +231,14 @@ def _report(canopy: Any, flight: Any, result: Any, area: Any, frame: Any = None,
     true = 0.0 if frame is None else frame.heading  # headings are printed true on the map
     unit = "deg" if frame is None else "deg true"
     x0, z0 = flight.start
-    where = f"({x0:g}, {z0:g}) m" if frame is None else _where(frame, x0, z0)[4:]
+    # fixed decimals, as every other length of the report: a scenario's opening printed (401.558, -8.85598) m
+    where = f"({_shown(x0, 2):.2f}, {_shown(z0, 2):.2f}) m" if frame is None else _where(frame, x0, z0)[4:]
     lines = [] if jump is None else [jump]
     lines += [
         f"canopy {canopy.name}: airspeed {v:.2f} m/s, sink {s:.2f} m/s (glide ratio {v / s:.2f}) "
         f"at {canopy.reference_density:g} kg/m³, turn rate up to {canopy.max_turn_rate:g} deg/s",
-        f"opening {flight.height:g} m above the ground at {where}, "
-        f"heading {flight.heading if frame is None else compass(true + flight.heading):g} {unit}"
+        f"opening {flight.height:.2f} m above the ground at {where}, "
+        f"heading {_degrees(flight.heading if frame is None else true + flight.heading):.1f} {unit}"
         + ("" if frame is None else f"; local x toward {frame.heading:g} deg true, z to its right"),
     ]
     if result is not None:
