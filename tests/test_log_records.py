@@ -286,9 +286,11 @@ def test_a_step_of_the_altitude_is_kept(tmp_path):
     assert read_track(spiked(tmp_path, {i: 2000.0 for i in range(20, 50)})).size == 50
 
 
-def test_a_fix_away_from_its_neighbours_within_what_a_logger_records_is_kept(tmp_path):
-    # 90 m in 0.2 s is 450 m/s, under the 500 m/s a receiver records
-    assert read_track(spiked(tmp_path, {20: 90.0})).size == 50
+def test_a_fix_away_from_its_neighbours_within_what_a_logger_records_but_off_its_velocity_is_dropped(tmp_path):
+    # 90 m in 0.2 s is 450 m/s, under the 500 m/s a receiver records, but its velD says it fell on: it was kept
+    track = read_track(spiked(tmp_path, {20: 90.0}))
+    assert track.size == 49
+    assert any("off the logged velocity" in n.message for n in track.notes)
 
 
 # -- $UNIT lines: one per record type, as $COL lines ------------------------------------------------------

@@ -56,7 +56,7 @@ def test_the_refusal_of_an_end_names_the_lines_of_the_step(tmp_path, what, end):
     assert f"from line {before} to line {after}" in message
 
 
-@pytest.mark.parametrize(("what", "far"), [("position", "3.3"), ("altitude", "2.5e+03 m")])
+@pytest.mark.parametrize(("what", "far"), [("position", "3.3"), ("altitude", "2500 m")])
 def test_the_refusal_of_an_end_says_how_far_the_step_is(tmp_path, what, far):
     # 0.03 degrees of latitude is 3.34 km; the fixes' own motion over 0.2 s at the landing is metres
     message = refusal(damaged(tmp_path, end_rows("last", LONGER), what))

@@ -149,7 +149,9 @@ class TrackNote:
         ``"clock"`` (a jump of the logger's clock, forward or back, taken out of the times),
         ``"truncated"``, ``"derived"``, ``"units"`` (columns converted from
         the units their units row gives), ``"mismatch"`` (the positions or
-        the altitude and the logged velocity disagree), ``"sensor"`` or ``"ignored"``.
+        the altitude and the logged velocity disagree), ``"step"`` (steps of the
+        positions or the altitude off the logged velocity, kept: :func:`_stray_notes`),
+        ``"sensor"`` or ``"ignored"``.
     message : str
         One line saying what and where.
     rows : int
@@ -804,11 +806,15 @@ def _gpx_point_numbers(point: re.Match[str]) -> str:
     return tag + body
 
 
+#: Words of the reasons (:class:`_Dropped`) for rows dropped as values no body or receiver makes, not misread.
+_IMPOSSIBLE = ("no logger", "no body", "logged velocity", "path does not follow")
+
+
 def _dropped_notes(dropped: _Dropped) -> list[TrackNote]:
     """One note per reason rows were dropped while reading: ``"impossible"`` values, the rest ``"malformed"``."""
     return [
         TrackNote(
-            "impossible" if "no logger" in reason or "no body" in reason else "malformed",
+            "impossible" if any(word in reason for word in _IMPOSSIBLE) else "malformed",
             f"{counted(n, 'row')} dropped {reason} (first: {detail})",
             int(n),
         )
@@ -1653,7 +1659,13 @@ def _clock_resets(
 GLITCH_RUN = 20
 
 
-def _altitude_spikes(t: np.ndarray, altitude: np.ndarray, error: np.ndarray) -> np.ndarray:
+def _altitude_spikes(
+    t: np.ndarray,
+    altitude: np.ndarray,
+    error: np.ndarray,
+    rates: tuple[np.ndarray, ...] | None = None,
+    rate_error: np.ndarray | None = None,
+) -> np.ndarray:
     """Which fixes have an altitude no body can have reached: a run away from the fixes on both sides, faster than :data:`MAX_SPEED`.
 
     Parameters
@@ -1665,6 +1677,11 @@ def _altitude_spikes(t: np.ndarray, altitude: np.ndarray, error: np.ndarray) -> 
     error : ndarray
         Their stated vertical accuracies [m], a usable fix's largest where
         they state none.
+    rates, rate_error : optional
+        The logged velocity along the altitude, as a one-tuple (minus
+        velD) [m/s], and the fixes' stated speed accuracies [m/s]: a step
+        off it (:meth:`_Reach.strays`) bounds a run too (30 m up for 2 s
+        and back, within a body's reach, where velD says the body fell on).
 
     Returns
     -------
@@ -1691,7 +1708,7 @@ def _altitude_spikes(t: np.ndarray, altitude: np.ndarray, error: np.ndarray) -> 
     """
     if t.size < 3:
         return np.zeros(t.size, dtype=bool)
-    reach = _Reach(t, (altitude,), error)
+    reach = _Reach(t, (altitude,), error, rates=rates, rate_error=rate_error)
     return _runs_away(reach) | _ends_away(reach.far(), t.size)
 
 
@@ -1717,12 +1734,17 @@ def _out_and_back(reach: _Reach) -> Callable[[int, int], bool]:
     than `reach`'s rate times the time between its two fixes plus their
     errors, or, across a recording gap, further from the fix across it
     than the fix on the run's other side is, by more than that between
-    those two), while the fixes on its two sides agree within the same
-    bound.
+    those two, or off the logged velocity: :meth:`_Reach.strays`), while
+    the fixes on its two sides agree (:meth:`_Reach.agree`). The directions
+    are the steps' beyond the logged velocity (:meth:`_Reach.drift`, the
+    steps themselves without it): a velocity glitch the coordinate does not
+    follow is off it the same way on every step, a glitch of the coordinate
+    out and back.
     """
-    (values,) = reach.axes
-    way = np.sign(np.diff(values))
-    return lambda k, m: bool(way[k] == -way[m]) and not reach.apart(k, m + 1) > 0.0
+    steps = np.arange(reach.t.size - 1)
+    (drift,) = reach.drift(steps, steps + 1)
+    way = np.sign(drift)
+    return lambda k, m: bool(way[k] == -way[m]) and reach.agree(k, m + 1)
 
 
 def _excursions(
@@ -1788,9 +1810,12 @@ class _Spike:
     rate: float
     start: int
     end: int
+    off: float = math.nan
 
 
-def _velocity_spikes(t: np.ndarray, velocity: np.ndarray, s_acc: np.ndarray, rate: Any) -> list[_Spike]:
+def _velocity_spikes(
+    t: np.ndarray, velocity: np.ndarray, s_acc: np.ndarray, rate: Any, follows: _Reach | None = None
+) -> list[_Spike]:
     """The runs of fixes whose velocity component no body reaches between its neighbours, and the path does not follow.
 
     Parameters
@@ -1827,6 +1852,18 @@ def _velocity_spikes(t: np.ndarray, velocity: np.ndarray, s_acc: np.ndarray, rat
         12-s gap may be 650 m/s off a reading at its end, over the 0.2 s
         from it to the fix after it 11 m/s). A run the path follows, or
         without a coordinate to tell, is kept.
+
+        With `follows`, the coordinate's reach with this velocity as its
+        rate (:class:`_Reach`), also each run of fixes that every step to,
+        through and from is off the logged velocity the same way
+        (:meth:`_Reach.strays`) while each reading is off the mean of the
+        two neighbours' the way that explains it, by more than
+        :data:`ACCURACY_SIGMAS` times their stated accuracies: the
+        coordinate follows the neighbours and none of the run's readings (a
+        glitch of 100 m/s on 3 fixes of a 1-Hz log is within the 431 m/s
+        that 11 g changes a velocity in the 4 s across it, but 50 to 100 m
+        off the altitude on each of its 4 steps, where 11 g makes 27 m of
+        a step of 1 s). The spike's `off` is the largest such step's [m].
     """
     reach = _Reach(t, (velocity,), s_acc, MAX_ACCELERATION)
     # a run of any glitch's length: the path's check below tells a glitch from a velocity the body had
@@ -1849,6 +1886,111 @@ def _velocity_spikes(t: np.ndarray, velocity: np.ndarray, s_acc: np.ndarray, rat
         bound = 0.5 * MAX_ACCELERATION * (t[end] - t[start]) + s_acc[first : last + 1] + error
         if math.isfinite(moved) and bool(np.all(np.abs(velocity[first : last + 1] - moved) > bound)):
             out.append(_Spike(int(first), last, before, after, moved, start, end))
+    return out + (_strayed_runs(t, s_acc, rate, follows) if follows is not None else [])
+
+
+def _strayed_runs(t: np.ndarray, s_acc: np.ndarray, rate: Any, follows: _Reach) -> list[_Spike]:
+    """The runs of readings of `follows`' rate that its coordinate does not follow: :func:`_velocity_spikes`' second kind.
+
+    Each run's every step, from the fix before it to the one after, is off
+    the logged velocity (:meth:`_Reach.strays`), all the same way, and each
+    reading is off the mean of the two neighbours' the way that explains
+    the steps, by more than :data:`ACCURACY_SIGMAS` times the reading's
+    stated accuracy (`s_acc` [m/s]) and the neighbours' mean one: a step of
+    the coordinate itself is off it on its two sides the opposite ways, a
+    jump of the receiver's solution on one step. At most :data:`GLITCH_RUN`
+    fixes; `rate` as :func:`_velocity_spikes` has it.
+    """
+    if follows.rates is None:
+        return []
+    (logged,) = follows.rates
+    strays = follows.strays()
+    if strays.size < 2:
+        return []
+    (drift,) = follows.drift(strays, strays + 1)
+    out = []
+    # chains of consecutive strays: a break in the numbering, or in the sign, ends one
+    breaks = np.flatnonzero((np.diff(strays) != 1) | (np.diff(np.sign(drift)) != 0)) + 1
+    for chain, way in zip(np.split(strays, breaks), np.split(np.sign(drift), breaks), strict=True):
+        before, after = int(chain[0]), int(chain[-1]) + 1
+        if chain.size < 2 or after - before - 1 > GLITCH_RUN:
+            continue
+        run = np.arange(before + 1, after)
+        # a reading above its neighbours carries the coordinate further than it moved: a step off it downwards
+        beside = 0.5 * (logged[before] + logged[after])
+        spread = ACCURACY_SIGMAS * (s_acc[run] + 0.5 * (s_acc[before] + s_acc[after]))
+        if not bool(np.all(-way[0] * (logged[run] - beside) > spread)):
+            continue
+        off = float(np.max(np.abs(follows.drift(chain, chain + 1)[0])))
+        out.append(_Spike(int(run[0]), int(run[-1]), before, after, float(rate(before, after)), before, after, off))
+    return out
+
+
+def _logged_velocity(
+    data: dict[str, Any], get: dict[str, np.ndarray], rows: np.ndarray
+) -> tuple[tuple[np.ndarray, ...] | None, tuple[np.ndarray, ...] | None]:
+    """The logged velocity of fixes `rows` along the positions and along the altitude [m/s], None where not logged.
+
+    Along the positions velE and velN (east and north, as :func:`_east_north`
+    orders them); along the altitude minus velD, or minus a Skyderby log's
+    v_speed (km/h, positive down). `get` holds the log's columns.
+    """
+    horizontal = None
+    if data.get("vel_north") is not None and data.get("vel_east") is not None:
+        horizontal = (get["vel_east"][rows], get["vel_north"][rows])
+    vertical = None
+    if data.get("vel_down") is not None:
+        vertical = (-get["vel_down"][rows],)
+    elif data.get("v_speed") is not None:
+        vertical = (-get["v_speed"][rows] / KMH,)
+    return horizontal, vertical
+
+
+def _stray_notes(
+    t: np.ndarray,
+    place: tuple[np.ndarray, np.ndarray],
+    altitude: np.ndarray,
+    accuracy: tuple[np.ndarray, np.ndarray],
+    velocity: tuple[tuple[np.ndarray, ...] | None, tuple[np.ndarray, ...] | None, np.ndarray],
+    t0: float,
+) -> list[TrackNote]:
+    """Notes of the kept fixes' steps off the logged velocity (:meth:`_Reach.strays`), kept: one per coordinate.
+
+    Such a step that comes back is a glitch's, dropped, or two recordings',
+    refused (:func:`_altitude_spikes`, :func:`_refuse_interleaved`); one that
+    does not may be the receiver's solution jumping as it reacquires
+    satellites, and the log after it as true as before: which side is right
+    no fix tells, so both are kept, and said. `t` are the fixes' times [s]
+    (`t0` the first valid fix's), `place` their east and north [m]
+    (:func:`_east_north`), `accuracy` their horizontal and vertical errors
+    [m], `velocity` as :func:`_refuse_interleaved` takes it.
+    """
+    horizontal, vertical, s_acc = velocity
+    out = []
+    for axes, error, rates, what, rate in (
+        (place, accuracy[0], horizontal, "positions step", "horizontal velocity"),
+        ((altitude,), accuracy[1], vertical, "altitude steps", "vertical speed"),
+    ):
+        if rates is None or t.size < 2:
+            continue
+        reach = _Reach(t, axes, error, rates=rates, rate_error=s_acc)
+        strays = reach.strays()
+        if not strays.size:
+            continue
+        drift = reach.drift(strays, strays + 1)
+        off = np.sqrt(sum(axis**2 for axis in drift))
+        worst = int(strays[np.argmax(off)])
+        out.append(
+            TrackNote(
+                "step",
+                f"the {what} {counted(strays.size, 'time')} off the logged {rate}, by more than "
+                f"{ACCURACY_SIGMAS:g} times their stated accuracies, up to {float(off.max()):.0f} m at "
+                f"t = {t[worst] - t0:.1f} s: kept (a receiver's solution may jump as it reacquires)",
+                int(strays.size),
+                float(t[strays[0]] - t0),
+                float(t[strays[-1] + 1] - t0),
+            )
+        )
     return out
 
 
@@ -1925,6 +2067,7 @@ def _build(
     # each fix's stated accuracies [m], a usable fix's largest where it states none
     h_error = np.where(np.isfinite(get["h_acc"]), get["h_acc"], max_h_acc)
     v_error = np.where(np.isfinite(get["v_acc"]), get["v_acc"], max_v_acc)
+    s_error = np.where(np.isfinite(get["s_acc"]), get["s_acc"], max_s_acc)
     again = _written_again(seconds[idx], np.column_stack([get[k][idx] for k in _MEASURED]))
     reset, resets, ahead = _clock_resets(
         seconds[idx] - seconds[idx[0]],
@@ -1956,8 +2099,11 @@ def _build(
     east_of, north_of = _east_north(get["lat"][kept], get["lon"][kept])
     lines = [data["numbers"][i] for i in kept]
     accuracy = (h_error[kept], v_error[kept])
-    _refuse_interleaved(seconds[kept], east_of, north_of, get["altitude"][kept], accuracy, where, lines)
-    spikes = kept[_altitude_spikes(seconds[kept], get["altitude"][kept], v_error[kept])]
+    velocity = _logged_velocity(data, get, kept)
+    _refuse_interleaved(
+        seconds[kept], east_of, north_of, get["altitude"][kept], accuracy, where, lines, (*velocity, s_error[kept])
+    )
+    spikes = kept[_altitude_spikes(seconds[kept], get["altitude"][kept], v_error[kept], velocity[1], s_error[kept])]
     outside = np.setdiff1d(kept, spikes)
     h = get["altitude"]
     height = _Reach(seconds, (h,), v_error)
@@ -1969,12 +2115,14 @@ def _build(
         ]
         way = _one_side(height, i, near)
         across = None if way is None else (way, f"{height.distance(near[0][0], near[1][0]):.0f} m")
-        _note_away(dropped, data, kind, i, f"altitude {h[i]:g} m is", said, across)
+        strayed = _strayed_away(height, i, near, across, "vertical speed")
+        _note_away(dropped, data, kind, i, f"altitude {h[i]:g} m is", said, across, strayed)
     keep[spikes] = False
     still = keep[kept]
     kept = np.flatnonzero(keep)
     east, north = east_of[still], north_of[still]
-    far = _position_spikes(seconds[kept], east, north, h_error[kept])
+    horizontal = _logged_velocity(data, get, kept)[0]
+    far = _position_spikes(seconds[kept], east, north, h_error[kept], horizontal, s_error[kept])
     reach = _Reach(seconds[kept], (east, north), h_error[kept])
     around = np.flatnonzero(~far)  # a spike is away from the fixes on both sides of its run, or on one at an end
     for j in np.flatnonzero(far).tolist():
@@ -1986,9 +2134,10 @@ def _build(
         ]
         way = _one_side(reach, j, near)
         across = None if way is None else (way, f"{reach.distance(near[0][0], near[1][0]) / 1000.0:.3g} km")
-        _note_away(dropped, data, kind, row, "position", said, across)
+        strayed = _strayed_away(reach, j, near, across, "horizontal velocity")
+        _note_away(dropped, data, kind, row, "position", said, across, strayed)
         keep[row] = False
-    keep[_drop_velocity_spikes(data, get, seconds, keep, max_s_acc, kind, dropped)] = False
+    keep[_drop_velocity_spikes(data, get, seconds, keep, max_s_acc, kind, dropped, (h_error, v_error))] = False
     notes += _dropped_notes(dropped) + resets
     t0 = seconds[np.flatnonzero(keep)[0]]
     t_all = seconds - t0
@@ -2022,6 +2171,15 @@ def _build(
         # with too few readable rows is
         lost = [note.message for note in notes if note.rows and note.kind != "ignored"]
         raise _too_few(where, int(keep.sum()), rows, "data rows are valid fixes", lost)
+    rows_kept = np.flatnonzero(keep)
+    notes += _stray_notes(
+        seconds[rows_kept],
+        _east_north(get["lat"][rows_kept], get["lon"][rows_kept]),
+        get["altitude"][rows_kept],
+        (h_error[rows_kept], v_error[rows_kept]),
+        (*_logged_velocity(data, get, rows_kept), s_error[rows_kept]),
+        t0,
+    )
     t, clock = _clock_jumps(t_all[keep], get["altitude"][keep], get["v_acc"][keep], max_v_acc)
     notes += clock
     if utc is not None:
@@ -2137,6 +2295,23 @@ def _one_side(reach: _Reach, j: int, near: list[tuple[int, str]]) -> str | None:
     return beyond[0] if len(near) == 2 and len(beyond) == 1 else None
 
 
+def _strayed_away(
+    reach: _Reach, j: int, near: list[tuple[int, str]], across: tuple[str, str] | None, rate: str
+) -> str | None:
+    """How a glitch's fix `j` is away from its neighbours `near` when no faster than a body: off the logged `rate`.
+
+    None when it is further from each than a body gets (:meth:`_Reach.apart`),
+    or from the one of `across` (:func:`_one_side`): the run it is in was
+    found by steps off the logged velocity (:meth:`_Reach.strays`).
+    """
+    if across is not None or all(reach.apart(j, k) > 0.0 for k, _ in near):
+        return None
+    return (
+        f"off the logged {rate} into and out of its run by more than {ACCURACY_SIGMAS:g} times the stated "
+        "accuracies, and back"
+    )
+
+
 def _note_away(
     dropped: _Dropped,
     data: dict[str, Any],
@@ -2145,22 +2320,29 @@ def _note_away(
     what: str,
     said: list[str],
     across: tuple[str, str] | None = None,
+    strayed: str | None = None,
 ) -> None:
     """Add the row `row` to `dropped` as a fix no body reaches: `what` it holds, `said`, how far from each neighbour.
 
     Faster than :data:`MAX_SPEED` from each neighbour; with `across`, from
     the one on its side (:func:`_one_side`) only, which is as far from the
-    other as its second item says.
+    other as its second item says; with `strayed`, as it says
+    (:func:`_strayed_away`).
     """
     line = data["numbers"][row]
-    if across is None:
+    if strayed is not None:
+        away = strayed
+    elif across is None:
         away = f"faster than {MAX_SPEED:g} m/s {'both ways' if len(said) == 2 else 'from it'}"
     else:
         way, apart = across
         other = "before" if way == "after" else "after"
         away = f"faster than {MAX_SPEED:g} m/s from the one {way}, which is {apart} from the one {other}"
     where = "point" if kind == "gpx" else "line"
-    dropped.add("with a value no logger can record", line, f"{where} {line}: {what} {' and '.join(said)}: {away}")
+    reason = (
+        "as a glitch off the logged velocity and back" if strayed is not None else "with a value no logger can record"
+    )
+    dropped.add(reason, line, f"{where} {line}: {what} {' and '.join(said)}: {away}")
 
 
 def _east_north(lat: np.ndarray, lon: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -2193,13 +2375,19 @@ class _Reach:
     :data:`MAX_ACCELERATION` [m/s²] for how far a path bends
     (:meth:`bends`); or one component of their velocity [m/s], with `rate`
     :data:`MAX_ACCELERATION`.
-    `error` is each fix's, in the unit of `axes`.
+    `error` is each fix's, in the unit of `axes`. With `rates`, the logged
+    velocity along each axis (velE and velN for east and north, minus velD
+    for the altitude) [m/s], and `rate_error` each fix's stated speed
+    accuracy (sAcc) [m/s], a step is also held against the logged velocity
+    (:meth:`strayed`): one GNSS solution gives both.
     """
 
     t: np.ndarray
     axes: tuple[np.ndarray, ...]
     error: np.ndarray
     rate: float = MAX_SPEED
+    rates: tuple[np.ndarray, ...] | None = None
+    rate_error: np.ndarray | None = None
 
     def distance(self, a: Any, b: Any) -> Any:
         """How far apart fixes `a` and `b` (indices or arrays) are, over all the axes [their unit]."""
@@ -2268,6 +2456,101 @@ class _Reach:
         fixes = np.arange(self.t.size - 1)
         return np.flatnonzero(self.apart(fixes, fixes + 1) > 0.0)
 
+    @cached_property
+    def _far(self) -> np.ndarray:
+        """:meth:`far`, once."""
+        return self.far()
+
+    @cached_property
+    def _carried(self) -> tuple[list[np.ndarray], np.ndarray, np.ndarray]:
+        """From the first fix to each: how far the logged velocity carries each axis, and that distance's bound.
+
+        The trapezoid of the two fixes' velocities over each step, summed
+        [m]; zero without `rates` (the step is then the coordinate's own).
+        The bound [m], summed over the steps: a velocity that changes at
+        most :data:`MAX_ACCELERATION` is within ``A·Δt²/4`` of the trapezoid
+        over ``Δt`` (the trapezoid rule's error for a Lipschitz integrand,
+        0.11 m over 0.2 s, 27 m over 1 s), plus :data:`ACCURACY_SIGMAS`
+        times the two fixes' mean stated speed accuracy over ``Δt``. Third,
+        how many steps from the first fix to each have no velocity: such a
+        step carries nothing, and no bound spans it.
+        """
+        steps = np.diff(self.t)
+        if self.rates is None or self.rate_error is None:
+            return [np.zeros(self.t.size) for _ in self.axes], np.zeros(self.t.size), np.arange(self.t.size)
+        carried = [0.5 * (v[1:] + v[:-1]) * steps for v in self.rates]
+        speed = 0.5 * (self.rate_error[1:] + self.rate_error[:-1])
+        bound = 0.25 * MAX_ACCELERATION * steps**2 + ACCURACY_SIGMAS * speed * steps
+        unknown = ~np.isfinite(bound)
+        for step in carried:
+            unknown |= ~np.isfinite(step)
+        # kept out of the sums, which would carry a NaN to every later fix
+        moved = [np.concatenate([[0.0], np.cumsum(np.where(unknown, 0.0, step))]) for step in carried]
+        total = np.concatenate([[0.0], np.cumsum(np.where(unknown, 0.0, bound))])
+        return moved, total, np.concatenate([[0], np.cumsum(unknown)])
+
+    def drift(self, a: Any, b: Any) -> list[Any]:
+        """How far each axis moved from fix `a` to fix `b` beyond what the logged velocity carries it [its unit].
+
+        The step itself without `rates`; NaN where a coordinate or a
+        velocity is NaN.
+        """
+        moved, _, _ = self._carried
+        return [axis[b] - axis[a] - (carried[b] - carried[a]) for axis, carried in zip(self.axes, moved, strict=True)]
+
+    def strayed(self, a: Any, b: Any) -> Any:
+        """How much further fix `b` is from fix `a` than the logged velocity carries a body between them.
+
+        The distance over all the axes between where fix `b` is and where
+        the logged velocity from fix `a` puts it (:meth:`drift`), less its
+        bound (:attr:`_carried`) and :data:`ACCURACY_SIGMAS` times the two
+        fixes' errors; NaN without `rates`, or where one is NaN. `a` < `b`:
+        over one step, a step the body did not make (two recordings
+        interleaved in blocks 30 m apart are 150 m/s apart over 0.2 s,
+        within :data:`MAX_SPEED`, where the logged velocity says the body
+        moved a few metres); over a run, whether the fixes either side of it
+        agree with the velocity logged along it.
+        """
+        drift = self.drift(a, b)
+        off = np.abs(drift[0])
+        for axis in drift[1:]:
+            off = np.hypot(off, axis)
+        _, bound, unknown = self._carried
+        out = off - (bound[b] - bound[a] + ACCURACY_SIGMAS * (self.error[a] + self.error[b]))
+        return np.where(unknown[b] > unknown[a], np.nan, out)
+
+    def strays(self) -> np.ndarray:
+        """The steps between neighbours off the logged velocity (:meth:`strayed`): the fix before each (increasing).
+
+        None without `rates`. A step the body did not make, however near
+        :data:`MAX_SPEED`. Measured on the fixes read from the real logs:
+        no step of the nine shared FlySight logs and their excerpts is off
+        by more than 0.12 of the bound in altitude (0.10 horizontally) at
+        their 5 Hz, 0.29 (0.24) thinned to 1 Hz; of Skyderby's 21 scanner
+        logs, which mostly state no accuracies (so 50 m and 5 m/s), 0.45 at
+        their rates (0.93 over a 2-s step of one, its canopy swoop) and 0.64
+        thinned. Blocks 30 m higher are off by 30 m, about 5 times the
+        bound on the Loen log (its vAcc about 0.9 m).
+        """
+        fixes = np.arange(self.t.size - 1)
+        return np.flatnonzero(self.strayed(fixes, fixes + 1) > 0.0)
+
+    def agree(self, k: int, m: int) -> bool:
+        """Whether the fixes `k` and `m` (`k` < `m`) either side of a run agree, as the run's two steps need.
+
+        Within a body's reach of each other (:meth:`apart`); and, when the
+        step after `k` or before `m` is only off the logged velocity
+        (:meth:`strays`, not beyond a body's reach: :meth:`far`), within the
+        logged velocity's reach along the run too (:meth:`strayed`): two
+        steps that do not come back (a receiver's jumps as it reacquires)
+        bound no run.
+        """
+        if self.apart(k, m) > 0.0:
+            return False
+        if np.isin([k, m - 1], self._far).all() or self.rates is None:
+            return True
+        return not self.strayed(k, m) > 0.0
+
     def leaves(self, a: Any, j: Any, b: Any) -> Any:
         """Whether the step from fix `a` to fix `j` is one no body makes, fix `b` on `j`'s other side.
 
@@ -2293,7 +2576,7 @@ class _Reach:
         fixes = np.arange(self.t.size - 1)
         far = self.far()
         if not far.size:
-            return far
+            return self.strays()
         into = fixes[fixes < far[-1]]
         out_of = fixes[fixes > far[0]]
         next_far = far[np.searchsorted(far, into + 1)]
@@ -2310,7 +2593,7 @@ class _Reach:
             & (self.distance(out_of, last_far + 1) < self.distance(out_of, out_of + 1))
         )
         gaps = np.concatenate([into[into_off], out_of[out_off]])
-        return np.union1d(far, gaps)
+        return np.union1d(np.union1d(far, gaps), self.strays())
 
 
 def _away(t: np.ndarray, east: np.ndarray, north: np.ndarray, error: np.ndarray) -> np.ndarray:
@@ -2344,6 +2627,7 @@ def _refuse_interleaved(
     accuracy: tuple[np.ndarray, np.ndarray],
     where: str,
     lines: list[Any],
+    velocity: tuple[tuple[np.ndarray, ...] | None, tuple[np.ndarray, ...] | None, np.ndarray] | None = None,
 ) -> None:
     """Refuse a log whose fixes jump back and forth between two places or levels: two recordings in one file.
 
@@ -2362,6 +2646,11 @@ def _refuse_interleaved(
         The file, quoted.
     lines : list
         The fixes' line (or GPX point) numbers in the file.
+    velocity : tuple, optional
+        The logged velocity along the positions (velE, velN) and along the
+        altitude (minus velD) [m/s], each None where the log has none, and
+        the fixes' stated speed accuracies [m/s], to hold the steps against
+        (:meth:`_Reach.strays`).
 
     Raises
     ------
@@ -2386,7 +2675,10 @@ def _refuse_interleaved(
           fixes longer than a glitch (:data:`GLITCH_RUN`), or to more runs
           than :func:`_too_many` allows, each no longer than the stretches of
           the log either side of it (:func:`_refuse_runs`: two logs
-          interleaved in blocks of time).
+          interleaved in blocks of time), in steps beyond a body's reach or
+          off the logged velocity (:meth:`_Reach.strays`: blocks 30 m higher
+          or 50 m north, 150 to 250 m/s over 0.2 s, where velD, velN and
+          velE say the body moved a few metres).
 
         A receiver's glitch is a fix or a few (:func:`_position_spikes` and
         :func:`_altitude_spikes` drop it).
@@ -2399,14 +2691,18 @@ def _refuse_interleaved(
         bent = _Reach(t, axes, error, MAX_ACCELERATION)
         away = np.flatnonzero(_bent_away(bent))
         if _too_many(away.size, t.size):
-            apart = float(np.median(bent.beside(away - 1, away, away + 1))) / scale
+            apart = float(np.median(bent.beside(away - 1, away, away + 1)))
             raise _interleaved(
                 where,
                 what,
-                f"{away.size} of {t.size} fixes are {apart:.3g} {name} (median) {off}, further than "
+                f"{away.size} of {t.size} fixes are {_length(apart, (scale, name))} (median) {off}, further than "
                 f"{MAX_ACCELERATION / STANDARD_GRAVITY:g} g bends a path off the line between those in that time",
             )
-    reaches = [(_Reach(t, axes, error), what, unit, back) for axes, error, what, unit, _, back in kinds]
+    horizontal, vertical, s_acc = velocity if velocity is not None else (None, None, None)
+    reaches = [
+        (_Reach(t, axes, error, rates=rates, rate_error=s_acc), what, unit, back)
+        for (axes, error, what, unit, _, back), rates in zip(kinds, (horizontal, vertical), strict=True)
+    ]
     for reach, what, unit, back in reaches:
         _refuse_runs(reach, back(reach), what, unit, where)
     for reach, what, unit, _ in reaches:
@@ -2427,12 +2723,11 @@ def _refuse_ends(reach: _Reach, what: str, unit: tuple[float, str], where: str, 
         if end - first <= GLITCH_RUN:
             continue
         side = "first" if first == 0 else "last"
-        scale, name = unit
         raise _interleaved(
             where,
             what,
             f"the {side} {end - first} fixes of {reach.t.size} (a receiver's glitch is at most {GLITCH_RUN}) are cut "
-            f"off by a step of {float(reach.distance(before, before + 1)) / scale:.3g} {name} from line "
+            f"off by a step of {_length(float(reach.distance(before, before + 1)), unit)} from line "
             f"{lines[before]} to line {lines[before + 1]}, faster than {MAX_SPEED:g} m/s",
         )
 
@@ -2440,6 +2735,17 @@ def _refuse_ends(reach: _Reach, what: str, unit: tuple[float, str], where: str, 
 #: What two recordings' positions and altitudes interleaved do (:func:`_refuse_interleaved`).
 _PLACES = "positions jump back and forth between two places"
 _LEVELS = "altitude jumps back and forth between two levels"
+
+
+def _length(metres: float, unit: tuple[float, str]) -> str:
+    """`metres` in `unit` (metres in one, its name) as a refusal prints it: ``2500 m``, ``3.34 km``.
+
+    Metres whole, kilometres to three figures; never in exponent notation
+    (``2.5e+03 m``).
+    """
+    scale, name = unit
+    value = metres / scale
+    return f"{value:.0f} {name}" if scale == 1.0 or abs(value) >= 100.0 else f"{value:.3g} {name}"
 
 
 def _too_many(count: int, size: int) -> bool:
@@ -2497,16 +2803,25 @@ def _refuse_runs(
     lengths = [end - first for first, end in runs]
     if not (lengths and max(lengths) > GLITCH_RUN) and not _too_many(len(runs), reach.t.size):
         return
-    jumps = [float(reach.distance(k - 1, k)) for first, end in runs for k in (first, end)]
+    edges = np.array([k - 1 for first, end in runs for k in (first, end)])
     sizes = f"{min(lengths)} to {max(lengths)}" if min(lengths) < max(lengths) else f"{lengths[0]}"
     glitch = f" (a receiver's glitch is at most {GLITCH_RUN})" if max(lengths) > GLITCH_RUN else ""
-    scale, name = unit
+    if np.isin(edges, reach.far()).all():
+        jumps, how = reach.distance(edges, edges + 1), f"faster than {MAX_SPEED:g} m/s both ways"
+    else:
+        # steps within a body's reach: how far they are off the logged velocity is what tells them
+        drift = reach.drift(edges, edges + 1)
+        jumps = np.sqrt(sum(axis**2 for axis in drift))
+        how = (
+            f"in steps off the logged velocity by more than {ACCURACY_SIGMAS:g} times their stated accuracies "
+            f"and what {MAX_ACCELERATION / STANDARD_GRAVITY:g} g changes it in a step"
+        )
     raise _interleaved(
         where,
         what,
         f"{sum(lengths)} of {reach.t.size} fixes, in {counted(len(runs), 'run')} of {sizes} fixes{glitch}, are "
-        f"{float(np.median(jumps)) / scale:.3g} {name} (median) from the fixes on both sides of their runs, which "
-        f"agree, faster than {MAX_SPEED:g} m/s both ways",
+        f"{_length(float(np.median(jumps)), unit)} (median) from the fixes on both sides of their runs, which "
+        f"agree, {how}",
     )
 
 
@@ -2563,7 +2878,14 @@ def _refuse_same_clock(
         )
 
 
-def _position_spikes(t: np.ndarray, east: np.ndarray, north: np.ndarray, error: np.ndarray) -> np.ndarray:
+def _position_spikes(
+    t: np.ndarray,
+    east: np.ndarray,
+    north: np.ndarray,
+    error: np.ndarray,
+    rates: tuple[np.ndarray, ...] | None = None,
+    rate_error: np.ndarray | None = None,
+) -> np.ndarray:
     """Which fixes have a position no body can have reached: glitches of the receiver.
 
     The horizontal counterpart of :func:`_altitude_spikes`. A fix away from
@@ -2588,7 +2910,10 @@ def _position_spikes(t: np.ndarray, east: np.ndarray, north: np.ndarray, error: 
     step into a run across a gap is one no body makes when the run's first
     fix is further from the fix before the gap than the fix after the run
     is, by more than a body flies between those two, and so is a step out
-    of a run across a gap after it (:meth:`_Reach.steps`).
+    of a run across a gap after it (:meth:`_Reach.steps`). With `rates`
+    (velE and velN [m/s]) and `rate_error` (sAcc [m/s]), a run of several
+    fixes between two steps off the logged velocity (:meth:`_Reach.strays`),
+    whose sides agree with it along the run, is one too.
     """
     away = _away(t, east, north, error)
     out = np.zeros(t.size, dtype=bool)
@@ -2598,7 +2923,7 @@ def _position_spikes(t: np.ndarray, east: np.ndarray, north: np.ndarray, error: 
             out[first:end:2] = True
     if t.size < 3:
         return out
-    reach = _Reach(t, (east, north), error)
+    reach = _Reach(t, (east, north), error, rates=rates, rate_error=rate_error)
     # single fixes away are the odd-run rule's above; NaN positions make no step: a fix without one is neither track
     runs = _between_steps(reach.steps(), t.size, _sides_agree(reach), shortest=2)
     return out | runs | _ends_away(reach.far(), t.size)
@@ -2608,9 +2933,10 @@ def _sides_agree(reach: _Reach) -> Callable[[int, int], bool]:
     """Whether the fixes either side of a run between two of `reach`'s steps agree: :func:`_excursions`' ``back``.
 
     The positions' out and back (:func:`_position_spikes`): fixes ``k`` and
-    ``m + 1`` within a body's reach of each other (:meth:`_Reach.apart`).
+    ``m + 1`` within a body's reach of each other, and of the logged
+    velocity's where it matters (:meth:`_Reach.agree`).
     """
-    return lambda k, m: not reach.apart(k, m + 1) > 0.0
+    return lambda k, m: reach.agree(k, m + 1)
 
 
 #: How many times as many fixes as a run at an end of the log the stretch beside it must hold for the run to be a
@@ -2665,17 +2991,25 @@ def _drop_velocity_spikes(
     max_s_acc: float,
     kind: str,
     dropped: _Dropped,
+    errors: tuple[np.ndarray, np.ndarray],
 ) -> np.ndarray:
     """The rows among `keep` whose logged velocity no body reaches between its neighbours, each added to `dropped`.
 
     Each component (velN, velE, and velD or a Skyderby log's v_speed) is
     held against its own coordinate's rate (:func:`_velocity_spikes`): the
-    positions' north and east, the altitude's descent. `get` holds the
-    log's columns (NaN where it has none), `seconds` the rows' times [s].
+    positions' north and east, the altitude's descent; and against its
+    coordinate's every step (:func:`_strayed_runs`). `get` holds the
+    log's columns (NaN where it has none), `seconds` the rows' times [s],
+    `errors` the rows' horizontal and vertical accuracies [m], a usable
+    fix's largest where they state none.
     """
     kept = np.flatnonzero(keep)
     t, h, lat, lon = seconds[kept], get["altitude"][kept], get["lat"][kept], get["lon"][kept]
     s_acc = np.where(np.isfinite(get["s_acc"][kept]), get["s_acc"][kept], max_s_acc)
+    east, north = _east_north(lat, lon)
+    # each component's coordinate, its errors, and the sign that makes the component that coordinate's rate
+    coordinates = {"north": (north, errors[0][kept], 1.0), "east": (east, errors[0][kept], 1.0)}
+    coordinates["down"] = (h, errors[1][kept], -1.0)
 
     def descent(a: int, b: int) -> float:
         """The altitude's rate of descent from fix `a` to fix `b` [m/s]."""
@@ -2696,11 +3030,29 @@ def _drop_velocity_spikes(
     components = {"vel_north": (along(1), "north"), "vel_east": (along(0), "east"), down: (descent, "down")}
     written = data["written_units"][0] if data.get("written_units") is not None else {}
     where = "point" if kind == "gpx" else "line"
-    found: dict[int, str] = {}
+    found: dict[int, tuple[str, str]] = {}
     for key, (rate, way) in components.items():
         velocity = get[key][kept] / (KMH if key == "v_speed" else 1.0)
-        for spike in _velocity_spikes(t, velocity, s_acc, rate):
+        coordinate, error, sign = coordinates[way]
+        follows = _Reach(t, (coordinate,), error, rates=(sign * velocity,), rate_error=s_acc)
+        for spike in _velocity_spikes(t, velocity, s_acc, rate, follows):
             a, b = spike.before, spike.after
+            path = "altitude's" if way == "down" else f"positions' {way}"
+            if math.isfinite(spike.off):
+                for i in range(spike.first, spike.last + 1):
+                    found.setdefault(
+                        i,
+                        (
+                            "with a velocity its path does not follow",
+                            f"{where} {data['numbers'][kept[i]]}: {_column_name(written, key)} {velocity[i]:.1f} m/s "
+                            f"is {abs(velocity[i] - velocity[a]):.1f} m/s off the fix {t[i] - t[a]:.1f} s before and "
+                            f"{abs(velocity[b] - velocity[i]):.1f} m/s off the one {t[b] - t[i]:.1f} s after, and the "
+                            f"{path} steps from the one to the other are up to {spike.off:.0f} m off the logged "
+                            f"velocity, more than {ACCURACY_SIGMAS:g} times their stated accuracies and what "
+                            f"{MAX_ACCELERATION / STANDARD_GRAVITY:g} g changes it in a step allow",
+                        ),
+                    )
+                continue
             times, span = "those times", "across them"
             if (spike.start, spike.end) != (a, b):
                 # the neighbour across a recording gap is within 11 g of the run: the other one tells
@@ -2714,15 +3066,18 @@ def _drop_velocity_spikes(
                 path = "altitude's descent" if way == "down" else f"positions' rate {way}"
                 found.setdefault(
                     i,
-                    f"{where} {data['numbers'][kept[i]]}: "
-                    f"{_column_name(written, key)} {velocity[i]:.1f} m/s is "
-                    f"{abs(velocity[i] - velocity[a]):.1f} m/s off the fix {t[i] - t[a]:.1f} s before and "
-                    f"{abs(velocity[b] - velocity[i]):.1f} m/s off the one {t[b] - t[i]:.1f} s after, more than "
-                    f"{MAX_ACCELERATION / STANDARD_GRAVITY:g} g changes a velocity in {times}, and the {path} "
-                    f"{span} is {spike.rate:.1f} m/s",
+                    (
+                        "with a velocity no body reaches between its neighbours",
+                        f"{where} {data['numbers'][kept[i]]}: "
+                        f"{_column_name(written, key)} {velocity[i]:.1f} m/s is "
+                        f"{abs(velocity[i] - velocity[a]):.1f} m/s off the fix {t[i] - t[a]:.1f} s before and "
+                        f"{abs(velocity[b] - velocity[i]):.1f} m/s off the one {t[b] - t[i]:.1f} s after, more than "
+                        f"{MAX_ACCELERATION / STANDARD_GRAVITY:g} g changes a velocity in {times}, and the {path} "
+                        f"{span} is {spike.rate:.1f} m/s",
+                    ),
                 )
-    for i, detail in sorted(found.items()):
-        dropped.add("with a velocity no body reaches between its neighbours", data["numbers"][kept[i]], detail)
+    for i, (reason, detail) in sorted(found.items()):
+        dropped.add(reason, data["numbers"][kept[i]], detail)
     return kept[sorted(found)]
 
 
