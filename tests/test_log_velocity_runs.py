@@ -93,3 +93,32 @@ def test_two_velocity_glitches_before_a_recording_gap_are_dropped_and_nothing_el
     glitches = [338, 339]
     track = read_track(gap_log(tmp_path, "velD", GAP_OFF, glitches))
     np.testing.assert_array_equal(track.utc, gap_times(glitches))
+
+
+# -- runs of moderate velocity glitches: the path, over the whole run, does not follow them -------------------
+
+#: A moderate glitch [m/s]: 30 m/s in 0.2 s is 15 g, but on a 5-Hz log it moves the altitude 3 to 6 m a step,
+#: within three of the excerpt's stated vertical accuracies (about 0.9 m each); over a run of two, 12 m.
+MODERATE = 30.0
+
+
+@pytest.mark.parametrize("count", [2, 5, 10, GLITCH_RUN])
+@pytest.mark.parametrize(("column", "by"), [("velD", MODERATE), ("velD", -MODERATE), ("velN", MODERATE)])
+def test_a_run_of_moderate_velocity_glitches_the_path_does_not_follow_is_dropped_and_nothing_else(
+    tmp_path, column, by, count
+):
+    # kept, 2 to 20 readings of velD 30-60 m/s high made J3's peak vertical speed 86 to 116 m/s for 57
+    rows = range(380, 380 + count)
+    _, lines = base_parts()
+    path = written(tmp_path, [changed(row, column, by) if i in rows else row for i, row in enumerate(lines)], "v.CSV")
+    np.testing.assert_array_equal(read_track(path).utc, expected_times(rows))
+
+
+def test_a_run_of_moderate_velocity_glitches_is_noted_as_a_velocity_its_path_does_not_follow(tmp_path):
+    rows = range(380, 382)
+    _, lines = base_parts()
+    path = written(tmp_path, [changed(row, "velD", MODERATE) if i in rows else row for i, row in enumerate(lines)])
+    notes = [n for n in read_track(path).notes if n.kind == "impossible"]
+    assert [(n.rows, n.message.split(" (first:")[0]) for n in notes] == [
+        (2, "2 rows dropped with a velocity its path does not follow")
+    ]

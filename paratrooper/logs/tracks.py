@@ -1886,7 +1886,44 @@ def _velocity_spikes(
         bound = 0.5 * MAX_ACCELERATION * (t[end] - t[start]) + s_acc[first : last + 1] + error
         if math.isfinite(moved) and bool(np.all(np.abs(velocity[first : last + 1] - moved) > bound)):
             out.append(_Spike(int(first), last, before, after, moved, start, end))
+        elif follows is not None and (start, end) == (before, after):
+            off = _unfollowed(follows, before, after)
+            if math.isfinite(off):
+                out.append(_Spike(int(first), last, before, after, moved, start, end, off))
     return out + (_strayed_runs(t, s_acc, rate, follows) if follows is not None else [])
+
+
+def _unfollowed(follows: _Reach, before: int, after: int) -> float:
+    """How far [m] the readings of a run between fixes `before` and `after` carry its coordinate off it, or NaN.
+
+    The run's readings, integrated along it with its neighbours', carry the
+    coordinate off where it went (:meth:`_Reach.strayed`), while the two
+    neighbours' readings alone, as a velocity that changes at most
+    :data:`MAX_ACCELERATION` across the run, carry it there within the same
+    errors: the path follows the neighbours and none of the run's readings.
+    Over the whole run, not step by step: a reading 30 m/s off on a 5-Hz
+    log moves the altitude 3 to 6 m on each step, within the 6.7 m that
+    three of a FlySight's stated vertical accuracies allow, but 12 m over
+    a run of two (a run of 2 to 20 readings 30 to 60 m/s off in free fall
+    was a peak vertical speed of 86 to 116 m/s for 57, and two 30 m/s slow
+    4.6 s before the opening put the deploy there). NaN where the run's
+    readings carry the coordinate where it went, or the neighbours' do
+    not either (the body did something between them).
+    """
+    if not follows.strayed(before, after) > 0.0:
+        return math.nan
+    (logged,) = follows.rates if follows.rates is not None else (None,)
+    (coordinate,) = follows.axes
+    if logged is None or follows.rate_error is None:
+        return math.nan
+    span = follows.t[after] - follows.t[before]
+    beside = 0.5 * (logged[before] + logged[after]) * span
+    speed = 0.5 * (follows.rate_error[before] + follows.rate_error[after])
+    errors = follows.error[before] + follows.error[after] + speed * span
+    bound = 0.25 * MAX_ACCELERATION * span**2 + ACCURACY_SIGMAS * errors
+    if not abs(coordinate[after] - coordinate[before] - beside) <= bound:
+        return math.nan
+    return float(abs(follows.drift(before, after)[0]))
 
 
 def _strayed_runs(t: np.ndarray, s_acc: np.ndarray, rate: Any, follows: _Reach) -> list[_Spike]:
