@@ -304,6 +304,15 @@ def test_the_wind_arrow_points_the_way_the_wind_blows():
     assert tip[1] > right[1]
 
 
+def test_the_map_names_no_host_but_the_tiles_and_the_attribution_links():
+    from paratrooper.plotting.maps import map_html
+
+    page = map_html(plan_map(_features_across(), "across"))
+    hosts = set(re.findall(r"url\(\s*['\"]?(https?://[^/'\")]+)", page))
+    assert hosts == set()  # a style sheet's font or image from a CDN (Bootstrap's glyphicons were)
+    assert "tile.openstreetmap.org" in page
+
+
 def test_the_maps_bounds_hold_the_drop_not_the_globe():
     html = plan_map(_features_across(), "across").get_root().render()
     south_west, north_east = re.search(r"fitBounds\(\s*(\[\[.*?\]\])", html, re.S).group(1).split("], [")

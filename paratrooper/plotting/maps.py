@@ -56,6 +56,9 @@ def plan_map(features: Sequence[MapFeature], title: str = "paratrooper") -> Any:
     # layers need only Leaflet, which map_html writes into the page instead
     fmap.default_js = []
     fmap.default_css = []
+    # and it inlines Bootstrap's glyphicon rules, whose font a browser fetches from a CDN for a glyphicon marker;
+    # the layers draw none (circle markers, lines, polygons): the page names no host but the tiles'
+    fmap.glyphicons_css = ""
     folium.TileLayer("OpenStreetMap", name="OpenStreetMap (needs a network)").add_to(fmap)
     groups: dict[str, Any] = {}
     lats: list[float] = []
