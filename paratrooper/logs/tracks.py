@@ -1333,8 +1333,9 @@ def _is_number(text: str) -> bool:
         return False
 
 
-#: A recording gap across which the altitude changes by less than this fraction [-] of what the descent on
-#: either side of it would lose over the gap's duration is a jump of the logger's clock, not time that passed.
+#: A recording gap across which the altitude changes, beyond the one spacing's descent the gap holds, by less than
+#: this fraction [-] of what the descent on either side of it would lose over the rest of the gap is a jump of the
+#: logger's clock, not time that passed (:func:`_clock_jumps`).
 CLOCK_FRACTION = 0.1
 #: Seconds of fixes on either side of a gap over which its descent rates are taken [s] (at least one spacing).
 CLOCK_SPAN = 1.0
@@ -1347,12 +1348,22 @@ def _clock_jumps(
 
     A gap (a spacing over :data:`GAP_FACTOR` times the median) is a clock
     jump when the altitude descends faster than :data:`MOVING` on both sides
-    of it (over :data:`CLOCK_SPAN`), and its change across the gap, made
-    larger by the vertical accuracy both fixes state (`max_v_acc` where
-    they state none), is still less than :data:`CLOCK_FRACTION` of the slower
-    rate times the gap's duration: a body that descends on both sides of a
-    gap cannot have stayed at one altitude for most of it (one that lands in
-    it is at rest after it), and the altitude's errors cannot hide that. The
+    of it (over :data:`CLOCK_SPAN`), and its change across the gap beyond
+    one median spacing's descent at the mean of the two rates, made larger
+    by the vertical accuracy both fixes state (`max_v_acc` where they state
+    none), is still less than :data:`CLOCK_FRACTION` of the slower rate
+    times the gap's duration less that spacing: a gap always holds one
+    spacing of time that passed (the fix after it is the next fix), so a
+    clock step of 1 or 2 s (a leap second is a real 1-s step) loses that
+    spacing's descent and no more, which held against the whole gap hid
+    such steps. A body that descends on both sides of a gap cannot have
+    stayed at one altitude for most of the rest of it (one that lands in it
+    is at rest after it), and the altitude's errors cannot hide that. One
+    that slows in the gap (a wingsuit's flare) is still no clock jump: its
+    descent over the gap's time beyond the spacing stays above that
+    fraction of its slower rate, or, its speed gone into height, it climbs
+    and loses less than the spacing's descent, by more than the bound as
+    well (the distance from one spacing's descent counts both ways). The
     gap is then given the time the mean of the two rates takes to lose the
     altitude lost (at least the median spacing), and the fixes after it are
     moved back by the rest: phase durations, fits and speeds do not count
@@ -1373,8 +1384,9 @@ def _clock_jumps(
         if rates is None:
             continue  # a gap at an end of the log: no rate on one side
         lost = float(altitude[i] - altitude[i + 1])
-        bound = abs(lost) + stated[i] + stated[i + 1]
-        if not (min(rates) > MOVING and bound < CLOCK_FRACTION * min(rates) * steps[i]):
+        # the fix after a gap is the next fix: one spacing of the gap is time that passed, its descent not the clock's
+        beyond = abs(lost - 0.5 * (rates[0] + rates[1]) * median) + stated[i] + stated[i + 1]
+        if not (min(rates) > MOVING and beyond < CLOCK_FRACTION * min(rates) * (steps[i] - median)):
             continue
         taken = _descent_time(lost, rates, median)
         out[i + 1 :] -= steps[i] - taken
@@ -1418,15 +1430,27 @@ def _descent_rates(t: np.ndarray, altitude: np.ndarray, i: int, span: float) -> 
     )
 
 
-def _one_sample_back(t: np.ndarray, altitude: np.ndarray, i: int, spacing: float, span: float) -> bool:
-    """Whether fix `i`, stamped with fix ``i − 1``'s time, is the next fix of a clock set back by one `spacing`.
+def _clock_set_back(t: np.ndarray, altitude: np.ndarray, i: int, spacing: float, span: float, most: int) -> bool:
+    """Whether fix `i`, at or behind fix ``i − 1``'s time, is the next fix of a clock set back by up to `most` rows.
 
-    The fixes after it run on from it at the usual spacing, the log
-    descends faster than :data:`MOVING` on both sides, and the altitude lost
-    from fix ``i − 1`` to it is one spacing's descent (within half of it): a
-    repeated fix, or a second receiver's at the same time, loses none.
+    The clock runs on at the usual `spacing` [s] (within a tenth) through
+    the rows the step goes behind, at most `most` of them, from the last row
+    before fix `i`'s time on (so none of them is a row dated ahead: the step
+    into such a row is no spacing), and from fix `i` on over `span` [s]; the
+    log descends faster than :data:`MOVING` on both sides, and the altitude
+    lost from fix ``i − 1`` to fix `i` is one spacing's descent (within half
+    of it): fix `i` continues the descent, one spacing after fix ``i − 1``.
+    A repeated fix, or a second receiver's at the same time, loses none;
+    rows out of order, the altitude of an earlier moment, rise across the
+    step. A clock set back by one spacing stamps fix `i` with fix
+    ``i − 1``'s time.
     """
-    if i + 1 >= t.size or not math.isclose(t[i + 1] - t[i], spacing, rel_tol=0.1):
+    earlier = np.flatnonzero(t[:i] < t[i])
+    if not earlier.size or i + 1 >= t.size or i - 1 - int(earlier[-1]) > most:
+        return False
+    after = t[i : i + max(2, math.ceil(span / spacing) + 1)]
+    runs = np.concatenate([np.diff(t[int(earlier[-1]) : i]), np.diff(after)])
+    if not bool(np.all(np.abs(runs - spacing) <= 0.1 * spacing)):
         return False
     # the rates on either side, as a clock set back further is taken out (the fixes from `i` on run on)
     rates = _descent_rates(t, altitude, i - 1, span)
@@ -1489,7 +1513,17 @@ def _clock_resets(
 ) -> tuple[np.ndarray, list[TrackNote], np.ndarray]:
     """The times with the logger's clock going back taken out, a note on each (kind ``"clock"``), and the rows ahead.
 
-    A step back in time after which the log comes back past the time before
+    Rows each behind the row before them, itself ahead of its own (times
+    that jump back and forth), more than :func:`_too_many`
+    allows (a log's worth, and :data:`INTERLEAVED` of its rows), are two
+    recordings' rows interleaved, refused (:func:`_interleaved`): dropped as
+    out of order, or the first step taken for a clock set back, they would
+    lose one recording whole. A clock set back by up to :data:`CLOCK_SPAN`
+    of fixes, the rows on either side of the step running on at the spacing
+    and the altitude after it one spacing's descent on from the one before
+    it (:func:`_clock_set_back`), is taken out: the fixes after it are moved
+    on, one spacing after the fix before the step. Otherwise, a
+    step back in time after which the log comes back past the time before
     it within one row or :data:`CLOCK_SPAN` of fixes is a repeated or
     out-of-order fix: it is left alone here, and :func:`_build` drops its
     rows with a note. So are the rows before the step, one or up to
@@ -1549,11 +1583,27 @@ def _clock_resets(
         ``"log"`` if the clock goes back for longer than a repeated fix,
         its rows are not rows written again, and the altitude does not say
         how much time passed, naming the line (or the rows dated ahead, more
-        than are dropped).
+        than are dropped); or if too many rows are behind the row before
+        them (two recordings interleaved), naming how often and how far.
     """
     out = t.copy()
     lone = np.zeros(t.size, dtype=bool)
     steps = np.diff(t)
+    # rows behind the row before them, itself ahead of its own: the times jump back and forth (rows written in
+    # reverse order only go back, and are left to the drop below)
+    back_rows = np.flatnonzero(steps[1:] < 0) + 2
+    back_rows = back_rows[steps[back_rows - 2] > 0]
+    if _too_many(back_rows.size, t.size):
+        # too many for a row or a stretch out of order: two recordings' rows alternating, whose every step back
+        # dropped (or the first taken for a clock set back) loses one of them
+        every = round(float(np.median(np.diff(back_rows)))) if back_rows.size > 1 else t.size
+        which = "every other row" if every == 2 else f"one row in {every}"
+        raise _interleaved(
+            where,
+            _TIMES,
+            f"{which} ({back_rows.size} of {t.size} rows, from line {numbers[back_rows[0]]}) is "
+            f"{float(np.median(-steps[back_rows - 1])):.1f} s (median) behind the row before it",
+        )
     forward = steps[steps > 0]
     if out.size < 3 or not forward.size:
         return out, [], lone
@@ -1571,13 +1621,15 @@ def _clock_resets(
 
     i = 1
     while i < out.size:
-        if out[i] == latest and _one_sample_back(out, altitude, i, median, span):
-            # the clock set back by one spacing: the fix at the repeated time is the next one, and so on
+        if out[i] <= latest == out[i - 1] and _clock_set_back(out, altitude, i, median, span, most):
+            # the clock set back by up to `most` rows: the fix after the step is the next one, one spacing on
+            back = float(out[i - 1] - out[i])
+            said = f"one spacing ({median:.1f} s)" if back == 0.0 else f"{back + median:.1f} s"
             move_on(
                 i,
-                median,
-                f"one spacing ({median:.1f} s) at line {numbers[i]}, after t = {out[i - 1]:.1f} s: the altitude "
-                "there is the next fix's; the times after it are moved on",
+                back + median,
+                f"{said} at line {numbers[i]}, after t = {out[i - 1]:.1f} s: the altitude there is the next fix's; "
+                "the times after it, and their UTC, are moved on",
             )
             latest = out[i]
             i += 1
@@ -2049,7 +2101,9 @@ def _build(
     `dropped` holds the rows the reading dropped; a fix whose altitude no body
     can have reached (:func:`_altitude_spikes`), or whose velocity no body
     reaches between its neighbours (:func:`_drop_velocity_spikes`), is added
-    to it, and its notes follow `notes`.
+    to it, and its notes follow `notes`. An accuracy (hAcc, vAcc, sAcc)
+    stated as 0, which no receiver computes, is read as none stated (NaN,
+    filled as one), with one note on how many fixes state it.
     """
     seconds, utc = data["seconds"], data["utc"]
     if data.get("leap_rows"):
@@ -2101,6 +2155,21 @@ def _build(
     # the clock set back is taken out first (or the log refused), so that the drop below, of a row at or
     # before the latest kept time, drops repeated and out-of-order fixes and never the rest of the log
     seconds = seconds.astype(float, copy=True)
+    # no receiver states a zero error (an accuracy of 0 is one it did not compute): read as none stated, after the
+    # limits above (which it passes), so that the fill below and the track's NaN say so, and the fit takes none
+    zero = {name: get[key] == 0.0 for key, name in (("h_acc", "hAcc"), ("v_acc", "vAcc"), ("s_acc", "sAcc"))}
+    stated_zero = [f"{name} 0 at {counted(int(at.sum()), 'fix', 'fixes')}" for name, at in zero.items() if at.any()]
+    if stated_zero:
+        for key, rows_at in zip(("h_acc", "v_acc", "s_acc"), zero.values(), strict=True):
+            get[key] = np.where(rows_at, np.nan, get[key])
+        notes.append(
+            TrackNote(
+                "ignored",
+                f"{' and '.join(stated_zero)}: no receiver states a zero error (an accuracy of 0 is one it did "
+                "not compute); taken as not stated",
+                int(np.logical_or.reduce(list(zero.values())).sum()),
+            )
+        )
     # each fix's stated accuracies [m], a usable fix's largest where it states none
     h_error = np.where(np.isfinite(get["h_acc"]), get["h_acc"], max_h_acc)
     v_error = np.where(np.isfinite(get["v_acc"]), get["v_acc"], max_v_acc)
@@ -2209,15 +2278,15 @@ def _build(
         lost = [note.message for note in notes if note.rows and note.kind != "ignored"]
         raise _too_few(where, int(keep.sum()), rows, "data rows are valid fixes", lost)
     rows_kept = np.flatnonzero(keep)
+    t, clock = _clock_jumps(t_all[keep], get["altitude"][keep], get["v_acc"][keep], max_v_acc)
     notes += _stray_notes(
-        seconds[rows_kept],
+        t + t0,  # a clock jump taken out first: the altitude's descent across it is no step off the logged speed
         _east_north(get["lat"][rows_kept], get["lon"][rows_kept]),
         get["altitude"][rows_kept],
         (h_error[rows_kept], v_error[rows_kept]),
         (*_logged_velocity(data, get, rows_kept), s_error[rows_kept]),
         t0,
     )
-    t, clock = _clock_jumps(t_all[keep], get["altitude"][keep], get["v_acc"][keep], max_v_acc)
     notes += clock
     if utc is not None:
         # the clock's steps, back (_clock_resets) and forward (_clock_jumps), are taken out of the UTC times as
@@ -2310,7 +2379,9 @@ def _build(
 ACCURACY_SIGMAS = 3.0
 #: The share of a log's fixes that, each away from the line between its neighbours where they agree, make it
 #: two recordings interleaved (:func:`_refuse_interleaved`) [-]: none in the shared real logs is away; a receiver's
-#: glitch is a fix or two.
+#: glitch is a fix or two. So is the share of its rows each behind the row before it, itself ahead of its own
+#: (:func:`_clock_resets`): none in the shared real logs steps back; a fix out of order, a stretch written again or a
+#: clock set back is one step.
 INTERLEAVED = 0.01
 
 
@@ -2769,9 +2840,10 @@ def _refuse_ends(reach: _Reach, what: str, unit: tuple[float, str], where: str, 
         )
 
 
-#: What two recordings' positions and altitudes interleaved do (:func:`_refuse_interleaved`).
+#: What two recordings' positions, altitudes and times interleaved do (:func:`_refuse_interleaved`, :func:`_clock_resets`).
 _PLACES = "positions jump back and forth between two places"
 _LEVELS = "altitude jumps back and forth between two levels"
+_TIMES = "times jump back and forth between two clocks"
 
 
 def _length(metres: float, unit: tuple[float, str]) -> str:
