@@ -1341,17 +1341,15 @@ CLOCK_FRACTION = 0.1
 CLOCK_SPAN = 1.0
 
 
-def _clock_jumps(
-    t: np.ndarray, altitude: np.ndarray, v_acc: np.ndarray, max_v_acc: float
-) -> tuple[np.ndarray, list[TrackNote]]:
+def _clock_jumps(t: np.ndarray, altitude: np.ndarray, error: np.ndarray) -> tuple[np.ndarray, list[TrackNote]]:
     """The times with the logger's clock jumps taken out, and a note on each (kind ``"clock"``).
 
     A gap (a spacing over :data:`GAP_FACTOR` times the median) is a clock
     jump when the altitude descends faster than :data:`MOVING` on both sides
     of it (over :data:`CLOCK_SPAN`), and its change across the gap beyond
     one median spacing's descent at the mean of the two rates, made larger
-    by the vertical accuracy both fixes state (`max_v_acc` where they state
-    none), is still less than :data:`CLOCK_FRACTION` of the slower rate
+    by the vertical accuracy both fixes state (`error` [m], a usable fix's
+    largest where they state none), is still less than :data:`CLOCK_FRACTION` of the slower rate
     times the gap's duration less that spacing: a gap always holds one
     spacing of time that passed (the fix after it is the next fix), so a
     clock step of 1 or 2 s (a leap second is a real 1-s step) loses that
@@ -1376,7 +1374,7 @@ def _clock_jumps(
         return t, []
     steps = np.diff(t)
     median = float(np.median(steps))
-    stated = np.where(np.isfinite(v_acc), v_acc, max_v_acc)
+    stated = error
     out = t.copy()
     notes = []
     for i in np.flatnonzero(steps > GAP_FACTOR * median):
@@ -2195,7 +2193,8 @@ def _build(
     same = np.zeros(rest.size, dtype=bool)
     same[1:] = seconds[rest[1:]] == latest[:-1]
     duplicates = int((late & same).sum())
-    _refuse_same_clock(seconds[rest], late & same, {k: get[k][rest] for k in _PLACE}, max_h_acc, max_v_acc, where)
+    places = {k: get[k][rest] for k in _PLACE}
+    _refuse_same_clock(seconds[rest], late & same, places, (h_error[rest], v_error[rest]), where)
     backwards = int((late & ~same).sum())
     forwards = int(ahead.sum())
     keep = good & ~order_bad
@@ -2243,7 +2242,7 @@ def _build(
         strayed = _strayed_away(reach, j, near, across, "horizontal velocity")
         _note_away(dropped, data, kind, row, "position", said, across, strayed)
         keep[row] = False
-    keep[_drop_velocity_spikes(data, get, seconds, keep, max_s_acc, kind, dropped, (h_error, v_error))] = False
+    keep[_drop_velocity_spikes(data, get, seconds, keep, kind, dropped, (h_error, v_error, s_error))] = False
     notes += _dropped_notes(dropped) + resets
     t0 = seconds[np.flatnonzero(keep)[0]]
     t_all = seconds - t0
@@ -2278,7 +2277,7 @@ def _build(
         lost = [note.message for note in notes if note.rows and note.kind != "ignored"]
         raise _too_few(where, int(keep.sum()), rows, "data rows are valid fixes", lost)
     rows_kept = np.flatnonzero(keep)
-    t, clock = _clock_jumps(t_all[keep], get["altitude"][keep], get["v_acc"][keep], max_v_acc)
+    t, clock = _clock_jumps(t_all[keep], get["altitude"][keep], v_error[keep])
     notes += _stray_notes(
         t + t0,  # a clock jump taken out first: the altitude's descent across it is no step off the logged speed
         _east_north(get["lat"][rows_kept], get["lon"][rows_kept]),
@@ -2935,23 +2934,22 @@ def _refuse_runs(
 
 
 #: The columns of a fix's place, for :func:`_refuse_same_clock`.
-_PLACE = ("lat", "lon", "altitude", "h_acc", "v_acc")
+_PLACE = ("lat", "lon", "altitude")
 
 
 def _refuse_same_clock(
     t: np.ndarray,
     repeats: np.ndarray,
     place: dict[str, np.ndarray],
-    max_h_acc: float,
-    max_v_acc: float,
+    errors: tuple[np.ndarray, np.ndarray],
     where: str,
 ) -> None:
     """Refuse a log whose rows repeat a time at another place: two recordings on one clock merged into one file.
 
     `t` are the rows' times [s] in the file's order, `repeats` marks the
     rows that repeat the time of the latest row before them, `place` their
-    positions, altitudes and stated accuracies (NaN: `max_h_acc`,
-    `max_v_acc`). A repeated time at another place, further from the row it
+    positions and altitudes, `errors` their horizontal and vertical
+    accuracies [m] (a usable fix's largest where they state none). A repeated time at another place, further from the row it
     repeats, horizontally or in altitude, than their accuracies and what
     :data:`MAX_SPEED` covers in the log's median time step (two fixes
     rounded to one time are a step apart), is no repeat: a logger writes a
@@ -2969,8 +2967,7 @@ def _refuse_same_clock(
     rows = np.flatnonzero(repeats)
     of = kept[np.searchsorted(kept, rows) - 1]
     east, north = _east_north(place["lat"], place["lon"])
-    h_acc = np.where(np.isfinite(place["h_acc"]), place["h_acc"], max_h_acc)
-    v_acc = np.where(np.isfinite(place["v_acc"]), place["v_acc"], max_v_acc)
+    h_acc, v_acc = errors
     apart = np.hypot(east[rows] - east[of], north[rows] - north[of])
     climb = np.abs(place["altitude"][rows] - place["altitude"][of])
     elsewhere = (apart > reach + h_acc[rows] + h_acc[of]) | (climb > reach + v_acc[rows] + v_acc[of])
@@ -3097,10 +3094,9 @@ def _drop_velocity_spikes(
     get: dict[str, np.ndarray],
     seconds: np.ndarray,
     keep: np.ndarray,
-    max_s_acc: float,
     kind: str,
     dropped: _Dropped,
-    errors: tuple[np.ndarray, np.ndarray],
+    errors: tuple[np.ndarray, np.ndarray, np.ndarray],
 ) -> np.ndarray:
     """The rows among `keep` whose logged velocity no body reaches between its neighbours, each added to `dropped`.
 
@@ -3109,12 +3105,12 @@ def _drop_velocity_spikes(
     positions' north and east, the altitude's descent; and against its
     coordinate's every step (:func:`_strayed_runs`). `get` holds the
     log's columns (NaN where it has none), `seconds` the rows' times [s],
-    `errors` the rows' horizontal and vertical accuracies [m], a usable
-    fix's largest where they state none.
+    `errors` the rows' horizontal and vertical accuracies [m] and speed
+    accuracies [m/s], a usable fix's largest where they state none.
     """
     kept = np.flatnonzero(keep)
     t, h, lat, lon = seconds[kept], get["altitude"][kept], get["lat"][kept], get["lon"][kept]
-    s_acc = np.where(np.isfinite(get["s_acc"][kept]), get["s_acc"][kept], max_s_acc)
+    s_acc = errors[2][kept]
     east, north = _east_north(lat, lon)
     # each component's coordinate, its errors, and the sign that makes the component that coordinate's rate
     coordinates = {"north": (north, errors[0][kept], 1.0), "east": (east, errors[0][kept], 1.0)}
