@@ -472,10 +472,11 @@ def _solve_phase(run: _Run, phase: Phase, law: DragLaw, start: State, end: float
                 run.retries += 1
                 continue
             # A shorter piece starts nearer its flat initial guess; give up only when short.
-            if stop - start.t <= settings.min_piece:
+            halved = _halved(settings, stop - start.t)
+            if halved is None:
                 raise
             run.retries += 1
-            horizon = 0.5 * (stop - start.t)
+            horizon = halved
             continue
         run.count(solution)
         horizon = most
@@ -1069,6 +1070,104 @@ def _smooth_longest(
     return longest, most
 
 
+def _halved(settings: Settings, length: float) -> float | None:
+    """The length [s] a failed piece of `length` [s] is solved again on: half of it; None if already ``min_piece``.
+
+    A shorter piece starts nearer its flat initial guess (the fixed-time
+    pieces of :func:`_solve_phase`), and a free end's shorter piece crosses
+    fewer of a table's layers with its time scale free (:func:`_solve_to_level`).
+    """
+    return None if length <= settings.min_piece else 0.5 * length
+
+
+#: Relative margin [-] of :func:`_is_motion`'s speed bound, for the solve's own error: the bound holds for
+#: the motion itself, and a solution is within its tolerance of one (``fast``'s landing speeds within
+#: 1e-3 m/s of ``accurate``'s, tests/test_fast.py; 1 % of a free fall's bound of 80 m/s is 800 times that).
+#: The non-physical root it refuses was 5.5 times the bound (docs/wind_tables.md).
+SPEED_MARGIN = 0.01
+
+
+def speed_bound(jump: Jump, law: DragLaw, start: State, top: float, bottom: float) -> float:
+    """The fastest [m/s] a body under `law` moves through the air from `start` between altitudes `bottom` and `top` [m].
+
+    Parameters
+    ----------
+    jump : Jump
+        The jump: its mass, gravity, atmosphere and wind.
+    law : DragLaw
+        The phase's drag law, without lift (a lift's side force can do work
+        on the air-relative velocity: :mod:`paratrooper.gekko.glide`).
+    start : State
+        Where the motion starts.
+    top, bottom : float
+        The highest and lowest altitude of the motion [m].
+
+    Returns
+    -------
+    float
+        ``sqrt(|u₀|² + v_t²) + V`` [m/s]: ``u₀`` the air-relative velocity at
+        `start`, ``v_t`` the steady speed in the thinnest air (``c`` read at
+        `top`) under the strongest gravity (at `bottom`), ``V`` the total
+        variation of the wind from `bottom` to `top`.
+
+    Notes
+    -----
+    The air-relative velocity ``u = v − w(y)`` obeys
+    ``M·u̇ = −m·g·ŷ + D(u) − M·ẇ``, the drag ``D`` against ``u``. Under the
+    vector law ``d|u|/dt ≤ (m·g − c·|u|²)/M + |ẇ|``, so above ``v_t = sqrt(m·g/c)``
+    only the wind's change along the path makes ``|u|`` grow, by at most
+    ``∫|dw/dy|·|dy| = V`` on a path that only descends (no lift: ``v_y`` stays
+    negative from a start that does not climb, :func:`_free_end`); hence
+    ``|u| ≤ max(|u₀|, v_t) + V``. Under the component law each horizontal
+    component of ``u`` only shrinks but for the wind's change and the
+    vertical one stays within ``max(|u_y0|, v_t)``, whose sum of squares is
+    within ``(sqrt(|u₀|² + v_t²) + V)²``: the one bound holds for both laws.
+    ``V`` is exact for a table (its interpolant read at its bends) and a
+    uniform wind (0), the winds a free end is solved under.
+    """
+    wx, wz = (np.asarray(w, dtype=float) for w in wind_at(jump, start.y))
+    u0 = math.sqrt((start.vx - float(wx)) ** 2 + start.vy**2 + (start.vz - float(wz)) ** 2)
+    c = law.value(jump, start.t, top)
+    g = float(gravity_at(jump.gravity, jump.gravity_model, bottom))
+    terminal = steady_speed(jump.jumper.mass, g, c) if c > 0.0 else math.inf
+    bends = table_kinks(jump.wind)
+    inside = np.array([]) if bends is None else bends[(bends > bottom) & (bends < top)]
+    heights = np.concatenate([[bottom], inside, [top]])
+    wx, wz = (np.asarray(w, dtype=float) for w in wind_at(jump, heights))
+    variation = float(np.sum(np.hypot(np.diff(wx), np.diff(wz))))
+    return math.sqrt(u0 * u0 + terminal * terminal) + variation
+
+
+def _is_motion(jump: Jump, law: DragLaw, start: State, solution: Solution) -> bool:
+    """Whether a free end's `solution` from `start` under `law` can be a motion of the body.
+
+    Its times increase, and it is nowhere faster through the air (the
+    table's own wind at its altitudes) than :func:`speed_bound` over the
+    altitudes it spans, with :data:`SPEED_MARGIN`; a canopy with lift is held
+    to the times alone. A free end's time scale is an unknown, and a table's
+    wind is declared layer by layer (:func:`_row_grid`): a path stretched so
+    that a thin layer's element lies far outside its layer meets that
+    layer's straight line far beyond it, whose winds (15 m/s across 3 m: a
+    change of 5 m/s a metre, 1000 m/s at 200 m) make a second root of the
+    same equations, which IPOPT converged to.
+    """
+    t, s = solution.t, solution.states
+    if not (np.all(np.isfinite(t)) and np.all(np.diff(t) > 0.0)):
+        return False
+    if isinstance(law, GlideDrag):
+        return True
+    y = np.asarray(s["y"], dtype=float)
+    wx, wz = (np.asarray(w, dtype=float) for w in wind_at(jump, y))
+    speed = np.sqrt((s["vx"] - wx) ** 2 + s["vy"] ** 2 + (s["vz"] - wz) ** 2)
+    if not np.all(np.isfinite(speed)):
+        return False
+    # a motion descends from its start to its end, above the ground (build_model refuses an end below it):
+    # the bound over those altitudes, whatever heights a root that is no motion claims
+    bottom = max(float(np.min(y)), jump.ground_elevation)
+    bound = speed_bound(jump, law, start, start.y, min(bottom, start.y)) * (1.0 + SPEED_MARGIN)
+    return bool(np.all(speed <= bound))
+
+
 def _solve_to_level(
     run: _Run,
     phase: Phase,
@@ -1095,7 +1194,11 @@ def _solve_to_level(
     whole phase (:func:`_fit_grid`). Each solve starts from the recorded
     solution of a like model when the run has warm starts. Returns None,
     and leaves the phase to the fixed-time pieces, if a solve fails or the
-    predicted path does not reach the level.
+    predicted path does not reach the level. A solution that is no motion
+    of the body (:func:`_is_motion`) is refused as a failed solve is, and its
+    piece solved again on half its length (:func:`_halved`: the run is then
+    ``recovered``), the phase left to the fixed-time pieces when it is
+    already ``min_piece``.
     """
     jump, settings = run.jump, run.settings
     name = max(phase.levels, key=lambda n: phase.levels[n])  # mappings keep their order: a tie goes to the first
@@ -1113,17 +1216,18 @@ def _solve_to_level(
             return None
         if settings.table_smooth_error > 0.0:
             longest, most = _smooth_longest(run, law, start, first, longest, most, growth, path)
+    piece = most  # the next piece's longest [s]: halved after a refused solve (below)
     while True:
         if rows is not None:
-            laid = _row_grid(run, law, start, target, first, longest, growth, most, rows)
+            laid = _row_grid(run, law, start, target, first, longest, growth, piece, rows)
             if laid is None:
                 return None
             time, level, pieces, layers = laid
         elif path is not None:
-            time, level, pieces, track = _fit_grid(run, law, start, target, first, longest, growth, most, path)
+            time, level, pieces, track = _fit_grid(run, law, start, target, first, longest, growth, piece, path)
         else:
             estimate = (start.y - target) / terminal + terminal / jump.gravity  # shapes the grid only
-            pieces, level = _next_piece(start, target, estimate, most)
+            pieces, level = _next_piece(start, target, estimate, piece)
             duration = (start.y - level) / terminal + terminal / jump.gravity
             if settles:
                 time = _settling_times(run, law, start, start.t + duration, first, settings.settled_step, growth)
@@ -1145,11 +1249,20 @@ def _solve_to_level(
                 if run.warm is not None:
                     run.warm.apply(model.gekko)
                 solution = solve(model)
-                if run.warm is not None:
+                moves = _is_motion(jump, law, start, solution)
+                if run.warm is not None and moves:  # a refused root is no guess for a like jump
                     run.warm.capture(model.gekko)
         except SolveError:
             return None
         run.count(solution)
+        if not moves:
+            halved = _halved(settings, float(time[-1] - time[0]))
+            if halved is None:
+                return None
+            run.retries += 1
+            piece = halved
+            continue
+        piece = most
         run.take(solution, solution.t > start.t)
         run.record_peak(law, solution, solution.t.size)
         end = solution.state(solution.t.size - 1)
