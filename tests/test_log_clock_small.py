@@ -209,7 +209,7 @@ def zeroed(columns: tuple[int, ...]) -> list[str]:
 
 @pytest.fixture(scope="module")
 def zero_accuracies(tmp_path_factory) -> Track:
-    """The excerpt with every vAcc and sAcc 0, as in the tester's damaged J3."""
+    """The excerpt with every vAcc and sAcc 0 (J3 so damaged was read without a word, and fit called it inadequate)."""
     return read_lines(tmp_path_factory.mktemp("zero"), zeroed((V_ACC, S_ACC)))
 
 
