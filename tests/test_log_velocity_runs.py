@@ -122,3 +122,14 @@ def test_a_run_of_moderate_velocity_glitches_is_noted_as_a_velocity_its_path_doe
     assert [(n.rows, n.message.split(" (first:")[0]) for n in notes] == [
         (2, "2 rows dropped with a velocity its path does not follow")
     ]
+
+
+@pytest.mark.parametrize("count", [5, GLITCH_RUN])
+@pytest.mark.parametrize("by", [20.0, -20.0])
+def test_a_run_of_velocity_readings_stepped_within_11_g_the_path_does_not_follow_is_dropped(tmp_path, by, count):
+    # 20 m/s in 0.2 s is 10 g, within a body's reach, so no step of the velocity told the run: kept, 20 readings
+    # 20 m/s fast made J3's peak vertical speed 74.6 m/s for 56.8; over the run the altitude is 80 m off them
+    rows = range(380, 380 + count)
+    _, lines = base_parts()
+    path = written(tmp_path, [changed(row, "velD", by) if i in rows else row for i, row in enumerate(lines)], "v.CSV")
+    np.testing.assert_array_equal(read_track(path).utc, expected_times(rows))

@@ -1864,7 +1864,12 @@ class _Spike:
 
 
 def _velocity_spikes(
-    t: np.ndarray, velocity: np.ndarray, s_acc: np.ndarray, rate: Any, follows: _Reach | None = None
+    t: np.ndarray,
+    velocity: np.ndarray,
+    s_acc: np.ndarray,
+    rate: Any,
+    follows: _Reach | None = None,
+    stepped: bool = False,
 ) -> list[_Spike]:
     """The runs of fixes whose velocity component no body reaches between its neighbours, and the path does not follow.
 
@@ -1880,6 +1885,11 @@ def _velocity_spikes(
         ``rate(a, b)``: the mean rate of the component's coordinate (the
         altitude's descent for velD, the positions' north or east) from fix
         `a` to fix `b` [m/s]; NaN where the log has no such coordinate.
+    follows : _Reach, optional
+        The coordinate's reach with this velocity as its rate (below).
+    stepped : bool
+        Also the runs stepped off their neighbours within 11 g that the path
+        does not follow (:func:`_stepped_runs`), for the altitude's velD.
 
     Returns
     -------
@@ -1940,7 +1950,61 @@ def _velocity_spikes(
             off = _unfollowed(follows, before, after)
             if math.isfinite(off):
                 out.append(_Spike(int(first), last, before, after, moved, start, end, off))
+    if follows is not None and stepped:
+        # the altitude's only: lat and lon swapped leave the positions off velN/velE everywhere, and runs of
+        # their readings were dropped as unfollowed (the log's mismatch note says what is wrong)
+        taken = np.zeros(t.size, dtype=bool)
+        for spike in out:
+            taken[spike.first : spike.last + 1] = True
+        out += _stepped_runs(t, velocity, s_acc, rate, follows, taken | away)
     return out + (_strayed_runs(t, s_acc, rate, follows) if follows is not None else [])
+
+
+def _stepped_runs(
+    t: np.ndarray, velocity: np.ndarray, s_acc: np.ndarray, rate: Any, follows: _Reach, taken: np.ndarray
+) -> list[_Spike]:
+    """Runs of readings stepped off their neighbours within 11 g, that the path does not follow (:func:`_unfollowed`).
+
+    A run of at most :data:`GLITCH_RUN` readings entered and left by steps
+    of opposite signs, each beyond :data:`ACCURACY_SIGMAS` times the two
+    readings' stated accuracies, every reading off the line between the two
+    neighbours the same way by as much, none of them `taken` (found by the
+    reach already), no recording gap inside: 20 m/s in 0.2 s, or 30 m/s in
+    a 1-Hz log's second, is within what 11 g changes a velocity, and only
+    the path tells such a glitch (kept, 10 readings 30 m/s slow on a 1-Hz J3
+    put its deploy 26 s early; 20 readings 20 m/s fast at 5 Hz its peak at
+    74.6 m/s for 56.8).
+    """
+    if t.size < 3:
+        return []
+    steps = np.diff(velocity)
+    noise = ACCURACY_SIGMAS * (s_acc[1:] + s_acc[:-1])
+    gap = np.diff(t) > GAP_FACTOR * float(np.median(np.diff(t)))
+    big = np.flatnonzero(np.isfinite(steps) & (np.abs(steps) > noise) & ~gap)
+    out: list[_Spike] = []
+    last_end = -1
+    for k in big:
+        if k < last_end or taken[k + 1]:
+            continue
+        for m in big[(big > k) & (big <= k + GLITCH_RUN)]:
+            if np.sign(steps[m]) != -np.sign(steps[k]):
+                continue
+            run = np.arange(k + 1, m + 1)
+            if taken[run].any() or gap[k : m + 1].any():
+                break
+            share = (t[run] - t[k]) / (t[m + 1] - t[k])
+            line = velocity[k] + share * (velocity[m + 1] - velocity[k])
+            spread = ACCURACY_SIGMAS * (s_acc[run] + 0.5 * (s_acc[k] + s_acc[m + 1]))
+            if not bool(np.all(np.sign(steps[k]) * (velocity[run] - line) > spread)):
+                continue
+            off = _unfollowed(follows, int(k), int(m + 1))
+            if math.isfinite(off):
+                out.append(
+                    _Spike(int(k + 1), int(m), int(k), int(m + 1), float(rate(k, m + 1)), int(k), int(m + 1), off)
+                )
+                last_end = int(m + 1)
+            break
+    return out
 
 
 def _unfollowed(follows: _Reach, before: int, after: int) -> float:
@@ -3140,7 +3204,7 @@ def _drop_velocity_spikes(
         velocity = get[key][kept] / (KMH if key == "v_speed" else 1.0)
         coordinate, error, sign = coordinates[way]
         follows = _Reach(t, (coordinate,), error, rates=(sign * velocity,), rate_error=s_acc)
-        for spike in _velocity_spikes(t, velocity, s_acc, rate, follows):
+        for spike in _velocity_spikes(t, velocity, s_acc, rate, follows, stepped=way == "down"):
             a, b = spike.before, spike.after
             path = "altitude's" if way == "down" else f"positions' {way}"
             if math.isfinite(spike.off):
