@@ -1341,6 +1341,12 @@ CLOCK_FRACTION = 0.1
 CLOCK_SPAN = 1.0
 
 
+def _gap_steps(t: np.ndarray) -> np.ndarray:
+    """Which steps between fixes at times `t` [s] are recording gaps: longer than :data:`GAP_FACTOR` times the median."""
+    steps = np.diff(t)
+    return steps > GAP_FACTOR * float(np.median(steps)) if steps.size else np.zeros(0, dtype=bool)
+
+
 def _clock_jumps(t: np.ndarray, altitude: np.ndarray, error: np.ndarray) -> tuple[np.ndarray, list[TrackNote]]:
     """The times with the logger's clock jumps taken out, and a note on each (kind ``"clock"``).
 
@@ -1374,16 +1380,15 @@ def _clock_jumps(t: np.ndarray, altitude: np.ndarray, error: np.ndarray) -> tupl
         return t, []
     steps = np.diff(t)
     median = float(np.median(steps))
-    stated = error
     out = t.copy()
     notes = []
-    for i in np.flatnonzero(steps > GAP_FACTOR * median):
+    for i in np.flatnonzero(_gap_steps(t)):
         rates = _descent_rates(t, altitude, int(i), max(CLOCK_SPAN, median))
         if rates is None:
             continue  # a gap at an end of the log: no rate on one side
         lost = float(altitude[i] - altitude[i + 1])
         # the fix after a gap is the next fix: one spacing of the gap is time that passed, its descent not the clock's
-        beyond = abs(lost - 0.5 * (rates[0] + rates[1]) * median) + stated[i] + stated[i + 1]
+        beyond = abs(lost - 0.5 * (rates[0] + rates[1]) * median) + error[i] + error[i + 1]
         if not (min(rates) > MOVING and beyond < CLOCK_FRACTION * min(rates) * (steps[i] - median)):
             continue
         taken = _descent_time(lost, rates, median)
@@ -1969,17 +1974,17 @@ def _stepped_runs(
     of opposite signs, each beyond :data:`ACCURACY_SIGMAS` times the two
     readings' stated accuracies, every reading off the line between the two
     neighbours the same way by as much, none of them `taken` (found by the
-    reach already), no recording gap inside: 20 m/s in 0.2 s, or 30 m/s in
-    a 1-Hz log's second, is within what 11 g changes a velocity, and only
-    the path tells such a glitch (kept, 10 readings 30 m/s slow on a 1-Hz J3
-    put its deploy 26 s early; 20 readings 20 m/s fast at 5 Hz its peak at
-    74.6 m/s for 56.8).
+    reach already), no recording gap inside: 20 m/s in 0.2 s is within what
+    11 g changes a velocity, and only the path tells such a glitch (kept, 20
+    readings 20 m/s fast at 5 Hz put J3's peak at 74.6 m/s for 56.8). On a
+    1-Hz log the path's bound, 11 g within each second, still covers a run
+    30 m/s off (:func:`_unfollowed`): such runs are kept.
     """
     if t.size < 3:
         return []
     steps = np.diff(velocity)
     noise = ACCURACY_SIGMAS * (s_acc[1:] + s_acc[:-1])
-    gap = np.diff(t) > GAP_FACTOR * float(np.median(np.diff(t)))
+    gap = _gap_steps(t)
     big = np.flatnonzero(np.isfinite(steps) & (np.abs(steps) > noise) & ~gap)
     out: list[_Spike] = []
     last_end = -1
@@ -2357,8 +2362,7 @@ def _build(
         utc = utc[keep] + np.round((t + t0 - data["seconds"][keep]) * 1000.0).astype("timedelta64[ms]")
     if t.size > 2:
         steps = np.diff(t)
-        median = float(np.median(steps))
-        for i in np.flatnonzero(steps > GAP_FACTOR * median):
+        for i in np.flatnonzero(_gap_steps(t)):
             notes.append(
                 TrackNote(
                     "gap",
