@@ -24,6 +24,7 @@ from paratrooper.cli.options import (
     check_output_step,
     check_seed,
     check_table_uncertainty,
+    error_line,
     forecast_line,
     input_paths,
     json_with_weather,
@@ -259,7 +260,7 @@ def _run(
         return EXIT_INTERRUPTED
     except DispersionIncomplete as lost:
         kept = _keep_partial(lost.result, args, targets, bar)
-        print(f"paratrooper: error: {lost}{kept}", file=sys.stderr)
+        print(error_line(None, f"{lost}{kept}"), file=sys.stderr)
         return EXIT_SOLVE
     except BaseException:  # a failure before any row: no empty file is left
         if csv is not None:
@@ -303,7 +304,7 @@ def _run(
 
         write_geo(dispersion_features(result, args.frame, target), args, targets, f"dispersion of {base.name}", stream)
     if not stats["counts"]["ok"]:  # the run did its work, and no jump of it landed
-        print(f"paratrooper: error: no sample of {stats['samples']} landed: no footprint", file=sys.stderr)
+        print(error_line(None, f"no sample of {stats['samples']} landed: no footprint"), file=sys.stderr)
         return EXIT_SOLVE
     return 0
 

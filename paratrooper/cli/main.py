@@ -485,18 +485,18 @@ def _failed(exc: Exception) -> int:
         print(f"paratrooper: solve failed: {_short(solve_failure(exc))}", file=sys.stderr)
         return EXIT_SOLVE
     if isinstance(exc, ExecutorError):  # a cluster that failed under the run: the environment's, not the input's
-        print(f"paratrooper: error: {_short(str(exc))}", file=sys.stderr)
+        print(error_line(None, _short(str(exc))), file=sys.stderr)
         return EXIT_SOLVE
     if isinstance(exc, BrokenPipeError):
         return _broken_pipe()
     if isinstance(exc, OSError) and exc.filename is None and exc.errno in _FULL:
         # the package names every file it writes; an unnamed write that fails is the standard output's
-        print(f"paratrooper: error: cannot write the standard output: {exc.strerror}", file=sys.stderr)
+        print(error_line(None, f"cannot write the standard output: {exc.strerror}"), file=sys.stderr)
         _broken_pipe()  # so that the interpreter's final flush does not fail again
         return EXIT_SOLVE
     if isinstance(exc, MemoryError) or (isinstance(exc, ImportError) and _NO_MEMORY.search(str(exc))):
         # a shared library that cannot be mapped (ulimit -v) is the machine's memory, not a bug
-        print("paratrooper: error: out of memory", file=sys.stderr)
+        print(error_line(None, "out of memory"), file=sys.stderr)
         return EXIT_SOLVE
     from paratrooper.errors import debug_enabled
 

@@ -200,9 +200,8 @@ class Parser(argparse.ArgumentParser):
             message += _whole_names(self, message.split(":", 1)[1].split(), getattr(self, "_words", []))
         # argparse's "argument --mass: ..." in the one form of every refusal (error_line), so that a script
         # finds "paratrooper: error: --mass:" whether the word or its range was refused
-        option, said = message.removeprefix("argument ").partition(": ")[::2]
-        if message.startswith("argument ") and said:
-            message = error_line(option, said)
+        if message.startswith("argument ") and ": " in message:
+            message = error_line(*message.removeprefix("argument ").split(": ", 1))
         else:
             message = error_line(None, message)
         self.exit(EXIT_USAGE, message[: 300 + len(ERROR_PREFIX)] + "\n")
