@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import signal
 import subprocess
+import sys
 import tempfile
 from pathlib import Path
 
@@ -17,6 +18,12 @@ import matplotlib
 import pytest
 
 matplotlib.use("Agg")
+
+# pytest keeps each test module with its asserts rewritten as bytecode in __pycache__, but not where
+# PYTHONDONTWRITEBYTECODE is set (as on these machines): each worker then rewrote the asserts of every
+# module again, 10 s of its 17-s collection. The suite's processes write bytecode; those it starts
+# keep the environment's choice.
+sys.dont_write_bytecode = False
 
 
 def pytest_configure(config):

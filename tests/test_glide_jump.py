@@ -326,3 +326,18 @@ def test_a_canopy_loaded_to_its_limit_is_a_jump():
     # the bound said is one the jump takes
     jump = Jump(glide_canopy="ram-air", drag_law="vector", deploy_altitude=1000.0, deploy_time=None, mass=999.6)
     assert jump.jumper.mass == 999.6
+
+
+def test_a_gliding_canopy_keeps_its_heading_table_read_only_and_out_of_its_pickle():
+    # the table is kept on first use (scipy's flights read it at every evaluation of their rates)
+    import pickle
+
+    from paratrooper.physics.glide import RAM_AIR
+
+    canopy = RAM_AIR.with_(heading_programme=[[0.0, 10.0], [5.0, 40.0]])
+    before = pickle.dumps(canopy)
+    table = canopy.heading
+    assert pickle.dumps(canopy) == before
+    with pytest.raises(ValueError, match="read-only"):
+        table[0, 1] = 0.0
+    assert_allclose(canopy.heading, [[0.0, 10.0], [5.0, 40.0]])

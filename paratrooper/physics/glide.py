@@ -23,6 +23,7 @@ trim point above, on the canopy's heading programme
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from dataclasses import dataclass
 from typing import Any, ClassVar
@@ -31,6 +32,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from paratrooper.errors import ParameterError
+from paratrooper.lazy import CachedState
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
 from paratrooper.physics.canopy import MAX_FILL_TIME, Canopy, fill_setting
 from paratrooper.physics.drag import DragArea
@@ -147,7 +149,7 @@ MAX_GLIDE_RATIO = 12.0
 
 
 @dataclass(frozen=True)
-class GlideCanopy(Canopy):
+class GlideCanopy(CachedState, Canopy):
     """A steerable canopy flown at its trim point, with optional brakes.
 
     Parameters
@@ -328,10 +330,14 @@ class GlideCanopy(Canopy):
             raise ParameterError("added_mass", f"must be 0 for a gliding canopy, got {self.added_mass!r}")
         object.__setattr__(self, "added_mass", 0.0)
 
-    @property
+    @functools.cached_property
     def heading(self) -> NDArray[np.float64]:
-        """The heading programme as rows ``[t, degrees]`` (one row for a constant heading)."""
-        return heading_table(self.heading_programme)
+        """The heading programme as rows ``[t, degrees]`` (one row for a constant heading), read-only."""
+        # kept: scipy's flight of a guided canopy reads it at every evaluation of its rates, and checking
+        # the programme each time was a quarter of a guidance's time
+        table = heading_table(self.heading_programme)
+        table.setflags(write=False)
+        return table
 
     def turned(self, degrees: float) -> GlideCanopy:
         """The canopy with every heading of its programme turned by `degrees` (from +x toward +z).
