@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+from typing import Any
 
 #: The environment variable (any value but "" or "0") that keeps a failed solve's run folder, with
 #: APMonitor's whole output in it, and gives the command line's tracebacks.
@@ -39,14 +40,31 @@ class ParameterError(ValueError):
         self.message = message
         super().__init__(f"{parameter}: {message}")
 
+    def __reduce__(self) -> tuple[Any, ...]:
+        # an exception pickles as its class called on its args, here the one line: a process pool's worker
+        # could not send it back (its pool broke) and copy.deepcopy failed, for every subclass's signature
+        return (_restored, (type(self), self.parameter, self.message, self._extra()))
+
     def renamed(self, parameter: str) -> ParameterError:
         """The same error of the same class, naming `parameter` (the option the user typed) instead.
 
         A renamed :class:`OutputError` stays one (the command line exits
         with status 1 for it, after the work), and a :class:`WeatherError`
-        stays a weather error.
+        stays a weather error; what a subclass carries besides is kept.
         """
-        return type(self)(parameter, self.message)
+        return _restored(type(self), parameter, self.message, self._extra())
+
+    def _extra(self) -> dict[str, Any]:
+        """What a subclass carries besides the parameter and the message."""
+        return {k: v for k, v in vars(self).items() if k not in ("parameter", "message")}
+
+
+def _restored(cls: type[ParameterError], parameter: str, message: str, extra: dict[str, Any]) -> ParameterError:
+    """An error of `cls` naming `parameter` with `message`, carrying `extra`, whatever `cls`'s own signature."""
+    error = cls.__new__(cls)
+    ParameterError.__init__(error, parameter, message)
+    vars(error).update(extra)
+    return error
 
 
 class WeatherError(ParameterError):

@@ -172,9 +172,45 @@ def test_the_spread_is_a_distribution_dispersion_reads():
     assert drawn.std == pytest.approx(80.0 * math.sqrt(2.0) * 0.0002)
 
 
+@pytest.mark.parametrize("mass", [-90.0, math.nan, 0.0, True, "90"])
+def test_a_jumpers_mass_is_checked_as_a_single_fits_is(mass):
+    # measured before: -90 kg gave a negative drag area and spread, nan gave nan, True was 1 kg
+    with pytest.raises(ParameterError) as info:
+        jumper_drag([result(0.0070), result(0.0066)], ["a", "b"], mass=mass, check=False)
+    assert info.value.parameter == "mass"
+
+
+def test_the_uncertainty_of_a_jumper_is_refused_for_a_negative_mass():
+    jumper = jumper_drag([result(0.0070), result(0.0066)], ["a", "b"], check=False)
+    with pytest.raises(ParameterError) as info:
+        jumper.uncertainty(-90.0)
+    assert info.value.parameter == "mass"
+
+
+def test_a_jumper_without_the_check_is_strict_json_and_says_no_rms(recwarn):
+    # measured before: the vertical speed's RMS of no jump was NaN, with numpy's "Mean of empty slice"
+    import json
+
+    jumper = jumper_drag([result(0.0070), result(0.0066)], ["a", "b"], check=False)
+    data = json.loads(json.dumps(jumper.to_dict(), allow_nan=False))
+    assert data["leave_one_out_rms"] == {"freefall_time": None, "vertical_speed": None}
+    assert not [w for w in recwarn if issubclass(w.category, RuntimeWarning)]
+
+
 def test_a_log_without_stated_accuracy_is_judged_against_the_accuracy_assumed():
     # "the accuracy the logger states (vAcc)" was said of logs with no vAcc column
     (reason,) = adequacy({**GOOD, "altitude_accuracy_ratio": 12.0}, {"vAcc": False, "sAcc": True})
     assert reason.startswith("the altitude residuals are 12.0 times the accuracy assumed (the log has no vAcc), ")
     (reason,) = adequacy({**GOOD, "altitude_accuracy_ratio": 12.0}, {"vAcc": True, "sAcc": True})
     assert reason.startswith("the altitude residuals are 12.0 times the accuracy the logger states (vAcc), ")
+
+
+def test_a_fit_plot_given_a_3d_axes_points_to_no_jump_plot():
+    # measured before: "... (plot_trajectory_3d draws in 3D)", a jump's plot, of a log's fit
+    from matplotlib.figure import Figure
+
+    from paratrooper.plotting.tracks import plot_fit_altitude
+
+    with pytest.raises(ParameterError) as refused:
+        plot_fit_altitude(result(0.007), ax=Figure().add_subplot(projection="3d"))
+    assert str(refused.value) == "ax: must be a 2D Axes (rectilinear), got a '3d' one"

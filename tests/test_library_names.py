@@ -110,3 +110,15 @@ def test_a_descents_altitude_past_the_ground_is_refused():
 def test_a_descents_altitude_at_the_ground_is_the_ground():
     d = descent(Flight.opening(MC6, 300.0))
     assert float(d.altitude(d.duration)) == pytest.approx(0.0, abs=1e-6)
+
+
+def test_a_figure_of_panels_given_an_axes_names_fig():
+    # measured before: AttributeError: 'Axes' object has no attribute 'subplots'
+    from paratrooper.plotting.weather import plot_profile
+    from paratrooper.weather.profile import Profile
+
+    columns = {"pressure": (1e5, 9e4), "altitude": (0.0, 900.0), "wind_north": (1.0, 2.0), "wind_east": (0.0, 0.0)}
+    profile = Profile(**columns, temperature=(288.0, 282.0), density=(1.2, 1.1), source="era5.nc")
+    with pytest.raises(TypeError) as refused:
+        plot_profile(profile, fig=Figure().add_subplot())
+    assert str(refused.value) == "fig must be a matplotlib Figure or None, got Axes"

@@ -34,6 +34,7 @@ import numpy as np
 
 from paratrooper.errors import ParameterError
 from paratrooper.logs.fit import FitResult, predict_freefall, time_to_altitude
+from paratrooper.validation import check_limited
 
 __all__ = ["MIN_JUMPS", "JumperDrag", "LeftOut", "jumper_drag"]
 
@@ -114,7 +115,13 @@ class JumperDrag:
 
         Truncated at zero (a drag area is positive): at a spread of a few per cent the truncation keeps
         all of the distribution.
+
+        Raises
+        ------
+        ParameterError
+            Naming ``mass`` if it is no jumper's mass [kg].
         """
+        mass = check_limited("mass", mass)
         return {
             "freefall_drag_area": {
                 "distribution": "normal",
@@ -142,7 +149,10 @@ class JumperDrag:
             "leave_one_out": [j.to_dict() for j in self.left_out],
             "leave_one_out_rms": {
                 "freefall_time": float(np.sqrt(np.mean(np.square(errors)))) if errors else None,
-                "vertical_speed": float(np.sqrt(np.mean([j.vertical_speed_rms**2 for j in self.left_out]))),
+                # None without the check (no jump was left out), as the free-fall time's is
+                "vertical_speed": float(np.sqrt(np.mean([j.vertical_speed_rms**2 for j in self.left_out])))
+                if self.left_out
+                else None,
             },
             "units": {
                 "drag_area_per_mass": "m^2/kg",
@@ -182,6 +192,9 @@ def jumper_drag(
     """
     if len(fits) != len(names):
         raise ParameterError("names", f"must be one per fit: {len(names)} names for {len(fits)} fits")
+    if mass is not None:
+        # the jumper's mass, as a single fit checks it (a negative one gave a negative drag area and spread)
+        mass = check_limited("mass", mass)
     used: list[tuple[str, FitResult]] = []
     aside: list[tuple[str, str]] = []
     for name, fit in zip(names, fits, strict=True):

@@ -9,7 +9,7 @@ from collections.abc import Callable
 from typing import Any, TypeVar
 
 from matplotlib.axes import Axes
-from matplotlib.figure import Figure, SubplotParams
+from matplotlib.figure import Figure, FigureBase, SubplotParams
 
 from paratrooper.errors import ParameterError
 
@@ -74,6 +74,8 @@ def draws(*kinds: type, three_d: bool = False) -> Callable[[F], F]:
         signature = inspect.signature(function)
         first = next(iter(signature.parameters))
         wanted = " or ".join(kind.__name__ for kind in kinds)
+        # only a jump's result has a 3D plot to point to
+        jump_plot = any(kind.__name__ == "JumpResult" for kind in kinds)
 
         @functools.wraps(function)
         def checked(*args: Any, **kwargs: Any) -> Any:
@@ -84,6 +86,10 @@ def draws(*kinds: type, three_d: bool = False) -> Callable[[F], F]:
             ax = bound.arguments.get("ax")
             if ax is not None and not isinstance(ax, Axes):
                 raise TypeError(f"ax must be a matplotlib Axes or None, got {type(ax).__name__}")
+            # a figure of panels takes its Figure (or SubFigure): an Axes there failed on fig.subplots
+            fig = bound.arguments.get("fig")
+            if fig is not None and not isinstance(fig, FigureBase):
+                raise TypeError(f"fig must be a matplotlib Figure or None, got {type(fig).__name__}")
             # an Axes' name is its projection's: "rectilinear" for plain 2D axes, "3d", "polar", "aitoff", ...
             if ax is not None and getattr(ax, "name", None) != wanted_axes:
                 raise ParameterError(
@@ -91,7 +97,7 @@ def draws(*kinds: type, three_d: bool = False) -> Callable[[F], F]:
                     f"must be a 3D Axes (add_subplot(projection='3d')), got a {ax.name!r} one"
                     if three_d
                     else f"must be a 2D Axes (rectilinear), got a {ax.name!r} one"
-                    + (" (plot_trajectory_3d draws in 3D)" if ax.name == "3d" else ""),
+                    + (" (plot_trajectory_3d draws in 3D)" if ax.name == "3d" and jump_plot else ""),
                 )
             return function(*args, **kwargs)
 

@@ -1,0 +1,56 @@
+"""The package's errors travel as other exceptions do: through pickle (a process pool, Dask) and copy."""
+
+from __future__ import annotations
+
+import copy
+import pickle
+from concurrent.futures import ProcessPoolExecutor
+
+import pytest
+
+from paratrooper.errors import OutputError, ParameterError, WeatherError
+from paratrooper.gekko.grid import GridTooFine
+from paratrooper.planning.load import SeparationError
+from paratrooper.scenario.jump import Jump
+
+ERRORS = [
+    ParameterError("mass", "must be a finite number >= 0.1 [kg], got -1"),
+    WeatherError("weather", "'era5.nc' holds no wind"),
+    OutputError("--json", "cannot write 'out.json': no space left on the device"),
+    GridTooFine("approach_step", "lays the approach out in more than 100000 elements"),
+    SeparationError("belly", "its nominal landing is 339 m from the target", "landing"),
+]
+
+
+def _same(a: ParameterError, b: ParameterError) -> None:
+    assert type(b) is type(a)
+    assert str(b) == str(a)
+    assert vars(b) == vars(a)
+
+
+@pytest.mark.parametrize("error", ERRORS, ids=lambda e: type(e).__name__)
+def test_an_error_pickles_to_its_equal(error):
+    # measured before: "ParameterError.__init__() missing 1 required positional argument: 'message'"
+    _same(error, pickle.loads(pickle.dumps(error)))
+
+
+@pytest.mark.parametrize("error", ERRORS, ids=lambda e: type(e).__name__)
+def test_an_error_copies_to_its_equal(error):
+    _same(error, copy.deepcopy(error))
+
+
+def test_a_renamed_separation_error_keeps_its_group():
+    # renamed called the class on (parameter, message), which a separation error's signature is not
+    renamed = ERRORS[-1].renamed("--groups")
+    assert type(renamed) is SeparationError
+    assert renamed.group == "belly"
+    assert str(renamed).startswith("--groups: group 'belly' cannot be separated on this pass")
+
+
+def test_bad_input_in_a_process_pools_worker_comes_back_and_leaves_the_pool_usable():
+    # measured before: BrokenProcessPool, the error lost and every later task of the pool failed
+    with ProcessPoolExecutor(1) as pool:
+        with pytest.raises(ParameterError) as refused:
+            pool.submit(Jump().with_, mass=-1.0).result()
+        assert refused.value.parameter == "mass"
+        assert pool.submit(abs, -2).result() == 2
