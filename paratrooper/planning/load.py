@@ -96,7 +96,7 @@ from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
 from paratrooper.physics.drag import balancing_drag_area
 from paratrooper.physics.glide import MIN_GLIDE_RATIO
 from paratrooper.scenario.schema import LOAD_KEYS
-from paratrooper.validation import LIMITS, check_limited, check_whole, is_real
+from paratrooper.validation import LIMITS, check_limited, check_number, check_whole, is_real, shown
 
 if TYPE_CHECKING:
     from paratrooper.planning.dispersion import DispersionResult
@@ -181,6 +181,20 @@ def default_drag_area(kind: str) -> float:
 def default_mass(kind: str) -> float:
     """The default all-up mass of one jumper (a tandem: the pair) of `kind` [kg]."""
     return REFERENCE_FALL.get(kind, (0.0, 85.0))[1]
+
+
+def _canopy_pairs(canopy: Any, where: str) -> tuple[tuple[str, Any], ...]:
+    """A group's canopy keys as the tuple of (key, value) pairs it keeps: from a table (a dict) or such pairs."""
+    allowed = "a table of canopy keys (a dict, or (key, value) pairs)"
+    if isinstance(canopy, Mapping):
+        pairs = list(canopy.items())
+    elif isinstance(canopy, (list, tuple)) and all(isinstance(p, (list, tuple)) and len(p) == 2 for p in canopy):
+        pairs = [tuple(p) for p in canopy]
+    else:
+        raise ParameterError("groups", f"{where}: canopy must be {allowed}, got {shown(canopy)}")
+    if not all(isinstance(k, str) for k, _ in pairs):
+        raise ParameterError("groups", f"{where}: canopy must be {allowed} whose keys are names")
+    return tuple((k, v) for k, v in pairs)
 
 
 @dataclass(frozen=True)
@@ -296,6 +310,7 @@ class Group:
                 f"{where}: the opening altitude ({self.opening_altitude:g} m) must be below the exit altitude "
                 f"({self.exit_altitude:g} m)",
             )
+        object.__setattr__(self, "canopy", _canopy_pairs(self.canopy, where))
         for key, _value in self.canopy:
             if key not in CANOPY_KEYS:
                 raise ParameterError(
@@ -425,6 +440,9 @@ class Load:
     exit_interval: float = DEFAULT_EXIT_INTERVAL
 
     def __post_init__(self) -> None:
+        if not isinstance(self.groups, (list, tuple)) or not all(isinstance(g, Group) for g in self.groups):
+            raise ParameterError("groups", f"must be a sequence of Group, got {shown(self.groups)}")
+        object.__setattr__(self, "groups", tuple(self.groups))  # a list left the frozen load unhashable
         if not self.groups:
             raise ParameterError("groups", "a load needs at least one [[groups]] table")
         names = [g.name for g in self.groups]
@@ -847,9 +865,19 @@ def plan_load(
     SolveError
         If a group's nominal jump fails to solve.
     """
-    from paratrooper.planning.plan import Sampling, check_target, ground_speed
+    from paratrooper.planning.plan import Sampling, check_exit_height, check_target, ground_speed
 
+    if not isinstance(load, Load):
+        raise TypeError(
+            f"load must be a Load (read_load(path), or Load(groups=(Group(...), ...))), got {type(load).__name__}"
+        )
     sampling = Sampling.given(sampling, keywords)
+    if exit_height is not None:
+        # before the upper wind is looked up at it: a NaN there was blamed on the wind table's file
+        check_exit_height("exit_height", exit_height, jump.ground_elevation)
+    if max_landing_distance is not None:
+        # a NaN took no group for too far and dropped the warning that nothing checks the pass
+        max_landing_distance = check_number("max_landing_distance", max_landing_distance, "m", low=0.0)
     check_load_uncertainty(load, sampling.uncertainty)
     check_load_aad(load, jump)
     drop_zone = sampling.drop_zone

@@ -100,7 +100,7 @@ from paratrooper.physics.glide import FOOT, KNOT
 from paratrooper.physics.presets import canopy_descent
 from paratrooper.planning.footprint import STATUSES
 from paratrooper.records import ReadOnly
-from paratrooper.validation import LIMITS, check_limited, check_runner, check_whole, shown
+from paratrooper.validation import LIMITS, check_limited, check_runner, check_whole, is_real, shown
 
 if TYPE_CHECKING:
     from paratrooper.planning.dispersion import DispersionResult
@@ -312,6 +312,8 @@ def check_exit_height(parameter: str, height: float, ground: float | None = None
     the highest exit altitude above sea level (:data:`~paratrooper.validation.LIMITS`) less the ground's.
     """
     top = LIMITS["altitude"].high
+    if not is_real(height):  # a string failed on math.isfinite
+        raise ParameterError(parameter, f"must be a finite number > 0 [m] above the ground, got {shown(height)}")
     if ground is None:  # the ground is not known yet: the height's sign, the rest once the jump is built
         if not (math.isfinite(height) and height > 0):
             raise ParameterError(parameter, f"must be a finite number > 0 [m] above the ground, got {height:g}")
