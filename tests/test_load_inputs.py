@@ -78,3 +78,16 @@ def test_a_load_of_what_are_no_groups_is_refused_naming_groups():
     with pytest.raises(ParameterError) as refused:
         Load(("belly",))
     assert refused.value.parameter == "groups"
+
+
+@pytest.mark.parametrize(
+    ("kind", "speed", "mass"), [("belly", 53.6, 85.0), ("freefly", 71.5, 85.0), ("tandem", 53.6, 180.0)]
+)
+def test_the_default_drag_areas_the_docs_state_are_the_closed_forms(kind, speed, mass):
+    # the page said 0.475 and 1.005 m², where 2·m·g₀/(ρ₀·v²) is 0.4737 and 1.0031
+    from pathlib import Path
+
+    closed = 2.0 * mass * 9.80665 / (1.225 * speed**2)
+    page = (Path(__file__).resolve().parent.parent / "docs" / "load.md").read_text(encoding="utf-8")
+    assert f"{closed:.3f} m²" in page
+    assert loads.default_drag_area(kind) == pytest.approx(closed, rel=1e-12)
