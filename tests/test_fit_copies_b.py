@@ -176,3 +176,44 @@ def test_two_skydives_of_one_day_are_two_jumps(one_day):
 def test_a_base_jump_and_a_wingsuit_skydive_are_two_jumps():
     logs = [BASE, EXCERPT]
     assert check_distinct_fixes(logs, [read_track(p) for p in logs]) is None
+
+
+def gpx_copy(folder: Path, hours: float = 2.0, digits: int = 5) -> Path:
+    """The excerpt as a GPX track: its clock `hours` later, its positions to `digits` decimals, no velocities."""
+    _, fixes = excerpt_parts()
+    points = []
+    for cells in fixes:
+        when = datetime.fromisoformat(cells[1].replace("Z", "+00:00")) + timedelta(hours=hours)
+        stamp = when.strftime("%Y-%m-%dT%H:%M:%S.") + f"{when.microsecond // 1000:03d}Z"
+        lat, lon = (f"{float(c):.{digits}f}" for c in cells[2:4])
+        points.append(f'<trkpt lat="{lat}" lon="{lon}"><ele>{cells[4]}</ele><time>{stamp}</time></trkpt>\n')
+    path = folder / "copy.gpx"
+    path.write_text(
+        '<?xml version="1.0"?>\n<gpx version="1.1" creator="test"><trk><trkseg>\n'
+        + "".join(points)
+        + "</trkseg></trk></gpx>\n",
+        encoding="utf-8",
+    )
+    return path
+
+
+def test_a_gpx_copy_with_rounded_positions_under_another_clock_is_refused(tmp_path):
+    # measured before: no velocities to follow and no position to the 1e-6 digit: a second jump, spread 0.1 %
+    other = gpx_copy(tmp_path)
+    with pytest.raises(ParameterError, match=r"^LOG 2: .* shares \d+ of its \d+ positions to 1e-5 degrees with LOG 1"):
+        check_distinct_fixes([EXCERPT, other], [read_track(EXCERPT), read_track(other)])
+
+
+def test_track_refuses_a_copy_of_a_log_as_fit_does(tmp_path, capsys):
+    # measured before: track listed the copy as a second jump in its summary, JSON and map
+    other = gpx_copy(tmp_path)
+    status, out, err = run(capsys, "track", EXCERPT, other, "--json", tmp_path / "t.json")
+    assert status == 2
+    assert "positions to 1e-5 degrees with LOG 1" in one_line(err)
+    assert not (tmp_path / "t.json").exists()
+
+
+def test_track_lists_two_different_jumps(tmp_path, capsys):
+    status, out, err = run(capsys, "track", EXCERPT, BASE)
+    assert status == 0
+    assert "the same jump" not in err

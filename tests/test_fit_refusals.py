@@ -37,17 +37,22 @@ def written(folder: Path, name: str, lines: list[str]) -> Path:
 
 
 def raised(rows: list[str]) -> list[str]:
-    """`rows` 0.37 m higher and 0.37 m north, their velocities read with a receiver's noise: another device's fixes.
+    """`rows` 0.37 m higher and 2 m north and east, their velocities read with a receiver's noise: another device's fixes.
 
-    The same jump, none of its fixes the log's own. Its positions are other than the log's: a copy's, the
-    same positions and velocities under another altitude, is refused as the same fixes
-    (:func:`test_a_copy_under_another_clock_and_altitude_is_refused`); so are its velocities: a copy's, the
-    same to their rounding under another clock, is refused as the same velocities (tests/test_fit_copies_b.py).
+    The same jump, none of its fixes the log's own. Its positions are other than the log's, by a second
+    receiver's bias (within the hAcc either states): a copy's, the same positions and velocities under
+    another altitude, is refused as the same fixes
+    (:func:`test_a_copy_under_another_clock_and_altitude_is_refused`), and a copy's positions to 1e-5
+    degrees too (tests/test_fit_copies_b.py); so are its velocities: a copy's, the same to their
+    rounding under another clock, is refused as the same velocities (tests/test_fit_copies_b.py).
     """
     noise = np.random.default_rng(0)
+    metre = 1.0 / 111_320.0  # of latitude [degrees]
     out = []
     for cells in csv.reader(rows):
-        cells[1] = f"{float(cells[1]) + 3.3e-6:.7f}"  # 0.37 m of latitude
+        lat = float(cells[1])
+        cells[1] = f"{lat + 2.0 * metre:.7f}"
+        cells[2] = f"{float(cells[2]) + 2.0 * metre / np.cos(np.radians(lat)):.7f}"
         cells[3] = f"{float(cells[3]) + 0.37:.3f}"
         for k in (4, 5, 6):  # velN, velE, velD
             cells[k] = f"{float(cells[k]) + noise.normal(0.0, Noise().velocity):.2f}"

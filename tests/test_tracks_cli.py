@@ -283,8 +283,14 @@ def test_track_of_several_logs_one_summary_and_one_map(tmp_path, capsys):
 
 
 def test_track_of_several_logs_none_with_a_jump(tmp_path, capsys):
-    other = tmp_path / "warmup-copy.CSV"  # a second log, not the same one twice nor a copy (which are refused)
-    other.write_bytes(Path(WARMUP).read_bytes() + b"\n")
+    # a second log, not the same one twice nor a copy (which are refused): the warm-up 2 m north, a day later
+    lines = Path(WARMUP).read_text(encoding="utf-8").splitlines()
+    rows = [line.split(",") for line in lines[2:]]
+    for cells in rows:
+        cells[0] = cells[0].replace("2017-11-11", "2017-11-12")
+        cells[1] = f"{float(cells[1]) + 2.0 / 111_320.0:.7f}"
+    other = tmp_path / "warmup-moved.CSV"
+    other.write_text("\n".join(lines[:2] + [",".join(c) for c in rows]) + "\n", encoding="utf-8")
     status, out, err = run(capsys, "track", WARMUP, other, "--json", tmp_path / "p.json")
     assert status == 1
     assert not (tmp_path / "p.json").exists()

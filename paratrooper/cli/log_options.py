@@ -146,6 +146,11 @@ MOVING_SPEED = 10.0
 #: shared logs (docs/validation_tracks.md, "A jumper's drag from many jumps") the horizontal and vertical
 #: speeds of two different jumps came no closer than 4.6 m/s (J3 and J6) under the clock that lines them up.
 COPY_VELOCITY = 0.25
+#: Decimals of the degrees two logs' fixes are compared at in 2D, alone, as a copy rounded to them keeps
+#: its positions: 1e-5 degrees (1.1 m). A GPX copy, without velocities, with a shifted clock and its
+#: positions to 1e-5 degrees passed as a second jump. Different jumps of the shared and Skyderby logs
+#: share at most 1.1 % of their positions at this rounding (two of one day's: 0.12 %), half is a copy.
+COPY_DECIMALS = 5
 #: ... over at least this many fixes in motion: a minute at 5 Hz. Over 20 s of their climbs in the aircraft,
 #: two of the shared jumps of one day agreed to 0.41 m/s, over 10 s to 0.31 m/s.
 COPY_FIXES = 300
@@ -278,7 +283,9 @@ def check_distinct_fixes(logs: list[Path], tracks: list[Any]) -> None:
     what a copy keeps of it: its position (to 1e-6 degrees) and the
     velocities both logs give (velN, velE, velD to 1 cm/s; not those the
     reader differentiated, which thinning changes), not its clock nor its
-    altitude. A copy with local time written as UTC, or its altitudes
+    altitude; and by its position alone to :data:`COPY_DECIMALS` decimals
+    of a degree, which a copy rounded so keeps (a GPX export has no
+    velocities). A copy with local time written as UTC, or its altitudes
     above the ground, passed as a second jump and halved the jumper's drag
     spread. Two jumps never pass through the same points at the same
     velocities. A log without positions is told by its times since its
@@ -302,20 +309,29 @@ def check_distinct_fixes(logs: list[Path], tracks: list[Any]) -> None:
         {v for v in velocities if v not in track.derived and bool(np.all(np.isfinite(getattr(track, v))))}
         for track in tracks
     ]
-    cache: dict[tuple[int, tuple[str, ...]], set[tuple[float, ...]]] = {}
+    cache: dict[tuple[int, tuple[str, ...], int], set[tuple[float, ...]]] = {}
     motions: dict[int, _Motion] = {}
 
-    def fixes(i: int, columns: tuple[str, ...]) -> set[tuple[float, ...]]:
-        if (i, columns) not in cache:
+    def fixes(i: int, columns: tuple[str, ...], degrees: int = 6) -> set[tuple[float, ...]]:
+        if (i, columns, degrees) not in cache:
             track = tracks[i]
             values = {"lat": track.latitude, "lon": track.longitude}
             # degrees to 1e-6 (0.1 m), seconds, metres and metres per second to 0.01
             rounded = [
-                np.round(np.asarray(values.get(c, getattr(track, c, None)), dtype=float), 6 if c in values else 2)
+                np.round(np.asarray(values.get(c, getattr(track, c, None)), dtype=float), degrees if c in values else 2)
                 for c in columns
             ]
-            cache[i, columns] = set(zip(*(r.tolist() for r in rounded), strict=True))
-        return cache[i, columns]
+            cache[i, columns, degrees] = set(zip(*(r.tolist() for r in rounded), strict=True))
+        return cache[i, columns, degrees]
+
+    def shares(i: int, j: int, columns: tuple[str, ...], degrees: int = 6) -> None:
+        mine, other = fixes(i, columns, degrees), fixes(j, columns, degrees)
+        shared = len(mine & other)
+        kind = "fixes" if degrees == 6 else f"positions to 1e-{degrees} degrees"
+        if shared >= least and shared >= 0.5 * min(len(mine), len(other)):
+            refuse(
+                i, j, "holds the same fixes as" if mine == other else f"shares {shared} of its {len(mine)} {kind} with"
+            )
 
     def motion(i: int) -> _Motion:
         if i not in motions:
@@ -336,19 +352,13 @@ def check_distinct_fixes(logs: list[Path], tracks: list[Any]) -> None:
             else:
                 # no positions to tell a fix by: its time since the first fix, and what else a copy keeps
                 columns = ("t", *both) if both else ("t", "altitude")
-            mine, other = fixes(i, columns), fixes(j, columns)
-            shared = len(mine & other)
-            if shared >= least and shared >= 0.5 * min(len(mine), len(other)):
-                refuse(
-                    i,
-                    j,
-                    "holds the same fixes as" if mine == other else f"shares {shared} of its {len(mine)} fixes with",
-                )
-            if len(both) < len(velocities):
-                continue
-            found = _same_motion(motion(j), motion(i))
-            if found is not None and found[0] < COPY_VELOCITY:
-                refuse(i, j, "has the speeds (horizontal and vertical) of", _followed(motion(j), motion(i), found))
+            shares(i, j, columns)
+            if len(both) == len(velocities):  # its clock against the log's said, where the velocities tell it
+                found = _same_motion(motion(j), motion(i))
+                if found is not None and found[0] < COPY_VELOCITY:
+                    refuse(i, j, "has the speeds (horizontal and vertical) of", _followed(motion(j), motion(i), found))
+            if columns[0] == "lat":
+                shares(i, j, ("lat", "lon"), COPY_DECIMALS)
 
 
 def _followed(a: _Motion, b: _Motion, found: tuple[float, Any, Any]) -> str:
@@ -372,27 +382,32 @@ def check_distinct_jumps(logs: list[Path], tracks: list[Any], jumps: list[Any]) 
 
     :func:`check_distinct_fixes` catches the same fixes; a log thinned, cut,
     exported as GPX or recorded by a second device on the same jumper has
-    other fixes of the same jump. `jumps` holds each log's fitted jump
-    (:class:`paratrooper.logs.phases.JumpPhases`, None: no jump), whose free
-    fall runs from its exit to its deploy; logs without UTC times (a plain
-    CSV timed in seconds) are not compared.
+    other fixes of the same jump. `jumps` holds each log's jumps
+    (:class:`paratrooper.logs.phases.JumpPhases`, a sequence of them, or
+    None: no jump), whose free falls run from their exit to their deploy;
+    logs without UTC times (a plain CSV timed in seconds) are not compared.
     """
     import numpy as np
 
     falls: list[tuple[int, np.datetime64, np.datetime64]] = []
-    for i, (track, phases) in enumerate(zip(tracks, jumps, strict=True)):
-        if phases is None or not track.has_utc:
+    for i, (track, found) in enumerate(zip(tracks, jumps, strict=True)):
+        if found is None or not track.has_utc:
             continue
-        start, end = (np.datetime64(str(track.utc_at(t)).removesuffix("Z")) for t in (phases.exit.t, phases.deploy.t))
-        for first, other_start, other_end in falls:
-            if start <= other_end and other_start <= end:
-                when = str(max(start, other_start)) + "Z"
-                raise ParameterError(
-                    f"LOG {i + 1}",
-                    f"{str(logs[i])!r} falls at the same UTC time as LOG {first + 1} ({str(logs[first])!r}), from "
-                    f"{when}, the same jump: give each log once",
-                )
-        falls.append((i, start, end))
+        mine = []
+        for phases in found if isinstance(found, (list, tuple)) else (found,):
+            start, end = (
+                np.datetime64(str(track.utc_at(t)).removesuffix("Z")) for t in (phases.exit.t, phases.deploy.t)
+            )
+            for first, other_start, other_end in falls:
+                if start <= other_end and other_start <= end:
+                    when = str(max(start, other_start)) + "Z"
+                    raise ParameterError(
+                        f"LOG {i + 1}",
+                        f"{str(logs[i])!r} falls at the same UTC time as LOG {first + 1} ({str(logs[first])!r}), "
+                        f"from {when}, the same jump: give each log once",
+                    )
+            mine.append((i, start, end))
+        falls += mine  # a log's own jumps are compared with the other logs' only
 
 
 def log_inputs(args: argparse.Namespace) -> dict[str, Path | None]:

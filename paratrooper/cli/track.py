@@ -253,14 +253,19 @@ def run(args: argparse.Namespace) -> int:
     # every log is read before any is reported: one that cannot be read is refused in one line
     tracks = [log_options.read_log(args, path) for path in logs]
     _check_map(args, tracks)
-    for path, track in zip(logs, tracks, strict=True):
-        for line in log_options.describe_log(track):
-            print(line, file=stream)
+    # a copy of a log (re-exported, its clock shifted) is the same jump, as fit refuses it: no phantom jump
+    log_options.check_distinct_fixes(logs, tracks)
+    for track in tracks:
         try:
             found.append((track, find_jumps(track), None))
         except NoJumpError as exc:
             found.append((track, (), str(exc)))
-            print(f"paratrooper: no jump in {str(path)!r}: {exc}", file=sys.stderr)
+    log_options.check_distinct_jumps(logs, tracks, [jumps or None for _, jumps, _ in found])
+    for path, (track, _, reason) in zip(logs, found, strict=True):
+        for line in log_options.describe_log(track):
+            print(line, file=stream)
+        if reason is not None:
+            print(f"paratrooper: no jump in {str(path)!r}: {reason}", file=sys.stderr)
     if not any(jumps for _, jumps, _ in found):
         return EXIT_SOLVE
     from paratrooper.io.files import distinct_names
