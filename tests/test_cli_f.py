@@ -10,9 +10,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from paratrooper.cli.geo import check_map_path
 from paratrooper.cli.main import build_parser, main
-from paratrooper.cli.options import jump_from_args
+from paratrooper.cli.options import check_output_paths, jump_from_args
 from paratrooper.errors import OutputError, ParameterError
 from paratrooper.io.files import StreamedCSV, check_outputs, write_error
 from paratrooper.physics.glide import MAX_GLIDE_RATIO, PRESETS, GlideCanopy
@@ -227,8 +226,27 @@ def test_a_wind_table_takes_the_same_comment_line(tmp_path, monkeypatch):
 
 
 @pytest.mark.parametrize("name", ["x.html", "x.htm", "X.HTM"])
-def test_a_map_ending_in_html_or_htm_is_taken(name):
-    assert check_map_path(Path(name)) is None
+def test_a_map_ending_in_html_or_htm_is_taken(name, tmp_path):
+    assert list(check_output_paths({"--map": tmp_path / name})) == ["--map"]
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["simulate", "--exit", "45", "7", "--heading", "30"],
+        ["dispersion", "--vary", "mass=uniform:80:90", "--samples", "2", "--exit", "45", "7", "--heading", "30"],
+        ["plan", "--target-at", "45", "7", "--heading", "30"],
+        ["guide", "--open-at", "45", "7", "--target", "100", "0"],
+        ["track", str(Path(__file__).parent / "data" / "skyderby-warmup-excerpt.CSV")],
+    ],
+    ids=lambda argv: argv[0],
+)
+def test_a_kml_under_another_suffix_is_refused_before_any_work(argv, tmp_path, capsys, monkeypatch):
+    # measured before: plan wrote plain KML as x.kmz (a zip, to Google Earth) after 28 s of solving
+    monkeypatch.chdir(tmp_path)
+    line = refused([*argv, "--kml", "x.kmz"], capsys)
+    assert line == "paratrooper: error: --kml: must end in .kml, got 'x.kmz'"
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_a_map_of_another_suffix_is_refused_naming_both_suffixes(capsys):

@@ -77,7 +77,8 @@ def test_guides_refused_write_after_the_work_is_status_1(monkeypatch, capsys):
 
 
 @pytest.mark.skipif(not os.path.exists("/dev/full"), reason="needs /dev/full")
-@pytest.mark.parametrize("option", ["--geojson", "--kml"])
+# a KML is refused under any name but .kml, /dev/full's too (tests/test_cli_f.py): a full disk is the GeoJSON's
+@pytest.mark.parametrize("option", ["--geojson"])
 def test_a_map_output_on_a_full_disk_names_its_option(option, capsys):
     argv = ["simulate", "--fidelity", "fast", "--exit", "45", "7", "--heading", "30", option, "/dev/full"]
     line = refused(argv, capsys, status=1)

@@ -329,7 +329,7 @@ def test_a_map_of_a_jump_logged_without_positions_is_refused_before_any_output(t
     text, _ = profile(standard_jump(climb_to(1500.0), freefall_time=20.0, exit_altitude=1500.0, after=5.0))
     log = tmp_path / "alt.csv"
     log.write_text(altitude_only(text), encoding="utf-8")
-    target = tmp_path / ("m.html" if option == "--map" else "m.out")
+    target = tmp_path / {"--map": "m.html", "--kml": "m.kml"}.get(option, "m.geojson")
     status, out, err = run(capsys, "track", log, "--json", tmp_path / "p.json", option, target)
     assert one_line(err) == (
         f"paratrooper: error: {option}: the logs have no positions (lat, lon): there is nothing to put on a map"

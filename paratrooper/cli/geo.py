@@ -9,7 +9,6 @@ the outputs before any work and write them after it.
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 from typing import Any
 
 from paratrooper.errors import ParameterError
@@ -33,17 +32,6 @@ def check_installed(args: argparse.Namespace) -> None:
                 raise ParameterError(
                     f"--{option}", f"needs the {package} package: pip install {package} (or paratrooper[maps])"
                 )
-
-
-def check_map_path(path: Path | None) -> None:
-    """Refuse a ``--map`` file whose name does not end in ``.html`` or ``.htm`` (a browser opens it by that name).
-
-    ``.htm`` is ``.html``'s old spelling, which browsers open as HTML too.
-    """
-    if path is not None:
-        from paratrooper.io.files import check_suffix
-
-        check_suffix("--map", path, ("html", "htm"))
 
 
 def with_geographic(text: str, frame: Any, points: dict[str, tuple[float, float] | None], origin: str = "exit") -> str:

@@ -465,7 +465,7 @@ def _untyped_final(exc: ParameterError, args: argparse.Namespace) -> ParameterEr
 
 
 def _run(args: argparse.Namespace) -> int:
-    from paratrooper.cli.geo import check_installed, check_map_path
+    from paratrooper.cli.geo import check_installed
     from paratrooper.validation import check_limited, check_whole
 
     inputs = {"--wind-table": args.wind_table, "--scenario": args.scenario}
@@ -478,7 +478,6 @@ def _run(args: argparse.Namespace) -> int:
         check_folder("--figures", args.figures, names, inputs, targets)
     frame = _frame(args)
     check_installed(args)
-    check_map_path(args.map)
     if args.target is None and args.target_at is None and args.reachable_area is None:
         raise ParameterError("--target", "give a target X Z (or --target-at LAT LON), or --reachable-area N, or both")
     if args.workers is not None:  # the rule of every subcommand's --workers

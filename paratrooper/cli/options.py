@@ -294,6 +294,11 @@ def _whole_names(parser: argparse.ArgumentParser, unknown: list[str], words: lis
     return ""
 
 
+#: The outputs a program opens by their file name's suffix, and the suffixes it opens them by: a browser the
+#: map (``.htm`` is ``.html``'s old spelling); Google Earth a ``.kml`` as XML and a ``.kmz`` as a zip, which a
+#: KML written under that name is not (it refused it, after the run).
+OUTPUT_SUFFIXES = {"--map": ("html", "htm"), "--kml": ("kml",)}
+
 #: The paths of this command line typed with a trailing separator (``out/``, which ``Path`` drops): folders meant.
 #: Filled by :func:`path_option` as the options are parsed; the command line empties it before it parses.
 TYPED_AS_FOLDERS: set[Path] = set()
@@ -1680,14 +1685,19 @@ def check_output_paths(
     ParameterError
         Naming the option, for the first output that cannot be written.
     """
-    from paratrooper.io.files import check_outputs
+    from paratrooper.io.files import check_outputs, check_suffix
 
     named = dict(outputs or {})
     named.update({f"--{name.replace('_', '-')}": path for name, path in paths.items()})
     for option, path in named.items():
         if path in TYPED_AS_FOLDERS:
             raise ParameterError(option, f"'{path}{os.sep}' names a folder: give a file name")
-    return check_outputs(named, inputs, stdout)
+    targets = check_outputs(named, inputs, stdout)
+    # after the rules of every output: '-' or an input file is refused as what it is, not by its suffix
+    for option, path in named.items():
+        if path is not None and option in OUTPUT_SUFFIXES:
+            check_suffix(option, path, OUTPUT_SUFFIXES[option])
+    return targets
 
 
 #: Seconds between two progress lines on a standard error that is not a terminal.

@@ -16,7 +16,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from paratrooper.cli.geo import check_installed, check_map_path, with_geographic, write_geo, write_text
+from paratrooper.cli.geo import check_installed, with_geographic, write_geo, write_text
 from paratrooper.cli.options import (
     EXIT_INTERRUPTED,
     EXIT_OK,
@@ -349,7 +349,6 @@ def _checked(args: argparse.Namespace, stick: bool = True) -> tuple[dict[str, An
         stdout=("--json", "--geojson"),
     )
     check_installed(args)
-    check_map_path(args.map)
     seed = seed_or_fresh(args.seed)
     inputs = {
         "jump": jump,

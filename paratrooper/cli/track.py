@@ -234,7 +234,7 @@ def _map_features(args: argparse.Namespace, logs: list[Path], found: list[tuple[
 
 def run(args: argparse.Namespace) -> int:
     """Run ``paratrooper track``: 0 done, 1 no jump in any log, 2 bad input (raised as ParameterError)."""
-    from paratrooper.cli.geo import check_installed, check_map_path, write_geo
+    from paratrooper.cli.geo import check_installed, write_geo
     from paratrooper.io.files import json_text
     from paratrooper.logs.phases import NoJumpError, find_jumps
 
@@ -244,7 +244,6 @@ def run(args: argparse.Namespace) -> int:
     inputs = log_options.log_inputs(args)
     targets = check_output_paths(outputs, inputs, stdout=("--json",))
     check_installed(args)
-    check_map_path(args.map)
     if args.figures is not None and len(logs) > 1:
         raise ParameterError("--figures", f"draws one log, got {len(logs)}: give one LOG, or --map for several")
     log_options.check_figures(args, FIGURES, targets, inputs)
