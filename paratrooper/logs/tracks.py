@@ -46,8 +46,9 @@ repeated or out-of-order fixes are dropped, and so are a few rows dated
 ahead of the rows on either side; the clock set back for longer
 is taken out of the times while the altitude descends across it, and
 refused otherwise (:func:`_clock_resets`). Recording gaps are found; a gap
-across which the altitude hardly changes while it descends on both sides
-is a jump of the logger's clock, taken out of the times (:func:`_clock_jumps`). The logged velocity is held against the
+across which the altitude hardly changes while it descends on both sides,
+or the positions while they move, is a jump of the logger's clock, taken out
+of the times (:func:`_clock_jumps`). The logged velocity is held against the
 positions' and the altitude's rates (:func:`_velocity_mismatch`,
 :func:`_altitude_mismatch`). All of it is reported in :attr:`Track.notes`,
 and nothing is interpolated over. ``t`` is seconds since the log's first
@@ -1335,7 +1336,12 @@ def _is_number(text: str) -> bool:
 
 #: A recording gap across which the altitude changes, beyond the one spacing's descent the gap holds, by less than
 #: this fraction [-] of what the descent on either side of it would lose over the rest of the gap is a jump of the
-#: logger's clock, not time that passed (:func:`_clock_jumps`).
+#: logger's clock, not time that passed (:func:`_clock_jumps`); so are the positions against the logged velocity
+#: (:func:`_moved_time`), and a step longer than the spacing by less than a gap (:func:`_clock_steps`). Measured
+#: on the shared real logs and Skyderby's 21 scanner logs, at their rates and thinned to 1 Hz: no step comes nearer
+#: than 13 times this bound in the positions (a real 1.2-s gap of #RWL; J6's 2.4-s gap 16 times), nor than 30
+#: times in the altitude across a step shorter than a gap (#703 thinned, 1.2 s); most scanner logs state no
+#: accuracies (50 m), and their positions tell nothing.
 CLOCK_FRACTION = 0.1
 #: Seconds of fixes on either side of a gap over which its descent rates are taken [s] (at least one spacing).
 CLOCK_SPAN = 1.0
@@ -1347,7 +1353,12 @@ def _gap_steps(t: np.ndarray) -> np.ndarray:
     return steps > GAP_FACTOR * float(np.median(steps)) if steps.size else np.zeros(0, dtype=bool)
 
 
-def _clock_jumps(t: np.ndarray, altitude: np.ndarray, error: np.ndarray) -> tuple[np.ndarray, list[TrackNote]]:
+def _clock_jumps(
+    t: np.ndarray,
+    altitude: np.ndarray,
+    error: np.ndarray,
+    place: tuple[np.ndarray, ...] | None = None,
+) -> tuple[np.ndarray, list[TrackNote]]:
     """The times with the logger's clock jumps taken out, and a note on each (kind ``"clock"``).
 
     A gap (a spacing over :data:`GAP_FACTOR` times the median) is a clock
@@ -1375,6 +1386,20 @@ def _clock_jumps(t: np.ndarray, altitude: np.ndarray, error: np.ndarray) -> tupl
     (:func:`_build`), as those after a clock set back are moved on
     (:func:`_clock_resets`): the times of day after it keep their distance
     from those before it.
+
+    With `place`, the fixes' east and north [m] (:func:`_east_north`), their
+    horizontal accuracies [m] and their logged velE and velN [m/s], the
+    positions tell as the altitude does where the altitude does not, and its
+    change across the step is within :data:`ACCURACY_SIGMAS` times the two
+    vertical accuracies of one spacing's descent (:func:`_moved_time`): under the Loen log's canopy, 9.5 m/s over the
+    ground and 5.7 m/s down, hAcc 0.45 m and vAcc 0.75 m, a 1-s step is
+    9.5 m the positions did not move, within 0.9 m of their two accuracies
+    (a tenth of it is 0.95 m), where the altitude's 5.7 m is within 1.5 m.
+    A 0.4-s step there stays hidden (0.38 m allowed), as do steps of 2 s
+    or less where hAcc is 3 m (the FlySight 2 excerpt). So is a step longer
+    than the median by less than a gap held (:func:`_clock_steps`): 0.4 s
+    more on a 1-Hz log's 1-s steps, 22 m of 55 m/s free fall that the
+    altitude, its vAcc 1 m, did not lose.
     """
     if t.size < 3:
         return t, []
@@ -1382,30 +1407,89 @@ def _clock_jumps(t: np.ndarray, altitude: np.ndarray, error: np.ndarray) -> tupl
     median = float(np.median(steps))
     out = t.copy()
     notes = []
-    for i in np.flatnonzero(_gap_steps(t)):
+    # the smaller of the two accuracies at each fix: the coordinate that tells more (both are metres)
+    least = error if place is None else np.fmin(error, place[2])
+    for i in _clock_steps(t, least, median):
         rates = _descent_rates(t, altitude, int(i), max(CLOCK_SPAN, median))
         if rates is None:
             continue  # a gap at an end of the log: no rate on one side
         lost = float(altitude[i] - altitude[i + 1])
         # the fix after a gap is the next fix: one spacing of the gap is time that passed, its descent not the clock's
-        beyond = abs(lost - 0.5 * (rates[0] + rates[1]) * median) + error[i] + error[i + 1]
-        if not (min(rates) > MOVING and beyond < CLOCK_FRACTION * min(rates) * (steps[i] - median)):
+        off = abs(lost - 0.5 * (rates[0] + rates[1]) * median)
+        beyond = off + error[i] + error[i + 1]
+        # the positions say so only where the altitude does not say otherwise: one spacing's descent within its errors
+        agrees = off <= ACCURACY_SIGMAS * (error[i] + error[i + 1])
+        if min(rates) > MOVING and beyond < CLOCK_FRACTION * min(rates) * (steps[i] - median):
+            taken = _descent_time(lost, rates, median)
+            said = (
+                f"the altitude changes by {-lost:+.1f} m, descending at {rates[0]:.1f} and {rates[1]:.1f} m/s on "
+                f"either side, {taken:.1f} s of descent"
+            )
+        elif agrees and place is not None and (moved := _moved_time(place, int(i), median, float(steps[i]))):
+            taken, said = moved
+        else:
             continue
-        taken = _descent_time(lost, rates, median)
         out[i + 1 :] -= steps[i] - taken
         notes.append(
             TrackNote(
                 "clock",
                 f"the clock jumps by {steps[i] - taken:.1f} s after t = {out[i]:.1f} s: across its "
-                f"{steps[i]:.1f}-s gap the altitude changes by {-lost:+.1f} m, descending at {rates[0]:.1f} and "
-                f"{rates[1]:.1f} m/s on either side, {taken:.1f} s of descent; the times after it, and their UTC, "
-                "are moved back",
+                f"{steps[i]:.1f}-s {'gap' if _gap_steps(t)[i] else 'step'} {said}; the times after it, and their "
+                "UTC, are moved back",
                 0,
                 float(out[i]),
                 float(out[i + 1]),
             )
         )
     return out, notes
+
+
+def _clock_steps(t: np.ndarray, error: np.ndarray, median: float) -> np.ndarray:
+    """The steps between fixes at times `t` [s] that :func:`_clock_jumps` holds against a clock jump: the fix before each.
+
+    The recording gaps (:func:`_gap_steps`), and the steps longer than the
+    `median` [s] by less than a gap's :data:`GAP_FACTOR` (a 1-Hz log's 1.4-s
+    step) where the two fixes' smaller `error` [m] (vertical or horizontal,
+    whichever tells more) is within :data:`CLOCK_FRACTION` of what
+    :data:`MAX_SPEED` covers in the time beyond the spacing: the same bound
+    tells both, and a step that no speed can take past it (a receiver's
+    jitter of milliseconds) is none to hold.
+    """
+    steps = np.diff(t)
+    told = (error[1:] + error[:-1]) < CLOCK_FRACTION * MAX_SPEED * (steps - median)
+    return np.flatnonzero(_gap_steps(t) | ((steps > median) & told))
+
+
+def _moved_time(place: tuple[np.ndarray, ...], i: int, median: float, step: float) -> tuple[float, str] | None:
+    """The time [s] the positions say passed from fix `i` to the next, and what they say, where the clock jumped.
+
+    `place` as :func:`_clock_jumps` has it. The rule of the altitude, on the
+    positions: the fixes move faster than :data:`MOVING` over the ground on
+    both sides of the `step` [s] (their logged velocities), and the positions
+    across it, beyond one `median` spacing [s] of the mean of the two
+    velocities and with both fixes' stated accuracies, are within less than
+    :data:`CLOCK_FRACTION` of the slower speed times the step less that
+    spacing: a body that moves on both sides did not stay in one place for
+    most of the rest of the step (to come round to where it was, 360 degrees
+    in 1 s at 10 m/s, is 6 g of turn). The time is that the mean velocity takes
+    to cover the move along it, at least the spacing. None otherwise, or
+    where a position or velocity is NaN.
+    """
+    east, north, error, vel_east, vel_north = place
+    speeds = np.hypot(vel_east[i : i + 2], vel_north[i : i + 2])
+    mean = (0.5 * (vel_east[i] + vel_east[i + 1]), 0.5 * (vel_north[i] + vel_north[i + 1]))
+    moved = (east[i + 1] - east[i], north[i + 1] - north[i])
+    beyond = math.hypot(moved[0] - mean[0] * median, moved[1] - mean[1] * median) + error[i] + error[i + 1]
+    slower = float(np.min(speeds))
+    if not (slower > MOVING and beyond < CLOCK_FRACTION * slower * (step - median)):
+        return None
+    along = (moved[0] * mean[0] + moved[1] * mean[1]) / (mean[0] ** 2 + mean[1] ** 2)
+    taken = max(median, float(along))
+    said = (
+        f"the positions move {math.hypot(*moved):.1f} m, at {speeds[0]:.1f} and {speeds[1]:.1f} m/s over the ground "
+        f"on either side, {taken:.1f} s of it"
+    )
+    return taken, said
 
 
 def _descent_time(lost: float, rates: tuple[float, float], spacing: float) -> float:
@@ -1976,9 +2060,17 @@ def _stepped_runs(
     neighbours the same way by as much, none of them `taken` (found by the
     reach already), no recording gap inside: 20 m/s in 0.2 s is within what
     11 g changes a velocity, and only the path tells such a glitch (kept, 20
-    readings 20 m/s fast at 5 Hz put J3's peak at 74.6 m/s for 56.8). On a
-    1-Hz log the path's bound, 11 g within each second, still covers a run
-    30 m/s off (:func:`_unfollowed`): such runs are kept.
+    readings 20 m/s fast at 5 Hz put J3's peak at 74.6 m/s for 56.8). So is
+    a run at an end of the log (:func:`_end_stepped`), with its one
+    neighbour's reading in the line's place. On a 1-Hz log the path's
+    bound, 11 g within each second, still covers a run 30 m/s off
+    (:func:`_unfollowed`): such runs are kept. No sum over the run is
+    tighter while 11 g is all that is known: a velocity that changes by at
+    most ``A`` can leave each reading and come back to the next, up by
+    ``A·Δt/2`` at mid-step, and carry the altitude ``A·Δt²/4`` (27 m in 1 s)
+    beyond the trapezoid on every step, each step's excursion its own (J3
+    thinned to 1 Hz, 10 readings 30 m/s slow in free fall: 301.5 m off the
+    altitude over the run, within its 307.6-m bound, 297 m of it 11 g's).
     """
     if t.size < 3:
         return []
@@ -1986,7 +2078,10 @@ def _stepped_runs(
     noise = ACCURACY_SIGMAS * (s_acc[1:] + s_acc[:-1])
     gap = _gap_steps(t)
     big = np.flatnonzero(np.isfinite(steps) & (np.abs(steps) > noise) & ~gap)
-    out: list[_Spike] = []
+    out = _end_stepped(velocity, s_acc, rate, follows, taken, big, gap)
+    taken = taken.copy()
+    for spike in out:
+        taken[spike.first : spike.last + 1] = True
     last_end = -1
     for k in big:
         if k < last_end or taken[k + 1]:
@@ -2012,7 +2107,67 @@ def _stepped_runs(
     return out
 
 
-def _unfollowed(follows: _Reach, before: int, after: int) -> float:
+def _end_stepped(
+    velocity: np.ndarray,
+    s_acc: np.ndarray,
+    rate: Any,
+    follows: _Reach,
+    taken: np.ndarray,
+    big: np.ndarray,
+    gap: np.ndarray,
+) -> list[_Spike]:
+    """The runs of :func:`_stepped_runs` at the log's two ends: the last readings after a step, the first before one.
+
+    A run of at most :data:`GLITCH_RUN` readings from a step (one of `big`,
+    the steps beyond the two readings' accuracies) to the log's last fix, or
+    from its first fix to such a step, none of them `taken`, no recording
+    gap (`gap`, the steps that are) from the step on, each off the reading
+    of the one neighbour across that step the way the step goes, by
+    :data:`ACCURACY_SIGMAS` times the two readings' stated accuracies
+    (`s_acc` [m/s]), that the path does not follow (:func:`_unfollowed` with
+    that neighbour alone): no fix after the run (or before it) tells what
+    the velocity came back to, but the altitude the readings carry tells
+    they are no body's, as inside the log, and the neighbour's reading
+    carries it there (the Loen log cut 4 to 10 s after its landing, its
+    last 2 to 20 readings 30 m/s off at 5 Hz, had its landing found
+    nowhere). Measured on the shared real logs and Skyderby's 21 scanner
+    logs, at their rates and thinned to 1 Hz: over every run of up to
+    :data:`GLITCH_RUN` fixes at either end, the altitude is off the
+    readings' integral by at most 0.25 of the bound (J6's first 20 fixes).
+    From each end the shortest run whose readings are off is taken. Each
+    spike's missing neighbour is the run's own fix on that side
+    (``before == first`` or ``after == last``).
+    """
+    size = velocity.size
+    out = []
+    steps = np.diff(velocity)
+    tail = big[big >= size - 1 - GLITCH_RUN][::-1]
+    for k in tail:
+        run = np.arange(k + 1, size)
+        if taken[k:].any() or gap[k:].any():
+            break
+        spread = ACCURACY_SIGMAS * (s_acc[run] + s_acc[k])
+        if bool(np.all(np.sign(steps[k]) * (velocity[run] - velocity[k]) > spread)):
+            off = _unfollowed(follows, int(k), size - 1, int(k))
+            if math.isfinite(off):
+                out.append(
+                    _Spike(int(k + 1), size - 1, int(k), size - 1, float(rate(k, size - 1)), int(k), size - 1, off)
+                )
+            break
+    for m in big[big < GLITCH_RUN]:
+        run = np.arange(0, m + 1)
+        if taken[: m + 2].any() or gap[: m + 1].any():
+            break
+        spread = ACCURACY_SIGMAS * (s_acc[run] + s_acc[m + 1])
+        if bool(np.all(-np.sign(steps[m]) * (velocity[run] - velocity[m + 1]) > spread)):
+            off = _unfollowed(follows, 0, int(m + 1), int(m + 1))
+            if math.isfinite(off) and not (out and out[0].first <= m):
+                out.append(_Spike(0, int(m), 0, int(m + 1), float(rate(0, m + 1)), 0, int(m + 1), off))
+            break
+    return out
+
+
+def _unfollowed(follows: _Reach, before: int, after: int, side: int | None = None) -> float:
     """How far [m] the readings of a run between fixes `before` and `after` carry its coordinate off it, or NaN.
 
     The run's readings, integrated along it with its neighbours', carry the
@@ -2028,6 +2183,15 @@ def _unfollowed(follows: _Reach, before: int, after: int) -> float:
     4.6 s before the opening put the deploy there). NaN where the run's
     readings carry the coordinate where it went, or the neighbours' do
     not either (the body did something between them).
+
+    With `side` (`before` or `after`), a run at an end of the log that
+    holds the other of the two (:func:`_end_stepped`): `side`'s reading
+    alone stands for the velocity, which from it changes at most
+    :data:`MAX_ACCELERATION` over the run, so within ``A·T²/2`` of it over
+    the run's ``T`` (both neighbours' bound is the trapezoid's, ``A·T²/4``).
+    A 1-Hz log's 11 g within each second (27 m) covers a short run 30 m/s
+    off there too, as inside it (30 m a step, less half of the first, against
+    27 m and the errors): such runs are kept.
     """
     if not follows.strayed(before, after) > 0.0:
         return math.nan
@@ -2036,10 +2200,14 @@ def _unfollowed(follows: _Reach, before: int, after: int) -> float:
     if logged is None or follows.rate_error is None:
         return math.nan
     span = follows.t[after] - follows.t[before]
-    beside = 0.5 * (logged[before] + logged[after]) * span
-    speed = 0.5 * (follows.rate_error[before] + follows.rate_error[after])
+    if side is None:
+        beside = 0.5 * (logged[before] + logged[after]) * span
+        speed = 0.5 * (follows.rate_error[before] + follows.rate_error[after])
+        reach = 0.25 * MAX_ACCELERATION * span**2
+    else:
+        beside, speed, reach = logged[side] * span, follows.rate_error[side], 0.5 * MAX_ACCELERATION * span**2
     errors = follows.error[before] + follows.error[after] + speed * span
-    bound = 0.25 * MAX_ACCELERATION * span**2 + ACCURACY_SIGMAS * errors
+    bound = reach + ACCURACY_SIGMAS * errors
     if not abs(coordinate[after] - coordinate[before] - beside) <= bound:
         return math.nan
     return float(abs(follows.drift(before, after)[0]))
@@ -2346,13 +2514,16 @@ def _build(
         lost = [note.message for note in notes if note.rows and note.kind != "ignored"]
         raise _too_few(where, int(keep.sum()), rows, "data rows are valid fixes", lost)
     rows_kept = np.flatnonzero(keep)
-    t, clock = _clock_jumps(t_all[keep], get["altitude"][keep], v_error[keep])
+    place = _east_north(get["lat"][rows_kept], get["lon"][rows_kept])
+    velocity = _logged_velocity(data, get, rows_kept)
+    moving = None if velocity[0] is None else (*place, h_error[rows_kept], *velocity[0])
+    t, clock = _clock_jumps(t_all[keep], get["altitude"][keep], v_error[keep], moving)
     notes += _stray_notes(
         t + t0,  # a clock jump taken out first: the altitude's descent across it is no step off the logged speed
-        _east_north(get["lat"][rows_kept], get["lon"][rows_kept]),
+        place,
         get["altitude"][rows_kept],
         (h_error[rows_kept], v_error[rows_kept]),
-        (*_logged_velocity(data, get, rows_kept), s_error[rows_kept]),
+        (*velocity, s_error[rows_kept]),
         t0,
     )
     notes += clock
@@ -3213,14 +3384,28 @@ def _drop_velocity_spikes(
             path = "altitude's" if way == "down" else f"positions' {way}"
             if math.isfinite(spike.off):
                 for i in range(spike.first, spike.last + 1):
+                    if b == spike.last:  # a run at the log's end (_end_stepped): no fix after it
+                        said = (
+                            f"is {abs(velocity[i] - velocity[a]):.1f} m/s off the fix {t[i] - t[a]:.1f} s before, "
+                            f"the log's last fixes after it, and the {path} steps from that fix to the log's end"
+                        )
+                    elif a == spike.first:  # at its start
+                        said = (
+                            f"is {abs(velocity[b] - velocity[i]):.1f} m/s off the fix {t[b] - t[i]:.1f} s after, "
+                            f"the log's first fixes before it, and the {path} steps from the log's start to that fix"
+                        )
+                    else:
+                        said = (
+                            f"is {abs(velocity[i] - velocity[a]):.1f} m/s off the fix {t[i] - t[a]:.1f} s before and "
+                            f"{abs(velocity[b] - velocity[i]):.1f} m/s off the one {t[b] - t[i]:.1f} s after, and the "
+                            f"{path} steps from the one to the other"
+                        )
                     found.setdefault(
                         i,
                         (
                             "with a velocity its path does not follow",
                             f"{where} {data['numbers'][kept[i]]}: {_column_name(written, key)} {velocity[i]:.1f} m/s "
-                            f"is {abs(velocity[i] - velocity[a]):.1f} m/s off the fix {t[i] - t[a]:.1f} s before and "
-                            f"{abs(velocity[b] - velocity[i]):.1f} m/s off the one {t[b] - t[i]:.1f} s after, and the "
-                            f"{path} steps from the one to the other are up to {spike.off:.0f} m off the logged "
+                            f"{said} are up to {spike.off:.0f} m off the logged "
                             f"velocity, more than {ACCURACY_SIGMAS:g} times their stated accuracies and what "
                             f"{MAX_ACCELERATION / STANDARD_GRAVITY:g} g changes it in a step allow",
                         ),
