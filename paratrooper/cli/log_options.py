@@ -164,13 +164,15 @@ class _Motion:
     def __init__(self, track: Any) -> None:
         import numpy as np
 
+        from paratrooper.logs import signals
+
         self.t = np.asarray(track.t, dtype=float)
         # the horizontal speed and the vertical, not the components: a copy mirrored or turned (velE negated,
         # the longitudes mirrored) kept every speed and passed as a second jump
         horizontal = np.hypot(np.asarray(track.vel_north, dtype=float), np.asarray(track.vel_east, dtype=float))
         self.velocity = np.column_stack([horizontal, np.asarray(track.vel_down, dtype=float)])
         self.moving = np.flatnonzero(np.asarray(track.speed) >= MOVING_SPEED)
-        self.spacing = float(np.median(np.diff(self.t))) if self.t.size > 1 else float("inf")
+        self.spacing = signals.spacing(self.t) if self.t.size > 1 else float("inf")
         self.utc = track.utc if track.has_utc else None
         self._spectra: dict[int, Any] = {}
 

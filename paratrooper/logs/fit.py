@@ -84,6 +84,7 @@ from paratrooper.gekko.session import GekkoSession, SolveGroup
 from paratrooper.gekko.settings import GekkoOptions
 from paratrooper.io.files import json_text, strict, write_output
 from paratrooper.logs.covariance import sandwich, stderrs
+from paratrooper.logs.signals import spacing
 from paratrooper.logs.tracks import Track, check_track, fastest_fall, horizontal_mismatch
 from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LAYERS, ISA_LOW, StandardAtmosphere, isa_density, layer_density
 from paratrooper.physics.equations import declare_motion, point_mass_rates
@@ -575,7 +576,7 @@ def _correlation_time(data: _Data, residual: dict[str, np.ndarray]) -> float:
     e = np.array([residual[c] / data.sigma[c] for c in CHANNELS])
     e = e - e.mean(axis=1, keepdims=True)
     var = np.maximum(np.sum(e * e, axis=1), 1e-300)
-    step = float(np.median(np.diff(data.tau)))
+    step = spacing(data.tau)
     n = e.shape[1]
     for lag in range(1, n // 2):
         if np.mean(np.sum(e[:, lag:] * e[:, :-lag], axis=1) / var) < 1.0 / math.e:
@@ -1266,7 +1267,7 @@ class _Estimator:
             self.r = m.MV(value=1.0, lb=RELATIVE_BOUNDS[0], ub=RELATIVE_BOUNDS[1])
             self.r.STATUS = 0
             self.r.DCOST = 1.0 / MOVE_SCALE**2
-            step = float(np.median(np.diff(data.tau)))
+            step = spacing(data.tau)
             self.r.MV_STEP_HOR = max(1, round(MOVE_INTERVAL / step))
             self.wind = [_fv(m, guess["wind_north"]), _fv(m, guess["wind_east"])]
             _motion(m, self.states, guess["k"] * self.q * self.r, (self.wind[0], self.wind[1]), setup)
@@ -1762,7 +1763,7 @@ def predict_freefall(
 
     k = check_limited("drag_area_per_mass", drag_area_per_mass, "m²/kg")
     t = fit.measured.t
-    step = float(np.median(np.diff(t)))
+    step = spacing(t)
     beyond = t[-1] + step * np.arange(1, int(extend * (t[-1] - t[0]) / step) + 1)
     times = np.concatenate([t, beyond])
     start = [fit.initial[c].value for c in CHANNELS]

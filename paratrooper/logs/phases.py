@@ -88,8 +88,8 @@ from typing import Any
 
 import numpy as np
 
-from paratrooper.logs.signals import SMOOTHING, running_mean, smoothed_derivative, smoothing_of, window_slope
-from paratrooper.logs.tracks import GAP_FACTOR, PHYSICAL_LIMITS, Track, check_track
+from paratrooper.logs.signals import SMOOTHING, running_mean, smoothed_derivative, smoothing_of, spacing, window_slope
+from paratrooper.logs.tracks import PHYSICAL_LIMITS, Track, check_track, gap_steps
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY, isa_density
 from paratrooper.physics.closed_form import time_to_speed, vertical_fall
 from paratrooper.records import ReadOnly
@@ -505,7 +505,7 @@ class _Signals:
             gap_after=gap_after,
             recorded=_recorded(t),
             energy_sink=running_mean(t, _energy_sink(track.vel_down, speed, decel), w),
-            spacing=_spacing(t),
+            spacing=spacing(t),
         )
 
 
@@ -587,11 +587,6 @@ def _drag_ratio(vd: np.ndarray, speed: np.ndarray, decel: np.ndarray) -> np.ndar
     return np.divide(sink, speed, out=np.zeros_like(sink), where=speed > 0.0)
 
 
-def _spacing(t: np.ndarray) -> float:
-    """The usual spacing of fixes at times `t` [s]: their median step (0 for a single fix), which gaps do not move."""
-    return float(np.median(np.diff(t))) if t.size > 1 else 0.0
-
-
 def _gap_after(t: np.ndarray) -> np.ndarray:
     """True at the last fix before a recording gap that can hold a phase boundary.
 
@@ -599,8 +594,7 @@ def _gap_after(t: np.ndarray) -> np.ndarray:
     and :data:`PHASE_GAP` or more: a 1-Hz log's spacing is no gap.
     """
     out = np.zeros(t.size, dtype=bool)
-    steps = np.diff(t)
-    out[:-1] = (steps >= PHASE_GAP) & (steps > GAP_FACTOR * _spacing(t))
+    out[:-1] = (np.diff(t) >= PHASE_GAP) & gap_steps(t)
     return out
 
 
@@ -1398,13 +1392,11 @@ def _recorded(t: np.ndarray) -> np.ndarray:
     """The time recorded up to each fix [s]: the clock's, with each recording gap counted as one usual spacing.
 
     A gap as the track notes them (over
-    :data:`~paratrooper.logs.tracks.GAP_FACTOR` times the median spacing).
+    :func:`~paratrooper.logs.tracks.gap_steps`).
     The windows of the opening are measured on it, so that a gap inside one
     does not push the fixes on its far side out of it.
     """
-    steps = np.diff(t)
-    spacing = _spacing(t)
-    return np.concatenate([[0.0], np.cumsum(np.where(steps > GAP_FACTOR * spacing, spacing, steps))])
+    return np.concatenate([[0.0], np.cumsum(np.where(gap_steps(t), spacing(t), np.diff(t)))])
 
 
 def _canopy_index(t: np.ndarray, speed: np.ndarray, vd: np.ndarray, i_exit: int) -> int | None:
@@ -1862,7 +1854,7 @@ def classify(track: Track, phases: JumpPhases, start: int = 0) -> tuple[str, Kin
     exit_t = phases.exit.t
     exit_from, speed_before = exit_platform(track, phases.exit, start)
     stable = (t >= exit_t + HOP_TIME) & (t <= phases.deploy.t - 1.0) & (vd > 1.0)
-    stable_time = float(np.count_nonzero(stable) * np.median(np.diff(t))) if t.size > 1 else 0.0
+    stable_time = float(np.count_nonzero(stable)) * spacing(t)
     fractions = dict.fromkeys(("belly", "freefly", "tracking", "wingsuit"), 0.0)
     medians: dict[str, float | None] = dict.fromkeys(("vd", "vh", "sea", "glide"), None)
     if stable.any():

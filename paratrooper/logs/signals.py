@@ -79,12 +79,18 @@ def window_slope(t: np.ndarray, values: np.ndarray, before: float, after: float)
     return np.where((n >= 2) & (den > 1e-12), slope, 0.0)
 
 
+def spacing(t: np.ndarray) -> float:
+    """The usual spacing [s] of fixes at times `t` [s]: their median step, which recording gaps do not move; 0 for
+    fewer than two fixes."""
+    return float(np.median(np.diff(t))) if t.size > 1 else 0.0
+
+
 def smoothing_of(t: np.ndarray) -> float:
     """Half-width of the derivatives' windows for fixes at times `t` [s]: :data:`SMOOTHING`, or one median
     spacing if that is longer (a 1-Hz log's window must hold three fixes for a slope)."""
     if t.size < 2:
         return SMOOTHING
-    return max(SMOOTHING, 1.01 * float(np.median(np.diff(t))))
+    return max(SMOOTHING, 1.01 * spacing(t))
 
 
 def running_mean(t: np.ndarray, values: np.ndarray, half_width: float) -> np.ndarray:

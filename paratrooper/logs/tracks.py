@@ -87,6 +87,7 @@ from paratrooper.io.files import (
     unique_columns,
     write_output,
 )
+from paratrooper.logs.signals import spacing
 from paratrooper.physics.atmosphere import STANDARD_GRAVITY, isa_density
 from paratrooper.physics.glide import FOOT, KM_PER_HOUR
 from paratrooper.records import ReadOnly
@@ -1347,10 +1348,10 @@ CLOCK_FRACTION = 0.1
 CLOCK_SPAN = 1.0
 
 
-def _gap_steps(t: np.ndarray) -> np.ndarray:
+def gap_steps(t: np.ndarray) -> np.ndarray:
     """Which steps between fixes at times `t` [s] are recording gaps: longer than :data:`GAP_FACTOR` times the median."""
     steps = np.diff(t)
-    return steps > GAP_FACTOR * float(np.median(steps)) if steps.size else np.zeros(0, dtype=bool)
+    return steps > GAP_FACTOR * spacing(t)
 
 
 def _clock_jumps(
@@ -1404,7 +1405,7 @@ def _clock_jumps(
     if t.size < 3:
         return t, []
     steps = np.diff(t)
-    median = float(np.median(steps))
+    median = spacing(t)
     out = t.copy()
     notes = []
     # the smaller of the two accuracies at each fix: the coordinate that tells more (both are metres)
@@ -1434,7 +1435,7 @@ def _clock_jumps(
             TrackNote(
                 "clock",
                 f"the clock jumps by {steps[i] - taken:.1f} s after t = {out[i]:.1f} s: across its "
-                f"{steps[i]:.1f}-s {'gap' if _gap_steps(t)[i] else 'step'} {said}; the times after it, and their "
+                f"{steps[i]:.1f}-s {'gap' if gap_steps(t)[i] else 'step'} {said}; the times after it, and their "
                 "UTC, are moved back",
                 0,
                 float(out[i]),
@@ -1447,7 +1448,7 @@ def _clock_jumps(
 def _clock_steps(t: np.ndarray, error: np.ndarray, median: float) -> np.ndarray:
     """The steps between fixes at times `t` [s] that :func:`_clock_jumps` holds against a clock jump: the fix before each.
 
-    The recording gaps (:func:`_gap_steps`), and the steps longer than the
+    The recording gaps (:func:`gap_steps`), and the steps longer than the
     `median` [s] by less than a gap's :data:`GAP_FACTOR` (a 1-Hz log's 1.4-s
     step) where the two fixes' smaller `error` [m] (vertical or horizontal,
     whichever tells more) is within :data:`CLOCK_FRACTION` of what
@@ -1457,7 +1458,7 @@ def _clock_steps(t: np.ndarray, error: np.ndarray, median: float) -> np.ndarray:
     """
     steps = np.diff(t)
     told = (error[1:] + error[:-1]) < CLOCK_FRACTION * MAX_SPEED * (steps - median)
-    return np.flatnonzero(_gap_steps(t) | ((steps > median) & told))
+    return np.flatnonzero(gap_steps(t) | ((steps > median) & told))
 
 
 def _moved_time(place: tuple[np.ndarray, ...], i: int, median: float, step: float) -> tuple[float, str] | None:
@@ -2076,7 +2077,7 @@ def _stepped_runs(
         return []
     steps = np.diff(velocity)
     noise = ACCURACY_SIGMAS * (s_acc[1:] + s_acc[:-1])
-    gap = _gap_steps(t)
+    gap = gap_steps(t)
     big = np.flatnonzero(np.isfinite(steps) & (np.abs(steps) > noise) & ~gap)
     out = _end_stepped(velocity, s_acc, rate, follows, taken, big, gap)
     taken = taken.copy()
@@ -2533,7 +2534,7 @@ def _build(
         utc = utc[keep] + np.round((t + t0 - data["seconds"][keep]) * 1000.0).astype("timedelta64[ms]")
     if t.size > 2:
         steps = np.diff(t)
-        for i in np.flatnonzero(_gap_steps(t)):
+        for i in np.flatnonzero(gap_steps(t)):
             notes.append(
                 TrackNote(
                     "gap",
@@ -3199,8 +3200,7 @@ def _refuse_same_clock(
     """
     if int(repeats.sum()) < MIN_READABLE:
         return
-    steps = np.diff(np.unique(t))
-    reach = MAX_SPEED * float(np.median(steps)) if steps.size else 0.0
+    reach = MAX_SPEED * spacing(np.unique(t))
     # the row each repeat repeats: the latest row before it that is no repeat (times only grow over those)
     kept = np.flatnonzero(~repeats)
     rows = np.flatnonzero(repeats)
@@ -4215,7 +4215,7 @@ def _barometer_lag(track: Track, log: SensorLog) -> _Lag | None:
     if np.isnan(r0[0]):
         return None
     t = track.t
-    every = max(1, round(1.0 / float(np.median(np.diff(t)))))
+    every = max(1, round(1.0 / spacing(t)))
     half = 0.5 * (min(t[-1], t_baro[-1]) - max(t[0], t_baro[0]))
     low, high, best = -half, half, 0.0
     while True:
