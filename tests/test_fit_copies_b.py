@@ -21,6 +21,7 @@ from paratrooper.cli.log_options import MOVING_SPEED, check_distinct_fixes
 from paratrooper.errors import ParameterError
 from paratrooper.logs.tracks import read_track
 from tests.synthetic_tracks import kind_log, skydive
+from tests.test_fit_refusals import gpx_file
 from tests.test_tracks_cli import BASE, DATA, one_line, run
 
 EXCERPT = DATA / "skyderby-fs2-excerpt.CSV"
@@ -187,14 +188,7 @@ def gpx_copy(folder: Path, hours: float = 2.0, digits: int = 5) -> Path:
         stamp = when.strftime("%Y-%m-%dT%H:%M:%S.") + f"{when.microsecond // 1000:03d}Z"
         lat, lon = (f"{float(c):.{digits}f}" for c in cells[2:4])
         points.append(f'<trkpt lat="{lat}" lon="{lon}"><ele>{cells[4]}</ele><time>{stamp}</time></trkpt>\n')
-    path = folder / "copy.gpx"
-    path.write_text(
-        '<?xml version="1.0"?>\n<gpx version="1.1" creator="test"><trk><trkseg>\n'
-        + "".join(points)
-        + "</trkseg></trk></gpx>\n",
-        encoding="utf-8",
-    )
-    return path
+    return gpx_file(folder / "copy.gpx", points)
 
 
 def test_a_gpx_copy_with_rounded_positions_under_another_clock_is_refused(tmp_path):

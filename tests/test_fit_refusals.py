@@ -111,7 +111,11 @@ def as_gpx(folder: Path) -> Path:
         f'<trkpt lat="{r[1]}" lon="{r[2]}"><ele>{r[3]}</ele><time>{r[0]}</time></trkpt>\n'
         for r in csv.reader(raised(rows))
     ]
-    path = folder / "loen.gpx"
+    return gpx_file(folder / "loen.gpx", points)
+
+
+def gpx_file(path: Path, points: list[str]) -> Path:
+    """`path`, written as a GPX track of one segment of `points` (``<trkpt>`` elements)."""
     path.write_text(
         '<?xml version="1.0"?>\n<gpx version="1.1" creator="test"><trk><trkseg>\n'
         + "".join(points)
