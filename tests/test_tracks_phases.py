@@ -738,3 +738,13 @@ def test_an_exit_just_before_a_gap_has_bounds_that_hold_it(tmp_path, after):
     p = jump_log(tmp_path, (EXIT_T + after + 0.1, EXIT_T + after + 2.1))
     assert p.exit.status == "in_gap"
     assert p.exit.earliest <= EXIT_T + 1e-6
+
+
+def test_a_hop_and_pops_peak_vertical_speed_is_its_speed_at_the_deploy(tmp_path):
+    # a 4-s free fall still speeds up when the canopy comes out: measured before, the peak stopped short of the
+    # deploy and reported 29.8 m/s, the closed form's 33.7 at the canopy's start two fixes later (and the real
+    # hop-and-pop log's 29.8 for the 31.2 its deploy's own fix reads)
+    before = [*climb_to(1500.0), (30.0, const(0.0), const(40.0))]
+    track, _ = log_of(tmp_path, standard_jump(before, freefall_time=4.0, exit_altitude=1500.0), noise=0.0)
+    p = find_phases(track)
+    assert p.peak_vertical_speed.vertical_speed == pytest.approx(float(freefall()(np.array(4.0))), abs=0.05)

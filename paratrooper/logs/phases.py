@@ -410,7 +410,9 @@ class JumpPhases:
     freefall_time : float
         Deploy minus exit [s] (a lower bound when the exit is before the log).
     peak_vertical_speed : Moment
-        The highest vertical speed between exit and deploy.
+        The highest vertical speed from the exit to the opening's peak
+        drag: the free fall's, which a short fall still gains for a fix or
+        two after its deploy.
     canopy_descent_rate : float or None
         Median vertical speed under the open canopy, from the opening's end to
         the landing (or the end of the log) [m/s].
@@ -759,7 +761,10 @@ def _jump(track: Track, s: _Signals, start: int) -> tuple[JumpPhases, int | None
                 f"faster than any canopy a jumper lands under ({MAX_CANOPY_DESCENT:g} m/s): is the altitude in "
                 "metres, and its vertical speed that of a body?"
             )
-    ff = slice(i_exit, max(i_deploy, i_exit + 1))
+    # up to the opening's peak drag, not the deploy: a short fall still speeds up at the deploy and for the fix or
+    # two until the canopy bites (a hop-and-pop's fastest fix is the deploy's own or after it), and by the peak drag
+    # the opening has taken the speed well down
+    ff = slice(i_exit, max(i_peak + 1, i_exit + 1))
     i_vmax = i_exit + int(np.argmax(vd[ff]))
     imu_peak, imu_t = _imu_peak(track, deploy.t - 1.0, t[i_end] + 1.0)
     opening = LoggedOpening(
