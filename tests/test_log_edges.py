@@ -587,3 +587,24 @@ def test_track_prints_the_mismatch_as_a_note(capsys, tmp_path):
     status, out, _ = run(capsys, "track", path)
     assert status == 0
     assert any(line.startswith("  note: the positions move ") for line in out.splitlines())
+
+
+def test_comment_lines_inside_the_rows_are_dropped_with_a_note(tmp_path):
+    # measured before: 20 lines starting with '#' among the rows went without a word, as if never there
+    head, rows = base_parts()
+    garbage = [f"#@!garbage line {k} ~~~" for k in range(20)]
+    text = "\n".join([*head, *rows[:100], *garbage, *rows[100:]]) + "\n"
+    path = tmp_path / "commented.CSV"
+    path.write_text(text, encoding="utf-8")
+    track = read_track(path)
+    assert_allclose(track.altitude, read_track(BASE).altitude, rtol=0, atol=0)
+    dropped = [note for note in track.notes if note.rows == 20]
+    assert [note.message.split(" (first:")[0] for note in dropped] == ["20 rows dropped with the wrong number of cells"]
+
+
+def test_comment_lines_before_the_header_are_a_preamble(tmp_path):
+    path = tmp_path / "preamble.CSV"
+    path.write_text("# exported by hand\n# second line\n" + BASE.read_text(encoding="utf-8"), encoding="utf-8")
+    track = read_track(path)
+    assert_allclose(track.altitude, read_track(BASE).altitude, rtol=0, atol=0)
+    assert [note.message for note in track.notes] == [note.message for note in read_track(BASE).notes]

@@ -888,9 +888,14 @@ def _rows_csv(
 
     A units row is the line after the header whose cells are all empty or in
     parentheses (FlySight 1's ``,(deg),(deg),(m),...``); its cells and where it
-    is are the units, None without one.
+    is are the units, None without one. Lines starting with ``#`` before the
+    header are skipped as comments.
     """
-    numbered = [(n, line.strip()) for n, line in enumerate(lines, 1) if line.strip() and not line.startswith("#")]
+    numbered = [(n, line.strip()) for n, line in enumerate(lines, 1) if line.strip()]
+    # comment lines before the header are a plain CSV's preamble; after it no format writes one, and such a line
+    # is a row like any other, dropped with the note of a row that cannot be read
+    while len(numbered) > 1 and numbered[0][1].startswith("#"):
+        numbered.pop(0)
     header = [c.strip() for c in numbered[0][1].split(",")]
     names = [c.lower() for c in header]
     if "time" not in names or not any(a in names for a in _ALIASES["altitude"]):
