@@ -555,3 +555,45 @@ def test_a_fix_repeated_whole_at_its_predecessors_time_is_still_dropped(tmp_path
     track = read_track(written(tmp_path, [*rows[:400], rows[399], *rows[400:]]))
     assert track.size == read_track(BASE).size
     assert [n.kind for n in track.notes if n.kind == "clock"] == []
+
+
+# -- two CSV recordings joined, each with its header -----------------------------------------------------------
+
+
+def _joined(folder: Path, second_header: list[str], columns: list[int]) -> Path:
+    """BASE, then BASE a day later under `second_header` with its cells in the order `columns`, one file."""
+    head, rows = base_parts()
+    again = [",".join(row.replace("2017-06-05", "2017-06-06", 1).split(",")[k] for k in columns) for row in rows]
+    path = folder / "joined.CSV"
+    path.write_text("\n".join([*head, *rows, *second_header, *again]) + "\n", encoding="utf-8")
+    return path
+
+
+def test_a_csv_log_joined_to_one_of_another_column_order_is_refused_naming_both_headers(tmp_path):
+    # measured before: the second recording's rows were read by the first header, its lat as lon, and its jump put
+    # 5000 km off with exit status 0
+    head, rows = base_parts()
+    names = head[0].split(",")
+    order = [0, 2, 1, *range(3, len(names))]
+    path = _joined(tmp_path, [",".join(names[k] for k in order), head[1]], order)
+    second = len(head) + len(rows) + 1
+    with pytest.raises(ParameterError, match=rf"lines 1 and {second} declare the columns differently") as info:
+        read_track(path)
+    assert info.value.parameter == "log"
+
+
+def test_a_csv_log_joined_to_the_next_days_under_its_own_header_reads_both_recordings(tmp_path):
+    # measured before: the second header and units row were two rows dropped as unreadable, with a note
+    head, rows = base_parts()
+    track = read_track(_joined(tmp_path, head, list(range(len(head[0].split(","))))))
+    alone = read_track(BASE)
+    assert track.t.size == 2 * alone.t.size
+    # each recording's own poor fixes, and nothing dropped for the header between them
+    assert [(n.kind, n.rows) for n in track.notes if n.rows] == [(n.kind, 2 * n.rows) for n in alone.notes if n.rows]
+
+
+def test_a_csv_log_joined_to_the_next_days_under_its_own_header_has_both_jumps(tmp_path):
+    head, rows = base_parts()
+    jumps = find_jumps(read_track(_joined(tmp_path, head, list(range(len(head[0].split(",")))))))
+    whole = find_jumps(read_track(BASE))[0]
+    assert [jump.freefall_time for jump in jumps] == pytest.approx([whole.freefall_time] * 2, abs=1e-9)

@@ -881,6 +881,42 @@ def _rows_flysight2(
     return columns, rows, numbers, notes, units
 
 
+def _repeated_headers(
+    body: list[tuple[int, str]],
+    header: tuple[list[str], int],
+    units: tuple[list[str], int] | None,
+    where: str,
+) -> list[tuple[int, str]]:
+    """The numbered lines `body` of a CSV log without the header written again among them, and its units row.
+
+    Two recordings joined (``cat a.CSV b.CSV``) hold the second's header
+    and units row between the rows: the same `header` and `units` (their
+    cells and line numbers) again are left out, as a FlySight
+    2 ``$COL`` line written twice is; other ones are refused
+    (:func:`_redeclared`), as the rows after them would be read by the
+    first header's columns.
+    """
+    names = [c.lower() for c in header[0]]
+    out = []
+    skip_units = False
+    for number, line in body:
+        cells = [c.strip() for c in line.split(",")]
+        if skip_units:
+            skip_units = False
+            if any(cells) and all(c == "" or (c.startswith("(") and c.endswith(")")) for c in cells):
+                if units is not None and [c.lower() for c in cells] != [c.lower() for c in units[0]]:
+                    raise _redeclared("log", where, (units[1], number), "units", (units[0], cells))
+                continue
+        lower = [c.lower() for c in cells]
+        if "time" in lower and any(a in lower for a in _ALIASES["altitude"]):
+            if lower != names:
+                raise _redeclared("log", where, (header[1], number), "columns", (header[0], cells))
+            skip_units = units is not None
+            continue
+        out.append((number, line))
+    return out
+
+
 def _rows_csv(
     lines: list[str], where: str
 ) -> tuple[str, list[str], list[str], list[int], tuple[list[str], str] | None]:
@@ -913,6 +949,8 @@ def _rows_csv(
         if any(cells) and all(c == "" or (c.startswith("(") and c.endswith(")")) for c in cells):
             units = (cells, f"its units row, line {body[0][0]}")
             body = body[1:]
+    units_line = numbered[1][0] if units is not None else 0
+    body = _repeated_headers(body, (header, numbered[0][0]), (units[0], units_line) if units else None, where)
     flysight1 = units is not None and all(c in names for c in ("lat", "lon", "hmsl", "veln", "vele", "veld"))
     skyderby = "h_speed" in names and "v_speed" in names and "veld" not in names
     kind = "flysight1" if flysight1 else "skyderby" if skyderby else "csv"
@@ -957,13 +995,25 @@ def _column_line(
     if kind in declared:
         first, earlier = declared[kind]
         if [n.lower() for n in earlier] != [n.lower() for n in names]:
-            raise ParameterError(
-                parameter,
-                f"{where}: lines {first} and {number} declare the {what} of its ${kind} records differently "
-                f"({','.join(earlier)!r} and {','.join(names)!r}): a file declares a record type once",
-            )
+            raise _redeclared(parameter, where, (first, number), f"{what} of its ${kind} records", (earlier, names))
         return
     declared[kind] = (number, names)
+
+
+def _redeclared(
+    parameter: str, where: str, numbers: tuple[int, int], what: str, both: tuple[list[str], list[str]]
+) -> ParameterError:
+    """The refusal of a log whose lines `numbers` declare its `what` (columns, units) as the two lists `both`.
+
+    Two recordings joined into one file each with its own layout: the
+    rows after the second would be read by the first at a guess, every
+    value misread.
+    """
+    return ParameterError(
+        parameter,
+        f"{where}: lines {numbers[0]} and {numbers[1]} declare the {what} differently ({','.join(both[0])!r} and "
+        f"{','.join(both[1])!r}): a file declares them once (give each recording as its own file)",
+    )
 
 
 class _Dropped:
