@@ -11,7 +11,9 @@ name say two fields is refused (:func:`netcdf_roles`). The coordinates of both l
 the Copernicus Climate Data Store (``time``/``level`` and
 ``valid_time``/``pressure_level``, with ``expver`` and ``number``) and of
 files written by cfgrib (``isobaricInhPa``, ``time``/``step``/``valid_time``)
-are recognised (:data:`LEVELS`, :data:`TIMES`, :data:`MEMBERS`), and a
+are recognised (:data:`LEVELS`, :data:`TIMES`, :data:`MEMBERS`; ERA5 beside
+ERA5T on an ``expver`` dimension, the final ERA5 where both hold a value:
+:func:`expver_order`), and a
 level, latitude or longitude of any name by its CF ``standard_name`` or
 ``units`` (:data:`AXES`); a GRIB file's messages on the isobaric levels
 ``isobaricInhPa`` and ``isobaricInPa`` of a regular latitude-longitude or
@@ -110,6 +112,9 @@ AXES: dict[str, tuple[tuple[str, ...], tuple[str, ...], tuple[str, ...]]] = {
 TIMES = ("valid_time", "time")
 #: Names of an ensemble-member coordinate.
 MEMBERS = ("number", "member", "realization", "ensemble")
+#: ERA5's experiment versions (``expver``), the final first: ERA5 (1, ``'0001'``), then ERA5T (5, ``'0005'``),
+#: the preliminary data of the last months, which ERA5 replaces when it is released (:func:`expver_order`).
+EXPVERS = {1: "ERA5", 5: "ERA5T"}
 #: GRIB level types that are pressure levels, with the factor of their ``level`` to Pa.
 GRIB_LEVELS = {"isobaricInhPa": 100.0, "isobaricInPa": 1.0}
 #: GRIB grids read: regular in latitude and longitude (``regular_ll``) or on Gaussian latitudes with every row
@@ -431,6 +436,59 @@ def _member_numbers(values: np.ndarray, name: str, path: Path) -> tuple[int, ...
             f"{file_name(path)}: {name!r} gives the member number {twice[0]} more than once: number each once",
         )
     return numbers
+
+
+def expver_order(held: Any, size: int, path: Path) -> tuple[int, ...]:
+    """The slices of an ``expver`` dimension of `size`, by index, in the order their values are taken.
+
+    `held` is the file's ``expver`` variable (None if it has none). ERA5
+    and ERA5T side by side (the CDS's files across the date where ERA5 ends)
+    hold each time in one slice, NaN in the other; where both hold a value
+    the final ERA5's is read (:data:`EXPVERS`): ERA5T is the preliminary
+    release, replaced by ERA5 when that comes out, and what a user of ERA5
+    wants is the final data. The reader takes, at each value, the first
+    slice in this order that has one. A dimension of one slice is read
+    whatever its code.
+
+    Raises
+    ------
+    WeatherError
+        ``"weather"``, naming the file and its codes, for several slices
+        without an ``expver`` variable, or whose codes are not each one of
+        :data:`EXPVERS` given once: which is the final data the file does not say.
+    """
+    if size <= 1:
+        return tuple(range(size))
+    name = file_name(path)
+    known = " and ".join(f"{code:04d} ({what})" for code, what in EXPVERS.items())
+    if held is None:
+        raise WeatherError(
+            "weather",
+            f"{name}: its dimension 'expver' has {size} slices and no 'expver' variable to say which is "
+            f"ERA5: the reader takes {known}",
+        )
+    raw = held[...]
+    missing = bool(np.ma.getmaskarray(raw).any()) if np.ma.isMaskedArray(raw) else False
+    raw = np.asarray(np.ma.getdata(raw))
+    if raw.dtype.kind == "S" and raw.ndim == 2:  # characters, one row a code, without an _Encoding
+        raw = np.array([b"".join(row).decode("ascii", "replace") for row in raw])
+    shown = [v.decode("ascii", "replace") if isinstance(v, bytes) else str(v) for v in raw.ravel()]
+    codes: list[int | None] = []
+    for v, text in zip(raw.ravel(), shown, strict=True):
+        if raw.dtype.kind in "iuf":
+            codes.append(int(v) if np.isfinite(v) and v == int(v) else None)
+        else:
+            codes.append(int(text.strip()) if text.strip().isdigit() else None)
+    if missing or len(codes) != size or any(c not in EXPVERS for c in codes) or len(set(codes)) != size:
+        quoted = raw.dtype.kind not in "iuf"
+        listed = "missing values" if missing else ", ".join(repr(t) if quoted else t for t in shown)
+        raise WeatherError(
+            "weather",
+            f"{name}: its 'expver' holds {listed} side by side, and which is the final data it does not say: "
+            f"the reader takes {known}, each once",
+        )
+    rank = {code: k for k, code in enumerate(EXPVERS)}
+    return tuple(sorted(range(size), key=lambda i: rank.get(codes[i] or 0, len(rank))))
 
 
 def _list(values: np.ndarray) -> str:
@@ -786,6 +844,14 @@ def _netcdf_field(
             scalar = int(np.asarray(variables[key][...]))
             break
     shape = dict(zip(dims, var.shape, strict=True))
+    versions = expver_order(variables.get("expver"), shape["expver"], path) if "expver" in dims else ()
+    if len(versions) > 1:
+        note = (
+            "expver: the file holds ERA5 and ERA5T side by side; each value is read from the one that has it, "
+            "from the final ERA5 where both do"
+        )
+        if note not in notes:
+            notes.append(note)
 
     def reader(box: Box, wanted: list[int]) -> np.ndarray:
         out = []
@@ -818,10 +884,8 @@ def _netcdf_field(
             values = _numbers(var[tuple(key)])
             kept = [d for d, k in zip(dims, key, strict=True) if not isinstance(k, int)]
             if "expver" in kept:
-                # ERA5 (expver 1) and ERA5T (5) side by side, each NaN where the other holds the values:
-                # the first that has a value, so that the final ERA5 wins where both have one
-                axis = kept.index("expver")
-                layers = np.moveaxis(values, axis, 0)
+                # ERA5 and ERA5T side by side: at each value the first slice of expver_order that has one
+                layers = np.moveaxis(values, kept.index("expver"), 0)[list(versions)]
                 first = layers[0].copy()
                 for layer in layers[1:]:
                     first = np.where(np.isnan(first), layer, first)
