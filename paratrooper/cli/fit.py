@@ -479,7 +479,13 @@ def _canopy_flight(track, phases, fit, stream) -> tuple[Any, dict[str, Any]]:
 
     Printed on `stream` unless it is None.
     """
-    from paratrooper.logs.canopy_fit import canopy_segment, canopy_table, compare_winds, fit_canopy_flight
+    from paratrooper.logs.canopy_fit import (
+        NOT_COMPARED,
+        canopy_segment,
+        canopy_table,
+        compare_winds,
+        fit_canopy_flight,
+    )
     from paratrooper.logs.fit import FitError
 
     try:
@@ -493,7 +499,7 @@ def _canopy_flight(track, phases, fit, stream) -> tuple[Any, dict[str, Any]]:
         for line in canopy_table(canopy, comparison):
             print(line, file=stream)
         if not fit.adequate:
-            print("canopy minus free-fall wind: not compared, the free fall's fit is not adequate", file=stream)
+            print(f"canopy minus free-fall wind: {NOT_COMPARED}", file=stream)
     return canopy, {**canopy.to_dict(), "free_fall_comparison": None if comparison is None else comparison.to_dict()}
 
 

@@ -110,6 +110,8 @@ MIN_BAND_ARC = 90.0
 #: The turn rate of :meth:`CanopyFlightFit.glide_canopy` is the largest heading rate held over this long [s].
 TURN_WINDOW = 3.0
 
+#: Why a canopy flight's wind is not held against the free fall's (:func:`compare_winds` returns None for it).
+NOT_COMPARED = "not compared, the free fall's fit is not adequate"
 STATUSES = ("fitted", "not_separable")
 
 
