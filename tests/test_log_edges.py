@@ -608,3 +608,57 @@ def test_comment_lines_before_the_header_are_a_preamble(tmp_path):
     track = read_track(path)
     assert_allclose(track.altitude, read_track(BASE).altitude, rtol=0, atol=0)
     assert [note.message for note in track.notes] == [note.message for note in read_track(BASE).notes]
+
+
+def _blanked(folder: Path, columns: tuple[int, ...], every: int = 1) -> Path:
+    """BASE with the cells of `columns` blank in every `every`-th row."""
+    head, rows = base_parts()
+    out = []
+    for i, row in enumerate(rows):
+        cells = row.split(",")
+        if i % every == 0:
+            for k in columns:
+                cells[k] = ""
+        out.append(",".join(cells))
+    path = folder / "blank.CSV"
+    path.write_text("\n".join([*head, *out]) + "\n", encoding="utf-8")
+    return path
+
+
+def _without(folder: Path, columns: tuple[int, ...]) -> Path:
+    """BASE with `columns` left out, header and units row included."""
+    head, rows = base_parts()
+    lines = [",".join(c for k, c in enumerate(line.split(",")) if k not in columns) for line in [*head, *rows]]
+    path = folder / "without.CSV"
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return path
+
+
+# hAcc, vAcc, sAcc and velN, velE, velD of a FlySight 1 row
+ACCURACIES = (7, 8, 9)
+VELOCITIES = (4, 5, 6)
+
+
+@pytest.mark.parametrize("columns", [ACCURACIES, VELOCITIES], ids=["accuracies", "velocities"])
+def test_columns_blank_in_every_row_are_read_as_a_log_without_them(tmp_path, columns):
+    # measured before: "only 0 of 864 data rows can be read", the log refused
+    blank = read_track(_blanked(tmp_path, columns))
+    without = read_track(_without(tmp_path, columns))
+    assert_allclose(blank.t, without.t, rtol=0, atol=0)
+    assert_allclose(blank.altitude, without.altitude, rtol=0, atol=0)
+
+
+def test_columns_blank_in_every_row_are_noted_by_name(tmp_path):
+    notes = [note.message for note in read_track(_blanked(tmp_path, ACCURACIES)).notes]
+    assert "hAcc, vAcc, sAcc blank in every row: read as not logged" in notes
+
+
+def test_an_accuracy_blank_in_some_rows_is_one_not_stated_and_the_rows_are_kept(tmp_path):
+    # a blank vAcc is no fix to drop, as a vAcc stated as 0 is none (the largest a usable fix states fills it)
+    _, rows = base_parts()
+    track = read_track(_blanked(tmp_path, (8,), every=5))
+    blanked = {np.datetime64(row.split(",")[0].rstrip("Z"), "ms") for row in rows[::5]}
+    kept = set(track.utc[np.isnan(track.v_acc)].astype("datetime64[ms]"))
+    assert kept == blanked & set(track.utc.astype("datetime64[ms]"))
+    assert len(kept) >= len(blanked) - 2
+    assert not any("vAcc over" in note.message for note in track.notes)

@@ -530,6 +530,8 @@ def read_track(
         raise ParameterError("log", f"{where} has a header but no data rows")
     table, numbers, truncated = _table(rows, numbers, len(columns), dropped)
     data = _columns(columns, table, numbers, where, dropped, len(truncated), factors)
+    if (blank := data.pop("blank")) is not None:
+        notes.append(blank)
     data["written_units"] = _written_units(columns, units)
     notes += truncated
     track = _build(
@@ -1215,15 +1217,23 @@ def _columns(
         )
     ok &= ~bad_time
     values: dict[str, np.ndarray | None] = {}
+    blank = {
+        key: np.array([not cells[j].strip() for cells in table], dtype=bool)
+        for key, j in index.items()
+        if key != "time"
+    }
+    unlogged = _unlogged(blank)
     for key in _ALIASES:
         if key == "time":
             continue
-        if key not in index:
+        if key not in index or key in unlogged:
             values[key] = None
             continue
         j = index[key]
         column = _floats([cells[j] for cells in table]) * factors.get(j, 1.0)
         finite = np.isfinite(column)
+        if key in _UNSTATED:
+            finite |= blank[key]  # an accuracy left blank is one not stated, as one stated as 0 is (:func:`_build`)
         for i in np.flatnonzero(~finite & ok):
             dropped.add(
                 "with a cell that is not a finite number",
@@ -1287,10 +1297,51 @@ def _columns(
         "seconds": seconds[keep],
         "utc": None if utc is None else utc[keep],
         "leap_rows": leaps,
+        "blank": _blank_note([header[index[k]].strip() for k in unlogged], blank, keep, header, index),
     }
     for key, values_of in values.items():
         data[key] = None if values_of is None else values_of[keep]
     return data
+
+
+#: The columns whose blank cells are values not stated (NaN), not rows that cannot be read: the accuracies.
+_UNSTATED = ("h_acc", "v_acc", "s_acc")
+#: The columns a log may leave blank in every row, as one without them (a GPX has neither velocities nor accuracies),
+#: each group whole: a position is both coordinates, a velocity its three components.
+_OPTIONAL = (
+    ("lat", "lon"),
+    ("vel_north", "vel_east", "vel_down"),
+    *((k,) for k in _UNSTATED),
+    ("satellites",),
+    ("fix",),
+)
+
+
+def _unlogged(blank: dict[str, np.ndarray]) -> list[str]:
+    """The keys of :data:`_OPTIONAL`'s groups whose columns are blank in every row (`blank`: each column's blank cells)."""
+    out: list[str] = []
+    for group in _OPTIONAL:
+        present = [key for key in group if key in blank]
+        if present and all(blank[key].size and bool(blank[key].all()) for key in present):
+            out += present
+    return out
+
+
+def _blank_note(
+    unlogged: list[str], blank: dict[str, np.ndarray], keep: np.ndarray, header: list[str], index: dict[str, int]
+) -> TrackNote | None:
+    """The note of columns blank in every row (`unlogged`, as written) and of accuracies blank at kept rows, or None."""
+    said = []
+    if unlogged:
+        said.append(f"{', '.join(unlogged)} blank in every row: read as not logged")
+    for key in _UNSTATED:
+        if key in blank and header[index[key]].strip() not in unlogged:
+            at = int(blank[key][keep].sum())
+            if at:
+                said.append(f"{header[index[key]].strip()} blank at {counted(at, 'fix', 'fixes')}: taken as not stated")
+    if not said:
+        return None
+    return TrackNote("ignored", "; ".join(said), 0)
 
 
 def _times(cells: list[str]) -> tuple[np.ndarray, np.ndarray | None, np.ndarray, int]:
@@ -2429,7 +2480,8 @@ def _build(
     for key, test, reason in checks:
         if data.get(key) is None:
             continue
-        bad = ~test(get[key])
+        # an accuracy not stated (a blank cell) is no poor fix: it is filled with the largest a usable fix states
+        bad = ~test(get[key]) & ~np.isnan(get[key])
         if bad.any():
             reasons.append(f"{int(bad.sum())} {reason}")
         good &= ~bad
