@@ -46,6 +46,18 @@ def shown(value: Any, limit: int = 40) -> str:
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
+def check_kind(value: Any, kind: type | tuple[type, ...], name: str, what: str) -> Any:
+    """`value` if it is an instance of `kind`, else a TypeError: ``"<name> must be <what>, got <its type>"``.
+
+    The one rule of a public function given another object than it takes (a
+    path for a track, None for a jump): it failed deep inside with an
+    AttributeError that named neither the argument nor what it takes.
+    """
+    if not isinstance(value, kind):
+        raise TypeError(f"{name} must be {what}, got {type(value).__name__}")
+    return value
+
+
 def plain(text: str) -> str:
     """`text` if it is written as numbers are typed, in ASCII without digit separators; else a ValueError.
 

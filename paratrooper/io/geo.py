@@ -64,6 +64,7 @@ from paratrooper.errors import ParameterError
 from paratrooper.io.files import Target, read_text
 from paratrooper.validation import (
     check_heading,
+    check_kind,
     counted,
     is_real,
     number_array,
@@ -709,7 +710,8 @@ def _counterclockwise(ring: list[list[float]]) -> list[list[float]]:
 def to_geojson(features: Sequence[MapFeature]) -> dict[str, Any]:
     """The features as a GeoJSON FeatureCollection (RFC 7946), positions ``[lon, lat]``, cut by :func:`cut_geometry`."""
     out = []
-    for f in features:
+    for f in check_kind(features, (list, tuple), "features", "a list of MapFeature"):
+        check_kind(f, MapFeature, "features", "a list of MapFeature")
         kind, coordinates = cut_geometry(f)
         props = {"kind": f.kind, "name": f.name, **f.properties}
         out.append({"type": "Feature", "properties": props, "geometry": {"type": kind, "coordinates": coordinates}})
@@ -824,6 +826,10 @@ def _text(value: Any) -> str:
 
 def jump_features(result: Any, frame: TrackFrame) -> list[MapFeature]:
     """A simulated jump on the map: its ground track, exit, deploy and landing points."""
+    from paratrooper.scenario.results import JumpResult
+
+    check_kind(result, JumpResult, "result", "a JumpResult (simulate)")
+    check_kind(frame, TrackFrame, "frame", "a TrackFrame")
     lat, lon = frame.to_geodetic(result.x, result.z)
     out = [
         feature("ground_track", "LineString", lat, lon, "ground track", jump=result.jump.name),

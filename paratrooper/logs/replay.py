@@ -44,11 +44,13 @@ import numpy as np
 from paratrooper.errors import ParameterError
 from paratrooper.logs.canopy_fit import CanopyFlightFit
 from paratrooper.logs.fit import FitResult
-from paratrooper.logs.tracks import Track, geodetic_from_local
+from paratrooper.logs.phases import JumpPhases
+from paratrooper.logs.tracks import Track, check_track, geodetic_from_local
 from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LOW, isa_density
 from paratrooper.physics.glide import GlideCanopy
 from paratrooper.physics.wind import WindTable
 from paratrooper.scenario.jump import Jump
+from paratrooper.validation import check_kind
 
 __all__ = ["PROGRAMME_STEP", "ReplayErrors", "exit_point", "replay_errors", "replay_jump", "track_heading"]
 
@@ -190,6 +192,10 @@ def replay_jump(
     Jump
         Validated: a :class:`~paratrooper.errors.ParameterError` says what of the log does not make a jump.
     """
+    check_kind(fit, FitResult, "fit", "a FitResult (fit_freefall)")
+    check_kind(phases, JumpPhases, "phases", "the JumpPhases of the fitted log (find_phases)")
+    check_track(track)
+    check_kind(canopy, (CanopyFlightFit, type(None)), "canopy", "a CanopyFlightFit (fit_canopy_flight) or None")
     mass = fit.mass if mass is None else mass
     mass = DEFAULT_MASS if mass is None else mass
     heading = track_heading(fit)

@@ -15,9 +15,10 @@ from matplotlib.patches import Circle
 from paratrooper.logs.canopy_fit import CanopyFlightFit
 from paratrooper.logs.tracks import Track
 from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LOW, isa_density
-from paratrooper.plotting.axes import new_figure
+from paratrooper.plotting.axes import draws, new_figure
 
 
+@draws(CanopyFlightFit)
 def plot_wind_circle(fit: CanopyFlightFit, track: Track, ax: Axes | None = None) -> dict[str, Any]:
     """Ground velocities of the canopy flight and the fitted wind circle, east against north.
 

@@ -13,11 +13,21 @@ from typing import Any
 import numpy as np
 from matplotlib.axes import Axes
 
+from paratrooper.errors import ParameterError
 from paratrooper.gekko.guide import GuidanceResult, ReachableArea
 from paratrooper.plotting.axes import draws, get_axes
 from paratrooper.plotting.files import DPI, write_figures
 
 
+def _check_guided(result: Any, area: Any) -> None:
+    """Refuse an `area` that is no :class:`ReachableArea`, or neither it nor a `result` given, before any figure."""
+    if area is not None and not isinstance(area, ReachableArea):
+        raise TypeError(f"area must be a ReachableArea or None, got {type(area).__name__}")
+    if result is None and area is None:
+        raise ParameterError("result", "give a guidance result, a reachable area, or both: there is nothing to draw")
+
+
+@draws(GuidanceResult, type(None))
 def plot_guided_track(
     result: GuidanceResult | None, area: ReachableArea | None = None, ax: Axes | None = None
 ) -> dict[str, Any]:
@@ -27,6 +37,7 @@ def plot_guided_track(
     target, and the reachable area's boundary with its no-steering centre
     (if `area`).
     """
+    _check_guided(result, area)
     ax = get_axes(ax)
     drawn: dict[str, Any] = {"ax": ax, "track": None, "area": None, "markers": []}
     if area is not None:

@@ -5,6 +5,8 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Any
 
+import numpy as np
+
 
 def plot_sweep(sweep: Any, axes: Any = None) -> dict[str, Any]:
     """The release point (its distance and bearing from the target) and the worst jumper's probability against time.
@@ -24,9 +26,17 @@ def plot_sweep(sweep: Any, axes: Any = None) -> dict[str, Any]:
         (the lines drawn; ``probability`` None without probabilities).
     """
     import matplotlib.dates as mdates
+    from matplotlib.axes import Axes
 
+    from paratrooper.planning.plan import PlanSweep
     from paratrooper.plotting.axes import new_figure
 
+    if not isinstance(sweep, PlanSweep):
+        raise TypeError(f"sweep must be a PlanSweep (plan_sweep), got {type(sweep).__name__}")
+    if axes is not None and not (
+        isinstance(axes, (list, tuple, np.ndarray)) and len(axes) == 2 and all(isinstance(a, Axes) for a in axes)
+    ):
+        raise TypeError(f"axes must be two matplotlib Axes or None, got {type(axes).__name__}")
     if axes is None:
         axes = new_figure(figsize=(8.0, 6.0), layout="constrained").subplots(2, 1, sharex=True)
     top, bottom = axes

@@ -38,7 +38,7 @@ from typing import Any
 from paratrooper.errors import ParameterError
 from paratrooper.physics.atmosphere import TabulatedAtmosphere
 from paratrooper.physics.wind import MAX_HELD_BELOW, WindTable, components, held_below
-from paratrooper.validation import check_heading, check_limited
+from paratrooper.validation import check_heading, check_kind, check_limited
 from paratrooper.weather.interpolate import file_name, iso, members_text, speed_direction
 from paratrooper.weather.profile import Profile
 
@@ -84,6 +84,7 @@ def profile_wind(profile: Profile, heading: float, ground: float | None = None) 
     ``speed,direction`` wind table goes through with ``--heading``:
     ``w_x = −w·cos(θ − ψ)``, ``w_z = −w·sin(θ − ψ)``.
     """
+    check_kind(profile, Profile, "profile", "a weather Profile (load_profile)")
     heading = check_heading("heading", heading)  # a NaN heading was blamed on the file's wind_x column
     if ground is not None:
         ground = check_limited("ground_elevation", ground)
@@ -152,6 +153,10 @@ def weather_jump(jump: Any, profile: Profile, heading: float) -> Any:
         altitude (both heights named), or the jump's ground is more than
         :data:`~paratrooper.physics.wind.MAX_HELD_BELOW` below its lowest level (:func:`check_ground`).
     """
+    from paratrooper.scenario.jump import Jump
+
+    check_kind(jump, Jump, "jump", "a paratrooper.Jump")
+    check_kind(profile, Profile, "profile", "a weather Profile (load_profile)")
     check_ground(profile, jump.ground_elevation)
     top = profile.altitude[-1]
     if top < jump.exit.altitude:

@@ -1,0 +1,58 @@
+"""A public function given another object than it takes names the argument and what it takes.
+
+Each of these failed deep inside with an AttributeError ('NoneType' object
+has no attribute 'wind_north', 'Figure' object has no attribute
+'set_aspect', ...) that named neither; a plot that failed so left its
+figure open in pyplot, which a notebook then shows.
+"""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import pytest
+from matplotlib.figure import Figure
+
+from paratrooper.errors import ParameterError
+from paratrooper.io.geo import GeoPoint, TrackFrame, jump_features, to_geojson
+from paratrooper.logs.replay import replay_jump
+from paratrooper.plotting.canopy import plot_wind_circle
+from paratrooper.plotting.guide import plot_guided_track, save_guidance_figures
+from paratrooper.plotting.sweep import plot_sweep
+from paratrooper.scenario.jump import Jump
+from paratrooper.weather.use import profile_wind, weather_jump
+
+FRAME = TrackFrame(GeoPoint(45.0, 7.0), 30.0)
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (lambda: profile_wind({"a": 1}, 30.0), "profile must be a weather Profile (load_profile), got dict"),
+        (lambda: weather_jump(None, None, 30.0), "jump must be a paratrooper.Jump, got NoneType"),
+        (lambda: weather_jump(Jump(), "x", 30.0), "profile must be a weather Profile (load_profile), got str"),
+        (lambda: replay_jump(None, None, None), "fit must be a FitResult (fit_freefall), got NoneType"),
+        (lambda: to_geojson([1, 2]), "features must be a list of MapFeature, got int"),
+        (lambda: to_geojson(None), "features must be a list of MapFeature, got NoneType"),
+        (lambda: jump_features(None, FRAME), "result must be a JumpResult (simulate), got NoneType"),
+        (lambda: plot_sweep(None), "sweep must be a PlanSweep (plan_sweep), got NoneType"),
+        (lambda: plot_wind_circle(None, None), "fit must be a CanopyFlightFit, got NoneType"),
+        (lambda: plot_guided_track("x"), "result must be a GuidanceResult or NoneType, got str"),
+        (lambda: plot_guided_track(None, area=3), "area must be a ReachableArea or None, got int"),
+        (lambda: plot_guided_track(None, ax=Figure()), "ax must be a matplotlib Axes or None, got Figure"),
+        (lambda: save_guidance_figures("x", "unused"), "result must be a GuidanceResult or NoneType, got str"),
+    ],
+    ids=lambda v: v if isinstance(v, str) else "",
+)
+def test_another_object_is_a_type_error_naming_the_argument(call, message):
+    before = plt.get_fignums()
+    with pytest.raises(TypeError) as info:
+        call()
+    assert str(info.value) == message
+    assert plt.get_fignums() == before
+
+
+def test_a_guided_track_of_nothing_is_refused_before_any_figure(tmp_path):
+    with pytest.raises(ParameterError, match="give a guidance result, a reachable area, or both"):
+        save_guidance_figures(None, tmp_path / "figures")
+    assert plt.get_fignums() == []
+    assert not (tmp_path / "figures").exists()
