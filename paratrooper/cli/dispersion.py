@@ -197,7 +197,7 @@ def _checked(args: argparse.Namespace):
         "--geojson": args.geojson,
         "--kml": args.kml,
     }
-    targets = check_output_paths(outputs, input_paths(args, base), stdout=("--csv", "--json"))
+    targets = check_output_paths(outputs, input_paths(args), stdout=("--csv", "--json"))
     args.members_changes = members
     return base, uncertainty, heading, seed, targets
 

@@ -29,6 +29,7 @@ from paratrooper.cli.options import (
     check_brake_point,
     check_inert,
     check_output_paths,
+    input_paths,
     jump_from_args,
     needs,
     number_option,
@@ -468,7 +469,7 @@ def _run(args: argparse.Namespace) -> int:
     from paratrooper.cli.geo import check_installed
     from paratrooper.validation import check_limited, check_whole
 
-    inputs = {"--wind-table": args.wind_table, "--scenario": args.scenario}
+    inputs = input_paths(args)
     outputs = {"--json": args.json, "--geojson": args.geojson, "--kml": args.kml, "--map": args.map}
     targets = check_output_paths(outputs, inputs)
     if args.figures is not None:

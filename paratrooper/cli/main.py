@@ -251,7 +251,7 @@ def run_simulate(args: argparse.Namespace) -> int:
     from paratrooper.cli.options import check_output_step
 
     check_output_step(args, jump)
-    inputs = input_paths(args, jump)
+    inputs = input_paths(args)
     frame = exit_frame(args)
     outputs = {"--csv": args.csv, "--json": args.json, "--geojson": args.geojson, "--kml": args.kml}
     targets = check_output_paths(outputs, inputs, stdout=("--csv", "--json"))

@@ -1637,8 +1637,8 @@ def _scenario_blamed(exc: ParameterError, path: Path, typed: set[str]) -> Parame
     return exc
 
 
-def input_paths(args: argparse.Namespace, jump: Jump | None = None) -> dict[str, Path | None]:
-    """The input files named by the options (and the wind table a scenario names), by option."""
+def input_paths(args: argparse.Namespace) -> dict[str, Path | None]:
+    """The input files named by the options, and those the scenario reads (:func:`~paratrooper.scenario.file.scenario_inputs`), by option."""
     inputs: dict[str, Path | None] = {
         "--scenario": getattr(args, "scenario", None),
         "--wind-table": getattr(args, "wind_table", None),
@@ -1650,10 +1650,14 @@ def input_paths(args: argparse.Namespace, jump: Jump | None = None) -> dict[str,
     programme = getattr(args, "heading_programme", None)  # a number, or a CSV file
     if programme is not None and Path(programme).exists():
         inputs["--heading-programme"] = Path(programme)
-    table = None if jump is None else jump.flat["wind_table"]
-    if table is not None and table.source and Path(table.source).exists() and inputs["--wind-table"] is None:
-        # a typed --wind-table is its own input, named by its option (it was named as the scenario's)
-        inputs[f"wind table of {args.scenario}"] = Path(table.source)
+    scenario = inputs["--scenario"]
+    if scenario is not None and Path(scenario).is_file():
+        from paratrooper.scenario.file import scenario_inputs
+
+        # read from the file, not the jump made of it: a table's source is the typed --weather too (it was named
+        # "wind table of None"), and guide checks its outputs before it makes its jump
+        for what, path in scenario_inputs(scenario).items():
+            inputs[f"{what} of {scenario}"] = path
     return inputs
 
 

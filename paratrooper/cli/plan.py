@@ -345,7 +345,7 @@ def _checked(args: argparse.Namespace, stick: bool = True) -> tuple[dict[str, An
         kml=args.kml,
         map=args.map,
         sweep_figure=args.sweep_figure,
-        inputs=input_paths(args, jump),
+        inputs=input_paths(args),
         stdout=("--json", "--geojson"),
     )
     check_installed(args)

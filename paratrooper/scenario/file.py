@@ -152,6 +152,26 @@ def _depth(value: Any) -> int:
     return deepest
 
 
+#: The keys of a scenario that name a file it reads, and what the file is, as messages name it.
+FILE_KEYS = {"wind_table": "wind table", "atmosphere_table": "atmosphere table"}
+
+
+def scenario_inputs(path: str | Path) -> dict[str, Path]:
+    """The files a scenario reads, by what they are (``"wind table"``, ``"weather file"``), as paths beside it.
+
+    The files its keys name (:data:`FILE_KEYS`, a value that is a file name
+    rather than an inline table) and its ``[weather]`` file: none may be an
+    output of the run that reads them.
+    """
+    path = Path(path)
+    raw = read_scenario(path)
+    found = {what: path.parent / raw[key] for key, what in FILE_KEYS.items() if isinstance(raw.get(key), str)}
+    weather = raw.get("weather")
+    if isinstance(weather, dict) and isinstance(weather.get("file"), str):
+        found["weather file"] = path.parent / weather["file"]
+    return found
+
+
 def resolve_wind_table(
     data: dict[str, Any], folder: Path, heading: float | None = None, *, on_map: bool = False
 ) -> dict[str, Any]:
