@@ -310,7 +310,7 @@ def test_plan_groups_refuses_bad_options_before_any_work(tmp_path, capsys, extra
         (
             GROUPS_FILE + '[[groups]]\nname = "wings"\nkind = "wingsuit"\njumpers = 2\nopening_altitude = 1200.0\n'
             "glide_ratio = 2.5\nairspeed = 40.0\nlateral_offset = 500.0\n",
-            "--groups: {path}: group 3 ('wings'): freefall_drag_area: a wingsuit group has no default",
+            "--groups: {path}: group 'wings': a wingsuit group needs freefall_drag_area [m²] (it depends on the suit)",
         ),
     ],
     ids=["missing", "not-toml", "separation", "wingsuit-drag"],

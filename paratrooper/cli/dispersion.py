@@ -335,6 +335,11 @@ def footprint_table(stats: dict[str, Any]) -> str:
             f"warning: {c['no canopy']} reached the ground before the canopy opened (not in the footprint; "
             "their impacts are in the CSV)"
         )
+    if c["hard landing"]:
+        lines.append(
+            f"warning: {c['hard landing']} hit the ground under a canopy opened too low to slow them (not in the "
+            "footprint; status 'hard landing' in the CSV)"
+        )
     land = stats.get("landing")
     if land is None:
         lines.append("no sample landed: no footprint")

@@ -285,7 +285,7 @@ def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = No
     """
     from paratrooper.gekko.build import check_jump
     from paratrooper.planning.uncertainty import check_uncertainty, polar_heading
-    from paratrooper.validation import MAX_SEED, check_heading, shown
+    from paratrooper.validation import check_heading
 
     check_jump(base, "base")  # the argument's name: "jump must be a paratrooper.Jump" named none of run_dispersion's
     check_uncertainty(uncertainty)
@@ -296,13 +296,9 @@ def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = No
                 "heading",
                 "turns a varied wind speed and direction into components, and neither is varied: leave it out",
             )
-    if not (rng is None or isinstance(rng, np.random.Generator)):
-        if not is_whole(rng) or not 0 <= rng <= MAX_SEED:
-            raise ParameterError(
-                "rng", f"must be a numpy Generator, None or a seed from 0 to {MAX_SEED}, got {shown(rng)}"
-            )
+    check_seed("rng", rng)
     if members is not None:
-        _check_members(base, members)
+        check_members(base, members)
         check_member_clash(uncertainty, members)
     check_polar(dict(uncertainty), heading)
     drawn = sorted(set(uncertainty) & set(VARIED_WINDS))
@@ -397,7 +393,26 @@ def check_ends(
                 raise ParameterError(where, f"draws {value:g}, which makes no jump: {exc}") from None
 
 
-def _check_members(base: Jump, members: Any) -> None:
+def check_seed(name: str, seed: Any) -> None:
+    """Refuse a dispersion's seed that is not a numpy Generator, None or a whole number from 0 to :data:`~paratrooper.validation.MAX_SEED`.
+
+    `name` is the argument as the caller named it (``rng`` of
+    :func:`run_dispersion`, ``seed`` of a plan's :class:`~paratrooper.planning.plan.Sampling`).
+
+    Raises
+    ------
+    ParameterError
+        Naming `name` and what it may be.
+    """
+    from paratrooper.validation import MAX_SEED, shown
+
+    if seed is None or isinstance(seed, np.random.Generator):
+        return
+    if not is_whole(seed) or not 0 <= seed <= MAX_SEED:
+        raise ParameterError(name, f"must be a numpy Generator, None or a seed from 0 to {MAX_SEED}, got {shown(seed)}")
+
+
+def check_members(base: Jump, members: Any) -> None:
     """Refuse an ensemble whose members are not whole numbers each giving a jump of `base`'s parameters.
 
     Every member is drawn by some sample: a member that makes no jump (a
@@ -469,6 +484,8 @@ def run_sample(sample: Sample) -> dict[str, Any]:
     )
     if result.impact is not None:  # kept (where and how fast) but not a landing
         row.update(status="no canopy", error=result.impact)
+    elif result.hard_landing is not None:  # the nominal's rule (plan's simulate_to_ground): kept, not a landing
+        row.update(status="hard landing", error=result.hard_landing)
     return row
 
 
@@ -538,8 +555,8 @@ class DispersionResult(ReadOnly):
     inputs : dict of ndarray
         Each varied parameter's value in every sample.
     status : ndarray of str
-        ``ok``, ``invalid``, ``failed``, ``not landed`` or ``no canopy``
-        (:data:`~paratrooper.planning.footprint.STATUSES`).
+        ``ok``, ``invalid``, ``failed``, ``not landed``, ``no canopy`` or
+        ``hard landing`` (:data:`~paratrooper.planning.footprint.STATUSES`).
     outputs : dict of ndarray
         :data:`OUTPUTS` of every sample [s, m, m, m/s, m, N, g]; NaN where a sample has none.
     errors : dict of int to str

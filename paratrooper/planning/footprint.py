@@ -30,8 +30,10 @@ import numpy as np
 from paratrooper.planning.uncertainty import DISTRIBUTION_NAMES
 
 #: Statuses of a dispersion's sample: landed under the canopy, invalid inputs, solve failed, not landed
-#: within the duration, or at the ground before the canopy opened (an impact, not a landing).
-STATUSES = ("ok", "invalid", "failed", "not landed", "no canopy")
+#: within the duration, at the ground before the canopy opened (an impact, not a landing), or at the
+#: ground under an open canopy faster than it descends (:attr:`~paratrooper.scenario.results.JumpResult.hard_landing`:
+#: opened too low to slow the jumper; not a landing either).
+STATUSES = ("ok", "invalid", "failed", "not landed", "no canopy", "hard landing")
 #: The ellipses reported, in standard deviations.
 SIGMAS = (1, 2, 3)
 #: The circular error probable levels reported.

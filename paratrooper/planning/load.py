@@ -95,6 +95,7 @@ from paratrooper.io.geo import GeoPoint, MapFeature, TrackFrame, along_track, ch
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
 from paratrooper.physics.drag import balancing_drag_area
 from paratrooper.physics.glide import MIN_GLIDE_RATIO
+from paratrooper.records import read_only
 from paratrooper.scenario.schema import LOAD_KEYS
 from paratrooper.validation import LIMITS, check_limited, check_number, check_whole, is_real, shown
 
@@ -109,7 +110,7 @@ KINDS: tuple[str, ...] = ("belly", "freefly", "tracking", "wingsuit", "tandem", 
 #: from which its default free-fall drag area is computed (:func:`default_drag_area`). Belly:
 #: the commonly quoted 120 mph of a stable belly-to-earth fall; freefly: 160 mph, inside the
 #: 150-180 mph quoted for head-down and sit flying; a tandem pair under its drogue falls at
-#: belly speed at the pair's mass. Tracking has no default: its lift is not in the model.
+#: belly speed at the pair's mass. Tracking and wingsuit have none (:data:`NO_DEFAULT_DRAG`).
 REFERENCE_FALL: dict[str, tuple[float, float]] = {
     "belly": (53.6, 85.0),
     "student": (53.6, 85.0),
@@ -117,6 +118,11 @@ REFERENCE_FALL: dict[str, tuple[float, float]] = {
     "static-line": (53.6, 85.0),
     "freefly": (71.5, 85.0),
     "tandem": (53.6, 180.0),
+}
+#: The kinds with no default free-fall drag area, each with why: a group of one gives its own, or is refused.
+NO_DEFAULT_DRAG: dict[str, str] = {
+    "tracking": "the model has no lift",
+    "wingsuit": "it depends on the suit",
 }
 #: Default least horizontal distance between consecutive openings [m].
 DEFAULT_SEPARATION = 300.0
@@ -264,10 +270,6 @@ class Group:
             )
         if self.kind != "static-line" and self.opening_altitude is None:
             raise ParameterError("groups", f"{where}: needs opening_altitude [m above the ground]")
-        if self.kind == "tracking" and self.freefall_drag_area is None:
-            raise ParameterError(
-                "groups", f"{where}: a tracking group needs freefall_drag_area [m²] (the model has no lift)"
-            )
         try:  # the one rule of --jumpers: TOML's 1.0 is a float, and the number is whole
             object.__setattr__(self, "jumpers", check_whole("jumpers", self.jumpers))
         except ParameterError as exc:
@@ -303,6 +305,10 @@ class Group:
                     f"{where}: airspeed {self.airspeed:g} m/s over glide_ratio {self.glide_ratio:g} is a sink of "
                     f"{sink:.0f} m/s, faster than a belly flyer falls ({WINGSUIT_MAX_SINK:g} m/s): no wing flies so",
                 )
+        if self.kind in NO_DEFAULT_DRAG and self.freefall_drag_area is None:
+            raise ParameterError(
+                "groups", f"{where}: a {self.kind} group needs freefall_drag_area [m²] ({NO_DEFAULT_DRAG[self.kind]})"
+            )
         opening = self.opening_altitude
         if self.exit_altitude is not None and opening is not None and self.exit_altitude <= opening:
             raise ParameterError(
@@ -514,8 +520,10 @@ def in_group(source: str, index: int, name: Any) -> Iterator[None]:
     try:
         yield
     except ParameterError as exc:
-        if exc.parameter == "groups":
-            raise
+        if exc.parameter == "groups":  # the group's own refusal, which names the group: a file named before it
+            if source == "groups":
+                raise
+            raise ParameterError("groups", f"{source}: {exc.message}") from None
         key = exc.parameter.removeprefix("--").replace("-", "_")
         raise ParameterError("groups", f"{source}: group {index + 1} ({name!r}): {key}: {exc.message}") from None
 
@@ -525,6 +533,22 @@ def read_load(path: str | Path) -> Load:
     from paratrooper.scenario.file import read_scenario
 
     return load_from_table(read_scenario(path, "groups"), str(path))
+
+
+def _hashable(value: Any) -> Any:
+    """`value` as it hashes: a mapping as the tuple of its sorted items, a tuple member by member."""
+    if isinstance(value, Mapping):
+        return tuple(sorted((k, _hashable(v)) for k, v in value.items()))
+    if type(value) is tuple:
+        return tuple(_hashable(v) for v in value)
+    return value
+
+
+def _plain(value: Any) -> Any:
+    """`value` with its read-only mappings as plain dicts, for :meth:`GroupPlan.to_dict`."""
+    if isinstance(value, Mapping):
+        return {k: _plain(v) for k, v in value.items()}
+    return value
 
 
 @dataclass(frozen=True)
@@ -560,9 +584,10 @@ class GroupPlan:
         A wingsuit's free-fall flight from exit to opening, latitudes and longitudes [degrees], at 1-s samples.
     index : int
         Its place in the load's groups as given.
-    canopy_descent : dict or None
+    canopy_descent : mapping or None
         The steady descent under its canopy at its own mass in the ground's air, beside a preset's source
-        (:func:`paratrooper.physics.presets.canopy_descent`).
+        (:func:`paratrooper.physics.presets.canopy_descent`), read-only (a
+        :class:`~paratrooper.records.FrozenDict`; :meth:`to_dict` gives a plain dict).
     """
 
     group: Group
@@ -580,7 +605,16 @@ class GroupPlan:
     dispersion_mean: tuple[float, float] | None = None
     flight: tuple[tuple[float, ...], tuple[float, ...]] | None = None
     index: int = 0
-    canopy_descent: dict[str, Any] | None = None
+    canopy_descent: Mapping[str, Any] | None = None
+
+    def __post_init__(self) -> None:
+        # a result's table read-only, as a DropPlan's, so that the frozen plan cannot be edited through it
+        if self.canopy_descent is not None:
+            object.__setattr__(self, "canopy_descent", read_only(self.canopy_descent))
+
+    def __hash__(self) -> int:
+        """A hash of the compared fields, the read-only tables by their items (a FrozenDict has none of its own)."""
+        return hash(tuple(_hashable(getattr(self, f.name)) for f in dataclasses.fields(self) if f.compare))
 
     def to_dict(self) -> dict[str, Any]:
         """The group's plan as plain values (the JSON layout)."""
@@ -605,7 +639,7 @@ class GroupPlan:
             "freefall_drag_area": self.group.drag_area,
             "mass": self.group.jumper_mass,
             "landing_offset": {"x": self.landing_offset[0], "z": self.landing_offset[1]},
-            "canopy_descent": self.canopy_descent,
+            "canopy_descent": _plain(self.canopy_descent),
             "dispersion_mean_landing_offset": None
             if self.dispersion_mean is None
             else {"x": self.dispersion_mean[0], "z": self.dispersion_mean[1]},
@@ -879,6 +913,12 @@ def plan_load(
         # a NaN took no group for too far and dropped the warning that nothing checks the pass
         max_landing_distance = check_number("max_landing_distance", max_landing_distance, "m", low=0.0)
     check_load_uncertainty(load, sampling.uncertainty)
+    if sampling.uncertainty:
+        from paratrooper.planning.dispersion import check_replaced
+
+        # the dispersion's own rule, before the nominal below: a drawn wind_x laid over the day's wind table would
+        # plan the load in calm air
+        check_replaced(jump, sampling.uncertainty)
     check_load_aad(load, jump)
     drop_zone = sampling.drop_zone
     heading = check_heading("heading", heading)

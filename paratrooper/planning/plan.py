@@ -94,6 +94,7 @@ from paratrooper.io.geo import (
     feature,
     inside,
     inverse,
+    polygon_ring,
 )
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY
 from paratrooper.physics.glide import FOOT, KNOT
@@ -118,6 +119,9 @@ SURFACE_WIND_HEIGHT = 10.0
 CONFIDENCE = 0.95
 #: Below this [degrees] a release point's azimuth error that stops falling is the geodesic's rounding (find_carp).
 ROUNDED_AZIMUTH = 1e-7
+#: Statuses of a dispersion's samples that reached the ground but did not land under the canopy: each is
+#: counted as a miss of the drop zone (:func:`stick_probabilities`).
+UNSAFE = ("no canopy", "hard landing")
 #: Green-light scan: grid step [s], and the tolerance of the window's edges [s].
 WINDOW_STEP = 0.1
 WINDOW_TOL = 1e-3
@@ -336,7 +340,10 @@ class DropZone:
     radius : float or None
         Radius of a circular drop zone centred on the target [m].
     polygon : tuple of GeoPoint or None
-        The vertices of a polygonal drop zone (not closed: the last is joined to the first).
+        The vertices of a polygonal drop zone (not closed: the last is joined
+        to the first): at least 3 distinct points, on a ring that does not
+        cross itself (:func:`~paratrooper.io.geo.polygon_ring`, the check of
+        a ring read from a file).
     """
 
     radius: float | None = None
@@ -351,6 +358,10 @@ class DropZone:
             points = tuple(self.polygon or ())
             if len(points) < 3 or not all(isinstance(p, GeoPoint) for p in points):
                 raise ParameterError("dz_polygon", "needs at least 3 points")
+            # the one rule of a drop-zone ring, a file's or not: a repeated point, a line or a bow-tie holds no
+            # landing, and a plan over it would give a probability of 0 without saying why
+            ring = [(p.lon, p.lat) for p in points]
+            polygon_ring([*ring, ring[0]], "dz_polygon")
             object.__setattr__(self, "polygon", points)
 
     def local_polygon(self, target: GeoPoint) -> np.ndarray:
@@ -415,7 +426,8 @@ class Sampling:
     samples : int
         Samples of the dispersion, at ``fast`` fidelity (default 200).
     seed : int or numpy.random.Generator, optional
-        Seed of the dispersion's generator.
+        Seed of the dispersion's generator: a whole number from 0 to
+        :data:`~paratrooper.validation.MAX_SEED`, or a generator.
     workers : int, optional
         Threads of the default pool (default: the number of cores).
     executor : concurrent.futures.Executor, optional
@@ -434,6 +446,7 @@ class Sampling:
     progress: Callable[[int], None] | None = None
 
     def __post_init__(self) -> None:
+        from paratrooper.planning.dispersion import check_seed
         from paratrooper.planning.uncertainty import check_uncertainty
 
         if self.drop_zone is not None and not isinstance(self.drop_zone, DropZone):
@@ -445,6 +458,7 @@ class Sampling:
         if self.uncertainty is not None:
             check_uncertainty(self.uncertainty)
         check_whole("samples", self.samples)
+        check_seed("seed", self.seed)  # named as the plan takes it (the dispersion's is rng), with no dispersion too
         if self.workers is not None:
             check_whole("workers", self.workers)
         check_runner(self.executor, progress=self.progress)
@@ -598,9 +612,23 @@ class DropPlan(ReadOnly):
         """What the plan does not check, and what its nominal jump does that no parachute would, as sentences.
 
         A stick with no drop zone to land in; the nominal jump's own
-        :attr:`~paratrooper.scenario.results.JumpResult.warnings`.
+        :attr:`~paratrooper.scenario.results.JumpResult.warnings`; the
+        dispersion's samples that hit the ground under a canopy opened too
+        low to slow them (``hard landing``), counted outside the drop zone.
         """
         found = [f"the nominal jump: {w}" for w in self.nominal.warnings]
+        d = self.dispersion
+        hard = np.zeros(0, dtype=bool) if d is None else d.status == "hard landing"
+        if hard.any():
+            from paratrooper.scenario.results import LANDING_SPEED_RATIO
+
+            assert d is not None
+            fastest = float(np.nanmax(d.outputs["landing_speed"][hard]))
+            found.append(
+                f"{int(hard.sum())} of {hard.size} samples hit the ground (at up to {fastest:.1f} m/s) faster "
+                f"downward than {LANDING_SPEED_RATIO:g} times the canopy's steady descent: a canopy opened too low "
+                "to slow the jumper, counted outside the drop zone (status 'hard landing')"
+            )
         if self.drop_zone is None and len(self.jumpers) > 1:
             # as a load of groups warns: a 200-jumper stick at 10-s intervals spread over 99.5 km silently
             found.append(
@@ -935,7 +963,8 @@ def plan_drop(
     exit_interval : float
         Time between two exits [s] (default 1).
     airspeed : float, optional
-        The true airspeed the ground speed came from [m/s]; only reported.
+        The true airspeed the ground speed came from [m/s]; only reported,
+        but checked as :func:`ground_speed` checks it.
     min_probability : float, optional
         Every jumper's probability must stay at or above it in the release
         window; it is also a go/no-go check [-, 0 to 1].
@@ -948,7 +977,8 @@ def plan_drop(
         nominal deploy, and from it the release region (:class:`DropPlan`).
     members : mapping of int to mapping, optional
         An ensemble's members (:data:`paratrooper.planning.dispersion.Members`):
-        each sample draws one, on top of `uncertainty`.
+        each sample draws one, on top of `uncertainty`; checked whether or
+        not a dispersion runs.
     sampling : Sampling, optional
         The drop zone and the dispersion of its probabilities.
     **keywords
@@ -963,7 +993,7 @@ def plan_drop(
     SolveError
         If the nominal jump's solve fails.
     """
-    from paratrooper.planning.dispersion import run_dispersion
+    from paratrooper.planning.dispersion import check_members, run_dispersion
     from paratrooper.planning.uncertainty import polar_heading
 
     sampling = Sampling.given(sampling, keywords)
@@ -980,6 +1010,10 @@ def plan_drop(
 
     jumpers = check_whole("jumpers", jumpers)
     exit_interval = check_limited("exit_interval", exit_interval)
+    if airspeed is not None:  # only reported, but written into the plan: the same range as ground_speed's
+        airspeed = check_limited("airspeed", airspeed, key="aircraft_airspeed")
+    if members is not None:  # checked even when no dispersion runs to use them
+        check_members(jump, members)
     for name, value in (
         ("min_probability", min_probability),
         ("max_ground_wind", max_ground_wind),
@@ -1001,8 +1035,12 @@ def plan_drop(
             "uncertainty", "a drop-zone probability needs uncertain inputs: give uncertainty (and samples), or members"
         )
     jump = dataclasses.replace(jump, duration=math.inf)
-    from paratrooper.planning.dispersion import nominal_jump
+    from paratrooper.planning.dispersion import check_replaced, nominal_jump
 
+    if uncertainty:
+        # the dispersion's own rule, before the nominal: a drawn wind_x over the day's wind table planned the drop in
+        # calm air without a drop zone, and was refused only after the nominal's solve with one
+        check_replaced(jump, uncertainty)
     sampled = jump  # the Monte Carlo's base: each sample lays its draws over it
     jump = nominal_jump(jump, uncertainty or {}, heading)
     nominal = simulate_to_ground(jump)
@@ -1197,8 +1235,9 @@ def stick_probabilities(
     ok = dispersion.ok
     ox = dispersion.outputs["landing_x"][ok]
     oz = dispersion.outputs["landing_z"][ok]
-    # a sample at the ground before its canopy opened is a miss: the probability is of landing under the canopy
-    n = int(ox.size) + int(np.sum(dispersion.status == "no canopy"))
+    # a sample at the ground before its canopy opened, or under one opened too low to slow it, is a miss: the
+    # probability is of landing under the canopy, the nominal's rule (simulate_to_ground)
+    n = int(ox.size) + int(np.sum(np.isin(dispersion.status, UNSAFE)))
     if n == 0:
         raise ParameterError("vary", "no sample of the dispersion landed: no probability can be given")
     exits, rotations, directions = [], [], []

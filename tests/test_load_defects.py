@@ -1,0 +1,139 @@
+"""A load's plan: a wind varied over a wind table, read-only tables and a hash, a wingsuit's drag area, the seed."""
+
+from __future__ import annotations
+
+import copy
+import dataclasses
+import json
+import pickle
+from pathlib import Path
+
+import pytest
+
+from paratrooper import ParameterError, run_dispersion
+from paratrooper.io.geo import GeoPoint
+from paratrooper.planning import plan
+from paratrooper.planning.load import Group, GroupPlan, Load, LoadPlan, load_from_table, plan_load
+from paratrooper.planning.plan import DropZone, Probability
+from paratrooper.planning.uncertainty import Normal
+from paratrooper.scenario.file import load_jump
+
+TARGET = GeoPoint(45.0, 7.0)
+WINDY = Path(__file__).parents[1] / "examples" / "windy.toml"
+BELLY = Group(name="a", kind="belly", jumpers=2, opening_altitude=1000.0)
+
+
+def no_solve(*args, **kwargs):
+    raise AssertionError("solved before the uncertainty was checked")
+
+
+@pytest.mark.parametrize("name", ["wind_x", "wind_z"])
+@pytest.mark.parametrize("zone", [None, DropZone(radius=300.0)], ids=["no-zone", "zone"])
+def test_a_wind_varied_over_the_days_wind_table_is_refused_before_any_solve(monkeypatch, name, zone):
+    """A drawn uniform wind would replace the sounding and plan the load in calm air: refused as the dispersion does."""
+    jump = load_jump(WINDY, ground_elevation=0.0)
+    assert jump.flat["wind_table"] is not None  # the day's wind is its sounding's
+    uncertainty = {name: Normal(0.0, 1.0)}
+    with pytest.raises(ParameterError) as dispersion_error:  # the dispersion's own refusal of the same input
+        run_dispersion(jump, uncertainty, 4, 1)
+    monkeypatch.setattr(plan, "simulate_to_ground", no_solve)
+    with pytest.raises(ParameterError) as info:
+        plan_load(jump, Load((BELLY,)), TARGET, 30.0, drop_zone=zone, uncertainty=uncertainty, samples=4, seed=1)
+    assert info.value.parameter == f"uncertainty {name!r}"
+    assert "wind_table gives the wind" in info.value.message
+    assert "wind_scale" in info.value.message
+    assert str(info.value) == str(dispersion_error.value)
+
+
+DESCENT = {
+    "rate": 5.2,
+    "freefall_rate": 53.6,
+    "mass": 85.0,
+    "gravity": 9.81,
+    "density": 1.225,
+    "preset": "T-10",
+    "source": {"label": "T-10", "rates": (6.7, 7.3), "masses": (100.0, 160.0)},
+    "inside": False,
+}
+
+
+def group_plan(**changes):
+    """A group's plan built by hand, its canopy descent a table of plain values."""
+    point = GeoPoint(45.0, 7.0)
+    fields = dict(
+        group=BELLY, order=0, exit_time=0.0, exit=point, throw=(-300.0, 10.0), opening_time=45.0, opening=point,
+        opening_height=1000.0, landing=point, landing_offset=(-900.0, 40.0), separation_to_previous=None,
+        probability=Probability(3, 4), canopy_descent=copy.deepcopy(DESCENT),
+    )  # fmt: skip
+    return GroupPlan(**{**fields, **changes})
+
+
+def test_a_group_plans_canopy_descent_cannot_be_changed_and_its_json_is_the_table():
+    given = copy.deepcopy(DESCENT)
+    g = group_plan(canopy_descent=given)
+    with pytest.raises(TypeError):
+        g.canopy_descent["rate"] = -1.0
+    with pytest.raises(TypeError):
+        g.canopy_descent["source"]["label"] = "x"
+    given["rate"] = -1.0  # the caller's own table is not the plan's
+    given["source"]["label"] = "x"
+    assert g.canopy_descent["rate"] == 5.2
+    assert g.canopy_descent["source"]["label"] == "T-10"
+    # the JSON layout as before: plain dicts holding the table's values
+    out = g.to_dict()["canopy_descent"]
+    assert type(out) is dict
+    assert type(out["source"]) is dict
+    assert out == DESCENT
+    assert json.loads(json.dumps(g.to_dict()))["canopy_descent"] == json.loads(json.dumps(DESCENT))
+    out["rate"] = 0.0  # a plain copy: changing it leaves the plan as it was
+    assert g.canopy_descent["rate"] == 5.2
+
+
+def test_a_group_plan_and_a_load_plan_are_hashable_and_equal_to_their_copies():
+    g = group_plan()
+    same = group_plan()
+    assert g == same
+    assert hash(g) == hash(same)
+    assert len({g, same, dataclasses.replace(g, exit_time=1.0)}) == 2
+    back = pickle.loads(pickle.dumps(g))
+    assert back == g
+    assert hash(back) == hash(g)
+    with pytest.raises(TypeError):
+        back.canopy_descent["rate"] = -1.0
+    lp = LoadPlan(
+        target=TARGET, heading=30.0, heading_rule="given", ground_speed=40.0, start=TARGET, separation=300.0,
+        groups=(g,), warnings=(), order_rule="increasing throw",
+    )  # fmt: skip
+    assert hash(lp) == hash(pickle.loads(pickle.dumps(lp)))
+
+
+def test_a_wingsuit_group_without_a_drag_area_is_refused_when_made_as_a_tracking_group_is():
+    """Both kinds have no default drag area: the group is refused by name when it is made, not when planned."""
+    wing = {"glide_ratio": 2.5, "airspeed": 40.0, "lateral_offset": 300.0}
+    with pytest.raises(ParameterError) as tracking:
+        Group(name="g", kind="tracking", jumpers=1, opening_altitude=1200.0)
+    with pytest.raises(ParameterError) as wingsuit:
+        Group(name="g", kind="wingsuit", jumpers=1, opening_altitude=1200.0, **wing)
+    for info, kind in ((tracking, "tracking"), (wingsuit, "wingsuit")):
+        assert info.value.parameter == "groups"
+        assert info.value.message.startswith(f"group 'g': a {kind} group needs freefall_drag_area [m²] (")
+    table = {"groups": [{"name": "g", "kind": "wingsuit", "jumpers": 1, "opening_altitude": 1200.0, **wing}]}
+    with pytest.raises(ParameterError) as from_file:
+        load_from_table(table)
+    assert str(from_file.value) == str(wingsuit.value)
+    # with one, the group is made
+    group = Group(name="g", kind="wingsuit", jumpers=1, opening_altitude=1200.0, freefall_drag_area=0.6, **wing)
+    assert group.drag_area == 0.6
+
+
+@pytest.mark.parametrize("seed", ["x", -1, True, 2.5])
+@pytest.mark.parametrize("dispersed", [False, True], ids=["no-dispersion", "dispersion"])
+def test_a_bad_seed_is_refused_by_its_own_name_before_any_solve(monkeypatch, seed, dispersed):
+    """The seed is named as plan_load takes it (not the dispersion's rng), and checked when no dispersion runs."""
+    jump = load_jump(WINDY, ground_elevation=0.0)
+    run = {"drop_zone": DropZone(radius=300.0), "uncertainty": {"wind_scale": Normal(1.0, 0.1)}} if dispersed else {}
+    monkeypatch.setattr(plan, "simulate_to_ground", no_solve)
+    with pytest.raises(ParameterError) as info:
+        plan_load(jump, Load((BELLY,)), TARGET, 30.0, samples=4, seed=seed, **run)
+    assert info.value.parameter == "seed"
+    assert "from 0 to" in info.value.message
