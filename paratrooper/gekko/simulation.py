@@ -1157,6 +1157,8 @@ def _is_motion(jump: Jump, law: DragLaw, start: State, solution: Solution) -> bo
     if isinstance(law, GlideDrag):
         return True
     y = np.asarray(s["y"], dtype=float)
+    if not np.all(np.isfinite(y)):  # APMonitor's Inf read back as NaN: no motion, and no altitude to ask a wind of
+        return False
     wx, wz = (np.asarray(w, dtype=float) for w in wind_at(jump, y))
     speed = np.sqrt((s["vx"] - wx) ** 2 + s["vy"] ** 2 + (s["vz"] - wz) ** 2)
     if not np.all(np.isfinite(speed)):

@@ -71,6 +71,7 @@ from paratrooper.validation import (
     check_column,
     check_heading,
     check_limited,
+    check_number,
     check_rows,
     number_array,
     shown,
@@ -237,6 +238,15 @@ def _rotate(scale: float, angle: float, wx: Any, wz: Any) -> tuple[Any, Any]:
     return scale * (c * wx - s * wz), scale * (s * wx + c * wz)
 
 
+def _turn(scale: Any, angle: Any) -> tuple[float, float]:
+    """:meth:`Wind.turned`'s `scale` and `angle` as floats, or a :class:`ParameterError` naming the one refused.
+
+    The scale is :class:`VeeredWind`'s, at least 0: a negative one reverses the wind, which is a turn of 180°.
+    """
+    scale = check_limited("scale", scale, "-", low=0.0, low_inclusive=True)
+    return scale, check_number("angle", angle, "degrees")
+
+
 class Wind(CachedState, ABC):
     """What the models ask of a wind: its components in numpy and on a GEKKO model.
 
@@ -265,7 +275,12 @@ class Wind(CachedState, ABC):
 
     @abstractmethod
     def turned(self, scale: float, angle: float) -> Wind:
-        """The same wind scaled by `scale` [-] and veered by `angle` [degrees, clockwise from above]."""
+        """The same wind scaled by `scale` [-, at least 0] and veered by `angle` [degrees, clockwise from above].
+
+        A :class:`ParameterError` names ``"scale"`` if it is not a finite
+        number >= 0 (a wind reversed is one veered by 180°), ``"angle"`` if
+        it is not a finite number.
+        """
 
     @property
     @abstractmethod
@@ -347,7 +362,7 @@ class UniformWind(_Components):
         return self.x, self.z
 
     def turned(self, scale: float, angle: float) -> UniformWind:
-        x, z = _rotate(scale, angle, self.x, self.z)
+        x, z = _rotate(*_turn(scale, angle), self.x, self.z)
         return UniformWind(x, z)
 
 
@@ -415,7 +430,7 @@ class _Profile(_Components):
         return self.x * shape, self.z * shape
 
     def turned(self, scale: float, angle: float) -> _Profile:
-        x, z = _rotate(scale, angle, self.x, self.z)
+        x, z = _rotate(*_turn(scale, angle), self.x, self.z)
         return dataclasses.replace(self, x=x, z=z)
 
     def on_ground(self, elevation: float) -> _Profile:
@@ -706,13 +721,19 @@ class WindTable(Wind):
 
         Floats for a float altitude, as an integrator asks at every step
         (:func:`~paratrooper.physics.tables.line_at`: numpy's numbers, in
-        floats); arrays of the altitudes' shape otherwise.
+        floats); arrays of the altitudes' shape otherwise. A
+        :class:`ParameterError` names ``"altitude"`` if one is not finite
+        (nan, the interpolant's answer, is no wind), as an atmosphere's does.
         """
-        if isinstance(altitude, float) and not math.isnan(altitude):
+        if isinstance(altitude, float) and math.isfinite(altitude):
             h, wx, wz, sx, sz = self._floats
             return line_at(h, wx, sx, altitude), line_at(h, wz, sz, altitude)
         rows, along, across = self._arrays
         y = heights(altitude)
+        if y.size and not np.all(np.isfinite(y)):
+            raise ParameterError(
+                "altitude", "must be a finite number or array of numbers [m], got a value that is not finite"
+            )
         return np.asarray(np.interp(y, rows, along)), np.asarray(np.interp(y, rows, across))
 
     def slopes(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -802,8 +823,8 @@ class WindTable(Wind):
         return True
 
     def turned(self, scale: float, angle: float) -> WindTable:
-        """The table with every row's wind scaled and veered (the interpolant is turned with it)."""
-        wx, wz = _rotate(scale, angle, self._arrays[1], self._arrays[2])
+        """The table with every row's wind scaled and veered (the interpolant is turned with it): :meth:`Wind.turned`."""
+        wx, wz = _rotate(*_turn(scale, angle), self._arrays[1], self._arrays[2])
         return WindTable(self.altitude, tuple(wx), tuple(wz), self.source)
 
     def declare(self, m: GEKKO, y: Any, *, track: Any = None, layers: Any = None) -> tuple[Any, Any]:

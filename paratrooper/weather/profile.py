@@ -9,8 +9,19 @@ from typing import Any
 import numpy as np
 
 from paratrooper.errors import ParameterError
+from paratrooper.io.geo import check_latitude, check_longitude
 from paratrooper.physics.atmosphere import TabulatedAtmosphere
-from paratrooper.validation import LIMITS, check_rows, source_where
+from paratrooper.validation import (
+    LIMITS,
+    check_column,
+    check_number,
+    check_rows,
+    is_real,
+    is_whole,
+    number_array,
+    shown,
+    source_where,
+)
 
 #: The columns of a profile, lowest level first, with their units.
 COLUMNS: tuple[tuple[str, str], ...] = (
@@ -41,17 +52,21 @@ class Profile:
     density : tuple of float
         Air density [kg/m³].
     source : str
-        The file read (its name, for messages and outputs).
+        The file read (its name, for messages and outputs); ``""`` for none.
     lat, lon : float
-        The point [deg], longitude in −180..180.
+        The point [deg], latitude in −90..90, longitude in −180..180; nan
+        (the default) for a point not known.
     time : str
-        The time interpolated to, ISO 8601 UTC (``"2020-02-22T06:00:00Z"``).
+        The time interpolated to, ISO 8601 UTC (``"2020-02-22T06:00:00Z"``);
+        ``""`` for a time not known.
     member : int or None
-        The ensemble member, or None for a file without members.
+        The ensemble member (any whole number, as the file numbers them), or
+        None for a file without members.
     file_times : tuple of str
         Every time the file holds, ISO 8601 UTC.
     grid_spacing : tuple of float or None
-        The file's latitude and longitude spacing [deg]; None for a sounding.
+        The file's latitude and longitude spacing [deg], each at least 0 and
+        at most 180 and 360 (nan for an axis of one point); None for a sounding.
     notes : tuple of str
         What the reader had to decide (levels dropped, fields missing), one
         line each, for the user.
@@ -59,13 +74,20 @@ class Profile:
     Raises
     ------
     ParameterError
-        ``"weather"`` if the columns differ in length, hold fewer than two
-        levels or non-finite numbers, or the altitudes do not increase; or
+        ``"weather"`` if a column is not a list (or array) of finite numbers
+        (a bool is not one), the columns differ in length, hold fewer than two
+        levels, or the altitudes do not increase; or
         the levels are what no jump's tables may hold (the limits are
         theirs): a wind faster than ``wind_x``'s limit (150 m/s), or an
         atmosphere that :class:`~paratrooper.physics.atmosphere.TabulatedAtmosphere`
         refuses (a temperature, pressure or density not > 0, a density far
         from ``p/(R·T)``, a pressure that does not fall with height).
+        The other fields by their own names: ``"source"`` if not a str;
+        ``"lat"`` or ``"lon"`` if not nan nor a latitude or longitude in
+        range; ``"time"`` or ``"file_times"`` if not ``""`` (the time only) nor
+        an ISO 8601 time; ``"member"`` if neither None nor a whole number;
+        ``"grid_spacing"`` if neither None nor two spacings in range;
+        ``"notes"`` if not a list of str (a str alone is not one).
     """
 
     pressure: tuple[float, ...]
@@ -84,12 +106,13 @@ class Profile:
     notes: tuple[str, ...] = field(default=())
 
     def __post_init__(self) -> None:
+        if not isinstance(self.source, str):
+            raise ParameterError("source", f"must be a str (the file's name), got {shown(self.source)}")
         where = source_where(self.source)
         sizes = []
         for name, _unit in COLUMNS:
-            values = tuple(float(v) for v in getattr(self, name))
-            if not all(math.isfinite(v) for v in values):
-                raise ParameterError("weather", f"{name}{where} must hold finite numbers only")
+            # the rule of every table of numbers by altitude, the wind and atmosphere tables made of it included
+            values = check_column("weather", name, getattr(self, name), where)
             object.__setattr__(self, name, values)
             sizes.append(len(values))
         check_rows("weather", sizes, where, rows="levels")
@@ -110,8 +133,28 @@ class Profile:
             TabulatedAtmosphere(self.altitude, self.temperature, self.pressure, self.density, self.source or None)
         except ParameterError as exc:
             raise ParameterError("weather", exc.message) from None
-        object.__setattr__(self, "notes", tuple(self.notes))
-        object.__setattr__(self, "file_times", tuple(self.file_times))
+        self._check_meta()
+
+    def _check_meta(self) -> None:
+        """Check the fields that say where and when the profile is (see the class's Raises)."""
+        for name, check in (("lat", check_latitude), ("lon", check_longitude)):
+            value = getattr(self, name)
+            object.__setattr__(self, name, math.nan if _is_nan(value) else check(name, value))
+        if not isinstance(self.time, str) or self.time:  # "": a time not known
+            _check_time("time", self.time)
+        if self.member is not None:
+            if not is_whole(self.member):
+                raise ParameterError(
+                    "member", f"must be a whole number (the file's ensemble member) or None, got {shown(self.member)}"
+                )
+            object.__setattr__(self, "member", int(self.member))
+        file_times = _texts("file_times", self.file_times, "ISO 8601 times")
+        for text in file_times:
+            _check_time("file_times", text)
+        object.__setattr__(self, "file_times", file_times)
+        if self.grid_spacing is not None:
+            object.__setattr__(self, "grid_spacing", _spacing(self.grid_spacing))
+        object.__setattr__(self, "notes", _texts("notes", self.notes, "lines of text"))
 
     @classmethod
     def from_columns(cls, columns: Any, **meta: Any) -> Profile:
@@ -119,8 +162,61 @@ class Profile:
 
         `meta` are the other fields (``source``, ``lat``, ``notes``, ...).
         """
-        rows = np.asarray(columns, dtype=float)
+        rows = number_array(columns)
+        if rows is None:
+            names = ", ".join(name for name, _ in COLUMNS)
+            raise ParameterError("weather", f"needs {len(COLUMNS)} rows of numbers ({names}), got {shown(columns)}")
         if rows.ndim != 2 or rows.shape[0] != len(COLUMNS):
             raise ParameterError("weather", f"needs {len(COLUMNS)} rows of columns, got an array of shape {rows.shape}")
         values: dict[str, Any] = {name: tuple(row) for (name, _), row in zip(COLUMNS, rows, strict=True)}
         return cls(**values, **meta)
+
+
+def _is_nan(value: Any) -> bool:
+    """Whether `value` is a NaN number (the value of a field not known); an int beyond any float is not."""
+    return is_real(value) and not is_whole(value) and bool(value != value)
+
+
+def _is_list(value: Any) -> bool:
+    """Whether `value` is a list, a tuple or a one-dimensional array (a str or a 0-d array is none)."""
+    return isinstance(value, (list, tuple)) or (isinstance(value, np.ndarray) and value.ndim == 1)
+
+
+def _texts(name: str, value: Any, what: str) -> tuple[str, ...]:
+    """`value`, a list (or tuple) of str, as a tuple; a :class:`ParameterError` naming `name` otherwise.
+
+    A str alone is no list of them: iterated, ``"abc"`` was three lines.
+    """
+    if not _is_list(value):
+        raise ParameterError(name, f"must be a list of str ({what}), got {shown(value)}")
+    wrong = next((v for v in value if not isinstance(v, str)), None)
+    if wrong is not None:
+        raise ParameterError(name, f"must be a list of str ({what}), got an item {shown(wrong)}")
+    return tuple(str(v) for v in value)
+
+
+def _check_time(name: str, text: Any) -> None:
+    """Refuse `text` unless it is an ISO 8601 time as the weather readers read one (:func:`~paratrooper.weather.read.utc_datetime`)."""
+    from paratrooper.weather.read import utc_datetime  # read.py imports this module
+
+    if not isinstance(text, str):
+        raise ParameterError(name, f"must be an ISO 8601 time such as 2020-02-22T06:00Z, got {shown(text)}")
+    try:
+        utc_datetime(text)
+    except ParameterError as exc:
+        raise ParameterError(name, exc.message) from None
+
+
+def _spacing(value: Any) -> tuple[float, float]:
+    """A grid's latitude and longitude spacing [deg] as two floats (nan for an axis of one point), or a ParameterError."""
+    if not _is_list(value) or len(value) != 2:
+        raise ParameterError(
+            "grid_spacing", f"must be two numbers (latitude, longitude spacing) [degrees] or None, got {shown(value)}"
+        )
+    out = []
+    for item, high in zip(value, (180.0, 360.0), strict=True):
+        if _is_nan(item):
+            out.append(math.nan)
+        else:
+            out.append(check_number("grid_spacing", item, "degrees", low=0.0, low_inclusive=True, high=high))
+    return out[0], out[1]
