@@ -443,3 +443,19 @@ def test_a_weather_at_the_opening_without_heading_asks_for_the_direction_of_x(ca
         "paratrooper: error: --heading: --open-at and --weather need the true direction of local +x at the opening: "
         "give --heading DEG (0 to 360)"
     )
+
+
+def test_a_whole_jumps_track_on_the_map_is_the_scenarios_heading_where_none_is_typed(tmp_path):
+    # measured before: "--heading: --exit needs the aircraft's true track", the scenario's heading = 30 unread
+    from paratrooper.cli.guide import _frame
+    from paratrooper.cli.main import build_parser
+
+    scenario = tmp_path / "g.toml"
+    scenario.write_text(
+        "heading = 30.0\n" + (Path(__file__).parent.parent / "examples" / "glide.toml").read_text("utf-8")
+    )
+    argv = ["guide", "--scenario", str(scenario), "--exit", "45", "7", "--target", "10", "10"]
+    frame = _frame(build_parser().parse_args(argv))
+    assert (frame.origin.lat, frame.origin.lon, frame.heading) == (45.0, 7.0, 30.0)
+    typed = _frame(build_parser().parse_args([*argv, "--heading", "40"]))
+    assert typed.heading == 40.0

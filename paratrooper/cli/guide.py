@@ -33,6 +33,7 @@ from paratrooper.cli.options import (
     jump_from_args,
     needs,
     number_option,
+    track_heading,
     whole_option,
 )
 from paratrooper.errors import ParameterError
@@ -435,10 +436,12 @@ def _frame(args: argparse.Namespace) -> Any:
     if not jump and args.start is not None:
         raise ParameterError("--start", "give either --start X Z (local metres) or --open-at LAT LON, not both")
     point = check_track_point(option, origin[0], origin[1])
-    if args.heading is None:
+    # a whole jump's track is the scenario's heading where --heading is not typed, as in simulate and plan
+    heading = track_heading(args) if jump else args.heading
+    if heading is None:
         users = f"{option} and --weather need" if weather else f"{option} needs"
         raise ParameterError("--heading", f"{users} {x}: give --heading DEG (0 to 360)")
-    frame = TrackFrame(point, check_heading("--heading", args.heading))
+    frame = TrackFrame(point, check_heading("--heading", heading))
     check_target_at(args, point, what)
     return frame
 
