@@ -167,3 +167,18 @@ def test_the_figure_draws_speed_direction_and_temperature():
     # the direction the wind blows from: the wind toward (n, e) comes from atan2(-e, -n)
     expected = [math.degrees(math.atan2(-e, -n)) % 360.0 for n, e in zip(profile.wind_north, profile.wind_east)]
     np.testing.assert_allclose(direction, expected, atol=1e-9)
+
+
+def test_a_sweep_ending_years_after_the_file_names_its_times_not_every(capsys):
+    # measured before: "--every: plans 70130 times, at most 169: give a longer --every", which --every was not typed
+    # and a longer one does not bring the end into the file
+    new = DATA / "era5-euroc-excerpt.nc"
+    argv = ["plan", "--weather", new, "--target-at", "39.45", "-8.3", "--heading", "40", "--altitude", "3500"]
+    status, out, err = run(
+        capsys, *argv, "--ground-elevation", "100", "--times", "2022-10-14T12:00Z", "2030-10-14T13:00Z"
+    )
+    assert status == 2
+    assert one_line(err) == (
+        f"paratrooper: error: --times: 2030-10-14T13:00:00Z is outside the times of '{new}': "
+        "2022-10-14T12:00:00Z to 2022-10-14T13:00:00Z"
+    )

@@ -622,12 +622,12 @@ def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) 
     path = getattr(args, "weather", None)
     scenario = _scenario_weather(args)
     sweep = getattr(args, "times", None)
-    if times is None and sweep is not None:
+    sweeping = times is None and sweep is not None
+    if sweeping:
         if path is None and scenario is None:
             raise ParameterError("--times", "sweeps the times of a weather file: give --weather FILE")
         if args.time is not None:
             raise ParameterError("--time", "give either --time (one time) or --times START END (a sweep), not both")
-        times = use.sweep_times(sweep[0], sweep[1], getattr(args, "every", None) or "1h", names=use.SWEEP_OPTIONS)
     if path is None and scenario is not None:
         path = scenario["file"]
     if path is None:
@@ -642,7 +642,7 @@ def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) 
         check_weather_gives(args.scenario, "[weather]")
     time = args.time if args.time is not None else (scenario or {}).get("time")
     member = args.member if args.member is not None else (scenario or {}).get("member")
-    if times is None and time is None:
+    if times is None and not sweeping and time is None:
         if getattr(args, "weather", None) is None:  # the scenario's own [weather], no option typed
             raise ParameterError(
                 f"[weather] of {args.scenario}",
@@ -656,6 +656,12 @@ def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) 
     lat, lon = weather_point(args)
     with weather_errors(args):
         info = use.describe_file(path)
+        if sweeping:
+            assert sweep is not None
+            # its ends in the file before its count: a longer --every does not bring an end into the file
+            ends = [use.iso_time(use.parse_time(end, "--times")) for end in sweep]
+            use.check_times(info, ends, path, "--times")
+            times = use.sweep_times(sweep[0], sweep[1], getattr(args, "every", None) or "1h", names=use.SWEEP_OPTIONS)
         wanted = list(times) if times is not None else [use.iso_time(use.parse_time(time, "time"))]
         use.check_times(info, wanted, path, "--times" if times is not None else "time")
         use.check_member(info, member, path)
