@@ -258,3 +258,19 @@ def test_a_drawn_wind_over_a_wind_table_is_refused_before_the_nominal_solve(monk
         plan_module.plan_drop(
             jump, GeoPoint(45.0, 7.0), 30.0, uncertainty={"wind_x": Normal(0.0, 2.0)}, drop_zone=drop_zone
         )
+
+
+@pytest.mark.parametrize("offset", [(1e-3, 5e-4), (0.02, 0.0), (3.0, -4.0), (80_000.0, 60_000.0)])
+def test_a_release_point_puts_the_offset_on_the_target_from_a_millimetre_to_100_km(offset):
+    # measured before: a throw of millimetres (an aircraft at 1 mm/s) was refused as a release point "at or past
+    # the pole"; checked here with geographiclib's own geodesic from the point found
+    from geographiclib.geodesic import Geodesic
+
+    from paratrooper.planning.plan import MISS_ACROSS, find_carp
+
+    target, heading = GeoPoint(45.0, 7.0), 10.0
+    point = find_carp(target, heading, offset)
+    wanted = heading + math.degrees(math.atan2(offset[1], offset[0]))
+    flown = Geodesic.WGS84.Direct(point.lat, point.lon, wanted, math.hypot(*offset))
+    miss = Geodesic.WGS84.Inverse(flown["lat2"], flown["lon2"], target.lat, target.lon)["s12"]
+    assert miss < MISS_ACROSS

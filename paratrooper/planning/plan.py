@@ -119,6 +119,10 @@ SURFACE_WIND_HEIGHT = 10.0
 CONFIDENCE = 0.95
 #: Below this [degrees] a release point's azimuth error that stops falling is the geodesic's rounding (find_carp).
 ROUNDED_AZIMUTH = 1e-7
+#: A release point whose azimuth error moves it across the track by less than this [m] has converged (find_carp):
+#: the 1e-8° of its tolerance across 100 km; a throw of millimetres (an aircraft at 1 mm/s) has azimuths that
+#: round to more than ROUNDED_AZIMUTH, and was refused as lying at the pole.
+MISS_ACROSS = 1.7e-5
 #: Statuses of a dispersion's samples that reached the ground but did not land under the canopy: each is
 #: counted as a miss of the drop zone (:func:`stick_probabilities`).
 UNSAFE = ("no canopy", "hard landing")
@@ -163,7 +167,7 @@ def ground_speed(jump: Any, airspeed: float) -> float:
             f"the cross wind at the exit altitude ({abs(wz):.2f} m/s) is at least the airspeed ({tas:g} m/s): "
             "the aircraft cannot hold its track",
         )
-    speed = wx + math.sqrt(tas * tas - wz * wz)
+    speed = wx + tas * math.sqrt(1.0 - (wz / tas) ** 2)  # scaled: 1e-300 squared is 0, and no head wind stopped it
     if speed <= 0:
         raise ParameterError(
             "airspeed",
@@ -897,7 +901,8 @@ def find_carp(target: GeoPoint, heading: float, offset: tuple[float, float], tol
         error = signed(wanted - leaves)
         # a short geodesic's azimuth is rounded to about 1e-9 degrees (measured 7e-10 at 350 m):
         # there the error stops falling, and the point is as good as the geodesic can say
-        if abs(error) < tol or (abs(error) >= last and abs(error) < ROUNDED_AZIMUTH):
+        across = distance * math.radians(abs(error))
+        if abs(error) < tol or across < MISS_ACROSS or (abs(error) >= last and abs(error) < ROUNDED_AZIMUTH):
             if abs(point.lat) > MAX_TRACK_LATITUDE:
                 # the exit a true track is flown to: the pole rule of --exit, for the point found
                 raise ParameterError(
