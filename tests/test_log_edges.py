@@ -662,3 +662,26 @@ def test_an_accuracy_blank_in_some_rows_is_one_not_stated_and_the_rows_are_kept(
     assert kept == blanked & set(track.utc.astype("datetime64[ms]"))
     assert len(kept) >= len(blanked) - 2
     assert not any("vAcc over" in note.message for note in track.notes)
+
+
+@pytest.mark.parametrize(
+    ("limit", "option"), [({"min_satellites": 200}, "--min-satellites"), ({"max_v_acc": 1e-300}, "--max-v-acc")]
+)
+def test_a_limit_asked_for_that_drops_every_fix_is_named_not_the_log(capsys, limit, option):
+    # measured before: "log: ... has no valid fix", a good log blamed for the limit typed
+    (name, value) = next(iter(limit.items()))
+    with pytest.raises(ParameterError) as info:
+        read_track(BASE, **limit)
+    assert info.value.parameter == name
+    assert info.value.message.startswith(f"drops every fix of '{BASE}' (")
+    status, out, err = run(capsys, "track", BASE, option, str(value))
+    assert status == 2
+    assert one_line(err).startswith(f"paratrooper: error: {option}: drops every fix of")
+
+
+def test_a_log_with_no_valid_fix_at_the_default_limits_is_the_logs_fault(tmp_path):
+    head, rows = base_parts()
+    bad = [",".join([*row.split(",")[:-1], "2"]) for row in rows]  # two satellites in every fix
+    with pytest.raises(ParameterError, match="has no valid fix") as info:
+        read_track(written(tmp_path, bad))
+    assert info.value.parameter == "log"

@@ -2477,6 +2477,8 @@ def _build(
         notes.append(
             TrackNote("ignored", f"no fix is dropped for {' or '.join(unchecked)}: the log does not record it")
         )
+    # the limits asked for (not the defaults) that alone drop every fix: the limit's fault, not the log's
+    refusing = []
     for key, test, reason in checks:
         if data.get(key) is None:
             continue
@@ -2484,6 +2486,8 @@ def _build(
         bad = ~test(get[key]) & ~np.isnan(get[key])
         if bad.any():
             reasons.append(f"{int(bad.sum())} {reason}")
+        if key in limits and limits[key] != defaults[key] and bool(bad.all()):
+            refusing.append(("min_" if key == "satellites" else "max_") + key)
         good &= ~bad
     if data.get("lat") is not None and data.get("lon") is not None:
         # a receiver without a fix writes 0, 0 (Null Island, in the Gulf of Guinea): no position, a poor fix
@@ -2493,6 +2497,8 @@ def _build(
         good &= ~null
     if not good.any():
         why = "; ".join(reasons) if reasons else "no rows"
+        if refusing:
+            raise ParameterError(refusing[0], f"drops every fix of {where} ({n} rows: {why})")
         raise ParameterError("log", f"{where} has no valid fix ({n} rows: {why})")
     idx = np.flatnonzero(good)
     # the clock set back is taken out first (or the log refused), so that the drop below, of a row at or
