@@ -342,6 +342,10 @@ class GekkoSession:
             # apm killed by a signal (from outside: the out-of-memory killer, a stop sent to the group) wrote no
             # results; GEKKO's load_results would print "Error: 'results.json' not found" onto the caller's stdout
             raise _Failed(f"apm was killed by signal {-process.returncode}")
+        if not os.path.isfile(os.path.join(self.folder, "results.json")):
+            # removed under a running solve (a temporary-folder cleaner): GEKKO's load_results printed "Error:
+            # 'results.json' not found" on stdout and kept the last values, which failed later as an internal error
+            raise _Failed(f"its run folder's results were removed during the solve ({self.folder})")
         if _infinite(self.folder):
             m._sanitize_results_json()
         m.load_results()
