@@ -12,7 +12,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from paratrooper.errors import ParameterError
-from paratrooper.logs.phases import NoJumpError, find_jumps
+from paratrooper.logs.phases import NoJumpError, find_jumps, find_phases
 from paratrooper.logs.tracks import format_flysight, read_track, write_flysight
 from tests.test_tracks import fixes, sensor_lines
 from tests.test_tracks_cli import one_line, run
@@ -685,3 +685,24 @@ def test_a_log_with_no_valid_fix_at_the_default_limits_is_the_logs_fault(tmp_pat
     with pytest.raises(ParameterError, match="has no valid fix") as info:
         read_track(written(tmp_path, bad))
     assert info.value.parameter == "log"
+
+
+@pytest.mark.parametrize(("time_constant", "after"), [(4.0, 2.0), (6.0, 3.0)])
+def test_a_log_cut_seconds_after_a_slow_opening_is_a_jump_with_no_canopy_descent(tmp_path, time_constant, after):
+    # measured before (and on J3 cut 2-8 s after its opening's end): "no jump ... descends at 12.6-16.9 m/s,
+    # faster than any canopy: is the altitude in metres?", with the whole free fall in the log; the slowing's end
+    # is no canopy's descent
+    from tests.test_tracks_phases import climb_to, const, decaying, freefall, log_of, opening
+
+    fall = freefall()
+    pieces = [
+        *climb_to(4000.0),
+        (30.0, const(0.0), const(40.0)),
+        (50.0, fall, decaying(40.0, 5.0, 3.0)),
+        (8.0 + after, opening(float(fall(np.array(50.0))), time_constant=time_constant), const(10.0)),
+    ]
+    track, _ = log_of(tmp_path, pieces)
+    phases = find_phases(track)
+    assert phases.freefall_time == pytest.approx(50.0, abs=1.0)
+    assert phases.landing is None
+    assert phases.canopy_descent_rate is None
