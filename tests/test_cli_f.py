@@ -252,3 +252,22 @@ def test_a_kml_under_another_suffix_is_refused_before_any_work(argv, tmp_path, c
 def test_a_map_of_another_suffix_is_refused_naming_both_suffixes(capsys):
     line = refused(["plan", "--target-at", "45", "7", "--heading", "30", "--map", "x.txt"], capsys)
     assert line == "paratrooper: error: --map: must end in .html or .htm, got 'x.txt'"
+
+
+@pytest.mark.parametrize(
+    ("varied", "typed", "option"),
+    [
+        ("freefall-drag-area=normal:0.5:0.05", ["--drag-freefall", "0.2"], "--drag-freefall"),  # the default's value
+        ("freefall-drag-area=normal:0.5:0.05", ["--drag-freefall", "0.9"], "--drag-freefall"),
+        ("canopy-diameter=normal:7:0.2", ["--canopy-cd", "0.56", "--drag-open", "10"], "--drag-open"),
+    ],
+)
+def test_a_varied_parameter_that_replaces_a_typed_option_is_refused_naming_it(capsys, solves, varied, typed, option):
+    # measured before: --drag-freefall 0.2 (the report's value) dropped without a word, and the diameter beside a
+    # typed --drag-open refused as "canopy_diameter and canopy_cd go together: give both", both given
+    name = varied.split("=")[0].replace("-", "_")
+    line = refused(["dispersion", "--vary", varied, *typed, "--samples", "2", "--fidelity", "fast"], capsys)
+    assert line == (
+        f"paratrooper: error: --vary {varied}: varies {name}, which replaces the typed {option}: give one of them"
+    )
+    assert solves == []

@@ -1020,9 +1020,13 @@ def test_a_scenarios_gliding_canopy_is_checked_with_the_options_that_change_it(t
 @pytest.mark.parametrize(
     ("typed", "varied", "replaced"),
     [
-        (["--canopy", "mc6"], "drag-open=normal:10:1", "glide_canopy"),
-        (["--canopy-diameter", "7", "--canopy-cd", "0.56"], "drag-open=normal:20:1", "canopy_diameter = 7"),
-        (["--freefall-drag-area", "0.5"], "drag-freefall=normal:0.2:0.01", "freefall_drag_area = 0.5"),
+        (["--canopy", "mc6"], "drag-open=normal:10:1", "jump's glide_canopy"),
+        (
+            ["--canopy-diameter", "7", "--canopy-cd", "0.56"],
+            "drag-open=normal:20:1",
+            "typed --canopy-diameter and --canopy-cd",
+        ),
+        (["--freefall-drag-area", "0.5"], "drag-freefall=normal:0.2:0.01", "typed --freefall-drag-area"),
     ],
     ids=["a gliding canopy", "a canopy size", "a drag area"],
 )
@@ -1031,7 +1035,7 @@ def test_a_varied_drag_that_replaces_the_drag_given_another_way_is_refused(capsy
     line = refused(["dispersion", *typed, "--vary", varied, "--samples", "2"], capsys)
     name = varied.split("=")[0].replace("-", "_")
     assert line == (
-        f"paratrooper: error: --vary {varied}: varies {name}, which replaces the jump's {replaced}: give one of them"
+        f"paratrooper: error: --vary {varied}: varies {name}, which replaces the {replaced}: give one of them"
     )
 
 

@@ -774,6 +774,7 @@ def _varied_partner(
 
     scenario = read_scenario(args.scenario) if args.scenario is not None else {}
     uncertainty, where = uncertainty_of(args, scenario, needed=False)
+    _check_typed_replaced(args, uncertainty, where)
     partner = {
         b: float(uncertainty[b].center)
         for a, b in PAIRED
@@ -783,6 +784,27 @@ def _varied_partner(
         and b in uncertainty
     }
     return partner, {k: where[k] for k in partner}
+
+
+def _check_typed_replaced(args: argparse.Namespace, uncertainty: dict[str, Any], where: dict[str, str]) -> None:
+    """Refuse a varied parameter that replaces an option typed beside it, whatever its value, before the jump is made.
+
+    Typed at the report's own value (``--drag-freefall 0.2``), the jump cannot
+    tell it from the default a draw replaces, and it was dropped without a
+    word; typed beside a varied partner (``--vary canopy-diameter --canopy-cd
+    0.56 --drag-open 10``), the jump was refused as lacking the pair it was given.
+    """
+    from paratrooper.scenario.schema import COMBINED, cleared_by
+
+    typed = [k for k, v in typed_parameters(args).items() if v is not None]  # in the options' order
+    for name in uncertainty:
+        cleared = set(cleared_by({name})) - set(COMBINED) - set(uncertainty)
+        replaced = [option_name(key) for key in typed if key in cleared]
+        if replaced:
+            raise ParameterError(
+                where.get(name, f"uncertainty {name!r}"),
+                f"varies {name}, which replaces the typed {' and '.join(replaced)}: give one of them",
+            )
 
 
 def _given(args: argparse.Namespace, name: str) -> Any:
