@@ -271,3 +271,11 @@ def test_a_varied_parameter_that_replaces_a_typed_option_is_refused_naming_it(ca
         f"paratrooper: error: --vary {varied}: varies {name}, which replaces the typed {option}: give one of them"
     )
     assert solves == []
+
+
+def test_two_options_that_exclude_each_other_say_what_is_allowed(capsys):
+    # measured before: "--canopy-diameter: not allowed with argument --descent-rate", argparse's, which said neither
+    from tests.test_option_names import parse_refused
+
+    line = parse_refused(["size", "--descent-rate", "8", "--canopy-diameter", "7"], capsys)
+    assert line == "paratrooper: error: --canopy-diameter: give either --descent-rate or --canopy-diameter, not both"

@@ -203,7 +203,11 @@ class Parser(argparse.ArgumentParser):
             message += _whole_names(self, message.split(":", 1)[1].split(), getattr(self, "_words", []))
         # argparse's "argument --mass: ..." in the one form of every refusal (error_line), so that a script
         # finds "paratrooper: error: --mass:" whether the word or its range was refused
-        if message.startswith("argument ") and ": " in message:
+        if message.startswith("argument ") and ": not allowed with argument " in message:
+            # argparse's mutually exclusive options: what is allowed, in the one form
+            option, other = message.removeprefix("argument ").split(": not allowed with argument ", 1)
+            message = error_line(option, f"give either {other} or {option}, not both")
+        elif message.startswith("argument ") and ": " in message:
             message = error_line(*message.removeprefix("argument ").split(": ", 1))
         else:
             message = error_line(None, message)
@@ -674,7 +678,10 @@ def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) 
         if not members:
             from paratrooper.weather.interpolate import file_name
 
-            raise ParameterError("--members", f"{file_name(path)} has no ensemble members")
+            raise ParameterError(
+                "--members",
+                f"{file_name(path)} has no ensemble members: leave out --members all, or give an ensemble file",
+            )
     return use.Weather(Path(path), wanted[0], lat, lon, member, members)
 
 

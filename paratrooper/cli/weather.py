@@ -82,7 +82,9 @@ def _run(args: argparse.Namespace) -> int:
     stream = report_stream(targets)
     if args.at is None:
         if any(v is not None for v in (args.json, args.csv, args.figure, args.member)):
-            raise ParameterError("--at", "and --time are needed for --json, --csv, --figure and --member")
+            raise ParameterError(
+                "--at", "--json, --csv, --figure and --member need a point and a time: give --at LAT LON and --time ISO"
+            )
         for line in info_lines(describe(args.file)):
             print(line, file=stream)
         return EXIT_OK

@@ -27,7 +27,6 @@ extra ``weather``), imported only when a file is read.
 from __future__ import annotations
 
 import dataclasses
-import math
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -239,12 +238,12 @@ def parse_duration(text: Any, name: str = "every") -> timedelta:
     if match is None:
         raise ParameterError(name, f"must be a positive duration such as 1h, 30min or 900s, got {text!r}")
     seconds = float(match.group(1)) * _UNITS[(match.group(2) or "s").lower()]
-    if not (math.isfinite(seconds) and seconds > 0):
+    if not seconds > 0:
         raise ParameterError(name, f"must be a positive duration such as 1h, 30min or 900s, got {text!r}")
     # a file's times are hours apart, so a step under a second plans one weather over and over; a timedelta
     # holds at most its own largest, and a finer step than its microsecond was 0 and divided by
     longest = timedelta.max.total_seconds()
-    if not 1.0 <= seconds <= longest:
+    if not 1.0 <= seconds <= longest:  # 1e308h too: positive, and beyond what a duration holds
         raise ParameterError(
             name, f"must be a duration from 1 s to {timedelta.max.days} d, such as 1h, 30min or 900s, got {text!r}"
         )
