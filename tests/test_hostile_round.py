@@ -564,7 +564,7 @@ def _square(tmp_path):
 # --- an atmosphere table under lumped drag: named by the table given ---------------------------------
 
 TABLE = "altitude,temperature,pressure,density\n0,288.15,101325,1.225\n11000,216.65,22632,0.3639\n"
-LUMPED = "'table' applies to drag given as areas (freefall_drag_area, canopy_diameter); lumped coefficients"
+LUMPED = "an atmosphere table applies to drag given as areas (freefall_drag_area, canopy_diameter); lumped coefficients"
 
 
 def test_an_atmosphere_table_under_lumped_drag_names_the_table_typed(tmp_path, capsys, no_solve):

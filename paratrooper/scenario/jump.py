@@ -701,8 +701,9 @@ class Jump(CachedState):
         if not isinstance(self.air, ConstantAtmosphere) and not self.uses_density:
             raise ParameterError(
                 "atmosphere",
-                f"{self.air.kind!r} applies to drag given as areas (freefall_drag_area, canopy_diameter); "
-                "lumped coefficients already include the air density",
+                f"{'an atmosphere table' if self.air.kind == 'table' else repr(self.air.kind)} applies to drag "
+                "given as areas (freefall_drag_area, canopy_diameter); lumped coefficients already include the air "
+                "density",
             )
         object.__setattr__(self, "wind", self.wind.on_ground(ground))
         self.__dict__.pop("flat", None)  # read again from the wind on the ground
