@@ -160,7 +160,7 @@ def test_jumper_drag_is_the_mean_and_spread_of_the_adequate_fits():
 def test_a_jumper_needs_two_adequate_fits():
     with pytest.raises(ParameterError, match="at least 2 adequate fits, got 1") as info:
         jumper_drag([result(0.007), result(0.02, adequate=False)], ["a", "b"], check=False)
-    assert info.value.parameter == "LOG"
+    assert info.value.parameter == "fits"
 
 
 def test_the_spread_is_a_distribution_dispersion_reads():

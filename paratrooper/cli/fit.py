@@ -427,7 +427,7 @@ def _fit_many(args: argparse.Namespace, logs: list[Path], targets: dict[str, Any
     try:
         jumper = jumper_drag(fits, [str(p) for p in logs], mass=args.mass)
     except ParameterError as exc:  # the logs were good input: too few of their fits are adequate, after the work
-        if exc.parameter != "LOG":
+        if exc.parameter != "fits":
             raise
         print(f"paratrooper: no jumper's drag: {exc.message}", file=sys.stderr)
         return EXIT_SOLVE

@@ -82,8 +82,8 @@ import numpy as np
 from paratrooper.angles import compass
 from paratrooper.errors import ParameterError
 from paratrooper.logs.covariance import sandwich, stderrs
-from paratrooper.logs.fit import Estimate, FitError, FitResult
-from paratrooper.logs.tracks import Track
+from paratrooper.logs.fit import Estimate, FitError, FitResult, check_within
+from paratrooper.logs.tracks import Track, check_track
 from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LOW, SEA_LEVEL_DENSITY, isa_density
 from paratrooper.physics.glide import GlideCanopy
 from paratrooper.records import ReadOnly
@@ -323,7 +323,15 @@ def fit_canopy_flight(
     t_start, t_end : float
         The canopy flight [s since the first valid fix] (see :func:`canopy_segment`).
     band_height : float or None
-        Height of the altitude bands of the banded wind [m]; None fits none.
+        Height of the altitude bands of the banded wind [m], from 10 to
+        50 000 m (:data:`~paratrooper.validation.LIMITS` ``["band_height"]``, the
+        free fall's range); None fits none. A canopy opens at most 50 km up
+        (``LIMITS["open_altitude"]``), so one band of the most spans any
+        flight, the constant wind; and the flight's bands, as many as its
+        height over `band_height`, stay bounded. A band is fitted only if it
+        holds :data:`MIN_BAND_POINTS` fixes over :data:`MIN_BAND_ARC` of
+        headings: one of 10 m, 2 s at a sink of 5 m/s, holds them only in a
+        log of more than 12 Hz.
     reference_density : float
         Density at which the airspeed and sink rate are reported [kg/m³].
 
@@ -334,19 +342,27 @@ def fit_canopy_flight(
 
     Raises
     ------
+    TypeError
+        If `track` is not a :class:`~paratrooper.logs.tracks.Track`.
     ParameterError
-        If an argument is invalid.
+        If an argument is invalid, or the flight lies outside the log or
+        starts before its first fix (naming ``t_start`` or ``t_end``, with
+        the log's times: :func:`~paratrooper.logs.fit.check_within`, the free
+        fall's rule).
     FitError
         If the flight is shorter than :data:`MIN_DURATION` or has fewer than
         :data:`MIN_POINTS` fixes, or the log has no horizontal velocities.
     """
-    from paratrooper.validation import check_number
+    from paratrooper.validation import check_limited, check_number
 
+    check_track(track)
     check_number("t_start", t_start, "s")
     check_number("t_end", t_end, "s", low=t_start)
     if band_height is not None:
-        check_number("band_height", band_height, "m", low=0.0)
+        # bounded: a millimetre would make a 1-km flight a million bands, each looked at in turn
+        check_limited("band_height", band_height)
     check_number("reference_density", reference_density, "kg/m³", low=0.0, high=2.0)
+    check_within(track, t_start, t_end)
     if not track.has_horizontal:
         raise FitError("the log has no horizontal velocities (velN, velE): the canopy's airspeed cannot be fitted")
     if t_end - t_start < MIN_DURATION:

@@ -108,6 +108,15 @@ MOVE_INTERVAL = 1.0
 MOVE_SCALE = 0.05
 #: Default height of the altitude bands of the banded wind [m].
 BAND_HEIGHT = 500.0
+#: Most a free fall flown again (:func:`predict_freefall`) goes beyond its segment, as a fraction of
+#: the segment's duration [-]. The terminal speed goes as one over the square root of the drag, so a
+#: fall four times as long to the segment's last altitude is one of 16 times the fitted drag, beyond
+#: the difference between a head-down and a belly flyer (about 3 times); beyond it the simulation
+#: only flies on below the ground (a 31-s segment extended 100 times ends 37 km under it).
+MAX_EXTEND = 3.0
+#: Largest ``C_D·S/m`` a free fall is flown again with [m²/kg]: the largest free-fall drag area of
+#: ``LIMITS`` over its lightest mass (a drag only slows the fall; above it the integration grows stiff).
+MAX_DRAG_AREA_PER_MASS = LIMITS["freefall_drag_area"].high / LIMITS["mass"].low
 #: Fewest fixes a band of the banded wind holds on average [-]: a band's wind (2 unknowns) is seen only
 #: through the jumper's velocity lagging behind it, and bands of fewer fixes are not told apart. On the
 #: shared 5-Hz logs, bands of 14 to 15 fixes (150 m) left J4's Gauss-Newton steps unsettled after
@@ -789,8 +798,9 @@ def fit_freefall(
         :class:`~paratrooper.logs.phases.JumpPhases` is not one:
         :func:`segment` gives the times from it).
     ParameterError
-        If an argument is invalid, or the free fall lies outside the log (naming
-        ``t_start`` or ``t_end``, with the log's times), or the holdout leaves
+        If an argument is invalid, or the free fall lies outside the log or
+        starts before its first fix (naming ``t_start`` or ``t_end``, with the
+        log's times: :func:`check_within`), or the holdout leaves
         too little of a free fall long enough to fit, or holds out no fix
         (naming ``holdout``), or the band height gives fewer than two bands or
         bands of fewer than :data:`MIN_BAND_FIXES` fixes (naming ``band_height``).
@@ -813,7 +823,7 @@ def fit_freefall(
     check_whole("max_iter", max_iter)
     check_whole("workers", workers)
     varying, stderr = _switch("varying", varying), _switch("stderr", stderr)
-    _check_within(track, t_start, t_end)
+    check_within(track, t_start, t_end)
     if not track.has_horizontal:
         raise FitError(
             "the log has no horizontal positions and velocities (lat, lon, velN, velE): the wind cannot be fitted"
@@ -1098,12 +1108,24 @@ def _switch(name: str, value: Any) -> bool:
     return bool(value)
 
 
-def _check_within(track: Track, t_start: float, t_end: float) -> None:
-    """Refuse a free fall from `t_start` to `t_end` [s] that misses the log's fixes altogether.
+def check_within(track: Track, t_start: float, t_end: float) -> None:
+    """Refuse a flight from `t_start` to `t_end` [s] that is not within the log: the one rule of both fits' times.
 
-    Times beyond the log are a caller's mistake, not a free fall the log is
-    too poor to fit: they were a :class:`FitError` saying "the free fall has
-    0 valid fixes", which is no ValueError and names no argument.
+    The free fall's (:func:`fit_freefall`) and the canopy flight's
+    (:func:`~paratrooper.logs.canopy_fit.fit_canopy_flight`). Times beyond
+    the log are a caller's mistake, not a flight the log is too poor to fit:
+    a :class:`ParameterError` naming the time, not a :class:`FitError` of
+    "0 valid fixes". A start before the log's first fix would take in what
+    the log holds from its start (the climb in the aircraft), which no free
+    fall is, and leave the fit to solve to its time limit and fail. An end
+    after the log's last fix is the flight to the log's end.
+
+    Raises
+    ------
+    ParameterError
+        Naming ``t_start`` (at or after the log's last fix, or before its
+        first) or ``t_end`` (at or before the log's first fix), with the
+        log's times.
     """
     first, last = float(track.t[0]), float(track.t[-1])
     span = f"the log's fixes run from t = {first:.1f} to {last:.1f} s"
@@ -1111,6 +1133,8 @@ def _check_within(track: Track, t_start: float, t_end: float) -> None:
         raise ParameterError("t_start", f"must be before the log's last fix: {span}, got {t_start:g} s")
     if t_end <= first:
         raise ParameterError("t_end", f"must be after the log's first fix: {span}, got {t_end:g} s")
+    if t_start < first:
+        raise ParameterError("t_start", f"must be at or after the log's first fix: {span}, got {t_start:g} s")
 
 
 def _data(track: Track, t_start: float, t_end: float) -> _Data:
@@ -1744,10 +1768,12 @@ def predict_freefall(
     fit : FitResult
         The fit whose initial state, constant wind and gravity are used.
     drag_area_per_mass : float
-        ``C_D·S/m`` to fly with [m²/kg].
+        ``C_D·S/m`` to fly with [m²/kg], more than 0 and at most
+        :data:`MAX_DRAG_AREA_PER_MASS`.
     extend : float
         Simulate this fraction of the segment's duration beyond its end, so that a
-        slower fall still reaches the segment's last altitude [-].
+        slower fall still reaches the segment's last altitude [-], from 0 to
+        :data:`MAX_EXTEND`.
 
     Returns
     -------
@@ -1756,15 +1782,20 @@ def predict_freefall(
 
     Raises
     ------
+    ParameterError
+        Naming ``drag_area_per_mass`` or ``extend``, outside their ranges, before any integration.
     SolveError
         If the integration fails.
     """
-    from paratrooper.validation import check_limited
+    from paratrooper.validation import check_number
 
-    k = check_limited("drag_area_per_mass", drag_area_per_mass, "m²/kg")
+    # a drag of 0 is a fall in a vacuum, a negative one speeds the fall up until the integration fails
+    k = check_number("drag_area_per_mass", drag_area_per_mass, "m²/kg", low=0.0, high=MAX_DRAG_AREA_PER_MASS)
+    extend = check_number("extend", extend, "-", low=0.0, low_inclusive=True, high=MAX_EXTEND)
     t = fit.measured.t
     step = spacing(t)
-    beyond = t[-1] + step * np.arange(1, int(extend * (t[-1] - t[0]) / step) + 1)
+    # the fixes' spacing goes into the extension a whole number of times: 30 s at 0.2 s are 150 steps, not 149.99
+    beyond = t[-1] + step * np.arange(1, math.floor(extend * (t[-1] - t[0]) / step + 1e-9) + 1)
     times = np.concatenate([t, beyond])
     start = [fit.initial[c].value for c in CHANNELS]
     origin = {"north": start[0], "east": start[1]}

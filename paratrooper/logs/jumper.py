@@ -33,8 +33,8 @@ from typing import Any
 import numpy as np
 
 from paratrooper.errors import ParameterError
-from paratrooper.logs.fit import FitResult, predict_freefall, time_to_altitude
-from paratrooper.validation import check_limited
+from paratrooper.logs.fit import FitResult, _switch, predict_freefall, time_to_altitude
+from paratrooper.validation import check_limited, shown
 
 __all__ = ["MIN_JUMPS", "JumperDrag", "LeftOut", "jumper_drag"]
 
@@ -175,26 +175,52 @@ def jumper_drag(
     Parameters
     ----------
     fits : sequence of FitResult or str
-        One per jump: its fit, or why it has none (a message).
+        One per jump (a list or a tuple): its fit (:func:`~paratrooper.logs.fit.fit_freefall`),
+        or why it has none (a message).
     names : sequence of str
-        The jumps' names (their logs), as many as `fits`.
+        The jumps' names (their logs): a list or a tuple of distinct, non-empty
+        strings, as many as `fits`.
     mass : float, optional
         Jumper and equipment [kg].
     check : bool
-        Run the predictive check (one simulation a jump).
+        Run the predictive check (one simulation a jump; True or False).
 
     Raises
     ------
     ParameterError
-        ``"LOG"`` if fewer than :data:`MIN_JUMPS` fits are adequate (the message says why each other was left aside).
+        Naming ``fits``, ``names``, ``mass`` or ``check`` if one is not as
+        above, before any simulation; ``fits`` too if fewer than
+        :data:`MIN_JUMPS` fits are adequate (the message says why each other
+        was left aside).
     SolveError
         If a simulation of the check fails.
     """
+    fits = _sequence("fits", fits, "fits (FitResult) or messages (str), one per jump")
+    names = _sequence("names", names, "names (str), one per fit")
+    wrong = next((i for i, f in enumerate(fits) if not isinstance(f, (FitResult, str))), None)
+    if wrong is not None:
+        raise ParameterError(
+            "fits",
+            f"item {wrong + 1} must be a FitResult (fit_freefall) or a message (str) saying why the jump has "
+            f"none, got {shown(fits[wrong])}",
+        )
+    wrong = next((i for i, n in enumerate(names) if not isinstance(n, str) or not n.strip()), None)
+    if wrong is not None:
+        raise ParameterError("names", f"item {wrong + 1} must be a non-empty str, got {shown(names[wrong])}")
+    names = tuple(str(n) for n in names)  # numpy's strings as Python's, for the result and its JSON
+    seen: set[str] = set()
+    for name in names:
+        if name in seen:
+            # the names tell the jumps apart (the result's names, left_aside and left_out): two alike cannot be
+            # (the same log twice, counted twice, would narrow the spread)
+            raise ParameterError("names", f"must be distinct: {name!r} is given twice")
+        seen.add(name)
     if len(fits) != len(names):
         raise ParameterError("names", f"must be one per fit: {len(names)} names for {len(fits)} fits")
     if mass is not None:
         # the jumper's mass, as a single fit checks it (a negative one gave a negative drag area and spread)
         mass = check_limited("mass", mass)
+    check = _switch("check", check)
     used: list[tuple[str, FitResult]] = []
     aside: list[tuple[str, str]] = []
     for name, fit in zip(names, fits, strict=True):
@@ -207,7 +233,7 @@ def jumper_drag(
     if len(used) < MIN_JUMPS:
         why = "; ".join(f"{n}: {w}" for n, w in aside) or "no jumps given"
         raise ParameterError(
-            "LOG", f"a jumper's drag needs at least {MIN_JUMPS} adequate fits, got {len(used)} ({why})"
+            "fits", f"a jumper's drag needs at least {MIN_JUMPS} adequate fits, got {len(used)} ({why})"
         )
     values = np.array([f.drag_area_per_mass.value for _, f in used])
     left_out = tuple(_left_out(name, fit, np.delete(values, i)) for i, (name, fit) in enumerate(used)) if check else ()
@@ -220,6 +246,21 @@ def jumper_drag(
         mass=mass,
         left_out=left_out,
     )
+
+
+def _sequence(name: str, value: Any, what: str) -> tuple[Any, ...]:
+    """`value` as a tuple if it is a list or a tuple (numpy's array too), else a :class:`ParameterError` naming `name`.
+
+    A string is no list of names (``"abc"`` would be three jumps ``a``, ``b``, ``c``), nor is a
+    mapping or a set (no order to pair them by); a generator has no length to pair by either.
+    """
+    if (
+        isinstance(value, (str, bytes))
+        or not isinstance(value, (Sequence, np.ndarray))
+        or (isinstance(value, np.ndarray) and value.ndim != 1)
+    ):
+        raise ParameterError(name, f"must be a list or a tuple of {what}, got {shown(value)}")
+    return tuple(value)
 
 
 def _left_out(name: str, fit: FitResult, others: np.ndarray) -> LeftOut:
