@@ -52,7 +52,8 @@ def test_another_object_is_a_type_error_naming_the_argument(call, message):
 
 
 def test_a_guided_track_of_nothing_is_refused_before_any_figure(tmp_path):
+    before = plt.get_fignums()
     with pytest.raises(ParameterError, match="give a guidance result, a reachable area, or both"):
         save_guidance_figures(None, tmp_path / "figures")
-    assert plt.get_fignums() == []
+    assert plt.get_fignums() == before
     assert not (tmp_path / "figures").exists()
