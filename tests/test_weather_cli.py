@@ -125,7 +125,10 @@ def test_json_to_standard_output_sends_the_table_to_standard_error(capsys):
         ((*POINT, "--member", "4"), r"--member: .* has no ensemble members"),
         (("--at", "46.6", "8.6"), r"--time: is needed with --at"),
         ((*POINT, "--figure", "{tmp}/p.jpg"), r"--figure: must end in .png, .svg or .pdf"),
-        (("--json", "{tmp}/p.json"), r"--at: --json, --csv, --figure and --member need a point and a time: give --at LAT LON and --time ISO"),
+        (
+            ("--json", "{tmp}/p.json"),
+            r"--at: --json, --csv, --figure and --member need a point and a time: give --at LAT LON and --time ISO",
+        ),
     ],
 )
 def test_bad_input_is_one_line_exit_2_and_nothing_written(tmp_path, capsys, argv, message):
