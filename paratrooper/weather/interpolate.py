@@ -69,13 +69,16 @@ References
 
 from __future__ import annotations
 
+import datetime as dt
 import math
+import re
 from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 
 from paratrooper.angles import compass, signed
+from paratrooper.errors import WeatherError
 from paratrooper.physics.atmosphere import ISA_R
 
 #: The latitudes [deg] a point or a station may have.
@@ -427,3 +430,40 @@ def members_text(members: Sequence[int]) -> str:
     if len(numbers) > 12:  # a long list with holes: its ends, and how many
         return f"{len(numbers)} between {numbers[0]} and {numbers[-1]}, not all of them"
     return ", ".join(str(n) for n in numbers)
+
+
+#: A time at 24:00, ISO 8601's end of a day: its date and its zone, if it has one.
+_END_OF_DAY = re.compile(r"(?P<date>\d{4}-\d{2}-\d{2})[T ]24:00(?::00(?:\.0+)?)?(?P<zone>[zZ]|[+-]\d{2}:?\d{2})?")
+
+
+def utc_datetime(time: str | dt.datetime) -> dt.datetime:
+    """An ISO 8601 time (``2020-02-22T06:00Z``, ``...+01:00``, ``...T24:00``) or a datetime, as a naive UTC datetime.
+
+    A time without a zone is UTC. ``24:00`` is ISO 8601's end of a day, the next day's ``00:00``.
+
+    Raises
+    ------
+    WeatherError
+        ``"time"`` if it is not a time.
+    """
+    if isinstance(time, str):
+        text = time.strip()
+        # ISO 8601 writes the end of a day as 24:00, the next day's 00:00; Python's reader refuses it
+        end_of_day = _END_OF_DAY.fullmatch(text)
+        if end_of_day:
+            text = f"{end_of_day['date']}T00:00{end_of_day['zone'] or ''}"
+        try:
+            value = dt.datetime.fromisoformat(text[:-1] + "+00:00" if text[-1:] in "zZ" and text else text)
+            if end_of_day:
+                value += dt.timedelta(days=1)
+        except (ValueError, OverflowError):
+            raise WeatherError(
+                "time", f"must be an ISO 8601 time such as 2020-02-22T06:00Z, got {time[:40]!r}"
+            ) from None
+    elif isinstance(time, dt.datetime):
+        value = time
+    else:
+        raise WeatherError("time", f"must be an ISO 8601 time such as 2020-02-22T06:00Z, got {time!r}")
+    if value.tzinfo is not None:
+        value = value.astimezone(dt.timezone.utc).replace(tzinfo=None)
+    return value

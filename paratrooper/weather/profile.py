@@ -196,8 +196,8 @@ def _texts(name: str, value: Any, what: str) -> tuple[str, ...]:
 
 
 def _check_time(name: str, text: Any) -> None:
-    """Refuse `text` unless it is an ISO 8601 time as the weather readers read one (:func:`~paratrooper.weather.read.utc_datetime`)."""
-    from paratrooper.weather.read import utc_datetime  # read.py imports this module
+    """Refuse `text` unless it is an ISO 8601 time as the weather readers read one (:func:`~paratrooper.weather.interpolate.utc_datetime`)."""
+    from paratrooper.weather.interpolate import utc_datetime
 
     if not isinstance(text, str):
         raise ParameterError(name, f"must be an ISO 8601 time such as 2020-02-22T06:00Z, got {shown(text)}")

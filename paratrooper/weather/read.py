@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import datetime as dt
 import math
-import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -33,6 +32,7 @@ from paratrooper.physics.atmosphere import ISA_G0, geometric_altitude
 from paratrooper.weather import interpolate as interp
 from paratrooper.weather import units as unit
 from paratrooper.weather.grids import OUTSIDE_READABLE, READABLE_TIMES
+from paratrooper.weather.interpolate import utc_datetime
 from paratrooper.weather.profile import Profile
 
 #: The formats :func:`read_profile` reads.
@@ -146,10 +146,6 @@ def file_format(path: str | Path) -> str:
     raise WeatherError("weather", f"{name} is not a NetCDF, GRIB or University of Wyoming TEXT:LIST sounding file")
 
 
-#: A time at 24:00, ISO 8601's end of a day: its date and its zone, if it has one.
-_END_OF_DAY = re.compile(r"(?P<date>\d{4}-\d{2}-\d{2})[T ]24:00(?::00(?:\.0+)?)?(?P<zone>[zZ]|[+-]\d{2}:?\d{2})?")
-
-
 def parse_time(time: str | dt.datetime | np.datetime64) -> np.datetime64:
     """A time as ``datetime64[ns]`` UTC: an ISO 8601 string (``2020-02-22T06:00Z``), a datetime or a datetime64.
 
@@ -166,39 +162,6 @@ def parse_time(time: str | dt.datetime | np.datetime64) -> np.datetime64:
             raise WeatherError("time", "must be a time, got NaT")
         return _nanoseconds(time)
     return _nanoseconds(np.datetime64(utc_datetime(time)))
-
-
-def utc_datetime(time: str | dt.datetime) -> dt.datetime:
-    """An ISO 8601 time (``2020-02-22T06:00Z``, ``...+01:00``, ``...T24:00``) or a datetime, as a naive UTC datetime.
-
-    A time without a zone is UTC. ``24:00`` is ISO 8601's end of a day, the next day's ``00:00``.
-
-    Raises
-    ------
-    WeatherError
-        ``"time"`` if it is not a time.
-    """
-    if isinstance(time, str):
-        text = time.strip()
-        # ISO 8601 writes the end of a day as 24:00, the next day's 00:00; Python's reader refuses it
-        end_of_day = _END_OF_DAY.fullmatch(text)
-        if end_of_day:
-            text = f"{end_of_day['date']}T00:00{end_of_day['zone'] or ''}"
-        try:
-            value = dt.datetime.fromisoformat(text[:-1] + "+00:00" if text[-1:] in "zZ" and text else text)
-            if end_of_day:
-                value += dt.timedelta(days=1)
-        except (ValueError, OverflowError):
-            raise WeatherError(
-                "time", f"must be an ISO 8601 time such as 2020-02-22T06:00Z, got {time[:40]!r}"
-            ) from None
-    elif isinstance(time, dt.datetime):
-        value = time
-    else:
-        raise WeatherError("time", f"must be an ISO 8601 time such as 2020-02-22T06:00Z, got {time!r}")
-    if value.tzinfo is not None:
-        value = value.astimezone(dt.timezone.utc).replace(tzinfo=None)
-    return value
 
 
 def _nanoseconds(moment: np.datetime64) -> np.datetime64:

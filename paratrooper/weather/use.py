@@ -215,10 +215,10 @@ _UNITS = {"s": 1.0, "m": 60.0, "min": 60.0, "h": 3600.0, "d": 86400.0}
 def parse_time(text: Any, name: str = "time") -> datetime:
     """An ISO 8601 time (``2020-02-22T06:00``, ``...Z`` or ``...+01:00``) as an aware UTC datetime; naive is UTC.
 
-    The weather reader's own rule (:func:`paratrooper.weather.read.utc_datetime`), its error naming `name`.
+    The weather reader's own rule (:func:`paratrooper.weather.interpolate.utc_datetime`), its error naming `name`.
     """
     from paratrooper.errors import WeatherError
-    from paratrooper.weather.read import utc_datetime
+    from paratrooper.weather.interpolate import utc_datetime
 
     try:
         moment = utc_datetime(text)
