@@ -58,6 +58,18 @@ def check_kind(value: Any, kind: type | tuple[type, ...], name: str, what: str) 
     return value
 
 
+def check_switch(name: str, value: Any) -> bool:
+    """`value` as a bool, if it is one (numpy's too), or a :class:`ParameterError` naming `name`.
+
+    Taken by its truth, ``"no"`` was True and ``0`` or ``""`` False without a word.
+    """
+    import numpy as np
+
+    if not isinstance(value, (bool, np.bool_)):
+        raise ParameterError(name, f"must be True or False, got {shown(value)}")
+    return bool(value)
+
+
 def plain(text: str) -> str:
     """`text` if it is written as numbers are typed, in ASCII without digit separators; else a ValueError.
 

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from typing import Any, Literal
 
 from paratrooper.errors import ParameterError
-from paratrooper.validation import check_number, is_whole, plain, shown
+from paratrooper.validation import check_number, check_switch, is_whole, plain, shown
 
 #: GEKKO's number of the IPOPT solver (``SOLVER``).
 IPOPT = 3
@@ -559,8 +559,7 @@ class Settings:
         check_number("approach_height", self.approach_height, "m", low=0.0, low_inclusive=True, high=1e4)
         check_number("steady_tol", self.steady_tol, "-", high=1.0)  # negative: every crossing re-solved
         for name in _SWITCHES:
-            if not isinstance(getattr(self, name), bool):  # "yes" was taken as True, "" as False
-                raise ParameterError(name, f"must be True or False, got {shown(getattr(self, name))}")
+            check_switch(name, getattr(self, name))
         for name, high in (("peak_steps", 100_000), ("table_rows", 100_000)):
             value = getattr(self, name)
             if not is_whole(value) or not 0 <= value <= high:

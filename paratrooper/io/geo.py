@@ -826,9 +826,9 @@ def _text(value: Any) -> str:
 
 def jump_features(result: Any, frame: TrackFrame) -> list[MapFeature]:
     """A simulated jump on the map: its ground track, exit, deploy and landing points."""
-    from paratrooper.scenario.results import JumpResult
-
-    check_kind(result, JumpResult, "result", "a JumpResult (simulate)")
+    # a JumpResult (simulate) by what it has: this module lies below the results it maps
+    if not all(hasattr(result, name) for name in ("x", "z", "y", "jump", "deploy", "landing")):
+        raise TypeError(f"result must be a JumpResult (simulate), got {type(result).__name__}")
     check_kind(frame, TrackFrame, "frame", "a TrackFrame")
     lat, lon = frame.to_geodetic(result.x, result.z)
     out = [

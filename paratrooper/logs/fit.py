@@ -89,7 +89,7 @@ from paratrooper.logs.tracks import Track, check_track, fastest_fall, horizontal
 from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LAYERS, ISA_LOW, StandardAtmosphere, isa_density, layer_density
 from paratrooper.physics.equations import declare_motion, point_mass_rates
 from paratrooper.records import ReadOnly
-from paratrooper.validation import LIMITS
+from paratrooper.validation import LIMITS, check_switch
 
 #: Shortest free fall that is fitted [s]: the drag shows only once the speed has grown.
 MIN_DURATION = 10.0
@@ -822,7 +822,7 @@ def fit_freefall(
     check_limited("max_time", max_time)
     check_whole("max_iter", max_iter)
     check_whole("workers", workers)
-    varying, stderr = _switch("varying", varying), _switch("stderr", stderr)
+    varying, stderr = check_switch("varying", varying), check_switch("stderr", stderr)
     check_within(track, t_start, t_end)
     if not track.has_horizontal:
         raise FitError(
@@ -1092,20 +1092,6 @@ def _check(t_start: float, t_end: float, mass: float | None, holdout: float, ban
     if band_height is not None:
         check_limited("band_height", band_height)
     check_limited("gravity", gravity)
-
-
-def _switch(name: str, value: Any) -> bool:
-    """`value` as a bool, if it is one (numpy's too), or a :class:`ParameterError` naming `name`.
-
-    Taken by its truth, ``"no"`` fitted a varying drag and ``0`` or ``""``
-    left the standard errors out without a word; the rule of
-    :class:`~paratrooper.gekko.settings.Settings`' switches.
-    """
-    from paratrooper.validation import shown
-
-    if not isinstance(value, (bool, np.bool_)):
-        raise ParameterError(name, f"must be True or False, got {shown(value)}")
-    return bool(value)
 
 
 def check_within(track: Track, t_start: float, t_end: float) -> None:

@@ -33,8 +33,8 @@ from typing import Any
 import numpy as np
 
 from paratrooper.errors import ParameterError
-from paratrooper.logs.fit import FitResult, _switch, predict_freefall, time_to_altitude
-from paratrooper.validation import check_limited, shown
+from paratrooper.logs.fit import FitResult, predict_freefall, time_to_altitude
+from paratrooper.validation import check_limited, check_switch, shown
 
 __all__ = ["MIN_JUMPS", "JumperDrag", "LeftOut", "jumper_drag"]
 
@@ -220,7 +220,7 @@ def jumper_drag(
     if mass is not None:
         # the jumper's mass, as a single fit checks it (a negative one gave a negative drag area and spread)
         mass = check_limited("mass", mass)
-    check = _switch("check", check)
+    check = check_switch("check", check)
     used: list[tuple[str, FitResult]] = []
     aside: list[tuple[str, str]] = []
     for name, fit in zip(names, fits, strict=True):
