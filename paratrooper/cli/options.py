@@ -1686,10 +1686,10 @@ def input_paths(args: argparse.Namespace) -> dict[str, Path | None]:
         "--groups": getattr(args, "groups", None),
     }
     programme = getattr(args, "heading_programme", None)  # a number, or a CSV file
-    if programme is not None and Path(programme).exists():
+    if programme is not None and os.path.exists(programme):
         inputs["--heading-programme"] = Path(programme)
     scenario = inputs["--scenario"]
-    if scenario is not None and Path(scenario).is_file():
+    if scenario is not None and os.path.isfile(scenario):  # False for a name too long (Path's raised OSError)
         from paratrooper.scenario.file import scenario_inputs
 
         # read from the file, not the jump made of it: a table's source is the typed --weather too (it was named
