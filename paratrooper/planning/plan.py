@@ -119,9 +119,9 @@ SURFACE_WIND_HEIGHT = 10.0
 CONFIDENCE = 0.95
 #: Below this [degrees] a release point's azimuth error that stops falling is the geodesic's rounding (find_carp).
 ROUNDED_AZIMUTH = 1e-7
-#: A release point whose azimuth error moves it across the track by less than this [m] has converged (find_carp):
-#: the 1e-8° of its tolerance across 100 km; a throw of millimetres (an aircraft at 1 mm/s) has azimuths that
-#: round to more than ROUNDED_AZIMUTH, and was refused as lying at the pole.
+#: A release point whose azimuth error has stopped falling and moves it across the track by less than this [m]
+#: has converged (find_carp): the 1e-8° of its tolerance across 100 km; a throw of millimetres (an aircraft at
+#: 1 mm/s) has azimuths that round to more than ROUNDED_AZIMUTH, and was refused as lying at the pole.
 MISS_ACROSS = 1.7e-5
 #: Statuses of a dispersion's samples that reached the ground but did not land under the canopy: each is
 #: counted as a miss of the drop zone (:func:`stick_probabilities`).
@@ -901,8 +901,12 @@ def find_carp(target: GeoPoint, heading: float, offset: tuple[float, float], tol
         error = signed(wanted - leaves)
         # a short geodesic's azimuth is rounded to about 1e-9 degrees (measured 7e-10 at 350 m):
         # there the error stops falling, and the point is as good as the geodesic can say
-        across = distance * math.radians(abs(error))
-        if abs(error) < tol or across < MISS_ACROSS or (abs(error) >= last and abs(error) < ROUNDED_AZIMUTH):
+        # stopped falling: the rounding of a short geodesic's azimuth, or of a throw of millimetres, whose azimuths
+        # round to more than ROUNDED_AZIMUTH though the point moves by less than MISS_ACROSS
+        stalled = abs(error) >= last and (
+            abs(error) < ROUNDED_AZIMUTH or distance * math.radians(abs(error)) < MISS_ACROSS
+        )
+        if abs(error) < tol or stalled:
             if abs(point.lat) > MAX_TRACK_LATITUDE:
                 # the exit a true track is flown to: the pole rule of --exit, for the point found
                 raise ParameterError(
