@@ -163,3 +163,14 @@ def test_the_phases_refuse_what_is_not_a_track_as_every_reader_of_a_log_does():
         str(refused.value)
         == "track must be a paratrooper Track (read_track), got 'log-xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx..."
     )
+
+
+@pytest.mark.parametrize("command", ["track", "fit"])
+def test_a_log_name_too_long_for_the_file_system_is_one_line(capsys, command):
+    # measured before: "internal error: OSError: [Errno 36] File name too long", exit 1
+    name = "a" * 300 + ".CSV"
+    status, out, err = run(capsys, command, name)
+    assert status == 2
+    (line,) = err.strip().splitlines()
+    assert line.startswith("paratrooper: error: log: cannot read '")
+    assert line.endswith("': File name too long")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import os
 import sys
 from pathlib import Path
 from typing import Any, NoReturn, TextIO
@@ -75,7 +76,7 @@ def log_files(paths: list[Path] | Path) -> tuple[list[Path], list[Path | None]]:
     found: list[Path] = []
     folders: list[Path | None] = []
     for path in [paths] if isinstance(paths, Path) else paths:
-        if Path(path).is_dir():
+        if os.path.isdir(path):  # False for a name too long (Path's is_dir raised OSError): the reader says so
             inside = sorted(
                 p for p in Path(path).rglob("*") if p.suffix.lower() == ".csv" and p.name.upper() != "SENSOR.CSV"
             )
