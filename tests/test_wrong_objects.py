@@ -57,3 +57,10 @@ def test_a_guided_track_of_nothing_is_refused_before_any_figure(tmp_path):
         save_guidance_figures(None, tmp_path / "figures")
     assert plt.get_fignums() == before
     assert not (tmp_path / "figures").exists()
+
+
+def test_a_prediction_of_no_fit_is_a_type_error_naming_fit():
+    from paratrooper.logs.fit import predict_freefall
+
+    with pytest.raises(TypeError, match=r"^fit must be a FitResult \(fit_freefall\), got NoneType$"):
+        predict_freefall(None, 0.005)

@@ -89,7 +89,7 @@ from paratrooper.logs.tracks import Track, check_track, fastest_fall, horizontal
 from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LAYERS, ISA_LOW, StandardAtmosphere, isa_density, layer_density
 from paratrooper.physics.equations import declare_motion, point_mass_rates
 from paratrooper.records import ReadOnly
-from paratrooper.validation import LIMITS, check_switch
+from paratrooper.validation import LIMITS, check_kind, check_switch
 
 #: Shortest free fall that is fitted [s]: the drag shows only once the speed has grown.
 MIN_DURATION = 10.0
@@ -1776,6 +1776,7 @@ def predict_freefall(
     from paratrooper.validation import check_number
 
     # a drag of 0 is a fall in a vacuum, a negative one speeds the fall up until the integration fails
+    check_kind(fit, FitResult, "fit", "a FitResult (fit_freefall)")
     k = check_number("drag_area_per_mass", drag_area_per_mass, "m²/kg", low=0.0, high=MAX_DRAG_AREA_PER_MASS)
     extend = check_number("extend", extend, "-", low=0.0, low_inclusive=True, high=MAX_EXTEND)
     t = fit.measured.t
