@@ -687,7 +687,7 @@ def test_a_log_with_no_valid_fix_at_the_default_limits_is_the_logs_fault(tmp_pat
     assert info.value.parameter == "log"
 
 
-@pytest.mark.parametrize(("time_constant", "after"), [(4.0, 2.0), (6.0, 3.0)])
+@pytest.mark.parametrize(("time_constant", "after"), [(3.0, 2.0), (4.0, 2.0), (4.0, 5.0), (6.0, 3.0)])
 def test_a_log_cut_seconds_after_a_slow_opening_is_a_jump_with_no_canopy_descent(tmp_path, time_constant, after):
     # measured before (and on J3 cut 2-8 s after its opening's end): "no jump ... descends at 12.6-16.9 m/s,
     # faster than any canopy: is the altitude in metres?", with the whole free fall in the log; the slowing's end

@@ -176,9 +176,9 @@ CANOPY_MIN_DESCENT = 2.0
 #: at 4 km up; a canopy flight whose median is faster is no canopy's (an altitude in feet descends at
 #: 3.28 times its rate, 16-20 m/s).
 MAX_CANOPY_DESCENT = 12.0
-#: A canopy flight recorded for less than this [s] that descends faster than MAX_CANOPY_DESCENT is the end of an
-#: opening's slowing, where the log ends, not an altitude in feet: a canopy flight lasts minutes (J3's speed
-#: settles 15 s after the opening's end, its median over the first 8 s 12.3 m/s).
+#: A canopy flight recorded for less than this [s] and cut before its landing is the end of an opening's slowing,
+#: not a canopy's descent (nor an altitude in feet): a canopy flight lasts minutes (J3's speed settles 15 s
+#: after the opening's end, its median over the first 8 s 12.3 m/s, over 9 s 11.9).
 CANOPY_MEASURED = 30.0
 #: The longest a jump can last [s], and so the longest recording gap that can lie inside one: from the highest
 #: altitude a receiver records to the lowest (:data:`~paratrooper.logs.tracks.PHYSICAL_LIMITS`, 50 km to
@@ -757,13 +757,11 @@ def _jump(track: Track, s: _Signals, start: int) -> tuple[JumpPhases, int | None
     descent_rate = None
     last = landing.index if landing is not None else t.size - 1
     under_canopy = (t >= t[i_end]) & (t <= t[last])
-    if under_canopy.sum() >= 3:
+    # a log that ends within CANOPY_MEASURED of the opening's end holds the end of the slowing, not a canopy's
+    # descent (J3 cut 2-8 s after it: 11.9-14 m/s, refused as an altitude in feet above 12): not known
+    if under_canopy.sum() >= 3 and (landing is not None or t[last] - t[i_end] >= CANOPY_MEASURED):
         descent_rate = float(np.median(vd[under_canopy]))
-        if descent_rate > MAX_CANOPY_DESCENT and t[last] - t[i_end] < CANOPY_MEASURED:
-            # the end of the slowing, where the log ends (J3 cut 2-8 s after the opening: 12-14 m/s, refused as
-            # an altitude in feet): the canopy's descent is not known
-            descent_rate = None
-        elif descent_rate > MAX_CANOPY_DESCENT:
+        if descent_rate > MAX_CANOPY_DESCENT:
             raise NoJumpError(
                 f"the canopy flight found from t = {t[i_end]:.1f} s descends at {descent_rate:.1f} m/s (median), "
                 f"faster than any canopy a jumper lands under ({MAX_CANOPY_DESCENT:g} m/s): is the altitude in "
