@@ -706,3 +706,12 @@ def test_a_log_cut_seconds_after_a_slow_opening_is_a_jump_with_no_canopy_descent
     assert phases.freefall_time == pytest.approx(50.0, abs=1.0)
     assert phases.landing is None
     assert phases.canopy_descent_rate is None
+
+
+def test_a_limit_that_drops_every_fix_stating_an_accuracy_is_named_though_unstated_ones_are_left(tmp_path):
+    # measured before: 289 of 865 fixes kept, every one of unknown accuracy, exit 0 without a word
+    track_path = _blanked(tmp_path, ACCURACIES, every=3)
+    with pytest.raises(
+        ParameterError, match=r"drops every fix of .* that states it \(.*\); the \d+ fixes left state none"
+    ):
+        read_track(track_path, max_v_acc=0.01)

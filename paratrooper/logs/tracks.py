@@ -2486,7 +2486,8 @@ def _build(
         bad = ~test(get[key]) & ~np.isnan(get[key])
         if bad.any():
             reasons.append(f"{int(bad.sum())} {reason}")
-        if key in limits and limits[key] != defaults[key] and bool(bad.all()):
+        stated = ~np.isnan(get[key])
+        if key in limits and limits[key] != defaults[key] and stated.any() and bool(bad[stated].all()):
             refusing.append(("min_" if key == "satellites" else "max_") + key)
         good &= ~bad
     if data.get("lat") is not None and data.get("lon") is not None:
@@ -2495,8 +2496,15 @@ def _build(
         if null.any():
             reasons.append(f"{int(null.sum())} at latitude and longitude 0, 0 (no position)")
         good &= ~null
+    why = "; ".join(reasons) if reasons else "no rows"
+    if refusing and good.any():
+        # the fixes left state none of it: the jump would be read from the fixes the limit cannot judge
+        raise ParameterError(
+            refusing[0],
+            f"drops every fix of {where} that states it ({why}); the {counted(int(good.sum()), 'fix', 'fixes')} "
+            "left state none",
+        )
     if not good.any():
-        why = "; ".join(reasons) if reasons else "no rows"
         if refusing:
             raise ParameterError(refusing[0], f"drops every fix of {where} ({n} rows: {why})")
         raise ParameterError("log", f"{where} has no valid fix ({n} rows: {why})")
