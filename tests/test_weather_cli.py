@@ -185,3 +185,20 @@ def test_a_sweep_ending_years_after_the_file_names_its_times_not_every(capsys):
         f"paratrooper: error: --times: 2030-10-14T13:00:00Z is outside the times of '{new}': "
         "2022-10-14T12:00:00Z to 2022-10-14T13:00:00Z"
     )
+
+
+def test_a_scenarios_heading_turns_its_own_weather_files_winds_as_a_typed_one_does(tmp_path, capsys):
+    # measured before: "heading in FILE: applies to a speed,direction wind table file or a jump on the map", and
+    # without the key "--weather needs the aircraft's true track": only a typed --heading worked
+    (tmp_path / "sc").mkdir()
+    scenario = tmp_path / "sc" / "w.toml"
+    scenario.write_text(
+        f"drag_law = 'vector'\nheading = 30.0\naltitude = 4000.0\n[weather]\nfile = '{OLD}'\n"
+        "time = '2020-02-22T06:00Z'\n",
+        encoding="utf-8",
+    )
+    status, own, _ = run(capsys, "simulate", "--scenario", scenario, "--at", "46.5", "9")
+    assert status == 0
+    status, typed, _ = run(capsys, "simulate", "--scenario", scenario, "--at", "46.5", "9", "--heading", "30")
+    assert status == 0
+    assert own == typed

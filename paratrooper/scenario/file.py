@@ -318,9 +318,11 @@ def scenario_data(path: str | Path, heading: float | None = None, *, on_map: boo
         # a gliding canopy flies on the vector law, as with --canopy: the report's component law under it was
         # refused and blamed on --drag-law, which nobody typed
         raw["drag_law"] = "vector"
+    # a [weather] file's winds are turned onto the scenario's heading too, as onto a typed --heading
+    weather = isinstance(raw.get("weather"), dict)
     for key in schema.SECTIONS:  # read by others, not the jump's
         raw.pop(key, None)
-    scenario = resolve_wind_table(raw, path.parent, heading, on_map=on_map)
+    scenario = resolve_wind_table(raw, path.parent, heading, on_map=on_map or weather)
     scenario = resolve_atmosphere_table(scenario, path.parent)
     data = apply_layer(REPORT_JUMP.to_dict(), schema.from_toml(scenario))
     if "name" not in scenario:
