@@ -1020,7 +1020,7 @@ def test_a_scenarios_gliding_canopy_is_checked_with_the_options_that_change_it(t
 @pytest.mark.parametrize(
     ("typed", "varied", "replaced"),
     [
-        (["--canopy", "mc6"], "drag-open=normal:10:1", "jump's glide_canopy"),
+        (["--canopy", "mc6"], "drag-open=normal:10:1", "typed --canopy"),
         (
             ["--canopy-diameter", "7", "--canopy-cd", "0.56"],
             "drag-open=normal:20:1",

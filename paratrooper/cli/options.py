@@ -807,6 +807,8 @@ def _check_typed_replaced(args: argparse.Namespace, uncertainty: dict[str, Any],
     for name in uncertainty:
         cleared = set(cleared_by({name})) - set(COMBINED) - set(uncertainty)
         replaced = [option_name(key) for key in typed if key in cleared]
+        if getattr(args, "canopy", None) is not None and "glide_canopy" in cleared:
+            replaced.append("--canopy")  # the gliding canopy's own option, no parameter of the schema
         if replaced:
             raise ParameterError(
                 where.get(name, f"uncertainty {name!r}"),
