@@ -137,3 +137,27 @@ def test_a_bad_seed_is_refused_by_its_own_name_before_any_solve(monkeypatch, see
         plan_load(jump, Load((BELLY,)), TARGET, 30.0, samples=4, seed=seed, **run)
     assert info.value.parameter == "seed"
     assert "from 0 to" in info.value.message
+
+
+def test_a_groups_hard_landings_are_said_in_the_loads_warnings(tmp_path, capsys):
+    # measured before: the group opening at 25 m had P(in DZ) 0.750 in a 3-km zone, its hard landings counted as
+    # misses without a word in the text or the JSON
+    import json
+
+    from paratrooper.cli.main import main
+
+    groups = tmp_path / "two.toml"
+    groups.write_text(
+        'separation = 300\n[[groups]]\nname = "belly"\nkind = "belly"\njumpers = 4\nopening_altitude = 1000.0\n'
+        '[[groups]]\nname = "low"\nkind = "hop-and-pop"\njumpers = 1\nopening_altitude = 25.0\n',
+        encoding="utf-8",
+    )
+    out = tmp_path / "l.json"
+    argv = ["plan", "--groups", str(groups), "--heading", "90", "--target-at", "45", "7", "--altitude", "1500"]
+    argv += ["--drag-law", "vector", "--canopy-diameter", "7", "--canopy-cd", "0.8", "--atmosphere", "isa"]
+    argv += ["--dz-radius", "3000", "--vary", "deploy-offset=uniform:-24:24", "--samples", "8", "--seed", "1"]
+    assert main([*argv, "--json", str(out)]) == 0
+    warnings = json.loads(out.read_text(encoding="utf-8"))["warnings"]
+    hard = [w for w in warnings if "status 'hard landing'" in w]
+    assert [w.split(":")[0] for w in hard] == ["'low'"]
+    assert "warning: 'low': " in capsys.readouterr().out

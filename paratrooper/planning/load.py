@@ -992,10 +992,12 @@ def plan_load(
         warnings2 += _heights(plans2, tops)
     if drop_zone is not None and sampling.uncertainty:
         dispersions: dict[Any, DispersionResult] = {}
-        plans = _with_probabilities(plans, jumps, flights, target, drop_zone, sampling, track, dispersions)
+        plans = _with_probabilities(
+            plans, jumps, flights, target, drop_zone, sampling, track, dispersions, said=warnings
+        )
         if later:
             plans2 = _with_probabilities(
-                plans2, jumps, flights, target, drop_zone, sampling, track, dispersions, len(plans)
+                plans2, jumps, flights, target, drop_zone, sampling, track, dispersions, len(plans), said=warnings2
             )
         warnings += _left_out(plans, sampling.samples)
         if later:
@@ -1331,8 +1333,11 @@ def _with_probabilities(
     track: float,
     dispersions: dict[Any, DispersionResult],
     groups_done: int = 0,
+    said: list[str] | None = None,
 ) -> list[GroupPlan]:
     """Each group's probability of landing in `zone`, from a dispersion of its own jump about its exit.
+
+    A group's samples that landed hard (:func:`~paratrooper.planning.plan.hard_landings`) are said in `said`.
 
     `sampling` gives the uncertain inputs and the run (its drop zone is
     `zone`); the progress counts on from the `groups_done` groups' samples.
@@ -1351,7 +1356,7 @@ def _with_probabilities(
     point, so the wing's flight is not a drift to be dispersed.
     """
     from paratrooper.planning.dispersion import repeated, run_dispersion
-    from paratrooper.planning.plan import StickJumper, stick_probabilities
+    from paratrooper.planning.plan import StickJumper, hard_landings, stick_probabilities
     from paratrooper.planning.uncertainty import DEPLOY_OFFSET, polar_heading
 
     out = []
@@ -1399,6 +1404,8 @@ def _with_probabilities(
                 step(samples)
             if key is not None:
                 dispersions[key] = result
+        if said is not None and (hard := hard_landings(result)) is not None:
+            said.append(f"{plan.group.name!r}: {hard}")
         jumper = StickJumper(0, 0.0, plan.opening if wing else plan.exit, heading, plan.landing)
         probable, _ = stick_probabilities([jumper], result, target, zone, 1.0, 0.0, None)
         ok = result.ok

@@ -621,18 +621,8 @@ class DropPlan(ReadOnly):
         low to slow them (``hard landing``), counted outside the drop zone.
         """
         found = [f"the nominal jump: {w}" for w in self.nominal.warnings]
-        d = self.dispersion
-        hard = np.zeros(0, dtype=bool) if d is None else d.status == "hard landing"
-        if hard.any():
-            from paratrooper.scenario.results import LANDING_SPEED_RATIO
-
-            assert d is not None
-            fastest = float(np.nanmax(d.outputs["landing_speed"][hard]))
-            found.append(
-                f"{int(hard.sum())} of {hard.size} samples hit the ground (at up to {fastest:.1f} m/s) faster "
-                f"downward than {LANDING_SPEED_RATIO:g} times the canopy's steady descent: a canopy opened too low "
-                "to slow the jumper, counted outside the drop zone (status 'hard landing')"
-            )
+        if self.dispersion is not None and (hard := hard_landings(self.dispersion)) is not None:
+            found.append(hard)
         if self.drop_zone is None and len(self.jumpers) > 1:
             # as a load of groups warns: a 200-jumper stick at 10-s intervals spread over 99.5 km silently
             found.append(
@@ -875,6 +865,25 @@ def _unopened(jump: Any, result: Any) -> ParameterError:
             reasons.append((name, f"{what}, {flat[name]:g} m, is not passed before the ground at {ground:g} m"))
     name = reasons[0][0] if reasons else "deploy_time"
     return ParameterError(name, "the canopy did not open before landing: " + "; ".join(text for _, text in reasons))
+
+
+def hard_landings(dispersion: Any) -> str | None:
+    """The warning of a dispersion's samples that hit the ground under a canopy opened too low to slow them, or None.
+
+    They are counted outside the drop zone (status ``hard landing``), by a
+    plan and by each group of a load.
+    """
+    from paratrooper.scenario.results import LANDING_SPEED_RATIO
+
+    hard = dispersion.status == "hard landing"
+    if not hard.any():
+        return None
+    fastest = float(np.nanmax(dispersion.outputs["landing_speed"][hard]))
+    return (
+        f"{int(hard.sum())} of {hard.size} samples hit the ground (at up to {fastest:.1f} m/s) faster downward than "
+        f"{LANDING_SPEED_RATIO:g} times the canopy's steady descent: a canopy opened too low to slow the jumper, "
+        "counted outside the drop zone (status 'hard landing')"
+    )
 
 
 def find_carp(target: GeoPoint, heading: float, offset: tuple[float, float], tol: float = 1e-8) -> GeoPoint:
