@@ -715,3 +715,13 @@ def test_a_limit_that_drops_every_fix_stating_an_accuracy_is_named_though_unstat
         ParameterError, match=r"drops every fix of .* that states it \(.*\); the \d+ fixes left state none"
     ):
         read_track(track_path, max_v_acc=0.01)
+
+
+def test_a_comment_between_the_header_and_the_units_row_leaves_the_log_a_flysight_1_log(tmp_path):
+    # measured before: read as a plain CSV, its units row taken for a row ("line 2 has 1 cells")
+    head, rows = base_parts()
+    path = tmp_path / "noted.CSV"
+    path.write_text("\n".join([head[0], "# exported by hand", head[1], *rows]) + "\n", encoding="utf-8")
+    track, whole = read_track(path), read_track(BASE)
+    assert track.format == whole.format == "flysight1"
+    assert [n.message for n in track.notes] == [n.message for n in whole.notes]

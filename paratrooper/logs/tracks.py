@@ -927,7 +927,7 @@ def _rows_csv(
     A units row is the line after the header whose cells are all empty or in
     parentheses (FlySight 1's ``,(deg),(deg),(m),...``); its cells and where it
     is are the units, None without one. Lines starting with ``#`` before the
-    header are skipped as comments.
+    header, or between it and the units row or first row, are skipped as comments.
     """
     numbered = [(n, line.strip()) for n, line in enumerate(lines, 1) if line.strip()]
     # comment lines before the header are a plain CSV's preamble; after it no format writes one, and such a line
@@ -945,6 +945,8 @@ def _rows_csv(
         )
     unique_columns(header, where, f"its header (line {numbered[0][0]})", "log")
     body = numbered[1:]
+    while body and body[0][1].startswith("#"):  # still the preamble: before the units row and the first row
+        body.pop(0)
     units = None
     if body:
         cells = [c.strip() for c in body[0][1].split(",")]
