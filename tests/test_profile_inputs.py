@@ -168,3 +168,13 @@ def test_a_table_at_finite_altitudes_is_as_it_was():
     x, z = TABLE.at(np.array([]))
     assert x.size == 0
     assert z.size == 0
+
+
+@pytest.mark.parametrize("altitude", [float("nan"), [100.0, float("nan")], float("inf")])
+def test_every_wind_refuses_an_altitude_that_is_not_finite(altitude):
+    # measured before: a uniform wind answered its wind at nan, a profile nan
+    from paratrooper.physics.wind import PowerProfile, UniformWind
+
+    for wind in (UniformWind(1.0, 2.0), PowerProfile(5.0, 0.0)):
+        with pytest.raises(ParameterError, match="^altitude: must be a finite number"):
+            wind.at(altitude)

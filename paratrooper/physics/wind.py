@@ -194,11 +194,17 @@ def heights(altitude: Any) -> np.ndarray:
     """`altitude` [m] as a float array, for a wind's :meth:`Wind.at`; a TypeError for what is not numbers.
 
     numpy reads ``"100"`` as 100 m and None as NaN: a wind asked at either
-    answered as if a height were given.
+    answered as if a height were given. A height that is not finite is a
+    :class:`ParameterError` naming ``"altitude"``, for every wind (a table's
+    answer to nan was nan, a uniform wind's its wind).
     """
     h = number_array(altitude)
     if h is None:
         raise TypeError(f"altitude must be a number or an array of numbers [m], got {shown(altitude)}")
+    if h.size and not np.all(np.isfinite(h)):
+        raise ParameterError(
+            "altitude", "must be a finite number or array of numbers [m], got a value that is not finite"
+        )
     return h
 
 
@@ -730,10 +736,6 @@ class WindTable(Wind):
             return line_at(h, wx, sx, altitude), line_at(h, wz, sz, altitude)
         rows, along, across = self._arrays
         y = heights(altitude)
-        if y.size and not np.all(np.isfinite(y)):
-            raise ParameterError(
-                "altitude", "must be a finite number or array of numbers [m], got a value that is not finite"
-            )
         return np.asarray(np.interp(y, rows, along)), np.asarray(np.interp(y, rows, across))
 
     def slopes(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
