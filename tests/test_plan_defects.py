@@ -274,3 +274,10 @@ def test_a_release_point_puts_the_offset_on_the_target_from_a_millimetre_to_100_
     flown = Geodesic.WGS84.Direct(point.lat, point.lon, wanted, math.hypot(*offset))
     miss = Geodesic.WGS84.Inverse(flown["lat2"], flown["lon2"], target.lat, target.lon)["s12"]
     assert miss < MISS_ACROSS
+
+
+def test_a_drop_zone_of_pairs_is_told_to_give_geopoints_not_that_it_has_too_few():
+    from paratrooper.planning.plan import DropZone
+
+    with pytest.raises(ParameterError, match=r"^dz_polygon: must be a list of GeoPoint\(lat, lon\), got a point tuple"):
+        DropZone(polygon=[(45.0, 7.0), (45.0, 7.01), (45.01, 7.01)])

@@ -359,9 +359,16 @@ class DropZone:
         if self.radius is not None:
             object.__setattr__(self, "radius", check_limited("dz_radius", self.radius))
         else:
-            points = tuple(self.polygon or ())
-            if len(points) < 3 or not all(isinstance(p, GeoPoint) for p in points):
-                raise ParameterError("dz_polygon", "needs at least 3 points")
+            if not isinstance(self.polygon, (list, tuple)):
+                raise ParameterError("dz_polygon", f"must be a list of GeoPoint, got {type(self.polygon).__name__}")
+            points = tuple(self.polygon)
+            wrong = next((p for p in points if not isinstance(p, GeoPoint)), None)
+            if wrong is not None:  # a (lat, lon) pair was told it made too few points
+                raise ParameterError(
+                    "dz_polygon", f"must be a list of GeoPoint(lat, lon), got a point {type(wrong).__name__} {wrong!r}"
+                )
+            if len(points) < 3:
+                raise ParameterError("dz_polygon", f"needs at least 3 points, got {len(points)}")
             # the one rule of a drop-zone ring, a file's or not: a repeated point, a line or a bow-tie holds no
             # landing, and a plan over it would give a probability of 0 without saying why
             ring = [(p.lon, p.lat) for p in points]
