@@ -161,3 +161,21 @@ def test_a_groups_hard_landings_are_said_in_the_loads_warnings(tmp_path, capsys)
     hard = [w for w in warnings if "status 'hard landing'" in w]
     assert [w.split(":")[0] for w in hard] == ["'low'"]
     assert "warning: 'low': " in capsys.readouterr().out
+
+
+def test_a_loads_draw_that_makes_no_jump_is_named_as_typed(tmp_path, capsys):
+    # measured before: "uncertainty 'deploy_offset': draws -990 ...", the library's name for the --vary typed
+    from paratrooper.cli.main import main
+
+    groups = tmp_path / "one.toml"
+    groups.write_text(
+        'separation = 300\n[[groups]]\nname = "belly"\nkind = "belly"\njumpers = 4\nopening_altitude = 1000.0\n'
+        '[[groups]]\nname = "low"\nkind = "hop-and-pop"\njumpers = 1\nopening_altitude = 25.0\n',
+        encoding="utf-8",
+    )
+    argv = ["plan", "--groups", str(groups), "--heading", "90", "--target-at", "45", "7", "--altitude", "1500"]
+    argv += ["--drag-law", "vector", "--canopy-diameter", "7", "--canopy-cd", "0.8", "--atmosphere", "isa"]
+    argv += ["--dz-radius", "3000", "--vary", "deploy-offset=choice:0:-990", "--samples", "6", "--seed", "1"]
+    assert main(argv) == 2
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    assert line.startswith("paratrooper: error: --vary deploy-offset=choice:0:-990: draws -990, which makes no jump")

@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import math
+import re
 import sys
 from pathlib import Path
 from typing import Any
@@ -462,6 +463,11 @@ def run(args: argparse.Namespace) -> int:
 def _planning_blamed(exc: ParameterError, args: argparse.Namespace) -> ParameterError:
     """An error of the planning itself named by what the user typed (a drop's, a sweep's or a load's)."""
     typed = typed_parameters(args)
+    drawn = re.fullmatch(r"uncertainty '(\w+)'", exc.parameter)
+    if drawn is not None:  # the library's name of a distribution, as the user typed it (--vary NAME=DIST)
+        for text in getattr(args, "vary", None) or ():
+            if text.split("=", 1)[0].strip().replace("-", "_") == drawn.group(1):
+                return exc.renamed(f"--vary {text}")
     if exc.parameter in ("deploy_time", "deploy_altitude", "aad_altitude") and typed.get(exc.parameter) is None:
         # the default trigger (the report's 60-s pull) under a typed exit or ground: the exit's to mend
         exc = exc.renamed("altitude")
