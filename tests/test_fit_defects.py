@@ -213,3 +213,17 @@ def test_a_canopy_band_height_at_the_ends_of_its_range_is_fitted(track, band_hei
     fit = fit_canopy_flight(track, 100.2, 140.0, band_height=band_height)
     assert fit.status == "fitted"
     assert len(fit.bands) == (20 if band_height == 10.0 else 1)
+
+
+def test_the_default_bands_are_left_out_of_a_free_fall_too_short_for_them_and_a_given_height_is_refused():
+    # measured before: "band_height: must be under the 294 m the fitted free fall spans", a height nobody gave
+    from paratrooper.logs.fit import BAND_HEIGHT, fit_freefall
+    from paratrooper.logs.tracks import read_track
+
+    track = read_track(Path(__file__).parent / "data" / "skyderby-loen-jump.CSV")
+    fit = fit_freefall(track, 62.0, 72.5, stderr=False, varying=False)
+    assert fit.banded is None
+    with pytest.raises(ParameterError, match="^band_height: must be under the"):
+        fit_freefall(track, 62.0, 72.5, stderr=False, varying=False, band_height=BAND_HEIGHT)
+    with pytest.raises(ParameterError, match="^band_height: must be a height"):
+        fit_freefall(track, 62.0, 72.5, band_height="yes")

@@ -742,7 +742,7 @@ def fit_freefall(
     *,
     mass: float | None = None,
     holdout: float = 0.0,
-    band_height: float | None = BAND_HEIGHT,
+    band_height: float | str | None = "auto",
     varying: bool = True,
     gravity: float = GRAVITY,
     stderr: bool = True,
@@ -765,11 +765,14 @@ def fit_freefall(
         and predicted [s]: the fixes after ``t_end - holdout``. What is left
         must be at least :data:`MIN_DURATION` and :data:`MIN_FIXES` fixes,
         and at least one fix must be held out; 0 holds out none.
-    band_height : float or None
+    band_height : float, "auto" or None
         Height of the altitude bands of the banded wind [m], at most: the
         fitted altitudes are split evenly into the fewest bands no taller
-        (:func:`check_band_height` says which heights a free fall takes);
-        None fits no banded wind.
+        (:func:`check_band_height` says which heights a free fall takes,
+        and a height given that it does not take is refused); None fits no
+        banded wind; ``"auto"`` (the default) :data:`BAND_HEIGHT` where the
+        free fall takes it, and no banded wind where it is too short or too
+        sparse for it (as the command line's default).
     varying : bool
         Also fit a drag that changes with time (True or False).
     gravity : float
@@ -816,7 +819,10 @@ def fit_freefall(
     """
     began = _time.perf_counter()
     check_track(track)
-    _check(t_start, t_end, mass, holdout, band_height, gravity)
+    auto = isinstance(band_height, str) and band_height == "auto"
+    if isinstance(band_height, str) and not auto:
+        raise ParameterError("band_height", f"must be a height [m], 'auto' or None, got {band_height!r}")
+    _check(t_start, t_end, mass, holdout, None if auto else band_height, gravity)
     from paratrooper.validation import check_limited, check_whole
 
     check_limited("max_time", max_time)
@@ -836,13 +842,25 @@ def fit_freefall(
             "or remove velN and velE to have the horizontal velocity taken from the positions"
         )
     fit_end = _fit_end(track, t_start, t_end, holdout)
-    if band_height is not None:
-        check_band_height(track, t_start, t_end, band_height, holdout)
+    if auto:
+        # the default, not asked for: a fall too short or too sparse for it goes without bands (one refused
+        # a free fall of 294 m, naming a band_height nobody gave)
+        try:
+            check_band_height(track, t_start, t_end, BAND_HEIGHT, holdout)
+            height: float | None = BAND_HEIGHT
+        except ParameterError as exc:
+            if exc.parameter != "band_height":
+                raise
+            height = None
+    else:
+        height = None if band_height is None else float(band_height)
+        if height is not None:
+            check_band_height(track, t_start, t_end, height, holdout)
     data = _data(track, t_start, fit_end)
     heights = _density_range(track.altitude[(track.t >= t_start) & (track.t <= t_end)])
     setup = _Setup(gravity=gravity, heights=heights, max_time=max_time, max_iter=max_iter)
     guess = _guess(data, gravity)
-    knots = _knots(data.values["altitude"], band_height) if band_height is not None else []
+    knots = _knots(data.values["altitude"], height) if height is not None else []
     # From the constant fit on, the sensitivities, the holdout's prediction and the banded fit (numbers,
     # in scipy) run beside the fit of a varying drag (a GEKKO solve in its own apm process).
     pool: Executor = ThreadPoolExecutor(max_workers=workers - 1) if workers > 1 else _InThisThread()
