@@ -178,3 +178,12 @@ def test_every_wind_refuses_an_altitude_that_is_not_finite(altitude):
     for wind in (UniformWind(1.0, 2.0), PowerProfile(5.0, 0.0)):
         with pytest.raises(ParameterError, match="^altitude: must be a finite number"):
             wind.at(altitude)
+
+
+def test_a_wind_tables_scale_that_takes_its_winds_out_of_range_is_named():
+    # measured before: "wind_table: wind_x must be from -150 to 150", the table blamed for the scale
+    from paratrooper.physics.wind import WindTable
+
+    table = WindTable((0.0, 1000.0), (1.0, 2.0), (0.0, 0.0))
+    with pytest.raises(ParameterError, match=r"^scale: 1e\+300 takes the table's winds out of range"):
+        table.turned(1e300, 0.0)

@@ -826,8 +826,12 @@ class WindTable(Wind):
 
     def turned(self, scale: float, angle: float) -> WindTable:
         """The table with every row's wind scaled and veered (the interpolant is turned with it): :meth:`Wind.turned`."""
-        wx, wz = _rotate(*_turn(scale, angle), self._arrays[1], self._arrays[2])
-        return WindTable(self.altitude, tuple(wx), tuple(wz), self.source)
+        scale, angle = _turn(scale, angle)
+        wx, wz = _rotate(scale, angle, self._arrays[1], self._arrays[2])
+        try:
+            return WindTable(self.altitude, tuple(wx), tuple(wz), self.source)
+        except ParameterError as exc:  # the scale's fault, not the table's columns
+            raise ParameterError("scale", f"{scale:g} takes the table's winds out of range: {exc.message}") from None
 
     def declare(self, m: GEKKO, y: Any, *, track: Any = None, layers: Any = None) -> tuple[Any, Any]:
         """The table's wind on the GEKKO model `m` at altitude `y`.
