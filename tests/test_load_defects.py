@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from paratrooper import ParameterError, run_dispersion
+from paratrooper import REPORT_JUMP, ParameterError, run_dispersion
 from paratrooper.io.geo import GeoPoint
 from paratrooper.planning import plan
 from paratrooper.planning.load import Group, GroupPlan, Load, LoadPlan, load_from_table, plan_load
@@ -179,3 +179,9 @@ def test_a_loads_draw_that_makes_no_jump_is_named_as_typed(tmp_path, capsys):
     assert main(argv) == 2
     (line,) = capsys.readouterr().err.strip().splitlines()
     assert line.startswith("paratrooper: error: --vary deploy-offset=choice:0:-990: draws -990, which makes no jump")
+
+
+def test_a_second_pass_that_is_no_bool_is_refused():
+    # measured before: second_pass="no" was a second pass
+    with pytest.raises(ParameterError, match="^second_pass: must be True or False, got 'no'$"):
+        plan_load(REPORT_JUMP, Load((BELLY,)), TARGET, 30.0, second_pass="no")

@@ -281,3 +281,14 @@ def test_a_drop_zone_of_pairs_is_told_to_give_geopoints_not_that_it_has_too_few(
 
     with pytest.raises(ParameterError, match=r"^dz_polygon: must be a list of GeoPoint\(lat, lon\), got a point tuple"):
         DropZone(polygon=[(45.0, 7.0), (45.0, 7.01), (45.01, 7.01)])
+
+
+@pytest.mark.parametrize(
+    ("times", "message"), [([], "must hold at least one time"), ("2020-02-22T06:00Z", "must be a list")]
+)
+def test_a_sweep_of_no_times_is_refused(times, message):
+    # measured before: plan_sweep([]) returned an empty sweep without a word; a string was swept letter by letter
+    from paratrooper.planning.plan import plan_sweep
+
+    with pytest.raises(ParameterError, match=f"^times: {message}"):
+        plan_sweep(times, lambda time: (REPORT_JUMP, None), GeoPoint(45.0, 7.0), 30.0)

@@ -97,7 +97,7 @@ from paratrooper.physics.drag import balancing_drag_area
 from paratrooper.physics.glide import MIN_GLIDE_RATIO
 from paratrooper.records import read_only
 from paratrooper.scenario.schema import LOAD_KEYS
-from paratrooper.validation import LIMITS, check_limited, check_number, check_whole, is_real, shown
+from paratrooper.validation import LIMITS, check_limited, check_number, check_switch, check_whole, is_real, shown
 
 if TYPE_CHECKING:
     from paratrooper.planning.dispersion import DispersionResult
@@ -912,6 +912,7 @@ def plan_load(
     if max_landing_distance is not None:
         # a NaN took no group for too far and dropped the warning that nothing checks the pass
         max_landing_distance = check_number("max_landing_distance", max_landing_distance, "m", low=0.0)
+    second_pass = check_switch("second_pass", second_pass)  # "no" was a second pass
     check_load_uncertainty(load, sampling.uncertainty)
     if sampling.uncertainty:
         from paratrooper.planning.dispersion import check_replaced

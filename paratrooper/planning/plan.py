@@ -72,7 +72,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from concurrent.futures import Executor
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
@@ -1484,7 +1484,11 @@ def plan_sweep(
     from paratrooper.planning.dispersion import DispersionInterrupted
 
     check_runner(executor, progress=progress, planned=planned)
+    if isinstance(times, str) or not isinstance(times, Sequence):
+        raise ParameterError("times", f"must be a list of ISO 8601 times, got {type(times).__name__}")
     times = tuple(times)
+    if not times:  # an empty sweep planned nothing and said nothing
+        raise ParameterError("times", "must hold at least one time to plan")
     own = executor is None and options.get("drop_zone") is not None
     pool = ThreadPoolExecutor(max_workers=workers or os.cpu_count() or 1) if own else executor
     drivers = ThreadPoolExecutor(max_workers=SWEEP_AHEAD, thread_name_prefix="paratrooper-sweep")
