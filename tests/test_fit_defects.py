@@ -227,3 +227,15 @@ def test_the_default_bands_are_left_out_of_a_free_fall_too_short_for_them_and_a_
         fit_freefall(track, 62.0, 72.5, stderr=False, varying=False, band_height=BAND_HEIGHT)
     with pytest.raises(ParameterError, match="^band_height: must be a height"):
         fit_freefall(track, 62.0, 72.5, band_height="yes")
+
+
+@pytest.mark.parametrize(
+    ("checks", "message"),
+    [({"x": "y"}, "'x' is no check of a fit"), (None, "must be a mapping"), ({"wind_speed": "a"}, "wind_speed must")],
+)
+def test_adequacy_of_no_fits_checks_is_refused(checks, message):
+    # measured before: adequacy({"x": "y"}) was () -- adequate
+    from paratrooper.logs.fit import adequacy
+
+    with pytest.raises(ParameterError, match=f"^checks: {message}"):
+        adequacy(checks)

@@ -71,7 +71,7 @@ from __future__ import annotations
 
 import math
 import time as _time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import Executor, Future, ThreadPoolExecutor
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -494,6 +494,18 @@ def segment(exit_t: float, deploy_t: float) -> tuple[float, float]:
 # -- whether the model describes the free fall --------------------------------------------------------
 
 
+#: The names of a fit's checks (:attr:`FitResult.checks`), which :func:`adequacy` judges.
+CHECK_NAMES = (
+    "altitude_accuracy_ratio",
+    "vertical_speed_accuracy_ratio",
+    "correlation_time",
+    "wind_speed",
+    "drag_change",
+    "drag_change_stderr",
+    "glide_ratio",
+)
+
+
 def adequacy(checks: dict[str, float | None], stated: dict[str, bool] | None = None) -> tuple[str, ...]:
     """Why the model does not describe a free fall, one sentence each; empty when it does.
 
@@ -517,7 +529,22 @@ def adequacy(checks: dict[str, float | None], stated: dict[str, bool] | None = N
         One reason per test failed, with its threshold: :data:`MAX_ACCURACY_RATIO`,
         :data:`MAX_CORRELATION_TIME`, :data:`MAX_WIND`, :data:`MAX_DRAG_CHANGE`,
         :data:`MAX_GLIDE_RATIO`.
+
+    Raises
+    ------
+    ParameterError
+        ``checks`` if it is not a mapping of :data:`CHECK_NAMES` to numbers
+        or None (``{"x": "y"}`` was judged adequate).
     """
+    from paratrooper.validation import is_real, known_names, shown
+
+    if not isinstance(checks, Mapping):
+        raise ParameterError("checks", f"must be a mapping of check names to numbers, got {shown(checks)}")
+    for name, value in checks.items():
+        if name not in CHECK_NAMES:
+            raise ParameterError("checks", f"{name!r} is no check of a fit; {known_names(str(name), CHECK_NAMES)}")
+        if value is not None and not is_real(value):
+            raise ParameterError("checks", f"{name} must be a number or None, got {shown(value)}")
     reasons = []
     for key, what, column in (
         ("altitude_accuracy_ratio", "altitude", "vAcc"),
