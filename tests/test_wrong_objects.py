@@ -64,3 +64,32 @@ def test_a_prediction_of_no_fit_is_a_type_error_naming_fit():
 
     with pytest.raises(TypeError, match=r"^fit must be a FitResult \(fit_freefall\), got NoneType$"):
         predict_freefall(None, 0.005)
+
+
+def test_a_plan_of_another_object_than_a_jump_is_a_type_error_naming_it():
+    # measured before: AttributeError: 'NoneType' object has no attribute 'flat' (and 'str' for a scenario's path)
+    from paratrooper.logs.canopy_fit import canopy_segment
+    from paratrooper.planning.load import Group, Load, plan_load
+    from paratrooper.planning.plan import ground_speed, plan_drop, plan_sweep
+
+    target = GeoPoint(45.0, 7.0)
+    load = Load((Group(name="a", kind="belly", jumpers=2, opening_altitude=1000.0),))
+    calls = {
+        "jump must be a paratrooper.Jump, got None": [
+            lambda: plan_drop(None, target, 30.0),
+            lambda: ground_speed(None, 45.0),
+            lambda: plan_load(None, load, target, 30.0),
+        ],
+        "jump must be a paratrooper.Jump, got 'examples/windy.toml'": [
+            lambda: plan_drop("examples/windy.toml", target, 30.0)
+        ],
+        "phases must be the JumpPhases of a log (find_phases), got NoneType": [lambda: canopy_segment(None)],
+        "jump_at must be a callable of a time giving (jump, members), got NoneType": [
+            lambda: plan_sweep(["2020-02-22T06:00Z"], None, target, 30.0)
+        ],
+    }
+    for message, ways in calls.items():
+        for call in ways:
+            with pytest.raises(TypeError) as info:
+                call()
+            assert str(info.value) == message

@@ -905,6 +905,9 @@ def plan_load(
         raise TypeError(
             f"load must be a Load (read_load(path), or Load(groups=(Group(...), ...))), got {type(load).__name__}"
         )
+    from paratrooper.gekko.build import check_jump
+
+    check_jump(jump)  # None failed inside with an AttributeError
     sampling = Sampling.given(sampling, keywords)
     if exit_height is not None:
         # before the upper wind is looked up at it: a NaN there was blamed on the wind table's file

@@ -159,6 +159,9 @@ def ground_speed(jump: Any, airspeed: float) -> float:
         If the cross wind is at least the airspeed (the track cannot be
         held) or the ground speed would not be positive.
     """
+    from paratrooper.gekko.build import check_jump
+
+    check_jump(jump)
     tas = check_limited("airspeed", airspeed, key="aircraft_airspeed")
     wx, wz = (float(v) for v in wind_vector(jump, jump.exit.altitude))
     if abs(wz) >= tas:
@@ -1018,9 +1021,11 @@ def plan_drop(
     SolveError
         If the nominal jump's solve fails.
     """
+    from paratrooper.gekko.build import check_jump
     from paratrooper.planning.dispersion import check_members, run_dispersion
     from paratrooper.planning.uncertainty import polar_heading
 
+    check_jump(jump)  # a scenario's path or None failed inside with an AttributeError
     sampling = Sampling.given(sampling, keywords)
     drop_zone, uncertainty, executor, workers = (
         sampling.drop_zone,
@@ -1484,6 +1489,8 @@ def plan_sweep(
     from paratrooper.planning.dispersion import DispersionInterrupted
 
     check_runner(executor, progress=progress, planned=planned)
+    if not callable(jump_at):
+        raise TypeError(f"jump_at must be a callable of a time giving (jump, members), got {type(jump_at).__name__}")
     if isinstance(times, str) or not isinstance(times, Sequence):
         raise ParameterError("times", f"must be a list of ISO 8601 times, got {type(times).__name__}")
     times = tuple(times)
