@@ -883,6 +883,16 @@ def _rows_flysight2(
     return columns, rows, numbers, notes, units
 
 
+def _names_columns(names: list[str]) -> bool:
+    """Whether the cells `names` (lower case) are a CSV log's header: a ``time`` and an altitude column."""
+    return "time" in names and any(a in names for a in _ALIASES["altitude"])
+
+
+def _is_units_row(cells: list[str]) -> bool:
+    """Whether `cells` are a units row: some cell, and each empty or in parentheses (FlySight 1's ``(deg)``)."""
+    return any(cells) and all(c == "" or (c.startswith("(") and c.endswith(")")) for c in cells)
+
+
 def _repeated_headers(
     body: list[tuple[int, str]],
     header: tuple[list[str], int],
@@ -905,12 +915,12 @@ def _repeated_headers(
         cells = [c.strip() for c in line.split(",")]
         if skip_units:
             skip_units = False
-            if any(cells) and all(c == "" or (c.startswith("(") and c.endswith(")")) for c in cells):
+            if _is_units_row(cells):
                 if units is not None and [c.lower() for c in cells] != [c.lower() for c in units[0]]:
                     raise _redeclared("log", where, (units[1], number), "units", (units[0], cells))
                 continue
         lower = [c.lower() for c in cells]
-        if "time" in lower and any(a in lower for a in _ALIASES["altitude"]):
+        if _names_columns(lower):
             if lower != names:
                 raise _redeclared("log", where, (header[1], number), "columns", (header[0], cells))
             skip_units = units is not None
@@ -936,7 +946,7 @@ def _rows_csv(
         numbered.pop(0)
     header = [c.strip() for c in numbered[0][1].split(",")]
     names = [c.lower() for c in header]
-    if "time" not in names or not any(a in names for a in _ALIASES["altitude"]):
+    if not _names_columns(names):
         raise ParameterError(
             "log",
             f"{where} is not a FlySight 1, FlySight 2 or plain CSV log: its first line must name the columns, "
@@ -950,7 +960,7 @@ def _rows_csv(
     units = None
     if body:
         cells = [c.strip() for c in body[0][1].split(",")]
-        if any(cells) and all(c == "" or (c.startswith("(") and c.endswith(")")) for c in cells):
+        if _is_units_row(cells):
             units = (cells, f"its units row, line {body[0][0]}")
             body = body[1:]
     units_line = numbered[1][0] if units is not None else 0
@@ -1516,9 +1526,10 @@ def _clock_jumps(
     median = spacing(t)
     out = t.copy()
     notes = []
+    gaps = gap_steps(t)
     # the smaller of the two accuracies at each fix: the coordinate that tells more (both are metres)
     least = error if place is None else np.fmin(error, place[2])
-    for i in _clock_steps(t, least, median):
+    for i in _clock_steps(t, gaps, least, median):
         rates = _descent_rates(t, altitude, int(i), max(CLOCK_SPAN, median))
         if rates is None:
             continue  # a gap at an end of the log: no rate on one side
@@ -1543,7 +1554,7 @@ def _clock_jumps(
             TrackNote(
                 "clock",
                 f"the clock jumps by {steps[i] - taken:.1f} s after t = {out[i]:.1f} s: across its "
-                f"{steps[i]:.1f}-s {'gap' if gap_steps(t)[i] else 'step'} {said}; the times after it, and their "
+                f"{steps[i]:.1f}-s {'gap' if gaps[i] else 'step'} {said}; the times after it, and their "
                 "UTC, are moved back",
                 0,
                 float(out[i]),
@@ -1553,10 +1564,10 @@ def _clock_jumps(
     return out, notes
 
 
-def _clock_steps(t: np.ndarray, error: np.ndarray, median: float) -> np.ndarray:
+def _clock_steps(t: np.ndarray, gaps: np.ndarray, error: np.ndarray, median: float) -> np.ndarray:
     """The steps between fixes at times `t` [s] that :func:`_clock_jumps` holds against a clock jump: the fix before each.
 
-    The recording gaps (:func:`gap_steps`), and the steps longer than the
+    The recording gaps (`gaps`, :func:`gap_steps`), and the steps longer than the
     `median` [s] by less than a gap's :data:`GAP_FACTOR` (a 1-Hz log's 1.4-s
     step) where the two fixes' smaller `error` [m] (vertical or horizontal,
     whichever tells more) is within :data:`CLOCK_FRACTION` of what
@@ -1566,7 +1577,7 @@ def _clock_steps(t: np.ndarray, error: np.ndarray, median: float) -> np.ndarray:
     """
     steps = np.diff(t)
     told = (error[1:] + error[:-1]) < CLOCK_FRACTION * MAX_SPEED * (steps - median)
-    return np.flatnonzero(gap_steps(t) | ((steps > median) & told))
+    return np.flatnonzero(gaps | ((steps > median) & told))
 
 
 def _moved_time(place: tuple[np.ndarray, ...], i: int, median: float, step: float) -> tuple[float, str] | None:
@@ -2485,10 +2496,10 @@ def _build(
         if data.get(key) is None:
             continue
         # an accuracy not stated (a blank cell) is no poor fix: it is filled with the largest a usable fix states
-        bad = ~test(get[key]) & ~np.isnan(get[key])
+        stated = ~np.isnan(get[key])
+        bad = ~test(get[key]) & stated
         if bad.any():
             reasons.append(f"{int(bad.sum())} {reason}")
-        stated = ~np.isnan(get[key])
         if key in limits and limits[key] != defaults[key] and stated.any() and bool(bad[stated].all()):
             refusing.append(("min_" if key == "satellites" else "max_") + key)
         good &= ~bad
