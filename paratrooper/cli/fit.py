@@ -288,18 +288,15 @@ def _bands(args: argparse.Namespace, track, window: tuple[float, float]) -> tupl
     typed, is dropped for a fall too short or too sparse for it, with a line
     saying why.
     """
-    from paratrooper.logs.fit import BAND_HEIGHT, check_band_height
+    from paratrooper.logs.fit import BAND_HEIGHT, check_band_height, default_bands
 
     if args.no_bands:
         return None, None
-    height = BAND_HEIGHT if args.band_height is None else args.band_height
-    try:
-        check_band_height(track, *window, height, args.holdout)
-    except ParameterError as exc:
-        if args.band_height is not None or exc.parameter != "band_height":
-            raise
-        return None, f"no banded wind with the default --band-height {BAND_HEIGHT:g}: {exc.message}"
-    return height, None
+    if args.band_height is not None:
+        check_band_height(track, *window, args.band_height, args.holdout)
+        return args.band_height, None
+    height, why = default_bands(track, *window, args.holdout)
+    return height, None if why is None else f"no banded wind with the default --band-height {BAND_HEIGHT:g}: {why}"
 
 
 def _fit_one(

@@ -870,15 +870,7 @@ def fit_freefall(
         )
     fit_end = _fit_end(track, t_start, t_end, holdout)
     if auto:
-        # the default, not asked for: a fall too short or too sparse for it goes without bands (one refused
-        # a free fall of 294 m, naming a band_height nobody gave)
-        try:
-            check_band_height(track, t_start, t_end, BAND_HEIGHT, holdout)
-            height: float | None = BAND_HEIGHT
-        except ParameterError as exc:
-            if exc.parameter != "band_height":
-                raise
-            height = None
+        height, _ = default_bands(track, t_start, t_end, holdout)
     else:
         height = None if band_height is None else float(band_height)
         if height is not None:
@@ -1702,6 +1694,24 @@ def _knots(altitude: np.ndarray, band_height: float) -> list[float]:
 def band_count(span: float, band_height: float) -> int:
     """The bands of the banded wind over `span` metres of fitted altitudes: the fewest no taller than `band_height` [m]."""
     return max(1, math.ceil(span / band_height - 1e-9))
+
+
+def default_bands(track: Track, t_start: float, t_end: float, holdout: float = 0.0) -> tuple[float | None, str | None]:
+    """The default band height for the free fall from `t_start` to `t_end` [s]: :data:`BAND_HEIGHT`, and None.
+
+    The default is not asked for: a free fall too short or too sparse for
+    it (:func:`check_band_height`) goes without a banded wind, and the
+    second item says why (one refused a free fall of 294 m, naming a
+    ``band_height`` nobody gave). :func:`fit_freefall`'s ``"auto"``, and the
+    command line's default.
+    """
+    try:
+        check_band_height(track, t_start, t_end, BAND_HEIGHT, holdout)
+    except ParameterError as exc:
+        if exc.parameter != "band_height":
+            raise
+        return None, exc.message
+    return BAND_HEIGHT, None
 
 
 def check_band_height(track: Track, t_start: float, t_end: float, band_height: float, holdout: float = 0.0) -> None:
