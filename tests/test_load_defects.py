@@ -139,6 +139,19 @@ def test_a_bad_seed_is_refused_by_its_own_name_before_any_solve(monkeypatch, see
     assert "from 0 to" in info.value.message
 
 
+def low_load(folder: Path, vary: str, samples: int) -> list[str]:
+    """The plan of a belly group opening at 1000 m and a hop-and-pop opening at 25 m, varied by `vary`."""
+    groups = folder / "two.toml"
+    groups.write_text(
+        'separation = 300\n[[groups]]\nname = "belly"\nkind = "belly"\njumpers = 4\nopening_altitude = 1000.0\n'
+        '[[groups]]\nname = "low"\nkind = "hop-and-pop"\njumpers = 1\nopening_altitude = 25.0\n',
+        encoding="utf-8",
+    )
+    argv = ["plan", "--groups", str(groups), "--heading", "90", "--target-at", "45", "7", "--altitude", "1500"]
+    argv += ["--drag-law", "vector", "--canopy-diameter", "7", "--canopy-cd", "0.8", "--atmosphere", "isa"]
+    return [*argv, "--dz-radius", "3000", "--vary", vary, "--samples", str(samples), "--seed", "1"]
+
+
 def test_a_groups_hard_landings_are_said_in_the_loads_warnings(tmp_path, capsys):
     # measured before: the group opening at 25 m had P(in DZ) 0.750 in a 3-km zone, its hard landings counted as
     # misses without a word in the text or the JSON
@@ -146,16 +159,8 @@ def test_a_groups_hard_landings_are_said_in_the_loads_warnings(tmp_path, capsys)
 
     from paratrooper.cli.main import main
 
-    groups = tmp_path / "two.toml"
-    groups.write_text(
-        'separation = 300\n[[groups]]\nname = "belly"\nkind = "belly"\njumpers = 4\nopening_altitude = 1000.0\n'
-        '[[groups]]\nname = "low"\nkind = "hop-and-pop"\njumpers = 1\nopening_altitude = 25.0\n',
-        encoding="utf-8",
-    )
     out = tmp_path / "l.json"
-    argv = ["plan", "--groups", str(groups), "--heading", "90", "--target-at", "45", "7", "--altitude", "1500"]
-    argv += ["--drag-law", "vector", "--canopy-diameter", "7", "--canopy-cd", "0.8", "--atmosphere", "isa"]
-    argv += ["--dz-radius", "3000", "--vary", "deploy-offset=uniform:-24:24", "--samples", "8", "--seed", "1"]
+    argv = low_load(tmp_path, "deploy-offset=uniform:-24:24", 8)
     assert main([*argv, "--json", str(out)]) == 0
     warnings = json.loads(out.read_text(encoding="utf-8"))["warnings"]
     hard = [w for w in warnings if "status 'hard landing'" in w]
@@ -167,16 +172,7 @@ def test_a_loads_draw_that_makes_no_jump_is_named_as_typed(tmp_path, capsys):
     # measured before: "uncertainty 'deploy_offset': draws -990 ...", the library's name for the --vary typed
     from paratrooper.cli.main import main
 
-    groups = tmp_path / "one.toml"
-    groups.write_text(
-        'separation = 300\n[[groups]]\nname = "belly"\nkind = "belly"\njumpers = 4\nopening_altitude = 1000.0\n'
-        '[[groups]]\nname = "low"\nkind = "hop-and-pop"\njumpers = 1\nopening_altitude = 25.0\n',
-        encoding="utf-8",
-    )
-    argv = ["plan", "--groups", str(groups), "--heading", "90", "--target-at", "45", "7", "--altitude", "1500"]
-    argv += ["--drag-law", "vector", "--canopy-diameter", "7", "--canopy-cd", "0.8", "--atmosphere", "isa"]
-    argv += ["--dz-radius", "3000", "--vary", "deploy-offset=choice:0:-990", "--samples", "6", "--seed", "1"]
-    assert main(argv) == 2
+    assert main(low_load(tmp_path, "deploy-offset=choice:0:-990", 6)) == 2
     (line,) = capsys.readouterr().err.strip().splitlines()
     assert line.startswith("paratrooper: error: --vary deploy-offset=choice:0:-990: draws -990, which makes no jump")
 
