@@ -207,6 +207,19 @@ def test_recording_that_ends_in_the_air(tmp_path):
     assert p.ground_elevation == pytest.approx(30.0, abs=0.5)
 
 
+def test_recording_of_a_base_jump_that_ends_in_the_air(tmp_path):
+    """A BASE jump cut under the canopy: the rest before its exit is the cliff's top, not the ground below."""
+    cliff = 1000.0
+    before = [(60.0, const(0.0), const(0.0))]  # standing at the edge
+    pieces = standard_jump(before, freefall_time=15.0, exit_altitude=cliff, ground=0.0)[:-2]
+    pieces.append((40.0, const(6.0), const(10.0)))
+    track, end = log_of(tmp_path, pieces, ground=cliff)
+    p = find_phases(track)
+    assert p.landing is None
+    assert p.ground_elevation is None
+    assert p.deploy.height is None
+
+
 def test_recording_that_ends_in_free_fall(tmp_path):
     before = [*climb_to(4000.0), (30.0, const(0.0), const(40.0))]
     pieces = [*before, (30.0, freefall(), const(10.0))]

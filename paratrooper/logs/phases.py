@@ -408,7 +408,9 @@ class JumpPhases:
     landing : Moment or None
         The first lasting stop on the ground, None if the log ends before it.
     ground_elevation : float or None
-        Altitude of the ground [m]: at the landing, or at the take-off without one.
+        Altitude of the ground [m]: at the landing, or at the take-off without one
+        (a rest more than :data:`CLIMB_NOISE` below the exit: a rest at the
+        exit's altitude is a cliff's top, and leaves the ground unknown).
     ground_source : str or None
         ``"landing"``, ``"take-off"`` or None.
     freefall_time : float
@@ -1806,9 +1808,14 @@ def _ground(
     if stop is not None:
         return _rest_altitude(t, track, stop), "landing"
     first = _first_lasting(t, _stops(t, track)[1], start, i_exit)
-    if first is not None:
-        return _rest_altitude(t, track, first), "take-off"
-    return None, None
+    if first is None:
+        return None, None
+    rest = _rest_altitude(t, track, first)
+    if float(track.altitude[i_exit]) - rest <= CLIMB_NOISE:
+        # a rest at the exit's own altitude is what the jump was left from (a cliff, a hovering helicopter), not
+        # the ground it fell to: a BASE jump's log cut before its landing had every height below it negative
+        return None, None
+    return rest, "take-off"
 
 
 def _rest_altitude(t: np.ndarray, track: Track, i: int) -> float:
