@@ -253,6 +253,32 @@ def test_plan_groups_on_the_command_line(tmp_path, capsys):
 
 
 @pytest.mark.parametrize(
+    ("module", "name", "extra"),
+    [
+        ("paratrooper.planning.load", "plan_load", ["--groups"]),
+        ("paratrooper.planning.plan", "plan_drop", []),
+    ],
+)
+def test_a_planners_refusal_is_the_runs_one_line(tmp_path, capsys, monkeypatch, module, name, extra):
+    """A refusal from inside the planner leaves no dispersion header on the standard output before it."""
+    import importlib
+
+    def refuse(*args, **kwargs):
+        raise ParameterError("separation", "refused inside the planner")
+
+    monkeypatch.setattr(importlib.import_module(module), name, refuse)
+    groups = tmp_path / "load.toml"
+    groups.write_text(GROUPS_FILE)
+    files = [str(groups)] if extra else ["--deploy-altitude", "1000"]
+    vary = ["--dz-radius", "300", "--vary", "deploy-offset=normal:0:1", "--samples", "4", "--quiet"]
+    status = main(["plan", *extra, *files, "--heading", "90", *OPTIONS, *vary])
+    captured = capsys.readouterr()
+    assert status == 2
+    assert captured.err.strip().endswith("refused inside the planner")
+    assert captured.out == ""
+
+
+@pytest.mark.parametrize(
     ("extra", "option"),
     [
         (["--jumpers", "3"], "--jumpers"),
@@ -295,9 +321,11 @@ def test_plan_groups_refuses_bad_options_before_any_work(tmp_path, capsys, extra
     out = tmp_path / "load.json"
     status = main(["plan", "--groups", str(groups), *OPTIONS, *extra, "--json", str(out)])
     assert status == 2
-    err = capsys.readouterr().err.strip()
+    captured = capsys.readouterr()
+    err = captured.err.strip()
     assert err.count("\n") == 0
     assert option in err
+    assert captured.out == ""  # the refusal is the run's one line: no dispersion's header before it
     assert not out.exists()
 
 

@@ -486,8 +486,6 @@ def _run_drop(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[st
 
     out = report_stream(targets)
     varying = varied(inputs["uncertainty"], inputs["members"])
-    if varying:
-        print(f"dispersion: {inputs['samples']} samples, seed {inputs['seed']}, varying {', '.join(varying)}", file=out)
     # the samples, then the reachable area's flights: each a solve, counted on one bar
     total = (inputs["samples"] if varying else 0) + (inputs["reachable_area"] or 0)
     unit = "sample" if not inputs["reachable_area"] else "solve"
@@ -499,6 +497,8 @@ def _run_drop(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[st
         return EXIT_INTERRUPTED
     except ParameterError as exc:
         raise _planning_blamed(exc, args) from None
+    if varying:  # after the plan: a refusal in it is the run's one line
+        print(f"dispersion: {inputs['samples']} samples, seed {inputs['seed']}, varying {', '.join(varying)}", file=out)
     print(plan_text(plan), file=out)
     print_weather_notes(args, out, plan.jump)
     t = plan.target
@@ -873,11 +873,6 @@ def _run_load(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[st
     total = inputs["samples"] * len(inputs["load"].groups)
     out = report_stream(targets)
     varying = varied(inputs["uncertainty"], inputs.get("members"))
-    if varying:
-        print(
-            f"dispersion: {inputs['samples']} samples a group, seed {inputs['seed']}, varying {', '.join(varying)}",
-            file=out,
-        )
     try:
         with progress_of(total, "sample", args.quiet or not varying, "plan") as progress:
             plan = plan_load(**inputs, progress=progress)
@@ -886,6 +881,11 @@ def _run_load(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[st
         return EXIT_INTERRUPTED
     except ParameterError as exc:
         raise _planning_blamed(exc, args) from None
+    if varying:  # after the plan: a refusal in it is the run's one line
+        print(
+            f"dispersion: {inputs['samples']} samples a group, seed {inputs['seed']}, varying {', '.join(varying)}",
+            file=out,
+        )
     print(load_text(plan), file=out)
     t = plan.target
     title = f"load plan: target {t.lat:.5f}, {t.lon:.5f}, jump run {plan.heading:.0f}°"
