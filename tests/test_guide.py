@@ -289,6 +289,22 @@ def test_result_is_strict_json_with_the_documented_keys():
     assert data["reachable"] is True
 
 
+#: A reachable area drawn by hand: the square of half-side 100 m about the opening point.
+SQUARE = guidance.ReachableArea(
+    directions=np.radians([45.0, 135.0, 225.0, 315.0]),
+    x=np.array([100.0, -100.0, -100.0, 100.0]),
+    z=np.array([100.0, 100.0, -100.0, -100.0]),
+    centre=(0.0, 0.0),
+    air_distance=0.0,
+    flights=(),
+)
+
+
+def test_a_hand_drawn_area_holds_its_inside_only():
+    assert SQUARE.contains(50.0, -50.0)
+    assert not SQUARE.contains(150.0, 0.0)
+
+
 @pytest.mark.parametrize(
     ("call", "parameter"),
     [
@@ -308,6 +324,8 @@ def test_result_is_strict_json_with_the_documented_keys():
         (lambda: guide(Flight.opening(MC6, 100.0), (0.0, 0.0), step=0.0), "step"),
         (lambda: reachable_area(Flight.opening(MC6, 100.0), 2), "n"),
         (lambda: farthest(Flight.opening(MC6, 100.0), float("nan")), "direction"),
+        (lambda: SQUARE.contains("a", 0.0), "point"),
+        (lambda: SQUARE.contains(0.0, float("nan")), "point"),
     ],
 )
 def test_bad_input_names_the_parameter(call, parameter):
