@@ -458,6 +458,27 @@ def check_limited(name: str, value: Any, unit: str | None = None, *, key: str | 
         raise ParameterError(name, f"{allowed} or exactly {exactly}, got {got}") from None
 
 
+def is_sequence(value: Any) -> bool:
+    """Whether `value` is an ordered sequence of items: a list, a tuple or a one-dimensional array.
+
+    A string is none (iterated, ``"abc"`` would be three items ``a``, ``b``,
+    ``c``), nor a mapping or a set (no order to pair by), nor a generator
+    (no length), nor a 0-d or 2-d array.
+    """
+    import numpy as np
+
+    if isinstance(value, np.ndarray):
+        return value.ndim == 1
+    return isinstance(value, Sequence) and not isinstance(value, (str, bytes))
+
+
+def check_sequence(name: str, value: Any, what: str) -> tuple[Any, ...]:
+    """`value` as a tuple if :func:`is_sequence`, else a :class:`ParameterError` naming `name` ("a list of `what`")."""
+    if not is_sequence(value):
+        raise ParameterError(name, f"must be a list or a tuple of {what}, got {shown(value)}")
+    return tuple(value)
+
+
 def check_point(name: str, value: Any, unit: str | None = None, *, key: str | None = None) -> tuple[float, float]:
     """`value` as a point ``(x, z)`` on the ground: two numbers, each checked by :func:`check_limited`.
 
@@ -470,9 +491,7 @@ def check_point(name: str, value: Any, unit: str | None = None, *, key: str | No
         Naming `name`, if `value` is not two numbers each within the range
         of :data:`LIMITS` ``[key or name]``.
     """
-    import numpy as np
-
-    if isinstance(value, (str, bytes)) or not isinstance(value, (Sequence, np.ndarray)) or len(value) != 2:
+    if not is_sequence(value) or len(value) != 2:
         text = shown(value)
         raise ParameterError(name, f"must be two numbers (x, z) [{unit or _unit(name, key)}], got {text}")
     x, z = (check_limited(name, value[i], unit, key=key) for i in range(2))

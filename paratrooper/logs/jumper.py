@@ -34,7 +34,7 @@ import numpy as np
 
 from paratrooper.errors import ParameterError
 from paratrooper.logs.fit import FitResult, predict_freefall, time_to_altitude
-from paratrooper.validation import check_limited, check_switch, shown
+from paratrooper.validation import check_limited, check_sequence, check_switch, shown
 
 __all__ = ["MIN_JUMPS", "JumperDrag", "LeftOut", "jumper_drag"]
 
@@ -195,8 +195,8 @@ def jumper_drag(
     SolveError
         If a simulation of the check fails.
     """
-    fits = _sequence("fits", fits, "fits (FitResult) or messages (str), one per jump")
-    names = _sequence("names", names, "names (str), one per fit")
+    fits = check_sequence("fits", fits, "fits (FitResult) or messages (str), one per jump")
+    names = check_sequence("names", names, "names (str), one per fit")
     wrong = next((i for i, f in enumerate(fits) if not isinstance(f, (FitResult, str))), None)
     if wrong is not None:
         raise ParameterError(
@@ -246,21 +246,6 @@ def jumper_drag(
         mass=mass,
         left_out=left_out,
     )
-
-
-def _sequence(name: str, value: Any, what: str) -> tuple[Any, ...]:
-    """`value` as a tuple if it is a list or a tuple (numpy's array too), else a :class:`ParameterError` naming `name`.
-
-    A string is no list of names (``"abc"`` would be three jumps ``a``, ``b``, ``c``), nor is a
-    mapping or a set (no order to pair them by); a generator has no length to pair by either.
-    """
-    if (
-        isinstance(value, (str, bytes))
-        or not isinstance(value, (Sequence, np.ndarray))
-        or (isinstance(value, np.ndarray) and value.ndim != 1)
-    ):
-        raise ParameterError(name, f"must be a list or a tuple of {what}, got {shown(value)}")
-    return tuple(value)
 
 
 def _left_out(name: str, fit: FitResult, others: np.ndarray) -> LeftOut:

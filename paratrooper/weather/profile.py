@@ -17,6 +17,7 @@ from paratrooper.validation import (
     check_number,
     check_rows,
     is_real,
+    is_sequence,
     is_whole,
     number_array,
     shown,
@@ -177,17 +178,12 @@ def _is_nan(value: Any) -> bool:
     return is_real(value) and not is_whole(value) and bool(value != value)
 
 
-def _is_list(value: Any) -> bool:
-    """Whether `value` is a list, a tuple or a one-dimensional array (a str or a 0-d array is none)."""
-    return isinstance(value, (list, tuple)) or (isinstance(value, np.ndarray) and value.ndim == 1)
-
-
 def _texts(name: str, value: Any, what: str) -> tuple[str, ...]:
     """`value`, a list (or tuple) of str, as a tuple; a :class:`ParameterError` naming `name` otherwise.
 
     A str alone is no list of them: iterated, ``"abc"`` was three lines.
     """
-    if not _is_list(value):
+    if not is_sequence(value):
         raise ParameterError(name, f"must be a list of str ({what}), got {shown(value)}")
     wrong = next((v for v in value if not isinstance(v, str)), None)
     if wrong is not None:
@@ -209,7 +205,7 @@ def _check_time(name: str, text: Any) -> None:
 
 def _spacing(value: Any) -> tuple[float, float]:
     """A grid's latitude and longitude spacing [deg] as two floats (nan for an axis of one point), or a ParameterError."""
-    if not _is_list(value) or len(value) != 2:
+    if not is_sequence(value) or len(value) != 2:
         raise ParameterError(
             "grid_spacing", f"must be two numbers (latitude, longitude spacing) [degrees] or None, got {shown(value)}"
         )
