@@ -108,7 +108,7 @@ from paratrooper.physics.triggers import Trigger
 from paratrooper.records import ReadOnly
 from paratrooper.scenario.jump import Jump, Numerics
 from paratrooper.scenario.schema import CANOPY_CHOICES, FLIGHT, PARAMETERS
-from paratrooper.validation import LIMITS, check_limited, check_number, check_runner, check_whole, shown
+from paratrooper.validation import LIMITS, check_limited, check_number, check_runner, check_whole, is_sequence, shown
 
 #: Width of the element in which the turn rate may change [s] (see the module notes).
 SWITCH_WIDTH = 1e-6
@@ -274,8 +274,8 @@ class Flight(CachedState):
         object.__setattr__(self, "final_approach", FLIGHT["final_approach"].check(self.final_approach))
         if self.velocity is not None:
             v = self.velocity
-            if isinstance(v, (str, bytes)) or not isinstance(v, (Sequence, np.ndarray)) or len(v) != 3:
-                raise ParameterError("velocity", f"must be three numbers (vx, vy, vz) [m/s], got {v!r}")
+            if not is_sequence(v) or len(v) != 3:
+                raise ParameterError("velocity", f"must be three numbers (vx, vy, vz) [m/s], got {shown(v)}")
             object.__setattr__(self, "velocity", tuple(check_limited("velocity", u) for u in v))
 
     @classmethod

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from typing import Any, Literal
 
 from paratrooper.errors import ParameterError
-from paratrooper.validation import check_number, check_switch, is_whole, plain, shown
+from paratrooper.validation import check_number, check_switch, is_sequence, is_whole, plain, shown
 
 #: GEKKO's number of the IPOPT solver (``SOLVER``).
 IPOPT = 3
@@ -148,11 +148,7 @@ def check_solver_options(value: Any) -> tuple[str, ...]:
     refuses any other when the solve starts, which GEKKO reports as a solve
     that found no solution.
     """
-    if (
-        isinstance(value, (str, bytes))
-        or not isinstance(value, (tuple, list))
-        or not all(isinstance(option, str) for option in value)
-    ):
+    if not is_sequence(value) or not all(isinstance(option, str) for option in value):
         raise ParameterError(
             "solver_options",
             f"must be a tuple of IPOPT options such as ('linear_solver ma27',), got {shown(value)}",
