@@ -649,3 +649,25 @@ def test_a_wind_scale_is_taken_beside_a_wind_drawn_for_each_sample(capsys):
     # --wind-scale 2 --vary wind-x=... was refused: "acts on the wind, and the jump has none"
     argv = ["dispersion", "--drag-law", "vector", "--wind-scale", "2", "--vary", "wind-x=normal:3:1"]
     assert main([*argv, "--samples", "2", "--seed", "1", "--quiet", "--deploy-altitude", "1000"]) == 0
+
+
+@pytest.mark.parametrize(
+    ("argv", "hint"),
+    [
+        (
+            ["plan", "--target-at", "45", "7", "--every", "1", "h"],
+            "(--every takes one value, here '1': 'h' is left over)",
+        ),
+        (["simulate", "--mass=80", "kg"], "(--mass takes one value, here '80': 'kg' is left over)"),
+        (["plan", "--target-at", "45", "7", "8"], "(--target-at takes 2 values, here '45 7': '8' is left over)"),
+    ],
+)
+def test_a_word_left_over_after_an_options_values_is_named_with_the_option(capsys, argv, hint):
+    line = parse_refused(argv, capsys)
+    assert line.endswith(hint)
+
+
+def test_a_word_after_a_switch_gets_no_hint(capsys):
+    # --quiet takes no value: nothing is left over from it
+    line = parse_refused(["simulate", "--quiet", "kg"], capsys)
+    assert line == "paratrooper: error: unrecognized arguments: kg"

@@ -283,21 +283,34 @@ def _whole_names(parser: argparse.ArgumentParser, unknown: list[str], words: lis
 
     Without a subcommand in `words`, the options of `parser` and of all its subcommands are looked in.
     """
-    names: set[str] = set()
+    actions: dict[str, argparse.Action] = {}
     parsers = [parser]
     while parsers:
         here = parsers.pop()
         for action in here._actions:
-            names.update(action.option_strings)
+            actions.update(dict.fromkeys(action.option_strings, action))
             if isinstance(action, argparse._SubParsersAction):
                 typed = next((w for w in words if w in action.choices), None)
                 parsers.extend([action.choices[typed]] if typed is not None else action.choices.values())
     for word in unknown:
         typed = word.split("=", 1)[0]
         if typed.startswith("--"):
-            whole = sorted(n for n in names if n.startswith(typed) and n != typed)
+            whole = sorted(n for n in actions if n.startswith(typed) and n != typed)
             if whole:
                 return f" ({typed} is not an option: options are taken by their whole names, such as {', '.join(whole[:3])})"
+    if unknown and unknown[0] in words:
+        # a value typed with a space in it (--every 1 h): the word left over follows the option's own values
+        i = words.index(unknown[0])
+        for j in range(i - 1, -1, -1):
+            option, equals, value = words[j].partition("=")
+            action = actions.get(option) if option.startswith("-") else None
+            if action is not None:
+                count = action.nargs if isinstance(action.nargs, int) else 1 if action.nargs in (None, "?") else None
+                if count and j + (0 if equals else count) == i - 1:
+                    values = value if equals else " ".join(words[j + 1 : i])
+                    many = "one value" if count == 1 else f"{count} values"
+                    return f" ({option} takes {many}, here {values!r}: {unknown[0]!r} is left over)"
+                break
     return ""
 
 
