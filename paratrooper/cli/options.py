@@ -303,9 +303,9 @@ def _whole_names(parser: argparse.ArgumentParser, unknown: list[str], words: lis
         i = words.index(unknown[0])
         for j in range(i - 1, -1, -1):
             option, equals, value = words[j].partition("=")
-            action = actions.get(option) if option.startswith("-") else None
-            if action is not None:
-                count = action.nargs if isinstance(action.nargs, int) else 1 if action.nargs in (None, "?") else None
+            found = actions.get(option) if option.startswith("-") else None
+            if found is not None:
+                count = found.nargs if isinstance(found.nargs, int) else 1 if found.nargs in (None, "?") else None
                 if count and j + (0 if equals else count) == i - 1:
                     values = value if equals else " ".join(words[j + 1 : i])
                     many = "one value" if count == 1 else f"{count} values"
