@@ -47,15 +47,26 @@ def shown(value: Any, limit: int = 40) -> str:
 
 
 def check_kind(value: Any, kind: type | tuple[type, ...], name: str, what: str) -> Any:
-    """`value` if it is an instance of `kind`, else a TypeError: ``"<name> must be <what>, got <its type>"``.
+    """`value` if it is an instance of `kind`, else a TypeError: ``"<name> must be <what>, got <it>"``.
 
     The one rule of a public function given another object than it takes (a
     path for a track, None for a jump): it failed deep inside with an
-    AttributeError that named neither the argument nor what it takes.
+    AttributeError that named neither the argument nor what it takes. A
+    plain value is shown (``None``, ``'examples/windy.toml'``: a file's name
+    where its contents were meant), another object by its type
+    (``JumpPhases``, ``list``), whose repr says less (:func:`kind_shown`).
     """
     if not isinstance(value, kind):
-        raise TypeError(f"{name} must be {what}, got {type(value).__name__}")
+        raise TypeError(f"{name} must be {what}, got {kind_shown(value)}")
     return value
+
+
+def kind_shown(value: Any) -> str:
+    """`value` as a TypeError of :func:`check_kind` shows it: None, a number, a string or a path by :func:`shown`, else its type."""
+    import os
+
+    plain = value is None or isinstance(value, (bool, numbers.Number, str, bytes, os.PathLike))
+    return shown(value) if plain else type(value).__name__
 
 
 def check_switch(name: str, value: Any) -> bool:

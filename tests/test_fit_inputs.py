@@ -205,7 +205,7 @@ def test_the_phases_of_a_jump_are_not_a_track_to_fit(tmp_path):
     pieces = standard_jump([(30.0, const(0.0), const(40.0))], exit_altitude=1500.0, freefall_time=20.0, after=5.0)
     track, _ = log_of(tmp_path, pieces, start_altitude=1500.0)
     phases = find_phases(track)
-    with pytest.raises(TypeError, match=r"^track must be a paratrooper Track \(read_track\), got JumpPhases\("):
+    with pytest.raises(TypeError, match=r"^track must be a paratrooper Track \(read_track\), got JumpPhases$"):
         fit_freefall(phases, phases.exit.t, phases.deploy.t)
 
 

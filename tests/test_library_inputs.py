@@ -420,7 +420,7 @@ def test_a_dispersion_of_what_is_not_a_jump_is_refused_naming_its_argument():
     from paratrooper import run_dispersion
     from paratrooper.planning.uncertainty import Normal
 
-    with pytest.raises(TypeError, match=r"^base must be a paratrooper.Jump, got \{'a': 1\}"):
+    with pytest.raises(TypeError, match=r"^base must be a paratrooper.Jump, got dict$"):
         run_dispersion({"a": 1}, {"mass": Normal(80.0, 1.0)}, 2, 1)
 
 

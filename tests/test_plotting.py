@@ -157,8 +157,8 @@ def test_save_figures_does_not_make_a_missing_parent(result, tmp_path, monkeypat
     ("call", "line"),
     [
         # AttributeErrors from inside: 'DispersionResult' object has no attribute 'x', 'str' object has no 'plot'
-        (lambda r: plot_trajectory(None), "result must be a JumpResult, got NoneType"),
-        (lambda r: plot_velocity(r, ax="x"), "ax must be a matplotlib Axes or None, got str"),
+        (lambda r: plot_trajectory(None), "result must be a JumpResult, got None"),
+        (lambda r: plot_velocity(r, ax="x"), "ax must be a matplotlib Axes or None, got 'x'"),
         (
             lambda r: __import__("paratrooper.plotting", fromlist=["x"]).plot_footprint(r),
             "result must be a DispersionResult, got JumpResult",

@@ -28,18 +28,18 @@ FRAME = TrackFrame(GeoPoint(45.0, 7.0), 30.0)
     ("call", "message"),
     [
         (lambda: profile_wind({"a": 1}, 30.0), "profile must be a weather Profile (load_profile), got dict"),
-        (lambda: weather_jump(None, None, 30.0), "jump must be a paratrooper.Jump, got NoneType"),
-        (lambda: weather_jump(Jump(), "x", 30.0), "profile must be a weather Profile (load_profile), got str"),
-        (lambda: replay_jump(None, None, None), "fit must be a FitResult (fit_freefall), got NoneType"),
-        (lambda: to_geojson([1, 2]), "features must be a list of MapFeature, got int"),
-        (lambda: to_geojson(None), "features must be a list of MapFeature, got NoneType"),
-        (lambda: jump_features(None, FRAME), "result must be a JumpResult (simulate), got NoneType"),
-        (lambda: plot_sweep(None), "sweep must be a PlanSweep (plan_sweep), got NoneType"),
-        (lambda: plot_wind_circle(None, None), "fit must be a CanopyFlightFit, got NoneType"),
-        (lambda: plot_guided_track("x"), "result must be a GuidanceResult or NoneType, got str"),
-        (lambda: plot_guided_track(None, area=3), "area must be a ReachableArea or None, got int"),
+        (lambda: weather_jump(None, None, 30.0), "jump must be a paratrooper.Jump, got None"),
+        (lambda: weather_jump(Jump(), "x", 30.0), "profile must be a weather Profile (load_profile), got 'x'"),
+        (lambda: replay_jump(None, None, None), "fit must be a FitResult (fit_freefall), got None"),
+        (lambda: to_geojson([1, 2]), "features must be a list of MapFeature, got 1"),
+        (lambda: to_geojson(None), "features must be a list of MapFeature, got None"),
+        (lambda: jump_features(None, FRAME), "result must be a JumpResult (simulate), got None"),
+        (lambda: plot_sweep(None), "sweep must be a PlanSweep (plan_sweep), got None"),
+        (lambda: plot_wind_circle(None, None), "fit must be a CanopyFlightFit, got None"),
+        (lambda: plot_guided_track("x"), "result must be a GuidanceResult or None, got 'x'"),
+        (lambda: plot_guided_track(None, area=3), "area must be a ReachableArea or None, got 3"),
         (lambda: plot_guided_track(None, ax=Figure()), "ax must be a matplotlib Axes or None, got Figure"),
-        (lambda: save_guidance_figures("x", "unused"), "result must be a GuidanceResult or NoneType, got str"),
+        (lambda: save_guidance_figures("x", "unused"), "result must be a GuidanceResult or None, got 'x'"),
     ],
     ids=lambda v: v if isinstance(v, str) else "",
 )
@@ -62,7 +62,7 @@ def test_a_guided_track_of_nothing_is_refused_before_any_figure(tmp_path):
 def test_a_prediction_of_no_fit_is_a_type_error_naming_fit():
     from paratrooper.logs.fit import predict_freefall
 
-    with pytest.raises(TypeError, match=r"^fit must be a FitResult \(fit_freefall\), got NoneType$"):
+    with pytest.raises(TypeError, match=r"^fit must be a FitResult \(fit_freefall\), got None$"):
         predict_freefall(None, 0.005)
 
 
@@ -83,8 +83,8 @@ def test_a_plan_of_another_object_than_a_jump_is_a_type_error_naming_it():
         "jump must be a paratrooper.Jump, got 'examples/windy.toml'": [
             lambda: plan_drop("examples/windy.toml", target, 30.0)
         ],
-        "phases must be the JumpPhases of a log (find_phases), got NoneType": [lambda: canopy_segment(None)],
-        "jump_at must be a callable of a time giving (jump, members), got NoneType": [
+        "phases must be the JumpPhases of a log (find_phases), got None": [lambda: canopy_segment(None)],
+        "jump_at must be a callable of a time giving (jump, members), got None": [
             lambda: plan_sweep(["2020-02-22T06:00Z"], None, target, 30.0)
         ],
     }

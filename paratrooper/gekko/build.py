@@ -35,7 +35,16 @@ from paratrooper.physics.gravity import declare_gravity
 from paratrooper.physics.predict import predict_altitudes
 from paratrooper.physics.state import State
 from paratrooper.scenario.jump import Jump
-from paratrooper.validation import LIMITS, MAX_GRID_POINTS, check_limited, check_number, check_rows, number_array, shown
+from paratrooper.validation import (
+    LIMITS,
+    MAX_GRID_POINTS,
+    check_kind,
+    check_limited,
+    check_number,
+    check_rows,
+    number_array,
+    shown,
+)
 
 PHASES: tuple[str, ...] = ("freefall", "inflation", "open")
 
@@ -777,8 +786,7 @@ def check_jump(jump: Any, name: str = "jump") -> None:
     TypeError
         ``"<name> must be a paratrooper.Jump, got ..."``.
     """
-    if not isinstance(jump, Jump):
-        raise TypeError(f"{name} must be a paratrooper.Jump, got {shown(jump)}")
+    check_kind(jump, Jump, name, "a paratrooper.Jump")
 
 
 def _per_point(name: str, values: ArrayLike | None, time: np.ndarray) -> np.ndarray | None:

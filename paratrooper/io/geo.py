@@ -67,6 +67,7 @@ from paratrooper.validation import (
     check_kind,
     counted,
     is_real,
+    kind_shown,
     number_array,
     shown,
 )  # the one heading rule, also taken from here by the CLI
@@ -828,7 +829,7 @@ def jump_features(result: Any, frame: TrackFrame) -> list[MapFeature]:
     """A simulated jump on the map: its ground track, exit, deploy and landing points."""
     # a JumpResult (simulate) by what it has: this module lies below the results it maps
     if not all(hasattr(result, name) for name in ("x", "z", "y", "jump", "deploy", "landing")):
-        raise TypeError(f"result must be a JumpResult (simulate), got {type(result).__name__}")
+        raise TypeError(f"result must be a JumpResult (simulate), got {kind_shown(result)}")
     check_kind(frame, TrackFrame, "frame", "a TrackFrame")
     lat, lon = frame.to_geodetic(result.x, result.z)
     out = [

@@ -91,8 +91,7 @@ from paratrooper.logs.signals import spacing
 from paratrooper.physics.atmosphere import STANDARD_GRAVITY, isa_density
 from paratrooper.physics.glide import FOOT, KM_PER_HOUR
 from paratrooper.records import ReadOnly
-from paratrooper.validation import check_number, check_whole, counted
-from paratrooper.validation import shown as value_shown
+from paratrooper.validation import check_kind, check_number, check_whole, counted
 
 #: Formats :func:`read_track` recognises, and their names.
 FORMAT_NAMES: dict[str, str] = {
@@ -423,9 +422,7 @@ def check_track(track: Any, name: str = "track") -> Track:
     AttributeError from inside (``'JumpPhases' object has no attribute
     'has_horizontal'``).
     """
-    if not isinstance(track, Track):
-        raise TypeError(f"{name} must be a paratrooper Track (read_track), got {value_shown(track)}")
-    return track
+    return check_kind(track, Track, name, "a paratrooper Track (read_track)")
 
 
 def check_quality(

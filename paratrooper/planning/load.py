@@ -97,7 +97,16 @@ from paratrooper.physics.drag import balancing_drag_area
 from paratrooper.physics.glide import MIN_GLIDE_RATIO
 from paratrooper.records import read_only
 from paratrooper.scenario.schema import LOAD_KEYS
-from paratrooper.validation import LIMITS, check_limited, check_number, check_switch, check_whole, is_real, shown
+from paratrooper.validation import (
+    LIMITS,
+    check_kind,
+    check_limited,
+    check_number,
+    check_switch,
+    check_whole,
+    is_real,
+    shown,
+)
 
 if TYPE_CHECKING:
     from paratrooper.planning.dispersion import DispersionResult
@@ -901,10 +910,7 @@ def plan_load(
     """
     from paratrooper.planning.plan import Sampling, check_exit_height, check_target, ground_speed
 
-    if not isinstance(load, Load):
-        raise TypeError(
-            f"load must be a Load (read_load(path), or Load(groups=(Group(...), ...))), got {type(load).__name__}"
-        )
+    check_kind(load, Load, "load", "a Load (read_load(path), or Load(groups=(Group(...), ...)))")
     from paratrooper.gekko.build import check_jump
 
     check_jump(jump)  # None failed inside with an AttributeError

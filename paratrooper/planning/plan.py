@@ -101,7 +101,7 @@ from paratrooper.physics.glide import FOOT, KNOT
 from paratrooper.physics.presets import canopy_descent
 from paratrooper.planning.footprint import STATUSES
 from paratrooper.records import ReadOnly
-from paratrooper.validation import LIMITS, check_limited, check_runner, check_whole, is_real, shown
+from paratrooper.validation import LIMITS, check_limited, check_runner, check_whole, is_real, kind_shown, shown
 
 if TYPE_CHECKING:
     from paratrooper.planning.dispersion import DispersionResult
@@ -1490,7 +1490,7 @@ def plan_sweep(
 
     check_runner(executor, progress=progress, planned=planned)
     if not callable(jump_at):
-        raise TypeError(f"jump_at must be a callable of a time giving (jump, members), got {type(jump_at).__name__}")
+        raise TypeError(f"jump_at must be a callable of a time giving (jump, members), got {kind_shown(jump_at)}")
     if isinstance(times, str) or not isinstance(times, Sequence):
         raise ParameterError("times", f"must be a list of ISO 8601 times, got {type(times).__name__}")
     times = tuple(times)

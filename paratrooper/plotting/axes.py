@@ -12,6 +12,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure, FigureBase, SubplotParams
 
 from paratrooper.errors import ParameterError
+from paratrooper.validation import check_kind
 
 #: Margins of the single-axes figures, as fractions of the figure: fixed rather
 #: than a layout engine's, which draws each figure twice to measure its labels
@@ -73,7 +74,7 @@ def draws(*kinds: type, three_d: bool = False) -> Callable[[F], F]:
     def decorate(function: F) -> F:
         signature = inspect.signature(function)
         first = next(iter(signature.parameters))
-        wanted = " or ".join(kind.__name__ for kind in kinds)
+        wanted = " or ".join("None" if kind is type(None) else kind.__name__ for kind in kinds)
         # only a jump's result has a 3D plot to point to
         jump_plot = any(kind.__name__ == "JumpResult" for kind in kinds)
 
@@ -81,15 +82,11 @@ def draws(*kinds: type, three_d: bool = False) -> Callable[[F], F]:
         def checked(*args: Any, **kwargs: Any) -> Any:
             bound = signature.bind(*args, **kwargs)
             value = bound.arguments.get(first)
-            if not isinstance(value, kinds):
-                raise TypeError(f"{first} must be a {wanted}, got {type(value).__name__}")
-            ax = bound.arguments.get("ax")
-            if ax is not None and not isinstance(ax, Axes):
-                raise TypeError(f"ax must be a matplotlib Axes or None, got {type(ax).__name__}")
+            check_kind(value, kinds, first, f"a {wanted}")
+            ax = check_kind(bound.arguments.get("ax"), (Axes, type(None)), "ax", "a matplotlib Axes or None")
             # a figure of panels takes its Figure (or SubFigure): an Axes there failed on fig.subplots
             fig = bound.arguments.get("fig")
-            if fig is not None and not isinstance(fig, FigureBase):
-                raise TypeError(f"fig must be a matplotlib Figure or None, got {type(fig).__name__}")
+            check_kind(fig, (FigureBase, type(None)), "fig", "a matplotlib Figure or None")
             # an Axes' name is its projection's: "rectilinear" for plain 2D axes, "3d", "polar", "aitoff", ...
             if ax is not None and getattr(ax, "name", None) != wanted_axes:
                 raise ParameterError(

@@ -17,12 +17,12 @@ from paratrooper.errors import ParameterError
 from paratrooper.gekko.guide import GuidanceResult, ReachableArea
 from paratrooper.plotting.axes import draws, get_axes
 from paratrooper.plotting.files import DPI, write_figures
+from paratrooper.validation import check_kind
 
 
 def _check_guided(result: Any, area: Any) -> None:
     """Refuse an `area` that is no :class:`ReachableArea`, or neither it nor a `result` given, before any figure."""
-    if area is not None and not isinstance(area, ReachableArea):
-        raise TypeError(f"area must be a ReachableArea or None, got {type(area).__name__}")
+    check_kind(area, (ReachableArea, type(None)), "area", "a ReachableArea or None")
     if result is None and area is None:
         raise ParameterError("result", "give a guidance result, a reachable area, or both: there is nothing to draw")
 

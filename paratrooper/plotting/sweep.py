@@ -30,13 +30,13 @@ def plot_sweep(sweep: Any, axes: Any = None) -> dict[str, Any]:
 
     from paratrooper.planning.plan import PlanSweep
     from paratrooper.plotting.axes import new_figure
+    from paratrooper.validation import check_kind, kind_shown
 
-    if not isinstance(sweep, PlanSweep):
-        raise TypeError(f"sweep must be a PlanSweep (plan_sweep), got {type(sweep).__name__}")
+    check_kind(sweep, PlanSweep, "sweep", "a PlanSweep (plan_sweep)")
     if axes is not None and not (
         isinstance(axes, (list, tuple, np.ndarray)) and len(axes) == 2 and all(isinstance(a, Axes) for a in axes)
     ):
-        raise TypeError(f"axes must be two matplotlib Axes or None, got {type(axes).__name__}")
+        raise TypeError(f"axes must be two matplotlib Axes or None, got {kind_shown(axes)}")
     if axes is None:
         axes = new_figure(figsize=(8.0, 6.0), layout="constrained").subplots(2, 1, sharex=True)
     top, bottom = axes
