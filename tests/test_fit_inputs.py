@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from paratrooper.errors import ParameterError
-from paratrooper.logs.fit import FitError, check_band_height, fit_freefall, segment
+from paratrooper.logs.fit import FitError, check_band_height, default_bands, fit_freefall, segment
 from paratrooper.logs.tracks import format_flysight, read_track
 from tests.test_tracks import fixes
 
@@ -159,6 +160,25 @@ def test_a_band_as_tall_as_the_free_fall_is_refused(tmp_path):
 
 def test_a_band_just_under_the_free_falls_height_makes_two(tmp_path):
     assert check_band_height(band_log(tmp_path, 301), 0.0, 60.0, 1199.0) is None
+
+
+def test_a_band_left_empty_by_a_recording_gap_is_refused(tmp_path):
+    # 301 fixes 4 m apart over 1200 m, 111 of them (3080-3520 m) lost to a gap: 190 fixes, enough for four
+    # 300-m bands on average (nine at most), but the band from 3100 to 3400 m holds none
+    columns = fixes(301)
+    kept = np.r_[0:120, 231:301]
+    path = tmp_path / "log.csv"
+    path.write_text(format_flysight(**{k: v[kept] for k, v in columns.items()}), encoding="utf-8")
+    track = read_track(path)
+    with pytest.raises(ParameterError) as info:
+        check_band_height(track, 0.0, 60.0, 300.0)
+    assert str(info.value) == (
+        "band_height: leaves the band from 3100 to 3400 m of this free fall with 0 fixes (a recording gap?), "
+        "where a band's wind needs 20: fit no banded wind, got 300 m"
+    )
+    height, why = default_bands(track, 0.0, 60.0)  # the default goes without, saying why
+    assert height is None
+    assert why.startswith("leaves the band from")
 
 
 def test_a_free_fall_of_too_few_fixes_for_two_bands_has_no_band_height(tmp_path):

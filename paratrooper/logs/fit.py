@@ -117,7 +117,7 @@ MAX_EXTEND = 3.0
 #: Largest ``C_D·S/m`` a free fall is flown again with [m²/kg]: the largest free-fall drag area of
 #: ``LIMITS`` over its lightest mass (a drag only slows the fall; above it the integration grows stiff).
 MAX_DRAG_AREA_PER_MASS = LIMITS["freefall_drag_area"].high / LIMITS["mass"].low
-#: Fewest fixes a band of the banded wind holds on average [-]: a band's wind (2 unknowns) is seen only
+#: Fewest fixes each band of the banded wind holds [-]: a band's wind (2 unknowns) is seen only
 #: through the jumper's velocity lagging behind it, and bands of fewer fixes are not told apart. On the
 #: shared 5-Hz logs, bands of 14 to 15 fixes (150 m) left J4's Gauss-Newton steps unsettled after
 #: :data:`BANDED_MAX_STEPS` and 10 fixes (100 m) all three's; 19 to 21 fixes (200 to 211 m) settled on
@@ -1686,9 +1686,14 @@ def _normal_terms(
 
 def _knots(altitude: np.ndarray, band_height: float) -> list[float]:
     """Band centres over the fitted altitudes, from the bottom up (:func:`band_count` bands)."""
-    low, high = float(np.min(altitude)), float(np.max(altitude))
-    edges = np.linspace(low, high, band_count(high - low, band_height) + 1)
+    edges = _band_edges(altitude, band_height)
     return [float(v) for v in 0.5 * (edges[:-1] + edges[1:])]
+
+
+def _band_edges(altitude: np.ndarray, band_height: float) -> np.ndarray:
+    """The edges of the bands over the fitted altitudes [m], from the bottom up (:func:`band_count` bands)."""
+    low, high = float(np.min(altitude)), float(np.max(altitude))
+    return np.linspace(low, high, band_count(high - low, band_height) + 1)
 
 
 def band_count(span: float, band_height: float) -> int:
@@ -1721,8 +1726,10 @@ def check_band_height(track: Track, t_start: float, t_end: float, band_height: f
     least (one band is the constant wind) of at least :data:`MIN_BAND_FIXES`
     fixes on average: the band height must be under the height they span and
     at least that height over ``floor(fixes / MIN_BAND_FIXES)`` bands, which
-    grows with the descent rate and falls with the fix rate. A free fall too
-    short to fit at all is left to :func:`fit_freefall`, which says so.
+    grows with the descent rate and falls with the fix rate; and each band
+    must hold :data:`MIN_BAND_FIXES` fixes (a recording gap in the free fall
+    leaves a band empty, its wind unseen). A free fall too short to fit at
+    all is left to :func:`fit_freefall`, which says so.
 
     Raises
     ------
@@ -1759,6 +1766,18 @@ def check_band_height(track: Track, t_start: float, t_end: float, band_height: f
             "band_height",
             f"must be at least {math.ceil(span / most):.0f} m for this free fall ({fixes}): a band's wind needs "
             f"{MIN_BAND_FIXES} fixes, got {band_height:g} m",
+        )
+    edges = _band_edges(altitude, band_height)
+    counts = np.histogram(altitude, edges)[0]
+    k = int(np.argmin(counts))
+    if counts[k] < MIN_BAND_FIXES:
+        # enough fixes on average, none in a band: a recording gap in the free fall left its wind unseen, and the
+        # Gauss-Newton steps wandered (a band at 40 m/s, not settled) where a refusal is owed
+        raise ParameterError(
+            "band_height",
+            f"leaves the band from {edges[k]:.0f} to {edges[k + 1]:.0f} m of this free fall with "
+            f"{counted(int(counts[k]), 'fix', 'fixes')} (a recording gap?), where a band's wind needs "
+            f"{MIN_BAND_FIXES}: fit no banded wind, got {band_height:g} m",
         )
 
 
