@@ -269,6 +269,32 @@ def test_a_deploy_in_a_gap_followed_by_a_few_canopy_fixes_and_another_gap_is_in_
     assert deploy.latest == pytest.approx(exit_t + 56.0, abs=1e-6)
 
 
+def test_a_peak_speed_beside_a_gap_in_the_free_fall_is_the_most_the_fixes_saw(tmp_path):
+    """The fall peaks 20 s after the exit, then slows (thicker air); a gap from 15 to 25 s hides the peak."""
+    before = [*climb_to(4000.0), (30.0, const(0.0), const(40.0))]
+    exit_t = 60.0 + 3970.0 / 5.0 + 30.0
+    ff = freefall()
+    top = float(ff(np.array(20.0)))
+    pieces = standard_jump(before, freefall_time=20.0, exit_altitude=4000.0)
+    slowing = decaying(top, 10.0, top - 6.0)
+    pieces.insert(4, (25.0, slowing, const(10.0)))  # after the 20-s fall, before the opening
+    pieces[5] = (8.0, opening(float(slowing(np.array(25.0)))), const(10.0))
+    text, _ = profile(pieces, noise=0.0)
+    path = tmp_path / "log.csv"
+    gap = (exit_t + 15.1, exit_t + 24.9)
+    path.write_text(without(text, gap), encoding="utf-8")
+    peak = find_phases(read_track(path)).peak_vertical_speed
+    assert peak.status == "at_gap"
+    assert peak.vertical_speed == pytest.approx(float(ff(np.array(15.0))), abs=0.05)  # the gap's first edge
+    assert peak.vertical_speed < top  # the true peak is in the gap
+    assert peak.earliest == pytest.approx(exit_t + 15.0, abs=1e-6)
+    assert peak.latest == pytest.approx(exit_t + 25.0, abs=1e-6)
+    path.write_text(text, encoding="utf-8")  # the whole log sees it
+    whole = find_phases(read_track(path)).peak_vertical_speed
+    assert whole.status == "observed"
+    assert whole.vertical_speed == pytest.approx(top, abs=0.05)
+
+
 def test_a_deploy_in_a_long_gap_with_the_opening_under_way_after_it_is_in_the_gap(tmp_path):
     """A slow opening (3-s time constant) begun 1.5 s before the end of a 10.5-s gap.
 

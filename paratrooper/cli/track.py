@@ -103,7 +103,13 @@ def phase_table(phases) -> list[str]:
         lines.append(f"          note: {note}")  # under the ground it is about
     lines += [
         f"free fall {phases.freefall_time:.1f} s, peak vertical speed {peak.vertical_speed:.1f} m/s "
-        f"at t = {peak.t:.1f} s, {peak.altitude:.0f} m",
+        f"at t = {peak.t:.1f} s, {peak.altitude:.0f} m"
+        + (
+            f" (the fastest fix, beside a recording gap from {peak.earliest:.1f} to {peak.latest:.1f} s: "
+            "the peak may be in it)"
+            if peak.status == "at_gap"
+            else ""
+        ),
     ]
     if phases.canopy_descent_rate is not None:
         lines.append(f"canopy descent rate {phases.canopy_descent_rate:.2f} m/s (median under the open canopy)")

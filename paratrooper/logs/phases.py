@@ -283,8 +283,11 @@ class Moment:
         ``"observed"`` (between fixes at most :data:`PHASE_GAP` apart),
         ``"in_gap"`` (inside a recording gap: `earliest` and `latest` bound
         it, the gap's ends or a latest the fall after it allows, and `t` is
-        the estimate from the physics on either side) or
-        ``"before_log"`` (before the first fix, which `t` is).
+        the estimate from the physics on either side),
+        ``"before_log"`` (before the first fix, which `t` is) or, for a peak
+        speed, ``"at_gap"`` (the fastest fix borders a recording gap, and the
+        peak may lie in it: the speed is a lower bound, `earliest` and
+        `latest` the gap's ends).
     earliest, latest : float or None
         Bounds of the instant when it is not observed [s] (None: unbounded).
     """
@@ -774,6 +777,14 @@ def _jump(track: Track, s: _Signals, start: int) -> tuple[JumpPhases, int | None
     # the opening has taken the speed well down
     ff = slice(i_exit, max(i_peak + 1, i_exit + 1))
     i_vmax = i_exit + int(np.argmax(vd[ff]))
+    peak = _Boundary(i_vmax, float(t[i_vmax]))
+    before, after = i_vmax > 0 and bool(s.gap_after[i_vmax - 1]), bool(s.gap_after[i_vmax])
+    if before or after:
+        # the fastest fix beside a recording gap is the most the fixes saw: the fall may have sped up in the gap
+        # (J3 with 30 s cut from its free fall: 55.0 m/s at the gap's start, 56.8 in the whole log)
+        earliest = float(t[i_vmax - 1]) if before else float(t[i_vmax])
+        latest = float(t[i_vmax + 1]) if after else float(t[i_vmax])
+        peak = _Boundary(i_vmax, float(t[i_vmax]), "at_gap", earliest, latest)
     imu_peak, imu_t = _imu_peak(track, deploy.t - 1.0, t[i_end] + 1.0)
     opening = LoggedOpening(
         t_start=deploy.t,
@@ -833,7 +844,7 @@ def _jump(track: Track, s: _Signals, start: int) -> tuple[JumpPhases, int | None
         ground_elevation=ground,
         ground_source=source,
         freefall_time=float(deploy.t - exit_.t),
-        peak_vertical_speed=moment(_Boundary(i_vmax, float(t[i_vmax]))),
+        peak_vertical_speed=moment(peak),
         canopy_descent_rate=descent_rate,
         log_end=float(t[-1]),
     )
