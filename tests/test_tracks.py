@@ -588,3 +588,16 @@ def test_a_log_path_that_is_not_a_file_name_is_refused_naming_it(path, kind):
     # measured before: pathlib's "TypeError: argument should be a str or an os.PathLike object ..., not 'bytes'"
     with pytest.raises(ParameterError, match=f"^path: must be a file name \\(a str or a path\\), got {kind}$"):
         read_track(path)
+
+
+def test_a_log_with_quoted_cells_reads_as_the_same_log_without_them(tmp_path):
+    # RFC 4180: a spreadsheet's export or pandas' QUOTE_NONNUMERIC puts cells in double quotes; the header
+    # '"time","lat",...' was refused as naming no columns
+    text = format_flysight(**fixes(60))
+    quoted = "\n".join(",".join(f'"{cell}"' for cell in line.split(",")) for line in text.splitlines()) + "\n"
+    plain = read_track(write(tmp_path, text, "plain.csv"))
+    track = read_track(write(tmp_path, quoted, "quoted.csv"))
+    assert track.format == plain.format
+    for name in ("t", "latitude", "longitude", "altitude", "vel_north", "vel_east", "vel_down"):
+        np.testing.assert_array_equal(getattr(track, name), getattr(plain, name), err_msg=name)
+    assert track.utc_at(0.0) == plain.utc_at(0.0)

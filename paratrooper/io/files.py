@@ -98,13 +98,26 @@ def table_lines(text: str) -> list[tuple[int, list[str]]]:
     across lines joined them, and the rows no longer matched the lines
     their messages name.
     """
-    import csv
-
     return [
-        (n, next(csv.reader([line]), []))
+        (n, line_cells(line))
         for n, line in enumerate(text.splitlines(), 1)
         if line.strip() and not line.lstrip().startswith("#")
     ]
+
+
+def line_cells(line: str) -> list[str]:
+    """The cells of one line of a CSV file, as written (not stripped), quoted cells read as RFC 4180 says.
+
+    A cell in double quotes (``"time","hMSL"``: a spreadsheet's export,
+    pandas' ``QUOTE_NONNUMERIC``) is its text without them, and may hold a
+    comma; a line without a quote is split at its commas, which is the same
+    and the fast way for the many rows of a log.
+    """
+    if '"' not in line:
+        return line.split(",")
+    import csv
+
+    return next(csv.reader([line]), [])
 
 
 def check_row_width(row: list[str], width: int, number: int, where: str, parameter: str) -> None:

@@ -82,6 +82,7 @@ from paratrooper.io.files import (
     MAX_INPUT_BYTES,
     check_name,
     decoded,
+    line_cells,
     read_text,
     shown,
     unique_columns,
@@ -909,7 +910,7 @@ def _repeated_headers(
     out = []
     skip_units = False
     for number, line in body:
-        cells = [c.strip() for c in line.split(",")]
+        cells = [c.strip() for c in line_cells(line)]
         if skip_units:
             skip_units = False
             if _is_units_row(cells):
@@ -941,7 +942,7 @@ def _rows_csv(
     # is a row like any other, dropped with the note of a row that cannot be read
     while len(numbered) > 1 and numbered[0][1].startswith("#"):
         numbered.pop(0)
-    header = [c.strip() for c in numbered[0][1].split(",")]
+    header = [c.strip() for c in line_cells(numbered[0][1])]
     names = [c.lower() for c in header]
     if not _names_columns(names):
         raise ParameterError(
@@ -956,7 +957,7 @@ def _rows_csv(
         body.pop(0)
     units = None
     if body:
-        cells = [c.strip() for c in body[0][1].split(",")]
+        cells = [c.strip() for c in line_cells(body[0][1])]
         if _is_units_row(cells):
             units = (cells, f"its units row, line {body[0][0]}")
             body = body[1:]
@@ -997,7 +998,7 @@ def _column_line(
         ``$COL`` line names a column twice (:func:`~paratrooper.io.files.unique_columns`) or the
         line declares its record type's `what` again otherwise, naming both lines.
     """
-    cells = [c.strip() for c in line.split(",")]
+    cells = [c.strip() for c in line_cells(line)]
     if len(cells) < 2 or not cells[1]:
         return
     kind, names = cells[1], cells[2:]
@@ -1081,7 +1082,7 @@ def _table(
         another width anywhere else.
     """
     notes = []
-    table = [row.split(",") for row in rows]
+    table = [line_cells(row) for row in rows]
     # short beside the line before it: a row cut off; as short as the lines before, the header is wrong
     if (
         table
