@@ -54,3 +54,19 @@ def test_bad_input_in_a_process_pools_worker_comes_back_and_leaves_the_pool_usab
             pool.submit(Jump().with_, mass=-1.0).result()
         assert refused.value.parameter == "mass"
         assert pool.submit(abs, -2).result() == 2
+
+
+@pytest.mark.parametrize("way", [copy.copy, copy.deepcopy, lambda e: pickle.loads(pickle.dumps(e))])
+def test_a_stopped_dispersion_travels_with_its_counts_and_cause(way):
+    # measured before: "DispersionInterrupted.__init__() missing 1 required positional argument: 'total'"
+    from paratrooper.planning.dispersion import DispersionIncomplete, DispersionInterrupted
+
+    stopped = way(DispersionInterrupted(3, 10))
+    assert type(stopped) is DispersionInterrupted
+    assert (stopped.finished, stopped.total, stopped.result) == (3, 10, None)
+    assert str(stopped) == "interrupted after 3 of 10 samples"
+    failed = way(DispersionIncomplete(4, 10, None, RuntimeError("scheduler gone")))
+    assert type(failed) is DispersionIncomplete
+    assert (failed.finished, failed.total) == (4, 10)
+    assert repr(failed.cause) == "RuntimeError('scheduler gone')"
+    assert str(failed) == "the samples' executor failed after 4 of 10 samples (RuntimeError: scheduler gone)"

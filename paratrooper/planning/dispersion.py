@@ -73,6 +73,11 @@ class DispersionInterrupted(KeyboardInterrupt):
         self.total = total
         self.result = result
 
+    def __reduce__(self) -> tuple[Any, ...]:
+        # an exception pickles as its class called on its args, here the one message: a worker or a pool could not
+        # send it back, nor copy.copy make one
+        return (type(self), (self.finished, self.total, self.result))
+
 
 class DispersionIncomplete(ExecutorError):
     """A dispersion stopped because its executor failed; `finished` samples were kept.
@@ -89,6 +94,9 @@ class DispersionIncomplete(ExecutorError):
         self.total = total
         self.result = result
         self.cause = cause
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (type(self), (self.finished, self.total, self.result, self.cause))
 
 
 @dataclass(frozen=True)
