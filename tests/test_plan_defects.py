@@ -284,11 +284,34 @@ def test_a_drop_zone_of_pairs_is_told_to_give_geopoints_not_that_it_has_too_few(
 
 
 @pytest.mark.parametrize(
-    ("times", "message"), [([], "must hold at least one time"), ("2020-02-22T06:00Z", "must be a list")]
+    ("times", "message"),
+    [
+        ([], "must hold at least one time"),
+        ("2020-02-22T06:00Z", "must be a list"),
+        # each planned before: 'yesterday' was in the sweep's JSON and its figure failed on it, 5 an AttributeError
+        (["2020-02-22T06:00Z", "yesterday"], "must be an ISO 8601 time such as 2020-02-22T06:00Z, got 'yesterday'"),
+        (["2020-02-22T06:00Z", 5], "must be an ISO 8601 time such as 2020-02-22T06:00Z, got 5"),
+    ],
 )
 def test_a_sweep_of_no_times_is_refused(times, message):
     # measured before: plan_sweep([]) returned an empty sweep without a word; a string was swept letter by letter
     from paratrooper.planning.plan import plan_sweep
 
+    def unplanned(time):
+        raise AssertionError("a time was planned before the times were checked")
+
     with pytest.raises(ParameterError, match=f"^times: {message}"):
-        plan_sweep(times, lambda time: (REPORT_JUMP, None), GeoPoint(45.0, 7.0), 30.0)
+        plan_sweep(times, unplanned, GeoPoint(45.0, 7.0), 30.0)
+
+
+def test_a_least_probability_without_a_drop_zone_is_refused_before_any_solve(monkeypatch):
+    # measured before: the plan's checks were (): the go/no-go limit was dropped without a word
+    from paratrooper.planning import plan as planning
+
+    def unsolved(*args, **kwargs):
+        raise AssertionError("solved before the limit was checked")
+
+    monkeypatch.setattr(planning, "simulate_to_ground", unsolved)
+    with pytest.raises(ParameterError) as info:
+        planning.plan_drop(REPORT_JUMP, GeoPoint(45.0, 7.0), 30.0, min_probability=0.5)
+    assert str(info.value) == "min_probability: limits the drop-zone probability: give drop_zone and uncertainty"

@@ -72,7 +72,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from concurrent.futures import Executor
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
@@ -101,7 +101,16 @@ from paratrooper.physics.glide import FOOT, KNOT
 from paratrooper.physics.presets import canopy_descent
 from paratrooper.planning.footprint import STATUSES
 from paratrooper.records import ReadOnly
-from paratrooper.validation import LIMITS, check_limited, check_runner, check_whole, is_real, kind_shown, shown
+from paratrooper.validation import (
+    LIMITS,
+    check_limited,
+    check_runner,
+    check_sequence,
+    check_whole,
+    is_real,
+    kind_shown,
+    shown,
+)
 
 if TYPE_CHECKING:
     from paratrooper.planning.dispersion import DispersionResult
@@ -1051,6 +1060,9 @@ def plan_drop(
     ):
         if value is not None:
             check_limited(name, value)
+    if min_probability is not None and drop_zone is None:
+        # a go/no-go limit on a probability no run computes: ignored, the plan had no check and said nothing
+        raise ParameterError("min_probability", "limits the drop-zone probability: give drop_zone and uncertainty")
     for name in ("deploy_altitude", "aad_altitude"):
         level = jump.flat[name]
         if level is not None and jump.exit.altitude <= level:
@@ -1491,11 +1503,13 @@ def plan_sweep(
     check_runner(executor, progress=progress, planned=planned)
     if not callable(jump_at):
         raise TypeError(f"jump_at must be a callable of a time giving (jump, members), got {kind_shown(jump_at)}")
-    if isinstance(times, str) or not isinstance(times, Sequence):
-        raise ParameterError("times", f"must be a list of ISO 8601 times, got {type(times).__name__}")
-    times = tuple(times)
+    from paratrooper.weather.interpolate import check_time
+
+    times = check_sequence("times", times, "ISO 8601 times")
     if not times:  # an empty sweep planned nothing and said nothing
         raise ParameterError("times", "must hold at least one time to plan")
+    for time in times:  # before any solve: 'yesterday' was planned, and its figure failed on it
+        check_time("times", time)
     own = executor is None and options.get("drop_zone") is not None
     pool = ThreadPoolExecutor(max_workers=workers or os.cpu_count() or 1) if own else executor
     drivers = ThreadPoolExecutor(max_workers=SWEEP_AHEAD, thread_name_prefix="paratrooper-sweep")

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from datetime import datetime
 from typing import Any
 
 import numpy as np
@@ -31,6 +30,7 @@ def plot_sweep(sweep: Any, axes: Any = None) -> dict[str, Any]:
     from paratrooper.planning.plan import PlanSweep
     from paratrooper.plotting.axes import new_figure
     from paratrooper.validation import check_kind, kind_shown
+    from paratrooper.weather.interpolate import utc_datetime
 
     check_kind(sweep, PlanSweep, "sweep", "a PlanSweep (plan_sweep)")
     if axes is not None and not (
@@ -41,7 +41,7 @@ def plot_sweep(sweep: Any, axes: Any = None) -> dict[str, Any]:
         axes = new_figure(figsize=(8.0, 6.0), layout="constrained").subplots(2, 1, sharex=True)
     top, bottom = axes
     rows = sweep.rows()
-    times = [datetime.fromisoformat(r["time"].replace("Z", "+00:00")) for r in rows]
+    times = [utc_datetime(r["time"]) for r in rows]
     distance = top.plot(times, [r["carp"]["distance"] for r in rows], "o-", color="tab:red", label="distance")[0]
     top.set_ylabel("CARP from the target [m]")
     twin = top.twinx()

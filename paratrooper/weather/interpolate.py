@@ -78,8 +78,9 @@ from typing import Any
 import numpy as np
 
 from paratrooper.angles import compass, signed
-from paratrooper.errors import WeatherError
+from paratrooper.errors import ParameterError, WeatherError
 from paratrooper.physics.atmosphere import ISA_R
+from paratrooper.validation import shown
 
 #: The latitudes [deg] a point or a station may have.
 LATITUDE_RANGE: tuple[float, float] = (-90.0, 90.0)
@@ -434,6 +435,17 @@ def members_text(members: Sequence[int]) -> str:
 
 #: A time at 24:00, ISO 8601's end of a day: its date and its zone, if it has one.
 _END_OF_DAY = re.compile(r"(?P<date>\d{4}-\d{2}-\d{2})[T ]24:00(?::00(?:\.0+)?)?(?P<zone>[zZ]|[+-]\d{2}:?\d{2})?")
+
+
+def check_time(name: str, text: Any) -> str:
+    """`text` if it is an ISO 8601 time as :func:`utc_datetime` reads one, else a :class:`ParameterError` naming `name`."""
+    if not isinstance(text, str):
+        raise ParameterError(name, f"must be an ISO 8601 time such as 2020-02-22T06:00Z, got {shown(text)}")
+    try:
+        utc_datetime(text)
+    except ParameterError as exc:
+        raise ParameterError(name, exc.message) from None
+    return text
 
 
 def utc_datetime(time: str | dt.datetime) -> dt.datetime:

@@ -23,6 +23,7 @@ from paratrooper.validation import (
     shown,
     source_where,
 )
+from paratrooper.weather.interpolate import check_time
 
 #: The columns of a profile, lowest level first, with their units.
 COLUMNS: tuple[tuple[str, str], ...] = (
@@ -142,7 +143,7 @@ class Profile:
             value = getattr(self, name)
             object.__setattr__(self, name, math.nan if _is_nan(value) else check(name, value))
         if not isinstance(self.time, str) or self.time:  # "": a time not known
-            _check_time("time", self.time)
+            check_time("time", self.time)
         if self.member is not None:
             if not is_whole(self.member):
                 raise ParameterError(
@@ -151,7 +152,7 @@ class Profile:
             object.__setattr__(self, "member", int(self.member))
         file_times = _texts("file_times", self.file_times, "ISO 8601 times")
         for text in file_times:
-            _check_time("file_times", text)
+            check_time("file_times", text)
         object.__setattr__(self, "file_times", file_times)
         if self.grid_spacing is not None:
             object.__setattr__(self, "grid_spacing", _spacing(self.grid_spacing))
@@ -189,18 +190,6 @@ def _texts(name: str, value: Any, what: str) -> tuple[str, ...]:
     if wrong is not None:
         raise ParameterError(name, f"must be a list of str ({what}), got an item {shown(wrong)}")
     return tuple(str(v) for v in value)
-
-
-def _check_time(name: str, text: Any) -> None:
-    """Refuse `text` unless it is an ISO 8601 time as the weather readers read one (:func:`~paratrooper.weather.interpolate.utc_datetime`)."""
-    from paratrooper.weather.interpolate import utc_datetime
-
-    if not isinstance(text, str):
-        raise ParameterError(name, f"must be an ISO 8601 time such as 2020-02-22T06:00Z, got {shown(text)}")
-    try:
-        utc_datetime(text)
-    except ParameterError as exc:
-        raise ParameterError(name, exc.message) from None
 
 
 def _spacing(value: Any) -> tuple[float, float]:
