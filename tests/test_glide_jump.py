@@ -252,6 +252,15 @@ def test_bad_heading_programmes_are_refused(programme, message):
     assert message in info.value.message
 
 
+def test_a_programme_at_the_turn_rate_to_an_optimisers_tolerance_is_flown():
+    # measured before: the guidance's own programme, 2.5e-8 over the MC-6's 72 degrees/s, was refused
+    rate = MC6.max_turn_rate
+    at_tolerance = MC6.with_(heading_programme=[[0.0, 0.0], [1.0, rate * (1.0 + 2.5e-8)]])
+    assert at_tolerance.heading_programme[-1][1] == pytest.approx(rate)
+    with pytest.raises(ParameterError, match="more than the canopy's max_turn_rate"):
+        MC6.with_(heading_programme=[[0.0, 0.0], [1.0, rate * (1.0 + 1e-5)]])
+
+
 def test_uniform_wind_adds_to_the_trim_velocity():
     jump = Jump(
         canopy=MC6, altitude=800.0, deploy_time=3.0, duration=math.inf, drag_law="vector", wind=UniformWind(2.0, 1.5)

@@ -53,6 +53,11 @@ POUND = 0.45359237
 #: 111 rows); 1e9 degrees failed in the solve. One limit for both: a constant was held to (-3600, 3600], and
 #: the same heading given as a row was taken.
 MAX_PROGRAMME_HEADING = 360_000.0
+#: How far a programme may turn beyond the canopy's turn rate [-, relative]: an optimiser's bounds hold to its
+#: tolerances (IPOPT relaxes each bound by 1e-8 of it, and the collocation's headings between nodes follow), and
+#: the guidance's own programme turned 2.5e-8 faster than the MC-6's 72 degrees/s, which refused it. A millionth
+#: of the rate is no turn a canopy tells from its own.
+TURN_RATE_SLACK = 1e-6
 #: The fastest airspeed a gliding canopy is taken at, trim or full brakes [m/s], as given or as a jump's mass flies it.
 MAX_AIRSPEED = 100.0
 #: The heaviest reference mass of a gliding canopy [kg], as given or as a jump's weight loads it (:meth:`GlideCanopy.loaded`).
@@ -118,7 +123,7 @@ def heading_table(programme: Any, max_turn_rate: float | None = None) -> NDArray
         )
     if max_turn_rate is not None and table.shape[0] > 1:
         rates = np.abs(np.diff(table[:, 1]) / np.diff(table[:, 0]))
-        if np.max(rates) > max_turn_rate * (1.0 + 1e-9):
+        if np.max(rates) > max_turn_rate * (1.0 + TURN_RATE_SLACK):
             k = int(np.argmax(rates))
             raise ParameterError(
                 "heading_programme",
