@@ -140,3 +140,21 @@ def test_the_troposphere_law_in_closed_form():
     height = r0 * h / (r0 + h)
     expected = 101325.0 / (r * t0) * (1.0 - lapse * height / t0) ** (g0 / (r * lapse) - 1.0)
     assert_allclose(layer_density(h, ISA_LAYERS[0]), expected, rtol=1e-14)
+
+
+def test_a_jump_onto_the_lowest_ground_lands_at_the_canopys_descent_rate_in_its_air():
+    # measured before: refused as "altitude ... got -6000 m", the model's margin below a ground at -4000 m
+    from paratrooper import Jump, Numerics, simulate
+
+    mass, cd, diameter, g = 80.0, 0.56, 7.0, 9.81
+    jump = Jump(
+        atmosphere="isa", ground_elevation=-4000.0, altitude=-3000.0, deploy_altitude=-3500.0, deploy_time=None,
+        freefall_drag_area=0.5, canopy_diameter=diameter, canopy_cd=cd, mass=mass, gravity=g, duration=math.inf,
+        numerics=Numerics(fidelity="fast"),
+    )  # fmt: skip
+    result = simulate(jump)
+    landing = result.landing
+    assert float(result.y[-1]) == pytest.approx(-4000.0, abs=1e-6)
+    rho = float(Atmosphere(-4000.0).density[0])  # ambiance's ICAO air, 1.77 kg/m³
+    steady = math.sqrt(2.0 * mass * g / (rho * cd * math.pi * diameter**2 / 4.0))
+    assert -landing.vy == pytest.approx(steady, rel=1e-3)  # settled for 75 s after a 2-s opening

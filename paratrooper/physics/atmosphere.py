@@ -614,10 +614,13 @@ class StandardAtmosphere:
         GEKKO Intermediate or Var
             The density [kg/m³].
         """
-        layer = isa_layer(span[1])
-        if isa_layer(span[0]) is layer:
+        # the span's margins past the jump's ends (a phase is solved past its event) stay in the ICAO table: a ground
+        # at -4000 m, with 2000 m below it, was refused as an altitude of -6000 m the jump never has
+        low, high = max(span[0], ISA_LOW), min(span[1], ISA_HIGH)
+        layer = isa_layer(high)
+        if isa_layer(low) is layer:
             return declare_isa_density(m, y, layer)
-        heights, densities = density_table(span[0], span[1], SPLINE_SPACING)
+        heights, densities = density_table(low, high, SPLINE_SPACING)
         rho = m.Var(value=float(densities[-1]) if guess is None else guess)
         m.cspline(y, rho, heights, densities, bound_x=False)
         return rho
