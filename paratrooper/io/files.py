@@ -557,9 +557,17 @@ def _mode() -> int:
 
 
 def write_output(
-    target: Target | str | Path, write: Callable[[IO[Any]], Any], binary: bool = False, option: str = "output"
+    target: Target | str | Path,
+    write: Callable[[IO[Any]], Any],
+    binary: bool = False,
+    option: str = "output",
+    inputs: Mapping[str, str | Path | None] | None = None,
 ) -> None:
     """Write an output with `write(file)`, atomically for a regular file.
+
+    A path (not a checked :class:`Target`) is checked first
+    (:func:`check_outputs`), against the `inputs` it must not be (a jump's
+    own wind table: :func:`paratrooper.scenario.jump.jump_inputs`).
 
     A regular file is written into a unique temporary file in its folder
     (``tempfile.mkstemp``), flushed to disk and renamed over the path; on
@@ -575,7 +583,8 @@ def write_output(
         path is then as it was.
     """
     if not isinstance(target, Target):
-        target = _check_one(option, target)
+        check_name(option, target, "a file name")  # None is no output to skip here: it wrote ./None
+        target = check_outputs({option: target}, inputs, stdout=(option,))[option]
     try:
         _write(target, write, binary)
     except BrokenPipeError:  # the reader went away: the command line stops quietly

@@ -53,7 +53,7 @@ from paratrooper.planning.uncertainty import (
 )
 from paratrooper.records import ReadOnly
 from paratrooper.scenario import schema
-from paratrooper.scenario.jump import WIND_NEEDS_VECTOR, Fidelity, Jump, inert_beside, varies_nothing
+from paratrooper.scenario.jump import WIND_NEEDS_VECTOR, Fidelity, Jump, inert_beside, jump_inputs, varies_nothing
 from paratrooper.scenario.schema import PARAMETERS
 from paratrooper.validation import check_limited, check_runner, check_whole, is_whole
 
@@ -714,7 +714,7 @@ def run_dispersion(
     ahead = 2 * _capacity(pool, workers) + 2
     rows = _Rows(names, n)
     pending: deque[Future] = deque()
-    writer = _Writer(csv_path, names)
+    writer = _Writer(csv_path, names, jump_inputs(base))
     try:
         for sample in stream:
             pending.append(_submit(pool, sample))
@@ -940,7 +940,9 @@ class _Writer:
     cannot record removes the file it was writing.
     """
 
-    def __init__(self, path: str | Path | Target | StreamedCSV | None, names: list[str]) -> None:
+    def __init__(
+        self, path: str | Path | Target | StreamedCSV | None, names: list[str], inputs: dict[str, str] | None = None
+    ) -> None:
         self.stream: StreamedCSV | None = None
         if path is None:
             return
@@ -948,7 +950,10 @@ class _Writer:
         if isinstance(path, StreamedCSV):
             self.stream = path
         else:
-            target = path if isinstance(path, Target) else check_outputs({"csv_path": path}, stdout=("csv_path",))
+            # never over the base jump's own files (`inputs`): its wind table was replaced by the sample rows
+            target = (
+                path if isinstance(path, Target) else check_outputs({"csv_path": path}, inputs, stdout=("csv_path",))
+            )
             self.stream = StreamedCSV(target if isinstance(target, Target) else target["csv_path"])
         self.columns = ["sample", *names, "status", *OUTPUTS, "error"]
         self.buffer = io.StringIO()

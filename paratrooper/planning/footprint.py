@@ -178,5 +178,7 @@ def to_json(result: Any, path: str | Path | None = None, target: tuple[float, fl
     }
     text = json_text(data)
     if path is not None:
-        write_output(path, lambda f: f.write(text + "\n"), option="path")
+        from paratrooper.scenario.jump import jump_inputs
+
+        write_output(path, lambda f: f.write(text + "\n"), option="path", inputs=jump_inputs(result.base))
     return text

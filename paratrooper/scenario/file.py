@@ -349,6 +349,7 @@ def to_toml(jump: Jump) -> str:
 def write_jump(jump: Jump, path: str | Path) -> None:
     """Write `jump` to a scenario file, atomically (:func:`paratrooper.io.files.write_output`)."""
     from paratrooper.io.files import write_output
+    from paratrooper.scenario.jump import jump_inputs
 
     text = to_toml(jump)
-    write_output(path, lambda f: f.write(text), option="path")
+    write_output(path, lambda f: f.write(text), option="path", inputs=jump_inputs(jump))

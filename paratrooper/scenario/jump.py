@@ -76,6 +76,7 @@ __all__ = [
     "Jump",
     "Numerics",
     "inert_parameters",
+    "jump_inputs",
     "output_step_unused",
 ]
 
@@ -955,6 +956,18 @@ class Jump(CachedState):
             return cls(**shared, numerics=numerics_obj, **flat)
         finally:
             _LAYOUT.reset(token)
+
+
+def jump_inputs(jump: Jump) -> dict[str, str]:
+    """The files `jump` was made from, by what they are to it: its wind's and its air's, where a file gave them.
+
+    No output of the jump may be written over one of them
+    (:func:`paratrooper.io.files.write_output`): a result's CSV written
+    to its own wind table's name replaced the sounding.
+    """
+    files = {"file of the jump's wind": getattr(jump.wind, "source", None)}
+    files["file of the jump's air"] = getattr(jump.air, "source", None)
+    return {what: path for what, path in files.items() if isinstance(path, str) and path}
 
 
 def _check_types(values: dict[str, Any]) -> None:

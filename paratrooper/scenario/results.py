@@ -12,7 +12,7 @@ from numpy.typing import NDArray
 from paratrooper.io.files import Target, csv_number, json_text, write_output
 from paratrooper.physics.glide import KNOT
 from paratrooper.records import ReadOnly
-from paratrooper.scenario.jump import Jump
+from paratrooper.scenario.jump import Jump, jump_inputs
 from paratrooper.scenario.schema import worded
 
 if TYPE_CHECKING:
@@ -356,7 +356,7 @@ class JumpResult(ReadOnly):
             f.write(",".join(COLUMNS) + "\n")
             f.writelines(",".join(map(csv_number, row)) + "\n" for row in table)
 
-        write_output(path, write, option="path")
+        write_output(path, write, option="path", inputs=jump_inputs(self.jump))
 
     def summary(self) -> dict[str, Any]:
         """Parameters, events and diagnostics as plain values (the JSON layout)."""
@@ -381,5 +381,5 @@ class JumpResult(ReadOnly):
         """
         text = json_text(self.summary())
         if path is not None:
-            write_output(path, lambda f: f.write(text + "\n"), option="path")
+            write_output(path, lambda f: f.write(text + "\n"), option="path", inputs=jump_inputs(self.jump))
         return text

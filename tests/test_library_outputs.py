@@ -1,0 +1,66 @@
+"""The library's writers never write over a file the jump was made from (its wind table, its atmosphere table)."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import pytest
+
+from paratrooper import Numerics, ParameterError, run_dispersion, simulate
+from paratrooper.planning.footprint import to_json as dispersion_json
+from paratrooper.planning.uncertainty import Normal
+from paratrooper.scenario.file import load_jump, write_jump
+from paratrooper.scenario.jump import jump_inputs
+
+EXAMPLES = Path(__file__).parents[1] / "examples"
+
+
+@pytest.fixture(scope="module")
+def day(tmp_path_factory):
+    """The windy example copied beside its sounding, its jump, and the jump's result."""
+    folder = tmp_path_factory.mktemp("day")
+    for name in ("windy.toml", "sounding.csv"):
+        shutil.copy(EXAMPLES / name, folder / name)
+    jump = load_jump(folder / "windy.toml").with_(numerics=Numerics(fidelity="fast"))
+    return folder, jump, simulate(jump)
+
+
+def test_a_jump_names_the_files_it_was_made_from(day):
+    folder, jump, _ = day
+    assert {k: Path(v).resolve() for k, v in jump_inputs(jump).items()} == {
+        "file of the jump's wind": (folder / "sounding.csv").resolve()
+    }
+
+
+@pytest.mark.parametrize(
+    ("write", "parameter"),
+    [
+        (lambda jump, result, path: result.to_csv(path), "path"),
+        (lambda jump, result, path: result.to_json(path), "path"),
+        (lambda jump, result, path: write_jump(jump, path), "path"),
+        (lambda jump, result, path: run_dispersion(jump, {"mass": Normal(80.0, 1.0)}, 2, 1, csv_path=path), "csv_path"),
+    ],
+    ids=["to_csv", "to_json", "write_jump", "dispersion csv_path"],
+)
+def test_an_output_over_the_jumps_wind_table_is_refused_and_the_table_kept(day, write, parameter):
+    # measured before: each wrote over the sounding without a word
+    folder, jump, result = day
+    table = folder / "sounding.csv"
+    before = table.read_bytes()
+    with pytest.raises(ParameterError) as info:
+        write(jump, result, table)
+    assert str(info.value) == f"{parameter}: {str(table)!r} is the input file of the jump's wind: give another file"
+    assert table.read_bytes() == before
+
+
+def test_a_dispersions_json_over_its_base_jumps_wind_table_is_refused(day, tmp_path):
+    folder, jump, _ = day
+    result = run_dispersion(jump, {"mass": Normal(80.0, 1.0)}, 2, 1)
+    table = folder / "sounding.csv"
+    before = table.read_bytes()
+    with pytest.raises(ParameterError, match="is the input file of the jump's wind"):
+        dispersion_json(result, path=table)
+    assert table.read_bytes() == before
+    dispersion_json(result, path=tmp_path / "d.json")  # another file is written
+    assert (tmp_path / "d.json").stat().st_size > 0
