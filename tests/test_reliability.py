@@ -696,9 +696,9 @@ def test_dev_stdout_is_the_standard_output_whatever_it_is(subprocess_env, tmp_pa
         out.write("before\n")
         out.flush()
         proc = subprocess.run(
-            [sys.executable, "-m", "paratrooper", "--fidelity", "report", "--json", "/dev/stderr"],
+            [sys.executable, "-m", "paratrooper", "--fidelity", "report", "--json", f"/dev/fd/{out.fileno()}"],
             stdout=subprocess.DEVNULL,
-            stderr=out,
+            pass_fds=(out.fileno(),),
             env=subprocess_env,
             cwd=tmp_path,
             timeout=120,
@@ -707,6 +707,44 @@ def test_dev_stdout_is_the_standard_output_whatever_it_is(subprocess_env, tmp_pa
     text = (tmp_path / "out.txt").read_text()
     assert text.startswith("before\n{")
     assert strict_load(text.removeprefix("before\n"))["final"]["t"] == 90.0
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        # the report is printed there too: the JSON was written over it, the report's last line over the JSON
+        (
+            ["guide", "--canopy", "mc6", "--open-altitude", "300", "--target", "10", "10", "--json", "/dev/stdout"],
+            "paratrooper: error: --json: cannot be the standard output ('/dev/stdout'), where the report goes: "
+            "give a file",
+        ),
+        # the progress and the messages go there: the JSON began with a progress line
+        (
+            ["dispersion", "--vary", "wind-x=normal:2:1", "--drag-law", "vector", "--json", "/dev/stderr"],
+            "paratrooper: error: --json: cannot be the standard error ('/dev/stderr'), where the progress and "
+            "messages go: give a file",
+        ),
+    ],
+    ids=["guide stdout", "dispersion stderr"],
+)
+def test_an_output_onto_the_reports_own_stream_is_refused_before_any_work(subprocess_env, tmp_path, args, message):
+    with open(tmp_path / "out.txt", "w") as out, open(tmp_path / "err.txt", "w") as err:
+        proc = subprocess.run(
+            [sys.executable, "-m", "paratrooper", *args], stdout=out, stderr=err, env=subprocess_env, cwd=tmp_path
+        )
+    assert proc.returncode == 2
+    assert (tmp_path / "err.txt").read_text() == message + "\n"
+    assert (tmp_path / "out.txt").read_text() == ""
+
+
+def test_dev_null_takes_an_output_whatever_the_streams_are(subprocess_env, tmp_path):
+    # the report's streams sent to /dev/null too are no reason to refuse it
+    with open(os.devnull, "w") as null:
+        proc = subprocess.run(
+            [sys.executable, "-m", "paratrooper", "size", "--descent-rate", "5", "--json", os.devnull],
+            stdout=null, stderr=null, env=subprocess_env, cwd=tmp_path,
+        )  # fmt: skip
+    assert proc.returncode == 0
 
 
 @pytest.mark.parametrize("round_", range(20))  # a race: one round in three lost it when the probe touched the file

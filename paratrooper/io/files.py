@@ -296,9 +296,26 @@ def _identity(path: Path) -> tuple[str, tuple[int, int] | None]:
 
 
 def _standard_output() -> tuple[int, int] | None:
+    return _identity_of(sys.stdout)
+
+
+def _standard_error() -> tuple[int, int] | None:
+    return _identity_of(sys.stderr)
+
+
+def _identity_of(stream: Any) -> tuple[int, int] | None:
+    """The device and inode a standard stream writes to, or None (a stream without a descriptor: a test's capture)."""
     try:
-        st = os.fstat(sys.stdout.fileno())
+        st = os.fstat(stream.fileno())
     except (OSError, ValueError, AttributeError):
+        return None
+    return st.st_dev, st.st_ino
+
+
+def _identity_of_null() -> tuple[int, int] | None:
+    try:
+        st = os.stat(os.devnull)
+    except OSError:
         return None
     return st.st_dev, st.st_ino
 
@@ -334,8 +351,21 @@ def _check_one(option: str, given: str | Path, stdout_ok: bool = True) -> Target
     if st is not None:
         if stat.S_ISDIR(st.st_mode):
             raise ParameterError(option, f"{name} is a folder, expected a file path")
-        if stdout_ok and (st.st_dev, st.st_ino) == _standard_output():  # /dev/stdout, /dev/fd/1: as '-'
-            return Target(option, None, True)
+        identity = (st.st_dev, st.st_ino)
+        # /dev/null takes anything, whoever else writes to it
+        if identity != _identity_of_null():
+            if identity == _standard_output():
+                if stdout_ok:  # /dev/stdout, /dev/fd/1: as '-'
+                    return Target(option, None, True)
+                # written by its name, it was interleaved with the report printed there (guide --json /dev/stdout)
+                raise ParameterError(
+                    option, f"cannot be the standard output ({name}), where the report goes: give a file"
+                )
+            if identity == _standard_error():
+                # the progress and the messages go there: a JSON began with a progress line
+                raise ParameterError(
+                    option, f"cannot be the standard error ({name}), where the progress and messages go: give a file"
+                )
         stream = stat.S_ISCHR(st.st_mode) or stat.S_ISFIFO(st.st_mode) or stat.S_ISSOCK(st.st_mode)
         if stream or (stat.S_ISREG(st.st_mode) and _open_descriptor(text, path)):
             # written by the name given (a pipe behind /dev/stdout has no other), never renamed over
