@@ -319,7 +319,8 @@ def test_a_straight_flights_headings_are_printed_from_0_to_below_360_and_its_rat
 
     monkeypatch.setattr(guidance, "guide", straight)
     out = tmp_path / "g.json"
-    assert main(["guide", "--open-altitude", "300", "--target", "5000", "0", "--json", str(out)]) == 0
+    # 5 km is out of the MC-6's reach from 300 m: the flight goes straight toward it, and the run exits 1
+    assert main(["guide", "--open-altitude", "300", "--target", "5000", "0", "--json", str(out)]) == 1
     # the JSON's landing heading is a compass heading too (it wrote -93.03 for 266.97)
     assert json.loads(out.read_text())["landing"]["heading"] == pytest.approx(360.0 - 2e-9, abs=1e-12)
     lines = [line for line in capsys.readouterr().out.splitlines() if not line.startswith("wrote ")]

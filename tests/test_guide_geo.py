@@ -79,8 +79,11 @@ def run_cli(argv, folder, capsys):
     return status, out
 
 
-def fly(tmp_path_factory, name, argv):
-    """Run the command line once for a module's tests: its output folder and what it printed."""
+def fly(tmp_path_factory, name, argv, status=0):
+    """Run the command line once for a module's tests: its output folder and what it printed.
+
+    `status` is the exit status the run must end with: 1 for a target out of reach.
+    """
     import contextlib
     import io
 
@@ -88,8 +91,8 @@ def fly(tmp_path_factory, name, argv):
     gekko = tmp_path_factory.mktemp(f"gekko_{name}")
     out = io.StringIO()
     with contextlib.redirect_stdout(out):
-        status, _ = run_cli(argv(folder), gekko, None)
-    assert status == 0
+        ended, _ = run_cli(argv(folder), gekko, None)
+    assert ended == status
     return folder, out.getvalue()
 
 
@@ -102,7 +105,7 @@ def reached(tmp_path_factory):
 @pytest.fixture(scope="module")
 def missed(tmp_path_factory):
     """A guided flight to a target beyond the reachable area."""
-    return fly(tmp_path_factory, "missed", lambda folder: geo_argv(OUT_OF_REACH, folder))
+    return fly(tmp_path_factory, "missed", lambda folder: geo_argv(OUT_OF_REACH, folder), status=1)
 
 
 def features(folder, kind):

@@ -86,7 +86,7 @@ def test_plan_takes_one_output_on_the_standard_output(cli, tmp_path):
 def test_plan_without_a_drop_zone(cli, tmp_path):
     args = [*BASE, "--airspeed", "50", "--max-ground-wind", "2", "--jumpers", "2", "--json", "p.json"]
     proc = cli([*args, "--geojson", "p.geojson"])
-    assert proc.returncode == 0, proc.stderr
+    assert proc.returncode == 1, proc.stderr  # NO-GO: its outputs written, and `plan ... && drop` does not drop
     assert "from true airspeed 50 m/s" in proc.stdout
     assert "NO-GO: ground wind 3.606 m/s <= 2 (fails)" in proc.stdout.splitlines()
     data = strict_json(tmp_path / "p.json")

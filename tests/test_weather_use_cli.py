@@ -456,3 +456,15 @@ def test_an_airspeed_is_turned_into_a_ground_speed_in_the_weathers_wind(tmp_path
     line = next(x for x in text.splitlines() if x.startswith("aircraft: "))
     assert "the jumper leaves at 45.00 m/s through the air" in line
     assert "ground speed 45.00 m/s" not in line
+
+
+@pytest.mark.parametrize(("limit", "status"), [("0.01", 1), ("100", 0)])
+def test_a_sweep_with_no_go_at_every_time_exits_1(tmp_path, capsys, ensemble, limit, status):
+    # each time planned, its outputs written: a NO-GO at every time is the answer `plan ... && drop` must not pass
+    out = tmp_path / "sweep.json"
+    args = ["plan", *JUMP, "--target-at", "45.1", "7.1", "--altitude", "2500", "--ground-elevation", "300"]
+    args += ["--weather", ensemble, "--times", "2021-06-01T06:00Z", "2021-06-01T09:00Z", "--every", "3h"]
+    code, text, err = run([*args, "--max-ground-wind", limit, "--json", out, "--quiet"], capsys)
+    assert code == status, err
+    decisions = [r["decision"] for r in json.loads(out.read_text())["sweep"]]
+    assert decisions == (["NO-GO", "NO-GO"] if status else ["GO", "GO"])

@@ -19,6 +19,7 @@ from typing import Any
 from paratrooper.angles import compass
 from paratrooper.cli.geo import add_target_at, check_one_target, check_target_at, local_target
 from paratrooper.cli.options import (
+    EXIT_NO_GO,
     EXIT_OK,
     GLIDE_OPTION_NAMES,
     add_canopy_options,
@@ -572,7 +573,7 @@ def _fly(args: argparse.Namespace, targets: dict[str, Any], frame: Any, executor
 
         for path in save_guidance_figures(result, args.figures, area, fmt=args.figure_format, option="--figures"):
             announce(path)
-    return EXIT_OK
+    return EXIT_NO_GO if result is not None and not result.reachable else EXIT_OK
 
 
 @contextlib.contextmanager

@@ -29,6 +29,10 @@ if TYPE_CHECKING:
 #: returns it for any stop, and ``main`` gives 128 + the signal's number: 130 Ctrl-C, 143 SIGTERM,
 #: 129 SIGHUP), 141 a closed standard output (128 + SIGPIPE).
 EXIT_OK, EXIT_SOLVE, EXIT_USAGE, EXIT_INTERRUPTED, EXIT_PIPE = 0, 1, 2, 130, 141
+#: The exit status of a run that did its work and whose answer is not to go: a NO-GO plan, a sweep with no GO
+#: time, a target out of the canopy's reach. 1, as a failed solve's: ``paratrooper plan ... && drop`` must not
+#: drop (a NO-GO plan exited 0).
+EXIT_NO_GO = EXIT_SOLVE
 
 
 @functools.cache

@@ -20,6 +20,7 @@ from typing import Any
 from paratrooper.cli.geo import check_installed, with_geographic, write_geo, write_text
 from paratrooper.cli.options import (
     EXIT_INTERRUPTED,
+    EXIT_NO_GO,
     EXIT_OK,
     Spelled,
     add_jump_options,
@@ -504,7 +505,7 @@ def _run_drop(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[st
     t = plan.target
     title = f"drop plan: target {t.lat:.5f}, {t.lon:.5f}, track {plan.heading:g}°"
     _write_outputs(plan, args, targets, "paratrooper plan", title, weather=args)
-    return EXIT_OK
+    return EXIT_NO_GO if plan.decision == "NO-GO" else EXIT_OK
 
 
 def _write_outputs(
@@ -621,7 +622,8 @@ def _run_sweep(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[s
     t = sweep.plans[0].target
     title = f"drop plan from {times[0]} to {times[-1]}: target {t.lat:.5f}, {t.lon:.5f}"
     write_geo(features, args, targets, "paratrooper plan sweep", out, title=title)
-    return EXIT_OK
+    decisions = {plan.decision for plan in sweep.plans}
+    return EXIT_NO_GO if decisions == {"NO-GO"} else EXIT_OK  # a window at any time is one to take
 
 
 def sweep_text(sweep: Any) -> str:
