@@ -290,8 +290,17 @@ _POSITIVE = (
     "free_end_first",
     "settled_first",
     "settled_step",
+    "sharp_first",
 )
-_NON_NEGATIVE = ("table_fit_freefall", "table_fit_open", "table_smooth_error", "row_stretch", "settled_after")
+_NON_NEGATIVE = (
+    "table_fit_freefall",
+    "table_fit_open",
+    "table_smooth_error",
+    "row_stretch",
+    "settled_after",
+    "sharp_bend_freefall",
+    "sharp_bend_open",
+)
 
 
 @dataclass(frozen=True)
@@ -457,6 +466,31 @@ class Settings:
         no element beside it becomes more than ``1 + row_stretch`` times as
         long as it was (:func:`paratrooper.gekko.grid.with_marks`), instead
         of splitting an element in two [-]. 0 adds a point at every row.
+    sharp_bend_freefall, sharp_bend_open, sharp_first, sharp_growth : float
+        Under a table solved on its rows (``table_rows``), a row bends
+        sharply for a phase when the change of the wind's slope with
+        altitude there [1/s] times the phase's time constant ``v_t/g`` [s]
+        is more than `sharp_bend_freefall` in free fall, `sharp_bend_open`
+        under the vector law's open canopy [-] (0: no row does). That
+        product is the transient of the air-relative velocity the bend
+        starts, as a fraction of ``v_t``. After such a row the elements
+        start again from `sharp_first` of ``v_t/g`` and grow by
+        `sharp_growth` (under the open canopy until `settled_after` time
+        constants, then by `settled_growth`), as after an event, instead
+        of a grid point at the row alone (free fall) or ``row_first``
+        and ``row_growth`` (the canopy). ``fast`` takes 0.1 and 0.02 with
+        0.3 and 1.5. Measured against scipy on a jump from 4000 m (pull at
+        1200 m, constant air) under a five-row table of layers 160 to
+        570 m, winds to 28 m/s and 0.27 1/s of shear in free fall (a bend
+        of 2.0 there): 236 mm off with a point at each row alone (30 mm
+        with half the winds, 3.1 mm with a quarter), 0.63 mm on 31 points
+        instead of 24 (0.30 mm, 0.22 mm); over 48 random tables of 3 to 8
+        rows (layers at least 50 or 150 m, winds of ±30 m/s) at most
+        2.2 mm instead of 99 mm, 7 to 9 points more. A sounding's bends
+        (``examples/sounding.csv``: at most 0.01 in free fall and under
+        the canopy) take no point more; the tests' rough 50-row table to
+        6 km 98 points instead of 76 (2.5e-5 m from scipy instead of
+        1.0e-4 m, 21 % more time).
     free_end_first : float
         The first element of such a phase, as a fraction of the start's time
         constant [-]. Measured on the ISA jump's free fall to 1500 m against
@@ -525,6 +559,10 @@ class Settings:
     row_first: float = 1.0
     row_growth: float = 8.0
     row_stretch: float = 0.0
+    sharp_bend_freefall: float = 0.0
+    sharp_bend_open: float = 0.0
+    sharp_first: float = 0.3
+    sharp_growth: float = 1.5
     free_end_first: float = 0.3
     settled_first: float = 0.2
     settled_after: float = 2.0
@@ -565,7 +603,8 @@ class Settings:
             check_number(name, getattr(self, name), "-", low=0.0, high=1e6)
         for name in _NON_NEGATIVE:  # 0 turns the refinement off
             check_number(name, getattr(self, name), "-", low=0.0, low_inclusive=True, high=1e6)
-        for name in ("row_growth", "settled_growth"):  # under 1 the elements shrink for ever, as Elements' growth
+        # under 1 the elements shrink for ever, as Elements' growth
+        for name in ("row_growth", "settled_growth", "sharp_growth"):
             check_number(name, getattr(self, name), "-", low=1.0, low_inclusive=True, high=100.0)
 
     def gekko_options(self, max_time: float, max_iter: int) -> GekkoOptions:
@@ -610,7 +649,8 @@ ACCURATE = Settings(name="accurate")
 #: that changes with height the long elements were up to 1 m off (a table's
 #: kinks, a log profile's curvature), so under a profile the elements and
 #: pieces are accurate's; a table of at most 50 bends over the jump has a grid
-#: point at each row its path crosses (``table_rows``), a longer one free-end
+#: point at each row its path crosses (``table_rows``), its elements refined after a row
+#: that bends sharply for the phase (``sharp_bend_*``), a longer one free-end
 #: pieces on elements that follow its bends (``table_fit_*``). Outputs only at the grid points; RTOL 1e-8 moved the landing
 #: by under 1e-6 m and took a quarter less time. A phase that only an altitude
 #: can end is solved with a free end time (four solves of the ISA jump became
@@ -638,6 +678,8 @@ FAST = Settings(
     settled_after=3.0,
     settled_growth=8.0,
     row_stretch=0.35,
+    sharp_bend_freefall=0.1,
+    sharp_bend_open=0.02,
 )
 
 #: The 2021 report's discretisation: one model on the uniform output grid, the

@@ -55,7 +55,7 @@ from paratrooper.physics.drag import steady_speed
 from paratrooper.physics.gravity import gravity_at
 from paratrooper.physics.predict import PredictedPath, predict_crossings, predict_path, wind_error_effect
 from paratrooper.physics.state import State
-from paratrooper.physics.wind import table_kinks, wind_at
+from paratrooper.physics.wind import table_bends, table_kinks, wind_at
 from paratrooper.scenario.jump import Jump
 from paratrooper.scenario.results import COLUMNS, Event, JumpResult, Landing, Opening, SolverInfo
 from paratrooper.validation import MAX_GRID_POINTS, check_kind, check_runner, shown
@@ -942,7 +942,11 @@ def _row_grid(
     vector law's open canopy the elements after each start again from the
     settings' ``row_first`` of the descent's time constant ``v_t/g`` and
     grow by ``row_growth``, for the transient of the air-relative velocity
-    that the wind's change of slope starts.
+    that the wind's change of slope starts. After a row that bends sharply
+    for the phase (:func:`_sharp_rows`) they start again, in free fall too,
+    from ``sharp_first`` of ``v_t/g`` and grow by ``sharp_growth`` (under
+    the open canopy until ``settled_after`` time constants, then by
+    ``settled_growth``), as after an event.
     """
     jump, settings = run.jump, run.settings
     settles = _settles(jump, law)
@@ -963,22 +967,66 @@ def _row_grid(
     crossed = sorted((float(t), float(h)) for t, h in zip(times[1:], inside, strict=True) if h > level)
     crossed = [(t, h) for t, h in crossed if start.t + ROW_GAP < t < end - ROW_GAP]
     marks = [t for t, _ in crossed]
+    sharp = _sharp_rows(jump, settings, settles, settle, [h for _, h in crossed])
     if not settles:
         # elements of at most `longest`, growing by `growth`, already follow the free fall's
-        # settling (v_t/g of 5 s and more): a point at each row is all the table needs
-        time = with_marks(refined_times(start.t, end, first, longest, growth), marks, settings.row_stretch)
+        # settling (v_t/g of 5 s and more): a point at each row is all the table needs, but
+        # after a sharp bend the air-relative velocity's transient is refined as after an event
+        restarts = [t for (t, _), s in zip(crossed, sharp, strict=True) if s]
+        bounds = [start.t, *restarts, end]
+        parts = [refined_times(start.t, bounds[1], first, longest, growth)]
+        for a, b in itertools.pairwise(bounds[1:]):
+            parts.append(refined_times(a, b, settings.sharp_first * settle, longest, settings.sharp_growth))
+        others = [t for (t, _), s in zip(crossed, sharp, strict=True) if not s]
+        time = with_marks(np.unique(np.concatenate(parts)), others, settings.row_stretch)
     else:
         bounds = [start.t, *marks, end]
         parts = [_settling_times(run, law, start, bounds[1], first, settings.settled_step, growth)]
-        for a, b in itertools.pairwise(bounds[1:]):
+        for a, b, s in zip(bounds[1:-1], bounds[2:], sharp, strict=True):
             # the air-relative velocity settles to the wind's new slope with the descent's time constant
-            parts.append(refined_times(a, b, settings.row_first * settle, settings.settled_step, settings.row_growth))
+            if s:
+                parts.append(
+                    refined_times(
+                        a,
+                        b,
+                        settings.sharp_first * settle,
+                        settings.settled_step,
+                        settings.sharp_growth,
+                        settings.settled_after * settle,
+                        settings.settled_growth,
+                    )
+                )
+            else:
+                parts.append(
+                    refined_times(a, b, settings.row_first * settle, settings.settled_step, settings.row_growth)
+                )
         time = np.unique(np.concatenate(parts))
     # each element lies in one layer of the table, between the rows crossed before and after it
     edges = np.array([start.y, *(h for _, h in crossed), level])
     middles = 0.5 * (edges[:-1] + edges[1:])
     layers = middles[np.searchsorted(np.asarray(marks, dtype=float), time, side="right")]
     return time, level, pieces, layers
+
+
+def _sharp_rows(jump: Jump, settings: Settings, settles: bool, settle: float, crossed: list[float]) -> list[bool]:
+    """Whether each of the table's rows at the altitudes `crossed` [m] bends sharply for the phase's elements.
+
+    A row bends sharply when the change of the wind's slope there
+    (:func:`paratrooper.physics.wind.table_bends`) times the phase's time
+    constant `settle` (``v_t/g``) [s] is more than the settings'
+    ``sharp_bend_open`` (a descent that settles, `settles`) or
+    ``sharp_bend_freefall`` (0: none is). That product is the transient
+    of the air-relative velocity that the bend starts, as a fraction of
+    ``v_t``: the wind as the jumper meets it changes its rate by the change
+    of slope times the descent rate, which the drag answers within
+    ``v_t/g``. A row of an atmosphere table's alone bends nothing.
+    """
+    bound = settings.sharp_bend_open if settles else settings.sharp_bend_freefall
+    bends = table_bends(jump.wind)
+    if bound <= 0.0 or bends is None:
+        return [False] * len(crossed)
+    change = dict(zip(bends[0].tolist(), bends[1].tolist(), strict=True))
+    return [change.get(h, 0.0) * settle > bound for h in crossed]
 
 
 def _fit_grid(

@@ -100,6 +100,7 @@ __all__ = [
     "hinge",
     "project_quadratic",
     "read_wind_table",
+    "table_bends",
     "table_kinks",
     "wind_at",
 ]
@@ -1220,11 +1221,26 @@ def table_kinks(wind: Wind) -> np.ndarray | None:
     Between two of them the table's wind is a straight line in altitude
     (:meth:`WindTable.slopes`), outside them constant.
     """
+    bends = table_bends(wind)
+    return None if bends is None else bends[0]
+
+
+def table_bends(wind: Wind) -> tuple[np.ndarray, np.ndarray] | None:
+    """The rows where a wind table (scaled and veered or not) bends, and how much; None for any other wind.
+
+    Returns
+    -------
+    (numpy.ndarray, numpy.ndarray) or None
+        The altitudes of :func:`table_kinks` [m] and, at each, the change of
+        the wind's slope with altitude, both components together
+        (``hypot(Δs_x, Δs_z)`` of :meth:`WindTable.slopes`) [1/s].
+    """
     table = wind.effective if isinstance(wind, VeeredWind) else wind
     if not isinstance(table, WindTable):
         return None
     knots, dx, dz = table.slopes()
-    return np.asarray(knots[(dx != 0.0) | (dz != 0.0)], dtype=float)
+    bends = (dx != 0.0) | (dz != 0.0)
+    return np.asarray(knots[bends], dtype=float), np.hypot(dx, dz)[bends]
 
 
 class Windy(Protocol):

@@ -646,7 +646,9 @@ def run_dispersion(
         The samples' numerical fidelity (:class:`paratrooper.Numerics`); None
         (default) keeps the base jump's. ``fast`` only resolves the events
         and the landing, which is all a sample keeps: its landings agree with
-        ``accurate`` to 0.35 mm and it runs about eleven times faster
+        ``accurate`` to 0.35 mm in uniform winds, profiles and soundings
+        (under short tables of strong shear ``fast`` was within 2.2 mm of
+        scipy and ``accurate`` up to 1.2 cm, ``docs/wind_tables.md``) and it runs about eleven times faster
         (``scripts/benchmark_dispersion.py``). At ``fast`` every sample's
         solves start from the first valid sample's solutions (warm starts,
         :func:`paratrooper.gekko.simulation.warm_starts`), the same whatever

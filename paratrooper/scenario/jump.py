@@ -97,8 +97,10 @@ class Numerics:
         and the landing matter (a dispersion): the same nodes, elements up
         to 20 s in a uniform wind, each phase in one solve (a free fall in
         120-s pieces), and output samples only at the grid points; its
-        landings agree with ``"accurate"`` to 0.35 mm (measured, see the
-        Validation page of the documentation). ``"report"`` reproduces the 2021
+        landings agree with ``"accurate"`` to 0.35 mm in uniform winds,
+        profiles and soundings (under short tables of strong shear ``"fast"``
+        was within 2.2 mm of scipy and ``"accurate"`` up to 1.2 cm;
+        measured, see the Validation page of the documentation). ``"report"`` reproduces the 2021
         report's discretisation (one uniform grid, the drag array stepping
         inside an interval, 2 nodes) and therefore its printed numbers.
     output_step : float
