@@ -64,3 +64,30 @@ def test_a_dispersions_json_over_its_base_jumps_wind_table_is_refused(day, tmp_p
     assert table.read_bytes() == before
     dispersion_json(result, path=tmp_path / "d.json")  # another file is written
     assert (tmp_path / "d.json").stat().st_size > 0
+
+
+def test_the_jumps_files_are_where_they_were_read_whatever_folder_the_process_moves_to(tmp_path, monkeypatch):
+    # measured before: after os.chdir, write_jump(jump, '../sounding.csv') replaced the sounding, and a
+    # sounding.csv of the new folder was refused as the jump's
+    for name in ("windy.toml", "sounding.csv"):
+        shutil.copy(EXAMPLES / name, tmp_path / name)
+    monkeypatch.chdir(tmp_path)
+    jump = load_jump("windy.toml")
+    (tmp_path / "elsewhere").mkdir()
+    monkeypatch.chdir(tmp_path / "elsewhere")
+    before = (tmp_path / "sounding.csv").read_bytes()
+    with pytest.raises(ParameterError, match="is the input file of the jump's wind"):
+        write_jump(jump, "../sounding.csv")
+    assert (tmp_path / "sounding.csv").read_bytes() == before
+    write_jump(jump, "sounding.csv")  # another file of the same name, in the folder moved to
+    assert (tmp_path / "elsewhere" / "sounding.csv").read_text().startswith("altitude")
+
+
+def test_a_scaled_tables_file_is_the_jumps_too(day):
+    import dataclasses
+
+    from paratrooper.physics.wind import VeeredWind
+
+    folder, jump, _ = day
+    scaled = dataclasses.replace(jump, wind=VeeredWind(jump.wind, 1.2, 10.0))
+    assert list(jump_inputs(scaled).values()) == list(jump_inputs(jump).values())

@@ -89,6 +89,15 @@ def decoded(data: bytes, path: str | Path, parameter: str, encoding: str = "utf-
         ) from None
 
 
+def file_origin(path: str | os.PathLike[str]) -> str:
+    """The absolute path of a file read now: where it is whatever folder the process moves to later.
+
+    A table keeps it beside the name it was given (its ``source``), so that no output
+    is written over it from another folder (``../sounding.csv`` after ``os.chdir``).
+    """
+    return os.path.abspath(os.fspath(path))
+
+
 def table_lines(text: str) -> list[tuple[int, list[str]]]:
     """The cells of each line of a CSV table's `text` that holds a header or a row, with its number.
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import bisect
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
 import numpy as np
@@ -773,6 +773,9 @@ class TabulatedAtmosphere:
     pressures: tuple[float, ...]
     densities: tuple[float, ...]
     source: str | None = None
+    #: The file read, as an absolute path when it was read (see :attr:`WindTable.origin
+    #: <paratrooper.physics.wind.WindTable.origin>`), or None. No part of the table's value.
+    origin: str | None = field(default=None, compare=False, repr=False)
 
     #: The ``atmosphere`` parameter's name for this kind.
     kind: ClassVar[str] = "table"
@@ -1059,7 +1062,7 @@ def read_atmosphere_table(path: Any) -> TabulatedAtmosphere:
     """
     from pathlib import Path
 
-    from paratrooper.io.files import check_row_width, read_text, table_lines, unique_columns
+    from paratrooper.io.files import check_row_width, file_origin, read_text, table_lines, unique_columns
 
     path = Path(path)
     where = repr(str(path))
@@ -1081,7 +1084,7 @@ def read_atmosphere_table(path: Any) -> TabulatedAtmosphere:
             cell = row[header.index(name)]
             columns[name].append(check_cell("atmosphere_table", cell, name, number, where))
     h, t, p, rho = (tuple(columns[name]) for name in names)
-    return TabulatedAtmosphere(h, t, p, rho, source=str(path))
+    return TabulatedAtmosphere(h, t, p, rho, source=str(path), origin=file_origin(path))
 
 
 #: An atmosphere: constant density, the standard atmosphere, or a table.

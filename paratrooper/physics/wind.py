@@ -663,6 +663,10 @@ class WindTable(Wind):
     wind_x: tuple[float, ...]
     wind_z: tuple[float, ...]
     source: str | None = None
+    #: The file read, as an absolute path when it was read (:func:`paratrooper.io.files.file_origin`), or None:
+    #: the file no output may be written over (:func:`paratrooper.scenario.jump.jump_inputs`) wherever the
+    #: process has moved since. No part of the table's value.
+    origin: str | None = field(default=None, compare=False, repr=False)
 
     def __post_init__(self) -> None:
         where = source_where(self.source)
@@ -830,7 +834,7 @@ class WindTable(Wind):
         scale, angle = _turn(scale, angle)
         wx, wz = _rotate(scale, angle, self._arrays[1], self._arrays[2])
         try:
-            return WindTable(self.altitude, tuple(wx), tuple(wz), self.source)
+            return WindTable(self.altitude, tuple(wx), tuple(wz), self.source, self.origin)
         except ParameterError as exc:  # the scale's fault, not the table's columns
             raise ParameterError("scale", f"{scale:g} takes the table's winds out of range: {exc.message}") from None
 
@@ -1143,7 +1147,7 @@ def read_wind_table(path: str | Path, heading: float | None = None, *, on_map: b
         :data:`~paratrooper.validation.MAX_WIND_ROWS` rows, or the altitudes
         are not strictly increasing.
     """
-    from paratrooper.io.files import check_name, check_row_width, read_text, table_lines, unique_columns
+    from paratrooper.io.files import check_name, check_row_width, file_origin, read_text, table_lines, unique_columns
 
     # None and bytes were pathlib's TypeError, naming nothing: read_track's rule
     check_name("path", path, "a file name")
@@ -1190,7 +1194,9 @@ def read_wind_table(path: str | Path, heading: float | None = None, *, on_map: b
     if has_components:
         if heading is not None and not on_map:
             raise ParameterError("heading", "applies to a speed,direction wind table only; this table has components")
-        return WindTable(tuple(table["altitude"]), tuple(table["wind_x"]), tuple(table["wind_z"]), str(path))
+        return WindTable(
+            tuple(table["altitude"]), tuple(table["wind_x"]), tuple(table["wind_z"]), str(path), file_origin(path)
+        )
     if heading is None:
         raise ParameterError("heading", f"is needed to turn the speed,direction table {where} into x and z components")
     heading = check_heading("heading", heading)
@@ -1205,7 +1211,7 @@ def read_wind_table(path: str | Path, heading: float | None = None, *, on_map: b
                 f"has {values[first]:g}",
             )
     wind_x, wind_z = components(speed, direction, heading)
-    return WindTable(tuple(table["altitude"]), tuple(wind_x), tuple(wind_z), str(path))
+    return WindTable(tuple(table["altitude"]), tuple(wind_x), tuple(wind_z), str(path), file_origin(path))
 
 
 def components(speed: Any, direction: Any, heading: float) -> tuple[np.ndarray, np.ndarray]:

@@ -967,8 +967,11 @@ def jump_inputs(jump: Jump) -> dict[str, str]:
     (:func:`paratrooper.io.files.write_output`): a result's CSV written
     to its own wind table's name replaced the sounding.
     """
-    files = {"file of the jump's wind": getattr(jump.wind, "source", None)}
-    files["file of the jump's air"] = getattr(jump.air, "source", None)
+    wind = jump.wind.wind if isinstance(jump.wind, VeeredWind) else jump.wind
+    files = {}
+    for what, table in (("file of the jump's wind", wind), ("file of the jump's air", jump.air)):
+        # where the file was when it was read: a name relative to a folder the process has left names another
+        files[what] = getattr(table, "origin", None) or getattr(table, "source", None)
     return {what: path for what, path in files.items() if isinstance(path, str) and path}
 
 

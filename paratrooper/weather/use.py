@@ -35,6 +35,7 @@ from pathlib import Path
 from typing import Any
 
 from paratrooper.errors import ParameterError
+from paratrooper.io.files import file_origin
 from paratrooper.physics.atmosphere import TabulatedAtmosphere
 from paratrooper.physics.wind import MAX_HELD_BELOW, WindTable, components, held_below
 from paratrooper.validation import check_heading, check_kind, check_limited
@@ -93,7 +94,8 @@ def profile_wind(profile: Profile, heading: float, ground: float | None = None) 
     altitude, wx, wz = list(profile.altitude), [float(v) for v in x], [float(v) for v in z]
     if ground is not None and ground < altitude[0]:
         altitude, wx, wz = [ground, *altitude], [wx[0], *wx], [wz[0], *wz]
-    return WindTable(tuple(altitude), tuple(wx), tuple(wz), profile.source or None)
+    origin = file_origin(profile.source) if profile.source else None
+    return WindTable(tuple(altitude), tuple(wx), tuple(wz), profile.source or None, origin)
 
 
 def check_ground(profile: Profile, ground: float) -> None:
@@ -127,8 +129,9 @@ def ground_note(profile: Profile, ground: float) -> str | None:
 
 def profile_atmosphere(profile: Profile) -> TabulatedAtmosphere:
     """The profile's altitude, temperature, pressure and density as an atmosphere table."""
+    origin = file_origin(profile.source) if profile.source else None
     return TabulatedAtmosphere(
-        profile.altitude, profile.temperature, profile.pressure, profile.density, profile.source or None
+        profile.altitude, profile.temperature, profile.pressure, profile.density, profile.source or None, origin
     )
 
 
