@@ -124,7 +124,7 @@ def test_a_band_height_of_too_few_fixes_a_band_is_refused_with_the_least_allowed
     with pytest.raises(ParameterError) as info:
         check_band_height(track, 0.0, 60.0, 79.0)
     assert str(info.value) == (
-        "band_height: must be at least 80 m for this free fall (301 fixes over 1200 m): a band's wind needs "
+        "band_height: must be at least 80 m for this free fall (301 fixes over 1200 m): each band's wind needs "
         "20 fixes, got 79 m"
     )
 
@@ -144,7 +144,7 @@ def test_the_least_band_height_counts_the_fixes_left_by_the_holdout(tmp_path):
     with pytest.raises(ParameterError) as info:
         check_band_height(band_log(tmp_path, 301), 0.0, 60.0, 80.0, holdout=30.0)
     assert str(info.value) == (
-        "band_height: must be at least 86 m for this free fall (151 fixes over 600 m): a band's wind needs "
+        "band_height: must be at least 86 m for this free fall (151 fixes over 600 m): each band's wind needs "
         "20 fixes, got 80 m"
     )
 
@@ -162,19 +162,35 @@ def test_a_band_just_under_the_free_falls_height_makes_two(tmp_path):
     assert check_band_height(band_log(tmp_path, 301), 0.0, 60.0, 1199.0) is None
 
 
-def test_a_band_left_empty_by_a_recording_gap_is_refused(tmp_path):
-    # 301 fixes 4 m apart over 1200 m, 111 of them (3080-3520 m) lost to a gap: 190 fixes, enough for four
-    # 300-m bands on average (nine at most), but the band from 3100 to 3400 m holds none
+def gapped_log(tmp_path, kept):
+    """:func:`band_log`'s 301 fixes 4 m apart over 1200 m, only the fixes `kept` (the rest lost to a gap)."""
     columns = fixes(301)
-    kept = np.r_[0:120, 231:301]
     path = tmp_path / "log.csv"
     path.write_text(format_flysight(**{k: v[kept] for k, v in columns.items()}), encoding="utf-8")
-    track = read_track(path)
+    return read_track(path)
+
+
+def test_a_band_left_empty_by_a_recording_gap_asks_for_taller_bands(tmp_path):
+    # 111 of the fixes (3080-3520 m) lost to a gap: 190 fixes, enough for four 300-m bands on average (nine at
+    # most), but the band from 3100 to 3400 m holds none; two 600-m bands hold 70 and 120
+    track = gapped_log(tmp_path, np.r_[0:120, 231:301])
     with pytest.raises(ParameterError) as info:
         check_band_height(track, 0.0, 60.0, 300.0)
     assert str(info.value) == (
-        "band_height: leaves the band from 3100 to 3400 m of this free fall with 0 fixes (a recording gap?), "
-        "where a band's wind needs 20: fit no banded wind, got 300 m"
+        "band_height: must be at least 600 m for this free fall (190 fixes over 1200 m): each band's wind needs "
+        "20 fixes, got 300 m"
+    )
+    assert check_band_height(track, 0.0, 60.0, 600.0) is None
+
+
+def test_a_gap_no_band_height_can_bridge_is_no_banded_wind(tmp_path):
+    # 60 fixes from 4000 to 3764 m, a gap, 11 from 2840 to 2800 m: two 600-m bands hold 60 and 11
+    track = gapped_log(tmp_path, np.r_[0:60, 290:301])
+    with pytest.raises(ParameterError) as info:
+        check_band_height(track, 0.0, 60.0, 300.0)
+    assert str(info.value) == (
+        "band_height: leaves the band from 3100 to 3400 m of this free fall with 0 fixes, and two bands already "
+        "leave one with fewer than 20 (a recording gap in the free fall): fit no banded wind, got 300 m"
     )
     height, why = default_bands(track, 0.0, 60.0)  # the default goes without, saying why
     assert height is None

@@ -222,7 +222,7 @@ def test_a_band_height_of_too_few_fixes_is_refused_before_the_fit(tmp_path, caps
     line = one_line(err)
     assert re.fullmatch(
         r"paratrooper: error: --band-height: must be at least \d+ m for this free fall \(\d+ fixes over \d+ m\): "
-        r"a band's wind needs 20 fixes, got 10 m",
+        r"each band's wind needs 20 fixes, got 10 m",
         line,
     ), line
     assert "free fall from exit" not in out

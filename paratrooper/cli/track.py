@@ -105,8 +105,8 @@ def phase_table(phases) -> list[str]:
         f"free fall {phases.freefall_time:.1f} s, peak vertical speed {peak.vertical_speed:.1f} m/s "
         f"at t = {peak.t:.1f} s, {peak.altitude:.0f} m"
         + (
-            f" (the fastest fix, beside a recording gap from {peak.earliest:.1f} to {peak.latest:.1f} s: "
-            "the peak may be in it)"
+            f" (the fastest fix seen; the recording gap from {peak.earliest:.1f} to {peak.latest:.1f} s "
+            "may hide a faster one)"
             if peak.status == "at_gap"
             else ""
         ),

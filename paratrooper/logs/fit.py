@@ -1690,6 +1690,11 @@ def _knots(altitude: np.ndarray, band_height: float) -> list[float]:
     return [float(v) for v in 0.5 * (edges[:-1] + edges[1:])]
 
 
+def _band_counts(altitude: np.ndarray, band_height: float) -> np.ndarray:
+    """The fitted fixes in each band of `band_height` [m] (:func:`_band_edges`), from the bottom up."""
+    return np.histogram(altitude, _band_edges(altitude, band_height))[0]
+
+
 def _band_edges(altitude: np.ndarray, band_height: float) -> np.ndarray:
     """The edges of the bands over the fitted altitudes [m], from the bottom up (:func:`band_count` bands)."""
     low, high = float(np.min(altitude)), float(np.max(altitude))
@@ -1761,23 +1766,26 @@ def check_band_height(track: Track, t_start: float, t_end: float, band_height: f
             f"must be under the {span:.0f} m the fitted free fall spans (one band is no banded wind), "
             f"got {band_height:g} m",
         )
-    if bands > most:
-        raise ParameterError(
-            "band_height",
-            f"must be at least {math.ceil(span / most):.0f} m for this free fall ({fixes}): a band's wind needs "
-            f"{MIN_BAND_FIXES} fixes, got {band_height:g} m",
-        )
-    edges = _band_edges(altitude, band_height)
-    counts = np.histogram(altitude, edges)[0]
-    k = int(np.argmin(counts))
-    if counts[k] < MIN_BAND_FIXES:
-        # enough fixes on average, none in a band: a recording gap in the free fall left its wind unseen, and the
-        # Gauss-Newton steps wandered (a band at 40 m/s, not settled) where a refusal is owed
+    # the most bands of which each holds MIN_BAND_FIXES: fewer than on average where the fall is fast (a band
+    # crossed at terminal speed holds fewer fixes than one near the exit) or a recording gap leaves a band empty
+    allowed = next((n for n in range(most, 1, -1) if _band_counts(altitude, span / n).min() >= MIN_BAND_FIXES), None)
+    if allowed is None:
+        # a recording gap in the free fall left a band's wind unseen at any height, and the Gauss-Newton steps
+        # wandered (a band at 40 m/s, not settled) where a refusal is owed
+        counts = _band_counts(altitude, band_height)
+        edges = _band_edges(altitude, band_height)
+        k = int(np.argmin(counts))
         raise ParameterError(
             "band_height",
             f"leaves the band from {edges[k]:.0f} to {edges[k + 1]:.0f} m of this free fall with "
-            f"{counted(int(counts[k]), 'fix', 'fixes')} (a recording gap?), where a band's wind needs "
-            f"{MIN_BAND_FIXES}: fit no banded wind, got {band_height:g} m",
+            f"{counted(int(counts[k]), 'fix', 'fixes')}, and two bands already leave one with fewer than "
+            f"{MIN_BAND_FIXES} (a recording gap in the free fall): fit no banded wind, got {band_height:g} m",
+        )
+    if bands > allowed or _band_counts(altitude, band_height).min() < MIN_BAND_FIXES:
+        raise ParameterError(
+            "band_height",
+            f"must be at least {math.ceil(span / allowed):.0f} m for this free fall ({fixes}): each band's wind "
+            f"needs {MIN_BAND_FIXES} fixes, got {band_height:g} m",
         )
 
 

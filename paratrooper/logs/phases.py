@@ -285,8 +285,9 @@ class Moment:
         it, the gap's ends or a latest the fall after it allows, and `t` is
         the estimate from the physics on either side),
         ``"before_log"`` (before the first fix, which `t` is) or, for a peak
-        speed, ``"at_gap"`` (the fastest fix borders a recording gap, and the
-        peak may lie in it: the speed is a lower bound, `earliest` and
+        speed, ``"at_gap"`` (a fix at the edge of a recording gap in the free
+        fall is as fast as the fastest, to its speed accuracy, and the peak
+        may lie in the gap: the speed is a lower bound, `earliest` and
         `latest` the gap's ends).
     earliest, latest : float or None
         Bounds of the instant when it is not observed [s] (None: unbounded).
@@ -777,14 +778,7 @@ def _jump(track: Track, s: _Signals, start: int) -> tuple[JumpPhases, int | None
     # the opening has taken the speed well down
     ff = slice(i_exit, max(i_peak + 1, i_exit + 1))
     i_vmax = i_exit + int(np.argmax(vd[ff]))
-    peak = _Boundary(i_vmax, float(t[i_vmax]))
-    before, after = i_vmax > 0 and bool(s.gap_after[i_vmax - 1]), bool(s.gap_after[i_vmax])
-    if before or after:
-        # the fastest fix beside a recording gap is the most the fixes saw: the fall may have sped up in the gap
-        # (J3 with 30 s cut from its free fall: 55.0 m/s at the gap's start, 56.8 in the whole log)
-        earliest = float(t[i_vmax - 1]) if before else float(t[i_vmax])
-        latest = float(t[i_vmax + 1]) if after else float(t[i_vmax])
-        peak = _Boundary(i_vmax, float(t[i_vmax]), "at_gap", earliest, latest)
+    peak = _peak_by_gap(track, s.gap_after, i_vmax, ff)
     imu_peak, imu_t = _imu_peak(track, deploy.t - 1.0, t[i_end] + 1.0)
     opening = LoggedOpening(
         t_start=deploy.t,
@@ -1800,6 +1794,30 @@ def _landing(track: Track, s: _Signals, i_end: int) -> tuple[_Boundary | None, i
             return _Boundary(stopped_at(a), float(t[stopped_at(a)])), stop
         return _Boundary(touchdown, float(t[touchdown]), "in_gap", float(t[a]), float(t[touchdown])), stop
     return _Boundary(touchdown, float(t[touchdown])), stop
+
+
+def _peak_by_gap(track: Track, gap_after: np.ndarray, i_vmax: int, searched: slice) -> _Boundary:
+    """The peak vertical speed's fix `i_vmax`, ``"at_gap"`` if a recording gap in the fixes `searched` may hide a faster one.
+
+    A gap may hide it when a fix at its edge is as fast as the peak to
+    twice the receiver's stated speed accuracy there (``sAcc``; exactly,
+    without one): the fall may have sped up in the gap. J3 with 30 s cut
+    from its free fall read 55.0 m/s at the gap's start, 56.8 in the whole
+    log; J4 with 15 s cut, 58.24 m/s a fix before the gap's 58.21, 58.4 in it.
+    The bounds are that gap's ends.
+    """
+    t, vd = track.t, track.vel_down
+    top = float(vd[i_vmax])
+    best = None
+    for k in np.flatnonzero(gap_after[searched.start : searched.stop - 1]) + searched.start:
+        for edge in (int(k), int(k) + 1):
+            accuracy = float(track.s_acc[edge]) if math.isfinite(float(track.s_acc[edge])) else 0.0
+            if vd[edge] >= top - 2.0 * accuracy and (best is None or vd[edge] > vd[best[1]]):
+                best = (int(k), edge)
+    if best is None:
+        return _Boundary(i_vmax, float(t[i_vmax]))
+    k = best[0]
+    return _Boundary(i_vmax, float(t[i_vmax]), "at_gap", float(t[k]), float(t[k + 1]))
 
 
 def _landing_in_gap(track: Track, landing: _Boundary, ground: float) -> _Boundary:
