@@ -220,6 +220,18 @@ def test_recording_of_a_base_jump_that_ends_in_the_air(tmp_path):
     assert p.deploy.height is None
 
 
+def test_recording_of_a_hike_up_and_a_jump_cut_in_the_air_has_no_ground(tmp_path):
+    """A rest at a trailhead 500 m up, a hike of 500 m more, a jump cut under the canopy 85 m below the trailhead."""
+    hike = [(60.0, const(0.0), const(0.0)), (500.0 / 0.3, const(-0.3), const(1.0)), (60.0, const(0.0), const(0.0))]
+    pieces = standard_jump(hike, freefall_time=15.0, exit_altitude=1000.0, ground=0.0)[:-2]
+    pieces.append((40.0, const(6.0), const(10.0)))
+    track, end = log_of(tmp_path, pieces, ground=500.0)
+    assert end < 500.0 - 25.0  # the log goes on below its first rest
+    p = find_phases(track)
+    assert p.landing is None
+    assert p.ground_elevation is None
+
+
 def test_recording_that_ends_in_free_fall(tmp_path):
     before = [*climb_to(4000.0), (30.0, const(0.0), const(40.0))]
     pieces = [*before, (30.0, freefall(), const(10.0))]

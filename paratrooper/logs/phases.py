@@ -413,8 +413,10 @@ class JumpPhases:
         The first lasting stop on the ground, None if the log ends before it.
     ground_elevation : float or None
         Altitude of the ground [m]: at the landing, or at the take-off without one
-        (a rest more than :data:`CLIMB_NOISE` below the exit: a rest at the
-        exit's altitude is a cliff's top, and leaves the ground unknown).
+        (a rest more than :data:`CLIMB_NOISE` below the exit, and that the fall
+        never goes that far below: a rest at the exit's altitude is a cliff's
+        top, one above the canopy's fixes a rest on the way up, and either
+        leaves the ground unknown).
     ground_source : str or None
         ``"landing"``, ``"take-off"`` or None.
     freefall_time : float
@@ -1843,6 +1845,10 @@ def _ground(
     if float(track.altitude[i_exit]) - rest <= CLIMB_NOISE:
         # a rest at the exit's own altitude is what the jump was left from (a cliff, a hovering helicopter), not
         # the ground it fell to: a BASE jump's log cut before its landing had every height below it negative
+        return None, None
+    if float(np.min(track.altitude[i_exit:])) < rest - CLIMB_NOISE:
+        # the jump went on below it: a rest on the way up (a trailhead before a hike, a stair's landing), not the
+        # ground it came down to (the deploy of a hike's log cut under the canopy was 85 m below its "ground")
         return None, None
     return rest, "take-off"
 
