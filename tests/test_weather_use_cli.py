@@ -468,3 +468,20 @@ def test_a_sweep_with_no_go_at_every_time_exits_1(tmp_path, capsys, ensemble, li
     assert code == status, err
     decisions = [r["decision"] for r in json.loads(out.read_text())["sweep"]]
     assert decisions == (["NO-GO", "NO-GO"] if status else ["GO", "GO"])
+
+
+def test_a_sweep_refused_at_a_time_is_the_runs_one_line(tmp_path, capsys, ensemble, monkeypatch):
+    # measured before: the sweep's header and its weather lines were printed before a later time's refusal
+    from paratrooper.errors import ParameterError
+    from paratrooper.planning import plan
+
+    def refused(*args, **kwargs):
+        raise ParameterError("weather", "refused at the second time")
+
+    monkeypatch.setattr(plan, "plan_sweep", refused)
+    args = ["plan", *JUMP, "--target-at", "45.1", "7.1", "--altitude", "2500", "--ground-elevation", "300"]
+    args += ["--weather", ensemble, "--times", "2021-06-01T06:00Z", "2021-06-01T09:00Z", "--every", "3h", "--quiet"]
+    code, text, err = run(args, capsys)
+    assert code == 2
+    assert text == ""
+    assert err == "paratrooper: error: weather: refused at the second time\n"

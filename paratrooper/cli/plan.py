@@ -562,12 +562,9 @@ def _run_sweep(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[s
 
     probabilities = inputs["drop_zone"] is not None
     out = report_stream(targets)
-    print(
-        f"sweep: {len(times)} times from {times[0]} to {times[-1]}"
-        + (f", {inputs['samples']} samples each, seed {inputs['seed']}" if probabilities else ""),
-        file=out,
+    header = f"sweep: {len(times)} times from {times[0]} to {times[-1]}" + (
+        f", {inputs['samples']} samples each, seed {inputs['seed']}" if probabilities else ""
     )
-    print_weather_notes(args, out)
     inputs.pop("progress", None)
     with weather_errors(args):
         source = weather.open()  # once for every time: a GRIB file's headers are read when it is opened
@@ -607,6 +604,9 @@ def _run_sweep(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[s
         raise _planning_blamed(exc, args) from None
     finally:
         source.close()
+    # after the sweep, as a single plan's header: a time's refusal is the run's one line
+    print(header, file=out)
+    print_weather_notes(args, out)
     print(sweep_text(sweep), file=out)
     if args.json is not None:
         write_plan_json(sweep, targets["--json"], args)
