@@ -671,3 +671,10 @@ def test_a_word_after_a_switch_gets_no_hint(capsys):
     # --quiet takes no value: nothing is left over from it
     line = parse_refused(["simulate", "--quiet", "kg"], capsys)
     assert line == "paratrooper: error: unrecognized arguments: kg"
+
+
+@pytest.mark.parametrize("word", ["--bogus", "-x"])
+def test_an_unknown_option_after_a_value_is_not_called_left_over(capsys, word):
+    # measured before: "--bogus (--altitude takes one value, here '4000': '--bogus' is left over)"
+    line = parse_refused(["simulate", "--altitude", "4000", word], capsys)
+    assert line == f"paratrooper: error: unrecognized arguments: {word}"

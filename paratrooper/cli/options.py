@@ -302,8 +302,9 @@ def _whole_names(parser: argparse.ArgumentParser, unknown: list[str], words: lis
             whole = sorted(n for n in actions if n.startswith(typed) and n != typed)
             if whole:
                 return f" ({typed} is not an option: options are taken by their whole names, such as {', '.join(whole[:3])})"
-    if unknown and unknown[0] in words:
-        # a value typed with a space in it (--every 1 h): the word left over follows the option's own values
+    if unknown and unknown[0] in words and not unknown[0].startswith("-"):
+        # a value typed with a space in it (--every 1 h): the word left over follows the option's own values (a
+        # word of a dash is an option this subcommand does not have, not a value left over)
         i = words.index(unknown[0])
         for j in range(i - 1, -1, -1):
             option, equals, value = words[j].partition("=")
