@@ -1456,3 +1456,16 @@ def test_a_deploy_a_subnormal_time_after_the_exit_is_a_deploy_at_the_exit():
     result = simulate(dataclasses.replace(REPORT_JUMP, deploy_time=1e-320))
     exact = jump_closed_form(dataclasses.replace(REPORT_JUMP, deploy_time=0.0), result.t)
     np.testing.assert_allclose(result.y, exact["y"], atol=1e-3)
+
+
+def test_the_standard_outputs_path_is_any_name_for_a_scenario_out(subprocess_env, tmp_path):
+    # measured before: with the standard output sent to a file, "--scenario-out: must end in .toml, got
+    # '/dev/stdout'" (into a pipe it was taken); the log holds no jump, so the run ends there with 1
+    log = Path(__file__).parent / "data" / "skyderby-warmup-excerpt.CSV"
+    with open(tmp_path / "out.txt", "w") as out:
+        proc = subprocess.run(
+            [sys.executable, "-m", "paratrooper", "fit", str(log), "--scenario-out", "/dev/stdout", "--quiet"],
+            stdout=out, stderr=subprocess.PIPE, text=True, env=subprocess_env, cwd=tmp_path,
+        )  # fmt: skip
+    assert proc.returncode == 1, proc.stderr
+    assert "no jump" in proc.stderr

@@ -208,11 +208,11 @@ def run(args: argparse.Namespace) -> int:
         raise ParameterError("--band-height", "sets the banded wind's bands, which --no-bands leaves out: give one")
     if args.band_height is not None:  # None: the default, which a free fall too short for it goes without
         check_limited("band_height", args.band_height)
-    out = args.scenario_out
-    if out is not None and str(out) != "-" and not (out.exists() and not out.is_file()):  # a device takes any name
+    target = targets.get("--scenario-out")
+    if target is not None and target.path is not None and not target.stream:  # a device, a pipe, '-': any name
         from paratrooper.io.files import check_suffix
 
-        check_suffix("--scenario-out", out, ("toml",))  # a scenario is read by its .toml
+        check_suffix("--scenario-out", args.scenario_out, ("toml",))  # a scenario is read by its .toml
     check_limited("gravity", args.gravity)
     check_limited("max_time", args.max_time)
     check_whole("max_iter", args.max_iter)
