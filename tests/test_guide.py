@@ -303,6 +303,8 @@ SQUARE = guidance.ReachableArea(
 def test_a_hand_drawn_area_holds_its_inside_only():
     assert SQUARE.contains(50.0, -50.0)
     assert not SQUARE.contains(150.0, 0.0)
+    assert not SQUARE.contains(2e6, 0.0)  # far off is outside, not out of a target's range
+    assert SQUARE.contains(np.float64(1.0), np.float32(2.0))
 
 
 @pytest.mark.parametrize(
@@ -324,8 +326,8 @@ def test_a_hand_drawn_area_holds_its_inside_only():
         (lambda: guide(Flight.opening(MC6, 100.0), (0.0, 0.0), step=0.0), "step"),
         (lambda: reachable_area(Flight.opening(MC6, 100.0), 2), "n"),
         (lambda: farthest(Flight.opening(MC6, 100.0), float("nan")), "direction"),
-        (lambda: SQUARE.contains("a", 0.0), "point"),
-        (lambda: SQUARE.contains(0.0, float("nan")), "point"),
+        (lambda: SQUARE.contains("a", 0.0), "x"),
+        (lambda: SQUARE.contains(0.0, float("nan")), "z"),
     ],
 )
 def test_bad_input_names_the_parameter(call, parameter):

@@ -829,10 +829,10 @@ class ReachableArea(ReadOnly):
     def contains(self, x: float, z: float) -> bool:
         """Whether the point ``(x, z)`` [m] lies inside the boundary polygon."""
         from paratrooper.io.geo import inside
-        from paratrooper.validation import check_point
 
-        # the target's rule: a string compared as a coordinate raised numpy's error from inside the polygon test
-        x, z = check_point("point", (x, z), key="target")
+        # any finite point is inside or not (one 2000 km off is not); a string compared as a coordinate raised
+        # numpy's error from inside the polygon test
+        x, z = check_number("x", x, "m"), check_number("z", z, "m")
         return bool(inside(np.column_stack([self.x, self.z]), x, z))
 
     def release_region(self, target: tuple[float, float]) -> NDArray[np.float64]:
