@@ -476,11 +476,15 @@ def is_sequence(value: Any) -> bool:
     ``c``), nor a mapping or a set (no order to pair by), nor a generator
     (no length), nor a 0-d or 2-d array.
     """
+    import collections
+
     import numpy as np
 
     if isinstance(value, np.ndarray):
         return value.ndim == 1
-    return isinstance(value, Sequence) and not isinstance(value, (str, bytes))
+    # text and bytes of every kind are one value, not items (a bytearray b'\x05\x07' was the point 5, 7)
+    text = (str, bytes, bytearray, memoryview, collections.UserString)
+    return isinstance(value, Sequence) and not isinstance(value, text)
 
 
 def check_sequence(name: str, value: Any, what: str) -> tuple[Any, ...]:
@@ -555,7 +559,7 @@ def check_runner(executor: Any = None, **callbacks: Any) -> None:
         )
     for name, callback in callbacks.items():
         if callback is not None and not callable(callback):
-            raise TypeError(f"{name} must be a callable or None, got {shown(callback)}")
+            raise TypeError(f"{name} must be a callable or None, got {kind_shown(callback)}")
 
 
 def check_run_length(

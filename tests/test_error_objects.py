@@ -61,8 +61,11 @@ def test_a_stopped_dispersion_travels_with_its_counts_and_cause(way):
     # measured before: "DispersionInterrupted.__init__() missing 1 required positional argument: 'total'"
     from paratrooper.planning.dispersion import DispersionIncomplete, DispersionInterrupted
 
-    stopped = way(DispersionInterrupted(3, 10))
+    interrupted = DispersionInterrupted(3, 10)
+    interrupted.add_note("at the third sample")
+    stopped = way(interrupted)
     assert type(stopped) is DispersionInterrupted
+    assert stopped.__notes__ == ["at the third sample"]  # a KeyboardInterrupt keeps its notes too
     assert (stopped.finished, stopped.total, stopped.result) == (3, 10, None)
     assert str(stopped) == "interrupted after 3 of 10 samples"
     failed = way(DispersionIncomplete(4, 10, None, RuntimeError("scheduler gone")))

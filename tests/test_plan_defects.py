@@ -10,6 +10,7 @@ gravity ``g``, ``d(v²)/dh = 2g − (2c/m)·v²`` downward, so over a height
 import dataclasses
 import json
 import math
+from datetime import datetime
 
 import numpy as np
 import pytest
@@ -290,7 +291,11 @@ def test_a_drop_zone_of_pairs_is_told_to_give_geopoints_not_that_it_has_too_few(
         ("2020-02-22T06:00Z", "must be a list"),
         # each planned before: 'yesterday' was in the sweep's JSON and its figure failed on it, 5 an AttributeError
         (["2020-02-22T06:00Z", "yesterday"], "must be an ISO 8601 time such as 2020-02-22T06:00Z, got 'yesterday'"),
-        (["2020-02-22T06:00Z", 5], "must be an ISO 8601 time such as 2020-02-22T06:00Z, got 5"),
+        (["2020-02-22T06:00Z", 5], r"must be an ISO 8601 time \(a str\) such as 2020-02-22T06:00Z, got 5"),
+        (
+            ["2020-02-22T06:00Z", datetime(2020, 2, 22, 6)],
+            r"must be an ISO 8601 time \(a str\) such as .*, got datetime",
+        ),
     ],
 )
 def test_a_sweep_of_no_times_is_refused(times, message):

@@ -93,3 +93,24 @@ def test_a_plan_of_another_object_than_a_jump_is_a_type_error_naming_it():
             with pytest.raises(TypeError) as info:
                 call()
             assert str(info.value) == message
+
+
+def test_the_model_functions_name_another_object_by_its_type():
+    # measured before: "jump must be a paratrooper.Jump, got JumpResult(jump=Jump(exit=Exit(altitu..."
+    import numpy as np
+
+    from paratrooper import REPORT_JUMP, build_model, jump_closed_form, solve
+    from paratrooper.physics.state import State
+
+    not_a_jump = State(t=0.0, x=0.0, y=5000.0, z=0.0, vx=50.0, vy=0.0, vz=0.0)
+    calls = {
+        "jump must be a paratrooper.Jump, got State": lambda: jump_closed_form(not_a_jump, [0.0, 1.0]),
+        "model must be a paratrooper.JumpModel (build_model, build_report_model), got State": lambda: solve(not_a_jump),
+        "start must be a paratrooper State, got Jump": lambda: build_model(
+            REPORT_JUMP, np.arange(3.0), start=REPORT_JUMP
+        ),
+    }
+    for message, call in calls.items():
+        with pytest.raises(TypeError) as info:
+            call()
+        assert str(info.value) == message

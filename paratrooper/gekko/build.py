@@ -42,6 +42,7 @@ from paratrooper.validation import (
     check_limited,
     check_number,
     check_rows,
+    kind_shown,
     number_array,
     shown,
 )
@@ -580,7 +581,7 @@ def build_model(
     track = _per_point("wind_track", wind_track, time)
     air = _per_point("air_layers", air_layers, time)
     if not isinstance(phase, str) and not callable(getattr(phase, "declare", None)):
-        raise TypeError(f"phase must be one of {', '.join(PHASES)} or a drag law, got {shown(phase)}")
+        raise TypeError(f"phase must be one of {', '.join(PHASES)} or a drag law, got {kind_shown(phase)}")
     law = phase_law(jump, phase, start) if isinstance(phase, str) else phase
     return _new_model(jump, time, law, start, settings, None, None, end_altitude, layers, track, speed, air)
 
@@ -751,8 +752,7 @@ def _check_start(start: Any, jump: Jump) -> None:
     one of 1e6 m/s was solved on a 0.5-s grid to 10186 m flown in 10 s,
     against scipy's 4067 m.
     """
-    if not isinstance(start, State):
-        raise TypeError(f"start must be a paratrooper State, got {shown(start)}")
+    check_kind(start, State, "start", "a paratrooper State")
     for name in (f.name for f in fields(start)):
         unit = "s" if name == "t" else "m/s" if name.startswith("v") else "m"
         value = check_number(f"start.{name}", getattr(start, name), unit)

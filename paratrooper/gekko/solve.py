@@ -27,7 +27,7 @@ from paratrooper.gekko.session import failure_message, failure_reason
 from paratrooper.gekko.settings import SIMULATION_IMODE, check_nodes
 from paratrooper.physics.state import State
 from paratrooper.records import ReadOnly
-from paratrooper.validation import LIMITS, MAX_GRID_POINTS, check_limited, is_real, shown
+from paratrooper.validation import LIMITS, MAX_GRID_POINTS, check_kind, check_limited, is_real, shown
 
 #: The arrays :func:`solve` extracts from a :class:`~paratrooper.gekko.build.JumpModel`.
 STATE_NAMES = ("x", "y", "z", "vx", "vy", "vz", "v", "Fx", "Fy", "Fz")
@@ -102,8 +102,7 @@ def solve(model: JumpModel, keep_failed: bool | None = None) -> Solution:
     TypeError
         If `model` is not a :class:`paratrooper.JumpModel`.
     """
-    if not isinstance(model, JumpModel):
-        raise TypeError(f"model must be a paratrooper.JumpModel (build_model, build_report_model), got {shown(model)}")
+    check_kind(model, JumpModel, "model", "a paratrooper.JumpModel (build_model, build_report_model)")
     if model.closed:
         raise ParameterError("model", "is closed (its run folder is removed); build it again to solve it")
     _check_by_hand(model)

@@ -53,7 +53,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from paratrooper.errors import ParameterError
 from paratrooper.physics.state import State
-from paratrooper.validation import check_limited, check_number, number_array, shown
+from paratrooper.validation import check_limited, check_number, kind_shown, number_array, shown
 
 _LOG2 = math.log(2.0)
 
@@ -338,7 +338,7 @@ def jump_closed_form(jump: Any, t: ArrayLike) -> dict[str, NDArray]:
     try:
         modelled = jump.is_report_model and jump.gravity_model == "constant"
     except AttributeError:
-        raise TypeError(f"jump must be a paratrooper.Jump, got {shown(jump)}") from None
+        raise TypeError(f"jump must be a paratrooper.Jump, got {kind_shown(jump)}") from None
     if not modelled:
         name, has = _unmodelled(jump)
         raise ParameterError(name, f"the closed form models {MODELLED}; this jump has {has}")

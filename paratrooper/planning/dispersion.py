@@ -76,7 +76,7 @@ class DispersionInterrupted(KeyboardInterrupt):
     def __reduce__(self) -> tuple[Any, ...]:
         # an exception pickles as its class called on its args, here the one message: a worker or a pool could not
         # send it back, nor copy.copy make one
-        return (type(self), (self.finished, self.total, self.result))
+        return (type(self), (self.finished, self.total, self.result), self.__dict__)
 
 
 class DispersionIncomplete(ExecutorError):
@@ -96,7 +96,7 @@ class DispersionIncomplete(ExecutorError):
         self.cause = cause
 
     def __reduce__(self) -> tuple[Any, ...]:
-        return (type(self), (self.finished, self.total, self.result, self.cause))
+        return (type(self), (self.finished, self.total, self.result, self.cause), self.__dict__)
 
 
 @dataclass(frozen=True)

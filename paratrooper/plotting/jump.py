@@ -22,6 +22,7 @@ from paratrooper.planning.dispersion import DispersionResult
 from paratrooper.plotting.axes import MARGINS_SECONDARY, draws, get_axes, new_figure
 from paratrooper.plotting.files import DPI, OPENING_STEM, REPORT_STEMS, WIND_STEMS, write_figures
 from paratrooper.scenario.results import JumpResult
+from paratrooper.validation import kind_shown
 
 
 def _mark(ax: Axes, x: float, y: float, label: str, marker: str = "o") -> Any:
@@ -373,7 +374,9 @@ def plot_histograms(result: Any, axes: Sequence[Axes] | None = None) -> dict[str
         or not all(isinstance(ax, Axes) for ax in axes)
     ):
         # one Axes gave "zip() argument 2 is longer than argument 1", and an int "object of type 'int' has no len()"
-        raise TypeError(f"axes must be two matplotlib Axes (landing speed, opening peak) or None, got {axes!r}")
+        raise TypeError(
+            f"axes must be two matplotlib Axes (landing speed, opening peak) or None, got {kind_shown(axes)}"
+        )
     ok = result.ok
     drawn: dict[str, Any] = {"axes": list(axes)}
     for ax, key, label in zip(

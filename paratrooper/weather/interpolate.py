@@ -80,7 +80,7 @@ import numpy as np
 from paratrooper.angles import compass, signed
 from paratrooper.errors import ParameterError, WeatherError
 from paratrooper.physics.atmosphere import ISA_R
-from paratrooper.validation import shown
+from paratrooper.validation import kind_shown
 
 #: The latitudes [deg] a point or a station may have.
 LATITUDE_RANGE: tuple[float, float] = (-90.0, 90.0)
@@ -440,7 +440,10 @@ _END_OF_DAY = re.compile(r"(?P<date>\d{4}-\d{2}-\d{2})[T ]24:00(?::00(?:\.0+)?)?
 def check_time(name: str, text: Any) -> str:
     """`text` if it is an ISO 8601 time as :func:`utc_datetime` reads one, else a :class:`ParameterError` naming `name`."""
     if not isinstance(text, str):
-        raise ParameterError(name, f"must be an ISO 8601 time such as 2020-02-22T06:00Z, got {shown(text)}")
+        # a datetime shown as its ISO text read as a valid time refused
+        raise ParameterError(
+            name, f"must be an ISO 8601 time (a str) such as 2020-02-22T06:00Z, got {kind_shown(text)}"
+        )
     try:
         utc_datetime(text)
     except ParameterError as exc:
