@@ -91,3 +91,18 @@ def test_a_scaled_tables_file_is_the_jumps_too(day):
     folder, jump, _ = day
     scaled = dataclasses.replace(jump, wind=VeeredWind(jump.wind, 1.2, 10.0))
     assert list(jump_inputs(scaled).values()) == list(jump_inputs(jump).values())
+
+
+def test_where_a_tables_file_was_read_is_no_part_of_the_jump(day, tmp_path):
+    # its absolute path written out made every scenario and JSON name a path of the machine that wrote them
+    import json
+
+    from paratrooper.scenario.file import read_scenario, to_toml
+
+    folder, jump, result = day
+    assert "origin" not in jump.to_dict()["wind_table"]
+    assert "origin" not in to_toml(jump)
+    assert "origin" not in json.loads(result.to_json())["parameters"]["wind_table"]
+    write_jump(jump, tmp_path / "again.toml")
+    assert load_jump(tmp_path / "again.toml").wind == jump.wind  # read back, the same table
+    assert "wind_table" in read_scenario(tmp_path / "again.toml")

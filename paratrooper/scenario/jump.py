@@ -311,6 +311,21 @@ def _check_flat(d: dict[str, Any], given: Any = ()) -> None:
             )
 
 
+def _value_fields(cls: Any) -> list[dataclasses.Field[Any]]:
+    """The fields of a table's class that are its value: a scenario's keys, what its dict holds.
+
+    A field outside the value (a table's ``origin``, where its file was read:
+    ``compare=False``) is neither: written out it made every scenario name a
+    path of the machine that wrote it.
+    """
+    return [f for f in dataclasses.fields(cls) if f.init and f.compare]
+
+
+def _table_values(table: Any) -> dict[str, Any]:
+    """A wind or atmosphere table as the plain values of its :func:`_value_fields`."""
+    return {f.name: getattr(table, f.name) for f in _value_fields(table)}
+
+
 def _from_table(cls: type[T], name: str, table: dict[str, Any]) -> T:
     """An object from a scenario's inline table `name` (``[wind_table]``), its keys its fields.
 
@@ -319,7 +334,7 @@ def _from_table(cls: type[T], name: str, table: dict[str, Any]) -> T:
     ParameterError
         Naming the table, for a key it does not take or one it needs.
     """
-    fields = [f for f in dataclasses.fields(cls) if f.init]  # type: ignore[arg-type]
+    fields = _value_fields(cls)
     known = [f.name for f in fields]
     unknown = sorted(set(table) - set(known))
     if unknown:
@@ -912,10 +927,9 @@ class Jump(CachedState):
     def to_dict(self) -> dict[str, Any]:
         """The flat parameters as plain values (:data:`FLAT_PARAMETERS` order), ``numerics`` as a nested dict."""
         data = dict(self.flat)
-        if data["wind_table"] is not None:
-            data["wind_table"] = dataclasses.asdict(data["wind_table"])
-        if data["atmosphere_table"] is not None:
-            data["atmosphere_table"] = dataclasses.asdict(data["atmosphere_table"])
+        for name in ("wind_table", "atmosphere_table"):
+            if data[name] is not None:
+                data[name] = _table_values(data[name])
         if data["glide_canopy"] is not None:
             data["glide_canopy"] = data["glide_canopy"].to_dict()
         data["numerics"] = dataclasses.asdict(self.numerics)
