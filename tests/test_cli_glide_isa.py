@@ -36,3 +36,18 @@ def test_the_report_jumps_lumped_canopy_under_the_isa_is_still_refused(cli):
     result = cli(["simulate", "--atmosphere", "isa"])
     assert result.returncode == 2
     assert "lumped coefficients already include the air density" in result.stderr
+
+
+GLIDE = ["--canopy", "glide", "--canopy-airspeed", "10", "--glide-ratio", "2", "--max-turn-rate", "20"]
+
+
+def test_a_glide_canopy_of_options_flies_in_the_density_given(cli, tmp_path):
+    # measured before: "--air-density: ... the jump's lumped coefficients already include the air density: it
+    # changes nothing in this jump", where a scenario's glide_canopy of the same numbers ran at 7.07 m/s
+    typed = cli(["simulate", *GLIDE, "--air-density", "0.6125", "--duration", "ground", "--json", "a.json"])
+    assert typed.returncode == 0, typed.stderr
+    final = json.loads((tmp_path / "a.json").read_text(encoding="utf-8"))["final"]
+    # the canopy's sink, airspeed over glide ratio at its reference density 1.225 kg/m³, grows as sqrt(ρ0/ρ)
+    assert -final["vy"] == pytest.approx(10.0 / 2.0 * (1.225 / 0.6125) ** 0.5, rel=1e-3)
+    isa = cli(["simulate", *GLIDE, "--atmosphere", "isa", "--duration", "70"])
+    assert isa.returncode == 0, isa.stderr

@@ -917,12 +917,14 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
         data = {**data, "glide_canopy": {**table, **changes}}
     from paratrooper.physics.glide import PRESETS
 
-    if getattr(args, "canopy", None) in PRESETS:
-        # the preset in place (_glide_jump sets it) while the jump is checked: its airspeed follows the density,
-        # so --atmosphere isa applies to it ("lumped coefficients already include the air density" was said of
-        # the lumped round canopy it replaces, where a scenario's glide_canopy of the same preset ran)
+    if getattr(args, "canopy", None) in (*PRESETS, "glide"):
+        # the gliding canopy in place (_glide_jump sets it) while the jump is checked: its airspeed follows the
+        # density, so --atmosphere isa and --air-density apply to it ("lumped coefficients already include the air
+        # density" was said of the lumped round canopy it replaces, where a scenario's glide_canopy of the same
+        # canopy ran); --canopy glide's own, made of its options, names them as typed when they are wrong
         data = {k: v for k, v in data.items() if k not in ("drag_open", "canopy_diameter", "canopy_cd")}
-        data["glide_canopy"] = {"preset": args.canopy}
+        glide = {"preset": args.canopy} if args.canopy in PRESETS else _options_canopy(args).to_dict()
+        data["glide_canopy"] = glide
     merged = apply_layer(apply_layer(data, partner) if partner else data, layer)
     try:
         jump = Jump.from_dict(merged)
@@ -1233,12 +1235,17 @@ def _glide_jump(args: argparse.Namespace, jump: Jump, drag_law: str | None) -> J
         more["heading_programme"] = _read_programme(programme)
     if fill is not None:
         more["fill_time"] = fill
+    canopy = _options_canopy(args, jump.canopy, **more)
+    return jump.with_(canopy=canopy, drag_law=drag_law or "vector")
+
+
+def _options_canopy(args: argparse.Namespace, base: Any = None, **more: Any) -> Any:
+    """:func:`canopy_from_args`, a refusal named by the option typed (``--max-turn-rate``, not ``max_turn_rate``)."""
     try:
-        canopy = canopy_from_args(args, jump.canopy, **more)
+        return canopy_from_args(args, base, **more)
     except ParameterError as exc:
         names = {**GLIDE_OPTION_NAMES, "airspeed": args.canopy_airspeed_option}
         raise exc.renamed(names.get(exc.parameter, exc.parameter)) from None
-    return jump.with_(canopy=canopy, drag_law=drag_law or "vector")
 
 
 def with_weather_args(args: argparse.Namespace, jump: Jump, weather: Any = None) -> Jump:
