@@ -596,7 +596,8 @@ def test_a_dispersion_of_two_landings_gives_its_spread_without_that_warning(caps
 
 def test_simulate_warns_of_an_impact_before_the_canopy_opened_as_dispersion_does(capsys):
     # a pull after the ground: the 62.8-m/s touchdown was printed as a landing; dispersion called it "no canopy"
-    assert main(["simulate", "--fidelity", "fast", "--deploy-time", "10000", "--duration", "ground"]) == 0
+    # the outputs written, and 1: the answer is an impact, not a landing
+    assert main(["simulate", "--fidelity", "fast", "--deploy-time", "10000", "--duration", "ground"]) == 1
     warnings = [line for line in capsys.readouterr().out.splitlines() if line.startswith("warning:")]
     assert len(warnings) == 1
     speed = float(warnings[0].removeprefix("warning: at the ground at ").split(" m/s")[0])

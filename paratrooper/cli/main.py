@@ -232,6 +232,7 @@ def _check_display() -> None:
 
 def run_simulate(args: argparse.Namespace) -> int:
     from paratrooper.cli.options import (
+        EXIT_NO_GO,
         EXIT_OK,
         announce,
         check_output_paths,
@@ -299,7 +300,10 @@ def run_simulate(args: argparse.Namespace) -> int:
     if plotting_loaded is not None:
         plotting_loaded()
         _figures(result, args, report_stream(targets))
-    return EXIT_OK
+    # a jump that meets the ground before its canopy opened, or too fast under it, is the run's answer, and not a
+    # safe one: its outputs written, 1 (it exited 0 on a 50.9-m/s impact, a dispersion's "no canopy" sample)
+    unsafe = result.impact is not None or result.hard_landing is not None
+    return EXIT_NO_GO if unsafe else EXIT_OK
 
 
 def _figures(result, args: argparse.Namespace, stream: Any) -> None:
