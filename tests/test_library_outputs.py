@@ -106,3 +106,23 @@ def test_where_a_tables_file_was_read_is_no_part_of_the_jump(day, tmp_path):
     write_jump(jump, tmp_path / "again.toml")
     assert load_jump(tmp_path / "again.toml").wind == jump.wind  # read back, the same table
     assert "wind_table" in read_scenario(tmp_path / "again.toml")
+
+
+def test_a_fits_json_over_the_log_it_was_fitted_to_is_refused(tmp_path):
+    # measured before: FitResult.to_json('J3.CSV') replaced the FlySight log with the fit's JSON
+    from paratrooper.logs.fit import fit_freefall, segment
+    from paratrooper.logs.phases import find_phases
+    from paratrooper.logs.tracks import read_track
+
+    log = tmp_path / "loen.CSV"
+    shutil.copy(Path(__file__).parent / "data" / "skyderby-loen-jump.CSV", log)
+    track = read_track(log)
+    phases = find_phases(track)
+    fit = fit_freefall(track, *segment(phases.exit.t, phases.deploy.t), band_height=None, varying=False, stderr=False)
+    before = log.read_bytes()
+    with pytest.raises(ParameterError) as info:
+        fit.to_json(log)
+    assert info.value.parameter == "path"
+    assert info.value.message.endswith(" is the input fitted log: give another file")
+    assert log.read_bytes() == before
+    assert "files" not in fit.to_json(tmp_path / "fit.json")  # where the log was is no part of the fit

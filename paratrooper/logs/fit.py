@@ -85,7 +85,7 @@ from paratrooper.gekko.settings import GekkoOptions
 from paratrooper.io.files import json_text, strict, write_output
 from paratrooper.logs.covariance import sandwich, stderrs
 from paratrooper.logs.signals import spacing
-from paratrooper.logs.tracks import Track, check_track, fastest_fall, horizontal_mismatch
+from paratrooper.logs.tracks import Track, check_track, fastest_fall, horizontal_mismatch, track_files
 from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LAYERS, ISA_LOW, StandardAtmosphere, isa_density, layer_density
 from paratrooper.physics.equations import declare_motion, point_mass_rates
 from paratrooper.records import ReadOnly
@@ -355,6 +355,9 @@ class FitResult(ReadOnly):
     adequate: bool = True
     reasons: tuple[str, ...] = ()
     checks: dict[str, float | None] = field(default_factory=dict)
+    #: The files fitted (the log, its sensor log), as absolute paths when they were read: no output of the fit
+    #: is written over them (its JSON replaced the FlySight log it was fitted to). No part of what it found.
+    files: tuple[str, ...] = field(default=(), compare=False, repr=False)
 
     stderr_method = (
         "residuals and sensitivities: Gauss-Newton sandwich with the prewhitened Newey-West long-run covariance "
@@ -460,7 +463,8 @@ class FitResult(ReadOnly):
         """Strict JSON (no NaN or Infinity: null); written atomically to `path` if given."""
         text = json_text(self.to_dict(series))
         if path is not None:
-            write_output(path, lambda f: f.write(text + "\n"))
+            inputs = {f"fitted log {i + 1}" if i else "fitted log": name for i, name in enumerate(self.files)}
+            write_output(path, lambda f: f.write(text + "\n"), option="path", inputs=inputs)
         return text
 
 
@@ -947,6 +951,7 @@ def fit_freefall(
         varying=varying_fit,
         holdout=held,
         elapsed=_time.perf_counter() - began,
+        files=track_files(track),
     )
 
 

@@ -82,6 +82,7 @@ from paratrooper.io.files import (
     MAX_INPUT_BYTES,
     check_name,
     decoded,
+    file_origin,
     line_cells,
     read_text,
     shown,
@@ -413,6 +414,12 @@ _ARRAYS = (
     "s_acc",
     "satellites",
 )
+
+
+def track_files(track: Track) -> tuple[str, ...]:
+    """The files `track` was read from (its log, its sensor log), as absolute paths (:func:`~paratrooper.io.files.file_origin`)."""
+    sources = [track.source, None if track.sensor is None else track.sensor.source]
+    return tuple(file_origin(name) for name in sources if isinstance(name, str) and name and os.path.isfile(name))
 
 
 def check_track(track: Any, name: str = "track") -> Track:
