@@ -126,3 +126,23 @@ def test_a_fits_json_over_the_log_it_was_fitted_to_is_refused(tmp_path):
     assert info.value.message.endswith(" is the input fitted log: give another file")
     assert log.read_bytes() == before
     assert "files" not in fit.to_json(tmp_path / "fit.json")  # where the log was is no part of the fit
+
+
+def test_a_figure_over_the_jumps_wind_table_is_refused_before_any_is_drawn(day, tmp_path):
+    # measured before: save_figures(result, folder) replaced a sounding named trajectory.png with the figure
+    import math
+
+    from paratrooper import REPORT_JUMP, read_wind_table
+    from paratrooper.plotting import save_figures
+
+    table = tmp_path / "trajectory.png"
+    shutil.copy(EXAMPLES / "sounding.csv", table)
+    jump = REPORT_JUMP.with_(
+        drag_law="vector", wind=read_wind_table(table, heading=30.0), duration=math.inf,
+        numerics=Numerics(fidelity="fast"),
+    )  # fmt: skip
+    before = table.read_bytes()
+    with pytest.raises(ParameterError, match="is the input file of the jump's wind"):
+        save_figures(simulate(jump), tmp_path)
+    assert table.read_bytes() == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["trajectory.png"]  # no other figure either

@@ -69,6 +69,7 @@ def write_figures(
     fmt: str = "png",
     dpi: int = DPI,
     option: str = "folder",
+    inputs: Mapping[str, str | Path | None] | None = None,
 ) -> list[Path]:
     """Draw each figure of `draws` and write it to ``folder/STEM.FMT``; return the paths, in order.
 
@@ -86,6 +87,10 @@ def write_figures(
         Resolution of a raster format [dots per inch].
     option : str
         What a refused folder or write is blamed on (the command line's ``--figures``).
+    inputs : mapping of str to path, optional
+        Files no figure may be written over, by what they are (a jump's own
+        wind table: :func:`paratrooper.scenario.jump.jump_inputs`), checked
+        for every figure before any is written.
 
     Notes
     -----
@@ -100,6 +105,12 @@ def write_figures(
     check_name(option, folder, "a folder's name")
     drawn: dict[str, Any] = {}
     try:
+        if inputs and Path(folder).is_dir():
+            from paratrooper.io.files import check_outputs
+
+            # before any is drawn: a sounding named trajectory.png in the folder was replaced by the figure
+            for stem in draws:
+                check_outputs({option: Path(folder) / f"{stem}.{fmt}"}, inputs)
         for stem, draw in draws.items():
             drawn[stem] = draw()["ax"].figure
         return _written(drawn, folder, fmt, dpi, option)

@@ -268,8 +268,10 @@ def save_figures(
 
     A refused folder or write names `option` (:func:`~paratrooper.plotting.files.write_figures`).
     """
+    from paratrooper.scenario.jump import jump_inputs
+
     draws = {stem: functools.partial(plot, result) for stem, plot in figures_for(result).items()}
-    return write_figures(draws, folder, fmt, dpi, option)
+    return write_figures(draws, folder, fmt, dpi, option, inputs=jump_inputs(result.jump))
 
 
 def _nominal_wind(result: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
