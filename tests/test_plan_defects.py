@@ -320,3 +320,25 @@ def test_a_least_probability_without_a_drop_zone_is_refused_before_any_solve(mon
     with pytest.raises(ParameterError) as info:
         planning.plan_drop(REPORT_JUMP, GeoPoint(45.0, 7.0), 30.0, min_probability=0.5)
     assert str(info.value) == "min_probability: limits the drop-zone probability: give drop_zone and uncertainty"
+
+
+@pytest.mark.parametrize(
+    ("jump", "count", "message"),
+    [
+        (REPORT_JUMP, 12, "reachable_area: needs a gliding canopy"),
+        (None, 2, "reachable_area: must be"),
+    ],
+    ids=["round canopy", "too few directions"],
+)
+def test_a_reachable_area_the_jump_cannot_have_is_refused_before_any_solve(monkeypatch, jump, count, message):
+    # measured before: refused after the nominal's solve and its still-air twin's (1 to 4 s)
+    from paratrooper.physics.glide import MC6
+    from paratrooper.planning import plan as planning
+
+    def unsolved(*args, **kwargs):
+        raise AssertionError("solved before the reachable area was checked")
+
+    monkeypatch.setattr(planning, "simulate_to_ground", unsolved)
+    jump = jump if jump is not None else REPORT_JUMP.with_(canopy=MC6, drag_law="vector", deploy_time=10.0)
+    with pytest.raises(ParameterError, match=f"^{message}"):
+        planning.plan_drop(jump, GeoPoint(45.0, 7.0), 30.0, reachable_area=count)

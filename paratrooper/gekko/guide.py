@@ -1867,6 +1867,17 @@ def canopy_flying(result: Any, jump: Any) -> Any:
     return replace(deploy, t=float(result.t[i]), v=speed, trigger=None, **state)
 
 
+def gliding_canopy(jump: Any, parameter: str = "jump") -> GlideCanopy:
+    """The jump's :class:`~paratrooper.physics.glide.GlideCanopy`, or a :class:`ParameterError` naming `parameter`."""
+    glide = getattr(jump, "canopy", None)
+    if not isinstance(glide, GlideCanopy):
+        raise ParameterError(
+            parameter,
+            "needs a gliding canopy: give the jump a glide_canopy (mc6, ram-air, sport, glide or a GlideCanopy)",
+        )
+    return glide
+
+
 def jump_flight(jump: Any, deploy: Any, parameter: str = "jump", **changes: Any) -> Flight:
     """The flight of the guidance from a jump's deploy point, the exit at the origin.
 
@@ -1896,12 +1907,7 @@ def jump_flight(jump: Any, deploy: Any, parameter: str = "jump", **changes: Any)
     runner's canopy reaches that trim within a few seconds of the opening,
     so the flight is that of a canopy opening a few metres further on.
     """
-    glide = jump.canopy if isinstance(getattr(jump, "canopy", None), GlideCanopy) else None
-    if glide is None:
-        raise ParameterError(
-            parameter,
-            "needs a gliding canopy: give the jump a glide_canopy (mc6, ram-air, sport, glide or a GlideCanopy)",
-        )
+    glide = gliding_canopy(jump, parameter)
     mass = jump.jumper.mass
     canopy = glide.loaded(mass, jump.gravity)
     limits = {"max_time": changes.pop("max_time", MAX_TIME), "max_iter": changes.pop("max_iter", MAX_ITER)}

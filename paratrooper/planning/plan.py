@@ -1083,6 +1083,12 @@ def plan_drop(
         # the dispersion's own rule, before the nominal: a drawn wind_x over the day's wind table planned the drop in
         # calm air without a drop zone, and was refused only after the nominal's solve with one
         check_replaced(jump, uncertainty)
+    if reachable_area is not None:
+        from paratrooper.gekko.guide import gliding_canopy
+
+        # before the nominal's solve and its still-air twin's (4 s of them, then the refusal)
+        gliding_canopy(jump, "reachable_area")
+        check_whole("reachable_area", reachable_area)
     sampled = jump  # the Monte Carlo's base: each sample lays its draws over it
     jump = nominal_jump(jump, uncertainty or {}, heading)
     nominal = simulate_to_ground(jump)
