@@ -83,7 +83,9 @@ def test_a_plan_of_another_object_than_a_jump_is_a_type_error_naming_it():
         "jump must be a paratrooper.Jump, got 'examples/windy.toml'": [
             lambda: plan_drop("examples/windy.toml", target, 30.0)
         ],
-        "phases must be the JumpPhases of a log (find_phases), got None": [lambda: canopy_segment(None)],
+        "phases must be the JumpPhases of one jump (find_phases, or one of find_jumps'), got None": [
+            lambda: canopy_segment(None)
+        ],
         "jump_at must be a callable of a time giving (jump, members), got None": [
             lambda: plan_sweep(["2020-02-22T06:00Z"], None, target, 30.0)
         ],
@@ -114,3 +116,22 @@ def test_the_model_functions_name_another_object_by_its_type():
         with pytest.raises(TypeError) as info:
             call()
         assert str(info.value) == message
+
+
+def test_the_jumps_of_a_log_where_one_jump_is_taken_are_a_type_error_naming_phases():
+    # measured before: AttributeError: 'tuple' object has no attribute 'exit' (find_jumps gives a tuple)
+    from pathlib import Path
+
+    from paratrooper.logs.phases import classify, exit_platform, find_jumps
+    from paratrooper.logs.tracks import read_track
+    from paratrooper.plotting.tracks import plot_ground_track, plot_track_altitude, plot_track_vertical_speed
+
+    track = read_track(Path(__file__).parent / "data" / "skyderby-loen-jump.CSV")
+    jumps = find_jumps(track)
+    wanted = "phases must be the JumpPhases of one jump (find_phases, or one of find_jumps'), got tuple"
+    for call in (plot_track_altitude, plot_track_vertical_speed, plot_ground_track, classify):
+        with pytest.raises(TypeError) as info:
+            call(track, jumps)
+        assert str(info.value) == wanted, call.__name__
+    with pytest.raises(TypeError, match=r"^exit_ must be a Moment \(a JumpPhases' exit\), got str$"):
+        exit_platform(track, "x")

@@ -299,10 +299,9 @@ def _est(e: Estimate | None) -> dict[str, Any] | None:
 
 def canopy_segment(phases: Any) -> tuple[float, float]:
     """The canopy flight of a log's phases: from the opening's end to the landing (or the log's end) [s]."""
-    from paratrooper.logs.phases import JumpPhases
-    from paratrooper.validation import check_kind
+    from paratrooper.logs.phases import check_phases
 
-    check_kind(phases, JumpPhases, "phases", "the JumpPhases of a log (find_phases)")
+    check_phases(phases)
     end = phases.landing.t if phases.landing is not None else phases.log_end
     return float(phases.opening.t_end), float(end)
 

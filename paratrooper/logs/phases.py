@@ -93,7 +93,7 @@ from paratrooper.logs.tracks import PHYSICAL_LIMITS, Track, check_track, gap_ste
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY, isa_density
 from paratrooper.physics.closed_form import time_to_speed, vertical_fall
 from paratrooper.records import ReadOnly
-from paratrooper.validation import counted
+from paratrooper.validation import check_kind, counted
 
 #: The GNSS altitude's noise [m] allowed beyond the height a body's speed at its exit can climb
 #: (``v²/2g``) before a "free fall" that rises above its exit is no fall: the receivers' vAcc in free fall
@@ -1882,6 +1882,15 @@ def _imu_peak(track: Track, t0: float, t1: float) -> tuple[float | None, float |
     return float(force[k]), float(sensor.imu_t[k])
 
 
+def check_phases(phases: Any, name: str = "phases") -> JumpPhases:
+    """`phases` if it is one jump's :class:`JumpPhases`, else a TypeError naming `name` (:func:`check_kind`).
+
+    :func:`find_jumps` gives a tuple of them, easily passed where one is
+    taken: it failed inside, ``'tuple' object has no attribute 'exit'``.
+    """
+    return check_kind(phases, JumpPhases, name, "the JumpPhases of one jump (find_phases, or one of find_jumps')")
+
+
 def classify(track: Track, phases: JumpPhases, start: int = 0) -> tuple[str, KindEvidence]:
     """Name the kind of a jump (one of :data:`KINDS`) from its exit and free fall, with the evidence.
 
@@ -1902,6 +1911,8 @@ def classify(track: Track, phases: JumpPhases, start: int = 0) -> tuple[str, Kin
     Ground speeds are used, so the wind is in the glide ratio: the bounds
     leave room for it (see the constants).
     """
+    check_track(track)
+    check_phases(phases)
     t, vd = track.t, track.vel_down
     horizontal = track.horizontal_speed
     exit_t = phases.exit.t
@@ -1959,6 +1970,8 @@ def exit_platform(track: Track, exit_: Moment, start: int = 0) -> tuple[str, flo
     same). ``"unknown"``: the exit is before the log, after a gap longer
     than :data:`GAP_ALTITUDE_LIMIT`, or the log has no horizontal speeds.
     """
+    check_track(track)
+    check_kind(exit_, Moment, "exit_", "a Moment (a JumpPhases' exit)")
     t, vd = track.t, track.vel_down
     horizontal = track.horizontal_speed
     if horizontal is None or exit_.status == "before_log":

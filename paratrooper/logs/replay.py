@@ -44,7 +44,7 @@ import numpy as np
 from paratrooper.errors import ParameterError
 from paratrooper.logs.canopy_fit import CanopyFlightFit
 from paratrooper.logs.fit import FitResult
-from paratrooper.logs.phases import JumpPhases
+from paratrooper.logs.phases import check_phases
 from paratrooper.logs.tracks import Track, check_track, geodetic_from_local
 from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LOW, isa_density
 from paratrooper.physics.glide import GlideCanopy
@@ -193,7 +193,7 @@ def replay_jump(
         Validated: a :class:`~paratrooper.errors.ParameterError` says what of the log does not make a jump.
     """
     check_kind(fit, FitResult, "fit", "a FitResult (fit_freefall)")
-    check_kind(phases, JumpPhases, "phases", "the JumpPhases of the fitted log (find_phases)")
+    check_phases(phases)
     check_track(track)
     check_kind(canopy, (CanopyFlightFit, type(None)), "canopy", "a CanopyFlightFit (fit_canopy_flight) or None")
     mass = fit.mass if mass is None else mass

@@ -15,7 +15,7 @@ from matplotlib.axes import Axes
 
 from paratrooper.errors import ParameterError
 from paratrooper.logs.fit import FitResult
-from paratrooper.logs.phases import JumpPhases
+from paratrooper.logs.phases import JumpPhases, check_phases
 from paratrooper.logs.tracks import Track
 from paratrooper.plotting.axes import draws, get_axes
 from paratrooper.plotting.files import DPI, write_figures
@@ -25,6 +25,7 @@ def _phase_lines(ax: Axes, phases: JumpPhases | None) -> list[Any]:
     """Vertical lines at the exit, deploy, canopy flight and landing, and the gaps those in a gap lie in."""
     if phases is None:
         return []
+    check_phases(phases)
     marks = [
         (phases.exit.t, "exit", "tab:green", "-"),
         (phases.deploy.t, "deploy", "tab:red", "--"),
@@ -80,6 +81,7 @@ def plot_ground_track(track: Track, phases: JumpPhases | None = None, ax: Axes |
     line = ax.plot(track.east, track.north, color="tab:blue", linewidth=1, label="ground track")[0]
     points = []
     if phases is not None:
+        check_phases(phases)
         moments = [(phases.exit, "exit", "^"), (phases.deploy, "deploy", "o")]
         if phases.landing is not None:
             moments.append((phases.landing, "landing", "s"))
