@@ -133,5 +133,5 @@ def test_the_jumps_of_a_log_where_one_jump_is_taken_are_a_type_error_naming_phas
         with pytest.raises(TypeError) as info:
             call(track, jumps)
         assert str(info.value) == wanted, call.__name__
-    with pytest.raises(TypeError, match=r"^exit_ must be a Moment \(a JumpPhases' exit\), got str$"):
+    with pytest.raises(TypeError, match=r"^exit_ must be a Moment \(a JumpPhases' exit\), got 'x'$"):
         exit_platform(track, "x")
