@@ -205,3 +205,22 @@ def test_save_figures_into_a_refused_folder_leaves_no_figure_for_pyplot(result, 
 def test_save_figures_refuses_an_empty_folder_name(result):
     with pytest.raises(ParameterError, match="^folder: must be a folder's name, got ''"):
         save_figures(result, "")
+
+
+def test_a_polar_axes_for_a_pair_of_panels_is_refused_before_any_is_drawn():
+    # measured before: plot_histograms drew its first panel, then matplotlib's "This method only works with the
+    # ScalarFormatter" on the polar one
+    import math
+
+    from matplotlib.figure import Figure
+
+    from paratrooper import REPORT_JUMP, run_dispersion
+    from paratrooper.planning.uncertainty import Normal
+    from paratrooper.plotting import plot_histograms
+
+    d = run_dispersion(REPORT_JUMP.with_(duration=math.inf), {"mass": Normal(80.0, 5.0)}, 2, 1, fidelity="fast")
+    fig = Figure()
+    flat, polar = fig.add_subplot(211), fig.add_subplot(212, projection="polar")
+    with pytest.raises(ParameterError, match=r"^axes: must be two 2D Axes \(rectilinear\), got a 'polar' one$"):
+        plot_histograms(d, axes=[flat, polar])
+    assert len(flat.patches) == 0

@@ -12,7 +12,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure, FigureBase, SubplotParams
 
 from paratrooper.errors import ParameterError
-from paratrooper.validation import check_kind
+from paratrooper.validation import check_kind, kind_shown
 
 #: Margins of the single-axes figures, as fractions of the figure: fixed rather
 #: than a layout engine's, which draws each figure twice to measure its labels
@@ -56,6 +56,21 @@ def get_axes(ax: Axes | None, margins: SubplotParams | None = MARGINS) -> Axes:
 
 
 F = TypeVar("F", bound=Callable[..., Any])
+
+
+def check_axes_pair(axes: Any, what: str) -> list[Axes]:
+    """`axes` as a list of two 2D matplotlib Axes, else a TypeError (not two Axes) or a ParameterError (a polar one).
+
+    `what` says what each draws (``"landing speed, opening peak"``). A polar
+    Axes failed inside matplotlib after half the figure was drawn.
+    """
+    if isinstance(axes, Axes) or not hasattr(axes, "__len__") or len(axes) != 2:
+        raise TypeError(f"axes must be two matplotlib Axes ({what}) or None, got {kind_shown(axes)}")
+    for ax in axes:
+        check_kind(ax, Axes, "axes", f"two matplotlib Axes ({what}) or None")
+        if getattr(ax, "name", None) != "rectilinear":
+            raise ParameterError("axes", f"must be two 2D Axes (rectilinear), got a {ax.name!r} one")
+    return list(axes)
 
 
 def draws(*kinds: type, three_d: bool = False) -> Callable[[F], F]:

@@ -19,10 +19,9 @@ from matplotlib.figure import Figure
 
 from paratrooper.errors import ParameterError
 from paratrooper.planning.dispersion import DispersionResult
-from paratrooper.plotting.axes import MARGINS_SECONDARY, draws, get_axes, new_figure
+from paratrooper.plotting.axes import MARGINS_SECONDARY, check_axes_pair, draws, get_axes, new_figure
 from paratrooper.plotting.files import DPI, OPENING_STEM, REPORT_STEMS, WIND_STEMS, write_figures
 from paratrooper.scenario.results import JumpResult
-from paratrooper.validation import kind_shown
 
 
 def _mark(ax: Axes, x: float, y: float, label: str, marker: str = "o") -> Any:
@@ -369,16 +368,9 @@ def plot_histograms(result: Any, axes: Sequence[Axes] | None = None) -> dict[str
     if axes is None:
         figure = new_figure(figsize=(6.4, 3.2), layout="constrained")
         axes = figure.subplots(1, 2)
-    elif (
-        isinstance(axes, Axes)
-        or not hasattr(axes, "__len__")
-        or len(axes) != 2
-        or not all(isinstance(ax, Axes) for ax in axes)
-    ):
+    else:
         # one Axes gave "zip() argument 2 is longer than argument 1", and an int "object of type 'int' has no len()"
-        raise TypeError(
-            f"axes must be two matplotlib Axes (landing speed, opening peak) or None, got {kind_shown(axes)}"
-        )
+        axes = check_axes_pair(axes, "landing speed, opening peak")
     ok = result.ok
     drawn: dict[str, Any] = {"axes": list(axes)}
     for ax, key, label in zip(

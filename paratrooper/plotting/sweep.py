@@ -4,8 +4,6 @@ from __future__ import annotations
 
 from typing import Any
 
-import numpy as np
-
 
 def plot_sweep(sweep: Any, axes: Any = None) -> dict[str, Any]:
     """The release point (its distance and bearing from the target) and the worst jumper's probability against time.
@@ -25,18 +23,15 @@ def plot_sweep(sweep: Any, axes: Any = None) -> dict[str, Any]:
         (the lines drawn; ``probability`` None without probabilities).
     """
     import matplotlib.dates as mdates
-    from matplotlib.axes import Axes
 
     from paratrooper.planning.plan import PlanSweep
-    from paratrooper.plotting.axes import new_figure
-    from paratrooper.validation import check_kind, kind_shown
+    from paratrooper.plotting.axes import check_axes_pair, new_figure
+    from paratrooper.validation import check_kind
     from paratrooper.weather.interpolate import utc_datetime
 
     check_kind(sweep, PlanSweep, "sweep", "a PlanSweep (plan_sweep)")
-    if axes is not None and not (
-        isinstance(axes, (list, tuple, np.ndarray)) and len(axes) == 2 and all(isinstance(a, Axes) for a in axes)
-    ):
-        raise TypeError(f"axes must be two matplotlib Axes or None, got {kind_shown(axes)}")
+    if axes is not None:
+        axes = check_axes_pair(axes, "release point, probability")
     if axes is None:
         axes = new_figure(figsize=(8.0, 6.0), layout="constrained").subplots(2, 1, sharex=True)
     top, bottom = axes
