@@ -601,3 +601,17 @@ def test_a_log_with_quoted_cells_reads_as_the_same_log_without_them(tmp_path):
     for name in ("t", "latitude", "longitude", "altitude", "vel_north", "vel_east", "vel_down"):
         np.testing.assert_array_equal(getattr(track, name), getattr(plain, name), err_msg=name)
     assert track.utc_at(0.0) == plain.utc_at(0.0)
+
+
+def test_a_gpx_that_opens_with_a_comment_is_read_as_gpx(tmp_path):
+    # measured before: "is not a FlySight 1, FlySight 2 or plain CSV log" (well-formed XML; gpxpy reads it)
+    points = "".join(
+        f'<trkpt lat="{45.0 + 1e-5 * i:.6f}" lon="7.000000"><ele>{4000.0 - 20.0 * i}</ele>'
+        f"<time>2022-06-23T15:16:{47 + i // 5:02d}.{2 * (i % 5)}00Z</time></trkpt>\n"
+        for i in range(30)
+    )
+    body = '<gpx version="1.1" creator="test"><trk><trkseg>\n' + points + "</trkseg></trk></gpx>\n"
+    plain = read_track(write(tmp_path, '<?xml version="1.0"?>\n' + body, "plain.gpx"))
+    commented = read_track(write(tmp_path, "<!-- exported by another tool -->\n" + body, "commented.gpx"))
+    assert commented.format == plain.format == "gpx"
+    np.testing.assert_array_equal(commented.altitude, plain.altitude)

@@ -517,7 +517,8 @@ def read_track(
     first = next(line for line in lines if line.strip()).strip()
     notes: list[TrackNote] = []
     dropped = _Dropped()
-    if first.startswith(("<?xml", "<gpx")):
+    # XML, a GPX: by its declaration or its root, or a comment before them (an exporter's "<!-- exported by -->")
+    if first.startswith(("<?xml", "<gpx", "<!--")):
         data, count = _gpx_columns(text, where, dropped)
         track = _build(
             data, "gpx", str(path), count, notes, dropped, min_satellites, max_h_acc, max_v_acc, max_s_acc, where
