@@ -239,3 +239,17 @@ def test_adequacy_of_no_fits_checks_is_refused(checks, message):
 
     with pytest.raises(ParameterError, match=f"^checks: {message}"):
         adequacy(checks)
+
+
+def test_the_same_fit_twice_or_fits_under_two_gravities_make_no_jumpers_drag():
+    # measured before: jumper_drag([f, f], ...) had a spread of 0.0, and 9.81 and 9.0 were averaged
+    from dataclasses import replace
+
+    one, other = result(0.007), result(0.0072)
+    with pytest.raises(ParameterError) as info:
+        jumper_drag([one, other, one], ["a", "b", "c"], check=False)
+    assert str(info.value) == "fits: item 3 ('c') is item 1 ('a') again: give each jump once"
+    with pytest.raises(ParameterError) as info:
+        jumper_drag([one, replace(other, gravity=9.0)], ["a", "b"], check=False)
+    assert str(info.value) == "fits: must be fitted under one gravity, got 9, 9.81 [m/s²]"
+    assert jumper_drag([one, other], ["a", "b"], check=False).spread > 0.0

@@ -217,6 +217,21 @@ def jumper_drag(
         seen.add(name)
     if len(fits) != len(names):
         raise ParameterError("names", f"must be one per fit: {len(names)} names for {len(fits)} fits")
+    results = [(i, f) for i, f in enumerate(fits) if isinstance(f, FitResult)]
+    for k, (i, fit) in enumerate(results):
+        # the same jump's fit twice, counted twice, narrows the spread (to 0 for two alike), as the command line's
+        # same log twice would
+        same = next((j for j, other in results[:k] if other is fit or other == fit), None)
+        if same is not None:
+            raise ParameterError(
+                "fits", f"item {i + 1} ({names[i]!r}) is item {same + 1} ({names[same]!r}) again: give each jump once"
+            )
+    gravities = {fit.gravity for _, fit in results}
+    if len(gravities) > 1:
+        # one jumper's drag, from falls fitted under other gravities, is no one drag
+        raise ParameterError(
+            "fits", f"must be fitted under one gravity, got {', '.join(f'{g:g}' for g in sorted(gravities))} [m/s²]"
+        )
     if mass is not None:
         # the jumper's mass, as a single fit checks it (a negative one gave a negative drag area and spread)
         mass = check_limited("mass", mass)
