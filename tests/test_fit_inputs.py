@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from paratrooper.errors import ParameterError
-from paratrooper.logs.fit import FitError, check_band_height, default_bands, fit_freefall, segment
+from paratrooper.logs.fit import FitError, check_band_height, check_falling, default_bands, fit_freefall, segment
 from paratrooper.logs.tracks import format_flysight, read_track
 from tests.test_tracks import fixes
 
@@ -278,3 +278,25 @@ def test_the_fits_switches_must_be_true_or_false(tmp_path, name, value):
     with pytest.raises(ParameterError) as info:
         fit_freefall(read_track(path), 0.0, 19.0, band_height=None, **{name: value})
     assert str(info.value) == f"{name}: must be True or False, got {value!r}"
+
+
+@pytest.mark.parametrize(
+    ("pieces", "window", "message"),
+    [
+        # the aircraft's level flight for 30 s before the exit, then the fall: from the flight, it is no free fall
+        ("level", (0.0, 40.0), r"^t_start: the fixes up to t = \d+\.\d s do not fall for \d+\.\d s in all"),
+        # the fall and the canopy after it
+        ("canopy", (30.0, 80.0), r"^t_end: the fixes from t = \d+\.\d s fly under a canopy"),
+    ],
+)
+def test_a_span_of_more_than_a_free_fall_is_refused_before_any_solve(tmp_path, pieces, window, message):
+    # measured before: J3 from its climb to its deploy, or from its exit to its end, solved 300 s and failed
+    from tests.test_tracks_phases import const, freefall, log_of, opening
+
+    parts = [(30.0, const(0.0), const(50.0)), (20.0, freefall(), const(10.0))]
+    if pieces == "canopy":
+        parts += [(5.0, opening(float(freefall()(np.array(20.0)))), const(10.0)), (30.0, const(5.0), const(10.0))]
+    track, _ = log_of(tmp_path, parts, start_altitude=3000.0)
+    with pytest.raises(ParameterError, match=message):
+        fit_freefall(track, *window, band_height=None, varying=False)
+    assert check_falling(track, 30.0, 50.0) is None  # the free fall alone passes

@@ -861,6 +861,7 @@ def fit_freefall(
     check_whole("workers", workers)
     varying, stderr = check_switch("varying", varying), check_switch("stderr", stderr)
     check_within(track, t_start, t_end)
+    check_falling(track, t_start, t_end)
     if not track.has_horizontal:
         raise FitError(
             "the log has no horizontal positions and velocities (lat, lon, velN, velE): the wind cannot be fitted"
@@ -1163,6 +1164,57 @@ def check_within(track: Track, t_start: float, t_end: float) -> None:
         raise ParameterError("t_end", f"must be after the log's first fix: {span}, got {t_end:g} s")
     if t_start < first:
         raise ParameterError("t_start", f"must be at or after the log's first fix: {span}, got {t_start:g} s")
+
+
+#: The longest a free fall's first fixes keep a vertical speed under 1 m/s [s]: a body out of an aircraft falls
+#: faster within 0.1 s (g), out of one climbing at 5 m/s within a second, a wingsuit's exit within the exit
+#: test's window (:data:`paratrooper.logs.phases.EXIT_WINDOW`).
+NOT_FALLING = 2.5
+
+
+def check_falling(track: Track, t_start: float, t_end: float) -> None:
+    """Refuse a span from `t_start` to `t_end` [s] that holds more than a free fall: the flight before or after it.
+
+    A free fall's fixes before its peak speed do not keep from falling for
+    more than :data:`NOT_FALLING` in all (the aircraft's climb or level
+    flight before the exit), nor do its fixes slow after their peak to canopy flight (a speed
+    under half the peak's and under
+    :data:`paratrooper.logs.phases.CANOPY_SPEED`, as the phases tell it:
+    past the deploy). A span from the climb to the deploy, or from the exit
+    to the log's end, solved to the time limit (300 s) and failed.
+
+    Raises
+    ------
+    ParameterError
+        ``t_start`` for first fixes that do not fall, ``t_end`` for canopy flight, with where.
+    """
+    from paratrooper.logs.phases import CANOPY_SPEED
+
+    inside = (track.t >= t_start) & (track.t <= t_end)
+    t, vd = track.t[inside], track.vel_down[inside]
+    if t.size < 2:
+        return  # too few to fit at all: fit_freefall says so
+    horizontal = track.horizontal_speed
+    speed = vd if horizontal is None else np.hypot(vd, horizontal[inside])
+    peak = int(np.argmax(speed))
+    # the time before the peak spent not falling (a wingsuit's flare before its deploy comes after it)
+    dt = np.diff(t[: peak + 1], append=t[peak])
+    still = vd[: peak + 1] < 1.0
+    if float(np.sum(dt[still])) > NOT_FALLING:
+        k = int(np.flatnonzero(still)[-1])
+        raise ParameterError(
+            "t_start",
+            f"the fixes up to t = {t[k]:.1f} s do not fall for {float(np.sum(dt[still])):.1f} s in all (under 1 m/s "
+            "down): a free fall starts at its exit",
+        )
+    canopy = np.flatnonzero((speed[peak:] < 0.5 * speed[peak]) & (speed[peak:] < CANOPY_SPEED))
+    if canopy.size:
+        k = peak + int(canopy[0])
+        raise ParameterError(
+            "t_end",
+            f"the fixes from t = {t[k]:.1f} s fly under a canopy (at {speed[k]:.1f} m/s, under half the peak "
+            f"{speed[peak]:.1f}): a free fall ends at its deploy",
+        )
 
 
 def _data(track: Track, t_start: float, t_end: float) -> _Data:
