@@ -331,3 +331,21 @@ def test_fit_refuses_a_copy_under_another_clock_and_altitude_before_any_fit(tmp_
         f"paratrooper: error: LOG 2: {str(copy)!r} holds the same fixes as LOG 1 ({str(BASE)!r}), the same jump: "
         "give each log once"
     )
+
+
+def test_a_holdout_too_long_for_one_of_several_logs_is_refused_before_any_fit(tmp_path, capsys, monkeypatch):
+    # measured before: the other logs were fitted, then "not fitted: --holdout: must leave ..." and exit 1
+    from paratrooper.cli import main
+    from paratrooper.logs import fit as fitting
+
+    def unfitted(*args, **kwargs):
+        raise AssertionError("fitted before the holdout was checked")
+
+    monkeypatch.setattr(fitting, "fit_freefall", unfitted)
+    data = Path(__file__).parent / "data"
+    long, short = data / "skyderby-fs2-excerpt.CSV", data / "skyderby-loen-jump.CSV"  # 123-s and 32-s free falls
+    status = main(["fit", str(long), str(short), "--holdout", "25", "--quiet"])
+    err = capsys.readouterr().err
+    assert status == 2
+    assert err.startswith(f"paratrooper: error: --holdout: LOG 2 ({str(short)!r}): must leave at least 10 s")
+    assert err.count("\n") == 1

@@ -357,7 +357,7 @@ def _run_many(args: argparse.Namespace, logs: list[Path], targets: dict[str, Any
 def _fit_many(args: argparse.Namespace, logs: list[Path], targets: dict[str, Any], stream) -> int:
     """The work of :func:`_run_many`."""
     from paratrooper.errors import SolveError
-    from paratrooper.logs.fit import FitError, segment
+    from paratrooper.logs.fit import FitError, check_holdout, segment
     from paratrooper.logs.jumper import jumper_drag
     from paratrooper.logs.phases import NoJumpError, find_jumps
 
@@ -385,6 +385,9 @@ def _fit_many(args: argparse.Namespace, logs: list[Path], targets: dict[str, Any
     bands: list[tuple[float | None, str | None]] = []
     for i, (path, track, window) in enumerate(zip(logs, tracks, windows, strict=True)):
         try:
+            if isinstance(window, tuple) and args.holdout:
+                # a holdout too long for one log was that log's "not fitted", and exit 1, after the others' fits
+                check_holdout(track, window[0], window[1], args.holdout)
             bands.append(_bands(args, track, window) if isinstance(window, tuple) else (None, None))
         except ParameterError as exc:
             raise ParameterError(exc.parameter, f"LOG {i + 1} ({str(path)!r}): {exc.message}") from None

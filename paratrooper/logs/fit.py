@@ -1064,6 +1064,17 @@ class _InThisThread(Executor):
         return future
 
 
+def check_holdout(track: Track, t_start: float, t_end: float, holdout: float) -> None:
+    """Refuse a `holdout` [s] the free fall from `t_start` to `t_end` [s] cannot take, before any solve (:func:`_fit_end`'s rule).
+
+    A free fall too short to fit at all is left to :func:`fit_freefall`, which says so.
+    """
+    try:
+        _fit_end(track, t_start, t_end, holdout)
+    except FitError:
+        return
+
+
 def _fit_end(track: Track, t_start: float, t_end: float, holdout: float) -> float:
     """The end of the fitted fixes [s]: the free fall's end less the `holdout` [s], which holds out the fixes after it.
 
