@@ -448,3 +448,22 @@ def test_every_output_is_written_when_none_is_refused(tmp_path, capsys):
                          "--figure", paths[2])  # fmt: skip
     assert status == 0, err
     assert sorted(tmp_path.iterdir()) == sorted(paths)
+
+
+def test_a_missing_value_at_a_grid_point_of_no_weight_keeps_its_level(tmp_path):
+    # measured before: the point on the complete 46.5° row lost its 850 hPa level to a NaN on the 46.75° row,
+    # whose weight there is 0
+    import xarray as xr
+
+    excerpt = Path(__file__).parent / "data" / "era5-bella-lui-excerpt.nc"
+    with xr.open_dataset(excerpt) as d:
+        data = d.load()
+    data["u"] = data.u.where(~((data.level == 850) & (data.latitude == 46.75)), np.nan)
+    holed = tmp_path / "holed.nc"
+    data.to_netcdf(holed)
+    whole = read_profile(excerpt, lat=46.5, lon=8.6, time="2020-02-22T06:00Z")
+    kept = read_profile(holed, lat=46.5, lon=8.6, time="2020-02-22T06:00Z")
+    np.testing.assert_array_equal(kept.pressure, whole.pressure)
+    np.testing.assert_array_equal(kept.wind_east, whole.wind_east)
+    between = read_profile(holed, lat=46.6, lon=8.6, time="2020-02-22T06:00Z")  # the hole weighs here: dropped
+    assert 85000.0 not in between.pressure

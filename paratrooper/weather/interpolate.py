@@ -264,10 +264,23 @@ def coordinate_fault(coordinate: Sequence[float] | np.ndarray, *, period: float 
 
 
 def bilinear(values: np.ndarray, lat_weights: Sequence[float], lon_weights: Sequence[float]) -> np.ndarray:
-    """``Σ_ij a_i·b_j·f[..., i, j]``: `values` with latitude and longitude as its last two axes, weighted."""
+    """``Σ_ij a_i·b_j·f[..., i, j]``: `values` with latitude and longitude as its last two axes, weighted.
+
+    A grid point of weight 0 takes no part: its missing value (NaN) left the
+    point on a complete row of the grid without the level (0·NaN is NaN).
+    """
     a = np.asarray(lat_weights, dtype=float)
     b = np.asarray(lon_weights, dtype=float)
-    return np.asarray(np.einsum("...ij,i,j->...", np.asarray(values, dtype=float), a, b))
+    i, j = a != 0.0, b != 0.0
+    part = np.asarray(values, dtype=float)[..., i, :][..., j]
+    return np.asarray(np.einsum("...ij,i,j->...", part, a[i], b[j]))
+
+
+def weighted(weights: Sequence[float], values: np.ndarray) -> np.ndarray:
+    """``Σ_k w_k·f[k, ...]``: `values` along their first axis (times, members), a value of weight 0 taking no part."""
+    w = np.asarray(weights, dtype=float)
+    used = w != 0.0
+    return np.asarray(np.tensordot(w[used], np.asarray(values, dtype=float)[used], axes=1))
 
 
 def time_weights(times: np.ndarray, when: np.datetime64) -> tuple[tuple[int, ...], tuple[float, ...]] | None:

@@ -513,7 +513,7 @@ def _grid_profile(grid: Any, lat: float, lon: float, when: np.datetime64, member
         raw = _read(f.read, box, [position[p] for p in wanted], name=name)
         _check_grid_values(r, f.name, raw, box, wanted, lats, lons, name)
         horizontal = np.stack([interp.bilinear(raw[k], lat_w, lon_w) for k in range(raw.shape[0])])
-        column = np.tensordot(np.asarray(time_w), horizontal, axes=1)
+        column = interp.weighted(time_w, horizontal)
         full = np.full(len(common), np.nan)
         full[[common.index(p) for p in wanted]] = column
         values[r] = full
