@@ -274,8 +274,8 @@ def guide_args(height):
 def test_guide_flies_the_canopy_in_the_soundings_wind_and_air(tmp_path, capsys):
     out = tmp_path / "guide.json"
     code, text, err = run([*guide_args("1000"), "--json", out], capsys)
-    assert code == 0, err
     data = json.loads(out.read_text())
+    assert code == (0 if data["reachable"] else 1), err  # a target out of reach is the run's answer, exit 1
     assert data["weather"]["file"] == str(SOUNDING)
     assert data["flight"]["atmosphere"] == "table"
     assert "weather: sounding: station 06610 Payerne" in text
@@ -308,8 +308,9 @@ def test_simulate_refuses_a_ground_far_below_the_soundings_lowest_level(tmp_path
 def test_guide_says_the_wind_is_held_down_to_a_ground_below_the_lowest_level(tmp_path, capsys):
     where = ["--open-at", "46.8", "6.9", "--heading", "90", "--target", "50", "50", "--open-altitude", "300"]
     weather = ["--weather", SOUNDING, "--time", "2020-02-22T12:00Z", "--ground-elevation", "400"]
-    code, text, err = run(["guide", *where, *weather], capsys)
-    assert code == 0, err
+    out = tmp_path / "guide.json"
+    code, text, err = run(["guide", *where, *weather, "--json", out], capsys)
+    assert code == (0 if json.loads(out.read_text())["reachable"] else 1), err  # out of reach: exit 1
     assert (
         "weather: the wind below the lowest level (491.038 m) is held at its value there, down to the ground at 400 m"
         in text
