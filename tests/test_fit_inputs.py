@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -300,3 +302,11 @@ def test_a_span_of_more_than_a_free_fall_is_refused_before_any_solve(tmp_path, p
     with pytest.raises(ParameterError, match=message):
         fit_freefall(track, *window, band_height=None, varying=False)
     assert check_falling(track, 30.0, 50.0) is None  # the free fall alone passes
+
+
+@pytest.mark.parametrize(("times", "name"), [((math.nan, 10.0), "exit_t"), ((0.0, "x"), "deploy_t")])
+def test_a_segment_of_no_times_names_the_time(times, name):
+    # measured before: FitError "... nan s of free fall ...", as if the log's free fall were too short
+    with pytest.raises(ParameterError) as info:
+        segment(*times)
+    assert info.value.parameter == name

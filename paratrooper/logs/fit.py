@@ -483,6 +483,8 @@ def segment(exit_t: float, deploy_t: float) -> tuple[float, float]:
 
     Raises
     ------
+    ParameterError
+        Naming ``exit_t`` or ``deploy_t``, if it is not a finite number.
     FitError
         If that leaves less than :data:`MIN_DURATION` to fit, as
         :func:`fit_freefall` refuses a free fall too short: a deploy less
@@ -490,6 +492,10 @@ def segment(exit_t: float, deploy_t: float) -> tuple[float, float]:
         opening a recording gap hides) left a window ending before it began,
         refused as a bad ``t_end`` argument, not as the log's free fall.
     """
+    from paratrooper.validation import check_number
+
+    # a time that is no number is the caller's, not a free fall too short ("nan s of free fall")
+    exit_t, deploy_t = check_number("exit_t", exit_t, "s"), check_number("deploy_t", deploy_t, "s")
     t_end = deploy_t - DEPLOY_MARGIN
     _check_duration(exit_t, t_end, deploy_t)
     return exit_t, t_end
