@@ -321,14 +321,6 @@ def _identity_of(stream: Any) -> tuple[int, int] | None:
     return st.st_dev, st.st_ino
 
 
-def _identity_of_null() -> tuple[int, int] | None:
-    try:
-        st = os.stat(os.devnull)
-    except OSError:
-        return None
-    return st.st_dev, st.st_ino
-
-
 def _open_descriptor(text: str, path: Path) -> bool:
     """Whether `text` names an open file descriptor (``/dev/stdout``, ``/dev/fd/3``, ``/proc/self/fd/1``)."""
     return str(path).startswith("/proc/") or text.startswith(("/dev/std", "/dev/fd/", "/proc/"))
@@ -362,7 +354,7 @@ def _check_one(option: str, given: str | Path, stdout_ok: bool = True) -> Target
             raise ParameterError(option, f"{name} is a folder, expected a file path")
         identity = (st.st_dev, st.st_ino)
         # /dev/null takes anything, whoever else writes to it
-        if identity != _identity_of_null():
+        if identity != _identity(Path(os.devnull))[1]:
             if identity == _standard_output():
                 if stdout_ok:  # /dev/stdout, /dev/fd/1: as '-'
                     return Target(option, None, True)

@@ -463,7 +463,8 @@ class FitResult(ReadOnly):
         """Strict JSON (no NaN or Infinity: null); written atomically to `path` if given."""
         text = json_text(self.to_dict(series))
         if path is not None:
-            inputs = {f"fitted log {i + 1}" if i else "fitted log": name for i, name in enumerate(self.files)}
+            # the log, then its sensor log (track_files)
+            inputs = dict(zip(("fitted log", "fitted log's sensor log"), self.files, strict=False))
             write_output(path, lambda f: f.write(text + "\n"), option="path", inputs=inputs)
         return text
 
@@ -1217,12 +1218,13 @@ def check_falling(track: Track, t_start: float, t_end: float) -> None:
     # the time before the peak spent not falling (a wingsuit's flare before its deploy comes after it)
     dt = np.diff(t[: peak + 1], append=t[peak])
     still = vd[: peak + 1] < 1.0
-    if float(np.sum(dt[still])) > NOT_FALLING:
+    still_time = float(np.sum(dt[still]))
+    if still_time > NOT_FALLING:
         k = int(np.flatnonzero(still)[-1])
         raise ParameterError(
             "t_start",
-            f"the fixes up to t = {t[k]:.1f} s do not fall for {float(np.sum(dt[still])):.1f} s in all (under 1 m/s "
-            "down): a free fall starts at its exit",
+            f"the fixes up to t = {t[k]:.1f} s do not fall for {still_time:.1f} s in all (under 1 m/s down): a free "
+            "fall starts at its exit",
         )
     canopy = np.flatnonzero((speed[peak:] < 0.5 * speed[peak]) & (speed[peak:] < CANOPY_SPEED))
     if canopy.size:
