@@ -146,3 +146,17 @@ def test_a_figure_over_the_jumps_wind_table_is_refused_before_any_is_drawn(day, 
         save_figures(simulate(jump), tmp_path)
     assert table.read_bytes() == before
     assert sorted(p.name for p in tmp_path.iterdir()) == ["trajectory.png"]  # no other figure either
+
+
+@pytest.mark.parametrize(
+    "write",
+    [lambda result, path: result.to_csv(path), lambda result, path: result.to_json(path)],
+    ids=["to_csv", "to_json"],
+)
+def test_a_library_output_named_with_a_trailing_slash_is_refused_not_written_as_a_file(day, tmp_path, write):
+    # the real path drops the slash: 'new.csv/' was written as the file 'new.csv'
+    _, _, result = day
+    with pytest.raises(ParameterError) as info:
+        write(result, f"{tmp_path}/new.csv/")
+    assert str(info.value).endswith("new.csv/' names a folder: give a file name")
+    assert list(tmp_path.iterdir()) == []

@@ -1754,13 +1754,13 @@ def check_output_paths(
     ParameterError
         Naming the option, for the first output that cannot be written.
     """
-    from paratrooper.io.files import check_outputs, check_suffix
+    from paratrooper.io.files import check_outputs, check_suffix, folder_meant
 
     named = dict(outputs or {})
     named.update({f"--{name.replace('_', '-')}": path for name, path in paths.items()})
     for option, path in named.items():
         if path in TYPED_AS_FOLDERS:
-            raise ParameterError(option, f"'{path}{os.sep}' names a folder: give a file name")
+            raise ParameterError(option, folder_meant(f"{path}{os.sep}"))
     targets = check_outputs(named, inputs, stdout)
     # after the rules of every output: '-' or an input file is refused as what it is, not by its suffix
     for option, path in named.items():

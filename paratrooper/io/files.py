@@ -334,6 +334,11 @@ def check_name(option: str, given: Any, what: str) -> None:
         raise ParameterError(option, f"must be {what}, got ''")
 
 
+def folder_meant(text: str) -> str:
+    """The refusal of an output file named with a trailing separator (``out/``), which names a folder."""
+    return f"{shown(text)} names a folder: give a file name"
+
+
 def _check_one(option: str, given: str | Path, stdout_ok: bool = True) -> Target:
     check_name(option, given, "a file name")
     text = str(given)
@@ -349,6 +354,9 @@ def _check_one(option: str, given: str | Path, stdout_ok: bool = True) -> Target
     except OSError as exc:
         raise ParameterError(option, f"cannot write {name}: {exc.strerror or exc}") from None
     path = Path(os.path.realpath(text))  # a symlink is written through to its target
+    if st is None and text.endswith(("/", os.sep)):
+        # realpath drops the slash: 'new.csv/' would be written as the file 'new.csv'
+        raise ParameterError(option, folder_meant(text))
     if st is not None:
         if stat.S_ISDIR(st.st_mode):
             raise ParameterError(option, f"{name} is a folder, expected a file path")
