@@ -309,6 +309,15 @@ def test_a_sweep_of_no_times_is_refused(times, message):
         plan_sweep(times, unplanned, GeoPoint(45.0, 7.0), 30.0)
 
 
+@pytest.mark.parametrize("given", [5, None, (REPORT_JUMP,)], ids=["a number", "None", "a 1-tuple"])
+def test_a_sweeps_jump_at_that_gives_no_pair_is_named(given):
+    # measured before: "cannot unpack non-iterable int object", naming neither jump_at nor the time
+    from paratrooper.planning.plan import plan_sweep
+
+    with pytest.raises(TypeError, match=r"^jump_at\('2020-02-22T06:00Z'\) must give a pair \(jump, members\), got "):
+        plan_sweep(["2020-02-22T06:00Z"], lambda time: given, GeoPoint(45.0, 7.0), 30.0)
+
+
 def test_a_least_probability_without_a_drop_zone_is_refused_before_any_solve(monkeypatch):
     # measured before: the plan's checks were (): the go/no-go limit was dropped without a word
     from paratrooper.planning import plan as planning

@@ -1540,7 +1540,10 @@ def plan_sweep(
     try:
         try:
             for i, time in enumerate(times):
-                jump, members = jump_at(time)
+                given = jump_at(time)
+                if not isinstance(given, tuple) or len(given) != 2:  # unpacked bare, 5 was "cannot unpack non-iterable int"
+                    raise TypeError(f"jump_at({time!r}) must give a pair (jump, members), got {kind_shown(given)}")
+                jump, members = given
                 pending.append(
                     drivers.submit(
                         plan_drop,
