@@ -135,3 +135,36 @@ def test_the_jumps_of_a_log_where_one_jump_is_taken_are_a_type_error_naming_phas
         assert str(info.value) == wanted, call.__name__
     with pytest.raises(TypeError, match=r"^exit_ must be a Moment \(a JumpPhases' exit\), got 'x'$"):
         exit_platform(track, "x")
+
+
+@pytest.mark.parametrize(
+    ("jumps", "error", "message"),
+    [
+        ("x", ParameterError, "jumps: must be a list or a tuple of JumpPhases (find_jumps), got 'x'"),
+        (
+            [None],
+            TypeError,
+            "jumps[0] must be the JumpPhases of one jump (find_phases, or one of find_jumps'), got None",
+        ),
+    ],
+    ids=["a string", "a list of None"],
+)
+def test_a_logs_map_features_of_no_jumps_name_the_jumps(jumps, error, message):
+    # measured before: 'x' was taken letter by letter and failed inside on "'str' object has no attribute 'exit'"
+    from pathlib import Path
+
+    from paratrooper.logs.phases import track_features
+    from paratrooper.logs.tracks import read_track
+
+    track = read_track(Path(__file__).parent / "data" / "skyderby-loen-jump.CSV")
+    with pytest.raises(error) as info:
+        track_features(track, jumps)
+    assert str(info.value) == message
+
+
+def test_a_map_of_another_object_than_a_log_is_a_type_error_naming_track():
+    from paratrooper.logs.phases import track_features
+
+    with pytest.raises(TypeError) as info:
+        track_features("log.csv")
+    assert str(info.value) == "track must be a paratrooper Track (read_track), got 'log.csv'"

@@ -208,10 +208,10 @@ def _check_map(args: argparse.Namespace, tracks: list[Any]) -> None:
 
     Asked for once the logs had been reported, it printed the whole analysis
     and then exited with status 2. A log's jumps are drawn on its ground
-    track, so the logs' ground tracks alone (:func:`paratrooper.logs.tracks.track_features` without
+    track, so the logs' ground tracks alone (:func:`paratrooper.logs.phases.track_features` without
     jumps) say whether there is a map.
     """
-    from paratrooper.logs.tracks import track_features
+    from paratrooper.logs.phases import track_features
 
     option = next((o for o in MAP_OPTIONS if getattr(args, o[2:]) is not None), None)
     if option is not None and not any(track_features(track) for track in tracks):
@@ -221,12 +221,12 @@ def _check_map(args: argparse.Namespace, tracks: list[Any]) -> None:
 def _map_features(args: argparse.Namespace, logs: list[Path], found: list[tuple[Any, Any, str | None]]) -> list[Any]:
     """The features of every log on the map, with a note on the standard error naming each log left off it.
 
-    A log without positions gives none (:func:`paratrooper.logs.tracks.track_features`):
+    A log without positions gives none (:func:`paratrooper.logs.phases.track_features`):
     beside logs that have them, it would be missing from the map without a
     word, while the summary table lists it. `logs` are the paths as given,
     in the order of `found` (each log, its jumps, why it has none).
     """
-    from paratrooper.logs.tracks import track_features
+    from paratrooper.logs.phases import track_features
 
     asked = ", ".join(o for o in MAP_OPTIONS if getattr(args, o[2:]) is not None)
     features = []

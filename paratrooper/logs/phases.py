@@ -84,6 +84,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Iterator
 from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -93,7 +94,7 @@ from paratrooper.logs.tracks import PHYSICAL_LIMITS, Track, check_track, gap_ste
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY, isa_density
 from paratrooper.physics.closed_form import time_to_speed, vertical_fall
 from paratrooper.records import ReadOnly
-from paratrooper.validation import check_kind, counted
+from paratrooper.validation import check_kind, check_sequence, counted
 
 #: The GNSS altitude's noise [m] allowed beyond the height a body's speed at its exit can climb
 #: (``v²/2g``) before a "free fall" that rises above its exit is no fall: the receivers' vAcc in free fall
@@ -2011,3 +2012,77 @@ def standard_density(altitude: np.ndarray) -> np.ndarray:
     known = np.isfinite(heights)
     density[known] = isa_density(heights[known])
     return density
+
+
+# -- on the map --------------------------------------------------------------------------------------------
+
+#: Most vertices of one log's ground track on a map (a 2-hour 5-Hz log has 36,000 fixes).
+MAP_POINTS = 4000
+
+
+def track_features(track: Track, jumps: Any = (), name: str | None = None) -> list[Any]:
+    """A log on the map: its ground track, and the exit, deploy and landing of each of its `jumps`.
+
+    Parameters
+    ----------
+    track : Track
+        The log; one without positions gives no features.
+    jumps : sequence of JumpPhases
+        Its jumps (:func:`find_jumps`).
+    name : str, optional
+        The log's label (default: its file name).
+
+    Returns
+    -------
+    list of :class:`paratrooper.io.geo.MapFeature`
+        The ground track (every fix, or every k-th to keep at most
+        :data:`MAP_POINTS`), then a point per phase boundary with its time,
+        altitude, height, kind and status (a boundary in a recording gap is
+        drawn where the straight line between the gap's fixes is at its
+        estimated time, and says so).
+    """
+    from paratrooper.io.geo import feature
+
+    check_track(track)
+    jumps = check_sequence("jumps", jumps, "JumpPhases (find_jumps)")
+    for i, jump in enumerate(jumps):  # 'x' was taken letter by letter, and failed on 'str' has no 'exit'
+        check_phases(jump, f"jumps[{i}]")
+    if not track.has_horizontal or track.size == 0:
+        return []
+    label = Path(track.source).name if name is None else name
+    step = max(1, -(-track.size // MAP_POINTS))
+    out = [
+        feature(
+            "ground_track",
+            "LineString",
+            track.latitude[::step],
+            track.longitude[::step],
+            label,
+            log=track.source,
+            fixes=track.size,
+        )
+    ]
+    for number, jump in enumerate(jumps, 1):
+        where = f"{label}, jump {number}" if len(jumps) > 1 else label
+        moments = [("exit", jump.exit), ("deploy", jump.deploy)]
+        if jump.landing is not None:
+            moments.append(("landing", jump.landing))
+        for kind, moment in moments:
+            lat = float(np.interp(moment.t, track.t, track.latitude))
+            lon = float(np.interp(moment.t, track.t, track.longitude))
+            out.append(
+                feature(
+                    kind,
+                    "Point",
+                    [lat],
+                    [lon],
+                    f"{kind}: {where}",
+                    t=moment.t,
+                    time=moment.time,
+                    altitude=moment.altitude,
+                    height=moment.height,
+                    status=moment.status,
+                    jump_kind=jump.kind,
+                )
+            )
+    return out

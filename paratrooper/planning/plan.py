@@ -1541,7 +1541,8 @@ def plan_sweep(
         try:
             for i, time in enumerate(times):
                 given = jump_at(time)
-                if not isinstance(given, tuple) or len(given) != 2:  # unpacked bare, 5 was "cannot unpack non-iterable int"
+                # unpacked bare, 5 was "cannot unpack non-iterable int object"
+                if not isinstance(given, tuple) or len(given) != 2:
                     raise TypeError(f"jump_at({time!r}) must give a pair (jump, members), got {kind_shown(given)}")
                 jump, members = given
                 pending.append(
