@@ -166,6 +166,23 @@ def test_u_and_v_on_different_levels_use_the_levels_both_have(tmp_path):
     assert "used the 3 they all have: 1000, 700, 500 hPa" in note
 
 
+def test_two_downloads_on_different_grids_joined_into_one_file_are_refused_by_both_readers(era5, gfs, tmp_path):
+    # measured before: described with one field's grid and times, the other's levels "missing";
+    # read, "fewer than two pressure levels that u, v, t, z all have"
+    path = tmp_path / "joined.grib2"
+    path.write_bytes(era5.read_bytes() + gfs.read_bytes())
+    wanted = (
+        f"weather: {str(path)!r} holds 'z', 't', 'u', 'v' on a regular_ll grid of 9×5 points "
+        "(50 to 40°N, 350 to 10°E) and 'gh', 't', 'u', 'v' on a regular_ll grid of 144×5 points "
+        "(40 to 50°N, 0 to 357.5°E): "
+        "a file of one grid is read (two downloads joined into one? read each file apart)"
+    )
+    for read in (describe, lambda p: read_profile(p, lat=45.0, lon=0.0, time="2020-02-22T00:00Z")):
+        with pytest.raises(WeatherError) as info:
+            read(path)
+        assert str(info.value) == wanted
+
+
 def test_describe_a_grib_forecast(gfs):
     info = describe(gfs)
     assert info.format == "grib"

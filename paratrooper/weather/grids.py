@@ -1074,6 +1074,7 @@ def _open_grib(path: Path) -> GridFile:
     entries: dict[str, dict[tuple[Any, ...], tuple[Any, int, int]]] = {}
     runs: dict[str, set[tuple[Any, Any]]] = {}
     grids: dict[str, tuple[Any, ...]] = {}
+    on_grid: dict[tuple[Any, ...], list[str]] = {}  # the variables on each grid, in the file's order
     first: dict[str, int] = {}
     # each message of a field by (role, run, key), and the pairs that hold the same one
     seen: dict[tuple[Any, ...], Message] = {}
@@ -1109,8 +1110,9 @@ def _open_grib(path: Path) -> GridFile:
                     )
                 if role is None or grid[0] not in GRIB_GRIDS:
                     continue
-                if role in grids and grids[role] != grid:
-                    raise WeatherError("weather", f"{name}: {short!r} is on more than one grid, which is not read")
+                held_on = on_grid.setdefault(grid, [])
+                if short not in held_on:
+                    held_on.append(short)
                 grids.setdefault(role, grid)
                 first.setdefault(role, m.number - 1)
                 where = f"{name}: its GRIB message {m.number} at byte {m.offset}"
@@ -1124,6 +1126,8 @@ def _open_grib(path: Path) -> GridFile:
                 held = entries.setdefault(role, {}).get(key)
                 if held is None or run >= held[0]:  # the latest run's
                     entries[role][key] = (run, m.offset, m.number)
+            if len(on_grid) > 1:
+                raise WeatherError("weather", _mixed_grids(name, on_grid))
             ensembles = {role for role, held in entries.items() if len({k[1] for k in held}) > 1}
             notes = [stray_bytes(messages, path.stat().st_size), repeats(ec, f, path, twice, ensembles)]
             every = sorted({k[0] for held in entries.values() for k in held})
@@ -1141,6 +1145,25 @@ def _open_grib(path: Path) -> GridFile:
                 ec.codes_release(handle)
     reasons = tuple(reason for role, reason in unread.items() if role not in fields)
     return GridFile(path, "grib", fields, tuple(names), [note for note in notes if note], [], reasons)
+
+
+def _mixed_grids(name: str, on_grid: dict[tuple[Any, ...], list[str]]) -> str:
+    """The refusal of a GRIB file whose fields are on different grids (`on_grid`: the variables on each).
+
+    Two downloads joined into one, most likely: read, its description took
+    one field's grid and times and called the other's levels missing, and a
+    profile found no level all fields have.
+    """
+
+    def on(grid: tuple[Any, ...], shorts: list[str]) -> str:
+        kind, ni, nj, _, lat1, lon1, lat2, lon2 = grid
+        where = f"({lat1:g} to {lat2:g}°N, {lon1:g} to {lon2:g}°E)"
+        return f"{', '.join(map(repr, shorts))} on a {kind} grid of {ni}×{nj} points {where}"
+
+    return (
+        f"{name} holds {' and '.join(on(grid, shorts) for grid, shorts in on_grid.items())}: a file of one grid "
+        "is read (two downloads joined into one? read each file apart)"
+    )
 
 
 #: The corners of a grid, so that two grids of the same size are told apart.
