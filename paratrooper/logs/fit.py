@@ -1343,7 +1343,9 @@ def _motion(m: Any, states: dict[str, Any], k: Any, wind: tuple[Any, Any], setup
 def _measured_states(m: Any, data: _Data, bounds: dict[str, tuple[float, float]]) -> dict[str, Any]:
     """The state variables as CVs carrying the fixes (``FSTATUS = 1``), free at the first point.
 
-    The velocities are held within `bounds` (:func:`velocity_bounds`) as the CVs' ``LOWER`` and ``UPPER``.
+    The channels of `bounds` are held within them as the CVs' ``LOWER`` and
+    ``UPPER``: the velocities within :func:`velocity_bounds`, the altitude
+    within the density's span.
     """
     states: dict[str, Any] = {}
     for c in CHANNELS:
@@ -1385,7 +1387,9 @@ class _Estimator:
         m = self.m = self._session.gekko
         with self._session.closed_on_error():
             m.time = data.tau
-            self.states = _measured_states(m, data, setup.bounds)
+            # the altitude within the density's span: above it the ISA's power law has a negative base, and a
+            # start short of the terminal speed sent IPOPT's first steps there (J4's first 13 s diverged)
+            self.states = _measured_states(m, data, {**setup.bounds, "altitude": setup.heights})
             self.q = _fv(m, 1.0, *RELATIVE_BOUNDS)
             self.r = m.MV(value=1.0, lb=RELATIVE_BOUNDS[0], ub=RELATIVE_BOUNDS[1])
             self.r.STATUS = 0
