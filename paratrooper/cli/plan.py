@@ -461,6 +461,11 @@ def run(args: argparse.Namespace) -> int:
         return _run_drop(args, inputs, targets)
 
 
+def _dispersion_header(inputs: dict[str, Any], varying: list[str], each: str) -> str:
+    """The line that says what a plan's dispersion drew: its samples (`each`: of what), seed and parameters."""
+    return f"dispersion: {inputs['samples']} samples{each}, seed {inputs['seed']}, varying {', '.join(varying)}"
+
+
 def _planning_blamed(exc: ParameterError, args: argparse.Namespace) -> ParameterError:
     """An error of the planning itself named by what the user typed (a drop's, a sweep's or a load's)."""
     typed = typed_parameters(args)
@@ -494,12 +499,12 @@ def _run_drop(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[st
         with progress_of(total, unit, args.quiet or not total, "plan") as progress:
             plan = plan_drop(**inputs, progress=progress)
     except DispersionInterrupted as stop:  # main removes any folder left
-        print(f"paratrooper: interrupted after {stop.finished} of {stop.total} samples", file=sys.stderr)
+        print(f"paratrooper: {stop}", file=sys.stderr)  # the exception's one message
         return EXIT_INTERRUPTED
     except ParameterError as exc:
         raise _planning_blamed(exc, args) from None
     if varying:  # after the plan: a refusal in it is the run's one line
-        print(f"dispersion: {inputs['samples']} samples, seed {inputs['seed']}, varying {', '.join(varying)}", file=out)
+        print(_dispersion_header(inputs, varying, ""), file=out)
     print(plan_text(plan), file=out)
     print_weather_notes(args, out, plan.jump)
     t = plan.target
@@ -598,7 +603,7 @@ def _run_sweep(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[s
                 **inputs,
             )
     except DispersionInterrupted as stop:  # main removes any folder left
-        print(f"paratrooper: interrupted after {stop.finished} of {stop.total} samples", file=sys.stderr)
+        print(f"paratrooper: {stop}", file=sys.stderr)  # the exception's one message
         return EXIT_INTERRUPTED
     except ParameterError as exc:
         raise _planning_blamed(exc, args) from None
@@ -879,15 +884,12 @@ def _run_load(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[st
         with progress_of(total, "sample", args.quiet or not varying, "plan") as progress:
             plan = plan_load(**inputs, progress=progress)
     except DispersionInterrupted as stop:
-        print(f"paratrooper: interrupted after {stop.finished} of {stop.total} samples", file=sys.stderr)
+        print(f"paratrooper: {stop}", file=sys.stderr)  # the exception's one message
         return EXIT_INTERRUPTED
     except ParameterError as exc:
         raise _planning_blamed(exc, args) from None
     if varying:  # after the plan: a refusal in it is the run's one line
-        print(
-            f"dispersion: {inputs['samples']} samples a group, seed {inputs['seed']}, varying {', '.join(varying)}",
-            file=out,
-        )
+        print(_dispersion_header(inputs, varying, " a group"), file=out)
     print(load_text(plan), file=out)
     t = plan.target
     title = f"load plan: target {t.lat:.5f}, {t.lon:.5f}, jump run {plan.heading:.0f}°"
