@@ -10,7 +10,13 @@ import pytest
 from paratrooper.errors import ParameterError
 from paratrooper.logs.fit import FitError, check_band_height, check_falling, default_bands, fit_freefall, segment
 from paratrooper.logs.tracks import format_flysight, read_track
-from tests.test_tracks import fixes
+from tests.test_tracks import fixes as track_fixes
+
+
+def fixes(n: int):
+    """:func:`tests.test_tracks.fixes` thrown at 30 m/s north, as from an aircraft: 36 m/s in all, a free fall's speed
+    (at 11 m/s in all, a span is refused as flown under a canopy)."""
+    return track_fixes(n, north_speed=30.0)
 
 
 def test_too_short_a_free_fall_is_not_fitted(tmp_path):
@@ -302,6 +308,30 @@ def test_a_span_of_more_than_a_free_fall_is_refused_before_any_solve(tmp_path, p
     with pytest.raises(ParameterError, match=message):
         fit_freefall(track, *window, band_height=None, varying=False)
     assert check_falling(track, 30.0, 50.0) is None  # the free fall alone passes
+
+
+@pytest.mark.parametrize(
+    ("window", "message"),
+    [
+        (
+            (56.0, 84.0),
+            r"^t_start: the fixes from t = 56\.0 s move at 11\.\d m/s at most, where a free fall does within",
+        ),
+        # a swoop's dive at the canopy flight's end is as fast as a fall, 29 s after the span's start
+        ((56.0, 90.0), r"^t_start: the fixes from t = 56\.0 s take 29\.\d s to move at 25 m/s, where a free fall does"),
+    ],
+    ids=["canopy flight", "canopy flight and a swoop"],
+)
+def test_a_span_under_the_canopy_alone_is_refused_before_any_solve(tmp_path, window, message):
+    # measured before: J3's canopy flight solved for 10 to 18 s, then was refused at a bound of the motion
+    from tests.test_tracks_phases import const, freefall, log_of, opening
+
+    parts = [(30.0, const(0.0), const(50.0)), (20.0, freefall(), const(10.0))]
+    parts += [(5.0, opening(float(freefall()(np.array(20.0)))), const(10.0)), (30.0, const(5.0), const(10.0))]
+    parts += [(5.0, const(30.0), const(15.0))]
+    track, _ = log_of(tmp_path, parts, start_altitude=3000.0)
+    with pytest.raises(ParameterError, match=message):
+        fit_freefall(track, *window, band_height=None, varying=False)
 
 
 @pytest.mark.parametrize(("times", "name"), [((math.nan, 10.0), "exit_t"), ((0.0, "x"), "deploy_t")])

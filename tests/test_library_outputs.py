@@ -29,7 +29,8 @@ def day(tmp_path_factory):
 def test_a_jump_names_the_files_it_was_made_from(day):
     folder, jump, _ = day
     assert {k: Path(v).resolve() for k, v in jump_inputs(jump).items()} == {
-        "file of the jump's wind": (folder / "sounding.csv").resolve()
+        "file of the jump's scenario": (folder / "windy.toml").resolve(),
+        "file of the jump's wind": (folder / "sounding.csv").resolve(),
     }
 
 
@@ -160,3 +161,43 @@ def test_a_library_output_named_with_a_trailing_slash_is_refused_not_written_as_
         write(result, f"{tmp_path}/new.csv/")
     assert str(info.value).endswith("new.csv/' names a folder: give a file name")
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize(
+    ("write", "parameter"),
+    [
+        (lambda jump, result, path: result.to_csv(path), "path"),
+        (lambda jump, result, path: result.to_json(path), "path"),
+        (lambda jump, result, path: run_dispersion(jump, {"mass": Normal(80.0, 1.0)}, 2, 1, csv_path=path), "csv_path"),
+    ],
+    ids=["to_csv", "to_json", "dispersion csv_path"],
+)
+def test_a_result_over_the_jumps_scenario_is_refused_and_the_scenario_kept(day, write, parameter):
+    # measured before: the result's JSON replaced windy.toml without a word
+    folder, jump, result = day
+    scenario = folder / "windy.toml"
+    before = scenario.read_bytes()
+    with pytest.raises(ParameterError) as info:
+        write(jump, result, scenario)
+    assert (
+        str(info.value) == f"{parameter}: {str(scenario)!r} is the input file of the jump's scenario: give another file"
+    )
+    assert scenario.read_bytes() == before
+
+
+def test_a_jump_saved_over_the_scenario_it_was_read_from_is_saved(tmp_path):
+    for name in ("windy.toml", "sounding.csv"):
+        shutil.copy(EXAMPLES / name, tmp_path / name)
+    jump = load_jump(tmp_path / "windy.toml").with_(mass=95.0)
+    write_jump(jump, tmp_path / "windy.toml")
+    assert load_jump(tmp_path / "windy.toml") == jump
+
+
+def test_where_a_scenario_was_read_is_no_part_of_the_jump(day):
+    _, jump, _ = day
+    assert jump.origin is not None
+    unread = jump.with_(origin=None)
+    assert unread == jump
+    assert hash(unread) == hash(jump)
+    assert unread.to_dict() == jump.to_dict()
+    assert "origin" not in repr(jump)

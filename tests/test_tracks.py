@@ -23,11 +23,11 @@ from paratrooper.logs.tracks import (
 REFERENCE = (56.18, 9.04)
 
 
-def fixes(n: int = 50, start: str = "2022-06-23T15:16:47.000"):
-    """n fixes 0.2 s apart moving north-east and descending: utc and the columns of a log."""
+def fixes(n: int = 50, start: str = "2022-06-23T15:16:47.000", north_speed: float = 10.0):
+    """n fixes 0.2 s apart moving north-east (at `north_speed` north) and descending: utc and the columns of a log."""
     t = np.arange(n) * 0.2
     utc = np.datetime64(start) + np.round(t * 1000).astype("timedelta64[ms]")
-    east, north = 5.0 * t, 10.0 * t
+    east, north = 5.0 * t, north_speed * t
     lat, lon = geodetic_from_local(east, north, REFERENCE)
     altitude = 4000.0 - 20.0 * t
     return {
@@ -35,7 +35,7 @@ def fixes(n: int = 50, start: str = "2022-06-23T15:16:47.000"):
         "latitude": lat,
         "longitude": lon,
         "altitude": altitude,
-        "vel_north": np.full(n, 10.0),
+        "vel_north": np.full(n, north_speed),
         "vel_east": np.full(n, 5.0),
         "vel_down": np.full(n, 20.0),
         "h_acc": np.full(n, 2.0),

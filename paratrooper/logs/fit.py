@@ -86,7 +86,16 @@ from paratrooper.io.files import json_text, strict, write_output
 from paratrooper.logs.covariance import sandwich, stderrs
 from paratrooper.logs.signals import spacing
 from paratrooper.logs.tracks import Track, check_track, fastest_fall, horizontal_mismatch, track_files
-from paratrooper.physics.atmosphere import ISA_HIGH, ISA_LAYERS, ISA_LOW, StandardAtmosphere, isa_density, layer_density
+from paratrooper.physics.atmosphere import (
+    ISA_HIGH,
+    ISA_LAYERS,
+    ISA_LOW,
+    STANDARD_GRAVITY,
+    StandardAtmosphere,
+    isa_density,
+    layer_density,
+)
+from paratrooper.physics.closed_form import time_to_speed
 from paratrooper.physics.equations import declare_motion, point_mass_rates
 from paratrooper.records import ReadOnly
 from paratrooper.validation import LIMITS, check_kind, check_switch
@@ -1198,15 +1207,18 @@ def check_falling(track: Track, t_start: float, t_end: float) -> None:
     flight before the exit), nor do its fixes slow after their peak to canopy flight (a speed
     under half the peak's and under
     :data:`paratrooper.logs.phases.CANOPY_SPEED`, as the phases tell it:
-    past the deploy). A span from the climb to the deploy, or from the exit
-    to the log's end, solved to the time limit (300 s) and failed.
+    past the deploy), and reach at least that speed (a span under the
+    canopy alone has no free fall). A span from the climb to the deploy, or
+    from the exit to the log's end, solved to the time limit (300 s) and
+    failed.
 
     Raises
     ------
     ParameterError
-        ``t_start`` for first fixes that do not fall, ``t_end`` for canopy flight, with where.
+        ``t_start`` for first fixes that do not fall or a span that never
+        moves as fast as a free fall, ``t_end`` for canopy flight, with where.
     """
-    from paratrooper.logs.phases import CANOPY_SPEED
+    from paratrooper.logs.phases import CANOPY_SPEED, SLOWEST_FALL
 
     inside = (track.t >= t_start) & (track.t <= t_end)
     t, vd = track.t[inside], track.vel_down[inside]
@@ -1215,6 +1227,22 @@ def check_falling(track: Track, t_start: float, t_end: float) -> None:
     horizontal = track.horizontal_speed
     speed = vd if horizontal is None else np.hypot(vd, horizontal[inside])
     peak = int(np.argmax(speed))
+    # from rest, the slowest free fall moves at the canopy's fastest within this long, with the still time allowed
+    # before it: a span under the canopy (whose swoop may be as fast at its end) was solved for 10 to 18 s, then
+    # refused at a bound, or fitted with a drag a hundred times a body's
+    reach = NOT_FALLING + time_to_speed(0.0, CANOPY_SPEED, SLOWEST_FALL, STANDARD_GRAVITY)
+    fast = np.flatnonzero(speed >= CANOPY_SPEED)
+    if not fast.size or t[fast[0]] - t[0] > reach:
+        took = (
+            f"move at {speed[peak]:.1f} m/s at most"
+            if not fast.size
+            else f"take {t[fast[0]] - t[0]:.1f} s to move at {CANOPY_SPEED:g} m/s"
+        )
+        raise ParameterError(
+            "t_start",
+            f"the fixes from t = {t[0]:.1f} s {took}, where a free fall does within {reach:.1f} s of its exit: "
+            "they start under a canopy, not at an exit",
+        )
     # the time before the peak spent not falling (a wingsuit's flare before its deploy comes after it)
     dt = np.diff(t[: peak + 1], append=t[peak])
     still = vd[: peak + 1] < 1.0

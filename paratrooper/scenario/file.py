@@ -331,8 +331,15 @@ def scenario_data(path: str | Path, heading: float | None = None, *, on_map: boo
 
 
 def load_jump(path: str | Path, **overrides: Any) -> Jump:
-    """Read a scenario file into a :class:`Jump`; `overrides` are laid over it the same way."""
-    return Jump.from_dict(apply_layer(scenario_data(path), overrides))
+    """Read a scenario file into a :class:`Jump`; `overrides` are laid over it the same way.
+
+    The jump keeps where the file was (:attr:`Jump.origin`): a result of it
+    written to the scenario's name replaced the scenario.
+    """
+    from paratrooper.io.files import file_origin
+
+    jump = Jump.from_dict(apply_layer(scenario_data(path), overrides))
+    return dataclasses.replace(jump, origin=file_origin(path))
 
 
 def to_toml(jump: Jump) -> str:
@@ -347,9 +354,13 @@ def to_toml(jump: Jump) -> str:
 
 
 def write_jump(jump: Jump, path: str | Path) -> None:
-    """Write `jump` to a scenario file, atomically (:func:`paratrooper.io.files.write_output`)."""
+    """Write `jump` to a scenario file, atomically (:func:`paratrooper.io.files.write_output`).
+
+    Never over the jump's wind or atmosphere table; over the scenario it was
+    read from, it is saved there (its tables written into it).
+    """
     from paratrooper.io.files import write_output
     from paratrooper.scenario.jump import jump_inputs
 
     text = to_toml(jump)
-    write_output(path, lambda f: f.write(text), option="path", inputs=jump_inputs(jump))
+    write_output(path, lambda f: f.write(text), option="path", inputs=jump_inputs(jump, scenario=False))

@@ -61,7 +61,7 @@ from paratrooper.physics.wind import (
 )
 from paratrooper.scenario import schema
 from paratrooper.scenario.schema import DRAG_LAWS, FIDELITIES, PARAMETERS, SETTINGS
-from paratrooper.validation import LIMITS, check_run_length, known_names, shown
+from paratrooper.validation import LIMITS, check_run_length, kind_shown, known_names, shown
 
 __all__ = [
     "ATMOSPHERES",
@@ -589,6 +589,11 @@ class Jump(CachedState):
         ``gravity·(r₀/(r₀ + y))²`` with the ICAO Earth radius
         ``r₀ = 6 356 766 m`` (:func:`paratrooper.physics.gravity.gravity_at`),
         for jumps from high altitude.
+    origin : str, optional
+        The scenario file the jump was read from (set by
+        :func:`~paratrooper.scenario.file.load_jump`): no output of the jump
+        is written over it. No part of the jump's value (equality, hash,
+        :meth:`to_dict`); kept by :meth:`with_`.
     **flat
         Flat parameters (:data:`FLAT_PARAMETERS`: ``altitude``,
         ``aircraft_speed``, ``mass``, ``drag_freefall``, ``drag_open``,
@@ -633,6 +638,10 @@ class Jump(CachedState):
     name: str
     numerics: Numerics = field(default_factory=Numerics)
     gravity_model: str = "constant"
+    #: The scenario file the jump was read from, as an absolute path when it was read
+    #: (:func:`paratrooper.scenario.file.load_jump`), or None: no output of the jump is written over it
+    #: (:func:`jump_inputs`). No part of the jump's value: kept by ``with_``, left out of equality and to_dict.
+    origin: str | None = field(default=None, compare=False, repr=False)
 
     def __init__(
         self,
@@ -649,6 +658,7 @@ class Jump(CachedState):
         name: str = "jump",
         numerics: Numerics | None = None,
         gravity_model: str = "constant",
+        origin: str | None = None,
         **flat: Any,
     ) -> None:
         unknown = sorted(set(flat) - set(FLAT_PARAMETERS))
@@ -691,6 +701,9 @@ class Jump(CachedState):
             values = _from_flat(data)
         for key in _FIELDS:
             object.__setattr__(self, key, values[key])
+        if origin is not None and not isinstance(origin, str):
+            raise TypeError(f"origin must be a scenario file's path (a str) or None, got {kind_shown(origin)}")
+        object.__setattr__(self, "origin", origin)
         self.__post_init__()
 
     def __post_init__(self) -> None:
@@ -974,15 +987,17 @@ class Jump(CachedState):
             _LAYOUT.reset(token)
 
 
-def jump_inputs(jump: Jump) -> dict[str, str]:
-    """The files `jump` was made from, by what they are to it: its wind's and its air's, where a file gave them.
+def jump_inputs(jump: Jump, *, scenario: bool = True) -> dict[str, str]:
+    """The files `jump` was made from, by what they are to it: its scenario, its wind's and its air's, where any.
 
     No output of the jump may be written over one of them
     (:func:`paratrooper.io.files.write_output`): a result's CSV written
-    to its own wind table's name replaced the sounding.
+    to its own wind table's name replaced the sounding. Without `scenario`,
+    the scenario file is not among them: a jump saved over the scenario it
+    was read from (:func:`paratrooper.scenario.file.write_jump`) is a save.
     """
     wind = jump.wind.wind if isinstance(jump.wind, VeeredWind) else jump.wind
-    files = {}
+    files = {"file of the jump's scenario": jump.origin if scenario else None}
     for what, table in (("file of the jump's wind", wind), ("file of the jump's air", jump.air)):
         # where the file was when it was read: a name relative to a folder the process has left names another
         files[what] = getattr(table, "origin", None) or getattr(table, "source", None)
