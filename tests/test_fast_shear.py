@@ -91,6 +91,30 @@ def test_fast_lands_within_a_centimetre_of_scipy_under_strong_shear(rows, scale)
     assert math.hypot(landing.x - x, landing.z - z) < X_TOL
 
 
+def radiosonde(rows, top, seed):
+    """A sounding of `rows` rows evenly from 0 to `top` [m]: a smooth wind, red noise of 0.7 m/s over 100 m."""
+    rng = np.random.default_rng(seed)
+    altitude = np.linspace(0.0, top, rows)
+    keep = math.exp(-(altitude[1] - altitude[0]) / 100.0)
+    noise = np.empty((2, rows))
+    noise[:, 0] = rng.normal(0.0, 0.7, 2)
+    for i in range(1, rows):  # each row keeps `keep` of the one below and draws the rest
+        noise[:, i] = keep * noise[:, i - 1] + rng.normal(0.0, 0.7 * math.sqrt(1.0 - keep**2), 2)
+    wx = 4.0 + 6.0 * np.sin(altitude / 3000.0) + noise[0]
+    wz = -2.0 + 5.0 * np.cos(altitude / 2000.0) + noise[1]
+    return tuple(altitude), tuple(wx), tuple(wz)
+
+
+@pytest.mark.parametrize(("rows", "top", "seed"), [(40, 4600.0, 1), (50, 4600.0, 2), (50, 6000.0, 2)])
+def test_fast_lands_within_a_centimetre_of_scipy_under_a_rough_sounding(rows, top, seed):
+    # measured before: 1.17, 1.59 and 1.48 m off: a row's grid point moved onto the next row's took a sharply
+    # bending row off the grid. Now 0.33, 0.22 and 0.08 mm
+    table = radiosonde(rows, top, seed)
+    landing = simulate(jump_under(table)).landing
+    x, z = scipy_landing(table)
+    assert math.hypot(landing.x - x, landing.z - z) < X_TOL
+
+
 def test_the_elements_after_a_sharp_bend_under_the_canopy_are_refined():
     jump = jump_under(LOW)
     plain = dataclasses.replace(FAST, sharp_bend_freefall=0.0, sharp_bend_open=0.0)

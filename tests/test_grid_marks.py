@@ -48,3 +48,8 @@ def test_every_mark_is_a_point_and_the_grid_increases(stretch):
         # a point is moved only onto a mark, and never by more than the element it bounds
         before = np.max(np.diff(TIMES))
         assert np.max(np.diff(out)) <= (1.0 + stretch) * before + 1e-12
+
+
+def test_a_fixed_point_is_never_moved_onto_a_mark():
+    # 7 is a sharply bending row's point: moved to 6.5, that row's bend fell inside an element (1.6 m off scipy)
+    assert with_marks(TIMES, [6.5], 0.25, fixed=[7.0]).tolist() == [0.0, 1.0, 3.0, 6.5, 7.0, 15.0]

@@ -150,7 +150,9 @@ def refined_times(
     return np.asarray(points)
 
 
-def with_marks(times: NDArray[np.float64], marks: Sequence[float], stretch: float) -> NDArray[np.float64]:
+def with_marks(
+    times: NDArray[np.float64], marks: Sequence[float], stretch: float, fixed: Sequence[float] = ()
+) -> NDArray[np.float64]:
     """`times` [s] with a point at each of `marks` [s]: the nearest free point moved there where it may be.
 
     A point of `times` is moved onto a mark when neither element beside it
@@ -169,6 +171,10 @@ def with_marks(times: NDArray[np.float64], marks: Sequence[float], stretch: floa
         Times strictly inside the grid [s].
     stretch : float
         How much longer than laid out a moved point may make an element [-]; 0 only adds the marks.
+    fixed : sequence of float
+        Points of `times` that never move [s]: marks placed already (a
+        sharply bending row's, where the elements start again), which a
+        mark moved onto took off the grid.
     """
     laid = np.asarray(times, dtype=float)
     if stretch <= 0.0:
@@ -180,7 +186,9 @@ def with_marks(times: NDArray[np.float64], marks: Sequence[float], stretch: floa
         return (1.0 + stretch) * float(widths[middle])
 
     points = laid.tolist()
-    free = [0 < k < len(points) - 1 for k in range(len(points))]  # a point of `times` not yet moved
+    held = {float(t) for t in fixed}
+    # a point of `times` not yet moved, and none of the ends or the fixed
+    free = [0 < k < len(points) - 1 and points[k] not in held for k in range(len(points))]
     for mark in sorted(float(m) for m in marks):
         k = int(np.searchsorted(points, mark))  # points[k - 1] < mark <= points[k]
         near = [i for i in (k - 1, k) if free[i]]

@@ -978,7 +978,8 @@ def _row_grid(
         for a, b in itertools.pairwise(bounds[1:]):
             parts.append(refined_times(a, b, settings.sharp_first * settle, longest, settings.sharp_growth))
         others = [t for (t, _), s in zip(crossed, sharp, strict=True) if not s]
-        time = with_marks(np.unique(np.concatenate(parts)), others, settings.row_stretch)
+        # the sharp rows' points stay: moved onto another row, a sharp row's bend fell inside an element
+        time = with_marks(np.unique(np.concatenate(parts)), others, settings.row_stretch, fixed=restarts)
     else:
         bounds = [start.t, *marks, end]
         parts = [_settling_times(run, law, start, bounds[1], first, settings.settled_step, growth)]
