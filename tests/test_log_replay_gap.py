@@ -183,3 +183,28 @@ def test_a_glitch_beside_a_recording_gap_is_noted_by_the_fix_it_is_too_far_from(
         rf"after: faster than 500 m/s from the one {far}, which is [0-9.]+ km from the one {other}\)$"
     )
     assert re.search(said, note), note
+
+
+@pytest.mark.parametrize(
+    ("separated", "said"),
+    [
+        (True, "gliding under the canopy fit's wind, at the canopy fit's airspeed, flying the log's headings"),
+        (
+            False,
+            "gliding under the free fall's lowest wind (the canopy fit did not separate wind and airspeed), at the "
+            "median of the log's ground speeds less that wind, flying the log's headings",
+        ),
+    ],
+    ids=["separated", "not separated"],
+)
+def test_a_scenarios_canopy_is_said_as_the_replay_makes_it(separated, said):
+    # measured before: J3's scenario said "at the canopy fit's airspeed ... under the canopy fit's wind", which
+    # its canopy fit did not give (wind and airspeed not separated)
+    from types import SimpleNamespace
+
+    from paratrooper.logs.fit import Estimate
+    from paratrooper.logs.replay import canopy_said
+
+    value = Estimate(5.0, 0.1) if separated else None
+    canopy = SimpleNamespace(wind_north=value, wind_east=value, airspeed=value)
+    assert canopy_said(canopy).startswith(said)

@@ -509,7 +509,7 @@ def _scenario_text(fit, phases, track, canopy, args: argparse.Namespace, log: Pa
     With a `jumper` (several logs), the jump is flown with the jumper's mean drag, and an
     ``[uncertainty]`` table gives its jump-to-jump spread for ``dispersion`` and ``plan``.
     """
-    from paratrooper.logs.replay import DEFAULT_MASS, exit_point, replay_jump, track_heading
+    from paratrooper.logs.replay import DEFAULT_MASS, canopy_said, exit_point, replay_jump, track_heading
     from paratrooper.scenario.file import to_toml
 
     check_ground(phases, "the log shows" if jumper is None else "the adequate logs show")
@@ -559,11 +559,8 @@ def _scenario_text(fit, phases, track, canopy, args: argparse.Namespace, log: Pa
             f"# The exit was {where_exit}: the replay starts at the first fix after it, already falling at "
             f"{jump.exit.descent_rate:.1f} m/s (exit_descent_rate)."
         )
-    if jump.flat["glide_canopy"] is not None:
-        header.append(
-            "# Canopy: gliding, at the canopy fit's airspeed, flying the log's headings (a heading programme from "
-            "the end of the opening) under the canopy fit's wind."
-        )
+    if jump.flat["glide_canopy"] is not None:  # flown from the canopy fit (replay_jump)
+        header.append(f"# Canopy: {canopy_said(canopy)}.")
     else:
         header.append("# Canopy: a lumped drag from the log's descent rate (the log has no canopy flight to fit).")
     text = "\n".join([*header, ""]) + to_toml(jump)

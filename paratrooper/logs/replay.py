@@ -103,12 +103,35 @@ def _free_fall_wind(fit: FitResult) -> tuple[list[float], list[float], list[floa
     return [low, top], [fit.wind_north.value] * 2, [fit.wind_east.value] * 2
 
 
+def _separated(canopy: CanopyFlightFit) -> tuple[float, float] | None:
+    """The canopy fit's wind (north, east) [m/s] if it told its wind from its airspeed (a flight with turns), else None."""
+    north, east = canopy.wind_north, canopy.wind_east
+    return None if north is None or east is None else (north.value, east.value)
+
+
 def _canopy_wind(canopy: CanopyFlightFit, fit: FitResult) -> tuple[float, float]:
     """The canopy fit's constant wind, or the free fall's lowest wind when the canopy fit did not separate it."""
-    if canopy.wind_north is not None and canopy.wind_east is not None:
-        return canopy.wind_north.value, canopy.wind_east.value
+    wind = _separated(canopy)
+    if wind is not None:
+        return wind
     _, north, east = _free_fall_wind(fit)
     return north[0], east[0]
+
+
+def canopy_said(canopy: CanopyFlightFit) -> str:
+    """How the replay's gliding canopy comes from `canopy` (:func:`_glide_canopy`), as a scenario's header says it."""
+    separated = _separated(canopy) is not None
+    wind = "the canopy fit's wind" if separated else "the free fall's lowest wind"
+    airspeed = (
+        "the canopy fit's airspeed"
+        if canopy.airspeed is not None
+        else f"the median of the log's ground speeds less {'that' if not separated else 'the'} wind"
+    )
+    unseparated = "" if separated else " (the canopy fit did not separate wind and airspeed)"
+    return (
+        f"gliding under {wind}{unseparated}, at {airspeed}, flying the log's headings (a heading programme from "
+        "the end of the opening)"
+    )
 
 
 def _density_scale(altitude: np.ndarray, reference: float) -> np.ndarray:
