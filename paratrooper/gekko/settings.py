@@ -405,10 +405,11 @@ class Settings:
         (:meth:`paratrooper.physics.wind.WindTable.declare` ``layers``),
         which the collocation follows. 0: under a wind table, the
         fixed-time pieces of `elements`. Measured at `fast` against scipy on
-        whole jumps under soundings of 12, 20 and 50 rows to 6 km: 7.9e-5,
-        4.0e-5 and 8.2e-5 m in 0.38 to 0.54 s of CPU (on 1-s elements 1.4 to
-        1.5 s); with 200 rows to 5 km, 1.3e-3 m in 1.5 s, no better than the
-        1-s elements. An atmosphere table's rows join the wind's where the
+        whole jumps under soundings of 12, 20 and 50 rows to 6 km
+        (``scripts/benchmark_wind_tables.py``, constant air): 2.1e-4,
+        5.3e-5 and 2.2e-5 m in 0.11 to 0.27 s of CPU (on 1-s elements 1.4
+        to 1.5 s); with 200 rows to 5 km, 1.3e-3 m in 1.5 s, no better than
+        the 1-s elements. An atmosphere table's rows join the wind's where the
         two stay within this many together, and ``ln ρ`` is then each
         element's own layer's law too
         (:meth:`paratrooper.physics.atmosphere.TabulatedAtmosphere.declare`

@@ -1368,12 +1368,12 @@ def _motion(m: Any, states: dict[str, Any], k: Any, wind: tuple[Any, Any], setup
     )
 
 
-def _measured_states(m: Any, data: _Data, bounds: dict[str, tuple[float, float]]) -> dict[str, Any]:
+def _measured_states(m: Any, data: _Data, bounds: dict[str, tuple[float | None, float | None]]) -> dict[str, Any]:
     """The state variables as CVs carrying the fixes (``FSTATUS = 1``), free at the first point.
 
     The channels of `bounds` are held within them as the CVs' ``LOWER`` and
-    ``UPPER``: the velocities within :func:`velocity_bounds`, the altitude
-    within the density's span.
+    ``UPPER`` (None: no bound): the velocities within :func:`velocity_bounds`,
+    the altitude below the top of the density's span.
     """
     states: dict[str, Any] = {}
     for c in CHANNELS:
@@ -1381,7 +1381,8 @@ def _measured_states(m: Any, data: _Data, bounds: dict[str, tuple[float, float]]
         name = "vel_up" if c == "vel_down" else c
         bound: tuple[float | None, float | None] = bounds.get(c, (None, None))
         if c == "vel_down":  # the model's vertical velocity is upward
-            bound = (-bounds[c][1], -bounds[c][0])
+            low, high = bound
+            bound = (None if high is None else -high, None if low is None else -low)
         cv = m.CV(value=-values if c == "vel_down" else values, fixed_initial=False, lb=bound[0], ub=bound[1])
         cv.FSTATUS = 1
         cv.STATUS = 0
@@ -1415,9 +1416,10 @@ class _Estimator:
         m = self.m = self._session.gekko
         with self._session.closed_on_error():
             m.time = data.tau
-            # the altitude within the density's span: above it the ISA's power law has a negative base, and a
-            # start short of the terminal speed sent IPOPT's first steps there (J4's first 13 s diverged)
-            self.states = _measured_states(m, data, {**setup.bounds, "altitude": setup.heights})
+            # the altitude below the top of the density's span: above it the ISA's power law has a negative base,
+            # and a start short of the terminal speed sent IPOPT's first steps there (J4's first 13 s diverged).
+            # No lower bound: the synthetic logs of seeds 118 and 133 then ran to the time limit
+            self.states = _measured_states(m, data, {**setup.bounds, "altitude": (None, setup.heights[1])})
             self.q = _fv(m, 1.0, *RELATIVE_BOUNDS)
             self.r = m.MV(value=1.0, lb=RELATIVE_BOUNDS[0], ub=RELATIVE_BOUNDS[1])
             self.r.STATUS = 0
