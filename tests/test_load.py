@@ -984,3 +984,51 @@ def test_a_group_with_nothing_to_vary_runs_its_jump_once(monkeypatch):
         drop_zone=DropZone(radius=6000.0), uncertainty={"deploy_offset": Uniform(-50.0, 50.0)}, samples=3, seed=1,
     )  # fmt: skip
     assert sorted((len(uncertainty), n) for uncertainty, n in given) == [(0, 1), (1, 3)]
+
+
+@pytest.mark.parametrize(
+    ("scenario", "table", "option"),
+    [
+        (None, "altitude,wind_x,wind_z\n0,0,5\n6000,0,10\n", "--wind-table"),
+        ('wind_table = "comp.csv"\n', "altitude,wind_x,wind_z\n0,0,5\n6000,0,10\n", "wind_table in {scenario}"),
+        (
+            "[wind_table]\naltitude = [0.0, 6000.0]\nwind_x = [0.0, 0.0]\nwind_z = [5.0, 10.0]\n",
+            None,
+            "wind_table in {scenario}",
+        ),
+        ("wind_z = 5.0\n", None, "wind_z in {scenario}"),
+    ],
+    ids=["typed table", "scenario's table file", "scenario's inline table", "scenario's wind_z"],
+)
+def test_a_load_without_a_track_refuses_winds_along_a_track(tmp_path, capsys, scenario, table, option):
+    # measured before: the component table's wind_x was read as north and wind_z as east: a jump run of 270° planned
+    # into a wind from the north-west, and a fit's scenario 74° off, each exit status 0
+    groups = tmp_path / "load.toml"
+    groups.write_text(GROUPS_FILE)
+    extra = []
+    if table is not None:
+        (tmp_path / "comp.csv").write_text(table)
+    if scenario is None:
+        extra = ["--wind-table", str(tmp_path / "comp.csv")]
+    else:
+        (tmp_path / "day.toml").write_text(scenario)
+        extra = ["--scenario", str(tmp_path / "day.toml")]
+    status = main(["plan", "--groups", str(groups), *OPTIONS, *extra])
+    assert status == 2
+    err = capsys.readouterr().err.strip()
+    named = option.format(scenario=tmp_path / "day.toml")
+    assert err == (
+        f"paratrooper: error: {named}: is along/across --heading: give --heading (the jump run's true track), "
+        "or winds on the map (a speed,direction --wind-table)"
+    )
+
+
+def test_a_load_without_a_track_takes_a_speed_and_direction_table(tmp_path, capsys):
+    groups = tmp_path / "load.toml"
+    groups.write_text(GROUPS_FILE)
+    table = tmp_path / "polar.csv"
+    table.write_text("altitude,speed,direction\n0,5,200\n6000,10,200\n")
+    status = main(["plan", "--groups", str(groups), *OPTIONS, "--wind-table", str(table), "--quiet"])
+    assert status == 0
+    # the jump run into a wind from 200° at every altitude
+    assert "jump run: true track 200.0° (into the upper wind)" in capsys.readouterr().out

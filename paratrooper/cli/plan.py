@@ -461,6 +461,37 @@ def run(args: argparse.Namespace) -> int:
         return _run_drop(args, inputs, targets)
 
 
+def _along_the_track(args: argparse.Namespace) -> str | None:
+    """The option or scenario key that gives a wind along and across the track, which only a track places; None if none.
+
+    Without a track, a load's jump run goes into the upper wind, and its
+    winds are taken on the map: a component table (``altitude,wind_x,wind_z``),
+    typed or the scenario's, was read as north and east, and the whole load
+    planned on the wrong jump run without a word.
+    """
+    from paratrooper.physics.wind import wind_table_layout
+    from paratrooper.scenario.file import read_scenario
+
+    for name in ("wind_x", "wind_z"):
+        if getattr(args, name, None) is not None:
+            return f"--{name.replace('_', '-')}"
+    if getattr(args, "wind_table", None) is not None:
+        return "--wind-table" if wind_table_layout(args.wind_table) == "components" else None
+    if args.scenario is None or getattr(args, "weather", None) is not None:
+        return None
+    scenario = read_scenario(args.scenario)
+    if "weather" in scenario:  # its winds come from the file, turned by the track (which it then needs)
+        return None
+    for name in ("wind_x", "wind_z"):
+        if is_real(scenario.get(name)) and scenario[name] != 0.0:  # a key that is no number is the jump's to refuse
+            return f"{name} in {args.scenario}"
+    table = scenario.get("wind_table")
+    if isinstance(table, str):
+        layout = wind_table_layout(Path(args.scenario).parent / table)
+        return f"wind_table in {args.scenario}" if layout == "components" else None
+    return f"wind_table in {args.scenario}" if isinstance(table, dict) else None  # inline: components
+
+
 def _dispersion_header(inputs: dict[str, Any], varying: list[str], each: str) -> str:
     """The line that says what a plan's dispersion drew: its samples (`each`: of what), seed and parameters."""
     return f"dispersion: {inputs['samples']} samples{each}, seed {inputs['seed']}, varying {', '.join(varying)}"
@@ -817,13 +848,13 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
     given = track_heading(args) is not None  # a scenario's heading is the aircraft's track, as --heading is
     if not given:
         # the jump run goes into the upper wind: the winds must then be on the map (the frame of track 0°)
-        for name in ("wind_x", "wind_z"):
-            if getattr(args, name, None) is not None:
-                raise ParameterError(
-                    f"--{name.replace('_', '-')}",
-                    "is along/across --heading: give --heading (the jump run's true track), or winds on the map "
-                    "(a speed,direction --wind-table)",
-                )
+        along = _along_the_track(args)
+        if along is not None:
+            raise ParameterError(
+                along,
+                "is along/across --heading: give --heading (the jump run's true track), or winds on the map "
+                "(a speed,direction --wind-table)",
+            )
         args = argparse.Namespace(**{**vars(args), "heading": 0.0})
     for name in ("times", "members"):
         if getattr(args, name, None) is not None:

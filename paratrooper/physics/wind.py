@@ -1162,17 +1162,7 @@ def read_wind_table(path: str | Path, heading: float | None = None, *, on_map: b
             "wind_table", f"{where} has {len(lines) - 1} rows, at most {MAX_WIND_ROWS}: thin the sounding"
         )
     header = [h.strip().lower() for h in lines[0][1]]
-    has_components = all(c in header for c in COMPONENT_COLUMNS)
-    has_sounding = all(c in header for c in SOUNDING_COLUMNS)
-    if has_components == has_sounding:
-        listed = ", ".join(header) or "none"
-        if len(listed) > MAX_SHOWN_HEADER:  # a header of 5000 characters made a message of as many
-            listed = listed[: MAX_SHOWN_HEADER - 3] + "..."
-        problem = "has both layouts" if has_components else f"has columns {listed}"
-        raise ParameterError(
-            "wind_table",
-            f"{where} {problem}; its header must name altitude,wind_x,wind_z or altitude,speed,direction",
-        )
+    has_components = _layout(header, where) == "components"
     names = COMPONENT_COLUMNS if has_components else SOUNDING_COLUMNS
     # a column read by neither was dropped without a word (wind_x beside speed,direction, a typed wind_y);
     # the weather profile's own columns stay, its CSV being the atmosphere table too
@@ -1212,6 +1202,50 @@ def read_wind_table(path: str | Path, heading: float | None = None, *, on_map: b
             )
     wind_x, wind_z = components(speed, direction, heading)
     return WindTable(tuple(table["altitude"]), tuple(wind_x), tuple(wind_z), str(path), file_origin(path))
+
+
+def _layout(header: list[str], where: str) -> str:
+    """``"components"`` or ``"speed,direction"``: the layout a wind table's `header` (lower case) names.
+
+    Raises
+    ------
+    ParameterError
+        ``wind_table``, naming the file `where`, for a header of both layouts or of neither.
+    """
+    has_components = all(c in header for c in COMPONENT_COLUMNS)
+    has_sounding = all(c in header for c in SOUNDING_COLUMNS)
+    if has_components == has_sounding:
+        listed = ", ".join(header) or "none"
+        if len(listed) > MAX_SHOWN_HEADER:  # a header of 5000 characters made a message of as many
+            listed = listed[: MAX_SHOWN_HEADER - 3] + "..."
+        problem = "has both layouts" if has_components else f"has columns {listed}"
+        raise ParameterError(
+            "wind_table",
+            f"{where} {problem}; its header must name altitude,wind_x,wind_z or altitude,speed,direction",
+        )
+    return "components" if has_components else "speed,direction"
+
+
+def wind_table_layout(path: str | Path) -> str:
+    """Whether the wind table file `path` gives ``"components"`` (along and across a track) or ``"speed,direction"``.
+
+    A component table is in a jump's axes, which only a track places on
+    the map: a plan that chooses its own track (a load's jump run into the
+    upper wind) cannot read one.
+
+    Raises
+    ------
+    ParameterError
+        As :func:`read_wind_table`, for a file it cannot read or a header of neither layout.
+    """
+    from paratrooper.io.files import check_name, read_text, table_lines
+
+    check_name("path", path, "a file name")
+    where = repr(str(path))
+    lines = table_lines(read_text(Path(path), "wind_table", "utf-8-sig"))
+    if not lines:
+        raise ParameterError("wind_table", f"{where} is empty")
+    return _layout([h.strip().lower() for h in lines[0][1]], where)
 
 
 def components(speed: Any, direction: Any, heading: float) -> tuple[np.ndarray, np.ndarray]:
