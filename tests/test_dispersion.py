@@ -740,3 +740,14 @@ def test_a_repeated_dispersion_counts_its_samples_as_requested():
     many = repeated(run_dispersion(jump, {}, 1, 1, workers=1), 3)
     assert many.status.tolist() == ["ok"] * 3
     assert many.requested == 3
+
+
+@pytest.mark.parametrize(("csv", "where"), [(False, "in the samples' CSV, --csv FILE"), (True, "in the CSV")])
+def test_the_footprints_warnings_point_to_a_csv_only_where_one_is_written(csv, where):
+    # measured before: "their impacts are in the CSV" of a run that wrote none
+    from paratrooper.cli.dispersion import footprint_table
+
+    counts = {"ok": 1, "invalid": 0, "failed": 0, "not landed": 0, "no canopy": 2, "hard landing": 1}
+    text = footprint_table({"samples": 4, "counts": counts}, csv=csv)
+    assert f"(not in the footprint; their impacts are {where})" in text
+    assert f"(not in the footprint; status 'hard landing' {where})" in text

@@ -273,7 +273,7 @@ def _run(
         bar.close()
     target = args.target_xz
     stats = result.statistics(target)
-    print(footprint_table(stats), file=stream)
+    print(footprint_table(stats, csv=args.csv is not None), file=stream)
     from paratrooper.planning.dispersion import forecast_share
 
     share = forecast_share(result)
@@ -323,9 +323,11 @@ def _keep_partial(result: Any, args: argparse.Namespace, targets: dict[str, Any]
     return kept
 
 
-def footprint_table(stats: dict[str, Any]) -> str:
-    """The statistics as text."""
+def footprint_table(stats: dict[str, Any], csv: bool = True) -> str:
+    """The statistics as text; `csv`: a CSV of the samples is written (the warnings point to it, else to ``--csv``)."""
     c = stats["counts"]
+    # the CSV the warnings point to: "their impacts are in the CSV" when no CSV was written sent the user to none
+    where = "in the CSV" if csv else "in the samples' CSV, --csv FILE"
     lines = [
         f"samples {stats['samples']}: {c['ok']} landed, {c['invalid']} invalid inputs, "
         f"{c['failed']} failed solves, {c['not landed']} not landed"
@@ -333,12 +335,12 @@ def footprint_table(stats: dict[str, Any]) -> str:
     if c["no canopy"]:
         lines.append(
             f"warning: {c['no canopy']} reached the ground before the canopy opened (not in the footprint; "
-            "their impacts are in the CSV)"
+            f"their impacts are {where})"
         )
     if c["hard landing"]:
         lines.append(
             f"warning: {c['hard landing']} hit the ground under a canopy opened too low to slow them (not in the "
-            "footprint; status 'hard landing' in the CSV)"
+            f"footprint; status 'hard landing' {where})"
         )
     land = stats.get("landing")
     if land is None:
