@@ -128,3 +128,22 @@ def test_the_header_places_the_exit_where_the_replay_starts(written):
     # six decimals of a degree: 0.11 m of latitude, 0.05 m of longitude at 62 degrees north
     assert north == pytest.approx(data["initial"]["north"]["value"], abs=0.15)
     assert east == pytest.approx(data["initial"]["east"]["value"], abs=0.15)
+
+
+def test_the_scenarios_heading_is_the_track_its_winds_are_along(written, tmp_path, capsys):
+    # measured before: no heading in the scenario, so `plan --heading` of another track turned the measured wind with
+    # the aircraft (J3: the drift toward 1.5° became 181.5° at the reversed track, without a word)
+    import re
+
+    from paratrooper.scenario.file import read_scenario
+
+    _, _, text = written
+    track = re.search(r"^# The jump's track \(x\) heads ([\d.]+) degrees true", text, re.MULTILINE)
+    assert track is not None
+    scenario = tmp_path / "replay.toml"
+    scenario.write_text(text)
+    assert read_scenario(scenario)["heading"] == float(track.group(1))
+    other = (float(track.group(1)) + 180.0) % 360.0
+    status = main(["plan", "--scenario", str(scenario), "--target-at", "62", "7", "--heading", f"{other:g}"])
+    assert status == 2
+    assert "--heading: would turn the scenario's winds" in capsys.readouterr().err

@@ -563,7 +563,11 @@ def _scenario_text(fit, phases, track, canopy, args: argparse.Namespace, log: Pa
         header.append(f"# Canopy: {canopy_said(canopy)}.")
     else:
         header.append("# Canopy: a lumped drag from the log's descent rate (the log has no canopy flight to fit).")
-    text = "\n".join([*header, ""]) + to_toml(jump)
+    # the winds are along and across the log's track: the scenario's heading says so, and a plan of it at another
+    # track is refused where it turned the measured wind with the aircraft
+    frame = round(heading, 2)  # as the header says it, so that the track typed from it is the scenario's
+    text = "\n".join([*header, ""]) + f"heading = {frame!r}  # [degrees true] the log's track, the winds' frame\n"
+    text += to_toml(jump)
     if jumper is not None:
         entry = jumper.uncertainty(mass)["freefall_drag_area"]
         text += (

@@ -184,15 +184,33 @@ def resolve_wind_table(
     arrays) is kept as it is. `on_map` is :func:`~paratrooper.physics.wind.read_wind_table`'s;
     on the map a scenario's ``heading`` is the aircraft's track, with a
     table or without one.
+
+    A scenario whose winds are along and across a track (``wind_x``,
+    ``wind_z``, an inline table, a component table file) may give that track
+    as its ``heading`` (``paratrooper fit --scenario-out`` does): the
+    winds' frame, which a typed heading of another track would turn with the
+    aircraft; that is refused.
     """
-    from paratrooper.physics.wind import read_wind_table
+    from paratrooper.physics.wind import read_wind_table, wind_table_layout
+    from paratrooper.validation import is_real
 
     data = dict(data)
     own = data.pop("heading", None)
     table = data.get("wind_table")
+    along = isinstance(table, dict) or any(is_real(data.get(k)) and data[k] != 0.0 for k in ("wind_x", "wind_z"))
     if isinstance(table, str):
-        data["wind_table"] = read_wind_table(folder / table, own if heading is None else heading, on_map=on_map)
-    elif own is not None and not on_map:
+        along = wind_table_layout(folder / table) == "components"
+    # the same track to the hundredth of a degree its header gives (a 0.005° turn moves a 10-m/s wind 0.9 mm/s)
+    if along and is_real(own) and is_real(heading) and abs((heading - own + 180.0) % 360.0 - 180.0) > 0.005:
+        raise ParameterError(
+            "heading",
+            f"would turn the scenario's winds, which are along and across its own heading {own:g}°, with the "
+            "aircraft: leave the heading out, or give the winds on the map (a speed,direction wind table)",
+        )
+    if isinstance(table, str):
+        frame = on_map or (along and own is not None)  # a component table along the scenario's own heading
+        data["wind_table"] = read_wind_table(folder / table, own if heading is None else heading, on_map=frame)
+    elif own is not None and not on_map and not along:
         raise ParameterError(
             "heading", "applies to a speed,direction wind table file or a jump on the map (--exit, plan)"
         )
