@@ -34,25 +34,35 @@ def test_a_jump_names_the_files_it_was_made_from(day):
     }
 
 
+WRITERS = {
+    "to_csv": (lambda jump, result, path: result.to_csv(path), "path"),
+    "to_json": (lambda jump, result, path: result.to_json(path), "path"),
+    "write_jump": (lambda jump, result, path: write_jump(jump, path), "path"),
+    "dispersion csv_path": (
+        lambda jump, result, path: run_dispersion(jump, {"mass": Normal(80.0, 1.0)}, 2, 1, csv_path=path),
+        "csv_path",
+    ),
+}
+
+
 @pytest.mark.parametrize(
-    ("write", "parameter"),
+    ("writer", "name", "what"),
     [
-        (lambda jump, result, path: result.to_csv(path), "path"),
-        (lambda jump, result, path: result.to_json(path), "path"),
-        (lambda jump, result, path: write_jump(jump, path), "path"),
-        (lambda jump, result, path: run_dispersion(jump, {"mass": Normal(80.0, 1.0)}, 2, 1, csv_path=path), "csv_path"),
+        *((w, "sounding.csv", "file of the jump's wind") for w in WRITERS),
+        # a jump saved over the scenario it was read from is saved (below); its results are not
+        *((w, "windy.toml", "file of the jump's scenario") for w in WRITERS if w != "write_jump"),
     ],
-    ids=["to_csv", "to_json", "write_jump", "dispersion csv_path"],
 )
-def test_an_output_over_the_jumps_wind_table_is_refused_and_the_table_kept(day, write, parameter):
-    # measured before: each wrote over the sounding without a word
+def test_an_output_over_a_file_the_jump_was_read_from_is_refused_and_the_file_kept(day, writer, name, what):
+    # measured before: each wrote over the sounding, and a result over windy.toml, without a word
     folder, jump, result = day
-    table = folder / "sounding.csv"
-    before = table.read_bytes()
+    write, parameter = WRITERS[writer]
+    path = folder / name
+    before = path.read_bytes()
     with pytest.raises(ParameterError) as info:
-        write(jump, result, table)
-    assert str(info.value) == f"{parameter}: {str(table)!r} is the input file of the jump's wind: give another file"
-    assert table.read_bytes() == before
+        write(jump, result, path)
+    assert str(info.value) == f"{parameter}: {str(path)!r} is the input {what}: give another file"
+    assert path.read_bytes() == before
 
 
 def test_a_dispersions_json_over_its_base_jumps_wind_table_is_refused(day, tmp_path):
@@ -161,28 +171,6 @@ def test_a_library_output_named_with_a_trailing_slash_is_refused_not_written_as_
         write(result, f"{tmp_path}/new.csv/")
     assert str(info.value).endswith("new.csv/' names a folder: give a file name")
     assert list(tmp_path.iterdir()) == []
-
-
-@pytest.mark.parametrize(
-    ("write", "parameter"),
-    [
-        (lambda jump, result, path: result.to_csv(path), "path"),
-        (lambda jump, result, path: result.to_json(path), "path"),
-        (lambda jump, result, path: run_dispersion(jump, {"mass": Normal(80.0, 1.0)}, 2, 1, csv_path=path), "csv_path"),
-    ],
-    ids=["to_csv", "to_json", "dispersion csv_path"],
-)
-def test_a_result_over_the_jumps_scenario_is_refused_and_the_scenario_kept(day, write, parameter):
-    # measured before: the result's JSON replaced windy.toml without a word
-    folder, jump, result = day
-    scenario = folder / "windy.toml"
-    before = scenario.read_bytes()
-    with pytest.raises(ParameterError) as info:
-        write(jump, result, scenario)
-    assert (
-        str(info.value) == f"{parameter}: {str(scenario)!r} is the input file of the jump's scenario: give another file"
-    )
-    assert scenario.read_bytes() == before
 
 
 def test_a_jump_saved_over_the_scenario_it_was_read_from_is_saved(tmp_path):
