@@ -470,7 +470,7 @@ def _along_the_track(args: argparse.Namespace) -> str | None:
     planned on the wrong jump run without a word.
     """
     from paratrooper.physics.wind import wind_table_layout
-    from paratrooper.scenario.file import read_scenario
+    from paratrooper.scenario.file import along_the_track, read_scenario
 
     for name in ("wind_x", "wind_z"):
         if getattr(args, name, None) is not None:
@@ -482,14 +482,8 @@ def _along_the_track(args: argparse.Namespace) -> str | None:
     scenario = read_scenario(args.scenario)
     if "weather" in scenario:  # its winds come from the file, turned by the track (which it then needs)
         return None
-    for name in ("wind_x", "wind_z"):
-        if is_real(scenario.get(name)) and scenario[name] != 0.0:  # a key that is no number is the jump's to refuse
-            return f"{name} in {args.scenario}"
-    table = scenario.get("wind_table")
-    if isinstance(table, str):
-        layout = wind_table_layout(Path(args.scenario).parent / table)
-        return f"wind_table in {args.scenario}" if layout == "components" else None
-    return f"wind_table in {args.scenario}" if isinstance(table, dict) else None  # inline: components
+    key = along_the_track(scenario, Path(args.scenario).parent)
+    return None if key is None else f"{key} in {args.scenario}"
 
 
 def _dispersion_header(inputs: dict[str, Any], varying: list[str], each: str) -> str:

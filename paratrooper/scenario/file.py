@@ -24,6 +24,7 @@ from __future__ import annotations
 import dataclasses
 import datetime as dt
 import sys
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -172,6 +173,26 @@ def scenario_inputs(path: str | Path) -> dict[str, Path]:
     return found
 
 
+def along_the_track(data: Mapping[str, Any], folder: Path) -> str | None:
+    """The key of a scenario's wind given along and across a track, which only a track places; None if none.
+
+    ``wind_x`` or ``wind_z`` other than 0, an inline ``[wind_table]`` (its
+    arrays are components), or a ``wind_table`` file of components
+    (``altitude,wind_x,wind_z``, read from the scenario's `folder`). A key
+    that is no number is left to the jump to refuse.
+    """
+    from paratrooper.physics.wind import wind_table_layout
+    from paratrooper.validation import is_real
+
+    for name in ("wind_x", "wind_z"):
+        if is_real(data.get(name)) and data[name] != 0.0:
+            return name
+    table = data.get("wind_table")
+    if isinstance(table, str):
+        return "wind_table" if wind_table_layout(folder / table) == "components" else None
+    return "wind_table" if isinstance(table, dict) else None
+
+
 def resolve_wind_table(
     data: dict[str, Any], folder: Path, heading: float | None = None, *, on_map: bool = False
 ) -> dict[str, Any]:
@@ -191,15 +212,13 @@ def resolve_wind_table(
     winds' frame, which a typed heading of another track would turn with the
     aircraft; that is refused.
     """
-    from paratrooper.physics.wind import read_wind_table, wind_table_layout
+    from paratrooper.physics.wind import read_wind_table
     from paratrooper.validation import is_real
 
     data = dict(data)
     own = data.pop("heading", None)
     table = data.get("wind_table")
-    along = isinstance(table, dict) or any(is_real(data.get(k)) and data[k] != 0.0 for k in ("wind_x", "wind_z"))
-    if isinstance(table, str):
-        along = wind_table_layout(folder / table) == "components"
+    along = along_the_track(data, folder) is not None
     # the same track to the hundredth of a degree its header gives (a 0.005° turn moves a 10-m/s wind 0.9 mm/s)
     if along and is_real(own) and is_real(heading) and abs((heading - own + 180.0) % 360.0 - 180.0) > 0.005:
         raise ParameterError(
