@@ -1111,3 +1111,12 @@ def test_an_unknown_scenario_key_names_the_closest_known_ones_first(tmp_path, ca
     path.write_text("windz = 1.0\n")
     line = refused(["simulate", "--scenario", str(path)], capsys)
     assert f"windz in {path}: is not a jump parameter; did you mean wind_z or wind_x? known: aad_altitude," in line
+
+
+def test_an_output_typed_as_a_folder_with_a_dot_leaves_the_file_of_that_name(capsys, tmp_path, monkeypatch):
+    # Path("keep.csv/.") is Path("keep.csv"): measured before, the CSV was written over keep.csv
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "keep.csv").write_text("kept\n")
+    line = refused(["simulate", "--fidelity", "fast", "--csv", "keep.csv/."], capsys)
+    assert line.endswith(": 'keep.csv/.' names a folder: give a file name")
+    assert (tmp_path / "keep.csv").read_text() == "kept\n"

@@ -164,13 +164,32 @@ def test_a_figure_over_the_jumps_wind_table_is_refused_before_any_is_drawn(day, 
     [lambda result, path: result.to_csv(path), lambda result, path: result.to_json(path)],
     ids=["to_csv", "to_json"],
 )
-def test_a_library_output_named_with_a_trailing_slash_is_refused_not_written_as_a_file(day, tmp_path, write):
-    # the real path drops the slash: 'new.csv/' was written as the file 'new.csv'
+@pytest.mark.parametrize(
+    ("name", "said"),
+    [
+        ("new.csv/", "new.csv/' names a folder: give a file name"),
+        ("new.csv/.", "new.csv/.' names a folder: give a file name"),
+        ("missing/../new.csv", "missing/..' does not exist"),
+    ],
+)
+def test_a_library_output_named_as_a_folder_is_refused_not_written_as_a_file(day, tmp_path, write, name, said):
+    # the real path drops the slash and the dot, and walks '..' out of a folder that does not exist: each was
+    # written as the file 'new.csv'
     _, _, result = day
     with pytest.raises(ParameterError) as info:
-        write(result, f"{tmp_path}/new.csv/")
-    assert str(info.value).endswith("new.csv/' names a folder: give a file name")
+        write(result, f"{tmp_path}/{name}")
+    assert str(info.value).endswith(said)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_an_output_named_as_a_folder_over_a_file_leaves_the_file(day, tmp_path):
+    # measured before: 'keep.csv/.' was written over keep.csv
+    _, _, result = day
+    keep = tmp_path / "keep.csv"
+    keep.write_text("kept\n")
+    with pytest.raises(ParameterError):
+        result.to_csv(f"{keep}/.")
+    assert keep.read_text() == "kept\n"
 
 
 def test_a_jump_saved_over_the_scenario_it_was_read_from_is_saved(tmp_path):

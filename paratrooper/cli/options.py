@@ -324,9 +324,9 @@ def _whole_names(parser: argparse.ArgumentParser, unknown: list[str], words: lis
 #: KML written under that name is not (it refused it, after the run).
 OUTPUT_SUFFIXES = {"--map": ("html", "htm"), "--kml": ("kml",)}
 
-#: The paths of this command line typed with a trailing separator (``out/``, which ``Path`` drops): folders meant.
+#: The paths of this command line typed as folders (``out/``, ``out/.``, which ``Path`` drops to ``out``), as typed.
 #: Filled by :func:`path_option` as the options are parsed; the command line empties it before it parses.
-TYPED_AS_FOLDERS: set[Path] = set()
+TYPED_AS_FOLDERS: dict[Path, str] = {}
 
 
 def path_option(text: str) -> Path:
@@ -334,15 +334,17 @@ def path_option(text: str) -> Path:
 
     ``Path("")`` is ``Path(".")``: without this, ``--figures ''`` wrote
     the figures into the current folder and ``--csv ''`` was "'.' is a folder".
-    A name typed with a trailing separator keeps that it names a folder
-    (``Path("out/")`` is ``Path("out")``), so that an output file given so is
+    A name typed with a trailing separator or ending in ``.`` or ``..`` keeps
+    that it names a folder (``Path("out/")`` and ``Path("out/.")`` are
+    ``Path("out")``), so that an output file given so is
     refused (:func:`check_output_paths`) instead of written as ``out``.
     """
     if not text:
         raise argparse.ArgumentTypeError("must not be empty, got ''")
     path = Path(text)
-    if text.endswith(("/", os.sep)):
-        TYPED_AS_FOLDERS.add(path)
+    # Path drops a trailing '/' and '/.' ('keep.csv/.' is Path('keep.csv')): the name as typed is kept for the refusal
+    if text.endswith(("/", os.sep)) or os.path.basename(text) in (os.curdir, os.pardir):
+        TYPED_AS_FOLDERS[path] = text
     return path
 
 
@@ -1760,7 +1762,7 @@ def check_output_paths(
     named.update({f"--{name.replace('_', '-')}": path for name, path in paths.items()})
     for option, path in named.items():
         if path in TYPED_AS_FOLDERS:
-            raise ParameterError(option, folder_meant(f"{path}{os.sep}"))
+            raise ParameterError(option, folder_meant(TYPED_AS_FOLDERS[path]))
     targets = check_outputs(named, inputs, stdout)
     # after the rules of every output: '-' or an input file is refused as what it is, not by its suffix
     for option, path in named.items():

@@ -354,9 +354,14 @@ def _check_one(option: str, given: str | Path, stdout_ok: bool = True) -> Target
     except OSError as exc:
         raise ParameterError(option, f"cannot write {name}: {exc.strerror or exc}") from None
     path = Path(os.path.realpath(text))  # a symlink is written through to its target
-    if st is None and text.endswith(("/", os.sep)):
-        # realpath drops the slash: 'new.csv/' would be written as the file 'new.csv'
-        raise ParameterError(option, folder_meant(text))
+    if st is None:
+        # realpath drops a trailing '/' or '/.' and walks '..' through a folder that does not exist: 'new.csv/',
+        # 'keep.csv/.' and 'missing/../x.csv' were written as 'new.csv', over 'keep.csv', and as 'x.csv'
+        folder, last = os.path.split(text)
+        if text.endswith(("/", os.sep)) or last in (os.curdir, os.pardir):
+            raise ParameterError(option, folder_meant(text))
+        if folder and not os.path.isdir(folder):
+            raise ParameterError(option, _no_folder(Path(folder)))
     if st is not None:
         if stat.S_ISDIR(st.st_mode):
             raise ParameterError(option, f"{name} is a folder, expected a file path")
