@@ -63,3 +63,33 @@ def test_a_plan_at_another_track_than_the_scenarios_components_is_refused(tmp_pa
         "paratrooper: error: --heading: would turn the scenario's winds, which are along and across its own heading "
         "90°, with the aircraft: leave the heading out, or give the winds on the map (a speed,direction wind table)"
     )
+
+
+@pytest.mark.parametrize(
+    ("typed", "toward"),
+    [
+        (["--wind-table", "polar.csv"], 90.0),  # 5 m/s from 270°
+        (["--wind-x", "3"], 270.0),  # along the typed track of 270°
+        (["--wind-table", "comp.csv"], 270.0),  # 5 m/s along it
+    ],
+    ids=["speed,direction table", "wind-x", "component table"],
+)
+def test_winds_typed_over_the_scenarios_components_fly_at_any_track(tmp_path, capsys, monkeypatch, typed, toward):
+    # measured before: refused as turning the scenario's winds, which the typed ones replace
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "polar.csv").write_text("altitude,speed,direction\n0,5,270\n6000,5,270\n")
+    (tmp_path / "comp.csv").write_text("altitude,wind_x,wind_z\n0,5,0\n6000,5,0\n")
+    path = scenario(tmp_path, "heading = 90.0\n" + COMMON + INLINE)
+    argv = ["plan", "--scenario", path, "--target-at", "45", "7", "--heading", "270", *typed]
+    assert main([*argv, "--fidelity", "fast", "--quiet"]) == 0
+    found = re.search(r"wind drift: [\d.]+ m toward ([\d.]+)°", capsys.readouterr().out)
+    assert found is not None
+    assert math.isclose(float(found.group(1)), toward, abs_tol=0.05)
+
+
+def test_a_typed_component_table_beside_a_scenarios_heading_is_along_it(tmp_path, capsys):
+    # measured before: "heading in day.toml: applies to a speed,direction wind table only" in simulate
+    (tmp_path / "comp.csv").write_text("altitude,wind_x,wind_z\n0,5,0\n6000,5,0\n")
+    path = scenario(tmp_path, "heading = 90.0\n" + COMMON + INLINE)
+    status = main(["simulate", "--scenario", path, "--wind-table", str(tmp_path / "comp.csv"), "--fidelity", "fast"])
+    assert status == 0

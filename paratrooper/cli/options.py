@@ -860,7 +860,14 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
                 "is a load of groups, which `paratrooper plan` flies; this subcommand takes one jump",
             )
         try:
-            data = scenario_data(args.scenario, args.heading, on_map=takes_heading)
+            # the winds typed (a weather file gives them all) replace the scenario's, whose frame is then no matter
+            winds = ("wind_table", "wind_x", "wind_z")
+            typed = (
+                winds
+                if getattr(args, "weather", None) is not None
+                else [w for w in winds if _given(args, w) is not None]
+            )
+            data = scenario_data(args.scenario, args.heading, on_map=takes_heading, typed=typed)
         except ParameterError as exc:
             raise _scenario_blamed(exc, args.scenario, {"heading"} if args.heading is not None else set()) from None
         if getattr(args, "weather", None) is not None:
@@ -883,7 +890,9 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
 
         heading = track_heading(args)
         try:
-            layer["wind_table"] = read_wind_table(args.wind_table, heading, on_map=geographic)
+            # a scenario's heading beside a typed component table is the track its components are along
+            frame = geographic or (args.heading is None and heading is not None)
+            layer["wind_table"] = read_wind_table(args.wind_table, heading, on_map=frame)
         except ParameterError as exc:
             if exc.parameter != "heading" or args.heading is not None or heading is None:
                 raise

@@ -24,7 +24,7 @@ from __future__ import annotations
 import dataclasses
 import datetime as dt
 import sys
-from collections.abc import Mapping
+from collections.abc import Collection, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -173,28 +173,38 @@ def scenario_inputs(path: str | Path) -> dict[str, Path]:
     return found
 
 
-def along_the_track(data: Mapping[str, Any], folder: Path) -> str | None:
+def along_the_track(data: Mapping[str, Any], folder: Path, typed: Collection[str] = ()) -> str | None:
     """The key of a scenario's wind given along and across a track, which only a track places; None if none.
 
     ``wind_x`` or ``wind_z`` other than 0, an inline ``[wind_table]`` (its
     arrays are components), or a ``wind_table`` file of components
-    (``altitude,wind_x,wind_z``, read from the scenario's `folder`). A key
-    that is no number is left to the jump to refuse.
+    (``altitude,wind_x,wind_z``, read from the scenario's `folder`), unless
+    the parameters `typed` replace it (a typed ``wind_table`` replaces
+    ``wind_x`` and ``wind_z``, a typed ``wind_x`` the table). A key that is
+    no number is left to the jump to refuse.
     """
     from paratrooper.physics.wind import wind_table_layout
     from paratrooper.validation import is_real
 
+    replaced = {*typed, *schema.cleared_by(typed)}
     for name in ("wind_x", "wind_z"):
-        if is_real(data.get(name)) and data[name] != 0.0:
+        if name not in replaced and is_real(data.get(name)) and data[name] != 0.0:
             return name
     table = data.get("wind_table")
+    if "wind_table" in replaced:
+        return None
     if isinstance(table, str):
         return "wind_table" if wind_table_layout(folder / table) == "components" else None
     return "wind_table" if isinstance(table, dict) else None
 
 
 def resolve_wind_table(
-    data: dict[str, Any], folder: Path, heading: float | None = None, *, on_map: bool = False
+    data: dict[str, Any],
+    folder: Path,
+    heading: float | None = None,
+    *,
+    on_map: bool = False,
+    typed: Collection[str] = (),
 ) -> dict[str, Any]:
     """Turn a scenario's ``wind_table = "FILE.csv"`` (and ``heading``) into a :class:`WindTable`.
 
@@ -210,7 +220,8 @@ def resolve_wind_table(
     ``wind_z``, an inline table, a component table file) may give that track
     as its ``heading`` (``paratrooper fit --scenario-out`` does): the
     winds' frame, which a typed heading of another track would turn with the
-    aircraft; that is refused.
+    aircraft; that is refused, unless the parameters `typed` (the winds an
+    option gives) replace those winds.
     """
     from paratrooper.physics.wind import read_wind_table
     from paratrooper.validation import is_real
@@ -218,7 +229,7 @@ def resolve_wind_table(
     data = dict(data)
     own = data.pop("heading", None)
     table = data.get("wind_table")
-    along = along_the_track(data, folder) is not None
+    along = along_the_track(data, folder, typed) is not None
     # the same track to the hundredth of a degree its header gives (a 0.005° turn moves a 10-m/s wind 0.9 mm/s)
     if along and is_real(own) and is_real(heading) and abs((heading - own + 180.0) % 360.0 - 180.0) > 0.005:
         raise ParameterError(
@@ -324,11 +335,13 @@ def scenario_weather(path: str | Path) -> dict[str, Any] | None:
     return {"file": path.parent / table["file"], "time": when, "member": member}
 
 
-def scenario_data(path: str | Path, heading: float | None = None, *, on_map: bool = False) -> dict[str, Any]:
+def scenario_data(
+    path: str | Path, heading: float | None = None, *, on_map: bool = False, typed: Collection[str] = ()
+) -> dict[str, Any]:
     """The scenario laid over the report's jump, as :meth:`Jump.to_dict`'s layout.
 
-    The jump is named after the file unless the scenario names it; `heading`
-    and `on_map` are :func:`resolve_wind_table`'s.
+    The jump is named after the file unless the scenario names it; `heading`,
+    `on_map` and `typed` are :func:`resolve_wind_table`'s.
     """
     path = Path(path)
     raw = read_scenario(path)
@@ -359,7 +372,7 @@ def scenario_data(path: str | Path, heading: float | None = None, *, on_map: boo
     weather = isinstance(raw.get("weather"), dict)
     for key in schema.SECTIONS:  # read by others, not the jump's
         raw.pop(key, None)
-    scenario = resolve_wind_table(raw, path.parent, heading, on_map=on_map or weather)
+    scenario = resolve_wind_table(raw, path.parent, heading, on_map=on_map or weather, typed=typed)
     scenario = resolve_atmosphere_table(scenario, path.parent)
     data = apply_layer(REPORT_JUMP.to_dict(), schema.from_toml(scenario))
     if "name" not in scenario:
