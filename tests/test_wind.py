@@ -526,15 +526,19 @@ def test_a_scenarios_heading_turns_a_typed_speed_direction_table(tmp_path, capsy
 
 
 def test_a_scenarios_heading_beside_a_typed_component_table_is_named_in_its_file(tmp_path, capsys):
+    # a typed --heading does nothing to a component table in simulate, and is refused naming it; a scenario's
+    # heading beside one is the track its components are along (docs/scenarios.md), as beside its own table
     from paratrooper.cli.main import main
 
     write(tmp_path / "c.csv", "altitude,wind_x,wind_z\n0,1,1\n6000,2,2\n")
-    write(tmp_path / "h.toml", 'heading = 30.0\ndrag_law = "vector"\n')
-    assert main(["simulate", "--wind-table", str(tmp_path / "c.csv"), "--scenario", str(tmp_path / "h.toml")]) == 2
+    write(tmp_path / "h.toml", 'drag_law = "vector"\n')
+    argv = ["simulate", "--wind-table", str(tmp_path / "c.csv"), "--scenario", str(tmp_path / "h.toml")]
+    assert main([*argv, "--heading", "30"]) == 2
     assert capsys.readouterr().err == (
-        f"paratrooper: error: heading in {tmp_path / 'h.toml'}: applies to a speed,direction wind table only; "
-        "this table has components\n"
+        "paratrooper: error: --heading: applies to a speed,direction wind table only; this table has components\n"
     )
+    write(tmp_path / "h.toml", 'heading = 30.0\ndrag_law = "vector"\n')
+    assert main(argv) == 0
 
 
 def test_a_table_that_is_not_utf8_names_its_line_and_byte(tmp_path):
