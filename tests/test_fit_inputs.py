@@ -318,7 +318,10 @@ def test_a_span_of_more_than_a_free_fall_is_refused_before_any_solve(tmp_path, p
             r"^t_start: the fixes from t = 56\.0 s move at 11\.\d m/s at most, where a free fall does within",
         ),
         # a swoop's dive at the canopy flight's end is as fast as a fall, 29 s after the span's start
-        ((56.0, 90.0), r"^t_start: the fixes from t = 56\.0 s take 29\.\d s to move at 25 m/s, where a free fall does"),
+        (
+            (56.0, 90.0),
+            r"^t_start: the fixes from t = 56\.0 s take 29\.\d s of fixes to move at 25 m/s, where a free fall does",
+        ),
     ],
     ids=["canopy flight", "canopy flight and a swoop"],
 )
@@ -340,3 +343,18 @@ def test_a_segment_of_no_times_names_the_time(times, name):
     with pytest.raises(ParameterError) as info:
         segment(*times)
     assert info.value.parameter == name
+
+
+def test_a_recording_gap_after_an_exit_from_rest_is_no_time_under_a_canopy(tmp_path):
+    # measured before: a fall from rest (a balloon's) whose first 6 s were lost to a gap was refused, as "not
+    # falling for 6.0 s" and as "taking 6.0 s to move at 25 m/s": the gap's time was counted as the fixes'
+    from tests.test_tracks_phases import STEP, const, freefall, profile
+
+    text, _ = profile([(30.0, const(0.0), const(0.0)), (30.0, freefall(), const(0.0))], start_altitude=3000.0)
+    lines = text.splitlines(keepends=True)
+    rows = [row for i, row in enumerate(lines[2:]) if not 30.0 < i * STEP < 36.0]
+    path = tmp_path / "log.csv"
+    path.write_text("".join(lines[:2] + rows), encoding="utf-8")
+    track = read_track(path)
+    assert track.t[np.searchsorted(track.t, 30.0) + 1] == pytest.approx(36.0)  # the gap is there
+    assert check_falling(track, 30.0, 59.0) is None

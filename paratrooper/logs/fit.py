@@ -85,7 +85,7 @@ from paratrooper.gekko.settings import GekkoOptions
 from paratrooper.io.files import json_text, strict, write_output
 from paratrooper.logs.covariance import sandwich, stderrs
 from paratrooper.logs.signals import spacing
-from paratrooper.logs.tracks import Track, check_track, fastest_fall, horizontal_mismatch, track_files
+from paratrooper.logs.tracks import Track, check_track, fastest_fall, gap_steps, horizontal_mismatch, track_files
 from paratrooper.physics.atmosphere import (
     ISA_HIGH,
     ISA_LAYERS,
@@ -1232,11 +1232,14 @@ def check_falling(track: Track, t_start: float, t_end: float) -> None:
     # refused at a bound, or fitted with a drag a hundred times a body's
     reach = NOT_FALLING + time_to_speed(0.0, CANOPY_SPEED, SLOWEST_FALL, STANDARD_GRAVITY)
     fast = np.flatnonzero(speed >= CANOPY_SPEED)
-    if not fast.size or t[fast[0]] - t[0] > reach:
+    # each fix's time to the next, none across a recording gap: what the fall did in one is not shown
+    dt = np.where(np.append(gap_steps(t), False), 0.0, np.diff(t, append=t[-1]))
+    shown_time = float(np.sum(dt[: fast[0]])) if fast.size else math.inf
+    if shown_time > reach:
         took = (
             f"move at {speed[peak]:.1f} m/s at most"
             if not fast.size
-            else f"take {t[fast[0]] - t[0]:.1f} s to move at {CANOPY_SPEED:g} m/s"
+            else f"take {shown_time:.1f} s of fixes to move at {CANOPY_SPEED:g} m/s"
         )
         raise ParameterError(
             "t_start",
@@ -1244,9 +1247,8 @@ def check_falling(track: Track, t_start: float, t_end: float) -> None:
             "they start under a canopy, not at an exit",
         )
     # the time before the peak spent not falling (a wingsuit's flare before its deploy comes after it)
-    dt = np.diff(t[: peak + 1], append=t[peak])
     still = vd[: peak + 1] < 1.0
-    still_time = float(np.sum(dt[still]))
+    still_time = float(np.sum(dt[: peak + 1][still]))
     if still_time > NOT_FALLING:
         k = int(np.flatnonzero(still)[-1])
         raise ParameterError(
