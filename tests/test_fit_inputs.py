@@ -358,3 +358,22 @@ def test_a_recording_gap_after_an_exit_from_rest_is_no_time_under_a_canopy(tmp_p
     track = read_track(path)
     assert track.t[np.searchsorted(track.t, 30.0) + 1] == pytest.approx(36.0)  # the gap is there
     assert check_falling(track, 30.0, 59.0) is None
+
+
+def test_a_window_the_logs_phases_give_that_is_no_free_fall_is_no_bad_input(monkeypatch, capsys):
+    # measured before: "paratrooper: error: t_end: ...", exit 2, naming a time nobody typed (the phases' window)
+    from pathlib import Path
+
+    from paratrooper.cli.main import main
+    from paratrooper.logs import fit as fitting
+
+    def under_a_canopy(track, t_start, t_end):
+        raise ParameterError("t_end", "the fixes from t = 40.0 s fly under a canopy")
+
+    monkeypatch.setattr(fitting, "check_falling", under_a_canopy)
+    log = Path(__file__).parent / "data" / "skyderby-loen-jump.CSV"
+    assert main(["fit", str(log), "--no-bands", "--no-varying", "--quiet"]) == 1
+    assert capsys.readouterr().err.strip().splitlines()[-1] == (
+        "paratrooper: nothing fitted: the free fall the log's phases give is none to fit: the fixes from t = 40.0 s "
+        "fly under a canopy"
+    )

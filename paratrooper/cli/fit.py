@@ -316,7 +316,7 @@ def _fitted(
 
     With the band height `bands` (:func:`_bands`).
     """
-    from paratrooper.logs.fit import fit_freefall
+    from paratrooper.logs.fit import FitError, fit_freefall
 
     t_start, t_end = window
     print(
@@ -327,19 +327,25 @@ def _fitted(
     band_height, note = bands
     if note is not None:
         print(f"  note: {note}", file=stream)
-    return fit_freefall(
-        track,
-        t_start,
-        t_end,
-        mass=args.mass,
-        holdout=args.holdout,
-        band_height=band_height,
-        varying=not args.no_varying,
-        gravity=args.gravity,
-        max_time=args.max_time,
-        max_iter=args.max_iter,
-        workers=args.workers,
-    )
+    try:
+        return fit_freefall(
+            track,
+            t_start,
+            t_end,
+            mass=args.mass,
+            holdout=args.holdout,
+            band_height=band_height,
+            varying=not args.no_varying,
+            gravity=args.gravity,
+            max_time=args.max_time,
+            max_iter=args.max_iter,
+            workers=args.workers,
+        )
+    except ParameterError as exc:
+        if exc.parameter not in ("t_start", "t_end"):
+            raise
+        # the window is the log's phases', not an option typed: no bad input, the log's free fall is not one to fit
+        raise FitError(f"the free fall the log's phases give is none to fit: {exc.message}") from None
 
 
 def _run_many(args: argparse.Namespace, logs: list[Path], targets: dict[str, Any], stream) -> int:
