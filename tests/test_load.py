@@ -1032,3 +1032,41 @@ def test_a_load_without_a_track_takes_a_speed_and_direction_table(tmp_path, caps
     assert status == 0
     # the jump run into a wind from 200° at every altitude
     assert "jump run: true track 200.0° (into the upper wind)" in capsys.readouterr().out
+
+
+def test_a_loads_scenario_with_a_missing_wind_table_names_its_key(tmp_path, capsys):
+    # measured before: "--wind-table: file 'missing.csv' does not exist", an option nobody typed
+    groups = tmp_path / "load.toml"
+    groups.write_text(GROUPS_FILE)
+    day = tmp_path / "day.toml"
+    day.write_text('wind_table = "missing.csv"\n')
+    assert main(["plan", "--groups", str(groups), *OPTIONS, "--scenario", str(day)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith(f"paratrooper: error: wind_table in {day}: ")
+    assert err.endswith("missing.csv' does not exist")
+
+
+def test_a_loads_interruption_counts_its_samples_as_its_progress_does(monkeypatch):
+    # measured before: "interrupted after 123 of 200 samples" under a progress of "297 of 400": the second group's
+    # own count, of one group's samples
+    from paratrooper.planning import dispersion
+    from paratrooper.planning.plan import DropZone
+    from paratrooper.planning.uncertainty import Normal
+
+    run = dispersion.run_dispersion
+    calls = []
+
+    def stopped_in_the_second(*args, **kwargs):
+        calls.append(1)
+        if len(calls) == 2:
+            raise dispersion.DispersionInterrupted(3, 4)
+        return run(*args, **kwargs)
+
+    monkeypatch.setattr(dispersion, "run_dispersion", stopped_in_the_second)
+    jump = day(numerics=Numerics(fidelity="fast"))
+    with pytest.raises(dispersion.DispersionInterrupted) as info:
+        plan_load(
+            jump, Load((BELLY, FREEFLY)), TARGET, 90.0, jump_run=90.0, drop_zone=DropZone(radius=20000.0),
+            uncertainty={"wind_scale": Normal(1.0, 0.1)}, samples=4, seed=1,
+        )  # fmt: skip
+    assert (info.value.finished, info.value.total) == (4 + 3, 2 * 4)

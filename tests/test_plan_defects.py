@@ -318,6 +318,28 @@ def test_a_sweeps_jump_at_that_gives_no_pair_is_named(given):
         plan_sweep(["2020-02-22T06:00Z"], lambda time: given, GeoPoint(45.0, 7.0), 30.0)
 
 
+@pytest.mark.parametrize(
+    ("given", "error", "message"),
+    [
+        ((None, None), TypeError, "jump_at('2020-02-22T06:00Z')[0] must be a paratrooper.Jump, got None"),
+        ((REPORT_JUMP, 5), ParameterError, "jump_at('2020-02-22T06:00Z')[1]: must be a mapping of member numbers"),
+        (
+            (REPORT_JUMP, None, 1),
+            TypeError,
+            "jump_at('2020-02-22T06:00Z') must give a pair (jump, members), got a tuple of 3",
+        ),
+    ],
+    ids=["no jump", "members a number", "a 3-tuple"],
+)
+def test_what_a_sweeps_jump_at_gives_is_named_as_its_own(given, error, message):
+    # measured before: "jump must be a paratrooper.Jump", "members: must be a mapping": no parameters of the sweep
+    from paratrooper.planning.plan import plan_sweep
+
+    with pytest.raises(error) as info:
+        plan_sweep(["2020-02-22T06:00Z"], lambda time: given, GeoPoint(45.0, 7.0), 30.0)
+    assert str(info.value).startswith(message)
+
+
 def test_a_least_probability_without_a_drop_zone_is_refused_before_any_solve(monkeypatch):
     # measured before: the plan's checks were (): the go/no-go limit was dropped without a word
     from paratrooper.planning import plan as planning

@@ -482,7 +482,10 @@ def _along_the_track(args: argparse.Namespace) -> str | None:
     scenario = read_scenario(args.scenario)
     if "weather" in scenario:  # its winds come from the file, turned by the track (which it then needs)
         return None
-    key = along_the_track(scenario, Path(args.scenario).parent)
+    try:
+        key = along_the_track(scenario, Path(args.scenario).parent)
+    except ParameterError as exc:  # the scenario's own table file: named as its key, not as the option
+        raise exc.renamed(f"{exc.parameter} in {args.scenario}") from None
     return None if key is None else f"{key} in {args.scenario}"
 
 

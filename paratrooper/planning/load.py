@@ -1002,12 +1002,13 @@ def plan_load(
         warnings2 += _heights(plans2, tops)
     if drop_zone is not None and sampling.uncertainty:
         dispersions: dict[Any, DispersionResult] = {}
+        counted = len(plans) + (len(plans2) if later else 0)  # the groups whose samples the progress counts
         plans = _with_probabilities(
-            plans, jumps, flights, target, drop_zone, sampling, track, dispersions, said=warnings
+            plans, jumps, flights, target, drop_zone, sampling, track, dispersions, 0, counted, said=warnings
         )
         if later:
             plans2 = _with_probabilities(
-                plans2, jumps, flights, target, drop_zone, sampling, track, dispersions, len(plans), said=warnings2
+                plans2, jumps, flights, target, drop_zone, sampling, track, dispersions, len(plans), counted, warnings2
             )
         warnings += _left_out(plans, sampling.samples)
         if later:
@@ -1343,6 +1344,7 @@ def _with_probabilities(
     track: float,
     dispersions: dict[Any, DispersionResult],
     groups_done: int = 0,
+    groups: int | None = None,
     said: list[str] | None = None,
 ) -> list[GroupPlan]:
     """Each group's probability of landing in `zone`, from a dispersion of its own jump about its exit.
@@ -1350,7 +1352,10 @@ def _with_probabilities(
     A group's samples that landed hard (:func:`~paratrooper.planning.plan.hard_landings`) are said in `said`.
 
     `sampling` gives the uncertain inputs and the run (its drop zone is
-    `zone`); the progress counts on from the `groups_done` groups' samples.
+    `zone`); the progress counts on from the `groups_done` groups' samples,
+    of `groups` groups in all (default these `plans` and those done), as a
+    Ctrl-C's :class:`~paratrooper.planning.dispersion.DispersionInterrupted`
+    counts them too.
     With a seed that draws the same samples at every call (not None, not a
     generator, whose streams are spawned a group each), a dispersion of a
     jump that flies as one already dispersed (:func:`_alike`: two groups of
@@ -1365,7 +1370,7 @@ def _with_probabilities(
     opening point (:func:`_flight`): the pilot flies the pattern to that
     point, so the wing's flight is not a drift to be dispersed.
     """
-    from paratrooper.planning.dispersion import repeated, run_dispersion
+    from paratrooper.planning.dispersion import DispersionInterrupted, repeated, run_dispersion
     from paratrooper.planning.plan import StickJumper, hard_landings, stick_probabilities
     from paratrooper.planning.uncertainty import DEPLOY_OFFSET, polar_heading
 
@@ -1399,16 +1404,20 @@ def _with_probabilities(
             # its samples are its jump, each the same row, and run_dispersion refuses to solve it `samples`
             # times; solved once and counted as each, its probability is of as many samples as before
             once = not uncertainty
-            result = run_dispersion(
-                base,
-                uncertainty,
-                1 if once else samples,
-                rng,
-                heading=polar_heading(uncertainty, heading),
-                workers=sampling.workers,
-                executor=sampling.executor,
-                progress=None if once else step,
-            )
+            try:
+                result = run_dispersion(
+                    base,
+                    uncertainty,
+                    1 if once else samples,
+                    rng,
+                    heading=polar_heading(uncertainty, heading),
+                    workers=sampling.workers,
+                    executor=sampling.executor,
+                    progress=None if once else step,
+                )
+            except DispersionInterrupted as stop:  # counted as the progress counts: this group's of the load's
+                total = (groups_done + len(plans) if groups is None else groups) * samples
+                raise DispersionInterrupted(before + stop.finished, total) from None
             if once:
                 result = repeated(result, samples)
                 step(samples)

@@ -1448,6 +1448,31 @@ class PlanSweep:
         return out
 
 
+def _jump_at(jump_at: Callable[[str], tuple[Any, Any]], time: str) -> tuple[Any, Any]:
+    """``jump_at(time)``, checked: a pair (jump, members) named as ``jump_at(time)`` gave it.
+
+    Unpacked bare, 5 was "cannot unpack non-iterable int object", and a bad
+    jump or members was refused naming ``jump`` or ``members``, no parameter
+    of the sweep.
+    """
+    given = jump_at(time)
+    where = f"jump_at({time!r})"
+    if not isinstance(given, tuple) or len(given) != 2:
+        got = f"a tuple of {len(given)}" if isinstance(given, tuple) else kind_shown(given)
+        raise TypeError(f"{where} must give a pair (jump, members), got {got}")
+    from paratrooper.gekko.build import check_jump
+    from paratrooper.planning.dispersion import check_members
+
+    jump, members = given
+    check_jump(jump, f"{where}[0]")
+    if members is not None:
+        try:
+            check_members(jump, members)
+        except ParameterError as exc:  # 'members[3]' is jump_at(time)[1][3]
+            raise exc.renamed(f"{where}[1]{exc.parameter.removeprefix('members')}") from None
+    return jump, members
+
+
 def plan_sweep(
     times: Any,
     jump_at: Callable[[str], tuple[Any, Any]],
@@ -1540,11 +1565,7 @@ def plan_sweep(
     try:
         try:
             for i, time in enumerate(times):
-                given = jump_at(time)
-                # unpacked bare, 5 was "cannot unpack non-iterable int object"
-                if not isinstance(given, tuple) or len(given) != 2:
-                    raise TypeError(f"jump_at({time!r}) must give a pair (jump, members), got {kind_shown(given)}")
-                jump, members = given
+                jump, members = _jump_at(jump_at, time)
                 pending.append(
                     drivers.submit(
                         plan_drop,
