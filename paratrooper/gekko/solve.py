@@ -20,8 +20,8 @@ from typing import Any
 
 import numpy as np
 
-from paratrooper.errors import ParameterError
-from paratrooper.gekko.build import JumpModel, check_schedule
+from paratrooper.errors import ParameterError, SolveError
+from paratrooper.gekko.build import MAX_START_SPEED, JumpModel, check_schedule
 from paratrooper.gekko.session import MESSAGE_LENGTH as MESSAGE_LENGTH
 from paratrooper.gekko.session import failure_message, failure_reason
 from paratrooper.gekko.settings import SIMULATION_IMODE, check_nodes
@@ -133,6 +133,7 @@ def solve(model: JumpModel, keep_failed: bool | None = None) -> Solution:
         raise
     model.solved_with = discretisation
     states = {name: _values(getattr(model, name), model.time.size) for name in STATE_NAMES}
+    _check_motion(model, states)
     if model.v is None:  # a model declared without its speed (build_model(..., speed=False))
         states["v"] = np.sqrt(states["vx"] ** 2 + states["vy"] ** 2 + states["vz"] ** 2)
     # the mass the forces accelerate and the gravity at every point, for the slopes and the loads
@@ -140,6 +141,31 @@ def solve(model: JumpModel, keep_failed: bool | None = None) -> Solution:
     states["g"] = _field(model.gravity, model.time.size)
     # a copy: the model's own grid stays the model's, and may be changed by hand
     return Solution(t=np.array(model.time, dtype=float), states=states, solve_time=solve_time)
+
+
+def _check_motion(model: JumpModel, states: dict[str, np.ndarray]) -> None:
+    """Refuse a solution no jump can fly: a velocity component not finite or beyond :data:`MAX_START_SPEED`.
+
+    IPOPT reported success under a 300-row table of 2 m/s from row to row
+    with a free fall moving at 10.8 km/s after 5 s, which the next piece
+    refused as its start, naming ``start.vx``; as a failed solve, the piece
+    is halved and solved again.
+    """
+    for name in ("vx", "vy", "vz"):
+        values = states[name]
+        beyond = ~(np.abs(values) <= MAX_START_SPEED)  # NaN too
+        if beyond.any():
+            i = int(np.argmax(beyond))
+            model.close()
+            raise SolveError(
+                failure_message(
+                    model.session.label,
+                    f"the solver's answer is no motion: {name} = {values[i]:.6g} m/s at t = {model.time[i]:.6g} s, "
+                    f"beyond the {MAX_START_SPEED:.0f} m/s any jump can move at",
+                    _where(model),
+                    None,
+                )
+            )
 
 
 def _where(model: JumpModel) -> str:
