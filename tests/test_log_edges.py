@@ -4,6 +4,7 @@ a clock jump, fixes at 0, 0, text that is not UTF-8 and gzip."""
 from __future__ import annotations
 
 import gzip
+import json
 import re
 from pathlib import Path
 
@@ -127,7 +128,11 @@ def test_fit_of_logs_too_few_of_whose_fits_are_adequate_is_status_1_after_the_wo
         "paratrooper: no jumper's drag: a jumper's drag needs at least 2 adequate fits, got 0"
     )
     assert out.count("NOT ADEQUATE") == 2
-    assert not (tmp_path / "out.json").exists()
+    # the logs' fits are the run's work, written without a jumper (measured before: the JSON was dropped unsaid)
+    written_json = json.loads((tmp_path / "out.json").read_text())
+    assert written_json["jumper"] is None
+    assert [row["log"] for row in written_json["logs"]] == [str(tmp_path / "a.CSV"), str(tmp_path / "b.CSV")]
+    assert written_json["no_jumper"].startswith("a jumper's drag needs at least 2 adequate fits, got 0")
 
 
 def test_track_of_several_logs_one_too_short_is_refused_before_any_is_reported(tmp_path, capsys):
@@ -725,3 +730,24 @@ def test_a_comment_between_the_header_and_the_units_row_leaves_the_log_a_flysigh
     track, whole = read_track(path), read_track(BASE)
     assert track.format == whole.format == "flysight1"
     assert [n.message for n in track.notes] == [n.message for n in whole.notes]
+
+
+@pytest.mark.parametrize(
+    ("option", "said"),
+    [
+        (["--canopy-flight"], "--canopy-flight: fits the canopy flight of one log: give one LOG"),
+        (["--figures", "figs"], "--figures: draws the fit of one log: give one LOG"),
+    ],
+)
+def test_an_option_of_one_logs_fit_is_refused_for_several(tmp_path, capsys, option, said):
+    # measured before: --canopy-flight with several logs fitted no canopy and said nothing
+    from tests.test_fit_refusals import raised
+
+    text = BASE.read_text(encoding="utf-8")
+    lines = text.replace("2017-06-05", "2017-06-06").splitlines(keepends=True)
+    (tmp_path / "a.CSV").write_text(text, encoding="utf-8")
+    (tmp_path / "b.CSV").write_text("".join(lines[:2] + raised(lines[2:])), encoding="utf-8")  # another jump
+    status, out, err = run(capsys, "fit", tmp_path / "a.CSV", tmp_path / "b.CSV", *option)
+    assert status == 2
+    assert err == f"paratrooper: error: {said}\n"
+    assert out == ""

@@ -199,6 +199,8 @@ def run(args: argparse.Namespace) -> int:
     several = len(logs) > 1
     if several and args.figures is not None:
         raise ParameterError("--figures", "draws the fit of one log: give one LOG")
+    if several and args.canopy_flight:  # each log's canopy was fitted by none, without a word
+        raise ParameterError("--canopy-flight", "fits the canopy flight of one log: give one LOG")
     args.log = logs[0]
     log_options.check_figures(args, FIGURES, targets, inputs)
     if args.mass is not None:
@@ -436,6 +438,17 @@ def _fit_many(args: argparse.Namespace, logs: list[Path], targets: dict[str, Any
         if exc.parameter != "fits":
             raise
         print(f"paratrooper: no jumper's drag: {exc.message}", file=sys.stderr)
+        # the logs' fits are the run's work: their JSON is written, without a jumper (it was dropped unsaid)
+        if args.json is not None:
+            from paratrooper.io.files import json_text
+
+            alone = json_text({"logs": rows, "jumper": None, "no_jumper": exc.message}) + "\n"
+            log_options.write_text(targets.get("--json"), alone, stream)
+        if args.scenario_out is not None:
+            print(
+                f"paratrooper: {args.scenario_out} not written: a jumper's scenario needs the jumper's drag",
+                file=sys.stderr,
+            )
         return EXIT_SOLVE
     for line in jumper_table(jumper):
         print(line, file=stream)
