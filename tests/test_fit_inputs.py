@@ -148,11 +148,11 @@ def test_the_fit_refuses_a_band_height_of_too_few_fixes_before_solving(tmp_path)
 
 
 def test_the_least_band_height_counts_the_fixes_left_by_the_holdout(tmp_path):
-    # 30 s held out of 60 leave 151 fixes over 600 m: at most 7 bands, each at least 600/7 = 85.7 m
+    # 30 s held out of 60 leave 151 fixes over 600 m: at most 7 bands, each at least 600/7 = 85.71 m (85.8 as stated)
     with pytest.raises(ParameterError) as info:
         check_band_height(band_log(tmp_path, 301), 0.0, 60.0, 80.0, holdout=30.0)
     assert str(info.value) == (
-        "band_height: must be at least 86 m for this free fall (151 fixes over 600 m): each band's wind needs "
+        "band_height: must be at least 85.8 m for this free fall (151 fixes over 600 m): each band's wind needs "
         "20 fixes, got 80 m"
     )
 
@@ -377,3 +377,11 @@ def test_a_window_the_logs_phases_give_that_is_no_free_fall_is_no_bad_input(monk
         "paratrooper: nothing fitted: the free fall the log's phases give is none to fit: the fixes from t = 40.0 s "
         "fly under a canopy"
     )
+
+
+def test_the_least_band_height_stated_is_the_least_taken(tmp_path):
+    # measured before: "must be at least 86 m" of a free fall that took 85.8 (600/7 = 85.71 m, rounded to the metre)
+    track = band_log(tmp_path, 301)
+    assert check_band_height(track, 0.0, 60.0, 85.8, holdout=30.0) is None
+    with pytest.raises(ParameterError, match=r"^band_height: must be at least 85.8 m for this free fall"):
+        check_band_height(track, 0.0, 60.0, 85.75, holdout=30.0)

@@ -1893,10 +1893,12 @@ def check_band_height(track: Track, t_start: float, t_end: float, band_height: f
             f"{counted(int(counts[k]), 'fix', 'fixes')}, and two bands already leave one with fewer than "
             f"{MIN_BAND_FIXES} (a recording gap in the free fall): fit no banded wind, got {band_height:g} m",
         )
-    if bands > allowed or _band_counts(altitude, band_height).min() < MIN_BAND_FIXES:
+    # the least height stated is the rule: rounded up to the decimetre (235.2 was taken under "at least 236 m")
+    least = math.ceil(span / allowed * 10.0) / 10.0
+    if bands > allowed or band_height < least or _band_counts(altitude, band_height).min() < MIN_BAND_FIXES:
         raise ParameterError(
             "band_height",
-            f"must be at least {math.ceil(span / allowed):.0f} m for this free fall ({fixes}): each band's wind "
+            f"must be at least {least:g} m for this free fall ({fixes}): each band's wind "
             f"needs {MIN_BAND_FIXES} fixes, got {band_height:g} m",
         )
 
