@@ -460,3 +460,26 @@ def test_a_whole_jumps_track_on_the_map_is_the_scenarios_heading_where_none_is_t
     assert (frame.origin.lat, frame.origin.lon, frame.heading) == (45.0, 7.0, 30.0)
     typed = _frame(build_parser().parse_args([*argv, "--heading", "40"]))
     assert typed.heading == 40.0
+
+
+def test_the_canopy_line_gives_the_speeds_flown_at_the_jumpers_mass(capsys):
+    # measured before: "airspeed 5.14 m/s, sink 5.03 m/s" (the MC-6's at its reference mass of 144.3 kg) for an
+    # 80-kg jumper flying at 3.83 and 3.74 m/s, the mass nowhere said
+    import math
+    import re
+
+    from paratrooper.physics.atmosphere import STANDARD_GRAVITY
+    from paratrooper.physics.glide import MC6
+
+    assert (
+        main(["guide", "--canopy", "mc6", "--mass", "80", "--open-altitude", "500", "--target", "100", "0", "--quiet"])
+        == 0
+    )
+    out = capsys.readouterr().out
+    found = re.search(r"^canopy MC-6: airspeed ([\d.]+) m/s, sink ([\d.]+) m/s .* at 80 kg and", out, re.MULTILINE)
+    assert found is not None
+    # steady gliding speeds grow as the square root of the weight the wing carries
+    k = math.sqrt(80.0 * 9.81 / (MC6.reference_mass * STANDARD_GRAVITY))
+    v, s = MC6.trim
+    assert float(found.group(1)) == pytest.approx(k * v, abs=0.005)
+    assert float(found.group(2)) == pytest.approx(k * s, abs=0.005)

@@ -230,7 +230,10 @@ def _degrees(heading: float) -> float:
 
 
 def _report(canopy: Any, flight: Any, result: Any, area: Any, frame: Any = None, jump: str | None = None) -> str:
-    v, s = canopy.trim
+    # the speeds the flight flies, at the jump's weight: a preset's are at its reference mass (MC-6: 144 kg), and an
+    # 80-kg jumper read a sink of 5.03 m/s for the 3.74 flown
+    mass = flight.jump.jumper.mass
+    v, s = canopy.loaded(mass, flight.jump.gravity).trim
     true = 0.0 if frame is None else frame.heading  # headings are printed true on the map
     unit = "deg" if frame is None else "deg true"
     x0, z0 = flight.start
@@ -239,7 +242,7 @@ def _report(canopy: Any, flight: Any, result: Any, area: Any, frame: Any = None,
     lines = [] if jump is None else [jump]
     lines += [
         f"canopy {canopy.name}: airspeed {v:.2f} m/s, sink {s:.2f} m/s (glide ratio {v / s:.2f}) "
-        f"at {canopy.reference_density:g} kg/m³, turn rate up to {canopy.max_turn_rate:g} deg/s",
+        f"at {mass:.4g} kg and {canopy.reference_density:g} kg/m³, turn rate up to {canopy.max_turn_rate:g} deg/s",
         f"opening {flight.height:.2f} m above the ground at {where}, "
         f"heading {_degrees(flight.heading if frame is None else true + flight.heading):.1f} {unit}"
         + ("" if frame is None else f"; local x toward {frame.heading:g} deg true, z to its right"),
@@ -538,6 +541,7 @@ def _fly(args: argparse.Namespace, targets: dict[str, Any], frame: Any, executor
         "start": list(flight.start),
         "heading": flight.heading,
         "atmosphere": flight.jump.air.kind,
+        "mass": flight.jump.jumper.mass,  # the canopy block's speeds are at its reference_mass
     }
     if args.scenario is not None:
         data["flight"]["scenario"] = str(args.scenario)
