@@ -1,7 +1,8 @@
 """The profiles of the shared ERA5 files against xarray's own interpolation, at random points and times.
 
 For each file, `--points` points drawn uniformly inside its grid and times
-inside its range (seeded): :func:`paratrooper.weather.read_profile` against
+between two of its times a regular step apart (seeded; none in a hole of
+its times, which the reader refuses): :func:`paratrooper.weather.read_profile` against
 ``xarray.Dataset.interp`` (scipy's linear interpolation in time, latitude
 and longitude at once, on every pressure level), with the altitude
 ``h = r₀·H/(r₀ − H)``, ``H = z/g₀``, and the density ``p/(R·T)`` written
@@ -60,12 +61,17 @@ def main() -> None:
             ds = ds.load()
             tname = "valid_time" if "valid_time" in ds.dims else "time"
             times = ds[tname].values.astype("datetime64[s]").astype(np.int64)
+            steps = np.diff(times)
+            regular = np.flatnonzero(steps == steps.min())
             worst = dict.fromkeys(("altitude", "wind", "temperature", "density"), 0.0)
             levels = 0
             for _ in range(args.points):
                 lat = rng.uniform(float(ds.latitude.min()), float(ds.latitude.max()))
                 lon = rng.uniform(float(ds.longitude.min()), float(ds.longitude.max()))
-                when = np.datetime64(int(rng.uniform(times[0], times[-1])), "s")
+                # between two times a regular step apart: a file of daytime windows (euroc) has holes overnight,
+                # where the reader refuses a time, rightly
+                i = int(rng.choice(regular))
+                when = np.datetime64(int(rng.uniform(times[i], times[i + 1])), "s")
                 p = read_profile(path, lat=lat, lon=lon, time=str(when) + "Z")
                 ref = reference(ds, lat, lon, when.astype("datetime64[ns]"))
                 levels += len(p.altitude)
