@@ -358,3 +358,12 @@ def test_standard_density_of_the_kinds_is_the_isa():
 
     h = np.array([-400.0, 0.0, 1000.0, 3000.0, 10_999.0, 11_001.0, 15_000.0, 30_000.0, 60_000.0])
     np.testing.assert_allclose(standard_density(h), isa_density(h), rtol=1e-6)
+
+
+def test_a_log_begun_in_a_hover_far_above_its_landing_is_no_base_jump(tmp_path):
+    # measured before: "kind base: at rest on the ground before the exit", an exit 4 km above the landing, the
+    # climb to the hover before the log
+    legs = [rest(200.0), fly(50.0, BELLY), open_canopy(), land()]
+    phases = find_phases(read(tmp_path, kind_log(legs, start_altitude=4100.0, ground=100.0)))
+    assert phases.kind_evidence.exit_from == "hovering"
+    assert phases.kind == "belly"

@@ -250,8 +250,12 @@ FREEFLY_SPEED = 54.0
 AT_REST_SPEED = 10.0
 #: ... over this long before the exit [s] ...
 AT_REST_TIME = 30.0
-#: ... and not climbing or descending over this long before that [s] (else a helicopter or a balloon).
+#: ... and not climbing or descending over this long before that [s] (else a helicopter or a balloon) ...
 AT_REST_LOOKBACK = 300.0
+#: ... and at most this far above the landing [m]: a cliff's exit stands at most about 1.3 km above its foot
+#: (the Troll Wall's 1.1 km, Great Trango's 1.3-km face), a jump's landing lower still; a log that starts in a
+#: hover (no climb in it) 4 km above its landing was "at rest on the ground"
+HIGHEST_CLIFF = 3000.0
 
 
 class NoJumpError(ValueError):
@@ -1918,6 +1922,9 @@ def classify(track: Track, phases: JumpPhases, start: int = 0) -> tuple[str, Kin
     horizontal = track.horizontal_speed
     exit_t = phases.exit.t
     exit_from, speed_before = exit_platform(track, phases.exit, start)
+    landing = phases.landing
+    if exit_from == "ground" and landing is not None and phases.exit.altitude - landing.altitude > HIGHEST_CLIFF:
+        exit_from = "hovering"
     stable = (t >= exit_t + HOP_TIME) & (t <= phases.deploy.t - 1.0) & (vd > 1.0)
     stable_time = float(np.count_nonzero(stable)) * spacing(t)
     fractions = dict.fromkeys(("belly", "freefly", "tracking", "wingsuit"), 0.0)
