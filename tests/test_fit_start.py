@@ -16,7 +16,8 @@ from paratrooper.logs.tracks import read_track
 from tests.synthetic_tracks import synthetic_log
 
 
-@pytest.mark.parametrize("kept", [10.5, 12.0])
+# the synthetic log takes 10 s to make: one case by default
+@pytest.mark.parametrize("kept", [10.5, pytest.param(12.0, marks=pytest.mark.slow)])
 def test_the_first_seconds_of_a_free_fall_fit_the_true_drag(tmp_path, kept):
     # measured before: "the solver found no solution (it did not converge)" for 10.5 and 12 s of 44
     s = synthetic_log(seed=3, version=2)

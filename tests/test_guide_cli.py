@@ -472,7 +472,7 @@ def test_the_canopy_line_gives_the_speeds_flown_at_the_jumpers_mass(capsys):
     from paratrooper.physics.glide import MC6
 
     assert (
-        main(["guide", "--canopy", "mc6", "--mass", "80", "--open-altitude", "500", "--target", "100", "0", "--quiet"])
+        main(["guide", "--canopy", "mc6", "--mass", "80", "--open-altitude", "150", "--target", "50", "0", "--quiet"])
         == 0
     )
     out = capsys.readouterr().out

@@ -129,7 +129,9 @@ def test_a_fits_json_over_the_log_it_was_fitted_to_is_refused(tmp_path):
     shutil.copy(Path(__file__).parent / "data" / "skyderby-loen-jump.CSV", log)
     track = read_track(log)
     phases = find_phases(track)
-    fit = fit_freefall(track, *segment(phases.exit.t, phases.deploy.t), band_height=None, varying=False, stderr=False)
+    t0, t1 = segment(phases.exit.t, phases.deploy.t)
+    # the first 12 s of the free fall: any fit has the files it was fitted to (the whole wingsuit flight took 9 s)
+    fit = fit_freefall(track, t0, min(t1, t0 + 12.0), band_height=None, varying=False, stderr=False)
     before = log.read_bytes()
     with pytest.raises(ParameterError) as info:
         fit.to_json(log)
