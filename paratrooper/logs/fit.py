@@ -1229,7 +1229,7 @@ def check_falling(track: Track, t_start: float, t_end: float) -> None:
     peak = int(np.argmax(speed))
     # from rest, the slowest free fall moves at the canopy's fastest within this long, with the still time allowed
     # before it: a span under the canopy (whose swoop may be as fast at its end) was solved for 10 to 18 s, then
-    # refused at a bound, or fitted with a drag a hundred times a body's
+    # refused at a bound, or fitted with a drag fifty times a body's
     reach = NOT_FALLING + time_to_speed(0.0, CANOPY_SPEED, SLOWEST_FALL, STANDARD_GRAVITY)
     fast = np.flatnonzero(speed >= CANOPY_SPEED)
     # each fix's time to the next, none across a recording gap: what the fall did in one is not shown
