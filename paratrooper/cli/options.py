@@ -341,9 +341,11 @@ def path_option(text: str) -> Path:
     """
     if not text:
         raise argparse.ArgumentTypeError("must not be empty, got ''")
+    from paratrooper.io.files import names_folder
+
     path = Path(text)
     # Path drops a trailing '/' and '/.' ('keep.csv/.' is Path('keep.csv')): the name as typed is kept for the refusal
-    if text.endswith(("/", os.sep)) or os.path.basename(text) in (os.curdir, os.pardir):
+    if names_folder(text):
         TYPED_AS_FOLDERS[path] = text
     return path
 

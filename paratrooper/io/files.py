@@ -334,8 +334,16 @@ def check_name(option: str, given: Any, what: str) -> None:
         raise ParameterError(option, f"must be {what}, got ''")
 
 
+def names_folder(text: str) -> bool:
+    """Whether the name `text`, as typed, names a folder: it ends with a separator, ``.`` or ``..``.
+
+    ``Path`` and ``realpath`` drop what says so (``out/``, ``out/.`` are ``out``).
+    """
+    return text.endswith(("/", os.sep)) or os.path.basename(text) in (os.curdir, os.pardir)
+
+
 def folder_meant(text: str) -> str:
-    """The refusal of an output file named with a trailing separator (``out/``), which names a folder."""
+    """The refusal of an output file named as a folder (:func:`names_folder`: ``out/``, ``out/.``)."""
     return f"{shown(text)} names a folder: give a file name"
 
 
@@ -357,9 +365,9 @@ def _check_one(option: str, given: str | Path, stdout_ok: bool = True) -> Target
     if st is None:
         # realpath drops a trailing '/' or '/.' and walks '..' through a folder that does not exist: 'new.csv/',
         # 'keep.csv/.' and 'missing/../x.csv' were written as 'new.csv', over 'keep.csv', and as 'x.csv'
-        folder, last = os.path.split(text)
-        if text.endswith(("/", os.sep)) or last in (os.curdir, os.pardir):
+        if names_folder(text):
             raise ParameterError(option, folder_meant(text))
+        folder = os.path.dirname(text)
         if folder and not os.path.isdir(folder):
             raise ParameterError(option, _no_folder(Path(folder)))
     if st is not None:

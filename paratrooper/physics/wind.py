@@ -1147,15 +1147,9 @@ def read_wind_table(path: str | Path, heading: float | None = None, *, on_map: b
         :data:`~paratrooper.validation.MAX_WIND_ROWS` rows, or the altitudes
         are not strictly increasing.
     """
-    from paratrooper.io.files import check_name, check_row_width, file_origin, read_text, table_lines, unique_columns
+    from paratrooper.io.files import check_row_width, file_origin, unique_columns
 
-    # None and bytes were pathlib's TypeError, naming nothing: read_track's rule
-    check_name("path", path, "a file name")
-    path = Path(path)
-    where = repr(str(path))
-    lines = table_lines(read_text(path, "wind_table", "utf-8-sig"))
-    if not lines:
-        raise ParameterError("wind_table", f"{where} is empty")
+    path, where, lines = _table_file(path)
     unique_columns(lines[0][1], where, f"its header (line {lines[0][0]})", "wind_table")
     if len(lines) - 1 > MAX_WIND_ROWS:  # before any cell is read as a number
         raise ParameterError(
@@ -1238,14 +1232,29 @@ def wind_table_layout(path: str | Path) -> str:
     ParameterError
         As :func:`read_wind_table`, for a file it cannot read or a header of neither layout.
     """
+    _, where, lines = _table_file(path)
+    return _layout([h.strip().lower() for h in lines[0][1]], where)
+
+
+def _table_file(path: str | Path) -> tuple[Path, str, list[tuple[int, list[str]]]]:
+    """A wind table file's path, its name for messages and its lines of cells (at least one), or a refusal.
+
+    Raises
+    ------
+    ParameterError
+        Naming ``path`` if it is not a str or a path object, ``wind_table``
+        if the file cannot be read or holds no line.
+    """
     from paratrooper.io.files import check_name, read_text, table_lines
 
+    # None and bytes were pathlib's TypeError, naming nothing: read_track's rule
     check_name("path", path, "a file name")
+    path = Path(path)
     where = repr(str(path))
-    lines = table_lines(read_text(Path(path), "wind_table", "utf-8-sig"))
+    lines = table_lines(read_text(path, "wind_table", "utf-8-sig"))
     if not lines:
         raise ParameterError("wind_table", f"{where} is empty")
-    return _layout([h.strip().lower() for h in lines[0][1]], where)
+    return path, where, lines
 
 
 def components(speed: Any, direction: Any, heading: float) -> tuple[np.ndarray, np.ndarray]:

@@ -1343,8 +1343,8 @@ def _with_probabilities(
     sampling: Sampling,
     track: float,
     dispersions: dict[Any, DispersionResult],
-    groups_done: int = 0,
-    groups: int | None = None,
+    groups_done: int,
+    groups: int,
     said: list[str] | None = None,
 ) -> list[GroupPlan]:
     """Each group's probability of landing in `zone`, from a dispersion of its own jump about its exit.
@@ -1353,7 +1353,7 @@ def _with_probabilities(
 
     `sampling` gives the uncertain inputs and the run (its drop zone is
     `zone`); the progress counts on from the `groups_done` groups' samples,
-    of `groups` groups in all (default these `plans` and those done), as a
+    of `groups` groups in all (both passes'), as a
     Ctrl-C's :class:`~paratrooper.planning.dispersion.DispersionInterrupted`
     counts them too.
     With a seed that draws the same samples at every call (not None, not a
@@ -1416,8 +1416,7 @@ def _with_probabilities(
                     progress=None if once else step,
                 )
             except DispersionInterrupted as stop:  # counted as the progress counts: this group's of the load's
-                total = (groups_done + len(plans) if groups is None else groups) * samples
-                raise DispersionInterrupted(before + stop.finished, total) from None
+                raise DispersionInterrupted(before + stop.finished, groups * samples) from None
             if once:
                 result = repeated(result, samples)
                 step(samples)

@@ -229,7 +229,8 @@ def resolve_wind_table(
     data = dict(data)
     own = data.pop("heading", None)
     table = data.get("wind_table")
-    along = along_the_track(data, folder, typed) is not None
+    # only a scenario's own heading makes a frame of its winds: without one, its table file is not read twice
+    along = own is not None and along_the_track(data, folder, typed) is not None
     # the same track to the hundredth of a degree its header gives (a 0.005° turn moves a 10-m/s wind 0.9 mm/s)
     if along and is_real(own) and is_real(heading) and abs((heading - own + 180.0) % 360.0 - 180.0) > 0.005:
         raise ParameterError(
@@ -238,7 +239,7 @@ def resolve_wind_table(
             "aircraft: leave the heading out, or give the winds on the map (a speed,direction wind table)",
         )
     if isinstance(table, str):
-        frame = on_map or (along and own is not None)  # a component table along the scenario's own heading
+        frame = on_map or along  # a component table along the scenario's own heading
         data["wind_table"] = read_wind_table(folder / table, own if heading is None else heading, on_map=frame)
     elif own is not None and not on_map and not along:
         raise ParameterError(

@@ -61,7 +61,7 @@ from paratrooper.physics.wind import (
 )
 from paratrooper.scenario import schema
 from paratrooper.scenario.schema import DRAG_LAWS, FIDELITIES, PARAMETERS, SETTINGS
-from paratrooper.validation import LIMITS, check_run_length, kind_shown, known_names, shown
+from paratrooper.validation import LIMITS, check_kind, check_run_length, known_names, shown
 
 __all__ = [
     "ATMOSPHERES",
@@ -701,8 +701,7 @@ class Jump(CachedState):
             values = _from_flat(data)
         for key in _FIELDS:
             object.__setattr__(self, key, values[key])
-        if origin is not None and not isinstance(origin, str):
-            raise TypeError(f"origin must be a scenario file's path (a str) or None, got {kind_shown(origin)}")
+        check_kind(origin, (str, type(None)), "origin", "a scenario file's path (a str) or None")
         object.__setattr__(self, "origin", origin)
         self.__post_init__()
 
