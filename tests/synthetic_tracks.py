@@ -391,11 +391,13 @@ def kind_log(
     version=1,
     cut=(),
     first=0.0,
+    canopy=CANOPY,
 ) -> KindLog:
     """A FlySight log of `legs` from rest on the ground (or at `start_altitude` [m]), with noise from `seed`.
 
     `cut` lists (t0, t1) spans of the motion whose fixes are left out (recording gaps); `first` drops
-    the fixes before that time (a log begun late). The truth's times are the log's seconds.
+    the fixes before that time (a log begun late); `canopy` is the body the opening turns into. The truth's
+    times are the log's seconds.
     """
     from scipy.integrate import solve_ivp
 
@@ -435,18 +437,18 @@ def kind_log(
             deploys.append(t0)
             start_body = body
 
-            def schedule(tau, b=start_body, d=leg.duration):
+            def schedule(tau, b=start_body, d=leg.duration, c=canopy):
                 # the drag area grows as the square of the time; the canopy flies (lifts) only once open
                 x = min(tau / d, 1.0) ** 2
                 return (
-                    b.drag_area_per_mass + x * (CANOPY.drag_area_per_mass - b.drag_area_per_mass),
-                    b.lift_to_drag * (1.0 - x) + CANOPY.lift_to_drag * x**4,
+                    b.drag_area_per_mass + x * (c.drag_area_per_mass - b.drag_area_per_mass),
+                    b.lift_to_drag * (1.0 - x) + c.lift_to_drag * x**4,
                     0.0,
                 )
 
             span, stop_at_ground = leg.duration, False
         else:
-            schedule = lambda tau: (CANOPY.drag_area_per_mass, CANOPY.lift_to_drag, 0.0)  # noqa: E731
+            schedule = lambda tau, c=canopy: (c.drag_area_per_mass, c.lift_to_drag, 0.0)  # noqa: E731
             span, stop_at_ground = 3600.0, True
 
         def ground_hit(tau, z):

@@ -44,12 +44,19 @@ deploy and opening
     times that for :data:`CANOPY_HOLD` of recorded time (a recording gap
     counted as one fix spacing) and descends meanwhile (at least
     :data:`CANOPY_MIN_DESCENT` on average, never climbing): a wingsuit's
-    flare slows it as much, but climbs, and speeds up again. Going back from
+    flare slows it as much, but climbs, and speeds up again. A wind behind
+    the canopy keeps its ground speed over those bounds: canopy flight is
+    also a descent under :data:`MAX_CANOPY_DESCENT` held for
+    :data:`CANOPY_SINK_HOLD` within :data:`OPENING_BACK` of a fall at
+    :data:`FALL_SEEN` (the vertical speed, which no steady wind changes),
+    taken when the speed's test finds nothing as early. Going back from
     the opening's peak deceleration, the deploy is where the deceleration
-    first exceeded :data:`DECELERATION`; going forward, the opening ends at
+    first exceeded :data:`DECELERATION`, the load over :data:`OPENING_LOAD`
+    bridging where the ground speed levels (a canopy's surge forward with a
+    tailwind); going forward, the opening ends at
     the first fix from which the speed falls by less than that over the next
     second, and the canopy flight has settled where the vertical speed does
-    too (``t_settled``). The peak is looked for from 10 s before the first
+    too (``t_settled``). The peak is looked for from :data:`OPENING_BACK` before the first
     fix of canopy flight to 3 s after its hold. When the speed falls across a recording gap, the deploy lies in
     the gap, at the time that accounts for the altitude lost across it.
 landing
@@ -181,6 +188,24 @@ MAX_CANOPY_DESCENT = 12.0
 #: not a canopy's descent (nor an altitude in feet): a canopy flight lasts minutes (J3's speed settles 15 s
 #: after the opening's end, its median over the first 8 s 12.3 m/s, over 9 s 11.9).
 CANOPY_MEASURED = 30.0
+#: Canopy flight in a wind, told by the vertical speed, which no horizontal wind changes: a fall at
+#: FALL_SEEN [m/s] or more within OPENING_BACK before it, then, for CANOPY_SINK_HOLD [s] of recorded time,
+#: a descent under MAX_CANOPY_DESCENT (1-s means) at a speed under WINDY_CANOPY_SPEED. Downwind the ground
+#: speed of a canopy is its airspeed and the wind's: J4's canopy at 17 m/s with 10 m/s more wind behind it
+#: never flew under CANOPY_SPEED for CANOPY_HOLD, and its deploy was put 7 s late at a turn (85 s late, and
+#: the jump a wingsuit's, with 15 m/s across J6). A wingsuit sinks as slowly, for seconds, after pulling
+#: out of a dive (the shared Skyderby log: 5 to 13 m/s for 8 s at 52-58 m/s after 61 m/s down), never for
+#: CANOPY_SINK_HOLD; a canopy sinks so for minutes.
+FALL_SEEN = 25.0
+#: How long before the first fix of canopy flight [s] its opening's peak deceleration is looked for.
+OPENING_BACK = 10.0
+#: A load [g] no free fall bears for long and every opening passes near its peak: the deploy is walked back
+#: through it as through a deceleration over :data:`DECELERATION`.
+OPENING_LOAD = 2.0
+#: How long a canopy's slow descent is held [s], counted in recorded time (see :data:`FALL_SEEN`).
+CANOPY_SINK_HOLD = 20.0
+#: The ground speed [m/s] a canopy told by its descent stays under: its airspeed and a strong wind's.
+WINDY_CANOPY_SPEED = 40.0
 #: The longest a jump can last [s], and so the longest recording gap that can lie inside one: from the highest
 #: altitude a receiver records to the lowest (:data:`~paratrooper.logs.tracks.PHYSICAL_LIMITS`, 50 km to
 #: -500 m) at the slowest descent of canopy flight (:data:`CANOPY_MIN_DESCENT`), 25,250 s (7 h). Jumps are
@@ -1444,6 +1469,7 @@ def _canopy_index(t: np.ndarray, speed: np.ndarray, vd: np.ndarray, i_exit: int)
     low = speed[start:] < threshold
     sinking = running_mean(t, vd, 0.5)
     recorded = _recorded(t)
+    by_speed = None
     for j in np.flatnonzero(low):
         i = start + int(j)
         end = int(np.searchsorted(recorded, recorded[i] + CANOPY_HOLD, side="right"))
@@ -1453,7 +1479,37 @@ def _canopy_index(t: np.ndarray, speed: np.ndarray, vd: np.ndarray, i_exit: int)
         if not (recorded[end - 1] - recorded[i] >= 0.8 * CANOPY_HOLD or end == t.size):
             continue
         if np.mean(vd[hold]) >= CANOPY_MIN_DESCENT and np.min(sinking[hold]) > -STOP_VERTICAL:
-            return i
+            by_speed = i
+            break
+    by_sink = _canopy_by_sink(t, speed, vd, sinking, recorded, start)
+    # the speed's test where a wind does not hide the canopy (it is the earlier in still air, by up to a spacing)
+    if by_speed is not None and (by_sink is None or t[by_speed] <= t[by_sink] + CANOPY_HOLD):
+        return by_speed
+    return by_sink
+
+
+def _canopy_by_sink(
+    t: np.ndarray, speed: np.ndarray, vd: np.ndarray, sinking: np.ndarray, recorded: np.ndarray, start: int
+) -> int | None:
+    """First fix from `start` of canopy flight told by the vertical speed (see :data:`CANOPY_SINK_HOLD`), or None.
+
+    `sinking` is the vertical speed's 1-s means and `recorded` the time
+    recorded up to each fix (:func:`_recorded`).
+    """
+    slow = (sinking < MAX_CANOPY_DESCENT) & (speed < WINDY_CANOPY_SPEED)
+    fell = vd >= FALL_SEEN
+    fell_at = np.where(fell, np.arange(t.size), -1)
+    last_fall = np.maximum.accumulate(fell_at)
+    for i in np.flatnonzero(slow[start:]) + start:
+        k = int(last_fall[i])
+        if k < 0 or recorded[i] - recorded[k] > OPENING_BACK:
+            continue
+        end = int(np.searchsorted(recorded, recorded[i] + CANOPY_SINK_HOLD, side="right"))
+        hold = slice(int(i), end)
+        if recorded[end - 1] - recorded[i] < 0.8 * CANOPY_SINK_HOLD or not np.all(slow[hold]):
+            continue
+        if np.mean(vd[hold]) >= CANOPY_MIN_DESCENT and np.min(sinking[hold]) > -STOP_VERTICAL:
+            return int(i)
     return None
 
 
@@ -1491,7 +1547,9 @@ def _opening(track: Track, s: _Signals, canopy: int, exit_: _Boundary) -> tuple[
     low = first if gap is None else gap + 1
     recorded = s.recorded
     late = recorded[canopy] + CANOPY_HOLD + 3.0
-    window = np.flatnonzero((recorded >= recorded[canopy] - 10.0) & (recorded <= late) & (np.arange(t.size) >= low))
+    window = np.flatnonzero(
+        (recorded >= recorded[canopy] - OPENING_BACK) & (recorded <= late) & (np.arange(t.size) >= low)
+    )
     if window.size == 0:
         window = np.array([canopy])
     i_peak = int(window[np.argmax(decel[window])])
@@ -1509,7 +1567,9 @@ def _opening(track: Track, s: _Signals, canopy: int, exit_: _Boundary) -> tuple[
         k = i_deploy - 1
         # at the last fix before a gap, an opening begun there (a centred window there holds one side only, and
         # its slope the noise of its last fixes: 2.9 m/s² on J6 2 s before its deploy, 1.0 in the whole log)
-        if (not _opening_begun(s, k)) if s.gap_after[k] else (decel[k] <= DECELERATION):
+        # the ground speed's fall dips where a canopy's surge forward meets a tailwind (the speed level for 0.4 s
+        # of a 16 m/s canopy's opening with 10 m/s behind it, the deploy put 2.4 s late); the load does not
+        if (not _opening_begun(s, k)) if s.gap_after[k] else (decel[k] <= DECELERATION and s.force[k] <= OPENING_LOAD):
             break
         i_deploy = k
     if i_deploy - 1 >= first and s.gap_after[i_deploy - 1]:
