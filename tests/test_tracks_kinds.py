@@ -367,3 +367,14 @@ def test_a_log_begun_in_a_hover_far_above_its_landing_is_no_base_jump(tmp_path):
     phases = find_phases(read(tmp_path, kind_log(legs, start_altitude=4100.0, ground=100.0)))
     assert phases.kind_evidence.exit_from == "hovering"
     assert phases.kind == "belly"
+
+
+def test_exit_platform_alone_tells_a_high_hover_from_a_cliff(tmp_path):
+    # measured before: "ground" from exit_platform called without the phases' landing, the rule in classify only
+    from paratrooper.logs.phases import exit_platform
+
+    legs = [rest(200.0), fly(50.0, BELLY), open_canopy(), land()]
+    hover = read(tmp_path, kind_log(legs, start_altitude=4100.0, ground=100.0))
+    assert exit_platform(hover, find_phases(hover).exit)[0] == "hovering"
+    cliff = read(tmp_path, kind_log([rest(200.0), fly(10.0, BELLY), open_canopy(), land()], start_altitude=1100.0))
+    assert exit_platform(cliff, find_phases(cliff).exit)[0] == "ground"

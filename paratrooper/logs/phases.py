@@ -1981,10 +1981,7 @@ def classify(track: Track, phases: JumpPhases, start: int = 0) -> tuple[str, Kin
     t, vd = track.t, track.vel_down
     horizontal = track.horizontal_speed
     exit_t = phases.exit.t
-    exit_from, speed_before = exit_platform(track, phases.exit, start)
-    landing = phases.landing
-    if exit_from == "ground" and landing is not None and phases.exit.altitude - landing.altitude > HIGHEST_CLIFF:
-        exit_from = "hovering"
+    exit_from, speed_before = exit_platform(track, phases.exit, start, landing=phases.landing)
     stable = (t >= exit_t + HOP_TIME) & (t <= phases.deploy.t - 1.0) & (vd > 1.0)
     stable_time = float(np.count_nonzero(stable)) * spacing(t)
     fractions = dict.fromkeys(("belly", "freefly", "tracking", "wingsuit"), 0.0)
@@ -2025,21 +2022,28 @@ def classify(track: Track, phases: JumpPhases, start: int = 0) -> tuple[str, Kin
     return kind, evidence
 
 
-def exit_platform(track: Track, exit_: Moment, start: int = 0) -> tuple[str, float | None]:
+def exit_platform(
+    track: Track, exit_: Moment, start: int = 0, *, landing: Moment | None = None
+) -> tuple[str, float | None]:
     """What the jumper left, and the median horizontal ground speed over the 5 s before [m/s] (None if unknown).
 
     ``"aircraft"``: moving at :data:`AT_REST_SPEED` or faster over those 5 s.
     ``"ground"``: slower (1-s means) and vertically under 1.5 m/s for the
     :data:`AT_REST_TIME` before the exit, without climbing or descending at
     1.5 m/s or more (5-s means) over the :data:`AT_REST_LOOKBACK` before
-    that: a cliff, a building or a bridge, reached on foot or by road.
-    ``"hovering"``: at rest like that, but after such a climb: a helicopter
-    or a balloon (a cable car ridden up within minutes of the exit looks the
-    same). ``"unknown"``: the exit is before the log, after a gap longer
-    than :data:`GAP_ALTITUDE_LIMIT`, or the log has no horizontal speeds.
+    that, and at most :data:`HIGHEST_CLIFF` above the `landing` (without
+    one, above the lowest fix after the exit): a cliff, a building or a
+    bridge, reached on foot or by road.
+    ``"hovering"``: at rest like that, but after such a climb, or higher: a
+    helicopter or a balloon (a cable car ridden up within minutes of the
+    exit looks the same). ``"unknown"``: the exit is before the log, after a
+    gap longer than :data:`GAP_ALTITUDE_LIMIT`, or the log has no
+    horizontal speeds.
     """
     check_track(track)
     check_kind(exit_, Moment, "exit_", "a Moment (a JumpPhases' exit)")
+    if landing is not None:
+        check_kind(landing, Moment, "landing", "a Moment (a JumpPhases' landing) or None")
     t, vd = track.t, track.vel_down
     horizontal = track.horizontal_speed
     if horizontal is None or exit_.status == "before_log":
@@ -2062,7 +2066,9 @@ def exit_platform(track: Track, exit_: Moment, start: int = 0) -> tuple[str, flo
         return "unknown", speed_before
     earlier = (t >= edge - AT_REST_TIME - AT_REST_LOOKBACK) & (t < edge - AT_REST_TIME) & (index >= start)
     climbed = earlier.any() and np.max(np.abs(running_mean(t, vd, 2.5)[earlier])) >= 1.5
-    return ("hovering" if climbed else "ground"), speed_before
+    after = track.altitude[t > exit_.t]
+    lowest = landing.altitude if landing is not None else (float(np.min(after)) if after.size else exit_.altitude)
+    return ("hovering" if climbed or exit_.altitude - lowest > HIGHEST_CLIFF else "ground"), speed_before
 
 
 def standard_density(altitude: np.ndarray) -> np.ndarray:
