@@ -1500,10 +1500,8 @@ def _canopy_by_sink(
     fell = vd >= FALL_SEEN
     fell_at = np.where(fell, np.arange(t.size), -1)
     last_fall = np.maximum.accumulate(fell_at)
-    for i in np.flatnonzero(slow[start:]) + start:
-        k = int(last_fall[i])
-        if k < 0 or recorded[i] - recorded[k] > OPENING_BACK:
-            continue
+    after_fall = (last_fall >= 0) & (recorded - recorded[np.maximum(last_fall, 0)] <= OPENING_BACK)
+    for i in np.flatnonzero((slow & after_fall)[start:]) + start:
         end = int(np.searchsorted(recorded, recorded[i] + CANOPY_SINK_HOLD, side="right"))
         hold = slice(int(i), end)
         if recorded[end - 1] - recorded[i] < 0.8 * CANOPY_SINK_HOLD or not np.all(slow[hold]):
