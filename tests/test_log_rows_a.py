@@ -93,6 +93,22 @@ def test_a_flysight2_track_without_its_col_gnss_line_says_so(tmp_path):
     )
 
 
+@pytest.mark.parametrize(("old", "new"), [(",hMSL,", ",height,"), (",time,", ",Xtime,")])
+def test_a_flysight2_track_whose_col_gnss_line_lacks_time_or_altitude_is_refused_naming_it(tmp_path, old, new):
+    # measured before: without hMSL, altitudes of NaN printed and "internal error" from fit; without time, a KeyError
+    lines = WINGSUIT.read_text(encoding="utf-8").splitlines()
+    number = next(n for n, line in enumerate(lines, 1) if line.startswith("$COL,GNSS"))
+    lines[number - 1] = lines[number - 1].replace(old, new)
+    path = tmp_path / "TRACK.CSV"
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    with pytest.raises(ParameterError) as info:
+        read_track(path)
+    assert str(info.value).startswith(
+        f"log: {str(path)!r}: its $COL,GNSS line (line {number}) must name at least 'time' and 'hMSL' "
+        "(or 'altitude' or 'alt'); it names "
+    )
+
+
 # -- several logs on one map: a log without positions is named, not left off without a word ------------------
 
 

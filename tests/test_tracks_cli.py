@@ -50,10 +50,16 @@ def test_track_writes_phases_and_figures(tmp_path, capsys):
 
 
 def test_track_of_a_log_without_a_jump(tmp_path, capsys):
-    status, out, err = run(capsys, "track", WARMUP, "--json", tmp_path / "p.json")
+    # an answer of "no", written as a log beside others has it (it was not written, alone)
+    status, out, err = run(capsys, "track", WARMUP, "--json", tmp_path / "p.json", "--geojson", tmp_path / "p.geojson")
     assert status == 1
-    assert one_line(err).startswith("paratrooper: no jump in")
-    assert not (tmp_path / "p.json").exists()
+    reason = one_line(err)
+    assert reason.startswith("paratrooper: no jump in")
+    data = json.loads((tmp_path / "p.json").read_text(encoding="utf-8"))
+    assert set(data) == {"log", "no_jump"}
+    assert reason.endswith(data["no_jump"])
+    kinds = [f["properties"]["kind"] for f in json.loads((tmp_path / "p.geojson").read_text())["features"]]
+    assert kinds == ["ground_track"]
 
 
 @pytest.mark.parametrize(
@@ -293,7 +299,25 @@ def test_track_of_several_logs_none_with_a_jump(tmp_path, capsys):
     other.write_text("\n".join(lines[:2] + [",".join(c) for c in rows]) + "\n", encoding="utf-8")
     status, out, err = run(capsys, "track", WARMUP, other, "--json", tmp_path / "p.json")
     assert status == 1
-    assert not (tmp_path / "p.json").exists()
+    data = json.loads((tmp_path / "p.json").read_text(encoding="utf-8"))
+    assert [row["jump"] for row in data["summary"]] == [None, None]
+    assert [set(log) for log in data["logs"]] == [{"log", "no_jump"}, {"log", "no_jump"}]
+
+
+def test_logs_of_one_name_are_told_apart_on_the_maps(tmp_path, capsys):
+    # FlySight 2 names every log TRACK.CSV: the summary said its folder, the maps "TRACK.CSV" three times
+    for folder, source in (("24-08-03", WINGSUIT), ("24-08-04", BASE)):
+        (tmp_path / folder).mkdir()
+        (tmp_path / folder / "TRACK.CSV").write_bytes(source.read_bytes())
+    logs = [tmp_path / "24-08-03" / "TRACK.CSV", tmp_path / "24-08-04" / "TRACK.CSV"]
+    status, out, err = run(capsys, "track", *logs, "--geojson", tmp_path / "m.geojson", "--kml", tmp_path / "m.kml")
+    assert status == 0, err
+    features = json.loads((tmp_path / "m.geojson").read_text(encoding="utf-8"))["features"]
+    tracks = [f["properties"]["name"] for f in features if f["properties"]["kind"] == "ground_track"]
+    assert tracks == ["24-08-03/TRACK.CSV", "24-08-04/TRACK.CSV"]
+    exits = [f["properties"]["name"] for f in features if f["properties"]["kind"] == "exit"]
+    assert exits == ["exit: 24-08-03/TRACK.CSV", "exit: 24-08-04/TRACK.CSV"]
+    assert "paratrooper track: 24-08-03/TRACK.CSV, 24-08-04/TRACK.CSV" in (tmp_path / "m.kml").read_text()
 
 
 @pytest.mark.parametrize(

@@ -218,20 +218,23 @@ def _check_map(args: argparse.Namespace, tracks: list[Any]) -> None:
         raise ParameterError(option, "the logs have no positions (lat, lon): there is nothing to put on a map")
 
 
-def _map_features(args: argparse.Namespace, logs: list[Path], found: list[tuple[Any, Any, str | None]]) -> list[Any]:
+def _map_features(
+    args: argparse.Namespace, logs: list[Path], found: list[tuple[Any, Any, str | None]], labels: list[str]
+) -> list[Any]:
     """The features of every log on the map, with a note on the standard error naming each log left off it.
 
     A log without positions gives none (:func:`paratrooper.logs.phases.track_features`):
     beside logs that have them, it would be missing from the map without a
     word, while the summary table lists it. `logs` are the paths as given,
-    in the order of `found` (each log, its jumps, why it has none).
+    in the order of `found` (each log, its jumps, why it has none), and
+    `labels` the names that tell them apart, as the summary says them.
     """
     from paratrooper.logs.phases import track_features
 
     asked = ", ".join(o for o in MAP_OPTIONS if getattr(args, o[2:]) is not None)
     features = []
-    for path, (track, jumps, _) in zip(logs, found, strict=True):
-        drawn = track_features(track, jumps)
+    for path, (track, jumps, _), label in zip(logs, found, labels, strict=True):
+        drawn = track_features(track, jumps, name=label)
         if not drawn:
             print(f"note: {str(path)!r} has no positions (lat, lon): it is left off {asked}", file=sys.stderr)
         features += drawn
@@ -271,8 +274,6 @@ def run(args: argparse.Namespace) -> int:
             print(line, file=stream)
         if reason is not None:
             print(f"paratrooper: no jump in {str(path)!r}: {reason}", file=sys.stderr)
-    if not any(jumps for _, jumps, _ in found):
-        return EXIT_SOLVE
     from paratrooper.io.files import distinct_names
 
     labels = distinct_names([str(track.source) for track, _, _ in found])
@@ -294,29 +295,33 @@ def run(args: argparse.Namespace) -> int:
     text = None
     if args.json is not None:
         if len(logs) == 1:
-            track, jumps, _ = found[0]
-            data = phases_dict(track, jumps[0], jumps)
+            track, jumps, reason = found[0]
+            data = phases_dict(track, jumps[0], jumps) if jumps else _no_jump(track, reason)
         else:
             data = {
-                "logs": [
-                    phases_dict(t, j[0], j) if j else {"log": log_options.log_block(t), "no_jump": reason}
-                    for t, j, reason in found
-                ],
+                "logs": [phases_dict(t, j[0], j) if j else _no_jump(t, reason) for t, j, reason in found],
                 "summary": rows,
             }
         text = json_text(data) + "\n"
     features = None
     if any(getattr(args, o[2:]) is not None for o in MAP_OPTIONS):
-        features = _map_features(args, logs, found)
+        features = _map_features(args, logs, found, labels)
     figures = None
-    if args.figures is not None:
+    track, jumps, _ = found[0]
+    if args.figures is not None and jumps:
         from paratrooper.plotting.tracks import track_figures
 
-        track, jumps, _ = found[0]
         figures = track_figures(track, jumps[0])
+    elif args.figures is not None:
+        print("note: no jump in the log: no --figures drawn", file=sys.stderr)
     log_options.write_text(targets.get("--json"), text, stream)
     if features is not None:
-        title = f"paratrooper track: {', '.join(Path(p).name for p in logs)}"
-        write_geo(features, args, targets, title, stream)
+        write_geo(features, args, targets, f"paratrooper track: {', '.join(labels)}", stream)
     log_options.save_figures(figures, args, stream)
-    return EXIT_OK
+    # no jump in any log is an answer of "no": its outputs are written, and the status says it
+    return EXIT_OK if any(jumps for _, jumps, _ in found) else EXIT_SOLVE
+
+
+def _no_jump(track: Any, reason: str | None) -> dict[str, Any]:
+    """A log without a jump as JSON: the log, and why it holds none."""
+    return {"log": log_options.log_block(track), "no_jump": reason}

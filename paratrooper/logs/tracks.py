@@ -874,6 +874,13 @@ def _rows_flysight2(
             "log",
             f"{where} has {counted(len(rows), '$GNSS line')} but no $COL,GNSS line declaring their columns",
         )
+    if columns is not None and not _names_columns([c.strip().lower() for c in columns]):
+        number = declared["GNSS"][0]
+        raise ParameterError(
+            "log",
+            f"{where}: its $COL,GNSS line (line {number}) must name {NEEDED_COLUMNS}; it names "
+            f"{', '.join(c.strip() for c in columns)[:80]!r}",
+        )
     if columns is None or not rows:
         sensor = any(tag in ("$BARO", "$IMU") for tag in ignored)
         hint = " (this looks like a SENSOR.CSV: give the TRACK.CSV beside it)" if sensor else ""
@@ -892,6 +899,10 @@ def _rows_flysight2(
 def _names_columns(names: list[str]) -> bool:
     """Whether the cells `names` (lower case) are a CSV log's header: a ``time`` and an altitude column."""
     return "time" in names and any(a in names for a in _ALIASES["altitude"])
+
+
+#: The columns a log's header must name (:func:`_names_columns`), as a message says them.
+NEEDED_COLUMNS = "at least 'time' and 'hMSL' (or 'altitude' or 'alt')"
 
 
 def _is_units_row(cells: list[str]) -> bool:
@@ -956,7 +967,7 @@ def _rows_csv(
         raise ParameterError(
             "log",
             f"{where} is not a FlySight 1, FlySight 2 or plain CSV log: its first line must name the columns, "
-            "with at least 'time' and 'hMSL' (or 'altitude' or 'alt'), separated by commas; it is "
+            f"with {NEEDED_COLUMNS}, separated by commas; it is "
             f"{numbered[0][1][:60]!r}",
         )
     unique_columns(header, where, f"its header (line {numbered[0][0]})", "log")
