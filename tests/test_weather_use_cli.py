@@ -172,6 +172,21 @@ def test_bad_weather_input_is_one_line_and_writes_nothing(tmp_path, capsys, ense
     assert words in err
 
 
+@pytest.mark.parametrize("command", ["weather", "simulate"])
+@pytest.mark.parametrize("lat", ["90", "-89.5"])
+def test_weather_read_at_a_pole_is_refused_as_every_point_is(tmp_path, capsys, command, lat):
+    # measured before: --at 90 L accepted, and four longitudes gave four winds and four drifts at one point
+    args = [command, SOUNDING, "--at", lat, "0", "--time", "2020-02-22T12:00Z"]
+    if command == "simulate":
+        args = ["simulate", *JUMP, "--exit", "46.81", "6.94", "--altitude", "3000", "--ground-elevation", "491",
+                "--weather", *args[1:]]  # fmt: skip
+    err = bad(tmp_path, capsys, args)
+    assert err.startswith(
+        "paratrooper: error: --at latitude: must be a latitude from -89 to 89 [degrees]: a true track has no meaning "
+        "at a pole, got "
+    )
+
+
 def test_members_of_a_file_without_them_are_refused(tmp_path, capsys):
     args = ["dispersion", *JUMP, "--exit", "46.81", "6.94", "--altitude", "3000", "--ground-elevation", "491"]
     err = bad(tmp_path, capsys, [*args, "--weather", SOUNDING, "--time", "2020-02-22T12:00Z", "--members", "all"])

@@ -591,14 +591,18 @@ def track_heading(args: argparse.Namespace) -> float | None:
 
 
 def weather_point(args: argparse.Namespace) -> tuple[float, float]:
-    """The point the weather is read over: ``--at``, or the jump's ``--exit``, ``--open-at`` or ``--target-at``."""
-    from paratrooper.io.geo import check_latitude, check_longitude
+    """The point the weather is read over: ``--at``, or the jump's ``--exit``, ``--open-at`` or ``--target-at``.
+
+    Held to the pole rule of every point (:func:`~paratrooper.io.geo.check_track_point`): a
+    wind's true direction, and the true heading it is flown on, mean nothing at a pole.
+    """
+    from paratrooper.io.geo import check_track_point
 
     for option in _point_options(args):
         point = getattr(args, option, None)
         if point is not None:
-            name = typed_name(args, option)
-            return check_latitude(f"{name} latitude", point[0]), check_longitude(f"{name} longitude", point[1])
+            checked = check_track_point(typed_name(args, option), point[0], point[1])
+            return checked.lat, checked.lon
     raise ParameterError("--weather", "needs the point: give --exit, --target-at or --open-at (or --at LAT LON)")
 
 
