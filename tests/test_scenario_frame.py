@@ -8,13 +8,16 @@ and the measured wind turned with the aircraft.
 
 from __future__ import annotations
 
+import json
 import math
 import re
+from pathlib import Path
 
 import pytest
 
 from paratrooper.cli.main import main
 
+DATA = Path(__file__).parent / "data"
 INLINE = "[wind_table]\naltitude = [0.0, 6000.0]\nwind_x = [10.0, 10.0]\nwind_z = [0.0, 0.0]\n"
 COMMON = 'drag_law = "vector"\nduration = inf\ndeploy_altitude = 1000.0\ndeploy_time = false\n'
 
@@ -93,3 +96,84 @@ def test_a_typed_component_table_beside_a_scenarios_heading_is_along_it(tmp_path
     path = scenario(tmp_path, "heading = 90.0\n" + COMMON + INLINE)
     status = main(["simulate", "--scenario", path, "--wind-table", str(tmp_path / "comp.csv"), "--fidelity", "fast"])
     assert status == 0
+
+
+def landing(capsys, argv):
+    """The landing point [m] of `argv` (a dispersion's statistics), from its JSON."""
+    assert main([*argv, "--fidelity", "fast", "--quiet", "--json", "-"]) == 0, capsys.readouterr().err
+    data = json.loads(capsys.readouterr().out)
+    if "statistics" in data:  # a dispersion's: its mean landing point
+        return data["statistics"]
+    return data["landing"]["x"], data["landing"]["z"]
+
+
+@pytest.mark.parametrize("command", ["simulate", "dispersion"])
+@pytest.mark.parametrize(
+    "winds",
+    [INLINE, "wind_x = 10.0\n", 'wind_table = "comp.csv"\n'],
+    ids=["inline table", "uniform", "component table file"],
+)
+def test_typed_winds_over_a_scenarios_framed_components_replace_them_off_the_map(tmp_path, capsys, command, winds):
+    # measured before: "heading in day.toml: applies to a speed,direction wind table file or a jump on the map" (a
+    # saved fit's scenario took no typed wind), and a component table file's layout still read and refused
+    (tmp_path / "comp.csv").write_text("altitude,wind_x,wind_z\n0,10,0\n6000,10,0\n")
+    framed = scenario(tmp_path, "heading = 90.0\n" + COMMON + winds)
+    plain = tmp_path / "plain.toml"
+    plain.write_text(COMMON)
+    typed = ["--wind-x", "3", "--wind-z", "1"]
+    if command == "dispersion":
+        typed += ["--samples", "2", "--seed", "1", "--vary", "mass=uniform:70:90"]
+    assert landing(capsys, [command, "--scenario", framed, *typed]) == landing(
+        capsys, [command, "--scenario", str(plain), *typed]
+    )
+
+
+@pytest.mark.parametrize(
+    ("value", "shown"),
+    [
+        ("400.0", "400.0"),
+        ("nan", "nan"),
+        ("-10.0", "-10.0"),
+        ('"abc"', "'abc'"),
+        ("true", "True"),
+        ("[30.0]", "[30.0]"),
+    ],
+)
+@pytest.mark.parametrize("winds", [INLINE, "wind_x = 4.0\n"], ids=["inline table", "uniform"])
+@pytest.mark.parametrize("where", [["simulate"], ["plan", "--target-at", "45", "7"]], ids=["simulate", "plan"])
+def test_a_scenarios_heading_beside_components_is_held_to_the_heading_rule(
+    tmp_path, capsys, value, shown, winds, where
+):
+    # measured before: each accepted, and flown, beside component winds (plan: "--heading: give the aircraft's
+    # true track", an option nobody typed)
+    path = scenario(tmp_path, f"heading = {value}\n" + COMMON + winds)
+    assert main([*where, "--scenario", path, "--fidelity", "fast"]) == 2
+    assert capsys.readouterr().err.strip() == (
+        f"paratrooper: error: heading in {path}: must be a finite number >= 0 and <= 360 [degrees], got {shown}"
+    )
+
+
+@pytest.mark.parametrize(
+    ("key", "message"),
+    [
+        ('wind_tabel = "comp.csv"', "wind_tabel in {path}: is not a jump parameter; did you mean wind_table"),
+        ("windx = 5.0", "windx in {path}: is not a jump parameter; did you mean wind_x"),
+        ('wind_x = "abc"', "wind_x in {path}: must be a finite number"),
+    ],
+)
+def test_a_misspelt_wind_beside_a_heading_is_named_not_the_heading(tmp_path, capsys, key, message):
+    # measured before: "heading in day.toml: applies to a speed,direction wind table file or a jump on the map"
+    path = scenario(tmp_path, "heading = 30.0\n" + COMMON + key + "\n")
+    assert main(["simulate", "--scenario", path, "--fidelity", "fast"]) == 2
+    assert capsys.readouterr().err.startswith("paratrooper: error: " + message.format(path=path))
+
+
+def test_a_typed_weather_flies_on_a_scenarios_heading_as_on_a_typed_one(tmp_path, capsys):
+    # measured before: "heading in day.toml: applies to ... a jump on the map", though --weather needs the track
+    weather = ["--weather", str(DATA / "era5-euroc-excerpt.nc"), "--time", "2022-10-14T12:00Z", "--at", "39.5", "-8.5"]
+    framed = scenario(tmp_path, "heading = 40.0\naltitude = 4000.0\n" + COMMON + INLINE)
+    plain = tmp_path / "plain.toml"
+    plain.write_text("altitude = 4000.0\n" + COMMON)
+    assert landing(capsys, ["simulate", "--scenario", framed, *weather]) == landing(
+        capsys, ["simulate", "--scenario", str(plain), *weather, "--heading", "40"]
+    )

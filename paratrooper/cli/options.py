@@ -585,7 +585,7 @@ def track_heading(args: argparse.Namespace) -> float | None:
     from paratrooper.validation import check_heading
 
     heading = read_scenario(args.scenario).get("heading")
-    if not is_real(heading):
+    if heading is None:
         return None
     return check_heading(f"heading in {args.scenario}", heading)
 
@@ -856,8 +856,9 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
 
     # a heading also places the jump on the map (plan, --exit), where a component table needs none
     geographic = getattr(args, "target_on_map", False) or getattr(args, "exit", None) is not None
-    # a typed --wind-table takes the scenario's heading as it takes a typed one
-    takes_heading = geographic or _given(args, "wind_table") is not None
+    # a typed --wind-table takes the scenario's heading as it takes a typed one, and a typed --weather, whose
+    # winds are on the map, the track it is flown on
+    takes_heading = geographic or any(_given(args, o) is not None for o in ("wind_table", "weather"))
     if args.scenario is not None:
         if not getattr(args, "flies_loads", False) and "groups" in read_scenario(args.scenario):
             # the base jump was flown, which is none of the load's groups, without a word

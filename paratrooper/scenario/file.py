@@ -31,7 +31,7 @@ from typing import Any
 from paratrooper.errors import ParameterError
 from paratrooper.io.files import read_text
 from paratrooper.scenario import schema
-from paratrooper.scenario.jump import REPORT_JUMP, Jump, Numerics
+from paratrooper.scenario.jump import REPORT_JUMP, Jump, Numerics, check_jump_keys
 from paratrooper.validation import is_whole
 
 
@@ -198,6 +198,17 @@ def along_the_track(data: Mapping[str, Any], folder: Path, typed: Collection[str
     return "wind_table" if isinstance(table, dict) else None
 
 
+def _unread_wind(data: Mapping[str, Any]) -> bool:
+    """Whether a scenario gives ``wind_x`` or ``wind_z`` as no number, which the jump refuses naming it."""
+    from paratrooper.validation import is_real
+
+    return any(k in data and data[k] is not False and not is_real(data[k]) for k in ("wind_x", "wind_z"))
+
+
+#: A jump's winds, each of which a typed wind replaces (:data:`~paratrooper.scenario.schema.ALTERNATIVES`).
+WINDS = ("wind_table", "wind_x", "wind_z")
+
+
 def resolve_wind_table(
     data: dict[str, Any],
     folder: Path,
@@ -224,15 +235,25 @@ def resolve_wind_table(
     option gives) replace those winds.
     """
     from paratrooper.physics.wind import read_wind_table
-    from paratrooper.validation import is_real
+    from paratrooper.validation import check_heading
 
     data = dict(data)
     own = data.pop("heading", None)
+    if own is not None:  # the rule of a typed --heading: 400, NaN or "abc" beside component winds was taken
+        own = check_heading("heading", own)
     table = data.get("wind_table")
+    replaced = {*typed, *schema.cleared_by(typed)}
+    # a saved fit (``fit --scenario-out``) gives its winds along its heading: typed winds over them leave the
+    # heading the file's own frame, valid, not a key that applies to nothing
+    frames_replaced = bool(replaced & set(WINDS)) and any(w in data for w in WINDS)
+    if isinstance(table, str) and "wind_table" in replaced:
+        # a table the typed winds replace is not read: its layout, or a fault of it, is no matter
+        data.pop("wind_table")
+        table = None
     # only a scenario's own heading makes a frame of its winds: without one, its table file is not read twice
     along = own is not None and along_the_track(data, folder, typed) is not None
     # the same track to the hundredth of a degree its header gives (a 0.005° turn moves a 10-m/s wind 0.9 mm/s)
-    if along and is_real(own) and is_real(heading) and abs((heading - own + 180.0) % 360.0 - 180.0) > 0.005:
+    if along and heading is not None and abs((heading - own + 180.0) % 360.0 - 180.0) > 0.005:
         raise ParameterError(
             "heading",
             f"would turn the scenario's winds, which are along and across its own heading {own:g}°, with the "
@@ -241,7 +262,7 @@ def resolve_wind_table(
     if isinstance(table, str):
         frame = on_map or along  # a component table along the scenario's own heading
         data["wind_table"] = read_wind_table(folder / table, own if heading is None else heading, on_map=frame)
-    elif own is not None and not on_map and not along:
+    elif own is not None and not on_map and not along and not frames_replaced and not _unread_wind(data):
         raise ParameterError(
             "heading", "applies to a speed,direction wind table file or a jump on the map (--exit, plan)"
         )
@@ -373,6 +394,9 @@ def scenario_data(
     weather = isinstance(raw.get("weather"), dict)
     for key in schema.SECTIONS:  # read by others, not the jump's
         raw.pop(key, None)
+    # a key misspelt is named before the heading's frame is judged: `wind_tabel` beside a heading was refused as
+    # a heading that "applies to" nothing
+    check_jump_keys(k for k in raw if k not in ("heading", "numerics"))
     scenario = resolve_wind_table(raw, path.parent, heading, on_map=on_map or weather, typed=typed)
     scenario = resolve_atmosphere_table(scenario, path.parent)
     data = apply_layer(REPORT_JUMP.to_dict(), schema.from_toml(scenario))

@@ -30,7 +30,7 @@ import functools
 import math
 import types
 import warnings
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Literal, TypeVar
 
@@ -546,6 +546,25 @@ def _flat_wind(wind: Wind) -> dict[str, Any]:
     return out
 
 
+def check_jump_keys(keys: Iterable[str]) -> None:
+    """Refuse a key that is no jump parameter (:meth:`Jump.from_dict`'s layout), the closest ones named.
+
+    Raises
+    ------
+    ParameterError
+        Naming the key: a numerical setting given beside the parameters, not
+        under ``numerics``, is said to be one.
+    """
+    known = set(FLAT_PARAMETERS)
+    nknown = {f.name for f in dataclasses.fields(Numerics)}
+    for key in keys:
+        if key in known:
+            continue
+        if key in nknown:  # a setting's name is known, one level down: "known: ..." did not say where
+            raise ParameterError(key, "is a numerical setting: give it under numerics ([numerics] in a scenario)")
+        raise ParameterError(key, f"is not a jump parameter; {known_names(key, known - {'numerics'})}")
+
+
 @dataclass(frozen=True, init=False)
 class Jump(CachedState):
     """One paratrooper jump, from the exit to the ground.
@@ -954,14 +973,8 @@ class Jump(CachedState):
             raise ParameterError("data", f"must be a mapping of jump parameters (to_dict's layout), got {shown(data)}")
         data = dict(data)
         numerics = data.pop("numerics", {})
-        known = set(FLAT_PARAMETERS)
+        check_jump_keys(data)
         nknown = {f.name for f in dataclasses.fields(Numerics)}
-        for key in data:
-            if key in known:
-                continue
-            if key in nknown:  # a setting's name is known, one level down: "known: ..." did not say where
-                raise ParameterError(key, "is a numerical setting: give it under numerics ([numerics] in a scenario)")
-            raise ParameterError(key, f"is not a jump parameter; {known_names(key, known - {'numerics'})}")
         if isinstance(numerics, Numerics):
             numerics_obj = numerics
         elif isinstance(numerics, dict):
