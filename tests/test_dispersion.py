@@ -90,7 +90,9 @@ def test_uncertainty_table_of_a_scenario():
     }
     found = from_table(table)
     assert found == {"wind_x": Normal(0.0, 2.0), "deploy_time": Uniform(58.0, 62.0), "canopy_cd": Choice((0.52, 0.56))}
-    with pytest.raises(ParameterError, match="unknown keys sigma"):
+    with pytest.raises(
+        ParameterError, match="^uncertainty.mass: unknown key 'sigma' of Normal; known: high, low, mean, std$"
+    ):
         from_table({"mass": {"distribution": "normal", "mean": 80, "sigma": 5}})
 
 

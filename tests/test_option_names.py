@@ -584,7 +584,10 @@ def test_a_loads_key_in_a_scenario_without_groups_is_refused(tmp_path, capsys, n
 
 @pytest.mark.parametrize(
     ("table", "said"),
-    [("member = 1.5", "member must be a whole number, got 1.5"), ("members = 3", "unknown keys members; it takes")],
+    [
+        ("member = 1.5", "member must be a whole number, got 1.5"),
+        ("members = 3", "unknown key 'members'; did you mean member? known: file, member, time"),
+    ],
 )
 def test_a_scenarios_weather_table_is_named_with_its_file(tmp_path, table, said):
     from paratrooper.scenario.file import scenario_weather
@@ -678,3 +681,37 @@ def test_an_unknown_option_after_a_value_is_not_called_left_over(capsys, word):
     # measured before: "--bogus (--altitude takes one value, here '4000': '--bogus' is left over)"
     line = parse_refused(["simulate", "--altitude", "4000", word], capsys)
     assert line == f"paratrooper: error: unrecognized arguments: {word}"
+
+
+@pytest.mark.parametrize(
+    ("text", "said"),
+    [
+        (
+            "[glide_canopy]\nairsped = 10.0\n",
+            "glide_canopy.airsped in {s}: is not a gliding canopy's field; did you mean airspeed",
+        ),
+        (
+            '[weather]\nfile = "f.nc"\ntim = "2020-02-22T12:00Z"\n',
+            "[weather] of {s}: unknown key 'tim'; did you mean time?",
+        ),
+        (
+            "[uncertainty]\nmass = {distribution = 'uniform', lo = 70, high = 90}\n",
+            "unknown key 'lo' of Uniform; did you mean low?",
+        ),
+    ],
+    ids=["glide_canopy", "weather", "uncertainty"],
+)
+def test_a_misspelt_key_of_a_scenarios_table_is_met_with_the_closest_names(tmp_path, capsys, text, said):
+    # measured before: the known keys listed, no "did you mean", as the jump's own keys have it
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(text)
+    assert main(["dispersion", "--scenario", str(scenario), "--samples", "2"]) == 2
+    assert said.format(s=scenario) in capsys.readouterr().err
+
+
+def test_a_misspelt_key_of_a_load_group_is_met_with_the_closest_names(tmp_path):
+    from paratrooper.planning.load import load_from_table
+
+    table = {"groups": [{"name": "a", "kind": "belly", "jumpers": 2, "opening_alt": 1000.0}]}
+    with pytest.raises(ParameterError, match=r"group 1: unknown key 'opening_alt'; did you mean opening_altitude"):
+        load_from_table(table, "two.toml")

@@ -36,7 +36,7 @@ from paratrooper.lazy import CachedState
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
 from paratrooper.physics.canopy import MAX_FILL_TIME, Canopy, fill_setting
 from paratrooper.physics.drag import DragArea
-from paratrooper.validation import MAX_PROGRAMME_ROWS, check_number, is_real, number_array, shown
+from paratrooper.validation import MAX_PROGRAMME_ROWS, check_number, is_real, known_names, number_array, shown
 
 #: One knot [m/s] and one foot [m], for the cited numbers of the presets.
 KNOT = 1852.0 / 3600.0
@@ -390,7 +390,7 @@ class GlideCanopy(CachedState, Canopy):
         unknown = sorted(set(fields) - known)
         if unknown:
             raise ParameterError(
-                f"glide_canopy.{unknown[0]}", f"is not a gliding canopy's field; known: {', '.join(sorted(known))}"
+                f"glide_canopy.{unknown[0]}", f"is not a gliding canopy's field; {known_names(unknown[0], known)}"
             )
         preset = fields.pop("preset", None)
         if preset is not None:

@@ -105,6 +105,7 @@ from paratrooper.validation import (
     check_switch,
     check_whole,
     is_real,
+    known_names,
     shown,
 )
 
@@ -329,7 +330,7 @@ class Group:
         for key, _value in self.canopy:
             if key not in CANOPY_KEYS:
                 raise ParameterError(
-                    "groups", f"{where}: unknown key {key!r}; allowed: {', '.join(GROUP_KEYS + CANOPY_KEYS)}"
+                    "groups", f"{where}: unknown key {key!r}; {known_names(key, GROUP_KEYS + CANOPY_KEYS)}"
                 )
 
     @property
@@ -480,7 +481,7 @@ def load_from_table(table: dict[str, Any], source: str = "groups") -> Load:
     unknown = sorted(set(table) - {*LOAD_KEYS, "groups"})
     if unknown:
         raise ParameterError(
-            "groups", f"{source}: unknown key {unknown[0]!r}; allowed: {', '.join(LOAD_KEYS)}, [[groups]]"
+            "groups", f"{source}: unknown key {unknown[0]!r}; {known_names(unknown[0], (*LOAD_KEYS, 'groups'))}"
         )
     raw = table.get("groups")
     if not isinstance(raw, list) or not all(isinstance(g, dict) for g in raw):
@@ -491,7 +492,7 @@ def load_from_table(table: dict[str, Any], source: str = "groups") -> Load:
         if bad:
             raise ParameterError(
                 "groups",
-                f"{source}: group {i + 1}: unknown key {bad[0]!r}; allowed: {', '.join(GROUP_KEYS + CANOPY_KEYS)}",
+                f"{source}: group {i + 1}: unknown key {bad[0]!r}; {known_names(bad[0], GROUP_KEYS + CANOPY_KEYS)}",
             )
         # a static line deploys its canopy at the exit: the one kind with no opening height
         needs = ("name", "kind", "jumpers") + (() if g.get("kind") == "static-line" else ("opening_altitude",))

@@ -32,7 +32,7 @@ from paratrooper.errors import ParameterError
 from paratrooper.io.files import read_text
 from paratrooper.scenario import schema
 from paratrooper.scenario.jump import REPORT_JUMP, Jump, Numerics, check_jump_keys
-from paratrooper.validation import is_whole
+from paratrooper.validation import is_whole, known_names
 
 
 def apply_layer(data: dict[str, Any], layer: dict[str, Any]) -> dict[str, Any]:
@@ -341,7 +341,7 @@ def scenario_weather(path: str | Path) -> dict[str, Any] | None:
         raise ParameterError(where, f"must be a table with {', '.join(WEATHER_KEYS)}, got {table!r}")
     unknown = sorted(set(table) - set(WEATHER_KEYS))
     if unknown:
-        raise ParameterError(where, f"unknown keys {', '.join(unknown)}; it takes {', '.join(WEATHER_KEYS)}")
+        raise ParameterError(where, f"unknown key {unknown[0]!r}; {known_names(unknown[0], WEATHER_KEYS)}")
     if not isinstance(table.get("file"), str):
         raise ParameterError(where, 'needs file = "FILE" (a NetCDF, GRIB or sounding file)')
     when = table.get("time")
