@@ -255,6 +255,41 @@ def test_an_output_file_typed_as_a_folder_is_refused_not_written_as_a_file(argv,
     assert list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.parametrize(
+    ("argv", "option", "typed"),
+    [
+        (["simulate", "--scenario", "day.toml/"], "--scenario", "day.toml/"),
+        (["simulate", "--drag-law", "vector", "--wind-table", "wind.csv/."], "--wind-table", "wind.csv/."),
+        (
+            ["plan", "--target-at", "45", "7", "--heading", "30", "--drag-law", "vector", "--wind-table", "wind.csv/"],
+            "--wind-table",
+            "wind.csv/",
+        ),
+    ],
+    ids=["simulate-scenario", "simulate-wind-table", "plan-wind-table"],
+)
+def test_an_input_file_typed_as_a_folder_is_refused_not_read_as_the_file(
+    argv, option, typed, capsys, tmp_path, monkeypatch
+):
+    # measured before: 'day.toml/' and 'wind.csv/.' read as day.toml and wind.csv, as Path drops what names a folder
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "day.toml").write_text('name = "day"\n')
+    (tmp_path / "wind.csv").write_text("altitude,wind_x,wind_z\n0,5,0\n6000,5,0\n")
+    assert (
+        refused([*argv, "--fidelity", "fast"], capsys)
+        == f"paratrooper: error: {option}: '{typed}' names a folder, expected a file"
+    )
+
+
+def test_a_library_input_named_as_a_folder_is_refused(tmp_path):
+    from paratrooper.errors import ParameterError
+    from paratrooper.scenario.file import load_jump
+
+    (tmp_path / "day.toml").write_text('name = "day"\n')
+    with pytest.raises(ParameterError, match=r"names a folder, expected a file$"):
+        load_jump(f"{tmp_path}/day.toml/")
+
+
 def test_a_folder_typed_with_a_slash_is_still_a_folder_for_an_input(capsys, tmp_path, monkeypatch):
     # the same trailing slash on an option that takes a folder is what the user meant
     monkeypatch.chdir(tmp_path)

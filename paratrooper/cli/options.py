@@ -1772,10 +1772,13 @@ def check_output_paths(
     ParameterError
         Naming the option, for the first output that cannot be written.
     """
-    from paratrooper.io.files import check_outputs, check_suffix, folder_meant
+    from paratrooper.io.files import check_file_name, check_outputs, check_suffix, folder_meant
 
     named = dict(outputs or {})
     named.update({f"--{name.replace('_', '-')}": path for name, path in paths.items()})
+    for option, path in (inputs or {}).items():
+        if path in TYPED_AS_FOLDERS:  # 'day.toml/' was read as day.toml
+            check_file_name(TYPED_AS_FOLDERS[path], option)
     for option, path in named.items():
         if path in TYPED_AS_FOLDERS:
             raise ParameterError(option, folder_meant(TYPED_AS_FOLDERS[path]))

@@ -56,8 +56,10 @@ def read_text(path: str | Path, parameter: str, encoding: str = "utf-8", limit: 
 
     At most `limit` bytes are read: a larger file (or an endless one such as
     ``/dev/zero``) is refused. A folder, a missing file or text that does not
-    decode are refused too.
+    decode are refused too, and so is a name that means a folder
+    (:func:`names_folder`: ``day.toml/`` was read as ``day.toml``).
     """
+    check_file_name(path, parameter)
     path = Path(path)
     try:
         with open(path, "rb") as f:
@@ -340,6 +342,12 @@ def names_folder(text: str) -> bool:
     ``Path`` and ``realpath`` drop what says so (``out/``, ``out/.`` are ``out``).
     """
     return text.endswith(("/", os.sep)) or os.path.basename(text) in (os.curdir, os.pardir)
+
+
+def check_file_name(path: str | Path, parameter: str) -> None:
+    """Refuse an input file named as a folder (:func:`names_folder`), before a ``Path`` drops what says so."""
+    if isinstance(path, str) and names_folder(path):
+        raise ParameterError(parameter, f"{shown(path)} names a folder, expected a file")
 
 
 def folder_meant(text: str) -> str:

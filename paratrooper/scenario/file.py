@@ -77,6 +77,9 @@ def read_scenario(path: str | Path, option: str = "scenario") -> dict[str, Any]:
     import copy
     import os
 
+    from paratrooper.io.files import check_file_name
+
+    check_file_name(path, option)
     try:
         st = os.stat(path)
     except (OSError, ValueError):  # the reader names what is wrong
@@ -365,8 +368,8 @@ def scenario_data(
     The jump is named after the file unless the scenario names it; `heading`,
     `on_map` and `typed` are :func:`resolve_wind_table`'s.
     """
+    raw = read_scenario(path)  # before a Path drops what names a folder ('day.toml/')
     path = Path(path)
-    raw = read_scenario(path)
     if "groups" not in raw:
         for key in schema.LOAD_KEYS:  # read only with the load's groups: a stick's plan dropped it without a word
             if key in raw:
