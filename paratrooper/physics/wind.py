@@ -84,6 +84,7 @@ if TYPE_CHECKING:
 __all__ = [
     "MAX_EXACT_BEND",
     "MAX_EXACT_KINKS",
+    "MAX_SHEAR",
     "MIN_ROW_SPACING",
     "SMOOTHING",
     "WIND_PROFILES",
@@ -164,6 +165,12 @@ MAX_EXACT_BEND = 0.3
 #: of no shear, such as a ground row held at the lowest level's wind) bend
 #: nothing and are taken.
 MIN_ROW_SPACING = 0.1
+#: The steepest shear between two rows [(m/s)/m]: a step of more than 20 m/s takes rows
+#: ``change/MAX_SHEAR`` apart. Measured at ``accurate`` (a 95-kg jump from 4 km, a step of 20 to
+#: 200 m/s across rows 0.1 to 2 m apart, in free fall at 1500 m and under the canopy at 800 m):
+#: every layer of up to 225 (m/s)/m converged, and a layer of 400 or more failed in 9 of 12 cases,
+#: the solve far from the layer (2.5 km above it), where the hinges' terms of opposite slope cancel.
+MAX_SHEAR = 200.0
 #: Terms summed in one GEKKO intermediate when a long table is declared
 #: exactly, so that no model line nears GEKKO's 15 000-character limit.
 SUM_CHUNK = 100
@@ -699,15 +706,17 @@ class WindTable(Wind):
         # rows closer with the same wind are a layer of no shear, no bend for the model (a weather
         # file's ground row, held at its lowest level's wind, 4 cm below that level)
         change = np.hypot(np.diff(columns["wind_x"]), np.diff(columns["wind_z"]))
-        close = np.nonzero((steps < MIN_ROW_SPACING * (1.0 - 1e-9)) & (change > 0.0))[0]
+        need = np.maximum(MIN_ROW_SPACING, change / MAX_SHEAR)
+        close = np.nonzero((steps < need * (1.0 - 1e-9)) & (change > 0.0))[0]
         if close.size:
             i = int(close[0])
             raise ParameterError(
                 "wind_table",
-                f"altitudes{where} must be at least {MIN_ROW_SPACING:g} m apart where the wind changes; "
-                f"{self.altitude[i + 1]:.10g} m (row {i + 2} of the table) is {steps[i]:.3g} m above "
-                f"{self.altitude[i]:.10g} m (row {i + 1}), the wind changing by {change[i]:.3g} m/s: the model "
-                f"cannot follow it across so thin a layer; write a step as rows {MIN_ROW_SPACING:g} m apart",
+                f"altitudes{where} must be at least {MIN_ROW_SPACING:g} m apart where the wind changes, and "
+                f"1 m for each {MAX_SHEAR:g} m/s of the change; {self.altitude[i + 1]:.10g} m (row {i + 2} of the "
+                f"table) is {steps[i]:.3g} m above {self.altitude[i]:.10g} m (row {i + 1}), the wind changing by "
+                f"{change[i]:.3g} m/s: the model cannot follow it across so thin a layer; write this step as rows "
+                f"{need[i]:.3g} m apart",
             )
 
     @functools.cached_property

@@ -323,7 +323,8 @@ def from_table(table: dict[str, Any]) -> dict[str, Distribution]:
         unknown = set(args) - allowed
         if unknown:
             raise ParameterError(
-                where, f"unknown key {sorted(unknown)[0]!r} of {cls.__name__}; {known_names(sorted(unknown)[0], allowed)}"
+                where,
+                f"unknown key {sorted(unknown)[0]!r} of {cls.__name__}; {known_names(sorted(unknown)[0], allowed)}",
             )
         try:
             out[name] = cls(**args)
