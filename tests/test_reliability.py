@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import ctypes
 import dataclasses
+import errno
 import json
 import math
 import os
@@ -671,6 +672,33 @@ def test_devices_and_fifos_are_written_directly(tmp_path):
     assert stat.S_ISFIFO(os.stat(fifo).st_mode)
     targets = check_outputs({"--csv": "/dev/null", "--json": "/dev/null"})  # a device may take several outputs
     assert [name for name, t in targets.items() if not t.stream] == []
+
+
+def test_a_fifo_without_a_reader_is_refused_after_a_bounded_wait(tmp_path, monkeypatch):
+    # measured before: the open blocked, after the run's work, until the run was killed (timeout: 124)
+    import paratrooper.io.files as files
+
+    monkeypatch.setattr(files, "FIFO_WAIT", 0.2)
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    with pytest.raises(OutputError, match=r"cannot write '.*pipe': the FIFO has no reader \(waited 0.2 s\)$"):
+        write_output(fifo, lambda f: f.write("nobody reads\n"))
+
+
+def test_a_device_that_cannot_be_opened_is_refused_before_any_work(monkeypatch):
+    # measured before: /dev/tty without a terminal refused only after the work, exit 1 (ENXIO on its open)
+    import paratrooper.io.files as files
+
+    real_open = os.open
+
+    def no_device(path, flags, *args):
+        if str(path) == "/dev/null" and flags & os.O_WRONLY:
+            raise OSError(errno.ENXIO, "No such device or address")
+        return real_open(path, flags, *args)
+
+    monkeypatch.setattr(files.os, "open", no_device)
+    with pytest.raises(ParameterError, match=r"^--json: cannot write '/dev/null': No such device or address$"):
+        check_outputs({"--json": "/dev/null"})
 
 
 @pytest.mark.slow

@@ -29,6 +29,7 @@ Inputs are read with a size cap (:data:`MAX_INPUT_BYTES`), so that
 from __future__ import annotations
 
 import contextlib
+import errno
 import json
 import math
 import os
@@ -401,6 +402,13 @@ def _check_one(option: str, given: str | Path, stdout_ok: bool = True) -> Target
             # written by the name given (a pipe behind /dev/stdout has no other), never renamed over
             if not os.access(text, os.W_OK):
                 raise ParameterError(option, f"cannot write {name}: permission denied")
+            if stat.S_ISCHR(st.st_mode):
+                # a device that cannot be opened (/dev/tty without a terminal) was found after the work; opened
+                # and closed, a device loses nothing (a FIFO's reader would see its end: it is tried when written)
+                try:
+                    os.close(os.open(text, os.O_WRONLY | os.O_NONBLOCK))
+                except OSError as exc:
+                    raise ParameterError(option, f"cannot write {name}: {exc.strerror or exc}") from None
             return Target(option, Path(text), True, text)
         if not stat.S_ISREG(st.st_mode):
             raise ParameterError(option, f"{name} is not a regular file, a character device or a FIFO")
@@ -741,8 +749,37 @@ def write_outputs(outputs: list[tuple[Target, Callable[[IO[Any]], Any], bool]]) 
                 os.unlink(tmp)
 
 
+#: How long a FIFO output waits for its reader [s] (a reader started beside the run opens it within that).
+FIFO_WAIT = 10.0
+
+
+def _fifo_writer(path: Path) -> int:
+    """A descriptor writing into the FIFO `path` once a reader has it open, or ``ENXIO`` after :data:`FIFO_WAIT`."""
+    import time
+
+    deadline = time.monotonic() + FIFO_WAIT
+    while True:
+        try:
+            fd = os.open(path, os.O_WRONLY | os.O_NONBLOCK)
+        except OSError as exc:
+            if exc.errno != errno.ENXIO:
+                raise
+            if time.monotonic() > deadline:
+                raise OSError(errno.ENXIO, f"the FIFO has no reader (waited {FIFO_WAIT:g} s)") from None
+            time.sleep(0.05)
+            continue
+        os.set_blocking(fd, True)
+        return fd
+
+
 def _open(file: Path | int, binary: bool) -> IO[Any]:
-    """`file` opened for writing; a regular file behind a descriptor name (``/dev/stderr``) is appended to."""
+    """`file` opened for writing; a regular file behind a descriptor name (``/dev/stderr``) is appended to.
+
+    A FIFO is waited on for a reader :data:`FIFO_WAIT` at most, then
+    refused: its open blocked, after the run's work, until the run was killed.
+    """
+    if not isinstance(file, int) and stat.S_ISFIFO(os.stat(file).st_mode):
+        file = _fifo_writer(file)
     append = not isinstance(file, int) and os.path.isfile(file)
     if binary:
         return open(file, "ab" if append else "wb")
