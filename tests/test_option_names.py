@@ -715,3 +715,14 @@ def test_a_misspelt_key_of_a_load_group_is_met_with_the_closest_names(tmp_path):
     table = {"groups": [{"name": "a", "kind": "belly", "jumpers": 2, "opening_alt": 1000.0}]}
     with pytest.raises(ParameterError, match=r"group 1: unknown key 'opening_alt'; did you mean opening_altitude"):
         load_from_table(table, "two.toml")
+
+
+def test_two_groups_of_one_name_are_refused_naming_the_file(tmp_path):
+    # measured before: "--groups: group names must differ; 'x' is given twice", the only refusal of a load file
+    # that did not name it
+    from paratrooper.planning.load import load_from_table
+
+    group = {"name": "x", "kind": "belly", "jumpers": 2, "opening_altitude": 1000.0}
+    with pytest.raises(ParameterError) as info:
+        load_from_table({"groups": [group, dict(group)]}, "two.toml")
+    assert info.value.message == "two.toml: group names must differ; 'x' is given twice"

@@ -519,6 +519,8 @@ def load_from_table(table: dict[str, Any], source: str = "groups") -> Load:
     try:
         return Load(tuple(groups), **{k: table[k] for k in LOAD_KEYS if k in table})
     except ParameterError as exc:
+        if exc.parameter == "groups" and source != "groups":  # the load's own refusal (two groups of one name)
+            raise ParameterError("groups", f"{source}: {exc.message}") from None
         if exc.parameter not in LOAD_KEYS:
             raise
         raise ParameterError("groups", f"{source}: {exc.parameter}: {exc.message}") from None
