@@ -549,7 +549,7 @@ def test_a_log_whose_velD_column_is_removed_takes_its_vertical_speed_from_the_al
     # what the refusal says to do: the reader then differentiates the altitude
     path = _without_column(DATA / "skyderby-fs2-excerpt.CSV", tmp_path / "TRACK.CSV", "velD")
     notes = [n.message for n in read_track(path).notes if n.kind == "derived"]
-    assert notes == ["no velD column: vertical speed differentiated from the altitude"]
+    assert notes == ["no velD logged: vertical speed differentiated from the altitude"]
 
 
 def test_a_velD_a_third_too_slow_is_a_note_not_a_refusal(tmp_path):
@@ -751,3 +751,30 @@ def test_an_option_of_one_logs_fit_is_refused_for_several(tmp_path, capsys, opti
     assert status == 2
     assert err == f"paratrooper: error: {said}\n"
     assert out == ""
+
+
+def _zeroed(folder: Path, columns: tuple[int, ...]) -> Path:
+    """BASE with the cells of `columns` written 0.00 in every row (a logger's stand-in for a speed not measured)."""
+    head, rows = base_parts()
+    out = []
+    for row in rows:
+        cells = row.split(",")
+        for k in columns:
+            cells[k] = "0.00"
+        out.append(",".join(cells))
+    path = folder / "zeroed.CSV"
+    path.write_text("\n".join([*head, *out]) + "\n", encoding="utf-8")
+    return path
+
+
+@pytest.mark.parametrize("columns", [(6,), VELOCITIES], ids=["velD", "velocities"])
+def test_velocities_of_0_in_every_row_are_read_as_not_logged(tmp_path, columns):
+    # measured before: "no jump found ... its peak is 0.0 m/s" under an altitude falling 2850 m in 57 s (J3)
+    zeroed = read_track(_zeroed(tmp_path, columns))
+    without = read_track(_without(tmp_path, columns))
+    assert_allclose(zeroed.vel_down, without.vel_down, rtol=0, atol=0)
+    assert_allclose(zeroed.vel_north, without.vel_north, rtol=0, atol=0)
+    assert zeroed.derived == without.derived
+    named = ", ".join(("velN", "velE", "velD")[k - 4] for k in columns)
+    assert f"{named} 0 in every row: read as not logged" in [note.message for note in zeroed.notes]
+    assert find_phases(zeroed) == find_phases(without)  # a jump, as without the columns (not "no jump")

@@ -68,7 +68,7 @@ import math
 import os
 import re
 import zlib
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from functools import cached_property
 from pathlib import Path
@@ -283,8 +283,8 @@ class Track(ReadOnly):
         positions (``paratrooper track``) needs no geodesics.
     derived : frozenset of str
         The velocities the reader differentiated, not the log's own:
-        ``"vel_down"`` (no velD column) and ``"vel_north"``, ``"vel_east"``
-        (no velN/velE columns), each said by a TrackNote ``"derived"``;
+        ``"vel_down"`` (no velD logged: no column, or one blank or 0 in every row) and ``"vel_north"``, ``"vel_east"``
+        (none logged), each said by a TrackNote ``"derived"``;
         empty when the log gives them all.
     """
 
@@ -1252,10 +1252,11 @@ def _columns(
         if key != "time"
     }
     unlogged = _unlogged(blank)
+    zeroed = _zeroed(table, index, unlogged)
     for key in _ALIASES:
         if key == "time":
             continue
-        if key not in index or key in unlogged:
+        if key not in index or key in unlogged or key in zeroed:
             values[key] = None
             continue
         j = index[key]
@@ -1326,7 +1327,14 @@ def _columns(
         "seconds": seconds[keep],
         "utc": None if utc is None else utc[keep],
         "leap_rows": leaps,
-        "blank": _blank_note([header[index[k]].strip() for k in unlogged], blank, keep, header, index),
+        "blank": _blank_note(
+            [header[index[k]].strip() for k in unlogged],
+            blank,
+            keep,
+            header,
+            index,
+            [header[index[k]].strip() for k in zeroed],
+        ),
     }
     for key, values_of in values.items():
         data[key] = None if values_of is None else values_of[keep]
@@ -1356,13 +1364,37 @@ def _unlogged(blank: dict[str, np.ndarray]) -> list[str]:
     return out
 
 
+def _zeroed(table: list[list[str]], index: dict[str, int], unlogged: list[str]) -> list[str]:
+    """The velocity columns that hold 0 in every row: a logger's stand-in for a speed it did not measure.
+
+    Read as logged, a velD of zeros under an altitude falling 2850 m in 57 s
+    was "no jump" (its peak 0.0 m/s); read as not logged, the velocity is
+    differentiated from the altitude and the positions, as without the
+    column, and a log truly at rest keeps its zero speeds.
+    """
+    out: list[str] = []
+    for key in ("vel_north", "vel_east", "vel_down"):
+        if key in index and key not in unlogged and table:
+            cells = _floats([cells[index[key]] for cells in table])
+            if np.all(cells == 0.0):
+                out.append(key)
+    return out
+
+
 def _blank_note(
-    unlogged: list[str], blank: dict[str, np.ndarray], keep: np.ndarray, header: list[str], index: dict[str, int]
+    unlogged: list[str],
+    blank: dict[str, np.ndarray],
+    keep: np.ndarray,
+    header: list[str],
+    index: dict[str, int],
+    zeroed: Sequence[str] = (),
 ) -> TrackNote | None:
-    """The note of columns blank in every row (`unlogged`, as written) and of accuracies blank at kept rows, or None."""
+    """The note of columns blank (`unlogged`) or 0 (`zeroed`) in every row, as written, and of accuracies blank at kept rows."""
     said = []
     if unlogged:
         said.append(f"{', '.join(unlogged)} blank in every row: read as not logged")
+    if zeroed:
+        said.append(f"{', '.join(zeroed)} 0 in every row: read as not logged")
     for key in _UNSTATED:
         if key in blank and header[index[key]].strip() not in unlogged:
             at = int(blank[key][keep].sum())
@@ -2706,7 +2738,7 @@ def _build(
     elif data.get("vel_down") is None:
         arrays["vel_down"] = -_derivative(t, arrays["altitude"])
         derived.add("vel_down")
-        notes.append(TrackNote("derived", "no velD column: vertical speed differentiated from the altitude"))
+        notes.append(TrackNote("derived", "no velD logged: vertical speed differentiated from the altitude"))
     if data.get("vel_down") is not None or data.get("v_speed") is not None:
         # a logged vertical speed: held against the altitude's own rate (a derived one is that rate)
         logged = data.get("vel_north") is not None and data.get("vel_east") is not None
@@ -2730,9 +2762,7 @@ def _build(
             east, north = positions = local_east_north(lat, lon, reference)
             arrays["vel_north"], arrays["vel_east"] = _derivative(t, north), _derivative(t, east)
             derived.update(("vel_north", "vel_east"))
-            notes.append(
-                TrackNote("derived", "no velN/velE columns: horizontal velocity differentiated from positions")
-            )
+            notes.append(TrackNote("derived", "no velN/velE logged: horizontal velocity differentiated from positions"))
         else:
             note = _velocity_mismatch(
                 t, lat, lon, arrays["vel_north"], arrays["vel_east"], units=data.get("written_units"), where=where
