@@ -8,6 +8,7 @@ and the measured wind turned with the aircraft.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import re
@@ -177,3 +178,35 @@ def test_a_typed_weather_flies_on_a_scenarios_heading_as_on_a_typed_one(tmp_path
     assert landing(capsys, ["simulate", "--scenario", framed, *weather]) == landing(
         capsys, ["simulate", "--scenario", str(plain), *weather, "--heading", "40"]
     )
+
+
+def test_a_scenario_written_from_a_jump_keeps_the_track_its_winds_are_along(tmp_path, capsys):
+    # measured before: write_jump(load_jump("examples/windy.toml")) wrote the winds along 30° without the heading,
+    # and `plan --heading 120` on it turned them with the aircraft: drift toward 183.4° for the file's 93.4°
+    from paratrooper.scenario.file import load_jump, write_jump
+
+    examples = Path(__file__).parent.parent / "examples"
+    jump = load_jump(examples / "windy.toml", mass=95.0)
+    assert jump.exit.heading == 30.0
+    written = tmp_path / "heavier.toml"
+    write_jump(jump, written)
+    assert load_jump(written) == dataclasses.replace(jump, origin=None)
+    plan = ["plan", "--target-at", "45", "7", "--fidelity", "fast", "--quiet"]
+
+    def drift(*argv):
+        assert main([*plan, *argv]) == 0, capsys.readouterr().err
+        found = re.search(r"wind drift: ([\d.]+) m toward ([\d.]+)°", capsys.readouterr().out)
+        assert found is not None
+        return found.groups()
+
+    assert drift("--scenario", str(written)) == drift("--scenario", str(examples / "windy.toml"), "--mass", "95")
+    assert main([*plan, "--scenario", str(written), "--heading", "120"]) == 2
+    assert "would turn the scenario's winds, which are along and across its own heading 30°" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("heading", [400.0, -1.0, math.nan, "30"])
+def test_a_jumps_heading_is_held_to_the_heading_rule(heading):
+    from paratrooper import Jump, ParameterError
+
+    with pytest.raises(ParameterError, match=r"^heading: must be a "):
+        Jump(heading=heading)

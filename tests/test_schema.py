@@ -155,7 +155,7 @@ def test_the_flat_attributes_are_the_schemas_parameters_that_are_not_a_jumps_fie
 
     fields = {f.name for f in dataclasses.fields(Jump)}
     assert set(FLAT_ATTRIBUTES) == set(schema.PARAMETERS) - fields
-    assert len(FLAT_ATTRIBUTES) == 27
+    assert len(FLAT_ATTRIBUTES) == 28
 
 
 @pytest.mark.parametrize("name", sorted(set(schema.PARAMETERS) - {"numerics"}))

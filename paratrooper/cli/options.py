@@ -884,6 +884,8 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
     given = typed_parameters(args)
     given["drag_law"] = drag_law
     layer = {k: v for k, v in given.items() if v is not None and k not in schema.SETTINGS}
+    if getattr(args, "heading", None) is not None:  # the true direction of x, kept by the jump
+        layer["heading"] = args.heading
     from paratrooper.physics.presets import ROUND_PRESETS
 
     if getattr(args, "canopy", None) in ROUND_PRESETS:

@@ -401,6 +401,10 @@ def scenario_data(
     # a heading that "applies to" nothing
     check_jump_keys(k for k in raw if k not in ("heading", "numerics"))
     scenario = resolve_wind_table(raw, path.parent, heading, on_map=on_map or weather, typed=typed)
+    # the track the jump's x axis is along, kept by the jump (a scenario written from it keeps its winds' frame)
+    track = heading if heading is not None else raw.get("heading")
+    if track is not None:
+        scenario["heading"] = track
     scenario = resolve_atmosphere_table(scenario, path.parent)
     data = apply_layer(REPORT_JUMP.to_dict(), schema.from_toml(scenario))
     if "name" not in scenario:

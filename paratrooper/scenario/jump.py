@@ -219,21 +219,32 @@ class Exit:
         (the default); a jump replayed from a log that begins in free fall
         starts with the fall of its first fix; below 0 out of a climbing
         aircraft. From −50 to 200.
+    heading : float or None
+        The aircraft's true track [degrees, 0 to 360]: where the jump's x
+        axis points on the map, and so the frame of winds given along and
+        across it (a scenario's ``heading``); None where the jump is not
+        placed. The motion does not depend on it: a scenario written from
+        the jump keeps it, so that its winds are not read along another track.
 
     Raises
     ------
     ParameterError
-        ``"altitude"``, ``"aircraft_speed"`` or ``"exit_descent_rate"``.
+        ``"altitude"``, ``"aircraft_speed"``, ``"exit_descent_rate"`` or ``"heading"``.
     """
 
     altitude: float = 5000.0
     speed: float = 50.0
     descent_rate: float = 0.0
+    heading: float | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "altitude", PARAMETERS["altitude"].check(self.altitude))
         object.__setattr__(self, "speed", PARAMETERS["aircraft_speed"].check(self.speed))
         object.__setattr__(self, "descent_rate", PARAMETERS["exit_descent_rate"].check(self.descent_rate))
+        if self.heading is not None:
+            from paratrooper.validation import check_heading
+
+            object.__setattr__(self, "heading", check_heading("heading", self.heading))
 
     def state(self, t: float = 0.0) -> State:
         """The jumper's state at exit, at time `t` [s]: at the origin, along the track, falling at the descent rate."""
@@ -425,7 +436,7 @@ def _from_flat(d: dict[str, Any]) -> dict[str, Any]:
         wind = VeeredWind(wind, d["wind_scale"], d["wind_turn"])
     triggers = normalize_triggers({k: d[k] for k in ("deploy_time", "deploy_altitude", "aad_altitude")})
     return {
-        "exit": Exit(d["altitude"], d["aircraft_speed"], d["exit_descent_rate"]),
+        "exit": Exit(d["altitude"], d["aircraft_speed"], d["exit_descent_rate"], d["heading"]),
         "jumper": Jumper(d["mass"], free),
         "canopy": canopy,
         "triggers": triggers,
@@ -1040,6 +1051,7 @@ def _flatten(values: dict[str, Any]) -> dict[str, Any]:
     out.update(
         altitude=values["exit"].altitude,
         aircraft_speed=values["exit"].speed,
+        heading=values["exit"].heading,
         exit_descent_rate=values["exit"].descent_rate,
         mass=jumper.mass,
         drag_freefall=free.c if isinstance(free, LumpedDrag) else None,

@@ -203,6 +203,14 @@ PARAMETERS: dict[str, Parameter] = {
         P("altitude", 5000.0, "exit altitude", above="ground_elevation", composed="exit.altitude"),
         P("aircraft_speed", 50.0, "aircraft speed at exit", composed="exit.speed"),
         P(
+            "heading",
+            None,
+            "the aircraft's true track: the direction of x on the map, and of the winds given along and across it",
+            optional=True,
+            option=False,
+            composed="exit.heading",
+        ),
+        P(
             "exit_descent_rate",
             0.0,
             "the jumper's speed downward at exit (0 from a level aircraft, below 0 out of a climbing one)",
