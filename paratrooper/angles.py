@@ -13,7 +13,11 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["compass", "side_of_track", "signed"]
+__all__ = ["TRACK_TOLERANCE", "compass", "same_track", "side_of_track", "signed"]
+
+#: How far apart two true tracks may be and still be one [deg]: the hundredth a file's header gives
+#: (a 0.005° turn moves a 10-m/s wind 0.9 mm/s).
+TRACK_TOLERANCE = 0.005
 
 
 def compass(degrees: Any) -> Any:
@@ -28,6 +32,11 @@ def compass(degrees: Any) -> Any:
 def signed(degrees: Any) -> Any:
     """`degrees` in ``[-180, 180)`` [deg]: a turn, a difference of directions, a longitude."""
     return compass(np.asarray(degrees, dtype=float) + 180.0) - 180.0
+
+
+def same_track(a: float, b: float) -> bool:
+    """Whether the true tracks `a` and `b` [deg] are one, within :data:`TRACK_TOLERANCE` (across north too)."""
+    return abs(float(signed(a - b))) <= TRACK_TOLERANCE
 
 
 def side_of_track(degrees: float) -> str:

@@ -615,15 +615,15 @@ def test_comment_lines_before_the_header_are_a_preamble(tmp_path):
     assert [note.message for note in track.notes] == [note.message for note in read_track(BASE).notes]
 
 
-def _blanked(folder: Path, columns: tuple[int, ...], every: int = 1) -> Path:
-    """BASE with the cells of `columns` blank in every `every`-th row."""
+def _blanked(folder: Path, columns: tuple[int, ...], every: int = 1, cell: str = "") -> Path:
+    """BASE with the cells of `columns` blank (or `cell`) in every `every`-th row."""
     head, rows = base_parts()
     out = []
     for i, row in enumerate(rows):
         cells = row.split(",")
         if i % every == 0:
             for k in columns:
-                cells[k] = ""
+                cells[k] = cell
         out.append(",".join(cells))
     path = folder / "blank.CSV"
     path.write_text("\n".join([*head, *out]) + "\n", encoding="utf-8")
@@ -753,24 +753,11 @@ def test_an_option_of_one_logs_fit_is_refused_for_several(tmp_path, capsys, opti
     assert out == ""
 
 
-def _zeroed(folder: Path, columns: tuple[int, ...]) -> Path:
-    """BASE with the cells of `columns` written 0.00 in every row (a logger's stand-in for a speed not measured)."""
-    head, rows = base_parts()
-    out = []
-    for row in rows:
-        cells = row.split(",")
-        for k in columns:
-            cells[k] = "0.00"
-        out.append(",".join(cells))
-    path = folder / "zeroed.CSV"
-    path.write_text("\n".join([*head, *out]) + "\n", encoding="utf-8")
-    return path
-
-
 @pytest.mark.parametrize("columns", [(6,), VELOCITIES], ids=["velD", "velocities"])
 def test_velocities_of_0_in_every_row_are_read_as_not_logged(tmp_path, columns):
     # measured before: "no jump found ... its peak is 0.0 m/s" under an altitude falling 2850 m in 57 s (J3)
-    zeroed = read_track(_zeroed(tmp_path, columns))
+    # a logger's stand-in for a speed it did not measure
+    zeroed = read_track(_blanked(tmp_path, columns, cell="0.00"))
     without = read_track(_without(tmp_path, columns))
     assert_allclose(zeroed.vel_down, without.vel_down, rtol=0, atol=0)
     assert_allclose(zeroed.vel_north, without.vel_north, rtol=0, atol=0)

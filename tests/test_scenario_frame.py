@@ -210,3 +210,20 @@ def test_a_jumps_heading_is_held_to_the_heading_rule(heading):
 
     with pytest.raises(ParameterError, match=r"^heading: must be a "):
         Jump(heading=heading)
+
+
+def test_a_library_plan_at_another_track_than_the_jumps_winds_is_refused():
+    # the command line's rule (a typed --heading against the scenario's own) held by plan_drop too: the jump's
+    # winds along 30° were flown along 120° without a word
+    from paratrooper import ParameterError
+    from paratrooper.io.geo import GeoPoint
+    from paratrooper.planning.plan import plan_drop
+    from paratrooper.scenario.file import load_jump
+
+    jump = load_jump(Path(__file__).parent.parent / "examples" / "windy.toml")
+    with pytest.raises(ParameterError) as info:
+        plan_drop(jump, GeoPoint(45.0, 7.0), 120.0)
+    assert info.value.parameter == "heading"
+    assert info.value.message.startswith(
+        "would turn the jump's winds, which are along and across its own heading 30°, with the aircraft"
+    )

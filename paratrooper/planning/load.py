@@ -935,6 +935,9 @@ def plan_load(
     check_load_aad(load, jump)
     drop_zone = sampling.drop_zone
     heading = check_heading("heading", heading)
+    from paratrooper.scenario.file import check_jump_track
+
+    check_jump_track(jump, heading)
     if sampling.uncertainty:
         from paratrooper.planning.dispersion import nominal_jump
         from paratrooper.planning.uncertainty import DEPLOY_OFFSET

@@ -1043,6 +1043,9 @@ def plan_drop(
         sampling.workers,
     )
     heading = check_heading("heading", heading)
+    from paratrooper.scenario.file import check_jump_track
+
+    check_jump_track(jump, heading)
     target = check_target(target)
     if drop_zone is not None:
         drop_zone.check_holds(target)

@@ -208,6 +208,39 @@ def _unread_wind(data: Mapping[str, Any]) -> bool:
     return any(k in data and data[k] is not False and not is_real(data[k]) for k in ("wind_x", "wind_z"))
 
 
+def check_frame(heading: float, own: float, winds: str) -> None:
+    """Refuse a true track `heading` [deg] other than `own`, the one the `winds` are along and across.
+
+    The one rule of a scenario's winds under a typed ``--heading`` and of a
+    jump's under :func:`~paratrooper.planning.plan.plan_drop`'s: flown on
+    another track, they would turn with the aircraft.
+
+    Raises
+    ------
+    ParameterError
+        ``"heading"``.
+    """
+    from paratrooper.angles import same_track
+
+    if not same_track(heading, own):
+        raise ParameterError(
+            "heading",
+            f"would turn {winds}, which are along and across its own heading {own:g}°, with the "
+            "aircraft: leave the heading out, or give the winds on the map (a speed,direction wind table)",
+        )
+
+
+def check_jump_track(jump: Jump, heading: float) -> None:
+    """Refuse a plan of `jump` on the true track `heading` [deg] that would turn its winds (:func:`check_frame`).
+
+    A jump that keeps its scenario's heading (:attr:`Exit.heading <paratrooper.scenario.jump.Exit>`)
+    has its winds along and across that track; a calm jump, or one not
+    placed, flies on any.
+    """
+    if jump.exit.heading is not None and jump.has_wind:
+        check_frame(heading, jump.exit.heading, "the jump's winds")
+
+
 #: A jump's winds, each of which a typed wind replaces (:data:`~paratrooper.scenario.schema.ALTERNATIVES`).
 WINDS = ("wind_table", "wind_x", "wind_z")
 
@@ -255,13 +288,8 @@ def resolve_wind_table(
         table = None
     # only a scenario's own heading makes a frame of its winds: without one, its table file is not read twice
     along = own is not None and along_the_track(data, folder, typed) is not None
-    # the same track to the hundredth of a degree its header gives (a 0.005° turn moves a 10-m/s wind 0.9 mm/s)
-    if along and heading is not None and abs((heading - own + 180.0) % 360.0 - 180.0) > 0.005:
-        raise ParameterError(
-            "heading",
-            f"would turn the scenario's winds, which are along and across its own heading {own:g}°, with the "
-            "aircraft: leave the heading out, or give the winds on the map (a speed,direction wind table)",
-        )
+    if along and heading is not None:
+        check_frame(heading, own, "the scenario's winds")
     if isinstance(table, str):
         frame = on_map or along  # a component table along the scenario's own heading
         data["wind_table"] = read_wind_table(folder / table, own if heading is None else heading, on_map=frame)
