@@ -390,6 +390,22 @@ def test_a_grib_repeated_whole_says_so(era5, tmp_path):
     assert note in read_profile(twice, **POINT).notes
 
 
+def test_the_description_of_a_file_says_what_a_profile_of_it_notes_of_the_file(tmp_path):
+    # measured before: the description silent on fields of different levels, messages repeated and bytes outside
+    # the messages, which only a profile's notes said
+    from paratrooper.weather import describe
+
+    levels = {"z": LEVELS, "t": LEVELS, "u": LEVELS, "v": (1000, 700, 500)}
+    path = era5_grib(tmp_path / "uv.grib", edition=2, levels=levels)
+    odd = tmp_path / "odd.grib"
+    odd.write_bytes(path.read_bytes() * 2 + JUNK)
+    profile = read_profile(odd, **POINT)
+    said = [n for n in profile.notes if n.startswith(("levels:", "file:"))]
+    assert len(said) == 3  # the levels, the repeats, the junk
+    assert list(describe(odd).notes) == said
+    assert describe(path).notes == (next(n for n in said if n.startswith("levels:")),)
+
+
 def one_message(path: Path, values: np.ndarray, centre: str = "ecmf") -> bytes:
     """The bytes of one edition-2 message of u at 850 hPa, 00 UTC, with `values` on the ERA5 grid."""
     write_grib(path, 2, ERA5_LAT, ERA5_LON, [("u", 850, 20200222, 0, 0, values)], centre=centre)

@@ -137,6 +137,7 @@ def info_lines(info: Any) -> list[str]:
     if info.levels:
         lines.append(f"levels: {len(info.levels)}, {info.levels[0] / 100:g} to {info.levels[-1] / 100:g} hPa")
     lines.append(f"variables: {', '.join(info.variables)}")
+    lines += [f"note: {note}" for note in info.notes]
     if info.missing:
         shown = "; ".join(info.missing[:MISSING_SHOWN])
         more = len(info.missing) - MISSING_SHOWN

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import datetime as dt
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -65,6 +66,10 @@ class FileInfo:
         The file's variable (or column) names.
     levels : tuple of float
         The pressure levels of its wind [Pa], highest pressure first.
+    notes : tuple of str
+        What the reader noticed in the file as a whole, as a profile's notes
+        say it: bytes between its messages, a message repeated, fields on
+        different levels (a profile uses those they all have).
     missing : tuple of str
         The fields it lacks at some of its times, each where (``'v' at any of
         its 3 levels (1000, 850, 700 hPa) at 2017-10-18T18:00:00Z``): a GRIB
@@ -82,6 +87,7 @@ class FileInfo:
     variables: tuple[str, ...]
     levels: tuple[float, ...] = ()
     missing: tuple[str, ...] = ()
+    notes: tuple[str, ...] = ()
 
 
 def _grib_message_in(head: bytes) -> bool:
@@ -243,9 +249,36 @@ def describe(path: str | Path) -> FileInfo:
             grid.variables,
             tuple(float(p) for p in sorted(main.pressure, reverse=True)),
             tuple(hole for f in grid.fields.values() for hole in f.missing()),
+            tuple(note for note in (*grid.notes, _level_note(grid.fields, _roles(grid.fields))[1]) if note),
         )
     finally:
         grid.close()
+
+
+def _roles(fields: Mapping[str, Any]) -> list[str]:
+    """The fields a profile reads, by role: the wind, and the temperature, height and humidity the file has."""
+    return [r for r in ("u", "v", "t", _height_role(fields), "q") if r is not None and r in fields]
+
+
+def _height_role(fields: Mapping[str, Any]) -> str | None:
+    """The role of the file's heights: geopotential ``z``, geopotential height ``gh``, or None."""
+    return "z" if "z" in fields else "gh" if "gh" in fields else None
+
+
+def _level_note(fields: Mapping[str, Any], roles: list[str]) -> tuple[list[float], str | None]:
+    """The levels all the fields of `roles` but the humidity have [Pa], highest pressure first, and the note if some lack others'."""
+    sets = {r: {float(p) for p in fields[r].pressure} for r in roles if r != "q"}
+    if not sets:
+        return [], None
+    common = sorted(set.intersection(*sets.values()), reverse=True)
+    if all(len(s) == len(common) for s in sets.values()):
+        return common, None
+    each = ", ".join(f"{fields[r].name} {len(s)}" for r, s in sets.items())
+    return common, (
+        f"levels: the fields have different levels ({each}); used the {len(common)} they all have: "
+        + ", ".join(f"{p / 100:g}" for p in common)
+        + " hPa"
+    )
 
 
 def _listed(names: Any) -> str:
@@ -430,14 +463,8 @@ def _grid_profile(grid: Any, lat: float, lon: float, when: np.datetime64, member
         raise WeatherError(
             "weather", f"{name} has no wind ({' and '.join(missing)} on pressure levels); it holds {held}"
         )
-    height = "z" if "z" in fields else "gh" if "gh" in fields else None
-    roles = [
-        "u",
-        "v",
-        *(["t"] if "t" in fields else []),
-        *([height] if height else []),
-        *(["q"] if "q" in fields else []),
-    ]
+    height = _height_role(fields)
+    roles = _roles(fields)
     u = fields["u"]
     # the time
     times = _sorted_times(u.times())
@@ -487,15 +514,9 @@ def _grid_profile(grid: Any, lat: float, lon: float, when: np.datetime64, member
         + f" (weights {interp.weight_text(lat_w)} and {interp.weight_text(lon_w)})"
     )
     # the levels every field has
-    sets = {r: {float(p) for p in fields[r].pressure} for r in roles if r != "q"}
-    common = sorted(set.intersection(*sets.values()), reverse=True)
-    if any(len(s) != len(common) for s in sets.values()):
-        each = ", ".join(f"{fields[r].name} {len(s)}" for r, s in sets.items())
-        notes.append(
-            f"levels: the fields have different levels ({each}); used the {len(common)} they all have: "
-            + ", ".join(f"{p / 100:g}" for p in common)
-            + " hPa"
-        )
+    common, level_note = _level_note(fields, roles)
+    if level_note is not None:
+        notes.append(level_note)
     if len(common) < 2:
         raise WeatherError(
             "weather",
