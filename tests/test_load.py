@@ -1023,6 +1023,29 @@ def test_a_load_without_a_track_refuses_winds_along_a_track(tmp_path, capsys, sc
     )
 
 
+@pytest.mark.parametrize(
+    ("scenario", "typed", "status"),
+    [
+        (None, ["--wind-x", "0", "--wind-z", "0"], 0),
+        ("wind_x = 5.0\n", ["--wind-x", "0"], 0),  # the typed calm replaces the scenario's wind_x
+        ("wind_x = 5.0\nwind_z = 3.0\n", ["--wind-x", "0"], 2),  # and leaves its wind_z, along the track
+    ],
+    ids=["typed calm", "typed calm over the scenario's", "the scenario's other component"],
+)
+def test_a_load_without_a_track_takes_a_typed_calm_as_a_scenarios(tmp_path, capsys, scenario, typed, status):
+    # measured before: "--wind-x: is along/across --heading" for --wind-x 0, where a scenario's wind_x = 0 was taken
+    groups = tmp_path / "load.toml"
+    groups.write_text(GROUPS_FILE)
+    extra = []
+    if scenario is not None:
+        (tmp_path / "day.toml").write_text(scenario + 'drag_law = "vector"\n')
+        extra = ["--scenario", str(tmp_path / "day.toml")]
+    assert main(["plan", "--groups", str(groups), *OPTIONS, *extra, *typed]) == status
+    err = capsys.readouterr().err
+    if status == 2:
+        assert f"wind_z in {tmp_path / 'day.toml'}: is along/across --heading" in err
+
+
 def test_a_load_without_a_track_takes_a_speed_and_direction_table(tmp_path, capsys):
     groups = tmp_path / "load.toml"
     groups.write_text(GROUPS_FILE)

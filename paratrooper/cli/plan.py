@@ -472,8 +472,10 @@ def _along_the_track(args: argparse.Namespace) -> str | None:
     from paratrooper.physics.wind import wind_table_layout
     from paratrooper.scenario.file import along_the_track, read_scenario
 
-    for name in ("wind_x", "wind_z"):
-        if getattr(args, name, None) is not None:
+    typed = [name for name in ("wind_x", "wind_z") if getattr(args, name, None) is not None]
+    for name in typed:
+        # a calm is on every track, as a scenario's wind_x = 0 is (along_the_track): --wind-x 0 was refused
+        if getattr(args, name) != 0.0:
             return f"--{name.replace('_', '-')}"
     if getattr(args, "wind_table", None) is not None:
         return "--wind-table" if wind_table_layout(args.wind_table) == "components" else None
@@ -483,7 +485,7 @@ def _along_the_track(args: argparse.Namespace) -> str | None:
     if "weather" in scenario:  # its winds come from the file, turned by the track (which it then needs)
         return None
     try:
-        key = along_the_track(scenario, Path(args.scenario).parent)
+        key = along_the_track(scenario, Path(args.scenario).parent, typed)  # the typed calm replaces its own
     except ParameterError as exc:  # the scenario's own table file: named as its key, not as the option
         raise exc.renamed(f"{exc.parameter} in {args.scenario}") from None
     return None if key is None else f"{key} in {args.scenario}"
