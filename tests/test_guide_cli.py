@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -483,3 +484,12 @@ def test_the_canopy_line_gives_the_speeds_flown_at_the_jumpers_mass(capsys):
     v, s = MC6.trim
     assert float(found.group(1)) == pytest.approx(k * v, abs=0.005)
     assert float(found.group(2)) == pytest.approx(k * s, abs=0.005)
+
+
+@pytest.mark.parametrize("step", ["1e-9", "1e-320"])
+def test_a_step_too_fine_says_the_least_step_without_an_infinite_count(capsys, step):
+    # measured before: "1e-320 s would cut the 159.1 s under canopy into inf elements"
+    assert main(["guide", "--open-altitude", "500", "--target", "1", "2", "--step", step]) == 2
+    line = _error_line(capsys)
+    assert "inf" not in line
+    assert re.search(r"into more than the \d+ elements allowed: give at least [\d.]+ s$", line), line

@@ -631,8 +631,9 @@ def _step(step: float, flight: Any) -> float:
         least = math.ceil(least / scale) * scale  # three digits, rounded up so that it is allowed
         raise ParameterError(
             "--step",
-            f"{step:g} s would cut the {duration:.1f} s under canopy into {duration / step:.3g} elements, "
-            f"at most {MAX_ELEMENTS}: give at least {least:.3g} s",
+            # a step of 1e-320 s made "inf elements"
+            f"{step:g} s would cut the {duration:.1f} s under canopy into more than the {MAX_ELEMENTS} elements "
+            f"allowed: give at least {least:.3g} s",
         )
     return step
 
