@@ -1,6 +1,7 @@
 import csv
 import dataclasses
 import json
+import math
 
 import numpy as np
 import pytest
@@ -162,3 +163,17 @@ def test_a_drop_plans_tables_are_read_only():
     for table in (plan.kav, plan.harp):
         with pytest.raises(TypeError, match="read-only"):
             table["x"] = 1.0
+
+
+def test_an_instant_openings_peak_is_the_open_canopys_drag_at_the_deploy_whole_or_opening_only():
+    # measured before: opening_only gave "peak_force=0.0 ... t_peak=0.0"; the trace began at the exit and peaked at
+    # 35679 N, 9 % under the 39241.5 N reported. The report's component law at the deploy's velocity, c·(vx², vy²):
+    whole, opening = simulate(REPORT_JUMP), simulate(REPORT_JUMP, opening_only=True)
+    vx, vy = whole.deploy.vx, whole.deploy.vy
+    expected = REPORT_JUMP.flat["drag_open"] * math.hypot(vx * vx, vy * vy)
+    for result in (whole, opening):
+        assert result.opening.peak_force == pytest.approx(expected, rel=1e-9)
+        assert result.opening.t_peak == whole.deploy.t
+    t, force = whole.drag_trace
+    assert t[0] == whole.deploy.t
+    assert force.max() == whole.opening.peak_force

@@ -183,11 +183,7 @@ class _Run:
     def row(self, law: DragLaw, state: State) -> tuple[float, float, float]:
         """Keep a row at `state`, where the solves have no grid point, with the phase's drag law; its drag [N]."""
         jump = self.jump
-        wx, wz = (float(w) for w in wind_at(jump, state.y))
-        c = law.value(jump, state.t, state.y)
-        fx, fy, fz = drag_force(jump.drag_law, c, state.vx - wx, state.vy, state.vz - wz)
-        if hasattr(law, "forces"):  # a gliding canopy: drag, lift and side force (gekko/glide.py)
-            fx, fy, fz = law.forces(jump, state)
+        fx, fy, fz = _drag_at(jump, law, state)
         s = state
         weight = jump.jumper.mass * gravity_at(jump.gravity, jump.gravity_model, s.y)
         self.rows.append((s.t, s.x, s.y, s.z, s.vx, s.vy, s.vz, s.speed, fx, fy - weight, fz))
@@ -229,6 +225,16 @@ class _Run:
             return  # an integrated fill took its peak from its own integration (:func:`_integrate_fill`)
         assert isinstance(law, InflationDrag)  # what _integrated says
         self.keep_peak(opening_peak(self.jump, law, start, end, self.settings.peak_steps))
+
+    def opened_at_once(self, law: DragLaw, deployed: State) -> None:
+        """Keep the peak of a canopy opened at once at `deployed`, under the open canopy's `law`: its drag there.
+
+        A run stopped after the opening (``opening_only``) solves no point of
+        the open canopy: its peak was 0 N at t = 0 s.
+        """
+        fx, fy, fz = _drag_at(self.jump, law, deployed)
+        force = math.sqrt(fx * fx + fy * fy + fz * fz)
+        self.keep_peak(Peak(force=force, t=deployed.t, load=force))
 
     def open_at_once(self, deployed: State) -> None:
         """Keep the opening's peak of the report's drag step, which opens the canopy at once at `deployed`.
@@ -293,6 +299,17 @@ def _integrate_fill(run: _Run, phase: Phase, law: InflationDrag, start: State, e
         fx, fy, fz = run.row(law, fill.state(t))
         run.trace.append((float(t), math.sqrt(fx * fx + fy * fy + fz * fz)))
     return fill.state(fill.end), "ground" if fill.landed else None
+
+
+def _drag_at(jump: Jump, law: DragLaw, state: State) -> tuple[float, float, float]:
+    """The aerodynamic force on the jumper under `law` at `state` [N]: the drag, and a gliding canopy's lift."""
+    if hasattr(law, "forces"):  # a gliding canopy: drag, lift and side force (gekko/glide.py)
+        fx, fy, fz = law.forces(jump, state)
+        return float(fx), float(fy), float(fz)
+    wx, wz = (float(w) for w in wind_at(jump, state.y))
+    c = law.value(jump, state.t, state.y)
+    fx, fy, fz = drag_force(jump.drag_law, c, state.vx - wx, state.vy, state.vz - wz)
+    return float(fx), float(fy), float(fz)
 
 
 def _uniform_wind(jump: Jump) -> bool:
@@ -1415,6 +1432,9 @@ def _simulate(
     event: str | None = None
     for phase in plan(jump, settings):
         if opening_only and run.deploy is not None and phase.drag != "inflation":
+            opened = phase.law(jump, state)
+            if opened is not None and run.peak[0] == 0.0:  # no fill: the open canopy's drag at the deploy
+                run.opened_at_once(opened, run.deploy[0])
             break  # only the opening was asked for
         law = phase.law(jump, state)
         if law is None:
@@ -1464,7 +1484,7 @@ def _simulate(
         landing=landing,
         opening=opening,
         solver=info,
-        drag_trace=_trace(run) if deploy is not None else None,
+        drag_trace=_trace(run, run.deploy[0].t) if run.deploy is not None else None,
     )
 
 
@@ -1547,11 +1567,25 @@ def _from_air_frame(
     )
 
 
-def _trace(run: _Run) -> tuple[np.ndarray, np.ndarray]:
-    """The drag force at the solves' own points after the deploy, in time order, each time once."""
+def _trace(run: _Run, deployed: float) -> tuple[np.ndarray, np.ndarray]:
+    """The drag force at the solves' own points from the deploy at `deployed` [s] on, in time order, each time once.
+
+    A canopy opened at once has its peak at the deploy, where the drag steps
+    up: the grid's point there holds the free fall's side of the step, and
+    takes the open canopy's (the report's jump began its trace at the exit
+    and peaked 9 % under its opening's peak). A peak integrated over a fill
+    may lie between the grid's points, a little above them.
+    """
     t, force = np.array(run.trace, dtype=float).reshape(-1, 2).T
     t, first = np.unique(t, return_index=True)
-    return t, force[first]
+    force = force[first]
+    keep = t >= deployed
+    t, force = t[keep], force[keep]
+    peak, at = run.peak
+    i = int(np.searchsorted(t, at))
+    if i < t.size and t[i] == at:
+        force[i] = max(force[i], peak)
+    return t, force
 
 
 def warm_starts(nominal: Jump, settings: Settings | None = None) -> WarmStarts:

@@ -190,8 +190,11 @@ class JumpResult(ReadOnly):
         Diagnostics.
     drag_trace : (ndarray, ndarray) or None
         Time [s] and drag force [N] at the solves' own grid points from the
-        deploy on: much finer than the output samples through the opening,
-        and its maximum is ``opening.peak_force``. None without a deploy.
+        deploy on: much finer than the output samples through the opening.
+        Its maximum is ``opening.peak_force`` where the peak is on a grid
+        point (a canopy opened at once: at the deploy, the open canopy's
+        drag); a peak integrated over a fill may lie between two points, a
+        little above them. None without a deploy.
     """
 
     jump: Jump
