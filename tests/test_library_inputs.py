@@ -22,6 +22,8 @@ from paratrooper.scenario.jump import Exit, Numerics
 
 from .conftest import ROOT
 
+EXAMPLES = Path(__file__).parent.parent / "examples"
+
 #: The report's jump as closed_form's keywords.
 REPORT = dict(
     altitude=5000.0, aircraft_speed=50.0, mass=80.0, gravity=9.81, drag_freefall=0.2, drag_open=10.0, deploy_time=60.0
@@ -480,12 +482,75 @@ def test_solve_refuses_what_is_not_a_model():
         solve(None)
 
 
-@pytest.mark.parametrize(("keyword", "value"), [("opening_only", "yes"), ("warm", "x")])
-def test_simulate_refuses_a_keyword_of_the_wrong_type(keyword, value):
+def test_simulate_refuses_a_keyword_of_the_wrong_type():
     from paratrooper import simulate
 
-    with pytest.raises(TypeError, match=f"^{keyword} must be "):
-        simulate(REPORT_JUMP, **{keyword: value})
+    with pytest.raises(TypeError, match="^warm must be "):
+        simulate(REPORT_JUMP, warm="x")
+
+
+@pytest.mark.parametrize(
+    ("call", "name"),
+    [
+        (lambda pt: pt.simulate(pt.REPORT_JUMP, opening_only="yes"), "opening_only"),
+        (lambda pt: pt.build_model(pt.REPORT_JUMP, [0.0, 1.0, 2.0], speed="no"), "speed"),
+        (lambda pt: pt.read_wind_table(EXAMPLES / "sounding.csv", heading=90.0, on_map="no"), "on_map"),
+        (lambda pt: pt.read_wind_table(EXAMPLES / "sounding.csv", heading=90.0, on_map="y"), "on_map"),
+    ],
+    ids=["simulate-opening_only", "build_model-speed", "read_wind_table-on_map-no", "read_wind_table-on_map-y"],
+)
+def test_every_flag_is_held_to_the_one_flag_rule(call, name):
+    # measured before: "no" taken as True (build_model declared the speed; keep_failed="no" kept a run folder)
+    import paratrooper as pt
+
+    with pytest.raises(ParameterError, match=rf"^{name}: must be True or False, got '"):
+        call(pt)
+
+
+def test_keep_failed_is_held_to_the_flag_rule_before_any_solve(tmp_path, monkeypatch):
+    import paratrooper as pt
+
+    monkeypatch.setenv("TMPDIR", str(tmp_path))
+    model = pt.build_report_model(pt.REPORT_JUMP.with_(numerics=pt.Numerics(max_iter=1)))
+    try:
+        with pytest.raises(ParameterError, match=r"^keep_failed: must be True or False, got 'no'$"):
+            pt.solve(model, keep_failed="no")
+    finally:
+        model.close()
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith("paratrooper-failed")]
+
+
+def test_a_solutions_state_is_asked_for_by_a_grid_index():
+    import paratrooper as pt
+
+    with pt.build_report_model(pt.REPORT_JUMP) as model:
+        solution = pt.solve(model)
+    n = solution.t.size
+    assert solution.state(-1).t == solution.t[-1]
+    for bad in (n, -n - 1, "a", 1.0, True):
+        with pytest.raises(ParameterError, match=rf"^i: must be a grid index from {-n} to {n - 1}, got "):
+            solution.state(bad)
+
+
+def test_a_model_grid_longer_than_any_jump_is_refused():
+    # measured before: a grid of 1e5 s solved, the jumper 6,259 km underground
+    import paratrooper as pt
+
+    with pytest.raises(ParameterError, match=r"^time: spans 100000 s, longer than any jump: at most 20000 s"):
+        pt.build_model(pt.REPORT_JUMP, [0.0, 1e5])
+
+
+@pytest.mark.parametrize("phase", ["foo", None, "inflation"])
+def test_a_drag_of_no_phase_is_refused(phase):
+    # measured before: "foo" and None gave the open canopy's 10 kg/m
+    with pytest.raises(ParameterError, match=r"^phase: must be 'freefall' or 'open', got "):
+        REPORT_JUMP.drag_coefficient(phase)
+
+
+@pytest.mark.parametrize("t", ["a", math.nan, math.inf])
+def test_an_exit_state_at_no_time_is_refused(t):
+    with pytest.raises(ParameterError, match=r"^t: must be a finite number \[s\], got "):
+        REPORT_JUMP.exit.state(t)
 
 
 @pytest.mark.parametrize("imode", [6, 7])

@@ -42,6 +42,7 @@ from paratrooper.validation import (
     check_limited,
     check_number,
     check_rows,
+    check_switch,
     kind_shown,
     number_array,
     shown,
@@ -559,10 +560,18 @@ def build_model(
     settings.
     """
     check_jump(jump)
+    speed = check_switch("speed", speed)  # "no" declared the speed
     if start is not None:
         _check_start(start, jump)
     where = "" if start is None else f"start.t = {start.t!r} s"
     time = check_grid(time, None if start is None else start.t, where)
+    longest = LIMITS["duration"]
+    if time[-1] - time[0] > longest.high:  # a grid of 1e5 s solved the jumper 6,259 km underground
+        raise ParameterError(
+            "time",
+            f"spans {time[-1] - time[0]:g} s, longer than any jump: at most {longest.high:g} {longest.unit} "
+            "(a duration's limit)",
+        )
     start = jump.exit.state(float(time[0])) if start is None else start
     settings = chosen_settings(settings, jump.numerics.fidelity)
     if end_altitude is not None:

@@ -58,7 +58,7 @@ from paratrooper.physics.state import State
 from paratrooper.physics.wind import table_bends, table_kinks, wind_at
 from paratrooper.scenario.jump import Jump
 from paratrooper.scenario.results import COLUMNS, Event, JumpResult, Landing, Opening, SolverInfo
-from paratrooper.validation import MAX_GRID_POINTS, check_kind, check_runner, shown
+from paratrooper.validation import MAX_GRID_POINTS, check_kind, check_runner, check_switch, shown
 
 #: Events that end the whole run; any other event ends its phase only.
 STOPS = ("ground",)
@@ -1397,8 +1397,7 @@ def simulate(
     row, with its drag law.
     """
     check_jump(jump)
-    if not isinstance(opening_only, bool):  # "yes" was taken as True
-        raise TypeError(f"opening_only must be True or False, got {opening_only!r}")
+    check_switch("opening_only", opening_only)  # "yes" was taken as True
     check_kind(warm, (WarmStarts, type(None)), "warm", "a WarmStarts (warm_starts) or None")
     check_runner(progress=progress)
     began = _time.perf_counter()

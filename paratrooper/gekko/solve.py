@@ -27,7 +27,7 @@ from paratrooper.gekko.session import failure_message, failure_reason
 from paratrooper.gekko.settings import SIMULATION_IMODE, check_nodes
 from paratrooper.physics.state import State
 from paratrooper.records import ReadOnly
-from paratrooper.validation import LIMITS, MAX_GRID_POINTS, check_kind, check_limited, is_real, shown
+from paratrooper.validation import LIMITS, MAX_GRID_POINTS, check_kind, check_limited, check_switch, is_real, shown
 
 #: The arrays :func:`solve` extracts from a :class:`~paratrooper.gekko.build.JumpModel`.
 STATE_NAMES = ("x", "y", "z", "vx", "vy", "vz", "v", "Fx", "Fy", "Fz")
@@ -54,7 +54,11 @@ class Solution(ReadOnly):
     solve_time: float = field(compare=False)  # how long the solve took is no part of what it found
 
     def state(self, i: int) -> State:
-        """The state at grid index `i`."""
+        """The state at grid index `i` (from the end if negative, as a sequence's)."""
+        n = self.t.size
+        if isinstance(i, bool) or not isinstance(i, (int, np.integer)) or not -n <= i < n:
+            # 10**6 or "a" raised numpy's IndexError
+            raise ParameterError("i", f"must be a grid index from {-n} to {n - 1}, got {shown(i)}")
         s = self.states
         return State(
             t=float(self.t[i]),
@@ -103,6 +107,8 @@ def solve(model: JumpModel, keep_failed: bool | None = None) -> Solution:
         If `model` is not a :class:`paratrooper.JumpModel`.
     """
     check_kind(model, JumpModel, "model", "a paratrooper.JumpModel (build_model, build_report_model)")
+    if keep_failed is not None:
+        check_switch("keep_failed", keep_failed)  # "no" kept the run folder of a failed solve
     if model.closed:
         raise ParameterError("model", "is closed (its run folder is removed); build it again to solve it")
     _check_by_hand(model)

@@ -73,6 +73,7 @@ from paratrooper.validation import (
     check_limited,
     check_number,
     check_rows,
+    check_switch,
     number_array,
     shown,
     source_where,
@@ -1156,6 +1157,7 @@ def read_wind_table(path: str | Path, heading: float | None = None, *, on_map: b
         :data:`~paratrooper.validation.MAX_WIND_ROWS` rows, or the altitudes
         are not strictly increasing.
     """
+    on_map = check_switch("on_map", on_map)  # "no" and "y" were taken by their truth
     from paratrooper.io.files import check_row_width, file_origin, unique_columns
 
     path, where, lines = _table_file(path)

@@ -61,7 +61,7 @@ from paratrooper.physics.wind import (
 )
 from paratrooper.scenario import schema
 from paratrooper.scenario.schema import DRAG_LAWS, FIDELITIES, PARAMETERS, SETTINGS
-from paratrooper.validation import LIMITS, check_kind, check_run_length, known_names, shown
+from paratrooper.validation import LIMITS, check_kind, check_number, check_run_length, known_names, shown
 
 __all__ = [
     "ATMOSPHERES",
@@ -248,6 +248,7 @@ class Exit:
 
     def state(self, t: float = 0.0) -> State:
         """The jumper's state at exit, at time `t` [s]: at the origin, along the track, falling at the descent rate."""
+        t = check_number("t", t, "s")  # "a" and NaN were a state's time
         return State(t=t, x=0.0, y=self.altitude, vx=self.speed, vy=0.0 - self.descent_rate)  # +0.0 when level
 
 
@@ -941,6 +942,8 @@ class Jump(CachedState):
         `phase` is ``"freefall"`` or ``"open"``. A lumped coefficient gives
         ``(c, 0)``; a drag area gives ``(0, ½·C_D·S)``.
         """
+        if phase not in ("freefall", "open"):  # "foo" and None were the open canopy's
+            raise ParameterError("phase", f"must be 'freefall' or 'open', got {shown(phase)}")
         if phase == "freefall":
             return self.jumper.drag.terms
         return self.canopy.drag.terms
