@@ -81,6 +81,15 @@ def check_switch(name: str, value: Any) -> bool:
     return bool(value)
 
 
+def rounded_up(value: float, digits: int = 3) -> float:
+    """`value` (> 0) rounded up to `digits` significant digits: a least value a message advises, itself allowed.
+
+    Printed to three digits, the least spacing 0.20005 m was advised as 0.2 m, which is refused again.
+    """
+    scale = 10.0 ** (math.floor(math.log10(value)) - digits + 1)
+    return math.ceil(value / scale - 1e-9) * scale
+
+
 def plain(text: str) -> str:
     """`text` if it is written as numbers are typed, in ASCII without digit separators; else a ValueError.
 

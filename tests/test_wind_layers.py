@@ -14,7 +14,7 @@ import pytest
 from paratrooper import Numerics, ParameterError, build_model, simulate
 from paratrooper.cli.main import main
 from paratrooper.physics.state import State
-from paratrooper.physics.wind import MAX_EXACT_BEND, MAX_SHEAR, MIN_ROW_SPACING, WindTable
+from paratrooper.physics.wind import MAX_EXACT_BEND, MIN_ROW_SPACING, WindTable
 
 from .reference import reference_jump
 from .test_wind import T_TOL, VECTOR, X_TOL
@@ -46,7 +46,7 @@ def layer(gap, base=3000.0):
     ids=["1 cm", "1 mm", "5e-324 m"],
 )
 def test_rows_closer_than_the_least_spacing_are_refused_by_the_table(altitude, message):
-    start = "^wind_table: altitudes must be at least 0.1 m apart where the wind changes, and 1 m for each 200 m/s of the change; "
+    start = "^wind_table: altitudes must be at least 0.1 m apart where the wind changes, and 1 m for each 150 m/s of the change; "
     with pytest.raises(ParameterError, match=start + message):
         WindTable(altitude, WIND_X, (0.0,) * 4)
 
@@ -135,13 +135,17 @@ def test_a_thin_layer_crossed_in_free_fall_lands_where_scipy_says(fidelity):
 
 
 @pytest.mark.parametrize(
-    ("change", "spacing"), [(45.0, 0.1), (200.0, 0.5)], ids=["45 m/s in 0.1 m", "200 m/s in 0.5 m"]
+    ("change", "spacing", "advice"),
+    [(45.0, 0.1, "0.3"), (200.0, 0.5, "1.34"), (-40.0, 0.2, "0.267"), (40.01, 0.2, "0.267")],
+    ids=["45 m/s in 0.1 m", "200 m/s in 0.5 m", "-40 m/s in 0.2 m", "40.01 m/s in 0.2 m"],
 )
-def test_a_step_steeper_than_the_model_follows_is_refused_with_the_spacing_it_needs(change, spacing):
+def test_a_step_steeper_than_the_model_follows_is_refused_with_the_spacing_it_needs(change, spacing, advice):
     # measured before: taken, and at accurate "the solver found no solution" far above the layer, in free fall
-    # (45 m/s across 0.1 m: 450 (m/s)/m; 200 across 0.5 m: 400); rows change/MAX_SHEAR apart converged
-    altitude = (0.0, 1500.0 - spacing / 2, 1500.0 + spacing / 2, 4600.0)
-    with pytest.raises(ParameterError, match=rf"write this step as rows {change / MAX_SHEAR:.3g} m apart$"):
-        WindTable(altitude, (0.0, change / 2, -change / 2, 5.0), (0.0, 5.0, 5.0, 0.0))
-    apart = (0.0, 1500.0, 1500.0 + change / MAX_SHEAR, 4600.0)
-    assert WindTable(apart, (0.0, change / 2, -change / 2, 5.0), (0.0, 5.0, 5.0, 0.0)).altitude == apart
+    # (45 m/s across 0.1 m: 450 (m/s)/m; 200 across 0.5 m: 400; -40 across 0.2 m: 200); the advice is rounded up, so
+    # that following it is allowed (0.20005 m was advised as 0.2, refused again)
+    altitude = (0.0, 1500.0, 1500.0 + spacing, 4600.0)
+    wind = (0.0, -change / 2, change / 2, change / 2)
+    with pytest.raises(ParameterError, match=rf"write this step as rows {advice} m apart$"):
+        WindTable(altitude, wind, (0.0,) * 4)
+    apart = (0.0, 1500.0, 1500.0 + float(advice), 4600.0)
+    assert WindTable(apart, wind, (0.0,) * 4).altitude == apart

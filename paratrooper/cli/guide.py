@@ -621,14 +621,12 @@ def _step(step: float, flight: Any) -> float:
     instead, before any solve, so that it is never silently changed.
     """
     from paratrooper.gekko.guide import MAX_ELEMENTS, descent
-    from paratrooper.validation import check_number
+    from paratrooper.validation import check_number, rounded_up
 
     step = check_number("--step", step, "s", low=0.0, high=60.0)
     duration = descent(flight).duration
     if duration / step > MAX_ELEMENTS:
-        least = duration / MAX_ELEMENTS
-        scale = 10.0 ** (math.floor(math.log10(least)) - 2)
-        least = math.ceil(least / scale) * scale  # three digits, rounded up so that it is allowed
+        least = rounded_up(duration / MAX_ELEMENTS)  # so that it is allowed
         raise ParameterError(
             "--step",
             # a step of 1e-320 s made "inf elements"

@@ -75,6 +75,7 @@ from paratrooper.validation import (
     check_rows,
     check_switch,
     number_array,
+    rounded_up,
     shown,
     source_where,
 )
@@ -166,12 +167,13 @@ MAX_EXACT_BEND = 0.3
 #: of no shear, such as a ground row held at the lowest level's wind) bend
 #: nothing and are taken.
 MIN_ROW_SPACING = 0.1
-#: The steepest shear between two rows [(m/s)/m]: a step of more than 20 m/s takes rows
-#: ``change/MAX_SHEAR`` apart. Measured at ``accurate`` (a 95-kg jump from 4 km, a step of 20 to
-#: 200 m/s across rows 0.1 to 2 m apart, in free fall at 1500 m and under the canopy at 800 m):
-#: every layer of up to 225 (m/s)/m converged, and a layer of 400 or more failed in 9 of 12 cases,
-#: the solve far from the layer (2.5 km above it), where the hinges' terms of opposite slope cancel.
-MAX_SHEAR = 200.0
+#: The steepest shear between two rows [(m/s)/m]: a step of more than 15 m/s takes rows
+#: ``change/MAX_SHEAR`` apart. Measured at ``accurate`` (jumps from 4 km, steps of -60 to 200 m/s
+#: across rows 0.1 to 2 m apart, in free fall at 1500 m and under the canopy at 700-800 m): every
+#: layer of up to 180 (m/s)/m converged (31 cases), one of four at 200 did not (-40 m/s across
+#: 0.2 m), and a layer of 400 or more failed in 9 of 12 cases, the solve far from the layer (2.5 km
+#: above it), where the hinges' terms of opposite slope cancel.
+MAX_SHEAR = 150.0
 #: Terms summed in one GEKKO intermediate when a long table is declared
 #: exactly, so that no model line nears GEKKO's 15 000-character limit.
 SUM_CHUNK = 100
@@ -717,7 +719,7 @@ class WindTable(Wind):
                 f"1 m for each {MAX_SHEAR:g} m/s of the change; {self.altitude[i + 1]:.10g} m (row {i + 2} of the "
                 f"table) is {steps[i]:.3g} m above {self.altitude[i]:.10g} m (row {i + 1}), the wind changing by "
                 f"{change[i]:.3g} m/s: the model cannot follow it across so thin a layer; write this step as rows "
-                f"{need[i]:.3g} m apart",
+                f"{rounded_up(float(need[i])):g} m apart",
             )
 
     @functools.cached_property
