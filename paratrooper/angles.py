@@ -13,7 +13,9 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["TRACK_TOLERANCE", "compass", "same_track", "side_of_track", "signed"]
+from paratrooper.errors import ParameterError
+
+__all__ = ["TRACK_TOLERANCE", "check_frame", "compass", "same_track", "side_of_track", "signed"]
 
 #: How far apart two true tracks may be and still be one [deg]: the hundredth a file's header gives
 #: (a 0.005° turn moves a 10-m/s wind 0.9 mm/s).
@@ -50,3 +52,23 @@ def side_of_track(degrees: float) -> str:
     if abs(turn) > 179.95:
         return "back along the track"
     return f"at {abs(turn):.1f} deg {'right' if turn > 0 else 'left'} of track"
+
+
+def check_frame(heading: float, own: float, winds: str) -> None:
+    """Refuse a true track `heading` [deg] other than `own`, the one the `winds` are along and across.
+
+    The one rule of a scenario's winds under a typed ``--heading`` and of a
+    jump's under :func:`~paratrooper.planning.plan.plan_drop`'s: flown on
+    another track, they would turn with the aircraft.
+
+    Raises
+    ------
+    ParameterError
+        ``"heading"``.
+    """
+    if not same_track(heading, own):
+        raise ParameterError(
+            "heading",
+            f"would turn {winds}, which are along and across its own heading {own:g}°, with the "
+            "aircraft: leave the heading out, or give the winds on the map (a speed,direction wind table)",
+        )

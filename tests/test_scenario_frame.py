@@ -227,3 +227,22 @@ def test_a_library_plan_at_another_track_than_the_jumps_winds_is_refused():
     assert info.value.message.startswith(
         "would turn the jump's winds, which are along and across its own heading 30°, with the aircraft"
     )
+
+
+def test_a_heading_given_to_load_jump_is_a_typed_heading(tmp_path):
+    # measured before: load_jump("examples/windy.toml", heading=200) kept the table's components on 30° and said 200°,
+    # and plan_drop flew them 170° off; a written file's components were relabelled the same way
+    from paratrooper import ParameterError
+    from paratrooper.physics.wind import read_wind_table
+    from paratrooper.scenario.file import load_jump, write_jump
+
+    examples = Path(__file__).parent.parent / "examples"
+    turned = load_jump(examples / "windy.toml", heading=200.0)
+    assert turned.exit.heading == 200.0
+    assert turned.flat["wind_table"] == read_wind_table(examples / "sounding.csv", 200.0)
+    written = tmp_path / "written.toml"
+    write_jump(load_jump(examples / "windy.toml"), written)
+    for refused in (lambda: load_jump(written, heading=200.0), lambda: load_jump(written).with_(heading=200.0)):
+        with pytest.raises(ParameterError, match=r"^heading: would turn the jump's winds|^heading: would turn the sc"):
+            refused()
+    assert load_jump(written).with_(heading=200.0, wind_x=3.0).exit.heading == 200.0  # new winds, on the new track

@@ -208,28 +208,6 @@ def _unread_wind(data: Mapping[str, Any]) -> bool:
     return any(k in data and data[k] is not False and not is_real(data[k]) for k in ("wind_x", "wind_z"))
 
 
-def check_frame(heading: float, own: float, winds: str) -> None:
-    """Refuse a true track `heading` [deg] other than `own`, the one the `winds` are along and across.
-
-    The one rule of a scenario's winds under a typed ``--heading`` and of a
-    jump's under :func:`~paratrooper.planning.plan.plan_drop`'s: flown on
-    another track, they would turn with the aircraft.
-
-    Raises
-    ------
-    ParameterError
-        ``"heading"``.
-    """
-    from paratrooper.angles import same_track
-
-    if not same_track(heading, own):
-        raise ParameterError(
-            "heading",
-            f"would turn {winds}, which are along and across its own heading {own:g}°, with the "
-            "aircraft: leave the heading out, or give the winds on the map (a speed,direction wind table)",
-        )
-
-
 def check_jump_track(jump: Jump, heading: float) -> None:
     """Refuse a plan of `jump` on the true track `heading` [deg] that would turn its winds (:func:`check_frame`).
 
@@ -237,6 +215,8 @@ def check_jump_track(jump: Jump, heading: float) -> None:
     has its winds along and across that track; a calm jump, or one not
     placed, flies on any.
     """
+    from paratrooper.angles import check_frame
+
     if jump.exit.heading is not None and jump.has_wind:
         check_frame(heading, jump.exit.heading, "the jump's winds")
 
@@ -289,6 +269,8 @@ def resolve_wind_table(
     # only a scenario's own heading makes a frame of its winds: without one, its table file is not read twice
     along = own is not None and along_the_track(data, folder, typed) is not None
     if along and heading is not None:
+        from paratrooper.angles import check_frame
+
         check_frame(heading, own, "the scenario's winds")
     if isinstance(table, str):
         frame = on_map or along  # a component table along the scenario's own heading
@@ -448,7 +430,11 @@ def load_jump(path: str | Path, **overrides: Any) -> Jump:
     """
     from paratrooper.io.files import file_origin
 
-    jump = Jump.from_dict(apply_layer(scenario_data(path), overrides))
+    overrides = dict(overrides)
+    # a heading given is a typed --heading: a speed,direction table is turned onto it, and winds along the file's
+    # own heading are not turned with it (check_frame); laid over the jump, it left the file's frame to its winds
+    heading = overrides.pop("heading", None)
+    jump = Jump.from_dict(apply_layer(scenario_data(path, heading), overrides))
     return dataclasses.replace(jump, origin=file_origin(path))
 
 

@@ -61,7 +61,7 @@ from paratrooper.physics.wind import (
 )
 from paratrooper.scenario import schema
 from paratrooper.scenario.schema import DRAG_LAWS, FIDELITIES, PARAMETERS, SETTINGS
-from paratrooper.validation import LIMITS, check_kind, check_number, check_run_length, known_names, shown
+from paratrooper.validation import LIMITS, check_kind, check_number, check_run_length, is_real, known_names, shown
 
 __all__ = [
     "ATMOSPHERES",
@@ -558,6 +558,23 @@ def _flat_wind(wind: Wind) -> dict[str, Any]:
     return out
 
 
+def _keep_frame(lower: dict[str, Any], flat: dict[str, Any]) -> None:
+    """Refuse a new `heading` over a jump whose winds are along and across another, unless new winds come with it.
+
+    ``load_jump(path, heading=200)`` and ``jump.with_(heading=200)`` said the
+    jump was on track 200 while its winds stayed along the file's 30°, and a
+    plan flew them 170° off (:func:`paratrooper.angles.check_frame`).
+    """
+    new, own = flat.get("heading"), lower["heading"]
+    if new is None or own is None or any(flat.get(k) is not None for k in ("wind_x", "wind_z", "wind_table")):
+        return
+    windy = lower["wind_table"] is not None or bool(lower["wind_x"]) or bool(lower["wind_z"])
+    if windy and is_real(new):
+        from paratrooper.angles import check_frame
+
+        check_frame(float(new), own, "the jump's winds")
+
+
 def check_jump_keys(keys: Iterable[str]) -> None:
     """Refuse a key that is no jump parameter (:meth:`Jump.from_dict`'s layout), the closest ones named.
 
@@ -723,6 +740,7 @@ class Jump(CachedState):
                 {k: v for k, v in cleared.items() if k not in schema.COMBINED or lower[k] == PARAMETERS[k].default}
             )
             data = {**lower, **flat}
+            _keep_frame(lower, flat)
             if flat.get("glide_canopy") is not None and "fill_time" not in flat:
                 # the fill time below was the old canopy's: a new gliding canopy brings its own (with_ kept 3 s)
                 data["fill_time"] = PARAMETERS["fill_time"].default
