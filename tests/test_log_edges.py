@@ -765,3 +765,19 @@ def test_velocities_of_0_in_every_row_are_read_as_not_logged(tmp_path, columns):
     named = ", ".join(("velN", "velE", "velD")[k - 4] for k in columns)
     assert f"{named} 0 in every row: read as not logged" in [note.message for note in zeroed.notes]
     assert find_phases(zeroed) == find_phases(without)  # a jump, as without the columns (not "no jump")
+
+
+def test_velocities_of_0_and_blanks_are_read_as_not_logged(tmp_path):
+    # measured before: velD blank in every other row and 0 in the rest dropped half the rows and gave "no jump"
+    head, rows = base_parts()
+    out = []
+    for i, row in enumerate(rows):
+        cells = row.split(",")
+        cells[6] = "" if i % 2 else "0.00"
+        out.append(",".join(cells))
+    path = tmp_path / "mixed.CSV"
+    path.write_text("\n".join([*head, *out]) + "\n", encoding="utf-8")
+    mixed = read_track(path)
+    without = read_track(_without(tmp_path, (6,)))
+    assert_allclose(mixed.vel_down, without.vel_down, rtol=0, atol=0)
+    assert find_phases(mixed) == find_phases(without)

@@ -726,3 +726,21 @@ def test_two_groups_of_one_name_are_refused_naming_the_file(tmp_path):
     with pytest.raises(ParameterError) as info:
         load_from_table({"groups": [group, dict(group)]}, "two.toml")
     assert info.value.message == "two.toml: group names must differ; 'x' is given twice"
+
+
+@pytest.mark.parametrize(
+    ("text", "meant"),
+    [
+        ('[unceratinty]\nmass = "normal:80:5"\n', "uncertainty"),
+        ('[wether]\nfile = "x.nc"\n', "weather"),
+        ('[numeric]\nfidelity = "fast"\n', "numerics"),
+        ('[[gruops]]\nname = "a"\n', "groups"),
+    ],
+    ids=["uncertainty", "weather", "numerics", "groups"],
+)
+def test_a_misspelt_table_of_a_scenario_is_met_with_its_name(tmp_path, capsys, text, meant):
+    # measured before: "[unceratinty] ... did you mean duration?", and no suggestion for the others
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(text)
+    assert main(["dispersion", "--scenario", str(scenario), "--samples", "2"]) == 2
+    assert f"is not a jump parameter; did you mean {meant}" in capsys.readouterr().err

@@ -1365,7 +1365,7 @@ def _unlogged(blank: dict[str, np.ndarray]) -> list[str]:
 
 
 def _zeroed(table: list[list[str]], index: dict[str, int], unlogged: list[str]) -> list[str]:
-    """The velocity columns that hold 0 in every row: a logger's stand-in for a speed it did not measure.
+    """The velocity columns that hold 0 in every row (or 0 and blanks): a logger's stand-in for a speed it did not measure.
 
     Read as logged, a velD of zeros under an altitude falling 2850 m in 57 s
     was "no jump" (its peak 0.0 m/s); read as not logged, the velocity is
@@ -1375,8 +1375,11 @@ def _zeroed(table: list[list[str]], index: dict[str, int], unlogged: list[str]) 
     out: list[str] = []
     for key in ("vel_north", "vel_east", "vel_down"):
         if key in index and key not in unlogged and table:
-            cells = _floats([cells[index[key]] for cells in table])
-            if np.all(cells == 0.0):
+            text = [cells[index[key]].strip() for cells in table]
+            values = _floats(text)
+            blank = np.array([not cell for cell in text])
+            # blank in some rows and 0 in the others is no more a measurement (the blanks dropped those rows)
+            if np.all((values == 0.0) | blank):
                 out.append(key)
     return out
 

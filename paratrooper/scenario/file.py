@@ -409,7 +409,7 @@ def scenario_data(
         raw.pop(key, None)
     # a key misspelt is named before the heading's frame is judged: `wind_tabel` beside a heading was refused as
     # a heading that "applies to" nothing
-    check_jump_keys(k for k in raw if k not in ("heading", "numerics"))
+    check_jump_keys(raw, tables=(*schema.SECTIONS, "numerics", "heading"))
     scenario = resolve_wind_table(raw, path.parent, heading, on_map=on_map or weather, typed=typed)
     # the track the jump's x axis is along, kept by the jump (a scenario written from it keeps its winds' frame)
     track = heading if heading is not None else raw.get("heading")

@@ -575,8 +575,12 @@ def _keep_frame(lower: dict[str, Any], flat: dict[str, Any]) -> None:
         check_frame(float(new), own, "the jump's winds")
 
 
-def check_jump_keys(keys: Iterable[str]) -> None:
+def check_jump_keys(keys: Iterable[str], tables: Iterable[str] = ()) -> None:
     """Refuse a key that is no jump parameter (:meth:`Jump.from_dict`'s layout), the closest ones named.
+
+    `tables` are the other keys of the file the keys come from (a scenario's
+    ``[uncertainty]``, ``[weather]``, ``heading``): named among the closest,
+    ``[unceratinty]`` was met with "did you mean duration?".
 
     Raises
     ------
@@ -586,12 +590,13 @@ def check_jump_keys(keys: Iterable[str]) -> None:
     """
     known = set(FLAT_PARAMETERS)
     nknown = {f.name for f in dataclasses.fields(Numerics)}
+    others = set(tables)
     for key in keys:
-        if key in known:
+        if key in known or key in others:
             continue
         if key in nknown:  # a setting's name is known, one level down: "known: ..." did not say where
             raise ParameterError(key, "is a numerical setting: give it under numerics ([numerics] in a scenario)")
-        raise ParameterError(key, f"is not a jump parameter; {known_names(key, known - {'numerics'})}")
+        raise ParameterError(key, f"is not a jump parameter; {known_names(key, (known - {'numerics'}) | others)}")
 
 
 @dataclass(frozen=True, init=False)
