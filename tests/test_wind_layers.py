@@ -149,3 +149,18 @@ def test_a_step_steeper_than_the_model_follows_is_refused_with_the_spacing_it_ne
         WindTable(altitude, wind, (0.0,) * 4)
     apart = (0.0, 1500.0, 1500.0 + float(advice), 4600.0)
     assert WindTable(apart, wind, (0.0,) * 4).altitude == apart
+
+
+def test_a_scale_that_steepens_a_step_past_the_rule_is_named_as_the_scale_typed(tmp_path, monkeypatch, capsys):
+    # measured before: "scale: 3 takes the table's winds out of range", naming neither --wind-scale nor the key
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "step.csv").write_text("altitude,wind_x,wind_z\n0,0,0\n1500,0,0\n1500.2,20,0\n5000,20,0\n")
+    (tmp_path / "day.toml").write_text('drag_law = "vector"\nwind_table = "step.csv"\nwind_scale = 3.0\n')
+    for argv, named in (
+        (["--wind-table", "step.csv", "--drag-law", "vector", "--wind-scale", "3"], "--wind-scale"),
+        (["--scenario", "day.toml"], "wind_scale in day.toml"),
+    ):
+        assert main(["simulate", *argv]) == 2
+        assert capsys.readouterr().err.startswith(
+            f"paratrooper: error: {named}: 3 takes the table's winds out of range"
+        )

@@ -435,6 +435,13 @@ def _from_flat(d: dict[str, Any]) -> dict[str, Any]:
         wind = UniformWind(x, z)
     if d["wind_scale"] != 1.0 or d["wind_turn"] != 0.0:
         wind = VeeredWind(wind, d["wind_scale"], d["wind_turn"])
+        if d["wind_table"] is not None:
+            try:  # the scaled table held to a table's rules when the jump is made, named as the jump's parameter
+                wind.effective  # noqa: B018
+            except ParameterError as exc:
+                raise exc.renamed(
+                    {"scale": "wind_scale", "turn": "wind_turn"}.get(exc.parameter, exc.parameter)
+                ) from None
     triggers = normalize_triggers({k: d[k] for k in ("deploy_time", "deploy_altitude", "aad_altitude")})
     return {
         "exit": Exit(d["altitude"], d["aircraft_speed"], d["exit_descent_rate"], d["heading"]),
