@@ -1155,3 +1155,51 @@ def test_an_output_typed_as_a_folder_with_a_dot_leaves_the_file_of_that_name(cap
     line = refused(["simulate", "--fidelity", "fast", "--csv", "keep.csv/."], capsys)
     assert line.endswith(": 'keep.csv/.' names a folder: give a file name")
     assert (tmp_path / "keep.csv").read_text() == "kept\n"
+
+
+@pytest.mark.parametrize(
+    ("argv", "option", "typed"),
+    [
+        (
+            ["plan", "--dz-polygon", "zone.geojson/", "--target-at", "45", "7", "--heading", "30"],
+            "--dz-polygon",
+            "zone.geojson/",
+        ),
+        (["simulate", "--atmosphere-table", "atm.csv/"], "--atmosphere-table", "atm.csv/"),
+        (["weather", "w.nc/"], "FILE", "w.nc/"),
+    ],
+    ids=["dz-polygon", "atmosphere-table", "weather-file"],
+)
+def test_an_input_read_before_the_outputs_checks_typed_as_a_folder_is_refused(
+    argv, option, typed, capsys, tmp_path, monkeypatch
+):
+    # measured before: read as the file, and refused for its contents under the name without its slash
+    monkeypatch.chdir(tmp_path)
+    for name in ("zone.geojson", "atm.csv", "w.nc"):
+        (tmp_path / name).write_text("x\n")
+    assert refused(argv, capsys) == f"paratrooper: error: {option}: '{typed}' names a folder, expected a file"
+
+
+@pytest.mark.parametrize(
+    ("text", "key"),
+    [('wind_table = "w.csv/"\nheading = 30.0\n', "wind_table"), ('atmosphere_table = "a.csv/"\n', "atmosphere_table")],
+)
+def test_a_scenarios_file_key_typed_as_a_folder_is_refused(text, key, capsys, tmp_path):
+    # measured before: 'sounding.csv/' in a scenario was read as sounding.csv
+    (tmp_path / "w.csv").write_text("altitude,speed,direction\n0,5,270\n6000,5,270\n")
+    (tmp_path / "a.csv").write_text("x\n")
+    scenario = tmp_path / "day.toml"
+    scenario.write_text('drag_law = "vector"\n' + text)
+    line = refused(["simulate", "--scenario", str(scenario), "--fidelity", "fast"], capsys)
+    assert line.startswith(f"paratrooper: error: {key} in {scenario}: '")
+    assert line.endswith("/' names a folder, expected a file")
+
+
+def test_library_readers_refuse_a_file_typed_as_a_folder(tmp_path):
+    from paratrooper.errors import ParameterError
+    from paratrooper.logs.tracks import read_track
+    from paratrooper.physics.wind import read_wind_table
+
+    for read in (read_track, read_wind_table):
+        with pytest.raises(ParameterError, match=r"names a folder, expected a file$"):
+            read(f"{tmp_path}/x.csv/")

@@ -390,6 +390,9 @@ def _run(argv: list[str] | None) -> int:
                 argv.insert(0, "simulate")
             parser = build_parser(argv[0])  # imports the subcommands, and with them the library
             args = parser.parse_args(argv)
+            from paratrooper.cli.options import check_typed_inputs
+
+            check_typed_inputs(args)
             interrupts.check()  # a stop that an import swallowed
             status = _dispatch(parser, args)
             if entry and status == 0:

@@ -1722,6 +1722,33 @@ def _scenario_blamed(exc: ParameterError, path: Path, typed: set[str]) -> Parame
     return exc
 
 
+#: The options that name an input file (and the weather subcommand's FILE), by their attribute.
+INPUT_OPTIONS = {
+    "scenario": "--scenario",
+    "wind_table": "--wind-table",
+    "atmosphere_table": "--atmosphere-table",
+    "weather": "--weather",
+    "dz_polygon": "--dz-polygon",
+    "groups": "--groups",
+    "file": "FILE",
+}
+
+
+def check_typed_inputs(args: argparse.Namespace) -> None:
+    """Refuse an input file typed as a folder (``day.toml/``), before any is read (:func:`path_option`).
+
+    ``Path`` drops what says so, and some inputs are read before the
+    outputs' checks (a drop zone's polygon, an atmosphere table): they were
+    read as the file, or refused for their contents under the wrong name.
+    """
+    from paratrooper.io.files import check_file_name
+
+    for name, option in INPUT_OPTIONS.items():
+        path = getattr(args, name, None)
+        if isinstance(path, Path) and path in TYPED_AS_FOLDERS:
+            check_file_name(TYPED_AS_FOLDERS[path], option)
+
+
 def input_paths(args: argparse.Namespace) -> dict[str, Path | None]:
     """The input files named by the options, and those the scenario reads (:func:`~paratrooper.scenario.file.scenario_inputs`), by option."""
     inputs: dict[str, Path | None] = {
@@ -1774,13 +1801,10 @@ def check_output_paths(
     ParameterError
         Naming the option, for the first output that cannot be written.
     """
-    from paratrooper.io.files import check_file_name, check_outputs, check_suffix, folder_meant
+    from paratrooper.io.files import check_outputs, check_suffix, folder_meant
 
     named = dict(outputs or {})
     named.update({f"--{name.replace('_', '-')}": path for name, path in paths.items()})
-    for option, path in (inputs or {}).items():
-        if path in TYPED_AS_FOLDERS:  # 'day.toml/' was read as day.toml
-            check_file_name(TYPED_AS_FOLDERS[path], option)
     for option, path in named.items():
         if path in TYPED_AS_FOLDERS:
             raise ParameterError(option, folder_meant(TYPED_AS_FOLDERS[path]))

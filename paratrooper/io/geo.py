@@ -61,7 +61,7 @@ import numpy as np
 
 from paratrooper.angles import compass, signed
 from paratrooper.errors import ParameterError
-from paratrooper.io.files import Target, read_text
+from paratrooper.io.files import Target, check_file_name, read_text
 from paratrooper.validation import (
     check_heading,
     check_kind,
@@ -332,6 +332,7 @@ def read_polygon(path: str | Path, parameter: str = "dz_polygon") -> tuple[GeoPo
         the polygon has holes, or its ring does not close or has fewer than
         3 distinct points.
     """
+    check_file_name(path, parameter)  # 'zone.geojson/' was read as zone.geojson
     path = Path(path)
     where = repr(str(path))
     try:  # a BOM (some Windows editors write one) is dropped, as a scenario's and a table's are

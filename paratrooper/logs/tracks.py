@@ -80,6 +80,7 @@ from paratrooper.angles import compass
 from paratrooper.errors import ParameterError
 from paratrooper.io.files import (
     MAX_INPUT_BYTES,
+    check_file_name,
     check_name,
     decoded,
     file_origin,
@@ -506,6 +507,7 @@ def read_track(
         format. ``"path"`` if `path` is not a str or a path object.
     """
     check_name("path", path, "a file name")  # bytes, None or 1 were pathlib's TypeError, naming nothing
+    check_file_name(path, "log")  # 'J3.CSV/' was read as J3.CSV
     sensor = _sensor_argument(sensor)
     min_satellites, max_h_acc, max_v_acc, max_s_acc = check_quality(min_satellites, max_h_acc, max_v_acc, max_s_acc)
     path = Path(path)

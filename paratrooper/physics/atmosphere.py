@@ -1062,8 +1062,16 @@ def read_atmosphere_table(path: Any) -> TabulatedAtmosphere:
     """
     from pathlib import Path
 
-    from paratrooper.io.files import check_row_width, file_origin, read_text, table_lines, unique_columns
+    from paratrooper.io.files import (
+        check_file_name,
+        check_row_width,
+        file_origin,
+        read_text,
+        table_lines,
+        unique_columns,
+    )
 
+    check_file_name(path, "atmosphere_table")  # 'atm.csv/' was read as atm.csv
     path = Path(path)
     where = repr(str(path))
     lines = table_lines(read_text(path, "atmosphere_table", "utf-8-sig"))

@@ -357,6 +357,12 @@ def scenario_weather(path: str | Path) -> dict[str, Any] | None:
         raise ParameterError(where, f"unknown key {unknown[0]!r}; {known_names(unknown[0], WEATHER_KEYS)}")
     if not isinstance(table.get("file"), str):
         raise ParameterError(where, 'needs file = "FILE" (a NetCDF, GRIB or sounding file)')
+    from paratrooper.io.files import check_file_name
+
+    try:
+        check_file_name(table["file"], where)
+    except ParameterError as exc:
+        raise ParameterError(where, f"file {exc.message}") from None
     when = table.get("time")
     if isinstance(when, dt.datetime):  # TOML's own date-time: with an offset, or local (then UTC)
         from paratrooper.weather.use import iso_time
@@ -380,6 +386,11 @@ def scenario_data(
     """
     raw = read_scenario(path)  # before a Path drops what names a folder ('day.toml/')
     path = Path(path)
+    from paratrooper.io.files import check_file_name
+
+    for key in FILE_KEYS:  # a key's file named as a folder ('sounding.csv/') was read as the file
+        if isinstance(raw.get(key), str):
+            check_file_name(raw[key], key)
     if "groups" not in raw:
         for key in schema.LOAD_KEYS:  # read only with the load's groups: a stick's plan dropped it without a word
             if key in raw:

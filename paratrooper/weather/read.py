@@ -28,7 +28,7 @@ from typing import Any
 import numpy as np
 
 from paratrooper.errors import ParameterError, WeatherError
-from paratrooper.io.files import check_name
+from paratrooper.io.files import check_file_name, check_name
 from paratrooper.physics.atmosphere import ISA_G0, geometric_altitude
 from paratrooper.weather import interpolate as interp
 from paratrooper.weather import units as unit
@@ -115,6 +115,7 @@ def _path(path: Any) -> Path:
     """
     try:
         check_name("path", path, "a file name")
+        check_file_name(path, "weather")  # 'file.nc/' was read as file.nc
     except ParameterError as exc:  # a weather error still, as every refusal of the weather file is
         raise WeatherError(exc.parameter, exc.message) from None
     return Path(path)
