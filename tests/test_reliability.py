@@ -1497,3 +1497,27 @@ def test_the_standard_outputs_path_is_any_name_for_a_scenario_out(subprocess_env
         )  # fmt: skip
     assert proc.returncode == 1, proc.stderr
     assert "no jump" in proc.stderr
+
+
+def test_an_input_fifo_without_a_writer_is_refused_after_a_bounded_wait(tmp_path, monkeypatch):
+    # measured before: its open blocked until the run was killed ("interrupted", 143 on SIGTERM)
+    import paratrooper.io.files as files
+
+    monkeypatch.setattr(files, "FIFO_WAIT", 0.2)
+    fifo = tmp_path / "day.toml"
+    os.mkfifo(fifo)
+    with pytest.raises(ParameterError, match=r"^scenario: '.*day.toml' is a FIFO with no writer \(waited 0.2 s\)$"):
+        read_text(fifo, "scenario")
+
+
+def test_a_scenario_through_a_pipe_is_read_once_and_runs(tmp_path, capsys):
+    # a process substitution (`--scenario <(...)`) is a pipe its writer closes: a second read waited for another
+    fifo = tmp_path / "day.toml"
+    os.mkfifo(fifo)
+    writer = threading.Thread(target=lambda: fifo.write_text('name = "piped"\n'))
+    writer.start()
+    try:
+        assert main(["simulate", "--scenario", str(fifo), "--fidelity", "fast", "--quiet"]) == 0
+    finally:
+        writer.join(timeout=10)
+    assert "jump 'piped'" in capsys.readouterr().out

@@ -63,8 +63,11 @@ def read_text(path: str | Path, parameter: str, encoding: str = "utf-8", limit: 
     check_file_name(path, parameter)
     path = Path(path)
     try:
-        with open(path, "rb") as f:
-            data = f.read(limit + 1)
+        if stat.S_ISFIFO(os.stat(path).st_mode):
+            data = _fifo_read(path, limit + 1, parameter)
+        else:
+            with open(path, "rb") as f:
+                data = f.read(limit + 1)
     except FileNotFoundError:
         raise ParameterError(parameter, f"file {shown(path)} does not exist") from None
     except IsADirectoryError:
@@ -74,6 +77,32 @@ def read_text(path: str | Path, parameter: str, encoding: str = "utf-8", limit: 
     if len(data) > limit:
         raise ParameterError(parameter, f"{shown(path)} is larger than {limit // 2**20} MiB")
     return decoded(data, path, parameter, encoding)
+
+
+def _fifo_read(path: Path, most: int, parameter: str) -> bytes:
+    """At most `most` bytes of the FIFO `path`, once its writer has begun, or a refusal after :data:`FIFO_WAIT`.
+
+    Its open blocked until a writer came: a FIFO nobody wrote held the run
+    until it was killed.
+    """
+    import select
+
+    fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK)
+    try:
+        ready, _, _ = select.select([fd], [], [], FIFO_WAIT)
+        if not ready:
+            raise ParameterError(parameter, f"{shown(path)} is a FIFO with no writer (waited {FIFO_WAIT:g} s)")
+        os.set_blocking(fd, True)
+        chunks, size = [], 0
+        while size < most:
+            chunk = os.read(fd, min(1 << 20, most - size))
+            if not chunk:
+                break
+            chunks.append(chunk)
+            size += len(chunk)
+        return b"".join(chunks)
+    finally:
+        os.close(fd)
 
 
 def decoded(data: bytes, path: str | Path, parameter: str, encoding: str = "utf-8-sig", what: str = "") -> str:

@@ -76,6 +76,7 @@ def read_scenario(path: str | Path, option: str = "scenario") -> dict[str, Any]:
     """
     import copy
     import os
+    import stat
 
     from paratrooper.io.files import check_file_name
 
@@ -84,7 +85,9 @@ def read_scenario(path: str | Path, option: str = "scenario") -> dict[str, Any]:
         st = os.stat(path)
     except (OSError, ValueError):  # the reader names what is wrong
         return _parsed(Path(path), option)
-    key = (os.path.realpath(path), st.st_ino, st.st_size, st.st_mtime_ns)
+    key: tuple[Any, ...] = (os.path.realpath(path), st.st_ino, st.st_size, st.st_mtime_ns)
+    if stat.S_ISFIFO(st.st_mode):  # a pipe (`--scenario <(...)`) is read once: its writer has gone after that
+        key = (os.path.realpath(path), st.st_ino)
     if key not in _PARSED:
         if len(_PARSED) >= 8:
             _PARSED.pop(next(iter(_PARSED)))
