@@ -713,7 +713,9 @@ def test_a_misspelt_key_of_a_load_group_is_met_with_the_closest_names(tmp_path):
     from paratrooper.planning.load import load_from_table
 
     table = {"groups": [{"name": "a", "kind": "belly", "jumpers": 2, "opening_alt": 1000.0}]}
-    with pytest.raises(ParameterError, match=r"group 1: unknown key 'opening_alt'; did you mean opening_altitude"):
+    with pytest.raises(
+        ParameterError, match=r"group 1 \('a'\): unknown key 'opening_alt'; did you mean opening_altitude"
+    ):
         load_from_table(table, "two.toml")
 
 
@@ -744,3 +746,30 @@ def test_a_misspelt_table_of_a_scenario_is_met_with_its_name(tmp_path, capsys, t
     scenario.write_text(text)
     assert main(["dispersion", "--scenario", str(scenario), "--samples", "2"]) == 2
     assert f"is not a jump parameter; did you mean {meant}" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    ("table", "said"),
+    [
+        ('["w.csv"]', "wind_table in {s}: must be a CSV file name (beside the scenario) or a [wind_table] table"),
+        ('""', "wind_table in {s}: must be a file name, got ''"),
+    ],
+    ids=["a list", "empty"],
+)
+def test_a_scenarios_wind_table_of_the_wrong_kind_is_named_not_its_heading(tmp_path, capsys, table, said):
+    # measured before: "heading in s.toml: applies to ..." for the list, and "'<folder>' is a folder" for ""
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(f'heading = 30.0\ndrag_law = "vector"\nwind_table = {table}\n')
+    assert main(["simulate", "--scenario", str(scenario)]) == 2
+    assert capsys.readouterr().err.startswith("paratrooper: error: " + said.format(s=scenario))
+
+
+def test_an_unknown_key_of_a_load_group_names_the_group(tmp_path):
+    # measured before: "group 3: unknown key 'colour'", where every other refusal of a group names it
+    from paratrooper.planning.load import load_from_table
+
+    table = {
+        "groups": [{"name": "tandem", "kind": "tandem", "jumpers": 2, "opening_altitude": 1500.0, "colour": "red"}]
+    }
+    with pytest.raises(ParameterError, match=r"^groups: two.toml: group 1 \('tandem'\): unknown key 'colour'; "):
+        load_from_table(table, "two.toml")

@@ -1521,3 +1521,22 @@ def test_a_scenario_through_a_pipe_is_read_once_and_runs(tmp_path, capsys):
     finally:
         writer.join(timeout=10)
     assert "jump 'piped'" in capsys.readouterr().out
+
+
+def test_the_standard_error_is_refused_as_an_output_where_it_is_the_standard_outputs_file(subprocess_env, tmp_path):
+    # measured before: under 2>&1 `--json /dev/stderr` was taken for '-', the JSON written among the report's lines
+    log = tmp_path / "both.log"
+    with open(log, "w") as both:
+        proc = subprocess.run(
+            [sys.executable, "-m", "paratrooper", "size", "--json", "/dev/stderr"],
+            stdout=both,
+            stderr=subprocess.STDOUT,
+            env=subprocess_env,
+            cwd=tmp_path,
+            timeout=120,
+        )
+    assert proc.returncode == 2
+    assert log.read_text().splitlines() == [
+        "paratrooper: error: --json: cannot be the standard error ('/dev/stderr'), where the progress and messages "
+        "go: give a file"
+    ]

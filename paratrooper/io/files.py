@@ -336,6 +336,10 @@ def _identity(path: Path) -> tuple[str, tuple[int, int] | None]:
     return resolved, (st.st_dev, st.st_ino)
 
 
+#: The names of the standard error (a descriptor's name, as typed).
+STDERR_NAMES = ("/dev/stderr", "/dev/fd/2", "/proc/self/fd/2")
+
+
 def _standard_output() -> tuple[int, int] | None:
     return _identity_of(sys.stdout)
 
@@ -375,7 +379,12 @@ def names_folder(text: str) -> bool:
 
 
 def check_file_name(path: str | Path, parameter: str) -> None:
-    """Refuse an input file named as a folder (:func:`names_folder`), before a ``Path`` drops what says so."""
+    """Refuse an input file named as a folder (:func:`names_folder`), before a ``Path`` drops what says so.
+
+    An empty name is refused too: a scenario's ``wind_table = ""`` was its own folder.
+    """
+    if isinstance(path, str) and not path:
+        raise ParameterError(parameter, "must be a file name, got ''")
     if isinstance(path, str) and names_folder(path):
         raise ParameterError(parameter, f"{shown(path)} names a folder, expected a file")
 
@@ -414,6 +423,12 @@ def _check_one(option: str, given: str | Path, stdout_ok: bool = True) -> Target
         identity = (st.st_dev, st.st_ino)
         # /dev/null takes anything, whoever else writes to it
         if identity != _identity(Path(os.devnull))[1]:
+            if os.path.normpath(text) in STDERR_NAMES and identity == _standard_error():
+                # under 2>&1 the standard error is the standard output's file too: taken for '-', the JSON went
+                # among the progress lines, and was announced as a file
+                raise ParameterError(
+                    option, f"cannot be the standard error ({name}), where the progress and messages go: give a file"
+                )
             if identity == _standard_output():
                 if stdout_ok:  # /dev/stdout, /dev/fd/1: as '-'
                     return Target(option, None, True)

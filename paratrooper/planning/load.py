@@ -492,7 +492,8 @@ def load_from_table(table: dict[str, Any], source: str = "groups") -> Load:
         if bad:
             raise ParameterError(
                 "groups",
-                f"{source}: group {i + 1}: unknown key {bad[0]!r}; {known_names(bad[0], GROUP_KEYS + CANOPY_KEYS)}",
+                f"{source}: group {i + 1}{_named(g)}: unknown key {bad[0]!r}; "
+                f"{known_names(bad[0], GROUP_KEYS + CANOPY_KEYS)}",
             )
         # a static line deploys its canopy at the exit: the one kind with no opening height
         needs = ("name", "kind", "jumpers") + (() if g.get("kind") == "static-line" else ("opening_altitude",))
@@ -524,6 +525,12 @@ def load_from_table(table: dict[str, Any], source: str = "groups") -> Load:
         if exc.parameter not in LOAD_KEYS:
             raise
         raise ParameterError("groups", f"{source}: {exc.parameter}: {exc.message}") from None
+
+
+def _named(group: Mapping[str, Any]) -> str:
+    """A group's name for a message, as :func:`in_group` gives it (`` ('tandem')``), or nothing without one."""
+    name = group.get("name")
+    return f" ({name!r})" if isinstance(name, str) else ""
 
 
 @contextlib.contextmanager

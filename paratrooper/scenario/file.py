@@ -205,9 +205,15 @@ def along_the_track(data: Mapping[str, Any], folder: Path, typed: Collection[str
 
 
 def _unread_wind(data: Mapping[str, Any]) -> bool:
-    """Whether a scenario gives ``wind_x`` or ``wind_z`` as no number, which the jump refuses naming it."""
+    """Whether a scenario gives a wind as what no wind is (``wind_x = "abc"``, ``wind_table = ["w.csv"]``).
+
+    The jump (or the schema) refuses it, naming the key: the heading beside it was blamed instead.
+    """
     from paratrooper.validation import is_real
 
+    table = data.get("wind_table")
+    if table is not None and table is not False and not isinstance(table, (str, dict)):
+        return True
     return any(k in data and data[k] is not False and not is_real(data[k]) for k in ("wind_x", "wind_z"))
 
 
