@@ -268,3 +268,20 @@ def test_a_plan_without_a_monte_carlo_refuses_its_settings(option, value, capsys
     status = main(["plan", "--target-at", "45", "7", "--heading", "30", option, value, "--quiet"])
     assert status == 2
     assert capsys.readouterr().err.startswith(f"paratrooper: error: {option}: is for ")
+
+
+@pytest.mark.parametrize(
+    ("text", "named"),
+    [("altitude = 1500.0\n", "altitude"), ("altitude = 1500.0\ndeploy_time = 100.0\n", "deploy_time")],
+)
+def test_a_scenarios_jump_that_lands_unopened_is_named_by_the_scenarios_key(tmp_path, capsys, text, named):
+    # measured before: "--altitude: the canopy did not open before landing", the exit the scenario's, not typed
+    from paratrooper.cli.main import main
+
+    scenario = tmp_path / "low.toml"
+    scenario.write_text('drag_law = "vector"\nwind_x = 3.0\n' + text)
+    argv = ["plan", "--scenario", str(scenario), "--heading", "0", "--target-at", "45", "7", "--fidelity", "fast"]
+    assert main([*argv, "--quiet"]) == 2
+    assert capsys.readouterr().err.startswith(
+        f"paratrooper: error: {named} in {scenario}: the canopy did not open before landing"
+    )

@@ -505,8 +505,16 @@ def _planning_blamed(exc: ParameterError, args: argparse.Namespace) -> Parameter
             if text.split("=", 1)[0].strip().replace("-", "_") == drawn.group(1):
                 return exc.renamed(f"--vary {text}")
     if exc.parameter in ("deploy_time", "deploy_altitude", "aad_altitude") and typed.get(exc.parameter) is None:
-        # the default trigger (the report's 60-s pull) under a typed exit or ground: the exit's to mend
+        from paratrooper.scenario.file import read_scenario
+
+        scenario = {} if args.scenario is None else read_scenario(args.scenario)
+        if exc.parameter in scenario:  # the scenario's own trigger
+            return exc.renamed(f"{exc.parameter} in {args.scenario}")
+        # the default trigger (the report's 60-s pull) under a typed exit or ground: the exit's to mend, named where
+        # it was given (the scenario's exit was blamed on --altitude, which nobody typed)
         exc = exc.renamed("altitude")
+        if typed.get("altitude") is None and "altitude" in scenario:
+            return exc.renamed(f"altitude in {args.scenario}")
     if exc.parameter == "altitude" and args.exit_height is not None:
         return exc.renamed("--exit-height")
     if exc.parameter == "target":  # the release point found from the target (past the pole)
