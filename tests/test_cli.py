@@ -63,6 +63,8 @@ BAD = [
     # an abbreviation is no option: one that works today is ambiguous tomorrow
     (["--alt", "3000"], "--alt is not an option: options are taken by their whole names, such as --altitude"),
     (["--mass=90", "--deploy-t", "30"], "--deploy-t is not an option: options are taken by their whole names"),
+    # measured before: "-- is not an option: options are taken by their whole names", -- taken for an abbreviation
+    (["--", "--mass", "3"], "(-- ends the options: the words after it are not read as options"),
     (["--scenario", "missing.toml"], "scenario: file 'missing.toml' does not exist"),
     (["--scenario", "broken.toml"], "scenario: 'broken.toml' is not valid TOML"),
     (["--scenario", "unknown.toml"], "colour in unknown.toml: is not a jump parameter"),

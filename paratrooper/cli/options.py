@@ -298,6 +298,8 @@ def _whole_names(parser: argparse.ArgumentParser, unknown: list[str], words: lis
                 parsers.extend([action.choices[typed]] if typed is not None else action.choices.values())
     for word in unknown:
         typed = word.split("=", 1)[0]
+        if typed == "--":  # the end of the options: every option of a name begins with it, and none was meant
+            return " (-- ends the options: the words after it are not read as options, and no subcommand takes them)"
         if typed.startswith("--"):
             whole = sorted(n for n in actions if n.startswith(typed) and n != typed)
             if whole:
