@@ -466,3 +466,11 @@ def test_a_ring_with_vertices_on_the_meridian_writes_them_on_its_side(lon, side)
     rings = cut_ring_at_antimeridian([0.0, 0.0, 10.0, 10.0], lon)
     assert len(rings) == 1
     assert sorted({x for x, _ in rings[0]}) == sorted({lon[0], side})
+
+
+def test_a_line_of_one_position_is_written_as_its_point():
+    # measured before: a LineString of one position, which RFC 7946 (section 3.1.4) does not allow
+    from paratrooper.io.geo import feature, to_geojson
+
+    geometry = to_geojson([feature("path", "LineString", [45.0], [7.0], "x")])["features"][0]["geometry"]
+    assert geometry == {"type": "Point", "coordinates": [7.0, 45.0]}

@@ -668,15 +668,21 @@ def cut_geometry(f: MapFeature) -> tuple[str, Any]:
     if f.geometry == "Point":
         return "Point", f.positions()[0]
     if f.geometry == "LineString":
-        pieces = cut_at_antimeridian(f.lat, f.lon)
-        return ("LineString", pieces[0]) if len(pieces) == 1 else ("MultiLineString", pieces)
+        return _line(f)
     rings = [] if _no_area(f.lat, f.lon) else [r for r in cut_ring_at_antimeridian(f.lat, f.lon) if _twice_area(r)]
     if not rings:
         # a ring of no area (the ellipse of landings that spread along one line) bounds nothing: its line, not lost
-        pieces = cut_at_antimeridian(f.lat, f.lon)
-        return ("LineString", pieces[0]) if len(pieces) == 1 else ("MultiLineString", pieces)
+        return _line(f)
     rings = [_counterclockwise(ring) for ring in rings]
     return ("Polygon", [rings[0]]) if len(rings) == 1 else ("MultiPolygon", [[ring] for ring in rings])
+
+
+def _line(f: MapFeature) -> tuple[str, Any]:
+    """A line's geometry cut at 180°; a line of one position is its point (RFC 7946 asks two or more of a line)."""
+    pieces = [piece for piece in cut_at_antimeridian(f.lat, f.lon) if len(piece) >= 2]
+    if not pieces:
+        return "Point", f.positions()[0]
+    return ("LineString", pieces[0]) if len(pieces) == 1 else ("MultiLineString", pieces)
 
 
 def _no_area(lat: Sequence[float], lon: Sequence[float]) -> bool:
