@@ -763,7 +763,7 @@ def test_velocities_of_0_in_every_row_are_read_as_not_logged(tmp_path, columns):
     assert_allclose(zeroed.vel_north, without.vel_north, rtol=0, atol=0)
     assert zeroed.derived == without.derived
     named = ", ".join(("velN", "velE", "velD")[k - 4] for k in columns)
-    assert f"{named} 0 in every row: read as not logged" in [note.message for note in zeroed.notes]
+    assert f"{named} 0 or blank in every row: read as not logged" in [note.message for note in zeroed.notes]
     assert find_phases(zeroed) == find_phases(without)  # a jump, as without the columns (not "no jump")
 
 

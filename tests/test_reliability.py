@@ -1540,3 +1540,40 @@ def test_the_standard_error_is_refused_as_an_output_where_it_is_the_standard_out
         "paratrooper: error: --json: cannot be the standard error ('/dev/stderr'), where the progress and messages "
         "go: give a file"
     ]
+
+
+def test_a_weather_file_that_is_no_regular_file_is_refused(tmp_path):
+    # measured before: a FIFO with no writer hung `weather` and `simulate --weather`, and a pipe ended in
+    # "internal error: UnsupportedOperation: File or stream is not seekable"
+    from paratrooper.errors import WeatherError
+    from paratrooper.weather import describe
+
+    fifo = tmp_path / "w.nc"
+    os.mkfifo(fifo)
+    with pytest.raises(WeatherError, match=r"is not a regular file \(a FIFO, a pipe or a device\)"):
+        describe(fifo)
+
+
+def test_an_empty_drag_trace_of_an_opening_at_the_exit_holds_its_peak():
+    # measured before: opening_only with a deploy at t = 0 gave the peak and an empty drag_trace
+    result = simulate(Jump.from_dict({"deploy_time": 0.0}), opening_only=True)
+    t, force = result.drag_trace
+    assert t.tolist() == [result.opening.t_peak]
+    assert force.tolist() == [result.opening.peak_force]
+
+
+@pytest.mark.parametrize("spelled", ["//dev/stderr", "link"])
+def test_the_standard_error_is_refused_by_any_name_under_2_and_1(subprocess_env, tmp_path, spelled):
+    # measured before: //dev/stderr and a symlink to /dev/stderr were taken for '-', the JSON among the report
+    name = spelled
+    if spelled == "link":
+        (tmp_path / "err").symlink_to("/dev/stderr")
+        name = str(tmp_path / "err")
+    log = tmp_path / "both.log"
+    with open(log, "w") as both:
+        proc = subprocess.run(
+            [sys.executable, "-m", "paratrooper", "size", "--json", name],
+            stdout=both, stderr=subprocess.STDOUT, env=subprocess_env, cwd=tmp_path, timeout=120,
+        )  # fmt: skip
+    assert proc.returncode == 2
+    assert log.read_text().startswith("paratrooper: error: --json: cannot be the standard error")

@@ -246,3 +246,37 @@ def test_a_heading_given_to_load_jump_is_a_typed_heading(tmp_path):
         with pytest.raises(ParameterError, match=r"^heading: would turn the jump's winds|^heading: would turn the sc"):
             refused()
     assert load_jump(written).with_(heading=200.0, wind_x=3.0).exit.heading == 200.0  # new winds, on the new track
+
+
+def test_a_new_heading_over_a_jumps_winds_must_come_with_all_new_winds(tmp_path):
+    # measured before: with_(heading=200, wind_x=0) kept wind_z across 30° as across 200°, and with_(heading=None)
+    # kept the winds without their track, and plan_drop then flew them on any heading
+    from paratrooper import ParameterError
+    from paratrooper.scenario.file import load_jump
+
+    day = tmp_path / "a.toml"
+    day.write_text('wind_x = 5.0\nwind_z = 2.0\nheading = 30.0\ndeploy_altitude = 1000.0\ndrag_law = "vector"\n')
+    jump = load_jump(day)
+    with pytest.raises(ParameterError, match=r"^heading: would turn the jump's winds"):
+        jump.with_(heading=200.0, wind_x=0.0)
+    with pytest.raises(ParameterError, match=r"^heading: would leave the jump's winds \(wind_x, wind_z\)"):
+        jump.with_(heading=None)
+    assert jump.with_(heading=200.0, wind_x=1.0, wind_z=0.0).exit.heading == 200.0
+    for bad in ("abc", True, math.nan):
+        with pytest.raises(ParameterError, match=r"^heading: must be a finite number >= 0 and <= 360"):
+            load_jump(day, heading=bad)
+
+
+@pytest.mark.parametrize("typed", ["nan", "-5"])
+def test_a_typed_heading_is_held_to_its_range_before_the_scenarios_frame(tmp_path, capsys, typed):
+    # measured before: "--heading: would turn the scenario's winds" for NaN, where plan said the range
+    path = scenario(tmp_path, "heading = 30.0\n" + COMMON + "wind_x = 5.0\n")
+    assert main(["simulate", "--scenario", path, "--heading", typed, "--fidelity", "fast"]) == 2
+    assert capsys.readouterr().err.startswith("paratrooper: error: --heading: must be a finite number >= 0 and <= 360")
+
+
+def test_a_scenarios_bad_heading_is_named_by_the_file_under_a_typed_heading(tmp_path, capsys):
+    # measured before: "--heading: must be ..., got 400.0", the 200 typed blamed for the file's 400
+    path = scenario(tmp_path, "heading = 400.0\n" + COMMON + "wind_x = 5.0\n")
+    assert main(["simulate", "--scenario", path, "--heading", "200", "--fidelity", "fast"]) == 2
+    assert capsys.readouterr().err.startswith(f"paratrooper: error: heading in {path}: must be a finite number")

@@ -1749,6 +1749,11 @@ def check_typed_inputs(args: argparse.Namespace) -> None:
         path = getattr(args, name, None)
         if isinstance(path, Path) and path in TYPED_AS_FOLDERS:
             check_file_name(TYPED_AS_FOLDERS[path], option)
+    logs = getattr(args, "log", None)
+    for path in logs if isinstance(logs, list) else [logs]:
+        # a LOG may be a folder of logs; a file typed as one ('J3.CSV/') was read as the file
+        if isinstance(path, Path) and path in TYPED_AS_FOLDERS and path.is_file():
+            check_file_name(TYPED_AS_FOLDERS[path], "LOG")
 
 
 def input_paths(args: argparse.Namespace) -> dict[str, Path | None]:

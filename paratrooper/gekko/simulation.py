@@ -1584,6 +1584,8 @@ def _trace(run: _Run, deployed: float) -> tuple[np.ndarray, np.ndarray]:
     i = int(np.searchsorted(t, at))
     if i < t.size and t[i] == at:
         force[i] = max(force[i], peak)
+    elif t.size == 0 and peak > 0.0:  # an opening_only run from a deploy at the exit solved no point after it
+        t, force = np.array([at]), np.array([peak])
     return t, force
 
 

@@ -336,10 +336,6 @@ def _identity(path: Path) -> tuple[str, tuple[int, int] | None]:
     return resolved, (st.st_dev, st.st_ino)
 
 
-#: The names of the standard error (a descriptor's name, as typed).
-STDERR_NAMES = ("/dev/stderr", "/dev/fd/2", "/proc/self/fd/2")
-
-
 def _standard_output() -> tuple[int, int] | None:
     return _identity_of(sys.stdout)
 
@@ -423,9 +419,11 @@ def _check_one(option: str, given: str | Path, stdout_ok: bool = True) -> Target
         identity = (st.st_dev, st.st_ino)
         # /dev/null takes anything, whoever else writes to it
         if identity != _identity(Path(os.devnull))[1]:
-            if os.path.normpath(text) in STDERR_NAMES and identity == _standard_error():
-                # under 2>&1 the standard error is the standard output's file too: taken for '-', the JSON went
-                # among the progress lines, and was announced as a file
+            shared_terminal = stat.S_ISCHR(st.st_mode) and identity == _standard_output()
+            if identity == _standard_error() and not shared_terminal:
+                # the standard error's file by any name (/dev/stderr, //dev/stderr, a link to it, the file 2>&1
+                # writes to): under 2>&1 it is the standard output's too, and taken for '-' the JSON went among
+                # the progress lines (a terminal both write to is the standard output's, as '-')
                 raise ParameterError(
                     option, f"cannot be the standard error ({name}), where the progress and messages go: give a file"
                 )
@@ -435,11 +433,6 @@ def _check_one(option: str, given: str | Path, stdout_ok: bool = True) -> Target
                 # written by its name, it was interleaved with the report printed there (guide --json /dev/stdout)
                 raise ParameterError(
                     option, f"cannot be the standard output ({name}), where the report goes: give a file"
-                )
-            if identity == _standard_error():
-                # the progress and the messages go there: a JSON began with a progress line
-                raise ParameterError(
-                    option, f"cannot be the standard error ({name}), where the progress and messages go: give a file"
                 )
         stream = stat.S_ISCHR(st.st_mode) or stat.S_ISFIFO(st.st_mode) or stat.S_ISSOCK(st.st_mode)
         if stream or (stat.S_ISREG(st.st_mode) and _open_descriptor(text, path)):

@@ -1399,7 +1399,7 @@ def _blank_note(
     if unlogged:
         said.append(f"{', '.join(unlogged)} blank in every row: read as not logged")
     if zeroed:
-        said.append(f"{', '.join(zeroed)} 0 in every row: read as not logged")
+        said.append(f"{', '.join(zeroed)} 0 or blank in every row: read as not logged")
     for key in _UNSTATED:
         if key in blank and header[index[key]].strip() not in unlogged:
             at = int(blank[key][keep].sum())

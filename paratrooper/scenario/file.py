@@ -280,7 +280,8 @@ def resolve_wind_table(
     if along and heading is not None:
         from paratrooper.angles import check_frame
 
-        check_frame(heading, own, "the scenario's winds")
+        # the typed track's own range first: NaN was "would turn the scenario's winds"
+        check_frame(check_heading("heading", heading), own, "the scenario's winds")
     if isinstance(table, str):
         frame = on_map or along  # a component table along the scenario's own heading
         data["wind_table"] = read_wind_table(folder / table, own if heading is None else heading, on_map=frame)
@@ -395,6 +396,10 @@ def scenario_data(
     """
     raw = read_scenario(path)  # before a Path drops what names a folder ('day.toml/')
     path = Path(path)
+    if raw.get("heading") is not None:  # the file's own, named so: under a typed --heading, 400 was blamed on it
+        from paratrooper.validation import check_heading
+
+        check_heading(f"heading in {path}", raw["heading"])
     from paratrooper.io.files import check_file_name
 
     for key in FILE_KEYS:  # a key's file named as a folder ('sounding.csv/') was read as the file
@@ -454,6 +459,10 @@ def load_jump(path: str | Path, **overrides: Any) -> Jump:
     # a heading given is a typed --heading: a speed,direction table is turned onto it, and winds along the file's
     # own heading are not turned with it (check_frame); laid over the jump, it left the file's frame to its winds
     heading = overrides.pop("heading", None)
+    if heading is not None:  # "abc" met a subtraction inside, a TypeError
+        from paratrooper.validation import check_heading
+
+        heading = check_heading("heading", heading)
     jump = Jump.from_dict(apply_layer(scenario_data(path, heading), overrides))
     return dataclasses.replace(jump, origin=file_origin(path))
 

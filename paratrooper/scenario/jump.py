@@ -572,11 +572,22 @@ def _keep_frame(lower: dict[str, Any], flat: dict[str, Any]) -> None:
     jump was on track 200 while its winds stayed along the file's 30°, and a
     plan flew them 170° off (:func:`paratrooper.angles.check_frame`).
     """
-    new, own = flat.get("heading"), lower["heading"]
-    if new is None or own is None or any(flat.get(k) is not None for k in ("wind_x", "wind_z", "wind_table")):
+    if "heading" not in flat or lower["heading"] is None:
         return
-    windy = lower["wind_table"] is not None or bool(lower["wind_x"]) or bool(lower["wind_z"])
-    if windy and is_real(new):
+    new, own = flat["heading"], lower["heading"]
+    # what of the old winds stays: a table, or a component not given anew (wind_x alone left wind_z on the old track)
+    kept = [k for k in ("wind_x", "wind_z") if flat.get(k) is None and flat.get("wind_table") is None and lower[k]] + (
+        ["wind_table"] if lower["wind_table"] is not None and not {"wind_table", "wind_x", "wind_z"} & set(flat) else []
+    )
+    if not kept:
+        return
+    if new is None:  # heading=None kept the winds and dropped their track: any plan then turned them
+        raise ParameterError(
+            "heading",
+            f"would leave the jump's winds ({', '.join(kept)}), along and across its heading {own:g}°, without their "
+            "track: give new winds with it, or keep the heading",
+        )
+    if is_real(new):
         from paratrooper.angles import check_frame
 
         check_frame(float(new), own, "the jump's winds")

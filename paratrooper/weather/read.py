@@ -118,6 +118,20 @@ def _path(path: Any) -> Path:
         check_file_name(path, "weather")  # 'file.nc/' was read as file.nc
     except ParameterError as exc:  # a weather error still, as every refusal of the weather file is
         raise WeatherError(exc.parameter, exc.message) from None
+    import os
+    import stat
+
+    try:
+        mode = os.stat(path).st_mode
+    except (OSError, ValueError):  # missing or unreadable: the reader names it
+        return Path(path)
+    if not (stat.S_ISREG(mode) or stat.S_ISDIR(mode)):
+        # a FIFO with no writer hung the run, and a pipe ended in "not seekable": the readers seek in the file
+        raise WeatherError(
+            "weather",
+            f"{interp.file_name(Path(path))} is not a regular file (a FIFO, a pipe or a device): NetCDF and GRIB "
+            "files are read by seeking in them; give the file itself",
+        )
     return Path(path)
 
 
