@@ -1506,7 +1506,7 @@ def test_an_input_fifo_without_a_writer_is_refused_after_a_bounded_wait(tmp_path
     monkeypatch.setattr(files, "FIFO_WAIT", 0.2)
     fifo = tmp_path / "day.toml"
     os.mkfifo(fifo)
-    with pytest.raises(ParameterError, match=r"^scenario: '.*day.toml' is a FIFO with no writer \(waited 0.2 s\)$"):
+    with pytest.raises(ParameterError, match=r"^scenario: '.*day.toml' is a FIFO nothing was written to in 0.2 s$"):
         read_text(fifo, "scenario")
 
 
@@ -1577,3 +1577,34 @@ def test_the_standard_error_is_refused_by_any_name_under_2_and_1(subprocess_env,
         )  # fmt: skip
     assert proc.returncode == 2
     assert log.read_text().startswith("paratrooper: error: --json: cannot be the standard error")
+
+
+def test_a_named_fifo_read_again_by_load_jump_gives_its_next_writers_jump(tmp_path):
+    # measured before: the second load_jump of a named FIFO returned the first writer's altitude (3000) again
+    from paratrooper.scenario.file import load_jump
+
+    fifo = tmp_path / "day.toml"
+    os.mkfifo(fifo)
+    for altitude in (3000.0, 2000.0):
+        writer = threading.Thread(target=lambda a=altitude: fifo.write_text(f"altitude = {a}\n"))
+        writer.start()
+        try:
+            assert load_jump(fifo).exit.altitude == altitude
+        finally:
+            writer.join(timeout=10)
+
+
+@pytest.mark.slow
+def test_a_slow_writer_of_a_pipe_is_waited_for(subprocess_env, tmp_path):
+    # measured before: a pipe whose writer took 12 s was "a FIFO with no writer (waited 10 s)"
+    script = "import sys, time; time.sleep(11); sys.stdout.write('name = \"slow\"\\n')"
+    writer = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE)
+    try:
+        proc = subprocess.run(
+            [sys.executable, "-m", "paratrooper", "simulate", "--scenario", "/dev/stdin", "--fidelity", "fast"],
+            stdin=writer.stdout, capture_output=True, text=True, env=subprocess_env, cwd=tmp_path, timeout=120,
+        )  # fmt: skip
+    finally:
+        writer.wait(timeout=30)
+    assert proc.returncode == 0, proc.stderr
+    assert "jump 'slow'" in proc.stdout

@@ -385,6 +385,9 @@ def _run(argv: list[str] | None) -> int:
             _check_streams()
             _check_current_folder()
             TYPED_AS_FOLDERS.clear()  # this command line's own, not an earlier main()'s
+            from paratrooper.scenario.file import forget_pipes
+
+            forget_pipes()  # a FIFO's scenario is this command line's read of it
             argv = list(sys.argv[1:] if argv is None else argv)
             if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help", "--version")):
                 argv.insert(0, "simulate")

@@ -79,19 +79,27 @@ def read_text(path: str | Path, parameter: str, encoding: str = "utf-8", limit: 
     return decoded(data, path, parameter, encoding)
 
 
-def _fifo_read(path: Path, most: int, parameter: str) -> bytes:
-    """At most `most` bytes of the FIFO `path`, once its writer has begun, or a refusal after :data:`FIFO_WAIT`.
+def is_pipe(path: str | Path) -> bool:
+    """Whether `path` names an anonymous pipe (a descriptor's ``pipe:[inode]``), not a named FIFO of a folder."""
+    return os.path.basename(os.path.realpath(path)).startswith("pipe:[")
 
-    Its open blocked until a writer came: a FIFO nobody wrote held the run
-    until it was killed.
+
+def _fifo_read(path: Path, most: int, parameter: str) -> bytes:
+    """At most `most` bytes of the FIFO `path`: a pipe's, or a named FIFO's once written to within :data:`FIFO_WAIT`.
+
+    A named FIFO's open blocked until a writer came: one nobody wrote held
+    the run until it was killed. A pipe (``<(...)``, ``/dev/stdin`` of
+    ``a | b``) has its writer, or has ended: it is read as it comes, however
+    slowly.
     """
     import select
 
     fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK)
     try:
-        ready, _, _ = select.select([fd], [], [], FIFO_WAIT)
-        if not ready:
-            raise ParameterError(parameter, f"{shown(path)} is a FIFO with no writer (waited {FIFO_WAIT:g} s)")
+        if not is_pipe(path):
+            ready, _, _ = select.select([fd], [], [], FIFO_WAIT)
+            if not ready:
+                raise ParameterError(parameter, f"{shown(path)} is a FIFO nothing was written to in {FIFO_WAIT:g} s")
         os.set_blocking(fd, True)
         chunks, size = [], 0
         while size < most:

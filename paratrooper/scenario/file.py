@@ -86,7 +86,9 @@ def read_scenario(path: str | Path, option: str = "scenario") -> dict[str, Any]:
     except (OSError, ValueError):  # the reader names what is wrong
         return _parsed(Path(path), option)
     key: tuple[Any, ...] = (os.path.realpath(path), st.st_ino, st.st_size, st.st_mtime_ns)
-    if stat.S_ISFIFO(st.st_mode):  # a pipe (`--scenario <(...)`) is read once: its writer has gone after that
+    if stat.S_ISFIFO(st.st_mode):
+        # a pipe or a FIFO is read once for all the reads of one jump: its writer has gone after the first
+        # (load_jump forgets it, so that a FIFO read again gives what is written to it then)
         key = (os.path.realpath(path), st.st_ino)
     if key not in _PARSED:
         if len(_PARSED) >= 8:
@@ -97,6 +99,15 @@ def read_scenario(path: str | Path, option: str = "scenario") -> dict[str, Any]:
 
 #: The scenarios parsed, by file and its state (:func:`read_scenario`): a few files a run.
 _PARSED: dict[tuple[Any, ...], dict[str, Any]] = {}
+
+
+def forget_pipes() -> None:
+    """Forget the scenarios read from pipes and FIFOs (keyed without a size or time): the next read is the next writer's.
+
+    A named FIFO polled by :func:`load_jump` gave its first writer's jump again.
+    """
+    for key in [k for k in _PARSED if len(k) == 2]:
+        del _PARSED[key]
 
 
 def _parsed(path: Path, option: str) -> dict[str, Any]:
@@ -463,7 +474,10 @@ def load_jump(path: str | Path, **overrides: Any) -> Jump:
         from paratrooper.validation import check_heading
 
         heading = check_heading("heading", heading)
-    jump = Jump.from_dict(apply_layer(scenario_data(path, heading), overrides))
+    try:
+        jump = Jump.from_dict(apply_layer(scenario_data(path, heading), overrides))
+    finally:
+        forget_pipes()
     return dataclasses.replace(jump, origin=file_origin(path))
 
 
