@@ -307,8 +307,8 @@ def test_guide_refuses_a_ground_far_below_the_soundings_lowest_level(tmp_path, c
     where = ["--open-at", "46.8", "6.9", "--heading", "90", "--target", "50", "50", "--open-altitude", "300"]
     err = bad(tmp_path, capsys, ["guide", *where, "--weather", SOUNDING, "--time", "2020-02-22T12:00Z"])
     assert err.strip() == (
-        f"paratrooper: error: --weather: the ground at 0 m is 491 m below the lowest level of the profile of "
-        f"{str(SOUNDING)!r} (491 m): the wind is held at the lowest level's at most 250 m below it, farther down it is "
+        f"paratrooper: error: --weather: the ground at 0.0 m is 491.0 m below the lowest level of the profile of "
+        f"{str(SOUNDING)!r} (491.0 m): the wind is held at the lowest level's at most 250 m below it, farther down it is "
         "not known; give the ground's elevation (--ground-elevation)"
     )
 
@@ -316,7 +316,7 @@ def test_guide_refuses_a_ground_far_below_the_soundings_lowest_level(tmp_path, c
 def test_simulate_refuses_a_ground_far_below_the_soundings_lowest_level(tmp_path, capsys):
     args = ["simulate", *JUMP, "--exit", "46.81", "6.94", "--altitude", "3000", "--ground-elevation", "240"]
     err = bad(tmp_path, capsys, [*args, "--weather", SOUNDING, "--time", "2020-02-22T12:00Z"])
-    assert "--weather: the ground at 240 m is 251 m below the lowest level of the profile" in err
+    assert "--weather: the ground at 240.0 m is 251.0 m below the lowest level of the profile" in err
 
 
 @pytest.mark.slow
@@ -501,3 +501,16 @@ def test_a_sweep_refused_at_a_time_is_the_runs_one_line(tmp_path, capsys, ensemb
     assert code == 2
     assert text == ""
     assert err == "paratrooper: error: weather: refused at the second time\n"
+
+
+def test_a_sweeps_ground_is_checked_at_every_time_before_any_is_planned(tmp_path, capsys):
+    # measured before: 5 of 8 times planned, 38.7 s of solving, then the ground below the lowest level of the sixth
+    # refused without its time (250.2 m printed "250 m below ..., at most 250 m")
+    argv = [
+        "plan", "--target-at", "46.5", "8.75", "--heading", "30", "--scenario", str(DATA.parent.parent / "examples" / "windy.toml"),
+        "--weather", str(DATA / "era5-bella-lui-excerpt.nc"), "--altitude", "4000",
+        "--times", "2020-02-22T11:00Z", "2020-02-22T12:00Z", "--fidelity", "fast",
+    ]  # fmt: skip
+    err = bad(tmp_path, capsys, argv)
+    assert "sweep:" not in err
+    assert err.startswith("paratrooper: error: --weather: at 2020-02-22T12:00:00Z: the ground at 0.0 m is 250.")

@@ -611,6 +611,14 @@ def _run_sweep(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[s
     inputs.pop("progress", None)
     with weather_errors(args):
         source = weather.open()  # once for every time: a GRIB file's headers are read when it is opened
+    # every time's jump made before any is planned: a ground below the lowest level at the sixth time was refused
+    # after five were solved
+    built: dict[str, tuple[Any, Any]] = {}
+    for time in times:
+        try:
+            built[time] = jump_at(time)
+        except ParameterError as exc:
+            raise ParameterError(exc.parameter, f"at {time}: {exc.message}") from None
 
     def planned(i: int, plan: Any) -> None:
         if not args.quiet:
@@ -633,7 +641,7 @@ def _run_sweep(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[s
 
             sweep = plan_sweep(
                 times,
-                jump_at,
+                built.__getitem__,
                 inputs.pop("target"),
                 inputs.pop("heading"),
                 planned=planned,

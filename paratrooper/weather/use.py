@@ -110,8 +110,9 @@ def check_ground(profile: Profile, ground: float) -> None:
     if ground < lowest - MAX_HELD_BELOW:
         raise ParameterError(
             "weather",
-            f"the ground at {ground:.0f} m is {lowest - ground:.0f} m below the lowest level of the profile of "
-            f"{_named(profile)} ({lowest:.0f} m): the wind is held at the lowest level's at most "
+            # to the decimetre: 250.2 m below was "250 m below ..., at most 250 m"
+            f"the ground at {ground:.1f} m is {lowest - ground:.1f} m below the lowest level of the profile of "
+            f"{_named(profile)} ({lowest:.1f} m): the wind is held at the lowest level's at most "
             f"{MAX_HELD_BELOW:g} m below it, farther down it is not known; give the ground's elevation "
             "(--ground-elevation)",
         )
