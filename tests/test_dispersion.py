@@ -5,6 +5,7 @@ import dataclasses
 import json
 import math
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -753,3 +754,15 @@ def test_the_footprints_warnings_point_to_a_csv_only_where_one_is_written(csv, w
     text = footprint_table({"samples": 4, "counts": counts}, csv=csv)
     assert f"(not in the footprint; their impacts are {where})" in text
     assert f"(not in the footprint; status 'hard landing' {where})" in text
+
+
+def test_the_ellipses_axis_is_said_as_every_direction_from_the_track_is(capsys):
+    # measured before: "major axis -51.3 deg right of track", where simulate says "at 51.3 deg left of track"
+    from paratrooper.cli.main import main
+
+    argv = ["dispersion", "--drag-law", "vector", "--vary", "wind-x=normal:2:1", "--vary", "wind-z=normal:0:2"]
+    assert main([*argv, "--samples", "12", "--seed", "1", "--fidelity", "fast", "--quiet"]) == 0
+    axes = [line for line in capsys.readouterr().out.splitlines() if "sigma ellipse" in line]
+    assert len(axes) == 3
+    for line in axes:
+        assert re.search(r"major axis (along the track|at \d+\.\d deg (left|right) of track)$", line), line

@@ -120,7 +120,9 @@ def test_below_the_lowest_level_the_wind_is_held_down_to_the_ground():
 
 def test_a_ground_more_than_the_margin_below_the_lowest_level_is_refused_naming_both():
     # the lowest level at 80 m: a ground at -171 m would fly 251 m of a wind no level gives
-    with pytest.raises(ParameterError, match="^weather: the ground at -171.0 m is 251.0 m below the lowest level") as info:
+    with pytest.raises(
+        ParameterError, match="^weather: the ground at -171.0 m is 251.0 m below the lowest level"
+    ) as info:
         weather_jump(base_jump(ground=-171.0), make_profile(), HEADING)
     assert "give the ground's elevation (--ground-elevation)" in info.value.message
 

@@ -13,6 +13,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from paratrooper.angles import side_of_track
 from paratrooper.cli.geo import add_target_at
 from paratrooper.cli.options import (
     EXIT_INTERRUPTED,
@@ -355,7 +356,8 @@ def footprint_table(stats: dict[str, Any], csv: bool = True) -> str:
     for e in land["ellipses"]:
         lines.append(
             f"{e['sigma']:.0f}-sigma ellipse: semi-axes {e['semi_major']:.1f} m x {e['semi_minor']:.1f} m, "
-            f"major axis {e['angle']:.1f} deg right of track"
+            # the one wording of a direction from the track (-51.3 was "-51.3 deg right of track")
+            f"major axis {side_of_track(e['angle'])}"
         )
     lines.append(f"CEP50 {land['cep50']:.1f} m, CEP95 {land['cep95']:.1f} m (about the mean point)")
     for key, label, unit in (
