@@ -1166,16 +1166,17 @@ def test_an_output_typed_as_a_folder_with_a_dot_leaves_the_file_of_that_name(cap
             "zone.geojson/",
         ),
         (["simulate", "--atmosphere-table", "atm.csv/"], "--atmosphere-table", "atm.csv/"),
-        (["weather", "w.nc/"], "FILE", "w.nc/"),
+        (["weather", "w.nc/"], "weather", "w.nc/"),
+        (["track", "J3.CSV/"], "log", "J3.CSV/"),
     ],
-    ids=["dz-polygon", "atmosphere-table", "weather-file"],
+    ids=["dz-polygon", "atmosphere-table", "weather-file", "track-log"],
 )
 def test_an_input_read_before_the_outputs_checks_typed_as_a_folder_is_refused(
     argv, option, typed, capsys, tmp_path, monkeypatch
 ):
     # measured before: read as the file, and refused for its contents under the name without its slash
     monkeypatch.chdir(tmp_path)
-    for name in ("zone.geojson", "atm.csv", "w.nc"):
+    for name in ("zone.geojson", "atm.csv", "w.nc", "J3.CSV"):
         (tmp_path / name).write_text("x\n")
     assert refused(argv, capsys) == f"paratrooper: error: {option}: '{typed}' names a folder, expected a file"
 

@@ -1732,7 +1732,7 @@ INPUT_OPTIONS = {
     "weather": "--weather",
     "dz_polygon": "--dz-polygon",
     "groups": "--groups",
-    "file": "FILE",
+    "file": "weather",  # the weather subcommand's FILE, named as its reader's every refusal names it
 }
 
 
@@ -1753,7 +1753,7 @@ def check_typed_inputs(args: argparse.Namespace) -> None:
     for path in logs if isinstance(logs, list) else [logs]:
         # a LOG may be a folder of logs; a file typed as one ('J3.CSV/') was read as the file
         if isinstance(path, Path) and path in TYPED_AS_FOLDERS and path.is_file():
-            check_file_name(TYPED_AS_FOLDERS[path], "LOG")
+            check_file_name(TYPED_AS_FOLDERS[path], "log")  # as the reader's every refusal of a log names it
 
 
 def input_paths(args: argparse.Namespace) -> dict[str, Path | None]:
