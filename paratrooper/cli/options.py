@@ -869,12 +869,13 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
                 "is a load of groups, which `paratrooper plan` flies; this subcommand takes one jump",
             )
         try:
+            from paratrooper.scenario.file import WINDS
+
             # the winds typed (a weather file gives them all) replace the scenario's, whose frame is then no matter
-            winds = ("wind_table", "wind_x", "wind_z")
             typed = (
-                winds
+                WINDS
                 if getattr(args, "weather", None) is not None
-                else [w for w in winds if _given(args, w) is not None]
+                else [w for w in WINDS if _given(args, w) is not None]
             )
             data = scenario_data(args.scenario, args.heading, on_map=takes_heading, typed=typed)
         except ParameterError as exc:

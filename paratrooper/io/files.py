@@ -52,6 +52,11 @@ STDOUT = "-"
 MAX_INPUT_BYTES = 16 * 1024 * 1024
 
 
+#: How long a FIFO waits [s]: an output for its reader (one started beside the run opens it within that), a
+#: named input for what is written to it.
+FIFO_WAIT = 10.0
+
+
 def read_text(path: str | Path, parameter: str, encoding: str = "utf-8", limit: int = MAX_INPUT_BYTES) -> str:
     """The text of an input file, or a :class:`ParameterError` naming `parameter`.
 
@@ -792,10 +797,6 @@ def write_outputs(outputs: list[tuple[Target, Callable[[IO[Any]], Any], bool]]) 
         for tmp, _, _ in staged:
             with contextlib.suppress(OSError):
                 os.unlink(tmp)
-
-
-#: How long a FIFO output waits for its reader [s] (a reader started beside the run opens it within that).
-FIFO_WAIT = 10.0
 
 
 def _fifo_writer(path: Path) -> int:

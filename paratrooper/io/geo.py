@@ -61,7 +61,7 @@ import numpy as np
 
 from paratrooper.angles import compass, signed
 from paratrooper.errors import ParameterError
-from paratrooper.io.files import Target, check_file_name, read_text
+from paratrooper.io.files import Target, read_text
 from paratrooper.validation import (
     check_heading,
     check_kind,
@@ -332,13 +332,13 @@ def read_polygon(path: str | Path, parameter: str = "dz_polygon") -> tuple[GeoPo
         the polygon has holes, or its ring does not close or has fewer than
         3 distinct points.
     """
-    check_file_name(path, parameter)  # 'zone.geojson/' was read as zone.geojson
-    path = Path(path)
-    where = repr(str(path))
-    try:  # a BOM (some Windows editors write one) is dropped, as a scenario's and a table's are
+    # read by the name as given: read_text refuses one that names a folder ('zone.geojson/'), which a Path drops
+    text = read_text(path, parameter, "utf-8-sig")  # a BOM (some Windows editors write one) is dropped
+    where = repr(str(Path(path)))
+    try:
         # every number a float: an integer of thousands of digits would pass Python's cap on its digits, or
         # overflow the float of its check, where a float is inf and refused as any other not finite
-        data = json.loads(read_text(path, parameter, "utf-8-sig"), parse_int=float)
+        data = json.loads(text, parse_int=float)
     except json.JSONDecodeError as exc:
         raise ParameterError(parameter, f"{where} is not JSON: {exc.msg} at line {exc.lineno}") from None
     except RecursionError:  # json decodes nested arrays by recursion: no GeoJSON polygon nests that deep

@@ -1062,19 +1062,12 @@ def read_atmosphere_table(path: Any) -> TabulatedAtmosphere:
     """
     from pathlib import Path
 
-    from paratrooper.io.files import (
-        check_file_name,
-        check_row_width,
-        file_origin,
-        read_text,
-        table_lines,
-        unique_columns,
-    )
+    from paratrooper.io.files import check_row_width, file_origin, read_text, table_lines, unique_columns
 
-    check_file_name(path, "atmosphere_table")  # 'atm.csv/' was read as atm.csv
+    # read by the name as given: read_text refuses one that names a folder ('atm.csv/'), which a Path drops
+    lines = table_lines(read_text(path, "atmosphere_table", "utf-8-sig"))
     path = Path(path)
     where = repr(str(path))
-    lines = table_lines(read_text(path, "atmosphere_table", "utf-8-sig"))
     if not lines:
         raise ParameterError("atmosphere_table", f"{where} is empty")
     unique_columns(lines[0][1], where, f"its header (line {lines[0][0]})", "atmosphere_table")

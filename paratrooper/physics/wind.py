@@ -1258,14 +1258,14 @@ def _table_file(path: str | Path) -> tuple[Path, str, list[tuple[int, list[str]]
         Naming ``path`` if it is not a str or a path object, ``wind_table``
         if the file cannot be read or holds no line.
     """
-    from paratrooper.io.files import check_file_name, check_name, read_text, table_lines
+    from paratrooper.io.files import check_name, read_text, table_lines
 
     # None and bytes were pathlib's TypeError, naming nothing: read_track's rule
     check_name("path", path, "a file name")
-    check_file_name(path, "wind_table")  # 'sounding.csv/' was read as sounding.csv
+    # read by the name as given: read_text refuses one that names a folder ('sounding.csv/'), which a Path drops
+    lines = table_lines(read_text(path, "wind_table", "utf-8-sig"))
     path = Path(path)
     where = repr(str(path))
-    lines = table_lines(read_text(path, "wind_table", "utf-8-sig"))
     if not lines:
         raise ParameterError("wind_table", f"{where} is empty")
     return path, where, lines

@@ -274,9 +274,7 @@ def resolve_wind_table(
     from paratrooper.validation import check_heading
 
     data = dict(data)
-    own = data.pop("heading", None)
-    if own is not None:  # the rule of a typed --heading: 400, NaN or "abc" beside component winds was taken
-        own = check_heading("heading", own)
+    own = data.pop("heading", None)  # checked by scenario_data, named by its file
     table = data.get("wind_table")
     replaced = {*typed, *schema.cleared_by(typed)}
     # a saved fit (``fit --scenario-out``) gives its winds along its heading: typed winds over them leave the
@@ -410,7 +408,7 @@ def scenario_data(
     if raw.get("heading") is not None:  # the file's own, named so: under a typed --heading, 400 was blamed on it
         from paratrooper.validation import check_heading
 
-        check_heading(f"heading in {path}", raw["heading"])
+        raw["heading"] = check_heading(f"heading in {path}", raw["heading"])
     from paratrooper.io.files import check_file_name
 
     for key in FILE_KEYS:  # a key's file named as a folder ('sounding.csv/') was read as the file

@@ -61,7 +61,16 @@ from paratrooper.physics.wind import (
 )
 from paratrooper.scenario import schema
 from paratrooper.scenario.schema import DRAG_LAWS, FIDELITIES, PARAMETERS, SETTINGS
-from paratrooper.validation import LIMITS, check_kind, check_number, check_run_length, is_real, known_names, shown
+from paratrooper.validation import (
+    LIMITS,
+    check_heading,
+    check_kind,
+    check_number,
+    check_run_length,
+    is_real,
+    known_names,
+    shown,
+)
 
 __all__ = [
     "ATMOSPHERES",
@@ -242,8 +251,6 @@ class Exit:
         object.__setattr__(self, "speed", PARAMETERS["aircraft_speed"].check(self.speed))
         object.__setattr__(self, "descent_rate", PARAMETERS["exit_descent_rate"].check(self.descent_rate))
         if self.heading is not None:
-            from paratrooper.validation import check_heading
-
             object.__setattr__(self, "heading", check_heading("heading", self.heading))
 
     def state(self, t: float = 0.0) -> State:
@@ -575,10 +582,11 @@ def _keep_frame(lower: dict[str, Any], flat: dict[str, Any]) -> None:
     if "heading" not in flat or lower["heading"] is None:
         return
     new, own = flat["heading"], lower["heading"]
-    # what of the old winds stays: a table, or a component not given anew (wind_x alone left wind_z on the old track)
-    kept = [k for k in ("wind_x", "wind_z") if flat.get(k) is None and flat.get("wind_table") is None and lower[k]] + (
-        ["wind_table"] if lower["wind_table"] is not None and not {"wind_table", "wind_x", "wind_z"} & set(flat) else []
-    )
+    # what of the old winds stays: a component given no new value (wind_x alone left wind_z on the old track)
+    # beside no new table, or a table when no wind is given at all
+    kept = [k for k in ("wind_x", "wind_z") if lower[k] and flat.get(k) is None and flat.get("wind_table") is None]
+    if lower["wind_table"] is not None and not {"wind_table", "wind_x", "wind_z"} & set(flat):
+        kept.append("wind_table")
     if not kept:
         return
     if new is None:  # heading=None kept the winds and dropped their track: any plan then turned them
