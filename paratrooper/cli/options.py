@@ -583,13 +583,9 @@ def track_heading(args: argparse.Namespace) -> float | None:
     """
     if args.heading is not None or getattr(args, "scenario", None) is None:
         return args.heading
-    from paratrooper.scenario.file import read_scenario
-    from paratrooper.validation import check_heading
+    from paratrooper.scenario.file import scenario_heading
 
-    heading = read_scenario(args.scenario).get("heading")
-    if heading is None:
-        return None
-    return check_heading(f"heading in {args.scenario}", heading)
+    return scenario_heading(args.scenario)
 
 
 def weather_point(args: argparse.Namespace) -> tuple[float, float]:

@@ -84,6 +84,15 @@ def read_text(path: str | Path, parameter: str, encoding: str = "utf-8", limit: 
     return decoded(data, path, parameter, encoding)
 
 
+def is_stream(path: str | Path) -> bool:
+    """Whether `path` names a FIFO, a pipe, a device or a socket: read once, never sought in (False if it cannot be found)."""
+    try:
+        mode = os.stat(path).st_mode
+    except (OSError, ValueError):  # missing or unreadable: its reader names it
+        return False
+    return not (stat.S_ISREG(mode) or stat.S_ISDIR(mode))
+
+
 def is_pipe(path: str | Path) -> bool:
     """Whether `path` names an anonymous pipe (a descriptor's ``pipe:[inode]``), not a named FIFO of a folder."""
     return os.path.basename(os.path.realpath(path)).startswith("pipe:[")

@@ -395,6 +395,19 @@ def scenario_weather(path: str | Path) -> dict[str, Any] | None:
     return {"file": path.parent / table["file"], "time": when, "member": member}
 
 
+def scenario_heading(path: str | Path) -> float | None:
+    """The aircraft's true track a scenario file sets [degrees], checked and named by its file; None if it sets none.
+
+    Named ``heading in FILE``: under a typed ``--heading``, a scenario's 400 was blamed on the option.
+    """
+    heading = read_scenario(path).get("heading")
+    if heading is None:
+        return None
+    from paratrooper.validation import check_heading
+
+    return check_heading(f"heading in {Path(path)}", heading)
+
+
 def scenario_data(
     path: str | Path, heading: float | None = None, *, on_map: bool = False, typed: Collection[str] = ()
 ) -> dict[str, Any]:
@@ -404,11 +417,9 @@ def scenario_data(
     `on_map` and `typed` are :func:`resolve_wind_table`'s.
     """
     raw = read_scenario(path)  # before a Path drops what names a folder ('day.toml/')
+    if raw.get("heading") is not None:
+        raw["heading"] = scenario_heading(path)
     path = Path(path)
-    if raw.get("heading") is not None:  # the file's own, named so: under a typed --heading, 400 was blamed on it
-        from paratrooper.validation import check_heading
-
-        raw["heading"] = check_heading(f"heading in {path}", raw["heading"])
     from paratrooper.io.files import check_file_name
 
     for key in FILE_KEYS:  # a key's file named as a folder ('sounding.csv/') was read as the file

@@ -28,7 +28,7 @@ from typing import Any
 import numpy as np
 
 from paratrooper.errors import ParameterError, WeatherError
-from paratrooper.io.files import check_file_name, check_name
+from paratrooper.io.files import check_file_name, check_name, is_stream
 from paratrooper.physics.atmosphere import ISA_G0, geometric_altitude
 from paratrooper.weather import interpolate as interp
 from paratrooper.weather import units as unit
@@ -118,14 +118,7 @@ def _path(path: Any) -> Path:
         check_file_name(path, "weather")  # 'file.nc/' was read as file.nc
     except ParameterError as exc:  # a weather error still, as every refusal of the weather file is
         raise WeatherError(exc.parameter, exc.message) from None
-    import os
-    import stat
-
-    try:
-        mode = os.stat(path).st_mode
-    except (OSError, ValueError):  # missing or unreadable: the reader names it
-        return Path(path)
-    if not (stat.S_ISREG(mode) or stat.S_ISDIR(mode)):
+    if is_stream(path):
         # a FIFO with no writer hung the run, and a pipe ended in "not seekable": the readers seek in the file
         raise WeatherError(
             "weather",
