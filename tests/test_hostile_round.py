@@ -1168,8 +1168,14 @@ def test_an_output_typed_as_a_folder_with_a_dot_leaves_the_file_of_that_name(cap
         (["simulate", "--atmosphere-table", "atm.csv/"], "--atmosphere-table", "atm.csv/"),
         (["weather", "w.nc/"], "weather", "w.nc/"),
         (["track", "J3.CSV/"], "log", "J3.CSV/"),
+        # measured before: read as prog.csv, exit 0
+        (
+            ["simulate", "--canopy", "sport", "--heading-programme", "prog.csv/", "--json", "out.json"],
+            "--heading-programme",
+            "prog.csv/",
+        ),
     ],
-    ids=["dz-polygon", "atmosphere-table", "weather-file", "track-log"],
+    ids=["dz-polygon", "atmosphere-table", "weather-file", "track-log", "heading-programme"],
 )
 def test_an_input_read_before_the_outputs_checks_typed_as_a_folder_is_refused(
     argv, option, typed, capsys, tmp_path, monkeypatch
@@ -1178,7 +1184,9 @@ def test_an_input_read_before_the_outputs_checks_typed_as_a_folder_is_refused(
     monkeypatch.chdir(tmp_path)
     for name in ("zone.geojson", "atm.csv", "w.nc", "J3.CSV"):
         (tmp_path / name).write_text("x\n")
+    (tmp_path / "prog.csv").write_text("t,heading\n0,0\n10,90\n")
     assert refused(argv, capsys) == f"paratrooper: error: {option}: '{typed}' names a folder, expected a file"
+    assert not (tmp_path / "out.json").exists()
 
 
 @pytest.mark.parametrize(

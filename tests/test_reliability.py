@@ -1523,12 +1523,17 @@ def test_a_scenario_through_a_pipe_is_read_once_and_runs(tmp_path, capsys):
     assert "jump 'piped'" in capsys.readouterr().out
 
 
-def test_the_standard_error_is_refused_as_an_output_where_it_is_the_standard_outputs_file(subprocess_env, tmp_path):
-    # measured before: under 2>&1 `--json /dev/stderr` was taken for '-', the JSON written among the report's lines
+@pytest.mark.parametrize("output", ["/dev/stderr", "//dev/stderr", "link", "/dev/stdout", "-"])
+def test_the_standard_streams_file_is_refused_as_an_output_under_2_to_1(subprocess_env, tmp_path, output):
+    # measured before: under 2>&1 `--json /dev/stderr` (or //dev/stderr, or a symlink to it) was taken for '-', the
+    # JSON written among the report's lines; then `--json -` still was, while /dev/stdout was refused
+    if output == "link":
+        (tmp_path / "err").symlink_to("/dev/stderr")
+        output = str(tmp_path / "err")
     log = tmp_path / "both.log"
     with open(log, "w") as both:
         proc = subprocess.run(
-            [sys.executable, "-m", "paratrooper", "size", "--json", "/dev/stderr"],
+            [sys.executable, "-m", "paratrooper", "size", "--json", output],
             stdout=both,
             stderr=subprocess.STDOUT,
             env=subprocess_env,
@@ -1537,9 +1542,22 @@ def test_the_standard_error_is_refused_as_an_output_where_it_is_the_standard_out
         )
     assert proc.returncode == 2
     assert log.read_text().splitlines() == [
-        "paratrooper: error: --json: cannot be the standard error ('/dev/stderr'), where the progress and messages "
-        "go: give a file"
+        f"paratrooper: error: --json: cannot be the file both the standard output and the standard error write to "
+        f"('{output}', 2>&1), where the progress and messages go: give a file"
     ]
+
+
+def test_the_standard_output_is_an_output_when_both_streams_go_to_dev_null(subprocess_env, tmp_path):
+    # a device both streams write to takes anything, as a terminal does: only a shared file or pipe mixes them
+    proc = subprocess.run(
+        [sys.executable, "-m", "paratrooper", "size", "--json", "-"],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        env=subprocess_env,
+        cwd=tmp_path,
+        timeout=120,
+    )
+    assert proc.returncode == 0
 
 
 def test_a_weather_file_that_is_no_regular_file_is_refused(tmp_path):
@@ -1560,23 +1578,6 @@ def test_an_empty_drag_trace_of_an_opening_at_the_exit_holds_its_peak():
     t, force = result.drag_trace
     assert t.tolist() == [result.opening.t_peak]
     assert force.tolist() == [result.opening.peak_force]
-
-
-@pytest.mark.parametrize("spelled", ["//dev/stderr", "link"])
-def test_the_standard_error_is_refused_by_any_name_under_2_and_1(subprocess_env, tmp_path, spelled):
-    # measured before: //dev/stderr and a symlink to /dev/stderr were taken for '-', the JSON among the report
-    name = spelled
-    if spelled == "link":
-        (tmp_path / "err").symlink_to("/dev/stderr")
-        name = str(tmp_path / "err")
-    log = tmp_path / "both.log"
-    with open(log, "w") as both:
-        proc = subprocess.run(
-            [sys.executable, "-m", "paratrooper", "size", "--json", name],
-            stdout=both, stderr=subprocess.STDOUT, env=subprocess_env, cwd=tmp_path, timeout=120,
-        )  # fmt: skip
-    assert proc.returncode == 2
-    assert log.read_text().startswith("paratrooper: error: --json: cannot be the standard error")
 
 
 def test_a_named_fifo_read_again_by_load_jump_gives_its_next_writers_jump(tmp_path):

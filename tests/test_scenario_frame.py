@@ -280,3 +280,41 @@ def test_a_scenarios_bad_heading_is_named_by_the_file_under_a_typed_heading(tmp_
     path = scenario(tmp_path, "heading = 400.0\n" + COMMON + "wind_x = 5.0\n")
     assert main(["simulate", "--scenario", path, "--heading", "200", "--fidelity", "fast"]) == 2
     assert capsys.readouterr().err.startswith(f"paratrooper: error: heading in {path}: must be a finite number")
+
+
+def test_winds_given_to_load_jump_with_a_heading_replace_the_files_as_typed_winds_do(tmp_path):
+    # measured before: refused, "would turn the scenario's winds", while with_() and the command line took it
+    from paratrooper.scenario.file import load_jump
+
+    day = tmp_path / "a.toml"
+    day.write_text('wind_x = 5.0\nwind_z = 2.0\nheading = 30.0\ndeploy_altitude = 1000.0\ndrag_law = "vector"\n')
+    jump = load_jump(day, heading=200.0, wind_x=1.0, wind_z=1.0)
+    assert (jump.exit.heading, jump.flat["wind_x"], jump.flat["wind_z"]) == (200.0, 1.0, 1.0)
+
+
+CALM_TABLES = {
+    "file": 'wind_table = "calm.csv"\n',
+    "inline": "[wind_table]\naltitude = [0.0, 6000.0]\nwind_x = [0.0, 0.0]\nwind_z = [0.0, 0]\n",
+}
+
+
+@pytest.mark.parametrize("table", CALM_TABLES.values(), ids=CALM_TABLES.keys())
+def test_a_calm_wind_table_beside_a_scenarios_heading_flies_on_any_track(tmp_path, capsys, table):
+    # measured before: refused, "--heading: would turn the scenario's winds", where wind_x = 0 flies on any
+    from paratrooper.scenario.file import load_jump
+
+    (tmp_path / "calm.csv").write_text("altitude,wind_x,wind_z\n0,0,0\n6000,0,0\n")
+    path = scenario(tmp_path, "heading = 30.0\n" + COMMON + table)
+    assert load_jump(path, heading=200.0).exit.heading == 200.0
+    assert load_jump(path).with_(heading=200.0).exit.heading == 200.0
+    args = ["plan", "--scenario", path, "--target-at", "45", "7", "--heading", "200", "--fidelity", "fast", "--quiet"]
+    assert main(args) == 0
+    assert "wind drift: 0.0 m" in capsys.readouterr().out
+
+
+def test_a_wind_table_of_zeros_is_a_calm():
+    from paratrooper.physics.wind import WindTable
+
+    assert WindTable((0.0, 100.0), (0.0, 0.0), (0.0, 0.0)).is_calm
+    assert not WindTable((0.0, 100.0), (0.0, 0.0), (0.0, 0.1)).is_calm
+    assert not WindTable((0.0, 100.0), (-0.1, 0.0), (0.0, 0.0)).is_calm

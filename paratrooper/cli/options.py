@@ -1177,7 +1177,7 @@ def _read_programme(text: str) -> Any:
     if not text:  # Path('') is the current folder
         raise ParameterError("--heading-programme", "must be a heading [degrees] or a CSV file's name, got ''")
     # a BOM (some Windows editors write one) is dropped, as a wind table's is
-    text_read = read_text(Path(text), "--heading-programme", "utf-8-sig")
+    text_read = read_text(text, "--heading-programme", "utf-8-sig")
     lines = table_lines(text_read)
     header = [h.strip().lower() for h in lines[0][1]] if lines else []
     if header != ["t", "heading"]:  # a third column was dropped without a word

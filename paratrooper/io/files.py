@@ -375,6 +375,26 @@ def _identity_of(stream: Any) -> tuple[int, int] | None:
     return st.st_dev, st.st_ino
 
 
+def _is_device(stream: Any) -> bool:
+    """Whether a standard stream writes to a device (a terminal, /dev/null), not a file or a pipe.
+
+    False for one without a descriptor (a test's capture).
+    """
+    try:
+        return stat.S_ISCHR(os.fstat(stream.fileno()).st_mode)
+    except (OSError, ValueError, AttributeError):
+        return False
+
+
+def _mixed(name: str) -> str:
+    """The refusal of the standard output as an output while the standard error writes to the same file (2>&1)."""
+    # '-' was taken there, the JSON among the progress lines, while /dev/stdout was refused as the standard error
+    return (
+        f"cannot be the file both the standard output and the standard error write to ({name}, 2>&1), where the "
+        "progress and messages go: give a file"
+    )
+
+
 def _open_descriptor(text: str, path: Path) -> bool:
     """Whether `text` names an open file descriptor (``/dev/stdout``, ``/dev/fd/3``, ``/proc/self/fd/1``)."""
     return str(path).startswith("/proc/") or text.startswith(("/dev/std", "/dev/fd/", "/proc/"))
@@ -416,6 +436,10 @@ def _check_one(option: str, given: str | Path, stdout_ok: bool = True) -> Target
     check_name(option, given, "a file name")
     text = str(given)
     if text == STDOUT:
+        out = _standard_output()
+        if out is not None and out == _standard_error() and not _is_device(sys.stdout):
+            # a terminal, or /dev/null, both write to is the standard output's
+            raise ParameterError(option, _mixed(shown(text)))
         return Target(option, None, True)
     if not text or "\0" in text:
         raise ParameterError(option, f"{text!r} is not a file name")
@@ -446,6 +470,8 @@ def _check_one(option: str, given: str | Path, stdout_ok: bool = True) -> Target
                 # the standard error's file by any name (/dev/stderr, //dev/stderr, a link to it, the file 2>&1
                 # writes to): under 2>&1 it is the standard output's too, and taken for '-' the JSON went among
                 # the progress lines (a terminal both write to is the standard output's, as '-')
+                if identity == _standard_output():
+                    raise ParameterError(option, _mixed(name))
                 raise ParameterError(
                     option, f"cannot be the standard error ({name}), where the progress and messages go: give a file"
                 )

@@ -302,7 +302,7 @@ class Wind(CachedState, ABC):
     @property
     @abstractmethod
     def is_calm(self) -> bool:
-        """Whether no wind blows (a zero uniform or profile wind; a table always counts as wind)."""
+        """Whether no wind blows (a zero uniform or profile wind, a table of zeros)."""
 
     @property
     @abstractmethod
@@ -831,7 +831,8 @@ class WindTable(Wind):
 
     @property
     def is_calm(self) -> bool:
-        return False
+        # a table of zeros is a calm, on every track: beside a scenario's heading it barred every other
+        return not (np.any(self._arrays[1] != 0.0) or np.any(self._arrays[2] != 0.0))
 
     @property
     def has_cross_range(self) -> bool:

@@ -195,13 +195,13 @@ def along_the_track(data: Mapping[str, Any], folder: Path, typed: Collection[str
 
     ``wind_x`` or ``wind_z`` other than 0, an inline ``[wind_table]`` (its
     arrays are components), or a ``wind_table`` file of components
-    (``altitude,wind_x,wind_z``, read from the scenario's `folder`), unless
-    the parameters `typed` replace it (a typed ``wind_table`` replaces
+    (``altitude,wind_x,wind_z``, read from the scenario's `folder`), not all
+    zeros (a calm, on every track), unless the parameters `typed` replace it (a typed ``wind_table`` replaces
     ``wind_x`` and ``wind_z``, a typed ``wind_x`` the table). A key that is
     no number is left to the jump to refuse.
     """
     from paratrooper.physics.wind import wind_table_layout
-    from paratrooper.validation import is_real
+    from paratrooper.validation import is_real, is_sequence
 
     replaced = {*typed, *schema.cleared_by(typed)}
     for name in ("wind_x", "wind_z"):
@@ -211,8 +211,17 @@ def along_the_track(data: Mapping[str, Any], folder: Path, typed: Collection[str
     if "wind_table" in replaced:
         return None
     if isinstance(table, str):
-        return "wind_table" if wind_table_layout(folder / table) == "components" else None
-    return "wind_table" if isinstance(table, dict) else None
+        if wind_table_layout(folder / table) != "components":
+            return None
+        from paratrooper.physics.wind import read_wind_table
+
+        # a table of zeros is a calm, on every track, as a scenario's wind_x = 0 is
+        return None if read_wind_table(folder / table).is_calm else "wind_table"
+    if not isinstance(table, dict):
+        return None
+    winds = [table.get(k) for k in ("wind_x", "wind_z")]
+    calm = all(is_sequence(w) and all(is_real(v) and v == 0.0 for v in w) for w in winds)
+    return None if calm else "wind_table"
 
 
 def _unread_wind(data: Mapping[str, Any]) -> bool:
@@ -292,9 +301,15 @@ def resolve_wind_table(
         # the typed track's own range first: NaN was "would turn the scenario's winds"
         check_frame(check_heading("heading", heading), own, "the scenario's winds")
     if isinstance(table, str):
-        frame = on_map or along  # a component table along the scenario's own heading
+        from paratrooper.physics.wind import wind_table_layout
+
+        # a component table along the scenario's own heading (a calm one too: along is None for it)
+        frame = on_map or (own is not None and wind_table_layout(folder / table) == "components")
         data["wind_table"] = read_wind_table(folder / table, own if heading is None else heading, on_map=frame)
-    elif own is not None and not on_map and not along and not frames_replaced and not _unread_wind(data):
+        return data
+    # an inline table's components are along the heading, a calm one's too (along is None for it)
+    inline = isinstance(table, dict) and "wind_table" not in replaced
+    if own is not None and not (on_map or along or inline or frames_replaced or _unread_wind(data)):
         raise ParameterError(
             "heading", "applies to a speed,direction wind table file or a jump on the map (--exit, plan)"
         )
@@ -484,7 +499,8 @@ def load_jump(path: str | Path, **overrides: Any) -> Jump:
 
         heading = check_heading("heading", heading)
     try:
-        jump = Jump.from_dict(apply_layer(scenario_data(path, heading), overrides))
+        # the winds given replace the file's, whose frame is then no matter, as typed winds do on the command line
+        jump = Jump.from_dict(apply_layer(scenario_data(path, heading, typed=tuple(overrides)), overrides))
     finally:
         forget_pipes()
     return dataclasses.replace(jump, origin=file_origin(path))

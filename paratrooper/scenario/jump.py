@@ -357,7 +357,15 @@ def _from_table(cls: type[T], name: str, table: dict[str, Any]) -> T:
     known = [f.name for f in fields]
     unknown = sorted(set(table) - set(known))
     if unknown:
-        raise ParameterError(name, f"has no key {unknown[0]!r}; it takes {', '.join(known)}")
+        key = unknown[0]
+        if name == "wind_table" and key in ("speed", "direction"):
+            # a sounding's layout, which only a file gives: its heading turns it when it is read
+            raise ParameterError(
+                name,
+                f"has no key {key!r}: an inline table gives components ({', '.join(known)}); "
+                'a speed,direction table is a file (wind_table = "FILE.csv")',
+            )
+        raise ParameterError(name, f"has no key {key!r}; {known_names(key, known)}")
     needed = [f.name for f in fields if f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING]
     missing = [key for key in needed if key not in table]
     if missing:
@@ -585,7 +593,8 @@ def _keep_frame(lower: dict[str, Any], flat: dict[str, Any]) -> None:
     # what of the old winds stays: a component given no new value (wind_x alone left wind_z on the old track)
     # beside no new table, or a table when no wind is given at all
     kept = [k for k in ("wind_x", "wind_z") if lower[k] and flat.get(k) is None and flat.get("wind_table") is None]
-    if lower["wind_table"] is not None and not {"wind_table", "wind_x", "wind_z"} & set(flat):
+    table = lower["wind_table"]
+    if table is not None and not table.is_calm and not {"wind_table", "wind_x", "wind_z"} & set(flat):
         kept.append("wind_table")
     if not kept:
         return
