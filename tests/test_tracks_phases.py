@@ -799,3 +799,23 @@ def test_a_hop_and_pops_peak_vertical_speed_is_its_speed_at_the_deploy(tmp_path)
     track, _ = log_of(tmp_path, standard_jump(before, freefall_time=4.0, exit_altitude=1500.0), noise=0.0)
     p = find_phases(track)
     assert p.peak_vertical_speed.vertical_speed == pytest.approx(float(freefall()(np.array(4.0))), abs=0.05)
+
+
+def test_the_aircrafts_energy_sink_before_a_fix_is_never_below_what_an_aircraft_can_gain(tmp_path):
+    """The sink's level before a fix is at least -AIRCRAFT_SINK_CHANGE: a lower one is its speed's noise.
+
+    J6 thinned to 1 Hz, a poor fix dropped: its speed read 56, 65 and 75 m/s
+    over the 3 s before a 2-s gap, a sink of -40 m/s, and the aircraft's
+    15 m/s after the gap, slowing for the jump run, was taken for a body out
+    of it (more than 10 m/s over the level before): the exit 7.7 s early.
+    """
+    import dataclasses
+
+    from paratrooper.logs.phases import AIRCRAFT_SINK_CHANGE, _Signals, _sink_before
+
+    track, _ = log_of(tmp_path, standard_jump(climb_to(4000.0)))
+    signals = _Signals.of(track)
+    i = int(np.searchsorted(signals.t, 500.0))
+    for level, expected in ((-40.0, -AIRCRAFT_SINK_CHANGE), (-3.0, -3.0), (12.0, 12.0)):
+        sink = np.full(signals.t.size, level)
+        assert _sink_before(dataclasses.replace(signals, energy_sink=sink), i) == expected

@@ -1046,8 +1046,16 @@ def _energy_exit(s: _Signals, start: int, marks: np.ndarray) -> tuple[float, int
 
 
 def _sink_before(s: _Signals, i: int) -> float:
-    """The total-energy sink before fix `i` [m/s]: its median over the 3 s up to it, which one glitch does not move."""
-    return float(np.median(s.energy_sink[(s.t >= s.t[i] - 3.0) & (s.t <= s.t[i])]))
+    """The total-energy sink before fix `i` [m/s]: its median over the 3 s up to it, which one glitch does not move.
+
+    At least ``-AIRCRAFT_SINK_CHANGE``: no aircraft gains energy faster, and
+    a level below it is its speed's noise (J6 at 1 Hz: -40 m/s over the 3 s
+    before a 2-s gap, its speed read 56, 65 and 75 m/s; the aircraft's
+    15 m/s after the gap, slowing for the jump run, was taken for a body
+    out of it, and the exit put 7.7 s early).
+    """
+    level = float(np.median(s.energy_sink[(s.t >= s.t[i] - 3.0) & (s.t <= s.t[i])]))
+    return max(level, -AIRCRAFT_SINK_CHANGE)
 
 
 def _sink_hold_end(s: _Signals, k: int) -> int | None:
