@@ -164,6 +164,24 @@ def test_dasks_errors_are_said_without_their_class_names(capsys):
     assert "Error" not in err  # "ValueError: unknown address scheme"
 
 
+def test_a_scheme_whose_backend_is_not_installed_is_said_so(capsys):
+    # measured before: "Can't instantiate abstract class UCXConnector with abstract method connect"
+    pytest.importorskip("distributed")
+    from distributed.comm.registry import get_backend
+
+    try:
+        get_backend("ucx").get_connector()
+    except TypeError:
+        pass
+    else:
+        pytest.skip("this machine's Dask connects by ucx://")
+    assert main([*DISPERSION, "--samples", "3", "--dask-scheduler", "ucx://127.0.0.1:1"]) == 2
+    assert capsys.readouterr().err.splitlines() == [
+        "paratrooper: error: --dask-scheduler: cannot reach a Dask scheduler at 'ucx://127.0.0.1:1': Dask cannot "
+        "connect by ucx:// on this machine (its support is not installed); give a tcp://HOST:PORT address"
+    ]
+
+
 def test_a_failure_in_words_is_the_systems_reason_of_its_cause():
     from paratrooper.cli.cluster import _in_words
 

@@ -1609,3 +1609,64 @@ def test_a_slow_writer_of_a_pipe_is_waited_for(subprocess_env, tmp_path):
         writer.wait(timeout=30)
     assert proc.returncode == 0, proc.stderr
     assert "jump 'slow'" in proc.stdout
+
+
+DATA_DIR = Path(__file__).parent / "data"
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["plan", "--target-at", "45", "7", "--heading", "30", "--kml", "/dev/null", "--map", "/dev/null"],
+        ["simulate", "--exit", "45", "7", "--heading", "30", "--kml", "/dev/null"],
+        ["dispersion", "--samples", "2", "--seed", "1", "--vary", "mass=normal:80:5", "--figure", "/dev/null"],
+        ["track", str(DATA_DIR / "skyderby-loen-jump.CSV"), "--map", "/dev/null"],
+    ],
+    ids=["plan-kml-map", "simulate-kml", "dispersion-figure", "track-map"],
+)
+def test_dev_null_takes_every_output_whatever_its_suffix(capsys, argv):
+    # measured before: "--kml: must end in .kml, got '/dev/null'", while --scenario-out /dev/null was taken
+    assert main([*argv, "--fidelity", "fast"] if argv[0] != "track" else argv) in (0, 1)
+    out, err = capsys.readouterr()
+    assert "must end in" not in err
+    assert "wrote /dev/null" in out + err
+
+
+def test_a_probability_out_of_range_is_shown_as_typed(capsys):
+    # measured before: "must be a probability > 0 and <= 1, got 1", of 1.000000000001
+    assert main(["plan", "--target-at", "45", "7", "--heading", "30", "--min-probability", "1.000000000001"]) == 2
+    assert capsys.readouterr().err.splitlines() == [
+        "paratrooper: error: --min-probability: must be a finite number > 0 and <= 1 [-], got 1.000000000001"
+    ]
+
+
+@pytest.mark.parametrize(
+    ("typed", "whole"),
+    [("12345678901234567.0", 12345678901234567), ("1e30", 10**30), ("1000.0", 1000)],
+)
+def test_a_whole_number_written_as_a_float_is_the_number_written(typed, whole):
+    # measured before: the seed 12345678901234567.0 ran as 12345678901234568, another typed seed's run
+    from paratrooper.cli.options import whole_option
+
+    assert int(whole_option(typed)) == whole
+
+
+def test_a_number_whose_float_is_whole_but_not_its_text_is_refused():
+    import argparse
+
+    from paratrooper.cli.options import whole_option
+
+    with pytest.raises(argparse.ArgumentTypeError, match=r"^must be a whole number, got '12345678901234567.5'$"):
+        whole_option("12345678901234567.5")
+
+
+def test_a_dispersions_refused_csv_header_is_the_runs_one_line(capsys, tmp_path):
+    # measured before: "dispersion of 'custom' ...: 5 samples" was printed first, then the refusal
+    argv = ["dispersion", "--samples", "5", "--seed", "1", "--vary", "mass=normal:80:5", "--quiet", "--csv"]
+    assert main([*argv, "/dev/full", "--json", str(tmp_path / "d.json")]) == 2
+    out, err = capsys.readouterr()
+    assert (out, err.splitlines()) == (
+        "",
+        ["paratrooper: error: --csv: cannot write '/dev/full': No space left on device"],
+    )
+    assert not (tmp_path / "d.json").exists()

@@ -217,7 +217,13 @@ def test_at_fast_a_profiles_atmosphere_is_declared_in_the_layers_between_its_lev
     ("start", "end", "every", "parameter", "match"),
     [
         ("2020-02-22T06:00Z", "2020-02-22T05:00Z", "1h", "end", "^end: end .* must not be before start "),
-        ("2020-02-22T06:00Z", "2020-02-22T08:00Z", "0h", "every", "positive duration"),
+        ("2020-02-22T06:00Z", "2020-02-22T08:00Z", "0h", "every", "^every: must be a duration from 1 s to "),
+        # measured before: an OverflowError (timedelta.max's seconds, as a float, round up past it)
+        ("2020-02-22T06:00Z", "2020-02-22T08:00Z", "1000000000d", "every", "^every: must be a duration from 1 s to "),
+        ("2020-02-22T06:00Z", "2020-02-22T08:00Z", "86400000000000s", "every", "^every: must be a duration from "),
+        # measured before: "must be a positive duration", of a positive one written with an exponent
+        ("2020-02-22T06:00Z", "2020-02-22T08:00Z", "1e308s", "every", "^every: must be a duration from 1 s to "),
+        ("2020-02-22T06:00Z", "2020-02-22T08:00Z", "1e-400s", "every", "^every: must be a duration from 1 s to "),
         ("2020-02-22T06:00Z", "2020-02-22T08:00Z", "-1h", "every", "positive duration"),
         ("2020-02-22T06:00Z", "2020-02-22T08:00Z", "soon", "every", "positive duration"),
         ("yesterday", "2020-02-22T08:00Z", "1h", "start", "ISO 8601"),
@@ -358,3 +364,13 @@ def test_the_profiles_wind_is_held_below_its_lowest_level_no_farther_than_a_wind
     with pytest.raises(ParameterError) as info:
         profile_wind(profile, HEADING, ground=profile.altitude[0] - 5000.0)
     assert info.value.parameter == "weather"
+
+
+def test_a_step_written_with_an_exponent_is_its_number():
+    from datetime import timedelta
+
+    from paratrooper.weather.use import parse_duration
+
+    assert parse_duration("1e3s") == timedelta(seconds=1000)
+    assert parse_duration("1.5E0h") == timedelta(minutes=90)
+    assert parse_duration("999999999d") == timedelta(days=999999999)

@@ -197,7 +197,11 @@ def test_members_of_a_file_without_them_are_refused(tmp_path, capsys):
     ("sweep", "option", "words"),
     [
         (["--times", "2021-06-01T09:00Z", "2021-06-01T06:00Z"], "--times", "must not be before START"),
-        (["--times", "2021-06-01T06:00Z", "2021-06-01T09:00Z", "--every", "0h"], "--every", "positive duration"),
+        (
+            ["--times", "2021-06-01T06:00Z", "2021-06-01T09:00Z", "--every", "0h"],
+            "--every",
+            "must be a duration from 1 s",
+        ),
         # a negative step looks like an option to argparse, which said "expected one argument"
         (
             ["--times", "2021-06-01T06:00Z", "2021-06-01T09:00Z", "--every", "-1h"],

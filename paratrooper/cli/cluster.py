@@ -416,7 +416,14 @@ def _connect(distributed: Any, option: str, address: str) -> Any:
         raise ParameterError(option, f"cannot reach a Dask scheduler at {shown}: no host is known as {host!r}")
     if isinstance(error, OSError) and error.errno is not None:  # refused, unreachable
         raise ParameterError(option, f"no Dask scheduler answered at {shown}: {_in_words(error)}")
-    if isinstance(error, (OSError, ValueError, TypeError)):  # Dask's: a scheme it does not know, TLS not set up
+    if isinstance(error, TypeError):  # a scheme Dask knows whose backend is not installed (ucx://: its connector)
+        scheme = (_parts(address) or ("?", "", None))[0]
+        raise ParameterError(
+            option,
+            f"cannot reach a Dask scheduler at {shown}: Dask cannot connect by {scheme}:// on this machine (its "
+            "support is not installed); give a tcp://HOST:PORT address",
+        )
+    if isinstance(error, (OSError, ValueError)):  # Dask's: a scheme it does not know, TLS not set up
         raise ParameterError(option, f"cannot reach a Dask scheduler at {shown}: {_in_words(error)}")
     raise ParameterError(option, f"the server at {shown} answered, but not as a Dask scheduler")
 

@@ -230,15 +230,25 @@ def _run(
     csv = StreamedCSV(targets["--csv"]) if "--csv" in targets else None  # locked now: before any work
     members = args.members_changes
     varying = varied(uncertainty, members)
-    print(
-        f"dispersion of {base.name!r} ({base.numerics.fidelity} fidelity): {args.samples} samples, seed {seed}, "
-        f"varying {', '.join(varying)}",
-        file=stream,
-    )
-    print_weather_notes(args, stream, base)
-    bar = progress_bar(args.samples, "sample", args.quiet, "dispersion")
+    begun: dict[str, Any] = {}
+
+    def progress(done: int) -> None:
+        if not begun:
+            # announced once the run has begun, its CSV's header written: a refused header (/dev/full) is the
+            # one line of the run
+            print(
+                f"dispersion of {base.name!r} ({base.numerics.fidelity} fidelity): {args.samples} samples, seed "
+                f"{seed}, varying {', '.join(varying)}",
+                file=stream,
+            )
+            print_weather_notes(args, stream, base)
+            begun["bar"] = progress_bar(args.samples, "sample", args.quiet, "dispersion")
+            begun["tick"] = None if begun["bar"] is None else ticks.enter_context(ticking(begun["bar"]))
+        if begun["tick"] is not None:
+            begun["tick"](done)
+
     try:
-        with contextlib.nullcontext(None) if bar is None else ticking(bar) as progress:
+        with contextlib.ExitStack() as ticks:
             result = run_dispersion(
                 base,
                 uncertainty,
@@ -256,11 +266,11 @@ def _run(
         from paratrooper.gekko.interrupts import ignore_stop_signals
 
         ignore_stop_signals()  # a second signal must not interrupt the clean-up (main removes any folder left)
-        kept = _keep_partial(stop.result, args, targets, bar)
+        kept = _keep_partial(stop.result, args, targets, begun.get("bar"))
         print(f"paratrooper: interrupted after {stop.finished} of {stop.total} samples{kept}", file=sys.stderr)
         return EXIT_INTERRUPTED
     except DispersionIncomplete as lost:
-        kept = _keep_partial(lost.result, args, targets, bar)
+        kept = _keep_partial(lost.result, args, targets, begun.get("bar"))
         print(error_line(None, f"{lost}{kept}"), file=sys.stderr)
         return EXIT_SOLVE
     except BaseException:  # a failure before any row: no empty file is left
@@ -270,8 +280,8 @@ def _run(
     finally:
         if csv is not None:
             csv.close()
-    if bar is not None:
-        bar.close()
+    if begun.get("bar") is not None:
+        begun["bar"].close()
     target = args.target_xz
     stats = result.statistics(target)
     print(footprint_table(stats, csv=args.csv is not None), file=stream)

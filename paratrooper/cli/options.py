@@ -414,7 +414,13 @@ def whole_option(text: str) -> int:
     except ValueError:
         value = math.nan
     if value.is_integer():  # beyond a limit, the limit says so
-        return TypedWhole(int(value), text)
+        from decimal import Decimal
+
+        # the number written, not its float: 12345678901234567.0 was the seed 12345678901234568, and
+        # 12345678901234567.5 was taken as whole (a finite float's decimal has at most 309 digits)
+        exact = Decimal(text.strip())
+        if exact == exact.to_integral_value():
+            return TypedWhole(int(exact), text)
     raise argparse.ArgumentTypeError(f"must be a whole number, got {text[:40]!r}")
 
 

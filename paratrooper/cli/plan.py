@@ -240,9 +240,8 @@ def _checked(args: argparse.Namespace, stick: bool = True) -> tuple[dict[str, An
         from paratrooper.planning.plan import check_exit_height
 
         check_exit_height("--exit-height", args.exit_height)
-    p = args.min_probability
-    if p is not None and not (0.0 < p <= 1.0):
-        raise ParameterError("--min-probability", f"must be a probability > 0 and <= 1, got {p:g}")
+    if args.min_probability is not None:  # the library's range, said of the value as typed ("got 1" of 1.000000000001)
+        check_limited("--min-probability", args.min_probability, key="min_probability")
     if args.samples is not None:
         check_whole("samples", args.samples)
     if args.workers is not None:
@@ -279,7 +278,7 @@ def _checked(args: argparse.Namespace, stick: bool = True) -> tuple[dict[str, An
         )
     if zone is not None and not uncertainty and getattr(args, "members", None) != "all":
         raise ParameterError("--vary", "a drop-zone probability needs uncertain inputs: give --vary PARAM=DIST:A:B")
-    if p is not None and zone is None:
+    if args.min_probability is not None and zone is None:
         raise ParameterError("--min-probability", "needs a drop zone (--dz-radius or --dz-polygon) and --vary")
     # a plan without a Monte Carlo drew nothing: its samples and seed were dropped without a word
     drawn = uncertainty or getattr(args, "members", None) == "all"  # the members are drawn as samples too
@@ -364,7 +363,7 @@ def _checked(args: argparse.Namespace, stick: bool = True) -> tuple[dict[str, An
         "samples": SAMPLES if args.samples is None else args.samples,
         "seed": seed,
         "workers": args.workers,
-        "min_probability": p,
+        "min_probability": args.min_probability,
         "max_ground_wind": args.max_ground_wind,
         "max_drift": args.max_drift,
         "reachable_area": args.reachable_area,

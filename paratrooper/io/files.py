@@ -335,10 +335,13 @@ def check_suffix(option: str, path: str | Path, allowed: tuple[str, ...]) -> str
     Raises
     ------
     ParameterError
-        Naming `option` and the path as typed (a folder's ``.`` or a
-        device's ``/dev/full`` has no such suffix either).
+        Naming `option` and the path as typed (a folder's ``.`` has no such
+        suffix either). A device or a FIFO (``/dev/null``) takes any name,
+        and is written in the first of `allowed`.
     """
     suffix = Path(path).suffix.lower().lstrip(".")
+    if suffix not in allowed and is_stream(path):
+        return allowed[0]  # a device or a FIFO takes any name (/dev/null): written in the first format
     words = ", ".join(f".{a}" for a in allowed[:-1]) + f" or .{allowed[-1]}" if len(allowed) > 1 else f".{allowed[0]}"
     if suffix not in allowed:
         stem = Path(path).name.lower().lstrip(".")

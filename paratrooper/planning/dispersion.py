@@ -641,7 +641,8 @@ def run_dispersion(
         (see :class:`paratrooper.io.files.StreamedCSV`); ``"-"`` is the
         standard output.
     progress : callable, optional
-        Called with the number of samples finished so far, after each one.
+        Called with the number of samples finished so far, after each one,
+        and with 0 as the run begins (the CSV's header written).
     fidelity : {"fast", "accurate", "report"} or None, optional
         The samples' numerical fidelity (:class:`paratrooper.Numerics`); None
         (default) keeps the base jump's. ``fast`` only resolves the events
@@ -717,6 +718,8 @@ def run_dispersion(
     rows = _Rows(names, n)
     pending: deque[Future] = deque()
     writer = _Writer(csv_path, names, jump_inputs(base))
+    if progress is not None:
+        progress(0)  # the run has begun, its CSV's header written: a command line announces it now
     try:
         for sample in stream:
             pending.append(_submit(pool, sample))

@@ -220,7 +220,7 @@ def along_the_track(data: Mapping[str, Any], folder: Path, typed: Collection[str
     if not isinstance(table, dict):
         return None
     winds = [table.get(k) for k in ("wind_x", "wind_z")]
-    calm = all(is_sequence(w) and all(is_real(v) and v == 0.0 for v in w) for w in winds)
+    calm = all(w is not None and is_sequence(w) and all(is_real(v) and v == 0.0 for v in w) for w in winds)
     return None if calm else "wind_table"
 
 

@@ -212,7 +212,7 @@ def weather_notes(jump: Any, profile: Profile) -> list[str]:
 
 # --- times ------------------------------------------------------------------------------------------
 
-_DURATION = re.compile(r"^\s*(\d+(?:\.\d*)?|\.\d+)\s*(s|min|m|h|d)?\s*$", re.IGNORECASE)
+_DURATION = re.compile(r"^\s*((?:\d+(?:\.\d*)?|\.\d+)(?:e[+-]?\d+)?)\s*(s|min|m|h|d)?\s*$", re.IGNORECASE)
 _UNITS = {"s": 1.0, "m": 60.0, "min": 60.0, "h": 3600.0, "d": 86400.0}
 
 
@@ -242,11 +242,10 @@ def parse_duration(text: Any, name: str = "every") -> timedelta:
     if match is None:
         raise ParameterError(name, f"must be a positive duration such as 1h, 30min or 900s, got {text!r}")
     seconds = float(match.group(1)) * _UNITS[(match.group(2) or "s").lower()]
-    if not seconds > 0:
-        raise ParameterError(name, f"must be a positive duration such as 1h, 30min or 900s, got {text!r}")
     # a file's times are hours apart, so a step under a second plans one weather over and over; a timedelta
     # holds at most its own largest, and a finer step than its microsecond was 0 and divided by
-    longest = timedelta.max.total_seconds()
+    # whole days: timedelta.max's seconds, as a float, round up past it (1e9 d was taken, then overflowed)
+    longest = timedelta.max.days * 86400.0
     if not 1.0 <= seconds <= longest:  # 1e308h too: positive, and beyond what a duration holds
         raise ParameterError(
             name, f"must be a duration from 1 s to {timedelta.max.days} d, such as 1h, 30min or 900s, got {text!r}"
