@@ -253,3 +253,20 @@ def test_the_same_fit_twice_or_fits_under_two_gravities_make_no_jumpers_drag():
         jumper_drag([one, replace(other, gravity=9.0)], ["a", "b"], check=False)
     assert str(info.value) == "fits: must be fitted under one gravity, got 9, 9.81 [m/s²]"
     assert jumper_drag([one, other], ["a", "b"], check=False).spread > 0.0
+
+
+def test_a_scenario_of_a_log_beyond_the_pole_rules_latitude_sets_no_heading(tmp_path, capsys, monkeypatch):
+    # measured before: J3 moved to 89.6 deg N was written with "heading = 286.62", a true track no plan may fly
+    import tests.synthetic_tracks as synthetic_tracks
+    from paratrooper.cli.main import main
+    from paratrooper.scenario.file import load_jump
+
+    monkeypatch.setattr(synthetic_tracks, "REFERENCE", (89.6, 3.15))
+    log = tmp_path / "polar.CSV"
+    log.write_text(synthetic_tracks.synthetic_log().text, encoding="utf-8")
+    out = tmp_path / "polar.toml"
+    assert main(["fit", str(log), "--no-bands", "--no-varying", "--quiet", "--scenario-out", str(out)]) == 0
+    text = out.read_text()
+    assert "\nheading =" not in text
+    assert "# No heading: the exit is beyond 89 degrees of latitude" in text
+    assert load_jump(out).exit.heading is None

@@ -530,14 +530,12 @@ def test_a_pull_above_the_default_exit_is_checked_against_the_exit_height_given(
     ("argv", "typed", "allowed"),
     [
         (["dispersion", "--vary", "mass=normal:80:1", "--figure"], ".", ".png, .svg or .pdf"),
-        (["dispersion", "--vary", "mass=normal:80:1", "--figure"], "/dev/full", ".png, .svg or .pdf"),
-        (["plan", "--target-at", "45", "7", "--heading", "3", "--map"], "/dev/full", ".html or .htm"),
         (["plan", "--target-at", "45", "7", "--heading", "3", "--map"], "/tmp/map.txt", ".html or .htm"),
     ],
-    ids=["figure-folder", "figure-device", "map-device", "map-in-a-folder"],
+    ids=["figure-folder", "map-in-a-folder"],
 )
 def test_a_file_refused_by_its_suffix_is_named_as_typed(argv, typed, allowed, capsys, no_solve):
-    # the name alone was shown: '.' was "got ''" and /dev/full "got 'full'"
+    # the name alone was shown: '.' was "got ''" (a device takes any name: /dev/null)
     line = refused([*argv, typed], capsys)
     assert line == f"paratrooper: error: {argv[-1]}: must end in {allowed}, got {typed!r}"
 
@@ -847,6 +845,19 @@ def test_logs_of_one_name_are_told_apart_by_their_folders():
         "b/x/J3.CSV",
         "c/x/J3.CSV",
     ]
+
+
+def test_a_log_named_once_per_jump_is_one_log_by_its_name():
+    # measured before: a log of two jumps was shown as '//work/.../two_jumps.csv', its whole path, twice
+    from paratrooper.io.files import distinct_names
+
+    assert distinct_names(["/data/day/two_jumps.csv"] * 2) == ["two_jumps.csv"] * 2
+    assert distinct_names(["/a/TRACK.CSV", "/b/TRACK.CSV", "/a/TRACK.CSV"]) == [
+        "a/TRACK.CSV",
+        "b/TRACK.CSV",
+        "a/TRACK.CSV",
+    ]
+    assert distinct_names(["/TRACK.CSV", "/a/TRACK.CSV"]) == ["/TRACK.CSV", "a/TRACK.CSV"]
 
 
 def test_a_toml_date_for_a_number_is_shown_as_the_file_writes_it(tmp_path, capsys):

@@ -1670,3 +1670,18 @@ def test_a_dispersions_refused_csv_header_is_the_runs_one_line(capsys, tmp_path)
         ["paratrooper: error: --csv: cannot write '/dev/full': No space left on device"],
     )
     assert not (tmp_path / "d.json").exists()
+
+
+@pytest.mark.parametrize(
+    ("command", "options"),
+    [("simulate", "--exit"), ("dispersion", "--exit or --target-at")],
+)
+def test_a_weather_without_its_point_names_the_subcommands_own_options(capsys, command, options):
+    # measured before: simulate was told to give --target-at or --open-at, which it then refused
+    pytest.importorskip("netCDF4")
+    weather = str(DATA_DIR / "era5-bella-lui-excerpt.nc")
+    argv = [command, "--weather", weather, "--time", "2020-02-22T13:00Z", "--heading", "90", "--drag-law", "vector"]
+    assert main(argv) == 2
+    assert capsys.readouterr().err.splitlines() == [
+        f"paratrooper: error: --weather: needs the point: give {options} (or --at LAT LON)"
+    ]

@@ -585,7 +585,18 @@ def _scenario_text(fit, phases, track, canopy, args: argparse.Namespace, log: Pa
     # the winds are along and across the log's track: the scenario's heading says so, and a plan of it at another
     # track is refused where it turned the measured wind with the aircraft
     frame = round(heading, 2)  # as the header says it, so that the track typed from it is the scenario's
-    text = "\n".join([*header, ""]) + f"heading = {frame!r}  # [degrees true] the log's track, the winds' frame\n"
+    from paratrooper.io.geo import MAX_TRACK_LATITUDE
+
+    if point is not None and abs(point[0]) > MAX_TRACK_LATITUDE:
+        # a true track has no meaning at a pole, and every subcommand refuses one beyond the pole rule's latitude:
+        # written, it was a heading no plan could fly (89.6° N: "heading = 286.62", without a word)
+        header.append(
+            f"# No heading: the exit is beyond {MAX_TRACK_LATITUDE:g} degrees of latitude, where a true track has no "
+            "meaning; the winds are along and across the log's own track."
+        )
+        text = "\n".join([*header, ""])
+    else:
+        text = "\n".join([*header, ""]) + f"heading = {frame!r}  # [degrees true] the log's track, the winds' frame\n"
     text += to_toml(jump)
     if jumper is not None:
         entry = jumper.uncertainty(mass)["freefall_drag_area"]

@@ -607,7 +607,13 @@ def weather_point(args: argparse.Namespace) -> tuple[float, float]:
         if point is not None:
             checked = check_track_point(typed_name(args, option), point[0], point[1])
             return checked.lat, checked.lon
-    raise ParameterError("--weather", "needs the point: give --exit, --target-at or --open-at (or --at LAT LON)")
+    # the options of this subcommand: simulate was told to give --target-at, which it does not take
+    points = [f"--{o.replace('_', '-')}" for o in _point_options(args) if o != "at" and hasattr(args, o)]
+    given = " or ".join(", ".join(points).rsplit(", ", 1)) if points else ""
+    raise ParameterError(
+        "--weather",
+        f"needs the point: give {given} (or --at LAT LON)" if given else "needs the point: give --at LAT LON",
+    )
 
 
 def _point_options(args: argparse.Namespace) -> tuple[str, ...]:

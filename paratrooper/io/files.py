@@ -310,13 +310,17 @@ def distinct_names(paths: list[str | Path]) -> list[str]:
     FlySight 2 names every log ``TRACK.CSV``: three jumps' folders, each
     ``24-08-03_10-47-41/TRACK.CSV`` and so on, are told apart by the folder.
     """
-    parts = [Path(p).parts for p in paths]
+    # a log named twice (one line per jump of it) is one log: its name was lengthened to its whole path, and an
+    # absolute one shown as '//work/...' (the root's '/' joined by another)
+    unique = list(dict.fromkeys(Path(p) for p in paths))
+    parts = [p.parts for p in unique]
     depth = [1] * len(parts)
     while True:
-        names = ["/".join(q[-d:]) for q, d in zip(parts, depth, strict=True)]
+        names = [Path(*q[-d:]).as_posix() for q, d in zip(parts, depth, strict=True)]
         repeated = [i for i, n in enumerate(names) if names.count(n) > 1 and depth[i] < len(parts[i])]
         if not repeated:
-            return names
+            named = dict(zip(unique, names, strict=True))
+            return [named[Path(p)] for p in paths]
         for i in repeated:
             depth[i] += 1
 
