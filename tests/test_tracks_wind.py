@@ -72,3 +72,18 @@ def test_a_wingsuit_flight_in_a_wind_has_its_still_air_boundaries(east):
     # one fix of the log's 5 Hz: the wind changes the ground speed's fall, and its threshold is met a fix
     # sooner or later (15 m/s toward the east had the deploy put 34 s late, at a turn under the canopy)
     assert windy.deploy.t == pytest.approx(still.deploy.t, abs=SPACING + 1e-9)
+
+
+@pytest.mark.parametrize("wind", [(15.0, 0.0), (10.6, 10.6), (0.0, 15.0)], ids=str)
+def test_a_hop_and_pops_deploy_in_a_wind_is_its_still_air_deploy(tmp_path, wind):
+    # a 4-s fall under a 16 m/s canopy: 15 m/s behind its surge dipped the ground speed's fall under the
+    # threshold for a second at 1.3-1.4 g, and the deploy was put 0.8 s after the still-air one
+    deploys = []
+    for blowing in ((0.0, 0.0), wind):
+        log = kind_log(skydive(freefall=4.0), wind=blowing, seed=1, canopy=FAST_CANOPY)
+        path = tmp_path / "log.csv"
+        path.write_text(log.text, encoding="utf-8")
+        p = find_phases(read_track(path))
+        assert p.kind == "hop-and-pop"
+        deploys.append(p.deploy.t)
+    assert deploys[1] == pytest.approx(deploys[0], abs=SPACING + 1e-9)

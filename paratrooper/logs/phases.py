@@ -202,6 +202,10 @@ OPENING_BACK = 10.0
 #: A load [g] no free fall bears for long and every opening passes near its peak: the deploy is walked back
 #: through it as through a deceleration over :data:`DECELERATION`.
 OPENING_LOAD = 2.0
+#: The load [g] an opening's deceleration holds while a wind dips its ground speed's fall under
+#: :data:`DECELERATION`, for at most DIP_SPAN [s] (see :func:`_dip_bridged`).
+DIP_LOAD = 1.3
+DIP_SPAN = 2.0
 #: How long a canopy's slow descent is held [s], counted in recorded time (see :data:`FALL_SEEN`).
 CANOPY_SINK_HOLD = 20.0
 #: The ground speed [m/s] a canopy told by its descent stays under: its airspeed and a strong wind's.
@@ -1576,7 +1580,10 @@ def _opening(track: Track, s: _Signals, canopy: int, exit_: _Boundary) -> tuple[
         # the ground speed's fall dips where a canopy's surge forward meets a tailwind (the speed level for 0.4 s
         # of a 16 m/s canopy's opening with 10 m/s behind it, the deploy put 2.4 s late); the load does not
         if (not _opening_begun(s, k)) if s.gap_after[k] else (decel[k] <= DECELERATION and s.force[k] <= OPENING_LOAD):
-            break
+            bridged = None if s.gap_after[k] else _dip_bridged(s, k, first)
+            if bridged is None:
+                break
+            k = bridged
         i_deploy = k
     if i_deploy - 1 >= first and s.gap_after[i_deploy - 1]:
         # slowing after the gap and no opening before it: the opening began in it (one step back put the deploy at
@@ -1588,6 +1595,26 @@ def _opening(track: Track, s: _Signals, canopy: int, exit_: _Boundary) -> tuple[
     if smoothing_of(t) <= SMOOTHING:
         i_deploy = max(i_deploy - 1, first)
     return _Boundary(i_deploy, float(t[i_deploy])), i_peak, i_end, i_settled
+
+
+def _dip_bridged(s: _Signals, k: int, first: int) -> int | None:
+    """The fix before `k`, on its side of any gap, where the opening's deceleration is over the threshold again, or None.
+
+    Back from fix `k` (not after `first`) over at most :data:`DIP_SPAN` of
+    fixes all bearing more than :data:`DIP_LOAD`: an opening's load holds
+    through its whole deceleration, which a wind dips in the ground speed
+    (a hop and pop's opening with 15 m/s across its surge: its ground speed
+    slowed by under 2 m/s² for 1.6 s, at 1.3-1.4 g, and its deploy was put
+    2.2 s late). A fall's load is its weight's, 1 g (1.0 to 1.3 in its
+    fixes' noise).
+    """
+    t = s.t
+    j = k
+    while j > first and not s.gap_after[j - 1] and t[k] - t[j - 1] <= DIP_SPAN and s.force[j] > DIP_LOAD:
+        j -= 1
+        if s.decel[j] > DECELERATION:
+            return j
+    return None
 
 
 def _opening_begun(s: _Signals, a: int) -> bool:
