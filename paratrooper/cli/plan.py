@@ -174,7 +174,11 @@ def add_sweep_options(parser: argparse.ArgumentParser) -> None:
         metavar=("START", "END"),
         help="plan at every time from START to END (ISO 8601, both included) instead of --time",
     )
-    sweep.add_argument("--every", metavar="DURATION", help="the step of --times: 1h (default), 30min, 900s, 1d (a number alone: seconds)")
+    sweep.add_argument(
+        "--every",
+        metavar="DURATION",
+        help="the step of --times: 1h (default), 30min, 900s, 1d (a number alone: seconds)",
+    )
     sweep.add_argument(
         "--sweep-figure",
         type=Path,
