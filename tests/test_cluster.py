@@ -590,3 +590,19 @@ def test_a_future_cancelled_twice_is_no_error_of_the_watch():
     _Watched._cancel(future)
     with pytest.raises(CancelledError):
         future.result(timeout=1)
+
+
+def test_a_tls_address_without_dasks_tls_settings_is_said_so(capsys):
+    # measured before: blamed on Dask's support for tls:// not being installed; TLS is built in, unconfigured
+    import socket
+
+    pytest.importorskip("distributed")
+    with socket.socket() as listening:
+        listening.bind(("127.0.0.1", 0))
+        listening.listen()
+        address = f"tls://127.0.0.1:{listening.getsockname()[1]}"
+        assert main([*DISPERSION, "--samples", "3", "--dask-scheduler", address]) == 2
+    assert capsys.readouterr().err.splitlines() == [
+        f"paratrooper: error: --dask-scheduler: cannot reach a Dask scheduler at {address!r}: TLS is not configured "
+        "(Dask's distributed.comm.tls settings: the certificates and keys); give them, or a tcp://HOST:PORT address"
+    ]

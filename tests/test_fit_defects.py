@@ -269,4 +269,5 @@ def test_a_scenario_of_a_log_beyond_the_pole_rules_latitude_sets_no_heading(tmp_
     text = out.read_text()
     assert "\nheading =" not in text
     assert "# No heading: the exit is beyond 89 degrees of latitude" in text
+    assert "degrees true" not in text  # the header said the track it then said has no meaning
     assert load_jump(out).exit.heading is None

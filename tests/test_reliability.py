@@ -1674,10 +1674,11 @@ def test_a_dispersions_refused_csv_header_is_the_runs_one_line(capsys, tmp_path)
 
 @pytest.mark.parametrize(
     ("command", "options"),
-    [("simulate", "--exit"), ("dispersion", "--exit or --target-at")],
+    [("simulate", "--exit LAT LON"), ("dispersion", "--exit LAT LON")],
 )
 def test_a_weather_without_its_point_names_the_subcommands_own_options(capsys, command, options):
-    # measured before: simulate was told to give --target-at or --open-at, which it then refused
+    # measured before: simulate was told to give --target-at or --open-at, which it then refused, and dispersion
+    # --target-at, which needs an --exit
     pytest.importorskip("netCDF4")
     weather = str(DATA_DIR / "era5-bella-lui-excerpt.nc")
     argv = [command, "--weather", weather, "--time", "2020-02-22T13:00Z", "--heading", "90", "--drag-law", "vector"]
@@ -1685,3 +1686,41 @@ def test_a_weather_without_its_point_names_the_subcommands_own_options(capsys, c
     assert capsys.readouterr().err.splitlines() == [
         f"paratrooper: error: --weather: needs the point: give {options} (or --at LAT LON)"
     ]
+
+
+def test_a_guides_weather_without_its_point_names_the_option_that_places_its_flight(capsys):
+    # measured before: guide --scenario was told to give --open-at, which places no whole jump
+    pytest.importorskip("netCDF4")
+    weather = str(DATA_DIR / "era5-euroc-excerpt.nc")
+    scenario = str(Path(__file__).parent.parent / "examples" / "glide.toml")
+    argv = [
+        "guide",
+        "--scenario",
+        scenario,
+        "--weather",
+        weather,
+        "--time",
+        "2022-10-14T12:00Z",
+        "--target",
+        "100",
+        "0",
+    ]
+    assert main([*argv, "--heading", "30", "--quiet"]) == 2
+    assert capsys.readouterr().err.splitlines() == [
+        "paratrooper: error: --weather: needs the point: give --exit LAT LON (or --at LAT LON)"
+    ]
+
+
+def test_the_weather_options_help_names_the_subcommands_point():
+    from paratrooper.cli.main import build_parser
+
+    sub = next(a for a in build_parser()._actions if a.dest == "command").choices
+    titles = {
+        c: [g.title for g in sub[c]._action_groups if g.title.startswith("weather")][0]
+        for c in sub
+        if c in ("simulate", "dispersion", "plan", "guide")
+    }
+    assert titles["simulate"].endswith("the point is --exit or --at)")
+    assert titles["dispersion"].endswith("the point is --exit or --at)")
+    assert titles["plan"].endswith("the point is --target-at or --at)")
+    assert titles["guide"].endswith("the point is --exit, --open-at or --at)")

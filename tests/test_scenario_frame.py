@@ -318,3 +318,21 @@ def test_a_wind_table_of_zeros_is_a_calm():
     assert WindTable((0.0, 100.0), (0.0, 0.0), (0.0, 0.0)).is_calm
     assert not WindTable((0.0, 100.0), (0.0, 0.0), (0.0, 0.1)).is_calm
     assert not WindTable((0.0, 100.0), (-0.1, 0.0), (0.0, 0.0)).is_calm
+
+
+@pytest.mark.parametrize(
+    "winds",
+    [INLINE, "wind_x = 3.0\n", 'wind_table = "comp.csv"\n', ""],
+    ids=["inline table", "uniform", "component table file", "calm"],
+)
+def test_a_typed_heading_off_the_map_over_a_scenario_without_one_is_refused_whatever_writes_its_winds(
+    tmp_path, capsys, winds
+):
+    # measured before: the inline table, wind_x and a calm took --heading 120 without a word (it did nothing), and
+    # the component table file was refused in other words
+    (tmp_path / "comp.csv").write_text("altitude,wind_x,wind_z\n0,3,1\n5000,5,2\n")
+    path = scenario(tmp_path, COMMON + winds)
+    assert main(["simulate", "--scenario", path, "--heading", "120", "--fidelity", "fast"]) == 2
+    assert capsys.readouterr().err.splitlines() == [
+        "paratrooper: error: --heading: applies to a speed,direction wind table or --exit only: give --wind-table"
+    ]

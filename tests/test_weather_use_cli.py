@@ -209,6 +209,8 @@ def test_members_of_a_file_without_them_are_refused(tmp_path, capsys):
             "must be a positive duration such as 1h, 30min or 900s, got '-1h'",
         ),
         (["--times", "2021-06-01T06:00Z", "2021-06-01T19:00Z"], "--times", "outside the times"),
+        # measured before: an empty step was taken as the default 1h
+        (["--times", "2021-06-01T06:00Z", "2021-06-01T09:00Z", "--every", ""], "--every", "got ''"),
     ],
 )
 def test_bad_sweeps_are_one_line_and_write_nothing(tmp_path, capsys, ensemble, sweep, option, words):

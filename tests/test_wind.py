@@ -149,7 +149,7 @@ def test_a_heading_that_places_the_jump_on_the_map_leaves_a_component_table_as_i
         if where == "option"
         else ["--scenario", str(tmp_path / "c.toml")]
     )
-    with pytest.raises(ParameterError, match="components"):
+    with pytest.raises(ParameterError, match="^heading: applies to a speed,direction wind table"):
         jump_from_args(build_parser().parse_args(["simulate", *given, "--heading", "30"]))
     jump = jump_from_args(build_parser().parse_args(["simulate", *given, "--exit", "45", "7", "--heading", "30"]))
     assert jump.flat["wind_table"].altitude == (0.0, 6000.0)

@@ -416,8 +416,15 @@ def _connect(distributed: Any, option: str, address: str) -> Any:
         raise ParameterError(option, f"cannot reach a Dask scheduler at {shown}: no host is known as {host!r}")
     if isinstance(error, OSError) and error.errno is not None:  # refused, unreachable
         raise ParameterError(option, f"no Dask scheduler answered at {shown}: {_in_words(error)}")
-    if isinstance(error, TypeError):  # a scheme Dask knows whose backend is not installed (ucx://: its connector)
+    if isinstance(error, TypeError):
         scheme = (_parts(address) or ("?", "", None))[0]
+        if scheme in ("tls", "wss"):  # Dask asks for an SSL context its configuration did not give
+            raise ParameterError(
+                option,
+                f"cannot reach a Dask scheduler at {shown}: TLS is not configured (Dask's distributed.comm.tls "
+                "settings: the certificates and keys); give them, or a tcp://HOST:PORT address",
+            )
+        # a scheme Dask knows whose backend is not installed (ucx://: "Can't instantiate abstract class")
         raise ParameterError(
             option,
             f"cannot reach a Dask scheduler at {shown}: Dask cannot connect by {scheme}:// on this machine (its "

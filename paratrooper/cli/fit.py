@@ -559,11 +559,19 @@ def _scenario_text(fit, phases, track, canopy, args: argparse.Namespace, log: Pa
         where = f" at {track.utc_at(exit_t)}"
     point = exit_point(fit, track)
     at = "an unknown position (the log has none)" if point is None else f"{point[0]:.6f}, {point[1]:.6f} (degrees)"
+    from paratrooper.io.geo import MAX_TRACK_LATITUDE
+
+    # a true track has no meaning at a pole, and every subcommand refuses one beyond the pole rule's latitude:
+    # written, it was a heading no plan could fly (89.6° N: "heading = 286.62", without a word)
+    polar = point is not None and abs(point[0]) > MAX_TRACK_LATITUDE
+    toward = "along the log's track" if polar else f"toward {heading:.2f} degrees true"
     header = [
         f"# The jump of {str(log)!r} as flown, by paratrooper fit: exit{where}, t = {exit_t:.1f} s of the log,",
         f"# at {at}, {fit.initial['altitude'].value:.0f} m (the fitted exit, where the replay starts), "
-        f"moving {jump.exit.speed:.1f} m/s toward {heading:.2f} degrees true.",
-        f"# The jump's track (x) heads {heading:.2f} degrees true; z is to its right. Wind components are along them.",
+        f"moving {jump.exit.speed:.1f} m/s {toward}.",
+        "# The jump's track is x; z is to its right. Wind components are along them."
+        if polar
+        else f"# The jump's track (x) heads {heading:.2f} degrees true; z is to its right. Wind components are along them.",
         "# Free fall: the fitted drag"
         + (" (the jumper's mean over several jumps)" if jumper is not None else "")
         + " and the free fall's wind"
@@ -585,11 +593,7 @@ def _scenario_text(fit, phases, track, canopy, args: argparse.Namespace, log: Pa
     # the winds are along and across the log's track: the scenario's heading says so, and a plan of it at another
     # track is refused where it turned the measured wind with the aircraft
     frame = round(heading, 2)  # as the header says it, so that the track typed from it is the scenario's
-    from paratrooper.io.geo import MAX_TRACK_LATITUDE
-
-    if point is not None and abs(point[0]) > MAX_TRACK_LATITUDE:
-        # a true track has no meaning at a pole, and every subcommand refuses one beyond the pole rule's latitude:
-        # written, it was a heading no plan could fly (89.6° N: "heading = 286.62", without a word)
+    if polar:
         header.append(
             f"# No heading: the exit is beyond {MAX_TRACK_LATITUDE:g} degrees of latitude, where a true track has no "
             "meaning; the winds are along and across the log's own track."

@@ -183,7 +183,7 @@ def add_parser(subparsers: Any) -> None:
     )
     from paratrooper.cli.options import add_weather_options
 
-    add_weather_options(p, members=False)  # one flight under one profile
+    add_weather_options(p, members=False, point=("exit", "open_at"))  # one flight under one profile
 
 
 def _wind_table(path: Path, heading: float | None, geographic: bool) -> Any:

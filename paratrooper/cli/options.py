@@ -466,7 +466,13 @@ def option_name(parameter: str) -> str:
     return f"--{name}" if name in OTHER_OPTIONS or name in option_parameters() else parameter
 
 
-def add_jump_options(parser: argparse.ArgumentParser, members: bool = True) -> None:
+#: The option that places a jump on the map, over which its weather is read (or ``--at``): its exit.
+EXIT_POINT = "exit"
+
+
+def add_jump_options(
+    parser: argparse.ArgumentParser, members: bool = True, point: str | tuple[str, str] = EXIT_POINT
+) -> None:
     """The options that describe a jump, shared by every command that simulates one.
 
     One option for each parameter and setting of the scenario schema
@@ -492,7 +498,7 @@ def add_jump_options(parser: argparse.ArgumentParser, members: bool = True) -> N
         metavar="M_S",
         help="aircraft's true airspeed [m/s], instead of --aircraft-speed (its ground speed along the track)",
     )
-    add_weather_options(parser, members)
+    add_weather_options(parser, members, point)
     add_glide_options(parser)
 
 
@@ -529,10 +535,19 @@ def add_parameter_options(group: Any, parameters: Iterable[Parameter], defaults:
             group.add_argument(p.flag, type=number_option, metavar=p.metavar, help=f"{p.help} [{p.unit}]")
 
 
-def add_weather_options(parser: argparse.ArgumentParser, members: bool = True) -> None:
-    """``--weather FILE --time ISO [--member N | --members all] [--at LAT LON]``: the wind and air from a file."""
+def add_weather_options(
+    parser: argparse.ArgumentParser, members: bool = True, point: str | tuple[str, str] = EXIT_POINT
+) -> None:
+    """``--weather FILE --time ISO [--member N | --members all] [--at LAT LON]``: the wind and air from a file.
+
+    `point` is the option that places the jump on the map: its exit (:data:`EXIT_POINT`), plan's target,
+    guide's exit of a whole jump or opening of a canopy flight (a pair).
+    """
+    parser.set_defaults(weather_point=point)
+    places = point if isinstance(point, tuple) else (point,)
+    said = ", ".join(f"--{p.replace('_', '-')}" for p in places)
     group = parser.add_argument_group(
-        "weather from a file (the extra paratrooper[weather]; the point is --exit, --open-at, --target-at or --at)"
+        f"weather from a file (the extra paratrooper[weather]; the point is {said} or --at)"
     )
     group.add_argument(
         "--weather",
@@ -607,13 +622,12 @@ def weather_point(args: argparse.Namespace) -> tuple[float, float]:
         if point is not None:
             checked = check_track_point(typed_name(args, option), point[0], point[1])
             return checked.lat, checked.lon
-    # the options of this subcommand: simulate was told to give --target-at, which it does not take
-    points = [f"--{o.replace('_', '-')}" for o in _point_options(args) if o != "at" and hasattr(args, o)]
-    given = " or ".join(", ".join(points).rsplit(", ", 1)) if points else ""
-    raise ParameterError(
-        "--weather",
-        f"needs the point: give {given} (or --at LAT LON)" if given else "needs the point: give --at LAT LON",
-    )
+    # the option that places this subcommand's jump: simulate was told to give --target-at, which it does not
+    # take, and dispersion --target-at, which needs an --exit
+    places: str | tuple[str, str] = getattr(args, "weather_point", EXIT_POINT)
+    if isinstance(places, tuple):  # guide: a whole jump by its exit, a canopy flight by its opening
+        places = places[0] if getattr(args, "scenario", None) is not None else places[1]
+    raise ParameterError("--weather", f"needs the point: give --{places.replace('_', '-')} LAT LON (or --at LAT LON)")
 
 
 def _point_options(args: argparse.Namespace) -> tuple[str, ...]:
@@ -857,6 +871,23 @@ def _given(args: argparse.Namespace, name: str) -> Any:
     return getattr(args, name, None)
 
 
+def _scenario_takes_heading(path: Path | None) -> bool:
+    """Whether a scenario takes a typed heading off the map: its speed,direction table file, ``[weather]`` or own heading.
+
+    Its own heading is its winds' frame, which the typed one must match (:func:`~paratrooper.angles.check_frame`).
+    """
+    if path is None:
+        return False
+    from paratrooper.physics.wind import wind_table_layout
+    from paratrooper.scenario.file import read_scenario
+
+    raw = read_scenario(path)
+    table = raw.get("wind_table")
+    if raw.get("weather") is not None or raw.get("heading") is not None:
+        return True
+    return isinstance(table, str) and wind_table_layout(Path(path).parent / table) == "speed,direction"
+
+
 def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
     """The jump of the scenario and the options, under the weather, before its gliding canopy."""
     from paratrooper.scenario import schema
@@ -869,6 +900,10 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
     # a typed --wind-table takes the scenario's heading as it takes a typed one, and a typed --weather, whose
     # winds are on the map, the track it is flown on
     takes_heading = geographic or any(_given(args, o) is not None for o in ("wind_table", "weather"))
+    if args.heading is not None and not takes_heading and not _scenario_takes_heading(args.scenario):
+        # a scenario's components (inline, wind_x) took it without a word, and its component table file was
+        # refused in other words: the same rule whatever writes the winds
+        raise ParameterError("heading", "applies to a speed,direction wind table or --exit only: give --wind-table")
     if args.scenario is not None:
         if not getattr(args, "flies_loads", False) and "groups" in read_scenario(args.scenario):
             # the base jump was flown, which is none of the load's groups, without a word
@@ -917,10 +952,6 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
             if exc.parameter != "heading" or args.heading is not None or heading is None:
                 raise
             raise exc.renamed(f"heading in {args.scenario}") from None
-    elif (
-        args.heading is not None and args.scenario is None and not geographic and getattr(args, "weather", None) is None
-    ):
-        raise ParameterError("heading", "applies to a speed,direction wind table or --exit only: give --wind-table")
     if getattr(args, "atmosphere_table", None) is not None:
         from paratrooper.physics.atmosphere import read_atmosphere_table
 

@@ -66,7 +66,7 @@ def add_parser(sub: Any) -> None:
         "target's ground and --heading the aircraft's true track. Winds along/across the track (--wind-x/z) are "
         "relative to --heading; a speed,direction --wind-table gives them from a forecast.",
     )
-    add_jump_options(parser)
+    add_jump_options(parser, point="target_at")
     # the target is a latitude and longitude, so the jump is on the map; every jump runs to the ground
     parser.set_defaults(target_on_map=True, to_the_ground=True, flies_loads=True)
     parser.add_argument(
@@ -595,7 +595,9 @@ def _run_sweep(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[s
 
     used = args.weather_used
     weather, heading = used["weather"], inputs["heading"]
-    times = use.sweep_times(args.times[0], args.times[1], args.every or "1h", names=use.SWEEP_OPTIONS)
+    times = use.sweep_times(
+        args.times[0], args.times[1], "1h" if args.every is None else args.every, names=use.SWEEP_OPTIONS
+    )
     base = inputs.pop("jump")
     inputs.pop("members")
 

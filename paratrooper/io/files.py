@@ -655,12 +655,6 @@ def check_folder(
         where = given.path if isinstance(given, Target) else given
         if where is not None and str(where) != STDOUT:
             taken[os.path.realpath(where)] = other
-    if os.path.realpath(path) in taken:
-        raise ParameterError(option, f"{name} is also the output {taken[os.path.realpath(path)]}: give another folder")
-    for file in names:
-        owner = taken.get(os.path.realpath(path / file))
-        if owner is not None:
-            raise ParameterError(option, f"{shown(path / file)} would also be the output {owner}: give another file")
     try:
         st = os.stat(path)
     except (FileNotFoundError, NotADirectoryError):
@@ -668,7 +662,14 @@ def check_folder(
     except OSError as exc:  # a name too long, a loop of links
         raise ParameterError(option, f"cannot write {name}: {exc.strerror or exc}") from None
     if st is not None and not stat.S_ISDIR(st.st_mode):
+        # before the other outputs: /dev/null beside --kml /dev/null was "also the output --kml"
         raise ParameterError(option, f"{name} exists and is not a folder")
+    if os.path.realpath(path) in taken:
+        raise ParameterError(option, f"{name} is also the output {taken[os.path.realpath(path)]}: give another folder")
+    for file in names:
+        owner = taken.get(os.path.realpath(path / file))
+        if owner is not None:
+            raise ParameterError(option, f"{shown(path / file)} would also be the output {owner}: give another file")
     if st is None:
         if not path.parent.is_dir():
             raise ParameterError(option, _no_folder(path.parent))
