@@ -64,8 +64,9 @@ def one(path: Path, holdout: float) -> dict:
         "peak_drag_g_imu": p.opening.peak_drag_g_imu,
         "canopy_descent_rate": p.canopy_descent_rate,
     }
-    t0, t1 = segment(p.exit.t, p.deploy.t)
     try:
+        # a fall too short to fit is refused by the segment already (the hop and pop's 4.1 s)
+        t0, t1 = segment(p.exit.t, p.deploy.t)
         began = time.perf_counter()
         whole = fit_freefall(track, t0, t1)
         held = fit_freefall(track, t0, t1, holdout=holdout, band_height=None, varying=False)

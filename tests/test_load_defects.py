@@ -181,3 +181,24 @@ def test_a_second_pass_that_is_no_bool_is_refused():
     # measured before: second_pass="no" was a second pass
     with pytest.raises(ParameterError, match="^second_pass: must be True or False, got 'no'$"):
         plan_load(REPORT_JUMP, Load((BELLY,)), TARGET, 30.0, second_pass="no")
+
+
+def test_members_with_a_load_are_given_their_own_advice(capsys):
+    # measured before: "--members: does not apply to a load of groups (--groups) yet: give one --time"
+    from paratrooper.cli.main import main
+
+    load = str(Path(__file__).parent.parent / "examples" / "load.toml")
+    assert main(["plan", "--groups", load, "--target-at", "45", "7", "--heading", "90", "--members", "all"]) == 2
+    assert capsys.readouterr().err.splitlines() == [
+        "paratrooper: error: --members: does not apply to a load of groups (--groups) yet: give one --member, or "
+        "leave it out"
+    ]
+
+
+@pytest.mark.parametrize("name", [5, "", "  "])
+def test_a_groups_name_that_is_no_string_is_shown_as_given(name):
+    # measured before: "every group needs a name (a non-empty string)", the value not said
+    from paratrooper.planning.load import Group
+
+    with pytest.raises(ParameterError, match=r"^groups: every group needs a name \(a non-empty string\), got "):
+        Group(name=name, kind="belly", jumpers=2, opening_altitude=1000.0)

@@ -1642,7 +1642,8 @@ def test_a_probability_out_of_range_is_shown_as_typed(capsys):
 
 @pytest.mark.parametrize(
     ("typed", "whole"),
-    [("12345678901234567.0", 12345678901234567), ("1e30", 10**30), ("1000.0", 1000)],
+    # 1e400, beyond a float, was "not a whole number": the limits say it is beyond them
+    [("12345678901234567.0", 12345678901234567), ("1e30", 10**30), ("1000.0", 1000), ("1e400", 10**400)],
 )
 def test_a_whole_number_written_as_a_float_is_the_number_written(typed, whole):
     # measured before: the seed 12345678901234567.0 ran as 12345678901234568, another typed seed's run
@@ -1724,3 +1725,20 @@ def test_the_weather_options_help_names_the_subcommands_point():
     assert titles["dispersion"].endswith("the point is --exit or --at)")
     assert titles["plan"].endswith("the point is --target-at or --at)")
     assert titles["guide"].endswith("the point is --exit, --open-at or --at)")
+
+
+def test_a_dispersions_seed_written_as_a_whole_float_is_its_int():
+    # measured before: "rng: must be a numpy Generator, None or a seed", of 1.0, where n = 2.0 was taken
+    from paratrooper.planning.dispersion import check_seed
+
+    assert check_seed("rng", 1.0) == 1
+    assert type(check_seed("rng", 1.0)) is int
+    with pytest.raises(ParameterError, match=r"^rng: must be a numpy Generator, None or a seed from 0 to "):
+        check_seed("rng", 1.5)
+
+
+def test_a_whole_number_beyond_every_float_is_refused_by_its_limit_as_typed(capsys):
+    assert main(["dispersion", "--samples", "1e999999999", "--vary", "mass=normal:80:5"]) == 2
+    assert capsys.readouterr().err.splitlines() == [
+        "paratrooper: error: --samples: must be a whole number from 1 to 1000000, got '1e999999999'"
+    ]

@@ -409,18 +409,19 @@ def whole_option(text: str) -> int:
         return int(plain(text))
     except ValueError:
         pass
-    try:  # 1e6 samples, 1000.0 iterations: a whole number written as a float
-        value = float(plain(text))
-    except ValueError:
-        value = math.nan
-    if value.is_integer():  # beyond a limit, the limit says so
-        from decimal import Decimal
+    from decimal import Decimal, InvalidOperation
 
-        # the number written, not its float: 12345678901234567.0 was the seed 12345678901234568, and
-        # 12345678901234567.5 was taken as whole (a finite float's decimal has at most 309 digits)
-        exact = Decimal(text.strip())
-        if exact == exact.to_integral_value():
-            return TypedWhole(int(exact), text)
+    # 1e6 samples, 1000.0 iterations: a whole number written as a float, the number written and not its float
+    # (12345678901234567.0 was the seed 12345678901234568, 12345678901234567.5 was taken as whole, and 1e400,
+    # beyond a float, was "not a whole number")
+    try:
+        exact = Decimal(plain(text).strip())
+    except (InvalidOperation, ValueError):
+        exact = None
+    if exact is not None and exact.is_finite() and exact == exact.to_integral_value():
+        if exact.adjusted() > 400:  # beyond every limit, which says so of the text typed (1e999999999)
+            return TypedWhole(10**401 if exact > 0 else -(10**401), text)
+        return TypedWhole(int(exact), text)
     raise argparse.ArgumentTypeError(f"must be a whole number, got {text[:40]!r}")
 
 

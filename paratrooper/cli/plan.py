@@ -876,9 +876,10 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
                 "(a speed,direction --wind-table)",
             )
         args = argparse.Namespace(**{**vars(args), "heading": 0.0})
-    for name in ("times", "members"):
+    # each with its own advice: --members all was told to "give one --time"
+    for name, instead in (("times", "give one --time"), ("members", "give one --member, or leave it out")):
         if getattr(args, name, None) is not None:
-            raise ParameterError(f"--{name}", "does not apply to a load of groups (--groups) yet: give one --time")
+            raise ParameterError(f"--{name}", f"does not apply to a load of groups (--groups) yet: {instead}")
     from paratrooper.cli.options import uncertainty_of
     from paratrooper.scenario.file import read_scenario
 

@@ -401,8 +401,11 @@ def check_ends(
                 raise ParameterError(where, f"draws {value:g}, which makes no jump: {exc}") from None
 
 
-def check_seed(name: str, seed: Any) -> None:
-    """Refuse a dispersion's seed that is not a numpy Generator, None or a whole number from 0 to :data:`~paratrooper.validation.MAX_SEED`.
+def check_seed(name: str, seed: Any) -> Any:
+    """`seed` if it is a numpy Generator, None or a whole number from 0 to :data:`~paratrooper.validation.MAX_SEED`.
+
+    A whole number written as a float (``1.0``, TOML's ``1e3``) is its int, as
+    every whole parameter takes one (:func:`~paratrooper.validation.check_whole`).
 
     `name` is the argument as the caller named it (``rng`` of
     :func:`run_dispersion`, ``seed`` of a plan's :class:`~paratrooper.planning.plan.Sampling`).
@@ -412,12 +415,15 @@ def check_seed(name: str, seed: Any) -> None:
     ParameterError
         Naming `name` and what it may be.
     """
-    from paratrooper.validation import MAX_SEED, shown
+    from paratrooper.validation import MAX_SEED, is_real, shown
 
     if seed is None or isinstance(seed, np.random.Generator):
-        return
+        return seed
+    if is_real(seed) and not is_whole(seed) and float(seed).is_integer() and 0 <= float(seed) <= MAX_SEED:
+        seed = int(seed)  # 1.0 was refused, where n = 2.0 and max_iter = 50.0 are taken
     if not is_whole(seed) or not 0 <= seed <= MAX_SEED:
         raise ParameterError(name, f"must be a numpy Generator, None or a seed from 0 to {MAX_SEED}, got {shown(seed)}")
+    return int(seed)
 
 
 def check_members(base: Jump, members: Any) -> None:
@@ -685,6 +691,7 @@ def run_dispersion(
         sample taken so far.
     """
     check_inputs(base, uncertainty, heading, rng, members)
+    rng = check_seed("rng", rng)  # a whole float (1.0) as its int
     seed = int(rng) if is_whole(rng) else None
     generator = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
     if workers is not None:

@@ -44,8 +44,8 @@ again on the placed points.
 **Wingsuits.** A wingsuit group's free fall is a glide: a gliding canopy of
 its glide ratio and airspeed (:meth:`Group.wing`), flown on the package's
 own equations from just after the exit, on its ``flight_heading`` until its
-cross-track distance reaches ``lateral_offset``, then turned onto the jump
-run's direction, down to its opening height; its canopy then flies from the
+cross-track distance reaches ``lateral_offset``, where its turn onto the jump
+run's direction begins (the parallel leg farther off by the turn's radius), down to its opening height; its canopy then flies from the
 opening point. It exits after the other groups, at the least delay that
 keeps every sample of its whole flight ``S`` from every earlier opening.
 
@@ -254,7 +254,7 @@ class Group:
     def __post_init__(self) -> None:
         where = f"group {self.name!r}"
         if not isinstance(self.name, str) or not self.name.strip():
-            raise ParameterError("groups", "every group needs a name (a non-empty string)")
+            raise ParameterError("groups", f"every group needs a name (a non-empty string), got {shown(self.name)}")
         if self.kind not in KINDS:
             raise ParameterError("groups", f"{where}: kind must be one of {', '.join(KINDS)}; got {self.kind!r}")
         if self.kind == "wingsuit":

@@ -481,7 +481,8 @@ class Sampling:
         if self.uncertainty is not None:
             check_uncertainty(self.uncertainty)
         check_whole("samples", self.samples)
-        check_seed("seed", self.seed)  # named as the plan takes it (the dispersion's is rng), with no dispersion too
+        # named as the plan takes it (the dispersion's is rng), with no dispersion too; a whole float as its int
+        object.__setattr__(self, "seed", check_seed("seed", self.seed))
         if self.workers is not None:
             check_whole("workers", self.workers)
         check_runner(self.executor, progress=self.progress)
