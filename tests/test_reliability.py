@@ -1742,3 +1742,11 @@ def test_a_whole_number_beyond_every_float_is_refused_by_its_limit_as_typed(caps
     assert capsys.readouterr().err.splitlines() == [
         "paratrooper: error: --samples: must be a whole number from 1 to 1000000, got '1e999999999'"
     ]
+
+
+def test_a_guides_frame_at_360_degrees_is_said_as_its_heading_is(capsys):
+    # measured before: "heading 0.0 deg true; local x toward 360 deg true"
+    argv = ["guide", "--canopy", "sport", "--open-altitude", "300", "--open-at", "45", "7", "--heading", "360"]
+    assert main([*argv, "--target-at", "45.001", "7", "--quiet"]) in (0, 1)
+    out = capsys.readouterr().out
+    assert "local x toward 0 deg true" in out

@@ -520,3 +520,11 @@ def test_a_sweeps_ground_is_checked_at_every_time_before_any_is_planned(tmp_path
     err = bad(tmp_path, capsys, argv)
     assert "sweep:" not in err
     assert err.startswith("paratrooper: error: --weather: at 2020-02-22T12:00:00Z: the ground at 0.0 m is 250.")
+
+
+def test_a_sweep_of_one_time_says_one_time(tmp_path, capsys, ensemble):
+    # measured before: "sweep: 1 times from ..."
+    args = ["plan", *JUMP, "--target-at", "45.1", "7.1", "--altitude", "2500", "--ground-elevation", "300"]
+    code, out, err = run([*args, "--weather", ensemble, "--times", "2021-06-01T06:00Z", "2021-06-01T06:00Z"], capsys)
+    assert code == 0, err
+    assert "sweep: 1 time from 2021-06-01T06:00" in out + err

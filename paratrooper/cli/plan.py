@@ -610,7 +610,7 @@ def _run_sweep(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[s
 
     probabilities = inputs["drop_zone"] is not None
     out = report_stream(targets)
-    header = f"sweep: {len(times)} times from {times[0]} to {times[-1]}" + (
+    header = f"sweep: {counted(len(times), 'time')} from {times[0]} to {times[-1]}" + (
         f", {inputs['samples']} samples each, seed {inputs['seed']}" if probabilities else ""
     )
     inputs.pop("progress", None)
@@ -639,7 +639,7 @@ def _run_sweep(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[s
     try:
         with reporter as bar:
 
-            def counted(i: int, count: int) -> None:
+            def tally(i: int, count: int) -> None:
                 done[i] = count
                 if bar is not None:
                     bar(sum(done))
@@ -650,7 +650,7 @@ def _run_sweep(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[s
                 inputs.pop("target"),
                 inputs.pop("heading"),
                 planned=planned,
-                progress=counted if total else None,
+                progress=tally if total else None,
                 **inputs,
             )
     except DispersionInterrupted as stop:  # main removes any folder left
