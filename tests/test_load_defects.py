@@ -202,3 +202,22 @@ def test_a_groups_name_that_is_no_string_is_shown_as_given(name):
 
     with pytest.raises(ParameterError, match=r"^groups: every group needs a name \(a non-empty string\), got "):
         Group(name=name, kind="belly", jumpers=2, opening_altitude=1000.0)
+
+
+def test_a_loads_atmosphere_over_a_lumped_canopy_names_the_canopy(tmp_path, capsys):
+    # measured before: "'isa' applies to drag given as areas (freefall_drag_area, canopy_diameter); lumped
+    # coefficients already include the air density", of a wingsuit group that gave its free fall's area
+    from paratrooper.cli.main import main
+
+    groups = tmp_path / "ws.toml"
+    groups.write_text(
+        '[[groups]]\nname = "ws"\nkind = "wingsuit"\njumpers = 2\nopening_altitude = 1000.0\nglide_ratio = 2.5\n'
+        "airspeed = 40.0\nfreefall_drag_area = 0.5\nlateral_offset = 300.0\n"
+    )
+    argv = ["plan", "--groups", str(groups), "--target-at", "45", "7", "--heading", "90", "--altitude", "4000"]
+    assert main([*argv, "--drag-law", "vector", "--atmosphere", "isa"]) == 2
+    assert capsys.readouterr().err.splitlines() == [
+        "paratrooper: error: --atmosphere: 'isa' applies to drag given as areas, and a load's groups fly the base "
+        "jump's canopy, here a lumped coefficient (drag_open): give --canopy-diameter (or a scenario's "
+        "canopy_diameter)"
+    ]

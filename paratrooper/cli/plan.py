@@ -891,7 +891,19 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
             check_load_uncertainty(load, {key: distribution})
         except ParameterError as exc:
             raise exc.renamed(where[key]) from None
-    inputs, targets = _checked(args, stick=False)
+    try:
+        inputs, targets = _checked(args, stick=False)
+    except ParameterError as exc:
+        if exc.parameter not in ("atmosphere", "--atmosphere", "--atmosphere-table"):
+            raise
+        # the groups' drag areas are laid over the base jump after it is made: the report's lumped drags
+        # refused it, and the message named areas every group gave
+        what = exc.message.split(" applies to", 1)[0]
+        raise ParameterError(
+            exc.parameter,
+            f"{what} applies to drag given as areas, and a load's groups fly the base jump's canopy, here a lumped "
+            "coefficient (drag_open): give --canopy-diameter (or a scenario's canopy_diameter)",
+        ) from None
     for key in ("jumpers", "exit_interval", "min_probability", "max_ground_wind", "max_drift", "reachable_area"):
         inputs.pop(key, None)
     inputs.pop("members", None)
