@@ -188,19 +188,28 @@ def test_members_with_a_load_are_given_their_own_advice(capsys):
     from paratrooper.cli.main import main
 
     load = str(Path(__file__).parent.parent / "examples" / "load.toml")
-    assert main(["plan", "--groups", load, "--target-at", "45", "7", "--heading", "90", "--members", "all"]) == 2
+    weather = [
+        "--weather",
+        str(Path(__file__).parent / "data" / "era5-euroc-excerpt.nc"),
+        "--time",
+        "2022-10-14T12:00Z",
+    ]
+    argv = ["plan", "--groups", load, "--target-at", "39.45", "-8.3", "--heading", "90", *weather]
+    assert main([*argv, "--members", "all"]) == 2
     assert capsys.readouterr().err.splitlines() == [
         "paratrooper: error: --members: does not apply to a load of groups (--groups) yet: give one --member, or "
         "leave it out"
     ]
 
 
-@pytest.mark.parametrize("name", [5, "", "  "])
+@pytest.mark.parametrize("name", [5, "", "  ", "a\nb", "a\0b"])
 def test_a_groups_name_that_is_no_string_is_shown_as_given(name):
     # measured before: "every group needs a name (a non-empty string)", the value not said
     from paratrooper.planning.load import Group
 
-    with pytest.raises(ParameterError, match=r"^groups: every group needs a name \(a non-empty string\), got "):
+    with pytest.raises(
+        ParameterError, match=r"^groups: every group needs a name \(a non-empty string of printable characters\), got "
+    ):
         Group(name=name, kind="belly", jumpers=2, opening_altitude=1000.0)
 
 
@@ -220,4 +229,15 @@ def test_a_loads_atmosphere_over_a_lumped_canopy_names_the_canopy(tmp_path, caps
         "paratrooper: error: --atmosphere: 'isa' applies to drag given as areas, and a load's groups fly the base "
         "jump's canopy, here a lumped coefficient (drag_open): give --canopy-diameter (or a scenario's "
         "canopy_diameter)"
+    ]
+
+
+def test_members_with_a_load_and_no_weather_are_refused_for_the_weather(capsys):
+    # measured before: "give one --member, or leave it out", and --member then "applies to a weather file"
+    from paratrooper.cli.main import main
+
+    load = str(Path(__file__).parent.parent / "examples" / "load.toml")
+    assert main(["plan", "--groups", load, "--target-at", "45", "7", "--heading", "90", "--members", "all"]) == 2
+    assert capsys.readouterr().err.splitlines() == [
+        "paratrooper: error: --members: applies to a weather file: give --weather FILE"
     ]

@@ -1643,7 +1643,7 @@ def test_a_probability_out_of_range_is_shown_as_typed(capsys):
 @pytest.mark.parametrize(
     ("typed", "whole"),
     # 1e400, beyond a float, was "not a whole number": the limits say it is beyond them
-    [("12345678901234567.0", 12345678901234567), ("1e30", 10**30), ("1000.0", 1000), ("1e400", 10**400)],
+    [("12345678901234567.0", 12345678901234567), ("1e30", 10**30), ("1000.0", 1000), ("1e400", 10**400), ("0e401", 0)],
 )
 def test_a_whole_number_written_as_a_float_is_the_number_written(typed, whole):
     # measured before: the seed 12345678901234567.0 ran as 12345678901234568, another typed seed's run
@@ -1750,3 +1750,22 @@ def test_a_guides_frame_at_360_degrees_is_said_as_its_heading_is(capsys):
     assert main([*argv, "--target-at", "45.001", "7", "--quiet"]) in (0, 1)
     out = capsys.readouterr().out
     assert "local x toward 0 deg true" in out
+
+
+def test_a_scenarios_weather_without_its_point_is_named_by_the_scenario(capsys, tmp_path):
+    # measured before: "--weather: needs the point", of a weather the scenario gave
+    pytest.importorskip("netCDF4")
+    weather = DATA_DIR / "era5-euroc-excerpt.nc"
+    day = tmp_path / "day.toml"
+    day.write_text(f'drag_law = "vector"\nheading = 40.0\n[weather]\nfile = "{weather}"\ntime = "2022-10-14T12:00Z"\n')
+    assert main(["simulate", "--scenario", str(day)]) == 2
+    assert capsys.readouterr().err.splitlines() == [
+        f"paratrooper: error: file in the [weather] of {day}: needs the point: give --exit LAT LON (or --at LAT LON)"
+    ]
+
+
+def test_a_guides_frame_just_under_360_degrees_is_said_as_0():
+    from paratrooper.cli.guide import _degrees
+
+    assert f"{_degrees(359.99999999):g}" == "0"
+    assert f"{_degrees(1e-300):g}" == "0"

@@ -336,3 +336,23 @@ def test_a_typed_heading_off_the_map_over_a_scenario_without_one_is_refused_what
     assert capsys.readouterr().err.splitlines() == [
         "paratrooper: error: --heading: applies to a speed,direction wind table or --exit only: give --wind-table"
     ]
+
+
+@pytest.mark.parametrize(
+    ("text", "key", "words"),
+    [
+        ('wind_table = "missing.csv"\n', "wind_table", "missing.csv' does not exist"),
+        ('wind_table = "bad.csv"\n', "wind_table", "bad.csv' has columns altitude, speed; "),
+        ('wind_tabel = "bad.csv"\n', "wind_tabel", "is not a jump parameter; did you mean wind_table"),
+    ],
+    ids=["missing table", "bad table", "misspelt key"],
+)
+def test_a_scenarios_own_fault_under_a_typed_heading_is_named_by_the_scenario(tmp_path, capsys, text, key, words):
+    # measured before: "--wind-table: file ... does not exist" (an option not typed), and the misspelt key hidden
+    # behind "--heading: applies to a speed,direction wind table or --exit only"
+    (tmp_path / "bad.csv").write_text("altitude,speed\n0,1\n")
+    path = scenario(tmp_path, COMMON + text)
+    assert main(["simulate", "--scenario", path, "--heading", "45", "--fidelity", "fast"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"paratrooper: error: {key} in {path}: ")
+    assert words in err

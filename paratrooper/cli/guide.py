@@ -245,7 +245,7 @@ def _report(canopy: Any, flight: Any, result: Any, area: Any, frame: Any = None,
         f"at {mass:.4g} kg and {canopy.reference_density:g} kg/m³, turn rate up to {canopy.max_turn_rate:g} deg/s",
         f"opening {flight.height:.2f} m above the ground at {where}, "
         f"heading {_degrees(flight.heading if frame is None else true + flight.heading):.1f} {unit}"
-        + ("" if frame is None else f"; local x toward {compass(frame.heading):g} deg true, z to its right"),
+        + ("" if frame is None else f"; local x toward {_degrees(frame.heading):g} deg true, z to its right"),
     ]
     if result is not None:
         land = result.landing

@@ -419,7 +419,7 @@ def whole_option(text: str) -> int:
     except (InvalidOperation, ValueError):
         exact = None
     if exact is not None and exact.is_finite() and exact == exact.to_integral_value():
-        if exact.adjusted() > 400:  # beyond every limit, which says so of the text typed (1e999999999)
+        if exact.adjusted() > 400 and not exact.is_zero():  # beyond every limit, said of the text (1e999999999)
             return TypedWhole(10**401 if exact > 0 else -(10**401), text)
         return TypedWhole(int(exact), text)
     raise argparse.ArgumentTypeError(f"must be a whole number, got {text[:40]!r}")
@@ -628,7 +628,9 @@ def weather_point(args: argparse.Namespace) -> tuple[float, float]:
     places: str | tuple[str, str] = getattr(args, "weather_point", EXIT_POINT)
     if isinstance(places, tuple):  # guide: a whole jump by its exit, a canopy flight by its opening
         places = places[0] if getattr(args, "scenario", None) is not None else places[1]
-    raise ParameterError("--weather", f"needs the point: give --{places.replace('_', '-')} LAT LON (or --at LAT LON)")
+    # a scenario's [weather] was blamed on --weather, which was not typed
+    named = "--weather" if getattr(args, "weather", None) is not None else f"file in the [weather] of {args.scenario}"
+    raise ParameterError(named, f"needs the point: give --{places.replace('_', '-')} LAT LON (or --at LAT LON)")
 
 
 def _point_options(args: argparse.Namespace) -> tuple[str, ...]:
@@ -880,13 +882,19 @@ def _scenario_takes_heading(path: Path | None) -> bool:
     if path is None:
         return False
     from paratrooper.physics.wind import wind_table_layout
-    from paratrooper.scenario.file import read_scenario
+    from paratrooper.scenario.file import check_scenario_keys, read_scenario
 
     raw = read_scenario(path)
     table = raw.get("wind_table")
     if raw.get("weather") is not None or raw.get("heading") is not None:
         return True
-    return isinstance(table, str) and wind_table_layout(Path(path).parent / table) == "speed,direction"
+    try:
+        # a misspelt key or a table the scenario cannot read is its own to name (wind_table in FILE), not
+        # --wind-table's, nor a heading's that "applies to" nothing
+        check_scenario_keys(raw)
+        return isinstance(table, str) and wind_table_layout(Path(path).parent / table) == "speed,direction"
+    except ParameterError:
+        return True
 
 
 def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:

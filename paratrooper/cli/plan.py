@@ -876,6 +876,9 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
                 "(a speed,direction --wind-table)",
             )
         args = argparse.Namespace(**{**vars(args), "heading": 0.0})
+    from paratrooper.cli.options import check_weather_given
+
+    check_weather_given(args)  # --members without a weather file: "give one --member", then refused for it
     # each with its own advice: --members all was told to "give one --time"
     for name, instead in (("times", "give one --time"), ("members", "give one --member, or leave it out")):
         if getattr(args, name, None) is not None:

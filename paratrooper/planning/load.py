@@ -253,8 +253,12 @@ class Group:
 
     def __post_init__(self) -> None:
         where = f"group {self.name!r}"
-        if not isinstance(self.name, str) or not self.name.strip():
-            raise ParameterError("groups", f"every group needs a name (a non-empty string), got {shown(self.name)}")
+        if not isinstance(self.name, str) or not self.name.strip() or not self.name.isprintable():
+            # a newline in it split the plan's table of groups
+            raise ParameterError(
+                "groups",
+                f"every group needs a name (a non-empty string of printable characters), got {shown(self.name)}",
+            )
         if self.kind not in KINDS:
             raise ParameterError("groups", f"{where}: kind must be one of {', '.join(KINDS)}; got {self.kind!r}")
         if self.kind == "wingsuit":
