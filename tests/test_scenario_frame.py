@@ -356,3 +356,11 @@ def test_a_scenarios_own_fault_under_a_typed_heading_is_named_by_the_scenario(tm
     err = capsys.readouterr().err
     assert err.startswith(f"paratrooper: error: {key} in {path}: ")
     assert words in err
+
+
+@pytest.mark.parametrize("value", ["true", '"60"', "-5.0"])
+def test_a_scenarios_bad_value_under_a_related_typed_option_is_the_scenarios(tmp_path, capsys, value):
+    # measured before: "--duration: 5 leaves the --deploy-time out of range (..., got True): give --deploy-time too"
+    path = scenario(tmp_path, f"deploy_time = {value}\n")
+    assert main(["simulate", "--scenario", path, "--duration", "5", "--fidelity", "fast"]) == 2
+    assert capsys.readouterr().err.startswith(f"paratrooper: error: deploy_time in {path}: must be a finite number")

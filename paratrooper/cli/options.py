@@ -1008,7 +1008,10 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
             # the library's rule, in the command line's words
             check_output_step(args, jump_fidelity="fast")
         # a parameter the jump lacks (no deploy trigger at all) is not out of a typed one's range
-        blamed = exc if merged.get(exc.parameter, 0) is None else typed_blamed(exc, layer)
+        # nor is a scenario's value wrong by itself (deploy_time = true was "--duration: 5 leaves the --deploy-time
+        # out of range")
+        own = args.scenario is not None and _wrong_alone(read_scenario(args.scenario), exc.parameter)
+        blamed = exc if merged.get(exc.parameter, 0) is None or own else typed_blamed(exc, layer)
         setter = SET_BY.get(blamed.parameter)
         if setter is not None and layer.get(setter) is not None:
             blamed = blamed.renamed("--" + setter.replace("_", "-"))
@@ -1681,6 +1684,20 @@ def forecast_line(share: dict[str, Any] | None) -> str | None:
 def typed_parameters(args: argparse.Namespace) -> dict[str, Any]:
     """The jump's parameters and settings the options give (``jump_layer``), by name; None where not typed."""
     return {name: getattr(args, name) for name in getattr(args, "jump_layer", ())}
+
+
+def _wrong_alone(raw: dict[str, Any], name: str) -> bool:
+    """Whether a scenario gives parameter `name` a value its own rule refuses, whatever the other parameters."""
+    from paratrooper.scenario.schema import PARAMETERS
+
+    row = PARAMETERS.get(name)
+    if row is None or name not in raw:
+        return False
+    try:
+        row.check(raw[name])
+    except ParameterError:
+        return True
+    return False
 
 
 def typed_blamed(exc: ParameterError, layer: dict[str, Any]) -> ParameterError:
