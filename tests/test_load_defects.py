@@ -241,3 +241,30 @@ def test_members_with_a_load_and_no_weather_are_refused_for_the_weather(capsys):
     assert capsys.readouterr().err.splitlines() == [
         "paratrooper: error: --members: applies to a weather file: give --weather FILE"
     ]
+
+
+def test_a_loads_other_atmosphere_refusals_are_left_as_they_are(capsys, tmp_path):
+    # measured before: "give either --atmosphere constant or --atmosphere-table, not both applies to drag given as
+    # areas, and a load's groups fly ...": the lumped canopy's words glued to another refusal
+    from paratrooper.cli.main import main
+
+    load = str(Path(__file__).parent.parent / "examples" / "load.toml")
+    table = tmp_path / "atm.csv"
+    table.write_text("altitude,temperature,pressure,density\n0,288.15,101325,1.225\n10000,223.15,26500,0.41\n")
+    argv = ["plan", "--groups", load, "--target-at", "45", "7", "--heading", "9", "--atmosphere", "constant"]
+    assert main([*argv, "--atmosphere-table", str(table)]) == 2
+    assert capsys.readouterr().err.splitlines() == [
+        "paratrooper: error: --atmosphere-table: give either --atmosphere constant or --atmosphere-table, not both"
+    ]
+
+
+def test_a_load_with_times_and_no_weather_is_refused_for_the_weather(capsys):
+    # measured before: "give one --time", and --time then "applies to a weather file"
+    from paratrooper.cli.main import main
+
+    load = str(Path(__file__).parent.parent / "examples" / "load.toml")
+    argv = ["plan", "--groups", load, "--target-at", "45", "7", "--heading", "9"]
+    assert main([*argv, "--times", "2022-10-14T12:00Z", "2022-10-14T13:00Z"]) == 2
+    assert capsys.readouterr().err.splitlines() == [
+        "paratrooper: error: --times: sweeps the times of a weather file: give --weather FILE"
+    ]

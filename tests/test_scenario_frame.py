@@ -333,9 +333,10 @@ def test_a_typed_heading_off_the_map_over_a_scenario_without_one_is_refused_what
     (tmp_path / "comp.csv").write_text("altitude,wind_x,wind_z\n0,3,1\n5000,5,2\n")
     path = scenario(tmp_path, COMMON + winds)
     assert main(["simulate", "--scenario", path, "--heading", "120", "--fidelity", "fast"]) == 2
-    assert capsys.readouterr().err.splitlines() == [
-        "paratrooper: error: --heading: applies to a speed,direction wind table or --exit only: give --wind-table"
-    ]
+    err = capsys.readouterr().err.splitlines()
+    # the component table file is refused as its reader refuses a heading, the others by the command line's rule
+    assert len(err) == 1
+    assert err[0].startswith("paratrooper: error: --heading: applies to a speed,direction wind table")
 
 
 @pytest.mark.parametrize(
@@ -364,3 +365,15 @@ def test_a_scenarios_bad_value_under_a_related_typed_option_is_the_scenarios(tmp
     path = scenario(tmp_path, f"deploy_time = {value}\n")
     assert main(["simulate", "--scenario", path, "--duration", "5", "--fidelity", "fast"]) == 2
     assert capsys.readouterr().err.startswith(f"paratrooper: error: deploy_time in {path}: must be a finite number")
+
+
+@pytest.mark.parametrize(
+    ("text", "key"),
+    [("mass = -1\n", "mass"), ('wind_x = "a"\n', "wind_x"), ("[numerics]\nfidelty = 1\n", "numerics.fidelty")],
+    ids=["mass", "wind_x", "numerics"],
+)
+def test_a_scenarios_bad_value_under_a_typed_heading_is_named_by_the_scenario(tmp_path, capsys, text, key):
+    # measured before: "--heading: applies to a speed,direction wind table or --exit only", the file's fault hidden
+    path = scenario(tmp_path, COMMON + text)
+    assert main(["simulate", "--scenario", path, "--heading", "45", "--fidelity", "fast"]) == 2
+    assert capsys.readouterr().err.startswith(f"paratrooper: error: {key} in {path}: ")

@@ -648,6 +648,8 @@ def check_weather_given(args: argparse.Namespace) -> None:
     """
     if getattr(args, "weather", None) is not None or _scenario_weather(args) is not None:
         return
+    if getattr(args, "times", None) is not None:  # plan --groups --times asked for one --time, then refused it
+        raise ParameterError("--times", "sweeps the times of a weather file: give --weather FILE")
     for option in ("time", "member", "members", "at"):
         if getattr(args, option, None) is not None:
             raise ParameterError(f"--{option}", "applies to a weather file: give --weather FILE")
@@ -909,10 +911,6 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
     # a typed --wind-table takes the scenario's heading as it takes a typed one, and a typed --weather, whose
     # winds are on the map, the track it is flown on
     takes_heading = geographic or any(_given(args, o) is not None for o in ("wind_table", "weather"))
-    if args.heading is not None and not takes_heading and not _scenario_takes_heading(args.scenario):
-        # a scenario's components (inline, wind_x) took it without a word, and its component table file was
-        # refused in other words: the same rule whatever writes the winds
-        raise ParameterError("heading", "applies to a speed,direction wind table or --exit only: give --wind-table")
     if args.scenario is not None:
         if not getattr(args, "flies_loads", False) and "groups" in read_scenario(args.scenario):
             # the base jump was flown, which is none of the load's groups, without a word
@@ -1023,6 +1021,10 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
         if args.scenario is not None:
             blamed = _scenario_blamed(blamed, args.scenario, {*layer, *layer["numerics"]})
         raise blamed from None
+    if args.heading is not None and not takes_heading and not _scenario_takes_heading(args.scenario):
+        # a scenario's components (inline, wind_x) took it without a word: the same rule whatever writes the winds,
+        # once the scenario's own faults are named by it (they were hidden behind this refusal)
+        raise ParameterError("heading", "applies to a speed,direction wind table or --exit only: give --wind-table")
     if args.scenario is None and jump.name == REPORT_JUMP.name:
         same = jump.with_(numerics=REPORT_JUMP.numerics) == REPORT_JUMP
         if not same:

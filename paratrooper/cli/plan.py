@@ -808,9 +808,14 @@ LOAD_CANOPY_OPTIONS = ("canopy", "drag_open", "canopy_diameter", "canopy_cd", "f
 OWN_CANOPY_KEYS = ("glide_canopy", "drag_open", "canopy_diameter")
 
 
+def _own_canopies(load: Any) -> bool:
+    """Whether every group of `load` flies a canopy of its own (:data:`OWN_CANOPY_KEYS`), none the load's."""
+    return all(any(dict(group.canopy).get(k) is not None for k in OWN_CANOPY_KEYS) for group in load.groups)
+
+
 def _check_canopy_options(args: argparse.Namespace, load: Any) -> None:
     """Refuse the load's canopy options when every group flies a canopy of its own: they change nothing."""
-    if not all(any(dict(group.canopy).get(k) is not None for k in OWN_CANOPY_KEYS) for group in load.groups):
+    if not _own_canopies(load):
         return
     for name in LOAD_CANOPY_OPTIONS:
         if getattr(args, name, None) is not None:  # the plan was the same, to the metre, without a word
@@ -897,7 +902,10 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
     try:
         inputs, targets = _checked(args, stick=False)
     except ParameterError as exc:
-        if exc.parameter not in ("atmosphere", "--atmosphere", "--atmosphere-table"):
+        lumped = " applies to drag given as areas" in exc.message
+        if exc.parameter not in ("atmosphere", "--atmosphere", "--atmosphere-table") or not lumped:
+            raise
+        if _own_canopies(load):  # the base's canopy is none of theirs: the advice to give one looped
             raise
         # the groups' drag areas are laid over the base jump after it is made: the report's lumped drags
         # refused it, and the message named areas every group gave
