@@ -31,6 +31,11 @@ def compass(degrees: Any) -> Any:
     return np.where(out == 360.0, 0.0, out)
 
 
+def shown_heading(degrees: float, digits: int = 1) -> float:
+    """A direction [deg] as a report shows it, to `digits` decimals in ``[0, 360)``: 359.97 is 0.0, not 360.0."""
+    return float(compass(round(float(compass(degrees)), digits) + 0.0))
+
+
 def signed(degrees: Any) -> Any:
     """`degrees` in ``[-180, 180)`` [deg]: a turn, a difference of directions, a longitude."""
     return compass(np.asarray(degrees, dtype=float) + 180.0) - 180.0

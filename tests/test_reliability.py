@@ -1744,6 +1744,7 @@ def test_a_whole_number_beyond_every_float_is_refused_by_its_limit_as_typed(caps
     ]
 
 
+@pytest.mark.slow  # its rule: test_a_direction_is_shown_to_a_tenth_in_0_to_360, through guide's _degrees
 def test_a_guides_frame_at_360_degrees_is_said_as_its_heading_is(capsys):
     # measured before: "heading 0.0 deg true; local x toward 360 deg true"
     argv = ["guide", "--canopy", "sport", "--open-altitude", "300", "--open-at", "45", "7", "--heading", "360"]
@@ -1769,3 +1770,19 @@ def test_a_guides_frame_just_under_360_degrees_is_said_as_0():
 
     assert f"{_degrees(359.99999999):g}" == "0"
     assert f"{_degrees(1e-300):g}" == "0"
+
+
+@pytest.mark.parametrize(("degrees", "shown"), [(359.97, 0.0), (359.94, 359.9), (1e-300, 0.0), (-0.0, 0.0), (360.0, 0.0)])
+def test_a_direction_is_shown_to_a_tenth_in_0_to_360(degrees, shown):
+    # measured before: plan printed 359.97 as "toward 360.0°", where guide said 0.0
+    from paratrooper.angles import shown_heading
+
+    assert shown_heading(degrees) == shown
+    assert math.copysign(1.0, shown_heading(degrees)) == 1.0
+
+
+def test_a_plans_bearings_near_north_are_said_as_0(capsys):
+    assert main(["plan", "--target-at", "45", "7", "--heading", "359.97", "--quiet", "--fidelity", "fast"]) == 0
+    out = capsys.readouterr().out
+    assert "toward 360.0°" not in out
+    assert "forward throw: 894.7 m toward 0.0°" in out

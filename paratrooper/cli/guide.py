@@ -226,7 +226,9 @@ def _shown(value: float, digits: int) -> float:
 
 def _degrees(heading: float) -> float:
     """A heading [degrees] to a tenth, from 0 to below 360: 359.97 is printed 0.0, not 360.0."""
-    return compass(_shown(compass(heading), 1))
+    from paratrooper.angles import shown_heading
+
+    return shown_heading(heading)
 
 
 def _report(canopy: Any, flight: Any, result: Any, area: Any, frame: Any = None, jump: str | None = None) -> str:

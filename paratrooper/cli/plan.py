@@ -17,6 +17,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from paratrooper.angles import shown_heading
 from paratrooper.cli.geo import check_installed, with_geographic, write_geo, write_text
 from paratrooper.cli.options import (
     EXIT_INTERRUPTED,
@@ -706,7 +707,7 @@ def plan_text(plan: Any) -> str:
     c = d["carp"]
     lines = [
         f"target {plan.target.lat:.6f}, {plan.target.lon:.6f} (ground {plan.jump.ground_elevation:g} m), "
-        f"true track {plan.heading:g}°, exit {d['exit_height']:.0f} m above the ground",
+        f"true track {shown_heading(plan.heading, 6):g}°, exit {d['exit_height']:.0f} m above the ground",
         f"aircraft: ground speed {plan.ground_speed:.2f} m/s"
         + ("" if plan.airspeed is None else f" from true airspeed {plan.airspeed:g} m/s")
         + f"; the jumper leaves at {d['aircraft']['air_exit_speed']:.2f} m/s through the air"
@@ -719,7 +720,7 @@ def plan_text(plan: Any) -> str:
         ("landing_offset", "exit to landing"),
     ):
         v = d[key]
-        bearing = "" if v["bearing"] is None else f" toward {v['bearing']:.1f}°"
+        bearing = "" if v["bearing"] is None else f" toward {shown_heading(v['bearing']):.1f}°"
         lines.append(f"  {label}: {v['distance']:.1f} m{bearing} (x {v['x']:.1f} m, z {v['z']:.1f} m)")
     k = d["kav"]
     if k["applies"]:

@@ -89,7 +89,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from paratrooper.angles import compass
+from paratrooper.angles import compass, shown_heading
 from paratrooper.errors import ParameterError
 from paratrooper.io.geo import GeoPoint, MapFeature, TrackFrame, along_track, check_heading, feature, inverse
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
@@ -1470,7 +1470,8 @@ def load_text(plan: LoadPlan) -> str:
 
     s = plan.start
     lines = [
-        f"jump run: true track {plan.heading:.1f}° ({plan.heading_rule}), ground speed {plan.ground_speed:.1f} m/s"
+        f"jump run: true track {shown_heading(plan.heading):.1f}° ({plan.heading_rule}), ground speed "
+        f"{plan.ground_speed:.1f} m/s"
         f"{exit_fall(plan.exit_descent_rate)}; green light (first exit) at {s.lat:.6f}, {s.lon:.6f}",
         f"exit order: {plan.order_rule}; separation at least {plan.separation:g} m between openings, "
         f"at least {plan.exit_interval:g} s between exits",
