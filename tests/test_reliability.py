@@ -1772,7 +1772,9 @@ def test_a_guides_frame_just_under_360_degrees_is_said_as_0():
     assert f"{_degrees(1e-300):g}" == "0"
 
 
-@pytest.mark.parametrize(("degrees", "shown"), [(359.97, 0.0), (359.94, 359.9), (1e-300, 0.0), (-0.0, 0.0), (360.0, 0.0)])
+@pytest.mark.parametrize(
+    ("degrees", "shown"), [(359.97, 0.0), (359.94, 359.9), (1e-300, 0.0), (-0.0, 0.0), (360.0, 0.0)]
+)
 def test_a_direction_is_shown_to_a_tenth_in_0_to_360(degrees, shown):
     # measured before: plan printed 359.97 as "toward 360.0°", where guide said 0.0
     from paratrooper.angles import shown_heading
