@@ -884,19 +884,14 @@ def _scenario_takes_heading(path: Path | None) -> bool:
     if path is None:
         return False
     from paratrooper.physics.wind import wind_table_layout
-    from paratrooper.scenario.file import check_scenario_keys, read_scenario
+    from paratrooper.scenario.file import read_scenario
 
+    # asked once the jump is made of the scenario: its keys and its table file have been read without fault
     raw = read_scenario(path)
     table = raw.get("wind_table")
     if raw.get("weather") is not None or raw.get("heading") is not None:
         return True
-    try:
-        # a misspelt key or a table the scenario cannot read is its own to name (wind_table in FILE), not
-        # --wind-table's, nor a heading's that "applies to" nothing
-        check_scenario_keys(raw)
-        return isinstance(table, str) and wind_table_layout(Path(path).parent / table) == "speed,direction"
-    except ParameterError:
-        return True
+    return isinstance(table, str) and wind_table_layout(Path(path).parent / table) == "speed,direction"
 
 
 def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:

@@ -903,14 +903,16 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
     try:
         inputs, targets = _checked(args, stick=False)
     except ParameterError as exc:
-        lumped = " applies to drag given as areas" in exc.message
+        from paratrooper.scenario.jump import AREAS_ONLY
+
+        lumped = exc.message.endswith(AREAS_ONLY)
         if exc.parameter not in ("atmosphere", "--atmosphere", "--atmosphere-table") or not lumped:
             raise
         if _own_canopies(load):  # the base's canopy is none of theirs: the advice to give one looped
             raise
         # the groups' drag areas are laid over the base jump after it is made: the report's lumped drags
         # refused it, and the message named areas every group gave
-        what = exc.message.split(" applies to", 1)[0]
+        what = exc.message.removesuffix(AREAS_ONLY).rstrip()
         raise ParameterError(
             exc.parameter,
             f"{what} applies to drag given as areas, and a load's groups fly the base jump's canopy, here a lumped "

@@ -410,11 +410,6 @@ def scenario_weather(path: str | Path) -> dict[str, Any] | None:
     return {"file": path.parent / table["file"], "time": when, "member": member}
 
 
-def check_scenario_keys(raw: Mapping[str, Any]) -> None:
-    """Refuse a key of a parsed scenario that is no jump parameter nor one of its tables, the closest ones named."""
-    check_jump_keys(raw, tables=(*schema.SECTIONS, "numerics", "heading"))
-
-
 def scenario_heading(path: str | Path) -> float | None:
     """The aircraft's true track a scenario file sets [degrees], checked and named by its file; None if it sets none.
 
@@ -474,7 +469,7 @@ def scenario_data(
         raw.pop(key, None)
     # a key misspelt is named before the heading's frame is judged: `wind_tabel` beside a heading was refused as
     # a heading that "applies to" nothing
-    check_scenario_keys(raw)
+    check_jump_keys(raw, tables=(*schema.SECTIONS, "numerics", "heading"))
     scenario = resolve_wind_table(raw, path.parent, heading, on_map=on_map or weather, typed=typed)
     # the track the jump's x axis is along, kept by the jump (a scenario written from it keeps its winds' frame)
     track = heading if heading is not None else raw.get("heading")

@@ -580,6 +580,14 @@ def _flat_wind(wind: Wind) -> dict[str, Any]:
     return out
 
 
+#: Why an atmosphere is refused over lumped drag coefficients (:meth:`Jump.__post_init__`); a load's plan
+#: says it of its base jump's canopy (:mod:`paratrooper.cli.plan`).
+AREAS_ONLY = (
+    "applies to drag given as areas (freefall_drag_area, canopy_diameter); lumped coefficients already include the "
+    "air density"
+)
+
+
 def _keep_frame(lower: dict[str, Any], flat: dict[str, Any]) -> None:
     """Refuse a new `heading` over a jump whose winds are along and across another, unless new winds come with it.
 
@@ -818,12 +826,8 @@ class Jump(CachedState):
                 f"with atmosphere 'isa', got {self.exit.altitude:g} m",
             )
         if not isinstance(self.air, ConstantAtmosphere) and not self.uses_density:
-            raise ParameterError(
-                "atmosphere",
-                f"{'an atmosphere table' if self.air.kind == 'table' else repr(self.air.kind)} applies to drag "
-                "given as areas (freefall_drag_area, canopy_diameter); lumped coefficients already include the air "
-                "density",
-            )
+            air = "an atmosphere table" if self.air.kind == "table" else repr(self.air.kind)
+            raise ParameterError("atmosphere", f"{air} {AREAS_ONLY}")
         object.__setattr__(self, "wind", self.wind.on_ground(ground))
         self.__dict__.pop("flat", None)  # read again from the wind on the ground
         self._check_wind_table()
