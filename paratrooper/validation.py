@@ -189,7 +189,7 @@ def check_number(
     too_low = number < low if low_inclusive else number <= low
     if not math.isfinite(number) or too_low or number > high:
         raise ParameterError(name, f"must be {allowed}, got {shown(value)}")
-    return number
+    return number + 0.0  # a zero typed as -0 is shown and written as 0
 
 
 @dataclass(frozen=True)

@@ -433,3 +433,9 @@ def test_an_exit_below_sea_level_over_a_ground_lower_still_is_a_jump():
 def test_an_exit_at_or_below_the_ground_is_still_refused():
     with pytest.raises(ParameterError, match="^altitude: must be a finite number > -430"):
         Jump(ground_elevation=-430.0, altitude=-500.0, deploy_time=None, deploy_altitude=-450.0)
+
+
+def test_a_zero_typed_as_minus_zero_is_zero():
+    """A value checked as a number keeps no sign on zero: shown and written as 0, not -0."""
+    jump = dataclasses.replace(REPORT_JUMP, ground_elevation=-0.0)
+    assert math.copysign(1.0, jump.ground_elevation) == 1.0

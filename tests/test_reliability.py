@@ -1737,11 +1737,29 @@ def test_a_dispersions_seed_written_as_a_whole_float_is_its_int():
         check_seed("rng", 1.5)
 
 
-def test_a_whole_number_beyond_every_float_is_refused_by_its_limit_as_typed(capsys):
-    assert main(["dispersion", "--samples", "1e999999999", "--vary", "mass=normal:80:5"]) == 2
+@pytest.mark.parametrize("typed", ["1e999999999", "1e99999999999999999999", "-1e99999999999999999999"])
+def test_a_whole_number_beyond_every_float_is_refused_by_its_limit_as_typed(capsys, typed):
+    # measured before: an exponent beyond even Decimal's, 1e99999999999999999999, was "not a whole number"
+    assert main(["dispersion", "--samples", typed, "--vary", "mass=normal:80:5"]) == 2
     assert capsys.readouterr().err.splitlines() == [
-        "paratrooper: error: --samples: must be a whole number from 1 to 1000000, got '1e999999999'"
+        f"paratrooper: error: --samples: must be a whole number from 1 to 1000000, got '{typed}'"
     ]
+
+
+@pytest.mark.parametrize(("typed", "whole"), [("0e99999999999999999999", 0), ("-0e99999999999999999999", 0)])
+def test_zero_with_an_exponent_beyond_decimals_is_zero(typed, whole):
+    from paratrooper.cli.options import whole_option
+
+    assert int(whole_option(typed)) == whole
+
+
+def test_a_tiny_fraction_with_an_exponent_beyond_decimals_is_not_whole():
+    import argparse
+
+    from paratrooper.cli.options import whole_option
+
+    with pytest.raises(argparse.ArgumentTypeError, match=r"^must be a whole number, got '1e-99999999999999999999'$"):
+        whole_option("1e-99999999999999999999")
 
 
 @pytest.mark.slow  # its rule: test_a_direction_is_shown_to_a_tenth_in_0_to_360, through guide's _degrees

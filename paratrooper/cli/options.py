@@ -418,6 +418,14 @@ def whole_option(text: str) -> int:
         exact = Decimal(plain(text).strip())
     except (InvalidOperation, ValueError):
         exact = None
+        try:  # an exponent beyond even Decimal's (1e99999999999999999999): its float says which way
+            approximate = float(plain(text))
+        except ValueError:
+            approximate = math.nan
+        if math.isinf(approximate):
+            return TypedWhole(10**401 if approximate > 0 else -(10**401), text)
+        if approximate == 0.0 and float(re.split("[eE]", plain(text).strip())[0]) == 0.0:
+            return TypedWhole(0, text)  # 0e99999999999999999999
     if exact is not None and exact.is_finite() and exact == exact.to_integral_value():
         if exact.adjusted() > 400 and not exact.is_zero():  # beyond every limit, said of the text (1e999999999)
             return TypedWhole(10**401 if exact > 0 else -(10**401), text)
