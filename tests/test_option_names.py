@@ -510,7 +510,8 @@ def test_an_exit_height_that_leaves_the_pull_out_of_range_is_named_as_typed(caps
     argv = ["plan", "--scenario", "examples/windy.toml", "--heading", "30", "--target-at", "45", "7"]
     line = refused([*argv, "--ground-elevation", "500", "--exit-height", "900"], capsys)
     assert line.startswith(
-        "paratrooper: error: --exit-height: 900 m above the ground leaves the --deploy-altitude out of range"
+        "paratrooper: error: --exit-height: 900 m above the ground leaves the deploy_altitude in examples/windy.toml "
+        "out of range"
     )
 
 

@@ -377,3 +377,28 @@ def test_a_scenarios_bad_value_under_a_typed_heading_is_named_by_the_scenario(tm
     path = scenario(tmp_path, COMMON + text)
     assert main(["simulate", "--scenario", path, "--heading", "45", "--fidelity", "fast"]) == 2
     assert capsys.readouterr().err.startswith(f"paratrooper: error: {key} in {path}: ")
+
+
+@pytest.mark.parametrize("command", ["simulate", "plan"])
+def test_a_scenarios_pull_below_the_ground_under_a_typed_exit_is_the_scenarios(tmp_path, capsys, command):
+    # measured before: "--altitude: 900 leaves the --deploy-altitude out of range (... > 0 and <= 900 [m], got -5)";
+    # the pull is below the ground, which nobody typed, whatever the exit
+    path = scenario(tmp_path, "altitude = 3000\ndeploy_altitude = -5\n")
+    argv = [command, "--scenario", path, "--altitude", "900", "--fidelity", "fast"]
+    if command == "plan":
+        argv += ["--target-at", "45", "7", "--heading", "0"]
+    assert main(argv) == 2
+    assert capsys.readouterr().err.startswith(f"paratrooper: error: deploy_altitude in {path}: must be a finite number")
+
+
+@pytest.mark.parametrize("command", ["simulate", "plan"])
+def test_a_scenarios_exit_left_below_a_typed_ground_is_named_by_its_key_and_file(tmp_path, capsys, command):
+    # measured before: "--ground-elevation: 6000 leaves the --altitude out of range", an option nobody typed
+    path = scenario(tmp_path, "altitude = 100\n")
+    argv = [command, "--scenario", path, "--ground-elevation", "6000", "--fidelity", "fast"]
+    if command == "plan":
+        argv += ["--target-at", "45", "7", "--heading", "0"]
+    assert main(argv) == 2
+    assert capsys.readouterr().err.startswith(
+        f"paratrooper: error: --ground-elevation: 6000 leaves the altitude in {path} out of range ("
+    )

@@ -1012,7 +1012,7 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
         # nor is a scenario's value wrong by itself (deploy_time = true was "--duration: 5 leaves the --deploy-time
         # out of range")
         own = args.scenario is not None and _wrong_alone(read_scenario(args.scenario), exc.parameter)
-        blamed = exc if merged.get(exc.parameter, 0) is None or own else typed_blamed(exc, layer)
+        blamed = exc if merged.get(exc.parameter, 0) is None or own else typed_blamed(exc, layer, merged, args.scenario)
         setter = SET_BY.get(blamed.parameter)
         if setter is not None and layer.get(setter) is not None:
             blamed = blamed.renamed("--" + setter.replace("_", "-"))
@@ -1705,13 +1705,21 @@ def _wrong_alone(raw: dict[str, Any], name: str) -> bool:
     return False
 
 
-def typed_blamed(exc: ParameterError, layer: dict[str, Any]) -> ParameterError:
+def typed_blamed(
+    exc: ParameterError,
+    layer: dict[str, Any],
+    values: dict[str, Any] | None = None,
+    scenario: str | os.PathLike[str] | None = None,
+) -> ParameterError:
     """`exc` named by the option the user typed, where its parameter came from a default but a related one was typed.
 
     ``--ground-elevation 6000`` under the report's 5000-m exit is the ground's
     error, not ``--altitude``'s, which the user never gave; ``--duration 30``
     under the report's 60-s pull is the duration's. `layer` holds the typed
-    parameters (:func:`typed_parameters`; None: not typed).
+    parameters (:func:`typed_parameters`; None: not typed). With the jump's
+    `values`, only a typed parameter whose own bound the value breaks is
+    blamed: a pull 5 m below the ground is not the typed exit's fault. A
+    value the `scenario` gives is named by its key and file.
     """
     from paratrooper.scenario.schema import PARAMETERS
 
@@ -1720,13 +1728,33 @@ def typed_blamed(exc: ParameterError, layer: dict[str, Any]) -> ParameterError:
     # the parameters whose values bound this one (the schema's): the ground, the exit, the run's end
     row = PARAMETERS.get(name)
     related = () if row is None else row.bounded_by
+    if row is not None and values is not None and is_real(values.get(name)):
+        related = tuple(other for other in related if _breaks_bound(row, values, other))
     typed = [other for other in related if other in layer]
     if name in layer or not typed:
         return exc
     option = "--" + name.replace("_", "-")
+    shown_as = option
+    if scenario is not None:
+        from paratrooper.scenario.file import read_scenario
+
+        if name in read_scenario(scenario):  # the file's exit under a typed ground was said to be --altitude
+            shown_as = f"{name} in {scenario}"
     return ParameterError(
-        typed[0], f"{layer[typed[0]]:g} leaves the {option} out of range ({exc.message}): give {option} too"
+        typed[0], f"{layer[typed[0]]:g} leaves the {shown_as} out of range ({exc.message}): give {option} too"
     )
+
+
+def _breaks_bound(row: Any, values: dict[str, Any], other: str) -> bool:
+    """Whether parameter `other`'s value alone sets the bound that `row`'s value in `values` breaks.
+
+    A bound of another kind than below or above (a tied one) is taken as broken: the jump's rule says how.
+    """
+    bound = values.get(other)
+    if other not in (row.below, row.above) or not is_real(bound):
+        return True
+    value = values[row.name]
+    return bool(value > bound) if other == row.below else bool(value <= bound)
 
 
 def _check_overridden(path: Path, layer: dict[str, Any]) -> None:

@@ -523,7 +523,7 @@ def _planning_blamed(exc: ParameterError, args: argparse.Namespace) -> Parameter
         return exc.renamed("--exit-height")
     if exc.parameter == "target":  # the release point found from the target (past the pole)
         return exc.renamed(typed_name(args, "target_at"))
-    return typed_blamed(exc, typed)
+    return typed_blamed(exc, typed, scenario=args.scenario)
 
 
 def _run_drop(args: argparse.Namespace, inputs: dict[str, Any], targets: dict[str, Any]) -> int:
