@@ -202,3 +202,21 @@ def test_a_scenarios_heading_turns_its_own_weather_files_winds_as_a_typed_one_do
     status, typed, _ = run(capsys, "simulate", "--scenario", scenario, "--at", "46.5", "9", "--heading", "30")
     assert status == 0
     assert own == typed
+
+
+@pytest.mark.parametrize("command", ["simulate", "dispersion"])
+def test_a_scenarios_own_weather_without_a_track_is_named_as_the_scenarios(tmp_path, capsys, command):
+    # measured before: "--heading: --weather needs the aircraft's true track", an option nobody typed
+    scenario = tmp_path / "w.toml"
+    scenario.write_text(
+        f"drag_law = 'vector'\n[weather]\nfile = '{OLD}'\ntime = '2020-02-22T06:00Z'\n", encoding="utf-8"
+    )
+    argv = [command, "--scenario", scenario, "--at", "46.5", "9"]
+    if command == "dispersion":
+        argv += ["--vary", "mass=normal:80:5", "--samples", "2"]
+    status, _, err = run(capsys, *argv)
+    assert status == 2
+    assert one_line(err) == (
+        f"paratrooper: error: --heading: the [weather] of {scenario} needs the aircraft's true track, to turn the "
+        "file's winds into the jump's axes: give --heading DEG (0 to 360), or heading in the scenario"
+    )

@@ -720,8 +720,12 @@ def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) 
             )
         raise ParameterError("--time", "--weather needs the time to read: give --time ISO (e.g. 2020-02-22T06:00Z)")
     if track_heading(args) is None:  # typed, or the scenario's own track
+        needing, give = "--weather", "--heading DEG (0 to 360)"
+        if getattr(args, "weather", None) is None:  # the scenario's own [weather] was called --weather
+            needing, give = f"the [weather] of {args.scenario}", f"{give}, or heading in the scenario"
         raise ParameterError(
-            "--heading", "--weather needs the aircraft's true track, to turn the file's winds into the jump's axes"
+            "--heading",
+            f"{needing} needs the aircraft's true track, to turn the file's winds into the jump's axes: give {give}",
         )
     lat, lon = weather_point(args)
     with weather_errors(args):
