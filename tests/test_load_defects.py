@@ -227,9 +227,12 @@ def test_a_loads_atmosphere_over_a_lumped_canopy_names_the_canopy(tmp_path, caps
     assert main([*argv, "--drag-law", "vector", "--atmosphere", "isa"]) == 2
     assert capsys.readouterr().err.splitlines() == [
         "paratrooper: error: --atmosphere: 'isa' applies to drag given as areas, and a load's groups fly the base "
-        "jump's canopy, here a lumped coefficient (drag_open): give --canopy-diameter (or a scenario's "
-        "canopy_diameter)"
+        "jump's canopy, here a lumped coefficient (drag_open): give --canopy-diameter and --canopy-cd (or a "
+        "scenario's canopy_diameter and canopy_cd)"
     ]
+    # the advice, followed, is taken: --canopy-diameter alone was refused for wanting --canopy-cd
+    advised = [*argv, "--drag-law", "vector", "--atmosphere", "isa", "--canopy-diameter", "7", "--canopy-cd", "0.56"]
+    assert main([*advised, "--fidelity", "fast", "--quiet"]) == 0
 
 
 def test_members_with_a_load_and_no_weather_are_refused_for_the_weather(capsys):

@@ -916,7 +916,8 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
         raise ParameterError(
             exc.parameter,
             f"{what} applies to drag given as areas, and a load's groups fly the base jump's canopy, here a lumped "
-            "coefficient (drag_open): give --canopy-diameter (or a scenario's canopy_diameter)",
+            "coefficient (drag_open): give --canopy-diameter and --canopy-cd (or a scenario's canopy_diameter and "
+            "canopy_cd)",
         ) from None
     for key in ("jumpers", "exit_interval", "min_probability", "max_ground_wind", "max_drift", "reachable_area"):
         inputs.pop(key, None)
