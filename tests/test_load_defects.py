@@ -213,9 +213,11 @@ def test_a_groups_name_that_is_no_string_is_shown_as_given(name):
         Group(name=name, kind="belly", jumpers=2, opening_altitude=1000.0)
 
 
-def test_a_loads_atmosphere_over_a_lumped_canopy_names_the_canopy(tmp_path, capsys):
+def test_a_loads_atmosphere_over_a_lumped_base_canopy_is_the_groups_to_take(tmp_path, capsys):
     # measured before: "'isa' applies to drag given as areas (freefall_drag_area, canopy_diameter); lumped
-    # coefficients already include the air density", of a wingsuit group that gave its free fall's area
+    # coefficients already include the air density", of a wingsuit group that gave its free fall's area; then
+    # "a load's groups fly the base jump's canopy, here a lumped coefficient": a jump of an area free fall under
+    # a lumped canopy takes the atmosphere in simulate, and each group's jump is one
     from paratrooper.cli.main import main
 
     groups = tmp_path / "ws.toml"
@@ -224,15 +226,7 @@ def test_a_loads_atmosphere_over_a_lumped_canopy_names_the_canopy(tmp_path, caps
         "airspeed = 40.0\nfreefall_drag_area = 0.5\nlateral_offset = 300.0\n"
     )
     argv = ["plan", "--groups", str(groups), "--target-at", "45", "7", "--heading", "90", "--altitude", "4000"]
-    assert main([*argv, "--drag-law", "vector", "--atmosphere", "isa"]) == 2
-    assert capsys.readouterr().err.splitlines() == [
-        "paratrooper: error: --atmosphere: 'isa' applies to drag given as areas, and a load's groups fly the base "
-        "jump's canopy, here a lumped coefficient (drag_open): give --canopy-diameter and --canopy-cd (or a "
-        "scenario's canopy_diameter and canopy_cd)"
-    ]
-    # the advice, followed, is taken: --canopy-diameter alone was refused for wanting --canopy-cd
-    advised = [*argv, "--drag-law", "vector", "--atmosphere", "isa", "--canopy-diameter", "7", "--canopy-cd", "0.56"]
-    assert main([*advised, "--fidelity", "fast", "--quiet"]) == 0
+    assert main([*argv, "--drag-law", "vector", "--atmosphere", "isa", "--fidelity", "fast", "--quiet"]) == 0
 
 
 def test_members_with_a_load_and_no_weather_are_refused_for_the_weather(capsys):
@@ -271,3 +265,41 @@ def test_a_load_with_times_and_no_weather_is_refused_for_the_weather(capsys):
     assert capsys.readouterr().err.splitlines() == [
         "paratrooper: error: --times: sweeps the times of a weather file: give --weather FILE"
     ]
+
+
+OWN_CANOPIES = (
+    '[[groups]]\nname = "a"\nkind = "belly"\njumpers = 2\nopening_altitude = 1000.0\ncanopy_diameter = 7.0\n'
+    'canopy_cd = 0.56\n\n[[groups]]\nname = "b"\nkind = "freefly"\njumpers = 2\nopening_altitude = 1200.0\n'
+    "canopy_diameter = 6.0\ncanopy_cd = 0.7\n"
+)
+
+
+def test_a_load_whose_groups_all_fly_their_own_canopies_takes_the_standard_atmosphere(tmp_path, capsys):
+    # measured before: "--atmosphere: 'isa' applies to drag given as areas (...)", of the base jump's lumped canopy,
+    # which no group flies; the canopy options it asked for were then refused as changing nothing
+    from paratrooper.cli.main import main
+    from paratrooper.scenario.file import apply_layer
+    from paratrooper.scenario.jump import Jump
+
+    groups = tmp_path / "own.toml"
+    groups.write_text(OWN_CANOPIES)
+    out = tmp_path / "own.json"
+    argv = ["plan", "--groups", str(groups), "--target-at", "45", "7", "--heading", "30", "--drag-law", "vector"]
+    assert main([*argv, "--atmosphere", "isa", "--fidelity", "fast", "--quiet", "--json", str(out)]) == 0
+    opened = [g["opening"]["t"] for g in json.loads(out.read_text())["groups"]]
+    # the same load over a base of another canopy of areas: the groups' own canopies fly, not the base's
+    layer = {"canopy_diameter": 9.5, "canopy_cd": 0.8, "atmosphere": "isa", "drag_law": "vector", "duration": "ground"}
+    base = Jump.from_dict(apply_layer(REPORT_JUMP.to_dict(), {**layer, "numerics": {"fidelity": "fast"}}))
+    library = plan_load(base, load_from_table(tomllib_loads(OWN_CANOPIES)), GeoPoint(45.0, 7.0), 30.0)
+    assert opened == pytest.approx([g.opening_time for g in library.groups], rel=1e-9)
+    # and the atmosphere is flown: in the thin air aloft the free fall is faster and the opening earlier
+    still = tmp_path / "still.json"
+    assert main([*argv, "--fidelity", "fast", "--quiet", "--json", str(still)]) == 0
+    constant = [g["opening"]["t"] for g in json.loads(still.read_text())["groups"]]
+    assert all(t < c - 1.0 for t, c in zip(opened, constant, strict=True)), (opened, constant)
+
+
+def tomllib_loads(text):
+    import tomllib
+
+    return tomllib.loads(text)

@@ -1713,7 +1713,7 @@ def typed_blamed(
     exc: ParameterError,
     layer: dict[str, Any],
     values: dict[str, Any] | None = None,
-    scenario: str | os.PathLike[str] | None = None,
+    scenario: str | Path | None = None,
 ) -> ParameterError:
     """`exc` named by the option the user typed, where its parameter came from a default but a related one was typed.
 

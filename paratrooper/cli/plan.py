@@ -809,6 +809,10 @@ LOAD_CANOPY_OPTIONS = ("canopy", "drag_open", "canopy_diameter", "canopy_cd", "f
 OWN_CANOPY_KEYS = ("glide_canopy", "drag_open", "canopy_diameter")
 
 
+#: The base jump's free fall in a load, whose groups each fall on their own drag area: flown by none [m²].
+STAND_IN_FREE_FALL = {"freefall_drag_area": 0.5}
+
+
 def _own_canopies(load: Any) -> bool:
     """Whether every group of `load` flies a canopy of its own (:data:`OWN_CANOPY_KEYS`), none the load's."""
     return all(any(dict(group.canopy).get(k) is not None for k in OWN_CANOPY_KEYS) for group in load.groups)
@@ -908,17 +912,11 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
         lumped = exc.message.endswith(AREAS_ONLY)
         if exc.parameter not in ("atmosphere", "--atmosphere", "--atmosphere-table") or not lumped:
             raise
-        if _own_canopies(load):  # the base's canopy is none of theirs: the advice to give one looped
-            raise
-        # the groups' drag areas are laid over the base jump after it is made: the report's lumped drags
-        # refused it, and the message named areas every group gave
-        what = exc.message.removesuffix(AREAS_ONLY).rstrip()
-        raise ParameterError(
-            exc.parameter,
-            f"{what} applies to drag given as areas, and a load's groups fly the base jump's canopy, here a lumped "
-            "coefficient (drag_open): give --canopy-diameter and --canopy-cd (or a scenario's canopy_diameter and "
-            "canopy_cd)",
-        ) from None
+        # every group falls on a drag area of its own, so each group's jump takes the atmosphere by the jump's rule
+        # (one drag given as an area), as a simulate of that jump does; the base's free fall, flown by none, was
+        # the report's lumped drag, which refused it (and a load of the groups' own canopies could not take it at
+        # all: the canopy options advised were refused as changing nothing)
+        inputs, targets = _checked(argparse.Namespace(**{**vars(args), **STAND_IN_FREE_FALL}), stick=False)
     for key in ("jumpers", "exit_interval", "min_probability", "max_ground_wind", "max_drift", "reachable_area"):
         inputs.pop(key, None)
     inputs.pop("members", None)

@@ -581,7 +581,7 @@ def _flat_wind(wind: Wind) -> dict[str, Any]:
 
 
 #: Why an atmosphere is refused over lumped drag coefficients (:meth:`Jump.__post_init__`); a load's plan
-#: says it of its base jump's canopy (:mod:`paratrooper.cli.plan`).
+#: knows it of its base jump, whose free fall no group flies (:mod:`paratrooper.cli.plan`).
 AREAS_ONLY = (
     "applies to drag given as areas (freefall_drag_area, canopy_diameter); lumped coefficients already include the "
     "air density"
