@@ -103,6 +103,20 @@ def plain(text: str) -> str:
     return text
 
 
+def file_text(text: str) -> str:
+    """`text` as every file can hold it: a file name's bytes that are not UTF-8 as ``\\xNN``, a lone surrogate as ``\\uNNNN``.
+
+    A name read from the file system (a log's, a scenario's) keeps the bytes
+    UTF-8 cannot decode (a Latin-1 ``Müller``) as lone surrogates, which no
+    UTF-8 file (a KML, a map, a TOML scenario) can be written with.
+    """
+    try:
+        raw = text.encode("utf-8", "surrogateescape")
+    except UnicodeEncodeError:  # a surrogate no file name decoded to ('\ud800', typed)
+        return text.encode("utf-8", "backslashreplace").decode("utf-8")
+    return raw.decode("utf-8", "backslashreplace")
+
+
 def number_array(values: Any) -> Any:
     """`values` as a float array if they are numbers (ints or floats, not text, booleans, objects or masked), else None.
 

@@ -41,10 +41,11 @@ def test_overrides(tmp_path):
     ("text", "match"),
     [
         ("altitude = ", "^scenario: .* is not valid TOML"),
-        ("altitude = -5", "^altitude: must be a finite number > 0"),
-        ("altitude = 'high'", "^altitude: must be a finite number"),
-        ("heigth = 5000", "^heigth: is not a jump parameter"),
-        ("[numerics]\nfidelity = 'best'", "^numerics.fidelity: must be one of"),
+        # each named by its key and the file, as the command line names them
+        ("altitude = -5", "^altitude in .*bad.toml: must be a finite number > 0"),
+        ("altitude = 'high'", "^altitude in .*bad.toml: must be a finite number"),
+        ("heigth = 5000", "^heigth in .*bad.toml: is not a jump parameter"),
+        ("[numerics]\nfidelity = 'best'", "^numerics.fidelity in .*bad.toml: must be one of"),
     ],
 )
 def test_bad_files(tmp_path, text, match):
@@ -67,3 +68,11 @@ def test_round_trip_of_a_jump_without_the_reports_values(tmp_path):
     write_jump(jump, tmp_path / "aad.toml")
     assert "deploy_time = false" in (tmp_path / "aad.toml").read_text()
     assert load_jump(tmp_path / "aad.toml") == jump
+
+
+def test_a_files_bad_value_under_an_override_is_refused_by_its_key_and_file(tmp_path):
+    # measured before: load_jump(path, mass=80.0) took a file of mass = -1, which the command line refuses
+    path = tmp_path / "bad.toml"
+    path.write_text("mass = -1.0\nwind_x = 2.0\n")
+    with pytest.raises(ParameterError, match=r"^mass in .*bad.toml: must be a finite number"):
+        load_jump(path, mass=80.0)

@@ -90,19 +90,22 @@ def test_no_command_line_module_asks_which_subcommand_it_serves():
 @pytest.mark.parametrize(
     ("table", "message"),
     [
-        ("[wind_table]\na = 1", "^wind_table: has no key 'a'; known: altitude, source, wind_x, wind_z$"),
-        ("[wind_table]\naltitude = [0.0, 6000.0]\nwind_x = [1.0, 2.0]", "^wind_table: needs wind_z$"),
-        ("atmosphere_table = {a = 1}", "^atmosphere_table: has no key 'a'; known: altitudes, densities, "),
+        ("[wind_table]\na = 1", "^wind_table in .*s.toml: has no key 'a'; known: altitude, source, wind_x, wind_z$"),
+        ("[wind_table]\naltitude = [0.0, 6000.0]\nwind_x = [1.0, 2.0]", "^wind_table in .*s.toml: needs wind_z$"),
+        ("atmosphere_table = {a = 1}", "^atmosphere_table in .*s.toml: has no key 'a'; known: altitudes, densities, "),
         # measured before: no "did you mean", where every other table of a scenario says it
-        ("[wind_table]\nwind_xx = [1.0]", "^wind_table: has no key 'wind_xx'; did you mean wind_x or wind_z\\? "),
+        (
+            "[wind_table]\nwind_xx = [1.0]",
+            "^wind_table in .*s.toml: has no key 'wind_xx'; did you mean wind_x or wind_z\\? ",
+        ),
         (
             "atmosphere_table = {altitude = [0.0]}",
-            "^atmosphere_table: has no key 'altitude'; did you mean altitudes\\? ",
+            "^atmosphere_table in .*s.toml: has no key 'altitude'; did you mean altitudes\\? ",
         ),
         # measured before: "has no key 'direction'; it takes altitude, wind_x, wind_z", for a sounding's layout
         (
             "[wind_table]\naltitude = [0.0]\nspeed = [1.0]\ndirection = [0.0]",
-            "^wind_table: has no key 'direction': an inline table gives components .*; a speed,direction table is a "
+            "^wind_table in .*s.toml: has no key 'direction': an inline table gives components .*; a speed,direction table is a "
             'file \\(wind_table = "FILE.csv"\\)$',
         ),
     ],

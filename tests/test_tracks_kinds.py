@@ -17,6 +17,8 @@ Tolerances:
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -378,3 +380,15 @@ def test_exit_platform_alone_tells_a_high_hover_from_a_cliff(tmp_path):
     assert exit_platform(hover, find_phases(hover).exit)[0] == "hovering"
     cliff = read(tmp_path, kind_log([rest(200.0), fly(10.0, BELLY), open_canopy(), land()], start_altitude=1100.0))
     assert exit_platform(cliff, find_phases(cliff).exit)[0] == "ground"
+
+
+@pytest.mark.parametrize("name", ["east", "north"])
+def test_a_tracks_local_positions_cannot_be_changed_in_place(name):
+    # measured before: a cached writable array, so `track.east[:] += 1000` moved every later fit's start 1000 m
+    from paratrooper.logs.tracks import read_track
+
+    track = read_track(Path(__file__).parent / "data" / "skyderby-loen-jump.CSV")
+    before = getattr(track, name).copy()
+    with pytest.raises(ValueError, match="read-only"):
+        getattr(track, name)[:] += 1000.0
+    np.testing.assert_array_equal(getattr(track, name), before)

@@ -378,7 +378,7 @@ def test_scenario_reads_a_sounding_beside_it(tmp_path):
 def test_scenario_heading_without_a_table_is_refused(tmp_path):
     from paratrooper.scenario.file import load_jump
 
-    with pytest.raises(ParameterError, match="^heading: "):
+    with pytest.raises(ParameterError, match="^heading in .*s.toml: "):
         load_jump(write(tmp_path / "s.toml", 'drag_law = "vector"\nheading = 90.0\n'))
 
 

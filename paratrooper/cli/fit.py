@@ -31,7 +31,7 @@ from paratrooper.cli.options import (
     whole_option,
 )
 from paratrooper.errors import ParameterError
-from paratrooper.validation import counted
+from paratrooper.validation import counted, file_text
 
 
 def add_parser(sub: Any) -> None:
@@ -539,7 +539,7 @@ def _scenario_text(fit, phases, track, canopy, args: argparse.Namespace, log: Pa
             phases,
             track,
             canopy,
-            name=log.stem,
+            name=file_text(log.stem),
             mass=mass,
             drag_area_per_mass=None if jumper is None else jumper.mean,
         )

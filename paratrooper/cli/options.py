@@ -909,7 +909,14 @@ def _scenario_takes_heading(path: Path | None) -> bool:
 def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
     """The jump of the scenario and the options, under the weather, before its gliding canopy."""
     from paratrooper.scenario import schema
-    from paratrooper.scenario.file import apply_layer, read_scenario, scenario_data
+    from paratrooper.scenario.file import (
+        SET_BY,
+        apply_layer,
+        blamed_on_file,
+        check_overridden,
+        read_scenario,
+        scenario_data,
+    )
     from paratrooper.scenario.jump import REPORT_JUMP, UNUSED_INSTEAD, Jump, output_step_unused
     from paratrooper.validation import check_heading
 
@@ -936,7 +943,7 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
             )
             data = scenario_data(args.scenario, args.heading, on_map=takes_heading, typed=typed)
         except ParameterError as exc:
-            raise _scenario_blamed(exc, args.scenario, {"heading"} if args.heading is not None else set()) from None
+            raise blamed_on_file(exc, args.scenario, {"heading"} if args.heading is not None else set()) from None
         if getattr(args, "weather", None) is not None:
             data = _without_weather_gives(data)
     else:
@@ -983,7 +990,7 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
         # (a scenario's own duration is its, as a typed one: it was dropped without a word)
         data = {**data, "duration": math.inf}
     if args.scenario is not None:
-        _check_overridden(args.scenario, layer)
+        check_overridden(args.scenario, layer)
     partner, partner_where = _varied_partner(args, layer, data)
     table = data.get("glide_canopy")
     changes = canopy_changes(args) if getattr(args, "canopy", None) is None else {}
@@ -1026,7 +1033,7 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
             # FILE" was said of --max-turn-rate 1000)
             blamed = blamed.renamed(_glide_option(key))
         if args.scenario is not None:
-            blamed = _scenario_blamed(blamed, args.scenario, {*layer, *layer["numerics"]})
+            blamed = blamed_on_file(blamed, args.scenario, {*layer, *layer["numerics"]})
         raise blamed from None
     if args.heading is not None and not takes_heading and not _scenario_takes_heading(args.scenario):
         # a scenario's components (inline, wind_x) took it without a word: the same rule whatever writes the winds,
@@ -1759,72 +1766,6 @@ def _breaks_bound(row: Any, values: dict[str, Any], other: str) -> bool:
         return True
     value = values[row.name]
     return bool(value > bound) if other == row.below else bool(value <= bound)
-
-
-def _check_overridden(path: Path, layer: dict[str, Any]) -> None:
-    """Refuse a scenario's value that an option overrides if it is invalid on its own, named by its key and file.
-
-    The option's value is the one used, but the file is still wrong, and the
-    next run without the option would refuse it: said now. Only each value's
-    own rule is checked; a bound set by another key is the jump's to check.
-    """
-    from paratrooper.scenario import schema
-    from paratrooper.scenario.file import read_scenario
-
-    raw = schema.from_toml(read_scenario(path))  # TOML's false is an absent optional parameter
-    numerics: dict[str, Any] = raw["numerics"] if isinstance(raw.get("numerics"), dict) else {}
-    checks: tuple[tuple[dict[str, Any], dict[str, Any], dict[str, Any], str], ...] = (
-        (raw, schema.PARAMETERS, layer, ""),
-        (numerics, schema.SETTINGS, layer.get("numerics", {}), "numerics."),
-    )
-    for table, parameters, given, prefix in checks:
-        for name in sorted(set(given) & set(table) & set(parameters)):
-            try:
-                parameters[name].check(table[name])
-            except ParameterError as exc:
-                raise exc.renamed(f"{prefix}{name} in {path}") from None
-
-
-#: A parameter that another sets where it is given (an atmosphere table is the atmosphere ``table``): an
-#: error of the first is named by the second, the one the user gave.
-SET_BY = {"atmosphere": "atmosphere_table"}
-
-
-def _scenario_blamed(exc: ParameterError, path: Path, typed: set[str]) -> ParameterError:
-    """`exc` named by the scenario's key and file (``altitude in FILE``), where the value came from that file.
-
-    An error about a value the file gives, and no option overrides, is the
-    file's: naming ``--altitude``, which the user never typed, sends them to
-    the command line. `typed` are the parameters the options gave.
-    """
-    from paratrooper.scenario import schema
-    from paratrooper.scenario.file import read_scenario
-
-    name = exc.parameter
-    if name.removeprefix("numerics.") in typed or name.startswith("-"):
-        return exc
-    raw = read_scenario(path)
-    if name in SET_BY and name not in raw and SET_BY[name] in raw:
-        name = SET_BY[name]
-        exc = exc.renamed(name)
-    numerics = raw.get("numerics")
-    if name in schema.SETTINGS and isinstance(numerics, dict) and name in numerics:
-        return exc.renamed(f"numerics.{name} in {path}")
-    if name.split(".")[0] in raw:
-        return exc.renamed(f"{name} in {path}")
-    if name in schema.PARAMETERS and any(isinstance(k, str) and k in exc.message for k in raw):
-        # a key the file lacks beside one it gives (canopy_cd without canopy_diameter): the file's to mend
-        return exc.renamed(f"{name} in {path}")
-    row = schema.PARAMETERS.get(name)
-    related = () if row is None else row.bounded_by
-    given = [other for other in related if other in raw and other not in typed]
-    if given and isinstance(raw[given[0]], (int, float)) and not isinstance(raw[given[0]], bool):
-        # the file's ground under the default exit: the ground's error, as --ground-elevation's is (typed_blamed)
-        return ParameterError(
-            f"{given[0]} in {path}",
-            f"{raw[given[0]]:g} leaves the {name} out of range ({exc.message}): give {name} too",
-        )
-    return exc
 
 
 #: The options that name an input file (and the weather subcommand's FILE), by their attribute.

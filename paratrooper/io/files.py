@@ -44,6 +44,7 @@ from typing import IO, Any
 import numpy as np
 
 from paratrooper.errors import OutputError, ParameterError
+from paratrooper.validation import file_text
 
 #: The path that means the standard output.
 STDOUT = "-"
@@ -248,7 +249,14 @@ def plain(value: Any) -> Any:
 
 
 def strict(value: Any) -> Any:
-    """`value` with every non-finite float replaced by None, in nested dicts, lists and tuples."""
+    """`value` with every non-finite float replaced by None, in nested dicts, lists and tuples.
+
+    A string with lone surrogates (a path the file system could not decode)
+    is written as :func:`~paratrooper.validation.file_text` writes it: I-JSON
+    (RFC 7493) has no lone surrogate, and strict readers refuse one.
+    """
+    if isinstance(value, str):
+        return file_text(value)
     if isinstance(value, float):
         return value if math.isfinite(value) else None
     if isinstance(value, np.generic):
@@ -256,7 +264,7 @@ def strict(value: Any) -> Any:
     if isinstance(value, np.ndarray):
         return strict(value.tolist())
     if isinstance(value, Mapping):
-        return {k: strict(v) for k, v in value.items()}
+        return {strict(k): strict(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
         return [strict(v) for v in value]
     return value
@@ -320,7 +328,7 @@ def distinct_names(paths: list[str | Path]) -> list[str]:
         repeated = [i for i, n in enumerate(names) if names.count(n) > 1 and depth[i] < len(parts[i])]
         if not repeated:
             named = dict(zip(unique, names, strict=True))
-            return [named[Path(p)] for p in paths]
+            return [file_text(named[Path(p)]) for p in paths]
         for i in repeated:
             depth[i] += 1
 
@@ -872,7 +880,9 @@ def _open(file: Path | int, binary: bool) -> IO[Any]:
     append = not isinstance(file, int) and os.path.isfile(file)
     if binary:
         return open(file, "ab" if append else "wb")
-    return open(file, "a" if append else "w", encoding="utf-8", newline="")
+    # a path the file system could not decode (a Latin-1 log's name, quoted in a KML or a map) holds lone
+    # surrogates, which UTF-8 cannot write: escaped, as file_text writes a name
+    return open(file, "a" if append else "w", encoding="utf-8", errors="backslashreplace", newline="")
 
 
 def atomic_write(path: str | Path | Target, write: Callable[[IO[str]], Any]) -> None:

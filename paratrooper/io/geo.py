@@ -54,7 +54,7 @@ import json
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from pathlib import Path
+from pathlib import Path, PurePath
 from typing import Any
 
 import numpy as np
@@ -66,6 +66,7 @@ from paratrooper.validation import (
     check_heading,
     check_kind,
     counted,
+    file_text,
     is_real,
     kind_shown,
     number_array,
@@ -506,7 +507,9 @@ def feature(kind: str, geometry: str, lat: Any, lon: Any, name: str, **propertie
     lo = tuple(float(v) for v in np.ravel(lon))
     if geometry == "Polygon" and (la[0], lo[0]) != (la[-1], lo[-1]):
         la, lo = (*la, la[0]), (*lo, lo[0])
-    return MapFeature(kind, geometry, la, lo, name, properties)
+    # a log's path the file system could not decode (a Latin-1 name) is no text a KML or a map can hold
+    texts = {k: file_text(str(v)) if isinstance(v, (str, PurePath)) else v for k, v in properties.items()}
+    return MapFeature(kind, geometry, la, lo, file_text(name), texts)
 
 
 def unwrapped(lon: Any, centre: float) -> np.ndarray:

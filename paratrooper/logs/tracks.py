@@ -93,7 +93,7 @@ from paratrooper.io.files import (
 from paratrooper.logs.signals import spacing
 from paratrooper.physics.atmosphere import STANDARD_GRAVITY, isa_density
 from paratrooper.physics.glide import FOOT, KM_PER_HOUR
-from paratrooper.records import ReadOnly
+from paratrooper.records import ReadOnly, read_only
 from paratrooper.validation import check_kind, check_number, check_whole, counted
 
 #: Formats :func:`read_track` recognises, and their names.
@@ -313,11 +313,13 @@ class Track(ReadOnly):
 
     @cached_property
     def _local(self) -> tuple[np.ndarray, np.ndarray]:
+        # read-only as every array of the track: the cache itself was handed out, and a change to it changed
+        # every later fit of the "frozen" track
         if self.positions is not None:
-            return self.positions
+            return read_only(self.positions)
         if self.reference is None:
-            return np.full(self.t.size, np.nan), np.full(self.t.size, np.nan)
-        return local_east_north(self.latitude, self.longitude, self.reference)
+            return read_only((np.full(self.t.size, np.nan), np.full(self.t.size, np.nan)))
+        return read_only(tuple(local_east_north(self.latitude, self.longitude, self.reference)))
 
     @property
     def east(self) -> np.ndarray:

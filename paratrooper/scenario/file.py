@@ -32,7 +32,7 @@ from paratrooper.errors import ParameterError
 from paratrooper.io.files import read_text
 from paratrooper.scenario import schema
 from paratrooper.scenario.jump import REPORT_JUMP, Jump, Numerics, check_jump_keys
-from paratrooper.validation import is_whole, known_names
+from paratrooper.validation import file_text, is_whole, known_names
 
 
 def apply_layer(data: dict[str, Any], layer: dict[str, Any]) -> dict[str, Any]:
@@ -478,8 +478,68 @@ def scenario_data(
     scenario = resolve_atmosphere_table(scenario, path.parent)
     data = apply_layer(REPORT_JUMP.to_dict(), schema.from_toml(scenario))
     if "name" not in scenario:
-        data["name"] = path.stem
+        data["name"] = file_text(path.stem)  # a Latin-1 file name's bytes were no name a file could hold
     return data
+
+
+def check_overridden(path: Path, layer: dict[str, Any]) -> None:
+    """Refuse a scenario's value that an option overrides if it is invalid on its own, named by its key and file.
+
+    The option's value is the one used, but the file is still wrong, and the
+    next run without the option would refuse it: said now. Only each value's
+    own rule is checked; a bound set by another key is the jump's to check.
+    """
+    raw = schema.from_toml(read_scenario(path))  # TOML's false is an absent optional parameter
+    numerics: dict[str, Any] = raw["numerics"] if isinstance(raw.get("numerics"), dict) else {}
+    checks: tuple[tuple[dict[str, Any], dict[str, Any], dict[str, Any], str], ...] = (
+        (raw, schema.PARAMETERS, layer, ""),
+        (numerics, schema.SETTINGS, layer.get("numerics", {}), "numerics."),
+    )
+    for table, parameters, given, prefix in checks:
+        for name in sorted(set(given) & set(table) & set(parameters)):
+            try:
+                parameters[name].check(table[name])
+            except ParameterError as exc:
+                raise exc.renamed(f"{prefix}{name} in {path}") from None
+
+
+#: A parameter that another sets where it is given (an atmosphere table is the atmosphere ``table``): an
+#: error of the first is named by the second, the one the user gave.
+SET_BY = {"atmosphere": "atmosphere_table"}
+
+
+def blamed_on_file(exc: ParameterError, path: Path, typed: set[str]) -> ParameterError:
+    """`exc` named by the scenario's key and file (``altitude in FILE``), where the value came from that file.
+
+    An error about a value the file gives, and no option overrides, is the
+    file's: naming ``--altitude``, which the user never typed, sends them to
+    the command line. `typed` are the parameters the options gave.
+    """
+    name = exc.parameter
+    if name.removeprefix("numerics.") in typed or name.startswith("-"):
+        return exc
+    raw = read_scenario(path)
+    if name in SET_BY and name not in raw and SET_BY[name] in raw:
+        name = SET_BY[name]
+        exc = exc.renamed(name)
+    numerics = raw.get("numerics")
+    if name in schema.SETTINGS and isinstance(numerics, dict) and name in numerics:
+        return exc.renamed(f"numerics.{name} in {path}")
+    if name.split(".")[0] in raw:
+        return exc.renamed(f"{name} in {path}")
+    if name in schema.PARAMETERS and any(isinstance(k, str) and k in exc.message for k in raw):
+        # a key the file lacks beside one it gives (canopy_cd without canopy_diameter): the file's to mend
+        return exc.renamed(f"{name} in {path}")
+    row = schema.PARAMETERS.get(name)
+    related = () if row is None else row.bounded_by
+    given = [other for other in related if other in raw and other not in typed]
+    if given and isinstance(raw[given[0]], (int, float)) and not isinstance(raw[given[0]], bool):
+        # the file's ground under the default exit: the ground's error, as --ground-elevation's is (paratrooper.cli.options.typed_blamed)
+        return ParameterError(
+            f"{given[0]} in {path}",
+            f"{raw[given[0]]:g} leaves the {name} out of range ({exc.message}): give {name} too",
+        )
+    return exc
 
 
 def load_jump(path: str | Path, **overrides: Any) -> Jump:
@@ -500,7 +560,13 @@ def load_jump(path: str | Path, **overrides: Any) -> Jump:
         heading = check_heading("heading", heading)
     try:
         # the winds given replace the file's, whose frame is then no matter, as typed winds do on the command line
-        jump = Jump.from_dict(apply_layer(scenario_data(path, heading, typed=tuple(overrides)), overrides))
+        given = {*overrides, *overrides.get("numerics", {}), *(["heading"] if heading is not None else [])}
+        try:
+            data = scenario_data(path, heading, typed=tuple(overrides))
+            check_overridden(Path(path), overrides)  # the file is wrong all the same, as the command line says
+            jump = Jump.from_dict(apply_layer(data, overrides))
+        except ParameterError as exc:  # a value of the file's named by its key and the file, as the command line does
+            raise blamed_on_file(exc, Path(path), given) from None
     finally:
         forget_pipes()
     return dataclasses.replace(jump, origin=file_origin(path))

@@ -67,6 +67,7 @@ from paratrooper.validation import (
     check_kind,
     check_number,
     check_run_length,
+    file_text,
     is_real,
     known_names,
     shown,
@@ -851,6 +852,8 @@ class Jump(CachedState):
             )
         if not isinstance(self.name, str) or not self.name:
             raise ParameterError("name", f"must be a non-empty string, got {shown(self.name)}")
+        if file_text(self.name) != self.name:  # no UTF-8 file holds it: its scenario was written and unreadable
+            raise ParameterError("name", f"must be text without lone surrogates, got {shown(self.name)}")
         if self.numerics.fidelity == "report" and not self.is_report_model:
             raise ParameterError(
                 "fidelity",
