@@ -42,10 +42,11 @@ def test_a_scenarios_heading_beside_its_components_is_their_frame_in_simulate(tm
     assert "landing" in capsys.readouterr().out
 
 
-def test_a_scenarios_heading_beside_no_wind_is_still_refused_where_it_does_nothing(tmp_path, capsys):
+def test_a_scenarios_heading_beside_no_wind_is_the_aircrafts_track_in_simulate_too(tmp_path, capsys):
+    # it was refused as applying to nothing: the file plan and guide fly was refused by simulate, and a calm
+    # written as a table of zeros was taken while wind_x = 0 was not
     path = scenario(tmp_path, "heading = 90.0\n" + COMMON)
-    assert main(["simulate", "--scenario", path, "--fidelity", "fast"]) == 2
-    assert "applies to a speed,direction wind table file or a jump on the map" in capsys.readouterr().err
+    assert main(["simulate", "--scenario", path, "--fidelity", "fast", "--quiet"]) == 0
 
 
 @pytest.mark.parametrize("typed", [[], ["--heading", "90"], ["--heading", "90.004"]], ids=["none", "same", "rounded"])

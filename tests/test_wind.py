@@ -375,11 +375,17 @@ def test_scenario_reads_a_sounding_beside_it(tmp_path):
     assert load_jump(tmp_path / "again.toml") == jump
 
 
-def test_scenario_heading_without_a_table_is_refused(tmp_path):
+@pytest.mark.parametrize(
+    "winds",
+    ["", "wind_x = 0.0\n", "[wind_table]\naltitude = [0.0, 6000.0]\nwind_x = [0.0, 0.0]\nwind_z = [0.0, 0.0]\n"],
+)
+def test_a_scenarios_heading_without_winds_along_it_is_the_aircrafts_track(tmp_path, winds):
+    # measured before: "heading in s.toml: applies to a speed,direction wind table file or a jump on the map" with
+    # no wind or wind_x = 0, and taken beside an inline table of zeros: a file plan and guide fly was refused
     from paratrooper.scenario.file import load_jump
 
-    with pytest.raises(ParameterError, match="^heading in .*s.toml: "):
-        load_jump(write(tmp_path / "s.toml", 'drag_law = "vector"\nheading = 90.0\n'))
+    jump = load_jump(write(tmp_path / "s.toml", 'drag_law = "vector"\nheading = 90.0\n' + winds))
+    assert jump.exit.heading == 90.0
 
 
 def test_options_replace_a_scenario_table(tmp_path, capsys):

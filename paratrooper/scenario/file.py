@@ -224,19 +224,6 @@ def along_the_track(data: Mapping[str, Any], folder: Path, typed: Collection[str
     return None if calm else "wind_table"
 
 
-def _unread_wind(data: Mapping[str, Any]) -> bool:
-    """Whether a scenario gives a wind as what no wind is (``wind_x = "abc"``, ``wind_table = ["w.csv"]``).
-
-    The jump (or the schema) refuses it, naming the key: the heading beside it was blamed instead.
-    """
-    from paratrooper.validation import is_real
-
-    table = data.get("wind_table")
-    if table is not None and table is not False and not isinstance(table, (str, dict)):
-        return True
-    return any(k in data and data[k] is not False and not is_real(data[k]) for k in ("wind_x", "wind_z"))
-
-
 def check_jump_track(jump: Jump, heading: float) -> None:
     """Refuse a plan of `jump` on the true track `heading` [deg] that would turn its winds (:func:`check_frame`).
 
@@ -268,9 +255,9 @@ def resolve_wind_table(
     `heading` argument (a typed ``--heading``) wins over the scenario's
     ``heading`` key, as every option wins over its scenario key. A table
     given inline (``[wind_table]`` with ``altitude``, ``wind_x``, ``wind_z``
-    arrays) is kept as it is. `on_map` is :func:`~paratrooper.physics.wind.read_wind_table`'s;
-    on the map a scenario's ``heading`` is the aircraft's track, with a
-    table or without one.
+    arrays) is kept as it is. `on_map` is :func:`~paratrooper.physics.wind.read_wind_table`'s.
+    A scenario's ``heading`` is the aircraft's track, on the map or off it,
+    with winds or without: the jump keeps it (``exit.heading``).
 
     A scenario whose winds are along and across a track (``wind_x``,
     ``wind_z``, an inline table, a component table file) may give that track
@@ -286,9 +273,6 @@ def resolve_wind_table(
     own = data.pop("heading", None)  # checked by scenario_data, named by its file
     table = data.get("wind_table")
     replaced = {*typed, *schema.cleared_by(typed)}
-    # a saved fit (``fit --scenario-out``) gives its winds along its heading: typed winds over them leave the
-    # heading the file's own frame, valid, not a key that applies to nothing
-    frames_replaced = bool(replaced & set(WINDS)) and any(w in data for w in WINDS)
     if isinstance(table, str) and "wind_table" in replaced:
         # a table the typed winds replace is not read: its layout, or a fault of it, is no matter
         data.pop("wind_table")
@@ -307,12 +291,10 @@ def resolve_wind_table(
         frame = on_map or (own is not None and wind_table_layout(folder / table) == "components")
         data["wind_table"] = read_wind_table(folder / table, own if heading is None else heading, on_map=frame)
         return data
-    # an inline table's components are along the heading, a calm one's too (along is None for it)
-    inline = isinstance(table, dict) and "wind_table" not in replaced
-    if own is not None and not (on_map or along or inline or frames_replaced or _unread_wind(data)):
-        raise ParameterError(
-            "heading", "applies to a speed,direction wind table file or a jump on the map (--exit, plan)"
-        )
+    # a scenario's own heading without winds along it (none, a calm, winds typed over them) is still the
+    # aircraft's track, which the jump keeps and plan and guide fly: a file shared by every subcommand was
+    # refused by simulate as giving a key that "applies to" nothing, and a calm was that or not by how it was
+    # written (wind_x = 0 refused, a table of zeros taken)
     return data
 
 
