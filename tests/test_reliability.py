@@ -685,6 +685,35 @@ def test_a_fifo_without_a_reader_is_refused_after_a_bounded_wait(tmp_path, monke
         write_output(fifo, lambda f: f.write("nobody reads\n"))
 
 
+def test_a_dispersions_csv_on_a_fifo_without_a_reader_is_refused_after_a_bounded_wait(tmp_path, monkeypatch):
+    # measured before: the streamed CSV's open blocked for ever, before the first sample, from the command line and
+    # from run_dispersion
+    import paratrooper.io.files as files
+    from paratrooper import Jump, Numerics, run_dispersion
+    from paratrooper.planning.uncertainty import Normal
+
+    monkeypatch.setattr(files, "FIFO_WAIT", 0.2)
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    jump = Jump(numerics=Numerics(fidelity="fast"))
+    with pytest.raises(
+        OutputError, match=r"^csv_path: cannot write '.*pipe': the FIFO has no reader \(waited 0.2 s\)$"
+    ):
+        run_dispersion(jump, {"mass": Normal(80.0, 5.0)}, n=2, rng=1, csv_path=fifo)
+
+
+def test_a_write_refused_by_the_system_names_the_file_as_typed(tmp_path, monkeypatch):
+    # measured before: "--json: cannot write '/work/.../out/ul.json': File too large", the path resolved
+    from paratrooper.io.files import check_outputs, write_error
+
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "out").mkdir()
+    target = check_outputs({"--json": "out/ul.json"})["--json"]
+    assert str(write_error(target, OSError(errno.EFBIG, "File too large"))) == (
+        "--json: cannot write 'out/ul.json': File too large"
+    )
+
+
 def test_a_device_that_cannot_be_opened_is_refused_before_any_work(monkeypatch):
     # measured before: /dev/tty without a terminal refused only after the work, exit 1 (ENXIO on its open)
     import paratrooper.io.files as files

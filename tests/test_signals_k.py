@@ -120,3 +120,36 @@ def test_a_stop_while_a_local_cluster_starts_stops_the_run(tmp_path, monkeypatch
     with pytest.raises(KeyboardInterrupt):
         _run_with(run, statuses)
     assert statuses == [128 + signal.SIGTERM]
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["simulate", "--fidelity", "fast", "--json", "-"],
+        [
+            "dispersion",
+            "--samples",
+            "2",
+            "--fidelity",
+            "fast",
+            "--vary",
+            "mass=normal:80:5",
+            "--seed",
+            "1",
+            "--json",
+            "-",
+        ],
+    ],
+    ids=["simulate", "dispersion"],
+)
+def test_a_closed_standard_error_leaves_the_output_on_the_standard_output_alone(capsys, monkeypatch, argv):
+    # measured before (2>&-): the report printed into the JSON on the standard output, and a dispersion's progress
+    # ended in "internal error: AttributeError: 'NoneType' object has no attribute 'isatty'"
+    import json
+
+    from paratrooper.cli.main import main
+
+    monkeypatch.setattr(sys, "stderr", None)
+    assert main(argv) == 0
+    assert sys.stderr is None  # as it was found
+    json.loads(capsys.readouterr().out)

@@ -19,6 +19,7 @@ import contextlib
 import errno
 import importlib
 import math
+import os
 import re
 import sys
 from pathlib import Path
@@ -332,8 +333,6 @@ BLAS_THREADS = "1"
 
 def _one_blas_thread() -> None:
     """Set the BLAS's threads for this process before numpy loads it (it reads them once, when loaded)."""
-    import os
-
     if "numpy" not in sys.modules:
         os.environ.setdefault("OPENBLAS_NUM_THREADS", BLAS_THREADS)
 
@@ -356,15 +355,22 @@ def main(argv: list[str] | None = None) -> int:
         _one_blas_thread()
     from paratrooper.gekko import interrupts  # the standard library only
 
+    closed = sys.stderr is None
+    if closed:
+        # 2>&-: the messages go nowhere, as asked. print(file=None) wrote them into the standard output, among an
+        # output sent to '-', and the progress bar asked None whether it was a terminal
+        sys.stderr = open(os.devnull, "w", encoding="utf-8")
     try:
         with interrupts.stop_signals():
             status = _run(argv)
     except KeyboardInterrupt:  # a stop while the handlers were being put in place or back
         print("paratrooper: interrupted", file=sys.stderr)
         status = interrupts.last_status()
+    finally:
+        if closed:
+            sys.stderr.close()
+            sys.stderr = None  # as it was found
     if argv is None and status - 128 in interrupts.STOP_SIGNALS:
-        import os
-
         for stream in (sys.stdout, sys.stderr):
             with contextlib.suppress(OSError, ValueError):
                 stream.flush()
@@ -443,8 +449,6 @@ def _check_current_folder() -> None:
     ParameterError
         Of ``current folder``.
     """
-    import os
-
     try:
         os.getcwd()
     except FileNotFoundError:
@@ -533,8 +537,6 @@ def _short(text: str, limit: int = 400) -> str:
 
 def _broken_pipe() -> int:
     """The reader of the standard output went away (``paratrooper | head``): stop quietly, as a shell tool does."""
-    import os
-
     from paratrooper.cli.options import EXIT_PIPE
 
     try:

@@ -765,7 +765,8 @@ def write_output(
 def write_error(target: Target, exc: OSError) -> OutputError:
     """The one-line error of a refused write to `target`: the option, the file and the system's reason."""
     reason = exc.strerror or str(exc)
-    where = "the standard output" if target.path is None else shown(target.path)
+    # the path as typed: a file-size limit's refusal named the file by its whole resolved path
+    where = "the standard output" if target.path is None else shown(target.given or target.path)
     if isinstance(exc, (FileNotFoundError, NotADirectoryError)) and target.path is not None:
         reason = f"its folder {shown(target.path.parent)} no longer exists"
     return OutputError(target.option, f"cannot write {where}: {reason}")
@@ -918,6 +919,15 @@ class StreamedCSV:
         if target.stream:  # a device, a pipe, or a file behind a descriptor name: appended to, as a shell would
             flags |= os.O_APPEND
         self.created = not os.path.lexists(target.path)
+        if target.stream and stat.S_ISFIFO(os.stat(target.path).st_mode):
+            # a FIFO no one reads blocked the open for ever, before the first sample; waited on as every output's is
+            try:
+                fd = _fifo_writer(target.path)
+            except OSError as exc:
+                raise write_error(target, exc) from None
+            os.set_inheritable(fd, False)
+            self.fd = fd
+            return
         try:
             fd = os.open(target.path, flags, _mode())
         except OSError as exc:
