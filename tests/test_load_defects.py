@@ -202,15 +202,35 @@ def test_members_with_a_load_are_given_their_own_advice(capsys):
     ]
 
 
-@pytest.mark.parametrize("name", [5, "", "  ", "a\nb", "a\0b"])
+# "a " and " a" beside "a": two groups the plan's table showed alike
+@pytest.mark.parametrize("name", [5, "", "  ", "a\nb", "a\0b", "a ", " a"])
 def test_a_groups_name_that_is_no_string_is_shown_as_given(name):
     # measured before: "every group needs a name (a non-empty string)", the value not said
     from paratrooper.planning.load import Group
 
     with pytest.raises(
-        ParameterError, match=r"^groups: every group needs a name \(a non-empty string of printable characters\), got "
+        ParameterError,
+        match=r"^groups: every group needs a name \(a non-empty string of printable characters, without spaces at "
+        r"its ends\), got ",
     ):
         Group(name=name, kind="belly", jumpers=2, opening_altitude=1000.0)
+
+
+def test_the_loads_table_shows_each_groups_name_whole():
+    # measured before: "belly team alpha one" and "... two" both shown as "belly team alpha" (16 characters)
+    from paratrooper.planning.load import load_text
+
+    plan = group_plan()
+    names = ["belly team alpha one", "belly team alpha two"]
+    groups = [dataclasses.replace(plan, group=dataclasses.replace(plan.group, name=n)) for n in names]
+    load = LoadPlan(
+        target=TARGET, heading=30.0, heading_rule="given", ground_speed=40.0, start=TARGET, separation=300.0,
+        groups=tuple(groups), warnings=(), order_rule="increasing throw",
+    )  # fmt: skip
+    text = load_text(load)
+    rows = [line for line in text.splitlines() if line.startswith("belly team")]
+    assert [row[: len(names[0])] for row in rows] == names
+    assert len({row.index(" belly ") for row in rows}) == 1  # the kind column after the whole names
 
 
 def test_a_loads_atmosphere_over_a_lumped_base_canopy_is_the_groups_to_take(tmp_path, capsys):

@@ -1775,6 +1775,26 @@ def test_a_whole_number_beyond_every_float_is_refused_by_its_limit_as_typed(caps
     ]
 
 
+@pytest.mark.parametrize(
+    ("argv", "line"),
+    [
+        (
+            ["dispersion", "--vary", "mass=normal:80:5", "--dask-local", "1e999"],
+            "--dask-local: must be a whole number of worker processes from 1 to 512, got '1e999'",
+        ),
+        (
+            ["plan", "--target-at", "45", "7", "--heading", "30", "--canopy", "sport", "--reachable-area", "1e999"],
+            "--reachable-area: must be a whole number from 3 to 720, got '1e999'",
+        ),
+    ],
+    ids=["dask-local", "plan reachable-area"],
+)
+def test_every_count_beyond_its_limit_is_echoed_as_typed(capsys, argv, line):
+    # measured before: the number echoed in 402 digits, a 435-character line
+    assert main(argv) == 2
+    assert capsys.readouterr().err.splitlines() == [f"paratrooper: error: {line}"]
+
+
 @pytest.mark.parametrize(("typed", "whole"), [("0e99999999999999999999", 0), ("-0e99999999999999999999", 0)])
 def test_zero_with_an_exponent_beyond_decimals_is_zero(typed, whole):
     from paratrooper.cli.options import whole_option

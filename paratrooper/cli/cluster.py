@@ -32,6 +32,7 @@ from typing import Any
 
 from paratrooper.cli.options import whole_option
 from paratrooper.errors import ExecutorError, ParameterError, SolveError
+from paratrooper.validation import shown
 
 #: The optional extra that installs Dask's ``distributed``.
 EXTRA = "dask"
@@ -83,7 +84,8 @@ def check_cluster(args: argparse.Namespace, applies: bool = True, needs: str = "
         raise ParameterError(option, f"there is no Monte Carlo or reachable area to run on a cluster: {needs}")
     if option == "--dask-local" and not 1 <= args.dask_local <= MAX_LOCAL_WORKERS:
         raise ParameterError(
-            option, f"must be a whole number of worker processes from 1 to {MAX_LOCAL_WORKERS}, got {args.dask_local}"
+            option,
+            f"must be a whole number of worker processes from 1 to {MAX_LOCAL_WORKERS}, got {shown(args.dask_local)}",
         )
     if option == "--dask-scheduler":
         address = args.dask_scheduler

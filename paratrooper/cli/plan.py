@@ -316,8 +316,10 @@ def _checked(args: argparse.Namespace, stick: bool = True) -> tuple[dict[str, An
         raise ParameterError("--exit-height", f"{args.exit_height:g} m above the ground{said}") from None
     if args.reachable_area is not None and jump.flat["glide_canopy"] is None:
         raise ParameterError("--reachable-area", "needs a gliding canopy: --canopy mc6|ram-air|sport|glide")
-    if args.reachable_area is not None and not 3 <= args.reachable_area <= 720:
-        raise ParameterError("--reachable-area", f"must be a whole number from 3 to 720, got {args.reachable_area}")
+    if args.reachable_area is not None:  # guide's rule, and its words (a huge count was echoed in 400 digits)
+        from paratrooper.validation import check_whole
+
+        check_whole("--reachable-area", args.reachable_area, key="reachable_area")
     if args.exit_height is not None:
         from paratrooper.planning.plan import check_exit_height
 

@@ -253,11 +253,17 @@ class Group:
 
     def __post_init__(self) -> None:
         where = f"group {self.name!r}"
-        if not isinstance(self.name, str) or not self.name.strip() or not self.name.isprintable():
-            # a newline in it split the plan's table of groups
+        if (
+            not isinstance(self.name, str)
+            or not self.name.strip()
+            or not self.name.isprintable()
+            or self.name != self.name.strip()
+        ):
+            # a newline in it split the plan's table of groups, and 'a' and 'a ' were two groups the table showed alike
             raise ParameterError(
                 "groups",
-                f"every group needs a name (a non-empty string of printable characters), got {shown(self.name)}",
+                "every group needs a name (a non-empty string of printable characters, without spaces at its ends), "
+                f"got {shown(self.name)}",
             )
         if self.kind not in KINDS:
             raise ParameterError("groups", f"{where}: kind must be one of {', '.join(KINDS)}; got {self.kind!r}")
@@ -1469,13 +1475,15 @@ def load_text(plan: LoadPlan) -> str:
     from paratrooper.planning.plan import exit_fall
 
     s = plan.start
+    # each name whole: two names alike in their first 16 characters were two rows the table showed alike
+    width = max([16, *(len(g.group.name) for g in plan.groups)])
     lines = [
         f"jump run: true track {shown_heading(plan.heading):.1f}° ({plan.heading_rule}), ground speed "
         f"{plan.ground_speed:.1f} m/s"
         f"{exit_fall(plan.exit_descent_rate)}; green light (first exit) at {s.lat:.6f}, {s.lon:.6f}",
         f"exit order: {plan.order_rule}; separation at least {plan.separation:g} m between openings, "
         f"at least {plan.exit_interval:g} s between exits",
-        f"{'group':<16} {'kind':<11} {'n':>3} {'exit t [s]':>10} {'opens [m]':>9} {'open t [s]':>10} "
+        f"{'group':<{width}} {'kind':<11} {'n':>3} {'exit t [s]':>10} {'opens [m]':>9} {'open t [s]':>10} "
         f"{'sep [m]':>8} {'canopy [m/s]':>12}  P(in DZ)",
     ]
     for g in plan.groups:
@@ -1484,7 +1492,7 @@ def load_text(plan: LoadPlan) -> str:
         d = g.canopy_descent
         descent = "-" if d is None else f"{d['rate']:.2f}" + ("" if d["inside"] in (None, True) else " !")
         lines.append(
-            f"{g.group.name[:16]:<16} {g.group.kind:<11} {g.group.jumpers:>3} {g.exit_time:>10.1f} "
+            f"{g.group.name:<{width}} {g.group.kind:<11} {g.group.jumpers:>3} {g.exit_time:>10.1f} "
             f"{g.opening_height:>9.0f} {g.opening_time:>10.1f} {sep:>8} {descent:>12}  {p}"
         )
     lines.append(
