@@ -159,6 +159,8 @@ def known_names(given: str, known: Any) -> str:
 
     names = sorted(known)
     close = difflib.get_close_matches(str(given), names, n=3, cutoff=0.6)
+    # a name typed in other capitals first: Wind_X was "did you mean wind_z or wind_x?"
+    close.sort(key=lambda name: name.casefold() != str(given).casefold())
     mean = f"did you mean {' or '.join(close)}? " if close else ""
     return f"{mean}known: {', '.join(names)}"
 

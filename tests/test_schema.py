@@ -237,3 +237,10 @@ def test_building_simulating_and_writing_a_jump_reads_no_flat_attribute(tmp_path
         result = simulate(again.with_(numerics=dataclasses.replace(again.numerics, fidelity="fast")))
     assert again == jump
     assert result.landing is not None
+
+
+def test_a_key_typed_in_other_capitals_is_the_first_meant():
+    # measured before: Wind_X was "did you mean wind_z or wind_x?"
+    from paratrooper.validation import known_names
+
+    assert known_names("Wind_X", ["wind_x", "wind_z", "mass"]).startswith("did you mean wind_x or wind_z? ")
