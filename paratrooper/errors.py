@@ -95,6 +95,16 @@ class OutputError(ParameterError):
     """
 
 
+class MachineError(RuntimeError):
+    """The machine refused what a solve needs: its file-size limit, or no room for the solver's files.
+
+    Not the jump's doing, and not retried: a solve whose files are cut by
+    ``ulimit -f`` was re-solved piece by piece, ten times as slowly, or
+    reported as a failed solve killed "by signal 25". The message names the
+    limit or the folder; the command line exits with status 1.
+    """
+
+
 class ExecutorError(RuntimeError):
     """The executor running a Monte Carlo's solves failed: not a sample's doing.
 

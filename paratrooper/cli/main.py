@@ -25,7 +25,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from paratrooper.errors import ExecutorError, OutputError, ParameterError, SolveError
+from paratrooper.errors import ExecutorError, MachineError, OutputError, ParameterError, SolveError
 
 #: Subcommands in their own modules, each with ``add_parser(subparsers)`` and ``run(args) -> int``.
 SUBCOMMANDS = ("plan", "track", "fit", "guide", "weather")
@@ -498,7 +498,9 @@ def _failed(exc: Exception) -> int:
 
         print(f"paratrooper: solve failed: {_short(solve_failure(exc))}", file=sys.stderr)
         return EXIT_SOLVE
-    if isinstance(exc, ExecutorError):  # a cluster that failed under the run: the environment's, not the input's
+    if isinstance(
+        exc, (ExecutorError, MachineError)
+    ):  # the environment's (a cluster, a file-size limit), not the input's
         print(error_line(None, _short(str(exc))), file=sys.stderr)
         return EXIT_SOLVE
     if isinstance(exc, BrokenPipeError):

@@ -67,6 +67,7 @@ other module, is changed.
 from __future__ import annotations
 
 import contextlib
+import errno
 import os
 import re
 import shutil
@@ -83,7 +84,7 @@ from typing import Any
 
 from gekko import GEKKO
 
-from paratrooper.errors import ParameterError, SolveError, debug_enabled
+from paratrooper.errors import MachineError, ParameterError, SolveError, debug_enabled
 from paratrooper.gekko import interrupts
 from paratrooper.gekko.folders import model_name, remove
 from paratrooper.gekko.settings import GekkoOptions
@@ -291,6 +292,11 @@ class GekkoSession:
         error: str | None = None
         try:
             self._run()
+        except OSError as exc:
+            if exc.errno not in NO_ROOM:
+                error = str(exc) or type(exc).__name__
+            else:  # the machine's, not the jump's: said as such, and not solved again in pieces
+                raise MachineError(no_room(self.folder, exc.strerror or str(exc))) from None
         except Exception as exc:  # GEKKO's pieces raise bare Exceptions; apm's errors come as _Failed
             error = str(exc) or type(exc).__name__
         self._check_group()
@@ -338,6 +344,8 @@ class GekkoSession:
                     self.group._ended(process)
         if "@error" in self.output:
             raise _Failed(self.output[self.output.find("@error") :])
+        if process is not None and process.returncode == -signal.SIGXFSZ:  # its files cut by ulimit -f
+            raise OSError(errno.EFBIG, os.strerror(errno.EFBIG))
         if process is not None and process.returncode is not None and process.returncode < 0:
             # apm killed by a signal (from outside: the out-of-memory killer, a stop sent to the group) wrote no
             # results; GEKKO's load_results would print "Error: 'results.json' not found" onto the caller's stdout
@@ -457,6 +465,17 @@ def _output(process: subprocess.Popen, max_time: float) -> str:
     if late.is_set():
         raise _Failed(f"Time Limit Exceeded: {max_time}")
     return output or ""
+
+
+#: The errors of a write that found no room for the solver's files: a file-size limit, a full disk, a quota.
+NO_ROOM = frozenset({errno.EFBIG, errno.ENOSPC, errno.EDQUOT})
+
+
+def no_room(folder: str, reason: str) -> str:
+    """The one line of a :class:`~paratrooper.errors.MachineError`: what stopped the solver's files, and where."""
+    if reason == os.strerror(errno.EFBIG):
+        return "the solver's files exceed this process's file-size limit (ulimit -f): raise it, or run without it"
+    return f"no room for the solver's files in {os.path.dirname(folder) or folder}: {reason}"
 
 
 class _Failed(Exception):

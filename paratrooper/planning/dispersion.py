@@ -38,7 +38,7 @@ from typing import Any
 
 import numpy as np
 
-from paratrooper.errors import ExecutorError, ParameterError, SolveError
+from paratrooper.errors import ExecutorError, MachineError, ParameterError, SolveError
 from paratrooper.gekko.settings import settings_for
 from paratrooper.io.files import StreamedCSV, Target, check_outputs, csv_number
 from paratrooper.planning.footprint import STATUSES
@@ -478,6 +478,8 @@ def run_sample(sample: Sample) -> dict[str, Any]:
     except ParameterError as exc:  # an input valid as a jump but not for the models (say, beyond the ISA table)
         row.update(status="invalid", error=str(exc))
         return row
+    except MachineError:  # every sample would meet it: "no sample of 4 landed" said of a file-size limit
+        raise
     except Exception as exc:  # anything else is recorded too, so that one sample cannot stop the run
         row.update(status="failed", error=f"{type(exc).__name__}: {exc}")
         return row
@@ -937,6 +939,8 @@ def _capacity(executor: Executor, workers: int | None) -> int:
 def _take(future: Future, rows: _Rows, writer: _Writer, progress: Callable[[int], None] | None) -> None:
     try:
         row = future.result()
+    except MachineError:  # the machine's, raised by the sample: the run ends as any error's does
+        raise
     except Exception as exc:  # run_sample records every error of its own: this one is the executor's
         raise _Lost(exc) from exc
     rows.add(row)
