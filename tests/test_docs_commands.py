@@ -130,7 +130,7 @@ def test_the_pages_have_commands():
     assert {argv[0] for _, argv, _ in COMMANDS} >= {"simulate", "dispersion", "plan", "guide", "track", "fit", "size"}
     # a console block's command, after its prompt, with what the page says it prints
     shown = [(where, argv, output) for where, argv, output in COMMANDS if output is not None]
-    assert [(where, argv) for where, argv, _ in shown] == [("docs/simulate.md:10", ["simulate"])]
+    assert [(where, argv) for where, argv, _ in shown] == [("docs/simulate.md:13", ["simulate"])]
     assert shown[0][2].startswith("jump 'report' (accurate fidelity)\nevent ")
 
 
@@ -139,7 +139,7 @@ def test_the_readme_shows_the_events_the_simulate_page_shows():
     readme = (ROOT / "README.md").read_text("utf-8")
     shown = re.search(r"`paratrooper simulate` prints the events:\n\n```text\n(.*?)\n```", readme, re.S)
     assert shown is not None
-    assert shown.group(1) == next(output for where, _, output in COMMANDS if where == "docs/simulate.md:10")
+    assert shown.group(1) == next(output for where, _, output in COMMANDS if where == "docs/simulate.md:13")
 
 
 def test_every_file_a_command_names_is_shipped_supplied_or_said_to_be_the_readers():

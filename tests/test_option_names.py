@@ -774,3 +774,11 @@ def test_an_unknown_key_of_a_load_group_names_the_group(tmp_path):
     }
     with pytest.raises(ParameterError, match=r"^groups: two.toml: group 1 \('tandem'\): unknown key 'colour'; "):
         load_from_table(table, "two.toml")
+
+
+def test_an_option_of_another_subcommand_without_a_subcommand_says_the_options_are_simulates(capsys):
+    # measured before: "unrecognized arguments: --target-at 45 7", with no word of the simulate it ran as
+    assert parse_refused(["--target-at", "45", "7"], capsys) == (
+        "paratrooper: error: unrecognized arguments: --target-at 45 7 (no subcommand given, so the options are "
+        "simulate's: name the subcommand first)"
+    )

@@ -37,13 +37,20 @@ SUBCOMMANDS = ("plan", "track", "fit", "guide", "weather")
 LIGHT_SUBCOMMANDS = ("track", "fit")
 
 
+#: The command line's description in its help.
+DESCRIPTION = (
+    "Position and velocity of a paratrooper from exit to touchdown. Without a subcommand, the options are "
+    "simulate's: 'paratrooper --altitude 3000' is 'paratrooper simulate --altitude 3000'."
+)
+
+
 def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     """The command line's parser: every subcommand, or only `command` if it is one of :data:`LIGHT_SUBCOMMANDS`."""
     from importlib.metadata import version
 
     from paratrooper.cli.options import Parser
 
-    parser = Parser(prog="paratrooper", description="Position and velocity of a paratrooper from exit to touchdown.")
+    parser = Parser(prog="paratrooper", description=DESCRIPTION)
     parser.add_argument("--version", action="version", version=f"paratrooper {version('paratrooper')}")
     sub = parser.add_subparsers(dest="command", parser_class=Parser)
     if command in LIGHT_SUBCOMMANDS:
@@ -395,9 +402,12 @@ def _run(argv: list[str] | None) -> int:
 
             forget_pipes()  # a FIFO's scenario is this command line's read of it
             argv = list(sys.argv[1:] if argv is None else argv)
-            if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help", "--version")):
+            implied = not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help", "--version"))
+            if implied:  # options alone are simulate's (DESCRIPTION says so)
                 argv.insert(0, "simulate")
             parser = build_parser(argv[0])  # imports the subcommands, and with them the library
+            if implied:
+                parser.implied_command = "simulate"  # type: ignore[attr-defined]  # for the parser's refusals
             args = parser.parse_args(argv)
             from paratrooper.cli.options import check_typed_inputs
 

@@ -205,6 +205,9 @@ class Parser(argparse.ArgumentParser):
         message = " ".join(message.split())
         if message.startswith("unrecognized arguments:"):
             message += _whole_names(self, message.split(":", 1)[1].split(), getattr(self, "_words", []))
+            implied = getattr(self, "implied_command", None)
+            if implied is not None:  # options alone are simulate's: --target-at was "unrecognized", no more
+                message += f" (no subcommand given, so the options are {implied}'s: name the subcommand first)"
         # argparse's "argument --mass: ..." in the one form of every refusal (error_line), so that a script
         # finds "paratrooper: error: --mass:" whether the word or its range was refused
         if message.startswith("argument ") and ": not allowed with argument " in message:
