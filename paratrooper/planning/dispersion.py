@@ -643,7 +643,10 @@ def run_dispersion(
         Where the samples run: a thread or process pool, or a Dask
         ``Client.get_executor()``. By default a thread pool of `workers`.
     workers : int, optional
-        Threads of the default pool (default: one per core).
+        Threads of the default pool (default: one per core); beside an
+        `executor`, how many samples it runs at once, which bounds the
+        samples sent to it ahead of their rows (default: the executor's own
+        size, or the cores).
     csv_path : str, Path or StreamedCSV, optional
         Write one row per sample as it is taken, in sample order, in place
         (see :class:`paratrooper.io.files.StreamedCSV`); ``"-"`` is the
