@@ -279,3 +279,18 @@ def test_a_weather_file_refuses_a_path_that_is_no_file_name_naming_it(path):
 def test_describe_refuses_a_path_that_is_no_file_name_naming_it(path):
     with pytest.raises(WeatherError, match=NO_FILE_NAME):
         describe(path)
+
+
+def test_a_soundings_observation_time_that_is_not_its_titles_is_refused_naming_both(tmp_path):
+    # measured before: read as 00Z, its title's 12Z said nowhere: a time of 13:00Z then refused as 12 h late
+    from paratrooper.errors import WeatherError
+    from paratrooper.weather import read_profile
+
+    text = (Path(__file__).parent / "data" / "wyoming-sounding.txt").read_text()
+    assert "200222/1200" in text
+    edited = tmp_path / "edited.txt"
+    edited.write_text(text.replace("200222/1200", "200222/0000"))
+    with pytest.raises(
+        WeatherError, match=r"Observation time '200222/0000' is not the time of its title on line \d+, "
+    ):
+        read_profile(edited, lat=46.8, lon=6.9, time="2020-02-22T12:00Z")

@@ -341,21 +341,30 @@ def _observation_time(stamp: tuple[str, int] | None, title: tuple[int, str], nam
     WeatherError
         ``"weather"``, naming the line, for an observation time that is no time.
     """
-    if stamp is not None:
-        text, number = stamp
-        m = re.match(r"^(\d\d)(\d\d)(\d\d)/(\d\d)(\d\d)$", text)
-        if m is None:
-            raise WeatherError("weather", f"line {number} of {name}: Observation time {text!r} is not YYMMDD/HHMM")
-        yy, mo, dd, hh, mi = (int(g) for g in m.groups())
-        year = 2000 + yy if yy < 70 else 1900 + yy
-        return _moment(year, mo, dd, hh, mi, f"line {number} of {name}: Observation time {text!r}")
+    titled, title_text = None, ""
     number, line = title
     m = re.search(r"(\d\d)Z (\d\d) (\w{3}) (\d{4})", line)
     if m and m.group(3) in _MONTHS:
-        month = _MONTHS.index(m.group(3)) + 1
-        shown = f"line {number} of {name}: the time {m.group(0)!r}"
-        return _moment(int(m.group(4)), month, int(m.group(2)), int(m.group(1)), 0, shown)
-    return None
+        month, title_text = _MONTHS.index(m.group(3)) + 1, m.group(0)
+        said = f"line {number} of {name}: the time {title_text!r}"
+        titled = _moment(int(m.group(4)), month, int(m.group(2)), int(m.group(1)), 0, said)
+    if stamp is None:
+        return titled
+    text, row = stamp
+    m = re.match(r"^(\d\d)(\d\d)(\d\d)/(\d\d)(\d\d)$", text)
+    if m is None:
+        raise WeatherError("weather", f"line {row} of {name}: Observation time {text!r} is not YYMMDD/HHMM")
+    yy, mo, dd, hh, mi = (int(g) for g in m.groups())
+    year = 2000 + yy if yy < 70 else 1900 + yy
+    stamped = _moment(year, mo, dd, hh, mi, f"line {row} of {name}: Observation time {text!r}")
+    if titled is not None and titled != stamped:
+        # one of the two was edited: the sounding of one time was read as the other's without a word
+        raise WeatherError(
+            "weather",
+            f"line {row} of {name}: Observation time {text!r} is not the time of its title on line {number}, "
+            f"{title_text!r}: mend one of the two",
+        )
+    return stamped
 
 
 def _moment(year: int, month: int, day: int, hour: int, minute: int, shown: str) -> np.datetime64:
