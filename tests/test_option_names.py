@@ -782,3 +782,14 @@ def test_an_option_of_another_subcommand_without_a_subcommand_says_the_options_a
         "paratrooper: error: unrecognized arguments: --target-at 45 7 (no subcommand given, so the options are "
         "simulate's: name the subcommand first)"
     )
+
+
+def test_a_dispersions_target_at_without_an_exit_is_refused_before_its_weather_is_read(capsys):
+    # measured before: the weather file read at --target-at and refused for its profile, then for the drag law,
+    # before the target was said to need the exit
+    excerpt = Path(__file__).parent / "data" / "era5-bella-lui-excerpt.nc"
+    weather = ["--weather", str(excerpt), "--time", "2020-02-22T12:00Z"]
+    argv = ["dispersion", *weather, "--vary", "mass=normal:80:5", "--target-at", "46", "8", "--heading", "30"]
+    assert refused(argv, capsys) == (
+        "paratrooper: error: --target-at: needs the exit on the map: give --exit LAT LON and --heading"
+    )

@@ -130,6 +130,8 @@ def _checked(args: argparse.Namespace):
     if args.target is not None:
         for value in args.target:
             check_limited("target", value)
+    if args.exit is None and args.target_at is not None:  # before the jump: its weather was read at --target-at
+        raise ParameterError("--target-at", "needs the exit on the map: give --exit LAT LON and --heading")
     scenario = read_scenario(args.scenario) if args.scenario is not None else {}
     # a --vary, the scenario's table, or what the scenario's uncertainty rule refuses below, naming the file
     polar = bool(varied_names(args) & set(POLAR_WIND))
@@ -186,8 +188,6 @@ def _checked(args: argparse.Namespace):
     from paratrooper.cli.geo import check_one_target, check_target_at, local_target
 
     check_one_target(args)
-    if args.frame is None and args.target_at is not None:
-        raise ParameterError("--target-at", "needs the exit on the map: give --exit LAT LON and --heading")
     if args.frame is not None:
         check_target_at(args, args.frame.origin, "the exit")
     args.target_xz = local_target(args, args.frame)
