@@ -584,18 +584,32 @@ def test_a_loads_key_in_a_scenario_without_groups_is_refused(tmp_path, capsys, n
 
 
 @pytest.mark.parametrize(
-    ("table", "said"),
+    ("table", "key", "said"),
     [
-        ("member = 1.5", "member must be a whole number, got 1.5"),
-        ("members = 3", "unknown key 'members'; did you mean member? known: file, member, time"),
+        # a key's fault by the key, as "file in the [weather] of FILE" was; the table's own by the table
+        ("member = 1.5", "member in the ", "must be a whole number, got 1.5"),
+        ("time = 5", "time in the ", "must be an ISO 8601 time such as 2020-02-22T06:00Z, got 5"),
+        ("members = 3", "", "unknown key 'members'; did you mean member? known: file, member, time"),
     ],
 )
-def test_a_scenarios_weather_table_is_named_with_its_file(tmp_path, table, said):
+def test_a_scenarios_weather_table_is_named_with_its_file(tmp_path, table, key, said):
     from paratrooper.scenario.file import scenario_weather
 
     scenario = tmp_path / "w.toml"
     scenario.write_text(f'[weather]\nfile = "f.nc"\n{table}\n')
-    with pytest.raises(ParameterError, match=rf"^\[weather\] of {re.escape(str(scenario))}: {re.escape(said)}"):
+    where = re.escape(f"{key}[weather] of {scenario}")
+    with pytest.raises(ParameterError, match=rf"^{where}: {re.escape(said)}$"):
+        scenario_weather(scenario)
+
+
+def test_a_scenarios_weather_file_that_names_a_folder_is_named_by_its_key(tmp_path):
+    # measured before: "[weather] of FILE: file '...' names a folder", where every other fault of the file key
+    # said "file in the [weather] of FILE"
+    from paratrooper.scenario.file import scenario_weather
+
+    scenario = tmp_path / "w.toml"
+    scenario.write_text('[weather]\nfile = "f.nc/"\n')
+    with pytest.raises(ParameterError, match=rf"^file in the {re.escape(f'[weather] of {scenario}')}: "):
         scenario_weather(scenario)
 
 

@@ -357,9 +357,10 @@ def scenario_weather(path: str | Path) -> dict[str, Any] | None:
     Raises
     ------
     ParameterError
-        Naming ``[weather] of FILE``, if the table is not a table, has other keys, no
-        ``file``, a ``time`` that is not a string or a ``member`` that is not
-        a whole number.
+        Naming ``[weather] of FILE``, if the table is not a table, has other
+        keys or no ``file``; naming the key (``time in the [weather] of
+        FILE``) for a ``file`` that names a folder, a ``time`` that is not a
+        string or a ``member`` that is not a whole number.
     """
     path = Path(path)
     where = f"[weather] of {path}"
@@ -375,20 +376,20 @@ def scenario_weather(path: str | Path) -> dict[str, Any] | None:
         raise ParameterError(where, 'needs file = "FILE" (a NetCDF, GRIB or sounding file)')
     from paratrooper.io.files import check_file_name
 
-    try:
-        check_file_name(table["file"], where)
-    except ParameterError as exc:
-        raise ParameterError(where, f"file {exc.message}") from None
+    # a key's fault named by the key, as every message of the table's keys is (file in the [weather] of FILE)
+    check_file_name(table["file"], f"file in the {where}")
     when = table.get("time")
     if isinstance(when, dt.datetime):  # TOML's own date-time: with an offset, or local (then UTC)
         from paratrooper.weather.use import iso_time
 
         when = iso_time(when if when.tzinfo is not None else when.replace(tzinfo=dt.timezone.utc))
     elif when is not None and not isinstance(when, str):
-        raise ParameterError(where, f"time must be an ISO 8601 time such as 2020-02-22T06:00Z, got {when!s}")
+        raise ParameterError(
+            f"time in the {where}", f"must be an ISO 8601 time such as 2020-02-22T06:00Z, got {when!s}"
+        )
     member = table.get("member")
     if member is not None and not is_whole(member):
-        raise ParameterError(where, f"member must be a whole number, got {member!r}")
+        raise ParameterError(f"member in the {where}", f"must be a whole number, got {member!r}")
     return {"file": path.parent / table["file"], "time": when, "member": member}
 
 
