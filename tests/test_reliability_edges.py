@@ -154,6 +154,15 @@ def test_a_stream_that_cannot_write_a_degree_gets_ascii_fallbacks(monkeypatch, c
     assert raw.getvalue().decode("ascii") == "true track 90 deg, 1.2 kg/m3, 2sigma ellipse, 4 m2\n"
 
 
+def test_a_character_without_an_ascii_spelling_is_written_by_its_escape(monkeypatch):
+    # measured before: "file 's?.toml' does not exist" of sé.toml, where the wrote line said 's\xe9.toml'
+    raw = io.BytesIO()
+    monkeypatch.setattr(sys, "stdout", io.TextIOWrapper(raw, encoding="ascii", write_through=True))
+    ascii_fallbacks()
+    print("file 'sé.toml', --cañon, 90°")
+    assert raw.getvalue().decode("ascii") == "file 's\\xe9.toml', --ca\\xf1on, 90 deg\n"
+
+
 def test_a_stream_that_can_write_a_degree_is_left_as_it_is(monkeypatch):
     stream = io.TextIOWrapper(io.BytesIO(), encoding="utf-8")
     monkeypatch.setattr(sys, "stdout", stream)

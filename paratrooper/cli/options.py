@@ -133,7 +133,9 @@ def _ascii_fallback(error: UnicodeError) -> tuple[str, int]:
     if not isinstance(error, UnicodeEncodeError):
         raise error
     text = error.object[error.start : error.end]
-    return "".join(ASCII_FALLBACKS.get(c, "?") for c in text), error.end
+    # any other character by Python's escape, as a "wrote" line names a file (an 'é' typed was '?' in a refusal and
+    # '\xe9' in the wrote line)
+    return "".join(ASCII_FALLBACKS.get(c) or ascii(c)[1:-1] for c in text), error.end
 
 
 def ascii_fallbacks() -> None:
