@@ -145,22 +145,22 @@ def test_a_deeply_nested_scenario_is_one_line(body, command, tmp_path, capsys, m
     assert line == f"paratrooper: error: --scenario: {str(path)!r} nests arrays or tables more than 32 deep"
 
 
-def test_a_stream_that_cannot_write_a_degree_gets_ascii_fallbacks(monkeypatch, capsys):
+@pytest.mark.parametrize(
+    ("text", "written"),
+    [
+        ("true track 90°, 1.2 kg/m³, 2σ ellipse, 4 m²", "true track 90 deg, 1.2 kg/m3, 2sigma ellipse, 4 m2"),
+        # measured before: "file 's?.toml' does not exist" of sé.toml, where the wrote line said 's\xe9.toml'
+        ("file 'sé.toml', --cañon, 90°", "file 's\\xe9.toml', --ca\\xf1on, 90 deg"),
+    ],
+    ids=["units", "escapes"],
+)
+def test_a_stream_that_cannot_write_a_degree_gets_ascii_fallbacks(monkeypatch, text, written):
     raw = io.BytesIO()
     stream = io.TextIOWrapper(raw, encoding="ascii", write_through=True)
     monkeypatch.setattr(sys, "stdout", stream)
     ascii_fallbacks()
-    print("true track 90°, 1.2 kg/m³, 2σ ellipse, 4 m²")
-    assert raw.getvalue().decode("ascii") == "true track 90 deg, 1.2 kg/m3, 2sigma ellipse, 4 m2\n"
-
-
-def test_a_character_without_an_ascii_spelling_is_written_by_its_escape(monkeypatch):
-    # measured before: "file 's?.toml' does not exist" of sé.toml, where the wrote line said 's\xe9.toml'
-    raw = io.BytesIO()
-    monkeypatch.setattr(sys, "stdout", io.TextIOWrapper(raw, encoding="ascii", write_through=True))
-    ascii_fallbacks()
-    print("file 'sé.toml', --cañon, 90°")
-    assert raw.getvalue().decode("ascii") == "file 's\\xe9.toml', --ca\\xf1on, 90 deg\n"
+    print(text)
+    assert raw.getvalue().decode("ascii") == written + "\n"
 
 
 def test_a_stream_that_can_write_a_degree_is_left_as_it_is(monkeypatch):

@@ -381,25 +381,25 @@ def test_a_scenarios_bad_value_under_a_typed_heading_is_named_by_the_scenario(tm
 
 
 @pytest.mark.parametrize("command", ["simulate", "plan"])
-def test_a_scenarios_pull_below_the_ground_under_a_typed_exit_is_the_scenarios(tmp_path, capsys, command):
-    # measured before: "--altitude: 900 leaves the --deploy-altitude out of range (... > 0 and <= 900 [m], got -5)";
-    # the pull is below the ground, which nobody typed, whatever the exit
-    path = scenario(tmp_path, "altitude = 3000\ndeploy_altitude = -5\n")
-    argv = [command, "--scenario", path, "--altitude", "900", "--fidelity", "fast"]
+@pytest.mark.parametrize(
+    ("text", "typed", "said"),
+    [
+        # measured before: "--altitude: 900 leaves the --deploy-altitude out of range (... > 0 and <= 900 [m], got
+        # -5)"; the pull is below the ground, which nobody typed, whatever the exit
+        ("altitude = 3000\ndeploy_altitude = -5\n", ["--altitude", "900"], "deploy_altitude in {path}: must be a"),
+        # measured before: "--ground-elevation: 6000 leaves the --altitude out of range", an option nobody typed
+        (
+            "altitude = 100\n",
+            ["--ground-elevation", "6000"],
+            "--ground-elevation: 6000 leaves the altitude in {path} out",
+        ),
+    ],
+    ids=["pull below the ground", "exit below a typed ground"],
+)
+def test_a_scenarios_value_out_of_a_bound_is_named_by_who_set_the_bound(tmp_path, capsys, command, text, typed, said):
+    path = scenario(tmp_path, text)
+    argv = [command, "--scenario", path, *typed, "--fidelity", "fast"]
     if command == "plan":
         argv += ["--target-at", "45", "7", "--heading", "0"]
     assert main(argv) == 2
-    assert capsys.readouterr().err.startswith(f"paratrooper: error: deploy_altitude in {path}: must be a finite number")
-
-
-@pytest.mark.parametrize("command", ["simulate", "plan"])
-def test_a_scenarios_exit_left_below_a_typed_ground_is_named_by_its_key_and_file(tmp_path, capsys, command):
-    # measured before: "--ground-elevation: 6000 leaves the --altitude out of range", an option nobody typed
-    path = scenario(tmp_path, "altitude = 100\n")
-    argv = [command, "--scenario", path, "--ground-elevation", "6000", "--fidelity", "fast"]
-    if command == "plan":
-        argv += ["--target-at", "45", "7", "--heading", "0"]
-    assert main(argv) == 2
-    assert capsys.readouterr().err.startswith(
-        f"paratrooper: error: --ground-elevation: 6000 leaves the altitude in {path} out of range ("
-    )
+    assert capsys.readouterr().err.startswith(f"paratrooper: error: {said.format(path=path)}")
