@@ -142,14 +142,24 @@ def test_a_stop_while_a_local_cluster_starts_stops_the_run(tmp_path, monkeypatch
     ],
     ids=["simulate", "dispersion"],
 )
-def test_a_closed_standard_error_leaves_the_output_on_the_standard_output_alone(capsys, monkeypatch, argv):
+@pytest.mark.parametrize("closed", ["none", "read-only"])
+def test_a_closed_standard_error_leaves_the_output_on_the_standard_output_alone(
+    capsys, monkeypatch, tmp_path, argv, closed
+):
     # measured before (2>&-): the report printed into the JSON on the standard output, and a dispersion's progress
-    # ended in "internal error: AttributeError: 'NoneType' object has no attribute 'isatty'"
+    # ended in "internal error: AttributeError: 'NoneType' object has no attribute 'isatty'"; behind pyenv's shim
+    # (descriptor 2 its script, read-only) every output to '-' came back empty, exit status 1
     import json
 
     from paratrooper.cli.main import main
 
-    monkeypatch.setattr(sys, "stderr", None)
-    assert main(argv) == 0
-    assert sys.stderr is None  # as it was found
+    (tmp_path / "script").write_text("#!/bin/sh\n")
+    found = None if closed == "none" else open(tmp_path / "script", encoding="utf-8")
+    monkeypatch.setattr(sys, "stderr", found)
+    try:
+        assert main(argv) == 0
+        assert sys.stderr is found  # as it was found
+    finally:
+        if found is not None:
+            found.close()
     json.loads(capsys.readouterr().out)

@@ -362,7 +362,8 @@ def main(argv: list[str] | None = None) -> int:
         _one_blas_thread()
     from paratrooper.gekko import interrupts  # the standard library only
 
-    closed = sys.stderr is None
+    found = sys.stderr
+    closed = _unwritable(found)
     if closed:
         # 2>&-: the messages go nowhere, as asked. print(file=None) wrote them into the standard output, among an
         # output sent to '-', and the progress bar asked None whether it was a terminal
@@ -376,13 +377,29 @@ def main(argv: list[str] | None = None) -> int:
     finally:
         if closed:
             sys.stderr.close()
-            sys.stderr = None  # as it was found
+            sys.stderr = found  # as it was found
     if argv is None and status - 128 in interrupts.STOP_SIGNALS:
         for stream in (sys.stdout, sys.stderr):
             with contextlib.suppress(OSError, ValueError):
                 stream.flush()
         os._exit(status)
     return status
+
+
+def _unwritable(stream: Any) -> bool:
+    """Whether the standard error `stream` cannot be written: closed (None), or its descriptor open for reading only.
+
+    A shell's ``2>&-`` behind a launcher script (pyenv's shim) hands Python the script's own file, read-only, as
+    descriptor 2: every message then failed ("Bad file descriptor"), and with it a run whose output went to '-'.
+    """
+    if stream is None:
+        return True
+    try:
+        import fcntl
+
+        return fcntl.fcntl(stream.fileno(), fcntl.F_GETFL) & os.O_ACCMODE == os.O_RDONLY
+    except (OSError, ValueError, AttributeError, ImportError):  # no descriptor (a test's capture): as it is
+        return False
 
 
 def _run(argv: list[str] | None) -> int:
