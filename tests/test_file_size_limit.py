@@ -71,3 +71,33 @@ def test_a_dispersion_under_a_file_size_limit_ends_with_it_and_keeps_no_csv(monk
     with pytest.raises(MachineError, match="file-size limit"):
         run_dispersion(jump, {"mass": Normal(80.0, 5.0)}, n=3, rng=1, csv_path=csv, workers=1)
     assert not csv.exists()
+
+
+def test_no_usable_temporary_folder_is_a_machine_error_naming_the_folders_tried(monkeypatch, gekko_tmp):
+    # measured before (ulimit -f 0): "internal error: FileNotFoundError: [Errno 2] No usable temporary directory"
+    import tempfile
+
+    def none_usable(*args, **kwargs):
+        raise FileNotFoundError(errno.ENOENT, "No usable temporary directory found in ['/tmp', '/var/tmp']")
+
+    monkeypatch.setattr(tempfile, "mkdtemp", none_usable)
+    with pytest.raises(MachineError, match=r"^no temporary folder takes the solver's files \(a file-size limit"):
+        GekkoSession(GekkoOptions(imode=3, nodes=2, tolerance=1e-6, max_time=60.0, max_iter=100), label="t")
+
+
+def test_a_solve_that_fails_on_a_full_disk_is_the_disks(monkeypatch, gekko_tmp):
+    # measured before (a 64 KB TMPDIR): "GEKKO solve failed: Expecting value: line 1 column 1 (char 0)", apm's
+    # results left empty, its error saying nothing of the disk
+    def empty_results(self):
+        raise ValueError("Expecting value: line 1 column 1 (char 0)")
+
+    monkeypatch.setattr(session_module.GekkoSession, "_run", empty_results)
+    monkeypatch.setattr(session_module, "_disk_full", lambda folder: True)
+    with GekkoSession(GekkoOptions(imode=3, nodes=2, tolerance=1e-6, max_time=60.0, max_iter=100), label="t") as s:
+        s.gekko.Var(value=1.0)
+        with pytest.raises(MachineError, match=r"^no room for the solver's files in .*: No space left on device$"):
+            s.solve()
+
+
+def test_a_disk_with_room_is_not_full(tmp_path):
+    assert not session_module._disk_full(str(tmp_path))

@@ -207,8 +207,11 @@ class GekkoSession:
                 # interpreter's exit (atexit: no signal handler, no fork hook), in the process that made it only.
                 self._removal = weakref.finalize(m, _remove_unclosed, self._folder, os.getpid())
             options.apply(m)
-        except BaseException:
+        except BaseException as exc:
             self.close()
+            fault = machine_fault(exc)
+            if fault is not None:  # the temporary folder unusable, or full
+                raise fault from None
             raise
         self.gekko = m
 
@@ -292,13 +295,13 @@ class GekkoSession:
         error: str | None = None
         try:
             self._run()
-        except OSError as exc:
-            if exc.errno not in NO_ROOM:
-                error = str(exc) or type(exc).__name__
-            else:  # the machine's, not the jump's: said as such, and not solved again in pieces
-                raise MachineError(no_room(self.folder, exc.strerror or str(exc))) from None
         except Exception as exc:  # GEKKO's pieces raise bare Exceptions; apm's errors come as _Failed
+            fault = machine_fault(exc, self.folder)
+            if fault is not None:  # the machine's, not the jump's: said as such, and not solved again in pieces
+                raise fault from None
             error = str(exc) or type(exc).__name__
+        if error is not None and _disk_full(self.folder):
+            raise MachineError(no_room(self.folder, os.strerror(errno.ENOSPC)))
         self._check_group()
         if error is None and m.options.APPSTATUS != 1:
             error = f"APPSTATUS={m.options.APPSTATUS}"
@@ -469,6 +472,9 @@ def _output(process: subprocess.Popen, max_time: float) -> str:
 
 #: The errors of a write that found no room for the solver's files: a file-size limit, a full disk, a quota.
 NO_ROOM = frozenset({errno.EFBIG, errno.ENOSPC, errno.EDQUOT})
+#: Free space [bytes] below which a folder's disk is taken as full when a solve in it fails: apm, finding no room,
+#: left its results empty ("Expecting value: line 1 column 1"), and its own error said nothing of the disk.
+FULL_DISK = 1 << 20
 
 
 def no_room(folder: str, reason: str) -> str:
@@ -476,6 +482,35 @@ def no_room(folder: str, reason: str) -> str:
     if reason == os.strerror(errno.EFBIG):
         return "the solver's files exceed this process's file-size limit (ulimit -f): raise it, or run without it"
     return f"no room for the solver's files in {os.path.dirname(folder) or folder}: {reason}"
+
+
+def machine_fault(exc: BaseException, folder: str | None = None) -> MachineError | None:
+    """The :class:`~paratrooper.errors.MachineError` that `exc` is (no room for the solver's files), or None.
+
+    `folder` is the run folder, or None before it is made (the temporary folder's).
+    """
+    # before the run folder is made: a name in the temporary folder, which no_room names (asking tempfile for it
+    # may fail as this did)
+    where = folder or os.path.join(tempfile.tempdir or os.environ.get("TMPDIR") or "/tmp", "run")
+    if isinstance(exc, FileNotFoundError) and "No usable temporary directory" in str(exc):
+        # Python's tempfile writes a file to find its folder: under ulimit -f 0, or with every candidate full or
+        # not writable, none was usable, an internal error
+        return MachineError(
+            "no temporary folder takes the solver's files (a file-size limit, ulimit -f; a full disk; or TMPDIR "
+            f"not writable): {' '.join(str(exc).split())}"
+        )
+    if isinstance(exc, OSError) and exc.errno in NO_ROOM:
+        return MachineError(no_room(where, exc.strerror or str(exc)))
+    return None
+
+
+def _disk_full(folder: str) -> bool:
+    """Whether the disk of `folder` has less than :data:`FULL_DISK` free (False if it cannot be asked)."""
+    try:
+        info = os.statvfs(folder)
+    except (OSError, AttributeError):
+        return False
+    return info.f_bavail * info.f_frsize < FULL_DISK
 
 
 class _Failed(Exception):

@@ -481,6 +481,11 @@ def run_sample(sample: Sample) -> dict[str, Any]:
     except MachineError:  # every sample would meet it: "no sample of 4 landed" said of a file-size limit
         raise
     except Exception as exc:  # anything else is recorded too, so that one sample cannot stop the run
+        from paratrooper.gekko.session import machine_fault
+
+        fault = machine_fault(exc)  # a full disk met outside a solve is the machine's all the same
+        if fault is not None:
+            raise fault from None
         row.update(status="failed", error=f"{type(exc).__name__}: {exc}")
         return row
     if result.opening is not None:
