@@ -323,3 +323,30 @@ def tomllib_loads(text):
     import tomllib
 
     return tomllib.loads(text)
+
+
+@pytest.mark.parametrize(
+    ("scenario", "typed"),
+    [
+        # measured before: "atmosphere in s.toml: 'isa' applies to drag given as areas", where --atmosphere isa ran
+        ('name = "s"\natmosphere = "isa"\n', []),
+        # measured before: "--ground-elevation: 2000 leaves the deploy_altitude in s.toml out of range ...: give
+        # --deploy-altitude too", and --deploy-altitude then refused as the groups' own opening height
+        (
+            'name = "s"\nground_elevation = 1000.0\naltitude = 4000.0\ndeploy_altitude = 1500.0\n'
+            "canopy_diameter = 7.0\ncanopy_cd = 0.56\nduration = inf\n",
+            ["--ground-elevation", "2000", "--altitude", "6000"],
+        ),
+    ],
+    ids=["scenario's atmosphere", "scenario's pull"],
+)
+def test_a_scenarios_free_fall_and_pull_flown_by_no_group_do_not_refuse_the_load(tmp_path, capsys, scenario, typed):
+    from paratrooper.cli.main import main
+
+    groups = tmp_path / "own.toml"
+    groups.write_text(OWN_CANOPIES)
+    day = tmp_path / "s.toml"
+    day.write_text(scenario)
+    argv = ["plan", "--groups", str(groups), "--scenario", str(day), "--target-at", "45", "7", "--heading", "30"]
+    argv += ["--altitude", "4000", *typed] if not typed else typed
+    assert main([*argv, "--drag-law", "vector", "--fidelity", "fast", "--quiet"]) == 0, capsys.readouterr().err

@@ -811,8 +811,9 @@ LOAD_CANOPY_OPTIONS = ("canopy", "drag_open", "canopy_diameter", "canopy_cd", "f
 OWN_CANOPY_KEYS = ("glide_canopy", "drag_open", "canopy_diameter")
 
 
-#: The base jump's free fall in a load, whose groups each fall on their own drag area: flown by none [m²].
-STAND_IN_FREE_FALL = {"freefall_drag_area": 0.5}
+#: The base jump's free fall [m²] and pull [s] in a load, whose groups each fall on their own drag area and open
+#: at their own height: flown by none.
+BASE_STAND_INS = {"freefall_drag_area": 0.5, "deploy_time": 1.0}
 
 
 def _own_canopies(load: Any) -> bool:
@@ -906,19 +907,11 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
             check_load_uncertainty(load, {key: distribution})
         except ParameterError as exc:
             raise exc.renamed(where[key]) from None
-    try:
-        inputs, targets = _checked(args, stick=False)
-    except ParameterError as exc:
-        from paratrooper.scenario.jump import AREAS_ONLY
-
-        lumped = exc.message.endswith(AREAS_ONLY)
-        if exc.parameter not in ("atmosphere", "--atmosphere", "--atmosphere-table") or not lumped:
-            raise
-        # every group falls on a drag area of its own, so each group's jump takes the atmosphere by the jump's rule
-        # (one drag given as an area), as a simulate of that jump does; the base's free fall, flown by none, was
-        # the report's lumped drag, which refused it (and a load of the groups' own canopies could not take it at
-        # all: the canopy options advised were refused as changing nothing)
-        inputs, targets = _checked(argparse.Namespace(**{**vars(args), **STAND_IN_FREE_FALL}), stick=False)
+    # every group falls on a drag area of its own and opens at its own height, so the base's free fall and pull
+    # are flown by none: stand-ins replace them, and each group's jump is checked by the jump's rules. The
+    # report's lumped drag refused an atmosphere every group's jump takes (a simulate of it does), and a scenario's
+    # pull left out of range by a typed ground refused the load, with advice (--deploy-altitude) refused in turn
+    inputs, targets = _checked(argparse.Namespace(**{**vars(args), **BASE_STAND_INS}), stick=False)
     for key in ("jumpers", "exit_interval", "min_probability", "max_ground_wind", "max_drift", "reachable_area"):
         inputs.pop(key, None)
     inputs.pop("members", None)
