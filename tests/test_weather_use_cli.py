@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from paratrooper.cli.main import main
+from paratrooper.errors import ParameterError
 
 DATA = Path(__file__).parent / "data"
 SOUNDING = DATA / "wyoming-sounding.txt"  # Payerne, 2020-02-22 12 UTC, 491 to 9015 m (tests/data/README)
@@ -528,3 +529,25 @@ def test_a_sweep_of_one_time_says_one_time(tmp_path, capsys, ensemble):
     code, out, err = run([*args, "--weather", ensemble, "--times", "2021-06-01T06:00Z", "2021-06-01T06:00Z"], capsys)
     assert code == 0, err
     assert "sweep: 1 time from 2021-06-01T06:00" in out + err
+
+
+WEATHER_SCENARIO = (
+    'drag_law = "vector"\ncanopy_diameter = 7.0\ncanopy_cd = 0.56\ndeploy_altitude = 1000.0\nduration = inf\n'
+    'heading = 250.0\naltitude = 4000.0\nname = "wh"\n[weather]\nfile = "{file}"\ntime = "2020-02-22T13:00Z"\n'
+)
+
+
+def test_load_jump_flies_a_scenarios_weather_at_a_point_as_the_command_line_does(tmp_path, capsys):
+    # measured before: load_jump dropped the [weather] without a word, a calm day of constant air in its place
+    from paratrooper import simulate
+    from paratrooper.scenario.file import load_jump
+
+    path = tmp_path / "wh.toml"
+    path.write_text(WEATHER_SCENARIO.format(file=Path(__file__).parent / "data" / "era5-bella-lui-excerpt.nc"))
+    with pytest.raises(ParameterError, match=r"^\[weather\] of .*wh.toml: needs the point to read its profile at"):
+        load_jump(path)
+    out = tmp_path / "cli.json"
+    assert main(["simulate", "--scenario", str(path), "--at", "46.5", "8.75", "--json", str(out), "--quiet"]) == 0
+    landing = simulate(load_jump(path, at=(46.5, 8.75))).landing
+    assert json.loads(out.read_text())["landing"]["x"] == pytest.approx(landing.x, abs=1e-9)
+    assert json.loads(out.read_text())["landing"]["z"] == pytest.approx(landing.z, abs=1e-9)

@@ -525,14 +525,32 @@ def blamed_on_file(exc: ParameterError, path: Path, typed: set[str]) -> Paramete
     return exc
 
 
-def load_jump(path: str | Path, **overrides: Any) -> Jump:
+def load_jump(path: str | Path, *, at: tuple[float, float] | None = None, **overrides: Any) -> Jump:
     """Read a scenario file into a :class:`Jump`; `overrides` are laid over it the same way.
+
+    A scenario's ``[weather]`` is read at the point `at` (latitude,
+    longitude [degrees]) and flown along the jump's heading, as the command
+    line flies it at ``--at`` or ``--exit``; a scenario with one is refused
+    without `at` (its weather was dropped, a calm in its place).
 
     The jump keeps where the file was (:attr:`Jump.origin`): a result of it
     written to the scenario's name replaced the scenario.
+
+    Raises
+    ------
+    ParameterError
+        A value of the file named by its key and the file; a ``[weather]``
+        without `at`, a time or a heading; :class:`~paratrooper.errors.WeatherError`
+        for a weather file that cannot give the profile.
     """
     from paratrooper.io.files import file_origin
 
+    weather = scenario_weather(path)
+    if weather is None and at is not None:
+        raise ParameterError("at", f"is the point of a scenario's [weather], and {path} has none: leave it out")
+    if weather is not None:
+        _check_weather_point(path, weather, at)
+        check_weather_gives(path, "[weather]")
     overrides = dict(overrides)
     # a heading given is a typed --heading: a speed,direction table is turned onto it, and winds along the file's
     # own heading are not turned with it (check_frame); laid over the jump, it left the file's frame to its winds
@@ -545,14 +563,46 @@ def load_jump(path: str | Path, **overrides: Any) -> Jump:
         # the winds given replace the file's, whose frame is then no matter, as typed winds do on the command line
         given = {*overrides, *overrides.get("numerics", {}), *(["heading"] if heading is not None else [])}
         try:
-            data = scenario_data(path, heading, typed=tuple(overrides))
+            data = scenario_data(path, heading, on_map=weather is not None, typed=tuple(overrides))
             check_overridden(Path(path), overrides)  # the file is wrong all the same, as the command line says
             jump = Jump.from_dict(apply_layer(data, overrides))
         except ParameterError as exc:  # a value of the file's named by its key and the file, as the command line does
             raise blamed_on_file(exc, Path(path), given) from None
     finally:
         forget_pipes()
+    if weather is not None:
+        assert at is not None  # _check_weather_point refused it
+        jump = _under_weather(path, jump, weather, at)
     return dataclasses.replace(jump, origin=file_origin(path))
+
+
+def _check_weather_point(path: str | Path, weather: dict[str, Any], at: Any) -> None:
+    """Refuse a scenario's ``[weather]`` without the point `at` or without its time, naming the table."""
+    where = f"[weather] of {path}"
+    if at is None:
+        raise ParameterError(where, "needs the point to read its profile at: give load_jump(path, at=(LAT, LON))")
+    if weather["time"] is None:
+        raise ParameterError(where, 'needs the time to read: give time = "ISO" (e.g. "2020-02-22T06:00Z") in it')
+
+
+def _under_weather(path: str | Path, jump: Jump, weather: dict[str, Any], at: tuple[float, float]) -> Jump:
+    """`jump` under its scenario's weather read at `at`, along its heading (the command line's :func:`~paratrooper.weather.use.weather_jump`)."""
+    from paratrooper.io.geo import check_track_point
+    from paratrooper.validation import check_point
+    from paratrooper.weather.read import read_profile
+    from paratrooper.weather.use import weather_jump
+
+    point = check_track_point("at", *check_point("at", at, "degrees"))
+    if jump.exit.heading is None:
+        raise ParameterError(
+            f"[weather] of {path}",
+            "needs the aircraft's true track, to turn the file's winds into the jump's axes: give heading in the "
+            "scenario, or load_jump(path, heading=DEG)",
+        )
+    profile = read_profile(
+        weather["file"], lat=point.lat, lon=point.lon, time=weather["time"], member=weather["member"]
+    )
+    return weather_jump(jump, profile, jump.exit.heading)
 
 
 def to_toml(jump: Jump) -> str:
