@@ -97,3 +97,18 @@ def test_a_map_features_paths_and_name_are_text_a_file_holds():
     f = feature("track", "Point", [45.0], [7.0], LATIN1, log=Path(f"/x/{LATIN1}.CSV"), speed=3.0)
     assert f.name == "Sprung_M\\xfcller"
     assert f.properties == {"log": "/x/Sprung_M\\xfcller.CSV", "speed": 3.0}
+
+
+def test_a_netcdf_file_whose_name_is_not_utf8_is_read_as_its_copy_is(tmp_path):
+    # measured before: "cannot read ... as NetCDF, it may be truncated or corrupted: 'utf-8' codec can't encode"
+    from paratrooper.weather import read_profile
+
+    source = DATA / "era5-bella-lui-excerpt.nc"
+    latin1 = tmp_path / f"{LATIN1}.nc"
+    shutil.copy(source, latin1)
+    open_before = len(os.listdir("/proc/self/fd"))
+    asked = {"lat": 46.5, "lon": 8.75, "time": "2020-02-22T13:00Z"}
+    got, expected = read_profile(latin1, **asked), read_profile(source, **asked)
+    assert got.altitude == expected.altitude
+    assert got.wind_east == expected.wind_east
+    assert len(os.listdir("/proc/self/fd")) == open_before  # its descriptor closed with the file

@@ -684,24 +684,48 @@ def _attr(var: Any, key: str) -> str:
 def _open_netcdf(path: Path) -> GridFile:
     nc4 = _import("netCDF4")
     _check_classic_length(path)
+    opened, close_name = _utf8_name(path)
     try:
         with quiet():
-            ds = nc4.Dataset(str(path), "r")
+            ds = nc4.Dataset(opened, "r")
     except Exception as exc:
+        close_name()
         raise _unreadable(path, "NetCDF", exc) from None
+
+    def close() -> None:
+        ds.close()
+        close_name()
+
     try:
         with quiet():
             fields, notes, names, unread = _netcdf_fields(ds, path)
     except WeatherError:
-        ds.close()
+        close()
         raise
     except Exception as exc:
-        ds.close()
+        close()
         raise _unreadable(path, "NetCDF", exc) from None
     if not names:
-        ds.close()
+        close()
         raise WeatherError("weather", f"{file_name(path)} holds no variables")
-    return GridFile(path, "netcdf", fields, tuple(names), notes, [ds.close], tuple(unread))
+    return GridFile(path, "netcdf", fields, tuple(names), notes, [close], tuple(unread))
+
+
+def _utf8_name(path: Path) -> tuple[str, Callable[[], None]]:
+    """A name of `path` the NetCDF library can open, and what closes it when the file is closed.
+
+    The library takes its names as UTF-8, and a name the file system could not decode (a Latin-1 ``é``) was
+    "truncated or corrupted": such a file is opened by its descriptor's name (``/proc/self/fd/N``).
+    """
+    text = str(path)
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError:
+        descriptor = Path("/proc/self/fd")
+        if descriptor.is_dir():
+            fd = os.open(os.fsencode(text), os.O_RDONLY | getattr(os, "O_CLOEXEC", 0))
+            return f"{descriptor}/{fd}", lambda: os.close(fd)
+    return text, lambda: None
 
 
 def _netcdf_fields(ds: Any, path: Path) -> tuple[dict[str, Field], list[str], list[str], list[str]]:
