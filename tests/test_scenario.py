@@ -76,3 +76,12 @@ def test_a_files_bad_value_under_an_override_is_refused_by_its_key_and_file(tmp_
     path.write_text("mass = -1.0\nwind_x = 2.0\n")
     with pytest.raises(ParameterError, match=r"^mass in .*bad.toml: must be a finite number"):
         load_jump(path, mass=80.0)
+
+
+def test_a_files_bad_setting_under_an_override_is_named_once(tmp_path):
+    # measured before: "numerics.max_time in bad.toml in bad.toml: must be a finite number > 0"
+    path = tmp_path / "bad.toml"
+    path.write_text("[numerics]\nmax_time = -4\n")
+    with pytest.raises(ParameterError) as info:
+        load_jump(path, numerics={"max_time": 10.0})
+    assert str(info.value).startswith(f"numerics.max_time in {path}: must be a finite number > 0")

@@ -499,8 +499,8 @@ def blamed_on_file(exc: ParameterError, path: Path, typed: set[str]) -> Paramete
     the command line. `typed` are the parameters the options gave.
     """
     name = exc.parameter
-    if name.removeprefix("numerics.") in typed or name.startswith("-"):
-        return exc
+    if name.removeprefix("numerics.") in typed or name.startswith("-") or f" in {path}" in name:
+        return exc  # typed, an option's, or named by the file already (check_overridden's)
     raw = read_scenario(path)
     if name in SET_BY and name not in raw and SET_BY[name] in raw:
         name = SET_BY[name]
