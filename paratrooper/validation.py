@@ -158,9 +158,10 @@ def known_names(given: str, known: Any) -> str:
     import difflib
 
     names = sorted(known)
-    close = difflib.get_close_matches(str(given), names, n=3, cutoff=0.6)
-    # a name typed in other capitals first: Wind_X was "did you mean wind_z or wind_x?"
-    close.sort(key=lambda name: name.casefold() != str(given).casefold())
+    # a name typed in other capitals first: Wind_X was "did you mean wind_z or wind_x?", and difflib, which tells
+    # capitals apart, had nothing for DEPLOY_ALTITUDE
+    same = [name for name in names if name.casefold() == str(given).casefold()]
+    close = (same + [c for c in difflib.get_close_matches(str(given), names, n=3, cutoff=0.6) if c not in same])[:3]
     mean = f"did you mean {' or '.join(close)}? " if close else ""
     return f"{mean}known: {', '.join(names)}"
 

@@ -702,6 +702,16 @@ def test_a_dispersions_csv_on_a_fifo_without_a_reader_is_refused_after_a_bounded
         run_dispersion(jump, {"mass": Normal(80.0, 5.0)}, n=2, rng=1, csv_path=fifo)
 
 
+def test_one_fifo_named_by_two_outputs_is_refused_before_any_work(tmp_path, monkeypatch):
+    # measured before: "wrote ff1", then after 10 s "--geojson: cannot write 'ff1': the FIFO has no reader", the
+    # first output left behind; a device may still take several outputs
+    monkeypatch.chdir(tmp_path)
+    os.mkfifo("ff1")
+    with pytest.raises(ParameterError, match=r"^--geojson: 'ff1' is also the output --json: give another file$"):
+        check_outputs({"--json": "ff1", "--geojson": "ff1"})
+    assert set(check_outputs({"--json": "/dev/null", "--geojson": "/dev/null"})) == {"--json", "--geojson"}
+
+
 def test_a_write_refused_by_the_system_names_the_file_as_typed(tmp_path, monkeypatch):
     # measured before: "--json: cannot write '/work/.../out/ul.json': File too large", the path resolved
     from paratrooper.io.files import check_outputs, write_error

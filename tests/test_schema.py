@@ -244,3 +244,5 @@ def test_a_key_typed_in_other_capitals_is_the_first_meant():
     from paratrooper.validation import known_names
 
     assert known_names("Wind_X", ["wind_x", "wind_z", "mass"]).startswith("did you mean wind_x or wind_z? ")
+    # measured before: no "did you mean" at all for a name in capitals
+    assert known_names("DEPLOY_ALTITUDE", ["deploy_altitude", "mass"]).startswith("did you mean deploy_altitude? ")

@@ -622,7 +622,10 @@ def check_outputs(
             raise ParameterError(option, f"only one output can be the standard output; {to_stdout} is")
         if target.path is None:
             to_stdout = option
-        if target.path is not None and not target.stream:  # a device (/dev/null) may take several outputs
+        # a device (/dev/null) may take several outputs; a FIFO may not: its one reader got the first output, and
+        # the second waited for a reader that never came, after the run
+        fifo = target.stream and target.path is not None and stat.S_ISFIFO(os.stat(target.path).st_mode)
+        if target.path is not None and (not target.stream or fifo):
             keys = identify(option, target.path)
             for key in keys:
                 if key in seen:
