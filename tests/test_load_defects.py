@@ -350,3 +350,12 @@ def test_a_scenarios_free_fall_and_pull_flown_by_no_group_do_not_refuse_the_load
     argv = ["plan", "--groups", str(groups), "--scenario", str(day), "--target-at", "45", "7", "--heading", "30"]
     argv += ["--altitude", "4000", *typed] if not typed else typed
     assert main([*argv, "--drag-law", "vector", "--fidelity", "fast", "--quiet"]) == 0, capsys.readouterr().err
+
+
+def test_two_group_names_that_look_alike_in_other_unicode_forms_are_one_name():
+    # measured before: "é" and "e" with a combining accent were two groups, shown alike in the table
+    from paratrooper.planning.load import Group
+
+    groups = [Group(name=n, kind="belly", jumpers=2, opening_altitude=1000.0) for n in ("\u00e9", "e\u0301")]
+    with pytest.raises(ParameterError, match=r"^groups: group names must differ; 'é' is given twice$"):
+        Load(groups=tuple(groups), separation=300.0)

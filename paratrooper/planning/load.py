@@ -82,6 +82,7 @@ import dataclasses
 import math
 import os
 import pickle
+import unicodedata
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -471,7 +472,8 @@ class Load:
         object.__setattr__(self, "groups", tuple(self.groups))  # a list left the frozen load unhashable
         if not self.groups:
             raise ParameterError("groups", "a load needs at least one [[groups]] table")
-        names = [g.name for g in self.groups]
+        # as they are seen: an 'é' written as one character and as 'e' and its accent are one name on the screen
+        names = [unicodedata.normalize("NFC", g.name) for g in self.groups]
         twice = sorted({n for n in names if names.count(n) > 1})
         if twice:
             raise ParameterError("groups", f"group names must differ; {', '.join(map(repr, twice))} is given twice")
