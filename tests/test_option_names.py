@@ -794,8 +794,10 @@ def test_an_option_of_another_subcommand_without_a_subcommand_says_the_options_a
     # measured before: "unrecognized arguments: --target-at 45 7", with no word of the simulate it ran as
     assert parse_refused(["--target-at", "45", "7"], capsys) == (
         "paratrooper: error: unrecognized arguments: --target-at 45 7 (no subcommand given, so the options are "
-        "simulate's: name the subcommand first)"
+        "simulate's; --target-at is an option of dispersion, plan and guide: name the subcommand first)"
     )
+    # a misspelt option of simulate's is no other's: it was told to name a subcommand
+    assert parse_refused(["--fidelty", "fast"], capsys) == "paratrooper: error: unrecognized arguments: --fidelty fast"
 
 
 def test_a_dispersions_target_at_without_an_exit_is_refused_before_its_weather_is_read(capsys):

@@ -208,8 +208,12 @@ class Parser(argparse.ArgumentParser):
         if message.startswith("unrecognized arguments:"):
             message += _whole_names(self, message.split(":", 1)[1].split(), getattr(self, "_words", []))
             implied = getattr(self, "implied_command", None)
-            if implied is not None:  # options alone are simulate's: --target-at was "unrecognized", no more
-                message += f" (no subcommand given, so the options are {implied}'s: name the subcommand first)"
+            owner = _owner(self, message.split(":", 1)[1].split(), implied) if implied is not None else None
+            if owner is not None:  # options alone are simulate's: --target-at was "unrecognized", no more
+                message += (
+                    f" (no subcommand given, so the options are {implied}'s; {owner[0]} is an option of {owner[1]}: "
+                    "name the subcommand first)"
+                )
         # argparse's "argument --mass: ..." in the one form of every refusal (error_line), so that a script
         # finds "paratrooper: error: --mass:" whether the word or its range was refused
         if message.startswith("argument ") and ": not allowed with argument " in message:
@@ -221,6 +225,26 @@ class Parser(argparse.ArgumentParser):
         else:
             message = error_line(None, message)
         self.exit(EXIT_USAGE, message[: 300 + len(ERROR_PREFIX)] + "\n")
+
+
+def _owner(parser: argparse.ArgumentParser, words: list[str], implied: str) -> tuple[str, str] | None:
+    """The first of `words` that is an option of other subcommands than `implied`, and those subcommands; or None.
+
+    A misspelt option of the implied subcommand (``--fidelty``) is no other's: told to name a subcommand, its
+    user was sent the wrong way.
+    """
+    subparsers = [a for a in parser._actions if isinstance(a, argparse._SubParsersAction)]
+    for word in words:
+        typed = word.split("=", 1)[0]
+        owners = [
+            n
+            for a in subparsers
+            for n, sub in a.choices.items()
+            if n != implied and typed in sub._option_string_actions
+        ]
+        if owners:
+            return typed, " and ".join((", ".join(owners[:-1]), owners[-1])) if len(owners) > 1 else owners[0]
+    return None
 
 
 #: The actions an option may be given more than once to: each use adds to the last (``--vary``, ``--file``).
