@@ -30,6 +30,7 @@ from paratrooper.cli.options import (
     check_brake_point,
     check_inert,
     check_output_paths,
+    heading_advice,
     input_paths,
     jump_from_args,
     needs,
@@ -446,7 +447,7 @@ def _frame(args: argparse.Namespace) -> Any:
     heading = track_heading(args) if jump else args.heading
     if heading is None:
         users = f"{option} and --weather need" if weather else f"{option} needs"
-        raise ParameterError("--heading", f"{users} {x}: give --heading DEG (0 to 360)")
+        raise ParameterError("--heading", f"{users} {x}: {heading_advice(args)}")
     frame = TrackFrame(point, check_heading("--heading", heading))
     check_target_at(args, point, what)
     return frame

@@ -749,12 +749,12 @@ def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) 
             )
         raise ParameterError("--time", "--weather needs the time to read: give --time ISO (e.g. 2020-02-22T06:00Z)")
     if track_heading(args) is None:  # typed, or the scenario's own track
-        needing, give = "--weather", "--heading DEG (0 to 360)"
-        if getattr(args, "weather", None) is None:  # the scenario's own [weather] was called --weather
-            needing, give = f"the [weather] of {args.scenario}", f"{give}, or heading in the scenario"
+        # the scenario's own [weather] was called --weather
+        needing = "--weather" if getattr(args, "weather", None) is not None else f"the [weather] of {args.scenario}"
         raise ParameterError(
             "--heading",
-            f"{needing} needs the aircraft's true track, to turn the file's winds into the jump's axes: give {give}",
+            f"{needing} needs the aircraft's true track, to turn the file's winds into the jump's axes: "
+            f"{heading_advice(args)}",
         )
     lat, lon = weather_point(args)
     with weather_errors(args):
@@ -779,6 +779,12 @@ def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) 
                 f"{file_name(path)} has no ensemble members: leave out --members all, or give an ensemble file",
             )
     return use.Weather(Path(path), wanted[0], lat, lon, member, members)
+
+
+def heading_advice(args: argparse.Namespace) -> str:
+    """What a refusal for a missing aircraft's track advises: ``--heading``, or the scenario's ``heading`` if there is one."""
+    give = "give --heading DEG (0 to 360)"
+    return f"{give}, or heading in the scenario" if getattr(args, "scenario", None) is not None else give
 
 
 def _weather_heading(args: argparse.Namespace) -> float:

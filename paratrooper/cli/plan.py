@@ -29,6 +29,7 @@ from paratrooper.cli.options import (
     check_output_paths,
     check_seed,
     check_weather_given,
+    heading_advice,
     input_paths,
     json_with_weather,
     jump_from_args,
@@ -214,7 +215,7 @@ def exit_frame(args: argparse.Namespace) -> Any:
     origin = check_track_point("--exit", args.exit[0], args.exit[1])
     heading = track_heading(args)
     if heading is None:
-        raise ParameterError("--heading", "--exit needs the aircraft's true track: give --heading DEG (0 to 360)")
+        raise ParameterError("--heading", f"--exit needs the aircraft's true track: {heading_advice(args)}")
     check_installed(args)  # the outputs are checked by the caller, with the run's inputs and other outputs
     return TrackFrame(origin, check_heading("--heading", heading))
 
@@ -231,7 +232,7 @@ def _checked(args: argparse.Namespace, stick: bool = True) -> tuple[dict[str, An
     target = check_track_point(typed_name(args, "target_at"), args.target_at[0], args.target_at[1])
     heading = track_heading(args)
     if heading is None:
-        raise ParameterError("--heading", "give the aircraft's true track over the drop: --heading DEG (0 to 360)")
+        raise ParameterError("--heading", f"the aircraft's true track over the drop is needed: {heading_advice(args)}")
     heading = check_heading("--heading", heading)
     from paratrooper.validation import check_limited, check_whole
 
