@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from paratrooper.logs.phases import NoJumpError, find_phases
@@ -81,3 +83,68 @@ def test_logger_switched_on_at_the_ground_holds_no_jump():
 def test_shipped_excerpts_are_small():
     total = sum(p.stat().st_size for p in DATA.iterdir())
     assert total < 300_000
+
+
+def polar_copy(source: Path, target: Path, distance: float) -> Path:
+    """`source`'s log moved onto the North Pole: its exit `distance` [m] from it, every velocity in its own fix's axes.
+
+    The path is laid on the pole's azimuthal equidistant plane as it was flown over its own flat ground (east and
+    north of its fixes' mean position, the pole `distance` west of that), so that the copy is as consistent as the
+    original, where a degree of longitude is metres at one fix and kilometres at another.
+    """
+    radius = 6_371_008.8
+    lines = source.read_text().splitlines()
+    names = lines[0].split(",")
+    at = {n: names.index(n) for n in ("lat", "lon", "velN", "velE")}
+    rows = [line.split(",") for line in lines[2:]]
+    lat0 = sum(float(c[at["lat"]]) for c in rows) / len(rows)
+    lon0 = sum(float(c[at["lon"]]) for c in rows) / len(rows)
+    out = lines[:2]
+    for cells in rows:
+        north = math.radians(float(cells[at["lat"]]) - lat0) * radius
+        east = math.radians(float(cells[at["lon"]]) - lon0) * radius * math.cos(math.radians(lat0))
+        # the plane's axes: the flown north along +y, east along +x, the pole `distance` west of the mean position
+        x, y = east + distance, north
+        lon = math.atan2(x, -y)  # the meridian 0 along -y
+        lat = 90.0 - math.degrees(math.hypot(x, y) / radius)
+        v_north, v_east = float(cells[at["velN"]]), float(cells[at["velE"]])
+        # the fix's own north points to the pole, its east 90° to the left of that seen from above
+        cells[at["lat"]], cells[at["lon"]] = f"{lat:.9f}", f"{math.degrees(lon):.7f}"
+        cells[at["velN"]] = f"{v_north * math.cos(lon) - v_east * math.sin(lon):.3f}"
+        cells[at["velE"]] = f"{v_east * math.cos(lon) + v_north * math.sin(lon):.3f}"
+        out.append(",".join(cells))
+    target.write_text("\n".join(out) + "\n")
+    return target
+
+
+@pytest.mark.parametrize("distance", [400.0, 700.0])
+def test_a_log_near_the_pole_reads_as_the_same_log_does_elsewhere(tmp_path, distance):
+    # measured before: "the positions step 66 times off the logged horizontal velocity" at 400 m (42 at 700 m), as
+    # J3 so moved was "up to 29694 m" of a 12-m move
+    from paratrooper.logs.phases import find_jumps
+
+    source = DATA / "skyderby-loen-jump.CSV"
+    polar = read_track(polar_copy(source, tmp_path / "polar.CSV", distance))
+    original = read_track(source)
+    assert [n.kind for n in polar.notes if n.kind in ("mismatch", "step")] == [
+        n.kind for n in original.notes if n.kind in ("mismatch", "step")
+    ]
+    assert find_jumps(polar)[0].exit.t == pytest.approx(find_jumps(original)[0].exit.t, abs=0.2)
+
+
+def test_a_canopy_circling_near_the_pole_moves_as_its_logged_velocity_says():
+    # measured before: "the positions move 36 % off velN/velE" (48 % 100 m nearer; J3 moved 300 m from the pole was
+    # refused, 65 % off): the metres of a degree of longitude were taken as one factor for the whole path
+    from paratrooper.logs.tracks import _velocity_mismatch
+
+    radius, speed, ring, centre = 6_371_008.8, 10.0, 300.0, 500.0
+    t = np.arange(0.0, 600.0, 0.2)
+    turn = speed / ring
+    # circles on the pole's plane about a point 500 m from it, the pole at the origin
+    x, y = centre + ring * np.cos(turn * t), ring * np.sin(turn * t)
+    vx, vy = -speed * np.sin(turn * t), speed * np.cos(turn * t)
+    lon = np.arctan2(x, -y)
+    lat = 90.0 - np.degrees(np.hypot(x, y) / radius)
+    # in each fix's own north, toward the pole, (-sin lon, cos lon), and east, the way the longitude grows
+    vel_north, vel_east = -vx * np.sin(lon) + vy * np.cos(lon), vx * np.cos(lon) + vy * np.sin(lon)
+    assert _velocity_mismatch(t, lat, np.degrees(lon), vel_north, vel_east) is None

@@ -2883,21 +2883,24 @@ def _note_away(
 def _east_north(lat: np.ndarray, lon: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """East and north [m] of fixes from the first with a position, NaN without one: a glitch's scale, not a map's.
 
-    The metres of a degree at the first fix (:func:`paratrooper.io.geo.metres_per_degree`,
-    without pyproj, which reading a log does not load), the longitude's
-    difference across the 180° meridian the short way: over a log's tens of
-    kilometres a fraction of a percent off the ellipsoid's distances, where
-    a glitch is hundreds of metres beyond what a body flies.
+    Each step from one fix to the next in the metres of a degree at its
+    middle (:func:`paratrooper.io.geo.metres_per_degree`, without pyproj,
+    which reading a log does not load), the longitude's difference across
+    the 180° meridian the short way, summed from the first fix: a step is
+    then in the fixes' own east and north, as their logged velocity is,
+    anywhere on Earth. With the metres of a degree at the first fix, a step
+    near a pole (where a degree of longitude is metres at one fix and
+    kilometres at another) was 29694 m of a 12-m move.
     """
     from paratrooper.io.geo import metres_per_degree
 
     usable = np.flatnonzero(np.isfinite(lat) & np.isfinite(lon))
     east, north = np.full(lat.size, math.nan), np.full(lat.size, math.nan)
     if usable.size:
-        lat0, lon0 = float(lat[usable[0]]), float(lon[usable[0]])
-        per_north, per_east = metres_per_degree(lat0)
-        north[usable] = (lat[usable] - lat0) * float(per_north)
-        east[usable] = ((lon[usable] - lon0 + 180.0) % 360.0 - 180.0) * float(per_east)
+        la, lo = lat[usable], lon[usable]
+        per_north, per_east = metres_per_degree(0.5 * (la[1:] + la[:-1]))
+        north[usable] = np.concatenate(([0.0], np.cumsum(np.diff(la) * per_north)))
+        east[usable] = np.concatenate(([0.0], np.cumsum(((np.diff(lo) + 180.0) % 360.0 - 180.0) * per_east)))
     return east, north
 
 
@@ -3779,8 +3782,10 @@ def _velocity_mismatch(
 
     Both measure the same thing. Over the fixes moving faster than
     :data:`MOVING`, the path's shape first: each logged component is fitted
-    as a multiple of its coordinate's rate (``velN ≈ k_N·dlat/dt``,
-    ``velE ≈ k_E·dlon/dt``, by least squares), and the median of the misfit
+    as a multiple of its coordinate's rate in metres at its own fix
+    (``velN ≈ k_N·m_N·dlat/dt``, ``velE ≈ k_E·m_E·dlon/dt``, ``m_N`` and
+    ``m_E`` the metres of a degree there, which near a pole change from
+    fix to fix; by least squares), and the median of the misfit
     over the speed, ``|v_logged − v_fitted|/|v_logged|`` (:func:`_misfit`),
     above :data:`MISMATCH` means the positions or the velocities are not
     what their columns say. If the coordinates exchanged fit within
@@ -3826,7 +3831,11 @@ def _velocity_mismatch(
         return None
     rates = (_derivative(t, lat)[moving], _derivative(t, np.unwrap(lon, period=360.0))[moving])
     logged = (vel_north[moving], vel_east[moving])
-    off = _misfit(rates, logged)
+    # each fix's own metres of a degree: near a pole a degree of longitude is metres at one fix and kilometres at
+    # the next, and a constant factor made a consistent log 65 % off (refused); away from one they are as constant
+    north, east = metres_per_degree(lat[moving])
+    metres = (north * rates[0], east * rates[1])
+    off = _misfit(metres, logged)
     if off > MISMATCH:
         message = (
             f"{HORIZONTAL_MISMATCH} {100 * off:.0f} % off velN/velE (median, while moving): "
@@ -3844,8 +3853,6 @@ def _velocity_mismatch(
         return TrackNote("mismatch", message, int(moving.sum()))
     # The fitted metres of a degree take any common factor of the two components: a units row's ft/s over
     # values in m/s moved the exit 5 s late and slowed the horizontal speed 3.28 times, the path's shape intact.
-    north, east = metres_per_degree(lat[moving])
-    metres = (north * rates[0], east * rates[1])
     scale = _scale(np.concatenate(logged), np.concatenate(metres))
     if not abs(scale - 1.0) > MISMATCH:
         return None
