@@ -281,3 +281,22 @@ def test_a_pressure_no_atmosphere_has_is_refused_not_an_altitude_of_nothing():
 
 def test_a_sensor_log_without_a_barometer_has_no_pressure_altitudes():
     assert barometer([]).pressure_altitude.shape == (0,)
+
+
+@pytest.mark.parametrize(
+    ("unit", "scale", "looks"),
+    [("m/s^2", 1.0, "they look in g, not m/s²"), ("g", 9.80665, "they look in m/s², not g")],
+    ids=["g labelled m/s2", "m/s2 labelled g"],
+)
+def test_an_imu_whose_specific_force_no_accelerometer_reads_is_not_used(tmp_path, unit, scale, looks):
+    # measured before: taken as written, an opening of 0.40 g (22.19 g the other way) beside the track's 2.06 g
+    f = fixes(50)
+    folder = tmp_path / "24-08-03"
+    folder.mkdir()
+    write_flysight(folder / "TRACK.CSV", format_flysight(**f, version=2))
+    lines = sensor_lines(f, 0.0, lambda i: f"0,0,0,0,0,{scale:g}")  # 1 g at rest, in its unit
+    units = f"$UNIT,IMU,s,deg/s,deg/s,deg/s,{unit},{unit},{unit},deg C"
+    (folder / "SENSOR.CSV").write_text(text_of([lines[0], units, *lines[1:]]), encoding="utf-8")
+    track = read_track(folder / "TRACK.CSV")
+    assert track.sensor is None
+    assert any(looks in note for note in sensor_notes(track))

@@ -4282,6 +4282,8 @@ def read_sensor(path: str | Path, track: Track) -> tuple[SensorLog | None, tuple
     imu_factors, imu_note = _sensor_factors("IMU", imu_layout, declared, unit_lines, where)
     u, imu_cut = _sensor_table(imu, imu_layout, where, dropped, last, _IMU_BOUNDS, imu_factors)
     c, clock_cut = _sensor_table(clock, _sensor_layout("TIME", declared, where), where, dropped, last)
+    if u.size:
+        _check_specific_force(u[:, 4:7], where)
     if not (b.size or u.size):
         what = "no $BARO or $IMU line can be read" if baro or imu else "has no $BARO or $IMU lines"
         why = f" ({dropped.summary()})" if dropped.rows else ""
@@ -4478,6 +4480,38 @@ _BARO_BOUNDS: dict[int, tuple[str, float, float, str]] = {
     1: ("pressure", *BARO_LIMITS["pressure"], "Pa"),
     2: ("temperature", *BARO_LIMITS["temperature"], "°C"),
 }
+
+
+#: The median specific force [g] a whole sensor log may read: an accelerometer reads 1 g at rest, in the aircraft,
+#: at terminal speed and under a steady canopy (the three shared FlySight 2 logs: 1.019 to 1.024 g). Outside, its
+#: unit is not the one read: an IMU in m/s² labelled g gave an opening of 22 g, one in g labelled m/s² 0.40 g.
+SPECIFIC_FORCE_MEDIAN = (0.7, 1.4)
+
+
+def _check_specific_force(force: np.ndarray, where: str) -> None:
+    """Refuse an IMU whose median specific force (`force`, [g] as read) no accelerometer reads (:data:`SPECIFIC_FORCE_MEDIAN`).
+
+    Raises
+    ------
+    ParameterError
+        ``"sensor"``, with the median and the unit its values look in.
+    """
+    magnitude = np.linalg.norm(force, axis=1)
+    median = float(np.median(magnitude[np.isfinite(magnitude)])) if np.isfinite(magnitude).any() else math.nan
+    low, high = SPECIFIC_FORCE_MEDIAN
+    if not math.isfinite(median) or low <= median <= high:
+        return
+    if low <= median / STANDARD_GRAVITY <= high:
+        looks = "they look in m/s², not g"
+    elif low <= median * STANDARD_GRAVITY <= high:
+        looks = "they look in g, not m/s²"
+    else:
+        looks = "no unit explains it"
+    raise ParameterError(
+        "sensor",
+        f"{where}: its $IMU specific forces (ax, ay, az) read a median of {median:.3g} g as read, where an "
+        f"accelerometer reads about 1 g at rest and in steady flight: {looks} (its $UNIT,IMU line, or the values)",
+    )
 
 
 def sensor_units() -> dict[str, dict[str, dict[str, float]]]:
