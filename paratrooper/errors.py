@@ -36,9 +36,11 @@ class ParameterError(ValueError):
     """
 
     def __init__(self, parameter: str, message: str) -> None:
-        self.parameter = parameter
-        self.message = message
-        super().__init__(f"{parameter}: {message}")
+        # one line whatever was typed: a scenario key "alt\nitude" split the refusal in two, and a NUL reached the
+        # terminal; a character that prints nothing is written by its escape, as a repr writes it
+        self.parameter: str = printable(parameter)
+        self.message: str = printable(message)
+        super().__init__(f"{self.parameter}: {self.message}")
 
     def __reduce__(self) -> tuple[Any, ...]:
         # an exception pickles as its class called on its args, here the one line: a process pool's worker
@@ -57,6 +59,13 @@ class ParameterError(ValueError):
     def _extra(self) -> dict[str, Any]:
         """What a subclass carries besides the parameter and the message."""
         return {k: v for k, v in vars(self).items() if k not in ("parameter", "message")}
+
+
+def printable(text: Any) -> Any:
+    """`text` with each character that prints nothing (a newline, a NUL, a lone surrogate) as its escape; not text, as it is."""
+    if not isinstance(text, str) or text.isprintable():
+        return text
+    return "".join(c if c.isprintable() else ascii(c)[1:-1] for c in text)
 
 
 def _restored(cls: type[ParameterError], parameter: str, message: str, extra: dict[str, Any]) -> ParameterError:

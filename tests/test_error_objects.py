@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import json
 import pickle
 from concurrent.futures import ProcessPoolExecutor
 
@@ -73,3 +74,16 @@ def test_a_stopped_dispersion_travels_with_its_counts_and_cause(way):
     assert (failed.finished, failed.total) == (4, 10)
     assert repr(failed.cause) == "RuntimeError('scheduler gone')"
     assert str(failed) == "the samples' executor failed after 4 of 10 samples (RuntimeError: scheduler gone)"
+
+
+@pytest.mark.parametrize(("key", "shown"), [("alt\nitude", "alt\\nitude"), ("alt\x00itude", "alt\\x00itude")])
+def test_a_refusal_of_a_key_that_prints_nothing_is_one_line_with_its_escapes(tmp_path, key, shown):
+    # measured before: "alt" / "itude in FILE: ..." on two lines, and a NUL byte sent to the terminal
+    from paratrooper.scenario.file import load_jump
+
+    path = tmp_path / "s.toml"
+    path.write_text(f"{json.dumps(key)} = 3000.0\n")
+    with pytest.raises(ParameterError) as info:
+        load_jump(path)
+    assert str(info.value).startswith(f"{shown} in {path}: is not a jump parameter; did you mean altitude")
+    assert str(info.value).isprintable()

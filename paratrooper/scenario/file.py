@@ -28,7 +28,7 @@ from collections.abc import Collection, Mapping
 from pathlib import Path
 from typing import Any
 
-from paratrooper.errors import ParameterError
+from paratrooper.errors import ParameterError, printable
 from paratrooper.io.files import read_text
 from paratrooper.scenario import schema
 from paratrooper.scenario.jump import REPORT_JUMP, Jump, Numerics, check_jump_keys
@@ -508,7 +508,7 @@ def blamed_on_file(exc: ParameterError, path: Path, typed: set[str]) -> Paramete
     numerics = raw.get("numerics")
     if name in schema.SETTINGS and isinstance(numerics, dict) and name in numerics:
         return exc.renamed(f"numerics.{name} in {path}")
-    if name.split(".")[0] in raw:
+    if name.split(".")[0] in {printable(k) for k in raw}:  # a key as the error writes it ('alt\nitude' escaped)
         return exc.renamed(f"{name} in {path}")
     if name in schema.PARAMETERS and any(isinstance(k, str) and k in exc.message for k in raw):
         # a key the file lacks beside one it gives (canopy_cd without canopy_diameter): the file's to mend
