@@ -174,3 +174,22 @@ def test_a_log_name_too_long_for_the_file_system_is_one_line(capsys, command):
     (line,) = err.strip().splitlines()
     assert line.startswith("paratrooper: error: log: cannot read '")
     assert line.endswith("': File name too long")
+
+
+@pytest.mark.parametrize("entry", ["folder", "fifo", "dangling link"])
+def test_a_folder_of_logs_passes_over_what_is_no_file(tmp_path, monkeypatch, capsys, entry):
+    # measured before: "log: 'f1/sub.CSV' is a folder, expected a file" (a FIFO: a 10-s wait; a dangling link:
+    # refused), exit status 2, for one entry that is no log beside the logs
+    import os
+
+    folder = jump_folder(tmp_path, monkeypatch)
+    odd = folder / "odd.CSV"
+    if entry == "folder":
+        odd.mkdir()
+    elif entry == "fifo":
+        os.mkfifo(odd)
+    else:
+        odd.symlink_to(folder / "gone.CSV")
+    status, out, err = run(capsys, "track", folder)
+    assert status == 0, err
+    assert "loen.CSV" in out

@@ -69,7 +69,7 @@ def add_log_options(parser: argparse.ArgumentParser, many: bool = False) -> None
 
 
 def log_files(paths: list[Path] | Path) -> tuple[list[Path], list[Path | None]]:
-    """The logs named, a folder standing for the logs in it (``*.CSV`` at any depth but ``SENSOR.CSV``).
+    """The logs named, a folder standing for the logs in it (regular ``*.CSV`` files at any depth but ``SENSOR.CSV``).
 
     Returns the files, and for each the folder it was found in (None: named itself).
     """
@@ -77,8 +77,11 @@ def log_files(paths: list[Path] | Path) -> tuple[list[Path], list[Path | None]]:
     folders: list[Path | None] = []
     for path in [paths] if isinstance(paths, Path) else paths:
         if os.path.isdir(path):  # False for a name too long (Path's is_dir raised OSError): the reader says so
+            # regular files only: a folder named sub.CSV, a FIFO or a dangling link in it stopped the whole run
             inside = sorted(
-                p for p in Path(path).rglob("*") if p.suffix.lower() == ".csv" and p.name.upper() != "SENSOR.CSV"
+                p
+                for p in Path(path).rglob("*")
+                if p.suffix.lower() == ".csv" and p.name.upper() != "SENSOR.CSV" and p.is_file()
             )
             if not inside:
                 raise ParameterError("LOG", f"the folder {str(path)!r} holds no .CSV log")
