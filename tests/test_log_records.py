@@ -205,7 +205,9 @@ def test_a_fix_repeated_from_a_minute_before_is_dropped_alone(tmp_path):
 def test_a_fix_repeated_from_a_minute_before_is_noted(tmp_path):
     _, rows = base_parts()
     track = read_track(written(tmp_path, [*rows[:400], rows[100], *rows[400:]]))
-    assert [n.message for n in track.notes if n.kind == "out_of_order"] == ["1 row goes back in time: dropped"]
+    assert [n.message for n in track.notes if n.kind == "out_of_order"] == [
+        "1 row goes back in time: dropped (first: line 403)"  # the repeated fix, data row 400
+    ]
 
 
 @pytest.mark.parametrize("seconds", [-30, -3600])

@@ -98,7 +98,7 @@ def test_rows_written_again_are_noted_as_dropped(tmp_path, at, count):
     # the last of them repeats the time of the row before the block; the others go back in time
     track = read_track(replayed(tmp_path, at, count))
     said = {note.kind: note.message for note in track.notes}
-    assert said["out_of_order"] == f"{count - 1} rows go back in time: dropped"
+    assert said["out_of_order"] == f"{count - 1} rows go back in time: dropped (first: line {at + 3})"
 
 
 def written_again_higher(folder: Path) -> Path:

@@ -47,7 +47,7 @@ def test_a_lone_row_dated_ahead_is_dropped_and_the_log_read(tmp_path, row, later
 def test_a_lone_row_dated_ahead_is_noted_as_out_of_order(tmp_path, row, later):
     track = read_track(ahead(tmp_path, row, later))
     assert [n.message for n in track.notes if n.kind == "out_of_order"] == [
-        "1 row goes ahead in time of the rows on either side: dropped"
+        f"1 row goes ahead in time of the rows on either side: dropped (first: line {row + 3})"
     ]
 
 

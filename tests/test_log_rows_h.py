@@ -72,7 +72,7 @@ def test_a_few_rows_dated_an_hour_ahead_leave_the_utc_of_the_log_without_them(tm
 def test_a_few_rows_dated_an_hour_ahead_are_noted_as_out_of_order(tmp_path, row, count):
     track = read_track(dated_later(tmp_path, range(row, row + count), 3600))
     assert [n.message for n in track.notes if n.kind == "out_of_order"] == [
-        f"{count} rows go ahead in time of the rows on either side: dropped"
+        f"{count} rows go ahead in time of the rows on either side: dropped (first: line {row + 3})"
     ]
 
 

@@ -50,5 +50,5 @@ def test_rows_dated_ahead_apart_leave_the_times_of_the_log_without_them(tmp_path
 def test_rows_dated_ahead_apart_are_noted_as_out_of_order(tmp_path, moves):
     track = read_track(dated_later_each(tmp_path, moves))
     assert [n.message for n in track.notes if n.kind == "out_of_order"] == [
-        "2 rows go ahead in time of the rows on either side: dropped"
+        f"2 rows go ahead in time of the rows on either side: dropped (first: line {min(r for r, _ in moves) + 3})"
     ]

@@ -154,8 +154,9 @@ def test_two_rows_back_in_time_and_two_repeated_are_counted_in_the_plural(tmp_pa
     order.insert(35, 33)
     g = {k: np.asarray(v)[order] for k, v in fixes(40).items()}
     kinds = {n.kind: n for n in read_track(write(tmp_path, format_flysight(**g))).notes}
-    assert kinds["out_of_order"].message == "2 rows go back in time: dropped"
-    assert kinds["duplicate"].message == "2 rows repeat the time of the row before: dropped"
+    # the file's lines: a header and a units row, then row k on line k + 3
+    assert kinds["out_of_order"].message == "2 rows go back in time: dropped (first: line 14)"
+    assert kinds["duplicate"].message == "2 rows repeat the time of the row before: dropped (first: line 33)"
 
 
 def test_poor_fixes_duplicates_order_and_gaps_are_reported_not_interpolated(tmp_path):
@@ -171,9 +172,9 @@ def test_poor_fixes_duplicates_order_and_gaps_are_reported_not_interpolated(tmp_
     kinds = {n.kind: n for n in track.notes}
     assert kinds["poor_fix"].rows == 4
     assert kinds["out_of_order"].rows == 1
-    assert kinds["out_of_order"].message == "1 row goes back in time: dropped"
+    assert kinds["out_of_order"].message == "1 row goes back in time: dropped (first: line 24)"
     assert kinds["duplicate"].rows == 1
-    assert kinds["duplicate"].message == "1 row repeats the time of the row before: dropped"
+    assert kinds["duplicate"].message == "1 row repeats the time of the row before: dropped (first: line 33)"
     assert track.t[0] == 0.0
     assert track.utc_at(0.0) == "2022-06-23T15:16:47.600Z"
     np.testing.assert_array_less(0.0, np.diff(track.t))

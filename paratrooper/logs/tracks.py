@@ -2625,6 +2625,10 @@ def _build(
     _refuse_same_clock(seconds[rest], late & same, places, (h_error[rest], v_error[rest]), where)
     backwards = int((late & ~same).sum())
     forwards = int(ahead.sum())
+    # each note names its first line, as every other note of dropped rows does
+    first_repeat = data["numbers"][rest[np.flatnonzero(late & same)[0]]] if duplicates else None
+    unordered = np.sort(np.concatenate((rest[late & ~same], idx[ahead])))
+    first_unordered = data["numbers"][unordered[0]] if unordered.size else None
     keep = good & ~order_bad
     kept = np.flatnonzero(keep)
     # before any fix is dropped as away from its neighbours: each of two recordings' fixes is away from the other's
@@ -2690,7 +2694,8 @@ def _build(
         notes.append(
             TrackNote(
                 "duplicate",
-                f"{counted(duplicates, 'row repeats', 'rows repeat')} the time of the row before: dropped",
+                f"{counted(duplicates, 'row repeats', 'rows repeat')} the time of the row before: dropped "
+                f"(first: line {first_repeat})",
                 duplicates,
             )
         )
@@ -2698,7 +2703,11 @@ def _build(
         went = [f"{counted(backwards, 'row goes', 'rows go')} back in time"] if backwards else []
         if forwards:
             went.append(f"{counted(forwards, 'row goes', 'rows go')} ahead in time of the rows on either side")
-        notes.append(TrackNote("out_of_order", f"{' and '.join(went)}: dropped", backwards + forwards))
+        notes.append(
+            TrackNote(
+                "out_of_order", f"{' and '.join(went)}: dropped (first: line {first_unordered})", backwards + forwards
+            )
+        )
     if int(keep.sum()) < MIN_READABLE:
         # a jump cannot be found in fewer fixes: refused here, with what became of the other rows, as a log
         # with too few readable rows is
