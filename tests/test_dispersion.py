@@ -766,3 +766,19 @@ def test_the_ellipses_axis_is_said_as_every_direction_from_the_track_is(capsys):
     assert len(axes) == 3
     for line in axes:
         assert re.search(r"major axis (along the track|at \d+\.\d deg (left|right) of track)$", line), line
+
+
+def test_a_dispersions_base_jump_to_the_ground_reads_back_from_its_json(tmp_path):
+    # measured before: "duration": null, which Jump.from_dict refused ("got None"); simulate writes "ground"
+    import json
+
+    from paratrooper import Jump, Numerics, run_dispersion
+    from paratrooper.planning.footprint import to_json
+    from paratrooper.planning.uncertainty import Normal
+
+    jump = Jump(numerics=Numerics(fidelity="fast"), duration=math.inf, deploy_altitude=1000.0)
+    result = run_dispersion(jump, {"mass": Normal(80.0, 5.0)}, n=2, rng=1, workers=1)
+    to_json(result, tmp_path / "f.json")
+    base = json.loads((tmp_path / "f.json").read_text())["base"]
+    assert base["duration"] == "ground"
+    assert Jump.from_dict(base).duration == math.inf

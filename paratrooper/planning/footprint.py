@@ -166,6 +166,7 @@ def to_json(result: Any, path: str | Path | None = None, target: tuple[float, fl
     Infinite and missing numbers are ``null`` (:func:`paratrooper.io.files.json_text`).
     """
     from paratrooper.io.files import json_text, write_output
+    from paratrooper.scenario.schema import worded
 
     data = {
         "complete": result.complete,
@@ -173,7 +174,8 @@ def to_json(result: Any, path: str | Path | None = None, target: tuple[float, fl
         "statistics": statistics(result, target),
         "seed": result.seed,
         "uncertainty": {k: describe(v) for k, v in result.uncertainty.items()},
-        "base": result.base.to_dict(),
+        # the duration to the ground as simulate writes it ("ground"): null did not read back as a jump
+        "base": worded(result.base.to_dict()),
         "errors": {str(k): v for k, v in sorted(result.errors.items())},
     }
     text = json_text(data)
