@@ -359,3 +359,19 @@ def test_two_group_names_that_look_alike_in_other_unicode_forms_are_one_name():
     groups = [Group(name=n, kind="belly", jumpers=2, opening_altitude=1000.0) for n in ("\u00e9", "e\u0301")]
     with pytest.raises(ParameterError, match=r"^groups: group names must differ; 'é' is given twice$"):
         Load(groups=tuple(groups), separation=300.0)
+
+
+@pytest.mark.parametrize(
+    ("line", "key"), [('deploy_altitude = "abc"', "deploy_altitude"), ("drag_freefall = -3.0", "drag_freefall")]
+)
+def test_a_scenarios_broken_pull_or_free_fall_is_refused_though_no_group_flies_it(tmp_path, capsys, line, key):
+    # measured before: taken without a word, once the base flew stand-ins in their place
+    from paratrooper.cli.main import main
+
+    groups = tmp_path / "own.toml"
+    groups.write_text(OWN_CANOPIES)
+    day = tmp_path / "s.toml"
+    day.write_text(f"heading = 90.0\n{line}\n")
+    argv = ["plan", "--groups", str(groups), "--scenario", str(day), "--target-at", "45", "7", "--altitude", "4000"]
+    assert main([*argv, "--fidelity", "fast", "--quiet"]) == 2
+    assert capsys.readouterr().err.startswith(f"paratrooper: error: {key} in {day}: must be a finite number")

@@ -912,6 +912,12 @@ def _checked_load(args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, A
     # are flown by none: stand-ins replace them, and each group's jump is checked by the jump's rules. The
     # report's lumped drag refused an atmosphere every group's jump takes (a simulate of it does), and a scenario's
     # pull left out of range by a typed ground refused the load, with advice (--deploy-altitude) refused in turn
+    if args.scenario is not None:
+        from paratrooper.scenario.file import check_overridden
+        from paratrooper.scenario.schema import cleared_by
+
+        # what the stand-ins replace is still the file's to get right ("abc" was flown by none, and taken)
+        check_overridden(args.scenario, dict.fromkeys([*BASE_STAND_INS, *cleared_by(BASE_STAND_INS)]))
     inputs, targets = _checked(argparse.Namespace(**{**vars(args), **BASE_STAND_INS}), stick=False)
     for key in ("jumpers", "exit_interval", "min_probability", "max_ground_wind", "max_drift", "reachable_area"):
         inputs.pop(key, None)
