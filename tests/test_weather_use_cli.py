@@ -551,3 +551,53 @@ def test_load_jump_flies_a_scenarios_weather_at_a_point_as_the_command_line_does
     landing = simulate(load_jump(path, at=(46.5, 8.75))).landing
     assert json.loads(out.read_text())["landing"]["x"] == pytest.approx(landing.x, abs=1e-9)
     assert json.loads(out.read_text())["landing"]["z"] == pytest.approx(landing.z, abs=1e-9)
+
+
+@pytest.mark.parametrize("override", [{"atmosphere": "isa"}, {"wind_x": 5.0}])
+def test_load_jump_refuses_an_override_its_scenarios_weather_replaces(tmp_path, override):
+    # measured before: taken and dropped without a word, the weather's wind and air flown instead
+    from paratrooper.scenario.file import load_jump
+
+    path = tmp_path / "wh.toml"
+    path.write_text(WEATHER_SCENARIO.format(file=Path(__file__).parent / "data" / "era5-bella-lui-excerpt.nc"))
+    (key,) = override
+    with pytest.raises(
+        ParameterError, match=rf"^{key}: the \[weather\] of .*wh.toml gives the wind and the atmosphere"
+    ):
+        load_jump(path, at=(46.5, 8.75), **override)
+
+
+def test_load_jump_names_its_point_as_a_latitude_and_longitude():
+    from paratrooper.scenario.file import _under_weather
+
+    with pytest.raises(
+        ParameterError, match=r"^at: must be a \(latitude, longitude\) pair \[degrees\], got \(46.5,\)$"
+    ):
+        _under_weather("s.toml", None, {}, (46.5,))  # type: ignore[arg-type]
+
+
+def test_load_jump_of_a_pipe_reads_what_it_holds_after_a_weather_refusal(tmp_path):
+    # measured before: after a [weather] refused for its point, every later call on the pipe said the same of the
+    # first text, and never read the pipe again
+    import os
+    import threading
+
+    from paratrooper.scenario.file import load_jump
+
+    fifo = tmp_path / "scenario"
+    os.mkfifo(fifo)
+    texts = [WEATHER_SCENARIO.format(file="x.nc"), 'name = "second"\nmass = 95.0\n']
+
+    def write(text: str) -> None:
+        with open(fifo, "w", encoding="utf-8") as f:
+            f.write(text)
+
+    writer = threading.Thread(target=write, args=(texts[0],))
+    writer.start()
+    with pytest.raises(ParameterError, match="needs the point to read its profile at"):
+        load_jump(fifo)
+    writer.join(timeout=10)
+    writer = threading.Thread(target=write, args=(texts[1],))
+    writer.start()
+    assert load_jump(fifo).jumper.mass == 95.0
+    writer.join(timeout=10)

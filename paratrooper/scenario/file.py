@@ -32,7 +32,7 @@ from paratrooper.errors import ParameterError, printable
 from paratrooper.io.files import read_text
 from paratrooper.scenario import schema
 from paratrooper.scenario.jump import REPORT_JUMP, Jump, Numerics, check_jump_keys
-from paratrooper.validation import file_text, is_whole, known_names
+from paratrooper.validation import file_text, is_sequence, is_whole, known_names, shown
 
 
 def apply_layer(data: dict[str, Any], layer: dict[str, Any]) -> dict[str, Any]:
@@ -545,13 +545,22 @@ def load_jump(path: str | Path, *, at: tuple[float, float] | None = None, **over
     """
     from paratrooper.io.files import file_origin
 
-    weather = scenario_weather(path)
-    if weather is None and at is not None:
-        raise ParameterError("at", f"is the point of a scenario's [weather], and {path} has none: leave it out")
-    if weather is not None:
-        _check_weather_point(path, weather, at)
-        check_weather_gives(path, "[weather]")
     overrides = dict(overrides)
+    try:  # a pipe's text is read once per call, whatever the call refuses (forget_pipes)
+        weather = scenario_weather(path)
+        if weather is None and at is not None:
+            raise ParameterError("at", f"is the point of a scenario's [weather], and {path} has none: leave it out")
+        if weather is not None:
+            _check_weather_point(path, weather, at)
+            check_weather_gives(path, "[weather]")
+            replaced = sorted(set(overrides) & set(WEATHER_GIVES))
+            if replaced:  # laid over the weather's wind or air, they were dropped without a word
+                raise ParameterError(
+                    replaced[0], f"the [weather] of {path} gives the wind and the atmosphere: leave it out"
+                )
+    except ParameterError:
+        forget_pipes()
+        raise
     # a heading given is a typed --heading: a speed,direction table is turned onto it, and winds along the file's
     # own heading are not turned with it (check_frame); laid over the jump, it left the file's frame to its winds
     heading = overrides.pop("heading", None)
@@ -588,11 +597,12 @@ def _check_weather_point(path: str | Path, weather: dict[str, Any], at: Any) -> 
 def _under_weather(path: str | Path, jump: Jump, weather: dict[str, Any], at: tuple[float, float]) -> Jump:
     """`jump` under its scenario's weather read at `at`, along its heading (the command line's :func:`~paratrooper.weather.use.weather_jump`)."""
     from paratrooper.io.geo import check_track_point
-    from paratrooper.validation import check_point
     from paratrooper.weather.read import read_profile
     from paratrooper.weather.use import weather_jump
 
-    point = check_track_point("at", *check_point("at", at, "degrees"))
+    if not is_sequence(at) or len(at) != 2:
+        raise ParameterError("at", f"must be a (latitude, longitude) pair [degrees], got {shown(at)}")
+    point = check_track_point("at", *at)
     if jump.exit.heading is None:
         raise ParameterError(
             f"[weather] of {path}",
