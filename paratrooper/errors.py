@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import errno
 import os
+import tempfile
 from typing import Any
 
 #: The environment variable (any value but "" or "0") that keeps a failed solve's run folder, with
@@ -131,3 +133,34 @@ class FlatParameterWarning(DeprecationWarning):
     The message names the attribute to use instead (``jump.jumper.mass``, or
     ``jump.flat['wind_x']`` for a parameter no single object holds).
     """
+
+
+#: The errors of a write that found no room for the solver's files: a file-size limit, a full disk, a quota.
+NO_ROOM = frozenset({errno.EFBIG, errno.ENOSPC, errno.EDQUOT})
+
+
+def no_room(folder: str, reason: str) -> str:
+    """The one line of a :class:`~paratrooper.errors.MachineError`: what stopped the solver's files, and where."""
+    if reason == os.strerror(errno.EFBIG):
+        return "the solver's files exceed this process's file-size limit (ulimit -f): raise it, or run without it"
+    return f"no room for the solver's files in {os.path.dirname(folder) or folder}: {reason}"
+
+
+def machine_fault(exc: BaseException, folder: str | None = None) -> MachineError | None:
+    """The :class:`~paratrooper.errors.MachineError` that `exc` is (no room for the solver's files), or None.
+
+    `folder` is the run folder, or None before it is made (the temporary folder's).
+    """
+    # before the run folder is made: a name in the temporary folder, which no_room names (asking tempfile for it
+    # may fail as this did)
+    where = folder or os.path.join(tempfile.tempdir or os.environ.get("TMPDIR") or "/tmp", "run")
+    if isinstance(exc, FileNotFoundError) and "No usable temporary directory" in str(exc):
+        # Python's tempfile writes a file to find its folder: under ulimit -f 0, or with every candidate full or
+        # not writable, none was usable, an internal error
+        return MachineError(
+            "no temporary folder can be written (a file-size limit, ulimit -f; a full disk; or TMPDIR "
+            f"not writable): {' '.join(str(exc).split())}"
+        )
+    if isinstance(exc, OSError) and exc.errno in NO_ROOM:
+        return MachineError(no_room(where, exc.strerror or str(exc)))
+    return None

@@ -81,7 +81,7 @@ def test_no_usable_temporary_folder_is_a_machine_error_naming_the_folders_tried(
         raise FileNotFoundError(errno.ENOENT, "No usable temporary directory found in ['/tmp', '/var/tmp']")
 
     monkeypatch.setattr(tempfile, "mkdtemp", none_usable)
-    with pytest.raises(MachineError, match=r"^no temporary folder takes the solver's files \(a file-size limit"):
+    with pytest.raises(MachineError, match=r"^no temporary folder can be written \(a file-size limit"):
         GekkoSession(GekkoOptions(imode=3, nodes=2, tolerance=1e-6, max_time=60.0, max_iter=100), label="t")
 
 
@@ -101,3 +101,13 @@ def test_a_solve_that_fails_on_a_full_disk_is_the_disks(monkeypatch, gekko_tmp):
 
 def test_a_disk_with_room_is_not_full(tmp_path):
     assert not session_module._disk_full(str(tmp_path))
+
+
+def test_a_weather_file_read_without_a_usable_temporary_folder_is_the_machines(monkeypatch):
+    # measured before (ulimit -f 0): "cannot read ... as NetCDF, it may be truncated or corrupted: [Errno 2] No usable
+    # temporary directory found", exit status 2, of a file that was whole
+    from paratrooper.weather import grids
+
+    unusable = FileNotFoundError(errno.ENOENT, "No usable temporary directory found in ['/tmp']")
+    with pytest.raises(MachineError, match=r"^no temporary folder can be written \("):
+        grids._unreadable(grids.Path("f.nc"), "NetCDF", unusable)

@@ -84,7 +84,7 @@ from typing import Any
 
 from gekko import GEKKO
 
-from paratrooper.errors import MachineError, ParameterError, SolveError, debug_enabled
+from paratrooper.errors import MachineError, ParameterError, SolveError, debug_enabled, machine_fault, no_room
 from paratrooper.gekko import interrupts
 from paratrooper.gekko.folders import model_name, remove
 from paratrooper.gekko.settings import GekkoOptions
@@ -470,38 +470,9 @@ def _output(process: subprocess.Popen, max_time: float) -> str:
     return output or ""
 
 
-#: The errors of a write that found no room for the solver's files: a file-size limit, a full disk, a quota.
-NO_ROOM = frozenset({errno.EFBIG, errno.ENOSPC, errno.EDQUOT})
 #: Free space [bytes] below which a folder's disk is taken as full when a solve in it fails: apm, finding no room,
 #: left its results empty ("Expecting value: line 1 column 1"), and its own error said nothing of the disk.
 FULL_DISK = 1 << 20
-
-
-def no_room(folder: str, reason: str) -> str:
-    """The one line of a :class:`~paratrooper.errors.MachineError`: what stopped the solver's files, and where."""
-    if reason == os.strerror(errno.EFBIG):
-        return "the solver's files exceed this process's file-size limit (ulimit -f): raise it, or run without it"
-    return f"no room for the solver's files in {os.path.dirname(folder) or folder}: {reason}"
-
-
-def machine_fault(exc: BaseException, folder: str | None = None) -> MachineError | None:
-    """The :class:`~paratrooper.errors.MachineError` that `exc` is (no room for the solver's files), or None.
-
-    `folder` is the run folder, or None before it is made (the temporary folder's).
-    """
-    # before the run folder is made: a name in the temporary folder, which no_room names (asking tempfile for it
-    # may fail as this did)
-    where = folder or os.path.join(tempfile.tempdir or os.environ.get("TMPDIR") or "/tmp", "run")
-    if isinstance(exc, FileNotFoundError) and "No usable temporary directory" in str(exc):
-        # Python's tempfile writes a file to find its folder: under ulimit -f 0, or with every candidate full or
-        # not writable, none was usable, an internal error
-        return MachineError(
-            "no temporary folder takes the solver's files (a file-size limit, ulimit -f; a full disk; or TMPDIR "
-            f"not writable): {' '.join(str(exc).split())}"
-        )
-    if isinstance(exc, OSError) and exc.errno in NO_ROOM:
-        return MachineError(no_room(where, exc.strerror or str(exc)))
-    return None
 
 
 def _disk_full(folder: str) -> bool:

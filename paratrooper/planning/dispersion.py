@@ -481,7 +481,7 @@ def run_sample(sample: Sample) -> dict[str, Any]:
     except MachineError:  # every sample would meet it: "no sample of 4 landed" said of a file-size limit
         raise
     except Exception as exc:  # anything else is recorded too, so that one sample cannot stop the run
-        from paratrooper.gekko.session import machine_fault
+        from paratrooper.errors import machine_fault
 
         fault = machine_fault(exc)  # a full disk met outside a solve is the machine's all the same
         if fault is not None:

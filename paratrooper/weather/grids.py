@@ -511,6 +511,11 @@ def open_grid(path: Path, format: str) -> GridFile:
 
 
 def _unreadable(path: Path, shown: str, exc: BaseException) -> WeatherError:
+    from paratrooper.errors import machine_fault
+
+    fault = machine_fault(exc)
+    if fault is not None:  # no usable temporary folder (ulimit -f 0) was "truncated or corrupted"
+        raise fault from None
     what = " ".join(str(exc).split())[:160] or type(exc).__name__
     return WeatherError(
         "weather", f"cannot read {file_name(path)} as {shown}, it may be truncated or corrupted: {what}"
