@@ -798,6 +798,11 @@ def test_an_option_of_another_subcommand_without_a_subcommand_says_the_options_a
     )
     # a misspelt option of simulate's is no other's: it was told to name a subcommand
     assert parse_refused(["--fidelty", "fast"], capsys) == "paratrooper: error: unrecognized arguments: --fidelty fast"
+    # another subcommand's option has one hint: it was also "not an option: options are taken by their whole names"
+    assert parse_refused(["--figure", "x"], capsys) == (
+        "paratrooper: error: unrecognized arguments: --figure x (no subcommand given, so the options are "
+        "simulate's; --figure is an option of dispersion and weather: name the subcommand first)"
+    )
 
 
 def test_a_dispersions_target_at_without_an_exit_is_refused_before_its_weather_is_read(capsys):

@@ -206,10 +206,12 @@ class Parser(argparse.ArgumentParser):
     def error(self, message: str) -> NoReturn:
         message = " ".join(message.split())
         if message.startswith("unrecognized arguments:"):
-            message += _whole_names(self, message.split(":", 1)[1].split(), getattr(self, "_words", []))
+            words = message.split(":", 1)[1].split()
             implied = getattr(self, "implied_command", None)
-            owner = _owner(self, message.split(":", 1)[1].split(), implied) if implied is not None else None
-            if owner is not None:  # options alone are simulate's: --target-at was "unrecognized", no more
+            owner = _owner(self, words, implied) if implied is not None else None
+            if owner is None:  # another subcommand's option is one: "--figure is not an option" beside it was wrong
+                message += _whole_names(self, words, getattr(self, "_words", []))
+            else:  # options alone are simulate's: --target-at was "unrecognized", no more
                 message += (
                     f" (no subcommand given, so the options are {implied}'s; {owner[0]} is an option of {owner[1]}: "
                     "name the subcommand first)"
