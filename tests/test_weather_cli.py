@@ -220,3 +220,18 @@ def test_a_scenarios_own_weather_without_a_track_is_named_as_the_scenarios(tmp_p
         f"paratrooper: error: --heading: the [weather] of {scenario} needs the aircraft's true track, to turn the "
         "file's winds into the jump's axes: give --heading DEG (0 to 360), or heading in the scenario"
     )
+
+
+def test_an_option_a_scenarios_own_weather_replaces_is_refused_naming_the_scenarios_weather(tmp_path, capsys):
+    # measured before: "--weather: gives the wind and the atmosphere: leave --atmosphere out", an option nobody typed
+    scenario = tmp_path / "w.toml"
+    scenario.write_text(
+        f"drag_law = 'vector'\nheading = 30.0\n[weather]\nfile = '{OLD}'\ntime = '2020-02-22T06:00Z'\n",
+        encoding="utf-8",
+    )
+    status, _, err = run(capsys, "simulate", "--scenario", scenario, "--at", "46.5", "9", "--atmosphere", "isa")
+    assert status == 2
+    assert one_line(err) == (
+        f"paratrooper: error: --atmosphere: the [weather] of {scenario} gives the wind and the atmosphere: leave "
+        "--atmosphere out"
+    )

@@ -707,6 +707,10 @@ def check_weather_options(args: argparse.Namespace) -> None:
     for option in WEATHER_GIVES:
         if getattr(args, option, None) is not None:
             flag = "--" + option.replace("_", "-")
+            if getattr(args, "weather", None) is None:  # the scenario's own [weather] was called --weather
+                raise ParameterError(
+                    flag, f"the [weather] of {args.scenario} gives the wind and the atmosphere: leave {flag} out"
+                )
             raise ParameterError("--weather", f"gives the wind and the atmosphere: leave {flag} out")
 
 
