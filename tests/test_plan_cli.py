@@ -79,7 +79,7 @@ def test_plan_takes_one_output_on_the_standard_output(cli, tmp_path):
     assert proc.stdout == ""
     proc = cli([*BASE, "--kml", "-"])
     assert proc.returncode == 2
-    assert proc.stderr == "paratrooper: error: --kml: cannot be the standard output '-'\n"
+    assert proc.stderr == "paratrooper: error: --kml: cannot be the standard output '-': give a file name\n"
     assert list(tmp_path.iterdir()) == []
 
 

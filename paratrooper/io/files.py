@@ -613,7 +613,7 @@ def check_outputs(
             continue
         if str(given) == STDOUT:
             if option not in stdout:
-                raise ParameterError(option, "cannot be the standard output '-'")
+                raise ParameterError(option, "cannot be the standard output '-': give a file name")
             if to_stdout is not None:
                 raise ParameterError(option, f"only one output can be the standard output; {to_stdout} is")
             to_stdout = option
