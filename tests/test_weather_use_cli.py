@@ -534,6 +534,7 @@ def test_a_sweep_of_one_time_says_one_time(tmp_path, capsys, ensemble):
 WEATHER_SCENARIO = (
     'drag_law = "vector"\ncanopy_diameter = 7.0\ncanopy_cd = 0.56\ndeploy_altitude = 1000.0\nduration = inf\n'
     'heading = 250.0\naltitude = 4000.0\nname = "wh"\n[weather]\nfile = "{file}"\ntime = "2020-02-22T13:00Z"\n'
+    '[numerics]\nfidelity = "fast"\n'
 )
 
 
