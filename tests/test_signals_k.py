@@ -163,3 +163,35 @@ def test_a_closed_standard_error_leaves_the_output_on_the_standard_output_alone(
         if found is not None:
             found.close()
     json.loads(capsys.readouterr().out)
+
+
+class _Full:
+    """A standard error that refuses every write, as /dev/full does."""
+
+    def write(self, text):
+        raise OSError(28, "No space left on device")
+
+    def flush(self):
+        raise OSError(28, "No space left on device")
+
+    def isatty(self):
+        return False
+
+
+@pytest.mark.parametrize(
+    ("argv", "status"), [(["simulate", "--fidelity", "fast", "--json", "-"], 0), (["simulate", "--mass", "-1"], 2)]
+)
+def test_a_standard_error_that_refuses_writes_leaves_the_run_its_output_and_status(capsys, monkeypatch, argv, status):
+    # measured before (2>/dev/full): "cannot write the standard output: No space left on device", exit status 1,
+    # and no JSON on the standard output; a refusal's status 2 became 1
+    import json
+
+    from paratrooper.cli.main import main
+
+    full = _Full()
+    monkeypatch.setattr(sys, "stderr", full)
+    assert main(argv) == status
+    assert sys.stderr is full  # as it was found
+    out = capsys.readouterr().out
+    if status == 0:
+        json.loads(out)

@@ -368,6 +368,8 @@ def main(argv: list[str] | None = None) -> int:
         # 2>&-: the messages go nowhere, as asked. print(file=None) wrote them into the standard output, among an
         # output sent to '-', and the progress bar asked None whether it was a terminal
         sys.stderr = open(os.devnull, "w", encoding="utf-8")
+    else:
+        sys.stderr = _Forgiving(found)  # a stream in all it is asked
     try:
         with interrupts.stop_signals():
             status = _run(argv)
@@ -377,13 +379,50 @@ def main(argv: list[str] | None = None) -> int:
     finally:
         if closed:
             sys.stderr.close()
-            sys.stderr = found  # as it was found
+        sys.stderr = found  # as it was found
     if argv is None and status - 128 in interrupts.STOP_SIGNALS:
         for stream in (sys.stdout, sys.stderr):
             with contextlib.suppress(OSError, ValueError):
                 stream.flush()
         os._exit(status)
     return status
+
+
+class _Forgiving:
+    """The standard error, whose refused write (``2>/dev/full``, a pipe whose reader has gone) silences it.
+
+    A message that cannot be written is lost, as with ``2>&-``, and the run's outputs and exit status stay
+    its own: the refusal ended the run, blamed on the standard output, and an output sent to '-' was lost.
+    The descriptor is then the null device's, so that the stream's buffered text and the interpreter's last
+    flush go there too.
+    """
+
+    def __init__(self, stream: Any) -> None:
+        self._stream = stream
+
+    def write(self, text: str) -> int:
+        try:
+            return int(self._stream.write(text))
+        except OSError:
+            self._silence()
+            return len(text)
+
+    def flush(self) -> None:
+        try:
+            self._stream.flush()
+        except OSError:
+            self._silence()
+
+    def _silence(self) -> None:
+        with contextlib.suppress(OSError, ValueError, AttributeError):
+            null = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(null, self._stream.fileno())
+            os.close(null)
+        with contextlib.suppress(OSError, ValueError):
+            self._stream.flush()  # what it held, into the null device
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._stream, name)
 
 
 def _unwritable(stream: Any) -> bool:
