@@ -568,13 +568,16 @@ def test_load_jump_refuses_an_override_its_scenarios_weather_replaces(tmp_path, 
         load_jump(path, at=(46.5, 8.75), **override)
 
 
-def test_load_jump_names_its_point_as_a_latitude_and_longitude():
-    from paratrooper.scenario.file import _under_weather
+def test_load_jump_names_its_point_as_a_latitude_and_longitude(tmp_path):
+    # measured before: "at: must be two numbers (x, z) [degrees]"
+    from paratrooper.scenario.file import load_jump
 
+    path = tmp_path / "wh.toml"
+    path.write_text(WEATHER_SCENARIO.format(file=Path(__file__).parent / "data" / "era5-bella-lui-excerpt.nc"))
     with pytest.raises(
         ParameterError, match=r"^at: must be a \(latitude, longitude\) pair \[degrees\], got \(46.5,\)$"
     ):
-        _under_weather("s.toml", None, {}, (46.5,))  # type: ignore[arg-type]
+        load_jump(path, at=(46.5,))
 
 
 def test_load_jump_of_a_pipe_reads_what_it_holds_after_a_weather_refusal(tmp_path):

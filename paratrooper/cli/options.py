@@ -709,7 +709,7 @@ def check_weather_options(args: argparse.Namespace) -> None:
             flag = "--" + option.replace("_", "-")
             if getattr(args, "weather", None) is None:  # the scenario's own [weather] was called --weather
                 raise ParameterError(
-                    flag, f"the [weather] of {args.scenario} gives the wind and the atmosphere: leave {flag} out"
+                    flag, f"{weather_source(args)} gives the wind and the atmosphere: leave {flag} out"
                 )
             raise ParameterError("--weather", f"gives the wind and the atmosphere: leave {flag} out")
 
@@ -755,11 +755,9 @@ def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) 
             )
         raise ParameterError("--time", "--weather needs the time to read: give --time ISO (e.g. 2020-02-22T06:00Z)")
     if track_heading(args) is None:  # typed, or the scenario's own track
-        # the scenario's own [weather] was called --weather
-        needing = "--weather" if getattr(args, "weather", None) is not None else f"the [weather] of {args.scenario}"
         raise ParameterError(
             "--heading",
-            f"{needing} needs the aircraft's true track, to turn the file's winds into the jump's axes: "
+            f"{weather_source(args)} needs the aircraft's true track, to turn the file's winds into the jump's axes: "
             f"{heading_advice(args)}",
         )
     lat, lon = weather_point(args)
@@ -785,6 +783,14 @@ def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) 
                 f"{file_name(path)} has no ensemble members: leave out --members all, or give an ensemble file",
             )
     return use.Weather(Path(path), wanted[0], lat, lon, member, members)
+
+
+def weather_source(args: argparse.Namespace) -> str:
+    """Where the weather comes from, as a refusal names it: ``--weather``, or a scenario's own ``[weather]``.
+
+    The scenario's own was called ``--weather``, an option nobody typed.
+    """
+    return "--weather" if getattr(args, "weather", None) is not None else f"the [weather] of {args.scenario}"
 
 
 def heading_advice(args: argparse.Namespace) -> str:
@@ -1063,7 +1069,7 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
         # a parameter the jump lacks (no deploy trigger at all) is not out of a typed one's range
         # nor is a scenario's value wrong by itself (deploy_time = true was "--duration: 5 leaves the --deploy-time
         # out of range")
-        own = args.scenario is not None and _wrong_alone(read_scenario(args.scenario), exc.parameter)
+        own = args.scenario is not None and _wrong_alone(args.scenario, exc.parameter)
         blamed = exc if merged.get(exc.parameter, 0) is None or own else typed_blamed(exc, layer, merged, args.scenario)
         setter = SET_BY.get(blamed.parameter)
         if setter is not None and layer.get(setter) is not None:
@@ -1743,15 +1749,12 @@ def typed_parameters(args: argparse.Namespace) -> dict[str, Any]:
     return {name: getattr(args, name) for name in getattr(args, "jump_layer", ())}
 
 
-def _wrong_alone(raw: dict[str, Any], name: str) -> bool:
+def _wrong_alone(path: Path, name: str) -> bool:
     """Whether a scenario gives parameter `name` a value its own rule refuses, whatever the other parameters."""
-    from paratrooper.scenario.schema import PARAMETERS
+    from paratrooper.scenario.file import check_overridden
 
-    row = PARAMETERS.get(name)
-    if row is None or name not in raw:
-        return False
     try:
-        row.check(raw[name])
+        check_overridden(path, {name: None})  # the one check of a file's value by its own rule
     except ParameterError:
         return True
     return False

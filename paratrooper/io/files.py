@@ -928,7 +928,6 @@ class StreamedCSV:
                 fd = _fifo_writer(target.path)
             except OSError as exc:
                 raise write_error(target, exc) from None
-            os.set_inheritable(fd, False)
             self.fd = fd
             return
         try:

@@ -38,7 +38,7 @@ from typing import Any
 
 import numpy as np
 
-from paratrooper.errors import ExecutorError, MachineError, ParameterError, SolveError
+from paratrooper.errors import ExecutorError, MachineError, ParameterError, SolveError, machine_fault
 from paratrooper.gekko.settings import settings_for
 from paratrooper.io.files import StreamedCSV, Target, check_outputs, csv_number
 from paratrooper.planning.footprint import STATUSES
@@ -481,8 +481,6 @@ def run_sample(sample: Sample) -> dict[str, Any]:
     except MachineError:  # every sample would meet it: "no sample of 4 landed" said of a file-size limit
         raise
     except Exception as exc:  # anything else is recorded too, so that one sample cannot stop the run
-        from paratrooper.errors import machine_fault
-
         fault = machine_fault(exc)  # a full disk met outside a solve is the machine's all the same
         if fault is not None:
             raise fault from None

@@ -546,32 +546,21 @@ def load_jump(path: str | Path, *, at: tuple[float, float] | None = None, **over
     from paratrooper.io.files import file_origin
 
     overrides = dict(overrides)
-    try:  # a pipe's text is read once per call, whatever the call refuses (forget_pipes)
-        weather = scenario_weather(path)
-        if weather is None and at is not None:
-            raise ParameterError("at", f"is the point of a scenario's [weather], and {path} has none: leave it out")
-        if weather is not None:
-            _check_weather_point(path, weather, at)
-            check_weather_gives(path, "[weather]")
-            replaced = sorted(set(overrides) & set(WEATHER_GIVES))
-            if replaced:  # laid over the weather's wind or air, they were dropped without a word
-                raise ParameterError(
-                    replaced[0], f"the [weather] of {path} gives the wind and the atmosphere: leave it out"
-                )
-    except ParameterError:
-        forget_pipes()
-        raise
     # a heading given is a typed --heading: a speed,direction table is turned onto it, and winds along the file's
     # own heading are not turned with it (check_frame); laid over the jump, it left the file's frame to its winds
     heading = overrides.pop("heading", None)
-    if heading is not None:  # "abc" met a subtraction inside, a TypeError
-        from paratrooper.validation import check_heading
+    given = {*overrides, *overrides.get("numerics", {}), *(["heading"] if heading is not None else [])}
+    try:  # a pipe's text is read once per call, whatever the call refuses (forget_pipes)
+        weather = scenario_weather(path)
+        point = None if weather is None else _weather_point(path, weather, at, overrides)
+        if weather is None and at is not None:
+            raise ParameterError("at", f"is the point of a scenario's [weather], and {path} has none: leave it out")
+        if heading is not None:  # "abc" met a subtraction inside, a TypeError
+            from paratrooper.validation import check_heading
 
-        heading = check_heading("heading", heading)
-    try:
-        # the winds given replace the file's, whose frame is then no matter, as typed winds do on the command line
-        given = {*overrides, *overrides.get("numerics", {}), *(["heading"] if heading is not None else [])}
+            heading = check_heading("heading", heading)
         try:
+            # the winds given replace the file's, whose frame is then no matter, as typed winds do on the command line
             data = scenario_data(path, heading, on_map=weather is not None, typed=tuple(overrides))
             check_overridden(Path(path), overrides)  # the file is wrong all the same, as the command line says
             jump = Jump.from_dict(apply_layer(data, overrides))
@@ -580,29 +569,42 @@ def load_jump(path: str | Path, *, at: tuple[float, float] | None = None, **over
     finally:
         forget_pipes()
     if weather is not None:
-        assert at is not None  # _check_weather_point refused it
-        jump = _under_weather(path, jump, weather, at)
+        assert point is not None  # _weather_point refused a scenario's [weather] without one
+        jump = _under_weather(path, jump, weather, point)
     return dataclasses.replace(jump, origin=file_origin(path))
 
 
-def _check_weather_point(path: str | Path, weather: dict[str, Any], at: Any) -> None:
-    """Refuse a scenario's ``[weather]`` without the point `at` or without its time, naming the table."""
+def _weather_point(path: str | Path, weather: dict[str, Any], at: Any, overrides: dict[str, Any]) -> Any:
+    """The point `at` of a scenario's ``[weather]``, checked with its time and what it gives, before any work.
+
+    Raises
+    ------
+    ParameterError
+        The table, without `at` or its time; `at` that is no point a track can have; a wind or atmosphere of the
+        file or of `overrides`, which the weather gives (laid over it, an override was dropped without a word).
+    """
+    from paratrooper.io.geo import check_track_point
+
     where = f"[weather] of {path}"
     if at is None:
         raise ParameterError(where, "needs the point to read its profile at: give load_jump(path, at=(LAT, LON))")
     if weather["time"] is None:
         raise ParameterError(where, 'needs the time to read: give time = "ISO" (e.g. "2020-02-22T06:00Z") in it')
-
-
-def _under_weather(path: str | Path, jump: Jump, weather: dict[str, Any], at: tuple[float, float]) -> Jump:
-    """`jump` under its scenario's weather read at `at`, along its heading (the command line's :func:`~paratrooper.weather.use.weather_jump`)."""
-    from paratrooper.io.geo import check_track_point
-    from paratrooper.weather.read import read_profile
-    from paratrooper.weather.use import weather_jump
-
     if not is_sequence(at) or len(at) != 2:
         raise ParameterError("at", f"must be a (latitude, longitude) pair [degrees], got {shown(at)}")
     point = check_track_point("at", *at)
+    check_weather_gives(path, "[weather]")
+    replaced = sorted(set(overrides) & set(WEATHER_GIVES))
+    if replaced:
+        raise ParameterError(replaced[0], f"the {where} gives the wind and the atmosphere: leave it out")
+    return point
+
+
+def _under_weather(path: str | Path, jump: Jump, weather: dict[str, Any], point: Any) -> Jump:
+    """`jump` under its scenario's weather read at `point` (a GeoPoint), along its heading (:func:`~paratrooper.weather.use.weather_jump`)."""
+    from paratrooper.weather.read import read_profile
+    from paratrooper.weather.use import weather_jump
+
     if jump.exit.heading is None:
         raise ParameterError(
             f"[weather] of {path}",
