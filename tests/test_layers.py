@@ -8,6 +8,7 @@ GEKKO goes one way. Private names are never imported from another module.
 from __future__ import annotations
 
 import ast
+import functools
 from pathlib import Path
 
 import pytest
@@ -46,6 +47,7 @@ def _own_part(path: Path) -> str:
     )
 
 
+@functools.lru_cache(maxsize=None)  # each module's imports serve two tests: parsed once
 def _imports(path: Path) -> list[tuple[int, str, list[str]]]:
     """``(line, module, names)`` of every import of ``paratrooper`` in a file."""
     found = []
