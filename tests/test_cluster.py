@@ -15,6 +15,7 @@ import os
 import signal
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -606,3 +607,28 @@ def test_a_tls_address_without_dasks_tls_settings_is_said_so(capsys):
         f"paratrooper: error: --dask-scheduler: cannot reach a Dask scheduler at {address!r}: TLS is not configured "
         "(Dask's distributed.comm.tls settings: the certificates and keys); give them, or a tcp://HOST:PORT address"
     ]
+
+
+def test_a_scheduler_without_workers_is_said_once_and_its_samples_run_when_one_joins(tmp_path, capsys):
+    # measured before: the run waited without a word, its progress lines alone showing no sample done
+    one = [*DISPERSION, "--samples", "2", "--csv", str(tmp_path / "one.csv")]
+    assert main(one) == 0
+    capsys.readouterr()
+    with distributed.LocalCluster(
+        n_workers=0, threads_per_worker=1, processes=False, protocol="tcp", host="127.0.0.1", dashboard_address=None
+    ) as cluster:
+        joins = threading.Timer(1.0, cluster.scale, args=(1,))
+        joins.start()
+        try:
+            argv = [*DISPERSION, "--samples", "2", "--csv", str(tmp_path / "dask.csv")]
+            status = main([*argv, "--dask-scheduler", cluster.scheduler_address])
+        finally:
+            joins.join()
+    err = capsys.readouterr().err.splitlines()
+    assert status == 0
+    said = [line for line in err if "no workers" in line]
+    assert said == [
+        f"paratrooper: the Dask scheduler at {cluster.scheduler_address!r} has no workers yet: the samples wait "
+        "until one joins"
+    ]
+    assert (tmp_path / "dask.csv").read_bytes() == (tmp_path / "one.csv").read_bytes()

@@ -47,7 +47,7 @@ def _own_part(path: Path) -> str:
     )
 
 
-@functools.lru_cache(maxsize=None)  # each module's imports serve two tests: parsed once
+@functools.cache  # each module's imports serve two tests: parsed once
 def _imports(path: Path) -> list[tuple[int, str, list[str]]]:
     """``(line, module, names)`` of every import of ``paratrooper`` in a file."""
     found = []

@@ -187,6 +187,14 @@ def cluster_executor(args: argparse.Namespace) -> Iterator[Executor | None]:
             client = distributed.Client(cluster, set_as_default=False)
         else:
             client = _connect(distributed, option, args.dask_scheduler)
+            if not client.scheduler_info().get("workers"):
+                # the samples wait for a worker to join, as a cluster's may start after its scheduler: said once, --quiet
+                # or not (it is no progress), where the run waited without a word for as long as none came
+                print(
+                    f"paratrooper: the Dask scheduler at {shown(args.dask_scheduler, 80)} has no workers yet: the samples "
+                    "wait until one joins",
+                    file=sys.stderr,
+                )
         stack.callback(_quietly, client.close, timeout=CLOSE_TIMEOUT)
         watched = _Watched(client, client.get_executor(), grace=CONNECT_TIMEOUT)
         stack.callback(watched.stop)
