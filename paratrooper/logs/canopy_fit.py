@@ -359,12 +359,13 @@ def fit_canopy_flight(
     from paratrooper.validation import check_limited, check_number
 
     check_track(track)
-    check_number("t_start", t_start, "s")
-    check_number("t_end", t_end, "s", low=t_start)
+    # the numbers as floats from here: a Fraction density failed in numpy's sqrt after the fit
+    t_start = check_number("t_start", t_start, "s")
+    t_end = check_number("t_end", t_end, "s", low=t_start)
     if band_height is not None:
         # bounded: a millimetre would make a 1-km flight a million bands, each looked at in turn
-        check_limited("band_height", band_height)
-    check_number("reference_density", reference_density, "kg/m³", low=0.0, high=2.0)
+        band_height = check_limited("band_height", band_height)
+    reference_density = check_number("reference_density", reference_density, "kg/m³", low=0.0, high=2.0)
     check_within(track, t_start, t_end)
     if not track.has_horizontal:
         raise FitError("the log has no horizontal velocities (velN, velE): the canopy's airspeed cannot be fitted")

@@ -869,10 +869,15 @@ def fit_freefall(
     auto = isinstance(band_height, str) and band_height == "auto"
     if isinstance(band_height, str) and not auto:
         raise ParameterError("band_height", f"must be a height [m], 'auto' or None, got {band_height!r}")
-    _check(t_start, t_end, mass, holdout, None if auto else band_height, gravity)
+    # the numbers as floats from here: a Fraction mass was kept (the JSON could not write it), a float16 one
+    # computed the drag area in half precision
+    t_start, t_end, mass, holdout, checked_band, gravity = _check(
+        t_start, t_end, mass, holdout, None if isinstance(band_height, str) else band_height, gravity
+    )
+    band_height = "auto" if auto else checked_band
     from paratrooper.validation import check_limited, check_whole
 
-    check_limited("max_time", max_time)
+    max_time = check_limited("max_time", max_time)
     check_whole("max_iter", max_iter)
     check_whole("workers", workers)
     varying, stderr = check_switch("varying", varying), check_switch("stderr", stderr)
@@ -1151,17 +1156,20 @@ def _check_duration(t_start: float, t_end: float, deploy_t: float | None = None)
     raise FitError(f"the free fall is too short to fit: {fitted}, at least {MIN_DURATION:g} s are needed")
 
 
-def _check(t_start: float, t_end: float, mass: float | None, holdout: float, band_height, gravity: float) -> None:
+def _check(
+    t_start: float, t_end: float, mass: float | None, holdout: float, band_height: float | None, gravity: float
+) -> tuple[float, float, float | None, float, float | None, float]:
+    """The fit's numbers, checked, as floats (None kept)."""
     from paratrooper.validation import check_limited, check_number
 
-    check_number("t_start", t_start, "s")
-    check_number("t_end", t_end, "s", low=t_start)
+    t_start = check_number("t_start", t_start, "s")
+    t_end = check_number("t_end", t_end, "s", low=t_start)
     if mass is not None:
-        check_limited("mass", mass)
-    check_number("holdout", holdout, "s", low=0.0, low_inclusive=True)
+        mass = check_limited("mass", mass)
+    holdout = check_number("holdout", holdout, "s", low=0.0, low_inclusive=True)
     if band_height is not None:
-        check_limited("band_height", band_height)
-    check_limited("gravity", gravity)
+        band_height = check_limited("band_height", band_height)
+    return t_start, t_end, mass, holdout, band_height, check_limited("gravity", gravity)
 
 
 def check_within(track: Track, t_start: float, t_end: float) -> None:

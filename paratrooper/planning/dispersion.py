@@ -298,7 +298,7 @@ def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = No
     check_jump(base, "base")  # the argument's name: "jump must be a paratrooper.Jump" named none of run_dispersion's
     check_uncertainty(uncertainty)
     if heading is not None:
-        check_heading("heading", heading)
+        heading = check_heading("heading", heading)
         if polar_heading(uncertainty, heading) is None:  # it was dropped without a word
             raise ParameterError(
                 "heading",

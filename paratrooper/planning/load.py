@@ -939,7 +939,7 @@ def plan_load(
     sampling = Sampling.given(sampling, keywords)
     if exit_height is not None:
         # before the upper wind is looked up at it: a NaN there was blamed on the wind table's file
-        check_exit_height("exit_height", exit_height, jump.ground_elevation)
+        exit_height = check_exit_height("exit_height", exit_height, jump.ground_elevation)
     if max_landing_distance is not None:
         # a NaN took no group for too far and dropped the warning that nothing checks the pass
         max_landing_distance = check_number("max_landing_distance", max_landing_distance, "m", low=0.0)

@@ -325,8 +325,8 @@ def wilson_interval(hits: int, n: int, confidence: float = CONFIDENCE) -> tuple[
     return float(ci.low), float(ci.high)
 
 
-def check_exit_height(parameter: str, height: float, ground: float | None = None) -> None:
-    """Refuse an exit height [m] above the ground that is not above it, or (over a `ground` [m]) above the highest exit.
+def check_exit_height(parameter: str, height: float, ground: float | None = None) -> float:
+    """The exit height [m] above the ground as a float; refused if not above it, or (over a `ground` [m]) above the highest exit.
 
     The range is said in heights above the ground, as the height is given:
     the highest exit altitude above sea level (:data:`~paratrooper.validation.LIMITS`) less the ground's.
@@ -337,7 +337,7 @@ def check_exit_height(parameter: str, height: float, ground: float | None = None
     if ground is None:  # the ground is not known yet: the height's sign, the rest once the jump is built
         if not (math.isfinite(height) and height > 0):
             raise ParameterError(parameter, f"must be a finite number > 0 [m] above the ground, got {height:g}")
-        return
+        return float(height)
     highest = top - ground
     if not (math.isfinite(height) and 0 < height <= highest):
         raise ParameterError(
@@ -345,6 +345,7 @@ def check_exit_height(parameter: str, height: float, ground: float | None = None
             f"must be a finite number > 0 and <= {highest:g} [m] above the ground (at {ground:g} m; an exit is at "
             f"most {top:g} m above sea level), got {height:g}",
         )
+    return float(height)
 
 
 @dataclass(frozen=True)
@@ -1057,13 +1058,15 @@ def plan_drop(
         airspeed = check_limited("airspeed", airspeed, key="aircraft_airspeed")
     if members is not None:  # checked even when no dispersion runs to use them
         check_members(jump, members)
-    for name, value in (
-        ("min_probability", min_probability),
-        ("max_ground_wind", max_ground_wind),
-        ("max_drift", max_drift),
-    ):
-        if value is not None:
-            check_limited(name, value)
+    # as floats: a Fraction limit was written into the plan's JSON layout, which could not write it
+    min_probability, max_ground_wind, max_drift = (
+        None if value is None else check_limited(name, value)
+        for name, value in (
+            ("min_probability", min_probability),
+            ("max_ground_wind", max_ground_wind),
+            ("max_drift", max_drift),
+        )
+    )
     if min_probability is not None and drop_zone is None:
         # a go/no-go limit on a probability no run computes: ignored, the plan had no check and said nothing
         raise ParameterError("min_probability", "limits the drop-zone probability: give drop_zone and uncertainty")

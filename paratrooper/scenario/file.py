@@ -43,15 +43,26 @@ def apply_layer(data: dict[str, Any], layer: dict[str, Any]) -> dict[str, Any]:
     its ``numerics`` table is merged key by key.
     """
     data, layer = dict(data), dict(layer)
-    numerics = layer.pop("numerics", {})
-    if isinstance(numerics, Numerics):
-        numerics = dataclasses.asdict(numerics)
-    if not isinstance(numerics, dict):
-        raise ParameterError("numerics", f"must be a table, got {numerics!r}")
+    numerics = numerics_table(layer.pop("numerics", {}))
     data.update(schema.cleared_by(layer))
     data.update(layer)
     data["numerics"] = {**data.get("numerics", {}), **numerics}
     return data
+
+
+def numerics_table(value: Any) -> dict[str, Any]:
+    """A layer's ``numerics`` as a table: a :class:`Numerics` as all its settings, a table as given.
+
+    Raises
+    ------
+    ParameterError
+        Naming ``numerics``, for anything else.
+    """
+    if isinstance(value, Numerics):
+        return dataclasses.asdict(value)
+    if not isinstance(value, dict):
+        raise ParameterError("numerics", f"must be a table or a Numerics, got {shown(value)}")
+    return value
 
 
 if sys.version_info >= (3, 11):
@@ -546,6 +557,8 @@ def load_jump(path: str | Path, *, at: tuple[float, float] | None = None, **over
     from paratrooper.io.files import file_origin
 
     overrides = dict(overrides)
+    if "numerics" in overrides:  # a Numerics, as a Jump takes, failed as "not iterable" before anything was read
+        overrides["numerics"] = numerics_table(overrides["numerics"])
     # a heading given is a typed --heading: a speed,direction table is turned onto it, and winds along the file's
     # own heading are not turned with it (check_frame); laid over the jump, it left the file's frame to its winds
     heading = overrides.pop("heading", None)

@@ -193,9 +193,12 @@ def _nanoseconds(moment: np.datetime64) -> np.datetime64:
 
 
 def _point(lat: Any, lon: Any) -> tuple[float, float]:
+    from paratrooper.validation import is_real, shown
+
+    # a real number by the package's one rule: a Fraction, which a Jump takes, was refused as "no number"
     for name, value, (low, high) in (("lat", lat, interp.LATITUDE_RANGE), ("lon", lon, interp.LONGITUDE_RANGE)):
-        if isinstance(value, bool) or not isinstance(value, (int, float, np.number)) or not low <= value <= high:
-            raise WeatherError(name, f"must be a number from {low:g} to {high:g} [deg], got {value!r}")
+        if not is_real(value) or not low <= value <= high:  # compared as given: 10**400 is no float
+            raise WeatherError(name, f"must be a number from {low:g} to {high:g} [deg], got {shown(value)}")
     return float(lat), float(lon)
 
 

@@ -1,0 +1,128 @@
+"""Numbers of every real kind (a Fraction, numpy's half and single floats) are taken as the floats they are.
+
+A notebook's numbers come as Fractions, numpy scalars of every width, or
+ints: each public call takes them as a :class:`~paratrooper.Jump` does,
+computes in double precision, and writes plain floats.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from fractions import Fraction
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from paratrooper import REPORT_JUMP, Numerics, ParameterError
+from paratrooper.io.files import json_text
+from paratrooper.logs.canopy_fit import fit_canopy_flight
+from paratrooper.logs.fit import fit_freefall
+from paratrooper.planning.plan import GeoPoint, plan_drop
+from paratrooper.scenario.file import load_jump
+from paratrooper.weather import read_profile
+from tests.synthetic_canopy import Flight, noisy
+from tests.test_canopy_fit import as_track
+
+ROOT = Path(__file__).resolve().parents[1]
+WINDY = ROOT / "examples" / "windy.toml"
+ERA5 = ROOT / "tests" / "data" / "era5-euroc-excerpt.nc"
+
+
+def test_load_jump_takes_a_numerics_as_a_jump_does():
+    # measured before: TypeError "'Numerics' object is not iterable", and scripts/make_figures.py ended in it
+    jump = load_jump(WINDY, numerics=Numerics(output_step=0.25))
+    assert jump.numerics == Numerics(output_step=0.25)
+    assert jump == load_jump(WINDY).with_(numerics=Numerics(output_step=0.25))
+
+
+@pytest.mark.parametrize("value", [None, 3, [("output_step", 0.25)]])
+def test_load_jump_refuses_numerics_that_are_no_table_in_one_line(value):
+    # measured before: TypeError "'NoneType' object is not iterable"
+    with pytest.raises(ParameterError, match=r"^numerics: must be a table or a Numerics, got "):
+        load_jump(WINDY, numerics=value)
+
+
+@pytest.fixture(scope="module")
+def canopy_track():
+    data = noisy(Flight(), 0)
+    return as_track(data), float(data["t"][-1])
+
+
+@pytest.mark.parametrize("density", [Fraction(6, 5), np.float16(1.25), np.float32(1.2)])
+def test_a_canopy_fit_takes_any_real_reference_density(canopy_track, density):
+    # measured before: Fraction(6, 5) ended in numpy's "loop of ufunc does not support argument 0 of type float"
+    track, end = canopy_track
+    fitted = fit_canopy_flight(track, 0.0, end, reference_density=density)
+    again = fit_canopy_flight(track, 0.0, end, reference_density=float(density))
+    assert type(fitted.reference_density) is float
+    assert fitted.reference_density == float(density)
+    assert fitted.to_dict() == again.to_dict()
+    json.dumps(fitted.to_dict(), allow_nan=False)  # a plain float: the standard library writes it
+
+
+def test_a_free_fall_fit_computes_in_double_precision_whatever_the_masss_kind(tmp_path):
+    # measured before: np.float16(85) gave a drag area of 0.59521484375 (the float's 0.595368), and a
+    # Fraction's fit could not be written as JSON
+    import tests.synthetic_tracks as synthetic_tracks
+    from paratrooper.logs.fit import segment
+    from paratrooper.logs.phases import find_phases
+    from paratrooper.logs.tracks import read_track
+
+    log = tmp_path / "synthetic.CSV"
+    log.write_text(synthetic_tracks.synthetic_log().text, encoding="utf-8")
+    track = read_track(log)
+    phases = find_phases(track)
+    t_start, t_end = segment(phases.exit.t, phases.deploy.t)
+    quick = {"stderr": False, "band_height": None, "varying": False}
+    fitted = fit_freefall(track, t_start, t_end, mass=np.float16(85.0), gravity=Fraction(981, 100), **quick)
+    assert type(fitted.mass) is float
+    assert type(fitted.gravity) is float
+    assert fitted.drag_area is not None
+    # the drag area is the fitted drag per unit mass times the mass, in double precision
+    assert fitted.drag_area.value == pytest.approx(85.0 * fitted.drag_area_per_mass.value, rel=1e-15)
+    json.loads(fitted.to_json())
+
+
+def test_a_drop_plans_limits_are_written_as_plain_floats():
+    # measured before: Fraction(3000) was kept in to_dict(), which json_text could not write
+    jump = REPORT_JUMP.with_(
+        drag_law="vector",
+        duration=math.inf,
+        wind_x=3.0,
+        wind_z=-2.0,
+        deploy_altitude=1000.0,
+        deploy_time=None,
+        canopy_diameter=7.0,
+        canopy_cd=0.56,
+        drag_open=None,
+    )
+    plan = plan_drop(jump, GeoPoint(47.0, 8.0), 90.0, max_drift=Fraction(3000), max_ground_wind=np.float16(5.1))
+    limits = {check["name"]: check for check in plan.to_dict()["go_no_go"]["checks"]}
+    assert type(limits["drift"]["limit"]) is float
+    assert limits["drift"]["limit"] == 3000.0
+    assert type(limits["ground wind"]["limit"]) is float
+    assert type(limits["ground wind"]["ok"]) is bool  # numpy's bool_ before
+    json.dumps(plan.to_dict(), allow_nan=False)
+    json.loads(json_text(plan.to_dict()))
+
+
+def test_a_weather_point_of_any_real_kind_is_read_as_its_float():
+    # measured before: "lat: must be a number from -90 to 90 [deg], got Fraction(47, 1)"
+    exact = read_profile(ERA5, lat=39.5, lon=-8.25, time="2022-10-14T12:00Z")
+    other = read_profile(ERA5, lat=Fraction(79, 2), lon=np.float32(-8.25), time="2022-10-14T12:00Z")
+    np.testing.assert_array_equal(other.wind_east, exact.wind_east)
+    assert (other.lat, other.lon) == (39.5, -8.25)
+
+
+def test_numerical_settings_keep_their_numbers_as_floats():
+    from paratrooper.gekko.settings import Elements, Settings
+
+    elements = Elements(longest=Fraction(1, 2), growth=np.float16(1.5))
+    assert (type(elements.longest), type(elements.growth)) == (float, float)
+    assert elements == Elements(longest=0.5, growth=1.5)
+    settings = Settings(name="x", first_fraction=Fraction(1, 10), approach_step=np.float32(0.25))
+    assert type(settings.first_fraction) is float
+    assert type(settings.approach_step) is float
+    assert settings.first_fraction == 0.1
