@@ -781,3 +781,26 @@ def test_velocities_of_0_and_blanks_are_read_as_not_logged(tmp_path):
     without = read_track(_without(tmp_path, (6,)))
     assert_allclose(mixed.vel_down, without.vel_down, rtol=0, atol=0)
     assert find_phases(mixed) == find_phases(without)
+
+
+@pytest.mark.parametrize(("scale", "refused"), [(1e-3, True), (1.0, False)])
+def test_times_in_another_unit_than_seconds_are_refused_by_their_spacing(tmp_path, scale, refused, capsys):
+    # measured before: J3 timed in kiloseconds read as a 2.6-s log whose peak was 5487 m/s, and "no jump" (exit 1)
+    t = np.arange(0.0, 60.0, 0.2) * scale
+    altitude = 4000.0 - 50.0 * np.arange(t.size) * 0.2
+    rows = [f"{s:.7f},45.0,7.0,{a:.2f}" for s, a in zip(t, altitude, strict=True)]
+    log = tmp_path / "plain.csv"
+    log.write_text("time,lat,lon,hMSL\n" + "\n".join(rows) + "\n", encoding="utf-8")
+    if refused:
+        with pytest.raises(ParameterError) as info:
+            read_track(log)
+        assert str(info.value) == (
+            f"log: {str(log)!r}: its fixes are 0.0002 s apart (their median), denser than any GPS logger records "
+            "(at most 100 a second): are its times in seconds?"
+        )
+        status, out, err = run(capsys, "track", log, "--json", tmp_path / "t.json")
+        assert status == 2
+        assert one_line(err).startswith("paratrooper: error: log: ")
+        assert not (tmp_path / "t.json").exists()
+    else:
+        assert read_track(log).t.size == t.size  # five fixes a second are read as they are

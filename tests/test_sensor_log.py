@@ -300,3 +300,21 @@ def test_an_imu_whose_specific_force_no_accelerometer_reads_is_not_used(tmp_path
     track = read_track(folder / "TRACK.CSV")
     assert track.sensor is None
     assert any(looks in note for note in sensor_notes(track))
+
+
+@pytest.mark.parametrize("noise", [0.0, 1.0])
+def test_a_sensor_log_cut_before_the_exit_is_not_called_another_clocks(tmp_path, noise):
+    # measured before, on a real FlySight 2 log whose SENSOR.CSV was cut during the climb: "fits the GPS altitude
+    # best moved -12.6 s ... its clock is not the track's", though its $TIME lines were the track's own
+    t, h, w = jump_profile()
+    wobble = np.random.default_rng(3).normal(0.0, noise, t.size)
+    jump_logs(tmp_path, t, h, w, baro=day_barometer(t, h, w, 1.5) + np.cumsum(wobble) * 0.05)
+    sensor = tmp_path / "SENSOR.CSV"
+    lines = sensor.read_text(encoding="utf-8").splitlines()
+    climb_end = (4000.0 - 1500.0) / 8.0  # [s] of the profile, whose first fix is at its logger time `start`
+    start = min(logger_time(line) for line in lines if line.startswith("$BARO"))
+    cut = [line for line in lines if not line.startswith(("$BARO", "$TIME")) or logger_time(line) - start < climb_end]
+    sensor.write_text(text_of(cut), encoding="utf-8")
+    track = read_track(tmp_path / "TRACK.CSV")
+    assert [note for note in sensor_notes(track) if "clock" in note] == []
+    assert track.sensor is not None

@@ -2494,6 +2494,24 @@ def _stray_notes(
     return out
 
 
+#: The densest usual spacing of a GPS log's fixes [s] (their median): 100 Hz, four times the fastest rate of
+#: the u-blox receivers of FlySight 2 (25 Hz) and of any GNSS logger a jumper carries. Denser, the times are
+#: in another unit than they are read in (milliseconds read as seconds: every fix moving thousands of m/s).
+MIN_SPACING = 0.01
+
+
+def _check_spacing(t: np.ndarray, where: str, timed_in_seconds: bool) -> None:
+    """Refuse fixes (their times in order [s]) more than 100 a second (:data:`MIN_SPACING`), naming the log."""
+    spacing = float(np.median(np.diff(t)))
+    if spacing < MIN_SPACING:
+        hint = ": are its times in seconds?" if timed_in_seconds else ""
+        raise ParameterError(
+            "log",
+            f"{where}: its fixes are {spacing:.3g} s apart (their median), denser than any GPS logger records (at "
+            f"most {1.0 / MIN_SPACING:g} a second){hint}",
+        )
+
+
 def _build(
     data: dict[str, Any],
     kind: str,
@@ -2713,6 +2731,7 @@ def _build(
         # with too few readable rows is
         lost = [note.message for note in notes if note.rows and note.kind != "ignored"]
         raise _too_few(where, int(keep.sum()), rows, "data rows are valid fixes", lost)
+    _check_spacing(t_all[keep], where, timed_in_seconds=utc is None)
     rows_kept = np.flatnonzero(keep)
     place = _east_north(get["lat"][rows_kept], get["lon"][rows_kept])
     velocity = _logged_velocity(data, get, rows_kept)
@@ -4395,11 +4414,22 @@ def _barometer_lag(track: Track, log: SensorLog) -> _Lag | None:
     Returns
     -------
     _Lag or None
-        None when the two overlap by fewer than :data:`MIN_READABLE` fixes or
-        either altitude is constant over them (no lag can be seen).
+        None when the two overlap by fewer than :data:`MIN_READABLE` fixes,
+        either altitude is constant over them, or the barometer's samples do
+        not span the track's fastest descent (no lag can be seen). A lag is
+        seen where the altitude's rate changes, in the free fall: over a
+        steady climb or at rest alone it is one with an offset (measured: a
+        sensor log cut before the exit, over the ground and the climb, fitted
+        best 12.6 s off, and its clock was called another's).
     """
     t_baro, h_baro = log.baro_t, log.pressure_altitude
     if t_baro.size < 2 or track.size < 2:
+        return None
+    descent = track.vel_down
+    if not np.any(np.isfinite(descent)):
+        return None
+    fastest = float(track.t[int(np.nanargmax(descent))])
+    if not t_baro[0] <= fastest <= t_baro[-1]:
         return None
 
     def fits(lags: np.ndarray, every: int = 1) -> tuple[np.ndarray, np.ndarray]:
