@@ -67,6 +67,7 @@ def test_distributions_draw_what_they_say():
         ("wind-x", "must be PARAM=DIST:A:B"),
         ("colour=normal:0:1", "not a parameter that can vary"),
         ("wind-x=gauss:0:1", "'gauss' is not one of normal, uniform, choice"),
+        ("wind-x=N:0:1", "distribution 'N' is not one of normal"),  # as typed: it was 'n'
         ("wind-x=normal:0", "has 1 numbers"),
         ("wind-x=normal:0:fast", "must be numbers"),
         ("wind-x=normal:0:-1", "std"),

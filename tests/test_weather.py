@@ -288,7 +288,10 @@ def test_unreadable_files_are_one_line_naming_them(tmp_path):
     text = tmp_path / "notes.txt"
     text.write_text("winds were light\n")
     cases = [
-        (truncated, r"^weather: '.*cut.nc' is truncated: its NetCDF header needs 13712 bytes, the file has 3000$"),
+        (
+            truncated,
+            r"^weather: '.*cut.nc' is truncated: its NetCDF header places data up to byte 13712, the file has 3000$",
+        ),
         (headless, r"^weather: '.*head.nc' is truncated or corrupted: its NetCDF header is incomplete$"),
         (cut4, r"^weather: cannot read '.*cut4.nc' as NetCDF, it may be truncated or corrupted: "),
         (text, r"^weather: '.*notes.txt' is not a NetCDF, GRIB or University of Wyoming TEXT:LIST sounding file$"),

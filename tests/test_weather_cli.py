@@ -127,7 +127,7 @@ def test_json_to_standard_output_sends_the_table_to_standard_error(capsys):
         ((*POINT, "--figure", "{tmp}/p.jpg"), r"--figure: must end in .png, .svg or .pdf"),
         (
             ("--json", "{tmp}/p.json"),
-            r"--at: --json, --csv, --figure and --member need a point and a time: give --at LAT LON and --time ISO",
+            r"--json: needs a point and a time, the profile's: give --at LAT LON and --time ISO \(without them",
         ),
     ],
 )
@@ -235,3 +235,16 @@ def test_an_option_a_scenarios_own_weather_replaces_is_refused_naming_the_scenar
         f"paratrooper: error: --atmosphere: the [weather] of {scenario} gives the wind and the atmosphere: leave "
         "--atmosphere out"
     )
+
+
+@pytest.mark.parametrize("typed", [("--member", "0"), ("--csv", "w.csv"), ("--figure", "w.png")])
+def test_an_option_of_a_profile_without_its_point_is_named_as_typed(tmp_path, capsys, monkeypatch, typed):
+    # measured before: "--at: --json, --csv, --figure and --member need a point ...", naming --at, which nobody typed
+    monkeypatch.chdir(tmp_path)
+    status, out, err = run(capsys, "weather", OLD, *typed)
+    assert status == 2
+    assert one_line(err) == (
+        f"paratrooper: error: {typed[0]}: needs a point and a time, the profile's: give --at LAT LON and --time ISO "
+        "(without them the file is described)"
+    )
+    assert list(tmp_path.iterdir()) == []

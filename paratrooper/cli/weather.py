@@ -81,9 +81,12 @@ def _run(args: argparse.Namespace) -> int:
     targets = check_output_paths(outputs, {"FILE": args.file}, stdout=("--json", "--csv"))
     stream = report_stream(targets)
     if args.at is None:
-        if any(v is not None for v in (args.json, args.csv, args.figure, args.member)):
+        typed = [name for name, value in (*outputs.items(), ("--member", args.member)) if value is not None]
+        if typed:  # named by the option typed, as every refusal is: "--at" was typed by nobody
             raise ParameterError(
-                "--at", "--json, --csv, --figure and --member need a point and a time: give --at LAT LON and --time ISO"
+                typed[0],
+                "needs a point and a time, the profile's: give --at LAT LON and --time ISO (without them the "
+                "file is described)",
             )
         for line in info_lines(describe(args.file)):
             print(line, file=stream)

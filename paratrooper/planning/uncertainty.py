@@ -252,11 +252,13 @@ def _in_unit(exc: ParameterError, unit: str) -> str:
 
 def parse_distribution(text: str, where: str = "vary", unit: str = "-") -> Distribution:
     """``normal:MEAN:STD[:LOW:HIGH]``, ``uniform:LOW:HIGH`` or ``choice:V1[:V2...]``, its numbers in `unit`."""
-    kind, *numbers = text.strip().split(":")
-    kind = kind.strip().lower()
+    typed, *numbers = text.strip().split(":")
+    kind = typed.strip().lower()
     usage = "normal:MEAN:STD (optionally :LOW:HIGH), uniform:LOW:HIGH or choice:V1:V2:..."
-    if kind not in _CLASSES:
-        raise ParameterError(where, f"distribution {kind!r} is not one of {', '.join(DISTRIBUTIONS)}; write {usage}")
+    if kind not in _CLASSES:  # echoed as typed ('N', not 'n')
+        raise ParameterError(
+            where, f"distribution {typed.strip()!r} is not one of {', '.join(DISTRIBUTIONS)}; write {usage}"
+        )
     try:
         values = [float(plain(v.strip())) for v in numbers]
     except ValueError:

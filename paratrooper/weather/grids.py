@@ -659,7 +659,9 @@ def _check_classic_length(path: Path) -> None:
     )
     if size < need - 3:  # the last variable's padding to 4 bytes may be left out
         raise WeatherError(
-            "weather", f"{file_name(path)} is truncated: its NetCDF header needs {need} bytes, the file has {size}"
+            # the header is whole: it is the data it places that runs past the end
+            "weather",
+            f"{file_name(path)} is truncated: its NetCDF header places data up to byte {need}, the file has {size}",
         )
 
 
