@@ -108,7 +108,8 @@ DISPERSION += ["--vary", "wind-x=normal:2:1", "--samples", "3"]
     [
         (
             ["--target-at", "45.01", "7"],
-            "paratrooper: error: --target-at: needs the exit on the map: give --exit LAT LON and --heading",
+            "paratrooper: error: --target-at: needs the exit on the map: give --exit LAT LON and --heading DEG (the "
+            "aircraft's true track)",
         ),
         (
             ["--exit", "45", "7", "--heading", "30", "--target-at", "45.01", "7", "--target", "1", "2"],
@@ -811,6 +812,4 @@ def test_a_dispersions_target_at_without_an_exit_is_refused_before_its_weather_i
     excerpt = Path(__file__).parent / "data" / "era5-bella-lui-excerpt.nc"
     weather = ["--weather", str(excerpt), "--time", "2020-02-22T12:00Z"]
     argv = ["dispersion", *weather, "--vary", "mass=normal:80:5", "--target-at", "46", "8", "--heading", "30"]
-    assert refused(argv, capsys) == (
-        "paratrooper: error: --target-at: needs the exit on the map: give --exit LAT LON and --heading"
-    )
+    assert refused(argv, capsys) == "paratrooper: error: --target-at: needs the exit on the map: give --exit LAT LON"

@@ -222,19 +222,57 @@ def test_a_scenarios_own_weather_without_a_track_is_named_as_the_scenarios(tmp_p
     )
 
 
-def test_an_option_a_scenarios_own_weather_replaces_is_refused_naming_the_scenarios_weather(tmp_path, capsys):
+@pytest.mark.parametrize(
+    ("argv", "option"),
+    [
+        (("simulate", "--at", "46.5", "9", "--atmosphere", "isa"), "--atmosphere"),
+        # measured before: "--wind-x: comes from the jump with --scenario: change it in the scenario file", whose
+        # file then refused the key as its [weather]'s
+        (("guide", "--exit", "46.5", "9", "--target-at", "46.51", "9", "--wind-x", "3"), "--wind-x"),
+        (("guide", "--exit", "46.5", "9", "--target-at", "46.51", "9", "--air-density", "1.2"), "--air-density"),
+    ],
+)
+def test_an_option_a_scenarios_own_weather_replaces_is_refused_naming_the_scenarios_weather(
+    tmp_path, capsys, argv, option
+):
     # measured before: "--weather: gives the wind and the atmosphere: leave --atmosphere out", an option nobody typed
     scenario = tmp_path / "w.toml"
     scenario.write_text(
-        f"drag_law = 'vector'\nheading = 30.0\n[weather]\nfile = '{OLD}'\ntime = '2020-02-22T06:00Z'\n",
+        f"drag_law = 'vector'\nheading = 30.0\ndeploy_altitude = 1000.0\ndeploy_time = false\n[weather]\n"
+        f"file = '{OLD}'\ntime = '2020-02-22T06:00Z'\n",
         encoding="utf-8",
     )
-    status, _, err = run(capsys, "simulate", "--scenario", scenario, "--at", "46.5", "9", "--atmosphere", "isa")
+    status, _, err = run(capsys, argv[0], "--scenario", scenario, *argv[1:])
     assert status == 2
     assert one_line(err) == (
-        f"paratrooper: error: --atmosphere: the [weather] of {scenario} gives the wind and the atmosphere: leave "
-        "--atmosphere out"
+        f"paratrooper: error: {option}: the [weather] of {scenario} gives the wind and the atmosphere: leave "
+        f"{option} out"
     )
+
+
+@pytest.mark.parametrize(
+    ("command", "heading", "advice"),
+    [
+        ("guide", "heading = 30.0\n", "give --exit LAT LON"),
+        ("dispersion", "heading = 30.0\n", "give --exit LAT LON"),
+        ("guide", "", "give --exit LAT LON and --heading DEG (the aircraft's true track)"),
+        ("dispersion", "", "give --exit LAT LON and --heading DEG (the aircraft's true track)"),
+    ],
+)
+def test_a_target_on_the_map_without_the_exit_asks_for_the_heading_only_where_none_is_known(
+    tmp_path, capsys, command, heading, advice
+):
+    # measured before: "give --exit LAT LON and --heading DEG" beside a scenario that sets the heading
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(
+        f"drag_law = 'vector'\n{heading}deploy_altitude = 1000.0\ndeploy_time = false\n", encoding="utf-8"
+    )
+    argv = [command, "--scenario", scenario, "--target-at", "46.51", "9"]
+    if command == "dispersion":
+        argv += ["--vary", "mass=normal:80:5", "--samples", "2"]
+    status, _, err = run(capsys, *argv)
+    assert status == 2
+    assert one_line(err) == f"paratrooper: error: --target-at: needs the exit on the map: {advice}"
 
 
 @pytest.mark.parametrize("typed", [("--member", "0"), ("--csv", "w.csv"), ("--figure", "w.png")])

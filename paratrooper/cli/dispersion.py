@@ -26,6 +26,7 @@ from paratrooper.cli.options import (
     check_seed,
     check_table_uncertainty,
     error_line,
+    exit_advice,
     forecast_line,
     input_paths,
     json_with_weather,
@@ -131,7 +132,7 @@ def _checked(args: argparse.Namespace):
         for value in args.target:
             check_limited("target", value)
     if args.exit is None and args.target_at is not None:  # before the jump: its weather was read at --target-at
-        raise ParameterError("--target-at", "needs the exit on the map: give --exit LAT LON and --heading")
+        raise ParameterError("--target-at", f"needs the exit on the map: {exit_advice(args)}")
     scenario = read_scenario(args.scenario) if args.scenario is not None else {}
     # a --vary, the scenario's table, or what the scenario's uncertainty rule refuses below, naming the file
     polar = bool(varied_names(args) & set(POLAR_WIND))

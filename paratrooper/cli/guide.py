@@ -30,6 +30,8 @@ from paratrooper.cli.options import (
     check_brake_point,
     check_inert,
     check_output_paths,
+    check_weather_options,
+    exit_advice,
     heading_advice,
     input_paths,
     jump_from_args,
@@ -379,7 +381,12 @@ def _build_jump(args: argparse.Namespace) -> tuple[Any, str]:
     from paratrooper.gekko.guide import canopy_flying, jump_flight
     from paratrooper.gekko.simulation import simulate
     from paratrooper.physics.glide import GlideCanopy
+    from paratrooper.scenario.file import scenario_weather
 
+    if args.weather is not None or scenario_weather(args.scenario) is not None:
+        # the weather gives them, not the file: "change it in the scenario file" sent the user round in a circle,
+        # to a key the file's [weather] refuses
+        check_weather_options(args)
     for name in SCENARIO_GIVES:
         if getattr(args, name) is not None:
             option = "--" + name.replace("_", "-")
@@ -436,7 +443,8 @@ def _frame(args: argparse.Namespace) -> Any:
     if origin is None:
         asked = [*(["--target-at"] if args.target_at is not None else []), *wants, *(["--weather"] if weather else [])]
         if asked:
-            raise ParameterError(asked[0], f"needs {what} on the map: give {option} LAT LON and --heading DEG ({x})")
+            advice = exit_advice(args) if jump else f"give {option} LAT LON and --heading DEG ({x})"
+            raise ParameterError(asked[0], f"needs {what} on the map: {advice}")
         if not jump and args.heading is not None and args.wind_table is None:
             raise ParameterError("--heading", "applies to --open-at or a speed,direction --wind-table only")
         return None

@@ -793,6 +793,21 @@ def weather_source(args: argparse.Namespace) -> str:
     return "--weather" if getattr(args, "weather", None) is not None else f"the [weather] of {args.scenario}"
 
 
+def exit_advice(args: argparse.Namespace) -> str:
+    """What a refusal for a missing exit on the map advises: ``--exit LAT LON``, and ``--heading`` unless it is known.
+
+    The track is known when typed or set by the scenario: asking for ``--heading`` there sent a user with a
+    scenario's heading to type it again.
+    """
+    from paratrooper.scenario.file import scenario_heading
+
+    scenario = getattr(args, "scenario", None)
+    known = getattr(args, "heading", None) is not None or (
+        scenario is not None and scenario_heading(scenario) is not None
+    )
+    return "give --exit LAT LON" if known else "give --exit LAT LON and --heading DEG (the aircraft's true track)"
+
+
 def heading_advice(args: argparse.Namespace) -> str:
     """What a refusal for a missing aircraft's track advises: ``--heading``, or the scenario's ``heading`` if there is one."""
     give = "give --heading DEG (0 to 360)"
