@@ -605,3 +605,56 @@ def test_load_jump_of_a_pipe_reads_what_it_holds_after_a_weather_refusal(tmp_pat
     writer.start()
     assert load_jump(fifo).jumper.mass == 95.0
     writer.join(timeout=10)
+
+
+@pytest.mark.parametrize(
+    ("edit", "at", "named"),
+    [
+        ("", (0.0, 8.75), "at"),  # measured before: "lat: 0 is outside the latitudes of ..."
+        ("", (46.5, 20.0), "at"),
+        ('time = "2030-01-01T00:00Z"', (46.5, 8.75), "time in the [weather] of {path}"),  # was "time: ..."
+        ("member = 3", (46.5, 8.75), "member in the [weather] of {path}"),  # was "member: ..."
+    ],
+)
+def test_load_jump_names_a_weather_readers_refusal_by_its_point_or_the_tables_key(tmp_path, edit, at, named):
+    from paratrooper.scenario.file import load_jump
+
+    path = tmp_path / "wh.toml"
+    text = WEATHER_SCENARIO.format(file=Path(__file__).parent / "data" / "era5-bella-lui-excerpt.nc")
+    if edit:
+        key = edit.split(" ")[0]
+        text = "\n".join(edit if line.startswith(f"{key} =") else line for line in text.splitlines()) + "\n"
+        if f"\n{edit}\n" not in text:  # a key the table lacks: added to it, before [numerics]
+            text = text.replace("[numerics]", f"{edit}\n[numerics]")
+    path.write_text(text)
+    with pytest.raises(ParameterError) as info:
+        load_jump(path, at=at)
+    assert info.value.parameter == named.format(path=path)
+
+
+def test_load_jump_names_the_override_that_set_the_bound_a_files_value_breaks():
+    # measured before: "deploy_altitude in examples/isa.toml: must be ... > 3000", the keyword given unnamed
+    from paratrooper.scenario.file import load_jump
+
+    isa = Path(__file__).resolve().parents[1] / "examples" / "isa.toml"
+    with pytest.raises(ParameterError) as info:
+        load_jump(isa, ground_elevation=3000.0)
+    assert str(info.value) == (
+        f"ground_elevation: 3000 leaves the deploy_altitude in {isa} out of range (must be a finite number > 3000 "
+        "and <= 5000 [m], got 1500.0): give deploy_altitude too"
+    )
+
+
+@pytest.mark.parametrize(
+    ("path", "said"),
+    [
+        ("examples/isa.toml\0x", r"^scenario: 'examples/isa.toml\\x00x' is not a file name: it holds a NUL character$"),
+        ("", r"^scenario: must be a file name, got ''$"),  # was "'.' is a folder"
+    ],
+)
+def test_load_jump_refuses_a_name_no_file_has_naming_the_scenario(path, said):
+    # measured before: a bare ValueError "embedded null byte"
+    from paratrooper.scenario.file import load_jump
+
+    with pytest.raises(ParameterError, match=said):
+        load_jump(path)

@@ -623,13 +623,15 @@ def weather_errors(args: argparse.Namespace) -> Iterator[None]:
     try:
         yield
     except ParameterError as exc:
+        from paratrooper.scenario.file import weather_key
+
         point = typed_name(args, next((o for o in _point_options(args) if getattr(args, o, None) is not None), "at"))
         names = dict(WEATHER_OPTIONS)
         scenario = getattr(args, "scenario", None)
         for key in WEATHER_OPTIONS:  # what the scenario's [weather] gave, not an option typed
             swept = key == "time" and getattr(args, "times", None)
             if scenario is not None and getattr(args, key, None) is None and not swept:
-                names[key] = f"{'file' if key == 'weather' else key} in the [weather] of {scenario}"
+                names[key] = weather_key(key, scenario) or key
         option = {**names, "lat": point, "lon": point}.get(exc.parameter)
         if option is None:
             raise
@@ -1781,50 +1783,10 @@ def typed_blamed(
     values: dict[str, Any] | None = None,
     scenario: str | Path | None = None,
 ) -> ParameterError:
-    """`exc` named by the option the user typed, where its parameter came from a default but a related one was typed.
+    """`exc` named by the option typed that set the bound it breaks (:func:`~paratrooper.scenario.file.bound_blamed`)."""
+    from paratrooper.scenario.file import bound_blamed
 
-    ``--ground-elevation 6000`` under the report's 5000-m exit is the ground's
-    error, not ``--altitude``'s, which the user never gave; ``--duration 30``
-    under the report's 60-s pull is the duration's. `layer` holds the typed
-    parameters (:func:`typed_parameters`; None: not typed). With the jump's
-    `values`, only a typed parameter whose own bound the value breaks is
-    blamed: a pull 5 m below the ground is not the typed exit's fault. A
-    value the `scenario` gives is named by its key and file.
-    """
-    from paratrooper.scenario.schema import PARAMETERS
-
-    name = exc.parameter
-    layer = {k: v for k, v in layer.items() if v is not None}
-    # the parameters whose values bound this one (the schema's): the ground, the exit, the run's end
-    row = PARAMETERS.get(name)
-    related = () if row is None else row.bounded_by
-    if row is not None and values is not None and is_real(values.get(name)):
-        related = tuple(other for other in related if _breaks_bound(row, values, other))
-    typed = [other for other in related if other in layer]
-    if name in layer or not typed:
-        return exc
-    option = "--" + name.replace("_", "-")
-    shown_as = option
-    if scenario is not None:
-        from paratrooper.scenario.file import read_scenario
-
-        if name in read_scenario(scenario):  # the file's exit under a typed ground was said to be --altitude
-            shown_as = f"{name} in {scenario}"
-    return ParameterError(
-        typed[0], f"{layer[typed[0]]:g} leaves the {shown_as} out of range ({exc.message}): give {option} too"
-    )
-
-
-def _breaks_bound(row: Any, values: dict[str, Any], other: str) -> bool:
-    """Whether parameter `other`'s value alone sets the bound that `row`'s value in `values` breaks.
-
-    A bound of another kind than below or above (a tied one) is taken as broken: the jump's rule says how.
-    """
-    bound = values.get(other)
-    if other not in (row.below, row.above) or not is_real(bound):
-        return True
-    value = values[row.name]
-    return bool(value > bound) if other == row.below else bool(value <= bound)
+    return bound_blamed(exc, layer, values, scenario, spell=lambda name: "--" + name.replace("_", "-"))
 
 
 #: The options that name an input file (and the weather subcommand's FILE), by their attribute.

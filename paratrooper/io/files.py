@@ -434,10 +434,13 @@ def names_folder(text: str) -> bool:
 def check_file_name(path: str | Path, parameter: str) -> None:
     """Refuse an input file named as a folder (:func:`names_folder`), before a ``Path`` drops what says so.
 
-    An empty name is refused too: a scenario's ``wind_table = ""`` was its own folder.
+    An empty name is refused too: a scenario's ``wind_table = ""`` was its own folder; and a name holding a
+    NUL character, which no file has (the system's "embedded null byte", a bare ValueError).
     """
     if isinstance(path, str) and not path:
         raise ParameterError(parameter, "must be a file name, got ''")
+    if "\0" in str(path):
+        raise ParameterError(parameter, f"{shown(str(path))} is not a file name: it holds a NUL character")
     if isinstance(path, str) and names_folder(path):
         raise ParameterError(parameter, f"{shown(path)} names a folder, expected a file")
 

@@ -24,7 +24,7 @@ from __future__ import annotations
 import dataclasses
 import datetime as dt
 import sys
-from collections.abc import Collection, Mapping
+from collections.abc import Callable, Collection, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -32,7 +32,7 @@ from paratrooper.errors import ParameterError, printable
 from paratrooper.io.files import read_text
 from paratrooper.scenario import schema
 from paratrooper.scenario.jump import REPORT_JUMP, Jump, Numerics, check_jump_keys
-from paratrooper.validation import file_text, is_sequence, is_whole, known_names, shown
+from paratrooper.validation import file_text, is_real, is_sequence, is_whole, known_names, shown
 
 
 def apply_layer(data: dict[str, Any], layer: dict[str, Any]) -> dict[str, Any]:
@@ -326,6 +326,19 @@ def resolve_atmosphere_table(data: dict[str, Any], folder: Path) -> dict[str, An
 
 #: The keys of a scenario's ``[weather]`` table.
 WEATHER_KEYS = ("file", "time", "member")
+#: The weather readers' parameters, by the ``[weather]`` key that gives each (a reader calls its file ``weather``).
+READER_KEYS = {"weather": "file", "time": "time", "member": "member"}
+
+
+def weather_key(parameter: str, path: str | Path) -> str | None:
+    """The key of `path`'s ``[weather]`` that a weather reader's `parameter` came from, as a refusal names it.
+
+    ``time in the [weather] of FILE``; None for a parameter no key gives.
+    """
+    key = READER_KEYS.get(parameter)
+    return None if key is None else f"{key} in the [weather] of {path}"
+
+
 #: The parameters a weather file gives the jump: a scenario or an option giving one beside it is refused,
 #: as the file's wind and atmosphere replace them. The file's wind is a table of its levels, which has no
 #: profile to shape (its exponent, roughness and reference height); ``wind_scale`` and ``wind_turn`` are not
@@ -502,6 +515,56 @@ def check_overridden(path: Path, layer: dict[str, Any]) -> None:
 SET_BY = {"atmosphere": "atmosphere_table"}
 
 
+def bound_blamed(
+    exc: ParameterError,
+    layer: Mapping[str, Any],
+    values: Mapping[str, Any] | None = None,
+    scenario: str | Path | None = None,
+    spell: Callable[[str], str] = str,
+) -> ParameterError:
+    """`exc` named by the given parameter that set the bound it breaks, where its own value was not given.
+
+    ``--ground-elevation 6000`` under the report's 5000-m exit is the ground's
+    error, not ``--altitude``'s, which the user never gave; ``--duration 30``
+    under the report's 60-s pull is the duration's; ``load_jump(path,
+    ground_elevation=3000)`` under the file's 1500-m pull is the keyword's.
+    `layer` holds the parameters given (None: not given). With the jump's
+    `values`, only a given parameter whose own bound the value breaks is
+    blamed: a pull 5 m below the ground is not the given exit's fault. A
+    value the `scenario` gives is named by its key and file. `spell` writes
+    a parameter as the caller typed it (the command line's ``--option``;
+    the library's keyword as it is).
+    """
+    name = exc.parameter
+    given = {k: v for k, v in layer.items() if v is not None}
+    # the parameters whose values bound this one (the schema's): the ground, the exit, the run's end
+    row = schema.PARAMETERS.get(name)
+    related = () if row is None else row.bounded_by
+    if row is not None and values is not None and is_real(values.get(name)):
+        related = tuple(other for other in related if _breaks_bound(row, values, other))
+    typed = [other for other in related if other in given]
+    if name in given or not typed or not is_real(given[typed[0]]):
+        return exc
+    shown_as = spell(name)
+    if scenario is not None and name in read_scenario(scenario):
+        shown_as = f"{name} in {scenario}"  # the file's exit under a typed ground was said to be --altitude
+    return ParameterError(
+        typed[0], f"{given[typed[0]]:g} leaves the {shown_as} out of range ({exc.message}): give {spell(name)} too"
+    )
+
+
+def _breaks_bound(row: Any, values: Mapping[str, Any], other: str) -> bool:
+    """Whether parameter `other`'s value alone sets the bound that `row`'s value in `values` breaks.
+
+    A bound of another kind than below or above (a tied one) is taken as broken: the jump's rule says how.
+    """
+    bound = values.get(other)
+    if other not in (row.below, row.above) or not is_real(bound):
+        return True
+    value = values[row.name]
+    return bool(value > bound) if other == row.below else bool(value <= bound)
+
+
 def blamed_on_file(exc: ParameterError, path: Path, typed: set[str]) -> ParameterError:
     """`exc` named by the scenario's key and file (``altitude in FILE``), where the value came from that file.
 
@@ -528,7 +591,7 @@ def blamed_on_file(exc: ParameterError, path: Path, typed: set[str]) -> Paramete
     related = () if row is None else row.bounded_by
     given = [other for other in related if other in raw and other not in typed]
     if given and isinstance(raw[given[0]], (int, float)) and not isinstance(raw[given[0]], bool):
-        # the file's ground under the default exit: the ground's error, as --ground-elevation's is (paratrooper.cli.options.typed_blamed)
+        # the file's ground under the default exit: the ground's error, as a given ground's is (bound_blamed)
         return ParameterError(
             f"{given[0]} in {path}",
             f"{raw[given[0]]:g} leaves the {name} out of range ({exc.message}): give {name} too",
@@ -554,8 +617,9 @@ def load_jump(path: str | Path, *, at: tuple[float, float] | None = None, **over
         without `at`, a time or a heading; :class:`~paratrooper.errors.WeatherError`
         for a weather file that cannot give the profile.
     """
-    from paratrooper.io.files import file_origin
+    from paratrooper.io.files import check_file_name, file_origin
 
+    check_file_name(path, "scenario")  # as given: '' was its folder '.', a NUL the system's bare ValueError
     overrides = dict(overrides)
     if "numerics" in overrides:  # a Numerics, as a Jump takes, failed as "not iterable" before anything was read
         overrides["numerics"] = numerics_table(overrides["numerics"])
@@ -576,7 +640,14 @@ def load_jump(path: str | Path, *, at: tuple[float, float] | None = None, **over
             # the winds given replace the file's, whose frame is then no matter, as typed winds do on the command line
             data = scenario_data(path, heading, on_map=weather is not None, typed=tuple(overrides))
             check_overridden(Path(path), overrides)  # the file is wrong all the same, as the command line says
-            jump = Jump.from_dict(apply_layer(data, overrides))
+            merged = apply_layer(data, overrides)
+            try:
+                jump = Jump.from_dict(merged)
+            except ParameterError as exc:  # a bound an override set: the override's, as an option's is
+                blamed = bound_blamed(exc, overrides, merged, path)
+                if blamed is not exc:
+                    raise blamed from None
+                raise
         except ParameterError as exc:  # a value of the file's named by its key and the file, as the command line does
             raise blamed_on_file(exc, Path(path), given) from None
     finally:
@@ -624,9 +695,15 @@ def _under_weather(path: str | Path, jump: Jump, weather: dict[str, Any], point:
             "needs the aircraft's true track, to turn the file's winds into the jump's axes: give heading in the "
             "scenario, or load_jump(path, heading=DEG)",
         )
-    profile = read_profile(
-        weather["file"], lat=point.lat, lon=point.lon, time=weather["time"], member=weather["member"]
-    )
+    try:
+        profile = read_profile(
+            weather["file"], lat=point.lat, lon=point.lon, time=weather["time"], member=weather["member"]
+        )
+    except ParameterError as exc:  # named as given, `at` and the table's keys: a bare "lat" or "time" was the reader's
+        name = "at" if exc.parameter in ("lat", "lon") else weather_key(exc.parameter, path)
+        if name is None:
+            raise
+        raise exc.renamed(name) from None
     return weather_jump(jump, profile, jump.exit.heading)
 
 
