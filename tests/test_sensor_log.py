@@ -318,3 +318,23 @@ def test_a_sensor_log_cut_before_the_exit_is_not_called_another_clocks(tmp_path,
     track = read_track(tmp_path / "TRACK.CSV")
     assert [note for note in sensor_notes(track) if "clock" in note] == []
     assert track.sensor is not None
+
+
+@pytest.mark.parametrize("shift", [12.0, -12.0])
+def test_a_sensor_log_on_another_clock_from_the_middle_of_the_free_fall_is_not_used(tmp_path, shift):
+    # measured before: a real log's SENSOR.CSV kept from mid free fall, after its fastest descent, 12 s off,
+    # was used without a word (a peak of 1.75 g for 3.91 g, the barometer 1680 m at a 999-m deploy)
+    t, h, w = jump_profile()
+    jump_logs(tmp_path, t, h, w, shift, baro=day_barometer(t, h, w, 1.5))
+    sensor = tmp_path / "SENSOR.CSV"
+    lines = sensor.read_text(encoding="utf-8").splitlines()
+    deploy = float(t[int(np.argmax(w))])  # the fastest descent, where the opening starts
+    start = min(logger_time(line) for line in lines if line.startswith("$BARO"))
+    kept = [
+        line for line in lines if not line.startswith(("$BARO", "$TIME")) or logger_time(line) - start > deploy - 5.0
+    ]
+    sensor.write_text(text_of(kept), encoding="utf-8")
+    track = read_track(tmp_path / "TRACK.CSV")
+    assert track.sensor is None
+    (note,) = sensor_notes(track)
+    assert "its clock is not the track's" in note

@@ -4377,6 +4377,12 @@ def read_sensor(path: str | Path, track: Track) -> tuple[SensorLog | None, tuple
 #: at a belly's 55 m/s and 4.1 s at a head-down 80 m/s. The three FlySight 2 logs of the package's validation lag
 #: 1.1 to 1.7 s. A clock off by the GPS−UTC leap seconds (18 s) or more is far beyond.
 BARO_LAG_LIMIT = 5.0
+#: The least change of a barometer's own rate of climb [m/s] over its samples at which its lag is judged
+#: (:func:`_barometer_lag`). A lag is seen where the altitude's rate changes: over a steady climb, level flight or
+#: rest alone it is one with an offset (measured: a sensor log cut during the climb, whose vertical speeds span
+#: 0 to 9 m/s, fitted best 12.6 s off on its own track's clock). An exit (to 50 m/s and more) and an opening (from
+#: a free fall's 30 to 60 m/s to a canopy's 5) each change it by more.
+LAG_RATE_CHANGE = 20.0
 
 
 @dataclass(frozen=True)
@@ -4415,21 +4421,21 @@ def _barometer_lag(track: Track, log: SensorLog) -> _Lag | None:
     -------
     _Lag or None
         None when the two overlap by fewer than :data:`MIN_READABLE` fixes,
-        either altitude is constant over them, or the barometer's samples do
-        not span the track's fastest descent (no lag can be seen). A lag is
-        seen where the altitude's rate changes, in the free fall: over a
-        steady climb or at rest alone it is one with an offset (measured: a
-        sensor log cut before the exit, over the ground and the climb, fitted
-        best 12.6 s off, and its clock was called another's).
+        either altitude is constant over them, or the barometer's own rate of
+        climb changes by less than :data:`LAG_RATE_CHANGE` (no lag can be
+        seen). Its own: a log on another clock is placed where the track may
+        be steady while it holds an opening.
     """
     t_baro, h_baro = log.baro_t, log.pressure_altitude
     if t_baro.size < 2 or track.size < 2:
         return None
-    descent = track.vel_down
-    if not np.any(np.isfinite(descent)):
+    steps = np.arange(t_baro[0], t_baro[-1], 1.0)  # rates over a second: a pressure reading's noise is centimetres
+    if steps.size < 4:
         return None
-    fastest = float(track.t[int(np.nanargmax(descent))])
-    if not t_baro[0] <= fastest <= t_baro[-1]:
+    rate = np.diff(np.interp(steps, t_baro, h_baro)) / np.diff(steps)
+    # each rate the median of it and its neighbours: a lone reading's spike moves two rates, the other way each
+    rate = np.median(np.stack([rate[:-2], rate[1:-1], rate[2:]]), axis=0)
+    if float(np.max(rate) - np.min(rate)) < LAG_RATE_CHANGE:
         return None
 
     def fits(lags: np.ndarray, every: int = 1) -> tuple[np.ndarray, np.ndarray]:
