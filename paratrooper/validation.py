@@ -46,6 +46,17 @@ def shown(value: Any, limit: int = 40) -> str:
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
+def number_shown(value: Any) -> str:
+    """A real number as a message echoes it, in ``:g`` (a Fraction, numpy's scalars, 10**400 and NaN alike).
+
+    ``f"{value:g}"`` failed on a Fraction and on an int beyond any float; those are written by :func:`shown`.
+    """
+    try:
+        return f"{float(value):g}"
+    except (OverflowError, TypeError, ValueError):
+        return shown(value)
+
+
 def check_kind(value: Any, kind: type | tuple[type, ...], name: str, what: str) -> Any:
     """`value` if it is an instance of `kind`, else a TypeError: ``"<name> must be <what>, got <it>"``.
 

@@ -783,3 +783,18 @@ def test_a_dispersions_base_jump_to_the_ground_reads_back_from_its_json(tmp_path
     base = json.loads((tmp_path / "f.json").read_text())["base"]
     assert base["duration"] == "ground"
     assert Jump.from_dict(base).duration == math.inf
+
+
+@pytest.mark.parametrize("kind", ["NORMAL", "Normal", " normal "])
+def test_an_uncertainty_tables_distribution_is_read_as_the_string_forms_is(kind):
+    # measured before: "NORMAL:80:5" was taken and distribution = "NORMAL" refused
+    from paratrooper.planning.uncertainty import Normal, from_table
+
+    assert from_table({"mass": {"distribution": kind, "mean": 80, "std": 5}}) == {"mass": Normal(80.0, 5.0)}
+
+
+def test_an_uncertainty_tables_unknown_distribution_is_echoed():
+    from paratrooper.planning.uncertainty import from_table
+
+    with pytest.raises(ParameterError, match=r"^uncertainty\.mass: .*, got distribution = 'Gauss'$"):
+        from_table({"mass": {"distribution": "Gauss", "mean": 80, "std": 5}})

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from fractions import Fraction
 from pathlib import Path
 
@@ -126,3 +127,39 @@ def test_numerical_settings_keep_their_numbers_as_floats():
     assert type(settings.first_fraction) is float
     assert type(settings.approach_step) is float
     assert settings.first_fraction == 0.1
+
+
+@pytest.mark.parametrize("ground", [Fraction(3000), np.float16(3000.0), 3000])
+def test_an_override_setting_a_bound_is_echoed_whatever_its_kind(ground):
+    # measured before: Fraction(3000) ended in "unsupported format string passed to Fraction.__format__"
+    isa = ROOT / "examples" / "isa.toml"
+    with pytest.raises(ParameterError, match=r"^ground_elevation: 3000 leaves the deploy_altitude in "):
+        load_jump(isa, ground_elevation=ground)
+
+
+def test_a_none_given_for_a_files_value_is_the_callers_not_the_bounds():
+    # measured before: "ground_elevation: 3000 leaves the altitude in FILE out of range (... got None)"
+    isa = ROOT / "examples" / "isa.toml"
+    with pytest.raises(
+        ParameterError, match=r"^altitude: must be a finite number > 3000 and <= 50000 \[m\], got None$"
+    ):
+        load_jump(isa, altitude=None, ground_elevation=3000.0)
+
+
+@pytest.mark.parametrize(("height", "said"), [(Fraction(-1), "-1"), (Fraction(10**6), "1e+06"), (10**400, "1000000")])
+def test_an_exit_height_of_any_real_kind_is_refused_in_one_line(height, said):
+    # measured before: a Fraction's TypeError, and 10**400's OverflowError
+    from paratrooper.planning.plan import check_exit_height
+
+    with pytest.raises(ParameterError, match=rf"^exit_height: must be a finite number > 0 .* got {re.escape(said)}"):
+        check_exit_height("exit_height", height, 100.0)
+    assert type(check_exit_height("exit_height", Fraction(3000), 100.0)) is float
+
+
+@pytest.mark.parametrize("bounds", [(-(10**400),), (70.0, 10**400), (Fraction(-(10**400)), 90.0)])
+def test_a_truncation_beyond_any_float_is_refused_naming_its_bound(bounds):
+    # measured before: OverflowError "int too large to convert to float"
+    from paratrooper.planning.uncertainty import Normal
+
+    with pytest.raises(ParameterError, match=r"^(low|high): must be a finite number"):
+        Normal(80.0, 5.0, *bounds)

@@ -783,12 +783,14 @@ def test_velocities_of_0_and_blanks_are_read_as_not_logged(tmp_path):
     assert find_phases(mixed) == find_phases(without)
 
 
-@pytest.mark.parametrize(("scale", "refused"), [(1e-3, True), (1.0, False)])
-def test_times_in_another_unit_than_seconds_are_refused_by_their_spacing(tmp_path, scale, refused, capsys):
-    # measured before: J3 timed in kiloseconds read as a 2.6-s log whose peak was 5487 m/s, and "no jump" (exit 1)
-    t = np.arange(0.0, 60.0, 0.2) * scale
-    altitude = 4000.0 - 50.0 * np.arange(t.size) * 0.2
-    rows = [f"{s:.7f},45.0,7.0,{a:.2f}" for s, a in zip(t, altitude, strict=True)]
+@pytest.mark.parametrize(("spacing", "refused"), [("0.0002", True), ("0.2", False), ("0.01", False)])
+def test_times_in_another_unit_than_seconds_are_refused_by_their_spacing(tmp_path, spacing, refused, capsys):
+    # measured before: J3 timed in kiloseconds read as a 2.6-s log whose peak was 5487 m/s, and "no jump" (exit 1);
+    # and 100 fixes a second, written to the hundredth of a second, were refused as denser (0.00999... s apart)
+    step, decimals = float(spacing), len(spacing) - 2
+    n = 3000
+    altitude = 4000.0 - np.arange(n)
+    rows = [f"{i * step:.{decimals}f},45.0,7.0,{a:.2f}" for i, a in enumerate(altitude)]
     log = tmp_path / "plain.csv"
     log.write_text("time,lat,lon,hMSL\n" + "\n".join(rows) + "\n", encoding="utf-8")
     if refused:
@@ -803,4 +805,4 @@ def test_times_in_another_unit_than_seconds_are_refused_by_their_spacing(tmp_pat
         assert one_line(err).startswith("paratrooper: error: log: ")
         assert not (tmp_path / "t.json").exists()
     else:
-        assert read_track(log).t.size == t.size  # five fixes a second are read as they are
+        assert read_track(log).t.size == n  # five and a hundred fixes a second are read as they are

@@ -1786,7 +1786,8 @@ def typed_blamed(
     """`exc` named by the option typed that set the bound it breaks (:func:`~paratrooper.scenario.file.bound_blamed`)."""
     from paratrooper.scenario.file import bound_blamed
 
-    return bound_blamed(exc, layer, values, scenario, spell=lambda name: "--" + name.replace("_", "-"))
+    typed = {k: v for k, v in layer.items() if v is not None}  # an option's None: not typed
+    return bound_blamed(exc, typed, values, scenario, spell=lambda name: "--" + name.replace("_", "-"))
 
 
 #: The options that name an input file (and the weather subcommand's FILE), by their attribute.

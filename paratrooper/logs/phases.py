@@ -97,7 +97,7 @@ from typing import Any
 import numpy as np
 
 from paratrooper.logs.signals import SMOOTHING, running_mean, smoothed_derivative, smoothing_of, spacing, window_slope
-from paratrooper.logs.tracks import PHYSICAL_LIMITS, Track, check_track, gap_steps
+from paratrooper.logs.tracks import PHYSICAL_LIMITS, TIME_RESOLUTION, Track, check_track, gap_steps
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY, isa_density
 from paratrooper.physics.closed_form import time_to_speed, vertical_fall
 from paratrooper.records import ReadOnly
@@ -253,8 +253,6 @@ LANDED_HEIGHT = 5.0
 #: early; at 2 s a wingsuit's 1.8-s opening is lost in the derivatives' 4-s window (its deploy 8.6 s early,
 #: at its flare) and J6's exit came 7.8 s early (docs: "Logs of one fix a second, and sparser").
 MAX_SPACING = 0.5 * EXIT_WINDOW
-#: The resolution of a log's times [s]: FlySight writes milliseconds, so a 1.25-s spacing may read 1.251.
-TIME_RESOLUTION = 0.001
 
 #: Kinds of jump :func:`classify` names.
 KINDS = ("belly", "freefly", "tracking", "wingsuit", "base", "hop-and-pop", "unknown")

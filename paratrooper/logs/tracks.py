@@ -2494,6 +2494,8 @@ def _stray_notes(
     return out
 
 
+#: The resolution of a log's times [s]: FlySight writes milliseconds, so a 1.25-s spacing may read 1.251.
+TIME_RESOLUTION = 0.001
 #: The densest usual spacing of a GPS log's fixes [s] (their median): 100 Hz, four times the fastest rate of
 #: the u-blox receivers of FlySight 2 (25 Hz) and of any GNSS logger a jumper carries. Denser, the times are
 #: in another unit than they are read in (milliseconds read as seconds: every fix moving thousands of m/s).
@@ -2503,7 +2505,7 @@ MIN_SPACING = 0.01
 def _check_spacing(t: np.ndarray, where: str, timed_in_seconds: bool) -> None:
     """Refuse fixes (their times in order [s]) more than 100 a second (:data:`MIN_SPACING`), naming the log."""
     spacing = float(np.median(np.diff(t)))
-    if spacing < MIN_SPACING:
+    if spacing < MIN_SPACING - 0.5 * TIME_RESOLUTION:  # 100 a second is read: its 0.01 s may be 0.00999...
         hint = ": are its times in seconds?" if timed_in_seconds else ""
         raise ParameterError(
             "log",

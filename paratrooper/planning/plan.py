@@ -109,6 +109,7 @@ from paratrooper.validation import (
     check_whole,
     is_real,
     kind_shown,
+    number_shown,
     shown,
 )
 
@@ -334,18 +335,23 @@ def check_exit_height(parameter: str, height: float, ground: float | None = None
     top = LIMITS["altitude"].high
     if not is_real(height):  # a string failed on math.isfinite
         raise ParameterError(parameter, f"must be a finite number > 0 [m] above the ground, got {shown(height)}")
+    try:
+        number = float(height)
+    except OverflowError:  # an int beyond any float: beyond every height
+        number = math.inf
+    said = number_shown(height)  # as given: a Fraction's :g failed
     if ground is None:  # the ground is not known yet: the height's sign, the rest once the jump is built
-        if not (math.isfinite(height) and height > 0):
-            raise ParameterError(parameter, f"must be a finite number > 0 [m] above the ground, got {height:g}")
-        return float(height)
+        if not (math.isfinite(number) and number > 0):
+            raise ParameterError(parameter, f"must be a finite number > 0 [m] above the ground, got {said}")
+        return number
     highest = top - ground
-    if not (math.isfinite(height) and 0 < height <= highest):
+    if not (math.isfinite(number) and 0 < number <= highest):
         raise ParameterError(
             parameter,
             f"must be a finite number > 0 and <= {highest:g} [m] above the ground (at {ground:g} m; an exit is at "
-            f"most {top:g} m above sea level), got {height:g}",
+            f"most {top:g} m above sea level), got {said}",
         )
-    return float(height)
+    return number
 
 
 @dataclass(frozen=True)

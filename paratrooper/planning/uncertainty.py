@@ -86,7 +86,10 @@ class Normal:
         for name in ("low", "high"):
             value = getattr(self, name)
             # an infinite bound is no truncation, numpy's infinity too (np.float32's was "not a finite number")
-            infinite = is_real(value) and math.isinf(value)
+            try:
+                infinite = is_real(value) and math.isinf(value)
+            except OverflowError:  # 10**400 is beyond any float and no infinity: check_number refuses it
+                infinite = False
             object.__setattr__(self, name, float(value) if infinite else check_number(name, value, "-"))
         if not self.low <= self.mean <= self.high:
             raise ParameterError("normal", f"needs low <= mean <= high, got {self.low:g}, {self.mean:g}, {self.high:g}")
@@ -315,11 +318,14 @@ def from_table(table: dict[str, Any]) -> dict[str, Distribution]:
         if isinstance(spec, str):
             out[name] = parse_distribution(spec, where, unit_of(name))
             continue
-        if not isinstance(spec, dict) or spec.get("distribution") not in _CLASSES:
+        kind = spec.get("distribution") if isinstance(spec, dict) else None
+        # the same words as the string form takes: "NORMAL" was refused here and taken in "NORMAL:80:5"
+        if not isinstance(kind, str) or kind.strip().lower() not in _CLASSES:
+            typed = f", got distribution = {shown(kind)}" if isinstance(spec, dict) and "distribution" in spec else ""
             raise ParameterError(
-                where, f"must be 'DIST:A:B' or a table with distribution = {' | '.join(DISTRIBUTIONS)}"
+                where, f"must be 'DIST:A:B' or a table with distribution = {' | '.join(DISTRIBUTIONS)}{typed}"
             )
-        cls = _CLASSES[spec["distribution"]]
+        cls = _CLASSES[kind.strip().lower()]
         allowed = {f.name for f in fields(cls)}
         args = {k: v for k, v in spec.items() if k != "distribution"}
         unknown = set(args) - allowed

@@ -32,7 +32,7 @@ from paratrooper.errors import ParameterError, printable
 from paratrooper.io.files import read_text
 from paratrooper.scenario import schema
 from paratrooper.scenario.jump import REPORT_JUMP, Jump, Numerics, check_jump_keys
-from paratrooper.validation import file_text, is_real, is_sequence, is_whole, known_names, shown
+from paratrooper.validation import file_text, is_real, is_sequence, is_whole, known_names, number_shown, shown
 
 
 def apply_layer(data: dict[str, Any], layer: dict[str, Any]) -> dict[str, Any]:
@@ -528,7 +528,7 @@ def bound_blamed(
     error, not ``--altitude``'s, which the user never gave; ``--duration 30``
     under the report's 60-s pull is the duration's; ``load_jump(path,
     ground_elevation=3000)`` under the file's 1500-m pull is the keyword's.
-    `layer` holds the parameters given (None: not given). With the jump's
+    `layer` holds the parameters given (a None given too: the caller's own). With the jump's
     `values`, only a given parameter whose own bound the value breaks is
     blamed: a pull 5 m below the ground is not the given exit's fault. A
     value the `scenario` gives is named by its key and file. `spell` writes
@@ -536,7 +536,7 @@ def bound_blamed(
     the library's keyword as it is).
     """
     name = exc.parameter
-    given = {k: v for k, v in layer.items() if v is not None}
+    given = dict(layer)
     # the parameters whose values bound this one (the schema's): the ground, the exit, the run's end
     row = schema.PARAMETERS.get(name)
     related = () if row is None else row.bounded_by
@@ -548,8 +548,9 @@ def bound_blamed(
     shown_as = spell(name)
     if scenario is not None and name in read_scenario(scenario):
         shown_as = f"{name} in {scenario}"  # the file's exit under a typed ground was said to be --altitude
+    said = number_shown(given[typed[0]])  # as given: a Fraction's :g failed
     return ParameterError(
-        typed[0], f"{given[typed[0]]:g} leaves the {shown_as} out of range ({exc.message}): give {spell(name)} too"
+        typed[0], f"{said} leaves the {shown_as} out of range ({exc.message}): give {spell(name)} too"
     )
 
 
@@ -594,7 +595,7 @@ def blamed_on_file(exc: ParameterError, path: Path, typed: set[str]) -> Paramete
         # the file's ground under the default exit: the ground's error, as a given ground's is (bound_blamed)
         return ParameterError(
             f"{given[0]} in {path}",
-            f"{raw[given[0]]:g} leaves the {name} out of range ({exc.message}): give {name} too",
+            f"{number_shown(raw[given[0]])} leaves the {name} out of range ({exc.message}): give {name} too",
         )
     return exc
 
