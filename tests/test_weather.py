@@ -282,6 +282,9 @@ def test_unreadable_files_are_one_line_naming_them(tmp_path):
     truncated.write_bytes(NEW.read_bytes()[:3000])
     headless = tmp_path / "head.nc"
     headless.write_bytes(NEW.read_bytes()[:200])
+    # a byte short: its last variable needs no padding, so the byte is data (read before as the padding)
+    byte_short = tmp_path / "short.nc"
+    byte_short.write_bytes(NEW.read_bytes()[:-1])
     hdf5 = _variant(tmp_path, "whole4.nc", lambda ds: ds)
     cut4 = tmp_path / "cut4.nc"
     cut4.write_bytes(hdf5.read_bytes()[:3000])
@@ -293,6 +296,10 @@ def test_unreadable_files_are_one_line_naming_them(tmp_path):
             r"^weather: '.*cut.nc' is truncated: its NetCDF header places data up to byte 13712, the file has 3000$",
         ),
         (headless, r"^weather: '.*head.nc' is truncated or corrupted: its NetCDF header is incomplete$"),
+        (
+            byte_short,
+            r"^weather: '.*short.nc' is truncated: its NetCDF header places data up to byte 13712, the file has 13711$",
+        ),
         (cut4, r"^weather: cannot read '.*cut4.nc' as NetCDF, it may be truncated or corrupted: "),
         (text, r"^weather: '.*notes.txt' is not a NetCDF, GRIB or University of Wyoming TEXT:LIST sounding file$"),
         (tmp_path / "missing.nc", r"^weather: file '.*missing.nc' does not exist$"),

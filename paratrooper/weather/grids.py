@@ -63,6 +63,7 @@ References
 from __future__ import annotations
 
 import contextlib
+import math
 import os
 import re
 import tempfile
@@ -634,14 +635,18 @@ def _check_classic_length(path: Path) -> None:
             name()
             dims = [count() for _ in range(count())]
             attributes()
-            number(4)  # the type
+            kind = number(4)
             vsize = count() if wide else number(4)
             begin = number(offset_size)
-            if dims and lengths[dims[0]] == 0:  # a record variable
+            record_variable = bool(dims) and lengths[dims[0]] == 0
+            # its data's own bytes, without the padding to 4 that vsize holds: a file may end right after them,
+            # and the bytes of a size that needs none were let go when the padding was allowed for (1 to 3 of
+            # real data cut and read as data)
+            shape = [lengths[d] for d in (dims[1:] if record_variable else dims)]
+            data = math.prod(shape) * _NC_SIZES.get(kind, 1)
+            if record_variable:
                 record_sizes.append(vsize)
-                ends.append((begin, vsize, True))
-            else:
-                ends.append((begin, vsize, False))
+            ends.append((begin, data, record_variable))
     except (_Truncated, IndexError):
         raise WeatherError(
             "weather", f"{file_name(path)} is truncated or corrupted: its NetCDF header is incomplete"
@@ -651,13 +656,13 @@ def _check_classic_length(path: Path) -> None:
         ends = [e for e in ends if not e[2]]
     need = (
         max(
-            (begin + (max(records - 1, 0) * record if is_record else 0) + (vsize if records or not is_record else 0))
-            for begin, vsize, is_record in ends
+            (begin + (max(records - 1, 0) * record if is_record else 0) + (data if records or not is_record else 0))
+            for begin, data, is_record in ends
         )
         if ends
         else 0
     )
-    if size < need - 3:  # the last variable's padding to 4 bytes may be left out
+    if size < need:
         raise WeatherError(
             # the header is whole: it is the data it places that runs past the end
             "weather",
