@@ -813,3 +813,19 @@ def test_a_dispersions_target_at_without_an_exit_is_refused_before_its_weather_i
     weather = ["--weather", str(excerpt), "--time", "2020-02-22T12:00Z"]
     argv = ["dispersion", *weather, "--vary", "mass=normal:80:5", "--target-at", "46", "8", "--heading", "30"]
     assert refused(argv, capsys) == "paratrooper: error: --target-at: needs the exit on the map: give --exit LAT LON"
+
+
+@pytest.mark.parametrize(
+    ("argv", "said"),
+    [
+        (["simulate", "--kml", "x.kml"], "--kml: needs the exit on the map: give --exit LAT LON and --heading DEG"),
+        # measured before: "--heading: applies to a speed,direction wind table or --exit only: give --wind-table"
+        (["simulate", "--heading", "30", "--kml", "x.kml"], "--kml: needs the exit on the map: give --exit LAT LON"),
+        # measured before: "--exit: --geojson and --kml need the exit point: give --exit LAT LON and --heading"
+        ([*DISPERSION, "--heading", "30", "--geojson", "x.json"], "--geojson: needs the exit on the map: give --exit"),
+    ],
+)
+def test_a_map_output_without_the_exit_is_named_as_typed_and_asks_only_for_what_is_missing(argv, said, capsys):
+    line = refused(argv, capsys)
+    assert line.startswith(f"paratrooper: error: {said}")
+    assert line.endswith("(the aircraft's true track)") == ("--heading" not in argv)

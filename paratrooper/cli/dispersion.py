@@ -135,6 +135,9 @@ def _checked(args: argparse.Namespace):
         raise ParameterError("--target-at", f"needs the exit on the map: {exit_advice(args)}")
     scenario = read_scenario(args.scenario) if args.scenario is not None else {}
     # a --vary, the scenario's table, or what the scenario's uncertainty rule refuses below, naming the file
+    from paratrooper.cli.plan import check_map_exit
+
+    check_map_exit(args)
     polar = bool(varied_names(args) & set(POLAR_WIND))
     weather = getattr(args, "weather", None) is not None or "weather" in scenario
     if polar and args.exit is None and args.wind_table is None and not weather:

@@ -252,10 +252,11 @@ def run_simulate(args: argparse.Namespace) -> int:
         progress_bar,
         report_stream,
     )
-    from paratrooper.cli.plan import exit_frame
+    from paratrooper.cli.plan import check_map_exit, exit_frame
     from paratrooper.gekko.simulation import simulate
     from paratrooper.io.files import check_folder
 
+    check_map_exit(args)
     jump = jump_from_args(args)
     from paratrooper.cli.options import check_output_step
 

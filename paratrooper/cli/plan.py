@@ -29,6 +29,7 @@ from paratrooper.cli.options import (
     check_output_paths,
     check_seed,
     check_weather_given,
+    exit_advice,
     heading_advice,
     input_paths,
     json_with_weather,
@@ -203,14 +204,22 @@ def add_geo_options(parser: argparse.ArgumentParser) -> None:
     geo.add_argument("--kml", type=Path, metavar="FILE", help="the same for Google Earth (needs --exit)")
 
 
+def check_map_exit(args: argparse.Namespace) -> None:
+    """Refuse ``--geojson`` or ``--kml`` without ``--exit`` (simulate, dispersion), named by the output typed.
+
+    Before the jump is built: a ``--heading`` beside them was refused first, as needing a wind table.
+    """
+    wants = [option for option in ("--geojson", "--kml") if getattr(args, option[2:]) is not None]
+    if wants and args.exit is None:
+        raise ParameterError(wants[0], f"needs the exit on the map: {exit_advice(args)}")
+
+
 def exit_frame(args: argparse.Namespace) -> Any:
     """The track frame of ``--exit`` and ``--heading``, or None; refuses map outputs without them."""
     from paratrooper.io.geo import TrackFrame, check_heading, check_track_point
 
-    wants = args.geojson is not None or args.kml is not None
+    check_map_exit(args)
     if args.exit is None:
-        if wants:
-            raise ParameterError("--exit", "--geojson and --kml need the exit point: give --exit LAT LON and --heading")
         return None
     origin = check_track_point("--exit", args.exit[0], args.exit[1])
     heading = track_heading(args)
