@@ -430,8 +430,14 @@ def check_cell(parameter: str, text: str, column: str, line: int, where: str) ->
     return value
 
 
-def source_where(source: str | None) -> str:
-    """Where a table comes from, for its messages: ``" in 'FILE'"``, or ``""`` without a `source`."""
+def source_where(source: str | None, parameter: str | None = None) -> str:
+    """Where a table comes from, for its messages: ``" in 'FILE'"``, or ``""`` without a `source`.
+
+    With the table's `parameter`, a `source` that is not a text is refused naming it: a scenario's inline
+    ``source = 2020-01-01T00:00:00Z`` was written into the JSON after the solve, and failed there.
+    """
+    if parameter is not None and source is not None and not isinstance(source, str):
+        raise ParameterError(parameter, f"its source must be a text (where the table came from), got {shown(source)}")
     return f" in {source!r}" if source else ""
 
 

@@ -785,7 +785,7 @@ class TabulatedAtmosphere:
     _floats: ClassVar[dict[str, tuple[list[float], ...]]]
 
     def __post_init__(self) -> None:
-        where = source_where(self.source)
+        where = source_where(self.source, "atmosphere_table")
         sizes = []
         for name, _unit, key in TABLE_COLUMNS:
             numbers = check_column("atmosphere_table", name, getattr(self, key), where)

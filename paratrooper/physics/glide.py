@@ -36,7 +36,15 @@ from paratrooper.lazy import CachedState
 from paratrooper.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
 from paratrooper.physics.canopy import MAX_FILL_TIME, Canopy, fill_setting
 from paratrooper.physics.drag import DragArea
-from paratrooper.validation import MAX_PROGRAMME_ROWS, check_number, is_real, known_names, number_array, shown
+from paratrooper.validation import (
+    MAX_PROGRAMME_ROWS,
+    check_limited,
+    check_number,
+    is_real,
+    known_names,
+    number_array,
+    shown,
+)
 
 #: One knot [m/s] and one foot [m], for the cited numbers of the presets.
 KNOT = 1852.0 / 3600.0
@@ -65,8 +73,16 @@ MAX_REFERENCE_MASS = 1000.0
 
 
 def _said(value: float, up: bool) -> float:
-    """`value` to four significant digits, rounded up (a lower bound) or down (an upper one), so the bound said holds."""
+    """`value` to four significant digits, rounded up (a lower bound) or down (an upper one), so the bound said holds.
+
+    A bound of 0 or below, not finite, or too small for its step to be a float (a subnormal reference mass's
+    masses, which underflow), is said as it is.
+    """
+    if not (math.isfinite(value) and value > 0.0):
+        return value
     step = 10.0 ** (math.floor(math.log10(value)) - 3)
+    if step == 0.0:
+        return value
     return (math.ceil(value / step) if up else math.floor(value / step)) * step
 
 
@@ -298,7 +314,10 @@ class GlideCanopy(CachedState, Canopy):
         number("airspeed", "m/s", low=MIN_AIRSPEED, low_inclusive=True, high=MAX_AIRSPEED)
         number("glide_ratio", "-", low=MIN_GLIDE_RATIO, low_inclusive=True, high=MAX_GLIDE_RATIO)
         number("max_turn_rate", "degrees/s", low=0.0, high=720.0)
-        number("reference_density", "kg/m³", low=0.0, high=2.0)
+        # an air's density, by the air density's range: 5e-324 took a glide ratio of inf, named glide_ratio
+        object.__setattr__(
+            self, "reference_density", check_limited("reference_density", self.reference_density, key="air_density")
+        )
         number("roll_time", "s", low=0.0, low_inclusive=True, high=60.0)
         number("brakes", "-", low=0.0, low_inclusive=True, high=1.0)
         if (self.brake_airspeed is None) != (self.brake_glide_ratio is None):

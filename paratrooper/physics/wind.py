@@ -679,7 +679,7 @@ class WindTable(Wind):
     origin: str | None = field(default=None, compare=False, repr=False)
 
     def __post_init__(self) -> None:
-        where = source_where(self.source)
+        where = source_where(self.source, "wind_table")
         columns = {}
         for name in COMPONENT_COLUMNS:
             numbers = check_column("wind_table", name, getattr(self, name), where, too_many=": thin the sounding")

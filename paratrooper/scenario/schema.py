@@ -28,7 +28,7 @@ from paratrooper.errors import ParameterError
 from paratrooper.physics.atmosphere import ATMOSPHERES, TabulatedAtmosphere
 from paratrooper.physics.gravity import GRAVITY_MODELS
 from paratrooper.physics.wind import WIND_PROFILES
-from paratrooper.validation import LIMITS, check_limited, check_point, check_whole, is_real
+from paratrooper.validation import LIMITS, check_limited, check_point, check_whole, is_real, shown
 
 __all__ = [
     "ALTERNATIVES",
@@ -157,7 +157,7 @@ class Parameter:
         if self.kind == "choice":
             allowed = (*self.choices, *self.also)
             if value not in allowed:
-                raise ParameterError(self.name, f"must be one of {', '.join(allowed)}, got {value!r}")
+                raise ParameterError(self.name, f"must be one of {', '.join(allowed)}, got {shown(value)}")
             return value
         if self.count > 1:
             return check_point(self.name, value, self.unit)
@@ -433,10 +433,11 @@ def check(values: dict[str, Any]) -> None:
         values[p.name] = p.check(values[p.name], values)
 
 
-#: The scenario keys that hold a CSV file's name (read beside the scenario) or a ``[KEY]`` table of these arrays.
+#: The scenario keys that hold a CSV file's name (read beside the scenario) or a ``[KEY]`` table of these arrays
+#: (the table's fields: an atmosphere table's arrays are plural, where its CSV's columns are not).
 FILE_TABLES: dict[str, str] = {
     "wind_table": "altitude, wind_x, wind_z",
-    "atmosphere_table": "altitude, temperature, pressure, density",
+    "atmosphere_table": "altitudes, temperatures, pressures, densities",
 }
 
 

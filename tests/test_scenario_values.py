@@ -1,0 +1,78 @@
+"""A scenario's values at the ends of their kinds: each refused in one line naming its key and file, or flown."""
+
+from __future__ import annotations
+
+import pytest
+
+from paratrooper.cli.main import main
+
+PRESET = (
+    'altitude = 1500.0\ndeploy_altitude = 1000.0\ndeploy_time = false\nduration = inf\n[glide_canopy]\npreset = "mc6"\n'
+)
+
+
+def refusal(tmp_path, capsys, text, *options):
+    path = tmp_path / "s.toml"
+    path.write_text(text, encoding="utf-8")
+    out = tmp_path / "out.json"
+    status = main(["simulate", "--scenario", str(path), "--fidelity", "fast", "--json", str(out), *options])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert status == 2
+    assert not out.exists()
+    assert len(err) == 1
+    return err[0], path
+
+
+def test_a_subnormal_reference_mass_is_refused_not_an_internal_error(tmp_path, capsys):
+    # measured before: "internal error: ValueError: math domain error", in saying the masses it flies
+    line, _ = refusal(tmp_path, capsys, PRESET + "reference_mass = 5e-324\n")
+    assert "internal error" not in line
+    assert line.startswith("paratrooper: error: ")
+
+
+@pytest.mark.parametrize("density", ["5e-324", "1e-300"])
+def test_a_reference_density_no_air_has_is_refused_naming_it(tmp_path, capsys, density):
+    # measured before: "glide_ratio: must be a finite number > 0 [m²], got inf", and "--canopy-diameter: the
+    # descent at 5.79e-150 m/s would take ..."
+    line, path = refusal(tmp_path, capsys, PRESET + f"reference_density = {density}\n")
+    assert line == (
+        f"paratrooper: error: glide_canopy.reference_density in {path}: must be a finite number >= 0.001 and <= 2 "
+        f"[kg/m³], got {density}"
+    )
+
+
+@pytest.mark.parametrize(
+    ("source", "said"), [("2020-01-01T00:00:00Z", "2020-01-01T00:00:00+00:00"), ("nan", "nan"), ("5", "5")]
+)
+@pytest.mark.parametrize(
+    ("table", "columns"),
+    [
+        ("wind_table", "altitude = [0.0, 6000.0]\nwind_x = [1.0, 2.0]\nwind_z = [0.0, 0.0]\n"),
+        (
+            "atmosphere_table",
+            "altitudes = [0.0, 6000.0]\ntemperatures = [288.15, 249.15]\npressures = [101325.0, 47181.0]\n"
+            "densities = [1.225, 0.6597]\n",
+        ),
+    ],
+)
+def test_an_inline_tables_source_is_a_text(tmp_path, capsys, table, columns, source, said):
+    # measured before: "internal error: TypeError: cannot write datetime as JSON", after the solve; 5 written as 5
+    text = f'drag_law = "vector"\n[{table}]\n{columns}source = {source}\n'
+    line, path = refusal(tmp_path, capsys, text)
+    assert line == (
+        f"paratrooper: error: {table} in {path}: its source must be a text (where the table came from), got {said}"
+    )
+
+
+def test_a_wrong_kind_of_atmosphere_table_names_the_inline_tables_own_keys(tmp_path, capsys):
+    # measured before: "... a [atmosphere_table] table of altitude, temperature, ..." whose keys were then refused
+    line, _ = refusal(tmp_path, capsys, "atmosphere_table = 7\n")
+    assert "[atmosphere_table] table of altitudes, temperatures, pressures, densities arrays" in line
+
+
+@pytest.mark.parametrize("key", ["atmosphere", "drag_law", "wind_profile"])
+def test_a_date_for_a_choice_is_echoed_as_the_file_writes_it(tmp_path, capsys, key):
+    # measured before: "got datetime.datetime(2020, 1, 1, 0, 0, tzinfo=datetime.timezone.utc)"
+    line, path = refusal(tmp_path, capsys, f"{key} = 2020-01-01T00:00:00Z\n")
+    assert line.startswith(f"paratrooper: error: {key} in {path}: must be one of ")
+    assert line.endswith("got 2020-01-01T00:00:00+00:00")
