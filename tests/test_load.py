@@ -1093,3 +1093,18 @@ def test_a_loads_interruption_counts_its_samples_as_its_progress_does(monkeypatc
             uncertainty={"wind_scale": Normal(1.0, 0.1)}, samples=4, seed=1,
         )  # fmt: skip
     assert (info.value.finished, info.value.total) == (4 + 3, 2 * 4)
+
+
+def test_a_pass_flown_above_the_jumps_exit_takes_its_ground_speed_in_the_wind_there():
+    # measured before: the heading into the wind at the highest group's 5000 m, the ground speed in the wind at the
+    # jump's 4000 m below it (28.0 m/s for 26.0 under a sounding: 7.7 % too fast, a throw 13 m off)
+    from paratrooper.physics.wind import WindTable
+
+    still = {"atmosphere": "constant", "air_density": 1.0}
+    table = WindTable((0.0, 4000.0, 6000.0), (-3.0, -10.0, -20.0), (0.0, 0.0, 0.0))
+    jump = day_jump(aircraft_speed=40.0, wind_table=table, numerics=Numerics(fidelity="fast"), **still)
+    high = dataclasses.replace(BELLY, name="high", jumpers=1, exit_altitude=5000.0)
+    plan = plan_load(jump, Load((high, dataclasses.replace(BELLY, jumpers=1))), TARGET, 0.0, airspeed=45.0)
+    assert plan.heading_rule == "into the upper wind"
+    # into a wind along the track: a head wind of its whole speed, at 5000 m halfway between the rows, 15 m/s
+    assert plan.ground_speed == pytest.approx(45.0 - 15.0, abs=1e-9)

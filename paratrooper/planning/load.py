@@ -981,7 +981,9 @@ def plan_load(
     # the day's wind, given against `heading`, in the jump run's frame
     base = dataclasses.replace(jump, wind=jump.wind.turned(1.0, -turn)) if turn else jump
     if airspeed is not None:
-        base = dataclasses.replace(base, aircraft_speed=ground_speed(base, airspeed))
+        # in the wind where the pass is flown, level at the highest group's exit, as its heading is chosen: the
+        # wind at the jump's exit below it made a ground speed 7.7 % too fast (a 13-m throw off at 5000 m)
+        base = dataclasses.replace(base, aircraft_speed=ground_speed(base, airspeed, ground + max(tops)))
     speed = float(base.exit.speed)
     if not (math.isfinite(speed) and speed > 0):
         raise ParameterError("aircraft_speed", f"the ground speed on the jump run must be > 0 [m/s], got {speed:g}")

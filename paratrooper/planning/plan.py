@@ -151,8 +151,11 @@ def wind_vector(jump: Any, altitude: Any) -> tuple[np.ndarray, np.ndarray]:
     return wind_at(jump, altitude)
 
 
-def ground_speed(jump: Any, airspeed: float) -> float:
+def ground_speed(jump: Any, airspeed: float, altitude: float | None = None) -> float:
     """The aircraft's ground speed along its track [m/s] for a true airspeed [m/s] in the jump's wind at exit.
+
+    `altitude` [m] is the pass's, where the aircraft flies it above the jump's exit (a load's highest
+    group); default the jump's exit altitude.
 
     Notes
     -----
@@ -173,7 +176,7 @@ def ground_speed(jump: Any, airspeed: float) -> float:
 
     check_jump(jump)
     tas = check_limited("airspeed", airspeed, key="aircraft_airspeed")
-    wx, wz = (float(v) for v in wind_vector(jump, jump.exit.altitude))
+    wx, wz = (float(v) for v in wind_vector(jump, jump.exit.altitude if altitude is None else altitude))
     if abs(wz) >= tas:
         raise ParameterError(
             "airspeed",
