@@ -187,7 +187,7 @@ def test_simulate_puts_the_jump_on_the_map(cli, tmp_path):
 def test_map_outputs_need_an_exit_point(cli, tmp_path):
     proc = cli(["simulate", "--geojson", "s.geojson"])
     assert proc.returncode == 2
-    assert proc.stderr.startswith("paratrooper: error: --exit:")
+    assert proc.stderr.startswith("paratrooper: error: --geojson: needs the exit on the map: give --exit LAT LON")
     assert list(tmp_path.iterdir()) == []
 
 
