@@ -1108,3 +1108,14 @@ def test_a_pass_flown_above_the_jumps_exit_takes_its_ground_speed_in_the_wind_th
     assert plan.heading_rule == "into the upper wind"
     # into a wind along the track: a head wind of its whole speed, at 5000 m halfway between the rows, 15 m/s
     assert plan.ground_speed == pytest.approx(45.0 - 15.0, abs=1e-9)
+
+
+def test_every_groups_exit_and_opening_is_held_to_the_pole_rule():
+    # measured before: only the green light was, and a load's later exits reached 89.0024° and its openings 89.0049°
+    still = {"atmosphere": "constant", "air_density": 1.0}
+    jump = day(wind_x=-8.0, wind_z=0.0, numerics=Numerics(fidelity="fast"), **still)
+    load = Load((BELLY, FREEFLY, TANDEM))
+    plan = plan_load(jump, load, GeoPoint(88.985, 7.0), 0.0)  # its farthest point is short of 89°
+    assert max(abs(p.lat) for g in plan.groups for p in (g.exit, g.opening)) <= 89.0
+    with pytest.raises(ParameterError, match=r"^target: the (exit|opening) of group '\w+', at latitude 89\.0"):
+        plan_load(jump, load, GeoPoint(88.99, 7.0), 0.0)  # its green light short of 89°, a later exit beyond

@@ -1017,6 +1017,7 @@ def plan_load(
             out.append(dataclasses.replace(g, canopy_descent=descent))
         return out
 
+    _check_poles(plans)
     plans = described(plans, warnings)
     warnings += _heights(plans, tops)
     second = None
@@ -1025,6 +1026,7 @@ def plan_load(
             plans2, warnings2, start2 = _place(load, flights, sorted(later), target, track, speed, zone_reach)
         except SeparationError as exc:
             raise SeparationError(exc.group, exc.reason + " (on the second pass too)", FIXES[exc.fix]) from None
+        _check_poles(plans2)
         plans2 = described(plans2, warnings2)
         warnings2 += _heights(plans2, tops)
     if drop_zone is not None and sampling.uncertainty:
@@ -1055,6 +1057,24 @@ def plan_load(
     if later:
         second = LoadPlan(start=start2, groups=tuple(plans2), warnings=tuple(warnings2), **common)
     return LoadPlan(start=start, groups=tuple(plans), warnings=tuple(warnings), second_pass=second, **common)
+
+
+def _check_poles(plans: list[GroupPlan]) -> None:
+    """Refuse a group's exit or opening nearer the pole than the pole rule's latitude (:data:`MAX_TRACK_LATITUDE`).
+
+    The rule of a stick's every exit (:func:`~paratrooper.planning.plan.plan_drop`), for each group: only the
+    green light was held to it, and a load's later exits and openings reached 89.0069°.
+    """
+    from paratrooper.io.geo import MAX_TRACK_LATITUDE
+
+    for g in plans:
+        for what, point in (("exit", g.exit), ("opening", g.opening)):
+            if abs(point.lat) > MAX_TRACK_LATITUDE:
+                raise ParameterError(
+                    "target",
+                    f"the {what} of group {g.group.name!r}, at latitude {point.lat:.6f}, is nearer the pole than "
+                    f"{MAX_TRACK_LATITUDE:g}°, where a true track has no meaning: give a target farther from the pole",
+                )
 
 
 def _heights(plans: list[GroupPlan], tops: list[float]) -> list[str]:
