@@ -115,8 +115,8 @@ def test_a_whole_number_written_as_a_float_is_still_its_number(seen, expected):
 
 WIND_TABLE = "must be a CSV file name (beside the scenario) or a [wind_table] table of altitude, wind_x, wind_z arrays"
 ATMOSPHERE_TABLE = (
-    "must be a CSV file name (beside the scenario) or a [atmosphere_table] table of altitude, temperature, pressure, "
-    "density arrays"
+    "must be a CSV file name (beside the scenario) or a [atmosphere_table] table of altitudes, temperatures, "
+    "pressures, densities arrays"
 )
 
 

@@ -76,3 +76,31 @@ def test_a_date_for_a_choice_is_echoed_as_the_file_writes_it(tmp_path, capsys, k
     line, path = refusal(tmp_path, capsys, f"{key} = 2020-01-01T00:00:00Z\n")
     assert line.startswith(f"paratrooper: error: {key} in {path}: must be one of ")
     assert line.endswith("got 2020-01-01T00:00:00+00:00")
+
+
+@pytest.mark.parametrize(
+    ("key", "words"),
+    [
+        ("wind_scale = 7", "acts on the wind, and the jump has none"),
+        ("wind_reference_height = 7", "applies to a power- or log-law wind profile"),
+        ("air_density = 1.5", "applies to drag given as areas"),
+    ],
+)
+def test_load_jump_refuses_a_key_that_changes_nothing_as_the_command_line_does(tmp_path, key, words):
+    # measured before: load_jump returned the jump, where simulate --scenario refused the file
+    from paratrooper import ParameterError
+    from paratrooper.scenario.file import load_jump
+
+    path = tmp_path / "s.toml"
+    path.write_text(key + "\n", encoding="utf-8")
+    name = key.split(" ")[0]
+    with pytest.raises(ParameterError, match=rf"^{name} in .*s\.toml: {words}.*: it changes nothing in this jump$"):
+        load_jump(path)
+
+
+def test_load_jump_takes_a_wind_parameter_its_uncertainty_makes_act(tmp_path):
+    from paratrooper.scenario.file import load_jump
+
+    path = tmp_path / "s.toml"
+    path.write_text('drag_law = "vector"\nwind_scale = 1.5\n[uncertainty]\nwind_x = "normal:2:1"\n', encoding="utf-8")
+    assert load_jump(path).flat["wind_scale"] == 1.5

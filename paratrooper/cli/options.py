@@ -1161,17 +1161,14 @@ def check_inert(
         Named by the option, by the key and the file, or by where the distribution was given.
     """
     from paratrooper.scenario.jump import changes_nothing, inert_beside, varies_nothing
-    from paratrooper.scenario.schema import PARAMETERS
 
     varied = varied or {}
     inert = inert_beside(jump.flat, {*varied, *(drawn or ())})
     file_keys: set[str] = set()
-    if scenario is not None and inert:
-        from paratrooper.scenario.file import read_scenario
+    if scenario is not None:
+        from paratrooper.scenario.file import inert_in_file, read_scenario
 
-        # a key at its default is no choice: the package's own scenarios (fit --scenario-out) write them all
-        given = read_scenario(scenario)
-        file_keys = {k for k in inert if k in given and given[k] != PARAMETERS[k].default and k not in replaced}
+        file_keys = inert_in_file(read_scenario(scenario), inert, replaced)
     for name, reason in inert.items():
         if typed.get(name) is not None:
             raise ParameterError(option_name(name), changes_nothing(reason))

@@ -566,6 +566,16 @@ def _breaks_bound(row: Any, values: Mapping[str, Any], other: str) -> bool:
     return bool(value > bound) if other == row.below else bool(value <= bound)
 
 
+def inert_in_file(given: Mapping[str, Any], inert: Collection[str], replaced: Collection[str] = ()) -> set[str]:
+    """The keys of `inert` (parameters that change nothing in the jump) that a scenario's tables `given` choose.
+
+    A key at its default is no choice: the package's own scenarios (``fit --scenario-out``) write them all. Keys
+    `replaced` (by a typed weather file) are no part of the jump to be checked against. The rule of the command
+    line (``check_inert``) and of :func:`load_jump`.
+    """
+    return {k for k in inert if k in given and given[k] != schema.PARAMETERS[k].default and k not in replaced}
+
+
 def blamed_on_file(exc: ParameterError, path: Path, typed: set[str]) -> ParameterError:
     """`exc` named by the scenario's key and file (``altitude in FILE``), where the value came from that file.
 
@@ -629,6 +639,7 @@ def load_jump(path: str | Path, *, at: tuple[float, float] | None = None, **over
     heading = overrides.pop("heading", None)
     given = {*overrides, *overrides.get("numerics", {}), *(["heading"] if heading is not None else [])}
     try:  # a pipe's text is read once per call, whatever the call refuses (forget_pipes)
+        raw = read_scenario(path)
         weather = scenario_weather(path)
         point = None if weather is None else _weather_point(path, weather, at, overrides)
         if weather is None and at is not None:
@@ -656,7 +667,27 @@ def load_jump(path: str | Path, *, at: tuple[float, float] | None = None, **over
     if weather is not None:
         assert point is not None  # _weather_point refused a scenario's [weather] without one
         jump = _under_weather(path, jump, weather, point)
+    _check_inert(path, raw, jump, overrides)
     return dataclasses.replace(jump, origin=file_origin(path))
+
+
+def _check_inert(path: str | Path, raw: Mapping[str, Any], jump: Jump, overrides: Mapping[str, Any]) -> None:
+    """Refuse a key of the file, or an override, that changes nothing in `jump`, as the command line does.
+
+    A whole layout read into a jump takes every key (:meth:`Jump.from_dict`): ``wind_scale = 7`` of a jump
+    without wind was kept without a word, where ``simulate --scenario`` refused it. A wind that the file's
+    ``[uncertainty]`` draws for each sample makes its parameters act (a dispersion's scenario).
+    """
+    from paratrooper.scenario.jump import changes_nothing, inert_beside
+
+    table = raw.get("uncertainty")
+    drawn = {str(k).strip().replace("-", "_") for k in table} if isinstance(table, dict) else set()
+    inert = inert_beside(jump.flat, drawn)
+    for name in sorted(inert):
+        if overrides.get(name) is not None and overrides[name] != schema.PARAMETERS[name].default:
+            raise ParameterError(name, changes_nothing(inert[name]))
+    for name in sorted(inert_in_file(raw, inert, replaced=overrides)):
+        raise ParameterError(f"{name} in {path}", changes_nothing(inert[name]))
 
 
 def _weather_point(path: str | Path, weather: dict[str, Any], at: Any, overrides: dict[str, Any]) -> Any:
