@@ -104,3 +104,15 @@ def test_load_jump_takes_a_wind_parameter_its_uncertainty_makes_act(tmp_path):
     path = tmp_path / "s.toml"
     path.write_text('drag_law = "vector"\nwind_scale = 1.5\n[uncertainty]\nwind_x = "normal:2:1"\n', encoding="utf-8")
     assert load_jump(path).flat["wind_scale"] == 1.5
+
+
+@pytest.mark.parametrize("override", [("--wind-x", "3"), ("--wind-table", "{other}")])
+def test_a_missing_table_file_a_typed_wind_replaces_is_refused_as_the_file_is_wrong(tmp_path, capsys, override):
+    # measured before: taken under --wind-x, and refused by the next run without it
+    other = tmp_path / "other.csv"
+    other.write_text("altitude,wind_x,wind_z\n0,1,0\n6000,2,0\n", encoding="utf-8")
+    option = [override[0], override[1].format(other=other)]
+    line, path = refusal(tmp_path, capsys, 'drag_law = "vector"\nwind_table = "nonexist.csv"\n', *option)
+    from paratrooper.io.files import shown
+
+    assert line == f"paratrooper: error: wind_table in {path}: file {shown(tmp_path / 'nonexist.csv')} does not exist"

@@ -508,6 +508,16 @@ def check_overridden(path: Path, layer: dict[str, Any]) -> None:
                 parameters[name].check(table[name])
             except ParameterError as exc:
                 raise exc.renamed(f"{prefix}{name} in {path}") from None
+    # a table's file that a typed wind or air replaces is not read, but is named: it must be there (a missing one
+    # was taken under --wind-x, and refused by the next run without it)
+    replaced = {*layer, *schema.cleared_by(layer)}
+    for key in sorted(set(schema.FILE_TABLES) & replaced):
+        name = raw.get(key)
+        if isinstance(name, str) and name and not (Path(path).parent / name).exists():
+            from paratrooper.io.files import shown as path_shown
+
+            # as the file is named when it is read: beside the scenario
+            raise ParameterError(f"{key} in {path}", f"file {path_shown(Path(path).parent / name)} does not exist")
 
 
 #: A parameter that another sets where it is given (an atmosphere table is the atmosphere ``table``): an
