@@ -512,12 +512,12 @@ def check_overridden(path: Path, layer: dict[str, Any]) -> None:
     # was taken under --wind-x, and refused by the next run without it)
     replaced = {*layer, *schema.cleared_by(layer)}
     for key in sorted(set(schema.FILE_TABLES) & replaced):
-        name = raw.get(key)
-        if isinstance(name, str) and name and not (Path(path).parent / name).exists():
+        file = raw.get(key)
+        if isinstance(file, str) and file and not (Path(path).parent / file).exists():
             from paratrooper.io.files import shown as path_shown
 
             # as the file is named when it is read: beside the scenario
-            raise ParameterError(f"{key} in {path}", f"file {path_shown(Path(path).parent / name)} does not exist")
+            raise ParameterError(f"{key} in {path}", f"file {path_shown(Path(path).parent / file)} does not exist")
 
 
 #: A parameter that another sets where it is given (an atmosphere table is the atmosphere ``table``): an
