@@ -116,3 +116,26 @@ def test_a_missing_table_file_a_typed_wind_replaces_is_refused_as_the_file_is_wr
     from paratrooper.io.files import shown
 
     assert line == f"paratrooper: error: wind_table in {path}: file {shown(tmp_path / 'nonexist.csv')} does not exist"
+
+
+@pytest.mark.parametrize(
+    "wind", ["wind_z = 2.0\n", "[wind_table]\naltitude = [0.0, 6000.0]\nwind_x = [1.0, 2.0]\nwind_z = [0.0, 0.0]\n"]
+)
+def test_a_scenarios_wind_under_the_default_law_is_named_by_the_wind_given(tmp_path, capsys, wind):
+    # measured before: "--drag-law: wind needs the 'vector' law ...", an option nobody typed
+    from paratrooper import ParameterError
+    from paratrooper.scenario.file import load_jump
+
+    line, path = refusal(tmp_path, capsys, "heading = 10.0\n" + wind)
+    key = "wind_z" if wind.startswith("wind_z") else "wind_table"
+    assert line.startswith(f"paratrooper: error: {key} in {path}: wind needs the 'vector' law")
+    assert line.endswith(': give --drag-law vector, or drag_law = "vector" in the scenario')
+    with pytest.raises(ParameterError, match=rf'^{key} in .*: give drag_law = "vector" in the scenario$'):
+        load_jump(path)
+
+
+def test_a_typed_wind_under_the_default_law_is_named_by_the_option(capsys):
+    assert main(["simulate", "--wind-x", "7"]) == 2
+    line = capsys.readouterr().err.strip()
+    assert line.startswith("paratrooper: error: --wind-x: wind needs the 'vector' law")
+    assert line.endswith(": give --drag-law vector")

@@ -1086,6 +1086,11 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
         # a parameter the jump lacks (no deploy trigger at all) is not out of a typed one's range
         # nor is a scenario's value wrong by itself (deploy_time = true was "--duration: 5 leaves the --deploy-time
         # out of range")
+        from paratrooper.scenario.file import wind_law_blamed
+
+        law = wind_law_blamed(exc, layer, args.scenario, spell=lambda name: "--" + name.replace("_", "-"))
+        if law is not exc:  # the wind given names the law nobody gave
+            raise law from None
         own = args.scenario is not None and _wrong_alone(args.scenario, exc.parameter)
         blamed = exc if merged.get(exc.parameter, 0) is None or own else typed_blamed(exc, layer, merged, args.scenario)
         setter = SET_BY.get(blamed.parameter)

@@ -586,6 +586,44 @@ def inert_in_file(given: Mapping[str, Any], inert: Collection[str], replaced: Co
     return {k for k in inert if k in given and given[k] != schema.PARAMETERS[k].default and k not in replaced}
 
 
+#: The keys that give a jump its wind, under which the drag law must be the vector one (``WIND_NEEDS_VECTOR``).
+WIND_KEYS = ("wind_x", "wind_z", "wind_table")
+
+
+def wind_law_blamed(
+    exc: ParameterError,
+    given: Mapping[str, Any],
+    path: str | Path | None = None,
+    spell: Callable[[str], str] = str,
+) -> ParameterError:
+    """A refusal of the report's drag law under a wind, named by the wind given where nobody gave the law.
+
+    ``wind_z = 2`` in a scenario under the default law was "--drag-law: wind needs the 'vector' law", an
+    option nobody typed. `given` holds the parameters the caller gave (an override, an option typed; None:
+    not given); `path` the scenario, whose keys (its ``[weather]`` too) are named by key and file.
+    """
+    from paratrooper.scenario.jump import WIND_NEEDS_VECTOR
+
+    if exc.parameter != "drag_law" or exc.message != WIND_NEEDS_VECTOR or given.get("drag_law") is not None:
+        return exc
+    raw = read_scenario(path) if path is not None else {}
+    if "drag_law" in raw:
+        return exc
+    typed = spell is not str  # the command line's options, or the library's keywords
+    law = f"give {spell('drag_law')} vector" if typed else 'give drag_law="vector"'
+    for key in WIND_KEYS:
+        if given.get(key) is not None:
+            return ParameterError(spell(key), f"{WIND_NEEDS_VECTOR}: {law}")
+    in_file = 'drag_law = "vector" in the scenario'
+    for key in (*WIND_KEYS, "weather"):
+        if key in raw and raw[key] is not False:
+            where = f"[weather] of {path}" if key == "weather" else f"{key} in {path}"
+            return ParameterError(
+                where, f"{WIND_NEEDS_VECTOR}: {law + ', or ' + in_file if typed else 'give ' + in_file}"
+            )
+    return exc
+
+
 def blamed_on_file(exc: ParameterError, path: Path, typed: set[str]) -> ParameterError:
     """`exc` named by the scenario's key and file (``altitude in FILE``), where the value came from that file.
 
@@ -665,8 +703,10 @@ def load_jump(path: str | Path, *, at: tuple[float, float] | None = None, **over
             merged = apply_layer(data, overrides)
             try:
                 jump = Jump.from_dict(merged)
-            except ParameterError as exc:  # a bound an override set: the override's, as an option's is
+            except ParameterError as exc:  # a bound an override set, a law a wind given needs: the giver's
                 blamed = bound_blamed(exc, overrides, merged, path)
+                if blamed is exc:
+                    blamed = wind_law_blamed(exc, overrides, path)
                 if blamed is not exc:
                     raise blamed from None
                 raise
