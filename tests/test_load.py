@@ -1119,3 +1119,17 @@ def test_every_groups_exit_and_opening_is_held_to_the_pole_rule():
     assert max(abs(p.lat) for g in plan.groups for p in (g.exit, g.opening)) <= 89.0
     with pytest.raises(ParameterError, match=r"^target: the (exit|opening) of group '\w+', at latitude 89\.0"):
         plan_load(jump, load, GeoPoint(88.99, 7.0), 0.0)  # its green light short of 89°, a later exit beyond
+
+
+def test_a_wingsuit_beside_other_groups_is_not_held_to_the_drop_zone_it_flies_back_to():
+    # measured before: "group 'ws' cannot be separated on this pass: its nominal landing is 6301 m from the target",
+    # whatever the heading or the ground speed: no wingsuit could be planned with other groups and a drop zone
+    still = {"atmosphere": "constant", "air_density": 1.1, "numerics": Numerics(fidelity="fast")}
+    belly = dataclasses.replace(BELLY, jumpers=4)
+    wings = dataclasses.replace(WINGS, jumpers=1)
+    plan = plan_load(day(**still), Load((belly, wings)), TARGET, 30.0, jump_run=30.0, max_landing_distance=1500.0)
+    (said,) = [w for w in plan.warnings if w.startswith("'wings': its modelled flight lands ")]
+    off = float(said.split(" lands ")[1].split(" m ")[0])
+    landing = {g.group.name: g.landing for g in plan.groups}["wings"]
+    assert off == pytest.approx(Geodesic.WGS84.Inverse(45.0, 7.0, landing.lat, landing.lon)["s12"], abs=0.5)
+    assert off > 1500.0

@@ -1192,7 +1192,14 @@ def _place(
             warnings.append(f"{groups[i].name!r} opens {gap:.0f} m from the group before it, under {sep:g} m")
         if zone_reach is not None:
             off = float(inverse(target, landing.lat, landing.lon)[0])
-            if off > zone_reach:
+            if off > zone_reach and i in wings and len(centred) < len(order):
+                # a wingsuit flies its own pattern back to the drop zone, as the pass's mean takes it: its modelled
+                # straight flight landed 4 to 7 km off, and no wingsuit could be planned with other groups
+                warnings.append(
+                    f"{groups[i].name!r}: its modelled flight lands {off:.0f} m from the target, beyond the drop "
+                    "zone: a wingsuit flies its own pattern back to it, which the plan does not model"
+                )
+            elif off > zone_reach:
                 raise SeparationError(
                     groups[i].name,
                     f"its nominal landing is {off:.0f} m from the target (more than {zone_reach:.0f} m)",
