@@ -139,3 +139,52 @@ def test_a_typed_wind_under_the_default_law_is_named_by_the_option(capsys):
     line = capsys.readouterr().err.strip()
     assert line.startswith("paratrooper: error: --wind-x: wind needs the 'vector' law")
     assert line.endswith(": give --drag-law vector")
+
+
+def _write_later(fifo, text):
+    import threading
+
+    def write() -> None:
+        with open(fifo, "w", encoding="utf-8") as f:
+            f.write(text)
+
+    writer = threading.Thread(target=write)
+    writer.start()
+    return writer
+
+
+COMPONENTS = "altitude,wind_x,wind_z\n0,3,1\n6000,8,2\n"
+
+
+def test_a_fifo_wind_table_beside_a_scenarios_heading_is_read_once(tmp_path, capsys):
+    # measured before: "wind_table in FILE: 'fifo.csv' is a FIFO nothing was written to in 10 s": its layout and its
+    # frame were looked at first, each opening the FIFO, and the read found the writer gone
+    import os
+
+    from paratrooper.scenario.file import load_jump
+
+    os.mkfifo(tmp_path / "fifo.csv")
+    path = tmp_path / "s.toml"
+    path.write_text('drag_law = "vector"\nheading = 30.0\nwind_table = "fifo.csv"\n', encoding="utf-8")
+    writer = _write_later(tmp_path / "fifo.csv", COMPONENTS)
+    status = main(["simulate", "--scenario", str(path), "--fidelity", "fast", "--quiet"])
+    writer.join()
+    assert status == 0, capsys.readouterr().err
+    writer = _write_later(tmp_path / "fifo.csv", COMPONENTS)
+    assert load_jump(path).wind.wind_x == (3.0, 8.0)
+    writer.join()
+
+
+def test_a_fifo_read_twice_outside_a_run_gives_each_writers_text(tmp_path):
+    import os
+
+    from paratrooper.physics.wind import read_wind_table
+
+    fifo = tmp_path / "fifo.csv"
+    os.mkfifo(fifo)
+    seen = []
+    for text in (COMPONENTS, COMPONENTS.replace("0,3,1", "0,4,1")):
+        writer = _write_later(fifo, text)
+        seen.append(read_wind_table(fifo).wind_x[0])
+        writer.join()
+    assert seen == [3.0, 4.0]

@@ -467,10 +467,12 @@ def _run(argv: list[str] | None) -> int:
                 parser.implied_command = "simulate"  # type: ignore[attr-defined]  # for the parser's refusals
             args = parser.parse_args(argv)
             from paratrooper.cli.options import check_typed_inputs
+            from paratrooper.io.files import streams_read_once
 
-            check_typed_inputs(args)
-            interrupts.check()  # a stop that an import swallowed
-            status = _dispatch(parser, args)
+            with streams_read_once():  # a FIFO named by the run is read once, however many readers look at it
+                check_typed_inputs(args)
+                interrupts.check()  # a stop that an import swallowed
+                status = _dispatch(parser, args)
             if entry and status == 0:
                 # the run has ended, its outputs written: a stop from here on is held, and the entry point
                 # (paratrooper.__main__.run) lets it go unheeded (sent the moment the last "wrote" line came

@@ -69,8 +69,17 @@ def read_text(path: str | Path, parameter: str, encoding: str = "utf-8", limit: 
     check_file_name(path, parameter)
     path = Path(path)
     try:
-        if stat.S_ISFIFO(os.stat(path).st_mode):
-            data = _fifo_read(path, limit + 1, parameter)
+        status = os.stat(path)
+        if stat.S_ISFIFO(status.st_mode):
+            # read once a run (forget_streams): a scenario's wind table on a FIFO is looked at for its layout and
+            # its frame before it is read, and the second open found its writer gone ("nothing was written")
+            key = (status.st_dev, status.st_ino)
+            if _STREAMS is None:  # outside a run (streams_read_once): each read is the next writer's
+                data = _fifo_read(path, limit + 1, parameter)
+            else:
+                if key not in _STREAMS:
+                    _STREAMS[key] = _fifo_read(path, limit + 1, parameter)
+                data = _STREAMS[key]
         else:
             with open(path, "rb") as f:
                 data = f.read(limit + 1)
@@ -83,6 +92,35 @@ def read_text(path: str | Path, parameter: str, encoding: str = "utf-8", limit: 
     if len(data) > limit:
         raise ParameterError(parameter, f"{shown(path)} is larger than {limit // 2**20} MiB")
     return decoded(data, path, parameter, encoding)
+
+
+#: The bytes of the FIFOs and pipes read in this run, by their device and inode (:func:`read_text`); None
+#: outside a run (:func:`streams_read_once`).
+_STREAMS: dict[tuple[int, int], bytes] | None = None
+
+
+@contextlib.contextmanager
+def streams_read_once() -> Iterator[None]:
+    """Within the block, a FIFO or pipe read again gives the bytes of its first read (the block's run reads it once).
+
+    A command line's run, or one library call (:func:`~paratrooper.scenario.file.load_jump`); nested, the
+    outermost block's. Outside any, each read is its next writer's: a FIFO polled gives each writer's text.
+    """
+    global _STREAMS
+    outer = _STREAMS
+    if outer is None:
+        _STREAMS = {}
+    try:
+        yield
+    finally:
+        if outer is None:
+            _STREAMS = None
+
+
+def forget_streams() -> None:
+    """Forget the FIFOs and pipes read in this run: the next read of one is its next writer's."""
+    if _STREAMS is not None:
+        _STREAMS.clear()
 
 
 def is_stream(path: str | Path) -> bool:

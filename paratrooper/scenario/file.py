@@ -119,6 +119,9 @@ def forget_pipes() -> None:
     """
     for key in [k for k in _PARSED if len(k) == 2]:
         del _PARSED[key]
+    from paratrooper.io.files import forget_streams
+
+    forget_streams()  # the tables they named, read from FIFOs, with them
 
 
 def _parsed(path: Path, option: str) -> dict[str, Any]:
@@ -676,9 +679,17 @@ def load_jump(path: str | Path, *, at: tuple[float, float] | None = None, **over
         without `at`, a time or a heading; :class:`~paratrooper.errors.WeatherError`
         for a weather file that cannot give the profile.
     """
-    from paratrooper.io.files import check_file_name, file_origin
+    from paratrooper.io.files import check_file_name, streams_read_once
 
     check_file_name(path, "scenario")  # as given: '' was its folder '.', a NUL the system's bare ValueError
+    with streams_read_once():  # the tables it names, read from FIFOs once, however many readers look at them
+        return _load_jump(path, at, dict(overrides))
+
+
+def _load_jump(path: str | Path, at: tuple[float, float] | None, overrides: dict[str, Any]) -> Jump:
+    """:func:`load_jump` of a checked name, its FIFOs read once."""
+    from paratrooper.io.files import file_origin
+
     overrides = dict(overrides)
     if "numerics" in overrides:  # a Numerics, as a Jump takes, failed as "not iterable" before anything was read
         overrides["numerics"] = numerics_table(overrides["numerics"])
