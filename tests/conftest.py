@@ -51,6 +51,10 @@ def hangup_delivered():
     return _hangup_default
 
 
+#: The session's folder of the tests' own temp folders (:func:`gekko_tmp`).
+_GEKKO_BASE: Path | None = None
+
+
 @pytest.fixture(autouse=True)
 def gekko_tmp(tmp_path_factory, monkeypatch):
     """Give every test its own temp folder and fail it if a GEKKO run folder is left there.
@@ -59,7 +63,12 @@ def gekko_tmp(tmp_path_factory, monkeypatch):
     :func:`tempfile.gettempdir`, so pointing ``tempfile.tempdir`` at a fresh
     folder catches every folder the package (or the test) leaves behind.
     """
-    folder = tmp_path_factory.mktemp("gekko")
+    # a folder of its own under one made once a session: tmp_path_factory.mktemp scans its numbered folders and
+    # takes a lock for each, two thirds of the fixture's cost, over the suite's five thousand tests
+    global _GEKKO_BASE
+    if _GEKKO_BASE is None:
+        _GEKKO_BASE = tmp_path_factory.mktemp("gekko")
+    folder = Path(tempfile.mkdtemp(dir=_GEKKO_BASE))
     monkeypatch.setattr(tempfile, "tempdir", str(folder))
     yield folder
     left = [p.name for p in folder.iterdir() if "gk_model" in p.name]

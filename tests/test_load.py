@@ -1114,11 +1114,11 @@ def test_every_groups_exit_and_opening_is_held_to_the_pole_rule():
     # measured before: only the green light was, and a load's later exits reached 89.0024° and its openings 89.0049°
     still = {"atmosphere": "constant", "air_density": 1.0}
     jump = day(wind_x=-8.0, wind_z=0.0, numerics=Numerics(fidelity="fast"), **still)
-    load = Load((BELLY, FREEFLY, TANDEM))
-    plan = plan_load(jump, load, GeoPoint(88.985, 7.0), 0.0)  # its farthest point is short of 89°
+    load = Load((BELLY, dataclasses.replace(BELLY, name="second")))  # one flight for both: names alone differ
+    plan = plan_load(jump, load, GeoPoint(88.988, 7.0), 0.0)  # its farthest point is short of 89°
     assert max(abs(p.lat) for g in plan.groups for p in (g.exit, g.opening)) <= 89.0
-    with pytest.raises(ParameterError, match=r"^target: the (exit|opening) of group '\w+', at latitude 89\.0"):
-        plan_load(jump, load, GeoPoint(88.99, 7.0), 0.0)  # its green light short of 89°, a later exit beyond
+    with pytest.raises(ParameterError, match=r"^target: the exit of group 'second', at latitude 89\.0"):
+        plan_load(jump, load, GeoPoint(88.989, 7.0), 0.0)  # its green light short of 89°, the later exit beyond
 
 
 def test_a_wingsuit_beside_other_groups_is_not_held_to_the_drop_zone_it_flies_back_to():
