@@ -71,7 +71,7 @@ def test_openings_are_apart_by_ground_speed_times_delay_plus_throws():
         for b in plan.groups[i + 1 :]:
             assert geod.Inverse(a.opening.lat, a.opening.lon, b.opening.lat, b.opening.lon)["s12"] >= 300.0 - 1e-3
     # no separation warning; without a drop zone, the one that says nothing bounds the pass
-    assert [w[:40] for w in plan.warnings] == ["no drop zone or largest landing distance"]
+    assert [w[:40] for w in plan.warnings] == ["no drop zone given: nothing checks that "]
 
 
 @pytest.mark.parametrize(("wind", "first"), [(-10.0, "belly"), (10.0, "freefly")])
@@ -1133,3 +1133,23 @@ def test_a_wingsuit_beside_other_groups_is_not_held_to_the_drop_zone_it_flies_ba
     landing = {g.group.name: g.landing for g in plan.groups}["wings"]
     assert off == pytest.approx(Geodesic.WGS84.Inverse(45.0, 7.0, landing.lat, landing.lon)["s12"], abs=0.5)
     assert off > 1500.0
+
+
+def test_a_loads_separation_circles_are_a_kind_of_their_own_on_the_map():
+    # measured before: kind "ellipse", the kind of a footprint's 1-3 sigma ellipses
+    from paratrooper.io.geo import style
+
+    still = {"atmosphere": "constant", "air_density": 1.0}
+    plan = plan_load(day(numerics=Numerics(fidelity="fast"), **still), Load((BELLY,)), TARGET, 30.0)
+    kinds = [f.kind for f in plan.features()]
+    assert "ellipse" not in kinds
+    assert kinds.count("separation") == 1
+    assert style("separation").title == "half the separation about each opening"
+
+
+def test_a_reach_under_a_metre_is_said_with_its_digits():
+    # measured before: "its nominal landing is 339 m from the target (more than 0 m)"
+    still = {"atmosphere": "constant", "air_density": 1.0}
+    load = Load((BELLY, dataclasses.replace(TANDEM, jumpers=1)))
+    with pytest.raises(ParameterError, match=r"\(more than 0\.001 m\)"):
+        plan_load(day(numerics=Numerics(fidelity="fast"), **still), load, TARGET, 30.0, max_landing_distance=0.001)

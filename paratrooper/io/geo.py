@@ -772,6 +772,7 @@ STYLE: dict[str, Style] = {
     "exit": Style("#1f5fbf", 2, "exits"),
     "landing": Style("#ff8c00", 2, "landings"),
     "ellipse": Style("#ff8c00", 1, "footprint ellipses"),
+    "separation": Style("#1f5fbf", 1, "half the separation about each opening"),
     "wind": Style("#1010a0", 3, "mean wind"),
     "ground_track": Style("#1f5fbf", 3, "ground track"),
     "deploy": Style("#8000a0", 2, "deploy"),

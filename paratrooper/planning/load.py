@@ -770,7 +770,8 @@ class LoadPlan:
             ring = TrackFrame(g.opening, self.heading)
             angles = np.linspace(0.0, 2.0 * math.pi, 73)
             lat, lon = ring.to_geodetic(self.separation / 2 * np.cos(angles), self.separation / 2 * np.sin(angles))
-            out.append(feature("ellipse", "Polygon", lat, lon, f"{name}: half the separation about its opening"))
+            # a kind of its own: "ellipse" is a footprint's (planning.md), which this circle is not
+            out.append(feature("separation", "Polygon", lat, lon, f"{name}: half the separation about its opening"))
             out.append(feature("landing", "Point", [g.landing.lat], [g.landing.lon], f"{name}: nominal landing"))
             if g.flight is not None:
                 out.append(feature("ground_track", "LineString", g.flight[0], g.flight[1], f"{name}: wingsuit flight"))
@@ -1051,7 +1052,7 @@ def plan_load(
         # nothing bounds the pass: say how far it spreads, so that a load too long for one pass is seen
         farthest = max(float(inverse(target, g.landing.lat, g.landing.lon)[0]) for g in plans)
         warnings.append(
-            f"no drop zone or largest landing distance given: nothing checks that the load fits one pass "
+            f"no drop zone given: nothing checks that the load fits one pass "
             f"(the farthest nominal landing is {farthest:.0f} m from the target); give a drop zone"
         )
     if later:
@@ -1202,7 +1203,10 @@ def _place(
             elif off > zone_reach:
                 raise SeparationError(
                     groups[i].name,
-                    f"its nominal landing is {off:.0f} m from the target (more than {zone_reach:.0f} m)",
+                    # a reach under a metre with its digits: --dz-radius 0.001 read "more than 0 m"
+                    f"its nominal landing is {off:.0f} m from the target (more than {zone_reach:.3g} m)"
+                    if zone_reach < 1.0
+                    else f"its nominal landing is {off:.0f} m from the target (more than {zone_reach:.0f} m)",
                     "landing",
                 )
         plans.append(

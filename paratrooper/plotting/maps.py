@@ -87,7 +87,7 @@ def plan_map(features: Sequence[MapFeature], title: str = "paratrooper") -> Any:
             if f.kind == "wind":
                 folium.Polygon(arrow_head(positions), color=colour, weight=1, fill=True, fill_opacity=1.0).add_to(group)
         else:
-            opacity = 0.05 if f.kind == "ellipse" else 0.15
+            opacity = 0.05 if f.kind in ("ellipse", "separation") else 0.15
             folium.Polygon(positions, color=colour, weight=weight, fill=True, fill_opacity=opacity, tooltip=tip).add_to(
                 group
             )
