@@ -188,3 +188,13 @@ def test_a_fifo_read_twice_outside_a_run_gives_each_writers_text(tmp_path):
         seen.append(read_wind_table(fifo).wind_x[0])
         writer.join()
     assert seen == [3.0, 4.0]
+
+
+def test_a_reference_mass_that_rules_out_the_default_mass_is_the_files(tmp_path, capsys):
+    # measured before: "--mass: must be from 3.778e-07 to 0.3777 kg for the glide canopy 'MC-6', got 80 kg", an
+    # option nobody typed; the 80 kg is the default
+    line, path = refusal(tmp_path, capsys, PRESET + "reference_mass = 0.001\n")
+    assert line.startswith(
+        f"paratrooper: error: glide_canopy.reference_mass in {path}: 0.001 leaves the mass out of range (must be "
+        "from 3.778e-07 to 0.3777 kg for the glide canopy 'MC-6', got 80 kg"
+    )

@@ -638,6 +638,19 @@ def blamed_on_file(exc: ParameterError, path: Path, typed: set[str]) -> Paramete
     if name.removeprefix("numerics.") in typed or name.startswith("-") or f" in {path}" in name:
         return exc  # typed, an option's, or named by the file already (check_overridden's)
     raw = read_scenario(path)
+    canopy = raw.get("glide_canopy")
+    if (
+        name == "mass"
+        and "mass" not in raw
+        and isinstance(canopy, dict)
+        and is_real(canopy.get("reference_mass"))
+        and "for the glide canopy" in exc.message
+    ):
+        # the default mass out of the masses the file's own reference mass flies: the file's choice, not --mass's
+        return ParameterError(
+            f"glide_canopy.reference_mass in {path}",
+            f"{number_shown(canopy['reference_mass'])} leaves the mass out of range ({exc.message}): give mass too",
+        )
     if name in SET_BY and name not in raw and SET_BY[name] in raw:
         name = SET_BY[name]
         exc = exc.renamed(name)
