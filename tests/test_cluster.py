@@ -133,7 +133,8 @@ def test_a_refused_scheduler_is_one_line_at_once_and_no_file(tmp_path, monkeypat
     # Dask retries a refused connection: "OSError: Timed out trying to connect ... after 10 s"
     from paratrooper.cli import cluster
 
-    monkeypatch.setattr(cluster, "CONNECT_TIMEOUT", 3.0)
+    # a timeout far beyond any machine's slowness: "at once" is well before it, as Dask's retries would reach it
+    monkeypatch.setattr(cluster, "CONNECT_TIMEOUT", 30.0)
     monkeypatch.chdir(tmp_path)
     start = time.monotonic()
     status = main([*DISPERSION, "--samples", "3", "--csv", "s.csv", "--dask-scheduler", "tcp://127.0.0.1:1"])
@@ -143,7 +144,7 @@ def test_a_refused_scheduler_is_one_line_at_once_and_no_file(tmp_path, monkeypat
     assert err == [
         "paratrooper: error: --dask-scheduler: no Dask scheduler answered at 'tcp://127.0.0.1:1': connection refused"
     ]
-    assert took < 2.0
+    assert took < 15.0  # measured 0.3 s on an idle machine, 2.1 s on a busy one
     assert list(tmp_path.iterdir()) == []
 
 
