@@ -806,3 +806,10 @@ def test_times_in_another_unit_than_seconds_are_refused_by_their_spacing(tmp_pat
         assert not (tmp_path / "t.json").exists()
     else:
         assert read_track(log).t.size == n  # five and a hundred fixes a second are read as they are
+
+
+def test_the_peak_vertical_speeds_height_is_labelled_as_an_altitude(capsys):
+    # measured before: "peak vertical speed 30.4 m/s at t = 66.2 s, 841 m", a number without its name
+    status, out, err = run(capsys, "track", BASE)
+    (line,) = [line for line in out.splitlines() if "peak vertical speed" in line]
+    assert " s, altitude 841 m" in line

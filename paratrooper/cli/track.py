@@ -103,7 +103,7 @@ def phase_table(phases) -> list[str]:
         lines.append(f"          note: {note}")  # under the ground it is about
     lines += [
         f"free fall {phases.freefall_time:.1f} s, peak vertical speed {peak.vertical_speed:.1f} m/s "
-        f"at t = {peak.t:.1f} s, {peak.altitude:.0f} m"
+        f"at t = {peak.t:.1f} s, altitude {peak.altitude:.0f} m"
         + (
             f" (the fastest fix seen; the recording gap from {peak.earliest:.1f} to {peak.latest:.1f} s "
             "may hide a faster one)"
