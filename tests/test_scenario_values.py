@@ -198,3 +198,44 @@ def test_a_reference_mass_that_rules_out_the_default_mass_is_the_files(tmp_path,
         f"paratrooper: error: glide_canopy.reference_mass in {path}: 0.001 leaves the mass out of range (must be "
         "from 3.778e-07 to 0.3777 kg for the glide canopy 'MC-6', got 80 kg"
     )
+
+
+@pytest.mark.parametrize(
+    ("text", "options", "named"),
+    [
+        ("wind_x = 0.0\nwind_z = 3.0\n", (), "wind_z in {path}"),  # measured before: "wind_x in FILE", the calm one
+        ("wind_z = 3.0\n", ("--wind-x", "0"), "wind_z in {path}"),  # measured before: "--wind-x"
+        ("", ("--wind-x", "0", "--wind-z", "3"), "--wind-z"),
+    ],
+)
+def test_a_wind_under_the_default_law_is_named_by_the_component_that_blows(tmp_path, capsys, text, options, named):
+    line, path = refusal(tmp_path, capsys, text, *options)
+    assert line.startswith(f"paratrooper: error: {named.format(path=path)}: wind needs the 'vector' law")
+
+
+def test_a_scenarios_weather_under_the_default_law_is_named_as_the_weather(tmp_path, capsys):
+    # measured before: "--drag-law: wind needs the 'vector' law", an option nobody typed
+    from pathlib import Path
+
+    from paratrooper import ParameterError
+    from paratrooper.scenario.file import load_jump
+
+    era5 = Path(__file__).parent / "data" / "era5-bella-lui-excerpt.nc"
+    text = (
+        "heading = 30.0\naltitude = 3000.0\ndeploy_altitude = 1000.0\nground_elevation = 500.0\nduration = inf\n"
+        f"canopy_diameter = 7.0\ncanopy_cd = 0.8\n[weather]\nfile = '{era5}'\ntime = '2020-02-22T12:00Z'\n"
+    )
+    line, path = refusal(tmp_path, capsys, text, "--at", "46.5", "8.75")
+    assert line.startswith(f"paratrooper: error: [weather] of {path}: wind needs the 'vector' law")
+    with pytest.raises(ParameterError, match=r"^\[weather\] of .*: wind needs the 'vector' law"):
+        load_jump(path, at=(46.5, 8.75))
+    typed = ["--weather", str(era5), "--time", "2020-02-22T12:00Z", "--at", "46.5", "8.75", "--heading", "30"]
+    status = main(["simulate", "--altitude", "3000", "--ground-elevation", "500", *typed])
+    assert status == 2
+    assert capsys.readouterr().err.startswith("paratrooper: error: --weather: wind needs the 'vector' law")
+
+
+def test_a_table_file_that_is_a_folder_is_refused_under_a_typed_wind(tmp_path, capsys):
+    (tmp_path / "sub").mkdir()
+    line, path = refusal(tmp_path, capsys, 'drag_law = "vector"\nwind_table = "sub"\n', "--wind-x", "3")
+    assert line.endswith(": file " + repr(str(tmp_path / "sub")) + " is a folder, expected a file")

@@ -467,3 +467,21 @@ def test_a_level_of_infinite_geopotential_is_refused_without_numpys_warning(tmp_
         with pytest.raises(WeatherError) as caught:
             read_profile(path, lat=46.6, lon=8.6, time="2020-02-22T12:00Z")
     assert str(caught.value).startswith(f"weather: '{path}': 'z' is -inf m²/s² at 800 hPa at 2020-02-22T12:00:00Z")
+
+
+def test_a_classic_file_written_as_a_stream_is_refused_not_read_as_four_billion_records(tmp_path):
+    # measured before: the netCDF library took the stream's record count, 0xFFFFFFFF, as 4294967295 records and
+    # allocated them: 2.5 GB and growing, deaf to SIGTERM, until killed
+    from scipy.io import netcdf_file
+
+    path = tmp_path / "stream.nc"
+    with netcdf_file(path, "w", version=1) as f:
+        f.createDimension("time", None)
+        f.createDimension("level", 2)
+        values = f.createVariable("t", "f4", ("time", "level"))
+        values[:] = np.ones((3, 2), dtype="f4")
+    data = bytearray(path.read_bytes())
+    data[4:8] = b"\xff\xff\xff\xff"  # the format's "written as a stream": NC_STREAMING
+    path.write_bytes(bytes(data))
+    with pytest.raises(WeatherError, match=r"is a NetCDF file written as a stream, its record count not known"):
+        describe(path)

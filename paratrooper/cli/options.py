@@ -623,8 +623,13 @@ def weather_errors(args: argparse.Namespace) -> Iterator[None]:
     try:
         yield
     except ParameterError as exc:
-        from paratrooper.scenario.file import weather_key
+        from paratrooper.scenario.file import weather_key, wind_law_blamed
 
+        scenario = getattr(args, "scenario", None)
+        given = {**typed_parameters(args), "weather": getattr(args, "weather", None)}  # as typed: None, not typed
+        law = wind_law_blamed(exc, given, scenario, spell=lambda name: "--" + name.replace("_", "-"))
+        if law is not exc:  # the weather's wind under the default law: the weather's, not --drag-law's
+            raise law from None
         point = typed_name(args, next((o for o in _point_options(args) if getattr(args, o, None) is not None), "at"))
         names = dict(WEATHER_OPTIONS)
         scenario = getattr(args, "scenario", None)

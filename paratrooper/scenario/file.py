@@ -516,11 +516,13 @@ def check_overridden(path: Path, layer: dict[str, Any]) -> None:
     replaced = {*layer, *schema.cleared_by(layer)}
     for key in sorted(set(schema.FILE_TABLES) & replaced):
         file = raw.get(key)
-        if isinstance(file, str) and file and not (Path(path).parent / file).exists():
+        beside = Path(path).parent / file if isinstance(file, str) and file else None
+        if beside is not None and (beside.is_dir() or not beside.exists()):
             from paratrooper.io.files import shown as path_shown
 
             # as the file is named when it is read: beside the scenario
-            raise ParameterError(f"{key} in {path}", f"file {path_shown(Path(path).parent / file)} does not exist")
+            said = "is a folder, expected a file" if beside.is_dir() else "does not exist"
+            raise ParameterError(f"{key} in {path}", f"file {path_shown(beside)} {said}")
 
 
 #: A parameter that another sets where it is given (an atmosphere table is the atmosphere ``table``): an
@@ -614,12 +616,16 @@ def wind_law_blamed(
         return exc
     typed = spell is not str  # the command line's options, or the library's keywords
     law = f"give {spell('drag_law')} vector" if typed else 'give drag_law="vector"'
-    for key in WIND_KEYS:
-        if given.get(key) is not None:
+
+    def blows(value: Any) -> bool:  # a component of 0 gives no wind: the other one does
+        return value is not None and value is not False and not (is_real(value) and value == 0)
+
+    for key in (*WIND_KEYS, "weather"):
+        if blows(given.get(key)):
             return ParameterError(spell(key), f"{WIND_NEEDS_VECTOR}: {law}")
     in_file = 'drag_law = "vector" in the scenario'
     for key in (*WIND_KEYS, "weather"):
-        if key in raw and raw[key] is not False:
+        if blows(raw.get(key)) and not (given.get(key) is not None and not blows(given[key])):  # a 0 given: none
             where = f"[weather] of {path}" if key == "weather" else f"{key} in {path}"
             return ParameterError(
                 where, f"{WIND_NEEDS_VECTOR}: {law + ', or ' + in_file if typed else 'give ' + in_file}"
@@ -740,7 +746,10 @@ def _load_jump(path: str | Path, at: tuple[float, float] | None, overrides: dict
         forget_pipes()
     if weather is not None:
         assert point is not None  # _weather_point refused a scenario's [weather] without one
-        jump = _under_weather(path, jump, weather, point)
+        try:
+            jump = _under_weather(path, jump, weather, point)
+        except ParameterError as exc:  # the weather's wind under the default law: the [weather]'s, not drag_law's
+            raise wind_law_blamed(exc, overrides, path) from None
     _check_inert(path, raw, jump, overrides)
     return dataclasses.replace(jump, origin=file_origin(path))
 

@@ -652,8 +652,14 @@ def _check_classic_length(path: Path) -> None:
             "weather", f"{file_name(path)} is truncated or corrupted: its NetCDF header is incomplete"
         ) from None
     record = sum(record_sizes)
-    if records == (1 << (64 if wide else 32)) - 1:  # written as a stream: the record count is not known
-        ends = [e for e in ends if not e[2]]
+    if records == (1 << (64 if wide else 32)) - 1 and record_sizes:
+        # written as a stream, its record count left unknown: the netCDF library took the count as 4294967295 records
+        # and allocated them (2.5 GB and growing, deaf to SIGTERM, until killed)
+        raise WeatherError(
+            "weather",
+            f"{file_name(path)} is a NetCDF file written as a stream, its record count not known: write it again "
+            "with its count (nccopy FILE COPY)",
+        )
     need = (
         max(
             (begin + (max(records - 1, 0) * record if is_record else 0) + (data if records or not is_record else 0))
