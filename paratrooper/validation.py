@@ -42,6 +42,8 @@ def shown(value: Any, limit: int = 40) -> str:
     import datetime as dt
 
     text = value.isoformat() if isinstance(value, (dt.date, dt.time)) else repr(value)
+    if isinstance(value, (dt.datetime, dt.time)) and value.utcoffset() == dt.timedelta(0):
+        text = text.replace("+00:00", "Z")  # UTC as TOML writes it (1979-05-27T07:32:00Z)
     text = " ".join(text.split())  # an array's repr spans lines: the message is one
     return text if len(text) <= limit else text[: limit - 3] + "..."
 

@@ -163,3 +163,13 @@ def test_a_truncation_beyond_any_float_is_refused_naming_its_bound(bounds):
 
     with pytest.raises(ParameterError, match=r"^(low|high): must be a finite number"):
         Normal(80.0, 5.0, *bounds)
+
+
+def test_a_ground_speed_at_an_altitude_of_any_real_kind_and_a_kav_of_a_huge_heading():
+    # measured before: TypeError "altitude must be a number or an array of numbers", and an OverflowError
+    from paratrooper.planning.plan import ground_speed, kav
+
+    jump = REPORT_JUMP.with_(drag_law="vector", wind_x=-5.0)
+    assert ground_speed(jump, 45.0, Fraction(3000)) == ground_speed(jump, 45.0, 3000.0)
+    with pytest.raises(ParameterError, match=r"^heading: must be"):
+        kav(jump, 10**400)

@@ -42,7 +42,7 @@ def test_a_reference_density_no_air_has_is_refused_naming_it(tmp_path, capsys, d
 
 
 @pytest.mark.parametrize(
-    ("source", "said"), [("2020-01-01T00:00:00Z", "2020-01-01T00:00:00+00:00"), ("nan", "nan"), ("5", "5")]
+    ("source", "said"), [("2020-01-01T00:00:00Z", "2020-01-01T00:00:00Z"), ("nan", "nan"), ("5", "5")]
 )
 @pytest.mark.parametrize(
     ("table", "columns"),
@@ -75,7 +75,7 @@ def test_a_date_for_a_choice_is_echoed_as_the_file_writes_it(tmp_path, capsys, k
     # measured before: "got datetime.datetime(2020, 1, 1, 0, 0, tzinfo=datetime.timezone.utc)"
     line, path = refusal(tmp_path, capsys, f"{key} = 2020-01-01T00:00:00Z\n")
     assert line.startswith(f"paratrooper: error: {key} in {path}: must be one of ")
-    assert line.endswith("got 2020-01-01T00:00:00+00:00")
+    assert line.endswith("got 2020-01-01T00:00:00Z")
 
 
 @pytest.mark.parametrize(

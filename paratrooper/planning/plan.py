@@ -104,6 +104,7 @@ from paratrooper.records import ReadOnly
 from paratrooper.validation import (
     LIMITS,
     check_limited,
+    check_number,
     check_runner,
     check_sequence,
     check_whole,
@@ -176,7 +177,8 @@ def ground_speed(jump: Any, airspeed: float, altitude: float | None = None) -> f
 
     check_jump(jump)
     tas = check_limited("airspeed", airspeed, key="aircraft_airspeed")
-    wx, wz = (float(v) for v in wind_vector(jump, jump.exit.altitude if altitude is None else altitude))
+    level = jump.exit.altitude if altitude is None else check_number("altitude", altitude, "m")
+    wx, wz = (float(v) for v in wind_vector(jump, level))
     if abs(wz) >= tas:
         raise ParameterError(
             "airspeed",
@@ -231,6 +233,9 @@ def kav(jump: Any, heading: float) -> dict[str, Any]:
     ``A`` is the exit height above the ground in hundreds of feet and ``V``
     the altitude-averaged wind in knots; the drift points downwind.
     """
+    from paratrooper.validation import check_heading
+
+    heading = check_heading("heading", heading)  # 10**400 was an OverflowError in the bearing
     wx, wz = mean_wind(jump)
     speed = math.hypot(wx, wz)
     a = (jump.exit.altitude - jump.ground_elevation) / (100.0 * FOOT)
