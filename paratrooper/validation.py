@@ -222,6 +222,15 @@ def check_number(
     return number + 0.0  # a zero typed as -0 is shown and written as 0
 
 
+def set_number(value_object: Any, name: str, unit: str, **limits: Any) -> None:
+    """Set the field `name` of a frozen `value_object` to its value checked by :func:`check_number`, a float.
+
+    For a frozen dataclass's ``__post_init__``: checked and dropped, a Fraction or a numpy half float was kept
+    as given.
+    """
+    object.__setattr__(value_object, name, check_number(name, getattr(value_object, name), unit, **limits))
+
+
 @dataclass(frozen=True)
 class Limit:
     """The range allowed for one number, ``[low, high]`` (``(low, high]`` unless `low_inclusive`).

@@ -32,6 +32,7 @@ from paratrooper.cli.options import (
     check_output_paths,
     check_weather_options,
     exit_advice,
+    flag,
     heading_advice,
     input_paths,
     jump_from_args,
@@ -389,7 +390,7 @@ def _build_jump(args: argparse.Namespace) -> tuple[Any, str]:
         check_weather_options(args)
     for name in SCENARIO_GIVES:
         if getattr(args, name) is not None:
-            option = "--" + name.replace("_", "-")
+            option = flag(name)
             if name == "open_at":  # a whole jump opens where its flight takes it: it is placed by its exit
                 raise ParameterError(option, "places an opening; a whole jump (--scenario) is placed by --exit LAT LON")
             raise ParameterError(option, "comes from the jump with --scenario: change it in the scenario file")

@@ -398,9 +398,14 @@ class Spelled(argparse.Action):
         setattr(namespace, f"{self.dest}_typed", option_string)
 
 
+def flag(name: str) -> str:
+    """A parameter's option spelling: ``deploy_altitude`` is ``--deploy-altitude``."""
+    return "--" + name.replace("_", "-")
+
+
 def typed_name(args: argparse.Namespace, dest: str) -> str:
     """The option of `dest` as the user typed it (:class:`Spelled`), or its own name."""
-    return getattr(args, f"{dest}_typed", None) or "--" + dest.replace("_", "-")
+    return getattr(args, f"{dest}_typed", None) or flag(dest)
 
 
 def number_option(text: str) -> float:
@@ -627,12 +632,11 @@ def weather_errors(args: argparse.Namespace) -> Iterator[None]:
 
         scenario = getattr(args, "scenario", None)
         given = {**typed_parameters(args), "weather": getattr(args, "weather", None)}  # as typed: None, not typed
-        law = wind_law_blamed(exc, given, scenario, spell=lambda name: "--" + name.replace("_", "-"))
+        law = wind_law_blamed(exc, given, scenario, spell=flag)
         if law is not exc:  # the weather's wind under the default law: the weather's, not --drag-law's
             raise law from None
         point = typed_name(args, next((o for o in _point_options(args) if getattr(args, o, None) is not None), "at"))
         names = dict(WEATHER_OPTIONS)
-        scenario = getattr(args, "scenario", None)
         for key in WEATHER_OPTIONS:  # what the scenario's [weather] gave, not an option typed
             swept = key == "time" and getattr(args, "times", None)
             if scenario is not None and getattr(args, key, None) is None and not swept:
@@ -713,12 +717,12 @@ def check_weather_options(args: argparse.Namespace) -> None:
 
     for option in WEATHER_GIVES:
         if getattr(args, option, None) is not None:
-            flag = "--" + option.replace("_", "-")
+            spelled = flag(option)
             if getattr(args, "weather", None) is None:  # the scenario's own [weather] was called --weather
                 raise ParameterError(
-                    flag, f"{weather_source(args)} gives the wind and the atmosphere: leave {flag} out"
+                    spelled, f"{weather_source(args)} gives the wind and the atmosphere: leave {spelled} out"
                 )
-            raise ParameterError("--weather", f"gives the wind and the atmosphere: leave {flag} out")
+            raise ParameterError("--weather", f"gives the wind and the atmosphere: leave {spelled} out")
 
 
 def weather_from_args(args: argparse.Namespace, times: list[str] | None = None) -> Any:
@@ -1093,14 +1097,14 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
         # out of range")
         from paratrooper.scenario.file import wind_law_blamed
 
-        law = wind_law_blamed(exc, layer, args.scenario, spell=lambda name: "--" + name.replace("_", "-"))
+        law = wind_law_blamed(exc, layer, args.scenario, spell=flag)
         if law is not exc:  # the wind given names the law nobody gave
             raise law from None
         own = args.scenario is not None and _wrong_alone(args.scenario, exc.parameter)
         blamed = exc if merged.get(exc.parameter, 0) is None or own else typed_blamed(exc, layer, merged, args.scenario)
         setter = SET_BY.get(blamed.parameter)
         if setter is not None and layer.get(setter) is not None:
-            blamed = blamed.renamed("--" + setter.replace("_", "-"))
+            blamed = blamed.renamed(flag(setter))
         key = blamed.parameter.removeprefix("glide_canopy.")
         if key != blamed.parameter and key in changes:
             # a canopy option typed over the scenario's canopy is the option's ("glide_canopy.max_turn_rate in
@@ -1794,7 +1798,7 @@ def typed_blamed(
     from paratrooper.scenario.file import bound_blamed
 
     typed = {k: v for k, v in layer.items() if v is not None}  # an option's None: not typed
-    return bound_blamed(exc, typed, values, scenario, spell=lambda name: "--" + name.replace("_", "-"))
+    return bound_blamed(exc, typed, values, scenario, spell=flag)
 
 
 #: The options that name an input file (and the weather subcommand's FILE), by their attribute.

@@ -30,6 +30,7 @@ from paratrooper.cli.options import (
     check_seed,
     check_weather_given,
     exit_advice,
+    flag,
     heading_advice,
     input_paths,
     json_with_weather,
@@ -838,7 +839,7 @@ def _check_canopy_options(args: argparse.Namespace, load: Any) -> None:
     for name in LOAD_CANOPY_OPTIONS:
         if getattr(args, name, None) is not None:  # the plan was the same, to the metre, without a word
             raise ParameterError(
-                "--" + name.replace("_", "-"),
+                flag(name),
                 "is the load's canopy, and every group flies its own: it changes nothing in this jump",
             )
 

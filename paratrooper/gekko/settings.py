@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from typing import Any, Literal
 
 from paratrooper.errors import ParameterError
-from paratrooper.validation import check_number, check_switch, is_sequence, is_whole, plain, shown
+from paratrooper.validation import check_number, check_switch, is_sequence, is_whole, plain, set_number, shown
 
 #: GEKKO's number of the IPOPT solver (``SOLVER``).
 IPOPT = 3
@@ -270,15 +270,13 @@ class Elements:
 
     def __post_init__(self) -> None:
         # a longest element of 0 or a growth under 1 laid the grid out for ever (refined_times never ended)
-        object.__setattr__(self, "longest", check_number("longest", self.longest, "s", low=0.0, high=1e4))
+        set_number(self, "longest", "s", low=0.0, high=1e4)
         for name in ("piece", "freefall_piece"):
             value = getattr(self, name)
             if value != math.inf:  # one piece
-                object.__setattr__(self, name, check_number(name, value, "s", low=0.0, high=1e6))
+                set_number(self, name, "s", low=0.0, high=1e6)
         for name in ("growth", "open_growth"):
-            object.__setattr__(
-                self, name, check_number(name, getattr(self, name), "-", low=1.0, low_inclusive=True, high=100.0)
-            )
+            set_number(self, name, "-", low=1.0, low_inclusive=True, high=100.0)
 
 
 #: The settings' switches, and their numbers that must be > 0 or >= 0 (each checked when the settings are made).
@@ -580,35 +578,21 @@ class Settings:
         object.__setattr__(self, "nodes", check_nodes(self.nodes))
         check_tolerance(self.tolerance)
         object.__setattr__(self, "solver_options", check_solver_options(self.solver_options))
-        object.__setattr__(
-            self, "first_fraction", check_number("first_fraction", self.first_fraction, "-", low=0.0, high=1.0)
-        )
+        set_number(self, "first_fraction", "-", low=0.0, high=1.0)
         for name in ("elements", "uniform_wind"):
             value = getattr(self, name)
             if not isinstance(value, Elements) and not (name == "uniform_wind" and value is None):
                 raise ParameterError(name, f"must be an Elements, got {shown(value)}")
         # 0 divided by in the layout of the inflation and of its peak; -1 laid it out for ever
-        object.__setattr__(
-            self,
-            "inflation_elements",
-            check_number("inflation_elements", self.inflation_elements, "-", low=0.0, high=1e4),
-        )
+        set_number(self, "inflation_elements", "-", low=0.0, high=1e4)
         for name in ("peak_elements", "crossing_points"):
             value = getattr(self, name)
             low = 1 if name == "peak_elements" else 0
             if not is_whole(value) or not low <= value <= 1000:
                 raise ParameterError(name, f"must be a whole number from {low} to 1000, got {shown(value)}")
-        object.__setattr__(
-            self, "approach_step", check_number("approach_step", self.approach_step, "s", low=0.0, high=100.0)
-        )
-        object.__setattr__(
-            self,
-            "approach_height",
-            check_number("approach_height", self.approach_height, "m", low=0.0, low_inclusive=True, high=1e4),
-        )
-        object.__setattr__(
-            self, "steady_tol", check_number("steady_tol", self.steady_tol, "-", high=1.0)
-        )  # negative: every crossing re-solved
+        set_number(self, "approach_step", "s", low=0.0, high=100.0)
+        set_number(self, "approach_height", "m", low=0.0, low_inclusive=True, high=1e4)
+        set_number(self, "steady_tol", "-", high=1.0)  # negative: every crossing re-solved
         for name in _SWITCHES:
             check_switch(name, getattr(self, name))
         for name, high in (("peak_steps", 100_000), ("table_rows", 100_000)):
@@ -617,16 +601,12 @@ class Settings:
                 raise ParameterError(name, f"must be a whole number from 0 to {high} (0: none), got {shown(value)}")
         # a piece, step or share of 0 or below laid a grid out for ever or of nothing; infinity, the same
         for name in _POSITIVE:
-            object.__setattr__(self, name, check_number(name, getattr(self, name), "-", low=0.0, high=1e6))
+            set_number(self, name, "-", low=0.0, high=1e6)
         for name in _NON_NEGATIVE:  # 0 turns the refinement off
-            object.__setattr__(
-                self, name, check_number(name, getattr(self, name), "-", low=0.0, low_inclusive=True, high=1e6)
-            )
+            set_number(self, name, "-", low=0.0, low_inclusive=True, high=1e6)
         # under 1 the elements shrink for ever, as Elements' growth
         for name in ("row_growth", "settled_growth", "sharp_growth"):
-            object.__setattr__(
-                self, name, check_number(name, getattr(self, name), "-", low=1.0, low_inclusive=True, high=100.0)
-            )
+            set_number(self, name, "-", low=1.0, low_inclusive=True, high=100.0)
 
     def gekko_options(self, max_time: float, max_iter: int) -> GekkoOptions:
         """The options of a simulation's GEKKO model (IMODE 4) with these settings and the solve limits."""

@@ -73,10 +73,10 @@ def read_text(path: str | Path, parameter: str, encoding: str = "utf-8", limit: 
         if stat.S_ISFIFO(status.st_mode):
             # read once a run (forget_streams): a scenario's wind table on a FIFO is looked at for its layout and
             # its frame before it is read, and the second open found its writer gone ("nothing was written")
-            key = (status.st_dev, status.st_ino)
             if _STREAMS is None:  # outside a run (streams_read_once): each read is the next writer's
                 data = _fifo_read(path, limit + 1, parameter)
             else:
+                key = (status.st_dev, status.st_ino)
                 if key not in _STREAMS:
                     _STREAMS[key] = _fifo_read(path, limit + 1, parameter)
                 data = _STREAMS[key]

@@ -43,6 +43,7 @@ from paratrooper.validation import (
     is_real,
     known_names,
     number_array,
+    set_number,
     shown,
 )
 
@@ -308,7 +309,7 @@ class GlideCanopy(CachedState, Canopy):
 
     def __post_init__(self) -> None:
         def number(name: str, unit: str, **limits: Any) -> None:
-            object.__setattr__(self, name, check_number(name, getattr(self, name), unit, **limits))
+            set_number(self, name, unit, **limits)
 
         # no canopy flies at under 0.1 m/s, and below it the drag area's u³ underflows to 0 (1e-112 m/s did)
         number("airspeed", "m/s", low=MIN_AIRSPEED, low_inclusive=True, high=MAX_AIRSPEED)

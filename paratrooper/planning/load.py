@@ -1201,12 +1201,10 @@ def _place(
                     "zone: a wingsuit flies its own pattern back to it, which the plan does not model"
                 )
             elif off > zone_reach:
+                reach = f"{zone_reach:.3g}" if zone_reach < 1.0 else f"{zone_reach:.0f}"  # 0.001 was "0 m"
                 raise SeparationError(
                     groups[i].name,
-                    # a reach under a metre with its digits: --dz-radius 0.001 read "more than 0 m"
-                    f"its nominal landing is {off:.0f} m from the target (more than {zone_reach:.3g} m)"
-                    if zone_reach < 1.0
-                    else f"its nominal landing is {off:.0f} m from the target (more than {zone_reach:.0f} m)",
+                    f"its nominal landing is {off:.0f} m from the target (more than {reach} m)",
                     "landing",
                 )
         plans.append(

@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 
 from paratrooper.errors import ParameterError
-from paratrooper.validation import LIMITS, check_number, is_real, known_names, plain, shown
+from paratrooper.validation import LIMITS, check_number, is_real, known_names, plain, set_number, shown
 
 DISTRIBUTIONS = ("normal", "uniform", "choice")
 #: Numeric jump parameters that may be varied, with their units.
@@ -81,8 +81,8 @@ class Normal:
     high: float = math.inf
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "mean", check_number("mean", self.mean, "-"))
-        object.__setattr__(self, "std", check_number("std", self.std, "-", low=0.0, low_inclusive=True))
+        set_number(self, "mean", "-")
+        set_number(self, "std", "-", low=0.0, low_inclusive=True)
         for name in ("low", "high"):
             value = getattr(self, name)
             # an infinite bound is no truncation, numpy's infinity too (np.float32's was "not a finite number")
@@ -137,8 +137,8 @@ class Uniform:
     high: float
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "low", check_number("low", self.low, "-"))
-        object.__setattr__(self, "high", check_number("high", self.high, "-"))
+        set_number(self, "low", "-")
+        set_number(self, "high", "-")
         if self.high < self.low:
             raise ParameterError("uniform", f"needs low <= high, got {self.low:g} and {self.high:g}")
         if not math.isfinite(self.high - self.low):  # numpy draws low + (high - low)·u
@@ -320,12 +320,12 @@ def from_table(table: dict[str, Any]) -> dict[str, Distribution]:
             continue
         kind = spec.get("distribution") if isinstance(spec, dict) else None
         # the same words as the string form takes: "NORMAL" was refused here and taken in "NORMAL:80:5"
-        if not isinstance(kind, str) or kind.strip().lower() not in _CLASSES:
+        cls = _CLASSES.get(kind.strip().lower()) if isinstance(kind, str) else None
+        if cls is None:
             typed = f", got distribution = {shown(kind)}" if isinstance(spec, dict) and "distribution" in spec else ""
             raise ParameterError(
                 where, f"must be 'DIST:A:B' or a table with distribution = {' | '.join(DISTRIBUTIONS)}{typed}"
             )
-        cls = _CLASSES[kind.strip().lower()]
         allowed = {f.name for f in fields(cls)}
         args = {k: v for k, v in spec.items() if k != "distribution"}
         unknown = set(args) - allowed

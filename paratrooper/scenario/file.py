@@ -709,7 +709,6 @@ def _load_jump(path: str | Path, at: tuple[float, float] | None, overrides: dict
     """:func:`load_jump` of a checked name, its FIFOs read once."""
     from paratrooper.io.files import file_origin
 
-    overrides = dict(overrides)
     if "numerics" in overrides:  # a Numerics, as a Jump takes, failed as "not iterable" before anything was read
         overrides["numerics"] = numerics_table(overrides["numerics"])
     # a heading given is a typed --heading: a speed,direction table is turned onto it, and winds along the file's
