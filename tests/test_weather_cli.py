@@ -204,19 +204,27 @@ def test_a_scenarios_heading_turns_its_own_weather_files_winds_as_a_typed_one_do
     assert own == typed
 
 
-@pytest.mark.parametrize("command", ["simulate", "dispersion"])
-def test_a_scenarios_own_weather_without_a_track_is_named_as_the_scenarios(tmp_path, capsys, command):
-    # measured before: "--heading: --weather needs the aircraft's true track", an option nobody typed
+def scenario_refusal(tmp_path, capsys, text, command, *options):
+    """The scenario file of `text`, and the one line by which `command` over it refuses (exit 2).
+
+    A dispersion gets a parameter to vary and two samples.
+    """
     scenario = tmp_path / "w.toml"
-    scenario.write_text(
-        f"drag_law = 'vector'\n[weather]\nfile = '{OLD}'\ntime = '2020-02-22T06:00Z'\n", encoding="utf-8"
-    )
-    argv = [command, "--scenario", scenario, "--at", "46.5", "9"]
+    scenario.write_text(text, encoding="utf-8")
+    argv = [command, "--scenario", scenario, *options]
     if command == "dispersion":
         argv += ["--vary", "mass=normal:80:5", "--samples", "2"]
     status, _, err = run(capsys, *argv)
     assert status == 2
-    assert one_line(err) == (
+    return scenario, one_line(err)
+
+
+@pytest.mark.parametrize("command", ["simulate", "dispersion"])
+def test_a_scenarios_own_weather_without_a_track_is_named_as_the_scenarios(tmp_path, capsys, command):
+    # measured before: "--heading: --weather needs the aircraft's true track", an option nobody typed
+    text = f"drag_law = 'vector'\n[weather]\nfile = '{OLD}'\ntime = '2020-02-22T06:00Z'\n"
+    scenario, line = scenario_refusal(tmp_path, capsys, text, command, "--at", "46.5", "9")
+    assert line == (
         f"paratrooper: error: --heading: the [weather] of {scenario} needs the aircraft's true track, to turn the "
         "file's winds into the jump's axes: give --heading DEG (0 to 360), or heading in the scenario"
     )
@@ -236,15 +244,12 @@ def test_an_option_a_scenarios_own_weather_replaces_is_refused_naming_the_scenar
     tmp_path, capsys, argv, option
 ):
     # measured before: "--weather: gives the wind and the atmosphere: leave --atmosphere out", an option nobody typed
-    scenario = tmp_path / "w.toml"
-    scenario.write_text(
+    text = (
         f"drag_law = 'vector'\nheading = 30.0\ndeploy_altitude = 1000.0\ndeploy_time = false\n[weather]\n"
-        f"file = '{OLD}'\ntime = '2020-02-22T06:00Z'\n",
-        encoding="utf-8",
+        f"file = '{OLD}'\ntime = '2020-02-22T06:00Z'\n"
     )
-    status, _, err = run(capsys, argv[0], "--scenario", scenario, *argv[1:])
-    assert status == 2
-    assert one_line(err) == (
+    scenario, line = scenario_refusal(tmp_path, capsys, text, *argv)
+    assert line == (
         f"paratrooper: error: {option}: the [weather] of {scenario} gives the wind and the atmosphere: leave "
         f"{option} out"
     )
@@ -263,16 +268,9 @@ def test_a_target_on_the_map_without_the_exit_asks_for_the_heading_only_where_no
     tmp_path, capsys, command, heading, advice
 ):
     # measured before: "give --exit LAT LON and --heading DEG" beside a scenario that sets the heading
-    scenario = tmp_path / "s.toml"
-    scenario.write_text(
-        f"drag_law = 'vector'\n{heading}deploy_altitude = 1000.0\ndeploy_time = false\n", encoding="utf-8"
-    )
-    argv = [command, "--scenario", scenario, "--target-at", "46.51", "9"]
-    if command == "dispersion":
-        argv += ["--vary", "mass=normal:80:5", "--samples", "2"]
-    status, _, err = run(capsys, *argv)
-    assert status == 2
-    assert one_line(err) == f"paratrooper: error: --target-at: needs the exit on the map: {advice}"
+    text = f"drag_law = 'vector'\n{heading}deploy_altitude = 1000.0\ndeploy_time = false\n"
+    _, line = scenario_refusal(tmp_path, capsys, text, command, "--target-at", "46.51", "9")
+    assert line == f"paratrooper: error: --target-at: needs the exit on the map: {advice}"
 
 
 @pytest.mark.parametrize("typed", [("--member", "0"), ("--csv", "w.csv"), ("--figure", "w.png")])
