@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -17,6 +18,8 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import matplotlib
 import pytest
 
+from tests.shared import FOLDER_VARIABLE
+
 matplotlib.use("Agg")
 
 # pytest keeps each test module with its asserts rewritten as bytecode in __pycache__, but not where
@@ -27,10 +30,22 @@ sys.dont_write_bytecode = False
 
 
 def pytest_configure(config):
+    # The run's first process makes the folder of results its workers share (tests/shared.py); they
+    # inherit its path, and it removes the folder when the run ends.
+    if FOLDER_VARIABLE not in os.environ:
+        config._shared_folder = tempfile.mkdtemp(prefix="paratrooper-tests-")
+        os.environ[FOLDER_VARIABLE] = config._shared_folder
     # A shell starts a background job (`pytest &`) with Ctrl-C ignored, and every process the tests
     # start would inherit that: the tests of Ctrl-C need it delivered, as a terminal delivers it.
     if signal.getsignal(signal.SIGINT) == signal.SIG_IGN:
         signal.signal(signal.SIGINT, signal.default_int_handler)
+
+
+def pytest_unconfigure(config):
+    folder = getattr(config, "_shared_folder", None)
+    if folder is not None:
+        shutil.rmtree(folder, ignore_errors=True)
+        del os.environ[FOLDER_VARIABLE]
 
 
 ROOT = Path(__file__).resolve().parent.parent

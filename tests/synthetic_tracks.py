@@ -17,6 +17,7 @@ import numpy as np
 
 from paratrooper import Jump, Numerics, simulate
 from paratrooper.logs.tracks import GPS_EPOCH, SECONDS_PER_WEEK, format_flysight, geodetic_from_local
+from tests.shared import computed_once
 
 STEP = 0.2
 REFERENCE = (50.85, 3.15)
@@ -48,8 +49,8 @@ TRUTH = Jump(
 
 @functools.lru_cache(maxsize=4)
 def simulated(jump: Jump = TRUTH):
-    """The simulated jump (cached: a whole jump at 5-Hz output takes some seconds)."""
-    return simulate(jump)
+    """The simulated jump (computed once a run: a whole jump at 5-Hz output takes ten seconds)."""
+    return computed_once(f"simulate {jump!r}", lambda: simulate(jump))
 
 
 @dataclass(frozen=True)
