@@ -1,7 +1,8 @@
 """An independent integrator of a whole jump (scipy's DOP853 with events), for the tests only.
 
 It shares no code with the package's solver: only the Jump's parameters and
-the published laws (density from ambiance, Knacke's fill time and Pflanz's
+the published laws (the ICAO density, written out here from the standard and
+checked against the ``ambiance`` package, Knacke's fill time and Pflanz's
 inflation law, the wind profiles and linear interpolation of a wind table,
 all written out again here, with exact rather than smoothed corners). The
 fill time is its own: Knacke's ``t_f = n·D0/v`` with its own constant, from
@@ -14,7 +15,6 @@ import functools
 import math
 
 import numpy as np
-from ambiance import Atmosphere
 from scipy.integrate import solve_ivp
 
 OPTS = dict(method="DOP853", rtol=1e-11, atol=1e-9)
@@ -25,15 +25,43 @@ KNACKE_N = 8.0
 PFLANZ_J = 2.0
 
 
-_LAST_DENSITY = [math.nan, math.nan]  # the last altitude asked for and its ICAO density
+# The ICAO standard atmosphere (ICAO Doc 7488/3, 1993, Table D): each layer's base geopotential height [m],
+# temperature [K], temperature gradient [K/m] and pressure [Pa] as printed there (6 significant figures).
+_ICAO_G0 = 9.80665  # m/s²
+_ICAO_R = 287.05287  # J/(kg K), the air's specific gas constant
+_ICAO_EARTH = 6356766.0  # m, the Earth's radius of the geopotential height
+_ICAO = (
+    (-5000.0, 320.65, -0.0065, 1.77687e5),
+    (0.0, 288.15, -0.0065, 1.01325e5),
+    (11000.0, 216.65, 0.0, 2.26320e4),
+    (20000.0, 216.65, 0.001, 5.47487e3),
+    (32000.0, 228.65, 0.0028, 8.68014e2),
+    (47000.0, 270.65, 0.0, 1.10906e2),
+    (51000.0, 270.65, -0.0028, 6.69384e1),
+    (71000.0, 214.65, -0.002, 3.95639e0),
+)
+
+
+def icao_density(altitude: float) -> float:
+    """The ICAO standard atmosphere's density [kg/m³] at geometric `altitude` [m], from -5 km to 81 km.
+
+    A scalar function of its own: ``ambiance`` takes a third of a millisecond a call, and an integration
+    calls it some hundred thousand times. ``tests/test_reference.py`` checks it against ``ambiance``.
+    """
+    h = _ICAO_EARTH * altitude / (_ICAO_EARTH + altitude)
+    # the lowest layer's law holds below its -5 km base too (ambiance's range ends at a geometric -5004 m)
+    base, t, gradient, p = next((layer for layer in reversed(_ICAO) if h >= layer[0]), _ICAO[0])
+    if gradient == 0.0:  # the barometric law of an isothermal layer, and of one whose temperature is linear
+        p *= math.exp(-_ICAO_G0 * (h - base) / (_ICAO_R * t))
+    else:
+        t0, t = t, t + gradient * (h - base)
+        p *= (t / t0) ** (-_ICAO_G0 / (gradient * _ICAO_R))
+    return p / (_ICAO_R * t)
 
 
 def _density(jump, y):
     if jump.air.kind == "isa":
-        # the right-hand side asks for the same altitude several times (drag, inflation, added mass)
-        if y != _LAST_DENSITY[0]:
-            _LAST_DENSITY[:] = [y, float(Atmosphere(y).density[0])]
-        return _LAST_DENSITY[1]
+        return icao_density(y)
     return jump.flat["air_density"]
 
 
@@ -218,7 +246,7 @@ def _glide_air(jump):
     """The wind ``(w_x, w_z)`` and the density as functions of the altitude, from the published formulas.
 
     :func:`wind` (a table, a uniform wind, a power or log profile, veered)
-    and :func:`_density` (the ICAO atmosphere by ambiance, or the jump's
+    and :func:`_density` (the ICAO atmosphere, or the jump's
     constant density).
     """
     return functools.partial(wind, jump), functools.partial(_density, jump)

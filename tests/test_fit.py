@@ -3,7 +3,7 @@
 The synthetic logs (``synthetic_tracks.py``) are jumps simulated by the
 package with a known drag area and wind, sampled at 5 Hz with GPS-like
 white noise; the integrator is scipy's DOP853 with its own equations of
-motion and the ambiance package's ISA density, given only the numbers the
+motion and the ICAO density (ambiance's, tests/test_reference.py), given only the numbers the
 fit reports.
 """
 
@@ -33,14 +33,15 @@ def integrate(t, start, k, wind_north, wind_east, gravity=9.81):
     ``start`` is (north, east, altitude, vel_north, vel_east, vel_down); the equations are
     ``dv/dt = −½ρ(h)·k·|u|·u − g`` with ``u`` the velocity relative to the wind.
     """
-    from ambiance import Atmosphere
     from scipy.integrate import solve_ivp
+
+    from tests.reference import icao_density
 
     def rhs(_, s):
         n, e, h, vn, ve, vu = s
         un, ue = vn - wind_north, ve - wind_east
         speed = math.sqrt(un * un + ue * ue + vu * vu)
-        a = 0.5 * float(Atmosphere(h).density[0]) * k * speed
+        a = 0.5 * icao_density(h) * k * speed
         return [vn, ve, vu, -a * un, -a * ue, -a * vu - gravity]
 
     n, e, h, vn, ve, vd = start

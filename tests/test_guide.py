@@ -170,7 +170,7 @@ def test_target_out_of_reach_at_an_angle_gives_the_nearest_point():
 
 
 def _reference_landing(result, table: WindTable, ground: float) -> tuple[float, float, float]:
-    """scipy's landing for the result's heading table, with ambiance's ISA and the table read by numpy.
+    """scipy's landing for the result's heading table, with the ICAO density (ambiance's: tests/test_reference.py) and the table read by numpy.
 
     The point mass under the canopy, written from MC-6's published numbers:
     drag ``c = ½ρ C_D S`` along the air-relative velocity ``u``, lift ``E c``
@@ -179,8 +179,9 @@ def _reference_landing(result, table: WindTable, ground: float) -> tuple[float, 
     balance of the reference mass at standard gravity; started at the trim
     glide along the opening heading, in the air there.
     """
-    from ambiance import Atmosphere
     from scipy.integrate import solve_ivp
+
+    from tests.reference import icao_density
 
     programme = np.array(result.programme())
     v0, s0, rho0, m, g = MC6.airspeed, MC6.sink_rate, MC6.reference_density, MC6.reference_mass, 9.80665
@@ -195,7 +196,7 @@ def _reference_landing(result, table: WindTable, ground: float) -> tuple[float, 
         wx, wz = wind(y)
         ux, uz = vx - wx, vz - wz
         u = math.sqrt(ux * ux + vy * vy + uz * uz)
-        c = 0.5 * float(Atmosphere(y).density[0]) * cds
+        c = 0.5 * icao_density(y) * cds
         psi = math.radians(np.interp(t, programme[:, 0], programme[:, 1]))
         k = min(max(np.searchsorted(programme[:, 0], t, side="right") - 1, 0), len(programme) - 2)
         r = math.radians((programme[k + 1, 1] - programme[k, 1]) / (programme[k + 1, 0] - programme[k, 0]))
@@ -212,7 +213,7 @@ def _reference_landing(result, table: WindTable, ground: float) -> tuple[float, 
 
     ground_hit.terminal = True
     y0 = result.flight.open_altitude
-    scale = math.sqrt(rho0 / float(Atmosphere(y0).density[0]))
+    scale = math.sqrt(rho0 / icao_density(y0))
     wx, wz = wind(y0)
     state = [result.flight.start[0], y0, result.flight.start[1], v0 * scale + wx, -s0 * scale, wz]
     # piece by piece between the rows, where the turn rate changes
