@@ -107,7 +107,7 @@ class OutputError(ParameterError):
 
 
 class MachineError(RuntimeError):
-    """The machine refused what a solve needs: its file-size limit, or no room for the solver's files.
+    """The machine refused what a run needs: its file-size or open-files limit, or no room for the solver's files.
 
     Not the jump's doing, and not retried: a solve whose files are cut by
     ``ulimit -f`` was re-solved piece by piece, ten times as slowly, or
@@ -139,6 +139,13 @@ class FlatParameterWarning(DeprecationWarning):
 NO_ROOM = frozenset({errno.EFBIG, errno.ENOSPC, errno.EDQUOT})
 
 
+#: The errors of a process that may open no more files, and what to do about each.
+NO_FILES = {
+    errno.EMFILE: "this process may open no more files (its open-files limit, ulimit -n): raise it",
+    errno.ENFILE: "the system may open no more files (its table of open files is full): close some programs",
+}
+
+
 def no_room(folder: str, reason: str) -> str:
     """The one line of a :class:`~paratrooper.errors.MachineError`: what stopped the solver's files, and where."""
     if reason == os.strerror(errno.EFBIG):
@@ -163,4 +170,6 @@ def machine_fault(exc: BaseException, folder: str | None = None) -> MachineError
         )
     if isinstance(exc, OSError) and exc.errno in NO_ROOM:
         return MachineError(no_room(where, exc.strerror or str(exc)))
+    if isinstance(exc, OSError) and exc.errno in NO_FILES:
+        return MachineError(NO_FILES[exc.errno])
     return None

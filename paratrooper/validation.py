@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 import numbers
+import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any, TypeGuard
@@ -37,15 +38,30 @@ def is_whole(value: Any) -> TypeGuard[int]:
 def shown(value: Any, limit: int = 40) -> str:
     """`value` as an error message shows it: its repr, cut to `limit` characters (a 400-digit number stays one short line).
 
-    A TOML date or time is shown as the file writes it (``1979-05-27``), not as Python's ``datetime.date(...)``.
+    A TOML date or time is shown as the file writes it (``1979-05-27``), not
+    as Python's ``datetime.date(...)``, in an array or a table too.
     """
+    text = " ".join(_written(value).split())  # an array's repr spans lines: the message is one
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _written(value: Any) -> str:
+    """`value`'s repr, with its dates and times (an array's, a table's) as TOML writes them."""
     import datetime as dt
 
-    text = value.isoformat() if isinstance(value, (dt.date, dt.time)) else repr(value)
-    if isinstance(value, (dt.datetime, dt.time)) and value.utcoffset() == dt.timedelta(0):
-        text = text.replace("+00:00", "Z")  # UTC as TOML writes it (1979-05-27T07:32:00Z)
-    text = " ".join(text.split())  # an array's repr spans lines: the message is one
-    return text if len(text) <= limit else text[: limit - 3] + "..."
+    if isinstance(value, (dt.date, dt.time)):
+        text = value.isoformat()
+        if isinstance(value, (dt.datetime, dt.time)) and value.utcoffset() == dt.timedelta(0):
+            text = text.replace("+00:00", "Z")  # UTC as TOML writes it (1979-05-27T07:32:00Z)
+        # a fraction of a second as written (07:32:00.5), not to the microsecond
+        return re.sub(r"\.(\d*?)0*(?=$|[Z+-])", lambda m: f".{m.group(1)}" if m.group(1) else "", text)
+    if isinstance(value, list):
+        return "[" + ", ".join(_written(v) for v in value) + "]"
+    if isinstance(value, tuple):
+        return "(" + ", ".join(_written(v) for v in value) + ("," if len(value) == 1 else "") + ")"
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{k!r}: {_written(v)}" for k, v in value.items()) + "}"
+    return repr(value)
 
 
 def number_shown(value: Any) -> str:

@@ -452,7 +452,11 @@ def test_bad_fidelity_of_a_dispersion():
 
 
 CLI_BAD = [
-    (["--vary", "wind-x=normal:0:2"], "--drag-law", "vector"),
+    (
+        ["--vary", "wind-x=normal:0:2"],
+        "--vary wind-x=normal:0:2: wind needs the 'vector' law",
+        "give --drag-law vector",
+    ),
     (["--drag-law", "vector"], "--vary", "at least one"),
     (["--drag-law", "vector", "--vary", "wind-x=normal:0"], "--vary", "has 1 numbers"),
     (["--drag-law", "vector", "--vary", "weight=normal:80:5"], "--vary", "not a parameter"),

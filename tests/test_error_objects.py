@@ -76,6 +76,13 @@ def test_a_stopped_dispersion_travels_with_its_counts_and_cause(way):
     assert str(failed) == "the samples' executor failed after 4 of 10 samples (RuntimeError: scheduler gone)"
 
 
+def test_a_stop_of_a_run_that_draws_no_sample_says_no_count():
+    # measured before: a plan's sweep of forecast times with nothing varied ended "interrupted after 0 of 0 samples"
+    from paratrooper.planning.dispersion import DispersionInterrupted
+
+    assert str(DispersionInterrupted(0, 0)) == "interrupted"
+
+
 @pytest.mark.parametrize(("key", "shown"), [("alt\nitude", "alt\\nitude"), ("alt\x00itude", "alt\\x00itude")])
 def test_a_refusal_of_a_key_that_prints_nothing_is_one_line_with_its_escapes(tmp_path, key, shown):
     # measured before: "alt" / "itude in FILE: ..." on two lines, and a NUL byte sent to the terminal

@@ -295,7 +295,7 @@ def sounding_rows(path, heading):
 @pytest.mark.parametrize(
     ("atmosphere", "scale", "turn"),
     [
-        pytest.param("isa", 1.0, 0.0, marks=pytest.mark.slow, id="isa"),  # scipy calls ambiance at every step
+        pytest.param("isa", 1.0, 0.0, id="isa"),
         pytest.param("constant", 1.2, -15.0, id="constant-veered"),
     ],
 )

@@ -1223,3 +1223,44 @@ def test_library_readers_refuse_a_file_typed_as_a_folder(tmp_path):
     for read in (read_track, read_wind_table):
         with pytest.raises(ParameterError, match=r"names a folder, expected a file$"):
             read(f"{tmp_path}/x.csv/")
+
+
+LAW = (
+    "wind needs the 'vector' law (drag along the velocity relative to the air); the report's 'component' law depends "
+    "on the axes, so it has no relative-wind form: give --drag-law vector"
+)
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["dispersion", "--vary", "wind-x=normal:0:1", "--samples", "2"],
+        ["dispersion", "--vary", "wind-x=normal:3:1", "--samples", "2"],
+        [
+            "plan",
+            "--vary",
+            "wind-x=normal:0:1",
+            "--samples",
+            "2",
+            "--target",
+            "45",
+            "7",
+            "--heading",
+            "30",
+            "--dz-radius",
+            "100",
+        ],
+    ],
+    ids=["calm-centre", "windy-centre", "plan"],
+)
+def test_a_wind_only_drawn_under_the_default_law_is_named_by_its_distribution(capsys, no_solve, argv):
+    # measured before: "--drag-law: every sample is invalid, e.g. sample 0: drag_law: wind needs ...", an option
+    # nobody typed, and no word of how to give the law
+    assert refused(argv, capsys) == f"paratrooper: error: --vary wind-x=normal:{argv[2][-3]}:1: {LAW}"
+
+
+def test_a_scenarios_drawn_wind_under_the_default_law_is_named_by_the_scenario(tmp_path, capsys, no_solve):
+    scenario = tmp_path / "c2.toml"
+    scenario.write_text('[uncertainty]\nwind_x = "normal:0:1"\n', encoding="utf-8")
+    line = refused(["dispersion", "--scenario", str(scenario), "--samples", "2"], capsys)
+    assert line == f'paratrooper: error: [uncertainty] of {scenario}: {LAW}, or drag_law = "vector" in the scenario'

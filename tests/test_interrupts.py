@@ -362,3 +362,51 @@ def test_a_stop_while_a_sessions_folder_is_removed_is_raised_once_it_is_gone(sto
     with pytest.raises(KeyboardInterrupt):
         session.close()
     assert not os.path.exists(session.folder)
+
+
+def test_a_block_of_one_stop_raises_the_first_and_latches_the_rest():
+    with interrupts.stop_signals(once=True):
+        with pytest.raises(KeyboardInterrupt):
+            interrupts.stop_signal(signal.SIGTERM, None)
+        interrupts.stop_signal(signal.SIGINT, None)  # the second: not raised
+        assert interrupts.exit_status() == 143
+        with pytest.raises(KeyboardInterrupt):
+            interrupts.check()  # still no more solves
+    with interrupts.stop_signals():  # the library's own blocks raise every stop
+        with pytest.raises(KeyboardInterrupt):
+            interrupts.stop_signal(signal.SIGINT, None)
+        with pytest.raises(KeyboardInterrupt):
+            interrupts.stop_signal(signal.SIGINT, None)
+
+
+def test_a_third_stop_after_a_dispersions_clean_up_keeps_its_partial_result(tmp_path, monkeypatch, capsys):
+    # measured before (Ctrl-C pressed three times, 50 ms apart): the third stop came after the clean-up's held block,
+    # before the command line ignored the signals: "paratrooper: interrupted", the CSV's samples never announced,
+    # no JSON
+    from paratrooper.cli.main import main
+    from paratrooper.planning import dispersion
+
+    taken = []
+    take = dispersion._take
+
+    def take_then_stop(*args, **kwargs):
+        take(*args, **kwargs)
+        taken.append(1)
+        if len(taken) == 2:
+            signal.raise_signal(signal.SIGINT)  # the first stop, after two samples
+
+    class StoppedAgain(dispersion.DispersionInterrupted):
+        def __init__(self, *args, **kwargs):
+            super().__init__(*args, **kwargs)
+            signal.raise_signal(signal.SIGINT)  # the third, once the clean-up is over
+
+    monkeypatch.setattr(dispersion, "_take", take_then_stop)
+    monkeypatch.setattr(dispersion, "DispersionInterrupted", StoppedAgain)
+    monkeypatch.chdir(tmp_path)
+    argv = ["dispersion", "--drag-law", "vector", "--vary", "wind-x=normal:2:1", "--samples", "8", "--seed", "1"]
+    argv += ["--workers", "1", "--fidelity", "fast", "--quiet", "--csv", "d.csv", "--json", "d.json"]
+    assert main(argv) == 130
+    assert capsys.readouterr().err.splitlines() == [
+        "paratrooper: interrupted after 2 of 8 samples; they are in d.csv (d.json says 'complete': false)"
+    ]
+    assert (tmp_path / "d.json").is_file()

@@ -410,7 +410,7 @@ def _dispersion_refusal(**changes):
         ({"rng": -1}, "rng: must be a numpy Generator, None or a seed from 0 to "),
         ({"members": "x"}, "members: must be a mapping of member numbers to jump parameters, got 'x'"),
         # a property of the base and the names, known before any sample: 100 % invalid samples
-        ({"base": REPORT_JUMP}, "drag_law: varies wind_z: wind needs the 'vector' law"),
+        ({"base": REPORT_JUMP}, "uncertainty 'wind_z': wind needs the 'vector' law"),
     ],
 )
 def test_a_dispersion_no_sample_can_be_made_of_is_refused_before_any(changes, start):

@@ -173,3 +173,48 @@ def test_a_ground_speed_at_an_altitude_of_any_real_kind_and_a_kav_of_a_huge_head
     assert ground_speed(jump, 45.0, Fraction(3000)) == ground_speed(jump, 45.0, 3000.0)
     with pytest.raises(ParameterError, match=r"^heading: must be"):
         kav(jump, 10**400)
+
+
+@pytest.mark.parametrize("altitude", [-1e6, -100.0, 0.0, 1e5, 1e300])
+def test_a_pass_altitude_is_held_to_an_exits_range_above_the_ground(altitude):
+    # measured before: a uniform wind took any altitude (47.99 m/s at -1e6 m and at 1e300 m), and a log profile's
+    # wind overflowed at 1e300 m with numpy's warning and blamed the airspeed
+    import warnings
+
+    from paratrooper import Jump
+    from paratrooper.planning.plan import ground_speed
+
+    jump = Jump(drag_law="vector", wind_z=5.0, wind_profile="log", altitude=4000.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(ParameterError, match=r"^altitude: must be a finite number > 0 and <= 50000 \[m\]"):
+            ground_speed(jump, 45.0, altitude)
+
+
+def test_a_cross_wind_at_a_pass_altitude_is_said_to_be_there():
+    # measured before: "the cross wind at the exit altitude (50.00 m/s)" of a pass flown at 2000 m
+    from paratrooper import Jump
+    from paratrooper.planning.plan import ground_speed
+
+    with pytest.raises(ParameterError, match=r"^airspeed: the cross wind at the pass altitude 2000 m \(50.00 m/s\)"):
+        ground_speed(Jump(drag_law="vector", wind_z=50.0, altitude=4000.0), 45.0, altitude=2000.0)
+
+
+@pytest.mark.parametrize("ground", [10**400, "5", True, math.nan, Fraction(1, 3) * 1e9])
+def test_an_exit_heights_ground_is_checked_as_a_ground(ground):
+    # measured before: 10**400 an OverflowError, "5" a TypeError, True a ground of 1 m, nan a range "<= nan"
+    from paratrooper.planning.plan import check_exit_height
+
+    with pytest.raises(ParameterError, match=r"^ground_elevation: must be a finite number >= -5000 and <= 20000"):
+        check_exit_height("height", 1000.0, ground)
+
+
+def test_a_settings_whole_numbers_are_kept_as_pythons_ints():
+    # measured before: np.int64 kept for peak_steps, peak_elements, crossing_points and table_rows (nodes an int)
+    import dataclasses
+
+    from paratrooper.gekko.settings import settings_for
+
+    given = {name: np.int64(3) for name in ("peak_steps", "peak_elements", "crossing_points", "table_rows")}
+    settings = dataclasses.replace(settings_for("accurate"), **given)
+    assert {name: type(getattr(settings, name)) for name in given} == dict.fromkeys(given, int)

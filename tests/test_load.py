@@ -827,7 +827,8 @@ def test_a_stick_without_a_drop_zone_says_nothing_checks_where_it_lands(gekko_tm
     # three jumpers 1 s apart at 40 m/s over the ground land 80 m apart in a uniform wind
     assert stick.stick_length == pytest.approx(80.0, abs=0.01)
     assert stick.warnings == (
-        "no drop zone given: nothing checks that the stick fits one (its landings spread over 80 m); give a drop zone",
+        "no drop zone given: nothing checks that the stick fits one (its landings spread over 80 m); give a drop "
+        "zone, with uncertain inputs to draw the landings from",
     )
     assert stick.to_dict()["warnings"] == list(stick.warnings)
     zoned = dataclasses.replace(stick, drop_zone=DropZone(500.0))  # a zone checks them (with its probabilities)

@@ -327,7 +327,9 @@ def test_a_scale_of_a_varied_wind_is_taken():
 
     # the base has no wind, each sample its own: the scale acts on it
     uncertainty = {"wind_x": Normal(0.0, 1.0), "wind_scale": Normal(1.0, 0.1)}
-    check_centres(REPORT_JUMP, uncertainty, {"wind_x": "--vary a", "wind_scale": "--vary b"}, None)
+    check_centres(
+        REPORT_JUMP.with_(drag_law="vector"), uncertainty, {"wind_x": "--vary a", "wind_scale": "--vary b"}, None
+    )
 
 
 @pytest.mark.parametrize("typed", ["1_0", "٨٠", "８０", "1e_3"])

@@ -79,6 +79,21 @@ def test_a_date_for_a_choice_is_echoed_as_the_file_writes_it(tmp_path, capsys, k
 
 
 @pytest.mark.parametrize(
+    ("value", "said"),
+    [
+        ("[1979-05-27T07:32:00Z]", "[1979-05-27T07:32:00Z]"),
+        ("1979-05-27T07:32:00.5Z", "1979-05-27T07:32:00.5Z"),
+        ("{ at = 07:32:00.25 }", "{'at': 07:32:00.25}"),
+    ],
+)
+def test_dates_in_an_array_or_a_table_are_echoed_as_the_file_writes_them(tmp_path, capsys, value, said):
+    # measured before: "got [datetime.datetime(1979, 5, 27, 7, 32..." and "1979-05-27T07:32:00.500000Z"
+    line, path = refusal(tmp_path, capsys, f"mass = {value}\n")
+    assert line.startswith(f"paratrooper: error: mass in {path}: must be a finite number")
+    assert line.endswith(f"got {said}")
+
+
+@pytest.mark.parametrize(
     ("key", "words"),
     [
         ("wind_scale = 7", "acts on the wind, and the jump has none"),

@@ -13,6 +13,7 @@ import pytest
 
 from paratrooper.errors import ParameterError, WeatherError
 from paratrooper.weather import describe, read_profile
+from paratrooper.weather.grids import _check_classic_length
 
 from .conftest import ROOT
 
@@ -485,3 +486,25 @@ def test_a_classic_file_written_as_a_stream_is_refused_not_read_as_four_billion_
     path.write_bytes(bytes(data))
     with pytest.raises(WeatherError, match=r"is a NetCDF file written as a stream, its record count not known"):
         describe(path)
+
+
+@pytest.mark.parametrize("version", [1, 2], ids=["classic", "64-bit-offset"])
+def test_a_classic_file_whose_header_is_megabytes_long_is_read(tmp_path, version):
+    # measured before: a long history attribute (one line per command that made the file) put the header past the
+    # 1 MiB read to check the file's length: "is truncated or corrupted: its NetCDF header is incomplete"
+    from scipy.io import netcdf_file
+
+    path = tmp_path / "long-history.nc"
+    with netcdf_file(path, "w", version=version) as f:
+        f.history = "x" * (3 << 20)
+        f.createDimension("level", 2)
+        values = f.createVariable("t", "f4", ("level",))
+        values[:] = np.array([280.0, 270.0], dtype="f4")
+    _check_classic_length(path)  # nothing refused
+    whole = path.read_bytes()
+    path.write_bytes(whole[: (2 << 20)])  # cut inside the history: the header itself is incomplete
+    with pytest.raises(WeatherError, match=r"is truncated or corrupted: its NetCDF header is incomplete$"):
+        _check_classic_length(path)
+    path.write_bytes(whole[:-4])  # the data cut: the header is whole
+    with pytest.raises(WeatherError, match=r"is truncated: its NetCDF header places data up to byte"):
+        _check_classic_length(path)

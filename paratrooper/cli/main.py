@@ -25,7 +25,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from paratrooper.errors import ExecutorError, MachineError, OutputError, ParameterError, SolveError
+from paratrooper.errors import NO_FILES, ExecutorError, MachineError, OutputError, ParameterError, SolveError
 
 #: Subcommands in their own modules, each with ``add_parser(subparsers)`` and ``run(args) -> int``.
 SUBCOMMANDS = ("plan", "track", "fit", "guide", "weather")
@@ -372,7 +372,7 @@ def main(argv: list[str] | None = None) -> int:
     else:
         sys.stderr = _Forgiving(found)  # a stream in all it is asked
     try:
-        with interrupts.stop_signals():
+        with interrupts.stop_signals(once=True):  # what a stop sets going (a partial result's writing) goes on
             status = _run(argv)
     except KeyboardInterrupt:  # a stop while the handlers were being put in place or back
         print("paratrooper: interrupted", file=sys.stderr)
@@ -466,11 +466,12 @@ def _run(argv: list[str] | None) -> int:
             if implied:
                 parser.implied_command = "simulate"  # type: ignore[attr-defined]  # for the parser's refusals
             args = parser.parse_args(argv)
-            from paratrooper.cli.options import check_typed_inputs
+            from paratrooper.cli.options import check_figure_backend, check_typed_inputs
             from paratrooper.io.files import streams_read_once
 
             with streams_read_once():  # a FIFO named by the run is read once, however many readers look at it
                 check_typed_inputs(args)
+                check_figure_backend(args)
                 interrupts.check()  # a stop that an import swallowed
                 status = _dispatch(parser, args)
             if entry and status == 0:
@@ -574,6 +575,9 @@ def _failed(exc: Exception) -> int:
         return EXIT_SOLVE
     if isinstance(exc, BrokenPipeError):
         return _broken_pipe()
+    if isinstance(exc, OSError) and exc.errno in NO_FILES:  # a limit met outside a solve (an import, a read)
+        print(error_line(None, NO_FILES[exc.errno]), file=sys.stderr)
+        return EXIT_SOLVE
     if isinstance(exc, OSError) and exc.filename is None and exc.errno in _FULL:
         # the package names every file it writes; an unnamed write that fails is the standard output's
         print(error_line(None, f"cannot write the standard output: {exc.strerror}"), file=sys.stderr)

@@ -1684,8 +1684,11 @@ def check_centres(base: Any, uncertainty: dict[str, Any], where: dict[str, str],
 
     An error there is the user's, not a sample's, and is said before any work.
     """
-    from paratrooper.planning.dispersion import check_ends, nominal_jump
+    from paratrooper.planning.dispersion import check_ends, check_varied_wind, nominal_jump
 
+    typed = all(where.get(k, "-").startswith("-") for k in uncertainty)  # --vary's, or a scenario's [uncertainty]
+    law = "give --drag-law vector" + ("" if typed else ', or drag_law = "vector" in the scenario')
+    check_varied_wind(base, uncertainty, where, law)
     check_inert(base, {}, varied={k: where.get(k, k) for k in uncertainty})
     _check_aad_fires(base, uncertainty, where)
     try:
@@ -1831,6 +1834,36 @@ def check_typed_inputs(args: argparse.Namespace) -> None:
         # a LOG may be a folder of logs; a file typed as one ('J3.CSV/') was read as the file
         if isinstance(path, Path) and path in TYPED_AS_FOLDERS and path.is_file():
             check_file_name(TYPED_AS_FOLDERS[path], "log")  # as the reader's every refusal of a log names it
+
+
+#: The options whose outputs matplotlib draws (the HTML maps and KML are written without it).
+FIGURE_OPTIONS = ("figures", "figure", "sweep_figure", "show")
+
+
+def check_figure_backend(args: argparse.Namespace) -> None:
+    """Refuse a run that draws figures where ``MPLBACKEND`` names no backend of matplotlib, before any work.
+
+    matplotlib reads the variable when it is first imported, and refuses a
+    name it does not know there: the run ended in an internal error after
+    its solve, an output or two already written.
+
+    Raises
+    ------
+    ParameterError
+        Of ``MPLBACKEND``.
+    """
+    if not os.environ.get("MPLBACKEND") or not any(getattr(args, name, None) for name in FIGURE_OPTIONS):
+        return  # matplotlib's own choice of a backend is one it has; the import is left to the run, meanwhile
+    try:
+        import matplotlib  # noqa: F401  (the import is the check)
+    except ValueError as exc:
+        if "backend" not in str(exc):
+            raise
+        shown = os.environ.get("MPLBACKEND", "")
+        raise ParameterError(
+            "MPLBACKEND",
+            f"{shown!r} is no backend of matplotlib: unset it, or name one of its backends, such as agg",
+        ) from None
 
 
 def input_paths(args: argparse.Namespace) -> dict[str, Path | None]:
@@ -2098,15 +2131,19 @@ def announce(path: Any, stream: Any = None) -> None:
 
     `path` is the path the user gave, or a checked :class:`~paratrooper.io.files.Target`
     (the path as the user gave it; nothing for the standard output). The one ``wrote``
-    line of every subcommand. A name the stream's encoding cannot write is
-    quoted with Python's escapes, which name the file written.
+    line of every subcommand. A character that prints nothing (a newline,
+    which broke the line in two) is written as its escape, and a name the
+    stream's encoding cannot write is quoted with Python's escapes: both
+    name the file written.
     """
+    from paratrooper.errors import printable
+
     if path is not None and hasattr(path, "stream"):  # a Target
         path = None if path.path is None else (path.given or path.path)
     if path is None or str(path) == "-":
         return
     stream = stream if stream is not None else sys.stdout
-    text = str(path)
+    text = printable(str(path))
     try:
         text.encode(getattr(stream, "encoding", None) or "ascii")
     except (UnicodeEncodeError, LookupError):
@@ -2123,15 +2160,28 @@ def import_meanwhile(module: str) -> Callable[[], None]:
     module needed only after the solves (matplotlib, to draw the figures)
     loads on the other core meanwhile. The modules loaded before a solve are
     not the ones this loads, so the two threads do not wait on each other's
-    imports. An error is left to the caller's own import, which raises it.
+    imports. The function returned raises the import's error: an import
+    again after a failed one finds the modules it half loaded (under
+    ``ulimit -n``, an AttributeError of matplotlib's in place of the
+    "Too many open files" that stopped it).
     """
     import importlib
     import threading
 
+    failed: list[Exception] = []
+
     def load() -> None:
-        with contextlib.suppress(Exception):
+        try:
             importlib.import_module(module)
+        except Exception as exc:  # raised in the caller's thread, where it is said
+            failed.append(exc)
 
     thread = threading.Thread(target=load, name=f"import {module}")
     thread.start()
-    return thread.join
+
+    def wait() -> None:
+        thread.join()
+        if failed:
+            raise failed[0]
+
+    return wait

@@ -70,19 +70,24 @@ _counted = False  # whether the fork under way was counted in _held (a stop_sign
 _pending = False  # a stop came while held
 _signal: int | None = None  # the first stop signal of this run, None if none came
 _last: int | None = None  # the last stop's signal, kept after its block forgot it (last_status)
+_once = 0  # how many open stop_signals(once=True) blocks: a stop after the first raised is not raised
+_raised = False  # a stop was raised as KeyboardInterrupt since reset (and not dropped by Python)
 _passed_on: Any = sys.__unraisablehook__  # the unraisable hook the outermost block found
 
 
 def stop_signal(signum: int, frame: Any) -> None:
     """The stop signals' handler: raise ``KeyboardInterrupt``, or at the end of the fork under way."""
-    global _pending, _signal, _last
+    global _pending, _signal, _last, _raised
     if _signal is None:
         _signal = signum
     _last = _signal
+    if _once and _raised:
+        return  # latched already: the run's clean-up after its first stop goes to its end
     if _held:
         _pending = True
         return
     _pending = False  # raised now, not again after a later fork
+    _raised = True
     raise KeyboardInterrupt
 
 
@@ -108,9 +113,10 @@ def last_status() -> int:
 
 def reset() -> None:
     """Forget a stop (a command-line run may be one of many in a process)."""
-    global _pending, _signal
+    global _pending, _signal, _raised
     _pending = False
     _signal = None
+    _raised = False
 
 
 def check() -> None:
@@ -126,7 +132,7 @@ def _main() -> bool:
 @contextlib.contextmanager
 def holding() -> Iterator[None]:
     """Defer a stop that comes in this block (the main thread only) to its end."""
-    global _held, _pending
+    global _held, _pending, _raised
     main = _main()
     if main:
         _held += 1
@@ -137,6 +143,7 @@ def holding() -> Iterator[None]:
             _held -= 1
     if main and not _held and _pending:
         _pending = False
+        _raised = True
         raise KeyboardInterrupt
 
 
@@ -154,7 +161,7 @@ def _set(handler: Any) -> dict[int, Any]:
 
 
 @contextlib.contextmanager
-def stop_signals() -> Iterator[None]:
+def stop_signals(*, once: bool = False) -> Iterator[None]:
     """Within the block, SIGINT, SIGTERM and SIGHUP stop the run as Ctrl-C does; on leaving, all is as it was.
 
     A stop raises ``KeyboardInterrupt`` in the main thread (deferred to the
@@ -168,8 +175,18 @@ def stop_signals() -> Iterator[None]:
     The first block of a process registers fork hooks
     (``os.register_at_fork``, which cannot be undone) that do nothing
     outside a block.
+
+    Parameters
+    ----------
+    once : bool
+        Raise only the first stop: those after it are latched (:func:`check`
+        still raises) but not raised, so that what the first one set going
+        (a stopped dispersion writing the samples it has) is not cut short.
+        A third Ctrl-C in quick succession came after the clean-up's held
+        block and before the command line ignored the signals, and the
+        samples taken were never written.
     """
-    global _active, _last, _passed_on
+    global _active, _last, _passed_on, _once
     if not _main():
         yield
         return
@@ -182,10 +199,12 @@ def stop_signals() -> Iterator[None]:
     sys.unraisablehook = _unraisable  # before the handlers: a stop they raise may land where it is dropped
     before = _set(stop_signal)  # first: a stop from here on is raised, and the handlers put back
     _active += 1
+    _once += once
     try:
         _register_fork_hooks()
         yield
     finally:
+        _once -= once
         _active -= 1
         for number, handler in before.items():
             signal.signal(number, handler)
@@ -199,10 +218,11 @@ def _unraisable(unraisable: Any) -> None:
 
     Every other exception dropped goes to the hook found on entry.
     """
-    global _held
+    global _held, _raised
     if not (issubclass(unraisable.exc_type, KeyboardInterrupt) and requested() and _main()):
         _passed_on(unraisable)
         return
+    _raised = False  # dropped: the stop sent again is raised, once=True or not
     # Held meanwhile, as in a fork: a stop raised in this hook would be dropped and printed too. Sent again
     # by another thread once the main thread is out of here.
     _held += 1

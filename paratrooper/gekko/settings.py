@@ -590,6 +590,7 @@ class Settings:
             low = 1 if name == "peak_elements" else 0
             if not is_whole(value) or not low <= value <= 1000:
                 raise ParameterError(name, f"must be a whole number from {low} to 1000, got {shown(value)}")
+            object.__setattr__(self, name, int(value))  # numpy's int64 as Python's, as nodes is kept
         set_number(self, "approach_step", "s", low=0.0, high=100.0)
         set_number(self, "approach_height", "m", low=0.0, low_inclusive=True, high=1e4)
         set_number(self, "steady_tol", "-", high=1.0)  # negative: every crossing re-solved
@@ -599,6 +600,7 @@ class Settings:
             value = getattr(self, name)
             if not is_whole(value) or not 0 <= value <= high:
                 raise ParameterError(name, f"must be a whole number from 0 to {high} (0: none), got {shown(value)}")
+            object.__setattr__(self, name, int(value))
         # a piece, step or share of 0 or below laid a grid out for ever or of nothing; infinity, the same
         for name in _POSITIVE:
             set_number(self, name, "-", low=0.0, high=1e6)

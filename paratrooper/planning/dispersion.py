@@ -68,7 +68,8 @@ class DispersionInterrupted(KeyboardInterrupt):
     """
 
     def __init__(self, finished: int, total: int, result: DispersionResult | None = None) -> None:
-        super().__init__(f"interrupted after {finished} of {total} samples")
+        # a plan's sweep of forecast times with nothing varied draws no sample: "after 0 of 0 samples" said nothing
+        super().__init__(f"interrupted after {finished} of {total} samples" if total else "interrupted")
         self.finished = finished
         self.total = total
         self.result = result
@@ -309,9 +310,7 @@ def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = No
         check_members(base, members)
         check_member_clash(uncertainty, members)
     check_polar(dict(uncertainty), heading)
-    drawn = sorted(set(uncertainty) & set(VARIED_WINDS))
-    if drawn and base.drag_law != "vector":  # the centre may be calm, and every sample not
-        raise ParameterError("drag_law", f"varies {', '.join(drawn)}: {WIND_NEEDS_VECTOR}")
+    check_varied_wind(base, uncertainty)
     # the command line refused them; the library ran them. An ensemble's members each give a wind of their own
     inert = inert_beside(base.flat, {*uncertainty, *([MEMBER] if members else [])})
     changes_nothing = sorted(set(uncertainty) & set(inert))
@@ -332,6 +331,30 @@ def check_inputs(base: Any, uncertainty: Any, heading: Any = None, rng: Any = No
                 make_jump(base, {**centres, MEMBER: float(number)}, heading, members)
             except ParameterError as exc:
                 raise ParameterError(f"members[{number}]", f"with the inputs at their centres: {exc}") from None
+
+
+def check_varied_wind(
+    base: Jump,
+    uncertainty: Mapping[str, Any],
+    named: Mapping[str, str] | None = None,
+    advice: str = 'give the base jump drag_law="vector"',
+) -> None:
+    """Refuse a drawn wind under a drag law that has no form relative to the air, named where it was given.
+
+    The centre may be calm and every sample not: each sample was invalid,
+    and the refusal named the drag law, which nobody gave. `named` names each
+    distribution where it was given (``--vary TEXT``; default ``uncertainty
+    'NAME'``); `advice` says how to give the law.
+
+    Raises
+    ------
+    ParameterError
+        Naming the first varied wind.
+    """
+    drawn = sorted(set(uncertainty) & set(VARIED_WINDS))
+    if drawn and base.drag_law != "vector":
+        where = (named or {}).get(drawn[0], f"uncertainty {drawn[0]!r}")
+        raise ParameterError(where, f"{WIND_NEEDS_VECTOR}: {advice}")
 
 
 def check_replaced(base: Jump, uncertainty: Mapping[str, Any], named: Mapping[str, str] | None = None) -> None:

@@ -931,7 +931,7 @@ def plan_load(
     SolveError
         If a group's nominal jump fails to solve.
     """
-    from paratrooper.planning.plan import Sampling, check_exit_height, check_target, ground_speed
+    from paratrooper.planning.plan import DROP_ZONE_ADVICE, Sampling, check_exit_height, check_target, ground_speed
 
     check_kind(load, Load, "load", "a Load (read_load(path), or Load(groups=(Group(...), ...)))")
     from paratrooper.gekko.build import check_jump
@@ -1053,7 +1053,7 @@ def plan_load(
         farthest = max(float(inverse(target, g.landing.lat, g.landing.lon)[0]) for g in plans)
         warnings.append(
             f"no drop zone given: nothing checks that the load fits one pass "
-            f"(the farthest nominal landing is {farthest:.0f} m from the target); give a drop zone"
+            f"(the farthest nominal landing is {farthest:.0f} m from the target); {DROP_ZONE_ADVICE}"
         )
     if later:
         second = LoadPlan(start=start2, groups=tuple(plans2), warnings=tuple(warnings2), **common)

@@ -104,7 +104,6 @@ from paratrooper.records import ReadOnly
 from paratrooper.validation import (
     LIMITS,
     check_limited,
-    check_number,
     check_runner,
     check_sequence,
     check_whole,
@@ -177,25 +176,30 @@ def ground_speed(jump: Any, airspeed: float, altitude: float | None = None) -> f
 
     check_jump(jump)
     tas = check_limited("airspeed", airspeed, key="aircraft_airspeed")
-    level = jump.exit.altitude if altitude is None else check_number("altitude", altitude, "m")
+    if altitude is None:
+        level, where = jump.exit.altitude, "the exit altitude"
+    else:
+        # an exit's range, above the jump's ground: 1e300 overflowed a log profile's wind and blamed the airspeed
+        level = check_limited("altitude", altitude, low=jump.ground_elevation)
+        where = f"the pass altitude {level:g} m"
     wx, wz = (float(v) for v in wind_vector(jump, level))
     if abs(wz) >= tas:
         raise ParameterError(
             "airspeed",
-            f"the cross wind at the exit altitude ({abs(wz):.2f} m/s) is at least the airspeed ({tas:g} m/s): "
+            f"the cross wind at {where} ({abs(wz):.2f} m/s) is at least the airspeed ({tas:g} m/s): "
             "the aircraft cannot hold its track",
         )
     speed = wx + tas * math.sqrt(1.0 - (wz / tas) ** 2)  # scaled: 1e-300 squared is 0, and no head wind stopped it
     if speed <= 0:
         raise ParameterError(
             "airspeed",
-            f"the head wind at the exit altitude ({-wx:.2f} m/s) stops the aircraft (ground speed {speed:.2f} m/s)",
+            f"the head wind at {where} ({-wx:.2f} m/s) stops the aircraft (ground speed {speed:.2f} m/s)",
         )
     fastest = LIMITS["aircraft_speed"].high
     if speed > fastest:  # named by the airspeed typed, not by the ground speed computed from it
         raise ParameterError(
             "airspeed",
-            f"the tail wind at the exit altitude ({wx:.2f} m/s) makes the ground speed {speed:.2f} m/s, above the "
+            f"the tail wind at {where} ({wx:.2f} m/s) makes the ground speed {speed:.2f} m/s, above the "
             f"{fastest:g} m/s an aircraft's ground speed may be",
         )
     return speed
@@ -341,6 +345,8 @@ def check_exit_height(parameter: str, height: float, ground: float | None = None
     the highest exit altitude above sea level (:data:`~paratrooper.validation.LIMITS`) less the ground's.
     """
     top = LIMITS["altitude"].high
+    if ground is not None:  # 10**400 or "5" failed in the arithmetic below, True was a ground of 1 m
+        ground = check_limited("ground_elevation", ground)
     if not is_real(height):  # a string failed on math.isfinite
         raise ParameterError(parameter, f"must be a finite number > 0 [m] above the ground, got {shown(height)}")
     try:
@@ -360,6 +366,10 @@ def check_exit_height(parameter: str, height: float, ground: float | None = None
             f"most {top:g} m above sea level), got {said}",
         )
     return number
+
+
+#: What a stick's or a load's warning of no drop zone asks for: a drop zone's probability is of drawn landings.
+DROP_ZONE_ADVICE = "give a drop zone, with uncertain inputs to draw the landings from"
 
 
 @dataclass(frozen=True)
@@ -662,7 +672,7 @@ class DropPlan(ReadOnly):
             # as a load of groups warns: a 200-jumper stick at 10-s intervals spread over 99.5 km silently
             found.append(
                 f"no drop zone given: nothing checks that the stick fits one (its landings spread over "
-                f"{self.stick_length:.0f} m); give a drop zone"
+                f"{self.stick_length:.0f} m); {DROP_ZONE_ADVICE}"
             )
         return tuple(found)
 

@@ -587,10 +587,21 @@ def _check_classic_length(path: Path) -> None:
        *CDF-5 file format specification* (the header grammar).
     """
     with open(path, "rb") as f:
-        head = f.read(_HEADER_LIMIT)
-        size = f.seek(0, 2)
-    if head[:3] != b"CDF" or len(head) < 8:
-        return
+        size = os.fstat(f.fileno()).st_size
+        head = bytearray(f.read(_HEADER_CHUNK))
+        if head[:3] != b"CDF" or len(head) < 8:
+            return
+        _parse_classic_header(path, f, head, size)
+
+
+def _parse_classic_header(path: Path, f: Any, head: bytearray, size: int) -> None:
+    """:func:`_check_classic_length`'s reading of the header of the open file `f`, whose first bytes are `head`.
+
+    The header is read a chunk at a time as its grammar asks: a long
+    ``history`` attribute (one line per command that made the file) or many
+    variables make a header of megabytes, and one read of a fixed length
+    called a whole file truncated.
+    """
     version = head[3]
     wide = version == 5  # CDF-5: 8-byte counts
     offset_size = 4 if version == 1 else 8
@@ -599,7 +610,11 @@ def _check_classic_length(path: Path) -> None:
     def number(width: int) -> int:
         nonlocal pos
         if pos + width > len(head):
-            raise _Truncated
+            if pos + width > size:
+                raise _Truncated
+            head.extend(f.read(max(pos + width - len(head), _HEADER_CHUNK)))
+            if pos + width > len(head):  # shorter than it said (a file being written)
+                raise _Truncated
         value = int.from_bytes(head[pos : pos + width], "big")
         pos += width
         return value
@@ -679,8 +694,8 @@ def _check_classic_length(path: Path) -> None:
 #: Sizes [bytes] of the classic NetCDF types, by their code (NC_BYTE, NC_CHAR, NC_SHORT, NC_INT,
 #: NC_FLOAT, NC_DOUBLE, and CDF-5's NC_UBYTE, NC_USHORT, NC_UINT, NC_INT64, NC_UINT64).
 _NC_SIZES = {1: 1, 2: 1, 3: 2, 4: 4, 5: 4, 6: 8, 7: 1, 8: 2, 9: 4, 10: 8, 11: 8}
-#: Most bytes of a classic NetCDF header read to check the file's length.
-_HEADER_LIMIT = 1 << 20
+#: Bytes of a classic NetCDF header read at a time to check the file's length.
+_HEADER_CHUNK = 1 << 16
 
 
 class _Truncated(Exception):

@@ -1,0 +1,105 @@
+"""An environment the run cannot use (a backend matplotlib does not have, an open-files limit) is one line before any
+work, or a machine's fault said as such; a file named with a newline is announced on one line."""
+
+from __future__ import annotations
+
+import errno
+import os
+import resource
+import subprocess
+import sys
+
+import pytest
+
+from paratrooper.cli.main import main
+from paratrooper.cli.options import import_meanwhile
+from paratrooper.errors import MachineError, machine_fault
+
+SHORT = ["simulate", "--duration", "5", "--deploy-time", "2", "--quiet"]
+
+
+def _paratrooper(args, env, tmp_path, preexec_fn=None):
+    return subprocess.run(
+        [sys.executable, "-m", "paratrooper", *args],
+        capture_output=True,
+        text=True,
+        env=env,
+        cwd=tmp_path,
+        preexec_fn=preexec_fn,
+        timeout=120,
+    )
+
+
+@pytest.mark.parametrize(
+    "outputs",
+    [["--json", "e.json", "--figures", "figs"], ["track", "LOG", "--json", "e.json", "--figures", "figs"]],
+    ids=["simulate", "track"],
+)
+def test_a_backend_matplotlib_does_not_have_is_refused_before_any_work(tmp_path, subprocess_env, outputs):
+    # measured before: simulate solved, wrote e.json and ended "internal error: ValueError: Key backend: 'bogus' is
+    # not a valid value for backend ...", status 1; track wrote nothing and ended so too
+    from tests.synthetic_tracks import synthetic_log
+
+    if outputs[0] == "track":
+        (tmp_path / "log.csv").write_text(synthetic_log().text, encoding="utf-8")
+        args = ["track", "log.csv", *outputs[2:]]
+    else:
+        args = [*SHORT, *outputs]
+    env = {**subprocess_env, "MPLBACKEND": "bogus"}
+    done = _paratrooper(args, env, tmp_path)
+    assert done.returncode == 2, done.stderr
+    assert done.stderr.splitlines() == [
+        "paratrooper: error: MPLBACKEND: 'bogus' is no backend of matplotlib: unset it, or name one of its backends, "
+        "such as agg"
+    ]
+    assert sorted(os.listdir(tmp_path)) == (["log.csv"] if outputs[0] == "track" else [])
+
+
+def test_a_run_that_draws_nothing_is_not_held_to_the_backend(tmp_path, subprocess_env):
+    env = {**subprocess_env, "MPLBACKEND": "bogus"}
+    done = _paratrooper([*SHORT, "--json", "e.json"], env, tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "e.json").is_file()
+
+
+def test_an_open_files_limit_under_a_solve_is_the_machines_one_line(tmp_path, subprocess_env):
+    # measured before: "solve failed: jump 'custom': GEKKO solve failed: [Errno 24] Too many open files, in the free
+    # fall from t = 0 s to 1 s", a failed solve of a jump that has none
+    def limited() -> None:  # the interpreter's three streams and a few more: too few for apm's pipes
+        resource.setrlimit(resource.RLIMIT_NOFILE, (6, 6))
+
+    done = _paratrooper([*SHORT, "--json", "e.json"], subprocess_env, tmp_path, preexec_fn=limited)
+    assert done.returncode == 1, done.stderr
+    assert done.stderr.splitlines() == [
+        "paratrooper: error: this process may open no more files (its open-files limit, ulimit -n): raise it"
+    ]
+    assert not (tmp_path / "e.json").exists()
+
+
+@pytest.mark.parametrize("code", [errno.EMFILE, errno.ENFILE])
+def test_no_more_files_is_a_machine_error(code):
+    fault = machine_fault(OSError(code, os.strerror(code)))
+    assert isinstance(fault, MachineError)
+    assert "open no more files" in str(fault)
+
+
+def test_an_import_begun_meanwhile_raises_its_own_error_when_waited_for(tmp_path, monkeypatch):
+    # measured before: the thread's error was dropped, and the caller's own import found the modules it had half
+    # loaded: "AttributeError: module 'matplotlib' has no attribute 'get_data_path'" where the open-files limit was met
+    (tmp_path / "limited_module.py").write_text(
+        "import errno, os\nraise OSError(errno.EMFILE, os.strerror(errno.EMFILE))\n", encoding="utf-8"
+    )
+    monkeypatch.syspath_prepend(str(tmp_path))
+    wait = import_meanwhile("limited_module")
+    with pytest.raises(OSError, match="Too many open files") as info:
+        wait()
+    assert info.value.errno == errno.EMFILE
+
+
+def test_a_file_named_with_a_newline_is_announced_on_one_line(tmp_path, monkeypatch, capsys):
+    # measured before: "wrote n1" on one line and "n2.json" on the next
+    monkeypatch.chdir(tmp_path)
+    assert main([*SHORT, "--json", "n1\nn2.json"]) == 0
+    out = capsys.readouterr().out
+    assert out.splitlines()[-1] == "wrote n1\\nn2.json"
+    assert (tmp_path / "n1\nn2.json").is_file()
