@@ -172,6 +172,27 @@ def _force(f, jump, t, s, phase="open", frac=None):
     return drag, jump.jumper.mass * math.sqrt(a[3] ** 2 + (a[4] + g) ** 2 + a[5] ** 2)
 
 
+def _peaks(forces, t0, t1, points=2001):
+    """The largest drag and load of ``forces(t)`` (both [N]) from `t0` to `t1` [s]: each found on `points` times and
+    refined by Brent's bounded search between the neighbours of the largest, to the solver's precision.
+
+    A scan of 20001 times alone (0.15 ms apart over a 3-s fill) took most of an integration's time.
+    """
+    from scipy.optimize import minimize_scalar
+
+    tt = np.linspace(t0, t1, points)
+    values = np.array([forces(t) for t in tt])
+    found = []
+    for k in range(2):
+        i = int(np.argmax(values[:, k]))
+        lo, hi = tt[max(i - 1, 0)], tt[min(i + 1, points - 1)]
+        best = minimize_scalar(
+            lambda t, k=k: -forces(t)[k], bounds=(lo, hi), method="bounded", options={"xatol": 1e-10}
+        )
+        found.append(max(values[i, k], -best.fun))
+    return tuple(found)
+
+
 def freefall_solution(jump):
     """scipy's dense solution of the free fall from the exit to the first deploy trigger or the ground."""
     s0 = [0.0, jump.exit.altitude, 0.0, jump.exit.speed, -jump.exit.descent_rate, 0.0]
@@ -213,10 +234,13 @@ def reference_jump(jump):
     if fill > 0:
         f = _rhs(jump, "inflation", td, fill)
         r = solve_ivp(f, (td, td + fill), s, events=[_level(jump.ground_elevation)], dense_output=True, **OPTS)
-        tt = np.linspace(td, r.t[-1], 20001)
-        peak += [
-            _force(f, jump, ti, si, "inflation", ((ti - td) / fill) ** PFLANZ_J) for ti, si in zip(tt, r.sol(tt).T)
-        ]
+        peak.append(
+            _peaks(
+                lambda t, f=f, sol=r.sol: _force(f, jump, t, sol(t), "inflation", ((t - td) / fill) ** PFLANZ_J),
+                td,
+                r.t[-1],
+            )
+        )
         t0, s = r.t[-1], r.y[:, -1]
         out["opened"] = (t0, s)
         if r.status == 1:  # landed during the inflation
@@ -228,8 +252,7 @@ def reference_jump(jump):
     r = solve_ivp(
         f, (t0, min(jump.duration, 1e4)), s, events=[_level(jump.ground_elevation)], dense_output=True, **OPTS
     )
-    tt = np.linspace(t0, min(r.t[-1], t0 + 5), 20001)
-    peak += [_force(f, jump, ti, si) for ti, si in zip(tt, r.sol(tt).T)]
+    peak.append(_peaks(lambda t, f=f, sol=r.sol: _force(f, jump, t, sol(t)), t0, min(r.t[-1], t0 + 5)))
     out["landing"] = (r.t[-1], r.y[:, -1])
     out["peak_force"] = max(drag for drag, _ in peak)
     out["peak_load"] = max(load for _, load in peak)
