@@ -254,3 +254,29 @@ def test_a_table_file_that_is_a_folder_is_refused_under_a_typed_wind(tmp_path, c
     (tmp_path / "sub").mkdir()
     line, path = refusal(tmp_path, capsys, 'drag_law = "vector"\nwind_table = "sub"\n', "--wind-x", "3")
     assert line.endswith(": file " + repr(str(tmp_path / "sub")) + " is a folder, expected a file")
+
+
+@pytest.mark.parametrize("key", ["heading", "deploy_altitude", "canopy_diameter", "freefall_drag_area", "wind_x"])
+def test_an_optional_key_said_absent_flies_the_jump_without_it(tmp_path, key):
+    # measured before: `heading = false` was "must be a finite number >= 0 and <= 360 [degrees], got False", and
+    # `deploy_altitude = false` cleared the report's 60-s pull: "deploy_time in FILE: give a deploy trigger"
+    from paratrooper.scenario.file import load_jump
+    from paratrooper.scenario.jump import REPORT_JUMP
+
+    path = tmp_path / "s.toml"
+    path.write_text(f"{key} = false\n", encoding="utf-8")
+    jump = load_jump(path)
+    assert jump.to_dict() == REPORT_JUMP.with_(name="s").to_dict()
+
+
+def test_a_glide_canopys_speeds_that_rule_out_the_default_mass_are_the_files(tmp_path, capsys):
+    # measured before: "--mass: must be from 7.998e-05 to 79.97 kg for the glide canopy 'glide', got 80 kg", an option
+    # nobody typed, of a mass the file does not give
+    text = 'altitude = 3000.0\ndeploy_altitude = 1000.0\nduration = inf\ndrag_law = "vector"\n'
+    text += "[glide_canopy]\nairspeed = 100.0\nglide_ratio = 0.01\nmax_turn_rate = 30.0\n"
+    line, path = refusal(tmp_path, capsys, text)
+    assert line.startswith(
+        f"paratrooper: error: glide_canopy in {path}: leaves the default mass out of range (must be from 7.998e-05 to "
+        "79.97 kg for the glide canopy 'glide', got 80 kg"
+    )
+    assert line.endswith("): give mass too")

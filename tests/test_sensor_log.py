@@ -338,3 +338,21 @@ def test_a_sensor_log_on_another_clock_from_the_middle_of_the_free_fall_is_not_u
     assert track.sensor is None
     (note,) = sensor_notes(track)
     assert "its clock is not the track's" in note
+
+
+@pytest.mark.parametrize(("tow", "week"), [("1e308", "-5"), ("604801", "2330"), ("100", "1e9")])
+def test_time_lines_no_receiver_writes_are_dropped_in_a_short_note(tmp_path, tow, week):
+    # measured before: "$TIME,<t>,1e308,-5" on every line put the sensor log 309 digits of seconds away in its note
+    t, h, w = jump_profile()
+    jump_logs(tmp_path, t, h, w)
+    path = tmp_path / "SENSOR.CSV"
+    lines = [
+        ",".join([*line.split(",")[:2], tow, week]) if line.startswith("$TIME,") else line
+        for line in path.read_text(encoding="utf-8").splitlines()
+    ]
+    path.write_text(text_of(lines), encoding="utf-8")
+    track = read_track(tmp_path / "TRACK.CSV")
+    assert track.sensor is None
+    notes = sensor_notes(track)
+    assert notes[-1].endswith("has no readable $TIME lines (no GPS time): the sensor log is not used")
+    assert max(len(note) for note in notes) < 300

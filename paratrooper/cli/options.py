@@ -969,12 +969,12 @@ def _scenario_takes_heading(path: Path | None) -> bool:
     if path is None:
         return False
     from paratrooper.physics.wind import wind_table_layout
-    from paratrooper.scenario.file import read_scenario
+    from paratrooper.scenario.file import read_scenario, scenario_heading
 
     # asked once the jump is made of the scenario: its keys and its table file have been read without fault
     raw = read_scenario(path)
     table = raw.get("wind_table")
-    if raw.get("weather") is not None or raw.get("heading") is not None:
+    if raw.get("weather") is not None or scenario_heading(path) is not None:  # `heading = false` sets none
         return True
     return isinstance(table, str) and wind_table_layout(Path(path).parent / table) == "speed,direction"
 

@@ -4311,7 +4311,7 @@ def read_sensor(path: str | Path, track: Track) -> tuple[SensorLog | None, tuple
     imu_layout = _sensor_layout("IMU", declared, where)
     imu_factors, imu_note = _sensor_factors("IMU", imu_layout, declared, unit_lines, where)
     u, imu_cut = _sensor_table(imu, imu_layout, where, dropped, last, _IMU_BOUNDS, imu_factors)
-    c, clock_cut = _sensor_table(clock, _sensor_layout("TIME", declared, where), where, dropped, last)
+    c, clock_cut = _sensor_table(clock, _sensor_layout("TIME", declared, where), where, dropped, last, _TIME_BOUNDS)
     if u.size:
         _check_specific_force(u[:, 4:7], where)
     if not (b.size or u.size):
@@ -4526,6 +4526,14 @@ BARO_LIMITS: dict[str, tuple[float, float]] = {"pressure": (26_000.0, 126_000.0)
 _BARO_BOUNDS: dict[int, tuple[str, float, float, str]] = {
     1: ("pressure", *BARO_LIMITS["pressure"], "Pa"),
     2: ("temperature", *BARO_LIMITS["temperature"], "°C"),
+}
+
+
+#: A ``$TIME`` line's GPS time of week [s] and week number: a time of week is less than a week, and week 10000 is in
+#: 2171. A line outside was not the receiver's (1e308 s printed a note of 309 digits): it is dropped.
+_TIME_BOUNDS: dict[int, tuple[str, float, float, str]] = {
+    1: ("tow", 0.0, SECONDS_PER_WEEK, "s"),
+    2: ("week", 0.0, 10_000.0, "-"),
 }
 
 

@@ -44,7 +44,9 @@ def apply_layer(data: dict[str, Any], layer: dict[str, Any]) -> dict[str, Any]:
     """
     data, layer = dict(data), dict(layer)
     numerics = numerics_table(layer.pop("numerics", {}))
-    data.update(schema.cleared_by(layer))
+    # a key said absent (None; a file's `deploy_altitude = false`) gives no way of the quantity, and clears none: the
+    # report's 60-s pull was cleared, and the refusal named deploy_time, which the file did not hold
+    data.update(schema.cleared_by(k for k, v in layer.items() if v is not None and v is not False))
     data.update(layer)
     data["numerics"] = {**data.get("numerics", {}), **numerics}
     return data
@@ -426,7 +428,7 @@ def scenario_heading(path: str | Path) -> float | None:
     Named ``heading in FILE``: under a typed ``--heading``, a scenario's 400 was blamed on the option.
     """
     heading = read_scenario(path).get("heading")
-    if heading is None:
+    if heading is None or heading is False:  # TOML's `heading = false`: absent, as every optional key's
         return None
     from paratrooper.validation import check_heading
 
@@ -443,7 +445,7 @@ def scenario_data(
     """
     raw = read_scenario(path)  # before a Path drops what names a folder ('day.toml/')
     if raw.get("heading") is not None:
-        raw["heading"] = scenario_heading(path)
+        raw["heading"] = scenario_heading(path)  # None for `heading = false`
     path = Path(path)
     from paratrooper.io.files import check_file_name
 
@@ -645,17 +647,16 @@ def blamed_on_file(exc: ParameterError, path: Path, typed: set[str]) -> Paramete
         return exc  # typed, an option's, or named by the file already (check_overridden's)
     raw = read_scenario(path)
     canopy = raw.get("glide_canopy")
-    if (
-        name == "mass"
-        and "mass" not in raw
-        and isinstance(canopy, dict)
-        and is_real(canopy.get("reference_mass"))
-        and "for the glide canopy" in exc.message
-    ):
-        # the default mass out of the masses the file's own reference mass flies: the file's choice, not --mass's
+    if name == "mass" and "mass" not in raw and isinstance(canopy, dict) and "for the glide canopy" in exc.message:
+        # the default mass out of the masses the file's own canopy flies (its reference mass, or speeds that reach the
+        # limit of any canopy's): the file's choice, not --mass's
+        if is_real(canopy.get("reference_mass")):
+            return ParameterError(
+                f"glide_canopy.reference_mass in {path}",
+                f"{number_shown(canopy['reference_mass'])} leaves the mass out of range ({exc.message}): give mass too",
+            )
         return ParameterError(
-            f"glide_canopy.reference_mass in {path}",
-            f"{number_shown(canopy['reference_mass'])} leaves the mass out of range ({exc.message}): give mass too",
+            f"glide_canopy in {path}", f"leaves the default mass out of range ({exc.message}): give mass too"
         )
     if name in SET_BY and name not in raw and SET_BY[name] in raw:
         name = SET_BY[name]
