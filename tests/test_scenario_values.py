@@ -280,3 +280,13 @@ def test_a_glide_canopys_speeds_that_rule_out_the_default_mass_are_the_files(tmp
         "79.97 kg for the glide canopy 'glide', got 80 kg"
     )
     assert line.endswith("): give mass too")
+
+
+def test_a_scenario_named_by_bytes_is_refused_as_every_reader_refuses_it():
+    # measured before: pathlib's "argument should be a str object or an os.PathLike object returning str, not
+    # <class 'bytes'>", a TypeError naming no parameter, where read_track names its path
+    from paratrooper import ParameterError
+    from paratrooper.scenario.file import load_jump
+
+    with pytest.raises(ParameterError, match=r"^scenario: must be a file name \(a str or a path\), got bytes$"):
+        load_jump(b"s.toml")

@@ -473,10 +473,10 @@ def check_file_name(path: str | Path, parameter: str) -> None:
     """Refuse an input file named as a folder (:func:`names_folder`), before a ``Path`` drops what says so.
 
     An empty name is refused too: a scenario's ``wind_table = ""`` was its own folder; and a name holding a
-    NUL character, which no file has (the system's "embedded null byte", a bare ValueError).
+    NUL character, which no file has (the system's "embedded null byte", a bare ValueError); and a name that
+    is no str or path (bytes: pathlib's TypeError named no parameter), as every reader refuses it.
     """
-    if isinstance(path, str) and not path:
-        raise ParameterError(parameter, "must be a file name, got ''")
+    check_name(parameter, path, "a file name")
     if "\0" in str(path):
         raise ParameterError(parameter, f"{shown(str(path))} is not a file name: it holds a NUL character")
     if isinstance(path, str) and names_folder(path):
