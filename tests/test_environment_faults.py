@@ -100,6 +100,63 @@ def test_a_file_named_with_a_newline_is_announced_on_one_line(tmp_path, monkeypa
     # measured before: "wrote n1" on one line and "n2.json" on the next
     monkeypatch.chdir(tmp_path)
     assert main([*SHORT, "--json", "n1\nn2.json"]) == 0
-    out = capsys.readouterr().out
-    assert out.splitlines()[-1] == "wrote n1\\nn2.json"
+    assert capsys.readouterr().out.splitlines()[-1] == "wrote 'n1\\nn2.json'"
     assert (tmp_path / "n1\nn2.json").is_file()
+    # a name of a backslash and an n is another file, and another line
+    assert main([*SHORT, "--json", "n1\\nn2.json"]) == 0
+    assert capsys.readouterr().out.splitlines()[-1] == "wrote n1\\nn2.json"
+
+
+@pytest.mark.parametrize(
+    ("env", "line"),
+    [
+        (
+            {"MPLBACKEND": "module://missing"},
+            "paratrooper: error: MPLBACKEND: 'module://missing' cannot be loaded (No module named 'missing'): unset it, "
+            "or name one of matplotlib's backends",
+        ),
+        (
+            {"MPLBACKEND": "tkagg", "DISPLAY": ""},
+            "paratrooper: error: --show: matplotlib has no window to show the figures in (its backend is 'agg': no "
+            "display); write them with --figures DIR, or set MPLBACKEND to an interactive backend",
+        ),
+    ],
+    ids=["missing-module", "no-display"],
+)
+def test_a_show_that_cannot_show_is_refused_before_any_work(tmp_path, subprocess_env, env, line):
+    # measured before: module://missing printed the jump, then "internal error: ModuleNotFoundError"; tkagg without a
+    # display fell back to agg in pyplot and showed nothing, status 0
+    done = _paratrooper([*SHORT, "--show"], {**subprocess_env, **env}, tmp_path)
+    assert done.returncode == 2, done.stderr
+    assert done.stderr.splitlines() == [line]
+    assert done.stdout == ""
+
+
+def test_a_local_cluster_under_an_open_files_limit_it_cannot_run_under_is_the_machines_line(tmp_path, subprocess_env):
+    # measured before: under ulimit -n 24 "internal error: RuntimeError: Nanny failed to start"; under 12 the run
+    # spun, deaf to SIGTERM, printing Dask's tracebacks
+    pytest.importorskip("distributed")
+
+    def limited() -> None:
+        resource.setrlimit(resource.RLIMIT_NOFILE, (24, resource.getrlimit(resource.RLIMIT_NOFILE)[1]))
+
+    args = ["dispersion", "--drag-law", "vector", "--vary", "wind-x=normal:2:1", "--samples", "4", "--quiet"]
+    done = _paratrooper([*args, "--dask-local", "1", "--json", "d.json"], subprocess_env, tmp_path, limited)
+    assert done.returncode == 1, done.stderr
+    assert done.stderr.splitlines() == [
+        "paratrooper: error: a local Dask cluster of 1 worker needs at least 64 open files, and this process may open "
+        "24 (ulimit -n): raise it"
+    ]
+    assert not (tmp_path / "d.json").exists()
+
+
+def test_an_output_refused_for_want_of_open_files_is_the_machines_line(tmp_path, monkeypatch):
+    # measured before: "--figure: cannot write 'w.png': Too many open files", the file blamed for the machine's limit
+    from paratrooper.io import files
+
+    def refused(*args, **kwargs):
+        raise OSError(errno.EMFILE, os.strerror(errno.EMFILE))
+
+    monkeypatch.setattr(files, "_write", refused)
+    with pytest.raises(MachineError, match=r"^this process may open no more files"):
+        files.write_output(tmp_path / "w.png", lambda f: None, option="--figure")

@@ -31,7 +31,7 @@ from concurrent.futures import CancelledError, Executor, Future, InvalidStateErr
 from typing import Any
 
 from paratrooper.cli.options import whole_option
-from paratrooper.errors import ExecutorError, ParameterError, SolveError
+from paratrooper.errors import NO_FILES, ExecutorError, MachineError, ParameterError, SolveError
 from paratrooper.validation import shown
 
 #: The optional extra that installs Dask's ``distributed``.
@@ -165,12 +165,13 @@ def cluster_executor(args: argparse.Namespace) -> Iterator[Executor | None]:
         import distributed
 
         if option == "--dask-local":
+            _check_open_files(args.dask_local)
             # the scheduler's and the workers' scratch folders in one of ours, removed with it (a killed worker's too)
             scratch = stack.enter_context(
                 tempfile.TemporaryDirectory(prefix="paratrooper-dask-", ignore_cleanup_errors=True)
             )
             stack.enter_context(dask.config.set({"temporary-directory": scratch}))
-            with _stops_held():
+            with _stops_held(), _not_started():
                 cluster = distributed.LocalCluster(
                     n_workers=args.dask_local,
                     threads_per_worker=1,
@@ -276,6 +277,38 @@ class _Watched(Executor):
     def shutdown(self, wait: bool = True, *, cancel_futures: bool = False) -> None:
         self._inner.shutdown(wait=wait)
         self.stop()
+
+
+#: The fewest open files a local Dask cluster of one worker starts and runs with, and the more each worker needs:
+#: measured, one worker failed to start under ``ulimit -n 24`` ("Nanny failed to start") and spun, deaf to
+#: SIGTERM, under 12; it ran under 40.
+LOCAL_CLUSTER_FILES = (64, 16)
+
+
+def _check_open_files(workers: int) -> None:
+    """Refuse a local cluster of `workers` under an open-files limit it cannot start or run under (``ulimit -n``)."""
+    import resource
+
+    soft = resource.getrlimit(resource.RLIMIT_NOFILE)[0]
+    least = LOCAL_CLUSTER_FILES[0] + LOCAL_CLUSTER_FILES[1] * (workers - 1)
+    if soft != resource.RLIM_INFINITY and soft < least:
+        raise MachineError(
+            f"a local Dask cluster of {workers} worker{'s' if workers != 1 else ''} needs at least {least} open files, "
+            f"and this process may open {soft} (ulimit -n): raise it"
+        )
+
+
+@contextlib.contextmanager
+def _not_started() -> Iterator[None]:
+    """A local cluster that did not start (its processes refused by the machine) is the machine's, not a bug."""
+    try:
+        yield
+    except OSError as exc:
+        if exc.errno in NO_FILES:
+            raise MachineError(NO_FILES[exc.errno]) from None
+        raise
+    except RuntimeError as exc:  # "Nanny failed to start", with the cause in the nanny's own process
+        raise ExecutorError(f"the local Dask cluster did not start: {' '.join(str(exc).split())}") from None
 
 
 @contextlib.contextmanager

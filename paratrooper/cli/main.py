@@ -226,9 +226,24 @@ FILE_BACKENDS = ("agg", "cairo", "pdf", "pgf", "ps", "svg", "template")
 
 def _check_display() -> None:
     """Refuse ``--show`` before any work where matplotlib has no window to draw in (no display: its backend is
-    a file writer), where the figures were silently never shown."""
+    a file writer), where the figures were silently never shown.
+
+    pyplot is loaded here: it is what resolves the backend. An interactive one without a display (``tkagg``
+    with no ``DISPLAY``) falls back to ``agg`` there, and one named ``module://`` that cannot be imported fails
+    there, after the solve.
+    """
     import matplotlib
 
+    try:
+        import matplotlib.pyplot as plt
+
+        plt.switch_backend(matplotlib.get_backend())  # loads its module: the show would, after the solve
+    except ImportError as exc:  # MPLBACKEND=module://missing
+        raise ParameterError(
+            "MPLBACKEND",
+            f"{os.environ.get('MPLBACKEND', '')!r} cannot be loaded ({exc}): unset it, or name one of matplotlib's "
+            "backends",
+        ) from None
     backend = matplotlib.get_backend().lower()
     if backend in FILE_BACKENDS:
         raise ParameterError(

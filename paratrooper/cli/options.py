@@ -2131,25 +2131,25 @@ def announce(path: Any, stream: Any = None) -> None:
 
     `path` is the path the user gave, or a checked :class:`~paratrooper.io.files.Target`
     (the path as the user gave it; nothing for the standard output). The one ``wrote``
-    line of every subcommand. A character that prints nothing (a newline,
-    which broke the line in two) is written as its escape, and a name the
-    stream's encoding cannot write is quoted with Python's escapes: both
-    name the file written.
+    line of every subcommand. A name holding a character that prints
+    nothing (a newline, which broke the line in two) is quoted with
+    Python's escapes, a backslash of its own escaped too, and so is a name
+    the stream's encoding cannot write: each names the file written.
     """
-    from paratrooper.errors import printable
-
     if path is not None and hasattr(path, "stream"):  # a Target
         path = None if path.path is None else (path.given or path.path)
     if path is None or str(path) == "-":
         return
     stream = stream if stream is not None else sys.stdout
-    text = printable(str(path))
+    text = str(path)
+    if not text.isprintable():
+        text = repr(text)  # 'n1\nn2.json', and a name of a backslash and an n is 'n1\\nn2.json'
     try:
         text.encode(getattr(stream, "encoding", None) or "ascii")
     except (UnicodeEncodeError, LookupError):
         # the stream's ASCII spellings are for the package's units: '°' in a file's name written " deg" named a
         # file that does not exist; Python's escapes name the one written ('\xe9\xb0.json'), as bash's $'...' reads it
-        text = ascii(text)
+        text = ascii(str(path))
     print(f"wrote {text}", file=stream)
 
 

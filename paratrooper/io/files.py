@@ -43,7 +43,7 @@ from typing import IO, Any
 
 import numpy as np
 
-from paratrooper.errors import OutputError, ParameterError
+from paratrooper.errors import NO_FILES, OutputError, ParameterError, machine_fault
 from paratrooper.validation import file_text
 
 #: The path that means the standard output.
@@ -803,6 +803,9 @@ def write_output(
     except BrokenPipeError:  # the reader went away: the command line stops quietly
         raise
     except OSError as exc:
+        fault = machine_fault(exc) if exc.errno in NO_FILES else None
+        if fault is not None:  # the machine's open-files limit, as a solve meeting it says (not the file's)
+            raise fault from None
         raise write_error(target, exc) from None
 
 
