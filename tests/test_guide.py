@@ -438,3 +438,20 @@ def test_a_too_fine_step_says_the_least_step_for_the_flight():
         fly(Flight.opening(GlideCanopy(10.0, 2.5, 20.0), 500.0), 0.0, step=0.1)
     # 500 m at 4 m/s: 125 s in at most 600 elements
     assert info.value.message.startswith("must be at least 0.209 s for the 125 s under canopy")
+
+
+@pytest.mark.parametrize(("final", "left", "most"), [(196.5, 2.3, 152), (198.0, 0.8, 60)])
+def test_a_final_approach_that_leaves_no_time_to_turn_into_the_wind_is_refused_before_a_solve(final, left, most):
+    # measured before: "guidance of 'MC-6': the solver found no solution (it did not converge)" after 13 s and 75 s,
+    # where 190 s answered not reachable. The turn of 162 degrees into the wind (3, -1) m/s from the opening's
+    # heading 0 takes 2.25 s at MC-6's 72 degrees/s, and less than that on the guidance's grid of 1-rad elements
+    from paratrooper import Flight, ParameterError, guide
+    from paratrooper.physics.glide import MC6
+
+    flight = Flight.opening(MC6, 1000.0, wind_x=3.0, wind_z=-1.0, final_approach=final)
+    with pytest.raises(ParameterError) as refused:
+        guide(flight, (300.0, 400.0))
+    assert str(refused.value) == (
+        f"final_approach: {final:g} s leaves {left} s before it to turn 162 degrees into the wind, and the canopy turns "
+        f"at most {most} degrees in that time on the guidance's grid: give a shorter one"
+    )

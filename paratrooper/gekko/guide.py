@@ -1033,7 +1033,33 @@ def _plan(
                 "ground: leave it at 0",
             )
         heading = math.atan2(-wz, -wx)
+        if steered and gate is not None:
+            _check_turn_to_final(canopy, flight, time, gate, heading, final)
     return _Plan(time, index, gate, heading, d, d.air_distance(), d.drift(), flight.flown, flight.start_state(), refine)
+
+
+def _check_turn_to_final(
+    canopy: GlideCanopy, flight: Flight, time: NDArray[np.float64], gate: int, heading: float, final: float
+) -> None:
+    """Refuse a final approach that leaves too little time before it to turn into the wind.
+
+    The heading is fixed at the gate, and the turn rate is bounded at each
+    grid point (``min(r_max, TURN_PER_ELEMENT/Δt)``): a turn larger than
+    those bounds add up to before the gate has no solution, and IPOPT said
+    only that it did not converge (MC-6 from 1000 m with 1.3 s of its 198.8 s
+    left before a final approach, after 75 s of solving).
+    """
+    needed = abs(_wrap(heading - math.radians(flight.heading)))
+    limit = np.minimum(canopy.turn_rate, TURN_PER_ELEMENT / _spans(time))
+    most = float(np.sum(limit[1 : gate + 1] * np.diff(time[: gate + 1])))
+    if most < needed:
+        left = float(time[gate])
+        raise ParameterError(
+            "final_approach",
+            f"{final:g} s leaves {left:.1f} s before it to turn {math.degrees(needed):.0f} degrees into the wind, and "
+            f"the canopy turns at most {math.degrees(most):.0f} degrees in that time on the guidance's grid: give a "
+            "shorter one",
+        )
 
 
 def _ground_step(jump: Jump) -> float | None:
