@@ -143,7 +143,7 @@ def test_a_scenarios_uncertainty_is_told_in_its_keys(tmp_path, capsys, monkeypat
     monkeypatch.chdir(tmp_path)
     write(tmp_path / "u10.toml", '[uncertainty]\nwind_speed = "normal:5:1"\n')
     assert refused(["dispersion", "--scenario", "u10.toml", "--samples", "3", "--seed", "1"], capsys) == (
-        "paratrooper: error: [uncertainty] of u10.toml: wind_speed and wind_direction go together "
+        "paratrooper: error: uncertainty.wind_speed in u10.toml: wind_speed and wind_direction go together "
         "(a fixed one as choice:VALUE)"
     )
 

@@ -139,7 +139,9 @@ def test_an_uncertainty_table_whose_every_sample_is_invalid_is_named_by_the_tabl
     scenario = tmp_path / "s.toml"
     scenario.write_text('[uncertainty]\nmass = { distribution = "normal", mean = 90, std = 1e308 }\n')
     line = refused(["dispersion", "--samples", "3", "--seed", "1", "--scenario", str(scenario)], capsys)
-    assert line.startswith(f"paratrooper: error: [uncertainty] of {scenario}: every sample is invalid, e.g. sample 0: ")
+    assert line.startswith(
+        f"paratrooper: error: uncertainty.mass in {scenario}: every sample is invalid, e.g. sample 0: "
+    )
 
 
 @pytest.mark.parametrize(
@@ -1263,4 +1265,6 @@ def test_a_scenarios_drawn_wind_under_the_default_law_is_named_by_the_scenario(t
     scenario = tmp_path / "c2.toml"
     scenario.write_text('[uncertainty]\nwind_x = "normal:0:1"\n', encoding="utf-8")
     line = refused(["dispersion", "--scenario", str(scenario), "--samples", "2"], capsys)
-    assert line == f'paratrooper: error: [uncertainty] of {scenario}: {LAW}, or drag_law = "vector" in the scenario'
+    assert (
+        line == f'paratrooper: error: uncertainty.wind_x in {scenario}: {LAW}, or drag_law = "vector" in the scenario'
+    )

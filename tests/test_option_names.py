@@ -636,7 +636,7 @@ def test_a_scenarios_lone_wind_speed_is_named_by_its_uncertainty_table(tmp_path,
     scenario.write_text('drag_law = "vector"\n[uncertainty]\nwind_speed = "normal:3:1"\n')
     line = refused(["dispersion", "--scenario", str(scenario), "--samples", "2"], capsys)
     assert line == (
-        f"paratrooper: error: [uncertainty] of {scenario}: wind_speed and wind_direction go together "
+        f"paratrooper: error: uncertainty.wind_speed in {scenario}: wind_speed and wind_direction go together "
         "(a fixed one as choice:VALUE)"
     )
 

@@ -367,7 +367,7 @@ def test_a_scenarios_varied_wind_beside_the_files_is_named_in_the_file(tmp_path,
     err = bad(
         tmp_path, capsys, [*args, "--ground-elevation", "491", "--weather", SOUNDING, "--time", "2020-02-22T12:00Z"]
     )
-    assert err.startswith(f"paratrooper: error: [uncertainty] of {scenario}: the weather file gives the wind")
+    assert err.startswith(f"paratrooper: error: uncertainty.wind_x in {scenario}: the weather file gives the wind")
 
 
 def test_a_scenarios_weather_without_its_time_is_named_in_the_file(tmp_path, capsys):

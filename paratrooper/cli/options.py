@@ -1548,7 +1548,7 @@ def uncertainty_of(
 
     A ``--vary`` overrides the scenario's table (read when `table`); a
     parameter given twice to ``--vary`` is refused with both places named.
-    The places (``--vary TEXT`` or ``[uncertainty] of FILE``) name the
+    The places (``--vary TEXT`` or ``uncertainty.NAME in FILE``) name the
     parameter in the messages of :func:`check_centres`.
 
     Raises
@@ -1566,7 +1566,7 @@ def uncertainty_of(
             found.update(from_table(rows))
         except ParameterError as exc:
             raise exc.renamed(f"{exc.parameter} in {args.scenario}") from None
-        where.update({name: f"[uncertainty] of {args.scenario}" for name in found})
+        where.update({name: f"uncertainty.{name} in {args.scenario}" for name in found})  # as a table key is named
     for name, distribution in found.items():
         given = scenario.get(name)
         if not is_real(given):
