@@ -6,28 +6,19 @@ from __future__ import annotations
 import errno
 import os
 import resource
-import subprocess
-import sys
 
 import pytest
 
 from paratrooper.cli.main import main
 from paratrooper.cli.options import import_meanwhile
 from paratrooper.errors import MachineError, machine_fault
+from tests.test_reliability import run
 
 SHORT = ["simulate", "--duration", "5", "--deploy-time", "2", "--quiet"]
 
 
 def _paratrooper(args, env, tmp_path, preexec_fn=None):
-    return subprocess.run(
-        [sys.executable, "-m", "paratrooper", *args],
-        capture_output=True,
-        text=True,
-        env=env,
-        cwd=tmp_path,
-        preexec_fn=preexec_fn,
-        timeout=120,
-    )
+    return run(args, env, tmp_path, preexec_fn=preexec_fn)
 
 
 @pytest.mark.parametrize(
