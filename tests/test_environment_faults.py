@@ -95,7 +95,7 @@ def test_a_file_named_with_a_newline_is_announced_on_one_line(tmp_path, monkeypa
     assert (tmp_path / "n1\nn2.json").is_file()
     # a name of a backslash and an n is another file, and another line
     assert main([*SHORT, "--json", "n1\\nn2.json"]) == 0
-    assert capsys.readouterr().out.splitlines()[-1] == "wrote n1\\nn2.json"
+    assert capsys.readouterr().out.splitlines()[-1] == "wrote 'n1\\\\nn2.json'"
 
 
 @pytest.mark.parametrize(
@@ -151,3 +151,37 @@ def test_an_output_refused_for_want_of_open_files_is_the_machines_line(tmp_path,
     monkeypatch.setattr(files, "_write", refused)
     with pytest.raises(MachineError, match=r"^this process may open no more files"):
         files.write_output(tmp_path / "w.png", lambda f: None, option="--figure")
+
+
+@pytest.mark.parametrize("backend", ["module://", "module://os", "module://.x"])
+def test_a_show_under_a_backend_module_that_is_none_is_refused_before_any_work(tmp_path, subprocess_env, backend):
+    # measured before: "internal error: ValueError: Empty module name", "AttributeError: module 'os' has no attribute
+    # 'FigureCanvas'", "TypeError: the 'package' argument is required ..."
+    done = _paratrooper([*SHORT, "--show"], {**subprocess_env, "MPLBACKEND": backend}, tmp_path)
+    assert done.returncode == 2, done.stderr
+    (line,) = done.stderr.splitlines()
+    assert line.startswith(f"paratrooper: error: MPLBACKEND: {backend!r} cannot be loaded (")
+
+
+def test_a_name_that_looks_quoted_is_quoted_again_in_its_wrote_line(tmp_path, monkeypatch, capsys):
+    # measured before: a file named 'x\n.json' (quotes, a backslash and an n) and one named x, a newline, .json both
+    # gave "wrote 'x\n.json'"
+    monkeypatch.chdir(tmp_path)
+    assert main([*SHORT, "--json", "'x\\n.json'"]) == 0
+    assert capsys.readouterr().out.splitlines()[-1] == "wrote \"'x\\\\n.json'\""
+
+
+def test_a_path_object_of_bytes_is_refused_as_bytes_are():
+    # measured before: pathlib's "argument should be a str object or an os.PathLike object returning str", naming
+    # no parameter, from every reader
+    from paratrooper import ParameterError
+    from paratrooper.logs.tracks import read_track
+    from paratrooper.scenario.file import load_jump
+
+    class BytesPath(os.PathLike):
+        def __fspath__(self):
+            return b"s.toml"
+
+    for reader, name in ((load_jump, "scenario"), (read_track, "path")):
+        with pytest.raises(ParameterError, match=rf"^{name}: must be a file name \(a str or a path\), got BytesPath$"):
+            reader(BytesPath())

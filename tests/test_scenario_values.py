@@ -290,3 +290,33 @@ def test_a_scenario_named_by_bytes_is_refused_as_every_reader_refuses_it():
 
     with pytest.raises(ParameterError, match=r"^scenario: must be a file name \(a str or a path\), got bytes$"):
         load_jump(b"s.toml")
+
+
+@pytest.mark.parametrize(
+    ("options", "named"),
+    [
+        (["--canopy", "sport", "--canopy-airspeed", "100", "--drag-law", "vector"], "--canopy-airspeed"),
+        (
+            ["--canopy", "glide", "--canopy-airspeed", "100", "--glide-ratio", "3", "--max-turn-rate", "20"],
+            "--canopy-airspeed",
+        ),
+    ],
+)
+def test_typed_canopy_speeds_that_rule_out_the_default_mass_are_named_by_the_option(capsys, options, named):
+    # measured before: "--mass: must be from 7.998e-05 to 79.97 kg for the glide canopy", an option nobody typed
+    assert main(["simulate", "--fidelity", "fast", "--deploy-altitude", "1000", *options]) == 2
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    assert line.startswith(f"paratrooper: error: {named}: leaves the default mass out of range (must be from ")
+    assert line.endswith("): give --mass too")
+
+
+def test_an_override_that_rules_out_the_default_mass_is_the_overrides_not_the_files(tmp_path):
+    # measured before: "glide_canopy in FILE: leaves the default mass out of range", of a file whose own canopy flies
+    from paratrooper import ParameterError
+    from paratrooper.scenario.file import load_jump
+
+    path = tmp_path / "s.toml"
+    path.write_text('drag_law = "vector"\ndeploy_altitude = 1000.0\n[glide_canopy]\npreset = "mc6"\n', encoding="utf-8")
+    load_jump(path)  # the file's own canopy flies the default mass
+    with pytest.raises(ParameterError, match=r"^glide_canopy: leaves the default mass out of range \(must be from "):
+        load_jump(path, glide_canopy={"preset": "sport", "airspeed": 100.0})

@@ -238,7 +238,7 @@ def _check_display() -> None:
         import matplotlib.pyplot as plt
 
         plt.switch_backend(matplotlib.get_backend())  # loads its module: the show would, after the solve
-    except ImportError as exc:  # MPLBACKEND=module://missing
+    except (ImportError, ValueError, AttributeError, TypeError) as exc:  # module://missing, module://os, module://
         raise ParameterError(
             "MPLBACKEND",
             f"{os.environ.get('MPLBACKEND', '')!r} cannot be loaded ({exc}): unset it, or name one of matplotlib's "

@@ -1105,6 +1105,7 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
         setter = SET_BY.get(blamed.parameter)
         if setter is not None and layer.get(setter) is not None:
             blamed = blamed.renamed(flag(setter))
+        blamed = _glide_mass_blamed(blamed, args)
         key = blamed.parameter.removeprefix("glide_canopy.")
         if key != blamed.parameter and key in changes:
             # a canopy option typed over the scenario's canopy is the option's ("glide_canopy.max_turn_rate in
@@ -1401,7 +1402,28 @@ def _glide_jump(args: argparse.Namespace, jump: Jump, drag_law: str | None) -> J
     if fill is not None:
         more["fill_time"] = fill
     canopy = _options_canopy(args, jump.canopy, **more)
-    return jump.with_(canopy=canopy, drag_law=drag_law or "vector")
+    try:
+        return jump.with_(canopy=canopy, drag_law=drag_law or "vector")
+    except ParameterError as exc:
+        raise _glide_mass_blamed(exc, args) from None
+
+
+def _glide_mass_blamed(exc: ParameterError, args: argparse.Namespace) -> ParameterError:
+    """`exc`, the default mass out of what a typed gliding canopy flies, named by the canopy option that set the bound.
+
+    ``--canopy sport --canopy-airspeed 100`` was "--mass: must be from 7.998e-05 to 79.97 kg", an option nobody
+    typed. A typed gravity is named by :func:`~paratrooper.scenario.file.blamed_on_file`'s rule, a scenario's
+    canopy by its file; any other error is `exc`.
+    """
+    if exc.parameter not in ("mass", "--mass") or _given(args, "mass") is not None:
+        return exc
+    if "for the glide canopy" not in exc.message:
+        return exc
+    changes = canopy_changes(args)
+    setter = _glide_option(next(iter(changes))) if changes else ("--canopy" if _given(args, "canopy") else None)
+    if setter is None:
+        return exc
+    return ParameterError(setter, f"leaves the default mass out of range ({exc.message}): give --mass too")
 
 
 def _options_canopy(args: argparse.Namespace, base: Any = None, **more: Any) -> Any:
@@ -2142,8 +2164,9 @@ def announce(path: Any, stream: Any = None) -> None:
         return
     stream = stream if stream is not None else sys.stdout
     text = str(path)
-    if not text.isprintable():
-        text = repr(text)  # 'n1\nn2.json', and a name of a backslash and an n is 'n1\\nn2.json'
+    if not text.isprintable() or any(c in text for c in "'\"\\"):
+        # 'n1\nn2.json'; a name of a backslash and an n is 'n1\\nn2.json', and one already quoted is quoted again
+        text = repr(text)
     try:
         text.encode(getattr(stream, "encoding", None) or "ascii")
     except (UnicodeEncodeError, LookupError):

@@ -455,7 +455,10 @@ def _open_descriptor(text: str, path: Path) -> bool:
 
 def check_name(option: str, given: Any, what: str) -> None:
     """Refuse a path that is neither a str nor a path object: ``str(None)`` is a name too, and ``./None`` was written."""
-    if not isinstance(given, (str, os.PathLike)):
+    if not isinstance(given, (str, os.PathLike)) or (
+        isinstance(given, os.PathLike) and not isinstance(given, Path) and isinstance(os.fspath(given), bytes)
+    ):
+        # a path object of bytes as bytes are: pathlib's TypeError named no parameter
         raise ParameterError(option, f"must be {what} (a str or a path), got {type(given).__name__}")
     if given == "":  # '' wrote the figures into the current folder, where the command line refuses it
         raise ParameterError(option, f"must be {what}, got ''")

@@ -649,7 +649,10 @@ def blamed_on_file(exc: ParameterError, path: Path, typed: set[str]) -> Paramete
     canopy = raw.get("glide_canopy")
     if name == "mass" and "mass" not in raw and isinstance(canopy, dict) and "for the glide canopy" in exc.message:
         # the default mass out of the masses the file's own canopy flies (its reference mass, or speeds that reach the
-        # limit of any canopy's): the file's choice, not --mass's
+        # limit of any canopy's): the file's choice, not --mass's; unless a canopy or a gravity given over it set it
+        for setter in ("glide_canopy", "gravity"):
+            if setter in typed:
+                return ParameterError(setter, f"leaves the default mass out of range ({exc.message}): give mass too")
         if is_real(canopy.get("reference_mass")):
             return ParameterError(
                 f"glide_canopy.reference_mass in {path}",
