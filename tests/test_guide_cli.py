@@ -493,3 +493,19 @@ def test_a_step_too_fine_says_the_least_step_without_an_infinite_count(capsys, s
     line = _error_line(capsys)
     assert "inf" not in line
     assert re.search(r"into more than the \d+ elements allowed: give at least [\d.]+ s$", line), line
+
+
+def test_a_typed_turn_rate_over_a_scenarios_canopy_is_not_held_to_its_programme_guide_never_flies(monkeypatch):
+    # measured before: "glide_canopy.heading_programme in examples/glide.toml: turns at 18 degrees/s from t = 0 s,
+    # more than the canopy's max_turn_rate of 10 degrees/s", where --canopy mc6 of the same canopy solved
+    class Reached(BaseException):
+        pass
+
+    def solve(flight, aim, **kwargs):
+        raise Reached(flight.canopy)
+
+    monkeypatch.setattr(guidance, "guide", solve)
+    scenario = Path(__file__).resolve().parent.parent / "examples" / "glide.toml"
+    with pytest.raises(Reached) as given:
+        main(["guide", "--scenario", str(scenario), "--target", "500", "0", "--max-turn-rate", "10", "--quiet"])
+    assert given.value.args[0].max_turn_rate == 10.0

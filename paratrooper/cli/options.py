@@ -1066,6 +1066,11 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
         check_overridden(args.scenario, layer)
     partner, partner_where = _varied_partner(args, layer, data)
     table = data.get("glide_canopy")
+    if getattr(args, "steers", False) and isinstance(table, dict) and "heading_programme" in table:
+        # guide works out its own programme: the scenario's is never flown, and a typed --max-turn-rate refused
+        # the run for it, where --canopy of the same preset solved
+        table = {k: v for k, v in table.items() if k != "heading_programme"}
+        data = {**data, "glide_canopy": table}
     changes = canopy_changes(args) if getattr(args, "canopy", None) is None else {}
     if isinstance(table, dict) and changes:
         # the options change the scenario's gliding canopy (_glide_jump): checked as the file gave it, a brake
