@@ -1066,9 +1066,10 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
         check_overridden(args.scenario, layer)
     partner, partner_where = _varied_partner(args, layer, data)
     table = data.get("glide_canopy")
-    if getattr(args, "steers", False) and isinstance(table, dict) and "heading_programme" in table:
+    turn_rate_typed = getattr(args, "steers", False) and "max_turn_rate" in canopy_changes(args)
+    if turn_rate_typed and isinstance(table, dict) and "heading_programme" in table:
         # guide works out its own programme: the scenario's is never flown, and a typed --max-turn-rate refused
-        # the run for it, where --canopy of the same preset solved
+        # the run for it, where --canopy of the same preset solved (otherwise guide's jump is simulate's)
         table = {k: v for k, v in table.items() if k != "heading_programme"}
         data = {**data, "glide_canopy": table}
     changes = canopy_changes(args) if getattr(args, "canopy", None) is None else {}
