@@ -33,12 +33,27 @@ def pytest_configure(config):
     # The run's first process makes the folder of results its workers share (tests/shared.py); they
     # inherit its path, and it removes the folder when the run ends.
     if FOLDER_VARIABLE not in os.environ:
-        config._shared_folder = tempfile.mkdtemp(prefix="paratrooper-tests-")
+        _remove_dead_runs_folders()
+        config._shared_folder = tempfile.mkdtemp(prefix=f"paratrooper-tests-{os.getpid()}-")
         os.environ[FOLDER_VARIABLE] = config._shared_folder
     # A shell starts a background job (`pytest &`) with Ctrl-C ignored, and every process the tests
     # start would inherit that: the tests of Ctrl-C need it delivered, as a terminal delivers it.
     if signal.getsignal(signal.SIGINT) == signal.SIG_IGN:
         signal.signal(signal.SIGINT, signal.default_int_handler)
+
+
+def _remove_dead_runs_folders() -> None:
+    """Remove the shared folders of runs whose first process is gone (killed: its unconfigure never ran)."""
+    for folder in Path(tempfile.gettempdir()).glob("paratrooper-tests-*-*"):
+        pid = folder.name.split("-")[2]
+        if not pid.isdigit():
+            continue
+        try:
+            os.kill(int(pid), 0)
+        except ProcessLookupError:
+            shutil.rmtree(folder, ignore_errors=True)
+        except PermissionError:  # another user's live process
+            pass
 
 
 def pytest_unconfigure(config):
