@@ -170,6 +170,14 @@ def machine_fault(exc: BaseException, folder: str | None = None) -> MachineError
         )
     if isinstance(exc, OSError) and exc.errno in NO_ROOM:
         return MachineError(no_room(where, exc.strerror or str(exc)))
+    return files_exhausted(exc)
+
+
+def files_exhausted(exc: BaseException) -> MachineError | None:
+    """The :class:`~paratrooper.errors.MachineError` of a process or system that may open no more files, or None.
+
+    Met by a solve, a write, an import or a local cluster's start: the machine's limit, said as such.
+    """
     if isinstance(exc, OSError) and exc.errno in NO_FILES:
         return MachineError(NO_FILES[exc.errno])
     return None

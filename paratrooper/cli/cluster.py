@@ -31,7 +31,7 @@ from concurrent.futures import CancelledError, Executor, Future, InvalidStateErr
 from typing import Any
 
 from paratrooper.cli.options import whole_option
-from paratrooper.errors import NO_FILES, ExecutorError, MachineError, ParameterError, SolveError
+from paratrooper.errors import ExecutorError, MachineError, ParameterError, SolveError, files_exhausted
 from paratrooper.validation import shown
 
 #: The optional extra that installs Dask's ``distributed``.
@@ -304,8 +304,9 @@ def _not_started() -> Iterator[None]:
     try:
         yield
     except OSError as exc:
-        if exc.errno in NO_FILES:
-            raise MachineError(NO_FILES[exc.errno]) from None
+        fault = files_exhausted(exc)
+        if fault is not None:
+            raise fault from None
         raise
     except RuntimeError as exc:  # "Nanny failed to start", with the cause in the nanny's own process
         raise ExecutorError(f"the local Dask cluster did not start: {' '.join(str(exc).split())}") from None

@@ -25,7 +25,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from paratrooper.errors import NO_FILES, ExecutorError, MachineError, OutputError, ParameterError, SolveError
+from paratrooper.errors import ExecutorError, MachineError, OutputError, ParameterError, SolveError, files_exhausted
 
 #: Subcommands in their own modules, each with ``add_parser(subparsers)`` and ``run(args) -> int``.
 SUBCOMMANDS = ("plan", "track", "fit", "guide", "weather")
@@ -590,8 +590,9 @@ def _failed(exc: Exception) -> int:
         return EXIT_SOLVE
     if isinstance(exc, BrokenPipeError):
         return _broken_pipe()
-    if isinstance(exc, OSError) and exc.errno in NO_FILES:  # a limit met outside a solve (an import, a read)
-        print(error_line(None, NO_FILES[exc.errno]), file=sys.stderr)
+    fault = files_exhausted(exc)
+    if fault is not None:  # a limit met outside a solve (an import, a read)
+        print(error_line(None, str(fault)), file=sys.stderr)
         return EXIT_SOLVE
     if isinstance(exc, OSError) and exc.filename is None and exc.errno in _FULL:
         # the package names every file it writes; an unnamed write that fails is the standard output's

@@ -1066,13 +1066,14 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
         check_overridden(args.scenario, layer)
     partner, partner_where = _varied_partner(args, layer, data)
     table = data.get("glide_canopy")
-    turn_rate_typed = getattr(args, "steers", False) and "max_turn_rate" in canopy_changes(args)
+    typed_changes = canopy_changes(args)
+    turn_rate_typed = getattr(args, "steers", False) and "max_turn_rate" in typed_changes
     if turn_rate_typed and isinstance(table, dict) and "heading_programme" in table:
         # guide works out its own programme: the scenario's is never flown, and a typed --max-turn-rate refused
         # the run for it, where --canopy of the same preset solved (otherwise guide's jump is simulate's)
         table = {k: v for k, v in table.items() if k != "heading_programme"}
         data = {**data, "glide_canopy": table}
-    changes = canopy_changes(args) if getattr(args, "canopy", None) is None else {}
+    changes = typed_changes if getattr(args, "canopy", None) is None else {}
     if isinstance(table, dict) and changes:
         # the options change the scenario's gliding canopy (_glide_jump): checked as the file gave it, a brake
         # point faster than the file's trim was refused although --canopy-airspeed made it the slower
@@ -1421,15 +1422,13 @@ def _glide_mass_blamed(exc: ParameterError, args: argparse.Namespace) -> Paramet
     typed. A typed gravity is named by :func:`~paratrooper.scenario.file.blamed_on_file`'s rule, a scenario's
     canopy by its file; any other error is `exc`.
     """
-    if exc.parameter not in ("mass", "--mass") or _given(args, "mass") is not None:
-        return exc
-    if "for the glide canopy" not in exc.message:
+    from paratrooper.scenario.file import default_mass_left_out, default_mass_ruled_out
+
+    if not default_mass_ruled_out(exc) or _given(args, "mass") is not None:
         return exc
     changes = canopy_changes(args)
     setter = _glide_option(next(iter(changes))) if changes else ("--canopy" if _given(args, "canopy") else None)
-    if setter is None:
-        return exc
-    return ParameterError(setter, f"leaves the default mass out of range ({exc.message}): give --mass too")
+    return exc if setter is None else default_mass_left_out(exc, setter, give="--mass")
 
 
 def _options_canopy(args: argparse.Namespace, base: Any = None, **more: Any) -> Any:

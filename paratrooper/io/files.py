@@ -43,7 +43,7 @@ from typing import IO, Any
 
 import numpy as np
 
-from paratrooper.errors import NO_FILES, OutputError, ParameterError, machine_fault
+from paratrooper.errors import OutputError, ParameterError, files_exhausted
 from paratrooper.validation import file_text
 
 #: The path that means the standard output.
@@ -806,7 +806,7 @@ def write_output(
     except BrokenPipeError:  # the reader went away: the command line stops quietly
         raise
     except OSError as exc:
-        fault = machine_fault(exc) if exc.errno in NO_FILES else None
+        fault = files_exhausted(exc)
         if fault is not None:  # the machine's open-files limit, as a solve meeting it says (not the file's)
             raise fault from None
         raise write_error(target, exc) from None

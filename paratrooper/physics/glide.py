@@ -170,6 +170,11 @@ MIN_GLIDE_RATIO = 0.01
 MAX_GLIDE_RATIO = 12.0
 
 
+#: The words of a jump's mass refused for the masses a gliding canopy flies (:meth:`GlideCanopy.loaded`), by which
+#: the callers that set the canopy, not the mass, are named (:func:`~paratrooper.scenario.file.default_mass_left_out`).
+MASS_RANGE_OF = "for the glide canopy"
+
+
 @dataclass(frozen=True)
 class GlideCanopy(CachedState, Canopy):
     """A steerable canopy flown at its trim point, with optional brakes.
@@ -498,7 +503,7 @@ class GlideCanopy(CachedState, Canopy):
             high = min((MAX_AIRSPEED / self.airspeed) ** 2 * rated, MAX_REFERENCE_MASS * STANDARD_GRAVITY) / gravity
             raise ParameterError(
                 "mass",
-                f"must be from {_said(low, up=True):g} to {_said(high, up=False):g} kg for the glide canopy "
+                f"must be from {_said(low, up=True):g} to {_said(high, up=False):g} kg {MASS_RANGE_OF} "
                 f"{self.name!r}, got {mass:g} kg: its speeds ({self.airspeed:g} m/s at reference_mass "
                 f"{self.reference_mass:g} kg) scale as sqrt(mass/reference_mass), to at most {MAX_AIRSPEED:g} m/s, "
                 f"and it carries at most {MAX_REFERENCE_MASS:g} kg",

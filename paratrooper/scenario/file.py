@@ -635,6 +635,20 @@ def wind_law_blamed(
     return exc
 
 
+def default_mass_ruled_out(exc: ParameterError) -> bool:
+    """Whether `exc` refuses the jump's mass for the masses its gliding canopy flies (:data:`~paratrooper.physics.glide.MASS_RANGE_OF`)."""
+    from paratrooper.physics.glide import MASS_RANGE_OF
+
+    return exc.parameter in ("mass", "--mass") and MASS_RANGE_OF in exc.message
+
+
+def default_mass_left_out(exc: ParameterError, setter: str, give: str = "mass", said: str = "") -> ParameterError:
+    """`exc` (:func:`default_mass_ruled_out`) named by `setter`, whose canopy, gravity or reference mass (`said`,
+    as given) set the bound; `give` spells the mass as the caller gives it (``--mass``)."""
+    what = f"{said} leaves the mass" if said else "leaves the default mass"
+    return ParameterError(setter, f"{what} out of range ({exc.message}): give {give} too")
+
+
 def blamed_on_file(exc: ParameterError, path: Path, typed: set[str]) -> ParameterError:
     """`exc` named by the scenario's key and file (``altitude in FILE``), where the value came from that file.
 
@@ -647,20 +661,17 @@ def blamed_on_file(exc: ParameterError, path: Path, typed: set[str]) -> Paramete
         return exc  # typed, an option's, or named by the file already (check_overridden's)
     raw = read_scenario(path)
     canopy = raw.get("glide_canopy")
-    if name == "mass" and "mass" not in raw and isinstance(canopy, dict) and "for the glide canopy" in exc.message:
+    if "mass" not in raw and isinstance(canopy, dict) and default_mass_ruled_out(exc):
         # the default mass out of the masses the file's own canopy flies (its reference mass, or speeds that reach the
         # limit of any canopy's): the file's choice, not --mass's; unless a canopy or a gravity given over it set it
         for setter in ("glide_canopy", "gravity"):
             if setter in typed:
-                return ParameterError(setter, f"leaves the default mass out of range ({exc.message}): give mass too")
+                return default_mass_left_out(exc, setter)
         if is_real(canopy.get("reference_mass")):
-            return ParameterError(
-                f"glide_canopy.reference_mass in {path}",
-                f"{number_shown(canopy['reference_mass'])} leaves the mass out of range ({exc.message}): give mass too",
+            return default_mass_left_out(
+                exc, f"glide_canopy.reference_mass in {path}", said=number_shown(canopy["reference_mass"])
             )
-        return ParameterError(
-            f"glide_canopy in {path}", f"leaves the default mass out of range ({exc.message}): give mass too"
-        )
+        return default_mass_left_out(exc, f"glide_canopy in {path}")
     if name in SET_BY and name not in raw and SET_BY[name] in raw:
         name = SET_BY[name]
         exc = exc.renamed(name)
