@@ -40,6 +40,16 @@ def test_a_canopy_option_over_a_scenarios_canopy_is_named_as_typed(capsys):
     assert capsys.readouterr().err.startswith("paratrooper: error: --max-turn-rate: must be a finite number")
 
 
+def test_a_typed_turn_rate_a_scenarios_programme_exceeds_is_named_as_typed(capsys):
+    # measured before: "... more than the canopy's max_turn_rate of 5 degrees/s", the file's key for the typed bound
+    scenario = str(ROOT / "examples" / "glide.toml")
+    assert main(["simulate", "--scenario", scenario, "--max-turn-rate", "5"]) == 2
+    assert capsys.readouterr().err == (
+        f"paratrooper: error: glide_canopy.heading_programme in {scenario}: turns at 18 degrees/s from t = 0 s, "
+        "more than the canopy's --max-turn-rate of 5 degrees/s\n"
+    )
+
+
 def test_plans_reachable_area_takes_a_roll_time(capsys):
     # its farthest flights are the guidance's: out of its range, so that nothing is solved
     argv = ["plan", "--canopy", "ram-air", "--target-at", "45", "7", "--heading", "90", "--reachable-area", "8"]

@@ -1118,6 +1118,10 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
             # a canopy option typed over the scenario's canopy is the option's ("glide_canopy.max_turn_rate in
             # FILE" was said of --max-turn-rate 1000)
             blamed = blamed.renamed(_glide_option(key))
+        if key != blamed.parameter and changes:
+            # a bound the file's canopy exceeds may be a typed one ("the canopy's max_turn_rate of 5" was said of
+            # a scenario's heading programme under --max-turn-rate 5)
+            blamed = ParameterError(blamed.parameter, _canopy_words(blamed.message, changes))
         if args.scenario is not None:
             blamed = blamed_on_file(blamed, args.scenario, {*layer, *layer["numerics"]})
         raise blamed from None
@@ -1290,11 +1294,18 @@ def canopy_from_args(args: argparse.Namespace, base: Any = None, **more: Any) ->
         # the canopy names its keys; the user typed options: "give brake_airspeed" was "give --brake-airspeed"
         # (the parameter is named by the caller, as its parser spells it: the canopy's airspeed is
         # --canopy-airspeed beside an aircraft's --airspeed)
-        names = {key: option for key, option in GLIDE_OPTION_NAMES.items() if key != "airspeed"}
-        message = re.sub(r"\b[a-z_]+\b", lambda m: names.get(m.group(0), m.group(0)), exc.message)
-        raise ParameterError(exc.parameter, message) from None
+        raise ParameterError(exc.parameter, _canopy_words(exc.message, GLIDE_OPTION_NAMES)) from None
     check_brake_point(args, canopy)
     return canopy
+
+
+def _canopy_words(message: str, keys: Iterable[str]) -> str:
+    """`message` with the gliding canopy's `keys` it names spelt as their options (``--max-turn-rate``).
+
+    The canopy's airspeed stays a word: its option (``--canopy-airspeed``) is not how the messages' prose says it.
+    """
+    names = {key: GLIDE_OPTION_NAMES[key] for key in keys if key in GLIDE_OPTION_NAMES and key != "airspeed"}
+    return re.sub(r"\b[a-z_]+\b", lambda m: names.get(m.group(0), m.group(0)), message)
 
 
 def check_brake_point(args: argparse.Namespace, canopy: Any) -> None:
