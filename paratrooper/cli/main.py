@@ -17,6 +17,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import errno
+import functools
 import importlib
 import math
 import os
@@ -457,6 +458,17 @@ def _unwritable(stream: Any) -> bool:
         return False
 
 
+@functools.cache
+def _parser(command: str | None) -> argparse.ArgumentParser:
+    """:func:`build_parser`'s parser, built once a process.
+
+    It imports the subcommands, and with them the library. A parse changes no
+    parser (its values go to a new namespace), and building one took 5 ms:
+    a notebook or a script that calls :func:`main` many times built it each time.
+    """
+    return build_parser(command)
+
+
 def _run(argv: list[str] | None) -> int:
     """Parse and dispatch in a :func:`paratrooper.stop_signals` block; a stop ends as :func:`_stopped` says."""
     from paratrooper.gekko import interrupts
@@ -477,9 +489,9 @@ def _run(argv: list[str] | None) -> int:
             implied = not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help", "--version"))
             if implied:  # options alone are simulate's (DESCRIPTION says so)
                 argv.insert(0, "simulate")
-            parser = build_parser(argv[0])  # imports the subcommands, and with them the library
-            if implied:
-                parser.implied_command = "simulate"  # type: ignore[attr-defined]  # for the parser's refusals
+            parser = _parser(argv[0] if argv[0] in LIGHT_SUBCOMMANDS else None)
+            # for the parser's refusals (the parser is this process's, kept from an earlier main())
+            parser.implied_command = "simulate" if implied else None  # type: ignore[attr-defined]
             args = parser.parse_args(argv)
             from paratrooper.cli.options import check_figure_backend, check_typed_inputs
             from paratrooper.io.files import streams_read_once
