@@ -50,6 +50,14 @@ def test_a_typed_turn_rate_a_scenarios_programme_exceeds_is_named_as_typed(capsy
     )
 
 
+def test_a_typed_programme_replaces_the_scenarios_and_only_it_is_held_to_a_typed_turn_rate(capsys):
+    # measured before: refused for the file's programme (18 degrees/s), which the typed one replaces, never flown
+    scenario = str(ROOT / "examples" / "glide.toml")
+    argv = ["simulate", "--scenario", scenario, "--max-turn-rate", "10", "--fidelity", "fast", "--quiet"]
+    assert main([*argv, "--heading-programme", "90"]) == 0
+    assert capsys.readouterr().err == ""
+
+
 def test_plans_reachable_area_takes_a_roll_time(capsys):
     # its farthest flights are the guidance's: out of its range, so that nothing is solved
     argv = ["plan", "--canopy", "ram-air", "--target-at", "45", "7", "--heading", "90", "--reachable-area", "8"]

@@ -310,6 +310,46 @@ def test_typed_canopy_speeds_that_rule_out_the_default_mass_are_named_by_the_opt
     assert line.endswith("): give --mass too")
 
 
+BRAKED = ["--canopy", "sport", "--brakes", "1", "--brake-airspeed", "0.5", "--brake-glide-ratio", "1"]
+
+
+@pytest.mark.parametrize(
+    ("argv", "named"),
+    [
+        # measured before: "--max-turn-rate: leaves the default mass out of range" (the first canopy option typed),
+        # "--glide-ratio", "--brakes": options the bound does not depend on; under 9.81 m/s² the braked sport
+        # canopy flies 3.2 kg and more, and under 0.1 m/s² 314 kg and more
+        (["simulate", *BRAKED, "--max-turn-rate", "30", "--gravity", "0.1"], "--gravity"),
+        (["simulate", *BRAKED, "--glide-ratio", "2.5", "--gravity", "0.1"], "--gravity"),
+        (["simulate", "--canopy", "sport", "--canopy-airspeed", "60", "--gravity", "30"], "--canopy-airspeed"),
+        # guide's own flight was "--mass: must be from ...", an option nobody typed
+        (["guide", *BRAKED, "--gravity", "0.1", "--open-altitude", "500", "--target", "0", "0"], "--gravity"),
+        (
+            [
+                "guide",
+                "--canopy",
+                "sport",
+                "--airspeed",
+                "60",
+                "--gravity",
+                "30",
+                "--open-altitude",
+                "500",
+                "--target",
+                "0",
+                "0",
+            ],
+            "--airspeed",
+        ),
+    ],
+)
+def test_the_default_mass_ruled_out_is_named_by_the_typed_option_without_which_it_flies(capsys, argv, named):
+    assert main([*argv, "--quiet"] if argv[0] == "guide" else argv) == 2
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    assert line.startswith(f"paratrooper: error: {named}: leaves the default mass out of range (must be from ")
+    assert line.endswith("): give --mass too")
+
+
 def test_an_override_that_rules_out_the_default_mass_is_the_overrides_not_the_files(tmp_path):
     # measured before: "glide_canopy in FILE: leaves the default mass out of range", of a file whose own canopy flies
     from paratrooper import ParameterError

@@ -33,6 +33,7 @@ from paratrooper.cli.options import (
     check_weather_options,
     exit_advice,
     flag,
+    glide_mass_blamed,
     heading_advice,
     input_paths,
     jump_from_args,
@@ -330,7 +331,7 @@ def _build(args: argparse.Namespace, frame: Any = None) -> Any:
         )
     except ParameterError as exc:
         if exc.parameter != "heading":  # the library's keyword: here --heading is the track's on the map
-            raise
+            raise glide_mass_blamed(exc, args, lambda retried: _build(retried, frame)) from None
         raise exc.renamed("--open-heading") from None
     check_inert(flight.jump, {name: getattr(args, name) for name in JUMP_OPTIONS})
     return flight

@@ -1067,10 +1067,12 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
     partner, partner_where = _varied_partner(args, layer, data)
     table = data.get("glide_canopy")
     typed_changes = canopy_changes(args)
-    turn_rate_typed = getattr(args, "steers", False) and "max_turn_rate" in typed_changes
-    if turn_rate_typed and isinstance(table, dict) and "heading_programme" in table:
-        # guide works out its own programme: the scenario's is never flown, and a typed --max-turn-rate refused
-        # the run for it, where --canopy of the same preset solved (otherwise guide's jump is simulate's)
+    turn_rate_typed = "max_turn_rate" in typed_changes
+    replaced = getattr(args, "steers", False) or _given(args, "heading_programme") is not None
+    if turn_rate_typed and replaced and isinstance(table, dict) and "heading_programme" in table:
+        # the scenario's programme is never flown: guide works out its own, a typed --heading-programme replaces
+        # it (_glide_jump), and a typed --max-turn-rate refused the run for it, where --canopy of the same preset
+        # solved (otherwise guide's jump is simulate's, the programme checked against the rate it flies at)
         table = {k: v for k, v in table.items() if k != "heading_programme"}
         data = {**data, "glide_canopy": table}
     changes = typed_changes if getattr(args, "canopy", None) is None else {}
@@ -1112,7 +1114,7 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
         setter = SET_BY.get(blamed.parameter)
         if setter is not None and layer.get(setter) is not None:
             blamed = blamed.renamed(flag(setter))
-        blamed = _glide_mass_blamed(blamed, args)
+        blamed = glide_mass_blamed(blamed, args, jump_from_args)
         key = blamed.parameter.removeprefix("glide_canopy.")
         if key != blamed.parameter and key in changes:
             # a canopy option typed over the scenario's canopy is the option's ("glide_canopy.max_turn_rate in
@@ -1423,22 +1425,38 @@ def _glide_jump(args: argparse.Namespace, jump: Jump, drag_law: str | None) -> J
     try:
         return jump.with_(canopy=canopy, drag_law=drag_law or "vector")
     except ParameterError as exc:
-        raise _glide_mass_blamed(exc, args) from None
+        raise glide_mass_blamed(exc, args, jump_from_args) from None
 
 
-def _glide_mass_blamed(exc: ParameterError, args: argparse.Namespace) -> ParameterError:
-    """`exc`, the default mass out of what a typed gliding canopy flies, named by the canopy option that set the bound.
+def glide_mass_blamed(
+    exc: ParameterError, args: argparse.Namespace, rebuild: Callable[[argparse.Namespace], object]
+) -> ParameterError:
+    """`exc`, the default mass out of what a typed gliding canopy flies, named by the option that set the bound.
 
-    ``--canopy sport --canopy-airspeed 100`` was "--mass: must be from 7.998e-05 to 79.97 kg", an option nobody
-    typed. A typed gravity is named by :func:`~paratrooper.scenario.file.blamed_on_file`'s rule, a scenario's
-    canopy by its file; any other error is `exc`.
+    The option is the first typed canopy option or ``--gravity`` without which
+    `rebuild` (the route that refused, given the options) flies the jump:
+    ``--canopy sport --canopy-airspeed 100`` was "--mass: must be from
+    7.998e-05 to 79.97 kg", an option nobody typed, and a typed turn rate
+    was named for a bound its ``--gravity 0.1`` set. Without such an option
+    the first one typed, or ``--canopy``, is named; a scenario's canopy is
+    named by its file (:func:`~paratrooper.scenario.file.blamed_on_file`);
+    any other error is `exc`.
     """
     from paratrooper.scenario.file import default_mass_left_out, default_mass_ruled_out
 
-    if not default_mass_ruled_out(exc) or _given(args, "mass") is not None:
+    if not default_mass_ruled_out(exc) or _given(args, "mass") is not None or getattr(args, "mass_retried", False):
         return exc
-    changes = canopy_changes(args)
-    setter = _glide_option(next(iter(changes))) if changes else ("--canopy" if _given(args, "canopy") else None)
+    names = {**GLIDE_OPTION_NAMES, "airspeed": getattr(args, "canopy_airspeed_option", "--canopy-airspeed")}
+    typed = {"glide_" + key: names[key] for key in canopy_changes(args)}
+    if _given(args, "gravity") is not None:
+        typed["gravity"] = "--gravity"
+    for dest, option in typed.items():
+        try:
+            rebuild(argparse.Namespace(**{**vars(args), dest: None, "mass_retried": True}))
+        except ParameterError:
+            continue  # the bound still there, or the canopy incomplete without it (a brake glide ratio alone)
+        return default_mass_left_out(exc, option, give="--mass")
+    setter = next(iter(typed.values()), None) or ("--canopy" if _given(args, "canopy") else None)
     return exc if setter is None else default_mass_left_out(exc, setter, give="--mass")
 
 
