@@ -111,12 +111,25 @@ def test_a_file_named_with_a_newline_is_announced_on_one_line(tmp_path, monkeypa
             "paratrooper: error: --show: matplotlib has no window to show the figures in (its backend is 'agg': no "
             "display); write them with --figures DIR, or set MPLBACKEND to an interactive backend",
         ),
+        (
+            {"MPLBACKEND": "nbagg"},
+            "paratrooper: error: --show: matplotlib has no window to show the figures in (its backend is 'nbagg': a "
+            "notebook's, and a command line has no notebook); write them with --figures DIR, or set MPLBACKEND to an "
+            "interactive backend",
+        ),
+        (
+            {"MPLBACKEND": "module://matplotlib.backends.backend_agg"},
+            "paratrooper: error: --show: matplotlib has no window to show the figures in (its backend is "
+            "'module://matplotlib.backends.backend_agg': no display); write them with --figures DIR, or set "
+            "MPLBACKEND to an interactive backend",
+        ),
     ],
-    ids=["missing-module", "no-display"],
+    ids=["missing-module", "no-display", "notebook", "file-module"],
 )
 def test_a_show_that_cannot_show_is_refused_before_any_work(tmp_path, subprocess_env, env, line):
     # measured before: module://missing printed the jump, then "internal error: ModuleNotFoundError"; tkagg without a
-    # display fell back to agg in pyplot and showed nothing, status 0
+    # display fell back to agg in pyplot and showed nothing, status 0; nbagg printed IPython's reprs, status 0, and
+    # Agg named by its module showed nothing, status 0
     done = _paratrooper([*SHORT, "--show"], {**subprocess_env, **env}, tmp_path)
     assert done.returncode == 2, done.stderr
     assert done.stderr.splitlines() == [line]

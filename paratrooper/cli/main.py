@@ -222,16 +222,16 @@ def _figure_names(fmt: str) -> tuple[str, ...]:
 
 
 #: matplotlib's backends that write files and open no window (its ``BackendFilter.NON_INTERACTIVE``).
-FILE_BACKENDS = ("agg", "cairo", "pdf", "pgf", "ps", "svg", "template")
-
-
 def _check_display() -> None:
-    """Refuse ``--show`` before any work where matplotlib has no window to draw in (no display: its backend is
-    a file writer), where the figures were silently never shown.
+    """Refuse ``--show`` before any work where matplotlib has no window to draw in, where the figures were
+    silently never shown.
 
     pyplot is loaded here: it is what resolves the backend. An interactive one without a display (``tkagg``
     with no ``DISPLAY``) falls back to ``agg`` there, and one named ``module://`` that cannot be imported fails
-    there, after the solve.
+    there, after the solve. A backend draws a window when its canvas needs a GUI framework (matplotlib's own
+    test of an interactive canvas); ``webagg`` draws in a browser. The others write files (``agg``, and
+    ``module://matplotlib.backends.backend_agg`` by its module's name) or draw in a notebook's page
+    (``nbagg``, ``module://matplotlib_inline.backend_inline``), which a command line has not.
     """
     import matplotlib
 
@@ -246,12 +246,16 @@ def _check_display() -> None:
             "backends",
         ) from None
     backend = matplotlib.get_backend().lower()
-    if backend in FILE_BACKENDS:
-        raise ParameterError(
-            "--show",
-            f"matplotlib has no window to show the figures in (its backend is {backend!r}: no display); "
-            "write them with --figures DIR, or set MPLBACKEND to an interactive backend",
-        )
+    canvas = getattr(plt._get_backend_mod(), "FigureCanvas", None)
+    if backend == "webagg" or getattr(canvas, "required_interactive_framework", None) is not None:
+        return
+    notebook = "nbagg" in backend or "inline" in backend or "ipympl" in backend or "widget" in backend
+    why = "a notebook's, and a command line has no notebook" if notebook else "no display"
+    raise ParameterError(
+        "--show",
+        f"matplotlib has no window to show the figures in (its backend is {backend!r}: {why}); "
+        "write them with --figures DIR, or set MPLBACKEND to an interactive backend",
+    )
 
 
 def run_simulate(args: argparse.Namespace) -> int:
