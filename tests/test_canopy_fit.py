@@ -424,3 +424,21 @@ def test_bad_option_is_a_parameter_error(option, value):
 def test_zero_turn_rate_is_a_parameter_error():
     with pytest.raises(ParameterError, match="max_turn_rate"):
         fit(Flight(), 5).glide_canopy(max_turn_rate=0.0)
+
+
+def test_the_summary_says_its_altitudes_are_the_trim_fixes():
+    # measured before: "canopy flight 1447.0 to 1575.4 s, 1095 to 311 m" (J3), read as the altitudes at those
+    # times, 1131 and 44 m: they are the trim fixes' highest and lowest, the JSON's altitude
+    from paratrooper.logs.canopy_fit import canopy_table
+    from paratrooper.logs.phases import find_phases
+    from paratrooper.logs.tracks import read_track
+
+    track = read_track(Path(__file__).parent / "data" / "skyderby-loen-jump.CSV")
+    fit = fit_canopy_flight(track, *canopy_segment(find_phases(track)))
+    assert canopy_table(fit)[0] == (
+        f"canopy flight {fit.segment[0]:.1f} to {fit.segment[1]:.1f} s ({fit.points} trim fixes from "
+        f"{fit.altitude[1]:.0f} to {fit.altitude[0]:.0f} m, {fit.rejected} set aside as not trim flight)"
+    )
+    kept = (track.t >= fit.segment[0]) & (track.t <= fit.segment[1])
+    assert fit.altitude[1] <= float(np.max(track.altitude[kept]))
+    assert fit.altitude[0] >= float(np.min(track.altitude[kept]))

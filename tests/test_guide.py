@@ -440,6 +440,23 @@ def test_a_too_fine_step_says_the_least_step_for_the_flight():
     assert info.value.message.startswith("must be at least 0.209 s for the 125 s under canopy")
 
 
+@pytest.mark.parametrize(("final", "left", "most"), [(190.0, 8.8, 172), (187.0, 11.8, 229)])
+def test_a_final_approach_on_a_roll_times_even_elements_leaves_a_share_of_the_most_turn(final, left, most):
+    # measured before: "the solver found no solution (it did not converge)" after 40 and 50 s, where the turn of
+    # 162 degrees fits in the most the grid's 1-rad elements of 2.95 s turn; with 13.8 s left (57 %) it solves
+    from paratrooper import Flight, ParameterError, guide
+    from paratrooper.physics.glide import MC6
+
+    flight = Flight.opening(MC6.with_(roll_time=3.0), 1000.0, wind_x=3.0, wind_z=-1.0, final_approach=final)
+    with pytest.raises(ParameterError) as refused:
+        guide(flight, (300.0, 400.0))
+    assert str(refused.value) == (
+        f"final_approach: {final:g} s leaves {left} s before it to turn 162 degrees into the wind, and the canopy turns "
+        f"at most {most} degrees in that time on the guidance's grid, of which it can use 65% on the even elements of "
+        "a roll time: give a shorter one"
+    )
+
+
 @pytest.mark.parametrize(("final", "left", "most"), [(196.5, 2.3, 152), (198.0, 0.8, 60)])
 def test_a_final_approach_that_leaves_no_time_to_turn_into_the_wind_is_refused_before_a_solve(final, left, most):
     # measured before: "guidance of 'MC-6': the solver found no solution (it did not converge)" after 13 s and 75 s,

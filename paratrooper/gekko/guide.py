@@ -180,6 +180,12 @@ NODES = 5
 #: refined (after the opening and before the final approach), and the slow
 #: turns that hit a target are far below it.
 TURN_PER_ELEMENT = 1.0
+#: The share of the most a roll time's uniform grid turns before a final approach [-] that the turn onto it
+#: may take. Nearer that bound IPOPT found no solution (it did not converge, after 40 to 85 s): measured on
+#: the MC-6 opened 1000 m up with a 3-s roll time in a wind of (3, -1) m/s, whose turn into the wind is 162
+#: degrees, a turn of 57 % of the most (13.8 s left, 5 elements of 2.95 s) solved, of 71 % (11.8 s) and 94 %
+#: (8.8 s) did not. On the grid refined toward the gate (no roll time) 78 % solved (3.8 s left).
+UNIFORM_TURN_USE = 0.65
 #: How far the heading may leave the range of the first guess [rad]. A loop
 #: needs a range of 2π; the farthest flight's guess spans at most π.
 HEADING_MARGIN = 0.25 * math.pi
@@ -1034,12 +1040,18 @@ def _plan(
             )
         heading = math.atan2(-wz, -wx)
         if steered and gate is not None:
-            _check_turn_to_final(canopy, flight, time, gate, heading, final)
+            _check_turn_to_final(canopy, flight, time, gate, heading, final, 1.0 if refine else UNIFORM_TURN_USE)
     return _Plan(time, index, gate, heading, d, d.air_distance(), d.drift(), flight.flown, flight.start_state(), refine)
 
 
 def _check_turn_to_final(
-    canopy: GlideCanopy, flight: Flight, time: NDArray[np.float64], gate: int, heading: float, final: float
+    canopy: GlideCanopy,
+    flight: Flight,
+    time: NDArray[np.float64],
+    gate: int,
+    heading: float,
+    final: float,
+    share: float = 1.0,
 ) -> None:
     """Refuse a final approach that leaves too little time before it to turn into the wind.
 
@@ -1047,18 +1059,21 @@ def _check_turn_to_final(
     grid point (``min(r_max, TURN_PER_ELEMENT/Δt)``): a turn larger than
     those bounds add up to before the gate has no solution, and IPOPT said
     only that it did not converge (MC-6 from 1000 m with 1.3 s of its 198.8 s
-    left before a final approach, after 75 s of solving).
+    left before a final approach, after 75 s of solving). On a uniform grid
+    (a roll time's) the turn may take only the `share` of those bounds that
+    solves (:data:`UNIFORM_TURN_USE`).
     """
     needed = abs(_wrap(heading - math.radians(flight.heading)))
     limit = np.minimum(canopy.turn_rate, TURN_PER_ELEMENT / _spans(time))
     most = float(np.sum(limit[1 : gate + 1] * np.diff(time[: gate + 1])))
-    if most < needed:
+    if needed > share * most:
         left = float(time[gate])
+        used = "" if share == 1.0 else f", of which it can use {share:.0%} on the even elements of a roll time"
         raise ParameterError(
             "final_approach",
             f"{final:g} s leaves {left:.1f} s before it to turn {math.degrees(needed):.0f} degrees into the wind, and "
-            f"the canopy turns at most {math.degrees(most):.0f} degrees in that time on the guidance's grid: give a "
-            "shorter one",
+            f"the canopy turns at most {math.degrees(most):.0f} degrees in that time on the guidance's grid{used}: "
+            "give a shorter one",
         )
 
 

@@ -768,8 +768,10 @@ def canopy_table(fit: CanopyFlightFit, comparison: WindComparison | None = None)
         return f"{e.value:.{digits}f} ± {e.stderr:.{digits}f}"
 
     lines = [
-        f"canopy flight {fit.segment[0]:.1f} to {fit.segment[1]:.1f} s, {fit.altitude[1]:.0f} to "
-        f"{fit.altitude[0]:.0f} m ({fit.points} fixes, {fit.rejected} set aside as not trim flight)",
+        # the altitudes are the trim fixes' (the JSON's altitude), not the segment's ends: "1447.0 to 1575.4 s, 1095
+        # to 311 m" read as the altitudes at those times, 1131 and 44 m
+        f"canopy flight {fit.segment[0]:.1f} to {fit.segment[1]:.1f} s ({fit.points} trim fixes from "
+        f"{fit.altitude[1]:.0f} to {fit.altitude[0]:.0f} m, {fit.rejected} set aside as not trim flight)",
         f"sink rate {est(fit.sink_rate)} m/s at {fit.reference_density:g} kg/m³",
     ]
     if not fit.separable:
