@@ -12,6 +12,8 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass, field
+from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 
@@ -47,9 +49,48 @@ TRUTH = Jump(
 )
 
 
+#: :data:`TRUTH` simulated, stored (tests/data/README.md): a whole jump at 5-Hz output takes ten seconds to solve.
+#: Made again by ``python -m tests.synthetic_tracks``; a slow test checks it against a fresh solve.
+STORED = Path(__file__).parent / "data" / "synthetic-jump.npz"
+#: The result's series the logs are made of (:func:`samples`).
+SERIES = ("t", "x", "y", "z", "vx", "vy", "vz", "Fx", "Fy", "Fz")
+
+
+def store_truth(result, path: Path = STORED) -> None:
+    """Write the series and events of `result`, :data:`TRUTH` simulated, that :func:`synthetic_log` reads."""
+    events = {
+        "deploy_t": result.deploy.t,
+        "fill_time": result.opening.fill_time,
+        "peak_drag_g": result.opening.peak_drag_g,
+        "landing_t": result.landing.t,
+        "landing_vy": result.landing.vy,
+    }
+    series = {name: np.asarray(getattr(result, name)) for name in SERIES}
+    np.savez_compressed(path, jump=repr(result.jump), **events, **series)
+
+
+def stored_truth(path: Path = STORED) -> SimpleNamespace:
+    """:data:`TRUTH` simulated, as :func:`store_truth` wrote it: the attributes of a result the logs use."""
+    with np.load(path) as data:
+        if str(data["jump"]) != repr(TRUTH):
+            raise AssertionError(f"{path} is another jump's: make it again with python -m tests.synthetic_tracks")
+        value = {
+            name: data[name] for name in (*SERIES, "deploy_t", "fill_time", "peak_drag_g", "landing_t", "landing_vy")
+        }
+    return SimpleNamespace(
+        jump=TRUTH,
+        deploy=SimpleNamespace(t=float(value["deploy_t"])),
+        opening=SimpleNamespace(fill_time=float(value["fill_time"]), peak_drag_g=float(value["peak_drag_g"])),
+        landing=SimpleNamespace(t=float(value["landing_t"]), vy=float(value["landing_vy"])),
+        **{name: value[name] for name in SERIES},
+    )
+
+
 @functools.lru_cache(maxsize=4)
 def simulated(jump: Jump = TRUTH):
-    """The simulated jump (computed once a run: a whole jump at 5-Hz output takes ten seconds)."""
+    """The simulated jump: :data:`TRUTH`'s stored, another computed once a run."""
+    if jump == TRUTH:
+        return stored_truth()
     return computed_once(f"simulate {jump!r}", lambda: simulate(jump))
 
 
@@ -561,3 +602,8 @@ def skyderby_text(log: KindLog, seed: int = 0, noise: Noise = Noise(0.5, 1.0, 0.
     lines = ["time,hMSL,h_speed,v_speed"]
     lines += [f"{stamps[i]}Z,{altitude[i]:.2f},{abs(horizontal[i]) * 3.6:.2f},{down[i] * 3.6:.2f}" for i in range(n)]
     return "\n".join(lines) + "\n"
+
+
+if __name__ == "__main__":
+    store_truth(simulate(TRUTH))
+    print(f"wrote {STORED}")

@@ -110,3 +110,27 @@ def test_two_sigma_intervals_hold_the_truth_about_95_percent_of_the_time(fits, n
     assert inside >= 34
     # and the errors are not inflated either: the spread of z is about 1 (measured: the synthetic_fits table)
     assert 0.6 < float(np.std(z)) < 1.4
+
+
+@pytest.mark.slow
+def test_the_stored_truth_is_its_jump_simulated_again():
+    # the logs' truth is read from tests/data (ten seconds of solving saved a run): it must be what the package
+    # solves today, within the 1 mm (and its 1 mm/s, the forces' 1e-6 of their peak) of simulate's accurate output
+    from paratrooper import simulate
+    from tests.synthetic_tracks import SERIES, TRUTH, stored_truth
+
+    fresh, stored = simulate(TRUTH), stored_truth()
+    assert stored.deploy.t == pytest.approx(fresh.deploy.t, abs=1e-3)
+    assert stored.landing.t == pytest.approx(fresh.landing.t, abs=1e-3)
+    assert stored.landing.vy == pytest.approx(fresh.landing.vy, abs=1e-3)
+    assert stored.opening.fill_time == pytest.approx(fresh.opening.fill_time, abs=1e-3)
+    assert stored.opening.peak_drag_g == pytest.approx(fresh.opening.peak_drag_g, rel=1e-6)
+    for name in SERIES:
+        new = np.asarray(getattr(fresh, name))
+        assert getattr(stored, name).shape == new.shape, name
+        if name.startswith("F"):
+            np.testing.assert_allclose(
+                getattr(stored, name), new, rtol=0, atol=1e-6 * np.max(np.abs(new)), err_msg=name
+            )
+        else:
+            np.testing.assert_allclose(getattr(stored, name), new, rtol=0, atol=1e-3, err_msg=name)
