@@ -81,8 +81,11 @@ def test_logger_switched_on_at_the_ground_holds_no_jump():
 
 
 def test_shipped_excerpts_are_small():
-    total = sum(p.stat().st_size for p in DATA.iterdir())
+    # the real data; the synthetic logs' simulated jump (a fixture the package made, not an excerpt) on its own
+    generated = DATA / "synthetic-jump.npz"
+    total = sum(p.stat().st_size for p in DATA.iterdir() if p != generated)
     assert total < 300_000
+    assert generated.stat().st_size < 64_000
 
 
 def polar_copy(source: Path, target: Path, distance: float) -> Path:
