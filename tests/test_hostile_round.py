@@ -946,7 +946,7 @@ def test_a_round_presets_added_mass_is_the_one_typed(added, capsys):
     # --canopy t10 --added-mass 0 flew the preset's 'auto' added mass, without a word
     import json
 
-    base = ["simulate", "--canopy", "t10", "--duration", "ground", "--json", "-"]
+    base = ["simulate", "--canopy", "t10", "--duration", "ground", "--fidelity", "fast", "--json", "-"]
     assert main([*base, "--added-mass", added]) == 0
     typed = json.loads(capsys.readouterr().out)
     assert main(base) == 0
