@@ -1268,3 +1268,22 @@ def test_a_scenarios_drawn_wind_under_the_default_law_is_named_by_the_scenario(t
     assert (
         line == f'paratrooper: error: uncertainty.wind_x in {scenario}: {LAW}, or drag_law = "vector" in the scenario'
     )
+
+
+@pytest.mark.parametrize(
+    ("extra", "lacking"),
+    [
+        ([], "a drop zone (--dz-radius or --dz-polygon) and --vary"),
+        (["SCENARIO"], "a drop zone (--dz-radius or --dz-polygon)"),
+    ],
+)
+def test_a_plans_samples_name_what_its_monte_carlo_lacks(tmp_path, capsys, no_solve, extra, lacking):
+    # measured before: "give a drop zone and --vary" beside a scenario whose [uncertainty] is the vary
+    scenario = tmp_path / "u.toml"
+    scenario.write_text('[uncertainty]\nwind_x = {distribution = "normal", mean = 0, std = 2}\n', encoding="utf-8")
+    given = ["--scenario", str(scenario)] if extra else []
+    line = refused(["plan", *given, "--samples", "3", "--target-at", "45", "7", "--heading", "0"], capsys)
+    assert line == (
+        f"paratrooper: error: --samples: is for the Monte Carlo of a drop zone's probabilities: give {lacking}, or "
+        "leave it out"
+    )

@@ -298,11 +298,13 @@ def _checked(args: argparse.Namespace, stick: bool = True) -> tuple[dict[str, An
         raise ParameterError("--min-probability", "needs a drop zone (--dz-radius or --dz-polygon) and --vary")
     # a plan without a Monte Carlo drew nothing: its samples and seed were dropped without a word
     drawn = uncertainty or getattr(args, "members", None) == "all"  # the members are drawn as samples too
+    # what the Monte Carlo lacks, of the two: "give a drop zone and --vary" was said beside a scenario's [uncertainty]
+    lacking = [*(["a drop zone (--dz-radius or --dz-polygon)"] if zone is None else []), *([] if drawn else ["--vary"])]
     for option, value in (("--samples", args.samples), ("--seed", args.seed)):
-        if value is not None and not (zone is not None and drawn):
+        if value is not None and lacking:
             raise ParameterError(
                 option,
-                "is for the Monte Carlo of a drop zone's probabilities: give a drop zone and --vary, or leave it out",
+                f"is for the Monte Carlo of a drop zone's probabilities: give {' and '.join(lacking)}, or leave it out",
             )
     if args.workers is not None and zone is None and args.reachable_area is None:
         raise ParameterError(
