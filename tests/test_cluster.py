@@ -23,10 +23,12 @@ import pytest
 
 from paratrooper.cli.main import main
 from paratrooper.errors import ParameterError
+from tests.optional import Lazy, needs
 
 from .conftest import ROOT
 
-distributed = pytest.importorskip("distributed")
+pytestmark = needs("distributed")
+distributed = Lazy("distributed")
 
 #: A dispersion whose samples all land (a wind needs the vector drag law), at fast fidelity.
 DISPERSION = ["dispersion", "--drag-law", "vector", "--vary", "wind-x=normal:0:2", "--seed", "7", "--quiet"]

@@ -2,10 +2,13 @@
 
 import pytest
 
+from tests.optional import Lazy, needs
+
 from .conftest import ROOT
 
-nbformat = pytest.importorskip("nbformat")
-nbclient = pytest.importorskip("nbclient")
+pytestmark = needs("nbformat", "nbclient")
+nbformat = Lazy("nbformat")
+nbclient = Lazy("nbclient")
 
 
 @pytest.mark.slow

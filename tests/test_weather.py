@@ -14,10 +14,12 @@ import pytest
 from paratrooper.errors import ParameterError, WeatherError
 from paratrooper.weather import describe, read_profile
 from paratrooper.weather.grids import _check_classic_length
+from tests.optional import Lazy, needs
 
 from .conftest import ROOT
 
-xr = pytest.importorskip("xarray")
+pytestmark = needs("xarray")
+xr = Lazy("xarray")
 
 DATA = Path(__file__).parent / "data"
 #: Excerpts of the shared ERA5 files (tests/data/README.md): the older and the newer CDS layout.

@@ -16,9 +16,10 @@ import pytest
 
 from paratrooper.weather import read_profile
 from paratrooper.weather.units import UNITS, unit_key
+from tests.optional import needs
 from tests.test_tracks_cli import one_line, run
 
-xr = pytest.importorskip("xarray")
+pytestmark = needs("xarray")
 
 from tests.test_weather import NEW, OLD, by_hand  # noqa: E402  (needs xarray)
 from tests.test_weather_units import KM_PER_HOUR, KNOT, POINT, _daytime, _variant, _with  # noqa: E402

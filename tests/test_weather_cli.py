@@ -12,9 +12,10 @@ import pytest
 
 from paratrooper.physics.wind import read_wind_table
 from paratrooper.weather import read_profile
+from tests.optional import needs
 from tests.test_tracks_cli import one_line, run
 
-pytest.importorskip("xarray")
+pytestmark = needs("xarray")
 
 DATA = Path(__file__).parent / "data"
 OLD = DATA / "era5-bella-lui-excerpt.nc"

@@ -13,8 +13,10 @@ import pytest
 from paratrooper.errors import WeatherError
 from paratrooper.weather import describe, read_profile
 from paratrooper.weather.interpolate import coordinate_fault
+from tests.optional import Lazy, needs
 
-xr = pytest.importorskip("xarray")
+pytestmark = needs("xarray")
+xr = Lazy("xarray")
 
 from tests.test_weather import OLD, _variant  # noqa: E402  (needs xarray)
 

@@ -13,11 +13,13 @@ import pytest
 from paratrooper.errors import OutputError, ParameterError, WeatherError
 from paratrooper.physics.atmosphere import TabulatedAtmosphere
 from paratrooper.weather import describe, read_profile
+from tests.optional import Lazy, needs
 from tests.test_atmosphere_table import LAPSE, R0, R, hydrostatic
 from tests.test_tracks_cli import one_line, run
 from tests.test_weather_use_cli import JUMP
 
-xr = pytest.importorskip("xarray")
+pytestmark = needs("xarray")
+xr = Lazy("xarray")
 
 from tests.test_weather import OLD, _variant  # noqa: E402  (needs xarray)
 

@@ -15,8 +15,10 @@ import pytest
 from paratrooper.cli.main import main
 from paratrooper.errors import WeatherError
 from paratrooper.weather import read_profile
+from tests.optional import Lazy, needs
 
-xr = pytest.importorskip("xarray")
+pytestmark = needs("xarray")
+xr = Lazy("xarray")
 
 NEW = Path(__file__).parent / "data" / "era5-euroc-excerpt.nc"
 LAT, LON = 39.5, -8.5  # a grid point of the excerpt

@@ -13,9 +13,10 @@ import pytest
 
 from paratrooper.errors import ParameterError, WeatherError
 from paratrooper.weather import describe, read_profile
+from tests.optional import needs
 from tests.test_tracks_cli import one_line, run
 
-xr = pytest.importorskip("xarray")
+pytestmark = needs("xarray")
 
 from tests.test_weather import G0, OLD, _variant, by_hand  # noqa: E402  (needs xarray)
 
