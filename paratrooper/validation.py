@@ -632,6 +632,11 @@ def check_runner(executor: Any = None, **callbacks: Any) -> None:
             raise TypeError(f"{name} must be a callable or None, got {kind_shown(callback)}")
 
 
+#: The words a descent too slow to simulate to the ground begins with (:func:`check_run_length`), by which a caller
+#: names the option that made it so (``paratrooper.cli.options``).
+TOO_SLOW = "the descent at"
+
+
 def check_run_length(
     drop: float,
     slowest_rate: float,
@@ -673,7 +678,7 @@ def check_run_length(
     if duration == math.inf and reach > MAX_DURATION:
         raise ParameterError(
             drag,
-            f"the descent at {slowest_rate:.3g} m/s would take about {reach:.3g} s; at most {MAX_DURATION:g} s "
+            f"{TOO_SLOW} {slowest_rate:.3g} m/s would take about {reach:.3g} s; at most {MAX_DURATION:g} s "
             "is simulated: check the mass, drag and gravity, or give a duration",
         )
     samples = min(duration, reach) / output_step

@@ -440,20 +440,26 @@ def test_a_too_fine_step_says_the_least_step_for_the_flight():
     assert info.value.message.startswith("must be at least 0.209 s for the 125 s under canopy")
 
 
-@pytest.mark.parametrize(("final", "left", "most"), [(190.0, 8.8, 172), (187.0, 11.8, 229)])
-def test_a_final_approach_on_a_roll_times_even_elements_leaves_a_share_of_the_most_turn(final, left, most):
-    # measured before: "the solver found no solution (it did not converge)" after 40 and 50 s, where the turn of
-    # 162 degrees fits in the most the grid's 1-rad elements of 2.95 s turn; with 13.8 s left (57 %) it solves
+@pytest.mark.parametrize(
+    ("roll", "final", "left", "most", "usable"),
+    [(3.0, 190.0, 8.8, 172, 156), (3.0, 187.0, 11.8, 229, 214), (10.0, 184.0, 14.8, 286, 235)],
+)
+def test_a_final_approach_on_a_roll_times_even_elements_leaves_a_share_of_the_most_turn(
+    roll, final, left, most, usable
+):
+    # measured before: "the solver found no solution (it did not converge)" after 40, 50 and 37 s, where the turn of
+    # 162 degrees fits in the most the grid's 1-rad elements of 2.5 to 3 s turn; 13.8 s left under a 3-s roll (60 %
+    # of what the roll leaves) solves. Rolling in and out at r/τ to the elements' rate c loses c²τ/r.
     from paratrooper import Flight, ParameterError, guide
     from paratrooper.physics.glide import MC6
 
-    flight = Flight.opening(MC6.with_(roll_time=3.0), 1000.0, wind_x=3.0, wind_z=-1.0, final_approach=final)
+    flight = Flight.opening(MC6.with_(roll_time=roll), 1000.0, wind_x=3.0, wind_z=-1.0, final_approach=final)
     with pytest.raises(ParameterError) as refused:
         guide(flight, (300.0, 400.0))
     assert str(refused.value) == (
         f"final_approach: {final:g} s leaves {left} s before it to turn 162 degrees into the wind, and the canopy turns "
-        f"at most {most} degrees in that time on the guidance's grid, of which it can use 65% on the even elements of "
-        "a roll time: give a shorter one"
+        f"at most {most} degrees in that time on the guidance's grid ({usable} rolling in and out over its {roll:g}-s "
+        "roll time), of which it can use 62% on the even elements of a roll time: give a shorter one"
     )
 
 

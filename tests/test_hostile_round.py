@@ -1287,3 +1287,20 @@ def test_a_plans_samples_name_what_its_monte_carlo_lacks(tmp_path, capsys, no_so
         f"paratrooper: error: --samples: is for the Monte Carlo of a drop zone's probabilities: give {lacking}, or "
         "leave it out"
     )
+
+
+@pytest.mark.parametrize("backend", ["webagg", "module://matplotlib.backends.backend_webagg"])
+def test_show_takes_webagg_by_its_name_and_by_its_module(monkeypatch, backend):
+    # measured before: the module form was "--show: matplotlib has no window ... no display", where webagg, the same
+    # backend, drew in a browser; the backend's loading (a server) is stood in for, its module's canvas is real
+    pytest.importorskip("tornado")
+    import matplotlib
+    import matplotlib.backends.backend_webagg as webagg
+    import matplotlib.pyplot as plt
+
+    from paratrooper.cli.main import _check_display
+
+    monkeypatch.setattr(matplotlib, "get_backend", lambda: backend)
+    monkeypatch.setattr(plt, "switch_backend", lambda name: None)
+    monkeypatch.setattr(plt, "_get_backend_mod", lambda: webagg)
+    _check_display()  # no refusal

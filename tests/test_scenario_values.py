@@ -360,3 +360,40 @@ def test_an_override_that_rules_out_the_default_mass_is_the_overrides_not_the_fi
     load_jump(path)  # the file's own canopy flies the default mass
     with pytest.raises(ParameterError, match=r"^glide_canopy: leaves the default mass out of range \(must be from "):
         load_jump(path, glide_canopy={"preset": "sport", "airspeed": 100.0})
+
+
+def test_a_default_mass_the_files_own_gravity_rules_out_is_the_files_gravity(tmp_path, capsys):
+    # measured before: "--max-turn-rate: leaves the default mass out of range" (an option the bound does not depend
+    # on) and, with nothing typed, "glide_canopy in FILE": the same canopy flies 80 kg under the default gravity
+    path = tmp_path / "s.toml"
+    path.write_text(
+        'altitude = 1500.0\ndeploy_altitude = 1000.0\ndeploy_time = false\nduration = inf\ndrag_law = "vector"\n'
+        'gravity = 0.1\n[glide_canopy]\npreset = "sport"\nbrakes = 1.0\nbrake_airspeed = 0.5\nbrake_glide_ratio = 1.0\n',
+        encoding="utf-8",
+    )
+    for typed in ([], ["--max-turn-rate", "30"]):
+        assert main(["simulate", "--scenario", str(path), *typed]) == 2
+        (line,) = capsys.readouterr().err.strip().splitlines()
+        assert line.startswith(
+            f"paratrooper: error: gravity in {path}: 0.1 leaves the mass out of range (must be from "
+        )
+    from paratrooper.scenario.file import load_jump
+
+    assert load_jump(path, gravity=9.81).jumper.mass == 80.0  # the file's canopy carries the mass under 9.81 m/s²
+
+
+def test_a_gliding_canopys_descent_too_slow_to_simulate_is_its_sink_named_by_the_option(capsys):
+    # measured before: "--canopy-diameter: the descent at 0.0766 m/s ...": an option nobody typed, and the drag-only
+    # rate of the canopy's drag area, where its lift carries the weight. The sport preset's trim at the typed
+    # reference density, loaded to 80 kg under 0.1 m/s² and flown in the report's 1.225 kg/m³:
+    import math
+
+    from paratrooper.physics.glide import PRESETS
+
+    sport = PRESETS["sport"]
+    sink = sport.airspeed / sport.glide_ratio * math.sqrt(80.0 * 0.1 / (sport.reference_mass * 9.80665))
+    sink *= math.sqrt(0.001 / 1.225)
+    argv = ["simulate", "--canopy", "sport", "--gravity", "0.1", "--reference-density", "0.001", "--duration", "ground"]
+    assert main(argv) == 2
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    assert line.startswith(f"paratrooper: error: --reference-density: the descent at {sink:.3g} m/s would take about ")

@@ -247,7 +247,8 @@ def _check_display() -> None:
         ) from None
     backend = matplotlib.get_backend().lower()
     canvas = getattr(plt._get_backend_mod(), "FigureCanvas", None)
-    if backend == "webagg" or getattr(canvas, "required_interactive_framework", None) is not None:
+    browser = getattr(canvas, "__module__", None) == "matplotlib.backends.backend_webagg"  # by name or by module
+    if browser or getattr(canvas, "required_interactive_framework", None) is not None:
         return
     notebook = "nbagg" in backend or "inline" in backend or "ipympl" in backend or "widget" in backend
     why = "a notebook's, and a command line has no notebook" if notebook else "no display"

@@ -180,12 +180,12 @@ NODES = 5
 #: refined (after the opening and before the final approach), and the slow
 #: turns that hit a target are far below it.
 TURN_PER_ELEMENT = 1.0
-#: The share of the most a roll time's uniform grid turns before a final approach [-] that the turn onto it
-#: may take. Nearer that bound IPOPT found no solution (it did not converge, after 40 to 85 s): measured on
-#: the MC-6 opened 1000 m up with a 3-s roll time in a wind of (3, -1) m/s, whose turn into the wind is 162
-#: degrees, a turn of 57 % of the most (13.8 s left, 5 elements of 2.95 s) solved, of 71 % (11.8 s) and 94 %
-#: (8.8 s) did not. On the grid refined toward the gate (no roll time) 78 % solved (3.8 s left).
-UNIFORM_TURN_USE = 0.65
+#: The share of the most a roll time's uniform grid turns before a final approach, less the turn lost rolling
+#: in and out, that the turn onto it may take [-]. Nearer that bound IPOPT found no solution (it did not
+#: converge, after 30 to 100 s): measured on the MC-6 opened 1000 m up in a wind of (3, -1) m/s, whose turn
+#: into the wind is 162 degrees, turns of 48 to 61 % solved (roll times of 0.5, 3 and 10 s, finals of 180 to
+#: 186.5 s), of 65 to 103 % did not (3, 5 and 10 s; 184 to 190 s).
+UNIFORM_TURN_USE = 0.62
 #: How far the heading may leave the range of the first guess [rad]. A loop
 #: needs a range of 2π; the farthest flight's guess spans at most π.
 HEADING_MARGIN = 0.25 * math.pi
@@ -1066,13 +1066,19 @@ def _check_turn_to_final(
     needed = abs(_wrap(heading - math.radians(flight.heading)))
     limit = np.minimum(canopy.turn_rate, TURN_PER_ELEMENT / _spans(time))
     most = float(np.sum(limit[1 : gate + 1] * np.diff(time[: gate + 1])))
-    if needed > share * most:
+    usable, said = most, ""
+    if canopy.roll_time > 0.0:
+        # rolling into the turn and out of it at r/τ, up to the rate the even elements allow, c, turns c·τ·c/r less
+        c = float(np.min(limit[1 : gate + 1]))
+        usable -= canopy.roll_time * c * c / canopy.turn_rate
+        said = f" ({math.degrees(usable):.0f} rolling in and out over its {canopy.roll_time:g}-s roll time)"
+    if needed > share * usable:
         left = float(time[gate])
         used = "" if share == 1.0 else f", of which it can use {share:.0%} on the even elements of a roll time"
         raise ParameterError(
             "final_approach",
             f"{final:g} s leaves {left:.1f} s before it to turn {math.degrees(needed):.0f} degrees into the wind, and "
-            f"the canopy turns at most {math.degrees(most):.0f} degrees in that time on the guidance's grid{used}: "
+            f"the canopy turns at most {math.degrees(most):.0f} degrees in that time on the guidance's grid{said}{used}: "
             "give a shorter one",
         )
 

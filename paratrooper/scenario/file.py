@@ -649,12 +649,17 @@ def default_mass_left_out(exc: ParameterError, setter: str, give: str = "mass", 
     return ParameterError(setter, f"{what} out of range ({exc.message}): give {give} too")
 
 
-def blamed_on_file(exc: ParameterError, path: Path, typed: set[str]) -> ParameterError:
+def blamed_on_file(
+    exc: ParameterError, path: Path, typed: set[str], merged: Mapping[str, Any] | None = None
+) -> ParameterError:
     """`exc` named by the scenario's key and file (``altitude in FILE``), where the value came from that file.
 
     An error about a value the file gives, and no option overrides, is the
     file's: naming ``--altitude``, which the user never typed, sends them to
-    the command line. `typed` are the parameters the options gave.
+    the command line. `typed` are the parameters the options gave; `merged`
+    the jump's parameters that made `exc`, by which a default mass the
+    file's own gravity rules out (its canopy flies it under the default one)
+    is named by ``gravity``.
     """
     name = exc.parameter
     if name.removeprefix("numerics.") in typed or name.startswith("-") or f" in {path}" in name:
@@ -667,6 +672,13 @@ def blamed_on_file(exc: ParameterError, path: Path, typed: set[str]) -> Paramete
         for setter in ("glide_canopy", "gravity"):
             if setter in typed:
                 return default_mass_left_out(exc, setter)
+        if merged is not None and is_real(raw.get("gravity")):
+            try:
+                Jump.from_dict({k: v for k, v in merged.items() if k != "gravity"})
+            except ParameterError:
+                pass  # the canopy's own bound, whatever the gravity
+            else:
+                return default_mass_left_out(exc, f"gravity in {path}", said=number_shown(raw["gravity"]))
         if is_real(canopy.get("reference_mass")):
             return default_mass_left_out(
                 exc, f"glide_canopy.reference_mass in {path}", said=number_shown(canopy["reference_mass"])
@@ -730,6 +742,7 @@ def _load_jump(path: str | Path, at: tuple[float, float] | None, overrides: dict
     # own heading are not turned with it (check_frame); laid over the jump, it left the file's frame to its winds
     heading = overrides.pop("heading", None)
     given = {*overrides, *overrides.get("numerics", {}), *(["heading"] if heading is not None else [])}
+    merged: dict[str, Any] | None = None  # the jump's parameters, once the file and the overrides are laid
     try:  # a pipe's text is read once per call, whatever the call refuses (forget_pipes)
         raw = read_scenario(path)
         weather = scenario_weather(path)
@@ -755,7 +768,7 @@ def _load_jump(path: str | Path, at: tuple[float, float] | None, overrides: dict
                     raise blamed from None
                 raise
         except ParameterError as exc:  # a value of the file's named by its key and the file, as the command line does
-            raise blamed_on_file(exc, Path(path), given) from None
+            raise blamed_on_file(exc, Path(path), given, merged) from None
     finally:
         forget_pipes()
     if weather is not None:

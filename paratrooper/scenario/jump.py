@@ -866,11 +866,18 @@ class Jump(CachedState):
         from paratrooper.physics.atmosphere import jump_density  # it imports this module
 
         densest = jump_density(self, self.ground_elevation)
-        slowest = min(
-            math.sqrt(self.jumper.mass * self.gravity / self.drag_coefficient(p, densest)) for p in ("freefall", "open")
-        )
+        falls = [math.sqrt(self.jumper.mass * self.gravity / self.drag_coefficient("freefall", densest))]
+        glide = self.flat["glide_canopy"]
+        if glide is not None:
+            # a gliding canopy's lift carries the weight with its drag: its sink (GlideCanopy.steady_descent), not the
+            # drag-only rate of its drag area, which was 4 times faster (and named canopy_diameter, never flown)
+            falls.append(glide.steady_descent(self.jumper.mass, self.gravity, densest))
+            drag = "glide_canopy"
+        else:
+            falls.append(math.sqrt(self.jumper.mass * self.gravity / self.drag_coefficient("open", densest)))
+            drag = "drag_open" if self.flat["drag_open"] is not None else "canopy_diameter"
+        slowest = min(falls)
         drop, one_grid = self.exit.altitude - self.ground_elevation, self.numerics.fidelity == "report"
-        drag = "drag_open" if self.flat["drag_open"] is not None else "canopy_diameter"
         outputs = self.numerics.uses_output_step
         check_run_length(drop, slowest, self.duration, self.numerics.output_step, one_grid, drag, outputs)
 
