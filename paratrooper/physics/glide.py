@@ -166,7 +166,7 @@ MIN_GLIDE_RATIO = 0.01
 #: 71 s of solve) and failed in the inflation at 20 (after 19 s) and 30. Not every canopy changed to such
 #: a glide does (docs/gliding_jump.md, the opening): a wing opened at free-fall speed ``U`` lifts about
 #: ``(U/u_0)²`` times the weight while its drag is ``1/E`` of that, so the MC-6's slow trim (3.8 m/s at
-#: 80 kg) opened at once fails from 7 on, and filled in 1 or 2 s at 12.
+#: 80 kg) opened at once fails from 9 on (it lands at 7 and 8; filled in 1 to 3 s it lands at 12).
 MAX_GLIDE_RATIO = 12.0
 
 
