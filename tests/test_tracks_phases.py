@@ -258,12 +258,12 @@ def without(text: str, *spans: tuple[float, float]) -> str:
     """A log's text (from :func:`profile`) without its rows timed within any of `spans` [s from its start]."""
     lines = text.splitlines()
     start = np.datetime64("2024-05-01T09:00:00.000")
-    kept = lines[:2]
-    for line in lines[2:]:
-        t = (np.datetime64(line.split(",", 1)[0].rstrip("Z")) - start) / np.timedelta64(1, "s")
-        if not any(a <= t <= b for a, b in spans):
-            kept.append(line)
-    return "\n".join(kept) + "\n"
+    stamps = np.array([line.split(",", 1)[0].rstrip("Z") for line in lines[2:]], dtype="datetime64[ms]")
+    t = (stamps - start) / np.timedelta64(1, "s")
+    inside = np.zeros(t.size, dtype=bool)
+    for a, b in spans:
+        inside |= (t >= a) & (t <= b)
+    return "\n".join([*lines[:2], *(line for line, cut in zip(lines[2:], inside, strict=True) if not cut)]) + "\n"
 
 
 def test_a_deploy_in_a_gap_followed_by_a_few_canopy_fixes_and_another_gap_is_in_the_first_gap(tmp_path):

@@ -933,6 +933,11 @@ def _repeated_headers(
     out = []
     skip_units = False
     for number, line in body:
+        if not skip_units and "time" not in line.lower():
+            # no header (it names a 'time' column), and so no units row after one: a row, kept without splitting it
+            # (two thirds of reading a log was splitting every row to look for headers)
+            out.append((number, line))
+            continue
         cells = [c.strip() for c in line_cells(line)]
         if skip_units:
             skip_units = False
@@ -4809,16 +4814,19 @@ def format_flysight(
     """
     if version not in (1, 2):
         raise ParameterError("version", f"must be 1 or 2, got {version!r}")
-    stamps = np.datetime_as_string(np.asarray(utc).astype("datetime64[ms]"), unit="ms")
+    stamps = np.datetime_as_string(np.asarray(utc).astype("datetime64[ms]"), unit="ms").tolist()
     heading = compass(np.degrees(np.arctan2(vel_east, vel_north)))
+    # Python numbers: formatting numpy's scalars one at a time was five times slower
+    columns = [np.asarray(c, dtype=float).tolist() for c in (latitude, longitude, altitude, vel_north, vel_east)]
+    columns += [np.asarray(c, dtype=float).tolist() for c in (vel_down, h_acc, v_acc, s_acc, heading)]
+    fixes = zip(stamps, *columns, [int(n) for n in np.asarray(satellites).tolist()], strict=True)
     out = []
     if version == 1:
         out += [_FS1_COLUMNS, _FS1_UNITS]
-        for i in range(len(stamps)):
+        for stamp, lat, lon, alt, vn, ve, vd, ha, va, sa, track, sats in fixes:
             out.append(
-                f"{stamps[i][:-1]}Z,{latitude[i]:.7f},{longitude[i]:.7f},{altitude[i]:.3f},"
-                f"{vel_north[i]:.2f},{vel_east[i]:.2f},{vel_down[i]:.2f},{h_acc[i]:.3f},{v_acc[i]:.3f},"
-                f"{s_acc[i]:.2f},{heading[i]:.5f},{1.0:.5f},3,{int(satellites[i])}"
+                f"{stamp[:-1]}Z,{lat:.7f},{lon:.7f},{alt:.3f},{vn:.2f},{ve:.2f},{vd:.2f},{ha:.3f},{va:.3f},"
+                f"{sa:.2f},{track:.5f},{1.0:.5f},3,{sats}"
             )
     else:
         out += [
@@ -4828,11 +4836,10 @@ def format_flysight(
             "$UNIT,GNSS,,deg,deg,m,m/s,m/s,m/s,m,m,m/s,",
             "$DATA",
         ]
-        for i in range(len(stamps)):
+        for stamp, lat, lon, alt, vn, ve, vd, ha, va, sa, _, sats in fixes:
             out.append(
-                f"$GNSS,{stamps[i]}Z,{latitude[i]:.7f},{longitude[i]:.7f},{altitude[i]:.3f},"
-                f"{vel_north[i]:.2f},{vel_east[i]:.2f},{vel_down[i]:.2f},{h_acc[i]:.3f},{v_acc[i]:.3f},"
-                f"{s_acc[i]:.2f},{int(satellites[i])}"
+                f"$GNSS,{stamp}Z,{lat:.7f},{lon:.7f},{alt:.3f},{vn:.2f},{ve:.2f},{vd:.2f},{ha:.3f},{va:.3f},"
+                f"{sa:.2f},{sats}"
             )
     return "\n".join(out) + "\n"
 
