@@ -441,25 +441,25 @@ def test_a_too_fine_step_says_the_least_step_for_the_flight():
 
 
 @pytest.mark.parametrize(
-    ("roll", "final", "left", "most", "usable"),
-    [(3.0, 190.0, 8.8, 172, 156), (3.0, 187.0, 11.8, 229, 214), (10.0, 184.0, 14.8, 286, 235)],
+    ("roll", "final", "left", "most", "usable"), [(3.0, 190.0, 8.8, 172, 156), (20.0, 330.0, 5.5, 28, 0)]
 )
-def test_a_final_approach_on_a_roll_times_even_elements_leaves_a_share_of_the_most_turn(
+def test_a_final_approach_a_roll_time_leaves_no_time_to_turn_into_is_refused_before_a_solve(
     roll, final, left, most, usable
 ):
-    # measured before: "the solver found no solution (it did not converge)" after 40, 50 and 37 s, where the turn of
-    # 162 degrees fits in the most the grid's 1-rad elements of 2.5 to 3 s turn; 13.8 s left under a 3-s roll (60 %
-    # of what the roll leaves) solves. Rolling in and out at r/τ to the elements' rate c loses c²τ/r.
+    # measured before: "the solver found no solution (it did not converge)" after 40 s: the turn of 162 degrees
+    # into the wind needs more than the grid's 1-rad elements turn less what rolling in and out at r/τ to the
+    # elements' rate c loses, c²τ/r; at 20 s (a ram-air slowed to 5 deg/s) the roll takes all of it (it was "-72")
     from paratrooper import Flight, ParameterError, guide
-    from paratrooper.physics.glide import MC6
+    from paratrooper.physics.glide import MC6, PRESETS
 
-    flight = Flight.opening(MC6.with_(roll_time=roll), 1000.0, wind_x=3.0, wind_z=-1.0, final_approach=final)
+    canopy = MC6 if roll == 3.0 else PRESETS["ram-air"].with_(max_turn_rate=5.0)
+    flight = Flight.opening(canopy.with_(roll_time=roll), 1000.0, wind_x=3.0, wind_z=-1.0, final_approach=final)
     with pytest.raises(ParameterError) as refused:
         guide(flight, (300.0, 400.0))
     assert str(refused.value) == (
         f"final_approach: {final:g} s leaves {left} s before it to turn 162 degrees into the wind, and the canopy turns "
-        f"at most {most} degrees in that time on the guidance's grid ({usable} rolling in and out over its {roll:g}-s "
-        "roll time), of which it can use 62% on the even elements of a roll time: give a shorter one"
+        f"at most {most} degrees in that time on the guidance's grid, {usable} of them after rolling in and out over "
+        f"its {roll:g}-s roll time: give a shorter one"
     )
 
 

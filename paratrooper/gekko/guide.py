@@ -180,12 +180,6 @@ NODES = 5
 #: refined (after the opening and before the final approach), and the slow
 #: turns that hit a target are far below it.
 TURN_PER_ELEMENT = 1.0
-#: The share of the most a roll time's uniform grid turns before a final approach, less the turn lost rolling
-#: in and out, that the turn onto it may take [-]. Nearer that bound IPOPT found no solution (it did not
-#: converge, after 30 to 100 s): measured on the MC-6 opened 1000 m up in a wind of (3, -1) m/s, whose turn
-#: into the wind is 162 degrees, turns of 48 to 61 % solved (roll times of 0.5, 3 and 10 s, finals of 180 to
-#: 186.5 s), of 65 to 103 % did not (3, 5 and 10 s; 184 to 190 s).
-UNIFORM_TURN_USE = 0.62
 #: How far the heading may leave the range of the first guess [rad]. A loop
 #: needs a range of 2π; the farthest flight's guess spans at most π.
 HEADING_MARGIN = 0.25 * math.pi
@@ -1040,18 +1034,12 @@ def _plan(
             )
         heading = math.atan2(-wz, -wx)
         if steered and gate is not None:
-            _check_turn_to_final(canopy, flight, time, gate, heading, final, 1.0 if refine else UNIFORM_TURN_USE)
+            _check_turn_to_final(canopy, flight, time, gate, heading, final)
     return _Plan(time, index, gate, heading, d, d.air_distance(), d.drift(), flight.flown, flight.start_state(), refine)
 
 
 def _check_turn_to_final(
-    canopy: GlideCanopy,
-    flight: Flight,
-    time: NDArray[np.float64],
-    gate: int,
-    heading: float,
-    final: float,
-    share: float = 1.0,
+    canopy: GlideCanopy, flight: Flight, time: NDArray[np.float64], gate: int, heading: float, final: float
 ) -> None:
     """Refuse a final approach that leaves too little time before it to turn into the wind.
 
@@ -1059,26 +1047,26 @@ def _check_turn_to_final(
     grid point (``min(r_max, TURN_PER_ELEMENT/Δt)``): a turn larger than
     those bounds add up to before the gate has no solution, and IPOPT said
     only that it did not converge (MC-6 from 1000 m with 1.3 s of its 198.8 s
-    left before a final approach, after 75 s of solving). On a uniform grid
-    (a roll time's) the turn may take only the `share` of those bounds that
-    solves (:data:`UNIFORM_TURN_USE`).
+    left before a final approach, after 75 s of solving). A roll time ``τ``
+    takes from them what rolling into the turn and out of it loses: at
+    ``r/τ`` up to the rate ``c`` the elements allow, ``c²τ/r``.
     """
     needed = abs(_wrap(heading - math.radians(flight.heading)))
     limit = np.minimum(canopy.turn_rate, TURN_PER_ELEMENT / _spans(time))
     most = float(np.sum(limit[1 : gate + 1] * np.diff(time[: gate + 1])))
     usable, said = most, ""
     if canopy.roll_time > 0.0:
-        # rolling into the turn and out of it at r/τ, up to the rate the even elements allow, c, turns c·τ·c/r less
         c = float(np.min(limit[1 : gate + 1]))
-        usable -= canopy.roll_time * c * c / canopy.turn_rate
-        said = f" ({math.degrees(usable):.0f} rolling in and out over its {canopy.roll_time:g}-s roll time)"
-    if needed > share * usable:
+        usable = max(0.0, most - canopy.roll_time * c * c / canopy.turn_rate)
+        said = (
+            f", {math.degrees(usable):.0f} of them after rolling in and out over its {canopy.roll_time:g}-s roll time"
+        )
+    if needed > usable:
         left = float(time[gate])
-        used = "" if share == 1.0 else f", of which it can use {share:.0%} on the even elements of a roll time"
         raise ParameterError(
             "final_approach",
             f"{final:g} s leaves {left:.1f} s before it to turn {math.degrees(needed):.0f} degrees into the wind, and "
-            f"the canopy turns at most {math.degrees(most):.0f} degrees in that time on the guidance's grid{said}{used}: "
+            f"the canopy turns at most {math.degrees(most):.0f} degrees in that time on the guidance's grid{said}: "
             "give a shorter one",
         )
 
