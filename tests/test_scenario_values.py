@@ -397,3 +397,47 @@ def test_a_gliding_canopys_descent_too_slow_to_simulate_is_its_sink_named_by_the
     assert main(argv) == 2
     (line,) = capsys.readouterr().err.strip().splitlines()
     assert line.startswith(f"paratrooper: error: --reference-density: the descent at {sink:.3g} m/s would take about ")
+
+
+def test_a_gliding_canopys_bound_an_override_set_is_the_overrides(tmp_path):
+    # measured before: "glide_canopy in FILE: the descent at 0.0164 m/s ..." of a file that flies alone, under the
+    # override gravity=0.1 (and mass=0.5); and "glide_canopy: leaves the default mass out of range" of an override
+    # equal to the file's canopy, where the file's gravity 0.1 rules the mass out
+    from paratrooper import ParameterError
+    from paratrooper.scenario.file import load_jump
+
+    slow = tmp_path / "slow.toml"
+    slow.write_text(
+        'altitude = 1500.0\ndeploy_altitude = 1000.0\ndeploy_time = false\nduration = inf\ndrag_law = "vector"\n'
+        '[glide_canopy]\npreset = "sport"\nreference_density = 0.001\n',
+        encoding="utf-8",
+    )
+    load_jump(slow)
+    for key, value in (("gravity", 0.1), ("mass", 0.5)):
+        with pytest.raises(ParameterError, match=rf"^{key}: the descent at "):
+            load_jump(slow, **{key: value})
+    braked = {"preset": "sport", "brakes": 1.0, "brake_airspeed": 0.5, "brake_glide_ratio": 1.0}
+    heavy = tmp_path / "g.toml"
+    heavy.write_text(
+        'deploy_altitude = 1000.0\ndeploy_time = false\ndrag_law = "vector"\ngravity = 0.1\n[glide_canopy]\n'
+        + "".join(f"{k} = {v!r}\n".replace("'", '"') for k, v in braked.items()),
+        encoding="utf-8",
+    )
+    with pytest.raises(ParameterError) as info:
+        load_jump(heavy, glide_canopy=braked)
+    assert str(info.value).startswith(f"gravity in {heavy}: 0.1 leaves the mass out of range (must be from 313.9 ")
+
+
+def test_a_files_gravity_is_named_whatever_canopy_options_equal_to_its_canopy_are_typed(tmp_path, capsys):
+    # measured before: "--mass: must be from 313.9 to 98060 kg", an option nobody typed
+    path = tmp_path / "g.toml"
+    path.write_text(
+        'deploy_altitude = 1000.0\ndeploy_time = false\ndrag_law = "vector"\ngravity = 0.1\n'
+        '[glide_canopy]\npreset = "sport"\nbrakes = 1.0\nbrake_airspeed = 0.5\nbrake_glide_ratio = 1.0\n',
+        encoding="utf-8",
+    )
+    typed = ["--canopy", "sport", "--brakes", "1", "--brake-airspeed", "0.5", "--brake-glide-ratio", "1"]
+    assert main(["simulate", "--scenario", str(path), *typed]) == 2
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    assert line.startswith(f"paratrooper: error: gravity in {path}: 0.1 leaves the mass out of range (must be from ")
+    assert line.endswith("): give --mass too")

@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn
 
 from paratrooper.errors import ParameterError
-from paratrooper.validation import TOO_SLOW, check_cell, is_real, plain
+from paratrooper.validation import check_cell, is_real, plain
 
 if TYPE_CHECKING:
     from paratrooper.scenario.jump import Jump
@@ -1125,7 +1125,7 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
             # a scenario's heading programme under --max-turn-rate 5)
             blamed = ParameterError(blamed.parameter, _canopy_words(blamed.message, changes))
         if args.scenario is not None:
-            blamed = blamed_on_file(blamed, args.scenario, {*layer, *layer["numerics"]}, merged)
+            blamed = blamed_on_file(blamed, args.scenario, {*layer, *layer["numerics"]})
         raise blamed from None
     if args.heading is not None and not takes_heading and not _scenario_takes_heading(args.scenario):
         # a scenario's components (inline, wind_x) took it without a word: the same rule whatever writes the winds,
@@ -1431,44 +1431,52 @@ def _glide_jump(args: argparse.Namespace, jump: Jump, drag_law: str | None) -> J
 def glide_mass_blamed(
     exc: ParameterError, args: argparse.Namespace, rebuild: Callable[[argparse.Namespace], object]
 ) -> ParameterError:
-    """`exc`, a bound of a typed gliding canopy, named by the option that set it.
+    """`exc`, a bound of a gliding canopy (:func:`~paratrooper.scenario.file.glide_bound`), named by the typed option
+    or the scenario's gravity that set it (:func:`~paratrooper.scenario.file.glide_bound_setter`).
 
-    Two bounds: the default mass out of what the canopy flies, and a descent
-    too slow to simulate (:func:`~paratrooper.validation.check_run_length`). The
-    option is the first typed canopy option or ``--gravity`` without which
-    `rebuild` (the route that refused, given the options) flies the jump:
+    The attempts are the run's route, `rebuild`, given the options without
+    each typed canopy option or ``--gravity`` (``--mass`` too for a slow
+    descent), then with the scenario's own gravity at the default:
     ``--canopy sport --canopy-airspeed 100`` was "--mass: must be from
-    7.998e-05 to 79.97 kg", an option nobody typed, and a typed turn rate
-    was named for a bound its ``--gravity 0.1`` set. Where no such option
-    is, a scenario's canopy or gravity set it (named by its file,
-    :func:`~paratrooper.scenario.file.blamed_on_file`), or else the first
+    7.998e-05 to 79.97 kg", an option nobody typed. Where none flies, a
+    scenario's canopy set the bound (named by its file), or else the first
     option typed or ``--canopy``; any other error is `exc`.
     """
-    from paratrooper.scenario.file import default_mass_left_out, default_mass_ruled_out
+    from paratrooper.scenario.file import (
+        default_mass_left_out,
+        glide_bound,
+        glide_bound_setter,
+        read_scenario,
+    )
+    from paratrooper.scenario.jump import REPORT_JUMP
+    from paratrooper.validation import number_shown
 
-    mass = default_mass_ruled_out(exc) and _given(args, "mass") is None
-    slow = exc.parameter == "glide_canopy" and exc.message.startswith(TOO_SLOW)
-    if not (mass or slow) or getattr(args, "mass_retried", False):
+    bound = glide_bound(exc)
+    if bound is None or (bound == "mass" and _given(args, "mass") is not None) or getattr(args, "mass_retried", False):
         return exc
-
-    def named(option: str) -> ParameterError:
-        return default_mass_left_out(exc, option, give="--mass") if mass else exc.renamed(option)
-
     names = {**GLIDE_OPTION_NAMES, "airspeed": getattr(args, "canopy_airspeed_option", "--canopy-airspeed")}
     typed = {"glide_" + key: names[key] for key in canopy_changes(args)}
-    for dest in ("gravity", "mass") if slow else ("gravity",):
+    for dest in ("gravity", "mass") if bound == "slow" else ("gravity",):
         if _given(args, dest) is not None:
             typed[dest] = flag(dest)
-    for dest, option in typed.items():
-        try:
-            rebuild(argparse.Namespace(**{**vars(args), dest: None, "mass_retried": True}))
-        except ParameterError:
-            continue  # the bound still there, or the canopy incomplete without it (a brake glide ratio alone)
-        return named(option)
-    if args.scenario is not None:
-        return exc  # none typed set it: the file's canopy or gravity did
-    setter = next(iter(typed.values()), None) or ("--canopy" if _given(args, "canopy") else None)
-    return exc if setter is None else named(setter)
+
+    def without(changes: dict[str, Any]) -> Callable[[], object]:
+        return lambda: rebuild(argparse.Namespace(**{**vars(args), **changes, "mass_retried": True}))
+
+    attempts = [(option, without({dest: None})) for dest, option in typed.items()]
+    raw = read_scenario(args.scenario) if args.scenario is not None else {}
+    said = number_shown(raw["gravity"]) if is_real(raw.get("gravity")) else ""
+    if said and "gravity" not in typed:
+        attempts.append((f"gravity in {args.scenario}", without({"gravity": REPORT_JUMP.gravity})))
+    setter = glide_bound_setter(exc, attempts, give="--mass", said=said)
+    if setter is not None:
+        return setter
+    if args.scenario is not None and _given(args, "canopy") is None:
+        return exc  # the file's canopy, whatever was typed beside it: named by its file (blamed_on_file)
+    first = next(iter(typed.values()), None) or ("--canopy" if _given(args, "canopy") else None)
+    if first is None:
+        return exc
+    return default_mass_left_out(exc, first, give="--mass") if bound == "mass" else exc.renamed(first)
 
 
 def _options_canopy(args: argparse.Namespace, base: Any = None, **more: Any) -> Any:

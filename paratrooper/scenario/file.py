@@ -24,7 +24,7 @@ from __future__ import annotations
 import dataclasses
 import datetime as dt
 import sys
-from collections.abc import Callable, Collection, Mapping
+from collections.abc import Callable, Collection, Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -642,6 +642,45 @@ def default_mass_ruled_out(exc: ParameterError) -> bool:
     return exc.parameter in ("mass", "--mass") and MASS_RANGE_OF in exc.message
 
 
+def glide_bound(exc: ParameterError) -> str | None:
+    """Which bound of a gliding canopy `exc` is: ``"mass"`` (:func:`default_mass_ruled_out`), ``"slow"`` (a descent
+    too slow to simulate, :func:`~paratrooper.validation.check_run_length`), or None for any other error."""
+    from paratrooper.validation import TOO_SLOW
+
+    if default_mass_ruled_out(exc):
+        return "mass"
+    if exc.parameter.split(" in ")[0] == "glide_canopy" and exc.message.startswith(TOO_SLOW):
+        return "slow"
+    return None
+
+
+def glide_bound_setter(
+    exc: ParameterError, attempts: Iterable[tuple[str, Callable[[], object]]], give: str = "mass", said: str = ""
+) -> ParameterError | None:
+    """`exc`, a gliding canopy's bound (:func:`glide_bound`), named by the first of `attempts` without which the jump
+    is built; None if none is, or for another error.
+
+    Each attempt is the name of an input given (an option, an override, a
+    file's key) and a call that builds the jump without it. A bound is named
+    by whoever set it: a typed turn rate was named for a mass that a typed
+    ``--gravity 0.1`` ruled out, and a file's gravity for its canopy's. `give`
+    spells the mass as the caller gives it; `said` is the value of a
+    file's key (``gravity in FILE``), echoed.
+    """
+    bound = glide_bound(exc)
+    if bound is None:
+        return None
+    for name, rebuild in attempts:
+        try:
+            rebuild()
+        except ParameterError:
+            continue  # the bound still there, or the jump incomplete without it (a brake glide ratio alone)
+        if bound == "slow":
+            return exc.renamed(name)
+        return default_mass_left_out(exc, name, give=give, said=said if " in " in name else "")
+    return None
+
+
 def default_mass_left_out(exc: ParameterError, setter: str, give: str = "mass", said: str = "") -> ParameterError:
     """`exc` (:func:`default_mass_ruled_out`) named by `setter`, whose canopy, gravity or reference mass (`said`,
     as given) set the bound; `give` spells the mass as the caller gives it (``--mass``)."""
@@ -649,17 +688,12 @@ def default_mass_left_out(exc: ParameterError, setter: str, give: str = "mass", 
     return ParameterError(setter, f"{what} out of range ({exc.message}): give {give} too")
 
 
-def blamed_on_file(
-    exc: ParameterError, path: Path, typed: set[str], merged: Mapping[str, Any] | None = None
-) -> ParameterError:
+def blamed_on_file(exc: ParameterError, path: Path, typed: set[str]) -> ParameterError:
     """`exc` named by the scenario's key and file (``altitude in FILE``), where the value came from that file.
 
     An error about a value the file gives, and no option overrides, is the
     file's: naming ``--altitude``, which the user never typed, sends them to
-    the command line. `typed` are the parameters the options gave; `merged`
-    the jump's parameters that made `exc`, by which a default mass the
-    file's own gravity rules out (its canopy flies it under the default one)
-    is named by ``gravity``.
+    the command line. `typed` are the parameters the options gave.
     """
     name = exc.parameter
     if name.removeprefix("numerics.") in typed or name.startswith("-") or f" in {path}" in name:
@@ -672,13 +706,6 @@ def blamed_on_file(
         for setter in ("glide_canopy", "gravity"):
             if setter in typed:
                 return default_mass_left_out(exc, setter)
-        if merged is not None and is_real(raw.get("gravity")):
-            try:
-                Jump.from_dict({k: v for k, v in merged.items() if k != "gravity"})
-            except ParameterError:
-                pass  # the canopy's own bound, whatever the gravity
-            else:
-                return default_mass_left_out(exc, f"gravity in {path}", said=number_shown(raw["gravity"]))
         if is_real(canopy.get("reference_mass")):
             return default_mass_left_out(
                 exc, f"glide_canopy.reference_mass in {path}", said=number_shown(canopy["reference_mass"])
@@ -742,7 +769,6 @@ def _load_jump(path: str | Path, at: tuple[float, float] | None, overrides: dict
     # own heading are not turned with it (check_frame); laid over the jump, it left the file's frame to its winds
     heading = overrides.pop("heading", None)
     given = {*overrides, *overrides.get("numerics", {}), *(["heading"] if heading is not None else [])}
-    merged: dict[str, Any] | None = None  # the jump's parameters, once the file and the overrides are laid
     try:  # a pipe's text is read once per call, whatever the call refuses (forget_pipes)
         raw = read_scenario(path)
         weather = scenario_weather(path)
@@ -761,6 +787,13 @@ def _load_jump(path: str | Path, at: tuple[float, float] | None, overrides: dict
             try:
                 jump = Jump.from_dict(merged)
             except ParameterError as exc:  # a bound an override set, a law a wind given needs: the giver's
+                bound = glide_bound(exc)
+                if bound is not None and not (bound == "mass" and "mass" in overrides):  # a mass given is its own
+                    setter = glide_bound_setter(
+                        exc, _bound_attempts(data, overrides, path, bound), said=_file_gravity(path)
+                    )
+                    if setter is not None:
+                        raise setter from None
                 blamed = bound_blamed(exc, overrides, merged, path)
                 if blamed is exc:
                     blamed = wind_law_blamed(exc, overrides, path)
@@ -768,7 +801,7 @@ def _load_jump(path: str | Path, at: tuple[float, float] | None, overrides: dict
                     raise blamed from None
                 raise
         except ParameterError as exc:  # a value of the file's named by its key and the file, as the command line does
-            raise blamed_on_file(exc, Path(path), given, merged) from None
+            raise blamed_on_file(exc, Path(path), given) from None
     finally:
         forget_pipes()
     if weather is not None:
@@ -779,6 +812,31 @@ def _load_jump(path: str | Path, at: tuple[float, float] | None, overrides: dict
             raise wind_law_blamed(exc, overrides, path) from None
     _check_inert(path, raw, jump, overrides)
     return dataclasses.replace(jump, origin=file_origin(path))
+
+
+def _file_gravity(path: str | Path) -> str:
+    """The scenario's own gravity as it gives it ('' without one), for a message naming it."""
+    gravity = read_scenario(path).get("gravity")
+    return number_shown(gravity) if is_real(gravity) else ""
+
+
+def _bound_attempts(
+    data: dict[str, Any], overrides: dict[str, Any], path: str | Path, bound: str
+) -> list[tuple[str, Callable[[], object]]]:
+    """The jumps of a scenario's `data` under `overrides` without each override that may set a gliding canopy's
+    `bound` (:func:`glide_bound`), then without the file's gravity."""
+    setters = ("glide_canopy", "gravity", "mass") if bound == "slow" else ("glide_canopy", "gravity")
+
+    def without(key: str) -> Callable[[], object]:
+        return lambda: Jump.from_dict(apply_layer(data, {k: v for k, v in overrides.items() if k != key}))
+
+    attempts = [(key, without(key)) for key in overrides if key in setters]
+    if _file_gravity(path) and "gravity" not in overrides:
+        merged = apply_layer(data, overrides)
+        attempts.append(
+            (f"gravity in {path}", lambda: Jump.from_dict({k: v for k, v in merged.items() if k != "gravity"}))
+        )
+    return attempts
 
 
 def _check_inert(path: str | Path, raw: Mapping[str, Any], jump: Jump, overrides: Mapping[str, Any]) -> None:
