@@ -284,8 +284,6 @@ def test_the_integer_options_are_found():
 @pytest.mark.parametrize(("command", "option"), INTEGER_OPTIONS)
 def test_every_integer_option_refuses_a_non_number_with_one_message(command, option, capsys):
     # one rule for every subcommand: argparse's own "invalid int value" is not the package's wording
-    with pytest.raises(SystemExit) as stop:  # argparse's own exit, as at the command line
-        main([command, option, "2.5"])
-    assert stop.value.code == 2
+    assert main([command, option, "2.5"]) == 2  # argparse's own refusal, its status returned
     err = capsys.readouterr().err.strip()
     assert err.endswith(f"{option}: must be a whole number, got '2.5'"), err

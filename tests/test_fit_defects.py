@@ -271,3 +271,16 @@ def test_a_scenario_of_a_log_beyond_the_pole_rules_latitude_sets_no_heading(tmp_
     assert "# No heading: the exit is beyond 89 degrees of latitude" in text
     assert "degrees true" not in text  # the header said the track it then said has no meaning
     assert load_jump(out).exit.heading is None
+
+
+def test_a_track_cut_to_no_fixes_is_refused_by_both_fits():
+    # measured before: "IndexError: index 0 is out of bounds for axis 0 with size 0" of Track.between(20, 10)
+    from paratrooper.logs.canopy_fit import fit_canopy_flight
+    from paratrooper.logs.fit import fit_freefall
+    from paratrooper.logs.tracks import read_track
+
+    empty = read_track(Path(__file__).parent / "data" / "skyderby-loen-jump.CSV").between(20.0, 10.0)
+    assert empty.size == 0
+    for fit in (fit_freefall, fit_canopy_flight):
+        with pytest.raises(ParameterError, match=r"^track: has no fixes: give a track holding the flight to fit$"):
+            fit(empty, 0.0, 10.0)

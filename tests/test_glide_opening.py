@@ -119,12 +119,8 @@ def test_bad_fill_times_are_refused(fill):
 def test_bad_fill_times_on_the_command_line_exit_2_in_one_line(fill, capsys):
     from paratrooper.cli import main
 
-    # a word that is no finite number is the parser's refusal (SystemExit), a number out of range the run's
-    try:
-        status = main(["simulate", "--canopy", "ram-air", f"--fill-time={fill}"])
-    except SystemExit as exc:
-        status = exc.code
-    assert status == 2
+    # a word that is no finite number is the parser's refusal, a number out of range the run's: both status 2
+    assert main(["simulate", "--canopy", "ram-air", f"--fill-time={fill}"]) == 2
     captured = capsys.readouterr()
     assert captured.out == ""
     assert captured.err.count("\n") == 1

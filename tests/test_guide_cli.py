@@ -274,9 +274,7 @@ def _no_solve(monkeypatch):
 
 def test_workers_without_a_reachable_area_are_refused(monkeypatch, capsys):
     _no_solve(monkeypatch)
-    with pytest.raises(SystemExit) as caught:
-        main(["guide", "--open-altitude", "1000", "--target", "1", "1", "--workers", "3"])
-    assert caught.value.code == 2
+    assert main(["guide", "--open-altitude", "1000", "--target", "1", "1", "--workers", "3"]) == 2
     assert _error_line(capsys) == (
         "paratrooper: error: --workers: is for --reachable-area, which is not given: "
         "give --reachable-area too, or leave --workers out"
@@ -356,8 +354,7 @@ def test_the_target_and_the_wind_are_on_fixed_axes_whatever_the_opening_heading(
 
 def test_the_help_says_the_axes_are_fixed(monkeypatch, capsys):
     monkeypatch.setenv("COLUMNS", "2000")  # no line broken inside an option's name
-    with pytest.raises(SystemExit):
-        main(["guide", "--help"])
+    assert main(["guide", "--help"]) == 0
     text = " ".join(capsys.readouterr().out.split())
     assert "x along the opening heading" not in text
     assert "(guide: the opening heading" not in text

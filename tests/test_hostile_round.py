@@ -237,9 +237,7 @@ def test_a_polygon_file_with_a_bom_is_read_as_a_scenario_is(tmp_path):
 @pytest.mark.parametrize("argv", [["simulate", "--figures", ""], ["simulate", "--csv", ""], ["track", ""]])
 def test_an_empty_path_is_refused_not_read_as_the_current_folder(argv, capsys, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    with pytest.raises(SystemExit) as stop:
-        main(argv)
-    assert stop.value.code == 2
+    assert main(argv) == 2
     assert "must not be empty, got ''" in capsys.readouterr().err
     assert list(tmp_path.iterdir()) == []
 

@@ -22,9 +22,7 @@ from tests.test_hostile_round import no_solve, refused  # noqa: F401  (a fixture
 
 def parse_refused(argv: list[str], capsys) -> str:
     """The one line argparse's exit (status 2, as at the command line) printed for `argv`."""
-    with pytest.raises(SystemExit) as stop:
-        main(argv)
-    assert stop.value.code == 2
+    assert main(argv) == 2
     err = capsys.readouterr().err
     lines = err.strip().splitlines()
     assert len(lines) == 1, err
@@ -550,8 +548,7 @@ def test_every_member_is_no_option_of_a_single_flight(command, capsys, no_solve)
     # simulate and guide fly one flight under one profile: they flew the first member and said "3 members"
     line = parse_refused([command, "--members", "all"], capsys)
     assert line == "paratrooper: error: unrecognized arguments: --members all"
-    with pytest.raises(SystemExit):
-        main([command, "--help"])
+    assert main([command, "--help"]) == 0
     assert "--members" not in capsys.readouterr().out
 
 
@@ -831,3 +828,14 @@ def test_a_map_output_without_the_exit_is_named_as_typed_and_asks_only_for_what_
     line = refused(argv, capsys)
     assert line.startswith(f"paratrooper: error: {said}")
     assert line.endswith("(the aircraft's true track)") == ("--heading" not in argv)
+
+
+@pytest.mark.parametrize(
+    ("argv", "status"),
+    [(["--altitude", "abc"], 2), (["simulate", "--mass"], 2), (["track"], 2), (["nosuch"], 2), (["--version"], 0)],
+)
+def test_main_returns_the_parsers_status_as_every_other(argv, status, capsys):
+    # measured before: argparse's refusals raised SystemExit(2) out of main(), where an out-of-range value returned 2;
+    # a notebook's rc = main([...]) met an exception for one bad input and a status for the other
+    assert main(argv) == status
+    capsys.readouterr()

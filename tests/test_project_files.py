@@ -207,7 +207,5 @@ def test_the_version_is_the_distributions_and_the_command_lines(capsys):
     from paratrooper.cli.main import main
 
     assert version("paratrooper") == paratrooper.__version__
-    with pytest.raises(SystemExit) as stop:
-        main(["--version"])
-    assert stop.value.code == 0
+    assert main(["--version"]) == 0
     assert capsys.readouterr().out == f"paratrooper {paratrooper.__version__}\n"

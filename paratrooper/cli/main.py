@@ -369,7 +369,10 @@ def _one_blas_thread() -> None:
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; returns the exit status.
 
-    The stop signals (SIGINT, SIGTERM, SIGHUP) are installed first
+    Every end returns its status, the parser's too: a refused option or
+    value 2, ``--help`` and ``--version`` 0 (argparse's ``SystemExit`` is
+    not raised out of it, so that a notebook's ``status = main([...])``
+    meets no exception for bad input). The stop signals (SIGINT, SIGTERM, SIGHUP) are installed first
     (:func:`paratrooper.stop_signals`), for the run only: a stop removes
     every GEKKO folder, kills every ``apm``, prints one line and gives
     128 + the signal's number. As the process's entry point (`argv` None:
@@ -481,7 +484,7 @@ def _run(argv: list[str] | None) -> int:
     entry = argv is None
     try:
         try:
-            from paratrooper.cli.options import TYPED_AS_FOLDERS, ascii_fallbacks
+            from paratrooper.cli.options import EXIT_USAGE, TYPED_AS_FOLDERS, ascii_fallbacks
 
             ascii_fallbacks()  # before any text, the help included
             _check_streams()
@@ -497,7 +500,10 @@ def _run(argv: list[str] | None) -> int:
             parser = _parser(argv[0] if argv[0] in LIGHT_SUBCOMMANDS else None)
             # for the parser's refusals (the parser is this process's, kept from an earlier main())
             parser.implied_command = "simulate" if implied else None  # type: ignore[attr-defined]
-            args = parser.parse_args(argv)
+            try:
+                args = parser.parse_args(argv)
+            except SystemExit as exc:  # argparse's refusals, --help and --version: a status, as every other end
+                return exc.code if isinstance(exc.code, int) else 0 if exc.code is None else EXIT_USAGE
             from paratrooper.cli.options import check_figure_backend, check_typed_inputs
             from paratrooper.io.files import streams_read_once
 

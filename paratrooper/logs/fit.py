@@ -1187,10 +1187,12 @@ def check_within(track: Track, t_start: float, t_end: float) -> None:
     Raises
     ------
     ParameterError
-        Naming ``t_start`` (at or after the log's last fix, or before its
-        first) or ``t_end`` (at or before the log's first fix), with the
-        log's times.
+        Naming ``track`` if it has no fixes, ``t_start`` (at or after the
+        log's last fix, or before its first) or ``t_end`` (at or before the
+        log's first fix), with the log's times.
     """
+    if track.size == 0:  # a track cut to nothing (Track.between of no fix): its times were an IndexError
+        raise ParameterError("track", "has no fixes: give a track holding the flight to fit")
     first, last = float(track.t[0]), float(track.t[-1])
     span = f"the log's fixes run from t = {first:.1f} to {last:.1f} s"
     if t_start >= last:
