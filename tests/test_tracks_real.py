@@ -151,3 +151,17 @@ def test_a_canopy_circling_near_the_pole_moves_as_its_logged_velocity_says():
     # in each fix's own north, toward the pole, (-sin lon, cos lon), and east, the way the longitude grows
     vel_north, vel_east = -vx * np.sin(lon) + vy * np.cos(lon), vx * np.cos(lon) + vy * np.sin(lon)
     assert _velocity_mismatch(t, lat, np.degrees(lon), vel_north, vel_east) is None
+
+
+def test_a_header_with_a_trailing_comma_reads_as_without_it(tmp_path):
+    # measured before: "only 0 of ... data rows can be read ... line 3 has 14 cells, the header names 15", and a
+    # header repeated with the comma "declares the columns differently"
+    lines = (DATA / "skyderby-loen-jump.CSV").read_text(encoding="utf-8").splitlines(keepends=True)
+    trailing = [lines[0].rstrip("\r\n") + ",\n", *lines[1:]]
+    (tmp_path / "a.CSV").write_text("".join(trailing), encoding="utf-8")
+    (tmp_path / "b.CSV").write_text("".join([*lines[:400], lines[0].rstrip("\r\n") + ",\n", *lines[400:]]))
+    whole = read_track(DATA / "skyderby-loen-jump.CSV")
+    for name in ("a.CSV", "b.CSV"):
+        track = read_track(tmp_path / name)
+        np.testing.assert_array_equal(track.t, whole.t, err_msg=name)
+        np.testing.assert_array_equal(track.altitude, whole.altitude, err_msg=name)

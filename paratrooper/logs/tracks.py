@@ -909,6 +909,15 @@ def _names_columns(names: list[str]) -> bool:
 NEEDED_COLUMNS = "at least 'time' and 'hMSL' (or 'altitude' or 'alt')"
 
 
+def _without_trailing_blanks(cells: list[str]) -> list[str]:
+    """A header's `cells` without the empty ones after its last name: a trailing comma (``...,numSV,``), which
+    some exporters write, named a 15th column that no row has, and every row was refused."""
+    end = len(cells)
+    while end > 1 and cells[end - 1] == "":
+        end -= 1
+    return cells[:end]
+
+
 def _is_units_row(cells: list[str]) -> bool:
     """Whether `cells` are a units row: some cell, and each empty or in parentheses (FlySight 1's ``(deg)``)."""
     return any(cells) and all(c == "" or (c.startswith("(") and c.endswith(")")) for c in cells)
@@ -945,7 +954,7 @@ def _repeated_headers(
                 if units is not None and [c.lower() for c in cells] != [c.lower() for c in units[0]]:
                     raise _redeclared("log", where, (units[1], number), "units", (units[0], cells))
                 continue
-        lower = [c.lower() for c in cells]
+        lower = _without_trailing_blanks([c.lower() for c in cells])
         if _names_columns(lower):
             if lower != names:
                 raise _redeclared("log", where, (header[1], number), "columns", (header[0], cells))
@@ -970,7 +979,7 @@ def _rows_csv(
     # is a row like any other, dropped with the note of a row that cannot be read
     while len(numbered) > 1 and numbered[0][1].startswith("#"):
         numbered.pop(0)
-    header = [c.strip() for c in line_cells(numbered[0][1])]
+    header = _without_trailing_blanks([c.strip() for c in line_cells(numbered[0][1])])
     names = [c.lower() for c in header]
     if not _names_columns(names):
         raise ParameterError(
