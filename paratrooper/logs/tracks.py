@@ -910,8 +910,7 @@ NEEDED_COLUMNS = "at least 'time' and 'hMSL' (or 'altitude' or 'alt')"
 
 
 def _without_trailing_blanks(cells: list[str]) -> list[str]:
-    """A header's `cells` without the empty ones after its last name: a trailing comma (``...,numSV,``), which
-    some exporters write, named a 15th column that no row has, and every row was refused."""
+    """A header's `cells` without the empty ones after its last name (a trailing comma, ``...,numSV,``)."""
     end = len(cells)
     while end > 1 and cells[end - 1] == "":
         end -= 1
@@ -954,9 +953,9 @@ def _repeated_headers(
                 if units is not None and [c.lower() for c in cells] != [c.lower() for c in units[0]]:
                     raise _redeclared("log", where, (units[1], number), "units", (units[0], cells))
                 continue
-        lower = _without_trailing_blanks([c.lower() for c in cells])
+        lower = [c.lower() for c in cells]
         if _names_columns(lower):
-            if lower != names:
+            if _without_trailing_blanks(lower) != _without_trailing_blanks(names):
                 raise _redeclared("log", where, (header[1], number), "columns", (header[0], cells))
             skip_units = units is not None
             continue
@@ -979,7 +978,7 @@ def _rows_csv(
     # is a row like any other, dropped with the note of a row that cannot be read
     while len(numbered) > 1 and numbered[0][1].startswith("#"):
         numbered.pop(0)
-    header = _without_trailing_blanks([c.strip() for c in line_cells(numbered[0][1])])
+    header = [c.strip() for c in line_cells(numbered[0][1])]
     names = [c.lower() for c in header]
     if not _names_columns(names):
         raise ParameterError(
@@ -1000,6 +999,11 @@ def _rows_csv(
             body = body[1:]
     units_line = numbered[1][0] if units is not None else 0
     body = _repeated_headers(body, (header, numbered[0][0]), (units[0], units_line) if units else None, where)
+    named = _without_trailing_blanks(header)
+    if len(named) < len(header) and body and len(line_cells(body[0][1])) == len(named):
+        # a trailing comma on the header alone (some exporters write one) named a column no row has: every row was
+        # refused for its width; rows with it too keep the header's unnamed columns, which are not read
+        header = named
     flysight1 = units is not None and all(c in names for c in ("lat", "lon", "hmsl", "veln", "vele", "veld"))
     skyderby = "h_speed" in names and "v_speed" in names and "veld" not in names
     kind = "flysight1" if flysight1 else "skyderby" if skyderby else "csv"
