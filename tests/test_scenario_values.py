@@ -441,3 +441,37 @@ def test_a_files_gravity_is_named_whatever_canopy_options_equal_to_its_canopy_ar
     (line,) = capsys.readouterr().err.strip().splitlines()
     assert line.startswith(f"paratrooper: error: gravity in {path}: 0.1 leaves the mass out of range (must be from ")
     assert line.endswith("): give --mass too")
+
+
+SPORT_LIGHT = 'gravity = 0.1\nmass = 0.1\nduration = 100.0\ndrag_law = "vector"\n[glide_canopy]\npreset = "sport"\n'
+
+
+def test_a_mass_the_file_gives_out_of_its_canopys_range_is_the_files_mass(tmp_path, capsys):
+    # measured before: "gravity in FILE: 0.1 leaves the mass out of range ...: give --mass too", of a file that
+    # gives its mass (the one out of range): its own mass is named, as before the gravity was
+    from paratrooper import ParameterError
+    from paratrooper.scenario.file import load_jump
+
+    path = tmp_path / "light.toml"
+    path.write_text(SPORT_LIGHT, encoding="utf-8")
+    assert main(["simulate", "--scenario", str(path), "--quiet"]) == 2
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    assert line.startswith(f"paratrooper: error: mass in {path}: must be from 0.3568 to 98060 kg for the glide canopy ")
+    with pytest.raises(ParameterError, match=rf"^mass in {path}: must be from 0.3568 to 98060 kg "):
+        load_jump(path)
+
+
+def test_guide_of_a_scenario_names_its_gravity_and_an_overrides_table_is_the_overrides(tmp_path, capsys):
+    # measured before: guide --scenario said "glide_canopy in FILE: leaves the default mass out of range" where the
+    # file's gravity set the bound (simulate named it); an override's glide_canopy.airspeed was "... in FILE"
+    from paratrooper import ParameterError
+    from paratrooper.scenario.file import load_jump
+
+    path = tmp_path / "g.toml"
+    braked = '[glide_canopy]\npreset = "sport"\nbrakes = 1.0\nbrake_airspeed = 0.5\nbrake_glide_ratio = 1.0\n'
+    path.write_text('gravity = 0.1\ndrag_law = "vector"\nduration = 100.0\n' + braked, encoding="utf-8")
+    assert main(["guide", "--scenario", str(path), "--target", "100", "0", "--quiet"]) == 2
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    assert line.startswith(f"paratrooper: error: gravity in {path}: 0.1 leaves the mass out of range (must be from ")
+    with pytest.raises(ParameterError, match=r"^glide_canopy\.airspeed: must be a finite number"):
+        load_jump(path, glide_canopy={"preset": "sport", "airspeed": 1000.0})

@@ -1125,7 +1125,7 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
             # a scenario's heading programme under --max-turn-rate 5)
             blamed = ParameterError(blamed.parameter, _canopy_words(blamed.message, changes))
         if args.scenario is not None:
-            blamed = blamed_on_file(blamed, args.scenario, {*layer, *layer["numerics"]})
+            blamed = blamed_on_file(blamed, args.scenario, {*layer, *layer["numerics"]}, merged)
         raise blamed from None
     if args.heading is not None and not takes_heading and not _scenario_takes_heading(args.scenario):
         # a scenario's components (inline, wind_x) took it without a word: the same rule whatever writes the winds,
@@ -1452,7 +1452,9 @@ def glide_mass_blamed(
     from paratrooper.validation import number_shown
 
     bound = glide_bound(exc)
-    if bound is None or (bound == "mass" and _given(args, "mass") is not None) or getattr(args, "mass_retried", False):
+    raw = read_scenario(args.scenario) if args.scenario is not None else {}
+    mass_given = _given(args, "mass") is not None or "mass" in raw  # then the mass itself is out of range
+    if bound is None or (bound == "mass" and mass_given) or getattr(args, "mass_retried", False):
         return exc
     names = {**GLIDE_OPTION_NAMES, "airspeed": getattr(args, "canopy_airspeed_option", "--canopy-airspeed")}
     typed = {"glide_" + key: names[key] for key in canopy_changes(args)}
@@ -1464,7 +1466,6 @@ def glide_mass_blamed(
         return lambda: rebuild(argparse.Namespace(**{**vars(args), **changes, "mass_retried": True}))
 
     attempts = [(option, without({dest: None})) for dest, option in typed.items()]
-    raw = read_scenario(args.scenario) if args.scenario is not None else {}
     said = number_shown(raw["gravity"]) if is_real(raw.get("gravity")) else ""
     if said and "gravity" not in typed:
         attempts.append((f"gravity in {args.scenario}", without({"gravity": REPORT_JUMP.gravity})))

@@ -688,17 +688,27 @@ def default_mass_left_out(exc: ParameterError, setter: str, give: str = "mass", 
     return ParameterError(setter, f"{what} out of range ({exc.message}): give {give} too")
 
 
-def blamed_on_file(exc: ParameterError, path: Path, typed: set[str]) -> ParameterError:
+def blamed_on_file(
+    exc: ParameterError, path: Path, typed: set[str], merged: Mapping[str, Any] | None = None
+) -> ParameterError:
     """`exc` named by the scenario's key and file (``altitude in FILE``), where the value came from that file.
 
     An error about a value the file gives, and no option overrides, is the
     file's: naming ``--altitude``, which the user never typed, sends them to
-    the command line. `typed` are the parameters the options gave.
+    the command line. `typed` are the parameters the options gave; `merged`
+    the jump's parameters that made `exc`, by which a gliding canopy's bound
+    the file's own gravity set is named by it (:func:`glide_bound_setter`).
     """
     name = exc.parameter
     if name.removeprefix("numerics.") in typed or name.startswith("-") or f" in {path}" in name:
         return exc  # typed, an option's, or named by the file already (check_overridden's)
+    if name.startswith("glide_canopy.") and "glide_canopy" in typed:  # the override's table, not the file's
+        return exc
     raw = read_scenario(path)
+    if merged is not None and "mass" not in raw and "mass" not in typed:
+        by_gravity = glide_bound_setter(exc, _gravity_attempt(path, merged), said=_file_gravity(path))
+        if by_gravity is not None:
+            return by_gravity
     canopy = raw.get("glide_canopy")
     if "mass" not in raw and isinstance(canopy, dict) and default_mass_ruled_out(exc):
         # the default mass out of the masses the file's own canopy flies (its reference mass, or speeds that reach the
@@ -788,7 +798,8 @@ def _load_jump(path: str | Path, at: tuple[float, float] | None, overrides: dict
                 jump = Jump.from_dict(merged)
             except ParameterError as exc:  # a bound an override set, a law a wind given needs: the giver's
                 bound = glide_bound(exc)
-                if bound is not None and not (bound == "mass" and "mass" in overrides):  # a mass given is its own
+                given_mass = "mass" in overrides or "mass" in raw  # a mass given is itself out of range
+                if bound is not None and not (bound == "mass" and given_mass):
                     setter = glide_bound_setter(
                         exc, _bound_attempts(data, overrides, path, bound), said=_file_gravity(path)
                     )
@@ -825,18 +836,24 @@ def _bound_attempts(
 ) -> list[tuple[str, Callable[[], object]]]:
     """The jumps of a scenario's `data` under `overrides` without each override that may set a gliding canopy's
     `bound` (:func:`glide_bound`), then without the file's gravity."""
-    setters = ("glide_canopy", "gravity", "mass") if bound == "slow" else ("glide_canopy", "gravity")
+    # not the canopy itself: without a gliding canopy no jump has its bound (the command line cannot leave --canopy
+    # out either), and the file's gravity that set it was named glide_canopy
+    setters = ("gravity", "mass") if bound == "slow" else ("gravity",)
 
     def without(key: str) -> Callable[[], object]:
         return lambda: Jump.from_dict(apply_layer(data, {k: v for k, v in overrides.items() if k != key}))
 
     attempts = [(key, without(key)) for key in overrides if key in setters]
-    if _file_gravity(path) and "gravity" not in overrides:
-        merged = apply_layer(data, overrides)
-        attempts.append(
-            (f"gravity in {path}", lambda: Jump.from_dict({k: v for k, v in merged.items() if k != "gravity"}))
-        )
+    if "gravity" not in overrides:
+        attempts += _gravity_attempt(path, apply_layer(data, overrides))
     return attempts
+
+
+def _gravity_attempt(path: str | Path, merged: Mapping[str, Any]) -> list[tuple[str, Callable[[], object]]]:
+    """The jump of `merged` under the default gravity, as an attempt naming the scenario's own (none without one)."""
+    if not _file_gravity(path):
+        return []
+    return [(f"gravity in {path}", lambda: Jump.from_dict({k: v for k, v in merged.items() if k != "gravity"}))]
 
 
 def _check_inert(path: str | Path, raw: Mapping[str, Any], jump: Jump, overrides: Mapping[str, Any]) -> None:
