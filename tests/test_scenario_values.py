@@ -475,3 +475,20 @@ def test_guide_of_a_scenario_names_its_gravity_and_an_overrides_table_is_the_ove
     assert line.startswith(f"paratrooper: error: gravity in {path}: 0.1 leaves the mass out of range (must be from ")
     with pytest.raises(ParameterError, match=r"^glide_canopy\.airspeed: must be a finite number"):
         load_jump(path, glide_canopy={"preset": "sport", "airspeed": 1000.0})
+
+
+def test_a_preset_with_typed_canopy_options_is_checked_as_it_flies(capsys):
+    # measured before: "the descent at 0.0454 m/s", the bare preset's sink at 0.5 kg under 0.1 m/s², where the typed
+    # --reference-density 0.001 slows it by sqrt(0.001/1.225); and --canopy-airspeed 100 at 0.1 kg was refused by the
+    # bare preset's range (its 14.83 m/s) before the typed airspeed was laid over it
+    import math
+
+    from paratrooper.physics.glide import PRESETS
+
+    sport = PRESETS["sport"]
+    sink = sport.airspeed / sport.glide_ratio * math.sqrt(0.5 * 0.1 / (sport.reference_mass * 9.80665))
+    sink *= math.sqrt(0.001 / 1.225)
+    argv = ["simulate", "--canopy", "sport", "--duration", "ground", "--mass", "0.5", "--gravity", "0.1"]
+    assert main([*argv, "--reference-density", "0.001", "--quiet"]) == 2
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    assert line.startswith(f"paratrooper: error: --reference-density: the descent at {sink:.2g} m/s would take about ")

@@ -1088,7 +1088,7 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
         # density" was said of the lumped round canopy it replaces, where a scenario's glide_canopy of the same
         # canopy ran); --canopy glide's own, made of its options, names them as typed when they are wrong
         data = {k: v for k, v in data.items() if k not in ("drag_open", "canopy_diameter", "canopy_cd")}
-        glide = {"preset": args.canopy} if args.canopy in PRESETS else _options_canopy(args).to_dict()
+        glide = _options_canopy(args).to_dict()  # a preset with the canopy options typed: checked as it flies
         data["glide_canopy"] = glide
     merged = apply_layer(apply_layer(data, partner) if partner else data, layer)
     try:
