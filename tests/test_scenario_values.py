@@ -362,14 +362,22 @@ def test_an_override_that_rules_out_the_default_mass_is_the_overrides_not_the_fi
         load_jump(path, glide_canopy={"preset": "sport", "airspeed": 100.0})
 
 
+#: A braked sport canopy whose brake point flies 80 kg under 9.81 m/s² and only 314 kg and more under 0.1 m/s².
+BRAKED_TABLE = '[glide_canopy]\npreset = "sport"\nbrakes = 1.0\nbrake_airspeed = 0.5\nbrake_glide_ratio = 1.0\n'
+
+
+def braked_scenario(tmp_path, head: str):
+    """A scenario of `head`'s keys under a gravity of 0.1 m/s², with :data:`BRAKED_TABLE`."""
+    path = tmp_path / "g.toml"
+    path.write_text(f'{head}drag_law = "vector"\ngravity = 0.1\n{BRAKED_TABLE}', encoding="utf-8")
+    return path
+
+
 def test_a_default_mass_the_files_own_gravity_rules_out_is_the_files_gravity(tmp_path, capsys):
     # measured before: "--max-turn-rate: leaves the default mass out of range" (an option the bound does not depend
     # on) and, with nothing typed, "glide_canopy in FILE": the same canopy flies 80 kg under the default gravity
-    path = tmp_path / "s.toml"
-    path.write_text(
-        'altitude = 1500.0\ndeploy_altitude = 1000.0\ndeploy_time = false\nduration = inf\ndrag_law = "vector"\n'
-        'gravity = 0.1\n[glide_canopy]\npreset = "sport"\nbrakes = 1.0\nbrake_airspeed = 0.5\nbrake_glide_ratio = 1.0\n',
-        encoding="utf-8",
+    path = braked_scenario(
+        tmp_path, "altitude = 1500.0\ndeploy_altitude = 1000.0\ndeploy_time = false\nduration = inf\n"
     )
     for typed in ([], ["--max-turn-rate", "30"]):
         assert main(["simulate", "--scenario", str(path), *typed]) == 2
@@ -430,12 +438,7 @@ def test_a_gliding_canopys_bound_an_override_set_is_the_overrides(tmp_path):
 
 def test_a_files_gravity_is_named_whatever_canopy_options_equal_to_its_canopy_are_typed(tmp_path, capsys):
     # measured before: "--mass: must be from 313.9 to 98060 kg", an option nobody typed
-    path = tmp_path / "g.toml"
-    path.write_text(
-        'deploy_altitude = 1000.0\ndeploy_time = false\ndrag_law = "vector"\ngravity = 0.1\n'
-        '[glide_canopy]\npreset = "sport"\nbrakes = 1.0\nbrake_airspeed = 0.5\nbrake_glide_ratio = 1.0\n',
-        encoding="utf-8",
-    )
+    path = braked_scenario(tmp_path, "deploy_altitude = 1000.0\ndeploy_time = false\n")
     typed = ["--canopy", "sport", "--brakes", "1", "--brake-airspeed", "0.5", "--brake-glide-ratio", "1"]
     assert main(["simulate", "--scenario", str(path), *typed]) == 2
     (line,) = capsys.readouterr().err.strip().splitlines()
@@ -467,9 +470,7 @@ def test_guide_of_a_scenario_names_its_gravity_and_an_overrides_table_is_the_ove
     from paratrooper import ParameterError
     from paratrooper.scenario.file import load_jump
 
-    path = tmp_path / "g.toml"
-    braked = '[glide_canopy]\npreset = "sport"\nbrakes = 1.0\nbrake_airspeed = 0.5\nbrake_glide_ratio = 1.0\n'
-    path.write_text('gravity = 0.1\ndrag_law = "vector"\nduration = 100.0\n' + braked, encoding="utf-8")
+    path = braked_scenario(tmp_path, "duration = 100.0\n")
     assert main(["guide", "--scenario", str(path), "--target", "100", "0", "--quiet"]) == 2
     (line,) = capsys.readouterr().err.strip().splitlines()
     assert line.startswith(f"paratrooper: error: gravity in {path}: 0.1 leaves the mass out of range (must be from ")
