@@ -375,3 +375,23 @@ def test_a_scenarios_broken_pull_or_free_fall_is_refused_though_no_group_flies_i
     argv = ["plan", "--groups", str(groups), "--scenario", str(day), "--target-at", "45", "7", "--altitude", "4000"]
     assert main([*argv, "--fidelity", "fast", "--quiet"]) == 2
     assert capsys.readouterr().err.startswith(f"paratrooper: error: {key} in {day}: must be a finite number")
+
+
+def test_a_groups_gliding_canopy_bound_the_loads_gravity_set_says_so(tmp_path, capsys):
+    from paratrooper.cli.main import main
+
+    # measured before: "group 'braked': mass: must be from 313.9 to 98060 kg ..., got 85 kg", of a mass the group
+    # does not give (its kind's), where the typed --gravity 0.1 set the bound: under 9.81 m/s² the load runs
+    groups = tmp_path / "g.toml"
+    groups.write_text(
+        'separation = 300.0\n[[groups]]\nname = "braked"\nkind = "belly"\njumpers = 1\nopening_altitude = 1000.0\n'
+        '[groups.glide_canopy]\npreset = "sport"\nbrakes = 1.0\nbrake_airspeed = 0.5\nbrake_glide_ratio = 1.0\n',
+        encoding="utf-8",
+    )
+    argv = ["plan", "--heading", "90", "--target-at", "45", "7", "--groups", str(groups), "--gravity", "0.1", "--quiet"]
+    assert main(argv) == 2
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    assert line.startswith(
+        f"paratrooper: error: --groups: {groups}: group 'braked': the load's gravity of 0.1 m/s² leaves its mass out of "
+        "range (must be from 313.9 to 98060 kg for the glide canopy "
+    )

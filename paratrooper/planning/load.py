@@ -403,10 +403,24 @@ class Group:
         try:
             jump = Jump.from_dict(apply_layer(base.to_dict(), layer))
         except ParameterError as exc:
-            raise ParameterError("groups", f"group {self.name!r}: {exc}") from None
+            raise ParameterError("groups", f"group {self.name!r}: {self._bound_said(exc, base, layer)}") from None
         if self.kind == "wingsuit" and self.flight_heading is not None:  # its wing too, before any solve
             self.wing(jump, self.flight_heading)
         return jump
+
+    def _bound_said(self, exc: ParameterError, base: Any, layer: dict[str, Any]) -> str:
+        """`exc` as the group's refusal: a gliding canopy's bound the load's gravity set (the group's canopy flies
+        its mass under the default one) says so (:func:`~paratrooper.scenario.file.glide_bound_setter`); it was
+        "mass: must be from 313.9 kg", of a mass the group does not give."""
+        from paratrooper.scenario.file import apply_layer, glide_bound_setter
+        from paratrooper.scenario.jump import REPORT_JUMP, Jump
+
+        if self.mass is not None or base.gravity == REPORT_JUMP.gravity:
+            return str(exc)  # a mass the group gives is itself out of range; under the default gravity, the canopy's
+        default = {**base.to_dict(), "gravity": REPORT_JUMP.gravity}
+        if glide_bound_setter(exc, [("gravity", lambda: Jump.from_dict(apply_layer(default, layer)))]) is None:
+            return str(exc)
+        return f"the load's gravity of {base.gravity:g} m/s² leaves its mass out of range ({exc.message})"
 
     def wing(self, jump: Any, programme: Any) -> Any:
         """A wingsuit's free fall as a jump: its glide flown on `programme` down to its opening, where it "lands".
