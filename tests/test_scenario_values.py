@@ -493,3 +493,22 @@ def test_a_preset_with_typed_canopy_options_is_checked_as_it_flies(capsys):
     assert main([*argv, "--reference-density", "0.001", "--quiet"]) == 2
     (line,) = capsys.readouterr().err.strip().splitlines()
     assert line.startswith(f"paratrooper: error: --reference-density: the descent at {sink:.2g} m/s would take about ")
+
+
+def test_a_scenarios_preset_by_name_takes_the_typed_canopy_options_as_a_table_does(tmp_path, capsys):
+    # measured before: glide_canopy = "sport" under --canopy-airspeed 100 was checked as the bare preset ("--mass:
+    # must be from 0.3568 kg ... its speeds (14.83 m/s"), where [glide_canopy] preset = "sport" flew it
+    from paratrooper.cli.main import main as run
+    from paratrooper.physics.glide import PRESETS
+
+    sport = PRESETS["sport"]
+    path = tmp_path / "s.toml"
+    path.write_text('duration = 100.0\ndrag_law = "vector"\nglide_canopy = "sport"\n', encoding="utf-8")
+    argv = ["simulate", "--scenario", str(path), "--mass", "0.5", "--gravity", "0.1", "--reference-density", "0.001"]
+    assert run([*argv, "--duration", "ground", "--quiet"]) == 2
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    sink = sport.airspeed / sport.glide_ratio * (0.5 * 0.1 / (sport.reference_mass * 9.80665)) ** 0.5
+    sink *= (0.001 / 1.225) ** 0.5  # the typed reference density, laid over the file's preset
+    assert f"the descent at {sink:.2g} m/s would take about " in line
+    with pytest.raises(TypeError, match=r"^argv must be a list of str"):
+        run(["simulate", "--mass", 80])

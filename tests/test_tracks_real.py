@@ -165,3 +165,18 @@ def test_a_header_with_a_trailing_comma_reads_as_without_it(tmp_path):
         track = read_track(tmp_path / name)
         np.testing.assert_array_equal(track.t, whole.t, err_msg=name)
         np.testing.assert_array_equal(track.altitude, whole.altitude, err_msg=name)
+
+
+def test_trailing_commas_anywhere_in_two_joined_logs_read_as_without_them(tmp_path):
+    # measured before: the second log's rows ending in a comma were dropped as of another width ("no jump"), its
+    # units row with one "declared the units differently", and a header of two commas over rows of one was refused
+    lines = (DATA / "skyderby-loen-jump.CSV").read_text(encoding="utf-8").splitlines()
+    header, units, rows = lines[0], lines[1], lines[2:]
+    second = [header + ",", units + ",", *(row + "," for row in rows[430:])]
+    (tmp_path / "joined.CSV").write_text("\n".join([header, units, *rows[:430], *second]) + "\n", encoding="utf-8")
+    (tmp_path / "two.CSV").write_text("\n".join([header + ",,", units, *(r + "," for r in rows)]) + "\n")
+    whole = read_track(DATA / "skyderby-loen-jump.CSV")
+    for name in ("joined.CSV", "two.CSV"):
+        track = read_track(tmp_path / name)
+        np.testing.assert_array_equal(track.t, whole.t, err_msg=name)
+        np.testing.assert_array_equal(track.altitude, whole.altitude, err_msg=name)

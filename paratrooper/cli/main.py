@@ -383,6 +383,9 @@ def main(argv: list[str] | None = None) -> int:
     the BLAS to one thread (:data:`BLAS_THREADS`) unless the environment
     sets ``OPENBLAS_NUM_THREADS``.
     """
+    if argv is not None and (isinstance(argv, (str, bytes)) or not all(isinstance(word, str) for word in argv)):
+        # a word of another kind failed inside argparse, an "internal error"; a string was parsed letter by letter
+        raise TypeError(f"argv must be a list of str (the command line's words) or None, got {argv!r}"[:300])
     if argv is None:
         _one_blas_thread()
     from paratrooper.gekko import interrupts  # the standard library only

@@ -1076,6 +1076,8 @@ def _flat_jump(args: argparse.Namespace, drag_law: str | None) -> Jump:
         table = {k: v for k, v in table.items() if k != "heading_programme"}
         data = {**data, "glide_canopy": table}
     changes = typed_changes if getattr(args, "canopy", None) is None else {}
+    if isinstance(table, str) and changes:  # a preset by its name (glide_canopy = "sport"): the options go over it
+        table = {"preset": table}
     if isinstance(table, dict) and changes:
         # the options change the scenario's gliding canopy (_glide_jump): checked as the file gave it, a brake
         # point faster than the file's trim was refused although --canopy-airspeed made it the slower

@@ -917,6 +917,13 @@ def _without_trailing_blanks(cells: list[str]) -> list[str]:
     return cells[:end]
 
 
+def _trimmed(cells: list[str], width: int) -> list[str]:
+    """`cells` cut to `width` where those beyond it are all empty, else as they are (a row of another width)."""
+    if len(cells) > width and not any(c.strip() for c in cells[width:]):
+        return cells[:width]
+    return cells
+
+
 def _is_units_row(cells: list[str]) -> bool:
     """Whether `cells` are a units row: some cell, and each empty or in parentheses (FlySight 1's ``(deg)``)."""
     return any(cells) and all(c == "" or (c.startswith("(") and c.endswith(")")) for c in cells)
@@ -950,7 +957,9 @@ def _repeated_headers(
         if skip_units:
             skip_units = False
             if _is_units_row(cells):
-                if units is not None and [c.lower() for c in cells] != [c.lower() for c in units[0]]:
+                if units is not None and _without_trailing_blanks(
+                    [c.lower() for c in cells]
+                ) != _without_trailing_blanks([c.lower() for c in units[0]]):
                     raise _redeclared("log", where, (units[1], number), "units", (units[0], cells))
                 continue
         lower = [c.lower() for c in cells]
@@ -999,11 +1008,9 @@ def _rows_csv(
             body = body[1:]
     units_line = numbered[1][0] if units is not None else 0
     body = _repeated_headers(body, (header, numbered[0][0]), (units[0], units_line) if units else None, where)
-    named = _without_trailing_blanks(header)
-    if len(named) < len(header) and body and len(line_cells(body[0][1])) == len(named):
-        # a trailing comma on the header alone (some exporters write one) named a column no row has: every row was
-        # refused for its width; rows with it too keep the header's unnamed columns, which are not read
-        header = named
+    # a header's trailing commas (some exporters write one) name no column: every row was refused for the width of
+    # columns no row has; cells a row has beyond the header's, empty, are cut too (_table)
+    header = _without_trailing_blanks(header)
     flysight1 = units is not None and all(c in names for c in ("lat", "lon", "hmsl", "veln", "vele", "veld"))
     skyderby = "h_speed" in names and "v_speed" in names and "veld" not in names
     kind = "flysight1" if flysight1 else "skyderby" if skyderby else "csv"
@@ -1123,7 +1130,8 @@ def _table(
         another width anywhere else.
     """
     notes = []
-    table = [line_cells(row) for row in rows]
+    # empty cells beyond the header's (a trailing comma) are no column: cut, so that the row is of the header's width
+    table = [_trimmed(line_cells(row), width) for row in rows]
     # short beside the line before it: a row cut off; as short as the lines before, the header is wrong
     if (
         table
