@@ -166,7 +166,15 @@ def test_an_output_refused_for_want_of_open_files_is_the_machines_line(tmp_path,
         files.write_output(tmp_path / "w.png", lambda f: None, option="--figure")
 
 
-@pytest.mark.parametrize("backend", ["module://", "module://os", "module://.x"])
+# each a process of its own: module://os checks the refusal by default, the others (the same path) when slow ones run
+@pytest.mark.parametrize(
+    "backend",
+    [
+        pytest.param("module://", marks=pytest.mark.slow),
+        "module://os",
+        pytest.param("module://.x", marks=pytest.mark.slow),
+    ],
+)
 def test_a_show_under_a_backend_module_that_is_none_is_refused_before_any_work(tmp_path, subprocess_env, backend):
     # measured before: "internal error: ValueError: Empty module name", "AttributeError: module 'os' has no attribute
     # 'FigureCanvas'", "TypeError: the 'package' argument is required ..."
