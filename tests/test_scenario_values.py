@@ -512,3 +512,15 @@ def test_a_scenarios_preset_by_name_takes_the_typed_canopy_options_as_a_table_do
     assert f"the descent at {sink:.2g} m/s would take about " in line
     with pytest.raises(TypeError, match=r"^argv must be a list of str"):
         run(["simulate", "--mass", 80])
+
+
+def test_an_override_that_takes_the_files_canopy_away_is_named(tmp_path):
+    # measured before: "drag_open in FILE: give exactly one of drag_open ...", a key the file does not give, where
+    # the override glide_canopy=None took its canopy away
+    from paratrooper import ParameterError
+    from paratrooper.scenario.file import load_jump
+
+    path = tmp_path / "s.toml"
+    path.write_text('drag_law = "vector"\nduration = 100.0\n[glide_canopy]\npreset = "sport"\n', encoding="utf-8")
+    with pytest.raises(ParameterError, match=r"^glide_canopy: give exactly one of drag_open "):
+        load_jump(path, glide_canopy=None)

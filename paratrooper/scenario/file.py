@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import dataclasses
 import datetime as dt
+import re
 import sys
 from collections.abc import Callable, Collection, Iterable, Mapping
 from pathlib import Path
@@ -730,7 +731,11 @@ def blamed_on_file(
     if name.split(".")[0] in {printable(k) for k in raw}:  # a key as the error writes it ('alt\nitude' escaped)
         return exc.renamed(f"{name} in {path}")
     if name in schema.PARAMETERS and any(isinstance(k, str) and k in exc.message for k in raw):
-        # a key the file lacks beside one it gives (canopy_cd without canopy_diameter): the file's to mend
+        # a key the file lacks beside one it gives (canopy_cd without canopy_diameter): the file's to mend, unless
+        # what was given over it is one the error names (glide_canopy=None took the file's canopy away)
+        given = [k for k in sorted(typed) if k in schema.PARAMETERS and re.search(rf"\b{k}\b", exc.message)]
+        if given:
+            return exc.renamed(given[0])
         return exc.renamed(f"{name} in {path}")
     row = schema.PARAMETERS.get(name)
     related = () if row is None else row.bounded_by
