@@ -221,7 +221,6 @@ def _figure_names(fmt: str) -> tuple[str, ...]:
     return tuple(f"{stem}.{fmt}" for stem in JUMP_STEMS)
 
 
-#: matplotlib's backends that write files and open no window (its ``BackendFilter.NON_INTERACTIVE``).
 def _check_display() -> None:
     """Refuse ``--show`` before any work where matplotlib has no window to draw in, where the figures were
     silently never shown.

@@ -1446,12 +1446,12 @@ def glide_mass_blamed(
     """
     from paratrooper.scenario.file import (
         default_mass_left_out,
+        file_gravity,
         glide_bound,
         glide_bound_setter,
         read_scenario,
     )
     from paratrooper.scenario.jump import REPORT_JUMP
-    from paratrooper.validation import number_shown
 
     bound = glide_bound(exc)
     raw = read_scenario(args.scenario) if args.scenario is not None else {}
@@ -1468,7 +1468,7 @@ def glide_mass_blamed(
         return lambda: rebuild(argparse.Namespace(**{**vars(args), **changes, "mass_retried": True}))
 
     attempts = [(option, without({dest: None})) for dest, option in typed.items()]
-    said = number_shown(raw["gravity"]) if is_real(raw.get("gravity")) else ""
+    said = file_gravity(args.scenario) if args.scenario is not None else ""
     if said and "gravity" not in typed:
         attempts.append((f"gravity in {args.scenario}", without({"gravity": REPORT_JUMP.gravity})))
     setter = glide_bound_setter(exc, attempts, give="--mass", said=said)

@@ -707,7 +707,7 @@ def blamed_on_file(
         return exc
     raw = read_scenario(path)
     if merged is not None and "mass" not in raw and "mass" not in typed:
-        by_gravity = glide_bound_setter(exc, _gravity_attempt(path, merged), said=_file_gravity(path))
+        by_gravity = glide_bound_setter(exc, _gravity_attempt(path, merged), said=file_gravity(path))
         if by_gravity is not None:
             return by_gravity
     canopy = raw.get("glide_canopy")
@@ -806,7 +806,7 @@ def _load_jump(path: str | Path, at: tuple[float, float] | None, overrides: dict
                 given_mass = "mass" in overrides or "mass" in raw  # a mass given is itself out of range
                 if bound is not None and not (bound == "mass" and given_mass):
                     setter = glide_bound_setter(
-                        exc, _bound_attempts(data, overrides, path, bound), said=_file_gravity(path)
+                        exc, _bound_attempts(data, overrides, path, bound), said=file_gravity(path)
                     )
                     if setter is not None:
                         raise setter from None
@@ -830,7 +830,7 @@ def _load_jump(path: str | Path, at: tuple[float, float] | None, overrides: dict
     return dataclasses.replace(jump, origin=file_origin(path))
 
 
-def _file_gravity(path: str | Path) -> str:
+def file_gravity(path: str | Path) -> str:
     """The scenario's own gravity as it gives it ('' without one), for a message naming it."""
     gravity = read_scenario(path).get("gravity")
     return number_shown(gravity) if is_real(gravity) else ""
@@ -856,7 +856,7 @@ def _bound_attempts(
 
 def _gravity_attempt(path: str | Path, merged: Mapping[str, Any]) -> list[tuple[str, Callable[[], object]]]:
     """The jump of `merged` under the default gravity, as an attempt naming the scenario's own (none without one)."""
-    if not _file_gravity(path):
+    if not file_gravity(path):
         return []
     return [(f"gravity in {path}", lambda: Jump.from_dict({k: v for k, v in merged.items() if k != "gravity"}))]
 
